@@ -21,7 +21,7 @@ strokes, in one run:
   instead of stroke -> next stroke) planned with the real transfer planner on a sample of
   strokes and extrapolated (printed as such).
 
-    python benchmarks/bench_motion.py [--sizes 250 4250] [--drake-waypoints 300]
+    python benchmarks/bench_motion.py [--sizes 250 4250] [--drake-waypoints 300] [--workers N]
 """
 
 from __future__ import annotations
@@ -37,6 +37,7 @@ from cell.cellfile import load_cell
 from cell.scene import build_scene
 from planner import path_ik, timing
 from planner.motion import plan_motion, stroke_motion
+from planner.motion_pool import default_workers
 
 
 def drake_ik_time(cell, X_BT: np.ndarray, q_seed: np.ndarray) -> tuple[float, float]:
@@ -117,6 +118,8 @@ def main() -> None:
                         help="strokes re-timed for (a) before extrapolating")
     parser.add_argument("--detour-sample", type=int, default=40,
                         help="strokes whose dip detour (b) is planned before extrapolating")
+    parser.add_argument("--workers", type=int, default=default_workers(),
+                        help="processes of the motion stage (default: this machine's cores)")
     args = parser.parse_args()
     from planner.readers.paper import write_paper_rows
     from planner.synthetic import portrait_rows
@@ -132,8 +135,7 @@ def main() -> None:
         start = time.perf_counter()
         plan = _plan_file(path, cell)
         t_plan = time.perf_counter() - start
-        transfers = _Timed(plan_transfer)
-        program = plan_motion(plan, cell, scene, progress=True, transfer=transfers)
+        program = plan_motion(plan, cell, scene, progress=True, workers=args.workers)
         total = time.perf_counter() - start
         paints = [op for op in plan.ops if type(op).__name__ == "Paint"]
         motions = [stroke_motion(cell, op.stroke, op.stroke.index, op.toolpath) for op in paints]
@@ -151,9 +153,8 @@ def main() -> None:
                                               args.detour_sample)
         rows.append((n, len(paints), total, t_ik, waypoints, t_drake, drake_ok, baseline,
                      program.cycle_time, cycle_a, cycle_b, n_extra, k))
-        print(f"{n} strokes: plan stage {t_plan:.1f} s, motion stage {total - t_plan:.1f} s, of "
-              f"which {transfers.seconds:.1f} s in {transfers.calls} transfers "
-              f"({program.notes[0]})")
+        print(f"{n} strokes: plan stage {t_plan:.1f} s, motion stage {total - t_plan:.1f} s "
+              f"({'; '.join(program.notes)})")
     print(f"\n{'strokes':>8}{'paths':>7}{'total':>9}{'IK':>8}{'waypts':>8}"
           f"{'Drake IK/wp':>13}{'baseline':>10}{'speed-up':>9}")
     for n, p, total, t_ik, wp, t_dr, ok, base, *_ in rows:
@@ -166,21 +167,6 @@ def main() -> None:
         print(f"{n:>8}{cycle / 60:>9.1f} min{a / 60:>18.1f} min{a / cycle:>7.2f}"
               f"{b / 60:>18.1f} min{b / cycle:>7.2f}   ((a) from {k} re-timed strokes, "
               f"(b) {extra} extra dips, detours from {args.detour_sample} sampled strokes)")
-
-
-class _Timed:
-    """A transfer planner that counts its calls and time."""
-
-    def __init__(self, plan_transfer):
-        self.plan_transfer, self.calls, self.seconds = plan_transfer, 0, 0.0
-
-    def __call__(self, *args, **kwargs):
-        start = time.perf_counter()
-        try:
-            return self.plan_transfer(*args, **kwargs)
-        finally:
-            self.calls += 1
-            self.seconds += time.perf_counter() - start
 
 
 def _dip_every_stroke(program, plan, cell, scene, plan_transfer, sample: int):

@@ -154,10 +154,17 @@ def _placed(seg: Segment, t0: float, job: _Job) -> Segment:
                    job.stroke_index, seg.label)
 
 
-def _transfer_segment(transfer, scene, q_a, q_b, t0: float, op_index: int) -> Segment:
+def _timed_segments(state: dict, job: _Job, ik: path_ik.PathIK) -> list[Segment]:
+    return _segments(state["cell"], job, ik)
+
+
+def _planned_transfer(state: dict, q_a: np.ndarray, q_b: np.ndarray):
+    return state["transfer"](state["scene"], q_a, q_b)
+
+
+def _transfer_segment(tr, t0: float, op_index: int) -> Segment:
     """A transfer between two motions; they start and end with the brush in free space
     (hover points, above the cups), so the whole transfer runs under contact set none."""
-    tr = transfer(scene, q_a, q_b)
     return Segment("travel", t0, tr.trajectory, tuple(tr.targets), "none", op_index, -1,
                    getattr(tr, "method", ""))
 
@@ -171,10 +178,15 @@ def _travel_ops(plan, jobs: list[_Job]) -> list[int]:
 
 
 def plan_motion(plan, cell: Cell, scene=None, progress: bool = True, transfer=None,
-                spec: prim.PrimitiveSpec = prim.DEFAULT_SPEC, source: str = "") -> Program:
+                spec: prim.PrimitiveSpec = prim.DEFAULT_SPEC, source: str = "",
+                workers: int = 1) -> Program:
     """The timed program of a plan (see the module notes). Raises MotionError listing every
-    operation that cannot be executed, `timing.TimingError` if TOPP-RA fails."""
-    from tqdm import tqdm
+    operation that cannot be executed, `timing.TimingError` if TOPP-RA fails.
+
+    `workers` > 1 times the paths and plans the transfers in that many processes
+    (`planner.motion_pool`; `transfer` must then pickle, as module-level functions do);
+    the program is the same whatever the number."""
+    from planner.motion_pool import MotionPool
 
     if scene is None:
         from cell.scene import build_scene
@@ -197,25 +209,42 @@ def plan_motion(plan, cell: Cell, scene=None, progress: bool = True, transfer=No
         raise MotionError(failures)
     ik = dict(zip(keys, solved[1:]))
     q_home = solved[0].q[0]
-    cache: dict[str, list[Segment]] = {}
+    with MotionPool(cell, scene, transfer, workers, len(keys) + len(jobs)) as pool:
+        cache = dict(zip(keys, pool.map(_timed_segments, [(unique[k], ik[k]) for k in keys],
+                                        "timing", progress)))
+        moves = _moves(jobs, cache, q_home)
+        planned = pool.map(_planned_transfer, [(q_a, q_b) for _, q_a, q_b in moves],
+                           "transfers", progress)
+    into = {j: tr for (j, _, _), tr in zip(moves, planned)}
+    travel = _travel_ops(plan, jobs) + [len(plan.ops)]
     segments: list[Segment] = []
-    t, q = 0.0, q_home
-    travel = _travel_ops(plan, jobs)
-    for job, travel_op in tqdm(list(zip(jobs, travel)), desc="timing", unit="op",
-                               disable=not progress):
-        if job.key not in cache:
-            cache[job.key] = _segments(cell, job, ik[job.key])
-        local = cache[job.key]
-        q_start = local[0].trajectory.eval(np.zeros(1))[0][0]
-        if np.abs(q_start - q).max() > _SAME_Q:  # e.g. a wipe starts where its dip ended
-            segments.append(_transfer_segment(transfer, scene, q, q_start, t, travel_op))
+    t = 0.0
+    for j in range(len(jobs) + 1):
+        if j in into:
+            segments.append(_transfer_segment(into[j], t, travel[j]))
             t = segments[-1].t1
-        for seg in local:
-            segments.append(_placed(seg, t + seg.t0, job))
-        t = segments[-1].t1
-        q = local[-1].trajectory.eval(np.array([local[-1].duration]))[0][0]
-    segments.append(_transfer_segment(transfer, scene, q, q_home, t, len(plan.ops)))
+        if j < len(jobs):
+            for seg in cache[jobs[j].key]:
+                segments.append(_placed(seg, t + seg.t0, jobs[j]))
+            t = segments[-1].t1
     sha = hashlib.sha256(open(source, "rb").read()).hexdigest() if source else ""
     methods = Counter(s.label for s in segments if s.kind == "travel")
-    notes = (f"transfers: {', '.join(f'{n} {m}' for m, n in sorted(methods.items()))}",)
+    notes = (f"transfers: {', '.join(f'{n} {m}' for m, n in sorted(methods.items()))}",
+             f"transfer planning: {sum(getattr(tr, 'plan_time', 0.0) for tr in planned):.1f} s "
+             f"in {len(planned)} transfers, {pool.workers} worker(s)")
     return Program(tuple(segments), source, sha, cell.name, notes)
+
+
+def _moves(jobs: list[_Job], cache: dict, q_home: np.ndarray) -> list[tuple]:
+    """The transfers the program needs: (job index it leads into, or len(jobs) for the way
+    home; q_a; q_b). None where a motion starts where the last one ended (a wipe after its
+    dip)."""
+    moves, q = [], q_home
+    for j, job in enumerate(jobs):
+        local = cache[job.key]
+        q_start = local[0].trajectory.eval(np.zeros(1))[0][0]
+        if np.abs(q_start - q).max() > _SAME_Q:
+            moves.append((j, q, q_start))
+        q = local[-1].trajectory.eval(np.array([local[-1].duration]))[0][0]
+    moves.append((len(jobs), q, q_home))
+    return moves

@@ -84,15 +84,20 @@ def rest_to_rest(q0: np.ndarray, q1: np.ndarray, limits: MoveLimits):
 
 
 class MoveChain:
-    """A JointTrajectory made of rest-to-rest Ruckig segments through `waypoints`."""
+    """A JointTrajectory made of rest-to-rest Ruckig segments through `waypoints`, under
+    `limits` (one MoveLimits per segment). It pickles as waypoints and limits (Ruckig's
+    trajectories do not pickle) and is planned again, identically, when unpickled: that is
+    how transfers planned in worker processes come back."""
 
-    def __init__(self, waypoints: np.ndarray, segments: Sequence):
+    def __init__(self, waypoints: np.ndarray, segments: Sequence,
+                 limits: Sequence[MoveLimits]):
         self.waypoints = np.array(waypoints, dtype=float)
         self.waypoints.setflags(write=False)
-        if len(segments) != len(self.waypoints) - 1:
+        if not len(segments) == len(limits) == len(self.waypoints) - 1:
             raise ValueError(f"{len(self.waypoints)} waypoints need {len(self.waypoints) - 1} "
-                             f"segments, got {len(segments)}")
+                             f"segments and limits, got {len(segments)} and {len(limits)}")
         self._segments = tuple(segments)
+        self.limits = tuple(limits)
         self.segment_durations = np.array([s.duration for s in segments], dtype=float)
         self.starts = np.concatenate([[0.0], np.cumsum(self.segment_durations)])
 
@@ -118,6 +123,9 @@ class MoveChain:
                 q[n], qd[n], qdd[n] = self._segments[seg].at_time(time - self.starts[seg])
         return q, qd, qdd
 
+    def __reduce__(self):
+        return move_chain, (self.waypoints, self.limits)
+
 
 def move_chain(waypoints: np.ndarray, limits: MoveLimits | Sequence[MoveLimits]) -> MoveChain:
     """Rest-to-rest moves through (K, 6) waypoints; one MoveLimits, or one per segment."""
@@ -132,4 +140,5 @@ def move_chain(waypoints: np.ndarray, limits: MoveLimits | Sequence[MoveLimits])
         raise ValueError(f"{len(waypoints) - 1} segments need as many MoveLimits, "
                          f"got {len(per_segment)}")
     return MoveChain(waypoints, [rest_to_rest(a, b, lim) for a, b, lim
-                                 in zip(waypoints[:-1], waypoints[1:], per_segment)])
+                                 in zip(waypoints[:-1], waypoints[1:], per_segment)],
+                     per_segment)

@@ -99,7 +99,8 @@ def body_points(scene: Scene, context, body) -> np.ndarray:
 
 class Sweep:
     """Lever arms of the six joints, globally and per body at a configuration; and the
-    top (highest base z) of every environment body, for planners that lift over them."""
+    top (highest base z) and bounding box of every environment body, for planners that
+    lift over them."""
 
     def __init__(self, scene: Scene):
         plant, arm = scene.plant, scene.cell.arm
@@ -131,8 +132,11 @@ class Sweep:
         self._point_moved = self._moved[self._owner]
         self._grows = np.arange(6)[None, :] < self.chain[:, None] - 1  # distance to axis can grow
         self.levers = self._global_levers(arm, points)
-        self.tops = {name: float(body_points(scene, context, body)[:, 2].max(initial=-np.inf))
-                     for name, body in scene.bodies.env.items()}
+        env = {name: body_points(scene, context, body) for name, body in scene.bodies.env.items()}
+        self.tops = {name: float(p[:, 2].max(initial=-np.inf)) for name, p in env.items()}
+        #: per environment body with shapes, its box in the base: (x0, y0, z0, x1, y1, z1)
+        self.boxes = {name: np.concatenate([p.min(axis=0), p.max(axis=0)])
+                      for name, p in env.items() if len(p)}
         self._plane = [[(1, 2), (2, 0), (0, 1)][int(np.argmax(axis))] for axis in arm.joint_axes]
         self._offsets = arm.joint_origins.tolist()
         # (body, lo) pairs that can be in a pair: lo = 0 (the environment) or the joint of

@@ -210,3 +210,22 @@ def test_simulate_cli_writes_the_chart_the_check_and_the_animation(tmp_path, cap
     html = (out / "animation.html").read_text()
     assert html.startswith("<!DOCTYPE html>") and "<script src=" not in html  # self-contained
     assert len(html) > 1_000_000  # the viewer and the recording are inlined
+
+
+def test_worker_processes_plan_the_same_program(plan, cell, scene, program, monkeypatch):
+    """Two worker processes (forced on this small plan) give the serial program exactly:
+    every segment's timing, trajectory samples and targets."""
+    from planner import motion_pool
+
+    monkeypatch.setattr(motion_pool, "MIN_ITEMS_PER_WORKER", 1)
+    parallel = plan_motion(plan, cell, scene, progress=False, workers=2)
+    assert "2 worker(s)" in parallel.notes[1] and "1 worker(s)" in program.notes[1]
+    assert len(parallel.segments) == len(program.segments)
+    for a, b in zip(program.segments, parallel.segments):
+        assert (a.kind, a.t0, a.duration, a.label, a.op_index) == \
+            (b.kind, b.t0, b.duration, b.label, b.op_index)
+        t = np.linspace(0.0, a.duration, 9)
+        for x, y in zip(a.trajectory.eval(t), b.trajectory.eval(t)):
+            assert np.array_equal(x, y)
+        assert [(u.q.tolist(), u.X_BT.tolist(), u.speed, u.zone) for u in a.targets] == \
+            [(v.q.tolist(), v.X_BT.tolist(), v.speed, v.zone) for v in b.targets]

@@ -3,12 +3,15 @@ contact at the ends, and the diagnostics; every result checked independently at 
 
 from __future__ import annotations
 
+import pickle
+
 import numpy as np
 import pytest
 
 from cell import kinematics as kin
 from cell.scene import build_scene
 from planner.rrt import RRTOptions
+from planner.sweep import check_edge, sweep_of
 from planner.ruckig_move import MoveLimits, move_chain, rest_to_rest
 from planner.transfer import TransferError, plan_transfer
 from transfer_cells import (CELL, LOW_WALL, TALL_WALL, brush_at, in_cup, independent_check,
@@ -52,6 +55,9 @@ def test_phase_synchronised_moves_are_straight_and_within_limits():
     assert np.abs(qd).max(axis=0)[0] > 0.5 * LIMITS.max_velocity[0]  # not trivially slow
     with pytest.raises(ValueError, match="max_jerk"):
         MoveLimits(LIMITS.max_velocity, LIMITS.max_acceleration, np.zeros(6))
+    back = pickle.loads(pickle.dumps(chain))  # how worker processes return transfers
+    for x, y in zip(chain.eval(t), back.eval(t)):
+        np.testing.assert_array_equal(x, y)
 
 
 def test_direct_transfer_between_strokes(scene):
@@ -80,7 +86,9 @@ def test_low_wall_forces_the_lift_over():
     q0, q1 = over_canvas(0.2, 0.05, 0.04), in_cup(0, CELL.paint_cups[0].depth + 0.02)
     tr = plan_transfer(scene, q0, q1)
     assert tr.method == "lift-over"
-    assert "direct: edge 1 of 1 blocked" in tr.notes[0] and "obstacle:low wall" in tr.notes[0]
+    assert "tried after the lift-over" in tr.notes[0] and "obstacle:low wall" in tr.notes[0]
+    blocked = check_edge(scene, sweep_of(scene), q0, q1)  # the direct move really is blocked
+    assert not blocked.free and "obstacle:low wall" in blocked.describe()
     independent_check(scene, tr, q0, q1)
     top = kin.fk_tcp(CELL.arm, tr.waypoints[1:-1], CELL.tool.X_FT)[:, 2, 3]
     assert np.all(top >= 0.25 + CELL.motion.travel_height - 1e-9)  # over the wall

@@ -26,6 +26,7 @@ class JobOptions:
     controller: str = "irc5"
     line_budget: int = 5000
     motion: bool = True  # False: stop after the plan (no motion, no RAPID)
+    workers: int = 1  # processes of the motion stage (planner.motion_pool)
 
 
 def add_job_arguments(p) -> None:
@@ -44,6 +45,24 @@ def add_job_arguments(p) -> None:
                    help="split the RAPID program into modules of at most N lines")
     p.add_argument("--plan-only", action="store_true",
                    help="stop after the plan: no motion, no RAPID program")
+    add_workers_argument(p)
+
+
+def add_workers_argument(p) -> None:
+    p.add_argument("--workers", type=int, metavar="N",
+                   help="processes that time the paths and plan the transfers (default: the "
+                        "cores this process may use, at most 8; small jobs use one)")
+
+
+def workers_of(args) -> int:
+    """The --workers value, checked; the machine's default when not given."""
+    from planner.motion_pool import default_workers
+
+    if args.workers is None:
+        return default_workers()
+    if args.workers < 1:
+        raise CommandError(f"--workers must be >= 1, got {args.workers}")
+    return args.workers
 
 
 def job_options(args) -> JobOptions:
@@ -55,7 +74,8 @@ def job_options(args) -> JobOptions:
         raise CommandError(f"--lines-per-module must be >= 500, got {args.lines_per_module}")
     return JobOptions(order=args.order, widths=args.widths, wash_every=args.wash_every,
                       margin=args.margin_mm * 1e-3, controller=args.controller,
-                      line_budget=args.lines_per_module, motion=not args.plan_only)
+                      line_budget=args.lines_per_module, motion=not args.plan_only,
+                      workers=workers_of(args))
 
 
 def plan_strokes(strokes, cell, options: JobOptions = JobOptions(), progress: bool = True):
@@ -109,7 +129,8 @@ def _motion_and_rapid(plan, source: Path, cell, out: Path, options: JobOptions,
 
     scene = build_scene(cell)
     try:
-        program = plan_motion(plan, cell, scene, progress=True, source=str(source))
+        program = plan_motion(plan, cell, scene, progress=True, source=str(source),
+                              workers=options.workers)
     except MotionError as exc:
         raise CommandError(f"{source}: the plan cannot be executed in this cell:\n{exc}\n"
                            f"(run `bristle check {source}` for a reach map and suggestions)")

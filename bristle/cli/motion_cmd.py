@@ -7,6 +7,7 @@ import time
 from pathlib import Path
 
 from bristle.cli import CommandError
+from bristle.cli.job import add_workers_argument, workers_of
 
 
 def register(subparsers) -> None:
@@ -23,6 +24,7 @@ def register(subparsers) -> None:
     sim.add_argument("--fps", type=float, default=15.0, help="animation frames per second")
     sim.add_argument("--check-rate", type=float, default=250.0, metavar="HZ",
                      help="dense-check sampling rate (default 250 Hz)")
+    add_workers_argument(sim)
     sim.set_defaults(func=_simulate)
 
     chk = subparsers.add_parser(
@@ -99,7 +101,8 @@ def _simulate(args: argparse.Namespace) -> int:
     started = time.perf_counter()
     plan = plan_stroke_file(args.strokes, cell)
     try:
-        program = plan_motion(plan, cell, scene, progress=True, source=str(args.strokes))
+        program = plan_motion(plan, cell, scene, progress=True, source=str(args.strokes),
+                              workers=workers_of(args))
     except MotionError as exc:
         raise CommandError(str(exc)) from None
     planned = time.perf_counter() - started

@@ -1,0 +1,99 @@
+"""Worker processes for the motion stage: the same work, spread over the machine's cores.
+
+Timing a path (TOPP-RA) and planning a transfer (collision checks) are pure functions of
+their inputs, independent of each other, and spend their time in Python and in Drake calls
+that hold the interpreter, so threads do not help but processes do. Each worker builds its
+own Drake scene from the cell once (Drake's systems do not pickle) and gets the work in
+chunks; results come back in input order, so a program planned with any number of workers
+is the same program (`tests/test_motion.py` compares them).
+
+Workers start with `spawn` (a clean interpreter: forking a process that holds Drake's
+threads is not safe), which costs about two seconds each before the first result, so
+small jobs run in this process (`MIN_ITEMS_PER_WORKER`).
+
+While the pool runs, Python's cyclic garbage collector is paused: the pool's helper
+threads may otherwise be the ones to collect an unreachable Drake object, and Drake aborts
+the process when that happens off the thread that made it (seen in the test suite). It
+collects, here, before and after.
+"""
+
+from __future__ import annotations
+
+import gc
+import os
+from concurrent.futures import ProcessPoolExecutor
+from multiprocessing import get_context
+from typing import Callable, Sequence
+
+MIN_ITEMS_PER_WORKER = 100  # fewer than this per worker: run in this process
+MAX_WORKERS = 8
+
+_worker_state: dict = {}  # in a worker process: what `_start_worker` built
+
+
+def default_workers() -> int:
+    """The cores this process may use, at most MAX_WORKERS."""
+    try:
+        cores = len(os.sched_getaffinity(0))
+    except AttributeError:  # not on Linux
+        cores = os.cpu_count() or 1
+    return max(1, min(cores, MAX_WORKERS))
+
+
+def _start_worker(cell, transfer) -> None:
+    from cell.scene import build_scene
+
+    _worker_state.update(cell=cell, scene=build_scene(cell), transfer=transfer)
+
+
+def _call(job):
+    fn, args = job
+    return fn(_worker_state, *args)
+
+
+class MotionPool:
+    """Maps a function `fn(state, *args)` over argument tuples, in workers or here; `state`
+    is {'cell', 'scene', 'transfer'}. Use as a context manager."""
+
+    def __init__(self, cell, scene, transfer, workers: int, expected_items: int):
+        self.local = {"cell": cell, "scene": scene, "transfer": transfer}
+        if workers < 1:
+            raise ValueError(f"workers must be >= 1, got {workers}")
+        self.workers = max(1, min(workers, expected_items // MIN_ITEMS_PER_WORKER))
+        self._executor, self._gc_was_enabled = None, gc.isenabled()
+        if self.workers > 1:
+            gc.collect()
+            gc.disable()
+            self._executor = ProcessPoolExecutor(
+                self.workers, mp_context=get_context("spawn"), initializer=_start_worker,
+                initargs=(cell, transfer))
+
+    def __enter__(self) -> "MotionPool":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        if self._executor is not None:
+            self._executor.shutdown(cancel_futures=True)
+            if self._gc_was_enabled:
+                gc.enable()
+            gc.collect()
+
+    def map(self, fn: Callable, items: Sequence[tuple], desc: str, progress: bool) -> list:
+        """[fn(state, *item) for item in items], with a progress bar."""
+        from tqdm import tqdm
+
+        bar = tqdm(total=len(items), desc=desc, unit="op", disable=not progress)
+        with bar:
+            if self._executor is None:
+                out = []
+                for item in items:
+                    out.append(fn(self.local, *item))
+                    bar.update()
+                return out
+            chunk = max(1, min(32, len(items) // (8 * self.workers)))
+            out = []
+            for result in self._executor.map(_call, [(fn, item) for item in items],
+                                              chunksize=chunk):
+                out.append(result)
+                bar.update()
+            return out
