@@ -7,7 +7,8 @@ only if every edge passes `planner.sweep.check_edge` (contact set `none`):
 2. lift-over: raise the TCP vertically (same orientation, same arm configuration) to a
    height clear of the canvas (travel_height), the cups and sponge (cup_clearance above
    their rims; the TCP is the bristle tip, so the whole brush is then above them), then of
-   each taller obstacle in turn (travel_height above its top); move across, descend;
+   each taller obstacle in turn (travel_height above its top); move across, descend. At
+   each height, raising only the lower end (one stop fewer) is tried first;
 3. rrt: RRT-Connect with shortcutting (`planner.rrt`).
 
 A direct move whose brush tip would cut through an obstacle's bounding box (a trip
@@ -57,6 +58,9 @@ _TCP_RATE_SAMPLES = 64  # FK samples per edge to bound the TCP speed
 _TCP_MARGIN = 0.98  # timing aims this far under the TCP speed cap (its FK bound is sampled)
 _ON_EDGE_TOL = 1e-9  # rad
 _TIP_SAMPLES = 33  # brush-tip positions along a direct edge when ordering the candidates
+#: how far around an obstacle's box the tip counts as passing through it (x, y: about the
+#: brush's half width, which grazes the canvas edge first; z: the bristles' padding)
+_TIP_MARGIN = np.array([0.01, 0.01, 0.002])
 EDGE_MEMO = 2048  # edges whose verdict is remembered per scene
 
 
@@ -176,7 +180,7 @@ def _tip_crosses_box(scene: Scene, sweep: Sweep, q_a: np.ndarray, q_b: np.ndarra
     s = np.linspace(0.0, 1.0, _TIP_SAMPLES)[:, None]
     p = kin.fk_tcp(scene.cell.arm, q_a + s * (q_b - q_a), scene.cell.tool.X_FT)[:, :3, 3]
     for name, box in sweep.boxes.items():
-        if np.any(np.all((p > box[:3]) & (p < box[3:]), axis=1)):
+        if np.any(np.all((p > box[:3] - _TIP_MARGIN) & (p < box[3:] + _TIP_MARGIN), axis=1)):
             return name
     return None
 
@@ -304,6 +308,10 @@ def _lift_over(scene: Scene, q_a: np.ndarray, q_b: np.ndarray, notes: list[str])
                 break
             ups.append(q_up)
         else:
+            if len(ups) == 2:  # first raise only the lower end: one stop fewer
+                low = int(X[1, 2, 3] < X[0, 2, 3])
+                yield (f"{label}, {('start', 'goal')[low]} only",
+                       np.array([q_a, ups[low], q_b]))
             if ups:
                 yield label, np.array([q_a, *ups, q_b])
 

@@ -13,7 +13,7 @@ from cell.scene import build_scene
 from planner.rrt import RRTOptions
 from planner.sweep import check_edge, sweep_of
 from planner.ruckig_move import MoveLimits, move_chain, rest_to_rest
-from planner.transfer import TransferError, plan_transfer
+from planner.transfer import TransferError, _tip_crosses_box, plan_transfer
 from transfer_cells import (CELL, LOW_WALL, TALL_WALL, brush_at, in_cup, independent_check,
                             over_canvas)
 
@@ -79,6 +79,26 @@ def test_direct_transfer_between_strokes(scene):
     still = plan_transfer(scene, q1, q1)  # nothing to do: no motion, one target
     assert still.duration == 0.0 and len(still.targets) == 1
     np.testing.assert_array_equal(still.trajectory.eval(np.array([0.0, 1.0]))[0], [q1, q1])
+
+
+def test_cup_to_canvas_lifts_only_the_cup_end(scene):
+    """Above a cup (lower than the canvas on its stand) to a hover point over the canvas:
+    the direct move would cut the canvas edge, so the lift-over comes first, raising only
+    the cup end (one via point, one stop fewer than raising both)."""
+    cup = CELL.paint_cups[0]
+    q0 = in_cup(0, cup.depth + CELL.motion.cup_clearance)
+    q1 = over_canvas(0.2, 0.15, CELL.motion.approach_height)
+    assert _tip_crosses_box(scene, sweep_of(scene), q0, q1) == "canvas"
+    tr = plan_transfer(scene, q0, q1)
+    assert tr.method == "lift-over" and len(tr.waypoints) == 3, tr.notes
+    assert "tried after the lift-over" in tr.notes[0] and len(tr.notes) == 1
+    independent_check(scene, tr, q0, q1)
+    blocked = check_edge(scene, sweep_of(scene), q0, q1)
+    assert not blocked.free and "canvas" in blocked.describe()
+    back = plan_transfer(scene, q1, q0)
+    assert back.method == "lift-over" and len(back.waypoints) == 3
+    np.testing.assert_array_equal(back.waypoints[1], tr.waypoints[1])  # the same raised cup end
+    independent_check(scene, back, q1, q0)
 
 
 def test_low_wall_forces_the_lift_over():
