@@ -64,6 +64,10 @@ class Scene:
         self._checkers = {"none": checker}
         self._locks = {name: threading.Lock() for name in self.contacts}
         self._build_lock = threading.Lock()
+        from pydrake.multibody.tree import BodyIndex
+
+        self._body_name = [self.plant.get_body(BodyIndex(i)).name()
+                           for i in range(self.plant.num_bodies())]
 
     @property
     def checker(self):
@@ -125,8 +129,8 @@ class Scene:
         checker = self.checker_for(contact)
         with self._locks[contact]:
             c = checker.CalcRobotClearance(_q(q), within)
-        name = lambda i: self.plant.get_body(i).name()  # noqa: E731
-        return sorted(Clearance(float(d), name(a), name(b)) for d, a, b in
+        name = self._body_name
+        return sorted(Clearance(float(d), name[int(a)], name[int(b)]) for d, a, b in
                       zip(c.distances(), c.robot_indices(), c.other_indices()))
 
     def clearance(self, q: np.ndarray, contact: str = "none") -> Clearance:
