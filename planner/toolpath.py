@@ -114,7 +114,10 @@ class _Centreline:
         self.stroke = stroke
         if stroke.kind == BEZIER:
             self.u_seed = np.linspace(0.0, 1.0, len(stroke.centreline(tolerance)[0]))
-            self._u_tab = np.linspace(0.0, 1.0, 4097)
+            # Arc length by 1024 chords: 0.03 um short on the tight test stroke (257
+            # chords: 0.5 um), far below the 0.1 mm tolerance of the path; 4096 cost
+            # a quarter of the tool path's time.
+            self._u_tab = np.linspace(0.0, 1.0, 1025)
             seg = np.linalg.norm(np.diff(stroke.at(self._u_tab), axis=0), axis=1)
             self._s_tab = np.concatenate([[0.0], np.cumsum(seg)])
         else:
