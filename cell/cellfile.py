@@ -27,7 +27,7 @@ mm/s, `_deg_s` deg/s, `_deg_s2` deg/s^2, `_mm2` mm^2, `_kg` kilograms; plain num
                                  (cylinder) | file, scale (mesh; relative to the cell file)
     [motion]                     approach_height_mm, travel_height_mm, cup_clearance_mm,
                                  paint_speed_mm_s, approach_speed_mm_s, travel_speed_mm_s,
-                                 touchdown_length_mm
+                                 touchdown_length_mm, slow_height_mm (optional)
 
 Checks, each reported as `CellFileError` naming the file and dotted key (`cups[2].depth_mm`,
 counting from 0): unknown and missing keys, types, units, signs, non-finite values, joint
@@ -306,8 +306,11 @@ def _motion(t: TomlTable) -> MotionSpec:
         paint_speed=t.number("paint_speed_mm_s", sign="+"),
         approach_speed=t.number("approach_speed_mm_s", sign="+"),
         travel_speed=t.number("travel_speed_mm_s", sign="+"),
-        touchdown_length=t.number("touchdown_length_mm", sign="0+"))
+        touchdown_length=t.number("touchdown_length_mm", sign="0+"),
+        slow_height=t.number("slow_height_mm", sign="+", default=None))
     t.finish()
     if spec.travel_height < spec.approach_height:
         raise t.error("travel_height_mm", "must be at least approach_height_mm")
+    if spec.slow_height is not None and spec.slow_height > spec.approach_height:
+        raise t.error("slow_height_mm", "must be at most approach_height_mm")
     return spec

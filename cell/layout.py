@@ -107,6 +107,9 @@ class MotionSpec:
     approach_speed: float  # touch-down / lift-off speed, m/s
     travel_speed: float  # TCP speed cap for transfers, m/s
     touchdown_length: float  # length of the touch-down and lift-off ramps along the stroke, m
+    #: the last stretch of an approach (and the first of a lift) above the canvas that runs at
+    #: approach_speed; above it the brush moves at travel_speed. None: all of it, m
+    slow_height: float | None = None
 
 
 @dataclass(frozen=True)

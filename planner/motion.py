@@ -63,18 +63,32 @@ class _Job:
 
 def stroke_motion(cell: Cell, stroke, stroke_index: int = -1, toolpath=None) -> ToolMotion:
     """A stroke's tool path (`toolpath`, else made here) as a motion: approach, painting,
-    lift-off (see the module notes)."""
+    lift-off (see the module notes). With the cell's `slow_height` below its approach
+    height, the approach stops that high over the touch-down point and only the rest runs
+    at approach speed (the lift likewise): the brush meets and leaves the paint slowly but
+    does not crawl through the air above it."""
     tp = toolpath if toolpath is not None else stroke_toolpath(stroke, cell,
                                                                 stroke_index=stroke_index)
-    X_BT = cell.canvas.X_BC @ tp.X_CT()
-    last = len(X_BT) - 1
+    X_CT = tp.X_CT()
     m = cell.motion
     first_contact = int(np.argmax(tp.phase != APPROACH))
-    last_contact = last - int(np.argmax(tp.phase[::-1] != RETRACT))
-    return ToolMotion(X_BT, (0, first_contact, last_contact, last),
-                      ("approach", "painting", "approach"),
-                      (m.approach_speed, m.paint_speed, m.approach_speed), (0.0,) * 4,
-                      "paint", f"stroke {tp.stroke_index}")
+    last_contact = len(X_CT) - 1 - int(np.argmax(tp.phase[::-1] != RETRACT))
+    label = f"stroke {tp.stroke_index}"
+    if m.slow_height is None or m.slow_height >= m.approach_height - 1e-9:
+        return ToolMotion(cell.canvas.X_BC @ X_CT, (0, first_contact, last_contact,
+                                                     len(X_CT) - 1),
+                          ("approach", "painting", "approach"),
+                          (m.approach_speed, m.paint_speed, m.approach_speed), (0.0,) * 4,
+                          "paint", label)
+    down, up = X_CT[0].copy(), X_CT[-1].copy()
+    down[2, 3] = up[2, 3] = m.slow_height
+    X_CT = np.concatenate([X_CT[:1], down[None], X_CT[1:-1], up[None], X_CT[-1:]])
+    last = len(X_CT) - 1
+    return ToolMotion(cell.canvas.X_BC @ X_CT,
+                      (0, 1, first_contact + 1, last_contact + 1, last - 1, last),
+                      ("approach",) * 2 + ("painting",) + ("approach",) * 2,
+                      (m.travel_speed, m.approach_speed, m.paint_speed, m.approach_speed,
+                       m.travel_speed), (0.0,) * 6, "paint", label)
 
 
 def home(cell: Cell) -> np.ndarray:

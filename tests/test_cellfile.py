@@ -121,6 +121,8 @@ rpy_deg = [0, 0, 0]
 
 # (what is wrong, replace this, with that, key in the error, words in the message)
 BAD_FILES = [
+    ("slow height above the approach height", "slow_height_mm = 5 ", "slow_height_mm = 20 ",
+     "motion.slow_height_mm", "at most approach_height_mm"),
     ("unknown key / wrong unit", "width_mm = 250", "width_cm = 250", "canvas.width_cm",
      "did you mean 'width_mm'"),
     ("missing key", "depth_mm = 40\n", "", "cups[0].depth_mm", "missing key"),

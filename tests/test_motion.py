@@ -229,3 +229,32 @@ def test_worker_processes_plan_the_same_program(plan, cell, scene, program, monk
             assert np.array_equal(x, y)
         assert [(u.q.tolist(), u.X_BT.tolist(), u.speed, u.zone) for u in a.targets] == \
             [(v.q.tolist(), v.X_BT.tolist(), v.speed, v.zone) for v in b.targets]
+
+
+def test_approach_is_slow_only_near_the_canvas(program, cell):
+    """Each stroke comes down at travel speed to slow_height over its touch-down point,
+    stops, and touches down at approach speed; the lift mirrors it. TCP heights and speeds
+    from forward kinematics of the sampled trajectories."""
+    from planner.program_check import tcp_speed
+
+    m = cell.motion
+    assert m.slow_height < m.approach_height
+    segs = program.segments
+    painting = [i for i, s in enumerate(segs) if s.kind == "painting"]
+    assert painting
+    X_CB = np.linalg.inv(cell.canvas.X_BC)
+    for i in painting:
+        fast_in, slow_in, slow_out, fast_out = segs[i - 2], segs[i - 1], segs[i + 1], segs[i + 2]
+        assert all(s.kind == "approach" for s in (fast_in, slow_in, slow_out, fast_out))
+        for seg, speed in ((fast_in, m.travel_speed), (slow_in, m.approach_speed),
+                           (slow_out, m.approach_speed), (fast_out, m.travel_speed)):
+            assert {t.speed for t in seg.targets} == {speed}
+            q, qd, _ = seg.trajectory.eval(np.linspace(0.0, seg.duration, 60))
+            assert tcp_speed(cell, q, qd).max() <= speed * (1 + 1e-6)
+        ends = [slow_in.trajectory.eval(np.zeros(1))[0][0],
+                slow_out.trajectory.eval(np.array([slow_out.duration]))[0][0],
+                segs[i].trajectory.eval(np.zeros(1))[0][0]]
+        p_C = (X_CB @ kin.fk_tcp(cell.arm, np.array(ends), cell.tool.X_FT))[:, :3, 3]
+        np.testing.assert_allclose(p_C[:2, 2], m.slow_height, atol=1e-9)
+        np.testing.assert_allclose(p_C[0, :2], p_C[2, :2], atol=1e-9)  # straight above
+        assert slow_in.duration > (m.slow_height / m.approach_speed) * 0.99
