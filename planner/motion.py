@@ -2,9 +2,11 @@
 
 `plan_motion(plan, cell)` turns the plan's operations into one timeline:
 
-1. each stroke becomes a `ToolMotion` (approach: hover -> touch-down; painting: touch-down
-   -> lift-off; approach: lift-off -> hover), each dip, wipe, wash and dry the primitive of
-   `planner.primitives` (built once per cup and reused: they are the same motion each time);
+1. each stroke becomes a `ToolMotion` (approach: hover -> touch-down, at travel speed down
+   to the cell's slow_height and approach speed from there; painting: touch-down ->
+   lift-off; approach: lift-off -> hover, mirrored), each dip, wipe, wash and dry the
+   primitive of `planner.primitives` (built once per cup and reused: they are the same
+   motion each time);
 2. IK along all of them in one batch (`planner.path_ik`), every sample collision-checked
    with its contact set; any failure stops here with the list (stroke, point, reason);
 3. each motion is timed by one TOPP-RA solve (`planner.timing`) and cut into segments at
@@ -14,10 +16,14 @@
    at travel height; none where a motion starts exactly where the last one ended (a wipe
    after its dip).
 
+Steps 3 and 4 run in worker processes when asked (`planner.motion_pool`): each path and
+each transfer is planned on its own, so the result does not depend on how many.
+
 Targets (for the RAPID post): every tool-path pose as a linear move at its piece's speed,
-`fine` at the stops (touch-down, lift-off, hover points, the primitives' corners), a zone
-of `ZONE` (at most half the distance to the neighbouring targets) inside a stroke; stroke
-targets are stated in the canvas work object, primitive targets in the base frame.
+`fine` at the stops (touch-down, lift-off, the slow-height and hover points, the
+primitives' corners), a zone of `ZONE` (at most half the distance to the neighbouring
+targets) inside a stroke; stroke targets are stated in the canvas work object, primitive
+targets in the base frame.
 """
 
 from __future__ import annotations
