@@ -22,6 +22,13 @@ hold over the step: a first-order cap keeps every body within GROWTH * within of
 was, and L_i gets that much added (nothing for the body's own last joint, whose distance
 never changes).
 
+Static bodies (the environment and the robot's base) lie below the plane of their top, so
+a body whose lowest shape point is above that top (plus the pair's padding) is clear of
+it until that point has sunk so far: against each static body a step may take the larger
+of the full-speed bound above and the same bound on the body's downward speed alone.
+Hovering over the canvas, the brush moves fast sideways but hardly down, so a hop between
+strokes needs about 40% fewer queries (12 -> 7 on a 12 cm hop).
+
 `check_edge` walks an edge by conservative advancement: at each pose it asks the scene for
 every body pair closer than `within` (gap = distance minus padding) and steps as far as no
 gap can close, pairs not reported counting as `within`; but never less than `max_step` of
@@ -42,7 +49,7 @@ from cell.scene import Clearance, Scene
 
 MAX_STEP = 0.003  # m of sweep between checks where gaps are small
 WITHIN = 0.03  # m, the influence distance of clearance queries
-GROWTH = 2.0  # a step may move bodies by up to GROWTH * within (it bounds the lever growth)
+GROWTH = 4.0  # a step may move bodies by up to GROWTH * within (it bounds the lever growth)
 
 
 def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -139,9 +146,21 @@ class Sweep:
                       for name, p in env.items() if len(p)}
         self._plane = [[(1, 2), (2, 0), (0, 1)][int(np.argmax(axis))] for axis in arm.joint_axes]
         self._offsets = arm.joint_origins.tolist()
-        # (body, lo) pairs that can be in a pair: lo = 0 (the environment) or the joint of
-        # an upstream robot body; used for the pairs the scene does not report.
-        los = sorted(set(self.chain))
+        # Static bodies (the environment's and the robot's base): their tops, and the
+        # checker's padding between each robot body (row) and each of them (column).
+        static = {name: top for name, top in self.tops.items() if name in self.boxes}
+        static.update({name: float(p[:, 2].max()) for name, k, p in zip(names, chain, points)
+                       if k == 0})
+        self._static = {name: col for col, name in enumerate(static)}
+        self._static_top = np.array(list(static.values()))
+        robot = {body.name(): body for body in map(plant.get_body,
+                                                   plant.GetBodyIndices(scene.arm_instance))}
+        others = {**scene.bodies.env, **robot}
+        self._static_pad = np.array([[scene.checker.GetPaddingBetween(
+            robot[name].index(), others[other].index()) for other in static] for name in names])
+        # (body, lo) pairs of two moving robot bodies that can be in a pair: lo = the joint
+        # of the upstream body; used for the pairs the scene does not report.
+        los = sorted(set(self.chain) - {0})
         combos = [(b, lo) for b in range(len(names)) for lo in los if lo < self.chain[b]]
         self._combo = tuple(np.array(combos).T)
         self._combo_index = {c: i for i, c in enumerate(combos)}
@@ -219,8 +238,13 @@ class Sweep:
         np.cumsum(np.stack([wl * (2.0 * before[:, :6] + am), wl])[:, :, ::-1], axis=2,
                   out=tails[:, :, 5::-1])
         M = tails[0] - 2.0 * before * tails[1]
-        gaps = {}  # (body, lo) -> smallest reported gap
+        gaps = {}  # (body, lo) -> smallest reported gap between two moving bodies
+        static_gap = np.full((len(L), len(self._static)), within)  # moving body x static body
         for pair in pairs:
+            hit = self._static_pair(pair.robot_body, pair.other_body)
+            if hit is not None:
+                static_gap[hit] = min(static_gap[hit], max(pair.distance, 0.0))
+                continue
             key = self._key(pair.robot_body, pair.other_body)
             if key is not None:
                 gaps[key] = min(gaps.get(key, within), max(pair.distance, 0.0))
@@ -229,7 +253,24 @@ class Sweep:
         for key, gap in gaps.items():
             g[self._combo_index[key]] = gap
         step = min(step, float(_taylor(V[b, lo], M[b, lo], g).min()))
-        return step
+        # Against a static body either bound holds: the gap closing at the body's full
+        # speed, or its lowest corner sinking to the static body's top (+ padding).
+        z_low = np.minimum.reduceat(p[:, 2], self._starts)
+        sinking = np.maximum(np.maximum.reduceat(-v[:, 0, 2], self._starts), 0.0)
+        above = z_low[:, None] - self._static_top[None, :] - self._static_pad
+        h_any = _taylor(V[:, :1], M[:, :1], static_gap)
+        h_down = np.where(above > 0.0, _taylor(sinking[:, None], M[:, :1],
+                                               np.maximum(above, 0.0)), 0.0)
+        moving = self.chain > 0
+        return min(step, float(np.maximum(h_any, h_down)[moving].min()))
+
+    def _static_pair(self, robot_body: str, other_body: str) -> tuple[int, int] | None:
+        """(moving body row, static column) of a pair with a static body, else None."""
+        for mover, still in ((robot_body, other_body), (other_body, robot_body)):
+            b, col = self.body.get(mover), self._static.get(still)
+            if b is not None and col is not None and self.chain[b] > 0:
+                return b, col
+        return None
 
     def _frames(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Rotations (6, 3, 3) and origins (6, 3) of the joint frames at q, in the base

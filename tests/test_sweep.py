@@ -34,6 +34,13 @@ class Shapes:
         self.plant.SetPositions(self.context, self.scene.arm_instance, q)
         return self.plant.EvalBodyPoseInWorld(self.context, self.bodies[name]).GetAsMatrix4()
 
+    def lowest(self, q, dq, h, name, n=120) -> float:
+        """Lowest base z of body `name`'s shape points along q + s dq, s in [0, h]."""
+        X_BW = np.linalg.inv(np.asarray(self.scene.cell.X_WB))
+        return min(float(((X_BW @ self.pose(q + s * dq, name))[:3, :3] @ self.local[name].T
+                          + (X_BW @ self.pose(q + s * dq, name))[:3, 3:4])[2].min())
+                   for s in np.linspace(0.0, h, n))
+
     def moved(self, q, dq, h, name, relative_to=None, n=120):
         """Largest distance any point of body `name` gets from where it was at q, along
         q + s dq for s in [0, h] (in the frame of body `relative_to` if given)."""
@@ -63,29 +70,55 @@ def test_global_levers_bound_every_point(scene):
     assert worst > 0.3  # and not hopelessly loose
 
 
+def _safe_from_static(sweep, shapes, q, dq, h, body, gaps) -> tuple[bool, bool]:
+    """Whether, over the step, `body` keeps clear of every static body (environment, robot
+    base): it moves less than the gap (`gaps`: reported ones, else WITHIN), or its lowest
+    point stays above that body's top plus padding; and whether the second was needed."""
+    moved = shapes.moved(q, dq, h, body, n=60)
+    low = shapes.lowest(q, dq, h, body, n=60)
+    row, needed = sweep.body[body], False
+    for name, col in sweep._static.items():
+        if moved <= gaps.get(name, WITHIN) * (1 + 1e-9):
+            continue
+        if low < sweep._static_top[col] + sweep._static_pad[row, col] - 1e-12:
+            return False, True
+        needed = True
+    return True, needed
+
+
 @pytest.mark.parametrize("relative", [False, True])
 def test_advance_never_lets_a_gap_close(scene, relative):
     """For a pair with gap g, no point of the body moves more than g over the step
-    `advance` allows (relative to the other body for robot-robot pairs)."""
+    `advance` allows (relative to the other body for robot-robot pairs); against a static
+    body it may move further only while its lowest point stays above that body's top."""
     sweep, shapes = sweep_of(scene), Shapes(scene)
     rng = np.random.default_rng(5 + relative)
-    tight = 0.0
+    tight, above = 0.0, 0
     for _ in range(30):
         q = rng.uniform(CELL.arm.lower, CELL.arm.upper)
         dq = rng.normal(size=6) * rng.uniform(0.05, 1.5)
         body = str(rng.choice(["bristles", "brush_holder", "link_4", "link_5"]))
         other = str(rng.choice(["link_1", "link_2", "link_3"])) if relative else "table"
         g = rng.uniform(0.001, WITHIN)
-        h = sweep.advance(q, dq, [Clearance(g, body, other)], WITHIN)
-        moved = shapes.moved(q, dq, min(h, 1.0), body, other if relative else None)
-        assert moved <= g * (1 + 1e-9), (q, dq, body, other, g, h, moved)
-        tight = max(tight, moved / g)
+        h = min(sweep.advance(q, dq, [Clearance(g, body, other)], WITHIN), 1.0)
+        if relative:
+            moved = shapes.moved(q, dq, h, body, other)
+            assert moved <= g * (1 + 1e-9), (q, dq, body, other, g, h, moved)
+            tight = max(tight, moved / g)
+        else:
+            safe, needed = _safe_from_static(sweep, shapes, q, dq, h, body, {other: g})
+            assert safe, (q, dq, body, g, h)
+            above += needed
+            if not needed:
+                tight = max(tight, shapes.moved(q, dq, h, body, n=60) / g)
     assert tight > 0.5
+    assert relative or above > 0  # the height bound did let some steps go further
 
 
 def test_advance_covers_the_pairs_not_reported(scene):
-    """With no pair reported, every gap is at least `within`: no body may move that far,
-    absolutely or relative to the bodies upstream of it."""
+    """With no pair reported, every gap is at least `within`: no body may move that far
+    relative to the bodies upstream of it, nor absolutely unless it stays above the top of
+    every static body it would otherwise reach."""
     sweep, shapes = sweep_of(scene), Shapes(scene)
     rng = np.random.default_rng(9)
     for _ in range(12):
@@ -93,8 +126,20 @@ def test_advance_covers_the_pairs_not_reported(scene):
         dq = rng.normal(size=6) * rng.uniform(0.05, 1.5)
         h = min(sweep.advance(q, dq, [], WITHIN), 1.0)
         for body in ("bristles", "link_5", "link_3"):
-            assert shapes.moved(q, dq, h, body, n=60) <= WITHIN * (1 + 1e-9)
+            assert _safe_from_static(sweep, shapes, q, dq, h, body, {})[0]
             assert shapes.moved(q, dq, h, body, "link_2", n=60) <= WITHIN * (1 + 1e-9)
+
+
+def test_a_hop_over_the_canvas_takes_few_checks(scene):
+    """Hovering 15 mm over the canvas, the bristles' gap closes only as fast as they sink,
+    so a 12 cm hop needs few queries (7; 12 with the full-speed bound alone); and its true
+    clearance (Drake, 1 mm of sweep apart) never goes below zero."""
+    sweep = sweep_of(scene)
+    q0, q1 = over_canvas(0.05, 0.05, 0.015, 0.3), over_canvas(0.15, 0.12, 0.015, 0.9)
+    e = check_edge(scene, sweep, q0, q1)
+    assert e.free and e.checks <= 8, e.checks
+    dense = sweep.samples(q0, q1, 0.001)
+    assert min(scene.clearance(q).distance for q in dense[::5]) > 0.0
 
 
 def test_check_edge_agrees_with_dense_sampling(scene):
