@@ -4,11 +4,20 @@ Loss per image = BCE summed over the pixels of the model input + beta x KL(q(z|x
 the optimiser (Adam) minimises its batch mean. Evaluation always uses beta = 1 (the ELBO)
 and the last epoch's model (no model selection on the held-out images).
 
-Beyond the paper's settings (200 epochs, batch 32, lr 5e-4) two defaults are added: random
+Beyond the paper's settings (200 epochs, batch 32, lr 5e-4) three defaults are added: random
 left-right / up-down mirroring of training images (without it the held-out -ELBO of the
-artist's strokes sat 8 to 10 nats above the training loss by epoch 40) and a cosine decay
-of the learning rate from 5e-4 to 0 over the run (its effect was not measured apart). The
-split is stratified by each image's irreducible nats (`vae_data.split_indices`).
+artist's strokes sat 8 to 10 nats above the training loss by epoch 40), random shifts of up
+to 2 pixels that keep all ink in the frame (without them the held-out -ELBO pulls away from
+the training loss after epoch 80 and ends the 200 epochs at 59.46 against 55.3; with them
+at 58.12 against 58.9, for about 0.2 s more per epoch; after 30 or 100 epochs, before the
+gap opens, they cost 0.6 to 0.8 nats) and a cosine decay of the learning rate from 5e-4 to 0
+over the run (its effect was not measured apart). The split is stratified by each image's
+irreducible nats (`vae_data.split_indices`).
+
+Tried on the artist's strokes and not adopted (held-out -ELBO after 30 epochs, before the
+shifts were added; that default 64.8): KL warm-up over the first 10% 65.2, free bits of 1 nat per latent 65.5, decoder
+without batch norm 73.2, widths 48..192 65.4 at 2.3 times the time per epoch, weights
+averaged over the last ~100 steps 66.5.
 """
 
 from __future__ import annotations
@@ -42,12 +51,15 @@ class TrainConfig:
     white: float = vae_data.WHITE
     schedule: str = "cosine"  # learning rate: "constant" or "cosine" (lr -> 0 at the end)
     flips: bool = True  # augment: each training image mirrored left-right / up-down at random
+    shift: int = 2  # augment: each training image moved up to this many pixels each way (0: off)
     kl_warmup: float = 0.0  # fraction of the epochs over which the KL weight ramps 0 -> beta
     device: str = "auto"  # "auto" = CUDA when present, else "cpu"
     eval_samples: int = 10  # posterior draws averaged in the held-out -ELBO
     iw_samples: int = 100  # importance samples of the IWAE bound
 
     def __post_init__(self):
+        if self.shift < 0:
+            raise ValueError(f"shift {self.shift}: expected a number of pixels >= 0")
         if self.epochs < 0 or self.batch < 2 or self.lr <= 0 or self.beta < 0:
             raise ValueError(f"training needs epochs >= 0, batch >= 2, lr > 0, beta >= 0; got "
                              f"{self.epochs}, {self.batch}, {self.lr}, {self.beta}")
@@ -150,6 +162,8 @@ def _train_epoch(model, opt, x, config: TrainConfig, gen, beta: float) -> float:
         if len(idx) < 2:  # batch norm needs two images
             continue
         xb = _flipped(x[idx], gen) if config.flips else x[idx]
+        if config.shift:
+            xb = _shifted(xb, gen, config.shift)
         logits, mu, logvar = model(xb, generator=gen)
         _, _, loss = negative_elbo(logits, xb, mu, logvar, beta)
         opt.zero_grad()
@@ -166,6 +180,29 @@ def _flipped(x, gen):
               for _ in range(2))
     x = torch.where(lr[:, None, None, None], x.flip(3), x)
     return torch.where(ud[:, None, None, None], x.flip(2), x)
+
+
+def _shifted(x, gen, most: int):
+    """Each image moved by up to `most` pixels along each axis, at random but never so far
+    that ink leaves the frame: the same stroke placed a little differently in its crop
+    (half the artist's strokes have their ink centred within 2 pixels of the frame's centre,
+    so a 2-pixel move keeps them among the others)."""
+    n, _, h, w = x.shape
+    ink = x[:, 0] > 0
+    moves = []
+    for axis, size in ((2, h), (1, w)):  # rows: any ink along the columns, and vice versa
+        used = ink.any(axis)
+        first = used.int().argmax(1)
+        last = size - 1 - used.flip(1).int().argmax(1)
+        lo = torch.clamp(-first, min=-most).where(used.any(1), 0)
+        hi = torch.clamp(size - 1 - last, max=most).where(used.any(1), 0)
+        u = torch.rand(n, generator=gen, device=gen.device).to(x.device)
+        moves.append(torch.minimum(lo + (u * (hi - lo + 1)).long(), hi))
+    rows = (torch.arange(h, device=x.device) - moves[0][:, None]) % h
+    cols = (torch.arange(w, device=x.device) - moves[1][:, None]) % w
+    picked = x[torch.arange(n, device=x.device)[:, None, None], 0, rows[:, :, None],
+               cols[:, None, :]]
+    return picked[:, None]
 
 
 def neg_elbo_estimate(model, x, samples: int = 10, seed: int = 0,

@@ -20,8 +20,8 @@ from learn.synthetic_strokes import synthetic_strokes  # noqa: E402
 from learn.vae import BrushVAE, VAEConfig, block_strides, negative_elbo  # noqa: E402
 from learn.vae_checkpoint import (CheckpointError, TrainedVAE, load_checkpoint,  # noqa: E402
                                   save_checkpoint)
-from learn.vae_train import (TrainConfig, iwae_nll, kl_weight, neg_elbo_estimate,  # noqa: E402
-                              split_for, train)
+from learn.vae_train import (TrainConfig, _shifted, iwae_nll, kl_weight,  # noqa: E402
+                              neg_elbo_estimate, split_for, train)
 
 TINY = (8, 8, 8, 8, 16, 16)
 FAST = TrainConfig(epochs=8, batch=8, lr=3e-3, schedule="constant", eval_samples=2,
@@ -152,6 +152,27 @@ def test_kl_warmup_ramps_to_beta_and_is_refused_out_of_range():
     assert kl_weight(TrainConfig(epochs=10), 0) == 1.0  # no warm-up: the ELBO from the start
     with pytest.raises(ValueError, match="kl_warmup"):
         TrainConfig(kl_warmup=1.5)
+
+
+def test_shift_moves_strokes_without_pushing_ink_out():
+    x = torch.zeros(3, 1, 6, 8)
+    x[0, 0, 2:4, 3:5] = 0.8  # room on every side
+    x[1, 0, 0, 0] = 1.0  # in the corner: may only move down and right
+    x[2, 0, :, 4] = 0.5  # fills the height: only moves sideways
+    g = torch.Generator().manual_seed(0)
+    offsets = [set() for _ in x]
+    for _ in range(200):
+        y = _shifted(x, g, 2)
+        for i in range(3):
+            found = [(dy, dx) for dy in range(-2, 3) for dx in range(-2, 3)
+                     if torch.equal(y[i], torch.roll(x[i], (dy, dx), dims=(1, 2)))]
+            assert found, f"image {i} is not a shifted copy"
+            offsets[i].add(found[0])
+    assert len(offsets[0]) == 25
+    assert offsets[1] == {(dy, dx) for dy in range(3) for dx in range(3)}  # never wrapped
+    assert {dx for _, dx in offsets[2]} == set(range(-2, 3))  # (a vertical roll changes nothing)
+    with pytest.raises(ValueError, match="shift"):
+        TrainConfig(shift=-1)
 
 
 def test_training_is_deterministic_for_a_seed(strokes):
