@@ -3,8 +3,9 @@
 Each encoder block is a 2D convolution + batch norm + LeakyReLU followed by a "skip
 capsule" (conv, BN, LeakyReLU, conv, BN, plus an identity skip). The decoder mirrors it
 (capsule, then a transposed convolution + BN + LeakyReLU) and ends in a 3 x 3 convolution
-giving Bernoulli logits (v1 used 1 x 1; with 3 x 3 each logit sees its neighbours' features,
-and after 30 epochs the held-out -ELBO was 65.0 instead of 68.3 nats, same split and seed).
+giving Bernoulli logits (v1 used 1 x 1; with 3 x 3 each logit sees its neighbours' features:
+held-out -ELBO 64.7 instead of 68.3 nats after 30 epochs, 59.5 instead of 60.3 after the
+default 200, same split and seed).
 
 The model works on INK images (0 = paper, 1 = full ink; `learn.vae_data` converts from the
 artist's 1 = white convention), so that zero padding inside the convolutions is blank
