@@ -77,24 +77,20 @@ def stroke_motion(cell: Cell, stroke, stroke_index: int = -1, toolpath=None) -> 
                                                                 stroke_index=stroke_index)
     X_CT = tp.X_CT()
     m = cell.motion
-    first_contact = int(np.argmax(tp.phase != APPROACH))
-    last_contact = len(X_CT) - 1 - int(np.argmax(tp.phase[::-1] != RETRACT))
-    label = f"stroke {tp.stroke_index}"
-    if m.slow_height is None or m.slow_height >= m.approach_height - 1e-9:
-        return ToolMotion(cell.canvas.X_BC @ X_CT, (0, first_contact, last_contact,
-                                                     len(X_CT) - 1),
-                          ("approach", "painting", "approach"),
-                          (m.approach_speed, m.paint_speed, m.approach_speed), (0.0,) * 4,
-                          "paint", label)
-    down, up = X_CT[0].copy(), X_CT[-1].copy()
-    down[2, 3] = up[2, 3] = m.slow_height
-    X_CT = np.concatenate([X_CT[:1], down[None], X_CT[1:-1], up[None], X_CT[-1:]])
-    last = len(X_CT) - 1
-    return ToolMotion(cell.canvas.X_BC @ X_CT,
-                      (0, 1, first_contact + 1, last_contact + 1, last - 1, last),
-                      ("approach",) * 2 + ("painting",) + ("approach",) * 2,
-                      (m.travel_speed, m.approach_speed, m.paint_speed, m.approach_speed,
-                       m.travel_speed), (0.0,) * 6, "paint", label)
+    first = int(np.argmax(tp.phase != APPROACH))
+    last = len(X_CT) - 1 - int(np.argmax(tp.phase[::-1] != RETRACT))
+    stops = [0, first, last, len(X_CT) - 1]
+    kinds = ["approach", "painting", "approach"]
+    speeds = [m.approach_speed, m.paint_speed, m.approach_speed]
+    if m.slow_height is not None and m.slow_height < m.approach_height - 1e-9:
+        down, up = X_CT[0].copy(), X_CT[-1].copy()
+        down[2, 3] = up[2, 3] = m.slow_height
+        X_CT = np.concatenate([X_CT[:1], down[None], X_CT[1:-1], up[None], X_CT[-1:]])
+        stops = [0, 1, first + 1, last + 1, len(X_CT) - 2, len(X_CT) - 1]
+        kinds = ["approach"] * 2 + ["painting"] + ["approach"] * 2
+        speeds = [m.travel_speed] + speeds + [m.travel_speed]
+    return ToolMotion(cell.canvas.X_BC @ X_CT, tuple(stops), tuple(kinds), tuple(speeds),
+                      (0.0,) * len(stops), "paint", f"stroke {tp.stroke_index}")
 
 
 def home(cell: Cell) -> np.ndarray:

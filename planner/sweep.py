@@ -166,15 +166,14 @@ class Sweep:
         self._combo_index = {c: i for i, c in enumerate(combos)}
 
     def _key(self, robot_body: str, other_body: str) -> tuple[int, int] | None:
-        """(moving body, lo) of a pair: the gap shrinks only by the motion of the body
-        further down the chain through joints lo+1.. (lo = 0 against the environment)."""
+        """(moving body, lo) of a pair of two moving robot bodies: the gap shrinks only by
+        the motion of the body further down the chain through joints lo+1.. (pairs with a
+        static body are `_static_pair`'s)."""
         b, other = self.body.get(robot_body), self.body.get(other_body)
-        if b is None:
+        if b is None or other is None:
             return None  # a body without collision shapes cannot be in a pair
-        if other is None:
-            return (b, 0) if self.chain[b] > 0 else None
         lo, hi = sorted((int(self.chain[b]), int(self.chain[other])))
-        return (b if self.chain[b] == hi else other, lo) if hi > lo else None
+        return (b if self.chain[b] == hi else other, lo) if hi > lo > 0 else None
 
     def _global_levers(self, arm, points) -> np.ndarray:
         reach = np.zeros(7)

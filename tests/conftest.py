@@ -32,3 +32,15 @@ def scene(cell):
     from cell.scene import build_scene
 
     return build_scene(cell)
+
+
+@pytest.fixture
+def torch_one_thread():
+    """Torch on one thread for the test (the shared 2-core machine: small tensors run far
+    faster so); modules that use torch mark themselves with it."""
+    import torch
+
+    before = torch.get_num_threads()
+    torch.set_num_threads(1)
+    yield
+    torch.set_num_threads(before)

@@ -19,14 +19,7 @@ from planner.readers.l2p import actions_to_strokes  # noqa: E402
 from planner.stroke_file import read_stroke_file  # noqa: E402
 
 CANVAS = (0.25, 0.25)
-
-
-@pytest.fixture(autouse=True)
-def one_thread():
-    before = torch.get_num_threads()
-    torch.set_num_threads(1)
-    yield
-    torch.set_num_threads(before)
+pytestmark = pytest.mark.usefixtures("torch_one_thread")
 
 
 @pytest.fixture

@@ -18,14 +18,7 @@ from planner.raster import rasterize  # noqa: E402
 from planner.stroke_file import read_stroke_file  # noqa: E402
 
 FAST = SBRConfig(iterations=15, polish=5)
-
-
-@pytest.fixture(autouse=True)
-def one_thread():
-    before = torch.get_num_threads()
-    torch.set_num_threads(1)
-    yield
-    torch.set_num_threads(before)
+pytestmark = pytest.mark.usefixtures("torch_one_thread")
 
 
 def picture(size: int = 32) -> np.ndarray:

@@ -15,15 +15,7 @@ from planner.strokes import Stroke  # noqa: E402
 
 CANVAS = (0.25, 0.2)  # m
 SHAPE = (80, 100)  # rows, cols: 2.5 mm square pixels
-
-
-@pytest.fixture(autouse=True)
-def one_thread():
-    """The shared 2-core machine: small tensors run far faster on one thread."""
-    before = torch.get_num_threads()
-    torch.set_num_threads(1)
-    yield
-    torch.set_num_threads(before)
+pytestmark = pytest.mark.usefixtures("torch_one_thread")
 
 
 def random_strokes(n: int, seed: int) -> list[Stroke]:

@@ -38,9 +38,9 @@ def register(subparsers) -> None:
                         "(evaluation always reports the beta = 1 ELBO; default: TrainConfig's)")
     t.add_argument("--no-flips", action="store_true",
                    help="no mirroring (default: random left-right / up-down mirroring)")
-    t.add_argument("--shift", type=int, default=2, metavar="PIXELS",
+    t.add_argument("--shift", type=int, metavar="PIXELS",
                    help="move training images up to this many pixels each way at random, "
-                        "never pushing ink out of the frame (0: off; default 2)")
+                        "never pushing ink out of the frame (0: off; default: TrainConfig's)")
     t.add_argument("--no-stratify", action="store_true",
                    help="plain random split (default: stratified by irreducible nats)")
     t.add_argument("--device", default="auto", help="auto (CUDA when present), cpu, cuda")
@@ -128,7 +128,7 @@ def _train(args: argparse.Namespace) -> int:
                          seed=args.seed, split_seed=args.split_seed, device=args.device,
                          schedule=args.schedule, flips=not args.no_flips,
                          stratify=not args.no_stratify,
-                         shift=args.shift,
+                         **({} if args.shift is None else {"shift": args.shift}),
                          **({} if args.kl_warmup is None else {"kl_warmup": args.kl_warmup}))
     result = train(images, model_config, config)
     test_idx = result.test_idx
