@@ -231,6 +231,21 @@ def test_worker_processes_plan_the_same_program(plan, cell, scene, program, monk
             [(v.q.tolist(), v.X_BT.tolist(), v.speed, v.zone) for v in b.targets]
 
 
+@pytest.mark.parametrize("cpus, affinity, load, expected", [
+    (2, 2, 0.0, 2), (2, 2, 1.1, 1), (2, 2, 5.0, 1),  # a busy machine still gets one
+    (64, 2, 32.0, 1), (64, 2, 8.0, 2),  # two cores of a big machine: its share of the load
+    (16, 16, 0.2, 8),  # at most MAX_WORKERS
+])
+def test_default_workers_leave_busy_cores_alone(monkeypatch, cpus, affinity, load, expected):
+    from planner import motion_pool
+
+    monkeypatch.setattr(motion_pool.os, "cpu_count", lambda: cpus)
+    monkeypatch.setattr(motion_pool.os, "sched_getaffinity", lambda pid: set(range(affinity)),
+                        raising=False)
+    monkeypatch.setattr(motion_pool.os, "getloadavg", lambda: (load, load, load))
+    assert motion_pool.default_workers() == expected
+
+
 def test_approach_is_slow_only_near_the_canvas(program, cell):
     """Each stroke comes down at travel speed to slow_height over its touch-down point,
     stops, and touches down at approach speed; the lift mirrors it. TCP heights and speeds

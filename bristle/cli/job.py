@@ -51,7 +51,8 @@ def add_job_arguments(p) -> None:
 def add_workers_argument(p) -> None:
     p.add_argument("--workers", type=int, metavar="N",
                    help="processes that time the paths and plan the transfers (default: the "
-                        "cores this process may use, at most 8; small jobs use one)")
+                        "cores this process may use that are not busy, at most 8; small "
+                        "jobs use one)")
 
 
 def workers_of(args) -> int:
