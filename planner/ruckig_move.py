@@ -96,31 +96,33 @@ class MoveChain:
         if not len(segments) == len(limits) == len(self.waypoints) - 1:
             raise ValueError(f"{len(self.waypoints)} waypoints need {len(self.waypoints) - 1} "
                              f"segments and limits, got {len(segments)} and {len(limits)}")
-        self._segments = tuple(segments)
         self.limits = tuple(limits)
         self.segment_durations = np.array([s.duration for s in segments], dtype=float)
         self.starts = np.concatenate([[0.0], np.cumsum(self.segment_durations)])
+        self._phases = _phase_table(segments, self.starts)
 
     @property
     def duration(self) -> float:
         return float(self.starts[-1])
 
     def eval(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Positions, velocities, accelerations (len(t), 6); exact waypoints at segment ends."""
+        """Positions, velocities, accelerations (len(t), 6); exact waypoints, at rest, at
+        the segment ends. From Ruckig's own phase tables: constant jerk in each phase."""
         t = np.clip(np.atleast_1d(np.asarray(t, dtype=float)), 0.0, self.duration)
-        k = np.clip(np.searchsorted(self.starts, t, side="right") - 1, 0,
-                    max(len(self._segments) - 1, 0))
-        q = np.empty((len(t), 6))
-        qd, qdd = np.zeros((len(t), 6)), np.zeros((len(t), 6))
-        for n, (time, seg) in enumerate(zip(t, k)):
-            if not self._segments:
-                q[n] = self.waypoints[0]
-            elif time >= self.starts[seg + 1]:
-                q[n] = self.waypoints[seg + 1]
-            elif time <= self.starts[seg]:
-                q[n] = self.waypoints[seg]
-            else:
-                q[n], qd[n], qdd[n] = self._segments[seg].at_time(time - self.starts[seg])
+        start, p, v, a, j = self._phases
+        k = np.empty((6, len(t)), dtype=int)
+        for d in range(6):
+            k[d] = np.searchsorted(start[d], t, side="right") - 1
+        rows = np.arange(6)[:, None]
+        tau = t[None] - start[rows, k]
+        p, v, a, j = p[rows, k], v[rows, k], a[rows, k], j[rows, k]
+        q = p + tau * (v + tau * (a / 2 + tau * j / 6))
+        qd = v + tau * (a + tau * j / 2)
+        qdd = a + tau * j
+        at_end = np.flatnonzero(np.isin(t, self.starts))
+        q, qd, qdd = q.T, qd.T, qdd.T
+        q[at_end] = self.waypoints[np.searchsorted(self.starts, t[at_end])]
+        qd[at_end] = qdd[at_end] = 0.0
         return q, qd, qdd
 
     def __reduce__(self):
@@ -142,3 +144,23 @@ def move_chain(waypoints: np.ndarray, limits: MoveLimits | Sequence[MoveLimits])
     return MoveChain(waypoints, [rest_to_rest(a, b, lim) for a, b, lim
                                  in zip(waypoints[:-1], waypoints[1:], per_segment)],
                      per_segment)
+
+
+def _phase_table(segments: Sequence, starts: np.ndarray):
+    """Per joint, every constant-jerk phase of every segment in time order: start time,
+    position, velocity and acceleration there, and jerk, each (6, phases). Rest-to-rest
+    moves have no brake or pre-acceleration phases (Ruckig adds those only when a move
+    starts outside the limits); one that had would be evaluated wrongly, so it is refused."""
+    if not segments:
+        return (np.zeros((6, 1)),) * 5
+    start, p, v, a, j = ([[] for _ in range(6)] for _ in range(5))
+    for t0, seg in zip(starts, segments):
+        for d, prof in enumerate(seg.profiles[0]):
+            if prof.brake.duration > 0.0 or prof.accel.duration > 0.0:
+                raise RuntimeError("a rest-to-rest Ruckig move has a brake phase")
+            start[d] += list(t0 + np.concatenate([[0.0], np.cumsum(prof.t[:-1])]))
+            p[d] += list(prof.p[:-1])
+            v[d] += list(prof.v[:-1])
+            a[d] += list(prof.a[:-1])
+            j[d] += list(prof.j)
+    return tuple(np.array(x, dtype=float) for x in (start, p, v, a, j))

@@ -60,6 +60,27 @@ def test_phase_synchronised_moves_are_straight_and_within_limits():
         np.testing.assert_array_equal(x, y)
 
 
+def test_chain_evaluation_matches_ruckig_at_time():
+    """MoveChain evaluates from Ruckig's phase tables in one pass; Ruckig's own at_time is
+    the reference, at random times and exactly at the phase boundaries (a repeated
+    waypoint gives a zero-length segment)."""
+    rng = np.random.default_rng(7)
+    w = rng.uniform(CELL.arm.lower * 0.6, CELL.arm.upper * 0.6, (5, 6))
+    w[2] = w[1]
+    chain = move_chain(w, LIMITS)
+    segments = [rest_to_rest(a, b, LIMITS) for a, b in zip(w[:-1], w[1:])]
+    phase_ends = [t0 + np.cumsum(prof.t) for t0, seg in zip(chain.starts, segments)
+                  for prof in seg.profiles[0]]
+    t = np.concatenate([rng.uniform(0.0, chain.duration, 500), *phase_ends])
+    q, qd, qdd = chain.eval(t)
+    for n, time in enumerate(t):
+        k = min(int(np.searchsorted(chain.starts, time, side="right")) - 1, len(segments) - 1)
+        ref = segments[k].at_time(min(time - chain.starts[k], segments[k].duration))
+        for got, want in zip((q[n], qd[n], qdd[n]), ref):
+            np.testing.assert_allclose(got, want, rtol=0, atol=1e-11)
+    np.testing.assert_array_equal(move_chain(w[:1], LIMITS).eval([0.0, 1.0])[0], w[[0, 0]])
+
+
 def test_direct_transfer_between_strokes(scene):
     q0, q1 = over_canvas(0.05, 0.05, 0.015, 0.3), over_canvas(0.12, 0.10, 0.015, 1.4)
     tr = plan_transfer(scene, q0, q1)
