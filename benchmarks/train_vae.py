@@ -1,14 +1,15 @@
 """The brushstroke VAE's full default training on the artist's 742 strokes, against the seed.
 
 Runs `bristle vae train` with its defaults (200 epochs, batch 32, Adam 5e-4, latent 8, fixed
-80/20 split, mirrored and shifted training images) on
+80/20 split, every training image in its four mirror images each epoch, shifted) on
 ../shared/data/brush_strokes_16x32.npy and prints its held-out figures beside:
 - the seed repository's CNN VAE (recorded: final test -ELBO 54.3 nats per image, the same
   data padded with white rows to 32 x 32, pixels above 0.9 set to white, BCE summed + KL);
   read it with care: the seed's script (python_files/vae_main.py and vae_train.py) builds
   its test loader with drop_last=True and divides the summed batch losses by all 149
   held-out images, so with batch 32 or 64 it sums 128 of them and prints 128/149 of the mean
-  per image (54.3 would then be 63.2); which batch size gave 54.3 is not recorded;
+  per image (54.3 would then be 63.2; with batch 8 or 16, 144/149: 56.2); which batch size
+  gave 54.3 is not recorded (its script's learning rate is 1e-3);
 - the goal of this project (10% better: 48.9);
 - two baselines computed here on the same split: the irreducible part of the summed BCE
   (the held-out images' own pixel entropy, which no model can go below) and a model with no

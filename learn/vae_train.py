@@ -4,20 +4,31 @@ Loss per image = BCE summed over the pixels of the model input + beta x KL(q(z|x
 the optimiser (Adam) minimises its batch mean. Evaluation always uses beta = 1 (the ELBO)
 and the last epoch's model (no model selection on the held-out images).
 
-Beyond the paper's settings (200 epochs, batch 32, lr 5e-4) three defaults are added: random
-left-right / up-down mirroring of training images (without it the held-out -ELBO of the
-artist's strokes sat 8 to 10 nats above the training loss by epoch 40), random shifts of up
-to 2 pixels that keep all ink in the frame (without them the held-out -ELBO pulls away from
-the training loss after epoch 80 and ends the 200 epochs at 59.46 against 55.3; with them
-at 58.12 against 58.9, for about 0.2 s more per epoch; after 30 or 100 epochs, before the
-gap opens, they cost 0.6 to 0.8 nats) and a cosine decay of the learning rate from 5e-4 to 0
-over the run (its effect was not measured apart). The split is stratified by each image's
-irreducible nats (`vae_data.split_indices`).
+Beyond the paper's settings (200 epochs, batch 32, lr 5e-4) three defaults are added:
 
-Tried on the artist's strokes and not adopted (held-out -ELBO after 30 epochs, before the
-shifts were added; that default 64.8): KL warm-up over the first 10% 65.2, free bits of 1 nat per latent 65.5, decoder
-without batch norm 73.2, widths 48..192 65.4 at 2.3 times the time per epoch, weights
-averaged over the last ~100 steps 66.5.
+* mirror images: every epoch shows each training image as it is and mirrored left-right,
+  up-down and both (`epoch_images`), so an epoch is 4 x 594 images and 75 Adam steps on
+  the artist's strokes. With one random mirroring per image and epoch instead (an epoch of
+  594 images) the full run ended at 58.12 nats (train 58.9) in 4.8 s per epoch; with all
+  four, 56.49 (train 55.7) in 18 to 20 s per epoch (20.2 on average, with other work on
+  the second core): the model underfits, and the extra steps are what helps. Without any
+  mirroring the held-out -ELBO sat 8 to 10 nats above the training loss by epoch 40;
+* random shifts of up to 2 pixels that keep all ink in the frame (with random mirroring:
+  without them the held-out -ELBO pulls away from the training loss after epoch 80 and
+  ends the 200 epochs at 59.46 against 55.3; with them at 58.12 against 58.9);
+* a cosine decay of the learning rate from 5e-4 to 0 over the run (not measured apart).
+
+The split is stratified by each image's irreducible nats (`vae_data.split_indices`). For a
+quicker model, `--epochs 50` takes about the time the single-mirroring default took.
+
+Tried on the artist's strokes and not adopted: held-out -ELBO after 30 epochs (before the
+shifts; that default 64.8): KL warm-up over the first 10% 65.2, free bits of 1 nat per
+latent 65.5, decoder without batch norm 73.2, weights averaged over the last ~100 steps
+66.5; full 200-epoch runs with single random mirroring (default 58.12): widths 48..192
+58.00 at 2.1 times the time per epoch. After training, batch-norm statistics recomputed
+over the whole training set changed the -ELBO by 0.04 nats, and refitting each held-out
+image's posterior (decoder fixed, 300 Adam steps) took 58.29 to 56.73: the amortisation
+gap is small, so neither is used.
 """
 
 from __future__ import annotations
@@ -50,7 +61,7 @@ class TrainConfig:
     stratify: bool = True  # held-out images drawn across the range of irreducible nats
     white: float = vae_data.WHITE
     schedule: str = "cosine"  # learning rate: "constant" or "cosine" (lr -> 0 at the end)
-    flips: bool = True  # augment: each training image mirrored left-right / up-down at random
+    flips: bool = True  # augment: every epoch holds each training image in its 4 mirror images
     shift: int = 2  # augment: each training image moved up to this many pixels each way (0: off)
     kl_warmup: float = 0.0  # fraction of the epochs over which the KL weight ramps 0 -> beta
     device: str = "auto"  # "auto" = CUDA when present, else "cpu"
@@ -153,17 +164,17 @@ def kl_weight(config: TrainConfig, epoch: int) -> float:
 
 
 def _train_epoch(model, opt, x, config: TrainConfig, gen, beta: float) -> float:
-    """One pass in a seeded random order; returns the mean loss per image (at `beta`)."""
+    """One pass over `epoch_images` in a seeded random order; returns the mean loss per
+    image (at `beta`)."""
     model.train()
+    x = epoch_images(x, config)
     order = torch.randperm(len(x), generator=gen, device=gen.device).to(x.device)
     total = 0.0
     for start in range(0, len(x), config.batch):
         idx = order[start:start + config.batch]
         if len(idx) < 2:  # batch norm needs two images
             continue
-        xb = _flipped(x[idx], gen) if config.flips else x[idx]
-        if config.shift:
-            xb = _shifted(xb, gen, config.shift)
+        xb = _shifted(x[idx], gen, config.shift) if config.shift else x[idx]
         logits, mu, logvar = model(xb, generator=gen)
         _, _, loss = negative_elbo(logits, xb, mu, logvar, beta)
         opt.zero_grad()
@@ -173,13 +184,13 @@ def _train_epoch(model, opt, x, config: TrainConfig, gen, beta: float) -> float:
     return total / len(x)
 
 
-def _flipped(x, gen):
-    """Each image mirrored left-right and/or up-down with probability 1/2 each: a stroke's
-    mirror image is a stroke the artist could have painted (the data holds all directions)."""
-    lr, ud = (torch.rand(len(x), generator=gen, device=gen.device).to(x.device) < 0.5
-              for _ in range(2))
-    x = torch.where(lr[:, None, None, None], x.flip(3), x)
-    return torch.where(ud[:, None, None, None], x.flip(2), x)
+def epoch_images(x, config: TrainConfig):
+    """What one epoch shows (N, 1, H, W): the training images, and with `flips` also each
+    mirrored left-right, up-down and both (a stroke's mirror image is a stroke the artist
+    could have painted: the data holds all directions), so 4N images."""
+    if not config.flips:
+        return x
+    return torch.cat([x, x.flip(3), x.flip(2), x.flip(2).flip(3)])
 
 
 def _shifted(x, gen, most: int):

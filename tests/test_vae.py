@@ -20,7 +20,7 @@ from learn.synthetic_strokes import synthetic_strokes  # noqa: E402
 from learn.vae import BrushVAE, VAEConfig, block_strides, negative_elbo  # noqa: E402
 from learn.vae_checkpoint import (CheckpointError, TrainedVAE, load_checkpoint,  # noqa: E402
                                   save_checkpoint)
-from learn.vae_train import (TrainConfig, _shifted, iwae_nll, kl_weight,  # noqa: E402
+from learn.vae_train import (TrainConfig, _shifted, epoch_images, iwae_nll, kl_weight,  # noqa: E402
                               neg_elbo_estimate, split_for, train)
 
 TINY = (8, 8, 8, 8, 16, 16)
@@ -152,6 +152,16 @@ def test_kl_warmup_ramps_to_beta_and_is_refused_out_of_range():
     assert kl_weight(TrainConfig(epochs=10), 0) == 1.0  # no warm-up: the ELBO from the start
     with pytest.raises(ValueError, match="kl_warmup"):
         TrainConfig(kl_warmup=1.5)
+
+
+def test_an_epoch_shows_every_image_in_its_four_mirror_images():
+    x = torch.rand(5, 1, 4, 6)
+    seen = epoch_images(x, TrainConfig())
+    assert seen.shape == (20, 1, 4, 6)
+    for i in range(5):
+        for mirrored in (x[i], x[i].flip(2), x[i].flip(1), x[i].flip(1).flip(2)):
+            assert sum(bool(torch.equal(mirrored, y)) for y in seen) == 1
+    assert epoch_images(x, TrainConfig(flips=False)) is x
 
 
 def test_shift_moves_strokes_without_pushing_ink_out():

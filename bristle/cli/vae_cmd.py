@@ -20,7 +20,9 @@ def register(subparsers) -> None:
     t = sub.add_parser("train", help="train on stroke images, evaluate on a held-out 20%%")
     t.add_argument("data", help="stroke images: an (N, H, W) .npy (1 = white) or an image folder")
     t.add_argument("--out", required=True, metavar="MODEL_DIR", help="folder for the model")
-    t.add_argument("--epochs", type=int, default=200, help="passes over the training split (default 200)")
+    t.add_argument("--epochs", type=int, default=200,
+                   help="passes over the training split, each showing every image in its four "
+                        "mirror images unless --no-flips (default 200)")
     t.add_argument("--batch", type=int, default=32, help="images per Adam step (default 32)")
     t.add_argument("--lr", type=float, default=5e-4, help="Adam learning rate (default 5e-4)")
     t.add_argument("--beta", type=float, default=1.0, help="KL weight (default 1 = the ELBO)")
@@ -37,7 +39,8 @@ def register(subparsers) -> None:
                    help="ramp the KL weight from 0 to --beta over this fraction of the epochs "
                         "(evaluation always reports the beta = 1 ELBO; default: TrainConfig's)")
     t.add_argument("--no-flips", action="store_true",
-                   help="no mirroring (default: random left-right / up-down mirroring)")
+                   help="no mirror images (default: each epoch shows every training image "
+                        "as it is and mirrored left-right, up-down and both)")
     t.add_argument("--shift", type=int, metavar="PIXELS",
                    help="move training images up to this many pixels each way at random, "
                         "never pushing ink out of the frame (0: off; default: TrainConfig's)")
