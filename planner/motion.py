@@ -29,6 +29,7 @@ targets in the base frame.
 from __future__ import annotations
 
 import hashlib
+import time
 from collections import Counter
 from dataclasses import dataclass
 
@@ -215,6 +216,7 @@ def plan_motion(plan, cell: Cell, scene=None, progress: bool = True, transfer=No
         unique.setdefault(job.key, job)
     keys = list(unique)
     home_X = home(cell)
+    clock = [time.perf_counter()]
     solved = path_ik.solve_paths(cell, [home_X] + [unique[k].motion.X_BT for k in keys],
                                  scene, ["none"] + [unique[k].motion.contact for k in keys])
     failures = [(unique[k].op_index, unique[k].stroke_index, str(r.failure))
@@ -225,12 +227,15 @@ def plan_motion(plan, cell: Cell, scene=None, progress: bool = True, transfer=No
         raise MotionError(failures)
     ik = dict(zip(keys, solved[1:]))
     q_home = solved[0].q[0]
+    clock.append(time.perf_counter())
     with MotionPool(cell, scene, transfer, workers, len(keys) + len(jobs)) as pool:
         cache = dict(zip(keys, pool.map(_timed_segments, [(unique[k], ik[k]) for k in keys],
                                         "timing", progress)))
+        clock.append(time.perf_counter())
         moves = _moves(jobs, cache, q_home)
         planned = pool.map(_planned_transfer, [(q_a, q_b) for _, q_a, q_b in moves],
                            "transfers", progress)
+        clock.append(time.perf_counter())
     into = {j: tr for (j, _, _), tr in zip(moves, planned)}
     travel = _travel_ops(plan, jobs) + [len(plan.ops)]
     segments: list[Segment] = []
@@ -247,7 +252,10 @@ def plan_motion(plan, cell: Cell, scene=None, progress: bool = True, transfer=No
     methods = Counter(s.label for s in segments if s.kind == "travel")
     notes = (f"transfers: {', '.join(f'{n} {m}' for m, n in sorted(methods.items()))}",
              f"transfer planning: {sum(getattr(tr, 'plan_time', 0.0) for tr in planned):.1f} s "
-             f"in {len(planned)} transfers, {pool.workers} worker(s)")
+             f"in {len(planned)} transfers, {pool.workers} worker(s)",
+             "wall time: IK {:.1f} s, timing {:.1f} s ({} paths), transfers {:.1f} s, "
+             "assembly {:.1f} s".format(clock[1] - clock[0], clock[2] - clock[1], len(keys),
+                                        clock[3] - clock[2], time.perf_counter() - clock[3]))
     return Program(tuple(segments), source, sha, cell.name, notes)
 
 
