@@ -19,7 +19,8 @@ Beyond the paper's settings (200 epochs, batch 32, lr 5e-4) three defaults are a
 * a cosine decay of the learning rate from 5e-4 to 0 over the run (not measured apart).
 
 The split is stratified by each image's irreducible nats (`vae_data.split_indices`). For a
-quicker model, `--epochs 50` takes about the time the single-mirroring default took.
+quicker model, `--epochs 50` takes about the time the single-mirroring default took and
+ends at 58.65 nats (IWAE 56.54; 14.6 s per epoch on two threads).
 
 Tried on the artist's strokes and not adopted: held-out -ELBO after 30 epochs (before the
 shifts; that default 64.8): KL warm-up over the first 10% 65.2, free bits of 1 nat per
