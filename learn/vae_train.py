@@ -137,10 +137,11 @@ def train(images: np.ndarray, model_config: VAEConfig = VAEConfig(),
         opt = torch.optim.Adam(model.parameters(), lr=config.lr)
         sched = (torch.optim.lr_scheduler.CosineAnnealingLR(opt, max(1, config.epochs))
                  if config.schedule == "cosine" else None)
+        shown = epoch_images(x_train, config)
         bar = tqdm(range(config.epochs), desc="vae train", unit="epoch", disable=not progress)
         for epoch in bar:
             t0 = time.perf_counter()
-            loss = _train_epoch(model, opt, x_train, config, gen, kl_weight(config, epoch))
+            loss = _train_epoch(model, opt, shown, config, gen, kl_weight(config, epoch))
             if sched is not None:
                 sched.step()
             seconds = time.perf_counter() - t0
@@ -165,10 +166,9 @@ def kl_weight(config: TrainConfig, epoch: int) -> float:
 
 
 def _train_epoch(model, opt, x, config: TrainConfig, gen, beta: float) -> float:
-    """One pass over `epoch_images` in a seeded random order; returns the mean loss per
-    image (at `beta`)."""
+    """One pass over `x` (the epoch's images, `epoch_images`) in a seeded random order;
+    returns the mean loss per image (at `beta`)."""
     model.train()
-    x = epoch_images(x, config)
     order = torch.randperm(len(x), generator=gen, device=gen.device).to(x.device)
     total = 0.0
     for start in range(0, len(x), config.batch):

@@ -253,8 +253,8 @@ def plan_motion(plan, cell: Cell, scene=None, progress: bool = True, transfer=No
     notes = (f"transfers: {', '.join(f'{n} {m}' for m, n in sorted(methods.items()))}",
              f"transfer planning: {sum(getattr(tr, 'plan_time', 0.0) for tr in planned):.1f} s "
              f"in {len(planned)} transfers, {pool.workers} worker(s)",
-             "wall time: IK {:.1f} s, timing {:.1f} s ({} paths), transfers {:.1f} s, "
-             "assembly {:.1f} s".format(clock[1] - clock[0], clock[2] - clock[1], len(keys),
+             "wall time: IK {:.1f} s, timing {:.1f} s ({} paths; with the workers' start), "
+             "transfers {:.1f} s, assembly {:.1f} s".format(clock[1] - clock[0], clock[2] - clock[1], len(keys),
                                         clock[3] - clock[2], time.perf_counter() - clock[3]))
     return Program(tuple(segments), source, sha, cell.name, notes)
 

@@ -157,7 +157,8 @@ def _phase_table(segments: Sequence, starts: np.ndarray):
     for t0, seg in zip(starts, segments):
         for d, prof in enumerate(seg.profiles[0]):
             if prof.brake.duration > 0.0 or prof.accel.duration > 0.0:
-                raise RuntimeError("a rest-to-rest Ruckig move has a brake phase")
+                raise RuntimeError("a rest-to-rest Ruckig move has a brake or pre-acceleration "
+                                   "phase")
             start[d] += list(t0 + np.concatenate([[0.0], np.cumsum(prof.t[:-1])]))
             p[d] += list(prof.p[:-1])
             v[d] += list(prof.v[:-1])
