@@ -21,7 +21,14 @@ strokes, in one run:
   instead of stroke -> next stroke) planned with the real transfer planner on a sample of
   strokes and extrapolated (printed as such).
 
+With --library-time the motion stage is run once more in this process alone, with the time
+spent inside the libraries' own solvers clocked: TOPP-RA's solves (`compute_parameterization`,
+after bristle has built the constraints) and Drake's collision queries (clearance, batched
+collision checks). Divided by the cores, that is a floor on the motion stage's wall time
+that no change to bristle's own code lowers, only fewer or cheaper solves and queries.
+
     python benchmarks/bench_motion.py [--sizes 250 4250] [--drake-waypoints 300] [--workers N]
+                                      [--library-time]
 """
 
 from __future__ import annotations
@@ -29,6 +36,8 @@ from __future__ import annotations
 import argparse
 import tempfile
 import time
+from collections import defaultdict
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -63,6 +72,64 @@ def drake_ik_time(cell, X_BT: np.ndarray, q_seed: np.ndarray) -> tuple[float, fl
             q = result.GetSolution(ik.q())
             ok += 1
     return elapsed / len(X_BT), ok / len(X_BT)
+
+
+BATCHED = "Drake batched checks"  # spread over the cores by Drake itself
+
+
+@contextmanager
+def library_clock():
+    """{what: [calls, seconds, items]} spent inside TOPP-RA's solves and Drake's collision
+    queries during the block, in this process (items: gridpoints, configurations)."""
+    import toppra.algorithm as ta
+    from cell.scene import Scene
+
+    totals = defaultdict(lambda: [0, 0.0, 0])
+    wrapped = [(ta.TOPPRA, "compute_parameterization", "TOPP-RA solves",
+                lambda algo, *a: len(algo.gridpoints)),
+               (Scene, "pair_distances", "Drake clearance queries", lambda *a: 1),
+               (Scene, "is_free", "Drake collision checks", lambda *a: 1),
+               (Scene, "free_mask", BATCHED, lambda _, Q, *a: len(Q))]
+    originals = [getattr(owner, name) for owner, name, *_ in wrapped]
+
+    def clocked(fn, what, items):
+        def call(*args, **kwargs):
+            start = time.perf_counter()
+            try:
+                return fn(*args, **kwargs)
+            finally:
+                entry = totals[what]
+                entry[0] += 1
+                entry[1] += time.perf_counter() - start
+                entry[2] += items(*args)
+        return call
+
+    for (owner, name, what, items), fn in zip(wrapped, originals):
+        setattr(owner, name, clocked(fn, what, items))
+    try:
+        yield totals
+    finally:
+        for (owner, name, *_), fn in zip(wrapped, originals):
+            setattr(owner, name, fn)
+
+
+def print_library_time(n: int, plan, cell, workers: int) -> None:
+    """The motion stage of `plan` in this process, with the libraries' share (module notes),
+    on a scene of its own (a used one remembers the edges it has validated)."""
+    scene = build_scene(cell)
+    start = time.perf_counter()
+    with library_clock() as totals:
+        plan_motion(plan, cell, scene, progress=False, workers=1)
+    total = time.perf_counter() - start
+    inside = sum(seconds for _, seconds, _ in totals.values())
+    spread = totals[BATCHED][1]
+    print(f"{n} strokes, motion stage in one process: {total:.1f} s, of which inside the "
+          f"libraries {inside:.1f} s ({inside / total:.0%}); on {workers} core(s) that is at "
+          f"least {(inside - spread) / workers + spread:.1f} s of wall time")
+    for what, (calls, seconds, items) in sorted(totals.items()):
+        per = "gridpoints" if what.startswith("TOPP") else "configurations"
+        print(f"  {what:26s} {calls:>7} calls {items:>9} {per:14s} {seconds:>7.2f} s "
+              f"({1e3 * seconds / max(calls, 1):.2f} ms per call)")
 
 
 def stop_every_point(cell, motion, ik, speed: float) -> float:
@@ -120,6 +187,8 @@ def main() -> None:
                         help="strokes whose dip detour (b) is planned before extrapolating")
     parser.add_argument("--workers", type=int, default=default_workers(),
                         help="processes of the motion stage (default: this machine's cores)")
+    parser.add_argument("--library-time", action="store_true",
+                        help="also clock the motion stage's time inside TOPP-RA and Drake")
     args = parser.parse_args()
     from planner.readers.paper import write_paper_rows
     from planner.synthetic import portrait_rows
@@ -155,6 +224,8 @@ def main() -> None:
                      program.cycle_time, cycle_a, cycle_b, n_extra, k))
         print(f"{n} strokes: plan stage {t_plan:.1f} s, motion stage {total - t_plan:.1f} s "
               f"({'; '.join(program.notes)})")
+        if args.library_time:
+            print_library_time(n, plan, cell, args.workers)
     print(f"\n{'strokes':>8}{'paths':>7}{'total':>9}{'IK':>8}{'waypts':>8}"
           f"{'Drake IK/wp':>13}{'baseline':>10}{'speed-up':>9}")
     for n, p, total, t_ik, wp, t_dr, ok, base, *_ in rows:

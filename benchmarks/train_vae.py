@@ -10,13 +10,16 @@ Runs `bristle vae train` with its defaults (200 epochs, batch 32, Adam 5e-4, lat
   held-out images, so with batch 32 or 64 it sums 128 of them and prints 128/149 of the mean
   per image (54.3 would then be 63.2; with batch 8 or 16, 144/149: 56.2); which batch size
   gave 54.3 is not recorded (its script's learning rate is 1e-3);
+- the seed's recipe rebuilt and trained in the same run on the same split (`seed_vae.py`;
+  --seed-epochs 0 skips it), scored as its script prints and per image by bristle's
+  estimator: the comparison on equal terms;
 - the goal of this project (10% better: 48.9);
 - two baselines computed here on the same split: the irreducible part of the summed BCE
   (the held-out images' own pixel entropy, which no model can go below) and a model with no
   latent at all (independent Bernoulli pixels at the training set's mean ink).
 
     python benchmarks/train_vae.py [--epochs 200] [--threads 1] [--out out/vae_bench]
-                                   [--input-size 32x32] [--report]
+                                   [--input-size 32x32] [--seed-epochs 250] [--report]
 
 --report prints the table of a finished run in --out again without training.
 """
@@ -34,6 +37,7 @@ import numpy as np
 from bristle.cli import main as bristle
 from learn import vae_data
 from learn.vae_train import REFERENCE_NEG_ELBO
+from seed_vae import seed_baseline
 
 DATA = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "brush_strokes_16x32.npy"
 GOAL = round(0.9 * REFERENCE_NEG_ELBO, 1)
@@ -59,6 +63,8 @@ def main() -> int:
     ap.add_argument("--epochs", type=int, default=200)
     ap.add_argument("--threads", type=int, default=1, help="torch CPU threads (default 1)")
     ap.add_argument("--input-size", help="e.g. 32x32: pad like the seed repository did")
+    ap.add_argument("--seed-epochs", type=int, default=250,
+                    help="epochs of the seed's recipe trained as the baseline (0: skip it)")
     ap.add_argument("--report", action="store_true", help="only print the table of --out")
     args = ap.parse_args()
     if not Path(args.data).is_file():
@@ -78,7 +84,16 @@ def main() -> int:
             return status
     m = json.loads((Path(args.out) / "metrics.json").read_text())["metrics"]
     info = json.loads((Path(args.out) / "config.json").read_text())
-    base = baselines(images, np.array(info["data"]["test_indices"]))
+    test_idx = np.array(info["data"]["test_indices"])
+    base = baselines(images, test_idx)
+    seed_file = Path(args.out) / "seed_baseline.json"
+    if not args.report and args.seed_epochs > 0:
+        start = time.perf_counter()
+        seed = seed_baseline(images, np.setdiff1d(np.arange(len(images)), test_idx), test_idx,
+                             epochs=args.seed_epochs)
+        seed["minutes"] = (time.perf_counter() - start) / 60
+        seed_file.write_text(json.dumps(seed, indent=1))
+    seed = json.loads(seed_file.read_text()) if seed_file.is_file() else None
     padded = m["input_size"] != m["data_size"]
     rows = [
         ("held-out -ELBO, nats/image (model input)", f"{REFERENCE_NEG_ELBO:.1f} (32x32 padded)",
@@ -86,6 +101,15 @@ def main() -> int:
         ("held-out -ELBO, data pixels only (16x32)", "-", f"{m['neg_elbo_data_pixels']:.2f}"),
         ("  of which BCE / KL", "-", f"{m['bce']:.2f} / {m['kl']:.2f}"),
         ("held-out IWAE bound on -log p(x), 100 samples", "-", f"{m['iwae_nll']:.2f}"),
+        *([] if seed is None else [
+            ("seed's recipe, same split: as its script prints",
+             f"{REFERENCE_NEG_ELBO:.1f} (recorded)", f"{seed['printed']:.2f} (rebuilt here)"),
+            ("seed's recipe, same split: -ELBO per image", "-",
+             f"{seed['neg_elbo']:.2f} (32x32; data pixels {seed['neg_elbo_data_pixels']:.2f})"),
+            ("this model against the seed's recipe, per image", "-",
+             f"{100 * (1 - m['neg_elbo'] / seed['neg_elbo']):.1f}% lower "
+             f"({seed['epochs']} epochs, latent {seed['latent']}, "
+             f"{seed['minutes']:.1f} min)")]),
         ("goal (10% below the reference)", f"{GOAL:.1f}",
          f"{'met' if m['neg_elbo'] <= GOAL else 'NOT met'} by the -ELBO, "
          f"{'met' if m['iwae_nll'] <= GOAL else 'NOT met'} by the IWAE bound"),
