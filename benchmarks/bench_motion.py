@@ -34,6 +34,7 @@ that no change to bristle's own code lowers, only fewer or cheaper solves and qu
 from __future__ import annotations
 
 import argparse
+import os
 import tempfile
 import time
 from collections import defaultdict
@@ -113,9 +114,11 @@ def library_clock():
             setattr(owner, name, fn)
 
 
-def print_library_time(n: int, plan, cell, workers: int) -> None:
+def print_library_time(n: int, plan, cell) -> None:
     """The motion stage of `plan` in this process, with the libraries' share (module notes),
-    on a scene of its own (a used one remembers the edges it has validated)."""
+    on a scene of its own (a used one remembers the edges it has validated); the floor is
+    for the cores this process may use, Drake's batched checks already spread over them."""
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
     scene = build_scene(cell)
     start = time.perf_counter()
     with library_clock() as totals:
@@ -124,8 +127,8 @@ def print_library_time(n: int, plan, cell, workers: int) -> None:
     inside = sum(seconds for _, seconds, _ in totals.values())
     spread = totals[BATCHED][1]
     print(f"{n} strokes, motion stage in one process: {total:.1f} s, of which inside the "
-          f"libraries {inside:.1f} s ({inside / total:.0%}); on {workers} core(s) that is at "
-          f"least {(inside - spread) / workers + spread:.1f} s of wall time")
+          f"libraries {inside:.1f} s ({inside / total:.0%}); on this machine's {cores} core(s) "
+          f"that is at least {(inside - spread) / cores + spread:.1f} s of wall time")
     for what, (calls, seconds, items) in sorted(totals.items()):
         per = "gridpoints" if what.startswith("TOPP") else "configurations"
         print(f"  {what:26s} {calls:>7} calls {items:>9} {per:14s} {seconds:>7.2f} s "
@@ -225,7 +228,7 @@ def main() -> None:
         print(f"{n} strokes: plan stage {t_plan:.1f} s, motion stage {total - t_plan:.1f} s "
               f"({'; '.join(program.notes)})")
         if args.library_time:
-            print_library_time(n, plan, cell, args.workers)
+            print_library_time(n, plan, cell)
     print(f"\n{'strokes':>8}{'paths':>7}{'total':>9}{'IK':>8}{'waypts':>8}"
           f"{'Drake IK/wp':>13}{'baseline':>10}{'speed-up':>9}")
     for n, p, total, t_ik, wp, t_dr, ok, base, *_ in rows:
