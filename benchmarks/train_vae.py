@@ -35,6 +35,7 @@ from pathlib import Path
 import numpy as np
 
 from bristle.cli import main as bristle
+from cell.atomic import atomic_path
 from learn import vae_data
 from learn.vae_train import REFERENCE_NEG_ELBO
 from seed_vae import seed_baseline
@@ -87,12 +88,15 @@ def main() -> int:
     test_idx = np.array(info["data"]["test_indices"])
     base = baselines(images, test_idx)
     seed_file = Path(args.out) / "seed_baseline.json"
-    if not args.report and args.seed_epochs > 0:
-        start = time.perf_counter()
-        seed = seed_baseline(images, np.setdiff1d(np.arange(len(images)), test_idx), test_idx,
-                             epochs=args.seed_epochs)
-        seed["minutes"] = (time.perf_counter() - start) / 60
-        seed_file.write_text(json.dumps(seed, indent=1))
+    if not args.report:
+        seed_file.unlink(missing_ok=True)  # a previous run's, not this model's baseline
+        if args.seed_epochs > 0:
+            start = time.perf_counter()
+            seed = seed_baseline(images, np.setdiff1d(np.arange(len(images)), test_idx),
+                                 test_idx, epochs=args.seed_epochs)
+            seed["minutes"] = (time.perf_counter() - start) / 60
+            with atomic_path(seed_file) as tmp:
+                tmp.write_text(json.dumps(seed, indent=1))
     seed = json.loads(seed_file.read_text()) if seed_file.is_file() else None
     padded = m["input_size"] != m["data_size"]
     rows = [
