@@ -38,7 +38,8 @@ from bristle.cli import main as bristle
 from cell.atomic import atomic_path
 from learn import vae_data
 from learn.vae_train import REFERENCE_NEG_ELBO
-from seed_vae import seed_baseline
+from learn.vae_checkpoint import load_checkpoint
+from seed_vae import printed_test_loss, seed_baseline
 
 DATA = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "brush_strokes_16x32.npy"
 GOAL = round(0.9 * REFERENCE_NEG_ELBO, 1)
@@ -55,6 +56,17 @@ def baselines(images: np.ndarray, test_idx: np.ndarray) -> dict:
     no_latent = -(test * np.log(p) + (1 - test) * np.log(1 - p)).reshape(len(test), -1).sum(1)
     return {"entropy_floor": float(vae_data.irreducible_nats(test).mean()),
             "no_latent": float(no_latent.mean())}
+
+
+def printed_as_the_seed(model_dir: Path, images: np.ndarray, test_idx: np.ndarray) -> float:
+    """The trained model's held-out figure in the seed script's convention (`seed_vae`):
+    what its script would print for this model on the same held-out images."""
+    import torch
+
+    trained = load_checkpoint(model_dir)
+    torch.set_num_threads(1)
+    x = vae_data.to_ink(images[test_idx], trained.model.config.input_size, trained.white)
+    return printed_test_loss(trained.model, torch.from_numpy(x), torch.Generator().manual_seed(0))
 
 
 def main() -> int:
@@ -98,6 +110,7 @@ def main() -> int:
             with atomic_path(seed_file) as tmp:
                 tmp.write_text(json.dumps(seed, indent=1))
     seed = json.loads(seed_file.read_text()) if seed_file.is_file() else None
+    ours_printed = printed_as_the_seed(Path(args.out), images, test_idx)
     padded = m["input_size"] != m["data_size"]
     rows = [
         ("held-out -ELBO, nats/image (model input)", f"{REFERENCE_NEG_ELBO:.1f} (32x32 padded)",
@@ -105,9 +118,11 @@ def main() -> int:
         ("held-out -ELBO, data pixels only (16x32)", "-", f"{m['neg_elbo_data_pixels']:.2f}"),
         ("  of which BCE / KL", "-", f"{m['bce']:.2f} / {m['kl']:.2f}"),
         ("held-out IWAE bound on -log p(x), 100 samples", "-", f"{m['iwae_nll']:.2f}"),
+        ("the same, as the seed's script prints it", f"{REFERENCE_NEG_ELBO:.1f} (its figure)",
+         f"{ours_printed:.2f} (full batches of 32, divided by all {len(test_idx)})"),
         *([] if seed is None else [
-            ("seed's recipe, same split: as its script prints",
-             f"{REFERENCE_NEG_ELBO:.1f} (recorded)", f"{seed['printed']:.2f} (rebuilt here)"),
+            ("seed's recipe, same split: as its script prints", "-",
+             f"{seed['printed']:.2f} (rebuilt and trained here)"),
             ("seed's recipe, same split: -ELBO per image", "-",
              f"{seed['neg_elbo']:.2f} (32x32; data pixels {seed['neg_elbo_data_pixels']:.2f})"),
             ("this model against the seed's recipe, per image", "-",

@@ -33,6 +33,15 @@ def _rot(axis: int, angle: np.ndarray) -> np.ndarray:
     return R
 
 
+def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """a x b over the last axis, as np.cross computes it (np.cross is slow on small arrays)."""
+    out = np.empty(np.broadcast_shapes(a.shape, b.shape))
+    out[..., 0] = a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1]
+    out[..., 1] = a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2]
+    out[..., 2] = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+    return out
+
+
 def _batch(q: np.ndarray) -> tuple[np.ndarray, bool]:
     q = np.asarray(q, dtype=float)
     if q.ndim not in (1, 2) or q.shape[-1] != 6:
@@ -41,10 +50,12 @@ def _batch(q: np.ndarray) -> tuple[np.ndarray, bool]:
 
 
 def joint_frames(arm: ArmModel, q: np.ndarray, count: int = 6):
-    """Yield (R, p) of joint frames 1..count for q of shape (N, 6): R (N, 3, 3), p (N, 3) in B.
+    """Yield (cols, p) of joint frames 1..count for q of shape (N, 6), in B: cols = the
+    frame's x, y and z axes, each (N, 3) (the columns of its rotation), p (N, 3).
 
     Rotations about principal axes only mix two columns of R, so the chain is built from
-    column arrays with elementwise arithmetic (several times faster than stacked matmuls).
+    column arrays with elementwise arithmetic (several times faster than stacked matmuls);
+    callers stack a rotation only where they need one (`_rotation`).
     """
     n = len(q)
     cols = [np.zeros((n, 3)) for _ in range(3)]
@@ -58,7 +69,12 @@ def joint_frames(arm: ArmModel, q: np.ndarray, count: int = 6):
         c, s = np.cos(q[:, i:i + 1]), np.sin(q[:, i:i + 1])
         u, v = [(1, 2), (2, 0), (0, 1)][a]
         cols[u], cols[v] = c * cols[u] + s * cols[v], c * cols[v] - s * cols[u]
-        yield np.stack(cols, axis=2), p
+        yield tuple(cols), p
+
+
+def _rotation(cols) -> np.ndarray:
+    """(N, 3, 3) rotations from a frame's axis columns (`joint_frames`)."""
+    return np.stack(cols, axis=2)
 
 
 def link_poses(arm: ArmModel, q: np.ndarray) -> np.ndarray:
@@ -66,15 +82,16 @@ def link_poses(arm: ArmModel, q: np.ndarray) -> np.ndarray:
     qs, single = _batch(q)
     X = np.zeros((len(qs), 6, 4, 4))
     X[:, :, 3, 3] = 1.0
-    for i, (R, p) in enumerate(joint_frames(arm, qs)):
-        X[:, i, :3, :3], X[:, i, :3, 3] = R, p
+    for i, (cols, p) in enumerate(joint_frames(arm, qs)):
+        X[:, i, :3, :3], X[:, i, :3, 3] = _rotation(cols), p
     return X[0] if single else X
 
 
 def fk(arm: ArmModel, q: np.ndarray) -> np.ndarray:
     """Flange poses X_BF (ABB tool0): (N, 4, 4), or (4, 4) for q of shape (6,)."""
     qs, single = _batch(q)
-    *_, (R, p) = joint_frames(arm, qs)
+    *_, (cols, p) = joint_frames(arm, qs)
+    R = _rotation(cols)
     X = np.zeros((len(qs), 4, 4))
     X[:, :3, :3] = (R.reshape(-1, 3) @ arm.X_6F[:3, :3]).reshape(-1, 3, 3)
     X[:, :3, 3] = p + R @ arm.X_6F[:3, 3]

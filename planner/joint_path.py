@@ -65,7 +65,8 @@ class JointPath:
         lo, hi = self.piece_bounds[piece].T
         i = np.clip(np.searchsorted(self.knots, s, side="right") - 1, lo, hi)
         tau = (s - self.knots[i])[:, None]
-        a, b, c, d = np.moveaxis(self.coeffs[i], 1, 0)
+        C = self.coeffs[i]
+        a, b, c, d = C[:, 0], C[:, 1], C[:, 2], C[:, 3]
         if order == 0:
             return a + tau * (b + tau * (c + tau * d))
         if order == 1:
@@ -105,11 +106,11 @@ def tcp_rate(arm: ArmModel, X_FT: np.ndarray, q: np.ndarray, dq: np.ndarray) -> 
     """|J_p(q) dq| per row: the TCP speed of joint velocity dq at q (one kinematic pass,
     joint i contributing axis_i x (p_TCP - o_i) dq_i)."""
     frames = list(kin.joint_frames(arm, q))
-    R6, p6 = frames[-1]
-    p_F = arm.X_6F @ X_FT  # TCP in the joint-6 frame
-    tcp = p6 + R6 @ p_F[:3, 3]
+    cols6, p6 = frames[-1]
+    p_6 = (arm.X_6F @ X_FT)[:3, 3]  # TCP in the joint-6 frame
+    tcp = p6 + np.stack(cols6, axis=2) @ p_6
     v = np.zeros_like(tcp)
-    for i, (R, p) in enumerate(frames):
-        axis = R[:, :, int(np.argmax(arm.joint_axes[i]))]
-        v += np.cross(axis, tcp - p) * dq[:, i:i + 1]
+    for i, (cols, p) in enumerate(frames):
+        axis = cols[int(np.argmax(arm.joint_axes[i]))]
+        v += kin.cross(axis, tcp - p) * dq[:, i:i + 1]
     return np.linalg.norm(v, axis=1)

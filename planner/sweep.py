@@ -45,20 +45,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from cell.kinematics import cross
 from cell.scene import Clearance, Scene
 
 MAX_STEP = 0.003  # m of sweep between checks where gaps are small
 WITHIN = 0.03  # m, the influence distance of clearance queries
 GROWTH = 4.0  # a step may move bodies by up to GROWTH * within (it bounds the lever growth)
-
-
-def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """a x b over the last axis (numpy's cross is slow on small arrays)."""
-    out = np.empty(np.broadcast_shapes(a.shape, b.shape))
-    out[..., 0] = a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1]
-    out[..., 1] = a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2]
-    out[..., 2] = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
-    return out
 
 
 def _taylor(v, M, g):
@@ -213,9 +205,9 @@ class Sweep:
         W = np.zeros((7, 3))
         C = np.zeros((7, 3))
         np.cumsum(wq, axis=0, out=W[1:])
-        np.cumsum(_cross(wq, o), axis=0, out=C[1:])
+        np.cumsum(cross(wq, o), axis=0, out=C[1:])
         w, c = W[k][:, None, :] - W[None], C[k][:, None, :] - C[None]  # (n, 7, 3)
-        v = _cross(w, p[:, None, :]) - c
+        v = cross(w, p[:, None, :]) - c
         per_point = np.concatenate([np.einsum("nkj,nkj->nk", rel, rel) - axial**2,
                                     np.einsum("nlj,nlj->nl", v, v)], axis=1)
         per_body = np.sqrt(np.maximum(np.maximum.reduceat(per_point, self._starts, axis=0), 0))
