@@ -35,10 +35,9 @@ def confdata(arm: ArmModel, q: np.ndarray) -> np.ndarray:
     if not np.all(np.isfinite(q)):
         raise ValueError("confdata needs finite joint angles (got NaN or inf)")
     flat = q.reshape(-1, 6)
-    (x1, p1), (x2, p2), _, _, (_, p_BC) = ((cols[0], p) for cols, p in
-                                          joint_frames(arm, flat, count=5))
-    behind_axis1 = np.einsum("ni,ni->n", x1, p_BC - p1) < 0.0
-    behind_lower_arm = np.einsum("ni,ni->n", x2, p_BC - p2) < 0.0
+    (cols1, p1), (cols2, p2), _, _, (_, p_BC) = joint_frames(arm, flat, count=5)
+    behind_axis1 = np.einsum("ni,ni->n", cols1[0], p_BC - p1) < 0.0  # x axes of frames 1, 2
+    behind_lower_arm = np.einsum("ni,ni->n", cols2[0], p_BC - p2) < 0.0
     cfx = 4 * behind_axis1 + 2 * behind_lower_arm + (flat[:, 4] < 0.0)
     quadrants = np.floor(flat[:, [0, 3, 5]] / _QUADRANT).astype(int)
     return np.column_stack([quadrants, cfx]).reshape(q.shape[:-1] + (4,))
