@@ -38,8 +38,9 @@ import os
 import tempfile
 import time
 from collections import defaultdict
-from contextlib import contextmanager
+from contextlib import ExitStack, contextmanager
 from pathlib import Path
+from unittest import mock
 
 import numpy as np
 
@@ -81,7 +82,8 @@ BATCHED = "Drake batched checks"  # spread over the cores by Drake itself
 @contextmanager
 def library_clock():
     """{what: [calls, seconds, items]} spent inside TOPP-RA's solves and Drake's collision
-    queries during the block, in this process (items: gridpoints, configurations)."""
+    queries during the block, in this process (items: gridpoints, configurations). The
+    Scene methods also hold the small conversion of Drake's answer (a few pairs sorted)."""
     import toppra.algorithm as ta
     from cell.scene import Scene
 
@@ -91,7 +93,6 @@ def library_clock():
                (Scene, "pair_distances", "Drake clearance queries", lambda *a: 1),
                (Scene, "is_free", "Drake collision checks", lambda *a: 1),
                (Scene, "free_mask", BATCHED, lambda _, Q, *a: len(Q))]
-    originals = [getattr(owner, name) for owner, name, *_ in wrapped]
 
     def clocked(fn, what, items):
         def call(*args, **kwargs):
@@ -105,13 +106,11 @@ def library_clock():
                 entry[2] += items(*args)
         return call
 
-    for (owner, name, what, items), fn in zip(wrapped, originals):
-        setattr(owner, name, clocked(fn, what, items))
-    try:
+    with ExitStack() as patches:
+        for owner, name, what, items in wrapped:
+            patches.enter_context(mock.patch.object(
+                owner, name, clocked(getattr(owner, name), what, items)))
         yield totals
-    finally:
-        for (owner, name, *_), fn in zip(wrapped, originals):
-            setattr(owner, name, fn)
 
 
 def print_library_time(n: int, plan, cell) -> None:

@@ -16,8 +16,10 @@ with the same estimator. The recipe, as the seed's scripts describe it:
   16 x 16, LeakyReLU, batch norm, the same to 16 channels at 32 x 32, LeakyReLU, batch norm,
   1 x 1 convolution to logits; convolution weights N(0, 0.02), batch-norm scales N(1, 0.02);
 - loss: BCE summed over the 1,024 pixels plus KL, both averaged over the batch; Adam at
-  1e-3, batch 32 with the last partial batch dropped, 250 epochs; the last epoch counts;
-- latent size: not recorded (the scripts take it as an argument); their comments say 16.
+  1e-3, the last partial batch dropped, 250 epochs; the last epoch counts;
+- batch size and latent size: not recorded (the scripts take them as arguments); 32 here
+  (only a batch of 32 or more reproduces the printed 54.3, see the benchmark) and 16 (what
+  the scripts' comments say).
 
 Its script prints the test loss as the sum over the test loader's full batches of batch
 mean x batch size, divided by all held-out images, with the last partial batch dropped:

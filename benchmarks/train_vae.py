@@ -33,12 +33,13 @@ import time
 from pathlib import Path
 
 import numpy as np
+import torch
 
 from bristle.cli import main as bristle
 from cell.atomic import atomic_path
 from learn import vae_data
-from learn.vae_train import REFERENCE_NEG_ELBO
 from learn.vae_checkpoint import load_checkpoint
+from learn.vae_train import REFERENCE_NEG_ELBO
 from seed_vae import printed_test_loss, seed_baseline
 
 DATA = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "brush_strokes_16x32.npy"
@@ -61,10 +62,7 @@ def baselines(images: np.ndarray, test_idx: np.ndarray) -> dict:
 def printed_as_the_seed(model_dir: Path, images: np.ndarray, test_idx: np.ndarray) -> float:
     """The trained model's held-out figure in the seed script's convention (`seed_vae`):
     what its script would print for this model on the same held-out images."""
-    import torch
-
     trained = load_checkpoint(model_dir)
-    torch.set_num_threads(1)
     x = vae_data.to_ink(images[test_idx], trained.model.config.input_size, trained.white)
     return printed_test_loss(trained.model, torch.from_numpy(x), torch.Generator().manual_seed(0))
 
@@ -84,6 +82,7 @@ def main() -> int:
         print(f"skipped: {args.data} is absent (see shared/data/README.md)")
         return 0
     images = np.load(args.data)
+    torch.set_num_threads(args.threads)
     cmd = ["vae", "train", args.data, "--out", args.out, "--epochs", str(args.epochs),
            "--threads", str(args.threads)]
     if args.input_size:

@@ -55,7 +55,7 @@ def joint_frames(arm: ArmModel, q: np.ndarray, count: int = 6):
 
     Rotations about principal axes only mix two columns of R, so the chain is built from
     column arrays with elementwise arithmetic (several times faster than stacked matmuls);
-    callers stack a rotation only where they need one (`_rotation`).
+    callers stack a rotation (np.stack(cols, axis=2)) only where they need one.
     """
     n = len(q)
     cols = [np.zeros((n, 3)) for _ in range(3)]

@@ -38,13 +38,16 @@ def test_printed_figure_counts_the_dropped_batch_as_zero():
 
 
 def test_quantised_and_mirrored_like_the_seed_loader():
-    ink = torch.tensor([0.0, 1.0, 0.5, 0.03, 0.997])
-    white = 1.0 - seed_vae.quantised(ink)
-    assert torch.allclose(white * 255, torch.floor((1.0 - ink) * 255))
-    x = torch.arange(8.0).view(2, 1, 1, 4)
-    flipped = seed_vae.mirrored(x, torch.Generator().manual_seed(1))
-    for a, b in zip(x, flipped):
-        assert torch.equal(a, b) or torch.equal(a.flip(-1), b)
+    # white 0.5 -> byte 127, white 0.97 -> 247, paper and full ink exact
+    ink = torch.tensor([0.0, 1.0, 0.5, 0.03])
+    expected = torch.tensor([255.0, 0.0, 127.0, 247.0]) / 255.0
+    assert torch.allclose(1.0 - seed_vae.quantised(ink), expected, atol=1e-6)
+    x = torch.rand(200, 1, 2, 5)
+    out = seed_vae.mirrored(x, torch.Generator().manual_seed(1))
+    same = torch.tensor([torch.equal(a, b) for a, b in zip(x, out)])
+    flipped = torch.tensor([torch.equal(a.flip(-1), b) for a, b in zip(x, out)])
+    assert bool((same ^ flipped).all())  # each image either as it is or mirrored
+    assert 60 < int(flipped.sum()) < 140  # about half of them mirrored
 
 
 def test_recipe_trains_and_scores_on_a_split():
