@@ -3,17 +3,17 @@
 Runs `bristle vae train` with its defaults (200 epochs, batch 32, Adam 5e-4, latent 8, fixed
 80/20 split, every training image in its four mirror images each epoch, shifted) on
 ../shared/data/brush_strokes_16x32.npy and prints its held-out figures beside:
-- the seed repository's CNN VAE (recorded: final test -ELBO 54.3 nats per image, the same
-  data padded with white rows to 32 x 32, pixels above 0.9 set to white, BCE summed + KL);
-  read it with care: the seed's script (python_files/vae_main.py and vae_train.py) builds
-  its test loader with drop_last=True and divides the summed batch losses by all 149
-  held-out images, so with batch 32 or 64 it sums 128 of them and prints 128/149 of the mean
-  per image (54.3 would then be 63.2; with batch 8 or 16, 144/149: 56.2); which batch size
-  gave 54.3 is not recorded (its script's learning rate is 1e-3);
-- the seed's recipe rebuilt and trained in the same run on the same split (`seed_vae.py`;
-  --seed-epochs 0 skips it), scored as its script prints and per image by bristle's
-  estimator: the comparison on equal terms;
-- the goal of this project (10% better: 48.9);
+- the seed repository's CNN VAE: its recorded final test figure, 54.3 (the same data padded
+  with white rows to 32 x 32, pixels above 0.9 set to white, BCE summed + KL), and its
+  recipe rebuilt and trained in the same run on the same split (`seed_vae.py`; --seed-epochs
+  0 skips it), scored per image by bristle's estimator and as the seed's script prints.
+  The two differ: its script builds the test loader with drop_last=True and divides the
+  summed batch losses by all held-out images, so the last partial batch counts as zero.
+  Rebuilt here, the recipe printed 54.3 to 55.0 in four runs while scoring 68.2 to 69.9
+  nats per image; only a batch of 32 or more reproduces the printed 54.3 (with 16 it prints
+  about 67). So 54.3 is a figure in the printed convention, and the table gives this
+  model's figure in both;
+- the goal of this project (0.9 x 54.3: 48.9);
 - two baselines computed here on the same split: the irreducible part of the summed BCE
   (the held-out images' own pixel entropy, which no model can go below) and a model with no
   latent at all (independent Bernoulli pixels at the training set's mean ink).
@@ -111,38 +111,46 @@ def main() -> int:
     seed = json.loads(seed_file.read_text()) if seed_file.is_file() else None
     ours_printed = printed_as_the_seed(Path(args.out), images, test_idx)
     padded = m["input_size"] != m["data_size"]
+    floor = base["entropy_floor"]
+
+    def here(key: str, fmt: str = "{:.2f}") -> str:  # the seed's recipe, trained in this run
+        return "-" if seed is None else fmt.format(seed[key])
+
+    def met(value: float) -> str:
+        return "met" if value <= GOAL else "NOT met"
+
     rows = [
-        ("held-out -ELBO, nats/image (model input)", f"{REFERENCE_NEG_ELBO:.1f} (32x32 padded)",
+        ("held-out -ELBO, nats/image (model input)", here("neg_elbo", "{:.2f} (32x32)"),
          f"{m['neg_elbo']:.2f} ({'x'.join(map(str, m['input_size']))})"),
-        ("held-out -ELBO, data pixels only (16x32)", "-", f"{m['neg_elbo_data_pixels']:.2f}"),
+        ("held-out -ELBO, data pixels only (16x32)", here("neg_elbo_data_pixels"),
+         f"{m['neg_elbo_data_pixels']:.2f}"),
         ("  of which BCE / KL", "-", f"{m['bce']:.2f} / {m['kl']:.2f}"),
         ("held-out IWAE bound on -log p(x), 100 samples", "-", f"{m['iwae_nll']:.2f}"),
-        ("the same, as the seed's script prints it", f"{REFERENCE_NEG_ELBO:.1f} (its figure)",
-         f"{ours_printed:.2f} (full batches of 32, divided by all {len(test_idx)})"),
+        ("held-out, as the seed's script prints it",
+         f"{REFERENCE_NEG_ELBO:.1f} recorded; " + here("printed", "{:.2f} here"),
+         f"{ours_printed:.2f} (full batches of 32 over all {len(test_idx)})"),
         *([] if seed is None else [
-            ("seed's recipe, same split: as its script prints", "-",
-             f"{seed['printed']:.2f} (rebuilt and trained here)"),
-            ("seed's recipe, same split: -ELBO per image", "-",
-             f"{seed['neg_elbo']:.2f} (32x32; data pixels {seed['neg_elbo_data_pixels']:.2f})"),
-            ("this model against the seed's recipe, per image", "-",
-             f"{100 * (1 - m['neg_elbo'] / seed['neg_elbo']):.1f}% lower "
-             f"({seed['epochs']} epochs, latent {seed['latent']}, "
-             f"{seed['minutes']:.1f} min)")]),
-        ("goal (10% below the reference)", f"{GOAL:.1f}",
-         f"{'met' if m['neg_elbo'] <= GOAL else 'NOT met'} by the -ELBO, "
-         f"{'met' if m['iwae_nll'] <= GOAL else 'NOT met'} by the IWAE bound"),
+            ("this model against the seed's recipe", "-",
+             f"{100 * (1 - m['neg_elbo'] / seed['neg_elbo']):.1f}% lower per image, "
+             f"{100 * (1 - ours_printed / seed['printed']):.1f}% as printed")]),
+        (f"goal: 0.9 x the printed {REFERENCE_NEG_ELBO}", f"{GOAL:.1f}",
+         f"{met(m['neg_elbo'])} per image, {met(ours_printed)} as the seed's script prints"),
         ("baseline: no latent (mean-ink pixels)", "-", f"{base['no_latent']:.2f}"),
         ("floor: held-out pixel entropy (BCE >=)", f"{FLOOR_RANDOM:.1f} +- 2.2 (random split)",
-         f"{base['entropy_floor']:.2f}"),
-        ("-ELBO above the floor (split-independent)", f"about {REFERENCE_NEG_ELBO - FLOOR_RANDOM:.1f}",
-         f"{m['neg_elbo'] - base['entropy_floor']:.2f}"),
+         f"{floor:.2f}"),
+        ("-ELBO above the floor", "-" if seed is None else f"{seed['neg_elbo'] - floor:.2f}",
+         f"{m['neg_elbo'] - floor:.2f}"),
         ("reconstruction MSE / SSIM", "-", f"{m['mse']:.5f} / {m['ssim']:.4f}"),
         ("time per epoch", "-", f"{m['seconds_per_epoch']:.2f} s on {m['device']}"),
     ]
+    if seed is not None:
+        rows.append(("the seed's recipe here", f"{seed['epochs']} epochs, latent {seed['latent']}",
+                     f"{seed['minutes']:.1f} min"))
     if wall is not None:
         rows.append(("wall time (train + evaluation + pictures)", "-", f"{wall / 60:.1f} min"))
     print()
     print(f"{'figure':48s} {'seed repository':27s} this run")
+    print(f"{'':48s} {'(its recipe, same split)':27s}")
     for name, ref, ours in rows:
         print(f"{name:48s} {ref:27s} {ours}")
     if not padded:

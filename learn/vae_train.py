@@ -47,7 +47,10 @@ from tqdm import tqdm
 from learn import vae_data
 from learn.vae import BrushVAE, VAEConfig, negative_elbo
 
-REFERENCE_NEG_ELBO = 54.3  # seed repository's CNN VAE, final test -ELBO, 16x32 padded to 32x32
+#: The seed repository's CNN VAE, final test -ELBO as its script prints it (16x32 padded to
+#: 32x32; its last partial test batch counts as zero): per image its recipe scores about 69
+#: on this data (benchmarks/train_vae.py rebuilds it).
+REFERENCE_NEG_ELBO = 54.3
 
 
 @dataclass(frozen=True)

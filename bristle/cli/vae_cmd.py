@@ -155,7 +155,8 @@ def _print_metrics(m: dict) -> None:
           f"as {m['input_size'][0]}x{m['input_size'][1]}; {m['elbo_estimator']}):")
     print(f"  -ELBO {m['neg_elbo']:.2f} nats/image (BCE {m['bce']:.2f} + KL {m['kl']:.2f}); "
           f"over the data pixels only {m['neg_elbo_data_pixels']:.2f}; "
-          f"seed repository {m['reference_neg_elbo']}")
+          f"(the seed repository's script prints {m['reference_neg_elbo']} in its own convention: "
+          "see benchmarks/train_vae.py)")
     print(f"  IWAE bound -log p(x) <= {m['iwae_nll']:.2f}; no model's BCE can go below "
           f"{m['irreducible_bce']:.2f} (the images' own pixel entropy)")
     print(f"  MSE {m['mse']:.5f}, SSIM {m['ssim']:.4f}; "
