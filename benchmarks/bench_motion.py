@@ -34,7 +34,6 @@ that no change to bristle's own code lowers, only fewer or cheaper solves and qu
 from __future__ import annotations
 
 import argparse
-import os
 import tempfile
 import time
 from collections import defaultdict
@@ -48,7 +47,7 @@ from cell.cellfile import load_cell
 from cell.scene import build_scene
 from planner import path_ik, timing
 from planner.motion import plan_motion, stroke_motion
-from planner.motion_pool import default_workers
+from planner.motion_pool import default_workers, usable_cores
 
 
 def drake_ik_time(cell, X_BT: np.ndarray, q_seed: np.ndarray) -> tuple[float, float]:
@@ -117,7 +116,7 @@ def print_library_time(n: int, plan, cell) -> None:
     """The motion stage of `plan` in this process, with the libraries' share (module notes),
     on a scene of its own (a used one remembers the edges it has validated); the floor is
     for the cores this process may use, Drake's batched checks already spread over them."""
-    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
+    cores = usable_cores()
     scene = build_scene(cell)
     start = time.perf_counter()
     with library_clock() as totals:

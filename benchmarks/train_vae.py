@@ -9,7 +9,7 @@ Runs `bristle vae train` with its defaults (200 epochs, batch 32, Adam 5e-4, lat
   0 skips it), scored per image by bristle's estimator and as the seed's script prints.
   The two differ: its script builds the test loader with drop_last=True and divides the
   summed batch losses by all held-out images, so the last partial batch counts as zero.
-  Rebuilt here, the recipe printed 54.3 to 55.0 in four runs while scoring 68.2 to 69.9
+  Rebuilt here, the recipe printed 54.3 to 55.0 in four runs while scoring 68.2 to 69.8
   nats per image; only a batch of 32 or more reproduces the printed 54.3 (with 16 it prints
   about 67). So 54.3 is a figure in the printed convention, and the table gives this
   model's figure in both;

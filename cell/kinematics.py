@@ -72,18 +72,13 @@ def joint_frames(arm: ArmModel, q: np.ndarray, count: int = 6):
         yield tuple(cols), p
 
 
-def _rotation(cols) -> np.ndarray:
-    """(N, 3, 3) rotations from a frame's axis columns (`joint_frames`)."""
-    return np.stack(cols, axis=2)
-
-
 def link_poses(arm: ArmModel, q: np.ndarray) -> np.ndarray:
     """Poses X_Bi of the joint frames i = 1..6: (N, 6, 4, 4), or (6, 4, 4) for q of shape (6,)."""
     qs, single = _batch(q)
     X = np.zeros((len(qs), 6, 4, 4))
     X[:, :, 3, 3] = 1.0
     for i, (cols, p) in enumerate(joint_frames(arm, qs)):
-        X[:, i, :3, :3], X[:, i, :3, 3] = _rotation(cols), p
+        X[:, i, :3, :3], X[:, i, :3, 3] = np.stack(cols, axis=2), p
     return X[0] if single else X
 
 
@@ -91,7 +86,7 @@ def fk(arm: ArmModel, q: np.ndarray) -> np.ndarray:
     """Flange poses X_BF (ABB tool0): (N, 4, 4), or (4, 4) for q of shape (6,)."""
     qs, single = _batch(q)
     *_, (cols, p) = joint_frames(arm, qs)
-    R = _rotation(cols)
+    R = np.stack(cols, axis=2)
     X = np.zeros((len(qs), 4, 4))
     X[:, :3, :3] = (R.reshape(-1, 3) @ arm.X_6F[:3, :3]).reshape(-1, 3, 3)
     X[:, :3, 3] = p + R @ arm.X_6F[:3, 3]

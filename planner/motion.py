@@ -250,12 +250,13 @@ def plan_motion(plan, cell: Cell, scene=None, progress: bool = True, transfer=No
             t = segments[-1].t1
     sha = hashlib.sha256(open(source, "rb").read()).hexdigest() if source else ""
     methods = Counter(s.label for s in segments if s.kind == "travel")
+    clock.append(time.perf_counter())
+    ik_s, timing_s, transfer_s, assembly_s = np.diff(clock)
     notes = (f"transfers: {', '.join(f'{n} {m}' for m, n in sorted(methods.items()))}",
              f"transfer planning: {sum(getattr(tr, 'plan_time', 0.0) for tr in planned):.1f} s "
              f"in {len(planned)} transfers, {pool.workers} worker(s)",
-             "wall time: IK {:.1f} s, timing {:.1f} s ({} paths; with the workers' start), "
-             "transfers {:.1f} s, assembly {:.1f} s".format(clock[1] - clock[0], clock[2] - clock[1], len(keys),
-                                        clock[3] - clock[2], time.perf_counter() - clock[3]))
+             f"wall time: IK {ik_s:.1f} s, timing {timing_s:.1f} s ({len(keys)} paths; with the "
+             f"workers' start), transfers {transfer_s:.1f} s, assembly {assembly_s:.1f} s")
     return Program(tuple(segments), source, sha, cell.name, notes)
 
 

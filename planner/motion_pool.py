@@ -31,14 +31,19 @@ MAX_WORKERS = 8
 _worker_state: dict = {}  # in a worker process: what `_start_worker` built
 
 
+def usable_cores() -> int:
+    """The cores this process may run on."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not on Linux
+        return os.cpu_count() or 1
+
+
 def default_workers() -> int:
     """The cores this process may use that other work is not already using (by the
     1-minute load average, scaled to this process's share of the machine), 1 to
     MAX_WORKERS: on a machine that is half busy, two workers were slower than one."""
-    try:
-        cores = len(os.sched_getaffinity(0))
-    except AttributeError:  # not on Linux
-        cores = os.cpu_count() or 1
+    cores = usable_cores()
     try:
         load = os.getloadavg()[0] * cores / max(os.cpu_count() or cores, cores)
     except (AttributeError, OSError):  # no load average on this system
