@@ -13,7 +13,9 @@ mm/s, `_deg_s` deg/s, `_deg_s2` deg/s^2, `_mm2` mm^2, `_kg` kilograms; plain num
                                  cell.arm.IRB120; limits may be narrowed, speeds lowered)
     [table]                      top_z_mm, center_xy_mm, size_mm
     [tool]                       name, tcp_position_mm, tcp_rpy_deg (TCP in the flange frame),
-                                 mass_kg (> 0), cog_mm, holder_diameter_mm, holder_length_mm
+                                 mass_kg (> 0), cog_mm, holder_diameter_mm, holder_length_mm,
+                                 adapter_diameter_mm and adapter_length_mm (optional, both
+                                 or neither: the flange adapter)
     [tool.brush]                 kind ("flat" | "round"), width_mm, thickness_mm, length_mm,
                                  press_full_mm, press_max_mm, paint_per_dip_mm2
     [canvas]                     width_mm, height_mm, thickness_mm, position_mm (the frame's
@@ -202,18 +204,25 @@ def _tool(t: TomlTable) -> ToolSpec:
     spec = ToolSpec(name=t.text("name"), X_FT=X_FT, mass=t.number("mass_kg", sign="+"),
                     cog=_frozen(t.vector("cog_mm", 3)),
                     holder_diameter=t.number("holder_diameter_mm", sign="+"),
-                    holder_length=t.number("holder_length_mm", sign="+"), brush=brush)
+                    holder_length=t.number("holder_length_mm", sign="+"), brush=brush,
+                    adapter_diameter=t.number("adapter_diameter_mm", sign="+", default=0.0),
+                    adapter_length=t.number("adapter_length_mm", sign="+", default=0.0))
+    if t.has("adapter_diameter_mm") != t.has("adapter_length_mm"):
+        key = "adapter_length_mm" if t.has("adapter_diameter_mm") else "adapter_diameter_mm"
+        raise t.error(key, "the flange adapter needs both adapter_diameter_mm and "
+                      "adapter_length_mm (or neither, for a holder straight from the flange)")
     t.finish()
-    # The holder runs along tool z from the flange face to where the bristles start.
+    # Adapter, holder and bristles run along tool z from the flange face to the TCP.
     z_FT = X_FT[:3, 2]
     if z_FT[2] < 0.5:
         raise t.error("tcp_rpy_deg", "the tool z axis must point away from the flange "
                       "(within 60 deg of the flange z axis)")
     reach = X_FT[2, 3] / z_FT[2]  # flange face to TCP along tool z
-    if abs(reach - spec.holder_length - brush.length) > 1e-3:
-        raise t.error("holder_length_mm", f"holder ({spec.holder_length * 1e3:g} mm) + bristles "
-                      f"({brush.length * 1e3:g} mm) must add up to the TCP's distance from the "
-                      f"flange face along tool z ({reach * 1e3:g} mm)")
+    if abs(reach - spec.adapter_length - spec.holder_length - brush.length) > 1e-3:
+        adapter = f"adapter ({spec.adapter_length * 1e3:g} mm) + " if spec.adapter_length else ""
+        raise t.error("holder_length_mm", f"{adapter}holder ({spec.holder_length * 1e3:g} mm) + "
+                      f"bristles ({brush.length * 1e3:g} mm) must add up to the TCP's distance "
+                      f"from the flange face along tool z ({reach * 1e3:g} mm)")
     return spec
 
 

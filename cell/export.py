@@ -1,7 +1,7 @@
 """The cell as a GLB file (binary glTF) for any 3-D viewer: every object and the arm at q.
 
-The shapes are the collision shapes of `cell.scene` (the arm's are `cell.urdf.SHAPES`),
-coloured like its illustration. glTF is Y-up, so the robot's z-up world is turned
+The shapes are the collision shapes of `cell.scene` (the arm's convex pieces from
+`cell.arm_geometry`), coloured like its illustration. glTF is Y-up, so the robot's z-up world is turned
 (x, y, z) -> (x, z, -y) on the way out; one unit is one metre.
 """
 
@@ -14,15 +14,10 @@ import numpy as np
 from cell import kinematics
 from cell.atomic import atomic_path
 from cell.layout import Cell
-from cell.scene_geometry import brush_parts, env_parts
-from cell.urdf import LINKS, SHAPES
+from cell.scene_geometry import arm_parts, brush_parts, env_parts
 
 #: World (z up) to glTF (y up).
 X_GLTF_W = np.array([[1.0, 0, 0, 0], [0, 0, 1, 0], [0, -1, 0, 0], [0, 0, 0, 1]])
-_ARM_COLOUR = (0.93, 0.46, 0.10, 1.0)  # ABB-ish orange
-_TO_AXIS = {0: np.array([[0.0, 0, 1, 0], [0, 1, 0, 0], [-1, 0, 0, 0], [0, 0, 0, 1]]),  # z -> x
-            1: np.array([[1.0, 0, 0, 0], [0, 0, -1, 0], [0, 1, 0, 0], [0, 0, 0, 1]]),  # z -> y
-            2: np.eye(4)}
 
 
 def _mesh(kind: str, size, X: np.ndarray, colour):
@@ -31,8 +26,8 @@ def _mesh(kind: str, size, X: np.ndarray, colour):
         mesh = trimesh.creation.box(extents=size)
     elif kind == "cylinder":
         mesh = trimesh.creation.cylinder(radius=size[0], height=size[1], sections=48)
-    elif kind == "sphere":
-        mesh = trimesh.creation.icosphere(radius=size[0])
+    elif kind == "convex":  # a ConvexPiece
+        mesh = trimesh.Trimesh(size.vertices, size.faces)
     else:
         mesh = trimesh.load(size[0], force="mesh").copy()
         mesh.apply_scale(size[1])
@@ -50,12 +45,9 @@ def cell_meshes(cell: Cell, q: np.ndarray | None = None) -> dict:
         for i, (kind, size, X_BS, rgba) in enumerate(parts):
             meshes[f"{name}/{i}"] = _mesh(kind, size, X_WB @ X_BS, rgba)
     X_Bi = np.concatenate([np.eye(4)[None], kinematics.link_poses(cell.arm, q)])
-    for link, X_BL in zip(LINKS, X_Bi):
-        for i, s in enumerate(SHAPES[link]):
-            X_LS = np.eye(4)
-            X_LS[:3, 3] = s.centre
-            meshes[f"{link}/{i}"] = _mesh(s.kind, s.size, X_WB @ X_BL @ X_LS @ _TO_AXIS[s.axis],
-                                          _ARM_COLOUR)
+    for (link, parts), X_BL in zip(arm_parts().items(), X_Bi):
+        for i, (kind, size, X_LS, rgba) in enumerate(parts):
+            meshes[f"{link}/{i}"] = _mesh(kind, size, X_WB @ X_BL @ X_LS, rgba)
     X_BT = kinematics.fk_tcp(cell.arm, q, cell.tool.X_FT)
     for name, kind, size, X_TS, rgba in brush_parts(cell):
         meshes[name] = _mesh(kind, size, X_WB @ X_BT @ X_TS, rgba)

@@ -29,15 +29,20 @@ class BrushSpec:
 
 @dataclass(frozen=True)
 class ToolSpec:
-    """Brush + fixture on the flange. `X_FT`: brush TCP (bristle tip) in the flange frame."""
+    """Brush + fixture on the flange. `X_FT`: brush TCP (bristle tip) in the flange frame.
+
+    Along tool z from the flange face: the adapter bolted to the flange (a cylinder; length
+    0 = none), the holder (fixture + handle, a cylinder), then the bristles."""
 
     name: str
     X_FT: np.ndarray  # 4x4; tool z points out of the brush
     mass: float  # kg, > 0
     cog: np.ndarray  # (3,) centre of gravity in the flange frame, m
-    holder_diameter: float  # fixture + handle modelled as a cylinder along tool z, m
-    holder_length: float  # from the flange to where the bristles start, m
+    holder_diameter: float  # m
+    holder_length: float  # from the adapter (or the flange) to where the bristles start, m
     brush: BrushSpec
+    adapter_diameter: float = 0.0  # m
+    adapter_length: float = 0.0  # m, from the flange face
 
 
 @dataclass(frozen=True)

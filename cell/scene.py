@@ -1,13 +1,17 @@
 """The cell in Drake: a RobotDiagram (MultibodyPlant + SceneGraph) and its collision checkers.
 
-Bodies. The arm comes from `cell.urdf.arm_urdf`, its base welded to the world at X_WB.
-The brush is two robot bodies welded to tool0: `brush_holder` (fixture + handle, a
-cylinder) and `bristles` (a box for a flat brush, a cylinder for a round one), so the
-bristles alone may touch paint. Every environment object is its own body welded to the
-world, in model instance "cell": `table`, `canvas`, `cup:<name>` (bottom disc + a ring of
-wall boxes, open at the top so the brush can go in), `sponge`, `obstacle:<name>` (a mesh
-collides as its convex hull). Illustration geometry is coloured (paint in its grey), so
-the diagram can drive a MeshcatVisualizer (`build_scene(cell, meshcat=...)`).
+Bodies. The arm comes from `cell.urdf.arm_urdf` (kinematics, limits), its base welded to
+the world at X_WB, with the convex pieces of `cell.arm_geometry` on its links: they enclose
+the real IRB 120's links. The tool is up to three robot bodies welded to tool0: `tool_adapter`
+(bolted to the flange, when the cell has one), `brush_holder` (fixture + handle) and
+`bristles` (a box for a flat brush, a cylinder for a round one), so the bristles alone may
+touch paint. Every environment object is its own body welded to the world, in model instance
+"cell": `table`, `canvas`, `cup:<name>` (bottom disc + a ring of wall boxes, open at the top
+so the brush can go in), `sponge`, `obstacle:<name>` (a mesh collides as its convex hull).
+Illustration geometry is coloured (paint in its grey), so the diagram can drive a
+MeshcatVisualizer (`build_scene(cell, meshcat=...)`). Links joined by a joint are not
+checked against each other (Drake's filter), nor the pair in UNCHECKED_LINK_PAIRS; every
+other pair of robot bodies is.
 
 Contact sets. A planner asks "is this motion free, allowing contact X?". The set names:
 `none` (nothing may touch), `paint` (bristles-canvas), `dip:<cup>` (bristles with that
@@ -35,9 +39,16 @@ import numpy as np
 from cell import scene_geometry as geo
 from cell.layout import Cell
 
+#: Link pairs not checked against each other besides the ones joined by a joint (which Drake
+#: filters). Link 6 (the flange) cannot reach link 4 (the wrist fork): their relative pose
+#: depends on q5 and q6 alone, and over q5 in +-120 deg (the data sheet's range, which a cell
+#: file may only narrow) and every q6 the real meshes keep at least 13.9 mm apart
+#: (tests/test_arm_geometry.py), while the enclosing pieces, a few mm fatter, touch above
+#: |q5| ~ 105 deg. The tool on the flange stays checked against link 4.
+UNCHECKED_LINK_PAIRS = (("link_4", "link_6"),)
 ENV_PADDING = 0.005  # m
 BRISTLE_PADDING = 0.002  # m, bristles-environment: soft, slow near surfaces, meant to touch
-SELF_PADDING = 0.0  # m; the URDF's shapes already keep a few mm to spare
+SELF_PADDING = 0.0  # m; the pieces already hold all of each real link
 EDGE_STEP = 0.005  # rad
 
 
@@ -155,12 +166,14 @@ def _q(q: np.ndarray) -> np.ndarray:
     return q
 
 
-def build_scene(cell: Cell, meshcat=None) -> Scene:
-    """Build the diagram and the `none` checker; with a pydrake Meshcat, add a visualizer."""
+def build_scene(cell: Cell, meshcat=None, arm_parts: dict | None = None) -> Scene:
+    """Build the diagram and the `none` checker; with a pydrake Meshcat, add a visualizer.
+    `arm_parts` replaces the arm's geometry (`scene_geometry.arm_parts()`, the default) to
+    compare shapes; planning and verification always use the default."""
     from pydrake.planning import RobotDiagramBuilder, SceneGraphCollisionChecker
 
     builder = RobotDiagramBuilder(time_step=0.0)
-    arm_instance, bodies = geo.add_cell(builder.plant(), builder.parser(), cell)
+    arm_instance, bodies = geo.add_cell(builder.plant(), builder.parser(), cell, arm_parts)
     builder.plant().Finalize()
     if meshcat is not None:
         from pydrake.geometry import MeshcatVisualizer, MeshcatVisualizerParams, Role
@@ -171,4 +184,8 @@ def build_scene(cell: Cell, meshcat=None) -> Scene:
         model=diagram, robot_model_instances=[arm_instance], edge_step_size=EDGE_STEP,
         env_collision_padding=ENV_PADDING, self_collision_padding=SELF_PADDING)
     checker.SetPaddingOneRobotBodyAllEnvironmentPairs(bodies.bristles.index(), BRISTLE_PADDING)
+    plant = checker.plant()
+    for a, b in UNCHECKED_LINK_PAIRS:
+        checker.SetCollisionFilteredBetween(plant.GetBodyByName(a, arm_instance),
+                                            plant.GetBodyByName(b, arm_instance), True)
     return Scene(cell, checker.model(), arm_instance, bodies, checker)

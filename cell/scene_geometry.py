@@ -1,9 +1,10 @@
 """The cell's bodies and shapes in a MultibodyPlant: arm, brush, table, canvas, cups, sponge.
 
-Shared by `cell.scene` (collision checking) and anyone building their own diagram (a
-simulation with a visualizer): `add_cell(plant, parser, cell)` before `plant.Finalize()`.
-Every shape gets the same geometry for the proximity and the illustration role, plus
-colour (paint in its grey).
+Shared by `cell.scene` (collision checking), `cell.export` (the GLB file) and anyone
+building their own diagram (a simulation with a visualizer): `add_cell(plant, parser,
+cell)` before `plant.Finalize()`. Every shape gets the same geometry for the proximity and
+the illustration role, plus colour (paint in its grey). The arm's shapes are its convex
+pieces (`cell.arm_geometry`), so what a viewer shows is what collides.
 """
 
 from __future__ import annotations
@@ -12,6 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from cell.arm_geometry import LINKS, arm_pieces
 from cell.layout import Cell, CupSpec
 
 CUP_SEGMENTS = 16  # wall boxes per cup
@@ -21,6 +23,7 @@ COLOURS = {  # RGBA
     "cup": (0.85, 0.88, 0.92, 0.6), "water": (0.45, 0.65, 0.95, 0.7),
     "sponge": (0.95, 0.85, 0.30, 1.0), "obstacle": (0.6, 0.6, 0.65, 1.0),
     "holder": (0.55, 0.35, 0.20, 1.0), "bristles": (0.20, 0.15, 0.10, 1.0),
+    "adapter": (0.35, 0.36, 0.38, 1.0), "arm": (0.93, 0.46, 0.10, 1.0),  # ABB-ish orange
 }
 
 
@@ -30,6 +33,7 @@ class SceneBodies:
 
     holder: object
     bristles: object
+    adapter: object | None  # the flange adapter, None when the tool has none
     env: dict  # name ("table", "canvas", "cup:<name>", "sponge", "obstacle:<name>") -> body
 
 
@@ -61,17 +65,30 @@ def cup_parts(cup: CupSpec):
     return parts
 
 
+def arm_parts() -> dict:
+    """link name -> [(kind, size, X_LS, rgba)] of the arm's convex pieces in the link frame."""
+    return {link: [("convex", piece, np.eye(4), COLOURS["arm"]) for piece in arm_pieces()[link]]
+            for link in LINKS}
+
+
 def brush_parts(cell: Cell):
-    """(body name, kind, size, X_TS, rgba) of the holder and the bristles in the tool frame T
-    (TCP at the bristle tip, z out of the brush). Flat bristles: width along x."""
+    """(body name, kind, size, X_TS, rgba) of the flange adapter (if any), the holder and the
+    bristles in the tool frame T (TCP at the bristle tip, z out of the brush), stacked along
+    tool z from the flange face. Flat bristles: width along x."""
     t, b = cell.tool, cell.tool.brush
-    holder = ("brush_holder", "cylinder", (t.holder_diameter / 2, t.holder_length),
-              translation([0, 0, -b.length - t.holder_length / 2]), COLOURS["holder"])
+    parts = []
+    if t.adapter_length > 0:
+        parts.append(("tool_adapter", "cylinder", (t.adapter_diameter / 2, t.adapter_length),
+                      translation([0, 0, -b.length - t.holder_length - t.adapter_length / 2]),
+                      COLOURS["adapter"]))
+    parts.append(("brush_holder", "cylinder", (t.holder_diameter / 2, t.holder_length),
+                  translation([0, 0, -b.length - t.holder_length / 2]), COLOURS["holder"]))
     if b.kind == "flat":
         shape = ("box", (b.width, b.thickness, b.length))
     else:
         shape = ("cylinder", (b.width / 2, b.length))
-    return [holder, ("bristles", *shape, translation([0, 0, -b.length / 2]), COLOURS["bristles"])]
+    return parts + [("bristles", *shape, translation([0, 0, -b.length / 2]),
+                     COLOURS["bristles"])]
 
 
 def env_parts(cell: Cell) -> dict:
@@ -100,6 +117,9 @@ def _shape(kind: str, size):
         return Box(*size), Box(*size)
     if kind == "cylinder":
         return Cylinder(*size), Cylinder(*size)
+    if kind == "convex":  # a ConvexPiece
+        shape = Convex(np.asarray(size.vertices, float).T.copy(), size.name)
+        return shape, shape
     import trimesh
     from pydrake.common import MemoryFile
     from pydrake.geometry import InMemoryMesh
@@ -118,24 +138,29 @@ def _register(plant, body, name: str, kind: str, size, X, colour) -> None:
     plant.RegisterVisualGeometry(body, X, visual, name + "_visual", np.array(colour))
 
 
-def add_cell(plant, parser, cell: Cell):
-    """Add the arm (welded at X_WB), the brush and the environment; returns
-    (arm model instance, SceneBodies). Call before plant.Finalize()."""
+def add_cell(plant, parser, cell: Cell, arm: dict | None = None):
+    """Add the arm (welded at X_WB; its shapes `arm`, default `arm_parts()`), the brush and
+    the environment; returns (arm model instance, SceneBodies). Call before
+    plant.Finalize()."""
     from pydrake.math import RigidTransform
     from pydrake.multibody.tree import RotationalInertia, SpatialInertia
 
     from cell.urdf import arm_urdf
-    (arm,) = parser.AddModelsFromString(arm_urdf(cell.arm), "urdf")
-    plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("base_link", arm),
+    (instance,) = parser.AddModelsFromString(arm_urdf(cell.arm), "urdf")
+    plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("base_link", instance),
                      RigidTransform(np.asarray(cell.X_WB)))
-    tool0 = plant.GetFrameByName("tool0", arm)
+    for link, parts in (arm or arm_parts()).items():
+        body = plant.GetBodyByName(link, instance)
+        for i, (kind, size, X_LS, rgba) in enumerate(parts):
+            _register(plant, body, f"{link}/{i}", kind, size, X_LS, rgba)
+    tool0 = plant.GetFrameByName("tool0", instance)
     X_TF = np.linalg.inv(cell.tool.X_FT)
     brush = {}
     for name, kind, size, X_TS, rgba in brush_parts(cell):
-        inertia = SpatialInertia.Zero() if name == "bristles" else \
+        inertia = SpatialInertia.Zero() if name != "brush_holder" else \
             SpatialInertia.MakeFromCentralInertia(  # the whole tool as a point mass at its cog
                 cell.tool.mass, (X_TF @ [*cell.tool.cog, 1.0])[:3], RotationalInertia(0, 0, 0))
-        body = plant.AddRigidBody(name, arm, inertia)
+        body = plant.AddRigidBody(name, instance, inertia)
         plant.WeldFrames(tool0, body.body_frame(), RigidTransform(np.asarray(cell.tool.X_FT)))
         _register(plant, body, name, kind, size, X_TS, rgba)
         brush[name] = body
@@ -148,4 +173,5 @@ def add_cell(plant, parser, cell: Cell):
         for i, (kind, size, X_BS, rgba) in enumerate(parts):
             _register(plant, body, f"{name}/{i}", kind, size, X_BS, rgba)
         env[name] = body
-    return arm, SceneBodies(brush["brush_holder"], brush["bristles"], env)
+    return instance, SceneBodies(brush["brush_holder"], brush["bristles"], brush.get("tool_adapter"),
+                            env)

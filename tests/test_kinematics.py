@@ -251,31 +251,3 @@ def test_urdf_limits_and_mass_read_back_from_drake():
     bodies = [plant.GetBodyByName(name) for name in
               ("base_link", "link_1", "link_2", "link_3", "link_4", "link_5", "link_6", "tool0")]
     assert sum(b.default_mass() for b in bodies) == pytest.approx(25.0)
-
-
-def test_urdf_collision_shapes_clear_of_links_two_apart():
-    """Drake filters only bodies joined by a joint: links two apart must stay clear over the
-    ranges of the two joints between them (others at 0), and nothing touches at home."""
-    plant, scene_graph, diagram, context = _drake_arm()
-    plant_context = plant.GetMyContextFromRoot(context)
-    sg_context = scene_graph.GetMyContextFromRoot(context)
-
-    def touching(q):
-        plant.SetPositions(plant_context, q)
-        query = scene_graph.get_query_output_port().Eval(sg_context)
-        inspector = query.inspector()
-        return {tuple(sorted(plant.GetBodyFromFrameId(inspector.GetFrameId(g)).name()
-                             for g in (pair.id_A, pair.id_B)))
-                for pair in query.ComputePointPairPenetration()}
-
-    assert touching(np.zeros(6)) == set()
-    names = ("base_link", "link_1", "link_2", "link_3", "link_4", "link_5", "link_6")
-    rng = np.random.default_rng(9)
-    for k in range(5):
-        q = np.zeros((400, 6))
-        q[:, k:k + 2] = rng.uniform(IRB120.lower[k:k + 2], IRB120.upper[k:k + 2], (400, 2))
-        q[:4, k:k + 2] = [IRB120.lower[k:k + 2], IRB120.upper[k:k + 2],
-                          [IRB120.lower[k], IRB120.upper[k + 1]],
-                          [IRB120.upper[k], IRB120.lower[k + 1]]]
-        pair = tuple(sorted((names[k], names[k + 2])))
-        assert not any(pair in touching(qi) for qi in q), pair

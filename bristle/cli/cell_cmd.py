@@ -83,8 +83,11 @@ def _show(args: argparse.Namespace) -> int:
              f"table:   top at z = {cell.table.top_z * 1e3:.0f} mm, "
              f"{_mm(cell.table.size)} mm centred at {_mm(cell.table.center_xy)} mm",
              f"tool:    {t.name}: TCP {_mm(t.X_FT[:3, 3])} mm from the flange, "
-             f"{_rpy_deg(t.X_FT[:3, :3])}; holder d {t.holder_diameter * 1e3:.0f} x "
-             f"{t.holder_length * 1e3:.0f} mm; mass {t.mass:g} kg",
+             f"{_rpy_deg(t.X_FT[:3, :3])}; "
+             + (f"adapter d {t.adapter_diameter * 1e3:.0f} x {t.adapter_length * 1e3:.0f} mm, "
+                if t.adapter_length else "no adapter, ")
+             + f"holder d {t.holder_diameter * 1e3:.0f} x {t.holder_length * 1e3:.0f} mm; "
+             f"mass {t.mass:g} kg",
              f"  brush: {b.kind} {b.width * 1e3:g} x {b.thickness * 1e3:g} mm, bristles "
              f"{b.length * 1e3:g} mm; press full {b.press_full * 1e3:g} mm, max "
              f"{b.press_max * 1e3:g} mm; {b.paint_per_dip * 1e6:g} mm^2 of paint per dip"]
