@@ -2,8 +2,9 @@
 
 A joint move q(s) = q0 + s (q1 - q0), s in [0, 1]. A point p of robot body b on link k
 moves at speed sum_{j <= k} |dq_j| dist(p, axis j) per unit s. Its own joint's term is
-bounded by the body's radius about that axis (rho_axis, fixed in the body: the shapes of
-`cell.urdf.SHAPES` and the brush's parts, as the scene builds them); for j < k,
+bounded by the body's radius about that axis (rho_axis, fixed in the body: the vertices of
+the arm's convex pieces, `cell.arm_geometry`, and the corners of the tool's parts, read
+from the cell model rather than from Drake's scene); for j < k,
 dist(p, axis j) <= r_jk + rho_b, with rho_b the body's radius about joint k's origin o_k
 and r_jk = dist(o_k, axis j) either bounded by the chain's offsets c_jk (any
 configuration) or taken at the query configuration, where it grows at most at
@@ -23,10 +24,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from cell.arm_geometry import LINKS, link_points
 from cell.kinematics import link_poses
 from cell.scene import EDGE_STEP, Scene
 from cell.scene_geometry import brush_parts
-from cell.urdf import LINKS, SHAPES, _half_extents
 
 REACH = 0.1  # m: clearance queries look this far (farther pairs count as this far)
 TIGHTEN = 0.05  # rad: below this step, also try the configuration-dependent bound
@@ -58,8 +59,7 @@ class Sweeper:
         cell, plant = scene.cell, scene.plant
         self.scene, self.arm = scene, cell.arm
         self.queries = 0  # clearance queries made so far
-        points = {name: np.vstack([_corners(s.centre, _half_extents(s)) for s in SHAPES[name]])
-                  for name in LINKS}  # in each link's joint frame
+        points = {name: link_points(name) for name in LINKS}  # in each link's joint frame
         X_6T = cell.arm.X_6F @ cell.tool.X_FT
         for name, kind, size, X_TS, _ in brush_parts(cell):
             half = np.array(size) / 2 if kind == "box" else np.array([size[0], size[0],
