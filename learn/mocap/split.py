@@ -1,0 +1,231 @@
+"""Cutting a take into strokes: contact by a height cut-off, one motion per stroke on its cell.
+
+Contact is the tip at or below the cut-off (`cutoff`, default 0: the paper surface; z is
+the tip's height in the sheet frame, negative when the bristles are pressed), found with
+hysteresis: contact begins at the first frame at or below the cut-off and holds until the
+tip rises more than `HYSTERESIS_M` (1 mm, several times the smoothed tip noise) above it,
+so noise at the surface does not split a stroke. The contact's last frame is then the last
+one at or below the cut-off, so both ends are exact cut-off crossings. Touches shorter than
+`MIN_CONTACT_S` are not strokes (noted). A hidden stretch leaves the contact state as it
+was, so a long gap inside a stroke keeps it whole; its frames are dropped from the motion
+and the stroke is flagged.
+
+Each stroke keeps up to `APPROACH_S` before and `LIFT_S` after its contact (0.25 s, 30
+frames at 120 fps), never past half-way to the neighbouring stroke nor across a hidden
+stretch. Its cell is where the centre of its contact path's bounding box falls on the grid
+(all 347 of the paper's recorded motions have that point in their own cell; the median of
+the contact points would put 10 of them in a neighbour) (`Grid`:
+columns x rows of square cells from `origin`, the grid's lower-left corner in S, numbered
+row-major from 1 at the lower left); positions are relative to that cell's centre.
+
+A stretch where the tip was hidden, outside any contact, that begins and ends within
+`LOST_STROKE_HEIGHT_M` (5 mm) of the cut-off may hide a whole stroke: it is reported as a
+dropped stroke, like one whose contact lies outside the grid. A take without any contact
+is an error.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from learn.mocap.motive import MocapFileError, MotiveTake, read_motive_csv
+from learn.mocap.tip import TipPath, tip_path
+from learn.mocap.track import pose_track, runs
+from planner.brush_motion import BrushMotion
+
+HYSTERESIS_M = 1e-3
+MIN_CONTACT_S = 0.05
+APPROACH_S = 0.25
+LIFT_S = 0.25
+LOST_STROKE_HEIGHT_M = 5e-3
+
+
+@dataclass(frozen=True)
+class Grid:
+    """The sheet's grid of square cells: `columns` x `rows` cells of side `cell` (m) from
+    `origin` (its lower-left corner in S, m)."""
+
+    columns: int = 4
+    rows: int = 5
+    cell: float = 0.0508
+    origin: tuple[float, float] = (0.0, 0.0)
+
+    def cell_at(self, xy: np.ndarray) -> int | None:
+        col, row = np.floor((np.asarray(xy) - self.origin) / self.cell).astype(int)
+        if 0 <= col < self.columns and 0 <= row < self.rows:
+            return int(row * self.columns + col + 1)
+        return None
+
+    def centre(self, cell: int) -> np.ndarray:
+        row, col = divmod(cell - 1, self.columns)
+        return np.asarray(self.origin) + (np.array([col, row]) + 0.5) * self.cell
+
+
+@dataclass(frozen=True)
+class SplitOptions:
+    """What `split_take` needs besides the take: the tip offset p_BT (m, in the Brush body's
+    frame), the rigid bodies' names, the cut-off height (m) and the sheet's grid."""
+
+    tip_offset: tuple[float, float, float]
+    brush: str = "Brush"
+    paper: str = "Paper"
+    cutoff: float = 0.0
+    grid: Grid = field(default_factory=Grid)
+
+
+@dataclass(frozen=True)
+class Issue:
+    """Something the user must know about the take; `dropped`: a painted stroke that is not
+    in the output."""
+
+    message: str
+    dropped: bool
+
+
+@dataclass(frozen=True, eq=False)
+class SplitStroke:
+    """One stroke's motion and, for each of its frames, the take row it came from."""
+
+    motion: BrushMotion
+    rows: np.ndarray
+
+
+@dataclass(frozen=True, eq=False)
+class SplitResult:
+    take: MotiveTake
+    options: SplitOptions
+    strokes: tuple[SplitStroke, ...]
+    issues: tuple[Issue, ...]
+
+    @property
+    def motions(self) -> list[BrushMotion]:
+        return [s.motion for s in self.strokes]
+
+    def metadata(self) -> dict:
+        """Take metadata for bristle's motion file."""
+        g = self.options.grid
+        return {
+            "made_by": "bristle mocap split",
+            "take": self.take.name,
+            "take_file": self.take.path.name,
+            "format_version": self.take.version,
+            "brush": self.options.brush,
+            "paper": self.options.paper,
+            "tip_offset_mm": [v * 1000 for v in self.options.tip_offset],
+            "cutoff_mm": self.options.cutoff * 1000,
+            "grid": {"columns": g.columns, "rows": g.rows, "cell_mm": g.cell * 1000,
+                     "origin_mm": [v * 1000 for v in g.origin]},
+            "take_frames": [[int(self.take.frames[s.rows[0]]), int(self.take.frames[s.rows[-1]])]
+                            for s in self.strokes],
+        }
+
+
+def split_take(path: str | os.PathLike, options: SplitOptions) -> SplitResult:
+    """Read a Motive take and cut it into strokes."""
+    take = read_motive_csv(path, [options.brush, options.paper])
+    tracks = {name: pose_track(name, take.t, b.p, b.q, take.frame_time)
+              for name, b in take.bodies.items()}
+    tip = tip_path(take.t, tracks[options.paper], tracks[options.brush],
+                   np.asarray(options.tip_offset, dtype=float))
+    return split_tip_path(take, tip, options)
+
+
+def usable_motions(result: SplitResult, allow_dropped: bool = False) -> list[BrushMotion]:
+    """The motions of a split, refusing one that dropped painted strokes unless allowed."""
+    dropped = [i.message for i in result.issues if i.dropped]
+    where = result.take.path
+    if not result.strokes:
+        raise MocapFileError(f"{where}: no stroke could be kept:\n  " + "\n  ".join(dropped))
+    if dropped and not allow_dropped:
+        raise MocapFileError(f"{where}: {len(dropped)} painted stroke(s) could not be kept "
+                             f"(allow dropped strokes to keep the other {len(result.strokes)}):"
+                             f"\n  " + "\n  ".join(dropped))
+    return result.motions
+
+
+def contact_runs(z: np.ndarray, valid: np.ndarray, cutoff: float) -> list[tuple[int, int]]:
+    """(first, last) frames of each contact, by the cut-off with hysteresis (module notes)."""
+    event = np.where(valid & (z <= cutoff), 1, np.where(valid & (z > cutoff + HYSTERESIS_M), -1, 0))
+    last_event = np.maximum.accumulate(np.where(event != 0, np.arange(len(z)), -1))
+    state = (last_event >= 0) & (event[np.maximum(last_event, 0)] == 1)
+    below = valid & (z <= cutoff)
+    return [(int(a), int(a + np.flatnonzero(below[a:b + 1])[-1])) for a, b in runs(state)]
+
+
+def split_tip_path(take: MotiveTake, tip: TipPath, options: SplitOptions) -> SplitResult:
+    z = tip.p[:, 2]
+    dt = take.frame_time
+    where = lambda a, b: (f"frames {take.frames[a]}-{take.frames[b]}, "  # noqa: E731
+                          f"lines {take.lines[a]}-{take.lines[b]}")
+    if not (tip.valid & (z <= options.cutoff)).any():
+        low = int(np.nanargmin(np.where(tip.valid, z, np.inf)))
+        raise MocapFileError(f"{take.path}: no contact: the tip never reached the cut-off of "
+                             f"{options.cutoff * 1000:g} mm (lowest {z[low] * 1000:.1f} mm, at "
+                             f"line {take.lines[low]}): expected strokes painted on the sheet")
+    issues, contacts = [], []
+    for a, e in contact_runs(z, tip.valid, options.cutoff):
+        if take.t[e] - take.t[a] < MIN_CONTACT_S:
+            issues.append(Issue(f"touch of {take.t[e] - take.t[a]:.3f} s at {where(a, e)} "
+                                f"ignored: shorter than {MIN_CONTACT_S:g} s", dropped=False))
+        else:
+            contacts.append((a, e))
+    issues += _hidden_strokes(take, tip, contacts, options.cutoff, where)
+    strokes = []
+    for k, (a, e) in enumerate(contacts):
+        lo = (contacts[k - 1][1] + a) // 2 + 1 if k else 0
+        hi = (e + contacts[k + 1][0]) // 2 if k + 1 < len(contacts) else len(z) - 1
+        first = _extend(tip.valid, a, -1, max(lo, a - int(round(APPROACH_S / dt))))
+        last = _extend(tip.valid, e, +1, min(hi, e + int(round(LIFT_S / dt))))
+        touched = tip.p[a:e + 1][tip.valid[a:e + 1], :2]
+        xy = (touched.min(axis=0) + touched.max(axis=0)) / 2
+        cell = options.grid.cell_at(xy)
+        if cell is None:
+            issues.append(Issue(f"stroke at {where(a, e)}: contact at ({xy[0] * 1000:.1f}, "
+                                f"{xy[1] * 1000:.1f}) mm on the sheet lies outside the "
+                                f"{options.grid.columns}x{options.grid.rows} grid", dropped=True))
+            continue
+        rows = np.arange(first, last + 1)[tip.valid[first:last + 1]]
+        flags = [f"{g.body} hidden for {(g.last - g.first + 1) * dt:.3f} s "
+                 f"({where(g.first, g.last)}): not interpolated"
+                 for g in tip.gaps if g.first <= e and g.last >= a]
+        if first == a and a > 0 and not tip.valid[a - 1]:
+            flags.append(f"touch-down hidden: the brush was not seen just before line "
+                         f"{take.lines[a]}")
+        if last == e and e < len(z) - 1 and not tip.valid[e + 1]:
+            flags.append(f"lift-off hidden: the brush was not seen just after line "
+                         f"{take.lines[e]}")
+        centre = options.grid.centre(cell)
+        motion = BrushMotion(
+            p=tip.p[rows] - np.append(centre, 0.0), R=tip.R[rows], t=take.t[rows] - take.t[rows[0]],
+            centre=centre, cell=cell, contact=(int(np.searchsorted(rows, a)),
+                                               int(np.searchsorted(rows, e))),
+            flags=tuple(flags), source=str(take.path), index=len(strokes))
+        strokes.append(SplitStroke(motion=motion, rows=rows))
+    return SplitResult(take=take, options=options, strokes=tuple(strokes), issues=tuple(issues))
+
+
+def _extend(valid: np.ndarray, start: int, step: int, limit: int) -> int:
+    """The farthest frame from `start` towards `limit` reached through valid frames only."""
+    k = start
+    while k != limit and valid[k + step]:
+        k += step
+    return k
+
+
+def _hidden_strokes(take, tip: TipPath, contacts, cutoff: float, where) -> list[Issue]:
+    z = tip.p[:, 2]
+    issues = []
+    for first, last in runs(~tip.valid):
+        if first == 0 or last == len(z) - 1 or any(a <= last and e >= first for a, e in contacts):
+            continue
+        heights = z[first - 1] - cutoff, z[last + 1] - cutoff
+        if max(heights) <= LOST_STROKE_HEIGHT_M:
+            issues.append(Issue(
+                f"a stroke may be hidden at {where(first, last)}: the brush was not seen for "
+                f"{(last - first + 1) * take.frame_time:.3f} s with the tip "
+                f"{heights[0] * 1000:.1f} mm and {heights[1] * 1000:.1f} mm above the cut-off on "
+                f"either side, so its contact cannot be found", dropped=True))
+    return issues
