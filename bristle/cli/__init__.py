@@ -24,6 +24,7 @@ COMMAND_MODULES = [
     "bristle.cli.cell_cmd",
     "bristle.cli.render_cmd",
     "bristle.cli.strokes_cmd",
+    "bristle.cli.mocap_cmd",
     "bristle.cli.vae_cmd",
 ]
 

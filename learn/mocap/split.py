@@ -18,10 +18,12 @@ the contact points would put 10 of them in a neighbour) (`Grid`:
 columns x rows of square cells from `origin`, the grid's lower-left corner in S, numbered
 row-major from 1 at the lower left); positions are relative to that cell's centre.
 
-A stretch where the tip was hidden, outside any contact, that begins and ends within
-`LOST_STROKE_HEIGHT_M` (5 mm) of the cut-off may hide a whole stroke: it is reported as a
-dropped stroke, like one whose contact lies outside the grid. A take without any contact
-is an error.
+A stretch where the tip could not be placed (brush or paper hidden), outside any contact,
+may hide a whole stroke: when the tip went out of sight heading down fast enough to reach
+the cut-off within the stretch, came back rising as if from it, and was at most
+`LOST_STROKE_HEIGHT_M` (20 mm) above it at both ends. Such a stretch is reported as a
+dropped stroke, like a stroke whose contact lies outside the grid. A take without any
+contact is an error.
 """
 
 from __future__ import annotations
@@ -40,7 +42,7 @@ HYSTERESIS_M = 1e-3
 MIN_CONTACT_S = 0.05
 APPROACH_S = 0.25
 LIFT_S = 0.25
-LOST_STROKE_HEIGHT_M = 5e-3
+LOST_STROKE_HEIGHT_M = 20e-3
 
 
 @dataclass(frozen=True)
@@ -146,6 +148,15 @@ def usable_motions(result: SplitResult, allow_dropped: bool = False) -> list[Bru
     return result.motions
 
 
+def contact_phase(motion: BrushMotion) -> BrushMotion:
+    """The motion from its first to its last contact frame: what the paper's layout kept."""
+    i0, i1 = motion.contact
+    return BrushMotion(p=motion.p[i0:i1 + 1], R=motion.R[i0:i1 + 1],
+                       t=motion.t[i0:i1 + 1] - motion.t[i0], centre=motion.centre,
+                       cell=motion.cell, contact=(0, i1 - i0), flags=motion.flags,
+                       source=motion.source, index=motion.index)
+
+
 def contact_runs(z: np.ndarray, valid: np.ndarray, cutoff: float) -> list[tuple[int, int]]:
     """(first, last) frames of each contact, by the cut-off with hysteresis (module notes)."""
     event = np.where(valid & (z <= cutoff), 1, np.where(valid & (z > cutoff + HYSTERESIS_M), -1, 0))
@@ -216,16 +227,22 @@ def _extend(valid: np.ndarray, start: int, step: int, limit: int) -> int:
 
 
 def _hidden_strokes(take, tip: TipPath, contacts, cutoff: float, where) -> list[Issue]:
-    z = tip.p[:, 2]
+    z = tip.p[:, 2] - cutoff
+    dt = take.frame_time
     issues = []
     for first, last in runs(~tip.valid):
-        if first == 0 or last == len(z) - 1 or any(a <= last and e >= first for a, e in contacts):
+        if (first < 3 or last > len(z) - 4 or not tip.valid[first - 3] or not tip.valid[last + 3]
+                or any(a <= last and e >= first for a, e in contacts)):
             continue
-        heights = z[first - 1] - cutoff, z[last + 1] - cutoff
-        if max(heights) <= LOST_STROKE_HEIGHT_M:
+        hidden = (last - first + 2) * dt
+        down = (z[first - 1] - z[first - 3]) / (2 * dt)
+        up = (z[last + 3] - z[last + 1]) / (2 * dt)
+        if (max(z[first - 1], z[last + 1]) <= LOST_STROKE_HEIGHT_M
+                and z[first - 1] + down * hidden <= 0 and z[last + 1] - up * hidden <= 0):
             issues.append(Issue(
-                f"a stroke may be hidden at {where(first, last)}: the brush was not seen for "
-                f"{(last - first + 1) * take.frame_time:.3f} s with the tip "
-                f"{heights[0] * 1000:.1f} mm and {heights[1] * 1000:.1f} mm above the cut-off on "
-                f"either side, so its contact cannot be found", dropped=True))
+                f"a stroke may be hidden at {where(first, last)}: the tip could not be placed for "
+                f"{hidden - dt:.3f} s; it went out of sight {z[first - 1] * 1000:.1f} mm above the "
+                f"cut-off going down at {-down * 1000:.0f} mm/s and came back "
+                f"{z[last + 1] * 1000:.1f} mm above it rising at {up * 1000:.0f} mm/s",
+                dropped=True))
     return issues

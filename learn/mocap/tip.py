@@ -45,7 +45,8 @@ def tip_frame(p_BT: np.ndarray) -> np.ndarray:
     p_BT = np.asarray(p_BT, dtype=float)
     length = np.linalg.norm(p_BT)
     if not length > 1e-3:
-        raise MocapFileError(f"tip offset {p_BT * 1000} mm: the tip must lie at least 1 mm from "
+        raise MocapFileError(f"tip offset {', '.join(f'{v * 1000:g}' for v in p_BT)} mm: the tip "
+                             f"must lie at least 1 mm from "
                              f"the brush rigid body's origin (the brush axis runs from the tip "
                              f"to that origin)")
     z = p_BT / length
