@@ -117,13 +117,14 @@ def read_motive_csv(path: str | os.PathLike, bodies: list[str] | tuple[str, ...]
                              f"'Time (Seconds)'")
     labels = _label_rows(path, lines[1:header_at], header_at, len(header))
     columns = {name: _body_columns(path, labels, header, header_at, name) for name in bodies}
-    rows = _data_rows(path, lines, header_at, header, settings)
+    rows = _data_rows(path, lines, header_at, header, settings,
+                      max((c for cols in columns.values() for c in cols), default=1))
     frames, t = _clock(path, rows, header_at)
     scale = LENGTH_UNITS[settings["Length Units"]]
     raw = {name: _body(path, rows, header_at, header, labels, name, cols, scale)
            for name, cols in columns.items()}
     return MotiveTake(path=path, settings=settings, frames=frames, t=t,
-                      lines=np.arange(len(rows[0])) + header_at + 2, bodies=raw,
+                      lines=np.arange(len(rows)) + header_at + 2, bodies=raw,
                       rigid_bodies=_rigid_body_names(labels, header))
 
 
@@ -216,8 +217,10 @@ def _body_columns(path: Path, labels, header, header_at: int, name: str) -> tupl
     return tuple(found[key] for key in wanted)
 
 
-def _data_rows(path: Path, lines: list[str], header_at: int, header, settings) -> list[tuple]:
-    """The data cells, column by column, after checking every row's width."""
+def _data_rows(path: Path, lines: list[str], header_at: int, header, settings,
+               last: int) -> list[list[str]]:
+    """The data rows' cells up to column `last` (0-based; the rest of a row stays in one
+    string), after checking every row's width against the header."""
     body = lines[header_at + 1:]
     while body and not body[-1].strip():
         body.pop()
@@ -225,47 +228,38 @@ def _data_rows(path: Path, lines: list[str], header_at: int, header, settings) -
         raise MocapFileError(f"{path}: no frames after the header (line {header_at + 1}): the "
                              f"file is truncated")
     width = len(header)
-    cells = [line.split(",") for line in body]
-    for i, row in enumerate(cells):
-        if len(row) != width and (len(row) < width or any(c.strip() for c in row[width:])):
-            line = header_at + 2 + i
-            if len(row) < width and i == len(cells) - 1:
-                raise MocapFileError(f"{path}: line {line}: {len(row)} cells, expected {width} "
-                                     f"as in the header (line {header_at + 1}): the file ends "
-                                     f"mid-row (truncated)")
-            raise MocapFileError(f"{path}: line {line}: {len(row)} cells, expected {width} as in "
-                                 f"the header (line {header_at + 1}): the header does not match "
-                                 f"the data")
+    for i, line in enumerate(body):
+        cells = line.count(",") + 1
+        if cells != width and (cells < width or line.rstrip(", ").count(",") >= width):
+            where = f"{path}: line {header_at + 2 + i}: {cells} cells, expected {width} as in " \
+                    f"the header (line {header_at + 1}):"
+            if cells < width and i == len(body) - 1:
+                raise MocapFileError(f"{where} the file ends mid-row (truncated)")
+            raise MocapFileError(f"{where} the header does not match the data")
     declared = settings.get("Total Exported Frames")
-    if declared and declared.isdigit() and int(declared) != len(cells):
-        cause = "the file is truncated" if int(declared) > len(cells) else "the rows do not match"
+    if declared and declared.isdigit() and int(declared) != len(body):
+        cause = "the file is truncated" if int(declared) > len(body) else "the rows do not match"
         raise MocapFileError(f"{path}: line 1 says Total Exported Frames {declared}, the file has "
-                             f"{len(cells)} frame rows (lines {header_at + 2}-"
-                             f"{header_at + 1 + len(cells)}): {cause}")
-    return list(zip(*cells))
+                             f"{len(body)} frame rows (lines {header_at + 2}-"
+                             f"{header_at + 1 + len(body)}): {cause}")
+    return [line.split(",", last + 1) for line in body]
 
 
-def _numbers(path: Path, column: tuple, c: int, header_at: int, what: str,
+def _numbers(path: Path, rows: list[list[str]], c: int, header_at: int, what: str,
              empty_ok: bool) -> np.ndarray:
-    """One column as floats (NaN where empty, when allowed); text that is not a finite
+    """Column `c` as floats (NaN where empty, when allowed); text that is not a finite
     number is an error naming its line and column."""
-    text = np.array(column)
-    empty = np.char.str_len(np.char.strip(text)) == 0
-    if empty.any() and not empty_ok:
-        i = int(np.argmax(empty))
-        raise MocapFileError(f"{path}: line {header_at + 2 + i}, column {c + 1} ({what}): empty: "
-                             f"expected a number")
-    text = np.where(empty, "nan", text)
+    column = [row[c] for row in rows]
     try:
-        values = text.astype(float)
+        values = np.array([float(cell) if cell else np.nan for cell in column])
     except ValueError:
-        values = np.array([_to_float(s) for s in text])
-    bad = ~np.isfinite(values) & ~empty
-    if bad.any():
-        i = int(np.argmax(bad))
-        raise MocapFileError(f"{path}: line {header_at + 2 + i}, column {c + 1} ({what}): "
-                             f"{column[i].strip()!r} is not a number: expected a number, or an "
-                             f"empty cell where the body was occluded")
+        values = np.array([_to_float(cell) for cell in column])
+    for i in np.flatnonzero(~np.isfinite(values)):
+        if column[i] or not empty_ok:
+            problem = (f"{column[i]!r} is not a number: expected a number, or an empty cell "
+                       f"where the body was occluded") if column[i] else "empty: expected a number"
+            raise MocapFileError(f"{path}: line {header_at + 2 + i}, column {c + 1} ({what}): "
+                                 f"{problem}")
     return values
 
 
@@ -273,23 +267,23 @@ def _to_float(s: str) -> float:
     try:
         return float(s)
     except ValueError:
-        return float("nan")
+        return np.nan
 
 
 def _clock(path: Path, rows, header_at: int) -> tuple[np.ndarray, np.ndarray]:
-    frames = _numbers(path, rows[0], 0, header_at, "Frame", empty_ok=False)
-    t = _numbers(path, rows[1], 1, header_at, "Time", empty_ok=False)
+    frames = _numbers(path, rows, 0, header_at, "Frame", empty_ok=False)
+    t = _numbers(path, rows, 1, header_at, "Time", empty_ok=False)
     if np.any(frames != np.round(frames)):
         i = int(np.argmax(frames != np.round(frames)))
         raise MocapFileError(f"{path}: line {header_at + 2 + i}, column 1 (Frame): "
-                             f"{rows[0][i]!r}: expected a whole frame number")
+                             f"{rows[i][0]!r}: expected a whole frame number")
     for values, what, c in ((frames, "Frame", 1), (t, "Time", 2)):
         back = np.flatnonzero(np.diff(values) <= 0)
         if len(back):
             i = int(back[0]) + 1
             raise MocapFileError(f"{path}: line {header_at + 2 + i}, column {c} ({what}): "
-                                 f"{rows[c - 1][i].strip()} does not follow "
-                                 f"{rows[c - 1][i - 1].strip()}: expected increasing values")
+                                 f"{rows[i][c - 1]} does not follow {rows[i - 1][c - 1]}: "
+                                 f"expected increasing values")
     if len(frames) < 2:
         raise MocapFileError(f"{path}: one frame after the header (line {header_at + 1}): "
                              f"expected a take of at least 2 frames")
@@ -299,7 +293,7 @@ def _clock(path: Path, rows, header_at: int) -> tuple[np.ndarray, np.ndarray]:
 def _body(path: Path, rows, header_at: int, header, labels, name: str,
           cols: tuple[int, ...], scale: float) -> RawBody:
     what = lambda c: f"{name} {labels['Component'][c]} {header[c]}"  # noqa: E731
-    values = np.column_stack([_numbers(path, rows[c], c, header_at, what(c), empty_ok=True)
+    values = np.column_stack([_numbers(path, rows, c, header_at, what(c), empty_ok=True)
                               for c in cols])
     occluded = np.isnan(values).any(axis=1)
     values[occluded] = np.nan
