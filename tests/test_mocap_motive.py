@@ -47,7 +47,8 @@ def test_every_layout_reads_back_the_poses_written(tmp_path, style):
     assert take.rigid_bodies == ("Palette", "Brush", "Paper")
     assert take.frames[0] == style.start_frame and np.all(np.diff(take.frames) == 1)
     assert take.t == pytest.approx(take.frames / style.export_rate, abs=10 ** -style.time_decimals)
-    assert take.frame_time == pytest.approx(1 / style.export_rate, abs=10 ** -style.time_decimals / 59)
+    rounding = 10 ** -style.time_decimals / 59  # Time rounded, over 59 frame intervals
+    assert take.frame_time == pytest.approx(1 / style.export_rate, abs=rounding)
     for body in bodies[1:]:
         raw = take.bodies[body.name]
         assert np.array_equal(raw.valid, ~body.hidden)

@@ -73,6 +73,23 @@ def test_each_stroke_keeps_a_quarter_second_of_approach_and_lift_off(split_and_t
         assert m.p[0, 2] > 0.004 and m.p[-1, 2] > 0.004  # above the paper at both ends
 
 
+def test_limits_in_seconds_hold_at_another_export_rate(tmp_path):
+    """At 240 fps the gap limit, smoothing window, approach and lift-off are as many
+    seconds (twice the frames), and 2 frames at 120 fps are 4 here."""
+    session = Session(style=ExportStyle(export_rate=240.0, capture_rate=240.0),
+                      gap_in_contact=(2,))
+    path = tmp_path / "take.csv"
+    truth = painted_take(path, seed=17, strokes=8, session=session)
+    result = split_take(path, SplitOptions(tip_offset=TIP))
+    c = compare(result, truth)
+    assert c.cell_right.all() and not result.issues
+    assert np.abs(c.start).max() <= 2 * CONTACT_FRAMES and np.abs(c.end).max() <= 2 * CONTACT_FRAMES
+    assert c.tip_rms.max() < TIP_RMS_M
+    assert [bool(s.motion.flags) for s in result.strokes] == [k == 2 for k in range(8)]
+    m = result.strokes[0].motion
+    assert m.t[m.contact[0]] == pytest.approx(0.25, abs=0.001)
+
+
 def test_a_wrong_tip_offset_breaks_the_tip_bar(tmp_path):
     """Negative control: 1 mm of error in the tip offset, across the brush, costs more than
     the 0.5 mm the right offset stays within."""
@@ -87,7 +104,7 @@ def test_a_wrong_tip_offset_breaks_the_tip_bar(tmp_path):
 def test_the_papers_recorded_motions_painted_in_a_take_come_back(tmp_path, shared_data):
     motions = read_paper_motions(shared_data / "motions_60x6.npy")
     contacts = [c for c in map(from_paper_motion, motions) if c is not None]
-    assert len(contacts) == 334
+    assert len(contacts) == 216
     path = tmp_path / "take.csv"
     picked = [contacts[i] for i in np.random.default_rng(5).choice(len(contacts), 20, False)]
     truth = painted_take(path, seed=5, contacts=picked, session=Session(up="z"))

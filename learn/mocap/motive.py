@@ -135,7 +135,7 @@ def _settings(path: Path, first: str) -> dict[str, str]:
                              f"1.2x,...' (the first row of a Motive CSV export)")
     settings = {cells[i].strip(): cells[i + 1].strip() for i in range(0, len(cells) - 1, 2)
                 if cells[i].strip()}
-    version = settings["Format Version"]
+    version = settings.get("Format Version")
     if version not in SUPPORTED_VERSIONS:
         raise MocapFileError(f"{path}: line 1: Format Version {version!r}: expected one of "
                              f"{', '.join(SUPPORTED_VERSIONS)}")
@@ -156,7 +156,10 @@ def _label_rows(path: Path, rows: list[str], header_at: int, width: int) -> dict
     if not parsed or parsed[-1][0] != header_at:
         raise MocapFileError(f"{path}: line {header_at}: expected the Rotation/Position row "
                              f"directly above the header (line {header_at + 1})")
-    pad = lambda cells: (cells + [""] * width)[:width]  # noqa: E731
+
+    def pad(cells: list[str]) -> list[str]:
+        return (cells + [""] * width)[:width]
+
     labels = {"Component": pad(parsed[-1][1])}
     unlabelled = []
     for line, cells in parsed[:-1]:
@@ -292,9 +295,9 @@ def _clock(path: Path, rows, header_at: int) -> tuple[np.ndarray, np.ndarray]:
 
 def _body(path: Path, rows, header_at: int, header, labels, name: str,
           cols: tuple[int, ...], scale: float) -> RawBody:
-    what = lambda c: f"{name} {labels['Component'][c]} {header[c]}"  # noqa: E731
-    values = np.column_stack([_numbers(path, rows, c, header_at, what(c), empty_ok=True)
-                              for c in cols])
+    values = np.column_stack([
+        _numbers(path, rows, c, header_at, f"{name} {labels['Component'][c]} {header[c]}",
+                 empty_ok=True) for c in cols])
     occluded = np.isnan(values).any(axis=1)
     values[occluded] = np.nan
     q, p = values[:, :4], values[:, 4:] * scale

@@ -169,8 +169,10 @@ def contact_runs(z: np.ndarray, valid: np.ndarray, cutoff: float) -> list[tuple[
 def split_tip_path(take: MotiveTake, tip: TipPath, options: SplitOptions) -> SplitResult:
     z = tip.p[:, 2]
     dt = take.frame_time
-    where = lambda a, b: (f"frames {take.frames[a]}-{take.frames[b]}, "  # noqa: E731
-                          f"lines {take.lines[a]}-{take.lines[b]}")
+
+    def where(a: int, b: int) -> str:
+        return f"frames {take.frames[a]}-{take.frames[b]}, lines {take.lines[a]}-{take.lines[b]}"
+
     if not (tip.valid & (z <= options.cutoff)).any():
         low = int(np.nanargmin(np.where(tip.valid, z, np.inf)))
         raise MocapFileError(f"{take.path}: no contact: the tip never reached the cut-off of "
@@ -203,10 +205,10 @@ def split_tip_path(take: MotiveTake, tip: TipPath, options: SplitOptions) -> Spl
                  f"({where(g.first, g.last)}): not interpolated"
                  for g in tip.gaps if g.first <= e and g.last >= a]
         if first == a and a > 0 and not tip.valid[a - 1]:
-            flags.append(f"touch-down hidden: the brush was not seen just before line "
+            flags.append(f"touch-down hidden: the tip could not be placed just before line "
                          f"{take.lines[a]}")
         if last == e and e < len(z) - 1 and not tip.valid[e + 1]:
-            flags.append(f"lift-off hidden: the brush was not seen just after line "
+            flags.append(f"lift-off hidden: the tip could not be placed just after line "
                          f"{take.lines[e]}")
         centre = options.grid.centre(cell)
         motion = BrushMotion(
@@ -234,14 +236,15 @@ def _hidden_strokes(take, tip: TipPath, contacts, cutoff: float, where) -> list[
         if (first < 3 or last > len(z) - 4 or not tip.valid[first - 3] or not tip.valid[last + 3]
                 or any(a <= last and e >= first for a, e in contacts)):
             continue
-        hidden = (last - first + 2) * dt
+        hidden = (last - first + 1) * dt
+        between = hidden + dt  # from the last frame seen to the next one
         down = (z[first - 1] - z[first - 3]) / (2 * dt)
         up = (z[last + 3] - z[last + 1]) / (2 * dt)
         if (max(z[first - 1], z[last + 1]) <= LOST_STROKE_HEIGHT_M
-                and z[first - 1] + down * hidden <= 0 and z[last + 1] - up * hidden <= 0):
+                and z[first - 1] + down * between <= 0 and z[last + 1] - up * between <= 0):
             issues.append(Issue(
                 f"a stroke may be hidden at {where(first, last)}: the tip could not be placed for "
-                f"{hidden - dt:.3f} s; it went out of sight {z[first - 1] * 1000:.1f} mm above the "
+                f"{hidden:.3f} s; it went out of sight {z[first - 1] * 1000:.1f} mm above the "
                 f"cut-off going down at {-down * 1000:.0f} mm/s and came back "
                 f"{z[last + 1] * 1000:.1f} mm above it rising at {up * 1000:.0f} mm/s",
                 dropped=True))

@@ -9,11 +9,15 @@ Built-in strokes (`synthetic_stroke`) are what the artist's recorded motions loo
 to 8 mm with the press varying along the stroke, entering and leaving the paper at about
 25 to 200 mm/s, the brush leaning 15 to 40 deg along its travel and turning a little about
 its axis. The paper's recorded motions (`from_paper_motion`) have no time base: they are
-given one at an assumed 40 mm/s along the path (0.4 to 3 s; the layout's random
-undersampling leaves a frame-to-frame jitter that at 80 mm/s already reads as
-accelerations near 10 g, which no brush makes), interpolated shape-preservingly (PCHIP, so
-the tip stays pressed between pressed frames); only those that touch down once and stay
-pressed are used (334 of the 347).
+given one at an assumed 40 mm/s along the path (0.4 to 3 s). (Those shorter than 60 frames
+were not undersampled and so are at the study's 120 fps, but at that rate their recorded,
+unsmoothed capture noise, accelerations of 30 m/s^2 median, would become part of the
+truth; at 80 mm/s the undersampled ones already jitter at near 10 g.) Their positions are
+first smoothed over 7 frames (Savitzky-Golay, quadratic: the study's capture noise and
+jumps are not brush motion), then interpolated shape-preservingly (PCHIP, so the tip stays
+pressed between pressed frames). Only those that touch down once, stay pressed, and enter
+and leave the paper at `MIN_TOUCH_SPEED_M_S` or more are used (216 of the 347): a grazing
+touch-down is lost in 0.1 mm of noise, for any reader.
 """
 
 from __future__ import annotations
@@ -24,6 +28,7 @@ from planner.brush_motion import BrushMotion
 
 RATE_HZ = 1000.0
 PAPER_SPEED_M_S = 0.04
+MIN_TOUCH_SPEED_M_S = 0.015  # vertical, over the first and last 25 ms
 
 
 def _dense_times(duration: float) -> np.ndarray:
@@ -59,20 +64,27 @@ def synthetic_stroke(rng: np.random.Generator, offset: float = 0.005) -> BrushMo
 
 def from_paper_motion(motion: BrushMotion) -> BrushMotion | None:
     """A recorded motion of the paper's layout as a contact phase, or None when it is not
-    one touch (it leaves the paper between its first and last pressed frames, or has fewer
-    than 10 pressed frames)."""
+    one decisive touch: it leaves the paper between its first and last pressed frames, has
+    fewer than 10 pressed frames, or grazes the paper (enters or leaves it slower than
+    `MIN_TOUCH_SPEED_M_S`, where 0.1 mm of noise hides the touch-down frame)."""
     from scipy.interpolate import PchipInterpolator
+    from scipy.signal import savgol_filter
     from scipy.spatial.transform import Rotation, Slerp
 
-    pressed = np.flatnonzero(motion.p[:, 2] <= 0.0)
+    p = savgol_filter(motion.p, 7, 2, axis=0) if motion.frames >= 7 else motion.p
+    pressed = np.flatnonzero(p[:, 2] <= 0.0)
     if len(pressed) < 10 or len(pressed) != pressed[-1] - pressed[0] + 1:
         return None
-    p = motion.p[pressed[0]:pressed[-1] + 1]
+    p = p[pressed[0]:pressed[-1] + 1]
     R = motion.R[pressed[0]:pressed[-1] + 1]
     length = np.linalg.norm(np.diff(p[:, :2], axis=0), axis=1).sum()
     duration = float(np.clip(length / PAPER_SPEED_M_S, 0.4, 3.0))
     clock = np.linspace(0.0, duration, len(p))
     t = _dense_times(duration)
     dense = PchipInterpolator(clock, p, axis=0)(t)  # shape-preserving: stays pressed
+    k = int(0.025 * RATE_HZ)
+    touch, lift = dense[0, 2] - dense[k, 2], dense[-1, 2] - dense[-1 - k, 2]
+    if min(touch, lift) < MIN_TOUCH_SPEED_M_S * k / RATE_HZ:
+        return None
     return BrushMotion(p=dense, R=Slerp(clock, Rotation.from_matrix(R))(t).as_matrix(), t=t,
                        source=motion.source, index=motion.index)

@@ -3,8 +3,8 @@
 No raw take is public, so tests and benchmarks paint their own. A session: the brush rests
 off the sheet; for each stroke it travels at 15 to 35 mm above the paper (minimum-jerk, the
 brush turning on the way) to a hover point above the stroke's start, waits, comes down in
-0.3 s (a Hermite curve arriving with the stroke's touch-down velocity, at least 40 mm/s
-downwards), paints the stroke's contact phase in its cell, lifts in 0.3 s, and every
+0.3 s (a Hermite curve arriving with the stroke's touch-down velocity), paints the stroke's
+contact phase in its cell, lifts in 0.3 s (leaving with its lift-off velocity), and every
 `dip_every` strokes goes off the sheet to the paint cups. The sheet (the Paper body) lies
 on a table at an offset and turn in a Y-up or Z-up world, optionally drifting; a third body
 (a palette) sits still. Both tracked bodies get noise: `noise_mm` per axis on positions and
@@ -91,7 +91,8 @@ class _Timeline:
         return self.end - duration, self.end
 
     def still(self, duration, p, R):
-        return self.add(duration, lambda u: (np.tile(p, (len(u), 1)), np.repeat(R[None], len(u), 0)))
+        return self.add(duration, lambda u: (np.tile(p, (len(u), 1)),
+                                             np.repeat(R[None], len(u), 0)))
 
     def travel(self, duration, p_a, R_a, p_b, R_b, height):
         from scipy.spatial.transform import Rotation, Slerp
@@ -151,7 +152,6 @@ def _paint(contacts, cells, session: Session, rng):
         p0, p1 = m.p[0] + centre, m.p[-1] + centre
         v0 = (m.p[1] - m.p[0]) / (m.t[1] - m.t[0])
         v1 = (m.p[-1] - m.p[-2]) / (m.t[-1] - m.t[-2])
-        v0[2], v1[2] = min(v0[2], -0.04), max(v1[2], 0.04)
         hover = p0 + np.append(-0.004 * _unit(v0[:2]), rng.uniform(0.012, 0.02) - p0[2])
         travels.append(line.travel(0.4 + np.linalg.norm(hover - p) / 0.25, p, R, hover, m.R[0],
                                    rng.uniform(0.015, 0.035)))
@@ -221,8 +221,9 @@ def write_take(path, contacts: list[BrushMotion], cells: list[int], session: Ses
         strokes.append(StrokeTruth(cell=cells[k], contact=tuple(int(v) for v in touches[0])))
     C = _world(session.up)
     yaw = rng.uniform(-np.pi, np.pi)
-    R_WS = Rotation.from_matrix(np.repeat((C @ Rotation.from_euler("z", yaw).as_matrix())[None], n, 0)
-                                ) * Rotation.from_euler("z", (np.radians(0.5) * t / t[-1])[:, None])
+    on_table = C @ Rotation.from_euler("z", yaw).as_matrix()
+    R_WS = Rotation.from_matrix(np.repeat(on_table[None], n, 0)) \
+        * Rotation.from_euler("z", (np.radians(0.5) * t / t[-1])[:, None])  # turns 0.5 deg
     p_WS = (C @ np.array([rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), 0.76]))[None] \
         + R_WS.apply([1.0, 0.0, 0.0]) * (session.paper_drift_mm / 1000 * t / t[-1])[:, None]
     p_BT = np.asarray(session.tip_offset)
@@ -269,7 +270,8 @@ def write_pivot_take(path, session: Session, seed: int, seconds: float = 6.0,
     t = np.arange(int(seconds * rate)) / rate
     C = _world(session.up)
     around = Rotation.from_euler("z", (2 * np.pi * t / 2.5)[:, None])
-    lean = Rotation.from_euler("x", (np.radians(cone_deg) * (1 + 0.2 * np.sin(2 * np.pi * t / 1.7)))[:, None])
+    cone = np.radians(cone_deg) * (1 + 0.2 * np.sin(2 * np.pi * t / 1.7))
+    lean = Rotation.from_euler("x", cone[:, None])
     roll = Rotation.from_euler("z", (0.6 * np.sin(2 * np.pi * t / 3.1))[:, None])
     R_WT = Rotation.from_matrix(np.repeat(C[None], len(t), 0)) * around * lean * around.inv() \
         * Rotation.from_euler("x", np.pi) * roll  # a cone without spinning, a little roll

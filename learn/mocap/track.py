@@ -69,7 +69,8 @@ def pose_track(name: str, t: np.ndarray, p: np.ndarray, q: np.ndarray,
         if first == 0 or last == len(p) - 1 or last - first + 1 > longest:
             gaps.append(Gap(name, int(first), int(last)))
             continue
-        before = np.flatnonzero(valid[max(0, first - GAP_FIT_FRAMES):first]) + max(0, first - GAP_FIT_FRAMES)
+        lo = max(0, first - GAP_FIT_FRAMES)
+        before = np.flatnonzero(valid[lo:first]) + lo
         after = np.flatnonzero(valid[last + 1:last + 1 + GAP_FIT_FRAMES]) + last + 1
         p[first:last + 1], q[first:last + 1] = _fill(t, p, q, np.concatenate([before, after]),
                                                      np.arange(first, last + 1))
@@ -87,9 +88,9 @@ def _fill(t, p, q, known: np.ndarray, missing: np.ndarray):
     chart = (reference.inv() * Rotation.from_quat(q[known])).as_rotvec()
     degree = min(3, len(known) - 1)
     t0 = t[missing[0]]
-    basis = lambda times: np.vander(times - t0, degree + 1)  # noqa: E731
-    coef, *_ = np.linalg.lstsq(basis(t[known]), np.column_stack([p[known], chart]), rcond=None)
-    fit = basis(t[missing]) @ coef
+    coef, *_ = np.linalg.lstsq(np.vander(t[known] - t0, degree + 1),
+                               np.column_stack([p[known], chart]), rcond=None)
+    fit = np.vander(t[missing] - t0, degree + 1) @ coef
     return fit[:, :3], (reference * Rotation.from_rotvec(fit[:, 3:])).as_quat()
 
 
