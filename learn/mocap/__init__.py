@@ -10,7 +10,12 @@ and each stroke is kept as a `planner.brush_motion.BrushMotion` centred on its g
     pivot       the tip offset from a pivot take (least squares)
     split       contact detection and cutting into strokes on the sheet's grid
     read        one entry point for every motion source (JSON, paper layout, take)
-    synthetic_take  realistic generated takes with their ground truth, for tests
+
+and, because no raw take is public, generated takes for tests and benchmarks:
+
+    synthetic_strokes  contact phases: built-in strokes and the paper's recorded motions
+    synthetic_take     a painting session (and a pivot take) with its ground truth
+    motive_writer      Motive CSV exports in each format version's layout
 
 Lives in `learn` (it produces motions from human demonstration, as learn's generators
 produce strokes); it imports `planner` and `cell`, never the reverse.

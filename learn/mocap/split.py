@@ -13,10 +13,10 @@ and the stroke is flagged.
 Each stroke keeps up to `APPROACH_S` before and `LIFT_S` after its contact (0.25 s, 30
 frames at 120 fps), never past half-way to the neighbouring stroke nor across a hidden
 stretch. Its cell is where the centre of its contact path's bounding box falls on the grid
-(all 347 of the paper's recorded motions have that point in their own cell; the median of
-the contact points would put 10 of them in a neighbour) (`Grid`:
-columns x rows of square cells from `origin`, the grid's lower-left corner in S, numbered
-row-major from 1 at the lower left); positions are relative to that cell's centre.
+(`Grid`: columns x rows of square cells from `origin`, the grid's lower-left corner in S,
+numbered row-major from 1 at the lower left); all 347 of the paper's recorded motions have
+that point in their own cell, where the median of the contact points would put 10 of them
+in a neighbour. Positions are relative to that cell's centre.
 
 A stretch where the tip could not be placed (brush or paper hidden), outside any contact,
 may hide a whole stroke: when the tip went out of sight heading down fast enough to reach
