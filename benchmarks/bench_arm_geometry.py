@@ -82,15 +82,15 @@ def primitive_distance(kind: str, size, X_LS: np.ndarray, p: np.ndarray) -> np.n
 
 def piece_distance(piece: ConvexPiece, p: np.ndarray) -> np.ndarray:
     """Signed distance of points to a convex piece: exact inside (minus the distance to the
-    nearest face); outside, the distance to the hull's closest point (trimesh)."""
-    import trimesh
+    nearest face); outside, the distance to its nearest triangle."""
+    from trimesh.triangles import closest_point
 
     d = piece.depth(p)
-    out = d > 0
-    if np.any(out):
-        mesh = trimesh.Trimesh(piece.vertices, piece.faces)
-        _, dist, _ = trimesh.proximity.closest_point(mesh, p[out])
-        d[out] = dist
+    out = np.flatnonzero(d > 0)
+    tri = piece.vertices[piece.faces]
+    for i in out:
+        near = closest_point(tri, np.repeat(p[i][None], len(tri), axis=0))
+        d[i] = np.linalg.norm(near - p[i], axis=1).min()
     return d
 
 

@@ -1,10 +1,10 @@
 """Stroke file -> timed program, against a numerical-IK baseline; cycle time against two peers.
 
-For portrait stroke sets (`planner.synthetic.portrait_strokes`) of about 250 and 4,250
+For portrait stroke sets (`planner.strokes.synthetic_sets.portrait_strokes`) of about 250 and 4,250
 strokes, in one run:
 
 * time from the stroke file to the timed program (read, quantise, order, schedule, then
-  `planner.motion.plan_motion`: IK, TOPP-RA, transfers), warm (imports and the Drake scene
+  `planner.motion.planning.plan_motion`: IK, TOPP-RA, transfers), warm (imports and the Drake scene
   built beforehand), with the IK share measured on its own;
 * the baseline: the same pipeline with Drake's numerical InverseKinematics (seeded with the
   previous waypoint's solution, as a path follower would) for every waypoint instead of
@@ -45,9 +45,9 @@ import numpy as np
 
 from cell.cellfile import load_cell
 from cell.scene import build_scene
-from planner import path_ik, timing
-from planner.motion import plan_motion, stroke_motion
-from planner.motion_pool import default_workers, usable_cores
+from planner.motion import path_ik, timing
+from planner.motion.planning import plan_motion, stroke_motion
+from planner.motion.pool import default_workers, usable_cores
 
 
 def drake_ik_time(cell, X_BT: np.ndarray, q_seed: np.ndarray) -> tuple[float, float]:
@@ -137,7 +137,7 @@ def stop_every_point(cell, motion, ik, speed: float) -> float:
     """Duration of a motion with a rest (fine point) at every waypoint, at one TCP speed
     (waypoints closer than a spline knot gap to the previous stop count as the same)."""
     from cell import kinematics as kin
-    from planner.joint_path import JOINT_LENGTH, MIN_KNOT_GAP
+    from planner.motion.joint_path import JOINT_LENGTH, MIN_KNOT_GAP
 
     stops = [0]
     p = kin.fk_tcp(cell.arm, ik.q, cell.tool.X_FT)[:, :3, 3]
@@ -155,7 +155,7 @@ def inline_program_time(program, plan, cell, motions, solved, sample: int) -> fl
     """Cycle time of the same plan as a HAL / Robots-style inline program: every waypoint a
     MoveL ... fine at the paint speed, travel included (see the module notes)."""
     from cell import kinematics as kin
-    from planner.check import primitive_motions
+    from planner.motion.reach_check import primitive_motions
 
     v = cell.motion.paint_speed
     pick = np.linspace(0, len(motions) - 1, min(sample, len(motions))).astype(int)
@@ -191,9 +191,9 @@ def main() -> None:
     parser.add_argument("--library-time", action="store_true",
                         help="also clock the motion stage's time inside TOPP-RA and Drake")
     args = parser.parse_args()
-    from planner.readers.paper import write_paper_rows
-    from planner.synthetic import portrait_rows
-    from planner.transfer import plan_transfer
+    from planner.strokes.readers.paper import write_paper_rows
+    from planner.strokes.synthetic_sets import portrait_rows
+    from planner.motion.transfer import plan_transfer
 
     cell = load_cell(None)
     scene = build_scene(cell)

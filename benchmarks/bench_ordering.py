@@ -2,7 +2,7 @@
 
     python benchmarks/bench_ordering.py [--strokes 250 4250] [--seed 0]
 
-For each stroke count, in one run: realistic strokes (`planner.synthetic.portrait_strokes`:
+For each stroke count, in one run: realistic strokes (`planner.strokes.synthetic_sets.portrait_strokes`:
 coarse to fine, greys from a photograph), quantised to the default cell's greys and brush
 widths, split into passes where wider than the brush (as `bristle plan` does); then the
 precedence graph on the passes' footprints and three orders of the same strokes:
@@ -40,11 +40,11 @@ def main(argv=None) -> int:
     import numpy as np
 
     from cell.cellfile import load_cell
-    from planner.ordering import order_strokes
-    from planner.precedence import precedence_graph
-    from planner.quantise import quantise
-    from planner.synthetic import portrait_strokes
-    from planner.toolpath import split_into_passes
+    from planner.ordering.order import order_strokes
+    from planner.ordering.precedence import precedence_graph
+    from planner.strokes.quantise import quantise
+    from planner.strokes.synthetic_sets import portrait_strokes
+    from planner.motion.toolpath import split_into_passes
 
     cell = load_cell(None)
     brush = cell.tool.brush

@@ -3,8 +3,8 @@
     python benchmarks/bench_rapid.py [--strokes 250 4250] [--budget 5000] [--order optimised]
                                      [--out DIR]
 
-For each stroke count (planner.synthetic.portrait_strokes), in one run: the time to plan
-(quantise + planner.plan.make_plan: order and paint schedule; planner.motion.plan_motion:
+For each stroke count (planner.strokes.synthetic_sets.portrait_strokes), in one run: the time to plan
+(quantise + planner.ordering.plan.make_plan: order and paint schedule; planner.motion.planning.plan_motion:
 IK, timing, transfers), the RAPID post (render + write), the verifier (read back, replay
 the fresh run and a restart after every stroke, check every move) and the size of the
 output (modules, lines, bytes), with the cycle time the planner predicts next to the one
@@ -68,13 +68,13 @@ def main(argv=None) -> int:
     import pydrake.common  # noqa: F401
     from cell.cellfile import load_cell
     from cell.scene import build_scene
-    from planner.motion import plan_motion
-    from planner.plan import make_plan
-    from planner.quantise import quantise
-    from planner.synthetic import portrait_strokes
-    from postprocess.rapid_files import write_program
-    from postprocess.rapid_writer import RapidOptions, render_program
-    from postprocess.verify import verify_program
+    from planner.motion.planning import plan_motion
+    from planner.ordering.plan import make_plan
+    from planner.strokes.quantise import quantise
+    from planner.strokes.synthetic_sets import portrait_strokes
+    from postprocess.rapid.files import write_program
+    from postprocess.rapid.writer import RapidOptions, render_program
+    from postprocess.verify.replay import verify_program
 
     logging.getLogger("drake").setLevel(logging.WARNING)
     cell = load_cell(None)

@@ -11,12 +11,12 @@ and soft). For every count, in the same run:
 - bristle: `learn.sbr` fitted freely (continuous greys and widths);
 - bristle quantised: the quantisation-aware fit `bristle render` writes (the cell's 5 cup
   greys, 4 brush widths);
-- bristle, quantised afterwards: the free fit with `planner.quantise` as the paper did it
+- bristle, quantised afterwards: the free fit with `planner.strokes.quantise` as the paper did it
   (k-means widths, greys to the nearest cup);
-- baseline: `planner.synthetic.portrait_rows`, strokes laid along image gradients with the
+- baseline: `planner.strokes.synthetic_sets.portrait_rows`, strokes laid along image gradients with the
   picture's grey under them (the examples script's placement), continuous and quantised.
 
-All pictures are `planner.raster` rasters of the strokes on white at 128 x 128. Writes
+All pictures are `planner.strokes.raster` rasters of the strokes on white at 128 x 128. Writes
 bench_sbr.json, bench_sbr.png (PSNR and SSIM curves, mean over images) and
 bench_sbr_gallery.png (target | baseline | bristle | bristle quantised at 250 strokes).
 """
@@ -33,15 +33,15 @@ import torch
 from skimage import color, data
 from skimage.metrics import structural_similarity
 
-from cell.atomic import atomic_path, write_text
+from common.atomic import atomic_path, write_text
 from cell.cellfile import load_cell
 from learn.sbr import SBRConfig, fit_strokes, psnr, radius_levels
 from learn.sbr_image import prepare_target
 from learn.torch_raster import pixels_to_strokes
-from planner.quantise import quantise
-from planner.raster import rasterize
-from planner.readers.paper import rows_to_strokes
-from planner.synthetic import portrait_rows
+from planner.strokes.quantise import quantise
+from planner.strokes.raster import rasterize
+from planner.strokes.readers.paper import rows_to_strokes
+from planner.strokes.synthetic_sets import portrait_rows
 
 SIZE = 128
 CANVAS = (0.25, 0.25)  # m, square like the default cell's canvas

@@ -30,9 +30,9 @@ from cell.cellfile import default_cell
 from cell.layout import ObstacleSpec
 from cell.reach import tool_down
 from cell.scene import build_scene
-from planner.rrt import RRTOptions
-from planner.sweep import MAX_STEP, sweep_of
-from planner.transfer import plan_transfer
+from planner.motion.rrt import RRTOptions
+from planner.motion.sweep import MAX_STEP, sweep_of
+from planner.motion.transfer import plan_transfer
 
 CELL = default_cell()
 

@@ -36,7 +36,7 @@ import numpy as np
 import torch
 
 from bristle.cli import main as bristle
-from cell.atomic import atomic_path
+from common.atomic import atomic_path
 from learn import vae_data
 from learn.vae_checkpoint import load_checkpoint
 from learn.vae_train import REFERENCE_NEG_ELBO

@@ -5,7 +5,7 @@ Forward model (all parameters from `BrushSpec`, so a calibration can fit them th
     mark_width(rel_yaw, press) = f(press) * contact_width(rel_yaw)
 
 * `rel_yaw` is the angle from the path tangent to the brush's face normal (the tool y
-  axis, see `planner.toolpath`): 0 = flat face across the path = widest mark.
+  axis, see `planner.motion.toolpath`): 0 = flat face across the path = widest mark.
 * Flat brush: the loaded bristles touch the surface in a stadium, a W x T rectangle whose
   ends have splayed into half discs of diameter T (W = width, T = thickness). Its extent
   across the path is `contact_width = T + (W - T) |cos(rel_yaw)|`: W face-on, T edge-on,

@@ -49,12 +49,12 @@ from pathlib import Path
 
 import numpy as np
 
-from cell import atomic
+from common import atomic
 from cell.arm import IRB120
 from cell.layout import (BrushSpec, CanvasSpec, Cell, CupSpec, MotionSpec, ObstacleSpec,
                          SpongeSpec, TableSpec, ToolSpec)
 from cell.tomlread import CellFileError, TomlTable
-from cell import footprint
+from cell import placement
 
 __all__ = ["CellFileError", "load_cell", "parse_cell", "default_cell", "default_cell_text",
            "write_default_cell", "rpy_matrix", "rpy_of"]
@@ -128,7 +128,7 @@ def parse_cell(text: str, source: str = "<string>", base_dir: Path | None = None
     cell = Cell(name=name, arm=arm, X_WB=X_WB, table=table, tool=tool, canvas=canvas,
                 cups=cups, sponge=sponge, motion=motion, obstacles=obstacles, source=source)
     _check_cups(cell)
-    footprint.check_layout(cell)
+    placement.check_layout(cell)
     from cell import reach  # the IK is only needed once the file is well formed
     reach.check_reach(cell)
     return cell

@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 
 from cell import kinematics
-from cell.atomic import atomic_path
+from common.atomic import atomic_path
 from cell.layout import Cell
 from cell.scene_geometry import arm_parts, brush_parts, env_parts
 

@@ -1,7 +1,7 @@
 """Make examples/portrait_250.csv: about 250 strokes of a portrait, in the paper's row format.
 
 The photograph is scikit-image's bundled astronaut portrait (`skimage.data.astronaut()`).
-The strokes are NOT from a learned renderer: `planner.synthetic.portrait_rows` places them
+The strokes are NOT from a learned renderer: `planner.strokes.synthetic_sets.portrait_rows` places them
 coarse to fine, large strokes first and then smaller ones along the image's gradients, each
 with the picture's grey under it. It is a stand-in with realistic structure until a learned
 stroke-based renderer lands (see `bristle render`).
@@ -17,9 +17,9 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from planner.readers.paper import rows_to_strokes, write_paper_rows
-from planner.raster import render_png
-from planner.synthetic import portrait_rows
+from planner.strokes.readers.paper import rows_to_strokes, write_paper_rows
+from planner.strokes.raster import render_png
+from planner.strokes.synthetic_sets import portrait_rows
 
 HERE = Path(__file__).resolve().parent
 PREVIEW_CANVAS = (0.25, 0.25)  # m: only for the preview picture

@@ -15,7 +15,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from cell.atomic import atomic_path
+from common.atomic import atomic_path
 
 GAP = 4  # px between tiles
 FRAME = 0.6  # grey of gaps and frames

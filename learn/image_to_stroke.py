@@ -12,7 +12,7 @@ vertices) and turned so the end whose third of the footprint holds more ink come
 a brush lays most paint where it lands and runs dry towards the end.
 
 Image pixels are (row, col) with pixel centres at integers; the canvas gets image columns as
-+x and image rows as -y (planner.strokes' convention), so a stroke is not mirrored.
++x and image rows as -y (planner.strokes.stroke' convention), so a stroke is not mirrored.
 """
 
 from __future__ import annotations
@@ -26,7 +26,7 @@ from scipy.sparse.csgraph import dijkstra
 from skimage.morphology import remove_small_holes, skeletonize
 
 from learn.sheet_grid import CELL_INCHES
-from planner.strokes import POLYLINE, Stroke
+from planner.strokes.stroke import POLYLINE, Stroke
 
 INCH = 0.0254  # m
 CELL_M = CELL_INCHES * INCH  # a frame's height is one 2 in cell of the artist's sheets

@@ -12,7 +12,7 @@ The procedure follows the reference test script:
   canvas, resizes that canvas to 128 d px, cuts it and the image into d x d patches and
   paints every patch for max_step / 2 more steps, all patches as one batch.
 
-The actions are laid out as `planner.readers.l2p` reads them: steps x 65 rows, the whole-
+The actions are laid out as `planner.strokes.readers.l2p` reads them: steps x 65 rows, the whole-
 canvas steps first, then per patch step one row per patch (patch = row block x d + column
 block). `replay` paints such rows again with the renderer; the runner's own canvas is what
 it must give back. The script's seam smoothing of saved patch pictures is a display filter

@@ -150,7 +150,7 @@ def psnr(image: np.ndarray, reference: np.ndarray) -> float:
 
 
 def _paint(canvas: np.ndarray, ctrl, radii, greys, dev) -> np.ndarray:
-    """Paint fitted strokes over `canvas` as `planner.raster` will (hard, same chords)."""
+    """Paint fitted strokes over `canvas` as `planner.strokes.raster` will (hard, same chords)."""
     as_t = lambda x: torch.as_tensor(x, dtype=torch.float64, device=dev)  # noqa: E731
     with torch.no_grad():
         out = render(as_t(ctrl), as_t(radii), as_t(greys), canvas.shape, softness=0.0,

@@ -2,8 +2,8 @@
 
 The picture is turned grey, cropped to the canvas's aspect (a painting fills its canvas)
 and shrunk to the working size; strokes are fitted there (`learn.sbr.fit_strokes`), mapped
-onto the canvas in metres (column -> +x, row -> -y, as `planner.strokes.image_to_canvas`)
-and quantised to the cell's paint greys and a few brush widths (`planner.quantise`), which
+onto the canvas in metres (column -> +x, row -> -y, as `planner.strokes.stroke.image_to_canvas`)
+and quantised to the cell's paint greys and a few brush widths (`planner.strokes.quantise`), which
 is what the robot can paint.
 """
 
@@ -19,10 +19,10 @@ from cell.brush import min_width
 from cell.cellfile import load_cell
 from learn.sbr import Fit, SBRConfig, fit_strokes, radius_levels
 from learn.torch_raster import pixels_to_strokes
-from planner.quantise import QuantiseSummary, quantise
-from planner.strokes import Stroke
+from planner.strokes.quantise import QuantiseSummary, quantise
+from planner.strokes.stroke import Stroke
 
-LUMA_RGB = np.array([0.299, 0.587, 0.114])  # Rec. 601, as OpenCV and planner.readers
+LUMA_RGB = np.array([0.299, 0.587, 0.114])  # Rec. 601, as OpenCV and planner.strokes.readers
 
 
 @dataclass(frozen=True)
@@ -104,7 +104,7 @@ def render(image, n_strokes: int = 250, canvas_size: tuple[float, float] | None 
 
     `aware` (default): the fit itself snaps each batch to the cup greys and to widths
     spread over its coarse-to-fine scales, and later strokes make up for the rounding;
-    `planner.quantise` then only confirms the levels and reports. `aware=False`: fit
+    `planner.strokes.quantise` then only confirms the levels and reports. `aware=False`: fit
     freely, then k-means the widths and map greys to cups afterwards, as the paper did.
     `cell`: a `cell.layout.Cell` (default: `cell.cellfile.load_cell(None)`); strokes are
     no thinner than its brush paints.
@@ -146,7 +146,7 @@ def write_preview(path, strokes: list[Stroke], target: np.ndarray,
                   canvas_size: tuple[float, float]) -> np.ndarray:
     """Write target | painted | residual (mid-grey = exact) as a PNG; returns the painted
     raster (the strokes as the planner's preview draws them)."""
-    from planner.raster import rasterize, write_png
+    from planner.strokes.raster import rasterize, write_png
 
     painted = rasterize(strokes, canvas_size, shape=target.shape)
     residual = np.clip(0.5 + (painted - target), 0.0, 1.0)

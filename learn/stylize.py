@@ -19,7 +19,7 @@ import numpy as np
 
 from learn.image_to_stroke import NoStrokeError, image_to_stroke, trace_stroke
 from learn.vae_checkpoint import TrainedVAE
-from planner.strokes import Stroke
+from planner.strokes.stroke import Stroke
 
 
 @dataclass(frozen=True)
@@ -131,7 +131,7 @@ def _onto_canvas(s: Stroke, canvas_size) -> Stroke:
 def preview(raw: list[Stroke], styled: list[Stroke], canvas_size, path,
             px_per_m: float = 1600.0) -> np.ndarray:
     """Raw and stylized paintings side by side (a 2% grey gutter between), as a PNG."""
-    from planner.raster import rasterize, write_png
+    from planner.strokes.raster import rasterize, write_png
     a = rasterize(raw, canvas_size, px_per_m=px_per_m)
     b = rasterize(styled, canvas_size, px_per_m=px_per_m)
     gutter = np.full((a.shape[0], max(4, a.shape[1] // 50)), 0.5)

@@ -4,14 +4,14 @@ A stroke is a quadratic Bezier swept by a disc whose radius varies linearly in t
 r1, painted opaque in one grey over what is already there (painter's order). Coverage is a
 sigmoid of the signed distance from a pixel centre to the swept disc, so that the stroke's
 edge gives gradients; as `softness` (the sigmoid's scale, in pixels) tends to 0 it becomes
-the hard footprint of `planner.raster` (pixel centres at distance <= radius), and
-`softness=0` is that hard footprint exactly. Measured against `planner.raster` on 40
+the hard footprint of `planner.strokes.raster` (pixel centres at distance <= radius), and
+`softness=0` is that hard footprint exactly. Measured against `planner.strokes.raster` on 40
 random strokes (tests/test_torch_raster.py): identical at softness 0; mean absolute
 difference 0.007, 0.017 and 0.033 (greys 0..1) at softness 0.1, 0.25 and 0.5 px.
 
 Geometry here is in pixel units of an image array: u = column, v = row, pixel (i, j) has
 its centre at (u, v) = (j + 0.5, i + 0.5). `render_strokes` maps bristle strokes (canvas
-metres) into that frame with the same convention as `planner.raster`.
+metres) into that frame with the same convention as `planner.strokes.raster`.
 """
 
 from __future__ import annotations
@@ -21,7 +21,7 @@ from typing import Sequence
 import numpy as np
 import torch
 
-from planner.strokes import Stroke
+from planner.strokes.stroke import Stroke
 
 #: Bezier subdivisions of the centreline. The swept disc of each chord is exact (a rounded
 #: cone); 16 chords keep the centreline within |P0 - 2 P1 + P2| / 1024 of the true curve.
@@ -127,7 +127,7 @@ def composite(alpha: torch.Tensor, greys: torch.Tensor, background: torch.Tensor
 def chord_counts(ctrl: np.ndarray, tolerance: float = 0.125) -> np.ndarray:
     """Chords per Bezier (N,) that keep the centreline within `tolerance` (px) of the curve:
     `Stroke.centreline`'s rule (chord error |P0 - 2 P1 + P2| h^2 / 4 for a step h), which
-    `planner.raster` applies at 1/8 pixel; using it makes the two rasters identical."""
+    `planner.strokes.raster` applies at 1/8 pixel; using it makes the two rasters identical."""
     ctrl = np.asarray(ctrl, dtype=float)
     bend = np.linalg.norm(ctrl[:, 0] - 2 * ctrl[:, 1] + ctrl[:, 2], axis=-1)
     return np.maximum(1, np.ceil(np.sqrt(bend / (4 * tolerance)))).astype(int)
@@ -172,7 +172,7 @@ def render(ctrl: torch.Tensor, radii: torch.Tensor, greys: torch.Tensor,
 def strokes_to_pixels(strokes: Sequence[Stroke], canvas_size: tuple[float, float],
                       shape: tuple[int, int]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Bezier strokes in canvas metres -> control points (N, 3, 2) and radii (N, 2) in
-    pixels, and greys (N,). Column -> +x, row -> -y, as `planner.strokes.image_to_canvas`."""
+    pixels, and greys (N,). Column -> +x, row -> -y, as `planner.strokes.stroke.image_to_canvas`."""
     su, sv = _scales(canvas_size, shape)
     width, height = canvas_size
     ctrl = np.empty((len(strokes), 3, 2))
@@ -188,7 +188,7 @@ def strokes_to_pixels(strokes: Sequence[Stroke], canvas_size: tuple[float, float
 
 def _scales(canvas_size: tuple[float, float], shape: tuple[int, int]) -> tuple[float, float]:
     """Pixels per metre along x and y. Radii use x's: a grid whose pixels are more than 1%
-    off square (a raster `planner.raster` would draw differently) is refused."""
+    off square (a raster `planner.strokes.raster` would draw differently) is refused."""
     (width, height), (rows, cols) = canvas_size, shape
     su, sv = cols / width, rows / height
     if abs(su - sv) > 0.01 * max(su, sv):
@@ -213,7 +213,7 @@ def render_strokes(strokes: Sequence[Stroke], canvas_size: tuple[float, float],
                    shape: tuple[int, int], softness: float = 0.0, background: float = 1.0,
                    device: str | torch.device = "cpu") -> np.ndarray:
     """Raster (H, W) of bristle strokes, comparable pixel for pixel with
-    `planner.raster.rasterize` (same chords, `chord_counts`): at softness 0 the two agree
+    `planner.strokes.raster.rasterize` (same chords, `chord_counts`): at softness 0 the two agree
     up to rounding."""
     ctrl, radii, greys = strokes_to_pixels(strokes, canvas_size, shape)
     as_t = lambda x: torch.as_tensor(x, dtype=torch.float64, device=device)  # noqa: E731

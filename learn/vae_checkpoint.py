@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from cell.atomic import atomic_path, write_text
+from common.atomic import atomic_path, write_text
 from learn import vae_data
 from learn.vae import ARCHITECTURE, BrushVAE, VAEConfig
 

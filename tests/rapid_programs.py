@@ -16,9 +16,9 @@ import numpy as np
 
 from cell import kinematics as kin
 from cell.layout import Cell
-from planner.program import Program, Segment, Target
-from planner.strokes import BEZIER, Stroke
-from planner.toolpath import LIFTOFF, TOUCHDOWN, stroke_toolpath
+from planner.motion.program import Program, Segment, Target
+from planner.strokes.stroke import BEZIER, Stroke
+from planner.motion.toolpath import LIFTOFF, TOUCHDOWN, stroke_toolpath
 
 
 # A plan in the shape of the planner's (operations by type name), for plan_motion.

@@ -164,8 +164,8 @@ def test_a_point_is_inside_a_piece_exactly_when_its_depth_says_so():
 def test_every_consumer_takes_the_arm_from_the_pieces(cell, scene):
     """The verifier's sweeper, the planner's sweep and the GLB export all see the pieces."""
     from cell.export import cell_meshes
-    from planner.sweep import sweep_of
-    from postprocess.verify_sweep import Sweeper
+    from planner.motion.sweep import sweep_of
+    from postprocess.verify.sweep import Sweeper
 
     sweeper = Sweeper(scene)
     sweep = sweep_of(scene)

@@ -1,9 +1,9 @@
-"""Trimming stroke centrelines at the canvas edge (planner.canvas_trim)."""
+"""Trimming stroke centrelines at the canvas edge (planner.strokes.canvas_trim)."""
 
 import numpy as np
 
-from planner.canvas_trim import EDGE_MARGIN, trim_to_canvas
-from planner.strokes import BEZIER, POLYLINE, Stroke
+from planner.strokes.canvas_trim import EDGE_MARGIN, trim_to_canvas
+from planner.strokes.stroke import BEZIER, POLYLINE, Stroke
 
 SIZE = (0.25, 0.2)
 

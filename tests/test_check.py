@@ -14,9 +14,9 @@ import numpy as np
 import pytest
 
 from cell.cellfile import default_cell_text, load_cell
-from planner.check import check_strokes, moved_canvas, reach_map
-from planner.strokes import BEZIER, Stroke
-from planner.stroke_file import write_strokes
+from planner.motion.reach_check import check_strokes, moved_canvas, reach_map
+from planner.strokes.stroke import BEZIER, Stroke
+from planner.strokes.stroke_file import write_strokes
 
 FAR_X = 0.65  # base x of the test canvas's far edge (default: 0.5)
 HEIGHT = 0.40  # test canvas height (default 0.25): it spans base x 0.65 .. 0.25

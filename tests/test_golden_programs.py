@@ -15,10 +15,10 @@ import pytest
 
 from bristle.cli.job import JobOptions, plan_strokes
 from cell.cellfile import load_cell
-from planner.motion import plan_motion
-from planner.readers import read_strokes
-from postprocess.rapid_files import write_program
-from postprocess.rapid_writer import RapidOptions, render_program
+from planner.motion.planning import plan_motion
+from planner.strokes.readers import read_strokes
+from postprocess.rapid.files import write_program
+from postprocess.rapid.writer import RapidOptions, render_program
 
 REPO = Path(__file__).resolve().parents[1]
 GOLDEN = Path(__file__).parent / "golden"

@@ -8,8 +8,8 @@ import pytest
 
 from learn.image_to_stroke import (NoStrokeError, cell_pixel_size, image_to_stroke, ink_mask,
                                    trace_stroke)
-from learn.synthetic_strokes import bezier_centreline, random_centreline, render_band, render_brush
-from planner.strokes import POLYLINE
+from learn.synthetic_scans import bezier_centreline, random_centreline, render_band, render_brush
+from planner.strokes.stroke import POLYLINE
 
 
 def _dense(points, radii, step=0.1):

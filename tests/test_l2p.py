@@ -14,9 +14,9 @@ from bristle.cli import main  # noqa: E402
 from learn.l2p_model import (Actor, CheckpointError, Renderer, load_actor,  # noqa: E402
                              load_renderer)
 from learn.l2p_runner import from_patches, replay, run_l2p, to_patches  # noqa: E402
-from planner.raster import rasterize  # noqa: E402
-from planner.readers.l2p import actions_to_strokes  # noqa: E402
-from planner.stroke_file import read_stroke_file  # noqa: E402
+from planner.strokes.raster import rasterize  # noqa: E402
+from planner.strokes.readers.l2p import actions_to_strokes  # noqa: E402
+from planner.strokes.stroke_file import read_stroke_file  # noqa: E402
 
 CANVAS = (0.25, 0.25)
 pytestmark = pytest.mark.usefixtures("torch_one_thread")

@@ -10,8 +10,8 @@ import pytest
 
 from bristle.cli import main
 from learn.mocap.synthetic_take import Session, write_pivot_take, write_take
-from planner.motion_file import read_motion_file
-from planner.paper_motions import read_paper_motions
+from planner.brush_motions.motion_file import read_motion_file
+from planner.brush_motions.paper_layout import read_paper_motions
 from tests.mocap_takes import TIP, painted_take, still_take
 
 TIP_MM = ",".join(f"{v * 1000:g}" for v in TIP)

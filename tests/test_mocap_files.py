@@ -11,9 +11,9 @@ import pytest
 
 from learn.mocap.read import read_motions
 from learn.mocap.split import SplitOptions, contact_phase, split_take
-from planner.brush_motion import BrushMotion
-from planner.motion_file import MotionFileError, read_motion_file, write_motion_file
-from planner.paper_motions import PADDING, read_paper_motions, write_paper_motions
+from planner.brush_motions.motion import BrushMotion
+from planner.brush_motions.motion_file import MotionFileError, read_motion_file, write_motion_file
+from planner.brush_motions.paper_layout import PADDING, read_paper_motions, write_paper_motions
 from tests.mocap_takes import TIP, painted_take
 
 

@@ -15,7 +15,7 @@ from learn.mocap.synthetic_strokes import from_paper_motion
 from learn.mocap.synthetic_take import Session, write_pivot_take, write_take
 from learn.mocap.tip import tip_frame, tip_path
 from learn.mocap.track import PoseTrack
-from planner.paper_motions import read_paper_motions
+from planner.brush_motions.paper_layout import read_paper_motions
 from tests.mocap_takes import TIP, compare, painted_take
 
 TIP_RMS_M = 0.5e-3

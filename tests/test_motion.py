@@ -1,6 +1,6 @@
 """The timed program: dense sampling of every segment, targets, timeline, failures.
 
-The dense check (`planner.program_check`) is the independent reference for limits and
+The dense check (`planner.motion.program_check`) is the independent reference for limits and
 collisions: it samples the trajectories at 250 Hz, computes the TCP speed by forward
 kinematics and asks the scene's collision checker about every sample. The test programs
 also show that it fails when it should (a colliding transfer, a sped-up segment).
@@ -15,11 +15,11 @@ import pytest
 
 from cell import kinematics as kin
 from cell.confdata import confdata
-from planner.motion import ZONE, MotionError, plan_motion
-from planner.operations import Dip, Dry, Paint, Wash, Wipe
-from planner.program import Program
-from planner.program_check import check_program
-from planner.synthetic import portrait_strokes, random_strokes
+from planner.motion.planning import ZONE, MotionError, plan_motion
+from planner.ordering.operations import Dip, Dry, Paint, Wash, Wipe
+from planner.motion.program import Program
+from planner.motion.program_check import check_program
+from planner.strokes.synthetic_sets import portrait_strokes, random_strokes
 from transfer_stub import straight_transfer
 
 
@@ -37,7 +37,7 @@ def _paint(stroke):
 
 @pytest.fixture(scope="module")
 def strokes(cell):
-    from planner.strokes import POLYLINE, Stroke
+    from planner.strokes.stroke import POLYLINE, Stroke
 
     size = (cell.canvas.width, cell.canvas.height)
     straight = Stroke(POLYLINE, np.array([[0.05, 0.12], [0.20, 0.15]]), np.full(2, 0.004), 0.7,
@@ -120,8 +120,8 @@ def test_the_tip_runs_at_the_paint_speed_apart_from_the_ramps(program, cell):
     speed (within 5%: the limit is applied with the largest |dp/ds| of each grid interval)
     except where a joint limit binds (turning the brush at a sharp bend) and in the ramps
     at the two ends."""
-    from planner.program_check import tcp_speed
-    from planner.timing import JOINT_SAFETY
+    from planner.motion.program_check import tcp_speed
+    from planner.motion.timing import JOINT_SAFETY
 
     v = cell.motion.paint_speed
     arm = cell.arm
@@ -174,7 +174,7 @@ def test_the_check_finds_collisions_and_overspeed(plan, cell, scene):
 
 
 def test_unreachable_strokes_stop_the_planner_with_their_indices(cell):
-    from planner.strokes import Stroke
+    from planner.strokes.stroke import Stroke
 
     near = Stroke("polyline", np.array([[0.10, 0.24], [0.14, 0.24]]), np.full(2, 0.003), 0.5,
                   index=5)
@@ -193,8 +193,8 @@ def test_unreachable_strokes_stop_the_planner_with_their_indices(cell):
 def test_simulate_cli_writes_the_chart_the_check_and_the_animation(tmp_path, capsys, cell):
     """`bristle simulate` on a small stroke file, through the real planner."""
     from bristle.cli import main
-    from planner.strokes import POLYLINE, Stroke
-    from planner.stroke_file import write_strokes
+    from planner.strokes.stroke import POLYLINE, Stroke
+    from planner.strokes.stroke_file import write_strokes
 
     strokes = [Stroke(POLYLINE, np.array([[0.05, 0.05 + 0.03 * i], [0.15, 0.07 + 0.03 * i]]),
                       np.full(2, 0.004), grey, index=i) for i, grey in enumerate([0.9, 0.9, 0.3])]
@@ -215,7 +215,7 @@ def test_simulate_cli_writes_the_chart_the_check_and_the_animation(tmp_path, cap
 def test_worker_processes_plan_the_same_program(plan, cell, scene, program, monkeypatch):
     """Two worker processes (forced on this small plan) give the serial program exactly:
     every segment's timing, trajectory samples and targets."""
-    from planner import motion_pool
+    from planner.motion import pool as motion_pool
 
     monkeypatch.setattr(motion_pool, "MIN_ITEMS_PER_WORKER", 1)
     parallel = plan_motion(plan, cell, scene, progress=False, workers=2)
@@ -237,7 +237,7 @@ def test_worker_processes_plan_the_same_program(plan, cell, scene, program, monk
     (16, 16, 0.2, 8),  # at most MAX_WORKERS
 ])
 def test_default_workers_leave_busy_cores_alone(monkeypatch, cpus, affinity, load, expected):
-    from planner import motion_pool
+    from planner.motion import pool as motion_pool
 
     monkeypatch.setattr(motion_pool.os, "cpu_count", lambda: cpus)
     monkeypatch.setattr(motion_pool.os, "sched_getaffinity", lambda pid: set(range(affinity)),
@@ -250,7 +250,7 @@ def test_approach_is_slow_only_near_the_canvas(program, cell):
     """Each stroke comes down at travel speed to slow_height over its touch-down point,
     stops, and touches down at approach speed; the lift mirrors it. TCP heights and speeds
     from forward kinematics of the sampled trajectories."""
-    from planner.program_check import tcp_speed
+    from planner.motion.program_check import tcp_speed
 
     m = cell.motion
     assert m.slow_height < m.approach_height

@@ -1,6 +1,6 @@
 """Ordering: every order paints the same picture, groups greys, and shortens travel.
 
-The picture check rasterises the footprints (`planner.raster`, pixel centres tested
+The picture check rasterises the footprints (`planner.strokes.raster`, pixel centres tested
 exactly) in input order and in the new order: the images must be identical, pixel for
 pixel. A reordering that ignores precedence changes thousands of pixels on the same sets,
 so the check can fail.
@@ -12,13 +12,13 @@ import numpy as np
 import pytest
 
 from cell.cellfile import load_cell
-from planner.ordering import colour_runs, order_strokes
-from planner.precedence import precedence_graph
-from planner.quantise import quantise
-from planner.raster import rasterize
-from planner.strokes import POLYLINE, Stroke
-from planner.synthetic import portrait_strokes, random_strokes
-from planner.travel import Tour
+from planner.ordering.order import colour_runs, order_strokes
+from planner.ordering.precedence import precedence_graph
+from planner.strokes.quantise import quantise
+from planner.strokes.raster import rasterize
+from planner.strokes.stroke import POLYLINE, Stroke
+from planner.strokes.synthetic_sets import portrait_strokes, random_strokes
+from planner.ordering.local_search import Tour
 
 SIZE = (0.25, 0.25)
 

@@ -13,10 +13,10 @@ import pytest
 from cell import kinematics as kin
 from cell.cellfile import load_cell
 from cell.confdata import confdata
-from planner import path_ik
-from planner.motion import stroke_motion
-from planner.primitives import tool_down
-from planner.synthetic import portrait_strokes, random_strokes
+from planner.motion import path_ik
+from planner.motion.planning import stroke_motion
+from planner.motion.primitives import tool_down
+from planner.strokes.synthetic_sets import portrait_strokes, random_strokes
 
 
 @pytest.fixture(scope="module")

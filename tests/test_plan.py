@@ -18,17 +18,17 @@ import pytest
 
 from bristle.cli import main
 from cell.cellfile import load_cell
-from planner.canvas_trim import trim_to_canvas
-from planner.operations import Dip, Paint
-from planner.plan import make_plan
-from planner.plan_file import PlanFileError, plan_from_json, plan_to_json, read_plan, write_plan
-from planner.quantise import quantise
-from planner.raster import rasterize
-from planner.schedule import SPLIT_TOL
-from planner.stroke_file import write_strokes
-from planner.strokes import POLYLINE, Stroke
-from planner.synthetic import portrait_strokes, random_strokes
-from planner.toolpath import ToolPath, split_into_passes
+from planner.strokes.canvas_trim import trim_to_canvas
+from planner.ordering.operations import Dip, Paint
+from planner.ordering.plan import make_plan
+from planner.ordering.plan_file import PlanFileError, plan_from_json, plan_to_json, read_plan, write_plan
+from planner.strokes.quantise import quantise
+from planner.strokes.raster import rasterize
+from planner.ordering.schedule import SPLIT_TOL
+from planner.strokes.stroke_file import write_strokes
+from planner.strokes.stroke import POLYLINE, Stroke
+from planner.strokes.synthetic_sets import portrait_strokes, random_strokes
+from planner.motion.toolpath import ToolPath, split_into_passes
 
 
 @pytest.fixture(scope="module")

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 from bristle.cli import main
 from cell.cellfile import load_cell
-from planner.stroke_file import write_strokes
-from planner.strokes import BEZIER, POLYLINE, Stroke
-from postprocess.rapid_load import read_program
+from planner.strokes.stroke_file import write_strokes
+from planner.strokes.stroke import BEZIER, POLYLINE, Stroke
+from postprocess.rapid.load import read_program
 
 
 def _strokes():
@@ -33,7 +33,7 @@ def test_plan_writes_a_verified_program(tmp_path, capsys):
 
 
 def test_a_program_that_fails_verification_is_not_left_for_loading(tmp_path, monkeypatch):
-    from postprocess import verify
+    from postprocess.verify import replay as verify
 
     cell = load_cell(None)
     src = tmp_path / "three.json"
@@ -45,7 +45,7 @@ def test_a_program_that_fails_verification_is_not_left_for_loading(tmp_path, mon
         report.issues.append(verify.Issue("Bristle.mod", 1, "injected failure"))
         return report
 
-    monkeypatch.setattr("postprocess.rapid_post.verify_program", failing)
+    monkeypatch.setattr("postprocess.rapid.post.verify_program", failing)
     out = tmp_path / "out"
     assert main(["plan", str(src), "--out", str(out)]) == 1
     assert (out / "rapid.rejected").is_dir() and not (out / "rapid").exists()

@@ -10,10 +10,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from planner.footprints import CHORD_TOL, cone_gap
-from planner.precedence import DEFAULT_MARGIN, precedence_graph
-from planner.strokes import BEZIER, POLYLINE, Stroke
-from planner.synthetic import random_strokes
+from planner.ordering.footprint_segments import CHORD_TOL, cone_gap
+from planner.ordering.precedence import DEFAULT_MARGIN, precedence_graph
+from planner.strokes.stroke import BEZIER, POLYLINE, Stroke
+from planner.strokes.synthetic_sets import random_strokes
 
 
 def _dense(stroke: Stroke, step: float = 2e-4):

@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from planner.quantise import kmeans_1d, quantise
-from planner.strokes import Stroke
-from planner.synthetic import portrait_strokes
+from planner.strokes.quantise import kmeans_1d, quantise
+from planner.strokes.stroke import Stroke
+from planner.strokes.synthetic_sets import portrait_strokes
 
 CANVAS = (0.25, 0.25)
 CUPS = (0.1, 0.3, 0.5, 0.7, 0.9)

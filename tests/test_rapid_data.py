@@ -11,8 +11,8 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from postprocess import rapid_data as rd
-from postprocess.rapid_reader import RapidSyntaxError, parse_literal
+from postprocess.rapid import data as rd
+from postprocess.rapid.reader import RapidSyntaxError, parse_literal
 
 
 def _poses(n: int, seed: int = 0, reach: float = 1.0) -> np.ndarray:
@@ -116,7 +116,7 @@ def test_bad_records_are_rejected():
 
 
 def test_predefined_zone_names_and_declared_zones():
-    from postprocess.rapid_symbols import zone_name
+    from postprocess.rapid.symbols import zone_name
     assert zone_name(None) == ("fine", None)
     assert zone_name(0.005) == ("z5", None)
     assert zone_name(0.0003) == ("z0", None)  # RAPID's z0 is 0.3 mm

@@ -16,9 +16,9 @@ import numpy as np
 import pytest
 
 from cell.cellfile import load_cell
-from planner.program import Program
-from postprocess.rapid_files import write_program
-from postprocess.rapid_writer import RapidOptions, RapidPostError, render_program
+from planner.motion.program import Program
+from postprocess.rapid.files import write_program
+from postprocess.rapid.writer import RapidOptions, RapidPostError, render_program
 from rapid_programs import synthetic_program, tiny_program
 
 GOLDEN = Path(__file__).parent / "golden" / "tiny.mod"

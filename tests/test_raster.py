@@ -8,10 +8,10 @@ import cv2
 import numpy as np
 import pytest
 
-import planner.raster as raster
-from planner.raster import footprint, grid_shape, rasterize, render_png
-from planner.strokes import Stroke
-from planner.synthetic import portrait_strokes, random_strokes
+import planner.strokes.raster as raster
+from planner.strokes.raster import footprint, grid_shape, rasterize, render_png
+from planner.strokes.stroke import Stroke
+from planner.strokes.synthetic_sets import portrait_strokes, random_strokes
 
 CANVAS = (0.1, 0.08)
 SHAPE = (80, 100)  # 1 mm pixels

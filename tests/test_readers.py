@@ -11,13 +11,13 @@ import cv2
 import numpy as np
 import pytest
 
-import planner.stroke_file as stroke_file
-from planner.raster import footprint, rasterize
-from planner.readers import StrokeFileError, detect_format, read_strokes
-from planner.readers.l2p import actions_to_strokes
-from planner.readers.paper import rows_to_strokes
-from planner.stroke_file import read_stroke_file, write_strokes
-from planner.strokes import Stroke
+import planner.strokes.stroke_file as stroke_file
+from planner.strokes.raster import footprint, rasterize
+from planner.strokes.readers import StrokeFileError, detect_format, read_strokes
+from planner.strokes.readers.l2p import actions_to_strokes
+from planner.strokes.readers.paper import rows_to_strokes
+from planner.strokes.stroke_file import read_stroke_file, write_strokes
+from planner.strokes.stroke import Stroke
 
 CANVAS = (0.25, 0.25)
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"

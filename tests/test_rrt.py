@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 from cell.scene import build_scene
-from planner.rrt import RRTFailure, RRTOptions, plan_rrt, sample_box
-from planner.sweep import sweep_of
+from planner.motion.rrt import RRTFailure, RRTOptions, plan_rrt, sample_box
+from planner.motion.sweep import sweep_of
 from transfer_cells import CELL, LOW_WALL, in_cup, over_canvas
 
 Q0 = over_canvas(0.2, 0.05, 0.04)

@@ -14,8 +14,8 @@ from cell.cellfile import load_cell  # noqa: E402
 from learn.sbr import SBRConfig, fit_strokes, psnr, radius_levels, radius_schedule  # noqa: E402
 from learn.sbr_image import prepare_target, render  # noqa: E402
 from learn.torch_raster import pixels_to_strokes  # noqa: E402
-from planner.raster import rasterize  # noqa: E402
-from planner.stroke_file import read_stroke_file  # noqa: E402
+from planner.strokes.raster import rasterize  # noqa: E402
+from planner.strokes.stroke_file import read_stroke_file  # noqa: E402
 
 FAST = SBRConfig(iterations=15, polish=5)
 pytestmark = pytest.mark.usefixtures("torch_one_thread")
@@ -38,7 +38,7 @@ def test_fit_paints_the_target_and_its_canvas_is_the_planner_raster():
     canvas = (0.2, 0.2)
     strokes = pixels_to_strokes(fit.ctrl, fit.radii, fit.greys, canvas, target.shape)
     painted = rasterize(strokes, canvas, shape=target.shape)
-    # The fit keeps its canvas with planner.raster's footprint and chords: the same picture
+    # The fit keeps its canvas with planner.strokes.raster's footprint and chords: the same picture
     # up to float32 greys.
     assert np.abs(painted - fit.canvas).max() < 1e-6
 

@@ -12,14 +12,14 @@ import numpy as np
 import pytest
 
 from cell.cellfile import load_cell
-from planner.operations import Dip, Dry, Paint, Travel, Wash, Wipe, cup_place
-from planner.ordering import order_strokes
-from planner.quantise import quantise
-from planner.raster import rasterize
-from planner.schedule import SPLIT_TOL, Unit, schedule, split_at_budget
-from planner.strokes import BEZIER, POLYLINE, Stroke
-from planner.synthetic import portrait_strokes, random_strokes
-from planner.toolpath import split_into_passes
+from planner.ordering.operations import Dip, Dry, Paint, Travel, Wash, Wipe, cup_place
+from planner.ordering.order import order_strokes
+from planner.strokes.quantise import quantise
+from planner.strokes.raster import rasterize
+from planner.ordering.schedule import SPLIT_TOL, Unit, schedule, split_at_budget
+from planner.strokes.stroke import BEZIER, POLYLINE, Stroke
+from planner.strokes.synthetic_sets import portrait_strokes, random_strokes
+from planner.motion.toolpath import split_into_passes
 
 
 def _cell(paint_per_dip: float):
@@ -75,7 +75,7 @@ def _units(strokes, brush, order=None):
 
 
 def _walk(ops, cell, wash_every=None):
-    """Check the schedule rules along the operations (module notes of planner.schedule)."""
+    """Check the schedule rules along the operations (module notes of planner.ordering.schedule)."""
     budget = cell.tool.brush.paint_per_dip
     assert isinstance(ops[0], Dip)
     assert isinstance(ops[-3], Wash) and isinstance(ops[-1], Dry)  # wash, travel, dry

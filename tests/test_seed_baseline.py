@@ -14,7 +14,7 @@ torch = pytest.importorskip("torch")
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
 
 import seed_vae  # noqa: E402
-from learn.synthetic_strokes import synthetic_strokes  # noqa: E402
+from learn.synthetic_scans import synthetic_strokes  # noqa: E402
 from learn.vae_train import neg_elbo_estimate  # noqa: E402
 
 

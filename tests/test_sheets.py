@@ -13,7 +13,7 @@ import pytest
 from bristle.cli import main
 from learn.sheet_grid import find_grid
 from learn.sheets import extract_sheet
-from learn.synthetic_strokes import synthetic_sheet
+from learn.synthetic_scans import synthetic_sheet
 
 DPI = 150.0
 

@@ -9,7 +9,7 @@ import pytest
 from learn.contact_sheet import contact_sheet, contact_sheet_array
 from learn.stroke_images import (load_image_folder, load_stroke_array, load_stroke_images,
                                  parse_size, save_image_folder, save_stroke_array)
-from learn.synthetic_strokes import synthetic_strokes
+from learn.synthetic_scans import synthetic_strokes
 
 
 def test_npy_and_folder_round_trips(tmp_path):

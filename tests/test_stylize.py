@@ -10,9 +10,9 @@ import numpy as np
 import pytest
 
 from learn.stylize import chord_angle, grid_strokes, preview, stroke_shape, stylize
-from learn.synthetic_strokes import synthetic_strokes
-from planner.stroke_file import check_on_canvas, read_stroke_file, write_strokes
-from planner.strokes import BEZIER, Stroke
+from learn.synthetic_scans import synthetic_strokes
+from planner.strokes.stroke_file import check_on_canvas, read_stroke_file, write_strokes
+from planner.strokes.stroke import BEZIER, Stroke
 
 CANVAS = (0.25, 0.25)
 

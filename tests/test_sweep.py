@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from cell.scene import Clearance, build_scene
-from planner.sweep import MAX_STEP, WITHIN, body_points, check_edge, sweep_of
+from planner.motion.sweep import MAX_STEP, WITHIN, body_points, check_edge, sweep_of
 from transfer_cells import CELL, over_canvas
 
 

@@ -12,9 +12,9 @@ import pytest
 
 from cell import kinematics as kin
 from cell.cellfile import load_cell
-from planner import path_ik, timing
-from planner.joint_path import tcp_rate
-from planner.primitives import tool_down
+from planner.motion import path_ik, timing
+from planner.motion.joint_path import tcp_rate
+from planner.motion.primitives import tool_down
 
 
 @pytest.fixture(scope="module")
@@ -134,7 +134,7 @@ def test_tcp_rate_is_the_derivative_of_forward_kinematics(cell):
     assert np.allclose(tcp_rate(cell.arm, cell.tool.X_FT, q, dq), fd, rtol=1e-6, atol=1e-9)
 
 
-# One pass of an over-wide portrait stroke (planner.synthetic.portrait_rows(250, seed=0),
+# One pass of an over-wide portrait stroke (planner.strokes.synthetic_sets.portrait_rows(250, seed=0),
 # stroke 214, first of its 2 passes), mm: a dense polyline whose tool path has pose pairs
 # about 1 um apart at the vertices, where the yaw rate changes.
 PASS_214 = [[153.3664, 96.5133], [148.416, 93.4055], [147.3312, 92.7018], [146.2724, 91.9694],
@@ -149,8 +149,8 @@ def test_near_duplicate_samples_at_yaw_kinks_are_timed(cell):
     """Taken as spline knots, such near-duplicate poses bend the joint path without bound
     (TOPP-RA then cannot keep the limits between gridpoints); merged, the pass is timed
     within every limit and stays on its poses."""
-    from planner.motion import stroke_motion
-    from planner.strokes import POLYLINE, Stroke
+    from planner.motion.planning import stroke_motion
+    from planner.strokes.stroke import POLYLINE, Stroke
 
     pts = np.array(PASS_214) * 1e-3
     stroke = Stroke(POLYLINE, pts, np.full(len(pts), 3.5999e-3), 0.5, index=214)

@@ -11,8 +11,8 @@ import pytest
 from cell import brush as bm
 from cell.cellfile import load_cell
 from cell.layout import BrushSpec, MotionSpec
-from planner import toolpath as tp
-from planner.strokes import Stroke
+from planner.motion import toolpath as tp
+from planner.strokes.stroke import Stroke
 
 TOL = 1e-4
 FLAT = BrushSpec(kind="flat", width=0.012, thickness=0.003, length=0.022, press_full=0.004,

@@ -1,5 +1,5 @@
 """The differentiable stroke raster against independent references: dense sampling of the
-true swept disc, finite differences, a painter's loop, and planner.raster's footprint."""
+true swept disc, finite differences, a painter's loop, and planner.strokes.raster's footprint."""
 
 from __future__ import annotations
 
@@ -10,8 +10,8 @@ torch = pytest.importorskip("torch")
 
 from learn.torch_raster import (composite, coverage, pixels_to_strokes,  # noqa: E402
                                 render_strokes, strokes_to_pixels, swept_disc_sdf)
-from planner.raster import rasterize  # noqa: E402
-from planner.strokes import Stroke  # noqa: E402
+from planner.strokes.raster import rasterize  # noqa: E402
+from planner.strokes.stroke import Stroke  # noqa: E402
 
 CANVAS = (0.25, 0.2)  # m
 SHAPE = (80, 100)  # rows, cols: 2.5 mm square pixels

@@ -10,10 +10,10 @@ import pytest
 
 from cell import kinematics as kin
 from cell.scene import build_scene
-from planner.rrt import RRTOptions
-from planner.sweep import check_edge, sweep_of
-from planner.ruckig_move import MoveLimits, move_chain, rest_to_rest
-from planner.transfer import TransferError, _tip_crosses_box, plan_transfer
+from planner.motion.rrt import RRTOptions
+from planner.motion.sweep import check_edge, sweep_of
+from planner.motion.ruckig_move import MoveLimits, move_chain, rest_to_rest
+from planner.motion.transfer import TransferError, _tip_crosses_box, plan_transfer
 from transfer_cells import (CELL, LOW_WALL, TALL_WALL, brush_at, in_cup, independent_check,
                             over_canvas)
 

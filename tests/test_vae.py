@@ -1,6 +1,6 @@
 """The brushstroke VAE: shapes, loss against independent formulas, determinism, checkpoints.
 
-Everything runs on tiny models and synthetic strokes (learn.synthetic_strokes), a few
+Everything runs on tiny models and synthetic strokes (learn.synthetic_scans), a few
 epochs each, so the file stays fast on two shared cores.
 """
 
@@ -16,7 +16,7 @@ import pytest
 torch = pytest.importorskip("torch")
 
 from learn import vae_data  # noqa: E402
-from learn.synthetic_strokes import synthetic_strokes  # noqa: E402
+from learn.synthetic_scans import synthetic_strokes  # noqa: E402
 from learn.vae import BrushVAE, VAEConfig, block_strides, negative_elbo  # noqa: E402
 from learn.vae_checkpoint import (CheckpointError, TrainedVAE, load_checkpoint,  # noqa: E402
                                   save_checkpoint)

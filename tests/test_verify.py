@@ -17,14 +17,14 @@ import pytest
 
 import pydrake.common  # noqa: F401  (the "drake" logger)
 from bristle.cli import main as cli_main
-from postprocess import rapid_data as rd
-from postprocess.rapid_files import write_program
-from postprocess.rapid_interp import Machine, Stop
-from postprocess.rapid_post import post_program
-from postprocess.rapid_load import read_program
-from postprocess.rapid_timing import move_time
-from postprocess.rapid_writer import RapidOptions, render_program
-from postprocess.verify import verify_program
+from postprocess.rapid import data as rd
+from postprocess.rapid.files import write_program
+from postprocess.rapid.interp import Machine, Stop
+from postprocess.rapid.post import post_program
+from postprocess.rapid.load import read_program
+from postprocess.rapid.cycle_time import move_time
+from postprocess.rapid.writer import RapidOptions, render_program
+from postprocess.verify.replay import verify_program
 from rapid_programs import synthetic_program, tiny_program
 
 logging.getLogger("drake").setLevel(logging.WARNING)
@@ -289,12 +289,12 @@ def test_cli_exit_status_and_messages(cell, written, capsys):
 
 
 def test_planned_program_end_to_end(cell, scene, tmp_path):
-    """Stroke set -> planner.plan -> planner.motion -> RAPID: verifies and reads back target
+    """Stroke set -> planner.ordering.plan -> planner.motion.planning -> RAPID: verifies and reads back target
     by target."""
-    from planner.motion import plan_motion
-    from planner.plan import make_plan
-    from planner.quantise import quantise
-    from planner.synthetic import portrait_strokes
+    from planner.motion.planning import plan_motion
+    from planner.ordering.plan import make_plan
+    from planner.strokes.quantise import quantise
+    from planner.strokes.synthetic_sets import portrait_strokes
 
     size = (cell.canvas.width, cell.canvas.height)
     inside = [s for s in portrait_strokes(250, size, seed=1)[150:]  # clear of the edges: split
@@ -315,7 +315,7 @@ def test_sweeper_agrees_with_drake_and_dense_sampling(cell, scene, tiny):
     against dense sampling (0.002 rad, 2.5 times the scene's step): no edge it passes has
     a colliding sample."""
     from cell.scene import EDGE_STEP
-    from postprocess.verify_sweep import Sweeper
+    from postprocess.verify.sweep import Sweeper
 
     rng = np.random.default_rng(11)
     Q = np.array([t.q for s in tiny.segments for t in s.targets])

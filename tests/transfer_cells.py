@@ -4,7 +4,7 @@ Cells: the default cell, plus walls between the canvas (x 0.25..0.5 m, y -0.125.
 and the paint cups (y 0.32..0.42 m): a low wall that a lift-over clears and a wall too tall
 to lift over (higher than the arm can raise the brush), which only a detour around its
 inner end passes. The independent check samples a timed transfer at 250 Hz and checks
-every sample with the scene's boolean collision check (not `planner.sweep`), the limits
+every sample with the scene's boolean collision check (not `planner.motion.sweep`), the limits
 by finite differences, and the ends.
 """
 
@@ -18,7 +18,7 @@ from cell import kinematics as kin
 from cell.cellfile import default_cell
 from cell.layout import Cell, ObstacleSpec
 from cell.reach import tool_down
-from planner.ruckig_move import MoveLimits
+from planner.motion.ruckig_move import MoveLimits
 
 CELL = default_cell()
 Q_REF = np.zeros(6)

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from planner.program import Target
+from planner.motion.program import Target
 
 
 @dataclass(frozen=True)

@@ -67,7 +67,7 @@ def _rpy_deg(R: np.ndarray) -> str:
 
 def _show(args: argparse.Namespace) -> int:
     from cell.cellfile import load_cell
-    from cell.footprint import canvas_corners
+    from cell.placement import canvas_corners
     from cell.reach import PAINT_YAWS, reach_margins
     cell = load_cell(args.cell)
     a, t, b, c = cell.arm, cell.tool, cell.tool.brush, cell.canvas

@@ -1,7 +1,7 @@
 """The main job, shared by `bristle plan` and `bristle paint`: strokes -> verified RAPID.
 
-Stages, each a library call: quantise (`planner.quantise`), plan (`planner.plan`), timed
-motion (`planner.motion`), RAPID post + read-back verification (`postprocess.rapid_post`).
+Stages, each a library call: quantise (`planner.strokes.quantise`), plan (`planner.ordering.plan`), timed
+motion (`planner.motion.planning`), RAPID post + read-back verification (`postprocess.rapid.post`).
 Success is reported only for a program that passed its own replay; a program that fails
 verification is moved to `rapid.rejected/` beside the report, never left where a user
 would load it.
@@ -26,7 +26,7 @@ class JobOptions:
     controller: str = "irc5"
     line_budget: int = 5000
     motion: bool = True  # False: stop after the plan (no motion, no RAPID)
-    workers: int = 1  # processes of the motion stage (planner.motion_pool)
+    workers: int = 1  # processes of the motion stage (planner.motion.pool)
 
 
 def add_job_arguments(p) -> None:
@@ -57,7 +57,7 @@ def add_workers_argument(p) -> None:
 
 def workers_of(args) -> int:
     """The --workers value, checked; the machine's default when not given."""
-    from planner.motion_pool import default_workers
+    from planner.motion.pool import default_workers
 
     if args.workers is None:
         return default_workers()
@@ -82,8 +82,8 @@ def job_options(args) -> JobOptions:
 def plan_strokes(strokes, cell, options: JobOptions = JobOptions(), progress: bool = True):
     """The plan stages: quantise to the cell's greys and brush widths, order, schedule.
     Returns (plan, quantisation summary)."""
-    from planner.plan import make_plan
-    from planner.quantise import quantise
+    from planner.ordering.plan import make_plan
+    from planner.strokes.quantise import quantise
 
     size = (cell.canvas.width, cell.canvas.height)
     quantised, q_summary = quantise(strokes, size, cell.greys, n_widths=options.widths)
@@ -95,9 +95,9 @@ def plan_strokes(strokes, cell, options: JobOptions = JobOptions(), progress: bo
 def run_job(strokes, source: Path, cell, out: Path, options: JobOptions) -> int:
     """Plan, time, post and verify `strokes` (read from `source`) in `cell`; write the
     plan, pictures, RAPID program and report into `out`. Returns the exit status."""
-    from cell.atomic import write_text
-    from planner.plan_file import write_plan
-    from postprocess.plan_pictures import write_order_plot, write_preview
+    from common.atomic import write_text
+    from planner.ordering.plan_file import write_plan
+    from postprocess.pictures.preview import write_order_plot, write_preview
 
     if out.exists() and not out.is_dir():
         raise CommandError(f"--out {out}: exists and is not a folder")
@@ -123,10 +123,10 @@ def run_job(strokes, source: Path, cell, out: Path, options: JobOptions) -> int:
 def _motion_and_rapid(plan, source: Path, cell, out: Path, options: JobOptions,
                       report: list[str], written: list[Path]) -> int:
     from cell.scene import build_scene
-    from planner.motion import MotionError, plan_motion
-    from postprocess.rapid_post import post_program
-    from postprocess.rapid_writer import RapidOptions
-    from postprocess.simulate_pictures import breakdown_table, cycle_time_chart
+    from planner.motion.planning import MotionError, plan_motion
+    from postprocess.rapid.post import post_program
+    from postprocess.rapid.writer import RapidOptions
+    from postprocess.pictures.cycle_time import breakdown_table, cycle_time_chart
 
     scene = build_scene(cell)
     try:

@@ -102,11 +102,11 @@ def _pivot(args) -> int:
 def _split(args) -> int:
     import numpy as np
 
-    from cell.atomic import write_text
+    from common.atomic import write_text
     from learn.mocap.pivot import pivot_from_take
     from learn.mocap.split import SplitOptions, contact_phase, split_take, usable_motions
-    from planner.motion_file import motion_file_text
-    from planner.paper_motions import write_paper_motions
+    from planner.brush_motions.motion_file import motion_file_text
+    from planner.brush_motions.paper_layout import write_paper_motions
 
     if args.out.suffix.lower() != ".json":
         raise CommandError(f"--out {args.out}: expected a .json file name")

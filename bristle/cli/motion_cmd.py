@@ -49,7 +49,7 @@ def _canvas_strokes(cell, step: float):
     """Short strokes on a grid over the canvas (both directions), for `check --canvas`."""
     import numpy as np
 
-    from planner.strokes import POLYLINE, Stroke
+    from planner.strokes.stroke import POLYLINE, Stroke
     c = cell.canvas
     r = 0.25 * cell.tool.brush.width
     out = []
@@ -63,12 +63,12 @@ def _canvas_strokes(cell, step: float):
 
 
 def _check(args: argparse.Namespace) -> int:
-    from cell.atomic import write_text
+    from common.atomic import write_text
     from cell.cellfile import load_cell
     from cell.scene import build_scene
-    from planner.check import check_strokes, reach_map
-    from planner.readers import read_strokes
-    from postprocess.reach_map import reach_map_png
+    from planner.motion.reach_check import check_strokes, reach_map
+    from planner.strokes.readers import read_strokes
+    from postprocess.pictures.reach_map import reach_map_png
 
     if (args.strokes is None) == (not args.canvas):
         raise CommandError("give a stroke file, or --canvas to check the cell without strokes")
@@ -89,12 +89,12 @@ def _check(args: argparse.Namespace) -> int:
 
 
 def _simulate(args: argparse.Namespace) -> int:
-    from cell.atomic import write_text
+    from common.atomic import write_text
     from cell.cellfile import load_cell
     from cell.scene import build_scene
-    from planner.motion import MotionError, plan_motion
-    from planner.program_check import check_program
-    from postprocess.simulate_pictures import breakdown_table, cycle_time_chart
+    from planner.motion.planning import MotionError, plan_motion
+    from planner.motion.program_check import check_program
+    from postprocess.pictures.cycle_time import breakdown_table, cycle_time_chart
 
     cell = load_cell(args.cell)
     scene = build_scene(cell)
@@ -116,7 +116,7 @@ def _simulate(args: argparse.Namespace) -> int:
     print(check)
     written = [chart, out / "program_check.txt"]
     if not args.no_animation:
-        from postprocess.animation import record_html
+        from postprocess.pictures.animation import record_html
         strokes = {i: op.stroke for i, op in enumerate(plan.ops) if type(op).__name__ == "Paint"}
         html = record_html(program, cell, strokes, fps=args.fps, progress=True)
         write_text(out / "animation.html", html)
@@ -128,7 +128,7 @@ def _simulate(args: argparse.Namespace) -> int:
 def plan_stroke_file(path: Path, cell, progress: bool = True):
     """The plan of a stroke file by the main job's plan stages (`bristle.cli.job`)."""
     from bristle.cli.job import plan_strokes
-    from planner.readers import read_strokes
+    from planner.strokes.readers import read_strokes
 
     strokes = read_strokes(path, (cell.canvas.width, cell.canvas.height))
     return plan_strokes(strokes, cell, progress=progress)[0]

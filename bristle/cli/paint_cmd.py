@@ -59,7 +59,7 @@ def _paint(args) -> int:
                            "pip install -e '.[learn]'") from None
     from cell.cellfile import load_cell
     from learn.sbr_image import render, write_preview
-    from planner.stroke_file import write_strokes
+    from planner.strokes.stroke_file import write_strokes
 
     if args.strokes < 1 or args.size < 8:
         raise CommandError("--strokes must be >= 1 and --size >= 8")

@@ -1,6 +1,6 @@
 """`bristle plan STROKES --out DIR`: a stroke file -> a verified RAPID painting program.
 
-Reads STROKES (any format `planner.readers` knows) and runs the main job
+Reads STROKES (any format `planner.strokes.readers` knows) and runs the main job
 (`bristle.cli.job`): quantise, order, schedule, timed motion, RAPID post and read-back
 verification. Writes DIR/plan.json, DIR/preview.png (the input | the painting as planned),
 DIR/order.png, DIR/cycle_time.png, DIR/rapid/ (the program) and DIR/report.txt (also
@@ -33,7 +33,7 @@ def register(subparsers) -> None:
 
 def _plan(args) -> int:
     from cell.cellfile import load_cell
-    from planner.readers import read_strokes
+    from planner.strokes.readers import read_strokes
 
     if not args.strokes.is_file():
         raise CommandError(f"{args.strokes}: no such stroke file")

@@ -53,8 +53,8 @@ def _render(args) -> int:
     from cell.cellfile import load_cell
     from learn.sbr import psnr
     from learn.sbr_image import write_preview
-    from planner.raster import rasterize
-    from planner.stroke_file import write_strokes
+    from planner.strokes.raster import rasterize
+    from planner.strokes.stroke_file import write_strokes
 
     if not args.image.is_file():
         raise CommandError(f"{args.image}: no such image file")
@@ -106,8 +106,8 @@ def _learning_to_paint(args, cell, canvas_size):
     from learn.l2p_runner import run_l2p
     from learn.sbr import psnr
     from learn.sbr_image import LUMA_RGB, load_grey
-    from planner.quantise import quantise
-    from planner.readers.l2p import actions_to_strokes
+    from planner.strokes.quantise import quantise
+    from planner.strokes.readers.l2p import actions_to_strokes
 
     if abs(canvas_size[0] - canvas_size[1]) > 1e-9:
         raise CommandError(f"Learning to Paint paints a square picture; the cell's canvas is "
@@ -147,7 +147,7 @@ def _learning_to_paint(args, cell, canvas_size):
 def _write_actions(path: Path, actions) -> None:
     import numpy as np
 
-    from cell.atomic import atomic_path, write_text
+    from common.atomic import atomic_path, write_text
 
     if path.suffix.lower() == ".npy":
         with atomic_path(path) as tmp:

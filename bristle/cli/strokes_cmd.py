@@ -30,7 +30,7 @@ def register(subparsers) -> None:
 
 
 def _extract(args) -> int:
-    from cell.atomic import write_text
+    from common.atomic import write_text
     from learn.contact_sheet import contact_sheet
     from learn.sheets import SIZES, extract_sheet
     from learn.stroke_images import parse_size, save_stroke_array

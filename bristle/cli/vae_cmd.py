@@ -114,7 +114,7 @@ def _train(args: argparse.Namespace) -> int:
     from learn.vae_checkpoint import TrainedVAE, save_checkpoint
     from learn.vae_pictures import write_catalogue
     from learn.vae_train import TrainConfig, train
-    from cell.atomic import write_text
+    from common.atomic import write_text
 
     if args.threads:
         torch.set_num_threads(args.threads)
@@ -173,7 +173,7 @@ def _sample(args: argparse.Namespace) -> int:
     if args.strokes:
         from cell.cellfile import load_cell
         from learn.stylize import grid_strokes
-        from planner.stroke_file import write_strokes
+        from planner.strokes.stroke_file import write_strokes
         if not 0.0 <= args.grey <= 1.0:
             raise CommandError(f"--grey {args.grey}: expected 0 (black) .. 1 (white)")
         canvas = load_cell(args.cell).canvas
@@ -225,7 +225,7 @@ def _fit(images: np.ndarray, vae, path) -> np.ndarray:
 
 def _stylize(args: argparse.Namespace) -> int:
     from learn.stylize import preview, stylize
-    from planner.stroke_file import read_stroke_file, write_strokes
+    from planner.strokes.stroke_file import read_stroke_file, write_strokes
     strokes, size, meta = read_stroke_file(args.strokes)
     vae = _load(args.model)
     styled = stylize(strokes, vae, seed=args.seed, canvas_size=size)

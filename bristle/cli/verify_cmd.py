@@ -27,7 +27,7 @@ def _verify(args: argparse.Namespace) -> int:
     import pydrake.common  # noqa: F401  (sets up the "drake" logger)
 
     from cell.cellfile import load_cell
-    from postprocess.verify import verify_program
+    from postprocess.verify.replay import verify_program
 
     logging.getLogger("drake").setLevel(logging.WARNING)
     cell = load_cell(args.cell)

@@ -137,7 +137,7 @@ def main(argv=None) -> int:
     parser.add_argument("--out", type=Path, default=OUT, help=f"where to write (default {OUT})")
     parser.add_argument("--links", nargs="*", default=list(LINKS), choices=LINKS)
     args = parser.parse_args(argv)
-    from cell.atomic import write_text
+    from common.atomic import write_text
 
     meshes = load_link_meshes(args.reference)
     for name in args.links:

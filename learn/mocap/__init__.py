@@ -2,7 +2,7 @@
 
 The paper's first workflow: an artist paints with a brush fixture tracked as one rigid body,
 on a sheet tracked as another; the stream is cut into single strokes with a height cut-off
-and each stroke is kept as a `planner.brush_motion.BrushMotion` centred on its grid cell.
+and each stroke is kept as a `planner.brush_motions.motion.BrushMotion` centred on its grid cell.
 
     motive      the Motive CSV export, read by its labels (formats 1.21 to 1.25)
     track       one rigid body's poses: short gaps filled, long gaps reported, smoothed

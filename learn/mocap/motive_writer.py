@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cell.atomic import write_text
+from common.atomic import write_text
 from learn.mocap.motive import LENGTH_UNITS
 
 

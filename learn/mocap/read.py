@@ -11,7 +11,7 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from planner.brush_motion import BrushMotion
+from planner.brush_motions.motion import BrushMotion
 
 SUFFIXES = (".json", ".npy", ".csv")
 
@@ -22,11 +22,11 @@ def read_motions(path: str | os.PathLike, allow_dropped: bool = False,
     path = Path(path)
     suffix = path.suffix.lower()
     if suffix == ".json":
-        from planner.motion_file import read_motion_file
+        from planner.brush_motions.motion_file import read_motion_file
 
         return read_motion_file(path)[0]
     if suffix == ".npy":
-        from planner.paper_motions import read_paper_motions
+        from planner.brush_motions.paper_layout import read_paper_motions
 
         return read_paper_motions(path)
     if suffix == ".csv":

@@ -36,7 +36,7 @@ import numpy as np
 from learn.mocap.motive import MocapFileError, MotiveTake, read_motive_csv
 from learn.mocap.tip import TipPath, tip_path
 from learn.mocap.track import pose_track, runs
-from planner.brush_motion import BrushMotion
+from planner.brush_motions.motion import BrushMotion
 
 HYSTERESIS_M = 1e-3
 MIN_CONTACT_S = 0.05

@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from planner.brush_motion import BrushMotion
+from planner.brush_motions.motion import BrushMotion
 
 RATE_HZ = 1000.0
 PAPER_SPEED_M_S = 0.04

@@ -28,7 +28,7 @@ from learn.mocap.motive_writer import ExportBody, ExportStyle, write_motive_csv
 from learn.mocap.split import Grid
 from learn.mocap.tip import tip_frame
 from learn.mocap.track import MAX_FILLED_GAP_S, runs
-from planner.brush_motion import BrushMotion
+from planner.brush_motions.motion import BrushMotion
 
 Y_UP = np.array([[1.0, 0, 0], [0, 0, 1], [0, -1, 0]])  # Z-up coordinates -> Motive's Y-up
 MARKERS = np.array([[0.02, 0.0, 0.01], [-0.012, 0.018, 0.0], [-0.01, -0.02, 0.015]])

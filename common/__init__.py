@@ -1,0 +1,1 @@
+"""What every layer shares: atomic file output."""

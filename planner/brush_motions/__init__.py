@@ -1,0 +1,1 @@
+"""Recorded brush motions in: the BrushMotion type, the paper's layout, bristle's motion file."""

@@ -1,0 +1,186 @@
+"""Dip, wipe, wash and dry as TCP motions built from the cell layout, and the form strokes share.
+
+Every brush motion that is not a transfer is a `ToolMotion`: a polyline of TCP poses (the
+brush held vertical), split into pieces at stops (fine points) where the arm comes to rest,
+each piece with its TCP speed and segment kind, and optionally a dwell at a stop. The
+motion planner solves IK along the whole motion at once (one arm configuration for it),
+times it with one TOPP-RA problem and cuts it into program segments at the stops.
+
+Geometry, from `CupSpec` (cup frame O = outside bottom centre, z up) and `SpongeSpec`:
+
+* every primitive starts and ends *above* its object: the TCP on the object's axis,
+  `cup_clearance` above the rim (the sponge's top);
+* dip: straight down until the bristle tip is `dip_depth` into the paint (never closer
+  than `bottom_gap` to the inside bottom), dwell, straight up;
+* wipe: over the rim on the side facing the canvas, down until the tip is `wipe_depth`
+  below the rim top, drawn `wipe_inward` past the inner edge toward the centre (the bristles
+  scrape over the edge and the paint runs back into the cup), up;
+* wash: down to `swirl_depth` below the water surface, `swirl_turns` circles of radius
+  `swirl_radius` (kept inside the cup with the brush's half width to spare), up;
+* dry: `dab_count` dabs `dab_depth` into the sponge, on spots `dab_spacing` apart, up.
+
+The brush's flat face is across the wipe (tool y along the drag); the other primitives keep
+that yaw so joint 6 does not turn in between. Contact sets: `dip:<cup>` for dip and wipe,
+`water`, `sponge` (see `cell.scene`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from cell.layout import Cell, CupSpec
+
+
+@dataclass(frozen=True)
+class PrimitiveSpec:
+    """Sizes and times of the primitives (m, s). Candidates for the cell file's [motion]."""
+
+    dip_depth: float = 0.006
+    bottom_gap: float = 0.004
+    dwell: float = 0.3
+    wipe_depth: float = 0.003
+    wipe_inward: float = 0.012
+    wipe_lead: float = 0.005  # height above the rim when moving over it
+    swirl_depth: float = 0.008
+    swirl_radius: float = 0.010
+    swirl_turns: int = 2
+    dab_count: int = 3
+    dab_depth: float = 0.004
+    dab_spacing: float = 0.012
+    dab_lift: float = 0.008
+
+
+DEFAULT_SPEC = PrimitiveSpec()
+_SWIRL_POINTS = 24  # poses per swirl turn
+_WALL_GAP = 0.005  # m between the swirling bristles and the cup wall
+
+
+@dataclass(frozen=True)
+class ToolMotion:
+    """TCP poses (M, 4, 4) in the base frame, in order; the arm rests at `stops` (indices,
+    first and last included); piece j runs from stops[j] to stops[j + 1] at `speeds[j]` as
+    a segment of kind `kinds[j]`; `dwells[j]` seconds are spent standing at stops[j]."""
+
+    X_BT: np.ndarray
+    stops: tuple[int, ...]
+    kinds: tuple[str, ...]
+    speeds: tuple[float, ...]
+    dwells: tuple[float, ...]
+    contact: str
+    label: str = ""
+
+    def __post_init__(self) -> None:
+        n = len(self.stops) - 1
+        if (n < 1 or self.stops[0] != 0 or self.stops[-1] != len(self.X_BT) - 1
+                or np.any(np.diff(self.stops) < 1) or len(self.kinds) != n
+                or len(self.speeds) != n or len(self.dwells) != n + 1):
+            raise ValueError(f"ToolMotion {self.label!r}: inconsistent stops {self.stops}, "
+                             f"{len(self.kinds)} kinds, {len(self.speeds)} speeds, "
+                             f"{len(self.dwells)} dwells for {len(self.X_BT)} poses")
+
+
+def tool_down(p_B: np.ndarray, yaw: float) -> np.ndarray:
+    """(M, 4, 4) TCP poses at positions p_B (M, 3), brush pointing straight down, tool x at
+    `yaw` about base z (the convention of `planner.motion.toolpath` on a level canvas)."""
+    p_B = np.atleast_2d(p_B)
+    c, s = np.cos(yaw), np.sin(yaw)
+    X = np.tile(np.eye(4), (len(p_B), 1, 1))
+    X[:, :3, :3] = [[c, s, 0.0], [s, -c, 0.0], [0.0, 0.0, -1.0]]
+    X[:, :3, 3] = p_B
+    return X
+
+
+def _chain(points: list, stop_after: list[int], kinds, speeds, dwells, contact, label,
+           yaw: float) -> ToolMotion:
+    """A motion through `points`, resting at the first, the last and the listed ones."""
+    stops = tuple(sorted({0, len(points) - 1, *stop_after}))
+    return ToolMotion(tool_down(np.array(points, dtype=float), yaw), stops, tuple(kinds),
+                      tuple(speeds), tuple(dwells), contact, label)
+
+
+def _cup_levels(cup: CupSpec, cell: Cell):
+    bottom = cup.p_BO[2] + cup.wall
+    rim = bottom + cup.depth
+    return bottom, rim, rim + cell.motion.cup_clearance
+
+
+def _toward_canvas(cell: Cell, p_B: np.ndarray) -> float:
+    """Direction (rad about base z) from p_B to the canvas centre."""
+    c = cell.canvas
+    centre = c.X_BC[:3, :3] @ [c.width / 2, c.height / 2, 0.0] + c.X_BC[:3, 3]
+    d = centre[:2] - p_B[:2]
+    return float(np.arctan2(d[1], d[0]))
+
+
+def above(cell: Cell, name: str) -> np.ndarray:
+    """The TCP position every primitive at a cup (by name) or the sponge ("sponge") starts
+    and ends at."""
+    if name == "sponge":
+        s = cell.sponge
+        return s.p_BO + [0.0, 0.0, s.size[2] + cell.motion.cup_clearance]
+    cup = next(c for c in cell.cups if c.name == name)
+    return np.array([cup.p_BO[0], cup.p_BO[1], _cup_levels(cup, cell)[2]])
+
+
+def primitive_yaw(cell: Cell, name: str) -> float:
+    """The brush yaw of the primitives at a cup or the sponge: face normal toward the canvas."""
+    return _toward_canvas(cell, above(cell, name)) + np.pi / 2
+
+
+def dip(cell: Cell, cup: CupSpec, spec: PrimitiveSpec = DEFAULT_SPEC) -> ToolMotion:
+    bottom, _, top = _cup_levels(cup, cell)
+    z = max(bottom + cup.level - spec.dip_depth, bottom + spec.bottom_gap)
+    c = cup.p_BO[:2]
+    v = cell.motion.approach_speed
+    return _chain([[*c, top], [*c, z], [*c, top]], [1], ["dipping"] * 2, [v, v],
+                  [0.0, spec.dwell, 0.0], f"dip:{cup.name}", f"dip {cup.name}",
+                  primitive_yaw(cell, cup.name))
+
+
+def wipe(cell: Cell, cup: CupSpec, spec: PrimitiveSpec = DEFAULT_SPEC) -> ToolMotion:
+    _, rim, top = _cup_levels(cup, cell)
+    a = _toward_canvas(cell, cup.p_BO)
+    u = np.array([np.cos(a), np.sin(a)])
+    r_in = cup.diameter / 2
+    c = cup.p_BO[:2]
+    edge, inside = c + u * (r_in + cup.wall / 2), c + u * (r_in - spec.wipe_inward)
+    z = rim - spec.wipe_depth
+    pts = [[*c, top], [*edge, rim + spec.wipe_lead], [*edge, z], [*inside, z], [*c, top]]
+    v = cell.motion.approach_speed
+    return _chain(pts, [1, 2, 3], ["wiping"] * 4, [v] * 4, [0.0] * 5, f"dip:{cup.name}",
+                  f"wipe {cup.name}", primitive_yaw(cell, cup.name))
+
+
+def wash(cell: Cell, spec: PrimitiveSpec = DEFAULT_SPEC) -> ToolMotion:
+    cup = cell.water_cup
+    bottom, _, top = _cup_levels(cup, cell)
+    z = max(bottom + cup.level - spec.swirl_depth, bottom + spec.bottom_gap)
+    room = cup.diameter / 2 - cell.tool.brush.width / 2 - _WALL_GAP
+    r = min(spec.swirl_radius, max(room, 0.0))
+    c = cup.p_BO[:2]
+    phi = np.linspace(0.0, 2 * np.pi * spec.swirl_turns, _SWIRL_POINTS * spec.swirl_turns + 1)
+    circle = [[*(c + r * np.array([np.cos(f), np.sin(f)])), z] for f in phi]
+    pts = [[*c, top], [*c, z], *circle, [*c, z], [*c, top]]
+    v = cell.motion.approach_speed
+    return _chain(pts, [1, 2, len(pts) - 3, len(pts) - 2], ["washing"] * 5, [v] * 5,
+                  [0.0] * 6, "water", "wash", primitive_yaw(cell, cup.name))
+
+
+def dry(cell: Cell, spec: PrimitiveSpec = DEFAULT_SPEC) -> ToolMotion:
+    s = cell.sponge
+    top_z = s.p_BO[2] + s.size[2]
+    start = above(cell, "sponge")
+    offsets = (np.arange(spec.dab_count) - (spec.dab_count - 1) / 2) * spec.dab_spacing
+    pts, stops = [start], []
+    for dx in offsets:
+        spot = s.p_BO[:2] + [dx, 0.0]
+        pts += [[*spot, top_z + spec.dab_lift], [*spot, top_z - spec.dab_depth],
+                [*spot, top_z + spec.dab_lift]]
+        stops += [len(pts) - 3, len(pts) - 2, len(pts) - 1]
+    pts.append(start)
+    n = len(pts) - 1
+    v = cell.motion.approach_speed
+    return _chain(pts, stops, ["drying"] * n, [v] * n, [0.0] * (n + 1), "sponge", "dry",
+                  primitive_yaw(cell, "sponge"))

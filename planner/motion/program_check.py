@@ -1,0 +1,160 @@
+"""Dense-sampling check of a timed program: every limit, every contact rule, every join.
+
+Timing stages enforce limits at their own discretisation (TOPP-RA at gridpoints, Ruckig
+analytically); this check trusts none of them. It samples every segment at `rate` Hz (and
+at its ends) and measures, independently of how the segment was made:
+
+* joint positions against the limits, as |q - centre| / half range (<= 1 inside);
+* joint velocities and accelerations against the arm's limits (ratio per joint);
+* TCP speed (from forward kinematics of q and q-dot) against the speed the segment's
+  targets state (paint speed on painting segments, approach speed on the linear moves of
+  approaches and primitives); joint moves are not limited by a TCP speed;
+* collisions with the scene, allowing only the segment's contact set, on the samples thinned
+  to one per `planner.motion.path_ik.COLLISION_STEP` of motion of the fastest joint (about 2 mm of any point of the
+  arm, within the scene's paddings): slow painting moves are checked every few samples,
+  fast transfers at every sample;
+* continuity: each segment starts where the previous one ended, when it ended.
+
+`ProgramCheck` keeps the largest ratio of each kind (where it occurred) and a list of
+violations; `str()` is the report `bristle simulate` writes to program_check.txt.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from cell import kinematics as kin
+from cell.layout import Cell
+from planner.motion.path_ik import thin_for_collisions
+from planner.motion.program import Program, Segment
+
+RATIO_KINDS = ("position", "velocity", "acceleration", "tcp speed")
+_TOL = 1e-6  # ratios above 1 + _TOL are violations (floating-point slack only)
+_JOIN_TOL = 1e-6  # rad between the end of one segment and the start of the next
+_MAX_LISTED = 50  # violations listed in the report (all are counted)
+
+
+@dataclass(frozen=True)
+class Violation:
+    segment: int
+    kind: str  # a RATIO_KINDS entry, "collision" or "join"
+    t: float  # program time, s
+    message: str
+
+
+@dataclass(frozen=True)
+class Worst:
+    """The largest ratio of one kind and where it occurred."""
+
+    ratio: float = 0.0
+    segment: int = -1
+    joint: int = 0  # 1..6, 0 if not per joint
+    t: float = 0.0
+
+
+@dataclass(frozen=True)
+class ProgramCheck:
+    rate: float
+    samples: int
+    worst: dict = field(default_factory=dict)  # RATIO_KINDS entry -> Worst
+    violations: tuple[Violation, ...] = ()
+    collision_samples: int = 0  # samples checked against the scene
+
+    @property
+    def ok(self) -> bool:
+        return not self.violations
+
+    def max_ratio(self, kind: str) -> float:
+        return self.worst[kind].ratio
+
+    def __str__(self) -> str:
+        lines = [f"dense check at {self.rate:g} Hz: {self.samples} samples, "
+                 f"{self.collision_samples} collision-checked",
+                 f"{'limit':<14}{'largest ratio':>14}  where"]
+        for kind in RATIO_KINDS:
+            w = self.worst[kind]
+            where = (f"segment {w.segment}" + (f", joint {w.joint}" if w.joint else "")
+                     + f", t = {w.t:.3f} s") if w.segment >= 0 else "-"
+            lines.append(f"{kind:<14}{w.ratio:>14.4f}  {where}")
+        lines.append(f"violations: {len(self.violations)}"
+                     + ("" if self.ok else " (first listed below)"))
+        lines += [f"  segment {v.segment} at t = {v.t:.3f} s: {v.kind}: {v.message}"
+                  for v in self.violations[:_MAX_LISTED]]
+        return "\n".join(lines)
+
+
+def segment_times(seg: Segment, rate: float) -> np.ndarray:
+    """Sample times inside one segment (local time, both ends included)."""
+    n = max(int(np.ceil(seg.duration * rate)), 1)
+    return np.linspace(0.0, seg.duration, n + 1)
+
+
+def tcp_speed(cell: Cell, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
+    """|TCP velocity| (m/s) from q and q-dot, by a central difference of forward kinematics."""
+    h = 1e-5
+    X_FT = cell.tool.X_FT
+    p = kin.fk_tcp(cell.arm, np.concatenate([q + h * qd, q - h * qd]), X_FT)[:, :3, 3]
+    n = len(q)
+    return np.linalg.norm(p[:n] - p[n:], axis=1) / (2 * h)
+
+
+def _speed_limit(seg: Segment) -> float | None:
+    """The TCP speed a linear segment's targets state (the largest), None for joint moves."""
+    speeds = [t.speed for t in seg.targets if t.move == "L"]
+    return max(speeds) if speeds else None
+
+
+def check_program(program: Program, cell: Cell, scene=None, rate: float = 250.0,
+                  progress: bool = False) -> ProgramCheck:
+    """Sample every segment at `rate` Hz; see the module notes. Without a scene, no
+    collision check (the report says 0 collision-checked samples)."""
+    from tqdm import tqdm
+
+    arm = cell.arm
+    centre, half = (arm.upper + arm.lower) / 2, (arm.upper - arm.lower) / 2
+    worst = {k: Worst() for k in RATIO_KINDS}
+    violations: list[Violation] = []
+    total = checked = 0
+    prev_end = None
+    segments = tqdm(program.segments, desc="dense check", unit="segment", disable=not progress)
+    for i, seg in enumerate(segments):
+        t = segment_times(seg, rate)
+        q, qd, qdd = seg.trajectory.eval(t)
+        total += len(t)
+        ratios = {"position": np.abs(q - centre) / half,
+                  "velocity": np.abs(qd) / arm.max_velocity,
+                  "acceleration": np.abs(qdd) / arm.max_acceleration}
+        limit = _speed_limit(seg)
+        if limit is not None:
+            ratios["tcp speed"] = (tcp_speed(cell, q, qd) / limit)[:, None]
+        for kind, r in ratios.items():
+            k = np.unravel_index(np.argmax(r), r.shape)
+            value = float(r[k])
+            w = Worst(value, i, int(k[1]) + 1 if r.shape[1] == 6 else 0, seg.t0 + float(t[k[0]]))
+            if value > worst[kind].ratio:
+                worst[kind] = w
+            if value > 1 + _TOL:
+                what = f"joint {w.joint} at {value:.4f} x its limit" if w.joint else \
+                    f"{value * limit * 1e3:.1f} mm/s, limit {limit * 1e3:.1f} mm/s"
+                violations.append(Violation(i, kind, w.t, what))
+        if prev_end is not None:
+            gap, t_gap = np.abs(q[0] - prev_end[0]).max(), abs(seg.t0 - prev_end[1])
+            if gap > _JOIN_TOL or t_gap > 1e-9:
+                violations.append(Violation(i, "join", seg.t0, f"starts {gap:.2e} rad and "
+                                            f"{t_gap:.2e} s away from where segment {i - 1} ended"))
+        prev_end = (q[-1], seg.t1)
+        if scene is not None:
+            keep = thin_for_collisions(q)
+            free = scene.free_mask(q[keep], seg.contact)
+            checked += len(keep)
+            if not free.all():
+                k = int(keep[np.argmin(free)])
+                pairs = scene.colliding_pairs(q[k], seg.contact)
+                what = ", ".join(f"{c.robot_body} with {c.other_body} ({c.distance * 1e3:.1f} mm)"
+                                 for c in pairs[:3]) or "within the padding"
+                violations.append(Violation(i, "collision", seg.t0 + float(t[k]),
+                                            f"{seg.kind} ({seg.label or 'no label'}), contact "
+                                            f"{seg.contact!r}: {what}"))
+    return ProgramCheck(rate, total, worst, tuple(violations), checked)

@@ -1,0 +1,219 @@
+"""Before a session: can the arm paint every stroke and do every dip, wipe, wash and dry?
+
+`check_strokes(strokes, cell, scene)` runs the motion planner's own IK along every stroke's
+tool path (`planner.motion.planning.stroke_motion`, over-wide strokes split into their passes as the
+plan does) and along every primitive, with the same rules (`planner.motion.path_ik`): reachable,
+inside the joint limits, away from the singularities by the arm's margins, one arm
+configuration per path without jumps, and every sample collision-free with the path's
+contact set. Each failure names the stroke (its index in the stroke file), the point
+(index along its tool path, and where it is on the canvas) and the reason.
+
+When strokes are out of reach (not merely colliding), `suggest_canvas_move` searches a grid
+of canvas translations in the canvas plane, smallest first, for the smallest one that makes
+every stroke point reachable (IK valid at the point for some configuration), and a cup or
+sponge that fails gets the same search for its position. `reach_map` samples the canvas for
+the picture: at each point, whether the vertical brush reaches it at every painting yaw and
+the margin to the nearest joint limit (`cell.reach`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from cell import kinematics as kin
+from cell import reach
+from cell.layout import Cell
+from planner.motion import path_ik, primitives as prim
+from planner.motion.planning import stroke_motion
+from planner.motion.toolpath import split_into_passes
+
+SEARCH_STEP = 0.01  # m between the canvas / cup offsets tried
+SEARCH_RADIUS = 0.2  # m, the largest offset tried
+_POINTS_PER_STROKE = 4  # stroke points kept per stroke in the offset search (plus failures)
+
+
+@dataclass(frozen=True)
+class CheckFailure:
+    """One thing the arm cannot do. `stroke` is the stroke-file index (-1 for primitives)."""
+
+    what: str  # "stroke" or the primitive's label ("dip grey10", "wash", ...)
+    stroke: int
+    point: int
+    p: np.ndarray  # (3,) where: canvas frame for strokes, base frame for primitives, m
+    reason: str
+
+    def __str__(self) -> str:
+        frame = "canvas" if self.stroke >= 0 else "base"
+        mm = ", ".join(f"{v * 1e3:.1f}" for v in self.p)
+        head = f"stroke {self.stroke}" if self.stroke >= 0 else self.what
+        return f"{head}: point {self.point} ({frame} [{mm}] mm): {self.reason}"
+
+
+@dataclass(frozen=True)
+class CheckReport:
+    failures: tuple[CheckFailure, ...]
+    n_strokes: int
+    n_paths: int
+    n_samples: int
+    wrist_angle: float  # smallest |q5| over every sample that passed, rad
+    joint_margin: float  # smallest distance of a joint 1-5 from its limit, rad
+    suggestions: tuple[str, ...]
+
+    @property
+    def ok(self) -> bool:
+        return not self.failures
+
+    @property
+    def failed_strokes(self) -> list[int]:
+        return sorted({f.stroke for f in self.failures if f.stroke >= 0})
+
+    def __str__(self) -> str:
+        lines = [f"checked {self.n_strokes} strokes and the primitives: {self.n_paths} tool "
+                 f"paths, {self.n_samples} arm configurations",
+                 f"smallest wrist angle |q5| {np.degrees(self.wrist_angle):.1f} deg, "
+                 f"smallest joint margin {np.degrees(self.joint_margin):.1f} deg"]
+        if self.ok:
+            lines.append("OK: everything is reachable, inside the limits and collision-free")
+        else:
+            lines.append(f"FAILED: {len(self.failures)} path(s); strokes "
+                         f"{', '.join(map(str, self.failed_strokes)) or 'none'}")
+            lines += [f"  {f}" for f in self.failures]
+        lines += [f"suggestion: {s}" for s in self.suggestions]
+        return "\n".join(lines)
+
+
+def primitive_motions(cell: Cell, spec: prim.PrimitiveSpec = prim.DEFAULT_SPEC) -> list:
+    """Every primitive the cell offers: dip and wipe at each paint cup, wash, dry."""
+    out = [f(cell, c, spec) for c in cell.paint_cups for f in (prim.dip, prim.wipe)]
+    return out + [prim.wash(cell, spec), prim.dry(cell, spec)]
+
+
+def check_strokes(strokes, cell: Cell, scene=None, suggest: bool = True) -> CheckReport:
+    """Check every stroke and primitive (see the module notes); scene None: no collisions."""
+    motions, owners = [], []
+    for s in strokes:
+        for part in split_into_passes(s, cell.tool.brush):
+            motions.append(stroke_motion(cell, part, s.index))
+            owners.append(s.index)
+    for m in primitive_motions(cell):
+        motions.append(m)
+        owners.append(-1)
+    solved = path_ik.solve_paths(cell, [m.X_BT for m in motions], scene,
+                                 [m.contact for m in motions])
+    X_CB = np.linalg.inv(cell.canvas.X_BC)
+    failures = []
+    for m, owner, r in zip(motions, owners, solved):
+        if r.ok:
+            continue
+        f = r.failure
+        p = (X_CB @ [*f.p_B, 1.0])[:3] if owner >= 0 else f.p_B
+        failures.append(CheckFailure("stroke" if owner >= 0 else m.label, owner, f.point, p,
+                                     f.reason))
+    good = [r.q for r in solved if r.ok]
+    q = np.concatenate(good) if good else np.zeros((0, 6))
+    arm = cell.arm
+    margin = np.minimum(q[:, :5] - arm.lower[:5], arm.upper[:5] - q[:, :5])
+    suggestions = _suggestions(cell, motions, owners, solved) if suggest and failures else ()
+    return CheckReport(tuple(failures), len(strokes), len(motions), len(q),
+                       float(np.abs(q[:, 4]).min(initial=np.pi)),
+                       float(margin.min(initial=np.pi)), suggestions)
+
+
+def _reachable(cell: Cell, X_BT: np.ndarray) -> np.ndarray:
+    """(N,) some IK candidate is valid at each pose."""
+    return kin.solve_ik_tcp(cell.arm, X_BT, cell.tool.X_FT).valid.any(axis=1)
+
+
+def _offsets(directions: np.ndarray) -> np.ndarray:
+    """Offsets (n, 3) along two in-plane directions, on a grid, smallest first."""
+    k = np.arange(-SEARCH_RADIUS, SEARCH_RADIUS + 1e-12, SEARCH_STEP)
+    a, b = np.meshgrid(k, k)
+    d = np.column_stack([a.ravel(), b.ravel()])
+    d = d[np.argsort(np.hypot(d[:, 0], d[:, 1]), kind="stable")]
+    return d @ directions
+
+
+def smallest_offset(cell: Cell, X_BT: np.ndarray, directions: np.ndarray,
+                    batch: int = 24) -> np.ndarray | None:
+    """The smallest translation (3,) of the poses X_BT, on the search grid in the plane of
+    `directions` (2, 3), that makes all of them reachable; None if none within the radius."""
+    offsets = _offsets(directions)
+    for k in range(0, len(offsets), batch):
+        chunk = offsets[k:k + batch]
+        X = np.repeat(X_BT[None], len(chunk), axis=0)
+        X[:, :, :3, 3] += chunk[:, None, :]
+        ok = _reachable(cell, X.reshape(-1, 4, 4)).reshape(len(chunk), -1).all(axis=1)
+        if ok.any():
+            return chunk[int(np.argmax(ok))]
+    return None
+
+
+def _suggestions(cell: Cell, motions, owners, solved) -> tuple[str, ...]:
+    out = []
+    unreachable = [i for i, r in enumerate(solved) if not r.ok and
+                   not r.failure.reason.startswith("collision")]
+    strokes = [i for i in unreachable if owners[i] >= 0]
+    if strokes:
+        rng = np.random.default_rng(0)
+        keep = [motions[i].X_BT for i in strokes]
+        for i, o in enumerate(owners):  # the strokes that work must keep working
+            if o >= 0 and solved[i].ok:
+                X = motions[i].X_BT
+                keep.append(X[rng.choice(len(X), min(_POINTS_PER_STROKE, len(X)), replace=False)])
+        R = cell.canvas.X_BC[:3, :3]
+        d = smallest_offset(cell, np.concatenate(keep), R[:, :2].T)
+        if d is None:
+            out.append(f"no canvas translation within {SEARCH_RADIUS * 1e3:.0f} mm brings every "
+                       "stroke into reach: the painting is larger than the arm's reach; split "
+                       "it or use a smaller canvas")
+        else:
+            moved = cell.canvas.X_BC[:3, 3] + d
+            out.append(f"move the canvas by [{', '.join(f'{v * 1e3:.0f}' for v in d)}] mm in "
+                       f"the base frame (canvas.position_mm = [{', '.join(f'{v * 1e3:.0f}' for v in moved)}]) "
+                       "to bring every stroke into reach")
+    for i in unreachable:
+        if owners[i] < 0:
+            m = motions[i]
+            d = smallest_offset(cell, m.X_BT, np.eye(3)[:2])
+            where = m.label.split(" ", 1)[-1] if " " in m.label else m.label
+            out.append(f"{m.label}: " + (f"no move within {SEARCH_RADIUS * 1e3:.0f} mm makes it "
+                                         "reachable" if d is None else
+                                         f"move the {where} by [{d[0] * 1e3:.0f}, "
+                                         f"{d[1] * 1e3:.0f}, 0] mm in the base frame"))
+    return tuple(dict.fromkeys(out))
+
+
+@dataclass(frozen=True)
+class ReachMap:
+    """Canvas grid (canvas frame, m) of the vertical brush's reach at every painting yaw."""
+
+    u: np.ndarray  # (nu,) canvas x
+    v: np.ndarray  # (nv,) canvas y
+    reachable: np.ndarray  # (nv, nu) bool
+    margin: np.ndarray  # (nv, nu) smallest joint margin over the yaws, rad (NaN unreachable)
+
+
+def reach_map(cell: Cell, step: float = 0.01, yaws: np.ndarray = reach.PAINT_YAWS) -> ReachMap:
+    """Sample the canvas every `step` at the painting press (see `cell.reach`)."""
+    c = cell.canvas
+    u = np.linspace(0.0, c.width, max(int(round(c.width / step)), 1) + 1)
+    v = np.linspace(0.0, c.height, max(int(round(c.height / step)), 1) + 1)
+    uu, vv = np.meshgrid(u, v)
+    press = 0.5 * (cell.tool.brush.press_full + cell.tool.brush.press_max)
+    p = (c.X_BC @ np.stack([uu.ravel(), vv.ravel(), np.full(uu.size, -press),
+                            np.ones(uu.size)]))[:3].T
+    targets = [reach.ReachTarget("canvas.position_mm", "canvas", "", pt, c.X_BC[:3, :3], "paint")
+               for pt in p]
+    margins = reach.reach_margins(cell, targets, yaws)
+    ok = np.array([m.reachable for m in margins]).reshape(uu.shape)
+    jm = np.array([m.joint_margin for m in margins]).reshape(uu.shape)
+    return ReachMap(u, v, ok, np.where(ok, jm, np.nan))
+
+
+def moved_canvas(cell: Cell, d: np.ndarray) -> Cell:
+    """The cell with its canvas frame translated by d (3,) in the base frame."""
+    X = np.array(cell.canvas.X_BC)
+    X[:3, 3] += d
+    return replace(cell, canvas=replace(cell.canvas, X_BC=X))

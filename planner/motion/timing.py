@@ -1,0 +1,321 @@
+"""Time-optimal timing of joint paths with TOPP-RA, and the trajectories that come out of it.
+
+A timed path is a chain of pieces: each piece is one TCP motion (a vertical approach, a
+painted stroke, a swirl in the water) sampled as joint configurations by `planner.motion.path_ik`,
+with its own TCP speed limit, and the arm comes to rest where two pieces meet (the program's
+fine points: touch-down, lift-off, the bottom of a dip). The whole chain is one TOPP-RA
+problem, so a stroke's approach, painting and lift-off cost a single solve (the solve's
+fixed cost is larger than its cost per gridpoint; measured, see the benchmark).
+
+The joint path is a natural cubic spline per piece (`planner.motion.joint_path`). Constraints, per
+gridpoint:
+
+* joint velocity: toppra's `JointVelocityConstraint`;
+* joint acceleration: toppra's interpolation scheme (the limit holds at both ends of every
+  grid interval), written out here with one-sided path derivatives, because at a rest point
+  between two pieces the interval before it belongs to the previous piece's spline;
+* TCP speed: |dp/ds| sdot <= speed at several points of every grid interval (x = sdot^2
+  is linear in s there, so each is a linear constraint on the stage's u and x), and
+  sdot = 0 at the rests.
+
+Gridpoints: the spline knots, extra ones where the path bends sharply (`_bends`), steps
+growing away from each rest (the acceleration ramps), at most GRID_STEP apart. Limits are
+applied with a small safety factor, because TOPP-RA enforces them at the gridpoints only;
+the result is sampled inside every grid interval and intervals that break a joint limit
+are split and solved again; `planner.motion.program_check` samples the whole program densely to
+show the limits hold. Failures raise `TimingError` naming the constraint and the place,
+never return None.
+"""
+
+from __future__ import annotations
+
+import functools
+import logging
+from dataclasses import dataclass
+
+import numpy as np
+
+from cell.arm import ArmModel
+from planner.motion.joint_path import JointPath, tcp_rate
+
+TIP_SAFETY = 0.99  # fraction of a TCP speed limit given to TOPP-RA
+JOINT_SAFETY = 0.97  # fraction of the joint velocity and acceleration limits
+GRID_STEP = 0.01  # m of s between gridpoints in the middle of a piece
+_RAMP_START = 2.5e-4  # m: first gridpoint after a rest (about the distance to reach 50 mm/s)
+_TIP_SAMPLES = 5  # points per grid interval (its far end included) where the TCP speed is bounded
+_RAMP_GROWTH = 4.0  # the gridpoints' distances from a rest grow by this factor
+_X_REST = 1e-10  # x allowed at the joins: exactly 0 makes toppra's forward pass fail there
+# (an equality in its stage LP); the result is set to 0 there (TimedPath), which changes
+# the braking into a join by x_rest / (2 delta), far inside the safety margin
+_X_CAP = 100.0  # (m/s)^2: the TCP bound where the TCP hardly moves (joint limits bind first)
+_MIN_GRID = 1e-6  # m of s between gridpoints
+_BEND_SHARE = 0.3  # share of a joint's acceleration a bend may take between gridpoints
+_BEND_SPLITS = 8
+_REFINE_ROUNDS = 4  # grid refinements where limits break between gridpoints
+_CHECK_SAMPLES = 6  # samples inside each grid interval in that test
+
+
+class TimingError(RuntimeError):
+    """TOPP-RA found no time parameterisation; the message says which constraint and where."""
+
+
+@dataclass(frozen=True)
+class Piece:
+    """One TCP motion between two rests: joint samples (M >= 2, along the motion) and the
+    TCP speed limit (m/s) on it."""
+
+    q: np.ndarray
+    speed: float
+
+
+def _bends(path: JointPath, arm: ArmModel, X_FT: np.ndarray, speeds: np.ndarray) -> np.ndarray:
+    """Extra gridpoints inside the spline intervals where the path bends: an interval whose
+    curvature term |q''| x could take more than `_BEND_SHARE` of a joint's acceleration at
+    the fastest x the piece allows there (TCP speed and joint speeds, at the interval's
+    start) is split in up to `_BEND_SPLITS` parts, so TOPP-RA sees the bend."""
+    c = path.coeffs  # (intervals, 4, 6): q = a + b t + c t^2 + d t^3 in each interval
+    h = np.diff(path.knots)
+    piece = np.minimum(np.searchsorted(path.piece_bounds[:, 1], np.arange(len(c))),
+                       len(speeds) - 1)
+    curv = np.maximum(np.abs(2 * c[:, 2]), np.abs(2 * c[:, 2] + 6 * c[:, 3] * h[:, None]))
+    x = np.min((arm.max_velocity / (np.abs(c[:, 1]) + 1e-12)) ** 2, axis=1)
+    dpds = tcp_rate(arm, X_FT, c[:, 0], c[:, 1])
+    x = np.minimum(np.minimum(x, (speeds[piece] / np.maximum(dpds, 1e-9)) ** 2), _X_CAP)
+    share = np.max(curv * x[:, None] / arm.max_acceleration, axis=1)
+    n = np.clip(np.ceil(share / _BEND_SHARE), 1, _BEND_SPLITS).astype(int)
+    i = np.repeat(np.arange(len(n)), n - 1)
+    k = np.arange(len(i)) - np.repeat(np.cumsum(n - 1) - (n - 1), n - 1) + 1
+    return path.knots[i] + k / np.repeat(n, n - 1) * h[i]
+
+
+def _distinct(g: np.ndarray, joins: np.ndarray) -> np.ndarray:
+    """Sorted gridpoints, the joins among them, no two closer than _MIN_GRID (closer ones
+    make toppra's path acceleration u = dx / (2 delta) amplify rounding noise)."""
+    g = np.unique(g[(g > joins[0]) & (g < joins[-1])])
+    k = np.searchsorted(joins, g)
+    near = np.minimum(g - joins[np.maximum(k - 1, 0)], joins[np.minimum(k, len(joins) - 1)] - g)
+    g = g[near >= _MIN_GRID]
+    g = g[np.concatenate([[True], np.diff(g) >= _MIN_GRID])] if len(g) else g
+    return np.unique(np.concatenate([g, joins]))
+
+
+def _gridpoints(path: JointPath, speeds: np.ndarray, step: float,
+                extra: np.ndarray = np.zeros(0)) -> tuple[np.ndarray, np.ndarray]:
+    """Gridpoints (the knots, each piece's middle, steps growing away from each rest, at
+    most `step` apart, and `extra`) and the piece of the interval that starts at each."""
+    grid = [extra]
+    for k in range(len(path.piece_bounds)):
+        a, b = path.joins[k], path.joins[k + 1]
+        lo, hi = path.piece_bounds[k]
+        ramp = _RAMP_START * _RAMP_GROWTH ** np.arange(
+            0, np.ceil(np.log(step / _RAMP_START) / np.log(_RAMP_GROWTH)) + 1)
+        ramp = ramp[ramp < 0.5 * (b - a)]
+        inner = np.concatenate([path.knots[lo:hi + 1], a + ramp, b - ramp, [0.5 * (a + b)],
+                                np.linspace(a, b, int(np.ceil((b - a) / step)) + 1)])
+        grid.append(inner[(inner >= a) & (inner < b)])
+    g = _distinct(np.concatenate(grid), path.joins)
+    piece = np.clip(np.searchsorted(path.joins, g, side="right") - 1, 0, len(speeds) - 1)
+    return g, piece
+
+
+class _Constraints:
+    """Builds the three TOPP-RA constraints for one path (see the module notes)."""
+
+    def __init__(self, arm: ArmModel, X_FT: np.ndarray, path: JointPath, grid_piece: np.ndarray,
+                 speeds: np.ndarray):
+        import toppra.constraint as tc
+
+        class Acceleration(tc.LinearConstraint):
+            def compute_constraint_params(_, p, g):
+                return _acceleration_params(p, g, grid_piece, arm.max_acceleration * JOINT_SAFETY)
+
+        class TipSpeed(tc.LinearConstraint):
+            def compute_constraint_params(_, p, g):
+                return _tip_speed_params(arm, X_FT, p, g, grid_piece, speeds * TIP_SAFETY)
+
+        self.velocity = _velocity_constraint(tuple(arm.max_velocity * JOINT_SAFETY))
+        self.acceleration, self.tip_speed = Acceleration(), TipSpeed()
+        self.acceleration.dof = self.tip_speed.dof = 6
+        self.acceleration.identical = True  # the same F and g at every gridpoint
+
+    @property
+    def named(self) -> dict:
+        return {"joint velocity": self.velocity, "joint acceleration": self.acceleration,
+                "TCP speed": self.tip_speed}
+
+
+@functools.lru_cache(maxsize=8)
+def _velocity_constraint(vmax: tuple):
+    import toppra.constraint as tc
+    return tc.JointVelocityConstraint(np.array(vmax))  # its constructor is slow: build once
+
+
+def _acceleration_params(path: JointPath, g: np.ndarray, piece: np.ndarray, amax: np.ndarray):
+    """Interpolation-scheme rows: |q'(s_i) u + q''(s_i) x| <= amax at the start of interval i
+    and |q'(s_i+1) u + q''(s_i+1) (x + 2 delta u)| <= amax at its end, both in its piece."""
+    far = np.append(g[1:], g[-1])  # the far end of each interval, in the interval's piece
+    d1, d2 = path.eval(g, 1, piece), path.eval(g, 2, piece)
+    e1, e2 = path.eval(far, 1, piece), path.eval(far, 2, piece)
+    delta = (far - g)[:, None]
+    a = np.hstack([d1, e1 + 2 * delta * e2])
+    b = np.hstack([d2, e2])
+    F = np.kron(np.eye(2), np.vstack([np.eye(6), -np.eye(6)]))
+    return a, b, np.zeros_like(a), F, np.tile(amax, 4), None, None
+
+
+def _tip_speed_params(arm, X_FT, path: JointPath, g, piece, speeds):
+    """TCP speed^2 = |dp/ds|^2 x <= speed^2 at `_TIP_SAMPLES` points sigma of each grid
+    interval, where x = x_i + 2 u_i (sigma - s_i) exactly (constant acceleration between
+    gridpoints): rows 2 (sigma - s_i) u + x <= (speed / |dp/ds|(sigma))^2. The bound on x
+    alone is the same at the gridpoint, and (almost, see _X_REST) 0 at the joins and ends."""
+    frac = np.linspace(0.0, 1.0, _TIP_SAMPLES + 1)  # index 0: the gridpoint itself
+    delta = np.append(np.diff(g), 0.0)
+    sigma = (g[:, None] + delta[:, None] * frac).ravel()
+    pc = np.repeat(piece, len(frac))
+    dpds = tcp_rate(arm, X_FT, path.eval(sigma, 0, pc), path.eval(sigma, 1, pc))
+    dpds = dpds.reshape(len(g), len(frac))
+    bound = np.minimum((speeds[piece][:, None] / np.maximum(dpds, 1e-9)) ** 2, _X_CAP)
+    xmax = bound[:, 0].copy()
+    xmax[np.isin(g, path.joins)] = _X_REST
+    bound = bound[:, 1:]
+    bound[-1] = _X_CAP  # the last gridpoint starts no interval
+    frac = frac[1:]
+    a = 2 * delta[:, None] * frac
+    F = np.broadcast_to(np.eye(len(frac)), (len(g), len(frac), len(frac)))
+    return (a, np.ones_like(a), np.zeros_like(a), F, bound, None,
+            np.column_stack([np.zeros_like(g), xmax]))
+
+
+class TimedPath:
+    """The TOPP-RA result: s(t) piecewise constant-acceleration between gridpoints."""
+
+    def __init__(self, path: JointPath, g: np.ndarray, piece: np.ndarray, sd: np.ndarray):
+        self.path, self.g, self.piece = path, g, piece[:-1]
+        self.sd = np.maximum(sd, 0.0)
+        self.sd[np.isin(g, path.joins)] = 0.0  # rests (see _X_REST)
+        ds = np.diff(g)
+        self.u = (self.sd[1:] ** 2 - self.sd[:-1] ** 2) / (2 * ds)
+        self.t = np.concatenate([[0.0], np.cumsum(2 * ds / (self.sd[:-1] + self.sd[1:]))])
+        self.join_times = self.t[np.searchsorted(g, path.joins)]
+
+    @property
+    def duration(self) -> float:
+        return float(self.t[-1])
+
+    def eval(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        t = np.clip(np.atleast_1d(np.asarray(t, dtype=float)), 0.0, self.t[-1])
+        k = np.clip(np.searchsorted(self.t, t, side="right") - 1, 0, len(self.u) - 1)
+        tau = t - self.t[k]
+        sd = self.sd[k] + self.u[k] * tau
+        s = np.minimum(self.g[k] + self.sd[k] * tau + 0.5 * self.u[k] * tau ** 2, self.g[k + 1])
+        piece = self.piece[k]
+        d1 = self.path.eval(s, 1, piece)
+        return (self.path.eval(s, 0, piece), d1 * sd[:, None],
+                self.path.eval(s, 2, piece) * sd[:, None] ** 2 + d1 * self.u[k][:, None])
+
+    def window(self, k: int) -> "Window":
+        """The trajectory of piece k alone (rest to rest)."""
+        return Window(self, float(self.join_times[k]), float(self.join_times[k + 1]))
+
+
+@dataclass(frozen=True)
+class Window:
+    """A time window [t_start, t_end] of a longer trajectory, as a JointTrajectory."""
+
+    base: TimedPath
+    t_start: float
+    t_end: float
+
+    @property
+    def duration(self) -> float:
+        return self.t_end - self.t_start
+
+    def eval(self, t):
+        return self.base.eval(np.clip(np.asarray(t, dtype=float), 0.0, self.duration) + self.t_start)
+
+
+@dataclass(frozen=True)
+class Hold:
+    """Standing still at q for `hold` seconds (a dwell), as a JointTrajectory."""
+
+    q: np.ndarray
+    hold: float
+
+    @property
+    def duration(self) -> float:
+        return self.hold
+
+    def eval(self, t):
+        n = len(np.atleast_1d(t))
+        return np.tile(self.q, (n, 1)), np.zeros((n, 6)), np.zeros((n, 6))
+
+
+def time_pieces(arm: ArmModel, X_FT: np.ndarray, pieces: list[Piece], label: str = "",
+                step: float = GRID_STEP) -> TimedPath:
+    """Time-optimal rest-to-rest timing of a chain of pieces (rests at every join).
+
+    TOPP-RA holds the limits at the gridpoints; where the path bends sharply (a brush that
+    turns on the spot) they can be broken between them, so each result is sampled inside
+    every grid interval and the intervals that break a joint limit are split and solved
+    again (`_REFINE_ROUNDS` times at most)."""
+    import toppra.algorithm as ta
+
+    speeds = np.array([p.speed for p in pieces], dtype=float)
+    if not np.all(np.isfinite(speeds) & (speeds > 0)):
+        k = int(np.argmin(np.isfinite(speeds) & (speeds > 0)))
+        raise ValueError(f"{label or 'path'}: piece {k}: TCP speed must be positive, got "
+                         f"{speeds[k]!r} m/s")
+    path = JointPath(arm, X_FT, [p.q for p in pieces])
+    g, piece = _gridpoints(path, speeds, step, _bends(path, arm, X_FT, speeds))
+    for round_ in range(_REFINE_ROUNDS + 1):
+        constraints = _Constraints(arm, X_FT, path, piece, speeds)
+        sd = _solve(ta, list(constraints.named.values()), path, g)
+        if sd is None:
+            raise TimingError(_diagnose(ta, constraints, path, g, piece, label))
+        timed = TimedPath(path, g, piece, sd)
+        bad = _broken_intervals(timed, arm)
+        if not len(bad):
+            return timed
+        f = np.array([0.25, 0.5, 0.75])
+        g = _distinct(np.concatenate([g, (g[bad, None] + np.diff(g)[bad, None] * f).ravel()]),
+                      path.joins)
+        piece = np.clip(np.searchsorted(path.joins, g, side="right") - 1, 0, len(speeds) - 1)
+    raise TimingError(f"{label or 'path'}: the joint limits still break between TOPP-RA "
+                      f"gridpoints after {_REFINE_ROUNDS} refinements ({len(bad)} intervals, "
+                      f"first at s = {g[bad[0]] * 1e3:.2f} mm): the joint path bends too sharply")
+
+
+def _broken_intervals(timed: TimedPath, arm: ArmModel) -> np.ndarray:
+    """Grid intervals where a joint velocity or acceleration limit is broken inside."""
+    f = np.linspace(0.0, 1.0, _CHECK_SAMPLES + 2)[1:-1]
+    t = (timed.t[:-1, None] + np.diff(timed.t)[:, None] * f).ravel()
+    _, qd, qdd = timed.eval(t)
+    over = (np.abs(qd) > arm.max_velocity) | (np.abs(qdd) > arm.max_acceleration)
+    return np.flatnonzero(over.any(axis=1).reshape(-1, len(f)).any(axis=1))
+
+
+def _solve(ta, constraints, path, g):
+    logging.getLogger("toppra").setLevel(logging.ERROR)  # failures are raised, not logged
+    algo = ta.TOPPRA(constraints, path, gridpoints=g, solver_wrapper="seidel")
+    algo.compute_parameterization(0.0, 0.0)
+    data = algo.problem_data
+    ok = data.return_code == ta.ParameterizationReturnCode.Ok and data.sd_vec is not None
+    return np.asarray(data.sd_vec) if ok and np.all(np.isfinite(data.sd_vec)) else None
+
+
+def _diagnose(ta, constraints: _Constraints, path, g, piece, label) -> str:
+    """Say which constraint alone makes the problem infeasible, and where it first fails."""
+    where = f"{label}: " if label else ""
+    for name, c in constraints.named.items():
+        algo = ta.TOPPRA([c], path, gridpoints=g, solver_wrapper="seidel")
+        algo.compute_parameterization(0.0, 0.0)
+        if algo.problem_data.return_code != ta.ParameterizationReturnCode.Ok:
+            K = algo.problem_data.K
+            bad = np.flatnonzero(~np.all(np.isfinite(K), axis=1)) if K is not None else []
+            i = int(bad[-1]) if len(bad) else 0
+            return (f"{where}TOPP-RA: the {name} limit alone admits no motion at gridpoint {i} "
+                    f"of {len(g)} (piece {int(piece[i])}, s = {g[i] * 1e3:.2f} mm): "
+                    f"{algo.problem_data.return_code}")
+    return (f"{where}TOPP-RA failed with the joint velocity, joint acceleration and TCP speed "
+            f"limits together ({len(g)} gridpoints, {len(path.piece_bounds)} pieces), though "
+            "each alone is feasible: a numerical failure; report it with the stroke file")

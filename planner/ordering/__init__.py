@@ -1,0 +1,1 @@
+"""Strokes -> plan: footprints and precedence, the painting order, the paint schedule."""

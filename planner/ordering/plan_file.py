@@ -1,0 +1,154 @@
+"""The plan as JSON: written by `bristle plan`, read back bit for bit.
+
+Format, version 1 (UTF-8 JSON, one object)::
+
+    {
+      "format": "bristle-plan", "version": 1, "units": "m",
+      "canvas": {"width": 0.25, "height": 0.25}, "cell": "<default>", "margin": 0.0005,
+      "summary": {"input": {...}, "planned": {...}, "order": "optimised", ...},
+      "operations": [
+        {"op": "dip", "cup": "grey10", "grey": 0.1},
+        {"op": "wipe", "cup": "grey10"},
+        {"op": "travel", "from": "cup:grey10", "to": [0.12, 0.08]},
+        {"op": "paint", "source": 17, "reversed": false, "pass": 0, "passes": 1,
+         "piece": 0, "pieces": 1, "stroke": {<as in a bristle stroke file>},
+         "toolpath": {"p_C": [[x, y, z], ...], "yaw": [...], "s": [...], "phase": [...],
+                      "press": [...], "width": [...], "target_width": [...],
+                      "stroke_index": 17, "too_narrow": false, "too_wide": false}},
+        {"op": "wash", "cup": "water"}, {"op": "dry"}, ...
+      ]
+    }
+
+Places are [x, y] canvas points (m) or station names ("cup:<name>", "sponge"). Numbers are
+written as Python's shortest round-trip text, so a plan read back is identical. A paint's
+"toolpath" may be null (a plan made without tool paths).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from dataclasses import asdict, fields
+from pathlib import Path
+
+import numpy as np
+
+from common.atomic import write_text
+from planner.ordering.operations import Dip, Dry, Paint, Travel, Wash, Wipe
+from planner.ordering.plan import Plan, PlanSummary, ScheduleStats
+from planner.strokes.stroke_file import _stroke_from_json, _stroke_to_json
+from planner.motion.toolpath import ToolPath
+
+FORMAT_NAME = "bristle-plan"
+VERSION = 1
+_SIMPLE = {"dip": Dip, "wipe": Wipe, "wash": Wash, "dry": Dry}
+
+
+class PlanFileError(ValueError):
+    """A plan file that cannot be read: the message names the file, where and what."""
+
+
+def plan_to_json(plan: Plan) -> str:
+    head = {"format": FORMAT_NAME, "version": VERSION, "units": "m",
+            "canvas": {"width": plan.canvas_size[0], "height": plan.canvas_size[1]},
+            "cell": plan.cell_source, "margin": plan.margin, "summary": asdict(plan.summary)}
+    text = json.dumps(head, indent=1, allow_nan=False)[:-2]
+    body = ",\n".join(" " + json.dumps(_op_to_json(op), allow_nan=False) for op in plan.ops)
+    return f'{text},\n "operations": [\n{body}\n ]\n}}\n'
+
+
+def write_plan(path: str | os.PathLike, plan: Plan) -> None:
+    """Write the plan (one operation per line), atomically."""
+    write_text(path, plan_to_json(plan))
+
+
+def read_plan(path: str | os.PathLike) -> Plan:
+    path = Path(path)
+    try:
+        doc = json.loads(path.read_text(encoding="utf-8"))
+    except OSError as exc:
+        raise PlanFileError(f"{path}: cannot read the plan ({exc.strerror})") from None
+    except (UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise PlanFileError(f"{path}: not a JSON plan file ({exc})") from None
+    return plan_from_json(doc, str(path))
+
+
+def plan_from_json(doc, where: str = "<plan>") -> Plan:
+    """A Plan from the parsed JSON document `doc` (errors name `where`)."""
+    if not isinstance(doc, dict) or doc.get("format") != FORMAT_NAME:
+        raise PlanFileError(f"{where}: not a bristle plan (\"format\" must be {FORMAT_NAME!r})")
+    if doc.get("version") != VERSION:
+        raise PlanFileError(f"{where}: plan version {doc.get('version')!r}: this bristle reads "
+                            f"version {VERSION}")
+    try:
+        summary = dict(doc["summary"])
+        summary["input"] = ScheduleStats(**summary["input"])
+        summary["planned"] = ScheduleStats(**summary["planned"])
+        canvas = (float(doc["canvas"]["width"]), float(doc["canvas"]["height"]))
+        head = dict(summary=PlanSummary(**summary), canvas_size=canvas,
+                    cell_source=str(doc["cell"]), margin=float(doc["margin"]))
+        ops = doc["operations"]
+    except (KeyError, TypeError) as exc:
+        raise PlanFileError(f"{where}: missing or malformed header field ({exc})") from None
+    if not isinstance(ops, list) or not ops:
+        raise PlanFileError(f"{where}: \"operations\" must be a non-empty list")
+    return Plan(ops=tuple(_op_from_json(where, i, item) for i, item in enumerate(ops)), **head)
+
+
+def _op_to_json(op) -> dict:
+    if isinstance(op, Paint):
+        tp = None if op.toolpath is None else {
+            f.name: _plain(getattr(op.toolpath, f.name)) for f in fields(ToolPath)}
+        return {"op": "paint", "source": op.source, "reversed": op.reversed,
+                "pass": op.pass_index, "passes": op.passes, "piece": op.piece,
+                "pieces": op.pieces, "stroke": _stroke_json(op.stroke), "toolpath": tp}
+    if isinstance(op, Travel):
+        return {"op": "travel", "from": _place(op.start), "to": _place(op.end)}
+    name = next(k for k, v in _SIMPLE.items() if isinstance(op, v))
+    return {"op": name, **asdict(op)}
+
+
+def _op_from_json(where: str, i: int, item):
+    at = f"{where}: operation {i}"
+    if not isinstance(item, dict) or "op" not in item:
+        raise PlanFileError(f"{at}: expected an object with an \"op\" field")
+    kind = item["op"]
+    try:
+        if kind == "paint":
+            stroke = _stroke_from_json(where, i, item["stroke"], 1.0)
+            tp = item["toolpath"]
+            toolpath = None if tp is None else ToolPath(**{
+                f.name: np.asarray(tp[f.name]) if isinstance(tp[f.name], list) else tp[f.name]
+                for f in fields(ToolPath)})
+            return Paint(stroke, toolpath, int(item["source"]), bool(item["reversed"]),
+                         int(item["pass"]), int(item["passes"]), int(item["piece"]),
+                         int(item["pieces"]))
+        if kind == "travel":
+            return Travel(_read_place(item["from"]), _read_place(item["to"]))
+        if kind in _SIMPLE:
+            return _SIMPLE[kind](**{k: v for k, v in item.items() if k != "op"})
+    except (KeyError, TypeError, ValueError) as exc:
+        raise PlanFileError(f"{at} ({kind}): bad or missing field ({exc})") from None
+    raise PlanFileError(f"{at}: unknown operation {kind!r}: expected paint, travel, "
+                        f"{', '.join(_SIMPLE)}")
+
+
+def _stroke_json(stroke) -> dict:
+    """As in a stroke file, with source and index always written (exact round trip)."""
+    return {**_stroke_to_json(stroke), "source": stroke.source, "index": stroke.index}
+
+
+def _plain(value):
+    return value.tolist() if isinstance(value, np.ndarray) else value
+
+
+def _place(place):
+    return place if isinstance(place, str) else [place[0], place[1]]
+
+
+def _read_place(value):
+    if isinstance(value, str):
+        return value
+    if isinstance(value, list) and len(value) == 2:
+        return float(value[0]), float(value[1])
+    raise ValueError(f"a place is a station name or [x, y], got {value!r}")

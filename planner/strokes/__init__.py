@@ -1,0 +1,1 @@
+"""Strokes in: the Stroke type, stroke files and readers, quantisation, rasters."""

@@ -1,0 +1,1 @@
+"""Pictures: previews, the order plot, reach maps, cycle-time charts, the animation."""

@@ -1,0 +1,53 @@
+"""The reachability map of `bristle check`: where on the canvas the vertical brush reaches.
+
+The canvas seen from above (canvas frame, mm), each grid cell coloured by the margin of the
+best arm configuration to its nearest joint limit, worst over the painting yaws (see
+`cell.reach`); cells the brush cannot reach at every yaw are grey. Strokes are drawn
+on top as their centrelines, the failing ones in red with their index.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from planner.motion.reach_check import CheckReport, ReachMap
+
+
+def reach_map_png(rmap: ReachMap, path: str | Path, strokes=(), report: CheckReport | None = None,
+                  title: str = "") -> Path:
+    """Write the map (PNG) atomically; returns the path."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from common.atomic import save_figure
+
+    failed = set(report.failed_strokes) if report is not None else set()
+    u, v = rmap.u * 1e3, rmap.v * 1e3
+    fig, ax = plt.subplots(figsize=(7.5, 6.5))
+    du, dv = (u[1] - u[0] if len(u) > 1 else 1.0), (v[1] - v[0] if len(v) > 1 else 1.0)
+    extent = (u[0] - du / 2, u[-1] + du / 2, v[0] - dv / 2, v[-1] + dv / 2)
+    image = ax.imshow(np.degrees(rmap.margin), origin="lower", extent=extent, cmap="viridis",
+                      vmin=0.0, interpolation="nearest")
+    fig.colorbar(image, ax=ax, label="margin to the nearest joint limit (deg)")
+    shade = np.zeros(rmap.reachable.shape + (4,))
+    shade[~rmap.reachable] = (0.55, 0.55, 0.55, 1.0)
+    ax.imshow(shade, origin="lower", extent=extent, interpolation="nearest")
+    for s in strokes:
+        pts, _ = s.centreline(1e-3)
+        bad = s.index in failed
+        ax.plot(pts[:, 0] * 1e3, pts[:, 1] * 1e3, color="red" if bad else "white",
+                lw=1.6 if bad else 0.6, alpha=1.0 if bad else 0.8)
+        if bad:
+            ax.annotate(str(s.index), pts[0] * 1e3, color="red", fontsize=8)
+    ax.set_xlabel("canvas x (mm)")
+    ax.set_ylabel("canvas y (mm)")
+    reached = rmap.reachable.mean()
+    ax.set_title(title or f"vertical brush reach: {reached:.0%} of the canvas"
+                 + (f", {len(failed)} stroke(s) fail" if failed else ""))
+    ax.set_aspect("equal")
+    fig.tight_layout()
+    return save_figure(fig, path)

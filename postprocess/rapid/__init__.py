@@ -1,0 +1,1 @@
+"""RAPID out and in: the post, the writer and its files, the reader and interpreter."""

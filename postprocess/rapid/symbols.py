@@ -1,0 +1,159 @@
+"""Names in a RAPID program: identifier rules, and the speeddata and zonedata a program uses.
+
+RAPID identifiers start with a letter, continue with letters, digits and underscores, are
+at most 32 characters long and are case-insensitive; reserved words cannot be used. The
+writer registers every name it creates in a `Names` table, which reports (not repairs) the
+ones that break a rule, so a program with a bad name is never generated.
+
+Speeds are derived from the timed plan: a linear move's TCP speed is its target's speed; a
+joint move gets one speeddata per phase whose v_tcp is the fastest TCP speed the planned
+trajectories of that phase reach (the controller then moves the axes as fast as that and
+its own axis limits allow). Zones are the targets' blend radii (`fine` for None), named
+after the predefined zone when one matches.
+"""
+
+from __future__ import annotations
+
+import re
+
+import numpy as np
+
+from cell.kinematics import fk_tcp
+from cell.layout import Cell
+from planner.motion.program import Program, Target
+from postprocess.rapid import data as rd
+
+MAX_IDENTIFIER = 32
+MAX_STRING = 80
+IDENTIFIER = re.compile(r"[A-Za-z][A-Za-z0-9_]*\Z")
+RESERVED = frozenset("""ALIAS AND BACKWARD CASE CONNECT CONST DEFAULT DIV DO ELSE ELSEIF ENDFOR
+ENDFUNC ENDIF ENDMODULE ENDPROC ENDRECORD ENDTEST ENDTRAP ENDWHILE ERROR EXIT FALSE FOR FROM
+FUNC GOTO IF INOUT LOCAL MOD MODULE NOSTEPIN NOT NOVIEW OR PERS PROC RAISE READONLY RECORD
+RETRY RETURN STEP SYSMODULE TEST THEN TO TRAP TRUE TRYNEXT UNDO VAR VIEWONLY WHILE WITH
+XOR""".split())
+_ROLE = {"painting": "Paint", "approach": "Approach", "travel": "Travel", "dipping": "Dip",
+         "wiping": "Wipe", "washing": "Wash", "drying": "Dry"}
+_SPEED_RATE = 50.0  # Hz: trajectory samples for the TCP speed of joint moves
+
+
+def identifier_problem(name: str) -> str | None:
+    """Why `name` cannot be a RAPID identifier (None if it can)."""
+    if not IDENTIFIER.match(name):
+        return "must start with a letter and contain only letters, digits and '_'"
+    if len(name) > MAX_IDENTIFIER:
+        return f"has {len(name)} characters (at most {MAX_IDENTIFIER})"
+    if name.upper() in RESERVED:
+        return "is a reserved word"
+    return None
+
+
+def sanitise(text: str) -> str:
+    """A cell name made identifier-like: other characters become '_', a leading digit gets 'c'."""
+    name = re.sub(r"[^A-Za-z0-9_]", "_", text) or "c"
+    return name if name[0].isalpha() else "c" + name
+
+
+class Names:
+    """Every identifier the writer creates, with what it names; collects rule violations."""
+
+    def __init__(self):
+        self._by_key: dict[str, str] = {}
+        self.problems: list[str] = []
+
+    def add(self, name: str, what: str) -> str:
+        problem = identifier_problem(name)
+        if problem:
+            self.problems.append(f"identifier {name!r} ({what}) {problem}")
+        key = name.upper()
+        if key in self._by_key:
+            self.problems.append(f"identifier {name!r} ({what}) is already used for "
+                                 f"{self._by_key[key]} (RAPID names are case-insensitive)")
+        self._by_key[key] = what
+        return name
+
+    def fresh(self, base: str, what: str) -> str:
+        """`base`, or `base_v2`, `base_v3` ... whichever is free."""
+        name, k = base, 1
+        while name.upper() in self._by_key:
+            k += 1
+            name = f"{base}_v{k}"
+        return self.add(name, what)
+
+
+def routine_contact(routine: str, cell: Cell) -> str:
+    """The contact set a routine's moves may use, from its name (see rapid.blocks): Stroke_<n>
+    'paint', Dip_<cup> and Wipe_<cup> 'dip:<cup>', Wash 'water', Dry 'sponge', else 'none'.
+    Variants (`_v2`, ...) share their base's rule."""
+    rules = {"WASH": "water", "DRY": "sponge"}
+    for cup in cell.paint_cups:
+        for kind in ("DIP", "WIPE"):
+            rules[f"{kind}_{sanitise(cup.name)}".upper()] = f"dip:{cup.name}"
+    for name in (routine.upper(), re.sub(r"_V\d+\Z", "", routine.upper())):
+        if re.fullmatch(r"STROKE_\d+", name):
+            return "paint"
+        if name in rules:
+            return rules[name]
+    return "none"
+
+
+def zone_name(zone: float | None) -> tuple[str, str | None]:
+    """(name, declaration text or None for predefined) of a target's zone."""
+    if zone is None:
+        return "fine", None
+    mm = round(zone * 1e3, 2)
+    for name, radius in rd.PREDEFINED_ZONES.items():
+        if abs(radius - mm) < 1e-6:
+            return name, None
+    return "zB" + rd.fmt(mm, 2).rstrip("0").rstrip(".").replace(".", "_"), rd.zonedata_text(mm)
+
+
+def _joint_speeds(program: Program, cell: Cell) -> dict[str, float]:
+    """Role -> fastest TCP speed (mm/s) of the planned trajectories with joint-move targets."""
+    roles, times, joints = [], [], []
+    for seg in program.segments:
+        if not any(t.move in ("J", "AbsJ") for t in seg.targets) or seg.duration <= 0:
+            continue
+        n = max(5, int(np.ceil(seg.duration * _SPEED_RATE)) + 1)
+        t = np.linspace(0.0, seg.duration, n)
+        roles.append(_ROLE.get(seg.kind, "Travel"))
+        times.append(t)
+        joints.append(np.asarray(seg.trajectory.eval(t)[0], float))
+    if not roles:
+        return {}
+    p = fk_tcp(cell.arm, np.concatenate(joints), cell.tool.X_FT)[:, :3, 3]
+    top: dict[str, float] = {}
+    for role, t, chunk in zip(roles, times, np.split(p, np.cumsum([len(t) for t in times])[:-1])):
+        v = np.linalg.norm(np.diff(chunk, axis=0), axis=1) / np.diff(t)
+        top[role] = max(top.get(role, 0.0), float(v.max()) * 1e3)
+    return top
+
+
+class SpeedTable:
+    """speeddata names of targets: per phase role and value (see the module notes)."""
+
+    def __init__(self, program: Program, cell: Cell, names: Names):
+        self.decls: list[tuple[str, str]] = []  # (name, speeddata text)
+        self._names = names
+        self._linear: dict[tuple[str, float], str] = {}
+        self._joint: dict[str, str] = {}
+        for role, v in sorted(_joint_speeds(program, cell).items()):
+            self._joint[role] = self._declare(f"v{role}Joint", max(1.0, float(np.ceil(v))))
+        self.resume_joint = self._declare("vResumeJ", cell.motion.travel_speed * 1e3)
+        self.resume_linear = self._declare("vResumeL", cell.motion.approach_speed * 1e3)
+
+    def _declare(self, base: str, v_tcp: float) -> str:
+        name = self._names.fresh(base, f"speeddata {rd.fmt(v_tcp, 1)} mm/s")
+        self.decls.append((name, rd.speeddata_text(v_tcp)))
+        return name
+
+    def name(self, target: Target, kind: str) -> str:
+        role = _ROLE.get(kind, "Travel")
+        if target.move in ("J", "AbsJ"):
+            if role not in self._joint:  # a joint move that does not move: any speed will do
+                self._joint[role] = self._declare(f"v{role}Joint", 1.0)
+            return self._joint[role]
+        v = round(float(target.speed) * 1e3, 1)
+        key = (role, v)
+        if key not in self._linear:
+            self._linear[key] = self._declare(f"v{role}", v)
+        return self._linear[key]

@@ -1,0 +1,1 @@
+"""A written RAPID program read back and replayed through the cell model."""

@@ -1,0 +1,276 @@
+"""The moves of replayed RAPID runs, checked through the cell model (see `verify`).
+
+Each distinct target is resolved once (batched IK) and each distinct move (same start
+configuration, same instruction and target, same contact) is checked once, however many
+runs or calls execute it: a restart shares everything but its first few moves with the
+fresh run. Collision queries are batched per contact set.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from cell import kinematics as kin
+from cell.confdata import confdata
+from cell.layout import Cell
+from postprocess.rapid import data as rd
+from postprocess.verify import paths as vp
+from postprocess.rapid.interp import MoveEvent
+from postprocess.rapid.symbols import routine_contact
+from postprocess.rapid.cycle_time import move_time
+from postprocess.verify.sweep import Sweeper
+
+POSE_TOL, ANGLE_TOL = 1e-5, 1e-5  # m, rad: tooldata / wobjdata against the cell
+
+
+@dataclass(frozen=True)
+class VerifiedMove:
+    """One move of the fresh run, as read back: the pose and configuration the robot gets."""
+
+    instr: str
+    file: str
+    line: int
+    routine: str
+    contact: str
+    X_BT: np.ndarray | None  # TCP pose in the base frame (robtargets as written, float32)
+    q: np.ndarray | None  # the configuration its confdata selects (None: unreachable)
+    cf: np.ndarray | None
+    v_tcp: float  # mm/s
+    zone: float | None  # mm; None = fine
+
+
+@dataclass
+class _Target:
+    X_BT: np.ndarray | None
+    cf: np.ndarray | None
+    q: np.ndarray | None = None
+    problem: str | None = None
+
+
+@dataclass
+class _Edge:
+    q0: np.ndarray
+    q1: np.ndarray
+    linear: bool
+    contact: str
+    problem: str | None = None
+    q_path: np.ndarray | None = None  # samples after q0, the end included
+    p_path: np.ndarray | None = None
+
+
+class _Frames:
+    """tooldata and wobjdata values, converted and checked against the cell once each."""
+
+    def __init__(self, cell: Cell):
+        self.cell = cell
+        self._seen: dict = {}
+
+    def get(self, value, kind: str):
+        key = (kind, value)
+        if key not in self._seen:
+            try:
+                if kind == "tool":
+                    tool = rd.as_tooldata(value)
+                    self._seen[key] = (tool.X_FT, self._tool_problem(tool))
+                else:
+                    X = rd.as_wobjdata(value)
+                    self._seen[key] = (X, self._wobj_problem(X))
+            except rd.RapidDataError as exc:
+                self._seen[key] = (None, str(exc))
+        return self._seen[key]
+
+    def _tool_problem(self, tool: rd.ToolData) -> str | None:
+        t = self.cell.tool
+        dp, da = kin.pose_error(tool.X_FT, t.X_FT)
+        if dp > POSE_TOL or da > ANGLE_TOL:
+            return (f"tooldata TCP is {dp * 1e3:.3f} mm / {np.degrees(da):.4f} deg away from "
+                    f"the cell's tool {t.name!r}")
+        if abs(tool.mass - t.mass) > 1e-3 or np.abs(tool.cog - t.cog).max() > 1e-5:
+            return f"tooldata load differs from the cell's tool {t.name!r} ({t.mass:g} kg)"
+        return None
+
+    def _wobj_problem(self, X_WU: np.ndarray) -> str | None:
+        for X in (np.eye(4), self.cell.X_WB @ self.cell.canvas.X_BC):
+            dp, da = kin.pose_error(X_WU, X)
+            if dp <= POSE_TOL and da <= ANGLE_TOL:
+                return None
+        return "its work object is neither wobj0 nor the cell's canvas frame"
+
+
+def _key(ev: MoveEvent):
+    return (ev.instr == "MoveAbsJ", ev.target, ev.wobj)
+
+
+def _resolve(cell: Cell, events: list[MoveEvent], issues, frames: _Frames) -> dict:
+    """key -> _Target for every distinct target of the events."""
+    X_BW = np.linalg.inv(cell.X_WB)
+    out, rob, joint = {}, [], []
+    for ev in events:
+        _, problem = frames.get(ev.tool, "tool")
+        if problem:
+            issues.add(ev.file, ev.line, f"{ev.instr}: {problem}")
+        key = _key(ev)
+        if key in out:
+            continue
+        try:
+            if ev.instr == "MoveAbsJ":
+                q = rd.as_jointtarget(ev.target)
+                res = vp.resolve_joints(cell, q)
+                out[key] = _Target(None, None, res.q, res.problem)
+                joint.append((key, q))
+                continue
+            rt = rd.as_robtarget(ev.target)
+            X_WU, problem = frames.get(ev.wobj, "wobj")
+        except rd.RapidDataError as exc:
+            out[key] = _Target(None, None, None, str(exc))
+            continue
+        if problem:
+            issues.add(ev.file, ev.line, f"{ev.instr}: {problem}")
+        out[key] = _Target(None if X_WU is None else X_BW @ X_WU @ rt.X, rt.cf, None,
+                           "its work object is not valid" if X_WU is None else None)
+        if X_WU is not None:
+            rob.append(key)
+    if joint:  # a jointtarget's pose and confdata: what the robot gets there
+        Q = np.array([q for _, q in joint])
+        for (k, _), X, cf in zip(joint, kin.fk_tcp(cell.arm, Q, cell.tool.X_FT),
+                                 confdata(cell.arm, Q)):
+            out[k].X_BT, out[k].cf = X, cf
+    if rob:
+        X = np.array([out[k].X_BT for k in rob])
+        cf = np.array([out[k].cf for k in rob])
+        for k, res in zip(rob, vp.resolve_robtargets(cell, X, cell.tool.X_FT, cf)):
+            out[k].q, out[k].problem = res.q, res.problem
+    return out
+
+
+def _check_edges(cell: Cell, scene, edges: list[_Edge], progress: bool) -> int:
+    """Check the moves in place (their `problem`); the number of collision queries made."""
+    from tqdm import tqdm
+
+    linear = [e for e in edges if e.linear]
+    joint = [e for e in edges if not e.linear]
+    bar = tqdm(total=len(edges), desc="verify: moves", unit="move", disable=not progress,
+               leave=False)  # linear moves first (batched), then each joint move
+    for lo in range(0, len(linear), 5000):
+        chunk = linear[lo:lo + 5000]
+        for e, r in zip(chunk, vp.linear_paths(cell, [(e.q0, e.q1) for e in chunk])):
+            e.problem, e.q_path, e.p_path = r.problem, r.q, r.p_B
+        bar.update(len(chunk))
+    samples = [vp.joint_samples(e.q0, e.q1) for e in joint]
+    if joint:
+        P = kin.fk_tcp(cell.arm, np.concatenate(samples), cell.tool.X_FT)[:, :3, 3]
+        for e, q, p in zip(joint, samples, np.split(P, np.cumsum([len(q) for q in samples])[:-1])):
+            e.q_path, e.p_path = q, p
+    for e in edges:
+        if e.problem is None:
+            e.problem = vp.canvas_problem(cell, e.p_path, e.contact == "paint")
+    sweeper, queries = Sweeper(scene), 0
+    for contact in sorted({e.contact for e in edges}):
+        group = [e for e in edges if e.contact == contact and e.problem is None]
+        lin = [e for e in group if e.linear]
+        if lin:
+            Q = np.concatenate([e.q_path for e in lin])
+            free = scene.free_mask(Q, contact)
+            queries += len(Q)
+            ends = np.cumsum([len(e.q_path) for e in lin])
+            for e, ok in zip(lin, np.split(free, ends[:-1])):
+                if not ok.all():
+                    e.problem = _collision(scene, e.q_path[int(np.argmin(ok))], contact,
+                                           (int(np.argmin(ok)) + 1) / len(ok))
+        for e in (e for e in group if not e.linear):
+            s = sweeper.first_collision(e.q0, e.q1, contact)
+            if s is not None:
+                e.problem = _collision(scene, e.q0 + s * (e.q1 - e.q0), contact, s)
+            bar.update(1)
+    bar.close()
+    return queries + sweeper.queries
+
+
+def _collision(scene, q: np.ndarray, contact: str, at: float) -> str:
+    pairs = scene.colliding_pairs(q, contact)
+    what = (f"{pairs[0].robot_body} hits {pairs[0].other_body} ({-pairs[0].distance * 1e3:.1f} "
+            "mm into the padding)" if pairs else "a collision")
+    allowed = "" if contact == "none" else f"; this routine may touch only via {contact!r}"
+    return f"collision at {100 * at:.0f}% of the move: {what}{allowed}"
+
+
+def check_moves(cell: Cell, scene, runs, issues, progress: bool = True):
+    """Check every move of every run; (moves of the fresh run, predicted cycle time, number
+    of collision queries)."""
+    frames = _Frames(cell)
+    rules: dict[str, str] = {}
+
+    def contact_of(routine: str) -> str:
+        if routine not in rules:
+            rules[routine] = routine_contact(routine, cell)
+        return rules[routine]
+
+    events = [ev for run in runs for ev in run.items if isinstance(ev, MoveEvent)]
+    targets = _resolve(cell, events, issues, frames)
+    edges: dict = {}
+    told = set()  # (target or move, file, line) already reported: once, for the first run
+    plan = []  # per run: [(event, target, edge or None)]
+    for run in runs:
+        prev, steps = None, []
+        for item in run.items:
+            if not isinstance(item, MoveEvent):
+                steps.append((item, None, None))
+                continue
+            ev, t = item, targets[_key(item)]
+            contact = contact_of(ev.routine)
+            if t.problem and (id(t), ev.file, ev.line) not in told:
+                told.add((id(t), ev.file, ev.line))
+                issues.add(ev.file, ev.line, f"{ev.instr} in {ev.routine}: target {t.problem}"
+                                             f"{run.label}")
+            if not ev.conf[0 if ev.instr == "MoveL" else 1] and ev.instr != "MoveAbsJ":
+                issues.add(ev.file, ev.line, f"{ev.instr} with configuration monitoring off "
+                                             "(ConfL/ConfJ \\On expected before it)")
+            edge = None
+            if prev is not None and t.q is not None:
+                key = (prev.tobytes(), _key(ev), contact)
+                if key not in edges:
+                    edges[key] = _Edge(prev, t.q, ev.instr == "MoveL", contact)
+                edge = edges[key]
+            steps.append((ev, t, edge))
+            prev = t.q
+        plan.append((run, steps))
+    queries = _check_edges(cell, scene, list(edges.values()), progress)
+    for run, steps in plan:
+        for ev, t, edge in steps:
+            if edge is not None and edge.problem and (id(edge), ev.file, ev.line) not in told:
+                told.add((id(edge), ev.file, ev.line))
+                issues.add(ev.file, ev.line, f"{ev.instr} in {ev.routine}: {edge.problem}"
+                                             f"{run.label}")
+    moves, cycle = _fresh_moves(cell, plan[0][1], contact_of)
+    return moves, cycle, queries
+
+
+def _fresh_moves(cell: Cell, steps, contact_of):
+    """The fresh run's moves as read back, and its predicted duration (rapid.cycle_time)."""
+    moved = [edge for _, t, edge in steps if t is not None and edge is not None
+             and edge.q_path is not None]
+    turn = {}
+    if moved:
+        X = kin.fk_tcp(cell.arm, np.array([q for e in moved for q in (e.q0, e.q1)]),
+                       cell.tool.X_FT)
+        _, angle = kin.pose_error(X[0::2], X[1::2])
+        turn = {id(e): (x0[:3, 3], a) for e, x0, a in zip(moved, X[0::2], angle)}
+    moves, total, at_rest = [], 0.0, True
+    for ev, t, edge in steps:
+        if t is None:  # WaitTime
+            total += float(ev)
+            continue
+        v_tcp, v_ori = rd.as_speeddata(ev.speed)
+        zone = None if ev.zone is None else rd.as_zonedata(ev.zone)
+        moves.append(VerifiedMove(ev.instr, ev.file, ev.line, ev.routine,
+                                  contact_of(ev.routine), t.X_BT, t.q, t.cf, v_tcp,
+                                  zone))
+        if id(edge) in turn:
+            p0, angle = turn[id(edge)]
+            total += move_time(cell.arm, np.vstack([edge.q0, edge.q_path]),
+                               np.vstack([p0, edge.p_path]), angle, v_tcp, v_ori, edge.linear,
+                               at_rest, zone is None)
+        at_rest = zone is None
+    return moves, total

@@ -1,0 +1,229 @@
+"""Geometry of a replayed RAPID program: targets to configurations, moves to checked paths.
+
+Independent of the planner: everything is recomputed from the program text and the cell.
+
+* A robtarget is reached with the configuration its confdata selects among the closed-form
+  IK candidates (`cell.confdata.match_confdata`): valid means inside the joint limits and
+  away from the singularities; a jointtarget must be inside the limits and off the wrist
+  singularity too.
+* A MoveL is what the controller does with ConfL \\On: the TCP moves on the straight line
+  (positions linear, orientations slerped) in one arm configuration. It is sampled every
+  LINEAR_STEP / LINEAR_TURN; each sample is solved by IK in the target's arm branch, the
+  candidate nearest the joint-space interpolation is taken, and the joints may not jump
+  (JUMP) or end anywhere but at the target's configuration.
+* MoveJ / MoveAbsJ interpolate the joints; Drake's edge check (every 0.005 rad) covers
+  the collisions and TCP samples every JOINT_STEP cover the canvas rules.
+* Canvas rules on every TCP sample over the canvas (its rectangle widened by half the brush
+  width): below the surface only in painting moves, never deeper than press_max, and a
+  painting move touches the surface only inside the canvas.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from cell import kinematics as kin
+from cell.confdata import READBACK_TOLERANCE, confdata, confdata_matches
+from cell.layout import Cell
+from postprocess.rapid.data import quaternion_of, rotation_of
+
+LINEAR_STEP = 0.002  # m between MoveL samples
+LINEAR_TURN = np.radians(2.0)  # rad of tool rotation between MoveL samples
+JOINT_STEP = 0.01  # rad between joint-move TCP samples (canvas rules, path length)
+JUMP = 0.1  # rad: a larger joint step between MoveL samples is a configuration flip
+SURFACE_TOL = 1e-5  # m
+_BATCH = 20000
+
+
+@dataclass(frozen=True)
+class Resolved:
+    q: np.ndarray | None  # None when the target fails
+    problem: str | None
+
+
+def _cf_text(cf) -> str:
+    return "[" + ",".join(str(int(c)) for c in cf) + "]"
+
+
+def _matches(ik, cf, valid_only: bool) -> np.ndarray:
+    """Candidates with exactly the stated confdata, else within the read-back tolerance of
+    its quadrants (a target planned on a quadrant boundary)."""
+    exact = confdata_matches(ik, cf, valid_only)
+    loose = confdata_matches(ik, cf, valid_only, READBACK_TOLERANCE)
+    return np.where(exact.any(axis=1)[:, None], exact, loose)
+
+
+def resolve_robtargets(cell: Cell, X_BT: np.ndarray, X_FT: np.ndarray, cf: np.ndarray,
+                       q_hint: np.ndarray | None = None) -> list[Resolved]:
+    """The configuration each robtarget's confdata selects (batched IK)."""
+    out = []
+    for lo in range(0, len(X_BT), _BATCH):
+        X, c = X_BT[lo:lo + _BATCH], cf[lo:lo + _BATCH]
+        ik = kin.solve_ik_tcp(cell.arm, X, X_FT)
+        ok = _matches(ik, c, valid_only=True)
+        finite = _matches(ik, c, valid_only=False)
+        for n in range(len(X)):
+            if ok[n].any():
+                out.append(Resolved(ik.q[n, int(np.argmax(ok[n]))].copy(), None))
+            elif finite[n].any():
+                s = int(np.argmax(finite[n]))
+                out.append(Resolved(None, f"the configuration its confdata {_cf_text(c[n])} "
+                                          f"selects is not usable: {ik.reason_text(n, s)}"))
+            else:
+                reasons = sorted({ik.reason_text(n, s) for s in range(ik.q.shape[1])
+                                  if ik.reason[n, s] != kin.UNUSED})
+                out.append(Resolved(None, f"no configuration with confdata {_cf_text(c[n])} "
+                                          f"reaches it ({', '.join(reasons)})"))
+    return out
+
+
+def resolve_joints(cell: Cell, q: np.ndarray) -> Resolved:
+    arm = cell.arm
+    if not arm.within_limits(q, tol=1e-6).all():
+        k = int(np.argmin(arm.within_limits(q, tol=1e-6))) + 1
+        return Resolved(None, f"joint {k} at {np.degrees(q[k - 1]):.3f} deg is outside its "
+                              "limits")
+    if abs(q[4]) < arm.singularity_margin:
+        return Resolved(None, f"|q5| = {abs(np.degrees(q[4])):.2f} deg is within "
+                              f"{np.degrees(arm.singularity_margin):g} deg of the wrist "
+                              "singularity")
+    return Resolved(q.copy(), None)
+
+
+def _slerp(q0: np.ndarray, q1: np.ndarray, s: np.ndarray) -> np.ndarray:
+    if np.dot(q0, q1) < 0:
+        q1 = -q1
+    angle = np.arccos(np.clip(np.dot(q0, q1), -1.0, 1.0))
+    if angle < 1e-9:
+        return np.tile(q0, (len(s), 1))
+    return (np.sin((1 - s) * angle)[:, None] * q0 + np.sin(s * angle)[:, None] * q1) / np.sin(angle)
+
+
+def linear_samples(X0: np.ndarray, X1: np.ndarray) -> np.ndarray:
+    """TCP poses (n, 4, 4) at s = 1/n .. 1 on the straight line from X0 to X1."""
+    dist = np.linalg.norm(X1[:3, 3] - X0[:3, 3])
+    _, angle = kin.pose_error(X0, X1)
+    n = max(1, int(np.ceil(max(dist / LINEAR_STEP, angle / LINEAR_TURN))))
+    s = np.arange(1, n + 1) / n
+    quats = _slerp(quaternion_of(X0[:3, :3]), quaternion_of(X1[:3, :3]), s)
+    X = np.tile(np.eye(4), (n, 1, 1))
+    X[:, :3, :3] = rotation_of(quats)
+    X[:, :3, 3] = X0[:3, 3] + s[:, None] * (X1[:3, 3] - X0[:3, 3])
+    X[-1] = X1
+    return X
+
+
+@dataclass(frozen=True)
+class PathResult:
+    q: np.ndarray  # (n, 6) joint samples along the move (the end included)
+    p_B: np.ndarray  # (n, 3) TCP positions there
+    problem: str | None
+
+
+def linear_paths(cell: Cell, moves: list[tuple[np.ndarray, np.ndarray]]) -> list[PathResult]:
+    """MoveL from q0 to q1 (both resolved) for each (q0, q1): see the module notes."""
+    arm, X_FT = cell.arm, cell.tool.X_FT
+    out: list[PathResult | None] = [None] * len(moves)
+    poses, owner, s_of = [], [], []
+    if not moves:
+        return out
+    ends = np.array([m for pair in moves for m in pair])  # q0, q1, q0, q1, ...
+    X_ends = kin.fk_tcp(arm, ends, X_FT)
+    branch = confdata(arm, ends)[:, 3]
+    for i in range(len(moves)):
+        X0, X1 = X_ends[2 * i], X_ends[2 * i + 1]
+        b0, b1 = branch[2 * i], branch[2 * i + 1]
+        if b0 != b1:
+            out[i] = PathResult(moves[i][1][None], X1[None, :3, 3], f"a linear move cannot "
+                                f"change the arm configuration: it starts with cfx {b0}, the "
+                                f"target has cfx {b1}")
+            continue
+        X = linear_samples(X0, X1)
+        poses.append(X)
+        owner += [i] * len(X)
+        s_of.append(np.arange(1, len(X) + 1) / len(X))
+    if not poses:
+        return out
+    X = np.concatenate(poses)
+    owner, s = np.array(owner), np.concatenate(s_of)
+    q0s = np.array([m[0] for m in moves])[owner]
+    q1s = np.array([m[1] for m in moves])[owner]
+    ref = q0s + s[:, None] * (q1s - q0s)
+    Q = np.full((len(X), 6), np.nan)
+    why = np.full(len(X), -1)
+    for lo in range(0, len(X), _BATCH):
+        sl = slice(lo, lo + _BATCH)
+        ik = kin.solve_ik_tcp(arm, X[sl], X_FT)
+        branch = np.arange(ik.q.shape[1]) // ik.n_turns
+        target_branch = confdata(arm, q1s[sl])[:, 3]
+        in_branch = branch[None, :] == target_branch[:, None]
+        dist = np.linalg.norm(np.nan_to_num(ik.q - ref[sl, None], nan=1e9), axis=2)
+        dist = np.where(in_branch & np.all(np.isfinite(ik.q), axis=2), dist, np.inf)
+        pick = np.argmin(dist, axis=1)
+        rows = np.arange(len(pick))
+        found = np.isfinite(dist[rows, pick])
+        Q[sl][found] = ik.q[rows[found], pick[found]]
+        reason = ik.reason[rows, pick]
+        why[lo:lo + _BATCH] = np.where(found, reason, kin.OUT_OF_REACH)
+    P = kin.fk_tcp(arm, np.nan_to_num(Q), X_FT)[:, :3, 3]
+    for i in sorted(set(owner.tolist())):
+        sel = np.flatnonzero(owner == i)
+        q0, q1 = moves[i]
+        qi = Q[sel]
+        problem = None
+        bad = np.flatnonzero(why[sel] != kin.OK)
+        if len(bad):
+            k = bad[0]
+            problem = (f"the linear path fails at {100 * s[sel][k]:.0f}% (TCP "
+                       f"{_mm(X[sel][k, :3, 3])} mm): {kin.REASONS[why[sel][k]]}")
+        else:
+            steps = np.abs(np.diff(np.vstack([q0, qi]), axis=0)).max(axis=1)
+            if steps.max() > JUMP or np.abs(qi[-1] - q1).max() > 1e-4:
+                k = int(np.argmax(steps))
+                problem = (f"the linear path cannot keep one configuration: the joints jump by "
+                           f"{np.degrees(steps[k]):.1f} deg near {100 * s[sel][k]:.0f}% (a "
+                           "singularity or a confdata that the path does not lead to)")
+        out[i] = PathResult(np.nan_to_num(qi), P[sel], problem)
+    return out
+
+
+def joint_samples(q0: np.ndarray, q1: np.ndarray) -> np.ndarray:
+    n = max(1, int(np.ceil(np.abs(q1 - q0).max() / JOINT_STEP)))
+    s = np.arange(1, n + 1) / n
+    return q0 + s[:, None] * (q1 - q0)
+
+
+def _mm(p) -> str:
+    return "[" + ", ".join(f"{v * 1e3:.1f}" for v in p) + "]"
+
+
+def canvas_problem(cell: Cell, p_B: np.ndarray, painting: bool) -> str | None:
+    """The canvas rules (module notes) on TCP samples (n, 3); None if they hold."""
+    c, b = cell.canvas, cell.tool.brush
+    X_CB = np.linalg.inv(c.X_BC)
+    p = p_B @ X_CB[:3, :3].T + X_CB[:3, 3]
+    margin = b.width / 2
+    over = ((p[:, 0] > -margin) & (p[:, 0] < c.width + margin) & (p[:, 1] > -margin)
+            & (p[:, 1] < c.height + margin))
+    below = over & (p[:, 2] < -SURFACE_TOL)
+    if not painting and below.any():
+        k = int(np.argmax(below))
+        return (f"the brush goes {-p[k, 2] * 1e3:.2f} mm below the canvas surface at "
+                f"{_mm(p[k, :2])} mm (canvas frame) outside a painting move")
+    if not painting:
+        return None
+    deep = over & (p[:, 2] < -b.press_max - SURFACE_TOL)
+    if deep.any():
+        k = int(np.argmax(deep))
+        return (f"the brush presses {-p[k, 2] * 1e3:.2f} mm into the canvas at {_mm(p[k, :2])} "
+                f"mm, deeper than press_max {b.press_max * 1e3:g} mm")
+    touch = p[:, 2] <= SURFACE_TOL
+    outside = touch & ((p[:, 0] < -SURFACE_TOL) | (p[:, 0] > c.width + SURFACE_TOL)
+                       | (p[:, 1] < -SURFACE_TOL) | (p[:, 1] > c.height + SURFACE_TOL))
+    if outside.any():
+        k = int(np.argmax(outside))
+        return (f"a painted point {_mm(p[k, :2])} mm (canvas frame) lies outside the "
+                f"{c.width * 1e3:g} x {c.height * 1e3:g} mm canvas")
+    return None

@@ -1,0 +1,177 @@
+"""`bristle verify`: read a RAPID program back and replay it through the cell model.
+
+What the program as written does, not what the planner meant: the text is parsed
+(`rapid.reader`), its control flow interpreted (`rapid.interp`) from a fresh start and,
+for every stroke k, as a restart after a stop behind stroke k (nLastStroke = k), and every
+move of every run is checked (`postprocess.verify.paths`): targets reachable with their confdata, paths
+collision-free with the contact its routine allows (`rapid.symbols.routine_contact`), the
+canvas rules. Restarts must paint exactly the next stroke first, after a dip in its cup,
+and no stroke twice. Every problem is an `Issue` naming the file and the line; the report
+also predicts the cycle time of the program as written (`rapid.cycle_time`).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+from cell.layout import Cell
+from postprocess.rapid.interp import Machine, RapidRuntimeError, Stop
+from postprocess.rapid.load import RapidProgram, read_program
+from postprocess.rapid.reader import RapidSyntaxError
+from postprocess.rapid.symbols import routine_contact
+from postprocess.verify.moves import VerifiedMove, check_moves
+from postprocess.verify.static import check_literals
+
+COUNTER = "NLASTSTROKE"
+
+
+@dataclass(frozen=True)
+class Issue:
+    file: str
+    line: int
+    message: str
+
+    def __str__(self) -> str:
+        return f"{self.file}:{self.line}: {self.message}"
+
+
+@dataclass
+class VerifyReport:
+    program: str
+    issues: list[Issue]
+    moves: list[VerifiedMove] = field(default_factory=list)
+    strokes: int = 0
+    resume_runs: int = 0
+    cycle_time: float = 0.0  # s, predicted for the program as written
+    queries: int = 0  # collision queries along the paths
+    seconds: float = 0.0
+
+    @property
+    def ok(self) -> bool:
+        return not self.issues
+
+    def summary(self, limit: int = 30) -> str:
+        head = (f"{self.program}: {len(self.moves)} moves, {self.strokes} strokes, "
+                f"{self.resume_runs} restarts replayed, {self.queries} collision queries "
+                f"in {self.seconds:.1f} s; predicted cycle time {self.cycle_time:.1f} s "
+                f"({self.cycle_time / 60:.1f} min)")
+        if self.ok:
+            return head + "\nOK: every check passed"
+        shown = [str(i) for i in self.issues[:limit]]
+        more = [f"... and {len(self.issues) - limit} more"] if len(self.issues) > limit else []
+        return "\n".join([head, f"FAILED: {len(self.issues)} problem(s)", *shown, *more])
+
+
+class _Issues(list):
+    def __init__(self):
+        super().__init__()
+        self._seen = set()
+
+    def add(self, file: str, line: int, message: str) -> None:
+        if (file, line, message) not in self._seen:
+            self._seen.add((file, line, message))
+            self.append(Issue(file, line, message))
+
+
+@dataclass
+class _Run:
+    label: str  # "" for the fresh run, else " (restart after stroke k)"
+    items: list = field(default_factory=list)  # MoveEvent or float (WaitTime seconds)
+    log: list = field(default_factory=list)  # ("call", routine, file, line) | ("count", v, ..)
+
+
+def _replay(program: RapidProgram, start: int | None, issues: _Issues) -> _Run:
+    """Run main from a fresh start (start None) or as a restart with nLastStroke = start,
+    stopping at the restart's first counter update."""
+    run = _Run("" if start is None else f" (restart after stroke {start})")
+
+    def on_assign(name, value, file, line):
+        if name.upper() == COUNTER:
+            run.log.append(("count", value, file, line))
+            if start is not None:
+                raise Stop()
+
+    m = Machine(program, pers={} if start is None else {COUNTER: float(start)},
+                on_move=run.items.append, on_wait=lambda t, f, ln: run.items.append(t),
+                on_call=lambda r, f, ln: run.log.append(("call", r, f, ln)),
+                on_assign=on_assign)
+    try:
+        m.run()
+    except RapidRuntimeError as exc:
+        issues.add(exc.file, exc.line, exc.message + run.label)
+    return run
+
+
+@dataclass(frozen=True)
+class _Stroke:
+    calls: tuple  # (routine, file, line) of the painting routines called for it
+    cup: str | None  # the cup of the last dip before it
+
+
+def _strokes(run: _Run, cell: Cell) -> list[_Stroke]:
+    """What each counter update closes: the painting calls since the previous one."""
+    out, painting, cup = [], [], None
+    for kind, value, file, line in run.log:
+        if kind == "count":
+            if value > 0:
+                out.append(_Stroke(tuple(painting), cup))
+            painting = []
+            continue
+        contact = routine_contact(value, cell)
+        if contact == "paint":
+            painting.append((value, file, line))
+        elif contact.startswith("dip:") and value.upper().startswith("DIP_"):
+            cup = contact[4:]
+    if painting:
+        out.append(_Stroke(tuple(painting), cup))  # painting after the last update
+    return out
+
+
+def _check_restart(run: _Run, k: int, strokes: list[_Stroke], cell: Cell, issues: _Issues,
+                   main_file: str) -> None:
+    """A restart after stroke k paints stroke k + 1 first (after a dip in its cup), only it."""
+    done = _strokes(run, cell)
+    painted = done[0].calls if done else ()
+    expected = strokes[k].calls if k < len(strokes) else ()
+    where = painted[0][1:] if painted else (main_file, 1)
+    if [c[0].upper() for c in painted] != [c[0].upper() for c in expected]:
+        names = ", ".join(c[0] for c in painted) or "nothing"
+        want = ", ".join(c[0] for c in expected) or "nothing"
+        issues.add(*where, f"a restart after stroke {k} paints {names} before its first counter "
+                           f"update, expected {want}")
+    elif expected and strokes[k].cup and done[0].cup != strokes[k].cup:
+        issues.add(*where, f"a restart after stroke {k} does not dip in {strokes[k].cup!r} "
+                           f"before painting {expected[0][0]}")
+
+
+def verify_program(path, cell: Cell, scene=None, resume: bool = True,
+                   progress: bool = True) -> VerifyReport:
+    """Read the program at `path` (.pgf, .mod or .modx) and check it against `cell`."""
+    from tqdm import tqdm
+
+    t0 = time.perf_counter()
+    issues = _Issues()
+    try:
+        program = read_program(path)
+    except RapidSyntaxError as exc:
+        issues.add(exc.file, exc.line, exc.message)
+        return VerifyReport(str(path), list(issues), seconds=time.perf_counter() - t0)
+    check_literals(program, issues.add)
+    fresh = _replay(program, None, issues)
+    strokes = _strokes(fresh, cell)
+    runs = [fresh]
+    main_file = program.modules[program.static[0]].file
+    has_counter = any(COUNTER in program.modules[k].decls for k in program.static)
+    if resume and has_counter:
+        for k in tqdm(range(1, len(strokes) + 1), desc="verify: restarts", unit="restart",
+                      disable=not progress, leave=False):
+            run = _replay(program, k, issues)
+            _check_restart(run, k, strokes, cell, issues, main_file)
+            runs.append(run)
+    if scene is None:
+        from cell.scene import build_scene
+        scene = build_scene(cell)
+    moves, cycle, queries = check_moves(cell, scene, runs, issues, progress)
+    return VerifyReport(str(path), list(issues), moves, len(strokes), len(runs) - 1, cycle,
+                        queries, time.perf_counter() - t0)
