@@ -44,7 +44,7 @@ def main(argv=None) -> int:
     from planner.ordering.precedence import precedence_graph
     from planner.strokes.quantise import quantise
     from planner.strokes.synthetic_sets import portrait_strokes
-    from planner.motion.toolpath import split_into_passes
+    from planner.strokes.passes import split_into_passes
 
     cell = load_cell(None)
     brush = cell.tool.brush

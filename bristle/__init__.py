@@ -1,4 +1,9 @@
-"""bristle: brush strokes in, verified ABB RAPID painting programs out."""
+"""bristle: brush strokes in, verified ABB RAPID painting programs out.
+
+The job as a library (`bristle.job`): `read_strokes`, `load_cell`, `make_plan`,
+`plan_motion`, `post`, `verify`, `run`, `simulate`, `check`, `JobOptions`. They are loaded
+on first use, so `import bristle` (and `bristle --help`) stays quick.
+"""
 
 from importlib.metadata import PackageNotFoundError, version
 
@@ -6,3 +11,15 @@ try:
     __version__ = version("bristle")
 except PackageNotFoundError:  # running from a source tree without install
     __version__ = "0.0.0+src"
+
+_API = ("JobError", "JobOptions", "JobResult", "Simulation", "check", "load_cell", "make_plan",
+        "plan_motion", "post", "read_strokes", "run", "simulate", "verify")
+__all__ = ["__version__", *_API]
+
+
+def __getattr__(name: str):
+    if name in _API:
+        from bristle import job
+
+        return getattr(job, name)
+    raise AttributeError(f"module 'bristle' has no attribute {name!r}")

@@ -14,7 +14,7 @@ import numpy as np
 from cell import kinematics
 from common.atomic import atomic_path
 from cell.layout import Cell
-from cell.scene_geometry import arm_parts, brush_parts, env_parts
+from cell.scene_geometry import arm_parts, brush_parts, env_objects
 
 #: World (z up) to glTF (y up).
 X_GLTF_W = np.array([[1.0, 0, 0, 0], [0, 0, 1, 0], [0, -1, 0, 0], [0, 0, 0, 1]])
@@ -41,9 +41,9 @@ def cell_meshes(cell: Cell, q: np.ndarray | None = None) -> dict:
     q = np.zeros(6) if q is None else np.asarray(q, dtype=float)
     X_WB = np.asarray(cell.X_WB)
     meshes = {}
-    for name, parts in env_parts(cell).items():
-        for i, (kind, size, X_BS, rgba) in enumerate(parts):
-            meshes[f"{name}/{i}"] = _mesh(kind, size, X_WB @ X_BS, rgba)
+    for o in env_objects(cell):
+        for i, (kind, size, X_BS, rgba) in enumerate(o.parts):
+            meshes[f"{o.name}/{i}"] = _mesh(kind, size, X_WB @ X_BS, rgba)
     X_Bi = np.concatenate([np.eye(4)[None], kinematics.link_poses(cell.arm, q)])
     for (link, parts), X_BL in zip(arm_parts().items(), X_Bi):
         for i, (kind, size, X_LS, rgba) in enumerate(parts):

@@ -146,6 +146,14 @@ class Cell:
         """The paint greys available, in cup order."""
         return np.array([c.grey for c in self.paint_cups], dtype=float)
 
+    def cup(self, name: str) -> CupSpec:
+        """The cup called `name` (KeyError naming the cups there are, if none)."""
+        for c in self.cups:
+            if c.name == name:
+                return c
+        raise KeyError(f"no cup {name!r} in cell {self.name!r}: the cups are "
+                       f"{', '.join(c.name for c in self.cups)}")
+
     def cup_for_grey(self, grey: float) -> CupSpec:
         """The paint cup whose grey is nearest to `grey`."""
         cups = self.paint_cups

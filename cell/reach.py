@@ -18,6 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from cell import kinematics as kin
+from cell.contact import CANVAS, NO_CONTACT, SPONGE, WATER, Contact, paint_cup
 from cell.layout import Cell
 from cell.tomlread import CellFileError
 
@@ -35,7 +36,7 @@ class ReachTarget:
     label: str
     p_B: np.ndarray
     R_BS: np.ndarray  # surface frame: the brush points along its -z
-    contact: str  # the scene's collision-filter set for this pose (see cell.scene)
+    contact: Contact  # what the bristles may touch in this pose
 
 
 @dataclass(frozen=True)
@@ -70,15 +71,15 @@ def reach_targets(cell: Cell) -> list[ReachTarget]:
     R_BC, up = c.X_BC[:3, :3], np.eye(3)
     for u in np.linspace(0.0, c.width, _GRID):
         for v in np.linspace(0.0, c.height, _GRID):
-            for z, contact, what in ((-press, "paint", "pressed"),
-                                     (m.travel_height, "none", "travel")):
+            for z, contact, what in ((-press, CANVAS, "pressed"),
+                                     (m.travel_height, NO_CONTACT, "travel")):
                 p = c.X_BC[:3, :3] @ [u, v, z] + c.X_BC[:3, 3]
                 targets.append(ReachTarget("canvas.position_mm", "canvas",
                                            f"canvas ({u * 1e3:.0f}, {v * 1e3:.0f}) mm {what}",
                                            p, R_BC, contact))
     for i, cup in enumerate(cell.cups):
         key, name = f"cups[{i}].position_mm", f"cup {cup.name!r}"
-        dip = "water" if cup.kind == "water" else f"dip:{cup.name}"
+        dip = WATER if cup.kind == "water" else paint_cup(cup.name)
         bottom = cup.p_BO + [0.0, 0.0, cup.wall]
         rim_z = cup.wall + cup.depth
         targets.append(ReachTarget(key, name, f"{name} inside bottom", bottom, up, dip))
@@ -88,14 +89,15 @@ def reach_targets(cell: Cell) -> list[ReachTarget]:
             targets.append(ReachTarget(key, name, f"{name} rim at {np.degrees(a):.0f} deg",
                                        p, up, dip))
         targets.append(ReachTarget(key, name, f"{name} above the rim",
-                                   cup.p_BO + [0.0, 0.0, rim_z + m.cup_clearance], up, "none"))
+                                   cup.p_BO + [0.0, 0.0, rim_z + m.cup_clearance], up,
+                                   NO_CONTACT))
     s = cell.sponge
     for dx, dy in ((0, 0), (-1, -1), (1, -1), (1, 1), (-1, 1)):
         p = s.p_BO + [dx * s.size[0] / 4, dy * s.size[1] / 4, s.size[2] - press]
         targets.append(ReachTarget("sponge.position_mm", "sponge", f"sponge top ({dx:+d}, {dy:+d})",
-                                   p, up, "sponge"))
+                                   p, up, SPONGE))
     targets.append(ReachTarget("sponge.position_mm", "sponge", "above the sponge",
-                               s.p_BO + [0.0, 0.0, s.size[2] + m.cup_clearance], up, "none"))
+                               s.p_BO + [0.0, 0.0, s.size[2] + m.cup_clearance], up, NO_CONTACT))
     return targets
 
 

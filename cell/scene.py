@@ -13,11 +13,10 @@ MeshcatVisualizer (`build_scene(cell, meshcat=...)`). Links joined by a joint ar
 checked against each other (Drake's filter), nor the pair in UNCHECKED_LINK_PAIRS; every
 other pair of robot bodies is.
 
-Contact sets. A planner asks "is this motion free, allowing contact X?". The set names:
-`none` (nothing may touch), `paint` (bristles-canvas), `dip:<cup>` (bristles with that
-paint cup only), `water` (bristles-water cup), `sponge` (bristles-sponge). Design: one
-SceneGraphCollisionChecker per set, each a `Clone()` of the `none` checker (they share the
-immutable diagram) with the allowed bristle pairs filtered. Nothing is switched between
+Contacts. A planner asks "is this motion free, allowing contact X?" (`cell.contact`): none
+(nothing may touch), the canvas, one paint cup, the water cup, the sponge. Design: one
+SceneGraphCollisionChecker per contact, each a `Clone()` of the no-contact checker (they
+share the immutable diagram) with the bristles' pair with that object filtered. Nothing is switched between
 queries, so sets never leak into each other. Drake keeps one context per OpenMP thread and
 picks it by thread number; Python threads all look like thread 0 to it, so every Scene
 call holds that checker's lock. Vectorised calls (`free_mask`, `edges_free`) let Drake
@@ -37,6 +36,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from cell import scene_geometry as geo
+from cell.scene_geometry import EnvKind
+from cell.contact import CANVAS, NO_CONTACT, SPONGE, WATER, Contact, Surface, paint_cup
 from cell.layout import Cell
 
 #: Link pairs not checked against each other besides the ones joined by a joint (which Drake
@@ -70,9 +71,9 @@ class Scene:
         self.plant = diagram.plant()
         self.arm_instance = arm_instance
         self.bodies = bodies
-        self.contacts = ("none", "paint", "water", "sponge",
-                         *(f"dip:{c.name}" for c in cell.paint_cups))
-        self._checkers = {"none": checker}
+        self.contacts = (NO_CONTACT, CANVAS, WATER, SPONGE,
+                         *(paint_cup(c.name) for c in cell.paint_cups))
+        self._checkers = {NO_CONTACT: checker}
         self._locks = {name: threading.Lock() for name in self.contacts}
         self._build_lock = threading.Lock()
         from pydrake.multibody.tree import BodyIndex
@@ -82,23 +83,23 @@ class Scene:
 
     @property
     def checker(self):
-        """The `none` checker (no contact allowed)."""
-        return self._checkers["none"]
+        """The no-contact checker."""
+        return self._checkers[NO_CONTACT]
 
-    def allowed_body(self, contact: str) -> str | None:
-        """The environment body the bristles may touch under `contact` (None for `none`)."""
+    def allowed_body(self, contact: Contact) -> str | None:
+        """The environment body the bristles may touch under `contact` (None for none)."""
         if contact not in self.contacts:
-            raise ValueError(f"unknown contact set {contact!r}; expected one of {self.contacts}")
-        if contact == "none":
+            raise ValueError(f"contact {contact} is not one of this cell's: "
+                             f"{', '.join(map(str, self.contacts))}")
+        if contact.surface is Surface.NONE:
             return None
-        if contact == "water":
-            return f"cup:{self.cell.water_cup.name}"
-        if contact == "paint":
-            return "canvas"
-        return f"cup:{contact[4:]}" if contact.startswith("dip:") else contact
+        kind, cup = {Surface.CANVAS: (EnvKind.CANVAS, ""), Surface.SPONGE: (EnvKind.SPONGE, ""),
+                     Surface.WATER: (EnvKind.CUP, self.cell.water_cup.name),
+                     Surface.PAINT: (EnvKind.CUP, contact.cup)}[contact.surface]
+        return next(o.name for o in self.bodies.objects.values() if o.kind is kind and o.cup == cup)
 
-    def checker_for(self, contact: str):
-        """The SceneGraphCollisionChecker of a contact set (built on first use)."""
+    def checker_for(self, contact: Contact):
+        """The SceneGraphCollisionChecker of a contact (built on first use)."""
         other = self.allowed_body(contact)
         with self._build_lock:
             if contact not in self._checkers:
@@ -108,25 +109,25 @@ class Scene:
                 self._checkers[contact] = checker
         return self._checkers[contact]
 
-    def is_free(self, q: np.ndarray, contact: str = "none") -> bool:
+    def is_free(self, q: np.ndarray, contact: Contact = NO_CONTACT) -> bool:
         checker = self.checker_for(contact)
         with self._locks[contact]:
             return bool(checker.CheckConfigCollisionFree(_q(q)))
 
-    def free_mask(self, Q: np.ndarray, contact: str = "none") -> np.ndarray:
+    def free_mask(self, Q: np.ndarray, contact: Contact = NO_CONTACT) -> np.ndarray:
         """(N, 6) configurations -> (N,) bool, True where collision-free."""
         Q = np.asarray(Q, dtype=float).reshape(-1, 6)
         checker = self.checker_for(contact)
         with self._locks[contact]:
             return np.array(checker.CheckConfigsCollisionFree(list(Q)), dtype=bool)
 
-    def edge_free(self, q0: np.ndarray, q1: np.ndarray, contact: str = "none") -> bool:
+    def edge_free(self, q0: np.ndarray, q1: np.ndarray, contact: Contact = NO_CONTACT) -> bool:
         """Whether the straight joint-space segment q0 -> q1 is free (checked every EDGE_STEP)."""
         checker = self.checker_for(contact)
         with self._locks[contact]:
             return bool(checker.CheckEdgeCollisionFree(_q(q0), _q(q1)))
 
-    def edges_free(self, Q0: np.ndarray, Q1: np.ndarray, contact: str = "none") -> np.ndarray:
+    def edges_free(self, Q0: np.ndarray, Q1: np.ndarray, contact: Contact = NO_CONTACT) -> np.ndarray:
         """Vectorised `edge_free` over (N, 6) start and end configurations."""
         Q0, Q1 = (np.asarray(Q, dtype=float).reshape(-1, 6) for Q in (Q0, Q1))
         edges = list(zip(Q0, Q1))
@@ -134,7 +135,7 @@ class Scene:
         with self._locks[contact]:
             return np.array(checker.CheckEdgesCollisionFree(edges), dtype=bool)
 
-    def pair_distances(self, q: np.ndarray, contact: str = "none",
+    def pair_distances(self, q: np.ndarray, contact: Contact = NO_CONTACT,
                        within: float = 0.05) -> list[Clearance]:
         """Body pairs closer than `within` (signed distance minus padding), closest first."""
         checker = self.checker_for(contact)
@@ -144,12 +145,12 @@ class Scene:
         return sorted(Clearance(float(d), name[int(a)], name[int(b)]) for d, a, b in
                       zip(c.distances(), c.robot_indices(), c.other_indices()))
 
-    def clearance(self, q: np.ndarray, contact: str = "none") -> Clearance:
+    def clearance(self, q: np.ndarray, contact: Contact = NO_CONTACT) -> Clearance:
         """The closest robot-environment or robot-robot pair at q (within 1 m)."""
         pairs = self.pair_distances(q, contact, 1.0)
         return pairs[0] if pairs else Clearance(float("inf"), "", "")
 
-    def colliding_pairs(self, q: np.ndarray, contact: str = "none") -> list[Clearance]:
+    def colliding_pairs(self, q: np.ndarray, contact: Contact = NO_CONTACT) -> list[Clearance]:
         """Every body pair in collision at q (distance minus padding < 0), worst first."""
         return [p for p in self.pair_distances(q, contact, 1e-6) if p.distance < 0.0]
 

@@ -9,6 +9,7 @@ pieces (`cell.arm_geometry`), so what a viewer shows is what collides.
 
 from __future__ import annotations
 
+import enum
 from dataclasses import dataclass
 
 import numpy as np
@@ -27,6 +28,26 @@ COLOURS = {  # RGBA
 }
 
 
+class EnvKind(enum.Enum):
+    TABLE = "table"
+    CANVAS = "canvas"
+    CUP = "cup"
+    SPONGE = "sponge"
+    OBSTACLE = "obstacle"
+
+
+@dataclass(frozen=True)
+class EnvObject:
+    """One environment object: its body's name (in the plant and in reports: "table",
+    "canvas", "cup:<name>", "sponge", "obstacle:<name>"), what it is, its shapes
+    [(kind, size, X_BS, rgba)] in the base frame, and for a cup the cup's name."""
+
+    name: str
+    kind: EnvKind
+    parts: list
+    cup: str = ""
+
+
 @dataclass(frozen=True)
 class SceneBodies:
     """Bodies the collision filters refer to (pydrake RigidBody objects)."""
@@ -34,7 +55,8 @@ class SceneBodies:
     holder: object
     bristles: object
     adapter: object | None  # the flange adapter, None when the tool has none
-    env: dict  # name ("table", "canvas", "cup:<name>", "sponge", "obstacle:<name>") -> body
+    env: dict  # environment body name -> body
+    objects: dict  # environment body name -> its EnvObject
 
 
 def translation(p) -> np.ndarray:
@@ -91,23 +113,28 @@ def brush_parts(cell: Cell):
                      COLOURS["bristles"])]
 
 
-def env_parts(cell: Cell) -> dict:
-    """name -> [(kind, size, X_BS, rgba)] of every environment object, in the base frame."""
+def env_objects(cell: Cell) -> list[EnvObject]:
+    """Every environment object of the cell, with its shapes in the base frame."""
     tb, c, s = cell.table, cell.canvas, cell.sponge
-    out = {"table": [("box", tuple(tb.size),
-                      translation([*tb.center_xy, tb.top_z - tb.size[2] / 2]), COLOURS["table"])],
-           "canvas": [("box", (c.width, c.height, c.thickness),
-                       c.X_BC @ translation([c.width / 2, c.height / 2, -c.thickness / 2]),
-                       COLOURS["canvas"])]}
+    out = [EnvObject("table", EnvKind.TABLE, [
+               ("box", tuple(tb.size), translation([*tb.center_xy, tb.top_z - tb.size[2] / 2]),
+                COLOURS["table"])]),
+           EnvObject("canvas", EnvKind.CANVAS, [
+               ("box", (c.width, c.height, c.thickness),
+                c.X_BC @ translation([c.width / 2, c.height / 2, -c.thickness / 2]),
+                COLOURS["canvas"])])]
     for cup in cell.cups:
         X_BO = translation(cup.p_BO)
-        out[f"cup:{cup.name}"] = [(k, size, X_BO @ X, rgba) for k, size, X, rgba in cup_parts(cup)]
-    out["sponge"] = [("box", tuple(s.size), translation(s.p_BO + [0, 0, s.size[2] / 2]),
-                      COLOURS["sponge"])]
+        out.append(EnvObject(f"cup:{cup.name}", EnvKind.CUP,
+                             [(k, size, X_BO @ X, rgba) for k, size, X, rgba in cup_parts(cup)],
+                             cup.name))
+    out.append(EnvObject("sponge", EnvKind.SPONGE, [
+        ("box", tuple(s.size), translation(s.p_BO + [0, 0, s.size[2] / 2]), COLOURS["sponge"])]))
     for o in cell.obstacles:
         size = {"box": lambda: tuple(o.size), "cylinder": lambda: (o.radius, o.length),
                 "mesh": lambda: (o.mesh_path, o.mesh_scale)}[o.shape]()
-        out[f"obstacle:{o.name}"] = [(o.shape, size, o.X_BO, COLOURS["obstacle"])]
+        out.append(EnvObject(f"obstacle:{o.name}", EnvKind.OBSTACLE,
+                             [(o.shape, size, o.X_BO, COLOURS["obstacle"])]))
     return out
 
 
@@ -167,11 +194,12 @@ def add_cell(plant, parser, cell: Cell, arm: dict | None = None):
     env_instance = plant.AddModelInstance("cell")
     env = {}
     X_WB = np.asarray(cell.X_WB)
-    for name, parts in env_parts(cell).items():
+    objects = {o.name: o for o in env_objects(cell)}
+    for name, o in objects.items():
         body = plant.AddRigidBody(name, env_instance, SpatialInertia.Zero())
         plant.WeldFrames(plant.world_frame(), body.body_frame(), RigidTransform(X_WB))
-        for i, (kind, size, X_BS, rgba) in enumerate(parts):
+        for i, (kind, size, X_BS, rgba) in enumerate(o.parts):
             _register(plant, body, f"{name}/{i}", kind, size, X_BS, rgba)
         env[name] = body
-    return instance, SceneBodies(brush["brush_holder"], brush["bristles"], brush.get("tool_adapter"),
-                            env)
+    return instance, SceneBodies(brush["brush_holder"], brush["bristles"],
+                                 brush.get("tool_adapter"), env, objects)

@@ -13,6 +13,8 @@ import re
 
 import numpy as np
 
+from common.errors import UserError
+
 _MISSING = object()
 
 #: Key suffix -> (unit shown in messages, factor to SI). Longest suffixes first.
@@ -31,7 +33,7 @@ def unit_of(key: str) -> tuple[str, float]:
     return "", 1.0
 
 
-class CellFileError(ValueError):
+class CellFileError(UserError, ValueError):
     """A bad cell file: names the file, the dotted key path and what was expected."""
 
     def __init__(self, source: str, key: str | None, message: str):

@@ -25,6 +25,7 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import dijkstra
 from skimage.morphology import remove_small_holes, skeletonize
 
+from common.errors import UserError
 from learn.sheet_grid import CELL_INCHES
 from planner.strokes.stroke import POLYLINE, Stroke
 
@@ -32,7 +33,7 @@ INCH = 0.0254  # m
 CELL_M = CELL_INCHES * INCH  # a frame's height is one 2 in cell of the artist's sheets
 
 
-class NoStrokeError(ValueError):
+class NoStrokeError(UserError, ValueError):
     """The image holds no ink that can be traced as a stroke."""
 
 

@@ -27,6 +27,8 @@ import torch
 from torch import nn
 from torch.nn import functional as F
 
+from common.errors import UserError
+
 ACTOR_INPUTS = 9
 STROKE_NUMBERS = 13
 STROKES_PER_STEP = 5
@@ -98,7 +100,7 @@ class Renderer(nn.Module):
         return 1.0 - torch.sigmoid(x).view(-1, SIZE, SIZE)
 
 
-class CheckpointError(ValueError):
+class CheckpointError(UserError, ValueError):
     """A checkpoint that is not the network it was given as."""
 
 

@@ -17,6 +17,7 @@ import numpy as np
 
 from cell.brush import min_width
 from cell.cellfile import load_cell
+from common.errors import UserError
 from learn.sbr import Fit, SBRConfig, fit_strokes, radius_levels
 from learn.torch_raster import pixels_to_strokes
 from planner.strokes.quantise import QuantiseSummary, quantise
@@ -37,6 +38,10 @@ class Rendering:
     canvas_size: tuple[float, float]
 
 
+class ImageFileError(UserError, ValueError):
+    """A picture file that cannot be read."""
+
+
 def load_grey(image) -> np.ndarray:
     """A grey image in [0, 1] from a file path or an array (grey, RGB or RGBA; uint8 or
     floats in [0, 1]). Files are read with OpenCV (BGR); arrays are taken as RGB."""
@@ -46,7 +51,7 @@ def load_grey(image) -> np.ndarray:
             raise FileNotFoundError(f"{path}: no such image file")
         data = cv2.imread(str(path), cv2.IMREAD_UNCHANGED)
         if data is None:
-            raise ValueError(f"{path}: not an image OpenCV can read")
+            raise ImageFileError(f"{path}: not an image OpenCV can read")
         if data.ndim == 3:
             data = data[..., [2, 1, 0] + list(range(3, data.shape[2]))]  # BGR(A) -> RGB(A)
         return _to_grey(data, str(path))

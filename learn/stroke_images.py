@@ -14,15 +14,20 @@ import cv2
 import numpy as np
 
 from common.atomic import atomic_path
+from common.errors import UserError
 
 IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".tif", ".tiff", ".bmp")
+
+
+class StrokeImageError(UserError, ValueError):
+    """Stroke images that cannot be used: the message names the file or image and why."""
 
 
 def parse_size(text: str) -> tuple[int, int]:
     """'16x32' -> (16, 32): rows x columns."""
     m = re.fullmatch(r"\s*(\d+)\s*[xX]\s*(\d+)\s*", text)
     if not m or int(m[1]) < 1 or int(m[2]) < 1:
-        raise ValueError(f"image size {text!r}: expected ROWSxCOLS, e.g. 16x32")
+        raise StrokeImageError(f"image size {text!r}: expected ROWSxCOLS, e.g. 16x32")
     return int(m[1]), int(m[2])
 
 
@@ -32,15 +37,15 @@ def check_images(images: np.ndarray, source: str) -> np.ndarray:
     if a.ndim == 2:
         a = a[None]
     if a.ndim != 3 or 0 in a.shape:
-        raise ValueError(f"{source}: expected stroke images as an (N, H, W) array, got shape {a.shape}")
+        raise StrokeImageError(f"{source}: expected stroke images as an (N, H, W) array, got shape {a.shape}")
     if not np.issubdtype(a.dtype, np.number):
-        raise ValueError(f"{source}: expected numeric grey values, got dtype {a.dtype}")
+        raise StrokeImageError(f"{source}: expected numeric grey values, got dtype {a.dtype}")
     a = a.astype(np.float64)
     if not np.all(np.isfinite(a)):
-        raise ValueError(f"{source}: image {int(np.argwhere(~np.isfinite(a))[0, 0])} contains NaN or infinity")
+        raise StrokeImageError(f"{source}: image {int(np.argwhere(~np.isfinite(a))[0, 0])} contains NaN or infinity")
     if a.min() < 0.0 or a.max() > 1.0:
         bad = int(np.argwhere((a < 0) | (a > 1))[0, 0])
-        raise ValueError(f"{source}: image {bad} has values outside [0, 1] (range {a.min():g}.."
+        raise StrokeImageError(f"{source}: image {bad} has values outside [0, 1] (range {a.min():g}.."
                          f"{a.max():g}); expected 1.0 = white paper, 0.0 = full ink")
     return a
 
@@ -51,7 +56,7 @@ def load_stroke_array(path: str | Path) -> np.ndarray:
     try:
         a = np.load(path, allow_pickle=False)
     except (OSError, ValueError) as exc:
-        raise ValueError(f"{path}: not a numpy .npy array of stroke images ({exc})") from None
+        raise StrokeImageError(f"{path}: not a numpy .npy array of stroke images ({exc})") from None
     return check_images(a, str(path))
 
 
@@ -62,17 +67,17 @@ def load_image_folder(folder: str | Path, size: tuple[int, int] | None = None):
     folder = Path(folder)
     files = sorted(p for p in folder.iterdir() if p.suffix.lower() in IMAGE_SUFFIXES)
     if not files:
-        raise ValueError(f"{folder}: no image files ({', '.join(IMAGE_SUFFIXES)}) in this folder")
+        raise StrokeImageError(f"{folder}: no image files ({', '.join(IMAGE_SUFFIXES)}) in this folder")
     images = []
     for p in files:
         img = cv2.imread(str(p), cv2.IMREAD_GRAYSCALE | cv2.IMREAD_ANYDEPTH)
         if img is None:
-            raise ValueError(f"{p}: cannot read it as an image")
+            raise StrokeImageError(f"{p}: cannot read it as an image")
         img = img.astype(np.float64) / (65535.0 if img.dtype == np.uint16 else 255.0)
         size = size or img.shape
         if img.shape != tuple(size):
             if abs(img.shape[1] / img.shape[0] / (size[1] / size[0]) - 1) > 0.02:
-                raise ValueError(f"{p}: image is {img.shape[0]}x{img.shape[1]}, expected the aspect "
+                raise StrokeImageError(f"{p}: image is {img.shape[0]}x{img.shape[1]}, expected the aspect "
                                  f"ratio of {size[0]}x{size[1]}")
             img = cv2.resize(img, (size[1], size[0]), interpolation=cv2.INTER_AREA)
         images.append(img)
@@ -88,7 +93,7 @@ def load_stroke_images(path: str | Path, size: tuple[int, int] | None = None) ->
         raise FileNotFoundError(f"{path}: no such stroke image file or folder")
     images = load_stroke_array(path)
     if size is not None and images.shape[1:] != tuple(size):
-        raise ValueError(f"{path}: images are {images.shape[1]}x{images.shape[2]}, expected "
+        raise StrokeImageError(f"{path}: images are {images.shape[1]}x{images.shape[2]}, expected "
                          f"{size[0]}x{size[1]}")
     return images
 

@@ -52,7 +52,7 @@ def make_bank(vae: TrainedVAE, size: int = 256, seed: int = 0) -> StrokeBank:
             keep.append(i)
             aspect.append(t.width / t.length)
     if not keep:
-        raise ValueError("none of the VAE's samples holds a traceable stroke: is the model "
+        raise NoStrokeError("none of the VAE's samples holds a traceable stroke: is the model "
                          "trained?")
     return StrokeBank(images=images[keep], aspect=np.asarray(aspect))
 

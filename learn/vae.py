@@ -28,8 +28,14 @@ from dataclasses import asdict, dataclass
 import torch
 from torch import nn
 
+from common.errors import UserError
+
 ARCHITECTURE = "bristle-vae-capsule-v2"  # v2: 3 x 3 output convolution
 DEFAULT_CHANNELS = (32, 32, 64, 64, 128, 128)
+
+
+class ConfigError(UserError, ValueError):
+    """A model or training configuration that cannot work (sizes, widths, rates)."""
 
 
 def block_strides(input_size: tuple[int, int], bottleneck_rows: int = 2) -> tuple[int, ...]:
@@ -38,7 +44,7 @@ def block_strides(input_size: tuple[int, int], bottleneck_rows: int = 2) -> tupl
     h, w = input_size
     n = int(round(math.log2(h / bottleneck_rows))) if h >= bottleneck_rows >= 1 else -1
     if not 0 <= n <= 6 or h != bottleneck_rows * 2 ** n or w % 2 ** n:
-        raise ValueError(f"input size {h}x{w}: the six blocks must halve it to "
+        raise ConfigError(f"input size {h}x{w}: the six blocks must halve it to "
                          f"{bottleneck_rows} rows, so the height must be {bottleneck_rows} x 2^n "
                          f"(n <= 6) and the width a multiple of 2^n (e.g. 16x32 or 32x64)")
     halving = {6 - 1 - round(k * 6 / n) for k in range(n)}
@@ -60,12 +66,12 @@ class VAEConfig:
         object.__setattr__(self, "input_size", tuple(int(v) for v in self.input_size))
         object.__setattr__(self, "channels", tuple(int(c) for c in self.channels))
         if len(self.input_size) != 2:
-            raise ValueError(f"input_size must be (rows, columns), got {self.input_size}")
+            raise ConfigError(f"input_size must be (rows, columns), got {self.input_size}")
         if len(self.channels) != 6 or min(self.channels) < 1:
-            raise ValueError(f"channels must be 6 positive widths (one per block), "
+            raise ConfigError(f"channels must be 6 positive widths (one per block), "
                              f"got {self.channels}")
         if self.latent < 1:
-            raise ValueError(f"latent size must be >= 1, got {self.latent}")
+            raise ConfigError(f"latent size must be >= 1, got {self.latent}")
         block_strides(self.input_size, self.bottleneck_rows)  # validates the size
 
     @property

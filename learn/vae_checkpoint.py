@@ -21,6 +21,7 @@ import numpy as np
 import torch
 
 from common.atomic import atomic_path, write_text
+from common.errors import UserError
 from learn import vae_data
 from learn.vae import ARCHITECTURE, BrushVAE, VAEConfig
 
@@ -30,7 +31,7 @@ WEIGHTS = "model.pt"
 CONFIG = "config.json"
 
 
-class CheckpointError(ValueError):
+class CheckpointError(UserError, ValueError):
     """A checkpoint that cannot be used, with the reason."""
 
 

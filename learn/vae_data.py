@@ -17,6 +17,8 @@ import hashlib
 
 import numpy as np
 
+from learn.stroke_images import StrokeImageError
+
 #: Pixels lighter than this are paper (the seed repository's threshold).
 WHITE = 0.9
 
@@ -38,7 +40,7 @@ def pad_to(images: np.ndarray, size: tuple[int, int]) -> np.ndarray:
     h, w = images.shape[1:]
     H, W = size
     if h > H or w > W:
-        raise ValueError(f"stroke images are {h}x{w} but the model input is {H}x{W}: "
+        raise StrokeImageError(f"stroke images are {h}x{w} but the model input is {H}x{W}: "
                          f"resize the images (they may only be padded, never cropped)")
     top, left = (H - h) // 2, (W - w) // 2
     return np.pad(images, ((0, 0), (top, H - h - top), (left, W - w - left)),

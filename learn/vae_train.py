@@ -45,7 +45,7 @@ import torch
 from tqdm import tqdm
 
 from learn import vae_data
-from learn.vae import BrushVAE, VAEConfig, negative_elbo
+from learn.vae import BrushVAE, ConfigError, VAEConfig, negative_elbo
 
 #: The seed repository's CNN VAE, final test -ELBO as its script prints it (16x32 padded to
 #: 32x32; its last partial test batch counts as zero): per image its recipe scores about 69
@@ -74,14 +74,14 @@ class TrainConfig:
 
     def __post_init__(self):
         if self.shift < 0:
-            raise ValueError(f"shift {self.shift}: expected a number of pixels >= 0")
+            raise ConfigError(f"shift {self.shift}: expected a number of pixels >= 0")
         if self.epochs < 0 or self.batch < 2 or self.lr <= 0 or self.beta < 0:
-            raise ValueError(f"training needs epochs >= 0, batch >= 2, lr > 0, beta >= 0; got "
+            raise ConfigError(f"training needs epochs >= 0, batch >= 2, lr > 0, beta >= 0; got "
                              f"{self.epochs}, {self.batch}, {self.lr}, {self.beta}")
         if not 0.0 <= self.kl_warmup <= 1.0:
-            raise ValueError(f"kl_warmup {self.kl_warmup}: expected a fraction in [0, 1]")
+            raise ConfigError(f"kl_warmup {self.kl_warmup}: expected a fraction in [0, 1]")
         if self.schedule not in ("constant", "cosine"):
-            raise ValueError(f"schedule {self.schedule!r}: expected 'constant' or 'cosine'")
+            raise ConfigError(f"schedule {self.schedule!r}: expected 'constant' or 'cosine'")
 
 
 @dataclass

@@ -15,6 +15,7 @@ import pytest
 
 from cell.cellfile import default_cell_text, load_cell
 from planner.motion.reach_check import check_strokes, moved_canvas, reach_map
+from planner.ordering.operations import describe
 from planner.strokes.stroke import BEZIER, Stroke
 from planner.strokes.stroke_file import write_strokes
 
@@ -95,10 +96,9 @@ def test_a_cup_out_of_reach_fails_its_dip_and_gets_a_move(strokes):
     cups = list(cell.cups)
     cups[0] = replace(cups[0], p_BO=np.array([0.05, 0.60, 0.0]))
     report = check_strokes(strokes[:1], replace(cell, cups=tuple(cups)), None)
-    labels = {f.what for f in report.failures}
-    assert labels == {"dip grey10", "wipe grey10"}
+    assert {describe(f.op) for f in report.failures} == {"dip in grey10", "wipe on grey10"}
     assert report.failed_strokes == []
-    assert any(s.startswith("dip grey10: move the grey10") for s in report.suggestions)
+    assert any(s.startswith("dip in grey10: move the cup grey10 by [") for s in report.suggestions)
 
 
 def test_reach_map_agrees_with_the_arm_geometry(big_cell):

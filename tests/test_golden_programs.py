@@ -13,12 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from bristle.cli.job import JobOptions, plan_strokes
-from cell.cellfile import load_cell
-from planner.motion.planning import plan_motion
-from planner.strokes.readers import read_strokes
-from postprocess.rapid.files import write_program
-from postprocess.rapid.writer import RapidOptions, render_program
+import bristle
 
 REPO = Path(__file__).resolve().parents[1]
 GOLDEN = Path(__file__).parent / "golden"
@@ -33,13 +28,9 @@ def canonical(data: bytes) -> bytes:
 @pytest.mark.parametrize("example", ["house.json", "portrait_250.csv"])
 def test_the_rapid_program_of_an_example_is_what_it_was(example, tmp_path, monkeypatch, scene):
     monkeypatch.chdir(REPO)  # the program names its stroke file as given: examples/...
-    cell = load_cell(None)
-    source = f"examples/{example}"
-    strokes = read_strokes(source, (cell.canvas.width, cell.canvas.height))
-    plan, _ = plan_strokes(strokes, cell, JobOptions(), progress=False)
-    program = plan_motion(plan, cell, scene, progress=False, source=source, workers=1)
-    options = RapidOptions()
-    paths = write_program(render_program(program, cell, options), tmp_path, options)
+    plan = bristle.make_plan(f"examples/{example}")
+    program = bristle.plan_motion(plan, scene=scene, options=bristle.JobOptions(workers=1))
+    paths = bristle.post(program, tmp_path, verify=False).paths
     golden = GOLDEN / Path(example).stem
     if os.environ.get("BRISTLE_REGEN_GOLDEN"):
         golden.mkdir(parents=True, exist_ok=True)

@@ -16,23 +16,22 @@ import pytest
 from cell import kinematics as kin
 from cell.confdata import confdata
 from planner.motion.planning import ZONE, MotionError, plan_motion
-from planner.ordering.operations import Dip, Dry, Paint, Wash, Wipe
-from planner.motion.program import Program
+from planner.motion.program import Phase, Program, TimedOp
 from planner.motion.program_check import check_program
+from planner.ordering.operations import Dip, Dry, Paint, Travel, Wash, Wipe
+from planner.ordering.plan import Plan
 from planner.strokes.synthetic_sets import portrait_strokes, random_strokes
 from transfer_stub import straight_transfer
 
 
-@dataclass(frozen=True)
-class Ops:
-    """A hand-made plan (the motion stage needs only `.ops`): these tests pin the motion
+def hand_made(ops) -> Plan:
+    """A plan of given operations (no ordering, no summary): these tests pin the motion
     stage alone; test_simulate_cli runs the real planner in front of it."""
-
-    ops: tuple
+    return Plan(tuple(ops), None, (0.25, 0.25), "<test>", 0.0)
 
 
 def _paint(stroke):
-    return Paint(stroke, None, stroke.index)
+    return Paint(stroke, stroke.index)
 
 
 @pytest.fixture(scope="module")
@@ -49,9 +48,9 @@ def strokes(cell):
 @pytest.fixture(scope="module")
 def plan(strokes):
     a, b = strokes[:3], strokes[3:]
-    return Ops((Dip("grey10", 0.1), Wipe("grey10"), *map(_paint, a[:2]), Dip("grey10", 0.1),
-                Wipe("grey10"), _paint(a[2]), Wash("water"), Dry(), Dip("grey70", 0.7),
-                Wipe("grey70"), *map(_paint, b)))
+    return hand_made((Dip("grey10", 0.1), Wipe("grey10"), *map(_paint, a[:2]),
+                      Dip("grey10", 0.1), Wipe("grey10"), _paint(a[2]), Wash("water"), Dry(),
+                      Dip("grey70", 0.7), Wipe("grey70"), *map(_paint, b)))
 
 
 @pytest.fixture(scope="module")
@@ -74,19 +73,18 @@ def test_timeline_is_contiguous_and_follows_the_plan(program, plan):
     assert segs[0].t0 == 0.0
     assert all(b.t0 == pytest.approx(a.t1, abs=1e-12) for a, b in zip(segs[:-1], segs[1:]))
     assert sum(program.breakdown().values()) == pytest.approx(program.cycle_time)
-    ops = [s.op_index for s in segs if s.kind != "travel"]
-    assert ops == sorted(ops)
-    kind_of_op = {"painting": Paint, "approach": Paint, "dipping": Dip, "wiping": Wipe,
-                  "washing": Wash, "drying": Dry}
-    for s in segs:
-        if s.kind != "travel":
-            assert isinstance(plan.ops[s.op_index], kind_of_op[s.kind])
-    assert len({s.op_index for s in segs if s.kind == "dipping"}) == 3  # the repeated dip too
-    painted = [s.stroke_index for s in segs if s.kind == "painting"]
-    assert painted == [op.stroke.index for op in plan.ops if isinstance(op, Paint)]
-    kinds = {s.kind for s in segs}
-    assert kinds == {"painting", "approach", "dipping", "wiping", "washing", "drying", "travel"}
-    dwell = [s for s in segs if s.kind == "dipping" and not s.targets]
+    # The plan's operations, in order, each once (transfers between them added).
+    assert [t.op for t in program.ops if not isinstance(t.op, Travel)] == list(plan.ops)
+    assert all(isinstance(b.op, Travel) for a, b in zip(program.ops, program.ops[1:])
+               if not isinstance(a.op, Travel) and not isinstance(a.op, Dip))
+    phases_of = {Paint: {Phase.PAINT, Phase.APPROACH}, Dip: {Phase.DIP}, Wipe: {Phase.WIPE},
+                 Wash: {Phase.WASH}, Dry: {Phase.DRY}, Travel: {Phase.TRAVEL}}
+    for timed in program.ops:
+        assert {s.phase for s in timed.segments} <= phases_of[type(timed.op)]
+        assert all(s.contact == timed.op.contact for s in timed.segments)
+    assert {s.phase for s in segs} == set(Phase)
+    dwell = [s for t in program.ops if isinstance(t.op, Dip) for s in t.segments
+             if not s.targets]
     assert len(dwell) == 3 and all(s.duration == pytest.approx(0.3) for s in dwell)
 
 
@@ -97,9 +95,9 @@ def test_targets_are_fine_at_touch_down_and_lift_off_and_reproduce_their_poses(p
             if t.move == "L":
                 dp, angle = kin.pose_error(kin.fk_tcp(cell.arm, t.q, cell.tool.X_FT), t.X_BT)
                 assert dp < 1e-9 and angle < 1e-9
-        if seg.kind == "painting":
+        if seg.phase is Phase.PAINT:
             approach, retract = program.segments[i - 1], program.segments[i + 1]
-            assert approach.kind == retract.kind == "approach"
+            assert approach.phase is retract.phase is Phase.APPROACH
             touch = approach.targets[-1]
             assert touch.zone is None and touch.speed == m.approach_speed
             assert abs(touch.X_BT[2, 3] - cell.canvas.X_BC[2, 3]) < 1e-9  # first contact
@@ -110,7 +108,7 @@ def test_targets_are_fine_at_touch_down_and_lift_off_and_reproduce_their_poses(p
             cf = confdata(cell.arm, np.array([t.q for t in seg.targets]))
             assert np.all(cf[:, 3] == cf[0, 3])  # one arm configuration per stroke
             assert retract.targets[-1].zone is None
-        if seg.kind == "travel":
+        if seg.phase is Phase.TRAVEL:
             assert np.allclose(seg.targets[-1].q, program.segments[i + 1].trajectory.eval(
                 np.zeros(1))[0][0]) if i + 1 < len(program.segments) else True
 
@@ -125,8 +123,9 @@ def test_the_tip_runs_at_the_paint_speed_apart_from_the_ramps(program, cell):
 
     v = cell.motion.paint_speed
     arm = cell.arm
-    for seg in program.segments:
-        if seg.kind != "painting" or seg.duration < 0.4:
+    for timed in program.ops:
+        seg = next((s for s in timed.segments if s.phase is Phase.PAINT), None)
+        if seg is None or seg.duration < 0.4:
             continue
         t = np.arange(0.0, seg.duration, 0.002)
         q, qd, qdd = seg.trajectory.eval(t)
@@ -138,7 +137,7 @@ def test_the_tip_runs_at_the_paint_speed_apart_from_the_ramps(program, cell):
         for k in np.flatnonzero(inside & (speed < 0.95 * v)):
             near = np.abs(t - t[k]) < 0.15
             assert joint[near].max() >= 0.9 * JOINT_SAFETY, f"slow for no reason at {t[k]}"
-        if seg.stroke_index == 99:  # the straight stroke: at speed all along
+        if timed.op.stroke.index == 99:  # the straight stroke: at speed all along
             assert np.mean(speed[inside] >= 0.95 * v) > 0.99
             assert seg.duration < np.hypot(0.15, 0.03) / v + 0.1
 
@@ -149,7 +148,7 @@ def test_the_check_finds_collisions_and_overspeed(plan, cell, scene):
     bad = plan_motion(plan, cell, scene, progress=False, transfer=straight_transfer)
     check = check_program(bad, cell, scene, rate=100.0)
     hits = [v for v in check.violations if v.kind == "collision"]
-    assert hits and all(bad.segments[v.segment].kind == "travel" for v in hits)
+    assert hits and all(bad.segments[v.segment].phase is Phase.TRAVEL for v in hits)
 
     @dataclass(frozen=True)
     class Faster:
@@ -163,12 +162,14 @@ def test_the_check_finds_collisions_and_overspeed(plan, cell, scene):
             q, qd, qdd = self.base.eval(2 * np.asarray(t))
             return q, 2 * qd, 4 * qdd
 
-    i = next(k for k, s in enumerate(bad.segments) if s.kind == "painting")
+    i = next(k for k, s in enumerate(bad.segments) if s.phase is Phase.PAINT)
     segs = list(bad.segments)
     segs[i] = replace(segs[i], trajectory=Faster(segs[i].trajectory))
     shift = bad.segments[i].duration / 2
     segs[i + 1:] = [replace(s, t0=s.t0 - shift) for s in segs[i + 1:]]
-    check = check_program(Program(tuple(segs)), cell, None, rate=250.0)
+    owner = [t.op for t in bad.ops for _ in t.segments]
+    check = check_program(Program(tuple(TimedOp(op, (s,)) for op, s in zip(owner, segs))), cell,
+                          None, rate=250.0)
     kinds = {v.kind for v in check.violations if v.segment == i}
     assert "tcp speed" in kinds and check.max_ratio("tcp speed") > 1.9
 
@@ -183,10 +184,10 @@ def test_unreachable_strokes_stop_the_planner_with_their_indices(cell):
     X = np.array(cell.canvas.X_BC)
     X[0, 3] += 0.12  # the canvas's far edge now beyond the arm's reach
     moved = replace(cell, canvas=replace(cell.canvas, X_BC=X))
-    plan = Ops((Dip("grey10", 0.1), _paint(near), _paint(far)))
+    plan = hand_made((Dip("grey10", 0.1), _paint(near), _paint(far)))
     with pytest.raises(MotionError) as err:
         plan_motion(plan, moved, None, progress=False, transfer=straight_transfer)
-    assert [f[1] for f in err.value.failures] == [77]
+    assert [f[1].stroke.index for f in err.value.failures] == [77]
     assert "stroke 77" in str(err.value) and "out of reach" in str(err.value)
 
 
@@ -203,7 +204,7 @@ def test_simulate_cli_writes_the_chart_the_check_and_the_animation(tmp_path, cap
     out = tmp_path / "sim"
     assert main(["simulate", str(path), "--out", str(out), "--fps", "5"]) == 0
     text = capsys.readouterr().out
-    assert "painting" in text and "cycle" in text and "violations: 0" in text
+    assert "paint" in text and "cycle" in text and "violations: 0" in text
     check = (out / "program_check.txt").read_text()
     assert "largest ratio" in check and "violations: 0" in check
     assert (out / "cycle_time.png").stat().st_size > 10_000
@@ -221,9 +222,9 @@ def test_worker_processes_plan_the_same_program(plan, cell, scene, program, monk
     parallel = plan_motion(plan, cell, scene, progress=False, workers=2)
     assert "2 worker(s)" in parallel.notes[1] and "1 worker(s)" in program.notes[1]
     assert len(parallel.segments) == len(program.segments)
+    assert [(t.op, t.method) for t in program.ops] == [(t.op, t.method) for t in parallel.ops]
     for a, b in zip(program.segments, parallel.segments):
-        assert (a.kind, a.t0, a.duration, a.label, a.op_index) == \
-            (b.kind, b.t0, b.duration, b.label, b.op_index)
+        assert (a.phase, a.t0, a.duration, a.contact) == (b.phase, b.t0, b.duration, b.contact)
         t = np.linspace(0.0, a.duration, 9)
         for x, y in zip(a.trajectory.eval(t), b.trajectory.eval(t)):
             assert np.array_equal(x, y)
@@ -255,12 +256,12 @@ def test_approach_is_slow_only_near_the_canvas(program, cell):
     m = cell.motion
     assert m.slow_height < m.approach_height
     segs = program.segments
-    painting = [i for i, s in enumerate(segs) if s.kind == "painting"]
+    painting = [i for i, s in enumerate(segs) if s.phase is Phase.PAINT]
     assert painting
     X_CB = np.linalg.inv(cell.canvas.X_BC)
     for i in painting:
         fast_in, slow_in, slow_out, fast_out = segs[i - 2], segs[i - 1], segs[i + 1], segs[i + 2]
-        assert all(s.kind == "approach" for s in (fast_in, slow_in, slow_out, fast_out))
+        assert all(s.phase is Phase.APPROACH for s in (fast_in, slow_in, slow_out, fast_out))
         for seg, speed in ((fast_in, m.travel_speed), (slow_in, m.approach_speed),
                            (slow_out, m.approach_speed), (fast_out, m.travel_speed)):
             assert {t.speed for t in seg.targets} == {speed}

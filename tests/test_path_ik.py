@@ -10,11 +10,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from cell.contact import CANVAS
 from cell import kinematics as kin
 from cell.cellfile import load_cell
 from cell.confdata import confdata
 from planner.motion import path_ik
-from planner.motion.planning import stroke_motion
+from planner.motion.toolpath import stroke_motion
 from planner.motion.primitives import tool_down
 from planner.strokes.synthetic_sets import portrait_strokes, random_strokes
 
@@ -28,7 +29,7 @@ def cell():
 def solved(cell):
     size = (cell.canvas.width, cell.canvas.height)
     strokes = portrait_strokes(120, size, seed=3)[60:] + random_strokes(30, size, seed=4)
-    motions = [stroke_motion(cell, s, i) for i, s in enumerate(strokes)]
+    motions = [stroke_motion(cell, s) for s in strokes]
     return motions, path_ik.solve_paths(cell, [m.X_BT for m in motions])
 
 
@@ -121,9 +122,9 @@ def test_collisions_are_reported_with_the_bodies(cell):
     scene = build_scene(cell)
     top = cell.canvas.X_BC[2, 3]
     X = tool_down(np.array([[0.45, 0.0, top + 0.05], [0.45, 0.0, top - 0.03]]), 0.0)
-    (ok,) = path_ik.solve_paths(cell, [X[:1]], scene, ["paint"])
+    (ok,) = path_ik.solve_paths(cell, [X[:1]], scene, [CANVAS])
     assert ok.ok
-    (r,) = path_ik.solve_paths(cell, [X], scene, ["paint"])
+    (r,) = path_ik.solve_paths(cell, [X], scene, [CANVAS])
     assert not r.ok and r.failure.reason.startswith("collision")
     assert "brush_holder with canvas" in r.failure.reason
     assert r.failure.point == 0  # the densified samples between the two poses collide

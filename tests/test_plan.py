@@ -11,24 +11,24 @@ the reference is that polyline: the rasteriser draws a Bezier through its own po
 from __future__ import annotations
 
 import json
-from dataclasses import fields, replace
+from dataclasses import replace
 
 import numpy as np
 import pytest
 
 from bristle.cli import main
 from cell.cellfile import load_cell
-from planner.strokes.canvas_trim import trim_to_canvas
-from planner.ordering.operations import Dip, Paint
+from planner.ordering.operations import Dip, Paint, Station, Travel
 from planner.ordering.plan import make_plan
 from planner.ordering.plan_file import PlanFileError, plan_from_json, plan_to_json, read_plan, write_plan
+from planner.ordering.schedule import SPLIT_TOL
+from planner.strokes.canvas_trim import trim_to_canvas
+from planner.strokes.passes import split_into_passes
 from planner.strokes.quantise import quantise
 from planner.strokes.raster import rasterize
-from planner.ordering.schedule import SPLIT_TOL
-from planner.strokes.stroke_file import write_strokes
 from planner.strokes.stroke import POLYLINE, Stroke
+from planner.strokes.stroke_file import write_strokes
 from planner.strokes.synthetic_sets import portrait_strokes, random_strokes
-from planner.motion.toolpath import ToolPath, split_into_passes
 
 
 @pytest.fixture(scope="module")
@@ -53,7 +53,7 @@ def test_plan_paints_the_input_picture(cell, budget_mm2, random):
     brush = replace(cell.tool.brush, paint_per_dip=budget_mm2 * 1e-6)
     cell = replace(cell, tool=replace(cell.tool, brush=brush))
     strokes = _strokes(cell, 200, 7, random)
-    plan = make_plan(strokes, cell, toolpaths=False)
+    plan = make_plan(strokes, cell)
     size = plan.canvas_size
     cut = {(op.source, op.pass_index) for op in plan.paints if op.pieces > 1}
     whole = [p for s in strokes for p in split_into_passes(s, brush)]
@@ -92,8 +92,6 @@ def test_summary_before_and_after(small_plan):
     assert s.planned.dips == sum(isinstance(op, Dip) for op in plan.ops)
     assert s.planned.washes == s.planned.colour_changes + 1  # each change, and at the end
     assert "colour changes" in s.table() and "optimised order" in s.table()
-    assert all(op.toolpath is not None and op.toolpath.stroke_index == op.stroke.index
-               for op in plan.paints)
 
 
 def test_json_round_trip_is_exact(small_plan, tmp_path):
@@ -112,11 +110,10 @@ def test_json_round_trip_is_exact(small_plan, tmp_path):
             assert np.array_equal(a.stroke.radii, b.stroke.radii)
             assert (a.stroke.kind, a.stroke.grey, a.stroke.source, a.stroke.index) == \
                 (b.stroke.kind, b.stroke.grey, b.stroke.source, b.stroke.index)
-            for f in fields(ToolPath):
-                x, y = getattr(a.toolpath, f.name), getattr(b.toolpath, f.name)
-                assert np.array_equal(x, y) and np.asarray(x).dtype == np.asarray(y).dtype
         else:
             assert a == b
+    assert (back.source, back.source_sha256) == (plan.source, plan.source_sha256)
+    assert any(isinstance(op, Travel) and isinstance(op.end, Station) for op in back.ops)
     write_plan(tmp_path / "plan.json", plan)
     assert plan_to_json(read_plan(tmp_path / "plan.json")) == text
 
@@ -124,6 +121,7 @@ def test_json_round_trip_is_exact(small_plan, tmp_path):
 def test_bad_plan_files(small_plan, tmp_path):
     doc = json.loads(plan_to_json(small_plan[1]))
     cases = [({**doc, "version": 7}, "version 7"),
+             ({**doc, "version": 1}, "plan version 1: this bristle reads version 2"),
              ({**doc, "format": "x"}, "not a bristle plan"),
              ({**doc, "operations": doc["operations"][:3] + [{"op": "fly"}]},
               "operation 3: unknown"),
@@ -139,7 +137,7 @@ def test_bad_plan_files(small_plan, tmp_path):
 
 def test_input_order_plan(cell):
     strokes = _strokes(cell, 30, 2)
-    plan = make_plan(strokes, cell, "input", toolpaths=False)
+    plan = make_plan(strokes, cell, "input")
     sources = [op.source for op in plan.paints]
     assert sources == sorted(sources)
     assert plan.summary.input == plan.summary.planned

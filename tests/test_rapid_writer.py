@@ -19,7 +19,9 @@ from cell.cellfile import load_cell
 from planner.motion.program import Program
 from postprocess.rapid.files import write_program
 from postprocess.rapid.writer import RapidOptions, RapidPostError, render_program
-from rapid_programs import synthetic_program, tiny_program
+from cell.contact import CANVAS
+from planner.motion.program import Phase
+from rapid_programs import rename_cup, replace_segment, synthetic_program, tiny_program
 
 GOLDEN = Path(__file__).parent / "golden" / "tiny.mod"
 VOLATILE = ("! Generated:", "! bristle version:")
@@ -83,10 +85,8 @@ def test_identifier_over_32_characters_is_refused(cell, tiny):
     long = "a_cup_with_a_name_of_thirty_chars"  # Dip_ + 33 = 37 characters
     cups = tuple(dataclasses.replace(c, name=long) if c.name == "grey10" else c for c in cell.cups)
     renamed = dataclasses.replace(cell, cups=cups)
-    segs = tuple(dataclasses.replace(s, contact=s.contact.replace("grey10", long),
-                                     label=s.label.replace("grey10", long)) for s in tiny.segments)
     with pytest.raises(RapidPostError, match=r"Dip_a_cup.*37 characters \(at most 32\)"):
-        render_program(dataclasses.replace(tiny, segments=segs), renamed)
+        render_program(rename_cup(tiny, "grey10", long), renamed)
 
 
 def test_bad_module_name_is_refused(cell, tiny):
@@ -97,27 +97,22 @@ def test_bad_module_name_is_refused(cell, tiny):
 
 
 def test_target_that_disagrees_with_its_configuration_is_refused(cell, tiny):
-    i = next(i for i, s in enumerate(tiny.segments) if s.kind == "painting")
+    i = next(i for i, s in enumerate(tiny.segments) if s.phase is Phase.PAINT)
     seg = tiny.segments[i]
     moved = seg.targets[0].X_BT.copy()
     moved[2, 3] += 0.001
     t0 = dataclasses.replace(seg.targets[0], X_BT=moved)
-    segs = list(tiny.segments)
-    segs[i] = dataclasses.replace(seg, targets=(t0, *seg.targets[1:]))
-    with pytest.raises(RapidPostError, match=rf"segment {i} \(painting\) target 0: X_BT is 1.000 mm"):
-        render_program(dataclasses.replace(tiny, segments=tuple(segs)), cell)
+    with pytest.raises(RapidPostError, match=rf"segment {i} \(paint\) target 0: X_BT is 1.000 mm"):
+        render_program(replace_segment(tiny, i, targets=(t0, *seg.targets[1:])), cell)
     t1 = dataclasses.replace(seg.targets[0], q=seg.targets[0].q * [1, 1, 1, 1, 0, 1] + [0, 0, 0, 0, 2.5, 0])
-    segs[i] = dataclasses.replace(seg, targets=(t1, *seg.targets[1:]))
     with pytest.raises(RapidPostError, match="outside the joint limits"):
-        render_program(dataclasses.replace(tiny, segments=tuple(segs)), cell)
+        render_program(replace_segment(tiny, i, targets=(t1, *seg.targets[1:])), cell)
 
 
 def test_paint_contact_outside_a_stroke_is_refused(cell, tiny):
-    i = next(i for i, s in enumerate(tiny.segments) if s.kind == "drying")
-    segs = list(tiny.segments)
-    segs[i] = dataclasses.replace(segs[i], contact="paint")
-    with pytest.raises(RapidPostError, match=f"segment {i} .*allows contact 'sponge' only"):
-        render_program(dataclasses.replace(tiny, segments=tuple(segs)), cell)
+    i = next(i for i, s in enumerate(tiny.segments) if s.phase is Phase.DRY)
+    with pytest.raises(RapidPostError, match=f"segment {i} .*allows contact sponge only"):
+        render_program(replace_segment(tiny, i, contact=CANVAS), cell)
 
 
 def test_empty_program_is_refused(cell):

@@ -251,7 +251,7 @@ def test_svg_placement_fit_and_physical(tmp_path):
               head='width="100mm" height="50mm" viewBox="0 0 200 100"')
     (fit,) = read_svg_text(tmp_path, doc)  # 200 x 100 scaled onto 0.25 x 0.25, centred
     assert fit.points == pytest.approx(np.array([[0, 0.1875], [0.25, 0.0625]]))
-    (real,) = read_svg_text(tmp_path, doc, fit=False)  # 100 x 50 mm from the top-left
+    (real,) = read_svg_text(tmp_path, doc, fit="none")  # 100 x 50 mm from the top-left
     assert real.points == pytest.approx(np.array([[0, 0.25], [0.1, 0.2]]))
     assert real.radii[0] == pytest.approx(0.25e-3)  # width 1 user unit = 0.5 mm
 
@@ -295,7 +295,7 @@ def test_bristle_json_round_trip_is_exact(tmp_path):
         assert np.array_equal(a.radii, b.radii) and a.grey == b.grey
     assert (back[0].source, back[0].index) == ("x.csv", 7)
     assert (back[1].source, back[1].index) == (str(tmp_path / "s.json"), 1)
-    assert read_strokes(tmp_path / "s.json", (0.3, 0.3))[1].grey == 1 / 3
+    assert read_strokes(tmp_path / "s.json", (0.2, 0.2 + 1e-3 / 3))[1].grey == 1 / 3
 
 
 def test_writer_leaves_nothing_behind_on_error(tmp_path):
@@ -327,6 +327,31 @@ def test_examples_read_and_portrait_is_reproducible(tmp_path):
     assert (tmp_path / "again.csv").read_bytes() == (EXAMPLES / "portrait_250.csv").read_bytes()
 
 
+def test_a_stroke_file_for_another_canvas_is_fitted_or_refused(tmp_path):
+    """Drawn for 300 x 200 mm, read onto the 250 x 250 mm canvas: refused by default with
+    both sizes named; `contain` scales by 250/300 and centres vertically; `none` keeps the
+    coordinates, so a stroke reaching x = 300 mm is off the canvas."""
+    wide = [Stroke("polyline", [[0.0, 0.0], [0.3, 0.2]], [0.002, 0.002], 0.5),
+            Stroke("bezier", [[0.05, 0.05], [0.1, 0.15], [0.2, 0.05]], [0.001, 0.003], 0.2)]
+    written = write_strokes(tmp_path / "wide.json", wide, (0.3, 0.2))
+    with pytest.raises(StrokeFileError, match=r"wide\.json: drawn for a 300 x 200 mm canvas, the "
+                                              r"cell's is 250 x 250 mm: choose fit contain"):
+        read_strokes(tmp_path / "wide.json", CANVAS)
+    k, dy = 0.25 / 0.3, (0.25 - 0.2 * 0.25 / 0.3) / 2
+    got = read_strokes(tmp_path / "wide.json", CANVAS, fit="contain")
+    for a, b in zip(wide, got):
+        np.testing.assert_allclose(b.points, a.points * k + [0.0, dy], atol=1e-15)
+        np.testing.assert_allclose(b.radii, a.radii * k, atol=1e-15)
+    assert got.sha256 == written.sha256 and got.source == str(tmp_path / "wide.json")
+    with pytest.raises(StrokeFileError, match=r"stroke 0: centreline spans x 0\.0000\.\.0\.3000"):
+        read_strokes(tmp_path / "wide.json", CANVAS, fit="none")
+    with pytest.raises(StrokeFileError, match="fit 'stretch': expected one of contain, none"):
+        read_strokes(tmp_path / "wide.json", CANVAS, fit="stretch")
+    write_strokes(tmp_path / "small.json", wide[1:], (0.2, 0.2))
+    (kept,) = read_strokes(tmp_path / "small.json", CANVAS, fit="none")
+    assert np.array_equal(kept.points, wide[1].points)
+
+
 def test_format_override_and_options(tmp_path):
     (tmp_path / "s.dat").write_text((EXAMPLES / "house.json").read_text())
     with pytest.raises(StrokeFileError, match="unknown stroke file type '.dat'"):
@@ -340,7 +365,7 @@ def test_format_override_and_options(tmp_path):
     with pytest.raises(StrokeFileError, match="13 columns per row: expected 9"):
         read_strokes(tmp_path / "a.txt", CANVAS, format="paper")
     with pytest.raises(StrokeFileError, match=r"outside the 0\.1 x 0\.1 m canvas"):
-        read_strokes(EXAMPLES / "house.json", (0.1, 0.1))
+        read_strokes(EXAMPLES / "house.json", (0.1, 0.1), fit="none")
 
 
 # -- bad files: one clear error each ----------------------------------------------------------

@@ -8,6 +8,7 @@ import threading
 import numpy as np
 import pytest
 
+from cell.contact import CANVAS, NO_CONTACT, SPONGE, WATER, paint_cup
 from bristle.cli import main
 from cell import kinematics as kin
 from cell.cellfile import default_cell, default_cell_text, load_cell
@@ -37,18 +38,18 @@ def on_canvas(u, v, h) -> np.ndarray:
     return c.X_BC[:3, :3] @ [u, v, h] + c.X_BC[:3, 3]
 
 
-def pairs(scene, q, contact="none") -> set[tuple[str, str]]:
+def pairs(scene, q, contact=NO_CONTACT) -> set[tuple[str, str]]:
     return {(p.robot_body, p.other_body) for p in scene.colliding_pairs(q, contact)}
 
 
 def test_home_is_free_in_every_contact_set(scene):
-    assert scene.contacts == ("none", "paint", "water", "sponge", "dip:grey10", "dip:grey30",
-                              "dip:grey50", "dip:grey70", "dip:grey90")
+    assert scene.contacts == (NO_CONTACT, CANVAS, WATER, SPONGE,
+                              *(paint_cup(f"grey{g}") for g in (10, 30, 50, 70, 90)))
     for contact in scene.contacts:
         assert scene.is_free(np.zeros(6), contact)
     assert scene.clearance(np.zeros(6)).distance > 0
-    with pytest.raises(ValueError, match="unknown contact set"):
-        scene.is_free(np.zeros(6), "dip:water")
+    with pytest.raises(ValueError, match="contact paint in water is not one of this cell's"):
+        scene.is_free(np.zeros(6), paint_cup("water"))
 
 
 def test_brush_bodies_follow_our_fk(scene):
@@ -78,14 +79,14 @@ def test_canvas_contact_only_with_the_paint_filter(scene):
     R_BC = CELL.canvas.X_BC[:3, :3]
     for h in (0.0, -CELL.tool.brush.press_full, -CELL.tool.brush.press_max):  # touch .. press
         q = brush_at(on_canvas(0.2, 0.05, h), R_BC, yaw=1.2)
-        assert not scene.is_free(q, "none")
+        assert not scene.is_free(q, NO_CONTACT)
         assert pairs(scene, q) == {("bristles", "canvas")}
-        assert scene.is_free(q, "paint")
-        assert not scene.is_free(q, "dip:grey10") and not scene.is_free(q, "sponge")
+        assert scene.is_free(q, CANVAS)
+        assert not scene.is_free(q, paint_cup("grey10")) and not scene.is_free(q, SPONGE)
     # Pressed through the bristles, the holder hits the canvas even while painting.
     q = brush_at(on_canvas(0.2, 0.05, -CELL.tool.brush.length), R_BC)
-    assert not scene.is_free(q, "paint")
-    assert ("brush_holder", "canvas") in pairs(scene, q, "paint")
+    assert not scene.is_free(q, CANVAS)
+    assert ("brush_holder", "canvas") in pairs(scene, q, CANVAS)
     # Pen-up travel height is free of everything.
     assert scene.is_free(brush_at(on_canvas(0.2, 0.05, CELL.motion.travel_height), R_BC))
 
@@ -98,30 +99,30 @@ def test_brush_into_a_cup_wall(scene):
         offset = [r_wall * np.cos(angle), r_wall * np.sin(angle), 0.0]
         q = brush_at(cup.p_BO + offset + [0, 0, rim - 0.010])  # bristles 10 mm into the wall
         assert pairs(scene, q) == {("bristles", f"cup:{cup.name}")}
-        assert scene.is_free(q, f"dip:{cup.name}")  # wiping on this cup's rim is allowed
-        assert not scene.is_free(q, "dip:grey30") and not scene.is_free(q, "paint")
+        assert scene.is_free(q, paint_cup(cup.name))  # wiping on this cup's rim is allowed
+        assert not scene.is_free(q, paint_cup("grey30")) and not scene.is_free(q, CANVAS)
         q = brush_at(cup.p_BO + offset + [0, 0, rim - 0.030])  # holder 8 mm into the wall
-        assert ("brush_holder", f"cup:{cup.name}") in pairs(scene, q, f"dip:{cup.name}")
-        assert not scene.is_free(q, f"dip:{cup.name}")
+        assert ("brush_holder", f"cup:{cup.name}") in pairs(scene, q, paint_cup(cup.name))
+        assert not scene.is_free(q, paint_cup(cup.name))
 
 
 def test_dipping_into_paint_water_and_sponge(scene):
     for cup in CELL.cups:
-        contact = "water" if cup.kind == "water" else f"dip:{cup.name}"
+        contact = WATER if cup.kind == "water" else paint_cup(cup.name)
         q = brush_at(cup.p_BO + [0, 0, cup.wall + cup.level / 2])  # tip in the liquid
         assert pairs(scene, q) == {("bristles", f"cup:{cup.name}")}  # the liquid collides
         assert scene.is_free(q, contact)
-        others = [c for c in scene.contacts if c not in (contact, "none")]
+        others = [c for c in scene.contacts if c not in (contact, NO_CONTACT)]
         assert not any(scene.is_free(q, c) for c in others)
     s = CELL.sponge
     q = brush_at(s.p_BO + [0.01, -0.01, s.size[2] - CELL.tool.brush.press_max])
     assert pairs(scene, q) == {("bristles", "sponge")}
-    assert scene.is_free(q, "sponge") and not scene.is_free(q, "water")
+    assert scene.is_free(q, SPONGE) and not scene.is_free(q, WATER)
 
 
 def test_brush_into_the_table(scene):
     q = brush_at([0.40, -0.25, CELL.table.top_z - 0.010])
-    for contact in ("none", "paint"):
+    for contact in (NO_CONTACT, CANVAS):
         assert not scene.is_free(q, contact)
         assert ("bristles", "table") in pairs(scene, q, contact)
 
@@ -148,7 +149,7 @@ def test_edges(scene):
     up_b = brush_at(on_canvas(0.20, 0.20, CELL.motion.travel_height), R_BC)
     down = brush_at(on_canvas(0.05, 0.05, -CELL.tool.brush.press_max), R_BC)
     assert scene.edge_free(up_a, up_b)
-    assert not scene.edge_free(up_a, down) and scene.edge_free(up_a, down, "paint")
+    assert not scene.edge_free(up_a, down) and scene.edge_free(up_a, down, CANVAS)
     np.testing.assert_array_equal(scene.edges_free([up_a, up_a], [up_b, down]), [True, False])
     # Free ends low on either side of the canvas stand: the swing between goes through it.
     right, left = brush_at([0.40, -0.25, 0.05]), brush_at([0.40, 0.25, 0.05])
@@ -170,11 +171,11 @@ def test_every_reach_target_has_a_collision_free_solution(scene):
 def test_threads_get_the_same_answers(scene):
     rng = np.random.default_rng(5)
     Q = rng.uniform(CELL.arm.lower, CELL.arm.upper, (200, 6))
-    want = [scene.is_free(q, "paint") for q in Q]
+    want = [scene.is_free(q, CANVAS) for q in Q]
     got: dict[int, list[bool]] = {}
 
     def worker(k: int) -> None:
-        got[k] = [scene.is_free(q, "paint") for q in Q]
+        got[k] = [scene.is_free(q, CANVAS) for q in Q]
 
     threads = [threading.Thread(target=worker, args=(k,)) for k in range(3)]
     for t in threads:

@@ -12,14 +12,15 @@ import numpy as np
 import pytest
 
 from cell.cellfile import load_cell
-from planner.ordering.operations import Dip, Dry, Paint, Travel, Wash, Wipe, cup_place
+from planner.ordering.operations import (SPONGE_STATION, Dip, Dry, Paint, Travel, Wash, Wipe,
+                                         cup_station)
 from planner.ordering.order import order_strokes
 from planner.strokes.quantise import quantise
 from planner.strokes.raster import rasterize
 from planner.ordering.schedule import SPLIT_TOL, Unit, schedule, split_at_budget
 from planner.strokes.stroke import BEZIER, POLYLINE, Stroke
 from planner.strokes.synthetic_sets import portrait_strokes, random_strokes
-from planner.motion.toolpath import split_into_passes
+from planner.strokes.passes import split_into_passes
 
 
 def _cell(paint_per_dip: float):
@@ -93,7 +94,7 @@ def _walk(ops, cell, wash_every=None):
                 dips_of_colour = 0
             if wash_every:
                 assert dips_of_colour < wash_every
-            assert k == 0 or here == cup_place(op.cup)
+            assert k == 0 or here == cup_station(op.cup)
             assert isinstance(ops[k + 1], Wipe) and ops[k + 1].cup == op.cup
             paint, cup, clean = budget, op.cup, False
             dips_of_colour += 1
@@ -104,10 +105,10 @@ def _walk(ops, cell, wash_every=None):
             assert paint >= -1e-6 * budget, f"op {k}: brush ran dry"
             here = tuple(op.stroke.end)
         elif isinstance(op, Wash):
-            assert here == cup_place(cell.water_cup.name)
+            assert here == cup_station(cell.water_cup.name)
             clean = False
         elif isinstance(op, Dry):
-            assert here == "sponge" and isinstance(ops[k - 2], Wash)
+            assert here == SPONGE_STATION and isinstance(ops[k - 2], Wash)
             clean = True
 
 

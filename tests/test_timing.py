@@ -149,12 +149,12 @@ def test_near_duplicate_samples_at_yaw_kinks_are_timed(cell):
     """Taken as spline knots, such near-duplicate poses bend the joint path without bound
     (TOPP-RA then cannot keep the limits between gridpoints); merged, the pass is timed
     within every limit and stays on its poses."""
-    from planner.motion.planning import stroke_motion
+    from planner.motion.toolpath import stroke_motion
     from planner.strokes.stroke import POLYLINE, Stroke
 
     pts = np.array(PASS_214) * 1e-3
     stroke = Stroke(POLYLINE, pts, np.full(len(pts), 3.5999e-3), 0.5, index=214)
-    m = stroke_motion(cell, stroke, 214)
+    m = stroke_motion(cell, stroke)
     (r,) = path_ik.solve_paths(cell, [m.X_BT])
     gaps = np.linalg.norm(np.diff(m.X_BT[:, :3, 3], axis=0), axis=1)
     assert (gaps < 1e-5).sum() > 10  # the pattern this test is about

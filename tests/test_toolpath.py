@@ -12,6 +12,7 @@ from cell import brush as bm
 from cell.cellfile import load_cell
 from cell.layout import BrushSpec, MotionSpec
 from planner.motion import toolpath as tp
+from planner.strokes import passes as ps
 from planner.strokes.stroke import Stroke
 
 TOL = 1e-4
@@ -254,8 +255,8 @@ def test_round_brush_keeps_its_yaw_and_sets_width_by_press():
 @pytest.mark.parametrize("name", list(CASES))
 def test_reversed_stroke_paints_the_same_brush_poses(name):
     stroke = CASES[name]
-    assert tp.can_reverse(stroke, FLAT)
-    assert tp.can_reverse(stroke, replace(FLAT, kind="round"))
+    assert ps.can_reverse(stroke, FLAT)
+    assert ps.can_reverse(stroke, replace(FLAT, kind="round"))
     cell = make_cell()
     fwd, rev = tp.stroke_toolpath(stroke, cell), tp.stroke_toolpath(stroke.reversed(), cell)
     on = rev.phase == tp.PAINT
@@ -292,8 +293,8 @@ def raster(strokes, lo, shape):
            [0.010, 0.012, 0.015, 0.010], 0.5),
 ], ids=["straight", "curved", "polyline"])
 def test_passes_cover_the_footprint(stroke):
-    passes = tp.split_into_passes(stroke, FLAT)
-    assert len(passes) == np.ceil(2 * stroke.max_radius * (1 + tp.PASS_OVERLAP) / FLAT.width)
+    passes = ps.split_into_passes(stroke, FLAT)
+    assert len(passes) == np.ceil(2 * stroke.max_radius * (1 + ps.PASS_OVERLAP) / FLAT.width)
     assert all(2 * p.max_radius <= bm.max_width(FLAT) for p in passes)
     assert all(p.grey == stroke.grey and p.index == stroke.index for p in passes)
     lo, shape = np.array([0.0, -0.01]), (1000, 800)
@@ -304,4 +305,4 @@ def test_passes_cover_the_footprint(stroke):
 
 
 def test_a_stroke_the_brush_can_paint_is_not_split():
-    assert tp.split_into_passes(STRAIGHT, FLAT) == [STRAIGHT]
+    assert ps.split_into_passes(STRAIGHT, FLAT) == [STRAIGHT]

@@ -8,6 +8,7 @@ import pickle
 import numpy as np
 import pytest
 
+from cell.contact import CANVAS, NO_CONTACT, paint_cup
 from cell import kinematics as kin
 from cell.scene import build_scene
 from planner.motion.rrt import RRTOptions
@@ -93,7 +94,7 @@ def test_direct_transfer_between_strokes(scene):
     np.testing.assert_allclose(target.X_BT, kin.fk_tcp(CELL.arm, q1, CELL.tool.X_FT))
     assert 0.0 < target.joint_speed_fraction <= 1.0
     assert target.joint_speed_fraction == pytest.approx(ratios["velocity"], rel=1e-3)
-    assert tr.contacts == ((0.0, tr.duration, "none"),)
+    assert tr.contacts == ((0.0, tr.duration, NO_CONTACT),)
     again = plan_transfer(scene, q0, q1)  # the first call also builds the scene's Sweep
     np.testing.assert_array_equal(again.waypoints, tr.waypoints)
     print(f"direct transfer: {again.plan_time * 1e3:.1f} ms, {again.checks} clearance queries")
@@ -160,10 +161,10 @@ def test_leaving_and_entering_contact(scene):
     c = CELL.canvas
     q1 = brush_at(c.X_BC[:3, :3] @ [0.1, 0.1, -0.002] + c.X_BC[:3, 3], 0.5, c.X_BC[:3, :3])
     assert not scene.is_free(q0) and not scene.is_free(q1)
-    tr = plan_transfer(scene, q0, q1, contact_start="dip:grey30", contact_goal="paint")
+    tr = plan_transfer(scene, q0, q1, contact_start=paint_cup("grey30"), contact_goal=CANVAS)
     independent_check(scene, tr, q0, q1)
     (s0, s1, start), (_, _, middle), (g0, g1, goal) = tr.contacts
-    assert (start, middle, goal) == ("dip:grey30", "none", "paint")
+    assert (start, middle, goal) == (paint_cup("grey30"), NO_CONTACT, CANVAS)
     assert s0 == 0.0 and g1 == tr.duration
     X = kin.fk_tcp(CELL.arm, tr.waypoints[[0, 1, -2, -1]], CELL.tool.X_FT)
     for a, b in ((0, 1), (3, 2)):  # the end moves run along the brush axis
@@ -173,7 +174,7 @@ def test_leaving_and_entering_contact(scene):
     assert tr.targets[0].speed <= approach * 1.001 and tr.targets[-1].speed <= approach * 1.001
     assert max(t.speed for t in tr.targets) > 2 * approach
     with pytest.raises(TransferError, match="start configuration collides"):
-        plan_transfer(scene, q0, q1, contact_goal="paint")  # the dip needs its contact set
+        plan_transfer(scene, q0, q1, contact_goal=CANVAS)  # the dip needs its contact set
 
 
 def test_bad_input_and_failure_diagnostics(scene):
@@ -184,10 +185,10 @@ def test_bad_input_and_failure_diagnostics(scene):
         plan_transfer(scene, q0, bad)
     with pytest.raises(ValueError, match="6 finite"):
         plan_transfer(scene, q0, np.full(6, np.nan))
-    with pytest.raises(ValueError, match="unknown contact set 'dip:water'"):
-        plan_transfer(scene, q0, q0, contact_goal="dip:water")
-    with pytest.raises(TransferError, match="collides even with contact 'paint'.*bristles"):
-        plan_transfer(scene, over_canvas(0.1, 0.1, -0.03), q0, contact_start="paint")
+    with pytest.raises(ValueError, match="contact paint in water is not one of this cell's"):
+        plan_transfer(scene, q0, q0, contact_goal=paint_cup("water"))
+    with pytest.raises(TransferError, match="collides even with contact canvas allowed.*bristles"):
+        plan_transfer(scene, over_canvas(0.1, 0.1, -0.03), q0, contact_start=CANVAS)
 
 
 def test_failure_lists_what_each_method_ran_into(tall_wall):

@@ -16,6 +16,7 @@ import numpy as np
 import pytest
 
 import pydrake.common  # noqa: F401  (the "drake" logger)
+from cell.contact import NO_CONTACT
 from bristle.cli import main as cli_main
 from postprocess.rapid import data as rd
 from postprocess.rapid.files import write_program
@@ -324,7 +325,7 @@ def test_sweeper_agrees_with_drake_and_dense_sampling(cell, scene, tiny):
         a = Q[rng.integers(len(Q))]
         edges.append((a, np.clip(a + rng.normal(0, 0.4, 6), cell.arm.lower, cell.arm.upper)))
     sweeper = Sweeper(scene)
-    mine = np.array([sweeper.free(a, b, "none") for a, b in edges])
+    mine = np.array([sweeper.free(a, b, NO_CONTACT) for a, b in edges])
     drake = scene.edges_free(np.array([a for a, _ in edges]), np.array([b for _, b in edges]))
     assert 0.1 < 1 - drake.mean() < 0.9  # both kinds present
     np.testing.assert_array_equal(mine, drake)

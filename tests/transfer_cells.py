@@ -14,6 +14,7 @@ import dataclasses
 
 import numpy as np
 
+from cell.contact import NO_CONTACT
 from cell import kinematics as kin
 from cell.cellfile import default_cell
 from cell.layout import Cell, ObstacleSpec
@@ -71,8 +72,8 @@ def independent_check(scene, transfer, q_start, q_goal, rate: float = 250.0) -> 
         span = (t >= t0) & (t <= t1)
         free = scene.free_mask(q[span], contact)
         assert free.all(), f"collision under {contact!r} at t = {t[span][~free][0]:.3f} s"
-        if contact != "none":  # an end move: out of contact once out
-            out = scene.free_mask(q[span], "none")
+        if contact != NO_CONTACT:  # an end move: out of contact once out
+            out = scene.free_mask(q[span])
             out = out if t0 == 0.0 else out[::-1]
             assert out[-1] and np.all(np.diff(out.astype(int)) >= 0), "brush re-enters contact"
     assert np.all(cell.arm.within_limits(q, tol=1e-9)), "joint limit"

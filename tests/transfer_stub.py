@@ -40,6 +40,7 @@ class StubTransfer:
     trajectory: QuinticMove
     targets: tuple
     method: str = "unvalidated stub"
+    plan_time: float = 0.0
 
 
 def straight_transfer(scene, q_start, q_goal, **_):

@@ -14,6 +14,7 @@ import importlib
 import sys
 
 from bristle import __version__
+from common.errors import UserError
 
 #: Command modules, in the order their commands appear in `bristle --help`.
 COMMAND_MODULES = [
@@ -29,12 +30,9 @@ COMMAND_MODULES = [
 ]
 
 
-class CommandError(Exception):
-    """A user-facing failure: printed without a traceback, exit status 1 (or `.status`)."""
-
-    def __init__(self, message: str, status: int = 1):
-        super().__init__(message)
-        self.status = status
+class CommandError(UserError):
+    """A command-line usage problem (flags that do not go together): printed like any
+    UserError."""
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -66,11 +64,10 @@ def main(argv: list[str] | None = None) -> int:
         print(f"bristle: error: `bristle {args.command}` needs torch, which is not installed: "
               "pip install -e '.[learn]'", file=sys.stderr)
         return 1
-    except CommandError as exc:
+    except UserError as exc:  # bad input or an impossible job: the message says which
         print(f"bristle: error: {exc}", file=sys.stderr)
         return exc.status
-    except (ValueError, FileNotFoundError) as exc:
-        # Input errors from readers and validators carry their own file/line/field context.
+    except FileNotFoundError as exc:
         print(f"bristle: error: {exc}", file=sys.stderr)
         return 1
 

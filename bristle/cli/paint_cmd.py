@@ -1,8 +1,8 @@
 """`bristle paint IMAGE --out DIR`: a picture -> strokes -> a verified RAPID program.
 
 Stroke-based rendering (`learn.sbr_image`, needs torch) turns the picture into strokes in
-the cell's greys and brush widths; the main job (`bristle.cli.job`) plans, times, posts and
-verifies them. IMAGE is a file, or `skimage:NAME` for a photograph that ships with
+the cell's greys and brush widths; the job (`bristle.run`) plans, times, posts and verifies
+them. IMAGE is a file, or `skimage:NAME` for a photograph that ships with
 scikit-image (e.g. `skimage:astronaut`, `skimage:camera`).
 """
 
@@ -11,7 +11,8 @@ from __future__ import annotations
 from pathlib import Path
 
 from bristle.cli import CommandError
-from bristle.cli.job import add_job_arguments, job_options, run_job
+from bristle.cli.job_options import add_job_arguments, job_options
+from bristle.cli.plan_cmd import print_result
 
 PACKAGED = "skimage:"
 
@@ -57,7 +58,7 @@ def _paint(args) -> int:
     except ImportError:
         raise CommandError("bristle paint renders with torch, which is not installed: "
                            "pip install -e '.[learn]'") from None
-    from cell.cellfile import load_cell
+    import bristle
     from learn.sbr_image import render, write_preview
     from planner.strokes.stroke_file import write_strokes
 
@@ -65,14 +66,15 @@ def _paint(args) -> int:
         raise CommandError("--strokes must be >= 1 and --size >= 8")
     options = job_options(args)
     picture = load_picture(args.image)
-    cell = load_cell(args.cell)
+    cell = bristle.load_cell(args.cell)
     size = (cell.canvas.width, cell.canvas.height)
     r = render(picture, args.strokes, size, cell=cell, size=args.size, seed=args.seed,
                n_widths=options.widths, device=args.device)
     strokes_path = args.out / "strokes.json"
-    write_strokes(strokes_path, r.strokes, size,
-                  {"generator": "bristle paint", "image": args.image, "seed": args.seed})
+    strokes = write_strokes(strokes_path, r.strokes, size,
+                            {"generator": "bristle paint", "image": args.image,
+                             "seed": args.seed})
     write_preview(args.out / "render.png", r.strokes, r.target, size)
     print(f"rendered {args.image} as {len(r.strokes)} strokes: {strokes_path}, "
           f"{args.out / 'render.png'}")
-    return run_job(r.strokes, strokes_path, cell, args.out, options)
+    return print_result(bristle.run(strokes, args.out, cell, options, progress=True))

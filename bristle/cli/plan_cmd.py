@@ -1,18 +1,16 @@
 """`bristle plan STROKES --out DIR`: a stroke file -> a verified RAPID painting program.
 
-Reads STROKES (any format `planner.strokes.readers` knows) and runs the main job
-(`bristle.cli.job`): quantise, order, schedule, timed motion, RAPID post and read-back
-verification. Writes DIR/plan.json, DIR/preview.png (the input | the painting as planned),
-DIR/order.png, DIR/cycle_time.png, DIR/rapid/ (the program) and DIR/report.txt (also
-printed).
+Reads STROKES (any format `planner.strokes.readers` knows) and runs the job (`bristle.run`):
+quantise, order, schedule, timed motion, RAPID post and read-back verification. Writes
+DIR/plan.json, DIR/preview.png (the input | the painting as planned), DIR/order.png,
+DIR/cycle_time.png, DIR/rapid/ (the program) and DIR/report.txt (also printed).
 """
 
 from __future__ import annotations
 
 from pathlib import Path
 
-from bristle.cli import CommandError
-from bristle.cli.job import add_job_arguments, job_options, run_job
+from bristle.cli.job_options import add_job_arguments, add_stroke_arguments, job_options
 
 
 def register(subparsers) -> None:
@@ -25,20 +23,22 @@ def register(subparsers) -> None:
                     "through the cell model.")
     p.add_argument("strokes", type=Path, help="stroke file (.json, .svg, .npy, .csv, .txt)")
     p.add_argument("--out", type=Path, required=True, help="output folder")
-    p.add_argument("--format", choices=["bristle", "l2p", "paper", "svg"],
-                   help="stroke file format (default: from the extension and columns)")
+    add_stroke_arguments(p)
     add_job_arguments(p)
     p.set_defaults(func=_plan)
 
 
 def _plan(args) -> int:
-    from cell.cellfile import load_cell
-    from planner.strokes.readers import read_strokes
+    import bristle
 
-    if not args.strokes.is_file():
-        raise CommandError(f"{args.strokes}: no such stroke file")
     options = job_options(args)
-    cell = load_cell(args.cell)
-    strokes = read_strokes(args.strokes, (cell.canvas.width, cell.canvas.height),
-                           format=args.format)
-    return run_job(strokes, args.strokes, cell, args.out, options)
+    cell = bristle.load_cell(args.cell)
+    strokes = bristle.read_strokes(args.strokes, cell, format=args.format, fit=args.fit)
+    return print_result(bristle.run(strokes, args.out, cell, options, progress=True))
+
+
+def print_result(result) -> int:
+    """Print a job's report and what it wrote; the exit status."""
+    print(result.report, end="")
+    print("wrote " + ", ".join(map(str, result.written)))
+    return 0 if result.ok else 1

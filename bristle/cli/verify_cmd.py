@@ -26,12 +26,10 @@ def _verify(args: argparse.Namespace) -> int:
 
     import pydrake.common  # noqa: F401  (sets up the "drake" logger)
 
-    from cell.cellfile import load_cell
-    from postprocess.verify.replay import verify_program
+    import bristle
 
     logging.getLogger("drake").setLevel(logging.WARNING)
-    cell = load_cell(args.cell)
-    report = verify_program(args.program, cell, resume=not args.no_restarts,
-                            progress=not args.quiet)
+    report = bristle.verify(args.program, bristle.load_cell(args.cell),
+                            restarts=not args.no_restarts, progress=not args.quiet)
     print(report.summary())
     return 0 if report.ok else 1

@@ -35,6 +35,8 @@ from pathlib import Path
 
 import numpy as np
 
+from common.errors import UserError
+
 SUPPORTED_VERSIONS = ("1.21", "1.22", "1.23", "1.24", "1.25")
 LENGTH_UNITS = {"Meters": 1.0, "Centimeters": 1e-2, "Millimeters": 1e-3}
 TIME_HEADERS = ("Time (Seconds)", "Time")
@@ -47,7 +49,7 @@ POSITION_AXES = ("X", "Y", "Z")
 UNIT_QUATERNION_TOLERANCE = 1e-2  # Motive writes 6 decimals; anything further off is not a rotation
 
 
-class MocapFileError(ValueError):
+class MocapFileError(UserError, ValueError):
     """A take that cannot be read or used: the message names the file and the line, column
     or frames, and what was expected."""
 

@@ -12,6 +12,7 @@ import os
 from pathlib import Path
 
 from planner.brush_motions.motion import BrushMotion
+from planner.brush_motions.paper_layout import MotionFileError
 
 SUFFIXES = (".json", ".npy", ".csv")
 
@@ -33,5 +34,5 @@ def read_motions(path: str | os.PathLike, allow_dropped: bool = False,
         from learn.mocap.split import SplitOptions, split_take, usable_motions
 
         return usable_motions(split_take(path, SplitOptions(**split_options)), allow_dropped)
-    raise ValueError(f"{path}: unknown motion file type {path.suffix!r}: expected one of "
-                     f"{', '.join(SUFFIXES)}")
+    raise MotionFileError(f"{path}: unknown motion file type {path.suffix!r}: expected one of "
+                          f"{', '.join(SUFFIXES)}")

@@ -21,13 +21,14 @@ from pathlib import Path
 
 import numpy as np
 
+from common.errors import UserError
 from planner.brush_motions.motion import BrushMotion
 
 FRAMES = 60
 PADDING = np.array([np.pi, 0.0, 0.0, 0.0, 0.0, 0.0])
 
 
-class MotionFileError(ValueError):
+class MotionFileError(UserError, ValueError):
     """A motion file that cannot be read: the message names the file, motion and frame."""
 
 

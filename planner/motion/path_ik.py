@@ -15,7 +15,7 @@ so each path gets ONE arm branch (cfx: shoulder, elbow, wrist flip) and one join
 * continuity: poses are first densified (`MAX_STEP`, `MAX_TURN`), then every interval's
   joint-space midpoint is compared with the Cartesian midpoint (`DEVIATION`) and split until
   the joint path follows the tool path; a jump that does not go away is a failure;
-* optionally the samples are collision-checked with the path's contact set (thinned to one
+* optionally the samples are collision-checked with the path's contact (thinned to one
   per `COLLISION_STEP` of joint motion, about 2 mm of any point of the arm).
 
 Failures are data (`PathFailure`: path, point, reason), for `bristle check` to list.
@@ -28,6 +28,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from cell import kinematics as kin
+from cell.contact import NO_CONTACT, Contact
 from cell.layout import Cell
 
 MAX_STEP = 0.01  # m of TCP motion between samples before the deviation test
@@ -214,13 +215,14 @@ def _fail(i: int, X: np.ndarray, source: np.ndarray, sample: int, reason: str) -
     return PathIK(np.empty((0, 6)), np.empty((0, 4, 4)), np.empty(0, int), -1, False, failure)
 
 
-def solve_paths(cell: Cell, paths: list[np.ndarray], scene=None, contacts: list[str] | None = None,
+def solve_paths(cell: Cell, paths: list[np.ndarray], scene=None,
+                contacts: list[Contact] | None = None,
                 q_prev: np.ndarray | None = None, branch_prev: int | None = None) -> list[PathIK]:
     """IK along each path of TCP poses (M_i, 4, 4) in the base frame, in painting order.
 
     `q_prev`, `branch_prev`: where the arm is before the first path (continuity of joint 6
     and the branch). With a `cell.scene.Scene`, every sample is checked collision-free with
-    the path's contact set (`contacts[i]`, default "none")."""
+    the path's contact (`contacts[i]`, default none)."""
     flip = flip_allowed(cell)
     dense = _densify([np.asarray(X, dtype=float) for X in paths])
     ik = _solve(cell, np.concatenate([X for X, _ in dense]))
@@ -238,7 +240,7 @@ def solve_paths(cell: Cell, paths: list[np.ndarray], scene=None, contacts: list[
         branch_prev, q6_prev = b, float(q[-1, 5])
     out = _refine(cell, out)
     if scene is not None:
-        out = _check_collisions(scene, out, contacts or ["none"] * len(out))
+        out = _check_collisions(scene, out, contacts or [NO_CONTACT] * len(out))
     return out
 
 
@@ -318,11 +320,11 @@ def thin_for_collisions(q: np.ndarray, step: float = COLLISION_STEP) -> np.ndarr
     return np.unique(np.concatenate([keep, [len(q) - 1]]))
 
 
-def _check_collisions(scene, paths: list[PathIK], contacts: list[str]) -> list[PathIK]:
-    """Check the samples (thinned, `thin_for_collisions`) with each path's contact set,
-    one batch per contact set."""
+def _check_collisions(scene, paths: list[PathIK], contacts: list[Contact]) -> list[PathIK]:
+    """Check the samples (thinned, `thin_for_collisions`) with each path's contact, one
+    batch per contact."""
     paths = list(paths)
-    for contact in sorted(set(contacts)):
+    for contact in dict.fromkeys(contacts):
         idx = [i for i, p in enumerate(paths) if p.ok and contacts[i] == contact]
         if not idx:
             continue

@@ -1,10 +1,5 @@
-"""Dip, wipe, wash and dry as TCP motions built from the cell layout, and the form strokes share.
-
-Every brush motion that is not a transfer is a `ToolMotion`: a polyline of TCP poses (the
-brush held vertical), split into pieces at stops (fine points) where the arm comes to rest,
-each piece with its TCP speed and segment kind, and optionally a dwell at a stop. The
-motion planner solves IK along the whole motion at once (one arm configuration for it),
-times it with one TOPP-RA problem and cuts it into program segments at the stops.
+"""Dip, wipe, wash and dry as tool motions (`planner.motion.tool_motion`) built from the
+cell layout.
 
 Geometry, from `CupSpec` (cup frame O = outside bottom centre, z up) and `SpongeSpec`:
 
@@ -20,8 +15,8 @@ Geometry, from `CupSpec` (cup frame O = outside bottom centre, z up) and `Sponge
 * dry: `dab_count` dabs `dab_depth` into the sponge, on spots `dab_spacing` apart, up.
 
 The brush's flat face is across the wipe (tool y along the drag); the other primitives keep
-that yaw so joint 6 does not turn in between. Contact sets: `dip:<cup>` for dip and wipe,
-`water`, `sponge` (see `cell.scene`).
+that yaw so joint 6 does not turn in between. Each motion allows its operation's contact
+(`cell.contact`): the cup's paint for dip and wipe, the water, the sponge.
 """
 
 from __future__ import annotations
@@ -30,7 +25,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from cell.contact import SPONGE, WATER, Contact, paint_cup
 from cell.layout import Cell, CupSpec
+from planner.motion.program import Phase
+from planner.ordering.operations import SPONGE_STATION, Station, StationKind, cup_station
+from planner.motion.tool_motion import ToolMotion
 
 
 @dataclass(frozen=True)
@@ -57,30 +56,6 @@ _SWIRL_POINTS = 24  # poses per swirl turn
 _WALL_GAP = 0.005  # m between the swirling bristles and the cup wall
 
 
-@dataclass(frozen=True)
-class ToolMotion:
-    """TCP poses (M, 4, 4) in the base frame, in order; the arm rests at `stops` (indices,
-    first and last included); piece j runs from stops[j] to stops[j + 1] at `speeds[j]` as
-    a segment of kind `kinds[j]`; `dwells[j]` seconds are spent standing at stops[j]."""
-
-    X_BT: np.ndarray
-    stops: tuple[int, ...]
-    kinds: tuple[str, ...]
-    speeds: tuple[float, ...]
-    dwells: tuple[float, ...]
-    contact: str
-    label: str = ""
-
-    def __post_init__(self) -> None:
-        n = len(self.stops) - 1
-        if (n < 1 or self.stops[0] != 0 or self.stops[-1] != len(self.X_BT) - 1
-                or np.any(np.diff(self.stops) < 1) or len(self.kinds) != n
-                or len(self.speeds) != n or len(self.dwells) != n + 1):
-            raise ValueError(f"ToolMotion {self.label!r}: inconsistent stops {self.stops}, "
-                             f"{len(self.kinds)} kinds, {len(self.speeds)} speeds, "
-                             f"{len(self.dwells)} dwells for {len(self.X_BT)} poses")
-
-
 def tool_down(p_B: np.ndarray, yaw: float) -> np.ndarray:
     """(M, 4, 4) TCP poses at positions p_B (M, 3), brush pointing straight down, tool x at
     `yaw` about base z (the convention of `planner.motion.toolpath` on a level canvas)."""
@@ -92,12 +67,14 @@ def tool_down(p_B: np.ndarray, yaw: float) -> np.ndarray:
     return X
 
 
-def _chain(points: list, stop_after: list[int], kinds, speeds, dwells, contact, label,
-           yaw: float) -> ToolMotion:
-    """A motion through `points`, resting at the first, the last and the listed ones."""
+def _chain(points: list, stop_after: list[int], phase: Phase, speed: float, dwells,
+           contact: Contact, yaw: float) -> ToolMotion:
+    """A motion through `points` at one speed, resting at the first, the last and the
+    listed ones (`dwells[k]` seconds at the k-th stop)."""
     stops = tuple(sorted({0, len(points) - 1, *stop_after}))
-    return ToolMotion(tool_down(np.array(points, dtype=float), yaw), stops, tuple(kinds),
-                      tuple(speeds), tuple(dwells), contact, label)
+    n = len(stops) - 1
+    return ToolMotion(tool_down(np.array(points, dtype=float), yaw), stops, (phase,) * n,
+                      (speed,) * n, tuple(dwells), contact)
 
 
 def _cup_levels(cup: CupSpec, cell: Cell):
@@ -114,19 +91,18 @@ def _toward_canvas(cell: Cell, p_B: np.ndarray) -> float:
     return float(np.arctan2(d[1], d[0]))
 
 
-def above(cell: Cell, name: str) -> np.ndarray:
-    """The TCP position every primitive at a cup (by name) or the sponge ("sponge") starts
-    and ends at."""
-    if name == "sponge":
+def above(cell: Cell, station: Station) -> np.ndarray:
+    """The TCP position every primitive at a cup or the sponge starts and ends at."""
+    if station.kind is StationKind.SPONGE:
         s = cell.sponge
         return s.p_BO + [0.0, 0.0, s.size[2] + cell.motion.cup_clearance]
-    cup = next(c for c in cell.cups if c.name == name)
+    cup = cell.cup(station.cup)
     return np.array([cup.p_BO[0], cup.p_BO[1], _cup_levels(cup, cell)[2]])
 
 
-def primitive_yaw(cell: Cell, name: str) -> float:
+def primitive_yaw(cell: Cell, station: Station) -> float:
     """The brush yaw of the primitives at a cup or the sponge: face normal toward the canvas."""
-    return _toward_canvas(cell, above(cell, name)) + np.pi / 2
+    return _toward_canvas(cell, above(cell, station)) + np.pi / 2
 
 
 def dip(cell: Cell, cup: CupSpec, spec: PrimitiveSpec = DEFAULT_SPEC) -> ToolMotion:
@@ -134,9 +110,8 @@ def dip(cell: Cell, cup: CupSpec, spec: PrimitiveSpec = DEFAULT_SPEC) -> ToolMot
     z = max(bottom + cup.level - spec.dip_depth, bottom + spec.bottom_gap)
     c = cup.p_BO[:2]
     v = cell.motion.approach_speed
-    return _chain([[*c, top], [*c, z], [*c, top]], [1], ["dipping"] * 2, [v, v],
-                  [0.0, spec.dwell, 0.0], f"dip:{cup.name}", f"dip {cup.name}",
-                  primitive_yaw(cell, cup.name))
+    return _chain([[*c, top], [*c, z], [*c, top]], [1], Phase.DIP, v, [0.0, spec.dwell, 0.0],
+                  paint_cup(cup.name), primitive_yaw(cell, cup_station(cup.name)))
 
 
 def wipe(cell: Cell, cup: CupSpec, spec: PrimitiveSpec = DEFAULT_SPEC) -> ToolMotion:
@@ -149,8 +124,8 @@ def wipe(cell: Cell, cup: CupSpec, spec: PrimitiveSpec = DEFAULT_SPEC) -> ToolMo
     z = rim - spec.wipe_depth
     pts = [[*c, top], [*edge, rim + spec.wipe_lead], [*edge, z], [*inside, z], [*c, top]]
     v = cell.motion.approach_speed
-    return _chain(pts, [1, 2, 3], ["wiping"] * 4, [v] * 4, [0.0] * 5, f"dip:{cup.name}",
-                  f"wipe {cup.name}", primitive_yaw(cell, cup.name))
+    return _chain(pts, [1, 2, 3], Phase.WIPE, v, [0.0] * 5, paint_cup(cup.name),
+                  primitive_yaw(cell, cup_station(cup.name)))
 
 
 def wash(cell: Cell, spec: PrimitiveSpec = DEFAULT_SPEC) -> ToolMotion:
@@ -164,14 +139,14 @@ def wash(cell: Cell, spec: PrimitiveSpec = DEFAULT_SPEC) -> ToolMotion:
     circle = [[*(c + r * np.array([np.cos(f), np.sin(f)])), z] for f in phi]
     pts = [[*c, top], [*c, z], *circle, [*c, z], [*c, top]]
     v = cell.motion.approach_speed
-    return _chain(pts, [1, 2, len(pts) - 3, len(pts) - 2], ["washing"] * 5, [v] * 5,
-                  [0.0] * 6, "water", "wash", primitive_yaw(cell, cup.name))
+    return _chain(pts, [1, 2, len(pts) - 3, len(pts) - 2], Phase.WASH, v, [0.0] * 6, WATER,
+                  primitive_yaw(cell, cup_station(cup.name)))
 
 
 def dry(cell: Cell, spec: PrimitiveSpec = DEFAULT_SPEC) -> ToolMotion:
     s = cell.sponge
     top_z = s.p_BO[2] + s.size[2]
-    start = above(cell, "sponge")
+    start = above(cell, SPONGE_STATION)
     offsets = (np.arange(spec.dab_count) - (spec.dab_count - 1) / 2) * spec.dab_spacing
     pts, stops = [start], []
     for dx in offsets:
@@ -180,7 +155,6 @@ def dry(cell: Cell, spec: PrimitiveSpec = DEFAULT_SPEC) -> ToolMotion:
                 [*spot, top_z + spec.dab_lift]]
         stops += [len(pts) - 3, len(pts) - 2, len(pts) - 1]
     pts.append(start)
-    n = len(pts) - 1
     v = cell.motion.approach_speed
-    return _chain(pts, stops, ["drying"] * n, [v] * n, [0.0] * (n + 1), "sponge", "dry",
-                  primitive_yaw(cell, "sponge"))
+    return _chain(pts, stops, Phase.DRY, v, [0.0] * len(pts), SPONGE,
+                  primitive_yaw(cell, SPONGE_STATION))

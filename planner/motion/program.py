@@ -1,20 +1,38 @@
-"""The timed program: the whole painting as a timeline of robot motion segments.
+"""The timed program: the plan's operations, each with the robot motion that does it.
 
 This is what `bristle simulate` reports and animates, what the RAPID post writes and what
-the verifier compares against. Each segment carries both the joint trajectory the timing
-stage computed (for simulation and limit checks) and the targets a robot program states
-(for the post): the same motion seen at two levels.
+the verifier compares against. A program is a sequence of `TimedOp`s: the plan's operation
+(`planner.ordering.operations`, unchanged) and its segments, so every later stage knows
+what each motion is for from the operation's type, never from a name. Each segment carries
+both the joint trajectory the timing stage computed (for simulation and limit checks) and
+the targets a robot program states (for the post): the same motion seen at two levels.
 """
 
 from __future__ import annotations
 
+import enum
+import functools
 from dataclasses import dataclass, field
 from typing import Protocol
 
 import numpy as np
 
-#: Segment kinds, which are also the phases of the cycle-time breakdown.
-PHASES = ("painting", "approach", "dipping", "wiping", "washing", "drying", "travel")
+from cell.contact import Contact
+from planner.ordering.operations import Operation
+
+
+class Phase(enum.Enum):
+    """What the arm does in a segment: the rows of the cycle-time breakdown and the roles of
+    the program's speeds. Each operation kind has its own phase; a stroke's motion is
+    painting where the brush is on the canvas and approach above it."""
+
+    PAINT = "paint"
+    APPROACH = "approach"
+    DIP = "dip"
+    WIPE = "wipe"
+    WASH = "wash"
+    DRY = "dry"
+    TRAVEL = "travel"
 
 
 class JointTrajectory(Protocol):
@@ -50,16 +68,13 @@ class Target:
 
 @dataclass(frozen=True)
 class Segment:
-    """A stretch of motion with one purpose and one collision-contact rule."""
+    """A stretch of motion with one phase and one contact rule."""
 
-    kind: str  # one of PHASES
+    phase: Phase
     t0: float  # start time in the program, s
     trajectory: JointTrajectory
     targets: tuple[Target, ...]  # the program's view of this segment, in order
-    contact: str = "none"  # collision-filter set allowed during it (see cell.scene)
-    op_index: int = -1  # index of the plan operation it realises
-    stroke_index: int = -1  # source stroke index for painting segments, else -1
-    label: str = ""  # e.g. the cup name for dips, for reports and routine names
+    contact: Contact  # what the bristles may touch during it (see cell.contact)
 
     @property
     def duration(self) -> float:
@@ -69,24 +84,66 @@ class Segment:
     def t1(self) -> float:
         return self.t0 + self.duration
 
+    def at(self, t0: float) -> "Segment":
+        """The same motion starting at program time t0."""
+        return Segment(self.phase, t0, self.trajectory, self.targets, self.contact)
 
-@dataclass(frozen=True)
+
+@dataclass(frozen=True, eq=False)
+class TimedOp:
+    """One operation of the plan (or a transfer the motion stage added: the way from and back
+    home) and the segments that do it, in order."""
+
+    op: Operation
+    segments: tuple[Segment, ...]
+    method: str = ""  # how a transfer was planned ("direct", "lift-over", "rrt"), for reports
+
+    @property
+    def t0(self) -> float:
+        return self.segments[0].t0
+
+    @property
+    def t1(self) -> float:
+        return self.segments[-1].t1
+
+    @property
+    def targets(self) -> tuple[Target, ...]:
+        return tuple(t for seg in self.segments for t in seg.targets)
+
+    def q_start(self) -> np.ndarray:
+        """The configuration the operation starts from (its first trajectory at t = 0)."""
+        q, _, _ = self.segments[0].trajectory.eval(np.zeros(1))
+        return np.asarray(q, dtype=float)[0]
+
+    def q_end(self) -> np.ndarray:
+        last = self.segments[-1]
+        q, _, _ = last.trajectory.eval(np.array([last.duration]))
+        return np.asarray(q, dtype=float)[0]
+
+
+@dataclass(frozen=True, eq=False)
 class Program:
     """The timed painting program for one stroke file in one cell."""
 
-    segments: tuple[Segment, ...]
+    ops: tuple[TimedOp, ...]
     source: str = ""  # the stroke file
     source_sha256: str = ""
     cell_name: str = ""
     notes: tuple[str, ...] = field(default_factory=tuple)  # diagnostics worth keeping
 
+    @functools.cached_property
+    def segments(self) -> tuple[Segment, ...]:
+        """Every segment of every operation, in time order."""
+        return tuple(seg for timed in self.ops for seg in timed.segments)
+
     @property
     def cycle_time(self) -> float:
-        return self.segments[-1].t1 - self.segments[0].t0 if self.segments else 0.0
+        segments = self.segments
+        return segments[-1].t1 - segments[0].t0 if segments else 0.0
 
-    def breakdown(self) -> dict[str, float]:
-        """Seconds spent in each phase, in PHASES order."""
-        out = {phase: 0.0 for phase in PHASES}
+    def breakdown(self) -> dict[Phase, float]:
+        """Seconds spent in each phase, in Phase order."""
+        out = dict.fromkeys(Phase, 0.0)
         for seg in self.segments:
-            out[seg.kind] += seg.duration
+            out[seg.phase] += seg.duration
         return out

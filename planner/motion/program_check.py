@@ -9,10 +9,10 @@ at its ends) and measures, independently of how the segment was made:
 * TCP speed (from forward kinematics of q and q-dot) against the speed the segment's
   targets state (paint speed on painting segments, approach speed on the linear moves of
   approaches and primitives); joint moves are not limited by a TCP speed;
-* collisions with the scene, allowing only the segment's contact set, on the samples thinned
-  to one per `planner.motion.path_ik.COLLISION_STEP` of motion of the fastest joint (about 2 mm of any point of the
-  arm, within the scene's paddings): slow painting moves are checked every few samples,
-  fast transfers at every sample;
+* collisions with the scene, allowing only the segment's contact, on the samples thinned to
+  one per `planner.motion.path_ik.COLLISION_STEP` of motion of the fastest joint (about
+  2 mm of any point of the arm, within the scene's paddings): slow painting moves are
+  checked every few samples, fast transfers at every sample;
 * continuity: each segment starts where the previous one ended, when it ended.
 
 `ProgramCheck` keeps the largest ratio of each kind (where it occurred) and a list of
@@ -29,6 +29,7 @@ from cell import kinematics as kin
 from cell.layout import Cell
 from planner.motion.path_ik import thin_for_collisions
 from planner.motion.program import Program, Segment
+from planner.ordering.operations import describe
 
 RATIO_KINDS = ("position", "velocity", "acceleration", "tcp speed")
 _TOL = 1e-6  # ratios above 1 + _TOL are violations (floating-point slack only)
@@ -118,6 +119,7 @@ def check_program(program: Program, cell: Cell, scene=None, rate: float = 250.0,
     violations: list[Violation] = []
     total = checked = 0
     prev_end = None
+    owner = [timed.op for timed in program.ops for _ in timed.segments]
     segments = tqdm(program.segments, desc="dense check", unit="segment", disable=not progress)
     for i, seg in enumerate(segments):
         t = segment_times(seg, rate)
@@ -155,6 +157,6 @@ def check_program(program: Program, cell: Cell, scene=None, rate: float = 250.0,
                 what = ", ".join(f"{c.robot_body} with {c.other_body} ({c.distance * 1e3:.1f} mm)"
                                  for c in pairs[:3]) or "within the padding"
                 violations.append(Violation(i, "collision", seg.t0 + float(t[k]),
-                                            f"{seg.kind} ({seg.label or 'no label'}), contact "
-                                            f"{seg.contact!r}: {what}"))
+                                            f"{seg.phase.value} in {describe(owner[i])}, "
+                                            f"contact {seg.contact}: {what}"))
     return ProgramCheck(rate, total, worst, tuple(violations), checked)

@@ -1,11 +1,11 @@
 """Before a session: can the arm paint every stroke and do every dip, wipe, wash and dry?
 
 `check_strokes(strokes, cell, scene)` runs the motion planner's own IK along every stroke's
-tool path (`planner.motion.planning.stroke_motion`, over-wide strokes split into their passes as the
-plan does) and along every primitive, with the same rules (`planner.motion.path_ik`): reachable,
-inside the joint limits, away from the singularities by the arm's margins, one arm
-configuration per path without jumps, and every sample collision-free with the path's
-contact set. Each failure names the stroke (its index in the stroke file), the point
+tool path (`planner.motion.planning.tool_motion`, over-wide strokes split into their passes
+as the plan does) and along every primitive, with the same rules (`planner.motion.path_ik`):
+reachable, inside the joint limits, away from the singularities by the arm's margins, one
+arm configuration per path without jumps, and every sample collision-free with the path's
+contact. Each failure names the stroke (its index in the stroke file), the point
 (index along its tool path, and where it is on the canvas) and the reason.
 
 When strokes are out of reach (not merely colliding), `suggest_canvas_move` searches a grid
@@ -24,10 +24,13 @@ import numpy as np
 
 from cell import kinematics as kin
 from cell import reach
+from cell.contact import CANVAS
 from cell.layout import Cell
 from planner.motion import path_ik, primitives as prim
-from planner.motion.planning import stroke_motion
-from planner.motion.toolpath import split_into_passes
+from planner.motion.planning import place_of, tool_motion
+from planner.ordering.operations import Operation, Paint, describe, primitive_ops
+from planner.strokes.passes import split_into_passes
+from planner.strokes.stroke import POLYLINE, Stroke
 
 SEARCH_STEP = 0.01  # m between the canvas / cup offsets tried
 SEARCH_RADIUS = 0.2  # m, the largest offset tried
@@ -36,18 +39,23 @@ _POINTS_PER_STROKE = 4  # stroke points kept per stroke in the offset search (pl
 
 @dataclass(frozen=True)
 class CheckFailure:
-    """One thing the arm cannot do. `stroke` is the stroke-file index (-1 for primitives)."""
+    """One thing the arm cannot do: a stroke (`op` paints one of its passes) or a
+    primitive."""
 
-    what: str  # "stroke" or the primitive's label ("dip grey10", "wash", ...)
-    stroke: int
+    op: Operation
     point: int
     p: np.ndarray  # (3,) where: canvas frame for strokes, base frame for primitives, m
     reason: str
 
+    @property
+    def stroke(self) -> int:
+        """The stroke-file index of the stroke, -1 for a primitive."""
+        return self.op.stroke.index if isinstance(self.op, Paint) else -1
+
     def __str__(self) -> str:
         frame = "canvas" if self.stroke >= 0 else "base"
         mm = ", ".join(f"{v * 1e3:.1f}" for v in self.p)
-        head = f"stroke {self.stroke}" if self.stroke >= 0 else self.what
+        head = f"stroke {self.stroke}" if self.stroke >= 0 else describe(self.op)
         return f"{head}: point {self.point} ({frame} [{mm}] mm): {self.reason}"
 
 
@@ -84,38 +92,41 @@ class CheckReport:
         return "\n".join(lines)
 
 
-def primitive_motions(cell: Cell, spec: prim.PrimitiveSpec = prim.DEFAULT_SPEC) -> list:
-    """Every primitive the cell offers: dip and wipe at each paint cup, wash, dry."""
-    out = [f(cell, c, spec) for c in cell.paint_cups for f in (prim.dip, prim.wipe)]
-    return out + [prim.wash(cell, spec), prim.dry(cell, spec)]
+def canvas_strokes(cell: Cell, step: float) -> list[Stroke]:
+    """Short strokes on a grid over the canvas (both directions), for `check --canvas`."""
+    c = cell.canvas
+    r = 0.25 * cell.tool.brush.width
+    out = []
+    for u in np.linspace(0.0, c.width, max(int(round(c.width / step)), 1) + 1):
+        for v in np.linspace(0.0, c.height, max(int(round(c.height / step)), 1) + 1):
+            a = np.array([u, v])
+            b = np.clip(a + [step / 2, step / 2], 0.0, [c.width, c.height])
+            out.append(Stroke(POLYLINE, np.array([a, b if np.any(b != a) else a - step / 2]),
+                              np.full(2, r), 0.5, "<canvas grid>", len(out)))
+    return out
 
 
-def check_strokes(strokes, cell: Cell, scene=None, suggest: bool = True) -> CheckReport:
+def check_strokes(strokes, cell: Cell, scene=None, suggest: bool = True,
+                  spec: prim.PrimitiveSpec = prim.DEFAULT_SPEC) -> CheckReport:
     """Check every stroke and primitive (see the module notes); scene None: no collisions."""
-    motions, owners = [], []
-    for s in strokes:
-        for part in split_into_passes(s, cell.tool.brush):
-            motions.append(stroke_motion(cell, part, s.index))
-            owners.append(s.index)
-    for m in primitive_motions(cell):
-        motions.append(m)
-        owners.append(-1)
+    ops = [Paint(part, i) for i, s in enumerate(strokes)
+           for part in split_into_passes(s, cell.tool.brush)] + primitive_ops(cell)
+    motions = [tool_motion(cell, op, spec) for op in ops]
     solved = path_ik.solve_paths(cell, [m.X_BT for m in motions], scene,
                                  [m.contact for m in motions])
     X_CB = np.linalg.inv(cell.canvas.X_BC)
     failures = []
-    for m, owner, r in zip(motions, owners, solved):
+    for op, r in zip(ops, solved):
         if r.ok:
             continue
         f = r.failure
-        p = (X_CB @ [*f.p_B, 1.0])[:3] if owner >= 0 else f.p_B
-        failures.append(CheckFailure("stroke" if owner >= 0 else m.label, owner, f.point, p,
-                                     f.reason))
+        p = (X_CB @ [*f.p_B, 1.0])[:3] if isinstance(op, Paint) else f.p_B
+        failures.append(CheckFailure(op, f.point, p, f.reason))
     good = [r.q for r in solved if r.ok]
     q = np.concatenate(good) if good else np.zeros((0, 6))
     arm = cell.arm
     margin = np.minimum(q[:, :5] - arm.lower[:5], arm.upper[:5] - q[:, :5])
-    suggestions = _suggestions(cell, motions, owners, solved) if suggest and failures else ()
+    suggestions = _suggestions(cell, ops, motions, solved) if suggest and failures else ()
     return CheckReport(tuple(failures), len(strokes), len(motions), len(q),
                        float(np.abs(q[:, 4]).min(initial=np.pi)),
                        float(margin.min(initial=np.pi)), suggestions)
@@ -150,16 +161,16 @@ def smallest_offset(cell: Cell, X_BT: np.ndarray, directions: np.ndarray,
     return None
 
 
-def _suggestions(cell: Cell, motions, owners, solved) -> tuple[str, ...]:
+def _suggestions(cell: Cell, ops, motions, solved) -> tuple[str, ...]:
     out = []
     unreachable = [i for i, r in enumerate(solved) if not r.ok and
                    not r.failure.reason.startswith("collision")]
-    strokes = [i for i in unreachable if owners[i] >= 0]
+    strokes = [i for i in unreachable if isinstance(ops[i], Paint)]
     if strokes:
         rng = np.random.default_rng(0)
         keep = [motions[i].X_BT for i in strokes]
-        for i, o in enumerate(owners):  # the strokes that work must keep working
-            if o >= 0 and solved[i].ok:
+        for i, op in enumerate(ops):  # the strokes that work must keep working
+            if isinstance(op, Paint) and solved[i].ok:
                 X = motions[i].X_BT
                 keep.append(X[rng.choice(len(X), min(_POINTS_PER_STROKE, len(X)), replace=False)])
         R = cell.canvas.X_BC[:3, :3]
@@ -174,14 +185,12 @@ def _suggestions(cell: Cell, motions, owners, solved) -> tuple[str, ...]:
                        f"the base frame (canvas.position_mm = [{', '.join(f'{v * 1e3:.0f}' for v in moved)}]) "
                        "to bring every stroke into reach")
     for i in unreachable:
-        if owners[i] < 0:
-            m = motions[i]
-            d = smallest_offset(cell, m.X_BT, np.eye(3)[:2])
-            where = m.label.split(" ", 1)[-1] if " " in m.label else m.label
-            out.append(f"{m.label}: " + (f"no move within {SEARCH_RADIUS * 1e3:.0f} mm makes it "
-                                         "reachable" if d is None else
-                                         f"move the {where} by [{d[0] * 1e3:.0f}, "
-                                         f"{d[1] * 1e3:.0f}, 0] mm in the base frame"))
+        if not isinstance(ops[i], Paint):
+            d = smallest_offset(cell, motions[i].X_BT, np.eye(3)[:2])
+            out.append(f"{describe(ops[i])}: " + (
+                f"no move within {SEARCH_RADIUS * 1e3:.0f} mm makes it reachable" if d is None
+                else f"move the {place_of(ops[i], end=False)} by [{d[0] * 1e3:.0f}, "
+                     f"{d[1] * 1e3:.0f}, 0] mm in the base frame"))
     return tuple(dict.fromkeys(out))
 
 
@@ -204,7 +213,7 @@ def reach_map(cell: Cell, step: float = 0.01, yaws: np.ndarray = reach.PAINT_YAW
     press = 0.5 * (cell.tool.brush.press_full + cell.tool.brush.press_max)
     p = (c.X_BC @ np.stack([uu.ravel(), vv.ravel(), np.full(uu.size, -press),
                             np.ones(uu.size)]))[:3].T
-    targets = [reach.ReachTarget("canvas.position_mm", "canvas", "", pt, c.X_BC[:3, :3], "paint")
+    targets = [reach.ReachTarget("canvas.position_mm", "canvas", "", pt, c.X_BC[:3, :3], CANVAS)
                for pt in p]
     margins = reach.reach_margins(cell, targets, yaws)
     ok = np.array([m.reachable for m in margins]).reshape(uu.shape)

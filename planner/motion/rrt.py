@@ -22,6 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from cell.contact import NO_CONTACT, Contact
 from cell.scene import Scene
 from planner.motion.sweep import MAX_STEP, Sweep, check_edge, pair_text, sweep_of
 
@@ -94,7 +95,8 @@ def sample_box(scene: Scene, q_start: np.ndarray,
     return lower, upper
 
 
-def plan_rrt(scene: Scene, q_start: np.ndarray, q_goal: np.ndarray, contact: str = "none",
+def plan_rrt(scene: Scene, q_start: np.ndarray, q_goal: np.ndarray,
+             contact: Contact = NO_CONTACT,
              options: RRTOptions = RRTOptions()) -> RRTPath:
     """A collision-free joint path q_start -> q_goal under `contact`, or RRTFailure."""
     sweep = sweep_of(scene)
@@ -149,7 +151,7 @@ def plan_rrt(scene: Scene, q_start: np.ndarray, q_goal: np.ndarray, contact: str
 
 
 def shortcut(scene: Scene, sweep: Sweep, path: np.ndarray, rng: np.random.Generator,
-             options: RRTOptions, contact: str = "none") -> tuple[np.ndarray, int]:
+             options: RRTOptions, contact: Contact = NO_CONTACT) -> tuple[np.ndarray, int]:
     """Random shortcuts between points on the path, then drop every via point that can
     go; returns the path and the clearance queries spent."""
     path, checks = np.array(path, dtype=float), 0

@@ -46,6 +46,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from cell.kinematics import cross
+from cell.contact import NO_CONTACT, Contact
 from cell.scene import Clearance, Scene
 
 MAX_STEP = 0.003  # m of sweep between checks where gaps are small
@@ -327,7 +328,7 @@ def pair_text(pairs) -> str:
 
 
 def check_edge(scene: Scene, sweep: Sweep, q0: np.ndarray, q1: np.ndarray,
-               contact: str = "none", max_step: float = MAX_STEP,
+               contact: Contact = NO_CONTACT, max_step: float = MAX_STEP,
                within: float = WITHIN) -> EdgeCheck:
     """Whether the straight edge q0 -> q1 is collision-free under `contact` (see module doc)."""
     q0, q1 = np.asarray(q0, float), np.asarray(q1, float)

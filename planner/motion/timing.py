@@ -36,6 +36,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from cell.arm import ArmModel
+from common.errors import UserError
 from planner.motion.joint_path import JointPath, tcp_rate
 
 TIP_SAFETY = 0.99  # fraction of a TCP speed limit given to TOPP-RA
@@ -55,7 +56,7 @@ _REFINE_ROUNDS = 4  # grid refinements where limits break between gridpoints
 _CHECK_SAMPLES = 6  # samples inside each grid interval in that test
 
 
-class TimingError(RuntimeError):
+class TimingError(UserError, RuntimeError):
     """TOPP-RA found no time parameterisation; the message says which constraint and where."""
 
 

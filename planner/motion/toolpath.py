@@ -1,4 +1,4 @@
-"""Tool poses in the canvas frame for painting one stroke, and splitting over-wide strokes.
+"""Tool poses in the canvas frame for painting one stroke, and the stroke as a tool motion.
 
 Tool frame T (the brush TCP at the bristle tip), held vertical over the canvas frame C:
 
@@ -33,27 +33,17 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cell.brush import check_brush, mark_width, max_width, pose_for_width
-from cell.layout import BrushSpec, Cell
-from planner.strokes.stroke import BEZIER, POLYLINE, Stroke
+from cell.brush import check_brush, mark_width, pose_for_width
+from cell.contact import CANVAS
+from cell.layout import Cell
+from planner.motion.program import Phase
+from planner.motion.tool_motion import ToolMotion
+from planner.strokes.centreline import (DOT, Centreline, distinct, half_turn, refine,
+                                        spread_turns, with_ends)
+from planner.strokes.stroke import Stroke
 
 APPROACH, TOUCHDOWN, PAINT, LIFTOFF, RETRACT = range(5)
 PHASE_NAMES = ("approach", "touchdown", "paint", "liftoff", "retract")
-#: Neighbouring passes of a split stroke overlap by this fraction of their width.
-PASS_OVERLAP = 0.1
-_MIN_STEP = 1e-7  # smallest parameter step the sampler subdivides (t or m)
-_DOT = 1e-9  # a stroke shorter than this (m) is a dot: press down and lift
-
-
-def _half_turn(angle):
-    """Angles wrapped to [-pi/2, pi/2): differences of headings that are defined mod pi."""
-    return (np.asarray(angle) + np.pi / 2) % np.pi - np.pi / 2
-
-
-def _unwrap_half(angle: np.ndarray) -> np.ndarray:
-    """Make a sequence of mod-pi angles continuous, starting in [-pi/2, pi/2)."""
-    steps = _half_turn(np.diff(angle))
-    return _half_turn(angle[0]) + np.concatenate([[0.0], np.cumsum(steps)])
 
 
 @dataclass(frozen=True, eq=False)
@@ -106,115 +96,15 @@ class ToolPath:
         return float(np.max(dyaw[moving] / ds[moving])) if np.any(moving) else 0.0
 
 
-class _Centreline:
-    """A stroke's centreline on one parameter u (Bezier t, or polyline arc length), with
-    heading (mod pi) and radius, and the map between u and arc length s."""
-
-    def __init__(self, stroke: Stroke, tolerance: float, blend: float):
-        self.stroke = stroke
-        if stroke.kind == BEZIER:
-            self.u_seed = np.linspace(0.0, 1.0, len(stroke.centreline(tolerance)[0]))
-            # Arc length by 1024 chords: 0.03 um short on the tight test stroke (257
-            # chords: 0.5 um), far below the 0.1 mm tolerance of the path; 4096 cost
-            # a quarter of the tool path's time.
-            self._u_tab = np.linspace(0.0, 1.0, 1025)
-            seg = np.linalg.norm(np.diff(stroke.at(self._u_tab), axis=0), axis=1)
-            self._s_tab = np.concatenate([[0.0], np.cumsum(seg)])
-        else:
-            pts = stroke.points
-            keep = np.concatenate([[True], np.linalg.norm(np.diff(pts, axis=0), axis=1) > _DOT])
-            self._pts, self._radii = pts[keep], stroke.radii[keep]
-            d = np.diff(self._pts, axis=0)
-            seg = np.linalg.norm(d, axis=1)
-            self._u_tab = self._s_tab = np.concatenate([[0.0], np.cumsum(seg)])
-            self._alpha = np.arctan2(d[:, 1], d[:, 0])  # per segment
-            # per vertex (the ends turn by 0): turn there, and half the window it turns over
-            self._turn = np.concatenate([[0.0], _half_turn(np.diff(self._alpha)), [0.0]])
-            self._blend = np.concatenate([[1.0], np.minimum(blend, 0.5 * np.minimum(
-                seg[:-1], seg[1:])), [1.0]])
-            inner = self._s_tab[1:-1]
-            self.u_seed = _distinct(np.concatenate([self._s_tab, inner - self._blend[1:-1],
-                                                     inner + self._blend[1:-1]]))
-        self.length = float(self._s_tab[-1])
-
-    def s_at(self, u: np.ndarray) -> np.ndarray:
-        return np.interp(u, self._u_tab, self._s_tab)
-
-    def u_at(self, s: np.ndarray) -> np.ndarray:
-        return np.interp(s, self._s_tab, self._u_tab)
-
-    def eval(self, u: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Points (n, 2), headings (n,) mod pi and radii (n,) at parameters u."""
-        if self.stroke.kind == BEZIER:
-            p0, p1, p2 = self.stroke.points
-            d = 2 * (1 - u)[:, None] * (p1 - p0) + 2 * u[:, None] * (p2 - p1)
-            cusp = np.linalg.norm(d, axis=1) < 1e-12 * max(self.length, _DOT)
-            d[cusp] = p0 - 2 * p1 + p2  # where B' = 0 the tangent is along B'' (mod pi)
-            r0, r1 = self.stroke.radii
-            return self.stroke.at(u), np.arctan2(d[:, 1], d[:, 0]), r0 + (r1 - r0) * u
-        s = self._s_tab
-        points = np.stack([np.interp(u, s, self._pts[:, i]) for i in (0, 1)], axis=1)
-        radii = np.interp(u, s, self._radii)
-        if len(self._alpha) == 0:  # a dot
-            return points, np.zeros_like(u), radii
-        k = np.clip(np.searchsorted(s, u, side="right") - 1, 0, len(self._alpha) - 1)
-        w0, w1 = self._blend[k], self._blend[k + 1]  # windows at the segment's two ends
-        after = np.maximum(w0 - (u - s[k]), 0.0) / (2 * w0)
-        before = np.maximum(w1 - (s[k + 1] - u), 0.0) / (2 * w1)
-        heading = self._alpha[k] - self._turn[k] * after + self._turn[k + 1] * before
-        return points, heading, radii
-
-
-def _distinct(u: np.ndarray) -> np.ndarray:
-    """Sorted parameters without near-duplicates (seeds that meet from two sides)."""
-    u = np.unique(u)
-    keep = np.concatenate([[True], np.diff(u) > 0.01 * _MIN_STEP])
-    return np.append(u[keep][:-1], u[-1]) if len(u) > 1 else u
-
-
-def _with_ends(first, middle: np.ndarray, last) -> np.ndarray:
-    return np.concatenate([np.asarray(first)[None], middle, np.asarray(last)[None]])
-
-
-def _refine(u: np.ndarray, pose, s_at, tolerance: float, yaw_step: float) -> np.ndarray:
-    """Subdivide parameter intervals until each chord of the pose curve is within
-    `tolerance` at its middle and its yaw turns by at most `yaw_step` (mod pi). Intervals
-    shorter than `tolerance` are not split for their turn: at that scale the path has a
-    corner, turned the short way mod pi (`_spread_turns`), so a near-cusp does not spin
-    the brush half a turn in place."""
-    for _ in range(60):
-        p, psi = pose(u)
-        um = 0.5 * (u[:-1] + u[1:])
-        pm, psim = pose(um)
-        chord = np.linalg.norm(pm - 0.5 * (p[:-1] + p[1:]), axis=1)
-        turn = np.abs(_half_turn(psim - psi[:-1])) + np.abs(_half_turn(psi[1:] - psim))
-        bad = (chord > tolerance) | ((turn > yaw_step) & (np.diff(s_at(u)) > tolerance))
-        bad &= np.diff(u) > _MIN_STEP
-        if not np.any(bad):
-            break
-        u = np.sort(np.concatenate([u, um[bad]]))
-    return u
-
-
-def _spread_turns(u: np.ndarray, psi: np.ndarray, yaw_step: float):
-    """Continuous yaw from mod-pi yaws `psi` at `u`, with parameters added where one
-    interval still turns by more than `yaw_step` (there the yaw is interpolated)."""
-    yaw = _unwrap_half(psi)
-    n = np.ceil(np.abs(np.diff(yaw)) / yaw_step).astype(int)
-    extra = [np.linspace(a, b, k + 1)[1:-1] for a, b, k in zip(u[:-1], u[1:], n) if k > 1]
-    u_all = np.sort(np.concatenate([u, *extra]))
-    return u_all, np.interp(u_all, u, yaw)
-
-
 def stroke_toolpath(stroke: Stroke, cell: Cell, tolerance: float = 1e-4,
                     yaw_step: float = np.radians(3.0),
                     stroke_index: int | None = None) -> ToolPath:
     """Tool poses in the canvas frame that paint `stroke` with the cell's brush."""
     brush, motion = cell.tool.brush, cell.motion
     check_brush(brush)
-    cl = _Centreline(stroke, tolerance, 0.5 * brush.width)
+    cl = Centreline(stroke, tolerance, 0.5 * brush.width)
     length = cl.length
-    ramp = min(motion.touchdown_length, 0.5 * length) if length > _DOT else 0.0
+    ramp = min(motion.touchdown_length, 0.5 * length) if length > DOT else 0.0
 
     def sample(u):
         xy, heading, radius = cl.eval(u)
@@ -225,84 +115,55 @@ def stroke_toolpath(stroke: Stroke, cell: Cell, tolerance: float = 1e-4,
         yaw = heading + np.pi / 2 + mark.rel_yaw if brush.kind == "flat" else 0.0 * s
         return p, yaw, s, mark, heading, radius
 
-    if length > _DOT:
-        u = _distinct(np.concatenate([cl.u_seed, cl.u_at(np.array([ramp, length - ramp]))]))
-        u = _refine(u, lambda u: sample(u)[:2], cl.s_at, tolerance, yaw_step)
-        u, yaw = _spread_turns(u, sample(u)[1], yaw_step)
+    if length > DOT:
+        u = distinct(np.concatenate([cl.u_seed, cl.u_at(np.array([ramp, length - ramp]))]))
+        u = refine(u, lambda u: sample(u)[:2], cl.s_at, tolerance, yaw_step)
+        u, yaw = spread_turns(u, sample(u)[1], yaw_step)
         p, _, s, mark, heading, radius = sample(u)
-        phase = np.where(s < ramp - _DOT, TOUCHDOWN, np.where(s > length - ramp + _DOT,
+        phase = np.where(s < ramp - DOT, TOUCHDOWN, np.where(s > length - ramp + DOT,
                                                               LIFTOFF, PAINT))
     else:  # a dot: straight down to the painting press and up again
         p, yaw, s, mark, heading, radius = sample(np.zeros(3))
-        yaw = _half_turn(yaw)
+        yaw = half_turn(yaw)
         p[[0, 2], 2] = 0.0
         phase = np.array([TOUCHDOWN, PAINT, LIFTOFF])
     press = -p[:, 2]
     width = mark_width(brush, yaw - np.pi / 2 - heading, press)  # at the yaw actually held
     h = motion.approach_height
     return ToolPath(  # plus the hover poses over the two ends
-        p_C=_with_ends([*p[0, :2], h], p, [*p[-1, :2], h]),
-        yaw=_with_ends(yaw[0], yaw, yaw[-1]),
-        s=_with_ends(s[0], s, s[-1]),
-        phase=_with_ends(APPROACH, phase, RETRACT),
-        press=_with_ends(-h, press, -h),
-        width=_with_ends(0.0, width, 0.0),
-        target_width=2 * _with_ends(radius[0], radius, radius[-1]),
+        p_C=with_ends([*p[0, :2], h], p, [*p[-1, :2], h]),
+        yaw=with_ends(yaw[0], yaw, yaw[-1]),
+        s=with_ends(s[0], s, s[-1]),
+        phase=with_ends(APPROACH, phase, RETRACT),
+        press=with_ends(-h, press, -h),
+        width=with_ends(0.0, width, 0.0),
+        target_width=2 * with_ends(radius[0], radius, radius[-1]),
         stroke_index=stroke.index if stroke_index is None else stroke_index,
         too_narrow=bool(np.any(mark.too_narrow)),
         too_wide=bool(np.any(mark.too_wide)),
     )
 
 
-def can_reverse(stroke: Stroke, brush: BrushSpec) -> bool:
-    """Whether painting `stroke` end to start leaves the same mark with `brush`.
-
-    True for both brush kinds held vertical: the mark model depends on the yaw mod pi and the
-    press, both the same at a point whichever way the brush travels, and the two ramps are
-    alike. Not modelled, so not a reason to refuse: the paint load runs down along a stroke
-    (reversing moves the heavier end), and bent bristles trail the TCP slightly.
-    """
-    check_brush(brush)
-    return brush.kind in ("flat", "round")
-
-
-def split_into_passes(stroke: Stroke, brush: BrushSpec, tolerance: float = 1e-4) -> list[Stroke]:
-    """`stroke` itself if the brush can paint it in one pass, else k parallel polyline passes
-    whose footprints cover its footprint (centreline +- radius, round ends included).
-
-    k is constant along the stroke: enough for its widest point with PASS_OVERLAP between
-    neighbours; each pass is at most max_width(brush) wide. Passes are offset along the
-    centreline normal by fractions of the local radius (outer edges on the footprint's
-    edge) and run on along the end tangents to cover the round ends.
-    """
-    check_brush(brush)
-    widest = max_width(brush)
-    if 2 * stroke.max_radius <= widest * (1 + 1e-9):
-        return [stroke]
-    k = int(np.ceil(2 * stroke.max_radius * (1 + PASS_OVERLAP) / widest))
-    cl = _Centreline(stroke, tolerance, 0.5 * brush.width)
-
-    def on_surface(u):
-        xy, heading, _ = cl.eval(u)
-        return np.column_stack([xy, np.zeros(len(u))]), heading
-
-    u = _refine(cl.u_seed, on_surface, cl.s_at, tolerance, np.radians(3.0)) if cl.length > _DOT \
-        else np.zeros(1)
-    xy, heading, r = cl.eval(u)
-    heading = _unwrap_half(heading)
-    tangent = np.stack([np.cos(heading), np.sin(heading)], axis=1)
-    normal = np.stack([-tangent[:, 1], tangent[:, 0]], axis=1)
-    rho = r * (1 + PASS_OVERLAP) / k
-    ends = []  # the tangents at the two ends, pointing out of the stroke
-    for end, inward, sign in ((0, 1, -1.0), (-1, -2, 1.0)):
-        along = np.dot(tangent[end], xy[end] - xy[inward]) if len(xy) > 1 else sign
-        ends.append(tangent[end] * (1.0 if along >= 0 else -1.0))
-    passes = []
-    for i in range(k):
-        offset = -r + rho + i * (2 * r - 2 * rho) / (k - 1)
-        pts = xy + offset[:, None] * normal
-        reach = np.sqrt(np.maximum(r ** 2 - offset ** 2, 0.0))  # to the round end's edge
-        pts = np.vstack([pts[0] + reach[0] * ends[0], pts, pts[-1] + reach[-1] * ends[1]])
-        radii = np.concatenate([rho[:1], rho, rho[-1:]])
-        passes.append(Stroke(POLYLINE, pts, radii, stroke.grey, stroke.source, stroke.index))
-    return passes
+def stroke_motion(cell: Cell, stroke: Stroke) -> ToolMotion:
+    """A stroke's tool path as a motion: approach (hover -> touch-down), painting (touch-down
+    -> lift-off), approach (lift-off -> hover). With the cell's `slow_height` below its
+    approach height, the approach stops that high over the touch-down point and only the
+    rest runs at approach speed (the lift likewise): the brush meets and leaves the paint
+    slowly but does not crawl through the air above it."""
+    tp = stroke_toolpath(stroke, cell)
+    X_CT = tp.X_CT()
+    m = cell.motion
+    first = int(np.argmax(tp.phase != APPROACH))
+    last = len(X_CT) - 1 - int(np.argmax(tp.phase[::-1] != RETRACT))
+    stops = [0, first, last, len(X_CT) - 1]
+    phases = [Phase.APPROACH, Phase.PAINT, Phase.APPROACH]
+    speeds = [m.approach_speed, m.paint_speed, m.approach_speed]
+    if m.slow_height is not None and m.slow_height < m.approach_height - 1e-9:
+        down, up = X_CT[0].copy(), X_CT[-1].copy()
+        down[2, 3] = up[2, 3] = m.slow_height
+        X_CT = np.concatenate([X_CT[:1], down[None], X_CT[1:-1], up[None], X_CT[-1:]])
+        stops = [0, 1, first + 1, last + 1, len(X_CT) - 2, len(X_CT) - 1]
+        phases = [Phase.APPROACH] * 2 + [Phase.PAINT] + [Phase.APPROACH] * 2
+        speeds = [m.travel_speed] + speeds + [m.travel_speed]
+    return ToolMotion(cell.canvas.X_BC @ X_CT, tuple(stops), tuple(phases), tuple(speeds),
+                      (0.0,) * len(stops), CANVAS)

@@ -1,7 +1,7 @@
 """Transfers: collision-free, jerk-limited joint moves between strokes, cups and sponge.
 
 Strategy, cheapest first; each candidate is a chain of straight joint-space edges, kept
-only if every edge passes `planner.motion.sweep.check_edge` (contact set `none`):
+only if every edge passes `planner.motion.sweep.check_edge` (no contact allowed):
 
 1. direct: one phase-synchronised Ruckig move, straight in joint space;
 2. lift-over: raise the TCP vertically (same orientation, same arm configuration) to a
@@ -18,10 +18,10 @@ the same on every trip to that cup, are validated once. On a 60-stroke portrait 
 the clearance queries from 15,950 to 9,250 with the same cycle time.
 
 Contact at the ends. A transfer runs under `none`: nothing may touch anything. When the
-start (goal) collides under `none` but is free under `contact_start` (`contact_goal`),
+start (goal) collides with no contact allowed but is free under `contact_start` (`contact_goal`),
 the brush is in the paint, water, sponge or on the canvas there: the plan first lifts it
 out along its own axis (the smallest of EXIT_HEIGHTS whose IK, same configuration, is free
-under `none`), and that exit edge alone is checked under the end's contact set, densely,
+with no contact), and that exit edge alone is checked under the end's contact, densely,
 with the rule that once the brush is out it stays out. So every transfer is `none` apart
 from those short, axial exit and entry moves (`Transfer.contacts` gives the spans).
 
@@ -44,8 +44,11 @@ import numpy as np
 
 from cell import kinematics as kin
 from cell.confdata import confdata
+from cell.contact import NO_CONTACT, Contact
 from cell.layout import Cell
 from cell.scene import Scene
+from cell.scene_geometry import EnvKind
+from common.errors import UserError
 from planner.motion.program import Target
 from planner.motion.rrt import RRTFailure, RRTOptions, plan_rrt
 from planner.motion.ruckig_move import MoveChain, MoveLimits, move_chain
@@ -71,7 +74,7 @@ class Transfer:
     targets: one per waypoint after the start, `MoveAbsJ` to it, `fine` (the timing stops
     there), with joint_speed_fraction = the segment's peak joint speed over the arm's
     speed limit (the largest over the joints: what reproduces the cruise speed) and speed =
-    its peak TCP speed (m/s). contacts: (t0, t1, contact set) spans covering the motion,
+    its peak TCP speed (m/s). contacts: (t0, t1, contact) spans covering the motion,
     `none` except for exit and entry moves. ratios: largest sampled value over its limit.
     """
 
@@ -79,7 +82,7 @@ class Transfer:
     waypoints: np.ndarray  # (K, 6), q_start .. q_goal
     method: str  # one of METHODS
     targets: tuple[Target, ...]
-    contacts: tuple[tuple[float, float, str], ...]
+    contacts: tuple[tuple[float, float, Contact], ...]
     ratios: dict  # velocity, acceleration, jerk (vs `limits`), tcp_speed (vs the cap)
     notes: tuple[str, ...] = field(default_factory=tuple)  # why cheaper methods failed
     checks: int = 0  # clearance queries spent
@@ -90,12 +93,12 @@ class Transfer:
         return self.trajectory.duration
 
 
-class TransferError(RuntimeError):
+class TransferError(UserError, RuntimeError):
     """No valid transfer; the message lists what each method ran into."""
 
 
 def plan_transfer(scene: Scene, q_start: np.ndarray, q_goal: np.ndarray, *,
-                  contact_start: str = "none", contact_goal: str = "none",
+                  contact_start: Contact = NO_CONTACT, contact_goal: Contact = NO_CONTACT,
                   limits: MoveLimits | None = None, rrt: RRTOptions = RRTOptions(),
                   max_step: float = MAX_STEP) -> Transfer:
     """The first valid transfer of METHODS from q_start to q_goal (see the module doc).
@@ -127,7 +130,7 @@ def plan_transfer(scene: Scene, q_start: np.ndarray, q_goal: np.ndarray, *,
                     for X, q, (fraction, tcp) in zip(X_BT, waypoints[1:], peaks))
     t_a = float(chain.starts[1]) if q_exit is not None else 0.0
     t_b = float(chain.starts[-2]) if q_entry is not None else chain.duration
-    contacts = (((0.0, t_a, contact_start),) * (q_exit is not None) + ((t_a, t_b, "none"),)
+    contacts = (((0.0, t_a, contact_start),) * (q_exit is not None) + ((t_a, t_b, NO_CONTACT),)
                 + ((t_b, chain.duration, contact_goal),) * (q_entry is not None))
     return Transfer(chain, waypoints, method, targets, contacts, ratios, tuple(notes),
                     checks, time.perf_counter() - t0)
@@ -164,7 +167,7 @@ def _core_path(scene: Scene, sweep: Sweep, q_a: np.ndarray, q_b: np.ndarray,
         if core is not None:
             return core, "direct", notes, checks
     try:
-        found = plan_rrt(scene, q_a, q_b, "none", rrt)
+        found = plan_rrt(scene, q_a, q_b, NO_CONTACT, rrt)
     except RRTFailure as exc:
         notes.append(str(exc))
         raise TransferError("no transfer found: " + "; ".join(notes)) from None
@@ -212,16 +215,16 @@ def _same_branch(cell: Cell, X_BT: np.ndarray, q_ref: np.ndarray,
     return q[np.argmin(np.where(ok, sweep.bound(q - q_ref), np.inf))]
 
 
-def _end_move(scene: Scene, sweep: Sweep, q: np.ndarray, contact: str, name: str,
+def _end_move(scene: Scene, sweep: Sweep, q: np.ndarray, contact: Contact, name: str,
               max_step: float) -> np.ndarray | None:
     """The configuration the brush is lifted to, along its axis, to leave contact at an end
     (None when the end is already free under `none`)."""
-    if contact == "none" or scene.is_free(q, "none"):
+    if contact == NO_CONTACT or scene.is_free(q):
         return None  # an end colliding under none is reported by _core_path
     hits = scene.colliding_pairs(q, contact)
     if hits:
         raise TransferError(f"the {name} configuration collides even with contact "
-                            f"{contact!r} allowed: {pair_text(hits)}")
+                            f"{contact} allowed: {pair_text(hits)}")
     X = kin.fk_tcp(scene.cell.arm, q, scene.cell.tool.X_FT)
     for h in EXIT_HEIGHTS:
         X_h = X.copy()
@@ -232,10 +235,10 @@ def _end_move(scene: Scene, sweep: Sweep, q: np.ndarray, contact: str, name: str
         Q = sweep.samples(q, q_h, max_step)
         if not scene.free_mask(Q, contact).all():
             continue
-        out = scene.free_mask(Q, "none")
+        out = scene.free_mask(Q)
         if out[-1] and np.all(np.diff(out.astype(int)) >= 0):  # once out, it stays out
             return q_h
-    raise TransferError(f"cannot lift the brush out of contact {contact!r} at the {name}: "
+    raise TransferError(f"cannot lift the brush out of contact ({contact}) at the {name}: "
                         f"no lift along its axis up to {EXIT_HEIGHTS[-1] * 1e3:.0f} mm is "
                         "free (same arm configuration)")
 
@@ -268,7 +271,7 @@ def _checked_edge(scene: Scene, sweep: Sweep, a: np.ndarray, b: np.ndarray, max_
     if key in memo:
         memo.move_to_end(key)
         return memo[key], 0
-    e = check_edge(scene, sweep, a, b, "none", max_step)
+    e = check_edge(scene, sweep, a, b, NO_CONTACT, max_step)
     memo[key] = e
     if len(memo) > EDGE_MEMO:
         memo.popitem(last=False)
@@ -281,11 +284,12 @@ def _lift_heights(scene: Scene, z_a: float, z_b: float) -> list[float]:
     m = scene.cell.motion
     base, over = [z_a, z_b], []
     for name, top in sweep_of(scene).tops.items():
-        if name.startswith("obstacle:"):
+        kind = scene.bodies.objects[name].kind
+        if kind is EnvKind.OBSTACLE:
             over.append(top + m.travel_height)
         else:
-            cup = name.startswith("cup:") or name == "sponge"
-            base.append(top + (m.cup_clearance if cup else m.travel_height))
+            station = kind in (EnvKind.CUP, EnvKind.SPONGE)
+            base.append(top + (m.cup_clearance if station else m.travel_height))
     z0 = max(base)
     return [z0] + sorted(z for z in set(over) if z > z0)
 

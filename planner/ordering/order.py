@@ -12,7 +12,7 @@ the same. Stages:
    of it can go at once); among equals the lightest: light to dark where the order allows.
 2. Greedy ("greedy" stops here): within each run, nearest neighbour from where the brush
    is, each stroke painted from whichever end is nearer where the brush allows
-   (`planner.motion.toolpath.can_reverse`).
+   (`planner.strokes.passes.can_reverse`).
 3. Local search ("optimised"): or-opt relocation across runs and 2-opt within runs
    (`planner.ordering.local_search`), then a short iterated local search on small paintings.
 
@@ -67,7 +67,7 @@ def order_strokes(strokes: Sequence[Stroke], brush: BrushSpec | None = None,
                   start: np.ndarray | None = None) -> Ordering:
     """Order `strokes` for painting (see the module notes).
 
-    brush: decides which strokes may be painted backwards (`planner.motion.toolpath.can_reverse`);
+    brush: decides which strokes may be painted backwards (`planner.strokes.passes.can_reverse`);
     None: none. colours: a paint key per stroke (default: its grey). precedence: a graph
     computed before (else built here from `footprints`, `margin`). start: where the brush
     comes from (canvas m); default: the first run's first stroke in input order.
@@ -119,7 +119,7 @@ def order_strokes(strokes: Sequence[Stroke], brush: BrushSpec | None = None,
 def _reversible(stroke: Stroke, brush: BrushSpec | None) -> bool:
     if brush is None:
         return False
-    from planner.motion.toolpath import can_reverse
+    from planner.strokes.passes import can_reverse
 
     return can_reverse(stroke, brush)
 

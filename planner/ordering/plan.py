@@ -3,12 +3,11 @@
 `make_plan(strokes, cell)` runs the stages, each usable on its own:
 
 1. passes: a stroke wider than the brush becomes parallel passes
-   (`planner.motion.toolpath.split_into_passes`); they are what gets painted;
+   (`planner.strokes.passes.split_into_passes`); they are what gets painted;
 2. precedence on the passes' footprints, colour = the cup of the stroke's grey
    (`planner.ordering.precedence`), and the order (`planner.ordering.order`): input, greedy or optimised;
 3. the paint schedule (`planner.ordering.schedule`): dips, wipes, washes, dries, travel, budget
    pieces;
-4. the tool path of every piece painted (`planner.motion.toolpath.stroke_toolpath`).
 
 The summary states strokes, colour changes, dips, washes, painted length and pen-up travel
 for the input order (scheduled the same way) and for the plan. The operation types live in
@@ -18,23 +17,28 @@ for the input order (scheduled the same way) and for the plan. The operation typ
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from typing import Sequence
 
 import numpy as np
 
 from cell.layout import Cell
-from planner.strokes.canvas_trim import trim_to_canvas
-from planner.ordering.operations import (SPONGE, Dip, Dry, Operation, Paint, Place, Travel, Wash, Wipe,
-                                cup_place)
+from common.errors import UserError
+from planner.ordering.operations import (Dip, Dry, Operation, Paint, Place, Station, StationKind,
+                                         Travel, Wash, Wipe)
 from planner.ordering.order import METHODS, Ordering, order_strokes
 from planner.ordering.precedence import DEFAULT_MARGIN, precedence_graph
 from planner.ordering.schedule import Unit, schedule
+from planner.strokes.canvas_trim import trim_to_canvas
+from planner.strokes.passes import split_into_passes
 from planner.strokes.stroke import Stroke
-from planner.motion.toolpath import split_into_passes, stroke_toolpath
 
 __all__ = ["Dip", "Dry", "Paint", "Plan", "PlanSummary", "ScheduleStats", "Travel", "Wash",
            "Wipe", "make_plan", "schedule_stats"]
+
+
+class PlanError(UserError, ValueError):
+    """Strokes that cannot be planned (none of them on the canvas)."""
 
 
 @dataclass(frozen=True)
@@ -86,13 +90,16 @@ class PlanSummary:
 
 @dataclass(frozen=True, eq=False)
 class Plan:
-    """The operations that paint a picture, in order (the first is a Dip)."""
+    """The operations that paint a picture, in order (the first is a Dip). The tool paths
+    are not part of it: the motion stage makes them from the strokes."""
 
     ops: tuple[Operation, ...]
     summary: PlanSummary
     canvas_size: tuple[float, float]
     cell_source: str
     margin: float  # the precedence margin used (m)
+    source: str = ""  # the stroke file
+    source_sha256: str = ""  # of the stroke file's bytes as they were read
 
     @property
     def paints(self) -> list[Paint]:
@@ -101,12 +108,12 @@ class Plan:
 
 def make_plan(strokes: Sequence[Stroke], cell: Cell, order: str = "optimised", *,
               margin: float = DEFAULT_MARGIN, wash_every: int | None = None,
-              toolpaths: bool = True, progress: bool = False) -> Plan:
+              progress: bool = False, source: str = "", source_sha256: str = "") -> Plan:
     """Plan the painting of `strokes` (quantised to the cell's greys, see
     `planner.strokes.quantise`) in `cell` (see the module notes). order: "input", "greedy" or
     "optimised" (`planner.ordering.order`); margin: the precedence margin (m); wash_every: also
-    wash and dry after that many dips of one grey; toolpaths: attach each piece's tool path
-    (the slow part for large plans)."""
+    wash and dry after that many dips of one grey; source, source_sha256: the stroke file and
+    its hash, carried to the program."""
     if order not in METHODS:
         raise ValueError(f"unknown ordering method {order!r}: expected one of {METHODS}")
     brush = cell.tool.brush
@@ -119,7 +126,7 @@ def make_plan(strokes: Sequence[Stroke], cell: Cell, order: str = "optimised", *
                   for a, b in zip(whole, passes))
     if not all(passes):
         lost = [s.index for s, p in zip(strokes, passes) if not p]
-        raise ValueError(f"strokes {lost[:10]} lie wholly off the canvas: nothing to paint")
+        raise PlanError(f"strokes {lost[:10]} lie wholly off the canvas: nothing to paint")
     cups = [c.name for c in cell.paint_cups]
     colours = np.array([cups.index(cell.cup_for_grey(s.grey).name) for s in strokes], dtype=int)
     edges, t0 = 0, time.perf_counter()
@@ -132,9 +139,6 @@ def make_plan(strokes: Sequence[Stroke], cell: Cell, order: str = "optimised", *
     seconds = time.perf_counter() - t0
     planned = schedule(_units(passes, ordering), cell, wash_every)
     before = schedule([Unit(i, p) for i, p in enumerate(passes)], cell, wash_every)
-    if toolpaths:
-        planned = [replace(op, toolpath=stroke_toolpath(op.stroke, cell)) if isinstance(op, Paint)
-                   else op for op in _bar(planned, progress, "tool paths")]
     summary = PlanSummary(
         input=schedule_stats(before, cell), planned=schedule_stats(planned, cell),
         order=order, precedence_edges=edges, order_seconds=seconds,
@@ -143,7 +147,7 @@ def make_plan(strokes: Sequence[Stroke], cell: Cell, order: str = "optimised", *
                            if isinstance(op, Paint) and op.pieces > 1}))
     return Plan(ops=tuple(planned), summary=summary,
                 canvas_size=(cell.canvas.width, cell.canvas.height), cell_source=cell.source,
-                margin=margin)
+                margin=margin, source=source, source_sha256=source_sha256)
 
 
 def _units(passes: Sequence[tuple[Stroke, ...]], ordering: Ordering) -> list[Unit]:
@@ -161,7 +165,7 @@ def schedule_stats(ops: Sequence[Operation], cell: Cell) -> ScheduleStats:
     for op in ops:
         if isinstance(op, Travel):
             d = float(np.linalg.norm(_place_xyz(op.start, cell) - _place_xyz(op.end, cell)))
-            if isinstance(op.start, str) or isinstance(op.end, str):
+            if isinstance(op.start, Station) or isinstance(op.end, Station):
                 stations += d
             else:
                 canvas += d
@@ -176,12 +180,12 @@ def schedule_stats(ops: Sequence[Operation], cell: Cell) -> ScheduleStats:
 def _place_xyz(place: Place, cell: Cell) -> np.ndarray:
     """A place in the canvas frame (m): canvas points on the surface, a cup at the middle of
     its rim, the sponge at the middle of its top."""
-    if not isinstance(place, str):
+    if not isinstance(place, Station):
         return np.array([place[0], place[1], 0.0])
-    if place == SPONGE:
+    if place.kind is StationKind.SPONGE:
         p_B = cell.sponge.p_BO + [0.0, 0.0, cell.sponge.size[2]]
     else:
-        cup = next(c for c in cell.cups if cup_place(c.name) == place)
+        cup = next(c for c in cell.cups if c.name == place.cup)
         p_B = cup.p_BO + [0.0, 0.0, cup.wall + cup.depth]
     X_CB = np.linalg.inv(cell.canvas.X_BC)
     return (X_CB @ np.append(p_B, 1.0))[:3]
@@ -192,4 +196,4 @@ def _bar(items, progress: bool, what: str):
         return items
     from tqdm import tqdm
 
-    return tqdm(items, desc=what, unit="op" if what == "tool paths" else "stroke", leave=False)
+    return tqdm(items, desc=what, unit="stroke", leave=False)

@@ -1,57 +1,56 @@
 """The plan as JSON: written by `bristle plan`, read back bit for bit.
 
-Format, version 1 (UTF-8 JSON, one object)::
+Format, version 2 (UTF-8 JSON, one object)::
 
     {
       "format": "bristle-plan", "version": 1, "units": "m",
       "canvas": {"width": 0.25, "height": 0.25}, "cell": "<default>", "margin": 0.0005,
+      "source": "examples/house.json", "source_sha256": "753b...",
       "summary": {"input": {...}, "planned": {...}, "order": "optimised", ...},
       "operations": [
         {"op": "dip", "cup": "grey10", "grey": 0.1},
         {"op": "wipe", "cup": "grey10"},
-        {"op": "travel", "from": "cup:grey10", "to": [0.12, 0.08]},
+        {"op": "travel", "from": {"cup": "grey10"}, "to": [0.12, 0.08]},
         {"op": "paint", "source": 17, "reversed": false, "pass": 0, "passes": 1,
-         "piece": 0, "pieces": 1, "stroke": {<as in a bristle stroke file>},
-         "toolpath": {"p_C": [[x, y, z], ...], "yaw": [...], "s": [...], "phase": [...],
-                      "press": [...], "width": [...], "target_width": [...],
-                      "stroke_index": 17, "too_narrow": false, "too_wide": false}},
+         "piece": 0, "pieces": 1, "stroke": {<as in a bristle stroke file>}},
         {"op": "wash", "cup": "water"}, {"op": "dry"}, ...
       ]
     }
 
-Places are [x, y] canvas points (m) or station names ("cup:<name>", "sponge"). Numbers are
-written as Python's shortest round-trip text, so a plan read back is identical. A paint's
-"toolpath" may be null (a plan made without tool paths).
+Places are [x, y] canvas points (m) or stations: {"cup": name}, {"station": "sponge"} or
+{"station": "home"}. Numbers are written as Python's shortest round-trip text, so a plan
+read back is identical. Tool paths are not stored: the motion stage makes them from the
+strokes, the same for the same plan and cell (version 1 stored them; it is not read).
 """
 
 from __future__ import annotations
 
 import json
 import os
-from dataclasses import asdict, fields
+from dataclasses import asdict
 from pathlib import Path
 
-import numpy as np
-
 from common.atomic import write_text
-from planner.ordering.operations import Dip, Dry, Paint, Travel, Wash, Wipe
+from common.errors import UserError
+from planner.ordering.operations import (Dip, Dry, Paint, Station, StationKind, Travel, Wash,
+                                         Wipe, cup_station)
 from planner.ordering.plan import Plan, PlanSummary, ScheduleStats
 from planner.strokes.stroke_file import _stroke_from_json, _stroke_to_json
-from planner.motion.toolpath import ToolPath
 
 FORMAT_NAME = "bristle-plan"
-VERSION = 1
+VERSION = 2
 _SIMPLE = {"dip": Dip, "wipe": Wipe, "wash": Wash, "dry": Dry}
 
 
-class PlanFileError(ValueError):
+class PlanFileError(UserError, ValueError):
     """A plan file that cannot be read: the message names the file, where and what."""
 
 
 def plan_to_json(plan: Plan) -> str:
     head = {"format": FORMAT_NAME, "version": VERSION, "units": "m",
             "canvas": {"width": plan.canvas_size[0], "height": plan.canvas_size[1]},
-            "cell": plan.cell_source, "margin": plan.margin, "summary": asdict(plan.summary)}
+            "cell": plan.cell_source, "margin": plan.margin, "source": plan.source,
+            "source_sha256": plan.source_sha256, "summary": asdict(plan.summary)}
     text = json.dumps(head, indent=1, allow_nan=False)[:-2]
     body = ",\n".join(" " + json.dumps(_op_to_json(op), allow_nan=False) for op in plan.ops)
     return f'{text},\n "operations": [\n{body}\n ]\n}}\n'
@@ -86,7 +85,8 @@ def plan_from_json(doc, where: str = "<plan>") -> Plan:
         summary["planned"] = ScheduleStats(**summary["planned"])
         canvas = (float(doc["canvas"]["width"]), float(doc["canvas"]["height"]))
         head = dict(summary=PlanSummary(**summary), canvas_size=canvas,
-                    cell_source=str(doc["cell"]), margin=float(doc["margin"]))
+                    cell_source=str(doc["cell"]), margin=float(doc["margin"]),
+                    source=str(doc["source"]), source_sha256=str(doc["source_sha256"]))
         ops = doc["operations"]
     except (KeyError, TypeError) as exc:
         raise PlanFileError(f"{where}: missing or malformed header field ({exc})") from None
@@ -97,11 +97,9 @@ def plan_from_json(doc, where: str = "<plan>") -> Plan:
 
 def _op_to_json(op) -> dict:
     if isinstance(op, Paint):
-        tp = None if op.toolpath is None else {
-            f.name: _plain(getattr(op.toolpath, f.name)) for f in fields(ToolPath)}
         return {"op": "paint", "source": op.source, "reversed": op.reversed,
                 "pass": op.pass_index, "passes": op.passes, "piece": op.piece,
-                "pieces": op.pieces, "stroke": _stroke_json(op.stroke), "toolpath": tp}
+                "pieces": op.pieces, "stroke": _stroke_json(op.stroke)}
     if isinstance(op, Travel):
         return {"op": "travel", "from": _place(op.start), "to": _place(op.end)}
     name = next(k for k, v in _SIMPLE.items() if isinstance(op, v))
@@ -116,11 +114,7 @@ def _op_from_json(where: str, i: int, item):
     try:
         if kind == "paint":
             stroke = _stroke_from_json(where, i, item["stroke"], 1.0)
-            tp = item["toolpath"]
-            toolpath = None if tp is None else ToolPath(**{
-                f.name: np.asarray(tp[f.name]) if isinstance(tp[f.name], list) else tp[f.name]
-                for f in fields(ToolPath)})
-            return Paint(stroke, toolpath, int(item["source"]), bool(item["reversed"]),
+            return Paint(stroke, int(item["source"]), bool(item["reversed"]),
                          int(item["pass"]), int(item["passes"]), int(item["piece"]),
                          int(item["pieces"]))
         if kind == "travel":
@@ -138,17 +132,19 @@ def _stroke_json(stroke) -> dict:
     return {**_stroke_to_json(stroke), "source": stroke.source, "index": stroke.index}
 
 
-def _plain(value):
-    return value.tolist() if isinstance(value, np.ndarray) else value
-
-
 def _place(place):
-    return place if isinstance(place, str) else [place[0], place[1]]
+    if not isinstance(place, Station):
+        return [place[0], place[1]]
+    return {"cup": place.cup} if place.kind is StationKind.CUP else {"station": place.kind.value}
 
 
 def _read_place(value):
-    if isinstance(value, str):
-        return value
     if isinstance(value, list) and len(value) == 2:
         return float(value[0]), float(value[1])
-    raise ValueError(f"a place is a station name or [x, y], got {value!r}")
+    if isinstance(value, dict) and set(value) == {"cup"} and isinstance(value["cup"], str):
+        return cup_station(value["cup"])
+    if isinstance(value, dict) and set(value) == {"station"} and value["station"] in (
+            StationKind.SPONGE.value, StationKind.HOME.value):
+        return Station(StationKind(value["station"]))
+    raise ValueError(f"a place is [x, y], {{\"cup\": name}} or {{\"station\": \"sponge\" | "
+                     f"\"home\"}}, got {value!r}")

@@ -23,7 +23,8 @@ from typing import Sequence
 import numpy as np
 
 from cell.layout import Cell
-from planner.ordering.operations import SPONGE, Dip, Dry, Operation, Paint, Travel, Wash, Wipe, cup_place
+from planner.ordering.operations import (SPONGE_STATION, Dip, Dry, Operation, Paint, Travel,
+                                         Wash, Wipe, cup_station)
 from planner.strokes.stroke import BEZIER, POLYLINE, Stroke
 
 SPLIT_TOL = 1e-5  # m: a Bezier cut into pieces becomes a polyline within this of the curve
@@ -47,7 +48,7 @@ def schedule(units: Sequence[Unit], cell: Cell, wash_every: int | None = None) -
     budget = cell.tool.brush.paint_per_dip
     if not budget > 0:
         raise ValueError(f"brush paint_per_dip must be > 0 m^2, got {budget!r}")
-    water = cup_place(cell.water_cup.name)
+    water = cup_station(cell.water_cup.name)
     ops: list[Operation] = []
     here = None  # where the brush is: a place
     cup, left, dips_since_wash = None, 0.0, 0
@@ -62,7 +63,7 @@ def schedule(units: Sequence[Unit], cell: Cell, wash_every: int | None = None) -
         nonlocal dips_since_wash
         go(water)
         ops.append(Wash(cell.water_cup.name))
-        go(SPONGE)
+        go(SPONGE_STATION)
         ops.append(Dry())
         dips_since_wash = 0
 
@@ -76,12 +77,12 @@ def schedule(units: Sequence[Unit], cell: Cell, wash_every: int | None = None) -
                     if cup is not None and (target.name != cup or (
                             wash_every is not None and dips_since_wash >= wash_every)):
                         clean()
-                    go(cup_place(target.name))
+                    go(cup_station(target.name))
                     ops += [Dip(target.name, float(target.grey)), Wipe(target.name)]
                     cup, left = target.name, budget
                     dips_since_wash += 1
                 go(_point(piece.start))
-                ops.append(Paint(piece, None, unit.source, unit.reversed, k, len(unit.passes),
+                ops.append(Paint(piece, unit.source, unit.reversed, k, len(unit.passes),
                                  m, len(pieces)))
                 left -= area
                 here = _point(piece.end)

@@ -37,6 +37,7 @@ problem; files larger than `MAX_FILE_BYTES` or with more than `MAX_STROKES` stro
 
 from __future__ import annotations
 
+import hashlib
 import json
 import math
 import os
@@ -44,8 +45,10 @@ from pathlib import Path
 
 import numpy as np
 
-from common.atomic import write_text
+from common.atomic import write_bytes
+from common.errors import UserError
 from planner.strokes.stroke import BEZIER, POLYLINE, Stroke
+from planner.strokes.stroke_set import StrokeSet
 
 FORMAT_NAME = "bristle-strokes"
 VERSION = 1
@@ -55,7 +58,7 @@ MAX_STROKES = 1_000_000
 _ON_CANVAS_TOLERANCE = 1e-9  # m: rounding slack for points on the canvas edge
 
 
-class StrokeFileError(ValueError):
+class StrokeFileError(UserError, ValueError):
     """A stroke file that cannot be read: the message names the file, where and what."""
 
 
@@ -99,8 +102,9 @@ def check_on_canvas(path, strokes: list[Stroke], canvas_size: tuple[float, float
 
 
 def write_strokes(path: str | os.PathLike, strokes: list[Stroke],
-                  canvas_size: tuple[float, float], metadata: dict | None = None) -> None:
-    """Write `strokes` (canvas metres) as a version-1 bristle stroke file, atomically.
+                  canvas_size: tuple[float, float], metadata: dict | None = None) -> StrokeSet:
+    """Write `strokes` (canvas metres) as a version-1 bristle stroke file, atomically; the
+    strokes as written, with the file and the sha256 of its bytes.
 
     Refuses what `read_stroke_file` would refuse (no strokes, strokes off the canvas), so
     every file written can be read back.
@@ -122,7 +126,9 @@ def write_strokes(path: str | os.PathLike, strokes: list[Stroke],
     head = json.dumps({k: v for k, v in doc.items() if k != "strokes"}, indent=2,
                       allow_nan=False)[:-2]
     body = ",\n".join("    " + json.dumps(s, allow_nan=False) for s in doc["strokes"])
-    write_text(path, f'{head},\n  "strokes": [\n{body}\n  ]\n}}\n')
+    data = f'{head},\n  "strokes": [\n{body}\n  ]\n}}\n'.encode("utf-8")
+    write_bytes(path, data)
+    return StrokeSet(tuple(strokes), str(path), hashlib.sha256(data).hexdigest())
 
 
 def _stroke_to_json(s: Stroke) -> dict:

@@ -14,7 +14,8 @@ from __future__ import annotations
 import numpy as np
 
 from cell.layout import Cell
-from planner.motion.program import Program
+from planner.motion.program import Phase, Program
+from planner.ordering.operations import Paint
 from planner.strokes.stroke import Stroke
 
 CAMERA_OFFSET = np.array([0.55, -0.75, 0.65])  # m from the canvas centre, world frame
@@ -55,8 +56,8 @@ def ribbon(stroke: Stroke) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return V, F, s
 
 
-def record_html(program: Program, cell: Cell, strokes_by_op: dict[int, Stroke],
-                fps: float = 15.0, max_frames: int = 3000, progress: bool = False) -> str:
+def record_html(program: Program, cell: Cell, fps: float = 15.0, max_frames: int = 3000,
+                progress: bool = False) -> str:
     """The animation as one HTML document (see the module notes)."""
     from pydrake.geometry import Meshcat, MeshcatParams, Rgba
     from tqdm import tqdm
@@ -78,9 +79,9 @@ def record_html(program: Program, cell: Cell, strokes_by_op: dict[int, Stroke],
         scene.diagram.ForcedPublish(context)
     animation = meshcat.get_mutable_recording()
     X_WC = np.asarray(cell.X_WB) @ np.asarray(cell.canvas.X_BC)
-    painted = [s for s in program.segments if s.kind == "painting" and s.op_index in strokes_by_op]
-    for n, seg in enumerate(painted):
-        stroke = strokes_by_op[seg.op_index]
+    painted = [(timed.op.stroke, seg) for timed in program.ops if isinstance(timed.op, Paint)
+               for seg in timed.segments if seg.phase is Phase.PAINT]
+    for n, (stroke, seg) in enumerate(painted):
         V, F, s = ribbon(stroke)
         V_W = (X_WC[:3, :3] @ V.T).T + X_WC[:3, 3]
         pieces = int(min(_MAX_PIECES, max(1, np.ceil(s[-1] / _PIECE_LENGTH))))

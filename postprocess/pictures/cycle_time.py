@@ -11,23 +11,24 @@ from pathlib import Path
 
 import numpy as np
 
-from planner.motion.program import PHASES, Program
+from planner.motion.program import Phase, Program
 
-COLOURS = {"painting": "#2b6cb0", "approach": "#63b3ed", "dipping": "#dd6b20",
-           "wiping": "#f6ad55", "washing": "#38a169", "drying": "#d69e2e", "travel": "#a0aec0"}
+COLOURS = {Phase.PAINT: "#2b6cb0", Phase.APPROACH: "#63b3ed", Phase.DIP: "#dd6b20",
+           Phase.WIPE: "#f6ad55", Phase.WASH: "#38a169", Phase.DRY: "#d69e2e",
+           Phase.TRAVEL: "#a0aec0"}
 
 
 def breakdown_table(program: Program) -> str:
     """Phase, seconds, share and segment count, one line each, then the total."""
     parts = program.breakdown()
-    counts = {p: 0 for p in PHASES}
+    counts = dict.fromkeys(Phase, 0)
     for s in program.segments:
-        counts[s.kind] += 1
+        counts[s.phase] += 1
     total = program.cycle_time
     lines = [f"{'phase':<10}{'time':>12}{'share':>8}{'segments':>10}"]
-    for p in PHASES:
+    for p in Phase:
         share = parts[p] / total if total > 0 else 0.0
-        lines.append(f"{p:<10}{_clock(parts[p]):>12}{share:>8.1%}{counts[p]:>10}")
+        lines.append(f"{p.value:<10}{_clock(parts[p]):>12}{share:>8.1%}{counts[p]:>10}")
     lines.append(f"{'cycle':<10}{_clock(total):>12}{1:>8.0%}{len(program.segments):>10}")
     return "\n".join(lines)
 
@@ -50,21 +51,22 @@ def cycle_time_chart(program: Program, path: str | Path, title: str = "") -> Pat
     parts = program.breakdown()
     total = max(program.cycle_time, 1e-9)
     fig, (bars, line) = plt.subplots(2, 1, figsize=(9, 6.5), height_ratios=[1.1, 1])
-    y = np.arange(len(PHASES))
-    values = [parts[p] / 60.0 for p in PHASES]
-    bars.barh(y, values, color=[COLOURS[p] for p in PHASES])
-    for i, p in enumerate(PHASES):
+    phases = list(Phase)
+    y = np.arange(len(phases))
+    values = [parts[p] / 60.0 for p in phases]
+    bars.barh(y, values, color=[COLOURS[p] for p in phases])
+    for i, p in enumerate(phases):
         bars.text(values[i], i, f"  {_clock(parts[p])} ({parts[p] / total:.0%})", va="center")
-    bars.set_yticks(y, PHASES)
+    bars.set_yticks(y, [p.value for p in phases])
     bars.invert_yaxis()
     bars.set_xlabel("minutes")
     bars.set_xlim(0, max(values) * 1.35 + 1e-9)
     bars.set_title(title or f"cycle time {_clock(program.cycle_time)} "
                    f"({len(program.segments)} segments)")
     for seg in program.segments:
-        line.axvspan(seg.t0 / 60.0, seg.t1 / 60.0, ymin=0.0, ymax=0.08, color=COLOURS[seg.kind],
+        line.axvspan(seg.t0 / 60.0, seg.t1 / 60.0, ymin=0.0, ymax=0.08, color=COLOURS[seg.phase],
                      lw=0)
-    ends = [s.t1 / 60.0 for s in program.segments if s.kind == "painting"]
+    ends = [s.t1 / 60.0 for s in program.segments if s.phase is Phase.PAINT]
     line.step([0.0] + ends, np.arange(len(ends) + 1), where="post", color="#1a202c")
     line.set_xlim(0, total / 60.0)
     line.set_ylim(-0.1 * max(len(ends), 1), max(len(ends), 1) * 1.05)

@@ -15,7 +15,7 @@ from typing import Sequence
 import numpy as np
 
 from common.atomic import save_figure
-from planner.ordering.operations import Dip, Paint, Travel
+from planner.ordering.operations import Dip, Paint, Station, Travel
 from planner.ordering.plan import Plan
 from planner.strokes.raster import grid_shape, rasterize, write_png
 from planner.strokes.stroke import Stroke
@@ -53,8 +53,8 @@ def write_order_plot(path: str | os.PathLike, plan: Plan) -> None:
     paints = plan.paints
     lines = [op.stroke.centreline(5e-4)[0] for op in paints]
     moves = [np.array([op.start, op.end]) for op in plan.ops
-             if isinstance(op, Travel) and not isinstance(op.start, str)
-             and not isinstance(op.end, str)]
+             if isinstance(op, Travel) and not isinstance(op.start, Station)
+             and not isinstance(op.end, Station)]
     starts, cup, change = [], None, False  # the first stroke after each change of cup
     for op in plan.ops:
         if isinstance(op, Dip):

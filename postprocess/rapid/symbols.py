@@ -15,12 +15,15 @@ after the predefined zone when one matches.
 from __future__ import annotations
 
 import re
+from dataclasses import dataclass
 
 import numpy as np
 
+from cell.contact import CANVAS, NO_CONTACT, Contact
 from cell.kinematics import fk_tcp
 from cell.layout import Cell
-from planner.motion.program import Program, Target
+from planner.motion.program import Phase, Program, Target
+from planner.ordering.operations import Dip, Dry, Operation, Paint, Wash, Wipe, primitive_ops
 from postprocess.rapid import data as rd
 
 MAX_IDENTIFIER = 32
@@ -31,8 +34,6 @@ ENDFUNC ENDIF ENDMODULE ENDPROC ENDRECORD ENDTEST ENDTRAP ENDWHILE ERROR EXIT FA
 FUNC GOTO IF INOUT LOCAL MOD MODULE NOSTEPIN NOT NOVIEW OR PERS PROC RAISE READONLY RECORD
 RETRY RETURN STEP SYSMODULE TEST THEN TO TRAP TRUE TRYNEXT UNDO VAR VIEWONLY WHILE WITH
 XOR""".split())
-_ROLE = {"painting": "Paint", "approach": "Approach", "travel": "Travel", "dipping": "Dip",
-         "wiping": "Wipe", "washing": "Wash", "drying": "Dry"}
 _SPEED_RATE = 50.0  # Hz: trajectory samples for the TCP speed of joint moves
 
 
@@ -80,20 +81,57 @@ class Names:
         return self.add(name, what)
 
 
-def routine_contact(routine: str, cell: Cell) -> str:
-    """The contact set a routine's moves may use, from its name (see rapid.blocks): Stroke_<n>
-    'paint', Dip_<cup> and Wipe_<cup> 'dip:<cup>', Wash 'water', Dry 'sponge', else 'none'.
-    Variants (`_v2`, ...) share their base's rule."""
-    rules = {"WASH": "water", "DRY": "sponge"}
-    for cup in cell.paint_cups:
-        for kind in ("DIP", "WIPE"):
-            rules[f"{kind}_{sanitise(cup.name)}".upper()] = f"dip:{cup.name}"
+def stroke_routine(number: int) -> str:
+    """The routine that paints stroke `number` (1..N in painting order)."""
+    return f"Stroke_{number}"
+
+
+def routine_base(op: Operation) -> str:
+    """The base name of the shared routine that does a dip, wipe, wash or dry (variants of
+    different content get `_v2`, ...)."""
+    match op:
+        case Dip():
+            return f"Dip_{sanitise(op.cup)}"
+        case Wipe():
+            return f"Wipe_{sanitise(op.cup)}"
+        case Wash():
+            return "Wash"
+        case Dry():
+            return "Dry"
+    raise TypeError(f"no shared routine for {op!r}")
+
+
+@dataclass(frozen=True)
+class RoutineRule:
+    """What a routine of a bristle program does: the operation kind, and so its contact."""
+
+    kind: type  # Paint, Dip, Wipe, Wash or Dry
+    contact: Contact
+
+
+def routine_rule(routine: str, cell: Cell) -> RoutineRule | None:
+    """A routine's rule from its name: the names `stroke_routine` and `routine_base` give,
+    read back (case-insensitive; variants share their base's rule). None for the routines
+    that move with no contact (the runners, the resume helpers)."""
+    rules = {routine_base(op).upper(): RoutineRule(type(op), op.contact)
+             for op in primitive_ops(cell)}
     for name in (routine.upper(), re.sub(r"_V\d+\Z", "", routine.upper())):
         if re.fullmatch(r"STROKE_\d+", name):
-            return "paint"
+            return RoutineRule(Paint, CANVAS)
         if name in rules:
             return rules[name]
-    return "none"
+    return None
+
+
+def routine_contact(routine: str, cell: Cell) -> Contact:
+    """The contact a routine's moves may make (see `routine_rule`)."""
+    rule = routine_rule(routine, cell)
+    return NO_CONTACT if rule is None else rule.contact
+
+
+def role_of(phase: Phase) -> str:
+    """The word a phase's speeds are named with: vPaint, vApproach, vTravelJoint ..."""
+    return phase.value.capitalize()
 
 
 def zone_name(zone: float | None) -> tuple[str, str | None]:
@@ -115,7 +153,7 @@ def _joint_speeds(program: Program, cell: Cell) -> dict[str, float]:
             continue
         n = max(5, int(np.ceil(seg.duration * _SPEED_RATE)) + 1)
         t = np.linspace(0.0, seg.duration, n)
-        roles.append(_ROLE.get(seg.kind, "Travel"))
+        roles.append(role_of(seg.phase))
         times.append(t)
         joints.append(np.asarray(seg.trajectory.eval(t)[0], float))
     if not roles:
@@ -146,8 +184,8 @@ class SpeedTable:
         self.decls.append((name, rd.speeddata_text(v_tcp)))
         return name
 
-    def name(self, target: Target, kind: str) -> str:
-        role = _ROLE.get(kind, "Travel")
+    def name(self, target: Target, phase: Phase) -> str:
+        role = role_of(phase)
         if target.move in ("J", "AbsJ"):
             if role not in self._joint:  # a joint move that does not move: any speed will do
                 self._joint[role] = self._declare(f"v{role}Joint", 1.0)

@@ -28,15 +28,17 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from bristle import __version__
 from cell.confdata import confdata
 from cell.kinematics import fk_tcp, pose_error
 from cell.layout import Cell
-from planner.motion.program import Program
+from common.errors import UserError
+from planner.motion.program import Program, TimedOp
+from planner.ordering.operations import Dip, Dry, Travel, Wash, Wipe
 from postprocess.rapid import data as rd
-from postprocess.rapid.blocks import Block, BlockError, Op, program_blocks
+from postprocess.rapid.blocks import Block, BlockError, program_blocks
 from postprocess.rapid.layout import IND, RapidModule, assemble
-from postprocess.rapid.symbols import MAX_STRING, Names, SpeedTable, sanitise, zone_name
+from postprocess.rapid.symbols import (MAX_STRING, Names, SpeedTable, routine_base, sanitise,
+                                       stroke_routine, zone_name)
 
 CONTROLLERS = {"irc5": ("IRC5 (RobotWare 6)", ".mod"), "omnicore": ("OmniCore (RobotWare 7)", ".modx")}
 POSE_TOL, ANGLE_TOL = 1e-5, 1e-5  # m, rad: a target's X_BT against fk(q)
@@ -49,6 +51,7 @@ class RapidOptions:
     line_budget: int = 5000  # lines per module before the program is split
     load_path: str = ""  # where the controller finds the part modules; "" = HOME:/<name>/
     timestamp: str | None = None  # header date; None = now
+    version: str = ""  # the bristle version that wrote it, for the header (bristle.post sets it)
 
     @property
     def part_dir(self) -> str:
@@ -59,7 +62,7 @@ class RapidOptions:
         return CONTROLLERS[self.controller][1]
 
 
-class RapidPostError(ValueError):
+class RapidPostError(UserError, ValueError):
     """The preflight found errors: nothing was generated."""
 
     def __init__(self, problems: list[str]):
@@ -84,12 +87,12 @@ def _preflight_targets(program: Program, cell: Cell) -> list[str]:
         i, k, t = rows[r]
         why = ("configuration not finite or outside the joint limits" if bad_q[r] else
                f"X_BT is {dp[r] * 1e3:.3f} mm / {np.degrees(da[r]):.4f} deg from fk(q)")
-        problems.append(f"segment {i} ({program.segments[i].kind}) target {k}: {why}")
+        problems.append(f"segment {i} ({program.segments[i].phase.value}) target {k}: {why}")
     for i, seg in enumerate(program.segments):
         if not seg.targets and seg.duration > 0:
             q, _, _ = seg.trajectory.eval(np.array([0.0, seg.duration]))
             if np.abs(q[1] - q[0]).max() > 1e-9:
-                problems.append(f"segment {i} ({seg.kind}) moves but states no targets")
+                problems.append(f"segment {i} ({seg.phase.value}) moves but states no targets")
     for i, k, t in rows:
         if t.move not in ("L", "J", "AbsJ"):
             problems.append(f"segment {i} target {k}: move {t.move!r} is not 'L', 'J' or 'AbsJ'")
@@ -126,15 +129,15 @@ class _Writer:
         self._shared: dict[tuple[str, tuple[str, ...]], str] = {}
 
     # -- moves ----------------------------------------------------------------------
-    def move_lines(self, op: Op, depth: int) -> list[str]:
+    def move_lines(self, timed: TimedOp, depth: int) -> list[str]:
         lines = []
-        for seg in op.segments:
+        for seg in timed.segments:
             if not seg.targets and seg.duration > 0:  # a dwell: stand still at the last target
                 lines.append(f"{IND * depth}WaitTime \\InPos, {rd.fmt(seg.duration, 3)};")
                 continue
             for t in seg.targets:
                 c = self.cf[id(t)]
-                speed = self.speeds.name(t, seg.kind)
+                speed = self.speeds.name(t, seg.phase)
                 zone, decl = zone_name(t.zone)
                 if decl:
                     self.zones.setdefault(zone, decl)
@@ -148,27 +151,32 @@ class _Writer:
                              f"{zone}, tBrush \\WObj:={wobj};")
         return lines
 
-    def call(self, op: Op) -> str:
+    def call(self, timed: TimedOp) -> str:
         """The shared routine of a dip/wipe/wash/dry operation (one per distinct content)."""
-        base = {"dip": f"Dip_{sanitise(op.cup)}", "wipe": f"Wipe_{sanitise(op.cup)}",
-                "wash": "Wash", "dry": "Dry"}[op.kind]
-        body = tuple(self.move_lines(op, 2))
+        base = routine_base(timed.op)
+        body = tuple(self.move_lines(timed, 2))
         key = (base, body)
         if key not in self._shared:
-            name = self.names.fresh(base, f"{op.kind} routine")
+            name = self.names.fresh(base, f"{type(timed.op).__name__.lower()} routine")
             self._shared[key] = name
             self.routines[name] = [f"{IND}PROC {name}()", *body, f"{IND}ENDPROC"]
         return self._shared[key]
 
-    def gap_lines(self, ops, depth: int) -> list[str]:
+    def gap_lines(self, ops: tuple[TimedOp, ...], depth: int) -> list[str]:
         lines = []
-        for op in ops:
-            lines += (self.move_lines(op, depth) if op.kind == "travel"
-                      else [f"{IND * depth}{self.call(op)};"])
+        for timed in ops:
+            match timed.op:
+                case Travel():
+                    lines += self.move_lines(timed, depth)
+                case Dip() | Wipe() | Wash() | Dry():
+                    lines.append(f"{IND * depth}{self.call(timed)};")
+                case other:
+                    raise BlockError(f"no RAPID routine for {type(other).__name__} between "
+                                     "strokes")
         return lines
 
     # -- resume ---------------------------------------------------------------------
-    def redip(self, cup: str, dips: dict[str, tuple[Op, ...]]) -> str:
+    def redip(self, cup: str, dips: dict[str, tuple[TimedOp, ...]]) -> str:
         name = f"Redip_{sanitise(cup)}"
         if name not in self.routines:
             self.names.add(name, f"resume re-dip in {cup!r}")
@@ -186,14 +194,14 @@ class _Writer:
         """(THEN lines, ELSE lines, the gap operations after the IF) of a block's resume IF
         at `depth` (see the module notes)."""
         d = IND * (depth + 1)
-        first = next((op for op in block.gap if op.kind != "travel"), None)
+        first = next((t for t in block.gap if not isinstance(t.op, Travel)), None)
         if first is not None and (block.has_dip or block.stroke is None):
             lead = block.leading_travel
             return ([f"{d}ResumeAt {rd.jointtarget_text(first.q_start())};"],
                     self.gap_lines(lead, depth + 1), block.gap[len(lead):])
         if block.stroke is None:  # a tail of transfers only: resume from home
             return [f"{d}ResumeAt jHome;"], self.gap_lines(block.gap, depth + 1), ()
-        then = [f"{d}{self.redip(block.stroke.cup, dips)};"] if block.stroke.cup else []
+        then = [f"{d}{self.redip(block.cup, dips)};"] if block.cup else []
         q = block.stroke.q_start()
         X_C = self.X_CW @ self.X_WB @ fk_tcp(self.cell.arm, q, self.cell.tool.X_FT)
         lift = max(0.0, self.cell.motion.travel_height - X_C[2, 3]) * 1e3
@@ -212,30 +220,32 @@ class _Writer:
         if s is None:
             return [f"{IND * 2}! after the last stroke", *self.resume_if(block, dips, 2),
                     f"{IND * 2}nLastStroke := 0;"]
-        name = self.names.add(f"Stroke_{s.number}", f"stroke {s.number}")
-        grey = f", {s.cup}" if s.cup else ""
+        n = block.number
+        name = self.names.add(stroke_routine(n), f"stroke {n}")
+        grey = f", {block.cup}" if block.cup else ""
         d = IND * 3
-        return [f"{IND * 2}! stroke {s.number}: source stroke {s.stroke_index}{grey}",
-                f"{IND * 2}IF nLastStroke < {s.number} THEN", *self.resume_if(block, dips, 3),
-                f"{d}{name};", f"{d}nLastStroke := {s.number};", f"{IND * 2}ENDIF"]
+        return [f"{IND * 2}! stroke {n}: source stroke {s.op.stroke.index}{grey}",
+                f"{IND * 2}IF nLastStroke < {n} THEN", *self.resume_if(block, dips, 3),
+                f"{d}{name};", f"{d}nLastStroke := {n};", f"{IND * 2}ENDIF"]
 
     def stroke_routine(self, block: Block) -> list[str]:
-        s = block.stroke
-        return [f"{IND}PROC Stroke_{s.number}()", *self.move_lines(s, 2), f"{IND}ENDPROC"]
+        return [f"{IND}PROC {stroke_routine(block.number)}()",
+                *self.move_lines(block.stroke, 2), f"{IND}ENDPROC"]
 
 
-def _first_dips(blocks: list[Block]) -> dict[str, tuple[Op, ...]]:
+def _first_dips(blocks: list[Block]) -> dict[str, tuple[TimedOp, ...]]:
     """Per cup, its first dip and what follows it up to a wipe at the same cup (if next)."""
-    ops = [op for b in blocks for op in b.gap]
+    ops = [t for b in blocks for t in b.gap]
     out = {}
-    for i, op in enumerate(ops):
-        if op.kind != "dip" or op.cup in out:
+    for i, timed in enumerate(ops):
+        op = timed.op
+        if not isinstance(op, Dip) or op.cup in out:
             continue
         j = i + 1
-        while j < len(ops) and ops[j].kind == "travel":
+        while j < len(ops) and isinstance(ops[j].op, Travel):
             j += 1
-        wipe = j < len(ops) and ops[j].kind == "wipe" and ops[j].cup == op.cup
-        out[op.cup] = tuple(ops[i:j + 1]) if wipe else (op,)
+        wipe = j < len(ops) and isinstance(ops[j].op, Wipe) and ops[j].op.cup == op.cup
+        out[op.cup] = tuple(ops[i:j + 1]) if wipe else (timed,)
     return out
 
 
@@ -246,7 +256,7 @@ def render_program(program: Program, cell: Cell,
     if problems:
         raise RapidPostError(problems)
     try:
-        blocks = program_blocks(program, cell)
+        blocks = program_blocks(program)
     except BlockError as exc:
         raise RapidPostError([str(exc)]) from None
     w = _Writer(program, cell, options)
@@ -265,8 +275,8 @@ def render_program(program: Program, cell: Cell,
 
 def _header_facts(program: Program, cell: Cell, blocks: list[Block],
                   options: RapidOptions) -> list[str]:
-    counts = {k: sum(op.kind == k for b in blocks for op in b.gap) for k in
-              ("dip", "wipe", "wash", "dry")}
+    counts = {kind: sum(isinstance(t.op, kind) for b in blocks for t in b.gap)
+              for kind in (Dip, Wipe, Wash, Dry)}
     n_moves = sum(len(s.targets) for s in program.segments)
     stamp = options.timestamp or datetime.datetime.now().isoformat(timespec="seconds")
     t = program.cycle_time
@@ -274,10 +284,10 @@ def _header_facts(program: Program, cell: Cell, blocks: list[Block],
     return [f"Strokes: {program.source or '(not from a file)'}",
             f"Stroke file sha256: {program.source_sha256 or '-'}",
             f"Cell: {cell.name} ({cell.source})",
-            f"Counts: {len(blocks) - 1} strokes, {counts['dip']} dips, {counts['wipe']} wipes, "
-            f"{counts['wash']} washes, {counts['dry']} dries, {n_moves} moves",
+            f"Counts: {len(blocks) - 1} strokes, {counts[Dip]} dips, {counts[Wipe]} wipes, "
+            f"{counts[Wash]} washes, {counts[Dry]} dries, {n_moves} moves",
             f"Predicted cycle time (planner): {t:.1f} s ({t / 60:.1f} min)",
             f"Controller: {CONTROLLERS.get(options.controller, ('?',))[0]}; robot base in "
             f"the world (set in the controller): {base}",
             f"Generated: {stamp}",
-            f"bristle version: {__version__}"]
+            f"bristle version: {options.version or 'unknown'}"]

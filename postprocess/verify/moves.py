@@ -3,7 +3,7 @@
 Each distinct target is resolved once (batched IK) and each distinct move (same start
 configuration, same instruction and target, same contact) is checked once, however many
 runs or calls execute it: a restart shares everything but its first few moves with the
-fresh run. Collision queries are batched per contact set.
+fresh run. Collision queries are batched per contact.
 """
 
 from __future__ import annotations
@@ -14,6 +14,7 @@ import numpy as np
 
 from cell import kinematics as kin
 from cell.confdata import confdata
+from cell.contact import CANVAS, NO_CONTACT, Contact
 from cell.layout import Cell
 from postprocess.rapid import data as rd
 from postprocess.verify import paths as vp
@@ -33,7 +34,7 @@ class VerifiedMove:
     file: str
     line: int
     routine: str
-    contact: str
+    contact: Contact
     X_BT: np.ndarray | None  # TCP pose in the base frame (robtargets as written, float32)
     q: np.ndarray | None  # the configuration its confdata selects (None: unreachable)
     cf: np.ndarray | None
@@ -54,7 +55,7 @@ class _Edge:
     q0: np.ndarray
     q1: np.ndarray
     linear: bool
-    contact: str
+    contact: Contact
     problem: str | None = None
     q_path: np.ndarray | None = None  # samples after q0, the end included
     p_path: np.ndarray | None = None
@@ -165,9 +166,9 @@ def _check_edges(cell: Cell, scene, edges: list[_Edge], progress: bool) -> int:
             e.q_path, e.p_path = q, p
     for e in edges:
         if e.problem is None:
-            e.problem = vp.canvas_problem(cell, e.p_path, e.contact == "paint")
+            e.problem = vp.canvas_problem(cell, e.p_path, e.contact == CANVAS)
     sweeper, queries = Sweeper(scene), 0
-    for contact in sorted({e.contact for e in edges}):
+    for contact in dict.fromkeys(e.contact for e in edges):
         group = [e for e in edges if e.contact == contact and e.problem is None]
         lin = [e for e in group if e.linear]
         if lin:
@@ -188,11 +189,11 @@ def _check_edges(cell: Cell, scene, edges: list[_Edge], progress: bool) -> int:
     return queries + sweeper.queries
 
 
-def _collision(scene, q: np.ndarray, contact: str, at: float) -> str:
+def _collision(scene, q: np.ndarray, contact: Contact, at: float) -> str:
     pairs = scene.colliding_pairs(q, contact)
     what = (f"{pairs[0].robot_body} hits {pairs[0].other_body} ({-pairs[0].distance * 1e3:.1f} "
             "mm into the padding)" if pairs else "a collision")
-    allowed = "" if contact == "none" else f"; this routine may touch only via {contact!r}"
+    allowed = "" if contact == NO_CONTACT else f"; this routine may touch only {contact}"
     return f"collision at {100 * at:.0f}% of the move: {what}{allowed}"
 
 
@@ -200,9 +201,9 @@ def check_moves(cell: Cell, scene, runs, issues, progress: bool = True):
     """Check every move of every run; (moves of the fresh run, predicted cycle time, number
     of collision queries)."""
     frames = _Frames(cell)
-    rules: dict[str, str] = {}
+    rules: dict[str, Contact] = {}
 
-    def contact_of(routine: str) -> str:
+    def contact_of(routine: str) -> Contact:
         if routine not in rules:
             rules[routine] = routine_contact(routine, cell)
         return rules[routine]

@@ -4,7 +4,7 @@ What the program as written does, not what the planner meant: the text is parsed
 (`rapid.reader`), its control flow interpreted (`rapid.interp`) from a fresh start and,
 for every stroke k, as a restart after a stop behind stroke k (nLastStroke = k), and every
 move of every run is checked (`postprocess.verify.paths`): targets reachable with their confdata, paths
-collision-free with the contact its routine allows (`rapid.symbols.routine_contact`), the
+collision-free with the contact its routine allows (`rapid.symbols.routine_rule`), the
 canvas rules. Restarts must paint exactly the next stroke first, after a dip in its cup,
 and no stroke twice. Every problem is an `Issue` naming the file and the line; the report
 also predicts the cycle time of the program as written (`rapid.cycle_time`).
@@ -19,7 +19,8 @@ from cell.layout import Cell
 from postprocess.rapid.interp import Machine, RapidRuntimeError, Stop
 from postprocess.rapid.load import RapidProgram, read_program
 from postprocess.rapid.reader import RapidSyntaxError
-from postprocess.rapid.symbols import routine_contact
+from planner.ordering.operations import Dip, Paint
+from postprocess.rapid.symbols import routine_rule
 from postprocess.verify.moves import VerifiedMove, check_moves
 from postprocess.verify.static import check_literals
 
@@ -118,11 +119,11 @@ def _strokes(run: _Run, cell: Cell) -> list[_Stroke]:
                 out.append(_Stroke(tuple(painting), cup))
             painting = []
             continue
-        contact = routine_contact(value, cell)
-        if contact == "paint":
+        rule = routine_rule(value, cell)
+        if rule is not None and rule.kind is Paint:
             painting.append((value, file, line))
-        elif contact.startswith("dip:") and value.upper().startswith("DIP_"):
-            cup = contact[4:]
+        elif rule is not None and rule.kind is Dip:
+            cup = rule.contact.cup
     if painting:
         out.append(_Stroke(tuple(painting), cup))  # painting after the last update
     return out

@@ -12,7 +12,7 @@ g_jk = sum_{j < i <= k} |dq_i| c_ik; over a step h the point then moves at most
 B h + A h^2 / 2 (B: the speed bound at the query, A = sum_j |dq_j| g_jk). Between two
 robot bodies only the joints between them count (chain bound).
 
-So when the clearance query (signed distance minus padding, with the contact set's
+So when the clearance query (signed distance minus padding, with the contact's
 filters) finds every pair of body b at least d apart, nothing can touch before s has
 advanced by the h that solves B h + A h^2 / 2 = d: that step is safe without a look.
 Where the bound allows less than the scene's own sampling step (EDGE_STEP), the move
@@ -25,6 +25,7 @@ from __future__ import annotations
 import numpy as np
 
 from cell.arm_geometry import LINKS, link_points
+from cell.contact import Contact
 from cell.kinematics import link_poses
 from cell.scene import EDGE_STEP, Scene
 from cell.scene_geometry import brush_parts
@@ -124,7 +125,7 @@ class Sweeper:
         A = ((self._below * ade[:, None]) * g).sum(axis=0)
         return self._speeds(ad, r), A[self.k]
 
-    def first_collision(self, q0: np.ndarray, q1: np.ndarray, contact: str) -> float | None:
+    def first_collision(self, q0: np.ndarray, q1: np.ndarray, contact: Contact) -> float | None:
         """The s in [0, 1] of the first configuration found in collision, None if free."""
         checker = self.scene.checker_for(contact)
         q0 = np.asarray(q0, float)
@@ -161,5 +162,5 @@ class Sweeper:
                     step = max(step, tight)
             s = min(1.0, s + max(step, standard))
 
-    def free(self, q0: np.ndarray, q1: np.ndarray, contact: str) -> bool:
+    def free(self, q0: np.ndarray, q1: np.ndarray, contact: Contact) -> bool:
         return self.first_collision(q0, q1, contact) is None

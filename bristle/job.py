@@ -1,0 +1,334 @@
+"""The painting job as library calls: each stage on its own, and `run` for all of them.
+
+    import bristle
+    strokes = bristle.read_strokes("examples/house.json")   # the default cell's canvas
+    plan = bristle.make_plan(strokes)                        # quantise, order, schedule
+    program = bristle.plan_motion(plan)                      # IK, timing, transfers
+    result = bristle.post(program, "out/house/rapid")        # RAPID written and verified
+    print(program.cycle_time, result.ok)
+
+Every stage takes `cell=None` (the embedded default cell) and `options=JobOptions()`, the
+job's settings with their defaults defined once here. `run(strokes, out=DIR)` is what
+`bristle plan` does: the stages, the report and the pictures, and success only for a
+program that passed its own replay. A run writes nothing it does not own into DIR: a
+program from an earlier run is moved to DIR/rapid.previous before anything is written, a
+plan-only run leaves no program, and a program that fails verification is moved to
+DIR/rapid.rejected. `simulate` and `check` take the same inputs and options.
+"""
+
+from __future__ import annotations
+
+import shutil
+import tempfile
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from cell.cellfile import load_cell
+from common.errors import UserError
+from planner.ordering.precedence import DEFAULT_MARGIN
+from planner.strokes.stroke_set import StrokeSet
+
+__all__ = ["JobError", "JobOptions", "JobResult", "Simulation", "check", "load_cell",
+           "make_plan", "plan_motion", "post", "read_strokes", "run", "simulate", "verify"]
+
+ORDERS = ("input", "greedy", "optimised")
+CONTROLLERS = ("irc5", "omnicore")
+
+
+class JobError(UserError, ValueError):
+    """Options or an output folder the job cannot work with."""
+
+
+@dataclass(frozen=True)
+class JobOptions:
+    """How the job plans: the painting order, brush width levels, washes, the precedence
+    margin (m), the controller and module size of the RAPID program, whether to go past the
+    plan, and the worker processes of the motion stage (None: the cores not already busy,
+    `planner.motion.pool.default_workers`; the program is the same for any number)."""
+
+    order: str = "optimised"
+    widths: int = 4
+    wash_every: int | None = None
+    margin: float = DEFAULT_MARGIN
+    controller: str = "irc5"
+    line_budget: int = 5000
+    motion: bool = True
+    workers: int | None = None
+
+    def __post_init__(self):
+        checks = [(self.order in ORDERS, f"order {self.order!r}: expected one of "
+                                         f"{', '.join(ORDERS)}"),
+                  (self.widths >= 1, f"widths must be >= 1, got {self.widths}"),
+                  (self.wash_every is None or self.wash_every >= 1,
+                   f"wash_every must be >= 1, got {self.wash_every}"),
+                  (self.margin >= 0, f"margin must be >= 0 m, got {self.margin}"),
+                  (self.controller in CONTROLLERS, f"controller {self.controller!r}: expected "
+                                                   f"one of {', '.join(CONTROLLERS)}"),
+                  (self.line_budget >= 500, f"line_budget must be >= 500, got "
+                                            f"{self.line_budget}"),
+                  (self.workers is None or self.workers >= 1,
+                   f"workers must be >= 1, got {self.workers}")]
+        problems = [text for ok, text in checks if not ok]
+        if problems:
+            raise JobError("; ".join(problems))
+
+    def rapid(self):
+        """The RAPID post's options (`postprocess.rapid.writer.RapidOptions`)."""
+        from bristle import __version__
+        from postprocess.rapid.writer import RapidOptions
+
+        return RapidOptions(controller=self.controller, line_budget=self.line_budget,
+                            version=__version__)
+
+    def worker_count(self) -> int:
+        from planner.motion.pool import default_workers
+
+        return default_workers() if self.workers is None else self.workers
+
+
+DEFAULTS = JobOptions()
+
+
+def _cell(cell):
+    return load_cell(None) if cell is None else cell
+
+
+def read_strokes(path, cell=None, format: str | None = None, fit: str | None = None,
+                 **options) -> StrokeSet:
+    """The strokes of a stroke file of any format, on the cell's canvas
+    (`planner.strokes.readers`; `fit` when the file's canvas differs from the cell's)."""
+    from planner.strokes.readers import read_strokes as read
+
+    c = _cell(cell).canvas
+    return read(path, (c.width, c.height), format=format, fit=fit, **options)
+
+
+def _stroke_set(strokes, cell) -> StrokeSet:
+    """A stroke file's path or strokes in memory, as a StrokeSet."""
+    if isinstance(strokes, StrokeSet):
+        return strokes
+    if isinstance(strokes, (str, Path)):
+        return read_strokes(strokes, cell)
+    if isinstance(strokes, Sequence):
+        return StrokeSet(tuple(strokes))
+    raise TypeError(f"strokes: expected a stroke file's path or a sequence of Stroke, got "
+                    f"{type(strokes).__name__}")
+
+
+def _quantised(strokes: StrokeSet, cell, options: JobOptions):
+    from planner.strokes.quantise import quantise
+
+    size = (cell.canvas.width, cell.canvas.height)
+    quantised, summary = quantise(strokes, size, cell.greys, n_widths=options.widths)
+    return strokes.with_strokes(quantised), summary
+
+
+def _plan(strokes: StrokeSet, cell, options: JobOptions, progress: bool):
+    from planner.ordering.plan import make_plan as plan_of
+
+    return plan_of(strokes, cell, options.order, margin=options.margin,
+                   wash_every=options.wash_every, progress=progress, source=strokes.source,
+                   source_sha256=strokes.sha256)
+
+
+def make_plan(strokes, cell=None, options: JobOptions = DEFAULTS, progress: bool = False):
+    """The plan (`planner.ordering.plan.Plan`) of strokes (a path, a StrokeSet or Strokes):
+    quantised to the cell's greys and brush widths, ordered, scheduled."""
+    cell = _cell(cell)
+    quantised, _ = _quantised(_stroke_set(strokes, cell), cell, options)
+    return _plan(quantised, cell, options, progress)
+
+
+def plan_motion(plan, cell=None, scene=None, options: JobOptions = DEFAULTS,
+                progress: bool = False):
+    """The timed program (`planner.motion.program.Program`) of a plan; raises
+    `planner.motion.planning.MotionError` (a UserError) listing what cannot be done."""
+    from planner.motion.planning import plan_motion as timed
+
+    return timed(plan, _cell(cell), scene, progress=progress, workers=options.worker_count())
+
+
+def post(program, out_dir, cell=None, scene=None, options: JobOptions = DEFAULTS,
+         verify: bool = True, progress: bool = False):
+    """Write the program as RAPID into `out_dir` and verify what was written
+    (`postprocess.rapid.post.PostResult`; `ok` False when the replay found problems)."""
+    from postprocess.rapid.post import post_program
+
+    return post_program(program, _cell(cell), out_dir, options.rapid(), scene=scene,
+                        verify=verify, progress=progress)
+
+
+def verify(path, cell=None, scene=None, restarts: bool = True, progress: bool = False):
+    """Read a RAPID program back and replay it through the cell model
+    (`postprocess.verify.replay.VerifyReport`)."""
+    from postprocess.verify.replay import verify_program
+
+    return verify_program(path, _cell(cell), scene, resume=restarts, progress=progress)
+
+
+@dataclass(frozen=True, eq=False)
+class JobResult:
+    """What `run` did: the plan, the program (None for a plan-only run), its post and
+    verification, the report (also written to DIR/report.txt) and the files written."""
+
+    strokes: StrokeSet
+    plan: object
+    program: object | None
+    posted: object | None
+    report: str
+    written: tuple[Path, ...] = field(default_factory=tuple)
+
+    @property
+    def ok(self) -> bool:
+        return self.posted is None or self.posted.ok
+
+
+def _clear_previous(out: Path) -> list[str]:
+    """Move a program of an earlier run out of the way before anything is written."""
+    if out.exists() and not out.is_dir():
+        raise JobError(f"{out}: exists and is not a folder")
+    notes = []
+    rapid, previous, rejected = out / "rapid", out / "rapid.previous", out / "rapid.rejected"
+    if rejected.exists():
+        shutil.rmtree(rejected)
+        notes.append(f"removed {rejected}, the rejected program of an earlier run")
+    if rapid.exists():
+        shutil.rmtree(previous, ignore_errors=True)
+        rapid.rename(previous)
+        notes.append(f"moved the program of an earlier run from {rapid} to {previous}: it does "
+                     f"not belong to this plan")
+    return notes
+
+
+def run(strokes, out=None, cell=None, options: JobOptions = DEFAULTS, scene=None,
+        progress: bool = False) -> JobResult:
+    """The whole job (see the module notes): strokes (a path, a StrokeSet or Strokes) to a
+    verified RAPID program, with report and pictures in `out` (None: nothing is kept, the
+    program is posted and verified in a temporary folder)."""
+    from common.atomic import write_text
+    from postprocess.pictures.cycle_time import breakdown_table, cycle_time_chart
+    from postprocess.pictures.preview import write_order_plot, write_preview
+
+    started = time.perf_counter()
+    cell = _cell(cell)
+    strokes = _stroke_set(strokes, cell)
+    out = None if out is None else Path(out)
+    notes = _clear_previous(out) if out is not None else []
+    quantised, q_summary = _quantised(strokes, cell, options)
+    plan = _plan(quantised, cell, options, progress)
+    name = strokes.source or "strokes in memory"
+    report = [f"bristle: {name} ({len(strokes)} strokes, cell {cell.source})", *notes, "",
+              str(q_summary), "", plan.summary.table()]
+    written: list[Path] = []
+    if out is not None:
+        from planner.ordering.plan_file import write_plan
+
+        write_plan(out / "plan.json", plan)
+        write_preview(out / "preview.png", strokes, plan)
+        write_order_plot(out / "order.png", plan)
+        written += [out / "plan.json", out / "preview.png", out / "order.png"]
+    program = posted = None
+    if options.motion:
+        if scene is None:
+            from cell.scene import build_scene
+            scene = build_scene(cell)
+        program = plan_motion(plan, cell, scene, options, progress)
+        report += ["", "predicted cycle time by phase:", breakdown_table(program)]
+        with tempfile.TemporaryDirectory() as scratch:
+            rapid = out / "rapid" if out is not None else Path(scratch) / "rapid"
+            posted = post(program, rapid, cell, scene, options, progress=progress)
+        report += ["", "verification of the program as written:", posted.report.summary()]
+        if out is not None:
+            written.append(cycle_time_chart(program, out / "cycle_time.png",
+                                            f"{Path(name).name}: cycle time by phase"))
+            if posted.ok:
+                written.append(posted.paths[0])
+            else:
+                rapid.rename(out / "rapid.rejected")
+        if not posted.ok:
+            where = f"moved to {out / 'rapid.rejected'}; " if out is not None else ""
+            report.append(f"\nTHE PROGRAM FAILED VERIFICATION: {where}do not load it.")
+        elif out is not None:
+            report += ["", f"RAPID program: {posted.paths[0]} ({len(posted.paths) - 1} "
+                           f"module(s), {posted.lines} lines); load it on the controller."]
+    report.append(f"\ntotal time {time.perf_counter() - started:.1f} s")
+    text = "\n".join(report) + "\n"
+    if out is not None:
+        write_text(out / "report.txt", text)
+        written.append(out / "report.txt")
+    return JobResult(strokes, plan, program, posted, text, tuple(written))
+
+
+@dataclass(frozen=True, eq=False)
+class Simulation:
+    """What `simulate` found: the plan, the timed program, the dense check of every limit
+    and contact rule (`planner.motion.program_check.ProgramCheck`), the files written."""
+
+    plan: object
+    program: object
+    check: object
+    written: tuple[Path, ...]
+
+    @property
+    def ok(self) -> bool:
+        return self.check.ok
+
+
+def simulate(strokes, out=None, cell=None, options: JobOptions = DEFAULTS, scene=None,
+             check_rate: float = 250.0, animation: bool = True, fps: float = 15.0,
+             progress: bool = False) -> Simulation:
+    """Plan and time strokes, check the timed program densely at `check_rate` Hz; in `out`
+    the cycle-time chart, the check's report and (unless animation is False) an HTML
+    animation of the robot painting."""
+    from common.atomic import write_text
+    from planner.motion.program_check import check_program
+    from postprocess.pictures.cycle_time import cycle_time_chart
+
+    cell = _cell(cell)
+    strokes = _stroke_set(strokes, cell)
+    if scene is None:
+        from cell.scene import build_scene
+        scene = build_scene(cell)
+    plan = make_plan(strokes, cell, options, progress)
+    program = plan_motion(plan, cell, scene, options, progress)
+    result = check_program(program, cell, scene, rate=check_rate, progress=progress)
+    written = []
+    if out is not None:
+        out = Path(out)
+        name = Path(strokes.source).name if strokes.source else "strokes"
+        written.append(cycle_time_chart(program, out / "cycle_time.png",
+                                        f"{name}: cycle time by phase"))
+        write_text(out / "program_check.txt", str(result) + "\n")
+        written.append(out / "program_check.txt")
+        if animation:
+            from postprocess.pictures.animation import record_html
+
+            write_text(out / "animation.html",
+                       record_html(program, cell, fps=fps, progress=progress))
+            written.append(out / "animation.html")
+    return Simulation(plan, program, result, tuple(written))
+
+
+def check(strokes=None, out=None, cell=None, scene=None, map_step: float = 0.005):
+    """Can the arm paint every stroke and do every dip, wipe, wash and dry
+    (`planner.motion.reach_check.CheckReport`)? strokes None: the cell alone, on a grid of
+    short strokes over the canvas. In `out`, the reach map and the report."""
+    from common.atomic import write_text
+    from planner.motion.reach_check import canvas_strokes, check_strokes, reach_map
+    from postprocess.pictures.reach_map import reach_map_png
+
+    cell = _cell(cell)
+    given = strokes is not None
+    strokes = _stroke_set(strokes, cell) if given else canvas_strokes(cell, 0.025)
+    if scene is None:
+        from cell.scene import build_scene
+        scene = build_scene(cell)
+    report = check_strokes(strokes, cell, scene)
+    if out is not None:
+        out = Path(out)
+        reach_map_png(reach_map(cell, map_step), out / "reach_map.png",
+                      list(strokes) if given else [], report)
+        write_text(out / "check.txt", str(report) + "\n")
+    return report
