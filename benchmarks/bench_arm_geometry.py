@@ -144,20 +144,26 @@ def query_time(configs: np.ndarray) -> dict:
 
 class RealArm:
     """The real meshes (and their convex hulls) in trimesh collision managers, with the cell's
-    environment and the tool as the export builds them: exact contact, no padding."""
+    environment and the tool as the export builds them: exact contact, no padding. As in the
+    scene, the base (welded to the world) is checked against the moving links, not against
+    the table it stands on."""
 
     def __init__(self, meshes: dict, hulls: bool):
         import trimesh
 
         self.links = {link: (m.convex_hull if hulls else m) for link, m in meshes.items()}
-        self.arm = trimesh.collision.CollisionManager()
+        self.arm = trimesh.collision.CollisionManager()  # every robot body (self-collision)
+        self.moving = trimesh.collision.CollisionManager()  # all but the base (environment)
         self.env = trimesh.collision.CollisionManager()
         self.tool = [n for n in ("tool_adapter", "brush_holder", "bristles")]
         home = cell_meshes(CELL, np.zeros(6))
         for link, mesh in self.links.items():
             self.arm.add_object(link, mesh)
+            if link != "base_link":
+                self.moving.add_object(link, mesh)
         for name in self.tool:
             self.arm.add_object(name, home[name])
+            self.moving.add_object(name, home[name])
         for name, mesh in home.items():
             if name.split("/")[0] not in LINKS and name not in self.tool:
                 self.env.add_object(name, mesh)
@@ -167,31 +173,41 @@ class RealArm:
         tool_group = {frozenset((a, b)) for a in [*self.tool, "link_6"] for b in self.tool if a != b}
         self.skip = adjacent | tool_group | {frozenset(p) for p in UNCHECKED_LINK_PAIRS}
 
-    def colliding(self, q: np.ndarray) -> bool:
+    def pose(self, q: np.ndarray) -> None:
         X = np.concatenate([np.eye(4)[None], kin.link_poses(CELL.arm, q)])
-        for link, X_BL in zip(LINKS, X):
-            self.arm.set_transform(link, X_BL)
         X_BT = kin.fk_tcp(CELL.arm, q, CELL.tool.X_FT)
-        for name in self.tool:
-            self.arm.set_transform(name, X_BT @ self._X_T[name])
-        if self.arm.in_collision_other(self.env):
-            return True
-        _, names = self.arm.in_collision_internal(return_names=True)
-        return any(frozenset(pair) not in self.skip for pair in names)
+        poses = {**dict(zip(LINKS, X)), **{n: X_BT @ self._X_T[n] for n in self.tool}}
+        for manager in (self.arm, self.moving):
+            for name, X_B in poses.items():
+                if name != "base_link" or manager is self.arm:
+                    manager.set_transform(name, X_B)
+
+    def contacts(self, q: np.ndarray) -> set[tuple[str, str]]:
+        """The pairs in contact at q: (robot body, environment part) and robot-robot pairs
+        that the scene checks."""
+        self.pose(q)
+        _, env = self.moving.in_collision_other(self.env, return_names=True)
+        _, own = self.arm.in_collision_internal(return_names=True)
+        own = {tuple(sorted(p)) for p in own if frozenset(p) not in self.skip}
+        return {(a, b.split("/")[0]) for a, b in env} | own
 
 
 def verdicts(meshes: dict, n: int) -> None:
+    """Scene verdicts against the real meshes and their hulls, and where they differ."""
+    from collections import Counter
+
     rng = np.random.default_rng(2026)
     Q = rng.uniform(CELL.arm.lower, CELL.arm.upper, (n, 6))
     padded = build_scene(CELL).free_mask(Q)
     # The same pieces without the scene's padding: what the shapes alone decide.
     bare = build_scene(CELL)
-    checker = bare.checker
-    checker.SetPaddingMatrix(np.zeros_like(checker.GetPaddingMatrix()))
+    bare.checker.SetPaddingMatrix(np.zeros_like(bare.checker.GetPaddingMatrix()))
     unpadded = bare.free_mask(Q)
     real, hull = RealArm(meshes, hulls=False), RealArm(meshes, hulls=True)
-    real_hit = np.array([real.colliding(q) for q in tqdm(Q, desc="real meshes", unit="q")])
-    hull_hit = np.array([hull.colliding(q) for q in tqdm(Q, desc="hulls", unit="q")])
+    real_pairs = [real.contacts(q) for q in tqdm(Q, desc="real meshes", unit="q")]
+    hull_pairs = [hull.contacts(q) for q in tqdm(Q, desc="hulls", unit="q")]
+    real_hit = np.array([bool(p) for p in real_pairs])
+    hull_hit = np.array([bool(p) for p in hull_pairs])
     print(f"\n{n} random configurations in the default cell (robot-environment and "
           "self-collision, no contact allowed):")
     print(f"  real meshes collide: {real_hit.sum()}; their convex hulls collide: {hull_hit.sum()}")
@@ -199,6 +215,13 @@ def verdicts(meshes: dict, n: int) -> None:
         print(f"  {name:<19} reject {np.sum(~free):>5}; free but real meshes collide: "
               f"{np.sum(free & real_hit)}; free but hulls collide: {np.sum(free & hull_hit)}; "
               f"rejected where the real meshes are free: {np.sum(~free & ~real_hit)}")
+    only_hull = Counter(pair for k in np.flatnonzero(padded & hull_hit) for pair in hull_pairs[k])
+    for (a, b), count in sorted(only_hull.items()):
+        ks = [k for k in np.flatnonzero(padded & hull_hit) if (a, b) in hull_pairs[k]]
+        q3 = np.degrees(Q[ks, 2])
+        print(f"  free but the hulls touch: {a} - {b} in {count} configuration(s), q3 "
+              f"{q3.min():.0f}..{q3.max():.0f} deg; the real meshes there: "
+              f"{'free' if not any(real_pairs[k] for k in ks) else 'IN CONTACT'}")
 
 
 def main() -> None:

@@ -28,7 +28,7 @@ from tqdm import tqdm
 from cell import kinematics as kin
 from cell.cellfile import default_cell
 from cell.layout import ObstacleSpec
-from cell.reach import tool_down
+from cell.frames import tool_down
 from cell.scene import build_scene
 from planner.motion.rrt import RRTOptions
 from planner.motion.sweep import MAX_STEP, sweep_of
@@ -38,7 +38,7 @@ CELL = default_cell()
 
 
 def config(p_B, yaw=0.0, R_BS=np.eye(3)) -> np.ndarray:
-    X = tool_down(np.asarray(p_B, float), np.asarray(R_BS, float), np.array([yaw]))
+    X = tool_down(p_B, yaw, np.asarray(R_BS, float))
     q, index = kin.nearest_solution(kin.solve_ik_tcp(CELL.arm, X, CELL.tool.X_FT), np.zeros(6))
     assert index[0] >= 0, f"no IK at {p_B}"
     return q[0]

@@ -49,31 +49,18 @@ from pathlib import Path
 
 import numpy as np
 
-from common import atomic
+from cell import placement
 from cell.arm import IRB120
+from cell.frames import rpy_matrix
 from cell.layout import (BrushSpec, CanvasSpec, Cell, CupSpec, MotionSpec, ObstacleSpec,
                          SpongeSpec, TableSpec, ToolSpec)
 from cell.tomlread import CellFileError, TomlTable
-from cell import placement
+from common import atomic
 
 __all__ = ["CellFileError", "load_cell", "parse_cell", "default_cell", "default_cell_text",
-           "write_default_cell", "rpy_matrix", "rpy_of"]
+           "write_default_cell"]
 
 DEFAULT_SOURCE = "<default cell>"
-
-
-def rpy_matrix(rpy: np.ndarray) -> np.ndarray:
-    """Rotation matrix for roll-pitch-yaw angles (rad) about fixed x, y, z: Rz Ry Rx."""
-    (cr, cp, cy), (sr, sp, sy) = np.cos(rpy), np.sin(rpy)
-    return np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
-                     [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
-                     [-sp, cp * sr, cp * cr]])
-
-
-def rpy_of(R: np.ndarray) -> np.ndarray:
-    """Roll, pitch, yaw (rad) of a rotation matrix, the inverse of `rpy_matrix`."""
-    return np.array([np.arctan2(R[2, 1], R[2, 2]), np.arcsin(-np.clip(R[2, 0], -1.0, 1.0)),
-                     np.arctan2(R[1, 0], R[0, 0])])
 
 
 def default_cell_text() -> str:

@@ -19,6 +19,7 @@ import numpy as np
 
 from cell import kinematics as kin
 from cell.contact import CANVAS, NO_CONTACT, SPONGE, WATER, Contact, paint_cup
+from cell.frames import tool_down
 from cell.layout import Cell
 from cell.tomlread import CellFileError
 
@@ -49,19 +50,6 @@ class ReachMargin:
     worst_joint: int  # 1..6, the joint of `joint_margin` (0 if unreachable)
     wrist_angle: float  # smallest |q5| of the best solutions, rad (0 = wrist singularity)
     q: np.ndarray  # (Y, 6) best solution per yaw (NaN rows where none)
-
-
-def tool_down(p_B: np.ndarray, R_BS: np.ndarray, yaws: np.ndarray) -> np.ndarray:
-    """(Y, 4, 4) TCP poses at p_B pointing along -z of R_BS, tool x at `yaws` in its xy plane."""
-    c, s = np.cos(yaws), np.sin(yaws)
-    R_ST = np.zeros((len(yaws), 3, 3))
-    R_ST[:, :2, 0] = np.stack([c, s], 1)  # tool x
-    R_ST[:, :2, 1] = np.stack([s, -c], 1)  # tool y = z x x with z = -z_S
-    R_ST[:, 2, 2] = -1.0
-    X = np.tile(np.eye(4), (len(yaws), 1, 1))
-    X[:, :3, :3] = R_BS @ R_ST
-    X[:, :3, 3] = p_B
-    return X
 
 
 def reach_targets(cell: Cell) -> list[ReachTarget]:
@@ -116,7 +104,7 @@ def reach_margins(cell: Cell, targets: list[ReachTarget] | None = None,
     """Margins of every target; with a `cell.scene.Scene`, colliding solutions don't count."""
     targets = reach_targets(cell) if targets is None else targets
     arm, X_FT = cell.arm, cell.tool.X_FT
-    X_BT = np.concatenate([tool_down(t.p_B, t.R_BS, yaws) for t in targets])
+    X_BT = np.concatenate([tool_down(t.p_B, yaws, t.R_BS) for t in targets])
     ik = kin.solve_ik_tcp(arm, X_BT, X_FT)
     ny = len(yaws)
     valid = ik.valid.copy()

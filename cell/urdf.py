@@ -13,6 +13,7 @@ import numpy as np
 
 from cell.arm import ArmModel
 from cell.arm_geometry import LINKS, link_points
+from cell.frames import rpy_of
 
 # Our split of the IRB 120's 25 kg (ABB product specification) over the links, kg.
 MASSES = {"base_link": 7.0, "link_1": 5.5, "link_2": 4.5, "link_3": 4.0, "link_4": 2.2,
@@ -35,14 +36,6 @@ def _v(values) -> str:
     return " ".join(f"{float(x):.17g}" for x in values)
 
 
-def _rpy(R: np.ndarray) -> tuple[float, float, float]:
-    """URDF roll, pitch, yaw of R = R_z(yaw) R_y(pitch) R_x(roll); yaw = 0 at gimbal lock."""
-    pitch = np.arcsin(-np.clip(R[2, 0], -1.0, 1.0))
-    if abs(R[2, 0]) > 1.0 - 1e-12:
-        return np.arctan2(-np.sign(R[2, 0]) * R[0, 1], R[1, 1]), pitch, 0.0
-    return np.arctan2(R[2, 1], R[2, 2]), pitch, np.arctan2(R[1, 0], R[0, 0])
-
-
 def _link(name: str) -> str:
     return f'  <link name="{name}">\n{_inertial(name)}  </link>\n'
 
@@ -61,7 +54,7 @@ def arm_urdf(arm: ArmModel) -> str:
             f'    <limit lower="{arm.lower[i]:.17g}" upper="{arm.upper[i]:.17g}" '
             f'velocity="{arm.max_velocity[i]:.17g}" effort="0" '
             f'drake:acceleration="{arm.max_acceleration[i]:.17g}"/>\n  </joint>\n')
-    rpy = _rpy(arm.X_6F[:3, :3])
+    rpy = rpy_of(arm.X_6F[:3, :3])
     parts.append('  <link name="tool0"/>\n'
                  '  <joint name="link_6-tool0" type="fixed">\n'
                  '    <parent link="link_6"/>\n    <child link="tool0"/>\n'

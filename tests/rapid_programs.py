@@ -14,6 +14,7 @@ import dataclasses
 
 import numpy as np
 
+from cell import frames
 from cell import kinematics as kin
 from cell.contact import CANVAS, NO_CONTACT, SPONGE, WATER, Contact, paint_cup
 from cell.layout import Cell
@@ -47,13 +48,8 @@ class Linear:
 
 
 def tool_down(p_B, yaw: float = 0.0, R_BS: np.ndarray | None = None) -> np.ndarray:
-    """TCP pose at p_B with the brush pointing along -z of R_BS (default: straight down)."""
-    R_BS = np.eye(3) if R_BS is None else R_BS
-    c, s = np.cos(yaw), np.sin(yaw)
-    X = np.eye(4)
-    X[:3, :3] = R_BS @ np.array([[c, s, 0], [s, -c, 0], [0, 0, -1.0]])
-    X[:3, 3] = p_B
-    return X
+    """One TCP pose at p_B with the brush pointing along -z of R_BS (default: straight down)."""
+    return frames.tool_down(p_B, yaw, np.eye(3) if R_BS is None else R_BS)[0]
 
 
 class Builder:

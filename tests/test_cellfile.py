@@ -13,8 +13,9 @@ from bristle.cli import main
 from cell import kinematics
 from cell.arm import IRB120
 from cell.cellfile import (CellFileError, default_cell, default_cell_text, load_cell,
-                           parse_cell, rpy_matrix)
-from cell.reach import reach_margins, tool_down
+                           parse_cell)
+from cell.frames import rpy_matrix, tool_down
+from cell.reach import reach_margins
 
 
 def _same(a, b, path="cell") -> None:
@@ -93,7 +94,7 @@ def test_everything_in_the_default_cell_is_reachable_with_margin():
         # The solutions are real: FK (not the IK) puts the brush tip on the target, pointing
         # straight into the surface, at every yaw.
         X = kinematics.fk_tcp(cell.arm, m.q, cell.tool.X_FT)
-        want = tool_down(m.target.p_B, m.target.R_BS, np.radians(np.arange(0, 180, 30)))
+        want = tool_down(m.target.p_B, np.radians(np.arange(0, 180, 30)), m.target.R_BS)
         dp, da = kinematics.pose_error(X, want)
         assert dp.max() < 1e-9 and da.max() < 1e-9
         assert cell.arm.within_limits(m.q).all()

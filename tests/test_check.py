@@ -15,7 +15,6 @@ import pytest
 
 from cell.cellfile import default_cell_text, load_cell
 from planner.motion.reach_check import check_strokes, moved_canvas, reach_map
-from planner.ordering.operations import describe
 from planner.strokes.stroke import BEZIER, Stroke
 from planner.strokes.stroke_file import write_strokes
 
@@ -72,7 +71,7 @@ def test_reports_exactly_the_unreachable_strokes(big_cell, strokes):
     assert report.failed_strokes == expected
     assert not report.ok
     for f in report.failures:
-        assert f.stroke in expected and "reach" in f.reason
+        assert f.stroke in expected and "reach" in f.why
         assert 0.0 <= f.p[1] <= 0.08  # the failing point lies in the far strip
     assert len(report.suggestions) == 1 and "move the canvas" in report.suggestions[0]
 
@@ -96,7 +95,7 @@ def test_a_cup_out_of_reach_fails_its_dip_and_gets_a_move(strokes):
     cups = list(cell.cups)
     cups[0] = replace(cups[0], p_BO=np.array([0.05, 0.60, 0.0]))
     report = check_strokes(strokes[:1], replace(cell, cups=tuple(cups)), None)
-    assert {describe(f.op) for f in report.failures} == {"dip in grey10", "wipe on grey10"}
+    assert {f.what for f in report.failures} == {"dip in grey10", "wipe on grey10"}
     assert report.failed_strokes == []
     assert any(s.startswith("dip in grey10: move the cup grey10 by [") for s in report.suggestions)
 

@@ -187,7 +187,7 @@ def test_unreachable_strokes_stop_the_planner_with_their_indices(cell):
     plan = hand_made((Dip("grey10", 0.1), _paint(near), _paint(far)))
     with pytest.raises(MotionError) as err:
         plan_motion(plan, moved, None, progress=False, transfer=straight_transfer)
-    assert [f[1].stroke.index for f in err.value.failures] == [77]
+    assert [f.stroke for f in err.value.failures] == [77]
     assert "stroke 77" in str(err.value) and "out of reach" in str(err.value)
 
 

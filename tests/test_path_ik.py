@@ -16,7 +16,7 @@ from cell.cellfile import load_cell
 from cell.confdata import confdata
 from planner.motion import path_ik
 from planner.motion.toolpath import stroke_motion
-from planner.motion.primitives import tool_down
+from cell.frames import tool_down
 from planner.strokes.synthetic_sets import portrait_strokes, random_strokes
 
 
@@ -101,7 +101,7 @@ def test_an_unreachable_pose_fails_at_that_point(cell):
     reach = np.linalg.norm(o[2]) + np.hypot(o[3, 0] + o[4, 0], o[3, 2] + o[4, 2])
     beyond = np.hypot(wrist[:, 0], wrist[:, 2] - o[1, 2]) > reach
     assert r.failure.point == int(np.argmax(beyond))
-    assert r.failure.reason in ("out of reach", "elbow singularity")
+    assert r.failure.why in ("out of reach", "elbow singularity")
 
 
 def test_a_path_over_the_base_axis_fails_as_a_shoulder_singularity(cell):
@@ -111,7 +111,7 @@ def test_a_path_over_the_base_axis_fails_as_a_shoulder_singularity(cell):
     assert not r.ok
     wrist_radius = np.abs(y)  # the wrist centre is straight above the TCP
     assert r.failure.point == int(np.argmax(wrist_radius < cell.arm.shoulder_margin))
-    assert "shoulder singularity" in r.failure.reason
+    assert "shoulder singularity" in r.failure.why
 
 
 def test_collisions_are_reported_with_the_bodies(cell):
@@ -125,8 +125,8 @@ def test_collisions_are_reported_with_the_bodies(cell):
     (ok,) = path_ik.solve_paths(cell, [X[:1]], scene, [CANVAS])
     assert ok.ok
     (r,) = path_ik.solve_paths(cell, [X], scene, [CANVAS])
-    assert not r.ok and r.failure.reason.startswith("collision")
-    assert "brush_holder with canvas" in r.failure.reason
+    assert not r.ok and r.failure.kind == "collision" and r.failure.why.startswith("collision")
+    assert "brush_holder with canvas" in r.failure.why
     assert r.failure.point == 0  # the densified samples between the two poses collide
 
 

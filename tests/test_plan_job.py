@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from bristle.cli import main
+from common.errors import Diagnostic
 from cell.cellfile import load_cell
 from planner.strokes.stroke_file import write_strokes
 from planner.strokes.stroke import BEZIER, POLYLINE, Stroke
@@ -42,7 +43,7 @@ def test_a_program_that_fails_verification_is_not_left_for_loading(tmp_path, mon
 
     def failing(*args, **kwargs):
         report = real(*args, **kwargs)
-        report.issues.append(verify.Issue("Bristle.mod", 1, "injected failure"))
+        report.issues.append(Diagnostic("", "injected failure", file="Bristle.mod", line=1))
         return report
 
     monkeypatch.setattr("postprocess.rapid.post.verify_program", failing)

@@ -8,11 +8,12 @@ import threading
 import numpy as np
 import pytest
 
-from cell.contact import CANVAS, NO_CONTACT, SPONGE, WATER, paint_cup
 from bristle.cli import main
 from cell import kinematics as kin
 from cell.cellfile import default_cell, default_cell_text, load_cell
-from cell.reach import PAINT_YAWS, reach_margins, tool_down
+from cell.contact import CANVAS, NO_CONTACT, SPONGE, WATER, paint_cup
+from cell.frames import tool_down
+from cell.reach import PAINT_YAWS, reach_margins
 from cell.scene import BRISTLE_PADDING, ENV_PADDING, build_scene
 
 CELL = default_cell()
@@ -26,7 +27,7 @@ def scene():
 
 def brush_at(p_B, R_BS=UP, yaw=0.0, cell=CELL) -> np.ndarray:
     """A valid configuration with the brush tip at p_B pointing along -z of R_BS."""
-    ik = kin.solve_ik_tcp(cell.arm, tool_down(np.asarray(p_B, float), R_BS, np.array([yaw])),
+    ik = kin.solve_ik_tcp(cell.arm, tool_down(p_B, yaw, R_BS),
                           cell.tool.X_FT)
     q, index = kin.nearest_solution(ik, np.zeros(6))
     assert index[0] >= 0, f"test setup: no IK solution at {p_B}"

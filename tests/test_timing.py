@@ -14,7 +14,7 @@ from cell import kinematics as kin
 from cell.cellfile import load_cell
 from planner.motion import path_ik, timing
 from planner.motion.joint_path import tcp_rate
-from planner.motion.primitives import tool_down
+from cell.frames import tool_down
 
 
 @pytest.fixture(scope="module")

@@ -18,7 +18,7 @@ from cell.contact import NO_CONTACT
 from cell import kinematics as kin
 from cell.cellfile import default_cell
 from cell.layout import Cell, ObstacleSpec
-from cell.reach import tool_down
+from cell.frames import tool_down
 from planner.motion.ruckig_move import MoveLimits
 
 CELL = default_cell()
@@ -42,7 +42,7 @@ TALL_WALL = with_obstacles(box("tall wall", [0.3, 0.19, 0.0], [0.7, 0.21, 0.8]))
 
 def brush_at(p_B, yaw: float = 0.0, R_BS=np.eye(3), cell: Cell = CELL) -> np.ndarray:
     """A valid configuration with the brush tip at p_B pointing along -z of R_BS."""
-    X = tool_down(np.asarray(p_B, float), np.asarray(R_BS, float), np.array([yaw]))
+    X = tool_down(p_B, yaw, np.asarray(R_BS, float))
     q, index = kin.nearest_solution(kin.solve_ik_tcp(cell.arm, X, cell.tool.X_FT), Q_REF)
     assert index[0] >= 0, f"test setup: no IK solution at {p_B}"
     return q[0]

@@ -8,6 +8,7 @@ from pathlib import Path
 import numpy as np
 
 from bristle.cli import CommandError
+from common.units import mm
 
 
 def register(subparsers) -> None:
@@ -56,12 +57,8 @@ def _export(args: argparse.Namespace) -> int:
     return 0
 
 
-def _mm(p) -> str:
-    return "(" + ", ".join(f"{v * 1e3:.0f}" for v in np.atleast_1d(p)) + ")"
-
-
 def _rpy_deg(R: np.ndarray) -> str:
-    from cell.cellfile import rpy_of
+    from cell.frames import rpy_of
     return "rpy (" + ", ".join(f"{a:.0f}" for a in np.degrees(rpy_of(R))) + ") deg"
 
 
@@ -72,7 +69,7 @@ def _show(args: argparse.Namespace) -> int:
     cell = load_cell(args.cell)
     a, t, b, c = cell.arm, cell.tool, cell.tool.brush, cell.canvas
     lines = [f"cell: {cell.name}  ({cell.source})",
-             f"robot:   {a.name}, base at {_mm(cell.X_WB[:3, 3])} mm, "
+             f"robot:   {a.name}, base at {mm(cell.X_WB[:3, 3], 0)} mm, "
              f"{_rpy_deg(cell.X_WB[:3, :3])} in the world",
              "  joint limits (deg): " + "  ".join(
                  f"{i + 1}: {np.degrees(lo):.0f}..{np.degrees(hi):.0f}"
@@ -81,8 +78,8 @@ def _show(args: argparse.Namespace) -> int:
              + "   max accel (deg/s^2): "
              + " ".join(f"{v:.0f}" for v in np.degrees(a.max_acceleration)),
              f"table:   top at z = {cell.table.top_z * 1e3:.0f} mm, "
-             f"{_mm(cell.table.size)} mm centred at {_mm(cell.table.center_xy)} mm",
-             f"tool:    {t.name}: TCP {_mm(t.X_FT[:3, 3])} mm from the flange, "
+             f"{mm(cell.table.size, 0)} mm centred at {mm(cell.table.center_xy, 0)} mm",
+             f"tool:    {t.name}: TCP {mm(t.X_FT[:3, 3], 0)} mm from the flange, "
              f"{_rpy_deg(t.X_FT[:3, :3])}; "
              + (f"adapter d {t.adapter_diameter * 1e3:.0f} x {t.adapter_length * 1e3:.0f} mm, "
                 if t.adapter_length else "no adapter, ")
@@ -93,22 +90,22 @@ def _show(args: argparse.Namespace) -> int:
              f"{b.press_max * 1e3:g} mm; {b.paint_per_dip * 1e6:g} mm^2 of paint per dip"]
     lo, hi = canvas_corners(cell)[:4].min(0), canvas_corners(cell)[:4].max(0)
     lines.append(f"canvas:  {c.width * 1e3:.0f} x {c.height * 1e3:.0f} mm, board "
-                 f"{c.thickness * 1e3:g} mm; frame origin {_mm(c.X_BC[:3, 3])} mm, "
+                 f"{c.thickness * 1e3:g} mm; frame origin {mm(c.X_BC[:3, 3], 0)} mm, "
                  f"{_rpy_deg(c.X_BC[:3, :3])}; spans x {lo[0] * 1e3:.0f}..{hi[0] * 1e3:.0f}, "
                  f"y {lo[1] * 1e3:.0f}..{hi[1] * 1e3:.0f} mm")
     lines.append("cups:    name        kind   grey  bottom centre (mm)    inside d x depth  level")
     for cup in cell.cups:
         grey = f"{cup.grey:.2f}" if cup.grey is not None else "  - "
-        lines.append(f"         {cup.name:<11} {cup.kind:<6} {grey}  {_mm(cup.p_BO):<21} "
+        lines.append(f"         {cup.name:<11} {cup.kind:<6} {grey}  {mm(cup.p_BO, 0):<21} "
                      f"{cup.diameter * 1e3:3.0f} x {cup.depth * 1e3:3.0f} mm     "
                      f"{cup.level * 1e3:.0f} mm")
     s = cell.sponge
-    lines.append(f"sponge:  {_mm(s.size)} mm, bottom centre at {_mm(s.p_BO)} mm")
+    lines.append(f"sponge:  {mm(s.size, 0)} mm, bottom centre at {mm(s.p_BO, 0)} mm")
     for o in cell.obstacles:
-        shape = {"box": lambda: f"box {_mm(o.size)} mm",
+        shape = {"box": lambda: f"box {mm(o.size, 0)} mm",
                  "cylinder": lambda: f"cylinder r {o.radius * 1e3:g} x {o.length * 1e3:g} mm",
                  "mesh": lambda: f"mesh {o.mesh_path} (scale {o.mesh_scale:g})"}[o.shape]()
-        lines.append(f"obstacle: {o.name}: {shape} at {_mm(o.X_BO[:3, 3])} mm")
+        lines.append(f"obstacle: {o.name}: {shape} at {mm(o.X_BO[:3, 3], 0)} mm")
     m = cell.motion
     lines.append(f"motion:  approach {m.approach_height * 1e3:g} mm, travel "
                  f"{m.travel_height * 1e3:g} mm, over cups +{m.cup_clearance * 1e3:g} mm; "

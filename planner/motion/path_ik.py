@@ -18,7 +18,8 @@ so each path gets ONE arm branch (cfx: shoulder, elbow, wrist flip) and one join
 * optionally the samples are collision-checked with the path's contact (thinned to one
   per `COLLISION_STEP` of joint motion, about 2 mm of any point of the arm).
 
-Failures are data (`PathFailure`: path, point, reason), for `bristle check` to list.
+Failures are data (a `common.errors.Diagnostic`: kind, point, where, why), for `bristle
+check` to list.
 """
 
 from __future__ import annotations
@@ -30,6 +31,7 @@ import numpy as np
 from cell import kinematics as kin
 from cell.contact import NO_CONTACT, Contact
 from cell.layout import Cell
+from common.errors import Diagnostic
 
 MAX_STEP = 0.01  # m of TCP motion between samples before the deviation test
 MAX_TURN = np.radians(10.0)  # rad of tool rotation between samples
@@ -40,20 +42,6 @@ COLLISION_STEP = 0.0025  # rad of the fastest joint between collision-checked sa
 _REFINE_ROUNDS = 6
 _BATCH = 20000  # poses per IK call (memory: 24 candidates x 6 joints each)
 _FLIP = np.diag([-1.0, -1.0, 1.0, 1.0])  # the tool turned half a turn about its z axis
-
-
-@dataclass(frozen=True)
-class PathFailure:
-    """Why a path cannot be followed: `point` indexes the path's input poses."""
-
-    path: int
-    point: int
-    p_B: np.ndarray  # (3,) TCP position there, base frame, m
-    reason: str
-
-    def __str__(self) -> str:
-        mm = ", ".join(f"{v * 1e3:.1f}" for v in self.p_B)
-        return f"point {self.point} (TCP at [{mm}] mm): {self.reason}"
 
 
 @dataclass(frozen=True)
@@ -69,7 +57,7 @@ class PathIK:
     source: np.ndarray
     branch: int
     flipped: bool
-    failure: PathFailure | None = None
+    failure: Diagnostic | None = None  # why it cannot be followed; `point` indexes its inputs
 
     @property
     def ok(self) -> bool:
@@ -182,17 +170,18 @@ def _unwrap6(cell: Cell, q6: np.ndarray, step: float, q6_prev: float | None):
 
 def _choose(cell: Cell, ik: kin.IKResult, rows: slice, prev_branch: int | None,
             q6_prev: float | None, flip: bool):
-    """(branch, q (M, 6), flipped) for one path, or (None, sample, reason)."""
+    """(branch, q (M, 6), flipped) for one path, or (None, sample, kind, reason)."""
     per_branch = _branch_q(ik, rows)
     ok = np.all(np.isfinite(per_branch[:, :, 0]), axis=1)
     if not ok.any():
         none_valid = ~ik.valid[rows].any(axis=1)
         if none_valid.any():
             m = int(np.argmax(none_valid))
-            return None, m, _reason(ik, rows.start + m)
+            return None, m, "unreachable", _reason(ik, rows.start + m)
         m = int(max(np.argmin(np.isfinite(per_branch[b, :, 0])) for b in range(8)))
-        return None, m, ("no single arm configuration reaches the whole path: it would "
-                         "have to switch configuration (confdata) here")
+        return None, m, "configuration", ("no single arm configuration reaches the whole "
+                                          "path: it would have to switch configuration "
+                                          "(confdata) here")
     order = sorted(np.flatnonzero(ok), key=lambda b: (b != prev_branch,
                                                       -_margin(cell, per_branch[b])))
     for b in order:
@@ -201,7 +190,7 @@ def _choose(cell: Cell, ik: kin.IKResult, rows: slice, prev_branch: int | None,
             q = per_branch[b].copy()
             q[:, 5], k = fitted
             return int(b), q, bool(k % 2) if flip else False
-    return None, 0, "joint 6 cannot follow the path's turn inside its limits"
+    return None, 0, "limit", "joint 6 cannot follow the path's turn inside its limits"
 
 
 def _input_point(source: np.ndarray, sample: int) -> int:
@@ -209,9 +198,9 @@ def _input_point(source: np.ndarray, sample: int) -> int:
     return int(np.max(source[:sample + 1][source[:sample + 1] >= 0], initial=0))
 
 
-def _fail(i: int, X: np.ndarray, source: np.ndarray, sample: int, reason: str) -> PathIK:
-    point = _input_point(source, sample)
-    failure = PathFailure(i, point, X[sample, :3, 3].copy(), reason)
+def _fail(X: np.ndarray, source: np.ndarray, sample: int, kind: str, reason: str) -> PathIK:
+    failure = Diagnostic("", reason, kind, point=_input_point(source, sample),
+                         p=tuple(X[sample, :3, 3]), frame="base")
     return PathIK(np.empty((0, 6)), np.empty((0, 4, 4)), np.empty(0, int), -1, False, failure)
 
 
@@ -233,7 +222,7 @@ def solve_paths(cell: Cell, paths: list[np.ndarray], scene=None,
         start = rows.stop
         choice = _choose(cell, ik, rows, branch_prev, q6_prev, flip)
         if choice[0] is None:
-            out.append(_fail(i, X, source, *choice[1:]))
+            out.append(_fail(X, source, *choice[1:]))
             continue
         b, q, flipped = choice
         out.append(PathIK(q, X @ _FLIP if flipped else X, source, b, flipped))
@@ -291,8 +280,9 @@ def _refine(cell: Cell, paths: list[PathIK]) -> list[PathIK]:
             q_new = _nearest_in_branch(sub, p.branch, q_ref)
             if np.isnan(q_new).any():
                 m = int(bad[np.argmax(np.isnan(q_new[:, 0]))])
-                paths[i] = _fail(i, p.X_BT, p.source, m, "the path's arm configuration "
-                                 f"cannot reach between its poses ({_reason(sub, 0)})")
+                paths[i] = _fail(p.X_BT, p.source, m, "unreachable", "the path's arm "
+                                 f"configuration cannot reach between its poses "
+                                 f"({_reason(sub, 0)})")
                 continue
             paths[i] = PathIK(np.insert(p.q, bad + 1, q_new, axis=0),
                               np.insert(p.X_BT, bad + 1, X_new, axis=0),
@@ -304,7 +294,8 @@ def _refine(cell: Cell, paths: list[PathIK]) -> list[PathIK]:
             if still or step.max(initial=0) > MAX_JOINT_STEP:
                 m = int(still[0][1][0]) if still else int(np.argmax(step.max(axis=1)))
                 j = int(np.argmax(step[m]))
-                paths[i] = _fail(i, p.X_BT, p.source, m, f"discontinuity: joint {j + 1} jumps "
+                paths[i] = _fail(p.X_BT, p.source, m, "discontinuity",
+                                 f"discontinuity: joint {j + 1} jumps "
                                  f"{np.degrees(step[m, j]):.1f} deg between samples "
                                  "(near a singularity or a configuration change)")
     return paths
@@ -340,5 +331,6 @@ def _check_collisions(scene, paths: list[PathIK], contacts: list[Contact]) -> li
                 m = int(k[np.argmin(f)])
                 pairs = scene.colliding_pairs(p.q[m], contact)
                 what = ", ".join(f"{c.robot_body} with {c.other_body}" for c in pairs[:2])
-                paths[i] = _fail(i, p.X_BT, p.source, m, f"collision ({what or 'padding'})")
+                paths[i] = _fail(p.X_BT, p.source, m, "collision",
+                                 f"collision ({what or 'padding'})")
     return paths

@@ -32,13 +32,14 @@ from __future__ import annotations
 
 import time
 from collections import Counter
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from cell.contact import NO_CONTACT
+from cell.frames import tool_down
 from cell.layout import Cell
-from common.errors import UserError
+from common.errors import Diagnostic, UserError
 from planner.motion import path_ik, primitives as prim, timing
 from planner.motion.program import Phase, Program, Segment, Target, TimedOp
 from planner.motion.tool_motion import ToolMotion
@@ -51,15 +52,24 @@ _SAME_Q = 1e-9  # rad: consecutive motions this close need no transfer between t
 
 
 class MotionError(UserError, RuntimeError):
-    """Some operation cannot be executed; `failures` lists (op index, operation, text)."""
+    """Some operations cannot be executed; `failures` lists each (`operation_problem`)."""
 
-    def __init__(self, failures: list[tuple[int, Operation | None, str]]):
+    def __init__(self, failures: list[Diagnostic]):
         self.failures = failures
-        lines = [f"  op {i}" + (f" ({describe(op)})" if op is not None else "") + f": {text}"
-                 for i, op, text in failures[:20]]
+        lines = [f"  {f}" for f in failures[:20]]
         more = f"\n  ... and {len(failures) - 20} more" if len(failures) > 20 else ""
         super().__init__(f"{len(failures)} operation(s) cannot be executed (run `bristle "
                          "check` for the full list and a map):\n" + "\n".join(lines) + more)
+
+
+def operation_problem(op: Operation | None, failure: Diagnostic, cell: Cell) -> Diagnostic:
+    """A path's failure (`planner.motion.path_ik`) as the operation's problem: named by the
+    operation, and for a stroke placed in the canvas frame."""
+    if not isinstance(op, Paint):
+        return replace(failure, what=describe(op) if op is not None else "home pose")
+    p_C = np.linalg.inv(cell.canvas.X_BC) @ [*failure.p, 1.0]
+    return replace(failure, what=describe(op), stroke=op.stroke.index, p=tuple(p_C[:3]),
+                   frame="canvas")
 
 
 def tool_motion(cell: Cell, op: Operation,
@@ -121,7 +131,7 @@ def home(cell: Cell) -> np.ndarray:
     """TCP pose where the program starts and ends: over the canvas centre at travel height."""
     c = cell.canvas
     p = c.X_BC @ [c.width / 2, c.height / 2, cell.motion.travel_height, 1.0]
-    return prim.tool_down(p[:3], 0.0)
+    return tool_down(p[:3], 0.0)
 
 
 def _jobs(plan, cell: Cell, spec: prim.PrimitiveSpec) -> list[_Job]:
@@ -222,10 +232,10 @@ def plan_motion(plan, cell: Cell, scene=None, progress: bool = True, transfer=No
     clock = [time.perf_counter()]
     solved = path_ik.solve_paths(cell, [home_X] + [unique[k].motion.X_BT for k in keys],
                                  scene, [NO_CONTACT] + [unique[k].motion.contact for k in keys])
-    failures = [(unique[k].op_index, unique[k].op, str(r.failure))
+    failures = [operation_problem(unique[k].op, r.failure, cell)
                 for k, r in zip(keys, solved[1:]) if not r.ok]
     if not solved[0].ok:
-        failures.insert(0, (-1, None, f"home pose: {solved[0].failure}"))
+        failures.insert(0, operation_problem(None, solved[0].failure, cell))
     if failures:
         raise MotionError(failures)
     ik = dict(zip(keys, solved[1:]))

@@ -26,10 +26,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from cell.contact import SPONGE, WATER, Contact, paint_cup
+from cell.frames import tool_down
 from cell.layout import Cell, CupSpec
 from planner.motion.program import Phase
-from planner.ordering.operations import SPONGE_STATION, Station, StationKind, cup_station
 from planner.motion.tool_motion import ToolMotion
+from planner.ordering.operations import SPONGE_STATION, Station, StationKind, cup_station
 
 
 @dataclass(frozen=True)
@@ -54,17 +55,6 @@ class PrimitiveSpec:
 DEFAULT_SPEC = PrimitiveSpec()
 _SWIRL_POINTS = 24  # poses per swirl turn
 _WALL_GAP = 0.005  # m between the swirling bristles and the cup wall
-
-
-def tool_down(p_B: np.ndarray, yaw: float) -> np.ndarray:
-    """(M, 4, 4) TCP poses at positions p_B (M, 3), brush pointing straight down, tool x at
-    `yaw` about base z (the convention of `planner.motion.toolpath` on a level canvas)."""
-    p_B = np.atleast_2d(p_B)
-    c, s = np.cos(yaw), np.sin(yaw)
-    X = np.tile(np.eye(4), (len(p_B), 1, 1))
-    X[:, :3, :3] = [[c, s, 0.0], [s, -c, 0.0], [0.0, 0.0, -1.0]]
-    X[:, :3, 3] = p_B
-    return X
 
 
 def _chain(points: list, stop_after: list[int], phase: Phase, speed: float, dwells,

@@ -27,6 +27,7 @@ import numpy as np
 
 from cell import kinematics as kin
 from cell.layout import Cell
+from common.errors import Diagnostic
 from planner.motion.path_ik import thin_for_collisions
 from planner.motion.program import Program, Segment
 from planner.ordering.operations import describe
@@ -35,14 +36,6 @@ RATIO_KINDS = ("position", "velocity", "acceleration", "tcp speed")
 _TOL = 1e-6  # ratios above 1 + _TOL are violations (floating-point slack only)
 _JOIN_TOL = 1e-6  # rad between the end of one segment and the start of the next
 _MAX_LISTED = 50  # violations listed in the report (all are counted)
-
-
-@dataclass(frozen=True)
-class Violation:
-    segment: int
-    kind: str  # a RATIO_KINDS entry, "collision" or "join"
-    t: float  # program time, s
-    message: str
 
 
 @dataclass(frozen=True)
@@ -60,7 +53,7 @@ class ProgramCheck:
     rate: float
     samples: int
     worst: dict = field(default_factory=dict)  # RATIO_KINDS entry -> Worst
-    violations: tuple[Violation, ...] = ()
+    violations: tuple[Diagnostic, ...] = ()  # kind: a RATIO_KINDS entry, "collision", "join"
     collision_samples: int = 0  # samples checked against the scene
 
     @property
@@ -81,8 +74,7 @@ class ProgramCheck:
             lines.append(f"{kind:<14}{w.ratio:>14.4f}  {where}")
         lines.append(f"violations: {len(self.violations)}"
                      + ("" if self.ok else " (first listed below)"))
-        lines += [f"  segment {v.segment} at t = {v.t:.3f} s: {v.kind}: {v.message}"
-                  for v in self.violations[:_MAX_LISTED]]
+        lines += [f"  {v}" for v in self.violations[:_MAX_LISTED]]
         return "\n".join(lines)
 
 
@@ -116,7 +108,7 @@ def check_program(program: Program, cell: Cell, scene=None, rate: float = 250.0,
     arm = cell.arm
     centre, half = (arm.upper + arm.lower) / 2, (arm.upper - arm.lower) / 2
     worst = {k: Worst() for k in RATIO_KINDS}
-    violations: list[Violation] = []
+    violations: list[Diagnostic] = []
     total = checked = 0
     prev_end = None
     owner = [timed.op for timed in program.ops for _ in timed.segments]
@@ -140,12 +132,13 @@ def check_program(program: Program, cell: Cell, scene=None, rate: float = 250.0,
             if value > 1 + _TOL:
                 what = f"joint {w.joint} at {value:.4f} x its limit" if w.joint else \
                     f"{value * limit * 1e3:.1f} mm/s, limit {limit * 1e3:.1f} mm/s"
-                violations.append(Violation(i, kind, w.t, what))
+                violations.append(Diagnostic(kind, what, kind, segment=i, t=w.t))
         if prev_end is not None:
             gap, t_gap = np.abs(q[0] - prev_end[0]).max(), abs(seg.t0 - prev_end[1])
             if gap > _JOIN_TOL or t_gap > 1e-9:
-                violations.append(Violation(i, "join", seg.t0, f"starts {gap:.2e} rad and "
-                                            f"{t_gap:.2e} s away from where segment {i - 1} ended"))
+                violations.append(Diagnostic("join", f"starts {gap:.2e} rad and {t_gap:.2e} s "
+                                             f"away from where segment {i - 1} ended", "join",
+                                             segment=i, t=seg.t0))
         prev_end = (q[-1], seg.t1)
         if scene is not None:
             keep = thin_for_collisions(q)
@@ -156,7 +149,7 @@ def check_program(program: Program, cell: Cell, scene=None, rate: float = 250.0,
                 pairs = scene.colliding_pairs(q[k], seg.contact)
                 what = ", ".join(f"{c.robot_body} with {c.other_body} ({c.distance * 1e3:.1f} mm)"
                                  for c in pairs[:3]) or "within the padding"
-                violations.append(Violation(i, "collision", seg.t0 + float(t[k]),
-                                            f"{seg.phase.value} in {describe(owner[i])}, "
-                                            f"contact {seg.contact}: {what}"))
+                violations.append(Diagnostic(
+                    "collision", f"{seg.phase.value} in {describe(owner[i])}, contact "
+                    f"{seg.contact}: {what}", "collision", segment=i, t=seg.t0 + float(t[k])))
     return ProgramCheck(rate, total, worst, tuple(violations), checked)

@@ -26,8 +26,9 @@ from cell import kinematics as kin
 from cell import reach
 from cell.contact import CANVAS
 from cell.layout import Cell
+from common.errors import Diagnostic
 from planner.motion import path_ik, primitives as prim
-from planner.motion.planning import place_of, tool_motion
+from planner.motion.planning import operation_problem, place_of, tool_motion
 from planner.ordering.operations import Operation, Paint, describe, primitive_ops
 from planner.strokes.passes import split_into_passes
 from planner.strokes.stroke import POLYLINE, Stroke
@@ -38,30 +39,8 @@ _POINTS_PER_STROKE = 4  # stroke points kept per stroke in the offset search (pl
 
 
 @dataclass(frozen=True)
-class CheckFailure:
-    """One thing the arm cannot do: a stroke (`op` paints one of its passes) or a
-    primitive."""
-
-    op: Operation
-    point: int
-    p: np.ndarray  # (3,) where: canvas frame for strokes, base frame for primitives, m
-    reason: str
-
-    @property
-    def stroke(self) -> int:
-        """The stroke-file index of the stroke, -1 for a primitive."""
-        return self.op.stroke.index if isinstance(self.op, Paint) else -1
-
-    def __str__(self) -> str:
-        frame = "canvas" if self.stroke >= 0 else "base"
-        mm = ", ".join(f"{v * 1e3:.1f}" for v in self.p)
-        head = f"stroke {self.stroke}" if self.stroke >= 0 else describe(self.op)
-        return f"{head}: point {self.point} ({frame} [{mm}] mm): {self.reason}"
-
-
-@dataclass(frozen=True)
 class CheckReport:
-    failures: tuple[CheckFailure, ...]
+    failures: tuple[Diagnostic, ...]  # one per path: a stroke's pass, or a primitive
     n_strokes: int
     n_paths: int
     n_samples: int
@@ -119,9 +98,7 @@ def check_strokes(strokes, cell: Cell, scene=None, suggest: bool = True,
     for op, r in zip(ops, solved):
         if r.ok:
             continue
-        f = r.failure
-        p = (X_CB @ [*f.p_B, 1.0])[:3] if isinstance(op, Paint) else f.p_B
-        failures.append(CheckFailure(op, f.point, p, f.reason))
+        failures.append(operation_problem(op, r.failure, cell))
     good = [r.q for r in solved if r.ok]
     q = np.concatenate(good) if good else np.zeros((0, 6))
     arm = cell.arm
@@ -164,7 +141,7 @@ def smallest_offset(cell: Cell, X_BT: np.ndarray, directions: np.ndarray,
 def _suggestions(cell: Cell, ops, motions, solved) -> tuple[str, ...]:
     out = []
     unreachable = [i for i, r in enumerate(solved) if not r.ok and
-                   not r.failure.reason.startswith("collision")]
+                   r.failure.kind != "collision"]
     strokes = [i for i in unreachable if isinstance(ops[i], Paint)]
     if strokes:
         rng = np.random.default_rng(0)

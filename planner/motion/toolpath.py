@@ -35,6 +35,7 @@ import numpy as np
 
 from cell.brush import check_brush, mark_width, pose_for_width
 from cell.contact import CANVAS
+from cell.frames import tool_down
 from cell.layout import Cell
 from planner.motion.program import Phase
 from planner.motion.tool_motion import ToolMotion
@@ -72,14 +73,7 @@ class ToolPath:
 
     def X_CT(self) -> np.ndarray:
         """(M, 4, 4) tool poses in the canvas frame."""
-        c, s = np.cos(self.yaw), np.sin(self.yaw)
-        X = np.zeros((len(self.yaw), 4, 4))
-        X[:, 0, 0], X[:, 1, 0] = c, s
-        X[:, 0, 1], X[:, 1, 1] = s, -c
-        X[:, 2, 2] = -1.0
-        X[:, :3, 3] = self.p_C
-        X[:, 3, 3] = 1.0
-        return X
+        return tool_down(self.p_C, self.yaw)
 
     def phase_range(self, phase: int) -> slice:
         """The poses of one phase (phases are contiguous; empty slice if absent)."""

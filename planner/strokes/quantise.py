@@ -25,6 +25,7 @@ from typing import Sequence
 
 import numpy as np
 
+from common.units import mm
 from planner.strokes.stroke import Stroke
 
 GREY_MAPPINGS = ("nearest", "rank", "stroke")
@@ -52,18 +53,15 @@ class QuantiseSummary:
         return "\n".join([
             f"quantised {self.n_strokes} strokes to {len(self.cup_greys)} cup greys and "
             f"{len(self.width_levels)} brush widths",
-            f"  radius limit {_mm(self.max_radius)}: {self.n_clamped} strokes clamped"
-            + (f" (largest cut {_mm(self.clamp_max)})" if self.n_clamped else ""),
+            f"  radius limit {mm(self.max_radius, 2)} mm: {self.n_clamped} strokes clamped"
+            + (f" (largest cut {mm(self.clamp_max, 2)} mm)" if self.n_clamped else ""),
             f"  grey error ({self.grey_mapping}): mean {self.grey_error_mean:.3f}, "
             f"max {self.grey_error_max:.3f}",
-            f"  radius error: mean {_mm(self.radius_error_mean)}, max {_mm(self.radius_error_max)}",
-            f"  width levels: {', '.join(_mm(w) for w in self.width_levels) or '-'}",
+            f"  radius error: mean {mm(self.radius_error_mean, 2)} mm, "
+            f"max {mm(self.radius_error_max, 2)} mm",
+            f"  width levels: {', '.join(f'{mm(w, 2)} mm' for w in self.width_levels) or '-'}",
             f"  strokes per grey: {per_grey}",
         ])
-
-
-def _mm(v: float) -> str:
-    return f"{v * 1e3:.2f} mm"
 
 
 def kmeans_1d(values: np.ndarray, k: int, weights: np.ndarray | None = None,

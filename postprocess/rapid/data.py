@@ -30,6 +30,12 @@ PREDEFINED_SPEEDS = {f"v{v}": float(v) for v in
                      (5, 10, 20, 30, 40, 50, 60, 80, 100, 150, 200, 300, 400, 500, 600, 800,
                       1000, 1500, 2000, 2500, 3000, 4000, 5000, 6000, 7000)}
 V_ORI_DEFAULT = 500.0  # deg/s; joint 6 tops out at 420 deg/s, so this never binds a move
+#: How far two poses may differ and count as one, m and rad: the post's check of a target
+#: against fk of its configuration, the verifier's of tooldata and wobjdata against the
+#: cell. Written to 0.001 mm and 8 quaternion digits, read as single-precision num, a pose
+#: comes back within a few um and urad; 10 um / 10 urad is well above that and well below
+#: anything that moves the brush.
+POSE_TOL, ANGLE_TOL = 1e-5, 1e-5
 
 
 class RapidDataError(ValueError):

@@ -129,6 +129,8 @@ class Machine:
             self.stack.pop()
 
     def block(self, stmts, local: dict, file: str) -> None:
+        """Run statements; an IF runs the one branch whose condition holds (the static
+        checks visit every branch, `syntax.statements`)."""
         for s in stmts:
             if isinstance(s, Call):
                 self.call(s, local, file)

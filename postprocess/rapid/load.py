@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from postprocess.rapid.syntax import Call, Const, If, Module
+from postprocess.rapid.syntax import Call, Const, Module, statements
 from postprocess.rapid.reader import RapidSyntaxError, read_module
 
 
@@ -42,18 +42,12 @@ def _pgf_modules(path: Path) -> list[str]:
 
 def _loaded_files(module: Module):
     """(line, file name) of every `Load ... \\File:="<literal>"` in a module."""
-    def walk(stmts):
-        for s in stmts:
-            if isinstance(s, If):
-                for _, body in s.branches:
-                    yield from walk(body)
-                yield from walk(s.orelse)
-            elif isinstance(s, Call) and s.name and s.name.upper() == "LOAD":
+    for r in module.routines.values():
+        for s in statements(r.body):
+            if isinstance(s, Call) and s.name and s.name.upper() == "LOAD":
                 for a in s.args:
                     if a.name and a.name.upper() == "FILE" and isinstance(a.value, Const):
                         yield s.line, str(a.value.value)
-    for r in module.routines.values():
-        yield from walk(r.body)
 
 
 def read_program(path: str | Path) -> RapidProgram:

@@ -76,6 +76,17 @@ class If:
     orelse: tuple
 
 
+def statements(block):
+    """Every statement of a block, those in IF branches included, in text order: for
+    checks of what a routine says (the interpreter runs only the branch it takes)."""
+    for s in block:
+        yield s
+        if isinstance(s, If):
+            for _, body in s.branches:
+                yield from statements(body)
+            yield from statements(s.orelse)
+
+
 @dataclass(frozen=True)
 class Flow:
     line: int

@@ -41,7 +41,6 @@ from postprocess.rapid.symbols import (MAX_STRING, Names, SpeedTable, routine_ba
                                        stroke_routine, zone_name)
 
 CONTROLLERS = {"irc5": ("IRC5 (RobotWare 6)", ".mod"), "omnicore": ("OmniCore (RobotWare 7)", ".modx")}
-POSE_TOL, ANGLE_TOL = 1e-5, 1e-5  # m, rad: a target's X_BT against fk(q)
 
 
 @dataclass(frozen=True)
@@ -82,7 +81,7 @@ def _preflight_targets(program: Program, cell: Cell) -> list[str]:
     cart = np.array([t.move != "AbsJ" for _, _, t in rows])
     X = np.array([t.X_BT if t.move != "AbsJ" else np.eye(4) for _, _, t in rows])
     dp, da = pose_error(fk_tcp(cell.arm, np.nan_to_num(Q), cell.tool.X_FT), X)
-    bad_pose = cart & ~bad_q & ((dp > POSE_TOL) | (da > ANGLE_TOL))
+    bad_pose = cart & ~bad_q & ((dp > rd.POSE_TOL) | (da > rd.ANGLE_TOL))
     for r in np.flatnonzero(bad_q | bad_pose)[:20]:
         i, k, t = rows[r]
         why = ("configuration not finite or outside the joint limits" if bad_q[r] else

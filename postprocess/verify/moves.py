@@ -23,7 +23,6 @@ from postprocess.rapid.symbols import routine_contact
 from postprocess.rapid.cycle_time import move_time
 from postprocess.verify.sweep import Sweeper
 
-POSE_TOL, ANGLE_TOL = 1e-5, 1e-5  # m, rad: tooldata / wobjdata against the cell
 
 
 @dataclass(frozen=True)
@@ -85,7 +84,7 @@ class _Frames:
     def _tool_problem(self, tool: rd.ToolData) -> str | None:
         t = self.cell.tool
         dp, da = kin.pose_error(tool.X_FT, t.X_FT)
-        if dp > POSE_TOL or da > ANGLE_TOL:
+        if dp > rd.POSE_TOL or da > rd.ANGLE_TOL:
             return (f"tooldata TCP is {dp * 1e3:.3f} mm / {np.degrees(da):.4f} deg away from "
                     f"the cell's tool {t.name!r}")
         if abs(tool.mass - t.mass) > 1e-3 or np.abs(tool.cog - t.cog).max() > 1e-5:
@@ -95,7 +94,7 @@ class _Frames:
     def _wobj_problem(self, X_WU: np.ndarray) -> str | None:
         for X in (np.eye(4), self.cell.X_WB @ self.cell.canvas.X_BC):
             dp, da = kin.pose_error(X_WU, X)
-            if dp <= POSE_TOL and da <= ANGLE_TOL:
+            if dp <= rd.POSE_TOL and da <= rd.ANGLE_TOL:
                 return None
         return "its work object is neither wobj0 nor the cell's canvas frame"
 

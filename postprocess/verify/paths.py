@@ -27,6 +27,7 @@ import numpy as np
 from cell import kinematics as kin
 from cell.confdata import READBACK_TOLERANCE, confdata, confdata_matches
 from cell.layout import Cell
+from common.units import mm
 from postprocess.rapid.data import quaternion_of, rotation_of
 
 LINEAR_STEP = 0.002  # m between MoveL samples
@@ -177,7 +178,7 @@ def linear_paths(cell: Cell, moves: list[tuple[np.ndarray, np.ndarray]]) -> list
         if len(bad):
             k = bad[0]
             problem = (f"the linear path fails at {100 * s[sel][k]:.0f}% (TCP "
-                       f"{_mm(X[sel][k, :3, 3])} mm): {kin.REASONS[why[sel][k]]}")
+                       f"{mm(X[sel][k, :3, 3])} mm): {kin.REASONS[why[sel][k]]}")
         else:
             steps = np.abs(np.diff(np.vstack([q0, qi]), axis=0)).max(axis=1)
             if steps.max() > JUMP or np.abs(qi[-1] - q1).max() > 1e-4:
@@ -195,10 +196,6 @@ def joint_samples(q0: np.ndarray, q1: np.ndarray) -> np.ndarray:
     return q0 + s[:, None] * (q1 - q0)
 
 
-def _mm(p) -> str:
-    return "[" + ", ".join(f"{v * 1e3:.1f}" for v in p) + "]"
-
-
 def canvas_problem(cell: Cell, p_B: np.ndarray, painting: bool) -> str | None:
     """The canvas rules (module notes) on TCP samples (n, 3); None if they hold."""
     c, b = cell.canvas, cell.tool.brush
@@ -211,19 +208,19 @@ def canvas_problem(cell: Cell, p_B: np.ndarray, painting: bool) -> str | None:
     if not painting and below.any():
         k = int(np.argmax(below))
         return (f"the brush goes {-p[k, 2] * 1e3:.2f} mm below the canvas surface at "
-                f"{_mm(p[k, :2])} mm (canvas frame) outside a painting move")
+                f"{mm(p[k, :2])} mm (canvas frame) outside a painting move")
     if not painting:
         return None
     deep = over & (p[:, 2] < -b.press_max - SURFACE_TOL)
     if deep.any():
         k = int(np.argmax(deep))
-        return (f"the brush presses {-p[k, 2] * 1e3:.2f} mm into the canvas at {_mm(p[k, :2])} "
+        return (f"the brush presses {-p[k, 2] * 1e3:.2f} mm into the canvas at {mm(p[k, :2])} "
                 f"mm, deeper than press_max {b.press_max * 1e3:g} mm")
     touch = p[:, 2] <= SURFACE_TOL
     outside = touch & ((p[:, 0] < -SURFACE_TOL) | (p[:, 0] > c.width + SURFACE_TOL)
                        | (p[:, 1] < -SURFACE_TOL) | (p[:, 1] > c.height + SURFACE_TOL))
     if outside.any():
         k = int(np.argmax(outside))
-        return (f"a painted point {_mm(p[k, :2])} mm (canvas frame) lies outside the "
+        return (f"a painted point {mm(p[k, :2])} mm (canvas frame) lies outside the "
                 f"{c.width * 1e3:g} x {c.height * 1e3:g} mm canvas")
     return None

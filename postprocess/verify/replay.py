@@ -6,7 +6,7 @@ for every stroke k, as a restart after a stop behind stroke k (nLastStroke = k),
 move of every run is checked (`postprocess.verify.paths`): targets reachable with their confdata, paths
 collision-free with the contact its routine allows (`rapid.symbols.routine_rule`), the
 canvas rules. Restarts must paint exactly the next stroke first, after a dip in its cup,
-and no stroke twice. Every problem is an `Issue` naming the file and the line; the report
+and no stroke twice. Every problem is a `Diagnostic` naming the file and the line; the report
 also predicts the cycle time of the program as written (`rapid.cycle_time`).
 """
 
@@ -16,10 +16,11 @@ import time
 from dataclasses import dataclass, field
 
 from cell.layout import Cell
+from common.errors import Diagnostic
+from planner.ordering.operations import Dip, Paint
 from postprocess.rapid.interp import Machine, RapidRuntimeError, Stop
 from postprocess.rapid.load import RapidProgram, read_program
 from postprocess.rapid.reader import RapidSyntaxError
-from planner.ordering.operations import Dip, Paint
 from postprocess.rapid.symbols import routine_rule
 from postprocess.verify.moves import VerifiedMove, check_moves
 from postprocess.verify.static import check_literals
@@ -27,20 +28,10 @@ from postprocess.verify.static import check_literals
 COUNTER = "NLASTSTROKE"
 
 
-@dataclass(frozen=True)
-class Issue:
-    file: str
-    line: int
-    message: str
-
-    def __str__(self) -> str:
-        return f"{self.file}:{self.line}: {self.message}"
-
-
 @dataclass
 class VerifyReport:
     program: str
-    issues: list[Issue]
+    issues: list[Diagnostic]
     moves: list[VerifiedMove] = field(default_factory=list)
     strokes: int = 0
     resume_runs: int = 0
@@ -72,7 +63,7 @@ class _Issues(list):
     def add(self, file: str, line: int, message: str) -> None:
         if (file, line, message) not in self._seen:
             self._seen.add((file, line, message))
-            self.append(Issue(file, line, message))
+            self.append(Diagnostic("", message, file=file, line=line))
 
 
 @dataclass

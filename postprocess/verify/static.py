@@ -9,7 +9,7 @@ that only a restart would execute.
 from __future__ import annotations
 
 from postprocess.rapid import data as rd
-from postprocess.rapid.syntax import Call, Const, Func, If
+from postprocess.rapid.syntax import Call, Const, Func, statements
 from postprocess.rapid.load import RapidProgram
 from postprocess.rapid.symbols import MAX_STRING
 
@@ -48,15 +48,6 @@ def check_literals(program: RapidProgram, add) -> None:
                 _check(d.value.value, d.type, f"{d.storage} {d.type} {d.name}", mod.file, d.line,
                        add)
 
-        def walk(stmts):
-            for s in stmts:
-                if isinstance(s, If):
-                    for _, body in s.branches:
-                        walk(body)
-                    walk(s.orelse)
-                elif isinstance(s, Call) and s.name:
-                    _call(s)
-
         def _call(s: Call):
             positional = [a.value for a in s.args if a.name is None]
             key = s.name.upper()
@@ -74,5 +65,6 @@ def check_literals(program: RapidProgram, add) -> None:
                     _check(a.value.value, "wobjdata", f"{s.name} \\WObj", mod.file, s.line, add)
 
         for r in mod.routines.values():
-            walk(r.body)
-            walk(r.error)
+            for s in (*statements(r.body), *statements(r.error)):
+                if isinstance(s, Call) and s.name:
+                    _call(s)
