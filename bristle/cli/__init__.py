@@ -25,6 +25,7 @@ COMMAND_MODULES = [
     "bristle.cli.render_cmd",
     "bristle.cli.strokes_cmd",
     "bristle.cli.vae_cmd",
+    "bristle.cli.motion_model_cmd",
 ]
 
 
