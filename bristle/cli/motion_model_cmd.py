@@ -126,8 +126,9 @@ def _train(args: argparse.Namespace) -> int:
     shown = min(6, len(result.test_idx))
     real = [(f"held-out #{i}", motions[i]) for i in result.test_idx[:shown]]
     made = [(f"sample {k}", m) for k, m in enumerate(sample(result.model, shown, args.seed))]
-    motion_sheet(picture, real + made, title=f"{shown} held-out motions (left) and {shown} "
-                                             f"samples (right), seed {args.seed}")
+    motion_sheet(picture, real + made, columns=shown,
+                 title=f"{shown} held-out motions (above) and {shown} samples (below), "
+                       f"seed {args.seed}")
     print("\n".join(figures_table(figures)))
     print(f"trained in {seconds:.0f} s; wrote {out} and {picture}")
     return 0
@@ -143,8 +144,8 @@ def _sample(args: argparse.Namespace) -> int:
     model = _load(args.model)
     motions = sample(model, args.n, args.seed)
     write_paper_motions(args.out, motions)
-    picture = motion_sheet(_picture_path(args), [(f"sample {k}", m) for k, m in
-                                                 enumerate(motions[:8])],
+    panels = [(f"sample {k}", m) for k, m in enumerate(motions[:12])]
+    picture = motion_sheet(_picture_path(args), panels, columns=6,
                            title=f"samples of {args.model} (seed {args.seed})")
     print(f"wrote {args.out} ({args.n} motions) and {picture}")
     return 0
@@ -175,7 +176,7 @@ def _reconstruct(args: argparse.Namespace) -> int:
     write_paper_motions(args.out, out)
     panels = [pair for k in range(min(4, len(motions)))
               for pair in ((f"#{k}", motions[k]), (f"#{k} rebuilt", out[k]))]
-    picture = motion_sheet(_picture_path(args), panels,
+    picture = motion_sheet(_picture_path(args), panels, columns=4,
                            title="motions and their reconstructions")
     print(f"wrote {args.out} ({len(out)} motions) and {picture}")
     return 0
@@ -192,11 +193,11 @@ def _interpolate(args: argparse.Namespace) -> int:
     a, b = _motion_at(args.a), _motion_at(args.b)
     motions = interpolate(model, a, b, args.steps)
     write_paper_motions(args.out, motions)
-    t = [k / (args.steps - 1) for k in range(args.steps)]
-    picture = motion_sheet(_picture_path(args),
-                           [(f"A = {args.a}", a)] + [(f"t = {v:.2f}", m) for v, m in
-                                                      zip(t, motions)] + [(f"B = {args.b}", b)],
-                           title="A, the latent line from A to B, B")
+    panels = [(f"A = {Path(args.a).name}", a)]
+    panels += [(f"t = {k / (args.steps - 1):.2f}", m) for k, m in enumerate(motions)]
+    panels += [(f"B = {Path(args.b).name}", b)]
+    picture = motion_sheet(_picture_path(args), panels,
+                           title="A, the latent line from A's reconstruction to B's, B")
     print(f"wrote {args.out} ({args.steps} motions) and {picture}")
     return 0
 

@@ -1,8 +1,9 @@
 """Training motions varied in ways the artist could have moved: the model sees a new
 variant of each motion every epoch.
 
-With 277 training motions and 541 numbers per motion, the VAE otherwise learns the training
-set by heart (held-out tip error 5.6 mm against 0.7 mm on the training motions). Three
+With under 300 training motions and 541 numbers per motion, the VAE otherwise learns the
+training set by heart (500 epochs: held-out tip error 5.6 mm against 0.7 mm on the
+training motions). Three
 variations, each applied to the whole motion (positions and brush orientation together):
 
 * turned about the paper normal through the cell centre by up to `rotate` (rad): the same
@@ -18,9 +19,12 @@ variations, each applied to the whole motion (positions and brush orientation to
   columns are interpolated linearly: neighbouring frames differ by about 0.5 deg (median),
   and decoding orthonormalises them anyway.
 
-Measured on the artist's motions (latent 8, 500 epochs, one seed): no augmentation 5.65 mm
-/ 8.1 deg held-out; turns of 15 deg 5.28 / 7.2; plus shifts of 3 mm 4.88 / 7.0; plus warps
-of 0.3 4.46 / 5.8; turns of 30 deg, shifts of 5 mm, warps of 0.3 (the defaults) 4.25 / 4.9.
+Measured on the artist's motions, held-out tip RMS / orientation error, latent 8, one seed.
+With 500 epochs on a plain random split: no augmentation 5.65 mm / 8.1 deg; turns of 15 deg
+5.28 / 7.2; plus shifts of 3 mm 4.88 / 7.0; plus warps of 0.3 4.46 / 5.8; turns of 30 deg,
+shifts of 5 mm, warps of 0.3 (the defaults) 4.25 / 4.9 (PCA 5.06 / 9.1). With the default
+training (1500 epochs, stratified split): no augmentation 6.53 / 7.85, the defaults 5.19 /
+5.79 (PCA 6.57 / 7.99; `benchmarks/train_motion_model.py --ablation`).
 """
 
 from __future__ import annotations

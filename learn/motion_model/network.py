@@ -4,9 +4,9 @@ Encoder and decoder are each `layers` fully connected layers of `hidden` units w
 between the (frames x 9 + 1)-number motion vector of `representation.Normaliser` and a
 Gaussian latent of `latent` numbers. A 1-D convolutional encoder and decoder (three layers
 each, to and from 15 time steps) were tried on the artist's motions at the same latent size
-and the same augmentation: held-out 4.13 mm / 7.1 deg (width 256) and 3.84 / 8.3 (width
-512), against the perceptron's 4.25 / 4.9, at four to thirteen times the training time, so
-the perceptron is the model.
+and augmentation (500 epochs, a plain random split): held-out 4.13 mm / 7.1 deg (width 256,
+108 s) and 3.84 / 8.3 (width 512, 312 s), against the perceptron's 4.25 / 4.9 (23 s): no
+better on the tip, worse on the orientation, far slower, so the perceptron is the model.
 
 The decoder's likelihood is Gaussian with one variance shared by every number, set at each
 step to the batch's mean squared error (the "optimal sigma" of Rybkin et al. 2021, "Simple

@@ -20,8 +20,10 @@ BRUSH_MM = 12.0  # length of the drawn brush axis
 PANEL_IN = 1.9  # inches per column
 
 
-def motion_sheet(path, panels, title: str = "", every: int = 5) -> Path:
-    """Draw `panels` = [(label, BrushMotion), ...] side by side into a PNG at `path`."""
+def motion_sheet(path, panels, title: str = "", every: int = 5,
+                 columns: int | None = None) -> Path:
+    """Draw `panels` = [(label, BrushMotion), ...] side by side into a PNG at `path`, in
+    bands of `columns` motions (default: one band)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -30,10 +32,15 @@ def motion_sheet(path, panels, title: str = "", every: int = 5) -> Path:
     panels = list(panels)
     if not panels:
         raise ValueError("no motions to draw")
-    fig, axes = plt.subplots(2, len(panels), figsize=(PANEL_IN * len(panels), 2 * PANEL_IN + 0.6),
-                             squeeze=False)
-    for column, (label, motion) in enumerate(panels):
-        top, side = axes[0, column], axes[1, column]
+    columns = min(columns or len(panels), len(panels))
+    bands = -(-len(panels) // columns)
+    fig, axes = plt.subplots(2 * bands, columns, squeeze=False,
+                             figsize=(PANEL_IN * columns, 2 * PANEL_IN * bands + 0.6))
+    for ax in axes[:, len(panels) % columns or columns:][-2:].ravel():
+        ax.set_visible(False)  # the last band's empty places
+    for k, (label, motion) in enumerate(panels):
+        band, column = divmod(k, columns)
+        top, side = axes[2 * band, column], axes[2 * band + 1, column]
         p = motion.p * 1000.0
         handle = p - BRUSH_MM * motion.axis  # the axis points from the handle to the tip
         along = _main_direction(p[:, :2])

@@ -8,13 +8,15 @@ into motions.
 
 Sampling latents: the training motions' posteriors do not fill the N(0, I) prior. With the
 calibrated decoder the KL term is weak against the reconstruction, and the encoder spreads
-the posterior means wider than the prior (standard deviation 1.3 to 1.9 per dimension on
-the artist's motions), so prior samples crowd the middle of the motions' latent cloud: a
-1-NN two-sample test against the held-out motions told 74 to 82 % of them apart (chance
-50 %). Samples are therefore drawn from the Gaussian with the mean and covariance of the
-aggregate posterior, the mixture of the training motions' q(z|x) ("ex-post density
-estimation", Ghosh et al. 2020, "From variational to deterministic autoencoders"): 58 to
-68 % with the same model and test (three sample seeds each, two training settings).
+the posterior means wider than the prior and correlated (default model on the artist's
+motions: standard deviations 1.4 to 1.9 per dimension, covariance eigenvalues 1.2 to 5.0),
+so prior samples do not fall where the motions' latents lie: a 1-NN two-sample test against
+the held-out motions tells 81.9 % of them apart (chance 49.6 %), and their tilt's 95th
+percentile is 66 deg against the motions' 48. Samples are therefore drawn from the Gaussian with the mean and covariance of
+the aggregate posterior, the mixture of the training motions' q(z|x) ("ex-post density
+estimation", Ghosh et al. 2020, "From variational to deterministic autoencoders"): 57 to
+69 % over five sample seeds with the same model and test, tilt percentiles within 1 deg
+(seed 0).
 """
 
 from __future__ import annotations

@@ -7,12 +7,17 @@ normaliser is fitted on the training motions only. Every epoch shows each traini
 once, as a fresh random variant (`augmentation`), in a seeded random order; Adam with a
 cosine decay of the learning rate to 0; the last epoch's model is kept (no model selection
 on the held-out motions). Loss per motion: Gaussian NLL with the batch's own mean squared
-error as the variance (`network`) + KL; `kl_warmup` ramps the KL weight up from 0.
+error as the variance (`network`) + KL. `kl_warmup` ramps the KL weight up from 0; it is
+off by default: over the first 20 % of 500 epochs it gave 5.30 mm / 5.30 deg held-out
+against 5.22 / 5.65 without, no clear gain. 1500 epochs rather than 500: the same held-out
+errors (5.19 / 5.79 against 5.22 / 5.65), but the decoder's frame-to-frame ripple settles,
+so sampled paths are as smooth as the recorded ones (median jerk 0.90 mm per frame^3 against
+1.63 after 500 epochs; the held-out motions' 0.89).
 
 Same seed, same data, same thread count: the same weights (torch's deterministic
 algorithms; weights, batch order and reparameterisation noise from `seed`, the augmentation
 from a numpy generator seeded with it too). CPU only: the model is small (about 0.3 M
-weights), the whole default run is a few minutes on two cores.
+weights); the default 1500 epochs on the artist's motions take 77 s on one thread.
 """
 
 from __future__ import annotations
