@@ -7,6 +7,13 @@ each, to and from 15 time steps) were tried on the artist's motions at the same 
 and augmentation (500 epochs, a plain random split): held-out 4.13 mm / 7.1 deg (width 256,
 108 s) and 3.84 / 8.3 (width 512, 312 s), against the perceptron's 4.25 / 4.9 (23 s): no
 better on the tip, worse on the orientation, far slower, so the perceptron is the model.
+Measured with the default training (1500 epochs, stratified split) and not adopted either: a
+linear layer beside each perceptron (encoder and decoder) takes latent 16 to 3.52 mm / 3.13
+deg held-out, past PCA's 3.80 / 3.54, where the plain perceptron stays at 3.94 / 3.49, and
+leaves latent 8 as it was (5.12 / 5.84 against 5.19 / 5.79); but its samples are rough
+(latent 8: median jerk 2.07 mm per frame^3 against 0.90, tilt 95th percentile 72 deg
+against 48; the held-out motions' 0.89 and 48). Wider layers (512) at latent 16: 4.05 /
+3.68; 3000 epochs: 3.95 / 3.53.
 
 The decoder's likelihood is Gaussian with one variance shared by every number, set at each
 step to the batch's mean squared error (the "optimal sigma" of Rybkin et al. 2021, "Simple

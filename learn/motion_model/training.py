@@ -16,7 +16,7 @@ so sampled paths are as smooth as the recorded ones (median jerk 0.90 mm per fra
 
 Same seed, same data, same thread count: the same weights (torch's deterministic
 algorithms; weights, batch order and reparameterisation noise from `seed`, the augmentation
-from a numpy generator seeded with it too). CPU only: the model is small (about 0.3 M
+from a numpy generator seeded with it too). CPU only: the model is small (0.42 M
 weights); the default 1500 epochs on the artist's motions take 77 s on one thread.
 """
 
