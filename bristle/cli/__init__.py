@@ -27,6 +27,7 @@ COMMAND_MODULES = [
     "bristle.cli.strokes_cmd",
     "bristle.cli.mocap_cmd",
     "bristle.cli.vae_cmd",
+    "bristle.cli.motion_model_cmd",
 ]
 
 
