@@ -40,7 +40,7 @@ from learn.motion_model.metrics import in_report_units, reconstruction_errors
 from learn.motion_model.model_file import load_model
 from learn.motion_model.training import TrainConfig, train
 from learn.motion_model.two_sample import nearest_neighbour_test
-from planner.paper_motions import read_paper_motions
+from planner.brush_motions.paper_layout import read_paper_motions
 
 DATA = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "motions_60x6.npy"
 

@@ -27,7 +27,7 @@ import torch
 from torch import nn
 from torch.nn import functional as F
 
-from common.errors import UserError
+from learn.model_files import ModelFileError
 
 ACTOR_INPUTS = 9
 STROKE_NUMBERS = 13
@@ -100,9 +100,6 @@ class Renderer(nn.Module):
         return 1.0 - torch.sigmoid(x).view(-1, SIZE, SIZE)
 
 
-class CheckpointError(UserError, ValueError):
-    """A checkpoint that is not the network it was given as."""
-
 
 def _state_dict(path: Path, device) -> dict[str, torch.Tensor]:
     if not path.is_file():
@@ -110,11 +107,11 @@ def _state_dict(path: Path, device) -> dict[str, torch.Tensor]:
     try:
         obj = torch.load(path, map_location=device, weights_only=True)
     except Exception as exc:  # torch raises several kinds for a file that is not a checkpoint
-        raise CheckpointError(f"{path}: not a PyTorch state dict ({exc})") from None
+        raise ModelFileError(f"{path}: not a PyTorch state dict ({exc})") from None
     if isinstance(obj, dict) and isinstance(obj.get("state_dict"), dict):
         obj = obj["state_dict"]
     if not isinstance(obj, dict) or not all(torch.is_tensor(v) for v in obj.values()):
-        raise CheckpointError(f"{path}: expected a state dict of tensors")
+        raise ModelFileError(f"{path}: expected a state dict of tensors")
     # Checkpoints saved from nn.DataParallel prefix every key with "module.".
     return {k.removeprefix("module."): v for k, v in obj.items()}
 
@@ -134,7 +131,7 @@ def _load(model: nn.Module, state: dict, path: Path, what: str) -> nn.Module:
                  "shape of " + ", ".join(f"{k} {tuple(state[k].shape)} (expected "
                                          f"{tuple(own[k].shape)})" for k in wrong[:3])
                  if wrong else ""]
-        raise CheckpointError(f"{path}: not a Learning to Paint {what} checkpoint: "
+        raise ModelFileError(f"{path}: not a Learning to Paint {what} checkpoint: "
                               + "; ".join(p for p in parts if p))
     model.load_state_dict(state)
     return model
@@ -145,15 +142,15 @@ def load_actor(path, device="cpu") -> Actor:
     path = Path(path)
     state = _state_dict(path, device)
     if "layer1.0.conv1.weight" not in state or "conv1.weight" not in state:
-        raise CheckpointError(f"{path}: not a Learning to Paint actor checkpoint (no ResNet "
+        raise ModelFileError(f"{path}: not a Learning to Paint actor checkpoint (no ResNet "
                               f"conv1 / layer1 weights)")
     width, inputs = state["conv1.weight"].shape[:2]
     if inputs != ACTOR_INPUTS:
-        raise CheckpointError(f"{path}: the actor takes {inputs} input channels, expected "
+        raise ModelFileError(f"{path}: the actor takes {inputs} input channels, expected "
                               f"{ACTOR_INPUTS} (canvas, target, step, coordinates)")
     outputs = state["fc.weight"].shape[0] if "fc.weight" in state else ACTOR_OUTPUTS
     if outputs != ACTOR_OUTPUTS:
-        raise CheckpointError(f"{path}: the actor has {outputs} outputs, expected "
+        raise ModelFileError(f"{path}: the actor has {outputs} outputs, expected "
                               f"{ACTOR_OUTPUTS} (5 strokes x 13)")
     return _load(Actor(int(width)), state, path, "actor").to(device).eval()
 
@@ -165,6 +162,6 @@ def load_renderer(path, device="cpu") -> Renderer:
     try:
         hidden = tuple(int(state[f"fc{i}.weight"].shape[0]) for i in (1, 2, 3))
     except KeyError:
-        raise CheckpointError(f"{path}: not a Learning to Paint renderer checkpoint (no "
+        raise ModelFileError(f"{path}: not a Learning to Paint renderer checkpoint (no "
                               f"fc1..fc3 weights)") from None
     return _load(Renderer(hidden), state, path, "renderer").to(device).eval()

@@ -12,6 +12,10 @@ difference 0.007, 0.017 and 0.033 (greys 0..1) at softness 0.1, 0.25 and 0.5 px.
 Geometry here is in pixel units of an image array: u = column, v = row, pixel (i, j) has
 its centre at (u, v) = (j + 0.5, i + 0.5). `render_strokes` maps bristle strokes (canvas
 metres) into that frame with the same convention as `planner.strokes.raster`.
+
+A deliberate twin of `planner.strokes.raster`: that one is exact, numpy and fast for
+previews and checks; this one is soft and differentiable for fitting, on torch. The test
+above ties them pixel for pixel at softness 0.
 """
 
 from __future__ import annotations
@@ -21,7 +25,7 @@ from typing import Sequence
 import numpy as np
 import torch
 
-from planner.strokes.stroke import Stroke
+from planner.strokes.stroke import Stroke, canvas_to_image, image_to_canvas
 
 #: Bezier subdivisions of the centreline. The swept disc of each chord is exact (a rounded
 #: cone); 16 chords keep the centreline within |P0 - 2 P1 + P2| / 1024 of the true curve.
@@ -171,17 +175,18 @@ def render(ctrl: torch.Tensor, radii: torch.Tensor, greys: torch.Tensor,
 
 def strokes_to_pixels(strokes: Sequence[Stroke], canvas_size: tuple[float, float],
                       shape: tuple[int, int]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Bezier strokes in canvas metres -> control points (N, 3, 2) and radii (N, 2) in
-    pixels, and greys (N,). Column -> +x, row -> -y, as `planner.strokes.stroke.image_to_canvas`."""
-    su, sv = _scales(canvas_size, shape)
-    width, height = canvas_size
+    """Bezier strokes in canvas metres -> control points (N, 3, 2) as (column, row) pixels
+    and radii (N, 2) in pixels, and greys (N,): the image mapping of
+    `planner.strokes.stroke.canvas_to_image`, in pixels."""
+    su, _ = _scales(canvas_size, shape)
+    (width, height), (rows, cols) = canvas_size, shape
     ctrl = np.empty((len(strokes), 3, 2))
     radii = np.empty((len(strokes), 2))
     for n, s in enumerate(strokes):
         if s.kind != "bezier":
             raise ValueError(f"stroke {n}: the torch raster draws bezier strokes, got {s.kind!r}")
-        ctrl[n, :, 0] = s.points[:, 0] * su
-        ctrl[n, :, 1] = (height - s.points[:, 1]) * sv
+        row, col = canvas_to_image(s.points, width, height)
+        ctrl[n, :, 0], ctrl[n, :, 1] = col * cols, row * rows
         radii[n] = s.radii * su
     return ctrl, radii, np.array([s.grey for s in strokes], dtype=float)
 
@@ -201,10 +206,10 @@ def pixels_to_strokes(ctrl: np.ndarray, radii: np.ndarray, greys: np.ndarray,
                       canvas_size: tuple[float, float], shape: tuple[int, int],
                       source: str = "") -> list[Stroke]:
     """Inverse of `strokes_to_pixels`: pixel-unit strokes -> bristle strokes in metres."""
-    su, sv = _scales(canvas_size, shape)
-    width, height = canvas_size
+    su, _ = _scales(canvas_size, shape)
+    (width, height), (rows, cols) = canvas_size, shape
     ctrl = np.asarray(ctrl, dtype=float)
-    points = np.stack([ctrl[..., 0] / su, height - ctrl[..., 1] / sv], axis=-1)
+    points = image_to_canvas(ctrl[..., 1] / rows, ctrl[..., 0] / cols, width, height)
     return [Stroke("bezier", points[n], np.asarray(radii[n], dtype=float) / su, float(greys[n]),
                    source=source, index=n) for n in range(len(points))]
 

@@ -21,8 +21,8 @@ import numpy as np
 import torch
 
 from common.atomic import atomic_path, write_text
-from common.errors import UserError
 from learn import vae_data
+from learn.model_files import ModelFileError
 from learn.vae import ARCHITECTURE, BrushVAE, VAEConfig
 
 FORMAT = "bristle-vae"
@@ -30,9 +30,6 @@ VERSION = 1
 WEIGHTS = "model.pt"
 CONFIG = "config.json"
 
-
-class CheckpointError(UserError, ValueError):
-    """A checkpoint that cannot be used, with the reason."""
 
 
 @dataclass
@@ -98,55 +95,55 @@ def load_checkpoint(path, input_size=None, latent=None) -> TrainedVAE:
     model_dir = path.parent if path.name in (WEIGHTS, CONFIG) else path
     cfg_path, w_path = model_dir / CONFIG, model_dir / WEIGHTS
     if not model_dir.is_dir():
-        raise CheckpointError(f"{model_dir}: no such model folder")
+        raise ModelFileError(f"{model_dir}: no such model folder")
     if not cfg_path.is_file() or not w_path.is_file():
-        raise CheckpointError(f"{model_dir} is not a bristle VAE checkpoint: it needs both "
+        raise ModelFileError(f"{model_dir} is not a bristle VAE checkpoint: it needs both "
                               f"{CONFIG} and {WEIGHTS} (written by `bristle vae train`)")
     try:
         info = json.loads(cfg_path.read_text())
     except (UnicodeDecodeError, json.JSONDecodeError) as exc:
-        raise CheckpointError(f"{cfg_path} is not a bristle VAE config: {exc}") from None
+        raise ModelFileError(f"{cfg_path} is not a bristle VAE config: {exc}") from None
     if not isinstance(info, dict) or info.get("format") != FORMAT:
-        raise CheckpointError(f"{cfg_path} is not a bristle VAE config (field 'format' "
+        raise ModelFileError(f"{cfg_path} is not a bristle VAE config (field 'format' "
                               f"must be {FORMAT!r})")
     if info.get("version") != VERSION:
-        raise CheckpointError(f"{cfg_path}: checkpoint version {info.get('version')!r}, "
+        raise ModelFileError(f"{cfg_path}: checkpoint version {info.get('version')!r}, "
                               f"this bristle reads version {VERSION}")
     try:
         config = VAEConfig.from_dict(info["model"])
         data_size = tuple(int(v) for v in info["data_size"])
     except (KeyError, TypeError, ValueError) as exc:
-        raise CheckpointError(f"{cfg_path}: bad model description: {exc}") from None
+        raise ModelFileError(f"{cfg_path}: bad model description: {exc}") from None
     if config.architecture != ARCHITECTURE:
-        raise CheckpointError(f"{cfg_path}: architecture {config.architecture!r}, this "
+        raise ModelFileError(f"{cfg_path}: architecture {config.architecture!r}, this "
                               f"bristle builds {ARCHITECTURE!r}")
     if input_size is not None and tuple(input_size) != config.input_size:
-        raise CheckpointError(f"{model_dir}: model input is {_size(config.input_size)}, "
+        raise ModelFileError(f"{model_dir}: model input is {_size(config.input_size)}, "
                               f"expected {_size(input_size)}")
     if latent is not None and int(latent) != config.latent:
-        raise CheckpointError(f"{model_dir}: model latent size is {config.latent}, "
+        raise ModelFileError(f"{model_dir}: model latent size is {config.latent}, "
                               f"expected {latent}")
     try:
         saved = torch.load(w_path, map_location="cpu", weights_only=True)
     except Exception as exc:  # torch raises many types for a foreign or corrupt file
-        raise CheckpointError(f"{w_path} is not a bristle VAE state dict: {exc}") from None
+        raise ModelFileError(f"{w_path} is not a bristle VAE state dict: {exc}") from None
     if not isinstance(saved, dict) or saved.get("format") != FORMAT or "state_dict" not in saved:
-        raise CheckpointError(f"{w_path} is not a bristle VAE state dict (no {FORMAT!r} header)")
+        raise ModelFileError(f"{w_path} is not a bristle VAE state dict (no {FORMAT!r} header)")
     try:
         weights_for = VAEConfig.from_dict(saved.get("model", {})).to_dict()
     except (TypeError, ValueError) as exc:
-        raise CheckpointError(f"{w_path}: bad model description in the weights: {exc}") from None
+        raise ModelFileError(f"{w_path}: bad model description in the weights: {exc}") from None
     differ = [f"{k} {weights_for[k]} vs {v}" for k, v in config.to_dict().items()
               if weights_for[k] != v]
     if differ:
-        raise CheckpointError(f"{w_path} does not fit {CONFIG}: weights vs config: "
+        raise ModelFileError(f"{w_path} does not fit {CONFIG}: weights vs config: "
                               f"{'; '.join(differ)}")
     model = BrushVAE(config)
     try:
         model.load_state_dict(saved["state_dict"], strict=True)
     except (RuntimeError, TypeError, AttributeError) as exc:
         first = " ".join(str(exc).strip().splitlines()[:3])
-        raise CheckpointError(f"{w_path} does not fit {CONFIG}: {first}") from None
+        raise ModelFileError(f"{w_path} does not fit {CONFIG}: {first}") from None
     model.eval()
     white = float(info.get("training", {}).get("white", vae_data.WHITE))
     return TrainedVAE(model=model, data_size=data_size, white=white, info=info)

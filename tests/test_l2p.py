@@ -11,8 +11,9 @@ import pytest
 torch = pytest.importorskip("torch")
 
 from bristle.cli import main  # noqa: E402
-from learn.l2p_model import (Actor, CheckpointError, Renderer, load_actor,  # noqa: E402
+from learn.l2p_model import (Actor, Renderer, load_actor,  # noqa: E402
                              load_renderer)
+from learn.model_files import ModelFileError  # noqa: E402
 from learn.l2p_runner import from_patches, replay, run_l2p, to_patches  # noqa: E402
 from planner.strokes.raster import rasterize  # noqa: E402
 from planner.strokes.readers.l2p import actions_to_strokes  # noqa: E402
@@ -79,17 +80,17 @@ def test_loaders_rebuild_the_saved_models(checkpoints, tmp_path):
 
 def test_loaders_name_the_wrong_file(checkpoints, tmp_path):
     actor_path, renderer_path, _, _ = checkpoints
-    with pytest.raises(CheckpointError, match="renderer.pkl.*not a Learning to Paint actor"):
+    with pytest.raises(ModelFileError, match="renderer.pkl.*not a Learning to Paint actor"):
         load_actor(renderer_path)
-    with pytest.raises(CheckpointError, match="actor.pkl.*not a Learning to Paint renderer"):
+    with pytest.raises(ModelFileError, match="actor.pkl.*not a Learning to Paint renderer"):
         load_renderer(actor_path)
     (tmp_path / "junk.pkl").write_bytes(b"not a checkpoint")
-    with pytest.raises(CheckpointError, match="junk.pkl"):
+    with pytest.raises(ModelFileError, match="junk.pkl"):
         load_actor(tmp_path / "junk.pkl")
     state = torch.load(actor_path)
     del state["layer3.1.conv2.weight"]
     torch.save(state, tmp_path / "cut.pkl")
-    with pytest.raises(CheckpointError, match="missing.*layer3.1.conv2.weight"):
+    with pytest.raises(ModelFileError, match="missing.*layer3.1.conv2.weight"):
         load_actor(tmp_path / "cut.pkl")
 
 

@@ -23,7 +23,7 @@ from learn.motion_model.synthetic import synthetic_motions  # noqa: E402
 from learn.motion_model.training import (TrainConfig, kl_weight, path_lengths,  # noqa: E402
                                          split_for, train)
 from learn.motion_model.two_sample import chance_accuracy, nearest_neighbour_test  # noqa: E402
-from planner.brush_motion import BrushMotion  # noqa: E402
+from planner.brush_motions.motion import BrushMotion  # noqa: E402
 
 pytestmark = pytest.mark.usefixtures("torch_one_thread")
 

@@ -10,12 +10,13 @@ torch = pytest.importorskip("torch")
 
 from bristle.cli import main  # noqa: E402
 from learn.motion_model.generate import sample  # noqa: E402
-from learn.motion_model.model_file import (FORMAT, VERSION, ModelFileError,  # noqa: E402
+from learn.motion_model.model_file import (FORMAT, VERSION,  # noqa: E402
                                            load_model, motions_hash, save_model)
+from learn.model_files import ModelFileError  # noqa: E402
 from learn.motion_model.network import MotionVAEConfig  # noqa: E402
 from learn.motion_model.synthetic import synthetic_motions  # noqa: E402
 from learn.motion_model.training import TrainConfig, train  # noqa: E402
-from planner.paper_motions import read_paper_motions, write_paper_motions  # noqa: E402
+from planner.brush_motions.paper_layout import read_paper_motions, write_paper_motions  # noqa: E402
 
 pytestmark = pytest.mark.usefixtures("torch_one_thread")
 

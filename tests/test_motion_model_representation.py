@@ -8,10 +8,10 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from learn.motion_model.augmentation import augment
-from learn.motion_model.representation import (FRAMES, Normaliser, gram_schmidt, resample,
-                                               six_d, to_motions, to_sequences)
+from learn.motion_model.representation import (FRAMES, Normaliser, gram_schmidt, six_d,
+                                               to_motions, to_sequences)
 from learn.motion_model.synthetic import synthetic_motions
-from planner.brush_motion import BrushMotion
+from planner.brush_motions.motion import BrushMotion, resample_frames
 
 
 def _rotation_errors(R):
@@ -51,7 +51,7 @@ def test_resampling_keeps_ends_and_interpolates_rotations_on_the_geodesic():
     axis = np.array([1.0, 2.0, 2.0]) / 3.0
     R = Rotation.from_rotvec(angles[:, None] * axis).as_matrix()
     p = np.random.default_rng(0).normal(size=(n, 3))
-    p_out, R_out = resample(p, R, 31)
+    p_out, R_out = resample_frames(p, R, 31)
     np.testing.assert_array_equal(p_out[[0, -1]], p[[0, -1]])
     expected = Rotation.from_rotvec(np.linspace(0.0, 1.0, 31)[:, None] * axis).as_matrix()
     np.testing.assert_allclose(R_out, expected, atol=1e-12)
@@ -111,7 +111,7 @@ def test_the_artists_motions_represent_closely_and_pca_keeps_their_variance(shar
     eigenvalues it drops."""
     from learn.motion_model.baselines import PCAModel
     from learn.motion_model.metrics import reconstruction_errors
-    from planner.paper_motions import read_paper_motions
+    from planner.brush_motions.paper_layout import read_paper_motions
 
     motions = read_paper_motions(shared_data / "motions_60x6.npy")
     assert len(motions) == 347

@@ -18,8 +18,9 @@ torch = pytest.importorskip("torch")
 from learn import vae_data  # noqa: E402
 from learn.synthetic_scans import synthetic_strokes  # noqa: E402
 from learn.vae import BrushVAE, VAEConfig, block_strides, negative_elbo  # noqa: E402
-from learn.vae_checkpoint import (CheckpointError, TrainedVAE, load_checkpoint,  # noqa: E402
+from learn.vae_checkpoint import (TrainedVAE, load_checkpoint,  # noqa: E402
                                   save_checkpoint)
+from learn.model_files import ModelFileError  # noqa: E402
 from learn.vae_train import (TrainConfig, _shifted, epoch_images, iwae_nll, kl_weight,  # noqa: E402
                               neg_elbo_estimate, split_for, train)
 
@@ -221,11 +222,11 @@ def test_checkpoint_round_trip(tmp_path, trained, strokes):
 def test_mismatched_checkpoints_are_refused(tmp_path, trained):
     good = tmp_path / "good"
     save_checkpoint(good, trained.model, (16, 32), FAST, {}, {})
-    with pytest.raises(CheckpointError, match="not a bristle VAE checkpoint"):
+    with pytest.raises(ModelFileError, match="not a bristle VAE checkpoint"):
         load_checkpoint(tmp_path)  # a folder without config.json / model.pt
-    with pytest.raises(CheckpointError, match="model input is 16x32, expected 32x64"):
+    with pytest.raises(ModelFileError, match="model input is 16x32, expected 32x64"):
         load_checkpoint(good, input_size=(32, 64))
-    with pytest.raises(CheckpointError, match="latent size is 8, expected 4"):
+    with pytest.raises(ModelFileError, match="latent size is 8, expected 4"):
         load_checkpoint(good, latent=4)
 
     def variant(name, edit_config=None, weights=None):
@@ -239,19 +240,19 @@ def test_mismatched_checkpoints_are_refused(tmp_path, trained):
             (d / "model.pt").write_bytes(weights)
         return d
 
-    with pytest.raises(CheckpointError, match="does not fit config.json"):
+    with pytest.raises(ModelFileError, match="does not fit config.json"):
         load_checkpoint(variant("latent", lambda i: i["model"].update(latent=4)))
-    with pytest.raises(CheckpointError, match="does not fit config.json"):
+    with pytest.raises(ModelFileError, match="does not fit config.json"):
         load_checkpoint(variant("size", lambda i: i["model"].update(input_size=[32, 64])))
-    with pytest.raises(CheckpointError, match="architecture"):
+    with pytest.raises(ModelFileError, match="architecture"):
         load_checkpoint(variant("arch", lambda i: i["model"].update(architecture="mlp")))
-    with pytest.raises(CheckpointError, match="'format' must be 'bristle-vae'"):
+    with pytest.raises(ModelFileError, match="'format' must be 'bristle-vae'"):
         load_checkpoint(variant("fmt", lambda i: i.update(format="something")))
-    with pytest.raises(CheckpointError, match="not a bristle VAE state dict"):
+    with pytest.raises(ModelFileError, match="not a bristle VAE state dict"):
         load_checkpoint(variant("junk", weights=b"not a torch file"))
     bad_json = variant("json")
     (bad_json / "config.json").write_text("{not json")
-    with pytest.raises(CheckpointError, match="not a bristle VAE config"):
+    with pytest.raises(ModelFileError, match="not a bristle VAE config"):
         load_checkpoint(bad_json)
 
 
@@ -261,7 +262,7 @@ def test_swapped_weights_file_is_refused(tmp_path, trained):
     other = BrushVAE(VAEConfig(input_size=(32, 64), channels=TINY))
     save_checkpoint(tmp_path / "b", other, (32, 64), FAST, {}, {})
     (tmp_path / "a" / "model.pt").write_bytes((tmp_path / "b" / "model.pt").read_bytes())
-    with pytest.raises(CheckpointError, match=r"input_size \[32, 64\] vs \[16, 32\]"):
+    with pytest.raises(ModelFileError, match=r"input_size \[32, 64\] vs \[16, 32\]"):
         load_checkpoint(tmp_path / "a")
 
 

@@ -1,6 +1,6 @@
 """`bristle motion train | sample | reconstruct | interpolate`: the artist's brush motions.
 
-Motion files are the paper's (N, 60, 6) layout (`planner.paper_motions`) for now, read and
+Motion files are the paper's (N, 60, 6) layout (`planner.brush_motions.paper_layout`) for now, read and
 written through that module only.
 """
 
@@ -85,7 +85,7 @@ def _picture_path(args) -> Path:
 
 
 def _read(path: str):
-    from planner.paper_motions import read_paper_motions
+    from planner.brush_motions.paper_layout import read_paper_motions
     return read_paper_motions(path)
 
 
@@ -137,7 +137,7 @@ def _train(args: argparse.Namespace) -> int:
 def _sample(args: argparse.Namespace) -> int:
     from learn.motion_model.generate import sample
     from learn.motion_model.pictures import motion_sheet
-    from planner.paper_motions import write_paper_motions
+    from planner.brush_motions.paper_layout import write_paper_motions
 
     if args.n < 1:
         raise CommandError(f"-n {args.n}: need at least one sample")
@@ -156,7 +156,7 @@ def _reconstruct(args: argparse.Namespace) -> int:
     from learn.motion_model.metrics import in_report_units, reconstruction_errors
     from learn.motion_model.model_file import motions_hash
     from learn.motion_model.pictures import motion_sheet
-    from planner.paper_motions import write_paper_motions
+    from planner.brush_motions.paper_layout import write_paper_motions
 
     model = _load(args.model)
     motions = _read(args.motions)
@@ -185,7 +185,7 @@ def _reconstruct(args: argparse.Namespace) -> int:
 def _interpolate(args: argparse.Namespace) -> int:
     from learn.motion_model.generate import interpolate
     from learn.motion_model.pictures import motion_sheet
-    from planner.paper_motions import write_paper_motions
+    from planner.brush_motions.paper_layout import write_paper_motions
 
     if args.steps < 2:
         raise CommandError(f"--steps {args.steps}: need at least 2 (the two ends)")

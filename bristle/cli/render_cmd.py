@@ -102,7 +102,8 @@ def _learning_to_paint(args, cell, canvas_size):
     import cv2
     import numpy as np
 
-    from learn.l2p_model import CheckpointError, load_actor, load_renderer
+    from learn.l2p_model import load_actor, load_renderer
+    from learn.model_files import ModelFileError
     from learn.l2p_runner import run_l2p
     from learn.sbr import psnr
     from learn.sbr_image import LUMA_RGB, load_grey
@@ -117,7 +118,7 @@ def _learning_to_paint(args, cell, canvas_size):
     try:
         actor = load_actor(args.l2p_actor, args.device or "cpu")
         renderer = load_renderer(args.l2p_renderer, args.device or "cpu")
-    except CheckpointError as exc:
+    except ModelFileError as exc:
         raise CommandError(str(exc)) from None
     image = cv2.imread(str(args.image), cv2.IMREAD_COLOR)
     if image is None:

@@ -13,7 +13,7 @@ import numpy as np
 
 from learn.motion_model.representation import to_motions
 from learn.motion_model.trained import TrainedMotionModel
-from planner.brush_motion import BrushMotion
+from planner.brush_motions.motion import BrushMotion
 
 
 def sample(model: TrainedMotionModel, n: int, seed: int = 0,

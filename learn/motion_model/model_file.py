@@ -18,7 +18,8 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from cell.atomic import atomic_path
+from common.atomic import atomic_path
+from learn.model_files import ModelFileError
 from learn.motion_model.network import ARCHITECTURE, MotionVAE, MotionVAEConfig
 from learn.motion_model.representation import Normaliser
 from learn.motion_model.trained import TrainedMotionModel
@@ -28,9 +29,6 @@ FORMAT = "bristle-motion-model"
 VERSION = 1
 EXPECTED = f"a {FORMAT} file, version {VERSION}, written by `bristle motion train`"
 
-
-class ModelFileError(ValueError):
-    """A model file that cannot be used: the message names the file and the reason."""
 
 
 def motions_hash(motions) -> str:

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from cell.atomic import save_figure
+from common.atomic import save_figure
 
 BRUSH_MM = 12.0  # length of the drawn brush axis
 PANEL_IN = 1.9  # inches per column

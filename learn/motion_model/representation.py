@@ -30,24 +30,11 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.spatial.transform import Rotation, Slerp
 
-from planner.brush_motion import BrushMotion
+from planner.brush_motions.motion import BrushMotion, resample_frames
 
 FRAMES = 60  # the paper layout's length: no recorded motion loses a frame
 CHANNELS = 9  # tip x, y, z, then R's first column, then its second
-
-
-def resample(p: np.ndarray, R: np.ndarray, frames: int) -> tuple[np.ndarray, np.ndarray]:
-    """Tip positions (T, 3) and rotations (T, 3, 3) at `frames` samples uniform in frame
-    index: positions linearly, rotations by slerp; unchanged when T == frames."""
-    n = len(p)
-    if n == frames:
-        return np.array(p, dtype=float), np.array(R, dtype=float)
-    at = np.linspace(0.0, n - 1.0, frames)
-    clock = np.arange(n, dtype=float)
-    p_out = np.column_stack([np.interp(at, clock, p[:, k]) for k in range(3)])
-    return p_out, Slerp(clock, Rotation.from_matrix(R))(at).as_matrix()
 
 
 def six_d(R: np.ndarray) -> np.ndarray:
@@ -70,7 +57,7 @@ def to_sequences(motions, frames: int = FRAMES) -> tuple[np.ndarray, np.ndarray]
     """Motions -> (N, frames, 9) sequences (m and 6-D) and (N,) original frame counts."""
     seqs, lengths = [], []
     for m in motions:
-        p, R = resample(m.p, m.R, frames)
+        p, R = resample_frames(m.p, m.R, frames)
         seqs.append(np.concatenate([p, six_d(R)], axis=1))
         lengths.append(m.frames)
     if not seqs:
@@ -83,7 +70,7 @@ def to_motions(sequences: np.ndarray, lengths, source: str = "") -> list[BrushMo
     data has no time base; centre at the origin: positions stay relative to a cell)."""
     motions = []
     for i, (seq, n) in enumerate(zip(sequences, lengths)):
-        p, R = resample(seq[:, :3], gram_schmidt(seq[:, 3:]), int(n))
+        p, R = resample_frames(seq[:, :3], gram_schmidt(seq[:, 3:]), int(n))
         motions.append(BrushMotion(p=p, R=R, source=source, index=i))
     return motions
 

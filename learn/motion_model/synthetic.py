@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-from planner.brush_motion import BrushMotion
+from planner.brush_motions.motion import BrushMotion
 
 DEG = np.pi / 180.0
 

@@ -94,3 +94,19 @@ class BrushMotion:
     @property
     def duration(self) -> float | None:
         return None if self.t is None else float(self.t[-1] - self.t[0])
+
+
+def resample_frames(p: np.ndarray, R: np.ndarray, frames: int,
+                    clock: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Tip positions (T, 3) and rotations (T, 3, 3) at `frames` samples uniform in `clock`
+    (the frames' times; default their index): positions linearly, rotations by spherical
+    interpolation. Unchanged when T == frames and no clock is given."""
+    from scipy.spatial.transform import Rotation, Slerp
+
+    n = len(p)
+    if n == frames and clock is None:
+        return np.array(p, dtype=float), np.array(R, dtype=float)
+    clock = np.arange(n, dtype=float) if clock is None else np.asarray(clock, dtype=float)
+    at = np.linspace(clock[0], clock[-1], frames)
+    p_out = np.column_stack([np.interp(at, clock, p[:, k]) for k in range(3)])
+    return p_out, Slerp(clock, Rotation.from_matrix(R))(at).as_matrix()

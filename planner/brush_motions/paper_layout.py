@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from common.errors import UserError
-from planner.brush_motions.motion import BrushMotion
+from planner.brush_motions.motion import BrushMotion, resample_frames
 
 FRAMES = 60
 PADDING = np.array([np.pi, 0.0, 0.0, 0.0, 0.0, 0.0])
@@ -74,14 +74,11 @@ def read_paper_motions(path) -> list[BrushMotion]:
 
 def to_paper_rows(motion: BrushMotion, frames: int = FRAMES) -> np.ndarray:
     """One motion as (frames, 6) rows of the paper's layout (see the module notes)."""
-    from scipy.spatial.transform import Rotation, Slerp
+    from scipy.spatial.transform import Rotation
 
     p, R = motion.p, motion.R
     if motion.frames > frames:
-        clock = motion.t if motion.t is not None else np.arange(motion.frames, dtype=float)
-        at = np.linspace(clock[0], clock[-1], frames)
-        p = np.column_stack([np.interp(at, clock, p[:, k]) for k in range(3)])
-        R = Slerp(clock, Rotation.from_matrix(R))(at).as_matrix()
+        p, R = resample_frames(p, R, frames, motion.t)
     rows = np.tile(PADDING, (frames, 1))
     rows[:len(p), :3] = Rotation.from_matrix(R).as_euler("xyz")
     rows[:len(p), 3:] = p * 1000.0

@@ -4,6 +4,7 @@ Every transfer is a chain of straight joint-space edges q(s) = q0 + s dq, s in [
 validating a transfer means validating edges. All bounds use the scene's own collision
 geometry (bounding-box corners of each shape, hull vertices of a mesh: the farthest
 points of a shape are among them), so they describe exactly what the checker checks.
+(The verifier's `postprocess.verify.sweep` is an independent twin on purpose: see there.)
 
 Global bound (`Sweep.levers`, `Sweep.bound`): a point at distance r from axis i moves by
 at most r |dq_i| when joint i turns by dq_i, so along an edge no point moves more than

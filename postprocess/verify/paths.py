@@ -1,6 +1,9 @@
 """Geometry of a replayed RAPID program: targets to configurations, moves to checked paths.
 
-Independent of the planner: everything is recomputed from the program text and the cell.
+Independent of the planner on purpose: everything is recomputed from the program text and
+the cell (a planner bug must not be able to hide itself), so this twin of
+`planner.motion.path_ik` shares only the closed-form IK; the two are tied by
+tests/test_verify.py (every planned target reads back to its configuration).
 
 * A robtarget is reached with the configuration its confdata selects among the closed-form
   IK candidates (`cell.confdata.match_confdata`): valid means inside the joint limits and

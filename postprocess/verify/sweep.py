@@ -1,5 +1,10 @@
 """Collision checks of joint-space moves by conservative advancement: few queries in free space.
 
+The verifier's own twin of `planner.motion.sweep`, kept independent on purpose (its bounds
+are derived from the cell model, not from the planner's code or Drake's view of it, so an
+error in one does not pass both); tests/test_verify.py ties it to Drake's edge check and
+to dense sampling.
+
 A joint move q(s) = q0 + s (q1 - q0), s in [0, 1]. A point p of robot body b on link k
 moves at speed sum_{j <= k} |dq_j| dist(p, axis j) per unit s. Its own joint's term is
 bounded by the body's radius about that axis (rho_axis, fixed in the body: the vertices of
