@@ -36,7 +36,7 @@ def main(argv: list[str] | None = None) -> int:
     comment = (f"{len(rows)} strokes of skimage.data.astronaut(), coarse to fine, made by "
                f"examples/make_portrait_strokes.py --strokes {args.strokes} --seed {args.seed}\n"
                "a stand-in for a learned renderer: strokes placed along image gradients\n"
-               "columns (planner/readers/paper.py): x = row, y = column fractions; x1, y1 "
+               "columns (planner/strokes/readers/paper.py): x = row, y = column fractions; x1, y1 "
                "relative; r0, r1 radius / canvas width; G grey 0 = black .. 1 = white")
     write_paper_rows(args.out, rows, comment=comment)
     print(f"wrote {len(rows)} strokes to {args.out}")

@@ -1,7 +1,7 @@
 MODULE Bristle
   ! bristle painting program Bristle: module 1 of 8 (main)
   ! Strokes: examples/portrait_250.csv
-  ! Stroke file sha256: 471d371b87b56333026feda3c23579c97cb248e1846f71e823950cfaeb011312
+  ! Stroke file sha256: 415164db453818e6fc917f6274a0d377d1f6570b28c970d0e521e266a6aebb26
   ! Cell: paper cell: IRB 120, horizontal canvas, 5 greys (<default cell>)
   ! Counts: 708 strokes, 293 dips, 293 wipes, 49 washes, 49 dries, 27855 moves
   ! Predicted cycle time (planner): 3666.7 s (61.1 min)

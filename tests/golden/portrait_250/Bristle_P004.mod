@@ -1,7 +1,7 @@
 MODULE Bristle_P004
   ! bristle painting program Bristle: module 5 of 8: part 4, strokes 309..422; loaded and run by Bristle:main
   ! Strokes: examples/portrait_250.csv
-  ! Stroke file sha256: 471d371b87b56333026feda3c23579c97cb248e1846f71e823950cfaeb011312
+  ! Stroke file sha256: 415164db453818e6fc917f6274a0d377d1f6570b28c970d0e521e266a6aebb26
   ! Cell: paper cell: IRB 120, horizontal canvas, 5 greys (<default cell>)
   PROC Part004()
     ! stroke 309: source stroke 56, grey50
