@@ -94,7 +94,7 @@ def main(argv=None) -> int:
               f"median {np.median(rms) * 1000:.2f} mm, worst {max(rms) * 1000:.2f} mm; "
               f"{sum(bool(s.motion.flags) for s in result.strokes)} flagged")
     else:
-        print(f"strokes {found}/{len(truth.strokes)}: {[i.message for i in result.issues]}")
+        print(f"strokes {found}/{len(truth.strokes)}: {[i.why for i in result.issues]}")
     print(f"  {'PASS' if ok else 'FAIL'}: every stroke found, contact within 2 frames, tip "
           f"within 0.5 mm RMS")
     return 0 if ok else 1

@@ -194,8 +194,8 @@ def test_a_fully_hidden_stroke_is_reported_with_its_lines(tmp_path):
     assert len(result.strokes) == 7
     (issue,) = result.issues
     a, e = truth.strokes[4].contact
-    assert issue.dropped and f"lines {a - 6 + 8}-{e + 6 + 8}:" in issue.message
-    assert "a stroke may be hidden at frames" in issue.message
+    assert issue.kind == "dropped" and f"lines {a - 6 + 8}-{e + 6 + 8}:" in issue.why
+    assert "a stroke may be hidden at frames" in issue.why
     with pytest.raises(MocapFileError, match=r"1 painted stroke\(s\) could not be kept"):
         usable_motions(result)
     assert len(usable_motions(result, allow_dropped=True)) == 7
@@ -216,4 +216,4 @@ def test_strokes_outside_the_grid_are_dropped_by_name(tmp_path):
     result = split_take(path, SplitOptions(tip_offset=TIP, grid=Grid(columns=4, rows=4)))
     top_row = [k for k, s in enumerate(truth.strokes) if s.cell > 16]
     assert len(result.strokes) == 16 and len(result.issues) == 4 == len(top_row)
-    assert all(i.dropped and "lies outside the 4x4 grid" in i.message for i in result.issues)
+    assert all(i.kind == "dropped" and "lies outside the 4x4 grid" in i.why for i in result.issues)

@@ -104,7 +104,8 @@ def _split(args) -> int:
 
     from common.atomic import write_text
     from learn.mocap.pivot import pivot_from_take
-    from learn.mocap.split import SplitOptions, contact_phase, split_take, usable_motions
+    from learn.mocap.split import (DROPPED, SplitOptions, contact_phase, split_take,
+                                   usable_motions)
     from planner.brush_motions.motion_file import motion_file_text
     from planner.brush_motions.paper_layout import write_paper_motions
 
@@ -123,7 +124,7 @@ def _split(args) -> int:
                            cutoff=args.cutoff_mm / 1000, grid=grid)
     result = split_take(args.take, options)
     for issue in result.issues:
-        print(f"{'dropped' if issue.dropped else 'note'}: {issue.message}")
+        print(f"{'dropped' if issue.kind == DROPPED else 'note'}: {issue.why}")
     motions = usable_motions(result, args.allow_dropped)
     text = motion_file_text(motions, result.metadata())
     print(f"{'stroke':>6} {'cell':>4} {'take frames':>13} {'frames':>6} {'duration':>8} "

@@ -33,6 +33,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from common.errors import Diagnostic
 from learn.mocap.motive import MocapFileError, MotiveTake, read_motive_csv
 from learn.mocap.tip import TipPath, tip_path
 from learn.mocap.track import pose_track, runs
@@ -43,6 +44,7 @@ MIN_CONTACT_S = 0.05
 APPROACH_S = 0.25
 LIFT_S = 0.25
 LOST_STROKE_HEIGHT_M = 20e-3
+DROPPED = "dropped"  # the kind of a problem that costs a painted stroke
 
 
 @dataclass(frozen=True)
@@ -78,15 +80,6 @@ class SplitOptions:
     grid: Grid = field(default_factory=Grid)
 
 
-@dataclass(frozen=True)
-class Issue:
-    """Something the user must know about the take; `dropped`: a painted stroke that is not
-    in the output."""
-
-    message: str
-    dropped: bool
-
-
 @dataclass(frozen=True, eq=False)
 class SplitStroke:
     """One stroke's motion and, for each of its frames, the take row it came from."""
@@ -100,7 +93,7 @@ class SplitResult:
     take: MotiveTake
     options: SplitOptions
     strokes: tuple[SplitStroke, ...]
-    issues: tuple[Issue, ...]
+    issues: tuple[Diagnostic, ...]  # kind "dropped": a painted stroke not in the output ("ignored": a touch too short to be one)
 
     @property
     def motions(self) -> list[BrushMotion]:
@@ -137,7 +130,7 @@ def split_take(path: str | os.PathLike, options: SplitOptions) -> SplitResult:
 
 def usable_motions(result: SplitResult, allow_dropped: bool = False) -> list[BrushMotion]:
     """The motions of a split, refusing one that dropped painted strokes unless allowed."""
-    dropped = [i.message for i in result.issues if i.dropped]
+    dropped = [i.why for i in result.issues if i.kind == DROPPED]
     where = result.take.path
     if not result.strokes:
         raise MocapFileError(f"{where}: no stroke could be kept:\n  " + "\n  ".join(dropped))
@@ -181,8 +174,9 @@ def split_tip_path(take: MotiveTake, tip: TipPath, options: SplitOptions) -> Spl
     issues, contacts = [], []
     for a, e in contact_runs(z, tip.valid, options.cutoff):
         if take.t[e] - take.t[a] < MIN_CONTACT_S:
-            issues.append(Issue(f"touch of {take.t[e] - take.t[a]:.3f} s at {where(a, e)} "
-                                f"ignored: shorter than {MIN_CONTACT_S:g} s", dropped=False))
+            issues.append(Diagnostic("touch", f"touch of {take.t[e] - take.t[a]:.3f} s at "
+                                     f"{where(a, e)} ignored: shorter than {MIN_CONTACT_S:g} s",
+                                     "ignored"))
         else:
             contacts.append((a, e))
     issues += _hidden_strokes(take, tip, contacts, options.cutoff, where)
@@ -196,9 +190,10 @@ def split_tip_path(take: MotiveTake, tip: TipPath, options: SplitOptions) -> Spl
         xy = (touched.min(axis=0) + touched.max(axis=0)) / 2
         cell = options.grid.cell_at(xy)
         if cell is None:
-            issues.append(Issue(f"stroke at {where(a, e)}: contact at ({xy[0] * 1000:.1f}, "
-                                f"{xy[1] * 1000:.1f}) mm on the sheet lies outside the "
-                                f"{options.grid.columns}x{options.grid.rows} grid", dropped=True))
+            issues.append(Diagnostic("stroke", f"stroke at {where(a, e)}: contact at "
+                                     f"({xy[0] * 1000:.1f}, {xy[1] * 1000:.1f}) mm on the sheet "
+                                     f"lies outside the {options.grid.columns}x"
+                                     f"{options.grid.rows} grid", DROPPED))
             continue
         rows = np.arange(first, last + 1)[tip.valid[first:last + 1]]
         flags = [f"{g.body} hidden for {(g.last - g.first + 1) * dt:.3f} s "
@@ -228,7 +223,7 @@ def _extend(valid: np.ndarray, start: int, step: int, limit: int) -> int:
     return k
 
 
-def _hidden_strokes(take, tip: TipPath, contacts, cutoff: float, where) -> list[Issue]:
+def _hidden_strokes(take, tip: TipPath, contacts, cutoff: float, where) -> list[Diagnostic]:
     z = tip.p[:, 2] - cutoff
     dt = take.frame_time
     issues = []
@@ -242,10 +237,10 @@ def _hidden_strokes(take, tip: TipPath, contacts, cutoff: float, where) -> list[
         up = (z[last + 3] - z[last + 1]) / (2 * dt)
         if (max(z[first - 1], z[last + 1]) <= LOST_STROKE_HEIGHT_M
                 and z[first - 1] + down * between <= 0 and z[last + 1] - up * between <= 0):
-            issues.append(Issue(
-                f"a stroke may be hidden at {where(first, last)}: the tip could not be placed for "
+            issues.append(Diagnostic(
+                "stroke", f"a stroke may be hidden at {where(first, last)}: the tip could not be "
+                f"placed for "
                 f"{hidden:.3f} s; it went out of sight {z[first - 1] * 1000:.1f} mm above the "
                 f"cut-off going down at {-down * 1000:.0f} mm/s and came back "
-                f"{z[last + 1] * 1000:.1f} mm above it rising at {up * 1000:.0f} mm/s",
-                dropped=True))
+                f"{z[last + 1] * 1000:.1f} mm above it rising at {up * 1000:.0f} mm/s", DROPPED))
     return issues
