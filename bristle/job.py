@@ -185,7 +185,7 @@ class JobResult:
         return self.posted is None or self.posted.ok
 
 
-def _clear_previous(out: Path) -> list[str]:
+def clear_previous(out: Path) -> list[str]:
     """Move a program of an earlier run out of the way before anything is written."""
     if out.exists() and not out.is_dir():
         raise JobError(f"{out}: exists and is not a folder")
@@ -215,7 +215,7 @@ def run(strokes, out=None, cell=None, options: JobOptions = DEFAULTS, scene=None
     cell = _cell(cell)
     strokes = _stroke_set(strokes, cell)
     out = None if out is None else Path(out)
-    notes = _clear_previous(out) if out is not None else []
+    notes = clear_previous(out) if out is not None else []
     quantised, q_summary = _quantised(strokes, cell, options)
     plan = _plan(quantised, cell, options, progress)
     name = strokes.source or "strokes in memory"
@@ -236,29 +236,39 @@ def run(strokes, out=None, cell=None, options: JobOptions = DEFAULTS, scene=None
             scene = build_scene(cell)
         program = plan_motion(plan, cell, scene, options, progress)
         report += ["", "predicted cycle time by phase:", breakdown_table(program)]
-        with tempfile.TemporaryDirectory() as scratch:
-            rapid = out / "rapid" if out is not None else Path(scratch) / "rapid"
-            posted = post(program, rapid, cell, scene, options, progress=progress)
-        report += ["", "verification of the program as written:", posted.report.summary()]
         if out is not None:
             written.append(cycle_time_chart(program, out / "cycle_time.png",
                                             f"{Path(name).name}: cycle time by phase"))
-            if posted.ok:
-                written.append(posted.paths[0])
-            else:
-                rapid.rename(out / "rapid.rejected")
-        if not posted.ok:
-            where = f"moved to {out / 'rapid.rejected'}; " if out is not None else ""
-            report.append(f"\nTHE PROGRAM FAILED VERIFICATION: {where}do not load it.")
-        elif out is not None:
-            report += ["", f"RAPID program: {posted.paths[0]} ({len(posted.paths) - 1} "
-                           f"module(s), {posted.lines} lines); load it on the controller."]
+        posted = post_verified(program, out, cell, scene, options, report, written, progress)
     report.append(f"\ntotal time {time.perf_counter() - started:.1f} s")
     text = "\n".join(report) + "\n"
     if out is not None:
         write_text(out / "report.txt", text)
         written.append(out / "report.txt")
     return JobResult(strokes, plan, program, posted, text, tuple(written))
+
+
+def post_verified(program, out: Path | None, cell, scene, options: JobOptions, report: list[str],
+                  written: list[Path], progress: bool = False):
+    """Post and verify a program into out/rapid (a scratch folder when out is None), adding
+    the verification to `report`; a program that fails it is moved to out/rapid.rejected.
+    The post's result (`postprocess.rapid.post.PostResult`)."""
+    with tempfile.TemporaryDirectory() as scratch:
+        rapid = out / "rapid" if out is not None else Path(scratch) / "rapid"
+        posted = post(program, rapid, cell, scene, options, progress=progress)
+    report += ["", "verification of the program as written:", posted.report.summary()]
+    if out is not None:
+        if posted.ok:
+            written.append(posted.paths[0])
+        else:
+            rapid.rename(out / "rapid.rejected")
+    if not posted.ok:
+        where = f"moved to {out / 'rapid.rejected'}; " if out is not None else ""
+        report.append(f"\nTHE PROGRAM FAILED VERIFICATION: {where}do not load it.")
+    elif out is not None:
+        report += ["", f"RAPID program: {posted.paths[0]} ({len(posted.paths) - 1} "
+                       f"module(s), {posted.lines} lines); load it on the controller."]
+    return posted
 
 
 @dataclass(frozen=True, eq=False)

@@ -10,10 +10,11 @@ import pytest
 from learn.mocap.motive import MocapFileError
 from learn.mocap.motive_writer import ExportStyle
 from learn.mocap.pivot import calibrate_pivot, pivot_from_take
-from learn.mocap.split import Grid, SplitOptions, split_take, usable_motions
+from learn.mocap.split import SplitOptions, split_take, usable_motions
 from learn.mocap.synthetic_strokes import from_paper_motion
 from learn.mocap.synthetic_take import Session, write_pivot_take, write_take
 from learn.mocap.tip import tip_frame, tip_path
+from planner.brush_motions.sheet import Grid
 from learn.mocap.track import PoseTrack
 from planner.brush_motions.paper_layout import read_paper_motions
 from tests.mocap_takes import TIP, compare, painted_take

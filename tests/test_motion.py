@@ -82,7 +82,7 @@ def test_timeline_is_contiguous_and_follows_the_plan(program, plan):
     for timed in program.ops:
         assert {s.phase for s in timed.segments} <= phases_of[type(timed.op)]
         assert all(s.contact == timed.op.contact for s in timed.segments)
-    assert {s.phase for s in segs} == set(Phase)
+    assert {s.phase for s in segs} == set(Phase) - {Phase.CANVAS_CHANGE}  # one canvas
     dwell = [s for t in program.ops if isinstance(t.op, Dip) for s in t.segments
              if not s.targets]
     assert len(dwell) == 3 and all(s.duration == pytest.approx(0.3) for s in dwell)

@@ -66,7 +66,7 @@ def _numbers(text: str, count: int, flag: str) -> tuple[float, ...]:
 
 
 def _grid(args):
-    from learn.mocap.split import Grid
+    from planner.brush_motions.sheet import Grid
 
     try:
         columns, rows = (int(v) for v in args.grid.lower().split("x"))

@@ -13,10 +13,10 @@ and the stroke is flagged.
 Each stroke keeps up to `APPROACH_S` before and `LIFT_S` after its contact (0.25 s, 30
 frames at 120 fps), never past half-way to the neighbouring stroke nor across a hidden
 stretch. Its cell is where the centre of its contact path's bounding box falls on the grid
-(`Grid`: columns x rows of square cells from `origin`, the grid's lower-left corner in S,
-numbered row-major from 1 at the lower left); all 347 of the paper's recorded motions have
-that point in their own cell, where the median of the contact points would put 10 of them
-in a neighbour. Positions are relative to that cell's centre.
+(`planner.brush_motions.sheet.Grid`: columns x rows of square cells from `origin`, the
+grid's lower-left corner in S, numbered row-major from 1 at the lower left); all 347 of the
+paper's recorded motions have that point in their own cell, where the median of the
+contact points would put 10 of them in a neighbour. Positions are relative to that cell's centre.
 
 A stretch where the tip could not be placed (brush or paper hidden), outside any contact,
 may hide a whole stroke: when the tip went out of sight heading down fast enough to reach
@@ -38,6 +38,7 @@ from learn.mocap.motive import MocapFileError, MotiveTake, read_motive_csv
 from learn.mocap.tip import TipPath, tip_path
 from learn.mocap.track import pose_track, runs
 from planner.brush_motions.motion import BrushMotion
+from planner.brush_motions.sheet import Grid
 
 HYSTERESIS_M = 1e-3
 MIN_CONTACT_S = 0.05
@@ -45,27 +46,6 @@ APPROACH_S = 0.25
 LIFT_S = 0.25
 LOST_STROKE_HEIGHT_M = 20e-3
 DROPPED = "dropped"  # the kind of a problem that costs a painted stroke
-
-
-@dataclass(frozen=True)
-class Grid:
-    """The sheet's grid of square cells: `columns` x `rows` cells of side `cell` (m) from
-    `origin` (its lower-left corner in S, m)."""
-
-    columns: int = 4
-    rows: int = 5
-    cell: float = 0.0508
-    origin: tuple[float, float] = (0.0, 0.0)
-
-    def cell_at(self, xy: np.ndarray) -> int | None:
-        col, row = np.floor((np.asarray(xy) - self.origin) / self.cell).astype(int)
-        if 0 <= col < self.columns and 0 <= row < self.rows:
-            return int(row * self.columns + col + 1)
-        return None
-
-    def centre(self, cell: int) -> np.ndarray:
-        row, col = divmod(cell - 1, self.columns)
-        return np.asarray(self.origin) + (np.array([col, row]) + 0.5) * self.cell
 
 
 @dataclass(frozen=True)

@@ -25,7 +25,7 @@ from pathlib import Path
 import numpy as np
 
 from learn.mocap.motive_writer import ExportBody, ExportStyle, write_motive_csv
-from learn.mocap.split import Grid
+from planner.brush_motions.sheet import Grid
 from learn.mocap.tip import tip_frame
 from learn.mocap.track import MAX_FILLED_GAP_S, runs
 from planner.brush_motions.motion import BrushMotion

@@ -29,6 +29,7 @@ class JointPath:
         p_all = kin.fk_tcp(arm, np.concatenate(pieces), X_FT)[:, :3, 3]  # one FK for all
         ends = np.cumsum([len(q) for q in pieces])
         knots, coeffs, bounds, start = [], [], [], 0.0
+        self.sample_s = []  # per piece, the path parameter of every sample (merged ones too)
         for k, (q, p) in enumerate(zip(pieces, np.split(p_all, ends[:-1]))):
             if k and np.abs(q[0] - pieces[k - 1][-1]).max() > 1e-9:
                 raise ValueError(f"piece {k} does not start where piece {k - 1} ends "
@@ -40,6 +41,7 @@ class JointPath:
                 raise ValueError(f"piece {k}: needs joint samples spanning more than "
                                  f"{MIN_KNOT_GAP:g} of path (got {len(q)} spanning {s[-1]:.2e})")
             keep = _spaced(s)
+            self.sample_s.append(start + s)
             s, q = start + s[keep], q[keep]
             first = sum(len(c) for c in coeffs)
             knots.append(s[:-1])

@@ -44,8 +44,10 @@ from planner.motion import path_ik, primitives as prim, timing
 from planner.motion.program import Phase, Program, Segment, Target, TimedOp
 from planner.motion.tool_motion import ToolMotion
 from planner.motion.toolpath import stroke_motion
-from planner.ordering.operations import (HOME, SPONGE_STATION, Dip, Dry, Operation, Paint, Place,
-                                         Travel, Wash, Wipe, cup_station, describe)
+from planner.motion.replay_motion import painted_piece, replay_motion, time_scale
+from planner.ordering.operations import (HOME, SPONGE_STATION, ChangeCanvas, Dip, Dry, Operation,
+                                         Paint, Painting, Place, Replay, Travel, Wash, Wipe,
+                                         cup_station, describe)
 
 ZONE = 0.001  # m, blend radius of the targets inside a stroke
 _SAME_Q = 1e-9  # rad: consecutive motions this close need no transfer between them
@@ -65,19 +67,22 @@ class MotionError(UserError, RuntimeError):
 def operation_problem(op: Operation | None, failure: Diagnostic, cell: Cell) -> Diagnostic:
     """A path's failure (`planner.motion.path_ik`) as the operation's problem: named by the
     operation, and for a stroke placed in the canvas frame."""
-    if not isinstance(op, Paint):
+    if not isinstance(op, Painting):
         return replace(failure, what=describe(op) if op is not None else "home pose")
     p_C = np.linalg.inv(cell.canvas.X_BC) @ [*failure.p, 1.0]
-    return replace(failure, what=describe(op), stroke=op.stroke.index, p=tuple(p_C[:3]),
-                   frame="canvas")
+    stroke = op.stroke.index if isinstance(op, Paint) else op.number
+    return replace(failure, what=describe(op), stroke=stroke, p=tuple(p_C[:3]), frame="canvas")
 
 
 def tool_motion(cell: Cell, op: Operation,
                 spec: prim.PrimitiveSpec = prim.DEFAULT_SPEC) -> ToolMotion | None:
-    """The path an operation moves the brush along (None for a Travel: a transfer)."""
+    """The path an operation moves the brush along (None for a Travel: a transfer, and for
+    a canvas change: a stop at home)."""
     match op:
         case Paint():
             return stroke_motion(cell, op.stroke)
+        case Replay():
+            return replay_motion(cell, op)
         case Dip():
             return prim.dip(cell, cell.cup(op.cup), spec)
         case Wipe():
@@ -86,7 +91,7 @@ def tool_motion(cell: Cell, op: Operation,
             return prim.wash(cell, spec)
         case Dry():
             return prim.dry(cell, spec)
-        case Travel():
+        case Travel() | ChangeCanvas():
             return None
     raise TypeError(f"no motion for operation {op!r}")
 
@@ -94,8 +99,8 @@ def tool_motion(cell: Cell, op: Operation,
 def _motion_key(index: int, op: Operation) -> tuple:
     """Equal keys: the same motion, so IK and timing are done once (every dip in one cup)."""
     match op:
-        case Paint():
-            return (Paint, index)
+        case Paint() | Replay():
+            return (type(op), index)
         case Dip() | Wipe():
             return (type(op), op.cup)
     return (type(op),)
@@ -108,6 +113,11 @@ def place_of(op: Operation, end: bool) -> Place:
         case Paint():
             p = op.stroke.points[-1 if end else 0]
             return float(p[0]), float(p[1])
+        case Replay():
+            p = op.motion.p[-1 if end else 0]
+            return float(op.centre[0] + p[0]), float(op.centre[1] + p[1])
+        case ChangeCanvas():
+            return HOME
         case Dip() | Wipe() | Wash():
             return cup_station(op.cup)
         case Dry():
@@ -119,11 +129,12 @@ def place_of(op: Operation, end: bool) -> Place:
 
 @dataclass(frozen=True)
 class _Job:
-    """One operation's motion, with where it came from."""
+    """One operation's motion, with where it came from (motion None: a canvas change, a
+    stop at home)."""
 
     op_index: int
     op: Operation
-    motion: ToolMotion
+    motion: ToolMotion | None
     key: tuple  # equal keys: the same motion (IK and timing done once)
 
 
@@ -135,38 +146,53 @@ def home(cell: Cell) -> np.ndarray:
 
 
 def _jobs(plan, cell: Cell, spec: prim.PrimitiveSpec) -> list[_Job]:
-    """The plan's operations that move the brush along a tool path (not travel)."""
+    """The plan's operations that move the brush along a tool path, and the canvas changes
+    (not travel)."""
     jobs = []
     for i, op in enumerate(plan.ops):
         motion = tool_motion(cell, op, spec)
-        if motion is not None:
+        if motion is not None or isinstance(op, ChangeCanvas):
             jobs.append(_Job(i, op, motion, _motion_key(i, op)))
     return jobs
 
 
 def _targets(motion: ToolMotion, q: np.ndarray, canvas_frame: bool) -> list[tuple[Target, ...]]:
-    """Per piece, the targets after its start pose (the previous piece's end)."""
+    """Per piece, the targets after its start pose (the previous piece's end); a piece with
+    a speed profile moves to each target at the mean of the profile over the move, to the
+    nearest mm/s (the program names one speeddata per value)."""
     X = motion.X_BT
     gaps = np.linalg.norm(np.diff(X[:, :3, 3], axis=0), axis=1)
     room = 0.5 * np.minimum(np.append(gaps, np.inf), np.insert(gaps, 0, np.inf))
     out = []
     for j, (a, b) in enumerate(zip(motion.stops[:-1], motion.stops[1:])):
+        v = motion.profile(j)
+        speed = ([motion.speeds[j]] * (b - a) if v is None else
+                 np.maximum(np.round(0.5 * (v[:-1] + v[1:]), 3), 1e-3))
         out.append(tuple(
-            Target(X[k].copy(), q[k].copy(), "L", motion.speeds[j],
+            Target(X[k].copy(), q[k].copy(), "L", float(speed[k - a - 1]),
                    None if k == b else float(min(ZONE, room[k])), in_canvas_frame=canvas_frame)
             for k in range(a + 1, b + 1)))
     return out
+
+
+def _sample_profile(v: np.ndarray | None, source: np.ndarray) -> np.ndarray | None:
+    """A piece's speed profile (one per input pose) at its IK samples (`source`: the input
+    pose of each, -1 for samples IK inserted: interpolated between their neighbours)."""
+    if v is None:
+        return None
+    at = np.flatnonzero(source >= 0)
+    return np.interp(np.arange(len(source)), at, v[source[at] - source[at[0]]])
 
 
 def _segments(cell: Cell, job: _Job, ik: path_ik.PathIK) -> list[Segment]:
     """The motion's segments with t0 = 0 from its own start (shifted by the caller)."""
     m = job.motion
     stops = [int(np.flatnonzero(ik.source == s)[0]) for s in m.stops]
-    pieces = [timing.Piece(ik.q[a:b + 1], v) for a, b, v in zip(stops[:-1], stops[1:], m.speeds)]
+    pieces = [timing.Piece(ik.q[a:b + 1], v, _sample_profile(m.profile(j), ik.source[a:b + 1]))
+              for j, (a, b, v) in enumerate(zip(stops[:-1], stops[1:], m.speeds))]
     timed = timing.time_pieces(cell.arm, cell.tool.X_FT, pieces, label=describe(job.op))
     q_in, X_in = ik.at_inputs()
-    targets = _targets(ToolMotion(X_in, m.stops, m.phases, m.speeds, m.dwells, m.contact), q_in,
-                       isinstance(job.op, Paint))
+    targets = _targets(replace(m, X_BT=X_in), q_in, isinstance(job.op, Painting))
     segs, t = [], 0.0
     for j in range(len(pieces) + 1):
         if m.dwells[j] > 0:
@@ -226,7 +252,8 @@ def plan_motion(plan, cell: Cell, scene=None, progress: bool = True, transfer=No
     jobs = _jobs(plan, cell, spec)
     unique = {}
     for job in jobs:
-        unique.setdefault(job.key, job)
+        if job.motion is not None:
+            unique.setdefault(job.key, job)
     keys = list(unique)
     home_X = home(cell)
     clock = [time.perf_counter()]
@@ -239,11 +266,14 @@ def plan_motion(plan, cell: Cell, scene=None, progress: bool = True, transfer=No
     if failures:
         raise MotionError(failures)
     ik = dict(zip(keys, solved[1:]))
+    slowdown = _scale_replays(cell, unique, ik)
     q_home = solved[0].q[0]
     clock.append(time.perf_counter())
     with MotionPool(cell, scene, transfer, workers, len(keys) + len(jobs)) as pool:
         cache = dict(zip(keys, pool.map(_timed_segments, [(unique[k], ik[k]) for k in keys],
                                         "timing", progress)))
+        cache[(ChangeCanvas,)] = [Segment(Phase.CANVAS_CHANGE, 0.0, timing.Hold(q_home, 0.0), (),
+                                          NO_CONTACT)]
         clock.append(time.perf_counter())
         moves = _moves(jobs, cache, q_home)
         planned = pool.map(_planned_transfer, [(q_a, q_b) for _, q_a, q_b in moves],
@@ -258,7 +288,7 @@ def plan_motion(plan, cell: Cell, scene=None, progress: bool = True, transfer=No
             t = ops[-1].t1
         if j < len(jobs):
             segs = tuple(seg.at(t + seg.t0) for seg in cache[jobs[j].key])
-            ops.append(TimedOp(jobs[j].op, segs))
+            ops.append(TimedOp(jobs[j].op, segs, slowdown=slowdown.get(jobs[j].key, 1.0)))
             t = ops[-1].t1
     methods = Counter(timed.method for timed in ops if isinstance(timed.op, Travel))
     clock.append(time.perf_counter())
@@ -269,6 +299,22 @@ def plan_motion(plan, cell: Cell, scene=None, progress: bool = True, transfer=No
              f"wall time: IK {ik_s:.1f} s, timing {timing_s:.1f} s ({len(keys)} paths; with the "
              f"workers' start), transfers {transfer_s:.1f} s, assembly {assembly_s:.1f} s")
     return Program(tuple(ops), plan.source, plan.source_sha256, cell.name, notes)
+
+
+def _scale_replays(cell: Cell, unique: dict, ik: dict) -> dict[tuple, float]:
+    """Each timed replay's time scale s (`replay_motion.time_scale`) at the configurations
+    IK found for its frames; its job's speed profile is divided by s in place."""
+    out = {}
+    for key, job in unique.items():
+        if not isinstance(job.op, Replay) or job.op.motion.t is None:
+            continue
+        j = painted_piece(job.motion)
+        q_in, _ = ik[key].at_inputs()
+        q = q_in[job.motion.stops[j]:job.motion.stops[j + 1] + 1]
+        out[key] = time_scale(cell, job.op.motion, q)
+        if out[key] > 1.0:
+            unique[key] = replace(job, motion=replay_motion(cell, job.op, out[key]))
+    return out
 
 
 def _moves(jobs: list[_Job], cache: dict, q_home: np.ndarray) -> list[tuple]:

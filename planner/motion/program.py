@@ -33,6 +33,7 @@ class Phase(enum.Enum):
     WASH = "wash"
     DRY = "dry"
     TRAVEL = "travel"
+    CANVAS_CHANGE = "canvas change"  # at home while the operator puts up a fresh canvas (0 s)
 
 
 class JointTrajectory(Protocol):
@@ -97,6 +98,7 @@ class TimedOp:
     op: Operation
     segments: tuple[Segment, ...]
     method: str = ""  # how a transfer was planned ("direct", "lift-over", "rrt"), for reports
+    slowdown: float = 1.0  # a replay: the factor its recorded timing was stretched by (>= 1)
 
     @property
     def t0(self) -> float:

@@ -16,7 +16,8 @@ gridpoint:
   between two pieces the interval before it belongs to the previous piece's spline;
 * TCP speed: |dp/ds| sdot <= speed at several points of every grid interval (x = sdot^2
   is linear in s there, so each is a linear constraint on the stage's u and x), and
-  sdot = 0 at the rests.
+  sdot = 0 at the rests. The speed is the piece's constant, or a profile given at its
+  samples (a replayed human motion's recorded speed) interpolated along the path.
 
 Gridpoints: the spline knots, extra ones where the path bends sharply (`_bends`), steps
 growing away from each rest (the acceleration ramps), at most GRID_STEP apart. Limits are
@@ -63,13 +64,32 @@ class TimingError(UserError, RuntimeError):
 @dataclass(frozen=True)
 class Piece:
     """One TCP motion between two rests: joint samples (M >= 2, along the motion) and the
-    TCP speed limit (m/s) on it."""
+    TCP speed limit (m/s) on it, or at each sample (`profile`, (M,); `speed` is then its
+    largest value)."""
 
     q: np.ndarray
     speed: float
+    profile: np.ndarray | None = None
 
 
-def _bends(path: JointPath, arm: ArmModel, X_FT: np.ndarray, speeds: np.ndarray) -> np.ndarray:
+class _SpeedLimit:
+    """The TCP speed limit along a path: each piece's constant, or its profile interpolated
+    over the path parameter between its samples."""
+
+    def __init__(self, path: JointPath, pieces: list[Piece]):
+        self.speeds = np.array([p.speed for p in pieces], dtype=float)
+        self.profiles = {k: (path.sample_s[k], np.asarray(p.profile, dtype=float))
+                         for k, p in enumerate(pieces) if p.profile is not None}
+
+    def at(self, s: np.ndarray, piece: np.ndarray) -> np.ndarray:
+        v = self.speeds[piece]
+        for k, (s_k, v_k) in self.profiles.items():
+            here = piece == k
+            v[here] = np.interp(s[here], s_k, v_k)
+        return v
+
+
+def _bends(path: JointPath, arm: ArmModel, X_FT: np.ndarray, limit: _SpeedLimit) -> np.ndarray:
     """Extra gridpoints inside the spline intervals where the path bends: an interval whose
     curvature term |q''| x could take more than `_BEND_SHARE` of a joint's acceleration at
     the fastest x the piece allows there (TCP speed and joint speeds, at the interval's
@@ -77,11 +97,12 @@ def _bends(path: JointPath, arm: ArmModel, X_FT: np.ndarray, speeds: np.ndarray)
     c = path.coeffs  # (intervals, 4, 6): q = a + b t + c t^2 + d t^3 in each interval
     h = np.diff(path.knots)
     piece = np.minimum(np.searchsorted(path.piece_bounds[:, 1], np.arange(len(c))),
-                       len(speeds) - 1)
+                       len(limit.speeds) - 1)
     curv = np.maximum(np.abs(2 * c[:, 2]), np.abs(2 * c[:, 2] + 6 * c[:, 3] * h[:, None]))
     x = np.min((arm.max_velocity / (np.abs(c[:, 1]) + 1e-12)) ** 2, axis=1)
     dpds = tcp_rate(arm, X_FT, c[:, 0], c[:, 1])
-    x = np.minimum(np.minimum(x, (speeds[piece] / np.maximum(dpds, 1e-9)) ** 2), _X_CAP)
+    speed = limit.at(path.knots[:len(c)], piece)
+    x = np.minimum(np.minimum(x, (speed / np.maximum(dpds, 1e-9)) ** 2), _X_CAP)
     share = np.max(curv * x[:, None] / arm.max_acceleration, axis=1)
     n = np.clip(np.ceil(share / _BEND_SHARE), 1, _BEND_SPLITS).astype(int)
     i = np.repeat(np.arange(len(n)), n - 1)
@@ -123,7 +144,7 @@ class _Constraints:
     """Builds the three TOPP-RA constraints for one path (see the module notes)."""
 
     def __init__(self, arm: ArmModel, X_FT: np.ndarray, path: JointPath, grid_piece: np.ndarray,
-                 speeds: np.ndarray):
+                 limit: _SpeedLimit):
         import toppra.constraint as tc
 
         class Acceleration(tc.LinearConstraint):
@@ -132,7 +153,7 @@ class _Constraints:
 
         class TipSpeed(tc.LinearConstraint):
             def compute_constraint_params(_, p, g):
-                return _tip_speed_params(arm, X_FT, p, g, grid_piece, speeds * TIP_SAFETY)
+                return _tip_speed_params(arm, X_FT, p, g, grid_piece, limit)
 
         self.velocity = _velocity_constraint(tuple(arm.max_velocity * JOINT_SAFETY))
         self.acceleration, self.tip_speed = Acceleration(), TipSpeed()
@@ -164,7 +185,7 @@ def _acceleration_params(path: JointPath, g: np.ndarray, piece: np.ndarray, amax
     return a, b, np.zeros_like(a), F, np.tile(amax, 4), None, None
 
 
-def _tip_speed_params(arm, X_FT, path: JointPath, g, piece, speeds):
+def _tip_speed_params(arm, X_FT, path: JointPath, g, piece, limit: _SpeedLimit):
     """TCP speed^2 = |dp/ds|^2 x <= speed^2 at `_TIP_SAMPLES` points sigma of each grid
     interval, where x = x_i + 2 u_i (sigma - s_i) exactly (constant acceleration between
     gridpoints): rows 2 (sigma - s_i) u + x <= (speed / |dp/ds|(sigma))^2. The bound on x
@@ -175,7 +196,8 @@ def _tip_speed_params(arm, X_FT, path: JointPath, g, piece, speeds):
     pc = np.repeat(piece, len(frac))
     dpds = tcp_rate(arm, X_FT, path.eval(sigma, 0, pc), path.eval(sigma, 1, pc))
     dpds = dpds.reshape(len(g), len(frac))
-    bound = np.minimum((speeds[piece][:, None] / np.maximum(dpds, 1e-9)) ** 2, _X_CAP)
+    speed = (limit.at(sigma, pc) * TIP_SAFETY).reshape(len(g), len(frac))
+    bound = np.minimum((speed / np.maximum(dpds, 1e-9)) ** 2, _X_CAP)
     xmax = bound[:, 0].copy()
     xmax[np.isin(g, path.joins)] = _X_REST
     bound = bound[:, 1:]
@@ -266,10 +288,16 @@ def time_pieces(arm: ArmModel, X_FT: np.ndarray, pieces: list[Piece], label: str
         k = int(np.argmin(np.isfinite(speeds) & (speeds > 0)))
         raise ValueError(f"{label or 'path'}: piece {k}: TCP speed must be positive, got "
                          f"{speeds[k]!r} m/s")
+    for k, p in enumerate(pieces):
+        if p.profile is not None and (np.shape(p.profile) != (len(p.q),) or not np.all(
+                np.isfinite(p.profile) & (np.asarray(p.profile) > 0))):
+            raise ValueError(f"{label or 'path'}: piece {k}: a speed profile needs one positive "
+                             f"TCP speed per sample ({len(p.q)})")
     path = JointPath(arm, X_FT, [p.q for p in pieces])
-    g, piece = _gridpoints(path, speeds, step, _bends(path, arm, X_FT, speeds))
+    limit = _SpeedLimit(path, pieces)
+    g, piece = _gridpoints(path, speeds, step, _bends(path, arm, X_FT, limit))
     for round_ in range(_REFINE_ROUNDS + 1):
-        constraints = _Constraints(arm, X_FT, path, piece, speeds)
+        constraints = _Constraints(arm, X_FT, path, piece, limit)
         sd = _solve(ta, list(constraints.named.values()), path, g)
         if sd is None:
             raise TimingError(_diagnose(ta, constraints, path, g, piece, label))

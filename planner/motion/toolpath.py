@@ -34,11 +34,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from cell.brush import check_brush, mark_width, pose_for_width
-from cell.contact import CANVAS
 from cell.frames import tool_down
 from cell.layout import Cell
-from planner.motion.program import Phase
-from planner.motion.tool_motion import ToolMotion
+from planner.motion.tool_motion import ToolMotion, canvas_motion
 from planner.strokes.centreline import (DOT, Centreline, distinct, half_turn, refine,
                                         spread_turns, with_ends)
 from planner.strokes.stroke import Stroke
@@ -139,25 +137,9 @@ def stroke_toolpath(stroke: Stroke, cell: Cell, tolerance: float = 1e-4,
 
 
 def stroke_motion(cell: Cell, stroke: Stroke) -> ToolMotion:
-    """A stroke's tool path as a motion: approach (hover -> touch-down), painting (touch-down
-    -> lift-off), approach (lift-off -> hover). With the cell's `slow_height` below its
-    approach height, the approach stops that high over the touch-down point and only the
-    rest runs at approach speed (the lift likewise): the brush meets and leaves the paint
-    slowly but does not crawl through the air above it."""
+    """A stroke's tool path as a motion (`canvas_motion`): approach (hover -> touch-down),
+    painting (touch-down -> lift-off), approach (lift-off -> hover)."""
     tp = stroke_toolpath(stroke, cell)
-    X_CT = tp.X_CT()
-    m = cell.motion
     first = int(np.argmax(tp.phase != APPROACH))
-    last = len(X_CT) - 1 - int(np.argmax(tp.phase[::-1] != RETRACT))
-    stops = [0, first, last, len(X_CT) - 1]
-    phases = [Phase.APPROACH, Phase.PAINT, Phase.APPROACH]
-    speeds = [m.approach_speed, m.paint_speed, m.approach_speed]
-    if m.slow_height is not None and m.slow_height < m.approach_height - 1e-9:
-        down, up = X_CT[0].copy(), X_CT[-1].copy()
-        down[2, 3] = up[2, 3] = m.slow_height
-        X_CT = np.concatenate([X_CT[:1], down[None], X_CT[1:-1], up[None], X_CT[-1:]])
-        stops = [0, 1, first + 1, last + 1, len(X_CT) - 2, len(X_CT) - 1]
-        phases = [Phase.APPROACH] * 2 + [Phase.PAINT] + [Phase.APPROACH] * 2
-        speeds = [m.travel_speed] + speeds + [m.travel_speed]
-    return ToolMotion(cell.canvas.X_BC @ X_CT, tuple(stops), tuple(phases), tuple(speeds),
-                      (0.0,) * len(stops), CANVAS)
+    last = len(tp.phase) - 1 - int(np.argmax(tp.phase[::-1] != RETRACT))
+    return canvas_motion(cell, tp.X_CT(), first, last)

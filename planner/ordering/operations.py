@@ -17,6 +17,7 @@ from typing import ClassVar, Union
 
 from cell.contact import CANVAS, NO_CONTACT, SPONGE, WATER, Contact, paint_cup
 from cell.layout import Cell
+from planner.brush_motions.motion import BrushMotion
 from planner.strokes.stroke import Stroke
 
 
@@ -68,6 +69,28 @@ class Paint:
     contact: ClassVar[Contact] = CANVAS
 
 
+@dataclass(frozen=True, eq=False)
+class Replay:
+    """Replay a recorded brush motion with its tilt, roll and press: `motion` placed with its
+    cell centre at `centre` (canvas frame, m) on canvas `sheet` (1, 2, ...). `number`: the
+    motion's place in the replayed selection (1..N), the catalogue's key."""
+
+    motion: BrushMotion
+    centre: tuple[float, float]
+    sheet: int
+    number: int
+    contact: ClassVar[Contact] = CANVAS
+
+
+@dataclass(frozen=True)
+class ChangeCanvas:
+    """Stop at home for the operator to put up canvas `sheet` of `sheets`."""
+
+    sheet: int
+    sheets: int
+    contact: ClassVar[Contact] = NO_CONTACT
+
+
 @dataclass(frozen=True)
 class Dip:
     """Load the brush in paint cup `cup` (a full budget of paint)."""
@@ -115,7 +138,8 @@ class Travel:
     contact: ClassVar[Contact] = NO_CONTACT
 
 
-Operation = Union[Paint, Dip, Wipe, Wash, Dry, Travel]
+Operation = Union[Paint, Replay, Dip, Wipe, Wash, Dry, Travel, ChangeCanvas]
+Painting = (Paint, Replay)  # the kinds that paint on the canvas: one resume block each
 
 
 def primitive_ops(cell: Cell) -> list[Operation]:
@@ -131,6 +155,10 @@ def describe(op: Operation) -> str:
             passes = f", pass {op.pass_index + 1} of {op.passes}" if op.passes > 1 else ""
             piece = f", piece {op.piece + 1} of {op.pieces}" if op.pieces > 1 else ""
             return f"stroke {op.stroke.index}{passes}{piece}"
+        case Replay():
+            return f"motion {op.number} (canvas {op.sheet})"
+        case ChangeCanvas():
+            return f"change to canvas {op.sheet} of {op.sheets}"
         case Dip():
             return f"dip in {op.cup}"
         case Wipe():

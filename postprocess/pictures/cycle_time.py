@@ -15,7 +15,7 @@ from planner.motion.program import Phase, Program
 
 COLOURS = {Phase.PAINT: "#2b6cb0", Phase.APPROACH: "#63b3ed", Phase.DIP: "#dd6b20",
            Phase.WIPE: "#f6ad55", Phase.WASH: "#38a169", Phase.DRY: "#d69e2e",
-           Phase.TRAVEL: "#a0aec0"}
+           Phase.TRAVEL: "#a0aec0", Phase.CANVAS_CHANGE: "#4a5568"}
 
 
 def breakdown_table(program: Program) -> str:

@@ -1,15 +1,15 @@
 """The timed program cut into resume blocks: the unit a RAPID program restarts by.
 
 A RAPID routine is also a contact rule: the verifier allows the bristles to touch the
-canvas only inside stroke routines, a cup only inside that cup's Dip/Wipe routine, and so
-on (`rapid.symbols.routine_rule`). The program's operations already say which is which
-(`planner.motion.program.TimedOp`): every Paint becomes a stroke routine, every dip, wipe,
-wash and dry a call of its shared routine, and transfers (no contact) stay in the runner
-between calls.
+canvas only inside stroke and replay routines, a cup only inside that cup's Dip/Wipe
+routine, and so on (`rapid.symbols.routine_rule`). The program's operations already say
+which is which (`planner.motion.program.TimedOp`): every Paint or Replay becomes a routine
+of its own, every dip, wipe, wash and dry a call of its shared routine, and transfers and
+canvas changes (no contact) stay in the runner between calls.
 
-Block j is everything from the end of stroke j-1 to the end of stroke j (j = 1..N; the
-gap holds the transfers, dips, wipes, washes and dries in between); the tail is what
-follows the last stroke. Blocks are the unit of resuming: block j runs only while the
+Block j is everything from the end of stroke j-1 to the end of stroke j (j = 1..N, a
+stroke being a Paint or a Replay; the gap holds the transfers, dips, wipes, washes, dries
+and canvas changes in between); the tail is what follows the last stroke. Blocks are the unit of resuming: block j runs only while the
 persistent counter says stroke j is not painted yet.
 """
 
@@ -19,14 +19,14 @@ from dataclasses import dataclass
 
 from cell.contact import NO_CONTACT
 from planner.motion.program import Program, TimedOp
-from planner.ordering.operations import Dip, Paint, Travel
+from planner.ordering.operations import Dip, Painting, Travel
 
 
 @dataclass(frozen=True, eq=False)
 class Block:
     number: int  # 1..N for stroke blocks, N + 1 for the tail
     gap: tuple[TimedOp, ...]  # operations before the stroke (transfers included)
-    stroke: TimedOp | None  # its Paint; None for the tail
+    stroke: TimedOp | None  # its Paint or Replay; None for the tail
     cup: str = ""  # the cup the stroke was last dipped in ("" before any dip)
 
     @property
@@ -57,7 +57,7 @@ def program_blocks(program: Program) -> list[Block]:
             index += 1
         if isinstance(timed.op, Dip):
             cup = timed.op.cup
-        if isinstance(timed.op, Paint):
+        if isinstance(timed.op, Painting):
             blocks.append(Block(len(blocks) + 1, tuple(gap), timed, cup))
             gap = []
         else:

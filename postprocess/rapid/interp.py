@@ -195,7 +195,7 @@ class Machine:
             if key in self.loaded:
                 raise RapidRuntimeError(file, s.line, f"Load: {key} is already loaded")
             return self._load(key)
-        if name == "TPWRITE":
+        if name in ("TPWRITE", "STOP"):  # after a Stop the operator presses PLAY: it goes on
             return
         r, rfile = self.routine(s.name, file, s.line)
         self._invoke(r, rfile, s.args, local, file, s.line)

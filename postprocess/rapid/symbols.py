@@ -23,7 +23,8 @@ from cell.contact import CANVAS, NO_CONTACT, Contact
 from cell.kinematics import fk_tcp
 from cell.layout import Cell
 from planner.motion.program import Phase, Program, Target
-from planner.ordering.operations import Dip, Dry, Operation, Paint, Wash, Wipe, primitive_ops
+from planner.ordering.operations import (Dip, Dry, Operation, Paint, Replay, Wash, Wipe,
+                                         primitive_ops)
 from postprocess.rapid import data as rd
 
 MAX_IDENTIFIER = 32
@@ -81,9 +82,15 @@ class Names:
         return self.add(name, what)
 
 
-def stroke_routine(number: int) -> str:
-    """The routine that paints stroke `number` (1..N in painting order)."""
-    return f"Stroke_{number}"
+def block_routine(op: Operation, number: int) -> str:
+    """The routine of resume block `number` (1..N in painting order): Stroke_<n> paints a
+    stroke, Replay_<n> replays a recorded motion."""
+    match op:
+        case Paint():
+            return f"Stroke_{number}"
+        case Replay():
+            return f"Replay_{number}"
+    raise TypeError(f"no block routine for {op!r}")
 
 
 def routine_base(op: Operation) -> str:
@@ -105,12 +112,12 @@ def routine_base(op: Operation) -> str:
 class RoutineRule:
     """What a routine of a bristle program does: the operation kind, and so its contact."""
 
-    kind: type  # Paint, Dip, Wipe, Wash or Dry
+    kind: type  # Paint, Replay, Dip, Wipe, Wash or Dry
     contact: Contact
 
 
 def routine_rule(routine: str, cell: Cell) -> RoutineRule | None:
-    """A routine's rule from its name: the names `stroke_routine` and `routine_base` give,
+    """A routine's rule from its name: the names `block_routine` and `routine_base` give,
     read back (case-insensitive; variants share their base's rule). None for the routines
     that move with no contact (the runners, the resume helpers)."""
     rules = {routine_base(op).upper(): RoutineRule(type(op), op.contact)
@@ -118,6 +125,8 @@ def routine_rule(routine: str, cell: Cell) -> RoutineRule | None:
     for name in (routine.upper(), re.sub(r"_V\d+\Z", "", routine.upper())):
         if re.fullmatch(r"STROKE_\d+", name):
             return RoutineRule(Paint, CANVAS)
+        if re.fullmatch(r"REPLAY_\d+", name):
+            return RoutineRule(Replay, CANVAS)
         if name in rules:
             return rules[name]
     return None

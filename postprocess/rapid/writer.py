@@ -33,12 +33,12 @@ from cell.kinematics import fk_tcp, pose_error
 from cell.layout import Cell
 from common.errors import UserError
 from planner.motion.program import Program, TimedOp
-from planner.ordering.operations import Dip, Dry, Travel, Wash, Wipe
+from planner.ordering.operations import ChangeCanvas, Dip, Dry, Paint, Replay, Travel, Wash, Wipe
 from postprocess.rapid import data as rd
 from postprocess.rapid.blocks import Block, BlockError, program_blocks
 from postprocess.rapid.layout import IND, RapidModule, assemble
-from postprocess.rapid.symbols import (MAX_STRING, Names, SpeedTable, routine_base, sanitise,
-                                       stroke_routine, zone_name)
+from postprocess.rapid.symbols import (MAX_STRING, Names, SpeedTable, block_routine, routine_base,
+                                       sanitise, zone_name)
 
 CONTROLLERS = {"irc5": ("IRC5 (RobotWare 6)", ".mod"), "omnicore": ("OmniCore (RobotWare 7)", ".modx")}
 
@@ -169,6 +169,11 @@ class _Writer:
                     lines += self.move_lines(timed, depth)
                 case Dip() | Wipe() | Wash() | Dry():
                     lines.append(f"{IND * depth}{self.call(timed)};")
+                case ChangeCanvas(sheet=k, sheets=n):
+                    d = IND * depth
+                    lines += [f'{d}TPWrite "Canvas {k - 1} of {n} is painted.";',
+                              f'{d}TPWrite "Put up canvas {k} (if not up yet), press PLAY.";',
+                              f"{d}Stop;"]
                 case other:
                     raise BlockError(f"no RAPID routine for {type(other).__name__} between "
                                      "strokes")
@@ -220,15 +225,20 @@ class _Writer:
             return [f"{IND * 2}! after the last stroke", *self.resume_if(block, dips, 2),
                     f"{IND * 2}nLastStroke := 0;"]
         n = block.number
-        name = self.names.add(stroke_routine(n), f"stroke {n}")
+        name = self.names.add(block_routine(s.op, n), f"stroke {n}")
         grey = f", {block.cup}" if block.cup else ""
         d = IND * 3
-        return [f"{IND * 2}! stroke {n}: source stroke {s.op.stroke.index}{grey}",
+        match s.op:
+            case Paint():
+                what = f"source stroke {s.op.stroke.index}"
+            case Replay():
+                what = f"motion {s.op.number}, canvas {s.op.sheet}"
+        return [f"{IND * 2}! stroke {n}: {what}{grey}",
                 f"{IND * 2}IF nLastStroke < {n} THEN", *self.resume_if(block, dips, 3),
                 f"{d}{name};", f"{d}nLastStroke := {n};", f"{IND * 2}ENDIF"]
 
     def stroke_routine(self, block: Block) -> list[str]:
-        return [f"{IND}PROC {stroke_routine(block.number)}()",
+        return [f"{IND}PROC {block_routine(block.stroke.op, block.number)}()",
                 *self.move_lines(block.stroke, 2), f"{IND}ENDPROC"]
 
 

@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 
 from cell.layout import Cell
 from common.errors import Diagnostic
-from planner.ordering.operations import Dip, Paint
+from planner.ordering.operations import Dip, Painting
 from postprocess.rapid.interp import Machine, RapidRuntimeError, Stop
 from postprocess.rapid.load import RapidProgram, read_program
 from postprocess.rapid.reader import RapidSyntaxError
@@ -111,7 +111,7 @@ def _strokes(run: _Run, cell: Cell) -> list[_Stroke]:
             painting = []
             continue
         rule = routine_rule(value, cell)
-        if rule is not None and rule.kind is Paint:
+        if rule is not None and rule.kind in Painting:
             painting.append((value, file, line))
         elif rule is not None and rule.kind is Dip:
             cup = rule.contact.cup
