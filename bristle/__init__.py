@@ -1,7 +1,8 @@
 """bristle: brush strokes in, verified ABB RAPID painting programs out.
 
 The job as a library (`bristle.job`): `read_strokes`, `load_cell`, `make_plan`,
-`plan_motion`, `post`, `verify`, `run`, `simulate`, `check`, `JobOptions`. They are loaded
+`plan_motion`, `post`, `verify`, `run`, `simulate`, `check`, `JobOptions`; the replay of
+recorded brush motions (`bristle.replay_job`): `read_motions`, `replay`. They are loaded
 on first use, so `import bristle` (and `bristle --help`) stays quick.
 """
 
@@ -14,7 +15,8 @@ except PackageNotFoundError:  # running from a source tree without install
 
 _API = ("JobError", "JobOptions", "JobResult", "Simulation", "check", "load_cell", "make_plan",
         "plan_motion", "post", "read_strokes", "run", "simulate", "verify")
-__all__ = ["__version__", *_API]
+_REPLAY = ("ReplayResult", "read_motions", "replay")
+__all__ = ["__version__", *_API, *_REPLAY]
 
 
 def __getattr__(name: str):
@@ -22,4 +24,8 @@ def __getattr__(name: str):
         from bristle import job
 
         return getattr(job, name)
+    if name in _REPLAY:
+        from bristle import replay_job
+
+        return getattr(replay_job, name)
     raise AttributeError(f"module 'bristle' has no attribute {name!r}")

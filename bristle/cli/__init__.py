@@ -26,6 +26,7 @@ COMMAND_MODULES = [
     "bristle.cli.render_cmd",
     "bristle.cli.strokes_cmd",
     "bristle.cli.mocap_cmd",
+    "bristle.cli.replay_cmd",
     "bristle.cli.vae_cmd",
     "bristle.cli.motion_model_cmd",
 ]

@@ -33,26 +33,52 @@ def register(subparsers) -> None:
                     "when the take cannot be used.")
     split.add_argument("take", type=Path, help="Motive CSV export of the painting take")
     split.add_argument("--out", type=Path, required=True, metavar="MOTIONS.json")
-    split.add_argument("--brush", required=True, metavar="NAME", help="the brush rigid body")
-    split.add_argument("--paper", required=True, metavar="NAME", help="the sheet's rigid body")
-    tip = split.add_mutually_exclusive_group(required=True)
-    tip.add_argument("--tip-offset-mm", metavar="X,Y,Z",
-                     help="the tip in the brush body's frame, mm")
-    tip.add_argument("--pivot", type=Path, metavar="PIVOT.csv",
-                     help="find the tip offset from this pivot take")
-    split.add_argument("--cutoff-mm", type=float, default=0.0, metavar="Z",
-                       help="contact when the tip is at or below this height (default 0)")
-    split.add_argument("--grid", default="4x5", metavar="COLSxROWS",
-                       help="cells across and up the sheet (default 4x5)")
-    split.add_argument("--cell-mm", type=float, default=50.8, help="cell side (default 50.8)")
-    split.add_argument("--grid-origin-mm", default="0,0", metavar="X,Y",
-                       help="the grid's lower-left corner on the sheet (default 0,0)")
+    add_split_arguments(split, required=True)
     split.add_argument("--seed-layout", type=Path, metavar="OUT.npy",
                        help="also write the contact phases in the paper's (N, 60, 6) layout")
     split.add_argument("--allow-dropped", action="store_true",
                        help="write the strokes that could be kept even when painted strokes "
                             "were dropped (hidden, outside the grid); refused by default")
     split.set_defaults(func=_split)
+
+
+def add_split_arguments(p, required: bool) -> None:
+    """How a take is cut into strokes (`split_options`): bodies, tip, cut-off, grid."""
+    p.add_argument("--brush", required=required, metavar="NAME", help="the brush rigid body")
+    p.add_argument("--paper", required=required, metavar="NAME", help="the sheet's rigid body")
+    tip = p.add_mutually_exclusive_group(required=required)
+    tip.add_argument("--tip-offset-mm", metavar="X,Y,Z",
+                     help="the tip in the brush body's frame, mm")
+    tip.add_argument("--pivot", type=Path, metavar="PIVOT.csv",
+                     help="find the tip offset from this pivot take")
+    p.add_argument("--cutoff-mm", type=float, default=0.0, metavar="Z",
+                   help="contact when the tip is at or below this height (default 0)")
+    p.add_argument("--grid", default="4x5", metavar="COLSxROWS",
+                   help="cells across and up the sheet (default 4x5)")
+    p.add_argument("--cell-mm", type=float, default=50.8, help="cell side (default 50.8)")
+    p.add_argument("--grid-origin-mm", default="0,0", metavar="X,Y",
+                   help="the grid's lower-left corner on the sheet (default 0,0)")
+
+
+def split_options(args):
+    """`learn.mocap.split.SplitOptions` from the flags of `add_split_arguments` (the tip
+    offset from a pivot take where one is given, its calibration printed)."""
+    from learn.mocap.pivot import pivot_from_take
+    from learn.mocap.split import SplitOptions
+
+    missing = [flag for flag, value in (("--brush", args.brush), ("--paper", args.paper),
+                                        ("--tip-offset-mm or --pivot",
+                                         args.tip_offset_mm or args.pivot)) if not value]
+    if missing:
+        raise CommandError(f"a Motive take is cut into strokes with {', '.join(missing)}")
+    if args.pivot:
+        pivot = pivot_from_take(args.pivot, args.brush)
+        _print_pivot(args.pivot, pivot)
+        tip = tuple(float(v) for v in pivot.p_BT)
+    else:
+        tip = tuple(v / 1000 for v in _numbers(args.tip_offset_mm, 3, "--tip-offset-mm"))
+    return SplitOptions(tip_offset=tip, brush=args.brush, paper=args.paper,
+                        cutoff=args.cutoff_mm / 1000, grid=_grid(args))
 
 
 def _numbers(text: str, count: int, flag: str) -> tuple[float, ...]:
@@ -103,9 +129,7 @@ def _split(args) -> int:
     import numpy as np
 
     from common.atomic import write_text
-    from learn.mocap.pivot import pivot_from_take
-    from learn.mocap.split import (DROPPED, SplitOptions, contact_phase, split_take,
-                                   usable_motions)
+    from learn.mocap.split import DROPPED, contact_phase, split_take, usable_motions
     from planner.brush_motions.motion_file import motion_file_text
     from planner.brush_motions.paper_layout import write_paper_motions
 
@@ -113,16 +137,7 @@ def _split(args) -> int:
         raise CommandError(f"--out {args.out}: expected a .json file name")
     if args.seed_layout and args.seed_layout.suffix.lower() != ".npy":
         raise CommandError(f"--seed-layout {args.seed_layout}: expected a .npy file name")
-    grid = _grid(args)
-    if args.pivot:
-        pivot = pivot_from_take(args.pivot, args.brush)
-        _print_pivot(args.pivot, pivot)
-        tip = tuple(float(v) for v in pivot.p_BT)
-    else:
-        tip = tuple(v / 1000 for v in _numbers(args.tip_offset_mm, 3, "--tip-offset-mm"))
-    options = SplitOptions(tip_offset=tip, brush=args.brush, paper=args.paper,
-                           cutoff=args.cutoff_mm / 1000, grid=grid)
-    result = split_take(args.take, options)
+    result = split_take(args.take, split_options(args))
     for issue in result.issues:
         print(f"{'dropped' if issue.kind == DROPPED else 'note'}: {issue.why}")
     motions = usable_motions(result, args.allow_dropped)

@@ -4,10 +4,13 @@ orientation, tilt and roll included, placed at its cell.
 The sheet frame of a recording and the canvas frame share their axes (origin at the lower
 left, x along the width, y along the height, z out of the surface), so a frame's tool pose
 in the canvas frame is the recorded R_ST with the tip at the cell centre plus the recorded
-offset; z below 0 is the press. The motion hovers over its first frame at the approach
+offset; z below 0 is the press. The motion hovers over its first frame at the travel
 height (or higher, where the recording starts higher) with the first frame's orientation,
 comes down to it, replays every frame, and goes up from the last frame the same way
-(`planner.motion.tool_motion.canvas_motion`).
+(`planner.motion.tool_motion.canvas_motion`). Travel height, not the approach height of a
+stroke: a program resumed before a replay comes down onto it from the travel height
+(`GoEntry` in the RAPID post), and a tilted brush held there is not always in reach, so the
+hover pose is part of the planned, checked path.
 
 Speed. A motion with no time base (the paper's layout) is replayed at the cell's paint
 speed. A timed one keeps its recorded TCP speed profile, slowed by one factor `s` >= 1 per
@@ -27,7 +30,7 @@ from planner.motion.tool_motion import ToolMotion, canvas_motion
 from planner.ordering.operations import Replay
 
 MIN_SPEED = 0.002  # m/s: the slowest TCP speed a profile asks for (a pause is not a stop)
-HOVER_ABOVE_START = 0.005  # m over a recording's first frame, where that is above the approach
+HOVER_ABOVE_START = 0.005  # m over a recording's first frame, where that is above travel height
 
 
 def placed_poses(motion: BrushMotion, centre) -> np.ndarray:
@@ -73,7 +76,7 @@ def replay_motion(cell: Cell, op: Replay, s: float = 1.0) -> ToolMotion:
     """The tool motion that replays `op.motion` at its place (see the module notes); a timed
     motion's speed profile divided by `s`."""
     X = placed_poses(op.motion, op.centre)
-    hover = max(cell.motion.approach_height, X[0, 2, 3] + HOVER_ABOVE_START,
+    hover = max(cell.motion.travel_height, X[0, 2, 3] + HOVER_ABOVE_START,
                 X[-1, 2, 3] + HOVER_ABOVE_START)
     up_start, up_end = X[0].copy(), X[-1].copy()
     up_start[2, 3] = up_end[2, 3] = hover

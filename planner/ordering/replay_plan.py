@@ -98,8 +98,8 @@ def _refusal(motion: BrushMotion, number: int, centre, press_limit: float,
     press = press_depth(motion)
     if press.max() > press_limit + 1e-12:
         k = int(np.argmax(press))
-        return Diagnostic(f"motion {number}", f"presses {press[k] * 1e3:.1f} mm at frame {k}: "
-                          f"the brush allows {press_limit * 1e3:.1f} mm (press_max_mm of the "
+        return Diagnostic(f"motion {number}", f"presses {press[k] * 1e3:.2f} mm at frame {k}: "
+                          f"the brush allows {press_limit * 1e3:.2f} mm (press_max_mm of the "
                           f"cell file; --max-press-mm clamps)", "press")
     xy = motion.p[:, :2] + centre
     touching = motion.p[:, 2] <= 0

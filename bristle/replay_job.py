@@ -165,6 +165,8 @@ def unreplayable(placement: Placement, cell, scene) -> dict[int, Diagnostic]:
     from planner.motion.replay_motion import painted_piece, replay_motion
 
     replays = placement.replays
+    if not replays:
+        return {}
     motions = [replay_motion(cell, op) for op in replays]
     solved = path_ik.solve_paths(cell, [m.X_BT for m in motions], scene,
                                  [m.contact for m in motions])
