@@ -40,25 +40,16 @@ def main(argv=None) -> int:
     import scipy.spatial.transform  # noqa: F401
 
     from learn.mocap.motive import read_motive_csv
-    from learn.mocap.motive_writer import ExportStyle
     from learn.mocap.split import SplitOptions, split_tip_path
-    from learn.mocap.synthetic_strokes import synthetic_stroke
-    from learn.mocap.synthetic_take import Session, write_take
+    from learn.mocap.synthetic_take import session_take
     from learn.mocap.tip import tip_path
     from learn.mocap.track import pose_track
 
-    rng = np.random.default_rng(args.seed)
-    contacts = [synthetic_stroke(rng) for _ in range(args.strokes)]
-    cells = [k % 20 + 1 for k in range(args.strokes)]
-    per_stroke = args.minutes * 60 / args.strokes
-    pause = max(0.1, per_stroke - 2.35)  # travel, approach, stroke, lift, cups: ~2.35 s a stroke
-    session = Session(style=ExportStyle(markers=not args.no_markers), dip_every=5,
-                      dwell_s=(pause * 0.6, pause * 1.4), short_gaps=args.strokes,
-                      travel_gaps=args.strokes // 10, gap_in_contact=(7, 70))
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "take.csv"
         t0 = time.perf_counter()
-        truth = write_take(path, contacts, cells, session, seed=args.seed)
+        truth, session = session_take(path, args.minutes, args.strokes, args.seed,
+                                      not args.no_markers)
         made = time.perf_counter() - t0
         options = SplitOptions(tip_offset=session.tip_offset)
         t0 = time.perf_counter()

@@ -25,10 +25,10 @@ from pathlib import Path
 import numpy as np
 
 from learn.mocap.motive_writer import ExportBody, ExportStyle, write_motive_csv
-from planner.brush_motions.sheet import Grid
 from learn.mocap.tip import tip_frame
 from learn.mocap.track import MAX_FILLED_GAP_S, runs
 from planner.brush_motions.motion import BrushMotion
+from planner.brush_motions.sheet import Grid
 
 Y_UP = np.array([[1.0, 0, 0], [0, 0, 1], [0, -1, 0]])  # Z-up coordinates -> Motive's Y-up
 MARKERS = np.array([[0.02, 0.0, 0.01], [-0.012, 0.018, 0.0], [-0.01, -0.02, 0.015]])
@@ -283,3 +283,20 @@ def write_pivot_take(path, session: Session, seed: int, seconds: float = 6.0,
                 int(round(MAX_FILLED_GAP_S * rate)), rng)
     p, q = _noisy(p_WB, R_WB.as_matrix(), session, rng)
     write_motive_csv(path, [ExportBody(session.brush, p, q, hidden, MARKERS)], session.style, rng)
+
+
+def session_take(path, minutes: float, strokes: int, seed: int,
+                 markers: bool = True) -> tuple[TakeTruth, Session]:
+    """A take like a real session, for benchmarks: `strokes` built-in strokes cycling over a
+    4 x 5 sheet in `minutes`, pauses above each stroke, a trip to the paint cups every 5,
+    short gaps and long ones during travel, two long gaps inside strokes."""
+    from learn.mocap.synthetic_strokes import synthetic_stroke
+
+    rng = np.random.default_rng(seed)
+    contacts = [synthetic_stroke(rng) for _ in range(strokes)]
+    cells = [k % 20 + 1 for k in range(strokes)]
+    pause = max(0.1, minutes * 60 / strokes - 2.35)  # travel, approach, stroke, lift, cups
+    session = Session(style=ExportStyle(markers=markers), dip_every=5,
+                      dwell_s=(pause * 0.6, pause * 1.4), short_gaps=strokes,
+                      travel_gaps=strokes // 10, gap_in_contact=(7, 70))
+    return write_take(path, contacts, cells, session, seed), session
