@@ -238,3 +238,22 @@ def test_no_replayable_motion_is_an_error_naming_each(cell, scene):
     with pytest.raises(UserError, match="none of the 1 motions can be replayed:\n  motion 1"):
         replay([drag(press=0.02)], None, cell, scene=scene)
 
+
+
+def test_the_readme_example_replays_and_is_reproducible(tmp_path):
+    """examples/take_motions.json (remade the same by its script) replays on
+    examples/replay_cell.toml, as the README promises."""
+    import subprocess
+    import sys
+
+    from conftest import REPO
+
+    remade = tmp_path / "motions.json"
+    subprocess.run([sys.executable, str(REPO / "examples" / "make_take_motions.py"), "--out",
+                    str(remade)], check=True, cwd=REPO, capture_output=True)
+    assert remade.read_bytes() == (REPO / "examples" / "take_motions.json").read_bytes()
+    out = tmp_path / "out"
+    assert main(["replay", str(REPO / "examples" / "take_motions.json"), "--out", str(out),
+                 "--cell", str(REPO / "examples" / "replay_cell.toml"), "--workers", "1"]) == 0
+    catalogue = json.loads((out / "catalogue.json").read_text())
+    assert len(catalogue["entries"]) >= 6
