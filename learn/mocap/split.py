@@ -73,7 +73,8 @@ class SplitResult:
     take: MotiveTake
     options: SplitOptions
     strokes: tuple[SplitStroke, ...]
-    issues: tuple[Diagnostic, ...]  # kind "dropped": a painted stroke not in the output ("ignored": a touch too short to be one)
+    # kind "dropped": a painted stroke not in the output ("ignored": a touch too short to be one)
+    issues: tuple[Diagnostic, ...]
 
     @property
     def motions(self) -> list[BrushMotion]:

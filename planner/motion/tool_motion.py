@@ -2,8 +2,9 @@
 
 A `ToolMotion` is a polyline of TCP poses, split into pieces at stops (fine points) where
 the arm comes to rest, each piece with its TCP speed (or a speed at each of its poses: a
-replayed human motion's recorded speed) and phase, and optionally a dwell at a stop. The motion planner solves IK along the whole motion at once (one arm configuration
-for it), times it with one TOPP-RA problem and cuts it into program segments at the stops.
+replayed human motion's recorded speed) and phase, and optionally a dwell at a stop. The
+motion planner solves IK along the whole motion at once (one arm configuration for it),
+times it with one TOPP-RA problem and cuts it into program segments at the stops.
 Strokes become tool motions in `planner.motion.toolpath`, replayed motions in
 `planner.motion.replay_motion` (both through `canvas_motion`), dips, wipes, washes and dries
 in `planner.motion.primitives`.

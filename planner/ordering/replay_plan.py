@@ -33,8 +33,8 @@ from common.errors import Diagnostic
 from planner.brush_motions.limits import Clamp, clamp_press, clamp_tilt, press_depth
 from planner.brush_motions.motion import BrushMotion
 from planner.brush_motions.sheet import CELL_2IN, Grid, fit_grid
-from planner.ordering.operations import (HOME, SPONGE_STATION, ChangeCanvas, Dip, Dry, Operation,
-                                         Replay, Travel, Wash, Wipe, cup_station)
+from planner.ordering.operations import HOME, ChangeCanvas, Operation, Replay
+from planner.ordering.schedule import Itinerary
 
 CANVAS_EDGE_TOL = 1e-6  # m: a contact frame this close outside the canvas edge is on it
 
@@ -145,40 +145,23 @@ def replay_plan(placement: Placement, cell: Cell, options: ReplayOptions = Repla
     cup = cell.paint_cups[int(np.argmin(cell.greys))] if options.grey is None else \
         cell.cup_for_grey(options.grey)
     budget = cell.tool.brush.paint_per_dip
-    water = cup_station(cell.water_cup.name)
-    ops: list[Operation] = []
-    here, left = None, 0.0
-
-    def go(place):
-        nonlocal here
-        if here is not None and place != here:
-            ops.append(Travel(here, place))
-        here = place
-
-    def clean():
-        go(water)
-        ops.append(Wash(cell.water_cup.name))
-        go(SPONGE_STATION)
-        ops.append(Dry())
-
+    route = Itinerary(cell)
+    left = 0.0
     replays = [r for r in placement.replays if r.number not in leave_out]
     for i, op in enumerate(replays):
         new_sheet = i > 0 and op.sheet != replays[i - 1].sheet
         if new_sheet:
-            clean()
-            go(HOME)
-            ops.append(ChangeCanvas(op.sheet, placement.sheets))
+            route.clean()
+            route.go(HOME)
+            route.ops.append(ChangeCanvas(op.sheet, placement.sheets))
         area = paint_area(op.motion, cell.tool.brush.width)
         if i == 0 or new_sheet or area > left:
-            go(cup_station(cup.name))
-            ops += [Dip(cup.name, float(cup.grey)), Wipe(cup.name)]
+            route.dip(cup)
             left = budget
-        p = op.motion.p[0]
-        go((float(op.centre[0] + p[0]), float(op.centre[1] + p[1])))
-        ops.append(op)
+        ends = [(float(op.centre[0] + p[0]), float(op.centre[1] + p[1]))
+                for p in op.motion.p[[0, -1]]]
+        route.paint(op, *ends)
         left -= area
-        p = op.motion.p[-1]
-        here = (float(op.centre[0] + p[0]), float(op.centre[1] + p[1]))
     if replays:
-        clean()
-    return ReplayPlan(tuple(ops), placement, cup.name, source, source_sha256)
+        route.clean()
+    return ReplayPlan(tuple(route.ops), placement, cup.name, source, source_sha256)

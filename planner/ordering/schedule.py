@@ -41,6 +41,39 @@ class Unit:
     reversed: bool = False
 
 
+class Itinerary:
+    """Operations in the order they are done, with a pen-up Travel wherever the next one
+    happens away from where the brush is (`here`: a place, None before the first)."""
+
+    def __init__(self, cell: Cell):
+        self.cell = cell
+        self.ops: list[Operation] = []
+        self.here = None
+
+    def go(self, place) -> None:
+        if self.here is not None and place != self.here:
+            self.ops.append(Travel(self.here, place))
+        self.here = place
+
+    def dip(self, cup) -> None:
+        """Dip in paint cup `cup` (a CupSpec) and wipe on its rim."""
+        self.go(cup_station(cup.name))
+        self.ops += [Dip(cup.name, float(cup.grey)), Wipe(cup.name)]
+
+    def clean(self) -> None:
+        """Wash in the water cup, dry on the sponge."""
+        self.go(cup_station(self.cell.water_cup.name))
+        self.ops.append(Wash(self.cell.water_cup.name))
+        self.go(SPONGE_STATION)
+        self.ops.append(Dry())
+
+    def paint(self, op: Operation, start, end) -> None:
+        """An operation on the canvas from point `start` to point `end`."""
+        self.go(start)
+        self.ops.append(op)
+        self.here = end
+
+
 def schedule(units: Sequence[Unit], cell: Cell, wash_every: int | None = None) -> list[Operation]:
     """Operations that paint `units` in order with the cell's cups (see the module notes)."""
     if wash_every is not None and wash_every < 1:
@@ -48,25 +81,8 @@ def schedule(units: Sequence[Unit], cell: Cell, wash_every: int | None = None) -
     budget = cell.tool.brush.paint_per_dip
     if not budget > 0:
         raise ValueError(f"brush paint_per_dip must be > 0 m^2, got {budget!r}")
-    water = cup_station(cell.water_cup.name)
-    ops: list[Operation] = []
-    here = None  # where the brush is: a place
+    route = Itinerary(cell)
     cup, left, dips_since_wash = None, 0.0, 0
-
-    def go(place):
-        nonlocal here
-        if here is not None and place != here:
-            ops.append(Travel(here, place))
-        here = place
-
-    def clean():
-        nonlocal dips_since_wash
-        go(water)
-        ops.append(Wash(cell.water_cup.name))
-        go(SPONGE_STATION)
-        ops.append(Dry())
-        dips_since_wash = 0
-
     for unit in units:
         for k, stroke in enumerate(unit.passes):
             target = cell.cup_for_grey(stroke.grey)
@@ -76,19 +92,17 @@ def schedule(units: Sequence[Unit], cell: Cell, wash_every: int | None = None) -
                 if target.name != cup or area > left:
                     if cup is not None and (target.name != cup or (
                             wash_every is not None and dips_since_wash >= wash_every)):
-                        clean()
-                    go(cup_station(target.name))
-                    ops += [Dip(target.name, float(target.grey)), Wipe(target.name)]
+                        route.clean()
+                        dips_since_wash = 0
+                    route.dip(target)
                     cup, left = target.name, budget
                     dips_since_wash += 1
-                go(_point(piece.start))
-                ops.append(Paint(piece, unit.source, unit.reversed, k, len(unit.passes),
-                                 m, len(pieces)))
+                route.paint(Paint(piece, unit.source, unit.reversed, k, len(unit.passes), m,
+                                  len(pieces)), _point(piece.start), _point(piece.end))
                 left -= area
-                here = _point(piece.end)
     if cup is not None:
-        clean()
-    return ops
+        route.clean()
+    return route.ops
 
 
 def _point(p: np.ndarray) -> tuple[float, float]:

@@ -9,8 +9,9 @@ canvas changes (no contact) stay in the runner between calls.
 
 Block j is everything from the end of stroke j-1 to the end of stroke j (j = 1..N, a
 stroke being a Paint or a Replay; the gap holds the transfers, dips, wipes, washes, dries
-and canvas changes in between); the tail is what follows the last stroke. Blocks are the unit of resuming: block j runs only while the
-persistent counter says stroke j is not painted yet.
+and canvas changes in between); the tail is what follows the last stroke. Blocks are the
+unit of resuming: block j runs only while the persistent counter says stroke j is not
+painted yet.
 """
 
 from __future__ import annotations
