@@ -16,6 +16,7 @@ from learn.model_files import ModelFileError  # noqa: E402
 from learn.motion_model.network import MotionVAEConfig  # noqa: E402
 from learn.motion_model.synthetic import synthetic_motions  # noqa: E402
 from learn.motion_model.training import TrainConfig, train  # noqa: E402
+from planner.brush_motions.motion_file import read_motion_file  # noqa: E402
 from planner.brush_motions.paper_layout import read_paper_motions, write_paper_motions  # noqa: E402
 
 pytestmark = pytest.mark.usefixtures("torch_one_thread")
@@ -134,6 +135,21 @@ def test_commands_train_sample_reconstruct_interpolate(tmp_path, capsys):
                  "--out", str(tmp_path / "x.npy")]) == 1
     assert "holds motions 0..29" in capsys.readouterr().err
     assert not (tmp_path / "x.npy").exists()
+
+    # bristle motion files in and out: what `bristle replay` paints
+    assert main(["motion", "sample", "--model", str(model), "-n", "3", "--seed", "2",
+                 "--out", str(tmp_path / "s.json")]) == 0
+    as_json, metadata = read_motion_file(tmp_path / "s.json")
+    assert metadata["made_by"] == "bristle motion sample" and len(as_json) == 3
+    np.testing.assert_allclose(as_json[1].p, sample(trained, 3, seed=2)[1].p, atol=1e-12)
+    assert main(["motion", "reconstruct", "--model", str(model), str(tmp_path / "s.json"),
+                 "--out", str(tmp_path / "r.json")]) == 0
+    assert len(read_motion_file(tmp_path / "r.json")[0]) == 3
+    capsys.readouterr()
+    assert main(["motion", "sample", "--model", str(model), "--out",
+                 str(tmp_path / "s.txt")]) == 1
+    assert "expected a .json (bristle motion file) or .npy" in capsys.readouterr().err
+    assert not (tmp_path / "s.txt").exists()
 
 
 def test_bad_input_gives_a_message_and_writes_nothing(tmp_path, capsys):

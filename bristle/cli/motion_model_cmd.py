@@ -1,7 +1,8 @@
 """`bristle motion train | sample | reconstruct | interpolate`: the artist's brush motions.
 
-Motion files are the paper's (N, 60, 6) layout (`planner.brush_motions.paper_layout`) for now, read and
-written through that module only.
+Motions are read from bristle's motion file (.json) or the paper's (N, 60, 6) layout
+(.npy), and written in the one the output's name asks for: a .json is what `bristle replay`
+paints and later jobs pick from.
 """
 
 from __future__ import annotations
@@ -13,6 +14,7 @@ from pathlib import Path
 from bristle.cli import CommandError
 
 MIN_MOTIONS = 10  # a held-out fifth of fewer motions says nothing
+OUT_HELP = "the motions: a bristle motion file (.json) or the paper's layout (.npy)"
 
 
 def register(subparsers) -> None:
@@ -24,7 +26,8 @@ def register(subparsers) -> None:
     sub = motion.add_subparsers(dest="motion_command", metavar="ACTION", required=True)
 
     t = sub.add_parser("train", help="train on recorded motions, evaluate on a held-out 20%%")
-    t.add_argument("motions", help="recorded motions: a paper-layout (N, 60, 6) .npy")
+    t.add_argument("motions", help="recorded motions: a bristle motion file (.json) or a "
+                                   "paper-layout (N, 60, 6) .npy")
     t.add_argument("--out", required=True, metavar="MODEL", help="model file to write (.pt)")
     t.add_argument("--epochs", type=int, default=1500,
                    help="passes over the training motions, each a fresh random variant "
@@ -44,28 +47,25 @@ def register(subparsers) -> None:
     _model_arg(s)
     s.add_argument("-n", "--n", type=int, default=16, help="how many (default 16)")
     s.add_argument("--seed", type=int, default=0)
-    s.add_argument("--out", required=True, metavar="OUT.npy",
-                   help="the motions, in the paper layout")
+    s.add_argument("--out", required=True, metavar="OUT.json|OUT.npy", help=OUT_HELP)
     _picture_arg(s)
     s.set_defaults(func=_sample)
 
     r = sub.add_parser("reconstruct", help="motions encoded and decoded, with their errors")
     _model_arg(r)
-    r.add_argument("motions", help="paper-layout .npy")
-    r.add_argument("--out", required=True, metavar="OUT.npy",
-                   help="the reconstructions, in the paper layout")
+    r.add_argument("motions", help="motion file (.json) or paper-layout .npy")
+    r.add_argument("--out", required=True, metavar="OUT.json|OUT.npy", help=OUT_HELP)
     _picture_arg(r)
     r.set_defaults(func=_reconstruct)
 
     i = sub.add_parser("interpolate", help="motions along the latent line from A to B")
     _model_arg(i)
     i.add_argument("a", metavar="A", help="FILE[:INDEX]: motion INDEX (default 0) of a "
-                                          "paper-layout .npy")
+                                          "motion file or paper-layout .npy")
     i.add_argument("b", metavar="B", help="FILE[:INDEX], like A")
     i.add_argument("--steps", type=int, default=8,
                    help="motions from A's reconstruction to B's, both included (default 8)")
-    i.add_argument("--out", required=True, metavar="OUT.npy",
-                   help="the motions, in the paper layout")
+    i.add_argument("--out", required=True, metavar="OUT.json|OUT.npy", help=OUT_HELP)
     _picture_arg(i)
     i.set_defaults(func=_interpolate)
 
@@ -85,8 +85,28 @@ def _picture_path(args) -> Path:
 
 
 def _read(path: str):
-    from planner.brush_motions.paper_layout import read_paper_motions
-    return read_paper_motions(path)
+    from bristle.replay_job import read_motions
+
+    if Path(path).suffix.lower() == ".csv":
+        raise CommandError(f"{path}: a Motive take: cut it into strokes first with `bristle "
+                           f"mocap split`")
+    return read_motions(path)[0]
+
+
+def _writer(args):
+    """The writer of --out's format, checked before any work is done."""
+    from planner.brush_motions.motion_file import write_motion_file
+    from planner.brush_motions.paper_layout import write_paper_motions
+
+    suffix = Path(args.out).suffix.lower()
+    if suffix == ".json":
+        return lambda motions: write_motion_file(
+            args.out, motions, {"made_by": f"bristle motion {args.motion_command}",
+                                "model": str(args.model)})
+    if suffix == ".npy":
+        return lambda motions: write_paper_motions(args.out, motions)
+    raise CommandError(f"--out {args.out}: expected a .json (bristle motion file) or .npy "
+                       f"(the paper's layout) name")
 
 
 def _load(path: str):
@@ -137,13 +157,12 @@ def _train(args: argparse.Namespace) -> int:
 def _sample(args: argparse.Namespace) -> int:
     from learn.motion_model.generate import sample
     from learn.motion_model.pictures import motion_sheet
-    from planner.brush_motions.paper_layout import write_paper_motions
-
     if args.n < 1:
         raise CommandError(f"-n {args.n}: need at least one sample")
+    write = _writer(args)
     model = _load(args.model)
     motions = sample(model, args.n, args.seed)
-    write_paper_motions(args.out, motions)
+    write(motions)
     panels = [(f"sample {k}", m) for k, m in enumerate(motions[:12])]
     picture = motion_sheet(_picture_path(args), panels, columns=6,
                            title=f"samples of {args.model} (seed {args.seed})")
@@ -156,8 +175,8 @@ def _reconstruct(args: argparse.Namespace) -> int:
     from learn.motion_model.metrics import in_report_units, reconstruction_errors
     from learn.motion_model.model_file import motions_hash
     from learn.motion_model.pictures import motion_sheet
-    from planner.brush_motions.paper_layout import write_paper_motions
 
+    write = _writer(args)
     model = _load(args.model)
     motions = _read(args.motions)
     vectors = model.normaliser.encode(motions)
@@ -173,7 +192,7 @@ def _reconstruct(args: argparse.Namespace) -> int:
         print(f"{name} motions: tip RMS {e['tip_rms_mm']:.2f} mm, orientation "
               f"{e['orientation_deg']:.2f} deg, frame count off by {e['frames_error']:.1f}")
     out = reconstruct(model, motions)
-    write_paper_motions(args.out, out)
+    write(out)
     panels = [pair for k in range(min(4, len(motions)))
               for pair in ((f"#{k}", motions[k]), (f"#{k} rebuilt", out[k]))]
     picture = motion_sheet(_picture_path(args), panels, columns=4,
@@ -185,14 +204,14 @@ def _reconstruct(args: argparse.Namespace) -> int:
 def _interpolate(args: argparse.Namespace) -> int:
     from learn.motion_model.generate import interpolate
     from learn.motion_model.pictures import motion_sheet
-    from planner.brush_motions.paper_layout import write_paper_motions
 
     if args.steps < 2:
         raise CommandError(f"--steps {args.steps}: need at least 2 (the two ends)")
+    write = _writer(args)
     model = _load(args.model)
     a, b = _motion_at(args.a), _motion_at(args.b)
     motions = interpolate(model, a, b, args.steps)
-    write_paper_motions(args.out, motions)
+    write(motions)
     panels = [(f"A = {Path(args.a).name}", a)]
     panels += [(f"t = {k / (args.steps - 1):.2f}", m) for k, m in enumerate(motions)]
     panels += [(f"B = {Path(args.b).name}", b)]
