@@ -203,10 +203,13 @@ def clear_previous(out: Path) -> list[str]:
 
 
 def run(strokes, out=None, cell=None, options: JobOptions = DEFAULTS, scene=None,
-        progress: bool = False) -> JobResult:
+        progress: bool = False, hand=None, target=None) -> JobResult:
     """The whole job (see the module notes): strokes (a path, a StrokeSet or Strokes) to a
     verified RAPID program, with report and pictures in `out` (None: nothing is kept, the
-    program is posted and verified in a temporary folder)."""
+    program is posted and verified in a temporary folder). `hand`
+    (`planner.ordering.hand_plan.Hand`): paint every stroke with the artist's motions
+    (`bristle.hand`); `target`: the picture the strokes were rendered from (grey, 0..1), the
+    reference of the hand's fidelity figures (default: the strokes as given)."""
     from common.atomic import write_text
     from postprocess.pictures.cycle_time import breakdown_table, cycle_time_chart
     from postprocess.pictures.preview import write_order_plot, write_preview
@@ -230,16 +233,27 @@ def run(strokes, out=None, cell=None, options: JobOptions = DEFAULTS, scene=None
         write_order_plot(out / "order.png", plan)
         written += [out / "plan.json", out / "preview.png", out / "order.png"]
     program = posted = None
+    to_paint = plan
+    if scene is None and (options.motion or hand is not None):
+        from cell.scene import build_scene
+        scene = build_scene(cell)
+    if hand is not None:
+        from bristle.hand import hand_plan
+
+        to_paint, lines = hand_plan(plan, hand, cell, scene)
+        report += ["", *lines]
     if options.motion:
-        if scene is None:
-            from cell.scene import build_scene
-            scene = build_scene(cell)
-        program = plan_motion(plan, cell, scene, options, progress)
+        program = plan_motion(to_paint, cell, scene, options, progress)
         report += ["", "predicted cycle time by phase:", breakdown_table(program)]
         if out is not None:
             written.append(cycle_time_chart(program, out / "cycle_time.png",
                                             f"{Path(name).name}: cycle time by phase"))
         posted = post_verified(program, out, cell, scene, options, report, written, progress)
+    if hand is not None:
+        from bristle.hand import hand_figures
+
+        report += ["", *hand_figures(strokes, plan, to_paint, program, cell, target, out,
+                                     written)]
     report.append(f"\ntotal time {time.perf_counter() - started:.1f} s")
     text = "\n".join(report) + "\n"
     if out is not None:

@@ -157,30 +157,24 @@ def _angle(R_a: np.ndarray, R_b: np.ndarray) -> float:
 
 
 def unreplayable(placement: Placement, cell, scene) -> dict[int, Diagnostic]:
-    """Motion number -> why the arm cannot follow the placed motion: the motion planner's own
-    IK along its whole path (approach and lift included), one configuration per motion, every
-    sample collision-checked with the canvas contact (`planner.motion.path_ik`)."""
-    from planner.motion import path_ik
-    from planner.motion.planning import operation_problem
+    """Motion number -> why the arm cannot follow the placed motion
+    (`planner.motion.reach_check.unfollowable`: its whole path, approach and lift-off
+    included), with the recorded frame where it fails."""
+    from planner.motion.reach_check import unfollowable
+
+    return {placement.replays[i].number: at_frame(placement.replays[i], cell, problem)
+            for i, problem in unfollowable(cell, placement.replays, scene).items()}
+
+
+def at_frame(op, cell, problem: Diagnostic) -> Diagnostic:
+    """A path failure of a Replay or HandPaint with the recorded frame it is at."""
     from planner.motion.replay_motion import painted_piece, replay_motion
 
-    replays = placement.replays
-    if not replays:
-        return {}
-    motions = [replay_motion(cell, op) for op in replays]
-    solved = path_ik.solve_paths(cell, [m.X_BT for m in motions], scene,
-                                 [m.contact for m in motions])
-    out = {}
-    for op, motion, result in zip(replays, motions, solved):
-        if result.ok:
-            continue
-        problem = operation_problem(op, result.failure, cell)
-        first = motion.stops[painted_piece(motion)]
-        frame = problem.point - first
-        where = (f"frame {frame}" if 0 <= frame < op.motion.frames else
-                 "the approach" if frame < 0 else "the lift-off")
-        out[op.number] = replace(problem, why=f"{where}: {problem.why}")
-    return out
+    motion = replay_motion(cell, op)
+    frame = problem.point - motion.stops[painted_piece(motion)]
+    where = (f"frame {frame}" if 0 <= frame < op.motion.frames else
+             "the approach" if frame < 0 else "the lift-off")
+    return replace(problem, why=f"{where}: {problem.why}")
 
 
 @dataclass(frozen=True, eq=False)

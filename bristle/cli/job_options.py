@@ -44,6 +44,24 @@ def add_job_arguments(p, motion_only: bool = False) -> None:
                         "jobs use one)")
 
 
+def add_hand_argument(p) -> None:
+    """Painting with the artist's hand (`bristle.hand`)."""
+    p.add_argument("--hand", type=Path, metavar="MOTIONS|MODEL",
+                   help="paint every stroke with a motion of the artist's: a motion file "
+                        "(.json), the paper's layout (.npy) or a motion model (.pt, 256 "
+                        "motions sampled); strokes the arm cannot paint so are painted plainly "
+                        "and listed")
+
+
+def hand_of(args):
+    """The Hand of --hand (None without it)."""
+    if args.hand is None:
+        return None
+    from bristle.hand import load_hand
+
+    return load_hand(args.hand)
+
+
 def job_options(args) -> JobOptions:
     """JobOptions from parsed flags (raises bristle.job.JobError on bad values)."""
     post = {}

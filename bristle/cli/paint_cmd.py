@@ -11,7 +11,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from bristle.cli import CommandError
-from bristle.cli.job_options import add_job_arguments, job_options
+from bristle.cli.job_options import add_hand_argument, add_job_arguments, hand_of, job_options
 from bristle.cli.plan_cmd import print_result
 
 PACKAGED = "skimage:"
@@ -32,6 +32,7 @@ def register(subparsers) -> None:
     p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
     p.add_argument("--device", help="torch device (default: cuda when present, else cpu)")
     add_job_arguments(p)
+    add_hand_argument(p)
     p.set_defaults(func=_paint)
 
 
@@ -65,6 +66,7 @@ def _paint(args) -> int:
     if args.strokes < 1 or args.size < 8:
         raise CommandError("--strokes must be >= 1 and --size >= 8")
     options = job_options(args)
+    hand = hand_of(args)  # read before the rendering: a bad file costs nothing
     picture = load_picture(args.image)
     cell = bristle.load_cell(args.cell)
     size = (cell.canvas.width, cell.canvas.height)
@@ -77,4 +79,5 @@ def _paint(args) -> int:
     write_preview(args.out / "render.png", r.strokes, r.target, size)
     print(f"rendered {args.image} as {len(r.strokes)} strokes: {strokes_path}, "
           f"{args.out / 'render.png'}")
-    return print_result(bristle.run(strokes, args.out, cell, options, progress=True))
+    return print_result(bristle.run(strokes, args.out, cell, options, progress=True, hand=hand,
+                                    target=r.target))

@@ -10,7 +10,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from bristle.cli.job_options import add_job_arguments, add_stroke_arguments, job_options
+from bristle.cli.job_options import (add_hand_argument, add_job_arguments, add_stroke_arguments,
+                                     hand_of, job_options)
 
 
 def register(subparsers) -> None:
@@ -25,6 +26,7 @@ def register(subparsers) -> None:
     p.add_argument("--out", type=Path, required=True, help="output folder")
     add_stroke_arguments(p)
     add_job_arguments(p)
+    add_hand_argument(p)
     p.set_defaults(func=_plan)
 
 
@@ -34,7 +36,8 @@ def _plan(args) -> int:
     options = job_options(args)
     cell = bristle.load_cell(args.cell)
     strokes = bristle.read_strokes(args.strokes, cell, format=args.format, fit=args.fit)
-    return print_result(bristle.run(strokes, args.out, cell, options, progress=True))
+    return print_result(bristle.run(strokes, args.out, cell, options, progress=True,
+                                    hand=hand_of(args)))
 
 
 def print_result(result) -> int:

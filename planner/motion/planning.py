@@ -45,9 +45,9 @@ from planner.motion.program import Phase, Program, Segment, Target, TimedOp
 from planner.motion.tool_motion import ToolMotion
 from planner.motion.toolpath import stroke_motion
 from planner.motion.replay_motion import painted_piece, replay_motion, time_scale
-from planner.ordering.operations import (HOME, SPONGE_STATION, ChangeCanvas, Dip, Dry, Operation,
-                                         Paint, Painting, Place, Replay, Travel, Wash, Wipe,
-                                         cup_station, describe)
+from planner.ordering.operations import (HOME, SPONGE_STATION, ChangeCanvas, Dip, Dry, HandPaint,
+                                         Operation, Paint, Painting, Place, Replay, Travel, Wash,
+                                         Wipe, cup_station, describe)
 
 ZONE = 0.001  # m, blend radius of the targets inside a stroke
 _SAME_Q = 1e-9  # rad: consecutive motions this close need no transfer between them
@@ -70,7 +70,8 @@ def operation_problem(op: Operation | None, failure: Diagnostic, cell: Cell) -> 
     if not isinstance(op, Painting):
         return replace(failure, what=describe(op) if op is not None else "home pose")
     p_C = np.linalg.inv(cell.canvas.X_BC) @ [*failure.p, 1.0]
-    stroke = op.stroke.index if isinstance(op, Paint) else op.number
+    stroke = (op.stroke.index if isinstance(op, Paint) else op.paint.stroke.index
+              if isinstance(op, HandPaint) else op.number)
     return replace(failure, what=describe(op), stroke=stroke, p=tuple(p_C[:3]), frame="canvas")
 
 
@@ -81,7 +82,7 @@ def tool_motion(cell: Cell, op: Operation,
     match op:
         case Paint():
             return stroke_motion(cell, op.stroke)
-        case Replay():
+        case Replay() | HandPaint():
             return replay_motion(cell, op)
         case Dip():
             return prim.dip(cell, cell.cup(op.cup), spec)
@@ -99,7 +100,7 @@ def tool_motion(cell: Cell, op: Operation,
 def _motion_key(index: int, op: Operation) -> tuple:
     """Equal keys: the same motion, so IK and timing are done once (every dip in one cup)."""
     match op:
-        case Paint() | Replay():
+        case Paint() | Replay() | HandPaint():
             return (type(op), index)
         case Dip() | Wipe():
             return (type(op), op.cup)
@@ -116,6 +117,9 @@ def place_of(op: Operation, end: bool) -> Place:
         case Replay():
             p = op.motion.p[-1 if end else 0]
             return float(op.centre[0] + p[0]), float(op.centre[1] + p[1])
+        case HandPaint():
+            p = op.motion.p[-1 if end else 0]
+            return float(p[0]), float(p[1])
         case ChangeCanvas():
             return HOME
         case Dip() | Wipe() | Wash():
@@ -306,7 +310,7 @@ def _scale_replays(cell: Cell, unique: dict, ik: dict) -> dict[tuple, float]:
     IK found for its frames; its job's speed profile is divided by s in place."""
     out = {}
     for key, job in unique.items():
-        if not isinstance(job.op, Replay) or job.op.motion.t is None:
+        if not isinstance(job.op, (Replay, HandPaint)) or job.op.motion.t is None:
             continue
         j = painted_piece(job.motion)
         q_in, _ = ik[key].at_inputs()

@@ -27,7 +27,7 @@ from cell.layout import Cell
 from planner.brush_motions.motion import BrushMotion
 from planner.motion.program import Phase
 from planner.motion.tool_motion import ToolMotion, canvas_motion
-from planner.ordering.operations import Replay
+from planner.ordering.operations import HandPaint, Replay
 
 MIN_SPEED = 0.002  # m/s: the slowest TCP speed a profile asks for (a pause is not a stop)
 HOVER_ABOVE_START = 0.005  # m over a recording's first frame, where that is above travel height
@@ -72,10 +72,11 @@ def time_scale(cell: Cell, motion: BrushMotion, q: np.ndarray) -> float:
     return float(max(1.0, s_v, s_a))
 
 
-def replay_motion(cell: Cell, op: Replay, s: float = 1.0) -> ToolMotion:
-    """The tool motion that replays `op.motion` at its place (see the module notes); a timed
-    motion's speed profile divided by `s`."""
-    X = placed_poses(op.motion, op.centre)
+def replay_motion(cell: Cell, op: Replay | HandPaint, s: float = 1.0) -> ToolMotion:
+    """The tool motion that replays `op.motion` at its place (a HandPaint's motion is
+    already on the canvas; see the module notes); a timed motion's speed profile divided by
+    `s`."""
+    X = placed_poses(op.motion, op.centre if isinstance(op, Replay) else (0.0, 0.0))
     hover = max(cell.motion.travel_height, X[0, 2, 3] + HOVER_ABOVE_START,
                 X[-1, 2, 3] + HOVER_ABOVE_START)
     up_start, up_end = X[0].copy(), X[-1].copy()

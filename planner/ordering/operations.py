@@ -82,6 +82,21 @@ class Replay:
     contact: ClassVar[Contact] = CANVAS
 
 
+@dataclass(frozen=True, eq=False)
+class HandPaint:
+    """Paint the planned `paint` with a motion of the artist's hand: `motion` is that motion
+    warped onto the stroke (`planner.brush_motions.warp`), positions absolute in the canvas
+    frame; `chosen` its index in the hand's motions, `press_scale` and `twist` what the warp
+    set."""
+
+    paint: Paint
+    motion: BrushMotion
+    chosen: int
+    press_scale: float = 1.0
+    twist: float = 0.0
+    contact: ClassVar[Contact] = CANVAS
+
+
 @dataclass(frozen=True)
 class ChangeCanvas:
     """Stop at home for the operator to put up canvas `sheet` of `sheets`."""
@@ -138,8 +153,8 @@ class Travel:
     contact: ClassVar[Contact] = NO_CONTACT
 
 
-Operation = Union[Paint, Replay, Dip, Wipe, Wash, Dry, Travel, ChangeCanvas]
-Painting = (Paint, Replay)  # the kinds that paint on the canvas: one resume block each
+Operation = Union[Paint, HandPaint, Replay, Dip, Wipe, Wash, Dry, Travel, ChangeCanvas]
+Painting = (Paint, HandPaint, Replay)  # the kinds that paint on the canvas: a block each
 
 
 def primitive_ops(cell: Cell) -> list[Operation]:
@@ -155,6 +170,8 @@ def describe(op: Operation) -> str:
             passes = f", pass {op.pass_index + 1} of {op.passes}" if op.passes > 1 else ""
             piece = f", piece {op.piece + 1} of {op.pieces}" if op.pieces > 1 else ""
             return f"stroke {op.stroke.index}{passes}{piece}"
+        case HandPaint():
+            return f"{describe(op.paint)} with hand motion {op.chosen}"
         case Replay():
             return f"motion {op.number} (canvas {op.sheet})"
         case ChangeCanvas():

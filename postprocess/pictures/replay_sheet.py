@@ -106,13 +106,29 @@ def footprint_polygons(motion: BrushMotion, brush: BrushSpec,
 
 
 def draw_footprints(image: np.ndarray, placed: Sequence[Placed], brush: BrushSpec,
-                    origin: Sequence[float], px_per_m: float) -> np.ndarray:
+                    origin: Sequence[float], px_per_m: float,
+                    greys: Sequence[float] | None = None) -> np.ndarray:
     """Paint the footprints of every (motion, cell centre) of `placed` into the grey `image`
     (rows, cols) in place and return it; its lower-left corner is the canvas point `origin`
-    (m), `px_per_m` its scale (the mapping of `canvas_to_pixel`)."""
+    (m), `px_per_m` its scale (the mapping of `canvas_to_pixel`). Black paint, or with
+    `greys` each motion in its own grey, opaque, in order (the later one on top)."""
+    if greys is None:
+        np.minimum(image, 1.0 - _coverage(image.shape, placed, brush, origin, px_per_m),
+                   out=image)
+        return image
+    for one, grey in zip(placed, greys):
+        cover = _coverage(image.shape, [one], brush, origin, px_per_m)
+        image *= 1.0 - cover
+        image += grey * cover
+    return image
+
+
+def _coverage(shape: tuple[int, int], placed: Sequence[Placed], brush: BrushSpec,
+              origin: Sequence[float], px_per_m: float) -> np.ndarray:
+    """(rows, cols) fraction of each pixel the footprints cover."""
     import cv2
 
-    rows, cols = image.shape
+    rows, cols = shape
     ink = np.zeros((rows * _SUPERSAMPLE, cols * _SUPERSAMPLE), dtype=np.uint8)
     scale = _SUPERSAMPLE << _SHIFT
     for motion, centre in placed:
@@ -126,9 +142,7 @@ def draw_footprints(image: np.ndarray, placed: Sequence[Placed], brush: BrushSpe
         for c in range(len(k)):
             pts = np.concatenate([px[c], px[c + 1]]) if joined[c] else px[c]
             cv2.fillConvexPoly(ink, cv2.convexHull(pts), 255, cv2.LINE_8, _SHIFT)
-    ink = cv2.resize(ink, (cols, rows), interpolation=cv2.INTER_AREA)
-    np.minimum(image, 1.0 - ink / 255.0, out=image)
-    return image
+    return cv2.resize(ink, (cols, rows), interpolation=cv2.INTER_AREA) / 255.0
 
 
 def _grid_lines(image: np.ndarray, origin: Sequence[float], px_per_m: float,
@@ -201,3 +215,23 @@ def write_stroke_images(directory: str | os.PathLike, motions: Sequence[BrushMot
         write_png(path, stroke_image(motion, brush, cell_size, px_per_m, margin))
         paths.append(path)
     return paths
+
+
+def painted_image(ops, canvas_size: tuple[float, float], brush: BrushSpec,
+                  px_per_m: float = SHEET_PX_PER_M) -> np.ndarray:
+    """Grey image of a plan's painting in its order: a Paint's stroke as planned (its
+    centreline footprint, `planner.strokes.raster`), a HandPaint's footprints (the model
+    above) in the stroke's grey, each opaque over what was painted before."""
+    from planner.ordering.operations import HandPaint, Paint
+    from planner.strokes.raster import footprint
+
+    shape = grid_shape(canvas_size, px_per_m)
+    image = np.ones(shape)
+    for op in ops:
+        if isinstance(op, Paint):
+            rs, cs, mask = footprint(op.stroke, canvas_size, shape)
+            image[rs, cs][mask] = op.stroke.grey
+        elif isinstance(op, HandPaint):
+            draw_footprints(image, [(op.motion, (0.0, 0.0))], brush, (0.0, 0.0), px_per_m,
+                            [op.paint.stroke.grey])
+    return image

@@ -23,8 +23,8 @@ from cell.contact import CANVAS, NO_CONTACT, Contact
 from cell.kinematics import fk_tcp
 from cell.layout import Cell
 from planner.motion.program import Phase, Program, Target
-from planner.ordering.operations import (Dip, Dry, Operation, Paint, Replay, Wash, Wipe,
-                                         primitive_ops)
+from planner.ordering.operations import (Dip, Dry, HandPaint, Operation, Paint, Replay, Wash,
+                                         Wipe, primitive_ops)
 from postprocess.rapid import data as rd
 
 MAX_IDENTIFIER = 32
@@ -84,9 +84,9 @@ class Names:
 
 def block_routine(op: Operation, number: int) -> str:
     """The routine of resume block `number` (1..N in painting order): Stroke_<n> paints a
-    stroke, Replay_<n> replays a recorded motion."""
+    stroke (plainly or with the artist's hand), Replay_<n> replays a recorded motion."""
     match op:
-        case Paint():
+        case Paint() | HandPaint():
             return f"Stroke_{number}"
         case Replay():
             return f"Replay_{number}"

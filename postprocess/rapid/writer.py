@@ -33,7 +33,8 @@ from cell.kinematics import fk_tcp, pose_error
 from cell.layout import Cell
 from common.errors import UserError
 from planner.motion.program import Program, TimedOp
-from planner.ordering.operations import ChangeCanvas, Dip, Dry, Paint, Replay, Travel, Wash, Wipe
+from planner.ordering.operations import (ChangeCanvas, Dip, Dry, HandPaint, Paint, Replay, Travel,
+                                         Wash, Wipe)
 from postprocess.rapid import data as rd
 from postprocess.rapid.blocks import Block, BlockError, program_blocks
 from postprocess.rapid.layout import IND, RapidModule, assemble
@@ -231,6 +232,8 @@ class _Writer:
         match s.op:
             case Paint():
                 what = f"source stroke {s.op.stroke.index}"
+            case HandPaint():
+                what = f"source stroke {s.op.paint.stroke.index}, hand motion {s.op.chosen}"
             case Replay():
                 what = f"motion {s.op.number}, canvas {s.op.sheet}"
         return [f"{IND * 2}! stroke {n}: {what}{grey}",

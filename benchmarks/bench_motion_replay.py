@@ -1,0 +1,96 @@
+"""Do generated brush motions replay? The motion model's samples against the held-out real
+motions, at every cell of the canvas, in one run.
+
+Trains the motion model with its defaults on ../shared/data/motions_60x6.npy (about 90 s;
+or `--model` a trained one), draws as many samples as it has held-out motions, and puts
+every motion, generated and real, at each of the 16 cells of the canvas's sheet layout.
+Each placement goes through what `bristle replay` checks before it plans: the brush's press
+limit and the canvas edge (`planner.ordering.replay_plan`), then the motion planner's IK
+with one configuration per motion and a collision check with the canvas contact
+(`bristle.replay_job.unreplayable`). Printed per cell file: the share of motions that replay
+at every cell, the share of (motion, cell) placements that replay, and why the others do
+not, for the generated motions beside the real ones.
+
+Two cells: the default cell with presses clamped to its brush's 6 mm (`--max-press-mm 6`),
+and `examples/replay_cell.toml` (a long-bristled brush, no clamp).
+
+    python benchmarks/bench_motion_replay.py [--model MODEL.pt] [--seed 0]
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from collections import Counter
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO))
+DATA = REPO.parent / "shared" / "data" / "motions_60x6.npy"
+
+
+def replay_shares(motions, cell, scene, options) -> tuple[float, float, Counter]:
+    """(share of motions replayable at every cell, share of placements, reasons)."""
+    from bristle.replay_job import unreplayable
+    from planner.brush_motions.sheet import fit_grid
+    from planner.ordering.replay_plan import place_motions
+
+    cells = fit_grid(cell.canvas.width, cell.canvas.height, options.cell_size).cells
+    every = [m for m in motions for _ in range(cells)]  # motion k fills canvas k
+    placement = place_motions(every, cell, options)
+    failed = {d.what.split()[1]: d.kind for d in placement.refused}
+    failed.update({str(n): d.kind for n, d in unreplayable(placement, cell, scene).items()})
+    bad = {int(n) for n in failed}
+    per_motion = [all(k * cells + c + 1 not in bad for c in range(cells))
+                  for k in range(len(motions))]
+    return (sum(per_motion) / len(motions), 1 - len(bad) / len(every),
+            Counter(failed.values()))
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--model", type=Path, help="a trained model (default: train one)")
+    parser.add_argument("--seed", type=int, default=0, help="sampling seed")
+    args = parser.parse_args(argv)
+    if not DATA.is_file():
+        print(f"{DATA} is absent: nothing to measure")
+        return 0
+
+    from cell.cellfile import load_cell
+    from cell.scene import build_scene
+    from learn.motion_model.generate import sample
+    from learn.motion_model.model_file import load_model
+    from learn.motion_model.training import train
+    from planner.brush_motions.paper_layout import read_paper_motions
+    from planner.ordering.replay_plan import ReplayOptions
+
+    motions = read_paper_motions(DATA)
+    t0 = time.perf_counter()
+    if args.model:
+        model = load_model(args.model)
+        test = model.record["split"]["test"]
+    else:
+        result = train(motions, progress=False)
+        model, test = result.model, result.test_idx
+    print(f"model {'loaded' if args.model else 'trained'} in {time.perf_counter() - t0:.0f} s")
+    real = [motions[i] for i in test]
+    generated = sample(model, len(real), args.seed)
+    cells = [("default cell, presses clamped to 6 mm", load_cell(None), ReplayOptions(
+        max_press=0.006)), ("examples/replay_cell.toml", load_cell(REPO / "examples" /
+                                                                    "replay_cell.toml"),
+                         ReplayOptions())]
+    print(f"{'cell':<40} {'motions':<22} {'every cell':>10} {'placements':>10}  why not")
+    for name, cell, options in cells:
+        scene = build_scene(cell)
+        for label, group in ((f"{len(real)} held-out real", real),
+                             (f"{len(generated)} generated", generated)):
+            t0 = time.perf_counter()
+            every, placements, why = replay_shares(group, cell, scene, options)
+            print(f"{name:<40} {label:<22} {every:>9.1%} {placements:>10.1%}  {dict(why)} "
+                  f"({time.perf_counter() - t0:.0f} s)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
