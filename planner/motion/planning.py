@@ -3,12 +3,14 @@
 `plan_motion(plan, cell)` turns the plan's operations into one timeline:
 
 1. each operation that moves the brush along a path becomes a `ToolMotion`
-   (`tool_motion`): a stroke its tool path (`planner.motion.toolpath.stroke_motion`),
-   a dip, wipe, wash or dry its primitive (`planner.motion.primitives`, planned once per
-   cup and reused: they are the same motion each time);
+   (`tool_motion`): a stroke its tool path (`planner.motion.toolpath.stroke_motion`), a
+   replayed or hand-painted motion its recorded poses (`planner.motion.replay_motion`), a
+   dip, wipe, wash or dry its primitive (`planner.motion.primitives`, planned once per cup
+   and reused: they are the same motion each time); a canvas change is a stop at home;
 2. IK along all of them in one batch (`planner.motion.path_ik`), every sample
    collision-checked with its operation's contact; any failure stops here with the list
-   (operation, stroke, point, reason);
+   (operation, stroke, point, reason); a timed recorded motion's speed profile is then
+   scaled by its s (`replay_motion.time_scale`, at the configurations IK found);
 3. each motion is timed by one TOPP-RA solve (`planner.motion.timing`) and cut into
    segments at its stops (fine points), dwells as `Hold` segments;
 4. consecutive motions are joined by transfers (`planner.motion.transfer.plan_transfer`,
@@ -24,8 +26,8 @@ transfer is planned on its own, so the result does not depend on how many.
 Targets (for the RAPID post): every tool-path pose as a linear move at its piece's speed,
 `fine` at the stops (touch-down, lift-off, the slow-height and hover points, the
 primitives' corners), a zone of `ZONE` (at most half the distance to the neighbouring
-targets) inside a stroke; stroke targets are stated in the canvas work object, primitive
-targets in the base frame.
+targets) inside a stroke; stroke and replay targets are stated in the canvas work object,
+primitive targets in the base frame.
 """
 
 from __future__ import annotations
