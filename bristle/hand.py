@@ -44,11 +44,12 @@ def load_hand(path, count: int = SAMPLED, seed: int = 0) -> Hand:
 
 def hand_plan(plan, hand: Hand, cell, scene) -> tuple[HandPlan, list[str]]:
     """The plan painted by the hand, strokes it cannot paint left plain; report lines."""
+    from bristle.replay_job import unfollowable_motions
     from planner.ordering.operations import HandPaint
 
     first = with_hand(plan, hand, cell)
     at = [i for i, op in enumerate(first.ops) if isinstance(op, HandPaint)]
-    problems = unpaintable(cell, [first.ops[i] for i in at], scene)
+    problems = unfollowable_motions(cell, [first.ops[i] for i in at], scene)
     plain = frozenset(at[k] for k in problems)
     result = with_hand(plan, hand, cell, plain) if plain else first
     painted = result.hand_paints
@@ -63,39 +64,6 @@ def hand_plan(plan, hand: Hand, cell, scene) -> tuple[HandPlan, list[str]]:
         lines.append(f"  painted plainly, the arm cannot follow their hand motion: {len(plain)}")
         lines += [f"    {problems[k]}" for k in sorted(problems)[:20]]
     return result, lines
-
-
-def unpaintable(cell, ops, scene) -> dict:
-    """Position in `ops` (HandPaints) -> why its motion cannot be painted: the motion
-    planner's path rules (`planner.motion.reach_check.unfollowable`), then the verifier's
-    own rule for the controller's linear moves between its targets
-    (`postprocess.verify.paths.linear_paths`: one configuration all the way, no flip), which
-    a tilted brush turning near the wrist singularity can break between the planner's
-    samples."""
-    from common.errors import Diagnostic
-    from planner.motion import path_ik
-    from planner.motion.planning import operation_problem, tool_motion
-    from planner.ordering.operations import describe
-    from postprocess.verify.paths import linear_paths
-
-    motions = [tool_motion(cell, op) for op in ops]
-    solved = path_ik.solve_paths(cell, [m.X_BT for m in motions], scene,
-                                 [m.contact for m in motions])
-    out = {}
-    for k, (op, result) in enumerate(zip(ops, solved)):
-        if not result.ok:
-            out[k] = operation_problem(op, result.failure, cell)
-            continue
-        q, X = result.at_inputs()
-        moves = linear_paths(cell, list(zip(q[:-1], q[1:])))
-        bad = next((j for j, r in enumerate(moves) if r is not None and r.problem), None)
-        if bad is not None:
-            X_C = np.linalg.inv(cell.canvas.X_BC) @ X[bad + 1]
-            out[k] = Diagnostic(describe(op), f"the controller's linear move to it: "
-                                f"{moves[bad].problem}", "linear move",
-                                stroke=op.paint.stroke.index, point=bad + 1,
-                                p=tuple(X_C[:3, 3]), frame="canvas")
-    return out
 
 
 def hand_figures(strokes, plan, painted: HandPlan, program, cell, target, out,

@@ -98,9 +98,9 @@ def select_motions(text: str, count: int) -> list[int]:
 @dataclass(frozen=True)
 class PoseCheck:
     """The program's Replay targets against the recorded poses placed on the canvas: the
-    largest position and angle error over every recorded frame (each frame against the
-    posted target nearest it in its routine), and the frames without a target within the
-    tolerances. A flat brush may be turned half a turn about its axis (it paints the same
+    largest position and angle error over every recorded frame (frame k against the k-th
+    target after the routine's descent, in order), and the frames without a target within
+    the tolerances. A flat brush may be turned half a turn about its axis (it paints the same
     mark; the motion planner picks the joint-6 turn), so angles are taken modulo it."""
 
     frames: int
@@ -136,18 +136,22 @@ def check_posted_poses(path, program, cell) -> PoseCheck:
             continue
         targets = np.array(posted.get(block_routine(op, number).upper(), np.zeros((0, 4, 4))))
         X = placed_poses(op.motion, op.centre)
+        # the routine moves to the descent's stops, then to every frame in order, then up
+        start = int(np.argmin([np.linalg.norm(t[:3, 3] - X[0, :3, 3]) for t in targets[:3]])) \
+            if len(targets) else 0
         for k, X_k in enumerate(X):
             frames += 1
-            if not len(targets):
-                missing.append(f"motion {op.number} frame {k}: its routine moves nowhere")
+            if start + k >= len(targets):
+                missing.append(f"motion {op.number} frame {k}: its routine has no target for "
+                               f"it ({len(targets)} targets)")
                 continue
-            dp = np.linalg.norm(targets[:, :3, 3] - X_k[:3, 3], axis=1)
-            i = int(np.argmin(dp))
-            angle = min(_angle(targets[i, :3, :3], X_k[:3, :3] @ turn) for turn in turns)
-            worst_p, worst_a = max(worst_p, dp[i]), max(worst_a, angle)
-            if dp[i] > POSE_TOL or angle > ANGLE_TOL:
-                missing.append(f"motion {op.number} frame {k}: {dp[i] * 1e3:.3f} mm, "
-                               f"{np.degrees(angle):.3f} deg from the nearest target")
+            T = targets[start + k]
+            dp = float(np.linalg.norm(T[:3, 3] - X_k[:3, 3]))
+            angle = min(_angle(T[:3, :3], X_k[:3, :3] @ turn) for turn in turns)
+            worst_p, worst_a = max(worst_p, dp), max(worst_a, angle)
+            if dp > POSE_TOL or angle > ANGLE_TOL:
+                missing.append(f"motion {op.number} frame {k}: target {start + k} is "
+                               f"{dp * 1e3:.3f} mm, {np.degrees(angle):.3f} deg from it")
     return PoseCheck(frames, float(worst_p), float(worst_a), tuple(missing))
 
 
@@ -158,12 +162,52 @@ def _angle(R_a: np.ndarray, R_b: np.ndarray) -> float:
 
 def unreplayable(placement: Placement, cell, scene) -> dict[int, Diagnostic]:
     """Motion number -> why the arm cannot follow the placed motion
-    (`planner.motion.reach_check.unfollowable`: its whole path, approach and lift-off
-    included), with the recorded frame where it fails."""
-    from planner.motion.reach_check import unfollowable
-
+    (`unfollowable_motions`: its whole path, approach and lift-off included), with the
+    recorded frame where it fails."""
     return {placement.replays[i].number: at_frame(placement.replays[i], cell, problem)
-            for i, problem in unfollowable(cell, placement.replays, scene).items()}
+            for i, problem in unfollowable_motions(cell, placement.replays, scene).items()}
+
+
+def unfollowable_motions(cell, ops, scene) -> dict[int, Diagnostic]:
+    """Position in `ops` (Replays or HandPaints) -> why the arm cannot follow its motion: the
+    motion planner's path rules (`planner.motion.path_ik`: one configuration per path,
+    collision-checked with the canvas contact), then the verifier's own rule for the
+    controller's linear moves between its targets (`postprocess.verify.paths.linear_paths`:
+    one configuration all the way, no flip), which a tilted brush turning near the wrist
+    singularity can break between the planner's samples."""
+    from planner.motion import path_ik
+    from planner.motion.planning import operation_problem, tool_motion
+    from planner.ordering.operations import describe
+    from postprocess.verify.paths import linear_paths
+
+    if not ops:
+        return {}
+    motions = [tool_motion(cell, op) for op in ops]
+    solved = path_ik.solve_paths(cell, [m.X_BT for m in motions], scene,
+                                 [m.contact for m in motions])
+    out = {}
+    for k, (op, result) in enumerate(zip(ops, solved)):
+        if not result.ok:
+            out[k] = operation_problem(op, result.failure, cell)
+            continue
+        q, X = result.at_inputs()
+        moves = linear_paths(cell, list(zip(q[:-1], q[1:])))
+        bad = next((j for j, r in enumerate(moves) if r is not None and r.problem), None)
+        if bad is not None:
+            X_C = np.linalg.inv(cell.canvas.X_BC) @ X[bad + 1]
+            out[k] = Diagnostic(describe(op), f"the controller's linear move to it: "
+                                f"{moves[bad].problem}", "linear move",
+                                stroke=_number(op), point=bad + 1,
+                                p=tuple(X_C[:3, 3]), frame="canvas")
+    return out
+
+
+def _number(op) -> int:
+    """What a Diagnostic's `stroke` names for a recorded motion's operation: a HandPaint's
+    stroke index, a Replay's motion number."""
+    from planner.ordering.operations import HandPaint
+
+    return op.paint.stroke.index if isinstance(op, HandPaint) else op.number
 
 
 def at_frame(op, cell, problem: Diagnostic) -> Diagnostic:
@@ -203,6 +247,7 @@ def replay(motions: Sequence[BrushMotion], out=None, cell=None,
     numbers (1-based, in their file) for the report and catalogue, default 1..N; `out` None
     keeps nothing (the program is posted and verified in a temporary folder)."""
     from planner.motion.planning import plan_motion
+    from postprocess.pictures.cycle_time import breakdown_table
 
     started = time.perf_counter()
     cell = load_cell(None) if cell is None else cell
@@ -224,6 +269,8 @@ def replay(motions: Sequence[BrushMotion], out=None, cell=None,
     notes = clear_previous(out) if out is not None else []
     program = plan_motion(plan, cell, scene, workers=job.worker_count(), progress=progress)
     report = _head(plan, motions, cell, source, left_out, notes)
+    report += ["", "predicted cycle time by phase (the operator's canvas changes not "
+                   "counted):", breakdown_table(program)]
     written: list[Path] = []
     posted = post_verified(program, out, cell, scene, job, report, written, progress)
     poses = None
@@ -243,8 +290,6 @@ def replay(motions: Sequence[BrushMotion], out=None, cell=None,
 
 
 def _head(plan: ReplayPlan, motions, cell, source: str, left_out, notes) -> list[str]:
-    from postprocess.pictures.cycle_time import breakdown_table
-
     p = plan.placement
     replays = plan.replays
     lines = [f"bristle replay: {source or 'motions in memory'} ({len(motions)} motions, cell "

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from scipy.spatial.transform import Rotation
 
 from bristle.cli import main
 from cell.brush import mark_width
@@ -46,15 +47,31 @@ def test_a_motion_is_laid_onto_the_stroke_and_turned_with_it(cell):
     assert w.press_scale == 1.0
 
 
-def test_the_twist_gives_the_planned_width_and_deep_presses_are_scaled(cell):
+def held_at(yaw_deg: float, tilt_deg: float, press: float = 0.012) -> BrushMotion:
+    """A drag along +x with the brush's face turned `yaw_deg` (about the paper's normal)
+    and leaning `tilt_deg` about its own width axis."""
+    m = drag(press=press, tilt_deg=0.0)
+    R = (Rotation.from_euler("z", yaw_deg, degrees=True).as_matrix() @ DOWN
+         @ Rotation.from_euler("x", -tilt_deg, degrees=True).as_matrix())
+    return BrushMotion(m.p, np.tile(R, (m.frames, 1, 1)))
+
+
+@pytest.mark.parametrize("yaw_deg, tilt_deg", [(0, 0), (20, 0), (45, 0), (70, 0), (-35, 0),
+                                               (45, 30), (110, 25)])
+def test_the_twist_gives_the_planned_width_and_deep_presses_are_scaled(cell, yaw_deg,
+                                                                      tilt_deg):
+    """The width the brush model paints with the warped motion (from its own rotations, not
+    the warp's arithmetic) is the planned one, whatever the recorded yaw."""
     brush = cell.tool.brush
-    vertical = drag(press=0.012, tilt_deg=0.0)  # deeper than press_max (6 mm)
+    recorded = held_at(yaw_deg, tilt_deg)  # deeper than press_max (6 mm)
+    assert np.degrees(recorded.tilt) == pytest.approx(tilt_deg, abs=1e-5)
     for width in (0.004, 0.008, 0.012):
-        w = warp_onto(vertical, straight((0.05, 0.1), (0.1, 0.1), width / 2), brush)
+        w = warp_onto(recorded, straight((0.05, 0.1), (0.1, 0.1), width / 2), brush)
         a, b = contact_frames(w.motion)
         R, p = w.motion.R[a:b + 1], w.motion.p[a:b + 1]
         rel = np.arctan2(R[:, 1, 1], R[:, 0, 1]) - 0.0  # path along +x
         assert np.median(mark_width(brush, rel, -p[:, 2])) == pytest.approx(width, rel=0.02)
+        assert np.degrees(w.motion.tilt) == pytest.approx(tilt_deg, abs=1e-5)
         assert w.press_scale == pytest.approx(brush.press_max / 0.012)
         assert -p[:, 2].min() == pytest.approx(brush.press_max)  # the deepest press
 

@@ -229,8 +229,8 @@ def test_bad_input_names_the_problem_and_writes_nothing(tmp_path, capsys):
     motions = write_motion_file(tmp_path / "m.json", [drag()])
     assert main(["replay", str(motions), "--out", str(out), "--select", "2"]) == 1
     assert "the file holds 1 motions" in capsys.readouterr().err
-    assert main(["replay", str(motions), "--out", str(out), "--max-press-mm", "40"]) == 1
-    assert "bristle length" in capsys.readouterr().err
+    assert main(["replay", str(motions), "--out", str(out), "--max-press-mm", "8"]) == 1
+    assert "at most the brush's press_max_mm, 6 mm" in capsys.readouterr().err
     assert not out.exists()
 
 
@@ -257,3 +257,29 @@ def test_the_readme_example_replays_and_is_reproducible(tmp_path):
                  "--cell", str(REPO / "examples" / "replay_cell.toml"), "--workers", "1"]) == 0
     catalogue = json.loads((out / "catalogue.json").read_text())
     assert len(catalogue["entries"]) >= 6
+
+
+def test_a_timed_motion_keeps_its_recorded_speed(cell, scene):
+    """A drag recorded at 60 mm/s: the planned TCP speed (forward kinematics of the dense
+    trajectory) along its frames is the recorded speed divided by s, never more, and the
+    program's targets ask the controller for it."""
+    frames = 41
+    m = drag(length=0.04, frames=frames, press=0.003, tilt_deg=15.0)
+    t = np.linspace(0.0, 0.04 / 0.06, frames)
+    timed = BrushMotion(m.p, m.R, t)
+    result = replay([timed], None, cell, scene=scene)
+    assert result.ok
+    (op,) = [o for o in result.program.ops if type(o.op).__name__ == "Replay"]
+    s = op.slowdown
+    assert s >= 1.0
+    (paint,) = [seg for seg in op.segments if seg.phase.value == "paint"]
+    tt = np.linspace(0.0, paint.duration, 2001)
+    q, _, _ = paint.trajectory.eval(tt)
+    p = kin.fk_tcp(cell.arm, q, cell.tool.X_FT)[:, :3, 3]
+    v = np.linalg.norm(np.diff(p, axis=0), axis=1) / np.diff(tt)
+    recorded = np.linalg.norm(np.gradient(timed.p, t, axis=0), axis=1)
+    assert v.max() <= recorded.max() / s * 1.02 + 1e-4
+    middle = slice(len(v) // 4, 3 * len(v) // 4)
+    assert np.median(v[middle]) == pytest.approx(np.median(recorded) / s, rel=0.05)
+    speeds = np.array([target.speed for target in paint.targets])
+    assert np.median(speeds) == pytest.approx(np.median(recorded) / s, rel=0.05)

@@ -29,15 +29,16 @@ def register(subparsers) -> None:
     p.add_argument("--out", type=Path, required=True, help="output folder")
     p.add_argument("--cell", type=Path, help="cell file (default: the embedded default cell)")
     p.add_argument("--layout", choices=["sheet"], default="sheet",
-                   help="where the motions go: sheet = the artist's grid on the canvas")
+                   help="where the motions go: sheet = the artist's grid on the canvas (the "
+                        "one layout so far)")
     p.add_argument("--select", metavar="LIST",
                    help="motions to replay by number in the file (from 1), e.g. 1-16,20")
     p.add_argument("--max-tilt-deg", type=float, metavar="DEG",
                    help="clamp the brush's tilt from the paper's normal to this (reported); "
                         "default: replay the recorded tilt or leave the motion out")
     p.add_argument("--max-press-mm", type=float, metavar="MM",
-                   help="clamp presses deeper than this (reported; at most the bristle "
-                        "length); default: leave out motions pressed deeper than the brush's "
+                   help="clamp presses deeper than this (reported; at most the brush's "
+                        "press_max_mm); default: leave out motions pressed deeper than "
                         "press_max_mm")
     p.add_argument("--grey", type=float, help="paint grey to use (default: the darkest cup)")
     p.add_argument("--workers", type=int, metavar="N",
@@ -57,9 +58,11 @@ def _replay(args) -> int:
     from planner.ordering.replay_plan import ReplayOptions
 
     cell = bristle.load_cell(args.cell)
-    if args.max_press_mm is not None and not 0 < args.max_press_mm <= cell.tool.brush.length * 1e3:
+    press_max = cell.tool.brush.press_max * 1e3
+    if args.max_press_mm is not None and not 0 < args.max_press_mm <= press_max + 1e-9:
         raise CommandError(f"--max-press-mm {args.max_press_mm:g}: expected more than 0 and at "
-                           f"most the bristle length, {cell.tool.brush.length * 1e3:g} mm")
+                           f"most the brush's press_max_mm, {press_max:g} mm (a deeper press "
+                           f"needs a brush that allows it, in the cell file)")
     if args.max_tilt_deg is not None and not 0 <= args.max_tilt_deg < 90:
         raise CommandError(f"--max-tilt-deg {args.max_tilt_deg:g}: expected 0 to 90")
     split = None

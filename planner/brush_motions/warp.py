@@ -17,8 +17,7 @@ brush's `press_max` where the artist pressed deeper (the scale is reported), the
 roll's variation along the stroke, and the timing scaled by the length ratio (so the speed
 profile is the artist's). Set: one twist about the brush axis for the whole motion, chosen
 so the median mark width is the stroke's planned width (the roll at which a flat brush
-paints it; exact for a vertical brush, close for a tilted one), and the grey (the plan's
-cup).
+paints it, searched), and the grey (the plan's cup).
 
 Headings of both paths are taken over +-`HEADING_WINDOW` of their length (at least 2 mm):
 the turn that lays one path onto the other follows their overall bends, not the capture's
@@ -31,7 +30,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from cell.brush import mark_width, press_factor
+from cell.brush import mark_width
 from cell.layout import BrushSpec
 from planner.brush_motions.motion import BrushMotion
 from planner.strokes.centreline import Centreline
@@ -135,18 +134,21 @@ def choose(stroke: Stroke, shapes: list[MotionShape | None], brush: BrushSpec) -
 
 
 def densified(motion: BrushMotion, step: float) -> BrushMotion:
-    """The motion with frames at most `step` (m) of tip travel apart (positions linear,
-    rotations by spherical interpolation, times linear): a sparse recording laid onto a
+    """The motion with frames at most `step` (m) of tip travel apart (positions by PCHIP over
+    the frame number: no overshoot, so no press deeper than recorded, and a continuous
+    velocity, so a timed motion's accelerations are not made up at the recorded frames;
+    rotations by spherical interpolation; times linear): a sparse recording laid onto a
     longer stroke keeps its turns between nearby targets."""
     gaps = np.linalg.norm(np.diff(motion.p, axis=0), axis=1)
     n = np.maximum(np.ceil(gaps / step), 1).astype(int)
     if np.all(n == 1):
         return motion
+    from scipy.interpolate import PchipInterpolator
     from scipy.spatial.transform import Rotation, Slerp
 
     clock = np.arange(motion.frames, dtype=float)
     at = np.concatenate([k + np.arange(m) / m for k, m in enumerate(n)] + [[motion.frames - 1]])
-    p = np.column_stack([np.interp(at, clock, motion.p[:, i]) for i in range(3)])
+    p = PchipInterpolator(clock, motion.p, axis=0)(at)
     R = Slerp(clock, Rotation.from_matrix(motion.R))(at).as_matrix()
     t = None if motion.t is None else np.interp(at, clock, motion.t)
     return replace(motion, p=p, R=R, t=t, contact=None)
@@ -194,15 +196,16 @@ def warp_onto(motion: BrushMotion, stroke: Stroke, brush: BrushSpec,
 
 def _twist(brush: BrushSpec, R: np.ndarray, heading: np.ndarray, press: np.ndarray,
            width: float) -> float:
-    """The turn about the brush axis that makes the median mark width `width`: a flat
-    brush's relative yaw for it at the median press, less the motion's median one."""
+    """The turn about the brush axis (R @ Rz(twist)) whose median mark width is `width`,
+    searched over +-90 deg (a flat brush is symmetric under a half turn) on a 0.25 deg grid,
+    the smallest turn among the best: exact for a tilted brush too, where the turn about
+    its own axis does not turn its face on the paper by the same angle."""
     if brush.kind == "round":
         return 0.0
-    f = float(press_factor(brush, np.median(np.maximum(press, 0.0))))
-    across = np.clip((width / max(f, 1e-9) - brush.thickness) / (brush.width - brush.thickness),
-                     0.0, 1.0)
-    want = np.arccos(across)  # |rel_yaw| that paints it (0: face-on, widest)
-    rel = _rel_yaw(R, heading)
-    folded = rel - np.pi * np.round(rel / np.pi)  # a flat brush is symmetric: mod pi
-    now = float(np.median(folded))
-    return float(np.copysign(want, now) - now)
+    turns = np.radians(np.arange(-90.0, 90.001, 0.25))
+    c, s = np.cos(turns)[:, None, None], np.sin(turns)[:, None, None]
+    face = c * R[None, :, :, 1] - s * R[None, :, :, 0]  # tool y after each turn, (A, N, 3)
+    rel = np.arctan2(face[..., 1], face[..., 0]) - heading
+    miss = np.abs(np.median(mark_width(brush, rel, press[None, :]), axis=1) - width)
+    best = np.flatnonzero(miss <= miss.min() + 1e-6)
+    return float(turns[best[np.argmin(np.abs(turns[best]))]])

@@ -109,20 +109,6 @@ def check_strokes(strokes, cell: Cell, scene=None, suggest: bool = True,
                        float(margin.min(initial=np.pi)), suggestions)
 
 
-def unfollowable(cell: Cell, ops, scene) -> dict[int, Diagnostic]:
-    """Position in `ops` -> why the arm cannot follow that operation's tool motion, by the
-    motion planner's own rules (one configuration per path, every sample collision-checked
-    with the operation's contact); operations without a tool motion are skipped."""
-    motions = [tool_motion(cell, op) for op in ops]
-    moving = [i for i, m in enumerate(motions) if m is not None]
-    if not moving:
-        return {}
-    solved = path_ik.solve_paths(cell, [motions[i].X_BT for i in moving], scene,
-                                 [motions[i].contact for i in moving])
-    return {i: operation_problem(ops[i], r.failure, cell)
-            for i, r in zip(moving, solved) if not r.ok}
-
-
 def _reachable(cell: Cell, X_BT: np.ndarray) -> np.ndarray:
     """(N,) some IK candidate is valid at each pose."""
     return kin.solve_ik_tcp(cell.arm, X_BT, cell.tool.X_FT).valid.any(axis=1)

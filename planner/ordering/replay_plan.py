@@ -7,9 +7,10 @@ follows. Each motion's cell centre goes to its slot's centre; the motion keeps i
 recorded offset from it.
 
 What a brush can replay is checked here, before any motion planning, per motion: a press
-deeper than the brush allows (`press_max_mm` of the cell file) or a tilt beyond
-`max_tilt` is clamped when the user asked for a limit (`Clamp`, reported) and otherwise
-refuses the motion; a contact frame (tip at or below the paper) off the canvas refuses
+deeper than the brush allows (`press_max_mm` of the cell file) refuses the motion unless
+the user asked for a press limit, to which it is then clamped (`Clamp`, reported); a tilt
+is clamped only to a `max_tilt` the user asked for (what tilt the arm can hold at a place
+is for the IK to find); a contact frame (tip at or below the paper) off the canvas refuses
 it. A refused motion keeps its slot empty, so every replayed motion is where the
 catalogue says, whatever else was refused; the refusals are `Diagnostic`s naming the motion
 and frame.
@@ -70,7 +71,8 @@ def place_motions(motions: Sequence[BrushMotion], cell: Cell,
     own numbers (default 1..N), which name them in the plan and the refusals."""
     canvas = cell.canvas
     grid = fit_grid(canvas.width, canvas.height, options.cell_size)
-    press_limit = cell.tool.brush.press_max if options.max_press is None else options.max_press
+    press_max = cell.tool.brush.press_max
+    press_limit = press_max if options.max_press is None else min(options.max_press, press_max)
     replays, refused, clamps = [], [], {}
     numbers = range(1, len(motions) + 1) if numbers is None else numbers
     for k, (motion, number) in enumerate(zip(motions, numbers)):
@@ -83,11 +85,11 @@ def place_motions(motions: Sequence[BrushMotion], cell: Cell,
         if options.max_press is not None:
             motion, clamp = clamp_press(motion, options.max_press)
             changed.append(clamp)
-        clamps[number] = tuple(c for c in changed if c is not None)
         problem = _refusal(motion, number, centre, press_limit, (canvas.width, canvas.height))
         if problem is not None:
             refused.append(problem)
             continue
+        clamps[number] = tuple(c for c in changed if c is not None)
         replays.append(Replay(motion, centre, sheet + 1, number))
     sheets = (len(motions) + grid.cells - 1) // grid.cells
     return Placement(tuple(replays), tuple(refused), clamps, grid, sheets)

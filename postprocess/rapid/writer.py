@@ -172,9 +172,9 @@ class _Writer:
                     lines.append(f"{IND * depth}{self.call(timed)};")
                 case ChangeCanvas(sheet=k, sheets=n):
                     d = IND * depth
-                    lines += [f'{d}TPWrite "Canvas {k - 1} of {n} is painted.";',
-                              f'{d}TPWrite "Put up canvas {k} (if not up yet), press PLAY.";',
-                              f"{d}Stop;"]
+                    lines += [f'{d}TPWrite "This canvas is painted.";',
+                              f'{d}TPWrite "Put up canvas {k} of {n} (if not up yet), '
+                              f'press PLAY.";', f"{d}Stop;"]
                 case other:
                     raise BlockError(f"no RAPID routine for {type(other).__name__} between "
                                      "strokes")
