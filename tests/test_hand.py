@@ -140,6 +140,7 @@ def test_the_style_of_a_program_is_measured_on_its_trajectories(cell, scene):
                                 cell, scene, options=bristle.JobOptions(workers=1))
     (style,) = program_style(plain, cell, (Paint,))
     assert np.degrees(style.tilt) == pytest.approx(0.0, abs=1e-6)
+    assert style.press_spread < 3e-4  # one press, but for what is left of the ramps in the core
     from bristle.replay_job import replay
     result = replay([drag(tilt_deg=25.0, press=0.004)], None, cell, scene=scene)
     (lean,) = program_style(result.program, cell, (Replay,))

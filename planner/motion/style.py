@@ -4,9 +4,10 @@ What the artist's hand carries into a painting is measured on the program itself
 the motions it was made from: every painting operation's painting segments are sampled at
 `RATE_HZ`, the TCP pose comes from the forward kinematics of the planned joints, and per
 stroke the median tilt from the canvas normal, the spread of the press (standard deviation
-of the depth below the surface while it is below) and the variation of the TCP speed
-(standard deviation over mean, while pressed) are kept. A plain plan holds the brush
-vertical at one press and one speed: tilt 0, spreads near 0. `motion_style` measures
+of the depth below the surface) and the variation of the TCP speed (standard deviation over
+mean) are kept, over the stroke's core: the middle `CORE` of the time it is pressed, so the
+touch-down and lift-off ramps every stroke has do not count. A plain plan holds the brush
+vertical at one press and one speed there: tilt 0, spreads near 0. `motion_style` measures
 recorded motions the same way (frames, not samples; speed only with a time base).
 """
 
@@ -22,23 +23,26 @@ from planner.motion.program import Phase, Program
 from planner.ordering.operations import Painting
 
 RATE_HZ = 100.0
+CORE = 0.6  # the middle share of a stroke's pressed samples that is measured
 
 
 @dataclass(frozen=True)
 class StrokeStyle:
-    tilt: float  # rad, median while pressed
-    press_spread: float  # m, standard deviation of the press while pressed
-    speed_variation: float | None  # std / mean of the TCP speed while pressed (None: untimed)
+    tilt: float  # rad, median over the core
+    press_spread: float  # m, standard deviation of the press over the core
+    speed_variation: float | None  # std / mean of the TCP speed over the core (None: untimed)
 
 
 def _style(tilt: np.ndarray, press: np.ndarray, speed: np.ndarray | None) -> StrokeStyle | None:
-    pressed = press > 0
-    if pressed.sum() < 2:
+    pressed = np.flatnonzero(press > 0)
+    if len(pressed) < 5:
         return None
+    cut = int(round(0.5 * (1.0 - CORE) * len(pressed)))
+    core = pressed[cut:len(pressed) - cut]
     variation = None
-    if speed is not None and speed[pressed].mean() > 0:
-        variation = float(speed[pressed].std() / speed[pressed].mean())
-    return StrokeStyle(float(np.median(tilt[pressed])), float(press[pressed].std()), variation)
+    if speed is not None and speed[core].mean() > 0:
+        variation = float(speed[core].std() / speed[core].mean())
+    return StrokeStyle(float(np.median(tilt[core])), float(press[core].std()), variation)
 
 
 def program_style(program: Program, cell: Cell, kinds: tuple = Painting) -> list[StrokeStyle]:
