@@ -118,10 +118,31 @@ def test_json_round_trip_is_exact(small_plan, tmp_path):
     assert plan_to_json(read_plan(tmp_path / "plan.json")) == text
 
 
+def test_a_version_2_plan_reads_as_the_same_plan(small_plan):
+    """Version 2 wrote every paint field, every stroke's source and all its radii."""
+    plan = small_plan[1]
+    doc = json.loads(plan_to_json(plan))
+    ops = []
+    for item in doc["operations"]:
+        if item["op"] == "paint":
+            stroke = dict(item["stroke"])
+            if "radius" in stroke:
+                stroke["radii"] = [stroke.pop("radius")] * len(stroke["points"])
+            stroke.setdefault("source", doc["source"])
+            item = {"op": "paint", "source": item["source"], "reversed": False, "pass": 0,
+                    "passes": 1, "piece": 0, "pieces": 1,
+                    **{k: v for k, v in item.items() if k not in ("op", "source", "stroke")},
+                    "stroke": stroke}
+        ops.append(item)
+    old = plan_from_json({**doc, "version": 2, "operations": ops}, "v2.json")
+    assert plan_to_json(old) == plan_to_json(plan)
+    assert any(isinstance(op, Paint) and op.passes > 1 for op in plan.ops)
+
+
 def test_bad_plan_files(small_plan, tmp_path):
     doc = json.loads(plan_to_json(small_plan[1]))
     cases = [({**doc, "version": 7}, "version 7"),
-             ({**doc, "version": 1}, "plan version 1: this bristle reads version 2"),
+             ({**doc, "version": 1}, "plan version 1: this bristle reads versions 2, 3"),
              ({**doc, "format": "x"}, "not a bristle plan"),
              ({**doc, "operations": doc["operations"][:3] + [{"op": "fly"}]},
               "operation 3: unknown"),

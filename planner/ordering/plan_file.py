@@ -1,9 +1,9 @@
 """The plan as JSON: written by `bristle plan`, read back bit for bit.
 
-Format, version 2 (UTF-8 JSON, one object)::
+Format, version 3 (UTF-8 JSON, one object)::
 
     {
-      "format": "bristle-plan", "version": 1, "units": "m",
+      "format": "bristle-plan", "version": 3, "units": "m",
       "canvas": {"width": 0.25, "height": 0.25}, "cell": "<default>", "margin": 0.0005,
       "source": "examples/house.json", "source_sha256": "753b...",
       "summary": {"input": {...}, "planned": {...}, "order": "optimised", ...},
@@ -11,15 +11,17 @@ Format, version 2 (UTF-8 JSON, one object)::
         {"op": "dip", "cup": "grey10", "grey": 0.1},
         {"op": "wipe", "cup": "grey10"},
         {"op": "travel", "from": {"cup": "grey10"}, "to": [0.12, 0.08]},
-        {"op": "paint", "source": 17, "reversed": false, "pass": 0, "passes": 1,
-         "piece": 0, "pieces": 1, "stroke": {<as in a bristle stroke file>}},
+        {"op": "paint", "source": 17, "passes": 3, "pass": 1,
+         "stroke": {<as in a bristle stroke file>}},
         {"op": "wash", "cup": "water"}, {"op": "dry"}, ...
       ]
     }
 
 Places are [x, y] canvas points (m) or stations: {"cup": name}, {"station": "sponge"} or
-{"station": "home"}. Numbers are written as Python's shortest round-trip text, so a plan
-read back is identical. Tool paths are not stored: the motion stage makes them from the
+{"station": "home"}. A paint leaves out the fields at their defaults (reversed false,
+pass 0, passes 1, piece 0, pieces 1), a stroke its source where it is the plan's and its
+radii where they are all one "radius" (version 2 wrote them all; it is read too). Numbers
+are written as Python's shortest round-trip text, so a plan read back is identical. Tool paths are not stored: the motion stage makes them from the
 strokes, the same for the same plan and cell (version 1 stored them; it is not read).
 """
 
@@ -30,15 +32,20 @@ import os
 from dataclasses import asdict
 from pathlib import Path
 
+import numpy as np
+
 from common.atomic import write_text
 from common.errors import UserError
 from planner.ordering.operations import (Dip, Dry, Paint, Station, StationKind, Travel, Wash,
                                          Wipe, cup_station)
 from planner.ordering.plan import Plan, PlanSummary, ScheduleStats
+from planner.strokes.stroke import POLYLINE
 from planner.strokes.stroke_file import _stroke_from_json, _stroke_to_json
 
 FORMAT_NAME = "bristle-plan"
-VERSION = 2
+VERSION = 3
+READS = (2, 3)  # version 2 wrote every field of every paint and stroke
+_PAINT_DEFAULTS = {"reversed": False, "pass": 0, "passes": 1, "piece": 0, "pieces": 1}
 _SIMPLE = {"dip": Dip, "wipe": Wipe, "wash": Wash, "dry": Dry}
 
 
@@ -52,7 +59,8 @@ def plan_to_json(plan: Plan) -> str:
             "cell": plan.cell_source, "margin": plan.margin, "source": plan.source,
             "source_sha256": plan.source_sha256, "summary": asdict(plan.summary)}
     text = json.dumps(head, indent=1, allow_nan=False)[:-2]
-    body = ",\n".join(" " + json.dumps(_op_to_json(op), allow_nan=False) for op in plan.ops)
+    body = ",\n".join(" " + json.dumps(_op_to_json(op, plan.source), allow_nan=False)
+                      for op in plan.ops)
     return f'{text},\n "operations": [\n{body}\n ]\n}}\n'
 
 
@@ -76,9 +84,9 @@ def plan_from_json(doc, where: str = "<plan>") -> Plan:
     """A Plan from the parsed JSON document `doc` (errors name `where`)."""
     if not isinstance(doc, dict) or doc.get("format") != FORMAT_NAME:
         raise PlanFileError(f"{where}: not a bristle plan (\"format\" must be {FORMAT_NAME!r})")
-    if doc.get("version") != VERSION:
+    if doc.get("version") not in READS:
         raise PlanFileError(f"{where}: plan version {doc.get('version')!r}: this bristle reads "
-                            f"version {VERSION}")
+                            f"versions {', '.join(map(str, READS))}")
     try:
         summary = dict(doc["summary"])
         summary["input"] = ScheduleStats(**summary["input"])
@@ -92,31 +100,35 @@ def plan_from_json(doc, where: str = "<plan>") -> Plan:
         raise PlanFileError(f"{where}: missing or malformed header field ({exc})") from None
     if not isinstance(ops, list) or not ops:
         raise PlanFileError(f"{where}: \"operations\" must be a non-empty list")
-    return Plan(ops=tuple(_op_from_json(where, i, item) for i, item in enumerate(ops)), **head)
+    source = head["source"]
+    return Plan(ops=tuple(_op_from_json(where, i, item, source) for i, item in enumerate(ops)),
+                **head)
 
 
-def _op_to_json(op) -> dict:
+def _op_to_json(op, source: str) -> dict:
     if isinstance(op, Paint):
-        return {"op": "paint", "source": op.source, "reversed": op.reversed,
-                "pass": op.pass_index, "passes": op.passes, "piece": op.piece,
-                "pieces": op.pieces, "stroke": _stroke_json(op.stroke)}
+        fields = {"reversed": op.reversed, "pass": op.pass_index, "passes": op.passes,
+                  "piece": op.piece, "pieces": op.pieces}
+        return {"op": "paint", "source": op.source,
+                **{k: v for k, v in fields.items() if v != _PAINT_DEFAULTS[k]},
+                "stroke": _stroke_json(op.stroke, source)}
     if isinstance(op, Travel):
         return {"op": "travel", "from": _place(op.start), "to": _place(op.end)}
     name = next(k for k, v in _SIMPLE.items() if isinstance(op, v))
     return {"op": name, **asdict(op)}
 
 
-def _op_from_json(where: str, i: int, item):
+def _op_from_json(where: str, i: int, item, source: str):
     at = f"{where}: operation {i}"
     if not isinstance(item, dict) or "op" not in item:
         raise PlanFileError(f"{at}: expected an object with an \"op\" field")
     kind = item["op"]
     try:
         if kind == "paint":
-            stroke = _stroke_from_json(where, i, item["stroke"], 1.0)
-            return Paint(stroke, int(item["source"]), bool(item["reversed"]),
-                         int(item["pass"]), int(item["passes"]), int(item["piece"]),
-                         int(item["pieces"]))
+            stroke = _stroke_from_json(where, i, {"source": source, **item["stroke"]}, 1.0)
+            f = {**_PAINT_DEFAULTS, **item}
+            return Paint(stroke, int(item["source"]), bool(f["reversed"]), int(f["pass"]),
+                         int(f["passes"]), int(f["piece"]), int(f["pieces"]))
         if kind == "travel":
             return Travel(_read_place(item["from"]), _read_place(item["to"]))
         if kind in _SIMPLE:
@@ -127,9 +139,20 @@ def _op_from_json(where: str, i: int, item):
                         f"{', '.join(_SIMPLE)}")
 
 
-def _stroke_json(stroke) -> dict:
-    """As in a stroke file, with source and index always written (exact round trip)."""
-    return {**_stroke_to_json(stroke), "source": stroke.source, "index": stroke.index}
+def _stroke_json(stroke, source: str) -> dict:
+    """As in a stroke file, with the index always written and the source where it is not
+    the plan's (exact round trip); one "radius" for a polyline whose radii are all the same
+    (a pass of a split stroke, the most common piece), which stroke files allow too."""
+    out = {**_stroke_to_json(stroke), "index": stroke.index}
+    out.pop("source", None)
+    if stroke.source != source:
+        out["source"] = stroke.source
+    radii = stroke.radii
+    if stroke.kind == POLYLINE and np.all(radii == radii[0]):
+        del out["radii"]
+        out = {**{k: v for k, v in out.items() if k != "grey"}, "radius": float(radii[0]),
+               "grey": out["grey"]}
+    return out
 
 
 def _place(place):
