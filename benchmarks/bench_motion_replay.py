@@ -39,9 +39,9 @@ def replay_shares(motions, cell, scene, options) -> tuple[float, float, Counter]
     cells = fit_grid(cell.canvas.width, cell.canvas.height, options.cell_size).cells
     every = [m for m in motions for _ in range(cells)]  # motion k fills canvas k
     placement = place_motions(every, cell, options)
-    failed = {d.what.split()[1]: d.kind for d in placement.refused}
-    failed.update({str(n): d.kind for n, d in unreplayable(placement, cell, scene).items()})
-    bad = {int(n) for n in failed}
+    failed = {d.stroke: d.kind for d in placement.refused}
+    failed.update({n: d.kind for n, d in unreplayable(placement, cell, scene).items()})
+    bad = set(failed)
     per_motion = [all(k * cells + c + 1 not in bad for c in range(cells))
                   for k in range(len(motions))]
     return (sum(per_motion) / len(motions), 1 - len(bad) / len(every),

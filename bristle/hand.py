@@ -17,6 +17,7 @@ spread from its touch-down ramps only).
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -51,7 +52,8 @@ def hand_plan(plan, hand: Hand, cell, scene) -> tuple[HandPlan, list[str]]:
     at = [i for i, op in enumerate(first.ops) if isinstance(op, HandPaint)]
     problems = unfollowable_motions(cell, [first.ops[i] for i in at], scene)
     plain = frozenset(at[k] for k in problems)
-    result = with_hand(plan, hand, cell, plain) if plain else first
+    result = replace(first, ops=tuple(op.paint if i in plain else op
+                                      for i, op in enumerate(first.ops)))
     painted = result.hand_paints
     scaled = [op.press_scale for op in painted if op.press_scale < 1.0]
     lines = [f"painted with the hand of {hand.source}: {len(painted)} of {len(at)} strokes "

@@ -121,43 +121,35 @@ class PoseCheck:
 
 def check_posted_poses(path, program, cell) -> PoseCheck:
     """Read the program at `path` back and compare (see `PoseCheck`)."""
+    from cell.kinematics import pose_error
     from planner.motion.path_ik import flip_allowed
     from planner.motion.replay_motion import placed_poses
-    from planner.ordering.operations import Painting, Replay
-    from postprocess.rapid.symbols import block_routine
     from postprocess.verify.targets import routine_targets
 
     posted = routine_targets(path)
-    turns = [np.eye(3)] + ([np.diag([-1.0, -1.0, 1.0])] if flip_allowed(cell) else [])
+    turns = [np.eye(4)] + ([np.diag([-1.0, -1.0, 1.0, 1.0])] if flip_allowed(cell) else [])
     frames, worst_p, worst_a, missing = 0, 0.0, 0.0, []
-    painting = [t.op for t in program.ops if isinstance(t.op, Painting)]
-    for number, op in enumerate(painting, start=1):
-        if not isinstance(op, Replay):
-            continue
-        targets = np.array(posted.get(block_routine(op, number).upper(), np.zeros((0, 4, 4))))
+    for timed, routine in replay_routines(program):
+        op = timed.op
+        targets = np.array(posted.get(routine.upper(), np.zeros((0, 4, 4))))
         X = placed_poses(op.motion, op.centre)
         # the routine moves to the descent's stops, then to every frame in order, then up
         start = int(np.argmin([np.linalg.norm(t[:3, 3] - X[0, :3, 3]) for t in targets[:3]])) \
             if len(targets) else 0
-        for k, X_k in enumerate(X):
-            frames += 1
-            if start + k >= len(targets):
-                missing.append(f"motion {op.number} frame {k}: its routine has no target for "
-                               f"it ({len(targets)} targets)")
-                continue
-            T = targets[start + k]
-            dp = float(np.linalg.norm(T[:3, 3] - X_k[:3, 3]))
-            angle = min(_angle(T[:3, :3], X_k[:3, :3] @ turn) for turn in turns)
-            worst_p, worst_a = max(worst_p, dp), max(worst_a, angle)
-            if dp > POSE_TOL or angle > ANGLE_TOL:
-                missing.append(f"motion {op.number} frame {k}: target {start + k} is "
-                               f"{dp * 1e3:.3f} mm, {np.degrees(angle):.3f} deg from it")
+        frames += len(X)
+        n = max(0, min(len(X), len(targets) - start))
+        missing += [f"motion {op.number} frame {k}: its routine has no target for it "
+                    f"({len(targets)} targets)" for k in range(n, len(X))]
+        if not n:
+            continue
+        T = targets[start:start + n]
+        dp = pose_error(T, X[:n])[0]
+        angle = np.min([pose_error(T, X[:n] @ turn)[1] for turn in turns], axis=0)
+        worst_p, worst_a = max(worst_p, float(dp.max())), max(worst_a, float(angle.max()))
+        missing += [f"motion {op.number} frame {k}: target {start + k} is {dp[k] * 1e3:.3f} "
+                    f"mm, {np.degrees(angle[k]):.3f} deg from it"
+                    for k in np.flatnonzero((dp > POSE_TOL) | (angle > ANGLE_TOL))]
     return PoseCheck(frames, float(worst_p), float(worst_a), tuple(missing))
-
-
-def _angle(R_a: np.ndarray, R_b: np.ndarray) -> float:
-    c = (np.trace(R_a.T @ R_b) - 1.0) / 2.0
-    return float(np.arccos(np.clip(c, -1.0, 1.0)))
 
 
 def unreplayable(placement: Placement, cell, scene) -> dict[int, Diagnostic]:
@@ -177,7 +169,7 @@ def unfollowable_motions(cell, ops, scene) -> dict[int, Diagnostic]:
     singularity can break between the planner's samples."""
     from planner.motion import path_ik
     from planner.motion.planning import operation_problem, tool_motion
-    from planner.ordering.operations import describe
+    from planner.ordering.operations import describe, painting_number
     from postprocess.verify.paths import linear_paths
 
     if not ops:
@@ -197,17 +189,9 @@ def unfollowable_motions(cell, ops, scene) -> dict[int, Diagnostic]:
             X_C = np.linalg.inv(cell.canvas.X_BC) @ X[bad + 1]
             out[k] = Diagnostic(describe(op), f"the controller's linear move to it: "
                                 f"{moves[bad].problem}", "linear move",
-                                stroke=_number(op), point=bad + 1,
+                                stroke=painting_number(op), point=bad + 1,
                                 p=tuple(X_C[:3, 3]), frame="canvas")
     return out
-
-
-def _number(op) -> int:
-    """What a Diagnostic's `stroke` names for a recorded motion's operation: a HandPaint's
-    stroke index, a Replay's motion number."""
-    from planner.ordering.operations import HandPaint
-
-    return op.paint.stroke.index if isinstance(op, HandPaint) else op.number
 
 
 def at_frame(op, cell, problem: Diagnostic) -> Diagnostic:
@@ -259,8 +243,7 @@ def replay(motions: Sequence[BrushMotion], out=None, cell=None,
         raise JobError(f"{len(numbers)} motion numbers for {len(motions)} motions")
     placement = place_motions(motions, cell, options, numbers)
     problems = unreplayable(placement, cell, scene)
-    left_out = tuple(sorted([*placement.refused, *problems.values()],
-                            key=lambda d: int(d.what.split()[1])))
+    left_out = tuple(sorted([*placement.refused, *problems.values()], key=lambda d: d.stroke))
     plan = replay_plan(placement, cell, options, source, source_sha256, frozenset(problems))
     if not plan.replays:
         raise ReplayError(f"none of the {len(motions)} motions can be replayed:\n  " +
@@ -307,18 +290,24 @@ def _head(plan: ReplayPlan, motions, cell, source: str, left_out, notes) -> list
     return lines
 
 
-def _rows(plan: ReplayPlan, program):
-    """Per replayed motion: (op, routine, recorded s or None, replayed s, slowdown)."""
-    from planner.motion.program import Phase
+def replay_routines(program):
+    """Each Replay of the program (its TimedOp) and the routine the post writes it as."""
     from planner.ordering.operations import Painting, Replay
     from postprocess.rapid.symbols import block_routine
 
     painting = [t for t in program.ops if isinstance(t.op, Painting)]
-    for number, timed in enumerate(painting, start=1):
-        op = timed.op
-        if isinstance(op, Replay):
-            painted = sum(s.duration for s in timed.segments if s.phase is Phase.PAINT)
-            yield op, block_routine(op, number), op.motion.duration, painted, timed.slowdown
+    for number, timed in enumerate(painting, start=1):  # the resume blocks' numbers
+        if isinstance(timed.op, Replay):
+            yield timed, block_routine(timed.op, number)
+
+
+def _rows(plan: ReplayPlan, program):
+    """Per replayed motion: (op, routine, recorded s or None, replayed s, slowdown)."""
+    from planner.motion.program import Phase
+
+    for timed, routine in replay_routines(program):
+        painted = sum(s.duration for s in timed.segments if s.phase is Phase.PAINT)
+        yield timed.op, routine, timed.op.motion.duration, painted, timed.slowdown
 
 
 def _table(plan: ReplayPlan, program) -> str:

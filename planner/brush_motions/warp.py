@@ -110,10 +110,8 @@ def _centreline(stroke: Stroke, brush: BrushSpec) -> Centreline:
 
 
 def stroke_shape(stroke: Stroke, brush: BrushSpec) -> MotionShape:
-    cl = _centreline(stroke, brush)
-    ends = cl.eval(np.array([cl.u_at(np.array([0.0]))[0], cl.u_at(np.array([cl.length]))[0]]))[0]
-    length = max(cl.length, 1e-9)
-    return MotionShape(length, float(np.linalg.norm(ends[1] - ends[0]) / length),
+    length = max(_centreline(stroke, brush).length, 1e-9)
+    return MotionShape(length, float(np.linalg.norm(stroke.end - stroke.start) / length),
                        float(2 * np.mean(stroke.radii)))
 
 

@@ -49,7 +49,7 @@ from planner.motion.toolpath import stroke_motion
 from planner.motion.replay_motion import painted_piece, replay_motion, time_scale
 from planner.ordering.operations import (HOME, SPONGE_STATION, ChangeCanvas, Dip, Dry, HandPaint,
                                          Operation, Paint, Painting, Place, Replay, Travel, Wash,
-                                         Wipe, cup_station, describe)
+                                         Wipe, cup_station, describe, painting_number)
 
 ZONE = 0.001  # m, blend radius of the targets inside a stroke
 _SAME_Q = 1e-9  # rad: consecutive motions this close need no transfer between them
@@ -72,9 +72,8 @@ def operation_problem(op: Operation | None, failure: Diagnostic, cell: Cell) -> 
     if not isinstance(op, Painting):
         return replace(failure, what=describe(op) if op is not None else "home pose")
     p_C = np.linalg.inv(cell.canvas.X_BC) @ [*failure.p, 1.0]
-    stroke = (op.stroke.index if isinstance(op, Paint) else op.paint.stroke.index
-              if isinstance(op, HandPaint) else op.number)
-    return replace(failure, what=describe(op), stroke=stroke, p=tuple(p_C[:3]), frame="canvas")
+    return replace(failure, what=describe(op), stroke=painting_number(op), p=tuple(p_C[:3]),
+                   frame="canvas")
 
 
 def tool_motion(cell: Cell, op: Operation,
@@ -116,12 +115,9 @@ def place_of(op: Operation, end: bool) -> Place:
         case Paint():
             p = op.stroke.points[-1 if end else 0]
             return float(p[0]), float(p[1])
-        case Replay():
+        case Replay() | HandPaint():
             p = op.motion.p[-1 if end else 0]
             return float(op.centre[0] + p[0]), float(op.centre[1] + p[1])
-        case HandPaint():
-            p = op.motion.p[-1 if end else 0]
-            return float(p[0]), float(p[1])
         case ChangeCanvas():
             return HOME
         case Dip() | Wipe() | Wash():

@@ -73,10 +73,10 @@ def time_scale(cell: Cell, motion: BrushMotion, q: np.ndarray) -> float:
 
 
 def replay_motion(cell: Cell, op: Replay | HandPaint, s: float = 1.0) -> ToolMotion:
-    """The tool motion that replays `op.motion` at its place (a HandPaint's motion is
-    already on the canvas; see the module notes); a timed motion's speed profile divided by
-    `s`."""
-    X = placed_poses(op.motion, op.centre if isinstance(op, Replay) else (0.0, 0.0))
+    """The tool motion that replays `op.motion` at its place, cell centre at `op.centre` (a
+    HandPaint's motion is on the canvas already: its centre is the origin; see the module
+    notes); a timed motion's speed profile divided by `s`."""
+    X = placed_poses(op.motion, op.centre)
     hover = max(cell.motion.travel_height, X[0, 2, 3] + HOVER_ABOVE_START,
                 X[-1, 2, 3] + HOVER_ABOVE_START)
     up_start, up_end = X[0].copy(), X[-1].copy()

@@ -3,8 +3,8 @@ motion of the artist's, warped onto it.
 
 The plan is made as for any painting (order, dips, washes: `planner.ordering.plan`); then
 each `Paint` becomes a `HandPaint` of the same stroke with the motion that fits it best
-(`planner.brush_motions.warp`). Strokes named in `plain` keep their plain Paint: the job
-puts there the ones whose hand motion the arm cannot follow, and reports them.
+(`planner.brush_motions.warp`). The job (`bristle.hand`) turns back to plain Paints the
+ones whose hand motion the arm cannot follow, and reports them.
 """
 
 from __future__ import annotations
@@ -53,10 +53,8 @@ class HandPlan:
         return [op for op in self.ops if isinstance(op, HandPaint)]
 
 
-def with_hand(plan: Plan, hand: Hand, cell: Cell,
-              plain: frozenset[int] = frozenset()) -> HandPlan:
-    """`plan` with each Paint (except those at the op positions in `plain`) painted by the
-    motion of the hand that fits its stroke best."""
+def with_hand(plan: Plan, hand: Hand, cell: Cell) -> HandPlan:
+    """`plan` with each Paint painted by the motion of the hand that fits its stroke best."""
     brush = cell.tool.brush
     motions = hand.motions
     shapes = [motion_shape(m, brush) for m in motions]
@@ -64,8 +62,8 @@ def with_hand(plan: Plan, hand: Hand, cell: Cell,
         raise HandError(f"{hand.source or 'the hand'}: none of its {len(motions)} motions "
                         f"touches the paper (z <= 0)")
     ops = []
-    for i, op in enumerate(plan.ops):
-        if isinstance(op, Paint) and i not in plain:
+    for op in plan.ops:
+        if isinstance(op, Paint):
             k = choose(op.stroke, shapes, brush)
             w = warp_onto(motions[k], op.stroke, brush, k)
             op = HandPaint(op, w.motion, k, w.press_scale, w.twist)

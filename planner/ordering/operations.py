@@ -73,7 +73,7 @@ class Paint:
 class Replay:
     """Replay a recorded brush motion with its tilt, roll and press: `motion` placed with its
     cell centre at `centre` (canvas frame, m) on canvas `sheet` (1, 2, ...). `number`: the
-    motion's place in the replayed selection (1..N), the catalogue's key."""
+    motion's number in its file (from 1), the catalogue's key."""
 
     motion: BrushMotion
     centre: tuple[float, float]
@@ -95,6 +95,7 @@ class HandPaint:
     press_scale: float = 1.0
     twist: float = 0.0
     contact: ClassVar[Contact] = CANVAS
+    centre: ClassVar[tuple[float, float]] = (0.0, 0.0)  # the motion is placed already
 
 
 @dataclass(frozen=True)
@@ -155,6 +156,19 @@ class Travel:
 
 Operation = Union[Paint, HandPaint, Replay, Dip, Wipe, Wash, Dry, Travel, ChangeCanvas]
 Painting = (Paint, HandPaint, Replay)  # the kinds that paint on the canvas: a block each
+
+
+def painting_number(op: Operation) -> int:
+    """What a problem report names a painting operation by: a stroke's index in its file
+    (plain or with the hand), a replayed motion's number in its file."""
+    match op:
+        case Paint():
+            return op.stroke.index
+        case HandPaint():
+            return op.paint.stroke.index
+        case Replay():
+            return op.number
+    raise TypeError(f"not a painting operation: {op!r}")
 
 
 def primitive_ops(cell: Cell) -> list[Operation]:

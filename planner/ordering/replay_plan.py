@@ -102,7 +102,7 @@ def _refusal(motion: BrushMotion, number: int, centre, press_limit: float,
         k = int(np.argmax(press))
         return Diagnostic(f"motion {number}", f"presses {press[k] * 1e3:.2f} mm at frame {k}: "
                           f"the brush allows {press_limit * 1e3:.2f} mm (press_max_mm of the "
-                          f"cell file; --max-press-mm clamps)", "press")
+                          f"cell file; --max-press-mm clamps)", "press", stroke=number)
     xy = motion.p[:, :2] + centre
     touching = motion.p[:, 2] <= 0
     outside = touching & np.any((xy < -CANVAS_EDGE_TOL) | (xy > np.array(size) + CANVAS_EDGE_TOL),
@@ -111,7 +111,7 @@ def _refusal(motion: BrushMotion, number: int, centre, press_limit: float,
         k = int(np.argmax(outside))
         return Diagnostic(f"motion {number}", f"touches the paper at ({xy[k, 0] * 1e3:.1f}, "
                           f"{xy[k, 1] * 1e3:.1f}) mm at frame {k}, off the {size[0] * 1e3:.0f} x "
-                          f"{size[1] * 1e3:.0f} mm canvas", "off canvas")
+                          f"{size[1] * 1e3:.0f} mm canvas", "off canvas", stroke=number)
     return None
 
 
