@@ -63,9 +63,12 @@ def cycle_time_chart(program: Program, path: str | Path, title: str = "") -> Pat
     bars.set_xlim(0, max(values) * 1.35 + 1e-9)
     bars.set_title(title or f"cycle time {_clock(program.cycle_time)} "
                    f"({len(program.segments)} segments)")
-    for seg in program.segments:
-        line.axvspan(seg.t0 / 60.0, seg.t1 / 60.0, ymin=0.0, ymax=0.08, color=COLOURS[seg.phase],
-                     lw=0)
+    strip = line.get_xaxis_transform()  # x in minutes, y in axes fractions
+    for phase in phases:  # one collection per phase: thousands of segments draw in one call
+        spans = [(s.t0 / 60.0, (s.t1 - s.t0) / 60.0) for s in program.segments
+                 if s.phase is phase]
+        if spans:
+            line.broken_barh(spans, (0.0, 0.08), transform=strip, color=COLOURS[phase], lw=0)
     ends = [s.t1 / 60.0 for s in program.segments if s.phase is Phase.PAINT]
     line.step([0.0] + ends, np.arange(len(ends) + 1), where="post", color="#1a202c")
     line.set_xlim(0, total / 60.0)
