@@ -157,15 +157,17 @@ def post(program, out_dir, cell=None, scene=None, options: JobOptions = DEFAULTS
     from postprocess.rapid.post import post_program
 
     return post_program(program, _cell(cell), out_dir, options.rapid(), scene=scene,
-                        verify=verify, progress=progress)
+                        verify=verify, progress=progress, workers=options.worker_count())
 
 
-def verify(path, cell=None, scene=None, restarts: bool = True, progress: bool = False):
+def verify(path, cell=None, scene=None, restarts: bool = True, progress: bool = False,
+           options: JobOptions = DEFAULTS):
     """Read a RAPID program back and replay it through the cell model
-    (`postprocess.verify.replay.VerifyReport`)."""
+    (`postprocess.verify.replay.VerifyReport`), in `options.workers` processes."""
     from postprocess.verify.replay import verify_program
 
-    return verify_program(path, _cell(cell), scene, resume=restarts, progress=progress)
+    return verify_program(path, _cell(cell), scene, resume=restarts, progress=progress,
+                          workers=options.worker_count())
 
 
 @dataclass(frozen=True, eq=False)
@@ -211,6 +213,7 @@ def run(strokes, out=None, cell=None, options: JobOptions = DEFAULTS, scene=None
     (`bristle.hand`); `target`: the picture the strokes were rendered from (grey, 0..1), the
     reference of the hand's fidelity figures (default: the strokes as given)."""
     from common.atomic import write_text
+    from planner.motion.cycle_bound import bound_text
     from postprocess.pictures.cycle_time import breakdown_table, cycle_time_chart
     from postprocess.pictures.preview import write_order_plot, write_preview
 
@@ -244,7 +247,8 @@ def run(strokes, out=None, cell=None, options: JobOptions = DEFAULTS, scene=None
         report += ["", *lines]
     if options.motion:
         program = plan_motion(to_paint, cell, scene, options, progress)
-        report += ["", "predicted cycle time by phase:", breakdown_table(program)]
+        report += ["", "predicted cycle time by phase:", breakdown_table(program),
+                   bound_text(program, cell)]
         if out is not None:
             written.append(cycle_time_chart(program, out / "cycle_time.png",
                                             f"{Path(name).name}: cycle time by phase"))

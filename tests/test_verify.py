@@ -130,6 +130,17 @@ def test_target_moved_into_a_cup_is_rejected_at_its_line(cell, scene, written):
                         r"\d+% of the move: bristles hits cup:grey\d0", p) for p in problems), problems
 
 
+def test_joint_moves_checked_in_workers_give_the_same_report(cell, scene, written, monkeypatch):
+    from planner.motion import pool
+
+    one = verify_program(written[0], cell, scene, progress=False, workers=1)
+    monkeypatch.setattr(pool, "MIN_ITEMS_PER_WORKER", 1)
+    two = verify_program(written[0], cell, scene, progress=False, workers=2)
+    assert one.ok and two.ok
+    assert (two.queries, two.cycle_time, [str(i) for i in two.issues]) == \
+        (one.queries, one.cycle_time, [str(i) for i in one.issues])
+
+
 def test_missing_endproc_is_rejected_at_its_line(cell, scene, written):
     def change(lines):
         i = _line_of(lines, r"^  ENDPROC", after="PROC Stroke_1()")

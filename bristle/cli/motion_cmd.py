@@ -64,6 +64,7 @@ def _check(args: argparse.Namespace) -> int:
 
 def _simulate(args: argparse.Namespace) -> int:
     import bristle
+    from planner.motion.cycle_bound import bound_text
     from postprocess.pictures.cycle_time import breakdown_table
 
     options = job_options(args)
@@ -73,6 +74,7 @@ def _simulate(args: argparse.Namespace) -> int:
     sim = bristle.simulate(strokes, args.out, cell, options, check_rate=args.check_rate,
                            animation=not args.no_animation, fps=args.fps, progress=True)
     print(breakdown_table(sim.program))
+    print(bound_text(sim.program, cell))
     print(f"planned and checked in {time.perf_counter() - started:.1f} s")
     print(sim.check)
     print("wrote " + ", ".join(map(str, sim.written)))

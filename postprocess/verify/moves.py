@@ -145,14 +145,31 @@ def _resolve(cell: Cell, events: list[MoveEvent], issues, frames: _Frames) -> di
     return out
 
 
-def _check_edges(cell: Cell, scene, edges: list[_Edge], progress: bool) -> int:
-    """Check the moves in place (their `problem`); the number of collision queries made."""
+def _first_collision(state: dict, q0: np.ndarray, q1: np.ndarray,
+                     contact: Contact) -> tuple[float | None, int]:
+    """A joint move's first collision (`Sweeper.first_collision`) and the queries it took,
+    in a worker (or here) with that process's scene and sweeper."""
+    sweeper = state.get("sweeper")
+    if sweeper is None:
+        sweeper = state["sweeper"] = Sweeper(state["scene"])
+    before = sweeper.queries
+    s = sweeper.first_collision(q0, q1, contact)
+    return s, sweeper.queries - before
+
+
+def _check_edges(cell: Cell, scene, edges: list[_Edge], progress: bool,
+                 workers: int | None) -> int:
+    """Check the moves in place (their `problem`); the number of collision queries made.
+    Joint moves are checked one by one (conservative advancement), spread over `workers`
+    processes (None: `default_workers`): each check is a pure function of the move."""
     from tqdm import tqdm
+
+    from planner.motion.pool import MotionPool, default_workers
 
     linear = [e for e in edges if e.linear]
     joint = [e for e in edges if not e.linear]
-    bar = tqdm(total=len(edges), desc="verify: moves", unit="move", disable=not progress,
-               leave=False)  # linear moves first (batched), then each joint move
+    bar = tqdm(total=len(linear), desc="verify: linear moves", unit="move",
+               disable=not progress, leave=False)
     for lo in range(0, len(linear), 5000):
         chunk = linear[lo:lo + 5000]
         for e, r in zip(chunk, vp.linear_paths(cell, [(e.q0, e.q1) for e in chunk])):
@@ -166,10 +183,9 @@ def _check_edges(cell: Cell, scene, edges: list[_Edge], progress: bool) -> int:
     for e in edges:
         if e.problem is None:
             e.problem = vp.canvas_problem(cell, e.p_path, e.contact == CANVAS)
-    sweeper, queries = Sweeper(scene), 0
+    queries = 0
     for contact in dict.fromkeys(e.contact for e in edges):
-        group = [e for e in edges if e.contact == contact and e.problem is None]
-        lin = [e for e in group if e.linear]
+        lin = [e for e in edges if e.contact == contact and e.problem is None and e.linear]
         if lin:
             Q = np.concatenate([e.q_path for e in lin])
             free = scene.free_mask(Q, contact)
@@ -179,13 +195,17 @@ def _check_edges(cell: Cell, scene, edges: list[_Edge], progress: bool) -> int:
                 if not ok.all():
                     e.problem = _collision(scene, e.q_path[int(np.argmin(ok))], contact,
                                            (int(np.argmin(ok)) + 1) / len(ok))
-        for e in (e for e in group if not e.linear):
-            s = sweeper.first_collision(e.q0, e.q1, contact)
-            if s is not None:
-                e.problem = _collision(scene, e.q0 + s * (e.q1 - e.q0), contact, s)
-            bar.update(1)
     bar.close()
-    return queries + sweeper.queries
+    moves = [e for e in joint if e.problem is None]
+    count = default_workers() if workers is None else workers
+    with MotionPool(cell, scene, None, count, len(moves)) as pool:
+        found = pool.map(_first_collision, [(e.q0, e.q1, e.contact) for e in moves],
+                         "verify: joint moves", progress)
+    for e, (s, n) in zip(moves, found):
+        queries += n
+        if s is not None:
+            e.problem = _collision(scene, e.q0 + s * (e.q1 - e.q0), e.contact, s)
+    return queries
 
 
 def _collision(scene, q: np.ndarray, contact: Contact, at: float) -> str:
@@ -196,9 +216,10 @@ def _collision(scene, q: np.ndarray, contact: Contact, at: float) -> str:
     return f"collision at {100 * at:.0f}% of the move: {what}{allowed}"
 
 
-def check_moves(cell: Cell, scene, runs, issues, progress: bool = True):
+def check_moves(cell: Cell, scene, runs, issues, progress: bool = True,
+                workers: int | None = None):
     """Check every move of every run; (moves of the fresh run, predicted cycle time, number
-    of collision queries)."""
+    of collision queries). The verdicts do not depend on `workers`."""
     frames = _Frames(cell)
     rules: dict[str, Contact] = {}
 
@@ -236,7 +257,7 @@ def check_moves(cell: Cell, scene, runs, issues, progress: bool = True):
             steps.append((ev, t, edge))
             prev = t.q
         plan.append((run, steps))
-    queries = _check_edges(cell, scene, list(edges.values()), progress)
+    queries = _check_edges(cell, scene, list(edges.values()), progress, workers)
     for run, steps in plan:
         for ev, t, edge in steps:
             if edge is not None and edge.problem and (id(edge), ev.file, ev.line) not in told:
