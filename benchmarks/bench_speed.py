@@ -1,0 +1,118 @@
+"""What a user waits for, beside a baseline checkout: `bristle plan`, `simulate` and `check`.
+
+Runs each command as a user would (a fresh process, the default cell, the same stroke
+file) in this tree and in a baseline tree (for issue 17: commit 1679fe5, checked out with
+`git worktree add ../base 1679fe5`), one after the other in the same run, and prints wall
+seconds side by side with what each run reports: the planner's and the verifier's cycle
+times, this tree's lower bound on the cycle (`planner.motion.cycle_bound`), the plan file's
+size, the dense check's largest ratio to each limit, and whether it verified.
+
+    python benchmarks/bench_speed.py --baseline ../base [--strokes examples/portrait_250.csv]
+        [--large HELD_OUT_4250.csv] [--skip-simulate]
+
+Both trees run with this interpreter (so the same libraries); the baseline's own code is
+on its path by running from its folder.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import re
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parents[1]
+
+
+def _run(tree: Path, args: list[str], out: Path) -> tuple[float, str]:
+    """Wall seconds and combined output of `python -m bristle ARGS` run from `tree`."""
+    started = time.perf_counter()
+    done = subprocess.run([sys.executable, "-m", "bristle", *args], cwd=tree, text=True,
+                          capture_output=True, env={**os.environ, "PYTHONPATH": str(tree)})
+    wall = time.perf_counter() - started
+    text = done.stdout + done.stderr
+    (out / "log.txt").write_text(text, encoding="utf-8")
+    if done.returncode not in (0, 1):
+        raise SystemExit(f"{tree}: bristle {' '.join(args)} failed ({done.returncode}):\n"
+                         f"{text[-2000:]}")
+    return wall, text
+
+
+def _clock(text: str) -> float | None:
+    """Seconds of the breakdown table's 'cycle' row (m:ss.s or h:mm:ss.s)."""
+    m = re.search(r"^cycle\s+([\d:.]+)", text, re.M)
+    if not m:
+        return None
+    parts = [float(x) for x in m.group(1).split(":")]
+    return sum(p * 60 ** i for i, p in enumerate(reversed(parts)))
+
+
+def _figures(text: str, out: Path) -> dict:
+    verifier = re.search(r"predicted cycle time ([\d.]+) s", text)
+    bound = re.search(r"lower bound on the cycle .*?: ([\d.]+) s", text)
+    ratios = dict(re.findall(r"^(velocity|acceleration|jerk|tcp speed)\s+([\d.]+)", text, re.M))
+    plan_file = out / "plan.json"
+    return {"planner cycle (s)": _clock(text),
+            "verifier cycle (s)": float(verifier.group(1)) if verifier else None,
+            "lower bound (s)": float(bound.group(1)) if bound else None,
+            "plan.json (MB)": plan_file.stat().st_size / 1e6 if plan_file.exists() else None,
+            "verified": ("OK: every check passed" in text) if "verification" in text else None,
+            "largest limit ratio": max(map(float, ratios.values())) if ratios else None}
+
+
+def _cell(value) -> str:
+    if value is None:
+        return "-"
+    if isinstance(value, bool):
+        return "yes" if value else "NO"
+    return f"{value:.2f}"
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--baseline", type=Path, required=True, help="baseline checkout")
+    parser.add_argument("--strokes", type=Path, default=HERE / "examples" / "portrait_250.csv")
+    parser.add_argument("--large", type=Path, help="a ~4,250-stroke file, planned too")
+    parser.add_argument("--skip-simulate", action="store_true")
+    args = parser.parse_args()
+    files = [args.strokes.resolve()] + ([args.large.resolve()] if args.large else [])
+    trees = {"baseline": args.baseline.resolve(), "this tree": HERE}
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for strokes in files:
+            commands = [("plan", ["plan"]), ("check", ["check"])] if strokes == files[0] \
+                else [("plan", ["plan"])]
+            if not args.skip_simulate:
+                commands.append(("simulate", ["simulate"]))
+            for name, command in commands:
+                got = {}
+                for label, tree in trees.items():
+                    out = Path(tmp) / f"{label}-{name}-{strokes.stem}"
+                    out.mkdir()
+                    wall, text = _run(tree, [*command, str(strokes), "--out", str(out)], out)
+                    got[label] = (wall, _figures(text, out))
+                    print(f"  {name} {strokes.name} in {label}: {wall:.1f} s", flush=True)
+                rows.append((f"{name} {strokes.name}", got))
+    print(f"\n{'command':<34}{'baseline s':>11}{'now s':>9}{'speed-up':>9}")
+    for what, got in rows:
+        (b, _), (n, _) = got["baseline"], got["this tree"]
+        print(f"{what:<34}{b:>11.1f}{n:>9.1f}{b / n:>8.2f}x")
+    print(f"\n{'figure':<54}{'baseline':>11}{'now':>11}")
+    for what, got in rows:
+        keys = [k for k in got["this tree"][1] if got["this tree"][1][k] is not None
+                or got["baseline"][1][k] is not None]
+        for key in keys:
+            print(f"{what + ': ' + key:<54}{_cell(got['baseline'][1][key]):>11}"
+                  f"{_cell(got['this tree'][1][key]):>11}")
+        now = got["this tree"][1]
+        if now["lower bound (s)"] and now["planner cycle (s)"]:
+            print(f"{what + ': cycle / lower bound':<54}{'':>11}"
+                  f"{now['planner cycle (s)'] / now['lower bound (s)']:>11.2f}")
+
+
+if __name__ == "__main__":
+    main()
