@@ -1,4 +1,5 @@
-"""Worker processes for the motion stage: the same work, spread over the machine's cores.
+"""Worker processes for the motion stage (and the verifier's joint-move checks): the same
+work, spread over the machine's cores.
 
 Timing a path (TOPP-RA) and planning a transfer (collision checks) are pure functions of
 their inputs, independent of each other, and spend their time in Python and in Drake calls
