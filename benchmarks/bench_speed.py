@@ -64,7 +64,8 @@ def _figures(text: str, out: Path) -> dict:
             "largest limit ratio": max(map(float, ratios.values())) if ratios else None}
 
 
-def _cell(value) -> str:
+def _shown(value) -> str:
+    """A table entry: a number to two decimals, yes/NO, or - for none."""
     if value is None:
         return "-"
     if isinstance(value, bool):
@@ -106,8 +107,8 @@ def main() -> None:
         keys = [k for k in got["this tree"][1] if got["this tree"][1][k] is not None
                 or got["baseline"][1][k] is not None]
         for key in keys:
-            print(f"{what + ': ' + key:<54}{_cell(got['baseline'][1][key]):>11}"
-                  f"{_cell(got['this tree'][1][key]):>11}")
+            print(f"{what + ': ' + key:<54}{_shown(got['baseline'][1][key]):>11}"
+                  f"{_shown(got['this tree'][1][key]):>11}")
         now = got["this tree"][1]
         if now["lower bound (s)"] and now["planner cycle (s)"]:
             print(f"{what + ': cycle / lower bound':<54}{'':>11}"
