@@ -2,8 +2,10 @@
 motions, at every cell of the canvas, in one run.
 
 Trains the motion model with its defaults on ../shared/data/motions_60x6.npy (about 90 s;
-or `--model` a trained one), draws as many samples as it has held-out motions, and puts
-every motion, generated and real, at each of the 16 cells of the canvas's sheet layout.
+or `--model` a trained one), draws as many samples as it has held-out motions for each of
+`--seeds` sample seeds, from the model's latent mixture and, for comparison, from the single
+Gaussian with the mixture's mean and covariance, and puts every motion, generated and real,
+at each of the 16 cells of the canvas's sheet layout.
 Each placement goes through what `bristle replay` checks before it plans: the brush's press
 limit and the canvas edge (`planner.ordering.replay_plan`), then the motion planner's IK
 with one configuration per motion and a collision check with the canvas contact
@@ -14,7 +16,7 @@ not, for the generated motions beside the real ones.
 Two cells: the default cell with presses clamped to its brush's 6 mm (`--max-press-mm 6`),
 and `examples/replay_cell.toml` (a long-bristled brush, no clamp).
 
-    python benchmarks/bench_motion_replay.py [--model MODEL.pt] [--seed 0]
+    python benchmarks/bench_motion_replay.py [--model MODEL.pt] [--seeds 3]
 """
 
 from __future__ import annotations
@@ -24,6 +26,8 @@ import sys
 import time
 from collections import Counter
 from pathlib import Path
+
+import numpy as np
 
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
@@ -51,7 +55,8 @@ def replay_shares(motions, cell, scene, options) -> tuple[float, float, Counter]
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--model", type=Path, help="a trained model (default: train one)")
-    parser.add_argument("--seed", type=int, default=0, help="sampling seed")
+    parser.add_argument("--seeds", type=int, default=3,
+                        help="sample seeds 0..N-1, one held-out-sized draw each (default 3)")
     args = parser.parse_args(argv)
     if not DATA.is_file():
         print(f"{DATA} is absent: nothing to measure")
@@ -75,20 +80,30 @@ def main(argv=None) -> int:
         model, test = result.model, result.test_idx
     print(f"model {'loaded' if args.model else 'trained'} in {time.perf_counter() - t0:.0f} s")
     real = [motions[i] for i in test]
-    generated = sample(model, len(real), args.seed)
+    groups = [("real", f"{len(real)} held-out real", real)]
+    for latents, label in (("mixture", "mixture"), ("one_gaussian", "one Gaussian")):
+        groups += [(label, f"{len(real)} generated, {label}, seed {seed}",
+                    sample(model, len(real), seed, latents=latents))
+                   for seed in range(args.seeds)]
     cells = [("default cell, presses clamped to 6 mm", load_cell(None), ReplayOptions(
         max_press=0.006)), ("examples/replay_cell.toml", load_cell(REPO / "examples" /
                                                                     "replay_cell.toml"),
                          ReplayOptions())]
-    print(f"{'cell':<40} {'motions':<22} {'every cell':>10} {'placements':>10}  why not")
+    print(f"{'cell':<40} {'motions':<36} {'every cell':>10} {'placements':>10}  why not")
     for name, cell, options in cells:
         scene = build_scene(cell)
-        for label, group in ((f"{len(real)} held-out real", real),
-                             (f"{len(generated)} generated", generated)):
+        shares: dict[str, list] = {}
+        for sampler, label, group in groups:
             t0 = time.perf_counter()
             every, placements, why = replay_shares(group, cell, scene, options)
-            print(f"{name:<40} {label:<22} {every:>9.1%} {placements:>10.1%}  {dict(why)} "
-                  f"({time.perf_counter() - t0:.0f} s)")
+            shares.setdefault(sampler, []).append((every, placements))
+            print(f"{name:<40} {label:<36} {every:>9.1%} {placements:>10.1%}  {dict(why)} "
+                  f"({time.perf_counter() - t0:.0f} s)", flush=True)
+        for sampler, runs in shares.items():
+            if len(runs) > 1:  # equal-sized draws: the pooled share is their mean
+                every, placements = np.mean(runs, axis=0)
+                print(f"{name:<40} {f'{sampler}, {len(runs)} seeds pooled':<36} "
+                      f"{every:>9.1%} {placements:>10.1%}")
     return 0
 
 

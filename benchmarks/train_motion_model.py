@@ -8,7 +8,8 @@ Runs `bristle motion train` with its defaults (latent 8, 1500 epochs, fixed stra
   latent size and the mean motion;
 - generated against held-out motions, as many of each: the 1-NN two-sample accuracy with its
   chance level and the 95 % range of label permutations, for the VAE's samples (drawn from
-  its fitted latent Gaussian), its samples from the N(0, I) prior, PCA's Gaussian samples,
+  its latent mixture), its samples from the single Gaussian with the mixture's moments and
+  from the N(0, I) prior, PCA's Gaussian samples,
   and the training motions (real against real), repeated over `--sample-seeds` seeds;
 - jerk (mm per frame^3: median, 90th percentile) and tilt (deg: 5th, median, 95th
   percentile) of each against the held-out motions;

@@ -102,7 +102,7 @@ def test_training_is_deterministic_for_a_seed_and_reuses_a_given_split(motions, 
                            b.model.network.state_dict().values()):
         assert torch.equal(wa, wb), k
     assert [h["train_loss"] for h in a.history] == [h["train_loss"] for h in b.history]
-    np.testing.assert_array_equal(a.model.latent_cov, b.model.latent_cov)
+    np.testing.assert_array_equal(a.model.latents.covs, b.model.latents.covs)
     c = train(motions, TINY, replace(short, seed=1), progress=False)
     assert not torch.equal(c.model.network.decoder[0].weight, a.model.network.decoder[0].weight)
     given = (np.arange(10, 60), np.arange(10))
@@ -147,12 +147,58 @@ def test_sample_reconstruct_interpolate_give_brush_motions(motions, trained):
         interpolate(model, motions[0], motions[1], steps=1)
 
 
-def test_samples_come_from_the_aggregate_posterior_gaussian(motions, trained):
+def test_the_latent_mixture_has_the_training_latents_moments(motions, trained):
+    """Whatever EM's responsibilities, a mixture's weighted means give the data's mean and
+    its covariances (each widened by the posterior variance) the data's covariance."""
     model = trained.model
     z = model.encode([motions[i] for i in trained.train_idx])
-    np.testing.assert_allclose(model.latent_mean, z.mean(axis=0), atol=1e-6)
-    assert np.all(np.diag(model.latent_cov) >= z.var(axis=0) - 1e-9)  # plus the posterior spread
-    assert np.all(np.linalg.eigvalsh(model.latent_cov) > 0)
+    with torch.no_grad():
+        x = torch.as_tensor(model.normaliser.encode([motions[i] for i in trained.train_idx]),
+                            dtype=torch.float32)
+        widen = float(torch.exp(model.network.encode(x)[1]).mean())
+    whole = model.latents.one_gaussian()
+    np.testing.assert_allclose(whole.means[0], z.mean(axis=0), atol=1e-5)
+    np.testing.assert_allclose(whole.covs[0], np.cov(z.T, bias=True) + widen * np.eye(z.shape[1]),
+                               atol=1e-5)
+    assert model.latents.components >= 1
+    single = sample(model, 5, seed=3, latents="one_gaussian")
+    assert not np.array_equal(single[0].p, sample(model, 5, seed=3)[0].p)
+    with pytest.raises(ValueError, match="latents must be one of"):
+        sample(model, 5, latents="uniform")
+
+
+def test_latent_mixture_finds_separated_clusters_and_samples_their_weights():
+    """Three clusters drawn with known weights, means and spreads: BIC picks three, EM finds
+    them, and samples come back in those proportions."""
+    pytest.importorskip("sklearn")
+    from learn.motion_model.latent_mixture import LatentMixture
+
+    rng = np.random.default_rng(0)
+    weights = np.array([0.5, 0.3, 0.2])
+    centres = np.array([[0.0, 0, 0, 0], [8, 0, 0, 0], [0, 8, 0, 0]])
+    counts = (600 * weights).astype(int)
+    z = np.vstack([c + 0.5 * rng.standard_normal((n, 4)) for c, n in zip(centres, counts)])
+    mixture = LatentMixture.fit(z, 1e-6, seed=0)
+    assert mixture.components == 3
+    order = [int(np.argmin(np.linalg.norm(mixture.means - c, axis=1))) for c in centres]
+    np.testing.assert_allclose(mixture.weights[order], weights, atol=0.01)
+    np.testing.assert_allclose(mixture.means[order], centres, atol=0.15)
+    np.testing.assert_allclose(mixture.covs[order], np.broadcast_to(0.25 * np.eye(4), (3, 4, 4)),
+                               atol=0.08)
+    drawn = mixture.sample(30_000, np.random.default_rng(1))
+    nearest = np.argmin(np.linalg.norm(drawn[:, None] - centres[None], axis=2), axis=1)
+    np.testing.assert_allclose(np.bincount(nearest) / len(drawn), weights, atol=0.01)
+    whole = mixture.one_gaussian()
+    np.testing.assert_allclose(whole.means[0], drawn.mean(axis=0), atol=0.1)
+    np.testing.assert_allclose(whole.covs[0], np.cov(drawn.T), atol=0.3)
+    back = LatentMixture.from_dict(mixture.to_dict(), 4)
+    for name in ("weights", "means", "covs"):
+        np.testing.assert_array_equal(getattr(back, name), getattr(mixture, name))
+    with pytest.raises(ValueError, match="in 3 dimensions"):
+        LatentMixture.from_dict(mixture.to_dict(), 3)
+    flat = {**mixture.to_dict(), "covs": np.zeros((3, 4, 4)).tolist()}
+    with pytest.raises(ValueError, match="not positive definite"):
+        LatentMixture.from_dict(flat, 4)
 
 
 def test_kl_warmup_ramps_to_one():

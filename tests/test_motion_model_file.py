@@ -78,7 +78,7 @@ def test_foreign_and_other_version_files_are_refused_by_name(tmp_path, trained, 
     text = tmp_path / "notes.pt"
     text.write_text("not a model")
     with pytest.raises(ModelFileError, match=r"notes.pt is not a motion model.*"
-                                             r"bristle-motion-model file, version 1"):
+                                             rf"bristle-motion-model file, version {VERSION}"):
         load_model(text)
     array = tmp_path / "motions.npy"
     np.save(array, np.zeros((2, 60, 6)))
@@ -92,6 +92,14 @@ def test_foreign_and_other_version_files_are_refused_by_name(tmp_path, trained, 
     with pytest.raises(ModelFileError, match=f"v2.pt: motion model version {VERSION + 1}; this "
                                              f"bristle reads version {VERSION}"):
         load_model(newer)
+    older = _rewrite(good, tmp_path / "v1.pt", version=1)  # one latent Gaussian: retrain
+    with pytest.raises(ModelFileError, match="v1.pt: motion model version 1; .*retrain"):
+        load_model(older)
+    mixture = trained.model.latents.to_dict()
+    broken = _rewrite(good, tmp_path / "weights.pt",
+                      latent_mixture={**mixture, "weights": [0.7] * len(mixture["weights"])})
+    with pytest.raises(ModelFileError, match="weights.pt: bad model description.*sum to 1"):
+        load_model(broken)
     arch = _rewrite(good, tmp_path / "arch.pt",
                     model={**TINY.to_dict(), "architecture": "something-else"})
     with pytest.raises(ModelFileError, match="architecture 'something-else'"):
@@ -101,6 +109,20 @@ def test_foreign_and_other_version_files_are_refused_by_name(tmp_path, trained, 
         load_model(wider)
     with pytest.raises(ModelFileError, match="no such model file"):
         load_model(tmp_path / "absent.pt")
+
+
+def test_training_without_scikit_learn_says_how_to_get_it(tmp_path, capsys, monkeypatch):
+    import sys
+
+    data, model = tmp_path / "motions.npy", tmp_path / "model.pt"
+    write_paper_motions(data, synthetic_motions(12, seed=1))
+    monkeypatch.setitem(sys.modules, "sklearn", None)  # import sklearn -> ModuleNotFoundError
+    monkeypatch.setitem(sys.modules, "sklearn.mixture", None)
+    assert main(["motion", "train", str(data), "--out", str(model), "--epochs", "2",
+                 "--latent", "2", "--hidden", "8", "--threads", "1"]) == 1
+    err = capsys.readouterr().err
+    assert "needs sklearn" in err and "pip install -e '.[learn]'" in err
+    assert not model.exists()
 
 
 def test_commands_train_sample_reconstruct_interpolate(tmp_path, capsys):

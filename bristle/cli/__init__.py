@@ -16,6 +16,9 @@ import sys
 from bristle import __version__
 from common.errors import UserError
 
+#: The optional `learn` extra's top-level modules: a command that misses one says how to add it.
+_LEARN_MODULES = ("torch", "sklearn")
+
 #: Command modules, in the order their commands appear in `bristle --help`.
 COMMAND_MODULES = [
     "bristle.cli.plan_cmd",
@@ -61,10 +64,11 @@ def main(argv: list[str] | None = None) -> int:
         sys.stderr.close()
         return 0
     except ImportError as exc:
-        if (exc.name or "").split(".")[0] != "torch":
+        missing = (exc.name or "").split(".")[0]
+        if missing not in _LEARN_MODULES:
             raise
-        print(f"bristle: error: `bristle {args.command}` needs torch, which is not installed: "
-              "pip install -e '.[learn]'", file=sys.stderr)
+        print(f"bristle: error: `bristle {args.command}` needs {missing}, which is not "
+              "installed: pip install -e '.[learn]'", file=sys.stderr)
         return 1
     except UserError as exc:  # bad input or an impossible job: the message says which
         print(f"bristle: error: {exc}", file=sys.stderr)

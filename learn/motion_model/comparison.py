@@ -3,11 +3,12 @@
 Reconstruction: the VAE (posterior mean, decoded), PCA with the same latent size and the
 mean motion, all fitted on the model's training motions in the same normalised
 representation and scored on the held-out motions (`metrics`). Generation: `samples`
-motions drawn from the VAE's prior, and as many from PCA's Gaussian, each against the
-held-out real motions in a 1-NN two-sample test (`two_sample`, in the normalised
+motions drawn from the VAE's latent mixture, and as many from PCA's Gaussian, each against
+the held-out real motions in a 1-NN two-sample test (`two_sample`, in the normalised
 representation: every number of the motion vector, its length included), with samples
-from the VAE's standard N(0, I) prior (which `generate.sample` does not use; see `trained`)
-and the training motions against the held-out ones as references; jerk and tilt
+from the single Gaussian with the mixture's moments and from the VAE's standard N(0, I)
+prior (which `generate.sample` does not use by default; see `latent_mixture`), and the
+training motions against the held-out ones, as references; jerk and tilt
 distributions of each (`statistics`). The dictionary is what the model file keeps and the
 CLI and the benchmark print (`figures_table`).
 """
@@ -47,7 +48,8 @@ def held_out_figures(model: TrainedMotionModel, motions, train_idx, test_idx,
 
     n = samples or len(test)
     generated = {"vae": sample(model, n, seed),
-                 "vae_standard_prior": sample(model, n, seed, standard_prior=True),
+                 "vae_one_gaussian": sample(model, n, seed, latents="one_gaussian"),
+                 "vae_standard_prior": sample(model, n, seed, latents="standard"),
                  "pca": norm.decode(pca.sample(n, seed))}
     vectors = {name: norm.encode(ms) for name, ms in generated.items()}
     vectors["training_motions"] = x_train
@@ -62,7 +64,8 @@ def held_out_figures(model: TrainedMotionModel, motions, train_idx, test_idx,
 
 
 #: Row names of the generation figures, in table order.
-SAMPLERS = {"vae": "VAE samples", "vae_standard_prior": "VAE, N(0, I) prior",
+SAMPLERS = {"vae": "VAE samples", "vae_one_gaussian": "VAE, one Gaussian",
+            "vae_standard_prior": "VAE, N(0, I) prior",
             "pca": "PCA Gaussian samples", "training_motions": "training motions (real)",
             "held_out_real": "held-out motions (real)"}
 

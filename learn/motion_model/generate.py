@@ -16,15 +16,24 @@ from learn.motion_model.trained import TrainedMotionModel
 from planner.brush_motions.motion import BrushMotion
 
 
+#: Where `sample` draws latents from: the model's mixture, the single Gaussian with the
+#: mixture's mean and covariance, or the VAE's N(0, I) prior (the last two for comparison).
+LATENTS = ("mixture", "one_gaussian", "standard")
+
+
 def sample(model: TrainedMotionModel, n: int, seed: int = 0,
-           standard_prior: bool = False) -> list[BrushMotion]:
-    """n motions decoded from latents drawn (numpy, seeded) from the model's fitted latent
-    Gaussian (see `trained`), or with `standard_prior` from N(0, I)."""
+           latents: str = "mixture") -> list[BrushMotion]:
+    """n motions decoded from latents drawn (numpy, seeded) from `latents` (`LATENTS`)."""
     if n < 1:
         raise ValueError(f"cannot sample {n} motions: need at least one")
-    z = np.random.default_rng(seed).standard_normal((n, model.latent))
-    if not standard_prior:
-        z = model.latent_mean + z @ np.linalg.cholesky(model.latent_cov).T
+    rng = np.random.default_rng(seed)
+    if latents == "standard":
+        z = rng.standard_normal((n, model.latent))
+    elif latents in LATENTS:
+        mixture = model.latents if latents == "mixture" else model.latents.one_gaussian()
+        z = mixture.sample(n, rng)
+    else:
+        raise ValueError(f"latents must be one of {', '.join(LATENTS)}, got {latents!r}")
     return model.decode(z, source=_source(model))
 
 

@@ -2,7 +2,7 @@
 
 The file is a torch archive (`torch.save`, read back with `weights_only=True`, so loading
 runs no code) of one dictionary: the format name and version, the network's description
-and weights, the normaliser, the decoder variance, the latent Gaussian samples are drawn
+and weights, the normaliser, the decoder variance, the latent mixture samples are drawn
 from, the training settings and seed, the split (training and held-out indices into the
 motion file), the data's size and sha256, the held-out figures and the loss per epoch.
 Loading checks the format, version and architecture before any weight
@@ -20,13 +20,14 @@ import torch
 
 from common.atomic import atomic_path
 from learn.model_files import ModelFileError
+from learn.motion_model.latent_mixture import LatentMixture
 from learn.motion_model.network import ARCHITECTURE, MotionVAE, MotionVAEConfig
 from learn.motion_model.representation import Normaliser
 from learn.motion_model.trained import TrainedMotionModel
 from learn.vae_data import data_hash
 
 FORMAT = "bristle-motion-model"
-VERSION = 1
+VERSION = 2  # 2: samples come from a latent mixture (version 1: one Gaussian)
 EXPECTED = f"a {FORMAT} file, version {VERSION}, written by `bristle motion train`"
 
 
@@ -48,7 +49,7 @@ def save_model(path, model: TrainedMotionModel, training, split, data: dict,
         "state_dict": {k: v.detach().cpu() for k, v in model.network.state_dict().items()},
         "normaliser": model.normaliser.to_dict(),
         "variance": float(model.variance),
-        "latent_gaussian": {"mean": model.latent_mean.tolist(), "cov": model.latent_cov.tolist()},
+        "latent_mixture": model.latents.to_dict(),
         "training": training if isinstance(training, dict) else asdict(training),
         "split": {"train": [int(i) for i in train_idx], "test": [int(i) for i in test_idx]},
         "data": dict(data),
@@ -83,17 +84,13 @@ def load_model(path) -> TrainedMotionModel:
         config = MotionVAEConfig.from_dict(contents["model"])
         normaliser = Normaliser.from_dict(contents["normaliser"])
         variance = float(contents["variance"])
-        latent_mean = np.array(contents["latent_gaussian"]["mean"], dtype=float)
-        latent_cov = np.array(contents["latent_gaussian"]["cov"], dtype=float)
+        latents = LatentMixture.from_dict(contents["latent_mixture"], config.latent)
         split = contents["split"]
     except (KeyError, TypeError, ValueError) as exc:
         raise ModelFileError(f"{path}: bad model description: {exc!r}") from None
     if config.architecture != ARCHITECTURE:
         raise ModelFileError(f"{path}: architecture {config.architecture!r}; this bristle "
                              f"builds {ARCHITECTURE!r}")
-    if latent_mean.shape != (config.latent,) or latent_cov.shape != (config.latent,) * 2:
-        raise ModelFileError(f"{path}: the latent Gaussian does not have the network's "
-                             f"{config.latent} dimensions")
     if normaliser.frames != config.frames:
         raise ModelFileError(f"{path}: the normaliser is for {normaliser.frames} frames, "
                              f"the network for {config.frames}")
@@ -108,4 +105,4 @@ def load_model(path) -> TrainedMotionModel:
     record["split"] = {k: np.asarray(v, dtype=int) for k, v in split.items()}
     record["path"] = str(path)
     return TrainedMotionModel(network=network, normaliser=normaliser, variance=variance,
-                              latent_mean=latent_mean, latent_cov=latent_cov, record=record)
+                              latents=latents, record=record)

@@ -1,22 +1,19 @@
 """A trained motion model: the network with what it needs to speak in brush motions.
 
 The network works on normalised motion vectors; `TrainedMotionModel` keeps the normaliser
-fitted on its training motions, the decoder's noise variance, the Gaussian that samples are
-drawn from, and the record of how it was made (training settings, seed, split, data hash,
+fitted on its training motions, the decoder's noise variance, the latent mixture that
+samples are drawn from, and the record of how it was made (training settings, seed, split, data hash,
 held-out figures: what the model file stores), and turns motions into latents and latents
 into motions.
 
 Sampling latents: the training motions' posteriors do not fill the N(0, I) prior. With the
 calibrated decoder the KL term is weak against the reconstruction, and the encoder spreads
 the posterior means wider than the prior and correlated (default model on the artist's
-motions: standard deviations 1.4 to 1.9 per dimension, covariance eigenvalues 1.2 to 5.0),
-so prior samples do not fall where the motions' latents lie: a 1-NN two-sample test against
-the held-out motions tells 81.9 % of them apart (chance 49.6 %), and their tilt's 95th
-percentile is 66 deg against the motions' 48. Samples are therefore drawn from the Gaussian with the mean and covariance of
-the aggregate posterior, the mixture of the training motions' q(z|x) ("ex-post density
-estimation", Ghosh et al. 2020, "From variational to deterministic autoencoders"): 57 to
-69 % over five sample seeds with the same model and test, tilt percentiles within 1 deg
-(seed 0).
+motions: standard deviations 1.4 to 1.9 per dimension), so prior samples do not fall where
+the motions' latents lie: a 1-NN two-sample test against the held-out motions tells 81.9 %
+of them apart (chance 49.6 %), and their tilt's 95th percentile is 66 deg against the
+motions' 48. Samples are therefore drawn from a Gaussian mixture fitted to the training
+motions' posteriors (`latent_mixture`, where the figures are).
 """
 
 from __future__ import annotations
@@ -26,6 +23,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import torch
 
+from learn.motion_model.latent_mixture import LatentMixture
 from learn.motion_model.network import MotionVAE
 from learn.motion_model.representation import Normaliser
 
@@ -35,8 +33,7 @@ class TrainedMotionModel:
     network: MotionVAE
     normaliser: Normaliser
     variance: float  # the decoder's noise variance per normalised number, from training
-    latent_mean: np.ndarray  # (latent,) mean of the aggregate posterior
-    latent_cov: np.ndarray  # (latent, latent) its covariance: samples come from N(mean, cov)
+    latents: LatentMixture  # fitted to the training posteriors: samples come from it
     record: dict = field(default_factory=dict)
 
     @property

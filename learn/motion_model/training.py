@@ -31,6 +31,7 @@ import torch
 from tqdm import tqdm
 
 from learn.motion_model.augmentation import augment
+from learn.motion_model.latent_mixture import LatentMixture
 from learn.motion_model.network import MotionVAE, MotionVAEConfig, negative_elbo
 from learn.motion_model.representation import Normaliser, to_sequences
 from learn.motion_model.trained import TrainedMotionModel
@@ -121,9 +122,9 @@ def train(motions, model_config: MotionVAEConfig = MotionVAEConfig(),
             bar.set_postfix(loss=f"{loss:.1f}")
         x_train = torch.as_tensor(normaliser.to_vectors(sequences, lengths), dtype=torch.float32)
         variance = sample_mse(network, x_train, config.eval_samples, seed=1)
-        latent_mean, latent_cov = aggregate_posterior(network, x_train)
+        latents = fit_latents(network, x_train, config.seed)
     model = TrainedMotionModel(network=network, normaliser=normaliser, variance=variance,
-                               latent_mean=latent_mean, latent_cov=latent_cov)
+                               latents=latents)
     return TrainResult(model=model, history=history, train_idx=train_idx, test_idx=test_idx)
 
 
@@ -154,14 +155,13 @@ def sample_mse(network, x, samples: int, seed: int) -> float:
                               for _ in range(max(1, samples))]))
 
 
-def aggregate_posterior(network, x) -> tuple[np.ndarray, np.ndarray]:
-    """Mean and covariance of the mixture of the posteriors q(z|x) of the motions `x`: the
-    Gaussian `TrainedMotionModel` samples from."""
+def fit_latents(network, x, seed: int) -> LatentMixture:
+    """The Gaussian mixture `TrainedMotionModel` samples from, fitted to the posteriors
+    q(z|x) of the motions `x` (`latent_mixture`)."""
     network.eval()
     with torch.no_grad():
         mu, logvar = (t.numpy().astype(np.float64) for t in network.encode(x))
-    cov = np.cov(mu.T, bias=True).reshape(mu.shape[1], mu.shape[1])
-    return mu.mean(axis=0), cov + np.diag(np.exp(logvar).mean(axis=0))
+    return LatentMixture.fit(mu, float(np.exp(logvar).mean()), seed)
 
 
 def held_out_neg_elbo(model: TrainedMotionModel, vectors: np.ndarray, samples: int = 10,
