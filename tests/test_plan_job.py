@@ -59,4 +59,3 @@ def test_a_command_that_needs_torch_says_how_to_get_it(monkeypatch, capsys):
     monkeypatch.setitem(sys.modules, "torch", None)  # import torch -> ModuleNotFoundError
     assert main(["paint", "skimage:camera", "--out", "unused"]) == 1
     assert "pip install -e '.[learn]'" in capsys.readouterr().err
-
