@@ -271,10 +271,15 @@ def post_verified(program, out: Path | None, cell, scene, options: JobOptions, r
     """Post and verify a program into out/rapid (a scratch folder when out is None), adding
     the verification to `report`; a program that fails it is moved to out/rapid.rejected.
     The post's result (`postprocess.rapid.post.PostResult`)."""
+    from postprocess.verify.phase_times import phase_table, phase_times
+
     with tempfile.TemporaryDirectory() as scratch:
         rapid = out / "rapid" if out is not None else Path(scratch) / "rapid"
         posted = post(program, rapid, cell, scene, options, progress=progress)
     report += ["", "verification of the program as written:", posted.report.summary()]
+    rows = phase_times(program, posted.report.moves)
+    if rows:
+        report += ["", "cycle time by phase, planned and as written (s):", phase_table(rows)]
     if out is not None:
         if posted.ok:
             written.append(posted.paths[0])

@@ -42,7 +42,8 @@ class ArmModel:
     max_acceleration: ABB publishes no joint acceleration limits for the IRB 120. The defaults
     are an assumption of ours, chosen to be conservative: each joint reaches its top speed in
     0.25 s (1000 deg/s^2 on axes 1-3, 1280 on 4-5, 1680 on 6). Replace them with measured
-    values where you have them.
+    values where you have them. Jerk is assumed too: full acceleration builds up in
+    JERK_TIME (the planner's moves and the program's cycle-time model both use it).
 
     singularity_margin: |q5| below it counts as too close to the wrist singularity, rad.
     shoulder_margin: wrist centre closer than this to axis 1 is the shoulder singularity, m.
@@ -98,6 +99,10 @@ class ArmModel:
         q = np.asarray(q, dtype=float)
         return (q >= self.lower - tol) & (q <= self.upper + tol)
 
+
+#: s from zero to full acceleration, each joint: max_jerk = max_acceleration / JERK_TIME (an
+#: assumption, deliberately gentle; ABB publishes no jerk limits either).
+JERK_TIME = 0.1
 
 _DEG = np.pi / 180.0
 _VMAX = np.array([250, 250, 250, 320, 320, 420], float) * _DEG

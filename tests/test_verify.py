@@ -16,6 +16,7 @@ import numpy as np
 import pytest
 
 import pydrake.common  # noqa: F401  (the "drake" logger)
+from cell.arm import JERK_TIME
 from cell.contact import NO_CONTACT
 from bristle.cli import main as cli_main
 from postprocess.rapid import data as rd
@@ -25,6 +26,7 @@ from postprocess.rapid.post import post_program
 from postprocess.rapid.load import read_program
 from postprocess.rapid.cycle_time import move_time
 from postprocess.rapid.writer import RapidOptions, render_program
+from postprocess.verify.phase_times import phase_table, phase_times
 from postprocess.verify.replay import verify_program
 from rapid_programs import synthetic_program, tiny_program
 
@@ -273,18 +275,34 @@ def test_stop_after_stroke_k_and_restart_paints_the_rest_once(five, k):
     assert redone and redone[-1] == planned[-1]
 
 
-def test_move_time_model_against_hand_numbers(cell):
-    """100 mm straight at 100 mm/s: 1 s cruise; at rest at both ends adds one ramp time."""
+def test_move_time_model_against_hand_numbers_and_ruckig(cell):
+    """100 mm straight at 100 mm/s: 1 s cruise. Stopped at both ends, a move takes what a
+    jerk-limited rest-to-rest profile takes (Ruckig, one joint, the cell's limits), for a
+    slow move whose ramp never reaches full acceleration and a fast one that does."""
+    from ruckig import InputParameter, Ruckig, Trajectory
+
     arm = cell.arm
+
+    def ruckig_seconds(distance: float, v: float) -> float:
+        inp = InputParameter(1)
+        inp.current_position, inp.target_position = [0.0], [distance]
+        inp.max_velocity, inp.max_acceleration = [v], [arm.max_acceleration[0]]
+        inp.max_jerk = [arm.max_acceleration[0] / JERK_TIME]
+        traj = Trajectory(1)
+        Ruckig(1).calculate(inp, traj)
+        return traj.duration
+
     q = np.linspace([0.0] * 6, [0.01, 0, 0, 0, 0, 0], 11)
     p = np.linspace([0.0, 0.0, 0.0], [0.1, 0.0, 0.0], 11)
     assert move_time(arm, q, p, 0.0, 100.0, 500.0, True, False, False) == pytest.approx(1.0)
-    ramp = 0.01 / 1.0 / arm.max_acceleration[0]
-    assert move_time(arm, q, p, 0.0, 100.0, 500.0, True, True, True) == pytest.approx(1.0 + ramp)
-    # a joint move limited by joint 1's top speed
-    q = np.linspace([0.0] * 6, [1.0, 0, 0, 0, 0, 0], 11)
+    assert move_time(arm, q, p, 0.0, 100.0, 500.0, True, True, True) == pytest.approx(
+        ruckig_seconds(0.01, 0.01), rel=1e-6)
+    # a joint move limited by joint 1's top speed, long enough to cruise at it
+    q = np.linspace([0.0] * 6, [3.0, 0, 0, 0, 0, 0], 11)
     assert move_time(arm, q, p * 0, 0.0, 100.0, 500.0, False, False, False) == pytest.approx(
-        1.0 / arm.max_velocity[0])
+        3.0 / arm.max_velocity[0])
+    assert move_time(arm, q, p * 0, 0.0, 100.0, 500.0, False, True, True) == pytest.approx(
+        ruckig_seconds(3.0, arm.max_velocity[0]), rel=1e-6)
 
 
 def test_cli_exit_status_and_messages(cell, written, capsys):
@@ -320,6 +338,16 @@ def test_planned_program_end_to_end(cell, scene, tmp_path):
     _moves_match(program, report)
     assert report.strokes == sum(type(op).__name__ == "Paint" for op in plan.ops)
     assert 0.5 * program.cycle_time < report.cycle_time < 1.5 * program.cycle_time
+    # phase by phase: the rows add up to both models' cycles, every planned target matched
+    rows = phase_times(program, report.moves)
+    assert sum(r.planned for r in rows) == pytest.approx(program.cycle_time, rel=1e-9)
+    assert sum(r.as_written for r in rows) == pytest.approx(report.cycle_time, rel=1e-9)
+    assert sum(r.moves for r in rows) == sum(len(seg.targets) for seg in program.segments)
+    assert {r.phase for r in rows} >= {"paint", "approach", "dip", "travel"}
+    text = phase_table(rows)
+    assert "jerk at stops" in text and "as written" in text
+    shuffled = report.moves[:1] + report.moves[1:][::-1]  # not the planned order
+    assert phase_times(program, shuffled) is None
 
 
 def test_sweeper_agrees_with_drake_and_dense_sampling(cell, scene, tiny):

@@ -16,7 +16,7 @@ cost is one stop per via point (a few tenths of a second); only the fallbacks of
 
 Limits: the arm's joint speeds and accelerations (`cell.arm`; the accelerations are our
 conservative assumption, ABB publishes none) and a jerk that builds the full acceleration
-in JERK_TIME (also an assumption, deliberately gentle).
+in `cell.arm.JERK_TIME` (also an assumption, deliberately gentle).
 """
 
 from __future__ import annotations
@@ -26,9 +26,7 @@ from typing import Sequence
 
 import numpy as np
 
-from cell.arm import ArmModel
-
-JERK_TIME = 0.1  # s from zero to full acceleration: max_jerk = max_acceleration / JERK_TIME
+from cell.arm import JERK_TIME, ArmModel
 
 
 @dataclass(frozen=True)

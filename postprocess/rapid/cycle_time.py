@@ -7,19 +7,23 @@ the plan it came from:
   (linear moves; joint moves ignore v_ori), and for each joint its path length / its top
   speed;
 * a move that starts or ends at rest (after or at a `fine` point, or at the program start)
-  adds half the time the fastest-accelerating-limited joint needs to reach its cruise
-  speed, per stopped end (a trapezoid); a zone blends, so no stop;
+  adds, per stopped end, half the longest time a joint needs to reach its
+  cruise speed with a jerk-limited (S-curve) ramp: v/a + JERK_TIME where full acceleration
+  is reached, else 2 sqrt(v JERK_TIME / a). That half is the time lost against cruising
+  the ramp's distance. A move too short to reach its cruise speed is counted as if it
+  did (under by at most the ramps' jerk term). A zone blends, so no stop;
 * WaitTime adds its time.
 
-Joint speeds and accelerations are the cell's arm limits (accelerations are a configurable
-assumption, see cell.arm); the controller's own dynamic model will differ.
+Joint speeds and accelerations are the cell's arm limits, and the jerk `cell.arm.JERK_TIME`
+(accelerations and jerk are assumptions, see cell.arm); the controller's own dynamic model
+will differ.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from cell.arm import ArmModel
+from cell.arm import JERK_TIME, ArmModel
 
 
 def move_time(arm: ArmModel, q_path: np.ndarray, p_path: np.ndarray, angle: float,
@@ -36,5 +40,7 @@ def move_time(arm: ArmModel, q_path: np.ndarray, p_path: np.ndarray, angle: floa
     cruise = max(terms)
     if cruise <= 0:
         return 0.0
-    ramp = float(np.max(joint_len / cruise / arm.max_acceleration))
-    return cruise + 0.5 * ramp * (int(start_at_rest) + int(end_at_rest))
+    v, a = joint_len / cruise, arm.max_acceleration
+    full = v >= a * JERK_TIME  # the ramp reaches full acceleration
+    ramp = np.where(full, v / a + JERK_TIME, 2.0 * np.sqrt(v * JERK_TIME / a))
+    return cruise + 0.5 * float(ramp.max()) * (int(start_at_rest) + int(end_at_rest))

@@ -39,6 +39,7 @@ class VerifiedMove:
     cf: np.ndarray | None
     v_tcp: float  # mm/s
     zone: float | None  # mm; None = fine
+    seconds: float = 0.0  # its predicted duration (`rapid.cycle_time.move_time`)
 
 
 @dataclass
@@ -285,13 +286,15 @@ def _fresh_moves(cell: Cell, steps, contact_of):
             continue
         v_tcp, v_ori = rd.as_speeddata(ev.speed)
         zone = None if ev.zone is None else rd.as_zonedata(ev.zone)
-        moves.append(VerifiedMove(ev.instr, ev.file, ev.line, ev.routine,
-                                  contact_of(ev.routine), t.X_BT, t.q, t.cf, v_tcp,
-                                  zone))
+        seconds = 0.0
         if id(edge) in turn:
             p0, angle = turn[id(edge)]
-            total += move_time(cell.arm, np.vstack([edge.q0, edge.q_path]),
-                               np.vstack([p0, edge.p_path]), angle, v_tcp, v_ori, edge.linear,
-                               at_rest, zone is None)
+            seconds = move_time(cell.arm, np.vstack([edge.q0, edge.q_path]),
+                                np.vstack([p0, edge.p_path]), angle, v_tcp, v_ori,
+                                edge.linear, at_rest, zone is None)
+        moves.append(VerifiedMove(ev.instr, ev.file, ev.line, ev.routine,
+                                  contact_of(ev.routine), t.X_BT, t.q, t.cf, v_tcp,
+                                  zone, seconds))
+        total += seconds
         at_rest = zone is None
     return moves, total

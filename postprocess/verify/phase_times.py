@@ -1,0 +1,123 @@
+"""The planner's cycle time beside the program as written, phase by phase, and why they differ.
+
+Two models time one program. The planner times its own trajectories: TOPP-RA along every
+path (strokes, approaches, dips, wipes, washes, dries), which limits joint speed and
+acceleration but not jerk, and jerk-limited Ruckig moves for the transfers between them.
+The verifier reads only what the program states (`postprocess.rapid.cycle_time`): each
+move's programmed speed, and a jerk-limited ramp at every `fine` stop. A controller runs
+the program as written, its speeds, zones and stops, with its own acceleration and jerk;
+bristle knows those only as the cell's assumptions (`cell.arm`), so the as-written figure
+is the one that models what the controller is given, and neither is the controller's own.
+
+The verifier's fresh-run moves are matched to the planner's targets in order, by
+configuration; a move the planner did not state (the program's first move to jHome) counts
+under "program start". A dwell is a WaitTime in the program, counted as written.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from planner.motion.program import Phase, Program
+
+_MATCH = 1e-3  # rad: a move and a planned target are the same configuration
+START = "program start"
+
+#: Why the two models differ: the reason shown in a phase's row, and its note.
+_REASONS = {
+    "jerk at stops": "the planner's path timing (TOPP-RA) ramps at a stop with the "
+                     "acceleration limit alone, the program's model with the jerk limit too",
+    "slower paths": "along a path the planner slows where joint accelerations bind (tight "
+                    "turns, the wrist turning); the program's model runs each move at its "
+                    "programmed speed",
+    "both jerk-limited": "transfers: the planner's Ruckig moves and the program's model "
+                         "both ramp with the jerk limit at every stop",
+    "as planned": "WaitTime: the planned dwell, as written",
+}
+
+
+@dataclass(frozen=True)
+class PhaseTime:
+    phase: str
+    planned: float  # s, the planner's segments
+    as_written: float  # s, the verifier's reading of their moves and waits
+    moves: int
+    stops: int  # moves that end at a fine point
+
+    @property
+    def difference(self) -> float:
+        return self.as_written - self.planned
+
+
+def phase_times(program: Program, moves) -> list[PhaseTime] | None:
+    """Per phase (in Phase order, then program start), the planner's time and the program's
+    as written; `moves` are the verifier's fresh-run moves (`VerifiedMove`, with seconds).
+    None when the moves do not follow the planned targets (nothing to compare)."""
+    planned = {p: 0.0 for p in Phase}
+    written = {p: 0.0 for p in Phase}
+    counts = {p: [0, 0] for p in Phase}
+    start, k = 0.0, 0
+    for seg in program.segments:
+        planned[seg.phase] += seg.duration
+        if not seg.targets:  # a dwell, written as WaitTime with 3 decimals
+            written[seg.phase] += round(seg.duration, 3)
+            continue
+        for t in seg.targets:
+            while k < len(moves) and not _same(moves[k].q, t.q):
+                start += moves[k].seconds
+                k += 1
+            if k == len(moves):
+                return None
+            written[seg.phase] += moves[k].seconds
+            counts[seg.phase][0] += 1
+            counts[seg.phase][1] += t.zone is None
+            k += 1
+    start += sum(m.seconds for m in moves[k:])
+    rows = [PhaseTime(p.value, planned[p], written[p], *counts[p]) for p in Phase
+            if planned[p] > 0 or written[p] > 0]
+    if start > 0:
+        rows.append(PhaseTime(START, 0.0, start, 0, 0))
+    return rows
+
+
+def _same(q, q_planned) -> bool:
+    return q is not None and float(np.abs(np.asarray(q) - q_planned).max()) < _MATCH
+
+
+def phase_table(rows: list[PhaseTime]) -> str:
+    """The comparison as text for the report: a row per phase with its main reason, the
+    reasons' notes, and which figure models the controller."""
+    lines = [f"{'phase':14s} {'planned':>9s} {'as written':>11s} {'difference':>11s} "
+             f"{'moves':>6s} {'stops':>6s}  main reason"]
+    used = []
+    for r in rows:
+        why = _reason(r)
+        if why and why not in used:
+            used.append(why)
+        lines.append(f"{r.phase:14s} {r.planned:9.1f} {r.as_written:11.1f} "
+                     f"{_signed(r.difference, r.planned):>11s} {r.moves:6d} {r.stops:6d}  {why}")
+    planned = sum(r.planned for r in rows)
+    written = sum(r.as_written for r in rows)
+    lines.append(f"{'cycle':14s} {planned:9.1f} {written:11.1f} "
+                 f"{_signed(written - planned, planned):>11s}")
+    lines += [f"  {why}: {_REASONS[why]}" for why in used]
+    lines.append("A controller runs the program as written (its speeds, zones and stops) with "
+                 "its own acceleration and jerk; the as-written figure models that, with the "
+                 "cell's assumed limits (cell.arm).")
+    return "\n".join(lines)
+
+
+def _reason(r: PhaseTime) -> str:
+    if r.phase == START:
+        return ""
+    if r.phase == Phase.TRAVEL.value:
+        return "both jerk-limited"
+    if r.moves == 0:
+        return "as planned"
+    return "jerk at stops" if r.difference > 0 else "slower paths"
+
+
+def _signed(d: float, base: float) -> str:
+    return f"{d:+.1f}" + (f" {100 * d / base:+.0f}%" if base > 0 else "")
