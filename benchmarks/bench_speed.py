@@ -4,7 +4,7 @@ Runs each command as a user would (a fresh process, the default cell, the same s
 file) in this tree and in a baseline tree (for issue 17: commit 1679fe5, checked out with
 `git worktree add ../base 1679fe5`), one after the other in the same run, and prints wall
 seconds side by side with what each run reports: the planner's and the verifier's cycle
-times, this tree's lower bound on the cycle (`planner.motion.cycle_bound`), the plan file's
+times, this tree's two lower bounds on the cycle (`planner.motion.cycle_bound`), the plan file's
 size, the dense check's largest ratio to each limit, and whether it verified.
 
     python benchmarks/bench_speed.py --baseline ../base [--strokes examples/portrait_250.csv]
@@ -53,12 +53,15 @@ def _clock(text: str) -> float | None:
 
 def _figures(text: str, out: Path) -> dict:
     verifier = re.search(r"predicted cycle time ([\d.]+) s", text)
-    bound = re.search(r"lower bound on the cycle .*?: ([\d.]+) s", text)
+    bounds = re.findall(r"lower bound on the cycle \((.*?)\): ([\d.]+) s", text)
+    bound = {("at own speeds" if "own TCP speeds" in what else "joint limits"): float(s)
+             for what, s in bounds}
     ratios = dict(re.findall(r"^(velocity|acceleration|jerk|tcp speed)\s+([\d.]+)", text, re.M))
     plan_file = out / "plan.json"
     return {"planner cycle (s)": _clock(text),
             "verifier cycle (s)": float(verifier.group(1)) if verifier else None,
-            "lower bound (s)": float(bound.group(1)) if bound else None,
+            "lower bound (s)": bound.get("joint limits"),
+            "lower bound at own speeds (s)": bound.get("at own speeds"),
             "plan.json (MB)": plan_file.stat().st_size / 1e6 if plan_file.exists() else None,
             "verified": ("OK: every check passed" in text) if "verification" in text else None,
             "largest limit ratio": max(map(float, ratios.values())) if ratios else None}
@@ -110,9 +113,10 @@ def main() -> None:
             print(f"{what + ': ' + key:<54}{_shown(got['baseline'][1][key]):>11}"
                   f"{_shown(got['this tree'][1][key]):>11}")
         now = got["this tree"][1]
-        if now["lower bound (s)"] and now["planner cycle (s)"]:
-            print(f"{what + ': cycle / lower bound':<54}{'':>11}"
-                  f"{now['planner cycle (s)'] / now['lower bound (s)']:>11.2f}")
+        for key in ("lower bound (s)", "lower bound at own speeds (s)"):
+            if now[key] and now["planner cycle (s)"]:
+                print(f"{what + ': cycle / ' + key[:-4]:<54}{'':>11}"
+                      f"{now['planner cycle (s)'] / now[key]:>11.2f}")
 
 
 if __name__ == "__main__":

@@ -8,8 +8,9 @@ import pytest
 
 from cell.cellfile import default_cell
 from cell.contact import NO_CONTACT
-from planner.motion.cycle_bound import _bang_bang, cycle_lower_bound, segment_bound
-from planner.motion.program import Phase, Segment
+from cell import kinematics as kin
+from planner.motion.cycle_bound import _bang_bang, cycle_lower_bounds, segment_bounds
+from planner.motion.program import Phase, Segment, Target
 from rapid_programs import tiny_program
 
 CELL = default_cell()
@@ -50,7 +51,22 @@ class _AtTheLimits:
 def test_a_move_at_the_limits_meets_the_bound():
     move = _AtTheLimits(2.0)
     seg = Segment(Phase.TRAVEL, 0.0, move, (), NO_CONTACT)
-    assert segment_bound(seg, CELL) == pytest.approx(move.duration, rel=1e-3)
+    plain, at_speeds = segment_bounds(seg, CELL)
+    assert plain == pytest.approx(move.duration, rel=1e-3) and at_speeds == plain
+
+
+def test_the_bound_at_the_programs_speeds_is_the_tip_arc_at_that_speed():
+    """Joint 1 turns 2 rad: the tip sweeps an arc of 2 r (r its distance from axis 1); at a
+    stated 0.1 m/s that takes 20 r s, far longer than the joint needs."""
+    move = _AtTheLimits(2.0)
+    q_end = move.eval([move.duration])[0][0]
+    X = kin.fk_tcp(CELL.arm, np.zeros((1, 6)), CELL.tool.X_FT)[0]
+    r = float(np.hypot(*X[:2, 3]))
+    target = Target(X, q_end, "AbsJ", 0.1, None)
+    seg = Segment(Phase.TRAVEL, 0.0, move, (target,), NO_CONTACT)
+    plain, at_speeds = segment_bounds(seg, CELL)
+    assert plain == pytest.approx(move.duration, rel=1e-3)
+    assert at_speeds == pytest.approx(2.0 * r / 0.1, rel=1e-3)
 
 
 @pytest.fixture(scope="module")
@@ -74,8 +90,12 @@ def planned():
 def test_programs_never_beat_their_bound(which, planned):
     program = tiny_program(CELL) if which == "synthetic" else planned
     for seg in program.segments:
-        assert segment_bound(seg, CELL) <= seg.duration * (1 + 1e-6) + 1e-9, seg.phase
-    bound = cycle_lower_bound(program, CELL)
+        plain, at_speeds = segment_bounds(seg, CELL)
+        assert plain <= at_speeds and plain <= seg.duration * (1 + 1e-6) + 1e-9, seg.phase
+        if which == "planned":  # the synthetic program's timing ignores its stated speeds
+            assert at_speeds <= seg.duration * (1 + 1e-6) + 1e-9, seg.phase
+    bound, at_speeds = cycle_lower_bounds(program, CELL)
     assert bound[Phase.PAINT] > 0 and bound[Phase.TRAVEL] > 0
     if which == "planned":  # timed at the limits: not far from the floor, never below it
         assert 0.3 * program.cycle_time < sum(bound.values()) <= program.cycle_time
+        assert sum(bound.values()) < sum(at_speeds.values()) <= program.cycle_time

@@ -10,6 +10,13 @@ could still win, and a ratio near 1 says the time is in the paths themselves. Pe
   be shorter) at most at the cell's paint speed;
 - a segment in which nothing moves is a dwell the painting needs (paint soaking in, the
   sponge drawing water) and counts in full.
+
+The issue's bound leaves the cell's TCP speeds out of every phase but painting, so where the
+cell asks for slow moves (50 mm/s in and out of paint, water and sponge) no timing can come
+near it. The second bound adds them: the tip's path at most at the fastest speed its targets
+state (a joint move's target holds the TCP speed its validated timing peaks at). That bound
+is what the program's own paths and speeds allow with stops and ramps free, so cycle / it
+is what fly-by and faster ramps could still win.
 """
 
 from __future__ import annotations
@@ -30,37 +37,46 @@ def _bang_bang(distance: np.ndarray, v: np.ndarray, a: np.ndarray) -> np.ndarray
     return np.where(distance < full, 2.0 * np.sqrt(distance / a), distance / v + v / a)
 
 
-def segment_bound(segment: Segment, cell: Cell) -> float:
-    """The shortest time (s) the segment's own path allows (see the module notes)."""
+def segment_bounds(segment: Segment, cell: Cell) -> tuple[float, float]:
+    """The shortest times (s) the segment's own path allows (see the module notes): at the
+    joint limits (painting at the paint speed), and also at its targets' TCP speeds."""
     arm = cell.arm
     n = max(2, int(np.ceil(segment.duration * RATE)) + 1)
     q, dq, _ = segment.trajectory.eval(np.linspace(0.0, segment.duration, n))
     q, dq = np.asarray(q, float), np.asarray(dq, float)
     variation = np.abs(np.diff(q, axis=0)).sum(axis=0)
     if not variation.any():
-        return segment.duration  # a dwell
+        return segment.duration, segment.duration  # a dwell
     resting = np.abs(dq[[0, -1]]).max() < AT_REST
-    joint = (_bang_bang(variation, arm.max_velocity, arm.max_acceleration) if resting
-             else variation / arm.max_velocity).max()
-    if segment.phase is not Phase.PAINT:
-        return float(joint)
+    joint = float((_bang_bang(variation, arm.max_velocity, arm.max_acceleration) if resting
+                   else variation / arm.max_velocity).max())
     tip = kin.fk_tcp(arm, q, cell.tool.X_FT)[:, :3, 3]
-    length = np.linalg.norm(np.diff(tip, axis=0), axis=1).sum()
-    return float(max(joint, length / cell.motion.paint_speed))
+    length = float(np.linalg.norm(np.diff(tip, axis=0), axis=1).sum())
+    plain = max(joint, length / cell.motion.paint_speed) if segment.phase is Phase.PAINT \
+        else joint
+    if not segment.targets:
+        return plain, plain
+    return plain, max(plain, length / max(t.speed for t in segment.targets))
 
 
-def cycle_lower_bound(program: Program, cell: Cell) -> dict[Phase, float]:
-    """Per phase, the sum of its segments' bounds (s)."""
-    out = dict.fromkeys(Phase, 0.0)
+def cycle_lower_bounds(program: Program, cell: Cell) -> tuple[dict[Phase, float], ...]:
+    """Per phase, the sums of its segments' two bounds (s): (joint limits, own speeds)."""
+    plain, at_speeds = dict.fromkeys(Phase, 0.0), dict.fromkeys(Phase, 0.0)
     for seg in program.segments:
-        out[seg.phase] += segment_bound(seg, cell)
-    return out
+        a, b = segment_bounds(seg, cell)
+        plain[seg.phase] += a
+        at_speeds[seg.phase] += b
+    return plain, at_speeds
 
 
 def bound_text(program: Program, cell: Cell) -> str:
-    """One report line: the bound and the cycle's ratio to it."""
-    bound = sum(cycle_lower_bound(program, cell).values())
-    ratio = program.cycle_time / bound if bound > 0 else float("nan")
-    return (f"lower bound on the cycle (these paths at the joint limits, painting at "
-            f"{cell.motion.paint_speed * 1e3:.0f} mm/s, dwells kept): {bound:.1f} s; "
-            f"cycle / bound {ratio:.2f}")
+    """Report lines: both bounds and the cycle's ratio to each."""
+    what = (f"these paths at the joint limits, painting at {cell.motion.paint_speed * 1e3:.0f} "
+            "mm/s, dwells kept", "also at the program's own TCP speeds, stops free")
+    lines = []
+    for text, bound in zip(what, cycle_lower_bounds(program, cell)):
+        total = sum(bound.values())
+        ratio = program.cycle_time / total if total > 0 else float("nan")
+        lines.append(f"lower bound on the cycle ({text}): {total:.1f} s; cycle / bound "
+                     f"{ratio:.2f}")
+    return "\n".join(lines)
