@@ -6,10 +6,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from cell import kinematics as kin
 from cell.cellfile import default_cell
 from cell.contact import NO_CONTACT
-from cell import kinematics as kin
-from planner.motion.cycle_bound import _bang_bang, cycle_lower_bounds, segment_bounds
+from planner.motion.cycle_bound import (SPEED_SLACK, _bang_bang, cycle_lower_bounds,
+                                        segment_bounds)
 from planner.motion.program import Phase, Segment, Target
 from rapid_programs import tiny_program
 
@@ -57,7 +58,8 @@ def test_a_move_at_the_limits_meets_the_bound():
 
 def test_the_bound_at_the_programs_speeds_is_the_tip_arc_at_that_speed():
     """Joint 1 turns 2 rad: the tip sweeps an arc of 2 r (r its distance from axis 1); at a
-    stated 0.1 m/s that takes 20 r s, far longer than the joint needs."""
+    stated 0.1 m/s (plus the rounding slack) that takes about 20 r s, far longer than the
+    joint needs."""
     move = _AtTheLimits(2.0)
     q_end = move.eval([move.duration])[0][0]
     X = kin.fk_tcp(CELL.arm, np.zeros((1, 6)), CELL.tool.X_FT)[0]
@@ -66,7 +68,7 @@ def test_the_bound_at_the_programs_speeds_is_the_tip_arc_at_that_speed():
     seg = Segment(Phase.TRAVEL, 0.0, move, (target,), NO_CONTACT)
     plain, at_speeds = segment_bounds(seg, CELL)
     assert plain == pytest.approx(move.duration, rel=1e-3)
-    assert at_speeds == pytest.approx(2.0 * r / 0.1, rel=1e-3)
+    assert at_speeds == pytest.approx(2.0 * r / (0.1 + SPEED_SLACK), rel=1e-3)
 
 
 @pytest.fixture(scope="module")

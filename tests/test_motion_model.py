@@ -160,9 +160,9 @@ def test_the_latent_mixture_has_the_training_latents_moments(motions, trained):
     np.testing.assert_allclose(whole.means[0], z.mean(axis=0), atol=1e-5)
     np.testing.assert_allclose(whole.covs[0], np.cov(z.T, bias=True) + widen * np.eye(z.shape[1]),
                                atol=1e-5)
-    assert model.latents.components >= 1
     single = sample(model, 5, seed=3, latents="one_gaussian")
-    assert not np.array_equal(single[0].p, sample(model, 5, seed=3)[0].p)
+    by_hand = model.decode(whole.sample(5, np.random.default_rng(3)))
+    np.testing.assert_array_equal(single[2].p, by_hand[2].p)
     with pytest.raises(ValueError, match="latents must be one of"):
         sample(model, 5, latents="uniform")
 

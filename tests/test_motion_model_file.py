@@ -121,7 +121,7 @@ def test_training_without_scikit_learn_says_how_to_get_it(tmp_path, capsys, monk
     assert main(["motion", "train", str(data), "--out", str(model), "--epochs", "2",
                  "--latent", "2", "--hidden", "8", "--threads", "1"]) == 1
     err = capsys.readouterr().err
-    assert "needs sklearn" in err and "pip install -e '.[learn]'" in err
+    assert "needs scikit-learn" in err and "pip install -e '.[learn]'" in err
     assert not model.exists()
 
 

@@ -283,3 +283,23 @@ def test_a_timed_motion_keeps_its_recorded_speed(cell, scene):
     assert np.median(v[middle]) == pytest.approx(np.median(recorded) / s, rel=0.05)
     speeds = np.array([target.speed for target in paint.targets])
     assert np.median(speeds) == pytest.approx(np.median(recorded) / s, rel=0.05)
+
+
+def test_a_speed_profile_never_beats_the_bound_at_the_programs_speeds(cell, scene):
+    """A drag recorded speeding up from about 20 to 80 mm/s: its targets state the profile's
+    mean per move, to the mm/s, and no segment of the replay is faster than the cycle bound
+    taken at those speeds (`planner.motion.cycle_bound`)."""
+    from planner.motion.cycle_bound import segment_bounds
+
+    frames = 41
+    m = drag(length=0.04, frames=frames, press=0.003, tilt_deg=15.0)
+    speed = np.linspace(0.02, 0.08, frames - 1)  # m/s between frames
+    t = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(m.p, axis=0), axis=1) / speed)])
+    result = replay([BrushMotion(m.p, m.R, t)], None, cell, scene=scene)
+    assert result.ok
+    (op,) = [o for o in result.program.ops if type(o.op).__name__ == "Replay"]
+    paint = [seg for seg in op.segments if seg.phase.value == "paint"]
+    assert len({target.speed for seg in paint for target in seg.targets}) > 5  # a profile
+    for seg in result.program.segments:
+        plain, at_speeds = segment_bounds(seg, cell)
+        assert plain <= at_speeds <= seg.duration * (1 + 1e-6) + 1e-9, seg.phase

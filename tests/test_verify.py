@@ -342,12 +342,14 @@ def test_planned_program_end_to_end(cell, scene, tmp_path):
     rows = phase_times(program, report.moves)
     assert sum(r.planned for r in rows) == pytest.approx(program.cycle_time, rel=1e-9)
     assert sum(r.as_written for r in rows) == pytest.approx(report.cycle_time, rel=1e-9)
-    assert sum(r.moves for r in rows) == sum(len(seg.targets) for seg in program.segments)
+    paint = next(r for r in rows if r.phase == "paint")
+    assert paint.stops == sum(type(op).__name__ == "Paint" for op in plan.ops)  # lift-offs
     assert {r.phase for r in rows} >= {"paint", "approach", "dip", "travel"}
     text = phase_table(rows)
     assert "jerk at stops" in text and "as written" in text
     shuffled = report.moves[:1] + report.moves[1:][::-1]  # not the planned order
     assert phase_times(program, shuffled) is None
+    assert phase_times(program, report.moves[:-1]) is None
 
 
 def test_sweeper_agrees_with_drake_and_dense_sampling(cell, scene, tiny):

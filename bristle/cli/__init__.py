@@ -16,8 +16,9 @@ import sys
 from bristle import __version__
 from common.errors import UserError
 
-#: The optional `learn` extra's top-level modules: a command that misses one says how to add it.
-_LEARN_MODULES = ("torch", "sklearn")
+#: The optional `learn` extra's modules and their packages: a command that misses one says
+#: how to add it.
+_LEARN_MODULES = {"torch": "torch", "sklearn": "scikit-learn"}
 
 #: Command modules, in the order their commands appear in `bristle --help`.
 COMMAND_MODULES = [
@@ -67,8 +68,8 @@ def main(argv: list[str] | None = None) -> int:
         missing = (exc.name or "").split(".")[0]
         if missing not in _LEARN_MODULES:
             raise
-        print(f"bristle: error: `bristle {args.command}` needs {missing}, which is not "
-              "installed: pip install -e '.[learn]'", file=sys.stderr)
+        print(f"bristle: error: `bristle {args.command}` needs {_LEARN_MODULES[missing]}, "
+              "which is not installed: pip install -e '.[learn]'", file=sys.stderr)
         return 1
     except UserError as exc:  # bad input or an impossible job: the message says which
         print(f"bristle: error: {exc}", file=sys.stderr)

@@ -115,6 +115,7 @@ def _load(path: str):
 
 
 def _train(args: argparse.Namespace) -> int:
+    import sklearn.mixture  # noqa: F401  (fitted after training: missing, say so before it)
     import torch
 
     from learn.motion_model.comparison import figures_table, held_out_figures

@@ -89,4 +89,4 @@ class LatentMixture:
             raise ValueError(f"mixture weights must be non-negative and sum to 1, got {w}")
         if np.any(np.linalg.eigvalsh(covs) <= 0):
             raise ValueError("a mixture covariance is not positive definite")
-        return cls(w, means, covs)
+        return cls(w / w.sum(), means, covs)  # exactly 1, as sampling needs

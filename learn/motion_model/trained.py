@@ -2,9 +2,9 @@
 
 The network works on normalised motion vectors; `TrainedMotionModel` keeps the normaliser
 fitted on its training motions, the decoder's noise variance, the latent mixture that
-samples are drawn from, and the record of how it was made (training settings, seed, split, data hash,
-held-out figures: what the model file stores), and turns motions into latents and latents
-into motions.
+samples are drawn from, and the record of how it was made (training settings, seed, split,
+data hash, held-out figures: what the model file stores), and turns motions into latents
+and latents into motions.
 
 Sampling latents: the training motions' posteriors do not fill the N(0, I) prior. With the
 calibrated decoder the KL term is weak against the reconstruction, and the encoder spreads

@@ -14,9 +14,11 @@ could still win, and a ratio near 1 says the time is in the paths themselves. Pe
 The issue's bound leaves the cell's TCP speeds out of every phase but painting, so where the
 cell asks for slow moves (50 mm/s in and out of paint, water and sponge) no timing can come
 near it. The second bound adds them: the tip's path at most at the fastest speed its targets
-state (a joint move's target holds the TCP speed its validated timing peaks at). That bound
-is what the program's own paths and speeds allow with stops and ramps free, so cycle / it
-is what fly-by and faster ramps could still win.
+state, plus SPEED_SLACK (a joint move's target holds the TCP speed its validated timing
+peaks at; a recorded speed profile's targets hold its mean over each move, to the nearest
+mm/s, and over a segment the tip's mean speed cannot exceed the largest of those). That
+bound is what the program's own paths and speeds allow, so cycle / it is what fly-by and
+faster ramps could still win.
 """
 
 from __future__ import annotations
@@ -29,6 +31,7 @@ from planner.motion.program import Phase, Program, Segment
 
 RATE = 250.0  # Hz: trajectory samples per second of program time
 AT_REST = 1e-6  # rad/s: below this a joint counts as still
+SPEED_SLACK = 0.0005  # m/s: a profile's target speeds are rounded to the nearest mm/s
 
 
 def _bang_bang(distance: np.ndarray, v: np.ndarray, a: np.ndarray) -> np.ndarray:
@@ -54,9 +57,9 @@ def segment_bounds(segment: Segment, cell: Cell) -> tuple[float, float]:
     length = float(np.linalg.norm(np.diff(tip, axis=0), axis=1).sum())
     plain = max(joint, length / cell.motion.paint_speed) if segment.phase is Phase.PAINT \
         else joint
-    if not segment.targets:
+    if not segment.targets or length == 0.0:  # a joint-6 turn moves no tip
         return plain, plain
-    return plain, max(plain, length / max(t.speed for t in segment.targets))
+    return plain, max(plain, length / (max(t.speed for t in segment.targets) + SPEED_SLACK))
 
 
 def cycle_lower_bounds(program: Program, cell: Cell) -> tuple[dict[Phase, float], ...]:
@@ -72,7 +75,7 @@ def cycle_lower_bounds(program: Program, cell: Cell) -> tuple[dict[Phase, float]
 def bound_text(program: Program, cell: Cell) -> str:
     """Report lines: both bounds and the cycle's ratio to each."""
     what = (f"these paths at the joint limits, painting at {cell.motion.paint_speed * 1e3:.0f} "
-            "mm/s, dwells kept", "also at the program's own TCP speeds, stops free")
+            "mm/s, dwells kept", "also at the program's own TCP speeds")
     lines = []
     for text, bound in zip(what, cycle_lower_bounds(program, cell)):
         total = sum(bound.values())

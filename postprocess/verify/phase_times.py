@@ -9,9 +9,14 @@ the program as written, its speeds, zones and stops, with its own acceleration a
 bristle knows those only as the cell's assumptions (`cell.arm`), so the as-written figure
 is the one that models what the controller is given, and neither is the controller's own.
 
-The verifier's fresh-run moves are matched to the planner's targets in order, by
-configuration; a move the planner did not state (the program's first move to jHome) counts
-under "program start". A dwell is a WaitTime in the program, counted as written.
+The verifier's fresh run is the program's first move (to jHome, where the program assumes
+the arm starts, so 0 s) and then one move per planned target, in order; each is matched by configuration. A dwell is
+a WaitTime, its planned seconds rounded as the program writes them.
+
+The reason given for a phase is the likely one, from how the planner times it and the sign
+of the difference. On house.json, timing the program as written without the jerk term made
+approach, dip, wipe, wash and dry agree within 0.4 s (paint 22.5 against 27.6 s, travel
+51.7 against 60.8 s).
 """
 
 from __future__ import annotations
@@ -23,7 +28,6 @@ import numpy as np
 from planner.motion.program import Phase, Program
 
 _MATCH = 1e-3  # rad: a move and a planned target are the same configuration
-START = "program start"
 
 #: Why the two models differ: the reason shown in a phase's row, and its note.
 _REASONS = {
@@ -52,34 +56,27 @@ class PhaseTime:
 
 
 def phase_times(program: Program, moves) -> list[PhaseTime] | None:
-    """Per phase (in Phase order, then program start), the planner's time and the program's
-    as written; `moves` are the verifier's fresh-run moves (`VerifiedMove`, with seconds).
-    None when the moves do not follow the planned targets (nothing to compare)."""
+    """Per phase (in Phase order), the planner's time and the program's as written; `moves`
+    are the verifier's fresh-run moves (`VerifiedMove`, with seconds). None when they are
+    not jHome and then the planned targets one by one (nothing to compare)."""
+    targets = [t for seg in program.segments for t in seg.targets]
+    if len(moves) != len(targets) + 1 or not all(
+            _same(m.q, t.q) for m, t in zip(moves[1:], targets)):
+        return None
+    seconds = iter(m.seconds for m in moves[1:])
     planned = {p: 0.0 for p in Phase}
     written = {p: 0.0 for p in Phase}
     counts = {p: [0, 0] for p in Phase}
-    start, k = 0.0, 0
     for seg in program.segments:
         planned[seg.phase] += seg.duration
         if not seg.targets:  # a dwell, written as WaitTime with 3 decimals
             written[seg.phase] += round(seg.duration, 3)
-            continue
         for t in seg.targets:
-            while k < len(moves) and not _same(moves[k].q, t.q):
-                start += moves[k].seconds
-                k += 1
-            if k == len(moves):
-                return None
-            written[seg.phase] += moves[k].seconds
+            written[seg.phase] += next(seconds)
             counts[seg.phase][0] += 1
             counts[seg.phase][1] += t.zone is None
-            k += 1
-    start += sum(m.seconds for m in moves[k:])
-    rows = [PhaseTime(p.value, planned[p], written[p], *counts[p]) for p in Phase
+    return [PhaseTime(p.value, planned[p], written[p], *counts[p]) for p in Phase
             if planned[p] > 0 or written[p] > 0]
-    if start > 0:
-        rows.append(PhaseTime(START, 0.0, start, 0, 0))
-    return rows
 
 
 def _same(q, q_planned) -> bool:
@@ -87,10 +84,10 @@ def _same(q, q_planned) -> bool:
 
 
 def phase_table(rows: list[PhaseTime]) -> str:
-    """The comparison as text for the report: a row per phase with its main reason, the
+    """The comparison as text for the report: a row per phase with its likely reason, the
     reasons' notes, and which figure models the controller."""
     lines = [f"{'phase':14s} {'planned':>9s} {'as written':>11s} {'difference':>11s} "
-             f"{'moves':>6s} {'stops':>6s}  main reason"]
+             f"{'moves':>6s} {'stops':>6s}  likely reason"]
     used = []
     for r in rows:
         why = _reason(r)
@@ -110,8 +107,6 @@ def phase_table(rows: list[PhaseTime]) -> str:
 
 
 def _reason(r: PhaseTime) -> str:
-    if r.phase == START:
-        return ""
     if r.phase == Phase.TRAVEL.value:
         return "both jerk-limited"
     if r.moves == 0:
