@@ -8,7 +8,12 @@ times, this tree's two lower bounds on the cycle (`planner.motion.cycle_bound`),
 size, the dense check's largest ratio to each limit, and whether it verified.
 
     python benchmarks/bench_speed.py --baseline ../base [--strokes examples/portrait_250.csv]
-        [--large HELD_OUT_4250.csv] [--skip-simulate]
+        [--large HELD_OUT_4250.csv] [--skip-simulate] [--workers 2]
+
+`plan` and `simulate` get `--workers` (default: every usable core) in both trees: without
+it each picks its workers from the 1-minute load average, which the benchmark's own
+previous command keeps high, so back-to-back runs would get one worker where a user on an
+idle machine gets all (portrait_250 at 5a177f5: 79.9 s with 2 workers, 105.2 s with 1).
 
 Both trees run with this interpreter (so the same libraries); the baseline's own code is
 on its path by running from its folder.
@@ -82,16 +87,19 @@ def main() -> None:
     parser.add_argument("--strokes", type=Path, default=HERE / "examples" / "portrait_250.csv")
     parser.add_argument("--large", type=Path, help="a ~4,250-stroke file, planned too")
     parser.add_argument("--skip-simulate", action="store_true")
+    parser.add_argument("--workers", type=int, default=len(os.sched_getaffinity(0)),
+                        help="worker processes of plan and simulate (default: usable cores)")
     args = parser.parse_args()
     files = [args.strokes.resolve()] + ([args.large.resolve()] if args.large else [])
     trees = {"baseline": args.baseline.resolve(), "this tree": HERE}
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for strokes in files:
-            commands = [("plan", ["plan"]), ("check", ["check"])] if strokes == files[0] \
-                else [("plan", ["plan"])]
+            workers = ["--workers", str(args.workers)]
+            commands = [("plan", ["plan", *workers])] + \
+                ([("check", ["check"])] if strokes == files[0] else [])
             if not args.skip_simulate:
-                commands.append(("simulate", ["simulate"]))
+                commands.append(("simulate", ["simulate", *workers]))
             for name, command in commands:
                 got = {}
                 for label, tree in trees.items():
