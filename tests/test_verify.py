@@ -376,3 +376,35 @@ def test_sweeper_agrees_with_drake_and_dense_sampling(cell, scene, tiny):
             assert scene.free_mask(np.linspace(a, b, n)).all()
     uniform = sum(np.linalg.norm(b - a) / EDGE_STEP + 1 for a, b in edges)
     assert sweeper.queries < 0.5 * uniform
+
+
+def test_linear_samples_follow_the_line_and_the_slerp():
+    """Batched MoveL samples against scipy's Slerp, one move at a time: positions on the
+    line, orientations on the shorter geodesic, each move's count from the step limits, and
+    the last sample exactly the target."""
+    from scipy.spatial.transform import Rotation, Slerp
+
+    from postprocess.verify.paths import LINEAR_STEP, LINEAR_TURN, linear_samples
+
+    rng = np.random.default_rng(3)
+    n_moves = 40
+    X0 = np.tile(np.eye(4), (n_moves, 1, 1))
+    X0[:, :3, :3] = Rotation.random(n_moves, random_state=4).as_matrix()
+    X0[:, :3, 3] = rng.uniform(-0.4, 0.4, (n_moves, 3))
+    X1 = X0.copy()
+    turns = rng.normal(size=(n_moves, 3)) * rng.choice([0.0, 0.02, 0.8], n_moves)[:, None]
+    X1[:, :3, :3] = (Rotation.from_matrix(X0[:, :3, :3]) * Rotation.from_rotvec(turns)).as_matrix()
+    X1[:, :3, 3] += rng.normal(size=(n_moves, 3)) * rng.choice([0.0, 0.004, 0.06], n_moves)[:, None]
+    X, n = linear_samples(X0, X1)
+    assert len(X) == n.sum()
+    for k, part in enumerate(np.split(X, np.cumsum(n)[:-1])):
+        dist = np.linalg.norm(X1[k, :3, 3] - X0[k, :3, 3])
+        angle = Rotation.from_rotvec(turns[k]).magnitude()  # the shorter way round
+        assert n[k] == max(1, int(np.ceil(max(dist / LINEAR_STEP, angle / LINEAR_TURN))))
+        s = np.arange(1, n[k] + 1) / n[k]
+        slerp = Slerp([0.0, 1.0], Rotation.from_matrix(np.stack([X0[k, :3, :3],
+                                                                 X1[k, :3, :3]])))
+        np.testing.assert_allclose(part[:, :3, :3], slerp(s).as_matrix(), atol=1e-9)
+        np.testing.assert_allclose(part[:, :3, 3], X0[k, :3, 3] + s[:, None] * (
+            X1[k, :3, 3] - X0[k, :3, 3]), atol=1e-12)
+        np.testing.assert_array_equal(part[-1], X1[k])

@@ -26,12 +26,12 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.spatial.transform import Rotation
 
 from cell import kinematics as kin
 from cell.confdata import READBACK_TOLERANCE, confdata, confdata_matches
 from cell.layout import Cell
 from common.units import mm
-from postprocess.rapid.data import quaternion_of, rotation_of
 
 LINEAR_STEP = 0.002  # m between MoveL samples
 LINEAR_TURN = np.radians(2.0)  # rad of tool rotation between MoveL samples
@@ -96,27 +96,27 @@ def resolve_joints(cell: Cell, q: np.ndarray) -> Resolved:
     return Resolved(q.copy(), None)
 
 
-def _slerp(q0: np.ndarray, q1: np.ndarray, s: np.ndarray) -> np.ndarray:
-    if np.dot(q0, q1) < 0:
-        q1 = -q1
-    angle = np.arccos(np.clip(np.dot(q0, q1), -1.0, 1.0))
-    if angle < 1e-9:
-        return np.tile(q0, (len(s), 1))
-    return (np.sin((1 - s) * angle)[:, None] * q0 + np.sin(s * angle)[:, None] * q1) / np.sin(angle)
+def linear_samples(X0: np.ndarray, X1: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """TCP poses on the straight lines from X0 to X1 (N, 4, 4 each), positions linear and
+    orientations on the shorter geodesic (slerp): each move's n samples at s = 1/n .. 1
+    (n from LINEAR_STEP and LINEAR_TURN), concatenated, and the n of each move."""
+    R0 = Rotation.from_matrix(X0[:, :3, :3])
+    turn = (R0.inv() * Rotation.from_matrix(X1[:, :3, :3])).as_rotvec()
+    dist = np.linalg.norm(X1[:, :3, 3] - X0[:, :3, 3], axis=1)
+    angle = np.linalg.norm(turn, axis=1)
+    n = np.maximum(1, np.ceil(np.maximum(dist / LINEAR_STEP, angle / LINEAR_TURN))).astype(int)
+    owner, s = np.repeat(np.arange(len(n)), n), _fractions(n)
+    X = np.tile(np.eye(4), (len(owner), 1, 1))
+    X[:, :3, :3] = (R0[owner] * Rotation.from_rotvec(s[:, None] * turn[owner])).as_matrix()
+    X[:, :3, 3] = X0[owner, :3, 3] + s[:, None] * (X1[owner, :3, 3] - X0[owner, :3, 3])
+    X[np.cumsum(n) - 1] = X1
+    return X, n
 
 
-def linear_samples(X0: np.ndarray, X1: np.ndarray) -> np.ndarray:
-    """TCP poses (n, 4, 4) at s = 1/n .. 1 on the straight line from X0 to X1."""
-    dist = np.linalg.norm(X1[:3, 3] - X0[:3, 3])
-    _, angle = kin.pose_error(X0, X1)
-    n = max(1, int(np.ceil(max(dist / LINEAR_STEP, angle / LINEAR_TURN))))
-    s = np.arange(1, n + 1) / n
-    quats = _slerp(quaternion_of(X0[:3, :3]), quaternion_of(X1[:3, :3]), s)
-    X = np.tile(np.eye(4), (n, 1, 1))
-    X[:, :3, :3] = rotation_of(quats)
-    X[:, :3, 3] = X0[:3, 3] + s[:, None] * (X1[:3, 3] - X0[:3, 3])
-    X[-1] = X1
-    return X
+def _fractions(n: np.ndarray) -> np.ndarray:
+    """1/n_i .. n_i/n_i for each count n_i, concatenated."""
+    start = np.repeat(np.cumsum(n) - n, n)
+    return (np.arange(int(n.sum())) - start + 1) / np.repeat(n, n)
 
 
 @dataclass(frozen=True)
@@ -130,28 +130,21 @@ def linear_paths(cell: Cell, moves: list[tuple[np.ndarray, np.ndarray]]) -> list
     """MoveL from q0 to q1 (both resolved) for each (q0, q1): see the module notes."""
     arm, X_FT = cell.arm, cell.tool.X_FT
     out: list[PathResult | None] = [None] * len(moves)
-    poses, owner, s_of = [], [], []
     if not moves:
         return out
     ends = np.array([m for pair in moves for m in pair])  # q0, q1, q0, q1, ...
     X_ends = kin.fk_tcp(arm, ends, X_FT)
     branch = confdata(arm, ends)[:, 3]
-    for i in range(len(moves)):
-        X0, X1 = X_ends[2 * i], X_ends[2 * i + 1]
+    for i in np.flatnonzero(branch[0::2] != branch[1::2]):
         b0, b1 = branch[2 * i], branch[2 * i + 1]
-        if b0 != b1:
-            out[i] = PathResult(moves[i][1][None], X1[None, :3, 3], f"a linear move cannot "
-                                f"change the arm configuration: it starts with cfx {b0}, the "
-                                f"target has cfx {b1}")
-            continue
-        X = linear_samples(X0, X1)
-        poses.append(X)
-        owner += [i] * len(X)
-        s_of.append(np.arange(1, len(X) + 1) / len(X))
-    if not poses:
+        out[i] = PathResult(moves[i][1][None], X_ends[2 * i + 1][None, :3, 3], f"a linear "
+                            f"move cannot change the arm configuration: it starts with cfx "
+                            f"{b0}, the target has cfx {b1}")
+    kept = np.flatnonzero(branch[0::2] == branch[1::2])
+    if not len(kept):
         return out
-    X = np.concatenate(poses)
-    owner, s = np.array(owner), np.concatenate(s_of)
+    X, n = linear_samples(X_ends[2 * kept], X_ends[2 * kept + 1])
+    owner, s = np.repeat(kept, n), _fractions(n)
     q0s = np.array([m[0] for m in moves])[owner]
     q1s = np.array([m[1] for m in moves])[owner]
     ref = q0s + s[:, None] * (q1s - q0s)
@@ -172,8 +165,7 @@ def linear_paths(cell: Cell, moves: list[tuple[np.ndarray, np.ndarray]]) -> list
         reason = ik.reason[rows, pick]
         why[lo:lo + _BATCH] = np.where(found, reason, kin.OUT_OF_REACH)
     P = kin.fk_tcp(arm, np.nan_to_num(Q), X_FT)[:, :3, 3]
-    for i in sorted(set(owner.tolist())):
-        sel = np.flatnonzero(owner == i)
+    for i, sel in zip(kept, np.split(np.arange(len(owner)), np.cumsum(n)[:-1])):
         q0, q1 = moves[i]
         qi = Q[sel]
         problem = None
