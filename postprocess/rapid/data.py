@@ -13,6 +13,7 @@ axes are 9E9.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -146,9 +147,23 @@ def zonedata_text(radius_mm: float) -> str:
 
 @dataclass(frozen=True)
 class RobTarget:
-    X: np.ndarray  # 4x4 pose in its work object, m
+    p: np.ndarray  # (3,) position in its work object, m
     cf: np.ndarray  # (4,) int confdata
     quat: np.ndarray  # (4,) as written (unit within QUAT_NORM_TOL)
+
+    @functools.cached_property
+    def X(self) -> np.ndarray:
+        """4x4 pose in its work object (m): made on first use, since checking a literal
+        needs none, and many are turned into poses in one batch (`poses`)."""
+        return poses(self.p[None], self.quat[None])[0]
+
+
+def poses(p: np.ndarray, quat: np.ndarray) -> np.ndarray:
+    """(N, 4, 4) poses of positions (N, 3) m and quaternions (N, 4), normalised first."""
+    X = np.tile(np.eye(4), (len(p), 1, 1))
+    X[:, :3, :3] = rotation_of(quat)
+    X[:, :3, 3] = p
+    return X
 
 
 def _numbers(value, n: int, what: str) -> np.ndarray:
@@ -195,13 +210,14 @@ def _eax(value, what: str) -> None:
 
 def as_robtarget(value) -> RobTarget:
     trans, rot, conf, eax = _fields(value, 4, "robtarget")
-    X, q = _pose((trans, rot), "robtarget")
+    q = _quaternion(rot, "robtarget")
+    p = _numbers(trans, 3, "robtarget position") * 1e-3
     cf = _numbers(conf, 4, "robtarget confdata")
     if np.any(cf != np.round(cf)) or not 0 <= cf[3] <= 7:
         raise RapidDataError(f"robtarget confdata {_show(conf)} must be 4 integers with cfx "
                              "in 0..7")
     _eax(eax, "robtarget")
-    return RobTarget(X, cf.astype(int), q)
+    return RobTarget(p, cf.astype(int), q)
 
 
 def as_jointtarget(value) -> np.ndarray:

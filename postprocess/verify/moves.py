@@ -107,7 +107,7 @@ def _key(ev: MoveEvent):
 def _resolve(cell: Cell, events: list[MoveEvent], issues, frames: _Frames) -> dict:
     """key -> _Target for every distinct target of the events."""
     X_BW = np.linalg.inv(cell.X_WB)
-    out, rob, joint = {}, [], []
+    out, rob, joint, written = {}, [], [], []
     for ev in events:
         _, problem = frames.get(ev.tool, "tool")
         if problem:
@@ -129,10 +129,16 @@ def _resolve(cell: Cell, events: list[MoveEvent], issues, frames: _Frames) -> di
             continue
         if problem:
             issues.add(ev.file, ev.line, f"{ev.instr}: {problem}")
-        out[key] = _Target(None if X_WU is None else X_BW @ X_WU @ rt.X, rt.cf, None,
+        out[key] = _Target(None, rt.cf, None,
                            "its work object is not valid" if X_WU is None else None)
         if X_WU is not None:
             rob.append(key)
+            written.append((rt, X_BW @ X_WU))
+    if written:  # the robtargets' poses in the base frame, in one batch
+        X_U = rd.poses(np.array([rt.p for rt, _ in written]),
+                       np.array([rt.quat for rt, _ in written]))
+        for k, (_, X_BU), X in zip(rob, written, X_U):
+            out[k].X_BT = X_BU @ X
     if joint:  # a jointtarget's pose and confdata: what the robot gets there
         Q = np.array([q for _, q in joint])
         for (k, _), X, cf in zip(joint, kin.fk_tcp(cell.arm, Q, cell.tool.X_FT),
