@@ -43,32 +43,49 @@ def _bang_bang(distance: np.ndarray, v: np.ndarray, a: np.ndarray) -> np.ndarray
 def segment_bounds(segment: Segment, cell: Cell) -> tuple[float, float]:
     """The shortest times (s) the segment's own path allows (see the module notes): at the
     joint limits (painting at the paint speed), and also at its targets' TCP speeds."""
-    arm = cell.arm
-    n = max(2, int(np.ceil(segment.duration * RATE)) + 1)
-    q, dq, _ = segment.trajectory.eval(np.linspace(0.0, segment.duration, n))
-    q, dq = np.asarray(q, float), np.asarray(dq, float)
-    variation = np.abs(np.diff(q, axis=0)).sum(axis=0)
-    if not variation.any():
-        return segment.duration, segment.duration  # a dwell
-    resting = np.abs(dq[[0, -1]]).max() < AT_REST
-    joint = float((_bang_bang(variation, arm.max_velocity, arm.max_acceleration) if resting
-                   else variation / arm.max_velocity).max())
-    tip = kin.fk_tcp(arm, q, cell.tool.X_FT)[:, :3, 3]
-    length = float(np.linalg.norm(np.diff(tip, axis=0), axis=1).sum())
-    plain = max(joint, length / cell.motion.paint_speed) if segment.phase is Phase.PAINT \
-        else joint
-    if not segment.targets or length == 0.0:  # a joint-6 turn moves no tip
-        return plain, plain
-    return plain, max(plain, length / (max(t.speed for t in segment.targets) + SPEED_SLACK))
+    plain, at_speeds = _bounds([segment], cell)
+    return float(plain[0]), float(at_speeds[0])
 
 
 def cycle_lower_bounds(program: Program, cell: Cell) -> tuple[dict[Phase, float], ...]:
     """Per phase, the sums of its segments' two bounds (s): (joint limits, own speeds)."""
     plain, at_speeds = dict.fromkeys(Phase, 0.0), dict.fromkeys(Phase, 0.0)
-    for seg in program.segments:
-        a, b = segment_bounds(seg, cell)
+    for seg, a, b in zip(program.segments, *_bounds(program.segments, cell)):
         plain[seg.phase] += a
         at_speeds[seg.phase] += b
+    return plain, at_speeds
+
+
+def _bounds(segments, cell: Cell) -> tuple[np.ndarray, np.ndarray]:
+    """Both bounds of each segment; the tips of all segments' samples in one FK batch."""
+    arm = cell.arm
+    samples, joint = [], []
+    for seg in segments:
+        n = max(2, int(np.ceil(seg.duration * RATE)) + 1)
+        q, dq, _ = seg.trajectory.eval(np.linspace(0.0, seg.duration, n))
+        q, dq = np.asarray(q, float), np.asarray(dq, float)
+        variation = np.abs(np.diff(q, axis=0)).sum(axis=0)
+        resting = np.abs(dq[[0, -1]]).max() < AT_REST
+        joint.append(seg.duration if not variation.any() else  # a dwell
+                     float((_bang_bang(variation, arm.max_velocity, arm.max_acceleration)
+                            if resting else variation / arm.max_velocity).max()))
+        samples.append(q)
+    tip = kin.fk_tcp(arm, np.concatenate(samples), cell.tool.X_FT)[:, :3, 3]
+    step = np.linalg.norm(np.diff(tip, axis=0), axis=1)
+    starts = np.cumsum([0] + [len(q) for q in samples[:-1]])
+    ends = starts + [len(q) - 1 for q in samples]  # each segment's steps: starts .. ends - 1
+    length = np.cumsum(np.concatenate([[0.0], step]))
+    lengths = length[ends] - length[starts]
+    plain, at_speeds = np.array(joint), np.array(joint)
+    for k, (seg, tip_length) in enumerate(zip(segments, lengths)):
+        if tip_length == 0.0:  # a dwell, or a joint-6 turn that moves no tip
+            continue
+        if seg.phase is Phase.PAINT:
+            plain[k] = max(plain[k], tip_length / cell.motion.paint_speed)
+        at_speeds[k] = plain[k]
+        if seg.targets:
+            v = max(t.speed for t in seg.targets) + SPEED_SLACK
+            at_speeds[k] = max(plain[k], tip_length / v)
     return plain, at_speeds
 
 

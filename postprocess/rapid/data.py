@@ -97,10 +97,11 @@ def pose_text(X: np.ndarray) -> str:
             f"{_list(quaternion_of(np.asarray(X)[:3, :3]), QUAT_DECIMALS)}]")
 
 
-def pose_of(p_mm, q) -> np.ndarray:
-    X = np.eye(4)
-    X[:3, :3] = rotation_of(q)
-    X[:3, 3] = np.asarray(p_mm, dtype=float) * 1e-3
+def poses(p: np.ndarray, quat: np.ndarray) -> np.ndarray:
+    """(N, 4, 4) poses of positions (N, 3) m and quaternions (N, 4), normalised first."""
+    X = np.tile(np.eye(4), (len(p), 1, 1))
+    X[:, :3, :3] = rotation_of(quat)
+    X[:, :3, 3] = p
     return X
 
 
@@ -158,14 +159,6 @@ class RobTarget:
         return poses(self.p[None], self.quat[None])[0]
 
 
-def poses(p: np.ndarray, quat: np.ndarray) -> np.ndarray:
-    """(N, 4, 4) poses of positions (N, 3) m and quaternions (N, 4), normalised first."""
-    X = np.tile(np.eye(4), (len(p), 1, 1))
-    X[:, :3, :3] = rotation_of(quat)
-    X[:, :3, 3] = p
-    return X
-
-
 def _numbers(value, n: int, what: str) -> np.ndarray:
     if not isinstance(value, tuple) or len(value) != n or not all(
             isinstance(v, float) for v in value):
@@ -198,7 +191,8 @@ def _quaternion(value, what: str) -> np.ndarray:
 def _pose(value, what: str) -> tuple[np.ndarray, np.ndarray]:
     trans, rot = _fields(value, 2, f"{what} pose")
     q = _quaternion(rot, what)
-    return pose_of(_numbers(trans, 3, f"{what} position"), q), q
+    p = _numbers(trans, 3, f"{what} position") * 1e-3
+    return poses(p[None], q[None])[0], q
 
 
 def _eax(value, what: str) -> None:

@@ -10,8 +10,9 @@ bristle knows those only as the cell's assumptions (`cell.arm`), so the as-writt
 is the one that models what the controller is given, and neither is the controller's own.
 
 The verifier's fresh run is the program's first move (to jHome, where the program assumes
-the arm starts, so 0 s) and then one move per planned target, in order; each is matched by configuration. A dwell is
-a WaitTime, its planned seconds rounded as the program writes them.
+the arm starts, so 0 s) and then one move per planned target, in order; each is matched by
+configuration. A dwell is a WaitTime, its planned seconds rounded as the program writes
+them.
 
 The reason given for a phase is the likely one, from how the planner times it and the sign
 of the difference. On house.json, timing the program as written without the jerk term made
