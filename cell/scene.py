@@ -76,6 +76,7 @@ class Scene:
         self._checkers = {NO_CONTACT: checker}
         self._locks = {name: threading.Lock() for name in self.contacts}
         self._build_lock = threading.Lock()
+        self._bound = None
         from pydrake.multibody.tree import BodyIndex
 
         self._body_name = [self.plant.get_body(BodyIndex(i)).name()
@@ -114,8 +115,27 @@ class Scene:
         with self._locks[contact]:
             return bool(checker.CheckConfigCollisionFree(_q(q)))
 
+    @property
+    def bound(self):
+        """The cell's `ClearanceBound` (built on first use)."""
+        with self._build_lock:
+            if self._bound is None:
+                from cell.clearance_bound import ClearanceBound
+                self._bound = ClearanceBound(self)
+        return self._bound
+
     def free_mask(self, Q: np.ndarray, contact: Contact = NO_CONTACT) -> np.ndarray:
-        """(N, 6) configurations -> (N,) bool, True where collision-free."""
+        """(N, 6) configurations -> (N,) bool, True where collision-free: proven by the
+        clearance bound, else by Drake's exact check (its checker built only then)."""
+        Q = np.asarray(Q, dtype=float).reshape(-1, 6)
+        free = self.bound.free(Q, contact)
+        ask = np.nonzero(~free)[0]
+        if len(ask):
+            free[ask] = self.drake_free_mask(Q[ask], contact)
+        return free
+
+    def drake_free_mask(self, Q: np.ndarray, contact: Contact = NO_CONTACT) -> np.ndarray:
+        """`free_mask` by Drake's exact check alone (the reference the bound is tested on)."""
         Q = np.asarray(Q, dtype=float).reshape(-1, 6)
         checker = self.checker_for(contact)
         with self._locks[contact]:
