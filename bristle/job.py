@@ -157,17 +157,16 @@ def post(program, out_dir, cell=None, scene=None, options: JobOptions = DEFAULTS
     from postprocess.rapid.post import post_program
 
     return post_program(program, _cell(cell), out_dir, options.rapid(), scene=scene,
-                        verify=verify, progress=progress, workers=options.worker_count())
+                        verify=verify, progress=progress)
 
 
 def verify(path, cell=None, scene=None, restarts: bool = True, progress: bool = False,
            options: JobOptions = DEFAULTS):
     """Read a RAPID program back and replay it through the cell model
-    (`postprocess.verify.replay.VerifyReport`), in `options.workers` processes."""
+    (`postprocess.verify.replay.VerifyReport`)."""
     from postprocess.verify.replay import verify_program
 
-    return verify_program(path, _cell(cell), scene, resume=restarts, progress=progress,
-                          workers=options.worker_count())
+    return verify_program(path, _cell(cell), scene, resume=restarts, progress=progress)
 
 
 @dataclass(frozen=True, eq=False)

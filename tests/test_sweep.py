@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from cell.scene import Clearance, build_scene
-from planner.motion.sweep import MAX_STEP, WITHIN, body_points, check_edge, sweep_of
+from planner.motion.sweep import MAX_STEP, WITHIN, body_points, check_edge, sweep_of, walk_edge
 from transfer_cells import CELL, over_canvas
 
 
@@ -136,8 +136,9 @@ def test_a_hop_over_the_canvas_takes_few_checks(scene):
     clearance (Drake, 1 mm of sweep apart) never goes below zero."""
     sweep = sweep_of(scene)
     q0, q1 = over_canvas(0.05, 0.05, 0.015, 0.3), over_canvas(0.15, 0.12, 0.015, 0.9)
-    e = check_edge(scene, sweep, q0, q1)
+    e = walk_edge(scene, sweep, q0, q1)
     assert e.free and e.checks <= 8, e.checks
+    assert check_edge(scene, sweep, q0, q1).free  # the clearance bound proves it alone
     dense = sweep.samples(q0, q1, 0.001)
     assert min(scene.clearance(q).distance for q in dense[::5]) > 0.0
 
@@ -145,7 +146,8 @@ def test_a_hop_over_the_canvas_takes_few_checks(scene):
 def test_check_edge_agrees_with_dense_sampling(scene):
     """Free edges: every pose 1 mm of sweep apart is free, or within max_step / 2 of free
     (the floor's promise); blocked edges: the reported pose collides, with named pairs;
-    and far fewer queries than sampling every max_step."""
+    the same verdicts with and without the clearance bound; and the walk by Drake's queries
+    takes far fewer than sampling every max_step."""
     sweep = sweep_of(scene)
     rng = np.random.default_rng(2)
     hover = over_canvas(0.125, 0.125, 0.03)
@@ -155,14 +157,15 @@ def test_check_edge_agrees_with_dense_sampling(scene):
         q1 = np.clip(hover + rng.normal(size=6) * 0.25, CELL.arm.lower, CELL.arm.upper)
         if not scene.is_free(q0):
             continue
-        e = check_edge(scene, sweep, q0, q1)
+        e, walked = check_edge(scene, sweep, q0, q1), walk_edge(scene, sweep, q0, q1)
+        assert e.free == walked.free  # the clearance bound proves only what is so
         verdicts.add(e.free)
         dense = sweep.samples(q0, q1, 0.001)
         if e.free:
             bad = dense[~scene.free_mask(dense)]
             for q in bad:
                 assert min(p.distance for p in scene.colliding_pairs(q)) >= -MAX_STEP / 2
-            queries += e.checks
+            queries += walked.checks
             fixed += len(sweep.samples(q0, q1, MAX_STEP))
         else:
             assert e.pairs and not scene.is_free(e.q)

@@ -132,17 +132,6 @@ def test_target_moved_into_a_cup_is_rejected_at_its_line(cell, scene, written):
                         r"\d+% of the move: bristles hits cup:grey\d0", p) for p in problems), problems
 
 
-def test_joint_moves_checked_in_workers_give_the_same_report(cell, scene, written, monkeypatch):
-    from planner.motion import pool
-
-    one = verify_program(written[0], cell, scene, progress=False, workers=1)
-    monkeypatch.setattr(pool, "MIN_ITEMS_PER_WORKER", 1)
-    two = verify_program(written[0], cell, scene, progress=False, workers=2)
-    assert one.ok and two.ok
-    assert (two.queries, two.cycle_time, [str(i) for i in two.issues]) == \
-        (one.queries, one.cycle_time, [str(i) for i in one.issues])
-
-
 def test_missing_endproc_is_rejected_at_its_line(cell, scene, written):
     def change(lines):
         i = _line_of(lines, r"^  ENDPROC", after="PROC Stroke_1()")
@@ -366,8 +355,11 @@ def test_sweeper_agrees_with_drake_and_dense_sampling(cell, scene, tiny):
         a = Q[rng.integers(len(Q))]
         edges.append((a, np.clip(a + rng.normal(0, 0.4, 6), cell.arm.lower, cell.arm.upper)))
     sweeper = Sweeper(scene)
-    mine = np.array([sweeper.free(a, b, NO_CONTACT) for a, b in edges])
-    drake = scene.edges_free(np.array([a for a, _ in edges]), np.array([b for _, b in edges]))
+    one_by_one = [sweeper.first_collision(a, b, NO_CONTACT) for a, b in edges]
+    mine = np.array([s is None for s in one_by_one])
+    A, B = np.array([a for a, _ in edges]), np.array([b for _, b in edges])
+    assert sweeper.first_collisions(A, B, NO_CONTACT) == one_by_one  # a batch moves alike
+    drake = scene.edges_free(A, B)
     assert 0.1 < 1 - drake.mean() < 0.9  # both kinds present
     np.testing.assert_array_equal(mine, drake)
     for (a, b), ok in zip(edges, mine):
@@ -375,7 +367,8 @@ def test_sweeper_agrees_with_drake_and_dense_sampling(cell, scene, tiny):
             n = int(np.ceil(np.linalg.norm(b - a) / 0.002)) + 2
             assert scene.free_mask(np.linspace(a, b, n)).all()
     uniform = sum(np.linalg.norm(b - a) / EDGE_STEP + 1 for a, b in edges)
-    assert sweeper.queries < 0.5 * uniform
+    assert sweeper.queries < uniform  # twice over, one by one and in a batch
+    assert sweeper.exact_queries < 0.5 * sweeper.queries
 
 
 def test_linear_samples_follow_the_line_and_the_slerp():

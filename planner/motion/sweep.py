@@ -30,7 +30,11 @@ of the full-speed bound above and the same bound on the body's downward speed al
 Hovering over the canvas, the brush moves fast sideways but hardly down, so a hop between
 strokes needs about 40% fewer queries (12 -> 7 on a 12 cm hop).
 
-`check_edge` walks an edge by conservative advancement: at each pose it asks the scene for
+`check_edge` first samples the edge every `max_step` of global sweep and asks the scene's
+clearance bound (`cell.clearance_bound`) for all samples at once, and Drake's clearance for
+the few samples the bound leaves: where every gap exceeds `max_step`, the edge is free
+(nine transfer edges in ten). Otherwise it walks the edge by conservative advancement
+(`walk_edge`): at each pose it asks the scene for
 every body pair closer than `within` (gap = distance minus padding) and steps as far as no
 gap can close, pairs not reported counting as `within`; but never less than `max_step` of
 global sweep. Where gaps are large it needs few checks; near surfaces it samples every
@@ -310,7 +314,7 @@ class EdgeCheck:
     """The verdict on one edge: free, or where it is first blocked and by which bodies."""
 
     free: bool
-    checks: int  # clearance queries made
+    checks: int  # configurations checked (by the clearance bound or by Drake)
     s: float  # fraction of the edge where it is blocked (1.0 when free)
     q: np.ndarray | None  # the blocked configuration
     pairs: tuple[Clearance, ...]  # the colliding pairs there, worst first
@@ -331,7 +335,23 @@ def pair_text(pairs) -> str:
 def check_edge(scene: Scene, sweep: Sweep, q0: np.ndarray, q1: np.ndarray,
                contact: Contact = NO_CONTACT, max_step: float = MAX_STEP,
                within: float = WITHIN) -> EdgeCheck:
-    """Whether the straight edge q0 -> q1 is collision-free under `contact` (see module doc)."""
+    """Whether the straight edge q0 -> q1 is collision-free under `contact` (see module doc):
+    every gap above max_step at samples max_step of sweep apart (the clearance bound in
+    one batch, Drake's clearance at the samples it leaves), or else `walk_edge`."""
+    # Every configuration of the edge is within max_step / 2 of sweep of a sample, so no gap
+    # there is smaller than at that sample less max_step (both bodies of a pair may move).
+    samples = sweep.samples(q0, q1, max_step)
+    gaps = scene.bound.gaps(samples, contact, refine_below=max_step)
+    for q in samples[gaps.min(axis=1, initial=np.inf) <= max_step]:
+        if scene.pair_distances(q, contact, max_step):
+            return walk_edge(scene, sweep, q0, q1, contact, max_step, within)
+    return EdgeCheck(True, len(samples), 1.0, None, ())
+
+
+def walk_edge(scene: Scene, sweep: Sweep, q0: np.ndarray, q1: np.ndarray,
+              contact: Contact = NO_CONTACT, max_step: float = MAX_STEP,
+              within: float = WITHIN) -> EdgeCheck:
+    """`check_edge` by conservative advancement with Drake's clearance queries alone."""
     q0, q1 = np.asarray(q0, float), np.asarray(q1, float)
     dq = q1 - q0
     total = float(sweep.bound(dq))

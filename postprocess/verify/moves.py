@@ -152,26 +152,12 @@ def _resolve(cell: Cell, events: list[MoveEvent], issues, frames: _Frames) -> di
     return out
 
 
-def _first_collision(state: dict, q0: np.ndarray, q1: np.ndarray,
-                     contact: Contact) -> tuple[float | None, int]:
-    """A joint move's first collision (`Sweeper.first_collision`) and the queries it took,
-    in a worker (or here) with that process's scene and sweeper."""
-    sweeper = state.get("sweeper")
-    if sweeper is None:
-        sweeper = state["sweeper"] = Sweeper(state["scene"])
-    before = sweeper.queries
-    s = sweeper.first_collision(q0, q1, contact)
-    return s, sweeper.queries - before
-
-
-def _check_edges(cell: Cell, scene, edges: list[_Edge], progress: bool,
-                 workers: int | None) -> int:
-    """Check the moves in place (their `problem`); the number of collision queries made.
-    Joint moves are checked one by one (conservative advancement), spread over `workers`
-    processes (None: `default_workers`): each check is a pure function of the move."""
+def _check_edges(cell: Cell, scene, edges: list[_Edge], progress: bool) -> int:
+    """Check the moves in place (their `problem`); the number of configurations checked.
+    Linear moves are sampled (`paths.linear_paths`) and the samples checked in one batch;
+    joint moves advance together by conservative advancement (`Sweeper.first_collisions`),
+    one batch per contact."""
     from tqdm import tqdm
-
-    from planner.motion.pool import MotionPool, default_workers
 
     linear = [e for e in edges if e.linear]
     joint = [e for e in edges if not e.linear]
@@ -203,16 +189,17 @@ def _check_edges(cell: Cell, scene, edges: list[_Edge], progress: bool,
                     e.problem = _collision(scene, e.q_path[int(np.argmin(ok))], contact,
                                            (int(np.argmin(ok)) + 1) / len(ok))
     bar.close()
-    moves = [e for e in joint if e.problem is None]
-    count = default_workers() if workers is None else workers
-    with MotionPool(cell, scene, None, count, len(moves)) as pool:
-        found = pool.map(_first_collision, [(e.q0, e.q1, e.contact) for e in moves],
-                         "verify: joint moves", progress)
-    for e, (s, n) in zip(moves, found):
-        queries += n
-        if s is not None:
-            e.problem = _collision(scene, e.q0 + s * (e.q1 - e.q0), e.contact, s)
-    return queries
+    sweeper = Sweeper(scene)
+    for contact in dict.fromkeys(e.contact for e in joint):
+        moves = [e for e in joint if e.contact == contact and e.problem is None]
+        if not moves:
+            continue
+        found = sweeper.first_collisions(np.array([e.q0 for e in moves]),
+                                         np.array([e.q1 for e in moves]), contact)
+        for e, s in zip(moves, found):
+            if s is not None:
+                e.problem = _collision(scene, e.q0 + s * (e.q1 - e.q0), e.contact, s)
+    return queries + sweeper.queries
 
 
 def _collision(scene, q: np.ndarray, contact: Contact, at: float) -> str:
@@ -223,10 +210,9 @@ def _collision(scene, q: np.ndarray, contact: Contact, at: float) -> str:
     return f"collision at {100 * at:.0f}% of the move: {what}{allowed}"
 
 
-def check_moves(cell: Cell, scene, runs, issues, progress: bool = True,
-                workers: int | None = None):
+def check_moves(cell: Cell, scene, runs, issues, progress: bool = True):
     """Check every move of every run; (moves of the fresh run, predicted cycle time, number
-    of collision queries). The verdicts do not depend on `workers`."""
+    of collision queries)."""
     frames = _Frames(cell)
     rules: dict[str, Contact] = {}
 
@@ -264,7 +250,7 @@ def check_moves(cell: Cell, scene, runs, issues, progress: bool = True,
             steps.append((ev, t, edge))
             prev = t.q
         plan.append((run, steps))
-    queries = _check_edges(cell, scene, list(edges.values()), progress, workers)
+    queries = _check_edges(cell, scene, list(edges.values()), progress)
     for run, steps in plan:
         for ev, t, edge in steps:
             if edge is not None and edge.problem and (id(edge), ev.file, ev.line) not in told:

@@ -138,9 +138,8 @@ def _check_restart(run: _Run, k: int, strokes: list[_Stroke], cell: Cell, issues
 
 
 def verify_program(path, cell: Cell, scene=None, resume: bool = True,
-                   progress: bool = True, workers: int | None = None) -> VerifyReport:
-    """Read the program at `path` (.pgf, .mod or .modx) and check it against `cell`, its
-    joint moves in `workers` processes (None: the idle cores; the report is the same)."""
+                   progress: bool = True) -> VerifyReport:
+    """Read the program at `path` (.pgf, .mod or .modx) and check it against `cell`."""
     from tqdm import tqdm
 
     t0 = time.perf_counter()
@@ -165,6 +164,6 @@ def verify_program(path, cell: Cell, scene=None, resume: bool = True,
     if scene is None:
         from cell.scene import build_scene
         scene = build_scene(cell)
-    moves, cycle, queries = check_moves(cell, scene, runs, issues, progress, workers)
+    moves, cycle, queries = check_moves(cell, scene, runs, issues, progress)
     return VerifyReport(str(path), list(issues), moves, len(strokes), len(runs) - 1, cycle,
                         queries, time.perf_counter() - t0)

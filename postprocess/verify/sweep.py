@@ -42,6 +42,8 @@ TIGHTEN = 0.05  # rad: below this step, also try the configuration-dependent bou
 #: step differently and agree only to a few hundredths of a millimetre at the padding's
 #: edge; the real clearance left is still the padding less this.
 PADDING_TOLERANCE = 1e-4
+#: Below this bound on a configuration's smallest gap (m), Drake's exact clearance decides.
+EXACT_WITHIN = 0.002
 
 
 def _corners(centre, half) -> np.ndarray:
@@ -49,11 +51,12 @@ def _corners(centre, half) -> np.ndarray:
     return np.asarray(centre, float) + signs * np.asarray(half, float)
 
 
-def _step(d: float, B: float, A: float) -> float:
-    """The largest h with B h + A h^2 / 2 <= d."""
-    if A <= 0:
-        return d / B if B > 0 else np.inf
-    return 2.0 * d / (B + np.sqrt(B * B + 2.0 * A * d))
+def _step(d, B, A):
+    """The largest h with B h + A h^2 / 2 <= d (elementwise; d < 0 counts as 0)."""
+    d = np.maximum(d, 0.0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        h = 2.0 * d / (B + np.sqrt(B * B + 2.0 * A * d))
+    return np.where(B + A > 0, h, np.inf)
 
 
 class Sweeper:
@@ -64,7 +67,8 @@ class Sweeper:
 
         cell, plant = scene.cell, scene.plant
         self.scene, self.arm = scene, cell.arm
-        self.queries = 0  # clearance queries made so far
+        self.queries = 0  # configurations checked so far (by the bound or by Drake)
+        self.exact_queries = 0  # of those, the ones Drake's exact clearance answered
         points = {name: link_points(name) for name in LINKS}  # in each link's joint frame
         X_6T = cell.arm.X_6F @ cell.tool.X_FT
         for name, kind, size, X_TS, _ in brush_parts(cell):
@@ -95,11 +99,12 @@ class Sweeper:
         self._pairs = self._relative_coefficients()
 
     def _speeds(self, ad: np.ndarray, far: np.ndarray) -> np.ndarray:
-        """Per row: speed bound of the body's points, given far[j, k] >= dist(o_k, axis j)."""
-        ade = np.concatenate([[0.0], ad])
-        B = ((self._below * ade[:, None]) * far).sum(axis=0)  # per link k: sum_{j<k} ad_j far_jk
-        S = (self._below * ade[:, None]).sum(axis=0)
-        return B[self.k] + S[self.k] * self.rho + ade[self.k] * self.rho_axis
+        """(M, rows): speed bound of each body's points per move, given the moves' |dq|
+        (M, 6) and far[..., j, k] >= dist(o_k, axis j) ((7, 7), or (M, 7, 7) per move)."""
+        ade = np.concatenate([np.zeros((len(ad), 1)), ad], axis=1)
+        B = (self._below * ade[:, :, None] * far).sum(axis=1)  # sum_{j<k} ad_j far_jk
+        S = ade @ self._below
+        return B[:, self.k] + S[:, self.k] * self.rho + ade[:, self.k] * self.rho_axis
 
     def _relative_coefficients(self) -> np.ndarray:
         """[a, b, j]: per |dq_j|, the speed bound of the later body's points relative to the
@@ -116,56 +121,89 @@ class Sweeper:
                     out[a, b, k1 - 1] = self.rho_axis[hi]
         return out
 
-    def _at(self, q: np.ndarray, ad: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(speed per row, growth A per row) from the joint origins and axes at q."""
-        X = link_poses(self.arm, q)
-        origin = np.vstack([np.zeros(3), X[:, :3, 3]])  # joint frames 0 (base) .. 6
-        axis = np.vstack([np.zeros(3), np.einsum("kij,kj->ki", X[:, :3, :3],
-                                                 self.arm.joint_axes)])
-        v = origin[None, :, :] - origin[:, None, :]  # v[j, k] = o_k - o_j
-        r = np.linalg.norm(v - np.einsum("jkc,jc->jk", v, axis)[..., None] * axis[:, None],
-                           axis=2)
-        ade = np.concatenate([[0.0], ad])
-        g = (self._above * ade[None, :]) @ self.chain  # g[j, k] = sum_{j < i <= k} ad_i c_ik
-        A = ((self._below * ade[:, None]) * g).sum(axis=0)
-        return self._speeds(ad, r), A[self.k]
+    def _at(self, Q: np.ndarray, ad: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(speed per row, growth A per row), each (M, rows), from the joint origins and
+        axes at configurations Q (M, 6) of moves with |dq| ad (M, 6)."""
+        X = link_poses(self.arm, Q)
+        m = len(Q)
+        origin = np.concatenate([np.zeros((m, 1, 3)), X[:, :, :3, 3]], axis=1)  # frames 0..6
+        axis = np.concatenate([np.zeros((m, 1, 3)), np.einsum("mkij,kj->mki", X[:, :, :3, :3],
+                                                               self.arm.joint_axes)], axis=1)
+        v = origin[:, None, :, :] - origin[:, :, None, :]  # v[m, j, k] = o_k - o_j
+        along = np.einsum("mjkc,mjc->mjk", v, axis)
+        r = np.linalg.norm(v - along[..., None] * axis[:, :, None, :], axis=3)
+        ade = np.concatenate([np.zeros((m, 1)), ad], axis=1)
+        g = (self._above[None] * ade[:, None, :]) @ self.chain  # sum_{j < i <= k} ad_i c_ik
+        A = np.einsum("jk,mj,mjk->mk", self._below, ade, g)
+        return self._speeds(ad, r), A[:, self.k]
+
+    def first_collisions(self, q0: np.ndarray, q1: np.ndarray,
+                         contact: Contact) -> list[float | None]:
+        """Per joint move q0[i] -> q1[i] (arrays (M, 6), one contact): the s in [0, 1] of the
+        first configuration found in collision, None if the move is free. All moves advance
+        together: each round proves its configurations' gaps with the scene's clearance
+        bound in one batch and asks Drake's exact clearance only where the bound comes
+        within EXACT_WITHIN of a collision."""
+        q0, q1 = np.asarray(q0, float).reshape(-1, 6), np.asarray(q1, float).reshape(-1, 6)
+        scene, checker = self.scene, self.scene.checker_for(contact)
+        bound = scene.bound
+        pairs = bound.pairs(contact)
+        r_p, o_p = self.row[pairs.robot], self.row[pairs.other]  # rows; o_p < 0: environment
+        env = o_p < 0
+        column = {(int(a), int(b)): p for p, (a, b) in enumerate(zip(pairs.robot, pairs.other))}
+        column.update({(b, a): p for (a, b), p in list(column.items())})
+        dq = q1 - q0
+        ad = np.abs(dq)
+        norm = np.linalg.norm(dq, axis=1)
+        standard = EDGE_STEP / np.maximum(norm, 1e-300)
+        speed = self._speeds(ad, self.chain)  # (M, rows)
+        relative = np.einsum("abj,mj->mab", self._pairs, ad)
+        closing = np.where(env, speed[:, r_p], relative[:, r_p, np.maximum(o_p, 0)])  # (M, P)
+        with np.errstate(divide="ignore"):  # a move of no length: one check, at s = 0
+            reach_step = REACH / speed.max(axis=1)
+        s = np.zeros(len(q0))
+        out: list[float | None] = [None] * len(q0)
+        active = np.arange(len(q0))
+        while len(active):
+            q = q0[active] + s[active, None] * dq[active]
+            d = np.minimum(bound.gaps(q, contact, refine_below=REACH), REACH)  # (m, P)
+            self.queries += len(active)
+            hit = np.zeros(len(active), bool)
+            for i in np.nonzero(d.min(axis=1, initial=REACH) <= EXACT_WITHIN)[0]:
+                c = checker.CalcRobotClearance(q[i], REACH)
+                self.exact_queries += 1
+                exact = np.asarray(c.distances())
+                if len(exact) and exact.min() < -PADDING_TOLERANCE:
+                    hit[i] = True
+                    out[active[i]] = float(s[active[i]])
+                    continue
+                d[i] = REACH  # pairs Drake does not report are at least REACH apart
+                for x, a, b in zip(exact, c.robot_indices(), c.other_indices()):
+                    p = column.get((int(a), int(b)))
+                    if p is not None:
+                        d[i, p] = min(x, REACH)
+            done = hit | (s[active] >= 1.0)
+            active, d, q = active[~done], d[~done], q[~done]
+            if not len(active):
+                break
+            with np.errstate(divide="ignore", invalid="ignore"):  # 0 / 0: a move of no length
+                h = np.where(closing[active] > 0, d / closing[active], np.inf)
+                h_self = h[:, ~env].min(axis=1, initial=np.inf)
+                step = np.minimum(h.min(axis=1, initial=np.inf), reach_step[active])
+                near = np.nonzero(step * norm[active] < TIGHTEN)[0]
+            if len(near):  # near something: the configuration's own bound
+                v, A = self._at(q[near], ad[active[near]])
+                tight = np.minimum(h_self[near], _step(REACH, v, A).min(axis=1))
+                if env.any():
+                    tight = np.minimum(tight, _step(d[near][:, env], v[:, r_p[env]],
+                                                    A[:, r_p[env]]).min(axis=1))
+                step[near] = np.maximum(step[near], tight)
+            s[active] = np.minimum(1.0, s[active] + np.maximum(step, standard[active]))
+        return out
 
     def first_collision(self, q0: np.ndarray, q1: np.ndarray, contact: Contact) -> float | None:
         """The s in [0, 1] of the first configuration found in collision, None if free."""
-        checker = self.scene.checker_for(contact)
-        q0 = np.asarray(q0, float)
-        dq = np.asarray(q1, float) - q0
-        ad = np.abs(dq)
-        norm = float(np.linalg.norm(dq))
-        if norm == 0.0:
-            self.queries += 1
-            return None if checker.CheckConfigCollisionFree(q0) else 0.0
-        standard = EDGE_STEP / norm
-        speed, relative = self._speeds(ad, self.chain), self._pairs @ ad
-        s = 0.0
-        while True:
-            q = q0 + s * dq
-            c = checker.CalcRobotClearance(q, REACH)
-            self.queries += 1
-            d = np.asarray(c.distances())
-            if len(d) and d.min() < -PADDING_TOLERANCE:
-                return s
-            if s >= 1.0:
-                return None
-            r = self.row[[int(i) for i in c.robot_indices()]]
-            o = self.row[[int(i) for i in c.other_indices()]]
-            env = o < 0
-            self_speed = relative[r[~env], o[~env]]
-            with np.errstate(divide="ignore"):
-                h_self = np.min(d[~env] / self_speed, initial=np.inf)
-                step = min(h_self, np.min(d[env] / speed[r[env]], initial=np.inf),
-                           REACH / speed.max())
-                if step * norm < TIGHTEN:  # near something: the configuration's own bound
-                    v, A = self._at(q, ad)
-                    tight = min([h_self, *(_step(x, v[i], A[i]) for x, i in zip(d[env], r[env])),
-                                 *(_step(REACH, v[i], A[i]) for i in range(len(v)))])
-                    step = max(step, tight)
-            s = min(1.0, s + max(step, standard))
+        return self.first_collisions(q0, q1, contact)[0]
 
     def free(self, q0: np.ndarray, q1: np.ndarray, contact: Contact) -> bool:
         return self.first_collision(q0, q1, contact) is None
