@@ -20,7 +20,9 @@ share the immutable diagram) with the bristles' pair with that object filtered. 
 queries, so sets never leak into each other. Drake keeps one context per OpenMP thread and
 picks it by thread number; Python threads all look like thread 0 to it, so every Scene
 call holds that checker's lock. Vectorised calls (`free_mask`, `edges_free`) let Drake
-parallelise inside; for parallel Python planners, build one Scene per worker.
+parallelise inside; for parallel Python planners, build one Scene per worker. `free_mask`
+first asks the scene's clearance bound (`cell.clearance_bound`: numpy over the whole batch)
+and Drake only for the configurations the bound cannot prove free.
 
 Padding: robot-environment pairs collide below ENV_PADDING (BRISTLE_PADDING for the
 bristles, so a brush tip may rest on a cup bottom as thick as the cup wall). Edges are

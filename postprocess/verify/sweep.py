@@ -1,9 +1,12 @@
 """Collision checks of joint-space moves by conservative advancement: few queries in free space.
 
-The verifier's own twin of `planner.motion.sweep`, kept independent on purpose (its bounds
-are derived from the cell model, not from the planner's code or Drake's view of it, so an
-error in one does not pass both); tests/test_verify.py ties it to Drake's edge check and
-to dense sampling.
+The verifier's own twin of `planner.motion.sweep`, kept independent on purpose (its motion
+bounds are derived from the cell model, not from the planner's code or Drake's view of it,
+so an error in one does not pass both); tests/test_verify.py ties it to Drake's edge check
+and to dense sampling. The gaps it steps by come from the cell's clearance bound
+(`cell.clearance_bound`, shared with the planner and held under Drake's exact distances by
+its own tests) and from Drake's exact clearance where that bound comes near a collision:
+only Drake's query ever finds a collision.
 
 A joint move q(s) = q0 + s (q1 - q0), s in [0, 1]. A point p of robot body b on link k
 moves at speed sum_{j <= k} |dq_j| dist(p, axis j) per unit s. Its own joint's term is
@@ -17,12 +20,13 @@ g_jk = sum_{j < i <= k} |dq_i| c_ik; over a step h the point then moves at most
 B h + A h^2 / 2 (B: the speed bound at the query, A = sum_j |dq_j| g_jk). Between two
 robot bodies only the joints between them count (chain bound).
 
-So when the clearance query (signed distance minus padding, with the contact's
-filters) finds every pair of body b at least d apart, nothing can touch before s has
-advanced by the h that solves B h + A h^2 / 2 = d: that step is safe without a look.
-Where the bound allows less than the scene's own sampling step (EDGE_STEP), the move
-advances by that step and the next query decides, which is the scene's edge check. In free
-space a transfer needs an order of magnitude fewer queries than uniform sampling.
+So when every pair of body b is at least d apart (signed distance minus padding, with the
+contact's filters), nothing can touch before s has advanced by the h that solves
+B h + A h^2 / 2 = d: that step is safe without a look. Where the bound allows less than the
+scene's own sampling step (EDGE_STEP), the move advances by that step and the next query
+decides, which is the scene's edge check. In free space a transfer needs an order of
+magnitude fewer queries than uniform sampling, and all moves of a program advance
+together, one batch of configurations per round.
 """
 
 from __future__ import annotations
