@@ -401,3 +401,27 @@ def test_linear_samples_follow_the_line_and_the_slerp():
         np.testing.assert_allclose(part[:, :3, 3], X0[k, :3, 3] + s[:, None] * (
             X1[k, :3, 3] - X0[k, :3, 3]), atol=1e-12)
         np.testing.assert_array_equal(part[-1], X1[k])
+
+
+def test_canvas_rules_checked_in_one_batch(cell):
+    """Each move's first broken canvas rule, with the sample it names, whatever the moves
+    around it (an empty move between them included)."""
+    from postprocess.verify.paths import canvas_problems
+
+    c = cell.canvas
+
+    def on_canvas(*uvh):
+        return (c.X_BC[:3, :3] @ np.array(uvh, float).T).T + c.X_BC[:3, 3]
+
+    clean = on_canvas([0.05, 0.05, 0.01], [0.1, 0.1, 0.0])
+    sunk = on_canvas([0.05, 0.05, 0.01], [0.06, 0.07, -0.002], [0.07, 0.07, -0.003])
+    deep = on_canvas([0.1, 0.1, -0.001], [0.12, 0.1, -0.0075])
+    off = on_canvas([0.1, 0.1, 0.0], [c.width + 0.01, 0.1, 0.0])
+    moves = [clean, sunk, np.zeros((0, 3)), deep, off, sunk]
+    painting = [True, False, True, True, True, True]
+    got = canvas_problems(cell, moves, painting)
+    assert got[0] is None and got[2] is None
+    assert got[1].startswith("the brush goes 2.00 mm below the canvas surface at [60.0, 70.0]")
+    assert got[3].startswith("the brush presses 7.50 mm into the canvas at [120.0, 100.0]")
+    assert got[4].startswith("a painted point [260.0, 100.0] mm (canvas frame) lies outside")
+    assert got[5] is None  # painting may press, 3 mm is within press_max

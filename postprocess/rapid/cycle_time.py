@@ -32,15 +32,32 @@ def move_time(arm: ArmModel, q_path: np.ndarray, p_path: np.ndarray, angle: floa
     """Seconds for one move along joint samples q_path (n + 1, 6, the start first) with TCP
     positions p_path (n + 1, 3, m), turning the tool by `angle` (rad); v_tcp in mm/s,
     v_ori in deg/s."""
-    joint_len = np.abs(np.diff(q_path, axis=0)).sum(axis=0)
-    tcp_len = float(np.linalg.norm(np.diff(p_path, axis=0), axis=1).sum())
-    terms = [tcp_len * 1e3 / v_tcp, float(np.max(joint_len / arm.max_velocity))]
-    if linear:
-        terms.append(np.degrees(angle) / v_ori)
-    cruise = max(terms)
-    if cruise <= 0:
-        return 0.0
-    v, a = joint_len / cruise, arm.max_acceleration
+    return float(move_times(arm, [q_path], [p_path], [angle], [v_tcp], [v_ori], [linear],
+                            [start_at_rest], [end_at_rest])[0])
+
+
+def move_times(arm: ArmModel, q_paths, p_paths, angles, v_tcp, v_ori, linear, start_at_rest,
+               end_at_rest) -> np.ndarray:
+    """`move_time` of many moves in one batch: per move its samples (lists of arrays) and
+    one value of each other argument; (M,) seconds."""
+    counts = np.array([len(q) for q in q_paths])
+    starts = np.cumsum(counts) - counts
+    joint_step = np.abs(np.diff(np.concatenate(q_paths), axis=0))
+    tcp_step = np.linalg.norm(np.diff(np.concatenate(p_paths), axis=0), axis=1)
+    # A move's steps are rows starts .. starts + counts - 2 of the differences (the row
+    # after them joins it to the next move).
+    joint_sum = np.vstack([np.zeros(6), np.cumsum(joint_step, axis=0)])
+    tcp_sum = np.concatenate([[0.0], np.cumsum(tcp_step)])
+    last = starts + counts - 1
+    joint_len = joint_sum[last] - joint_sum[starts]  # (M, 6)
+    tcp_len = tcp_sum[last] - tcp_sum[starts]
+    cruise = np.maximum(tcp_len * 1e3 / np.asarray(v_tcp, float),
+                        (joint_len / arm.max_velocity).max(axis=1))
+    cruise = np.where(linear, np.maximum(cruise, np.degrees(angles) / np.asarray(v_ori, float)),
+                      cruise)
+    moving = cruise > 0
+    v, a = joint_len / np.where(moving, cruise, 1.0)[:, None], arm.max_acceleration
     full = v >= a * JERK_TIME  # the ramp reaches full acceleration
-    ramp = np.where(full, v / a + JERK_TIME, 2.0 * np.sqrt(v * JERK_TIME / a))
-    return cruise + 0.5 * float(ramp.max()) * (int(start_at_rest) + int(end_at_rest))
+    ramp = np.where(full, v / a + JERK_TIME, 2.0 * np.sqrt(v * JERK_TIME / a)).max(axis=1)
+    stops = np.asarray(start_at_rest, int) + np.asarray(end_at_rest, int)
+    return np.where(moving, cruise + 0.5 * ramp * stops, 0.0)

@@ -20,7 +20,7 @@ from postprocess.rapid import data as rd
 from postprocess.verify import paths as vp
 from postprocess.rapid.interp import MoveEvent
 from postprocess.rapid.symbols import routine_contact
-from postprocess.rapid.cycle_time import move_time
+from postprocess.rapid.cycle_time import move_times
 from postprocess.verify.sweep import Sweeper
 
 
@@ -173,9 +173,10 @@ def _check_edges(cell: Cell, scene, edges: list[_Edge], progress: bool) -> int:
         P = kin.fk_tcp(cell.arm, np.concatenate(samples), cell.tool.X_FT)[:, :3, 3]
         for e, q, p in zip(joint, samples, np.split(P, np.cumsum([len(q) for q in samples])[:-1])):
             e.q_path, e.p_path = q, p
-    for e in edges:
-        if e.problem is None:
-            e.problem = vp.canvas_problem(cell, e.p_path, e.contact == CANVAS)
+    unchecked = [e for e in edges if e.problem is None]
+    for e, problem in zip(unchecked, vp.canvas_problems(
+            cell, [e.p_path for e in unchecked], [e.contact == CANVAS for e in unchecked])):
+        e.problem = problem
     queries = 0
     for contact in dict.fromkeys(e.contact for e in edges):
         lin = [e for e in edges if e.contact == contact and e.problem is None and e.linear]
@@ -271,22 +272,28 @@ def _fresh_moves(cell: Cell, steps, contact_of):
                        cell.tool.X_FT)
         _, angle = kin.pose_error(X[0::2], X[1::2])
         turn = {id(e): (x0[:3, 3], a) for e, x0, a in zip(moved, X[0::2], angle)}
-    moves, total, at_rest = [], 0.0, True
+    # Each move's speed, zone and whether it starts at rest (the program start, or after a
+    # fine point), then the times of all moves with a path in one batch.
+    rows, timed, at_rest = [], [], True
     for ev, t, edge in steps:
         if t is None:  # WaitTime
-            total += float(ev)
             continue
         v_tcp, v_ori = rd.as_speeddata(ev.speed)
         zone = None if ev.zone is None else rd.as_zonedata(ev.zone)
-        seconds = 0.0
         if id(edge) in turn:
-            p0, angle = turn[id(edge)]
-            seconds = move_time(cell.arm, np.vstack([edge.q0, edge.q_path]),
-                                np.vstack([p0, edge.p_path]), angle, v_tcp, v_ori,
-                                edge.linear, at_rest, zone is None)
-        moves.append(VerifiedMove(ev.instr, ev.file, ev.line, ev.routine,
-                                  contact_of(ev.routine), t.X_BT, t.q, t.cf, v_tcp,
-                                  zone, seconds))
-        total += seconds
+            timed.append((len(rows), edge, v_tcp, v_ori, at_rest, zone is None))
+        rows.append((ev, t, v_tcp, zone))
         at_rest = zone is None
+    seconds = np.zeros(len(rows))
+    if timed:
+        index, edges, v_tcp, v_ori, start, end = zip(*timed)
+        seconds[list(index)] = move_times(
+            cell.arm, [np.vstack([e.q0, e.q_path]) for e in edges],
+            [np.vstack([turn[id(e)][0], e.p_path]) for e in edges],
+            [turn[id(e)][1] for e in edges], v_tcp, v_ori, [e.linear for e in edges], start,
+            end)
+    moves = [VerifiedMove(ev.instr, ev.file, ev.line, ev.routine, contact_of(ev.routine),
+                          t.X_BT, t.q, t.cf, v_tcp, zone, float(s))
+             for (ev, t, v_tcp, zone), s in zip(rows, seconds)]
+    total = sum(float(ev) for ev, t, _ in steps if t is None) + float(seconds.sum())
     return moves, total

@@ -191,21 +191,47 @@ def joint_samples(q0: np.ndarray, q1: np.ndarray) -> np.ndarray:
     return q0 + s[:, None] * (q1 - q0)
 
 
-def canvas_problem(cell: Cell, p_B: np.ndarray, painting: bool) -> str | None:
-    """The canvas rules (module notes) on TCP samples (n, 3); None if they hold."""
+def canvas_problems(cell: Cell, paths: list[np.ndarray], painting: list[bool]) -> list[str | None]:
+    """The canvas rules (module notes) on each move's TCP samples (n, 3), all moves in one
+    batch; per move the first rule broken (None if they hold)."""
+    if not paths:
+        return []
     c, b = cell.canvas, cell.tool.brush
     X_CB = np.linalg.inv(c.X_BC)
-    p = p_B @ X_CB[:3, :3].T + X_CB[:3, 3]
+    p = np.concatenate(paths) @ X_CB[:3, :3].T + X_CB[:3, 3]
+    paint = np.repeat(np.asarray(painting, bool), [len(x) for x in paths])
     margin = b.width / 2
     over = ((p[:, 0] > -margin) & (p[:, 0] < c.width + margin) & (p[:, 1] > -margin)
             & (p[:, 1] < c.height + margin))
-    below = over & (p[:, 2] < -SURFACE_TOL)
-    if not painting and below.any():
-        k = int(np.argmax(below))
-        return (f"the brush goes {-p[k, 2] * 1e3:.2f} mm below the canvas surface at "
-                f"{mm(p[k, :2])} mm (canvas frame) outside a painting move")
-    if not painting:
-        return None
+    below = ~paint & over & (p[:, 2] < -SURFACE_TOL)
+    deep = paint & over & (p[:, 2] < -b.press_max - SURFACE_TOL)
+    outside = paint & (p[:, 2] <= SURFACE_TOL) & (
+        (p[:, 0] < -SURFACE_TOL) | (p[:, 0] > c.width + SURFACE_TOL)
+        | (p[:, 1] < -SURFACE_TOL) | (p[:, 1] > c.height + SURFACE_TOL))
+    ends = np.cumsum([len(x) for x in paths])
+    starts = ends - [len(x) for x in paths]
+    broken = np.concatenate([[0], np.cumsum(below | deep | outside)])
+    out: list[str | None] = [None] * len(paths)
+    for m in np.nonzero(broken[ends] > broken[starts])[0]:
+        lo, hi = starts[m], ends[m]
+        for rule, words in ((below, "below"), (deep, "deep"), (outside, "outside")):
+            if rule[lo:hi].any():
+                k = lo + int(np.argmax(rule[lo:hi]))
+                out[m] = _canvas_text(cell, words, p[k])
+                break
+    return out
+
+
+def _canvas_text(cell: Cell, rule: str, p: np.ndarray) -> str:
+    c, b = cell.canvas, cell.tool.brush
+    if rule == "below":
+        return (f"the brush goes {-p[2] * 1e3:.2f} mm below the canvas surface at "
+                f"{mm(p[:2])} mm (canvas frame) outside a painting move")
+    if rule == "deep":
+        return (f"the brush presses {-p[2] * 1e3:.2f} mm into the canvas at {mm(p[:2])} "
+                f"mm, deeper than press_max {b.press_max * 1e3:g} mm")
+    return (f"a painted point {mm(p[:2])} mm (canvas frame) lies outside the "
+            f"{c.width * 1e3:g} x {c.height * 1e3:g} mm canvas")
     deep = over & (p[:, 2] < -b.press_max - SURFACE_TOL)
     if deep.any():
         k = int(np.argmax(deep))
