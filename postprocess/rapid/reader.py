@@ -15,8 +15,9 @@ from __future__ import annotations
 
 import json
 import re
-from dataclasses import dataclass
+from array import array
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 
@@ -31,7 +32,10 @@ _TOKEN = re.compile(r"""
   | (?P<str>"(?:[^"\n]|"")*")
   | (?P<name>[A-Za-z][A-Za-z0-9_]*)
   | (?P<op>:=|<>|<=|>=|[\\,;()\[\]{}<>=+\-*/%:])
-""", re.VERBOSE)
+  | (?P<bad>.)
+""", re.VERBOSE | re.DOTALL)
+#: Tokens that end an operand: an expression made of one token ends before them.
+_AFTER_OPERAND = {",", ";", ")", "]", "\\"}
 _END_OF_BLOCK = {"ENDPROC", "ENDIF", "ELSE", "ELSEIF", "ERROR", "ENDMODULE", "PROC"}
 
 
@@ -41,8 +45,9 @@ class RapidSyntaxError(ValueError):
         super().__init__(f"{file}:{line}: {message}")
 
 
-@dataclass(frozen=True)
-class Token:
+class Token(NamedTuple):
+    """One token (a named tuple: a program has hundreds of thousands)."""
+
     kind: str  # num, str, name, op, agg, end
     text: str
     line: int
@@ -54,38 +59,55 @@ def _float32(x: float) -> float:
 
 
 def _tuples(v):
-    return tuple(_tuples(x) for x in v) if isinstance(v, list) else _float32(v)
+    """Nested lists of numbers -> nested tuples of float32 values (a list of plain numbers
+    in one conversion: array('f') rounds as np.float32 does)."""
+    if not isinstance(v, list):
+        return _float32(v)
+    if not any(isinstance(x, list) for x in v):
+        try:
+            return tuple(array("f", v).tolist())
+        except OverflowError:  # beyond float32: np.float32 makes it inf, as before
+            pass
+    return tuple(_tuples(x) for x in v)
 
 
 def tokenize(text: str, file: str) -> list[Token]:
-    tokens, line, pos = [], 1, 0
-    while pos < len(text):
-        m = _TOKEN.match(text, pos)
-        if m is None:
-            raise RapidSyntaxError(file, line, f"unexpected character {text[pos]!r}")
-        kind, s = m.lastgroup, m.group()
-        pos = m.end()
+    tokens: list[Token] = []
+    line = _scan(text, file, 1, tokens)
+    tokens.append(Token("end", "end of file", line))
+    return tokens
+
+
+def _scan(text: str, file: str, line: int, tokens: list[Token]) -> int:
+    """Append the tokens of `text` (starting at `line`); the line it ends on."""
+    append = tokens.append
+    for m in _TOKEN.finditer(text):
+        kind = m.lastgroup
+        if kind == "ws" or kind == "comment":
+            continue
+        s = m.group()
         if kind == "nl":
             line += 1
+        elif kind == "op":
+            append(Token("op", s, line))
         elif kind == "name":
             if len(s) > MAX_IDENTIFIER:
                 raise RapidSyntaxError(file, line, f"identifier {s!r} has {len(s)} characters "
                                        f"(RAPID allows at most {MAX_IDENTIFIER})")
-            tokens.append(Token("name", s, line))
-        elif kind == "num":
-            tokens.append(Token("num", s, line, _float32(float(s))))
-        elif kind == "str":
-            tokens.append(Token("str", s, line, s[1:-1].replace('""', '"')))
+            append(Token("name", s, line))
         elif kind == "agg":
             try:
-                tokens.append(Token("agg", s, line, _tuples(json.loads(s))))
+                append(Token("agg", s, line, _tuples(json.loads(s))))
             except ValueError:  # not plain JSON numbers (e.g. "1."): tokenise it piece by piece
-                pos = m.start() + 1
-                tokens.append(Token("op", "[", line))
-        elif kind == "op":
-            tokens.append(Token("op", s, line))
-    tokens.append(Token("end", "end of file", line))
-    return tokens
+                append(Token("op", "[", line))
+                _scan(s[1:], file, line, tokens)  # an aggregate holds no line break
+        elif kind == "num":
+            append(Token("num", s, line, _float32(float(s))))
+        elif kind == "str":
+            append(Token("str", s, line, s[1:-1].replace('""', '"')))
+        else:
+            raise RapidSyntaxError(file, line, f"unexpected character {s!r}")
+    return line
 
 
 class _Parser:
@@ -269,6 +291,16 @@ class _Parser:
                ("*", "/", "DIV", "MOD"))
 
     def expr(self, level: int = 0):
+        t = self.toks[self.i]
+        if level == 0 and t.kind not in ("op", "end") and \
+                self.toks[self.i + 1].text in _AFTER_OPERAND:
+            # a lone operand (most arguments): no operator levels to descend
+            if t.kind in ("num", "str", "agg"):
+                self.i += 1
+                return Const(t.value)
+            if t.kind == "name" and t.text.upper() not in ("TRUE", "FALSE", "NOT"):
+                self.i += 1
+                return Name(t.text, t.line)
         if level == len(self._LEVELS):
             return self.unary()
         if level == 2 and self.is_kw("NOT"):
