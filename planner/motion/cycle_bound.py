@@ -29,7 +29,7 @@ from cell import kinematics as kin
 from cell.layout import Cell
 from planner.motion.program import Phase, Program, Segment
 
-RATE = 250.0  # Hz: trajectory samples per second of program time
+RATE = 50.0  # Hz: trajectory samples per second of program time (fewer samples: a lower bound)
 AT_REST = 1e-6  # rad/s: below this a joint counts as still
 SPEED_SLACK = 0.0005  # m/s: a profile's target speeds are rounded to the nearest mm/s
 
