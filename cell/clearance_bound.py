@@ -18,8 +18,11 @@ cylinder's circumscribed 16-sided prism, a convex shape's hull). Then, per pair:
 - capsule (a, b, r) against a polytope: every point of the polytope has n . x <= d for
   each face, so the gap is at least max over faces of (min(n . a, n . b) - d) - r; first
   against the static body's axis-aligned box (three axes), then shape by shape only where
-  that comes within the margin;
-- capsule against capsule: the exact distance between the two segments, less both radii.
+  that comes within the margin, and where it still does, the moving shape's polytope
+  (its vertices) in place of the capsule;
+- capsule against capsule: the exact distance between the two segments, less both radii;
+  where that comes within the margin, the gap along each face normal of either shape's
+  polytope (a cylinder's prism, a box, a convex piece's hull).
 
 Every term is a distance the true gap cannot be below, so a configuration whose every
 checked pair clears its padding is collision-free; `tests/test_clearance_bound.py` holds the
@@ -102,9 +105,9 @@ def segment_distance(a1, b1, a2, b2) -> np.ndarray:
     return np.sqrt(np.einsum("...i,...i->...", gap, gap))
 
 
-def _static_polytope(shape, inspector, geometry, X: np.ndarray):
-    """(normals (m, 3), offsets (m,), points (k, 3)) of a convex polytope holding a static
-    shape posed at X (base frame), n . x <= d inside; the points' hull holds it too."""
+def _polytope(shape, inspector, geometry, X: np.ndarray):
+    """(normals (m, 3), offsets (m,), points (k, 3)) of a convex polytope holding a shape
+    posed at X, n . x <= d inside; the points' hull holds it too."""
     from scipy.spatial import ConvexHull
 
     R, p = X[:3, :3], X[:3, 3]
@@ -222,14 +225,16 @@ class ClearanceBound:
                 self._points[i] = np.vstack([self._points.get(i, np.zeros((0, 3))), local])
                 if k:
                     c = _capsule(shape, inspector, g)
-                    caps.append((i, X[:3, :3] @ c.a + X[:3, 3], X[:3, :3] @ c.b + X[:3, 3], c.r))
+                    caps.append((i, X[:3, :3] @ c.a + X[:3, 3], X[:3, :3] @ c.b + X[:3, 3], c.r,
+                                 _polytope(shape, inspector, g, X)))
                 else:
-                    polytopes.setdefault(i, []).append(_static_polytope(shape, inspector, g, X))
+                    polytopes.setdefault(i, []).append(_polytope(shape, inspector, g, X))
         self.cap_body = np.array([c[0] for c in caps])
         self.cap_link = self.link[self.cap_body]
         self.cap_a = np.array([c[1] for c in caps])
         self.cap_b = np.array([c[2] for c in caps])
         self.cap_r = np.array([c[3] for c in caps])
+        self.cap_hull = [c[4] for c in caps]  # (normals, offsets, vertices) in the link frame
         self._by_link = [(k, np.nonzero(self.cap_link == k)[0]) for k in np.unique(self.cap_link)]
         self.static = np.array(sorted(polytopes))  # static bodies with shapes, by column
         corners = [np.vstack([p[2] for p in polytopes[s]]) for s in self.static]
@@ -330,6 +335,7 @@ class ClearanceBound:
         return out
 
     def _chunk(self, Q: np.ndarray, pairs: _Pairs, refine_below: float) -> np.ndarray:
+        near = refine_below + ROUNDING  # a term at most this is tightened
         X = link_poses(self.arm, Q)  # (N, 6, 4, 4)
         A = np.empty((len(Q), len(self.cap_r), 3))  # capsule ends in the base
         B = np.empty_like(A)
@@ -351,12 +357,16 @@ class ClearanceBound:
                                lo[..., None] - self._static_hi32[:, None, None, :])
             apart = np.maximum(np.maximum(apart[0], apart[1]), apart[2])  # (N, G, S)
             term = apart.reshape(len(Q), -1)[:, g * len(self.static) + col].astype(float)
-            rows, cols = np.nonzero(term - pairs.cs_pad < refine_below)
-            for c in np.unique(col[cols]):
+            rows, cols = np.nonzero(term - pairs.cs_pad <= near)
+            for c in np.unique(col[cols]):  # the capsules against the static shapes
                 sel = col[cols] == c
                 i, k = rows[sel], cols[sel]
                 term[i, k] = np.maximum(term[i, k], self._shapes(A[i, g[k]], B[i, g[k]], c)
                                         - r[g[k]])
+            rows, cols = np.nonzero(term - pairs.cs_pad <= near)
+            for k in np.unique(cols):  # where still near, the moving shape's own corners
+                i = rows[cols == k]
+                term[i, k] = np.maximum(term[i, k], self._corners(X[i], g[k], col[k]))
             out[:, pairs.cs_pairs] = np.minimum.reduceat(term, pairs.cs_start, axis=1)
         if len(pairs.cc_a):
             ga, gb = pairs.cc_a, pairs.cc_b
@@ -366,11 +376,45 @@ class ClearanceBound:
             d = mid[:, :, ga] - mid[:, :, gb]
             term = (np.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) - half[:, ga]
                     - half[:, gb]).astype(float)
-            i, k = np.nonzero(term - pairs.cc_pad < refine_below)
+            i, k = np.nonzero(term - pairs.cc_pad <= near)
             term[i, k] = segment_distance(A[i, ga[k]], B[i, ga[k]], A[i, gb[k]],
                                           B[i, gb[k]]) - r[ga[k]] - r[gb[k]]
+            i, k = np.nonzero(term - pairs.cc_pad <= near)
+            for c in np.unique(k):  # then the shapes' own faces, where still near
+                rows = i[k == c]
+                term[rows, c] = np.maximum(term[rows, c],
+                                           self._separation(X[rows], ga[c], gb[c]))
             out[:, pairs.cc_pairs] = np.minimum.reduceat(term, pairs.cc_start, axis=1)
         return out - pairs.padding - ROUNDING
+
+    def _separation(self, X: np.ndarray, g: int, h: int) -> np.ndarray:
+        """(m,) a lower bound of the distance between moving shapes g and h at link poses X
+        (m, 6, 4, 4): the gap along each face normal of either (the other's vertices beyond
+        that face's plane)."""
+        best = np.full(len(X), -np.inf)
+        for one, other in ((g, h), (h, g)):
+            n, d, _ = self.cap_hull[one]
+            V = self.cap_hull[other][2]
+            Ra, ta = X[:, self.cap_link[one] - 1, :3, :3], X[:, self.cap_link[one] - 1, :3, 3]
+            Rb, tb = X[:, self.cap_link[other] - 1, :3, :3], X[:, self.cap_link[other] - 1, :3, 3]
+            normals = n @ Ra.transpose(0, 2, 1)  # (m, faces, 3) in the base
+            offsets = d + np.einsum("mfi,mi->mf", normals, ta)
+            points = V @ Rb.transpose(0, 2, 1) + tb[:, None, :]  # (m, vertices, 3)
+            gap = np.einsum("mfi,mvi->mfv", normals, points).min(axis=2) - offsets
+            best = np.maximum(best, gap.max(axis=1))
+        return best
+
+    def _corners(self, X: np.ndarray, g: int, col: int) -> np.ndarray:
+        """(m,) a lower bound of the distance between moving shape g (its polytope's
+        vertices, at link poses X (m, 6, 4, 4)) and static body `col`'s nearest shape,
+        by the separation along each shape's face normals."""
+        V = self.cap_hull[g][2]
+        R, t = X[:, self.cap_link[g] - 1, :3, :3], X[:, self.cap_link[g] - 1, :3, 3]
+        points = V @ R.transpose(0, 2, 1) + t[:, None, :]  # (m, vertices, 3)
+        best = np.full(len(X), np.inf)
+        for normals, d in self.planes[col]:
+            best = np.minimum(best, ((points @ normals.T).min(axis=1) - d).max(axis=1))
+        return best
 
     def _shapes(self, a: np.ndarray, b: np.ndarray, col: int) -> np.ndarray:
         """(k,) the nearest of static body `col`'s shapes to segments a-b, bounded by

@@ -30,10 +30,11 @@ of the full-speed bound above and the same bound on the body's downward speed al
 Hovering over the canvas, the brush moves fast sideways but hardly down, so a hop between
 strokes needs about 40% fewer queries (12 -> 7 on a 12 cm hop).
 
-`check_edge` first samples the edge every `max_step` of global sweep and asks the scene's
-clearance bound (`cell.clearance_bound`) for all samples at once, and Drake's clearance for
-the few samples the bound leaves: where every gap exceeds `max_step`, the edge is free
-(nine transfer edges in ten). Otherwise it walks the edge by conservative advancement
+`check_edge` first samples the edge every COARSE * `max_step` of global sweep, then every
+`max_step` between samples that do not clear the wider step, and asks the scene's
+clearance bound (`cell.clearance_bound`) for each set of samples at once, and Drake's
+clearance for the few samples the bound leaves: where every gap exceeds its step, the edge
+is free (nearly every transfer edge). Otherwise it walks the edge by conservative advancement
 (`walk_edge`): at each pose it asks the scene for
 every body pair closer than `within` (gap = distance minus padding) and steps as far as no
 gap can close, pairs not reported counting as `within`; but never less than `max_step` of
@@ -55,6 +56,7 @@ from cell.contact import NO_CONTACT, Contact
 from cell.scene import Clearance, Scene
 
 MAX_STEP = 0.003  # m of sweep between checks where gaps are small
+COARSE = 4  # check_edge's first samples are COARSE * max_step of sweep apart
 WITHIN = 0.03  # m, the influence distance of clearance queries
 GROWTH = 4.0  # a step may move bodies by up to GROWTH * within (it bounds the lever growth)
 
@@ -336,16 +338,24 @@ def check_edge(scene: Scene, sweep: Sweep, q0: np.ndarray, q1: np.ndarray,
                contact: Contact = NO_CONTACT, max_step: float = MAX_STEP,
                within: float = WITHIN) -> EdgeCheck:
     """Whether the straight edge q0 -> q1 is collision-free under `contact` (see module doc):
-    every gap above max_step at samples max_step of sweep apart (the clearance bound in
-    one batch, Drake's clearance at the samples it leaves), or else `walk_edge`."""
-    # Every configuration of the edge is within max_step / 2 of sweep of a sample, so no gap
-    # there is smaller than at that sample less max_step (both bodies of a pair may move).
-    samples = sweep.samples(q0, q1, max_step)
-    gaps = scene.bound.gaps(samples, contact, refine_below=max_step)
-    for q in samples[gaps.min(axis=1, initial=np.inf) <= max_step]:
+    every gap above h at samples h of sweep apart, h = COARSE max_step, and where two
+    neighbours do not both clear it, above max_step at samples max_step apart between them
+    (the clearance bound in one batch each, Drake's clearance at the samples it leaves);
+    or else `walk_edge`."""
+    # Every configuration between two samples h apart is within h / 2 of sweep of one of
+    # them, so no gap there is smaller than at that sample less h (both bodies of a pair
+    # may move).
+    bound, wide = scene.bound, COARSE * max_step
+    coarse = sweep.samples(q0, q1, wide)
+    clear = bound.gaps(coarse, contact, refine_below=wide).min(axis=1, initial=np.inf) > wide
+    gaps = np.nonzero(~(clear[:-1] & clear[1:]))[0]
+    fine = np.concatenate([sweep.samples(coarse[k], coarse[k + 1], max_step) for k in gaps]) \
+        if len(gaps) else np.zeros((0, 6))
+    near = bound.gaps(fine, contact, refine_below=max_step).min(axis=1, initial=np.inf) <= max_step
+    for q in fine[near]:
         if scene.pair_distances(q, contact, max_step):
             return walk_edge(scene, sweep, q0, q1, contact, max_step, within)
-    return EdgeCheck(True, len(samples), 1.0, None, ())
+    return EdgeCheck(True, len(coarse) + len(fine), 1.0, None, ())
 
 
 def walk_edge(scene: Scene, sweep: Sweep, q0: np.ndarray, q1: np.ndarray,
