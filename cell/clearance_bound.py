@@ -321,21 +321,27 @@ class ClearanceBound:
             self._one_joint[(a, b)] = worst - radius * (angles[1] - angles[0]) / 2
         return self._one_joint[(a, b)]
 
-    def gaps(self, Q: np.ndarray, contact: Contact = NO_CONTACT,
-             refine_below: float = 0.0) -> np.ndarray:
+    def gaps(self, Q: np.ndarray, contact: Contact = NO_CONTACT, refine_below: float = 0.0,
+             corners_below: float | None = None) -> np.ndarray:
         """(N, P) lower bounds of distance minus padding of the P pairs checked under a
         contact (`pairs(contact)`) at configurations Q (N, 6). A cheap bound (a capsule's box
         against a static body's box, the spheres around two capsules) is tightened (shape
-        by shape, the exact segment distance) where it gives less than `refine_below`."""
+        by shape, the exact segment distance) where it gives less than `refine_below`, and
+        with the shapes' polytopes (costlier) where it still gives less than
+        `corners_below` (default: refine_below)."""
         Q = np.asarray(Q, float).reshape(-1, 6)
         pairs = self.pairs(contact)
+        corners = refine_below if corners_below is None else min(corners_below, refine_below)
         out = np.empty((len(Q), len(pairs.robot)))
         for start in range(0, len(Q), CHUNK):  # chunks that stay in the CPU's cache
-            out[start:start + CHUNK] = self._chunk(Q[start:start + CHUNK], pairs, refine_below)
+            out[start:start + CHUNK] = self._chunk(Q[start:start + CHUNK], pairs, refine_below,
+                                                   corners)
         return out
 
-    def _chunk(self, Q: np.ndarray, pairs: _Pairs, refine_below: float) -> np.ndarray:
+    def _chunk(self, Q: np.ndarray, pairs: _Pairs, refine_below: float,
+               corners_below: float) -> np.ndarray:
         near = refine_below + ROUNDING  # a term at most this is tightened
+        nearer = corners_below + ROUNDING  # and at most this, with the polytopes
         X = link_poses(self.arm, Q)  # (N, 6, 4, 4)
         A = np.empty((len(Q), len(self.cap_r), 3))  # capsule ends in the base
         B = np.empty_like(A)
@@ -363,7 +369,7 @@ class ClearanceBound:
                 i, k = rows[sel], cols[sel]
                 term[i, k] = np.maximum(term[i, k], self._shapes(A[i, g[k]], B[i, g[k]], c)
                                         - r[g[k]])
-            rows, cols = np.nonzero(term - pairs.cs_pad <= near)
+            rows, cols = np.nonzero(term - pairs.cs_pad <= nearer)
             for k in np.unique(cols):  # where still near, the moving shape's own corners
                 i = rows[cols == k]
                 term[i, k] = np.maximum(term[i, k], self._corners(X[i], g[k], col[k]))
@@ -379,7 +385,7 @@ class ClearanceBound:
             i, k = np.nonzero(term - pairs.cc_pad <= near)
             term[i, k] = segment_distance(A[i, ga[k]], B[i, ga[k]], A[i, gb[k]],
                                           B[i, gb[k]]) - r[ga[k]] - r[gb[k]]
-            i, k = np.nonzero(term - pairs.cc_pad <= near)
+            i, k = np.nonzero(term - pairs.cc_pad <= nearer)
             for c in np.unique(k):  # then the shapes' own faces, where still near
                 rows = i[k == c]
                 term[rows, c] = np.maximum(term[rows, c],

@@ -48,6 +48,8 @@ TIGHTEN = 0.05  # rad: below this step, also try the configuration-dependent bou
 PADDING_TOLERANCE = 1e-4
 #: Below this bound on a configuration's smallest gap (m), Drake's exact clearance decides.
 EXACT_WITHIN = 0.002
+#: Gaps (m) under this are bounded with the shapes' polytopes (`ClearanceBound.gaps`).
+CORNERS_WITHIN = 0.01
 
 
 def _corners(centre, half) -> np.ndarray:
@@ -170,7 +172,7 @@ class Sweeper:
         active = np.arange(len(q0))
         while len(active):
             q = q0[active] + s[active, None] * dq[active]
-            d = np.minimum(bound.gaps(q, contact, refine_below=REACH), REACH)  # (m, P)
+            d = np.minimum(bound.gaps(q, contact, REACH, CORNERS_WITHIN), REACH)  # (m, P)
             self.queries += len(active)
             hit = np.zeros(len(active), bool)
             for i in np.nonzero(d.min(axis=1, initial=REACH) <= EXACT_WITHIN)[0]:
