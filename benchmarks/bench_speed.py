@@ -8,7 +8,10 @@ times, this tree's two lower bounds on the cycle (`planner.motion.cycle_bound`),
 size, the dense check's largest ratio to each limit, and whether it verified.
 
     python benchmarks/bench_speed.py --baseline ../base [--strokes examples/portrait_250.csv]
-        [--large HELD_OUT_4250.csv] [--skip-simulate] [--workers 2]
+        [--large HELD_OUT_4250.csv [--simulate-large]] [--skip-simulate] [--workers 2]
+
+A ~4,250-stroke file: `python examples/make_portrait_strokes.py --strokes 4250 --seed 7
+--out HELD_OUT_4250.csv` (the examples' file is seed 0).
 
 `plan` and `simulate` get `--workers` (default: every usable core) in both trees: without
 it each picks its workers from the 1-minute load average, which the benchmark's own
@@ -87,6 +90,9 @@ def main() -> None:
     parser.add_argument("--strokes", type=Path, default=HERE / "examples" / "portrait_250.csv")
     parser.add_argument("--large", type=Path, help="a ~4,250-stroke file, planned too")
     parser.add_argument("--skip-simulate", action="store_true")
+    parser.add_argument("--simulate-large", action="store_true",
+                        help="simulate the --large file too (at 1679fe5 its dense check alone "
+                             "takes some 30 minutes)")
     parser.add_argument("--workers", type=int, default=len(os.sched_getaffinity(0)),
                         help="worker processes of plan and simulate (default: usable cores)")
     args = parser.parse_args()
@@ -98,7 +104,7 @@ def main() -> None:
             workers = ["--workers", str(args.workers)]
             commands = [("plan", ["plan", *workers])] + \
                 ([("check", ["check"])] if strokes == files[0] else [])
-            if not args.skip_simulate:
+            if not args.skip_simulate and (strokes == files[0] or args.simulate_large):
                 commands.append(("simulate", ["simulate", *workers]))
             for name, command in commands:
                 got = {}
