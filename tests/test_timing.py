@@ -167,3 +167,19 @@ def test_near_duplicate_samples_at_yaw_kinks_are_timed(cell):
     p = kin.fk_tcp(cell.arm, q, cell.tool.X_FT)[:, :3, 3]
     poses = m.X_BT[:, :3, 3]
     assert np.linalg.norm(p[:, None] - poses[None], axis=2).min(axis=0).max() < 2e-4
+
+
+def test_a_peak_between_the_interval_samples_is_split_away(cell):
+    """A stroke of a held-out set whose timing, checked at the interval samples only,
+    peaked 0.04 % over a joint limit between them (the dense check found such peaks): with
+    intervals split where a sample comes near a limit, 4 kHz samples keep every limit."""
+    import json
+    from pathlib import Path
+
+    case = json.loads((Path(__file__).parent / "cases" /
+                       "timing_peak_between_samples.json").read_text())
+    pieces = [timing.Piece(np.array(p["q_rad"]), p["speed_m_s"]) for p in case["pieces"]]
+    traj = timing.time_pieces(cell.arm, cell.tool.X_FT, pieces)
+    _, _, qd, qdd = _sample(traj, rate=4000.0)
+    assert np.abs(qd / cell.arm.max_velocity).max() <= 1.0
+    assert np.abs(qdd / cell.arm.max_acceleration).max() <= 1.0

@@ -55,6 +55,11 @@ _BEND_SHARE = 0.3  # share of a joint's acceleration a bend may take between gri
 _BEND_SPLITS = 8
 _REFINE_ROUNDS = 4  # grid refinements where limits break between gridpoints
 _CHECK_SAMPLES = 6  # samples inside each grid interval in that test
+#: In that test an interval is split where a sample comes within this share of a joint
+#: limit, not only above it: a peak can lie between the samples (a 0.16 s stroke of a
+#: held-out 4,250-stroke set peaked at 1.0003 x joint 2's acceleration limit there, while
+#: its samples stayed under it).
+_CHECK_SHARE = 0.995
 
 
 class TimingError(UserError, RuntimeError):
@@ -319,7 +324,8 @@ def _broken_intervals(timed: TimedPath, arm: ArmModel) -> np.ndarray:
     f = np.linspace(0.0, 1.0, _CHECK_SAMPLES + 2)[1:-1]
     t = (timed.t[:-1, None] + np.diff(timed.t)[:, None] * f).ravel()
     _, qd, qdd = timed.eval(t)
-    over = (np.abs(qd) > arm.max_velocity) | (np.abs(qdd) > arm.max_acceleration)
+    over = (np.abs(qd) > _CHECK_SHARE * arm.max_velocity) | \
+        (np.abs(qdd) > _CHECK_SHARE * arm.max_acceleration)
     return np.flatnonzero(over.any(axis=1).reshape(-1, len(f)).any(axis=1))
 
 

@@ -14,11 +14,13 @@ axes are 9E9.
 from __future__ import annotations
 
 import functools
+import math
 from dataclasses import dataclass
 
 import numpy as np
 
 EAX_UNUSED = 9e9
+_EAX_READ = float(np.float32(EAX_UNUSED))  # 9E9 as the reader rounds it
 EAX_TEXT = "[9E9,9E9,9E9,9E9,9E9,9E9]"
 MM_DECIMALS, QUAT_DECIMALS, DEG_DECIMALS = 3, 8, 4
 #: |q| may differ from 1 by this much in a program (float32 parsing gives ~1e-7).
@@ -181,7 +183,7 @@ def _fields(value, n: int, what: str) -> tuple:
 
 def _quaternion(value, what: str) -> np.ndarray:
     q = _numbers(value, 4, f"{what} orientation")
-    norm = float(np.linalg.norm(q))
+    norm = math.sqrt(sum(x * x for x in value))  # plain floats: one of tens of thousands
     if abs(norm - 1.0) > QUAT_NORM_TOL:
         raise RapidDataError(f"{what} orientation {_show(value)} is not a unit quaternion "
                              f"(norm {norm:.7f}, must be 1 within {QUAT_NORM_TOL:g})")
@@ -196,8 +198,8 @@ def _pose(value, what: str) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _eax(value, what: str) -> None:
-    eax = _numbers(value, 6, f"{what} external axes")
-    if np.any(eax != np.float32(EAX_UNUSED)):
+    _numbers(value, 6, f"{what} external axes")
+    if any(x != _EAX_READ for x in value):
         raise RapidDataError(f"{what}: external axes must all be 9E9 (no external axes in "
                              f"this cell), got {_show(value)}")
 
@@ -207,7 +209,7 @@ def as_robtarget(value) -> RobTarget:
     q = _quaternion(rot, "robtarget")
     p = _numbers(trans, 3, "robtarget position") * 1e-3
     cf = _numbers(conf, 4, "robtarget confdata")
-    if np.any(cf != np.round(cf)) or not 0 <= cf[3] <= 7:
+    if not all(x.is_integer() for x in conf) or not 0 <= conf[3] <= 7:
         raise RapidDataError(f"robtarget confdata {_show(conf)} must be 4 integers with cfx "
                              "in 0..7")
     _eax(eax, "robtarget")
