@@ -122,7 +122,7 @@ def _polytope(shape, inspector, geometry, X: np.ndarray):
                                          np.sin(angles + np.pi / PRISM_SIDES)])
         local = np.vstack([np.column_stack([ring, np.full(PRISM_SIDES, z)]) for z in (-h, h)])
     else:
-        local = _local_points(shape, inspector, geometry)
+        local = geometry_points(inspector, geometry)
         if type(shape).__name__ in _PRIMITIVES:
             half = local.max(axis=0)
             n, d = np.vstack([np.eye(3), -np.eye(3)]), np.concatenate([half, half])
@@ -136,9 +136,11 @@ def _polytope(shape, inspector, geometry, X: np.ndarray):
 _PRIMITIVES = ("Box", "Cylinder", "Capsule", "Sphere", "Ellipsoid")
 
 
-def _local_points(shape, inspector, geometry) -> np.ndarray:
-    """Points whose hull holds a shape, in its own frame: a primitive's bounding-box
-    corners, a mesh's hull vertices."""
+def geometry_points(inspector, geometry) -> np.ndarray:
+    """Points whose convex hull holds a scene geometry, in its own frame: a primitive's
+    bounding-box corners, a mesh's hull vertices (so the farthest points of the shape from
+    any axis or point are among them)."""
+    shape = inspector.GetShape(geometry)
     kind = type(shape).__name__
     if kind not in _PRIMITIVES:
         hull = inspector.GetConvexHull(geometry)
@@ -164,7 +166,7 @@ def _capsule(shape, inspector, geometry) -> Capsule:
         return Capsule(-h, h, shape.radius())
     if kind == "Sphere":
         return Capsule(np.zeros(3), np.zeros(3), shape.radius())
-    return fit_capsule(_local_points(shape, inspector, geometry))
+    return fit_capsule(geometry_points(inspector, geometry))
 
 
 @dataclass(frozen=True)
@@ -221,7 +223,7 @@ class ClearanceBound:
             for g in geometries:
                 X = X_LBody @ inspector.GetPoseInFrame(g).GetAsMatrix4()
                 shape = inspector.GetShape(g)
-                local = _local_points(shape, inspector, g) @ X[:3, :3].T + X[:3, 3]
+                local = geometry_points(inspector, g) @ X[:3, :3].T + X[:3, 3]
                 self._points[i] = np.vstack([self._points.get(i, np.zeros((0, 3))), local])
                 if k:
                     c = _capsule(shape, inspector, g)

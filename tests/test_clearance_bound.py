@@ -25,17 +25,18 @@ def scene():
 
 @pytest.fixture(scope="module")
 def obstacle_scene(tmp_path_factory):
-    """The default cell with a tilted mesh block and a tilted cylinder beside the canvas."""
+    """The default cell with a tilted mesh cone over the canvas and a tilted cylinder
+    beside it."""
     import trimesh
     folder = tmp_path_factory.mktemp("obstacles")
-    trimesh.creation.box(extents=(60, 60, 40)).export(folder / "block.stl")
+    trimesh.creation.cone(radius=35, height=60, sections=12).export(folder / "cone.stl")
     text = default_cell_text().replace("[motion]", """[[obstacles]]
-name = "block"
+name = "cone"
 shape = "mesh"
-file = "block.stl"
+file = "cone.stl"
 scale = 0.001
-position_mm = [420, 0, 200]
-rpy_deg = [0, 20, 30]
+position_mm = [400, 20, 190]
+rpy_deg = [0, 160, 30]
 
 [[obstacles]]
 name = "post"

@@ -51,6 +51,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from cell.clearance_bound import geometry_points
 from cell.kinematics import cross
 from cell.contact import NO_CONTACT, Contact
 from cell.scene import Clearance, Scene
@@ -65,27 +66,6 @@ def _taylor(v, M, g):
     """Largest step h with v h + M h^2 / 2 <= g: how far a point starting at speed v, with
     acceleration at most M, may go before it covers the gap g."""
     return 2.0 * g / (v + np.sqrt(v * v + 2.0 * M * g) + 1e-300)
-
-
-def geometry_points(inspector, geometry) -> np.ndarray:
-    """Points whose convex hull contains a geometry, in its own frame: the bounding-box
-    corners of a primitive, the hull vertices of a mesh."""
-    shape = inspector.GetShape(geometry)
-    kind = type(shape).__name__
-    if kind == "Box":
-        half = np.array([shape.width(), shape.depth(), shape.height()]) / 2.0
-    elif kind in ("Cylinder", "Capsule"):
-        r = shape.radius()
-        half = np.array([r, r, shape.length() / 2.0 + (r if kind == "Capsule" else 0.0)])
-    elif kind == "Sphere":
-        half = np.full(3, shape.radius())
-    elif kind == "Ellipsoid":
-        half = np.array([shape.a(), shape.b(), shape.c()])
-    else:
-        hull = inspector.GetConvexHull(geometry)
-        return np.array([hull.vertex(i) for i in range(hull.num_vertices())])
-    signs = np.array(np.meshgrid([-1, 1], [-1, 1], [-1, 1])).reshape(3, -1).T
-    return signs * half
 
 
 def body_points(scene: Scene, context, body) -> np.ndarray:
