@@ -79,6 +79,7 @@ class Scene:
         self._locks = {name: threading.Lock() for name in self.contacts}
         self._build_lock = threading.Lock()
         self._bound = None
+        self.exact_checks = 0  # configurations free_mask left to Drake's exact check
         from pydrake.multibody.tree import BodyIndex
 
         self._body_name = [self.plant.get_body(BodyIndex(i)).name()
@@ -134,6 +135,7 @@ class Scene:
         ask = np.nonzero(~free)[0]
         if len(ask):
             free[ask] = self.drake_free_mask(Q[ask], contact)
+            self.exact_checks += len(ask)
         return free
 
     def drake_free_mask(self, Q: np.ndarray, contact: Contact = NO_CONTACT) -> np.ndarray:

@@ -152,8 +152,9 @@ def _resolve(cell: Cell, events: list[MoveEvent], issues, frames: _Frames) -> di
     return out
 
 
-def _check_edges(cell: Cell, scene, edges: list[_Edge], progress: bool) -> int:
-    """Check the moves in place (their `problem`); the number of configurations checked.
+def _check_edges(cell: Cell, scene, edges: list[_Edge], progress: bool) -> tuple[int, int]:
+    """Check the moves in place (their `problem`); the numbers of configurations checked,
+    all and those Drake's exact query answered.
     Linear moves are sampled (`paths.linear_paths`) and the samples checked in one batch;
     joint moves advance together by conservative advancement (`Sweeper.first_collisions`),
     one batch per contact."""
@@ -177,7 +178,7 @@ def _check_edges(cell: Cell, scene, edges: list[_Edge], progress: bool) -> int:
     for e, problem in zip(unchecked, vp.canvas_problems(
             cell, [e.p_path for e in unchecked], [e.contact == CANVAS for e in unchecked])):
         e.problem = problem
-    queries = 0
+    queries, exact_before = 0, scene.exact_checks
     for contact in dict.fromkeys(e.contact for e in edges):
         lin = [e for e in edges if e.contact == contact and e.problem is None and e.linear]
         if lin:
@@ -200,7 +201,8 @@ def _check_edges(cell: Cell, scene, edges: list[_Edge], progress: bool) -> int:
         for e, s in zip(moves, found):
             if s is not None:
                 e.problem = _collision(scene, e.q0 + s * (e.q1 - e.q0), e.contact, s)
-    return queries + sweeper.queries
+    return (queries + sweeper.queries,
+            scene.exact_checks - exact_before + sweeper.exact_queries)
 
 
 def _collision(scene, q: np.ndarray, contact: Contact, at: float) -> str:
@@ -213,7 +215,7 @@ def _collision(scene, q: np.ndarray, contact: Contact, at: float) -> str:
 
 def check_moves(cell: Cell, scene, runs, issues, progress: bool = True):
     """Check every move of every run; (moves of the fresh run, predicted cycle time, number
-    of collision queries)."""
+    of configurations collision-checked and of those Drake's exact query answered)."""
     frames = _Frames(cell)
     rules: dict[str, Contact] = {}
 
@@ -251,7 +253,7 @@ def check_moves(cell: Cell, scene, runs, issues, progress: bool = True):
             steps.append((ev, t, edge))
             prev = t.q
         plan.append((run, steps))
-    queries = _check_edges(cell, scene, list(edges.values()), progress)
+    queries = _check_edges(cell, scene, list(edges.values()), progress)  # (all, by Drake)
     for run, steps in plan:
         for ev, t, edge in steps:
             if edge is not None and edge.problem and (id(edge), ev.file, ev.line) not in told:

@@ -36,7 +36,8 @@ class VerifyReport:
     strokes: int = 0
     resume_runs: int = 0
     cycle_time: float = 0.0  # s, predicted for the program as written
-    queries: int = 0  # collision queries along the paths
+    queries: int = 0  # configurations collision-checked along the paths
+    exact_queries: int = 0  # of those, the ones Drake's exact query answered (not the bound)
     seconds: float = 0.0
 
     @property
@@ -46,8 +47,8 @@ class VerifyReport:
     def summary(self, limit: int = 30) -> str:
         head = (f"{self.program}: {len(self.moves)} moves, {self.strokes} strokes, "
                 f"{self.resume_runs} restarts replayed, {self.queries} collision queries "
-                f"in {self.seconds:.1f} s; predicted cycle time {self.cycle_time:.1f} s "
-                f"({self.cycle_time / 60:.1f} min)")
+                f"({self.exact_queries} by Drake's exact query) in {self.seconds:.1f} s; "
+                f"predicted cycle time {self.cycle_time:.1f} s ({self.cycle_time / 60:.1f} min)")
         if self.ok:
             return head + "\nOK: every check passed"
         shown = [str(i) for i in self.issues[:limit]]
@@ -164,6 +165,6 @@ def verify_program(path, cell: Cell, scene=None, resume: bool = True,
     if scene is None:
         from cell.scene import build_scene
         scene = build_scene(cell)
-    moves, cycle, queries = check_moves(cell, scene, runs, issues, progress)
+    moves, cycle, (queries, exact) = check_moves(cell, scene, runs, issues, progress)
     return VerifyReport(str(path), list(issues), moves, len(strokes), len(runs) - 1, cycle,
-                        queries, time.perf_counter() - t0)
+                        queries, exact, time.perf_counter() - t0)
