@@ -72,14 +72,7 @@ def fit_capsule(points: np.ndarray) -> Capsule:
     if t0 > t1:
         t0 = t1 = 0.5 * (t0 + t1)
     a, b = centre + t0 * axis, centre + t1 * axis
-    return Capsule(a, b, float(_point_segment(points, a, b).max()))
-
-
-def _point_segment(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    d = b - a
-    dd = float(d @ d)
-    t = np.clip((p - a) @ d / dd, 0.0, 1.0) if dd > 0 else np.zeros(len(p))
-    return np.linalg.norm(p - a - t[:, None] * d, axis=1)
+    return Capsule(a, b, float(segment_distance(points, points, a, b).max()))
 
 
 def segment_distance(a1, b1, a2, b2) -> np.ndarray:
@@ -208,7 +201,7 @@ class ClearanceBound:
         affected = [set(plant.GetBodiesKinematicallyAffectedBy([j])) for j in joints]
         origins = np.vstack([np.zeros(3), np.cumsum(arm.joint_origins, axis=0)])  # at q = 0
         self.link = np.full(plant.num_bodies(), -1)  # per body: its joint frame; 0 static
-        caps, polytopes, self._points, self._geometries = [], {}, {}, {}
+        caps, polytopes, self._geometries = [], {}, {}
         for i in range(plant.num_bodies()):
             body = plant.get_body(BodyIndex(i))
             frame = plant.GetBodyFrameIdIfExists(body.index())
@@ -223,8 +216,6 @@ class ClearanceBound:
             for g in geometries:
                 X = X_LBody @ inspector.GetPoseInFrame(g).GetAsMatrix4()
                 shape = inspector.GetShape(g)
-                local = geometry_points(inspector, g) @ X[:3, :3].T + X[:3, 3]
-                self._points[i] = np.vstack([self._points.get(i, np.zeros((0, 3))), local])
                 if k:
                     c = _capsule(shape, inspector, g)
                     caps.append((i, X[:3, :3] @ c.a + X[:3, 3], X[:3, :3] @ c.b + X[:3, 3], c.r,
@@ -262,8 +253,7 @@ class ClearanceBound:
 
     def pairs(self, contact: Contact) -> _Pairs:
         """The pairs checked under a contact (filters and paddings), computed once."""
-        key = contact
-        if key not in self._pairs:
+        if contact not in self._pairs:
             checker = self._scene.checker
             F = self.filtered(contact)
             has = self.link >= 0
@@ -285,10 +275,10 @@ class ClearanceBound:
                 else:
                     cc += [(g, h, p) for g in ga for h in np.nonzero(self.cap_body == rb)[0]]
             cs, cc = np.array(cs, int).reshape(-1, 3), np.array(cc, int).reshape(-1, 3)
-            self._pairs[key] = _Pairs(a, b, padding, cs[:, 0], cs[:, 1], *_groups(cs[:, 2]),
+            self._pairs[contact] = _Pairs(a, b, padding, cs[:, 0], cs[:, 1], *_groups(cs[:, 2]),
                                       padding[cs[:, 2]], cc[:, 0], cc[:, 1],
                                       *_groups(cc[:, 2]), padding[cc[:, 2]])
-        return self._pairs[key]
+        return self._pairs[contact]
 
     def _one_joint_gap(self, a: int, b: int) -> float:
         """A lower bound, over every configuration, of the distance between two bodies whose
@@ -305,7 +295,7 @@ class ClearanceBound:
             hi = min(self.arm.upper[j], lo + 2 * np.pi)
             angles = np.linspace(lo, hi, int(np.ceil((hi - lo) / ONE_JOINT_STEP)) + 1)
             axis = self.arm.joint_axes[j]
-            points = self._points[a]
+            points = np.vstack([self.cap_hull[g][2] for g in np.nonzero(self.cap_body == a)[0]])
             radius = np.linalg.norm(points - np.outer(points @ axis, axis), axis=1).max()
             scene = self._scene
             context = scene.diagram.CreateDefaultContext()

@@ -151,7 +151,7 @@ class Sweeper:
         bound in one batch and asks Drake's exact clearance only where the bound comes
         within EXACT_WITHIN of a collision."""
         q0, q1 = np.asarray(q0, float).reshape(-1, 6), np.asarray(q1, float).reshape(-1, 6)
-        scene, checker = self.scene, self.scene.checker_for(contact)
+        scene = self.scene
         bound = scene.bound
         pairs = bound.pairs(contact)
         r_p, o_p = self.row[pairs.robot], self.row[pairs.other]  # rows; o_p < 0: environment
@@ -176,7 +176,7 @@ class Sweeper:
             self.queries += len(active)
             hit = np.zeros(len(active), bool)
             for i in np.nonzero(d.min(axis=1, initial=REACH) <= EXACT_WITHIN)[0]:
-                c = checker.CalcRobotClearance(q[i], REACH)
+                c = scene.checker_for(contact).CalcRobotClearance(q[i], REACH)
                 self.exact_queries += 1
                 exact = np.asarray(c.distances())
                 if len(exact) and exact.min() < -PADDING_TOLERANCE:
