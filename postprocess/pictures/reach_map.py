@@ -22,12 +22,13 @@ def reach_map_png(rmap: ReachMap, path: str | Path, strokes=(), report: CheckRep
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib.collections import LineCollection
 
     from common.atomic import save_figure
 
     failed = set(report.failed_strokes) if report is not None else set()
     u, v = rmap.u * 1e3, rmap.v * 1e3
-    fig, ax = plt.subplots(figsize=(7.5, 6.5))
+    fig, ax = plt.subplots(figsize=(7.5, 6.5), layout="constrained")
     du, dv = (u[1] - u[0] if len(u) > 1 else 1.0), (v[1] - v[0] if len(v) > 1 else 1.0)
     extent = (u[0] - du / 2, u[-1] + du / 2, v[0] - dv / 2, v[-1] + dv / 2)
     image = ax.imshow(np.degrees(rmap.margin), origin="lower", extent=extent, cmap="viridis",
@@ -36,18 +37,19 @@ def reach_map_png(rmap: ReachMap, path: str | Path, strokes=(), report: CheckRep
     shade = np.zeros(rmap.reachable.shape + (4,))
     shade[~rmap.reachable] = (0.55, 0.55, 0.55, 1.0)
     ax.imshow(shade, origin="lower", extent=extent, interpolation="nearest")
+    lines = {False: [], True: []}  # one collection each: hundreds of plot calls take a second
     for s in strokes:
         pts, _ = s.centreline(1e-3)
         bad = s.index in failed
-        ax.plot(pts[:, 0] * 1e3, pts[:, 1] * 1e3, color="red" if bad else "white",
-                lw=1.6 if bad else 0.6, alpha=1.0 if bad else 0.8)
+        lines[bad].append(pts * 1e3)
         if bad:
             ax.annotate(str(s.index), pts[0] * 1e3, color="red", fontsize=8)
+    ax.add_collection(LineCollection(lines[False], colors="white", linewidths=0.6, alpha=0.8))
+    ax.add_collection(LineCollection(lines[True], colors="red", linewidths=1.6))
     ax.set_xlabel("canvas x (mm)")
     ax.set_ylabel("canvas y (mm)")
     reached = rmap.reachable.mean()
     ax.set_title(title or f"vertical brush reach: {reached:.0%} of the canvas"
                  + (f", {len(failed)} stroke(s) fail" if failed else ""))
     ax.set_aspect("equal")
-    fig.tight_layout()
     return save_figure(fig, path)
