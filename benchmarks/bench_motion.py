@@ -46,7 +46,7 @@ import numpy as np
 from cell.cellfile import load_cell
 from cell.scene import build_scene
 from planner.motion import path_ik, timing
-from planner.motion.planning import plan_motion, stroke_motion
+from planner.motion.planning import plan_motion, tool_motion
 from planner.motion.pool import default_workers, usable_cores
 
 
@@ -151,27 +151,40 @@ def stop_every_point(cell, motion, ik, speed: float) -> float:
     return timing.time_pieces(cell.arm, cell.tool.X_FT, pieces).duration + sum(motion.dwells)
 
 
+def paint_motions(plan, cell) -> list:
+    """The tool motions of a plan's painted strokes (`planner.motion.planning.tool_motion`)."""
+    return [tool_motion(cell, op) for op in plan.ops if type(op).__name__ == "Paint"]
+
+
+def _station(op):
+    """The primitive an operation is (a dip in one cup, a wash...), or None."""
+    from planner.ordering.operations import Dip, Dry, Wash, Wipe
+
+    return (type(op), getattr(op, "cup", None)) if isinstance(op, (Dip, Wipe, Wash, Dry)) \
+        else None
+
+
 def inline_program_time(program, plan, cell, motions, solved, sample: int) -> float:
     """Cycle time of the same plan as a HAL / Robots-style inline program: every waypoint a
     MoveL ... fine at the paint speed, travel included (see the module notes)."""
     from cell import kinematics as kin
-    from planner.motion.reach_check import primitive_motions
+    from planner.motion.program import Phase
+    from planner.ordering.operations import primitive_ops
 
     v = cell.motion.paint_speed
     pick = np.linspace(0, len(motions) - 1, min(sample, len(motions))).astype(int)
     strokes = sum(stop_every_point(cell, motions[i], solved[i], v) for i in pick)
     strokes *= len(motions) / len(pick)
-    prims = primitive_motions(cell)
-    prim_ik = path_ik.solve_paths(cell, [m.X_BT for m in prims])
-    per_label = {m.label: stop_every_point(cell, m, r, v) for m, r in zip(prims, prim_ik)}
-    label = {"Dip": lambda op: f"dip {op.cup}", "Wipe": lambda op: f"wipe {op.cup}",
-             "Wash": lambda op: "wash", "Dry": lambda op: "dry"}
-    stations = sum(per_label[label[type(op).__name__](op)] for op in plan.ops
-                   if type(op).__name__ in label)
+    prims = primitive_ops(cell)
+    prim_motions = [tool_motion(cell, op) for op in prims]
+    prim_ik = path_ik.solve_paths(cell, [m.X_BT for m in prim_motions])
+    per_station = {_station(op): stop_every_point(cell, m, r, v)
+                   for op, m, r in zip(prims, prim_motions, prim_ik)}
+    stations = sum(per_station[_station(op)] for op in plan.ops if _station(op) is not None)
     lift = 2 * (cell.motion.travel_height - cell.motion.approach_height)
     travel = 0.0
     for seg in program.segments:
-        if seg.kind == "travel":
+        if seg.phase is Phase.TRAVEL:
             q = seg.trajectory.eval(np.array([0.0, seg.duration]))[0]
             p = kin.fk_tcp(cell.arm, q, cell.tool.X_FT)[:, :3, 3]
             travel += (np.linalg.norm(p[1] - p[0]) + lift) / v  # no ramps: a lower bound
@@ -207,8 +220,7 @@ def main() -> None:
         t_plan = time.perf_counter() - start
         program = plan_motion(plan, cell, scene, progress=True, workers=args.workers)
         total = time.perf_counter() - start
-        paints = [op for op in plan.ops if type(op).__name__ == "Paint"]
-        motions = [stroke_motion(cell, op.stroke, op.stroke.index, op.toolpath) for op in paints]
+        motions = paint_motions(plan, cell)
         start = time.perf_counter()
         solved = path_ik.solve_paths(cell, [m.X_BT for m in motions])
         t_ik = time.perf_counter() - start
@@ -221,7 +233,7 @@ def main() -> None:
         # (b) dip before every stroke
         cycle_b, n_extra = _dip_every_stroke(program, plan, cell, scene, plan_transfer,
                                               args.detour_sample)
-        rows.append((n, len(paints), total, t_ik, waypoints, t_drake, drake_ok, baseline,
+        rows.append((n, len(motions), total, t_ik, waypoints, t_drake, drake_ok, baseline,
                      program.cycle_time, cycle_a, cycle_b, n_extra, k))
         print(f"{n} strokes: plan stage {t_plan:.1f} s, motion stage {total - t_plan:.1f} s "
               f"({'; '.join(program.notes)})")
@@ -243,19 +255,19 @@ def main() -> None:
 
 def _dip_every_stroke(program, plan, cell, scene, plan_transfer, sample: int):
     """Cycle time if every stroke had its own dip and wipe (see the module notes)."""
-    segs = program.segments
-    n_dips = len({s.op_index for s in segs if s.kind == "dipping"})
-    dip_time = sum(s.duration for s in segs if s.kind in ("dipping", "wiping")) / max(n_dips, 1)
-    paint = [i for i, s in enumerate(segs) if s.kind == "painting"]
+    from planner.ordering.operations import Dip, Paint, Wipe
+
+    ops = program.ops
+    n_dips = sum(isinstance(t.op, Dip) for t in ops)
+    dip_time = sum(t.t1 - t.t0 for t in ops if isinstance(t.op, (Dip, Wipe))) / max(n_dips, 1)
+    paint = [t for t in ops if isinstance(t.op, Paint)]
     n_extra = len(paint) - n_dips
-    ends = [segs[i + 1] for i in paint[:-1]]  # the retract after each stroke
     rng = np.random.default_rng(0)
-    pick = rng.choice(len(ends), min(sample, len(ends)), replace=False)
-    above = next(s for s in segs if s.kind == "dipping").trajectory.eval(np.zeros(1))[0][0]
+    pick = rng.choice(len(paint) - 1, min(sample, len(paint) - 1), replace=False)
+    above = next(t for t in ops if isinstance(t.op, Dip)).q_start()
     detour = 0.0
     for i in pick:
-        q_end = ends[i].trajectory.eval(np.array([ends[i].duration]))[0][0]
-        q_next = segs[paint[i + 1] - 1].trajectory.eval(np.zeros(1))[0][0]
+        q_end, q_next = paint[i].q_end(), paint[i + 1].q_start()
         direct = (plan_transfer(scene, q_end, q_next).duration
                   if np.abs(q_end - q_next).max() > 1e-9 else 0.0)  # as plan_motion does
         detour += (plan_transfer(scene, q_end, above).duration
@@ -267,8 +279,8 @@ def _dip_every_stroke(program, plan, cell, scene, plan_transfer, sample: int):
 
 def _plan_file(path: Path, cell):
     """The plan of a stroke file by `bristle plan`'s stages."""
-    from bristle.cli.motion_cmd import plan_stroke_file
-    return plan_stroke_file(path, cell, progress=False)
+    from bristle.job import make_plan
+    return make_plan(path, cell)
 
 
 if __name__ == "__main__":

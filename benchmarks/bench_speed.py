@@ -5,7 +5,10 @@ file) in this tree and in a baseline tree (for issue 17: commit 1679fe5, checked
 `git worktree add ../base 1679fe5`), one after the other in the same run, and prints wall
 seconds side by side with what each run reports: the planner's and the verifier's cycle
 times, this tree's two lower bounds on the cycle (`planner.motion.cycle_bound`), the plan file's
-size, the dense check's largest ratio to each limit, and whether it verified.
+size, the dense check's largest ratio to each limit, and whether it verified. For this
+tree's plans also the cycle of the same plan as a stop-at-every-point program (every
+waypoint a fine point at the paint speed, `bench_motion.inline_program_time`), from the
+plan file the run wrote, re-planned in this process after the timed runs.
 
     python benchmarks/bench_speed.py --baseline ../base [--strokes examples/portrait_250.csv]
         [--large HELD_OUT_4250.csv [--simulate-large]] [--skip-simulate] [--workers 2]
@@ -34,6 +37,7 @@ import time
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parents[1]
+STOP_SAMPLE = 400  # strokes re-timed with a stop at every waypoint, then extrapolated
 
 
 def _run(tree: Path, args: list[str], out: Path) -> tuple[float, str]:
@@ -75,6 +79,25 @@ def _figures(text: str, out: Path) -> dict:
             "largest limit ratio": max(map(float, ratios.values())) if ratios else None}
 
 
+def _stop_every_point(plan_file: Path, workers: int) -> float:
+    """Cycle (s) of the plan in `plan_file` as a stop-at-every-point program (its motion
+    planned again here, to have the timed program in memory)."""
+    from bench_motion import inline_program_time, paint_motions
+
+    from cell.cellfile import load_cell
+    from cell.scene import build_scene
+    from planner.motion import path_ik
+    from planner.motion.planning import plan_motion
+    from planner.ordering.plan_file import read_plan
+
+    cell = load_cell(None)
+    plan = read_plan(plan_file)
+    program = plan_motion(plan, cell, build_scene(cell), progress=False, workers=workers)
+    motions = paint_motions(plan, cell)
+    solved = path_ik.solve_paths(cell, [m.X_BT for m in motions])
+    return inline_program_time(program, plan, cell, motions, solved, STOP_SAMPLE)
+
+
 def _shown(value) -> str:
     """A table entry: a number to two decimals, yes/NO, or - for none."""
     if value is None:
@@ -114,6 +137,10 @@ def main() -> None:
                     wall, text = _run(tree, [*command, str(strokes), "--out", str(out)], out)
                     got[label] = (wall, _figures(text, out))
                     print(f"  {name} {strokes.name} in {label}: {wall:.1f} s", flush=True)
+                if name == "plan":
+                    got["this tree"][1]["stop every point (s)"] = _stop_every_point(
+                        Path(tmp) / f"this tree-plan-{strokes.stem}" / "plan.json", args.workers)
+                    got["baseline"][1]["stop every point (s)"] = None
                 rows.append((f"{name} {strokes.name}", got))
     print(f"\n{'command':<34}{'baseline s':>11}{'now s':>9}{'speed-up':>9}")
     for what, got in rows:
@@ -131,6 +158,9 @@ def main() -> None:
             if now[key] and now["planner cycle (s)"]:
                 print(f"{what + ': cycle / ' + key[:-4]:<54}{'':>11}"
                       f"{now['planner cycle (s)'] / now[key]:>11.2f}")
+        if now.get("stop every point (s)") and now["planner cycle (s)"]:
+            print(f"{what + ': stop every point / planner cycle':<54}{'':>11}"
+                  f"{now['stop every point (s)'] / now['planner cycle (s)']:>11.2f}")
 
 
 if __name__ == "__main__":
