@@ -425,3 +425,48 @@ def test_canvas_rules_checked_in_one_batch(cell):
     assert got[3].startswith("the brush presses 7.50 mm into the canvas at [120.0, 100.0]")
     assert got[4].startswith("a painted point [260.0, 100.0] mm (canvas frame) lies outside")
     assert got[5] is None  # painting may press, 3 mm is within press_max
+
+
+def test_linear_paths_hold_the_line_or_say_where_they_fail(cell):
+    """Random MoveL pairs, each result checked on its own terms: a clean path stays on the
+    TCP's straight line, steps at most JUMP and ends at the target; a failing sample is on
+    that line too; a reported jump is one the samples show."""
+    from cell import kinematics as kin
+    from postprocess.verify import paths as vp
+
+    arm, rng = cell.arm, np.random.default_rng(3)
+    moves = []
+    for _ in range(600):
+        q0 = rng.uniform(0.9 * arm.lower, 0.9 * arm.upper)
+        step = rng.normal(0, [0.5, 0.4, 0.4, 1.0, 0.6, 1.0]) * rng.choice([0.1, 0.5, 1.5])
+        moves.append((q0, np.clip(q0 + step, 0.95 * arm.lower, 0.95 * arm.upper)))
+    kinds = set()
+    for (q0, q1), r in zip(moves, vp.linear_paths(cell, moves)):
+        p0, p1 = kin.fk_tcp(arm, np.array([q0, q1]), cell.tool.X_FT)[:, :3, 3]
+
+        def off_line(p):
+            t = np.clip((p - p0) @ (p1 - p0) / max((p1 - p0) @ (p1 - p0), 1e-18), 0, 1)
+            return np.linalg.norm(p - (p0 + t[..., None] * (p1 - p0)), axis=-1)
+
+        if r.problem is None:
+            kinds.add("ok")
+            p = kin.fk_tcp(arm, r.q, cell.tool.X_FT)[:, :3, 3]
+            assert off_line(p).max() < 1e-6 and np.allclose(p, r.p_B)
+            assert np.abs(np.diff(np.vstack([q0, r.q]), axis=0)).max() <= vp.JUMP
+            assert np.abs(r.q[-1] - q1).max() <= 1e-4
+        elif r.problem.startswith("the linear path fails at"):
+            kinds.add("fails")
+            tcp = re.search(r"TCP \[([-\d.]+),\s*([-\d.]+),\s*([-\d.]+)\]", r.problem)
+            assert off_line(np.array([float(x) for x in tcp.groups()]) * 1e-3) < 1e-3
+        elif r.problem.startswith("the linear path cannot keep one configuration"):
+            kinds.add("jump")  # every sample found, on the line, but not one configuration
+            assert off_line(kin.fk_tcp(arm, r.q, cell.tool.X_FT)[:, :3, 3]).max() < 1e-6
+            steps = np.abs(np.diff(np.vstack([q0, r.q]), axis=0)).max()
+            reported = float(re.search(r"jump by ([\d.]+) deg", r.problem).group(1))
+            assert steps > vp.JUMP or np.abs(r.q[-1] - q1).max() > 1e-4
+            assert reported == pytest.approx(np.degrees(steps), abs=0.06) or \
+                np.abs(r.q[-1] - q1).max() > 1e-4
+        else:
+            kinds.add("branch")
+            assert "cannot change the arm configuration" in r.problem
+    assert kinds == {"ok", "fails", "jump", "branch"}

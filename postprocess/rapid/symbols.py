@@ -116,26 +116,41 @@ class RoutineRule:
     contact: Contact
 
 
+class RoutineRules:
+    """`routine_rule` for one cell, each routine name worked out once: the verifier asks
+    for every call of every replayed run (50,944 times for a 4,250-stroke program)."""
+
+    def __init__(self, cell: Cell):
+        self._primitives = {routine_base(op).upper(): RoutineRule(type(op), op.contact)
+                            for op in primitive_ops(cell)}
+        self._known: dict[str, RoutineRule | None] = {}
+
+    def __call__(self, routine: str) -> RoutineRule | None:
+        if routine not in self._known:
+            self._known[routine] = self._rule(routine)
+        return self._known[routine]
+
+    def _rule(self, routine: str) -> RoutineRule | None:
+        for name in (routine.upper(), re.sub(r"_V\d+\Z", "", routine.upper())):
+            if re.fullmatch(r"STROKE_\d+", name):
+                return RoutineRule(Paint, CANVAS)
+            if re.fullmatch(r"REPLAY_\d+", name):
+                return RoutineRule(Replay, CANVAS)
+            if name in self._primitives:
+                return self._primitives[name]
+        return None
+
+    def contact(self, routine: str) -> Contact:
+        """The contact a routine's moves may make (none for the routines without a rule)."""
+        rule = self(routine)
+        return NO_CONTACT if rule is None else rule.contact
+
+
 def routine_rule(routine: str, cell: Cell) -> RoutineRule | None:
     """A routine's rule from its name: the names `block_routine` and `routine_base` give,
     read back (case-insensitive; variants share their base's rule). None for the routines
-    that move with no contact (the runners, the resume helpers)."""
-    rules = {routine_base(op).upper(): RoutineRule(type(op), op.contact)
-             for op in primitive_ops(cell)}
-    for name in (routine.upper(), re.sub(r"_V\d+\Z", "", routine.upper())):
-        if re.fullmatch(r"STROKE_\d+", name):
-            return RoutineRule(Paint, CANVAS)
-        if re.fullmatch(r"REPLAY_\d+", name):
-            return RoutineRule(Replay, CANVAS)
-        if name in rules:
-            return rules[name]
-    return None
-
-
-def routine_contact(routine: str, cell: Cell) -> Contact:
-    """The contact a routine's moves may make (see `routine_rule`)."""
-    rule = routine_rule(routine, cell)
-    return NO_CONTACT if rule is None else rule.contact
+    that move with no contact (the runners, the resume helpers). Many names: `RoutineRules`."""
+    return RoutineRules(cell)(routine)
 
 
 def role_of(phase: Phase) -> str:

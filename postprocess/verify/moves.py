@@ -19,7 +19,7 @@ from cell.layout import Cell
 from postprocess.rapid import data as rd
 from postprocess.verify import paths as vp
 from postprocess.rapid.interp import MoveEvent
-from postprocess.rapid.symbols import routine_contact
+from postprocess.rapid.symbols import RoutineRules
 from postprocess.rapid.cycle_time import move_times
 from postprocess.verify.sweep import Sweeper
 
@@ -217,12 +217,7 @@ def check_moves(cell: Cell, scene, runs, issues, progress: bool = True):
     """Check every move of every run; (moves of the fresh run, predicted cycle time, number
     of configurations collision-checked and of those Drake's exact query answered)."""
     frames = _Frames(cell)
-    rules: dict[str, Contact] = {}
-
-    def contact_of(routine: str) -> Contact:
-        if routine not in rules:
-            rules[routine] = routine_contact(routine, cell)
-        return rules[routine]
+    contact_of = RoutineRules(cell).contact
 
     events = [ev for run in runs for ev in run.items if isinstance(ev, MoveEvent)]
     targets = _resolve(cell, events, issues, frames)

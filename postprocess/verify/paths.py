@@ -164,24 +164,31 @@ def linear_paths(cell: Cell, moves: list[tuple[np.ndarray, np.ndarray]]) -> list
         Q[sl][found] = ik.q[rows[found], pick[found]]
         reason = ik.reason[rows, pick]
         why[lo:lo + _BATCH] = np.where(found, reason, kin.OUT_OF_REACH)
-    P = kin.fk_tcp(arm, np.nan_to_num(Q), X_FT)[:, :3, 3]
-    for i, sel in zip(kept, np.split(np.arange(len(owner)), np.cumsum(n)[:-1])):
-        q0, q1 = moves[i]
-        qi = Q[sel]
+    Q = np.nan_to_num(Q)  # only read where every sample of the move was found
+    P = kin.fk_tcp(arm, Q, X_FT)[:, :3, 3]
+    # Per move, in one pass over all samples: the first sample that fails, the largest
+    # joint step (from q0 to the first sample, then between samples) and the miss at q1.
+    first = np.cumsum(n) - n
+    last = first + n - 1
+    prev = np.roll(Q, 1, axis=0)
+    prev[first] = q0s[first]
+    steps = np.abs(Q - prev).max(axis=1)
+    order = np.where(why != kin.OK, np.arange(len(why)), len(why))
+    failed_at = np.minimum.reduceat(order, first)
+    jump = np.maximum.reduceat(steps, first)
+    miss = np.abs(Q[last] - q1s[last]).max(axis=1)
+    for j, (i, lo, hi) in enumerate(zip(kept, first, last + 1)):
         problem = None
-        bad = np.flatnonzero(why[sel] != kin.OK)
-        if len(bad):
-            k = bad[0]
-            problem = (f"the linear path fails at {100 * s[sel][k]:.0f}% (TCP "
-                       f"{mm(X[sel][k, :3, 3])} mm): {kin.REASONS[why[sel][k]]}")
-        else:
-            steps = np.abs(np.diff(np.vstack([q0, qi]), axis=0)).max(axis=1)
-            if steps.max() > JUMP or np.abs(qi[-1] - q1).max() > 1e-4:
-                k = int(np.argmax(steps))
-                problem = (f"the linear path cannot keep one configuration: the joints jump by "
-                           f"{np.degrees(steps[k]):.1f} deg near {100 * s[sel][k]:.0f}% (a "
-                           "singularity or a confdata that the path does not lead to)")
-        out[i] = PathResult(np.nan_to_num(qi), P[sel], problem)
+        if failed_at[j] < hi:
+            k = failed_at[j]
+            problem = (f"the linear path fails at {100 * s[k]:.0f}% (TCP "
+                       f"{mm(X[k, :3, 3])} mm): {kin.REASONS[why[k]]}")
+        elif jump[j] > JUMP or miss[j] > 1e-4:
+            k = lo + int(np.argmax(steps[lo:hi]))
+            problem = (f"the linear path cannot keep one configuration: the joints jump by "
+                       f"{np.degrees(steps[k]):.1f} deg near {100 * s[k]:.0f}% (a "
+                       "singularity or a confdata that the path does not lead to)")
+        out[i] = PathResult(Q[lo:hi], P[lo:hi], problem)
     return out
 
 

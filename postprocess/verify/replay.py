@@ -21,7 +21,7 @@ from planner.ordering.operations import Dip, Painting
 from postprocess.rapid.interp import Machine, RapidRuntimeError, Stop
 from postprocess.rapid.load import RapidProgram, read_program
 from postprocess.rapid.reader import RapidSyntaxError
-from postprocess.rapid.symbols import routine_rule
+from postprocess.rapid.symbols import RoutineRules
 from postprocess.verify.moves import VerifiedMove, check_moves
 from postprocess.verify.static import check_literals
 
@@ -102,7 +102,7 @@ class _Stroke:
     cup: str | None  # the cup of the last dip before it
 
 
-def _strokes(run: _Run, cell: Cell) -> list[_Stroke]:
+def _strokes(run: _Run, rules: RoutineRules) -> list[_Stroke]:
     """What each counter update closes: the painting calls since the previous one."""
     out, painting, cup = [], [], None
     for kind, value, file, line in run.log:
@@ -111,7 +111,7 @@ def _strokes(run: _Run, cell: Cell) -> list[_Stroke]:
                 out.append(_Stroke(tuple(painting), cup))
             painting = []
             continue
-        rule = routine_rule(value, cell)
+        rule = rules(value)
         if rule is not None and rule.kind in Painting:
             painting.append((value, file, line))
         elif rule is not None and rule.kind is Dip:
@@ -121,10 +121,10 @@ def _strokes(run: _Run, cell: Cell) -> list[_Stroke]:
     return out
 
 
-def _check_restart(run: _Run, k: int, strokes: list[_Stroke], cell: Cell, issues: _Issues,
-                   main_file: str) -> None:
+def _check_restart(run: _Run, k: int, strokes: list[_Stroke], rules: RoutineRules,
+                   issues: _Issues, main_file: str) -> None:
     """A restart after stroke k paints stroke k + 1 first (after a dip in its cup), only it."""
-    done = _strokes(run, cell)
+    done = _strokes(run, rules)
     painted = done[0].calls if done else ()
     expected = strokes[k].calls if k < len(strokes) else ()
     where = painted[0][1:] if painted else (main_file, 1)
@@ -152,7 +152,8 @@ def verify_program(path, cell: Cell, scene=None, resume: bool = True,
         return VerifyReport(str(path), list(issues), seconds=time.perf_counter() - t0)
     check_literals(program, issues.add)
     fresh = _replay(program, None, issues)
-    strokes = _strokes(fresh, cell)
+    rules = RoutineRules(cell)
+    strokes = _strokes(fresh, rules)
     runs = [fresh]
     main_file = program.modules[program.static[0]].file
     has_counter = any(COUNTER in program.modules[k].decls for k in program.static)
@@ -160,7 +161,7 @@ def verify_program(path, cell: Cell, scene=None, resume: bool = True,
         for k in tqdm(range(1, len(strokes) + 1), desc="verify: restarts", unit="restart",
                       disable=not progress, leave=False):
             run = _replay(program, k, issues)
-            _check_restart(run, k, strokes, cell, issues, main_file)
+            _check_restart(run, k, strokes, rules, issues, main_file)
             runs.append(run)
     if scene is None:
         from cell.scene import build_scene
