@@ -58,29 +58,29 @@ def _list(values, decimals: int) -> str:
 # -- orientation ----------------------------------------------------------------------
 
 def quaternion_of(R: np.ndarray) -> np.ndarray:
-    """Unit quaternion [q1 (scalar), q2, q3, q4] of a rotation matrix, with q1 >= 0."""
+    """Unit quaternions [q1 (scalar), q2, q3, q4] of rotation matrices (..., 3, 3) ->
+    (..., 4), in the canonical sign (`canonical`)."""
     R = np.asarray(R, dtype=float)
-    m = np.array([1 + R[0, 0] + R[1, 1] + R[2, 2], 1 + R[0, 0] - R[1, 1] - R[2, 2],
-                  1 - R[0, 0] + R[1, 1] - R[2, 2], 1 - R[0, 0] - R[1, 1] + R[2, 2]])
-    k = int(np.argmax(m))  # the largest component: divide by it for accuracy
-    s = 2.0 * np.sqrt(max(m[k], 1e-300))
-    if k == 0:
-        q = [s / 4, (R[2, 1] - R[1, 2]) / s, (R[0, 2] - R[2, 0]) / s, (R[1, 0] - R[0, 1]) / s]
-    elif k == 1:
-        q = [(R[2, 1] - R[1, 2]) / s, s / 4, (R[0, 1] + R[1, 0]) / s, (R[0, 2] + R[2, 0]) / s]
-    elif k == 2:
-        q = [(R[0, 2] - R[2, 0]) / s, (R[0, 1] + R[1, 0]) / s, s / 4, (R[1, 2] + R[2, 1]) / s]
-    else:
-        q = [(R[1, 0] - R[0, 1]) / s, (R[0, 2] + R[2, 0]) / s, (R[1, 2] + R[2, 1]) / s, s / 4]
-    return canonical(np.array(q))
+    r = lambda i, j: R[..., i, j]  # noqa: E731
+    m = np.stack([1 + r(0, 0) + r(1, 1) + r(2, 2), 1 + r(0, 0) - r(1, 1) - r(2, 2),
+                  1 - r(0, 0) + r(1, 1) - r(2, 2), 1 - r(0, 0) - r(1, 1) + r(2, 2)], axis=-1)
+    k = np.argmax(m, axis=-1)  # the largest component: divide by it for accuracy
+    s = 2.0 * np.sqrt(np.maximum(np.take_along_axis(m, k[..., None], axis=-1)[..., 0], 1e-300))
+    a, b, c = r(2, 1) - r(1, 2), r(0, 2) - r(2, 0), r(1, 0) - r(0, 1)
+    d, e, f = r(0, 1) + r(1, 0), r(0, 2) + r(2, 0), r(1, 2) + r(2, 1)
+    by_k = np.stack([np.stack([s / 4, a / s, b / s, c / s], axis=-1),  # k = 0: q1 largest
+                     np.stack([a / s, s / 4, d / s, e / s], axis=-1),
+                     np.stack([b / s, d / s, s / 4, f / s], axis=-1),
+                     np.stack([c / s, e / s, f / s, s / 4], axis=-1)])
+    return canonical(np.take_along_axis(by_k, k[None, ..., None], axis=0)[0])
 
 
 def canonical(q: np.ndarray) -> np.ndarray:
-    """q / |q| with the sign that makes the first nonzero component positive."""
+    """q / |q| (..., 4) with the sign that makes each first nonzero component positive."""
     q = np.asarray(q, dtype=float)
-    q = q / np.linalg.norm(q)
-    lead = q[np.flatnonzero(np.abs(q) > 1e-12)[0]]
-    return q if lead > 0 else -q
+    q = q / np.sqrt((q * q).sum(axis=-1, keepdims=True))  # the rounding of q.dot(q)
+    lead = np.take_along_axis(q, np.argmax(np.abs(q) > 1e-12, axis=-1)[..., None], axis=-1)
+    return np.where(lead > 0, q, -q)
 
 
 def rotation_of(q: np.ndarray) -> np.ndarray:
@@ -111,8 +111,17 @@ def poses(p: np.ndarray, quat: np.ndarray) -> np.ndarray:
 
 def robtarget_text(X: np.ndarray, cf: np.ndarray) -> str:
     """robtarget [[x,y,z],[q],[cf1,cf4,cf6,cfx],[eax]] of a TCP pose X (m) in its frame."""
-    cf = ",".join(str(int(c)) for c in cf)
-    return f"[{pose_text(X)[1:-1]},[{cf}],{EAX_TEXT}]"
+    return robtarget_texts(np.asarray(X)[None], np.asarray(cf)[None])[0]
+
+
+def robtarget_texts(X: np.ndarray, cf: np.ndarray) -> list[str]:
+    """`robtarget_text` of poses (N, 4, 4) with confdata (N, 4): the quaternions in one
+    batch, a stroke's few hundred targets in one call."""
+    X = np.asarray(X, dtype=float)
+    p, quat = X[:, :3, 3] * 1e3, quaternion_of(X[:, :3, :3])
+    return [f"[{_list(pi, MM_DECIMALS)},{_list(qi, QUAT_DECIMALS)},"
+            f"[{','.join(str(int(c)) for c in ci)}],{EAX_TEXT}]"
+            for pi, qi, ci in zip(p, quat, cf)]
 
 
 def jointtarget_text(q: np.ndarray) -> str:

@@ -124,9 +124,22 @@ class _Writer:
         targets = [t for seg in program.segments for t in seg.targets]
         Q = np.array([t.q for t in targets], dtype=float)
         self.cf = dict(zip(map(id, targets), confdata(cell.arm, Q)))  # planned confdata
+        self.robtargets = self._robtarget_texts(targets)
         self.zones: dict[str, str] = {}
         self.routines: dict[str, list[str]] = {}  # shared routines, by name
         self._shared: dict[tuple[str, tuple[str, ...]], str] = {}
+
+    def _robtarget_texts(self, targets) -> dict[int, str]:
+        """id -> robtarget text of every target that is not a jointtarget, in its work
+        object (the canvas frame or wobj0): all of them in one batch."""
+        cartesian = list({id(t): t for t in targets if t.move != "AbsJ"}.values())
+        if not cartesian:
+            return {}
+        X_W = self.X_WB @ np.array([t.X_BT for t in cartesian])
+        canvas = np.array([t.in_canvas_frame for t in cartesian])
+        X_W[canvas] = self.X_CW @ X_W[canvas]
+        texts = rd.robtarget_texts(X_W, np.array([self.cf[id(t)] for t in cartesian]))
+        return dict(zip(map(id, cartesian), texts))
 
     # -- moves ----------------------------------------------------------------------
     def move_lines(self, timed: TimedOp, depth: int) -> list[str]:
@@ -136,7 +149,6 @@ class _Writer:
                 lines.append(f"{IND * depth}WaitTime \\InPos, {rd.fmt(seg.duration, 3)};")
                 continue
             for t in seg.targets:
-                c = self.cf[id(t)]
                 speed = self.speeds.name(t, seg.phase)
                 zone, decl = zone_name(t.zone)
                 if decl:
@@ -145,9 +157,8 @@ class _Writer:
                     lines.append(f"{IND * depth}MoveAbsJ {rd.jointtarget_text(t.q)}, {speed}, "
                                  f"{zone}, tBrush;")
                     continue
-                X_W = self.X_WB @ t.X_BT
-                X, wobj = (self.X_CW @ X_W, "wCanvas") if t.in_canvas_frame else (X_W, "wobj0")
-                lines.append(f"{IND * depth}Move{t.move} {rd.robtarget_text(X, c)}, {speed}, "
+                wobj = "wCanvas" if t.in_canvas_frame else "wobj0"
+                lines.append(f"{IND * depth}Move{t.move} {self.robtargets[id(t)]}, {speed}, "
                              f"{zone}, tBrush \\WObj:={wobj};")
         return lines
 
