@@ -34,6 +34,20 @@ def test_quaternion_matches_scipy_and_is_canonical():
         np.testing.assert_allclose(rd.rotation_of(q), rot, atol=1e-12)
 
 
+def test_quaternions_in_a_batch_match_scipy_and_each_alone():
+    """The writer turns all targets in one batch: each row as scipy has it (half turns
+    included, where the largest component is not q1) and as the one-matrix call."""
+    R = np.concatenate([Rotation.random(500, random_state=4).as_matrix(),
+                        Rotation.from_rotvec(np.pi * np.eye(3)).as_matrix()])
+    q = rd.quaternion_of(R)
+    ref = np.roll(Rotation.from_matrix(R).as_quat(), 1, axis=1)
+    lead = ref[np.arange(len(ref)), np.argmax(np.abs(ref) > 1e-12, axis=1)]
+    np.testing.assert_allclose(q, np.where(lead[:, None] > 0, ref, -ref), atol=1e-12)
+    assert np.array_equal(q, np.array([rd.quaternion_of(r) for r in R]))
+    texts = rd.robtarget_texts(_poses(50, seed=5), np.tile([0, -1, 2, 4], (50, 1)))
+    assert texts == [rd.robtarget_text(X, [0, -1, 2, 4]) for X in _poses(50, seed=5)]
+
+
 @pytest.mark.parametrize("angle", [np.pi, np.pi - 1e-9])
 def test_quaternion_of_half_turns(angle):
     """Near q1 = 0 the sign is fixed by the first nonzero component, and stays a rotation."""
