@@ -149,6 +149,19 @@ def test_the_check_finds_collisions_and_overspeed(plan, cell, scene):
     check = check_program(bad, cell, scene, rate=100.0)
     hits = [v for v in check.violations if v.kind == "collision"]
     assert hits and all(bad.segments[v.segment].phase is Phase.TRAVEL for v in hits)
+    # The samples go to the scene in batches per contact; Drake's exact check of each
+    # segment's samples on its own finds the same first collision in the same segments.
+    from planner.motion.path_ik import thin_for_collisions
+    from planner.motion.program_check import segment_times
+
+    first = []
+    for i, seg in enumerate(bad.segments):
+        t = segment_times(seg, 100.0)
+        keep = thin_for_collisions(seg.trajectory.eval(t)[0])
+        free = scene.drake_free_mask(seg.trajectory.eval(t)[0][keep], seg.contact)
+        if not free.all():
+            first.append((i, seg.t0 + float(t[keep][np.argmin(free)])))
+    assert [(v.segment, v.t) for v in hits] == first
 
     @dataclass(frozen=True)
     class Faster:

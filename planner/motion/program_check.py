@@ -99,6 +99,47 @@ def _speed_limit(seg: Segment) -> float | None:
     return max(speeds) if speeds else None
 
 
+class _CollisionBatches:
+    """The dense check's collision samples, gathered per contact and asked of the scene in
+    batches of BATCH configurations (a query per segment costs more in its fixed overhead
+    than in the samples: 7,426 of them were 14 of 17 s at 250 strokes)."""
+
+    BATCH = 65536
+
+    def __init__(self, scene, owner, violations: list):
+        self.scene, self.owner, self.violations = scene, owner, violations
+        self.pending: dict = {}  # contact -> [(segment index, segment, q (n, 6), t (n,))]
+        self.count: dict = {}  # contact -> configurations pending
+
+    def add(self, i: int, seg: Segment, q: np.ndarray, t: np.ndarray) -> None:
+        self.pending.setdefault(seg.contact, []).append((i, seg, q, t))
+        self.count[seg.contact] = self.count.get(seg.contact, 0) + len(q)
+        if self.count[seg.contact] >= self.BATCH:
+            self._check(seg.contact)
+
+    def flush(self) -> None:
+        for contact in list(self.pending):
+            self._check(contact)
+
+    def _check(self, contact) -> None:
+        waiting = self.pending.pop(contact, [])
+        self.count[contact] = 0
+        if not waiting:
+            return
+        free = self.scene.free_mask(np.concatenate([w[2] for w in waiting]), contact)
+        ends = np.cumsum([len(w[2]) for w in waiting])
+        for (i, seg, q, t), ok in zip(waiting, np.split(free, ends[:-1])):
+            if ok.all():
+                continue
+            k = int(np.argmin(ok))
+            pairs = self.scene.colliding_pairs(q[k], contact)
+            what = ", ".join(f"{c.robot_body} with {c.other_body} ({c.distance * 1e3:.1f} mm)"
+                             for c in pairs[:3]) or "within the padding"
+            self.violations.append((i, Diagnostic(
+                "collision", f"{seg.phase.value} in {describe(self.owner[i])}, contact "
+                f"{contact}: {what}", "collision", segment=i, t=float(t[k]))))
+
+
 def check_program(program: Program, cell: Cell, scene=None, rate: float = 250.0,
                   progress: bool = False) -> ProgramCheck:
     """Sample every segment at `rate` Hz; see the module notes. Without a scene, no
@@ -108,10 +149,11 @@ def check_program(program: Program, cell: Cell, scene=None, rate: float = 250.0,
     arm = cell.arm
     centre, half = (arm.upper + arm.lower) / 2, (arm.upper - arm.lower) / 2
     worst = {k: Worst() for k in RATIO_KINDS}
-    violations: list[Diagnostic] = []
+    violations: list[tuple[int, Diagnostic]] = []  # (segment, what): sorted by segment
     total = checked = 0
     prev_end = None
     owner = [timed.op for timed in program.ops for _ in timed.segments]
+    batches = _CollisionBatches(scene, owner, violations)
     segments = tqdm(program.segments, desc="dense check", unit="segment", disable=not progress)
     for i, seg in enumerate(segments):
         t = segment_times(seg, rate)
@@ -132,24 +174,18 @@ def check_program(program: Program, cell: Cell, scene=None, rate: float = 250.0,
             if value > 1 + _TOL:
                 what = f"joint {w.joint} at {value:.4f} x its limit" if w.joint else \
                     f"{value * limit * 1e3:.1f} mm/s, limit {limit * 1e3:.1f} mm/s"
-                violations.append(Diagnostic(kind, what, kind, segment=i, t=w.t))
+                violations.append((i, Diagnostic(kind, what, kind, segment=i, t=w.t)))
         if prev_end is not None:
             gap, t_gap = np.abs(q[0] - prev_end[0]).max(), abs(seg.t0 - prev_end[1])
             if gap > _JOIN_TOL or t_gap > 1e-9:
-                violations.append(Diagnostic("join", f"starts {gap:.2e} rad and {t_gap:.2e} s "
-                                             f"away from where segment {i - 1} ended", "join",
-                                             segment=i, t=seg.t0))
+                violations.append((i, Diagnostic(
+                    "join", f"starts {gap:.2e} rad and {t_gap:.2e} s away from where segment "
+                    f"{i - 1} ended", "join", segment=i, t=seg.t0)))
         prev_end = (q[-1], seg.t1)
         if scene is not None:
             keep = thin_for_collisions(q)
-            free = scene.free_mask(q[keep], seg.contact)
+            batches.add(i, seg, q[keep], seg.t0 + t[keep])
             checked += len(keep)
-            if not free.all():
-                k = int(keep[np.argmin(free)])
-                pairs = scene.colliding_pairs(q[k], seg.contact)
-                what = ", ".join(f"{c.robot_body} with {c.other_body} ({c.distance * 1e3:.1f} mm)"
-                                 for c in pairs[:3]) or "within the padding"
-                violations.append(Diagnostic(
-                    "collision", f"{seg.phase.value} in {describe(owner[i])}, contact "
-                    f"{seg.contact}: {what}", "collision", segment=i, t=seg.t0 + float(t[k])))
-    return ProgramCheck(rate, total, worst, tuple(violations), checked)
+    batches.flush()
+    violations.sort(key=lambda v: v[0])  # stable: a segment's limits, then its collision
+    return ProgramCheck(rate, total, worst, tuple(v for _, v in violations), checked)
