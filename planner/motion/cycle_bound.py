@@ -23,14 +23,12 @@ faster ramps could still win.
 
 from __future__ import annotations
 
-from collections import defaultdict
-
 import numpy as np
 
 from cell import kinematics as kin
 from cell.layout import Cell
 from planner.motion.program import Phase, Program, Segment
-from planner.motion.timing import Window
+from planner.motion.timing import sample_trajectories
 
 RATE = 50.0  # Hz: trajectory samples per second of program time (fewer samples: a lower bound)
 AT_REST = 1e-6  # rad/s: below this a joint counts as still
@@ -74,7 +72,10 @@ def _distinct_bounds(segments, cell: Cell) -> tuple[np.ndarray, np.ndarray]:
     """Both bounds of each segment; the tips of all segments' samples in one FK batch."""
     arm = cell.arm
     samples, joint = [], []
-    for seg, (q, dq) in zip(segments, _samples(segments)):
+    times = [np.linspace(0.0, s.duration, max(2, int(np.ceil(s.duration * RATE)) + 1))
+             for s in segments]
+    for seg, (q, dq, _) in zip(segments, sample_trajectories([s.trajectory for s in segments],
+                                                              times)):
         variation = np.abs(np.diff(q, axis=0)).sum(axis=0)
         resting = np.abs(dq[[0, -1]]).max() < AT_REST
         joint.append(seg.duration if not variation.any() else  # a dwell
@@ -98,29 +99,6 @@ def _distinct_bounds(segments, cell: Cell) -> tuple[np.ndarray, np.ndarray]:
             v = max(t.speed for t in seg.targets) + SPEED_SLACK
             at_speeds[k] = max(plain[k], tip_length / v)
     return plain, at_speeds
-
-
-def _samples(segments) -> list[tuple[np.ndarray, np.ndarray]]:
-    """(q, dq) of each segment at RATE Hz. The windows of one timed path (a stroke's
-    approach, painting and lift-off) come from one evaluation of that path."""
-    times = [np.linspace(0.0, s.duration, max(2, int(np.ceil(s.duration * RATE)) + 1))
-             for s in segments]
-    out: list = [None] * len(segments)
-    windows = defaultdict(list)  # id(timed path) -> indices of the segments that window it
-    for k, seg in enumerate(segments):
-        if isinstance(seg.trajectory, Window):
-            windows[id(seg.trajectory.base)].append(k)
-        else:
-            q, dq, _ = seg.trajectory.eval(times[k])
-            out[k] = (np.asarray(q, float), np.asarray(dq, float))
-    for ks in windows.values():
-        w = [segments[k].trajectory for k in ks]
-        q, dq, _ = w[0].base.eval(np.concatenate(
-            [np.clip(times[k], 0.0, wk.duration) + wk.t_start for k, wk in zip(ks, w)]))
-        ends = np.cumsum([len(times[k]) for k in ks])
-        for k, a, b in zip(ks, ends - [len(times[k]) for k in ks], ends):
-            out[k] = (q[a:b], dq[a:b])
-    return out
 
 
 def bound_text(program: Program, cell: Cell) -> str:

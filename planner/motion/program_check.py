@@ -30,6 +30,7 @@ from cell.layout import Cell
 from common.errors import Diagnostic
 from planner.motion.path_ik import thin_for_collisions
 from planner.motion.program import Program, Segment
+from planner.motion.timing import sample_trajectories
 from planner.ordering.operations import describe
 
 RATIO_KINDS = ("position", "velocity", "acceleration", "tcp speed")
@@ -99,6 +100,30 @@ def _speed_limit(seg: Segment) -> float | None:
     return max(speeds) if speeds else None
 
 
+def _sampled(segments, cell: Cell, rate: float, progress: bool, group: int = 512):
+    """(index, segment, times, (q, qd, qdd), TCP speed or None) of every segment, sampled
+    `group` segments at a time: their trajectories in one `sample_trajectories` call and
+    the TCP speeds of those with a speed limit in one forward-kinematics batch."""
+    from tqdm import tqdm
+
+    with tqdm(total=len(segments), desc="dense check", unit="segment",
+              disable=not progress) as bar:
+        for lo in range(0, len(segments), group):
+            part = segments[lo:lo + group]
+            times = [segment_times(seg, rate) for seg in part]
+            sampled = sample_trajectories([seg.trajectory for seg in part], times)
+            limited = [k for k, seg in enumerate(part) if _speed_limit(seg) is not None]
+            speeds = dict.fromkeys(range(len(part)))
+            if limited:
+                q = np.concatenate([sampled[k][0] for k in limited])
+                qd = np.concatenate([sampled[k][1] for k in limited])
+                ends = np.cumsum([len(times[k]) for k in limited])
+                speeds.update(zip(limited, np.split(tcp_speed(cell, q, qd), ends[:-1])))
+            for k, seg in enumerate(part):
+                yield lo + k, seg, times[k], sampled[k], speeds[k]
+            bar.update(len(part))
+
+
 class _CollisionBatches:
     """The dense check's collision samples, gathered per contact and asked of the scene in
     batches of BATCH configurations (a query per segment costs more in its fixed overhead
@@ -144,8 +169,6 @@ def check_program(program: Program, cell: Cell, scene=None, rate: float = 250.0,
                   progress: bool = False) -> ProgramCheck:
     """Sample every segment at `rate` Hz; see the module notes. Without a scene, no
     collision check (the report says 0 collision-checked samples)."""
-    from tqdm import tqdm
-
     arm = cell.arm
     centre, half = (arm.upper + arm.lower) / 2, (arm.upper - arm.lower) / 2
     worst = {k: Worst() for k in RATIO_KINDS}
@@ -154,17 +177,14 @@ def check_program(program: Program, cell: Cell, scene=None, rate: float = 250.0,
     prev_end = None
     owner = [timed.op for timed in program.ops for _ in timed.segments]
     batches = _CollisionBatches(scene, owner, violations)
-    segments = tqdm(program.segments, desc="dense check", unit="segment", disable=not progress)
-    for i, seg in enumerate(segments):
-        t = segment_times(seg, rate)
-        q, qd, qdd = seg.trajectory.eval(t)
+    for i, seg, t, (q, qd, qdd), speed in _sampled(program.segments, cell, rate, progress):
         total += len(t)
         ratios = {"position": np.abs(q - centre) / half,
                   "velocity": np.abs(qd) / arm.max_velocity,
                   "acceleration": np.abs(qdd) / arm.max_acceleration}
         limit = _speed_limit(seg)
         if limit is not None:
-            ratios["tcp speed"] = (tcp_speed(cell, q, qd) / limit)[:, None]
+            ratios["tcp speed"] = (speed / limit)[:, None]
         for kind, r in ratios.items():
             k = np.unravel_index(np.argmax(r), r.shape)
             value = float(r[k])

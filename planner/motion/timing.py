@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import functools
 import logging
+from collections import defaultdict
 from dataclasses import dataclass
 
 import numpy as np
@@ -260,6 +261,28 @@ class Window:
 
     def eval(self, t):
         return self.base.eval(np.clip(np.asarray(t, dtype=float), 0.0, self.duration) + self.t_start)
+
+
+def sample_trajectories(trajectories, times) -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
+    """(q, qd, qdd) of each trajectory at its own times (local, s). The windows of one
+    timed path (a stroke's approach, painting and lift-off) come from one evaluation of
+    that path: a program's checks sample thousands of segments."""
+    out: list = [None] * len(trajectories)
+    windows = defaultdict(list)  # id(timed path) -> indices of the trajectories that window it
+    for k, trajectory in enumerate(trajectories):
+        if isinstance(trajectory, Window):
+            windows[id(trajectory.base)].append(k)
+        else:
+            out[k] = tuple(np.asarray(x, dtype=float) for x in trajectory.eval(times[k]))
+    for ks in windows.values():
+        w = [trajectories[k] for k in ks]
+        sampled = w[0].base.eval(np.concatenate(
+            [np.clip(np.asarray(times[k], dtype=float), 0.0, wk.duration) + wk.t_start
+             for k, wk in zip(ks, w)]))
+        counts = [len(times[k]) for k in ks]
+        for k, end, n in zip(ks, np.cumsum(counts), counts):
+            out[k] = tuple(x[end - n:end] for x in sampled)
+    return out
 
 
 @dataclass(frozen=True)
