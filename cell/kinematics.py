@@ -137,6 +137,11 @@ class IKResult:
     def reason_text(self, n: int, s: int) -> str:
         return REASONS[int(self.reason[n, s])]
 
+    def rows(self, index) -> "IKResult":
+        """The candidates of some of the poses only (a slice, indices or a mask)."""
+        return IKResult(self.arm, self.q[index], self.valid[index], self.reason[index],
+                        self.limit_violation[index], self.n_turns)
+
 
 def _wrap(angle: np.ndarray, centre: np.ndarray | float) -> np.ndarray:
     """Angle + 2 pi k in [centre - pi, centre + pi)."""

@@ -470,3 +470,25 @@ def test_linear_paths_hold_the_line_or_say_where_they_fail(cell):
             kinds.add("branch")
             assert "cannot change the arm configuration" in r.problem
     assert kinds == {"ok", "fails", "jump", "branch"}
+
+
+def test_robtargets_resolve_or_say_why_not(cell):
+    """A robtarget resolves to the configuration its confdata names (forward kinematics
+    gives its pose back); one whose configuration is singular says so; one out of reach
+    says no configuration reaches it. Mixed in one batch, each gets its own answer."""
+    from cell import kinematics as kin
+    from cell.confdata import confdata
+    from postprocess.verify import paths as vp
+
+    X_FT = cell.tool.X_FT
+    good = np.array([0.3, 0.2, 0.3, 0.5, 0.9, -0.4])
+    singular = np.array([0.3, 0.2, 0.3, 0.5, 0.001, -0.4])
+    X = kin.fk_tcp(cell.arm, np.array([good, singular, good]), X_FT)
+    X[2, :3, 3] += [2.0, 0.0, 0.0]  # 2 m further out
+    cf = confdata(cell.arm, np.array([good, singular, good]))
+    ok, bad, far = vp.resolve_robtargets(cell, X, X_FT, cf)
+    assert ok.problem is None
+    assert np.allclose(kin.fk_tcp(cell.arm, ok.q, X_FT), X[0], atol=1e-9)
+    assert bad.q is None and "selects is not usable" in bad.problem
+    assert "singularity" in bad.problem
+    assert far.q is None and "no configuration with confdata" in far.problem

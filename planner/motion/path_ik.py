@@ -275,8 +275,7 @@ def _refine(cell: Cell, paths: list[PathIK]) -> list[PathIK]:
             p = paths[i]
             rows = slice(start, start + len(bad))
             start = rows.stop
-            sub = kin.IKResult(cell.arm, ik.q[rows], ik.valid[rows], ik.reason[rows],
-                               ik.limit_violation[rows], ik.n_turns)
+            sub = ik.rows(rows)
             q_new = _nearest_in_branch(sub, p.branch, q_ref)
             if np.isnan(q_new).any():
                 m = int(bad[np.argmax(np.isnan(q_new[:, 0]))])

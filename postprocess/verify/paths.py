@@ -67,7 +67,8 @@ def resolve_robtargets(cell: Cell, X_BT: np.ndarray, X_FT: np.ndarray, cf: np.nd
         X, c = X_BT[lo:lo + _BATCH], cf[lo:lo + _BATCH]
         ik = kin.solve_ik_tcp(cell.arm, X, X_FT)
         ok = _matches(ik, c, valid_only=True)
-        finite = _matches(ik, c, valid_only=False)
+        unmatched = np.flatnonzero(~ok.any(axis=1))  # only these need the why
+        finite = dict(zip(unmatched, _matches(ik.rows(unmatched), c[unmatched], False)))
         for n in range(len(X)):
             if ok[n].any():
                 out.append(Resolved(ik.q[n, int(np.argmax(ok[n]))].copy(), None))
