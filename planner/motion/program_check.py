@@ -101,7 +101,8 @@ def _speed_limit(seg: Segment) -> float | None:
 
 
 def _sampled(segments, cell: Cell, rate: float, progress: bool, group: int = 512):
-    """(index, segment, times, (q, qd, qdd), TCP speed or None) of every segment, sampled
+    """(index, segment, times, (q, qd, qdd), its TCP speed limit and TCP speed, or None and
+    None) of every segment, sampled
     `group` segments at a time: their trajectories in one `sample_trajectories` call and
     the TCP speeds of those with a speed limit in one forward-kinematics batch."""
     from tqdm import tqdm
@@ -112,7 +113,8 @@ def _sampled(segments, cell: Cell, rate: float, progress: bool, group: int = 512
             part = segments[lo:lo + group]
             times = [segment_times(seg, rate) for seg in part]
             sampled = sample_trajectories([seg.trajectory for seg in part], times)
-            limited = [k for k, seg in enumerate(part) if _speed_limit(seg) is not None]
+            limits = [_speed_limit(seg) for seg in part]
+            limited = [k for k, limit in enumerate(limits) if limit is not None]
             speeds = dict.fromkeys(range(len(part)))
             if limited:
                 q = np.concatenate([sampled[k][0] for k in limited])
@@ -120,7 +122,7 @@ def _sampled(segments, cell: Cell, rate: float, progress: bool, group: int = 512
                 ends = np.cumsum([len(times[k]) for k in limited])
                 speeds.update(zip(limited, np.split(tcp_speed(cell, q, qd), ends[:-1])))
             for k, seg in enumerate(part):
-                yield lo + k, seg, times[k], sampled[k], speeds[k]
+                yield lo + k, seg, times[k], sampled[k], limits[k], speeds[k]
             bar.update(len(part))
 
 
@@ -177,12 +179,12 @@ def check_program(program: Program, cell: Cell, scene=None, rate: float = 250.0,
     prev_end = None
     owner = [timed.op for timed in program.ops for _ in timed.segments]
     batches = _CollisionBatches(scene, owner, violations)
-    for i, seg, t, (q, qd, qdd), speed in _sampled(program.segments, cell, rate, progress):
+    for i, seg, t, (q, qd, qdd), limit, speed in _sampled(program.segments, cell, rate,
+                                                           progress):
         total += len(t)
         ratios = {"position": np.abs(q - centre) / half,
                   "velocity": np.abs(qd) / arm.max_velocity,
                   "acceleration": np.abs(qdd) / arm.max_acceleration}
-        limit = _speed_limit(seg)
         if limit is not None:
             ratios["tcp speed"] = (speed / limit)[:, None]
         for kind, r in ratios.items():

@@ -2,7 +2,7 @@
 
 A RAPID routine is also a contact rule: the verifier allows the bristles to touch the
 canvas only inside stroke and replay routines, a cup only inside that cup's Dip/Wipe
-routine, and so on (`rapid.symbols.routine_rule`). The program's operations already say
+routine, and so on (`rapid.symbols.RoutineRules`). The program's operations already say
 which is which (`planner.motion.program.TimedOp`): every Paint or Replay becomes a routine
 of its own, every dip, wipe, wash and dry a call of its shared routine, and transfers and
 canvas changes (no contact) stay in the runner between calls.

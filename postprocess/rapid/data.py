@@ -65,7 +65,7 @@ def quaternion_of(R: np.ndarray) -> np.ndarray:
     m = np.stack([1 + r(0, 0) + r(1, 1) + r(2, 2), 1 + r(0, 0) - r(1, 1) - r(2, 2),
                   1 - r(0, 0) + r(1, 1) - r(2, 2), 1 - r(0, 0) - r(1, 1) + r(2, 2)], axis=-1)
     k = np.argmax(m, axis=-1)  # the largest component: divide by it for accuracy
-    s = 2.0 * np.sqrt(np.maximum(np.take_along_axis(m, k[..., None], axis=-1)[..., 0], 1e-300))
+    s = 2.0 * np.sqrt(np.maximum(m.max(axis=-1), 1e-300))
     a, b, c = r(2, 1) - r(1, 2), r(0, 2) - r(2, 0), r(1, 0) - r(0, 1)
     d, e, f = r(0, 1) + r(1, 0), r(0, 2) + r(2, 0), r(1, 2) + r(2, 1)
     by_k = np.stack([np.stack([s / 4, a / s, b / s, c / s], axis=-1),  # k = 0: q1 largest

@@ -117,8 +117,11 @@ class RoutineRule:
 
 
 class RoutineRules:
-    """`routine_rule` for one cell, each routine name worked out once: the verifier asks
-    for every call of every replayed run (50,944 times for a 4,250-stroke program)."""
+    """The rule of each routine of a program for one cell, from its name: the names
+    `block_routine` and `routine_base` give, read back (case-insensitive; variants share
+    their base's rule); None for the routines that move with no contact (the runners, the
+    resume helpers). Each name is worked out once: the verifier asks for every call of
+    every replayed run (50,944 times for a 4,250-stroke program)."""
 
     def __init__(self, cell: Cell):
         self._primitives = {routine_base(op).upper(): RoutineRule(type(op), op.contact)
@@ -144,13 +147,6 @@ class RoutineRules:
         """The contact a routine's moves may make (none for the routines without a rule)."""
         rule = self(routine)
         return NO_CONTACT if rule is None else rule.contact
-
-
-def routine_rule(routine: str, cell: Cell) -> RoutineRule | None:
-    """A routine's rule from its name: the names `block_routine` and `routine_base` give,
-    read back (case-insensitive; variants share their base's rule). None for the routines
-    that move with no contact (the runners, the resume helpers). Many names: `RoutineRules`."""
-    return RoutineRules(cell)(routine)
 
 
 def role_of(phase: Phase) -> str:

@@ -4,7 +4,7 @@ What the program as written does, not what the planner meant: the text is parsed
 (`rapid.reader`), its control flow interpreted (`rapid.interp`) from a fresh start and,
 for every stroke k, as a restart after a stop behind stroke k (nLastStroke = k), and every
 move of every run is checked (`postprocess.verify.paths`): targets reachable with their confdata, paths
-collision-free with the contact its routine allows (`rapid.symbols.routine_rule`), the
+collision-free with the contact its routine allows (`rapid.symbols.RoutineRules`), the
 canvas rules. Restarts must paint exactly the next stroke first, after a dip in its cup,
 and no stroke twice. Every problem is a `Diagnostic` naming the file and the line; the report
 also predicts the cycle time of the program as written (`rapid.cycle_time`).
