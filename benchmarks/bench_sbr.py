@@ -97,10 +97,9 @@ def run_one(target: np.ndarray, n: int, cups: np.ndarray, seed: int) -> dict:
 
 
 def plot(results: dict, counts: list[int], gallery: dict, path: Path, gallery_path: Path):
-    import matplotlib
+    from common.plotting import pyplot
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
     for ax, metric in zip(axes, ("psnr", "ssim")):

@@ -18,10 +18,12 @@ DIR/rapid.rejected. `simulate` and `check` take the same inputs and options.
 
 from __future__ import annotations
 
+import contextlib
 import shutil
 import tempfile
 import time
 from collections.abc import Sequence
+from concurrent.futures import Future
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -346,21 +348,40 @@ def simulate(strokes, out=None, cell=None, options: JobOptions = DEFAULTS, scene
 def check(strokes=None, out=None, cell=None, scene=None, map_step: float = 0.005):
     """Can the arm paint every stroke and do every dip, wipe, wash and dry
     (`planner.motion.reach_check.CheckReport`)? strokes None: the cell alone, on a grid of
-    short strokes over the canvas. In `out`, the reach map and the report."""
+    short strokes over the canvas. In `out`, the reach map and the report.
+
+    The reach map and its picture need the cell alone, so on a machine with a second core
+    they are made in a worker process while this one checks the strokes: the map, its
+    picture and matplotlib's import were about 1 s of a 4 s check of 250 strokes here."""
     from common.atomic import write_text
+    from common.plotting import pyplot
+    from planner.motion.pool import spawned_workers, usable_cores
     from planner.motion.reach_check import canvas_strokes, check_strokes, reach_map
     from postprocess.pictures.reach_map import reach_map_png
 
     cell = _cell(cell)
     given = strokes is not None
     strokes = _stroke_set(strokes, cell) if given else canvas_strokes(cell, 0.025)
-    if scene is None:
-        from cell.scene import build_scene
-        scene = build_scene(cell)
-    report = check_strokes(strokes, cell, scene)
-    if out is not None:
-        out = Path(out)
-        reach_map_png(reach_map(cell, map_step), out / "reach_map.png",
-                      list(strokes) if given else [], report)
-        write_text(out / "check.txt", str(report) + "\n")
+    with contextlib.ExitStack() as stack:
+        submit = _here
+        if out is not None and usable_cores() > 1:
+            submit = stack.enter_context(spawned_workers(1, pyplot)).submit
+        rmap = submit(reach_map, cell, map_step) if out is not None else None
+        if scene is None:
+            from cell.scene import build_scene
+            scene = build_scene(cell)
+        report = check_strokes(strokes, cell, scene)
+        if out is not None:
+            out = Path(out)
+            picture = submit(reach_map_png, rmap.result(), out / "reach_map.png",
+                             list(strokes) if given else [], report)
+            write_text(out / "check.txt", str(report) + "\n")
+            picture.result()
     return report
+
+
+def _here(fn, *args) -> Future:
+    """fn(*args) called now, as a finished future (the worker's `submit`, in this process)."""
+    done = Future()
+    done.set_result(fn(*args))
+    return done

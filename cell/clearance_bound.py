@@ -13,7 +13,8 @@ axis and radius; for a box or a convex piece the hull's principal axis, with the
 that holds every hull vertex, so the capsule holds the hull, the r-neighbourhood of a
 segment being convex). Each shape of a static body (the environment and the robot's base)
 is enclosed in a convex polytope of face planes n . x <= d (a box's six faces, a
-cylinder's circumscribed 16-sided prism, a convex shape's hull). Then, per pair:
+cylinder's circumscribed 16-sided prism, the faces of Drake's hull of a convex shape, each
+moved out to the hull's farthest vertex). Then, per pair:
 
 - capsule (a, b, r) against a polytope: every point of the polytope has n . x <= d for
   each face, so the gap is at least max over faces of (min(n . a, n . b) - d) - r; first
@@ -101,8 +102,6 @@ def segment_distance(a1, b1, a2, b2) -> np.ndarray:
 def _polytope(shape, inspector, geometry, X: np.ndarray):
     """(normals (m, 3), offsets (m,), points (k, 3)) of a convex polytope holding a shape
     posed at X, n . x <= d inside; the points' hull holds it too."""
-    from scipy.spatial import ConvexHull
-
     R, p = X[:3, :3], X[:3, 3]
     if type(shape).__name__ == "Cylinder":
         r, h = shape.radius(), shape.length() / 2
@@ -119,9 +118,10 @@ def _polytope(shape, inspector, geometry, X: np.ndarray):
         if type(shape).__name__ in _PRIMITIVES:
             half = local.max(axis=0)
             n, d = np.vstack([np.eye(3), -np.eye(3)]), np.concatenate([half, half])
-        else:
-            eq = ConvexHull(local).equations
-            n, d = eq[:, :3], -eq[:, 3]
+        else:  # a mesh: the faces of Drake's hull, each pushed out to the farthest vertex
+            hull = inspector.GetConvexHull(geometry)
+            n = np.array([hull.face_normal(f) for f in range(hull.num_faces())])
+            d = (local @ n.T).max(axis=0)
     normals = n @ R.T
     return normals, d + normals @ p, local @ R.T + p
 

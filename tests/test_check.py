@@ -136,3 +136,21 @@ def test_cli_exit_codes_and_report(tmp_path, big_cell, strokes, monkeypatch, cap
     # on the default cell these strokes lie on the canvas and are reachable
     assert main(["check", str(good)]) == 0
     assert "OK" in capsys.readouterr().out
+
+
+def test_the_reach_map_drawn_in_a_worker_is_the_one_drawn_here(tmp_path, strokes, monkeypatch):
+    """`bristle.check` draws the map in a worker process where a second core is usable: the
+    same picture and report as in this process."""
+    import bristle
+    from planner.motion import pool
+
+    if pool.usable_cores() < 2:
+        pytest.skip("one usable core: the check never starts a worker")
+    cell = load_cell(None)
+    few = [s for s in strokes if s.index in (0, 4, 6)]
+    there = bristle.check(few, tmp_path / "worker", cell, map_step=0.02)
+    monkeypatch.setattr(pool, "usable_cores", lambda: 1)
+    here = bristle.check(few, tmp_path / "here", cell, map_step=0.02)
+    assert str(there) == str(here) and there.ok
+    picture = lambda d: (tmp_path / d / "reach_map.png").read_bytes()  # noqa: E731
+    assert picture("worker") == picture("here")

@@ -16,8 +16,30 @@ from cell.cellfile import load_cell
 from cell.confdata import confdata
 from planner.motion import path_ik
 from planner.motion.toolpath import stroke_motion
-from cell.frames import tool_down
+from cell.frames import rotation_between, tool_down
 from planner.strokes.synthetic_sets import portrait_strokes, random_strokes
+
+
+def test_rotations_between_poses_are_scipy_slerp():
+    """The densified poses turn as scipy's Slerp (a different implementation) has it: random
+    pairs, equal pairs, pairs a hair apart and pairs just short of a half turn."""
+    from scipy.spatial.transform import Rotation, Slerp
+
+    rng = np.random.default_rng(11)
+    R_a = Rotation.random(400, random_state=12)
+    turns = np.concatenate([Rotation.random(100, random_state=13).as_rotvec(),
+                            np.zeros((100, 3)), rng.normal(size=(100, 3)) * 1e-9,
+                            _unit(rng.normal(size=(100, 3))) * (np.pi - 1e-6)])
+    R_b = R_a * Rotation.from_rotvec(turns)
+    f = np.concatenate([[0.0, 1.0], rng.random(398)])
+    got = rotation_between(R_a.as_matrix(), R_b.as_matrix(), f)
+    for i in range(len(f)):
+        ref = Slerp([0.0, 1.0], Rotation.concatenate([R_a[i], R_b[i]]))(f[i]).as_matrix()
+        np.testing.assert_allclose(got[i], ref, atol=1e-12, err_msg=f"pair {i}")
+
+
+def _unit(v: np.ndarray) -> np.ndarray:
+    return v / np.linalg.norm(v, axis=1, keepdims=True)
 
 
 @pytest.fixture(scope="module")

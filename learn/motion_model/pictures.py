@@ -24,10 +24,9 @@ def motion_sheet(path, panels, title: str = "", every: int = 5,
                  columns: int | None = None) -> Path:
     """Draw `panels` = [(label, BrushMotion), ...] side by side into a PNG at `path`, in
     bands of `columns` motions (default: one band)."""
-    import matplotlib
+    from common.plotting import pyplot
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     panels = list(panels)
     if not panels:

@@ -30,6 +30,7 @@ import numpy as np
 
 from cell import kinematics as kin
 from cell.contact import NO_CONTACT, Contact
+from cell.frames import rotation_between
 from cell.layout import Cell
 from common.errors import Diagnostic
 
@@ -79,11 +80,8 @@ def flip_allowed(cell: Cell) -> bool:
 
 def _interpolate(X_a: np.ndarray, X_b: np.ndarray, f: np.ndarray) -> np.ndarray:
     """Poses a fraction f of the way from X_a to X_b (linear position, geodesic rotation)."""
-    from scipy.spatial.transform import Rotation
-
-    rel = Rotation.from_matrix(np.einsum("nji,njk->nik", X_a[:, :3, :3], X_b[:, :3, :3]))
     X = np.array(X_a, dtype=float)
-    X[:, :3, :3] = X_a[:, :3, :3] @ Rotation.from_rotvec(rel.as_rotvec() * f[:, None]).as_matrix()
+    X[:, :3, :3] = rotation_between(X_a[:, :3, :3], X_b[:, :3, :3], f)
     X[:, :3, 3] = X_a[:, :3, 3] + f[:, None] * (X_b[:, :3, 3] - X_a[:, :3, 3])
     return X
 

@@ -1,4 +1,4 @@
-"""Worker processes for the motion stage (and the verifier's joint-move checks): the same
+"""Worker processes for the motion stage (and the reach map of `bristle check`): the same
 work, spread over the machine's cores.
 
 Timing a path (TOPP-RA) and planning a transfer (collision checks) are pure functions of
@@ -20,11 +20,12 @@ collects, here, before and after.
 
 from __future__ import annotations
 
+import contextlib
 import gc
 import os
 from concurrent.futures import ProcessPoolExecutor
 from multiprocessing import get_context
-from typing import Callable, Sequence
+from typing import Callable, Iterator, Sequence
 
 MIN_ITEMS_PER_WORKER = 100  # fewer than this per worker: run in this process
 MAX_WORKERS = 8
@@ -52,6 +53,26 @@ def default_workers() -> int:
     return max(1, min(cores - int(round(load)), MAX_WORKERS))
 
 
+@contextlib.contextmanager
+def spawned_workers(workers: int, initializer: Callable | None = None,
+                    initargs: tuple = ()) -> Iterator[ProcessPoolExecutor]:
+    """`workers` spawned processes, with the cyclic collector paused while they run (see the
+    module notes); they are shut down, unfinished work cancelled, on leaving."""
+    gc_was_enabled, executor = gc.isenabled(), None
+    gc.collect()
+    gc.disable()
+    try:
+        executor = ProcessPoolExecutor(workers, mp_context=get_context("spawn"),
+                                       initializer=initializer, initargs=initargs)
+        yield executor
+    finally:
+        if executor is not None:
+            executor.shutdown(cancel_futures=True)
+        if gc_was_enabled:
+            gc.enable()
+        gc.collect()
+
+
 def _start_worker(cell, transfer) -> None:
     from cell.scene import build_scene
 
@@ -72,23 +93,16 @@ class MotionPool:
         if workers < 1:
             raise ValueError(f"workers must be >= 1, got {workers}")
         self.workers = max(1, min(workers, expected_items // MIN_ITEMS_PER_WORKER))
-        self._executor, self._gc_was_enabled = None, gc.isenabled()
+        self._stack, self._executor = contextlib.ExitStack(), None
         if self.workers > 1:
-            gc.collect()
-            gc.disable()
-            self._executor = ProcessPoolExecutor(
-                self.workers, mp_context=get_context("spawn"), initializer=_start_worker,
-                initargs=(cell, transfer))
+            self._executor = self._stack.enter_context(
+                spawned_workers(self.workers, _start_worker, (cell, transfer)))
 
     def __enter__(self) -> "MotionPool":
         return self
 
     def __exit__(self, *exc) -> None:
-        if self._executor is not None:
-            self._executor.shutdown(cancel_futures=True)
-            if self._gc_was_enabled:
-                gc.enable()
-            gc.collect()
+        self._stack.close()
 
     def map(self, fn: Callable, items: Sequence[tuple], desc: str, progress: bool) -> list:
         """[fn(state, *item) for item in items], with a progress bar."""

@@ -41,10 +41,9 @@ def _clock(seconds: float) -> str:
 
 def cycle_time_chart(program: Program, path: str | Path, title: str = "") -> Path:
     """Write the chart (PNG) atomically; returns the path."""
-    import matplotlib
+    from common.plotting import pyplot
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     from common.atomic import save_figure
 

@@ -43,11 +43,10 @@ def write_preview(path: str | os.PathLike, strokes: Sequence[Stroke], plan: Plan
 
 def write_order_plot(path: str | os.PathLike, plan: Plan) -> None:
     """The order of work as a PNG (see the module notes)."""
-    import matplotlib
+    from common.plotting import pyplot
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    from matplotlib.collections import LineCollection
+    plt = pyplot()
+    from matplotlib.collections import LineCollection  # after the backend is chosen
 
     w, h = plan.canvas_size
     paints = plan.paints

@@ -18,13 +18,11 @@ from planner.motion.reach_check import CheckReport, ReachMap
 def reach_map_png(rmap: ReachMap, path: str | Path, strokes=(), report: CheckReport | None = None,
                   title: str = "") -> Path:
     """Write the map (PNG) atomically; returns the path."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    from matplotlib.collections import LineCollection
-
     from common.atomic import save_figure
+    from common.plotting import pyplot
+
+    plt = pyplot()
+    from matplotlib.collections import LineCollection  # after the backend is chosen
 
     failed = set(report.failed_strokes) if report is not None else set()
     u, v = rmap.u * 1e3, rmap.v * 1e3

@@ -19,6 +19,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from cell.frames import quaternion_of, rotation_of
+
 EAX_UNUSED = 9e9
 _EAX_READ = float(np.float32(EAX_UNUSED))  # 9E9 as the reader rounds it
 EAX_TEXT = "[9E9,9E9,9E9,9E9,9E9,9E9]"
@@ -56,42 +58,6 @@ def _list(values, decimals: int) -> str:
 
 
 # -- orientation ----------------------------------------------------------------------
-
-def quaternion_of(R: np.ndarray) -> np.ndarray:
-    """Unit quaternions [q1 (scalar), q2, q3, q4] of rotation matrices (..., 3, 3) ->
-    (..., 4), in the canonical sign (`canonical`)."""
-    R = np.asarray(R, dtype=float)
-    r = lambda i, j: R[..., i, j]  # noqa: E731
-    m = np.stack([1 + r(0, 0) + r(1, 1) + r(2, 2), 1 + r(0, 0) - r(1, 1) - r(2, 2),
-                  1 - r(0, 0) + r(1, 1) - r(2, 2), 1 - r(0, 0) - r(1, 1) + r(2, 2)], axis=-1)
-    k = np.argmax(m, axis=-1)  # the largest component: divide by it for accuracy
-    s = 2.0 * np.sqrt(np.maximum(m.max(axis=-1), 1e-300))
-    a, b, c = r(2, 1) - r(1, 2), r(0, 2) - r(2, 0), r(1, 0) - r(0, 1)
-    d, e, f = r(0, 1) + r(1, 0), r(0, 2) + r(2, 0), r(1, 2) + r(2, 1)
-    by_k = np.stack([np.stack([s / 4, a / s, b / s, c / s], axis=-1),  # k = 0: q1 largest
-                     np.stack([a / s, s / 4, d / s, e / s], axis=-1),
-                     np.stack([b / s, d / s, s / 4, f / s], axis=-1),
-                     np.stack([c / s, e / s, f / s, s / 4], axis=-1)])
-    return canonical(np.take_along_axis(by_k, k[None, ..., None], axis=0)[0])
-
-
-def canonical(q: np.ndarray) -> np.ndarray:
-    """q / |q| (..., 4) with the sign that makes each first nonzero component positive."""
-    q = np.asarray(q, dtype=float)
-    q = q / np.sqrt((q * q).sum(axis=-1, keepdims=True))  # the rounding of q.dot(q)
-    lead = np.take_along_axis(q, np.argmax(np.abs(q) > 1e-12, axis=-1)[..., None], axis=-1)
-    return np.where(lead > 0, q, -q)
-
-
-def rotation_of(q: np.ndarray) -> np.ndarray:
-    """Rotation matrices (..., 3, 3) of quaternions [w, x, y, z] (..., 4), normalised first."""
-    q = np.asarray(q, dtype=float)
-    w, x, y, z = np.moveaxis(q / np.linalg.norm(q, axis=-1, keepdims=True), -1, 0)
-    R = [[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-         [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-         [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]]
-    return np.moveaxis(np.array(R), (0, 1), (-2, -1))
-
 
 def pose_text(X: np.ndarray) -> str:
     """`[[x,y,z],[q1,q2,q3,q4]]` of a pose in metres: the pose part of robtarget/tooldata."""
