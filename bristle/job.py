@@ -19,11 +19,12 @@ DIR/rapid.rejected. `simulate` and `check` take the same inputs and options.
 from __future__ import annotations
 
 import contextlib
+import os
 import shutil
 import tempfile
 import time
-from collections.abc import Sequence
-from concurrent.futures import Future
+from collections.abc import Callable, Iterator, Sequence
+from concurrent.futures import Future, wait
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -36,6 +37,7 @@ __all__ = ["JobError", "JobOptions", "JobResult", "Simulation", "check", "load_c
            "make_plan", "plan_motion", "post", "read_strokes", "run", "simulate", "verify"]
 
 ORDERS = ("input", "greedy", "optimised")
+PICTURE_NICENESS = 10  # the picture worker's priority below the job's (Unix nice)
 CONTROLLERS = ("irc5", "omnicore")
 
 
@@ -216,7 +218,6 @@ def run(strokes, out=None, cell=None, options: JobOptions = DEFAULTS, scene=None
     from common.atomic import write_text
     from planner.motion.cycle_bound import bound_text
     from postprocess.pictures.cycle_time import breakdown_table, cycle_time_chart
-    from postprocess.pictures.preview import write_order_plot, write_preview
 
     started = time.perf_counter()
     cell = _cell(cell)
@@ -229,36 +230,38 @@ def run(strokes, out=None, cell=None, options: JobOptions = DEFAULTS, scene=None
     report = [f"bristle: {name} ({len(strokes)} strokes, cell {cell.source})", *notes, "",
               str(q_summary), "", plan.summary.table()]
     written: list[Path] = []
-    if out is not None:
-        from planner.ordering.plan_file import write_plan
-
-        write_plan(out / "plan.json", plan)
-        write_preview(out / "preview.png", strokes, plan)
-        write_order_plot(out / "order.png", plan)
-        written += [out / "plan.json", out / "preview.png", out / "order.png"]
-    program = posted = None
-    to_paint = plan
-    if scene is None and (options.motion or hand is not None):
-        from cell.scene import build_scene
-        scene = build_scene(cell)
-    if hand is not None:
-        from bristle.hand import hand_plan
-
-        to_paint, lines = hand_plan(plan, hand, cell, scene)
-        report += ["", *lines]
-    if options.motion:
-        program = plan_motion(to_paint, cell, scene, options, progress)
-        report += ["", "predicted cycle time by phase:", breakdown_table(program),
-                   bound_text(program, cell)]
+    with _beside(out is not None and options.motion) as submit:  # beside motion and verify
         if out is not None:
-            written.append(cycle_time_chart(program, out / "cycle_time.png",
-                                            f"{Path(name).name}: cycle time by phase"))
-        posted = post_verified(program, out, cell, scene, options, report, written, progress)
-    if hand is not None:
-        from bristle.hand import hand_figures
+            from planner.ordering.plan_file import write_plan
 
-        report += ["", *hand_figures(strokes, plan, to_paint, program, cell, target, out,
-                                     written)]
+            write_plan(out / "plan.json", plan)
+            pictures = submit(_plan_pictures, out, strokes, plan)  # drawn while motion is planned
+            written += [out / "plan.json", out / "preview.png", out / "order.png"]
+        program = posted = None
+        to_paint = plan
+        if scene is None and (options.motion or hand is not None):
+            from cell.scene import build_scene
+            scene = build_scene(cell)
+        if hand is not None:
+            from bristle.hand import hand_plan
+
+            to_paint, lines = hand_plan(plan, hand, cell, scene)
+            report += ["", *lines]
+        if options.motion:
+            program = plan_motion(to_paint, cell, scene, options, progress)
+            report += ["", "predicted cycle time by phase:", breakdown_table(program),
+                       bound_text(program, cell)]
+            if out is not None:
+                written.append(cycle_time_chart(program, out / "cycle_time.png",
+                                                f"{Path(name).name}: cycle time by phase"))
+            posted = post_verified(program, out, cell, scene, options, report, written, progress)
+        if hand is not None:
+            from bristle.hand import hand_figures
+
+            report += ["", *hand_figures(strokes, plan, to_paint, program, cell, target, out,
+                                         written)]
+        if out is not None:
+            pictures.result()
     report.append(f"\ntotal time {time.perf_counter() - started:.1f} s")
     text = "\n".join(report) + "\n"
     if out is not None:
@@ -327,7 +330,8 @@ def simulate(strokes, out=None, cell=None, options: JobOptions = DEFAULTS, scene
         scene = build_scene(cell)
     plan = make_plan(strokes, cell, options, progress)
     program = plan_motion(plan, cell, scene, options, progress)
-    result = check_program(program, cell, scene, rate=check_rate, progress=progress)
+    result = check_program(program, cell, scene, rate=check_rate, progress=progress,
+                           workers=options.worker_count())
     written = []
     if out is not None:
         out = Path(out)
@@ -354,18 +358,13 @@ def check(strokes=None, out=None, cell=None, scene=None, map_step: float = 0.005
     they are made in a worker process while this one checks the strokes: the map, its
     picture and matplotlib's import were about 1 s of a 4 s check of 250 strokes here."""
     from common.atomic import write_text
-    from common.plotting import pyplot
-    from planner.motion.pool import spawned_workers, usable_cores
     from planner.motion.reach_check import canvas_strokes, check_strokes, reach_map
     from postprocess.pictures.reach_map import reach_map_png
 
     cell = _cell(cell)
     given = strokes is not None
     strokes = _stroke_set(strokes, cell) if given else canvas_strokes(cell, 0.025)
-    with contextlib.ExitStack() as stack:
-        submit = _here
-        if out is not None and usable_cores() > 1:
-            submit = stack.enter_context(spawned_workers(1, pyplot)).submit
+    with _beside(out is not None) as submit:
         rmap = submit(reach_map, cell, map_step) if out is not None else None
         if scene is None:
             from cell.scene import build_scene
@@ -380,8 +379,48 @@ def check(strokes=None, out=None, cell=None, scene=None, map_step: float = 0.005
     return report
 
 
+@contextlib.contextmanager
+def _beside(wanted: bool) -> Iterator[Callable[..., Future]]:
+    """`submit(fn, *args)` for the job's pictures, drawn beside its own work: where wanted
+    and a second core is usable, in a spawned worker at a low priority (so it draws in the
+    time the job leaves a core idle); else here, at once. Everything submitted is finished
+    on leaving, even when the job fails."""
+    from planner.motion.pool import spawned_workers, usable_cores
+
+    if not wanted or usable_cores() < 2:
+        yield _here
+        return
+    submitted: list[Future] = []
+    with spawned_workers(1, _start_picture_worker) as worker:
+        def submit(fn, *args) -> Future:
+            submitted.append(worker.submit(fn, *args))
+            return submitted[-1]
+
+        try:
+            yield submit
+        finally:
+            wait(submitted)
+
+
+def _start_picture_worker() -> None:
+    """matplotlib loaded ahead of the first picture, and the worker's priority lowered."""
+    from common.plotting import pyplot
+
+    if hasattr(os, "nice"):
+        os.nice(PICTURE_NICENESS)
+    pyplot()
+
+
 def _here(fn, *args) -> Future:
     """fn(*args) called now, as a finished future (the worker's `submit`, in this process)."""
     done = Future()
     done.set_result(fn(*args))
     return done
+
+
+def _plan_pictures(out: Path, strokes, plan) -> None:
+    """The plan's preview and order of work, in `out`."""
+    from postprocess.pictures.preview import write_order_plot, write_preview
+
+    write_preview(out / "preview.png", strokes, plan)
+    write_order_plot(out / "order.png", plan)

@@ -142,6 +142,21 @@ def test_the_tip_runs_at_the_paint_speed_apart_from_the_ramps(program, cell):
             assert seg.duration < np.hypot(0.15, 0.03) / v + 0.1
 
 
+@dataclass(frozen=True)
+class Faster:
+    """A trajectory played twice as fast."""
+
+    base: object
+
+    @property
+    def duration(self):
+        return self.base.duration / 2
+
+    def eval(self, t):
+        q, qd, qdd = self.base.eval(2 * np.asarray(t))
+        return q, 2 * qd, 4 * qdd
+
+
 def test_the_check_finds_collisions_and_overspeed(plan, cell, scene):
     """A transfer that is not validated (straight joint move, no collision test) drives the
     brush through things; a segment played twice as fast breaks the limits."""
@@ -163,18 +178,6 @@ def test_the_check_finds_collisions_and_overspeed(plan, cell, scene):
             first.append((i, seg.t0 + float(t[keep][np.argmin(free)])))
     assert [(v.segment, v.t) for v in hits] == first
 
-    @dataclass(frozen=True)
-    class Faster:
-        base: object
-
-        @property
-        def duration(self):
-            return self.base.duration / 2
-
-        def eval(self, t):
-            q, qd, qdd = self.base.eval(2 * np.asarray(t))
-            return q, 2 * qd, 4 * qdd
-
     i = next(k for k, s in enumerate(bad.segments) if s.phase is Phase.PAINT)
     segs = list(bad.segments)
     segs[i] = replace(segs[i], trajectory=Faster(segs[i].trajectory))
@@ -185,6 +188,32 @@ def test_the_check_finds_collisions_and_overspeed(plan, cell, scene):
                           None, rate=250.0)
     kinds = {v.kind for v in check.violations if v.segment == i}
     assert "tcp speed" in kinds and check.max_ratio("tcp speed") > 1.9
+
+
+def test_the_dense_check_in_chunks_and_workers_is_the_one_pass_check(plan, cell, scene,
+                                                                      monkeypatch):
+    """Chunks checked in two worker processes give the report of one pass exactly: the
+    largest ratios and where, and every violation in order (collisions of unvalidated
+    transfers, a segment played twice as fast, and the broken join after it, at a chunk's
+    start)."""
+    from planner.motion import pool as motion_pool, program_check
+
+    bad = plan_motion(plan, cell, scene, progress=False, transfer=straight_transfer)
+    i = next(k for k, s in enumerate(bad.segments) if s.phase is Phase.PAINT)
+    segs = list(bad.segments)
+    segs[i] = replace(segs[i], trajectory=Faster(segs[i].trajectory))  # the rest not moved
+    owner = [t.op for t in bad.ops for _ in t.segments]
+    program = Program(tuple(TimedOp(op, (s,)) for op, s in zip(owner, segs)))
+    one = check_program(program, cell, scene, rate=100.0)
+    assert len(segs) < program_check.CHUNK
+    monkeypatch.setattr(program_check, "CHUNK", i + 1)  # segment i + 1 starts the second
+    monkeypatch.setattr(motion_pool, "MIN_ITEMS_PER_WORKER", 1)
+    two = check_program(program, cell, scene, rate=100.0, workers=2)
+    assert {"collision", "tcp speed", "join"} <= {v.kind for v in one.violations}
+    assert [v for v in one.violations if v.kind == "join"][0].segment == i + 1
+    assert str(two) == str(one) and two.violations == one.violations
+    assert (two.samples, two.collision_samples, two.worst) == \
+        (one.samples, one.collision_samples, one.worst)
 
 
 def test_unreachable_strokes_stop_the_planner_with_their_indices(cell):

@@ -37,6 +37,8 @@ RATIO_KINDS = ("position", "velocity", "acceleration", "tcp speed")
 _TOL = 1e-6  # ratios above 1 + _TOL are violations (floating-point slack only)
 _JOIN_TOL = 1e-6  # rad between the end of one segment and the start of the next
 _MAX_LISTED = 50  # violations listed in the report (all are counted)
+CHUNK = 512  # segments checked together, in one worker
+_LIMIT, _JOIN, _COLLISION = range(3)  # a segment's violations are listed in this order
 
 
 @dataclass(frozen=True)
@@ -100,30 +102,25 @@ def _speed_limit(seg: Segment) -> float | None:
     return max(speeds) if speeds else None
 
 
-def _sampled(segments, cell: Cell, rate: float, progress: bool, group: int = 512):
+def _sampled(segments, speed_limits, cell: Cell, rate: float, group: int = 512):
     """(index, segment, times, (q, qd, qdd), its TCP speed limit and TCP speed, or None and
-    None) of every segment, sampled
-    `group` segments at a time: their trajectories in one `sample_trajectories` call and
-    the TCP speeds of those with a speed limit in one forward-kinematics batch."""
-    from tqdm import tqdm
-
-    with tqdm(total=len(segments), desc="dense check", unit="segment",
-              disable=not progress) as bar:
-        for lo in range(0, len(segments), group):
-            part = segments[lo:lo + group]
-            times = [segment_times(seg, rate) for seg in part]
-            sampled = sample_trajectories([seg.trajectory for seg in part], times)
-            limits = [_speed_limit(seg) for seg in part]
-            limited = [k for k, limit in enumerate(limits) if limit is not None]
-            speeds = dict.fromkeys(range(len(part)))
-            if limited:
-                q = np.concatenate([sampled[k][0] for k in limited])
-                qd = np.concatenate([sampled[k][1] for k in limited])
-                ends = np.cumsum([len(times[k]) for k in limited])
-                speeds.update(zip(limited, np.split(tcp_speed(cell, q, qd), ends[:-1])))
-            for k, seg in enumerate(part):
-                yield lo + k, seg, times[k], sampled[k], limits[k], speeds[k]
-            bar.update(len(part))
+    None) of every segment, sampled `group` segments at a time: their trajectories in one
+    `sample_trajectories` call and the TCP speeds of those with a speed limit in one
+    forward-kinematics batch."""
+    for lo in range(0, len(segments), group):
+        part = segments[lo:lo + group]
+        times = [segment_times(seg, rate) for seg in part]
+        sampled = sample_trajectories([seg.trajectory for seg in part], times)
+        limits = speed_limits[lo:lo + group]
+        limited = [k for k, limit in enumerate(limits) if limit is not None]
+        speeds = dict.fromkeys(range(len(part)))
+        if limited:
+            q = np.concatenate([sampled[k][0] for k in limited])
+            qd = np.concatenate([sampled[k][1] for k in limited])
+            ends = np.cumsum([len(times[k]) for k in limited])
+            speeds.update(zip(limited, np.split(tcp_speed(cell, q, qd), ends[:-1])))
+        for k, seg in enumerate(part):
+            yield lo + k, seg, times[k], sampled[k], limits[k], speeds[k]
 
 
 class _CollisionBatches:
@@ -133,8 +130,8 @@ class _CollisionBatches:
 
     BATCH = 65536
 
-    def __init__(self, scene, owner, violations: list):
-        self.scene, self.owner, self.violations = scene, owner, violations
+    def __init__(self, scene, owner, first: int, violations: list):
+        self.scene, self.owner, self.first, self.violations = scene, owner, first, violations
         self.pending: dict = {}  # contact -> [(segment index, segment, q (n, 6), t (n,))]
         self.count: dict = {}  # contact -> configurations pending
 
@@ -162,25 +159,79 @@ class _CollisionBatches:
             pairs = self.scene.colliding_pairs(q[k], contact)
             what = ", ".join(f"{c.robot_body} with {c.other_body} ({c.distance * 1e3:.1f} mm)"
                              for c in pairs[:3]) or "within the padding"
-            self.violations.append((i, Diagnostic(
-                "collision", f"{seg.phase.value} in {describe(self.owner[i])}, contact "
-                f"{contact}: {what}", "collision", segment=i, t=float(t[k]))))
+            self.violations.append((i, _COLLISION, Diagnostic(
+                "collision", f"{seg.phase.value} in {describe(self.owner[i - self.first])}, "
+                f"contact {contact}: {what}", "collision", segment=i, t=float(t[k]))))
 
 
 def check_program(program: Program, cell: Cell, scene=None, rate: float = 250.0,
-                  progress: bool = False) -> ProgramCheck:
+                  progress: bool = False, workers: int = 1) -> ProgramCheck:
     """Sample every segment at `rate` Hz; see the module notes. Without a scene, no
-    collision check (the report says 0 collision-checked samples)."""
+    collision check (the report says 0 collision-checked samples). The segments are checked
+    CHUNK at a time, in `workers` processes (`planner.motion.pool`); the report is the same
+    for any number."""
+    from planner.motion.pool import MotionPool
+
+    # the workers need no targets but the speed limit they state (a third of the pickle)
+    segments = [Segment(s.phase, s.t0, s.trajectory, (), s.contact) for s in program.segments]
+    limits = [_speed_limit(s) for s in program.segments]
+    owner = [timed.op for timed in program.ops for _ in timed.segments]
+    chunks = [(lo, segments[lo:lo + CHUNK], limits[lo:lo + CHUNK], owner[lo:lo + CHUNK], rate,
+               scene is not None) for lo in range(0, len(segments), CHUNK)]
+    with MotionPool(cell, scene, None, workers, len(segments)) as pool:
+        parts = pool.map(_check_chunk, chunks, "dense check", progress)
+    worst = {k: Worst() for k in RATIO_KINDS}
+    violations = []  # (segment, order within it, what)
+    for k, part in enumerate(parts):
+        for kind, w in part.worst.items():
+            if w.ratio > worst[kind].ratio:  # the first of equal ratios, as in one pass
+                worst[kind] = w
+        violations += part.violations
+        if k:
+            join = _join(chunks[k][0], part.first, parts[k - 1].last)
+            violations += [join] if join else []
+    violations.sort(key=lambda v: v[:2])
+    return ProgramCheck(rate, sum(p.samples for p in parts), worst,
+                        tuple(v for *_, v in violations), sum(p.collision_samples for p in parts))
+
+
+@dataclass(frozen=True)
+class _Part:
+    """One chunk's check: its largest ratios, violations, sample counts, and the (q, t) it
+    starts and ends at (for the joins between chunks)."""
+
+    worst: dict
+    violations: list
+    samples: int
+    collision_samples: int
+    first: tuple
+    last: tuple
+
+
+def _join(i: int, start: tuple, prev_end: tuple):
+    """The join violation of segment i, which starts at (q, t), after one ending at
+    `prev_end`; None where they meet."""
+    gap, t_gap = np.abs(start[0] - prev_end[0]).max(), abs(start[1] - prev_end[1])
+    if gap > _JOIN_TOL or t_gap > 1e-9:
+        return (i, _JOIN, Diagnostic(
+            "join", f"starts {gap:.2e} rad and {t_gap:.2e} s away from where segment "
+            f"{i - 1} ended", "join", segment=i, t=start[1]))
+    return None
+
+
+def _check_chunk(state: dict, first: int, segments, speed_limits, owner, rate: float,
+                 collisions: bool) -> _Part:
+    """The check of segments first, first + 1, ... (a `MotionPool` job)."""
+    cell, scene = state["cell"], state["scene"] if collisions else None
     arm = cell.arm
     centre, half = (arm.upper + arm.lower) / 2, (arm.upper - arm.lower) / 2
     worst = {k: Worst() for k in RATIO_KINDS}
-    violations: list[tuple[int, Diagnostic]] = []  # (segment, what): sorted by segment
+    violations: list = []  # (segment, order within it, what)
     total = checked = 0
-    prev_end = None
-    owner = [timed.op for timed in program.ops for _ in timed.segments]
-    batches = _CollisionBatches(scene, owner, violations)
-    for i, seg, t, (q, qd, qdd), limit, speed in _sampled(program.segments, cell, rate,
-                                                           progress):
+    start = prev_end = None
+    batches = _CollisionBatches(scene, owner, first, violations)
+    for i, seg, t, (q, qd, qdd), limit, speed in _sampled(segments, speed_limits, cell, rate):
+        i += first
         total += len(t)
         ratios = {"position": np.abs(q - centre) / half,
                   "velocity": np.abs(qd) / arm.max_velocity,
@@ -196,18 +247,16 @@ def check_program(program: Program, cell: Cell, scene=None, rate: float = 250.0,
             if value > 1 + _TOL:
                 what = f"joint {w.joint} at {value:.4f} x its limit" if w.joint else \
                     f"{value * limit * 1e3:.1f} mm/s, limit {limit * 1e3:.1f} mm/s"
-                violations.append((i, Diagnostic(kind, what, kind, segment=i, t=w.t)))
-        if prev_end is not None:
-            gap, t_gap = np.abs(q[0] - prev_end[0]).max(), abs(seg.t0 - prev_end[1])
-            if gap > _JOIN_TOL or t_gap > 1e-9:
-                violations.append((i, Diagnostic(
-                    "join", f"starts {gap:.2e} rad and {t_gap:.2e} s away from where segment "
-                    f"{i - 1} ended", "join", segment=i, t=seg.t0)))
+                violations.append((i, _LIMIT, Diagnostic(kind, what, kind, segment=i, t=w.t)))
+        if prev_end is None:
+            start = (q[0], seg.t0)
+        else:
+            join = _join(i, (q[0], seg.t0), prev_end)
+            violations += [join] if join else []
         prev_end = (q[-1], seg.t1)
         if scene is not None:
             keep = thin_for_collisions(q)
             batches.add(i, seg, q[keep], seg.t0 + t[keep])
             checked += len(keep)
     batches.flush()
-    violations.sort(key=lambda v: v[0])  # stable: a segment's limits, then its collision
-    return ProgramCheck(rate, total, worst, tuple(v for _, v in violations), checked)
+    return _Part(worst, violations, total, checked, start, prev_end)
