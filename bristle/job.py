@@ -37,7 +37,7 @@ __all__ = ["JobError", "JobOptions", "JobResult", "Simulation", "check", "load_c
            "make_plan", "plan_motion", "post", "read_strokes", "run", "simulate", "verify"]
 
 ORDERS = ("input", "greedy", "optimised")
-PICTURE_NICENESS = 10  # the picture worker's priority below the job's (Unix nice)
+PICTURE_NICENESS = 10  # plan's picture worker below the job's priority (Unix nice)
 CONTROLLERS = ("irc5", "omnicore")
 
 
@@ -230,12 +230,12 @@ def run(strokes, out=None, cell=None, options: JobOptions = DEFAULTS, scene=None
     report = [f"bristle: {name} ({len(strokes)} strokes, cell {cell.source})", *notes, "",
               str(q_summary), "", plan.summary.table()]
     written: list[Path] = []
-    with _beside(out is not None and options.motion) as submit:  # beside motion and verify
+    with _beside(out is not None and options.motion, PICTURE_NICENESS) as submit:
         if out is not None:
             from planner.ordering.plan_file import write_plan
 
             write_plan(out / "plan.json", plan)
-            pictures = submit(_plan_pictures, out, strokes, plan)  # drawn while motion is planned
+            pictures = submit(_plan_pictures, out, strokes, plan)  # beside motion and verify
             written += [out / "plan.json", out / "preview.png", out / "order.png"]
         program = posted = None
         to_paint = plan
@@ -380,18 +380,19 @@ def check(strokes=None, out=None, cell=None, scene=None, map_step: float = 0.005
 
 
 @contextlib.contextmanager
-def _beside(wanted: bool) -> Iterator[Callable[..., Future]]:
+def _beside(wanted: bool, niceness: int = 0) -> Iterator[Callable[..., Future]]:
     """`submit(fn, *args)` for the job's pictures, drawn beside its own work: where wanted
-    and a second core is usable, in a spawned worker at a low priority (so it draws in the
-    time the job leaves a core idle); else here, at once. Everything submitted is finished
-    on leaving, even when the job fails."""
+    and a second core is usable, in a spawned worker (`niceness` below this process: a
+    worker whose pictures nobody waits for draws in the time the job leaves a core idle);
+    else here, at once. Everything submitted is finished on leaving, even when the job
+    fails."""
     from planner.motion.pool import spawned_workers, usable_cores
 
     if not wanted or usable_cores() < 2:
         yield _here
         return
     submitted: list[Future] = []
-    with spawned_workers(1, _start_picture_worker) as worker:
+    with spawned_workers(1, _start_picture_worker, (niceness,)) as worker:
         def submit(fn, *args) -> Future:
             submitted.append(worker.submit(fn, *args))
             return submitted[-1]
@@ -402,12 +403,12 @@ def _beside(wanted: bool) -> Iterator[Callable[..., Future]]:
             wait(submitted)
 
 
-def _start_picture_worker() -> None:
+def _start_picture_worker(niceness: int) -> None:
     """matplotlib loaded ahead of the first picture, and the worker's priority lowered."""
     from common.plotting import pyplot
 
-    if hasattr(os, "nice"):
-        os.nice(PICTURE_NICENESS)
+    if niceness and hasattr(os, "nice"):
+        os.nice(niceness)
     pyplot()
 
 
