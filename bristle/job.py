@@ -161,7 +161,7 @@ def post(program, out_dir, cell=None, scene=None, options: JobOptions = DEFAULTS
     from postprocess.rapid.post import post_program
 
     return post_program(program, _cell(cell), out_dir, options.rapid(), scene=scene,
-                        verify=verify, progress=progress)
+                        verify=verify, progress=progress, workers=options.worker_count())
 
 
 def verify(path, cell=None, scene=None, restarts: bool = True, progress: bool = False,
@@ -170,7 +170,8 @@ def verify(path, cell=None, scene=None, restarts: bool = True, progress: bool = 
     (`postprocess.verify.replay.VerifyReport`)."""
     from postprocess.verify.replay import verify_program
 
-    return verify_program(path, _cell(cell), scene, resume=restarts, progress=progress)
+    return verify_program(path, _cell(cell), scene, resume=restarts, progress=progress,
+                          workers=options.worker_count())
 
 
 @dataclass(frozen=True, eq=False)

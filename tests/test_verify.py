@@ -132,6 +132,38 @@ def test_target_moved_into_a_cup_is_rejected_at_its_line(cell, scene, written):
                         r"\d+% of the move: bristles hits cup:grey\d0", p) for p in problems), problems
 
 
+def test_moves_checked_half_in_a_second_process_give_the_same_report(cell, scene, written):
+    """A scene helper checks every other move: the same problems at the same lines (a joint
+    move through a cup, a press too deep, paint off the canvas), counts, times and moves."""
+    from planner.motion import pool
+
+    if pool.usable_cores() < 2:
+        pytest.skip("one usable core: the verifier never starts a helper")
+    cup = next(c for c in cell.cups if c.name == "grey30")
+    inside = cup.p_BO + [0.0, 0.0, cup.wall + cup.level - 0.005]
+
+    def change(lines):
+        i = _line_of(lines, r"MoveJ \[\[", after="PROC Part001()")
+        lines[i] = re.sub(r"MoveJ \[\[[-\d.]+,[-\d.]+,[-\d.]+\]",
+                          "MoveJ [[" + ",".join(f"{v * 1e3:.3f}" for v in inside) + "]", lines[i])
+        j = _line_of(lines, r"vPaint", after="PROC Stroke_1()")
+        lines[j] = re.sub(r"MoveL \[\[([-\d.]+),([-\d.]+),[-\d.]+\]", r"MoveL [[\1,\2,-8.000]",
+                          lines[j])
+        k = _line_of(lines, r"vPaint", after="PROC Stroke_3()")
+        lines[k] = re.sub(r"MoveL \[\[[-\d.]+,", "MoveL [[262.000,", lines[k])
+        return i + 1
+    _edit(written[1], change)
+    one = verify_program(written[0], cell, scene, progress=False)
+    two = verify_program(written[0], cell, scene, progress=False, workers=2)
+    kinds = " ".join(map(str, one.issues))
+    assert "collision" in kinds and "presses" in kinds and "outside" in kinds
+    assert [str(i) for i in two.issues] == [str(i) for i in one.issues]
+    assert (two.queries, two.exact_queries, two.cycle_time) == \
+        (one.queries, one.exact_queries, one.cycle_time)
+    assert [(m.line, m.seconds, m.q is None) for m in two.moves] == \
+        [(m.line, m.seconds, m.q is None) for m in one.moves]
+
+
 def test_missing_endproc_is_rejected_at_its_line(cell, scene, written):
     def change(lines):
         i = _line_of(lines, r"^  ENDPROC", after="PROC Stroke_1()")

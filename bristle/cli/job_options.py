@@ -39,9 +39,9 @@ def add_job_arguments(p, motion_only: bool = False) -> None:
         p.add_argument("--plan-only", action="store_true",
                        help="stop after the plan: no motion, no RAPID program")
     p.add_argument("--workers", type=int, metavar="N",
-                   help="processes that time the paths and plan the transfers (default: the "
-                        "cores this process may use that are not busy, at most 8; small "
-                        "jobs use one)")
+                   help="processes that time the paths, plan the transfers and check the moves "
+                        "(default: the cores this process may use that are not busy, at most "
+                        "8; small jobs use one)")
 
 
 def add_hand_argument(p) -> None:

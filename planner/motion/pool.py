@@ -1,5 +1,5 @@
-"""Worker processes for the motion stage (and the reach map of `bristle check`): the same
-work, spread over the machine's cores.
+"""Worker processes for the motion stage, the dense check and the verifier's edge checks:
+the same work, spread over the machine's cores.
 
 Timing a path (TOPP-RA) and planning a transfer (collision checks) are pure functions of
 their inputs, independent of each other, and spend their time in Python and in Drake calls
@@ -71,6 +71,24 @@ def spawned_workers(workers: int, initializer: Callable | None = None,
         if gc_was_enabled:
             gc.enable()
         gc.collect()
+
+
+@contextlib.contextmanager
+def scene_helper(cell, wanted: bool = True) -> Iterator[Callable | None]:
+    """`submit(fn, *args)`: fn(state, *args) in one spawned process with its own scene of
+    the cell (`state` as in `MotionPool`), a future back; for work split with this
+    process. Started at once, so it builds its scene while this process works; None where
+    not wanted or with one usable core."""
+    if not wanted or usable_cores() < 2:
+        yield None
+        return
+    with spawned_workers(1, _start_worker, (cell, None)) as executor:
+        executor.submit(_call, (_ready, ()))  # the process starts at its first job
+        yield lambda fn, *args: executor.submit(_call, (fn, args))
+
+
+def _ready(state) -> None:
+    """A job that does nothing (see `scene_helper`)."""
 
 
 def _start_worker(cell, transfer) -> None:

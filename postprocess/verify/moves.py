@@ -152,12 +152,35 @@ def _resolve(cell: Cell, events: list[MoveEvent], issues, frames: _Frames) -> di
     return out
 
 
-def _check_edges(cell: Cell, scene, edges: list[_Edge], progress: bool) -> tuple[int, int]:
+def _check_edges(cell: Cell, scene, edges: list[_Edge], progress: bool,
+                 helper=None) -> tuple[int, int]:
     """Check the moves in place (their `problem`); the numbers of configurations checked,
-    all and those Drake's exact query answered.
-    Linear moves are sampled (`paths.linear_paths`) and the samples checked in one batch;
-    joint moves advance together by conservative advancement (`Sweeper.first_collisions`),
-    one batch per contact."""
+    all and those Drake's exact query answered. With a `planner.motion.pool.scene_helper`,
+    every other move is checked there, at the same time (each move is checked on its own:
+    the verdicts do not depend on who checks it)."""
+    if helper is None or len(edges) < 2:
+        return _checked(cell, scene, edges, progress)
+    theirs = edges[1::2]
+    future = helper(_edges_checked, [(e.q0, e.q1, e.linear, e.contact) for e in theirs])
+    queries, exact = _checked(cell, scene, edges[0::2], progress)
+    results, (their_queries, their_exact) = future.result()
+    for e, (problem, q_path, p_path) in zip(theirs, results):
+        e.problem, e.q_path, e.p_path = problem, q_path, p_path
+    return queries + their_queries, exact + their_exact
+
+
+def _edges_checked(state: dict, moves: list[tuple]):
+    """In a scene helper: the checks of moves (q0, q1, linear, contact), each (problem,
+    q_path, p_path), and the numbers of configurations checked (`_checked`)."""
+    edges = [_Edge(*move) for move in moves]
+    counts = _checked(state["cell"], state["scene"], edges, False)
+    return [(e.problem, e.q_path, e.p_path) for e in edges], counts
+
+
+def _checked(cell: Cell, scene, edges: list[_Edge], progress: bool) -> tuple[int, int]:
+    """`_check_edges` in this process. Linear moves are sampled (`paths.linear_paths`) and
+    the samples checked in one batch; joint moves advance together by conservative
+    advancement (`Sweeper.first_collisions`), one batch per contact."""
     from tqdm import tqdm
 
     linear = [e for e in edges if e.linear]
@@ -213,9 +236,10 @@ def _collision(scene, q: np.ndarray, contact: Contact, at: float) -> str:
     return f"collision at {100 * at:.0f}% of the move: {what}{allowed}"
 
 
-def check_moves(cell: Cell, scene, runs, issues, progress: bool = True):
+def check_moves(cell: Cell, scene, runs, issues, progress: bool = True, helper=None):
     """Check every move of every run; (moves of the fresh run, predicted cycle time, number
-    of configurations collision-checked and of those Drake's exact query answered)."""
+    of configurations collision-checked and of those Drake's exact query answered). With a
+    scene `helper`, half the moves are checked there (`_check_edges`)."""
     frames = _Frames(cell)
     contact_of = RoutineRules(cell).contact
 
@@ -248,7 +272,7 @@ def check_moves(cell: Cell, scene, runs, issues, progress: bool = True):
             steps.append((ev, t, edge))
             prev = t.q
         plan.append((run, steps))
-    queries = _check_edges(cell, scene, list(edges.values()), progress)  # (all, by Drake)
+    queries = _check_edges(cell, scene, list(edges.values()), progress, helper)  # all, Drake
     for run, steps in plan:
         for ev, t, edge in steps:
             if edge is not None and edge.problem and (id(edge), ev.file, ev.line) not in told:

@@ -139,9 +139,13 @@ def _check_restart(run: _Run, k: int, strokes: list[_Stroke], rules: RoutineRule
 
 
 def verify_program(path, cell: Cell, scene=None, resume: bool = True,
-                   progress: bool = True) -> VerifyReport:
-    """Read the program at `path` (.pgf, .mod or .modx) and check it against `cell`."""
+                   progress: bool = True, workers: int = 1) -> VerifyReport:
+    """Read the program at `path` (.pgf, .mod or .modx) and check it against `cell`; with
+    workers > 1, half the moves are checked in a second process (`check_moves`), started
+    when the program has been read, so that it builds its scene during the replays."""
     from tqdm import tqdm
+
+    from planner.motion.pool import scene_helper
 
     t0 = time.perf_counter()
     issues = _Issues()
@@ -150,22 +154,23 @@ def verify_program(path, cell: Cell, scene=None, resume: bool = True,
     except RapidSyntaxError as exc:
         issues.add(exc.file, exc.line, exc.message)
         return VerifyReport(str(path), list(issues), seconds=time.perf_counter() - t0)
-    check_literals(program, issues.add)
-    fresh = _replay(program, None, issues)
-    rules = RoutineRules(cell)
-    strokes = _strokes(fresh, rules)
-    runs = [fresh]
-    main_file = program.modules[program.static[0]].file
-    has_counter = any(COUNTER in program.modules[k].decls for k in program.static)
-    if resume and has_counter:
-        for k in tqdm(range(1, len(strokes) + 1), desc="verify: restarts", unit="restart",
-                      disable=not progress, leave=False):
-            run = _replay(program, k, issues)
-            _check_restart(run, k, strokes, rules, issues, main_file)
-            runs.append(run)
-    if scene is None:
-        from cell.scene import build_scene
-        scene = build_scene(cell)
-    moves, cycle, (queries, exact) = check_moves(cell, scene, runs, issues, progress)
+    with scene_helper(cell, workers > 1) as helper:
+        check_literals(program, issues.add)
+        fresh = _replay(program, None, issues)
+        rules = RoutineRules(cell)
+        strokes = _strokes(fresh, rules)
+        runs = [fresh]
+        main_file = program.modules[program.static[0]].file
+        has_counter = any(COUNTER in program.modules[k].decls for k in program.static)
+        if resume and has_counter:
+            for k in tqdm(range(1, len(strokes) + 1), desc="verify: restarts", unit="restart",
+                          disable=not progress, leave=False):
+                run = _replay(program, k, issues)
+                _check_restart(run, k, strokes, rules, issues, main_file)
+                runs.append(run)
+        if scene is None:
+            from cell.scene import build_scene
+            scene = build_scene(cell)
+        moves, cycle, (queries, exact) = check_moves(cell, scene, runs, issues, progress, helper)
     return VerifyReport(str(path), list(issues), moves, len(strokes), len(runs) - 1, cycle,
                         queries, exact, time.perf_counter() - t0)
