@@ -49,9 +49,10 @@ def confdata_matches(result: IKResult, cf: np.ndarray, valid_only: bool = True,
 
     Only valid candidates count unless `valid_only` is False (then any finite candidate,
     e.g. one marked singular or beyond a limit, to explain why a robtarget fails).
-    `tolerance` (rad) also accepts a joint 1, 4 or 6 angle that lies within it of the
-    stated quadrant: a target planned on a quadrant boundary (joint 6 passing 0 deg along a
-    stroke) reads back a hair on either side once rounded to RAPID's precision.
+    `tolerance` (rad): for a pose with no exact match, also a candidate whose joint 1, 4
+    and 6 angles lie within it of the stated quadrants: a target planned on a quadrant
+    boundary (joint 6 passing 0 deg along a stroke) reads back a hair on either side once
+    rounded to RAPID's precision.
     """
     n, s = result.q.shape[:2]
     cf = np.broadcast_to(np.asarray(cf, dtype=int), (n, 4))
@@ -59,16 +60,16 @@ def confdata_matches(result: IKResult, cf: np.ndarray, valid_only: bool = True,
     ok = result.valid if valid_only else finite
     q = np.where(finite[..., None], result.q, 0.0)
     cand = confdata(result.arm, q)
-    same = np.all(cand == cf[:, None, :], axis=2)
-    if tolerance > 0:
-        quadrant = np.radians(90.0)
-        angles = q[..., [0, 3, 5]]
-        lo = np.floor((angles - tolerance) / quadrant)
-        hi = np.floor((angles + tolerance) / quadrant)
-        want = cf[:, None, :3]
-        near = np.all((lo <= want) & (want <= hi), axis=2) & (cand[..., 3] == cf[:, None, 3])
-        same |= near
-    return ok & same
+    exact = ok & np.all(cand == cf[:, None, :], axis=2)
+    if tolerance <= 0:
+        return exact
+    quadrant = np.radians(90.0)
+    angles = q[..., [0, 3, 5]]
+    lo = np.floor((angles - tolerance) / quadrant)
+    hi = np.floor((angles + tolerance) / quadrant)
+    want = cf[:, None, :3]
+    near = ok & np.all((lo <= want) & (want <= hi), axis=2) & (cand[..., 3] == cf[:, None, 3])
+    return np.where(exact.any(axis=1)[:, None], exact, near)
 
 
 def match_confdata(result: IKResult, cf: np.ndarray, valid_only: bool = True,
@@ -76,10 +77,7 @@ def match_confdata(result: IKResult, cf: np.ndarray, valid_only: bool = True,
     """The candidate with confdata cf for each pose: q (N, 6), NaN rows where none matches
     (an exact match first, then one within `tolerance` of the quadrants, see
     `confdata_matches`)."""
-    matches = confdata_matches(result, cf, valid_only)
-    if tolerance > 0:
-        loose = confdata_matches(result, cf, valid_only, tolerance)
-        matches = np.where(matches.any(axis=1)[:, None], matches, loose)
+    matches = confdata_matches(result, cf, valid_only, tolerance)
     index = np.argmax(matches, axis=1)
     q = result.q[np.arange(len(index)), index]
     return np.where(matches.any(axis=1)[:, None], q, np.nan)

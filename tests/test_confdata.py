@@ -15,7 +15,7 @@ import pytest
 
 from cell.arm import IRB120
 from cell.confdata import READBACK_TOLERANCE, confdata, confdata_matches, match_confdata
-from cell.kinematics import fk, link_poses, solve_ik
+from cell.kinematics import IKResult, fk, link_poses, solve_ik
 
 DEG = np.pi / 180
 
@@ -103,3 +103,17 @@ def test_readback_tolerance_accepts_a_hair_across_a_quadrant_boundary():
     # A real configuration change (joint 6 at 1 deg, well inside quadrant 0) is not accepted.
     far = solve_ik(IRB120, fk(IRB120, q + np.radians([0, 0, 0, 0, 0, 1.0])))
     assert not confdata_matches(far, stated, tolerance=READBACK_TOLERANCE).any()
+
+
+def test_an_exact_match_wins_over_one_within_the_readback_tolerance():
+    """Candidates either side of joint 6's 0 deg boundary: where one has the stated
+    quadrant exactly, only it counts; a pose without it takes the one a hair across."""
+    above = np.radians([10.0, 20.0, -30.0, 40.0, 50.0, 1e-4])
+    below = above - np.radians([0, 0, 0, 0, 0, 2e-4])
+    q = np.array([[above, below], [below, below]])  # (2 poses, 2 candidates, 6)
+    ik = IKResult(IRB120, q, np.ones((2, 2), bool), np.zeros((2, 2), int),
+                  np.zeros((2, 2)), 1)
+    stated = np.array([confdata(IRB120, above)] * 2)
+    loose = confdata_matches(ik, stated, tolerance=READBACK_TOLERANCE)
+    assert loose.tolist() == [[True, False], [True, True]]
+    assert confdata_matches(ik, stated).tolist() == [[True, False], [False, False]]

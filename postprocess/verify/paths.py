@@ -54,9 +54,7 @@ def _cf_text(cf) -> str:
 def _matches(ik, cf, valid_only: bool) -> np.ndarray:
     """Candidates with exactly the stated confdata, else within the read-back tolerance of
     its quadrants (a target planned on a quadrant boundary)."""
-    exact = confdata_matches(ik, cf, valid_only)
-    loose = confdata_matches(ik, cf, valid_only, READBACK_TOLERANCE)
-    return np.where(exact.any(axis=1)[:, None], exact, loose)
+    return confdata_matches(ik, cf, valid_only, READBACK_TOLERANCE)
 
 
 def resolve_robtargets(cell: Cell, X_BT: np.ndarray, X_FT: np.ndarray, cf: np.ndarray,
