@@ -116,16 +116,29 @@ def test_changed_confdata_is_rejected_at_its_line(cell, scene, written):
                for p in problems), problems
 
 
-def test_target_moved_into_a_cup_is_rejected_at_its_line(cell, scene, written):
+def _into_a_cup(cell, lines) -> int:
+    """Move Part001's first MoveJ target into the grey30 cup; the 1-based line edited."""
     cup = next(c for c in cell.cups if c.name == "grey30")
     inside = cup.p_BO + [0.0, 0.0, cup.wall + cup.level - 0.005]
+    i = _line_of(lines, r"MoveJ \[\[", after="PROC Part001()")
+    lines[i] = re.sub(r"MoveJ \[\[[-\d.]+,[-\d.]+,[-\d.]+\]",
+                      "MoveJ [[" + ",".join(f"{v * 1e3:.3f}" for v in inside) + "]", lines[i])
+    return i + 1
 
-    def change(lines):
-        i = _line_of(lines, r"MoveJ \[\[", after="PROC Part001()")
-        lines[i] = re.sub(r"MoveJ \[\[[-\d.]+,[-\d.]+,[-\d.]+\]",
-                          "MoveJ [[" + ",".join(f"{v * 1e3:.3f}" for v in inside) + "]", lines[i])
-        return i + 1
-    n = _edit(written[1], change)
+
+def _too_deep_and_off_the_canvas(lines) -> int:
+    """Press Stroke_1's first paint target 8 mm into the canvas and move Stroke_3's off
+    it; the 1-based line of the first edit."""
+    i = _line_of(lines, r"vPaint", after="PROC Stroke_1()")
+    lines[i] = re.sub(r"MoveL \[\[([-\d.]+),([-\d.]+),[-\d.]+\]",
+                      r"MoveL [[\1,\2,-8.000]", lines[i])
+    j = _line_of(lines, r"vPaint", after="PROC Stroke_3()")
+    lines[j] = re.sub(r"MoveL \[\[[-\d.]+,", "MoveL [[262.000,", lines[j])
+    return i + 1
+
+
+def test_target_moved_into_a_cup_is_rejected_at_its_line(cell, scene, written):
+    n = _edit(written[1], lambda lines: _into_a_cup(cell, lines))
     problems = _problems(written[0], cell, scene)
     # the joint move there sweeps through the grey10 cup first: the first collision is named
     assert any(re.match(rf"{re.escape(str(written[1]))}:{n}: MoveJ in Part001: collision at "
@@ -139,19 +152,9 @@ def test_moves_checked_half_in_a_second_process_give_the_same_report(cell, scene
 
     if pool.usable_cores() < 2:
         pytest.skip("one usable core: the verifier never starts a helper")
-    cup = next(c for c in cell.cups if c.name == "grey30")
-    inside = cup.p_BO + [0.0, 0.0, cup.wall + cup.level - 0.005]
-
     def change(lines):
-        i = _line_of(lines, r"MoveJ \[\[", after="PROC Part001()")
-        lines[i] = re.sub(r"MoveJ \[\[[-\d.]+,[-\d.]+,[-\d.]+\]",
-                          "MoveJ [[" + ",".join(f"{v * 1e3:.3f}" for v in inside) + "]", lines[i])
-        j = _line_of(lines, r"vPaint", after="PROC Stroke_1()")
-        lines[j] = re.sub(r"MoveL \[\[([-\d.]+),([-\d.]+),[-\d.]+\]", r"MoveL [[\1,\2,-8.000]",
-                          lines[j])
-        k = _line_of(lines, r"vPaint", after="PROC Stroke_3()")
-        lines[k] = re.sub(r"MoveL \[\[[-\d.]+,", "MoveL [[262.000,", lines[k])
-        return i + 1
+        _too_deep_and_off_the_canvas(lines)
+        return _into_a_cup(cell, lines)
     _edit(written[1], change)
     one = verify_program(written[0], cell, scene, progress=False)
     two = verify_program(written[0], cell, scene, progress=False, workers=2)
@@ -202,14 +205,7 @@ def test_non_unit_quaternion_is_rejected_at_its_line(cell, scene, written):
 
 
 def test_press_too_deep_and_paint_off_the_canvas_are_rejected(cell, scene, written):
-    def change(lines):
-        i = _line_of(lines, r"vPaint", after="PROC Stroke_1()")
-        lines[i] = re.sub(r"MoveL \[\[([-\d.]+),([-\d.]+),[-\d.]+\]", r"MoveL [[\1,\2,-8.000]",
-                          lines[i])
-        j = _line_of(lines, r"vPaint", after="PROC Stroke_3()")
-        lines[j] = re.sub(r"MoveL \[\[[-\d.]+,", "MoveL [[262.000,", lines[j])
-        return i + 1
-    n = _edit(written[1], change)
+    n = _edit(written[1], _too_deep_and_off_the_canvas)
     problems = _problems(written[0], cell, scene)
     text = "\n".join(problems)
     assert re.search(rf"{re.escape(str(written[1]))}:{n}: MoveL in Stroke_1: the brush presses "
