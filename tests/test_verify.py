@@ -323,7 +323,7 @@ def test_move_time_model_against_hand_numbers_and_ruckig(cell):
 
 
 def test_cli_exit_status_and_messages(cell, written, capsys):
-    assert cli_main(["verify", str(written[0]), "--quiet", "--no-restarts"]) == 0
+    assert cli_main(["verify", str(written[0]), "--quiet", "--no-restarts", "--workers", "1"]) == 0
     assert "OK: every check passed" in capsys.readouterr().out
     def change(lines):
         i = _line_of(lines, r"PERS num nLastStroke := 0;")

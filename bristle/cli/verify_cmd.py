@@ -17,6 +17,9 @@ def register(subparsers) -> None:
     parser.add_argument("--cell", metavar="FILE", help="cell file (default: the embedded cell)")
     parser.add_argument("--no-restarts", action="store_true",
                         help="skip replaying the restarts after each stroke (faster)")
+    parser.add_argument("--workers", type=int, metavar="N",
+                        help="processes that check the moves (default: the cores this process "
+                             "may use that are not busy; 1: all here)")
     parser.add_argument("--quiet", action="store_true", help="no progress bars")
     parser.set_defaults(func=_verify)
 
@@ -30,6 +33,7 @@ def _verify(args: argparse.Namespace) -> int:
 
     logging.getLogger("drake").setLevel(logging.WARNING)
     report = bristle.verify(args.program, bristle.load_cell(args.cell),
-                            restarts=not args.no_restarts, progress=not args.quiet)
+                            restarts=not args.no_restarts, progress=not args.quiet,
+                            options=bristle.JobOptions(workers=args.workers))
     print(report.summary())
     return 0 if report.ok else 1
