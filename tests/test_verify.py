@@ -145,19 +145,27 @@ def test_target_moved_into_a_cup_is_rejected_at_its_line(cell, scene, written):
                         r"\d+% of the move: bristles hits cup:grey\d0", p) for p in problems), problems
 
 
-def test_moves_checked_half_in_a_second_process_give_the_same_report(cell, scene, written):
-    """A scene helper checks every other move: the same problems at the same lines (a joint
-    move through a cup, a press too deep, paint off the canvas), counts, times and moves."""
+def test_moves_checked_half_in_a_second_process_give_the_same_report(cell, scene, written,
+                                                                     monkeypatch):
+    """A scene helper (forced on this small program) checks every other move: the same
+    problems at the same lines (a joint move through a cup, a press too deep, paint off the
+    canvas), counts, times and moves."""
     from planner.motion import pool
+    from postprocess.verify import moves, replay
 
     if pool.usable_cores() < 2:
         pytest.skip("one usable core: the verifier never starts a helper")
+    monkeypatch.setattr(replay, "HELPER_MIN_MOVES", 0)
+    helped = []
+    checked = moves._check_edges
+    monkeypatch.setattr(moves, "_check_edges", lambda *a: helped.append(a[-1]) or checked(*a))
     def change(lines):
         _too_deep_and_off_the_canvas(lines)
         return _into_a_cup(cell, lines)
     _edit(written[1], change)
     one = verify_program(written[0], cell, scene, progress=False)
     two = verify_program(written[0], cell, scene, progress=False, workers=2)
+    assert helped[0] is None and helped[1] is not None  # one pass here, one with a helper
     kinds = " ".join(map(str, one.issues))
     assert "collision" in kinds and "presses" in kinds and "outside" in kinds
     assert [str(i) for i in two.issues] == [str(i) for i in one.issues]

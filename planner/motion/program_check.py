@@ -37,7 +37,7 @@ RATIO_KINDS = ("position", "velocity", "acceleration", "tcp speed")
 _TOL = 1e-6  # ratios above 1 + _TOL are violations (floating-point slack only)
 _JOIN_TOL = 1e-6  # rad between the end of one segment and the start of the next
 _MAX_LISTED = 50  # violations listed in the report (all are counted)
-CHUNK = 512  # segments checked together, in one worker
+CHUNK = 512  # segments checked together (sampled in one batch), in one worker
 _LIMIT, _JOIN, _COLLISION = range(3)  # a segment's violations are listed in this order
 
 
@@ -102,25 +102,21 @@ def _speed_limit(seg: Segment) -> float | None:
     return max(speeds) if speeds else None
 
 
-def _sampled(segments, speed_limits, cell: Cell, rate: float, group: int = 512):
+def _sampled(segments, speed_limits, cell: Cell, rate: float):
     """(index, segment, times, (q, qd, qdd), its TCP speed limit and TCP speed, or None and
-    None) of every segment, sampled `group` segments at a time: their trajectories in one
-    `sample_trajectories` call and the TCP speeds of those with a speed limit in one
-    forward-kinematics batch."""
-    for lo in range(0, len(segments), group):
-        part = segments[lo:lo + group]
-        times = [segment_times(seg, rate) for seg in part]
-        sampled = sample_trajectories([seg.trajectory for seg in part], times)
-        limits = speed_limits[lo:lo + group]
-        limited = [k for k, limit in enumerate(limits) if limit is not None]
-        speeds = dict.fromkeys(range(len(part)))
-        if limited:
-            q = np.concatenate([sampled[k][0] for k in limited])
-            qd = np.concatenate([sampled[k][1] for k in limited])
-            ends = np.cumsum([len(times[k]) for k in limited])
-            speeds.update(zip(limited, np.split(tcp_speed(cell, q, qd), ends[:-1])))
-        for k, seg in enumerate(part):
-            yield lo + k, seg, times[k], sampled[k], limits[k], speeds[k]
+    None) of every segment of a chunk: their trajectories in one `sample_trajectories` call
+    and the TCP speeds of those with a speed limit in one forward-kinematics batch."""
+    times = [segment_times(seg, rate) for seg in segments]
+    sampled = sample_trajectories([seg.trajectory for seg in segments], times)
+    limited = [k for k, limit in enumerate(speed_limits) if limit is not None]
+    speeds = dict.fromkeys(range(len(segments)))
+    if limited:
+        q = np.concatenate([sampled[k][0] for k in limited])
+        qd = np.concatenate([sampled[k][1] for k in limited])
+        ends = np.cumsum([len(times[k]) for k in limited])
+        speeds.update(zip(limited, np.split(tcp_speed(cell, q, qd), ends[:-1])))
+    for k, seg in enumerate(segments):
+        yield k, seg, times[k], sampled[k], speed_limits[k], speeds[k]
 
 
 class _CollisionBatches:

@@ -259,8 +259,12 @@ class Window:
     def duration(self) -> float:
         return self.t_end - self.t_start
 
+    def base_time(self, t) -> np.ndarray:
+        """Local times (clamped to the window) as times of the base trajectory."""
+        return np.clip(np.asarray(t, dtype=float), 0.0, self.duration) + self.t_start
+
     def eval(self, t):
-        return self.base.eval(np.clip(np.asarray(t, dtype=float), 0.0, self.duration) + self.t_start)
+        return self.base.eval(self.base_time(t))
 
 
 def sample_trajectories(trajectories, times) -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
@@ -276,9 +280,8 @@ def sample_trajectories(trajectories, times) -> list[tuple[np.ndarray, np.ndarra
             out[k] = tuple(np.asarray(x, dtype=float) for x in trajectory.eval(times[k]))
     for ks in windows.values():
         w = [trajectories[k] for k in ks]
-        sampled = w[0].base.eval(np.concatenate(
-            [np.clip(np.asarray(times[k], dtype=float), 0.0, wk.duration) + wk.t_start
-             for k, wk in zip(ks, w)]))
+        sampled = w[0].base.eval(np.concatenate([wk.base_time(times[k])
+                                                 for k, wk in zip(ks, w)]))
         counts = [len(times[k]) for k in ks]
         for k, end, n in zip(ks, np.cumsum(counts), counts):
             out[k] = tuple(x[end - n:end] for x in sampled)

@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 from cell.layout import Cell
 from common.errors import Diagnostic
 from planner.ordering.operations import Dip, Painting
-from postprocess.rapid.interp import Machine, RapidRuntimeError, Stop
+from postprocess.rapid.interp import Machine, MoveEvent, RapidRuntimeError, Stop
 from postprocess.rapid.load import RapidProgram, read_program
 from postprocess.rapid.reader import RapidSyntaxError
 from postprocess.rapid.symbols import RoutineRules
@@ -26,6 +26,7 @@ from postprocess.verify.moves import VerifiedMove, check_moves
 from postprocess.verify.static import check_literals
 
 COUNTER = "NLASTSTROKE"
+HELPER_MIN_MOVES = 20_000  # moves in the fresh run that pay for a second process
 
 
 @dataclass
@@ -140,9 +141,12 @@ def _check_restart(run: _Run, k: int, strokes: list[_Stroke], rules: RoutineRule
 
 def verify_program(path, cell: Cell, scene=None, resume: bool = True,
                    progress: bool = True, workers: int = 1) -> VerifyReport:
-    """Read the program at `path` (.pgf, .mod or .modx) and check it against `cell`; with
-    workers > 1, half the moves are checked in a second process (`check_moves`), started
-    when the program has been read, so that it builds its scene during the replays."""
+    """Read the program at `path` (.pgf, .mod or .modx) and check it against `cell`. With
+    workers > 1 and at least HELPER_MIN_MOVES moves in the fresh run, half the moves are
+    checked in a second process (`check_moves`), started after the fresh run so that it
+    builds its scene during the restarts: on a smaller program starting it costs more than
+    it saves (house example, 1,412 moves: 0.6 s without it, 1.65 s with it; 100 strokes,
+    14,017 moves: 6.7-6.9 s and 6.5-7.2 s)."""
     from tqdm import tqdm
 
     from planner.motion.pool import scene_helper
@@ -154,9 +158,10 @@ def verify_program(path, cell: Cell, scene=None, resume: bool = True,
     except RapidSyntaxError as exc:
         issues.add(exc.file, exc.line, exc.message)
         return VerifyReport(str(path), list(issues), seconds=time.perf_counter() - t0)
-    with scene_helper(cell, workers > 1) as helper:
-        check_literals(program, issues.add)
-        fresh = _replay(program, None, issues)
+    check_literals(program, issues.add)
+    fresh = _replay(program, None, issues)
+    big = sum(isinstance(item, MoveEvent) for item in fresh.items) >= HELPER_MIN_MOVES
+    with scene_helper(cell, workers > 1 and big) as helper:
         rules = RoutineRules(cell)
         strokes = _strokes(fresh, rules)
         runs = [fresh]
