@@ -115,11 +115,14 @@ def test_targets_are_fine_at_touch_down_and_lift_off_and_reproduce_their_poses(p
 
 def test_the_tip_runs_at_the_paint_speed_apart_from_the_ramps(program, cell):
     """Time-optimal under the TCP speed limit: along a stroke the tip is at the paint
-    speed (within 5%: the limit is applied with the largest |dp/ds| of each grid interval)
+    speed (within 6%: x = sdot^2 is linear in s between gridpoints, and |dp/ds| is not)
     except where a joint limit binds (turning the brush at a sharp bend) and in the ramps
-    at the two ends."""
+    at the two ends: each joint reaches the speed w that the paint speed takes along the
+    path's tangent there no sooner than with its jerk limited to a / JERK_TIME: sqrt(2 w T
+    / a) or w / a + T / 2 after the rest (0.05 s to spare)."""
+    from cell.arm import JERK_TIME as T
     from planner.motion.program_check import tcp_speed
-    from planner.motion.timing import JOINT_SAFETY
+    from planner.motion.timing import JOINT_SAFETY, TIP_SAFETY
 
     v = cell.motion.paint_speed
     arm = cell.arm
@@ -133,13 +136,16 @@ def test_the_tip_runs_at_the_paint_speed_apart_from_the_ramps(program, cell):
         assert speed.max() <= v * (1 + 1e-6)
         joint = np.maximum(np.abs(qd) / arm.max_velocity,
                            np.abs(qdd) / arm.max_acceleration).max(axis=1)
-        inside = (t > 0.1) & (t < seg.duration - 0.1)
-        for k in np.flatnonzero(inside & (speed < 0.95 * v)):
+        a = arm.max_acceleration * JOINT_SAFETY
+        w = np.abs(qd[[1, -1]]) / speed[[1, -1], None] * v  # at each end, at the paint speed
+        ramp = np.where(w <= a * T / 2, np.sqrt(2 * w * T / a), w / a + T / 2).max(axis=1)
+        inside = (t > ramp[0] + 0.05) & (t < seg.duration - ramp[1] - 0.05)
+        for k in np.flatnonzero(inside & (speed < 0.94 * v)):
             near = np.abs(t - t[k]) < 0.15
             assert joint[near].max() >= 0.9 * JOINT_SAFETY, f"slow for no reason at {t[k]}"
         if timed.op.stroke.index == 99:  # the straight stroke: at speed all along
             assert np.mean(speed[inside] >= 0.95 * v) > 0.99
-            assert seg.duration < np.hypot(0.15, 0.03) / v + 0.1
+            assert seg.duration < np.hypot(0.15, 0.03) / (TIP_SAFETY * v) + ramp.sum()
 
 
 @dataclass(frozen=True)

@@ -98,6 +98,22 @@ def test_a_turn_in_place_is_limited_by_joint_six(cell):
     assert np.abs(qdd / arm.max_acceleration).max() <= 1.0
 
 
+@pytest.mark.parametrize("height, length, speed", [(0.02, 0.18, 0.5), (0.01, 0.02, 0.05)])
+def test_a_stop_costs_what_the_programs_model_gives_it(cell, height, length, speed):
+    """The rests ramp with the controller's jerk: a straight move down from rest to rest
+    takes what the program's cycle-time model (`postprocess.rapid.cycle_time`: cruise plus
+    half a jerk-limited ramp at each stop) gives the same move, within 4 %. Without the
+    ramps TOPP-RA is 17 % (fast, 180 mm) and 9 % (slow, 20 mm) quicker."""
+    from postprocess.rapid.cycle_time import move_time
+
+    z = cell.canvas.X_BC[2, 3] + height
+    q = _line(cell, [0.40, -0.05, z + length], [0.40, -0.05, z], n=40)
+    traj = timing.time_pieces(cell.arm, cell.tool.X_FT, [timing.Piece(q, speed)])
+    p = kin.fk_tcp(cell.arm, q, cell.tool.X_FT)[:, :3, 3]
+    written = move_time(cell.arm, q, p, 0.0, speed * 1e3, 1e4, True, True, True)
+    assert abs(traj.duration / written - 1) < 0.04
+
+
 def test_windows_and_holds_are_trajectories(cell):
     z = cell.canvas.X_BC[2, 3] + 0.02
     q = _line(cell, [0.35, 0.0, z], [0.35, 0.05, z])

@@ -362,7 +362,9 @@ def test_planned_program_end_to_end(cell, scene, tmp_path):
     assert report.ok, report.summary()
     _moves_match(program, report)
     assert report.strokes == sum(type(op).__name__ == "Paint" for op in plan.ops)
-    assert 0.5 * program.cycle_time < report.cycle_time < 1.5 * program.cycle_time
+    # one cycle-time model: the planner's and the program's read alike (74.7 and 75.7 s;
+    # 69.3 s, 9 % apart, when TOPP-RA stopped without the jerk limit)
+    assert report.cycle_time == pytest.approx(program.cycle_time, rel=0.03)
     # phase by phase: the rows add up to both models' cycles, every planned target matched
     rows = phase_times(program, report.moves)
     assert sum(r.planned for r in rows) == pytest.approx(program.cycle_time, rel=1e-9)
@@ -371,7 +373,7 @@ def test_planned_program_end_to_end(cell, scene, tmp_path):
     assert paint.stops == sum(type(op).__name__ == "Paint" for op in plan.ops)  # lift-offs
     assert {r.phase for r in rows} >= {"paint", "approach", "dip", "travel"}
     text = phase_table(rows)
-    assert "jerk at stops" in text and "as written" in text
+    assert "short moves" in text and "as written" in text
     shuffled = report.moves[:1] + report.moves[1:][::-1]  # not the planned order
     assert phase_times(program, shuffled) is None
     assert phase_times(program, report.moves[:-1]) is None

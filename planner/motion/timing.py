@@ -17,10 +17,15 @@ gridpoint:
 * TCP speed: |dp/ds| sdot <= speed at several points of every grid interval (x = sdot^2
   is linear in s there, so each is a linear constraint on the stage's u and x), and
   sdot = 0 at the rests. The speed is the piece's constant, or a profile given at its
-  samples (a replayed human motion's recorded speed) interpolated along the path.
+  samples (a replayed human motion's recorded speed) interpolated along the path;
+* the ramps at the rests: near each rest, sdot at most that of a start whose joints' jerk
+  is limited to a / JERK_TIME (`_RestRamps`). TOPP-RA itself knows no jerk, and without
+  this a stop cost the controller's ramp time nowhere but in the program's cycle-time
+  model, which read the same program 7 % slower (portrait_250).
 
 Gridpoints: the spline knots, extra ones where the path bends sharply (`_bends`), steps
-growing away from each rest (the acceleration ramps), at most GRID_STEP apart. Limits are
+growing away from each rest and `_RAMP_POINTS` on each rest's jerk-limited ramp, at most
+GRID_STEP apart. Limits are
 applied with a small safety factor, because TOPP-RA enforces them at the gridpoints only;
 the result is sampled inside every grid interval and intervals that break a joint limit
 are split and solved again; `planner.motion.program_check` samples the whole program densely to
@@ -37,7 +42,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cell.arm import ArmModel
+from cell.arm import JERK_TIME, ArmModel
 from common.errors import UserError
 from planner.motion.joint_path import JointPath, tcp_rate
 
@@ -61,6 +66,7 @@ _CHECK_SAMPLES = 6  # samples inside each grid interval in that test
 #: held-out 4,250-stroke set peaked at 1.0003 x joint 2's acceleration limit there, while
 #: its samples stayed under it).
 _CHECK_SHARE = 0.995
+_RAMP_POINTS = 6  # gridpoints on each rest's jerk-limited ramp, equally spaced in time
 
 
 class TimingError(UserError, RuntimeError):
@@ -116,6 +122,70 @@ def _bends(path: JointPath, arm: ArmModel, X_FT: np.ndarray, limit: _SpeedLimit)
     return path.knots[i] + k / np.repeat(n, n - 1) * h[i]
 
 
+def _x_at_ends(path: JointPath, arm: ArmModel, X_FT: np.ndarray,
+               limit: _SpeedLimit) -> np.ndarray:
+    """The largest x = sdot^2 the joint speeds and the TCP speed allow at each piece's start
+    and end (K, 2): how fast its ramps can get."""
+    k = np.repeat(np.arange(len(path.joins) - 1), 2)
+    s = np.column_stack([path.joins[:-1], path.joins[1:]]).ravel()
+    d1 = path.eval(s, 1, k)
+    x = np.min((arm.max_velocity * JOINT_SAFETY / (np.abs(d1) + 1e-12)) ** 2, axis=1)
+    tip = limit.at(s, k) * TIP_SAFETY / np.maximum(tcp_rate(arm, X_FT, path.eval(s, 0, k), d1),
+                                                   1e-9)
+    return np.minimum(np.minimum(x, tip ** 2), _X_CAP).reshape(-1, 2)
+
+
+def _ramp_distance(t: np.ndarray, a: np.ndarray, T: float) -> np.ndarray:
+    """Path distance covered t s after a rest by the jerk-limited start: jerk a / T until the
+    path acceleration is a (after T), then a."""
+    late = np.maximum(t - T, 0.0)
+    return np.where(t <= T, a * t ** 3 / (6 * T), a * T * T / 6 + 0.5 * a * T * late
+                    + 0.5 * a * late ** 2)
+
+
+def _ramp_speed(d: np.ndarray, a: np.ndarray, T: float) -> np.ndarray:
+    """Path speed of that start at distance d from the rest (the inverse of _ramp_distance)."""
+    d1 = a * T * T / 6  # where the acceleration reaches a
+    early = a * np.cbrt(6 * np.minimum(d, d1) * T / a) ** 2 / (2 * T)
+    late = np.sqrt((0.5 * a * T) ** 2 + 2 * a * np.maximum(d - d1, 0.0))
+    return np.where(d <= d1, early, late)
+
+
+class _RestRamps:
+    """The controller's jerk at the rests, in TOPP-RA: near each rest the path speed stays
+    under that of a start with the joints' jerk limited to a / JERK_TIME (the cell's
+    assumption, which `postprocess.rapid.cycle_time` also makes), as an upper bound on x at
+    the gridpoints. The path acceleration is the largest the joints allow along the path's
+    tangent at the rest, so a stop costs the ramp time the program's cycle-time model gives
+    it."""
+
+    def __init__(self, arm: ArmModel, path: JointPath, T: float = JERK_TIME):
+        self.path, self.T = path, T
+        j, k = path.joins, np.arange(len(path.joins) - 1)
+        self.ends = np.column_stack([j[:-1], j[1:]])  # (K, 2): each piece's start and end
+        d1 = np.abs(path.eval(self.ends.ravel(), 1, np.repeat(k, 2)))
+        amax = arm.max_acceleration * JOINT_SAFETY
+        self.a = np.min(amax / np.maximum(d1, 1e-12), axis=1).reshape(-1, 2)
+
+    def x_bound(self, g: np.ndarray, piece: np.ndarray) -> np.ndarray:
+        """x = sdot^2 allowed at the gridpoints g (in their pieces) by the nearer rest."""
+        to_start, to_end = g - self.ends[piece, 0], self.ends[piece, 1] - g
+        d = np.maximum(np.minimum(to_start, to_end), 0.0)
+        a = np.where(to_start <= to_end, self.a[piece, 0], self.a[piece, 1])
+        return _ramp_speed(d, a, self.T) ** 2
+
+    def gridpoints(self, x_cap: np.ndarray) -> np.ndarray:
+        """_RAMP_POINTS gridpoints on the ramp out of each piece's start and into its end,
+        up to the path speed sqrt(x_cap) of each (start, end) (K, 2)."""
+        v, a, T = np.sqrt(x_cap), self.a, self.T
+        t = np.where(v <= 0.5 * a * T, np.sqrt(2 * v * T / a), T + (v - 0.5 * a * T) / a)
+        f = np.arange(1, _RAMP_POINTS + 1) / _RAMP_POINTS
+        d = _ramp_distance(t[..., None] * f, a[..., None], T)  # (K, 2, points)
+        d = np.minimum(d, 0.5 * (self.ends[:, 1] - self.ends[:, 0])[:, None, None])
+        return np.concatenate([(self.ends[:, 0, None] + d[:, 0]).ravel(),
+                               (self.ends[:, 1, None] - d[:, 1]).ravel()])
+
+
 def _distinct(g: np.ndarray, joins: np.ndarray) -> np.ndarray:
     """Sorted gridpoints, the joins among them, no two closer than _MIN_GRID (closer ones
     make toppra's path acceleration u = dx / (2 delta) amplify rounding noise)."""
@@ -150,7 +220,7 @@ class _Constraints:
     """Builds the three TOPP-RA constraints for one path (see the module notes)."""
 
     def __init__(self, arm: ArmModel, X_FT: np.ndarray, path: JointPath, grid_piece: np.ndarray,
-                 limit: _SpeedLimit):
+                 limit: _SpeedLimit, ramps: _RestRamps):
         import toppra.constraint as tc
 
         class Acceleration(tc.LinearConstraint):
@@ -159,7 +229,7 @@ class _Constraints:
 
         class TipSpeed(tc.LinearConstraint):
             def compute_constraint_params(_, p, g):
-                return _tip_speed_params(arm, X_FT, p, g, grid_piece, limit)
+                return _tip_speed_params(arm, X_FT, p, g, grid_piece, limit, ramps)
 
         self.velocity = _velocity_constraint(tuple(arm.max_velocity * JOINT_SAFETY))
         self.acceleration, self.tip_speed = Acceleration(), TipSpeed()
@@ -191,11 +261,13 @@ def _acceleration_params(path: JointPath, g: np.ndarray, piece: np.ndarray, amax
     return a, b, np.zeros_like(a), F, np.tile(amax, 4), None, None
 
 
-def _tip_speed_params(arm, X_FT, path: JointPath, g, piece, limit: _SpeedLimit):
+def _tip_speed_params(arm, X_FT, path: JointPath, g, piece, limit: _SpeedLimit,
+                      ramps: _RestRamps):
     """TCP speed^2 = |dp/ds|^2 x <= speed^2 at `_TIP_SAMPLES` points sigma of each grid
     interval, where x = x_i + 2 u_i (sigma - s_i) exactly (constant acceleration between
     gridpoints): rows 2 (sigma - s_i) u + x <= (speed / |dp/ds|(sigma))^2. The bound on x
-    alone is the same at the gridpoint, and (almost, see _X_REST) 0 at the joins and ends."""
+    alone is that at the gridpoint and the rests' ramps (`_RestRamps`), and (almost, see
+    _X_REST) 0 at the joins and ends."""
     frac = np.linspace(0.0, 1.0, _TIP_SAMPLES + 1)  # index 0: the gridpoint itself
     delta = np.append(np.diff(g), 0.0)
     sigma = (g[:, None] + delta[:, None] * frac).ravel()
@@ -204,7 +276,7 @@ def _tip_speed_params(arm, X_FT, path: JointPath, g, piece, limit: _SpeedLimit):
     dpds = dpds.reshape(len(g), len(frac))
     speed = (limit.at(sigma, pc) * TIP_SAFETY).reshape(len(g), len(frac))
     bound = np.minimum((speed / np.maximum(dpds, 1e-9)) ** 2, _X_CAP)
-    xmax = bound[:, 0].copy()
+    xmax = np.maximum(np.minimum(bound[:, 0], ramps.x_bound(g, piece)), _X_REST)
     xmax[np.isin(g, path.joins)] = _X_REST
     bound = bound[:, 1:]
     bound[-1] = _X_CAP  # the last gridpoint starts no interval
@@ -326,9 +398,12 @@ def time_pieces(arm: ArmModel, X_FT: np.ndarray, pieces: list[Piece], label: str
                              f"TCP speed per sample ({len(p.q)})")
     path = JointPath(arm, X_FT, [p.q for p in pieces])
     limit = _SpeedLimit(path, pieces)
-    g, piece = _gridpoints(path, speeds, step, _bends(path, arm, X_FT, limit))
+    ramps = _RestRamps(arm, path)
+    extra = np.concatenate([_bends(path, arm, X_FT, limit),
+                            ramps.gridpoints(_x_at_ends(path, arm, X_FT, limit))])
+    g, piece = _gridpoints(path, speeds, step, extra)
     for round_ in range(_REFINE_ROUNDS + 1):
-        constraints = _Constraints(arm, X_FT, path, piece, limit)
+        constraints = _Constraints(arm, X_FT, path, piece, limit, ramps)
         sd = _solve(ta, list(constraints.named.values()), path, g)
         if sd is None:
             raise TimingError(_diagnose(ta, constraints, path, g, piece, label))

@@ -2,9 +2,10 @@
 
 Two models time one program. The planner times its own trajectories: TOPP-RA along every
 path (strokes, approaches, dips, wipes, washes, dries), which limits joint speed and
-acceleration but not jerk, and jerk-limited Ruckig moves for the transfers between them.
-The verifier reads only what the program states (`postprocess.rapid.cycle_time`): each
-move's programmed speed, and a jerk-limited ramp at every `fine` stop. A controller runs
+acceleration and ramps at each rest as if with the jerk limit, and jerk-limited Ruckig
+moves for the transfers between them. The verifier reads only what the program states
+(`postprocess.rapid.cycle_time`): each move's programmed speed, and a jerk-limited ramp at
+every `fine` stop, counted in full even where a move is too short to reach its speed. A controller runs
 the program as written, its speeds, zones and stops, with its own acceleration and jerk;
 bristle knows those only as the cell's assumptions (`cell.arm`), so the as-written figure
 is the one that models what the controller is given, and neither is the controller's own.
@@ -15,9 +16,9 @@ configuration. A dwell is a WaitTime, its planned seconds rounded as the program
 them.
 
 The reason given for a phase is the likely one, from how the planner times it and the sign
-of the difference. On house.json, timing the program as written without the jerk term made
-approach, dip, wipe, wash and dry agree within 0.4 s (paint 22.5 against 27.6 s, travel
-51.7 against 60.8 s).
+of the difference. On portrait_250 the cycles agree within 0.2 %; the approach's short
+moves (10 mm at travel speed above the slow height) read 21 % slower as written, its
+paint 7 % faster.
 """
 
 from __future__ import annotations
@@ -32,8 +33,9 @@ _MATCH = 1e-3  # rad: a move and a planned target are the same configuration
 
 #: Why the two models differ: the reason shown in a phase's row, and its note.
 _REASONS = {
-    "jerk at stops": "the planner's path timing (TOPP-RA) ramps at a stop with the "
-                     "acceleration limit alone, the program's model with the jerk limit too",
+    "short moves": "the program's model counts a full jerk-limited ramp at each stop, also "
+                   "where a move is too short to reach its speed; the planner's ramps follow "
+                   "the same limits only as far as the move reaches",
     "slower paths": "along a path the planner slows where joint accelerations bind (tight "
                     "turns, the wrist turning); the program's model runs each move at its "
                     "programmed speed",
@@ -112,7 +114,7 @@ def _reason(r: PhaseTime) -> str:
         return "both jerk-limited"
     if r.moves == 0:
         return "as planned"
-    return "jerk at stops" if r.difference > 0 else "slower paths"
+    return "short moves" if r.difference > 0 else "slower paths"
 
 
 def _signed(d: float, base: float) -> str:

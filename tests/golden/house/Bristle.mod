@@ -4,7 +4,7 @@ MODULE Bristle
   ! Stroke file sha256: 753b58543e4bcabca9c9ca296fb5c0350877fe78304b8412c53d059031e3f9eb
   ! Cell: paper cell: IRB 120, horizontal canvas, 5 greys (<default cell>)
   ! Counts: 21 strokes, 13 dips, 13 wipes, 5 washes, 5 dries, 1411 moves
-  ! Predicted cycle time (planner): 191.9 s (3.2 min)
+  ! Predicted cycle time (planner): 202.6 s (3.4 min)
   ! Controller: IRC5 (RobotWare 6); robot base in the world (set in the controller): [[0.000,0.000,0.000],[1.00000000,0.00000000,0.00000000,0.00000000]]
   ! bristle version: 0.1.0
   ! the brush (flat12: TCP at the bristle tip, z out of the brush) and the canvas (origin at a corner, z out of the surface)
