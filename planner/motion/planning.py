@@ -259,19 +259,21 @@ def plan_motion(plan, cell: Cell, scene=None, progress: bool = True, transfer=No
     keys = list(unique)
     home_X = home(cell)
     clock = [time.perf_counter()]
-    solved = path_ik.solve_paths(cell, [home_X] + [unique[k].motion.X_BT for k in keys],
-                                 scene, [NO_CONTACT] + [unique[k].motion.contact for k in keys])
-    failures = [operation_problem(unique[k].op, r.failure, cell)
-                for k, r in zip(keys, solved[1:]) if not r.ok]
-    if not solved[0].ok:
-        failures.insert(0, operation_problem(None, solved[0].failure, cell))
-    if failures:
-        raise MotionError(failures)
-    ik = dict(zip(keys, solved[1:]))
-    slowdown = _scale_replays(cell, unique, ik)
-    q_home = solved[0].q[0]
-    clock.append(time.perf_counter())
     with MotionPool(cell, scene, transfer, workers, len(keys) + len(jobs)) as pool:
+        # the workers build their scenes while IK runs here
+        solved = path_ik.solve_paths(cell, [home_X] + [unique[k].motion.X_BT for k in keys],
+                                     scene, [NO_CONTACT] + [unique[k].motion.contact
+                                                            for k in keys])
+        failures = [operation_problem(unique[k].op, r.failure, cell)
+                    for k, r in zip(keys, solved[1:]) if not r.ok]
+        if not solved[0].ok:
+            failures.insert(0, operation_problem(None, solved[0].failure, cell))
+        if failures:
+            raise MotionError(failures)
+        ik = dict(zip(keys, solved[1:]))
+        slowdown = _scale_replays(cell, unique, ik)
+        q_home = solved[0].q[0]
+        clock.append(time.perf_counter())
         cache = dict(zip(keys, pool.map(_timed_segments, [(unique[k], ik[k]) for k in keys],
                                         "timing", progress)))
         cache[(ChangeCanvas,)] = [Segment(Phase.CANVAS_CHANGE, 0.0, timing.Hold(q_home, 0.0), (),
@@ -298,8 +300,9 @@ def plan_motion(plan, cell: Cell, scene=None, progress: bool = True, transfer=No
     notes = (f"transfers: {', '.join(f'{n} {m}' for m, n in sorted(methods.items()))}",
              f"transfer planning: {sum(tr.plan_time for tr in planned):.1f} s "
              f"in {len(planned)} transfers, {pool.workers} worker(s)",
-             f"wall time: IK {ik_s:.1f} s, timing {timing_s:.1f} s ({len(keys)} paths; with the "
-             f"workers' start), transfers {transfer_s:.1f} s, assembly {assembly_s:.1f} s")
+             f"wall time: IK {ik_s:.1f} s (the workers start meanwhile), timing "
+             f"{timing_s:.1f} s ({len(keys)} paths), transfers {transfer_s:.1f} s, assembly "
+             f"{assembly_s:.1f} s")
     return Program(tuple(ops), plan.source, plan.source_sha256, cell.name, notes)
 
 

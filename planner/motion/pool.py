@@ -115,6 +115,8 @@ class MotionPool:
         if self.workers > 1:
             self._executor = self._stack.enter_context(
                 spawned_workers(self.workers, _start_worker, (cell, transfer)))
+            for _ in range(self.workers):  # start them now: they build their scenes
+                self._executor.submit(_call, (_ready, ()))
 
     def __enter__(self) -> "MotionPool":
         return self
