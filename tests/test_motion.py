@@ -18,6 +18,7 @@ from cell.confdata import confdata
 from planner.motion.planning import ZONE, MotionError, plan_motion
 from planner.motion.program import Phase, Program, TimedOp
 from planner.motion.program_check import check_program
+from planner.motion.tool_motion import SPEED_STEP
 from planner.ordering.operations import Dip, Dry, Paint, Travel, Wash, Wipe
 from planner.ordering.plan import Plan
 from planner.strokes.synthetic_sets import portrait_strokes, random_strokes
@@ -296,9 +297,11 @@ def test_default_workers_leave_busy_cores_alone(monkeypatch, cpus, affinity, loa
 
 
 def test_approach_is_slow_only_near_the_canvas(program, cell):
-    """Each stroke comes down at travel speed to slow_height over its touch-down point,
-    stops, and touches down at approach speed; the lift mirrors it. TCP heights and speeds
-    from forward kinematics of the sampled trajectories."""
+    """Each stroke comes down at travel speed to slow_height over its touch-down point and
+    on at approach speed to the canvas without stopping where the speed changes; the lift
+    mirrors it. The two targets where it changes have zones, and they lie on the vertical
+    line with the touch-down's orientation, so the controller's corner path is that line.
+    TCP heights and speeds from forward kinematics of the sampled trajectories."""
     from planner.motion.program_check import tcp_speed
 
     m = cell.motion
@@ -308,17 +311,61 @@ def test_approach_is_slow_only_near_the_canvas(program, cell):
     assert painting
     X_CB = np.linalg.inv(cell.canvas.X_BC)
     for i in painting:
-        fast_in, slow_in, slow_out, fast_out = segs[i - 2], segs[i - 1], segs[i + 1], segs[i + 2]
-        assert all(s.phase is Phase.APPROACH for s in (fast_in, slow_in, slow_out, fast_out))
-        for seg, speed in ((fast_in, m.travel_speed), (slow_in, m.approach_speed),
-                           (slow_out, m.approach_speed), (fast_out, m.travel_speed)):
-            assert {t.speed for t in seg.targets} == {speed}
-            q, qd, _ = seg.trajectory.eval(np.linspace(0.0, seg.duration, 60))
-            assert tcp_speed(cell, q, qd).max() <= speed * (1 + 1e-6)
-        ends = [slow_in.trajectory.eval(np.zeros(1))[0][0],
-                slow_out.trajectory.eval(np.array([slow_out.duration]))[0][0],
-                segs[i].trajectory.eval(np.zeros(1))[0][0]]
-        p_C = (X_CB @ kin.fk_tcp(cell.arm, np.array(ends), cell.tool.X_FT))[:, :3, 3]
-        np.testing.assert_allclose(p_C[:2, 2], m.slow_height, atol=1e-9)
-        np.testing.assert_allclose(p_C[0, :2], p_C[2, :2], atol=1e-9)  # straight above
-        assert slow_in.duration > (m.slow_height / m.approach_speed) * 0.99
+        for seg in (segs[i - 1], segs[i + 1]):
+            assert seg.phase is Phase.APPROACH
+            t = np.linspace(0.0, seg.duration, int(seg.duration / 0.002) + 2)
+            q, qd, _ = seg.trajectory.eval(t)
+            p_C = (X_CB @ kin.fk_tcp(cell.arm, q, cell.tool.X_FT))[:, :3, 3]
+            speed = tcp_speed(cell, q, qd)
+            assert speed.max() <= m.travel_speed * (1 + 1e-6)
+            low = p_C[:, 2] <= m.slow_height + 1e-9
+            assert low.any() and speed[low].max() <= m.approach_speed * (1 + 1e-6)
+            at_step = np.argmin(np.abs(p_C[:, 2] - m.slow_height))
+            assert speed[at_step] > 0.5 * m.approach_speed  # moving on, not stopped there
+            np.testing.assert_allclose(p_C[:, :2], np.repeat(p_C[:1, :2], len(p_C), 0),
+                                       atol=2e-4)  # straight down (up)
+            assert seg.targets[-1].zone is None
+            X_C = X_CB @ np.array([tg.X_BT for tg in seg.targets])
+            zoned = [k for k, tg in enumerate(seg.targets) if tg.zone is not None]
+            np.testing.assert_allclose(sorted(X_C[zoned, 2, 3]),
+                                       [m.slow_height, m.slow_height + SPEED_STEP], atol=1e-9)
+            for X in X_C:  # every target on one vertical line, with one orientation
+                np.testing.assert_allclose(X[:2, 3], X_C[0, :2, 3], atol=1e-9)
+                np.testing.assert_allclose(X[:3, :3], X_C[0, :3, :3], atol=1e-9)
+
+
+def test_dips_wipes_washes_and_dries_are_slow_only_near_their_surfaces(program, cell):
+    """In the cups and on the sponge, as on the canvas: at approach speed within slow_height
+    of the paint (the rim, for a wipe), the water or the sponge's top and below, at travel
+    speed in the air above, and not stopping where a move crosses that height. TCP heights
+    and speeds from forward kinematics of the sampled trajectories."""
+    from planner.motion.program_check import tcp_speed
+
+    m = cell.motion
+
+    def surface(seg) -> float:
+        if seg.phase is Phase.DRY:
+            return cell.sponge.p_BO[2] + cell.sponge.size[2]
+        cup = cell.water_cup if seg.phase is Phase.WASH else cell.cup(seg.contact.cup)
+        bottom = cup.p_BO[2] + cup.wall
+        return bottom + (cup.depth if seg.phase is Phase.WIPE else cup.level)
+
+    seen = set()
+    for seg in program.segments:
+        if seg.phase not in (Phase.DIP, Phase.WIPE, Phase.WASH, Phase.DRY) or not seg.targets:
+            continue
+        t = np.linspace(0.0, seg.duration, int(seg.duration / 0.002) + 2)
+        q, qd, _ = seg.trajectory.eval(t)
+        z = kin.fk_tcp(cell.arm, q, cell.tool.X_FT)[:, 2, 3]
+        speed = tcp_speed(cell, q, qd)
+        slow_z = surface(seg) + m.slow_height
+        assert speed.max() <= m.travel_speed * (1 + 1e-6)
+        low = z <= slow_z + 1e-9
+        if low.any():
+            assert speed[low].max() <= m.approach_speed * (1 + 1e-6)
+        crossed = np.flatnonzero(np.diff(low.astype(int)))
+        for k in crossed[(crossed > 0) & (crossed < len(t) - 2)]:
+            assert speed[k] > 0.5 * m.approach_speed  # moving on, not stopped
+        if speed.max() > 2 * m.approach_speed:
+            seen.add(seg.phase)
+    assert seen == {Phase.DIP, Phase.WIPE, Phase.WASH, Phase.DRY}  # each flies in the air

@@ -23,11 +23,13 @@ The program is the plan's operations in order, each a `TimedOp` with its segment
 and 4 run in worker processes when asked (`planner.motion.pool`): each path and each
 transfer is planned on its own, so the result does not depend on how many.
 
-Targets (for the RAPID post): every tool-path pose as a linear move at its piece's speed,
-`fine` at the stops (touch-down, lift-off, the slow-height and hover points, the
-primitives' corners), a zone of `ZONE` (at most half the distance to the neighbouring
-targets) inside a stroke; stroke and replay targets are stated in the canvas work object,
-primitive targets in the base frame.
+Targets (for the RAPID post): every tool-path pose as a linear move at its piece's speed
+(a piece with a speed profile: the profile's mean over the move), `fine` at the stops
+(touch-down, lift-off, the hover points, the primitives' corners), a zone of `ZONE` (at
+most half the distance to the neighbouring targets) inside a piece: along a stroke, and
+where the approach's speed steps on its straight line (`tool_motion.canvas_motion`); stroke
+and replay targets are stated in the canvas work object, primitive targets in the base
+frame.
 """
 
 from __future__ import annotations

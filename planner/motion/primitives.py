@@ -16,7 +16,10 @@ Geometry, from `CupSpec` (cup frame O = outside bottom centre, z up) and `Sponge
 
 The brush's flat face is across the wipe (tool y along the drag); the other primitives keep
 that yaw so joint 6 does not turn in between. Each motion allows its operation's contact
-(`cell.contact`): the cup's paint for dip and wipe, the water, the sponge.
+(`cell.contact`): the cup's paint for dip and wipe, the water, the sponge. Speeds as on the
+canvas: approach speed within the cell's slow_height of the paint, the rim, the water or
+the sponge and below, travel speed in the air above (the whole motion at approach speed
+without a slow_height).
 """
 
 from __future__ import annotations
@@ -29,7 +32,7 @@ from cell.contact import SPONGE, WATER, Contact, paint_cup
 from cell.frames import tool_down
 from cell.layout import Cell, CupSpec
 from planner.motion.program import Phase
-from planner.motion.tool_motion import ToolMotion
+from planner.motion.tool_motion import ToolMotion, with_speed_steps
 from planner.ordering.operations import SPONGE_STATION, Station, StationKind, cup_station
 
 
@@ -57,14 +60,24 @@ _SWIRL_POINTS = 24  # poses per swirl turn
 _WALL_GAP = 0.005  # m between the swirling bristles and the cup wall
 
 
-def _chain(points: list, stop_after: list[int], phase: Phase, speed: float, dwells,
-           contact: Contact, yaw: float) -> ToolMotion:
-    """A motion through `points` at one speed, resting at the first, the last and the
-    listed ones (`dwells[k]` seconds at the k-th stop)."""
+def _chain(cell: Cell, points: list, stop_after: list[int], phase: Phase, surface: float,
+           dwells, contact: Contact, yaw: float) -> ToolMotion:
+    """A motion through `points`, resting at the first, the last and the listed ones
+    (`dwells[k]` seconds at the k-th stop): at approach speed within the cell's slow_height
+    of the `surface` (base z of the paint, the water, the rim wiped on, the sponge's top)
+    and below, at travel speed above it, stepping without a stop where a move crosses it
+    (`tool_motion.with_speed_steps`; all at approach speed without a slow_height)."""
+    m = cell.motion
+    X = tool_down(np.array(points, dtype=float), yaw)
     stops = tuple(sorted({0, len(points) - 1, *stop_after}))
     n = len(stops) - 1
-    return ToolMotion(tool_down(np.array(points, dtype=float), yaw), stops, (phase,) * n,
-                      (speed,) * n, tuple(dwells), contact)
+    profiles = [None] * n
+    if m.slow_height is not None:
+        X, stops, profiles = with_speed_steps(X, stops, surface + m.slow_height, range(n),
+                                              m.travel_speed, m.approach_speed)
+    speeds = tuple(m.approach_speed if v is None else float(np.max(v)) for v in profiles)
+    return ToolMotion(X, stops, (phase,) * n, speeds, tuple(dwells), contact,
+                      tuple(profiles) if any(v is not None for v in profiles) else ())
 
 
 def _cup_levels(cup: CupSpec, cell: Cell):
@@ -99,9 +112,9 @@ def dip(cell: Cell, cup: CupSpec, spec: PrimitiveSpec = DEFAULT_SPEC) -> ToolMot
     bottom, _, top = _cup_levels(cup, cell)
     z = max(bottom + cup.level - spec.dip_depth, bottom + spec.bottom_gap)
     c = cup.p_BO[:2]
-    v = cell.motion.approach_speed
-    return _chain([[*c, top], [*c, z], [*c, top]], [1], Phase.DIP, v, [0.0, spec.dwell, 0.0],
-                  paint_cup(cup.name), primitive_yaw(cell, cup_station(cup.name)))
+    return _chain(cell, [[*c, top], [*c, z], [*c, top]], [1], Phase.DIP, bottom + cup.level,
+                  [0.0, spec.dwell, 0.0], paint_cup(cup.name),
+                  primitive_yaw(cell, cup_station(cup.name)))
 
 
 def wipe(cell: Cell, cup: CupSpec, spec: PrimitiveSpec = DEFAULT_SPEC) -> ToolMotion:
@@ -113,8 +126,7 @@ def wipe(cell: Cell, cup: CupSpec, spec: PrimitiveSpec = DEFAULT_SPEC) -> ToolMo
     edge, inside = c + u * (r_in + cup.wall / 2), c + u * (r_in - spec.wipe_inward)
     z = rim - spec.wipe_depth
     pts = [[*c, top], [*edge, rim + spec.wipe_lead], [*edge, z], [*inside, z], [*c, top]]
-    v = cell.motion.approach_speed
-    return _chain(pts, [1, 2, 3], Phase.WIPE, v, [0.0] * 5, paint_cup(cup.name),
+    return _chain(cell, pts, [1, 2, 3], Phase.WIPE, rim, [0.0] * 5, paint_cup(cup.name),
                   primitive_yaw(cell, cup_station(cup.name)))
 
 
@@ -128,9 +140,8 @@ def wash(cell: Cell, spec: PrimitiveSpec = DEFAULT_SPEC) -> ToolMotion:
     phi = np.linspace(0.0, 2 * np.pi * spec.swirl_turns, _SWIRL_POINTS * spec.swirl_turns + 1)
     circle = [[*(c + r * np.array([np.cos(f), np.sin(f)])), z] for f in phi]
     pts = [[*c, top], [*c, z], *circle, [*c, z], [*c, top]]
-    v = cell.motion.approach_speed
-    return _chain(pts, [1, 2, len(pts) - 3, len(pts) - 2], Phase.WASH, v, [0.0] * 6, WATER,
-                  primitive_yaw(cell, cup_station(cup.name)))
+    return _chain(cell, pts, [1, 2, len(pts) - 3, len(pts) - 2], Phase.WASH, bottom + cup.level,
+                  [0.0] * 6, WATER, primitive_yaw(cell, cup_station(cup.name)))
 
 
 def dry(cell: Cell, spec: PrimitiveSpec = DEFAULT_SPEC) -> ToolMotion:
@@ -145,6 +156,5 @@ def dry(cell: Cell, spec: PrimitiveSpec = DEFAULT_SPEC) -> ToolMotion:
                 [*spot, top_z + spec.dab_lift]]
         stops += [len(pts) - 3, len(pts) - 2, len(pts) - 1]
     pts.append(start)
-    v = cell.motion.approach_speed
-    return _chain(pts, stops, Phase.DRY, v, [0.0] * len(pts), SPONGE,
+    return _chain(cell, pts, stops, Phase.DRY, top_z, [0.0] * len(pts), SPONGE,
                   primitive_yaw(cell, SPONGE_STATION))

@@ -20,6 +20,8 @@ from cell.contact import CANVAS, Contact
 from cell.layout import Cell
 from planner.motion.program import Phase
 
+SPEED_STEP = 0.001  # m over which the approach's speed steps from travel to approach speed
+
 
 @dataclass(frozen=True)
 class ToolMotion:
@@ -61,24 +63,62 @@ def canvas_motion(cell: Cell, X_CT: np.ndarray, first: int, last: int,
     """A motion on the canvas as painting needs it: X_CT (canvas frame) hovers over the start
     (pose 0), comes down at approach speed to pose `first`, paints through pose `last` (at the
     paint speed, or at `profile`, one speed per pose first .. last) and goes up again to the
-    hover pose at the end. With the cell's `slow_height` below its approach height, the
-    approach stops that high over the touch-down point and only the rest runs at approach
-    speed (the lift likewise): the brush meets and leaves the paint slowly but does not crawl
-    through the air above it."""
+    hover pose at the end. With the cell's `slow_height`, only the last slow_height down
+    (and the first up) run at approach speed, the rest at travel speed, and the arm does not
+    stop where the speed changes (`with_speed_steps`): the brush meets and leaves the paint
+    slowly but does not crawl through the air above it."""
     m = cell.motion
     paint = m.paint_speed if profile is None else float(np.max(profile))
-    stops = [0, first, last, len(X_CT) - 1]
-    phases = [Phase.APPROACH, Phase.PAINT, Phase.APPROACH]
-    speeds = [m.approach_speed, paint, m.approach_speed]
-    profiles = [None, profile, None]
-    if m.slow_height is not None and m.slow_height < m.approach_height - 1e-9:
-        down, up = X_CT[0].copy(), X_CT[-1].copy()
-        down[2, 3] = up[2, 3] = m.slow_height
-        X_CT = np.concatenate([X_CT[:1], down[None], X_CT[1:-1], up[None], X_CT[-1:]])
-        stops = [0, 1, first + 1, last + 1, len(X_CT) - 2, len(X_CT) - 1]
-        phases = [Phase.APPROACH] * 2 + [Phase.PAINT] + [Phase.APPROACH] * 2
-        speeds = [m.travel_speed] + speeds + [m.travel_speed]
-        profiles = [None] + profiles + [None]
-    return ToolMotion(cell.canvas.X_BC @ X_CT, tuple(stops), tuple(phases), tuple(speeds),
+    stops = (0, first, last, len(X_CT) - 1)
+    phases = (Phase.APPROACH, Phase.PAINT, Phase.APPROACH)
+    profiles: list = [None, profile, None]
+    if m.slow_height is not None:
+        X_CT, stops, steps = with_speed_steps(X_CT, stops, m.slow_height, (0, 2),
+                                              m.travel_speed, m.approach_speed)
+        profiles = [steps[0], profile, steps[2]]
+    speeds = [m.approach_speed if v is None else float(np.max(v)) for v in profiles]
+    speeds[1] = paint
+    return ToolMotion(cell.canvas.X_BC @ X_CT, stops, phases, tuple(speeds),
                       (0.0,) * len(stops), CANVAS,
-                      tuple(profiles) if profile is not None else ())
+                      tuple(profiles) if any(v is not None for v in profiles) else ())
+
+
+def with_speed_steps(X: np.ndarray, stops, slow_z: float, pieces, fast: float, slow: float):
+    """The poses X (M, 4, 4) with `speed_step`'s poses inserted in every move of the listed
+    pieces that crosses the height slow_z (z in the poses' frame), the stops re-indexed,
+    and per piece its speed profile: `fast` above slow_z, `slow` at and below it (None for
+    a piece at one speed, or not listed)."""
+    out, new_stops, piece = [X[0]], [0], 0
+    for k in range(len(X) - 1):
+        if piece in pieces:
+            out.extend(speed_step(X[k], X[k + 1], slow_z))
+        out.append(X[k + 1])
+        if k + 1 in stops:
+            new_stops.append(len(out) - 1)
+            piece += 1
+    out = np.array(out)
+    profiles = []
+    for j, (a, b) in enumerate(zip(new_stops[:-1], new_stops[1:])):
+        v = np.where(out[a:b + 1, 2, 3] > slow_z + 1e-9, fast, slow)
+        profiles.append(v if j in pieces and np.ptp(v) > 0 else None)
+    return out, tuple(new_stops), profiles
+
+
+def speed_step(X_a: np.ndarray, X_b: np.ndarray, slow_z: float) -> np.ndarray:
+    """The poses (K <= 2, 4, 4) to insert on the straight move X_a -> X_b where the speed
+    steps between travel and approach speed, in the order of the move: where it crosses the
+    height slow_z, and SPEED_STEP further on its upper side (neither where an end is). They
+    lie on the move's line with its orientation, so the zones the program gives them cannot
+    bend the path: the controller's corner path on a straight line is the line."""
+    if (X_a[2, 3] > slow_z) == (X_b[2, 3] > slow_z):
+        return np.zeros((0, 4, 4))
+    if np.abs(X_a[:3, :3] - X_b[:3, :3]).max() > 1e-9:
+        raise ValueError("a move through the slow height must keep the tool's orientation")
+    lo, hi = (X_b, X_a) if X_a[2, 3] > X_b[2, 3] else (X_a, X_b)
+    d = hi[:3, 3] - lo[:3, 3]
+    length = float(np.linalg.norm(d))
+    cross = length * (slow_z - lo[2, 3]) / (hi[2, 3] - lo[2, 3])  # from lo, along the move
+    at = [s for s in (cross, cross + SPEED_STEP) if 1e-9 < s < length - 1e-9]
+    X = np.repeat(lo[None], len(at), axis=0)
+    X[:, :3, 3] = lo[:3, 3] + np.outer(np.array(at) / length, d)
+    return X if lo is X_a else X[::-1]

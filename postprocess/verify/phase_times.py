@@ -16,9 +16,8 @@ configuration. A dwell is a WaitTime, its planned seconds rounded as the program
 them.
 
 The reason given for a phase is the likely one, from how the planner times it and the sign
-of the difference. On portrait_250 the cycles agree within 0.2 %; the approach's short
-moves (10 mm at travel speed above the slow height) read 21 % slower as written, its
-paint 7 % faster.
+of the difference. On portrait_250 the cycles agree within 2 %: the paint reads 7 % faster
+as written (the planner slows at the wrist's turns), the transfers 3 %.
 """
 
 from __future__ import annotations

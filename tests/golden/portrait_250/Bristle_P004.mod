@@ -1,9 +1,188 @@
 MODULE Bristle_P004
-  ! bristle painting program Bristle: module 5 of 8: part 4, strokes 309..422; loaded and run by Bristle:main
+  ! bristle painting program Bristle: module 5 of 8: part 4, strokes 295..405; loaded and run by Bristle:main
   ! Strokes: examples/portrait_250.csv
   ! Stroke file sha256: 415164db453818e6fc917f6274a0d377d1f6570b28c970d0e521e266a6aebb26
   ! Cell: paper cell: IRB 120, horizontal canvas, 5 greys (<default cell>)
   PROC Part004()
+    ! stroke 295: source stroke 73, grey30
+    IF nLastStroke < 295 THEN
+      IF bResume THEN
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey30;
+      Wipe_grey30;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[0.1035,32.1575,21.4522,0.0000,36.3902,225.3863],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_295;
+      nLastStroke := 295;
+    ENDIF
+    ! stroke 296: source stroke 73, grey30
+    IF nLastStroke < 296 THEN
+      IF bResume THEN
+        Redip_grey30;
+        GoEntry [[132.352,117.100,15.000],[0.00000000,0.38040294,-0.92482085,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[1.1000,32.7685,20.4664,0.0000,36.7651,226.3827],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_296;
+      nLastStroke := 296;
+    ENDIF
+    ! stroke 297: source stroke 64, grey30
+    IF nLastStroke < 297 THEN
+      IF bResume THEN
+        Redip_grey30;
+        GoEntry [[46.306,97.946,15.000],[0.00000000,0.92579738,-0.37802012,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-11.0744,37.1989,13.1990,0.0000,39.6021,123.3478],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_297;
+      nLastStroke := 297;
+    ENDIF
+    ! stroke 298: source stroke 64, grey30
+    IF nLastStroke < 298 THEN
+      IF bResume THEN
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey30;
+      Wipe_grey30;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-10.6760,38.3944,11.2051,0.0000,40.4006,123.7462],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_298;
+      nLastStroke := 298;
+    ENDIF
+    ! stroke 299: source stroke 64, grey30
+    IF nLastStroke < 299 THEN
+      IF bResume THEN
+        Redip_grey30;
+        GoEntry [[44.226,83.762,15.000],[0.00000000,0.92579738,-0.37802012,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-10.9821,39.6425,9.1096,0.0000,41.2479,123.4401],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_299;
+      nLastStroke := 299;
+    ENDIF
+    ! stroke 300: source stroke 72, grey50
+    IF nLastStroke < 300 THEN
+      IF bResume THEN
+        ResumeAt [[-49.9936,45.8709,10.3236,0.0000,33.8055,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[-49.9936,45.8709,10.3236,0.0000,33.8055,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Wash;
+      MoveAbsJ [[-68.0035,51.0005,9.3731,0.0000,29.6264,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Dry;
+      MoveAbsJ [[-68.0035,35.9513,9.5994,0.0000,44.4493,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Dip_grey50;
+      Wipe_grey50;
+      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-16.4782,42.5090,4.2479,0.0000,43.2431,65.2827],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_300;
+      nLastStroke := 300;
+    ENDIF
+    ! stroke 301: source stroke 72, grey50
+    IF nLastStroke < 301 THEN
+      IF bResume THEN
+        Redip_grey50;
+        GoEntry [[0.100,87.675,15.000],[0.00000000,0.99761831,0.06897616,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-16.8524,40.8288,7.1056,0.0000,42.0655,65.2372],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_301;
+      nLastStroke := 301;
+    ENDIF
+    ! stroke 302: source stroke 72, grey50
+    IF nLastStroke < 302 THEN
+      IF bResume THEN
+        Redip_grey50;
+        GoEntry [[0.100,97.570,15.000],[0.00000000,0.99697629,0.07770635,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-17.2425,39.1882,9.8739,0.0000,40.9379,63.8440],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_302;
+      nLastStroke := 302;
+    ENDIF
+    ! stroke 303: source stroke 118, grey50
+    IF nLastStroke < 303 THEN
+      IF bResume THEN
+        Redip_grey50;
+        GoEntry [[17.990,83.425,15.000],[0.00000000,0.88592167,0.46383487,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-14.4067,40.7017,7.3209,0.0000,41.9774,20.3236],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_303;
+      nLastStroke := 303;
+    ENDIF
+    ! stroke 304: source stroke 118, grey50
+    IF nLastStroke < 304 THEN
+      IF bResume THEN
+        Redip_grey50;
+        GoEntry [[25.216,81.035,15.000],[0.00000000,0.88592167,0.46383487,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-13.3964,40.8038,7.1481,0.0000,42.0482,21.3339],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_304;
+      nLastStroke := 304;
+    ENDIF
+    ! stroke 305: source stroke 118, grey50
+    IF nLastStroke < 305 THEN
+      IF bResume THEN
+        ResumeAt [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey50;
+      Wipe_grey50;
+      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-12.5525,40.0627,8.4011,0.0000,41.5362,22.1779],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_305;
+      nLastStroke := 305;
+    ENDIF
+    ! stroke 306: source stroke 67, grey50
+    IF nLastStroke < 306 THEN
+      IF bResume THEN
+        Redip_grey50;
+        GoEntry [[18.920,143.888,15.000],[0.00000000,0.93400912,0.35724915,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-16.5880,30.9141,23.4455,0.0000,35.6405,31.5493],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_306;
+      nLastStroke := 306;
+    ENDIF
+    ! stroke 307: source stroke 67, grey50
+    IF nLastStroke < 307 THEN
+      IF bResume THEN
+        Redip_grey50;
+        GoEntry [[26.465,144.894,15.000],[0.00000000,0.93400912,0.35724915,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-15.5084,30.4200,24.2325,0.0000,35.3476,32.6289],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_307;
+      nLastStroke := 307;
+    ENDIF
+    ! stroke 308: source stroke 67, grey50
+    IF nLastStroke < 308 THEN
+      IF bResume THEN
+        ResumeAt [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey50;
+      Wipe_grey50;
+      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-14.3786,30.7753,23.6668,0.0000,35.5579,33.7587],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_308;
+      nLastStroke := 308;
+    ENDIF
     ! stroke 309: source stroke 56, grey50
     IF nLastStroke < 309 THEN
       IF bResume THEN
@@ -1192,216 +1371,468 @@ MODULE Bristle_P004
       Stroke_405;
       nLastStroke := 405;
     ENDIF
-    ! stroke 406: source stroke 75, grey10
-    IF nLastStroke < 406 THEN
-      IF bResume THEN
-        ResumeAt [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-        MoveAbsJ [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey10;
-      Wipe_grey10;
-      MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[-22.5469,22.4745,36.4409,0.0000,31.0846,167.7769],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_406;
-      nLastStroke := 406;
-    ENDIF
-    ! stroke 407: source stroke 88, grey10
-    IF nLastStroke < 407 THEN
-      IF bResume THEN
-        Redip_grey10;
-        GoEntry [[1.084,178.207,15.000],[0.00000000,0.83498384,-0.55027446,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[-21.0607,26.6066,30.2022,0.0000,33.1912,135.7110],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_407;
-      nLastStroke := 407;
-    ENDIF
-    ! stroke 408: source stroke 88, grey10
-    IF nLastStroke < 408 THEN
-      IF bResume THEN
-        Redip_grey10;
-        GoEntry [[2.542,185.677,15.000],[0.00000000,0.83498384,-0.55027446,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[-21.2855,25.4050,32.0425,0.0000,32.5525,135.4862],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_408;
-      nLastStroke := 408;
-    ENDIF
-    ! stroke 409: source stroke 88, grey10
-    IF nLastStroke < 409 THEN
-      IF bResume THEN
-        ResumeAt [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-        MoveAbsJ [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey10;
-      Wipe_grey10;
-      MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[-20.6451,24.3412,33.6543,0.0000,32.0045,136.1266],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_409;
-      nLastStroke := 409;
-    ENDIF
-    ! stroke 410: source stroke 123, grey10
-    IF nLastStroke < 410 THEN
-      IF bResume THEN
-        Redip_grey10;
-        GoEntry [[76.032,132.829,15.000],[0.00000000,0.90982197,-0.41499878,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[-7.5965,30.7272,23.7434,0.0000,35.5294,131.4420],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_410;
-      nLastStroke := 410;
-    ENDIF
-    ! stroke 411: source stroke 123, grey10
-    IF nLastStroke < 411 THEN
-      IF bResume THEN
-        Redip_grey10;
-        GoEntry [[75.145,140.388,15.000],[0.00000000,0.90982197,-0.41499878,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[-7.8929,29.5361,25.6328,0.0000,34.8311,131.1456],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_411;
-      nLastStroke := 411;
-    ENDIF
-    ! stroke 412: source stroke 123, grey10
-    IF nLastStroke < 412 THEN
-      IF bResume THEN
-        Redip_grey10;
-        GoEntry [[79.247,146.800,15.000],[0.00000000,0.90982197,-0.41499878,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[-7.3810,28.4249,27.3793,0.0000,34.1958,131.6575],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_412;
-      nLastStroke := 412;
-    ENDIF
-    ! stroke 413: source stroke 140, grey10
-    IF nLastStroke < 413 THEN
-      IF bResume THEN
-        ResumeAt [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-        MoveAbsJ [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey10;
-      Wipe_grey10;
-      MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[2.4923,43.5315,2.4982,0.0000,43.9704,143.1561],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_413;
-      nLastStroke := 413;
-    ENDIF
-    ! stroke 414: source stroke 140, grey10
-    IF nLastStroke < 414 THEN
-      IF bResume THEN
-        Redip_grey10;
-        GoEntry [[146.682,59.834,15.000],[0.00000000,0.90384424,-0.42786164,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[2.8201,42.5749,4.1354,0.0000,43.2897,143.4839],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_414;
-      nLastStroke := 414;
-    ENDIF
-    ! stroke 415: source stroke 127, grey10
-    IF nLastStroke < 415 THEN
-      IF bResume THEN
-        Redip_grey10;
-        GoEntry [[178.084,67.211,15.000],[0.00000000,0.98235595,0.18702081,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[6.9927,41.7449,5.5503,0.0000,42.7048,75.4347],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_415;
-      nLastStroke := 415;
-    ENDIF
-    ! stroke 416: source stroke 127, grey10
-    IF nLastStroke < 416 THEN
-      IF bResume THEN
-        Redip_grey10;
-        GoEntry [[185.509,65.535,15.000],[0.00000000,0.98235595,0.18702081,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[7.9287,42.2107,4.7569,0.0000,43.0324,76.3707],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_416;
-      nLastStroke := 416;
-    ENDIF
-    ! stroke 417: source stroke 127, grey10
-    IF nLastStroke < 417 THEN
-      IF bResume THEN
-        ResumeAt [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-        MoveAbsJ [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey10;
-      Wipe_grey10;
-      MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[8.4193,43.3950,2.7322,0.0000,43.8728,76.8613],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_417;
-      nLastStroke := 417;
-    ENDIF
-    ! stroke 418: source stroke 133, grey10
-    IF nLastStroke < 418 THEN
-      IF bResume THEN
-        Redip_grey10;
-        GoEntry [[151.208,10.740,15.000],[0.00000000,0.98897276,0.14809752,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[3.0662,52.0454,-12.3433,0.0000,50.2979,76.0329],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_418;
-      nLastStroke := 418;
-    ENDIF
-    ! stroke 419: source stroke 133, grey10
-    IF nLastStroke < 419 THEN
-      IF bResume THEN
-        Redip_grey10;
-        GoEntry [[147.054,14.916,15.000],[0.00000000,0.98897276,0.14809752,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[2.6031,51.1353,-10.7361,0.0000,49.6008,75.5697],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_419;
-      nLastStroke := 419;
-    ENDIF
-    ! stroke 420: source stroke 134, grey10
-    IF nLastStroke < 420 THEN
-      IF bResume THEN
-        Redip_grey10;
-        GoEntry [[184.578,83.705,15.000],[0.00000000,0.91838527,-0.39568737,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[8.1445,39.0456,10.1134,0.0000,40.8410,144.7622],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_420;
-      nLastStroke := 420;
-    ENDIF
-    ! stroke 421: source stroke 134, grey10
-    IF nLastStroke < 421 THEN
-      IF bResume THEN
-        ResumeAt [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey10;
-      Wipe_grey10;
-      MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[8.1267,37.7475,12.2856,0.0000,39.9669,144.7444],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_421;
-      nLastStroke := 421;
-    ENDIF
-    ! stroke 422: source stroke 134, grey10
-    IF nLastStroke < 422 THEN
-      IF bResume THEN
-        Redip_grey10;
-        GoEntry [[187.200,97.799,15.000],[0.00000000,0.91838527,-0.39568737,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[8.7911,36.7442,13.9539,0.0000,39.3019,145.4088],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_422;
-      nLastStroke := 422;
-    ENDIF
+  ENDPROC
+  PROC Stroke_295()
+    MoveL [[125.685,120.773,6.000],[0.00000000,0.38040294,-0.92482085,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[125.685,120.773,5.000],[0.00000000,0.38040294,-0.92482085,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[125.685,120.773,0.000],[0.00000000,0.38040294,-0.92482085,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[124.744,114.964,-3.678],[0.00000000,0.38040294,-0.92482085,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[124.406,112.876,-5.000],[0.00000000,0.37968629,-0.92511530,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[123.875,109.600,-5.000],[0.00000000,0.37856183,-0.92557600,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[122.963,104.243,-5.000],[0.00000000,0.37671923,-0.92632749,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[122.911,103.934,-5.000],[0.00000000,0.37671923,-0.92632749,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[122.051,98.886,-5.000],[0.00000000,0.37268984,-0.92795597,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[121.105,93.854,-5.000],[0.00000000,0.36865340,-0.92956692,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[121.047,93.548,-5.000],[0.00000000,0.36865340,-0.92956692,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[120.158,88.822,-5.000],[0.00000000,0.36408370,-0.93136623,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[119.176,84.114,-5.000],[0.00000000,0.35950522,-0.93314307,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[119.113,83.811,-5.000],[0.00000000,0.35950522,-0.93314307,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[118.194,79.407,-5.000],[0.00000000,0.35428374,-0.93513797,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[117.177,75.024,-5.000],[0.00000000,0.34905119,-0.93710366,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[117.108,74.725,-5.000],[0.00000000,0.34905119,-0.93710366,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[116.160,70.641,-5.000],[0.00000000,0.34303531,-0.93932251,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[115.108,66.584,-5.000],[0.00000000,0.33700531,-0.94150274,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[115.032,66.289,-5.000],[0.00000000,0.33700531,-0.94150274,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[114.056,62.526,-5.000],[0.00000000,0.33001034,-0.94397732,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[112.970,58.792,-5.000],[0.00000000,0.32299719,-0.94639992,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[112.886,58.504,-5.000],[0.00000000,0.32299719,-0.94639992,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[111.883,55.059,-5.000],[0.00000000,0.31478116,-0.94916427,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[110.761,51.651,-5.000],[0.00000000,0.30654148,-0.95185730,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[110.669,51.371,-5.000],[0.00000000,0.30654148,-0.95185730,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[109.639,48.242,-5.000],[0.00000000,0.29678382,-0.95494469,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[108.482,45.159,-5.000],[0.00000000,0.28699507,-0.95793206,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[107.325,42.075,-5.000],[0.00000000,0.28140459,-0.95958921,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[106.096,39.019,-5.000],[0.00000000,0.27580454,-0.96121374,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[106.087,38.996,-5.000],[0.00000000,0.27580454,-0.96121374,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[103.103,31.574,0.000],[0.00000000,0.27580454,-0.96121374,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[103.103,31.574,5.000],[0.00000000,0.27580454,-0.96121374,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[103.103,31.574,6.000],[0.00000000,0.27580454,-0.96121374,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[103.103,31.574,15.000],[0.00000000,0.27580454,-0.96121374,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_296()
+    MoveL [[132.352,117.100,6.000],[0.00000000,0.38040294,-0.92482085,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[132.352,117.100,5.000],[0.00000000,0.38040294,-0.92482085,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[132.352,117.100,0.000],[0.00000000,0.38040294,-0.92482085,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[131.651,112.777,-2.737],[0.00000000,0.38040294,-0.92482085,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[131.072,109.203,-5.000],[0.00000000,0.37888053,-0.92544559,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[130.951,108.453,-5.000],[0.00000000,0.37856125,-0.92557624,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[130.216,104.136,-5.000],[0.00000000,0.37671805,-0.92632797,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_71, tBrush \WObj:=wCanvas;
+    MoveL [[129.978,102.737,-5.000],[0.00000000,0.37671805,-0.92632797,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_71, tBrush \WObj:=wCanvas;
+    MoveL [[129.108,97.624,-5.000],[0.00000000,0.37268841,-0.92795654,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[128.148,92.526,-5.000],[0.00000000,0.36865173,-0.92956759,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[128.092,92.229,-5.000],[0.00000000,0.36865173,-0.92956759,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[127.189,87.429,-5.000],[0.00000000,0.36408165,-0.93136703,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[126.192,82.648,-5.000],[0.00000000,0.35950279,-0.93314401,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[126.131,82.356,-5.000],[0.00000000,0.35950279,-0.93314401,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[125.195,77.867,-5.000],[0.00000000,0.35428073,-0.93513911,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[124.159,73.401,-5.000],[0.00000000,0.34904760,-0.93710499,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[124.092,73.115,-5.000],[0.00000000,0.34904760,-0.93710499,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[123.122,68.935,-5.000],[0.00000000,0.34303079,-0.93932416,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[122.046,64.782,-5.000],[0.00000000,0.33699987,-0.94150469,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[121.973,64.503,-5.000],[0.00000000,0.33699987,-0.94150469,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[120.969,60.628,-5.000],[0.00000000,0.33000340,-0.94397974,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[119.850,56.785,-5.000],[0.00000000,0.32298875,-0.94640281,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[119.772,56.516,-5.000],[0.00000000,0.32298875,-0.94640281,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[118.731,52.941,-5.000],[0.00000000,0.31477023,-0.94916790,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[117.567,49.405,-5.000],[0.00000000,0.30652804,-0.95186163,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
+    MoveL [[117.482,49.149,-5.000],[0.00000000,0.30652804,-0.95186163,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
+    MoveL [[116.403,45.868,-5.000],[0.00000000,0.29676613,-0.95495019,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[115.189,42.635,-5.000],[0.00000000,0.28697311,-0.95793864,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[113.976,39.401,-5.000],[0.00000000,0.28139359,-0.95959244,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[113.693,38.697,-5.000],[0.00000000,0.28016613,-0.95995153,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[112.688,36.197,-3.316],[0.00000000,0.27580454,-0.96121374,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[110.709,31.274,0.000],[0.00000000,0.27580454,-0.96121374,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[110.709,31.274,5.000],[0.00000000,0.27580454,-0.96121374,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[110.709,31.274,6.000],[0.00000000,0.27580454,-0.96121374,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[110.709,31.274,15.000],[0.00000000,0.27580454,-0.96121374,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_297()
+    MoveL [[46.306,97.946,6.000],[0.00000000,0.92579738,-0.37802012,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[46.306,97.946,5.000],[0.00000000,0.92579738,-0.37802012,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[46.306,97.946,0.000],[0.00000000,0.92579738,-0.37802012,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[41.249,98.688,-3.195],[0.00000000,0.92579738,-0.37802012,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[38.391,99.107,-5.000],[0.00000000,0.92455073,-0.38105899,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[37.640,99.217,-5.000],[0.00000000,0.92422149,-0.38185684,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[34.041,99.806,-5.000],[0.00000000,0.92262969,-0.38568698,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
+    MoveL [[33.778,99.849,-5.000],[0.00000000,0.92262969,-0.38568698,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
+    MoveL [[30.441,100.395,-5.000],[0.00000000,0.91904745,-0.39414692,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[27.127,101.064,-5.000],[0.00000000,0.91538763,-0.40257358,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
+    MoveL [[26.868,101.116,-5.000],[0.00000000,0.91538763,-0.40257358,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
+    MoveL [[23.813,101.732,-5.000],[0.00000000,0.91108405,-0.41222064,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[20.787,102.476,-5.000],[0.00000000,0.90667881,-0.42182170,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
+    MoveL [[19.178,102.872,-5.000],[0.00000000,0.90667881,-0.42182170,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
+    MoveL [[17.760,103.221,-5.000],[0.00000000,0.90284273,-0.42997093,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
+    MoveL [[16.357,103.620,-5.000],[0.00000000,0.89893341,-0.43808529,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[16.294,103.638,-5.000],[0.00000000,0.89893341,-0.43808529,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[14.953,104.020,-5.000],[0.00000000,0.89602732,-0.44399891,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_7, tBrush \WObj:=wCanvas;
+    MoveL [[13.622,104.437,-5.000],[0.00000000,0.89308233,-0.44989326,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[13.560,104.456,-5.000],[0.00000000,0.89308233,-0.44989326,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[12.291,104.854,-5.000],[0.00000000,0.88985795,-0.45623768,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_66, tBrush \WObj:=wCanvas;
+    MoveL [[11.034,105.287,-5.000],[0.00000000,0.88658850,-0.46255900,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[10.973,105.308,-5.000],[0.00000000,0.88658850,-0.46255900,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[9.777,105.721,-5.000],[0.00000000,0.88300176,-0.46936968,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
+    MoveL [[8.594,106.170,-5.000],[0.00000000,0.87936269,-0.47615255,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[8.535,106.192,-5.000],[0.00000000,0.87936269,-0.47615255,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[7.412,106.619,-5.000],[0.00000000,0.87536317,-0.48346595,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[7.351,106.644,-5.000],[0.00000000,0.87514136,-0.48386734,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[6.303,107.082,-4.290],[0.00000000,0.87130282,-0.49074575,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[6.245,107.107,-4.251],[0.00000000,0.87130282,-0.49074575,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[5.195,107.546,-3.540],[0.00000000,0.86683316,-0.49859832,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_67, tBrush \WObj:=wCanvas;
+    MoveL [[4.162,108.023,-2.828],[0.00000000,0.86229272,-0.50641017,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_67, tBrush \WObj:=wCanvas;
+    MoveL [[3.128,108.500,-2.117],[0.00000000,0.85819624,-0.51332174,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_67, tBrush \WObj:=wCanvas;
+    MoveL [[2.111,109.010,-1.406],[0.00000000,0.85404437,-0.52020017,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_67, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,110.017,0.000],[0.00000000,0.85404437,-0.52020017,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,110.017,5.000],[0.00000000,0.85404437,-0.52020017,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,110.017,6.000],[0.00000000,0.85404437,-0.52020017,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,110.017,15.000],[0.00000000,0.85404437,-0.52020017,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_298()
+    MoveL [[47.798,90.483,6.000],[0.00000000,0.92579738,-0.37802012,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[47.798,90.483,5.000],[0.00000000,0.92579738,-0.37802012,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[47.798,90.483,0.000],[0.00000000,0.92579738,-0.37802012,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[40.331,91.578,-4.717],[0.00000000,0.92579738,-0.37802012,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_27, tBrush \WObj:=wCanvas;
+    MoveL [[39.883,91.643,-5.000],[0.00000000,0.92560899,-0.37848116,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_27, tBrush \WObj:=wCanvas;
+    MoveL [[36.600,92.125,-5.000],[0.00000000,0.92421964,-0.38186130,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[32.879,92.734,-5.000],[0.00000000,0.92262597,-0.38569588,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
+    MoveL [[32.634,92.774,-5.000],[0.00000000,0.92262597,-0.38569588,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
+    MoveL [[29.158,93.343,-5.000],[0.00000000,0.91904272,-0.39415794,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[25.705,94.039,-5.000],[0.00000000,0.91538185,-0.40258671,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
+    MoveL [[25.467,94.087,-5.000],[0.00000000,0.91538185,-0.40258671,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
+    MoveL [[22.253,94.735,-5.000],[0.00000000,0.91107662,-0.41223706,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[19.069,95.519,-5.000],[0.00000000,0.90666965,-0.42184137,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
+    MoveL [[17.390,95.932,-5.000],[0.00000000,0.90666965,-0.42184137,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
+    MoveL [[15.884,96.302,-5.000],[0.00000000,0.90283646,-0.42998410,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
+    MoveL [[14.393,96.727,-5.000],[0.00000000,0.89893014,-0.43809200,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[14.337,96.743,-5.000],[0.00000000,0.89893014,-0.43809200,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[12.902,97.151,-5.000],[0.00000000,0.89602361,-0.44400642,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
+    MoveL [[11.477,97.598,-5.000],[0.00000000,0.89307816,-0.44990155,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[11.423,97.615,-5.000],[0.00000000,0.89307816,-0.44990155,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[10.053,98.044,-5.000],[0.00000000,0.88985319,-0.45624697,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_72, tBrush \WObj:=wCanvas;
+    MoveL [[8.696,98.512,-5.000],[0.00000000,0.88658314,-0.46256927,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[8.643,98.530,-5.000],[0.00000000,0.88658314,-0.46256927,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[7.464,98.937,-5.000],[0.00000000,0.88334270,-0.46872772,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
+    MoveL [[7.338,98.980,-4.917],[0.00000000,0.88299564,-0.46938119,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
+    MoveL [[6.048,99.470,-4.055],[0.00000000,0.87935580,-0.47616529,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[5.997,99.489,-4.021],[0.00000000,0.87935580,-0.47616529,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[4.758,99.960,-3.192],[0.00000000,0.87535528,-0.48348022,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
+    MoveL [[3.535,100.471,-2.363],[0.00000000,0.87129392,-0.49076155,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_06, tBrush \WObj:=wCanvas;
+    MoveL [[3.445,100.509,-2.302],[0.00000000,0.87129392,-0.49076155,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_06, tBrush \WObj:=wCanvas;
+    MoveL [[2.312,100.983,-1.535],[0.00000000,0.86468800,-0.50230933,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_72, tBrush \WObj:=wCanvas;
+    MoveL [[1.206,101.517,-0.767],[0.00000000,0.85792903,-0.51376821,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_72, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,102.050,0.000],[0.00000000,0.85792903,-0.51376821,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,102.050,5.000],[0.00000000,0.85792903,-0.51376821,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,102.050,6.000],[0.00000000,0.85792903,-0.51376821,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,102.050,15.000],[0.00000000,0.85792903,-0.51376821,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_299()
+    MoveL [[44.226,83.762,6.000],[0.00000000,0.92579738,-0.37802012,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[44.226,83.762,5.000],[0.00000000,0.92579738,-0.37802012,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[44.226,83.762,0.000],[0.00000000,0.92579738,-0.37802012,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[39.412,84.468,-3.041],[0.00000000,0.92579738,-0.37802012,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[36.311,84.922,-5.000],[0.00000000,0.92452706,-0.38111642,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[35.560,85.033,-5.000],[0.00000000,0.92421792,-0.38186547,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[31.717,85.662,-5.000],[0.00000000,0.92262249,-0.38570422,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
+    MoveL [[31.490,85.699,-5.000],[0.00000000,0.92262249,-0.38570422,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
+    MoveL [[27.875,86.291,-5.000],[0.00000000,0.91903833,-0.39416817,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[24.284,87.015,-5.000],[0.00000000,0.91537653,-0.40259883,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
+    MoveL [[24.067,87.059,-5.000],[0.00000000,0.91537653,-0.40259883,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
+    MoveL [[20.693,87.739,-5.000],[0.00000000,0.91106984,-0.41225203,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[17.351,88.562,-5.000],[0.00000000,0.90666137,-0.42185918,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
+    MoveL [[15.602,88.992,-5.000],[0.00000000,0.90666137,-0.42185918,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_82, tBrush \WObj:=wCanvas;
+    MoveL [[14.008,89.384,-5.000],[0.00000000,0.90283081,-0.42999596,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_82, tBrush \WObj:=wCanvas;
+    MoveL [[12.429,89.833,-5.000],[0.00000000,0.89892723,-0.43809797,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[12.380,89.847,-5.000],[0.00000000,0.89892723,-0.43809797,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[10.850,90.283,-5.000],[0.00000000,0.89602032,-0.44401304,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_8, tBrush \WObj:=wCanvas;
+    MoveL [[9.332,90.758,-5.000],[0.00000000,0.89307449,-0.44990882,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[9.286,90.773,-5.000],[0.00000000,0.89307449,-0.44990882,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[7.814,91.234,-5.000],[0.00000000,0.88984906,-0.45625504,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
+    MoveL [[7.566,91.320,-5.000],[0.00000000,0.88929544,-0.45733316,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
+    MoveL [[6.357,91.737,-4.200],[0.00000000,0.88657852,-0.46257813,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[6.312,91.752,-4.171],[0.00000000,0.88657852,-0.46257813,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[4.899,92.239,-3.237],[0.00000000,0.88299042,-0.46939101,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
+    MoveL [[3.502,92.770,-2.303],[0.00000000,0.87934996,-0.47617607,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[3.128,92.912,-2.052],[0.00000000,0.87934996,-0.47617607,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[2.104,93.301,-1.368],[0.00000000,0.87320896,-0.48734599,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_65, tBrush \WObj:=wCanvas;
+    MoveL [[1.102,93.741,-0.684],[0.00000000,0.86692608,-0.49843672,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_65, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,94.181,0.000],[0.00000000,0.86692608,-0.49843672,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,94.181,5.000],[0.00000000,0.86692608,-0.49843672,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,94.181,6.000],[0.00000000,0.86692608,-0.49843672,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,94.181,15.000],[0.00000000,0.86692608,-0.49843672,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_300()
+    MoveL [[0.100,77.754,6.000],[0.00000000,0.99741635,0.07183755,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,77.754,5.000],[0.00000000,0.99741635,0.07183755,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,77.754,0.000],[0.00000000,0.99741635,0.07183755,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[2.528,80.125,-2.121],[0.00000000,0.99741635,0.07183755,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[4.956,82.496,-4.242],[0.00000000,0.99764325,0.06861453,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_72, tBrush \WObj:=wCanvas;
+    MoveL [[5.835,83.332,-5.000],[0.00000000,0.99772187,0.06746165,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_72, tBrush \WObj:=wCanvas;
+    MoveL [[7.414,84.835,-5.000],[0.00000000,0.99785973,0.06539080,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_85, tBrush \WObj:=wCanvas;
+    MoveL [[8.639,86.001,-5.000],[0.00000000,0.99785973,0.06539080,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_85, tBrush \WObj:=wCanvas;
+    MoveL [[11.927,89.129,-5.000],[0.00000000,0.99795610,0.06390324,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[15.233,92.237,-5.000],[0.00000000,0.99805025,0.06241554,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[15.432,92.425,-5.000],[0.00000000,0.99805025,0.06241554,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[18.539,95.346,-5.000],[0.00000000,0.99815363,0.06073979,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[21.665,98.246,-5.000],[0.00000000,0.99825421,0.05906387,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[21.866,98.433,-5.000],[0.00000000,0.99825421,0.05906387,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[24.791,101.146,-5.000],[0.00000000,0.99836492,0.05716202,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[27.737,103.837,-5.000],[0.00000000,0.99847200,0.05525996,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[27.940,104.023,-5.000],[0.00000000,0.99847200,0.05525996,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[30.683,106.529,-5.000],[0.00000000,0.99859009,0.05308325,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[33.448,109.011,-5.000],[0.00000000,0.99870343,0.05090629,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[36.213,111.493,-5.000],[0.00000000,0.99876443,0.04969517,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[36.780,111.997,-5.000],[0.00000000,0.99877671,0.04944775,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[38.989,113.961,-3.152],[0.00000000,0.99882396,0.04848397,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[42.759,117.312,0.000],[0.00000000,0.99882396,0.04848397,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[42.759,117.312,5.000],[0.00000000,0.99882396,0.04848397,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[42.759,117.312,6.000],[0.00000000,0.99882396,0.04848397,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[42.759,117.312,15.000],[0.00000000,0.99882396,0.04848397,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_301()
+    MoveL [[0.100,87.675,6.000],[0.00000000,0.99761831,0.06897616,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,87.675,5.000],[0.00000000,0.99761831,0.06897616,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,87.675,0.000],[0.00000000,0.99761831,0.06897616,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[3.719,91.169,-3.144],[0.00000000,0.99761831,0.06897616,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[5.856,93.231,-5.000],[0.00000000,0.99776367,0.06684050,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_8, tBrush \WObj:=wCanvas;
+    MoveL [[7.001,94.336,-5.000],[0.00000000,0.99783968,0.06569609,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_8, tBrush \WObj:=wCanvas;
+    MoveL [[10.323,97.460,-5.000],[0.00000000,0.99805026,0.06241531,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[10.520,97.646,-5.000],[0.00000000,0.99805026,0.06241531,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[13.646,100.584,-5.000],[0.00000000,0.99815365,0.06073950,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[16.791,103.502,-5.000],[0.00000000,0.99825423,0.05906353,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[16.989,103.686,-5.000],[0.00000000,0.99825423,0.05906353,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[19.936,106.419,-5.000],[0.00000000,0.99836494,0.05716160,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[22.903,109.130,-5.000],[0.00000000,0.99847203,0.05525946,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[23.103,109.313,-5.000],[0.00000000,0.99847203,0.05525946,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[25.871,111.841,-5.000],[0.00000000,0.99859012,0.05308262,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[28.660,114.346,-5.000],[0.00000000,0.99870347,0.05090553,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[31.450,116.850,-5.000],[0.00000000,0.99876445,0.04969479,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[33.930,119.055,-5.000],[0.00000000,0.99881720,0.04862307,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_25, tBrush \WObj:=wCanvas;
+    MoveL [[34.252,119.341,-4.731],[0.00000000,0.99882396,0.04848397,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_25, tBrush \WObj:=wCanvas;
+    MoveL [[39.909,124.370,0.000],[0.00000000,0.99882396,0.04848397,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[39.909,124.370,5.000],[0.00000000,0.99882396,0.04848397,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[39.909,124.370,6.000],[0.00000000,0.99882396,0.04848397,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[39.909,124.370,15.000],[0.00000000,0.99882396,0.04848397,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_302()
+    MoveL [[0.100,97.570,6.000],[0.00000000,0.99697629,0.07770635,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,97.570,5.000],[0.00000000,0.99697629,0.07770635,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,97.570,0.000],[0.00000000,0.99697629,0.07770635,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[1.087,98.557,-0.872],[0.00000000,0.99697629,0.07770635,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_82, tBrush \WObj:=wCanvas;
+    MoveL [[2.074,99.544,-1.745],[0.00000000,0.99754258,0.07006277,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_82, tBrush \WObj:=wCanvas;
+    MoveL [[3.091,100.500,-2.617],[0.00000000,0.99805028,0.06241507,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_82, tBrush \WObj:=wCanvas;
+    MoveL [[5.609,102.867,-4.777],[0.00000000,0.99805028,0.06241507,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_21, tBrush \WObj:=wCanvas;
+    MoveL [[5.869,103.111,-5.000],[0.00000000,0.99805894,0.06227638,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_21, tBrush \WObj:=wCanvas;
+    MoveL [[8.753,105.823,-5.000],[0.00000000,0.99815367,0.06073922,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[11.916,108.758,-5.000],[0.00000000,0.99825425,0.05906320,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
+    MoveL [[12.112,108.939,-5.000],[0.00000000,0.99825425,0.05906320,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
+    MoveL [[15.080,111.693,-5.000],[0.00000000,0.99836496,0.05716118,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[18.069,114.423,-5.000],[0.00000000,0.99847206,0.05525896,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
+    MoveL [[18.265,114.603,-5.000],[0.00000000,0.99847206,0.05525896,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
+    MoveL [[21.058,117.154,-5.000],[0.00000000,0.99859016,0.05308200,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[23.873,119.681,-5.000],[0.00000000,0.99870351,0.05090478,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[26.687,122.207,-5.000],[0.00000000,0.99876447,0.04969441,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[27.255,122.712,-5.000],[0.00000000,0.99877652,0.04945154,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[29.514,124.720,-3.110],[0.00000000,0.99882396,0.04848397,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[33.234,128.027,0.000],[0.00000000,0.99882396,0.04848397,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[33.234,128.027,5.000],[0.00000000,0.99882396,0.04848397,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[33.234,128.027,6.000],[0.00000000,0.99882396,0.04848397,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[33.234,128.027,15.000],[0.00000000,0.99882396,0.04848397,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_303()
+    MoveL [[17.990,83.425,6.000],[0.00000000,0.88592167,0.46383487,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[17.990,83.425,5.000],[0.00000000,0.88592167,0.46383487,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[17.990,83.425,0.000],[0.00000000,0.88592167,0.46383487,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[17.878,88.191,-2.980],[0.00000000,0.88592167,0.46383487,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[17.802,91.423,-5.000],[0.00000000,0.89280839,0.45043666,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[17.784,92.181,-5.000],[0.00000000,0.89439609,0.44727579,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[17.987,96.168,-5.000],[0.00000000,0.89212159,0.45179539,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[18.005,96.525,-5.000],[0.00000000,0.89117788,0.45365403,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[18.190,100.154,-5.000],[0.00000000,0.88202393,0.47120462,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[18.390,103.782,-5.000],[0.00000000,0.87180316,0.48985636,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[18.410,104.139,-5.000],[0.00000000,0.87073837,0.49174657,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[18.590,107.410,-5.000],[0.00000000,0.86157228,0.50763491,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[18.788,110.680,-5.000],[0.00000000,0.85121441,0.52481810,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[18.809,111.037,-5.000],[0.00000000,0.85000077,0.52678144,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[18.985,113.950,-5.000],[0.00000000,0.84089595,0.54119683,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[19.180,116.862,-5.000],[0.00000000,0.83044618,0.55709886,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[19.204,117.218,-5.000],[0.00000000,0.82904546,0.55918121,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[19.375,119.773,-5.000],[0.00000000,0.82011759,0.57219502,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[19.539,121.954,-5.000],[0.00000000,0.81119154,0.58478054,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_22, tBrush \WObj:=wCanvas;
+    MoveL [[19.567,122.327,-4.766],[0.00000000,0.80965390,0.58690763,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[19.569,122.355,-4.749],[0.00000000,0.80952503,0.58708537,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[19.664,123.617,-3.957],[0.00000000,0.79450631,0.60725589,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
+    MoveL [[19.759,124.880,-3.166],[0.00000000,0.77901252,0.62700837,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
+    MoveL [[19.700,126.145,-2.374],[0.00000000,0.76934777,0.63883018,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
+    MoveL [[19.640,127.410,-1.583],[0.00000000,0.75950365,0.65050305,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
+    MoveL [[19.521,129.940,0.000],[0.00000000,0.75950365,0.65050305,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[19.521,129.940,5.000],[0.00000000,0.75950365,0.65050305,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[19.521,129.940,6.000],[0.00000000,0.75950365,0.65050305,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[19.521,129.940,15.000],[0.00000000,0.75950365,0.65050305,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_304()
+    MoveL [[25.216,81.035,6.000],[0.00000000,0.88592167,0.46383487,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[25.216,81.035,5.000],[0.00000000,0.88592167,0.46383487,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[25.216,81.035,0.000],[0.00000000,0.88592167,0.46383487,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[25.044,88.361,-4.580],[0.00000000,0.88592167,0.46383487,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
+    MoveL [[25.028,89.033,-5.000],[0.00000000,0.88589431,0.46388712,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
+    MoveL [[24.950,92.350,-5.000],[0.00000000,0.88575912,0.46414522,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[24.851,96.339,-5.000],[0.00000000,0.87435987,0.48527808,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[24.842,96.697,-5.000],[0.00000000,0.87334571,0.48710089,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[24.751,100.328,-5.000],[0.00000000,0.86258917,0.50590505,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[24.649,103.958,-5.000],[0.00000000,0.85065295,0.52572765,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[24.639,104.316,-5.000],[0.00000000,0.84950944,0.52757342,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[24.547,107.589,-5.000],[0.00000000,0.83845028,0.54497811,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[24.442,110.861,-5.000],[0.00000000,0.82606493,0.56357495,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[24.430,111.219,-5.000],[0.00000000,0.82476060,0.56548205,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[24.337,114.134,-5.000],[0.00000000,0.81335130,0.58177286,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[24.229,117.048,-5.000],[0.00000000,0.80043462,0.59942006,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[24.216,117.406,-5.000],[0.00000000,0.79892592,0.60142944,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[24.121,119.963,-5.000],[0.00000000,0.78709790,0.61682810,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[24.011,122.519,-5.000],[0.00000000,0.77353305,0.63375596,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_55, tBrush \WObj:=wCanvas;
+    MoveL [[23.963,123.622,-5.000],[0.00000000,0.76777605,0.64071830,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_55, tBrush \WObj:=wCanvas;
+    MoveL [[23.900,125.075,-4.091],[0.00000000,0.76012589,0.64977583,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
+    MoveL [[23.780,127.631,-2.492],[0.00000000,0.75950365,0.65050305,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[23.592,131.613,0.000],[0.00000000,0.75950365,0.65050305,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[23.592,131.613,5.000],[0.00000000,0.75950365,0.65050305,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[23.592,131.613,6.000],[0.00000000,0.75950365,0.65050305,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[23.592,131.613,15.000],[0.00000000,0.75950365,0.65050305,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_305()
+    MoveL [[32.322,83.762,6.000],[0.00000000,0.88592167,0.46383487,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[32.322,83.762,5.000],[0.00000000,0.88592167,0.46383487,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[32.322,83.762,0.000],[0.00000000,0.88592167,0.46383487,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[32.211,88.508,-2.967],[0.00000000,0.88592167,0.46383487,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[32.134,91.760,-5.000],[0.00000000,0.87859102,0.47757494,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[32.116,92.519,-5.000],[0.00000000,0.87684964,0.48076471,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[31.915,94.514,-5.000],[0.00000000,0.86629558,0.49953175,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[31.714,96.510,-5.000],[0.00000000,0.85544039,0.51790128,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[31.679,96.864,-5.000],[0.00000000,0.85437040,0.51966452,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[31.312,100.501,-5.000],[0.00000000,0.84190912,0.53961934,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[30.908,104.134,-5.000],[0.00000000,0.82816879,0.56047878,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[30.868,104.488,-5.000],[0.00000000,0.82696651,0.56225118,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[30.503,107.768,-5.000],[0.00000000,0.81388389,0.58102755,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[30.095,111.043,-5.000],[0.00000000,0.79935886,0.60085391,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[30.052,111.395,-5.000],[0.00000000,0.79799194,0.60266812,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[29.688,114.318,-5.000],[0.00000000,0.78410837,0.62062393,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[29.277,117.235,-5.000],[0.00000000,0.76858012,0.63975355,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[29.228,117.585,-5.000],[0.00000000,0.76700464,0.64164155,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[28.867,120.152,-5.000],[0.00000000,0.75205040,0.65910560,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[28.509,122.373,-5.000],[0.00000000,0.73744160,0.67541090,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[28.454,122.711,-4.786],[0.00000000,0.73519442,0.67785630,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[28.444,122.770,-4.749],[0.00000000,0.73488261,0.67819433,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[28.041,125.270,-3.166],[0.00000000,0.74081643,0.67170754,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
+    MoveL [[27.981,126.535,-2.374],[0.00000000,0.75023496,0.66117132,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
+    MoveL [[27.922,127.800,-1.583],[0.00000000,0.75950365,0.65050305,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
+    MoveL [[27.803,130.329,0.000],[0.00000000,0.75950365,0.65050305,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[27.803,130.329,5.000],[0.00000000,0.75950365,0.65050305,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[27.803,130.329,6.000],[0.00000000,0.75950365,0.65050305,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[27.803,130.329,15.000],[0.00000000,0.75950365,0.65050305,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_306()
+    MoveL [[18.920,143.888,6.000],[0.00000000,0.93400912,0.35724915,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[18.920,143.888,5.000],[0.00000000,0.93400912,0.35724915,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[18.920,143.888,0.000],[0.00000000,0.93400912,0.35724915,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[17.711,138.232,-3.615],[0.00000000,0.93400912,0.35724915,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[17.248,136.065,-5.000],[0.00000000,0.93295463,0.35999396,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[17.090,135.323,-5.000],[0.00000000,0.93259160,0.36093339,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[16.514,132.404,-5.000],[0.00000000,0.93115954,0.36461200,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[15.939,129.485,-5.000],[0.00000000,0.92875821,0.37068611,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[15.440,126.552,-5.000],[0.00000000,0.92631725,0.37674441,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[15.380,126.201,-5.000],[0.00000000,0.92631725,0.37674441,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[14.821,122.917,-5.000],[0.00000000,0.92436115,0.38151862,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[14.330,119.622,-5.000],[0.00000000,0.92238045,0.38628268,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[14.277,119.261,-5.000],[0.00000000,0.92238045,0.38628268,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[13.732,115.605,-5.000],[0.00000000,0.92075945,0.39013079,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[13.248,111.940,-5.000],[0.00000000,0.91912240,0.39397209,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
+    MoveL [[13.200,111.572,-5.000],[0.00000000,0.91912240,0.39397209,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
+    MoveL [[12.668,107.540,-5.000],[0.00000000,0.91775891,0.39713799,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[12.191,103.501,-5.000],[0.00000000,0.91638451,0.40029917,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
+    MoveL [[12.147,103.128,-5.000],[0.00000000,0.91638451,0.40029917,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
+    MoveL [[11.627,98.717,-5.000],[0.00000000,0.91522266,0.40294848,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[11.158,94.300,-5.000],[0.00000000,0.91405315,0.40559443,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
+    MoveL [[11.118,93.924,-5.000],[0.00000000,0.91405315,0.40559443,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
+    MoveL [[10.609,89.131,-5.000],[0.00000000,0.91305187,0.40784345,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[10.147,84.334,-5.000],[0.00000000,0.91204506,0.41008999,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_6, tBrush \WObj:=wCanvas;
+    MoveL [[10.032,83.140,-5.000],[0.00000000,0.91204506,0.41008999,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_6, tBrush \WObj:=wCanvas;
+    MoveL [[9.612,78.781,-5.000],[0.00000000,0.91159408,0.41109152,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[9.542,78.025,-5.000],[0.00000000,0.91151581,0.41126504,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[9.211,74.420,-2.737],[0.00000000,0.91114199,0.41209255,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[8.811,70.058,0.000],[0.00000000,0.91114199,0.41209255,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[8.811,70.058,5.000],[0.00000000,0.91114199,0.41209255,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[8.811,70.058,6.000],[0.00000000,0.91114199,0.41209255,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[8.811,70.058,15.000],[0.00000000,0.91114199,0.41209255,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_307()
+    MoveL [[26.465,144.894,6.000],[0.00000000,0.93400912,0.35724915,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[26.465,144.894,5.000],[0.00000000,0.93400912,0.35724915,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[26.465,144.894,0.000],[0.00000000,0.93400912,0.35724915,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[24.793,137.070,-5.000],[0.00000000,0.93400912,0.35724915,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_22, tBrush \WObj:=wCanvas;
+    MoveL [[24.699,136.630,-5.000],[0.00000000,0.93400912,0.35724915,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_22, tBrush \WObj:=wCanvas;
+    MoveL [[24.100,133.825,-5.000],[0.00000000,0.93258844,0.36094156,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[23.545,131.011,-5.000],[0.00000000,0.93115315,0.36462832,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[22.990,128.196,-5.000],[0.00000000,0.92875339,0.37069817,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[22.509,125.368,-5.000],[0.00000000,0.92631407,0.37675222,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
+    MoveL [[22.446,124.994,-5.000],[0.00000000,0.92631407,0.37675222,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
+    MoveL [[21.901,121.792,-5.000],[0.00000000,0.92435871,0.38152454,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[21.422,118.579,-5.000],[0.00000000,0.92237876,0.38628672,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
+    MoveL [[21.366,118.201,-5.000],[0.00000000,0.92237876,0.38628672,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
+    MoveL [[20.831,114.611,-5.000],[0.00000000,0.92075813,0.39013391,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[20.356,111.012,-5.000],[0.00000000,0.91912145,0.39397431,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
+    MoveL [[20.306,110.632,-5.000],[0.00000000,0.91912145,0.39397431,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
+    MoveL [[19.781,106.653,-5.000],[0.00000000,0.91775815,0.39713974,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[19.311,102.668,-5.000],[0.00000000,0.91638395,0.40030045,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
+    MoveL [[19.266,102.287,-5.000],[0.00000000,0.91638395,0.40030045,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
+    MoveL [[18.751,97.920,-5.000],[0.00000000,0.91522221,0.40294951,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[18.286,93.548,-5.000],[0.00000000,0.91405280,0.40559521,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
+    MoveL [[18.246,93.165,-5.000],[0.00000000,0.91405280,0.40559521,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
+    MoveL [[17.740,88.411,-5.000],[0.00000000,0.91305159,0.40784408,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[17.282,83.651,-5.000],[0.00000000,0.91204485,0.41009048,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
+    MoveL [[17.245,83.268,-5.000],[0.00000000,0.91204485,0.41009048,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
+    MoveL [[16.750,78.125,-5.000],[0.00000000,0.91159397,0.41109176,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[16.446,74.821,-5.000],[0.00000000,0.91130381,0.41173458,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[16.277,72.980,-3.845],[0.00000000,0.91114199,0.41209255,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[15.715,66.854,0.000],[0.00000000,0.91114199,0.41209255,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[15.715,66.854,5.000],[0.00000000,0.91114199,0.41209255,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[15.715,66.854,6.000],[0.00000000,0.91114199,0.41209255,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[15.715,66.854,15.000],[0.00000000,0.91114199,0.41209255,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_308()
+    MoveL [[32.940,140.893,6.000],[0.00000000,0.93400912,0.35724915,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[32.940,140.893,5.000],[0.00000000,0.93400912,0.35724915,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[32.940,140.893,0.000],[0.00000000,0.93400912,0.35724915,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[31.687,135.029,-3.748],[0.00000000,0.93400912,0.35724915,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[31.269,133.070,-5.000],[0.00000000,0.93297782,0.35993388,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[31.110,132.327,-5.000],[0.00000000,0.93258503,0.36095036,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[30.576,129.618,-5.000],[0.00000000,0.93114627,0.36464590,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[30.042,126.908,-5.000],[0.00000000,0.92874825,0.37071106,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[29.579,124.185,-5.000],[0.00000000,0.92631073,0.37676045,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[29.511,123.787,-5.000],[0.00000000,0.92631073,0.37676045,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[28.980,120.666,-5.000],[0.00000000,0.92435615,0.38153074,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[28.514,117.535,-5.000],[0.00000000,0.92237701,0.38629090,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[28.455,117.141,-5.000],[0.00000000,0.92237701,0.38629090,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[27.930,113.616,-5.000],[0.00000000,0.92075676,0.39013714,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[27.464,110.083,-5.000],[0.00000000,0.91912048,0.39397659,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[27.412,109.692,-5.000],[0.00000000,0.91912048,0.39397659,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[26.894,105.767,-5.000],[0.00000000,0.91775738,0.39714153,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[26.430,101.835,-5.000],[0.00000000,0.91638338,0.40030176,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[26.384,101.445,-5.000],[0.00000000,0.91638338,0.40030176,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[25.875,97.123,-5.000],[0.00000000,0.91522175,0.40295056,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[25.415,92.796,-5.000],[0.00000000,0.91405245,0.40559599,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[25.373,92.407,-5.000],[0.00000000,0.91405245,0.40559599,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[24.872,87.690,-5.000],[0.00000000,0.91305130,0.40784472,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[24.418,82.968,-5.000],[0.00000000,0.91204462,0.41009097,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_57, tBrush \WObj:=wCanvas;
+    MoveL [[24.308,81.829,-5.000],[0.00000000,0.91204462,0.41009097,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_57, tBrush \WObj:=wCanvas;
+    MoveL [[23.888,77.469,-5.000],[0.00000000,0.91159386,0.41109201,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[23.819,76.713,-5.000],[0.00000000,0.91151562,0.41126544,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[23.488,73.108,-2.737],[0.00000000,0.91114199,0.41209255,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[23.087,68.747,0.000],[0.00000000,0.91114199,0.41209255,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[23.087,68.747,5.000],[0.00000000,0.91114199,0.41209255,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[23.087,68.747,6.000],[0.00000000,0.91114199,0.41209255,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[23.087,68.747,15.000],[0.00000000,0.91114199,0.41209255,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_309()
-    MoveL [[0.100,60.521,5.000],[0.00000000,0.94181789,-0.33612358,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,60.521,0.000],[0.00000000,0.94181789,-0.33612358,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,60.521,6.000],[0.00000000,0.94181789,-0.33612358,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,60.521,5.000],[0.00000000,0.94181789,-0.33612358,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,60.521,0.000],[0.00000000,0.94181789,-0.33612358,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[0.145,60.518,-0.028],[0.00000000,0.94181789,-0.33612358,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
     MoveL [[0.191,60.516,-0.057],[0.00000000,0.94416430,-0.32947500,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
     MoveL [[0.236,60.514,-0.085],[0.00000000,0.94646377,-0.32281004,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
@@ -1428,12 +1859,14 @@ MODULE Bristle_P004
     MoveL [[53.419,58.567,-5.000],[0.00000000,0.94236442,-0.33458826,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[55.503,58.455,-3.696],[0.00000000,0.94216110,-0.33516036,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[61.407,58.136,0.000],[0.00000000,0.94216110,-0.33516036,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[61.407,58.136,5.000],[0.00000000,0.94216110,-0.33516036,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[61.407,58.136,5.000],[0.00000000,0.94216110,-0.33516036,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[61.407,58.136,6.000],[0.00000000,0.94216110,-0.33516036,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[61.407,58.136,15.000],[0.00000000,0.94216110,-0.33516036,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_310()
-    MoveL [[0.100,53.350,5.000],[0.00000000,0.94641518,-0.32295248,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,53.350,0.000],[0.00000000,0.94641518,-0.32295248,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,53.350,6.000],[0.00000000,0.94641518,-0.32295248,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,53.350,5.000],[0.00000000,0.94641518,-0.32295248,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,53.350,0.000],[0.00000000,0.94641518,-0.32295248,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[4.952,53.214,-3.034],[0.00000000,0.94641518,-0.32295248,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[8.097,53.126,-5.000],[0.00000000,0.94628812,-0.32332459,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_6, tBrush \WObj:=wCanvas;
     MoveL [[9.296,53.092,-5.000],[0.00000000,0.94623963,-0.32346648,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_6, tBrush \WObj:=wCanvas;
@@ -1457,12 +1890,14 @@ MODULE Bristle_P004
     MoveL [[55.094,51.298,-5.000],[0.00000000,0.94216110,-0.33516036,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_25, tBrush \WObj:=wCanvas;
     MoveL [[55.588,51.271,-5.000],[0.00000000,0.94216110,-0.33516036,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_25, tBrush \WObj:=wCanvas;
     MoveL [[63.577,50.841,0.000],[0.00000000,0.94216110,-0.33516036,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[63.577,50.841,5.000],[0.00000000,0.94216110,-0.33516036,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[63.577,50.841,5.000],[0.00000000,0.94216110,-0.33516036,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[63.577,50.841,6.000],[0.00000000,0.94216110,-0.33516036,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[63.577,50.841,15.000],[0.00000000,0.94216110,-0.33516036,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_311()
-    MoveL [[0.100,46.179,5.000],[0.00000000,0.94641407,-0.32295573,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,46.179,0.000],[0.00000000,0.94641407,-0.32295573,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,46.179,6.000],[0.00000000,0.94641407,-0.32295573,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,46.179,5.000],[0.00000000,0.94641407,-0.32295573,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,46.179,0.000],[0.00000000,0.94641407,-0.32295573,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[4.755,46.049,-2.910],[0.00000000,0.94641407,-0.32295573,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[8.097,45.955,-5.000],[0.00000000,0.94627916,-0.32335082,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[9.089,45.927,-5.000],[0.00000000,0.94623908,-0.32346808,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_5, tBrush \WObj:=wCanvas;
@@ -1486,12 +1921,14 @@ MODULE Bristle_P004
     MoveL [[52.647,44.251,-5.000],[0.00000000,0.94236339,-0.33459115,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[54.686,44.141,-3.724],[0.00000000,0.94216110,-0.33516036,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[60.635,43.821,0.000],[0.00000000,0.94216110,-0.33516036,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[60.635,43.821,5.000],[0.00000000,0.94216110,-0.33516036,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[60.635,43.821,5.000],[0.00000000,0.94216110,-0.33516036,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[60.635,43.821,6.000],[0.00000000,0.94216110,-0.33516036,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[60.635,43.821,15.000],[0.00000000,0.94216110,-0.33516036,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_312()
-    MoveL [[56.889,28.774,5.000],[0.00000000,0.87396135,-0.48599543,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[56.889,28.774,0.000],[0.00000000,0.87396135,-0.48599543,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[56.889,28.774,6.000],[0.00000000,0.87396135,-0.48599543,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[56.889,28.774,5.000],[0.00000000,0.87396135,-0.48599543,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[56.889,28.774,0.000],[0.00000000,0.87396135,-0.48599543,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[60.947,27.128,-2.737],[0.00000000,0.87396135,-0.48599543,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[64.303,25.768,-5.000],[0.00000000,0.87618903,-0.48196761,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[65.006,25.482,-5.000],[0.00000000,0.87665368,-0.48112194,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -1510,12 +1947,14 @@ MODULE Bristle_P004
     MoveL [[115.485,9.800,-5.000],[0.00000000,0.90704858,-0.42102597,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[119.008,8.965,-2.737],[0.00000000,0.90845136,-0.41799058,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[123.269,7.955,0.000],[0.00000000,0.90845136,-0.41799058,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[123.269,7.955,5.000],[0.00000000,0.90845136,-0.41799058,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[123.269,7.955,5.000],[0.00000000,0.90845136,-0.41799058,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[123.269,7.955,6.000],[0.00000000,0.90845136,-0.41799058,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[123.269,7.955,15.000],[0.00000000,0.90845136,-0.41799058,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_313()
-    MoveL [[57.212,36.379,5.000],[0.00000000,0.87396135,-0.48599543,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[57.212,36.379,0.000],[0.00000000,0.87396135,-0.48599543,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[57.212,36.379,6.000],[0.00000000,0.87396135,-0.48599543,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[57.212,36.379,5.000],[0.00000000,0.87396135,-0.48599543,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[57.212,36.379,0.000],[0.00000000,0.87396135,-0.48599543,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[62.456,34.252,-3.537],[0.00000000,0.87396135,-0.48599543,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[64.625,33.372,-5.000],[0.00000000,0.87507895,-0.48398020,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[67.700,32.125,-5.000],[0.00000000,0.87665524,-0.48111909,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
@@ -1534,12 +1973,14 @@ MODULE Bristle_P004
     MoveL [[119.629,16.185,-5.000],[0.00000000,0.90775102,-0.41950935,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[121.907,15.645,-3.537],[0.00000000,0.90845136,-0.41799058,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[127.413,14.339,0.000],[0.00000000,0.90845136,-0.41799058,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[127.413,14.339,5.000],[0.00000000,0.90845136,-0.41799058,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[127.413,14.339,5.000],[0.00000000,0.90845136,-0.41799058,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[127.413,14.339,6.000],[0.00000000,0.90845136,-0.41799058,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[127.413,14.339,15.000],[0.00000000,0.90845136,-0.41799058,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_314()
-    MoveL [[62.277,42.060,5.000],[0.00000000,0.87396135,-0.48599543,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[62.277,42.060,0.000],[0.00000000,0.87396135,-0.48599543,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[62.277,42.060,6.000],[0.00000000,0.87396135,-0.48599543,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[62.277,42.060,5.000],[0.00000000,0.87396135,-0.48599543,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[62.277,42.060,0.000],[0.00000000,0.87396135,-0.48599543,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[66.336,40.414,-2.737],[0.00000000,0.87396135,-0.48599543,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[69.691,39.053,-5.000],[0.00000000,0.87619169,-0.48196278,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[70.394,38.768,-5.000],[0.00000000,0.87665689,-0.48111610,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -1558,12 +1999,14 @@ MODULE Bristle_P004
     MoveL [[118.792,23.750,-5.000],[0.00000000,0.90704970,-0.42102356,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[122.315,22.915,-2.737],[0.00000000,0.90845136,-0.41799058,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[126.576,21.904,0.000],[0.00000000,0.90845136,-0.41799058,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[126.576,21.904,5.000],[0.00000000,0.90845136,-0.41799058,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[126.576,21.904,5.000],[0.00000000,0.90845136,-0.41799058,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[126.576,21.904,6.000],[0.00000000,0.90845136,-0.41799058,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[126.576,21.904,15.000],[0.00000000,0.90845136,-0.41799058,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_315()
-    MoveL [[115.839,21.640,5.000],[0.00000000,0.48397021,-0.87508447,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[115.839,21.640,0.000],[0.00000000,0.48397021,-0.87508447,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[115.839,21.640,6.000],[0.00000000,0.48397021,-0.87508447,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[115.839,21.640,5.000],[0.00000000,0.48397021,-0.87508447,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[115.839,21.640,0.000],[0.00000000,0.48397021,-0.87508447,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[116.729,24.011,-1.583],[0.00000000,0.48397021,-0.87508447,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[117.619,26.382,-3.166],[0.00000000,0.49477176,-0.86902296,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[118.391,28.794,-4.749],[0.00000000,0.49674290,-0.86789775,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
@@ -1590,12 +2033,14 @@ MODULE Bristle_P004
     MoveL [[133.710,69.494,-5.000],[0.00000000,0.23566561,-0.97183420,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[135.317,72.416,-2.916],[0.00000000,0.21739299,-0.97608416,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[137.565,76.504,0.000],[0.00000000,0.21739299,-0.97608416,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[137.565,76.504,5.000],[0.00000000,0.21739299,-0.97608416,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[137.565,76.504,5.000],[0.00000000,0.21739299,-0.97608416,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[137.565,76.504,6.000],[0.00000000,0.21739299,-0.97608416,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[137.565,76.504,15.000],[0.00000000,0.21739299,-0.97608416,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_316()
-    MoveL [[119.200,18.797,5.000],[0.00000000,0.48397021,-0.87508447,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[119.200,18.797,0.000],[0.00000000,0.48397021,-0.87508447,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[119.200,18.797,6.000],[0.00000000,0.48397021,-0.87508447,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[119.200,18.797,5.000],[0.00000000,0.48397021,-0.87508447,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[119.200,18.797,0.000],[0.00000000,0.48397021,-0.87508447,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[120.350,21.861,-2.045],[0.00000000,0.48397021,-0.87508447,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[121.500,24.925,-4.091],[0.00000000,0.48151849,-0.87643593,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
     MoveL [[122.026,26.281,-5.000],[0.00000000,0.47526465,-0.87984289,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
@@ -1624,12 +2069,14 @@ MODULE Bristle_P004
     MoveL [[141.224,68.283,-5.000],[0.00000000,0.21811457,-0.97592317,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[141.534,68.845,-4.599],[0.00000000,0.21739299,-0.97608416,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[145.079,75.292,0.000],[0.00000000,0.21739299,-0.97608416,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[145.079,75.292,5.000],[0.00000000,0.21739299,-0.97608416,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[145.079,75.292,5.000],[0.00000000,0.21739299,-0.97608416,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[145.079,75.292,6.000],[0.00000000,0.21739299,-0.97608416,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[145.079,75.292,15.000],[0.00000000,0.21739299,-0.97608416,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_317()
-    MoveL [[123.601,18.726,5.000],[0.00000000,0.48397021,-0.87508447,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[123.601,18.726,0.000],[0.00000000,0.48397021,-0.87508447,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[123.601,18.726,6.000],[0.00000000,0.48397021,-0.87508447,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[123.601,18.726,5.000],[0.00000000,0.48397021,-0.87508447,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[123.601,18.726,0.000],[0.00000000,0.48397021,-0.87508447,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[124.491,21.097,-1.583],[0.00000000,0.48397021,-0.87508447,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[125.381,23.468,-3.166],[0.00000000,0.46787276,-0.88379583,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
     MoveL [[125.911,24.618,-3.957],[0.00000000,0.45517769,-0.89040062,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
@@ -1658,12 +2105,14 @@ MODULE Bristle_P004
     MoveL [[146.272,62.586,-5.000],[0.00000000,0.20555899,-0.97864473,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[147.762,65.295,-3.068],[0.00000000,0.21739299,-0.97608416,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[150.127,69.596,0.000],[0.00000000,0.21739299,-0.97608416,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[150.127,69.596,5.000],[0.00000000,0.21739299,-0.97608416,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[150.127,69.596,5.000],[0.00000000,0.21739299,-0.97608416,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[150.127,69.596,6.000],[0.00000000,0.21739299,-0.97608416,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[150.127,69.596,15.000],[0.00000000,0.21739299,-0.97608416,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_318()
-    MoveL [[239.988,95.919,5.000],[0.00000000,0.66582367,-0.74610914,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[239.988,95.919,0.000],[0.00000000,0.66582367,-0.74610914,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[239.988,95.919,6.000],[0.00000000,0.66582367,-0.74610914,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[239.988,95.919,5.000],[0.00000000,0.66582367,-0.74610914,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[239.988,95.919,0.000],[0.00000000,0.66582367,-0.74610914,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[237.827,99.728,-2.737],[0.00000000,0.66582367,-0.74610914,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[236.040,102.877,-5.000],[0.00000000,0.65975269,-0.75148279,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[235.665,103.538,-5.000],[0.00000000,0.65847448,-0.75260305,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -1690,12 +2139,14 @@ MODULE Bristle_P004
     MoveL [[209.838,146.862,-3.166],[0.00000000,0.85270228,-0.52239719,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
     MoveL [[208.165,148.763,-1.583],[0.00000000,0.86516984,-0.50147897,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[206.492,150.665,0.000],[0.00000000,0.86516984,-0.50147897,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[206.492,150.665,5.000],[0.00000000,0.86516984,-0.50147897,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[206.492,150.665,5.000],[0.00000000,0.86516984,-0.50147897,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[206.492,150.665,6.000],[0.00000000,0.86516984,-0.50147897,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[206.492,150.665,15.000],[0.00000000,0.86516984,-0.50147897,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_319()
-    MoveL [[247.485,97.231,5.000],[0.00000000,0.66582367,-0.74610914,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[247.485,97.231,0.000],[0.00000000,0.66582367,-0.74610914,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[247.485,97.231,6.000],[0.00000000,0.66582367,-0.74610914,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[247.485,97.231,5.000],[0.00000000,0.66582367,-0.74610914,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[247.485,97.231,0.000],[0.00000000,0.66582367,-0.74610914,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[244.386,102.693,-3.925],[0.00000000,0.66582367,-0.74610914,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[243.538,104.189,-5.000],[0.00000000,0.66655954,-0.74545180,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[241.900,107.075,-5.000],[0.00000000,0.66797749,-0.74418148,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
@@ -1723,12 +2174,14 @@ MODULE Bristle_P004
     MoveL [[212.950,149.600,-4.091],[0.00000000,0.86205056,-0.50682229,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
     MoveL [[210.788,152.057,-2.045],[0.00000000,0.86516984,-0.50147897,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[208.627,154.514,0.000],[0.00000000,0.86516984,-0.50147897,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[208.627,154.514,5.000],[0.00000000,0.86516984,-0.50147897,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[208.627,154.514,5.000],[0.00000000,0.86516984,-0.50147897,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[208.627,154.514,6.000],[0.00000000,0.86516984,-0.50147897,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[208.627,154.514,15.000],[0.00000000,0.86516984,-0.50147897,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_320()
-    MoveL [[249.900,107.325,5.000],[0.00000000,0.65708298,-0.75381826,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[249.900,107.325,0.000],[0.00000000,0.65708298,-0.75381826,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,107.325,6.000],[0.00000000,0.65708298,-0.75381826,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,107.325,5.000],[0.00000000,0.65708298,-0.75381826,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,107.325,0.000],[0.00000000,0.65708298,-0.75381826,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[249.017,108.969,-1.166],[0.00000000,0.65708298,-0.75381826,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[248.135,110.612,-2.332],[0.00000000,0.67277281,-0.73984914,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_55, tBrush \WObj:=wCanvas;
     MoveL [[247.626,111.394,-2.915],[0.00000000,0.68316878,-0.73026052,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_55, tBrush \WObj:=wCanvas;
@@ -1759,12 +2212,14 @@ MODULE Bristle_P004
     MoveL [[216.062,152.338,-3.166],[0.00000000,0.87060773,-0.49197783,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[214.389,154.240,-1.583],[0.00000000,0.86516984,-0.50147897,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[212.717,156.141,0.000],[0.00000000,0.86516984,-0.50147897,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[212.717,156.141,5.000],[0.00000000,0.86516984,-0.50147897,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[212.717,156.141,5.000],[0.00000000,0.86516984,-0.50147897,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[212.717,156.141,6.000],[0.00000000,0.86516984,-0.50147897,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[212.717,156.141,15.000],[0.00000000,0.86516984,-0.50147897,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_321()
-    MoveL [[249.900,217.841,5.000],[0.00000000,0.91803666,-0.39649552,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[249.900,217.841,0.000],[0.00000000,0.91803666,-0.39649552,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,217.841,6.000],[0.00000000,0.91803666,-0.39649552,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,217.841,5.000],[0.00000000,0.91803666,-0.39649552,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,217.841,0.000],[0.00000000,0.91803666,-0.39649552,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[245.864,218.599,-2.567],[0.00000000,0.91803666,-0.39649552,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[242.038,219.318,-5.000],[0.00000000,0.91746058,-0.39782671,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
     MoveL [[241.827,219.357,-5.000],[0.00000000,0.91742886,-0.39789986,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
@@ -1788,12 +2243,14 @@ MODULE Bristle_P004
     MoveL [[198.430,229.057,-5.000],[0.00000000,0.90068813,-0.43446622,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[196.460,229.609,-3.722],[0.00000000,0.89976656,-0.43637155,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[190.727,231.217,0.000],[0.00000000,0.89976656,-0.43637155,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[190.727,231.217,5.000],[0.00000000,0.89976656,-0.43637155,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[190.727,231.217,5.000],[0.00000000,0.89976656,-0.43637155,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[190.727,231.217,6.000],[0.00000000,0.89976656,-0.43637155,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[190.727,231.217,15.000],[0.00000000,0.89976656,-0.43637155,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_322()
-    MoveL [[249.900,210.550,5.000],[0.00000000,0.91809901,-0.39635113,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[249.900,210.550,0.000],[0.00000000,0.91809901,-0.39635113,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,210.550,6.000],[0.00000000,0.91809901,-0.39635113,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,210.550,5.000],[0.00000000,0.91809901,-0.39635113,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,210.550,0.000],[0.00000000,0.91809901,-0.39635113,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[244.923,211.483,-3.165],[0.00000000,0.91809901,-0.39635113,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[242.037,212.025,-5.000],[0.00000000,0.91768322,-0.39731287,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_79, tBrush \WObj:=wCanvas;
     MoveL [[240.491,212.315,-5.000],[0.00000000,0.91746003,-0.39782797,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_79, tBrush \WObj:=wCanvas;
@@ -1817,12 +2274,14 @@ MODULE Bristle_P004
     MoveL [[194.449,222.729,-5.000],[0.00000000,0.89976656,-0.43637155,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_22, tBrush \WObj:=wCanvas;
     MoveL [[194.030,222.846,-5.000],[0.00000000,0.89976656,-0.43637155,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_22, tBrush \WObj:=wCanvas;
     MoveL [[186.327,225.006,0.000],[0.00000000,0.89976656,-0.43637155,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[186.327,225.006,5.000],[0.00000000,0.89976656,-0.43637155,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[186.327,225.006,5.000],[0.00000000,0.89976656,-0.43637155,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[186.327,225.006,6.000],[0.00000000,0.89976656,-0.43637155,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[186.327,225.006,15.000],[0.00000000,0.89976656,-0.43637155,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_323()
-    MoveL [[249.900,203.264,5.000],[0.00000000,0.91627043,-0.40056024,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[249.900,203.264,0.000],[0.00000000,0.91627043,-0.40056024,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,203.264,6.000],[0.00000000,0.91627043,-0.40056024,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,203.264,5.000],[0.00000000,0.91627043,-0.40056024,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,203.264,0.000],[0.00000000,0.91627043,-0.40056024,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[249.309,203.381,-0.376],[0.00000000,0.91627043,-0.40056024,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
     MoveL [[248.719,203.497,-0.753],[0.00000000,0.91737680,-0.39801985,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
     MoveL [[248.127,203.607,-1.129],[0.00000000,0.91847614,-0.39547640,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
@@ -1849,12 +2308,14 @@ MODULE Bristle_P004
     MoveL [[194.559,215.253,-5.000],[0.00000000,0.90070354,-0.43443426,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[192.438,215.848,-3.623],[0.00000000,0.89976656,-0.43637155,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[186.856,217.413,0.000],[0.00000000,0.89976656,-0.43637155,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[186.856,217.413,5.000],[0.00000000,0.89976656,-0.43637155,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[186.856,217.413,5.000],[0.00000000,0.89976656,-0.43637155,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[186.856,217.413,6.000],[0.00000000,0.89976656,-0.43637155,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[186.856,217.413,15.000],[0.00000000,0.89976656,-0.43637155,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_324()
-    MoveL [[47.057,249.900,5.000],[0.00000000,0.96835512,-0.24957637,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[47.057,249.900,0.000],[0.00000000,0.96835512,-0.24957637,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[47.057,249.900,6.000],[0.00000000,0.96835512,-0.24957637,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[47.057,249.900,5.000],[0.00000000,0.96835512,-0.24957637,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[47.057,249.900,0.000],[0.00000000,0.96835512,-0.24957637,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[44.002,249.515,-1.924],[0.00000000,0.96835512,-0.24957637,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[40.947,249.131,-3.849],[0.00000000,0.96846944,-0.24913237,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[39.120,248.898,-5.000],[0.00000000,0.96853772,-0.24886680,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_62, tBrush \WObj:=wCanvas;
@@ -1864,12 +2325,14 @@ MODULE Bristle_P004
     MoveL [[13.464,245.626,-5.000],[0.00000000,0.96806384,-0.25070381,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[9.869,245.193,-2.737],[0.00000000,0.96769513,-0.25212324,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[5.521,244.669,0.000],[0.00000000,0.96769513,-0.25212324,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[5.521,244.669,5.000],[0.00000000,0.96769513,-0.25212324,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[5.521,244.669,5.000],[0.00000000,0.96769513,-0.25212324,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[5.521,244.669,6.000],[0.00000000,0.96769513,-0.25212324,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[5.521,244.669,15.000],[0.00000000,0.96769513,-0.25212324,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_325()
-    MoveL [[95.225,249.900,5.000],[0.00000000,0.97160212,-0.23662062,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[95.225,249.900,0.000],[0.00000000,0.97160212,-0.23662062,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[95.225,249.900,6.000],[0.00000000,0.97160212,-0.23662062,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[95.225,249.900,5.000],[0.00000000,0.97160212,-0.23662062,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[95.225,249.900,0.000],[0.00000000,0.97160212,-0.23662062,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[87.317,248.689,-5.000],[0.00000000,0.97160212,-0.23662062,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[74.553,246.735,-5.000],[0.00000000,0.97160212,-0.23662062,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[68.622,245.827,-5.000],[0.00000000,0.97096951,-0.23920329,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
@@ -1882,12 +2345,14 @@ MODULE Bristle_P004
     MoveL [[11.781,238.203,-5.000],[0.00000000,0.96787988,-0.25141308,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[9.457,237.923,-3.537],[0.00000000,0.96769513,-0.25212324,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[3.838,237.246,0.000],[0.00000000,0.96769513,-0.25212324,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[3.838,237.246,5.000],[0.00000000,0.96769513,-0.25212324,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[3.838,237.246,5.000],[0.00000000,0.96769513,-0.25212324,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[3.838,237.246,6.000],[0.00000000,0.96769513,-0.25212324,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[3.838,237.246,15.000],[0.00000000,0.96769513,-0.25212324,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_326()
-    MoveL [[105.030,244.346,5.000],[0.00000000,0.97287108,-0.23134791,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[105.030,244.346,0.000],[0.00000000,0.97287108,-0.23134791,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[105.030,244.346,6.000],[0.00000000,0.97287108,-0.23134791,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[105.030,244.346,5.000],[0.00000000,0.97287108,-0.23134791,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[105.030,244.346,0.000],[0.00000000,0.97287108,-0.23134791,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[100.708,243.636,-2.737],[0.00000000,0.97287108,-0.23134791,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[97.136,243.049,-5.000],[0.00000000,0.97252692,-0.23279044,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[96.387,242.926,-5.000],[0.00000000,0.97245450,-0.23309278,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -1903,12 +2368,14 @@ MODULE Bristle_P004
     MoveL [[15.179,231.392,-5.000],[0.00000000,0.96806384,-0.25070379,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[11.585,230.959,-2.737],[0.00000000,0.96769513,-0.25212324,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[7.237,230.435,0.000],[0.00000000,0.96769513,-0.25212324,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[7.237,230.435,5.000],[0.00000000,0.96769513,-0.25212324,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[7.237,230.435,5.000],[0.00000000,0.96769513,-0.25212324,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[7.237,230.435,6.000],[0.00000000,0.96769513,-0.25212324,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[7.237,230.435,15.000],[0.00000000,0.96769513,-0.25212324,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_327()
-    MoveL [[36.519,227.642,5.000],[0.00000000,0.58208481,-0.81312808,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[36.519,227.642,0.000],[0.00000000,0.58208481,-0.81312808,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[36.519,227.642,6.000],[0.00000000,0.58208481,-0.81312808,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[36.519,227.642,5.000],[0.00000000,0.58208481,-0.81312808,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[36.519,227.642,0.000],[0.00000000,0.58208481,-0.81312808,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[37.820,223.460,-2.737],[0.00000000,0.58208481,-0.81312808,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[38.895,220.003,-5.000],[0.00000000,0.58011289,-0.81453608,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[39.120,219.278,-5.000],[0.00000000,0.57969908,-0.81483065,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -1927,12 +2394,14 @@ MODULE Bristle_P004
     MoveL [[54.550,159.518,-5.000],[0.00000000,0.54313602,-0.83964472,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[55.275,155.971,-2.737],[0.00000000,0.54084093,-0.84112489,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[56.153,151.680,0.000],[0.00000000,0.54084093,-0.84112489,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[56.153,151.680,5.000],[0.00000000,0.54084093,-0.84112489,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[56.153,151.680,5.000],[0.00000000,0.54084093,-0.84112489,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[56.153,151.680,6.000],[0.00000000,0.54084093,-0.84112489,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[56.153,151.680,15.000],[0.00000000,0.54084093,-0.84112489,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_328()
-    MoveL [[28.914,227.958,5.000],[0.00000000,0.58208481,-0.81312808,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[28.914,227.958,0.000],[0.00000000,0.58208481,-0.81312808,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[28.914,227.958,6.000],[0.00000000,0.58208481,-0.81312808,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[28.914,227.958,5.000],[0.00000000,0.58208481,-0.81312808,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[28.914,227.958,0.000],[0.00000000,0.58208481,-0.81312808,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[30.595,222.554,-3.537],[0.00000000,0.58208481,-0.81312808,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[31.290,220.319,-5.000],[0.00000000,0.58109867,-0.81383311,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[32.275,217.150,-5.000],[0.00000000,0.57969931,-0.81483048,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
@@ -1951,12 +2420,14 @@ MODULE Bristle_P004
     MoveL [[48.040,155.574,-5.000],[0.00000000,0.54198992,-0.84038499,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[48.509,153.281,-3.537],[0.00000000,0.54084093,-0.84112489,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[49.643,147.736,0.000],[0.00000000,0.54084093,-0.84112489,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[49.643,147.736,5.000],[0.00000000,0.54084093,-0.84112489,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[49.643,147.736,5.000],[0.00000000,0.54084093,-0.84112489,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[49.643,147.736,6.000],[0.00000000,0.54084093,-0.84112489,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[49.643,147.736,15.000],[0.00000000,0.54084093,-0.84112489,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_329()
-    MoveL [[22.829,223.385,5.000],[0.00000000,0.58208481,-0.81312808,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[22.829,223.385,0.000],[0.00000000,0.58208481,-0.81312808,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[22.829,223.385,6.000],[0.00000000,0.58208481,-0.81312808,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[22.829,223.385,5.000],[0.00000000,0.58208481,-0.81312808,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[22.829,223.385,0.000],[0.00000000,0.58208481,-0.81312808,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[24.130,219.203,-2.737],[0.00000000,0.58208481,-0.81312808,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[25.205,215.746,-5.000],[0.00000000,0.58011328,-0.81453581,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[25.430,215.022,-5.000],[0.00000000,0.57969954,-0.81483032,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -1975,12 +2446,14 @@ MODULE Bristle_P004
     MoveL [[40.504,156.645,-5.000],[0.00000000,0.54313651,-0.83964441,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[41.230,153.098,-2.737],[0.00000000,0.54084093,-0.84112489,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[42.108,148.807,0.000],[0.00000000,0.54084093,-0.84112489,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[42.108,148.807,5.000],[0.00000000,0.54084093,-0.84112489,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[42.108,148.807,5.000],[0.00000000,0.54084093,-0.84112489,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[42.108,148.807,6.000],[0.00000000,0.54084093,-0.84112489,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[42.108,148.807,15.000],[0.00000000,0.54084093,-0.84112489,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_330()
-    MoveL [[38.746,179.853,5.000],[0.00000000,0.96166280,-0.27423468,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[38.746,179.853,0.000],[0.00000000,0.96166280,-0.27423468,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[38.746,179.853,6.000],[0.00000000,0.96166280,-0.27423468,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[38.746,179.853,5.000],[0.00000000,0.96166280,-0.27423468,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[38.746,179.853,0.000],[0.00000000,0.96166280,-0.27423468,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[43.113,180.177,-2.737],[0.00000000,0.96166280,-0.27423468,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[46.724,180.445,-5.000],[0.00000000,0.96159397,-0.27447594,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[47.481,180.501,-5.000],[0.00000000,0.96157953,-0.27452652,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -1996,12 +2469,14 @@ MODULE Bristle_P004
     MoveL [[123.913,185.899,-5.000],[0.00000000,0.96076725,-0.27735588,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[127.526,186.142,-2.737],[0.00000000,0.96070388,-0.27757532,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[131.895,186.436,0.000],[0.00000000,0.96070388,-0.27757532,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[131.895,186.436,5.000],[0.00000000,0.96070388,-0.27757532,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[131.895,186.436,5.000],[0.00000000,0.96070388,-0.27757532,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[131.895,186.436,6.000],[0.00000000,0.96070388,-0.27757532,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[131.895,186.436,15.000],[0.00000000,0.96070388,-0.27757532,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_331()
-    MoveL [[35.663,186.812,5.000],[0.00000000,0.96166280,-0.27423468,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[35.663,186.812,0.000],[0.00000000,0.96166280,-0.27423468,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[35.663,186.812,6.000],[0.00000000,0.96166280,-0.27423468,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[35.663,186.812,5.000],[0.00000000,0.96166280,-0.27423468,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[35.663,186.812,0.000],[0.00000000,0.96166280,-0.27423468,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[41.306,187.231,-3.537],[0.00000000,0.96166280,-0.27423468,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[43.641,187.404,-5.000],[0.00000000,0.96162837,-0.27435540,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[46.950,187.650,-5.000],[0.00000000,0.96157953,-0.27452651,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
@@ -2017,12 +2492,14 @@ MODULE Bristle_P004
     MoveL [[125.986,193.223,-5.000],[0.00000000,0.96073560,-0.27746552,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[128.321,193.380,-3.537],[0.00000000,0.96070388,-0.27757532,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[133.968,193.760,0.000],[0.00000000,0.96070388,-0.27757532,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[133.968,193.760,5.000],[0.00000000,0.96070388,-0.27757532,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[133.968,193.760,5.000],[0.00000000,0.96070388,-0.27757532,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[133.968,193.760,6.000],[0.00000000,0.96070388,-0.27757532,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[133.968,193.760,15.000],[0.00000000,0.96070388,-0.27757532,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_332()
-    MoveL [[37.684,194.150,5.000],[0.00000000,0.96166280,-0.27423468,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[37.684,194.150,0.000],[0.00000000,0.96166280,-0.27423468,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[37.684,194.150,6.000],[0.00000000,0.96166280,-0.27423468,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[37.684,194.150,5.000],[0.00000000,0.96166280,-0.27423468,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[37.684,194.150,0.000],[0.00000000,0.96166280,-0.27423468,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[42.052,194.474,-2.737],[0.00000000,0.96166280,-0.27423468,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[45.662,194.742,-5.000],[0.00000000,0.96159397,-0.27447594,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[46.419,194.799,-5.000],[0.00000000,0.96157953,-0.27452651,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2038,12 +2515,14 @@ MODULE Bristle_P004
     MoveL [[122.951,200.203,-5.000],[0.00000000,0.96076725,-0.27735588,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[126.564,200.446,-2.737],[0.00000000,0.96070388,-0.27757532,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[130.933,200.740,0.000],[0.00000000,0.96070388,-0.27757532,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[130.933,200.740,5.000],[0.00000000,0.96070388,-0.27757532,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[130.933,200.740,5.000],[0.00000000,0.96070388,-0.27757532,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[130.933,200.740,6.000],[0.00000000,0.96070388,-0.27757532,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[130.933,200.740,15.000],[0.00000000,0.96070388,-0.27757532,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_333()
-    MoveL [[152.076,179.708,5.000],[0.00000000,0.99398388,-0.10952650,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[152.076,179.708,0.000],[0.00000000,0.99398388,-0.10952650,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[152.076,179.708,6.000],[0.00000000,0.99398388,-0.10952650,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[152.076,179.708,5.000],[0.00000000,0.99398388,-0.10952650,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[152.076,179.708,0.000],[0.00000000,0.99398388,-0.10952650,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[156.092,181.455,-2.737],[0.00000000,0.99398388,-0.10952650,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[159.413,182.899,-5.000],[0.00000000,0.99539007,-0.09590933,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[160.109,183.201,-5.000],[0.00000000,0.99566122,-0.09305232,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2074,12 +2553,14 @@ MODULE Bristle_P004
     MoveL [[199.783,206.256,-3.166],[0.00000000,0.98365049,0.18008809,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[201.964,207.544,-1.583],[0.00000000,0.98623426,0.16535409,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[204.144,208.832,0.000],[0.00000000,0.98623426,0.16535409,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[204.144,208.832,5.000],[0.00000000,0.98623426,0.16535409,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[204.144,208.832,5.000],[0.00000000,0.98623426,0.16535409,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[204.144,208.832,6.000],[0.00000000,0.98623426,0.16535409,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[204.144,208.832,15.000],[0.00000000,0.98623426,0.16535409,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_334()
-    MoveL [[146.871,185.261,5.000],[0.00000000,0.99398388,-0.10952650,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[146.871,185.261,0.000],[0.00000000,0.99398388,-0.10952650,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[146.871,185.261,6.000],[0.00000000,0.99398388,-0.10952650,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[146.871,185.261,5.000],[0.00000000,0.99398388,-0.10952650,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[146.871,185.261,0.000],[0.00000000,0.99398388,-0.10952650,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[152.491,187.706,-3.831],[0.00000000,0.99398388,-0.10952650,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[154.207,188.452,-5.000],[0.00000000,0.99406977,-0.10874419,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[157.250,189.775,-5.000],[0.00000000,0.99422059,-0.10735647,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
@@ -2107,12 +2588,14 @@ MODULE Bristle_P004
     MoveL [[197.675,209.825,-4.091],[0.00000000,0.98693409,0.16112451,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
     MoveL [[200.493,211.489,-2.045],[0.00000000,0.98623426,0.16535409,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[203.310,213.154,0.000],[0.00000000,0.98623426,0.16535409,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[203.310,213.154,5.000],[0.00000000,0.98623426,0.16535409,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[203.310,213.154,5.000],[0.00000000,0.98623426,0.16535409,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[203.310,213.154,6.000],[0.00000000,0.98623426,0.16535409,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[203.310,213.154,15.000],[0.00000000,0.98623426,0.16535409,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_335()
-    MoveL [[146.359,192.856,5.000],[0.00000000,0.99398388,-0.10952650,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[146.359,192.856,0.000],[0.00000000,0.99398388,-0.10952650,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[146.359,192.856,6.000],[0.00000000,0.99398388,-0.10952650,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[146.359,192.856,5.000],[0.00000000,0.99398388,-0.10952650,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[146.359,192.856,0.000],[0.00000000,0.99398388,-0.10952650,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[150.375,194.602,-2.737],[0.00000000,0.99398388,-0.10952650,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[153.695,196.046,-5.000],[0.00000000,0.99279505,-0.11982484,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[154.391,196.349,-5.000],[0.00000000,0.99253229,-0.12198215,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2135,12 +2618,14 @@ MODULE Bristle_P004
     MoveL [[195.567,213.394,-3.166],[0.00000000,0.98995712,0.14136796,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
     MoveL [[197.747,214.682,-1.583],[0.00000000,0.98623426,0.16535409,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[199.928,215.970,0.000],[0.00000000,0.98623426,0.16535409,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[199.928,215.970,5.000],[0.00000000,0.98623426,0.16535409,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[199.928,215.970,5.000],[0.00000000,0.98623426,0.16535409,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[199.928,215.970,6.000],[0.00000000,0.98623426,0.16535409,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[199.928,215.970,15.000],[0.00000000,0.98623426,0.16535409,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_336()
-    MoveL [[182.916,212.594,5.000],[0.00000000,0.88217465,0.47092237,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[182.916,212.594,0.000],[0.00000000,0.88217465,0.47092237,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[182.916,212.594,6.000],[0.00000000,0.88217465,0.47092237,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[182.916,212.594,5.000],[0.00000000,0.88217465,0.47092237,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[182.916,212.594,0.000],[0.00000000,0.88217465,0.47092237,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[183.137,206.995,-3.502],[0.00000000,0.88217465,0.47092237,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[183.232,204.600,-5.000],[0.00000000,0.87521871,0.48372741,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[183.262,203.841,-5.000],[0.00000000,0.87297786,0.48775984,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2165,12 +2650,14 @@ MODULE Bristle_P004
     MoveL [[187.455,156.236,-3.166],[0.00000000,0.76102934,0.64871746,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[187.494,153.703,-1.583],[0.00000000,0.76966624,0.63844645,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[187.534,151.171,0.000],[0.00000000,0.76966624,0.63844645,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[187.534,151.171,5.000],[0.00000000,0.76966624,0.63844645,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[187.534,151.171,5.000],[0.00000000,0.76966624,0.63844645,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[187.534,151.171,6.000],[0.00000000,0.76966624,0.63844645,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[187.534,151.171,15.000],[0.00000000,0.76966624,0.63844645,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_337()
-    MoveL [[189.977,215.434,5.000],[0.00000000,0.88217465,0.47092237,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[189.977,215.434,0.000],[0.00000000,0.88217465,0.47092237,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[189.977,215.434,6.000],[0.00000000,0.88217465,0.47092237,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[189.977,215.434,5.000],[0.00000000,0.88217465,0.47092237,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[189.977,215.434,0.000],[0.00000000,0.88217465,0.47092237,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[190.294,207.441,-5.000],[0.00000000,0.88217465,0.47092237,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
     MoveL [[190.300,207.290,-5.000],[0.00000000,0.88217465,0.47092237,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
     MoveL [[190.425,204.125,-5.000],[0.00000000,0.88254500,0.47022796,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
@@ -2194,12 +2681,14 @@ MODULE Bristle_P004
     MoveL [[191.600,156.300,-4.091],[0.00000000,0.76946614,0.63868760,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
     MoveL [[191.651,153.028,-2.045],[0.00000000,0.76966624,0.63844645,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[191.701,149.756,0.000],[0.00000000,0.76966624,0.63844645,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[191.701,149.756,5.000],[0.00000000,0.76966624,0.63844645,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[191.701,149.756,5.000],[0.00000000,0.76966624,0.63844645,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[191.701,149.756,6.000],[0.00000000,0.76966624,0.63844645,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[191.701,149.756,15.000],[0.00000000,0.76966624,0.63844645,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_338()
-    MoveL [[197.241,213.161,5.000],[0.00000000,0.88217465,0.47092237,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[197.241,213.161,0.000],[0.00000000,0.88217465,0.47092237,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[197.241,213.161,6.000],[0.00000000,0.88217465,0.47092237,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[197.241,213.161,5.000],[0.00000000,0.88217465,0.47092237,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[197.241,213.161,0.000],[0.00000000,0.88217465,0.47092237,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[197.461,207.604,-3.476],[0.00000000,0.88217465,0.47092237,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[197.558,205.167,-5.000],[0.00000000,0.88942950,0.45707239,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[197.588,204.409,-5.000],[0.00000000,0.89164295,0.45273927,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2223,12 +2712,14 @@ MODULE Bristle_P004
     MoveL [[195.745,156.364,-3.166],[0.00000000,0.77775123,0.62857221,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[195.784,153.832,-1.583],[0.00000000,0.76966624,0.63844645,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[195.823,151.300,0.000],[0.00000000,0.76966624,0.63844645,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[195.823,151.300,5.000],[0.00000000,0.76966624,0.63844645,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[195.823,151.300,5.000],[0.00000000,0.76966624,0.63844645,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[195.823,151.300,6.000],[0.00000000,0.76966624,0.63844645,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[195.823,151.300,15.000],[0.00000000,0.76966624,0.63844645,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_339()
-    MoveL [[230.456,93.564,5.000],[0.00000000,0.32984706,0.94403438,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[230.456,93.564,0.000],[0.00000000,0.32984706,0.94403438,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[230.456,93.564,6.000],[0.00000000,0.32984706,0.94403438,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[230.456,93.564,5.000],[0.00000000,0.32984706,0.94403438,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[230.456,93.564,0.000],[0.00000000,0.32984706,0.94403438,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[226.081,93.750,-2.737],[0.00000000,0.32984706,0.94403438,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[222.463,93.904,-5.000],[0.00000000,0.33064613,0.94375481,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[221.705,93.937,-5.000],[0.00000000,0.33081361,0.94369611,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2252,12 +2743,14 @@ MODULE Bristle_P004
     MoveL [[166.170,97.908,-5.000],[0.00000000,0.36076054,0.93265848,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[163.080,98.255,-3.057],[0.00000000,0.36226040,0.93207693,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[158.220,98.800,0.000],[0.00000000,0.36226040,0.93207693,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[158.220,98.800,5.000],[0.00000000,0.36226040,0.93207693,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[158.220,98.800,5.000],[0.00000000,0.36226040,0.93207693,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[158.220,98.800,6.000],[0.00000000,0.36226040,0.93207693,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[158.220,98.800,15.000],[0.00000000,0.36226040,0.93207693,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_340()
-    MoveL [[232.708,86.293,5.000],[0.00000000,0.32984706,0.94403438,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[232.708,86.293,0.000],[0.00000000,0.32984706,0.94403438,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[232.708,86.293,6.000],[0.00000000,0.32984706,0.94403438,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[232.708,86.293,5.000],[0.00000000,0.32984706,0.94403438,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[232.708,86.293,0.000],[0.00000000,0.32984706,0.94403438,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[226.711,86.549,-3.751],[0.00000000,0.32984706,0.94403438,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[224.715,86.634,-5.000],[0.00000000,0.33021038,0.94390736,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[221.400,86.775,-5.000],[0.00000000,0.33081376,0.94369606,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
@@ -2281,12 +2774,14 @@ MODULE Bristle_P004
     MoveL [[162.827,91.070,-5.000],[0.00000000,0.36197284,0.93218864,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_36, tBrush \WObj:=wCanvas;
     MoveL [[162.226,91.137,-4.622],[0.00000000,0.36226040,0.93207693,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_36, tBrush \WObj:=wCanvas;
     MoveL [[154.877,91.962,0.000],[0.00000000,0.36226040,0.93207693,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[154.877,91.962,5.000],[0.00000000,0.36226040,0.93207693,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[154.877,91.962,5.000],[0.00000000,0.36226040,0.93207693,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[154.877,91.962,6.000],[0.00000000,0.36226040,0.93207693,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[154.877,91.962,15.000],[0.00000000,0.36226040,0.93207693,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_341()
-    MoveL [[229.846,79.240,5.000],[0.00000000,0.32984706,0.94403438,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[229.846,79.240,0.000],[0.00000000,0.32984706,0.94403438,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[229.846,79.240,6.000],[0.00000000,0.32984706,0.94403438,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[229.846,79.240,5.000],[0.00000000,0.32984706,0.94403438,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[229.846,79.240,0.000],[0.00000000,0.32984706,0.94403438,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[225.470,79.427,-2.737],[0.00000000,0.32984706,0.94403438,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[221.853,79.581,-5.000],[0.00000000,0.33064637,0.94375472,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[221.095,79.613,-5.000],[0.00000000,0.33081391,0.94369601,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2310,12 +2805,14 @@ MODULE Bristle_P004
     MoveL [[164.572,83.661,-5.000],[0.00000000,0.36075179,0.93266186,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[161.372,84.020,-2.988],[0.00000000,0.36226040,0.93207693,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[156.622,84.553,0.000],[0.00000000,0.36226040,0.93207693,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[156.622,84.553,5.000],[0.00000000,0.36226040,0.93207693,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[156.622,84.553,5.000],[0.00000000,0.36226040,0.93207693,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[156.622,84.553,6.000],[0.00000000,0.36226040,0.93207693,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[156.622,84.553,15.000],[0.00000000,0.36226040,0.93207693,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_342()
-    MoveL [[149.689,138.915,5.000],[0.00000000,0.26535161,0.96415171,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[149.689,138.915,0.000],[0.00000000,0.26535161,0.96415171,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[149.689,138.915,6.000],[0.00000000,0.26535161,0.96415171,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[149.689,138.915,5.000],[0.00000000,0.26535161,0.96415171,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[149.689,138.915,0.000],[0.00000000,0.26535161,0.96415171,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[146.771,139.066,-1.827],[0.00000000,0.26535161,0.96415171,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[143.852,139.216,-3.653],[0.00000000,0.26470665,0.96432898,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[141.700,139.322,-5.000],[0.00000000,0.26423101,0.96445942,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2343,12 +2840,14 @@ MODULE Bristle_P004
     MoveL [[90.236,141.219,-3.653],[0.00000000,0.25472818,0.96701270,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[87.315,141.304,-1.827],[0.00000000,0.25450028,0.96707270,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[84.393,141.390,0.000],[0.00000000,0.25450028,0.96707270,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[84.393,141.390,5.000],[0.00000000,0.25450028,0.96707270,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[84.393,141.390,5.000],[0.00000000,0.25450028,0.96707270,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[84.393,141.390,6.000],[0.00000000,0.25450028,0.96707270,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[84.393,141.390,15.000],[0.00000000,0.25450028,0.96707270,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_343()
-    MoveL [[149.385,133.032,5.000],[0.00000000,0.26535161,0.96415171,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[149.385,133.032,0.000],[0.00000000,0.26535161,0.96415171,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[149.385,133.032,6.000],[0.00000000,0.26535161,0.96415171,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[149.385,133.032,5.000],[0.00000000,0.26535161,0.96415171,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[149.385,133.032,0.000],[0.00000000,0.26535161,0.96415171,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[146.463,133.183,-1.829],[0.00000000,0.26535161,0.96415171,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[143.548,133.334,-3.653],[0.00000000,0.26470649,0.96432903,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[141.396,133.439,-5.000],[0.00000000,0.26423022,0.96445964,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2375,12 +2874,14 @@ MODULE Bristle_P004
     MoveL [[90.064,135.331,-3.653],[0.00000000,0.25472817,0.96701270,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[87.143,135.416,-1.827],[0.00000000,0.25450028,0.96707270,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[84.222,135.501,0.000],[0.00000000,0.25450028,0.96707270,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[84.222,135.501,5.000],[0.00000000,0.25450028,0.96707270,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[84.222,135.501,5.000],[0.00000000,0.25450028,0.96707270,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[84.222,135.501,6.000],[0.00000000,0.25450028,0.96707270,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[84.222,135.501,15.000],[0.00000000,0.25450028,0.96707270,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_344()
-    MoveL [[0.100,17.650,5.000],[0.00000000,0.49879034,0.86672268,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,17.650,0.000],[0.00000000,0.49879034,0.86672268,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,17.650,6.000],[0.00000000,0.49879034,0.86672268,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,17.650,5.000],[0.00000000,0.49879034,0.86672268,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,17.650,0.000],[0.00000000,0.49879034,0.86672268,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[0.837,17.268,-0.519],[0.00000000,0.49243283,0.87035045,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_49, tBrush \WObj:=wCanvas;
     MoveL [[1.573,16.886,-1.037],[0.00000000,0.49223599,0.87046179,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_49, tBrush \WObj:=wCanvas;
     MoveL [[2.299,16.483,-1.556],[0.00000000,0.49262915,0.87023935,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
@@ -2411,12 +2912,14 @@ MODULE Bristle_P004
     MoveL [[21.790,0.546,-0.383],[0.00000000,0.48708937,0.87335213,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
     MoveL [[22.001,0.323,-0.192],[0.00000000,0.48665462,0.87359446,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
     MoveL [[22.211,0.100,0.000],[0.00000000,0.48665462,0.87359446,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[22.211,0.100,5.000],[0.00000000,0.48665462,0.87359446,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[22.211,0.100,5.000],[0.00000000,0.48665462,0.87359446,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[22.211,0.100,6.000],[0.00000000,0.48665462,0.87359446,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[22.211,0.100,15.000],[0.00000000,0.48665462,0.87359446,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_345()
-    MoveL [[0.100,25.450,5.000],[0.00000000,0.54811937,0.83640012,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,25.450,0.000],[0.00000000,0.54811937,0.83640012,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,25.450,6.000],[0.00000000,0.54811937,0.83640012,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,25.450,5.000],[0.00000000,0.54811937,0.83640012,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,25.450,0.000],[0.00000000,0.54811937,0.83640012,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[0.707,25.094,-0.440],[0.00000000,0.54310025,0.83966786,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_41, tBrush \WObj:=wCanvas;
     MoveL [[1.314,24.738,-0.879],[0.00000000,0.53664101,0.84381066,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_41, tBrush \WObj:=wCanvas;
     MoveL [[1.923,24.386,-1.319],[0.00000000,0.53052917,0.84766668,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
@@ -2453,12 +2956,14 @@ MODULE Bristle_P004
     MoveL [[25.075,3.075,-2.376],[0.00000000,0.52268545,0.85252561,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[26.258,1.588,-1.188],[0.00000000,0.52271493,0.85250754,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[27.442,0.100,0.000],[0.00000000,0.52271493,0.85250754,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[27.442,0.100,5.000],[0.00000000,0.52271493,0.85250754,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[27.442,0.100,5.000],[0.00000000,0.52271493,0.85250754,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[27.442,0.100,6.000],[0.00000000,0.52271493,0.85250754,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[27.442,0.100,15.000],[0.00000000,0.52271493,0.85250754,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_346()
-    MoveL [[0.100,33.544,5.000],[0.00000000,0.53344450,0.84583507,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,33.544,0.000],[0.00000000,0.53344450,0.84583507,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,33.544,6.000],[0.00000000,0.53344450,0.84583507,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,33.544,5.000],[0.00000000,0.53344450,0.84583507,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,33.544,0.000],[0.00000000,0.53344450,0.84583507,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[2.584,32.201,-1.765],[0.00000000,0.53344450,0.84583507,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[3.329,31.798,-2.294],[0.00000000,0.55241392,0.83356995,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[4.035,31.330,-2.824],[0.00000000,0.56617488,0.82428515,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_5, tBrush \WObj:=wCanvas;
@@ -2497,12 +3002,14 @@ MODULE Bristle_P004
     MoveL [[28.360,5.604,-3.166],[0.00000000,0.54209443,0.84031758,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[29.579,4.020,-1.917],[0.00000000,0.52953735,0.84828662,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[31.449,1.590,0.000],[0.00000000,0.52953735,0.84828662,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[31.449,1.590,5.000],[0.00000000,0.52953735,0.84828662,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[31.449,1.590,5.000],[0.00000000,0.52953735,0.84828662,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[31.449,1.590,6.000],[0.00000000,0.52953735,0.84828662,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[31.449,1.590,15.000],[0.00000000,0.52953735,0.84828662,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_347()
-    MoveL [[38.783,31.703,5.000],[0.00000000,0.85409601,0.52011538,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[38.783,31.703,0.000],[0.00000000,0.85409601,0.52011538,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[38.783,31.703,6.000],[0.00000000,0.85409601,0.52011538,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[38.783,31.703,5.000],[0.00000000,0.85409601,0.52011538,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[38.783,31.703,0.000],[0.00000000,0.85409601,0.52011538,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[39.472,34.140,-1.583],[0.00000000,0.85409601,0.52011538,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[40.161,36.578,-3.166],[0.00000000,0.84298633,0.53793499,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[40.643,39.064,-4.749],[0.00000000,0.83966647,0.54310241,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
@@ -2522,12 +3029,14 @@ MODULE Bristle_P004
     MoveL [[47.114,70.939,-5.000],[0.00000000,0.94215476,0.33517819,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[48.169,74.403,-2.737],[0.00000000,0.94836921,0.31716848,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[49.444,78.592,0.000],[0.00000000,0.94836921,0.31716848,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[49.444,78.592,5.000],[0.00000000,0.94836921,0.31716848,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[49.444,78.592,5.000],[0.00000000,0.94836921,0.31716848,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[49.444,78.592,6.000],[0.00000000,0.94836921,0.31716848,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[49.444,78.592,15.000],[0.00000000,0.94836921,0.31716848,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_348()
-    MoveL [[42.370,29.152,5.000],[0.00000000,0.85409601,0.52011538,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[42.370,29.152,0.000],[0.00000000,0.85409601,0.52011538,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[42.370,29.152,6.000],[0.00000000,0.85409601,0.52011538,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[42.370,29.152,5.000],[0.00000000,0.85409601,0.52011538,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[42.370,29.152,0.000],[0.00000000,0.85409601,0.52011538,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[43.260,32.301,-2.045],[0.00000000,0.85409601,0.52011538,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[44.150,35.450,-4.091],[0.00000000,0.85477023,0.51900660,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
     MoveL [[44.553,36.848,-5.000],[0.00000000,0.85948802,0.51115589,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
@@ -2545,12 +3054,14 @@ MODULE Bristle_P004
     MoveL [[54.717,71.299,-5.000],[0.00000000,0.94820912,0.31764676,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[55.399,73.539,-3.537],[0.00000000,0.94836921,0.31716848,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[57.047,78.952,0.000],[0.00000000,0.94836921,0.31716848,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[57.047,78.952,5.000],[0.00000000,0.94836921,0.31716848,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[57.047,78.952,5.000],[0.00000000,0.94836921,0.31716848,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[57.047,78.952,6.000],[0.00000000,0.94836921,0.31716848,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[57.047,78.952,15.000],[0.00000000,0.94836921,0.31716848,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_349()
-    MoveL [[46.761,29.448,5.000],[0.00000000,0.85409601,0.52011538,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[46.761,29.448,0.000],[0.00000000,0.85409601,0.52011538,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[46.761,29.448,6.000],[0.00000000,0.85409601,0.52011538,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[46.761,29.448,5.000],[0.00000000,0.85409601,0.52011538,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[46.761,29.448,0.000],[0.00000000,0.85409601,0.52011538,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[47.450,31.885,-1.583],[0.00000000,0.85409601,0.52011538,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[48.139,34.322,-3.166],[0.00000000,0.86619552,0.49970524,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
     MoveL [[48.597,35.503,-3.957],[0.00000000,0.87568976,0.48287415,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
@@ -2568,12 +3079,14 @@ MODULE Bristle_P004
     MoveL [[60.828,66.763,-5.000],[0.00000000,0.95367440,0.30084073,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[61.883,70.226,-2.737],[0.00000000,0.94836921,0.31716848,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[63.159,74.416,0.000],[0.00000000,0.94836921,0.31716848,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[63.159,74.416,5.000],[0.00000000,0.94836921,0.31716848,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[63.159,74.416,5.000],[0.00000000,0.94836921,0.31716848,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[63.159,74.416,6.000],[0.00000000,0.94836921,0.31716848,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[63.159,74.416,15.000],[0.00000000,0.94836921,0.31716848,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_350()
-    MoveL [[0.100,101.259,5.000],[0.00000000,0.71461108,0.69952199,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,101.259,0.000],[0.00000000,0.71461108,0.69952199,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,101.259,6.000],[0.00000000,0.71461108,0.69952199,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,101.259,5.000],[0.00000000,0.71461108,0.69952199,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,101.259,0.000],[0.00000000,0.71461108,0.69952199,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[1.966,97.532,-2.605],[0.00000000,0.71461108,0.69952199,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[3.681,94.105,-5.000],[0.00000000,0.70692483,0.70728869,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
     MoveL [[3.831,93.805,-5.000],[0.00000000,0.70624911,0.70796342,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
@@ -2583,12 +3096,14 @@ MODULE Bristle_P004
     MoveL [[10.610,81.734,-3.653],[0.00000000,0.69436457,0.71962340,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[12.089,79.214,-1.827],[0.00000000,0.69092593,0.72292555,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[13.568,76.693,0.000],[0.00000000,0.69092593,0.72292555,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[13.568,76.693,5.000],[0.00000000,0.69092593,0.72292555,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[13.568,76.693,5.000],[0.00000000,0.69092593,0.72292555,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[13.568,76.693,6.000],[0.00000000,0.69092593,0.72292555,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[13.568,76.693,15.000],[0.00000000,0.69092593,0.72292555,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_351()
-    MoveL [[0.100,114.245,5.000],[0.00000000,0.71903810,0.69497066,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,114.245,0.000],[0.00000000,0.71903810,0.69497066,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,114.245,6.000],[0.00000000,0.71903810,0.69497066,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,114.245,5.000],[0.00000000,0.71903810,0.69497066,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,114.245,0.000],[0.00000000,0.71903810,0.69497066,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[1.372,111.622,-1.822],[0.00000000,0.71903810,0.69497066,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[2.643,109.000,-3.643],[0.00000000,0.71496617,0.69915904,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[3.636,107.069,-5.000],[0.00000000,0.71191745,0.70226316,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_37, tBrush \WObj:=wCanvas;
@@ -2601,12 +3116,14 @@ MODULE Bristle_P004
     MoveL [[15.690,84.716,-3.653],[0.00000000,0.69436520,0.71962280,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[17.169,82.195,-1.827],[0.00000000,0.69092593,0.72292555,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[18.649,79.675,0.000],[0.00000000,0.69092593,0.72292555,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[18.649,79.675,5.000],[0.00000000,0.69092593,0.72292555,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[18.649,79.675,5.000],[0.00000000,0.69092593,0.72292555,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[18.649,79.675,6.000],[0.00000000,0.69092593,0.72292555,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[18.649,79.675,15.000],[0.00000000,0.69092593,0.72292555,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_352()
-    MoveL [[34.526,67.208,5.000],[0.00000000,0.37832048,0.92567468,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[34.526,67.208,0.000],[0.00000000,0.37832048,0.92567468,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[34.526,67.208,6.000],[0.00000000,0.37832048,0.92567468,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[34.526,67.208,5.000],[0.00000000,0.37832048,0.92567468,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[34.526,67.208,0.000],[0.00000000,0.37832048,0.92567468,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[37.590,65.224,-2.281],[0.00000000,0.37832048,0.92567468,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
     MoveL [[38.184,64.839,-2.723],[0.00000000,0.36518257,0.93093592,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
     MoveL [[38.778,64.455,-3.166],[0.00000000,0.35197153,0.93601071,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
@@ -2644,12 +3161,14 @@ MODULE Bristle_P004
     MoveL [[81.808,52.420,-5.000],[0.00000000,0.39710975,0.91777113,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[85.355,51.693,-2.737],[0.00000000,0.40405575,0.91473436,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[89.645,50.813,0.000],[0.00000000,0.40405575,0.91473436,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[89.645,50.813,5.000],[0.00000000,0.40405575,0.91473436,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[89.645,50.813,5.000],[0.00000000,0.40405575,0.91473436,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[89.645,50.813,6.000],[0.00000000,0.40405575,0.91473436,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[89.645,50.813,15.000],[0.00000000,0.40405575,0.91473436,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_353()
-    MoveL [[31.031,64.532,5.000],[0.00000000,0.37832048,0.92567468,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[31.031,64.532,0.000],[0.00000000,0.37832048,0.92567468,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[31.031,64.532,6.000],[0.00000000,0.37832048,0.92567468,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[31.031,64.532,5.000],[0.00000000,0.37832048,0.92567468,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[31.031,64.532,0.000],[0.00000000,0.37832048,0.92567468,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[35.257,61.796,-3.147],[0.00000000,0.37832048,0.92567468,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_89, tBrush \WObj:=wCanvas;
     MoveL [[36.525,60.975,-4.091],[0.00000000,0.37273846,0.92793644,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
     MoveL [[37.765,60.214,-5.000],[0.00000000,0.37475808,0.92712264,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
@@ -2685,12 +3204,14 @@ MODULE Bristle_P004
     MoveL [[82.876,44.884,-5.000],[0.00000000,0.40530989,0.91417936,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_77, tBrush \WObj:=wCanvas;
     MoveL [[84.160,44.620,-4.180],[0.00000000,0.40405575,0.91473436,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_77, tBrush \WObj:=wCanvas;
     MoveL [[90.713,43.277,0.000],[0.00000000,0.40405575,0.91473436,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[90.713,43.277,5.000],[0.00000000,0.40405575,0.91473436,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[90.713,43.277,5.000],[0.00000000,0.40405575,0.91473436,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[90.713,43.277,6.000],[0.00000000,0.40405575,0.91473436,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[90.713,43.277,15.000],[0.00000000,0.40405575,0.91473436,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_354()
-    MoveL [[30.020,60.248,5.000],[0.00000000,0.37832048,0.92567468,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[30.020,60.248,0.000],[0.00000000,0.37832048,0.92567468,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[30.020,60.248,6.000],[0.00000000,0.37832048,0.92567468,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[30.020,60.248,5.000],[0.00000000,0.37832048,0.92567468,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[30.020,60.248,0.000],[0.00000000,0.37832048,0.92567468,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[32.916,58.374,-2.156],[0.00000000,0.37832048,0.92567468,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_95, tBrush \WObj:=wCanvas;
     MoveL [[34.272,57.495,-3.166],[0.00000000,0.39076972,0.92048847,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_95, tBrush \WObj:=wCanvas;
     MoveL [[35.579,56.545,-4.176],[0.00000000,0.41071484,0.91176385,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
@@ -2726,12 +3247,14 @@ MODULE Bristle_P004
     MoveL [[78.929,38.375,-5.000],[0.00000000,0.41765166,0.90860722,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[82.476,37.648,-2.737],[0.00000000,0.40405575,0.91473436,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[86.766,36.769,0.000],[0.00000000,0.40405575,0.91473436,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[86.766,36.769,5.000],[0.00000000,0.40405575,0.91473436,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[86.766,36.769,5.000],[0.00000000,0.40405575,0.91473436,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[86.766,36.769,6.000],[0.00000000,0.40405575,0.91473436,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[86.766,36.769,15.000],[0.00000000,0.40405575,0.91473436,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_355()
-    MoveL [[173.634,66.703,5.000],[0.00000000,0.03978929,-0.99920809,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[173.634,66.703,0.000],[0.00000000,0.03978929,-0.99920809,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[173.634,66.703,6.000],[0.00000000,0.03978929,-0.99920809,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[173.634,66.703,5.000],[0.00000000,0.03978929,-0.99920809,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[173.634,66.703,0.000],[0.00000000,0.03978929,-0.99920809,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[176.067,67.406,-1.583],[0.00000000,0.03978929,-0.99920809,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[178.501,68.108,-3.166],[0.00000000,0.05966174,-0.99821865,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[180.870,69.001,-4.749],[0.00000000,0.06318374,-0.99800191,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
@@ -2757,12 +3280,14 @@ MODULE Bristle_P004
     MoveL [[211.840,78.397,-5.000],[0.00000000,0.21291960,0.97706972,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[215.413,78.982,-2.737],[0.00000000,0.23150749,0.97283312,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[219.734,79.690,0.000],[0.00000000,0.23150749,0.97283312,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[219.734,79.690,5.000],[0.00000000,0.23150749,0.97283312,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[219.734,79.690,5.000],[0.00000000,0.23150749,0.97283312,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[219.734,79.690,6.000],[0.00000000,0.23150749,0.97283312,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[219.734,79.690,15.000],[0.00000000,0.23150749,0.97283312,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_356()
-    MoveL [[173.361,62.310,5.000],[0.00000000,0.03978929,-0.99920809,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[173.361,62.310,0.000],[0.00000000,0.03978929,-0.99920809,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[173.361,62.310,6.000],[0.00000000,0.03978929,-0.99920809,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[173.361,62.310,5.000],[0.00000000,0.03978929,-0.99920809,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[173.361,62.310,0.000],[0.00000000,0.03978929,-0.99920809,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[176.506,63.218,-2.045],[0.00000000,0.03978929,-0.99920809,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[179.650,64.125,-4.091],[0.00000000,0.03512652,-0.99938287,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
     MoveL [[181.055,64.502,-5.000],[0.00000000,0.02341909,-0.99972574,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
@@ -2788,12 +3313,14 @@ MODULE Bristle_P004
     MoveL [[215.525,71.737,-5.000],[0.00000000,0.23072159,0.97301981,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
     MoveL [[216.785,71.943,-4.202],[0.00000000,0.23150749,0.97283312,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
     MoveL [[223.419,73.030,0.000],[0.00000000,0.23150749,0.97283312,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[223.419,73.030,5.000],[0.00000000,0.23150749,0.97283312,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[223.419,73.030,5.000],[0.00000000,0.23150749,0.97283312,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[223.419,73.030,6.000],[0.00000000,0.23150749,0.97283312,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[223.419,73.030,15.000],[0.00000000,0.23150749,0.97283312,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_357()
-    MoveL [[175.933,58.738,5.000],[0.00000000,0.03978929,-0.99920809,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[175.933,58.738,0.000],[0.00000000,0.03978929,-0.99920809,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[175.933,58.738,6.000],[0.00000000,0.03978929,-0.99920809,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[175.933,58.738,5.000],[0.00000000,0.03978929,-0.99920809,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[175.933,58.738,0.000],[0.00000000,0.03978929,-0.99920809,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[178.366,59.440,-1.583],[0.00000000,0.03978929,-0.99920809,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
     MoveL [[179.583,59.791,-2.374],[0.00000000,0.02464307,-0.99969631,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
     MoveL [[180.799,60.142,-3.166],[0.00000000,0.00949120,-0.99995496,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
@@ -2820,12 +3347,14 @@ MODULE Bristle_P004
     MoveL [[214.158,64.249,-5.000],[0.00000000,0.24593499,0.96928633,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[217.731,64.834,-2.737],[0.00000000,0.23150749,0.97283312,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[222.053,65.543,0.000],[0.00000000,0.23150749,0.97283312,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[222.053,65.543,5.000],[0.00000000,0.23150749,0.97283312,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[222.053,65.543,5.000],[0.00000000,0.23150749,0.97283312,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[222.053,65.543,6.000],[0.00000000,0.23150749,0.97283312,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[222.053,65.543,15.000],[0.00000000,0.23150749,0.97283312,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_358()
-    MoveL [[229.730,98.775,5.000],[0.00000000,0.63271792,0.77438236,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[229.730,98.775,0.000],[0.00000000,0.63271792,0.77438236,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[229.730,98.775,6.000],[0.00000000,0.63271792,0.77438236,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[229.730,98.775,5.000],[0.00000000,0.63271792,0.77438236,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[229.730,98.775,0.000],[0.00000000,0.63271792,0.77438236,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[225.196,102.918,-3.839],[0.00000000,0.63271792,0.77438236,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[223.825,104.172,-5.000],[0.00000000,0.64121240,0.76736345,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[223.264,104.684,-5.000],[0.00000000,0.64465934,0.76446997,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2867,12 +3396,14 @@ MODULE Bristle_P004
     MoveL [[189.223,153.935,-3.166],[0.00000000,0.61443014,0.78897123,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[188.126,156.111,-1.643],[0.00000000,0.60733195,0.79444818,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[186.944,158.458,0.000],[0.00000000,0.60733195,0.79444818,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[186.944,158.458,5.000],[0.00000000,0.60733195,0.79444818,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[186.944,158.458,5.000],[0.00000000,0.60733195,0.79444818,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[186.944,158.458,6.000],[0.00000000,0.60733195,0.79444818,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[186.944,158.458,15.000],[0.00000000,0.60733195,0.79444818,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_359()
-    MoveL [[236.455,102.340,5.000],[0.00000000,0.63271792,0.77438236,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[236.455,102.340,0.000],[0.00000000,0.63271792,0.77438236,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[236.455,102.340,6.000],[0.00000000,0.63271792,0.77438236,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[236.455,102.340,5.000],[0.00000000,0.63271792,0.77438236,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[236.455,102.340,0.000],[0.00000000,0.63271792,0.77438236,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[230.550,107.736,-5.000],[0.00000000,0.63271792,0.77438236,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
     MoveL [[229.957,108.278,-5.000],[0.00000000,0.63271792,0.77438236,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
     MoveL [[228.100,109.975,-5.000],[0.00000000,0.63541248,0.77217290,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
@@ -2914,12 +3445,14 @@ MODULE Bristle_P004
     MoveL [[192.925,155.800,-4.091],[0.00000000,0.60418152,0.79684672,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
     MoveL [[191.860,157.913,-2.612],[0.00000000,0.60733195,0.79444818,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[189.980,161.645,0.000],[0.00000000,0.60733195,0.79444818,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[189.980,161.645,5.000],[0.00000000,0.60733195,0.79444818,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[189.980,161.645,5.000],[0.00000000,0.60733195,0.79444818,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[189.980,161.645,6.000],[0.00000000,0.60733195,0.79444818,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[189.980,161.645,15.000],[0.00000000,0.60733195,0.79444818,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_360()
-    MoveL [[239.401,109.358,5.000],[0.00000000,0.63271792,0.77438236,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[239.401,109.358,0.000],[0.00000000,0.63271792,0.77438236,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[239.401,109.358,6.000],[0.00000000,0.63271792,0.77438236,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[239.401,109.358,5.000],[0.00000000,0.63271792,0.77438236,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[239.401,109.358,0.000],[0.00000000,0.63271792,0.77438236,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[234.722,113.634,-3.962],[0.00000000,0.63271792,0.77438236,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_98, tBrush \WObj:=wCanvas;
     MoveL [[233.496,114.754,-5.000],[0.00000000,0.62763824,0.77850514,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[232.936,115.266,-5.000],[0.00000000,0.62530860,0.78037757,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2961,12 +3494,14 @@ MODULE Bristle_P004
     MoveL [[196.627,157.665,-3.166],[0.00000000,0.59322100,0.80503966,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[195.591,159.721,-1.727],[0.00000000,0.60733195,0.79444818,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[194.348,162.189,0.000],[0.00000000,0.60733195,0.79444818,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[194.348,162.189,5.000],[0.00000000,0.60733195,0.79444818,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[194.348,162.189,5.000],[0.00000000,0.60733195,0.79444818,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[194.348,162.189,6.000],[0.00000000,0.60733195,0.79444818,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[194.348,162.189,15.000],[0.00000000,0.60733195,0.79444818,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_361()
-    MoveL [[141.562,162.731,5.000],[0.00000000,0.76089469,0.64887539,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[141.562,162.731,0.000],[0.00000000,0.76089469,0.64887539,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[141.562,162.731,6.000],[0.00000000,0.76089469,0.64887539,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[141.562,162.731,5.000],[0.00000000,0.76089469,0.64887539,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[141.562,162.731,0.000],[0.00000000,0.76089469,0.64887539,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[142.898,158.791,-2.600],[0.00000000,0.76089469,0.64887539,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_99, tBrush \WObj:=wCanvas;
     MoveL [[143.439,157.196,-3.653],[0.00000000,0.76354764,0.64575150,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_99, tBrush \WObj:=wCanvas;
     MoveL [[143.954,155.592,-4.706],[0.00000000,0.76618777,0.64261676,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
@@ -2990,12 +3525,14 @@ MODULE Bristle_P004
     MoveL [[151.007,117.910,-3.653],[0.00000000,0.82808008,0.56060983,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[151.289,115.001,-1.827],[0.00000000,0.83032318,0.55728216,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[151.572,112.092,0.000],[0.00000000,0.83032318,0.55728216,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[151.572,112.092,5.000],[0.00000000,0.83032318,0.55728216,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[151.572,112.092,5.000],[0.00000000,0.83032318,0.55728216,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[151.572,112.092,6.000],[0.00000000,0.83032318,0.55728216,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[151.572,112.092,15.000],[0.00000000,0.83032318,0.55728216,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_362()
-    MoveL [[135.984,160.840,5.000],[0.00000000,0.76089469,0.64887539,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[135.984,160.840,0.000],[0.00000000,0.76089469,0.64887539,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[135.984,160.840,6.000],[0.00000000,0.76089469,0.64887539,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[135.984,160.840,5.000],[0.00000000,0.76089469,0.64887539,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[135.984,160.840,0.000],[0.00000000,0.76089469,0.64887539,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[137.350,156.810,-2.659],[0.00000000,0.76089469,0.64887539,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_94, tBrush \WObj:=wCanvas;
     MoveL [[137.861,155.304,-3.653],[0.00000000,0.76355085,0.64574771,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_94, tBrush \WObj:=wCanvas;
     MoveL [[138.346,153.790,-4.647],[0.00000000,0.76619415,0.64260915,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_33, tBrush \WObj:=wCanvas;
@@ -3019,12 +3556,14 @@ MODULE Bristle_P004
     MoveL [[145.143,117.340,-3.653],[0.00000000,0.82808182,0.56060727,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[145.426,114.431,-1.827],[0.00000000,0.83032318,0.55728216,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[145.709,111.522,0.000],[0.00000000,0.83032318,0.55728216,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[145.709,111.522,5.000],[0.00000000,0.83032318,0.55728216,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[145.709,111.522,5.000],[0.00000000,0.83032318,0.55728216,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[145.709,111.522,6.000],[0.00000000,0.83032318,0.55728216,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[145.709,111.522,15.000],[0.00000000,0.83032318,0.55728216,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_363()
-    MoveL [[150.594,115.137,5.000],[0.00000000,0.91382168,0.40611567,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[150.594,115.137,0.000],[0.00000000,0.91382168,0.40611567,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[150.594,115.137,6.000],[0.00000000,0.91382168,0.40611567,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[150.594,115.137,5.000],[0.00000000,0.91382168,0.40611567,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[150.594,115.137,0.000],[0.00000000,0.91382168,0.40611567,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[150.137,110.781,-2.737],[0.00000000,0.91382168,0.40611567,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[149.758,107.181,-5.000],[0.00000000,0.91457062,0.40442623,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[149.679,106.426,-5.000],[0.00000000,0.91472723,0.40407189,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3043,12 +3582,14 @@ MODULE Bristle_P004
     MoveL [[139.363,32.771,-5.000],[0.00000000,0.92585376,0.37788200,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[138.754,29.202,-2.737],[0.00000000,0.92641673,0.37649972,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[138.017,24.885,0.000],[0.00000000,0.92641673,0.37649972,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[138.017,24.885,5.000],[0.00000000,0.92641673,0.37649972,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[138.017,24.885,5.000],[0.00000000,0.92641673,0.37649972,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[138.017,24.885,6.000],[0.00000000,0.92641673,0.37649972,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[138.017,24.885,15.000],[0.00000000,0.92641673,0.37649972,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_364()
-    MoveL [[143.733,118.431,5.000],[0.00000000,0.91382168,0.40611567,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[143.733,118.431,0.000],[0.00000000,0.91382168,0.40611567,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[143.733,118.431,6.000],[0.00000000,0.91382168,0.40611567,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[143.733,118.431,5.000],[0.00000000,0.91382168,0.40611567,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[143.733,118.431,0.000],[0.00000000,0.91382168,0.40611567,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[143.141,112.803,-3.537],[0.00000000,0.91382168,0.40611567,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[142.897,110.475,-5.000],[0.00000000,0.91419685,0.40527043,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[142.550,107.175,-5.000],[0.00000000,0.91472733,0.40407166,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
@@ -3067,12 +3608,14 @@ MODULE Bristle_P004
     MoveL [[131.867,31.454,-5.000],[0.00000000,0.92613533,0.37719140,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[131.473,29.147,-3.537],[0.00000000,0.92641673,0.37649972,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[130.520,23.568,0.000],[0.00000000,0.92641673,0.37649972,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[130.520,23.568,5.000],[0.00000000,0.92641673,0.37649972,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[130.520,23.568,5.000],[0.00000000,0.92641673,0.37649972,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[130.520,23.568,6.000],[0.00000000,0.92641673,0.37649972,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[130.520,23.568,15.000],[0.00000000,0.92641673,0.37649972,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_365()
-    MoveL [[136.336,116.635,5.000],[0.00000000,0.91382168,0.40611567,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[136.336,116.635,0.000],[0.00000000,0.91382168,0.40611567,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[136.336,116.635,6.000],[0.00000000,0.91382168,0.40611567,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[136.336,116.635,5.000],[0.00000000,0.91382168,0.40611567,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[136.336,116.635,0.000],[0.00000000,0.91382168,0.40611567,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[135.879,112.280,-2.737],[0.00000000,0.91382168,0.40611567,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[135.500,108.679,-5.000],[0.00000000,0.91457079,0.40442585,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[135.421,107.924,-5.000],[0.00000000,0.91472743,0.40407143,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3091,12 +3634,14 @@ MODULE Bristle_P004
     MoveL [[125.231,35.183,-5.000],[0.00000000,0.92585386,0.37788177,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[124.622,31.614,-2.737],[0.00000000,0.92641673,0.37649972,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[123.885,27.297,0.000],[0.00000000,0.92641673,0.37649972,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[123.885,27.297,5.000],[0.00000000,0.92641673,0.37649972,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[123.885,27.297,5.000],[0.00000000,0.92641673,0.37649972,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[123.885,27.297,6.000],[0.00000000,0.92641673,0.37649972,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[123.885,27.297,15.000],[0.00000000,0.92641673,0.37649972,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_366()
-    MoveL [[79.056,36.860,5.000],[0.00000000,0.74964832,0.66183638,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[79.056,36.860,0.000],[0.00000000,0.74964832,0.66183638,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[79.056,36.860,6.000],[0.00000000,0.74964832,0.66183638,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[79.056,36.860,5.000],[0.00000000,0.74964832,0.66183638,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[79.056,36.860,0.000],[0.00000000,0.74964832,0.66183638,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[81.771,31.954,-3.504],[0.00000000,0.74964832,0.66183638,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[82.929,29.860,-5.000],[0.00000000,0.75062797,0.66072509,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[83.297,29.196,-5.000],[0.00000000,0.75093827,0.66037241,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3114,12 +3659,14 @@ MODULE Bristle_P004
     MoveL [[96.796,3.186,-2.167],[0.00000000,0.76158399,0.64806622,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[97.587,1.643,-1.084],[0.00000000,0.76014574,0.64975261,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[98.377,0.100,0.000],[0.00000000,0.76014574,0.64975261,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[98.377,0.100,5.000],[0.00000000,0.76014574,0.64975261,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[98.377,0.100,5.000],[0.00000000,0.76014574,0.64975261,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[98.377,0.100,6.000],[0.00000000,0.76014574,0.64975261,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[98.377,0.100,15.000],[0.00000000,0.76014574,0.64975261,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_367()
-    MoveL [[71.545,35.628,5.000],[0.00000000,0.74964832,0.66183638,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[71.545,35.628,0.000],[0.00000000,0.74964832,0.66183638,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[71.545,35.628,6.000],[0.00000000,0.74964832,0.66183638,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[71.545,35.628,5.000],[0.00000000,0.74964832,0.66183638,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[71.545,35.628,0.000],[0.00000000,0.74964832,0.66183638,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[75.418,28.628,-5.000],[0.00000000,0.74964832,0.66183638,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
     MoveL [[75.524,28.437,-5.000],[0.00000000,0.74964832,0.66183638,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
     MoveL [[77.025,25.725,-5.000],[0.00000000,0.75093942,0.66037110,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
@@ -3134,12 +3681,14 @@ MODULE Bristle_P004
     MoveL [[86.752,7.233,-5.000],[0.00000000,0.76070891,0.64909317,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_1, tBrush \WObj:=wCanvas;
     MoveL [[88.379,4.030,-2.755],[0.00000000,0.76125133,0.64845694,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[90.375,0.100,0.000],[0.00000000,0.76125133,0.64845694,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[90.375,0.100,5.000],[0.00000000,0.76125133,0.64845694,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[90.375,0.100,5.000],[0.00000000,0.76125133,0.64845694,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[90.375,0.100,6.000],[0.00000000,0.76125133,0.64845694,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[90.375,0.100,15.000],[0.00000000,0.76125133,0.64845694,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_368()
-    MoveL [[66.512,29.918,5.000],[0.00000000,0.74964832,0.66183638,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[66.512,29.918,0.000],[0.00000000,0.74964832,0.66183638,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[66.512,29.918,6.000],[0.00000000,0.74964832,0.66183638,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[66.512,29.918,5.000],[0.00000000,0.74964832,0.66183638,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[66.512,29.918,0.000],[0.00000000,0.74964832,0.66183638,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[69.278,24.920,-3.570],[0.00000000,0.74964832,0.66183638,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[70.386,22.918,-5.000],[0.00000000,0.75061893,0.66073536,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[70.753,22.254,-5.000],[0.00000000,0.75094062,0.66036974,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3154,12 +3703,14 @@ MODULE Bristle_P004
     MoveL [[80.264,4.176,-2.864],[0.00000000,0.75997741,0.64994949,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[81.311,2.138,-1.432],[0.00000000,0.75985012,0.65009830,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[82.357,0.100,0.000],[0.00000000,0.75985012,0.65009830,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[82.357,0.100,5.000],[0.00000000,0.75985012,0.65009830,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[82.357,0.100,5.000],[0.00000000,0.75985012,0.65009830,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[82.357,0.100,6.000],[0.00000000,0.75985012,0.65009830,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[82.357,0.100,15.000],[0.00000000,0.75985012,0.65009830,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_369()
-    MoveL [[91.852,0.100,5.000],[0.00000000,0.58994107,0.80744630,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[91.852,0.100,0.000],[0.00000000,0.58994107,0.80744630,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[91.852,0.100,6.000],[0.00000000,0.58994107,0.80744630,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[91.852,0.100,5.000],[0.00000000,0.58994107,0.80744630,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[91.852,0.100,0.000],[0.00000000,0.58994107,0.80744630,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[90.549,1.380,-1.141],[0.00000000,0.58994107,0.80744630,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[89.246,2.660,-2.283],[0.00000000,0.59931779,0.80051121,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[88.005,3.999,-3.424],[0.00000000,0.60861298,0.79346722,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
@@ -3181,12 +3732,14 @@ MODULE Bristle_P004
     MoveL [[68.599,27.618,-3.653],[0.00000000,0.65594058,0.75481253,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[66.906,30.000,-1.827],[0.00000000,0.65873342,0.75237642,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[65.213,32.382,0.000],[0.00000000,0.65873342,0.75237642,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[65.213,32.382,5.000],[0.00000000,0.65873342,0.75237642,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[65.213,32.382,5.000],[0.00000000,0.65873342,0.75237642,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[65.213,32.382,6.000],[0.00000000,0.65873342,0.75237642,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[65.213,32.382,15.000],[0.00000000,0.65873342,0.75237642,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_370()
-    MoveL [[100.154,0.100,5.000],[0.00000000,0.58228859,0.81298217,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[100.154,0.100,0.000],[0.00000000,0.58228859,0.81298217,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[100.154,0.100,6.000],[0.00000000,0.58228859,0.81298217,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[100.154,0.100,5.000],[0.00000000,0.58228859,0.81298217,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[100.154,0.100,0.000],[0.00000000,0.58228859,0.81298217,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[99.102,1.095,-0.905],[0.00000000,0.58228859,0.81298217,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_85, tBrush \WObj:=wCanvas;
     MoveL [[98.051,2.090,-1.809],[0.00000000,0.58999526,0.80740671,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_85, tBrush \WObj:=wCanvas;
     MoveL [[97.038,3.124,-2.714],[0.00000000,0.59764856,0.80175819,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_85, tBrush \WObj:=wCanvas;
@@ -3211,12 +3764,14 @@ MODULE Bristle_P004
     MoveL [[73.401,31.032,-3.653],[0.00000000,0.65594034,0.75481274,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[71.707,33.414,-1.827],[0.00000000,0.65873342,0.75237642,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[70.014,35.795,0.000],[0.00000000,0.65873342,0.75237642,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[70.014,35.795,5.000],[0.00000000,0.65873342,0.75237642,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[70.014,35.795,5.000],[0.00000000,0.65873342,0.75237642,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[70.014,35.795,6.000],[0.00000000,0.65873342,0.75237642,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[70.014,35.795,15.000],[0.00000000,0.65873342,0.75237642,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_371()
-    MoveL [[31.706,29.162,5.000],[0.00000000,0.91316234,0.40759606,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[31.706,29.162,0.000],[0.00000000,0.91316234,0.40759606,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[31.706,29.162,6.000],[0.00000000,0.91316234,0.40759606,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[31.706,29.162,5.000],[0.00000000,0.91316234,0.40759606,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[31.706,29.162,0.000],[0.00000000,0.91316234,0.40759606,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[32.150,33.519,-2.737],[0.00000000,0.91316234,0.40759606,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[32.517,37.121,-5.000],[0.00000000,0.91426154,0.40512448,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[32.594,37.876,-5.000],[0.00000000,0.91449112,0.40460597,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3238,12 +3793,14 @@ MODULE Bristle_P004
     MoveL [[42.819,96.080,-5.000],[0.00000000,0.94134585,0.33744331,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[43.752,99.579,-2.737],[0.00000000,0.94267439,0.33371395,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[44.881,103.810,0.000],[0.00000000,0.94267439,0.33371395,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[44.881,103.810,5.000],[0.00000000,0.94267439,0.33371395,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[44.881,103.810,5.000],[0.00000000,0.94267439,0.33371395,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[44.881,103.810,6.000],[0.00000000,0.94267439,0.33371395,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[44.881,103.810,15.000],[0.00000000,0.94267439,0.33371395,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_372()
-    MoveL [[38.579,25.890,5.000],[0.00000000,0.91316234,0.40759606,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[38.579,25.890,0.000],[0.00000000,0.91316234,0.40759606,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[38.579,25.890,6.000],[0.00000000,0.91316234,0.40759606,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[38.579,25.890,5.000],[0.00000000,0.91316234,0.40759606,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[38.579,25.890,0.000],[0.00000000,0.91316234,0.40759606,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[39.152,31.520,-3.537],[0.00000000,0.91316234,0.40759606,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[39.389,33.849,-5.000],[0.00000000,0.91371299,0.40636015,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[39.725,37.150,-5.000],[0.00000000,0.91449070,0.40460691,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
@@ -3264,12 +3821,14 @@ MODULE Bristle_P004
     MoveL [[50.405,96.706,-5.000],[0.00000000,0.94208532,0.33537330,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[50.902,98.569,-3.795],[0.00000000,0.94267439,0.33371395,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[52.467,104.436,0.000],[0.00000000,0.94267439,0.33371395,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[52.467,104.436,5.000],[0.00000000,0.94267439,0.33371395,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[52.467,104.436,5.000],[0.00000000,0.94267439,0.33371395,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[52.467,104.436,6.000],[0.00000000,0.94267439,0.33371395,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[52.467,104.436,15.000],[0.00000000,0.94267439,0.33371395,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_373()
-    MoveL [[45.969,27.710,5.000],[0.00000000,0.91316234,0.40759606,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[45.969,27.710,0.000],[0.00000000,0.91316234,0.40759606,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[45.969,27.710,6.000],[0.00000000,0.91316234,0.40759606,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[45.969,27.710,5.000],[0.00000000,0.91316234,0.40759606,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[45.969,27.710,0.000],[0.00000000,0.91316234,0.40759606,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[46.413,32.067,-2.737],[0.00000000,0.91316234,0.40759606,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[46.780,35.669,-5.000],[0.00000000,0.91426084,0.40512606,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[46.856,36.424,-5.000],[0.00000000,0.91449027,0.40460788,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3291,12 +3850,14 @@ MODULE Bristle_P004
     MoveL [[56.672,92.386,-5.000],[0.00000000,0.94134438,0.33744741,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[57.605,95.884,-2.737],[0.00000000,0.94267439,0.33371395,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[58.733,100.116,0.000],[0.00000000,0.94267439,0.33371395,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[58.733,100.116,5.000],[0.00000000,0.94267439,0.33371395,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[58.733,100.116,5.000],[0.00000000,0.94267439,0.33371395,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[58.733,100.116,6.000],[0.00000000,0.94267439,0.33371395,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[58.733,100.116,15.000],[0.00000000,0.94267439,0.33371395,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_374()
-    MoveL [[69.342,94.633,5.000],[0.00000000,0.69899504,0.71512652,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[69.342,94.633,0.000],[0.00000000,0.69899504,0.71512652,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[69.342,94.633,6.000],[0.00000000,0.69899504,0.71512652,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[69.342,94.633,5.000],[0.00000000,0.69899504,0.71512652,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[69.342,94.633,0.000],[0.00000000,0.69899504,0.71512652,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[68.780,97.102,-1.583],[0.00000000,0.69899504,0.71512652,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[68.217,99.571,-3.166],[0.00000000,0.71328678,0.70087230,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
     MoveL [[68.036,100.825,-3.957],[0.00000000,0.72519189,0.68854682,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
@@ -3322,12 +3883,14 @@ MODULE Bristle_P004
     MoveL [[59.579,147.168,-5.000],[0.00000000,0.83343975,0.55261033,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[58.678,150.675,-2.737],[0.00000000,0.82744630,0.56154486,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[57.589,154.917,0.000],[0.00000000,0.82744630,0.56154486,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[57.589,154.917,5.000],[0.00000000,0.82744630,0.56154486,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[57.589,154.917,5.000],[0.00000000,0.82744630,0.56154486,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[57.589,154.917,6.000],[0.00000000,0.82744630,0.56154486,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[57.589,154.917,15.000],[0.00000000,0.82744630,0.56154486,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_375()
-    MoveL [[65.630,92.269,5.000],[0.00000000,0.69899504,0.71512652,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[65.630,92.269,0.000],[0.00000000,0.69899504,0.71512652,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[65.630,92.269,6.000],[0.00000000,0.69899504,0.71512652,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[65.630,92.269,5.000],[0.00000000,0.69899504,0.71512652,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[65.630,92.269,0.000],[0.00000000,0.69899504,0.71512652,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[64.831,95.773,-2.246],[0.00000000,0.69899504,0.71512652,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[64.175,98.650,-4.091],[0.00000000,0.69828678,0.71581812,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
     MoveL [[63.846,100.067,-5.000],[0.00000000,0.70376360,0.71043423,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
@@ -3351,12 +3914,14 @@ MODULE Bristle_P004
     MoveL [[52.000,147.864,-5.000],[0.00000000,0.82750465,0.56145886,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_96, tBrush \WObj:=wCanvas;
     MoveL [[51.595,149.441,-3.983],[0.00000000,0.82744630,0.56154486,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_96, tBrush \WObj:=wCanvas;
     MoveL [[50.009,155.612,0.000],[0.00000000,0.82744630,0.56154486,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[50.009,155.612,5.000],[0.00000000,0.82744630,0.56154486,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[50.009,155.612,5.000],[0.00000000,0.82744630,0.56154486,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[50.009,155.612,6.000],[0.00000000,0.82744630,0.56154486,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[50.009,155.612,15.000],[0.00000000,0.82744630,0.56154486,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_376()
-    MoveL [[61.259,92.790,5.000],[0.00000000,0.69899504,0.71512652,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[61.259,92.790,0.000],[0.00000000,0.69899504,0.71512652,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[61.259,92.790,6.000],[0.00000000,0.69899504,0.71512652,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[61.259,92.790,5.000],[0.00000000,0.69899504,0.71512652,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[61.259,92.790,0.000],[0.00000000,0.69899504,0.71512652,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[60.696,95.259,-1.583],[0.00000000,0.69899504,0.71512652,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[60.133,97.729,-3.166],[0.00000000,0.68280323,0.73060232,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[59.352,100.138,-4.749],[0.00000000,0.67683814,0.73613187,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
@@ -3382,12 +3947,14 @@ MODULE Bristle_P004
     MoveL [[45.693,143.602,-5.000],[0.00000000,0.82163276,0.57001720,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[44.793,147.109,-2.737],[0.00000000,0.82744630,0.56154486,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[43.703,151.350,0.000],[0.00000000,0.82744630,0.56154486,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[43.703,151.350,5.000],[0.00000000,0.82744630,0.56154486,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[43.703,151.350,5.000],[0.00000000,0.82744630,0.56154486,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[43.703,151.350,6.000],[0.00000000,0.82744630,0.56154486,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[43.703,151.350,15.000],[0.00000000,0.82744630,0.56154486,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_377()
-    MoveL [[30.009,185.004,5.000],[0.00000000,0.82269474,0.56848339,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[30.009,185.004,0.000],[0.00000000,0.82269474,0.56848339,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[30.009,185.004,6.000],[0.00000000,0.82269474,0.56848339,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[30.009,185.004,5.000],[0.00000000,0.82269474,0.56848339,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[30.009,185.004,0.000],[0.00000000,0.82269474,0.56848339,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[28.283,191.285,-4.071],[0.00000000,0.82269474,0.56848339,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
     MoveL [[27.889,192.718,-5.000],[0.00000000,0.83402715,0.55172341,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[27.688,193.450,-5.000],[0.00000000,0.83968182,0.54307867,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3411,12 +3978,14 @@ MODULE Bristle_P004
     MoveL [[22.094,231.043,-3.166],[0.00000000,0.71505061,0.69907269,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[21.571,233.521,-1.583],[0.00000000,0.70466237,0.70954277,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[21.047,235.999,0.000],[0.00000000,0.70466237,0.70954277,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[21.047,235.999,5.000],[0.00000000,0.70466237,0.70954277,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[21.047,235.999,5.000],[0.00000000,0.70466237,0.70954277,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[21.047,235.999,6.000],[0.00000000,0.70466237,0.70954277,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[21.047,235.999,15.000],[0.00000000,0.70466237,0.70954277,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_378()
-    MoveL [[37.600,184.436,5.000],[0.00000000,0.82269474,0.56848339,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[37.600,184.436,0.000],[0.00000000,0.82269474,0.56848339,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[37.600,184.436,6.000],[0.00000000,0.82269474,0.56848339,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[37.600,184.436,5.000],[0.00000000,0.82269474,0.56848339,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[37.600,184.436,0.000],[0.00000000,0.82269474,0.56848339,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[35.479,192.150,-5.000],[0.00000000,0.82269474,0.56848339,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_57, tBrush \WObj:=wCanvas;
     MoveL [[35.175,193.259,-5.000],[0.00000000,0.82269474,0.56848339,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_57, tBrush \WObj:=wCanvas;
     MoveL [[34.600,195.350,-5.000],[0.00000000,0.82409265,0.56645503,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
@@ -3440,12 +4009,14 @@ MODULE Bristle_P004
     MoveL [[26.150,231.900,-4.091],[0.00000000,0.70423335,0.70996858,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
     MoveL [[25.473,235.102,-2.045],[0.00000000,0.70466237,0.70954277,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[24.797,238.304,0.000],[0.00000000,0.70466237,0.70954277,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[24.797,238.304,5.000],[0.00000000,0.70466237,0.70954277,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[24.797,238.304,5.000],[0.00000000,0.70466237,0.70954277,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[24.797,238.304,6.000],[0.00000000,0.70466237,0.70954277,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[24.797,238.304,15.000],[0.00000000,0.70466237,0.70954277,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_379()
-    MoveL [[43.833,188.804,5.000],[0.00000000,0.82269474,0.56848339,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[43.833,188.804,0.000],[0.00000000,0.82269474,0.56848339,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[43.833,188.804,6.000],[0.00000000,0.82269474,0.56848339,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[43.833,188.804,5.000],[0.00000000,0.82269474,0.56848339,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[43.833,188.804,0.000],[0.00000000,0.82269474,0.56848339,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[42.074,195.205,-4.149],[0.00000000,0.82269474,0.56848339,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_8, tBrush \WObj:=wCanvas;
     MoveL [[41.713,196.518,-5.000],[0.00000000,0.81260491,0.58281494,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[41.512,197.250,-5.000],[0.00000000,0.80687255,0.59072556,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3470,12 +4041,14 @@ MODULE Bristle_P004
     MoveL [[30.206,232.757,-3.166],[0.00000000,0.69318947,0.72075541,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[29.682,235.235,-1.583],[0.00000000,0.70466237,0.70954277,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[29.159,237.713,0.000],[0.00000000,0.70466237,0.70954277,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[29.159,237.713,5.000],[0.00000000,0.70466237,0.70954277,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[29.159,237.713,5.000],[0.00000000,0.70466237,0.70954277,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[29.159,237.713,6.000],[0.00000000,0.70466237,0.70954277,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[29.159,237.713,15.000],[0.00000000,0.70466237,0.70954277,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_380()
-    MoveL [[21.071,118.435,5.000],[0.00000000,0.90008097,0.43572268,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[21.071,118.435,0.000],[0.00000000,0.90008097,0.43572268,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[21.071,118.435,6.000],[0.00000000,0.90008097,0.43572268,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[21.071,118.435,5.000],[0.00000000,0.90008097,0.43572268,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[21.071,118.435,0.000],[0.00000000,0.90008097,0.43572268,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[20.538,115.561,-1.827],[0.00000000,0.90008097,0.43572268,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[20.004,112.688,-3.653],[0.00000000,0.90194186,0.43185749,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[19.574,110.576,-5.000],[0.00000000,0.90330337,0.42900236,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3514,12 +4087,14 @@ MODULE Bristle_P004
     MoveL [[9.288,79.767,-3.653],[0.00000000,0.96739985,0.25325387,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
     MoveL [[9.027,79.369,-3.356],[0.00000000,0.96838040,0.24947824,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
     MoveL [[6.080,74.881,0.000],[0.00000000,0.96838040,0.24947824,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[6.080,74.881,5.000],[0.00000000,0.96838040,0.24947824,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[6.080,74.881,5.000],[0.00000000,0.96838040,0.24947824,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[6.080,74.881,6.000],[0.00000000,0.96838040,0.24947824,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[6.080,74.881,15.000],[0.00000000,0.96838040,0.24947824,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_381()
-    MoveL [[26.863,117.359,5.000],[0.00000000,0.90008097,0.43572268,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[26.863,117.359,0.000],[0.00000000,0.90008097,0.43572268,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[26.863,117.359,6.000],[0.00000000,0.90008097,0.43572268,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[26.863,117.359,5.000],[0.00000000,0.90008097,0.43572268,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[26.863,117.359,0.000],[0.00000000,0.90008097,0.43572268,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[26.329,114.486,-1.827],[0.00000000,0.90008097,0.43572268,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[25.796,111.612,-3.653],[0.00000000,0.90194432,0.43185235,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[25.366,109.501,-5.000],[0.00000000,0.90330762,0.42899341,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3558,12 +4133,14 @@ MODULE Bristle_P004
     MoveL [[14.212,76.533,-3.653],[0.00000000,0.96740271,0.25324295,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_33, tBrush \WObj:=wCanvas;
     MoveL [[13.902,76.061,-3.300],[0.00000000,0.96838040,0.24947824,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_33, tBrush \WObj:=wCanvas;
     MoveL [[11.004,71.647,0.000],[0.00000000,0.96838040,0.24947824,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[11.004,71.647,5.000],[0.00000000,0.96838040,0.24947824,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[11.004,71.647,5.000],[0.00000000,0.96838040,0.24947824,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[11.004,71.647,6.000],[0.00000000,0.96838040,0.24947824,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[11.004,71.647,15.000],[0.00000000,0.96838040,0.24947824,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_382()
-    MoveL [[0.100,63.633,5.000],[0.00000000,0.91901814,-0.39421525,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,63.633,0.000],[0.00000000,0.91901814,-0.39421525,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,63.633,6.000],[0.00000000,0.91901814,-0.39421525,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,63.633,5.000],[0.00000000,0.91901814,-0.39421525,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,63.633,0.000],[0.00000000,0.91901814,-0.39421525,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[1.936,62.352,-1.399],[0.00000000,0.91901814,-0.39421525,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_07, tBrush \WObj:=wCanvas;
     MoveL [[2.028,62.289,-1.469],[0.00000000,0.92514009,-0.37962590,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_07, tBrush \WObj:=wCanvas;
     MoveL [[2.119,62.225,-1.538],[0.00000000,0.93103045,-0.36494151,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_07, tBrush \WObj:=wCanvas;
@@ -3609,12 +4186,14 @@ MODULE Bristle_P004
     MoveL [[20.833,58.743,-5.000],[0.00000000,0.92227818,-0.38652679,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_37, tBrush \WObj:=wCanvas;
     MoveL [[21.452,58.623,-4.606],[0.00000000,0.91692603,-0.39905722,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_37, tBrush \WObj:=wCanvas;
     MoveL [[28.687,57.222,0.000],[0.00000000,0.91692603,-0.39905722,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[28.687,57.222,5.000],[0.00000000,0.91692603,-0.39905722,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[28.687,57.222,5.000],[0.00000000,0.91692603,-0.39905722,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[28.687,57.222,6.000],[0.00000000,0.91692603,-0.39905722,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[28.687,57.222,15.000],[0.00000000,0.91692603,-0.39905722,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_383()
-    MoveL [[0.100,58.650,5.000],[0.00000000,0.91527156,-0.40283740,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,58.650,0.000],[0.00000000,0.91527156,-0.40283740,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,58.650,6.000],[0.00000000,0.91527156,-0.40283740,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,58.650,5.000],[0.00000000,0.91527156,-0.40283740,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,58.650,0.000],[0.00000000,0.91527156,-0.40283740,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[0.479,58.375,-0.293],[0.00000000,0.91275224,-0.40851358,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
     MoveL [[0.858,58.099,-0.586],[0.00000000,0.91953006,-0.39301969,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
     MoveL [[1.262,57.860,-0.879],[0.00000000,0.92628424,-0.37682555,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
@@ -3651,12 +4230,14 @@ MODULE Bristle_P004
     MoveL [[20.191,51.566,-5.000],[0.00000000,0.91692603,-0.39905722,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
     MoveL [[21.983,51.219,-5.000],[0.00000000,0.91692603,-0.39905722,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_91, tBrush \WObj:=wCanvas;
     MoveL [[29.837,49.698,0.000],[0.00000000,0.91692603,-0.39905722,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[29.837,49.698,5.000],[0.00000000,0.91692603,-0.39905722,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[29.837,49.698,5.000],[0.00000000,0.91692603,-0.39905722,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[29.837,49.698,6.000],[0.00000000,0.91692603,-0.39905722,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[29.837,49.698,15.000],[0.00000000,0.91692603,-0.39905722,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_384()
-    MoveL [[0.100,53.266,5.000],[0.00000000,0.87040015,-0.49234498,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,53.266,0.000],[0.00000000,0.87040015,-0.49234498,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,53.266,6.000],[0.00000000,0.87040015,-0.49234498,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,53.266,5.000],[0.00000000,0.87040015,-0.49234498,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,53.266,0.000],[0.00000000,0.87040015,-0.49234498,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[0.299,53.074,-0.173],[0.00000000,0.86882115,-0.49512605,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
     MoveL [[0.399,52.978,-0.259],[0.00000000,0.87689854,-0.48067551,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
     MoveL [[0.498,52.883,-0.345],[0.00000000,0.88473494,-0.46609451,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
@@ -3689,12 +4270,14 @@ MODULE Bristle_P004
     MoveL [[18.107,44.668,-5.000],[0.00000000,0.90971960,-0.41522312,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[18.954,44.504,-4.461],[0.00000000,0.91692603,-0.39905722,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_51, tBrush \WObj:=wCanvas;
     MoveL [[25.961,43.147,0.000],[0.00000000,0.91692603,-0.39905722,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[25.961,43.147,5.000],[0.00000000,0.91692603,-0.39905722,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[25.961,43.147,5.000],[0.00000000,0.91692603,-0.39905722,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[25.961,43.147,6.000],[0.00000000,0.91692603,-0.39905722,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[25.961,43.147,15.000],[0.00000000,0.91692603,-0.39905722,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_385()
-    MoveL [[11.710,60.517,5.000],[0.00000000,0.65338112,-0.75702913,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[11.710,60.517,0.000],[0.00000000,0.65338112,-0.75702913,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[11.710,60.517,6.000],[0.00000000,0.65338112,-0.75702913,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[11.710,60.517,5.000],[0.00000000,0.65338112,-0.75702913,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[11.710,60.517,0.000],[0.00000000,0.65338112,-0.75702913,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[12.682,57.760,-1.827],[0.00000000,0.65338112,-0.75702913,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[13.653,55.004,-3.653],[0.00000000,0.65347022,-0.75695223,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[14.370,52.972,-5.000],[0.00000000,0.65353591,-0.75689551,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3718,12 +4301,14 @@ MODULE Bristle_P004
     MoveL [[27.368,16.505,-3.653],[0.00000000,0.65674916,-0.75410910,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[28.264,14.039,-2.013],[0.00000000,0.65699787,-0.75389243,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[29.364,11.011,0.000],[0.00000000,0.65699787,-0.75389243,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[29.364,11.011,5.000],[0.00000000,0.65699787,-0.75389243,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[29.364,11.011,5.000],[0.00000000,0.65699787,-0.75389243,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[29.364,11.011,6.000],[0.00000000,0.65699787,-0.75389243,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[29.364,11.011,15.000],[0.00000000,0.65699787,-0.75389243,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_386()
-    MoveL [[6.155,58.559,5.000],[0.00000000,0.65338112,-0.75702913,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[6.155,58.559,0.000],[0.00000000,0.65338112,-0.75702913,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[6.155,58.559,6.000],[0.00000000,0.65338112,-0.75702913,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[6.155,58.559,5.000],[0.00000000,0.65338112,-0.75702913,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[6.155,58.559,0.000],[0.00000000,0.65338112,-0.75702913,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[7.126,55.803,-1.827],[0.00000000,0.65338112,-0.75702913,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[8.097,53.046,-3.653],[0.00000000,0.65347022,-0.75695222,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[8.814,51.014,-5.000],[0.00000000,0.65353591,-0.75689551,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3747,12 +4332,14 @@ MODULE Bristle_P004
     MoveL [[21.832,14.495,-3.653],[0.00000000,0.65674920,-0.75410907,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[22.730,12.021,-2.009],[0.00000000,0.65699787,-0.75389243,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[23.827,9.001,0.000],[0.00000000,0.65699787,-0.75389243,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[23.827,9.001,5.000],[0.00000000,0.65699787,-0.75389243,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[23.827,9.001,5.000],[0.00000000,0.65699787,-0.75389243,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[23.827,9.001,6.000],[0.00000000,0.65699787,-0.75389243,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[23.827,9.001,15.000],[0.00000000,0.65699787,-0.75389243,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_387()
-    MoveL [[29.677,0.100,5.000],[0.00000000,0.63013072,-0.77648907,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[29.677,0.100,0.000],[0.00000000,0.63013072,-0.77648907,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[29.677,0.100,6.000],[0.00000000,0.63013072,-0.77648907,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[29.677,0.100,5.000],[0.00000000,0.63013072,-0.77648907,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[29.677,0.100,0.000],[0.00000000,0.63013072,-0.77648907,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[29.475,0.808,-0.460],[0.00000000,0.63013072,-0.77648907,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_43, tBrush \WObj:=wCanvas;
     MoveL [[29.273,1.517,-0.921],[0.00000000,0.62134707,-0.78353546,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_43, tBrush \WObj:=wCanvas;
     MoveL [[29.102,2.233,-1.381],[0.00000000,0.61248463,-0.79048249,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_32, tBrush \WObj:=wCanvas;
@@ -3777,12 +4364,14 @@ MODULE Bristle_P004
     MoveL [[23.865,39.601,-3.653],[0.00000000,0.55387402,-0.83260049,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[23.618,42.513,-1.827],[0.00000000,0.55217861,-0.83372585,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[23.371,45.425,0.000],[0.00000000,0.55217861,-0.83372585,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[23.371,45.425,5.000],[0.00000000,0.55217861,-0.83372585,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[23.371,45.425,5.000],[0.00000000,0.55217861,-0.83372585,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[23.371,45.425,6.000],[0.00000000,0.55217861,-0.83372585,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[23.371,45.425,15.000],[0.00000000,0.55217861,-0.83372585,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_388()
-    MoveL [[35.786,0.100,5.000],[0.00000000,0.64358180,-0.76537734,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[35.786,0.100,0.000],[0.00000000,0.64358180,-0.76537734,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[35.786,0.100,6.000],[0.00000000,0.64358180,-0.76537734,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[35.786,0.100,5.000],[0.00000000,0.64358180,-0.76537734,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[35.786,0.100,0.000],[0.00000000,0.64358180,-0.76537734,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[35.673,0.451,-0.231],[0.00000000,0.64358180,-0.76537734,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_22, tBrush \WObj:=wCanvas;
     MoveL [[35.559,0.803,-0.462],[0.00000000,0.63349388,-0.77374770,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_22, tBrush \WObj:=wCanvas;
     MoveL [[35.464,1.160,-0.693],[0.00000000,0.62329712,-0.78198511,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_22, tBrush \WObj:=wCanvas;
@@ -3810,12 +4399,14 @@ MODULE Bristle_P004
     MoveL [[29.735,40.099,-3.653],[0.00000000,0.55387309,-0.83260110,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[29.488,43.011,-1.827],[0.00000000,0.55217861,-0.83372585,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[29.241,45.923,0.000],[0.00000000,0.55217861,-0.83372585,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[29.241,45.923,5.000],[0.00000000,0.55217861,-0.83372585,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[29.241,45.923,5.000],[0.00000000,0.55217861,-0.83372585,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[29.241,45.923,6.000],[0.00000000,0.55217861,-0.83372585,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[29.241,45.923,15.000],[0.00000000,0.55217861,-0.83372585,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_389()
-    MoveL [[5.233,34.163,5.000],[0.00000000,0.92399314,-0.38240904,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[5.233,34.163,0.000],[0.00000000,0.92399314,-0.38240904,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[5.233,34.163,6.000],[0.00000000,0.92399314,-0.38240904,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[5.233,34.163,5.000],[0.00000000,0.92399314,-0.38240904,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[5.233,34.163,0.000],[0.00000000,0.92399314,-0.38240904,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[8.026,33.301,-1.827],[0.00000000,0.92399314,-0.38240904,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[10.818,32.439,-3.653],[0.00000000,0.92587023,-0.37784165,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[12.890,31.845,-5.000],[0.00000000,0.92723987,-0.37446793,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3828,12 +4419,14 @@ MODULE Bristle_P004
     MoveL [[37.911,25.251,-3.653],[0.00000000,0.93702261,-0.34926871,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[40.764,24.620,-1.827],[0.00000000,0.93885574,-0.34431077,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[43.618,23.989,0.000],[0.00000000,0.93885574,-0.34431077,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[43.618,23.989,5.000],[0.00000000,0.93885574,-0.34431077,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[43.618,23.989,5.000],[0.00000000,0.93885574,-0.34431077,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[43.618,23.989,6.000],[0.00000000,0.93885574,-0.34431077,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[43.618,23.989,15.000],[0.00000000,0.93885574,-0.34431077,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_390()
-    MoveL [[3.496,28.534,5.000],[0.00000000,0.92399314,-0.38240904,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[3.496,28.534,0.000],[0.00000000,0.92399314,-0.38240904,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[3.496,28.534,6.000],[0.00000000,0.92399314,-0.38240904,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[3.496,28.534,5.000],[0.00000000,0.92399314,-0.38240904,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[3.496,28.534,0.000],[0.00000000,0.92399314,-0.38240904,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[6.289,27.672,-1.827],[0.00000000,0.92399314,-0.38240904,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[9.082,26.811,-3.653],[0.00000000,0.92587060,-0.37784076,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[11.153,26.216,-5.000],[0.00000000,0.92724049,-0.37446639,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3846,12 +4439,14 @@ MODULE Bristle_P004
     MoveL [[36.639,19.499,-3.653],[0.00000000,0.93702296,-0.34926776,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[39.493,18.868,-1.827],[0.00000000,0.93885574,-0.34431077,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[42.347,18.238,0.000],[0.00000000,0.93885574,-0.34431077,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[42.347,18.238,5.000],[0.00000000,0.93885574,-0.34431077,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[42.347,18.238,5.000],[0.00000000,0.93885574,-0.34431077,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[42.347,18.238,6.000],[0.00000000,0.93885574,-0.34431077,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[42.347,18.238,15.000],[0.00000000,0.93885574,-0.34431077,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_391()
-    MoveL [[126.314,5.273,5.000],[0.00000000,0.56740290,-0.82344032,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[126.314,5.273,0.000],[0.00000000,0.56740290,-0.82344032,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[126.314,5.273,6.000],[0.00000000,0.56740290,-0.82344032,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[126.314,5.273,5.000],[0.00000000,0.56740290,-0.82344032,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[126.314,5.273,0.000],[0.00000000,0.56740290,-0.82344032,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[126.724,7.773,-1.583],[0.00000000,0.56740290,-0.82344032,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[127.134,10.272,-3.166],[0.00000000,0.57440152,-0.81857370,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[127.459,12.783,-4.749],[0.00000000,0.57502307,-0.81813719,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
@@ -3880,12 +4475,14 @@ MODULE Bristle_P004
     MoveL [[138.126,69.781,-5.000],[0.00000000,0.32144711,-0.94692753,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[139.255,73.221,-2.737],[0.00000000,0.30696158,-0.95172191,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[140.620,77.382,0.000],[0.00000000,0.30696158,-0.95172191,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[140.620,77.382,5.000],[0.00000000,0.30696158,-0.95172191,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[140.620,77.382,5.000],[0.00000000,0.30696158,-0.95172191,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[140.620,77.382,6.000],[0.00000000,0.30696158,-0.95172191,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[140.620,77.382,15.000],[0.00000000,0.30696158,-0.95172191,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_392()
-    MoveL [[130.164,3.141,5.000],[0.00000000,0.56740290,-0.82344032,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[130.164,3.141,0.000],[0.00000000,0.56740290,-0.82344032,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[130.164,3.141,6.000],[0.00000000,0.56740290,-0.82344032,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[130.164,3.141,5.000],[0.00000000,0.56740290,-0.82344032,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[130.164,3.141,0.000],[0.00000000,0.56740290,-0.82344032,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[130.695,6.371,-2.045],[0.00000000,0.56740290,-0.82344032,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[131.225,9.600,-4.091],[0.00000000,0.56481937,-0.82521456,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
     MoveL [[131.479,11.033,-5.000],[0.00000000,0.55994493,-0.82852983,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
@@ -3914,12 +4511,14 @@ MODULE Bristle_P004
     MoveL [[145.735,69.978,-5.000],[0.00000000,0.30866587,-0.95117053,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[146.371,71.918,-3.724],[0.00000000,0.30696158,-0.95172191,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[148.229,77.579,0.000],[0.00000000,0.30696158,-0.95172191,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[148.229,77.579,5.000],[0.00000000,0.30696158,-0.95172191,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[148.229,77.579,5.000],[0.00000000,0.30696158,-0.95172191,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[148.229,77.579,6.000],[0.00000000,0.30696158,-0.95172191,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[148.229,77.579,15.000],[0.00000000,0.30696158,-0.95172191,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_393()
-    MoveL [[134.495,3.930,5.000],[0.00000000,0.56740290,-0.82344032,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[134.495,3.930,0.000],[0.00000000,0.56740290,-0.82344032,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[134.495,3.930,6.000],[0.00000000,0.56740290,-0.82344032,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[134.495,3.930,5.000],[0.00000000,0.56740290,-0.82344032,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[134.495,3.930,0.000],[0.00000000,0.56740290,-0.82344032,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[134.905,6.429,-1.583],[0.00000000,0.56740290,-0.82344032,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[135.316,8.928,-3.166],[0.00000000,0.55498679,-0.83185916,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[135.875,11.398,-4.749],[0.00000000,0.53578878,-0.84435205,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
@@ -3949,12 +4548,14 @@ MODULE Bristle_P004
     MoveL [[151.748,65.311,-5.000],[0.00000000,0.29930761,-0.95415667,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[152.876,68.751,-2.737],[0.00000000,0.30696158,-0.95172191,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[154.242,72.912,0.000],[0.00000000,0.30696158,-0.95172191,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[154.242,72.912,5.000],[0.00000000,0.30696158,-0.95172191,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[154.242,72.912,5.000],[0.00000000,0.30696158,-0.95172191,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[154.242,72.912,6.000],[0.00000000,0.30696158,-0.95172191,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[154.242,72.912,15.000],[0.00000000,0.30696158,-0.95172191,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_394()
-    MoveL [[132.252,108.353,5.000],[0.00000000,0.05888020,0.99826506,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[132.252,108.353,0.000],[0.00000000,0.05888020,0.99826506,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[132.252,108.353,6.000],[0.00000000,0.05888020,0.99826506,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[132.252,108.353,5.000],[0.00000000,0.05888020,0.99826506,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[132.252,108.353,0.000],[0.00000000,0.05888020,0.99826506,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[129.728,108.142,-1.583],[0.00000000,0.05888020,0.99826506,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[127.204,107.931,-3.166],[0.00000000,0.07395732,0.99726141,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[124.672,107.872,-4.749],[0.00000000,0.09983901,0.99500360,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
@@ -3975,12 +4576,14 @@ MODULE Bristle_P004
     MoveL [[86.158,106.344,-5.000],[0.00000000,0.25464172,0.96703547,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[83.511,105.936,-3.326],[0.00000000,0.23616228,0.97171363,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[78.252,105.126,0.000],[0.00000000,0.23616228,0.97171363,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[78.252,105.126,5.000],[0.00000000,0.23616228,0.97171363,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[78.252,105.126,5.000],[0.00000000,0.23616228,0.97171363,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[78.252,105.126,6.000],[0.00000000,0.23616228,0.97171363,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[78.252,105.126,15.000],[0.00000000,0.23616228,0.97171363,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_395()
-    MoveL [[134.072,104.346,5.000],[0.00000000,0.05888020,0.99826506,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[134.072,104.346,0.000],[0.00000000,0.05888020,0.99826506,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[134.072,104.346,6.000],[0.00000000,0.05888020,0.99826506,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[134.072,104.346,5.000],[0.00000000,0.05888020,0.99826506,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[134.072,104.346,0.000],[0.00000000,0.05888020,0.99826506,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[130.811,104.073,-2.045],[0.00000000,0.05888020,0.99826506,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[127.550,103.800,-4.091],[0.00000000,0.05767567,0.99833537,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
     MoveL [[126.101,103.672,-5.000],[0.00000000,0.06341023,0.99798755,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
@@ -4001,12 +4604,14 @@ MODULE Bristle_P004
     MoveL [[84.720,98.870,-5.000],[0.00000000,0.23619166,0.97170649,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[84.679,98.863,-4.974],[0.00000000,0.23616228,0.97171363,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[76.814,97.652,0.000],[0.00000000,0.23616228,0.97171363,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[76.814,97.652,5.000],[0.00000000,0.23616228,0.97171363,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[76.814,97.652,5.000],[0.00000000,0.23616228,0.97171363,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[76.814,97.652,6.000],[0.00000000,0.23616228,0.97171363,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[76.814,97.652,15.000],[0.00000000,0.23616228,0.97171363,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_396()
-    MoveL [[132.943,100.092,5.000],[0.00000000,0.05888020,0.99826506,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[132.943,100.092,0.000],[0.00000000,0.05888020,0.99826506,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[132.943,100.092,6.000],[0.00000000,0.05888020,0.99826506,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[132.943,100.092,5.000],[0.00000000,0.05888020,0.99826506,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[132.943,100.092,0.000],[0.00000000,0.05888020,0.99826506,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[130.420,99.880,-1.583],[0.00000000,0.05888020,0.99826506,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[127.896,99.669,-3.166],[0.00000000,0.04122058,0.99915007,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[125.393,99.280,-4.749],[0.00000000,0.03451897,0.99940404,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
@@ -4028,12 +4633,14 @@ MODULE Bristle_P004
     MoveL [[88.341,92.175,-5.000],[0.00000000,0.22084711,0.97530844,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[85.821,91.786,-3.406],[0.00000000,0.23616228,0.97171363,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[80.435,90.957,0.000],[0.00000000,0.23616228,0.97171363,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[80.435,90.957,5.000],[0.00000000,0.23616228,0.97171363,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[80.435,90.957,5.000],[0.00000000,0.23616228,0.97171363,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[80.435,90.957,6.000],[0.00000000,0.23616228,0.97171363,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[80.435,90.957,15.000],[0.00000000,0.23616228,0.97171363,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_397()
-    MoveL [[28.340,214.803,5.000],[0.00000000,0.88576331,-0.46413721,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[28.340,214.803,0.000],[0.00000000,0.88576331,-0.46413721,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[28.340,214.803,6.000],[0.00000000,0.88576331,-0.46413721,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[28.340,214.803,5.000],[0.00000000,0.88576331,-0.46413721,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[28.340,214.803,0.000],[0.00000000,0.88576331,-0.46413721,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[26.511,216.555,-1.583],[0.00000000,0.88576331,-0.46413721,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[24.682,218.307,-3.166],[0.00000000,0.89341169,-0.44923886,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[22.740,219.932,-4.749],[0.00000000,0.89406161,-0.44794402,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
@@ -4058,12 +4665,14 @@ MODULE Bristle_P004
     MoveL [[3.321,239.025,-3.141],[0.00000000,0.76871306,-0.63959380,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[1.711,240.953,-1.570],[0.00000000,0.75261502,-0.65846081,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[0.100,242.882,0.000],[0.00000000,0.74382276,-0.66837691,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,242.882,5.000],[0.00000000,0.74382276,-0.66837691,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,242.882,5.000],[0.00000000,0.74382276,-0.66837691,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,242.882,6.000],[0.00000000,0.74382276,-0.66837691,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[0.100,242.882,15.000],[0.00000000,0.74382276,-0.66837691,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_398()
-    MoveL [[32.276,216.772,5.000],[0.00000000,0.88576331,-0.46413721,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[32.276,216.772,0.000],[0.00000000,0.88576331,-0.46413721,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[32.276,216.772,6.000],[0.00000000,0.88576331,-0.46413721,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[32.276,216.772,5.000],[0.00000000,0.88576331,-0.46413721,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[32.276,216.772,0.000],[0.00000000,0.88576331,-0.46413721,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[29.844,219.102,-2.105],[0.00000000,0.88576331,-0.46413721,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[27.550,221.300,-4.091],[0.00000000,0.88286237,-0.46963181,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
     MoveL [[26.525,222.332,-5.000],[0.00000000,0.87718702,-0.48014886,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
@@ -4088,12 +4697,14 @@ MODULE Bristle_P004
     MoveL [[8.141,243.531,-5.000],[0.00000000,0.74667389,-0.66519028,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_32, tBrush \WObj:=wCanvas;
     MoveL [[6.069,246.257,-2.860],[0.00000000,0.73152622,-0.68181331,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[3.300,249.900,0.000],[0.00000000,0.71420678,-0.69993477,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[3.300,249.900,5.000],[0.00000000,0.71420678,-0.69993477,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[3.300,249.900,5.000],[0.00000000,0.71420678,-0.69993477,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[3.300,249.900,6.000],[0.00000000,0.71420678,-0.69993477,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[3.300,249.900,15.000],[0.00000000,0.71420678,-0.69993477,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_399()
-    MoveL [[34.075,220.789,5.000],[0.00000000,0.88576331,-0.46413721,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[34.075,220.789,0.000],[0.00000000,0.88576331,-0.46413721,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[34.075,220.789,6.000],[0.00000000,0.88576331,-0.46413721,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[34.075,220.789,5.000],[0.00000000,0.88576331,-0.46413721,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[34.075,220.789,0.000],[0.00000000,0.88576331,-0.46413721,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[32.246,222.541,-1.583],[0.00000000,0.88576331,-0.46413721,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
     MoveL [[31.332,223.417,-2.374],[0.00000000,0.87852493,-0.47769649,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
     MoveL [[30.418,224.293,-3.166],[0.00000000,0.87107901,-0.49114292,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
@@ -4119,12 +4730,14 @@ MODULE Bristle_P004
     MoveL [[13.724,247.032,-2.154],[0.00000000,0.72609885,-0.68759033,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[12.768,248.466,-1.077],[0.00000000,0.71856938,-0.69545528,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[11.812,249.900,0.000],[0.00000000,0.71193320,-0.70224720,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[11.812,249.900,5.000],[0.00000000,0.71193320,-0.70224720,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[11.812,249.900,5.000],[0.00000000,0.71193320,-0.70224720,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[11.812,249.900,6.000],[0.00000000,0.71193320,-0.70224720,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[11.812,249.900,15.000],[0.00000000,0.71193320,-0.70224720,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_400()
-    MoveL [[16.164,249.900,5.000],[0.00000000,0.36323990,-0.93169565,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[16.164,249.900,0.000],[0.00000000,0.36323990,-0.93169565,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[16.164,249.900,6.000],[0.00000000,0.36323990,-0.93169565,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[16.164,249.900,5.000],[0.00000000,0.36323990,-0.93169565,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[16.164,249.900,0.000],[0.00000000,0.36323990,-0.93169565,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[16.024,249.507,-0.261],[0.00000000,0.36323990,-0.93169565,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_25, tBrush \WObj:=wCanvas;
     MoveL [[15.884,249.113,-0.522],[0.00000000,0.36705276,-0.93020013,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_25, tBrush \WObj:=wCanvas;
     MoveL [[15.750,248.718,-0.783],[0.00000000,0.37085946,-0.92868900,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_25, tBrush \WObj:=wCanvas;
@@ -4154,12 +4767,14 @@ MODULE Bristle_P004
     MoveL [[2.390,222.229,-2.520],[0.00000000,0.23821408,-0.97121267,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[1.311,220.665,-1.333],[0.00000000,0.23834984,-0.97117936,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[0.100,218.910,0.000],[0.00000000,0.23834984,-0.97117936,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,218.910,5.000],[0.00000000,0.23834984,-0.97117936,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,218.910,5.000],[0.00000000,0.23834984,-0.97117936,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,218.910,6.000],[0.00000000,0.23834984,-0.97117936,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[0.100,218.910,15.000],[0.00000000,0.23834984,-0.97117936,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_401()
-    MoveL [[9.967,249.900,5.000],[0.00000000,0.36497999,-0.93101536,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[9.967,249.900,0.000],[0.00000000,0.36497999,-0.93101536,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[9.967,249.900,6.000],[0.00000000,0.36497999,-0.93101536,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[9.967,249.900,5.000],[0.00000000,0.36497999,-0.93101536,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[9.967,249.900,0.000],[0.00000000,0.36497999,-0.93101536,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[9.548,248.708,-0.790],[0.00000000,0.36497999,-0.93101536,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
     MoveL [[9.129,247.515,-1.580],[0.00000000,0.35868809,-0.93345747,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
     MoveL [[8.677,246.335,-2.370],[0.00000000,0.35237985,-0.93585706,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z0, tBrush \WObj:=wCanvas;
@@ -4180,12 +4795,14 @@ MODULE Bristle_P004
     MoveL [[1.538,231.604,-1.763],[0.00000000,0.27400500,-0.96172827,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
     MoveL [[0.819,230.391,-0.881],[0.00000000,0.27163319,-0.96240086,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
     MoveL [[0.100,229.178,0.000],[0.00000000,0.27163319,-0.96240086,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,229.178,5.000],[0.00000000,0.27163319,-0.96240086,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,229.178,5.000],[0.00000000,0.27163319,-0.96240086,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,229.178,6.000],[0.00000000,0.27163319,-0.96240086,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[0.100,229.178,15.000],[0.00000000,0.27163319,-0.96240086,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_402()
-    MoveL [[0.100,240.598,5.000],[0.00000000,0.61889320,-0.78547515,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,240.598,0.000],[0.00000000,0.61889320,-0.78547515,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,240.598,6.000],[0.00000000,0.61889320,-0.78547515,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,240.598,5.000],[0.00000000,0.61889320,-0.78547515,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,240.598,0.000],[0.00000000,0.61889320,-0.78547515,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[0.628,238.524,-1.337],[0.00000000,0.61889320,-0.78547515,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[1.156,236.451,-2.675],[0.00000000,0.63163137,-0.77526886,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[1.818,234.416,-4.012],[0.00000000,0.64420126,-0.76485602,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_93, tBrush \WObj:=wCanvas;
@@ -4212,12 +4829,14 @@ MODULE Bristle_P004
     MoveL [[10.122,215.234,-3.653],[0.00000000,0.73207086,-0.68122849,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_7, tBrush \WObj:=wCanvas;
     MoveL [[10.763,214.235,-2.911],[0.00000000,0.73660437,-0.67632389,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_7, tBrush \WObj:=wCanvas;
     MoveL [[13.279,210.315,0.000],[0.00000000,0.73660437,-0.67632389,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[13.279,210.315,5.000],[0.00000000,0.73660437,-0.67632389,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[13.279,210.315,5.000],[0.00000000,0.73660437,-0.67632389,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[13.279,210.315,6.000],[0.00000000,0.73660437,-0.67632389,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[13.279,210.315,15.000],[0.00000000,0.73660437,-0.67632389,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_403()
-    MoveL [[3.591,249.900,5.000],[0.00000000,0.62244176,-0.78266612,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[3.591,249.900,0.000],[0.00000000,0.62244176,-0.78266612,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[3.591,249.900,6.000],[0.00000000,0.62244176,-0.78266612,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[3.591,249.900,5.000],[0.00000000,0.62244176,-0.78266612,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[3.591,249.900,0.000],[0.00000000,0.62244176,-0.78266612,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[4.234,247.469,-1.571],[0.00000000,0.62244176,-0.78266612,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[4.876,245.038,-3.143],[0.00000000,0.62506626,-0.78057170,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[5.551,242.617,-4.714],[0.00000000,0.62768370,-0.77846848,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_27, tBrush \WObj:=wCanvas;
@@ -4247,12 +4866,14 @@ MODULE Bristle_P004
     MoveL [[15.078,218.416,-3.653],[0.00000000,0.73205025,-0.68125064,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_61, tBrush \WObj:=wCanvas;
     MoveL [[15.637,217.546,-3.007],[0.00000000,0.73660437,-0.67632389,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_61, tBrush \WObj:=wCanvas;
     MoveL [[18.236,213.498,0.000],[0.00000000,0.73660437,-0.67632389,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[18.236,213.498,5.000],[0.00000000,0.73660437,-0.67632389,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[18.236,213.498,5.000],[0.00000000,0.73660437,-0.67632389,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[18.236,213.498,6.000],[0.00000000,0.73660437,-0.67632389,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[18.236,213.498,15.000],[0.00000000,0.73660437,-0.67632389,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_404()
-    MoveL [[0.100,179.033,5.000],[0.00000000,0.64043767,-0.76801015,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,179.033,0.000],[0.00000000,0.64043767,-0.76801015,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,179.033,6.000],[0.00000000,0.64043767,-0.76801015,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,179.033,5.000],[0.00000000,0.64043767,-0.76801015,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,179.033,0.000],[0.00000000,0.64043767,-0.76801015,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[0.368,178.476,-0.386],[0.00000000,0.64043767,-0.76801015,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_36, tBrush \WObj:=wCanvas;
     MoveL [[0.637,177.919,-0.773],[0.00000000,0.65926632,-0.75190951,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_36, tBrush \WObj:=wCanvas;
     MoveL [[0.959,177.391,-1.159],[0.00000000,0.67769034,-0.73534740,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_36, tBrush \WObj:=wCanvas;
@@ -4285,12 +4906,14 @@ MODULE Bristle_P004
     MoveL [[28.070,143.319,-5.000],[0.00000000,0.76551769,-0.64341485,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[29.248,142.193,-3.982],[0.00000000,0.76723753,-0.64136306,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_96, tBrush \WObj:=wCanvas;
     MoveL [[33.853,137.791,0.000],[0.00000000,0.76723753,-0.64136306,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[33.853,137.791,5.000],[0.00000000,0.76723753,-0.64136306,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[33.853,137.791,5.000],[0.00000000,0.76723753,-0.64136306,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[33.853,137.791,6.000],[0.00000000,0.76723753,-0.64136306,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[33.853,137.791,15.000],[0.00000000,0.76723753,-0.64136306,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_405()
-    MoveL [[0.100,194.300,5.000],[0.00000000,0.63874077,-0.76942201,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,194.300,0.000],[0.00000000,0.63874077,-0.76942201,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,194.300,6.000],[0.00000000,0.63874077,-0.76942201,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,194.300,5.000],[0.00000000,0.63874077,-0.76942201,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,194.300,0.000],[0.00000000,0.63874077,-0.76942201,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[1.137,192.123,-1.507],[0.00000000,0.63874077,-0.76942201,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[2.172,189.950,-3.011],[0.00000000,0.64761307,-0.76196937,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[3.307,187.828,-4.516],[0.00000000,0.65639842,-0.75441442,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
@@ -4329,623 +4952,8 @@ MODULE Bristle_P004
     MoveL [[34.120,147.453,-5.000],[0.00000000,0.76723753,-0.64136306,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_52, tBrush \WObj:=wCanvas;
     MoveL [[34.874,146.732,-5.000],[0.00000000,0.76723753,-0.64136306,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_52, tBrush \WObj:=wCanvas;
     MoveL [[40.657,141.204,0.000],[0.00000000,0.76723753,-0.64136306,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[40.657,141.204,5.000],[0.00000000,0.76723753,-0.64136306,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[40.657,141.204,5.000],[0.00000000,0.76723753,-0.64136306,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[40.657,141.204,6.000],[0.00000000,0.76723753,-0.64136306,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[40.657,141.204,15.000],[0.00000000,0.76723753,-0.64136306,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_406()
-    MoveL [[2.650,205.304,5.000],[0.00000000,0.64062057,-0.76785760,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[2.650,205.304,0.000],[0.00000000,0.64062057,-0.76785760,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[5.443,199.516,-4.017],[0.00000000,0.64062057,-0.76785760,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_93, tBrush \WObj:=wCanvas;
-    MoveL [[6.126,198.098,-5.000],[0.00000000,0.64238969,-0.76637816,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[6.456,197.415,-5.000],[0.00000000,0.64324182,-0.76566309,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[7.498,195.328,-5.000],[0.00000000,0.64585555,-0.76345963,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[7.510,195.305,-5.000],[0.00000000,0.64585555,-0.76345963,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[8.540,193.241,-5.000],[0.00000000,0.65114213,-0.75895582,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[9.628,191.208,-5.000],[0.00000000,0.65639730,-0.75441540,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[9.639,191.186,-5.000],[0.00000000,0.65639730,-0.75441540,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[10.715,189.174,-5.000],[0.00000000,0.66172286,-0.74974852,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[11.848,187.193,-5.000],[0.00000000,0.66701525,-0.74504406,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[11.859,187.173,-5.000],[0.00000000,0.66701525,-0.74504406,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[12.980,185.212,-5.000],[0.00000000,0.67236930,-0.74021586,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[14.157,183.283,-5.000],[0.00000000,0.67768840,-0.73534919,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[14.168,183.266,-5.000],[0.00000000,0.67768840,-0.73534919,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[15.335,181.354,-5.000],[0.00000000,0.68305970,-0.73036254,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[16.557,179.478,-5.000],[0.00000000,0.68839431,-0.72533666,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[16.567,179.463,-5.000],[0.00000000,0.68839431,-0.72533666,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[17.780,177.602,-5.000],[0.00000000,0.69377103,-0.72019564,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[19.048,175.777,-5.000],[0.00000000,0.69910935,-0.71501477,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[19.056,175.764,-5.000],[0.00000000,0.69910935,-0.71501477,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[20.315,173.953,-5.000],[0.00000000,0.70447914,-0.70972470,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[21.628,172.180,-5.000],[0.00000000,0.70980890,-0.70439430,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[21.636,172.169,-5.000],[0.00000000,0.70980890,-0.70439430,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[22.941,170.407,-5.000],[0.00000000,0.71515905,-0.69896176,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[24.298,168.685,-5.000],[0.00000000,0.72046762,-0.69348858,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[24.305,168.677,-5.000],[0.00000000,0.72046762,-0.69348858,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[25.656,166.964,-5.000],[0.00000000,0.72578519,-0.68792140,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[27.059,165.293,-5.000],[0.00000000,0.73105975,-0.68231345,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
-    MoveL [[27.065,165.287,-5.000],[0.00000000,0.73105975,-0.68231345,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
-    MoveL [[28.463,163.623,-5.000],[0.00000000,0.73633175,-0.67662068,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[29.911,162.003,-5.000],[0.00000000,0.74155943,-0.67088719,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
-    MoveL [[29.915,161.998,-5.000],[0.00000000,0.74155943,-0.67088719,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
-    MoveL [[31.360,160.383,-5.000],[0.00000000,0.74677297,-0.66507904,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[32.854,158.814,-5.000],[0.00000000,0.75194102,-0.65923038,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
-    MoveL [[32.857,158.811,-5.000],[0.00000000,0.75194102,-0.65923038,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
-    MoveL [[34.348,157.245,-5.000],[0.00000000,0.75708350,-0.65331813,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[35.888,155.726,-5.000],[0.00000000,0.76217949,-0.64736576,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[37.428,154.207,-5.000],[0.00000000,0.76471440,-0.64436937,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[37.977,153.682,-5.000],[0.00000000,0.76560106,-0.64331564,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[38.992,152.712,-4.122],[0.00000000,0.76723753,-0.64136306,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
-    MoveL [[43.760,148.154,0.000],[0.00000000,0.76723753,-0.64136306,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[43.760,148.154,5.000],[0.00000000,0.76723753,-0.64136306,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[43.760,148.154,15.000],[0.00000000,0.76723753,-0.64136306,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_407()
-    MoveL [[1.084,178.207,5.000],[0.00000000,0.83498384,-0.55027446,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[1.084,178.207,0.000],[0.00000000,0.83498384,-0.55027446,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[7.963,174.123,-5.000],[0.00000000,0.83498384,-0.55027446,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_07, tBrush \WObj:=wCanvas;
-    MoveL [[8.089,174.049,-5.000],[0.00000000,0.83498384,-0.55027446,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_07, tBrush \WObj:=wCanvas;
-    MoveL [[8.616,173.736,-5.000],[0.00000000,0.83315687,-0.55303673,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
-    MoveL [[9.139,173.416,-5.000],[0.00000000,0.83132076,-0.55579294,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
-    MoveL [[9.662,173.096,-5.000],[0.00000000,0.82766099,-0.56122837,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
-    MoveL [[10.177,172.762,-5.000],[0.00000000,0.82396568,-0.56663970,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
-    MoveL [[10.182,172.759,-5.000],[0.00000000,0.82396568,-0.56663970,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
-    MoveL [[10.702,172.422,-5.000],[0.00000000,0.81845762,-0.57456690,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
-    MoveL [[11.209,172.065,-5.000],[0.00000000,0.81287329,-0.58244056,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
-    MoveL [[11.733,171.696,-5.000],[0.00000000,0.81287329,-0.58244056,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_32, tBrush \WObj:=wCanvas;
-    MoveL [[12.763,170.970,-5.000],[0.00000000,0.80553387,-0.59254973,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
-    MoveL [[13.756,170.193,-5.000],[0.00000000,0.79806874,-0.60256642,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[13.781,170.174,-5.000],[0.00000000,0.79806874,-0.60256642,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[14.799,169.377,-5.000],[0.00000000,0.79076005,-0.61212625,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_65, tBrush \WObj:=wCanvas;
-    MoveL [[15.778,168.533,-5.000],[0.00000000,0.78333686,-0.62159743,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[15.805,168.510,-5.000],[0.00000000,0.78333686,-0.62159743,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[16.811,167.642,-5.000],[0.00000000,0.77610720,-0.63060100,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_66, tBrush \WObj:=wCanvas;
-    MoveL [[17.776,166.728,-5.000],[0.00000000,0.76877406,-0.63952049,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[17.805,166.701,-5.000],[0.00000000,0.76877406,-0.63952049,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[18.798,165.760,-5.000],[0.00000000,0.76166502,-0.64797099,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_68, tBrush \WObj:=wCanvas;
-    MoveL [[19.749,164.777,-5.000],[0.00000000,0.75446310,-0.65634247,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[19.779,164.746,-5.000],[0.00000000,0.75446310,-0.65634247,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[20.760,163.731,-5.000],[0.00000000,0.74750926,-0.66425138,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_71, tBrush \WObj:=wCanvas;
-    MoveL [[21.697,162.677,-5.000],[0.00000000,0.74047253,-0.67208663,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[21.728,162.642,-5.000],[0.00000000,0.74047253,-0.67208663,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[22.696,161.553,-5.000],[0.00000000,0.73370154,-0.67947189,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
-    MoveL [[23.619,160.426,-5.000],[0.00000000,0.72685690,-0.68678894,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[23.650,160.388,-5.000],[0.00000000,0.72685690,-0.68678894,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[24.604,159.223,-5.000],[0.00000000,0.72028987,-0.69367320,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
-    MoveL [[25.513,158.023,-5.000],[0.00000000,0.71365763,-0.70049467,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[25.544,157.982,-5.000],[0.00000000,0.71365763,-0.70049467,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[26.484,156.742,-5.000],[0.00000000,0.70730973,-0.70690377,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
-    MoveL [[27.379,155.468,-5.000],[0.00000000,0.70090428,-0.71325535,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[27.409,155.424,-5.000],[0.00000000,0.70090428,-0.71325535,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[28.335,154.107,-5.000],[0.00000000,0.69478548,-0.71921703,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_8, tBrush \WObj:=wCanvas;
-    MoveL [[29.214,152.758,-5.000],[0.00000000,0.68861598,-0.72512622,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[29.244,152.712,-5.000],[0.00000000,0.68861598,-0.72512622,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[30.154,151.318,-5.000],[0.00000000,0.68273181,-0.73066906,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
-    MoveL [[31.018,149.895,-5.000],[0.00000000,0.67680303,-0.73616415,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[31.047,149.846,-5.000],[0.00000000,0.67680303,-0.73616415,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[31.941,148.375,-5.000],[0.00000000,0.67394704,-0.73877966,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[32.325,147.720,-5.000],[0.00000000,0.67268473,-0.73992923,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[32.812,146.890,-4.398],[0.00000000,0.67108095,-0.74138409,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_57, tBrush \WObj:=wCanvas;
-    MoveL [[36.371,140.818,0.000],[0.00000000,0.67108095,-0.74138409,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[36.371,140.818,5.000],[0.00000000,0.67108095,-0.74138409,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[36.371,140.818,15.000],[0.00000000,0.67108095,-0.74138409,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_408()
-    MoveL [[2.542,185.677,5.000],[0.00000000,0.83498384,-0.55027446,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[2.542,185.677,0.000],[0.00000000,0.83498384,-0.55027446,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[9.422,181.594,-5.000],[0.00000000,0.83498384,-0.55027446,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[11.666,180.261,-5.000],[0.00000000,0.83498384,-0.55027446,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
-    MoveL [[12.275,179.900,-5.000],[0.00000000,0.83315782,-0.55303530,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
-    MoveL [[12.879,179.531,-5.000],[0.00000000,0.83132267,-0.55579009,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
-    MoveL [[13.483,179.161,-5.000],[0.00000000,0.82766297,-0.56122546,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
-    MoveL [[14.077,178.776,-5.000],[0.00000000,0.82396773,-0.56663673,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
-    MoveL [[14.081,178.774,-5.000],[0.00000000,0.82396773,-0.56663673,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
-    MoveL [[14.679,178.386,-5.000],[0.00000000,0.81846302,-0.57455921,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_36, tBrush \WObj:=wCanvas;
-    MoveL [[15.262,177.975,-5.000],[0.00000000,0.81288214,-0.58242822,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_36, tBrush \WObj:=wCanvas;
-    MoveL [[15.859,177.555,-5.000],[0.00000000,0.81288214,-0.58242822,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_36, tBrush \WObj:=wCanvas;
-    MoveL [[17.038,176.724,-5.000],[0.00000000,0.80554300,-0.59253732,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_72, tBrush \WObj:=wCanvas;
-    MoveL [[18.174,175.835,-5.000],[0.00000000,0.79807815,-0.60255395,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[18.194,175.820,-5.000],[0.00000000,0.79807815,-0.60255395,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[19.351,174.915,-5.000],[0.00000000,0.79076958,-0.61211394,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
-    MoveL [[20.463,173.956,-5.000],[0.00000000,0.78334649,-0.62158529,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[20.485,173.937,-5.000],[0.00000000,0.78334649,-0.62158529,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[21.619,172.958,-5.000],[0.00000000,0.77611679,-0.63058919,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
-    MoveL [[22.706,171.929,-5.000],[0.00000000,0.76878360,-0.63950901,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[22.730,171.907,-5.000],[0.00000000,0.76878360,-0.63950901,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[23.841,170.855,-5.000],[0.00000000,0.76167440,-0.64795996,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_77, tBrush \WObj:=wCanvas;
-    MoveL [[24.905,169.755,-5.000],[0.00000000,0.75447231,-0.65633188,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[24.930,169.729,-5.000],[0.00000000,0.75447231,-0.65633188,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[26.018,168.603,-5.000],[0.00000000,0.74751823,-0.66424130,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
-    MoveL [[27.058,167.433,-5.000],[0.00000000,0.74048123,-0.67207704,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[27.084,167.404,-5.000],[0.00000000,0.74048123,-0.67207704,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[28.150,166.205,-5.000],[0.00000000,0.73370993,-0.67946283,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_8, tBrush \WObj:=wCanvas;
-    MoveL [[29.166,164.963,-5.000],[0.00000000,0.72686497,-0.68678040,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[29.193,164.932,-5.000],[0.00000000,0.72686497,-0.68678040,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[30.236,163.658,-5.000],[0.00000000,0.72029759,-0.69366518,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_82, tBrush \WObj:=wCanvas;
-    MoveL [[31.229,162.347,-5.000],[0.00000000,0.71366501,-0.70048715,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[31.256,162.312,-5.000],[0.00000000,0.71366501,-0.70048715,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[32.276,160.965,-5.000],[0.00000000,0.70731676,-0.70689674,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
-    MoveL [[33.247,159.582,-5.000],[0.00000000,0.70091094,-0.71324880,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[33.274,159.545,-5.000],[0.00000000,0.70091094,-0.71324880,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[34.271,158.124,-5.000],[0.00000000,0.69479180,-0.71921093,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_87, tBrush \WObj:=wCanvas;
-    MoveL [[35.220,156.670,-5.000],[0.00000000,0.68862194,-0.72512056,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[35.246,156.630,-5.000],[0.00000000,0.68862194,-0.72512056,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[36.221,155.136,-5.000],[0.00000000,0.68273744,-0.73066380,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_89, tBrush \WObj:=wCanvas;
-    MoveL [[37.147,153.611,-5.000],[0.00000000,0.67680831,-0.73615929,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[37.173,153.568,-5.000],[0.00000000,0.67680831,-0.73615929,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[38.125,152.000,-5.000],[0.00000000,0.67394969,-0.73877724,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
-    MoveL [[39.053,150.418,-5.000],[0.00000000,0.67108095,-0.74138409,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_74, tBrush \WObj:=wCanvas;
-    MoveL [[39.803,149.137,-5.000],[0.00000000,0.67108095,-0.74138409,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_74, tBrush \WObj:=wCanvas;
-    MoveL [[43.849,142.236,0.000],[0.00000000,0.67108095,-0.74138409,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[43.849,142.236,5.000],[0.00000000,0.67108095,-0.74138409,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[43.849,142.236,15.000],[0.00000000,0.67108095,-0.74138409,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_409()
-    MoveL [[8.402,190.535,5.000],[0.00000000,0.83498384,-0.55027446,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[8.402,190.535,0.000],[0.00000000,0.83498384,-0.55027446,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[15.244,186.474,-4.973],[0.00000000,0.83498384,-0.55027446,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[15.281,186.452,-5.000],[0.00000000,0.83488517,-0.55042415,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[15.934,186.064,-5.000],[0.00000000,0.83315854,-0.55303421,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[16.619,185.645,-5.000],[0.00000000,0.83132412,-0.55578791,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
-    MoveL [[17.303,185.227,-5.000],[0.00000000,0.82766448,-0.56122323,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
-    MoveL [[17.976,184.790,-5.000],[0.00000000,0.82396930,-0.56663444,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
-    MoveL [[17.980,184.788,-5.000],[0.00000000,0.82396930,-0.56663444,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
-    MoveL [[18.656,184.350,-5.000],[0.00000000,0.81846720,-0.57455325,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
-    MoveL [[19.315,183.885,-5.000],[0.00000000,0.81288900,-0.58241864,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
-    MoveL [[19.984,183.414,-5.000],[0.00000000,0.81288900,-0.58241864,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_41, tBrush \WObj:=wCanvas;
-    MoveL [[21.313,182.478,-5.000],[0.00000000,0.80555013,-0.59252763,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_81, tBrush \WObj:=wCanvas;
-    MoveL [[22.592,181.477,-5.000],[0.00000000,0.79808555,-0.60254415,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[22.608,181.465,-5.000],[0.00000000,0.79808555,-0.60254415,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[23.903,180.453,-5.000],[0.00000000,0.79077712,-0.61210420,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_82, tBrush \WObj:=wCanvas;
-    MoveL [[25.148,179.379,-5.000],[0.00000000,0.78335417,-0.62157562,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[25.165,179.364,-5.000],[0.00000000,0.78335417,-0.62157562,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[26.427,178.275,-5.000],[0.00000000,0.77612449,-0.63057972,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
-    MoveL [[27.637,177.129,-5.000],[0.00000000,0.76879132,-0.63949974,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[27.656,177.112,-5.000],[0.00000000,0.76879132,-0.63949974,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[28.884,175.949,-5.000],[0.00000000,0.76168204,-0.64795098,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_85, tBrush \WObj:=wCanvas;
-    MoveL [[30.061,174.732,-5.000],[0.00000000,0.75447986,-0.65632319,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[30.080,174.712,-5.000],[0.00000000,0.75447986,-0.65632319,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[31.276,173.475,-5.000],[0.00000000,0.74752562,-0.66423297,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
-    MoveL [[32.419,172.189,-5.000],[0.00000000,0.74048846,-0.67206907,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[32.440,172.166,-5.000],[0.00000000,0.74048846,-0.67206907,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[33.604,170.856,-5.000],[0.00000000,0.73371696,-0.67945524,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
-    MoveL [[34.714,169.501,-5.000],[0.00000000,0.72687177,-0.68677320,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[34.735,169.475,-5.000],[0.00000000,0.72687177,-0.68677320,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[35.867,168.094,-5.000],[0.00000000,0.72030415,-0.69365837,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_89, tBrush \WObj:=wCanvas;
-    MoveL [[36.945,166.670,-5.000],[0.00000000,0.71367131,-0.70048073,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[36.968,166.641,-5.000],[0.00000000,0.71367131,-0.70048073,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[38.068,165.188,-5.000],[0.00000000,0.70732279,-0.70689070,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_91, tBrush \WObj:=wCanvas;
-    MoveL [[39.115,163.697,-5.000],[0.00000000,0.70091670,-0.71324314,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[39.138,163.665,-5.000],[0.00000000,0.70091670,-0.71324314,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[40.208,162.141,-5.000],[0.00000000,0.69479729,-0.71920563,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_93, tBrush \WObj:=wCanvas;
-    MoveL [[41.225,160.582,-5.000],[0.00000000,0.68862715,-0.72511561,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[41.248,160.548,-5.000],[0.00000000,0.68862715,-0.72511561,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[42.288,158.954,-5.000],[0.00000000,0.68274238,-0.73065918,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_95, tBrush \WObj:=wCanvas;
-    MoveL [[43.276,157.327,-5.000],[0.00000000,0.67681299,-0.73615500,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[43.298,157.289,-5.000],[0.00000000,0.67681299,-0.73615500,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[44.309,155.625,-5.000],[0.00000000,0.67395204,-0.73877510,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[44.693,154.970,-5.000],[0.00000000,0.67283403,-0.73979346,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[45.294,153.946,-4.257],[0.00000000,0.67108095,-0.74138409,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_7, tBrush \WObj:=wCanvas;
-    MoveL [[48.739,148.069,0.000],[0.00000000,0.67108095,-0.74138409,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[48.739,148.069,5.000],[0.00000000,0.67108095,-0.74138409,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[48.739,148.069,15.000],[0.00000000,0.67108095,-0.74138409,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_410()
-    MoveL [[76.032,132.829,5.000],[0.00000000,0.90982197,-0.41499878,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[76.032,132.829,0.000],[0.00000000,0.90982197,-0.41499878,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[80.890,131.711,-3.116],[0.00000000,0.90982197,-0.41499878,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[83.828,131.035,-5.000],[0.00000000,0.91547878,-0.40236625,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[84.567,130.864,-5.000],[0.00000000,0.91687538,-0.39917358,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[86.431,130.570,-5.000],[0.00000000,0.92489974,-0.38021108,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_94, tBrush \WObj:=wCanvas;
-    MoveL [[88.295,130.275,-5.000],[0.00000000,0.93246192,-0.36126827,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_94, tBrush \WObj:=wCanvas;
-    MoveL [[92.022,129.685,-5.000],[0.00000000,0.93830702,-0.34580332,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[95.733,129.000,-5.000],[0.00000000,0.94311771,-0.33245900,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[96.050,128.942,-5.000],[0.00000000,0.94369394,-0.33081981,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[100.078,128.198,-5.000],[0.00000000,0.94896327,-0.31538662,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[104.088,127.366,-5.000],[0.00000000,0.95338329,-0.30176201,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[104.402,127.301,-5.000],[0.00000000,0.95384560,-0.30029746,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[108.726,126.404,-5.000],[0.00000000,0.95858564,-0.28480445,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[113.032,125.424,-5.000],[0.00000000,0.96261193,-0.27088425,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[113.343,125.354,-5.000],[0.00000000,0.96298518,-0.26955434,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[117.961,124.303,-5.000],[0.00000000,0.96722121,-0.25393530,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[122.560,123.176,-5.000],[0.00000000,0.97084603,-0.23970394,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[124.926,122.596,-5.000],[0.00000000,0.97311121,-0.23033577,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[125.316,122.500,-4.749],[0.00000000,0.97347555,-0.22879106,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[127.776,121.897,-3.166],[0.00000000,0.97198106,-0.23505917,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[130.191,121.134,-1.583],[0.00000000,0.96799254,-0.25097898,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[132.606,120.371,0.000],[0.00000000,0.96799254,-0.25097898,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[132.606,120.371,5.000],[0.00000000,0.96799254,-0.25097898,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[132.606,120.371,15.000],[0.00000000,0.96799254,-0.25097898,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_411()
-    MoveL [[75.145,140.388,5.000],[0.00000000,0.90982197,-0.41499878,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[75.145,140.388,0.000],[0.00000000,0.90982197,-0.41499878,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[82.439,138.710,-4.678],[0.00000000,0.90982197,-0.41499878,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z0, tBrush \WObj:=wCanvas;
-    MoveL [[82.941,138.594,-5.000],[0.00000000,0.90967027,-0.41533120,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z0, tBrush \WObj:=wCanvas;
-    MoveL [[86.175,137.850,-5.000],[0.00000000,0.90869023,-0.41747104,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[89.901,136.950,-5.000],[0.00000000,0.91723322,-0.39835062,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[93.627,136.049,-5.000],[0.00000000,0.92429740,-0.38167305,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[97.336,135.077,-5.000],[0.00000000,0.93023504,-0.36696427,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[97.633,134.999,-5.000],[0.00000000,0.93083553,-0.36543838,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[101.639,133.949,-5.000],[0.00000000,0.93713985,-0.34895401,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[105.626,132.832,-5.000],[0.00000000,0.94251295,-0.33416964,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[105.924,132.749,-5.000],[0.00000000,0.94300309,-0.33278399,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[110.209,131.549,-5.000],[0.00000000,0.94863677,-0.31636731,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[114.476,130.287,-5.000],[0.00000000,0.95348398,-0.30144368,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[114.773,130.199,-5.000],[0.00000000,0.95388573,-0.30016999,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[119.337,128.849,-5.000],[0.00000000,0.95890425,-0.28372989,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[123.884,127.442,-5.000],[0.00000000,0.96324690,-0.26861758,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[125.899,126.818,-5.000],[0.00000000,0.96544760,-0.26059726,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_91, tBrush \WObj:=wCanvas;
-    MoveL [[127.635,126.280,-5.000],[0.00000000,0.96708020,-0.25447179,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
-    MoveL [[129.025,125.850,-4.091],[0.00000000,0.96835481,-0.24957755,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
-    MoveL [[132.146,124.864,-2.045],[0.00000000,0.96799254,-0.25097898,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[135.266,123.878,0.000],[0.00000000,0.96799254,-0.25097898,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[135.266,123.878,5.000],[0.00000000,0.96799254,-0.25097898,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[135.266,123.878,15.000],[0.00000000,0.96799254,-0.25097898,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_412()
-    MoveL [[79.247,146.800,5.000],[0.00000000,0.90982197,-0.41499878,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[79.247,146.800,0.000],[0.00000000,0.90982197,-0.41499878,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[83.965,145.714,-3.026],[0.00000000,0.90982197,-0.41499878,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[87.043,145.006,-5.000],[0.00000000,0.90230834,-0.43109125,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[87.783,144.836,-5.000],[0.00000000,0.90046006,-0.43493872,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[91.508,143.625,-5.000],[0.00000000,0.90116900,-0.43346791,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[95.233,142.414,-5.000],[0.00000000,0.90942857,-0.41586017,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[98.941,141.151,-5.000],[0.00000000,0.91649129,-0.40005465,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[99.216,141.057,-5.000],[0.00000000,0.91710103,-0.39865487,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[103.200,139.700,-5.000],[0.00000000,0.92444511,-0.38131515,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[107.166,138.296,-5.000],[0.00000000,0.93079042,-0.36555327,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[107.445,138.197,-5.000],[0.00000000,0.93129807,-0.36425801,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[111.691,136.694,-5.000],[0.00000000,0.93784420,-0.34705656,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[115.921,135.148,-5.000],[0.00000000,0.94354077,-0.33125641,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[116.203,135.045,-5.000],[0.00000000,0.94396382,-0.33004895,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[120.714,133.395,-5.000],[0.00000000,0.94978993,-0.31288829,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[125.211,131.705,-5.000],[0.00000000,0.95488211,-0.29698513,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[127.527,130.835,-5.000],[0.00000000,0.95771369,-0.28772293,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[127.903,130.694,-4.749],[0.00000000,0.95816438,-0.28621849,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[130.274,129.803,-3.166],[0.00000000,0.96455288,-0.26388963,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[132.689,129.040,-1.583],[0.00000000,0.96799254,-0.25097898,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[135.104,128.277,0.000],[0.00000000,0.96799254,-0.25097898,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[135.104,128.277,5.000],[0.00000000,0.96799254,-0.25097898,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[135.104,128.277,15.000],[0.00000000,0.96799254,-0.25097898,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_413()
-    MoveL [[144.395,54.405,5.000],[0.00000000,0.90384424,-0.42786164,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[144.395,54.405,0.000],[0.00000000,0.90384424,-0.42786164,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[147.088,53.271,-1.827],[0.00000000,0.90384424,-0.42786164,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[149.781,52.136,-3.653],[0.00000000,0.90324114,-0.42913336,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[151.763,51.288,-5.000],[0.00000000,0.90279530,-0.43007052,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[152.468,50.986,-5.000],[0.00000000,0.90263625,-0.43040422,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[155.113,49.854,-5.000],[0.00000000,0.90263625,-0.43040422,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[159.762,47.864,-5.000],[0.00000000,0.90128823,-0.43321994,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[164.386,45.816,-5.000],[0.00000000,0.89993143,-0.43603144,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
-    MoveL [[164.725,45.666,-5.000],[0.00000000,0.89993143,-0.43603144,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
-    MoveL [[169.010,43.769,-5.000],[0.00000000,0.89835174,-0.43927684,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[173.267,41.809,-5.000],[0.00000000,0.89676035,-0.44251652,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
-    MoveL [[173.604,41.655,-5.000],[0.00000000,0.89676035,-0.44251652,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
-    MoveL [[177.525,39.850,-5.000],[0.00000000,0.89488535,-0.44629611,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[181.415,37.980,-5.000],[0.00000000,0.89299441,-0.45006775,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[181.748,37.819,-5.000],[0.00000000,0.89299441,-0.45006775,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[185.305,36.109,-5.000],[0.00000000,0.89073550,-0.45452203,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[188.826,34.328,-5.000],[0.00000000,0.88845436,-0.45896497,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[189.156,34.162,-5.000],[0.00000000,0.88845436,-0.45896497,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[192.348,32.548,-5.000],[0.00000000,0.88568489,-0.46428684,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[195.500,30.857,-5.000],[0.00000000,0.88288354,-0.46959201,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[195.826,30.683,-5.000],[0.00000000,0.88288354,-0.46959201,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[198.652,29.167,-5.000],[0.00000000,0.87941681,-0.47605260,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[201.433,27.570,-5.000],[0.00000000,0.87590280,-0.48248761,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[201.680,27.428,-5.000],[0.00000000,0.87590280,-0.48248761,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[202.345,27.045,-5.000],[0.00000000,0.87535575,-0.48347938,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[204.214,25.972,-3.653],[0.00000000,0.87381393,-0.48626045,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[206.722,24.472,-1.827],[0.00000000,0.87170880,-0.49002425,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[209.231,22.973,0.000],[0.00000000,0.87170880,-0.49002425,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[209.231,22.973,5.000],[0.00000000,0.87170880,-0.49002425,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[209.231,22.973,15.000],[0.00000000,0.87170880,-0.49002425,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_414()
-    MoveL [[146.682,59.834,5.000],[0.00000000,0.90384424,-0.42786164,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[146.682,59.834,0.000],[0.00000000,0.90384424,-0.42786164,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[149.375,58.699,-1.827],[0.00000000,0.90384424,-0.42786164,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[152.069,57.564,-3.653],[0.00000000,0.90324101,-0.42913364,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[154.050,56.716,-5.000],[0.00000000,0.90279506,-0.43007101,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[154.755,56.414,-5.000],[0.00000000,0.90263599,-0.43040478,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[157.427,55.271,-5.000],[0.00000000,0.90263599,-0.43040478,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[162.112,53.266,-5.000],[0.00000000,0.90128790,-0.43322065,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[166.772,51.202,-5.000],[0.00000000,0.89993102,-0.43603229,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[167.105,51.054,-5.000],[0.00000000,0.89993102,-0.43603229,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[171.433,49.138,-5.000],[0.00000000,0.89835121,-0.43927793,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[175.732,47.160,-5.000],[0.00000000,0.89675970,-0.44251785,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[176.061,47.008,-5.000],[0.00000000,0.89675970,-0.44251785,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[180.031,45.181,-5.000],[0.00000000,0.89488448,-0.44629784,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[183.969,43.287,-5.000],[0.00000000,0.89299333,-0.45006989,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[184.293,43.131,-5.000],[0.00000000,0.89299333,-0.45006989,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[187.908,41.393,-5.000],[0.00000000,0.89073403,-0.45452490,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[191.487,39.584,-5.000],[0.00000000,0.88845251,-0.45896856,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[191.805,39.423,-5.000],[0.00000000,0.88845251,-0.45896856,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[195.066,37.774,-5.000],[0.00000000,0.88568230,-0.46429179,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[198.287,36.047,-5.000],[0.00000000,0.88288019,-0.46959831,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[198.596,35.881,-5.000],[0.00000000,0.88288019,-0.46959831,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[201.508,34.320,-5.000],[0.00000000,0.87941194,-0.47606159,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[204.372,32.674,-5.000],[0.00000000,0.87589638,-0.48249926,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
-    MoveL [[204.702,32.484,-5.000],[0.00000000,0.87589638,-0.48249926,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
-    MoveL [[205.368,32.102,-5.000],[0.00000000,0.87535016,-0.48348950,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[207.236,31.028,-3.653],[0.00000000,0.87381069,-0.48626626,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[209.745,29.529,-1.827],[0.00000000,0.87170880,-0.49002425,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[212.253,28.029,0.000],[0.00000000,0.87170880,-0.49002425,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[212.253,28.029,5.000],[0.00000000,0.87170880,-0.49002425,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[212.253,28.029,15.000],[0.00000000,0.87170880,-0.49002425,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_415()
-    MoveL [[178.084,67.211,5.000],[0.00000000,0.98235595,0.18702081,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[178.084,67.211,0.000],[0.00000000,0.98235595,0.18702081,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[174.211,61.100,-4.522],[0.00000000,0.98235595,0.18702081,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
-    MoveL [[173.801,60.453,-5.000],[0.00000000,0.97996344,0.19917746,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[173.395,59.812,-5.000],[0.00000000,0.97744236,0.21120236,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[173.053,59.131,-5.000],[0.00000000,0.97363502,0.22811149,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[172.710,58.450,-5.000],[0.00000000,0.96954384,0.24491783,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[172.025,57.089,-5.000],[0.00000000,0.96533883,0.26099990,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_76, tBrush \WObj:=wCanvas;
-    MoveL [[171.377,55.709,-5.000],[0.00000000,0.96098976,0.27658396,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[171.355,55.662,-5.000],[0.00000000,0.96090237,0.27688739,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[170.685,54.235,-5.000],[0.00000000,0.95558388,0.29471926,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_79, tBrush \WObj:=wCanvas;
-    MoveL [[170.068,52.785,-5.000],[0.00000000,0.95011611,0.31189643,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_79, tBrush \WObj:=wCanvas;
-    MoveL [[169.385,51.183,-5.000],[0.00000000,0.94700590,0.32121616,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
-    MoveL [[168.735,49.657,-5.000],[0.00000000,0.94228091,0.33482337,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
-    MoveL [[168.084,48.130,-5.000],[0.00000000,0.93739236,0.34827513,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
-    MoveL [[167.498,46.579,-5.000],[0.00000000,0.93256023,0.36101443,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
-    MoveL [[166.911,45.027,-5.000],[0.00000000,0.92758139,0.37362115,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[166.827,44.806,-5.000],[0.00000000,0.92713503,0.37472743,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[166.198,43.144,-5.000],[0.00000000,0.92208684,0.38698302,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_89, tBrush \WObj:=wCanvas;
-    MoveL [[165.570,41.481,-5.000],[0.00000000,0.91690506,0.39910539,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_89, tBrush \WObj:=wCanvas;
-    MoveL [[164.428,38.115,-5.000],[0.00000000,0.90663148,0.42192340,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
-    MoveL [[164.348,37.878,-5.000],[0.00000000,0.90614733,0.42296220,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
-    MoveL [[163.126,34.274,-5.000],[0.00000000,0.89544801,0.44516611,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[162.011,30.636,-5.000],[0.00000000,0.88481050,0.46595104,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
-    MoveL [[161.934,30.386,-5.000],[0.00000000,0.88430088,0.46691750,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
-    MoveL [[160.742,26.497,-5.000],[0.00000000,0.87321571,0.48733389,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[159.649,22.580,-5.000],[0.00000000,0.86226440,0.50645839,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
-    MoveL [[159.200,20.969,-5.000],[0.00000000,0.85899588,0.51198251,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[159.092,20.581,-4.749],[0.00000000,0.85820606,0.51330533,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[158.411,18.142,-3.166],[0.00000000,0.85900154,0.51197301,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[157.622,15.736,-1.583],[0.00000000,0.86469625,0.50229513,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[156.832,13.329,0.000],[0.00000000,0.86469625,0.50229513,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[156.832,13.329,5.000],[0.00000000,0.86469625,0.50229513,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[156.832,13.329,15.000],[0.00000000,0.86469625,0.50229513,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_416()
-    MoveL [[185.509,65.535,5.000],[0.00000000,0.98235595,0.18702081,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[185.509,65.535,0.000],[0.00000000,0.98235595,0.18702081,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[181.226,58.778,-5.000],[0.00000000,0.98235595,0.18702081,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_95, tBrush \WObj:=wCanvas;
-    MoveL [[180.204,57.165,-5.000],[0.00000000,0.98235595,0.18702081,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_7, tBrush \WObj:=wCanvas;
-    MoveL [[179.450,55.975,-5.000],[0.00000000,0.98159913,0.19095328,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_7, tBrush \WObj:=wCanvas;
-    MoveL [[178.715,54.773,-5.000],[0.00000000,0.97883820,0.20463572,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_7, tBrush \WObj:=wCanvas;
-    MoveL [[177.980,53.571,-5.000],[0.00000000,0.97515161,0.22153855,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_7, tBrush \WObj:=wCanvas;
-    MoveL [[177.281,52.348,-5.000],[0.00000000,0.97130460,0.23783896,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[177.249,52.291,-5.000],[0.00000000,0.97120354,0.23825129,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[176.518,51.012,-5.000],[0.00000000,0.96634185,0.25726141,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_74, tBrush \WObj:=wCanvas;
-    MoveL [[175.839,49.703,-5.000],[0.00000000,0.96130322,0.27549252,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_74, tBrush \WObj:=wCanvas;
-    MoveL [[175.069,48.218,-5.000],[0.00000000,0.95851432,0.28504439,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_79, tBrush \WObj:=wCanvas;
-    MoveL [[174.344,46.822,-5.000],[0.00000000,0.95412087,0.29942173,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_79, tBrush \WObj:=wCanvas;
-    MoveL [[173.619,45.425,-5.000],[0.00000000,0.94954055,0.31364430,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_79, tBrush \WObj:=wCanvas;
-    MoveL [[172.960,43.997,-5.000],[0.00000000,0.94501239,0.32703452,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_79, tBrush \WObj:=wCanvas;
-    MoveL [[172.300,42.568,-5.000],[0.00000000,0.94031882,0.34029476,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[172.186,42.320,-5.000],[0.00000000,0.93983142,0.34163855,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[171.470,40.768,-5.000],[0.00000000,0.93501412,0.35461047,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_85, tBrush \WObj:=wCanvas;
-    MoveL [[170.753,39.216,-5.000],[0.00000000,0.93004394,0.36744833,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_85, tBrush \WObj:=wCanvas;
-    MoveL [[169.443,36.057,-5.000],[0.00000000,0.92016700,0.39152610,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[169.336,35.800,-5.000],[0.00000000,0.91965283,0.39273232,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[167.919,32.383,-5.000],[0.00000000,0.90925179,0.41624653,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[166.619,28.921,-5.000],[0.00000000,0.89887091,0.43821352,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[166.519,28.656,-5.000],[0.00000000,0.89834014,0.43930058,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[165.118,24.928,-5.000],[0.00000000,0.88744835,0.46090718,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[163.827,21.161,-5.000],[0.00000000,0.87665258,0.48112394,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_64, tBrush \WObj:=wCanvas;
-    MoveL [[163.411,19.946,-5.000],[0.00000000,0.87423113,0.48550996,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_64, tBrush \WObj:=wCanvas;
-    MoveL [[162.822,18.226,-5.000],[0.00000000,0.86987535,0.49327160,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
-    MoveL [[162.350,16.850,-4.091],[0.00000000,0.86634751,0.49944169,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
-    MoveL [[161.330,13.740,-2.045],[0.00000000,0.86469625,0.50229513,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[160.310,10.631,0.000],[0.00000000,0.86469625,0.50229513,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[160.310,10.631,5.000],[0.00000000,0.86469625,0.50229513,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[160.310,10.631,15.000],[0.00000000,0.86469625,0.50229513,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_417()
-    MoveL [[190.193,59.536,5.000],[0.00000000,0.98235595,0.18702081,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[190.193,59.536,0.000],[0.00000000,0.98235595,0.18702081,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[186.203,53.240,-4.659],[0.00000000,0.98235595,0.18702081,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_32, tBrush \WObj:=wCanvas;
-    MoveL [[185.911,52.779,-5.000],[0.00000000,0.98389781,0.17873190,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_32, tBrush \WObj:=wCanvas;
-    MoveL [[185.505,52.138,-5.000],[0.00000000,0.98592636,0.16718017,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[184.720,51.096,-5.000],[0.00000000,0.98758122,0.15710929,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_65, tBrush \WObj:=wCanvas;
-    MoveL [[183.935,50.054,-5.000],[0.00000000,0.98447759,0.17551035,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_65, tBrush \WObj:=wCanvas;
-    MoveL [[183.188,48.984,-5.000],[0.00000000,0.98116062,0.19319380,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[183.143,48.921,-5.000],[0.00000000,0.98105582,0.19372525,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[182.351,47.788,-5.000],[0.00000000,0.97668546,0.21467536,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_69, tBrush \WObj:=wCanvas;
-    MoveL [[181.614,46.619,-5.000],[0.00000000,0.97206484,0.23471249,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_69, tBrush \WObj:=wCanvas;
-    MoveL [[180.753,45.254,-5.000],[0.00000000,0.96964923,0.24450024,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
-    MoveL [[179.953,43.987,-5.000],[0.00000000,0.96561075,0.25999207,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
-    MoveL [[179.154,42.720,-5.000],[0.00000000,0.96135004,0.27532909,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
-    MoveL [[178.424,41.412,-5.000],[0.00000000,0.95711461,0.28970956,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
-    MoveL [[177.695,40.103,-5.000],[0.00000000,0.95268440,0.30396125,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[177.545,39.835,-5.000],[0.00000000,0.95217630,0.30554918,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[176.741,38.393,-5.000],[0.00000000,0.94759979,0.31945992,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
-    MoveL [[175.936,36.950,-5.000],[0.00000000,0.94284378,0.33323506,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
-    MoveL [[175.199,35.473,-5.000],[0.00000000,0.93816753,0.34618158,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
-    MoveL [[174.461,33.995,-5.000],[0.00000000,0.93333245,0.35901328,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[174.325,33.722,-5.000],[0.00000000,0.93280282,0.36038716,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[173.519,32.107,-5.000],[0.00000000,0.92782927,0.37300516,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
-    MoveL [[172.713,30.493,-5.000],[0.00000000,0.92270624,0.38550381,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
-    MoveL [[171.229,27.204,-5.000],[0.00000000,0.91255912,0.40894481,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[171.104,26.926,-5.000],[0.00000000,0.91201801,0.41015016,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[169.495,23.359,-5.000],[0.00000000,0.90132535,0.43314271,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[168.007,19.740,-5.000],[0.00000000,0.89067077,0.45464885,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_79, tBrush \WObj:=wCanvas;
-    MoveL [[167.404,18.273,-5.000],[0.00000000,0.88780657,0.46021680,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[167.251,17.901,-4.749],[0.00000000,0.88707612,0.46162317,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[166.770,16.729,-3.957],[0.00000000,0.88047909,0.47408499,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
-    MoveL [[166.289,15.558,-3.166],[0.00000000,0.87371216,0.48644328,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
-    MoveL [[165.499,13.152,-1.583],[0.00000000,0.86469625,0.50229513,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[164.710,10.745,0.000],[0.00000000,0.86469625,0.50229513,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[164.710,10.745,5.000],[0.00000000,0.86469625,0.50229513,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[164.710,10.745,15.000],[0.00000000,0.86469625,0.50229513,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_418()
-    MoveL [[151.208,10.740,5.000],[0.00000000,0.98897276,0.14809752,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[151.208,10.740,0.000],[0.00000000,0.98897276,0.14809752,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[153.280,12.801,-1.827],[0.00000000,0.98897276,0.14809752,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[155.352,14.862,-3.653],[0.00000000,0.98827358,0.15269361,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[156.851,16.410,-5.000],[0.00000000,0.98774434,0.15608048,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[157.385,16.961,-5.000],[0.00000000,0.98755303,0.15728641,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[160.572,20.251,-5.000],[0.00000000,0.98755303,0.15728641,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[164.746,24.561,-5.000],[0.00000000,0.98614622,0.16587837,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[168.768,29.013,-5.000],[0.00000000,0.98466466,0.17445775,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[170.172,30.567,-5.000],[0.00000000,0.98466466,0.17445775,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[174.193,35.020,-5.000],[0.00000000,0.98324101,0.18231050,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[178.071,39.599,-5.000],[0.00000000,0.98175473,0.19015164,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[179.818,41.661,-5.000],[0.00000000,0.98175473,0.19015164,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[183.695,46.240,-5.000],[0.00000000,0.98033498,0.19734062,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[187.437,50.930,-5.000],[0.00000000,0.97886259,0.20451900,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[191.430,55.935,-5.000],[0.00000000,0.97886259,0.20451900,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[191.909,56.535,-5.000],[0.00000000,0.97867740,0.20540337,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[193.253,58.220,-3.653],[0.00000000,0.97815320,0.20788533,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[195.043,60.530,-1.827],[0.00000000,0.97743224,0.21124919,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[196.834,62.839,0.000],[0.00000000,0.97743224,0.21124919,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[196.834,62.839,5.000],[0.00000000,0.97743224,0.21124919,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[196.834,62.839,15.000],[0.00000000,0.97743224,0.21124919,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_419()
-    MoveL [[147.054,14.916,5.000],[0.00000000,0.98897276,0.14809752,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[147.054,14.916,0.000],[0.00000000,0.98897276,0.14809752,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[149.126,16.977,-1.827],[0.00000000,0.98897276,0.14809752,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[151.198,19.038,-3.653],[0.00000000,0.98827333,0.15269521,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[152.697,20.586,-5.000],[0.00000000,0.98774390,0.15608324,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[153.231,21.137,-5.000],[0.00000000,0.98755252,0.15728959,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[156.268,24.273,-5.000],[0.00000000,0.98755252,0.15728959,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[160.443,28.583,-5.000],[0.00000000,0.98614574,0.16588121,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[164.464,33.036,-5.000],[0.00000000,0.98466422,0.17446026,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_95, tBrush \WObj:=wCanvas;
-    MoveL [[165.736,34.444,-5.000],[0.00000000,0.98466422,0.17446026,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_95, tBrush \WObj:=wCanvas;
-    MoveL [[169.758,38.897,-5.000],[0.00000000,0.98324059,0.18231274,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[173.636,43.475,-5.000],[0.00000000,0.98175435,0.19015361,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[175.266,45.400,-5.000],[0.00000000,0.98175435,0.19015361,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[179.143,49.979,-5.000],[0.00000000,0.98033463,0.19734239,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[182.885,54.669,-5.000],[0.00000000,0.97886227,0.20452056,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[186.775,59.545,-5.000],[0.00000000,0.97886227,0.20452056,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[187.254,60.145,-5.000],[0.00000000,0.97867712,0.20540473,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[188.597,61.830,-3.653],[0.00000000,0.97815304,0.20788611,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[190.388,64.139,-1.827],[0.00000000,0.97743224,0.21124919,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[192.179,66.449,0.000],[0.00000000,0.97743224,0.21124919,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[192.179,66.449,5.000],[0.00000000,0.97743224,0.21124919,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[192.179,66.449,15.000],[0.00000000,0.97743224,0.21124919,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_420()
-    MoveL [[184.578,83.705,5.000],[0.00000000,0.91838527,-0.39568737,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[184.578,83.705,0.000],[0.00000000,0.91838527,-0.39568737,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[189.511,82.787,-3.136],[0.00000000,0.91838527,-0.39568737,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[192.443,82.241,-5.000],[0.00000000,0.92295040,-0.38491891,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[193.189,82.103,-5.000],[0.00000000,0.92409211,-0.38216981,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[195.045,81.869,-5.000],[0.00000000,0.93128240,-0.36429808,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_94, tBrush \WObj:=wCanvas;
-    MoveL [[196.901,81.635,-5.000],[0.00000000,0.93805990,-0.34647312,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_94, tBrush \WObj:=wCanvas;
-    MoveL [[198.861,81.388,-5.000],[0.00000000,0.94221727,-0.33500242,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
-    MoveL [[200.613,81.168,-5.000],[0.00000000,0.94316583,-0.33232246,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
-    MoveL [[202.356,80.892,-5.000],[0.00000000,0.94426934,-0.32917384,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[202.424,80.881,-5.000],[0.00000000,0.94441225,-0.32876361,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[204.100,80.616,-5.000],[0.00000000,0.94600580,-0.32414971,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_85, tBrush \WObj:=wCanvas;
-    MoveL [[205.769,80.313,-5.000],[0.00000000,0.94767389,-0.31924002,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[205.835,80.301,-5.000],[0.00000000,0.94781182,-0.31883028,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[207.438,80.009,-5.000],[0.00000000,0.94913324,-0.31487472,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_81, tBrush \WObj:=wCanvas;
-    MoveL [[209.033,79.678,-5.000],[0.00000000,0.95053771,-0.31060919,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[209.098,79.664,-5.000],[0.00000000,0.95067128,-0.31020014,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[210.628,79.346,-5.000],[0.00000000,0.95173495,-0.30692113,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
-    MoveL [[212.150,78.986,-5.000],[0.00000000,0.95288873,-0.30332009,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[212.212,78.972,-5.000],[0.00000000,0.95301840,-0.30291241,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[213.672,78.627,-5.000],[0.00000000,0.95383348,-0.30033595,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
-    MoveL [[215.121,78.240,-5.000],[0.00000000,0.95474440,-0.29742751,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[215.180,78.224,-5.000],[0.00000000,0.95487050,-0.29702243,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[216.570,77.852,-5.000],[0.00000000,0.95544123,-0.29518141,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_72, tBrush \WObj:=wCanvas;
-    MoveL [[217.947,77.437,-5.000],[0.00000000,0.95611221,-0.29300077,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[218.003,77.420,-5.000],[0.00000000,0.95623488,-0.29260015,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[219.324,77.022,-5.000],[0.00000000,0.95656065,-0.29153340,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_69, tBrush \WObj:=wCanvas;
-    MoveL [[220.629,76.578,-5.000],[0.00000000,0.95698965,-0.29012205,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[220.683,76.560,-5.000],[0.00000000,0.95710886,-0.28972853,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[221.661,76.228,-5.000],[0.00000000,0.95716889,-0.28953018,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[221.935,76.135,-4.819],[0.00000000,0.95718420,-0.28947953,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[223.171,75.663,-3.992],[0.00000000,0.95736407,-0.28888412,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
-    MoveL [[224.406,75.191,-3.166],[0.00000000,0.95007064,-0.31203490,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_39, tBrush \WObj:=wCanvas;
-    MoveL [[224.986,74.873,-2.752],[0.00000000,0.94459336,-0.32824288,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_39, tBrush \WObj:=wCanvas;
-    MoveL [[225.566,74.555,-2.339],[0.00000000,0.93883960,-0.34435478,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_39, tBrush \WObj:=wCanvas;
-    MoveL [[228.847,72.754,0.000],[0.00000000,0.93883960,-0.34435478,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[228.847,72.754,5.000],[0.00000000,0.93883960,-0.34435478,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[228.847,72.754,15.000],[0.00000000,0.93883960,-0.34435478,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_421()
-    MoveL [[183.373,91.220,5.000],[0.00000000,0.91838527,-0.39568737,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[183.373,91.220,0.000],[0.00000000,0.91838527,-0.39568737,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[190.679,89.861,-4.645],[0.00000000,0.91838527,-0.39568737,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_34, tBrush \WObj:=wCanvas;
-    MoveL [[191.238,89.757,-5.000],[0.00000000,0.91806358,-0.39643318,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_34, tBrush \WObj:=wCanvas;
-    MoveL [[194.500,89.150,-5.000],[0.00000000,0.91617393,-0.40078090,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[198.305,88.354,-5.000],[0.00000000,0.92328093,-0.38412541,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[200.307,87.936,-5.000],[0.00000000,0.92788340,-0.37287048,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
-    MoveL [[202.109,87.559,-5.000],[0.00000000,0.92850724,-0.37131430,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
-    MoveL [[203.896,87.117,-5.000],[0.00000000,0.92929561,-0.36933680,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[203.961,87.101,-5.000],[0.00000000,0.92944519,-0.36896020,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[205.683,86.674,-5.000],[0.00000000,0.93092833,-0.36520192,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_89, tBrush \WObj:=wCanvas;
-    MoveL [[207.393,86.203,-5.000],[0.00000000,0.93249556,-0.36118144,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[207.456,86.185,-5.000],[0.00000000,0.93264080,-0.36080623,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[209.104,85.731,-5.000],[0.00000000,0.93381809,-0.35774821,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_85, tBrush \WObj:=wCanvas;
-    MoveL [[210.737,85.229,-5.000],[0.00000000,0.93508829,-0.35441485,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[210.798,85.210,-5.000],[0.00000000,0.93522988,-0.35404105,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[212.370,84.728,-5.000],[0.00000000,0.93611190,-0.35170231,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_82, tBrush \WObj:=wCanvas;
-    MoveL [[213.927,84.197,-5.000],[0.00000000,0.93709407,-0.34907693,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[213.986,84.177,-5.000],[0.00000000,0.93723257,-0.34870491,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[215.484,83.666,-5.000],[0.00000000,0.93782410,-0.34711086,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_79, tBrush \WObj:=wCanvas;
-    MoveL [[216.963,83.105,-5.000],[0.00000000,0.93852158,-0.34522057,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[217.020,83.084,-5.000],[0.00000000,0.93865741,-0.34485109,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[218.443,82.544,-5.000],[0.00000000,0.93895790,-0.34403206,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_76, tBrush \WObj:=wCanvas;
-    MoveL [[219.846,81.954,-5.000],[0.00000000,0.93936865,-0.34290893,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[219.900,81.932,-5.000],[0.00000000,0.93950210,-0.34254315,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[221.249,81.364,-5.000],[0.00000000,0.93950588,-0.34253277,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
-    MoveL [[222.575,80.744,-5.000],[0.00000000,0.93962268,-0.34221224,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[222.626,80.720,-5.000],[0.00000000,0.93975388,-0.34185180,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[223.901,80.124,-5.000],[0.00000000,0.93945043,-0.34268483,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_68, tBrush \WObj:=wCanvas;
-    MoveL [[225.109,79.496,-5.000],[0.00000000,0.93926755,-0.34318576,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[225.151,79.475,-4.971],[0.00000000,0.93926101,-0.34320367,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[226.400,78.825,-4.091],[0.00000000,0.94074818,-0.33910598,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
-    MoveL [[227.635,78.148,-3.211],[0.00000000,0.93883960,-0.34435478,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
-    MoveL [[232.138,75.677,0.000],[0.00000000,0.93883960,-0.34435478,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[232.138,75.677,5.000],[0.00000000,0.93883960,-0.34435478,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[232.138,75.677,15.000],[0.00000000,0.93883960,-0.34435478,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_422()
-    MoveL [[187.200,97.799,5.000],[0.00000000,0.91838527,-0.39568737,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[187.200,97.799,0.000],[0.00000000,0.91838527,-0.39568737,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[191.824,96.939,-2.939],[0.00000000,0.91838527,-0.39568737,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[195.065,96.336,-5.000],[0.00000000,0.91042232,-0.41368006,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[195.811,96.197,-5.000],[0.00000000,0.90853917,-0.41779968,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[199.708,95.073,-5.000],[0.00000000,0.90831157,-0.41829426,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[201.752,94.484,-5.000],[0.00000000,0.91331221,-0.40726013,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_96, tBrush \WObj:=wCanvas;
-    MoveL [[203.605,93.950,-5.000],[0.00000000,0.91362374,-0.40656077,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_96, tBrush \WObj:=wCanvas;
-    MoveL [[205.436,93.341,-5.000],[0.00000000,0.91409987,-0.40548911,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[205.497,93.321,-5.000],[0.00000000,0.91425113,-0.40514797,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[207.266,92.732,-5.000],[0.00000000,0.91562041,-0.40204387,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_93, tBrush \WObj:=wCanvas;
-    MoveL [[209.018,92.092,-5.000],[0.00000000,0.91707596,-0.39871254,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[209.077,92.071,-5.000],[0.00000000,0.91722317,-0.39837377,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[210.769,91.452,-5.000],[0.00000000,0.91825450,-0.39599076,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
-    MoveL [[212.441,90.781,-5.000],[0.00000000,0.91938091,-0.39336845,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[212.498,90.758,-5.000],[0.00000000,0.91952482,-0.39303194,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[214.112,90.110,-5.000],[0.00000000,0.92022533,-0.39138898,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_87, tBrush \WObj:=wCanvas;
-    MoveL [[215.704,89.407,-5.000],[0.00000000,0.92102804,-0.38949627,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[215.759,89.383,-5.000],[0.00000000,0.92116927,-0.38916215,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[217.295,88.704,-5.000],[0.00000000,0.92153978,-0.38828395,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
-    MoveL [[218.806,87.970,-5.000],[0.00000000,0.92201805,-0.38714690,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[218.858,87.945,-5.000],[0.00000000,0.92215713,-0.38681550,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[220.316,87.236,-5.000],[0.00000000,0.92219257,-0.38673099,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_81, tBrush \WObj:=wCanvas;
-    MoveL [[221.745,86.471,-5.000],[0.00000000,0.92233980,-0.38637972,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[221.795,86.444,-5.000],[0.00000000,0.92247718,-0.38605161,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[223.174,85.706,-5.000],[0.00000000,0.92216695,-0.38679208,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
-    MoveL [[224.521,84.910,-5.000],[0.00000000,0.92197097,-0.38725899,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[224.568,84.882,-5.000],[0.00000000,0.92210701,-0.38693497,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[225.868,84.113,-5.000],[0.00000000,0.92143532,-0.38853179,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[225.938,84.067,-5.000],[0.00000000,0.92140463,-0.38860456,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[227.131,83.286,-4.109],[0.00000000,0.92087868,-0.38984929,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
-    MoveL [[227.762,82.873,-3.638],[0.00000000,0.92651747,-0.37625176,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
-    MoveL [[228.394,82.459,-3.166],[0.00000000,0.93195165,-0.36258258,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
-    MoveL [[229.717,81.733,-2.222],[0.00000000,0.93883960,-0.34435478,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_89, tBrush \WObj:=wCanvas;
-    MoveL [[232.835,80.023,0.000],[0.00000000,0.93883960,-0.34435478,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[232.835,80.023,5.000],[0.00000000,0.93883960,-0.34435478,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[232.835,80.023,15.000],[0.00000000,0.93883960,-0.34435478,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
 ENDMODULE

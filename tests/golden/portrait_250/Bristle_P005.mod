@@ -1,9 +1,215 @@
 MODULE Bristle_P005
-  ! bristle painting program Bristle: module 6 of 8: part 5, strokes 423..543; loaded and run by Bristle:main
+  ! bristle painting program Bristle: module 6 of 8: part 5, strokes 406..517; loaded and run by Bristle:main
   ! Strokes: examples/portrait_250.csv
   ! Stroke file sha256: 415164db453818e6fc917f6274a0d377d1f6570b28c970d0e521e266a6aebb26
   ! Cell: paper cell: IRB 120, horizontal canvas, 5 greys (<default cell>)
   PROC Part005()
+    ! stroke 406: source stroke 75, grey10
+    IF nLastStroke < 406 THEN
+      IF bResume THEN
+        ResumeAt [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey10;
+      Wipe_grey10;
+      MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-22.5469,22.4745,36.4409,0.0000,31.0846,167.7769],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_406;
+      nLastStroke := 406;
+    ENDIF
+    ! stroke 407: source stroke 88, grey10
+    IF nLastStroke < 407 THEN
+      IF bResume THEN
+        Redip_grey10;
+        GoEntry [[1.084,178.207,15.000],[0.00000000,0.83498384,-0.55027446,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-21.0607,26.6066,30.2022,0.0000,33.1912,135.7110],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_407;
+      nLastStroke := 407;
+    ENDIF
+    ! stroke 408: source stroke 88, grey10
+    IF nLastStroke < 408 THEN
+      IF bResume THEN
+        Redip_grey10;
+        GoEntry [[2.542,185.677,15.000],[0.00000000,0.83498384,-0.55027446,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-21.2855,25.4050,32.0425,0.0000,32.5525,135.4862],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_408;
+      nLastStroke := 408;
+    ENDIF
+    ! stroke 409: source stroke 88, grey10
+    IF nLastStroke < 409 THEN
+      IF bResume THEN
+        ResumeAt [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey10;
+      Wipe_grey10;
+      MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-20.6451,24.3412,33.6543,0.0000,32.0045,136.1266],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_409;
+      nLastStroke := 409;
+    ENDIF
+    ! stroke 410: source stroke 123, grey10
+    IF nLastStroke < 410 THEN
+      IF bResume THEN
+        Redip_grey10;
+        GoEntry [[76.032,132.829,15.000],[0.00000000,0.90982197,-0.41499878,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-7.5965,30.7272,23.7434,0.0000,35.5294,131.4420],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_410;
+      nLastStroke := 410;
+    ENDIF
+    ! stroke 411: source stroke 123, grey10
+    IF nLastStroke < 411 THEN
+      IF bResume THEN
+        Redip_grey10;
+        GoEntry [[75.145,140.388,15.000],[0.00000000,0.90982197,-0.41499878,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-7.8929,29.5361,25.6328,0.0000,34.8311,131.1456],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_411;
+      nLastStroke := 411;
+    ENDIF
+    ! stroke 412: source stroke 123, grey10
+    IF nLastStroke < 412 THEN
+      IF bResume THEN
+        Redip_grey10;
+        GoEntry [[79.247,146.800,15.000],[0.00000000,0.90982197,-0.41499878,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-7.3810,28.4249,27.3793,0.0000,34.1958,131.6575],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_412;
+      nLastStroke := 412;
+    ENDIF
+    ! stroke 413: source stroke 140, grey10
+    IF nLastStroke < 413 THEN
+      IF bResume THEN
+        ResumeAt [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey10;
+      Wipe_grey10;
+      MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[2.4923,43.5315,2.4982,0.0000,43.9704,143.1561],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_413;
+      nLastStroke := 413;
+    ENDIF
+    ! stroke 414: source stroke 140, grey10
+    IF nLastStroke < 414 THEN
+      IF bResume THEN
+        Redip_grey10;
+        GoEntry [[146.682,59.834,15.000],[0.00000000,0.90384424,-0.42786164,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[2.8201,42.5749,4.1354,0.0000,43.2897,143.4839],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_414;
+      nLastStroke := 414;
+    ENDIF
+    ! stroke 415: source stroke 127, grey10
+    IF nLastStroke < 415 THEN
+      IF bResume THEN
+        Redip_grey10;
+        GoEntry [[178.084,67.211,15.000],[0.00000000,0.98235595,0.18702081,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[6.9927,41.7449,5.5503,0.0000,42.7048,75.4347],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_415;
+      nLastStroke := 415;
+    ENDIF
+    ! stroke 416: source stroke 127, grey10
+    IF nLastStroke < 416 THEN
+      IF bResume THEN
+        Redip_grey10;
+        GoEntry [[185.509,65.535,15.000],[0.00000000,0.98235595,0.18702081,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[7.9287,42.2107,4.7569,0.0000,43.0324,76.3707],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_416;
+      nLastStroke := 416;
+    ENDIF
+    ! stroke 417: source stroke 127, grey10
+    IF nLastStroke < 417 THEN
+      IF bResume THEN
+        ResumeAt [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey10;
+      Wipe_grey10;
+      MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[8.4193,43.3950,2.7322,0.0000,43.8728,76.8613],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_417;
+      nLastStroke := 417;
+    ENDIF
+    ! stroke 418: source stroke 133, grey10
+    IF nLastStroke < 418 THEN
+      IF bResume THEN
+        Redip_grey10;
+        GoEntry [[151.208,10.740,15.000],[0.00000000,0.98897276,0.14809752,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[3.0662,52.0454,-12.3433,0.0000,50.2979,76.0329],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_418;
+      nLastStroke := 418;
+    ENDIF
+    ! stroke 419: source stroke 133, grey10
+    IF nLastStroke < 419 THEN
+      IF bResume THEN
+        Redip_grey10;
+        GoEntry [[147.054,14.916,15.000],[0.00000000,0.98897276,0.14809752,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[2.6031,51.1353,-10.7361,0.0000,49.6008,75.5697],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_419;
+      nLastStroke := 419;
+    ENDIF
+    ! stroke 420: source stroke 134, grey10
+    IF nLastStroke < 420 THEN
+      IF bResume THEN
+        Redip_grey10;
+        GoEntry [[184.578,83.705,15.000],[0.00000000,0.91838527,-0.39568737,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[8.1445,39.0456,10.1134,0.0000,40.8410,144.7622],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_420;
+      nLastStroke := 420;
+    ENDIF
+    ! stroke 421: source stroke 134, grey10
+    IF nLastStroke < 421 THEN
+      IF bResume THEN
+        ResumeAt [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey10;
+      Wipe_grey10;
+      MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[8.1267,37.7475,12.2856,0.0000,39.9669,144.7444],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_421;
+      nLastStroke := 421;
+    ENDIF
+    ! stroke 422: source stroke 134, grey10
+    IF nLastStroke < 422 THEN
+      IF bResume THEN
+        Redip_grey10;
+        GoEntry [[187.200,97.799,15.000],[0.00000000,0.91838527,-0.39568737,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[8.7911,36.7442,13.9539,0.0000,39.3019,145.4088],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_422;
+      nLastStroke := 422;
+    ENDIF
     ! stroke 423: source stroke 136, grey50
     IF nLastStroke < 423 THEN
       IF bResume THEN
@@ -1149,319 +1355,661 @@ MODULE Bristle_P005
       Stroke_517;
       nLastStroke := 517;
     ENDIF
-    ! stroke 518: source stroke 174, grey70
-    IF nLastStroke < 518 THEN
-      IF bResume THEN
-        Redip_grey70;
-        GoEntry [[81.353,189.523,15.000],[0.00000000,0.74767934,0.66405994,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[-8.0023,21.5789,37.7582,0.0000,30.6629,-1.2228],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_518;
-      nLastStroke := 518;
-    ENDIF
-    ! stroke 519: source stroke 107, grey70
-    IF nLastStroke < 519 THEN
-      IF bResume THEN
-        ResumeAt [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[81.4976,35.9594,9.5864,0.0000,44.4542,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-        MoveAbsJ [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey70;
-      Wipe_grey70;
-      MoveAbsJ [[81.4976,35.9594,9.5864,0.0000,44.4542,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[2.4932,23.7711,34.5110,0.0000,31.7178,-52.7332],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_519;
-      nLastStroke := 519;
-    ENDIF
-    ! stroke 520: source stroke 107, grey70
-    IF nLastStroke < 520 THEN
-      IF bResume THEN
-        Redip_grey70;
-        GoEntry [[136.510,180.267,15.000],[0.00000000,0.29882023,0.95430942,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[2.0616,22.6121,36.2374,0.0000,31.1505,-53.1649],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_520;
-      nLastStroke := 520;
-    ENDIF
-    ! stroke 521: source stroke 107, grey70
-    IF nLastStroke < 521 THEN
-      IF bResume THEN
-        Redip_grey70;
-        GoEntry [[138.905,187.492,15.000],[0.00000000,0.29882023,0.95430942,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[2.5477,21.4639,37.9264,0.0000,30.6097,-52.6788],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_521;
-      nLastStroke := 521;
-    ENDIF
-    ! stroke 522: source stroke 106, grey70
-    IF nLastStroke < 522 THEN
-      IF bResume THEN
-        Redip_grey70;
-        GoEntry [[197.918,121.785,15.000],[0.00000000,0.76514829,0.64385410,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[10.9125,33.1301,19.8810,0.0000,36.9890,20.7529],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_522;
-      nLastStroke := 522;
-    ENDIF
-    ! stroke 523: source stroke 106, grey70
-    IF nLastStroke < 523 THEN
-      IF bResume THEN
-        ResumeAt [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey70;
-      Wipe_grey70;
-      MoveAbsJ [[10.2699,33.2646,19.6627,0.0000,37.0726,20.1103],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_523;
-      nLastStroke := 523;
-    ENDIF
-    ! stroke 524: source stroke 106, grey70
-    IF nLastStroke < 524 THEN
-      IF bResume THEN
-        Redip_grey70;
-        GoEntry [[189.631,121.539,15.000],[0.00000000,0.76514829,0.64385410,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[9.6912,32.9269,20.2101,0.0000,36.8630,19.5315],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_524;
-      nLastStroke := 524;
-    ENDIF
-    ! stroke 525: source stroke 117, grey70
-    IF nLastStroke < 525 THEN
-      IF bResume THEN
-        Redip_grey70;
-        GoEntry [[195.730,196.493,15.000],[0.00000000,0.99955131,-0.02995279,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[13.1183,21.2737,38.2042,0.0000,30.5222,106.5511],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_525;
-      nLastStroke := 525;
-    ENDIF
-    ! stroke 526: source stroke 117, grey70
-    IF nLastStroke < 526 THEN
-      IF bResume THEN
-        Redip_grey70;
-        GoEntry [[197.780,192.598,15.000],[0.00000000,0.99955131,-0.02995279,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[13.3199,21.9614,37.1972,0.0000,30.8414,106.7528],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_526;
-      nLastStroke := 526;
-    ENDIF
-    ! stroke 527: source stroke 117, grey70
-    IF nLastStroke < 527 THEN
-      IF bResume THEN
-        Redip_grey70;
-        GoEntry [[196.899,188.285,15.000],[0.00000000,0.99955131,-0.02995279,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[12.9885,22.6055,36.2471,0.0000,31.1474,106.4213],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_527;
-      nLastStroke := 527;
-    ENDIF
-    ! stroke 528: source stroke 124, grey70
-    IF nLastStroke < 528 THEN
-      IF bResume THEN
-        ResumeAt [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey70;
-      Wipe_grey70;
-      MoveAbsJ [[3.1942,22.9988,35.6637,0.0000,31.3375,38.5939],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_528;
-      nLastStroke := 528;
-    ENDIF
-    ! stroke 529: source stroke 124, grey70
-    IF nLastStroke < 529 THEN
-      IF bResume THEN
-        Redip_grey70;
-        GoEntry [[150.159,175.683,15.000],[0.00000000,0.88861624,0.45865148,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[4.4359,23.4726,34.9577,0.0000,31.5697,39.8356],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_529;
-      nLastStroke := 529;
-    ENDIF
-    ! stroke 530: source stroke 124, grey70
-    IF nLastStroke < 530 THEN
-      IF bResume THEN
-        Redip_grey70;
-        GoEntry [[157.297,178.327,15.000],[0.00000000,0.88861624,0.45865148,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[5.7334,23.1510,35.4373,0.0000,31.4117,41.1331],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_530;
-      nLastStroke := 530;
-    ENDIF
-    ! stroke 531: source stroke 97, grey70
-    IF nLastStroke < 531 THEN
-      IF bResume THEN
-        Redip_grey70;
-        GoEntry [[137.761,233.217,15.000],[0.00000000,0.43573506,0.90007497,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[2.7385,13.9254,48.4355,0.0000,27.6392,-35.5973],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_531;
-      nLastStroke := 531;
-    ENDIF
-    ! stroke 532: source stroke 97, grey70
-    IF nLastStroke < 532 THEN
-      IF bResume THEN
-        Redip_grey70;
-        GoEntry [[142.152,239.434,15.000],[0.00000000,0.43573506,0.90007497,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[3.7661,12.9091,49.7678,0.0000,27.3231,-34.5697],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_532;
-      nLastStroke := 532;
-    ENDIF
-    ! stroke 533: source stroke 97, grey70
-    IF nLastStroke < 533 THEN
-      IF bResume THEN
-        Redip_grey70;
-        GoEntry [[141.613,247.026,15.000],[0.00000000,0.43573506,0.90007497,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[3.7572,11.5943,51.4592,0.0000,26.9465,-34.5786],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_533;
-      nLastStroke := 533;
-    ENDIF
-    ! stroke 534: source stroke 173, grey70
-    IF nLastStroke < 534 THEN
-      IF bResume THEN
-        ResumeAt [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey70;
-      Wipe_grey70;
-      MoveAbsJ [[81.4976,35.9594,9.5864,0.0000,44.4542,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[-5.2047,12.9413,49.7259,0.0000,27.3328,-94.8717],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_534;
-      nLastStroke := 534;
-    ENDIF
-    ! stroke 535: source stroke 173, grey70
-    IF nLastStroke < 535 THEN
-      IF bResume THEN
-        Redip_grey70;
-        GoEntry [[98.576,244.985,15.000],[0.00000000,0.00290578,0.99999578,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[-5.9157,12.0909,50.8247,0.0000,27.0844,-95.5827],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_535;
-      nLastStroke := 535;
-    ENDIF
-    ! stroke 536: source stroke 206, grey30
-    IF nLastStroke < 536 THEN
-      IF bResume THEN
-        ResumeAt [[-49.9936,45.8709,10.3236,0.0000,33.8055,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[-49.9936,45.8709,10.3236,0.0000,33.8055,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Wash;
-      MoveAbsJ [[-68.0035,51.0005,9.3731,0.0000,29.6264,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Dry;
-      MoveAbsJ [[-68.0035,35.9513,9.5994,0.0000,44.4493,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Dip_grey30;
-      Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[-21.9393,14.3552,47.8655,0.0000,27.7792,-143.5276],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_536;
-      nLastStroke := 536;
-    ENDIF
-    ! stroke 537: source stroke 206, grey30
-    IF nLastStroke < 537 THEN
-      IF bResume THEN
-        Redip_grey30;
-        GoEntry [[17.509,249.900,15.000],[0.00000000,0.26012268,-0.96557557,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[-23.2576,14.7928,47.2815,0.0000,27.9257,-143.4123],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_537;
-      nLastStroke := 537;
-    ENDIF
-    ! stroke 538: source stroke 195, grey30
-    IF nLastStroke < 538 THEN
-      IF bResume THEN
-        Redip_grey30;
-        GoEntry [[86.228,189.915,15.000],[0.00000000,0.57326538,-0.81936976,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[-7.1271,21.4126,38.0013,0.0000,30.5860,-167.0836],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_538;
-      nLastStroke := 538;
-    ENDIF
-    ! stroke 539: source stroke 195, grey30
-    IF nLastStroke < 539 THEN
-      IF bResume THEN
-        Redip_grey30;
-        GoEntry [[80.391,189.118,15.000],[0.00000000,0.57326538,-0.81936976,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[-8.1657,21.6655,37.6314,0.0000,30.7031,-168.1222],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_539;
-      nLastStroke := 539;
-    ENDIF
-    ! stroke 540: source stroke 192, grey30
-    IF nLastStroke < 540 THEN
-      IF bResume THEN
-        Redip_grey30;
-        GoEntry [[94.171,143.463,15.000],[0.00000000,0.58788995,-0.80894091,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[-4.9420,28.7010,26.9468,0.0000,34.3522,-166.9568],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_540;
-      nLastStroke := 540;
-    ENDIF
-    ! stroke 541: source stroke 192, grey30
-    IF nLastStroke < 541 THEN
-      IF bResume THEN
-        Redip_grey30;
-        GoEntry [[99.975,144.469,15.000],[0.00000000,0.58788995,-0.80894091,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[-4.0263,28.4667,27.3139,0.0000,34.2194,-166.0411],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_541;
-      nLastStroke := 541;
-    ENDIF
-    ! stroke 542: source stroke 131, grey30
-    IF nLastStroke < 542 THEN
-      IF bResume THEN
-        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey30;
-      Wipe_grey30;
-      MoveAbsJ [[10.8071,28.4041,27.4118,0.0000,34.1840,-132.1136],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_542;
-      nLastStroke := 542;
-    ENDIF
-    ! stroke 543: source stroke 131, grey30
-    IF nLastStroke < 543 THEN
-      IF bResume THEN
-        Redip_grey30;
-        GoEntry [[198.877,147.608,15.000],[0.00000000,0.44557780,-0.89524322,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[11.8403,29.0528,26.3944,0.0000,34.5528,-131.0803],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_543;
-      nLastStroke := 543;
-    ENDIF
+  ENDPROC
+  PROC Stroke_406()
+    MoveL [[2.650,205.304,6.000],[0.00000000,0.64062057,-0.76785760,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[2.650,205.304,5.000],[0.00000000,0.64062057,-0.76785760,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[2.650,205.304,0.000],[0.00000000,0.64062057,-0.76785760,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[5.443,199.516,-4.017],[0.00000000,0.64062057,-0.76785760,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_93, tBrush \WObj:=wCanvas;
+    MoveL [[6.126,198.098,-5.000],[0.00000000,0.64238969,-0.76637816,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[6.456,197.415,-5.000],[0.00000000,0.64324182,-0.76566309,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[7.498,195.328,-5.000],[0.00000000,0.64585555,-0.76345963,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[7.510,195.305,-5.000],[0.00000000,0.64585555,-0.76345963,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[8.540,193.241,-5.000],[0.00000000,0.65114213,-0.75895582,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[9.628,191.208,-5.000],[0.00000000,0.65639730,-0.75441540,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[9.639,191.186,-5.000],[0.00000000,0.65639730,-0.75441540,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[10.715,189.174,-5.000],[0.00000000,0.66172286,-0.74974852,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[11.848,187.193,-5.000],[0.00000000,0.66701525,-0.74504406,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[11.859,187.173,-5.000],[0.00000000,0.66701525,-0.74504406,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[12.980,185.212,-5.000],[0.00000000,0.67236930,-0.74021586,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[14.157,183.283,-5.000],[0.00000000,0.67768840,-0.73534919,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[14.168,183.266,-5.000],[0.00000000,0.67768840,-0.73534919,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[15.335,181.354,-5.000],[0.00000000,0.68305970,-0.73036254,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[16.557,179.478,-5.000],[0.00000000,0.68839431,-0.72533666,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[16.567,179.463,-5.000],[0.00000000,0.68839431,-0.72533666,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[17.780,177.602,-5.000],[0.00000000,0.69377103,-0.72019564,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[19.048,175.777,-5.000],[0.00000000,0.69910935,-0.71501477,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[19.056,175.764,-5.000],[0.00000000,0.69910935,-0.71501477,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[20.315,173.953,-5.000],[0.00000000,0.70447914,-0.70972470,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[21.628,172.180,-5.000],[0.00000000,0.70980890,-0.70439430,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[21.636,172.169,-5.000],[0.00000000,0.70980890,-0.70439430,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[22.941,170.407,-5.000],[0.00000000,0.71515905,-0.69896176,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[24.298,168.685,-5.000],[0.00000000,0.72046762,-0.69348858,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[24.305,168.677,-5.000],[0.00000000,0.72046762,-0.69348858,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[25.656,166.964,-5.000],[0.00000000,0.72578519,-0.68792140,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[27.059,165.293,-5.000],[0.00000000,0.73105975,-0.68231345,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
+    MoveL [[27.065,165.287,-5.000],[0.00000000,0.73105975,-0.68231345,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
+    MoveL [[28.463,163.623,-5.000],[0.00000000,0.73633175,-0.67662068,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[29.911,162.003,-5.000],[0.00000000,0.74155943,-0.67088719,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
+    MoveL [[29.915,161.998,-5.000],[0.00000000,0.74155943,-0.67088719,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
+    MoveL [[31.360,160.383,-5.000],[0.00000000,0.74677297,-0.66507904,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[32.854,158.814,-5.000],[0.00000000,0.75194102,-0.65923038,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
+    MoveL [[32.857,158.811,-5.000],[0.00000000,0.75194102,-0.65923038,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
+    MoveL [[34.348,157.245,-5.000],[0.00000000,0.75708350,-0.65331813,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[35.888,155.726,-5.000],[0.00000000,0.76217949,-0.64736576,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[37.428,154.207,-5.000],[0.00000000,0.76471440,-0.64436937,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[37.977,153.682,-5.000],[0.00000000,0.76560106,-0.64331564,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[38.992,152.712,-4.122],[0.00000000,0.76723753,-0.64136306,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
+    MoveL [[43.760,148.154,0.000],[0.00000000,0.76723753,-0.64136306,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[43.760,148.154,5.000],[0.00000000,0.76723753,-0.64136306,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[43.760,148.154,6.000],[0.00000000,0.76723753,-0.64136306,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[43.760,148.154,15.000],[0.00000000,0.76723753,-0.64136306,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_407()
+    MoveL [[1.084,178.207,6.000],[0.00000000,0.83498384,-0.55027446,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[1.084,178.207,5.000],[0.00000000,0.83498384,-0.55027446,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[1.084,178.207,0.000],[0.00000000,0.83498384,-0.55027446,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[7.963,174.123,-5.000],[0.00000000,0.83498384,-0.55027446,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_07, tBrush \WObj:=wCanvas;
+    MoveL [[8.089,174.049,-5.000],[0.00000000,0.83498384,-0.55027446,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_07, tBrush \WObj:=wCanvas;
+    MoveL [[8.616,173.736,-5.000],[0.00000000,0.83315687,-0.55303673,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
+    MoveL [[9.139,173.416,-5.000],[0.00000000,0.83132076,-0.55579294,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
+    MoveL [[9.662,173.096,-5.000],[0.00000000,0.82766099,-0.56122837,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
+    MoveL [[10.177,172.762,-5.000],[0.00000000,0.82396568,-0.56663970,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
+    MoveL [[10.182,172.759,-5.000],[0.00000000,0.82396568,-0.56663970,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
+    MoveL [[10.702,172.422,-5.000],[0.00000000,0.81845762,-0.57456690,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
+    MoveL [[11.209,172.065,-5.000],[0.00000000,0.81287329,-0.58244056,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
+    MoveL [[11.733,171.696,-5.000],[0.00000000,0.81287329,-0.58244056,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_32, tBrush \WObj:=wCanvas;
+    MoveL [[12.763,170.970,-5.000],[0.00000000,0.80553387,-0.59254973,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
+    MoveL [[13.756,170.193,-5.000],[0.00000000,0.79806874,-0.60256642,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[13.781,170.174,-5.000],[0.00000000,0.79806874,-0.60256642,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[14.799,169.377,-5.000],[0.00000000,0.79076005,-0.61212625,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_65, tBrush \WObj:=wCanvas;
+    MoveL [[15.778,168.533,-5.000],[0.00000000,0.78333686,-0.62159743,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[15.805,168.510,-5.000],[0.00000000,0.78333686,-0.62159743,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[16.811,167.642,-5.000],[0.00000000,0.77610720,-0.63060100,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_66, tBrush \WObj:=wCanvas;
+    MoveL [[17.776,166.728,-5.000],[0.00000000,0.76877406,-0.63952049,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[17.805,166.701,-5.000],[0.00000000,0.76877406,-0.63952049,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[18.798,165.760,-5.000],[0.00000000,0.76166502,-0.64797099,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_68, tBrush \WObj:=wCanvas;
+    MoveL [[19.749,164.777,-5.000],[0.00000000,0.75446310,-0.65634247,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[19.779,164.746,-5.000],[0.00000000,0.75446310,-0.65634247,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[20.760,163.731,-5.000],[0.00000000,0.74750926,-0.66425138,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_71, tBrush \WObj:=wCanvas;
+    MoveL [[21.697,162.677,-5.000],[0.00000000,0.74047253,-0.67208663,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[21.728,162.642,-5.000],[0.00000000,0.74047253,-0.67208663,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[22.696,161.553,-5.000],[0.00000000,0.73370154,-0.67947189,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
+    MoveL [[23.619,160.426,-5.000],[0.00000000,0.72685690,-0.68678894,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[23.650,160.388,-5.000],[0.00000000,0.72685690,-0.68678894,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[24.604,159.223,-5.000],[0.00000000,0.72028987,-0.69367320,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
+    MoveL [[25.513,158.023,-5.000],[0.00000000,0.71365763,-0.70049467,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[25.544,157.982,-5.000],[0.00000000,0.71365763,-0.70049467,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[26.484,156.742,-5.000],[0.00000000,0.70730973,-0.70690377,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
+    MoveL [[27.379,155.468,-5.000],[0.00000000,0.70090428,-0.71325535,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[27.409,155.424,-5.000],[0.00000000,0.70090428,-0.71325535,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[28.335,154.107,-5.000],[0.00000000,0.69478548,-0.71921703,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_8, tBrush \WObj:=wCanvas;
+    MoveL [[29.214,152.758,-5.000],[0.00000000,0.68861598,-0.72512622,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[29.244,152.712,-5.000],[0.00000000,0.68861598,-0.72512622,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[30.154,151.318,-5.000],[0.00000000,0.68273181,-0.73066906,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
+    MoveL [[31.018,149.895,-5.000],[0.00000000,0.67680303,-0.73616415,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[31.047,149.846,-5.000],[0.00000000,0.67680303,-0.73616415,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[31.941,148.375,-5.000],[0.00000000,0.67394704,-0.73877966,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[32.325,147.720,-5.000],[0.00000000,0.67268473,-0.73992923,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[32.812,146.890,-4.398],[0.00000000,0.67108095,-0.74138409,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_57, tBrush \WObj:=wCanvas;
+    MoveL [[36.371,140.818,0.000],[0.00000000,0.67108095,-0.74138409,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[36.371,140.818,5.000],[0.00000000,0.67108095,-0.74138409,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[36.371,140.818,6.000],[0.00000000,0.67108095,-0.74138409,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[36.371,140.818,15.000],[0.00000000,0.67108095,-0.74138409,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_408()
+    MoveL [[2.542,185.677,6.000],[0.00000000,0.83498384,-0.55027446,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[2.542,185.677,5.000],[0.00000000,0.83498384,-0.55027446,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[2.542,185.677,0.000],[0.00000000,0.83498384,-0.55027446,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[9.422,181.594,-5.000],[0.00000000,0.83498384,-0.55027446,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[11.666,180.261,-5.000],[0.00000000,0.83498384,-0.55027446,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
+    MoveL [[12.275,179.900,-5.000],[0.00000000,0.83315782,-0.55303530,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
+    MoveL [[12.879,179.531,-5.000],[0.00000000,0.83132267,-0.55579009,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
+    MoveL [[13.483,179.161,-5.000],[0.00000000,0.82766297,-0.56122546,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
+    MoveL [[14.077,178.776,-5.000],[0.00000000,0.82396773,-0.56663673,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
+    MoveL [[14.081,178.774,-5.000],[0.00000000,0.82396773,-0.56663673,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
+    MoveL [[14.679,178.386,-5.000],[0.00000000,0.81846302,-0.57455921,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_36, tBrush \WObj:=wCanvas;
+    MoveL [[15.262,177.975,-5.000],[0.00000000,0.81288214,-0.58242822,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_36, tBrush \WObj:=wCanvas;
+    MoveL [[15.859,177.555,-5.000],[0.00000000,0.81288214,-0.58242822,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_36, tBrush \WObj:=wCanvas;
+    MoveL [[17.038,176.724,-5.000],[0.00000000,0.80554300,-0.59253732,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_72, tBrush \WObj:=wCanvas;
+    MoveL [[18.174,175.835,-5.000],[0.00000000,0.79807815,-0.60255395,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[18.194,175.820,-5.000],[0.00000000,0.79807815,-0.60255395,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[19.351,174.915,-5.000],[0.00000000,0.79076958,-0.61211394,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
+    MoveL [[20.463,173.956,-5.000],[0.00000000,0.78334649,-0.62158529,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[20.485,173.937,-5.000],[0.00000000,0.78334649,-0.62158529,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[21.619,172.958,-5.000],[0.00000000,0.77611679,-0.63058919,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
+    MoveL [[22.706,171.929,-5.000],[0.00000000,0.76878360,-0.63950901,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[22.730,171.907,-5.000],[0.00000000,0.76878360,-0.63950901,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[23.841,170.855,-5.000],[0.00000000,0.76167440,-0.64795996,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_77, tBrush \WObj:=wCanvas;
+    MoveL [[24.905,169.755,-5.000],[0.00000000,0.75447231,-0.65633188,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[24.930,169.729,-5.000],[0.00000000,0.75447231,-0.65633188,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[26.018,168.603,-5.000],[0.00000000,0.74751823,-0.66424130,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
+    MoveL [[27.058,167.433,-5.000],[0.00000000,0.74048123,-0.67207704,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[27.084,167.404,-5.000],[0.00000000,0.74048123,-0.67207704,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[28.150,166.205,-5.000],[0.00000000,0.73370993,-0.67946283,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_8, tBrush \WObj:=wCanvas;
+    MoveL [[29.166,164.963,-5.000],[0.00000000,0.72686497,-0.68678040,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[29.193,164.932,-5.000],[0.00000000,0.72686497,-0.68678040,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[30.236,163.658,-5.000],[0.00000000,0.72029759,-0.69366518,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_82, tBrush \WObj:=wCanvas;
+    MoveL [[31.229,162.347,-5.000],[0.00000000,0.71366501,-0.70048715,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[31.256,162.312,-5.000],[0.00000000,0.71366501,-0.70048715,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[32.276,160.965,-5.000],[0.00000000,0.70731676,-0.70689674,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
+    MoveL [[33.247,159.582,-5.000],[0.00000000,0.70091094,-0.71324880,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[33.274,159.545,-5.000],[0.00000000,0.70091094,-0.71324880,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[34.271,158.124,-5.000],[0.00000000,0.69479180,-0.71921093,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_87, tBrush \WObj:=wCanvas;
+    MoveL [[35.220,156.670,-5.000],[0.00000000,0.68862194,-0.72512056,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[35.246,156.630,-5.000],[0.00000000,0.68862194,-0.72512056,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[36.221,155.136,-5.000],[0.00000000,0.68273744,-0.73066380,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_89, tBrush \WObj:=wCanvas;
+    MoveL [[37.147,153.611,-5.000],[0.00000000,0.67680831,-0.73615929,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[37.173,153.568,-5.000],[0.00000000,0.67680831,-0.73615929,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[38.125,152.000,-5.000],[0.00000000,0.67394969,-0.73877724,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
+    MoveL [[39.053,150.418,-5.000],[0.00000000,0.67108095,-0.74138409,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_74, tBrush \WObj:=wCanvas;
+    MoveL [[39.803,149.137,-5.000],[0.00000000,0.67108095,-0.74138409,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_74, tBrush \WObj:=wCanvas;
+    MoveL [[43.849,142.236,0.000],[0.00000000,0.67108095,-0.74138409,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[43.849,142.236,5.000],[0.00000000,0.67108095,-0.74138409,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[43.849,142.236,6.000],[0.00000000,0.67108095,-0.74138409,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[43.849,142.236,15.000],[0.00000000,0.67108095,-0.74138409,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_409()
+    MoveL [[8.402,190.535,6.000],[0.00000000,0.83498384,-0.55027446,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[8.402,190.535,5.000],[0.00000000,0.83498384,-0.55027446,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[8.402,190.535,0.000],[0.00000000,0.83498384,-0.55027446,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[15.244,186.474,-4.973],[0.00000000,0.83498384,-0.55027446,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[15.281,186.452,-5.000],[0.00000000,0.83488517,-0.55042415,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[15.934,186.064,-5.000],[0.00000000,0.83315854,-0.55303421,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[16.619,185.645,-5.000],[0.00000000,0.83132412,-0.55578791,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
+    MoveL [[17.303,185.227,-5.000],[0.00000000,0.82766448,-0.56122323,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
+    MoveL [[17.976,184.790,-5.000],[0.00000000,0.82396930,-0.56663444,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
+    MoveL [[17.980,184.788,-5.000],[0.00000000,0.82396930,-0.56663444,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
+    MoveL [[18.656,184.350,-5.000],[0.00000000,0.81846720,-0.57455325,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
+    MoveL [[19.315,183.885,-5.000],[0.00000000,0.81288900,-0.58241864,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
+    MoveL [[19.984,183.414,-5.000],[0.00000000,0.81288900,-0.58241864,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_41, tBrush \WObj:=wCanvas;
+    MoveL [[21.313,182.478,-5.000],[0.00000000,0.80555013,-0.59252763,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_81, tBrush \WObj:=wCanvas;
+    MoveL [[22.592,181.477,-5.000],[0.00000000,0.79808555,-0.60254415,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[22.608,181.465,-5.000],[0.00000000,0.79808555,-0.60254415,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[23.903,180.453,-5.000],[0.00000000,0.79077712,-0.61210420,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_82, tBrush \WObj:=wCanvas;
+    MoveL [[25.148,179.379,-5.000],[0.00000000,0.78335417,-0.62157562,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[25.165,179.364,-5.000],[0.00000000,0.78335417,-0.62157562,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[26.427,178.275,-5.000],[0.00000000,0.77612449,-0.63057972,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
+    MoveL [[27.637,177.129,-5.000],[0.00000000,0.76879132,-0.63949974,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[27.656,177.112,-5.000],[0.00000000,0.76879132,-0.63949974,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[28.884,175.949,-5.000],[0.00000000,0.76168204,-0.64795098,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_85, tBrush \WObj:=wCanvas;
+    MoveL [[30.061,174.732,-5.000],[0.00000000,0.75447986,-0.65632319,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[30.080,174.712,-5.000],[0.00000000,0.75447986,-0.65632319,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[31.276,173.475,-5.000],[0.00000000,0.74752562,-0.66423297,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
+    MoveL [[32.419,172.189,-5.000],[0.00000000,0.74048846,-0.67206907,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[32.440,172.166,-5.000],[0.00000000,0.74048846,-0.67206907,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[33.604,170.856,-5.000],[0.00000000,0.73371696,-0.67945524,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
+    MoveL [[34.714,169.501,-5.000],[0.00000000,0.72687177,-0.68677320,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[34.735,169.475,-5.000],[0.00000000,0.72687177,-0.68677320,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[35.867,168.094,-5.000],[0.00000000,0.72030415,-0.69365837,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_89, tBrush \WObj:=wCanvas;
+    MoveL [[36.945,166.670,-5.000],[0.00000000,0.71367131,-0.70048073,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[36.968,166.641,-5.000],[0.00000000,0.71367131,-0.70048073,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[38.068,165.188,-5.000],[0.00000000,0.70732279,-0.70689070,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_91, tBrush \WObj:=wCanvas;
+    MoveL [[39.115,163.697,-5.000],[0.00000000,0.70091670,-0.71324314,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[39.138,163.665,-5.000],[0.00000000,0.70091670,-0.71324314,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[40.208,162.141,-5.000],[0.00000000,0.69479729,-0.71920563,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_93, tBrush \WObj:=wCanvas;
+    MoveL [[41.225,160.582,-5.000],[0.00000000,0.68862715,-0.72511561,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[41.248,160.548,-5.000],[0.00000000,0.68862715,-0.72511561,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[42.288,158.954,-5.000],[0.00000000,0.68274238,-0.73065918,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_95, tBrush \WObj:=wCanvas;
+    MoveL [[43.276,157.327,-5.000],[0.00000000,0.67681299,-0.73615500,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[43.298,157.289,-5.000],[0.00000000,0.67681299,-0.73615500,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[44.309,155.625,-5.000],[0.00000000,0.67395204,-0.73877510,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[44.693,154.970,-5.000],[0.00000000,0.67283403,-0.73979346,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[45.294,153.946,-4.257],[0.00000000,0.67108095,-0.74138409,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_7, tBrush \WObj:=wCanvas;
+    MoveL [[48.739,148.069,0.000],[0.00000000,0.67108095,-0.74138409,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[48.739,148.069,5.000],[0.00000000,0.67108095,-0.74138409,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[48.739,148.069,6.000],[0.00000000,0.67108095,-0.74138409,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[48.739,148.069,15.000],[0.00000000,0.67108095,-0.74138409,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_410()
+    MoveL [[76.032,132.829,6.000],[0.00000000,0.90982197,-0.41499878,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[76.032,132.829,5.000],[0.00000000,0.90982197,-0.41499878,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[76.032,132.829,0.000],[0.00000000,0.90982197,-0.41499878,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[80.890,131.711,-3.116],[0.00000000,0.90982197,-0.41499878,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[83.828,131.035,-5.000],[0.00000000,0.91547878,-0.40236625,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[84.567,130.864,-5.000],[0.00000000,0.91687538,-0.39917358,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[86.431,130.570,-5.000],[0.00000000,0.92489974,-0.38021108,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_94, tBrush \WObj:=wCanvas;
+    MoveL [[88.295,130.275,-5.000],[0.00000000,0.93246192,-0.36126827,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_94, tBrush \WObj:=wCanvas;
+    MoveL [[92.022,129.685,-5.000],[0.00000000,0.93830702,-0.34580332,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[95.733,129.000,-5.000],[0.00000000,0.94311771,-0.33245900,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[96.050,128.942,-5.000],[0.00000000,0.94369394,-0.33081981,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[100.078,128.198,-5.000],[0.00000000,0.94896327,-0.31538662,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[104.088,127.366,-5.000],[0.00000000,0.95338329,-0.30176201,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[104.402,127.301,-5.000],[0.00000000,0.95384560,-0.30029746,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[108.726,126.404,-5.000],[0.00000000,0.95858564,-0.28480445,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[113.032,125.424,-5.000],[0.00000000,0.96261193,-0.27088425,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[113.343,125.354,-5.000],[0.00000000,0.96298518,-0.26955434,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[117.961,124.303,-5.000],[0.00000000,0.96722121,-0.25393530,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[122.560,123.176,-5.000],[0.00000000,0.97084603,-0.23970394,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[124.926,122.596,-5.000],[0.00000000,0.97311121,-0.23033577,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[125.316,122.500,-4.749],[0.00000000,0.97347555,-0.22879106,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[127.776,121.897,-3.166],[0.00000000,0.97198106,-0.23505917,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[130.191,121.134,-1.583],[0.00000000,0.96799254,-0.25097898,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[132.606,120.371,0.000],[0.00000000,0.96799254,-0.25097898,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[132.606,120.371,5.000],[0.00000000,0.96799254,-0.25097898,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[132.606,120.371,6.000],[0.00000000,0.96799254,-0.25097898,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[132.606,120.371,15.000],[0.00000000,0.96799254,-0.25097898,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_411()
+    MoveL [[75.145,140.388,6.000],[0.00000000,0.90982197,-0.41499878,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[75.145,140.388,5.000],[0.00000000,0.90982197,-0.41499878,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[75.145,140.388,0.000],[0.00000000,0.90982197,-0.41499878,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[82.439,138.710,-4.678],[0.00000000,0.90982197,-0.41499878,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z0, tBrush \WObj:=wCanvas;
+    MoveL [[82.941,138.594,-5.000],[0.00000000,0.90967027,-0.41533120,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z0, tBrush \WObj:=wCanvas;
+    MoveL [[86.175,137.850,-5.000],[0.00000000,0.90869023,-0.41747104,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[89.901,136.950,-5.000],[0.00000000,0.91723322,-0.39835062,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[93.627,136.049,-5.000],[0.00000000,0.92429740,-0.38167305,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[97.336,135.077,-5.000],[0.00000000,0.93023504,-0.36696427,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[97.633,134.999,-5.000],[0.00000000,0.93083553,-0.36543838,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[101.639,133.949,-5.000],[0.00000000,0.93713985,-0.34895401,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[105.626,132.832,-5.000],[0.00000000,0.94251295,-0.33416964,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[105.924,132.749,-5.000],[0.00000000,0.94300309,-0.33278399,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[110.209,131.549,-5.000],[0.00000000,0.94863677,-0.31636731,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[114.476,130.287,-5.000],[0.00000000,0.95348398,-0.30144368,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[114.773,130.199,-5.000],[0.00000000,0.95388573,-0.30016999,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[119.337,128.849,-5.000],[0.00000000,0.95890425,-0.28372989,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[123.884,127.442,-5.000],[0.00000000,0.96324690,-0.26861758,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[125.899,126.818,-5.000],[0.00000000,0.96544760,-0.26059726,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_91, tBrush \WObj:=wCanvas;
+    MoveL [[127.635,126.280,-5.000],[0.00000000,0.96708020,-0.25447179,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
+    MoveL [[129.025,125.850,-4.091],[0.00000000,0.96835481,-0.24957755,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
+    MoveL [[132.146,124.864,-2.045],[0.00000000,0.96799254,-0.25097898,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[135.266,123.878,0.000],[0.00000000,0.96799254,-0.25097898,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[135.266,123.878,5.000],[0.00000000,0.96799254,-0.25097898,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[135.266,123.878,6.000],[0.00000000,0.96799254,-0.25097898,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[135.266,123.878,15.000],[0.00000000,0.96799254,-0.25097898,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_412()
+    MoveL [[79.247,146.800,6.000],[0.00000000,0.90982197,-0.41499878,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[79.247,146.800,5.000],[0.00000000,0.90982197,-0.41499878,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[79.247,146.800,0.000],[0.00000000,0.90982197,-0.41499878,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[83.965,145.714,-3.026],[0.00000000,0.90982197,-0.41499878,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[87.043,145.006,-5.000],[0.00000000,0.90230834,-0.43109125,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[87.783,144.836,-5.000],[0.00000000,0.90046006,-0.43493872,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[91.508,143.625,-5.000],[0.00000000,0.90116900,-0.43346791,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[95.233,142.414,-5.000],[0.00000000,0.90942857,-0.41586017,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[98.941,141.151,-5.000],[0.00000000,0.91649129,-0.40005465,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[99.216,141.057,-5.000],[0.00000000,0.91710103,-0.39865487,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[103.200,139.700,-5.000],[0.00000000,0.92444511,-0.38131515,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[107.166,138.296,-5.000],[0.00000000,0.93079042,-0.36555327,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[107.445,138.197,-5.000],[0.00000000,0.93129807,-0.36425801,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[111.691,136.694,-5.000],[0.00000000,0.93784420,-0.34705656,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[115.921,135.148,-5.000],[0.00000000,0.94354077,-0.33125641,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[116.203,135.045,-5.000],[0.00000000,0.94396382,-0.33004895,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[120.714,133.395,-5.000],[0.00000000,0.94978993,-0.31288829,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[125.211,131.705,-5.000],[0.00000000,0.95488211,-0.29698513,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[127.527,130.835,-5.000],[0.00000000,0.95771369,-0.28772293,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[127.903,130.694,-4.749],[0.00000000,0.95816438,-0.28621849,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[130.274,129.803,-3.166],[0.00000000,0.96455288,-0.26388963,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[132.689,129.040,-1.583],[0.00000000,0.96799254,-0.25097898,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[135.104,128.277,0.000],[0.00000000,0.96799254,-0.25097898,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[135.104,128.277,5.000],[0.00000000,0.96799254,-0.25097898,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[135.104,128.277,6.000],[0.00000000,0.96799254,-0.25097898,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[135.104,128.277,15.000],[0.00000000,0.96799254,-0.25097898,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_413()
+    MoveL [[144.395,54.405,6.000],[0.00000000,0.90384424,-0.42786164,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[144.395,54.405,5.000],[0.00000000,0.90384424,-0.42786164,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[144.395,54.405,0.000],[0.00000000,0.90384424,-0.42786164,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[147.088,53.271,-1.827],[0.00000000,0.90384424,-0.42786164,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[149.781,52.136,-3.653],[0.00000000,0.90324114,-0.42913336,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[151.763,51.288,-5.000],[0.00000000,0.90279530,-0.43007052,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[152.468,50.986,-5.000],[0.00000000,0.90263625,-0.43040422,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[155.113,49.854,-5.000],[0.00000000,0.90263625,-0.43040422,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[159.762,47.864,-5.000],[0.00000000,0.90128823,-0.43321994,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[164.386,45.816,-5.000],[0.00000000,0.89993143,-0.43603144,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
+    MoveL [[164.725,45.666,-5.000],[0.00000000,0.89993143,-0.43603144,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
+    MoveL [[169.010,43.769,-5.000],[0.00000000,0.89835174,-0.43927684,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[173.267,41.809,-5.000],[0.00000000,0.89676035,-0.44251652,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
+    MoveL [[173.604,41.655,-5.000],[0.00000000,0.89676035,-0.44251652,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
+    MoveL [[177.525,39.850,-5.000],[0.00000000,0.89488535,-0.44629611,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[181.415,37.980,-5.000],[0.00000000,0.89299441,-0.45006775,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[181.748,37.819,-5.000],[0.00000000,0.89299441,-0.45006775,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[185.305,36.109,-5.000],[0.00000000,0.89073550,-0.45452203,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[188.826,34.328,-5.000],[0.00000000,0.88845436,-0.45896497,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[189.156,34.162,-5.000],[0.00000000,0.88845436,-0.45896497,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[192.348,32.548,-5.000],[0.00000000,0.88568489,-0.46428684,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[195.500,30.857,-5.000],[0.00000000,0.88288354,-0.46959201,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[195.826,30.683,-5.000],[0.00000000,0.88288354,-0.46959201,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[198.652,29.167,-5.000],[0.00000000,0.87941681,-0.47605260,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[201.433,27.570,-5.000],[0.00000000,0.87590280,-0.48248761,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[201.680,27.428,-5.000],[0.00000000,0.87590280,-0.48248761,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[202.345,27.045,-5.000],[0.00000000,0.87535575,-0.48347938,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[204.214,25.972,-3.653],[0.00000000,0.87381393,-0.48626045,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[206.722,24.472,-1.827],[0.00000000,0.87170880,-0.49002425,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[209.231,22.973,0.000],[0.00000000,0.87170880,-0.49002425,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[209.231,22.973,5.000],[0.00000000,0.87170880,-0.49002425,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[209.231,22.973,6.000],[0.00000000,0.87170880,-0.49002425,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[209.231,22.973,15.000],[0.00000000,0.87170880,-0.49002425,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_414()
+    MoveL [[146.682,59.834,6.000],[0.00000000,0.90384424,-0.42786164,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[146.682,59.834,5.000],[0.00000000,0.90384424,-0.42786164,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[146.682,59.834,0.000],[0.00000000,0.90384424,-0.42786164,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[149.375,58.699,-1.827],[0.00000000,0.90384424,-0.42786164,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[152.069,57.564,-3.653],[0.00000000,0.90324101,-0.42913364,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[154.050,56.716,-5.000],[0.00000000,0.90279506,-0.43007101,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[154.755,56.414,-5.000],[0.00000000,0.90263599,-0.43040478,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[157.427,55.271,-5.000],[0.00000000,0.90263599,-0.43040478,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[162.112,53.266,-5.000],[0.00000000,0.90128790,-0.43322065,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[166.772,51.202,-5.000],[0.00000000,0.89993102,-0.43603229,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[167.105,51.054,-5.000],[0.00000000,0.89993102,-0.43603229,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[171.433,49.138,-5.000],[0.00000000,0.89835121,-0.43927793,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[175.732,47.160,-5.000],[0.00000000,0.89675970,-0.44251785,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[176.061,47.008,-5.000],[0.00000000,0.89675970,-0.44251785,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[180.031,45.181,-5.000],[0.00000000,0.89488448,-0.44629784,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[183.969,43.287,-5.000],[0.00000000,0.89299333,-0.45006989,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[184.293,43.131,-5.000],[0.00000000,0.89299333,-0.45006989,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[187.908,41.393,-5.000],[0.00000000,0.89073403,-0.45452490,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[191.487,39.584,-5.000],[0.00000000,0.88845251,-0.45896856,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[191.805,39.423,-5.000],[0.00000000,0.88845251,-0.45896856,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[195.066,37.774,-5.000],[0.00000000,0.88568230,-0.46429179,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[198.287,36.047,-5.000],[0.00000000,0.88288019,-0.46959831,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[198.596,35.881,-5.000],[0.00000000,0.88288019,-0.46959831,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[201.508,34.320,-5.000],[0.00000000,0.87941194,-0.47606159,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[204.372,32.674,-5.000],[0.00000000,0.87589638,-0.48249926,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
+    MoveL [[204.702,32.484,-5.000],[0.00000000,0.87589638,-0.48249926,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
+    MoveL [[205.368,32.102,-5.000],[0.00000000,0.87535016,-0.48348950,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[207.236,31.028,-3.653],[0.00000000,0.87381069,-0.48626626,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[209.745,29.529,-1.827],[0.00000000,0.87170880,-0.49002425,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[212.253,28.029,0.000],[0.00000000,0.87170880,-0.49002425,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[212.253,28.029,5.000],[0.00000000,0.87170880,-0.49002425,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[212.253,28.029,6.000],[0.00000000,0.87170880,-0.49002425,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[212.253,28.029,15.000],[0.00000000,0.87170880,-0.49002425,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_415()
+    MoveL [[178.084,67.211,6.000],[0.00000000,0.98235595,0.18702081,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[178.084,67.211,5.000],[0.00000000,0.98235595,0.18702081,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[178.084,67.211,0.000],[0.00000000,0.98235595,0.18702081,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[174.211,61.100,-4.522],[0.00000000,0.98235595,0.18702081,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
+    MoveL [[173.801,60.453,-5.000],[0.00000000,0.97996344,0.19917746,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[173.395,59.812,-5.000],[0.00000000,0.97744236,0.21120236,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[173.053,59.131,-5.000],[0.00000000,0.97363502,0.22811149,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[172.710,58.450,-5.000],[0.00000000,0.96954384,0.24491783,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[172.025,57.089,-5.000],[0.00000000,0.96533883,0.26099990,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_76, tBrush \WObj:=wCanvas;
+    MoveL [[171.377,55.709,-5.000],[0.00000000,0.96098976,0.27658396,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[171.355,55.662,-5.000],[0.00000000,0.96090237,0.27688739,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[170.685,54.235,-5.000],[0.00000000,0.95558388,0.29471926,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_79, tBrush \WObj:=wCanvas;
+    MoveL [[170.068,52.785,-5.000],[0.00000000,0.95011611,0.31189643,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_79, tBrush \WObj:=wCanvas;
+    MoveL [[169.385,51.183,-5.000],[0.00000000,0.94700590,0.32121616,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
+    MoveL [[168.735,49.657,-5.000],[0.00000000,0.94228091,0.33482337,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
+    MoveL [[168.084,48.130,-5.000],[0.00000000,0.93739236,0.34827513,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
+    MoveL [[167.498,46.579,-5.000],[0.00000000,0.93256023,0.36101443,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
+    MoveL [[166.911,45.027,-5.000],[0.00000000,0.92758139,0.37362115,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
+    MoveL [[166.827,44.806,-5.000],[0.00000000,0.92713503,0.37472743,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
+    MoveL [[166.198,43.144,-5.000],[0.00000000,0.92208684,0.38698302,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_89, tBrush \WObj:=wCanvas;
+    MoveL [[165.570,41.481,-5.000],[0.00000000,0.91690506,0.39910539,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_89, tBrush \WObj:=wCanvas;
+    MoveL [[164.428,38.115,-5.000],[0.00000000,0.90663148,0.42192340,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
+    MoveL [[164.348,37.878,-5.000],[0.00000000,0.90614733,0.42296220,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
+    MoveL [[163.126,34.274,-5.000],[0.00000000,0.89544801,0.44516611,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[162.011,30.636,-5.000],[0.00000000,0.88481050,0.46595104,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
+    MoveL [[161.934,30.386,-5.000],[0.00000000,0.88430088,0.46691750,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
+    MoveL [[160.742,26.497,-5.000],[0.00000000,0.87321571,0.48733389,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[159.649,22.580,-5.000],[0.00000000,0.86226440,0.50645839,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
+    MoveL [[159.200,20.969,-5.000],[0.00000000,0.85899588,0.51198251,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[159.092,20.581,-4.749],[0.00000000,0.85820606,0.51330533,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[158.411,18.142,-3.166],[0.00000000,0.85900154,0.51197301,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[157.622,15.736,-1.583],[0.00000000,0.86469625,0.50229513,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[156.832,13.329,0.000],[0.00000000,0.86469625,0.50229513,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[156.832,13.329,5.000],[0.00000000,0.86469625,0.50229513,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[156.832,13.329,6.000],[0.00000000,0.86469625,0.50229513,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[156.832,13.329,15.000],[0.00000000,0.86469625,0.50229513,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_416()
+    MoveL [[185.509,65.535,6.000],[0.00000000,0.98235595,0.18702081,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[185.509,65.535,5.000],[0.00000000,0.98235595,0.18702081,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[185.509,65.535,0.000],[0.00000000,0.98235595,0.18702081,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[181.226,58.778,-5.000],[0.00000000,0.98235595,0.18702081,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_95, tBrush \WObj:=wCanvas;
+    MoveL [[180.204,57.165,-5.000],[0.00000000,0.98235595,0.18702081,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_7, tBrush \WObj:=wCanvas;
+    MoveL [[179.450,55.975,-5.000],[0.00000000,0.98159913,0.19095328,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_7, tBrush \WObj:=wCanvas;
+    MoveL [[178.715,54.773,-5.000],[0.00000000,0.97883820,0.20463572,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_7, tBrush \WObj:=wCanvas;
+    MoveL [[177.980,53.571,-5.000],[0.00000000,0.97515161,0.22153855,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_7, tBrush \WObj:=wCanvas;
+    MoveL [[177.281,52.348,-5.000],[0.00000000,0.97130460,0.23783896,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[177.249,52.291,-5.000],[0.00000000,0.97120354,0.23825129,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[176.518,51.012,-5.000],[0.00000000,0.96634185,0.25726141,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_74, tBrush \WObj:=wCanvas;
+    MoveL [[175.839,49.703,-5.000],[0.00000000,0.96130322,0.27549252,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_74, tBrush \WObj:=wCanvas;
+    MoveL [[175.069,48.218,-5.000],[0.00000000,0.95851432,0.28504439,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_79, tBrush \WObj:=wCanvas;
+    MoveL [[174.344,46.822,-5.000],[0.00000000,0.95412087,0.29942173,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_79, tBrush \WObj:=wCanvas;
+    MoveL [[173.619,45.425,-5.000],[0.00000000,0.94954055,0.31364430,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_79, tBrush \WObj:=wCanvas;
+    MoveL [[172.960,43.997,-5.000],[0.00000000,0.94501239,0.32703452,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_79, tBrush \WObj:=wCanvas;
+    MoveL [[172.300,42.568,-5.000],[0.00000000,0.94031882,0.34029476,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[172.186,42.320,-5.000],[0.00000000,0.93983142,0.34163855,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[171.470,40.768,-5.000],[0.00000000,0.93501412,0.35461047,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_85, tBrush \WObj:=wCanvas;
+    MoveL [[170.753,39.216,-5.000],[0.00000000,0.93004394,0.36744833,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_85, tBrush \WObj:=wCanvas;
+    MoveL [[169.443,36.057,-5.000],[0.00000000,0.92016700,0.39152610,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[169.336,35.800,-5.000],[0.00000000,0.91965283,0.39273232,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[167.919,32.383,-5.000],[0.00000000,0.90925179,0.41624653,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[166.619,28.921,-5.000],[0.00000000,0.89887091,0.43821352,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[166.519,28.656,-5.000],[0.00000000,0.89834014,0.43930058,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[165.118,24.928,-5.000],[0.00000000,0.88744835,0.46090718,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[163.827,21.161,-5.000],[0.00000000,0.87665258,0.48112394,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_64, tBrush \WObj:=wCanvas;
+    MoveL [[163.411,19.946,-5.000],[0.00000000,0.87423113,0.48550996,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_64, tBrush \WObj:=wCanvas;
+    MoveL [[162.822,18.226,-5.000],[0.00000000,0.86987535,0.49327160,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
+    MoveL [[162.350,16.850,-4.091],[0.00000000,0.86634751,0.49944169,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
+    MoveL [[161.330,13.740,-2.045],[0.00000000,0.86469625,0.50229513,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[160.310,10.631,0.000],[0.00000000,0.86469625,0.50229513,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[160.310,10.631,5.000],[0.00000000,0.86469625,0.50229513,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[160.310,10.631,6.000],[0.00000000,0.86469625,0.50229513,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[160.310,10.631,15.000],[0.00000000,0.86469625,0.50229513,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_417()
+    MoveL [[190.193,59.536,6.000],[0.00000000,0.98235595,0.18702081,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[190.193,59.536,5.000],[0.00000000,0.98235595,0.18702081,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[190.193,59.536,0.000],[0.00000000,0.98235595,0.18702081,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[186.203,53.240,-4.659],[0.00000000,0.98235595,0.18702081,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_32, tBrush \WObj:=wCanvas;
+    MoveL [[185.911,52.779,-5.000],[0.00000000,0.98389781,0.17873190,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_32, tBrush \WObj:=wCanvas;
+    MoveL [[185.505,52.138,-5.000],[0.00000000,0.98592636,0.16718017,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[184.720,51.096,-5.000],[0.00000000,0.98758122,0.15710929,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_65, tBrush \WObj:=wCanvas;
+    MoveL [[183.935,50.054,-5.000],[0.00000000,0.98447759,0.17551035,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_65, tBrush \WObj:=wCanvas;
+    MoveL [[183.188,48.984,-5.000],[0.00000000,0.98116062,0.19319380,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[183.143,48.921,-5.000],[0.00000000,0.98105582,0.19372525,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[182.351,47.788,-5.000],[0.00000000,0.97668546,0.21467536,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_69, tBrush \WObj:=wCanvas;
+    MoveL [[181.614,46.619,-5.000],[0.00000000,0.97206484,0.23471249,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_69, tBrush \WObj:=wCanvas;
+    MoveL [[180.753,45.254,-5.000],[0.00000000,0.96964923,0.24450024,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
+    MoveL [[179.953,43.987,-5.000],[0.00000000,0.96561075,0.25999207,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
+    MoveL [[179.154,42.720,-5.000],[0.00000000,0.96135004,0.27532909,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
+    MoveL [[178.424,41.412,-5.000],[0.00000000,0.95711461,0.28970956,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
+    MoveL [[177.695,40.103,-5.000],[0.00000000,0.95268440,0.30396125,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[177.545,39.835,-5.000],[0.00000000,0.95217630,0.30554918,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[176.741,38.393,-5.000],[0.00000000,0.94759979,0.31945992,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
+    MoveL [[175.936,36.950,-5.000],[0.00000000,0.94284378,0.33323506,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
+    MoveL [[175.199,35.473,-5.000],[0.00000000,0.93816753,0.34618158,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
+    MoveL [[174.461,33.995,-5.000],[0.00000000,0.93333245,0.35901328,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[174.325,33.722,-5.000],[0.00000000,0.93280282,0.36038716,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[173.519,32.107,-5.000],[0.00000000,0.92782927,0.37300516,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
+    MoveL [[172.713,30.493,-5.000],[0.00000000,0.92270624,0.38550381,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
+    MoveL [[171.229,27.204,-5.000],[0.00000000,0.91255912,0.40894481,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[171.104,26.926,-5.000],[0.00000000,0.91201801,0.41015016,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[169.495,23.359,-5.000],[0.00000000,0.90132535,0.43314271,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[168.007,19.740,-5.000],[0.00000000,0.89067077,0.45464885,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_79, tBrush \WObj:=wCanvas;
+    MoveL [[167.404,18.273,-5.000],[0.00000000,0.88780657,0.46021680,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[167.251,17.901,-4.749],[0.00000000,0.88707612,0.46162317,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[166.770,16.729,-3.957],[0.00000000,0.88047909,0.47408499,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
+    MoveL [[166.289,15.558,-3.166],[0.00000000,0.87371216,0.48644328,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
+    MoveL [[165.499,13.152,-1.583],[0.00000000,0.86469625,0.50229513,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[164.710,10.745,0.000],[0.00000000,0.86469625,0.50229513,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[164.710,10.745,5.000],[0.00000000,0.86469625,0.50229513,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[164.710,10.745,6.000],[0.00000000,0.86469625,0.50229513,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[164.710,10.745,15.000],[0.00000000,0.86469625,0.50229513,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_418()
+    MoveL [[151.208,10.740,6.000],[0.00000000,0.98897276,0.14809752,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[151.208,10.740,5.000],[0.00000000,0.98897276,0.14809752,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[151.208,10.740,0.000],[0.00000000,0.98897276,0.14809752,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[153.280,12.801,-1.827],[0.00000000,0.98897276,0.14809752,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[155.352,14.862,-3.653],[0.00000000,0.98827358,0.15269361,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[156.851,16.410,-5.000],[0.00000000,0.98774434,0.15608048,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[157.385,16.961,-5.000],[0.00000000,0.98755303,0.15728641,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[160.572,20.251,-5.000],[0.00000000,0.98755303,0.15728641,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[164.746,24.561,-5.000],[0.00000000,0.98614622,0.16587837,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[168.768,29.013,-5.000],[0.00000000,0.98466466,0.17445775,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[170.172,30.567,-5.000],[0.00000000,0.98466466,0.17445775,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[174.193,35.020,-5.000],[0.00000000,0.98324101,0.18231050,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[178.071,39.599,-5.000],[0.00000000,0.98175473,0.19015164,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[179.818,41.661,-5.000],[0.00000000,0.98175473,0.19015164,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[183.695,46.240,-5.000],[0.00000000,0.98033498,0.19734062,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[187.437,50.930,-5.000],[0.00000000,0.97886259,0.20451900,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[191.430,55.935,-5.000],[0.00000000,0.97886259,0.20451900,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[191.909,56.535,-5.000],[0.00000000,0.97867740,0.20540337,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[193.253,58.220,-3.653],[0.00000000,0.97815320,0.20788533,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[195.043,60.530,-1.827],[0.00000000,0.97743224,0.21124919,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[196.834,62.839,0.000],[0.00000000,0.97743224,0.21124919,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[196.834,62.839,5.000],[0.00000000,0.97743224,0.21124919,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[196.834,62.839,6.000],[0.00000000,0.97743224,0.21124919,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[196.834,62.839,15.000],[0.00000000,0.97743224,0.21124919,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_419()
+    MoveL [[147.054,14.916,6.000],[0.00000000,0.98897276,0.14809752,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[147.054,14.916,5.000],[0.00000000,0.98897276,0.14809752,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[147.054,14.916,0.000],[0.00000000,0.98897276,0.14809752,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[149.126,16.977,-1.827],[0.00000000,0.98897276,0.14809752,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[151.198,19.038,-3.653],[0.00000000,0.98827333,0.15269521,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[152.697,20.586,-5.000],[0.00000000,0.98774390,0.15608324,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[153.231,21.137,-5.000],[0.00000000,0.98755252,0.15728959,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[156.268,24.273,-5.000],[0.00000000,0.98755252,0.15728959,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[160.443,28.583,-5.000],[0.00000000,0.98614574,0.16588121,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[164.464,33.036,-5.000],[0.00000000,0.98466422,0.17446026,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_95, tBrush \WObj:=wCanvas;
+    MoveL [[165.736,34.444,-5.000],[0.00000000,0.98466422,0.17446026,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_95, tBrush \WObj:=wCanvas;
+    MoveL [[169.758,38.897,-5.000],[0.00000000,0.98324059,0.18231274,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[173.636,43.475,-5.000],[0.00000000,0.98175435,0.19015361,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[175.266,45.400,-5.000],[0.00000000,0.98175435,0.19015361,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[179.143,49.979,-5.000],[0.00000000,0.98033463,0.19734239,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[182.885,54.669,-5.000],[0.00000000,0.97886227,0.20452056,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[186.775,59.545,-5.000],[0.00000000,0.97886227,0.20452056,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[187.254,60.145,-5.000],[0.00000000,0.97867712,0.20540473,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[188.597,61.830,-3.653],[0.00000000,0.97815304,0.20788611,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[190.388,64.139,-1.827],[0.00000000,0.97743224,0.21124919,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[192.179,66.449,0.000],[0.00000000,0.97743224,0.21124919,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[192.179,66.449,5.000],[0.00000000,0.97743224,0.21124919,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[192.179,66.449,6.000],[0.00000000,0.97743224,0.21124919,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[192.179,66.449,15.000],[0.00000000,0.97743224,0.21124919,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_420()
+    MoveL [[184.578,83.705,6.000],[0.00000000,0.91838527,-0.39568737,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[184.578,83.705,5.000],[0.00000000,0.91838527,-0.39568737,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[184.578,83.705,0.000],[0.00000000,0.91838527,-0.39568737,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[189.511,82.787,-3.136],[0.00000000,0.91838527,-0.39568737,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[192.443,82.241,-5.000],[0.00000000,0.92295040,-0.38491891,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[193.189,82.103,-5.000],[0.00000000,0.92409211,-0.38216981,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[195.045,81.869,-5.000],[0.00000000,0.93128240,-0.36429808,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_94, tBrush \WObj:=wCanvas;
+    MoveL [[196.901,81.635,-5.000],[0.00000000,0.93805990,-0.34647312,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_94, tBrush \WObj:=wCanvas;
+    MoveL [[198.861,81.388,-5.000],[0.00000000,0.94221727,-0.33500242,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
+    MoveL [[200.613,81.168,-5.000],[0.00000000,0.94316583,-0.33232246,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
+    MoveL [[202.356,80.892,-5.000],[0.00000000,0.94426934,-0.32917384,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[202.424,80.881,-5.000],[0.00000000,0.94441225,-0.32876361,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[204.100,80.616,-5.000],[0.00000000,0.94600580,-0.32414971,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_85, tBrush \WObj:=wCanvas;
+    MoveL [[205.769,80.313,-5.000],[0.00000000,0.94767389,-0.31924002,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[205.835,80.301,-5.000],[0.00000000,0.94781182,-0.31883028,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[207.438,80.009,-5.000],[0.00000000,0.94913324,-0.31487472,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_81, tBrush \WObj:=wCanvas;
+    MoveL [[209.033,79.678,-5.000],[0.00000000,0.95053771,-0.31060919,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[209.098,79.664,-5.000],[0.00000000,0.95067128,-0.31020014,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[210.628,79.346,-5.000],[0.00000000,0.95173495,-0.30692113,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
+    MoveL [[212.150,78.986,-5.000],[0.00000000,0.95288873,-0.30332009,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[212.212,78.972,-5.000],[0.00000000,0.95301840,-0.30291241,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[213.672,78.627,-5.000],[0.00000000,0.95383348,-0.30033595,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
+    MoveL [[215.121,78.240,-5.000],[0.00000000,0.95474440,-0.29742751,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[215.180,78.224,-5.000],[0.00000000,0.95487050,-0.29702243,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[216.570,77.852,-5.000],[0.00000000,0.95544123,-0.29518141,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_72, tBrush \WObj:=wCanvas;
+    MoveL [[217.947,77.437,-5.000],[0.00000000,0.95611221,-0.29300077,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[218.003,77.420,-5.000],[0.00000000,0.95623488,-0.29260015,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[219.324,77.022,-5.000],[0.00000000,0.95656065,-0.29153340,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_69, tBrush \WObj:=wCanvas;
+    MoveL [[220.629,76.578,-5.000],[0.00000000,0.95698965,-0.29012205,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[220.683,76.560,-5.000],[0.00000000,0.95710886,-0.28972853,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[221.661,76.228,-5.000],[0.00000000,0.95716889,-0.28953018,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[221.935,76.135,-4.819],[0.00000000,0.95718420,-0.28947953,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[223.171,75.663,-3.992],[0.00000000,0.95736407,-0.28888412,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
+    MoveL [[224.406,75.191,-3.166],[0.00000000,0.95007064,-0.31203490,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_39, tBrush \WObj:=wCanvas;
+    MoveL [[224.986,74.873,-2.752],[0.00000000,0.94459336,-0.32824288,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_39, tBrush \WObj:=wCanvas;
+    MoveL [[225.566,74.555,-2.339],[0.00000000,0.93883960,-0.34435478,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_39, tBrush \WObj:=wCanvas;
+    MoveL [[228.847,72.754,0.000],[0.00000000,0.93883960,-0.34435478,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[228.847,72.754,5.000],[0.00000000,0.93883960,-0.34435478,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[228.847,72.754,6.000],[0.00000000,0.93883960,-0.34435478,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[228.847,72.754,15.000],[0.00000000,0.93883960,-0.34435478,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_421()
+    MoveL [[183.373,91.220,6.000],[0.00000000,0.91838527,-0.39568737,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[183.373,91.220,5.000],[0.00000000,0.91838527,-0.39568737,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[183.373,91.220,0.000],[0.00000000,0.91838527,-0.39568737,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[190.679,89.861,-4.645],[0.00000000,0.91838527,-0.39568737,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_34, tBrush \WObj:=wCanvas;
+    MoveL [[191.238,89.757,-5.000],[0.00000000,0.91806358,-0.39643318,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_34, tBrush \WObj:=wCanvas;
+    MoveL [[194.500,89.150,-5.000],[0.00000000,0.91617393,-0.40078090,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[198.305,88.354,-5.000],[0.00000000,0.92328093,-0.38412541,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[200.307,87.936,-5.000],[0.00000000,0.92788340,-0.37287048,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
+    MoveL [[202.109,87.559,-5.000],[0.00000000,0.92850724,-0.37131430,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
+    MoveL [[203.896,87.117,-5.000],[0.00000000,0.92929561,-0.36933680,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[203.961,87.101,-5.000],[0.00000000,0.92944519,-0.36896020,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[205.683,86.674,-5.000],[0.00000000,0.93092833,-0.36520192,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_89, tBrush \WObj:=wCanvas;
+    MoveL [[207.393,86.203,-5.000],[0.00000000,0.93249556,-0.36118144,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[207.456,86.185,-5.000],[0.00000000,0.93264080,-0.36080623,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[209.104,85.731,-5.000],[0.00000000,0.93381809,-0.35774821,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_85, tBrush \WObj:=wCanvas;
+    MoveL [[210.737,85.229,-5.000],[0.00000000,0.93508829,-0.35441485,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[210.798,85.210,-5.000],[0.00000000,0.93522988,-0.35404105,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[212.370,84.728,-5.000],[0.00000000,0.93611190,-0.35170231,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_82, tBrush \WObj:=wCanvas;
+    MoveL [[213.927,84.197,-5.000],[0.00000000,0.93709407,-0.34907693,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[213.986,84.177,-5.000],[0.00000000,0.93723257,-0.34870491,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[215.484,83.666,-5.000],[0.00000000,0.93782410,-0.34711086,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_79, tBrush \WObj:=wCanvas;
+    MoveL [[216.963,83.105,-5.000],[0.00000000,0.93852158,-0.34522057,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[217.020,83.084,-5.000],[0.00000000,0.93865741,-0.34485109,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[218.443,82.544,-5.000],[0.00000000,0.93895790,-0.34403206,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_76, tBrush \WObj:=wCanvas;
+    MoveL [[219.846,81.954,-5.000],[0.00000000,0.93936865,-0.34290893,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[219.900,81.932,-5.000],[0.00000000,0.93950210,-0.34254315,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[221.249,81.364,-5.000],[0.00000000,0.93950588,-0.34253277,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
+    MoveL [[222.575,80.744,-5.000],[0.00000000,0.93962268,-0.34221224,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[222.626,80.720,-5.000],[0.00000000,0.93975388,-0.34185180,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[223.901,80.124,-5.000],[0.00000000,0.93945043,-0.34268483,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_68, tBrush \WObj:=wCanvas;
+    MoveL [[225.109,79.496,-5.000],[0.00000000,0.93926755,-0.34318576,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[225.151,79.475,-4.971],[0.00000000,0.93926101,-0.34320367,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[226.400,78.825,-4.091],[0.00000000,0.94074818,-0.33910598,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
+    MoveL [[227.635,78.148,-3.211],[0.00000000,0.93883960,-0.34435478,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
+    MoveL [[232.138,75.677,0.000],[0.00000000,0.93883960,-0.34435478,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[232.138,75.677,5.000],[0.00000000,0.93883960,-0.34435478,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[232.138,75.677,6.000],[0.00000000,0.93883960,-0.34435478,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[232.138,75.677,15.000],[0.00000000,0.93883960,-0.34435478,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_422()
+    MoveL [[187.200,97.799,6.000],[0.00000000,0.91838527,-0.39568737,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[187.200,97.799,5.000],[0.00000000,0.91838527,-0.39568737,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[187.200,97.799,0.000],[0.00000000,0.91838527,-0.39568737,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[191.824,96.939,-2.939],[0.00000000,0.91838527,-0.39568737,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[195.065,96.336,-5.000],[0.00000000,0.91042232,-0.41368006,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[195.811,96.197,-5.000],[0.00000000,0.90853917,-0.41779968,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[199.708,95.073,-5.000],[0.00000000,0.90831157,-0.41829426,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[201.752,94.484,-5.000],[0.00000000,0.91331221,-0.40726013,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_96, tBrush \WObj:=wCanvas;
+    MoveL [[203.605,93.950,-5.000],[0.00000000,0.91362374,-0.40656077,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_96, tBrush \WObj:=wCanvas;
+    MoveL [[205.436,93.341,-5.000],[0.00000000,0.91409987,-0.40548911,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[205.497,93.321,-5.000],[0.00000000,0.91425113,-0.40514797,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[207.266,92.732,-5.000],[0.00000000,0.91562041,-0.40204387,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_93, tBrush \WObj:=wCanvas;
+    MoveL [[209.018,92.092,-5.000],[0.00000000,0.91707596,-0.39871254,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[209.077,92.071,-5.000],[0.00000000,0.91722317,-0.39837377,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[210.769,91.452,-5.000],[0.00000000,0.91825450,-0.39599076,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
+    MoveL [[212.441,90.781,-5.000],[0.00000000,0.91938091,-0.39336845,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[212.498,90.758,-5.000],[0.00000000,0.91952482,-0.39303194,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[214.112,90.110,-5.000],[0.00000000,0.92022533,-0.39138898,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_87, tBrush \WObj:=wCanvas;
+    MoveL [[215.704,89.407,-5.000],[0.00000000,0.92102804,-0.38949627,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[215.759,89.383,-5.000],[0.00000000,0.92116927,-0.38916215,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[217.295,88.704,-5.000],[0.00000000,0.92153978,-0.38828395,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
+    MoveL [[218.806,87.970,-5.000],[0.00000000,0.92201805,-0.38714690,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[218.858,87.945,-5.000],[0.00000000,0.92215713,-0.38681550,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[220.316,87.236,-5.000],[0.00000000,0.92219257,-0.38673099,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_81, tBrush \WObj:=wCanvas;
+    MoveL [[221.745,86.471,-5.000],[0.00000000,0.92233980,-0.38637972,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[221.795,86.444,-5.000],[0.00000000,0.92247718,-0.38605161,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[223.174,85.706,-5.000],[0.00000000,0.92216695,-0.38679208,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
+    MoveL [[224.521,84.910,-5.000],[0.00000000,0.92197097,-0.38725899,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[224.568,84.882,-5.000],[0.00000000,0.92210701,-0.38693497,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[225.868,84.113,-5.000],[0.00000000,0.92143532,-0.38853179,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[225.938,84.067,-5.000],[0.00000000,0.92140463,-0.38860456,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[227.131,83.286,-4.109],[0.00000000,0.92087868,-0.38984929,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
+    MoveL [[227.762,82.873,-3.638],[0.00000000,0.92651747,-0.37625176,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
+    MoveL [[228.394,82.459,-3.166],[0.00000000,0.93195165,-0.36258258,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
+    MoveL [[229.717,81.733,-2.222],[0.00000000,0.93883960,-0.34435478,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_89, tBrush \WObj:=wCanvas;
+    MoveL [[232.835,80.023,0.000],[0.00000000,0.93883960,-0.34435478,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[232.835,80.023,5.000],[0.00000000,0.93883960,-0.34435478,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[232.835,80.023,6.000],[0.00000000,0.93883960,-0.34435478,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[232.835,80.023,15.000],[0.00000000,0.93883960,-0.34435478,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_423()
-    MoveL [[249.900,42.915,5.000],[0.00000000,0.80512221,-0.59310895,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[249.900,42.915,0.000],[0.00000000,0.80512221,-0.59310895,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,42.915,6.000],[0.00000000,0.80512221,-0.59310895,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,42.915,5.000],[0.00000000,0.80512221,-0.59310895,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,42.915,0.000],[0.00000000,0.80512221,-0.59310895,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[248.898,43.915,-0.885],[0.00000000,0.80512221,-0.59310895,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
     MoveL [[247.896,44.915,-1.770],[0.00000000,0.81160809,-0.58420228,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
     MoveL [[246.851,45.870,-2.654],[0.00000000,0.81799545,-0.57522470,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
@@ -1501,12 +2049,14 @@ MODULE Bristle_P005
     MoveL [[200.048,73.834,-3.653],[0.00000000,0.90633989,-0.42254940,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[197.328,74.902,-1.827],[0.00000000,0.90899061,-0.41681659,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[194.608,75.971,0.000],[0.00000000,0.90899061,-0.41681659,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[194.608,75.971,5.000],[0.00000000,0.90899061,-0.41681659,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[194.608,75.971,5.000],[0.00000000,0.90899061,-0.41681659,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[194.608,75.971,6.000],[0.00000000,0.90899061,-0.41681659,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[194.608,75.971,15.000],[0.00000000,0.90899061,-0.41681659,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_424()
-    MoveL [[249.900,50.970,5.000],[0.00000000,0.80639414,-0.59137847,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[249.900,50.970,0.000],[0.00000000,0.80639414,-0.59137847,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,50.970,6.000],[0.00000000,0.80639414,-0.59137847,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,50.970,5.000],[0.00000000,0.80639414,-0.59137847,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,50.970,0.000],[0.00000000,0.80639414,-0.59137847,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[249.297,51.567,-0.530],[0.00000000,0.80639414,-0.59137847,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[248.694,52.163,-1.060],[0.00000000,0.81781939,-0.57547498,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[248.046,52.711,-1.590],[0.00000000,0.82893103,-0.55935082,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_5, tBrush \WObj:=wCanvas;
@@ -1543,12 +2093,14 @@ MODULE Bristle_P005
     MoveL [[202.202,79.316,-3.653],[0.00000000,0.90633814,-0.42255316,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[199.482,80.385,-1.827],[0.00000000,0.90899061,-0.41681659,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[196.762,81.454,0.000],[0.00000000,0.90899061,-0.41681659,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[196.762,81.454,5.000],[0.00000000,0.90899061,-0.41681659,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[196.762,81.454,5.000],[0.00000000,0.90899061,-0.41681659,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[196.762,81.454,6.000],[0.00000000,0.90899061,-0.41681659,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[196.762,81.454,15.000],[0.00000000,0.90899061,-0.41681659,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_425()
-    MoveL [[112.413,103.784,5.000],[0.00000000,0.73163371,-0.68169797,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[112.413,103.784,0.000],[0.00000000,0.73163371,-0.68169797,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[112.413,103.784,6.000],[0.00000000,0.73163371,-0.68169797,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[112.413,103.784,5.000],[0.00000000,0.73163371,-0.68169797,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[112.413,103.784,0.000],[0.00000000,0.73163371,-0.68169797,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[113.956,101.302,-1.827],[0.00000000,0.73163371,-0.68169797,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[115.498,98.820,-3.653],[0.00000000,0.73524751,-0.67779871,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[116.675,97.015,-5.000],[0.00000000,0.73789888,-0.67491128,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -1567,12 +2119,14 @@ MODULE Bristle_P005
     MoveL [[140.178,65.986,-3.653],[0.00000000,0.78776950,-0.61597014,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[142.152,63.830,-1.827],[0.00000000,0.79161272,-0.61102315,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[144.126,61.675,0.000],[0.00000000,0.79161272,-0.61102315,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[144.126,61.675,5.000],[0.00000000,0.79161272,-0.61102315,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[144.126,61.675,5.000],[0.00000000,0.79161272,-0.61102315,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[144.126,61.675,6.000],[0.00000000,0.79161272,-0.61102315,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[144.126,61.675,15.000],[0.00000000,0.79161272,-0.61102315,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_426()
-    MoveL [[117.416,106.894,5.000],[0.00000000,0.73163371,-0.68169797,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[117.416,106.894,0.000],[0.00000000,0.73163371,-0.68169797,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[117.416,106.894,6.000],[0.00000000,0.73163371,-0.68169797,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[117.416,106.894,5.000],[0.00000000,0.73163371,-0.68169797,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[117.416,106.894,0.000],[0.00000000,0.73163371,-0.68169797,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[118.959,104.412,-1.827],[0.00000000,0.73163371,-0.68169797,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[120.502,101.930,-3.653],[0.00000000,0.73524638,-0.67779994,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[121.678,100.124,-5.000],[0.00000000,0.73789692,-0.67491343,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -1591,12 +2145,14 @@ MODULE Bristle_P005
     MoveL [[144.522,69.964,-3.653],[0.00000000,0.78776831,-0.61597166,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[146.496,67.809,-1.827],[0.00000000,0.79161272,-0.61102315,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[148.470,65.654,0.000],[0.00000000,0.79161272,-0.61102315,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[148.470,65.654,5.000],[0.00000000,0.79161272,-0.61102315,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[148.470,65.654,5.000],[0.00000000,0.79161272,-0.61102315,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[148.470,65.654,6.000],[0.00000000,0.79161272,-0.61102315,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[148.470,65.654,15.000],[0.00000000,0.79161272,-0.61102315,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_427()
-    MoveL [[131.398,37.061,5.000],[0.00000000,0.95422266,-0.29909718,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[131.398,37.061,0.000],[0.00000000,0.95422266,-0.29909718,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[131.398,37.061,6.000],[0.00000000,0.95422266,-0.29909718,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[131.398,37.061,5.000],[0.00000000,0.95422266,-0.29909718,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[131.398,37.061,0.000],[0.00000000,0.95422266,-0.29909718,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[125.598,36.932,-3.625],[0.00000000,0.95422266,-0.29909718,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[123.400,36.883,-5.000],[0.00000000,0.95411598,-0.29943731,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[122.641,36.866,-5.000],[0.00000000,0.95407913,-0.29955469,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -1623,12 +2179,14 @@ MODULE Bristle_P005
     MoveL [[66.443,36.188,-5.000],[0.00000000,0.95190882,-0.30638145,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[62.823,36.164,-2.737],[0.00000000,0.95186910,-0.30650485,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[58.443,36.135,0.000],[0.00000000,0.95186910,-0.30650485,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[58.443,36.135,5.000],[0.00000000,0.95186910,-0.30650485,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[58.443,36.135,5.000],[0.00000000,0.95186910,-0.30650485,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[58.443,36.135,6.000],[0.00000000,0.95186910,-0.30650485,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[58.443,36.135,15.000],[0.00000000,0.95186910,-0.30650485,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_428()
-    MoveL [[134.115,29.951,5.000],[0.00000000,0.95422266,-0.29909718,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[134.115,29.951,0.000],[0.00000000,0.95422266,-0.29909718,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[134.115,29.951,6.000],[0.00000000,0.95422266,-0.29909718,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[134.115,29.951,5.000],[0.00000000,0.95422266,-0.29909718,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[134.115,29.951,0.000],[0.00000000,0.95422266,-0.29909718,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[126.117,29.774,-5.000],[0.00000000,0.95422266,-0.29909718,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
     MoveL [[125.771,29.766,-5.000],[0.00000000,0.95422266,-0.29909718,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
     MoveL [[122.800,29.700,-5.000],[0.00000000,0.95407917,-0.29955458,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
@@ -1655,12 +2213,14 @@ MODULE Bristle_P005
     MoveL [[63.932,29.003,-5.000],[0.00000000,0.95188504,-0.30645534,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_97, tBrush \WObj:=wCanvas;
     MoveL [[62.285,28.992,-3.971],[0.00000000,0.95186910,-0.30650485,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_97, tBrush \WObj:=wCanvas;
     MoveL [[55.932,28.950,0.000],[0.00000000,0.95186910,-0.30650485,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[55.932,28.950,5.000],[0.00000000,0.95186910,-0.30650485,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[55.932,28.950,5.000],[0.00000000,0.95186910,-0.30650485,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[55.932,28.950,6.000],[0.00000000,0.95186910,-0.30650485,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[55.932,28.950,15.000],[0.00000000,0.95186910,-0.30650485,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_429()
-    MoveL [[131.716,22.728,5.000],[0.00000000,0.95422266,-0.29909718,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[131.716,22.728,0.000],[0.00000000,0.95422266,-0.29909718,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[131.716,22.728,6.000],[0.00000000,0.95422266,-0.29909718,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[131.716,22.728,5.000],[0.00000000,0.95422266,-0.29909718,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[131.716,22.728,0.000],[0.00000000,0.95422266,-0.29909718,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[125.943,22.600,-3.609],[0.00000000,0.95422266,-0.29909718,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[123.718,22.550,-5.000],[0.00000000,0.95411570,-0.29943818,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[122.959,22.534,-5.000],[0.00000000,0.95407920,-0.29955447,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -1687,12 +2247,14 @@ MODULE Bristle_P005
     MoveL [[66.539,21.852,-5.000],[0.00000000,0.95190883,-0.30638144,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[62.918,21.828,-2.737],[0.00000000,0.95186910,-0.30650485,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[58.539,21.799,0.000],[0.00000000,0.95186910,-0.30650485,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[58.539,21.799,5.000],[0.00000000,0.95186910,-0.30650485,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[58.539,21.799,5.000],[0.00000000,0.95186910,-0.30650485,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[58.539,21.799,6.000],[0.00000000,0.95186910,-0.30650485,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[58.539,21.799,15.000],[0.00000000,0.95186910,-0.30650485,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_430()
-    MoveL [[60.484,17.155,5.000],[0.00000000,0.63802916,-0.77001220,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[60.484,17.155,0.000],[0.00000000,0.63802916,-0.77001220,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[60.484,17.155,6.000],[0.00000000,0.63802916,-0.77001220,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[60.484,17.155,5.000],[0.00000000,0.63802916,-0.77001220,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[60.484,17.155,0.000],[0.00000000,0.63802916,-0.77001220,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[59.625,19.948,-1.827],[0.00000000,0.63802916,-0.77001220,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[58.765,22.741,-3.653],[0.00000000,0.63803631,-0.77000628,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[58.131,24.801,-5.000],[0.00000000,0.63804158,-0.77000191,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -1714,12 +2276,14 @@ MODULE Bristle_P005
     MoveL [[47.315,59.918,-3.653],[0.00000000,0.63824272,-0.76983520,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[46.453,62.711,-1.827],[0.00000000,0.63826106,-0.76981999,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[45.592,65.503,0.000],[0.00000000,0.63826106,-0.76981999,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[45.592,65.503,5.000],[0.00000000,0.63826106,-0.76981999,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[45.592,65.503,5.000],[0.00000000,0.63826106,-0.76981999,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[45.592,65.503,6.000],[0.00000000,0.63826106,-0.76981999,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[45.592,65.503,15.000],[0.00000000,0.63826106,-0.76981999,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_431()
-    MoveL [[54.854,15.422,5.000],[0.00000000,0.63802916,-0.77001220,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[54.854,15.422,0.000],[0.00000000,0.63802916,-0.77001220,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[54.854,15.422,6.000],[0.00000000,0.63802916,-0.77001220,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[54.854,15.422,5.000],[0.00000000,0.63802916,-0.77001220,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[54.854,15.422,0.000],[0.00000000,0.63802916,-0.77001220,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[53.995,18.215,-1.827],[0.00000000,0.63802916,-0.77001220,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[53.135,21.009,-3.653],[0.00000000,0.63803631,-0.77000628,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[52.501,23.068,-5.000],[0.00000000,0.63804158,-0.77000191,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -1741,12 +2305,14 @@ MODULE Bristle_P005
     MoveL [[41.685,58.182,-3.653],[0.00000000,0.63824272,-0.76983520,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[40.824,60.975,-1.827],[0.00000000,0.63826106,-0.76981999,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[39.963,63.767,0.000],[0.00000000,0.63826106,-0.76981999,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[39.963,63.767,5.000],[0.00000000,0.63826106,-0.76981999,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[39.963,63.767,5.000],[0.00000000,0.63826106,-0.76981999,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[39.963,63.767,6.000],[0.00000000,0.63826106,-0.76981999,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[39.963,63.767,15.000],[0.00000000,0.63826106,-0.76981999,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_432()
-    MoveL [[19.252,56.774,5.000],[0.00000000,0.61534596,-0.78825716,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[19.252,56.774,0.000],[0.00000000,0.61534596,-0.78825716,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[19.252,56.774,6.000],[0.00000000,0.61534596,-0.78825716,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[19.252,56.774,5.000],[0.00000000,0.61534596,-0.78825716,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[19.252,56.774,0.000],[0.00000000,0.61534596,-0.78825716,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[18.556,59.613,-1.827],[0.00000000,0.61534596,-0.78825716,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[17.861,62.451,-3.653],[0.00000000,0.61791513,-0.78624480,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[17.320,64.537,-5.000],[0.00000000,0.61980531,-0.78475561,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -1765,12 +2331,14 @@ MODULE Bristle_P005
     MoveL [[6.165,100.480,-3.653],[0.00000000,0.66318187,-0.74845829,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[5.093,103.199,-1.827],[0.00000000,0.66721661,-0.74486375,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[4.021,105.918,0.000],[0.00000000,0.66721661,-0.74486375,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[4.021,105.918,5.000],[0.00000000,0.66721661,-0.74486375,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[4.021,105.918,5.000],[0.00000000,0.66721661,-0.74486375,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[4.021,105.918,6.000],[0.00000000,0.66721661,-0.74486375,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[4.021,105.918,15.000],[0.00000000,0.66721661,-0.74486375,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_433()
-    MoveL [[13.531,55.372,5.000],[0.00000000,0.61534596,-0.78825716,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[13.531,55.372,0.000],[0.00000000,0.61534596,-0.78825716,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[13.531,55.372,6.000],[0.00000000,0.61534596,-0.78825716,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[13.531,55.372,5.000],[0.00000000,0.61534596,-0.78825716,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[13.531,55.372,0.000],[0.00000000,0.61534596,-0.78825716,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[12.835,58.210,-1.827],[0.00000000,0.61534596,-0.78825716,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[12.139,61.049,-3.653],[0.00000000,0.61791385,-0.78624581,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[11.599,63.135,-5.000],[0.00000000,0.61980310,-0.78475736,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -1789,12 +2357,14 @@ MODULE Bristle_P005
     MoveL [[0.685,98.320,-1.146],[0.00000000,0.65362368,-0.75681972,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_54, tBrush \WObj:=wCanvas;
     MoveL [[0.393,99.188,-0.573],[0.00000000,0.64809345,-0.76156082,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_54, tBrush \WObj:=wCanvas;
     MoveL [[0.100,100.057,0.000],[0.00000000,0.64809345,-0.76156082,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,100.057,5.000],[0.00000000,0.64809345,-0.76156082,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,100.057,5.000],[0.00000000,0.64809345,-0.76156082,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,100.057,6.000],[0.00000000,0.64809345,-0.76156082,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[0.100,100.057,15.000],[0.00000000,0.64809345,-0.76156082,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_434()
-    MoveL [[0.100,95.542,5.000],[0.00000000,0.75724009,-0.65313662,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,95.542,0.000],[0.00000000,0.75724009,-0.65313662,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,95.542,6.000],[0.00000000,0.75724009,-0.65313662,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,95.542,5.000],[0.00000000,0.75724009,-0.65313662,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,95.542,0.000],[0.00000000,0.75724009,-0.65313662,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[0.983,94.338,-0.933],[0.00000000,0.75724009,-0.65313662,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
     MoveL [[1.866,93.134,-1.867],[0.00000000,0.76370526,-0.64556508,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
     MoveL [[2.797,91.966,-2.800],[0.00000000,0.77009473,-0.63792954,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
@@ -1815,12 +2385,14 @@ MODULE Bristle_P005
     MoveL [[18.739,73.446,-3.653],[0.00000000,0.80140800,-0.59811806,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[20.183,71.996,-2.374],[0.00000000,0.80428104,-0.59424911,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[22.864,69.306,0.000],[0.00000000,0.80428104,-0.59424911,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[22.864,69.306,5.000],[0.00000000,0.80428104,-0.59424911,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[22.864,69.306,5.000],[0.00000000,0.80428104,-0.59424911,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[22.864,69.306,6.000],[0.00000000,0.80428104,-0.59424911,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[22.864,69.306,15.000],[0.00000000,0.80428104,-0.59424911,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_435()
-    MoveL [[0.100,105.195,5.000],[0.00000000,0.75711784,-0.65327833,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,105.195,0.000],[0.00000000,0.75711784,-0.65327833,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,105.195,6.000],[0.00000000,0.75711784,-0.65327833,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,105.195,5.000],[0.00000000,0.75711784,-0.65327833,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,105.195,0.000],[0.00000000,0.75711784,-0.65327833,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[1.219,103.668,-1.183],[0.00000000,0.75711784,-0.65327833,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[2.339,102.141,-2.367],[0.00000000,0.76148411,-0.64818357,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[3.498,100.644,-3.550],[0.00000000,0.76581610,-0.64305964,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
@@ -1844,12 +2416,14 @@ MODULE Bristle_P005
     MoveL [[22.911,77.604,-3.653],[0.00000000,0.80139788,-0.59813162,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[24.281,76.230,-2.441],[0.00000000,0.80428104,-0.59424911,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[27.037,73.464,0.000],[0.00000000,0.80428104,-0.59424911,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[27.037,73.464,5.000],[0.00000000,0.80428104,-0.59424911,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[27.037,73.464,5.000],[0.00000000,0.80428104,-0.59424911,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[27.037,73.464,6.000],[0.00000000,0.80428104,-0.59424911,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[27.037,73.464,15.000],[0.00000000,0.80428104,-0.59424911,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_436()
-    MoveL [[52.360,91.481,5.000],[0.00000000,0.69276727,-0.72116123,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[52.360,91.481,0.000],[0.00000000,0.69276727,-0.72116123,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[52.360,91.481,6.000],[0.00000000,0.69276727,-0.72116123,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[52.360,91.481,5.000],[0.00000000,0.69276727,-0.72116123,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[52.360,91.481,0.000],[0.00000000,0.69276727,-0.72116123,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[51.101,94.119,-1.827],[0.00000000,0.69276727,-0.72116123,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[49.842,96.756,-3.653],[0.00000000,0.69099537,-0.72285918,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[48.933,98.710,-5.000],[0.00000000,0.68968618,-0.72410840,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -1871,12 +2445,14 @@ MODULE Bristle_P005
     MoveL [[35.719,131.204,-3.653],[0.00000000,0.64559593,-0.76367919,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[34.830,133.988,-1.827],[0.00000000,0.64203179,-0.76667801,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[33.942,136.773,0.000],[0.00000000,0.64203179,-0.76667801,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[33.942,136.773,5.000],[0.00000000,0.64203179,-0.76667801,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[33.942,136.773,5.000],[0.00000000,0.64203179,-0.76667801,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[33.942,136.773,6.000],[0.00000000,0.64203179,-0.76667801,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[33.942,136.773,15.000],[0.00000000,0.64203179,-0.76667801,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_437()
-    MoveL [[57.676,94.019,5.000],[0.00000000,0.69276727,-0.72116123,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[57.676,94.019,0.000],[0.00000000,0.69276727,-0.72116123,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[57.676,94.019,6.000],[0.00000000,0.69276727,-0.72116123,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[57.676,94.019,5.000],[0.00000000,0.69276727,-0.72116123,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[57.676,94.019,0.000],[0.00000000,0.69276727,-0.72116123,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[56.417,96.656,-1.827],[0.00000000,0.69276727,-0.72116123,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[55.158,99.294,-3.653],[0.00000000,0.69099619,-0.72285840,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[54.249,101.248,-5.000],[0.00000000,0.68968760,-0.72410704,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -1898,12 +2474,14 @@ MODULE Bristle_P005
     MoveL [[41.331,132.996,-3.653],[0.00000000,0.64560052,-0.76367531,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[40.442,135.780,-1.827],[0.00000000,0.64203179,-0.76667801,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[39.553,138.564,0.000],[0.00000000,0.64203179,-0.76667801,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[39.553,138.564,5.000],[0.00000000,0.64203179,-0.76667801,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[39.553,138.564,5.000],[0.00000000,0.64203179,-0.76667801,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[39.553,138.564,6.000],[0.00000000,0.64203179,-0.76667801,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[39.553,138.564,15.000],[0.00000000,0.64203179,-0.76667801,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_438()
-    MoveL [[46.760,117.613,5.000],[0.00000000,0.56550347,-0.82474592,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[46.760,117.613,0.000],[0.00000000,0.56550347,-0.82474592,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[46.760,117.613,6.000],[0.00000000,0.56550347,-0.82474592,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[46.760,117.613,5.000],[0.00000000,0.56550347,-0.82474592,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[46.760,117.613,0.000],[0.00000000,0.56550347,-0.82474592,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[45.630,121.844,-2.737],[0.00000000,0.56550347,-0.82474592,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[44.695,125.342,-5.000],[0.00000000,0.56742415,-0.82342567,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[44.499,126.075,-5.000],[0.00000000,0.56782640,-0.82314833,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -1919,12 +2497,14 @@ MODULE Bristle_P005
     MoveL [[27.848,180.741,-5.000],[0.00000000,0.59186498,-0.80603712,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[26.673,184.166,-2.737],[0.00000000,0.59384759,-0.80457755,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[25.252,188.308,0.000],[0.00000000,0.59384759,-0.80457755,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[25.252,188.308,5.000],[0.00000000,0.59384759,-0.80457755,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[25.252,188.308,5.000],[0.00000000,0.59384759,-0.80457755,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[25.252,188.308,6.000],[0.00000000,0.59384759,-0.80457755,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[25.252,188.308,15.000],[0.00000000,0.59384759,-0.80457755,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_439()
-    MoveL [[54.345,116.990,5.000],[0.00000000,0.56550347,-0.82474592,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[54.345,116.990,0.000],[0.00000000,0.56550347,-0.82474592,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[54.345,116.990,6.000],[0.00000000,0.56550347,-0.82474592,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[54.345,116.990,5.000],[0.00000000,0.56550347,-0.82474592,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[54.345,116.990,0.000],[0.00000000,0.56550347,-0.82474592,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[52.885,122.457,-3.537],[0.00000000,0.56550347,-0.82474592,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[52.281,124.719,-5.000],[0.00000000,0.56646492,-0.82408585,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[51.425,127.925,-5.000],[0.00000000,0.56782651,-0.82314826,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
@@ -1940,12 +2520,14 @@ MODULE Bristle_P005
     MoveL [[33.798,185.489,-5.000],[0.00000000,0.59285608,-0.80530843,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[33.038,187.703,-3.537],[0.00000000,0.59384759,-0.80457755,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[31.201,193.056,0.000],[0.00000000,0.59384759,-0.80457755,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[31.201,193.056,5.000],[0.00000000,0.59384759,-0.80457755,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[31.201,193.056,5.000],[0.00000000,0.59384759,-0.80457755,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[31.201,193.056,6.000],[0.00000000,0.59384759,-0.80457755,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[31.201,193.056,15.000],[0.00000000,0.59384759,-0.80457755,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_440()
-    MoveL [[60.611,121.312,5.000],[0.00000000,0.56550347,-0.82474592,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[60.611,121.312,0.000],[0.00000000,0.56550347,-0.82474592,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[60.611,121.312,6.000],[0.00000000,0.56550347,-0.82474592,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[60.611,121.312,5.000],[0.00000000,0.56550347,-0.82474592,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[60.611,121.312,0.000],[0.00000000,0.56550347,-0.82474592,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[59.481,125.543,-2.737],[0.00000000,0.56550347,-0.82474592,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[58.546,129.041,-5.000],[0.00000000,0.56742433,-0.82342554,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[58.351,129.775,-5.000],[0.00000000,0.56782662,-0.82314818,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -1961,12 +2543,14 @@ MODULE Bristle_P005
     MoveL [[41.409,185.395,-5.000],[0.00000000,0.59186517,-0.80603699,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[40.234,188.819,-2.737],[0.00000000,0.59384759,-0.80457755,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[38.812,192.961,0.000],[0.00000000,0.59384759,-0.80457755,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[38.812,192.961,5.000],[0.00000000,0.59384759,-0.80457755,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[38.812,192.961,5.000],[0.00000000,0.59384759,-0.80457755,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[38.812,192.961,6.000],[0.00000000,0.59384759,-0.80457755,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[38.812,192.961,15.000],[0.00000000,0.59384759,-0.80457755,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_441()
-    MoveL [[30.572,200.919,5.000],[0.00000000,0.58145273,-0.81358019,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[30.572,200.919,0.000],[0.00000000,0.58145273,-0.81358019,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[30.572,200.919,6.000],[0.00000000,0.58145273,-0.81358019,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[30.572,200.919,5.000],[0.00000000,0.58145273,-0.81358019,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[30.572,200.919,0.000],[0.00000000,0.58145273,-0.81358019,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[30.119,203.806,-1.827],[0.00000000,0.58145273,-0.81358019,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[29.665,206.693,-3.653],[0.00000000,0.58602627,-0.81029206,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[29.283,208.814,-5.000],[0.00000000,0.58938670,-0.80785105,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -1999,12 +2583,14 @@ MODULE Bristle_P005
     MoveL [[20.480,238.005,-3.653],[0.00000000,0.69923553,-0.71489137,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_8, tBrush \WObj:=wCanvas;
     MoveL [[19.861,239.210,-2.806],[0.00000000,0.70318264,-0.71100926,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_8, tBrush \WObj:=wCanvas;
     MoveL [[17.810,243.204,0.000],[0.00000000,0.70318264,-0.71100926,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[17.810,243.204,5.000],[0.00000000,0.70318264,-0.71100926,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[17.810,243.204,5.000],[0.00000000,0.70318264,-0.71100926,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[17.810,243.204,6.000],[0.00000000,0.70318264,-0.71100926,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[17.810,243.204,15.000],[0.00000000,0.70318264,-0.71100926,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_442()
-    MoveL [[36.391,201.832,5.000],[0.00000000,0.58145273,-0.81358019,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[36.391,201.832,0.000],[0.00000000,0.58145273,-0.81358019,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[36.391,201.832,6.000],[0.00000000,0.58145273,-0.81358019,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[36.391,201.832,5.000],[0.00000000,0.58145273,-0.81358019,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[36.391,201.832,0.000],[0.00000000,0.58145273,-0.81358019,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[35.938,204.720,-1.827],[0.00000000,0.58145273,-0.81358019,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[35.485,207.607,-3.653],[0.00000000,0.58603209,-0.81028785,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[35.103,209.728,-5.000],[0.00000000,0.58939678,-0.80784369,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2037,12 +2623,14 @@ MODULE Bristle_P005
     MoveL [[25.720,240.695,-3.653],[0.00000000,0.69924200,-0.71488504,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_87, tBrush \WObj:=wCanvas;
     MoveL [[25.042,242.015,-2.726],[0.00000000,0.70318264,-0.71100926,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_87, tBrush \WObj:=wCanvas;
     MoveL [[23.050,245.895,0.000],[0.00000000,0.70318264,-0.71100926,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[23.050,245.895,5.000],[0.00000000,0.70318264,-0.71100926,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[23.050,245.895,5.000],[0.00000000,0.70318264,-0.71100926,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[23.050,245.895,6.000],[0.00000000,0.70318264,-0.71100926,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[23.050,245.895,15.000],[0.00000000,0.70318264,-0.71100926,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_443()
-    MoveL [[0.100,166.022,5.000],[0.00000000,0.64692417,-0.76255434,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,166.022,0.000],[0.00000000,0.64692417,-0.76255434,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,166.022,6.000],[0.00000000,0.64692417,-0.76255434,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,166.022,5.000],[0.00000000,0.64692417,-0.76255434,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,166.022,0.000],[0.00000000,0.64692417,-0.76255434,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[0.746,163.751,-1.476],[0.00000000,0.65369303,-0.75675982,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[1.393,161.479,-2.952],[0.00000000,0.66871068,-0.74352271,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[2.140,159.238,-4.428],[0.00000000,0.68336289,-0.73007887,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_54, tBrush \WObj:=wCanvas;
@@ -2055,12 +2643,14 @@ MODULE Bristle_P005
     MoveL [[10.443,134.349,-3.166],[0.00000000,0.74166643,-0.67076890,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[11.146,131.916,-1.583],[0.00000000,0.73481209,-0.67827073,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[11.849,129.483,0.000],[0.00000000,0.73481209,-0.67827073,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[11.849,129.483,5.000],[0.00000000,0.73481209,-0.67827073,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[11.849,129.483,5.000],[0.00000000,0.73481209,-0.67827073,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[11.849,129.483,6.000],[0.00000000,0.73481209,-0.67827073,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[11.849,129.483,15.000],[0.00000000,0.73481209,-0.67827073,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_444()
-    MoveL [[0.100,190.425,5.000],[0.00000000,0.55727702,-0.83032663,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,190.425,0.000],[0.00000000,0.55727702,-0.83032663,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,190.425,6.000],[0.00000000,0.55727702,-0.83032663,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,190.425,5.000],[0.00000000,0.55727702,-0.83032663,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,190.425,0.000],[0.00000000,0.55727702,-0.83032663,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[1.055,186.541,-2.500],[0.00000000,0.57113462,-0.82085641,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[2.010,182.656,-5.000],[0.00000000,0.58452788,-0.81137363,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[2.866,179.178,-5.000],[0.00000000,0.59616045,-0.80286532,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
@@ -2079,12 +2669,14 @@ MODULE Bristle_P005
     MoveL [[14.425,135.500,-4.091],[0.00000000,0.73273588,-0.68051313,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
     MoveL [[15.334,132.356,-2.045],[0.00000000,0.73481209,-0.67827073,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[16.242,129.212,0.000],[0.00000000,0.73481209,-0.67827073,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[16.242,129.212,5.000],[0.00000000,0.73481209,-0.67827073,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[16.242,129.212,5.000],[0.00000000,0.73481209,-0.67827073,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[16.242,129.212,6.000],[0.00000000,0.73481209,-0.67827073,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[16.242,129.212,15.000],[0.00000000,0.73481209,-0.67827073,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_445()
-    MoveL [[4.960,200.598,5.000],[0.00000000,0.55357185,-0.83280142,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[4.960,200.598,0.000],[0.00000000,0.55357185,-0.83280142,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[4.960,200.598,6.000],[0.00000000,0.55357185,-0.83280142,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[4.960,200.598,5.000],[0.00000000,0.55357185,-0.83280142,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[4.960,200.598,0.000],[0.00000000,0.55357185,-0.83280142,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[5.968,196.336,-2.737],[0.00000000,0.55357185,-0.83280142,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[6.801,192.813,-5.000],[0.00000000,0.54645765,-0.83748674,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[6.976,192.074,-5.000],[0.00000000,0.54496121,-0.83846125,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2105,12 +2697,14 @@ MODULE Bristle_P005
     MoveL [[18.407,136.651,-3.166],[0.00000000,0.72360013,-0.69021942,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[19.110,134.218,-1.583],[0.00000000,0.73481209,-0.67827073,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[19.814,131.785,0.000],[0.00000000,0.73481209,-0.67827073,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[19.814,131.785,5.000],[0.00000000,0.73481209,-0.67827073,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[19.814,131.785,5.000],[0.00000000,0.73481209,-0.67827073,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[19.814,131.785,6.000],[0.00000000,0.73481209,-0.67827073,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[19.814,131.785,15.000],[0.00000000,0.73481209,-0.67827073,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_446()
-    MoveL [[13.010,135.009,5.000],[0.00000000,0.94896600,-0.31537839,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[13.010,135.009,0.000],[0.00000000,0.94896600,-0.31537839,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[13.010,135.009,6.000],[0.00000000,0.94896600,-0.31537839,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[13.010,135.009,5.000],[0.00000000,0.94896600,-0.31537839,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[13.010,135.009,0.000],[0.00000000,0.94896600,-0.31537839,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[16.504,133.363,-2.414],[0.00000000,0.94896600,-0.31537839,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
     MoveL [[17.048,133.106,-2.790],[0.00000000,0.95369647,-0.30077075,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
     MoveL [[17.592,132.850,-3.166],[0.00000000,0.95820210,-0.28609220,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
@@ -2142,12 +2736,14 @@ MODULE Bristle_P005
     MoveL [[55.131,125.695,-5.000],[0.00000000,0.92591474,-0.37773256,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[58.137,125.192,-3.096],[0.00000000,0.92194492,-0.38732101,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[63.022,124.375,0.000],[0.00000000,0.92194492,-0.38732101,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[63.022,124.375,5.000],[0.00000000,0.92194492,-0.38732101,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[63.022,124.375,5.000],[0.00000000,0.92194492,-0.38732101,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[63.022,124.375,6.000],[0.00000000,0.92194492,-0.38732101,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[63.022,124.375,15.000],[0.00000000,0.92194492,-0.38732101,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_447()
-    MoveL [[9.904,131.890,5.000],[0.00000000,0.94896600,-0.31537839,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[9.904,131.890,0.000],[0.00000000,0.94896600,-0.31537839,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[9.904,131.890,6.000],[0.00000000,0.94896600,-0.31537839,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[9.904,131.890,5.000],[0.00000000,0.94896600,-0.31537839,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[9.904,131.890,0.000],[0.00000000,0.94896600,-0.31537839,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[14.675,129.642,-3.296],[0.00000000,0.94896600,-0.31537839,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
     MoveL [[15.825,129.100,-4.091],[0.00000000,0.95037120,-0.31111829,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
     MoveL [[16.985,128.579,-4.885],[0.00000000,0.94918271,-0.31472556,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
@@ -2177,12 +2773,14 @@ MODULE Bristle_P005
     MoveL [[56.473,118.202,-5.000],[0.00000000,0.92173671,-0.38781625,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_34, tBrush \WObj:=wCanvas;
     MoveL [[57.047,118.106,-4.636],[0.00000000,0.92194492,-0.38732101,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_34, tBrush \WObj:=wCanvas;
     MoveL [[64.363,116.883,0.000],[0.00000000,0.92194492,-0.38732101,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[64.363,116.883,5.000],[0.00000000,0.92194492,-0.38732101,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[64.363,116.883,5.000],[0.00000000,0.92194492,-0.38732101,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[64.363,116.883,6.000],[0.00000000,0.92194492,-0.38732101,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[64.363,116.883,15.000],[0.00000000,0.92194492,-0.38732101,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_448()
-    MoveL [[9.476,127.509,5.000],[0.00000000,0.94896600,-0.31537839,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[9.476,127.509,0.000],[0.00000000,0.94896600,-0.31537839,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[9.476,127.509,6.000],[0.00000000,0.94896600,-0.31537839,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[9.476,127.509,5.000],[0.00000000,0.94896600,-0.31537839,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[9.476,127.509,0.000],[0.00000000,0.94896600,-0.31537839,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[12.835,125.927,-2.321],[0.00000000,0.94896600,-0.31537839,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_8, tBrush \WObj:=wCanvas;
     MoveL [[14.058,125.350,-3.166],[0.00000000,0.94285632,-0.33319959,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
     MoveL [[14.646,125.017,-3.588],[0.00000000,0.93825223,-0.34595196,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
@@ -2213,12 +2811,14 @@ MODULE Bristle_P005
     MoveL [[52.766,111.555,-5.000],[0.00000000,0.91576865,-0.40170608,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[55.974,111.018,-2.967],[0.00000000,0.92194492,-0.38732101,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[60.656,110.235,0.000],[0.00000000,0.92194492,-0.38732101,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[60.656,110.235,5.000],[0.00000000,0.92194492,-0.38732101,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[60.656,110.235,5.000],[0.00000000,0.92194492,-0.38732101,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[60.656,110.235,6.000],[0.00000000,0.92194492,-0.38732101,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[60.656,110.235,15.000],[0.00000000,0.92194492,-0.38732101,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_449()
-    MoveL [[67.419,106.428,5.000],[0.00000000,0.75412104,-0.65673545,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[67.419,106.428,0.000],[0.00000000,0.75412104,-0.65673545,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[67.419,106.428,6.000],[0.00000000,0.75412104,-0.65673545,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[67.419,106.428,5.000],[0.00000000,0.75412104,-0.65673545,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[67.419,106.428,0.000],[0.00000000,0.75412104,-0.65673545,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[66.577,108.816,-1.583],[0.00000000,0.75412104,-0.65673545,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[65.734,111.204,-3.166],[0.00000000,0.73983395,-0.67278952,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
     MoveL [[65.417,112.430,-3.957],[0.00000000,0.72848643,-0.68506023,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
@@ -2245,12 +2845,14 @@ MODULE Bristle_P005
     MoveL [[58.215,156.336,-5.000],[0.00000000,0.50773448,-0.86151361,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[57.705,159.921,-2.737],[0.00000000,0.51518194,-0.85708084,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[57.088,164.256,0.000],[0.00000000,0.51518194,-0.85708084,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[57.088,164.256,5.000],[0.00000000,0.51518194,-0.85708084,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[57.088,164.256,5.000],[0.00000000,0.51518194,-0.85708084,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[57.088,164.256,6.000],[0.00000000,0.51518194,-0.85708084,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[57.088,164.256,15.000],[0.00000000,0.51518194,-0.85708084,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_450()
-    MoveL [[64.003,103.653,5.000],[0.00000000,0.75412104,-0.65673545,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[64.003,103.653,0.000],[0.00000000,0.75412104,-0.65673545,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[64.003,103.653,6.000],[0.00000000,0.75412104,-0.65673545,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[64.003,103.653,5.000],[0.00000000,0.75412104,-0.65673545,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[64.003,103.653,0.000],[0.00000000,0.75412104,-0.65673545,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[62.720,107.289,-2.410],[0.00000000,0.75412104,-0.65673545,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[61.825,109.825,-4.091],[0.00000000,0.75178289,-0.65941071,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
     MoveL [[61.361,111.204,-5.000],[0.00000000,0.74605688,-0.66588222,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_62, tBrush \WObj:=wCanvas;
@@ -2276,12 +2878,14 @@ MODULE Bristle_P005
     MoveL [[50.758,157.860,-5.000],[0.00000000,0.51708357,-0.85593492,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[50.428,160.178,-3.537],[0.00000000,0.51518194,-0.85708084,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[49.631,165.780,0.000],[0.00000000,0.51518194,-0.85708084,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[49.631,165.780,5.000],[0.00000000,0.51518194,-0.85708084,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[49.631,165.780,5.000],[0.00000000,0.51518194,-0.85708084,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[49.631,165.780,6.000],[0.00000000,0.51518194,-0.85708084,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[49.631,165.780,15.000],[0.00000000,0.51518194,-0.85708084,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_451()
-    MoveL [[59.601,103.669,5.000],[0.00000000,0.75412104,-0.65673545,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[59.601,103.669,0.000],[0.00000000,0.75412104,-0.65673545,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[59.601,103.669,6.000],[0.00000000,0.75412104,-0.65673545,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[59.601,103.669,5.000],[0.00000000,0.75412104,-0.65673545,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[59.601,103.669,0.000],[0.00000000,0.75412104,-0.65673545,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[58.758,106.058,-1.583],[0.00000000,0.75412104,-0.65673545,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[57.916,108.446,-3.166],[0.00000000,0.76297738,-0.64642518,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[56.945,110.785,-4.749],[0.00000000,0.76437802,-0.64476836,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
@@ -2308,12 +2912,14 @@ MODULE Bristle_P005
     MoveL [[44.021,154.317,-5.000],[0.00000000,0.52960909,-0.84824184,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[43.511,157.901,-2.737],[0.00000000,0.51518194,-0.85708084,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[42.894,162.237,0.000],[0.00000000,0.51518194,-0.85708084,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[42.894,162.237,5.000],[0.00000000,0.51518194,-0.85708084,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[42.894,162.237,5.000],[0.00000000,0.51518194,-0.85708084,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[42.894,162.237,6.000],[0.00000000,0.51518194,-0.85708084,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[42.894,162.237,15.000],[0.00000000,0.51518194,-0.85708084,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_452()
-    MoveL [[43.409,131.729,5.000],[0.00000000,0.54921849,-0.83567880,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[43.409,131.729,0.000],[0.00000000,0.54921849,-0.83567880,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[43.409,131.729,6.000],[0.00000000,0.54921849,-0.83567880,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[43.409,131.729,5.000],[0.00000000,0.54921849,-0.83567880,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[43.409,131.729,0.000],[0.00000000,0.54921849,-0.83567880,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[42.224,136.982,-3.365],[0.00000000,0.54921849,-0.83567880,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[41.649,139.533,-5.000],[0.00000000,0.53860463,-0.84255863,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[41.482,140.273,-5.000],[0.00000000,0.53550830,-0.84452996,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2342,12 +2948,14 @@ MODULE Bristle_P005
     MoveL [[35.245,171.087,-2.897],[0.00000000,0.77428148,-0.63284136,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_25, tBrush \WObj:=wCanvas;
     MoveL [[35.061,171.476,-2.628],[0.00000000,0.78714694,-0.61676551,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_25, tBrush \WObj:=wCanvas;
     MoveL [[33.259,175.275,0.000],[0.00000000,0.78714694,-0.61676551,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[33.259,175.275,5.000],[0.00000000,0.78714694,-0.61676551,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[33.259,175.275,5.000],[0.00000000,0.78714694,-0.61676551,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[33.259,175.275,6.000],[0.00000000,0.78714694,-0.61676551,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[33.259,175.275,15.000],[0.00000000,0.78714694,-0.61676551,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_453()
-    MoveL [[50.964,130.809,5.000],[0.00000000,0.54921849,-0.83567880,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[50.964,130.809,0.000],[0.00000000,0.54921849,-0.83567880,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[50.964,130.809,6.000],[0.00000000,0.54921849,-0.83567880,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[50.964,130.809,5.000],[0.00000000,0.54921849,-0.83567880,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[50.964,130.809,0.000],[0.00000000,0.54921849,-0.83567880,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[49.230,138.501,-4.928],[0.00000000,0.54921849,-0.83567880,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_07, tBrush \WObj:=wCanvas;
     MoveL [[49.205,138.613,-5.000],[0.00000000,0.54928464,-0.83563532,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_07, tBrush \WObj:=wCanvas;
     MoveL [[48.475,141.850,-5.000],[0.00000000,0.55119170,-0.83437864,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
@@ -2375,12 +2983,14 @@ MODULE Bristle_P005
     MoveL [[39.175,172.475,-4.091],[0.00000000,0.78440295,-0.62025157,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_54, tBrush \WObj:=wCanvas;
     MoveL [[38.779,173.310,-3.513],[0.00000000,0.78714694,-0.61676551,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_54, tBrush \WObj:=wCanvas;
     MoveL [[36.370,178.389,0.000],[0.00000000,0.78714694,-0.61676551,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[36.370,178.389,5.000],[0.00000000,0.78714694,-0.61676551,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[36.370,178.389,5.000],[0.00000000,0.78714694,-0.61676551,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[36.370,178.389,6.000],[0.00000000,0.78714694,-0.61676551,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[36.370,178.389,15.000],[0.00000000,0.78714694,-0.61676551,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_454()
-    MoveL [[57.394,134.882,5.000],[0.00000000,0.54921849,-0.83567880,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[57.394,134.882,0.000],[0.00000000,0.54921849,-0.83567880,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[57.394,134.882,6.000],[0.00000000,0.54921849,-0.83567880,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[57.394,134.882,5.000],[0.00000000,0.54921849,-0.83567880,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[57.394,134.882,0.000],[0.00000000,0.54921849,-0.83567880,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[56.240,140.002,-3.280],[0.00000000,0.54921849,-0.83567880,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[55.635,142.686,-5.000],[0.00000000,0.56245726,-0.82682636,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[55.468,143.427,-5.000],[0.00000000,0.56608387,-0.82434765,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2414,12 +3024,14 @@ MODULE Bristle_P005
     MoveL [[42.705,174.705,-2.852],[0.00000000,0.79540063,-0.60608402,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z0, tBrush \WObj:=wCanvas;
     MoveL [[42.490,175.159,-2.538],[0.00000000,0.78714694,-0.61676551,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z0, tBrush \WObj:=wCanvas;
     MoveL [[40.750,178.828,0.000],[0.00000000,0.78714694,-0.61676551,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[40.750,178.828,5.000],[0.00000000,0.78714694,-0.61676551,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[40.750,178.828,5.000],[0.00000000,0.78714694,-0.61676551,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[40.750,178.828,6.000],[0.00000000,0.78714694,-0.61676551,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[40.750,178.828,15.000],[0.00000000,0.78714694,-0.61676551,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_455()
-    MoveL [[47.409,157.040,5.000],[0.00000000,0.19395168,-0.98101108,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[47.409,157.040,0.000],[0.00000000,0.19395168,-0.98101108,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[47.409,157.040,6.000],[0.00000000,0.19395168,-0.98101108,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[47.409,157.040,5.000],[0.00000000,0.19395168,-0.98101108,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[47.409,157.040,0.000],[0.00000000,0.19395168,-0.98101108,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[49.511,158.453,-1.583],[0.00000000,0.19395168,-0.98101108,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[51.613,159.866,-3.166],[0.00000000,0.21387903,-0.97686015,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[53.593,161.444,-4.749],[0.00000000,0.22156891,-0.97514472,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
@@ -2442,12 +3054,14 @@ MODULE Bristle_P005
     MoveL [[89.037,190.283,-5.000],[0.00000000,0.01518001,-0.99988478,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[91.944,192.441,-2.737],[0.00000000,0.00440820,-0.99999028,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[95.461,195.051,0.000],[0.00000000,0.00440820,-0.99999028,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[95.461,195.051,5.000],[0.00000000,0.00440820,-0.99999028,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[95.461,195.051,5.000],[0.00000000,0.00440820,-0.99999028,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[95.461,195.051,6.000],[0.00000000,0.00440820,-0.99999028,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[95.461,195.051,15.000],[0.00000000,0.00440820,-0.99999028,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_456()
-    MoveL [[48.493,152.774,5.000],[0.00000000,0.19395168,-0.98101108,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[48.493,152.774,0.000],[0.00000000,0.19395168,-0.98101108,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[48.493,152.774,6.000],[0.00000000,0.19395168,-0.98101108,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[48.493,152.774,5.000],[0.00000000,0.19395168,-0.98101108,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[48.493,152.774,0.000],[0.00000000,0.19395168,-0.98101108,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[51.209,154.600,-2.045],[0.00000000,0.19395168,-0.98101108,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[53.925,156.425,-4.091],[0.00000000,0.19554908,-0.98069392,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
     MoveL [[55.127,157.244,-5.000],[0.00000000,0.18926304,-0.98192642,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
@@ -2469,12 +3083,14 @@ MODULE Bristle_P005
     MoveL [[95.365,186.053,-5.000],[0.00000000,0.00408192,-0.99999167,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[97.093,187.335,-3.655],[0.00000000,0.00440820,-0.99999028,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[101.788,190.821,0.000],[0.00000000,0.00440820,-0.99999028,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[101.788,190.821,5.000],[0.00000000,0.00440820,-0.99999028,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[101.788,190.821,5.000],[0.00000000,0.00440820,-0.99999028,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[101.788,190.821,6.000],[0.00000000,0.00440820,-0.99999028,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[101.788,190.821,15.000],[0.00000000,0.00440820,-0.99999028,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_457()
-    MoveL [[52.033,150.159,5.000],[0.00000000,0.19395168,-0.98101108,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[52.033,150.159,0.000],[0.00000000,0.19395168,-0.98101108,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[52.033,150.159,6.000],[0.00000000,0.19395168,-0.98101108,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[52.033,150.159,5.000],[0.00000000,0.19395168,-0.98101108,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[52.033,150.159,0.000],[0.00000000,0.19395168,-0.98101108,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[54.135,151.572,-1.583],[0.00000000,0.19395168,-0.98101108,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[56.237,152.984,-3.166],[0.00000000,0.17739952,-0.98413892,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
     MoveL [[57.333,153.618,-3.957],[0.00000000,0.16304392,-0.98661881,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
@@ -2497,12 +3113,14 @@ MODULE Bristle_P005
     MoveL [[97.582,178.771,-5.000],[0.00000000,0.00763746,0.99997083,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[100.489,180.929,-2.737],[0.00000000,0.00440820,-0.99999028,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[104.006,183.539,0.000],[0.00000000,0.00440820,-0.99999028,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[104.006,183.539,5.000],[0.00000000,0.00440820,-0.99999028,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[104.006,183.539,5.000],[0.00000000,0.00440820,-0.99999028,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[104.006,183.539,6.000],[0.00000000,0.00440820,-0.99999028,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[104.006,183.539,15.000],[0.00000000,0.00440820,-0.99999028,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_458()
-    MoveL [[161.162,179.842,5.000],[0.00000000,0.72097999,-0.69295588,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[161.162,179.842,0.000],[0.00000000,0.72097999,-0.69295588,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[161.162,179.842,6.000],[0.00000000,0.72097999,-0.69295588,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[161.162,179.842,5.000],[0.00000000,0.72097999,-0.69295588,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[161.162,179.842,0.000],[0.00000000,0.72097999,-0.69295588,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[165.337,174.565,-4.205],[0.00000000,0.72097999,-0.69295588,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
     MoveL [[166.126,173.568,-5.000],[0.00000000,0.72280602,-0.69105098,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[166.597,172.973,-5.000],[0.00000000,0.72389326,-0.68991198,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2538,12 +3156,14 @@ MODULE Bristle_P005
     MoveL [[207.944,137.281,-5.000],[0.00000000,0.82464315,-0.56565332,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[211.005,135.347,-2.737],[0.00000000,0.82731834,-0.56173335,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[214.708,133.009,0.000],[0.00000000,0.82731834,-0.56173335,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[214.708,133.009,5.000],[0.00000000,0.82731834,-0.56173335,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[214.708,133.009,5.000],[0.00000000,0.82731834,-0.56173335,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[214.708,133.009,6.000],[0.00000000,0.82731834,-0.56173335,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[214.708,133.009,15.000],[0.00000000,0.82731834,-0.56173335,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_459()
-    MoveL [[153.952,177.401,5.000],[0.00000000,0.72097999,-0.69295588,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[153.952,177.401,0.000],[0.00000000,0.72097999,-0.69295588,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[153.952,177.401,6.000],[0.00000000,0.72097999,-0.69295588,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[153.952,177.401,5.000],[0.00000000,0.72097999,-0.69295588,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[153.952,177.401,0.000],[0.00000000,0.72097999,-0.69295588,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[158.916,171.127,-5.000],[0.00000000,0.72097999,-0.69295588,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_58, tBrush \WObj:=wCanvas;
     MoveL [[159.640,170.212,-5.000],[0.00000000,0.72097999,-0.69295588,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_58, tBrush \WObj:=wCanvas;
     MoveL [[160.975,168.525,-5.000],[0.00000000,0.72389210,-0.68991320,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
@@ -2579,12 +3199,14 @@ MODULE Bristle_P005
     MoveL [[206.281,129.853,-5.000],[0.00000000,0.82617204,-0.56341792,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[207.823,128.879,-3.860],[0.00000000,0.82731834,-0.56173335,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[213.045,125.582,0.000],[0.00000000,0.82731834,-0.56173335,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[213.045,125.582,5.000],[0.00000000,0.82731834,-0.56173335,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[213.045,125.582,5.000],[0.00000000,0.82731834,-0.56173335,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[213.045,125.582,6.000],[0.00000000,0.82731834,-0.56173335,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[213.045,125.582,15.000],[0.00000000,0.82731834,-0.56173335,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_460()
-    MoveL [[149.919,170.947,5.000],[0.00000000,0.72097999,-0.69295588,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[149.919,170.947,0.000],[0.00000000,0.72097999,-0.69295588,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[149.919,170.947,6.000],[0.00000000,0.72097999,-0.69295588,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[149.919,170.947,5.000],[0.00000000,0.72097999,-0.69295588,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[149.919,170.947,0.000],[0.00000000,0.72097999,-0.69295588,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[153.944,165.858,-4.055],[0.00000000,0.72097999,-0.69295588,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_89, tBrush \WObj:=wCanvas;
     MoveL [[154.882,164.673,-5.000],[0.00000000,0.72291950,-0.69093226,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[155.353,164.077,-5.000],[0.00000000,0.72389107,-0.68991428,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2620,12 +3242,14 @@ MODULE Bristle_P005
     MoveL [[200.289,125.159,-5.000],[0.00000000,0.82463973,-0.56565830,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[203.350,123.226,-2.737],[0.00000000,0.82731834,-0.56173335,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[207.053,120.887,0.000],[0.00000000,0.82731834,-0.56173335,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[207.053,120.887,5.000],[0.00000000,0.82731834,-0.56173335,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[207.053,120.887,5.000],[0.00000000,0.82731834,-0.56173335,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[207.053,120.887,6.000],[0.00000000,0.82731834,-0.56173335,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[207.053,120.887,15.000],[0.00000000,0.82731834,-0.56173335,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_461()
-    MoveL [[199.498,139.689,5.000],[0.00000000,0.47427711,-0.88037561,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[199.498,139.689,0.000],[0.00000000,0.47427711,-0.88037561,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[199.498,139.689,6.000],[0.00000000,0.47427711,-0.88037561,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[199.498,139.689,5.000],[0.00000000,0.47427711,-0.88037561,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[199.498,139.689,0.000],[0.00000000,0.47427711,-0.88037561,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[199.292,144.063,-2.737],[0.00000000,0.47427711,-0.88037561,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[199.121,147.680,-5.000],[0.00000000,0.47356452,-0.88075913,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[199.085,148.438,-5.000],[0.00000000,0.47341509,-0.88083946,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2644,12 +3268,14 @@ MODULE Bristle_P005
     MoveL [[197.601,194.329,-5.000],[0.00000000,0.46288663,-0.88641749,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[197.528,197.948,-2.737],[0.00000000,0.46235601,-0.88669438,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[197.440,202.327,0.000],[0.00000000,0.46235601,-0.88669438,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[197.440,202.327,5.000],[0.00000000,0.46235601,-0.88669438,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[197.440,202.327,5.000],[0.00000000,0.46235601,-0.88669438,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[197.440,202.327,6.000],[0.00000000,0.46235601,-0.88669438,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[197.440,202.327,15.000],[0.00000000,0.46235601,-0.88669438,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_462()
-    MoveL [[192.459,136.794,5.000],[0.00000000,0.47427711,-0.88037561,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[192.459,136.794,0.000],[0.00000000,0.47427711,-0.88037561,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[192.459,136.794,6.000],[0.00000000,0.47427711,-0.88037561,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[192.459,136.794,5.000],[0.00000000,0.47427711,-0.88037561,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[192.459,136.794,0.000],[0.00000000,0.47427711,-0.88037561,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[192.175,142.802,-3.759],[0.00000000,0.47427711,-0.88037561,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[192.082,144.785,-5.000],[0.00000000,0.47395453,-0.88054932,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[191.925,148.100,-5.000],[0.00000000,0.47341520,-0.88083940,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
@@ -2667,12 +3293,14 @@ MODULE Bristle_P005
     MoveL [[190.383,196.743,-5.000],[0.00000000,0.46262155,-0.88655587,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[190.336,199.083,-3.537],[0.00000000,0.46235601,-0.88669438,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[190.221,204.741,0.000],[0.00000000,0.46235601,-0.88669438,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[190.221,204.741,5.000],[0.00000000,0.46235601,-0.88669438,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[190.221,204.741,5.000],[0.00000000,0.46235601,-0.88669438,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[190.221,204.741,6.000],[0.00000000,0.46235601,-0.88669438,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[190.221,204.741,15.000],[0.00000000,0.46235601,-0.88669438,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_463()
-    MoveL [[185.178,139.013,5.000],[0.00000000,0.47427711,-0.88037561,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[185.178,139.013,0.000],[0.00000000,0.47427711,-0.88037561,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[185.178,139.013,6.000],[0.00000000,0.47427711,-0.88037561,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[185.178,139.013,5.000],[0.00000000,0.47427711,-0.88037561,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[185.178,139.013,0.000],[0.00000000,0.47427711,-0.88037561,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[184.971,143.387,-2.737],[0.00000000,0.47427711,-0.88037561,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[184.801,147.004,-5.000],[0.00000000,0.47356468,-0.88075904,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[184.765,147.762,-5.000],[0.00000000,0.47341529,-0.88083935,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2691,12 +3319,14 @@ MODULE Bristle_P005
     MoveL [[183.268,194.039,-5.000],[0.00000000,0.46288671,-0.88641745,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[183.195,197.659,-2.737],[0.00000000,0.46235601,-0.88669438,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[183.106,202.037,0.000],[0.00000000,0.46235601,-0.88669438,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[183.106,202.037,5.000],[0.00000000,0.46235601,-0.88669438,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[183.106,202.037,5.000],[0.00000000,0.46235601,-0.88669438,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[183.106,202.037,6.000],[0.00000000,0.46235601,-0.88669438,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[183.106,202.037,15.000],[0.00000000,0.46235601,-0.88669438,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_464()
-    MoveL [[155.145,187.195,5.000],[0.00000000,0.62094135,-0.78385703,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[155.145,187.195,0.000],[0.00000000,0.62094135,-0.78385703,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[155.145,187.195,6.000],[0.00000000,0.62094135,-0.78385703,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[155.145,187.195,5.000],[0.00000000,0.62094135,-0.78385703,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[155.145,187.195,0.000],[0.00000000,0.62094135,-0.78385703,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[153.445,191.231,-2.737],[0.00000000,0.62094135,-0.78385703,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[152.039,194.567,-5.000],[0.00000000,0.60947930,-0.79280199,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[151.744,195.267,-5.000],[0.00000000,0.60706002,-0.79465598,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2718,12 +3348,14 @@ MODULE Bristle_P005
     MoveL [[135.000,248.666,-0.821],[0.00000000,0.74721718,-0.66457993,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_39, tBrush \WObj:=wCanvas;
     MoveL [[134.774,249.283,-0.411],[0.00000000,0.75832418,-0.65187762,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_39, tBrush \WObj:=wCanvas;
     MoveL [[134.547,249.900,0.000],[0.00000000,0.75832418,-0.65187762,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[134.547,249.900,5.000],[0.00000000,0.75832418,-0.65187762,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[134.547,249.900,5.000],[0.00000000,0.75832418,-0.65187762,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[134.547,249.900,6.000],[0.00000000,0.75832418,-0.65187762,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[134.547,249.900,15.000],[0.00000000,0.75832418,-0.65187762,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_465()
-    MoveL [[162.745,187.620,5.000],[0.00000000,0.62094135,-0.78385703,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[162.745,187.620,0.000],[0.00000000,0.62094135,-0.78385703,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[162.745,187.620,6.000],[0.00000000,0.62094135,-0.78385703,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[162.745,187.620,5.000],[0.00000000,0.62094135,-0.78385703,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[162.745,187.620,0.000],[0.00000000,0.62094135,-0.78385703,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[160.246,193.550,-4.022],[0.00000000,0.62094135,-0.78385703,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
     MoveL [[159.638,194.992,-5.000],[0.00000000,0.62035696,-0.78431961,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
     MoveL [[158.350,198.050,-5.000],[0.00000000,0.61911674,-0.78529897,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
@@ -2741,12 +3373,14 @@ MODULE Bristle_P005
     MoveL [[141.560,242.346,-5.000],[0.00000000,0.73605636,-0.67692025,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_91, tBrush \WObj:=wCanvas;
     MoveL [[141.050,243.807,-4.033],[0.00000000,0.73905069,-0.67364982,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_91, tBrush \WObj:=wCanvas;
     MoveL [[138.925,249.900,0.000],[0.00000000,0.75294458,-0.65808393,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[138.925,249.900,5.000],[0.00000000,0.75294458,-0.65808393,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[138.925,249.900,5.000],[0.00000000,0.75294458,-0.65808393,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[138.925,249.900,6.000],[0.00000000,0.75294458,-0.65808393,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[138.925,249.900,15.000],[0.00000000,0.75294458,-0.65808393,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_466()
-    MoveL [[168.357,192.762,5.000],[0.00000000,0.62094135,-0.78385703,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[168.357,192.762,0.000],[0.00000000,0.62094135,-0.78385703,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[168.357,192.762,6.000],[0.00000000,0.62094135,-0.78385703,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[168.357,192.762,5.000],[0.00000000,0.62094135,-0.78385703,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[168.357,192.762,0.000],[0.00000000,0.62094135,-0.78385703,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[166.656,196.798,-2.737],[0.00000000,0.62094135,-0.78385703,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[165.250,200.134,-5.000],[0.00000000,0.62953946,-0.77696851,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[164.956,200.833,-5.000],[0.00000000,0.63133228,-0.77551244,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2766,12 +3400,14 @@ MODULE Bristle_P005
     MoveL [[146.391,242.486,-5.000],[0.00000000,0.74994437,-0.66150090,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[145.426,244.867,-3.395],[0.00000000,0.75461069,-0.65617277,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[143.385,249.900,0.000],[0.00000000,0.76607364,-0.64275281,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[143.385,249.900,5.000],[0.00000000,0.76607364,-0.64275281,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[143.385,249.900,5.000],[0.00000000,0.76607364,-0.64275281,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[143.385,249.900,6.000],[0.00000000,0.76607364,-0.64275281,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[143.385,249.900,15.000],[0.00000000,0.76607364,-0.64275281,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_467()
-    MoveL [[127.579,234.436,5.000],[0.00000000,0.96186648,-0.27351944,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[127.579,234.436,0.000],[0.00000000,0.96186648,-0.27351944,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[127.579,234.436,6.000],[0.00000000,0.96186648,-0.27351944,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[127.579,234.436,5.000],[0.00000000,0.96186648,-0.27351944,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[127.579,234.436,0.000],[0.00000000,0.96186648,-0.27351944,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[124.664,234.636,-1.827],[0.00000000,0.96186648,-0.27351944,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[121.748,234.837,-3.653],[0.00000000,0.96156753,-0.27456855,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[119.599,234.994,-5.000],[0.00000000,0.96134636,-0.27534191,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2793,12 +3429,14 @@ MODULE Bristle_P005
     MoveL [[83.031,238.219,-3.653],[0.00000000,0.95764001,-0.28796807,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[80.123,238.511,-1.827],[0.00000000,0.95748131,-0.28849532,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[77.216,238.802,0.000],[0.00000000,0.95748131,-0.28849532,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[77.216,238.802,5.000],[0.00000000,0.95748131,-0.28849532,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[77.216,238.802,5.000],[0.00000000,0.95748131,-0.28849532,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[77.216,238.802,6.000],[0.00000000,0.95748131,-0.28849532,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[77.216,238.802,15.000],[0.00000000,0.95748131,-0.28849532,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_468()
-    MoveL [[127.983,240.313,5.000],[0.00000000,0.96186648,-0.27351944,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[127.983,240.313,0.000],[0.00000000,0.96186648,-0.27351944,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[127.983,240.313,6.000],[0.00000000,0.96186648,-0.27351944,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[127.983,240.313,5.000],[0.00000000,0.96186648,-0.27351944,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[127.983,240.313,0.000],[0.00000000,0.96186648,-0.27351944,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[125.068,240.513,-1.827],[0.00000000,0.96186648,-0.27351944,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[122.152,240.713,-3.653],[0.00000000,0.96156743,-0.27456888,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[120.003,240.871,-5.000],[0.00000000,0.96134620,-0.27534249,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2820,12 +3458,14 @@ MODULE Bristle_P005
     MoveL [[83.619,244.081,-3.653],[0.00000000,0.95763999,-0.28796813,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[80.711,244.372,-1.827],[0.00000000,0.95748131,-0.28849532,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[77.803,244.663,0.000],[0.00000000,0.95748131,-0.28849532,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[77.803,244.663,5.000],[0.00000000,0.95748131,-0.28849532,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[77.803,244.663,5.000],[0.00000000,0.95748131,-0.28849532,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[77.803,244.663,6.000],[0.00000000,0.95748131,-0.28849532,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[77.803,244.663,15.000],[0.00000000,0.95748131,-0.28849532,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_469()
-    MoveL [[103.966,238.812,5.000],[0.00000000,0.99982568,0.01867102,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[103.966,238.812,0.000],[0.00000000,0.99982568,0.01867102,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[103.966,238.812,6.000],[0.00000000,0.99982568,0.01867102,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[103.966,238.812,5.000],[0.00000000,0.99982568,0.01867102,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[103.966,238.812,0.000],[0.00000000,0.99982568,0.01867102,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[100.526,236.103,-2.737],[0.00000000,0.99982568,0.01867102,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[97.681,233.863,-5.000],[0.00000000,0.99981810,0.01907258,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[97.085,233.393,-5.000],[0.00000000,0.99981649,0.01915676,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2843,12 +3483,14 @@ MODULE Bristle_P005
     MoveL [[65.738,208.254,-5.000],[0.00000000,0.99960010,0.02827792,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[62.970,205.980,-2.761],[0.00000000,0.99958014,0.02897475,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[59.556,203.176,0.000],[0.00000000,0.99958014,0.02897475,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[59.556,203.176,5.000],[0.00000000,0.99958014,0.02897475,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[59.556,203.176,5.000],[0.00000000,0.99958014,0.02897475,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[59.556,203.176,6.000],[0.00000000,0.99958014,0.02897475,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[59.556,203.176,15.000],[0.00000000,0.99958014,0.02897475,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_470()
-    MoveL [[101.542,246.027,5.000],[0.00000000,0.99982568,0.01867102,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[101.542,246.027,0.000],[0.00000000,0.99982568,0.01867102,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[101.542,246.027,6.000],[0.00000000,0.99982568,0.01867102,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[101.542,246.027,5.000],[0.00000000,0.99982568,0.01867102,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[101.542,246.027,0.000],[0.00000000,0.99982568,0.01867102,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[96.994,242.445,-3.619],[0.00000000,0.99982568,0.01867102,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[95.257,241.078,-5.000],[0.00000000,0.99982204,0.01886524,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[92.650,239.025,-5.000],[0.00000000,0.99981649,0.01915681,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
@@ -2866,12 +3508,14 @@ MODULE Bristle_P005
     MoveL [[59.211,212.169,-5.000],[0.00000000,0.99958599,0.02877240,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_62, tBrush \WObj:=wCanvas;
     MoveL [[58.403,211.505,-4.346],[0.00000000,0.99958014,0.02897475,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_62, tBrush \WObj:=wCanvas;
     MoveL [[53.029,207.091,0.000],[0.00000000,0.99958014,0.02897475,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[53.029,207.091,5.000],[0.00000000,0.99958014,0.02897475,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[53.029,207.091,5.000],[0.00000000,0.99958014,0.02897475,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[53.029,207.091,6.000],[0.00000000,0.99958014,0.02897475,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[53.029,207.091,15.000],[0.00000000,0.99958014,0.02897475,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_471()
-    MoveL [[95.001,249.900,5.000],[0.00000000,0.99990072,0.01409060,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[95.001,249.900,0.000],[0.00000000,0.99990072,0.01409060,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[95.001,249.900,6.000],[0.00000000,0.99990072,0.01409060,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[95.001,249.900,5.000],[0.00000000,0.99990072,0.01409060,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[95.001,249.900,0.000],[0.00000000,0.99990072,0.01409060,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[91.608,247.278,-2.680],[0.00000000,0.99990072,0.01409060,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[88.670,245.008,-5.000],[0.00000000,0.99986396,0.01649427,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_29, tBrush \WObj:=wCanvas;
     MoveL [[88.215,244.657,-5.000],[0.00000000,0.99985775,0.01686670,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_29, tBrush \WObj:=wCanvas;
@@ -2890,12 +3534,14 @@ MODULE Bristle_P005
     MoveL [[56.639,219.332,-5.000],[0.00000000,0.99960013,0.02827694,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[53.841,217.034,-2.737],[0.00000000,0.99958014,0.02897475,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[50.457,214.255,0.000],[0.00000000,0.99958014,0.02897475,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[50.457,214.255,5.000],[0.00000000,0.99958014,0.02897475,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[50.457,214.255,5.000],[0.00000000,0.99958014,0.02897475,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[50.457,214.255,6.000],[0.00000000,0.99958014,0.02897475,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[50.457,214.255,15.000],[0.00000000,0.99958014,0.02897475,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_472()
-    MoveL [[61.034,196.617,5.000],[0.00000000,0.74993771,0.66150845,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[61.034,196.617,0.000],[0.00000000,0.74993771,0.66150845,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[61.034,196.617,6.000],[0.00000000,0.74993771,0.66150845,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[61.034,196.617,5.000],[0.00000000,0.74993771,0.66150845,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[61.034,196.617,0.000],[0.00000000,0.74993771,0.66150845,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[58.917,200.451,-2.737],[0.00000000,0.74993771,0.66150845,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[57.167,203.620,-5.000],[0.00000000,0.76132360,0.64837209,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[56.800,204.285,-5.000],[0.00000000,0.76368144,0.64559327,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2911,12 +3557,14 @@ MODULE Bristle_P005
     MoveL [[39.308,247.309,-1.769],[0.00000000,0.63981703,0.76852727,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
     MoveL [[38.738,248.604,-0.885],[0.00000000,0.62795465,0.77824993,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
     MoveL [[38.168,249.900,0.000],[0.00000000,0.62795465,0.77824993,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[38.168,249.900,5.000],[0.00000000,0.62795465,0.77824993,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[38.168,249.900,5.000],[0.00000000,0.62795465,0.77824993,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[38.168,249.900,6.000],[0.00000000,0.62795465,0.77824993,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[38.168,249.900,15.000],[0.00000000,0.62795465,0.77824993,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_473()
-    MoveL [[68.546,197.842,5.000],[0.00000000,0.74993771,0.66150845,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[68.546,197.842,0.000],[0.00000000,0.74993771,0.66150845,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[68.546,197.842,6.000],[0.00000000,0.74993771,0.66150845,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[68.546,197.842,5.000],[0.00000000,0.74993771,0.66150845,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[68.546,197.842,0.000],[0.00000000,0.74993771,0.66150845,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[65.811,202.796,-3.537],[0.00000000,0.74993771,0.66150845,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[64.679,204.845,-5.000],[0.00000000,0.75117351,0.66010480,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[63.075,207.750,-5.000],[0.00000000,0.75292083,0.65811110,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
@@ -2933,12 +3581,14 @@ MODULE Bristle_P005
     MoveL [[43.125,248.925,-0.673],[0.00000000,0.62302337,0.78220322,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_32, tBrush \WObj:=wCanvas;
     MoveL [[42.897,249.413,-0.336],[0.00000000,0.61917203,0.78525537,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_32, tBrush \WObj:=wCanvas;
     MoveL [[42.670,249.900,0.000],[0.00000000,0.61917203,0.78525537,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[42.670,249.900,5.000],[0.00000000,0.61917203,0.78525537,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[42.670,249.900,5.000],[0.00000000,0.61917203,0.78525537,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[42.670,249.900,6.000],[0.00000000,0.61917203,0.78525537,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[42.670,249.900,15.000],[0.00000000,0.61917203,0.78525537,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_474()
-    MoveL [[73.584,203.548,5.000],[0.00000000,0.74993771,0.66150845,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[73.584,203.548,0.000],[0.00000000,0.74993771,0.66150845,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[73.584,203.548,6.000],[0.00000000,0.74993771,0.66150845,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[73.584,203.548,5.000],[0.00000000,0.74993771,0.66150845,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[73.584,203.548,0.000],[0.00000000,0.74993771,0.66150845,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[71.467,207.381,-2.737],[0.00000000,0.74993771,0.66150845,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[69.717,210.551,-5.000],[0.00000000,0.74305104,0.66923476,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[69.350,211.215,-5.000],[0.00000000,0.74159723,0.67084540,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2953,12 +3603,14 @@ MODULE Bristle_P005
     MoveL [[50.961,242.825,-5.000],[0.00000000,0.62935595,0.77711717,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
     MoveL [[49.093,246.363,-2.500],[0.00000000,0.61564464,0.78802391,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[47.226,249.900,0.000],[0.00000000,0.60186406,0.79859855,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[47.226,249.900,5.000],[0.00000000,0.60186406,0.79859855,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[47.226,249.900,5.000],[0.00000000,0.60186406,0.79859855,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[47.226,249.900,6.000],[0.00000000,0.60186406,0.79859855,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[47.226,249.900,15.000],[0.00000000,0.60186406,0.79859855,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_475()
-    MoveL [[50.901,249.900,5.000],[0.00000000,0.61438846,0.78900369,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[50.901,249.900,0.000],[0.00000000,0.61438846,0.78900369,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[50.901,249.900,6.000],[0.00000000,0.61438846,0.78900369,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[50.901,249.900,5.000],[0.00000000,0.61438846,0.78900369,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[50.901,249.900,0.000],[0.00000000,0.61438846,0.78900369,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[52.014,248.664,-1.040],[0.00000000,0.61438846,0.78900369,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_98, tBrush \WObj:=wCanvas;
     MoveL [[53.127,247.427,-2.080],[0.00000000,0.62083617,0.78394033,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_98, tBrush \WObj:=wCanvas;
     MoveL [[54.199,246.155,-3.119],[0.00000000,0.62724216,0.77882429,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_98, tBrush \WObj:=wCanvas;
@@ -2982,12 +3634,14 @@ MODULE Bristle_P005
     MoveL [[77.368,214.543,-3.653],[0.00000000,0.69492214,0.71908499,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_97, tBrush \WObj:=wCanvas;
     MoveL [[78.177,213.102,-2.620],[0.00000000,0.69768970,0.71640009,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_97, tBrush \WObj:=wCanvas;
     MoveL [[80.231,209.447,0.000],[0.00000000,0.69768970,0.71640009,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[80.231,209.447,5.000],[0.00000000,0.69768970,0.71640009,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[80.231,209.447,5.000],[0.00000000,0.69768970,0.71640009,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[80.231,209.447,6.000],[0.00000000,0.69768970,0.71640009,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[80.231,209.447,15.000],[0.00000000,0.69768970,0.71640009,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_476()
-    MoveL [[44.848,247.992,5.000],[0.00000000,0.62211818,0.78292335,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[44.848,247.992,0.000],[0.00000000,0.62211818,0.78292335,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[44.848,247.992,6.000],[0.00000000,0.62211818,0.78292335,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[44.848,247.992,5.000],[0.00000000,0.62211818,0.78292335,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[44.848,247.992,0.000],[0.00000000,0.62211818,0.78292335,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[46.760,245.782,-1.827],[0.00000000,0.62211818,0.78292335,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[48.673,243.573,-3.653],[0.00000000,0.62468176,0.78087944,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[50.062,241.925,-5.000],[0.00000000,0.62656773,0.77936697,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3011,12 +3665,14 @@ MODULE Bristle_P005
     MoveL [[72.232,211.657,-3.653],[0.00000000,0.69491810,0.71908889,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
     MoveL [[72.998,210.294,-2.676],[0.00000000,0.69768970,0.71640009,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
     MoveL [[75.096,206.561,0.000],[0.00000000,0.69768970,0.71640009,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[75.096,206.561,5.000],[0.00000000,0.69768970,0.71640009,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[75.096,206.561,5.000],[0.00000000,0.69768970,0.71640009,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[75.096,206.561,6.000],[0.00000000,0.69768970,0.71640009,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[75.096,206.561,15.000],[0.00000000,0.69768970,0.71640009,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_477()
-    MoveL [[62.120,197.075,5.000],[0.00000000,0.40829707,0.91284911,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[62.120,197.075,0.000],[0.00000000,0.40829707,0.91284911,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[62.120,197.075,6.000],[0.00000000,0.40829707,0.91284911,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[62.120,197.075,5.000],[0.00000000,0.40829707,0.91284911,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[62.120,197.075,0.000],[0.00000000,0.40829707,0.91284911,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[66.223,195.550,-2.736],[0.00000000,0.40829707,0.91284911,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_87, tBrush \WObj:=wCanvas;
     MoveL [[67.599,195.039,-3.653],[0.00000000,0.41190246,0.91122794,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_87, tBrush \WObj:=wCanvas;
     MoveL [[68.967,194.506,-4.571],[0.00000000,0.41550141,0.90959254,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
@@ -3064,12 +3720,14 @@ MODULE Bristle_P005
     MoveL [[87.337,182.985,-3.653],[0.00000000,0.62057193,0.78414952,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_26, tBrush \WObj:=wCanvas;
     MoveL [[87.626,182.648,-3.376],[0.00000000,0.62427081,0.78120801,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_26, tBrush \WObj:=wCanvas;
     MoveL [[91.138,178.544,0.000],[0.00000000,0.62427081,0.78120801,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[91.138,178.544,5.000],[0.00000000,0.62427081,0.78120801,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[91.138,178.544,5.000],[0.00000000,0.62427081,0.78120801,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[91.138,178.544,6.000],[0.00000000,0.62427081,0.78120801,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[91.138,178.544,15.000],[0.00000000,0.62427081,0.78120801,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_478()
-    MoveL [[64.172,202.596,5.000],[0.00000000,0.40829707,0.91284911,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[64.172,202.596,0.000],[0.00000000,0.40829707,0.91284911,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[64.172,202.596,6.000],[0.00000000,0.40829707,0.91284911,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[64.172,202.596,5.000],[0.00000000,0.40829707,0.91284911,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[64.172,202.596,0.000],[0.00000000,0.40829707,0.91284911,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[68.185,201.105,-2.676],[0.00000000,0.40829707,0.91284911,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
     MoveL [[69.651,200.561,-3.653],[0.00000000,0.41190766,0.91122559,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
     MoveL [[71.107,199.993,-4.630],[0.00000000,0.41551179,0.90958779,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
@@ -3117,12 +3775,14 @@ MODULE Bristle_P005
     MoveL [[91.813,186.815,-3.653],[0.00000000,0.62057978,0.78414332,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_33, tBrush \WObj:=wCanvas;
     MoveL [[92.173,186.395,-3.307],[0.00000000,0.62427081,0.78120801,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_33, tBrush \WObj:=wCanvas;
     MoveL [[95.613,182.374,0.000],[0.00000000,0.62427081,0.78120801,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[95.613,182.374,5.000],[0.00000000,0.62427081,0.78120801,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[95.613,182.374,5.000],[0.00000000,0.62427081,0.78120801,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[95.613,182.374,6.000],[0.00000000,0.62427081,0.78120801,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[95.613,182.374,15.000],[0.00000000,0.62427081,0.78120801,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_479()
-    MoveL [[82.740,178.161,5.000],[0.00000000,0.75739944,0.65295183,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[82.740,178.161,0.000],[0.00000000,0.75739944,0.65295183,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[82.740,178.161,6.000],[0.00000000,0.75739944,0.65295183,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[82.740,178.161,5.000],[0.00000000,0.75739944,0.65295183,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[82.740,178.161,0.000],[0.00000000,0.75739944,0.65295183,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[81.772,180.918,-1.827],[0.00000000,0.75739944,0.65295183,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[80.804,183.676,-3.653],[0.00000000,0.75961340,0.65037488,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[80.118,185.718,-5.000],[0.00000000,0.76124026,0.64846994,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3141,12 +3801,14 @@ MODULE Bristle_P005
     MoveL [[71.019,220.623,-3.653],[0.00000000,0.80091508,0.59877795,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[70.476,223.494,-1.827],[0.00000000,0.80437727,0.59411885,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[69.932,226.366,0.000],[0.00000000,0.80437727,0.59411885,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[69.932,226.366,5.000],[0.00000000,0.80437727,0.59411885,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[69.932,226.366,5.000],[0.00000000,0.80437727,0.59411885,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[69.932,226.366,6.000],[0.00000000,0.80437727,0.59411885,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[69.932,226.366,15.000],[0.00000000,0.80437727,0.59411885,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_480()
-    MoveL [[77.182,176.209,5.000],[0.00000000,0.75739944,0.65295183,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[77.182,176.209,0.000],[0.00000000,0.75739944,0.65295183,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[77.182,176.209,6.000],[0.00000000,0.75739944,0.65295183,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[77.182,176.209,5.000],[0.00000000,0.75739944,0.65295183,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[77.182,176.209,0.000],[0.00000000,0.75739944,0.65295183,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[76.214,178.967,-1.827],[0.00000000,0.75739944,0.65295183,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[75.246,181.724,-3.653],[0.00000000,0.75961300,0.65037534,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[74.560,183.767,-5.000],[0.00000000,0.76123958,0.64847074,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3165,12 +3827,14 @@ MODULE Bristle_P005
     MoveL [[65.231,219.527,-3.653],[0.00000000,0.80091391,0.59877951,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[64.688,222.399,-1.827],[0.00000000,0.80437727,0.59411885,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[64.144,225.270,0.000],[0.00000000,0.80437727,0.59411885,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[64.144,225.270,5.000],[0.00000000,0.80437727,0.59411885,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[64.144,225.270,5.000],[0.00000000,0.80437727,0.59411885,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[64.144,225.270,6.000],[0.00000000,0.80437727,0.59411885,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[64.144,225.270,15.000],[0.00000000,0.80437727,0.59411885,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_481()
-    MoveL [[56.529,225.154,5.000],[0.00000000,0.89945675,0.43700978,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[56.529,225.154,0.000],[0.00000000,0.89945675,0.43700978,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[56.529,225.154,6.000],[0.00000000,0.89945675,0.43700978,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[56.529,225.154,5.000],[0.00000000,0.89945675,0.43700978,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[56.529,225.154,0.000],[0.00000000,0.89945675,0.43700978,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[56.003,222.279,-1.827],[0.00000000,0.89945675,0.43700978,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[55.478,219.405,-3.653],[0.00000000,0.90201581,0.43170301,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[55.040,217.294,-5.000],[0.00000000,0.90388270,0.42778040,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3189,12 +3853,14 @@ MODULE Bristle_P005
     MoveL [[47.748,191.281,-3.653],[0.00000000,0.92974305,0.36820898,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[46.775,188.525,-1.827],[0.00000000,0.93125619,0.36436509,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[45.802,185.769,0.000],[0.00000000,0.93125619,0.36436509,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[45.802,185.769,5.000],[0.00000000,0.93125619,0.36436509,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[45.802,185.769,5.000],[0.00000000,0.93125619,0.36436509,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[45.802,185.769,6.000],[0.00000000,0.93125619,0.36436509,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[45.802,185.769,15.000],[0.00000000,0.93125619,0.36436509,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_482()
-    MoveL [[62.323,224.095,5.000],[0.00000000,0.89945675,0.43700978,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[62.323,224.095,0.000],[0.00000000,0.89945675,0.43700978,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[62.323,224.095,6.000],[0.00000000,0.89945675,0.43700978,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[62.323,224.095,5.000],[0.00000000,0.89945675,0.43700978,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[62.323,224.095,0.000],[0.00000000,0.89945675,0.43700978,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[61.798,221.220,-1.827],[0.00000000,0.89945675,0.43700978,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[61.272,218.345,-3.653],[0.00000000,0.90201327,0.43170831,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[60.835,216.235,-5.000],[0.00000000,0.90387833,0.42778963,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3213,12 +3879,14 @@ MODULE Bristle_P005
     MoveL [[53.302,189.319,-3.653],[0.00000000,0.92974210,0.36821139,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[52.329,186.564,-1.827],[0.00000000,0.93125619,0.36436509,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[51.356,183.808,0.000],[0.00000000,0.93125619,0.36436509,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[51.356,183.808,5.000],[0.00000000,0.93125619,0.36436509,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[51.356,183.808,5.000],[0.00000000,0.93125619,0.36436509,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[51.356,183.808,6.000],[0.00000000,0.93125619,0.36436509,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[51.356,183.808,15.000],[0.00000000,0.93125619,0.36436509,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_483()
-    MoveL [[0.100,182.234,5.000],[0.00000000,0.66245892,0.74909824,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,182.234,0.000],[0.00000000,0.66245892,0.74909824,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,182.234,6.000],[0.00000000,0.66245892,0.74909824,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,182.234,5.000],[0.00000000,0.66245892,0.74909824,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,182.234,0.000],[0.00000000,0.66245892,0.74909824,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[0.553,181.624,-0.475],[0.00000000,0.65919892,0.75196860,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
     MoveL [[1.005,181.013,-0.950],[0.00000000,0.64499498,0.76418681,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
     MoveL [[1.492,180.430,-1.425],[0.00000000,0.63100301,0.77578038,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
@@ -3240,12 +3908,14 @@ MODULE Bristle_P005
     MoveL [[25.567,152.187,-3.166],[0.00000000,0.51515984,0.85709412,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[27.133,150.196,-1.583],[0.00000000,0.52501236,0.85109461,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[28.699,148.206,0.000],[0.00000000,0.52501236,0.85109461,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[28.699,148.206,5.000],[0.00000000,0.52501236,0.85109461,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[28.699,148.206,5.000],[0.00000000,0.52501236,0.85109461,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[28.699,148.206,6.000],[0.00000000,0.52501236,0.85109461,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[28.699,148.206,15.000],[0.00000000,0.52501236,0.85109461,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_484()
-    MoveL [[0.100,193.525,5.000],[0.00000000,0.72413953,0.68965350,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,193.525,0.000],[0.00000000,0.72413953,0.68965350,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,193.525,6.000],[0.00000000,0.72413953,0.68965350,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,193.525,5.000],[0.00000000,0.72413953,0.68965350,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,193.525,0.000],[0.00000000,0.72413953,0.68965350,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[1.477,191.427,-1.569],[0.00000000,0.71232586,0.70184890,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[2.855,189.328,-3.138],[0.00000000,0.69459412,0.71940184,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[4.302,187.277,-4.706],[0.00000000,0.67806426,0.73500262,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
@@ -3270,12 +3940,14 @@ MODULE Bristle_P005
     MoveL [[28.825,154.750,-4.091],[0.00000000,0.52567054,0.85068824,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
     MoveL [[30.849,152.178,-2.045],[0.00000000,0.52501236,0.85109461,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[32.872,149.606,0.000],[0.00000000,0.52501236,0.85109461,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[32.872,149.606,5.000],[0.00000000,0.52501236,0.85109461,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[32.872,149.606,5.000],[0.00000000,0.52501236,0.85109461,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[32.872,149.606,6.000],[0.00000000,0.52501236,0.85109461,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[32.872,149.606,15.000],[0.00000000,0.52501236,0.85109461,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_485()
-    MoveL [[1.114,204.788,5.000],[0.00000000,0.72193536,0.69196050,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[1.114,204.788,0.000],[0.00000000,0.72193536,0.69196050,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[1.114,204.788,6.000],[0.00000000,0.72193536,0.69196050,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[1.114,204.788,5.000],[0.00000000,0.72193536,0.69196050,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[1.114,204.788,0.000],[0.00000000,0.72193536,0.69196050,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[4.592,199.562,-3.924],[0.00000000,0.72193536,0.69196050,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[5.547,198.129,-5.000],[0.00000000,0.73112012,0.68224876,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[5.967,197.497,-5.000],[0.00000000,0.73512717,0.67792923,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3302,12 +3974,14 @@ MODULE Bristle_P005
     MoveL [[32.083,157.313,-3.166],[0.00000000,0.53616833,0.84411108,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[33.649,155.323,-1.583],[0.00000000,0.52501236,0.85109461,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[35.215,153.333,0.000],[0.00000000,0.52501236,0.85109461,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[35.215,153.333,5.000],[0.00000000,0.52501236,0.85109461,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[35.215,153.333,5.000],[0.00000000,0.52501236,0.85109461,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[35.215,153.333,6.000],[0.00000000,0.52501236,0.85109461,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[35.215,153.333,15.000],[0.00000000,0.52501236,0.85109461,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_486()
-    MoveL [[71.574,164.382,5.000],[0.00000000,0.32327961,0.94630349,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[71.574,164.382,0.000],[0.00000000,0.32327961,0.94630349,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[71.574,164.382,6.000],[0.00000000,0.32327961,0.94630349,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[71.574,164.382,5.000],[0.00000000,0.32327961,0.94630349,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[71.574,164.382,0.000],[0.00000000,0.32327961,0.94630349,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[74.453,163.879,-1.827],[0.00000000,0.32327961,0.94630349,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[77.332,163.376,-3.653],[0.00000000,0.32733041,0.94490994,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[79.448,162.969,-5.000],[0.00000000,0.33031346,0.94387129,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3340,12 +4014,14 @@ MODULE Bristle_P005
     MoveL [[117.304,150.922,-3.653],[0.00000000,0.47911677,0.87775117,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_8, tBrush \WObj:=wCanvas;
     MoveL [[118.480,150.239,-2.803],[0.00000000,0.48449091,0.87479629,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_8, tBrush \WObj:=wCanvas;
     MoveL [[122.359,147.987,0.000],[0.00000000,0.48449091,0.87479629,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[122.359,147.987,5.000],[0.00000000,0.48449091,0.87479629,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[122.359,147.987,5.000],[0.00000000,0.48449091,0.87479629,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[122.359,147.987,6.000],[0.00000000,0.48449091,0.87479629,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[122.359,147.987,15.000],[0.00000000,0.48449091,0.87479629,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_487()
-    MoveL [[70.560,158.579,5.000],[0.00000000,0.32327961,0.94630349,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[70.560,158.579,0.000],[0.00000000,0.32327961,0.94630349,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[70.560,158.579,6.000],[0.00000000,0.32327961,0.94630349,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[70.560,158.579,5.000],[0.00000000,0.32327961,0.94630349,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[70.560,158.579,0.000],[0.00000000,0.32327961,0.94630349,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[73.439,158.076,-1.827],[0.00000000,0.32327961,0.94630349,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[76.318,157.574,-3.653],[0.00000000,0.32732623,0.94491139,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[78.434,157.167,-5.000],[0.00000000,0.33030620,0.94387383,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3378,12 +4054,14 @@ MODULE Bristle_P005
     MoveL [[114.346,145.828,-3.653],[0.00000000,0.47910143,0.87775955,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_72, tBrush \WObj:=wCanvas;
     MoveL [[115.400,145.216,-2.891],[0.00000000,0.48449091,0.87479629,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_72, tBrush \WObj:=wCanvas;
     MoveL [[119.401,142.893,0.000],[0.00000000,0.48449091,0.87479629,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[119.401,142.893,5.000],[0.00000000,0.48449091,0.87479629,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[119.401,142.893,5.000],[0.00000000,0.48449091,0.87479629,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[119.401,142.893,6.000],[0.00000000,0.48449091,0.87479629,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[119.401,142.893,15.000],[0.00000000,0.48449091,0.87479629,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_488()
-    MoveL [[202.539,90.532,5.000],[0.00000000,0.64091492,0.76761193,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[202.539,90.532,0.000],[0.00000000,0.64091492,0.76761193,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[202.539,90.532,6.000],[0.00000000,0.64091492,0.76761193,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[202.539,90.532,5.000],[0.00000000,0.64091492,0.76761193,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[202.539,90.532,0.000],[0.00000000,0.64091492,0.76761193,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[205.709,87.510,-2.737],[0.00000000,0.64091492,0.76761193,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[208.329,85.011,-5.000],[0.00000000,0.63537587,0.77220302,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[208.878,84.488,-5.000],[0.00000000,0.63421051,0.77316042,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3413,12 +4091,14 @@ MODULE Bristle_P005
     MoveL [[246.491,45.893,-3.166],[0.00000000,0.55089863,0.83457216,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_87, tBrush \WObj:=wCanvas;
     MoveL [[247.273,44.650,-2.248],[0.00000000,0.56907931,0.82228264,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_87, tBrush \WObj:=wCanvas;
     MoveL [[249.187,41.605,0.000],[0.00000000,0.56907931,0.82228264,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[249.187,41.605,5.000],[0.00000000,0.56907931,0.82228264,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[249.187,41.605,5.000],[0.00000000,0.56907931,0.82228264,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.187,41.605,6.000],[0.00000000,0.56907931,0.82228264,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[249.187,41.605,15.000],[0.00000000,0.56907931,0.82228264,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_489()
-    MoveL [[205.634,97.486,5.000],[0.00000000,0.64091492,0.76761193,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[205.634,97.486,0.000],[0.00000000,0.64091492,0.76761193,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[205.634,97.486,6.000],[0.00000000,0.64091492,0.76761193,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[205.634,97.486,5.000],[0.00000000,0.64091492,0.76761193,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[205.634,97.486,0.000],[0.00000000,0.64091492,0.76761193,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[210.351,92.988,-4.074],[0.00000000,0.64091492,0.76761193,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_87, tBrush \WObj:=wCanvas;
     MoveL [[211.424,91.965,-5.000],[0.00000000,0.64155962,0.76707317,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_87, tBrush \WObj:=wCanvas;
     MoveL [[213.825,89.675,-5.000],[0.00000000,0.64300159,0.76586484,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
@@ -3446,12 +4126,14 @@ MODULE Bristle_P005
     MoveL [[248.341,50.657,-1.872],[0.00000000,0.57518886,0.81802064,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
     MoveL [[249.120,49.379,-0.936],[0.00000000,0.58053414,0.81423590,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
     MoveL [[249.900,48.100,0.000],[0.00000000,0.57473957,0.81833638,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[249.900,48.100,5.000],[0.00000000,0.57473957,0.81833638,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,48.100,5.000],[0.00000000,0.57473957,0.81833638,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,48.100,6.000],[0.00000000,0.57473957,0.81833638,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[249.900,48.100,15.000],[0.00000000,0.57473957,0.81833638,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_490()
-    MoveL [[212.433,100.907,5.000],[0.00000000,0.64091492,0.76761193,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[212.433,100.907,0.000],[0.00000000,0.64091492,0.76761193,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[212.433,100.907,6.000],[0.00000000,0.64091492,0.76761193,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[212.433,100.907,5.000],[0.00000000,0.64091492,0.76761193,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[212.433,100.907,0.000],[0.00000000,0.64091492,0.76761193,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[215.603,97.885,-2.737],[0.00000000,0.64091492,0.76761193,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[218.223,95.386,-5.000],[0.00000000,0.64961819,0.76026062,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[218.772,94.862,-5.000],[0.00000000,0.65143205,0.75870698,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3473,12 +4155,14 @@ MODULE Bristle_P005
     MoveL [[246.467,61.780,-4.018],[0.00000000,0.60281888,0.79787806,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_93, tBrush \WObj:=wCanvas;
     MoveL [[248.183,59.063,-2.009],[0.00000000,0.60387515,0.79707892,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[249.900,56.346,0.000],[0.00000000,0.59315472,0.80508849,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[249.900,56.346,5.000],[0.00000000,0.59315472,0.80508849,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,56.346,5.000],[0.00000000,0.59315472,0.80508849,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,56.346,6.000],[0.00000000,0.59315472,0.80508849,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[249.900,56.346,15.000],[0.00000000,0.59315472,0.80508849,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_491()
-    MoveL [[223.874,70.736,5.000],[0.00000000,0.19894377,0.98001091,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[223.874,70.736,0.000],[0.00000000,0.19894377,0.98001091,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[223.874,70.736,6.000],[0.00000000,0.19894377,0.98001091,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[223.874,70.736,5.000],[0.00000000,0.19894377,0.98001091,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[223.874,70.736,0.000],[0.00000000,0.19894377,0.98001091,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[220.962,70.488,-1.827],[0.00000000,0.19894377,0.98001091,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[218.050,70.240,-3.653],[0.00000000,0.19737713,0.98032763,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[215.904,70.044,-5.000],[0.00000000,0.19622164,0.98055957,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3502,12 +4186,14 @@ MODULE Bristle_P005
     MoveL [[180.918,65.256,-3.653],[0.00000000,0.13335811,0.99106792,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[178.723,64.745,-2.244],[0.00000000,0.12799443,0.99177489,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[175.225,63.931,0.000],[0.00000000,0.12799443,0.99177489,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[175.225,63.931,5.000],[0.00000000,0.12799443,0.99177489,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[175.225,63.931,5.000],[0.00000000,0.12799443,0.99177489,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[175.225,63.931,6.000],[0.00000000,0.12799443,0.99177489,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[175.225,63.931,15.000],[0.00000000,0.12799443,0.99177489,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_492()
-    MoveL [[223.374,76.606,5.000],[0.00000000,0.19894377,0.98001091,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[223.374,76.606,0.000],[0.00000000,0.19894377,0.98001091,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[223.374,76.606,6.000],[0.00000000,0.19894377,0.98001091,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[223.374,76.606,5.000],[0.00000000,0.19894377,0.98001091,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[223.374,76.606,0.000],[0.00000000,0.19894377,0.98001091,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[220.462,76.358,-1.827],[0.00000000,0.19894377,0.98001091,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[217.550,76.110,-3.653],[0.00000000,0.19737645,0.98032777,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[215.404,75.913,-5.000],[0.00000000,0.19622044,0.98055981,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3531,12 +4217,14 @@ MODULE Bristle_P005
     MoveL [[179.582,70.994,-3.653],[0.00000000,0.13333961,0.99107041,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[177.271,70.455,-2.170],[0.00000000,0.12799443,0.99177489,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[173.889,69.668,0.000],[0.00000000,0.12799443,0.99177489,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[173.889,69.668,5.000],[0.00000000,0.12799443,0.99177489,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[173.889,69.668,5.000],[0.00000000,0.12799443,0.99177489,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[173.889,69.668,6.000],[0.00000000,0.12799443,0.99177489,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[173.889,69.668,15.000],[0.00000000,0.12799443,0.99177489,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_493()
-    MoveL [[210.298,115.959,5.000],[0.00000000,0.16335792,-0.98656687,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[210.298,115.959,0.000],[0.00000000,0.16335792,-0.98656687,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[210.298,115.959,6.000],[0.00000000,0.16335792,-0.98656687,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[210.298,115.959,5.000],[0.00000000,0.16335792,-0.98656687,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[210.298,115.959,0.000],[0.00000000,0.16335792,-0.98656687,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[212.817,119.541,-2.737],[0.00000000,0.16335792,-0.98656687,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[214.900,122.503,-5.000],[0.00000000,0.16844192,-0.98571158,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[215.337,123.124,-5.000],[0.00000000,0.16950714,-0.98552896,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3558,12 +4246,14 @@ MODULE Bristle_P005
     MoveL [[243.091,174.536,-5.000],[0.00000000,0.26403320,-0.96451359,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[244.498,177.871,-2.737],[0.00000000,0.26763051,-0.96352162,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[246.200,181.907,0.000],[0.00000000,0.26763051,-0.96352162,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[246.200,181.907,5.000],[0.00000000,0.26763051,-0.96352162,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[246.200,181.907,5.000],[0.00000000,0.26763051,-0.96352162,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[246.200,181.907,6.000],[0.00000000,0.26763051,-0.96352162,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[246.200,181.907,15.000],[0.00000000,0.26763051,-0.96352162,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_494()
-    MoveL [[214.689,109.742,5.000],[0.00000000,0.16335792,-0.98656687,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[214.689,109.742,0.000],[0.00000000,0.16335792,-0.98656687,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[214.689,109.742,6.000],[0.00000000,0.16335792,-0.98656687,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[214.689,109.742,5.000],[0.00000000,0.16335792,-0.98656687,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[214.689,109.742,0.000],[0.00000000,0.16335792,-0.98656687,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[218.027,114.488,-3.626],[0.00000000,0.16335792,-0.98656687,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[219.291,116.286,-5.000],[0.00000000,0.16580727,-0.98615818,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[221.200,119.000,-5.000],[0.00000000,0.16950373,-0.98552955,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
@@ -3584,12 +4274,14 @@ MODULE Bristle_P005
     MoveL [[249.400,171.050,-0.942],[0.00000000,0.27799530,-0.96058243,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_44, tBrush \WObj:=wCanvas;
     MoveL [[249.650,171.761,-0.471],[0.00000000,0.29696366,-0.95488878,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_44, tBrush \WObj:=wCanvas;
     MoveL [[249.900,172.472,0.000],[0.00000000,0.29696366,-0.95488878,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[249.900,172.472,5.000],[0.00000000,0.29696366,-0.95488878,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,172.472,5.000],[0.00000000,0.29696366,-0.95488878,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,172.472,6.000],[0.00000000,0.29696366,-0.95488878,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[249.900,172.472,15.000],[0.00000000,0.29696366,-0.95488878,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_495()
-    MoveL [[222.025,107.712,5.000],[0.00000000,0.16335792,-0.98656687,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[222.025,107.712,0.000],[0.00000000,0.16335792,-0.98656687,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[222.025,107.712,6.000],[0.00000000,0.16335792,-0.98656687,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[222.025,107.712,5.000],[0.00000000,0.16335792,-0.98656687,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[222.025,107.712,0.000],[0.00000000,0.16335792,-0.98656687,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[224.544,111.294,-2.737],[0.00000000,0.16335792,-0.98656687,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[226.627,114.256,-5.000],[0.00000000,0.16843645,-0.98571252,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[227.063,114.876,-5.000],[0.00000000,0.16950053,-0.98553010,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3605,12 +4297,14 @@ MODULE Bristle_P005
     MoveL [[246.441,147.664,-5.000],[0.00000000,0.23875993,-0.97107862,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[247.556,149.990,-3.388],[0.00000000,0.24445318,-0.96966110,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[249.900,154.878,0.000],[0.00000000,0.24445318,-0.96966110,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[249.900,154.878,5.000],[0.00000000,0.24445318,-0.96966110,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,154.878,5.000],[0.00000000,0.24445318,-0.96966110,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,154.878,6.000],[0.00000000,0.24445318,-0.96966110,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[249.900,154.878,15.000],[0.00000000,0.24445318,-0.96966110,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_496()
-    MoveL [[249.900,143.153,5.000],[0.00000000,0.08724492,-0.99618689,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[249.900,143.153,0.000],[0.00000000,0.08724492,-0.99618689,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,143.153,6.000],[0.00000000,0.08724492,-0.99618689,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,143.153,5.000],[0.00000000,0.08724492,-0.99618689,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,143.153,0.000],[0.00000000,0.08724492,-0.99618689,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[247.176,140.430,-2.407],[0.00000000,0.11162841,-0.99375002,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[244.453,137.707,-4.814],[0.00000000,0.13587399,-0.99072613,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
     MoveL [[244.243,137.496,-5.000],[0.00000000,0.13785618,-0.99045226,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
@@ -3632,12 +4326,14 @@ MODULE Bristle_P005
     MoveL [[227.563,119.992,-2.374],[0.00000000,0.34805403,-0.93747447,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
     MoveL [[226.819,118.966,-1.583],[0.00000000,0.36259468,-0.93194694,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
     MoveL [[225.333,116.916,0.000],[0.00000000,0.36259468,-0.93194694,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[225.333,116.916,5.000],[0.00000000,0.36259468,-0.93194694,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[225.333,116.916,5.000],[0.00000000,0.36259468,-0.93194694,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[225.333,116.916,6.000],[0.00000000,0.36259468,-0.93194694,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[225.333,116.916,15.000],[0.00000000,0.36259468,-0.93194694,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_497()
-    MoveL [[249.900,153.843,5.000],[0.00000000,0.11542972,-0.99331565,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[249.900,153.843,0.000],[0.00000000,0.11542972,-0.99331565,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,153.843,6.000],[0.00000000,0.11542972,-0.99331565,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,153.843,5.000],[0.00000000,0.11542972,-0.99331565,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,153.843,0.000],[0.00000000,0.11542972,-0.99331565,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[247.787,151.384,-2.026],[0.00000000,0.11542972,-0.99331565,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[245.675,148.925,-4.052],[0.00000000,0.11464563,-0.99340645,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_89, tBrush \WObj:=wCanvas;
     MoveL [[244.683,147.778,-5.000],[0.00000000,0.12390201,-0.99229446,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
@@ -3662,12 +4358,14 @@ MODULE Bristle_P005
     MoveL [[224.950,123.450,-4.091],[0.00000000,0.35884188,-0.93339836,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
     MoveL [[223.029,120.801,-2.045],[0.00000000,0.36259468,-0.93194694,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[221.108,118.151,0.000],[0.00000000,0.36259468,-0.93194694,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[221.108,118.151,5.000],[0.00000000,0.36259468,-0.93194694,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[221.108,118.151,5.000],[0.00000000,0.36259468,-0.93194694,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[221.108,118.151,6.000],[0.00000000,0.36259468,-0.93194694,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[221.108,118.151,15.000],[0.00000000,0.36259468,-0.93194694,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_498()
-    MoveL [[246.076,160.236,5.000],[0.00000000,0.10967546,-0.99396745,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[246.076,160.236,0.000],[0.00000000,0.10967546,-0.99396745,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[246.076,160.236,6.000],[0.00000000,0.10967546,-0.99396745,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[246.076,160.236,5.000],[0.00000000,0.10967546,-0.99396745,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[246.076,160.236,0.000],[0.00000000,0.10967546,-0.99396745,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[243.184,156.947,-2.737],[0.00000000,0.10967546,-0.99396745,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[240.793,154.229,-5.000],[0.00000000,0.12775741,-0.99180545,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[240.292,153.659,-5.000],[0.00000000,0.13154286,-0.99131048,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3693,12 +4391,14 @@ MODULE Bristle_P005
     MoveL [[221.594,125.883,-3.166],[0.00000000,0.38304443,-0.92372992,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[220.107,123.833,-1.583],[0.00000000,0.36259468,-0.93194694,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[218.621,121.783,0.000],[0.00000000,0.36259468,-0.93194694,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[218.621,121.783,5.000],[0.00000000,0.36259468,-0.93194694,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[218.621,121.783,5.000],[0.00000000,0.36259468,-0.93194694,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[218.621,121.783,6.000],[0.00000000,0.36259468,-0.93194694,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[218.621,121.783,15.000],[0.00000000,0.36259468,-0.93194694,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_499()
-    MoveL [[204.503,109.818,5.000],[0.00000000,0.33786561,-0.94119436,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[204.503,109.818,0.000],[0.00000000,0.33786561,-0.94119436,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[204.503,109.818,6.000],[0.00000000,0.33786561,-0.94119436,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[204.503,109.818,5.000],[0.00000000,0.33786561,-0.94119436,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[204.503,109.818,0.000],[0.00000000,0.33786561,-0.94119436,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[205.630,112.515,-1.827],[0.00000000,0.33786561,-0.94119436,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[206.758,115.211,-3.653],[0.00000000,0.33724428,-0.94141717,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[207.594,117.197,-5.000],[0.00000000,0.33678604,-0.94158120,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3719,12 +4419,14 @@ MODULE Bristle_P005
     MoveL [[219.534,144.451,-3.653],[0.00000000,0.31929447,-0.94765555,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[220.616,146.758,-2.060],[0.00000000,0.31769989,-0.94819132,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[222.016,149.743,0.000],[0.00000000,0.31769989,-0.94819132,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[222.016,149.743,5.000],[0.00000000,0.31769989,-0.94819132,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[222.016,149.743,5.000],[0.00000000,0.31769989,-0.94819132,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[222.016,149.743,6.000],[0.00000000,0.31769989,-0.94819132,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[222.016,149.743,15.000],[0.00000000,0.31769989,-0.94819132,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_500()
-    MoveL [[209.938,107.546,5.000],[0.00000000,0.33786561,-0.94119436,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[209.938,107.546,0.000],[0.00000000,0.33786561,-0.94119436,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[209.938,107.546,6.000],[0.00000000,0.33786561,-0.94119436,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[209.938,107.546,5.000],[0.00000000,0.33786561,-0.94119436,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[209.938,107.546,0.000],[0.00000000,0.33786561,-0.94119436,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[211.065,110.243,-1.827],[0.00000000,0.33786561,-0.94119436,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[212.192,112.939,-3.653],[0.00000000,0.33724440,-0.94141713,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[213.029,114.925,-5.000],[0.00000000,0.33678625,-0.94158113,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3745,12 +4447,14 @@ MODULE Bristle_P005
     MoveL [[224.866,141.949,-3.653],[0.00000000,0.31929589,-0.94765507,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[225.933,144.222,-2.084],[0.00000000,0.31769989,-0.94819132,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[227.349,147.240,0.000],[0.00000000,0.31769989,-0.94819132,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[227.349,147.240,5.000],[0.00000000,0.31769989,-0.94819132,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[227.349,147.240,5.000],[0.00000000,0.31769989,-0.94819132,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[227.349,147.240,6.000],[0.00000000,0.31769989,-0.94819132,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[227.349,147.240,15.000],[0.00000000,0.31769989,-0.94819132,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_501()
-    MoveL [[188.861,179.821,5.000],[0.00000000,0.62911951,-0.77730859,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[188.861,179.821,0.000],[0.00000000,0.62911951,-0.77730859,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[188.861,179.821,6.000],[0.00000000,0.62911951,-0.77730859,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[188.861,179.821,5.000],[0.00000000,0.62911951,-0.77730859,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[188.861,179.821,0.000],[0.00000000,0.62911951,-0.77730859,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[188.883,182.353,-1.583],[0.00000000,0.62911951,-0.77730859,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[188.905,184.886,-3.166],[0.00000000,0.63980859,-0.76853430,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[188.787,187.416,-4.749],[0.00000000,0.64333249,-0.76558690,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
@@ -3771,12 +4475,14 @@ MODULE Bristle_P005
     MoveL [[186.365,237.105,-5.000],[0.00000000,0.46044611,-0.88768766,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[186.401,240.726,-2.737],[0.00000000,0.44893413,-0.89356486,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[186.444,245.105,0.000],[0.00000000,0.44893413,-0.89356486,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[186.444,245.105,5.000],[0.00000000,0.44893413,-0.89356486,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[186.444,245.105,5.000],[0.00000000,0.44893413,-0.89356486,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[186.444,245.105,6.000],[0.00000000,0.44893413,-0.89356486,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[186.444,245.105,15.000],[0.00000000,0.44893413,-0.89356486,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_502()
-    MoveL [[192.994,178.305,5.000],[0.00000000,0.62911951,-0.77730859,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[192.994,178.305,0.000],[0.00000000,0.62911951,-0.77730859,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[192.994,178.305,6.000],[0.00000000,0.62911951,-0.77730859,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[192.994,178.305,5.000],[0.00000000,0.62911951,-0.77730859,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[192.994,178.305,0.000],[0.00000000,0.62911951,-0.77730859,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[193.022,181.578,-2.045],[0.00000000,0.62911951,-0.77730859,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[193.050,184.850,-4.091],[0.00000000,0.62909121,-0.77733149,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
     MoveL [[193.063,186.305,-5.000],[0.00000000,0.62494271,-0.78067062,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
@@ -3798,12 +4504,14 @@ MODULE Bristle_P005
     MoveL [[193.558,239.593,-5.000],[0.00000000,0.44895183,-0.89355596,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[193.581,241.934,-3.537],[0.00000000,0.44893413,-0.89356486,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[193.638,247.593,0.000],[0.00000000,0.44893413,-0.89356486,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[193.638,247.593,5.000],[0.00000000,0.44893413,-0.89356486,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[193.638,247.593,5.000],[0.00000000,0.44893413,-0.89356486,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[193.638,247.593,6.000],[0.00000000,0.44893413,-0.89356486,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[193.638,247.593,15.000],[0.00000000,0.44893413,-0.89356486,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_503()
-    MoveL [[197.151,179.749,5.000],[0.00000000,0.62911951,-0.77730859,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[197.151,179.749,0.000],[0.00000000,0.62911951,-0.77730859,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[197.151,179.749,6.000],[0.00000000,0.62911951,-0.77730859,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[197.151,179.749,5.000],[0.00000000,0.62911951,-0.77730859,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[197.151,179.749,0.000],[0.00000000,0.62911951,-0.77730859,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[197.173,182.282,-1.583],[0.00000000,0.62911951,-0.77730859,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[197.195,184.814,-3.166],[0.00000000,0.61825073,-0.78598094,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[197.358,187.342,-4.749],[0.00000000,0.59989779,-0.80007665,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
@@ -3824,12 +4532,14 @@ MODULE Bristle_P005
     MoveL [[200.700,236.963,-5.000],[0.00000000,0.43741348,-0.89926050,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[200.737,240.583,-2.737],[0.00000000,0.44893413,-0.89356486,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[200.780,244.962,0.000],[0.00000000,0.44893413,-0.89356486,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[200.780,244.962,5.000],[0.00000000,0.44893413,-0.89356486,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[200.780,244.962,5.000],[0.00000000,0.44893413,-0.89356486,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[200.780,244.962,6.000],[0.00000000,0.44893413,-0.89356486,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[200.780,244.962,15.000],[0.00000000,0.44893413,-0.89356486,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_504()
-    MoveL [[105.283,200.615,5.000],[0.00000000,0.29040083,0.95690509,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[105.283,200.615,0.000],[0.00000000,0.29040083,0.95690509,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[105.283,200.615,6.000],[0.00000000,0.29040083,0.95690509,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[105.283,200.615,5.000],[0.00000000,0.29040083,0.95690509,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[105.283,200.615,0.000],[0.00000000,0.29040083,0.95690509,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[101.344,201.025,-2.476],[0.00000000,0.29040083,0.95690509,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[99.470,201.221,-3.653],[0.00000000,0.28768237,0.95772588,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[97.594,201.394,-4.831],[0.00000000,0.28496160,0.95853893,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
@@ -3853,12 +4563,14 @@ MODULE Bristle_P005
     MoveL [[66.825,203.056,-3.653],[0.00000000,0.25751632,0.96627395,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[63.904,203.156,-1.827],[0.00000000,0.25682815,0.96645709,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[60.983,203.255,0.000],[0.00000000,0.25682815,0.96645709,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[60.983,203.255,5.000],[0.00000000,0.25682815,0.96645709,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[60.983,203.255,5.000],[0.00000000,0.25682815,0.96645709,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[60.983,203.255,6.000],[0.00000000,0.25682815,0.96645709,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[60.983,203.255,15.000],[0.00000000,0.25682815,0.96645709,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_505()
-    MoveL [[105.894,206.474,5.000],[0.00000000,0.29040083,0.95690509,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[105.894,206.474,0.000],[0.00000000,0.29040083,0.95690509,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[105.894,206.474,6.000],[0.00000000,0.29040083,0.95690509,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[105.894,206.474,5.000],[0.00000000,0.29040083,0.95690509,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[105.894,206.474,0.000],[0.00000000,0.29040083,0.95690509,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[102.015,206.878,-2.437],[0.00000000,0.29040083,0.95690509,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[100.080,207.079,-3.653],[0.00000000,0.28768930,0.95772380,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[98.143,207.259,-4.869],[0.00000000,0.28497546,0.95853481,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
@@ -3882,12 +4594,14 @@ MODULE Bristle_P005
     MoveL [[67.025,208.944,-3.653],[0.00000000,0.25751649,0.96627390,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[64.104,209.043,-1.827],[0.00000000,0.25682815,0.96645709,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[61.183,209.142,0.000],[0.00000000,0.25682815,0.96645709,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[61.183,209.142,5.000],[0.00000000,0.25682815,0.96645709,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[61.183,209.142,5.000],[0.00000000,0.25682815,0.96645709,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[61.183,209.142,6.000],[0.00000000,0.25682815,0.96645709,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[61.183,209.142,15.000],[0.00000000,0.25682815,0.96645709,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_506()
-    MoveL [[6.331,174.166,5.000],[0.00000000,0.83911261,0.54395774,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[6.331,174.166,0.000],[0.00000000,0.83911261,0.54395774,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[6.331,174.166,6.000],[0.00000000,0.83911261,0.54395774,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[6.331,174.166,5.000],[0.00000000,0.83911261,0.54395774,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[6.331,174.166,0.000],[0.00000000,0.83911261,0.54395774,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[6.521,171.250,-1.827],[0.00000000,0.83911261,0.54395774,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[6.711,168.334,-3.653],[0.00000000,0.83758365,0.54630909,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[6.875,166.185,-5.000],[0.00000000,0.83645204,0.54804013,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3900,12 +4614,14 @@ MODULE Bristle_P005
     MoveL [[9.121,140.661,-3.653],[0.00000000,0.82890898,0.55938350,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[9.433,137.755,-1.827],[0.00000000,0.82754377,0.56140119,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[9.745,134.849,0.000],[0.00000000,0.82754377,0.56140119,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[9.745,134.849,5.000],[0.00000000,0.82754377,0.56140119,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[9.745,134.849,5.000],[0.00000000,0.82754377,0.56140119,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[9.745,134.849,6.000],[0.00000000,0.82754377,0.56140119,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[9.745,134.849,15.000],[0.00000000,0.82754377,0.56140119,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_507()
-    MoveL [[12.210,174.549,5.000],[0.00000000,0.83911261,0.54395774,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[12.210,174.549,0.000],[0.00000000,0.83911261,0.54395774,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[12.210,174.549,6.000],[0.00000000,0.83911261,0.54395774,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[12.210,174.549,5.000],[0.00000000,0.83911261,0.54395774,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[12.210,174.549,0.000],[0.00000000,0.83911261,0.54395774,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[12.399,171.633,-1.827],[0.00000000,0.83911261,0.54395774,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[12.589,168.716,-3.653],[0.00000000,0.83758331,0.54630962,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[12.753,166.568,-5.000],[0.00000000,0.83645144,0.54804104,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3918,12 +4634,14 @@ MODULE Bristle_P005
     MoveL [[14.979,141.289,-3.653],[0.00000000,0.82890872,0.55938389,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[15.290,138.383,-1.827],[0.00000000,0.82754377,0.56140119,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[15.602,135.477,0.000],[0.00000000,0.82754377,0.56140119,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[15.602,135.477,5.000],[0.00000000,0.82754377,0.56140119,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[15.602,135.477,5.000],[0.00000000,0.82754377,0.56140119,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[15.602,135.477,6.000],[0.00000000,0.82754377,0.56140119,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[15.602,135.477,15.000],[0.00000000,0.82754377,0.56140119,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_508()
-    MoveL [[46.851,132.221,5.000],[0.00000000,0.32952927,0.94414536,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[46.851,132.221,0.000],[0.00000000,0.32952927,0.94414536,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[46.851,132.221,6.000],[0.00000000,0.32952927,0.94414536,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[46.851,132.221,5.000],[0.00000000,0.32952927,0.94414536,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[46.851,132.221,0.000],[0.00000000,0.32952927,0.94414536,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[42.034,132.423,-3.013],[0.00000000,0.32952927,0.94414536,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[38.858,132.556,-5.000],[0.00000000,0.34216338,0.93964048,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[38.100,132.588,-5.000],[0.00000000,0.34517102,0.93853981,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3945,12 +4663,14 @@ MODULE Bristle_P005
     MoveL [[4.621,136.995,-2.876],[0.00000000,0.21961428,0.97558678,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[2.360,137.424,-1.438],[0.00000000,0.21058442,0.97757568,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[0.100,137.852,0.000],[0.00000000,0.19553971,0.98069578,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,137.852,5.000],[0.00000000,0.19553971,0.98069578,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,137.852,5.000],[0.00000000,0.19553971,0.98069578,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,137.852,6.000],[0.00000000,0.19553971,0.98069578,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[0.100,137.852,15.000],[0.00000000,0.19553971,0.98069578,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_509()
-    MoveL [[49.708,139.276,5.000],[0.00000000,0.32952927,0.94414536,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[49.708,139.276,0.000],[0.00000000,0.32952927,0.94414536,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[49.708,139.276,6.000],[0.00000000,0.32952927,0.94414536,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[49.708,139.276,5.000],[0.00000000,0.32952927,0.94414536,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[49.708,139.276,0.000],[0.00000000,0.32952927,0.94414536,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[42.309,139.586,-4.629],[0.00000000,0.32952927,0.94414536,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
     MoveL [[41.715,139.611,-5.000],[0.00000000,0.32961690,0.94411477,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
     MoveL [[38.400,139.750,-5.000],[0.00000000,0.33010648,0.94394370,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
@@ -3972,12 +4692,14 @@ MODULE Bristle_P005
     MoveL [[4.983,141.630,-3.063],[0.00000000,0.17277593,0.98496116,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[2.542,141.840,-1.532],[0.00000000,0.15944794,0.98720634,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[0.100,142.050,0.000],[0.00000000,0.14304079,0.98971679,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,142.050,5.000],[0.00000000,0.14304079,0.98971679,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,142.050,5.000],[0.00000000,0.14304079,0.98971679,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,142.050,6.000],[0.00000000,0.14304079,0.98971679,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[0.100,142.050,15.000],[0.00000000,0.14304079,0.98971679,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_510()
-    MoveL [[47.452,146.545,5.000],[0.00000000,0.32952927,0.94414536,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[47.452,146.545,0.000],[0.00000000,0.32952927,0.94414536,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[47.452,146.545,6.000],[0.00000000,0.32952927,0.94414536,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[47.452,146.545,5.000],[0.00000000,0.32952927,0.94414536,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[47.452,146.545,0.000],[0.00000000,0.32952927,0.94414536,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[42.600,146.748,-3.035],[0.00000000,0.32952927,0.94414536,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[39.459,146.880,-5.000],[0.00000000,0.31768752,0.94819547,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[38.700,146.912,-5.000],[0.00000000,0.31482106,0.94915104,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -4005,12 +4727,14 @@ MODULE Bristle_P005
     MoveL [[0.306,146.187,-0.130],[0.00000000,0.14419372,0.98954948,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
     MoveL [[0.238,146.195,-0.087],[0.00000000,0.16157797,0.98685995,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
     MoveL [[0.100,146.212,0.000],[0.00000000,0.16157797,0.98685995,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,146.212,5.000],[0.00000000,0.16157797,0.98685995,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,146.212,5.000],[0.00000000,0.16157797,0.98685995,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,146.212,6.000],[0.00000000,0.16157797,0.98685995,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[0.100,146.212,15.000],[0.00000000,0.16157797,0.98685995,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_511()
-    MoveL [[0.100,149.128,5.000],[0.00000000,0.42825698,0.90365699,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,149.128,0.000],[0.00000000,0.42825698,0.90365699,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,149.128,6.000],[0.00000000,0.42825698,0.90365699,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,149.128,5.000],[0.00000000,0.42825698,0.90365699,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,149.128,0.000],[0.00000000,0.42825698,0.90365699,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[0.576,148.927,-0.323],[0.00000000,0.42825698,0.90365699,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z0, tBrush \WObj:=wCanvas;
     MoveL [[1.052,148.726,-0.646],[0.00000000,0.42485445,0.90526167,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z0, tBrush \WObj:=wCanvas;
     MoveL [[1.530,148.532,-0.968],[0.00000000,0.42144591,0.90685354,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z0, tBrush \WObj:=wCanvas;
@@ -4026,12 +4750,14 @@ MODULE Bristle_P005
     MoveL [[14.858,142.626,-3.653],[0.00000000,0.44888572,0.89358917,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[17.403,141.395,-1.886],[0.00000000,0.45115661,0.89244480,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[20.119,140.081,0.000],[0.00000000,0.45115661,0.89244480,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[20.119,140.081,5.000],[0.00000000,0.45115661,0.89244480,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[20.119,140.081,5.000],[0.00000000,0.45115661,0.89244480,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[20.119,140.081,6.000],[0.00000000,0.45115661,0.89244480,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[20.119,140.081,15.000],[0.00000000,0.45115661,0.89244480,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_512()
-    MoveL [[0.100,142.798,5.000],[0.00000000,0.42719020,0.90416178,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,142.798,0.000],[0.00000000,0.42719020,0.90416178,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,142.798,6.000],[0.00000000,0.42719020,0.90416178,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,142.798,5.000],[0.00000000,0.42719020,0.90416178,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,142.798,0.000],[0.00000000,0.42719020,0.90416178,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[1.471,142.223,-0.929],[0.00000000,0.42719020,0.90416178,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
     MoveL [[2.842,141.648,-1.858],[0.00000000,0.43145850,0.90213279,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
     MoveL [[4.202,141.047,-2.788],[0.00000000,0.43571715,0.90008364,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_56, tBrush \WObj:=wCanvas;
@@ -4044,12 +4770,14 @@ MODULE Bristle_P005
     MoveL [[12.292,137.324,-3.653],[0.00000000,0.44888888,0.89358759,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[14.780,136.120,-1.926],[0.00000000,0.45115661,0.89244480,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[17.554,134.778,0.000],[0.00000000,0.45115661,0.89244480,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[17.554,134.778,5.000],[0.00000000,0.45115661,0.89244480,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[17.554,134.778,5.000],[0.00000000,0.45115661,0.89244480,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[17.554,134.778,6.000],[0.00000000,0.45115661,0.89244480,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[17.554,134.778,15.000],[0.00000000,0.45115661,0.89244480,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_513()
-    MoveL [[3.508,95.607,5.000],[0.00000000,0.83429291,0.55132145,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[3.508,95.607,0.000],[0.00000000,0.83429291,0.55132145,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[3.508,95.607,6.000],[0.00000000,0.83429291,0.55132145,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[3.508,95.607,5.000],[0.00000000,0.83429291,0.55132145,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[3.508,95.607,0.000],[0.00000000,0.83429291,0.55132145,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[3.752,92.649,-1.855],[0.00000000,0.83429291,0.55132145,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[3.990,89.782,-3.653],[0.00000000,0.83314629,0.55305267,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[4.185,87.636,-5.000],[0.00000000,0.83228495,0.55434805,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_36, tBrush \WObj:=wCanvas;
@@ -4073,12 +4801,14 @@ MODULE Bristle_P005
     MoveL [[7.052,67.674,-3.653],[0.00000000,0.78564569,0.61867669,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
     MoveL [[7.248,66.929,-3.172],[0.00000000,0.78281425,0.62225545,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
     MoveL [[8.543,62.022,0.000],[0.00000000,0.78281425,0.62225545,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[8.543,62.022,5.000],[0.00000000,0.78281425,0.62225545,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[8.543,62.022,5.000],[0.00000000,0.78281425,0.62225545,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[8.543,62.022,6.000],[0.00000000,0.78281425,0.62225545,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[8.543,62.022,15.000],[0.00000000,0.78281425,0.62225545,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_514()
-    MoveL [[9.378,96.093,5.000],[0.00000000,0.83429291,0.55132145,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[9.378,96.093,0.000],[0.00000000,0.83429291,0.55132145,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[9.378,96.093,6.000],[0.00000000,0.83429291,0.55132145,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[9.378,96.093,5.000],[0.00000000,0.83429291,0.55132145,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[9.378,96.093,0.000],[0.00000000,0.83429291,0.55132145,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[9.627,93.083,-1.888],[0.00000000,0.83429291,0.55132145,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[9.860,90.268,-3.653],[0.00000000,0.83314760,0.55305069,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[10.056,88.122,-5.000],[0.00000000,0.83227140,0.55436839,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_33, tBrush \WObj:=wCanvas;
@@ -4102,12 +4832,14 @@ MODULE Bristle_P005
     MoveL [[12.748,69.176,-3.653],[0.00000000,0.78566734,0.61864920,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_39, tBrush \WObj:=wCanvas;
     MoveL [[12.918,68.531,-3.236],[0.00000000,0.78281425,0.62225545,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_39, tBrush \WObj:=wCanvas;
     MoveL [[14.239,63.525,0.000],[0.00000000,0.78281425,0.62225545,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[14.239,63.525,5.000],[0.00000000,0.78281425,0.62225545,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[14.239,63.525,5.000],[0.00000000,0.78281425,0.62225545,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[14.239,63.525,6.000],[0.00000000,0.78281425,0.62225545,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[14.239,63.525,15.000],[0.00000000,0.78281425,0.62225545,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_515()
-    MoveL [[47.633,154.722,5.000],[0.00000000,0.98516013,0.17163775,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[47.633,154.722,0.000],[0.00000000,0.98516013,0.17163775,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[47.633,154.722,6.000],[0.00000000,0.98516013,0.17163775,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[47.633,154.722,5.000],[0.00000000,0.98516013,0.17163775,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[47.633,154.722,0.000],[0.00000000,0.98516013,0.17163775,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[49.604,156.879,-1.827],[0.00000000,0.98516013,0.17163775,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[51.576,159.037,-3.653],[0.00000000,0.98437686,0.17607444,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[53.000,160.654,-5.000],[0.00000000,0.98378650,0.17934358,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -4134,12 +4866,14 @@ MODULE Bristle_P005
     MoveL [[71.134,185.401,-3.653],[0.00000000,0.95804549,0.28661618,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_82, tBrush \WObj:=wCanvas;
     MoveL [[71.797,186.627,-2.782],[0.00000000,0.95685539,0.29056456,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_82, tBrush \WObj:=wCanvas;
     MoveL [[73.914,190.542,0.000],[0.00000000,0.95685539,0.29056456,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[73.914,190.542,5.000],[0.00000000,0.95685539,0.29056456,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[73.914,190.542,5.000],[0.00000000,0.95685539,0.29056456,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[73.914,190.542,6.000],[0.00000000,0.95685539,0.29056456,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[73.914,190.542,15.000],[0.00000000,0.95685539,0.29056456,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_516()
-    MoveL [[51.982,150.748,5.000],[0.00000000,0.98516013,0.17163775,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[51.982,150.748,0.000],[0.00000000,0.98516013,0.17163775,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[51.982,150.748,6.000],[0.00000000,0.98516013,0.17163775,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[51.982,150.748,5.000],[0.00000000,0.98516013,0.17163775,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[51.982,150.748,0.000],[0.00000000,0.98516013,0.17163775,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[53.953,152.906,-1.827],[0.00000000,0.98516013,0.17163775,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[55.924,155.063,-3.653],[0.00000000,0.98437614,0.17607845,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[57.349,156.680,-5.000],[0.00000000,0.98378523,0.17935056,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -4166,12 +4900,14 @@ MODULE Bristle_P005
     MoveL [[76.316,182.599,-3.653],[0.00000000,0.95804417,0.28662059,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
     MoveL [[77.024,183.909,-2.722],[0.00000000,0.95685539,0.29056456,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
     MoveL [[79.096,187.741,0.000],[0.00000000,0.95685539,0.29056456,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[79.096,187.741,5.000],[0.00000000,0.95685539,0.29056456,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[79.096,187.741,5.000],[0.00000000,0.95685539,0.29056456,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[79.096,187.741,6.000],[0.00000000,0.95685539,0.29056456,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[79.096,187.741,15.000],[0.00000000,0.95685539,0.29056456,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_517()
-    MoveL [[86.851,191.638,5.000],[0.00000000,0.74767934,0.66405994,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[86.851,191.638,0.000],[0.00000000,0.74767934,0.66405994,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[86.851,191.638,6.000],[0.00000000,0.74767934,0.66405994,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[86.851,191.638,5.000],[0.00000000,0.74767934,0.66405994,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[86.851,191.638,0.000],[0.00000000,0.74767934,0.66405994,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[87.921,188.856,-1.863],[0.00000000,0.74767934,0.66405994,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[88.949,186.182,-3.653],[0.00000000,0.74423720,0.66791540,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[89.764,184.187,-5.000],[0.00000000,0.74163430,0.67080442,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
@@ -4207,773 +4943,8 @@ MODULE Bristle_P005
     MoveL [[99.685,166.197,-3.653],[0.00000000,0.62164946,0.78329557,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
     MoveL [[99.949,165.897,-3.404],[0.00000000,0.61869113,0.78563432,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
     MoveL [[103.549,161.811,0.000],[0.00000000,0.61869113,0.78563432,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[103.549,161.811,5.000],[0.00000000,0.61869113,0.78563432,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[103.549,161.811,5.000],[0.00000000,0.61869113,0.78563432,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[103.549,161.811,6.000],[0.00000000,0.61869113,0.78563432,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[103.549,161.811,15.000],[0.00000000,0.61869113,0.78563432,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_518()
-    MoveL [[81.353,189.523,5.000],[0.00000000,0.74767934,0.66405994,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[81.353,189.523,0.000],[0.00000000,0.74767934,0.66405994,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[82.402,186.795,-1.827],[0.00000000,0.74767934,0.66405994,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[83.451,184.068,-3.653],[0.00000000,0.74422947,0.66792401,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[84.266,182.073,-5.000],[0.00000000,0.74167289,0.67076175,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[84.556,181.362,-5.000],[0.00000000,0.74075964,0.67177017,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[85.187,179.819,-5.000],[0.00000000,0.74075964,0.67177017,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_7, tBrush \WObj:=wCanvas;
-    MoveL [[85.715,178.528,-5.000],[0.00000000,0.73483767,0.67824302,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_7, tBrush \WObj:=wCanvas;
-    MoveL [[86.287,177.255,-5.000],[0.00000000,0.72885915,0.68466367,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[86.314,177.196,-5.000],[0.00000000,0.72885915,0.68466367,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[86.860,175.983,-5.000],[0.00000000,0.72429142,0.68949397,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_66, tBrush \WObj:=wCanvas;
-    MoveL [[87.438,174.785,-5.000],[0.00000000,0.71969169,0.69429380,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[87.466,174.728,-5.000],[0.00000000,0.71969169,0.69429380,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[88.016,173.587,-5.000],[0.00000000,0.71453362,0.69960110,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
-    MoveL [[88.600,172.464,-5.000],[0.00000000,0.70933642,0.70487009,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[88.628,172.409,-5.000],[0.00000000,0.70933642,0.70487009,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[89.183,171.340,-5.000],[0.00000000,0.70348015,0.71071491,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_6, tBrush \WObj:=wCanvas;
-    MoveL [[89.774,170.290,-5.000],[0.00000000,0.69757572,0.71651107,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[89.803,170.239,-5.000],[0.00000000,0.69757572,0.71651107,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[90.364,169.241,-5.000],[0.00000000,0.69088974,0.72296014,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_57, tBrush \WObj:=wCanvas;
-    MoveL [[90.962,168.264,-5.000],[0.00000000,0.68414414,0.72934683,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[90.992,168.216,-5.000],[0.00000000,0.68414414,0.72934683,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[91.560,167.288,-5.000],[0.00000000,0.67646822,0.73647182,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_54, tBrush \WObj:=wCanvas;
-    MoveL [[92.166,166.384,-5.000],[0.00000000,0.66871811,0.74351603,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[92.196,166.340,-5.000],[0.00000000,0.66871811,0.74351603,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[92.773,165.481,-5.000],[0.00000000,0.65985789,0.75139042,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_52, tBrush \WObj:=wCanvas;
-    MoveL [[93.390,164.650,-5.000],[0.00000000,0.65090496,0.75915923,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_27, tBrush \WObj:=wCanvas;
-    MoveL [[93.709,164.220,-5.000],[0.00000000,0.65090496,0.75915923,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[93.897,163.968,-5.000],[0.00000000,0.64614807,0.76321208,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
-    MoveL [[94.007,163.820,-4.885],[0.00000000,0.64334375,0.76557744,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
-    MoveL [[94.320,163.431,-4.573],[0.00000000,0.63571925,0.77192035,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[94.327,163.422,-4.566],[0.00000000,0.63571925,0.77192035,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[94.632,163.043,-4.262],[0.00000000,0.63016597,0.77646047,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_29, tBrush \WObj:=wCanvas;
-    MoveL [[94.949,162.673,-3.957],[0.00000000,0.62458026,0.78096063,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_29, tBrush \WObj:=wCanvas;
-    MoveL [[95.265,162.303,-3.653],[0.00000000,0.62164008,0.78330301,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_29, tBrush \WObj:=wCanvas;
-    MoveL [[95.587,161.938,-3.349],[0.00000000,0.61869113,0.78563432,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_29, tBrush \WObj:=wCanvas;
-    MoveL [[99.128,157.917,0.000],[0.00000000,0.61869113,0.78563432,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[99.128,157.917,5.000],[0.00000000,0.61869113,0.78563432,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[99.128,157.917,15.000],[0.00000000,0.61869113,0.78563432,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_519()
-    MoveL [[139.232,173.159,5.000],[0.00000000,0.29882023,0.95430942,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[139.232,173.159,0.000],[0.00000000,0.29882023,0.95430942,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[143.610,173.259,-2.737],[0.00000000,0.29882023,0.95430942,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[147.230,173.341,-5.000],[0.00000000,0.29056617,0.95685490,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[147.988,173.359,-5.000],[0.00000000,0.28883306,0.95737948,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[152.359,173.641,-5.000],[0.00000000,0.26507234,0.96422853,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_25, tBrush \WObj:=wCanvas;
-    MoveL [[152.849,173.673,-5.000],[0.00000000,0.26354415,0.96464733,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_25, tBrush \WObj:=wCanvas;
-    MoveL [[157.099,173.948,-5.000],[0.00000000,0.24947378,0.96838155,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[161.348,174.239,-5.000],[0.00000000,0.23465268,0.97207928,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[161.653,174.260,-5.000],[0.00000000,0.23366280,0.97231769,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[165.597,174.530,-5.000],[0.00000000,0.21986842,0.97552954,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[169.540,174.818,-5.000],[0.00000000,0.20524898,0.97870979,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[169.845,174.840,-5.000],[0.00000000,0.20420897,0.97892732,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[173.483,175.106,-5.000],[0.00000000,0.19059711,0.98166835,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[177.119,175.390,-5.000],[0.00000000,0.17608163,0.98437557,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[177.424,175.414,-5.000],[0.00000000,0.17497845,0.98457226,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[180.755,175.675,-5.000],[0.00000000,0.16145680,0.98687978,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[184.085,175.956,-5.000],[0.00000000,0.14694507,0.98914465,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[184.390,175.981,-5.000],[0.00000000,0.14576314,0.98931952,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[187.416,176.237,-5.000],[0.00000000,0.13223103,0.99121892,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[190.439,176.514,-5.000],[0.00000000,0.11761069,0.99305978,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[190.743,176.542,-5.000],[0.00000000,0.11633063,0.99321054,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[193.463,176.792,-5.000],[0.00000000,0.10266664,0.99471582,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[196.181,177.066,-5.000],[0.00000000,0.08779992,0.99613813,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[196.484,177.097,-5.000],[0.00000000,0.08639676,0.99626081,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[198.899,177.340,-5.000],[0.00000000,0.07243930,0.99737282,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_96, tBrush \WObj:=wCanvas;
-    MoveL [[200.806,177.555,-5.000],[0.00000000,0.06033900,0.99817794,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z0, tBrush \WObj:=wCanvas;
-    MoveL [[201.310,177.611,-4.683],[0.00000000,0.05714220,0.99836605,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z0, tBrush \WObj:=wCanvas;
-    MoveL [[203.722,177.882,-3.166],[0.00000000,0.06378815,0.99796346,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[206.147,177.968,-1.649],[0.00000000,0.08283173,0.99656355,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[208.784,178.062,0.000],[0.00000000,0.08283173,0.99656355,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[208.784,178.062,5.000],[0.00000000,0.08283173,0.99656355,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[208.784,178.062,15.000],[0.00000000,0.08283173,0.99656355,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_520()
-    MoveL [[136.510,180.267,5.000],[0.00000000,0.29882023,0.95430942,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[136.510,180.267,0.000],[0.00000000,0.29882023,0.95430942,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[143.268,180.421,-4.225],[0.00000000,0.29882023,0.95430942,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
-    MoveL [[144.508,180.449,-5.000],[0.00000000,0.29879469,0.95431742,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
-    MoveL [[147.825,180.525,-5.000],[0.00000000,0.29872633,0.95433882,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[152.382,180.631,-5.000],[0.00000000,0.28440009,0.95870568,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[152.688,180.638,-5.000],[0.00000000,0.28345151,0.95898657,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[156.939,180.736,-5.000],[0.00000000,0.27018079,0.96280961,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[161.189,180.838,-5.000],[0.00000000,0.25616153,0.96663399,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[161.496,180.846,-5.000],[0.00000000,0.25517351,0.96689528,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[165.440,180.941,-5.000],[0.00000000,0.24229082,0.97020367,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[169.384,181.040,-5.000],[0.00000000,0.22858478,0.97352401,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[169.690,181.047,-5.000],[0.00000000,0.22754571,0.97376740,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[173.328,181.138,-5.000],[0.00000000,0.21498714,0.97661688,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[176.966,181.234,-5.000],[0.00000000,0.20152577,0.97948321,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[177.272,181.242,-5.000],[0.00000000,0.20042229,0.97970960,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[180.603,181.329,-5.000],[0.00000000,0.18813542,0.98214310,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[183.934,181.421,-5.000],[0.00000000,0.17485796,0.98459367,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[184.241,181.430,-5.000],[0.00000000,0.17367394,0.98480321,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[187.266,181.513,-5.000],[0.00000000,0.16161366,0.98685410,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[190.290,181.602,-5.000],[0.00000000,0.14846257,0.98891803,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[190.596,181.611,-5.000],[0.00000000,0.14717772,0.98911006,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[193.315,181.691,-5.000],[0.00000000,0.13530250,0.99080434,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[196.033,181.776,-5.000],[0.00000000,0.12221869,0.99250320,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[196.339,181.786,-5.000],[0.00000000,0.12080649,0.99267608,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[198.751,181.861,-5.000],[0.00000000,0.10907402,0.99403363,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[201.163,181.943,-5.000],[0.00000000,0.09599074,0.99538223,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_48, tBrush \WObj:=wCanvas;
-    MoveL [[202.121,181.976,-5.000],[0.00000000,0.09091178,0.99585895,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_48, tBrush \WObj:=wCanvas;
-    MoveL [[203.575,182.025,-4.091],[0.00000000,0.08321785,0.99653138,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
-    MoveL [[205.987,182.111,-2.583],[0.00000000,0.08283173,0.99656355,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[210.116,182.257,0.000],[0.00000000,0.08283173,0.99656355,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[210.116,182.257,5.000],[0.00000000,0.08283173,0.99656355,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[210.116,182.257,15.000],[0.00000000,0.08283173,0.99656355,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_521()
-    MoveL [[138.905,187.492,5.000],[0.00000000,0.29882023,0.95430942,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[138.905,187.492,0.000],[0.00000000,0.29882023,0.95430942,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[143.283,187.592,-2.737],[0.00000000,0.29882023,0.95430942,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[146.903,187.674,-5.000],[0.00000000,0.30690731,0.95173941,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[147.662,187.691,-5.000],[0.00000000,0.30859986,0.95119195,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[152.040,187.611,-5.000],[0.00000000,0.30476082,0.95242892,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[152.527,187.602,-5.000],[0.00000000,0.30326536,0.95290614,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[156.779,187.525,-5.000],[0.00000000,0.29079130,0.95678651,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[161.031,187.438,-5.000],[0.00000000,0.27757521,0.96070391,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[161.337,187.432,-5.000],[0.00000000,0.27659360,0.96098698,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[165.283,187.351,-5.000],[0.00000000,0.26461981,0.96435282,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[169.228,187.261,-5.000],[0.00000000,0.25182957,0.96777160,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[169.534,187.254,-5.000],[0.00000000,0.25079703,0.96803970,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[173.173,187.171,-5.000],[0.00000000,0.23928945,0.97094828,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[176.812,187.078,-5.000],[0.00000000,0.22688636,0.97392124,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[177.119,187.070,-5.000],[0.00000000,0.22578956,0.97417610,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[180.451,186.984,-5.000],[0.00000000,0.21473634,0.97667206,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[183.783,186.887,-5.000],[0.00000000,0.20270015,0.97924085,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[184.090,186.878,-5.000],[0.00000000,0.20152299,0.97948378,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[187.115,186.790,-5.000],[0.00000000,0.19093578,0.98160253,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[190.141,186.690,-5.000],[0.00000000,0.17926565,0.98380070,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[190.447,186.680,-5.000],[0.00000000,0.17798784,0.98403269,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[193.167,186.590,-5.000],[0.00000000,0.16790735,0.98580278,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[195.885,186.486,-5.000],[0.00000000,0.15662638,0.98765792,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[196.192,186.474,-5.000],[0.00000000,0.15522133,0.98787972,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[198.604,186.382,-5.000],[0.00000000,0.14572939,0.98932449,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_95, tBrush \WObj:=wCanvas;
-    MoveL [[200.496,186.298,-5.000],[0.00000000,0.13722582,0.99053979,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
-    MoveL [[201.016,186.275,-4.675],[0.00000000,0.13489481,0.99085992,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
-    MoveL [[202.222,186.221,-3.920],[0.00000000,0.11881316,0.99291663,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_71, tBrush \WObj:=wCanvas;
-    MoveL [[203.428,186.168,-3.166],[0.00000000,0.10271698,0.99471062,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_71, tBrush \WObj:=wCanvas;
-    MoveL [[205.841,186.253,-1.657],[0.00000000,0.08283173,0.99656355,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[208.490,186.347,0.000],[0.00000000,0.08283173,0.99656355,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[208.490,186.347,5.000],[0.00000000,0.08283173,0.99656355,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[208.490,186.347,15.000],[0.00000000,0.08283173,0.99656355,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_522()
-    MoveL [[197.918,121.785,5.000],[0.00000000,0.76514829,0.64385410,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[197.918,121.785,0.000],[0.00000000,0.76514829,0.64385410,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[197.843,124.316,-1.583],[0.00000000,0.76514829,0.64385410,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[197.768,126.848,-3.166],[0.00000000,0.77456587,0.63249325,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[197.843,129.379,-4.749],[0.00000000,0.78959744,0.61362520,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[197.855,129.781,-5.000],[0.00000000,0.79051160,0.61244706,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[197.987,134.273,-5.000],[0.00000000,0.80064747,0.59913574,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[198.119,138.764,-5.000],[0.00000000,0.81064601,0.58553655,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[198.296,144.761,-5.000],[0.00000000,0.82426453,0.56620489,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[198.493,150.758,-5.000],[0.00000000,0.83718904,0.54691362,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[198.707,157.308,-5.000],[0.00000000,0.85055607,0.52588437,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[198.904,163.304,-5.000],[0.00000000,0.86298402,0.50523121,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[199.119,169.300,-5.000],[0.00000000,0.87480342,0.48447805,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[199.277,173.701,-5.000],[0.00000000,0.88307811,0.46922602,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[199.435,178.101,-5.000],[0.00000000,0.89126137,0.45349000,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[199.593,182.478,-5.000],[0.00000000,0.89375145,0.44856254,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[199.582,183.237,-5.000],[0.00000000,0.89277351,0.45050578,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[199.530,186.857,-2.737],[0.00000000,0.88805053,0.45974585,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[199.467,191.236,0.000],[0.00000000,0.88805053,0.45974585,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[199.467,191.236,5.000],[0.00000000,0.88805053,0.45974585,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[199.467,191.236,15.000],[0.00000000,0.88805053,0.45974585,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_523()
-    MoveL [[193.819,120.183,5.000],[0.00000000,0.76514829,0.64385410,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[193.819,120.183,0.000],[0.00000000,0.76514829,0.64385410,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[193.722,123.454,-2.045],[0.00000000,0.76514829,0.64385410,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[193.625,126.725,-4.091],[0.00000000,0.76559423,0.64332378,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
-    MoveL [[193.586,128.179,-5.000],[0.00000000,0.76923931,0.63896079,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
-    MoveL [[193.537,129.996,-5.000],[0.00000000,0.77377011,0.63346650,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_91, tBrush \WObj:=wCanvas;
-    MoveL [[193.421,134.318,-5.000],[0.00000000,0.78387239,0.62092196,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[193.305,138.639,-5.000],[0.00000000,0.79385526,0.60810676,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[193.145,144.637,-5.000],[0.00000000,0.80829672,0.58877535,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[193.015,150.635,-5.000],[0.00000000,0.82202170,0.56945616,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[192.874,157.188,-5.000],[0.00000000,0.83595688,0.54879514,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[192.745,163.187,-5.000],[0.00000000,0.84917729,0.52810788,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[192.645,169.186,-5.000],[0.00000000,0.86177131,0.50729696,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[192.582,172.951,-5.000],[0.00000000,0.86919162,0.49447541,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[192.519,176.717,-5.000],[0.00000000,0.87655410,0.48130335,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[192.425,182.375,-5.000],[0.00000000,0.88778205,0.46026409,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[192.377,185.693,-5.000],[0.00000000,0.88793951,0.45996024,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[192.344,188.034,-3.537],[0.00000000,0.88805053,0.45974585,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[192.263,193.692,0.000],[0.00000000,0.88805053,0.45974585,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[192.263,193.692,5.000],[0.00000000,0.88805053,0.45974585,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[192.263,193.692,15.000],[0.00000000,0.88805053,0.45974585,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_524()
-    MoveL [[189.631,121.539,5.000],[0.00000000,0.76514829,0.64385410,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[189.631,121.539,0.000],[0.00000000,0.76514829,0.64385410,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[189.556,124.071,-1.583],[0.00000000,0.76514829,0.64385410,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[189.482,126.602,-3.166],[0.00000000,0.75649700,0.65399716,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[189.272,129.126,-4.749],[0.00000000,0.75388126,0.65701069,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[189.238,129.527,-5.000],[0.00000000,0.75485740,0.65588895,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[188.864,134.030,-5.000],[0.00000000,0.76575506,0.64313233,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[188.490,138.533,-5.000],[0.00000000,0.77653111,0.63007892,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[187.993,144.512,-5.000],[0.00000000,0.79176077,0.61083130,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[187.539,150.495,-5.000],[0.00000000,0.80625782,0.59156430,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[187.039,157.087,-5.000],[0.00000000,0.82082725,0.57117653,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[186.585,163.069,-5.000],[0.00000000,0.83481105,0.55053657,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[186.171,169.055,-5.000],[0.00000000,0.84815577,0.52974691,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[185.865,173.479,-5.000],[0.00000000,0.85725402,0.51489373,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[185.560,177.903,-5.000],[0.00000000,0.86628582,0.49954867,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[185.409,180.088,-5.000],[0.00000000,0.87406490,0.48580916,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[185.257,182.272,-5.000],[0.00000000,0.88167980,0.47184821,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[185.247,183.031,-5.000],[0.00000000,0.88279573,0.46975707,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[185.195,186.651,-2.737],[0.00000000,0.88805053,0.45974585,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[185.132,191.030,0.000],[0.00000000,0.88805053,0.45974585,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[185.132,191.030,5.000],[0.00000000,0.88805053,0.45974585,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[185.132,191.030,15.000],[0.00000000,0.88805053,0.45974585,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_525()
-    MoveL [[195.730,196.493,5.000],[0.00000000,0.99955131,-0.02995279,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[195.730,196.493,0.000],[0.00000000,0.99955131,-0.02995279,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[193.223,196.136,-1.583],[0.00000000,0.99955131,-0.02995279,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[190.716,195.779,-3.166],[0.00000000,0.99870348,-0.05090540,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
-    MoveL [[189.452,195.706,-3.957],[0.00000000,0.99757608,-0.06958426,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
-    MoveL [[188.187,195.633,-4.749],[0.00000000,0.99609670,-0.08826871,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[187.786,195.610,-5.000],[0.00000000,0.99586113,-0.09088785,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[186.897,195.559,-5.000],[0.00000000,0.99531434,-0.09669211,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_44, tBrush \WObj:=wCanvas;
-    MoveL [[183.079,195.339,-5.000],[0.00000000,0.99355174,-0.11337961,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[179.270,194.990,-5.000],[0.00000000,0.99169687,-0.12859754,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[178.977,194.963,-5.000],[0.00000000,0.99145671,-0.13043613,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[174.874,194.586,-5.000],[0.00000000,0.98882482,-0.14908211,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[170.785,194.089,-5.000],[0.00000000,0.98604602,-0.16647297,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[170.490,194.054,-5.000],[0.00000000,0.98574111,-0.16826901,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[166.105,193.521,-5.000],[0.00000000,0.98197153,-0.18902889,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[161.736,192.877,-5.000],[0.00000000,0.97796246,-0.20878080,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_32, tBrush \WObj:=wCanvas;
-    MoveL [[161.108,192.784,-5.000],[0.00000000,0.97714321,-0.21258209,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_32, tBrush \WObj:=wCanvas;
-    MoveL [[156.775,192.145,-5.000],[0.00000000,0.97605470,-0.21752521,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[156.037,191.968,-5.000],[0.00000000,0.97688950,-0.21374497,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[152.517,191.122,-2.737],[0.00000000,0.98066991,-0.19566945,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[148.259,190.098,0.000],[0.00000000,0.98066991,-0.19566945,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[148.259,190.098,5.000],[0.00000000,0.98066991,-0.19566945,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[148.259,190.098,15.000],[0.00000000,0.98066991,-0.19566945,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_526()
-    MoveL [[197.780,192.598,5.000],[0.00000000,0.99955131,-0.02995279,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[197.780,192.598,0.000],[0.00000000,0.99955131,-0.02995279,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[194.540,192.136,-2.045],[0.00000000,0.99955131,-0.02995279,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[191.300,191.675,-4.091],[0.00000000,0.99965713,-0.02618448,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
-    MoveL [[189.863,191.448,-5.000],[0.00000000,0.99941592,-0.03417346,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
-    MoveL [[188.067,191.165,-5.000],[0.00000000,0.99902216,-0.04421235,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_23, tBrush \WObj:=wCanvas;
-    MoveL [[187.605,191.092,-5.000],[0.00000000,0.99887856,-0.04734583,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_23, tBrush \WObj:=wCanvas;
-    MoveL [[183.910,190.509,-5.000],[0.00000000,0.99782800,-0.06587329,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[180.233,189.827,-5.000],[0.00000000,0.99655888,-0.08288787,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[179.941,189.773,-5.000],[0.00000000,0.99639961,-0.08478101,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[175.972,189.037,-5.000],[0.00000000,0.99446506,-0.10506779,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[172.021,188.209,-5.000],[0.00000000,0.99227516,-0.12405648,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[171.729,188.148,-5.000],[0.00000000,0.99204186,-0.12590851,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[167.485,187.259,-5.000],[0.00000000,0.98896407,-0.14815553,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[163.261,186.285,-5.000],[0.00000000,0.98555537,-0.16935350,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[162.968,186.217,-5.000],[0.00000000,0.98523665,-0.17119794,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[160.709,185.696,-5.000],[0.00000000,0.98284679,-0.18442394,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[158.450,185.175,-5.000],[0.00000000,0.98022065,-0.19790775,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[155.224,184.400,-5.000],[0.00000000,0.98054271,-0.19630586,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
-    MoveL [[153.942,184.092,-4.176],[0.00000000,0.98066991,-0.19566945,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
-    MoveL [[147.445,182.531,0.000],[0.00000000,0.98066991,-0.19566945,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[147.445,182.531,5.000],[0.00000000,0.98066991,-0.19566945,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[147.445,182.531,15.000],[0.00000000,0.98066991,-0.19566945,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_527()
-    MoveL [[196.899,188.285,5.000],[0.00000000,0.99955131,-0.02995279,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[196.899,188.285,0.000],[0.00000000,0.99955131,-0.02995279,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[194.392,187.928,-1.583],[0.00000000,0.99955131,-0.02995279,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
-    MoveL [[193.138,187.750,-2.374],[0.00000000,0.99988349,-0.01526456,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
-    MoveL [[191.884,187.571,-3.166],[0.00000000,0.99999984,-0.00057304,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
-    MoveL [[189.436,186.923,-4.749],[0.00000000,0.99993106,0.01174175,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[189.047,186.820,-5.000],[0.00000000,0.99995933,0.00901872,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[188.313,186.625,-5.000],[0.00000000,0.99999253,0.00386533,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[184.742,185.679,-5.000],[0.00000000,0.99986239,-0.01658903,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[181.189,184.664,-5.000],[0.00000000,0.99936862,-0.03552974,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[180.906,184.583,-5.000],[0.00000000,0.99929886,-0.03744055,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[177.070,183.488,-5.000],[0.00000000,0.99823148,-0.05944670,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[173.253,182.329,-5.000],[0.00000000,0.99678304,-0.08014717,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[172.968,182.242,-5.000],[0.00000000,0.99663033,-0.08202433,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[168.866,180.997,-5.000],[0.00000000,0.99438456,-0.10582694,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[164.782,179.692,-5.000],[0.00000000,0.99170050,-0.12856954,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_25, tBrush \WObj:=wCanvas;
-    MoveL [[164.297,179.538,-5.000],[0.00000000,0.99128341,-0.13174671,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_25, tBrush \WObj:=wCanvas;
-    MoveL [[162.211,178.871,-5.000],[0.00000000,0.98797538,-0.15461128,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[160.125,178.205,-5.000],[0.00000000,0.98409177,-0.17766088,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[159.387,178.028,-5.000],[0.00000000,0.98352240,-0.18078630,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[155.866,177.182,-2.737],[0.00000000,0.98066991,-0.19566945,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[151.608,176.159,0.000],[0.00000000,0.98066991,-0.19566945,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[151.608,176.159,5.000],[0.00000000,0.98066991,-0.19566945,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[151.608,176.159,15.000],[0.00000000,0.98066991,-0.19566945,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_528()
-    MoveL [[142.961,178.157,5.000],[0.00000000,0.88861624,0.45865148,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[142.961,178.157,0.000],[0.00000000,0.88861624,0.45865148,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[142.909,182.536,-2.737],[0.00000000,0.88861624,0.45865148,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[142.866,186.156,-5.000],[0.00000000,0.89470825,0.44665104,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[142.857,186.915,-5.000],[0.00000000,0.89596484,0.44412499,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[143.090,191.288,-5.000],[0.00000000,0.89316417,0.44973076,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
-    MoveL [[143.123,191.903,-5.000],[0.00000000,0.89175968,0.45250931,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
-    MoveL [[143.347,196.101,-5.000],[0.00000000,0.88263973,0.47005012,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[143.591,200.299,-5.000],[0.00000000,0.87249758,0.48861843,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[143.614,200.693,-5.000],[0.00000000,0.87148394,0.49042405,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[143.834,204.496,-5.000],[0.00000000,0.86235341,0.50630683,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[144.077,208.298,-5.000],[0.00000000,0.85208555,0.52340254,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[144.102,208.692,-5.000],[0.00000000,0.85093631,0.52526887,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[144.319,212.100,-5.000],[0.00000000,0.84186448,0.53968898,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[144.560,215.505,-5.000],[0.00000000,0.83151544,0.55550164,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[144.588,215.899,-5.000],[0.00000000,0.83019773,0.55746904,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[144.801,218.911,-5.000],[0.00000000,0.82129133,0.57050903,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[145.041,221.922,-5.000],[0.00000000,0.81093526,0.58513589,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[145.048,222.006,-5.000],[0.00000000,0.81060547,0.58559266,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[145.080,222.407,-4.749],[0.00000000,0.80904211,0.58775068,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[145.180,223.670,-3.957],[0.00000000,0.79645341,0.60469990,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
-    MoveL [[145.281,224.932,-3.166],[0.00000000,0.78352889,0.62135535,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
-    MoveL [[145.224,227.464,-1.583],[0.00000000,0.76743740,0.64112389,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[145.167,229.996,0.000],[0.00000000,0.76743740,0.64112389,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[145.167,229.996,5.000],[0.00000000,0.76743740,0.64112389,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[145.167,229.996,15.000],[0.00000000,0.76743740,0.64112389,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_529()
-    MoveL [[150.159,175.683,5.000],[0.00000000,0.88861624,0.45865148,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[150.159,175.683,0.000],[0.00000000,0.88861624,0.45865148,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[150.079,182.406,-4.202],[0.00000000,0.88861624,0.45865148,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
-    MoveL [[150.064,183.682,-5.000],[0.00000000,0.88859554,0.45869158,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
-    MoveL [[150.025,187.000,-5.000],[0.00000000,0.88854171,0.45879586,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[149.968,191.594,-5.000],[0.00000000,0.87736024,0.47983227,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[149.963,191.990,-5.000],[0.00000000,0.87639747,0.48158849,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[149.910,196.188,-5.000],[0.00000000,0.86593485,0.50015680,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[149.851,200.386,-5.000],[0.00000000,0.85435602,0.51968817,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[149.846,200.782,-5.000],[0.00000000,0.85327490,0.52146135,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[149.793,204.585,-5.000],[0.00000000,0.84257668,0.53857640,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[149.733,208.387,-5.000],[0.00000000,0.83062968,0.55682522,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[149.726,208.783,-5.000],[0.00000000,0.82940281,0.55865103,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[149.673,212.190,-5.000],[0.00000000,0.81844903,0.57457913,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[149.611,215.596,-5.000],[0.00000000,0.80608423,0.59180083,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[149.604,215.992,-5.000],[0.00000000,0.80467420,0.59371662,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[149.550,219.003,-5.000],[0.00000000,0.79343985,0.60864867,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[149.488,222.014,-5.000],[0.00000000,0.78059174,0.62504122,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
-    MoveL [[149.455,223.571,-5.000],[0.00000000,0.77395757,0.63323746,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
-    MoveL [[149.425,225.025,-4.091],[0.00000000,0.76770798,0.64079985,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
-    MoveL [[149.357,228.036,-2.208],[0.00000000,0.76743740,0.64112389,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[149.278,231.569,0.000],[0.00000000,0.76743740,0.64112389,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[149.278,231.569,5.000],[0.00000000,0.76743740,0.64112389,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[149.278,231.569,15.000],[0.00000000,0.76743740,0.64112389,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_530()
-    MoveL [[157.297,178.327,5.000],[0.00000000,0.88861624,0.45865148,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[157.297,178.327,0.000],[0.00000000,0.88861624,0.45865148,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[157.245,182.706,-2.737],[0.00000000,0.88861624,0.45865148,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[157.202,186.326,-5.000],[0.00000000,0.88224975,0.47078167,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[157.193,187.085,-5.000],[0.00000000,0.88089407,0.47331346,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[157.022,189.268,-5.000],[0.00000000,0.87143660,0.49050815,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[156.851,191.451,-5.000],[0.00000000,0.86173278,0.50736242,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
-    MoveL [[156.802,192.073,-5.000],[0.00000000,0.86013042,0.51007418,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
-    MoveL [[156.473,196.275,-5.000],[0.00000000,0.84824398,0.52960566,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[156.112,200.474,-5.000],[0.00000000,0.83515623,0.55001280,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[156.078,200.866,-5.000],[0.00000000,0.83402122,0.55173237,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[155.751,204.673,-5.000],[0.00000000,0.82165085,0.56999113,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[155.389,208.476,-5.000],[0.00000000,0.80793207,0.58927564,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[155.351,208.868,-5.000],[0.00000000,0.80664641,0.59103432,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[155.026,212.280,-5.000],[0.00000000,0.79367282,0.60834485,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[154.663,215.687,-5.000],[0.00000000,0.77917040,0.62681217,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[154.621,216.078,-5.000],[0.00000000,0.77769520,0.62864153,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[154.299,219.095,-5.000],[0.00000000,0.76394535,0.64528095,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[153.934,222.106,-5.000],[0.00000000,0.74844003,0.66320247,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_05, tBrush \WObj:=wCanvas;
-    MoveL [[153.922,222.205,-5.000],[0.00000000,0.74800685,0.66369101,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_05, tBrush \WObj:=wCanvas;
-    MoveL [[153.874,222.604,-4.749],[0.00000000,0.74624383,0.66567270,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[153.569,225.118,-3.166],[0.00000000,0.75148103,0.65975470,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[153.512,227.650,-1.583],[0.00000000,0.76743740,0.64112389,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[153.455,230.182,0.000],[0.00000000,0.76743740,0.64112389,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[153.455,230.182,5.000],[0.00000000,0.76743740,0.64112389,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[153.455,230.182,15.000],[0.00000000,0.76743740,0.64112389,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_531()
-    MoveL [[137.761,233.217,5.000],[0.00000000,0.43573506,0.90007497,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[137.761,233.217,0.000],[0.00000000,0.43573506,0.90007497,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[131.301,235.019,-4.191],[0.00000000,0.43573506,0.90007497,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_76, tBrush \WObj:=wCanvas;
-    MoveL [[130.055,235.366,-5.000],[0.00000000,0.44732249,0.89437273,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[129.324,235.570,-5.000],[0.00000000,0.45408514,0.89095830,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[127.399,236.282,-5.000],[0.00000000,0.45721049,0.88935851,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_51, tBrush \WObj:=wCanvas;
-    MoveL [[126.436,236.638,-5.000],[0.00000000,0.44378645,0.89613257,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_51, tBrush \WObj:=wCanvas;
-    MoveL [[125.473,236.993,-5.000],[0.00000000,0.43034337,0.90266527,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_51, tBrush \WObj:=wCanvas;
-    MoveL [[124.492,237.297,-5.000],[0.00000000,0.41800859,0.90844307,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_51, tBrush \WObj:=wCanvas;
-    MoveL [[123.512,237.601,-5.000],[0.00000000,0.40564946,0.91402873,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[123.159,237.710,-5.000],[0.00000000,0.40340095,0.91502332,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[120.845,238.427,-5.000],[0.00000000,0.37944311,0.92521507,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[118.505,239.050,-5.000],[0.00000000,0.35735427,0.93396891,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[118.159,239.142,-5.000],[0.00000000,0.35548255,0.93468292,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[115.473,239.857,-5.000],[0.00000000,0.33358362,0.94272051,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[112.765,240.487,-5.000],[0.00000000,0.31332128,0.94964718,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[112.423,240.566,-5.000],[0.00000000,0.31171119,0.95017690,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[109.374,241.276,-5.000],[0.00000000,0.29133261,0.95662182,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[106.307,241.907,-5.000],[0.00000000,0.27240713,0.96218208,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[105.968,241.977,-5.000],[0.00000000,0.27099020,0.96258211,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[102.562,242.678,-5.000],[0.00000000,0.25176720,0.96778783,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[99.142,243.309,-5.000],[0.00000000,0.23384855,0.97227303,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[98.804,243.371,-5.000],[0.00000000,0.23258046,0.97257716,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[95.046,244.063,-5.000],[0.00000000,0.21425327,0.97677814,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[91.276,244.690,-5.000],[0.00000000,0.19710723,0.98038194,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_79, tBrush \WObj:=wCanvas;
-    MoveL [[89.727,244.947,-5.000],[0.00000000,0.19183171,0.98142784,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[89.330,245.013,-4.749],[0.00000000,0.19048209,0.98169067,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[86.832,245.428,-3.166],[0.00000000,0.16782306,0.98581713,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[84.314,245.699,-1.583],[0.00000000,0.15361709,0.98813045,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[81.796,245.970,0.000],[0.00000000,0.15361709,0.98813045,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[81.796,245.970,5.000],[0.00000000,0.15361709,0.98813045,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[81.796,245.970,15.000],[0.00000000,0.15361709,0.98813045,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_532()
-    MoveL [[142.152,239.434,5.000],[0.00000000,0.43573506,0.90007497,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[142.152,239.434,0.000],[0.00000000,0.43573506,0.90007497,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[134.446,241.583,-5.000],[0.00000000,0.43573506,0.90007497,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_56, tBrush \WObj:=wCanvas;
-    MoveL [[133.362,241.886,-5.000],[0.00000000,0.43573506,0.90007497,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_56, tBrush \WObj:=wCanvas;
-    MoveL [[131.250,242.475,-5.000],[0.00000000,0.43049081,0.90259496,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[129.125,243.015,-5.000],[0.00000000,0.40980371,0.91217373,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[127.000,243.555,-5.000],[0.00000000,0.38597466,0.92250938,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[124.856,244.014,-5.000],[0.00000000,0.36415291,0.93133917,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[124.536,244.083,-5.000],[0.00000000,0.36220257,0.93209941,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[122.073,244.611,-5.000],[0.00000000,0.34051352,0.94023962,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[119.595,245.068,-5.000],[0.00000000,0.32060770,0.94721207,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[119.270,245.128,-5.000],[0.00000000,0.31889977,0.94778845,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[116.468,245.645,-5.000],[0.00000000,0.29878464,0.95432056,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[113.654,246.097,-5.000],[0.00000000,0.28026089,0.95992387,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[113.327,246.150,-5.000],[0.00000000,0.27874613,0.96036482,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[110.186,246.655,-5.000],[0.00000000,0.25981935,0.96565724,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[107.036,247.103,-5.000],[0.00000000,0.24232163,0.97019598,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[106.706,247.149,-5.000],[0.00000000,0.24096287,0.97053433,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[103.226,247.643,-5.000],[0.00000000,0.22295132,0.97482958,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[99.739,248.084,-5.000],[0.00000000,0.20623142,0.97850324,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[99.408,248.126,-5.000],[0.00000000,0.20500030,0.97876191,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[95.589,248.608,-5.000],[0.00000000,0.18770346,0.98222574,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[91.765,249.041,-5.000],[0.00000000,0.17158126,0.98516997,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_36, tBrush \WObj:=wCanvas;
-    MoveL [[91.051,249.122,-5.000],[0.00000000,0.16916852,0.98558714,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_36, tBrush \WObj:=wCanvas;
-    MoveL [[89.361,249.314,-3.937],[0.00000000,0.16346128,0.98654975,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[87.275,249.550,-2.625],[0.00000000,0.14917184,0.98881129,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[85.183,249.725,-1.312],[0.00000000,0.14190800,0.98987985,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[83.090,249.900,0.000],[0.00000000,0.14190800,0.98987985,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[83.090,249.900,5.000],[0.00000000,0.14190800,0.98987985,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[83.090,249.900,15.000],[0.00000000,0.14190800,0.98987985,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_533()
-    MoveL [[141.613,247.026,5.000],[0.00000000,0.43573506,0.90007497,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[141.613,247.026,0.000],[0.00000000,0.43573506,0.90007497,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[135.490,248.734,-5.000],[0.00000000,0.43573506,0.90007497,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_27, tBrush \WObj:=wCanvas;
-    MoveL [[135.080,248.849,-4.665],[0.00000000,0.43573506,0.90007497,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_27, tBrush \WObj:=wCanvas;
-    MoveL [[134.128,249.114,-3.887],[0.00000000,0.41991583,0.90756305,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
-    MoveL [[133.176,249.380,-3.110],[0.00000000,0.40396798,0.91477313,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
-    MoveL [[132.196,249.510,-2.332],[0.00000000,0.38124419,0.92447438,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
-    MoveL [[131.216,249.640,-1.555],[0.00000000,0.35835550,0.93358520,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
-    MoveL [[129.257,249.900,0.000],[0.00000000,0.34519105,0.93853244,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[129.257,249.900,5.000],[0.00000000,0.34519105,0.93853244,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[129.257,249.900,15.000],[0.00000000,0.34519105,0.93853244,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_534()
-    MoveL [[101.295,239.759,5.000],[0.00000000,0.00290578,0.99999578,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[101.295,239.759,0.000],[0.00000000,0.00290578,0.99999578,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[97.137,237.597,-2.929],[0.00000000,0.00290578,0.99999578,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_68, tBrush \WObj:=wCanvas;
-    MoveL [[96.109,237.062,-3.653],[0.00000000,0.00278474,-0.99999612,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_68, tBrush \WObj:=wCanvas;
-    MoveL [[95.094,236.504,-4.377],[0.00000000,0.00847516,-0.99996409,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_59, tBrush \WObj:=wCanvas;
-    MoveL [[94.221,236.024,-5.000],[0.00000000,0.01743226,-0.99984805,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
-    MoveL [[94.078,235.946,-5.000],[0.00000000,0.01889289,-0.99982151,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
-    MoveL [[93.087,235.346,-5.000],[0.00000000,0.02930856,-0.99957041,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[93.019,235.305,-5.000],[0.00000000,0.02930856,-0.99957041,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[91.960,234.664,-5.000],[0.00000000,0.03860636,-0.99925450,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_62, tBrush \WObj:=wCanvas;
-    MoveL [[90.925,233.984,-5.000],[0.00000000,0.04790082,-0.99885210,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[90.858,233.940,-5.000],[0.00000000,0.04790082,-0.99885210,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[89.756,233.216,-5.000],[0.00000000,0.05622512,-0.99841812,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_66, tBrush \WObj:=wCanvas;
-    MoveL [[88.678,232.456,-5.000],[0.00000000,0.06454550,-0.99791476,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[88.612,232.409,-5.000],[0.00000000,0.06454550,-0.99791476,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[87.468,231.601,-5.000],[0.00000000,0.07202355,-0.99740293,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_7, tBrush \WObj:=wCanvas;
-    MoveL [[86.349,230.760,-5.000],[0.00000000,0.07949756,-0.99683506,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[86.283,230.711,-5.000],[0.00000000,0.07949756,-0.99683506,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[85.099,229.820,-5.000],[0.00000000,0.08623901,-0.99627448,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_74, tBrush \WObj:=wCanvas;
-    MoveL [[83.939,228.898,-5.000],[0.00000000,0.09297651,-0.99566830,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[83.874,228.846,-5.000],[0.00000000,0.09297651,-0.99566830,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[82.649,227.872,-5.000],[0.00000000,0.10191464,-0.99479315,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
-    MoveL [[81.460,226.855,-5.000],[0.00000000,0.11084456,-0.99383776,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
-    MoveL [[79.733,225.378,-5.000],[0.00000000,0.11084456,-0.99383776,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[79.149,224.879,-5.000],[0.00000000,0.11223093,-0.99368215,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[77.512,223.478,-3.653],[0.00000000,0.11612197,-0.99323496,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[75.332,221.532,-1.827],[0.00000000,0.12139611,-0.99260414,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[73.152,219.585,0.000],[0.00000000,0.12139611,-0.99260414,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[73.152,219.585,5.000],[0.00000000,0.12139611,-0.99260414,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[73.152,219.585,15.000],[0.00000000,0.12139611,-0.99260414,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_535()
-    MoveL [[98.576,244.985,5.000],[0.00000000,0.00290578,0.99999578,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[98.576,244.985,0.000],[0.00000000,0.00290578,0.99999578,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[94.534,242.883,-2.848],[0.00000000,0.00290578,0.99999578,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_76, tBrush \WObj:=wCanvas;
-    MoveL [[93.391,242.288,-3.653],[0.00000000,0.00276762,-0.99999617,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_76, tBrush \WObj:=wCanvas;
-    MoveL [[92.261,241.667,-4.459],[0.00000000,0.00844092,-0.99996437,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_51, tBrush \WObj:=wCanvas;
-    MoveL [[91.502,241.250,-5.000],[0.00000000,0.01544573,-0.99988071,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_21, tBrush \WObj:=wCanvas;
-    MoveL [[91.132,241.047,-5.000],[0.00000000,0.01886328,-0.99982207,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_21, tBrush \WObj:=wCanvas;
-    MoveL [[90.029,240.380,-5.000],[0.00000000,0.02928358,-0.99957114,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[89.973,240.346,-5.000],[0.00000000,0.02928358,-0.99957114,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[88.815,239.645,-5.000],[0.00000000,0.03858472,-0.99925533,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_68, tBrush \WObj:=wCanvas;
-    MoveL [[87.683,238.902,-5.000],[0.00000000,0.04788252,-0.99885297,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[87.626,238.864,-5.000],[0.00000000,0.04788252,-0.99885297,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[86.437,238.083,-5.000],[0.00000000,0.05620922,-0.99841901,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_71, tBrush \WObj:=wCanvas;
-    MoveL [[85.275,237.263,-5.000],[0.00000000,0.06453201,-0.99791564,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[85.217,237.222,-5.000],[0.00000000,0.06453201,-0.99791564,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[83.997,236.361,-5.000],[0.00000000,0.07201180,-0.99740378,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
-    MoveL [[82.804,235.464,-5.000],[0.00000000,0.07948754,-0.99683586,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[82.746,235.420,-5.000],[0.00000000,0.07948754,-0.99683586,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[81.494,234.479,-5.000],[0.00000000,0.08623025,-0.99627524,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
-    MoveL [[80.268,233.505,-5.000],[0.00000000,0.09296901,-0.99566900,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[80.210,233.458,-5.000],[0.00000000,0.09296901,-0.99566900,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[78.925,232.437,-5.000],[0.00000000,0.10190098,-0.99479455,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_82, tBrush \WObj:=wCanvas;
-    MoveL [[77.678,231.370,-5.000],[0.00000000,0.11082474,-0.99383997,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_82, tBrush \WObj:=wCanvas;
-    MoveL [[75.809,229.772,-5.000],[0.00000000,0.11082474,-0.99383997,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[75.226,229.273,-5.000],[0.00000000,0.11221372,-0.99368410,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[73.588,227.872,-3.653],[0.00000000,0.11611207,-0.99323612,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[71.408,225.926,-1.827],[0.00000000,0.12139611,-0.99260414,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[69.228,223.979,0.000],[0.00000000,0.12139611,-0.99260414,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[69.228,223.979,5.000],[0.00000000,0.12139611,-0.99260414,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[69.228,223.979,15.000],[0.00000000,0.12139611,-0.99260414,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_536()
-    MoveL [[24.261,249.900,5.000],[0.00000000,0.27218164,-0.96224589,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[24.261,249.900,0.000],[0.00000000,0.27218164,-0.96224589,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[23.871,249.241,-0.479],[0.00000000,0.27218164,-0.96224589,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
-    MoveL [[23.481,248.581,-0.957],[0.00000000,0.27590120,-0.96118600,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
-    MoveL [[23.102,247.916,-1.436],[0.00000000,0.27961664,-0.96011173,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
-    MoveL [[22.706,247.222,-1.935],[0.00000000,0.27961664,-0.96011173,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_47, tBrush \WObj:=wCanvas;
-    MoveL [[21.930,245.863,-2.913],[0.00000000,0.27228554,-0.96221650,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
-    MoveL [[21.114,244.529,-3.891],[0.00000000,0.26493860,-0.96426528,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[21.090,244.490,-3.920],[0.00000000,0.26493860,-0.96426528,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[20.250,243.116,-4.926],[0.00000000,0.25802171,-0.96613912,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_07, tBrush \WObj:=wCanvas;
-    MoveL [[20.185,243.017,-5.000],[0.00000000,0.25751175,-0.96627517,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_07, tBrush \WObj:=wCanvas;
-    MoveL [[19.371,241.768,-5.000],[0.00000000,0.25109156,-0.96796334,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[19.345,241.728,-5.000],[0.00000000,0.25109156,-0.96796334,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[18.440,240.340,-5.000],[0.00000000,0.24456667,-0.96963248,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
-    MoveL [[17.498,238.977,-5.000],[0.00000000,0.23803068,-0.97125764,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[17.471,238.937,-5.000],[0.00000000,0.23803068,-0.97125764,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[16.501,237.535,-5.000],[0.00000000,0.22893521,-0.97344166,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_85, tBrush \WObj:=wCanvas;
-    MoveL [[15.480,236.169,-5.000],[0.00000000,0.21981970,-0.97554052,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_85, tBrush \WObj:=wCanvas;
-    MoveL [[14.369,234.683,-5.000],[0.00000000,0.21981970,-0.97554052,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_93, tBrush \WObj:=wCanvas;
-    MoveL [[12.237,231.832,-5.000],[0.00000000,0.20885549,-0.97794651,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[9.980,229.079,-5.000],[0.00000000,0.19786495,-0.98022929,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_1, tBrush \WObj:=wCanvas;
-    MoveL [[9.848,228.919,-5.000],[0.00000000,0.19786495,-0.98022929,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_1, tBrush \WObj:=wCanvas;
-    MoveL [[7.458,226.006,-5.000],[0.00000000,0.18807886,-0.98215393,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[5.404,223.695,-5.000],[0.00000000,0.18003468,-0.98366026,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
-    MoveL [[4.955,223.190,-4.577],[0.00000000,0.17827406,-0.98398087,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
-    MoveL [[3.203,221.221,-2.930],[0.00000000,0.17827406,-0.98398087,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
-    MoveL [[2.165,220.053,-1.954],[0.00000000,0.17955876,-0.98374725,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
-    MoveL [[1.132,218.880,-0.977],[0.00000000,0.18084315,-0.98351195,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,217.706,0.000],[0.00000000,0.18084315,-0.98351195,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,217.706,5.000],[0.00000000,0.18084315,-0.98351195,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,217.706,15.000],[0.00000000,0.18084315,-0.98351195,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_537()
-    MoveL [[17.509,249.900,5.000],[0.00000000,0.26012268,-0.96557557,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[17.509,249.900,0.000],[0.00000000,0.26012268,-0.96557557,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[17.185,249.381,-0.383],[0.00000000,0.26012268,-0.96557557,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_36, tBrush \WObj:=wCanvas;
-    MoveL [[16.860,248.862,-0.765],[0.00000000,0.26252837,-0.96492427,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_36, tBrush \WObj:=wCanvas;
-    MoveL [[16.540,248.339,-1.148],[0.00000000,0.26493242,-0.96426698,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_36, tBrush \WObj:=wCanvas;
-    MoveL [[16.065,247.563,-1.717],[0.00000000,0.26493242,-0.96426698,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_54, tBrush \WObj:=wCanvas;
-    MoveL [[15.270,246.263,-2.669],[0.00000000,0.25801597,-0.96614065,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
-    MoveL [[14.438,244.988,-3.621],[0.00000000,0.25108627,-0.96796471,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[14.410,244.944,-3.654],[0.00000000,0.25108627,-0.96796471,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[13.550,243.624,-4.638],[0.00000000,0.24456177,-0.96963372,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_34, tBrush \WObj:=wCanvas;
-    MoveL [[13.221,243.148,-5.000],[0.00000000,0.24215997,-0.97023634,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_34, tBrush \WObj:=wCanvas;
-    MoveL [[12.654,242.329,-5.000],[0.00000000,0.23802617,-0.97125874,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[12.624,242.285,-5.000],[0.00000000,0.23802617,-0.97125874,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[11.699,240.945,-5.000],[0.00000000,0.22892586,-0.97344386,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_81, tBrush \WObj:=wCanvas;
-    MoveL [[10.723,239.641,-5.000],[0.00000000,0.21980550,-0.97554372,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_81, tBrush \WObj:=wCanvas;
-    MoveL [[9.651,238.207,-5.000],[0.00000000,0.21980550,-0.97554372,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
-    MoveL [[7.603,235.468,-5.000],[0.00000000,0.20884323,-0.97794913,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[5.434,232.824,-5.000],[0.00000000,0.19785465,-0.98023137,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[5.251,232.601,-5.000],[0.00000000,0.19785465,-0.98023137,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[4.383,231.543,-4.145],[0.00000000,0.19785465,-0.98023137,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_81, tBrush \WObj:=wCanvas;
-    MoveL [[2.982,229.834,-2.763],[0.00000000,0.19221882,-0.98135209,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[1.541,228.158,-1.382],[0.00000000,0.18657664,-0.98244041,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,226.481,0.000],[0.00000000,0.18657664,-0.98244041,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,226.481,5.000],[0.00000000,0.18657664,-0.98244041,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,226.481,15.000],[0.00000000,0.18657664,-0.98244041,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_538()
-    MoveL [[86.228,189.915,5.000],[0.00000000,0.57326538,-0.81936976,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[86.228,189.915,0.000],[0.00000000,0.57326538,-0.81936976,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[86.623,187.019,-1.827],[0.00000000,0.57326538,-0.81936976,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[87.018,184.123,-3.653],[0.00000000,0.57729860,-0.81653312,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[87.352,181.994,-5.000],[0.00000000,0.58026354,-0.81442877,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[87.471,181.236,-5.000],[0.00000000,0.58131777,-0.81367662,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[87.709,179.714,-5.000],[0.00000000,0.58131777,-0.81367662,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_77, tBrush \WObj:=wCanvas;
-    MoveL [[88.294,175.980,-5.000],[0.00000000,0.59035341,-0.80714488,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[89.045,172.276,-5.000],[0.00000000,0.59931566,-0.80051280,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[89.445,170.300,-5.000],[0.00000000,0.59931566,-0.80051280,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
-    MoveL [[89.795,168.572,-5.000],[0.00000000,0.60704910,-0.79466433,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
-    MoveL [[90.212,166.858,-5.000],[0.00000000,0.61472547,-0.78874115,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[90.232,166.778,-5.000],[0.00000000,0.61472547,-0.78874115,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[90.630,165.145,-5.000],[0.00000000,0.62039763,-0.78428744,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
-    MoveL [[91.074,163.524,-5.000],[0.00000000,0.62603751,-0.77979294,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[91.096,163.445,-5.000],[0.00000000,0.62603751,-0.77979294,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[91.518,161.904,-5.000],[0.00000000,0.63217701,-0.77482400,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_8, tBrush \WObj:=wCanvas;
-    MoveL [[91.989,160.376,-5.000],[0.00000000,0.63827707,-0.76980672,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[92.013,160.299,-5.000],[0.00000000,0.63827707,-0.76980672,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[92.461,158.849,-5.000],[0.00000000,0.64492699,-0.76424419,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_76, tBrush \WObj:=wCanvas;
-    MoveL [[92.958,157.415,-5.000],[0.00000000,0.65152844,-0.75862421,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[92.984,157.340,-5.000],[0.00000000,0.65152844,-0.75862421,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[93.455,155.981,-5.000],[0.00000000,0.65873263,-0.75237711,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_72, tBrush \WObj:=wCanvas;
-    MoveL [[93.978,154.640,-5.000],[0.00000000,0.66587693,-0.74606160,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[94.006,154.568,-5.000],[0.00000000,0.66587693,-0.74606160,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[94.501,153.300,-5.000],[0.00000000,0.67367793,-0.73902506,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_68, tBrush \WObj:=wCanvas;
-    MoveL [[95.049,152.054,-5.000],[0.00000000,0.68140457,-0.73190697,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[95.079,151.985,-5.000],[0.00000000,0.68140457,-0.73190697,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[95.597,150.808,-5.000],[0.00000000,0.68984028,-0.72396160,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_64, tBrush \WObj:=wCanvas;
-    MoveL [[96.168,149.655,-5.000],[0.00000000,0.69818334,-0.71591901,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_34, tBrush \WObj:=wCanvas;
-    MoveL [[96.466,149.055,-5.000],[0.00000000,0.69818334,-0.71591901,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
-    MoveL [[96.740,148.503,-5.000],[0.00000000,0.70493915,-0.70926779,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[96.870,148.264,-5.000],[0.00000000,0.70790333,-0.70630933,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[97.034,147.962,-4.785],[0.00000000,0.71163159,-0.70255283,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[97.042,147.947,-4.774],[0.00000000,0.71163159,-0.70255283,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[97.328,147.422,-4.400],[0.00000000,0.71633421,-0.69775733,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
-    MoveL [[97.628,146.904,-4.027],[0.00000000,0.72100452,-0.69293036,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
-    MoveL [[97.928,146.387,-3.653],[0.00000000,0.72341633,-0.69041207,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
-    MoveL [[98.234,145.874,-3.280],[0.00000000,0.72581934,-0.68788537,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
-    MoveL [[100.928,141.371,0.000],[0.00000000,0.72581934,-0.68788537,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[100.928,141.371,5.000],[0.00000000,0.72581934,-0.68788537,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[100.928,141.371,15.000],[0.00000000,0.72581934,-0.68788537,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_539()
-    MoveL [[80.391,189.118,5.000],[0.00000000,0.57326538,-0.81936976,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[80.391,189.118,0.000],[0.00000000,0.57326538,-0.81936976,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[80.786,186.222,-1.827],[0.00000000,0.57326538,-0.81936976,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[81.182,183.327,-3.653],[0.00000000,0.57730346,-0.81652968,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[81.515,181.198,-5.000],[0.00000000,0.58027197,-0.81442276,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[81.634,180.439,-5.000],[0.00000000,0.58132747,-0.81366969,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[81.888,178.819,-5.000],[0.00000000,0.58132747,-0.81366969,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_82, tBrush \WObj:=wCanvas;
-    MoveL [[82.495,174.944,-5.000],[0.00000000,0.59036593,-0.80713572,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[83.274,171.100,-5.000],[0.00000000,0.59933095,-0.80050135,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[83.687,169.064,-5.000],[0.00000000,0.59933095,-0.80050135,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
-    MoveL [[84.054,167.256,-5.000],[0.00000000,0.60705942,-0.79465644,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
-    MoveL [[84.490,165.464,-5.000],[0.00000000,0.61473090,-0.78873691,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[84.508,165.390,-5.000],[0.00000000,0.61473090,-0.78873691,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[84.926,163.671,-5.000],[0.00000000,0.62040379,-0.78428256,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
-    MoveL [[85.394,161.965,-5.000],[0.00000000,0.62604441,-0.77978740,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[85.413,161.894,-5.000],[0.00000000,0.62604441,-0.77978740,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[85.862,160.259,-5.000],[0.00000000,0.63218486,-0.77481759,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_85, tBrush \WObj:=wCanvas;
-    MoveL [[86.362,158.638,-5.000],[0.00000000,0.63828586,-0.76979943,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[86.383,158.570,-5.000],[0.00000000,0.63828586,-0.76979943,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[86.862,157.017,-5.000],[0.00000000,0.64493699,-0.76423574,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_81, tBrush \WObj:=wCanvas;
-    MoveL [[87.394,155.482,-5.000],[0.00000000,0.65153964,-0.75861459,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[87.417,155.418,-5.000],[0.00000000,0.65153964,-0.75861459,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[87.927,153.947,-5.000],[0.00000000,0.65874538,-0.75236595,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
-    MoveL [[88.493,152.497,-5.000],[0.00000000,0.66589120,-0.74604887,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[88.517,152.436,-5.000],[0.00000000,0.66589120,-0.74604887,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[89.059,151.047,-5.000],[0.00000000,0.67369413,-0.73901030,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
-    MoveL [[89.659,149.681,-5.000],[0.00000000,0.68142267,-0.73189012,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[89.684,149.625,-5.000],[0.00000000,0.68142267,-0.73189012,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[90.259,148.316,-5.000],[0.00000000,0.68986074,-0.72394209,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_71, tBrush \WObj:=wCanvas;
-    MoveL [[90.894,147.035,-5.000],[0.00000000,0.69820612,-0.71589679,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_37, tBrush \WObj:=wCanvas;
-    MoveL [[91.221,146.376,-5.000],[0.00000000,0.69820612,-0.71589679,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
-    MoveL [[91.529,145.755,-5.000],[0.00000000,0.70495382,-0.70925321,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_29, tBrush \WObj:=wCanvas;
-    MoveL [[91.811,145.238,-5.000],[0.00000000,0.71063626,-0.70355959,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_06, tBrush \WObj:=wCanvas;
-    MoveL [[91.860,145.146,-4.935],[0.00000000,0.71163831,-0.70254603,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[91.867,145.134,-4.926],[0.00000000,0.71163831,-0.70254603,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[92.192,144.538,-4.502],[0.00000000,0.71634130,-0.69775006,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
-    MoveL [[92.532,143.950,-4.077],[0.00000000,0.72101197,-0.69292260,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
-    MoveL [[92.872,143.363,-3.653],[0.00000000,0.72342004,-0.69040817,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
-    MoveL [[93.221,142.780,-3.229],[0.00000000,0.72581934,-0.68788537,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
-    MoveL [[95.873,138.347,0.000],[0.00000000,0.72581934,-0.68788537,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[95.873,138.347,5.000],[0.00000000,0.72581934,-0.68788537,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[95.873,138.347,15.000],[0.00000000,0.72581934,-0.68788537,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_540()
-    MoveL [[94.171,143.463,5.000],[0.00000000,0.58788995,-0.80894091,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[94.171,143.463,0.000],[0.00000000,0.58788995,-0.80894091,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[93.672,146.342,-1.827],[0.00000000,0.58788995,-0.80894091,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[93.173,149.222,-3.653],[0.00000000,0.58849811,-0.80849859,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[92.799,151.344,-5.000],[0.00000000,0.58894632,-0.80817215,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[92.665,152.100,-5.000],[0.00000000,0.58910593,-0.80805582,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[92.514,152.957,-5.000],[0.00000000,0.58910593,-0.80805582,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_43, tBrush \WObj:=wCanvas;
-    MoveL [[91.955,156.129,-5.000],[0.00000000,0.59048055,-0.80705187,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[91.374,159.297,-5.000],[0.00000000,0.59185345,-0.80604559,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[91.322,159.578,-5.000],[0.00000000,0.59185345,-0.80604559,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[90.792,162.466,-5.000],[0.00000000,0.59348822,-0.80484267,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[90.239,165.349,-5.000],[0.00000000,0.59512055,-0.80363644,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[90.185,165.630,-5.000],[0.00000000,0.59512055,-0.80363644,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[89.686,168.231,-5.000],[0.00000000,0.59709670,-0.80216926,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[89.162,170.828,-5.000],[0.00000000,0.59906924,-0.80069723,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[89.105,171.110,-5.000],[0.00000000,0.59906924,-0.80069723,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[88.637,173.425,-5.000],[0.00000000,0.60150552,-0.79886864,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[88.141,175.734,-5.000],[0.00000000,0.60393623,-0.79703264,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[88.081,176.016,-5.000],[0.00000000,0.60393623,-0.79703264,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[87.645,178.044,-5.000],[0.00000000,0.60701323,-0.79469173,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[87.197,179.985,-5.000],[0.00000000,0.60996127,-0.79243123,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_05, tBrush \WObj:=wCanvas;
-    MoveL [[87.178,180.065,-4.949],[0.00000000,0.61008115,-0.79233894,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_05, tBrush \WObj:=wCanvas;
-    MoveL [[86.712,182.085,-3.653],[0.00000000,0.61194428,-0.79090088,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[86.226,184.101,-2.357],[0.00000000,0.61380402,-0.78945844,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[85.343,187.768,0.000],[0.00000000,0.61380402,-0.78945844,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[85.343,187.768,5.000],[0.00000000,0.61380402,-0.78945844,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[85.343,187.768,15.000],[0.00000000,0.61380402,-0.78945844,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_541()
-    MoveL [[99.975,144.469,5.000],[0.00000000,0.58788995,-0.80894091,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[99.975,144.469,0.000],[0.00000000,0.58788995,-0.80894091,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[99.476,147.348,-1.827],[0.00000000,0.58788995,-0.80894091,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[98.977,150.228,-3.653],[0.00000000,0.58849824,-0.80849850,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[98.603,152.350,-5.000],[0.00000000,0.58894656,-0.80817198,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[98.469,153.106,-5.000],[0.00000000,0.58910620,-0.80805562,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[98.316,153.977,-5.000],[0.00000000,0.58910620,-0.80805562,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_44, tBrush \WObj:=wCanvas;
-    MoveL [[97.752,157.171,-5.000],[0.00000000,0.59048090,-0.80705161,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[97.167,160.361,-5.000],[0.00000000,0.59185390,-0.80604526,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[97.117,160.638,-5.000],[0.00000000,0.59185390,-0.80604526,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[96.582,163.551,-5.000],[0.00000000,0.59348883,-0.80484223,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[96.024,166.459,-5.000],[0.00000000,0.59512132,-0.80363587,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[95.971,166.735,-5.000],[0.00000000,0.59512132,-0.80363587,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[95.466,169.368,-5.000],[0.00000000,0.59709779,-0.80216846,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[94.935,171.996,-5.000],[0.00000000,0.59907064,-0.80069618,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[94.880,172.270,-5.000],[0.00000000,0.59907064,-0.80069618,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[94.404,174.625,-5.000],[0.00000000,0.60150759,-0.79886708,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[93.900,176.974,-5.000],[0.00000000,0.60393897,-0.79703057,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[93.842,177.244,-5.000],[0.00000000,0.60393897,-0.79703057,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[93.395,179.323,-5.000],[0.00000000,0.60701750,-0.79468846,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[92.923,181.365,-5.000],[0.00000000,0.61004481,-0.79236691,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[92.917,181.394,-4.982],[0.00000000,0.61008695,-0.79233447,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[92.438,183.465,-3.653],[0.00000000,0.61194718,-0.79089864,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[91.940,185.531,-2.325],[0.00000000,0.61380402,-0.78945844,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[91.069,189.147,0.000],[0.00000000,0.61380402,-0.78945844,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[91.069,189.147,5.000],[0.00000000,0.61380402,-0.78945844,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[91.069,189.147,15.000],[0.00000000,0.61380402,-0.78945844,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_542()
-    MoveL [[191.755,150.293,5.000],[0.00000000,0.44557780,-0.89524322,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[191.755,150.293,0.000],[0.00000000,0.44557780,-0.89524322,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[191.831,154.671,-2.737],[0.00000000,0.44557780,-0.89524322,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[191.895,158.291,-5.000],[0.00000000,0.44493003,-0.89556533,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[191.908,159.050,-5.000],[0.00000000,0.44479421,-0.89563280,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[192.000,163.429,-5.000],[0.00000000,0.44401028,-0.89602169,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[192.183,172.156,-5.000],[0.00000000,0.44401028,-0.89602169,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[192.308,178.155,-5.000],[0.00000000,0.44238438,-0.89682554,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[192.478,184.152,-5.000],[0.00000000,0.44075703,-0.89762645,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[192.666,190.810,-5.000],[0.00000000,0.44075703,-0.89762645,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[192.835,196.808,-5.000],[0.00000000,0.43904744,-0.89846388,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[193.050,202.804,-5.000],[0.00000000,0.43733626,-0.89929806,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[193.331,210.633,-5.000],[0.00000000,0.43733626,-0.89929806,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[193.487,215.010,-5.000],[0.00000000,0.43644793,-0.89972952,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[193.518,215.768,-5.000],[0.00000000,0.43629394,-0.89980420,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[193.662,219.386,-2.737],[0.00000000,0.43555918,-0.90016010,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[193.836,223.762,0.000],[0.00000000,0.43555918,-0.90016010,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[193.836,223.762,5.000],[0.00000000,0.43555918,-0.90016010,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[193.836,223.762,15.000],[0.00000000,0.43555918,-0.90016010,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_543()
-    MoveL [[198.877,147.608,5.000],[0.00000000,0.44557780,-0.89524322,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[198.877,147.608,0.000],[0.00000000,0.44557780,-0.89524322,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[198.976,153.267,-3.537],[0.00000000,0.44557780,-0.89524322,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[199.017,155.607,-5.000],[0.00000000,0.44525373,-0.89540444,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[199.075,158.925,-5.000],[0.00000000,0.44479423,-0.89563279,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[199.194,164.583,-5.000],[0.00000000,0.44401033,-0.89602167,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[199.349,171.980,-5.000],[0.00000000,0.44401033,-0.89602167,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[199.474,177.979,-5.000],[0.00000000,0.44238444,-0.89682552,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[199.644,183.976,-5.000],[0.00000000,0.44075709,-0.89762642,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[199.830,190.581,-5.000],[0.00000000,0.44075709,-0.89762642,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[199.999,196.579,-5.000],[0.00000000,0.43904750,-0.89846385,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[200.214,202.575,-5.000],[0.00000000,0.43733633,-0.89929802,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[200.447,209.069,-5.000],[0.00000000,0.43733633,-0.89929802,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[200.650,214.725,-5.000],[0.00000000,0.43644797,-0.89972950,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[200.782,218.041,-5.000],[0.00000000,0.43592687,-0.89998209,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[200.875,220.380,-3.537],[0.00000000,0.43555918,-0.90016010,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[201.100,226.034,0.000],[0.00000000,0.43555918,-0.90016010,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[201.100,226.034,5.000],[0.00000000,0.43555918,-0.90016010,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[201.100,226.034,15.000],[0.00000000,0.43555918,-0.90016010,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
 ENDMODULE

@@ -1,9 +1,318 @@
 MODULE Bristle_P006
-  ! bristle painting program Bristle: module 7 of 8: part 6, strokes 544..659; loaded and run by Bristle:main
+  ! bristle painting program Bristle: module 7 of 8: part 6, strokes 518..627; loaded and run by Bristle:main
   ! Strokes: examples/portrait_250.csv
   ! Stroke file sha256: 415164db453818e6fc917f6274a0d377d1f6570b28c970d0e521e266a6aebb26
   ! Cell: paper cell: IRB 120, horizontal canvas, 5 greys (<default cell>)
   PROC Part006()
+    ! stroke 518: source stroke 174, grey70
+    IF nLastStroke < 518 THEN
+      IF bResume THEN
+        Redip_grey70;
+        GoEntry [[81.353,189.523,15.000],[0.00000000,0.74767934,0.66405994,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-8.0023,21.5789,37.7582,0.0000,30.6629,-1.2228],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_518;
+      nLastStroke := 518;
+    ENDIF
+    ! stroke 519: source stroke 107, grey70
+    IF nLastStroke < 519 THEN
+      IF bResume THEN
+        ResumeAt [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[81.4976,35.9594,9.5864,0.0000,44.4542,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey70;
+      Wipe_grey70;
+      MoveAbsJ [[81.4976,35.9594,9.5864,0.0000,44.4542,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[2.4932,23.7711,34.5110,0.0000,31.7178,-52.7332],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_519;
+      nLastStroke := 519;
+    ENDIF
+    ! stroke 520: source stroke 107, grey70
+    IF nLastStroke < 520 THEN
+      IF bResume THEN
+        Redip_grey70;
+        GoEntry [[136.510,180.267,15.000],[0.00000000,0.29882023,0.95430942,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[2.0616,22.6121,36.2374,0.0000,31.1505,-53.1649],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_520;
+      nLastStroke := 520;
+    ENDIF
+    ! stroke 521: source stroke 107, grey70
+    IF nLastStroke < 521 THEN
+      IF bResume THEN
+        Redip_grey70;
+        GoEntry [[138.905,187.492,15.000],[0.00000000,0.29882023,0.95430942,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[2.5477,21.4639,37.9264,0.0000,30.6097,-52.6788],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_521;
+      nLastStroke := 521;
+    ENDIF
+    ! stroke 522: source stroke 106, grey70
+    IF nLastStroke < 522 THEN
+      IF bResume THEN
+        Redip_grey70;
+        GoEntry [[197.918,121.785,15.000],[0.00000000,0.76514829,0.64385410,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[10.9125,33.1301,19.8810,0.0000,36.9890,20.7529],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_522;
+      nLastStroke := 522;
+    ENDIF
+    ! stroke 523: source stroke 106, grey70
+    IF nLastStroke < 523 THEN
+      IF bResume THEN
+        ResumeAt [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey70;
+      Wipe_grey70;
+      MoveAbsJ [[10.2699,33.2646,19.6627,0.0000,37.0726,20.1103],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_523;
+      nLastStroke := 523;
+    ENDIF
+    ! stroke 524: source stroke 106, grey70
+    IF nLastStroke < 524 THEN
+      IF bResume THEN
+        Redip_grey70;
+        GoEntry [[189.631,121.539,15.000],[0.00000000,0.76514829,0.64385410,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[9.6912,32.9269,20.2101,0.0000,36.8630,19.5315],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_524;
+      nLastStroke := 524;
+    ENDIF
+    ! stroke 525: source stroke 117, grey70
+    IF nLastStroke < 525 THEN
+      IF bResume THEN
+        Redip_grey70;
+        GoEntry [[195.730,196.493,15.000],[0.00000000,0.99955131,-0.02995279,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[13.1183,21.2737,38.2042,0.0000,30.5222,106.5511],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_525;
+      nLastStroke := 525;
+    ENDIF
+    ! stroke 526: source stroke 117, grey70
+    IF nLastStroke < 526 THEN
+      IF bResume THEN
+        Redip_grey70;
+        GoEntry [[197.780,192.598,15.000],[0.00000000,0.99955131,-0.02995279,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[13.3199,21.9614,37.1972,0.0000,30.8414,106.7528],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_526;
+      nLastStroke := 526;
+    ENDIF
+    ! stroke 527: source stroke 117, grey70
+    IF nLastStroke < 527 THEN
+      IF bResume THEN
+        Redip_grey70;
+        GoEntry [[196.899,188.285,15.000],[0.00000000,0.99955131,-0.02995279,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[12.9885,22.6055,36.2471,0.0000,31.1474,106.4213],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_527;
+      nLastStroke := 527;
+    ENDIF
+    ! stroke 528: source stroke 124, grey70
+    IF nLastStroke < 528 THEN
+      IF bResume THEN
+        ResumeAt [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey70;
+      Wipe_grey70;
+      MoveAbsJ [[3.1942,22.9988,35.6637,0.0000,31.3375,38.5939],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_528;
+      nLastStroke := 528;
+    ENDIF
+    ! stroke 529: source stroke 124, grey70
+    IF nLastStroke < 529 THEN
+      IF bResume THEN
+        Redip_grey70;
+        GoEntry [[150.159,175.683,15.000],[0.00000000,0.88861624,0.45865148,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[4.4359,23.4726,34.9577,0.0000,31.5697,39.8356],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_529;
+      nLastStroke := 529;
+    ENDIF
+    ! stroke 530: source stroke 124, grey70
+    IF nLastStroke < 530 THEN
+      IF bResume THEN
+        Redip_grey70;
+        GoEntry [[157.297,178.327,15.000],[0.00000000,0.88861624,0.45865148,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[5.7334,23.1510,35.4373,0.0000,31.4117,41.1331],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_530;
+      nLastStroke := 530;
+    ENDIF
+    ! stroke 531: source stroke 97, grey70
+    IF nLastStroke < 531 THEN
+      IF bResume THEN
+        Redip_grey70;
+        GoEntry [[137.761,233.217,15.000],[0.00000000,0.43573506,0.90007497,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[2.7385,13.9254,48.4355,0.0000,27.6392,-35.5973],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_531;
+      nLastStroke := 531;
+    ENDIF
+    ! stroke 532: source stroke 97, grey70
+    IF nLastStroke < 532 THEN
+      IF bResume THEN
+        Redip_grey70;
+        GoEntry [[142.152,239.434,15.000],[0.00000000,0.43573506,0.90007497,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[3.7661,12.9091,49.7678,0.0000,27.3231,-34.5697],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_532;
+      nLastStroke := 532;
+    ENDIF
+    ! stroke 533: source stroke 97, grey70
+    IF nLastStroke < 533 THEN
+      IF bResume THEN
+        Redip_grey70;
+        GoEntry [[141.613,247.026,15.000],[0.00000000,0.43573506,0.90007497,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[3.7572,11.5943,51.4592,0.0000,26.9465,-34.5786],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_533;
+      nLastStroke := 533;
+    ENDIF
+    ! stroke 534: source stroke 173, grey70
+    IF nLastStroke < 534 THEN
+      IF bResume THEN
+        ResumeAt [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey70;
+      Wipe_grey70;
+      MoveAbsJ [[81.4976,35.9594,9.5864,0.0000,44.4542,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-5.2047,12.9413,49.7259,0.0000,27.3328,-94.8717],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_534;
+      nLastStroke := 534;
+    ENDIF
+    ! stroke 535: source stroke 173, grey70
+    IF nLastStroke < 535 THEN
+      IF bResume THEN
+        Redip_grey70;
+        GoEntry [[98.576,244.985,15.000],[0.00000000,0.00290578,0.99999578,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-5.9157,12.0909,50.8247,0.0000,27.0844,-95.5827],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_535;
+      nLastStroke := 535;
+    ENDIF
+    ! stroke 536: source stroke 206, grey30
+    IF nLastStroke < 536 THEN
+      IF bResume THEN
+        ResumeAt [[-49.9936,45.8709,10.3236,0.0000,33.8055,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[-49.9936,45.8709,10.3236,0.0000,33.8055,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Wash;
+      MoveAbsJ [[-68.0035,51.0005,9.3731,0.0000,29.6264,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Dry;
+      MoveAbsJ [[-68.0035,35.9513,9.5994,0.0000,44.4493,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Dip_grey30;
+      Wipe_grey30;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-21.9393,14.3552,47.8655,0.0000,27.7792,-143.5276],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_536;
+      nLastStroke := 536;
+    ENDIF
+    ! stroke 537: source stroke 206, grey30
+    IF nLastStroke < 537 THEN
+      IF bResume THEN
+        Redip_grey30;
+        GoEntry [[17.509,249.900,15.000],[0.00000000,0.26012268,-0.96557557,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-23.2576,14.7928,47.2815,0.0000,27.9257,-143.4123],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_537;
+      nLastStroke := 537;
+    ENDIF
+    ! stroke 538: source stroke 195, grey30
+    IF nLastStroke < 538 THEN
+      IF bResume THEN
+        Redip_grey30;
+        GoEntry [[86.228,189.915,15.000],[0.00000000,0.57326538,-0.81936976,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-7.1271,21.4126,38.0013,0.0000,30.5860,-167.0836],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_538;
+      nLastStroke := 538;
+    ENDIF
+    ! stroke 539: source stroke 195, grey30
+    IF nLastStroke < 539 THEN
+      IF bResume THEN
+        Redip_grey30;
+        GoEntry [[80.391,189.118,15.000],[0.00000000,0.57326538,-0.81936976,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-8.1657,21.6655,37.6314,0.0000,30.7031,-168.1222],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_539;
+      nLastStroke := 539;
+    ENDIF
+    ! stroke 540: source stroke 192, grey30
+    IF nLastStroke < 540 THEN
+      IF bResume THEN
+        Redip_grey30;
+        GoEntry [[94.171,143.463,15.000],[0.00000000,0.58788995,-0.80894091,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-4.9420,28.7010,26.9468,0.0000,34.3522,-166.9568],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_540;
+      nLastStroke := 540;
+    ENDIF
+    ! stroke 541: source stroke 192, grey30
+    IF nLastStroke < 541 THEN
+      IF bResume THEN
+        Redip_grey30;
+        GoEntry [[99.975,144.469,15.000],[0.00000000,0.58788995,-0.80894091,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-4.0263,28.4667,27.3139,0.0000,34.2194,-166.0411],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_541;
+      nLastStroke := 541;
+    ENDIF
+    ! stroke 542: source stroke 131, grey30
+    IF nLastStroke < 542 THEN
+      IF bResume THEN
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey30;
+      Wipe_grey30;
+      MoveAbsJ [[10.8071,28.4041,27.4118,0.0000,34.1840,-132.1136],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_542;
+      nLastStroke := 542;
+    ENDIF
+    ! stroke 543: source stroke 131, grey30
+    IF nLastStroke < 543 THEN
+      IF bResume THEN
+        Redip_grey30;
+        GoEntry [[198.877,147.608,15.000],[0.00000000,0.44557780,-0.89524322,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[11.8403,29.0528,26.3944,0.0000,34.5528,-131.0803],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_543;
+      nLastStroke := 543;
+    ENDIF
     ! stroke 544: source stroke 131, grey30
     IF nLastStroke < 544 THEN
       IF bResume THEN
@@ -1016,399 +1325,829 @@ MODULE Bristle_P006
       Stroke_627;
       nLastStroke := 627;
     ENDIF
-    ! stroke 628: source stroke 143, grey50
-    IF nLastStroke < 628 THEN
-      IF bResume THEN
-        Redip_grey50;
-        GoEntry [[122.466,173.456,15.000],[0.00000000,0.65222648,0.75802416,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[-0.4447,23.6754,34.6544,0.0000,31.6702,-9.0253],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_628;
-      nLastStroke := 628;
-    ENDIF
-    ! stroke 629: source stroke 204, grey50
-    IF nLastStroke < 629 THEN
-      IF bResume THEN
-        Redip_grey50;
-        GoEntry [[173.331,73.404,15.000],[0.00000000,0.13026487,0.99147923,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[6.4637,40.5664,7.5499,0.0000,41.8837,-68.5665],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_629;
-      nLastStroke := 629;
-    ENDIF
-    ! stroke 630: source stroke 204, grey50
-    IF nLastStroke < 630 THEN
-      IF bResume THEN
-        Redip_grey50;
-        GoEntry [[172.021,79.147,15.000],[0.00000000,0.13026487,0.99147923,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[6.3751,39.5507,9.2642,0.0000,41.1851,-68.6551],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_630;
-      nLastStroke := 630;
-    ENDIF
-    ! stroke 631: source stroke 217, grey50
-    IF nLastStroke < 631 THEN
-      IF bResume THEN
-        Redip_grey50;
-        GoEntry [[204.189,81.645,15.000],[0.00000000,0.61259043,0.79040051,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[10.7186,39.9506,8.5904,0.0000,41.4591,-3.7274],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_631;
-      nLastStroke := 631;
-    ENDIF
-    ! stroke 632: source stroke 217, grey50
-    IF nLastStroke < 632 THEN
-      IF bResume THEN
-        Redip_grey50;
-        GoEntry [[208.549,85.607,15.000],[0.00000000,0.61259043,0.79040051,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[11.3990,39.4232,9.4789,0.0000,41.0980,-3.0469],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_632;
-      nLastStroke := 632;
-    ENDIF
-    ! stroke 633: source stroke 216, grey50
-    IF nLastStroke < 633 THEN
-      IF bResume THEN
-        ResumeAt [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey50;
-      Wipe_grey50;
-      MoveAbsJ [[12.4123,42.7384,3.8559,0.0000,43.4056,-54.6138],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_633;
-      nLastStroke := 633;
-    ENDIF
-    ! stroke 634: source stroke 216, grey50
-    IF nLastStroke < 634 THEN
-      IF bResume THEN
-        Redip_grey50;
-        GoEntry [[219.426,74.578,15.000],[0.00000000,0.19914428,0.97997018,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[12.5144,41.6993,5.6279,0.0000,42.6728,-54.5118],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_634;
-      nLastStroke := 634;
-    ENDIF
-    ! stroke 635: source stroke 208, grey50
-    IF nLastStroke < 635 THEN
-      IF bResume THEN
-        Redip_grey50;
-        GoEntry [[224.420,162.773,15.000],[0.00000000,0.28063131,0.95981564,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[16.4264,27.6898,28.5259,0.0000,33.7843,-40.9778],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_635;
-      nLastStroke := 635;
-    ENDIF
-    ! stroke 636: source stroke 208, grey50
-    IF nLastStroke < 636 THEN
-      IF bResume THEN
-        Redip_grey50;
-        GoEntry [[223.929,156.903,15.000],[0.00000000,0.28063131,0.95981564,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[16.0845,28.5735,27.1466,0.0000,34.2798,-41.3197],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_636;
-      nLastStroke := 636;
-    ENDIF
-    ! stroke 637: source stroke 187, grey50
-    IF nLastStroke < 637 THEN
-      IF bResume THEN
-        Redip_grey50;
-        GoEntry [[201.160,198.859,15.000],[0.00000000,0.86356007,0.50424598,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[14.1927,21.1091,38.4439,0.0000,30.4470,43.6301],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_637;
-      nLastStroke := 637;
-    ENDIF
-    ! stroke 638: source stroke 187, grey50
-    IF nLastStroke < 638 THEN
-      IF bResume THEN
-        Redip_grey50;
-        GoEntry [[195.271,199.026,15.000],[0.00000000,0.86356007,0.50424598,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[13.1420,20.8579,38.8091,0.0000,30.3330,42.5793],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_638;
-      nLastStroke := 638;
-    ENDIF
-    ! stroke 639: source stroke 209, grey70
-    IF nLastStroke < 639 THEN
-      IF bResume THEN
-        ResumeAt [[-49.9936,45.8709,10.3236,0.0000,33.8055,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[-49.9936,35.9545,9.5942,0.0000,44.4513,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-        MoveAbsJ [[-49.9936,45.8709,10.3236,0.0000,33.8055,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Wash;
-      MoveAbsJ [[-68.0035,51.0005,9.3731,0.0000,29.6264,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Dry;
-      MoveAbsJ [[-68.0035,35.9513,9.5994,0.0000,44.4493,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[81.4976,35.9594,9.5864,0.0000,44.4542,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Dip_grey70;
-      Wipe_grey70;
-      MoveAbsJ [[11.2991,29.7670,25.2679,0.0000,34.9651,20.7355],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_639;
-      nLastStroke := 639;
-    ENDIF
-    ! stroke 640: source stroke 209, grey70
-    IF nLastStroke < 640 THEN
-      IF bResume THEN
-        Redip_grey70;
-        GoEntry [[190.823,140.724,15.000],[0.00000000,0.76287402,0.64654715,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[10.3820,29.8918,25.0704,0.0000,35.0378,19.8185],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_640;
-      nLastStroke := 640;
-    ENDIF
-    ! stroke 641: source stroke 191, grey70
-    IF nLastStroke < 641 THEN
-      IF bResume THEN
-        Redip_grey70;
-        GoEntry [[191.876,189.783,15.000],[0.00000000,0.85387562,0.52047712,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[12.1655,22.1939,36.8550,0.0000,30.9511,39.4370],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_641;
-      nLastStroke := 641;
-    ENDIF
-    ! stroke 642: source stroke 191, grey70
-    IF nLastStroke < 642 THEN
-      IF bResume THEN
-        Redip_grey70;
-        GoEntry [[185.985,189.727,15.000],[0.00000000,0.85387562,0.52047712,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[11.1200,22.0112,37.1240,0.0000,30.8648,38.3914],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_642;
-      nLastStroke := 642;
-    ENDIF
-    ! stroke 643: source stroke 247, grey70
-    IF nLastStroke < 643 THEN
-      IF bResume THEN
-        Redip_grey70;
-        GoEntry [[135.240,233.261,15.000],[0.00000000,0.40239962,0.91546411,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[2.1985,13.8994,48.4698,0.0000,27.6308,-40.3450],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_643;
-      nLastStroke := 643;
-    ENDIF
-    ! stroke 644: source stroke 247, grey70
-    IF nLastStroke < 644 THEN
-      IF bResume THEN
-        Redip_grey70;
-        GoEntry [[137.220,238.809,15.000],[0.00000000,0.40239962,0.91546411,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[2.6787,12.9685,49.6905,0.0000,27.3410,-39.8648],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_644;
-      nLastStroke := 644;
-    ENDIF
-    ! stroke 645: source stroke 230, grey30
-    IF nLastStroke < 645 THEN
-      IF bResume THEN
-        ResumeAt [[-49.9936,45.8709,10.3236,0.0000,33.8055,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[-49.9936,45.8709,10.3236,0.0000,33.8055,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Wash;
-      MoveAbsJ [[-68.0035,51.0005,9.3731,0.0000,29.6264,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Dry;
-      MoveAbsJ [[-68.0035,35.9513,9.5994,0.0000,44.4493,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Dip_grey30;
-      Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[-21.1646,26.7846,29.9279,0.0000,33.2876,-46.1221],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_645;
-      nLastStroke := 645;
-    ENDIF
-    ! stroke 646: source stroke 230, grey30
-    IF nLastStroke < 646 THEN
-      IF bResume THEN
-        Redip_grey30;
-        GoEntry [[0.100,184.616,15.000],[0.00000000,0.53274782,0.84627404,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[-21.6048,25.7065,31.5826,0.0000,32.7108,-47.2222],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_646;
-      nLastStroke := 646;
-    ENDIF
-    ! stroke 647: source stroke 155, grey30
-    IF nLastStroke < 647 THEN
-      IF bResume THEN
-        Redip_grey30;
-        GoEntry [[95.718,112.458,15.000],[0.00000000,0.06352037,0.99798054,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[-4.3209,33.6988,18.9573,0.0000,37.3439,-87.0371],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_647;
-      nLastStroke := 647;
-    ENDIF
-    ! stroke 648: source stroke 155, grey30
-    IF nLastStroke < 648 THEN
-      IF bResume THEN
-        Redip_grey30;
-        GoEntry [[97.784,106.942,15.000],[0.00000000,0.06352037,0.99798054,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[-3.9609,34.5811,17.5175,0.0000,37.9014,-86.6771],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_648;
-      nLastStroke := 648;
-    ENDIF
-    ! stroke 649: source stroke 164, grey30
-    IF nLastStroke < 649 THEN
-      IF bResume THEN
-        Redip_grey30;
-        GoEntry [[103.595,45.782,15.000],[0.00000000,0.66344813,0.74822228,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[-2.6980,45.1255,-0.2449,0.0000,45.1194,-9.5713],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_649;
-      nLastStroke := 649;
-    ENDIF
-    ! stroke 650: source stroke 164, grey30
-    IF nLastStroke < 650 THEN
-      IF bResume THEN
-        Redip_grey30;
-        GoEntry [[98.752,42.430,15.000],[0.00000000,0.66344813,0.74822228,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[-3.2832,45.7960,-1.4040,0.0000,45.6080,-10.1564],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_650;
-      nLastStroke := 650;
-    ENDIF
-    ! stroke 651: source stroke 168, grey30
-    IF nLastStroke < 651 THEN
-      IF bResume THEN
-        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey30;
-      Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[1.5736,54.2231,-16.2065,0.0000,51.9834,26.5682],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_651;
-      nLastStroke := 651;
-    ENDIF
-    ! stroke 652: source stroke 168, grey30
-    IF nLastStroke < 652 THEN
-      IF bResume THEN
-        Redip_grey30;
-        GoEntry [[132.836,0.100,15.000],[0.00000000,0.84334557,0.53737161,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[0.8980,54.1951,-16.1566,0.0000,51.9616,25.8882],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_652;
-      nLastStroke := 652;
-    ENDIF
-    ! stroke 653: source stroke 244, grey30
-    IF nLastStroke < 653 THEN
-      IF bResume THEN
-        Redip_grey30;
-        GoEntry [[249.153,26.654,15.000],[0.00000000,0.75096989,0.66033645,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[14.6970,51.9186,-12.1192,0.0000,50.2006,22.0459],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_653;
-      nLastStroke := 653;
-    ENDIF
-    ! stroke 654: source stroke 244, grey30
-    IF nLastStroke < 654 THEN
-      IF bResume THEN
-        Redip_grey30;
-        GoEntry [[243.634,24.594,15.000],[0.00000000,0.75096989,0.66033645,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[14.0116,52.0502,-12.3518,0.0000,50.3016,21.3605],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_654;
-      nLastStroke := 654;
-    ENDIF
-    ! stroke 655: source stroke 215, grey30
-    IF nLastStroke < 655 THEN
-      IF bResume THEN
-        Redip_grey30;
-        GoEntry [[210.679,157.370,15.000],[0.00000000,0.83851124,0.54488431,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[14.0396,27.9473,28.1251,0.0000,33.9276,38.0061],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_655;
-      nLastStroke := 655;
-    ENDIF
-    ! stroke 656: source stroke 215, grey30
-    IF nLastStroke < 656 THEN
-      IF bResume THEN
-        Redip_grey30;
-        GoEntry [[216.556,157.766,15.000],[0.00000000,0.83851124,0.54488431,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[14.9773,28.1224,27.8521,0.0000,34.0256,38.9438],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_656;
-      nLastStroke := 656;
-    ENDIF
-    ! stroke 657: source stroke 189, grey30
-    IF nLastStroke < 657 THEN
-      IF bResume THEN
-        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey30;
-      Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[3.2861,22.8816,35.8379,0.0000,31.2805,5.0896],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_657;
-      nLastStroke := 657;
-    ENDIF
-    ! stroke 658: source stroke 189, grey30
-    IF nLastStroke < 658 THEN
-      IF bResume THEN
-        Redip_grey30;
-        GoEntry [[138.141,176.330,15.000],[0.00000000,0.71814764,0.69589077,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[2.3250,23.2548,35.2827,0.0000,31.4625,4.1285],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_658;
-      nLastStroke := 658;
-    ENDIF
-    ! stroke 659: source stroke 211, grey50
-    IF nLastStroke < 659 THEN
-      IF bResume THEN
-        ResumeAt [[-49.9936,45.8709,10.3236,0.0000,33.8055,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[-49.9936,35.9545,9.5942,0.0000,44.4513,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-        MoveAbsJ [[-49.9936,45.8709,10.3236,0.0000,33.8055,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Wash;
-      MoveAbsJ [[-68.0035,51.0005,9.3731,0.0000,29.6264,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Dry;
-      MoveAbsJ [[-68.0035,35.9513,9.5994,0.0000,44.4493,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Dip_grey50;
-      Wipe_grey50;
-      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[0.5008,16.9520,44.3441,0.0000,28.7039,66.7940],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_659;
-      nLastStroke := 659;
-    ENDIF
+  ENDPROC
+  PROC Stroke_518()
+    MoveL [[81.353,189.523,6.000],[0.00000000,0.74767934,0.66405994,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[81.353,189.523,5.000],[0.00000000,0.74767934,0.66405994,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[81.353,189.523,0.000],[0.00000000,0.74767934,0.66405994,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[82.402,186.795,-1.827],[0.00000000,0.74767934,0.66405994,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[83.451,184.068,-3.653],[0.00000000,0.74422947,0.66792401,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[84.266,182.073,-5.000],[0.00000000,0.74167289,0.67076175,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[84.556,181.362,-5.000],[0.00000000,0.74075964,0.67177017,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[85.187,179.819,-5.000],[0.00000000,0.74075964,0.67177017,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_7, tBrush \WObj:=wCanvas;
+    MoveL [[85.715,178.528,-5.000],[0.00000000,0.73483767,0.67824302,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_7, tBrush \WObj:=wCanvas;
+    MoveL [[86.287,177.255,-5.000],[0.00000000,0.72885915,0.68466367,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[86.314,177.196,-5.000],[0.00000000,0.72885915,0.68466367,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[86.860,175.983,-5.000],[0.00000000,0.72429142,0.68949397,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_66, tBrush \WObj:=wCanvas;
+    MoveL [[87.438,174.785,-5.000],[0.00000000,0.71969169,0.69429380,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[87.466,174.728,-5.000],[0.00000000,0.71969169,0.69429380,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[88.016,173.587,-5.000],[0.00000000,0.71453362,0.69960110,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
+    MoveL [[88.600,172.464,-5.000],[0.00000000,0.70933642,0.70487009,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[88.628,172.409,-5.000],[0.00000000,0.70933642,0.70487009,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[89.183,171.340,-5.000],[0.00000000,0.70348015,0.71071491,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_6, tBrush \WObj:=wCanvas;
+    MoveL [[89.774,170.290,-5.000],[0.00000000,0.69757572,0.71651107,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[89.803,170.239,-5.000],[0.00000000,0.69757572,0.71651107,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[90.364,169.241,-5.000],[0.00000000,0.69088974,0.72296014,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_57, tBrush \WObj:=wCanvas;
+    MoveL [[90.962,168.264,-5.000],[0.00000000,0.68414414,0.72934683,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[90.992,168.216,-5.000],[0.00000000,0.68414414,0.72934683,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[91.560,167.288,-5.000],[0.00000000,0.67646822,0.73647182,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_54, tBrush \WObj:=wCanvas;
+    MoveL [[92.166,166.384,-5.000],[0.00000000,0.66871811,0.74351603,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[92.196,166.340,-5.000],[0.00000000,0.66871811,0.74351603,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[92.773,165.481,-5.000],[0.00000000,0.65985789,0.75139042,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_52, tBrush \WObj:=wCanvas;
+    MoveL [[93.390,164.650,-5.000],[0.00000000,0.65090496,0.75915923,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_27, tBrush \WObj:=wCanvas;
+    MoveL [[93.709,164.220,-5.000],[0.00000000,0.65090496,0.75915923,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[93.897,163.968,-5.000],[0.00000000,0.64614807,0.76321208,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
+    MoveL [[94.007,163.820,-4.885],[0.00000000,0.64334375,0.76557744,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
+    MoveL [[94.320,163.431,-4.573],[0.00000000,0.63571925,0.77192035,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[94.327,163.422,-4.566],[0.00000000,0.63571925,0.77192035,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[94.632,163.043,-4.262],[0.00000000,0.63016597,0.77646047,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_29, tBrush \WObj:=wCanvas;
+    MoveL [[94.949,162.673,-3.957],[0.00000000,0.62458026,0.78096063,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_29, tBrush \WObj:=wCanvas;
+    MoveL [[95.265,162.303,-3.653],[0.00000000,0.62164008,0.78330301,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_29, tBrush \WObj:=wCanvas;
+    MoveL [[95.587,161.938,-3.349],[0.00000000,0.61869113,0.78563432,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_29, tBrush \WObj:=wCanvas;
+    MoveL [[99.128,157.917,0.000],[0.00000000,0.61869113,0.78563432,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[99.128,157.917,5.000],[0.00000000,0.61869113,0.78563432,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[99.128,157.917,6.000],[0.00000000,0.61869113,0.78563432,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[99.128,157.917,15.000],[0.00000000,0.61869113,0.78563432,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_519()
+    MoveL [[139.232,173.159,6.000],[0.00000000,0.29882023,0.95430942,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[139.232,173.159,5.000],[0.00000000,0.29882023,0.95430942,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[139.232,173.159,0.000],[0.00000000,0.29882023,0.95430942,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[143.610,173.259,-2.737],[0.00000000,0.29882023,0.95430942,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[147.230,173.341,-5.000],[0.00000000,0.29056617,0.95685490,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[147.988,173.359,-5.000],[0.00000000,0.28883306,0.95737948,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[152.359,173.641,-5.000],[0.00000000,0.26507234,0.96422853,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_25, tBrush \WObj:=wCanvas;
+    MoveL [[152.849,173.673,-5.000],[0.00000000,0.26354415,0.96464733,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_25, tBrush \WObj:=wCanvas;
+    MoveL [[157.099,173.948,-5.000],[0.00000000,0.24947378,0.96838155,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[161.348,174.239,-5.000],[0.00000000,0.23465268,0.97207928,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[161.653,174.260,-5.000],[0.00000000,0.23366280,0.97231769,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[165.597,174.530,-5.000],[0.00000000,0.21986842,0.97552954,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[169.540,174.818,-5.000],[0.00000000,0.20524898,0.97870979,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[169.845,174.840,-5.000],[0.00000000,0.20420897,0.97892732,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[173.483,175.106,-5.000],[0.00000000,0.19059711,0.98166835,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[177.119,175.390,-5.000],[0.00000000,0.17608163,0.98437557,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[177.424,175.414,-5.000],[0.00000000,0.17497845,0.98457226,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[180.755,175.675,-5.000],[0.00000000,0.16145680,0.98687978,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[184.085,175.956,-5.000],[0.00000000,0.14694507,0.98914465,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[184.390,175.981,-5.000],[0.00000000,0.14576314,0.98931952,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[187.416,176.237,-5.000],[0.00000000,0.13223103,0.99121892,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[190.439,176.514,-5.000],[0.00000000,0.11761069,0.99305978,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[190.743,176.542,-5.000],[0.00000000,0.11633063,0.99321054,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[193.463,176.792,-5.000],[0.00000000,0.10266664,0.99471582,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[196.181,177.066,-5.000],[0.00000000,0.08779992,0.99613813,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[196.484,177.097,-5.000],[0.00000000,0.08639676,0.99626081,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[198.899,177.340,-5.000],[0.00000000,0.07243930,0.99737282,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_96, tBrush \WObj:=wCanvas;
+    MoveL [[200.806,177.555,-5.000],[0.00000000,0.06033900,0.99817794,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z0, tBrush \WObj:=wCanvas;
+    MoveL [[201.310,177.611,-4.683],[0.00000000,0.05714220,0.99836605,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z0, tBrush \WObj:=wCanvas;
+    MoveL [[203.722,177.882,-3.166],[0.00000000,0.06378815,0.99796346,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[206.147,177.968,-1.649],[0.00000000,0.08283173,0.99656355,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[208.784,178.062,0.000],[0.00000000,0.08283173,0.99656355,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[208.784,178.062,5.000],[0.00000000,0.08283173,0.99656355,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[208.784,178.062,6.000],[0.00000000,0.08283173,0.99656355,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[208.784,178.062,15.000],[0.00000000,0.08283173,0.99656355,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_520()
+    MoveL [[136.510,180.267,6.000],[0.00000000,0.29882023,0.95430942,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[136.510,180.267,5.000],[0.00000000,0.29882023,0.95430942,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[136.510,180.267,0.000],[0.00000000,0.29882023,0.95430942,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[143.268,180.421,-4.225],[0.00000000,0.29882023,0.95430942,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
+    MoveL [[144.508,180.449,-5.000],[0.00000000,0.29879469,0.95431742,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
+    MoveL [[147.825,180.525,-5.000],[0.00000000,0.29872633,0.95433882,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[152.382,180.631,-5.000],[0.00000000,0.28440009,0.95870568,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[152.688,180.638,-5.000],[0.00000000,0.28345151,0.95898657,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[156.939,180.736,-5.000],[0.00000000,0.27018079,0.96280961,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[161.189,180.838,-5.000],[0.00000000,0.25616153,0.96663399,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[161.496,180.846,-5.000],[0.00000000,0.25517351,0.96689528,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[165.440,180.941,-5.000],[0.00000000,0.24229082,0.97020367,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[169.384,181.040,-5.000],[0.00000000,0.22858478,0.97352401,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[169.690,181.047,-5.000],[0.00000000,0.22754571,0.97376740,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[173.328,181.138,-5.000],[0.00000000,0.21498714,0.97661688,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[176.966,181.234,-5.000],[0.00000000,0.20152577,0.97948321,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[177.272,181.242,-5.000],[0.00000000,0.20042229,0.97970960,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[180.603,181.329,-5.000],[0.00000000,0.18813542,0.98214310,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[183.934,181.421,-5.000],[0.00000000,0.17485796,0.98459367,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[184.241,181.430,-5.000],[0.00000000,0.17367394,0.98480321,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[187.266,181.513,-5.000],[0.00000000,0.16161366,0.98685410,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[190.290,181.602,-5.000],[0.00000000,0.14846257,0.98891803,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[190.596,181.611,-5.000],[0.00000000,0.14717772,0.98911006,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[193.315,181.691,-5.000],[0.00000000,0.13530250,0.99080434,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[196.033,181.776,-5.000],[0.00000000,0.12221869,0.99250320,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[196.339,181.786,-5.000],[0.00000000,0.12080649,0.99267608,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[198.751,181.861,-5.000],[0.00000000,0.10907402,0.99403363,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[201.163,181.943,-5.000],[0.00000000,0.09599074,0.99538223,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_48, tBrush \WObj:=wCanvas;
+    MoveL [[202.121,181.976,-5.000],[0.00000000,0.09091178,0.99585895,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_48, tBrush \WObj:=wCanvas;
+    MoveL [[203.575,182.025,-4.091],[0.00000000,0.08321785,0.99653138,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
+    MoveL [[205.987,182.111,-2.583],[0.00000000,0.08283173,0.99656355,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[210.116,182.257,0.000],[0.00000000,0.08283173,0.99656355,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[210.116,182.257,5.000],[0.00000000,0.08283173,0.99656355,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[210.116,182.257,6.000],[0.00000000,0.08283173,0.99656355,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[210.116,182.257,15.000],[0.00000000,0.08283173,0.99656355,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_521()
+    MoveL [[138.905,187.492,6.000],[0.00000000,0.29882023,0.95430942,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[138.905,187.492,5.000],[0.00000000,0.29882023,0.95430942,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[138.905,187.492,0.000],[0.00000000,0.29882023,0.95430942,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[143.283,187.592,-2.737],[0.00000000,0.29882023,0.95430942,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[146.903,187.674,-5.000],[0.00000000,0.30690731,0.95173941,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[147.662,187.691,-5.000],[0.00000000,0.30859986,0.95119195,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[152.040,187.611,-5.000],[0.00000000,0.30476082,0.95242892,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[152.527,187.602,-5.000],[0.00000000,0.30326536,0.95290614,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[156.779,187.525,-5.000],[0.00000000,0.29079130,0.95678651,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[161.031,187.438,-5.000],[0.00000000,0.27757521,0.96070391,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[161.337,187.432,-5.000],[0.00000000,0.27659360,0.96098698,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[165.283,187.351,-5.000],[0.00000000,0.26461981,0.96435282,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[169.228,187.261,-5.000],[0.00000000,0.25182957,0.96777160,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[169.534,187.254,-5.000],[0.00000000,0.25079703,0.96803970,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[173.173,187.171,-5.000],[0.00000000,0.23928945,0.97094828,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[176.812,187.078,-5.000],[0.00000000,0.22688636,0.97392124,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[177.119,187.070,-5.000],[0.00000000,0.22578956,0.97417610,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[180.451,186.984,-5.000],[0.00000000,0.21473634,0.97667206,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[183.783,186.887,-5.000],[0.00000000,0.20270015,0.97924085,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[184.090,186.878,-5.000],[0.00000000,0.20152299,0.97948378,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[187.115,186.790,-5.000],[0.00000000,0.19093578,0.98160253,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[190.141,186.690,-5.000],[0.00000000,0.17926565,0.98380070,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[190.447,186.680,-5.000],[0.00000000,0.17798784,0.98403269,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[193.167,186.590,-5.000],[0.00000000,0.16790735,0.98580278,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[195.885,186.486,-5.000],[0.00000000,0.15662638,0.98765792,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[196.192,186.474,-5.000],[0.00000000,0.15522133,0.98787972,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[198.604,186.382,-5.000],[0.00000000,0.14572939,0.98932449,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_95, tBrush \WObj:=wCanvas;
+    MoveL [[200.496,186.298,-5.000],[0.00000000,0.13722582,0.99053979,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
+    MoveL [[201.016,186.275,-4.675],[0.00000000,0.13489481,0.99085992,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
+    MoveL [[202.222,186.221,-3.920],[0.00000000,0.11881316,0.99291663,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_71, tBrush \WObj:=wCanvas;
+    MoveL [[203.428,186.168,-3.166],[0.00000000,0.10271698,0.99471062,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_71, tBrush \WObj:=wCanvas;
+    MoveL [[205.841,186.253,-1.657],[0.00000000,0.08283173,0.99656355,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[208.490,186.347,0.000],[0.00000000,0.08283173,0.99656355,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[208.490,186.347,5.000],[0.00000000,0.08283173,0.99656355,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[208.490,186.347,6.000],[0.00000000,0.08283173,0.99656355,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[208.490,186.347,15.000],[0.00000000,0.08283173,0.99656355,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_522()
+    MoveL [[197.918,121.785,6.000],[0.00000000,0.76514829,0.64385410,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[197.918,121.785,5.000],[0.00000000,0.76514829,0.64385410,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[197.918,121.785,0.000],[0.00000000,0.76514829,0.64385410,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[197.843,124.316,-1.583],[0.00000000,0.76514829,0.64385410,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[197.768,126.848,-3.166],[0.00000000,0.77456587,0.63249325,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[197.843,129.379,-4.749],[0.00000000,0.78959744,0.61362520,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[197.855,129.781,-5.000],[0.00000000,0.79051160,0.61244706,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[197.987,134.273,-5.000],[0.00000000,0.80064747,0.59913574,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[198.119,138.764,-5.000],[0.00000000,0.81064601,0.58553655,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[198.296,144.761,-5.000],[0.00000000,0.82426453,0.56620489,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[198.493,150.758,-5.000],[0.00000000,0.83718904,0.54691362,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[198.707,157.308,-5.000],[0.00000000,0.85055607,0.52588437,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[198.904,163.304,-5.000],[0.00000000,0.86298402,0.50523121,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[199.119,169.300,-5.000],[0.00000000,0.87480342,0.48447805,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[199.277,173.701,-5.000],[0.00000000,0.88307811,0.46922602,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[199.435,178.101,-5.000],[0.00000000,0.89126137,0.45349000,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[199.593,182.478,-5.000],[0.00000000,0.89375145,0.44856254,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[199.582,183.237,-5.000],[0.00000000,0.89277351,0.45050578,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[199.530,186.857,-2.737],[0.00000000,0.88805053,0.45974585,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[199.467,191.236,0.000],[0.00000000,0.88805053,0.45974585,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[199.467,191.236,5.000],[0.00000000,0.88805053,0.45974585,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[199.467,191.236,6.000],[0.00000000,0.88805053,0.45974585,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[199.467,191.236,15.000],[0.00000000,0.88805053,0.45974585,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_523()
+    MoveL [[193.819,120.183,6.000],[0.00000000,0.76514829,0.64385410,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[193.819,120.183,5.000],[0.00000000,0.76514829,0.64385410,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[193.819,120.183,0.000],[0.00000000,0.76514829,0.64385410,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[193.722,123.454,-2.045],[0.00000000,0.76514829,0.64385410,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[193.625,126.725,-4.091],[0.00000000,0.76559423,0.64332378,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
+    MoveL [[193.586,128.179,-5.000],[0.00000000,0.76923931,0.63896079,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
+    MoveL [[193.537,129.996,-5.000],[0.00000000,0.77377011,0.63346650,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_91, tBrush \WObj:=wCanvas;
+    MoveL [[193.421,134.318,-5.000],[0.00000000,0.78387239,0.62092196,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[193.305,138.639,-5.000],[0.00000000,0.79385526,0.60810676,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[193.145,144.637,-5.000],[0.00000000,0.80829672,0.58877535,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[193.015,150.635,-5.000],[0.00000000,0.82202170,0.56945616,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[192.874,157.188,-5.000],[0.00000000,0.83595688,0.54879514,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[192.745,163.187,-5.000],[0.00000000,0.84917729,0.52810788,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[192.645,169.186,-5.000],[0.00000000,0.86177131,0.50729696,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[192.582,172.951,-5.000],[0.00000000,0.86919162,0.49447541,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[192.519,176.717,-5.000],[0.00000000,0.87655410,0.48130335,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[192.425,182.375,-5.000],[0.00000000,0.88778205,0.46026409,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[192.377,185.693,-5.000],[0.00000000,0.88793951,0.45996024,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[192.344,188.034,-3.537],[0.00000000,0.88805053,0.45974585,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[192.263,193.692,0.000],[0.00000000,0.88805053,0.45974585,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[192.263,193.692,5.000],[0.00000000,0.88805053,0.45974585,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[192.263,193.692,6.000],[0.00000000,0.88805053,0.45974585,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[192.263,193.692,15.000],[0.00000000,0.88805053,0.45974585,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_524()
+    MoveL [[189.631,121.539,6.000],[0.00000000,0.76514829,0.64385410,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[189.631,121.539,5.000],[0.00000000,0.76514829,0.64385410,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[189.631,121.539,0.000],[0.00000000,0.76514829,0.64385410,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[189.556,124.071,-1.583],[0.00000000,0.76514829,0.64385410,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[189.482,126.602,-3.166],[0.00000000,0.75649700,0.65399716,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[189.272,129.126,-4.749],[0.00000000,0.75388126,0.65701069,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[189.238,129.527,-5.000],[0.00000000,0.75485740,0.65588895,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[188.864,134.030,-5.000],[0.00000000,0.76575506,0.64313233,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[188.490,138.533,-5.000],[0.00000000,0.77653111,0.63007892,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[187.993,144.512,-5.000],[0.00000000,0.79176077,0.61083130,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[187.539,150.495,-5.000],[0.00000000,0.80625782,0.59156430,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[187.039,157.087,-5.000],[0.00000000,0.82082725,0.57117653,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[186.585,163.069,-5.000],[0.00000000,0.83481105,0.55053657,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[186.171,169.055,-5.000],[0.00000000,0.84815577,0.52974691,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[185.865,173.479,-5.000],[0.00000000,0.85725402,0.51489373,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[185.560,177.903,-5.000],[0.00000000,0.86628582,0.49954867,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[185.409,180.088,-5.000],[0.00000000,0.87406490,0.48580916,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[185.257,182.272,-5.000],[0.00000000,0.88167980,0.47184821,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[185.247,183.031,-5.000],[0.00000000,0.88279573,0.46975707,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[185.195,186.651,-2.737],[0.00000000,0.88805053,0.45974585,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[185.132,191.030,0.000],[0.00000000,0.88805053,0.45974585,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[185.132,191.030,5.000],[0.00000000,0.88805053,0.45974585,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[185.132,191.030,6.000],[0.00000000,0.88805053,0.45974585,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[185.132,191.030,15.000],[0.00000000,0.88805053,0.45974585,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_525()
+    MoveL [[195.730,196.493,6.000],[0.00000000,0.99955131,-0.02995279,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[195.730,196.493,5.000],[0.00000000,0.99955131,-0.02995279,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[195.730,196.493,0.000],[0.00000000,0.99955131,-0.02995279,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[193.223,196.136,-1.583],[0.00000000,0.99955131,-0.02995279,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[190.716,195.779,-3.166],[0.00000000,0.99870348,-0.05090540,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
+    MoveL [[189.452,195.706,-3.957],[0.00000000,0.99757608,-0.06958426,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
+    MoveL [[188.187,195.633,-4.749],[0.00000000,0.99609670,-0.08826871,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[187.786,195.610,-5.000],[0.00000000,0.99586113,-0.09088785,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[186.897,195.559,-5.000],[0.00000000,0.99531434,-0.09669211,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_44, tBrush \WObj:=wCanvas;
+    MoveL [[183.079,195.339,-5.000],[0.00000000,0.99355174,-0.11337961,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[179.270,194.990,-5.000],[0.00000000,0.99169687,-0.12859754,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[178.977,194.963,-5.000],[0.00000000,0.99145671,-0.13043613,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[174.874,194.586,-5.000],[0.00000000,0.98882482,-0.14908211,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[170.785,194.089,-5.000],[0.00000000,0.98604602,-0.16647297,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[170.490,194.054,-5.000],[0.00000000,0.98574111,-0.16826901,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[166.105,193.521,-5.000],[0.00000000,0.98197153,-0.18902889,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[161.736,192.877,-5.000],[0.00000000,0.97796246,-0.20878080,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_32, tBrush \WObj:=wCanvas;
+    MoveL [[161.108,192.784,-5.000],[0.00000000,0.97714321,-0.21258209,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_32, tBrush \WObj:=wCanvas;
+    MoveL [[156.775,192.145,-5.000],[0.00000000,0.97605470,-0.21752521,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[156.037,191.968,-5.000],[0.00000000,0.97688950,-0.21374497,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[152.517,191.122,-2.737],[0.00000000,0.98066991,-0.19566945,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[148.259,190.098,0.000],[0.00000000,0.98066991,-0.19566945,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[148.259,190.098,5.000],[0.00000000,0.98066991,-0.19566945,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[148.259,190.098,6.000],[0.00000000,0.98066991,-0.19566945,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[148.259,190.098,15.000],[0.00000000,0.98066991,-0.19566945,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_526()
+    MoveL [[197.780,192.598,6.000],[0.00000000,0.99955131,-0.02995279,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[197.780,192.598,5.000],[0.00000000,0.99955131,-0.02995279,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[197.780,192.598,0.000],[0.00000000,0.99955131,-0.02995279,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[194.540,192.136,-2.045],[0.00000000,0.99955131,-0.02995279,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[191.300,191.675,-4.091],[0.00000000,0.99965713,-0.02618448,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
+    MoveL [[189.863,191.448,-5.000],[0.00000000,0.99941592,-0.03417346,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
+    MoveL [[188.067,191.165,-5.000],[0.00000000,0.99902216,-0.04421235,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_23, tBrush \WObj:=wCanvas;
+    MoveL [[187.605,191.092,-5.000],[0.00000000,0.99887856,-0.04734583,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_23, tBrush \WObj:=wCanvas;
+    MoveL [[183.910,190.509,-5.000],[0.00000000,0.99782800,-0.06587329,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[180.233,189.827,-5.000],[0.00000000,0.99655888,-0.08288787,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[179.941,189.773,-5.000],[0.00000000,0.99639961,-0.08478101,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[175.972,189.037,-5.000],[0.00000000,0.99446506,-0.10506779,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[172.021,188.209,-5.000],[0.00000000,0.99227516,-0.12405648,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[171.729,188.148,-5.000],[0.00000000,0.99204186,-0.12590851,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[167.485,187.259,-5.000],[0.00000000,0.98896407,-0.14815553,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[163.261,186.285,-5.000],[0.00000000,0.98555537,-0.16935350,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[162.968,186.217,-5.000],[0.00000000,0.98523665,-0.17119794,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[160.709,185.696,-5.000],[0.00000000,0.98284679,-0.18442394,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[158.450,185.175,-5.000],[0.00000000,0.98022065,-0.19790775,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[155.224,184.400,-5.000],[0.00000000,0.98054271,-0.19630586,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
+    MoveL [[153.942,184.092,-4.176],[0.00000000,0.98066991,-0.19566945,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
+    MoveL [[147.445,182.531,0.000],[0.00000000,0.98066991,-0.19566945,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[147.445,182.531,5.000],[0.00000000,0.98066991,-0.19566945,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[147.445,182.531,6.000],[0.00000000,0.98066991,-0.19566945,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[147.445,182.531,15.000],[0.00000000,0.98066991,-0.19566945,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_527()
+    MoveL [[196.899,188.285,6.000],[0.00000000,0.99955131,-0.02995279,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[196.899,188.285,5.000],[0.00000000,0.99955131,-0.02995279,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[196.899,188.285,0.000],[0.00000000,0.99955131,-0.02995279,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[194.392,187.928,-1.583],[0.00000000,0.99955131,-0.02995279,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
+    MoveL [[193.138,187.750,-2.374],[0.00000000,0.99988349,-0.01526456,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
+    MoveL [[191.884,187.571,-3.166],[0.00000000,0.99999984,-0.00057304,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
+    MoveL [[189.436,186.923,-4.749],[0.00000000,0.99993106,0.01174175,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[189.047,186.820,-5.000],[0.00000000,0.99995933,0.00901872,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[188.313,186.625,-5.000],[0.00000000,0.99999253,0.00386533,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[184.742,185.679,-5.000],[0.00000000,0.99986239,-0.01658903,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[181.189,184.664,-5.000],[0.00000000,0.99936862,-0.03552974,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[180.906,184.583,-5.000],[0.00000000,0.99929886,-0.03744055,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[177.070,183.488,-5.000],[0.00000000,0.99823148,-0.05944670,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[173.253,182.329,-5.000],[0.00000000,0.99678304,-0.08014717,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[172.968,182.242,-5.000],[0.00000000,0.99663033,-0.08202433,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[168.866,180.997,-5.000],[0.00000000,0.99438456,-0.10582694,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[164.782,179.692,-5.000],[0.00000000,0.99170050,-0.12856954,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_25, tBrush \WObj:=wCanvas;
+    MoveL [[164.297,179.538,-5.000],[0.00000000,0.99128341,-0.13174671,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_25, tBrush \WObj:=wCanvas;
+    MoveL [[162.211,178.871,-5.000],[0.00000000,0.98797538,-0.15461128,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[160.125,178.205,-5.000],[0.00000000,0.98409177,-0.17766088,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[159.387,178.028,-5.000],[0.00000000,0.98352240,-0.18078630,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[155.866,177.182,-2.737],[0.00000000,0.98066991,-0.19566945,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[151.608,176.159,0.000],[0.00000000,0.98066991,-0.19566945,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[151.608,176.159,5.000],[0.00000000,0.98066991,-0.19566945,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[151.608,176.159,6.000],[0.00000000,0.98066991,-0.19566945,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[151.608,176.159,15.000],[0.00000000,0.98066991,-0.19566945,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_528()
+    MoveL [[142.961,178.157,6.000],[0.00000000,0.88861624,0.45865148,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[142.961,178.157,5.000],[0.00000000,0.88861624,0.45865148,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[142.961,178.157,0.000],[0.00000000,0.88861624,0.45865148,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[142.909,182.536,-2.737],[0.00000000,0.88861624,0.45865148,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[142.866,186.156,-5.000],[0.00000000,0.89470825,0.44665104,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[142.857,186.915,-5.000],[0.00000000,0.89596484,0.44412499,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[143.090,191.288,-5.000],[0.00000000,0.89316417,0.44973076,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
+    MoveL [[143.123,191.903,-5.000],[0.00000000,0.89175968,0.45250931,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
+    MoveL [[143.347,196.101,-5.000],[0.00000000,0.88263973,0.47005012,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[143.591,200.299,-5.000],[0.00000000,0.87249758,0.48861843,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[143.614,200.693,-5.000],[0.00000000,0.87148394,0.49042405,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[143.834,204.496,-5.000],[0.00000000,0.86235341,0.50630683,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[144.077,208.298,-5.000],[0.00000000,0.85208555,0.52340254,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[144.102,208.692,-5.000],[0.00000000,0.85093631,0.52526887,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[144.319,212.100,-5.000],[0.00000000,0.84186448,0.53968898,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[144.560,215.505,-5.000],[0.00000000,0.83151544,0.55550164,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[144.588,215.899,-5.000],[0.00000000,0.83019773,0.55746904,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[144.801,218.911,-5.000],[0.00000000,0.82129133,0.57050903,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[145.041,221.922,-5.000],[0.00000000,0.81093526,0.58513589,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[145.048,222.006,-5.000],[0.00000000,0.81060547,0.58559266,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[145.080,222.407,-4.749],[0.00000000,0.80904211,0.58775068,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[145.180,223.670,-3.957],[0.00000000,0.79645341,0.60469990,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
+    MoveL [[145.281,224.932,-3.166],[0.00000000,0.78352889,0.62135535,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
+    MoveL [[145.224,227.464,-1.583],[0.00000000,0.76743740,0.64112389,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[145.167,229.996,0.000],[0.00000000,0.76743740,0.64112389,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[145.167,229.996,5.000],[0.00000000,0.76743740,0.64112389,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[145.167,229.996,6.000],[0.00000000,0.76743740,0.64112389,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[145.167,229.996,15.000],[0.00000000,0.76743740,0.64112389,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_529()
+    MoveL [[150.159,175.683,6.000],[0.00000000,0.88861624,0.45865148,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[150.159,175.683,5.000],[0.00000000,0.88861624,0.45865148,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[150.159,175.683,0.000],[0.00000000,0.88861624,0.45865148,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[150.079,182.406,-4.202],[0.00000000,0.88861624,0.45865148,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
+    MoveL [[150.064,183.682,-5.000],[0.00000000,0.88859554,0.45869158,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
+    MoveL [[150.025,187.000,-5.000],[0.00000000,0.88854171,0.45879586,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[149.968,191.594,-5.000],[0.00000000,0.87736024,0.47983227,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[149.963,191.990,-5.000],[0.00000000,0.87639747,0.48158849,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[149.910,196.188,-5.000],[0.00000000,0.86593485,0.50015680,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[149.851,200.386,-5.000],[0.00000000,0.85435602,0.51968817,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[149.846,200.782,-5.000],[0.00000000,0.85327490,0.52146135,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[149.793,204.585,-5.000],[0.00000000,0.84257668,0.53857640,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[149.733,208.387,-5.000],[0.00000000,0.83062968,0.55682522,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[149.726,208.783,-5.000],[0.00000000,0.82940281,0.55865103,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[149.673,212.190,-5.000],[0.00000000,0.81844903,0.57457913,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[149.611,215.596,-5.000],[0.00000000,0.80608423,0.59180083,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[149.604,215.992,-5.000],[0.00000000,0.80467420,0.59371662,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[149.550,219.003,-5.000],[0.00000000,0.79343985,0.60864867,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[149.488,222.014,-5.000],[0.00000000,0.78059174,0.62504122,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
+    MoveL [[149.455,223.571,-5.000],[0.00000000,0.77395757,0.63323746,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
+    MoveL [[149.425,225.025,-4.091],[0.00000000,0.76770798,0.64079985,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
+    MoveL [[149.357,228.036,-2.208],[0.00000000,0.76743740,0.64112389,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[149.278,231.569,0.000],[0.00000000,0.76743740,0.64112389,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[149.278,231.569,5.000],[0.00000000,0.76743740,0.64112389,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[149.278,231.569,6.000],[0.00000000,0.76743740,0.64112389,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[149.278,231.569,15.000],[0.00000000,0.76743740,0.64112389,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_530()
+    MoveL [[157.297,178.327,6.000],[0.00000000,0.88861624,0.45865148,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[157.297,178.327,5.000],[0.00000000,0.88861624,0.45865148,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[157.297,178.327,0.000],[0.00000000,0.88861624,0.45865148,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[157.245,182.706,-2.737],[0.00000000,0.88861624,0.45865148,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[157.202,186.326,-5.000],[0.00000000,0.88224975,0.47078167,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[157.193,187.085,-5.000],[0.00000000,0.88089407,0.47331346,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[157.022,189.268,-5.000],[0.00000000,0.87143660,0.49050815,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[156.851,191.451,-5.000],[0.00000000,0.86173278,0.50736242,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
+    MoveL [[156.802,192.073,-5.000],[0.00000000,0.86013042,0.51007418,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
+    MoveL [[156.473,196.275,-5.000],[0.00000000,0.84824398,0.52960566,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[156.112,200.474,-5.000],[0.00000000,0.83515623,0.55001280,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[156.078,200.866,-5.000],[0.00000000,0.83402122,0.55173237,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[155.751,204.673,-5.000],[0.00000000,0.82165085,0.56999113,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[155.389,208.476,-5.000],[0.00000000,0.80793207,0.58927564,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[155.351,208.868,-5.000],[0.00000000,0.80664641,0.59103432,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[155.026,212.280,-5.000],[0.00000000,0.79367282,0.60834485,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[154.663,215.687,-5.000],[0.00000000,0.77917040,0.62681217,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[154.621,216.078,-5.000],[0.00000000,0.77769520,0.62864153,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[154.299,219.095,-5.000],[0.00000000,0.76394535,0.64528095,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[153.934,222.106,-5.000],[0.00000000,0.74844003,0.66320247,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_05, tBrush \WObj:=wCanvas;
+    MoveL [[153.922,222.205,-5.000],[0.00000000,0.74800685,0.66369101,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_05, tBrush \WObj:=wCanvas;
+    MoveL [[153.874,222.604,-4.749],[0.00000000,0.74624383,0.66567270,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[153.569,225.118,-3.166],[0.00000000,0.75148103,0.65975470,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[153.512,227.650,-1.583],[0.00000000,0.76743740,0.64112389,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[153.455,230.182,0.000],[0.00000000,0.76743740,0.64112389,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[153.455,230.182,5.000],[0.00000000,0.76743740,0.64112389,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[153.455,230.182,6.000],[0.00000000,0.76743740,0.64112389,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[153.455,230.182,15.000],[0.00000000,0.76743740,0.64112389,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_531()
+    MoveL [[137.761,233.217,6.000],[0.00000000,0.43573506,0.90007497,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[137.761,233.217,5.000],[0.00000000,0.43573506,0.90007497,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[137.761,233.217,0.000],[0.00000000,0.43573506,0.90007497,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[131.301,235.019,-4.191],[0.00000000,0.43573506,0.90007497,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_76, tBrush \WObj:=wCanvas;
+    MoveL [[130.055,235.366,-5.000],[0.00000000,0.44732249,0.89437273,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[129.324,235.570,-5.000],[0.00000000,0.45408514,0.89095830,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[127.399,236.282,-5.000],[0.00000000,0.45721049,0.88935851,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_51, tBrush \WObj:=wCanvas;
+    MoveL [[126.436,236.638,-5.000],[0.00000000,0.44378645,0.89613257,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_51, tBrush \WObj:=wCanvas;
+    MoveL [[125.473,236.993,-5.000],[0.00000000,0.43034337,0.90266527,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_51, tBrush \WObj:=wCanvas;
+    MoveL [[124.492,237.297,-5.000],[0.00000000,0.41800859,0.90844307,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_51, tBrush \WObj:=wCanvas;
+    MoveL [[123.512,237.601,-5.000],[0.00000000,0.40564946,0.91402873,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[123.159,237.710,-5.000],[0.00000000,0.40340095,0.91502332,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[120.845,238.427,-5.000],[0.00000000,0.37944311,0.92521507,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[118.505,239.050,-5.000],[0.00000000,0.35735427,0.93396891,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[118.159,239.142,-5.000],[0.00000000,0.35548255,0.93468292,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[115.473,239.857,-5.000],[0.00000000,0.33358362,0.94272051,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[112.765,240.487,-5.000],[0.00000000,0.31332128,0.94964718,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[112.423,240.566,-5.000],[0.00000000,0.31171119,0.95017690,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[109.374,241.276,-5.000],[0.00000000,0.29133261,0.95662182,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[106.307,241.907,-5.000],[0.00000000,0.27240713,0.96218208,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[105.968,241.977,-5.000],[0.00000000,0.27099020,0.96258211,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[102.562,242.678,-5.000],[0.00000000,0.25176720,0.96778783,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[99.142,243.309,-5.000],[0.00000000,0.23384855,0.97227303,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[98.804,243.371,-5.000],[0.00000000,0.23258046,0.97257716,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[95.046,244.063,-5.000],[0.00000000,0.21425327,0.97677814,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[91.276,244.690,-5.000],[0.00000000,0.19710723,0.98038194,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_79, tBrush \WObj:=wCanvas;
+    MoveL [[89.727,244.947,-5.000],[0.00000000,0.19183171,0.98142784,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[89.330,245.013,-4.749],[0.00000000,0.19048209,0.98169067,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[86.832,245.428,-3.166],[0.00000000,0.16782306,0.98581713,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[84.314,245.699,-1.583],[0.00000000,0.15361709,0.98813045,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[81.796,245.970,0.000],[0.00000000,0.15361709,0.98813045,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[81.796,245.970,5.000],[0.00000000,0.15361709,0.98813045,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[81.796,245.970,6.000],[0.00000000,0.15361709,0.98813045,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[81.796,245.970,15.000],[0.00000000,0.15361709,0.98813045,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_532()
+    MoveL [[142.152,239.434,6.000],[0.00000000,0.43573506,0.90007497,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[142.152,239.434,5.000],[0.00000000,0.43573506,0.90007497,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[142.152,239.434,0.000],[0.00000000,0.43573506,0.90007497,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[134.446,241.583,-5.000],[0.00000000,0.43573506,0.90007497,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_56, tBrush \WObj:=wCanvas;
+    MoveL [[133.362,241.886,-5.000],[0.00000000,0.43573506,0.90007497,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_56, tBrush \WObj:=wCanvas;
+    MoveL [[131.250,242.475,-5.000],[0.00000000,0.43049081,0.90259496,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[129.125,243.015,-5.000],[0.00000000,0.40980371,0.91217373,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[127.000,243.555,-5.000],[0.00000000,0.38597466,0.92250938,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[124.856,244.014,-5.000],[0.00000000,0.36415291,0.93133917,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[124.536,244.083,-5.000],[0.00000000,0.36220257,0.93209941,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[122.073,244.611,-5.000],[0.00000000,0.34051352,0.94023962,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[119.595,245.068,-5.000],[0.00000000,0.32060770,0.94721207,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[119.270,245.128,-5.000],[0.00000000,0.31889977,0.94778845,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[116.468,245.645,-5.000],[0.00000000,0.29878464,0.95432056,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[113.654,246.097,-5.000],[0.00000000,0.28026089,0.95992387,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[113.327,246.150,-5.000],[0.00000000,0.27874613,0.96036482,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[110.186,246.655,-5.000],[0.00000000,0.25981935,0.96565724,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[107.036,247.103,-5.000],[0.00000000,0.24232163,0.97019598,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[106.706,247.149,-5.000],[0.00000000,0.24096287,0.97053433,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[103.226,247.643,-5.000],[0.00000000,0.22295132,0.97482958,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[99.739,248.084,-5.000],[0.00000000,0.20623142,0.97850324,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[99.408,248.126,-5.000],[0.00000000,0.20500030,0.97876191,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[95.589,248.608,-5.000],[0.00000000,0.18770346,0.98222574,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[91.765,249.041,-5.000],[0.00000000,0.17158126,0.98516997,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_36, tBrush \WObj:=wCanvas;
+    MoveL [[91.051,249.122,-5.000],[0.00000000,0.16916852,0.98558714,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_36, tBrush \WObj:=wCanvas;
+    MoveL [[89.361,249.314,-3.937],[0.00000000,0.16346128,0.98654975,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[87.275,249.550,-2.625],[0.00000000,0.14917184,0.98881129,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[85.183,249.725,-1.312],[0.00000000,0.14190800,0.98987985,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[83.090,249.900,0.000],[0.00000000,0.14190800,0.98987985,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[83.090,249.900,5.000],[0.00000000,0.14190800,0.98987985,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[83.090,249.900,6.000],[0.00000000,0.14190800,0.98987985,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[83.090,249.900,15.000],[0.00000000,0.14190800,0.98987985,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_533()
+    MoveL [[141.613,247.026,6.000],[0.00000000,0.43573506,0.90007497,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[141.613,247.026,5.000],[0.00000000,0.43573506,0.90007497,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[141.613,247.026,0.000],[0.00000000,0.43573506,0.90007497,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[135.490,248.734,-5.000],[0.00000000,0.43573506,0.90007497,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_27, tBrush \WObj:=wCanvas;
+    MoveL [[135.080,248.849,-4.665],[0.00000000,0.43573506,0.90007497,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_27, tBrush \WObj:=wCanvas;
+    MoveL [[134.128,249.114,-3.887],[0.00000000,0.41991583,0.90756305,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
+    MoveL [[133.176,249.380,-3.110],[0.00000000,0.40396798,0.91477313,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
+    MoveL [[132.196,249.510,-2.332],[0.00000000,0.38124419,0.92447438,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
+    MoveL [[131.216,249.640,-1.555],[0.00000000,0.35835550,0.93358520,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
+    MoveL [[129.257,249.900,0.000],[0.00000000,0.34519105,0.93853244,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[129.257,249.900,5.000],[0.00000000,0.34519105,0.93853244,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[129.257,249.900,6.000],[0.00000000,0.34519105,0.93853244,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[129.257,249.900,15.000],[0.00000000,0.34519105,0.93853244,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_534()
+    MoveL [[101.295,239.759,6.000],[0.00000000,0.00290578,0.99999578,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[101.295,239.759,5.000],[0.00000000,0.00290578,0.99999578,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[101.295,239.759,0.000],[0.00000000,0.00290578,0.99999578,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[97.137,237.597,-2.929],[0.00000000,0.00290578,0.99999578,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_68, tBrush \WObj:=wCanvas;
+    MoveL [[96.109,237.062,-3.653],[0.00000000,0.00278474,-0.99999612,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_68, tBrush \WObj:=wCanvas;
+    MoveL [[95.094,236.504,-4.377],[0.00000000,0.00847516,-0.99996409,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_59, tBrush \WObj:=wCanvas;
+    MoveL [[94.221,236.024,-5.000],[0.00000000,0.01743226,-0.99984805,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
+    MoveL [[94.078,235.946,-5.000],[0.00000000,0.01889289,-0.99982151,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
+    MoveL [[93.087,235.346,-5.000],[0.00000000,0.02930856,-0.99957041,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[93.019,235.305,-5.000],[0.00000000,0.02930856,-0.99957041,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[91.960,234.664,-5.000],[0.00000000,0.03860636,-0.99925450,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_62, tBrush \WObj:=wCanvas;
+    MoveL [[90.925,233.984,-5.000],[0.00000000,0.04790082,-0.99885210,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[90.858,233.940,-5.000],[0.00000000,0.04790082,-0.99885210,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[89.756,233.216,-5.000],[0.00000000,0.05622512,-0.99841812,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_66, tBrush \WObj:=wCanvas;
+    MoveL [[88.678,232.456,-5.000],[0.00000000,0.06454550,-0.99791476,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[88.612,232.409,-5.000],[0.00000000,0.06454550,-0.99791476,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[87.468,231.601,-5.000],[0.00000000,0.07202355,-0.99740293,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_7, tBrush \WObj:=wCanvas;
+    MoveL [[86.349,230.760,-5.000],[0.00000000,0.07949756,-0.99683506,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[86.283,230.711,-5.000],[0.00000000,0.07949756,-0.99683506,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[85.099,229.820,-5.000],[0.00000000,0.08623901,-0.99627448,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_74, tBrush \WObj:=wCanvas;
+    MoveL [[83.939,228.898,-5.000],[0.00000000,0.09297651,-0.99566830,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[83.874,228.846,-5.000],[0.00000000,0.09297651,-0.99566830,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[82.649,227.872,-5.000],[0.00000000,0.10191464,-0.99479315,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
+    MoveL [[81.460,226.855,-5.000],[0.00000000,0.11084456,-0.99383776,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
+    MoveL [[79.733,225.378,-5.000],[0.00000000,0.11084456,-0.99383776,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[79.149,224.879,-5.000],[0.00000000,0.11223093,-0.99368215,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[77.512,223.478,-3.653],[0.00000000,0.11612197,-0.99323496,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[75.332,221.532,-1.827],[0.00000000,0.12139611,-0.99260414,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[73.152,219.585,0.000],[0.00000000,0.12139611,-0.99260414,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[73.152,219.585,5.000],[0.00000000,0.12139611,-0.99260414,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[73.152,219.585,6.000],[0.00000000,0.12139611,-0.99260414,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[73.152,219.585,15.000],[0.00000000,0.12139611,-0.99260414,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_535()
+    MoveL [[98.576,244.985,6.000],[0.00000000,0.00290578,0.99999578,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[98.576,244.985,5.000],[0.00000000,0.00290578,0.99999578,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[98.576,244.985,0.000],[0.00000000,0.00290578,0.99999578,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[94.534,242.883,-2.848],[0.00000000,0.00290578,0.99999578,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_76, tBrush \WObj:=wCanvas;
+    MoveL [[93.391,242.288,-3.653],[0.00000000,0.00276762,-0.99999617,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_76, tBrush \WObj:=wCanvas;
+    MoveL [[92.261,241.667,-4.459],[0.00000000,0.00844092,-0.99996437,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_51, tBrush \WObj:=wCanvas;
+    MoveL [[91.502,241.250,-5.000],[0.00000000,0.01544573,-0.99988071,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_21, tBrush \WObj:=wCanvas;
+    MoveL [[91.132,241.047,-5.000],[0.00000000,0.01886328,-0.99982207,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_21, tBrush \WObj:=wCanvas;
+    MoveL [[90.029,240.380,-5.000],[0.00000000,0.02928358,-0.99957114,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[89.973,240.346,-5.000],[0.00000000,0.02928358,-0.99957114,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[88.815,239.645,-5.000],[0.00000000,0.03858472,-0.99925533,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_68, tBrush \WObj:=wCanvas;
+    MoveL [[87.683,238.902,-5.000],[0.00000000,0.04788252,-0.99885297,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[87.626,238.864,-5.000],[0.00000000,0.04788252,-0.99885297,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[86.437,238.083,-5.000],[0.00000000,0.05620922,-0.99841901,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_71, tBrush \WObj:=wCanvas;
+    MoveL [[85.275,237.263,-5.000],[0.00000000,0.06453201,-0.99791564,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[85.217,237.222,-5.000],[0.00000000,0.06453201,-0.99791564,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[83.997,236.361,-5.000],[0.00000000,0.07201180,-0.99740378,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
+    MoveL [[82.804,235.464,-5.000],[0.00000000,0.07948754,-0.99683586,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[82.746,235.420,-5.000],[0.00000000,0.07948754,-0.99683586,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[81.494,234.479,-5.000],[0.00000000,0.08623025,-0.99627524,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
+    MoveL [[80.268,233.505,-5.000],[0.00000000,0.09296901,-0.99566900,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[80.210,233.458,-5.000],[0.00000000,0.09296901,-0.99566900,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[78.925,232.437,-5.000],[0.00000000,0.10190098,-0.99479455,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_82, tBrush \WObj:=wCanvas;
+    MoveL [[77.678,231.370,-5.000],[0.00000000,0.11082474,-0.99383997,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_82, tBrush \WObj:=wCanvas;
+    MoveL [[75.809,229.772,-5.000],[0.00000000,0.11082474,-0.99383997,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[75.226,229.273,-5.000],[0.00000000,0.11221372,-0.99368410,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[73.588,227.872,-3.653],[0.00000000,0.11611207,-0.99323612,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[71.408,225.926,-1.827],[0.00000000,0.12139611,-0.99260414,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[69.228,223.979,0.000],[0.00000000,0.12139611,-0.99260414,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[69.228,223.979,5.000],[0.00000000,0.12139611,-0.99260414,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[69.228,223.979,6.000],[0.00000000,0.12139611,-0.99260414,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[69.228,223.979,15.000],[0.00000000,0.12139611,-0.99260414,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_536()
+    MoveL [[24.261,249.900,6.000],[0.00000000,0.27218164,-0.96224589,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[24.261,249.900,5.000],[0.00000000,0.27218164,-0.96224589,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[24.261,249.900,0.000],[0.00000000,0.27218164,-0.96224589,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[23.871,249.241,-0.479],[0.00000000,0.27218164,-0.96224589,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
+    MoveL [[23.481,248.581,-0.957],[0.00000000,0.27590120,-0.96118600,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
+    MoveL [[23.102,247.916,-1.436],[0.00000000,0.27961664,-0.96011173,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
+    MoveL [[22.706,247.222,-1.935],[0.00000000,0.27961664,-0.96011173,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_47, tBrush \WObj:=wCanvas;
+    MoveL [[21.930,245.863,-2.913],[0.00000000,0.27228554,-0.96221650,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
+    MoveL [[21.114,244.529,-3.891],[0.00000000,0.26493860,-0.96426528,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[21.090,244.490,-3.920],[0.00000000,0.26493860,-0.96426528,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[20.250,243.116,-4.926],[0.00000000,0.25802171,-0.96613912,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_07, tBrush \WObj:=wCanvas;
+    MoveL [[20.185,243.017,-5.000],[0.00000000,0.25751175,-0.96627517,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_07, tBrush \WObj:=wCanvas;
+    MoveL [[19.371,241.768,-5.000],[0.00000000,0.25109156,-0.96796334,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[19.345,241.728,-5.000],[0.00000000,0.25109156,-0.96796334,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[18.440,240.340,-5.000],[0.00000000,0.24456667,-0.96963248,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
+    MoveL [[17.498,238.977,-5.000],[0.00000000,0.23803068,-0.97125764,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[17.471,238.937,-5.000],[0.00000000,0.23803068,-0.97125764,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[16.501,237.535,-5.000],[0.00000000,0.22893521,-0.97344166,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_85, tBrush \WObj:=wCanvas;
+    MoveL [[15.480,236.169,-5.000],[0.00000000,0.21981970,-0.97554052,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_85, tBrush \WObj:=wCanvas;
+    MoveL [[14.369,234.683,-5.000],[0.00000000,0.21981970,-0.97554052,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_93, tBrush \WObj:=wCanvas;
+    MoveL [[12.237,231.832,-5.000],[0.00000000,0.20885549,-0.97794651,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[9.980,229.079,-5.000],[0.00000000,0.19786495,-0.98022929,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_1, tBrush \WObj:=wCanvas;
+    MoveL [[9.848,228.919,-5.000],[0.00000000,0.19786495,-0.98022929,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_1, tBrush \WObj:=wCanvas;
+    MoveL [[7.458,226.006,-5.000],[0.00000000,0.18807886,-0.98215393,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[5.404,223.695,-5.000],[0.00000000,0.18003468,-0.98366026,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
+    MoveL [[4.955,223.190,-4.577],[0.00000000,0.17827406,-0.98398087,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
+    MoveL [[3.203,221.221,-2.930],[0.00000000,0.17827406,-0.98398087,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
+    MoveL [[2.165,220.053,-1.954],[0.00000000,0.17955876,-0.98374725,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
+    MoveL [[1.132,218.880,-0.977],[0.00000000,0.18084315,-0.98351195,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,217.706,0.000],[0.00000000,0.18084315,-0.98351195,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,217.706,5.000],[0.00000000,0.18084315,-0.98351195,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,217.706,6.000],[0.00000000,0.18084315,-0.98351195,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,217.706,15.000],[0.00000000,0.18084315,-0.98351195,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_537()
+    MoveL [[17.509,249.900,6.000],[0.00000000,0.26012268,-0.96557557,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[17.509,249.900,5.000],[0.00000000,0.26012268,-0.96557557,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[17.509,249.900,0.000],[0.00000000,0.26012268,-0.96557557,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[17.185,249.381,-0.383],[0.00000000,0.26012268,-0.96557557,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_36, tBrush \WObj:=wCanvas;
+    MoveL [[16.860,248.862,-0.765],[0.00000000,0.26252837,-0.96492427,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_36, tBrush \WObj:=wCanvas;
+    MoveL [[16.540,248.339,-1.148],[0.00000000,0.26493242,-0.96426698,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_36, tBrush \WObj:=wCanvas;
+    MoveL [[16.065,247.563,-1.717],[0.00000000,0.26493242,-0.96426698,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_54, tBrush \WObj:=wCanvas;
+    MoveL [[15.270,246.263,-2.669],[0.00000000,0.25801597,-0.96614065,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
+    MoveL [[14.438,244.988,-3.621],[0.00000000,0.25108627,-0.96796471,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[14.410,244.944,-3.654],[0.00000000,0.25108627,-0.96796471,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[13.550,243.624,-4.638],[0.00000000,0.24456177,-0.96963372,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_34, tBrush \WObj:=wCanvas;
+    MoveL [[13.221,243.148,-5.000],[0.00000000,0.24215997,-0.97023634,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_34, tBrush \WObj:=wCanvas;
+    MoveL [[12.654,242.329,-5.000],[0.00000000,0.23802617,-0.97125874,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[12.624,242.285,-5.000],[0.00000000,0.23802617,-0.97125874,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[11.699,240.945,-5.000],[0.00000000,0.22892586,-0.97344386,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_81, tBrush \WObj:=wCanvas;
+    MoveL [[10.723,239.641,-5.000],[0.00000000,0.21980550,-0.97554372,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_81, tBrush \WObj:=wCanvas;
+    MoveL [[9.651,238.207,-5.000],[0.00000000,0.21980550,-0.97554372,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
+    MoveL [[7.603,235.468,-5.000],[0.00000000,0.20884323,-0.97794913,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[5.434,232.824,-5.000],[0.00000000,0.19785465,-0.98023137,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[5.251,232.601,-5.000],[0.00000000,0.19785465,-0.98023137,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[4.383,231.543,-4.145],[0.00000000,0.19785465,-0.98023137,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_81, tBrush \WObj:=wCanvas;
+    MoveL [[2.982,229.834,-2.763],[0.00000000,0.19221882,-0.98135209,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[1.541,228.158,-1.382],[0.00000000,0.18657664,-0.98244041,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,226.481,0.000],[0.00000000,0.18657664,-0.98244041,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,226.481,5.000],[0.00000000,0.18657664,-0.98244041,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,226.481,6.000],[0.00000000,0.18657664,-0.98244041,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,226.481,15.000],[0.00000000,0.18657664,-0.98244041,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_538()
+    MoveL [[86.228,189.915,6.000],[0.00000000,0.57326538,-0.81936976,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[86.228,189.915,5.000],[0.00000000,0.57326538,-0.81936976,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[86.228,189.915,0.000],[0.00000000,0.57326538,-0.81936976,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[86.623,187.019,-1.827],[0.00000000,0.57326538,-0.81936976,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[87.018,184.123,-3.653],[0.00000000,0.57729860,-0.81653312,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[87.352,181.994,-5.000],[0.00000000,0.58026354,-0.81442877,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[87.471,181.236,-5.000],[0.00000000,0.58131777,-0.81367662,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[87.709,179.714,-5.000],[0.00000000,0.58131777,-0.81367662,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_77, tBrush \WObj:=wCanvas;
+    MoveL [[88.294,175.980,-5.000],[0.00000000,0.59035341,-0.80714488,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[89.045,172.276,-5.000],[0.00000000,0.59931566,-0.80051280,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[89.445,170.300,-5.000],[0.00000000,0.59931566,-0.80051280,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
+    MoveL [[89.795,168.572,-5.000],[0.00000000,0.60704910,-0.79466433,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
+    MoveL [[90.212,166.858,-5.000],[0.00000000,0.61472547,-0.78874115,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[90.232,166.778,-5.000],[0.00000000,0.61472547,-0.78874115,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[90.630,165.145,-5.000],[0.00000000,0.62039763,-0.78428744,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
+    MoveL [[91.074,163.524,-5.000],[0.00000000,0.62603751,-0.77979294,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[91.096,163.445,-5.000],[0.00000000,0.62603751,-0.77979294,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[91.518,161.904,-5.000],[0.00000000,0.63217701,-0.77482400,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_8, tBrush \WObj:=wCanvas;
+    MoveL [[91.989,160.376,-5.000],[0.00000000,0.63827707,-0.76980672,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[92.013,160.299,-5.000],[0.00000000,0.63827707,-0.76980672,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[92.461,158.849,-5.000],[0.00000000,0.64492699,-0.76424419,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_76, tBrush \WObj:=wCanvas;
+    MoveL [[92.958,157.415,-5.000],[0.00000000,0.65152844,-0.75862421,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[92.984,157.340,-5.000],[0.00000000,0.65152844,-0.75862421,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[93.455,155.981,-5.000],[0.00000000,0.65873263,-0.75237711,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_72, tBrush \WObj:=wCanvas;
+    MoveL [[93.978,154.640,-5.000],[0.00000000,0.66587693,-0.74606160,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[94.006,154.568,-5.000],[0.00000000,0.66587693,-0.74606160,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[94.501,153.300,-5.000],[0.00000000,0.67367793,-0.73902506,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_68, tBrush \WObj:=wCanvas;
+    MoveL [[95.049,152.054,-5.000],[0.00000000,0.68140457,-0.73190697,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[95.079,151.985,-5.000],[0.00000000,0.68140457,-0.73190697,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[95.597,150.808,-5.000],[0.00000000,0.68984028,-0.72396160,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_64, tBrush \WObj:=wCanvas;
+    MoveL [[96.168,149.655,-5.000],[0.00000000,0.69818334,-0.71591901,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_34, tBrush \WObj:=wCanvas;
+    MoveL [[96.466,149.055,-5.000],[0.00000000,0.69818334,-0.71591901,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
+    MoveL [[96.740,148.503,-5.000],[0.00000000,0.70493915,-0.70926779,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[96.870,148.264,-5.000],[0.00000000,0.70790333,-0.70630933,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[97.034,147.962,-4.785],[0.00000000,0.71163159,-0.70255283,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[97.042,147.947,-4.774],[0.00000000,0.71163159,-0.70255283,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[97.328,147.422,-4.400],[0.00000000,0.71633421,-0.69775733,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
+    MoveL [[97.628,146.904,-4.027],[0.00000000,0.72100452,-0.69293036,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
+    MoveL [[97.928,146.387,-3.653],[0.00000000,0.72341633,-0.69041207,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
+    MoveL [[98.234,145.874,-3.280],[0.00000000,0.72581934,-0.68788537,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
+    MoveL [[100.928,141.371,0.000],[0.00000000,0.72581934,-0.68788537,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[100.928,141.371,5.000],[0.00000000,0.72581934,-0.68788537,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[100.928,141.371,6.000],[0.00000000,0.72581934,-0.68788537,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[100.928,141.371,15.000],[0.00000000,0.72581934,-0.68788537,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_539()
+    MoveL [[80.391,189.118,6.000],[0.00000000,0.57326538,-0.81936976,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[80.391,189.118,5.000],[0.00000000,0.57326538,-0.81936976,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[80.391,189.118,0.000],[0.00000000,0.57326538,-0.81936976,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[80.786,186.222,-1.827],[0.00000000,0.57326538,-0.81936976,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[81.182,183.327,-3.653],[0.00000000,0.57730346,-0.81652968,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[81.515,181.198,-5.000],[0.00000000,0.58027197,-0.81442276,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[81.634,180.439,-5.000],[0.00000000,0.58132747,-0.81366969,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[81.888,178.819,-5.000],[0.00000000,0.58132747,-0.81366969,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_82, tBrush \WObj:=wCanvas;
+    MoveL [[82.495,174.944,-5.000],[0.00000000,0.59036593,-0.80713572,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[83.274,171.100,-5.000],[0.00000000,0.59933095,-0.80050135,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[83.687,169.064,-5.000],[0.00000000,0.59933095,-0.80050135,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
+    MoveL [[84.054,167.256,-5.000],[0.00000000,0.60705942,-0.79465644,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
+    MoveL [[84.490,165.464,-5.000],[0.00000000,0.61473090,-0.78873691,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[84.508,165.390,-5.000],[0.00000000,0.61473090,-0.78873691,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[84.926,163.671,-5.000],[0.00000000,0.62040379,-0.78428256,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
+    MoveL [[85.394,161.965,-5.000],[0.00000000,0.62604441,-0.77978740,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[85.413,161.894,-5.000],[0.00000000,0.62604441,-0.77978740,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[85.862,160.259,-5.000],[0.00000000,0.63218486,-0.77481759,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_85, tBrush \WObj:=wCanvas;
+    MoveL [[86.362,158.638,-5.000],[0.00000000,0.63828586,-0.76979943,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[86.383,158.570,-5.000],[0.00000000,0.63828586,-0.76979943,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[86.862,157.017,-5.000],[0.00000000,0.64493699,-0.76423574,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_81, tBrush \WObj:=wCanvas;
+    MoveL [[87.394,155.482,-5.000],[0.00000000,0.65153964,-0.75861459,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[87.417,155.418,-5.000],[0.00000000,0.65153964,-0.75861459,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[87.927,153.947,-5.000],[0.00000000,0.65874538,-0.75236595,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
+    MoveL [[88.493,152.497,-5.000],[0.00000000,0.66589120,-0.74604887,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[88.517,152.436,-5.000],[0.00000000,0.66589120,-0.74604887,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[89.059,151.047,-5.000],[0.00000000,0.67369413,-0.73901030,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
+    MoveL [[89.659,149.681,-5.000],[0.00000000,0.68142267,-0.73189012,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[89.684,149.625,-5.000],[0.00000000,0.68142267,-0.73189012,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[90.259,148.316,-5.000],[0.00000000,0.68986074,-0.72394209,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_71, tBrush \WObj:=wCanvas;
+    MoveL [[90.894,147.035,-5.000],[0.00000000,0.69820612,-0.71589679,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_37, tBrush \WObj:=wCanvas;
+    MoveL [[91.221,146.376,-5.000],[0.00000000,0.69820612,-0.71589679,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
+    MoveL [[91.529,145.755,-5.000],[0.00000000,0.70495382,-0.70925321,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_29, tBrush \WObj:=wCanvas;
+    MoveL [[91.811,145.238,-5.000],[0.00000000,0.71063626,-0.70355959,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_06, tBrush \WObj:=wCanvas;
+    MoveL [[91.860,145.146,-4.935],[0.00000000,0.71163831,-0.70254603,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[91.867,145.134,-4.926],[0.00000000,0.71163831,-0.70254603,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[92.192,144.538,-4.502],[0.00000000,0.71634130,-0.69775006,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
+    MoveL [[92.532,143.950,-4.077],[0.00000000,0.72101197,-0.69292260,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
+    MoveL [[92.872,143.363,-3.653],[0.00000000,0.72342004,-0.69040817,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
+    MoveL [[93.221,142.780,-3.229],[0.00000000,0.72581934,-0.68788537,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
+    MoveL [[95.873,138.347,0.000],[0.00000000,0.72581934,-0.68788537,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[95.873,138.347,5.000],[0.00000000,0.72581934,-0.68788537,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[95.873,138.347,6.000],[0.00000000,0.72581934,-0.68788537,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[95.873,138.347,15.000],[0.00000000,0.72581934,-0.68788537,0.00000000],[-1,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_540()
+    MoveL [[94.171,143.463,6.000],[0.00000000,0.58788995,-0.80894091,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[94.171,143.463,5.000],[0.00000000,0.58788995,-0.80894091,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[94.171,143.463,0.000],[0.00000000,0.58788995,-0.80894091,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[93.672,146.342,-1.827],[0.00000000,0.58788995,-0.80894091,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[93.173,149.222,-3.653],[0.00000000,0.58849811,-0.80849859,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[92.799,151.344,-5.000],[0.00000000,0.58894632,-0.80817215,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[92.665,152.100,-5.000],[0.00000000,0.58910593,-0.80805582,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[92.514,152.957,-5.000],[0.00000000,0.58910593,-0.80805582,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_43, tBrush \WObj:=wCanvas;
+    MoveL [[91.955,156.129,-5.000],[0.00000000,0.59048055,-0.80705187,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[91.374,159.297,-5.000],[0.00000000,0.59185345,-0.80604559,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[91.322,159.578,-5.000],[0.00000000,0.59185345,-0.80604559,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[90.792,162.466,-5.000],[0.00000000,0.59348822,-0.80484267,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[90.239,165.349,-5.000],[0.00000000,0.59512055,-0.80363644,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[90.185,165.630,-5.000],[0.00000000,0.59512055,-0.80363644,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[89.686,168.231,-5.000],[0.00000000,0.59709670,-0.80216926,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[89.162,170.828,-5.000],[0.00000000,0.59906924,-0.80069723,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[89.105,171.110,-5.000],[0.00000000,0.59906924,-0.80069723,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[88.637,173.425,-5.000],[0.00000000,0.60150552,-0.79886864,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[88.141,175.734,-5.000],[0.00000000,0.60393623,-0.79703264,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[88.081,176.016,-5.000],[0.00000000,0.60393623,-0.79703264,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[87.645,178.044,-5.000],[0.00000000,0.60701323,-0.79469173,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[87.197,179.985,-5.000],[0.00000000,0.60996127,-0.79243123,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_05, tBrush \WObj:=wCanvas;
+    MoveL [[87.178,180.065,-4.949],[0.00000000,0.61008115,-0.79233894,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_05, tBrush \WObj:=wCanvas;
+    MoveL [[86.712,182.085,-3.653],[0.00000000,0.61194428,-0.79090088,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[86.226,184.101,-2.357],[0.00000000,0.61380402,-0.78945844,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[85.343,187.768,0.000],[0.00000000,0.61380402,-0.78945844,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[85.343,187.768,5.000],[0.00000000,0.61380402,-0.78945844,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[85.343,187.768,6.000],[0.00000000,0.61380402,-0.78945844,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[85.343,187.768,15.000],[0.00000000,0.61380402,-0.78945844,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_541()
+    MoveL [[99.975,144.469,6.000],[0.00000000,0.58788995,-0.80894091,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[99.975,144.469,5.000],[0.00000000,0.58788995,-0.80894091,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[99.975,144.469,0.000],[0.00000000,0.58788995,-0.80894091,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[99.476,147.348,-1.827],[0.00000000,0.58788995,-0.80894091,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[98.977,150.228,-3.653],[0.00000000,0.58849824,-0.80849850,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[98.603,152.350,-5.000],[0.00000000,0.58894656,-0.80817198,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[98.469,153.106,-5.000],[0.00000000,0.58910620,-0.80805562,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[98.316,153.977,-5.000],[0.00000000,0.58910620,-0.80805562,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_44, tBrush \WObj:=wCanvas;
+    MoveL [[97.752,157.171,-5.000],[0.00000000,0.59048090,-0.80705161,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[97.167,160.361,-5.000],[0.00000000,0.59185390,-0.80604526,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[97.117,160.638,-5.000],[0.00000000,0.59185390,-0.80604526,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[96.582,163.551,-5.000],[0.00000000,0.59348883,-0.80484223,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[96.024,166.459,-5.000],[0.00000000,0.59512132,-0.80363587,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[95.971,166.735,-5.000],[0.00000000,0.59512132,-0.80363587,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[95.466,169.368,-5.000],[0.00000000,0.59709779,-0.80216846,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[94.935,171.996,-5.000],[0.00000000,0.59907064,-0.80069618,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[94.880,172.270,-5.000],[0.00000000,0.59907064,-0.80069618,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[94.404,174.625,-5.000],[0.00000000,0.60150759,-0.79886708,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[93.900,176.974,-5.000],[0.00000000,0.60393897,-0.79703057,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[93.842,177.244,-5.000],[0.00000000,0.60393897,-0.79703057,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[93.395,179.323,-5.000],[0.00000000,0.60701750,-0.79468846,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[92.923,181.365,-5.000],[0.00000000,0.61004481,-0.79236691,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[92.917,181.394,-4.982],[0.00000000,0.61008695,-0.79233447,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[92.438,183.465,-3.653],[0.00000000,0.61194718,-0.79089864,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[91.940,185.531,-2.325],[0.00000000,0.61380402,-0.78945844,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[91.069,189.147,0.000],[0.00000000,0.61380402,-0.78945844,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[91.069,189.147,5.000],[0.00000000,0.61380402,-0.78945844,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[91.069,189.147,6.000],[0.00000000,0.61380402,-0.78945844,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[91.069,189.147,15.000],[0.00000000,0.61380402,-0.78945844,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_542()
+    MoveL [[191.755,150.293,6.000],[0.00000000,0.44557780,-0.89524322,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[191.755,150.293,5.000],[0.00000000,0.44557780,-0.89524322,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[191.755,150.293,0.000],[0.00000000,0.44557780,-0.89524322,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[191.831,154.671,-2.737],[0.00000000,0.44557780,-0.89524322,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[191.895,158.291,-5.000],[0.00000000,0.44493003,-0.89556533,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[191.908,159.050,-5.000],[0.00000000,0.44479421,-0.89563280,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[192.000,163.429,-5.000],[0.00000000,0.44401028,-0.89602169,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[192.183,172.156,-5.000],[0.00000000,0.44401028,-0.89602169,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[192.308,178.155,-5.000],[0.00000000,0.44238438,-0.89682554,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[192.478,184.152,-5.000],[0.00000000,0.44075703,-0.89762645,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[192.666,190.810,-5.000],[0.00000000,0.44075703,-0.89762645,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[192.835,196.808,-5.000],[0.00000000,0.43904744,-0.89846388,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[193.050,202.804,-5.000],[0.00000000,0.43733626,-0.89929806,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[193.331,210.633,-5.000],[0.00000000,0.43733626,-0.89929806,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[193.487,215.010,-5.000],[0.00000000,0.43644793,-0.89972952,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[193.518,215.768,-5.000],[0.00000000,0.43629394,-0.89980420,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[193.662,219.386,-2.737],[0.00000000,0.43555918,-0.90016010,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[193.836,223.762,0.000],[0.00000000,0.43555918,-0.90016010,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[193.836,223.762,5.000],[0.00000000,0.43555918,-0.90016010,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[193.836,223.762,6.000],[0.00000000,0.43555918,-0.90016010,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[193.836,223.762,15.000],[0.00000000,0.43555918,-0.90016010,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_543()
+    MoveL [[198.877,147.608,6.000],[0.00000000,0.44557780,-0.89524322,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[198.877,147.608,5.000],[0.00000000,0.44557780,-0.89524322,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[198.877,147.608,0.000],[0.00000000,0.44557780,-0.89524322,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[198.976,153.267,-3.537],[0.00000000,0.44557780,-0.89524322,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[199.017,155.607,-5.000],[0.00000000,0.44525373,-0.89540444,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[199.075,158.925,-5.000],[0.00000000,0.44479423,-0.89563279,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[199.194,164.583,-5.000],[0.00000000,0.44401033,-0.89602167,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[199.349,171.980,-5.000],[0.00000000,0.44401033,-0.89602167,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[199.474,177.979,-5.000],[0.00000000,0.44238444,-0.89682552,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[199.644,183.976,-5.000],[0.00000000,0.44075709,-0.89762642,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[199.830,190.581,-5.000],[0.00000000,0.44075709,-0.89762642,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[199.999,196.579,-5.000],[0.00000000,0.43904750,-0.89846385,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[200.214,202.575,-5.000],[0.00000000,0.43733633,-0.89929802,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[200.447,209.069,-5.000],[0.00000000,0.43733633,-0.89929802,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[200.650,214.725,-5.000],[0.00000000,0.43644797,-0.89972950,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[200.782,218.041,-5.000],[0.00000000,0.43592687,-0.89998209,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[200.875,220.380,-3.537],[0.00000000,0.43555918,-0.90016010,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[201.100,226.034,0.000],[0.00000000,0.43555918,-0.90016010,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[201.100,226.034,5.000],[0.00000000,0.43555918,-0.90016010,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[201.100,226.034,6.000],[0.00000000,0.43555918,-0.90016010,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[201.100,226.034,15.000],[0.00000000,0.43555918,-0.90016010,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_544()
-    MoveL [[206.089,150.042,5.000],[0.00000000,0.44557780,-0.89524322,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[206.089,150.042,0.000],[0.00000000,0.44557780,-0.89524322,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[206.089,150.042,6.000],[0.00000000,0.44557780,-0.89524322,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[206.089,150.042,5.000],[0.00000000,0.44557780,-0.89524322,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[206.089,150.042,0.000],[0.00000000,0.44557780,-0.89524322,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[206.166,154.421,-2.737],[0.00000000,0.44557780,-0.89524322,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[206.229,158.041,-5.000],[0.00000000,0.44493008,-0.89556531,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[206.242,158.800,-5.000],[0.00000000,0.44479426,-0.89563277,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -1424,12 +2163,14 @@ MODULE Bristle_P006
     MoveL [[207.843,215.198,-5.000],[0.00000000,0.43629399,-0.89980417,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[207.987,218.816,-2.737],[0.00000000,0.43555918,-0.90016010,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[208.161,223.192,0.000],[0.00000000,0.43555918,-0.90016010,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[208.161,223.192,5.000],[0.00000000,0.43555918,-0.90016010,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[208.161,223.192,5.000],[0.00000000,0.43555918,-0.90016010,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[208.161,223.192,6.000],[0.00000000,0.43555918,-0.90016010,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[208.161,223.192,15.000],[0.00000000,0.43555918,-0.90016010,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_545()
-    MoveL [[208.289,231.288,5.000],[0.00000000,0.61122585,-0.79145623,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[208.289,231.288,0.000],[0.00000000,0.61122585,-0.79145623,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[208.289,231.288,6.000],[0.00000000,0.61122585,-0.79145623,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[208.289,231.288,5.000],[0.00000000,0.61122585,-0.79145623,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[208.289,231.288,0.000],[0.00000000,0.61122585,-0.79145623,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[207.364,235.238,-2.536],[0.00000000,0.61122585,-0.79145623,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[206.957,236.979,-3.653],[0.00000000,0.60759330,-0.79424831,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[206.582,238.726,-4.770],[0.00000000,0.60394800,-0.79702372,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_22, tBrush \WObj:=wCanvas;
@@ -1444,12 +2185,14 @@ MODULE Bristle_P006
     MoveL [[204.616,249.540,-0.230],[0.00000000,0.59212710,-0.80584459,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
     MoveL [[204.579,249.720,-0.115],[0.00000000,0.59911110,-0.80066590,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
     MoveL [[204.543,249.900,0.000],[0.00000000,0.59911110,-0.80066590,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[204.543,249.900,5.000],[0.00000000,0.59911110,-0.80066590,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[204.543,249.900,5.000],[0.00000000,0.59911110,-0.80066590,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[204.543,249.900,6.000],[0.00000000,0.59911110,-0.80066590,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[204.543,249.900,15.000],[0.00000000,0.59911110,-0.80066590,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_546()
-    MoveL [[214.025,232.630,5.000],[0.00000000,0.61122585,-0.79145623,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[214.025,232.630,0.000],[0.00000000,0.61122585,-0.79145623,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[214.025,232.630,6.000],[0.00000000,0.61122585,-0.79145623,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[214.025,232.630,5.000],[0.00000000,0.61122585,-0.79145623,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[214.025,232.630,0.000],[0.00000000,0.61122585,-0.79145623,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[213.078,236.676,-2.597],[0.00000000,0.61122585,-0.79145623,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[212.693,238.321,-3.653],[0.00000000,0.60757422,-0.79426291,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[212.338,239.973,-4.709],[0.00000000,0.60390970,-0.79705274,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_27, tBrush \WObj:=wCanvas;
@@ -1461,12 +2204,14 @@ MODULE Bristle_P006
     MoveL [[211.229,245.675,-2.679],[0.00000000,0.58979874,-0.80755028,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[210.884,247.706,-1.391],[0.00000000,0.58664327,-0.80984546,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[210.511,249.900,0.000],[0.00000000,0.58664327,-0.80984546,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[210.511,249.900,5.000],[0.00000000,0.58664327,-0.80984546,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[210.511,249.900,5.000],[0.00000000,0.58664327,-0.80984546,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[210.511,249.900,6.000],[0.00000000,0.58664327,-0.80984546,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[210.511,249.900,15.000],[0.00000000,0.58664327,-0.80984546,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_547()
-    MoveL [[189.157,233.463,5.000],[0.00000000,0.49525494,-0.86874769,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[189.157,233.463,0.000],[0.00000000,0.49525494,-0.86874769,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[189.157,233.463,6.000],[0.00000000,0.49525494,-0.86874769,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[189.157,233.463,5.000],[0.00000000,0.49525494,-0.86874769,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[189.157,233.463,0.000],[0.00000000,0.49525494,-0.86874769,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[189.577,229.063,-2.763],[0.00000000,0.49525494,-0.86874769,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[189.917,225.499,-5.000],[0.00000000,0.50635507,-0.86232508,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[189.989,224.744,-5.000],[0.00000000,0.50869797,-0.86094505,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -1492,12 +2237,14 @@ MODULE Bristle_P006
     MoveL [[198.271,183.235,-3.166],[0.00000000,0.71360566,-0.70054762,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[198.723,180.743,-1.583],[0.00000000,0.69930434,-0.71482406,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[199.175,178.251,0.000],[0.00000000,0.69930434,-0.71482406,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[199.175,178.251,5.000],[0.00000000,0.69930434,-0.71482406,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[199.175,178.251,5.000],[0.00000000,0.69930434,-0.71482406,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[199.175,178.251,6.000],[0.00000000,0.69930434,-0.71482406,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[199.175,178.251,15.000],[0.00000000,0.69930434,-0.71482406,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_548()
-    MoveL [[196.050,236.692,5.000],[0.00000000,0.49525494,-0.86874769,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[196.050,236.692,0.000],[0.00000000,0.49525494,-0.86874769,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[196.050,236.692,6.000],[0.00000000,0.49525494,-0.86874769,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[196.050,236.692,5.000],[0.00000000,0.49525494,-0.86874769,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[196.050,236.692,0.000],[0.00000000,0.49525494,-0.86874769,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[196.716,229.708,-4.385],[0.00000000,0.49525494,-0.86874769,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_58, tBrush \WObj:=wCanvas;
     MoveL [[196.810,228.728,-5.000],[0.00000000,0.49545746,-0.86863220,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_58, tBrush \WObj:=wCanvas;
     MoveL [[197.125,225.425,-5.000],[0.00000000,0.49614039,-0.86824231,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
@@ -1521,12 +2268,14 @@ MODULE Bristle_P006
     MoveL [[202.350,183.975,-4.091],[0.00000000,0.69720128,-0.71687543,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
     MoveL [[202.825,181.353,-2.425],[0.00000000,0.69930434,-0.71482406,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[203.518,177.535,0.000],[0.00000000,0.69930434,-0.71482406,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[203.518,177.535,5.000],[0.00000000,0.69930434,-0.71482406,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[203.518,177.535,5.000],[0.00000000,0.69930434,-0.71482406,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[203.518,177.535,6.000],[0.00000000,0.69930434,-0.71482406,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[203.518,177.535,15.000],[0.00000000,0.69930434,-0.71482406,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_549()
-    MoveL [[203.429,234.825,5.000],[0.00000000,0.49525494,-0.86874769,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[203.429,234.825,0.000],[0.00000000,0.49525494,-0.86874769,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[203.429,234.825,6.000],[0.00000000,0.49525494,-0.86874769,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[203.429,234.825,5.000],[0.00000000,0.49525494,-0.86874769,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[203.429,234.825,0.000],[0.00000000,0.49525494,-0.86874769,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[203.854,230.367,-2.799],[0.00000000,0.49525494,-0.86874769,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[204.189,226.862,-5.000],[0.00000000,0.48543012,-0.87427547,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[204.261,226.106,-5.000],[0.00000000,0.48330426,-0.87545245,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -1553,12 +2302,14 @@ MODULE Bristle_P006
     MoveL [[206.655,183.469,-2.374],[0.00000000,0.68961358,-0.72417754,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
     MoveL [[206.881,182.223,-1.583],[0.00000000,0.69930434,-0.71482406,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
     MoveL [[207.333,179.731,0.000],[0.00000000,0.69930434,-0.71482406,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[207.333,179.731,5.000],[0.00000000,0.69930434,-0.71482406,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[207.333,179.731,5.000],[0.00000000,0.69930434,-0.71482406,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[207.333,179.731,6.000],[0.00000000,0.69930434,-0.71482406,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[207.333,179.731,15.000],[0.00000000,0.69930434,-0.71482406,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_550()
-    MoveL [[204.510,210.296,5.000],[0.00000000,0.50233952,-0.86467046,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[204.510,210.296,0.000],[0.00000000,0.50233952,-0.86467046,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[204.510,210.296,6.000],[0.00000000,0.50233952,-0.86467046,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[204.510,210.296,5.000],[0.00000000,0.50233952,-0.86467046,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[204.510,210.296,0.000],[0.00000000,0.50233952,-0.86467046,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[204.414,207.375,-1.827],[0.00000000,0.50233952,-0.86467046,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[204.319,204.454,-3.653],[0.00000000,0.50204684,-0.86484043,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[204.245,202.300,-5.000],[0.00000000,0.50183099,-0.86496570,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -1583,12 +2334,14 @@ MODULE Bristle_P006
     MoveL [[202.290,156.679,-3.653],[0.00000000,0.49201409,-0.87058723,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[202.121,153.761,-1.827],[0.00000000,0.49130488,-0.87098767,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[201.951,150.844,0.000],[0.00000000,0.49130488,-0.87098767,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[201.951,150.844,5.000],[0.00000000,0.49130488,-0.87098767,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[201.951,150.844,5.000],[0.00000000,0.49130488,-0.87098767,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[201.951,150.844,6.000],[0.00000000,0.49130488,-0.87098767,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[201.951,150.844,15.000],[0.00000000,0.49130488,-0.87098767,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_551()
-    MoveL [[198.622,210.488,5.000],[0.00000000,0.50233952,-0.86467046,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[198.622,210.488,0.000],[0.00000000,0.50233952,-0.86467046,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[198.622,210.488,6.000],[0.00000000,0.50233952,-0.86467046,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[198.622,210.488,5.000],[0.00000000,0.50233952,-0.86467046,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[198.622,210.488,0.000],[0.00000000,0.50233952,-0.86467046,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[198.527,207.567,-1.827],[0.00000000,0.50233952,-0.86467046,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[198.431,204.646,-3.653],[0.00000000,0.50204686,-0.86484042,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[198.358,202.493,-5.000],[0.00000000,0.50183102,-0.86496568,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -1613,12 +2366,14 @@ MODULE Bristle_P006
     MoveL [[196.410,157.021,-3.653],[0.00000000,0.49201428,-0.87058713,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[196.240,154.104,-1.827],[0.00000000,0.49130488,-0.87098767,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[196.070,151.186,0.000],[0.00000000,0.49130488,-0.87098767,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[196.070,151.186,5.000],[0.00000000,0.49130488,-0.87098767,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[196.070,151.186,5.000],[0.00000000,0.49130488,-0.87098767,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[196.070,151.186,6.000],[0.00000000,0.49130488,-0.87098767,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[196.070,151.186,15.000],[0.00000000,0.49130488,-0.87098767,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_552()
-    MoveL [[249.900,115.799,5.000],[0.00000000,0.20855117,0.97801146,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[249.900,115.799,0.000],[0.00000000,0.20855117,0.97801146,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,115.799,6.000],[0.00000000,0.20855117,0.97801146,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,115.799,5.000],[0.00000000,0.20855117,0.97801146,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,115.799,0.000],[0.00000000,0.20855117,0.97801146,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[245.108,115.485,-3.001],[0.00000000,0.20855117,0.97801146,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[241.917,115.277,-5.000],[0.00000000,0.20692670,0.97835645,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_8, tBrush \WObj:=wCanvas;
     MoveL [[240.317,115.172,-5.000],[0.00000000,0.20611180,0.97852845,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_8, tBrush \WObj:=wCanvas;
@@ -1631,12 +2386,14 @@ MODULE Bristle_P006
     MoveL [[218.436,113.416,-3.653],[0.00000000,0.19809418,0.98018299,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[215.525,113.157,-1.827],[0.00000000,0.19706292,0.98039084,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[212.614,112.898,0.000],[0.00000000,0.19706292,0.98039084,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[212.614,112.898,5.000],[0.00000000,0.19706292,0.98039084,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[212.614,112.898,5.000],[0.00000000,0.19706292,0.98039084,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[212.614,112.898,6.000],[0.00000000,0.19706292,0.98039084,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[212.614,112.898,15.000],[0.00000000,0.19706292,0.98039084,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_553()
-    MoveL [[249.900,121.700,5.000],[0.00000000,0.17256625,0.98499791,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[249.900,121.700,0.000],[0.00000000,0.17256625,0.98499791,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,121.700,6.000],[0.00000000,0.17256625,0.98499791,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,121.700,5.000],[0.00000000,0.17256625,0.98499791,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,121.700,0.000],[0.00000000,0.17256625,0.98499791,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[249.864,121.695,-0.023],[0.00000000,0.17256625,0.98499791,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[249.827,121.690,-0.046],[0.00000000,0.19075610,0.98163746,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[249.791,121.688,-0.069],[0.00000000,0.20888068,0.97794113,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
@@ -1652,12 +2409,14 @@ MODULE Bristle_P006
     MoveL [[217.914,119.284,-3.653],[0.00000000,0.19809434,0.98018296,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[215.003,119.025,-1.827],[0.00000000,0.19706292,0.98039084,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[212.092,118.766,0.000],[0.00000000,0.19706292,0.98039084,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[212.092,118.766,5.000],[0.00000000,0.19706292,0.98039084,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[212.092,118.766,5.000],[0.00000000,0.19706292,0.98039084,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[212.092,118.766,6.000],[0.00000000,0.19706292,0.98039084,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[212.092,118.766,15.000],[0.00000000,0.19706292,0.98039084,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_554()
-    MoveL [[132.229,0.100,5.000],[0.00000000,0.24036458,0.97068268,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[132.229,0.100,0.000],[0.00000000,0.24036458,0.97068268,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[132.229,0.100,6.000],[0.00000000,0.24036458,0.97068268,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[132.229,0.100,5.000],[0.00000000,0.24036458,0.97068268,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[132.229,0.100,0.000],[0.00000000,0.24036458,0.97068268,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[132.230,0.100,0.000],[0.00000000,0.24036458,0.97068268,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
     MoveL [[132.230,0.100,0.000],[0.00000000,0.21524880,0.97655924,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
     MoveL [[132.230,0.100,0.000],[0.00000000,0.18998981,0.98178606,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
@@ -1698,12 +2457,14 @@ MODULE Bristle_P006
     MoveL [[132.857,22.461,-3.653],[0.00000000,0.50125031,-0.86530233,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[132.967,25.381,-1.827],[0.00000000,0.50021216,-0.86590288,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[133.077,28.302,0.000],[0.00000000,0.50021216,-0.86590288,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[133.077,28.302,5.000],[0.00000000,0.50021216,-0.86590288,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[133.077,28.302,5.000],[0.00000000,0.50021216,-0.86590288,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[133.077,28.302,6.000],[0.00000000,0.50021216,-0.86590288,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[133.077,28.302,15.000],[0.00000000,0.50021216,-0.86590288,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_555()
-    MoveL [[138.121,0.100,5.000],[0.00000000,0.50643612,-0.86227748,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[138.121,0.100,0.000],[0.00000000,0.50643612,-0.86227748,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[138.121,0.100,6.000],[0.00000000,0.50643612,-0.86227748,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[138.121,0.100,5.000],[0.00000000,0.50643612,-0.86227748,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[138.121,0.100,0.000],[0.00000000,0.50643612,-0.86227748,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[138.248,5.554,-3.410],[0.00000000,0.50643612,-0.86227748,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[138.307,8.098,-5.000],[0.00000000,0.50546963,-0.86284439,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[138.374,11.008,-5.000],[0.00000000,0.50436335,-0.86349152,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
@@ -1713,12 +2474,14 @@ MODULE Bristle_P006
     MoveL [[138.743,22.239,-3.653],[0.00000000,0.50125027,-0.86530235,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[138.853,25.160,-1.827],[0.00000000,0.50021216,-0.86590288,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[138.963,28.080,0.000],[0.00000000,0.50021216,-0.86590288,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[138.963,28.080,5.000],[0.00000000,0.50021216,-0.86590288,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[138.963,28.080,5.000],[0.00000000,0.50021216,-0.86590288,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[138.963,28.080,6.000],[0.00000000,0.50021216,-0.86590288,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[138.963,28.080,15.000],[0.00000000,0.50021216,-0.86590288,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_556()
-    MoveL [[138.661,30.048,5.000],[0.00000000,0.20609120,-0.97853279,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[138.661,30.048,0.000],[0.00000000,0.20609120,-0.97853279,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[138.661,30.048,6.000],[0.00000000,0.20609120,-0.97853279,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[138.661,30.048,5.000],[0.00000000,0.20609120,-0.97853279,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[138.661,30.048,0.000],[0.00000000,0.20609120,-0.97853279,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[142.080,34.362,-3.440],[0.00000000,0.20609120,-0.97853279,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
     MoveL [[142.292,34.629,-3.653],[0.00000000,0.21105825,-0.97747349,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
     MoveL [[142.498,34.901,-3.867],[0.00000000,0.21601984,-0.97638897,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
@@ -1766,12 +2529,14 @@ MODULE Bristle_P006
     MoveL [[149.361,53.471,-3.653],[0.00000000,0.42757876,-0.90397810,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_79, tBrush \WObj:=wCanvas;
     MoveL [[149.621,54.789,-2.813],[0.00000000,0.43052082,-0.90258064,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_79, tBrush \WObj:=wCanvas;
     MoveL [[150.494,59.205,0.000],[0.00000000,0.43052082,-0.90258064,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[150.494,59.205,5.000],[0.00000000,0.43052082,-0.90258064,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[150.494,59.205,5.000],[0.00000000,0.43052082,-0.90258064,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[150.494,59.205,6.000],[0.00000000,0.43052082,-0.90258064,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[150.494,59.205,15.000],[0.00000000,0.43052082,-0.90258064,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_557()
-    MoveL [[143.278,26.390,5.000],[0.00000000,0.20609120,-0.97853279,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[143.278,26.390,0.000],[0.00000000,0.20609120,-0.97853279,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[143.278,26.390,6.000],[0.00000000,0.20609120,-0.97853279,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[143.278,26.390,5.000],[0.00000000,0.20609120,-0.97853279,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[143.278,26.390,0.000],[0.00000000,0.20609120,-0.97853279,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[146.623,30.611,-3.366],[0.00000000,0.20609120,-0.97853279,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_27, tBrush \WObj:=wCanvas;
     MoveL [[146.908,30.971,-3.653],[0.00000000,0.21103602,-0.97747828,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_27, tBrush \WObj:=wCanvas;
     MoveL [[147.186,31.336,-3.940],[0.00000000,0.21597545,-0.97639879,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_27, tBrush \WObj:=wCanvas;
@@ -1819,12 +2584,14 @@ MODULE Bristle_P006
     MoveL [[155.139,52.329,-3.653],[0.00000000,0.42757431,-0.90398020,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
     MoveL [[155.415,53.724,-2.764],[0.00000000,0.43052082,-0.90258064,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
     MoveL [[156.273,58.063,0.000],[0.00000000,0.43052082,-0.90258064,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[156.273,58.063,5.000],[0.00000000,0.43052082,-0.90258064,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[156.273,58.063,5.000],[0.00000000,0.43052082,-0.90258064,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[156.273,58.063,6.000],[0.00000000,0.43052082,-0.90258064,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[156.273,58.063,15.000],[0.00000000,0.43052082,-0.90258064,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_558()
-    MoveL [[171.075,57.882,5.000],[0.00000000,0.69271525,-0.72121119,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[171.075,57.882,0.000],[0.00000000,0.69271525,-0.72121119,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[171.075,57.882,6.000],[0.00000000,0.69271525,-0.72121119,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[171.075,57.882,5.000],[0.00000000,0.69271525,-0.72121119,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[171.075,57.882,0.000],[0.00000000,0.69271525,-0.72121119,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[173.177,53.476,-3.051],[0.00000000,0.69271525,-0.72121119,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_57, tBrush \WObj:=wCanvas;
     MoveL [[173.592,52.607,-3.653],[0.00000000,0.68877830,-0.72497204,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_57, tBrush \WObj:=wCanvas;
     MoveL [[173.987,51.729,-4.255],[0.00000000,0.68482093,-0.72871139,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_57, tBrush \WObj:=wCanvas;
@@ -1857,12 +2624,14 @@ MODULE Bristle_P006
     MoveL [[181.332,21.802,-3.653],[0.00000000,0.57629881,-0.81723906,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[181.727,18.906,-1.827],[0.00000000,0.57323406,-0.81939167,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[182.122,16.010,0.000],[0.00000000,0.57323406,-0.81939167,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[182.122,16.010,5.000],[0.00000000,0.57323406,-0.81939167,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[182.122,16.010,5.000],[0.00000000,0.57323406,-0.81939167,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[182.122,16.010,6.000],[0.00000000,0.57323406,-0.81939167,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[182.122,16.010,15.000],[0.00000000,0.57323406,-0.81939167,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_559()
-    MoveL [[176.391,60.419,5.000],[0.00000000,0.69271525,-0.72121119,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[176.391,60.419,0.000],[0.00000000,0.69271525,-0.72121119,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[176.391,60.419,6.000],[0.00000000,0.69271525,-0.72121119,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[176.391,60.419,5.000],[0.00000000,0.69271525,-0.72121119,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[176.391,60.419,0.000],[0.00000000,0.69271525,-0.72121119,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[178.440,56.125,-2.973],[0.00000000,0.69271525,-0.72121119,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_64, tBrush \WObj:=wCanvas;
     MoveL [[178.908,55.143,-3.653],[0.00000000,0.68879134,-0.72495964,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_64, tBrush \WObj:=wCanvas;
     MoveL [[179.355,54.152,-4.333],[0.00000000,0.68484715,-0.72868675,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
@@ -1895,12 +2664,14 @@ MODULE Bristle_P006
     MoveL [[187.168,22.598,-3.653],[0.00000000,0.57630224,-0.81723664,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[187.563,19.702,-1.827],[0.00000000,0.57323406,-0.81939167,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[187.958,16.807,0.000],[0.00000000,0.57323406,-0.81939167,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[187.958,16.807,5.000],[0.00000000,0.57323406,-0.81939167,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[187.958,16.807,5.000],[0.00000000,0.57323406,-0.81939167,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[187.958,16.807,6.000],[0.00000000,0.57323406,-0.81939167,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[187.958,16.807,15.000],[0.00000000,0.57323406,-0.81939167,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_560()
-    MoveL [[183.599,6.855,5.000],[0.00000000,0.82364764,-0.56710191,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[183.599,6.855,0.000],[0.00000000,0.82364764,-0.56710191,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[183.599,6.855,6.000],[0.00000000,0.82364764,-0.56710191,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[183.599,6.855,5.000],[0.00000000,0.82364764,-0.56710191,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[183.599,6.855,0.000],[0.00000000,0.82364764,-0.56710191,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[181.403,8.783,-1.827],[0.00000000,0.82364764,-0.56710191,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[179.207,10.712,-3.653],[0.00000000,0.82006546,-0.57226973,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[177.624,12.174,-5.000],[0.00000000,0.81740333,-0.57606579,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -1919,12 +2690,14 @@ MODULE Bristle_P006
     MoveL [[154.392,36.734,-3.653],[0.00000000,0.78011588,-0.62563505,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[152.515,38.974,-1.827],[0.00000000,0.77787216,-0.62842255,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[150.639,41.215,0.000],[0.00000000,0.77787216,-0.62842255,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[150.639,41.215,5.000],[0.00000000,0.77787216,-0.62842255,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[150.639,41.215,5.000],[0.00000000,0.77787216,-0.62842255,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[150.639,41.215,6.000],[0.00000000,0.77787216,-0.62842255,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[150.639,41.215,15.000],[0.00000000,0.77787216,-0.62842255,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_561()
-    MoveL [[187.486,11.282,5.000],[0.00000000,0.82364764,-0.56710191,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[187.486,11.282,0.000],[0.00000000,0.82364764,-0.56710191,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[187.486,11.282,6.000],[0.00000000,0.82364764,-0.56710191,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[187.486,11.282,5.000],[0.00000000,0.82364764,-0.56710191,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[187.486,11.282,0.000],[0.00000000,0.82364764,-0.56710191,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[185.289,13.210,-1.827],[0.00000000,0.82364764,-0.56710191,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[183.093,15.138,-3.653],[0.00000000,0.82005992,-0.57227767,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[181.510,16.600,-5.000],[0.00000000,0.81739364,-0.57607954,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -1943,12 +2716,14 @@ MODULE Bristle_P006
     MoveL [[158.908,40.516,-3.653],[0.00000000,0.78011438,-0.62563691,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[157.031,42.757,-1.827],[0.00000000,0.77787216,-0.62842255,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[155.155,44.997,0.000],[0.00000000,0.77787216,-0.62842255,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[155.155,44.997,5.000],[0.00000000,0.77787216,-0.62842255,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[155.155,44.997,5.000],[0.00000000,0.77787216,-0.62842255,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[155.155,44.997,6.000],[0.00000000,0.77787216,-0.62842255,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[155.155,44.997,15.000],[0.00000000,0.77787216,-0.62842255,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_562()
-    MoveL [[154.804,43.994,5.000],[0.00000000,0.86125868,-0.50816679,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[154.804,43.994,0.000],[0.00000000,0.86125868,-0.50816679,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[154.804,43.994,6.000],[0.00000000,0.86125868,-0.50816679,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[154.804,43.994,5.000],[0.00000000,0.86125868,-0.50816679,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[154.804,43.994,0.000],[0.00000000,0.86125868,-0.50816679,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[157.247,42.391,-1.827],[0.00000000,0.86125868,-0.50816679,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[159.691,40.788,-3.653],[0.00000000,0.86182428,-0.50720697,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[161.498,39.614,-5.000],[0.00000000,0.86224064,-0.50649884,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -1969,12 +2744,14 @@ MODULE Bristle_P006
     MoveL [[189.061,22.622,-3.653],[0.00000000,0.87750440,-0.47956858,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[191.461,21.281,-1.935],[0.00000000,0.87883799,-0.47712030,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[194.164,19.772,0.000],[0.00000000,0.87883799,-0.47712030,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[194.164,19.772,5.000],[0.00000000,0.87883799,-0.47712030,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[194.164,19.772,5.000],[0.00000000,0.87883799,-0.47712030,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[194.164,19.772,6.000],[0.00000000,0.87883799,-0.47712030,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[194.164,19.772,15.000],[0.00000000,0.87883799,-0.47712030,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_563()
-    MoveL [[151.572,39.069,5.000],[0.00000000,0.86125868,-0.50816679,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[151.572,39.069,0.000],[0.00000000,0.86125868,-0.50816679,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[151.572,39.069,6.000],[0.00000000,0.86125868,-0.50816679,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[151.572,39.069,5.000],[0.00000000,0.86125868,-0.50816679,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[151.572,39.069,0.000],[0.00000000,0.86125868,-0.50816679,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[154.016,37.465,-1.827],[0.00000000,0.86125868,-0.50816679,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[156.459,35.862,-3.653],[0.00000000,0.86182444,-0.50720669,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[158.266,34.688,-5.000],[0.00000000,0.86224093,-0.50649836,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -1995,12 +2772,14 @@ MODULE Bristle_P006
     MoveL [[186.189,17.478,-3.653],[0.00000000,0.87750614,-0.47956539,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[188.643,16.108,-1.896],[0.00000000,0.87883799,-0.47712030,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[191.292,14.629,0.000],[0.00000000,0.87883799,-0.47712030,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[191.292,14.629,5.000],[0.00000000,0.87883799,-0.47712030,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[191.292,14.629,5.000],[0.00000000,0.87883799,-0.47712030,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[191.292,14.629,6.000],[0.00000000,0.87883799,-0.47712030,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[191.292,14.629,15.000],[0.00000000,0.87883799,-0.47712030,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_564()
-    MoveL [[249.900,16.210,5.000],[0.00000000,0.55229641,-0.83364781,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[249.900,16.210,0.000],[0.00000000,0.55229641,-0.83364781,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,16.210,6.000],[0.00000000,0.55229641,-0.83364781,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,16.210,5.000],[0.00000000,0.55229641,-0.83364781,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,16.210,0.000],[0.00000000,0.55229641,-0.83364781,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[249.653,19.118,-1.824],[0.00000000,0.55229641,-0.83364781,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[249.405,22.025,-3.647],[0.00000000,0.55499428,-0.83185416,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[249.194,24.179,-5.000],[0.00000000,0.55699179,-0.83051800,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2019,12 +2798,14 @@ MODULE Bristle_P006
     MoveL [[246.286,57.503,-3.653],[0.00000000,0.54967649,-0.83537761,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[246.060,60.417,-1.827],[0.00000000,0.54920521,-0.83568752,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[245.834,63.331,0.000],[0.00000000,0.54920521,-0.83568752,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[245.834,63.331,5.000],[0.00000000,0.54920521,-0.83568752,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[245.834,63.331,5.000],[0.00000000,0.54920521,-0.83568752,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[245.834,63.331,6.000],[0.00000000,0.54920521,-0.83568752,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[245.834,63.331,15.000],[0.00000000,0.54920521,-0.83568752,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_565()
-    MoveL [[244.140,15.611,5.000],[0.00000000,0.55938229,-0.82890980,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[244.140,15.611,0.000],[0.00000000,0.55938229,-0.82890980,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[244.140,15.611,6.000],[0.00000000,0.55938229,-0.82890980,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[244.140,15.611,5.000],[0.00000000,0.55938229,-0.82890980,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[244.140,15.611,0.000],[0.00000000,0.55938229,-0.82890980,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[243.842,18.518,-1.827],[0.00000000,0.55938229,-0.82890980,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[243.545,21.425,-3.653],[0.00000000,0.55853483,-0.82948107,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[243.334,23.570,-5.000],[0.00000000,0.55790957,-0.82990175,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2043,12 +2824,14 @@ MODULE Bristle_P006
     MoveL [[240.414,57.047,-3.653],[0.00000000,0.54967654,-0.83537758,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[240.187,59.961,-1.827],[0.00000000,0.54920521,-0.83568752,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[239.961,62.874,0.000],[0.00000000,0.54920521,-0.83568752,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[239.961,62.874,5.000],[0.00000000,0.54920521,-0.83568752,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[239.961,62.874,5.000],[0.00000000,0.54920521,-0.83568752,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[239.961,62.874,6.000],[0.00000000,0.54920521,-0.83568752,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[239.961,62.874,15.000],[0.00000000,0.54920521,-0.83568752,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_566()
-    MoveL [[245.500,57.706,5.000],[0.00000000,0.79907625,-0.60122970,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[245.500,57.706,0.000],[0.00000000,0.79907625,-0.60122970,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[245.500,57.706,6.000],[0.00000000,0.79907625,-0.60122970,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[245.500,57.706,5.000],[0.00000000,0.79907625,-0.60122970,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[245.500,57.706,0.000],[0.00000000,0.79907625,-0.60122970,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[243.474,59.811,-1.827],[0.00000000,0.79907625,-0.60122970,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[241.447,61.917,-3.653],[0.00000000,0.80252338,-0.59662067,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[239.918,63.435,-5.000],[0.00000000,0.80504813,-0.59320950,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2070,12 +2853,14 @@ MODULE Bristle_P006
     MoveL [[213.001,86.325,-3.653],[0.00000000,0.84246704,-0.53874788,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[210.669,88.087,-1.827],[0.00000000,0.84388000,-0.53653196,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[208.338,89.849,0.000],[0.00000000,0.84388000,-0.53653196,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[208.338,89.849,5.000],[0.00000000,0.84388000,-0.53653196,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[208.338,89.849,5.000],[0.00000000,0.84388000,-0.53653196,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[208.338,89.849,6.000],[0.00000000,0.84388000,-0.53653196,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[208.338,89.849,15.000],[0.00000000,0.84388000,-0.53653196,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_567()
-    MoveL [[241.256,53.621,5.000],[0.00000000,0.79907625,-0.60122970,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[241.256,53.621,0.000],[0.00000000,0.79907625,-0.60122970,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[241.256,53.621,6.000],[0.00000000,0.79907625,-0.60122970,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[241.256,53.621,5.000],[0.00000000,0.79907625,-0.60122970,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[241.256,53.621,0.000],[0.00000000,0.79907625,-0.60122970,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[239.229,55.727,-1.827],[0.00000000,0.79907625,-0.60122970,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[237.203,57.833,-3.653],[0.00000000,0.80253036,-0.59661128,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[235.673,59.351,-5.000],[0.00000000,0.80506019,-0.59319313,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2097,12 +2882,14 @@ MODULE Bristle_P006
     MoveL [[209.449,81.625,-3.653],[0.00000000,0.84246786,-0.53874661,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[207.118,83.387,-1.827],[0.00000000,0.84388000,-0.53653196,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[204.786,85.149,0.000],[0.00000000,0.84388000,-0.53653196,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[204.786,85.149,5.000],[0.00000000,0.84388000,-0.53653196,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[204.786,85.149,5.000],[0.00000000,0.84388000,-0.53653196,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[204.786,85.149,6.000],[0.00000000,0.84388000,-0.53653196,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[204.786,85.149,15.000],[0.00000000,0.84388000,-0.53653196,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_568()
-    MoveL [[193.944,89.566,5.000],[0.00000000,0.84212791,-0.53927784,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[193.944,89.566,0.000],[0.00000000,0.84212791,-0.53927784,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[193.944,89.566,6.000],[0.00000000,0.84212791,-0.53927784,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[193.944,89.566,5.000],[0.00000000,0.84212791,-0.53927784,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[193.944,89.566,0.000],[0.00000000,0.84212791,-0.53927784,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[198.183,86.319,-3.338],[0.00000000,0.84212791,-0.53927784,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z0, tBrush \WObj:=wCanvas;
     MoveL [[198.584,86.012,-3.653],[0.00000000,0.84411556,-0.53616129,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z0, tBrush \WObj:=wCanvas;
     MoveL [[198.989,85.711,-3.969],[0.00000000,0.84609167,-0.53303742,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z0, tBrush \WObj:=wCanvas;
@@ -2141,12 +2928,14 @@ MODULE Bristle_P006
     MoveL [[228.236,73.505,-3.653],[0.00000000,0.92928315,-0.36936814,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[231.058,72.747,-1.827],[0.00000000,0.93089487,-0.36528720,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[233.881,71.989,0.000],[0.00000000,0.93089487,-0.36528720,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[233.881,71.989,5.000],[0.00000000,0.93089487,-0.36528720,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[233.881,71.989,5.000],[0.00000000,0.93089487,-0.36528720,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[233.881,71.989,6.000],[0.00000000,0.93089487,-0.36528720,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[233.881,71.989,15.000],[0.00000000,0.93089487,-0.36528720,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_569()
-    MoveL [[197.526,94.243,5.000],[0.00000000,0.84212791,-0.53927784,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[197.526,94.243,0.000],[0.00000000,0.84212791,-0.53927784,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[197.526,94.243,6.000],[0.00000000,0.84212791,-0.53927784,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[197.526,94.243,5.000],[0.00000000,0.84212791,-0.53927784,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[197.526,94.243,0.000],[0.00000000,0.84212791,-0.53927784,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[201.833,90.943,-3.391],[0.00000000,0.84212791,-0.53927784,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_25, tBrush \WObj:=wCanvas;
     MoveL [[202.166,90.688,-3.653],[0.00000000,0.84412127,-0.53615230,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_25, tBrush \WObj:=wCanvas;
     MoveL [[202.503,90.438,-3.915],[0.00000000,0.84610302,-0.53301939,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_25, tBrush \WObj:=wCanvas;
@@ -2185,12 +2974,14 @@ MODULE Bristle_P006
     MoveL [[229.764,79.195,-3.653],[0.00000000,0.92928561,-0.36936196,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[232.587,78.436,-1.827],[0.00000000,0.93089487,-0.36528720,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[235.409,77.678,0.000],[0.00000000,0.93089487,-0.36528720,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[235.409,77.678,5.000],[0.00000000,0.93089487,-0.36528720,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[235.409,77.678,5.000],[0.00000000,0.93089487,-0.36528720,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[235.409,77.678,6.000],[0.00000000,0.93089487,-0.36528720,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[235.409,77.678,15.000],[0.00000000,0.93089487,-0.36528720,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_570()
-    MoveL [[236.672,114.797,5.000],[0.00000000,0.98402190,-0.17804746,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[236.672,114.797,0.000],[0.00000000,0.98402190,-0.17804746,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[236.672,114.797,6.000],[0.00000000,0.98402190,-0.17804746,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[236.672,114.797,5.000],[0.00000000,0.98402190,-0.17804746,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[236.672,114.797,0.000],[0.00000000,0.98402190,-0.17804746,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[233.773,114.425,-1.827],[0.00000000,0.98402190,-0.17804746,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[230.874,114.054,-3.653],[0.00000000,0.98439418,-0.17597756,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[228.739,113.762,-5.000],[0.00000000,0.98466589,-0.17445080,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2217,12 +3008,14 @@ MODULE Bristle_P006
     MoveL [[201.756,108.406,-3.653],[0.00000000,0.99631852,-0.08572863,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_49, tBrush \WObj:=wCanvas;
     MoveL [[200.963,108.142,-3.131],[0.00000000,0.99664192,-0.08188340,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_49, tBrush \WObj:=wCanvas;
     MoveL [[196.210,106.558,0.000],[0.00000000,0.99664192,-0.08188340,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[196.210,106.558,5.000],[0.00000000,0.99664192,-0.08188340,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[196.210,106.558,5.000],[0.00000000,0.99664192,-0.08188340,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[196.210,106.558,6.000],[0.00000000,0.99664192,-0.08188340,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[196.210,106.558,15.000],[0.00000000,0.99664192,-0.08188340,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_571()
-    MoveL [[235.923,120.640,5.000],[0.00000000,0.98402190,-0.17804746,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[235.923,120.640,0.000],[0.00000000,0.98402190,-0.17804746,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[235.923,120.640,6.000],[0.00000000,0.98402190,-0.17804746,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[235.923,120.640,5.000],[0.00000000,0.98402190,-0.17804746,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[235.923,120.640,0.000],[0.00000000,0.98402190,-0.17804746,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[233.024,120.268,-1.827],[0.00000000,0.98402190,-0.17804746,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[230.126,119.896,-3.653],[0.00000000,0.98439445,-0.17597602,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[227.990,119.604,-5.000],[0.00000000,0.98466636,-0.17444813,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2249,12 +3042,14 @@ MODULE Bristle_P006
     MoveL [[199.894,113.994,-3.653],[0.00000000,0.99631975,-0.08571444,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_54, tBrush \WObj:=wCanvas;
     MoveL [[199.019,113.703,-3.077],[0.00000000,0.99664192,-0.08188340,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_54, tBrush \WObj:=wCanvas;
     MoveL [[194.349,112.147,0.000],[0.00000000,0.99664192,-0.08188340,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[194.349,112.147,5.000],[0.00000000,0.99664192,-0.08188340,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[194.349,112.147,5.000],[0.00000000,0.99664192,-0.08188340,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[194.349,112.147,6.000],[0.00000000,0.99664192,-0.08188340,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[194.349,112.147,15.000],[0.00000000,0.99664192,-0.08188340,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_572()
-    MoveL [[187.980,165.838,5.000],[0.00000000,0.88744704,-0.46090970,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[187.980,165.838,0.000],[0.00000000,0.88744704,-0.46090970,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[187.980,165.838,6.000],[0.00000000,0.88744704,-0.46090970,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[187.980,165.838,5.000],[0.00000000,0.88744704,-0.46090970,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[187.980,165.838,0.000],[0.00000000,0.88744704,-0.46090970,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[190.582,164.508,-1.827],[0.00000000,0.88744704,-0.46090970,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[193.184,163.177,-3.653],[0.00000000,0.89038267,-0.45521281,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[195.128,162.246,-5.000],[0.00000000,0.89252387,-0.45100017,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2273,12 +3068,14 @@ MODULE Bristle_P006
     MoveL [[223.584,151.135,-3.653],[0.00000000,0.92242979,-0.38616483,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[226.378,150.276,-1.827],[0.00000000,0.92418759,-0.38193887,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[229.171,149.417,0.000],[0.00000000,0.92418759,-0.38193887,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[229.171,149.417,5.000],[0.00000000,0.92418759,-0.38193887,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[229.171,149.417,5.000],[0.00000000,0.92418759,-0.38193887,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[229.171,149.417,6.000],[0.00000000,0.92418759,-0.38193887,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[229.171,149.417,15.000],[0.00000000,0.92418759,-0.38193887,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_573()
-    MoveL [[190.661,171.083,5.000],[0.00000000,0.88744704,-0.46090970,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[190.661,171.083,0.000],[0.00000000,0.88744704,-0.46090970,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[190.661,171.083,6.000],[0.00000000,0.88744704,-0.46090970,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[190.661,171.083,5.000],[0.00000000,0.88744704,-0.46090970,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[190.661,171.083,0.000],[0.00000000,0.88744704,-0.46090970,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[193.263,169.753,-1.827],[0.00000000,0.88744704,-0.46090970,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[195.866,168.423,-3.653],[0.00000000,0.89038540,-0.45520746,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[197.809,167.491,-5.000],[0.00000000,0.89252857,-0.45099086,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2297,12 +3094,14 @@ MODULE Bristle_P006
     MoveL [[225.316,156.765,-3.653],[0.00000000,0.92243089,-0.38616222,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[228.109,155.906,-1.827],[0.00000000,0.92418759,-0.38193887,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[230.903,155.047,0.000],[0.00000000,0.92418759,-0.38193887,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[230.903,155.047,5.000],[0.00000000,0.92418759,-0.38193887,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[230.903,155.047,5.000],[0.00000000,0.92418759,-0.38193887,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[230.903,155.047,6.000],[0.00000000,0.92418759,-0.38193887,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[230.903,155.047,15.000],[0.00000000,0.92418759,-0.38193887,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_574()
-    MoveL [[225.905,163.548,5.000],[0.00000000,0.95923451,-0.28261133,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[225.905,163.548,0.000],[0.00000000,0.95923451,-0.28261133,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[225.905,163.548,6.000],[0.00000000,0.95923451,-0.28261133,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[225.905,163.548,5.000],[0.00000000,0.95923451,-0.28261133,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[225.905,163.548,0.000],[0.00000000,0.95923451,-0.28261133,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[222.994,163.804,-1.827],[0.00000000,0.95923451,-0.28261133,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[220.083,164.059,-3.653],[0.00000000,0.95848845,-0.28513136,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[217.938,164.270,-5.000],[0.00000000,0.95793410,-0.28698826,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2323,12 +3122,14 @@ MODULE Bristle_P006
     MoveL [[189.201,168.748,-3.653],[0.00000000,0.93411823,-0.35696378,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[186.825,169.375,-2.117],[0.00000000,0.93170512,-0.36321559,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[183.550,170.239,0.000],[0.00000000,0.93170512,-0.36321559,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[183.550,170.239,5.000],[0.00000000,0.93170512,-0.36321559,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[183.550,170.239,5.000],[0.00000000,0.93170512,-0.36321559,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[183.550,170.239,6.000],[0.00000000,0.93170512,-0.36321559,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[183.550,170.239,15.000],[0.00000000,0.93170512,-0.36321559,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_575()
-    MoveL [[225.390,157.680,5.000],[0.00000000,0.95923451,-0.28261133,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[225.390,157.680,0.000],[0.00000000,0.95923451,-0.28261133,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[225.390,157.680,6.000],[0.00000000,0.95923451,-0.28261133,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[225.390,157.680,5.000],[0.00000000,0.95923451,-0.28261133,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[225.390,157.680,0.000],[0.00000000,0.95923451,-0.28261133,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[222.479,157.935,-1.827],[0.00000000,0.95923451,-0.28261133,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[219.567,158.191,-3.653],[0.00000000,0.95848788,-0.28513327,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[217.423,158.402,-5.000],[0.00000000,0.95793310,-0.28699159,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2349,12 +3150,14 @@ MODULE Bristle_P006
     MoveL [[187.699,163.052,-3.653],[0.00000000,0.93411001,-0.35698529,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[185.179,163.717,-2.024],[0.00000000,0.93170512,-0.36321559,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[182.047,164.543,0.000],[0.00000000,0.93170512,-0.36321559,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[182.047,164.543,5.000],[0.00000000,0.93170512,-0.36321559,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[182.047,164.543,5.000],[0.00000000,0.93170512,-0.36321559,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[182.047,164.543,6.000],[0.00000000,0.93170512,-0.36321559,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[182.047,164.543,15.000],[0.00000000,0.93170512,-0.36321559,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_576()
-    MoveL [[157.737,189.883,5.000],[0.00000000,0.79696348,-0.60402749,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[157.737,189.883,0.000],[0.00000000,0.79696348,-0.60402749,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[157.737,189.883,6.000],[0.00000000,0.79696348,-0.60402749,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[157.737,189.883,5.000],[0.00000000,0.79696348,-0.60402749,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[157.737,189.883,0.000],[0.00000000,0.79696348,-0.60402749,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[154.993,192.774,-2.491],[0.00000000,0.79696348,-0.60402749,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[153.713,194.123,-3.653],[0.00000000,0.79360877,-0.60842840,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[152.464,195.500,-4.815],[0.00000000,0.79022977,-0.61281067,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
@@ -2396,12 +3199,14 @@ MODULE Bristle_P006
     MoveL [[124.897,247.547,-1.552],[0.00000000,0.64962094,-0.76025827,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
     MoveL [[124.501,248.723,-0.776],[0.00000000,0.64779954,-0.76181084,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
     MoveL [[124.106,249.900,0.000],[0.00000000,0.64779954,-0.76181084,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[124.106,249.900,5.000],[0.00000000,0.64779954,-0.76181084,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[124.106,249.900,5.000],[0.00000000,0.64779954,-0.76181084,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[124.106,249.900,6.000],[0.00000000,0.64779954,-0.76181084,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[124.106,249.900,15.000],[0.00000000,0.64779954,-0.76181084,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_577()
-    MoveL [[162.010,193.937,5.000],[0.00000000,0.79696348,-0.60402749,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[162.010,193.937,0.000],[0.00000000,0.79696348,-0.60402749,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[162.010,193.937,6.000],[0.00000000,0.79696348,-0.60402749,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[162.010,193.937,5.000],[0.00000000,0.79696348,-0.60402749,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[162.010,193.937,0.000],[0.00000000,0.79696348,-0.60402749,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[159.178,196.922,-2.572],[0.00000000,0.79696348,-0.60402749,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[157.987,198.177,-3.653],[0.00000000,0.79360607,-0.60843193,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[156.823,199.459,-4.735],[0.00000000,0.79022431,-0.61281770,0.00000000],[0,0,-3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_25, tBrush \WObj:=wCanvas;
@@ -2443,12 +3248,14 @@ MODULE Bristle_P006
     MoveL [[130.503,249.353,-0.366],[0.00000000,0.65720508,-0.75371180,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
     MoveL [[130.399,249.627,-0.183],[0.00000000,0.66293941,-0.74867305,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
     MoveL [[130.295,249.900,0.000],[0.00000000,0.66293941,-0.74867305,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[130.295,249.900,5.000],[0.00000000,0.66293941,-0.74867305,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[130.295,249.900,5.000],[0.00000000,0.66293941,-0.74867305,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[130.295,249.900,6.000],[0.00000000,0.66293941,-0.74867305,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[130.295,249.900,15.000],[0.00000000,0.66293941,-0.74867305,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_578()
-    MoveL [[142.821,172.817,5.000],[0.00000000,0.55721531,-0.83036805,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[142.821,172.817,0.000],[0.00000000,0.55721531,-0.83036805,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[142.821,172.817,6.000],[0.00000000,0.55721531,-0.83036805,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[142.821,172.817,5.000],[0.00000000,0.55721531,-0.83036805,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[142.821,172.817,0.000],[0.00000000,0.55721531,-0.83036805,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[143.937,168.276,-2.922],[0.00000000,0.55721531,-0.83036805,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[144.730,165.048,-5.000],[0.00000000,0.56108486,-0.82775828,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[144.911,164.311,-5.000],[0.00000000,0.56196651,-0.82715998,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2487,12 +3294,14 @@ MODULE Bristle_P006
     MoveL [[160.979,127.095,-5.000],[0.00000000,0.71587908,-0.69822428,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
     MoveL [[161.301,126.679,-4.671],[0.00000000,0.71770110,-0.69635129,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
     MoveL [[165.883,120.774,0.000],[0.00000000,0.71770110,-0.69635129,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[165.883,120.774,5.000],[0.00000000,0.71770110,-0.69635129,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[165.883,120.774,5.000],[0.00000000,0.71770110,-0.69635129,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[165.883,120.774,6.000],[0.00000000,0.71770110,-0.69635129,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[165.883,120.774,15.000],[0.00000000,0.71770110,-0.69635129,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_579()
-    MoveL [[135.249,173.591,5.000],[0.00000000,0.55721531,-0.83036805,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[135.249,173.591,0.000],[0.00000000,0.55721531,-0.83036805,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[135.249,173.591,6.000],[0.00000000,0.55721531,-0.83036805,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[135.249,173.591,5.000],[0.00000000,0.55721531,-0.83036805,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[135.249,173.591,0.000],[0.00000000,0.55721531,-0.83036805,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[136.935,166.731,-4.415],[0.00000000,0.55721531,-0.83036805,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_55, tBrush \WObj:=wCanvas;
     MoveL [[137.158,165.822,-5.000],[0.00000000,0.55826364,-0.82966361,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_55, tBrush \WObj:=wCanvas;
     MoveL [[137.950,162.600,-5.000],[0.00000000,0.56197350,-0.82715523,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
@@ -2531,12 +3340,14 @@ MODULE Bristle_P006
     MoveL [[155.748,122.143,-5.000],[0.00000000,0.71770110,-0.69635129,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
     MoveL [[156.884,120.678,-5.000],[0.00000000,0.71770110,-0.69635129,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_93, tBrush \WObj:=wCanvas;
     MoveL [[161.788,114.358,0.000],[0.00000000,0.71770110,-0.69635129,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[161.788,114.358,5.000],[0.00000000,0.71770110,-0.69635129,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[161.788,114.358,5.000],[0.00000000,0.71770110,-0.69635129,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[161.788,114.358,6.000],[0.00000000,0.71770110,-0.69635129,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[161.788,114.358,15.000],[0.00000000,0.71770110,-0.69635129,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_580()
-    MoveL [[128.899,169.395,5.000],[0.00000000,0.55721531,-0.83036805,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[128.899,169.395,0.000],[0.00000000,0.55721531,-0.83036805,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[128.899,169.395,6.000],[0.00000000,0.55721531,-0.83036805,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[128.899,169.395,5.000],[0.00000000,0.55721531,-0.83036805,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[128.899,169.395,0.000],[0.00000000,0.55721531,-0.83036805,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[129.944,165.142,-2.737],[0.00000000,0.55721531,-0.83036805,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[130.808,161.627,-5.000],[0.00000000,0.56115555,-0.82771037,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[130.989,160.889,-5.000],[0.00000000,0.56197996,-0.82715085,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2575,12 +3386,14 @@ MODULE Bristle_P006
     MoveL [[149.652,118.306,-5.000],[0.00000000,0.71531488,-0.69880228,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[150.195,117.606,-4.447],[0.00000000,0.71770110,-0.69635129,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_52, tBrush \WObj:=wCanvas;
     MoveL [[154.556,111.986,0.000],[0.00000000,0.71770110,-0.69635129,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[154.556,111.986,5.000],[0.00000000,0.71770110,-0.69635129,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[154.556,111.986,5.000],[0.00000000,0.71770110,-0.69635129,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[154.556,111.986,6.000],[0.00000000,0.71770110,-0.69635129,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[154.556,111.986,15.000],[0.00000000,0.71770110,-0.69635129,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_581()
-    MoveL [[165.869,102.556,5.000],[0.00000000,0.24558072,-0.96937614,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[165.869,102.556,0.000],[0.00000000,0.24558072,-0.96937614,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[165.869,102.556,6.000],[0.00000000,0.24558072,-0.96937614,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[165.869,102.556,5.000],[0.00000000,0.24558072,-0.96937614,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[165.869,102.556,0.000],[0.00000000,0.24558072,-0.96937614,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[163.928,100.929,-1.583],[0.00000000,0.24558072,-0.96937614,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[161.987,99.302,-3.166],[0.00000000,0.23428864,-0.97216708,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[159.973,97.767,-4.749],[0.00000000,0.21478954,-0.97666036,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
@@ -2607,12 +3420,14 @@ MODULE Bristle_P006
     MoveL [[123.659,68.913,-5.000],[0.00000000,0.06492913,-0.99788988,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[122.363,67.597,-3.846],[0.00000000,0.08169897,-0.99665705,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[118.047,63.212,0.000],[0.00000000,0.08169897,-0.99665705,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[118.047,63.212,5.000],[0.00000000,0.08169897,-0.99665705,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[118.047,63.212,5.000],[0.00000000,0.08169897,-0.99665705,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[118.047,63.212,6.000],[0.00000000,0.08169897,-0.99665705,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[118.047,63.212,15.000],[0.00000000,0.08169897,-0.99665705,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_582()
-    MoveL [[169.666,100.329,5.000],[0.00000000,0.24558072,-0.96937614,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[169.666,100.329,0.000],[0.00000000,0.24558072,-0.96937614,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[169.666,100.329,6.000],[0.00000000,0.24558072,-0.96937614,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[169.666,100.329,5.000],[0.00000000,0.24558072,-0.96937614,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[169.666,100.329,0.000],[0.00000000,0.24558072,-0.96937614,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[167.158,98.227,-2.045],[0.00000000,0.24558072,-0.96937614,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[164.650,96.125,-4.091],[0.00000000,0.24649999,-0.96914279,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
     MoveL [[163.539,95.186,-5.000],[0.00000000,0.24222071,-0.97022118,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
@@ -2639,12 +3454,14 @@ MODULE Bristle_P006
     MoveL [[127.534,62.630,-5.000],[0.00000000,0.08169897,-0.99665705,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
     MoveL [[126.972,62.060,-5.000],[0.00000000,0.08169897,-0.99665705,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
     MoveL [[121.360,56.359,0.000],[0.00000000,0.08169897,-0.99665705,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[121.360,56.359,5.000],[0.00000000,0.08169897,-0.99665705,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[121.360,56.359,5.000],[0.00000000,0.08169897,-0.99665705,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[121.360,56.359,6.000],[0.00000000,0.08169897,-0.99665705,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[121.360,56.359,15.000],[0.00000000,0.08169897,-0.99665705,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_583()
-    MoveL [[171.195,96.202,5.000],[0.00000000,0.24558072,-0.96937614,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[171.195,96.202,0.000],[0.00000000,0.24558072,-0.96937614,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[171.195,96.202,6.000],[0.00000000,0.24558072,-0.96937614,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[171.195,96.202,5.000],[0.00000000,0.24558072,-0.96937614,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[171.195,96.202,0.000],[0.00000000,0.24558072,-0.96937614,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[169.254,94.575,-1.583],[0.00000000,0.24558072,-0.96937614,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[167.313,92.948,-3.166],[0.00000000,0.25877024,-0.96593890,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[165.463,91.218,-4.749],[0.00000000,0.26377423,-0.96458445,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
@@ -2672,12 +3489,14 @@ MODULE Bristle_P006
     MoveL [[133.876,58.855,-5.000],[0.00000000,0.09480904,-0.99549548,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[132.691,57.651,-3.944],[0.00000000,0.08169897,-0.99665705,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[128.264,53.154,0.000],[0.00000000,0.08169897,-0.99665705,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[128.264,53.154,5.000],[0.00000000,0.08169897,-0.99665705,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[128.264,53.154,5.000],[0.00000000,0.08169897,-0.99665705,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[128.264,53.154,6.000],[0.00000000,0.08169897,-0.99665705,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[128.264,53.154,15.000],[0.00000000,0.08169897,-0.99665705,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_584()
-    MoveL [[138.937,64.646,5.000],[0.00000000,0.48886397,-0.87236003,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[138.937,64.646,0.000],[0.00000000,0.48886397,-0.87236003,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[138.937,64.646,6.000],[0.00000000,0.48886397,-0.87236003,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[138.937,64.646,5.000],[0.00000000,0.48886397,-0.87236003,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[138.937,64.646,0.000],[0.00000000,0.48886397,-0.87236003,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[138.751,61.729,-1.827],[0.00000000,0.48886397,-0.87236003,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[138.564,58.812,-3.653],[0.00000000,0.48821949,-0.87272088,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[138.421,56.662,-5.000],[0.00000000,0.48774411,-0.87298664,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2698,12 +3517,14 @@ MODULE Bristle_P006
     MoveL [[136.647,35.782,-3.653],[0.00000000,0.46443862,-0.88560531,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_96, tBrush \WObj:=wCanvas;
     MoveL [[136.443,34.159,-2.631],[0.00000000,0.46175696,-0.88700649,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_96, tBrush \WObj:=wCanvas;
     MoveL [[135.916,29.983,0.000],[0.00000000,0.46175696,-0.88700649,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[135.916,29.983,5.000],[0.00000000,0.46175696,-0.88700649,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[135.916,29.983,5.000],[0.00000000,0.46175696,-0.88700649,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[135.916,29.983,6.000],[0.00000000,0.46175696,-0.88700649,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[135.916,29.983,15.000],[0.00000000,0.46175696,-0.88700649,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_585()
-    MoveL [[133.058,65.021,5.000],[0.00000000,0.48886397,-0.87236003,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[133.058,65.021,0.000],[0.00000000,0.48886397,-0.87236003,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[133.058,65.021,6.000],[0.00000000,0.48886397,-0.87236003,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[133.058,65.021,5.000],[0.00000000,0.48886397,-0.87236003,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[133.058,65.021,0.000],[0.00000000,0.48886397,-0.87236003,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[132.872,62.104,-1.827],[0.00000000,0.48886397,-0.87236003,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[132.686,59.188,-3.653],[0.00000000,0.48821974,-0.87272074,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[132.542,57.037,-5.000],[0.00000000,0.48774454,-0.87298641,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2724,12 +3545,14 @@ MODULE Bristle_P006
     MoveL [[130.803,36.518,-3.653],[0.00000000,0.46444909,-0.88559982,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_93, tBrush \WObj:=wCanvas;
     MoveL [[130.606,34.960,-2.671],[0.00000000,0.46175696,-0.88700649,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_93, tBrush \WObj:=wCanvas;
     MoveL [[130.072,30.719,0.000],[0.00000000,0.46175696,-0.88700649,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[130.072,30.719,5.000],[0.00000000,0.46175696,-0.88700649,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[130.072,30.719,5.000],[0.00000000,0.46175696,-0.88700649,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[130.072,30.719,6.000],[0.00000000,0.46175696,-0.88700649,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[130.072,30.719,15.000],[0.00000000,0.46175696,-0.88700649,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_586()
-    MoveL [[146.867,54.786,5.000],[0.00000000,0.14135590,0.98995884,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[146.867,54.786,0.000],[0.00000000,0.14135590,0.98995884,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[146.867,54.786,6.000],[0.00000000,0.14135590,0.98995884,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[146.867,54.786,5.000],[0.00000000,0.14135590,0.98995884,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[146.867,54.786,0.000],[0.00000000,0.14135590,0.98995884,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[144.004,54.200,-1.827],[0.00000000,0.14135590,0.98995884,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[141.140,53.614,-3.653],[0.00000000,0.13923977,0.99025870,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[139.033,53.164,-5.000],[0.00000000,0.13767902,0.99047690,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2751,12 +3574,14 @@ MODULE Bristle_P006
     MoveL [[102.367,43.659,-3.653],[0.00000000,0.08425304,0.99644439,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[99.598,42.725,-1.827],[0.00000000,0.07986797,0.99680545,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[96.829,41.790,0.000],[0.00000000,0.07986797,0.99680545,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[96.829,41.790,5.000],[0.00000000,0.07986797,0.99680545,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[96.829,41.790,5.000],[0.00000000,0.07986797,0.99680545,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[96.829,41.790,6.000],[0.00000000,0.07986797,0.99680545,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[96.829,41.790,15.000],[0.00000000,0.07986797,0.99680545,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_587()
-    MoveL [[145.686,60.557,5.000],[0.00000000,0.14135590,0.98995884,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[145.686,60.557,0.000],[0.00000000,0.14135590,0.98995884,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[145.686,60.557,6.000],[0.00000000,0.14135590,0.98995884,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[145.686,60.557,5.000],[0.00000000,0.14135590,0.98995884,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[145.686,60.557,0.000],[0.00000000,0.14135590,0.98995884,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[142.823,59.971,-1.827],[0.00000000,0.14135590,0.98995884,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[139.960,59.386,-3.653],[0.00000000,0.13923893,0.99025882,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[137.852,58.936,-5.000],[0.00000000,0.13767755,0.99047710,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2778,12 +3603,14 @@ MODULE Bristle_P006
     MoveL [[100.483,49.241,-3.653],[0.00000000,0.08424740,0.99644487,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[97.714,48.306,-1.827],[0.00000000,0.07986797,0.99680545,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[94.945,47.371,0.000],[0.00000000,0.07986797,0.99680545,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[94.945,47.371,5.000],[0.00000000,0.07986797,0.99680545,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[94.945,47.371,5.000],[0.00000000,0.07986797,0.99680545,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[94.945,47.371,6.000],[0.00000000,0.07986797,0.99680545,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[94.945,47.371,15.000],[0.00000000,0.07986797,0.99680545,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_588()
-    MoveL [[108.553,82.044,5.000],[0.00000000,0.60524866,0.79603647,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[108.553,82.044,0.000],[0.00000000,0.60524866,0.79603647,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[108.553,82.044,6.000],[0.00000000,0.60524866,0.79603647,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[108.553,82.044,5.000],[0.00000000,0.60524866,0.79603647,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[108.553,82.044,0.000],[0.00000000,0.60524866,0.79603647,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[105.011,85.800,-3.227],[0.00000000,0.60524866,0.79603647,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
     MoveL [[104.543,86.296,-3.653],[0.00000000,0.60788410,0.79402576,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
     MoveL [[104.082,86.798,-4.079],[0.00000000,0.61051287,0.79200633,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
@@ -2837,12 +3664,14 @@ MODULE Bristle_P006
     MoveL [[93.779,104.427,-3.653],[0.00000000,0.76376871,0.64549002,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_39, tBrush \WObj:=wCanvas;
     MoveL [[93.574,105.063,-3.235],[0.00000000,0.76597856,0.64286612,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_39, tBrush \WObj:=wCanvas;
     MoveL [[91.989,109.991,0.000],[0.00000000,0.76597856,0.64286612,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[91.989,109.991,5.000],[0.00000000,0.76597856,0.64286612,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[91.989,109.991,5.000],[0.00000000,0.76597856,0.64286612,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[91.989,109.991,6.000],[0.00000000,0.76597856,0.64286612,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[91.989,109.991,15.000],[0.00000000,0.76597856,0.64286612,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_589()
-    MoveL [[104.268,78.002,5.000],[0.00000000,0.60524866,0.79603647,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[104.268,78.002,0.000],[0.00000000,0.60524866,0.79603647,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[104.268,78.002,6.000],[0.00000000,0.60524866,0.79603647,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[104.268,78.002,5.000],[0.00000000,0.60524866,0.79603647,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[104.268,78.002,0.000],[0.00000000,0.60524866,0.79603647,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[100.779,81.701,-3.178],[0.00000000,0.60524866,0.79603647,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
     MoveL [[100.257,82.254,-3.653],[0.00000000,0.60788508,0.79402502,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
     MoveL [[99.743,82.814,-4.128],[0.00000000,0.61051481,0.79200484,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
@@ -2896,12 +3725,14 @@ MODULE Bristle_P006
     MoveL [[88.171,102.623,-3.653],[0.00000000,0.76376811,0.64549073,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_44, tBrush \WObj:=wCanvas;
     MoveL [[87.942,103.337,-3.185],[0.00000000,0.76597856,0.64286612,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_44, tBrush \WObj:=wCanvas;
     MoveL [[86.382,108.188,0.000],[0.00000000,0.76597856,0.64286612,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[86.382,108.188,5.000],[0.00000000,0.76597856,0.64286612,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[86.382,108.188,5.000],[0.00000000,0.76597856,0.64286612,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[86.382,108.188,6.000],[0.00000000,0.76597856,0.64286612,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[86.382,108.188,15.000],[0.00000000,0.76597856,0.64286612,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_590()
-    MoveL [[82.259,98.292,5.000],[0.00000000,0.63606553,0.77163505,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[82.259,98.292,0.000],[0.00000000,0.63606553,0.77163505,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[82.259,98.292,6.000],[0.00000000,0.63606553,0.77163505,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[82.259,98.292,5.000],[0.00000000,0.63606553,0.77163505,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[82.259,98.292,0.000],[0.00000000,0.63606553,0.77163505,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[79.309,101.958,-2.941],[0.00000000,0.63606553,0.77163505,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_67, tBrush \WObj:=wCanvas;
     MoveL [[78.595,102.846,-3.653],[0.00000000,0.64091738,0.76760987,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_67, tBrush \WObj:=wCanvas;
     MoveL [[77.903,103.752,-4.366],[0.00000000,0.64574375,0.76355419,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_6, tBrush \WObj:=wCanvas;
@@ -2937,12 +3768,14 @@ MODULE Bristle_P006
     MoveL [[67.101,126.530,-3.653],[0.00000000,0.77183230,0.63582616,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
     MoveL [[66.669,128.000,-2.695],[0.00000000,0.77413544,0.63302000,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
     MoveL [[65.454,132.138,0.000],[0.00000000,0.77413544,0.63302000,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[65.454,132.138,5.000],[0.00000000,0.77413544,0.63302000,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[65.454,132.138,5.000],[0.00000000,0.77413544,0.63302000,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[65.454,132.138,6.000],[0.00000000,0.77413544,0.63302000,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[65.454,132.138,15.000],[0.00000000,0.77413544,0.63302000,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_591()
-    MoveL [[77.669,94.600,5.000],[0.00000000,0.63606553,0.77163505,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[77.669,94.600,0.000],[0.00000000,0.63606553,0.77163505,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[77.669,94.600,6.000],[0.00000000,0.63606553,0.77163505,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[77.669,94.600,5.000],[0.00000000,0.63606553,0.77163505,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[77.669,94.600,0.000],[0.00000000,0.63606553,0.77163505,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[74.812,98.151,-2.849],[0.00000000,0.63606553,0.77163505,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_76, tBrush \WObj:=wCanvas;
     MoveL [[74.005,99.154,-3.653],[0.00000000,0.64091032,0.76761577,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_76, tBrush \WObj:=wCanvas;
     MoveL [[73.224,100.176,-4.457],[0.00000000,0.64572972,0.76356606,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_51, tBrush \WObj:=wCanvas;
@@ -2978,12 +3811,14 @@ MODULE Bristle_P006
     MoveL [[61.449,124.870,-3.653],[0.00000000,0.77183031,0.63582858,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_95, tBrush \WObj:=wCanvas;
     MoveL [[60.993,126.424,-2.641],[0.00000000,0.77413544,0.63302000,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_95, tBrush \WObj:=wCanvas;
     MoveL [[59.802,130.479,0.000],[0.00000000,0.77413544,0.63302000,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[59.802,130.479,5.000],[0.00000000,0.77413544,0.63302000,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[59.802,130.479,5.000],[0.00000000,0.77413544,0.63302000,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[59.802,130.479,6.000],[0.00000000,0.77413544,0.63302000,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[59.802,130.479,15.000],[0.00000000,0.77413544,0.63302000,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_592()
-    MoveL [[54.621,127.702,5.000],[0.00000000,0.78386192,0.62093517,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[54.621,127.702,0.000],[0.00000000,0.78386192,0.62093517,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[54.621,127.702,6.000],[0.00000000,0.78386192,0.62093517,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[54.621,127.702,5.000],[0.00000000,0.78386192,0.62093517,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[54.621,127.702,0.000],[0.00000000,0.78386192,0.62093517,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[53.886,130.530,-1.827],[0.00000000,0.78386192,0.62093517,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[53.150,133.358,-3.653],[0.00000000,0.77981504,0.62600999,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[52.553,135.429,-5.000],[0.00000000,0.77680997,0.62973508,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3002,12 +3837,14 @@ MODULE Bristle_P006
     MoveL [[38.784,171.771,-3.653],[0.00000000,0.72090125,0.69303779,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[37.490,174.392,-1.827],[0.00000000,0.71659170,0.69749289,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[36.197,177.013,0.000],[0.00000000,0.71659170,0.69749289,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[36.197,177.013,5.000],[0.00000000,0.71659170,0.69749289,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[36.197,177.013,5.000],[0.00000000,0.71659170,0.69749289,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[36.197,177.013,6.000],[0.00000000,0.71659170,0.69749289,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[36.197,177.013,15.000],[0.00000000,0.71659170,0.69749289,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_593()
-    MoveL [[60.322,129.185,5.000],[0.00000000,0.78386192,0.62093517,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[60.322,129.185,0.000],[0.00000000,0.78386192,0.62093517,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[60.322,129.185,6.000],[0.00000000,0.78386192,0.62093517,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[60.322,129.185,5.000],[0.00000000,0.78386192,0.62093517,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[60.322,129.185,0.000],[0.00000000,0.78386192,0.62093517,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[59.586,132.013,-1.827],[0.00000000,0.78386192,0.62093517,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[58.850,134.842,-3.653],[0.00000000,0.77981520,0.62600979,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[58.254,136.912,-5.000],[0.00000000,0.77681025,0.62973473,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3026,12 +3863,14 @@ MODULE Bristle_P006
     MoveL [[44.066,174.379,-3.653],[0.00000000,0.72090188,0.69303714,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[42.773,176.999,-1.827],[0.00000000,0.71659170,0.69749289,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[41.479,179.620,0.000],[0.00000000,0.71659170,0.69749289,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[41.479,179.620,5.000],[0.00000000,0.71659170,0.69749289,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[41.479,179.620,5.000],[0.00000000,0.71659170,0.69749289,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[41.479,179.620,6.000],[0.00000000,0.71659170,0.69749289,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[41.479,179.620,15.000],[0.00000000,0.71659170,0.69749289,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_594()
-    MoveL [[68.688,179.972,5.000],[0.00000000,0.86042182,0.50958246,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[68.688,179.972,0.000],[0.00000000,0.86042182,0.50958246,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[68.688,179.972,6.000],[0.00000000,0.86042182,0.50958246,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[68.688,179.972,5.000],[0.00000000,0.86042182,0.50958246,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[68.688,179.972,0.000],[0.00000000,0.86042182,0.50958246,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[68.641,177.050,-1.827],[0.00000000,0.86042182,0.50958246,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[68.595,174.128,-3.653],[0.00000000,0.86044859,0.50953727,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[68.560,171.973,-5.000],[0.00000000,0.86046832,0.50950395,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3052,12 +3891,14 @@ MODULE Bristle_P006
     MoveL [[68.145,148.017,-3.653],[0.00000000,0.86133335,0.50804021,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[68.106,146.087,-2.447],[0.00000000,0.86142315,0.50788794,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[68.029,142.173,0.000],[0.00000000,0.86142315,0.50788794,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[68.029,142.173,5.000],[0.00000000,0.86142315,0.50788794,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[68.029,142.173,5.000],[0.00000000,0.86142315,0.50788794,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[68.029,142.173,6.000],[0.00000000,0.86142315,0.50788794,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[68.029,142.173,15.000],[0.00000000,0.86142315,0.50788794,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_595()
-    MoveL [[62.798,180.066,5.000],[0.00000000,0.86042182,0.50958246,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[62.798,180.066,0.000],[0.00000000,0.86042182,0.50958246,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[62.798,180.066,6.000],[0.00000000,0.86042182,0.50958246,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[62.798,180.066,5.000],[0.00000000,0.86042182,0.50958246,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[62.798,180.066,0.000],[0.00000000,0.86042182,0.50958246,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[62.752,177.144,-1.827],[0.00000000,0.86042182,0.50958246,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[62.705,174.222,-3.653],[0.00000000,0.86044859,0.50953727,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[62.670,172.067,-5.000],[0.00000000,0.86046832,0.50950395,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3078,12 +3919,14 @@ MODULE Bristle_P006
     MoveL [[62.255,148.133,-3.653],[0.00000000,0.86133334,0.50804023,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[62.217,146.208,-2.449],[0.00000000,0.86142315,0.50788794,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[62.139,142.290,0.000],[0.00000000,0.86142315,0.50788794,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[62.139,142.290,5.000],[0.00000000,0.86142315,0.50788794,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[62.139,142.290,5.000],[0.00000000,0.86142315,0.50788794,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[62.139,142.290,6.000],[0.00000000,0.86142315,0.50788794,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[62.139,142.290,15.000],[0.00000000,0.86142315,0.50788794,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_596()
-    MoveL [[80.180,159.490,5.000],[0.00000000,0.42820440,0.90368191,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[80.180,159.490,0.000],[0.00000000,0.42820440,0.90368191,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[80.180,159.490,6.000],[0.00000000,0.42820440,0.90368191,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[80.180,159.490,5.000],[0.00000000,0.42820440,0.90368191,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[80.180,159.490,0.000],[0.00000000,0.42820440,0.90368191,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[77.488,160.627,-1.827],[0.00000000,0.42820440,0.90368191,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[74.796,161.763,-3.653],[0.00000000,0.43238605,0.90168859,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[72.826,162.638,-5.000],[0.00000000,0.43546348,0.90020640,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3116,12 +3959,14 @@ MODULE Bristle_P006
     MoveL [[40.377,181.983,-3.653],[0.00000000,0.56921213,0.82219070,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
     MoveL [[39.391,182.876,-2.822],[0.00000000,0.57346223,0.81923200,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
     MoveL [[36.045,185.907,0.000],[0.00000000,0.57346223,0.81923200,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[36.045,185.907,5.000],[0.00000000,0.57346223,0.81923200,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[36.045,185.907,5.000],[0.00000000,0.57346223,0.81923200,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[36.045,185.907,6.000],[0.00000000,0.57346223,0.81923200,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[36.045,185.907,15.000],[0.00000000,0.57346223,0.81923200,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_597()
-    MoveL [[77.889,154.063,5.000],[0.00000000,0.42820440,0.90368191,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[77.889,154.063,0.000],[0.00000000,0.42820440,0.90368191,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[77.889,154.063,6.000],[0.00000000,0.42820440,0.90368191,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[77.889,154.063,5.000],[0.00000000,0.42820440,0.90368191,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[77.889,154.063,0.000],[0.00000000,0.42820440,0.90368191,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[75.197,155.200,-1.827],[0.00000000,0.42820440,0.90368191,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[72.504,156.337,-3.653],[0.00000000,0.43238999,0.90168670,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[70.535,157.212,-5.000],[0.00000000,0.43547032,0.90020309,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3154,12 +3999,14 @@ MODULE Bristle_P006
     MoveL [[36.423,177.617,-3.653],[0.00000000,0.56921887,0.82218604,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_85, tBrush \WObj:=wCanvas;
     MoveL [[35.348,178.590,-2.747],[0.00000000,0.57346223,0.81923200,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_85, tBrush \WObj:=wCanvas;
     MoveL [[32.091,181.541,0.000],[0.00000000,0.57346223,0.81923200,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[32.091,181.541,5.000],[0.00000000,0.57346223,0.81923200,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[32.091,181.541,5.000],[0.00000000,0.57346223,0.81923200,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[32.091,181.541,6.000],[0.00000000,0.57346223,0.81923200,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[32.091,181.541,15.000],[0.00000000,0.57346223,0.81923200,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_598()
-    MoveL [[31.159,205.396,5.000],[0.00000000,0.73816720,0.67461780,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[31.159,205.396,0.000],[0.00000000,0.73816720,0.67461780,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[31.159,205.396,6.000],[0.00000000,0.73816720,0.67461780,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[31.159,205.396,5.000],[0.00000000,0.73816720,0.67461780,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[31.159,205.396,0.000],[0.00000000,0.73816720,0.67461780,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[29.579,209.180,-2.563],[0.00000000,0.73816720,0.67461780,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[28.907,210.790,-3.653],[0.00000000,0.74120915,0.67127415,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[28.264,212.412,-4.744],[0.00000000,0.74423596,0.66791679,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
@@ -3186,12 +4033,14 @@ MODULE Bristle_P006
     MoveL [[21.089,239.903,-3.653],[0.00000000,0.81086355,0.58523526,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[20.645,242.792,-1.827],[0.00000000,0.81456728,0.58006909,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[20.202,245.680,0.000],[0.00000000,0.81456728,0.58006909,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[20.202,245.680,5.000],[0.00000000,0.81456728,0.58006909,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[20.202,245.680,5.000],[0.00000000,0.81456728,0.58006909,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[20.202,245.680,6.000],[0.00000000,0.81456728,0.58006909,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[20.202,245.680,15.000],[0.00000000,0.81456728,0.58006909,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_599()
-    MoveL [[36.595,207.666,5.000],[0.00000000,0.73816720,0.67461780,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[36.595,207.666,0.000],[0.00000000,0.73816720,0.67461780,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[36.595,207.666,6.000],[0.00000000,0.73816720,0.67461780,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[36.595,207.666,5.000],[0.00000000,0.73816720,0.67461780,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[36.595,207.666,0.000],[0.00000000,0.73816720,0.67461780,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[34.975,211.547,-2.629],[0.00000000,0.73816720,0.67461780,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_97, tBrush \WObj:=wCanvas;
     MoveL [[34.343,213.060,-3.653],[0.00000000,0.74121129,0.67127180,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_97, tBrush \WObj:=wCanvas;
     MoveL [[33.739,214.584,-4.678],[0.00000000,0.74424020,0.66791206,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z0, tBrush \WObj:=wCanvas;
@@ -3218,12 +4067,14 @@ MODULE Bristle_P006
     MoveL [[26.911,240.797,-3.653],[0.00000000,0.81086726,0.58523011,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[26.468,243.686,-1.827],[0.00000000,0.81456728,0.58006909,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[26.024,246.574,0.000],[0.00000000,0.81456728,0.58006909,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[26.024,246.574,5.000],[0.00000000,0.81456728,0.58006909,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[26.024,246.574,5.000],[0.00000000,0.81456728,0.58006909,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[26.024,246.574,6.000],[0.00000000,0.81456728,0.58006909,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[26.024,246.574,15.000],[0.00000000,0.81456728,0.58006909,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_600()
-    MoveL [[24.551,244.424,5.000],[0.00000000,0.74129500,0.67117936,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[24.551,244.424,0.000],[0.00000000,0.74129500,0.67117936,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[24.551,244.424,6.000],[0.00000000,0.74129500,0.67117936,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[24.551,244.424,5.000],[0.00000000,0.74129500,0.67117936,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[24.551,244.424,0.000],[0.00000000,0.74129500,0.67117936,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[26.169,240.446,-2.684],[0.00000000,0.74129500,0.67117936,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_91, tBrush \WObj:=wCanvas;
     MoveL [[26.753,239.010,-3.653],[0.00000000,0.74410918,0.66805802,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_91, tBrush \WObj:=wCanvas;
     MoveL [[27.313,237.563,-4.622],[0.00000000,0.74691023,0.66492489,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_36, tBrush \WObj:=wCanvas;
@@ -3250,12 +4101,14 @@ MODULE Bristle_P006
     MoveL [[33.732,213.073,-3.653],[0.00000000,0.80852069,0.58846775,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[34.201,210.188,-1.827],[0.00000000,0.81195635,0.58371816,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[34.671,207.304,0.000],[0.00000000,0.81195635,0.58371816,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[34.671,207.304,5.000],[0.00000000,0.81195635,0.58371816,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[34.671,207.304,5.000],[0.00000000,0.81195635,0.58371816,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[34.671,207.304,6.000],[0.00000000,0.81195635,0.58371816,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[34.671,207.304,15.000],[0.00000000,0.81195635,0.58371816,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_601()
-    MoveL [[19.095,242.205,5.000],[0.00000000,0.74129500,0.67117936,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[19.095,242.205,0.000],[0.00000000,0.74129500,0.67117936,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[19.095,242.205,6.000],[0.00000000,0.74129500,0.67117936,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[19.095,242.205,5.000],[0.00000000,0.74129500,0.67117936,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[19.095,242.205,0.000],[0.00000000,0.74129500,0.67117936,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[20.749,238.136,-2.745],[0.00000000,0.74129500,0.67117936,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
     MoveL [[21.297,236.790,-3.653],[0.00000000,0.74411135,0.66805561,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
     MoveL [[21.821,235.435,-4.561],[0.00000000,0.74691455,0.66492004,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_41, tBrush \WObj:=wCanvas;
@@ -3282,12 +4135,14 @@ MODULE Bristle_P006
     MoveL [[27.918,212.127,-3.653],[0.00000000,0.80852427,0.58846283,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[28.387,209.242,-1.827],[0.00000000,0.81195635,0.58371816,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[28.857,206.358,0.000],[0.00000000,0.81195635,0.58371816,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[28.857,206.358,5.000],[0.00000000,0.81195635,0.58371816,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[28.857,206.358,5.000],[0.00000000,0.81195635,0.58371816,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[28.857,206.358,6.000],[0.00000000,0.81195635,0.58371816,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[28.857,206.358,15.000],[0.00000000,0.81195635,0.58371816,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_602()
-    MoveL [[20.197,220.550,5.000],[0.00000000,0.63591310,0.77176067,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[20.197,220.550,0.000],[0.00000000,0.63591310,0.77176067,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[20.197,220.550,6.000],[0.00000000,0.63591310,0.77176067,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[20.197,220.550,5.000],[0.00000000,0.63591310,0.77176067,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[20.197,220.550,0.000],[0.00000000,0.63591310,0.77176067,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[17.008,224.510,-3.177],[0.00000000,0.63591310,0.77176067,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
     MoveL [[16.531,225.103,-3.653],[0.00000000,0.63849280,0.76962779,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
     MoveL [[16.061,225.702,-4.129],[0.00000000,0.64106535,0.76748629,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
@@ -3320,12 +4175,14 @@ MODULE Bristle_P006
     MoveL [[3.849,249.016,-0.594],[0.00000000,0.74793230,0.66377502,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
     MoveL [[3.674,249.458,-0.297],[0.00000000,0.74476525,0.66732655,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
     MoveL [[3.500,249.900,0.000],[0.00000000,0.74476525,0.66732655,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[3.500,249.900,5.000],[0.00000000,0.74476525,0.66732655,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[3.500,249.900,5.000],[0.00000000,0.74476525,0.66732655,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[3.500,249.900,6.000],[0.00000000,0.74476525,0.66732655,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[3.500,249.900,15.000],[0.00000000,0.74476525,0.66732655,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_603()
-    MoveL [[24.785,224.245,5.000],[0.00000000,0.63591310,0.77176067,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[24.785,224.245,0.000],[0.00000000,0.63591310,0.77176067,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[24.785,224.245,6.000],[0.00000000,0.63591310,0.77176067,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[24.785,224.245,5.000],[0.00000000,0.63591310,0.77176067,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[24.785,224.245,0.000],[0.00000000,0.63591310,0.77176067,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[21.548,228.265,-3.226],[0.00000000,0.63591310,0.77176067,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
     MoveL [[21.119,228.797,-3.653],[0.00000000,0.63849485,0.76962609,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
     MoveL [[20.698,229.335,-4.080],[0.00000000,0.64106944,0.76748288,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
@@ -3355,12 +4212,14 @@ MODULE Bristle_P006
     MoveL [[10.653,247.627,-1.524],[0.00000000,0.74306282,0.66922167,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_72, tBrush \WObj:=wCanvas;
     MoveL [[10.210,248.764,-0.762],[0.00000000,0.74633939,0.66556556,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_72, tBrush \WObj:=wCanvas;
     MoveL [[9.768,249.900,0.000],[0.00000000,0.74633939,0.66556556,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[9.768,249.900,5.000],[0.00000000,0.74633939,0.66556556,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[9.768,249.900,5.000],[0.00000000,0.74633939,0.66556556,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[9.768,249.900,6.000],[0.00000000,0.74633939,0.66556556,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[9.768,249.900,15.000],[0.00000000,0.74633939,0.66556556,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_604()
-    MoveL [[17.249,200.545,5.000],[0.00000000,0.70958957,0.70461525,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[17.249,200.545,0.000],[0.00000000,0.70958957,0.70461525,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[17.249,200.545,6.000],[0.00000000,0.70958957,0.70461525,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[17.249,200.545,5.000],[0.00000000,0.70958957,0.70461525,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[17.249,200.545,0.000],[0.00000000,0.70958957,0.70461525,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[19.238,196.708,-2.701],[0.00000000,0.70958957,0.70461525,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
     MoveL [[19.940,195.356,-3.653],[0.00000000,0.70712327,0.70709029,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
     MoveL [[20.660,194.014,-4.605],[0.00000000,0.70464834,0.70955671,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_37, tBrush \WObj:=wCanvas;
@@ -3381,12 +4240,14 @@ MODULE Bristle_P006
     MoveL [[34.617,173.019,-3.653],[0.00000000,0.64444554,0.76465021,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[36.421,170.720,-1.827],[0.00000000,0.64069967,0.76779159,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[38.226,168.421,0.000],[0.00000000,0.64069967,0.76779159,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[38.226,168.421,5.000],[0.00000000,0.64069967,0.76779159,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[38.226,168.421,5.000],[0.00000000,0.64069967,0.76779159,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[38.226,168.421,6.000],[0.00000000,0.64069967,0.76779159,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[38.226,168.421,15.000],[0.00000000,0.64069967,0.76779159,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_605()
-    MoveL [[12.019,197.833,5.000],[0.00000000,0.70958957,0.70461525,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[12.019,197.833,0.000],[0.00000000,0.70958957,0.70461525,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[12.019,197.833,6.000],[0.00000000,0.70958957,0.70461525,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[12.019,197.833,5.000],[0.00000000,0.70958957,0.70461525,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[12.019,197.833,0.000],[0.00000000,0.70958957,0.70461525,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[13.972,194.068,-2.650],[0.00000000,0.70958957,0.70461525,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_95, tBrush \WObj:=wCanvas;
     MoveL [[14.710,192.644,-3.653],[0.00000000,0.70712483,0.70708873,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_95, tBrush \WObj:=wCanvas;
     MoveL [[15.469,191.230,-4.656],[0.00000000,0.70465147,0.70955360,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_32, tBrush \WObj:=wCanvas;
@@ -3407,12 +4268,14 @@ MODULE Bristle_P006
     MoveL [[29.983,169.381,-3.653],[0.00000000,0.64444854,0.76464768,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[31.788,167.083,-1.827],[0.00000000,0.64069967,0.76779159,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[33.592,164.784,0.000],[0.00000000,0.64069967,0.76779159,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[33.592,164.784,5.000],[0.00000000,0.64069967,0.76779159,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[33.592,164.784,5.000],[0.00000000,0.64069967,0.76779159,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[33.592,164.784,6.000],[0.00000000,0.64069967,0.76779159,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[33.592,164.784,15.000],[0.00000000,0.64069967,0.76779159,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_606()
-    MoveL [[87.182,183.930,5.000],[0.00000000,0.81374613,0.58122047,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[87.182,183.930,0.000],[0.00000000,0.81374613,0.58122047,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[87.182,183.930,6.000],[0.00000000,0.81374613,0.58122047,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[87.182,183.930,5.000],[0.00000000,0.81374613,0.58122047,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[87.182,183.930,0.000],[0.00000000,0.81374613,0.58122047,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[87.633,181.043,-1.827],[0.00000000,0.81374613,0.58122047,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[88.085,178.155,-3.653],[0.00000000,0.81408246,0.58074929,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[88.413,176.025,-5.000],[0.00000000,0.81433029,0.58040174,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3428,12 +4291,14 @@ MODULE Bristle_P006
     MoveL [[91.292,156.608,-3.653],[0.00000000,0.81800979,0.57520429,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[91.696,153.713,-1.827],[0.00000000,0.81846777,0.57455244,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[92.101,150.819,0.000],[0.00000000,0.81846777,0.57455244,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[92.101,150.819,5.000],[0.00000000,0.81846777,0.57455244,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[92.101,150.819,5.000],[0.00000000,0.81846777,0.57455244,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[92.101,150.819,6.000],[0.00000000,0.81846777,0.57455244,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[92.101,150.819,15.000],[0.00000000,0.81846777,0.57455244,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_607()
-    MoveL [[81.362,183.020,5.000],[0.00000000,0.81374613,0.58122047,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[81.362,183.020,0.000],[0.00000000,0.81374613,0.58122047,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[81.362,183.020,6.000],[0.00000000,0.81374613,0.58122047,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[81.362,183.020,5.000],[0.00000000,0.81374613,0.58122047,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[81.362,183.020,0.000],[0.00000000,0.81374613,0.58122047,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[81.813,180.132,-1.827],[0.00000000,0.81374613,0.58122047,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[82.265,177.245,-3.653],[0.00000000,0.81408243,0.58074935,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[82.593,175.115,-5.000],[0.00000000,0.81433022,0.58040183,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3449,12 +4314,14 @@ MODULE Bristle_P006
     MoveL [[85.458,155.792,-3.653],[0.00000000,0.81800971,0.57520441,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[85.862,152.898,-1.827],[0.00000000,0.81846777,0.57455244,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[86.267,150.004,0.000],[0.00000000,0.81846777,0.57455244,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[86.267,150.004,5.000],[0.00000000,0.81846777,0.57455244,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[86.267,150.004,5.000],[0.00000000,0.81846777,0.57455244,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[86.267,150.004,6.000],[0.00000000,0.81846777,0.57455244,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[86.267,150.004,15.000],[0.00000000,0.81846777,0.57455244,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_608()
-    MoveL [[144.667,66.522,5.000],[0.00000000,0.99803588,-0.06264495,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[144.667,66.522,0.000],[0.00000000,0.99803588,-0.06264495,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[144.667,66.522,6.000],[0.00000000,0.99803588,-0.06264495,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[144.667,66.522,5.000],[0.00000000,0.99803588,-0.06264495,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[144.667,66.522,0.000],[0.00000000,0.99803588,-0.06264495,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[147.402,67.552,-1.827],[0.00000000,0.99803588,-0.06264495,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[150.137,68.581,-3.653],[0.00000000,0.99780596,-0.06620618,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[152.164,69.312,-5.000],[0.00000000,0.99762830,-0.06883154,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3473,12 +4340,14 @@ MODULE Bristle_P006
     MoveL [[182.354,78.429,-3.653],[0.00000000,0.99147609,-0.13028879,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[185.211,79.045,-1.827],[0.00000000,0.99069173,-0.13612456,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[188.068,79.661,0.000],[0.00000000,0.99069173,-0.13612456,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[188.068,79.661,5.000],[0.00000000,0.99069173,-0.13612456,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[188.068,79.661,5.000],[0.00000000,0.99069173,-0.13612456,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[188.068,79.661,6.000],[0.00000000,0.99069173,-0.13612456,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[188.068,79.661,15.000],[0.00000000,0.99069173,-0.13612456,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_609()
-    MoveL [[146.743,61.009,5.000],[0.00000000,0.99803588,-0.06264495,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[146.743,61.009,0.000],[0.00000000,0.99803588,-0.06264495,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[146.743,61.009,6.000],[0.00000000,0.99803588,-0.06264495,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[146.743,61.009,5.000],[0.00000000,0.99803588,-0.06264495,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[146.743,61.009,0.000],[0.00000000,0.99803588,-0.06264495,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[149.478,62.039,-1.827],[0.00000000,0.99803588,-0.06264495,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[152.213,63.069,-3.653],[0.00000000,0.99780612,-0.06620389,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[154.240,63.799,-5.000],[0.00000000,0.99762857,-0.06882756,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3497,12 +4366,14 @@ MODULE Bristle_P006
     MoveL [[183.596,72.671,-3.653],[0.00000000,0.99147712,-0.13028096,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[186.453,73.287,-1.827],[0.00000000,0.99069173,-0.13612456,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[189.310,73.903,0.000],[0.00000000,0.99069173,-0.13612456,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[189.310,73.903,5.000],[0.00000000,0.99069173,-0.13612456,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[189.310,73.903,5.000],[0.00000000,0.99069173,-0.13612456,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[189.310,73.903,6.000],[0.00000000,0.99069173,-0.13612456,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[189.310,73.903,15.000],[0.00000000,0.99069173,-0.13612456,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_610()
-    MoveL [[197.406,153.711,5.000],[0.00000000,0.85364389,0.52085709,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[197.406,153.711,0.000],[0.00000000,0.85364389,0.52085709,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[197.406,153.711,6.000],[0.00000000,0.85364389,0.52085709,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[197.406,153.711,5.000],[0.00000000,0.85364389,0.52085709,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[197.406,153.711,0.000],[0.00000000,0.85364389,0.52085709,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[197.367,157.457,-2.341],[0.00000000,0.85364389,0.52085709,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[197.345,159.556,-3.653],[0.00000000,0.85373386,0.52070961,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[197.325,161.654,-4.965],[0.00000000,0.85382380,0.52056211,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
@@ -3526,12 +4397,14 @@ MODULE Bristle_P006
     MoveL [[197.095,193.642,-3.653],[0.00000000,0.85482980,0.51890848,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[197.079,196.564,-1.827],[0.00000000,0.85485730,0.51886318,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[197.062,199.487,0.000],[0.00000000,0.85485730,0.51886318,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[197.062,199.487,5.000],[0.00000000,0.85485730,0.51886318,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[197.062,199.487,5.000],[0.00000000,0.85485730,0.51886318,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[197.062,199.487,6.000],[0.00000000,0.85485730,0.51886318,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[197.062,199.487,15.000],[0.00000000,0.85485730,0.51886318,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_611()
-    MoveL [[191.516,153.650,5.000],[0.00000000,0.85364389,0.52085709,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[191.516,153.650,0.000],[0.00000000,0.85364389,0.52085709,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[191.516,153.650,6.000],[0.00000000,0.85364389,0.52085709,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[191.516,153.650,5.000],[0.00000000,0.85364389,0.52085709,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[191.516,153.650,0.000],[0.00000000,0.85364389,0.52085709,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[191.477,157.392,-2.339],[0.00000000,0.85364389,0.52085709,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[191.455,159.494,-3.653],[0.00000000,0.85373385,0.52070963,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[191.434,161.597,-4.967],[0.00000000,0.85382378,0.52056215,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
@@ -3555,12 +4428,14 @@ MODULE Bristle_P006
     MoveL [[191.205,193.608,-3.653],[0.00000000,0.85482980,0.51890848,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[191.188,196.531,-1.827],[0.00000000,0.85485730,0.51886318,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[191.171,199.453,0.000],[0.00000000,0.85485730,0.51886318,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[191.171,199.453,5.000],[0.00000000,0.85485730,0.51886318,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[191.171,199.453,5.000],[0.00000000,0.85485730,0.51886318,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[191.171,199.453,6.000],[0.00000000,0.85485730,0.51886318,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[191.171,199.453,15.000],[0.00000000,0.85485730,0.51886318,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_612()
-    MoveL [[199.903,190.753,5.000],[0.00000000,0.23349471,0.97235807,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[199.903,190.753,0.000],[0.00000000,0.23349471,0.97235807,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[199.903,190.753,6.000],[0.00000000,0.23349471,0.97235807,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[199.903,190.753,5.000],[0.00000000,0.23349471,0.97235807,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[199.903,190.753,0.000],[0.00000000,0.23349471,0.97235807,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[196.981,190.711,-1.827],[0.00000000,0.23349471,0.97235807,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[194.058,190.670,-3.653],[0.00000000,0.23297714,0.97248221,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[191.904,190.635,-5.000],[0.00000000,0.23259546,0.97257357,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3579,12 +4454,14 @@ MODULE Bristle_P006
     MoveL [[159.797,189.869,-3.653],[0.00000000,0.22410878,0.97456414,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[156.876,189.766,-1.827],[0.00000000,0.22333424,0.97474192,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[153.955,189.664,0.000],[0.00000000,0.22333424,0.97474192,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[153.955,189.664,5.000],[0.00000000,0.22333424,0.97474192,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[153.955,189.664,5.000],[0.00000000,0.22333424,0.97474192,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[153.955,189.664,6.000],[0.00000000,0.22333424,0.97474192,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[153.955,189.664,15.000],[0.00000000,0.22333424,0.97474192,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_613()
-    MoveL [[199.986,184.863,5.000],[0.00000000,0.23349471,0.97235807,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[199.986,184.863,0.000],[0.00000000,0.23349471,0.97235807,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[199.986,184.863,6.000],[0.00000000,0.23349471,0.97235807,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[199.986,184.863,5.000],[0.00000000,0.23349471,0.97235807,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[199.986,184.863,0.000],[0.00000000,0.23349471,0.97235807,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[197.064,184.821,-1.827],[0.00000000,0.23349471,0.97235807,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[194.142,184.780,-3.653],[0.00000000,0.23297718,0.97248220,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[191.987,184.745,-5.000],[0.00000000,0.23259553,0.97257355,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3603,12 +4480,14 @@ MODULE Bristle_P006
     MoveL [[160.003,183.981,-3.653],[0.00000000,0.22410889,0.97456411,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[157.082,183.879,-1.827],[0.00000000,0.22333424,0.97474192,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[154.162,183.777,0.000],[0.00000000,0.22333424,0.97474192,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[154.162,183.777,5.000],[0.00000000,0.22333424,0.97474192,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[154.162,183.777,5.000],[0.00000000,0.22333424,0.97474192,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[154.162,183.777,6.000],[0.00000000,0.22333424,0.97474192,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[154.162,183.777,15.000],[0.00000000,0.22333424,0.97474192,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_614()
-    MoveL [[135.103,233.598,5.000],[0.00000000,0.39872133,0.91707214,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[135.103,233.598,0.000],[0.00000000,0.39872133,0.91707214,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[135.103,233.598,6.000],[0.00000000,0.39872133,0.91707214,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[135.103,233.598,5.000],[0.00000000,0.39872133,0.91707214,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[135.103,233.598,0.000],[0.00000000,0.39872133,0.91707214,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[132.343,234.558,-1.827],[0.00000000,0.39872133,0.91707214,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[129.582,235.518,-3.653],[0.00000000,0.39921166,0.91685880,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[127.549,236.231,-5.000],[0.00000000,0.39957313,0.91670132,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3632,12 +4511,14 @@ MODULE Bristle_P006
     MoveL [[97.939,247.122,-3.653],[0.00000000,0.42057019,0.90726001,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[96.104,247.870,-2.415],[0.00000000,0.42247956,0.90637245,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[92.526,249.328,0.000],[0.00000000,0.42247956,0.90637245,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[92.526,249.328,5.000],[0.00000000,0.42247956,0.90637245,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[92.526,249.328,5.000],[0.00000000,0.42247956,0.90637245,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[92.526,249.328,6.000],[0.00000000,0.42247956,0.90637245,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[92.526,249.328,15.000],[0.00000000,0.42247956,0.90637245,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_615()
-    MoveL [[137.038,239.161,5.000],[0.00000000,0.39872133,0.91707214,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[137.038,239.161,0.000],[0.00000000,0.39872133,0.91707214,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[137.038,239.161,6.000],[0.00000000,0.39872133,0.91707214,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[137.038,239.161,5.000],[0.00000000,0.39872133,0.91707214,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[137.038,239.161,0.000],[0.00000000,0.39872133,0.91707214,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[134.278,240.122,-1.827],[0.00000000,0.39872133,0.91707214,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[131.518,241.082,-3.653],[0.00000000,0.39921157,0.91685883,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[129.484,241.794,-5.000],[0.00000000,0.39957299,0.91670139,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3656,12 +4537,14 @@ MODULE Bristle_P006
     MoveL [[108.010,249.521,-0.817],[0.00000000,0.39406795,0.91908131,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_39, tBrush \WObj:=wCanvas;
     MoveL [[107.384,249.711,-0.409],[0.00000000,0.37984844,0.92504874,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_39, tBrush \WObj:=wCanvas;
     MoveL [[106.759,249.900,0.000],[0.00000000,0.37984844,0.92504874,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[106.759,249.900,5.000],[0.00000000,0.37984844,0.92504874,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[106.759,249.900,5.000],[0.00000000,0.37984844,0.92504874,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[106.759,249.900,6.000],[0.00000000,0.37984844,0.92504874,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[106.759,249.900,15.000],[0.00000000,0.37984844,0.92504874,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_616()
-    MoveL [[111.018,249.900,5.000],[0.00000000,0.84882408,0.52867541,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[111.018,249.900,0.000],[0.00000000,0.84882408,0.52867541,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[111.018,249.900,6.000],[0.00000000,0.84882408,0.52867541,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[111.018,249.900,5.000],[0.00000000,0.84882408,0.52867541,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[111.018,249.900,0.000],[0.00000000,0.84882408,0.52867541,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[111.044,249.015,-0.553],[0.00000000,0.84882408,0.52867541,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_52, tBrush \WObj:=wCanvas;
     MoveL [[111.069,248.130,-1.107],[0.00000000,0.84910431,0.52822521,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_52, tBrush \WObj:=wCanvas;
     MoveL [[111.093,247.245,-1.660],[0.00000000,0.84938430,0.52777486,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_52, tBrush \WObj:=wCanvas;
@@ -3683,12 +4566,14 @@ MODULE Bristle_P006
     MoveL [[111.720,222.044,-3.653],[0.00000000,0.85016325,0.52651917,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[111.788,219.123,-1.827],[0.00000000,0.85019252,0.52647191,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[111.857,216.201,0.000],[0.00000000,0.85019252,0.52647191,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[111.857,216.201,5.000],[0.00000000,0.85019252,0.52647191,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[111.857,216.201,5.000],[0.00000000,0.85019252,0.52647191,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[111.857,216.201,6.000],[0.00000000,0.85019252,0.52647191,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[111.857,216.201,15.000],[0.00000000,0.85019252,0.52647191,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_617()
-    MoveL [[105.125,249.900,5.000],[0.00000000,0.84885784,0.52862119,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[105.125,249.900,0.000],[0.00000000,0.84885784,0.52862119,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[105.125,249.900,6.000],[0.00000000,0.84885784,0.52862119,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[105.125,249.900,5.000],[0.00000000,0.84885784,0.52862119,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[105.125,249.900,0.000],[0.00000000,0.84885784,0.52862119,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[105.153,248.935,-0.603],[0.00000000,0.84885784,0.52862119,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_57, tBrush \WObj:=wCanvas;
     MoveL [[105.181,247.970,-1.207],[0.00000000,0.84912119,0.52819808,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_57, tBrush \WObj:=wCanvas;
     MoveL [[105.206,247.005,-1.810],[0.00000000,0.84938432,0.52777484,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_57, tBrush \WObj:=wCanvas;
@@ -3710,12 +4595,14 @@ MODULE Bristle_P006
     MoveL [[105.830,221.906,-3.653],[0.00000000,0.85016326,0.52651917,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[105.899,218.984,-1.827],[0.00000000,0.85019252,0.52647191,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[105.968,216.062,0.000],[0.00000000,0.85019252,0.52647191,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[105.968,216.062,5.000],[0.00000000,0.85019252,0.52647191,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[105.968,216.062,5.000],[0.00000000,0.85019252,0.52647191,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[105.968,216.062,6.000],[0.00000000,0.85019252,0.52647191,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[105.968,216.062,15.000],[0.00000000,0.85019252,0.52647191,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_618()
-    MoveL [[115.793,242.670,5.000],[0.00000000,0.99626667,-0.08632909,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[115.793,242.670,0.000],[0.00000000,0.99626667,-0.08632909,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[115.793,242.670,6.000],[0.00000000,0.99626667,-0.08632909,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[115.793,242.670,5.000],[0.00000000,0.99626667,-0.08632909,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[115.793,242.670,0.000],[0.00000000,0.99626667,-0.08632909,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[111.858,241.398,-2.585],[0.00000000,0.99626667,-0.08632909,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[110.231,240.872,-3.653],[0.00000000,0.99662863,-0.08204500,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[108.613,240.319,-4.722],[0.00000000,0.99697215,-0.07775939,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
@@ -3751,12 +4638,14 @@ MODULE Bristle_P006
     MoveL [[82.444,225.765,-3.653],[0.00000000,0.99432776,0.10635934,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_89, tBrush \WObj:=wCanvas;
     MoveL [[81.301,224.784,-2.711],[0.00000000,0.99373134,0.11179453,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_89, tBrush \WObj:=wCanvas;
     MoveL [[78.009,221.958,0.000],[0.00000000,0.99373134,0.11179453,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[78.009,221.958,5.000],[0.00000000,0.99373134,0.11179453,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[78.009,221.958,5.000],[0.00000000,0.99373134,0.11179453,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[78.009,221.958,6.000],[0.00000000,0.99373134,0.11179453,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[78.009,221.958,15.000],[0.00000000,0.99373134,0.11179453,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_619()
-    MoveL [[113.981,248.275,5.000],[0.00000000,0.99626667,-0.08632909,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[113.981,248.275,0.000],[0.00000000,0.99626667,-0.08632909,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[113.981,248.275,6.000],[0.00000000,0.99626667,-0.08632909,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[113.981,248.275,5.000],[0.00000000,0.99626667,-0.08632909,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[113.981,248.275,0.000],[0.00000000,0.99626667,-0.08632909,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[110.143,247.035,-2.521],[0.00000000,0.99626667,-0.08632909,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[108.419,246.478,-3.653],[0.00000000,0.99662881,-0.08204270,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[106.705,245.891,-4.786],[0.00000000,0.99697251,-0.07775480,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
@@ -3792,12 +4681,14 @@ MODULE Bristle_P006
     MoveL [[78.606,230.235,-3.653],[0.00000000,0.99432763,0.10636057,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_96, tBrush \WObj:=wCanvas;
     MoveL [[77.366,229.169,-2.631],[0.00000000,0.99373134,0.11179453,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_96, tBrush \WObj:=wCanvas;
     MoveL [[74.172,226.427,0.000],[0.00000000,0.99373134,0.11179453,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[74.172,226.427,5.000],[0.00000000,0.99373134,0.11179453,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[74.172,226.427,5.000],[0.00000000,0.99373134,0.11179453,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[74.172,226.427,6.000],[0.00000000,0.99373134,0.11179453,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[74.172,226.427,15.000],[0.00000000,0.99373134,0.11179453,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_620()
-    MoveL [[79.568,234.692,5.000],[0.00000000,0.87262827,0.48838500,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[79.568,234.692,0.000],[0.00000000,0.87262827,0.48838500,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[79.568,234.692,6.000],[0.00000000,0.87262827,0.48838500,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[79.568,234.692,5.000],[0.00000000,0.87262827,0.48838500,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[79.568,234.692,0.000],[0.00000000,0.87262827,0.48838500,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[79.314,230.779,-2.451],[0.00000000,0.87262827,0.48838500,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[79.189,228.859,-3.653],[0.00000000,0.87209819,0.48933092,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[79.073,226.939,-4.856],[0.00000000,0.87156709,0.49027626,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
@@ -3824,12 +4715,14 @@ MODULE Bristle_P006
     MoveL [[77.368,188.144,-3.653],[0.00000000,0.86559289,0.50074839,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[77.263,185.224,-1.827],[0.00000000,0.86547536,0.50095150,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[77.159,182.303,0.000],[0.00000000,0.86547536,0.50095150,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[77.159,182.303,5.000],[0.00000000,0.86547536,0.50095150,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[77.159,182.303,5.000],[0.00000000,0.86547536,0.50095150,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[77.159,182.303,6.000],[0.00000000,0.86547536,0.50095150,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[77.159,182.303,15.000],[0.00000000,0.86547536,0.50095150,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_621()
-    MoveL [[73.690,235.074,5.000],[0.00000000,0.87262827,0.48838500,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[73.690,235.074,0.000],[0.00000000,0.87262827,0.48838500,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[73.690,235.074,6.000],[0.00000000,0.87262827,0.48838500,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[73.690,235.074,5.000],[0.00000000,0.87262827,0.48838500,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[73.690,235.074,0.000],[0.00000000,0.87262827,0.48838500,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[73.437,231.184,-2.436],[0.00000000,0.87262827,0.48838500,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[73.311,229.241,-3.653],[0.00000000,0.87209869,0.48933002,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[73.193,227.297,-4.870],[0.00000000,0.87156810,0.49027447,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
@@ -3856,12 +4749,14 @@ MODULE Bristle_P006
     MoveL [[71.482,188.356,-3.653],[0.00000000,0.86559290,0.50074838,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[71.377,185.435,-1.827],[0.00000000,0.86547536,0.50095150,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[71.272,182.514,0.000],[0.00000000,0.86547536,0.50095150,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[71.272,182.514,5.000],[0.00000000,0.86547536,0.50095150,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[71.272,182.514,5.000],[0.00000000,0.86547536,0.50095150,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[71.272,182.514,6.000],[0.00000000,0.86547536,0.50095150,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[71.272,182.514,15.000],[0.00000000,0.86547536,0.50095150,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_622()
-    MoveL [[37.264,183.720,5.000],[0.00000000,0.76472609,0.64435549,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[37.264,183.720,0.000],[0.00000000,0.76472609,0.64435549,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[37.264,183.720,6.000],[0.00000000,0.76472609,0.64435549,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[37.264,183.720,5.000],[0.00000000,0.76472609,0.64435549,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[37.264,183.720,0.000],[0.00000000,0.76472609,0.64435549,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[38.170,180.941,-1.827],[0.00000000,0.76472609,0.64435549,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[39.075,178.163,-3.653],[0.00000000,0.76386083,0.64538099,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[39.754,176.117,-5.000],[0.00000000,0.76322195,0.64613641,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3882,12 +4777,14 @@ MODULE Bristle_P006
     MoveL [[49.411,149.600,-3.653],[0.00000000,0.73854047,0.67420915,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[50.353,147.381,-2.146],[0.00000000,0.73626166,0.67669695,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[51.694,144.219,0.000],[0.00000000,0.73626166,0.67669695,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[51.694,144.219,5.000],[0.00000000,0.73626166,0.67669695,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[51.694,144.219,5.000],[0.00000000,0.73626166,0.67669695,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[51.694,144.219,6.000],[0.00000000,0.73626166,0.67669695,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[51.694,144.219,15.000],[0.00000000,0.73626166,0.67669695,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_623()
-    MoveL [[31.663,181.895,5.000],[0.00000000,0.76472609,0.64435549,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[31.663,181.895,0.000],[0.00000000,0.76472609,0.64435549,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[31.663,181.895,6.000],[0.00000000,0.76472609,0.64435549,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[31.663,181.895,5.000],[0.00000000,0.76472609,0.64435549,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[31.663,181.895,0.000],[0.00000000,0.76472609,0.64435549,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[32.569,179.116,-1.827],[0.00000000,0.76472609,0.64435549,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[33.475,176.337,-3.653],[0.00000000,0.76386049,0.64538140,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[34.153,174.292,-5.000],[0.00000000,0.76322135,0.64613711,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3908,12 +4805,14 @@ MODULE Bristle_P006
     MoveL [[43.989,147.300,-3.653],[0.00000000,0.73853639,0.67421362,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[44.959,145.011,-2.100],[0.00000000,0.73626166,0.67669695,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[46.271,141.919,0.000],[0.00000000,0.73626166,0.67669695,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[46.271,141.919,5.000],[0.00000000,0.73626166,0.67669695,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[46.271,141.919,5.000],[0.00000000,0.73626166,0.67669695,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[46.271,141.919,6.000],[0.00000000,0.73626166,0.67669695,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[46.271,141.919,15.000],[0.00000000,0.73626166,0.67669695,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_624()
-    MoveL [[45.263,138.213,5.000],[0.00000000,0.77453098,0.63253597,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[45.263,138.213,0.000],[0.00000000,0.77453098,0.63253597,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[45.263,138.213,6.000],[0.00000000,0.77453098,0.63253597,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[45.263,138.213,5.000],[0.00000000,0.77453098,0.63253597,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[45.263,138.213,0.000],[0.00000000,0.77453098,0.63253597,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[44.443,141.019,-1.827],[0.00000000,0.77453098,0.63253597,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[43.623,143.824,-3.653],[0.00000000,0.77445276,0.63263175,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[43.017,145.892,-5.000],[0.00000000,0.77439507,0.63270236,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3929,12 +4828,14 @@ MODULE Bristle_P006
     MoveL [[34.801,173.840,-3.653],[0.00000000,0.77359423,0.63368128,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[33.972,176.642,-1.827],[0.00000000,0.77350004,0.63379625,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[33.143,179.445,0.000],[0.00000000,0.77350004,0.63379625,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[33.143,179.445,5.000],[0.00000000,0.77350004,0.63379625,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[33.143,179.445,5.000],[0.00000000,0.77350004,0.63379625,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[33.143,179.445,6.000],[0.00000000,0.77350004,0.63379625,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[33.143,179.445,15.000],[0.00000000,0.77350004,0.63379625,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_625()
-    MoveL [[50.917,139.866,5.000],[0.00000000,0.77453098,0.63253597,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[50.917,139.866,0.000],[0.00000000,0.77453098,0.63253597,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[50.917,139.866,6.000],[0.00000000,0.77453098,0.63253597,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[50.917,139.866,5.000],[0.00000000,0.77453098,0.63253597,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[50.917,139.866,0.000],[0.00000000,0.77453098,0.63253597,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[50.097,142.671,-1.827],[0.00000000,0.77453098,0.63253597,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[49.277,145.476,-3.653],[0.00000000,0.77445276,0.63263175,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[48.672,147.544,-5.000],[0.00000000,0.77439507,0.63270236,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -3950,12 +4851,14 @@ MODULE Bristle_P006
     MoveL [[40.449,175.510,-3.653],[0.00000000,0.77359423,0.63368129,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[39.620,178.313,-1.827],[0.00000000,0.77350004,0.63379625,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[38.791,181.115,0.000],[0.00000000,0.77350004,0.63379625,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[38.791,181.115,5.000],[0.00000000,0.77350004,0.63379625,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[38.791,181.115,5.000],[0.00000000,0.77350004,0.63379625,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[38.791,181.115,6.000],[0.00000000,0.77350004,0.63379625,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[38.791,181.115,15.000],[0.00000000,0.77350004,0.63379625,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_626()
-    MoveL [[130.250,176.307,5.000],[0.00000000,0.65222648,0.75802416,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[130.250,176.307,0.000],[0.00000000,0.65222648,0.75802416,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[130.250,176.307,6.000],[0.00000000,0.65222648,0.75802416,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[130.250,176.307,5.000],[0.00000000,0.65222648,0.75802416,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[130.250,176.307,0.000],[0.00000000,0.65222648,0.75802416,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[131.307,173.423,-1.919],[0.00000000,0.65222648,0.75802416,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[131.992,171.551,-3.166],[0.00000000,0.63931695,0.76894333,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[132.803,169.729,-4.412],[0.00000000,0.63174325,0.77517770,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
@@ -4009,12 +4912,14 @@ MODULE Bristle_P006
     MoveL [[158.821,136.188,-5.000],[0.00000000,0.59469790,0.80394926,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_07, tBrush \WObj:=wCanvas;
     MoveL [[158.936,136.101,-5.000],[0.00000000,0.59469790,0.80394926,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_07, tBrush \WObj:=wCanvas;
     MoveL [[165.333,131.298,0.000],[0.00000000,0.59469790,0.80394926,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[165.333,131.298,5.000],[0.00000000,0.59469790,0.80394926,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[165.333,131.298,5.000],[0.00000000,0.59469790,0.80394926,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[165.333,131.298,6.000],[0.00000000,0.59469790,0.80394926,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[165.333,131.298,15.000],[0.00000000,0.59469790,0.80394926,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_627()
-    MoveL [[125.849,176.271,5.000],[0.00000000,0.65222648,0.75802416,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[125.849,176.271,0.000],[0.00000000,0.65222648,0.75802416,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[125.849,176.271,6.000],[0.00000000,0.65222648,0.75802416,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[125.849,176.271,5.000],[0.00000000,0.65222648,0.75802416,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[125.849,176.271,0.000],[0.00000000,0.65222648,0.75802416,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[127.395,172.049,-2.810],[0.00000000,0.65222648,0.75802416,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[128.100,170.125,-4.091],[0.00000000,0.64966873,0.76021743,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
     MoveL [[128.619,168.766,-5.000],[0.00000000,0.65167729,0.75849635,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z0, tBrush \WObj:=wCanvas;
@@ -4068,898 +4973,8 @@ MODULE Bristle_P006
     MoveL [[154.595,130.397,-5.000],[0.00000000,0.59469790,0.80394926,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_36, tBrush \WObj:=wCanvas;
     MoveL [[156.678,128.832,-5.000],[0.00000000,0.59469790,0.80394926,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[163.076,124.029,0.000],[0.00000000,0.59469790,0.80394926,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[163.076,124.029,5.000],[0.00000000,0.59469790,0.80394926,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[163.076,124.029,5.000],[0.00000000,0.59469790,0.80394926,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[163.076,124.029,6.000],[0.00000000,0.59469790,0.80394926,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[163.076,124.029,15.000],[0.00000000,0.59469790,0.80394926,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_628()
-    MoveL [[122.466,173.456,5.000],[0.00000000,0.65222648,0.75802416,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[122.466,173.456,0.000],[0.00000000,0.65222648,0.75802416,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[123.482,170.681,-1.847],[0.00000000,0.65222648,0.75802416,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[124.208,168.699,-3.166],[0.00000000,0.65934012,0.75184480,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[124.858,166.692,-4.485],[0.00000000,0.67167115,0.74084942,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[124.875,166.639,-4.519],[0.00000000,0.67180859,0.74072479,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[125.112,165.907,-5.000],[0.00000000,0.67186805,0.74067086,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
-    MoveL [[125.509,164.684,-5.000],[0.00000000,0.67197249,0.74057611,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_64, tBrush \WObj:=wCanvas;
-    MoveL [[126.195,162.747,-5.000],[0.00000000,0.67229134,0.74028667,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[126.212,162.697,-5.000],[0.00000000,0.67242728,0.74016319,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[126.881,160.809,-5.000],[0.00000000,0.67229979,0.74027900,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[127.603,158.941,-5.000],[0.00000000,0.67232844,0.74025297,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[127.621,158.894,-5.000],[0.00000000,0.67246227,0.74013140,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[128.325,157.073,-5.000],[0.00000000,0.67202601,0.74052754,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_98, tBrush \WObj:=wCanvas;
-    MoveL [[129.084,155.275,-5.000],[0.00000000,0.67174642,0.74078117,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[129.103,155.231,-5.000],[0.00000000,0.67187740,0.74066238,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[129.844,153.476,-5.000],[0.00000000,0.67111444,0.74135376,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_95, tBrush \WObj:=wCanvas;
-    MoveL [[130.641,151.746,-5.000],[0.00000000,0.67050792,0.74190237,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[130.660,151.705,-5.000],[0.00000000,0.67063519,0.74178733,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[131.439,150.016,-5.000],[0.00000000,0.66952759,0.74278718,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_93, tBrush \WObj:=wCanvas;
-    MoveL [[132.276,148.354,-5.000],[0.00000000,0.66857530,0.74364445,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[132.295,148.318,-5.000],[0.00000000,0.66869789,0.74353422,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[133.113,146.693,-5.000],[0.00000000,0.66722844,0.74485315,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_91, tBrush \WObj:=wCanvas;
-    MoveL [[133.991,145.100,-5.000],[0.00000000,0.66591217,0.74603015,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[134.010,145.067,-5.000],[0.00000000,0.66602898,0.74592586,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[134.869,143.507,-5.000],[0.00000000,0.66418220,0.74757073,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_89, tBrush \WObj:=wCanvas;
-    MoveL [[135.790,141.982,-5.000],[0.00000000,0.66248542,0.74907481,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[135.808,141.952,-5.000],[0.00000000,0.66259528,0.74897763,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[136.711,140.457,-5.000],[0.00000000,0.66035877,0.75095026,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_87, tBrush \WObj:=wCanvas;
-    MoveL [[137.675,139.001,-5.000],[0.00000000,0.65826799,0.75278367,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[137.692,138.975,-5.000],[0.00000000,0.65836964,0.75269477,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[138.640,137.544,-5.000],[0.00000000,0.65573575,0.75499048,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
-    MoveL [[139.650,136.157,-5.000],[0.00000000,0.65324228,0.75714894,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[139.666,136.135,-5.000],[0.00000000,0.65333444,0.75706943,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[140.661,134.770,-5.000],[0.00000000,0.65030230,0.75967553,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
-    MoveL [[141.718,133.452,-5.000],[0.00000000,0.64740438,0.76214668,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[141.733,133.434,-5.000],[0.00000000,0.64748575,0.76207756,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[142.776,132.134,-5.000],[0.00000000,0.64406363,0.76497192,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
-    MoveL [[143.883,130.888,-5.000],[0.00000000,0.64076886,0.76773385,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[144.441,130.259,-5.000],[0.00000000,0.64391794,0.76509456,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_41, tBrush \WObj:=wCanvas;
-    MoveL [[144.990,129.641,-5.000],[0.00000000,0.63960051,0.76870748,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_41, tBrush \WObj:=wCanvas;
-    MoveL [[145.562,129.045,-5.000],[0.00000000,0.63530621,0.77226033,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
-    MoveL [[145.565,129.042,-5.000],[0.00000000,0.63532209,0.77224727,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
-    MoveL [[146.134,128.449,-5.000],[0.00000000,0.63336118,0.77385633,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_41, tBrush \WObj:=wCanvas;
-    MoveL [[146.719,127.871,-5.000],[0.00000000,0.63142960,0.77543321,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
-    MoveL [[146.721,127.868,-5.000],[0.00000000,0.63144378,0.77542166,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
-    MoveL [[147.304,127.293,-5.000],[0.00000000,0.62940007,0.77708143,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_41, tBrush \WObj:=wCanvas;
-    MoveL [[147.901,126.733,-5.000],[0.00000000,0.62738483,0.77870937,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
-    MoveL [[147.904,126.731,-5.000],[0.00000000,0.62739726,0.77869935,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
-    MoveL [[148.499,126.174,-5.000],[0.00000000,0.62527705,0.78040285,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_41, tBrush \WObj:=wCanvas;
-    MoveL [[149.110,125.633,-5.000],[0.00000000,0.62318451,0.78207484,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_41, tBrush \WObj:=wCanvas;
-    MoveL [[149.721,125.093,-5.000],[0.00000000,0.61073661,0.79183381,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[150.328,124.637,-5.000],[0.00000000,0.59581835,0.80311923,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[150.373,124.603,-4.965],[0.00000000,0.59469790,0.80394926,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[156.725,119.833,0.000],[0.00000000,0.59469790,0.80394926,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[156.725,119.833,5.000],[0.00000000,0.59469790,0.80394926,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[156.725,119.833,15.000],[0.00000000,0.59469790,0.80394926,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_629()
-    MoveL [[173.331,73.404,5.000],[0.00000000,0.13026487,0.99147923,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[173.331,73.404,0.000],[0.00000000,0.13026487,0.99147923,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[177.487,74.351,-2.664],[0.00000000,0.13026487,0.99147923,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_93, tBrush \WObj:=wCanvas;
-    MoveL [[179.030,74.703,-3.653],[0.00000000,0.13509295,0.99083293,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_93, tBrush \WObj:=wCanvas;
-    MoveL [[180.580,75.025,-4.642],[0.00000000,0.13991783,0.99016312,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_34, tBrush \WObj:=wCanvas;
-    MoveL [[181.140,75.141,-5.000],[0.00000000,0.14260885,0.98977913,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_34, tBrush \WObj:=wCanvas;
-    MoveL [[182.129,75.347,-5.000],[0.00000000,0.14735911,0.98908306,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_51, tBrush \WObj:=wCanvas;
-    MoveL [[183.688,75.622,-5.000],[0.00000000,0.15479206,0.98794707,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[183.988,75.675,-5.000],[0.00000000,0.15479206,0.98794707,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[185.846,76.003,-5.000],[0.00000000,0.16027484,0.98707243,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_94, tBrush \WObj:=wCanvas;
-    MoveL [[187.711,76.289,-5.000],[0.00000000,0.16575267,0.98616736,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[188.008,76.335,-5.000],[0.00000000,0.16575267,0.98616736,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[190.170,76.667,-5.000],[0.00000000,0.16995507,0.98545181,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[192.338,76.962,-5.000],[0.00000000,0.17415438,0.98471836,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[192.633,77.003,-5.000],[0.00000000,0.17415438,0.98471836,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[195.096,77.338,-5.000],[0.00000000,0.17747574,0.98412518,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[197.563,77.640,-5.000],[0.00000000,0.18079508,0.98352079,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[197.857,77.676,-5.000],[0.00000000,0.18079508,0.98352079,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[200.619,78.015,-5.000],[0.00000000,0.18348508,0.98302250,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[203.384,78.323,-5.000],[0.00000000,0.18617370,0.98251685,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_23, tBrush \WObj:=wCanvas;
-    MoveL [[203.833,78.373,-5.000],[0.00000000,0.18617370,0.98251685,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_23, tBrush \WObj:=wCanvas;
-    MoveL [[204.596,78.458,-5.000],[0.00000000,0.18647875,0.98245899,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[206.737,78.696,-3.653],[0.00000000,0.18733508,0.98229607,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[209.643,79.006,-1.827],[0.00000000,0.18849621,0.98207392,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[212.549,79.316,0.000],[0.00000000,0.18849621,0.98207392,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[212.549,79.316,5.000],[0.00000000,0.18849621,0.98207392,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[212.549,79.316,15.000],[0.00000000,0.18849621,0.98207392,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_630()
-    MoveL [[172.021,79.147,5.000],[0.00000000,0.13026487,0.99147923,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[172.021,79.147,0.000],[0.00000000,0.13026487,0.99147923,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[176.074,80.071,-2.598],[0.00000000,0.13026487,0.99147923,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[177.720,80.447,-3.653],[0.00000000,0.13506782,0.99083636,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[179.373,80.790,-4.708],[0.00000000,0.13986759,0.99017022,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
-    MoveL [[179.830,80.885,-5.000],[0.00000000,0.14193153,0.98987648,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
-    MoveL [[181.025,81.133,-5.000],[0.00000000,0.14732458,0.98908820,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_61, tBrush \WObj:=wCanvas;
-    MoveL [[182.688,81.427,-5.000],[0.00000000,0.15477320,0.98795003,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[182.958,81.474,-5.000],[0.00000000,0.15477320,0.98795003,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[184.891,81.816,-5.000],[0.00000000,0.16026136,0.98707462,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_98, tBrush \WObj:=wCanvas;
-    MoveL [[186.832,82.114,-5.000],[0.00000000,0.16574457,0.98616872,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[187.110,82.156,-5.000],[0.00000000,0.16574457,0.98616872,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[189.328,82.497,-5.000],[0.00000000,0.16994909,0.98545284,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[191.552,82.800,-5.000],[0.00000000,0.17415052,0.98471904,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[191.835,82.839,-5.000],[0.00000000,0.17415052,0.98471904,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[194.342,83.180,-5.000],[0.00000000,0.17747282,0.98412570,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[196.853,83.488,-5.000],[0.00000000,0.18079310,0.98352115,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[197.139,83.523,-5.000],[0.00000000,0.18079310,0.98352115,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[199.936,83.866,-5.000],[0.00000000,0.18348354,0.98302278,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[202.737,84.178,-5.000],[0.00000000,0.18617260,0.98251705,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[203.208,84.230,-5.000],[0.00000000,0.18617260,0.98251705,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[203.971,84.315,-5.000],[0.00000000,0.18647780,0.98245917,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[206.113,84.554,-3.653],[0.00000000,0.18733454,0.98229617,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[209.019,84.864,-1.827],[0.00000000,0.18849621,0.98207392,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[211.925,85.173,0.000],[0.00000000,0.18849621,0.98207392,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[211.925,85.173,5.000],[0.00000000,0.18849621,0.98207392,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[211.925,85.173,15.000],[0.00000000,0.18849621,0.98207392,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_631()
-    MoveL [[204.189,81.645,5.000],[0.00000000,0.61259043,0.79040051,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[204.189,81.645,0.000],[0.00000000,0.61259043,0.79040051,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[207.103,78.439,-2.708],[0.00000000,0.61259043,0.79040051,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_89, tBrush \WObj:=wCanvas;
-    MoveL [[208.120,77.319,-3.653],[0.00000000,0.60745491,0.79435416,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_89, tBrush \WObj:=wCanvas;
-    MoveL [[209.166,76.226,-4.599],[0.00000000,0.60229388,0.79827444,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[209.610,75.762,-5.000],[0.00000000,0.59803323,0.80147131,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[210.212,75.134,-5.000],[0.00000000,0.59223195,0.80576753,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_44, tBrush \WObj:=wCanvas;
-    MoveL [[211.312,74.095,-5.000],[0.00000000,0.58207681,0.81313381,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[211.333,74.074,-5.000],[0.00000000,0.58207681,0.81313381,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[212.455,73.015,-5.000],[0.00000000,0.57230862,0.82003832,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_77, tBrush \WObj:=wCanvas;
-    MoveL [[213.625,72.010,-5.000],[0.00000000,0.56245853,0.82682549,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[213.651,71.989,-5.000],[0.00000000,0.56245853,0.82682549,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[214.846,70.962,-5.000],[0.00000000,0.55302349,0.83316566,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_79, tBrush \WObj:=wCanvas;
-    MoveL [[216.088,69.991,-5.000],[0.00000000,0.54351698,0.83939817,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[216.116,69.969,-5.000],[0.00000000,0.54351698,0.83939817,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[217.387,68.975,-5.000],[0.00000000,0.53444316,0.84520442,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_81, tBrush \WObj:=wCanvas;
-    MoveL [[218.698,68.038,-5.000],[0.00000000,0.52530731,0.85091259,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[218.731,68.015,-5.000],[0.00000000,0.52530731,0.85091259,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[220.074,67.054,-5.000],[0.00000000,0.51661261,0.85621925,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
-    MoveL [[221.456,66.149,-5.000],[0.00000000,0.50786431,0.86143708,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[221.492,66.125,-5.000],[0.00000000,0.50786431,0.86143708,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[222.909,65.197,-5.000],[0.00000000,0.49955793,0.86628048,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_85, tBrush \WObj:=wCanvas;
-    MoveL [[224.362,64.323,-5.000],[0.00000000,0.49120536,0.87104380,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[224.400,64.300,-5.000],[0.00000000,0.49120536,0.87104380,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[225.891,63.403,-5.000],[0.00000000,0.48328923,0.87546074,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_71, tBrush \WObj:=wCanvas;
-    MoveL [[227.134,62.716,-5.000],[0.00000000,0.47679939,0.87901214,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
-    MoveL [[227.414,62.561,-4.800],[0.00000000,0.47533340,0.87980575,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[227.455,62.538,-4.770],[0.00000000,0.47533340,0.87980575,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[229.019,61.673,-3.653],[0.00000000,0.47151468,0.88185821,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[230.598,60.835,-2.536],[0.00000000,0.46768709,0.88389410,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[234.183,58.933,0.000],[0.00000000,0.46768709,0.88389410,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[234.183,58.933,5.000],[0.00000000,0.46768709,0.88389410,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[234.183,58.933,15.000],[0.00000000,0.46768709,0.88389410,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_632()
-    MoveL [[208.549,85.607,5.000],[0.00000000,0.61259043,0.79040051,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[208.549,85.607,0.000],[0.00000000,0.61259043,0.79040051,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[211.564,82.288,-2.802],[0.00000000,0.61259043,0.79040051,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_8, tBrush \WObj:=wCanvas;
-    MoveL [[212.480,81.281,-3.653],[0.00000000,0.60744905,0.79435864,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_8, tBrush \WObj:=wCanvas;
-    MoveL [[213.421,80.297,-4.504],[0.00000000,0.60228208,0.79828334,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_47, tBrush \WObj:=wCanvas;
-    MoveL [[213.970,79.724,-5.000],[0.00000000,0.59643037,0.80266482,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
-    MoveL [[214.363,79.314,-5.000],[0.00000000,0.59222020,0.80577617,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
-    MoveL [[215.352,78.379,-5.000],[0.00000000,0.58206512,0.81314217,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[215.379,78.353,-5.000],[0.00000000,0.58206512,0.81314217,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[216.395,77.393,-5.000],[0.00000000,0.57229715,0.82004633,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_7, tBrush \WObj:=wCanvas;
-    MoveL [[217.456,76.483,-5.000],[0.00000000,0.56244729,0.82683314,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[217.487,76.456,-5.000],[0.00000000,0.56244729,0.82683314,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[218.579,75.520,-5.000],[0.00000000,0.55301259,0.83317290,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_72, tBrush \WObj:=wCanvas;
-    MoveL [[219.712,74.633,-5.000],[0.00000000,0.54350643,0.83940500,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[219.746,74.607,-5.000],[0.00000000,0.54350643,0.83940500,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[220.913,73.694,-5.000],[0.00000000,0.53443303,0.84521083,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_74, tBrush \WObj:=wCanvas;
-    MoveL [[222.119,72.832,-5.000],[0.00000000,0.52529761,0.85091858,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[222.157,72.805,-5.000],[0.00000000,0.52529761,0.85091858,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[223.401,71.916,-5.000],[0.00000000,0.51660337,0.85622483,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_76, tBrush \WObj:=wCanvas;
-    MoveL [[224.679,71.078,-5.000],[0.00000000,0.50785554,0.86144225,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[224.721,71.051,-5.000],[0.00000000,0.50785554,0.86144225,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[226.041,70.186,-5.000],[0.00000000,0.49954962,0.86628527,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_79, tBrush \WObj:=wCanvas;
-    MoveL [[227.393,69.373,-5.000],[0.00000000,0.49119752,0.87104822,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[227.437,69.346,-5.000],[0.00000000,0.49119752,0.87104822,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[228.834,68.506,-5.000],[0.00000000,0.48328185,0.87546482,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_61, tBrush \WObj:=wCanvas;
-    MoveL [[229.895,67.920,-5.000],[0.00000000,0.47736692,0.87870406,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_25, tBrush \WObj:=wCanvas;
-    MoveL [[230.260,67.718,-4.739],[0.00000000,0.47532648,0.87980949,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[230.307,67.692,-4.705],[0.00000000,0.47532648,0.87980949,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[231.781,66.877,-3.653],[0.00000000,0.47151121,0.88186007,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_99, tBrush \WObj:=wCanvas;
-    MoveL [[233.268,66.088,-2.601],[0.00000000,0.46768709,0.88389410,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_99, tBrush \WObj:=wCanvas;
-    MoveL [[236.944,64.137,0.000],[0.00000000,0.46768709,0.88389410,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[236.944,64.137,5.000],[0.00000000,0.46768709,0.88389410,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[236.944,64.137,15.000],[0.00000000,0.46768709,0.88389410,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_633()
-    MoveL [[219.923,68.709,5.000],[0.00000000,0.19914428,0.97997018,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[219.923,68.709,0.000],[0.00000000,0.19914428,0.97997018,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[215.777,68.357,-2.600],[0.00000000,0.19914428,0.97997018,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_99, tBrush \WObj:=wCanvas;
-    MoveL [[214.099,68.215,-3.653],[0.00000000,0.19987743,0.97982091,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_99, tBrush \WObj:=wCanvas;
-    MoveL [[212.420,68.078,-4.706],[0.00000000,0.20061046,0.97967109,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
-    MoveL [[211.951,68.040,-5.000],[0.00000000,0.20092909,0.97960579,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
-    MoveL [[210.741,67.941,-5.000],[0.00000000,0.20175165,0.97943671,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_61, tBrush \WObj:=wCanvas;
-    MoveL [[209.061,67.811,-5.000],[0.00000000,0.20289257,0.97920100,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[208.773,67.789,-5.000],[0.00000000,0.20289257,0.97920100,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[206.805,67.638,-5.000],[0.00000000,0.20373920,0.97902520,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_99, tBrush \WObj:=wCanvas;
-    MoveL [[204.837,67.493,-5.000],[0.00000000,0.20458568,0.97884866,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[204.548,67.472,-5.000],[0.00000000,0.20458568,0.97884866,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[202.291,67.306,-5.000],[0.00000000,0.20523876,0.97871193,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[200.034,67.146,-5.000],[0.00000000,0.20589176,0.97857477,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[199.745,67.125,-5.000],[0.00000000,0.20589176,0.97857477,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[197.198,66.945,-5.000],[0.00000000,0.20641086,0.97846541,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[194.651,66.770,-5.000],[0.00000000,0.20692990,0.97835577,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[194.361,66.750,-5.000],[0.00000000,0.20692990,0.97835577,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[191.524,66.555,-5.000],[0.00000000,0.20735240,0.97826631,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[188.687,66.365,-5.000],[0.00000000,0.20777487,0.97817667,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_25, tBrush \WObj:=wCanvas;
-    MoveL [[188.186,66.331,-5.000],[0.00000000,0.20777487,0.97817667,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_25, tBrush \WObj:=wCanvas;
-    MoveL [[187.420,66.280,-5.000],[0.00000000,0.20782295,0.97816646,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[185.270,66.136,-3.653],[0.00000000,0.20795795,0.97813777,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[182.354,65.943,-1.827],[0.00000000,0.20814103,0.97809883,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[179.437,65.750,0.000],[0.00000000,0.20814103,0.97809883,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[179.437,65.750,5.000],[0.00000000,0.20814103,0.97809883,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[179.437,65.750,15.000],[0.00000000,0.20814103,0.97809883,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_634()
-    MoveL [[219.426,74.578,5.000],[0.00000000,0.19914428,0.97997018,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[219.426,74.578,0.000],[0.00000000,0.19914428,0.97997018,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[215.264,74.226,-2.610],[0.00000000,0.19914428,0.97997018,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_98, tBrush \WObj:=wCanvas;
-    MoveL [[213.601,74.085,-3.653],[0.00000000,0.19987799,0.97982079,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_98, tBrush \WObj:=wCanvas;
-    MoveL [[211.939,73.949,-4.696],[0.00000000,0.20061159,0.97967086,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_29, tBrush \WObj:=wCanvas;
-    MoveL [[211.454,73.909,-5.000],[0.00000000,0.20094432,0.97960266,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_29, tBrush \WObj:=wCanvas;
-    MoveL [[210.276,73.813,-5.000],[0.00000000,0.20175243,0.97943655,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_59, tBrush \WObj:=wCanvas;
-    MoveL [[208.612,73.685,-5.000],[0.00000000,0.20289300,0.97920091,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[208.320,73.662,-5.000],[0.00000000,0.20289300,0.97920091,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[206.364,73.512,-5.000],[0.00000000,0.20373951,0.97902513,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_98, tBrush \WObj:=wCanvas;
-    MoveL [[204.408,73.368,-5.000],[0.00000000,0.20458587,0.97884862,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[204.116,73.347,-5.000],[0.00000000,0.20458587,0.97884862,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[201.868,73.181,-5.000],[0.00000000,0.20523890,0.97871190,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[199.619,73.022,-5.000],[0.00000000,0.20589185,0.97857475,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[199.328,73.001,-5.000],[0.00000000,0.20589185,0.97857475,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[196.788,72.821,-5.000],[0.00000000,0.20641092,0.97846540,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[194.248,72.647,-5.000],[0.00000000,0.20692994,0.97835576,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[193.957,72.627,-5.000],[0.00000000,0.20692994,0.97835576,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[191.126,72.432,-5.000],[0.00000000,0.20735244,0.97826631,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[188.294,72.243,-5.000],[0.00000000,0.20777490,0.97817667,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_25, tBrush \WObj:=wCanvas;
-    MoveL [[187.796,72.209,-5.000],[0.00000000,0.20777490,0.97817667,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_25, tBrush \WObj:=wCanvas;
-    MoveL [[187.030,72.158,-5.000],[0.00000000,0.20782298,0.97816645,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[184.880,72.014,-3.653],[0.00000000,0.20795796,0.97813776,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[181.964,71.821,-1.827],[0.00000000,0.20814103,0.97809883,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[179.048,71.628,0.000],[0.00000000,0.20814103,0.97809883,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[179.048,71.628,5.000],[0.00000000,0.20814103,0.97809883,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[179.048,71.628,15.000],[0.00000000,0.20814103,0.97809883,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_635()
-    MoveL [[224.420,162.773,5.000],[0.00000000,0.28063131,0.95981564,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[224.420,162.773,0.000],[0.00000000,0.28063131,0.95981564,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[221.508,163.017,-1.827],[0.00000000,0.28063131,0.95981564,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[218.595,163.260,-3.653],[0.00000000,0.28228925,0.95932934,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[216.449,163.454,-5.000],[0.00000000,0.28351121,0.95896892,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[215.685,163.524,-5.000],[0.00000000,0.28394635,0.95884017,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[214.471,163.634,-5.000],[0.00000000,0.28394635,0.95884017,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_61, tBrush \WObj:=wCanvas;
-    MoveL [[210.948,163.953,-5.000],[0.00000000,0.28767515,0.95772805,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[207.431,164.327,-5.000],[0.00000000,0.29139959,0.95660142,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[207.130,164.359,-5.000],[0.00000000,0.29139959,0.95660142,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[203.913,164.701,-5.000],[0.00000000,0.29579838,0.95525039,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[200.704,165.102,-5.000],[0.00000000,0.30019092,0.95387914,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[200.404,165.139,-5.000],[0.00000000,0.30019092,0.95387914,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[197.494,165.503,-5.000],[0.00000000,0.30545360,0.95220696,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[194.593,165.930,-5.000],[0.00000000,0.31070696,0.95050575,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
-    MoveL [[194.583,165.932,-5.000],[0.00000000,0.31070696,0.95050575,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
-    MoveL [[193.824,166.044,-5.000],[0.00000000,0.31150507,0.95024449,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[191.692,166.358,-3.653],[0.00000000,0.31374455,0.94950743,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[188.806,166.821,-1.827],[0.00000000,0.31677892,0.94849940,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[185.921,167.285,0.000],[0.00000000,0.31677892,0.94849940,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[185.921,167.285,5.000],[0.00000000,0.31677892,0.94849940,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[185.921,167.285,15.000],[0.00000000,0.31677892,0.94849940,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_636()
-    MoveL [[223.929,156.903,5.000],[0.00000000,0.28063131,0.95981564,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[223.929,156.903,0.000],[0.00000000,0.28063131,0.95981564,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[221.017,157.146,-1.827],[0.00000000,0.28063131,0.95981564,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[218.105,157.390,-3.653],[0.00000000,0.28228999,0.95932912,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[215.958,157.584,-5.000],[0.00000000,0.28351249,0.95896855,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[215.194,157.654,-5.000],[0.00000000,0.28394782,0.95883973,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[213.945,157.767,-5.000],[0.00000000,0.28394782,0.95883973,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
-    MoveL [[210.373,158.090,-5.000],[0.00000000,0.28767706,0.95772747,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[206.806,158.469,-5.000],[0.00000000,0.29140195,0.95660070,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[206.515,158.500,-5.000],[0.00000000,0.29140195,0.95660070,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[203.239,158.849,-5.000],[0.00000000,0.29580155,0.95524941,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[199.971,159.257,-5.000],[0.00000000,0.30019488,0.95387789,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[199.683,159.293,-5.000],[0.00000000,0.30019488,0.95387789,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[196.702,159.665,-5.000],[0.00000000,0.30545906,0.95220521,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[193.730,160.104,-5.000],[0.00000000,0.31071392,0.95050348,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[193.649,160.116,-5.000],[0.00000000,0.31071392,0.95050348,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[192.890,160.228,-5.000],[0.00000000,0.31151111,0.95024251,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[190.758,160.542,-3.653],[0.00000000,0.31374802,0.94950628,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[187.873,161.005,-1.827],[0.00000000,0.31677892,0.94849940,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[184.987,161.468,0.000],[0.00000000,0.31677892,0.94849940,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[184.987,161.468,5.000],[0.00000000,0.31677892,0.94849940,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[184.987,161.468,15.000],[0.00000000,0.31677892,0.94849940,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_637()
-    MoveL [[201.160,198.859,5.000],[0.00000000,0.86356007,0.50424598,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[201.160,198.859,0.000],[0.00000000,0.86356007,0.50424598,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[201.048,194.905,-2.472],[0.00000000,0.86356007,0.50424598,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[200.994,193.017,-3.653],[0.00000000,0.86318559,0.50488676,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[200.946,191.128,-4.834],[0.00000000,0.86281063,0.50552727,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[200.940,190.862,-5.000],[0.00000000,0.86272946,0.50566578,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[200.898,189.239,-5.000],[0.00000000,0.86223270,0.50651236,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_81, tBrush \WObj:=wCanvas;
-    MoveL [[200.859,187.350,-5.000],[0.00000000,0.86165365,0.50749678,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[200.852,187.004,-5.000],[0.00000000,0.86165365,0.50749678,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[200.806,184.769,-5.000],[0.00000000,0.86122795,0.50821887,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[200.767,182.534,-5.000],[0.00000000,0.86080164,0.50894061,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[200.761,182.188,-5.000],[0.00000000,0.86080164,0.50894061,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[200.716,179.607,-5.000],[0.00000000,0.86047504,0.50949260,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[200.677,177.027,-5.000],[0.00000000,0.86014809,0.51004437,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[200.672,176.682,-5.000],[0.00000000,0.86014809,0.51004437,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[200.629,173.756,-5.000],[0.00000000,0.85988961,0.51048002,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[200.591,170.830,-5.000],[0.00000000,0.85963091,0.51091554,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
-    MoveL [[200.583,170.137,-5.000],[0.00000000,0.85963091,0.51091554,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
-    MoveL [[200.573,169.370,-5.000],[0.00000000,0.85960202,0.51096416,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[200.545,167.215,-3.653],[0.00000000,0.85952088,0.51110064,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[200.510,164.292,-1.827],[0.00000000,0.85941080,0.51128571,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[200.475,161.370,0.000],[0.00000000,0.85941080,0.51128571,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[200.475,161.370,5.000],[0.00000000,0.85941080,0.51128571,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[200.475,161.370,15.000],[0.00000000,0.85941080,0.51128571,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_638()
-    MoveL [[195.271,199.026,5.000],[0.00000000,0.86356007,0.50424598,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[195.271,199.026,0.000],[0.00000000,0.86356007,0.50424598,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[195.160,195.088,-2.462],[0.00000000,0.86356007,0.50424598,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[195.106,193.183,-3.653],[0.00000000,0.86318585,0.50488631,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[195.058,191.279,-4.844],[0.00000000,0.86281116,0.50552637,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[195.051,191.029,-5.000],[0.00000000,0.86273550,0.50565547,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[195.009,189.374,-5.000],[0.00000000,0.86223306,0.50651174,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
-    MoveL [[194.970,187.469,-5.000],[0.00000000,0.86165384,0.50749646,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[194.963,187.127,-5.000],[0.00000000,0.86165384,0.50749646,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[194.916,184.881,-5.000],[0.00000000,0.86122808,0.50821864,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[194.877,182.634,-5.000],[0.00000000,0.86080172,0.50894047,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[194.871,182.291,-5.000],[0.00000000,0.86080172,0.50894047,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[194.826,179.702,-5.000],[0.00000000,0.86047510,0.50949249,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[194.787,177.113,-5.000],[0.00000000,0.86014813,0.51004431,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[194.782,176.769,-5.000],[0.00000000,0.86014813,0.51004431,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[194.739,173.837,-5.000],[0.00000000,0.85988964,0.51047997,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[194.701,170.904,-5.000],[0.00000000,0.85963093,0.51091551,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
-    MoveL [[194.692,170.207,-5.000],[0.00000000,0.85963093,0.51091551,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
-    MoveL [[194.682,169.440,-5.000],[0.00000000,0.85960203,0.51096413,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[194.655,167.285,-3.653],[0.00000000,0.85952089,0.51110062,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[194.620,164.363,-1.827],[0.00000000,0.85941080,0.51128571,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[194.585,161.441,0.000],[0.00000000,0.85941080,0.51128571,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[194.585,161.441,5.000],[0.00000000,0.85941080,0.51128571,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[194.585,161.441,15.000],[0.00000000,0.85941080,0.51128571,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_639()
-    MoveL [[196.413,142.582,5.000],[0.00000000,0.76287402,0.64654715,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[196.413,142.582,0.000],[0.00000000,0.76287402,0.64654715,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[194.943,147.006,-2.914],[0.00000000,0.76287402,0.64654715,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_7, tBrush \WObj:=wCanvas;
-    MoveL [[194.570,148.129,-3.653],[0.00000000,0.76562011,0.64329297,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_7, tBrush \WObj:=wCanvas;
-    MoveL [[194.216,149.257,-4.392],[0.00000000,0.76835231,0.64002713,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_57, tBrush \WObj:=wCanvas;
-    MoveL [[193.926,150.185,-5.000],[0.00000000,0.77243368,0.63509544,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
-    MoveL [[193.863,150.386,-5.000],[0.00000000,0.77331151,0.63402627,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
-    MoveL [[193.544,151.524,-5.000],[0.00000000,0.77822385,0.62798698,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[193.523,151.601,-5.000],[0.00000000,0.77822385,0.62798698,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[193.183,152.816,-5.000],[0.00000000,0.78455459,0.62005975,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
-    MoveL [[192.893,154.044,-5.000],[0.00000000,0.79080460,0.61206870,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
-    MoveL [[192.548,155.505,-5.000],[0.00000000,0.79080460,0.61206870,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
-    MoveL [[191.912,158.194,-5.000],[0.00000000,0.79762258,0.60315688,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[191.398,160.909,-5.000],[0.00000000,0.80434014,0.59416912,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[191.338,161.225,-5.000],[0.00000000,0.80434014,0.59416912,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[190.764,164.256,-5.000],[0.00000000,0.80977656,0.58673837,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[190.303,167.306,-5.000],[0.00000000,0.81514434,0.57925789,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
-    MoveL [[190.181,168.105,-5.000],[0.00000000,0.81514434,0.57925789,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[190.067,168.864,-5.000],[0.00000000,0.81575265,0.57840091,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[189.744,170.994,-3.653],[0.00000000,0.81745567,0.57599152,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[189.352,173.891,-1.827],[0.00000000,0.81975391,0.57271592,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[188.961,176.787,0.000],[0.00000000,0.81975391,0.57271592,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[188.961,176.787,5.000],[0.00000000,0.81975391,0.57271592,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[188.961,176.787,15.000],[0.00000000,0.81975391,0.57271592,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_640()
-    MoveL [[190.823,140.724,5.000],[0.00000000,0.76287402,0.64654715,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[190.823,140.724,0.000],[0.00000000,0.76287402,0.64654715,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[189.383,145.057,-2.853],[0.00000000,0.76287402,0.64654715,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
-    MoveL [[188.980,146.271,-3.653],[0.00000000,0.76561384,0.64330043,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
-    MoveL [[188.597,147.493,-4.453],[0.00000000,0.76833984,0.64004210,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_52, tBrush \WObj:=wCanvas;
-    MoveL [[188.335,148.328,-5.000],[0.00000000,0.77173704,0.63594178,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[188.214,148.714,-5.000],[0.00000000,0.77330091,0.63403919,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[187.870,149.946,-5.000],[0.00000000,0.77821509,0.62799783,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[187.851,150.012,-5.000],[0.00000000,0.77821509,0.62799783,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[187.488,151.311,-5.000],[0.00000000,0.78453952,0.62007882,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_67, tBrush \WObj:=wCanvas;
-    MoveL [[187.178,152.624,-5.000],[0.00000000,0.79078337,0.61209612,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_67, tBrush \WObj:=wCanvas;
-    MoveL [[186.819,154.143,-5.000],[0.00000000,0.79078337,0.61209612,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
-    MoveL [[186.149,156.975,-5.000],[0.00000000,0.79760638,0.60317830,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[185.608,159.835,-5.000],[0.00000000,0.80432882,0.59418444,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[185.553,160.123,-5.000],[0.00000000,0.80432882,0.59418444,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[184.957,163.272,-5.000],[0.00000000,0.80976777,0.58675051,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[184.477,166.439,-5.000],[0.00000000,0.81513801,0.57926680,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_44, tBrush \WObj:=wCanvas;
-    MoveL [[184.344,167.316,-5.000],[0.00000000,0.81513801,0.57926680,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[184.229,168.075,-5.000],[0.00000000,0.81574716,0.57840865,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[183.906,170.206,-3.653],[0.00000000,0.81745252,0.57599599,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[183.515,173.102,-1.827],[0.00000000,0.81975391,0.57271592,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[183.123,175.998,0.000],[0.00000000,0.81975391,0.57271592,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[183.123,175.998,5.000],[0.00000000,0.81975391,0.57271592,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[183.123,175.998,15.000],[0.00000000,0.81975391,0.57271592,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_641()
-    MoveL [[191.876,189.783,5.000],[0.00000000,0.85387562,0.52047712,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[191.876,189.783,0.000],[0.00000000,0.85387562,0.52047712,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[191.848,192.706,-1.827],[0.00000000,0.85387562,0.52047712,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[191.820,195.628,-3.653],[0.00000000,0.85382323,0.52056305,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[191.799,197.783,-5.000],[0.00000000,0.85378460,0.52062641,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[191.791,198.550,-5.000],[0.00000000,0.85377084,0.52064898,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_33, tBrush \WObj:=wCanvas;
-    MoveL [[191.785,199.213,-5.000],[0.00000000,0.85377084,0.52064898,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_33, tBrush \WObj:=wCanvas;
-    MoveL [[191.756,202.156,-5.000],[0.00000000,0.85364883,0.52084900,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[191.724,205.098,-5.000],[0.00000000,0.85352677,0.52104900,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[191.720,205.419,-5.000],[0.00000000,0.85352677,0.52104900,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[191.692,208.041,-5.000],[0.00000000,0.85337466,0.52129808,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[191.660,210.662,-5.000],[0.00000000,0.85322248,0.52154712,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[191.656,210.983,-5.000],[0.00000000,0.85322248,0.52154712,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[191.629,213.283,-5.000],[0.00000000,0.85302758,0.52186583,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[191.598,215.583,-5.000],[0.00000000,0.85283256,0.52218447,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[191.593,215.904,-5.000],[0.00000000,0.85283256,0.52218447,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[191.567,217.883,-5.000],[0.00000000,0.85257386,0.52260675,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_99, tBrush \WObj:=wCanvas;
-    MoveL [[191.536,219.862,-5.000],[0.00000000,0.85231494,0.52302891,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[191.531,220.182,-5.000],[0.00000000,0.85231494,0.52302891,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[191.505,221.841,-5.000],[0.00000000,0.85195496,0.52361507,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_58, tBrush \WObj:=wCanvas;
-    MoveL [[191.484,223.004,-5.000],[0.00000000,0.85170230,0.52402595,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_29, tBrush \WObj:=wCanvas;
-    MoveL [[191.475,223.500,-4.690],[0.00000000,0.85159458,0.52420098,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_29, tBrush \WObj:=wCanvas;
-    MoveL [[191.445,225.159,-3.653],[0.00000000,0.85135604,0.52458830,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_98, tBrush \WObj:=wCanvas;
-    MoveL [[191.411,226.818,-2.616],[0.00000000,0.85111733,0.52497551,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_98, tBrush \WObj:=wCanvas;
-    MoveL [[191.328,231.003,0.000],[0.00000000,0.85111733,0.52497551,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[191.328,231.003,5.000],[0.00000000,0.85111733,0.52497551,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[191.328,231.003,15.000],[0.00000000,0.85111733,0.52497551,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_642()
-    MoveL [[185.985,189.727,5.000],[0.00000000,0.85387562,0.52047712,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[185.985,189.727,0.000],[0.00000000,0.85387562,0.52047712,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[185.958,192.650,-1.827],[0.00000000,0.85387562,0.52047712,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[185.930,195.572,-3.653],[0.00000000,0.85382323,0.52056305,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[185.908,197.727,-5.000],[0.00000000,0.85378460,0.52062640,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[185.901,198.494,-5.000],[0.00000000,0.85377084,0.52064897,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_33, tBrush \WObj:=wCanvas;
-    MoveL [[185.894,199.155,-5.000],[0.00000000,0.85377084,0.52064897,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_33, tBrush \WObj:=wCanvas;
-    MoveL [[185.865,202.095,-5.000],[0.00000000,0.85364883,0.52084899,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[185.833,205.034,-5.000],[0.00000000,0.85352677,0.52104899,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[185.830,205.356,-5.000],[0.00000000,0.85352677,0.52104899,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[185.801,207.973,-5.000],[0.00000000,0.85337467,0.52129806,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[185.770,210.591,-5.000],[0.00000000,0.85322250,0.52154709,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[185.766,210.913,-5.000],[0.00000000,0.85322250,0.52154709,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[185.739,213.208,-5.000],[0.00000000,0.85302761,0.52186579,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[185.708,215.503,-5.000],[0.00000000,0.85283260,0.52218441,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[185.703,215.825,-5.000],[0.00000000,0.85283260,0.52218441,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[185.677,217.798,-5.000],[0.00000000,0.85257392,0.52260666,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_99, tBrush \WObj:=wCanvas;
-    MoveL [[185.646,219.770,-5.000],[0.00000000,0.85231503,0.52302877,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[185.641,220.093,-5.000],[0.00000000,0.85231503,0.52302877,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[185.615,221.743,-5.000],[0.00000000,0.85195513,0.52361480,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_57, tBrush \WObj:=wCanvas;
-    MoveL [[185.595,222.886,-5.000],[0.00000000,0.85170530,0.52402108,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z0, tBrush \WObj:=wCanvas;
-    MoveL [[185.585,223.392,-4.684],[0.00000000,0.85159483,0.52420058,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z0, tBrush \WObj:=wCanvas;
-    MoveL [[185.555,225.041,-3.653],[0.00000000,0.85135617,0.52458810,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_97, tBrush \WObj:=wCanvas;
-    MoveL [[185.522,226.690,-2.622],[0.00000000,0.85111733,0.52497551,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_97, tBrush \WObj:=wCanvas;
-    MoveL [[185.438,230.885,0.000],[0.00000000,0.85111733,0.52497551,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[185.438,230.885,5.000],[0.00000000,0.85111733,0.52497551,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[185.438,230.885,15.000],[0.00000000,0.85111733,0.52497551,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_643()
-    MoveL [[135.240,233.261,5.000],[0.00000000,0.40239962,0.91546411,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[135.240,233.261,0.000],[0.00000000,0.40239962,0.91546411,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[132.488,234.244,-1.827],[0.00000000,0.40239962,0.91546411,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[129.735,235.226,-3.653],[0.00000000,0.40791103,0.91302168,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[127.724,235.999,-5.000],[0.00000000,0.41196544,0.91119947,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[127.007,236.274,-5.000],[0.00000000,0.41340762,0.91054607,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[125.079,237.015,-5.000],[0.00000000,0.41340762,0.91054607,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[120.423,238.805,-5.000],[0.00000000,0.42420695,0.90556528,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[115.857,240.813,-5.000],[0.00000000,0.43494628,0.90045640,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[115.814,240.833,-5.000],[0.00000000,0.43494628,0.90045640,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[111.204,242.861,-5.000],[0.00000000,0.44539313,0.89533511,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[106.694,245.101,-5.000],[0.00000000,0.45577969,0.89009262,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[104.569,246.156,-5.000],[0.00000000,0.45577969,0.89009262,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[104.266,246.307,-5.000],[0.00000000,0.45596683,0.88999677,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[102.080,247.393,-3.474],[0.00000000,0.45731624,0.88930414,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[99.599,248.646,-1.737],[0.00000000,0.45885143,0.88851301,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[97.118,249.900,0.000],[0.00000000,0.45885143,0.88851301,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[97.118,249.900,5.000],[0.00000000,0.45885143,0.88851301,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[97.118,249.900,15.000],[0.00000000,0.45885143,0.88851301,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_644()
-    MoveL [[137.220,238.809,5.000],[0.00000000,0.40239962,0.91546411,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[137.220,238.809,0.000],[0.00000000,0.40239962,0.91546411,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[134.467,239.792,-1.827],[0.00000000,0.40239962,0.91546411,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[131.715,240.774,-3.653],[0.00000000,0.40791173,0.91302137,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[129.703,241.547,-5.000],[0.00000000,0.41196664,0.91119893,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[128.987,241.822,-5.000],[0.00000000,0.41340900,0.91054544,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[127.191,242.513,-5.000],[0.00000000,0.41340900,0.91054544,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_96, tBrush \WObj:=wCanvas;
-    MoveL [[122.667,244.251,-5.000],[0.00000000,0.42420845,0.90556457,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[118.231,246.203,-5.000],[0.00000000,0.43494790,0.90045562,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_48, tBrush \WObj:=wCanvas;
-    MoveL [[117.352,246.590,-5.000],[0.00000000,0.43494790,0.90045562,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_48, tBrush \WObj:=wCanvas;
-    MoveL [[115.539,247.387,-3.762],[0.00000000,0.43494790,0.90045562,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[113.702,248.195,-2.508],[0.00000000,0.44039207,0.89780556,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[111.886,249.048,-1.254],[0.00000000,0.44582010,0.89512258,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[110.069,249.900,0.000],[0.00000000,0.44582010,0.89512258,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[110.069,249.900,5.000],[0.00000000,0.44582010,0.89512258,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[110.069,249.900,15.000],[0.00000000,0.44582010,0.89512258,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_645()
-    MoveL [[0.100,177.398,5.000],[0.00000000,0.53761271,0.84319189,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,177.398,0.000],[0.00000000,0.53761271,0.84319189,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.985,176.725,-0.694],[0.00000000,0.53761271,0.84319189,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_66, tBrush \WObj:=wCanvas;
-    MoveL [[1.869,176.053,-1.389],[0.00000000,0.53671179,0.84376564,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_66, tBrush \WObj:=wCanvas;
-    MoveL [[2.757,175.385,-2.083],[0.00000000,0.53581026,0.84433842,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_66, tBrush \WObj:=wCanvas;
-    MoveL [[3.942,174.493,-3.010],[0.00000000,0.53581026,0.84433842,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_87, tBrush \WObj:=wCanvas;
-    MoveL [[6.014,172.932,-4.632],[0.00000000,0.53923624,0.84215455,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
-    MoveL [[6.479,172.570,-5.000],[0.00000000,0.54001345,0.84165639,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
-    MoveL [[8.061,171.338,-5.000],[0.00000000,0.54265332,0.83995677,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[8.378,171.091,-5.000],[0.00000000,0.54265332,0.83995677,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[10.742,169.250,-5.000],[0.00000000,0.54527250,0.83825885,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[13.083,167.379,-5.000],[0.00000000,0.54788637,0.83655276,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_44, tBrush \WObj:=wCanvas;
-    MoveL [[13.766,166.833,-5.000],[0.00000000,0.54788637,0.83655276,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[14.366,166.354,-5.000],[0.00000000,0.54817279,0.83636511,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[16.049,165.009,-3.653],[0.00000000,0.54897655,0.83583775,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[18.323,163.172,-1.827],[0.00000000,0.55006580,0.83512132,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[20.597,161.336,0.000],[0.00000000,0.55006580,0.83512132,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[20.597,161.336,5.000],[0.00000000,0.55006580,0.83512132,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[20.597,161.336,15.000],[0.00000000,0.55006580,0.83512132,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_646()
-    MoveL [[0.100,184.616,5.000],[0.00000000,0.53274782,0.84627404,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,184.616,0.000],[0.00000000,0.53274782,0.84627404,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.893,184.028,-0.617],[0.00000000,0.53274782,0.84627404,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_58, tBrush \WObj:=wCanvas;
-    MoveL [[1.685,183.440,-1.234],[0.00000000,0.52961292,0.84823945,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_58, tBrush \WObj:=wCanvas;
-    MoveL [[2.487,182.864,-1.851],[0.00000000,0.52647076,0.85019323,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_58, tBrush \WObj:=wCanvas;
-    MoveL [[3.525,182.118,-2.650],[0.00000000,0.52647076,0.85019323,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
-    MoveL [[5.365,180.795,-4.066],[0.00000000,0.53114541,0.84728068,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
-    MoveL [[6.558,179.896,-5.000],[0.00000000,0.53421835,0.84534653,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_39, tBrush \WObj:=wCanvas;
-    MoveL [[7.175,179.431,-5.000],[0.00000000,0.53580394,0.84434243,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
-    MoveL [[7.482,179.201,-5.000],[0.00000000,0.53580394,0.84434243,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
-    MoveL [[9.598,177.607,-5.000],[0.00000000,0.53923173,0.84215743,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[11.689,175.979,-5.000],[0.00000000,0.54265061,0.83995852,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
-    MoveL [[11.995,175.740,-5.000],[0.00000000,0.54265061,0.83995852,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
-    MoveL [[14.392,173.873,-5.000],[0.00000000,0.54527051,0.83826015,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[16.766,171.977,-5.000],[0.00000000,0.54788509,0.83655360,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
-    MoveL [[17.468,171.416,-5.000],[0.00000000,0.54788509,0.83655360,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[18.067,170.937,-5.000],[0.00000000,0.54817168,0.83636584,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[19.751,169.591,-3.653],[0.00000000,0.54897591,0.83583817,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[22.024,167.755,-1.827],[0.00000000,0.55006580,0.83512132,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[24.298,165.919,0.000],[0.00000000,0.55006580,0.83512132,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[24.298,165.919,5.000],[0.00000000,0.55006580,0.83512132,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[24.298,165.919,15.000],[0.00000000,0.55006580,0.83512132,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_647()
-    MoveL [[95.718,112.458,5.000],[0.00000000,0.06352037,0.99798054,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[95.718,112.458,0.000],[0.00000000,0.06352037,0.99798054,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[98.455,113.483,-1.827],[0.00000000,0.06352037,0.99798054,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[101.192,114.508,-3.653],[0.00000000,0.06390904,0.99795573,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[103.211,115.261,-5.000],[0.00000000,0.06419563,0.99793733,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[103.930,115.529,-5.000],[0.00000000,0.06429771,0.99793076,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[105.101,115.965,-5.000],[0.00000000,0.06429771,0.99793076,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_62, tBrush \WObj:=wCanvas;
-    MoveL [[108.459,117.217,-5.000],[0.00000000,0.06517096,0.99787411,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[111.822,118.457,-5.000],[0.00000000,0.06604415,0.99781670,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[112.097,118.559,-5.000],[0.00000000,0.06604415,0.99781670,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[115.185,119.697,-5.000],[0.00000000,0.06707389,0.99774801,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[118.277,120.823,-5.000],[0.00000000,0.06810356,0.99767826,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[118.552,120.923,-5.000],[0.00000000,0.06810356,0.99767826,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[121.369,121.949,-5.000],[0.00000000,0.06933596,0.99759337,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[124.191,122.961,-5.000],[0.00000000,0.07056825,0.99750695,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[124.466,123.059,-5.000],[0.00000000,0.07056825,0.99750695,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[127.013,123.972,-5.000],[0.00000000,0.07206960,0.99739961,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[129.565,124.870,-5.000],[0.00000000,0.07357077,0.99729000,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[129.840,124.967,-5.000],[0.00000000,0.07357077,0.99729000,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[132.117,125.767,-5.000],[0.00000000,0.07543972,0.99715036,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[134.399,126.551,-5.000],[0.00000000,0.07730840,0.99700723,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[134.674,126.645,-5.000],[0.00000000,0.07730840,0.99700723,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[136.682,127.335,-5.000],[0.00000000,0.07969853,0.99681901,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[138.667,127.995,-5.000],[0.00000000,0.08205260,0.99662800,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[138.697,128.005,-4.980],[0.00000000,0.08208820,0.99662507,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[140.712,128.675,-3.653],[0.00000000,0.08355060,0.99650354,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[142.730,129.334,-2.326],[0.00000000,0.08501281,0.99637986,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[146.269,130.487,0.000],[0.00000000,0.08501281,0.99637986,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[146.269,130.487,5.000],[0.00000000,0.08501281,0.99637986,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[146.269,130.487,15.000],[0.00000000,0.08501281,0.99637986,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_648()
-    MoveL [[97.784,106.942,5.000],[0.00000000,0.06352037,0.99798054,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[97.784,106.942,0.000],[0.00000000,0.06352037,0.99798054,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[100.521,107.967,-1.827],[0.00000000,0.06352037,0.99798054,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[103.258,108.992,-3.653],[0.00000000,0.06390901,0.99795573,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[105.277,109.744,-5.000],[0.00000000,0.06419557,0.99793734,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[105.996,110.013,-5.000],[0.00000000,0.06429764,0.99793077,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[107.159,110.446,-5.000],[0.00000000,0.06429764,0.99793077,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_62, tBrush \WObj:=wCanvas;
-    MoveL [[110.507,111.694,-5.000],[0.00000000,0.06517086,0.99787412,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[113.860,112.930,-5.000],[0.00000000,0.06604403,0.99781671,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[114.137,113.032,-5.000],[0.00000000,0.06604403,0.99781671,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[117.212,114.166,-5.000],[0.00000000,0.06707373,0.99774802,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[120.292,115.288,-5.000],[0.00000000,0.06810335,0.99767827,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[120.570,115.389,-5.000],[0.00000000,0.06810335,0.99767827,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[123.371,116.409,-5.000],[0.00000000,0.06933568,0.99759339,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[126.178,117.415,-5.000],[0.00000000,0.07056790,0.99750698,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[126.457,117.515,-5.000],[0.00000000,0.07056790,0.99750698,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[128.985,118.421,-5.000],[0.00000000,0.07206908,0.99739964,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[131.518,119.312,-5.000],[0.00000000,0.07357011,0.99729005,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[131.798,119.411,-5.000],[0.00000000,0.07357011,0.99729005,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[134.051,120.204,-5.000],[0.00000000,0.07543872,0.99715044,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[136.311,120.979,-5.000],[0.00000000,0.07730707,0.99700733,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[136.592,121.076,-5.000],[0.00000000,0.07730707,0.99700733,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[138.570,121.755,-5.000],[0.00000000,0.07969640,0.99681918,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[140.493,122.395,-5.000],[0.00000000,0.08201219,0.99663133,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[140.554,122.415,-4.960],[0.00000000,0.08208528,0.99662531,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[142.538,123.075,-3.653],[0.00000000,0.08354913,0.99650366,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[144.526,123.723,-2.346],[0.00000000,0.08501281,0.99637986,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[148.095,124.887,0.000],[0.00000000,0.08501281,0.99637986,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[148.095,124.887,5.000],[0.00000000,0.08501281,0.99637986,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[148.095,124.887,15.000],[0.00000000,0.08501281,0.99637986,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_649()
-    MoveL [[103.595,45.782,5.000],[0.00000000,0.66344813,0.74822228,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[103.595,45.782,0.000],[0.00000000,0.66344813,0.74822228,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[105.259,43.379,-1.827],[0.00000000,0.66344813,0.74822228,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[106.922,40.976,-3.653],[0.00000000,0.66507928,0.74677275,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[108.133,39.194,-5.000],[0.00000000,0.66628000,0.74570166,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[108.564,38.559,-5.000],[0.00000000,0.66670727,0.74531967,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[109.548,37.110,-5.000],[0.00000000,0.66670727,0.74531967,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
-    MoveL [[112.174,33.244,-5.000],[0.00000000,0.66963818,0.74268749,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[114.739,29.337,-5.000],[0.00000000,0.67255871,0.74004377,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[114.915,29.069,-5.000],[0.00000000,0.67255871,0.74004377,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[117.656,24.894,-5.000],[0.00000000,0.67511296,0.73771437,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[120.339,20.682,-5.000],[0.00000000,0.67765915,0.73537614,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[120.513,20.410,-5.000],[0.00000000,0.67765915,0.73537614,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[123.369,15.926,-5.000],[0.00000000,0.67990395,0.73330118,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[126.170,11.407,-5.000],[0.00000000,0.68214239,0.73121937,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[127.772,8.822,-5.000],[0.00000000,0.68214239,0.73121937,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[128.177,8.169,-5.000],[0.00000000,0.68241109,0.73096861,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[129.312,6.338,-3.653],[0.00000000,0.68316496,0.73026408,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[130.838,3.845,-1.827],[0.00000000,0.68418620,0.72930737,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[132.364,1.353,0.000],[0.00000000,0.68418620,0.72930737,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[132.364,1.353,5.000],[0.00000000,0.68418620,0.72930737,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[132.364,1.353,15.000],[0.00000000,0.68418620,0.72930737,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_650()
-    MoveL [[98.752,42.430,5.000],[0.00000000,0.66344813,0.74822228,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[98.752,42.430,0.000],[0.00000000,0.66344813,0.74822228,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[100.415,40.027,-1.827],[0.00000000,0.66344813,0.74822228,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[102.078,37.624,-3.653],[0.00000000,0.66507987,0.74677223,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[103.289,35.841,-5.000],[0.00000000,0.66628102,0.74570075,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[103.720,35.206,-5.000],[0.00000000,0.66670844,0.74531863,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[104.677,33.799,-5.000],[0.00000000,0.66670844,0.74531863,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_85, tBrush \WObj:=wCanvas;
-    MoveL [[107.275,29.974,-5.000],[0.00000000,0.66963916,0.74268661,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[109.813,26.109,-5.000],[0.00000000,0.67255948,0.74004307,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[109.992,25.835,-5.000],[0.00000000,0.67255948,0.74004307,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[112.709,21.697,-5.000],[0.00000000,0.67511362,0.73771377,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[115.369,17.521,-5.000],[0.00000000,0.67765968,0.73537566,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[115.545,17.245,-5.000],[0.00000000,0.67765968,0.73537566,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[118.380,12.792,-5.000],[0.00000000,0.67990440,0.73330076,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[121.161,8.306,-5.000],[0.00000000,0.68214276,0.73121902,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
-    MoveL [[122.044,6.883,-5.000],[0.00000000,0.68214276,0.73121902,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
-    MoveL [[123.303,4.852,-3.506],[0.00000000,0.68214276,0.73121902,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[124.288,3.262,-2.338],[0.00000000,0.68061236,0.73264372,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[125.286,1.681,-1.169],[0.00000000,0.67907898,0.73406522,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[126.285,0.100,0.000],[0.00000000,0.67907898,0.73406522,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[126.285,0.100,5.000],[0.00000000,0.67907898,0.73406522,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[126.285,0.100,15.000],[0.00000000,0.67907898,0.73406522,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_651()
-    MoveL [[138.733,0.100,5.000],[0.00000000,0.84336587,0.53733975,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[138.733,0.100,0.000],[0.00000000,0.84336587,0.53733975,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[138.625,2.296,-1.374],[0.00000000,0.84336587,0.53733975,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[138.517,4.492,-2.748],[0.00000000,0.84398979,0.53635924,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[138.419,6.688,-4.122],[0.00000000,0.84461257,0.53537800,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_64, tBrush \WObj:=wCanvas;
-    MoveL [[138.370,7.778,-4.804],[0.00000000,0.84461257,0.53537800,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[138.356,8.091,-5.000],[0.00000000,0.84469073,0.53525467,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[138.224,11.064,-5.000],[0.00000000,0.84543121,0.53408432,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[138.097,14.350,-5.000],[0.00000000,0.84624788,0.53278939,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[138.084,14.687,-5.000],[0.00000000,0.84624788,0.53278939,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[137.945,18.311,-5.000],[0.00000000,0.84692509,0.53171223,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[137.824,21.935,-5.000],[0.00000000,0.84760093,0.53063420,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[137.812,22.271,-5.000],[0.00000000,0.84760093,0.53063420,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[137.680,26.232,-5.000],[0.00000000,0.84817041,0.52972346,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[137.565,30.193,-5.000],[0.00000000,0.84873892,0.52881211,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[137.555,30.529,-5.000],[0.00000000,0.84873892,0.52881211,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[137.430,34.827,-5.000],[0.00000000,0.84922445,0.52803203,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[137.321,39.125,-5.000],[0.00000000,0.84970927,0.52725151,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[137.269,41.173,-5.000],[0.00000000,0.84970927,0.52725151,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[137.249,41.941,-5.000],[0.00000000,0.84976623,0.52715971,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[137.195,44.095,-3.653],[0.00000000,0.84992607,0.52690196,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[137.125,47.017,-1.827],[0.00000000,0.85014273,0.52655231,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[137.056,49.938,0.000],[0.00000000,0.85014273,0.52655231,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[137.056,49.938,5.000],[0.00000000,0.85014273,0.52655231,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[137.056,49.938,15.000],[0.00000000,0.85014273,0.52655231,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_652()
-    MoveL [[132.836,0.100,5.000],[0.00000000,0.84334557,0.53737161,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[132.836,0.100,0.000],[0.00000000,0.84334557,0.53737161,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[132.734,2.154,-1.285],[0.00000000,0.84334557,0.53737161,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[132.633,4.208,-2.571],[0.00000000,0.84397952,0.53637540,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[132.541,6.263,-3.856],[0.00000000,0.84461229,0.53537844,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_74, tBrush \WObj:=wCanvas;
-    MoveL [[132.486,7.514,-4.639],[0.00000000,0.84461229,0.53537844,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_34, tBrush \WObj:=wCanvas;
-    MoveL [[132.460,8.091,-5.000],[0.00000000,0.84475535,0.53515269,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_34, tBrush \WObj:=wCanvas;
-    MoveL [[132.338,10.820,-5.000],[0.00000000,0.84543100,0.53408466,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[132.211,14.127,-5.000],[0.00000000,0.84624772,0.53278963,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[132.198,14.460,-5.000],[0.00000000,0.84624772,0.53278963,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[132.058,18.100,-5.000],[0.00000000,0.84692497,0.53171242,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[131.936,21.740,-5.000],[0.00000000,0.84760084,0.53063435,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[131.925,22.074,-5.000],[0.00000000,0.84760084,0.53063435,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[131.792,26.048,-5.000],[0.00000000,0.84817034,0.52972358,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[131.677,30.023,-5.000],[0.00000000,0.84873886,0.52881220,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[131.667,30.358,-5.000],[0.00000000,0.84873886,0.52881220,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[131.542,34.667,-5.000],[0.00000000,0.84922441,0.52803211,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[131.432,38.976,-5.000],[0.00000000,0.84970924,0.52725156,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[131.380,41.033,-5.000],[0.00000000,0.84970924,0.52725156,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[131.360,41.801,-5.000],[0.00000000,0.84976620,0.52715976,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[131.305,43.955,-3.653],[0.00000000,0.84992606,0.52690198,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[131.236,46.877,-1.827],[0.00000000,0.85014273,0.52655231,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[131.167,49.798,0.000],[0.00000000,0.85014273,0.52655231,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[131.167,49.798,5.000],[0.00000000,0.85014273,0.52655231,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[131.167,49.798,15.000],[0.00000000,0.85014273,0.52655231,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_653()
-    MoveL [[249.153,26.654,5.000],[0.00000000,0.75096989,0.66033645,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[249.153,26.654,0.000],[0.00000000,0.75096989,0.66033645,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[248.131,29.392,-1.827],[0.00000000,0.75096989,0.66033645,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[247.109,32.130,-3.653],[0.00000000,0.75410107,0.65675839,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[246.394,34.163,-5.000],[0.00000000,0.75639895,0.65411056,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[246.140,34.887,-5.000],[0.00000000,0.75721519,0.65316549,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
-    MoveL [[245.932,35.478,-5.000],[0.00000000,0.75721519,0.65316549,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
-    MoveL [[244.754,38.826,-5.000],[0.00000000,0.76283601,0.64659201,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[243.693,42.213,-5.000],[0.00000000,0.76839976,0.63997016,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[243.622,42.440,-5.000],[0.00000000,0.76839976,0.63997016,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[242.490,46.054,-5.000],[0.00000000,0.77327693,0.63406844,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[241.469,49.701,-5.000],[0.00000000,0.77810877,0.62812956,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[241.404,49.933,-5.000],[0.00000000,0.77810877,0.62812956,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[240.318,53.813,-5.000],[0.00000000,0.78237005,0.62281386,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[239.338,57.720,-5.000],[0.00000000,0.78659502,0.61746925,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[239.278,57.956,-5.000],[0.00000000,0.78659502,0.61746925,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[238.239,62.100,-5.000],[0.00000000,0.79034263,0.61266511,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[237.301,66.267,-5.000],[0.00000000,0.79406089,0.60783822,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
-    MoveL [[236.897,68.063,-5.000],[0.00000000,0.79406089,0.60783822,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[236.729,68.812,-5.000],[0.00000000,0.79450906,0.60725230,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[236.256,70.914,-3.653],[0.00000000,0.79576498,0.60560557,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[235.646,73.773,-1.827],[0.00000000,0.79746278,0.60336814,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[235.036,76.631,0.000],[0.00000000,0.79746278,0.60336814,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[235.036,76.631,5.000],[0.00000000,0.79746278,0.60336814,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[235.036,76.631,15.000],[0.00000000,0.79746278,0.60336814,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_654()
-    MoveL [[243.634,24.594,5.000],[0.00000000,0.75096989,0.66033645,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[243.634,24.594,0.000],[0.00000000,0.75096989,0.66033645,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[242.613,27.332,-1.827],[0.00000000,0.75096989,0.66033645,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[241.591,30.070,-3.653],[0.00000000,0.75409817,0.65676172,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[240.876,32.103,-5.000],[0.00000000,0.75639394,0.65411636,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[240.621,32.827,-5.000],[0.00000000,0.75720943,0.65317217,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_37, tBrush \WObj:=wCanvas;
-    MoveL [[240.377,33.521,-5.000],[0.00000000,0.75720943,0.65317217,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_37, tBrush \WObj:=wCanvas;
-    MoveL [[239.163,36.971,-5.000],[0.00000000,0.76283116,0.64659773,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[238.070,40.462,-5.000],[0.00000000,0.76839580,0.63997491,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
-    MoveL [[238.002,40.677,-5.000],[0.00000000,0.76839580,0.63997491,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
-    MoveL [[236.841,44.382,-5.000],[0.00000000,0.77327357,0.63407254,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[235.794,48.121,-5.000],[0.00000000,0.77810601,0.62813298,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[235.732,48.343,-5.000],[0.00000000,0.77810601,0.62813298,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[234.623,52.304,-5.000],[0.00000000,0.78236770,0.62281682,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[233.623,56.294,-5.000],[0.00000000,0.78659307,0.61747174,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[233.566,56.521,-5.000],[0.00000000,0.78659307,0.61747174,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[232.508,60.738,-5.000],[0.00000000,0.79034095,0.61266727,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[231.554,64.980,-5.000],[0.00000000,0.79405949,0.60784005,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_95, tBrush \WObj:=wCanvas;
-    MoveL [[231.136,66.834,-5.000],[0.00000000,0.79405949,0.60784005,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[230.968,67.583,-5.000],[0.00000000,0.79450785,0.60725389,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[230.494,69.686,-3.653],[0.00000000,0.79576428,0.60560648,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[229.885,72.544,-1.827],[0.00000000,0.79746278,0.60336814,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[229.275,75.402,0.000],[0.00000000,0.79746278,0.60336814,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[229.275,75.402,5.000],[0.00000000,0.79746278,0.60336814,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[229.275,75.402,15.000],[0.00000000,0.79746278,0.60336814,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_655()
-    MoveL [[210.679,157.370,5.000],[0.00000000,0.83851124,0.54488431,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[210.679,157.370,0.000],[0.00000000,0.83851124,0.54488431,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[210.483,160.286,-1.827],[0.00000000,0.83851124,0.54488431,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[210.286,163.202,-3.653],[0.00000000,0.83873239,0.54454383,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[210.145,165.353,-5.000],[0.00000000,0.83889537,0.54429271,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[210.095,166.119,-5.000],[0.00000000,0.83895341,0.54420326,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
-    MoveL [[210.058,166.681,-5.000],[0.00000000,0.83895341,0.54420326,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
-    MoveL [[209.829,170.160,-5.000],[0.00000000,0.83936188,0.54357302,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[209.611,173.640,-5.000],[0.00000000,0.83976989,0.54294248,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_09, tBrush \WObj:=wCanvas;
-    MoveL [[209.600,173.823,-5.000],[0.00000000,0.83976989,0.54294248,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_09, tBrush \WObj:=wCanvas;
-    MoveL [[209.371,177.485,-5.000],[0.00000000,0.84013856,0.54237183,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[209.151,181.149,-5.000],[0.00000000,0.84050684,0.54180093,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_56, tBrush \WObj:=wCanvas;
-    MoveL [[209.085,182.260,-5.000],[0.00000000,0.84050684,0.54180093,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[209.039,183.026,-5.000],[0.00000000,0.84055180,0.54173118,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[208.910,185.178,-3.653],[0.00000000,0.84067799,0.54153534,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[208.739,188.095,-1.827],[0.00000000,0.84084905,0.54126969,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[208.568,191.013,0.000],[0.00000000,0.84084905,0.54126969,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[208.568,191.013,5.000],[0.00000000,0.84084905,0.54126969,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[208.568,191.013,15.000],[0.00000000,0.84084905,0.54126969,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_656()
-    MoveL [[216.556,157.766,5.000],[0.00000000,0.83851124,0.54488431,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[216.556,157.766,0.000],[0.00000000,0.83851124,0.54488431,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[216.360,160.682,-1.827],[0.00000000,0.83851124,0.54488431,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[216.164,163.598,-3.653],[0.00000000,0.83873241,0.54454380,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[216.023,165.748,-5.000],[0.00000000,0.83889540,0.54429267,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[215.972,166.514,-5.000],[0.00000000,0.83895344,0.54420321,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
-    MoveL [[215.936,167.068,-5.000],[0.00000000,0.83895344,0.54420321,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
-    MoveL [[215.708,170.537,-5.000],[0.00000000,0.83936191,0.54357298,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[215.491,174.008,-5.000],[0.00000000,0.83976991,0.54294245,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_09, tBrush \WObj:=wCanvas;
-    MoveL [[215.479,174.191,-5.000],[0.00000000,0.83976991,0.54294245,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_09, tBrush \WObj:=wCanvas;
-    MoveL [[215.250,177.846,-5.000],[0.00000000,0.84013858,0.54237180,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[215.031,181.500,-5.000],[0.00000000,0.84050686,0.54180090,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_55, tBrush \WObj:=wCanvas;
-    MoveL [[214.965,182.605,-5.000],[0.00000000,0.84050686,0.54180090,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[214.919,183.371,-5.000],[0.00000000,0.84055181,0.54173116,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[214.790,185.522,-3.653],[0.00000000,0.84067799,0.54153533,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[214.619,188.440,-1.827],[0.00000000,0.84084905,0.54126969,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[214.448,191.357,0.000],[0.00000000,0.84084905,0.54126969,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[214.448,191.357,5.000],[0.00000000,0.84084905,0.54126969,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[214.448,191.357,15.000],[0.00000000,0.84084905,0.54126969,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_657()
-    MoveL [[143.435,178.914,5.000],[0.00000000,0.71814764,0.69589077,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[143.435,178.914,0.000],[0.00000000,0.71814764,0.69589077,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[142.092,181.666,-1.914],[0.00000000,0.71814764,0.69589077,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[140.872,184.167,-3.653],[0.00000000,0.72197536,0.69191876,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[139.970,186.124,-5.000],[0.00000000,0.72492497,0.68882784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
-    MoveL [[139.707,186.693,-5.000],[0.00000000,0.72578111,0.68792570,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
-    MoveL [[138.542,189.220,-5.000],[0.00000000,0.73244500,0.68082621,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[137.477,191.790,-5.000],[0.00000000,0.73903944,0.67366216,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
-    MoveL [[137.381,192.022,-5.000],[0.00000000,0.73903944,0.67366216,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
-    MoveL [[136.220,194.823,-5.000],[0.00000000,0.74461588,0.66749321,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[135.152,197.662,-5.000],[0.00000000,0.75014083,0.66127810,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
-    MoveL [[135.063,197.898,-5.000],[0.00000000,0.75014083,0.66127810,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
-    MoveL [[133.907,200.973,-5.000],[0.00000000,0.75486258,0.65588299,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[132.839,204.080,-5.000],[0.00000000,0.75954552,0.65045416,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
-    MoveL [[132.756,204.321,-5.000],[0.00000000,0.75954552,0.65045416,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
-    MoveL [[131.606,207.668,-5.000],[0.00000000,0.76358647,0.64570559,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[130.539,211.043,-5.000],[0.00000000,0.76759773,0.64093192,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_56, tBrush \WObj:=wCanvas;
-    MoveL [[130.199,212.119,-5.000],[0.00000000,0.76759773,0.64093192,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[129.968,212.851,-5.000],[0.00000000,0.76807215,0.64036331,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[129.318,214.906,-3.653],[0.00000000,0.76940184,0.63876507,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[128.469,217.702,-1.827],[0.00000000,0.77119984,0.63659313,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[127.620,220.499,0.000],[0.00000000,0.77119984,0.63659313,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[127.620,220.499,5.000],[0.00000000,0.77119984,0.63659313,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[127.620,220.499,15.000],[0.00000000,0.77119984,0.63659313,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_658()
-    MoveL [[138.141,176.330,5.000],[0.00000000,0.71814764,0.69589077,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[138.141,176.330,0.000],[0.00000000,0.71814764,0.69589077,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[136.853,178.971,-1.836],[0.00000000,0.71814764,0.69589077,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[135.578,181.583,-3.653],[0.00000000,0.72196863,0.69192578,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[134.676,183.540,-5.000],[0.00000000,0.72478712,0.68897288,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[134.361,184.223,-5.000],[0.00000000,0.72576773,0.68793982,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[133.144,186.863,-5.000],[0.00000000,0.73243424,0.68083778,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[132.031,189.548,-5.000],[0.00000000,0.73903125,0.67367115,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[131.942,189.762,-5.000],[0.00000000,0.73903125,0.67367115,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[130.740,192.662,-5.000],[0.00000000,0.74460922,0.66750064,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[129.635,195.599,-5.000],[0.00000000,0.75013568,0.66128395,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[129.551,195.822,-5.000],[0.00000000,0.75013568,0.66128395,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[128.363,198.982,-5.000],[0.00000000,0.75485834,0.65588786,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[127.266,202.174,-5.000],[0.00000000,0.75954219,0.65045805,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[127.187,202.403,-5.000],[0.00000000,0.75954219,0.65045805,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[126.011,205.825,-5.000],[0.00000000,0.76358370,0.64570886,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[124.920,209.275,-5.000],[0.00000000,0.76759552,0.64093457,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_59, tBrush \WObj:=wCanvas;
-    MoveL [[124.562,210.407,-5.000],[0.00000000,0.76759552,0.64093457,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[124.331,211.139,-5.000],[0.00000000,0.76807024,0.64036561,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[123.682,213.194,-3.653],[0.00000000,0.76940074,0.63876639,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[122.833,215.991,-1.827],[0.00000000,0.77119984,0.63659313,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[121.983,218.787,0.000],[0.00000000,0.77119984,0.63659313,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[121.983,218.787,5.000],[0.00000000,0.77119984,0.63659313,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[121.983,218.787,15.000],[0.00000000,0.77119984,0.63659313,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_659()
-    MoveL [[127.493,214.843,5.000],[0.00000000,0.97867641,0.20540812,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[127.493,214.843,0.000],[0.00000000,0.97867641,0.20540812,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[124.373,210.918,-3.133],[0.00000000,0.97867641,0.20540812,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_49, tBrush \WObj:=wCanvas;
-    MoveL [[123.856,210.267,-3.653],[0.00000000,0.97727063,0.21199557,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_49, tBrush \WObj:=wCanvas;
-    MoveL [[123.356,209.603,-4.173],[0.00000000,0.97582051,0.21857340,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_49, tBrush \WObj:=wCanvas;
-    MoveL [[122.857,208.938,-4.693],[0.00000000,0.97304680,0.23060771,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_29, tBrush \WObj:=wCanvas;
-    MoveL [[122.581,208.531,-5.000],[0.00000000,0.97133572,0.23771186,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[122.390,208.250,-5.000],[0.00000000,0.97012469,0.24260685,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[122.356,208.199,-5.000],[0.00000000,0.97012469,0.24260685,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[121.856,207.461,-5.000],[0.00000000,0.96738487,0.25331111,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
-    MoveL [[121.389,206.701,-5.000],[0.00000000,0.96452694,0.26398445,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[121.357,206.648,-5.000],[0.00000000,0.96452694,0.26398445,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[120.858,205.836,-5.000],[0.00000000,0.96186435,0.27352690,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_48, tBrush \WObj:=wCanvas;
-    MoveL [[120.391,205.004,-5.000],[0.00000000,0.95910736,0.28304252,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[120.360,204.949,-5.000],[0.00000000,0.95910736,0.28304252,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[119.863,204.063,-5.000],[0.00000000,0.95654850,0.29157325,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_51, tBrush \WObj:=wCanvas;
-    MoveL [[119.397,203.160,-5.000],[0.00000000,0.95391377,0.30008085,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[119.368,203.103,-5.000],[0.00000000,0.95391377,0.30008085,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[118.874,202.144,-5.000],[0.00000000,0.95147329,0.30773133,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_54, tBrush \WObj:=wCanvas;
-    MoveL [[118.410,201.168,-5.000],[0.00000000,0.94897146,0.31536197,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[118.383,201.111,-5.000],[0.00000000,0.94897146,0.31536197,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[117.892,200.078,-5.000],[0.00000000,0.94665592,0.32224613,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_57, tBrush \WObj:=wCanvas;
-    MoveL [[117.431,199.031,-5.000],[0.00000000,0.94429045,0.32911328,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[117.405,198.972,-5.000],[0.00000000,0.94429045,0.32911328,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[116.919,197.866,-5.000],[0.00000000,0.94210103,0.33532918,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_6, tBrush \WObj:=wCanvas;
-    MoveL [[116.462,196.748,-5.000],[0.00000000,0.93987069,0.34153051,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[116.437,196.688,-5.000],[0.00000000,0.93987069,0.34153051,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[115.955,195.510,-5.000],[0.00000000,0.93682789,0.34979065,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_64, tBrush \WObj:=wCanvas;
-    MoveL [[115.515,194.316,-5.000],[0.00000000,0.93371250,0.35802369,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_64, tBrush \WObj:=wCanvas;
-    MoveL [[115.007,192.937,-5.000],[0.00000000,0.93371250,0.35802369,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_29, tBrush \WObj:=wCanvas;
-    MoveL [[114.804,192.387,-5.000],[0.00000000,0.93331085,0.35906945,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_29, tBrush \WObj:=wCanvas;
-    MoveL [[114.059,190.365,-3.653],[0.00000000,0.93182571,0.36290610,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[113.166,187.773,-1.940],[0.00000000,0.92991339,0.36777857,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[112.154,184.839,0.000],[0.00000000,0.92991339,0.36777857,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[112.154,184.839,5.000],[0.00000000,0.92991339,0.36777857,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
-    MoveL [[112.154,184.839,15.000],[0.00000000,0.92991339,0.36777857,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
 ENDMODULE

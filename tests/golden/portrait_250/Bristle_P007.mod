@@ -1,9 +1,398 @@
 MODULE Bristle_P007
-  ! bristle painting program Bristle: module 8 of 8: part 7, strokes 660..708; loaded and run by Bristle:main
+  ! bristle painting program Bristle: module 8 of 8: part 7, strokes 628..708; loaded and run by Bristle:main
   ! Strokes: examples/portrait_250.csv
   ! Stroke file sha256: 415164db453818e6fc917f6274a0d377d1f6570b28c970d0e521e266a6aebb26
   ! Cell: paper cell: IRB 120, horizontal canvas, 5 greys (<default cell>)
   PROC Part007()
+    ! stroke 628: source stroke 143, grey50
+    IF nLastStroke < 628 THEN
+      IF bResume THEN
+        Redip_grey50;
+        GoEntry [[122.466,173.456,15.000],[0.00000000,0.65222648,0.75802416,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-0.4447,23.6754,34.6544,0.0000,31.6702,-9.0253],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_628;
+      nLastStroke := 628;
+    ENDIF
+    ! stroke 629: source stroke 204, grey50
+    IF nLastStroke < 629 THEN
+      IF bResume THEN
+        Redip_grey50;
+        GoEntry [[173.331,73.404,15.000],[0.00000000,0.13026487,0.99147923,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[6.4637,40.5664,7.5499,0.0000,41.8837,-68.5665],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_629;
+      nLastStroke := 629;
+    ENDIF
+    ! stroke 630: source stroke 204, grey50
+    IF nLastStroke < 630 THEN
+      IF bResume THEN
+        Redip_grey50;
+        GoEntry [[172.021,79.147,15.000],[0.00000000,0.13026487,0.99147923,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[6.3751,39.5507,9.2642,0.0000,41.1851,-68.6551],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_630;
+      nLastStroke := 630;
+    ENDIF
+    ! stroke 631: source stroke 217, grey50
+    IF nLastStroke < 631 THEN
+      IF bResume THEN
+        Redip_grey50;
+        GoEntry [[204.189,81.645,15.000],[0.00000000,0.61259043,0.79040051,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[10.7186,39.9506,8.5904,0.0000,41.4591,-3.7274],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_631;
+      nLastStroke := 631;
+    ENDIF
+    ! stroke 632: source stroke 217, grey50
+    IF nLastStroke < 632 THEN
+      IF bResume THEN
+        Redip_grey50;
+        GoEntry [[208.549,85.607,15.000],[0.00000000,0.61259043,0.79040051,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[11.3990,39.4232,9.4789,0.0000,41.0980,-3.0469],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_632;
+      nLastStroke := 632;
+    ENDIF
+    ! stroke 633: source stroke 216, grey50
+    IF nLastStroke < 633 THEN
+      IF bResume THEN
+        ResumeAt [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey50;
+      Wipe_grey50;
+      MoveAbsJ [[12.4123,42.7384,3.8559,0.0000,43.4056,-54.6138],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_633;
+      nLastStroke := 633;
+    ENDIF
+    ! stroke 634: source stroke 216, grey50
+    IF nLastStroke < 634 THEN
+      IF bResume THEN
+        Redip_grey50;
+        GoEntry [[219.426,74.578,15.000],[0.00000000,0.19914428,0.97997018,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[12.5144,41.6993,5.6279,0.0000,42.6728,-54.5118],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_634;
+      nLastStroke := 634;
+    ENDIF
+    ! stroke 635: source stroke 208, grey50
+    IF nLastStroke < 635 THEN
+      IF bResume THEN
+        Redip_grey50;
+        GoEntry [[224.420,162.773,15.000],[0.00000000,0.28063131,0.95981564,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[16.4264,27.6898,28.5259,0.0000,33.7843,-40.9778],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_635;
+      nLastStroke := 635;
+    ENDIF
+    ! stroke 636: source stroke 208, grey50
+    IF nLastStroke < 636 THEN
+      IF bResume THEN
+        Redip_grey50;
+        GoEntry [[223.929,156.903,15.000],[0.00000000,0.28063131,0.95981564,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[16.0845,28.5735,27.1466,0.0000,34.2798,-41.3197],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_636;
+      nLastStroke := 636;
+    ENDIF
+    ! stroke 637: source stroke 187, grey50
+    IF nLastStroke < 637 THEN
+      IF bResume THEN
+        Redip_grey50;
+        GoEntry [[201.160,198.859,15.000],[0.00000000,0.86356007,0.50424598,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[14.1927,21.1091,38.4439,0.0000,30.4470,43.6301],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_637;
+      nLastStroke := 637;
+    ENDIF
+    ! stroke 638: source stroke 187, grey50
+    IF nLastStroke < 638 THEN
+      IF bResume THEN
+        Redip_grey50;
+        GoEntry [[195.271,199.026,15.000],[0.00000000,0.86356007,0.50424598,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[13.1420,20.8579,38.8091,0.0000,30.3330,42.5793],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_638;
+      nLastStroke := 638;
+    ENDIF
+    ! stroke 639: source stroke 209, grey70
+    IF nLastStroke < 639 THEN
+      IF bResume THEN
+        ResumeAt [[-49.9936,45.8709,10.3236,0.0000,33.8055,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[-49.9936,35.9545,9.5942,0.0000,44.4513,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[-49.9936,45.8709,10.3236,0.0000,33.8055,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Wash;
+      MoveAbsJ [[-68.0035,51.0005,9.3731,0.0000,29.6264,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Dry;
+      MoveAbsJ [[-68.0035,35.9513,9.5994,0.0000,44.4493,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[81.4976,35.9594,9.5864,0.0000,44.4542,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Dip_grey70;
+      Wipe_grey70;
+      MoveAbsJ [[11.2991,29.7670,25.2679,0.0000,34.9651,20.7355],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_639;
+      nLastStroke := 639;
+    ENDIF
+    ! stroke 640: source stroke 209, grey70
+    IF nLastStroke < 640 THEN
+      IF bResume THEN
+        Redip_grey70;
+        GoEntry [[190.823,140.724,15.000],[0.00000000,0.76287402,0.64654715,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[10.3820,29.8918,25.0704,0.0000,35.0378,19.8185],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_640;
+      nLastStroke := 640;
+    ENDIF
+    ! stroke 641: source stroke 191, grey70
+    IF nLastStroke < 641 THEN
+      IF bResume THEN
+        Redip_grey70;
+        GoEntry [[191.876,189.783,15.000],[0.00000000,0.85387562,0.52047712,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[12.1655,22.1939,36.8550,0.0000,30.9511,39.4370],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_641;
+      nLastStroke := 641;
+    ENDIF
+    ! stroke 642: source stroke 191, grey70
+    IF nLastStroke < 642 THEN
+      IF bResume THEN
+        Redip_grey70;
+        GoEntry [[185.985,189.727,15.000],[0.00000000,0.85387562,0.52047712,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[11.1200,22.0112,37.1240,0.0000,30.8648,38.3914],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_642;
+      nLastStroke := 642;
+    ENDIF
+    ! stroke 643: source stroke 247, grey70
+    IF nLastStroke < 643 THEN
+      IF bResume THEN
+        Redip_grey70;
+        GoEntry [[135.240,233.261,15.000],[0.00000000,0.40239962,0.91546411,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[2.1985,13.8994,48.4698,0.0000,27.6308,-40.3450],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_643;
+      nLastStroke := 643;
+    ENDIF
+    ! stroke 644: source stroke 247, grey70
+    IF nLastStroke < 644 THEN
+      IF bResume THEN
+        Redip_grey70;
+        GoEntry [[137.220,238.809,15.000],[0.00000000,0.40239962,0.91546411,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[2.6787,12.9685,49.6905,0.0000,27.3410,-39.8648],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_644;
+      nLastStroke := 644;
+    ENDIF
+    ! stroke 645: source stroke 230, grey30
+    IF nLastStroke < 645 THEN
+      IF bResume THEN
+        ResumeAt [[-49.9936,45.8709,10.3236,0.0000,33.8055,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[-49.9936,45.8709,10.3236,0.0000,33.8055,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Wash;
+      MoveAbsJ [[-68.0035,51.0005,9.3731,0.0000,29.6264,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Dry;
+      MoveAbsJ [[-68.0035,35.9513,9.5994,0.0000,44.4493,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Dip_grey30;
+      Wipe_grey30;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-21.1646,26.7846,29.9279,0.0000,33.2876,-46.1221],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_645;
+      nLastStroke := 645;
+    ENDIF
+    ! stroke 646: source stroke 230, grey30
+    IF nLastStroke < 646 THEN
+      IF bResume THEN
+        Redip_grey30;
+        GoEntry [[0.100,184.616,15.000],[0.00000000,0.53274782,0.84627404,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-21.6048,25.7065,31.5826,0.0000,32.7108,-47.2222],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_646;
+      nLastStroke := 646;
+    ENDIF
+    ! stroke 647: source stroke 155, grey30
+    IF nLastStroke < 647 THEN
+      IF bResume THEN
+        Redip_grey30;
+        GoEntry [[95.718,112.458,15.000],[0.00000000,0.06352037,0.99798054,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-4.3209,33.6988,18.9573,0.0000,37.3439,-87.0371],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_647;
+      nLastStroke := 647;
+    ENDIF
+    ! stroke 648: source stroke 155, grey30
+    IF nLastStroke < 648 THEN
+      IF bResume THEN
+        Redip_grey30;
+        GoEntry [[97.784,106.942,15.000],[0.00000000,0.06352037,0.99798054,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-3.9609,34.5811,17.5175,0.0000,37.9014,-86.6771],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_648;
+      nLastStroke := 648;
+    ENDIF
+    ! stroke 649: source stroke 164, grey30
+    IF nLastStroke < 649 THEN
+      IF bResume THEN
+        Redip_grey30;
+        GoEntry [[103.595,45.782,15.000],[0.00000000,0.66344813,0.74822228,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-2.6980,45.1255,-0.2449,0.0000,45.1194,-9.5713],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_649;
+      nLastStroke := 649;
+    ENDIF
+    ! stroke 650: source stroke 164, grey30
+    IF nLastStroke < 650 THEN
+      IF bResume THEN
+        Redip_grey30;
+        GoEntry [[98.752,42.430,15.000],[0.00000000,0.66344813,0.74822228,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-3.2832,45.7960,-1.4040,0.0000,45.6080,-10.1564],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_650;
+      nLastStroke := 650;
+    ENDIF
+    ! stroke 651: source stroke 168, grey30
+    IF nLastStroke < 651 THEN
+      IF bResume THEN
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey30;
+      Wipe_grey30;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[1.5736,54.2231,-16.2065,0.0000,51.9834,26.5682],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_651;
+      nLastStroke := 651;
+    ENDIF
+    ! stroke 652: source stroke 168, grey30
+    IF nLastStroke < 652 THEN
+      IF bResume THEN
+        Redip_grey30;
+        GoEntry [[132.836,0.100,15.000],[0.00000000,0.84334557,0.53737161,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[0.8980,54.1951,-16.1566,0.0000,51.9616,25.8882],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_652;
+      nLastStroke := 652;
+    ENDIF
+    ! stroke 653: source stroke 244, grey30
+    IF nLastStroke < 653 THEN
+      IF bResume THEN
+        Redip_grey30;
+        GoEntry [[249.153,26.654,15.000],[0.00000000,0.75096989,0.66033645,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[14.6970,51.9186,-12.1192,0.0000,50.2006,22.0459],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_653;
+      nLastStroke := 653;
+    ENDIF
+    ! stroke 654: source stroke 244, grey30
+    IF nLastStroke < 654 THEN
+      IF bResume THEN
+        Redip_grey30;
+        GoEntry [[243.634,24.594,15.000],[0.00000000,0.75096989,0.66033645,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[14.0116,52.0502,-12.3518,0.0000,50.3016,21.3605],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_654;
+      nLastStroke := 654;
+    ENDIF
+    ! stroke 655: source stroke 215, grey30
+    IF nLastStroke < 655 THEN
+      IF bResume THEN
+        Redip_grey30;
+        GoEntry [[210.679,157.370,15.000],[0.00000000,0.83851124,0.54488431,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[14.0396,27.9473,28.1251,0.0000,33.9276,38.0061],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_655;
+      nLastStroke := 655;
+    ENDIF
+    ! stroke 656: source stroke 215, grey30
+    IF nLastStroke < 656 THEN
+      IF bResume THEN
+        Redip_grey30;
+        GoEntry [[216.556,157.766,15.000],[0.00000000,0.83851124,0.54488431,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[14.9773,28.1224,27.8521,0.0000,34.0256,38.9438],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_656;
+      nLastStroke := 656;
+    ENDIF
+    ! stroke 657: source stroke 189, grey30
+    IF nLastStroke < 657 THEN
+      IF bResume THEN
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey30;
+      Wipe_grey30;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[3.2861,22.8816,35.8379,0.0000,31.2805,5.0896],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_657;
+      nLastStroke := 657;
+    ENDIF
+    ! stroke 658: source stroke 189, grey30
+    IF nLastStroke < 658 THEN
+      IF bResume THEN
+        Redip_grey30;
+        GoEntry [[138.141,176.330,15.000],[0.00000000,0.71814764,0.69589077,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[2.3250,23.2548,35.2827,0.0000,31.4625,4.1285],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_658;
+      nLastStroke := 658;
+    ENDIF
+    ! stroke 659: source stroke 211, grey50
+    IF nLastStroke < 659 THEN
+      IF bResume THEN
+        ResumeAt [[-49.9936,45.8709,10.3236,0.0000,33.8055,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[-49.9936,35.9545,9.5942,0.0000,44.4513,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[-49.9936,45.8709,10.3236,0.0000,33.8055,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Wash;
+      MoveAbsJ [[-68.0035,51.0005,9.3731,0.0000,29.6264,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Dry;
+      MoveAbsJ [[-68.0035,35.9513,9.5994,0.0000,44.4493,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Dip_grey50;
+      Wipe_grey50;
+      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[0.5008,16.9520,44.3441,0.0000,28.7039,66.7940],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_659;
+      nLastStroke := 659;
+    ENDIF
     ! stroke 660: source stroke 211, grey50
     IF nLastStroke < 660 THEN
       IF bResume THEN
@@ -613,9 +1002,965 @@ MODULE Bristle_P007
       nLastStroke := 708;
     ENDIF
   ENDPROC
+  PROC Stroke_628()
+    MoveL [[122.466,173.456,6.000],[0.00000000,0.65222648,0.75802416,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[122.466,173.456,5.000],[0.00000000,0.65222648,0.75802416,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[122.466,173.456,0.000],[0.00000000,0.65222648,0.75802416,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[123.482,170.681,-1.847],[0.00000000,0.65222648,0.75802416,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[124.208,168.699,-3.166],[0.00000000,0.65934012,0.75184480,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[124.858,166.692,-4.485],[0.00000000,0.67167115,0.74084942,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[124.875,166.639,-4.519],[0.00000000,0.67180859,0.74072479,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[125.112,165.907,-5.000],[0.00000000,0.67186805,0.74067086,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
+    MoveL [[125.509,164.684,-5.000],[0.00000000,0.67197249,0.74057611,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_64, tBrush \WObj:=wCanvas;
+    MoveL [[126.195,162.747,-5.000],[0.00000000,0.67229134,0.74028667,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[126.212,162.697,-5.000],[0.00000000,0.67242728,0.74016319,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[126.881,160.809,-5.000],[0.00000000,0.67229979,0.74027900,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[127.603,158.941,-5.000],[0.00000000,0.67232844,0.74025297,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[127.621,158.894,-5.000],[0.00000000,0.67246227,0.74013140,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[128.325,157.073,-5.000],[0.00000000,0.67202601,0.74052754,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_98, tBrush \WObj:=wCanvas;
+    MoveL [[129.084,155.275,-5.000],[0.00000000,0.67174642,0.74078117,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[129.103,155.231,-5.000],[0.00000000,0.67187740,0.74066238,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[129.844,153.476,-5.000],[0.00000000,0.67111444,0.74135376,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_95, tBrush \WObj:=wCanvas;
+    MoveL [[130.641,151.746,-5.000],[0.00000000,0.67050792,0.74190237,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[130.660,151.705,-5.000],[0.00000000,0.67063519,0.74178733,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[131.439,150.016,-5.000],[0.00000000,0.66952759,0.74278718,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_93, tBrush \WObj:=wCanvas;
+    MoveL [[132.276,148.354,-5.000],[0.00000000,0.66857530,0.74364445,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[132.295,148.318,-5.000],[0.00000000,0.66869789,0.74353422,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[133.113,146.693,-5.000],[0.00000000,0.66722844,0.74485315,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_91, tBrush \WObj:=wCanvas;
+    MoveL [[133.991,145.100,-5.000],[0.00000000,0.66591217,0.74603015,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[134.010,145.067,-5.000],[0.00000000,0.66602898,0.74592586,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[134.869,143.507,-5.000],[0.00000000,0.66418220,0.74757073,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_89, tBrush \WObj:=wCanvas;
+    MoveL [[135.790,141.982,-5.000],[0.00000000,0.66248542,0.74907481,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[135.808,141.952,-5.000],[0.00000000,0.66259528,0.74897763,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[136.711,140.457,-5.000],[0.00000000,0.66035877,0.75095026,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_87, tBrush \WObj:=wCanvas;
+    MoveL [[137.675,139.001,-5.000],[0.00000000,0.65826799,0.75278367,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[137.692,138.975,-5.000],[0.00000000,0.65836964,0.75269477,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[138.640,137.544,-5.000],[0.00000000,0.65573575,0.75499048,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
+    MoveL [[139.650,136.157,-5.000],[0.00000000,0.65324228,0.75714894,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[139.666,136.135,-5.000],[0.00000000,0.65333444,0.75706943,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[140.661,134.770,-5.000],[0.00000000,0.65030230,0.75967553,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
+    MoveL [[141.718,133.452,-5.000],[0.00000000,0.64740438,0.76214668,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[141.733,133.434,-5.000],[0.00000000,0.64748575,0.76207756,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[142.776,132.134,-5.000],[0.00000000,0.64406363,0.76497192,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
+    MoveL [[143.883,130.888,-5.000],[0.00000000,0.64076886,0.76773385,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
+    MoveL [[144.441,130.259,-5.000],[0.00000000,0.64391794,0.76509456,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_41, tBrush \WObj:=wCanvas;
+    MoveL [[144.990,129.641,-5.000],[0.00000000,0.63960051,0.76870748,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_41, tBrush \WObj:=wCanvas;
+    MoveL [[145.562,129.045,-5.000],[0.00000000,0.63530621,0.77226033,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
+    MoveL [[145.565,129.042,-5.000],[0.00000000,0.63532209,0.77224727,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
+    MoveL [[146.134,128.449,-5.000],[0.00000000,0.63336118,0.77385633,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_41, tBrush \WObj:=wCanvas;
+    MoveL [[146.719,127.871,-5.000],[0.00000000,0.63142960,0.77543321,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
+    MoveL [[146.721,127.868,-5.000],[0.00000000,0.63144378,0.77542166,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
+    MoveL [[147.304,127.293,-5.000],[0.00000000,0.62940007,0.77708143,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_41, tBrush \WObj:=wCanvas;
+    MoveL [[147.901,126.733,-5.000],[0.00000000,0.62738483,0.77870937,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
+    MoveL [[147.904,126.731,-5.000],[0.00000000,0.62739726,0.77869935,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
+    MoveL [[148.499,126.174,-5.000],[0.00000000,0.62527705,0.78040285,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_41, tBrush \WObj:=wCanvas;
+    MoveL [[149.110,125.633,-5.000],[0.00000000,0.62318451,0.78207484,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_41, tBrush \WObj:=wCanvas;
+    MoveL [[149.721,125.093,-5.000],[0.00000000,0.61073661,0.79183381,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[150.328,124.637,-5.000],[0.00000000,0.59581835,0.80311923,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[150.373,124.603,-4.965],[0.00000000,0.59469790,0.80394926,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[156.725,119.833,0.000],[0.00000000,0.59469790,0.80394926,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[156.725,119.833,5.000],[0.00000000,0.59469790,0.80394926,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[156.725,119.833,6.000],[0.00000000,0.59469790,0.80394926,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[156.725,119.833,15.000],[0.00000000,0.59469790,0.80394926,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_629()
+    MoveL [[173.331,73.404,6.000],[0.00000000,0.13026487,0.99147923,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[173.331,73.404,5.000],[0.00000000,0.13026487,0.99147923,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[173.331,73.404,0.000],[0.00000000,0.13026487,0.99147923,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[177.487,74.351,-2.664],[0.00000000,0.13026487,0.99147923,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_93, tBrush \WObj:=wCanvas;
+    MoveL [[179.030,74.703,-3.653],[0.00000000,0.13509295,0.99083293,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_93, tBrush \WObj:=wCanvas;
+    MoveL [[180.580,75.025,-4.642],[0.00000000,0.13991783,0.99016312,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_34, tBrush \WObj:=wCanvas;
+    MoveL [[181.140,75.141,-5.000],[0.00000000,0.14260885,0.98977913,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_34, tBrush \WObj:=wCanvas;
+    MoveL [[182.129,75.347,-5.000],[0.00000000,0.14735911,0.98908306,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_51, tBrush \WObj:=wCanvas;
+    MoveL [[183.688,75.622,-5.000],[0.00000000,0.15479206,0.98794707,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[183.988,75.675,-5.000],[0.00000000,0.15479206,0.98794707,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[185.846,76.003,-5.000],[0.00000000,0.16027484,0.98707243,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_94, tBrush \WObj:=wCanvas;
+    MoveL [[187.711,76.289,-5.000],[0.00000000,0.16575267,0.98616736,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[188.008,76.335,-5.000],[0.00000000,0.16575267,0.98616736,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[190.170,76.667,-5.000],[0.00000000,0.16995507,0.98545181,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[192.338,76.962,-5.000],[0.00000000,0.17415438,0.98471836,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[192.633,77.003,-5.000],[0.00000000,0.17415438,0.98471836,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[195.096,77.338,-5.000],[0.00000000,0.17747574,0.98412518,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[197.563,77.640,-5.000],[0.00000000,0.18079508,0.98352079,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[197.857,77.676,-5.000],[0.00000000,0.18079508,0.98352079,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[200.619,78.015,-5.000],[0.00000000,0.18348508,0.98302250,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[203.384,78.323,-5.000],[0.00000000,0.18617370,0.98251685,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_23, tBrush \WObj:=wCanvas;
+    MoveL [[203.833,78.373,-5.000],[0.00000000,0.18617370,0.98251685,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_23, tBrush \WObj:=wCanvas;
+    MoveL [[204.596,78.458,-5.000],[0.00000000,0.18647875,0.98245899,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[206.737,78.696,-3.653],[0.00000000,0.18733508,0.98229607,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[209.643,79.006,-1.827],[0.00000000,0.18849621,0.98207392,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[212.549,79.316,0.000],[0.00000000,0.18849621,0.98207392,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[212.549,79.316,5.000],[0.00000000,0.18849621,0.98207392,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[212.549,79.316,6.000],[0.00000000,0.18849621,0.98207392,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[212.549,79.316,15.000],[0.00000000,0.18849621,0.98207392,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_630()
+    MoveL [[172.021,79.147,6.000],[0.00000000,0.13026487,0.99147923,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[172.021,79.147,5.000],[0.00000000,0.13026487,0.99147923,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[172.021,79.147,0.000],[0.00000000,0.13026487,0.99147923,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[176.074,80.071,-2.598],[0.00000000,0.13026487,0.99147923,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[177.720,80.447,-3.653],[0.00000000,0.13506782,0.99083636,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[179.373,80.790,-4.708],[0.00000000,0.13986759,0.99017022,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
+    MoveL [[179.830,80.885,-5.000],[0.00000000,0.14193153,0.98987648,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
+    MoveL [[181.025,81.133,-5.000],[0.00000000,0.14732458,0.98908820,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_61, tBrush \WObj:=wCanvas;
+    MoveL [[182.688,81.427,-5.000],[0.00000000,0.15477320,0.98795003,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[182.958,81.474,-5.000],[0.00000000,0.15477320,0.98795003,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[184.891,81.816,-5.000],[0.00000000,0.16026136,0.98707462,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_98, tBrush \WObj:=wCanvas;
+    MoveL [[186.832,82.114,-5.000],[0.00000000,0.16574457,0.98616872,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[187.110,82.156,-5.000],[0.00000000,0.16574457,0.98616872,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[189.328,82.497,-5.000],[0.00000000,0.16994909,0.98545284,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[191.552,82.800,-5.000],[0.00000000,0.17415052,0.98471904,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[191.835,82.839,-5.000],[0.00000000,0.17415052,0.98471904,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[194.342,83.180,-5.000],[0.00000000,0.17747282,0.98412570,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[196.853,83.488,-5.000],[0.00000000,0.18079310,0.98352115,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[197.139,83.523,-5.000],[0.00000000,0.18079310,0.98352115,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[199.936,83.866,-5.000],[0.00000000,0.18348354,0.98302278,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[202.737,84.178,-5.000],[0.00000000,0.18617260,0.98251705,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[203.208,84.230,-5.000],[0.00000000,0.18617260,0.98251705,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[203.971,84.315,-5.000],[0.00000000,0.18647780,0.98245917,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[206.113,84.554,-3.653],[0.00000000,0.18733454,0.98229617,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[209.019,84.864,-1.827],[0.00000000,0.18849621,0.98207392,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[211.925,85.173,0.000],[0.00000000,0.18849621,0.98207392,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[211.925,85.173,5.000],[0.00000000,0.18849621,0.98207392,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[211.925,85.173,6.000],[0.00000000,0.18849621,0.98207392,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[211.925,85.173,15.000],[0.00000000,0.18849621,0.98207392,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_631()
+    MoveL [[204.189,81.645,6.000],[0.00000000,0.61259043,0.79040051,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[204.189,81.645,5.000],[0.00000000,0.61259043,0.79040051,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[204.189,81.645,0.000],[0.00000000,0.61259043,0.79040051,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[207.103,78.439,-2.708],[0.00000000,0.61259043,0.79040051,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_89, tBrush \WObj:=wCanvas;
+    MoveL [[208.120,77.319,-3.653],[0.00000000,0.60745491,0.79435416,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_89, tBrush \WObj:=wCanvas;
+    MoveL [[209.166,76.226,-4.599],[0.00000000,0.60229388,0.79827444,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[209.610,75.762,-5.000],[0.00000000,0.59803323,0.80147131,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[210.212,75.134,-5.000],[0.00000000,0.59223195,0.80576753,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_44, tBrush \WObj:=wCanvas;
+    MoveL [[211.312,74.095,-5.000],[0.00000000,0.58207681,0.81313381,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[211.333,74.074,-5.000],[0.00000000,0.58207681,0.81313381,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[212.455,73.015,-5.000],[0.00000000,0.57230862,0.82003832,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_77, tBrush \WObj:=wCanvas;
+    MoveL [[213.625,72.010,-5.000],[0.00000000,0.56245853,0.82682549,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[213.651,71.989,-5.000],[0.00000000,0.56245853,0.82682549,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[214.846,70.962,-5.000],[0.00000000,0.55302349,0.83316566,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_79, tBrush \WObj:=wCanvas;
+    MoveL [[216.088,69.991,-5.000],[0.00000000,0.54351698,0.83939817,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[216.116,69.969,-5.000],[0.00000000,0.54351698,0.83939817,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[217.387,68.975,-5.000],[0.00000000,0.53444316,0.84520442,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_81, tBrush \WObj:=wCanvas;
+    MoveL [[218.698,68.038,-5.000],[0.00000000,0.52530731,0.85091259,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[218.731,68.015,-5.000],[0.00000000,0.52530731,0.85091259,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[220.074,67.054,-5.000],[0.00000000,0.51661261,0.85621925,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
+    MoveL [[221.456,66.149,-5.000],[0.00000000,0.50786431,0.86143708,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[221.492,66.125,-5.000],[0.00000000,0.50786431,0.86143708,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[222.909,65.197,-5.000],[0.00000000,0.49955793,0.86628048,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_85, tBrush \WObj:=wCanvas;
+    MoveL [[224.362,64.323,-5.000],[0.00000000,0.49120536,0.87104380,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[224.400,64.300,-5.000],[0.00000000,0.49120536,0.87104380,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[225.891,63.403,-5.000],[0.00000000,0.48328923,0.87546074,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_71, tBrush \WObj:=wCanvas;
+    MoveL [[227.134,62.716,-5.000],[0.00000000,0.47679939,0.87901214,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
+    MoveL [[227.414,62.561,-4.800],[0.00000000,0.47533340,0.87980575,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[227.455,62.538,-4.770],[0.00000000,0.47533340,0.87980575,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[229.019,61.673,-3.653],[0.00000000,0.47151468,0.88185821,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[230.598,60.835,-2.536],[0.00000000,0.46768709,0.88389410,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[234.183,58.933,0.000],[0.00000000,0.46768709,0.88389410,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[234.183,58.933,5.000],[0.00000000,0.46768709,0.88389410,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[234.183,58.933,6.000],[0.00000000,0.46768709,0.88389410,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[234.183,58.933,15.000],[0.00000000,0.46768709,0.88389410,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_632()
+    MoveL [[208.549,85.607,6.000],[0.00000000,0.61259043,0.79040051,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[208.549,85.607,5.000],[0.00000000,0.61259043,0.79040051,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[208.549,85.607,0.000],[0.00000000,0.61259043,0.79040051,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[211.564,82.288,-2.802],[0.00000000,0.61259043,0.79040051,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_8, tBrush \WObj:=wCanvas;
+    MoveL [[212.480,81.281,-3.653],[0.00000000,0.60744905,0.79435864,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_8, tBrush \WObj:=wCanvas;
+    MoveL [[213.421,80.297,-4.504],[0.00000000,0.60228208,0.79828334,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_47, tBrush \WObj:=wCanvas;
+    MoveL [[213.970,79.724,-5.000],[0.00000000,0.59643037,0.80266482,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
+    MoveL [[214.363,79.314,-5.000],[0.00000000,0.59222020,0.80577617,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
+    MoveL [[215.352,78.379,-5.000],[0.00000000,0.58206512,0.81314217,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[215.379,78.353,-5.000],[0.00000000,0.58206512,0.81314217,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[216.395,77.393,-5.000],[0.00000000,0.57229715,0.82004633,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_7, tBrush \WObj:=wCanvas;
+    MoveL [[217.456,76.483,-5.000],[0.00000000,0.56244729,0.82683314,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[217.487,76.456,-5.000],[0.00000000,0.56244729,0.82683314,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[218.579,75.520,-5.000],[0.00000000,0.55301259,0.83317290,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_72, tBrush \WObj:=wCanvas;
+    MoveL [[219.712,74.633,-5.000],[0.00000000,0.54350643,0.83940500,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[219.746,74.607,-5.000],[0.00000000,0.54350643,0.83940500,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[220.913,73.694,-5.000],[0.00000000,0.53443303,0.84521083,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_74, tBrush \WObj:=wCanvas;
+    MoveL [[222.119,72.832,-5.000],[0.00000000,0.52529761,0.85091858,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[222.157,72.805,-5.000],[0.00000000,0.52529761,0.85091858,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[223.401,71.916,-5.000],[0.00000000,0.51660337,0.85622483,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_76, tBrush \WObj:=wCanvas;
+    MoveL [[224.679,71.078,-5.000],[0.00000000,0.50785554,0.86144225,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[224.721,71.051,-5.000],[0.00000000,0.50785554,0.86144225,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[226.041,70.186,-5.000],[0.00000000,0.49954962,0.86628527,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_79, tBrush \WObj:=wCanvas;
+    MoveL [[227.393,69.373,-5.000],[0.00000000,0.49119752,0.87104822,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[227.437,69.346,-5.000],[0.00000000,0.49119752,0.87104822,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[228.834,68.506,-5.000],[0.00000000,0.48328185,0.87546482,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_61, tBrush \WObj:=wCanvas;
+    MoveL [[229.895,67.920,-5.000],[0.00000000,0.47736692,0.87870406,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_25, tBrush \WObj:=wCanvas;
+    MoveL [[230.260,67.718,-4.739],[0.00000000,0.47532648,0.87980949,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[230.307,67.692,-4.705],[0.00000000,0.47532648,0.87980949,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[231.781,66.877,-3.653],[0.00000000,0.47151121,0.88186007,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_99, tBrush \WObj:=wCanvas;
+    MoveL [[233.268,66.088,-2.601],[0.00000000,0.46768709,0.88389410,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_99, tBrush \WObj:=wCanvas;
+    MoveL [[236.944,64.137,0.000],[0.00000000,0.46768709,0.88389410,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[236.944,64.137,5.000],[0.00000000,0.46768709,0.88389410,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[236.944,64.137,6.000],[0.00000000,0.46768709,0.88389410,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[236.944,64.137,15.000],[0.00000000,0.46768709,0.88389410,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_633()
+    MoveL [[219.923,68.709,6.000],[0.00000000,0.19914428,0.97997018,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[219.923,68.709,5.000],[0.00000000,0.19914428,0.97997018,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[219.923,68.709,0.000],[0.00000000,0.19914428,0.97997018,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[215.777,68.357,-2.600],[0.00000000,0.19914428,0.97997018,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_99, tBrush \WObj:=wCanvas;
+    MoveL [[214.099,68.215,-3.653],[0.00000000,0.19987743,0.97982091,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_99, tBrush \WObj:=wCanvas;
+    MoveL [[212.420,68.078,-4.706],[0.00000000,0.20061046,0.97967109,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
+    MoveL [[211.951,68.040,-5.000],[0.00000000,0.20092909,0.97960579,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
+    MoveL [[210.741,67.941,-5.000],[0.00000000,0.20175165,0.97943671,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_61, tBrush \WObj:=wCanvas;
+    MoveL [[209.061,67.811,-5.000],[0.00000000,0.20289257,0.97920100,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[208.773,67.789,-5.000],[0.00000000,0.20289257,0.97920100,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[206.805,67.638,-5.000],[0.00000000,0.20373920,0.97902520,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_99, tBrush \WObj:=wCanvas;
+    MoveL [[204.837,67.493,-5.000],[0.00000000,0.20458568,0.97884866,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[204.548,67.472,-5.000],[0.00000000,0.20458568,0.97884866,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[202.291,67.306,-5.000],[0.00000000,0.20523876,0.97871193,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[200.034,67.146,-5.000],[0.00000000,0.20589176,0.97857477,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[199.745,67.125,-5.000],[0.00000000,0.20589176,0.97857477,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[197.198,66.945,-5.000],[0.00000000,0.20641086,0.97846541,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[194.651,66.770,-5.000],[0.00000000,0.20692990,0.97835577,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[194.361,66.750,-5.000],[0.00000000,0.20692990,0.97835577,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[191.524,66.555,-5.000],[0.00000000,0.20735240,0.97826631,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[188.687,66.365,-5.000],[0.00000000,0.20777487,0.97817667,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_25, tBrush \WObj:=wCanvas;
+    MoveL [[188.186,66.331,-5.000],[0.00000000,0.20777487,0.97817667,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_25, tBrush \WObj:=wCanvas;
+    MoveL [[187.420,66.280,-5.000],[0.00000000,0.20782295,0.97816646,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[185.270,66.136,-3.653],[0.00000000,0.20795795,0.97813777,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[182.354,65.943,-1.827],[0.00000000,0.20814103,0.97809883,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[179.437,65.750,0.000],[0.00000000,0.20814103,0.97809883,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[179.437,65.750,5.000],[0.00000000,0.20814103,0.97809883,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[179.437,65.750,6.000],[0.00000000,0.20814103,0.97809883,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[179.437,65.750,15.000],[0.00000000,0.20814103,0.97809883,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_634()
+    MoveL [[219.426,74.578,6.000],[0.00000000,0.19914428,0.97997018,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[219.426,74.578,5.000],[0.00000000,0.19914428,0.97997018,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[219.426,74.578,0.000],[0.00000000,0.19914428,0.97997018,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[215.264,74.226,-2.610],[0.00000000,0.19914428,0.97997018,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_98, tBrush \WObj:=wCanvas;
+    MoveL [[213.601,74.085,-3.653],[0.00000000,0.19987799,0.97982079,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_98, tBrush \WObj:=wCanvas;
+    MoveL [[211.939,73.949,-4.696],[0.00000000,0.20061159,0.97967086,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_29, tBrush \WObj:=wCanvas;
+    MoveL [[211.454,73.909,-5.000],[0.00000000,0.20094432,0.97960266,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_29, tBrush \WObj:=wCanvas;
+    MoveL [[210.276,73.813,-5.000],[0.00000000,0.20175243,0.97943655,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_59, tBrush \WObj:=wCanvas;
+    MoveL [[208.612,73.685,-5.000],[0.00000000,0.20289300,0.97920091,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[208.320,73.662,-5.000],[0.00000000,0.20289300,0.97920091,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[206.364,73.512,-5.000],[0.00000000,0.20373951,0.97902513,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_98, tBrush \WObj:=wCanvas;
+    MoveL [[204.408,73.368,-5.000],[0.00000000,0.20458587,0.97884862,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[204.116,73.347,-5.000],[0.00000000,0.20458587,0.97884862,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[201.868,73.181,-5.000],[0.00000000,0.20523890,0.97871190,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[199.619,73.022,-5.000],[0.00000000,0.20589185,0.97857475,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[199.328,73.001,-5.000],[0.00000000,0.20589185,0.97857475,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[196.788,72.821,-5.000],[0.00000000,0.20641092,0.97846540,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[194.248,72.647,-5.000],[0.00000000,0.20692994,0.97835576,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[193.957,72.627,-5.000],[0.00000000,0.20692994,0.97835576,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[191.126,72.432,-5.000],[0.00000000,0.20735244,0.97826631,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[188.294,72.243,-5.000],[0.00000000,0.20777490,0.97817667,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_25, tBrush \WObj:=wCanvas;
+    MoveL [[187.796,72.209,-5.000],[0.00000000,0.20777490,0.97817667,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_25, tBrush \WObj:=wCanvas;
+    MoveL [[187.030,72.158,-5.000],[0.00000000,0.20782298,0.97816645,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[184.880,72.014,-3.653],[0.00000000,0.20795796,0.97813776,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[181.964,71.821,-1.827],[0.00000000,0.20814103,0.97809883,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[179.048,71.628,0.000],[0.00000000,0.20814103,0.97809883,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[179.048,71.628,5.000],[0.00000000,0.20814103,0.97809883,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[179.048,71.628,6.000],[0.00000000,0.20814103,0.97809883,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[179.048,71.628,15.000],[0.00000000,0.20814103,0.97809883,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_635()
+    MoveL [[224.420,162.773,6.000],[0.00000000,0.28063131,0.95981564,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[224.420,162.773,5.000],[0.00000000,0.28063131,0.95981564,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[224.420,162.773,0.000],[0.00000000,0.28063131,0.95981564,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[221.508,163.017,-1.827],[0.00000000,0.28063131,0.95981564,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[218.595,163.260,-3.653],[0.00000000,0.28228925,0.95932934,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[216.449,163.454,-5.000],[0.00000000,0.28351121,0.95896892,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[215.685,163.524,-5.000],[0.00000000,0.28394635,0.95884017,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[214.471,163.634,-5.000],[0.00000000,0.28394635,0.95884017,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_61, tBrush \WObj:=wCanvas;
+    MoveL [[210.948,163.953,-5.000],[0.00000000,0.28767515,0.95772805,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[207.431,164.327,-5.000],[0.00000000,0.29139959,0.95660142,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[207.130,164.359,-5.000],[0.00000000,0.29139959,0.95660142,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[203.913,164.701,-5.000],[0.00000000,0.29579838,0.95525039,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[200.704,165.102,-5.000],[0.00000000,0.30019092,0.95387914,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[200.404,165.139,-5.000],[0.00000000,0.30019092,0.95387914,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[197.494,165.503,-5.000],[0.00000000,0.30545360,0.95220696,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[194.593,165.930,-5.000],[0.00000000,0.31070696,0.95050575,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
+    MoveL [[194.583,165.932,-5.000],[0.00000000,0.31070696,0.95050575,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
+    MoveL [[193.824,166.044,-5.000],[0.00000000,0.31150507,0.95024449,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[191.692,166.358,-3.653],[0.00000000,0.31374455,0.94950743,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[188.806,166.821,-1.827],[0.00000000,0.31677892,0.94849940,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[185.921,167.285,0.000],[0.00000000,0.31677892,0.94849940,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[185.921,167.285,5.000],[0.00000000,0.31677892,0.94849940,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[185.921,167.285,6.000],[0.00000000,0.31677892,0.94849940,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[185.921,167.285,15.000],[0.00000000,0.31677892,0.94849940,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_636()
+    MoveL [[223.929,156.903,6.000],[0.00000000,0.28063131,0.95981564,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[223.929,156.903,5.000],[0.00000000,0.28063131,0.95981564,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[223.929,156.903,0.000],[0.00000000,0.28063131,0.95981564,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[221.017,157.146,-1.827],[0.00000000,0.28063131,0.95981564,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[218.105,157.390,-3.653],[0.00000000,0.28228999,0.95932912,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[215.958,157.584,-5.000],[0.00000000,0.28351249,0.95896855,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[215.194,157.654,-5.000],[0.00000000,0.28394782,0.95883973,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[213.945,157.767,-5.000],[0.00000000,0.28394782,0.95883973,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
+    MoveL [[210.373,158.090,-5.000],[0.00000000,0.28767706,0.95772747,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[206.806,158.469,-5.000],[0.00000000,0.29140195,0.95660070,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[206.515,158.500,-5.000],[0.00000000,0.29140195,0.95660070,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[203.239,158.849,-5.000],[0.00000000,0.29580155,0.95524941,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[199.971,159.257,-5.000],[0.00000000,0.30019488,0.95387789,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[199.683,159.293,-5.000],[0.00000000,0.30019488,0.95387789,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[196.702,159.665,-5.000],[0.00000000,0.30545906,0.95220521,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[193.730,160.104,-5.000],[0.00000000,0.31071392,0.95050348,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[193.649,160.116,-5.000],[0.00000000,0.31071392,0.95050348,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[192.890,160.228,-5.000],[0.00000000,0.31151111,0.95024251,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[190.758,160.542,-3.653],[0.00000000,0.31374802,0.94950628,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[187.873,161.005,-1.827],[0.00000000,0.31677892,0.94849940,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[184.987,161.468,0.000],[0.00000000,0.31677892,0.94849940,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[184.987,161.468,5.000],[0.00000000,0.31677892,0.94849940,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[184.987,161.468,6.000],[0.00000000,0.31677892,0.94849940,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[184.987,161.468,15.000],[0.00000000,0.31677892,0.94849940,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_637()
+    MoveL [[201.160,198.859,6.000],[0.00000000,0.86356007,0.50424598,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[201.160,198.859,5.000],[0.00000000,0.86356007,0.50424598,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[201.160,198.859,0.000],[0.00000000,0.86356007,0.50424598,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[201.048,194.905,-2.472],[0.00000000,0.86356007,0.50424598,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[200.994,193.017,-3.653],[0.00000000,0.86318559,0.50488676,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[200.946,191.128,-4.834],[0.00000000,0.86281063,0.50552727,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[200.940,190.862,-5.000],[0.00000000,0.86272946,0.50566578,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[200.898,189.239,-5.000],[0.00000000,0.86223270,0.50651236,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_81, tBrush \WObj:=wCanvas;
+    MoveL [[200.859,187.350,-5.000],[0.00000000,0.86165365,0.50749678,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[200.852,187.004,-5.000],[0.00000000,0.86165365,0.50749678,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[200.806,184.769,-5.000],[0.00000000,0.86122795,0.50821887,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[200.767,182.534,-5.000],[0.00000000,0.86080164,0.50894061,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[200.761,182.188,-5.000],[0.00000000,0.86080164,0.50894061,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[200.716,179.607,-5.000],[0.00000000,0.86047504,0.50949260,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[200.677,177.027,-5.000],[0.00000000,0.86014809,0.51004437,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[200.672,176.682,-5.000],[0.00000000,0.86014809,0.51004437,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[200.629,173.756,-5.000],[0.00000000,0.85988961,0.51048002,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[200.591,170.830,-5.000],[0.00000000,0.85963091,0.51091554,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
+    MoveL [[200.583,170.137,-5.000],[0.00000000,0.85963091,0.51091554,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
+    MoveL [[200.573,169.370,-5.000],[0.00000000,0.85960202,0.51096416,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[200.545,167.215,-3.653],[0.00000000,0.85952088,0.51110064,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[200.510,164.292,-1.827],[0.00000000,0.85941080,0.51128571,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[200.475,161.370,0.000],[0.00000000,0.85941080,0.51128571,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[200.475,161.370,5.000],[0.00000000,0.85941080,0.51128571,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[200.475,161.370,6.000],[0.00000000,0.85941080,0.51128571,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[200.475,161.370,15.000],[0.00000000,0.85941080,0.51128571,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_638()
+    MoveL [[195.271,199.026,6.000],[0.00000000,0.86356007,0.50424598,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[195.271,199.026,5.000],[0.00000000,0.86356007,0.50424598,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[195.271,199.026,0.000],[0.00000000,0.86356007,0.50424598,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[195.160,195.088,-2.462],[0.00000000,0.86356007,0.50424598,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[195.106,193.183,-3.653],[0.00000000,0.86318585,0.50488631,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[195.058,191.279,-4.844],[0.00000000,0.86281116,0.50552637,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[195.051,191.029,-5.000],[0.00000000,0.86273550,0.50565547,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[195.009,189.374,-5.000],[0.00000000,0.86223306,0.50651174,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
+    MoveL [[194.970,187.469,-5.000],[0.00000000,0.86165384,0.50749646,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[194.963,187.127,-5.000],[0.00000000,0.86165384,0.50749646,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[194.916,184.881,-5.000],[0.00000000,0.86122808,0.50821864,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[194.877,182.634,-5.000],[0.00000000,0.86080172,0.50894047,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[194.871,182.291,-5.000],[0.00000000,0.86080172,0.50894047,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[194.826,179.702,-5.000],[0.00000000,0.86047510,0.50949249,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[194.787,177.113,-5.000],[0.00000000,0.86014813,0.51004431,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[194.782,176.769,-5.000],[0.00000000,0.86014813,0.51004431,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[194.739,173.837,-5.000],[0.00000000,0.85988964,0.51047997,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[194.701,170.904,-5.000],[0.00000000,0.85963093,0.51091551,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
+    MoveL [[194.692,170.207,-5.000],[0.00000000,0.85963093,0.51091551,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
+    MoveL [[194.682,169.440,-5.000],[0.00000000,0.85960203,0.51096413,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[194.655,167.285,-3.653],[0.00000000,0.85952089,0.51110062,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[194.620,164.363,-1.827],[0.00000000,0.85941080,0.51128571,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[194.585,161.441,0.000],[0.00000000,0.85941080,0.51128571,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[194.585,161.441,5.000],[0.00000000,0.85941080,0.51128571,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[194.585,161.441,6.000],[0.00000000,0.85941080,0.51128571,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[194.585,161.441,15.000],[0.00000000,0.85941080,0.51128571,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_639()
+    MoveL [[196.413,142.582,6.000],[0.00000000,0.76287402,0.64654715,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[196.413,142.582,5.000],[0.00000000,0.76287402,0.64654715,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[196.413,142.582,0.000],[0.00000000,0.76287402,0.64654715,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[194.943,147.006,-2.914],[0.00000000,0.76287402,0.64654715,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_7, tBrush \WObj:=wCanvas;
+    MoveL [[194.570,148.129,-3.653],[0.00000000,0.76562011,0.64329297,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_7, tBrush \WObj:=wCanvas;
+    MoveL [[194.216,149.257,-4.392],[0.00000000,0.76835231,0.64002713,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_57, tBrush \WObj:=wCanvas;
+    MoveL [[193.926,150.185,-5.000],[0.00000000,0.77243368,0.63509544,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
+    MoveL [[193.863,150.386,-5.000],[0.00000000,0.77331151,0.63402627,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
+    MoveL [[193.544,151.524,-5.000],[0.00000000,0.77822385,0.62798698,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[193.523,151.601,-5.000],[0.00000000,0.77822385,0.62798698,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[193.183,152.816,-5.000],[0.00000000,0.78455459,0.62005975,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
+    MoveL [[192.893,154.044,-5.000],[0.00000000,0.79080460,0.61206870,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
+    MoveL [[192.548,155.505,-5.000],[0.00000000,0.79080460,0.61206870,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
+    MoveL [[191.912,158.194,-5.000],[0.00000000,0.79762258,0.60315688,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[191.398,160.909,-5.000],[0.00000000,0.80434014,0.59416912,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[191.338,161.225,-5.000],[0.00000000,0.80434014,0.59416912,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[190.764,164.256,-5.000],[0.00000000,0.80977656,0.58673837,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[190.303,167.306,-5.000],[0.00000000,0.81514434,0.57925789,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
+    MoveL [[190.181,168.105,-5.000],[0.00000000,0.81514434,0.57925789,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[190.067,168.864,-5.000],[0.00000000,0.81575265,0.57840091,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[189.744,170.994,-3.653],[0.00000000,0.81745567,0.57599152,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[189.352,173.891,-1.827],[0.00000000,0.81975391,0.57271592,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[188.961,176.787,0.000],[0.00000000,0.81975391,0.57271592,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[188.961,176.787,5.000],[0.00000000,0.81975391,0.57271592,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[188.961,176.787,6.000],[0.00000000,0.81975391,0.57271592,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[188.961,176.787,15.000],[0.00000000,0.81975391,0.57271592,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_640()
+    MoveL [[190.823,140.724,6.000],[0.00000000,0.76287402,0.64654715,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[190.823,140.724,5.000],[0.00000000,0.76287402,0.64654715,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[190.823,140.724,0.000],[0.00000000,0.76287402,0.64654715,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[189.383,145.057,-2.853],[0.00000000,0.76287402,0.64654715,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
+    MoveL [[188.980,146.271,-3.653],[0.00000000,0.76561384,0.64330043,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
+    MoveL [[188.597,147.493,-4.453],[0.00000000,0.76833984,0.64004210,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_52, tBrush \WObj:=wCanvas;
+    MoveL [[188.335,148.328,-5.000],[0.00000000,0.77173704,0.63594178,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[188.214,148.714,-5.000],[0.00000000,0.77330091,0.63403919,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[187.870,149.946,-5.000],[0.00000000,0.77821509,0.62799783,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[187.851,150.012,-5.000],[0.00000000,0.77821509,0.62799783,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[187.488,151.311,-5.000],[0.00000000,0.78453952,0.62007882,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_67, tBrush \WObj:=wCanvas;
+    MoveL [[187.178,152.624,-5.000],[0.00000000,0.79078337,0.61209612,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_67, tBrush \WObj:=wCanvas;
+    MoveL [[186.819,154.143,-5.000],[0.00000000,0.79078337,0.61209612,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
+    MoveL [[186.149,156.975,-5.000],[0.00000000,0.79760638,0.60317830,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[185.608,159.835,-5.000],[0.00000000,0.80432882,0.59418444,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[185.553,160.123,-5.000],[0.00000000,0.80432882,0.59418444,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[184.957,163.272,-5.000],[0.00000000,0.80976777,0.58675051,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[184.477,166.439,-5.000],[0.00000000,0.81513801,0.57926680,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_44, tBrush \WObj:=wCanvas;
+    MoveL [[184.344,167.316,-5.000],[0.00000000,0.81513801,0.57926680,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[184.229,168.075,-5.000],[0.00000000,0.81574716,0.57840865,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[183.906,170.206,-3.653],[0.00000000,0.81745252,0.57599599,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[183.515,173.102,-1.827],[0.00000000,0.81975391,0.57271592,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[183.123,175.998,0.000],[0.00000000,0.81975391,0.57271592,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[183.123,175.998,5.000],[0.00000000,0.81975391,0.57271592,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[183.123,175.998,6.000],[0.00000000,0.81975391,0.57271592,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[183.123,175.998,15.000],[0.00000000,0.81975391,0.57271592,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_641()
+    MoveL [[191.876,189.783,6.000],[0.00000000,0.85387562,0.52047712,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[191.876,189.783,5.000],[0.00000000,0.85387562,0.52047712,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[191.876,189.783,0.000],[0.00000000,0.85387562,0.52047712,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[191.848,192.706,-1.827],[0.00000000,0.85387562,0.52047712,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[191.820,195.628,-3.653],[0.00000000,0.85382323,0.52056305,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[191.799,197.783,-5.000],[0.00000000,0.85378460,0.52062641,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[191.791,198.550,-5.000],[0.00000000,0.85377084,0.52064898,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_33, tBrush \WObj:=wCanvas;
+    MoveL [[191.785,199.213,-5.000],[0.00000000,0.85377084,0.52064898,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_33, tBrush \WObj:=wCanvas;
+    MoveL [[191.756,202.156,-5.000],[0.00000000,0.85364883,0.52084900,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[191.724,205.098,-5.000],[0.00000000,0.85352677,0.52104900,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[191.720,205.419,-5.000],[0.00000000,0.85352677,0.52104900,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[191.692,208.041,-5.000],[0.00000000,0.85337466,0.52129808,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[191.660,210.662,-5.000],[0.00000000,0.85322248,0.52154712,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[191.656,210.983,-5.000],[0.00000000,0.85322248,0.52154712,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[191.629,213.283,-5.000],[0.00000000,0.85302758,0.52186583,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[191.598,215.583,-5.000],[0.00000000,0.85283256,0.52218447,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[191.593,215.904,-5.000],[0.00000000,0.85283256,0.52218447,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[191.567,217.883,-5.000],[0.00000000,0.85257386,0.52260675,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_99, tBrush \WObj:=wCanvas;
+    MoveL [[191.536,219.862,-5.000],[0.00000000,0.85231494,0.52302891,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[191.531,220.182,-5.000],[0.00000000,0.85231494,0.52302891,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[191.505,221.841,-5.000],[0.00000000,0.85195496,0.52361507,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_58, tBrush \WObj:=wCanvas;
+    MoveL [[191.484,223.004,-5.000],[0.00000000,0.85170230,0.52402595,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_29, tBrush \WObj:=wCanvas;
+    MoveL [[191.475,223.500,-4.690],[0.00000000,0.85159458,0.52420098,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_29, tBrush \WObj:=wCanvas;
+    MoveL [[191.445,225.159,-3.653],[0.00000000,0.85135604,0.52458830,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_98, tBrush \WObj:=wCanvas;
+    MoveL [[191.411,226.818,-2.616],[0.00000000,0.85111733,0.52497551,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_98, tBrush \WObj:=wCanvas;
+    MoveL [[191.328,231.003,0.000],[0.00000000,0.85111733,0.52497551,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[191.328,231.003,5.000],[0.00000000,0.85111733,0.52497551,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[191.328,231.003,6.000],[0.00000000,0.85111733,0.52497551,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[191.328,231.003,15.000],[0.00000000,0.85111733,0.52497551,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_642()
+    MoveL [[185.985,189.727,6.000],[0.00000000,0.85387562,0.52047712,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[185.985,189.727,5.000],[0.00000000,0.85387562,0.52047712,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[185.985,189.727,0.000],[0.00000000,0.85387562,0.52047712,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[185.958,192.650,-1.827],[0.00000000,0.85387562,0.52047712,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[185.930,195.572,-3.653],[0.00000000,0.85382323,0.52056305,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[185.908,197.727,-5.000],[0.00000000,0.85378460,0.52062640,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[185.901,198.494,-5.000],[0.00000000,0.85377084,0.52064897,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_33, tBrush \WObj:=wCanvas;
+    MoveL [[185.894,199.155,-5.000],[0.00000000,0.85377084,0.52064897,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_33, tBrush \WObj:=wCanvas;
+    MoveL [[185.865,202.095,-5.000],[0.00000000,0.85364883,0.52084899,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[185.833,205.034,-5.000],[0.00000000,0.85352677,0.52104899,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[185.830,205.356,-5.000],[0.00000000,0.85352677,0.52104899,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[185.801,207.973,-5.000],[0.00000000,0.85337467,0.52129806,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[185.770,210.591,-5.000],[0.00000000,0.85322250,0.52154709,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[185.766,210.913,-5.000],[0.00000000,0.85322250,0.52154709,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[185.739,213.208,-5.000],[0.00000000,0.85302761,0.52186579,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[185.708,215.503,-5.000],[0.00000000,0.85283260,0.52218441,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[185.703,215.825,-5.000],[0.00000000,0.85283260,0.52218441,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[185.677,217.798,-5.000],[0.00000000,0.85257392,0.52260666,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_99, tBrush \WObj:=wCanvas;
+    MoveL [[185.646,219.770,-5.000],[0.00000000,0.85231503,0.52302877,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[185.641,220.093,-5.000],[0.00000000,0.85231503,0.52302877,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[185.615,221.743,-5.000],[0.00000000,0.85195513,0.52361480,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_57, tBrush \WObj:=wCanvas;
+    MoveL [[185.595,222.886,-5.000],[0.00000000,0.85170530,0.52402108,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z0, tBrush \WObj:=wCanvas;
+    MoveL [[185.585,223.392,-4.684],[0.00000000,0.85159483,0.52420058,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z0, tBrush \WObj:=wCanvas;
+    MoveL [[185.555,225.041,-3.653],[0.00000000,0.85135617,0.52458810,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_97, tBrush \WObj:=wCanvas;
+    MoveL [[185.522,226.690,-2.622],[0.00000000,0.85111733,0.52497551,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_97, tBrush \WObj:=wCanvas;
+    MoveL [[185.438,230.885,0.000],[0.00000000,0.85111733,0.52497551,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[185.438,230.885,5.000],[0.00000000,0.85111733,0.52497551,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[185.438,230.885,6.000],[0.00000000,0.85111733,0.52497551,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[185.438,230.885,15.000],[0.00000000,0.85111733,0.52497551,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_643()
+    MoveL [[135.240,233.261,6.000],[0.00000000,0.40239962,0.91546411,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[135.240,233.261,5.000],[0.00000000,0.40239962,0.91546411,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[135.240,233.261,0.000],[0.00000000,0.40239962,0.91546411,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[132.488,234.244,-1.827],[0.00000000,0.40239962,0.91546411,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[129.735,235.226,-3.653],[0.00000000,0.40791103,0.91302168,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[127.724,235.999,-5.000],[0.00000000,0.41196544,0.91119947,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[127.007,236.274,-5.000],[0.00000000,0.41340762,0.91054607,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[125.079,237.015,-5.000],[0.00000000,0.41340762,0.91054607,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[120.423,238.805,-5.000],[0.00000000,0.42420695,0.90556528,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[115.857,240.813,-5.000],[0.00000000,0.43494628,0.90045640,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[115.814,240.833,-5.000],[0.00000000,0.43494628,0.90045640,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[111.204,242.861,-5.000],[0.00000000,0.44539313,0.89533511,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[106.694,245.101,-5.000],[0.00000000,0.45577969,0.89009262,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[104.569,246.156,-5.000],[0.00000000,0.45577969,0.89009262,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[104.266,246.307,-5.000],[0.00000000,0.45596683,0.88999677,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[102.080,247.393,-3.474],[0.00000000,0.45731624,0.88930414,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[99.599,248.646,-1.737],[0.00000000,0.45885143,0.88851301,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[97.118,249.900,0.000],[0.00000000,0.45885143,0.88851301,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[97.118,249.900,5.000],[0.00000000,0.45885143,0.88851301,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[97.118,249.900,6.000],[0.00000000,0.45885143,0.88851301,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[97.118,249.900,15.000],[0.00000000,0.45885143,0.88851301,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_644()
+    MoveL [[137.220,238.809,6.000],[0.00000000,0.40239962,0.91546411,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[137.220,238.809,5.000],[0.00000000,0.40239962,0.91546411,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[137.220,238.809,0.000],[0.00000000,0.40239962,0.91546411,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[134.467,239.792,-1.827],[0.00000000,0.40239962,0.91546411,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[131.715,240.774,-3.653],[0.00000000,0.40791173,0.91302137,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[129.703,241.547,-5.000],[0.00000000,0.41196664,0.91119893,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[128.987,241.822,-5.000],[0.00000000,0.41340900,0.91054544,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[127.191,242.513,-5.000],[0.00000000,0.41340900,0.91054544,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_96, tBrush \WObj:=wCanvas;
+    MoveL [[122.667,244.251,-5.000],[0.00000000,0.42420845,0.90556457,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[118.231,246.203,-5.000],[0.00000000,0.43494790,0.90045562,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_48, tBrush \WObj:=wCanvas;
+    MoveL [[117.352,246.590,-5.000],[0.00000000,0.43494790,0.90045562,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_48, tBrush \WObj:=wCanvas;
+    MoveL [[115.539,247.387,-3.762],[0.00000000,0.43494790,0.90045562,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[113.702,248.195,-2.508],[0.00000000,0.44039207,0.89780556,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[111.886,249.048,-1.254],[0.00000000,0.44582010,0.89512258,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[110.069,249.900,0.000],[0.00000000,0.44582010,0.89512258,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[110.069,249.900,5.000],[0.00000000,0.44582010,0.89512258,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[110.069,249.900,6.000],[0.00000000,0.44582010,0.89512258,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[110.069,249.900,15.000],[0.00000000,0.44582010,0.89512258,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_645()
+    MoveL [[0.100,177.398,6.000],[0.00000000,0.53761271,0.84319189,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,177.398,5.000],[0.00000000,0.53761271,0.84319189,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,177.398,0.000],[0.00000000,0.53761271,0.84319189,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.985,176.725,-0.694],[0.00000000,0.53761271,0.84319189,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_66, tBrush \WObj:=wCanvas;
+    MoveL [[1.869,176.053,-1.389],[0.00000000,0.53671179,0.84376564,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_66, tBrush \WObj:=wCanvas;
+    MoveL [[2.757,175.385,-2.083],[0.00000000,0.53581026,0.84433842,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_66, tBrush \WObj:=wCanvas;
+    MoveL [[3.942,174.493,-3.010],[0.00000000,0.53581026,0.84433842,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_87, tBrush \WObj:=wCanvas;
+    MoveL [[6.014,172.932,-4.632],[0.00000000,0.53923624,0.84215455,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
+    MoveL [[6.479,172.570,-5.000],[0.00000000,0.54001345,0.84165639,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
+    MoveL [[8.061,171.338,-5.000],[0.00000000,0.54265332,0.83995677,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[8.378,171.091,-5.000],[0.00000000,0.54265332,0.83995677,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[10.742,169.250,-5.000],[0.00000000,0.54527250,0.83825885,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[13.083,167.379,-5.000],[0.00000000,0.54788637,0.83655276,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_44, tBrush \WObj:=wCanvas;
+    MoveL [[13.766,166.833,-5.000],[0.00000000,0.54788637,0.83655276,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[14.366,166.354,-5.000],[0.00000000,0.54817279,0.83636511,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[16.049,165.009,-3.653],[0.00000000,0.54897655,0.83583775,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[18.323,163.172,-1.827],[0.00000000,0.55006580,0.83512132,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[20.597,161.336,0.000],[0.00000000,0.55006580,0.83512132,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[20.597,161.336,5.000],[0.00000000,0.55006580,0.83512132,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[20.597,161.336,6.000],[0.00000000,0.55006580,0.83512132,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[20.597,161.336,15.000],[0.00000000,0.55006580,0.83512132,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_646()
+    MoveL [[0.100,184.616,6.000],[0.00000000,0.53274782,0.84627404,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,184.616,5.000],[0.00000000,0.53274782,0.84627404,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,184.616,0.000],[0.00000000,0.53274782,0.84627404,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.893,184.028,-0.617],[0.00000000,0.53274782,0.84627404,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_58, tBrush \WObj:=wCanvas;
+    MoveL [[1.685,183.440,-1.234],[0.00000000,0.52961292,0.84823945,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_58, tBrush \WObj:=wCanvas;
+    MoveL [[2.487,182.864,-1.851],[0.00000000,0.52647076,0.85019323,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_58, tBrush \WObj:=wCanvas;
+    MoveL [[3.525,182.118,-2.650],[0.00000000,0.52647076,0.85019323,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
+    MoveL [[5.365,180.795,-4.066],[0.00000000,0.53114541,0.84728068,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
+    MoveL [[6.558,179.896,-5.000],[0.00000000,0.53421835,0.84534653,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_39, tBrush \WObj:=wCanvas;
+    MoveL [[7.175,179.431,-5.000],[0.00000000,0.53580394,0.84434243,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
+    MoveL [[7.482,179.201,-5.000],[0.00000000,0.53580394,0.84434243,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
+    MoveL [[9.598,177.607,-5.000],[0.00000000,0.53923173,0.84215743,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[11.689,175.979,-5.000],[0.00000000,0.54265061,0.83995852,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
+    MoveL [[11.995,175.740,-5.000],[0.00000000,0.54265061,0.83995852,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
+    MoveL [[14.392,173.873,-5.000],[0.00000000,0.54527051,0.83826015,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[16.766,171.977,-5.000],[0.00000000,0.54788509,0.83655360,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
+    MoveL [[17.468,171.416,-5.000],[0.00000000,0.54788509,0.83655360,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[18.067,170.937,-5.000],[0.00000000,0.54817168,0.83636584,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[19.751,169.591,-3.653],[0.00000000,0.54897591,0.83583817,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[22.024,167.755,-1.827],[0.00000000,0.55006580,0.83512132,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[24.298,165.919,0.000],[0.00000000,0.55006580,0.83512132,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[24.298,165.919,5.000],[0.00000000,0.55006580,0.83512132,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[24.298,165.919,6.000],[0.00000000,0.55006580,0.83512132,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[24.298,165.919,15.000],[0.00000000,0.55006580,0.83512132,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_647()
+    MoveL [[95.718,112.458,6.000],[0.00000000,0.06352037,0.99798054,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[95.718,112.458,5.000],[0.00000000,0.06352037,0.99798054,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[95.718,112.458,0.000],[0.00000000,0.06352037,0.99798054,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[98.455,113.483,-1.827],[0.00000000,0.06352037,0.99798054,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[101.192,114.508,-3.653],[0.00000000,0.06390904,0.99795573,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[103.211,115.261,-5.000],[0.00000000,0.06419563,0.99793733,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[103.930,115.529,-5.000],[0.00000000,0.06429771,0.99793076,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[105.101,115.965,-5.000],[0.00000000,0.06429771,0.99793076,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_62, tBrush \WObj:=wCanvas;
+    MoveL [[108.459,117.217,-5.000],[0.00000000,0.06517096,0.99787411,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[111.822,118.457,-5.000],[0.00000000,0.06604415,0.99781670,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[112.097,118.559,-5.000],[0.00000000,0.06604415,0.99781670,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[115.185,119.697,-5.000],[0.00000000,0.06707389,0.99774801,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[118.277,120.823,-5.000],[0.00000000,0.06810356,0.99767826,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[118.552,120.923,-5.000],[0.00000000,0.06810356,0.99767826,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[121.369,121.949,-5.000],[0.00000000,0.06933596,0.99759337,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[124.191,122.961,-5.000],[0.00000000,0.07056825,0.99750695,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[124.466,123.059,-5.000],[0.00000000,0.07056825,0.99750695,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[127.013,123.972,-5.000],[0.00000000,0.07206960,0.99739961,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[129.565,124.870,-5.000],[0.00000000,0.07357077,0.99729000,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[129.840,124.967,-5.000],[0.00000000,0.07357077,0.99729000,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[132.117,125.767,-5.000],[0.00000000,0.07543972,0.99715036,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[134.399,126.551,-5.000],[0.00000000,0.07730840,0.99700723,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[134.674,126.645,-5.000],[0.00000000,0.07730840,0.99700723,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[136.682,127.335,-5.000],[0.00000000,0.07969853,0.99681901,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[138.667,127.995,-5.000],[0.00000000,0.08205260,0.99662800,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[138.697,128.005,-4.980],[0.00000000,0.08208820,0.99662507,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[140.712,128.675,-3.653],[0.00000000,0.08355060,0.99650354,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[142.730,129.334,-2.326],[0.00000000,0.08501281,0.99637986,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[146.269,130.487,0.000],[0.00000000,0.08501281,0.99637986,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[146.269,130.487,5.000],[0.00000000,0.08501281,0.99637986,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[146.269,130.487,6.000],[0.00000000,0.08501281,0.99637986,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[146.269,130.487,15.000],[0.00000000,0.08501281,0.99637986,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_648()
+    MoveL [[97.784,106.942,6.000],[0.00000000,0.06352037,0.99798054,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[97.784,106.942,5.000],[0.00000000,0.06352037,0.99798054,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[97.784,106.942,0.000],[0.00000000,0.06352037,0.99798054,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[100.521,107.967,-1.827],[0.00000000,0.06352037,0.99798054,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[103.258,108.992,-3.653],[0.00000000,0.06390901,0.99795573,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[105.277,109.744,-5.000],[0.00000000,0.06419557,0.99793734,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[105.996,110.013,-5.000],[0.00000000,0.06429764,0.99793077,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[107.159,110.446,-5.000],[0.00000000,0.06429764,0.99793077,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_62, tBrush \WObj:=wCanvas;
+    MoveL [[110.507,111.694,-5.000],[0.00000000,0.06517086,0.99787412,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[113.860,112.930,-5.000],[0.00000000,0.06604403,0.99781671,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[114.137,113.032,-5.000],[0.00000000,0.06604403,0.99781671,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[117.212,114.166,-5.000],[0.00000000,0.06707373,0.99774802,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[120.292,115.288,-5.000],[0.00000000,0.06810335,0.99767827,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[120.570,115.389,-5.000],[0.00000000,0.06810335,0.99767827,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[123.371,116.409,-5.000],[0.00000000,0.06933568,0.99759339,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[126.178,117.415,-5.000],[0.00000000,0.07056790,0.99750698,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[126.457,117.515,-5.000],[0.00000000,0.07056790,0.99750698,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[128.985,118.421,-5.000],[0.00000000,0.07206908,0.99739964,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[131.518,119.312,-5.000],[0.00000000,0.07357011,0.99729005,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[131.798,119.411,-5.000],[0.00000000,0.07357011,0.99729005,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[134.051,120.204,-5.000],[0.00000000,0.07543872,0.99715044,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[136.311,120.979,-5.000],[0.00000000,0.07730707,0.99700733,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[136.592,121.076,-5.000],[0.00000000,0.07730707,0.99700733,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[138.570,121.755,-5.000],[0.00000000,0.07969640,0.99681918,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[140.493,122.395,-5.000],[0.00000000,0.08201219,0.99663133,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[140.554,122.415,-4.960],[0.00000000,0.08208528,0.99662531,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[142.538,123.075,-3.653],[0.00000000,0.08354913,0.99650366,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[144.526,123.723,-2.346],[0.00000000,0.08501281,0.99637986,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[148.095,124.887,0.000],[0.00000000,0.08501281,0.99637986,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[148.095,124.887,5.000],[0.00000000,0.08501281,0.99637986,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[148.095,124.887,6.000],[0.00000000,0.08501281,0.99637986,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[148.095,124.887,15.000],[0.00000000,0.08501281,0.99637986,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_649()
+    MoveL [[103.595,45.782,6.000],[0.00000000,0.66344813,0.74822228,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[103.595,45.782,5.000],[0.00000000,0.66344813,0.74822228,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[103.595,45.782,0.000],[0.00000000,0.66344813,0.74822228,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[105.259,43.379,-1.827],[0.00000000,0.66344813,0.74822228,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[106.922,40.976,-3.653],[0.00000000,0.66507928,0.74677275,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[108.133,39.194,-5.000],[0.00000000,0.66628000,0.74570166,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[108.564,38.559,-5.000],[0.00000000,0.66670727,0.74531967,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[109.548,37.110,-5.000],[0.00000000,0.66670727,0.74531967,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
+    MoveL [[112.174,33.244,-5.000],[0.00000000,0.66963818,0.74268749,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[114.739,29.337,-5.000],[0.00000000,0.67255871,0.74004377,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[114.915,29.069,-5.000],[0.00000000,0.67255871,0.74004377,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[117.656,24.894,-5.000],[0.00000000,0.67511296,0.73771437,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[120.339,20.682,-5.000],[0.00000000,0.67765915,0.73537614,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[120.513,20.410,-5.000],[0.00000000,0.67765915,0.73537614,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[123.369,15.926,-5.000],[0.00000000,0.67990395,0.73330118,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[126.170,11.407,-5.000],[0.00000000,0.68214239,0.73121937,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[127.772,8.822,-5.000],[0.00000000,0.68214239,0.73121937,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[128.177,8.169,-5.000],[0.00000000,0.68241109,0.73096861,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[129.312,6.338,-3.653],[0.00000000,0.68316496,0.73026408,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[130.838,3.845,-1.827],[0.00000000,0.68418620,0.72930737,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[132.364,1.353,0.000],[0.00000000,0.68418620,0.72930737,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[132.364,1.353,5.000],[0.00000000,0.68418620,0.72930737,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[132.364,1.353,6.000],[0.00000000,0.68418620,0.72930737,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[132.364,1.353,15.000],[0.00000000,0.68418620,0.72930737,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_650()
+    MoveL [[98.752,42.430,6.000],[0.00000000,0.66344813,0.74822228,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[98.752,42.430,5.000],[0.00000000,0.66344813,0.74822228,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[98.752,42.430,0.000],[0.00000000,0.66344813,0.74822228,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[100.415,40.027,-1.827],[0.00000000,0.66344813,0.74822228,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[102.078,37.624,-3.653],[0.00000000,0.66507987,0.74677223,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[103.289,35.841,-5.000],[0.00000000,0.66628102,0.74570075,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[103.720,35.206,-5.000],[0.00000000,0.66670844,0.74531863,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[104.677,33.799,-5.000],[0.00000000,0.66670844,0.74531863,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_85, tBrush \WObj:=wCanvas;
+    MoveL [[107.275,29.974,-5.000],[0.00000000,0.66963916,0.74268661,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[109.813,26.109,-5.000],[0.00000000,0.67255948,0.74004307,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[109.992,25.835,-5.000],[0.00000000,0.67255948,0.74004307,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[112.709,21.697,-5.000],[0.00000000,0.67511362,0.73771377,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[115.369,17.521,-5.000],[0.00000000,0.67765968,0.73537566,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[115.545,17.245,-5.000],[0.00000000,0.67765968,0.73537566,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[118.380,12.792,-5.000],[0.00000000,0.67990440,0.73330076,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[121.161,8.306,-5.000],[0.00000000,0.68214276,0.73121902,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
+    MoveL [[122.044,6.883,-5.000],[0.00000000,0.68214276,0.73121902,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
+    MoveL [[123.303,4.852,-3.506],[0.00000000,0.68214276,0.73121902,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[124.288,3.262,-2.338],[0.00000000,0.68061236,0.73264372,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[125.286,1.681,-1.169],[0.00000000,0.67907898,0.73406522,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[126.285,0.100,0.000],[0.00000000,0.67907898,0.73406522,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[126.285,0.100,5.000],[0.00000000,0.67907898,0.73406522,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[126.285,0.100,6.000],[0.00000000,0.67907898,0.73406522,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[126.285,0.100,15.000],[0.00000000,0.67907898,0.73406522,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_651()
+    MoveL [[138.733,0.100,6.000],[0.00000000,0.84336587,0.53733975,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[138.733,0.100,5.000],[0.00000000,0.84336587,0.53733975,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[138.733,0.100,0.000],[0.00000000,0.84336587,0.53733975,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[138.625,2.296,-1.374],[0.00000000,0.84336587,0.53733975,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[138.517,4.492,-2.748],[0.00000000,0.84398979,0.53635924,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[138.419,6.688,-4.122],[0.00000000,0.84461257,0.53537800,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_64, tBrush \WObj:=wCanvas;
+    MoveL [[138.370,7.778,-4.804],[0.00000000,0.84461257,0.53537800,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[138.356,8.091,-5.000],[0.00000000,0.84469073,0.53525467,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[138.224,11.064,-5.000],[0.00000000,0.84543121,0.53408432,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[138.097,14.350,-5.000],[0.00000000,0.84624788,0.53278939,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[138.084,14.687,-5.000],[0.00000000,0.84624788,0.53278939,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[137.945,18.311,-5.000],[0.00000000,0.84692509,0.53171223,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[137.824,21.935,-5.000],[0.00000000,0.84760093,0.53063420,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[137.812,22.271,-5.000],[0.00000000,0.84760093,0.53063420,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[137.680,26.232,-5.000],[0.00000000,0.84817041,0.52972346,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[137.565,30.193,-5.000],[0.00000000,0.84873892,0.52881211,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[137.555,30.529,-5.000],[0.00000000,0.84873892,0.52881211,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[137.430,34.827,-5.000],[0.00000000,0.84922445,0.52803203,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[137.321,39.125,-5.000],[0.00000000,0.84970927,0.52725151,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[137.269,41.173,-5.000],[0.00000000,0.84970927,0.52725151,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[137.249,41.941,-5.000],[0.00000000,0.84976623,0.52715971,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[137.195,44.095,-3.653],[0.00000000,0.84992607,0.52690196,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[137.125,47.017,-1.827],[0.00000000,0.85014273,0.52655231,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[137.056,49.938,0.000],[0.00000000,0.85014273,0.52655231,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[137.056,49.938,5.000],[0.00000000,0.85014273,0.52655231,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[137.056,49.938,6.000],[0.00000000,0.85014273,0.52655231,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[137.056,49.938,15.000],[0.00000000,0.85014273,0.52655231,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_652()
+    MoveL [[132.836,0.100,6.000],[0.00000000,0.84334557,0.53737161,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[132.836,0.100,5.000],[0.00000000,0.84334557,0.53737161,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[132.836,0.100,0.000],[0.00000000,0.84334557,0.53737161,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[132.734,2.154,-1.285],[0.00000000,0.84334557,0.53737161,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[132.633,4.208,-2.571],[0.00000000,0.84397952,0.53637540,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[132.541,6.263,-3.856],[0.00000000,0.84461229,0.53537844,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_74, tBrush \WObj:=wCanvas;
+    MoveL [[132.486,7.514,-4.639],[0.00000000,0.84461229,0.53537844,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_34, tBrush \WObj:=wCanvas;
+    MoveL [[132.460,8.091,-5.000],[0.00000000,0.84475535,0.53515269,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_34, tBrush \WObj:=wCanvas;
+    MoveL [[132.338,10.820,-5.000],[0.00000000,0.84543100,0.53408466,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[132.211,14.127,-5.000],[0.00000000,0.84624772,0.53278963,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[132.198,14.460,-5.000],[0.00000000,0.84624772,0.53278963,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[132.058,18.100,-5.000],[0.00000000,0.84692497,0.53171242,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[131.936,21.740,-5.000],[0.00000000,0.84760084,0.53063435,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[131.925,22.074,-5.000],[0.00000000,0.84760084,0.53063435,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[131.792,26.048,-5.000],[0.00000000,0.84817034,0.52972358,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[131.677,30.023,-5.000],[0.00000000,0.84873886,0.52881220,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[131.667,30.358,-5.000],[0.00000000,0.84873886,0.52881220,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[131.542,34.667,-5.000],[0.00000000,0.84922441,0.52803211,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[131.432,38.976,-5.000],[0.00000000,0.84970924,0.52725156,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[131.380,41.033,-5.000],[0.00000000,0.84970924,0.52725156,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[131.360,41.801,-5.000],[0.00000000,0.84976620,0.52715976,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[131.305,43.955,-3.653],[0.00000000,0.84992606,0.52690198,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[131.236,46.877,-1.827],[0.00000000,0.85014273,0.52655231,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[131.167,49.798,0.000],[0.00000000,0.85014273,0.52655231,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[131.167,49.798,5.000],[0.00000000,0.85014273,0.52655231,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[131.167,49.798,6.000],[0.00000000,0.85014273,0.52655231,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[131.167,49.798,15.000],[0.00000000,0.85014273,0.52655231,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_653()
+    MoveL [[249.153,26.654,6.000],[0.00000000,0.75096989,0.66033645,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.153,26.654,5.000],[0.00000000,0.75096989,0.66033645,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.153,26.654,0.000],[0.00000000,0.75096989,0.66033645,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[248.131,29.392,-1.827],[0.00000000,0.75096989,0.66033645,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[247.109,32.130,-3.653],[0.00000000,0.75410107,0.65675839,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[246.394,34.163,-5.000],[0.00000000,0.75639895,0.65411056,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[246.140,34.887,-5.000],[0.00000000,0.75721519,0.65316549,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
+    MoveL [[245.932,35.478,-5.000],[0.00000000,0.75721519,0.65316549,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
+    MoveL [[244.754,38.826,-5.000],[0.00000000,0.76283601,0.64659201,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[243.693,42.213,-5.000],[0.00000000,0.76839976,0.63997016,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
+    MoveL [[243.622,42.440,-5.000],[0.00000000,0.76839976,0.63997016,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
+    MoveL [[242.490,46.054,-5.000],[0.00000000,0.77327693,0.63406844,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[241.469,49.701,-5.000],[0.00000000,0.77810877,0.62812956,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
+    MoveL [[241.404,49.933,-5.000],[0.00000000,0.77810877,0.62812956,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
+    MoveL [[240.318,53.813,-5.000],[0.00000000,0.78237005,0.62281386,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[239.338,57.720,-5.000],[0.00000000,0.78659502,0.61746925,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
+    MoveL [[239.278,57.956,-5.000],[0.00000000,0.78659502,0.61746925,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
+    MoveL [[238.239,62.100,-5.000],[0.00000000,0.79034263,0.61266511,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[237.301,66.267,-5.000],[0.00000000,0.79406089,0.60783822,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
+    MoveL [[236.897,68.063,-5.000],[0.00000000,0.79406089,0.60783822,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[236.729,68.812,-5.000],[0.00000000,0.79450906,0.60725230,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[236.256,70.914,-3.653],[0.00000000,0.79576498,0.60560557,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[235.646,73.773,-1.827],[0.00000000,0.79746278,0.60336814,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[235.036,76.631,0.000],[0.00000000,0.79746278,0.60336814,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[235.036,76.631,5.000],[0.00000000,0.79746278,0.60336814,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[235.036,76.631,6.000],[0.00000000,0.79746278,0.60336814,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[235.036,76.631,15.000],[0.00000000,0.79746278,0.60336814,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_654()
+    MoveL [[243.634,24.594,6.000],[0.00000000,0.75096989,0.66033645,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[243.634,24.594,5.000],[0.00000000,0.75096989,0.66033645,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[243.634,24.594,0.000],[0.00000000,0.75096989,0.66033645,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[242.613,27.332,-1.827],[0.00000000,0.75096989,0.66033645,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[241.591,30.070,-3.653],[0.00000000,0.75409817,0.65676172,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[240.876,32.103,-5.000],[0.00000000,0.75639394,0.65411636,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[240.621,32.827,-5.000],[0.00000000,0.75720943,0.65317217,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_37, tBrush \WObj:=wCanvas;
+    MoveL [[240.377,33.521,-5.000],[0.00000000,0.75720943,0.65317217,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_37, tBrush \WObj:=wCanvas;
+    MoveL [[239.163,36.971,-5.000],[0.00000000,0.76283116,0.64659773,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[238.070,40.462,-5.000],[0.00000000,0.76839580,0.63997491,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
+    MoveL [[238.002,40.677,-5.000],[0.00000000,0.76839580,0.63997491,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
+    MoveL [[236.841,44.382,-5.000],[0.00000000,0.77327357,0.63407254,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[235.794,48.121,-5.000],[0.00000000,0.77810601,0.62813298,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
+    MoveL [[235.732,48.343,-5.000],[0.00000000,0.77810601,0.62813298,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
+    MoveL [[234.623,52.304,-5.000],[0.00000000,0.78236770,0.62281682,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[233.623,56.294,-5.000],[0.00000000,0.78659307,0.61747174,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
+    MoveL [[233.566,56.521,-5.000],[0.00000000,0.78659307,0.61747174,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
+    MoveL [[232.508,60.738,-5.000],[0.00000000,0.79034095,0.61266727,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[231.554,64.980,-5.000],[0.00000000,0.79405949,0.60784005,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_95, tBrush \WObj:=wCanvas;
+    MoveL [[231.136,66.834,-5.000],[0.00000000,0.79405949,0.60784005,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[230.968,67.583,-5.000],[0.00000000,0.79450785,0.60725389,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[230.494,69.686,-3.653],[0.00000000,0.79576428,0.60560648,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[229.885,72.544,-1.827],[0.00000000,0.79746278,0.60336814,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[229.275,75.402,0.000],[0.00000000,0.79746278,0.60336814,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[229.275,75.402,5.000],[0.00000000,0.79746278,0.60336814,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[229.275,75.402,6.000],[0.00000000,0.79746278,0.60336814,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[229.275,75.402,15.000],[0.00000000,0.79746278,0.60336814,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_655()
+    MoveL [[210.679,157.370,6.000],[0.00000000,0.83851124,0.54488431,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[210.679,157.370,5.000],[0.00000000,0.83851124,0.54488431,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[210.679,157.370,0.000],[0.00000000,0.83851124,0.54488431,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[210.483,160.286,-1.827],[0.00000000,0.83851124,0.54488431,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[210.286,163.202,-3.653],[0.00000000,0.83873239,0.54454383,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[210.145,165.353,-5.000],[0.00000000,0.83889537,0.54429271,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[210.095,166.119,-5.000],[0.00000000,0.83895341,0.54420326,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
+    MoveL [[210.058,166.681,-5.000],[0.00000000,0.83895341,0.54420326,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
+    MoveL [[209.829,170.160,-5.000],[0.00000000,0.83936188,0.54357302,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[209.611,173.640,-5.000],[0.00000000,0.83976989,0.54294248,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_09, tBrush \WObj:=wCanvas;
+    MoveL [[209.600,173.823,-5.000],[0.00000000,0.83976989,0.54294248,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_09, tBrush \WObj:=wCanvas;
+    MoveL [[209.371,177.485,-5.000],[0.00000000,0.84013856,0.54237183,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[209.151,181.149,-5.000],[0.00000000,0.84050684,0.54180093,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_56, tBrush \WObj:=wCanvas;
+    MoveL [[209.085,182.260,-5.000],[0.00000000,0.84050684,0.54180093,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[209.039,183.026,-5.000],[0.00000000,0.84055180,0.54173118,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[208.910,185.178,-3.653],[0.00000000,0.84067799,0.54153534,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[208.739,188.095,-1.827],[0.00000000,0.84084905,0.54126969,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[208.568,191.013,0.000],[0.00000000,0.84084905,0.54126969,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[208.568,191.013,5.000],[0.00000000,0.84084905,0.54126969,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[208.568,191.013,6.000],[0.00000000,0.84084905,0.54126969,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[208.568,191.013,15.000],[0.00000000,0.84084905,0.54126969,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_656()
+    MoveL [[216.556,157.766,6.000],[0.00000000,0.83851124,0.54488431,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[216.556,157.766,5.000],[0.00000000,0.83851124,0.54488431,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[216.556,157.766,0.000],[0.00000000,0.83851124,0.54488431,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[216.360,160.682,-1.827],[0.00000000,0.83851124,0.54488431,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[216.164,163.598,-3.653],[0.00000000,0.83873241,0.54454380,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[216.023,165.748,-5.000],[0.00000000,0.83889540,0.54429267,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[215.972,166.514,-5.000],[0.00000000,0.83895344,0.54420321,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
+    MoveL [[215.936,167.068,-5.000],[0.00000000,0.83895344,0.54420321,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
+    MoveL [[215.708,170.537,-5.000],[0.00000000,0.83936191,0.54357298,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[215.491,174.008,-5.000],[0.00000000,0.83976991,0.54294245,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_09, tBrush \WObj:=wCanvas;
+    MoveL [[215.479,174.191,-5.000],[0.00000000,0.83976991,0.54294245,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_09, tBrush \WObj:=wCanvas;
+    MoveL [[215.250,177.846,-5.000],[0.00000000,0.84013858,0.54237180,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[215.031,181.500,-5.000],[0.00000000,0.84050686,0.54180090,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_55, tBrush \WObj:=wCanvas;
+    MoveL [[214.965,182.605,-5.000],[0.00000000,0.84050686,0.54180090,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[214.919,183.371,-5.000],[0.00000000,0.84055181,0.54173116,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[214.790,185.522,-3.653],[0.00000000,0.84067799,0.54153533,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[214.619,188.440,-1.827],[0.00000000,0.84084905,0.54126969,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[214.448,191.357,0.000],[0.00000000,0.84084905,0.54126969,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[214.448,191.357,5.000],[0.00000000,0.84084905,0.54126969,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[214.448,191.357,6.000],[0.00000000,0.84084905,0.54126969,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[214.448,191.357,15.000],[0.00000000,0.84084905,0.54126969,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_657()
+    MoveL [[143.435,178.914,6.000],[0.00000000,0.71814764,0.69589077,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[143.435,178.914,5.000],[0.00000000,0.71814764,0.69589077,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[143.435,178.914,0.000],[0.00000000,0.71814764,0.69589077,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[142.092,181.666,-1.914],[0.00000000,0.71814764,0.69589077,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[140.872,184.167,-3.653],[0.00000000,0.72197536,0.69191876,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[139.970,186.124,-5.000],[0.00000000,0.72492497,0.68882784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
+    MoveL [[139.707,186.693,-5.000],[0.00000000,0.72578111,0.68792570,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
+    MoveL [[138.542,189.220,-5.000],[0.00000000,0.73244500,0.68082621,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[137.477,191.790,-5.000],[0.00000000,0.73903944,0.67366216,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
+    MoveL [[137.381,192.022,-5.000],[0.00000000,0.73903944,0.67366216,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
+    MoveL [[136.220,194.823,-5.000],[0.00000000,0.74461588,0.66749321,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[135.152,197.662,-5.000],[0.00000000,0.75014083,0.66127810,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
+    MoveL [[135.063,197.898,-5.000],[0.00000000,0.75014083,0.66127810,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
+    MoveL [[133.907,200.973,-5.000],[0.00000000,0.75486258,0.65588299,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[132.839,204.080,-5.000],[0.00000000,0.75954552,0.65045416,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
+    MoveL [[132.756,204.321,-5.000],[0.00000000,0.75954552,0.65045416,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
+    MoveL [[131.606,207.668,-5.000],[0.00000000,0.76358647,0.64570559,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[130.539,211.043,-5.000],[0.00000000,0.76759773,0.64093192,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_56, tBrush \WObj:=wCanvas;
+    MoveL [[130.199,212.119,-5.000],[0.00000000,0.76759773,0.64093192,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[129.968,212.851,-5.000],[0.00000000,0.76807215,0.64036331,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[129.318,214.906,-3.653],[0.00000000,0.76940184,0.63876507,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[128.469,217.702,-1.827],[0.00000000,0.77119984,0.63659313,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[127.620,220.499,0.000],[0.00000000,0.77119984,0.63659313,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[127.620,220.499,5.000],[0.00000000,0.77119984,0.63659313,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[127.620,220.499,6.000],[0.00000000,0.77119984,0.63659313,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[127.620,220.499,15.000],[0.00000000,0.77119984,0.63659313,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_658()
+    MoveL [[138.141,176.330,6.000],[0.00000000,0.71814764,0.69589077,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[138.141,176.330,5.000],[0.00000000,0.71814764,0.69589077,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[138.141,176.330,0.000],[0.00000000,0.71814764,0.69589077,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[136.853,178.971,-1.836],[0.00000000,0.71814764,0.69589077,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[135.578,181.583,-3.653],[0.00000000,0.72196863,0.69192578,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[134.676,183.540,-5.000],[0.00000000,0.72478712,0.68897288,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[134.361,184.223,-5.000],[0.00000000,0.72576773,0.68793982,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[133.144,186.863,-5.000],[0.00000000,0.73243424,0.68083778,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[132.031,189.548,-5.000],[0.00000000,0.73903125,0.67367115,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
+    MoveL [[131.942,189.762,-5.000],[0.00000000,0.73903125,0.67367115,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
+    MoveL [[130.740,192.662,-5.000],[0.00000000,0.74460922,0.66750064,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[129.635,195.599,-5.000],[0.00000000,0.75013568,0.66128395,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
+    MoveL [[129.551,195.822,-5.000],[0.00000000,0.75013568,0.66128395,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
+    MoveL [[128.363,198.982,-5.000],[0.00000000,0.75485834,0.65588786,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[127.266,202.174,-5.000],[0.00000000,0.75954219,0.65045805,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
+    MoveL [[127.187,202.403,-5.000],[0.00000000,0.75954219,0.65045805,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
+    MoveL [[126.011,205.825,-5.000],[0.00000000,0.76358370,0.64570886,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[124.920,209.275,-5.000],[0.00000000,0.76759552,0.64093457,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_59, tBrush \WObj:=wCanvas;
+    MoveL [[124.562,210.407,-5.000],[0.00000000,0.76759552,0.64093457,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[124.331,211.139,-5.000],[0.00000000,0.76807024,0.64036561,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[123.682,213.194,-3.653],[0.00000000,0.76940074,0.63876639,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[122.833,215.991,-1.827],[0.00000000,0.77119984,0.63659313,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[121.983,218.787,0.000],[0.00000000,0.77119984,0.63659313,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[121.983,218.787,5.000],[0.00000000,0.77119984,0.63659313,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[121.983,218.787,6.000],[0.00000000,0.77119984,0.63659313,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[121.983,218.787,15.000],[0.00000000,0.77119984,0.63659313,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_659()
+    MoveL [[127.493,214.843,6.000],[0.00000000,0.97867641,0.20540812,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[127.493,214.843,5.000],[0.00000000,0.97867641,0.20540812,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[127.493,214.843,0.000],[0.00000000,0.97867641,0.20540812,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[124.373,210.918,-3.133],[0.00000000,0.97867641,0.20540812,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_49, tBrush \WObj:=wCanvas;
+    MoveL [[123.856,210.267,-3.653],[0.00000000,0.97727063,0.21199557,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_49, tBrush \WObj:=wCanvas;
+    MoveL [[123.356,209.603,-4.173],[0.00000000,0.97582051,0.21857340,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_49, tBrush \WObj:=wCanvas;
+    MoveL [[122.857,208.938,-4.693],[0.00000000,0.97304680,0.23060771,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_29, tBrush \WObj:=wCanvas;
+    MoveL [[122.581,208.531,-5.000],[0.00000000,0.97133572,0.23771186,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[122.390,208.250,-5.000],[0.00000000,0.97012469,0.24260685,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[122.356,208.199,-5.000],[0.00000000,0.97012469,0.24260685,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[121.856,207.461,-5.000],[0.00000000,0.96738487,0.25331111,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
+    MoveL [[121.389,206.701,-5.000],[0.00000000,0.96452694,0.26398445,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[121.357,206.648,-5.000],[0.00000000,0.96452694,0.26398445,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[120.858,205.836,-5.000],[0.00000000,0.96186435,0.27352690,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_48, tBrush \WObj:=wCanvas;
+    MoveL [[120.391,205.004,-5.000],[0.00000000,0.95910736,0.28304252,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[120.360,204.949,-5.000],[0.00000000,0.95910736,0.28304252,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[119.863,204.063,-5.000],[0.00000000,0.95654850,0.29157325,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_51, tBrush \WObj:=wCanvas;
+    MoveL [[119.397,203.160,-5.000],[0.00000000,0.95391377,0.30008085,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[119.368,203.103,-5.000],[0.00000000,0.95391377,0.30008085,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[118.874,202.144,-5.000],[0.00000000,0.95147329,0.30773133,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_54, tBrush \WObj:=wCanvas;
+    MoveL [[118.410,201.168,-5.000],[0.00000000,0.94897146,0.31536197,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[118.383,201.111,-5.000],[0.00000000,0.94897146,0.31536197,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[117.892,200.078,-5.000],[0.00000000,0.94665592,0.32224613,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_57, tBrush \WObj:=wCanvas;
+    MoveL [[117.431,199.031,-5.000],[0.00000000,0.94429045,0.32911328,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[117.405,198.972,-5.000],[0.00000000,0.94429045,0.32911328,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[116.919,197.866,-5.000],[0.00000000,0.94210103,0.33532918,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_6, tBrush \WObj:=wCanvas;
+    MoveL [[116.462,196.748,-5.000],[0.00000000,0.93987069,0.34153051,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[116.437,196.688,-5.000],[0.00000000,0.93987069,0.34153051,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[115.955,195.510,-5.000],[0.00000000,0.93682789,0.34979065,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_64, tBrush \WObj:=wCanvas;
+    MoveL [[115.515,194.316,-5.000],[0.00000000,0.93371250,0.35802369,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_64, tBrush \WObj:=wCanvas;
+    MoveL [[115.007,192.937,-5.000],[0.00000000,0.93371250,0.35802369,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_29, tBrush \WObj:=wCanvas;
+    MoveL [[114.804,192.387,-5.000],[0.00000000,0.93331085,0.35906945,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_29, tBrush \WObj:=wCanvas;
+    MoveL [[114.059,190.365,-3.653],[0.00000000,0.93182571,0.36290610,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[113.166,187.773,-1.940],[0.00000000,0.92991339,0.36777857,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[112.154,184.839,0.000],[0.00000000,0.92991339,0.36777857,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[112.154,184.839,5.000],[0.00000000,0.92991339,0.36777857,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[112.154,184.839,6.000],[0.00000000,0.92991339,0.36777857,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[112.154,184.839,15.000],[0.00000000,0.92991339,0.36777857,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
   PROC Stroke_660()
-    MoveL [[122.881,218.508,5.000],[0.00000000,0.97867641,0.20540812,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[122.881,218.508,0.000],[0.00000000,0.97867641,0.20540812,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[122.881,218.508,6.000],[0.00000000,0.97867641,0.20540812,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[122.881,218.508,5.000],[0.00000000,0.97867641,0.20540812,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[122.881,218.508,0.000],[0.00000000,0.97867641,0.20540812,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[119.857,214.704,-3.037],[0.00000000,0.97867641,0.20540812,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_58, tBrush \WObj:=wCanvas;
     MoveL [[119.244,213.933,-3.653],[0.00000000,0.97727729,0.21196485,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_58, tBrush \WObj:=wCanvas;
     MoveL [[118.652,213.145,-4.269],[0.00000000,0.97583425,0.21851205,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_58, tBrush \WObj:=wCanvas;
@@ -648,12 +1993,14 @@ MODULE Bristle_P007
     MoveL [[108.491,192.285,-3.653],[0.00000000,0.93182981,0.36289558,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[107.555,189.571,-1.859],[0.00000000,0.92991339,0.36777857,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[106.585,186.759,0.000],[0.00000000,0.92991339,0.36777857,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[106.585,186.759,5.000],[0.00000000,0.92991339,0.36777857,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[106.585,186.759,5.000],[0.00000000,0.92991339,0.36777857,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[106.585,186.759,6.000],[0.00000000,0.92991339,0.36777857,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[106.585,186.759,15.000],[0.00000000,0.92991339,0.36777857,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_661()
-    MoveL [[188.860,241.989,5.000],[0.00000000,0.83685072,0.54743116,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[188.860,241.989,0.000],[0.00000000,0.83685072,0.54743116,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[188.860,241.989,6.000],[0.00000000,0.83685072,0.54743116,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[188.860,241.989,5.000],[0.00000000,0.83685072,0.54743116,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[188.860,241.989,0.000],[0.00000000,0.83685072,0.54743116,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[189.074,239.074,-1.827],[0.00000000,0.83685072,0.54743116,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[189.288,236.159,-3.653],[0.00000000,0.83802841,0.54562660,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[189.427,234.009,-5.000],[0.00000000,0.83889430,0.54429436,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -672,12 +2019,14 @@ MODULE Bristle_P007
     MoveL [[190.555,207.131,-3.653],[0.00000000,0.84963728,0.52736751,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[190.624,204.209,-1.827],[0.00000000,0.85021982,0.52642783,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[190.693,201.287,0.000],[0.00000000,0.85021982,0.52642783,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[190.693,201.287,5.000],[0.00000000,0.85021982,0.52642783,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[190.693,201.287,5.000],[0.00000000,0.85021982,0.52642783,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[190.693,201.287,6.000],[0.00000000,0.85021982,0.52642783,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[190.693,201.287,15.000],[0.00000000,0.85021982,0.52642783,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_662()
-    MoveL [[194.735,242.420,5.000],[0.00000000,0.83685072,0.54743116,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[194.735,242.420,0.000],[0.00000000,0.83685072,0.54743116,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[194.735,242.420,6.000],[0.00000000,0.83685072,0.54743116,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[194.735,242.420,5.000],[0.00000000,0.83685072,0.54743116,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[194.735,242.420,0.000],[0.00000000,0.83685072,0.54743116,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[194.948,239.505,-1.827],[0.00000000,0.83685072,0.54743116,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[195.162,236.591,-3.653],[0.00000000,0.83802747,0.54562804,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[195.302,234.440,-5.000],[0.00000000,0.83889267,0.54429687,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -696,12 +2045,14 @@ MODULE Bristle_P007
     MoveL [[196.445,207.269,-3.653],[0.00000000,0.84963712,0.52736777,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[196.513,204.347,-1.827],[0.00000000,0.85021982,0.52642783,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[196.582,201.426,0.000],[0.00000000,0.85021982,0.52642783,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[196.582,201.426,5.000],[0.00000000,0.85021982,0.52642783,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[196.582,201.426,5.000],[0.00000000,0.85021982,0.52642783,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[196.582,201.426,6.000],[0.00000000,0.85021982,0.52642783,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[196.582,201.426,15.000],[0.00000000,0.85021982,0.52642783,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_663()
-    MoveL [[215.464,210.886,5.000],[0.00000000,0.81642931,0.57744539,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[215.464,210.886,0.000],[0.00000000,0.81642931,0.57744539,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[215.464,210.886,6.000],[0.00000000,0.81642931,0.57744539,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[215.464,210.886,5.000],[0.00000000,0.81642931,0.57744539,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[215.464,210.886,0.000],[0.00000000,0.81642931,0.57744539,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[215.889,207.995,-1.827],[0.00000000,0.81642931,0.57744539,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[216.314,205.103,-3.653],[0.00000000,0.81500745,0.57945048,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[216.648,202.974,-5.000],[0.00000000,0.81395587,0.58092671,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -719,12 +2070,14 @@ MODULE Bristle_P007
     MoveL [[220.442,183.848,-3.653],[0.00000000,0.78386738,0.62092828,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[221.025,181.707,-2.266],[0.00000000,0.78040632,0.62527272,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[221.977,178.208,0.000],[0.00000000,0.78040632,0.62527272,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[221.977,178.208,5.000],[0.00000000,0.78040632,0.62527272,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[221.977,178.208,5.000],[0.00000000,0.78040632,0.62527272,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[221.977,178.208,6.000],[0.00000000,0.78040632,0.62527272,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[221.977,178.208,15.000],[0.00000000,0.78040632,0.62527272,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_664()
-    MoveL [[209.636,210.030,5.000],[0.00000000,0.81642931,0.57744539,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[209.636,210.030,0.000],[0.00000000,0.81642931,0.57744539,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[209.636,210.030,6.000],[0.00000000,0.81642931,0.57744539,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[209.636,210.030,5.000],[0.00000000,0.81642931,0.57744539,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[209.636,210.030,0.000],[0.00000000,0.81642931,0.57744539,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[210.061,207.138,-1.827],[0.00000000,0.81642931,0.57744539,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[210.486,204.247,-3.653],[0.00000000,0.81500605,0.57945245,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[210.820,202.118,-5.000],[0.00000000,0.81395344,0.58093012,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -742,12 +2095,14 @@ MODULE Bristle_P007
     MoveL [[214.758,182.302,-3.653],[0.00000000,0.78385557,0.62094319,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[215.373,180.043,-2.190],[0.00000000,0.78040632,0.62527272,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[216.293,176.662,0.000],[0.00000000,0.78040632,0.62527272,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[216.293,176.662,5.000],[0.00000000,0.78040632,0.62527272,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[216.293,176.662,5.000],[0.00000000,0.78040632,0.62527272,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[216.293,176.662,6.000],[0.00000000,0.78040632,0.62527272,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[216.293,176.662,15.000],[0.00000000,0.78040632,0.62527272,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_665()
-    MoveL [[199.669,152.432,5.000],[0.00000000,0.55292018,0.83323422,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[199.669,152.432,0.000],[0.00000000,0.55292018,0.83323422,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[199.669,152.432,6.000],[0.00000000,0.55292018,0.83323422,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[199.669,152.432,5.000],[0.00000000,0.55292018,0.83323422,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[199.669,152.432,0.000],[0.00000000,0.55292018,0.83323422,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[203.243,149.506,-2.887],[0.00000000,0.55292018,0.83323422,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_72, tBrush \WObj:=wCanvas;
     MoveL [[204.191,148.729,-3.653],[0.00000000,0.54793797,0.83651896,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_72, tBrush \WObj:=wCanvas;
     MoveL [[205.158,147.974,-4.420],[0.00000000,0.54293625,0.83977391,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_55, tBrush \WObj:=wCanvas;
@@ -777,12 +2132,14 @@ MODULE Bristle_P007
     MoveL [[222.586,138.566,-3.653],[0.00000000,0.40995181,0.91210718,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
     MoveL [[223.929,138.075,-2.759],[0.00000000,0.40587267,0.91392963,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
     MoveL [[228.076,136.560,0.000],[0.00000000,0.40587267,0.91392963,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[228.076,136.560,5.000],[0.00000000,0.40587267,0.91392963,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[228.076,136.560,5.000],[0.00000000,0.40587267,0.91392963,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[228.076,136.560,6.000],[0.00000000,0.40587267,0.91392963,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[228.076,136.560,15.000],[0.00000000,0.40587267,0.91392963,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_666()
-    MoveL [[195.937,147.875,5.000],[0.00000000,0.55292018,0.83323422,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[195.937,147.875,0.000],[0.00000000,0.55292018,0.83323422,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[195.937,147.875,6.000],[0.00000000,0.55292018,0.83323422,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[195.937,147.875,5.000],[0.00000000,0.55292018,0.83323422,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[195.937,147.875,0.000],[0.00000000,0.55292018,0.83323422,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[199.402,145.037,-2.799],[0.00000000,0.55292018,0.83323422,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_81, tBrush \WObj:=wCanvas;
     MoveL [[200.459,144.171,-3.653],[0.00000000,0.54794163,0.83651657,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_81, tBrush \WObj:=wCanvas;
     MoveL [[201.536,143.331,-4.507],[0.00000000,0.54294358,0.83976917,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_47, tBrush \WObj:=wCanvas;
@@ -812,12 +2169,14 @@ MODULE Bristle_P007
     MoveL [[220.564,133.034,-3.653],[0.00000000,0.40995528,0.91210562,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_91, tBrush \WObj:=wCanvas;
     MoveL [[222.008,132.506,-2.693],[0.00000000,0.40587267,0.91392963,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_91, tBrush \WObj:=wCanvas;
     MoveL [[226.054,131.027,0.000],[0.00000000,0.40587267,0.91392963,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[226.054,131.027,5.000],[0.00000000,0.40587267,0.91392963,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[226.054,131.027,5.000],[0.00000000,0.40587267,0.91392963,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[226.054,131.027,6.000],[0.00000000,0.40587267,0.91392963,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[226.054,131.027,15.000],[0.00000000,0.40587267,0.91392963,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_667()
-    MoveL [[238.356,129.377,5.000],[0.00000000,0.40083805,0.91614893,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[238.356,129.377,0.000],[0.00000000,0.40083805,0.91614893,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[238.356,129.377,6.000],[0.00000000,0.40083805,0.91614893,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[238.356,129.377,5.000],[0.00000000,0.40083805,0.91614893,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[238.356,129.377,0.000],[0.00000000,0.40083805,0.91614893,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[233.966,130.927,-2.910],[0.00000000,0.40083805,0.91614893,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_7, tBrush \WObj:=wCanvas;
     MoveL [[232.844,131.323,-3.653],[0.00000000,0.39680413,0.91790331,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_7, tBrush \WObj:=wCanvas;
     MoveL [[231.717,131.699,-4.396],[0.00000000,0.39276252,0.91963993,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_57, tBrush \WObj:=wCanvas;
@@ -844,12 +2203,14 @@ MODULE Bristle_P007
     MoveL [[193.373,138.695,-3.653],[0.00000000,0.29243062,0.95628674,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[190.466,138.994,-1.827],[0.00000000,0.28981133,0.95708380,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[187.559,139.294,0.000],[0.00000000,0.28981133,0.95708380,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[187.559,139.294,5.000],[0.00000000,0.28981133,0.95708380,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[187.559,139.294,5.000],[0.00000000,0.28981133,0.95708380,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[187.559,139.294,6.000],[0.00000000,0.28981133,0.95708380,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[187.559,139.294,15.000],[0.00000000,0.28981133,0.95708380,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_668()
-    MoveL [[240.317,134.932,5.000],[0.00000000,0.40083805,0.91614893,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[240.317,134.932,0.000],[0.00000000,0.40083805,0.91614893,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[240.317,134.932,6.000],[0.00000000,0.40083805,0.91614893,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[240.317,134.932,5.000],[0.00000000,0.40083805,0.91614893,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[240.317,134.932,0.000],[0.00000000,0.40083805,0.91614893,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[236.021,136.448,-2.847],[0.00000000,0.40083805,0.91614893,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_76, tBrush \WObj:=wCanvas;
     MoveL [[234.806,136.877,-3.653],[0.00000000,0.39681450,0.91789882,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_76, tBrush \WObj:=wCanvas;
     MoveL [[233.583,137.285,-4.459],[0.00000000,0.39278331,0.91963105,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_51, tBrush \WObj:=wCanvas;
@@ -876,12 +2237,14 @@ MODULE Bristle_P007
     MoveL [[193.977,144.555,-3.653],[0.00000000,0.29243239,0.95628620,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[191.069,144.854,-1.827],[0.00000000,0.28981133,0.95708380,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[188.162,145.153,0.000],[0.00000000,0.28981133,0.95708380,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[188.162,145.153,5.000],[0.00000000,0.28981133,0.95708380,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[188.162,145.153,5.000],[0.00000000,0.28981133,0.95708380,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[188.162,145.153,6.000],[0.00000000,0.28981133,0.95708380,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[188.162,145.153,15.000],[0.00000000,0.28981133,0.95708380,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_669()
-    MoveL [[172.794,105.596,5.000],[0.00000000,0.42999610,0.90283074,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[172.794,105.596,0.000],[0.00000000,0.42999610,0.90283074,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[172.794,105.596,6.000],[0.00000000,0.42999610,0.90283074,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[172.794,105.596,5.000],[0.00000000,0.42999610,0.90283074,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[172.794,105.596,0.000],[0.00000000,0.42999610,0.90283074,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[168.918,107.251,-2.634],[0.00000000,0.42999610,0.90283074,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_96, tBrush \WObj:=wCanvas;
     MoveL [[167.419,107.891,-3.653],[0.00000000,0.42535544,0.90502638,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_96, tBrush \WObj:=wCanvas;
     MoveL [[165.906,108.500,-4.672],[0.00000000,0.42070357,0.90719816,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
@@ -905,12 +2268,14 @@ MODULE Bristle_P007
     MoveL [[146.635,114.114,-3.653],[0.00000000,0.34002758,0.94041546,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[144.679,114.514,-2.405],[0.00000000,0.33683011,0.94156544,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[140.909,115.285,0.000],[0.00000000,0.33683011,0.94156544,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[140.909,115.285,5.000],[0.00000000,0.33683011,0.94156544,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[140.909,115.285,5.000],[0.00000000,0.33683011,0.94156544,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[140.909,115.285,6.000],[0.00000000,0.33683011,0.94156544,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[140.909,115.285,15.000],[0.00000000,0.33683011,0.94156544,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_670()
-    MoveL [[175.107,111.014,5.000],[0.00000000,0.42999610,0.90283074,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[175.107,111.014,0.000],[0.00000000,0.42999610,0.90283074,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[175.107,111.014,6.000],[0.00000000,0.42999610,0.90283074,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[175.107,111.014,5.000],[0.00000000,0.42999610,0.90283074,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[175.107,111.014,0.000],[0.00000000,0.42999610,0.90283074,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[171.340,112.622,-2.560],[0.00000000,0.42999610,0.90283074,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[169.731,113.309,-3.653],[0.00000000,0.42536150,0.90502353,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[168.109,113.962,-4.746],[0.00000000,0.42071571,0.90719253,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
@@ -934,12 +2299,14 @@ MODULE Bristle_P007
     MoveL [[147.815,119.886,-3.653],[0.00000000,0.34002996,0.94041460,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[145.778,120.302,-2.354],[0.00000000,0.33683011,0.94156544,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[142.088,121.056,0.000],[0.00000000,0.33683011,0.94156544,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[142.088,121.056,5.000],[0.00000000,0.33683011,0.94156544,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[142.088,121.056,5.000],[0.00000000,0.33683011,0.94156544,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[142.088,121.056,6.000],[0.00000000,0.33683011,0.94156544,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[142.088,121.056,15.000],[0.00000000,0.33683011,0.94156544,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_671()
-    MoveL [[116.877,87.411,5.000],[0.00000000,0.86906208,0.49470305,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[116.877,87.411,0.000],[0.00000000,0.86906208,0.49470305,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[116.877,87.411,6.000],[0.00000000,0.86906208,0.49470305,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[116.877,87.411,5.000],[0.00000000,0.86906208,0.49470305,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[116.877,87.411,0.000],[0.00000000,0.86906208,0.49470305,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[116.730,84.492,-1.827],[0.00000000,0.86906208,0.49470305,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[116.583,81.573,-3.653],[0.00000000,0.86864263,0.49543919,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[116.482,79.421,-5.000],[0.00000000,0.86833294,0.49598176,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -961,12 +2328,14 @@ MODULE Bristle_P007
     MoveL [[115.131,42.135,-3.653],[0.00000000,0.86384321,0.50376077,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[115.047,39.213,-1.827],[0.00000000,0.86367434,0.50405024,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[114.963,36.292,0.000],[0.00000000,0.86367434,0.50405024,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[114.963,36.292,5.000],[0.00000000,0.86367434,0.50405024,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[114.963,36.292,5.000],[0.00000000,0.86367434,0.50405024,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[114.963,36.292,6.000],[0.00000000,0.86367434,0.50405024,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[114.963,36.292,15.000],[0.00000000,0.86367434,0.50405024,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_672()
-    MoveL [[122.761,87.114,5.000],[0.00000000,0.86906208,0.49470305,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[122.761,87.114,0.000],[0.00000000,0.86906208,0.49470305,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[122.761,87.114,6.000],[0.00000000,0.86906208,0.49470305,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[122.761,87.114,5.000],[0.00000000,0.86906208,0.49470305,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[122.761,87.114,0.000],[0.00000000,0.86906208,0.49470305,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[122.614,84.196,-1.827],[0.00000000,0.86906208,0.49470305,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[122.467,81.277,-3.653],[0.00000000,0.86864248,0.49543945,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[122.366,79.124,-5.000],[0.00000000,0.86833268,0.49598221,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -988,12 +2357,14 @@ MODULE Bristle_P007
     MoveL [[121.019,41.965,-3.653],[0.00000000,0.86384319,0.50376079,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[120.935,39.044,-1.827],[0.00000000,0.86367434,0.50405024,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[120.851,36.123,0.000],[0.00000000,0.86367434,0.50405024,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[120.851,36.123,5.000],[0.00000000,0.86367434,0.50405024,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[120.851,36.123,5.000],[0.00000000,0.86367434,0.50405024,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[120.851,36.123,6.000],[0.00000000,0.86367434,0.50405024,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[120.851,36.123,15.000],[0.00000000,0.86367434,0.50405024,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_673()
-    MoveL [[116.265,78.364,5.000],[0.00000000,0.57802964,0.81601577,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[116.265,78.364,0.000],[0.00000000,0.57802964,0.81601577,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[116.265,78.364,6.000],[0.00000000,0.57802964,0.81601577,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[116.265,78.364,5.000],[0.00000000,0.57802964,0.81601577,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[116.265,78.364,0.000],[0.00000000,0.57802964,0.81601577,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[113.303,81.107,-2.523],[0.00000000,0.57802964,0.81601577,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[111.976,82.336,-3.653],[0.00000000,0.58152177,0.81353084,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[110.672,83.587,-4.783],[0.00000000,0.58500322,0.81103097,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
@@ -1023,12 +2394,14 @@ MODULE Bristle_P007
     MoveL [[94.756,103.663,-3.653],[0.00000000,0.69112215,0.72273797,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_97, tBrush \WObj:=wCanvas;
     MoveL [[93.936,105.096,-2.622],[0.00000000,0.69481283,0.71919060,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_97, tBrush \WObj:=wCanvas;
     MoveL [[91.852,108.736,0.000],[0.00000000,0.69481283,0.71919060,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[91.852,108.736,5.000],[0.00000000,0.69481283,0.71919060,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[91.852,108.736,5.000],[0.00000000,0.69481283,0.71919060,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[91.852,108.736,6.000],[0.00000000,0.69481283,0.71919060,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[91.852,108.736,15.000],[0.00000000,0.69481283,0.71919060,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_674()
-    MoveL [[112.262,74.042,5.000],[0.00000000,0.57802964,0.81601577,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[112.262,74.042,0.000],[0.00000000,0.57802964,0.81601577,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[112.262,74.042,6.000],[0.00000000,0.57802964,0.81601577,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[112.262,74.042,5.000],[0.00000000,0.57802964,0.81601577,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[112.262,74.042,0.000],[0.00000000,0.57802964,0.81601577,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[109.374,76.717,-2.460],[0.00000000,0.57802964,0.81601577,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[107.974,78.014,-3.653],[0.00000000,0.58152331,0.81352974,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[106.595,79.336,-4.847],[0.00000000,0.58500630,0.81102875,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
@@ -1058,12 +2431,14 @@ MODULE Bristle_P007
     MoveL [[89.644,100.737,-3.653],[0.00000000,0.69112304,0.72273712,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[88.764,102.273,-2.546],[0.00000000,0.69481283,0.71919060,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[86.740,105.809,0.000],[0.00000000,0.69481283,0.71919060,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[86.740,105.809,5.000],[0.00000000,0.69481283,0.71919060,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[86.740,105.809,5.000],[0.00000000,0.69481283,0.71919060,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[86.740,105.809,6.000],[0.00000000,0.69481283,0.71919060,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[86.740,105.809,15.000],[0.00000000,0.69481283,0.71919060,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_675()
-    MoveL [[121.605,118.874,5.000],[0.00000000,0.98930456,0.14586461,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[121.605,118.874,0.000],[0.00000000,0.98930456,0.14586461,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[121.605,118.874,6.000],[0.00000000,0.98930456,0.14586461,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[121.605,118.874,5.000],[0.00000000,0.98930456,0.14586461,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[121.605,118.874,0.000],[0.00000000,0.98930456,0.14586461,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[124.974,122.195,-2.957],[0.00000000,0.98930456,0.14586461,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_66, tBrush \WObj:=wCanvas;
     MoveL [[125.768,122.978,-3.653],[0.00000000,0.99021940,0.13951894,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_66, tBrush \WObj:=wCanvas;
     MoveL [[126.581,123.739,-4.349],[0.00000000,0.99109354,0.13316754,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_61, tBrush \WObj:=wCanvas;
@@ -1099,12 +2474,14 @@ MODULE Bristle_P007
     MoveL [[156.916,141.670,-3.653],[0.00000000,0.99939567,-0.03476045,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[159.600,142.827,-1.827],[0.00000000,0.99922823,-0.03928041,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[162.283,143.983,0.000],[0.00000000,0.99922823,-0.03928041,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[162.283,143.983,5.000],[0.00000000,0.99922823,-0.03928041,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[162.283,143.983,5.000],[0.00000000,0.99922823,-0.03928041,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[162.283,143.983,6.000],[0.00000000,0.99922823,-0.03928041,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[162.283,143.983,15.000],[0.00000000,0.99922823,-0.03928041,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_676()
-    MoveL [[117.470,123.069,5.000],[0.00000000,0.98930456,0.14586461,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[117.470,123.069,0.000],[0.00000000,0.98930456,0.14586461,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[117.470,123.069,6.000],[0.00000000,0.98930456,0.14586461,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[117.470,123.069,5.000],[0.00000000,0.98930456,0.14586461,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[117.470,123.069,0.000],[0.00000000,0.98930456,0.14586461,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[120.734,126.287,-2.865],[0.00000000,0.98930456,0.14586461,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_74, tBrush \WObj:=wCanvas;
     MoveL [[121.632,127.172,-3.653],[0.00000000,0.99021661,0.13953873,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_74, tBrush \WObj:=wCanvas;
     MoveL [[122.553,128.035,-4.441],[0.00000000,0.99108822,0.13320714,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_53, tBrush \WObj:=wCanvas;
@@ -1140,12 +2517,14 @@ MODULE Bristle_P007
     MoveL [[154.584,147.080,-3.653],[0.00000000,0.99939586,-0.03475506,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[157.268,148.236,-1.827],[0.00000000,0.99922823,-0.03928041,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[159.952,149.393,0.000],[0.00000000,0.99922823,-0.03928041,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[159.952,149.393,5.000],[0.00000000,0.99922823,-0.03928041,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[159.952,149.393,5.000],[0.00000000,0.99922823,-0.03928041,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[159.952,149.393,6.000],[0.00000000,0.99922823,-0.03928041,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[159.952,149.393,15.000],[0.00000000,0.99922823,-0.03928041,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_677()
-    MoveL [[149.426,145.639,5.000],[0.00000000,0.89448272,-0.44710251,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[149.426,145.639,0.000],[0.00000000,0.89448272,-0.44710251,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[149.426,145.639,6.000],[0.00000000,0.89448272,-0.44710251,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[149.426,145.639,5.000],[0.00000000,0.89448272,-0.44710251,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[149.426,145.639,0.000],[0.00000000,0.89448272,-0.44710251,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[144.719,147.864,-3.254],[0.00000000,0.89448272,-0.44710251,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[144.141,148.137,-3.653],[0.00000000,0.89275461,-0.45054324,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[143.568,148.419,-4.053],[0.00000000,0.89101326,-0.45397728,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
@@ -1211,12 +2590,14 @@ MODULE Bristle_P007
     MoveL [[125.835,165.477,-3.653],[0.00000000,0.71949686,-0.69449569,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
     MoveL [[125.506,166.061,-3.234],[0.00000000,0.71712336,-0.69694626,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
     MoveL [[122.961,170.567,0.000],[0.00000000,0.71712336,-0.69694626,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[122.961,170.567,5.000],[0.00000000,0.71712336,-0.69694626,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[122.961,170.567,5.000],[0.00000000,0.71712336,-0.69694626,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[122.961,170.567,6.000],[0.00000000,0.71712336,-0.69694626,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[122.961,170.567,15.000],[0.00000000,0.71712336,-0.69694626,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_678()
-    MoveL [[151.943,150.965,5.000],[0.00000000,0.89448272,-0.44710251,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[151.943,150.965,0.000],[0.00000000,0.89448272,-0.44710251,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[151.943,150.965,6.000],[0.00000000,0.89448272,-0.44710251,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[151.943,150.965,5.000],[0.00000000,0.89448272,-0.44710251,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[151.943,150.965,0.000],[0.00000000,0.89448272,-0.44710251,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[147.154,153.229,-3.311],[0.00000000,0.89448272,-0.44710251,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_32, tBrush \WObj:=wCanvas;
     MoveL [[146.659,153.463,-3.653],[0.00000000,0.89275543,-0.45054161,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_32, tBrush \WObj:=wCanvas;
     MoveL [[146.167,153.705,-3.996],[0.00000000,0.89101491,-0.45397404,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
@@ -1282,12 +2663,14 @@ MODULE Bristle_P007
     MoveL [[130.965,168.373,-3.653],[0.00000000,0.71949512,-0.69449749,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
     MoveL [[130.675,168.887,-3.285],[0.00000000,0.71712336,-0.69694626,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
     MoveL [[128.091,173.463,0.000],[0.00000000,0.71712336,-0.69694626,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[128.091,173.463,5.000],[0.00000000,0.71712336,-0.69694626,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[128.091,173.463,5.000],[0.00000000,0.71712336,-0.69694626,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[128.091,173.463,6.000],[0.00000000,0.71712336,-0.69694626,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[128.091,173.463,15.000],[0.00000000,0.71712336,-0.69694626,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_679()
-    MoveL [[8.192,176.747,5.000],[0.00000000,0.69343311,-0.72052101,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[8.192,176.747,0.000],[0.00000000,0.69343311,-0.72052101,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[8.192,176.747,6.000],[0.00000000,0.69343311,-0.72052101,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[8.192,176.747,5.000],[0.00000000,0.69343311,-0.72052101,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[8.192,176.747,0.000],[0.00000000,0.69343311,-0.72052101,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[9.518,173.981,-1.917],[0.00000000,0.69343311,-0.72052101,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[10.719,171.476,-3.653],[0.00000000,0.69675059,-0.71731347,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[11.687,169.551,-5.000],[0.00000000,0.69931381,-0.71481480,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
@@ -1317,12 +2700,14 @@ MODULE Bristle_P007
     MoveL [[22.996,152.015,-3.653],[0.00000000,0.79405512,-0.60784576,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_54, tBrush \WObj:=wCanvas;
     MoveL [[23.625,151.356,-3.084],[0.00000000,0.79805164,-0.60258907,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_54, tBrush \WObj:=wCanvas;
     MoveL [[27.034,147.790,0.000],[0.00000000,0.79805164,-0.60258907,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[27.034,147.790,5.000],[0.00000000,0.79805164,-0.60258907,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[27.034,147.790,5.000],[0.00000000,0.79805164,-0.60258907,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[27.034,147.790,6.000],[0.00000000,0.79805164,-0.60258907,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[27.034,147.790,15.000],[0.00000000,0.79805164,-0.60258907,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_680()
-    MoveL [[13.503,179.294,5.000],[0.00000000,0.69343311,-0.72052101,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[13.503,179.294,0.000],[0.00000000,0.69343311,-0.72052101,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[13.503,179.294,6.000],[0.00000000,0.69343311,-0.72052101,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[13.503,179.294,5.000],[0.00000000,0.69343311,-0.72052101,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[13.503,179.294,0.000],[0.00000000,0.69343311,-0.72052101,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[14.879,176.426,-1.988],[0.00000000,0.69343311,-0.72052101,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[16.031,174.024,-3.653],[0.00000000,0.69674359,-0.71732027,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[16.998,172.098,-5.000],[0.00000000,0.69941078,-0.71471991,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_25, tBrush \WObj:=wCanvas;
@@ -1352,12 +2737,14 @@ MODULE Bristle_P007
     MoveL [[27.254,156.085,-3.653],[0.00000000,0.79403141,-0.60787673,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
     MoveL [[27.780,155.535,-3.178],[0.00000000,0.79805164,-0.60258907,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
     MoveL [[31.293,151.860,0.000],[0.00000000,0.79805164,-0.60258907,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[31.293,151.860,5.000],[0.00000000,0.79805164,-0.60258907,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[31.293,151.860,5.000],[0.00000000,0.79805164,-0.60258907,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[31.293,151.860,6.000],[0.00000000,0.79805164,-0.60258907,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[31.293,151.860,15.000],[0.00000000,0.79805164,-0.60258907,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_681()
-    MoveL [[70.005,127.509,5.000],[0.00000000,0.78207547,-0.62318373,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[70.005,127.509,0.000],[0.00000000,0.78207547,-0.62318373,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[70.005,127.509,6.000],[0.00000000,0.78207547,-0.62318373,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[70.005,127.509,5.000],[0.00000000,0.78207547,-0.62318373,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[70.005,127.509,0.000],[0.00000000,0.78207547,-0.62318373,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[71.911,125.294,-1.827],[0.00000000,0.78207547,-0.62318373,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[73.818,123.079,-3.653],[0.00000000,0.78609972,-0.61809969,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[75.265,121.482,-5.000],[0.00000000,0.78904588,-0.61433428,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -1373,12 +2760,14 @@ MODULE Bristle_P007
     MoveL [[93.716,103.101,-3.653],[0.00000000,0.81895363,-0.57385970,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[95.898,101.157,-1.827],[0.00000000,0.82161884,-0.57003726,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[98.081,99.213,0.000],[0.00000000,0.82161884,-0.57003726,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[98.081,99.213,5.000],[0.00000000,0.82161884,-0.57003726,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[98.081,99.213,5.000],[0.00000000,0.82161884,-0.57003726,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[98.081,99.213,6.000],[0.00000000,0.82161884,-0.57003726,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[98.081,99.213,15.000],[0.00000000,0.82161884,-0.57003726,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_682()
-    MoveL [[74.469,131.351,5.000],[0.00000000,0.78207547,-0.62318373,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[74.469,131.351,0.000],[0.00000000,0.78207547,-0.62318373,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[74.469,131.351,6.000],[0.00000000,0.78207547,-0.62318373,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[74.469,131.351,5.000],[0.00000000,0.78207547,-0.62318373,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[74.469,131.351,0.000],[0.00000000,0.78207547,-0.62318373,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[76.376,129.136,-1.827],[0.00000000,0.78207547,-0.62318373,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[78.282,126.921,-3.653],[0.00000000,0.78610426,-0.61809392,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[79.730,125.325,-5.000],[0.00000000,0.78905371,-0.61432421,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -1394,12 +2783,14 @@ MODULE Bristle_P007
     MoveL [[97.634,107.499,-3.653],[0.00000000,0.81895565,-0.57385682,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[99.816,105.556,-1.827],[0.00000000,0.82161884,-0.57003726,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[101.999,103.612,0.000],[0.00000000,0.82161884,-0.57003726,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[101.999,103.612,5.000],[0.00000000,0.82161884,-0.57003726,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[101.999,103.612,5.000],[0.00000000,0.82161884,-0.57003726,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[101.999,103.612,6.000],[0.00000000,0.82161884,-0.57003726,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[101.999,103.612,15.000],[0.00000000,0.82161884,-0.57003726,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_683()
-    MoveL [[129.946,41.122,5.000],[0.00000000,0.63354440,-0.77370633,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[129.946,41.122,0.000],[0.00000000,0.63354440,-0.77370633,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[129.946,41.122,6.000],[0.00000000,0.63354440,-0.77370633,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[129.946,41.122,5.000],[0.00000000,0.63354440,-0.77370633,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[129.946,41.122,0.000],[0.00000000,0.63354440,-0.77370633,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[131.201,36.867,-2.773],[0.00000000,0.63354440,-0.77370633,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
     MoveL [[131.600,35.516,-3.653],[0.00000000,0.63060976,-0.77610008,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
     MoveL [[131.978,34.160,-4.533],[0.00000000,0.62766608,-0.77848269,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_44, tBrush \WObj:=wCanvas;
@@ -1420,12 +2811,14 @@ MODULE Bristle_P007
     MoveL [[136.730,8.055,-5.000],[0.00000000,0.56614747,-0.82430397,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_23, tBrush \WObj:=wCanvas;
     MoveL [[137.104,4.551,-2.797],[0.00000000,0.56121731,-0.82766849,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[137.579,0.100,0.000],[0.00000000,0.56121731,-0.82766849,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[137.579,0.100,5.000],[0.00000000,0.56121731,-0.82766849,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[137.579,0.100,5.000],[0.00000000,0.56121731,-0.82766849,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[137.579,0.100,6.000],[0.00000000,0.56121731,-0.82766849,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[137.579,0.100,15.000],[0.00000000,0.56121731,-0.82766849,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_684()
-    MoveL [[135.596,42.790,5.000],[0.00000000,0.63354440,-0.77370633,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[135.596,42.790,0.000],[0.00000000,0.63354440,-0.77370633,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[135.596,42.790,6.000],[0.00000000,0.63354440,-0.77370633,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[135.596,42.790,5.000],[0.00000000,0.63354440,-0.77370633,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[135.596,42.790,0.000],[0.00000000,0.63354440,-0.77370633,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[136.827,38.618,-2.719],[0.00000000,0.63354440,-0.77370633,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
     MoveL [[137.250,37.184,-3.653],[0.00000000,0.63061464,-0.77609611,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
     MoveL [[137.651,35.743,-4.588],[0.00000000,0.62767586,-0.77847480,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_39, tBrush \WObj:=wCanvas;
@@ -1449,12 +2842,14 @@ MODULE Bristle_P007
     MoveL [[143.458,0.423,-0.203],[0.00000000,0.56402238,-0.82575950,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_1, tBrush \WObj:=wCanvas;
     MoveL [[143.477,0.261,-0.102],[0.00000000,0.56732860,-0.82349151,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_1, tBrush \WObj:=wCanvas;
     MoveL [[143.497,0.100,0.000],[0.00000000,0.56732860,-0.82349151,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[143.497,0.100,5.000],[0.00000000,0.56732860,-0.82349151,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[143.497,0.100,5.000],[0.00000000,0.56732860,-0.82349151,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[143.497,0.100,6.000],[0.00000000,0.56732860,-0.82349151,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[143.497,0.100,15.000],[0.00000000,0.56732860,-0.82349151,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_685()
-    MoveL [[128.685,24.784,5.000],[0.00000000,0.38034013,-0.92484668,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[128.685,24.784,0.000],[0.00000000,0.38034013,-0.92484668,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[128.685,24.784,6.000],[0.00000000,0.38034013,-0.92484668,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[128.685,24.784,5.000],[0.00000000,0.38034013,-0.92484668,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[128.685,24.784,0.000],[0.00000000,0.38034013,-0.92484668,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[129.563,27.572,-1.827],[0.00000000,0.38034013,-0.92484668,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[130.441,30.359,-3.653],[0.00000000,0.37762647,-0.92595802,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[131.112,32.407,-5.000],[0.00000000,0.37562344,-0.92677237,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -1470,12 +2865,14 @@ MODULE Bristle_P007
     MoveL [[141.048,60.114,-3.653],[0.00000000,0.34551651,-0.93841267,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[142.154,62.819,-1.827],[0.00000000,0.34172761,-0.93979904,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[143.259,65.525,0.000],[0.00000000,0.34172761,-0.93979904,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[143.259,65.525,5.000],[0.00000000,0.34172761,-0.93979904,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[143.259,65.525,5.000],[0.00000000,0.34172761,-0.93979904,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[143.259,65.525,6.000],[0.00000000,0.34172761,-0.93979904,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[143.259,65.525,15.000],[0.00000000,0.34172761,-0.93979904,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_686()
-    MoveL [[134.304,23.015,5.000],[0.00000000,0.38034013,-0.92484668,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[134.304,23.015,0.000],[0.00000000,0.38034013,-0.92484668,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[134.304,23.015,6.000],[0.00000000,0.38034013,-0.92484668,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[134.304,23.015,5.000],[0.00000000,0.38034013,-0.92484668,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[134.304,23.015,0.000],[0.00000000,0.38034013,-0.92484668,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[135.182,25.803,-1.827],[0.00000000,0.38034013,-0.92484668,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[136.059,28.591,-3.653],[0.00000000,0.37762755,-0.92595757,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[136.731,30.638,-5.000],[0.00000000,0.37562533,-0.92677161,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -1491,12 +2888,14 @@ MODULE Bristle_P007
     MoveL [[146.502,57.886,-3.653],[0.00000000,0.34551882,-0.93841182,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[147.607,60.592,-1.827],[0.00000000,0.34172761,-0.93979904,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[148.712,63.297,0.000],[0.00000000,0.34172761,-0.93979904,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[148.712,63.297,5.000],[0.00000000,0.34172761,-0.93979904,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[148.712,63.297,5.000],[0.00000000,0.34172761,-0.93979904,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[148.712,63.297,6.000],[0.00000000,0.34172761,-0.93979904,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[148.712,63.297,15.000],[0.00000000,0.34172761,-0.93979904,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_687()
-    MoveL [[116.475,71.265,5.000],[0.00000000,0.24175717,-0.97033678,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[116.475,71.265,0.000],[0.00000000,0.24175717,-0.97033678,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[116.475,71.265,6.000],[0.00000000,0.24175717,-0.97033678,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[116.475,71.265,5.000],[0.00000000,0.24175717,-0.97033678,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[116.475,71.265,0.000],[0.00000000,0.24175717,-0.97033678,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[113.869,67.431,-2.897],[0.00000000,0.24175717,-0.97033678,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_71, tBrush \WObj:=wCanvas;
     MoveL [[113.189,66.431,-3.653],[0.00000000,0.24690923,-0.96903861,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_71, tBrush \WObj:=wCanvas;
     MoveL [[112.530,65.416,-4.409],[0.00000000,0.25205433,-0.96771309,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_56, tBrush \WObj:=wCanvas;
@@ -1526,12 +2925,14 @@ MODULE Bristle_P007
     MoveL [[101.755,40.676,-3.653],[0.00000000,0.38092230,-0.92460705,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[100.911,37.878,-1.827],[0.00000000,0.38586256,-0.92255628,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[100.067,35.080,0.000],[0.00000000,0.38586256,-0.92255628,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[100.067,35.080,5.000],[0.00000000,0.38586256,-0.92255628,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[100.067,35.080,5.000],[0.00000000,0.38586256,-0.92255628,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[100.067,35.080,6.000],[0.00000000,0.38586256,-0.92255628,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[100.067,35.080,15.000],[0.00000000,0.38586256,-0.92255628,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_688()
-    MoveL [[121.347,67.953,5.000],[0.00000000,0.24175717,-0.97033678,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[121.347,67.953,0.000],[0.00000000,0.24175717,-0.97033678,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[121.347,67.953,6.000],[0.00000000,0.24175717,-0.97033678,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[121.347,67.953,5.000],[0.00000000,0.24175717,-0.97033678,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[121.347,67.953,0.000],[0.00000000,0.24175717,-0.97033678,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[118.672,64.018,-2.974],[0.00000000,0.24175717,-0.97033678,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_64, tBrush \WObj:=wCanvas;
     MoveL [[118.061,63.119,-3.653],[0.00000000,0.24691966,-0.96903595,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_64, tBrush \WObj:=wCanvas;
     MoveL [[117.469,62.207,-4.333],[0.00000000,0.25207515,-0.96770766,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
@@ -1561,12 +2962,14 @@ MODULE Bristle_P007
     MoveL [[107.395,38.974,-3.653],[0.00000000,0.38092969,-0.92460401,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[106.551,36.176,-1.827],[0.00000000,0.38586256,-0.92255628,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[105.706,33.378,0.000],[0.00000000,0.38586256,-0.92255628,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[105.706,33.378,5.000],[0.00000000,0.38586256,-0.92255628,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[105.706,33.378,5.000],[0.00000000,0.38586256,-0.92255628,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[105.706,33.378,6.000],[0.00000000,0.38586256,-0.92255628,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[105.706,33.378,15.000],[0.00000000,0.38586256,-0.92255628,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_689()
-    MoveL [[111.227,53.587,5.000],[0.00000000,0.15895795,0.98728535,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[111.227,53.587,0.000],[0.00000000,0.15895795,0.98728535,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[111.227,53.587,6.000],[0.00000000,0.15895795,0.98728535,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[111.227,53.587,5.000],[0.00000000,0.15895795,0.98728535,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[111.227,53.587,0.000],[0.00000000,0.15895795,0.98728535,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[108.345,53.104,-1.827],[0.00000000,0.15895795,0.98728535,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[105.462,52.620,-3.653],[0.00000000,0.15898216,0.98728146,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[103.337,52.264,-5.000],[0.00000000,0.15900000,0.98727858,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -1576,12 +2979,14 @@ MODULE Bristle_P007
     MoveL [[76.087,47.695,-3.653],[0.00000000,0.15903046,0.98727368,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[73.204,47.212,-1.827],[0.00000000,0.15905455,0.98726980,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[70.322,46.729,0.000],[0.00000000,0.15905455,0.98726980,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[70.322,46.729,5.000],[0.00000000,0.15905455,0.98726980,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[70.322,46.729,5.000],[0.00000000,0.15905455,0.98726980,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[70.322,46.729,6.000],[0.00000000,0.15905455,0.98726980,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[70.322,46.729,15.000],[0.00000000,0.15905455,0.98726980,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_690()
-    MoveL [[110.252,59.397,5.000],[0.00000000,0.15895795,0.98728535,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[110.252,59.397,0.000],[0.00000000,0.15895795,0.98728535,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[110.252,59.397,6.000],[0.00000000,0.15895795,0.98728535,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[110.252,59.397,5.000],[0.00000000,0.15895795,0.98728535,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[110.252,59.397,0.000],[0.00000000,0.15895795,0.98728535,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[107.370,58.913,-1.827],[0.00000000,0.15895795,0.98728535,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[104.488,58.430,-3.653],[0.00000000,0.15898216,0.98728146,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[102.362,58.073,-5.000],[0.00000000,0.15900000,0.98727858,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -1591,12 +2996,14 @@ MODULE Bristle_P007
     MoveL [[75.113,53.505,-3.653],[0.00000000,0.15903046,0.98727368,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[72.231,53.022,-1.827],[0.00000000,0.15905455,0.98726980,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[69.349,52.539,0.000],[0.00000000,0.15905455,0.98726980,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[69.349,52.539,5.000],[0.00000000,0.15905455,0.98726980,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[69.349,52.539,5.000],[0.00000000,0.15905455,0.98726980,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[69.349,52.539,6.000],[0.00000000,0.15905455,0.98726980,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[69.349,52.539,15.000],[0.00000000,0.15905455,0.98726980,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_691()
-    MoveL [[86.895,160.700,5.000],[0.00000000,0.23457750,0.97209742,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[86.895,160.700,0.000],[0.00000000,0.23457750,0.97209742,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[86.895,160.700,6.000],[0.00000000,0.23457750,0.97209742,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[86.895,160.700,5.000],[0.00000000,0.23457750,0.97209742,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[86.895,160.700,0.000],[0.00000000,0.23457750,0.97209742,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[91.148,160.751,-2.658],[0.00000000,0.23457750,0.97209742,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_94, tBrush \WObj:=wCanvas;
     MoveL [[92.740,160.770,-3.653],[0.00000000,0.23478840,0.97204651,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_94, tBrush \WObj:=wCanvas;
     MoveL [[94.332,160.788,-4.648],[0.00000000,0.23499928,0.97199554,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_33, tBrush \WObj:=wCanvas;
@@ -1617,12 +3024,14 @@ MODULE Bristle_P007
     MoveL [[115.328,160.970,-3.653],[0.00000000,0.23669288,0.97158452,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[118.250,160.992,-1.827],[0.00000000,0.23674559,0.97157168,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[121.173,161.014,0.000],[0.00000000,0.23674559,0.97157168,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[121.173,161.014,5.000],[0.00000000,0.23674559,0.97157168,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[121.173,161.014,5.000],[0.00000000,0.23674559,0.97157168,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[121.173,161.014,6.000],[0.00000000,0.23674559,0.97157168,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[121.173,161.014,15.000],[0.00000000,0.23674559,0.97157168,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_692()
-    MoveL [[86.965,154.810,5.000],[0.00000000,0.23457750,0.97209742,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[86.965,154.810,0.000],[0.00000000,0.23457750,0.97209742,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[86.965,154.810,6.000],[0.00000000,0.23457750,0.97209742,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[86.965,154.810,5.000],[0.00000000,0.23457750,0.97209742,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[86.965,154.810,0.000],[0.00000000,0.23457750,0.97209742,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[91.223,154.861,-2.661],[0.00000000,0.23457750,0.97209742,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_94, tBrush \WObj:=wCanvas;
     MoveL [[92.810,154.880,-3.653],[0.00000000,0.23478845,0.97204649,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_94, tBrush \WObj:=wCanvas;
     MoveL [[94.397,154.897,-4.645],[0.00000000,0.23499940,0.97199552,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_33, tBrush \WObj:=wCanvas;
@@ -1643,12 +3052,14 @@ MODULE Bristle_P007
     MoveL [[115.372,155.080,-3.653],[0.00000000,0.23669289,0.97158452,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[118.294,155.102,-1.827],[0.00000000,0.23674559,0.97157168,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[121.217,155.123,0.000],[0.00000000,0.23674559,0.97157168,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[121.217,155.123,5.000],[0.00000000,0.23674559,0.97157168,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[121.217,155.123,5.000],[0.00000000,0.23674559,0.97157168,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[121.217,155.123,6.000],[0.00000000,0.23674559,0.97157168,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[121.217,155.123,15.000],[0.00000000,0.23674559,0.97157168,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_693()
-    MoveL [[202.078,212.228,5.000],[0.00000000,0.51399894,-0.85779082,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[202.078,212.228,0.000],[0.00000000,0.51399894,-0.85779082,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[202.078,212.228,6.000],[0.00000000,0.51399894,-0.85779082,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[202.078,212.228,5.000],[0.00000000,0.51399894,-0.85779082,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[202.078,212.228,0.000],[0.00000000,0.51399894,-0.85779082,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[202.062,209.306,-1.827],[0.00000000,0.51399894,-0.85779082,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[202.045,206.383,-3.653],[0.00000000,0.51381836,-0.85789900,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[202.031,204.229,-5.000],[0.00000000,0.51368519,-0.85797875,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -1667,12 +3078,14 @@ MODULE Bristle_P007
     MoveL [[201.720,171.508,-3.653],[0.00000000,0.51064487,-0.85979173,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[201.679,168.586,-1.827],[0.00000000,0.51036063,-0.85996048,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[201.638,165.664,0.000],[0.00000000,0.51036063,-0.85996048,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[201.638,165.664,5.000],[0.00000000,0.51036063,-0.85996048,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[201.638,165.664,5.000],[0.00000000,0.51036063,-0.85996048,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[201.638,165.664,6.000],[0.00000000,0.51036063,-0.85996048,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[201.638,165.664,15.000],[0.00000000,0.51036063,-0.85996048,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_694()
-    MoveL [[196.188,212.262,5.000],[0.00000000,0.51399894,-0.85779082,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[196.188,212.262,0.000],[0.00000000,0.51399894,-0.85779082,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[196.188,212.262,6.000],[0.00000000,0.51399894,-0.85779082,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[196.188,212.262,5.000],[0.00000000,0.51399894,-0.85779082,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[196.188,212.262,0.000],[0.00000000,0.51399894,-0.85779082,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[196.171,209.339,-1.827],[0.00000000,0.51399894,-0.85779082,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[196.155,206.417,-3.653],[0.00000000,0.51381836,-0.85789900,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[196.141,204.262,-5.000],[0.00000000,0.51368520,-0.85797874,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -1691,12 +3104,14 @@ MODULE Bristle_P007
     MoveL [[195.830,171.592,-3.653],[0.00000000,0.51064489,-0.85979172,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[195.789,168.669,-1.827],[0.00000000,0.51036063,-0.85996048,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[195.748,165.747,0.000],[0.00000000,0.51036063,-0.85996048,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[195.748,165.747,5.000],[0.00000000,0.51036063,-0.85996048,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[195.748,165.747,5.000],[0.00000000,0.51036063,-0.85996048,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[195.748,165.747,6.000],[0.00000000,0.51036063,-0.85996048,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[195.748,165.747,15.000],[0.00000000,0.51036063,-0.85996048,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_695()
-    MoveL [[207.798,125.780,5.000],[0.00000000,0.09671425,-0.99531219,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[207.798,125.780,0.000],[0.00000000,0.09671425,-0.99531219,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[207.798,125.780,6.000],[0.00000000,0.09671425,-0.99531219,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[207.798,125.780,5.000],[0.00000000,0.09671425,-0.99531219,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[207.798,125.780,0.000],[0.00000000,0.09671425,-0.99531219,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[204.902,123.442,-2.326],[0.00000000,0.09671425,-0.99531219,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[203.250,122.108,-3.653],[0.00000000,0.09062860,-0.99588476,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[201.566,120.815,-4.980],[0.00000000,0.08453956,-0.99642012,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
@@ -1717,12 +3132,14 @@ MODULE Bristle_P007
     MoveL [[180.014,106.624,-3.653],[0.00000000,0.02911115,-0.99957618,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[177.507,105.121,-1.827],[0.00000000,0.02721687,-0.99962955,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[175.001,103.619,0.000],[0.00000000,0.02721687,-0.99962955,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[175.001,103.619,5.000],[0.00000000,0.02721687,-0.99962955,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[175.001,103.619,5.000],[0.00000000,0.02721687,-0.99962955,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[175.001,103.619,6.000],[0.00000000,0.02721687,-0.99962955,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[175.001,103.619,15.000],[0.00000000,0.02721687,-0.99962955,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_696()
-    MoveL [[204.098,130.363,5.000],[0.00000000,0.09671425,-0.99531219,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[204.098,130.363,0.000],[0.00000000,0.09671425,-0.99531219,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[204.098,130.363,6.000],[0.00000000,0.09671425,-0.99531219,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[204.098,130.363,5.000],[0.00000000,0.09671425,-0.99531219,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[204.098,130.363,0.000],[0.00000000,0.09671425,-0.99531219,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[201.098,127.942,-2.410],[0.00000000,0.09671425,-0.99531219,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[199.550,126.692,-3.653],[0.00000000,0.09059804,-0.99588754,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[197.971,125.480,-4.897],[0.00000000,0.08447841,-0.99642531,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_1, tBrush \WObj:=wCanvas;
@@ -1743,12 +3160,14 @@ MODULE Bristle_P007
     MoveL [[176.986,111.676,-3.653],[0.00000000,0.02910977,-0.99957622,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[174.479,110.174,-1.827],[0.00000000,0.02721687,-0.99962955,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[171.972,108.672,0.000],[0.00000000,0.02721687,-0.99962955,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[171.972,108.672,5.000],[0.00000000,0.02721687,-0.99962955,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[171.972,108.672,5.000],[0.00000000,0.02721687,-0.99962955,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[171.972,108.672,6.000],[0.00000000,0.02721687,-0.99962955,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[171.972,108.672,15.000],[0.00000000,0.02721687,-0.99962955,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_697()
-    MoveL [[153.366,96.513,5.000],[0.00000000,0.03755502,-0.99929456,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[153.366,96.513,0.000],[0.00000000,0.03755502,-0.99929456,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[153.366,96.513,6.000],[0.00000000,0.03755502,-0.99929456,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[153.366,96.513,5.000],[0.00000000,0.03755502,-0.99929456,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[153.366,96.513,0.000],[0.00000000,0.03755502,-0.99929456,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[148.964,93.749,-3.249],[0.00000000,0.03755502,-0.99929456,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[148.416,93.406,-3.653],[0.00000000,0.04125288,-0.99914874,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[147.874,93.054,-4.057],[0.00000000,0.04495018,-0.99898923,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
@@ -1817,12 +3236,14 @@ MODULE Bristle_P007
     MoveL [[129.278,68.246,-3.653],[0.00000000,0.35926918,-0.93323398,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
     MoveL [[128.783,66.842,-2.723],[0.00000000,0.36463382,-0.93115100,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
     MoveL [[127.335,62.733,0.000],[0.00000000,0.36463382,-0.93115100,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[127.335,62.733,5.000],[0.00000000,0.36463382,-0.93115100,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[127.335,62.733,5.000],[0.00000000,0.36463382,-0.93115100,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[127.335,62.733,6.000],[0.00000000,0.36463382,-0.93115100,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[127.335,62.733,15.000],[0.00000000,0.36463382,-0.93115100,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_698()
-    MoveL [[150.234,101.502,5.000],[0.00000000,0.03755502,-0.99929456,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[150.234,101.502,0.000],[0.00000000,0.03755502,-0.99929456,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[150.234,101.502,6.000],[0.00000000,0.03755502,-0.99929456,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[150.234,101.502,5.000],[0.00000000,0.03755502,-0.99929456,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[150.234,101.502,0.000],[0.00000000,0.03755502,-0.99929456,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[145.906,98.785,-3.194],[0.00000000,0.03755502,-0.99929456,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_43, tBrush \WObj:=wCanvas;
     MoveL [[145.284,98.394,-3.653],[0.00000000,0.04125384,-0.99914870,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_43, tBrush \WObj:=wCanvas;
     MoveL [[144.668,97.995,-4.112],[0.00000000,0.04495209,-0.99898914,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
@@ -1891,12 +3312,14 @@ MODULE Bristle_P007
     MoveL [[123.722,70.204,-3.653],[0.00000000,0.35926308,-0.93323632,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_96, tBrush \WObj:=wCanvas;
     MoveL [[123.182,68.671,-2.637],[0.00000000,0.36463382,-0.93115100,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_96, tBrush \WObj:=wCanvas;
     MoveL [[121.779,64.691,0.000],[0.00000000,0.36463382,-0.93115100,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[121.779,64.691,5.000],[0.00000000,0.36463382,-0.93115100,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[121.779,64.691,5.000],[0.00000000,0.36463382,-0.93115100,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[121.779,64.691,6.000],[0.00000000,0.36463382,-0.93115100,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[121.779,64.691,15.000],[0.00000000,0.36463382,-0.93115100,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_699()
-    MoveL [[80.537,98.659,5.000],[0.00000000,0.87417815,-0.48560536,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[80.537,98.659,0.000],[0.00000000,0.87417815,-0.48560536,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[80.537,98.659,6.000],[0.00000000,0.87417815,-0.48560536,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[80.537,98.659,5.000],[0.00000000,0.87417815,-0.48560536,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[80.537,98.659,0.000],[0.00000000,0.87417815,-0.48560536,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[76.360,101.098,-3.023],[0.00000000,0.87417815,-0.48560536,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_59, tBrush \WObj:=wCanvas;
     MoveL [[75.490,101.607,-3.653],[0.00000000,0.87601569,-0.48228261,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_59, tBrush \WObj:=wCanvas;
     MoveL [[74.611,102.102,-4.283],[0.00000000,0.87784060,-0.47895290,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_59, tBrush \WObj:=wCanvas;
@@ -1920,12 +3343,14 @@ MODULE Bristle_P007
     MoveL [[51.090,112.224,-3.653],[0.00000000,0.91467156,-0.40419790,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[48.336,113.201,-1.827],[0.00000000,0.91583902,-0.40154564,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[45.582,114.179,0.000],[0.00000000,0.91583902,-0.40154564,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[45.582,114.179,5.000],[0.00000000,0.91583902,-0.40154564,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[45.582,114.179,5.000],[0.00000000,0.91583902,-0.40154564,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[45.582,114.179,6.000],[0.00000000,0.91583902,-0.40154564,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[45.582,114.179,15.000],[0.00000000,0.91583902,-0.40154564,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_700()
-    MoveL [[83.508,103.745,5.000],[0.00000000,0.87417815,-0.48560536,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[83.508,103.745,0.000],[0.00000000,0.87417815,-0.48560536,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[83.508,103.745,6.000],[0.00000000,0.87417815,-0.48560536,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[83.508,103.745,5.000],[0.00000000,0.87417815,-0.48560536,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[83.508,103.745,0.000],[0.00000000,0.87417815,-0.48560536,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[79.406,106.141,-2.969],[0.00000000,0.87417815,-0.48560536,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_65, tBrush \WObj:=wCanvas;
     MoveL [[78.460,106.693,-3.653],[0.00000000,0.87601106,-0.48229102,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_65, tBrush \WObj:=wCanvas;
     MoveL [[77.507,107.231,-4.337],[0.00000000,0.87783140,-0.47896976,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
@@ -1949,12 +3374,14 @@ MODULE Bristle_P007
     MoveL [[53.060,117.776,-3.653],[0.00000000,0.91467041,-0.40420050,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[50.305,118.753,-1.827],[0.00000000,0.91583902,-0.40154564,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[47.551,119.730,0.000],[0.00000000,0.91583902,-0.40154564,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[47.551,119.730,5.000],[0.00000000,0.91583902,-0.40154564,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[47.551,119.730,5.000],[0.00000000,0.91583902,-0.40154564,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[47.551,119.730,6.000],[0.00000000,0.91583902,-0.40154564,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[47.551,119.730,15.000],[0.00000000,0.91583902,-0.40154564,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_701()
-    MoveL [[79.820,128.548,5.000],[0.00000000,0.94709452,-0.32095479,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[79.820,128.548,0.000],[0.00000000,0.94709452,-0.32095479,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[79.820,128.548,6.000],[0.00000000,0.94709452,-0.32095479,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[79.820,128.548,5.000],[0.00000000,0.94709452,-0.32095479,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[79.820,128.548,0.000],[0.00000000,0.94709452,-0.32095479,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[82.701,128.060,-1.827],[0.00000000,0.94709452,-0.32095479,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[85.583,127.571,-3.653],[0.00000000,0.94694754,-0.32138817,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[87.706,127.207,-5.000],[0.00000000,0.94683904,-0.32170768,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -1973,12 +3400,14 @@ MODULE Bristle_P007
     MoveL [[112.925,122.752,-3.653],[0.00000000,0.94536740,-0.32600688,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[115.801,122.231,-1.827],[0.00000000,0.94528089,-0.32625764,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[118.676,121.710,0.000],[0.00000000,0.94528089,-0.32625764,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[118.676,121.710,5.000],[0.00000000,0.94528089,-0.32625764,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[118.676,121.710,5.000],[0.00000000,0.94528089,-0.32625764,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[118.676,121.710,6.000],[0.00000000,0.94528089,-0.32625764,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[118.676,121.710,15.000],[0.00000000,0.94528089,-0.32625764,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_702()
-    MoveL [[80.805,134.356,5.000],[0.00000000,0.94709452,-0.32095479,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[80.805,134.356,0.000],[0.00000000,0.94709452,-0.32095479,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[80.805,134.356,6.000],[0.00000000,0.94709452,-0.32095479,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[80.805,134.356,5.000],[0.00000000,0.94709452,-0.32095479,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[80.805,134.356,0.000],[0.00000000,0.94709452,-0.32095479,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[83.686,133.868,-1.827],[0.00000000,0.94709452,-0.32095479,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[86.567,133.379,-3.653],[0.00000000,0.94694756,-0.32138811,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[88.691,133.015,-5.000],[0.00000000,0.94683908,-0.32170758,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -1997,12 +3426,14 @@ MODULE Bristle_P007
     MoveL [[113.975,128.548,-3.653],[0.00000000,0.94536740,-0.32600686,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[116.851,128.027,-1.827],[0.00000000,0.94528089,-0.32625764,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[119.726,127.506,0.000],[0.00000000,0.94528089,-0.32625764,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[119.726,127.506,5.000],[0.00000000,0.94528089,-0.32625764,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[119.726,127.506,5.000],[0.00000000,0.94528089,-0.32625764,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[119.726,127.506,6.000],[0.00000000,0.94528089,-0.32625764,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[119.726,127.506,15.000],[0.00000000,0.94528089,-0.32625764,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_703()
-    MoveL [[98.011,128.270,5.000],[0.00000000,0.92218165,-0.38675704,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[98.011,128.270,0.000],[0.00000000,0.92218165,-0.38675704,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[98.011,128.270,6.000],[0.00000000,0.92218165,-0.38675704,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[98.011,128.270,5.000],[0.00000000,0.92218165,-0.38675704,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[98.011,128.270,0.000],[0.00000000,0.92218165,-0.38675704,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[100.796,127.382,-1.827],[0.00000000,0.92218165,-0.38675704,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[103.580,126.494,-3.653],[0.00000000,0.92157963,-0.38818936,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[105.629,125.826,-5.000],[0.00000000,0.92113431,-0.38924489,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2021,12 +3452,14 @@ MODULE Bristle_P007
     MoveL [[133.747,116.131,-3.653],[0.00000000,0.91490832,-0.40366169,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[136.495,115.136,-1.827],[0.00000000,0.91453220,-0.40451312,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[139.243,114.141,0.000],[0.00000000,0.91453220,-0.40451312,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[139.243,114.141,5.000],[0.00000000,0.91453220,-0.40451312,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[139.243,114.141,5.000],[0.00000000,0.91453220,-0.40451312,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[139.243,114.141,6.000],[0.00000000,0.91453220,-0.40451312,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[139.243,114.141,15.000],[0.00000000,0.91453220,-0.40451312,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_704()
-    MoveL [[99.801,133.882,5.000],[0.00000000,0.92218165,-0.38675704,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[99.801,133.882,0.000],[0.00000000,0.92218165,-0.38675704,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[99.801,133.882,6.000],[0.00000000,0.92218165,-0.38675704,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[99.801,133.882,5.000],[0.00000000,0.92218165,-0.38675704,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[99.801,133.882,0.000],[0.00000000,0.92218165,-0.38675704,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[102.586,132.994,-1.827],[0.00000000,0.92218165,-0.38675704,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[105.370,132.106,-3.653],[0.00000000,0.92157987,-0.38818881,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[107.419,131.439,-5.000],[0.00000000,0.92113471,-0.38924393,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2045,12 +3478,14 @@ MODULE Bristle_P007
     MoveL [[135.753,121.669,-3.653],[0.00000000,0.91490839,-0.40366154,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[138.501,120.674,-1.827],[0.00000000,0.91453220,-0.40451312,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[141.249,119.679,0.000],[0.00000000,0.91453220,-0.40451312,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[141.249,119.679,5.000],[0.00000000,0.91453220,-0.40451312,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[141.249,119.679,5.000],[0.00000000,0.91453220,-0.40451312,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[141.249,119.679,6.000],[0.00000000,0.91453220,-0.40451312,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[141.249,119.679,15.000],[0.00000000,0.91453220,-0.40451312,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_705()
-    MoveL [[151.479,115.141,5.000],[0.00000000,0.99921970,-0.03949664,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[151.479,115.141,0.000],[0.00000000,0.99921970,-0.03949664,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[151.479,115.141,6.000],[0.00000000,0.99921970,-0.03949664,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[151.479,115.141,5.000],[0.00000000,0.99921970,-0.03949664,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[151.479,115.141,0.000],[0.00000000,0.99921970,-0.03949664,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[147.822,113.567,-2.488],[0.00000000,0.99921970,-0.03949664,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[146.111,112.830,-3.653],[0.00000000,0.99932621,-0.03670309,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[144.407,112.074,-4.818],[0.00000000,0.99942492,-0.03390926,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
@@ -2071,12 +3506,14 @@ MODULE Bristle_P007
     MoveL [[124.482,102.396,-3.653],[0.00000000,0.99997535,-0.00702072,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[121.881,101.064,-1.827],[0.00000000,0.99998168,-0.00605344,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[119.280,99.732,0.000],[0.00000000,0.99998168,-0.00605344,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[119.280,99.732,5.000],[0.00000000,0.99998168,-0.00605344,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[119.280,99.732,5.000],[0.00000000,0.99998168,-0.00605344,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[119.280,99.732,6.000],[0.00000000,0.99998168,-0.00605344,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[119.280,99.732,15.000],[0.00000000,0.99998168,-0.00605344,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_706()
-    MoveL [[153.808,109.731,5.000],[0.00000000,0.99921970,-0.03949664,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[153.808,109.731,0.000],[0.00000000,0.99921970,-0.03949664,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[153.808,109.731,6.000],[0.00000000,0.99921970,-0.03949664,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[153.808,109.731,5.000],[0.00000000,0.99921970,-0.03949664,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[153.808,109.731,0.000],[0.00000000,0.99921970,-0.03949664,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[150.095,108.132,-2.527],[0.00000000,0.99921970,-0.03949664,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[148.439,107.420,-3.653],[0.00000000,0.99932645,-0.03669659,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[146.792,106.689,-4.780],[0.00000000,0.99942536,-0.03389624,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_21, tBrush \WObj:=wCanvas;
@@ -2097,12 +3534,14 @@ MODULE Bristle_P007
     MoveL [[127.168,97.154,-3.653],[0.00000000,0.99997536,-0.00702033,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[124.569,95.822,-1.828],[0.00000000,0.99998168,-0.00605344,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[121.965,94.489,0.000],[0.00000000,0.99998168,-0.00605344,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[121.965,94.489,5.000],[0.00000000,0.99998168,-0.00605344,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[121.965,94.489,5.000],[0.00000000,0.99998168,-0.00605344,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[121.965,94.489,6.000],[0.00000000,0.99998168,-0.00605344,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[121.965,94.489,15.000],[0.00000000,0.99998168,-0.00605344,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_707()
-    MoveL [[152.100,55.598,5.000],[0.00000000,0.93531813,0.35380784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[152.100,55.598,0.000],[0.00000000,0.93531813,0.35380784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[152.100,55.598,6.000],[0.00000000,0.93531813,0.35380784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[152.100,55.598,5.000],[0.00000000,0.93531813,0.35380784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[152.100,55.598,0.000],[0.00000000,0.93531813,0.35380784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[151.065,52.865,-1.827],[0.00000000,0.93531813,0.35380784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[150.029,50.132,-3.653],[0.00000000,0.93324501,0.35924052,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[149.313,48.099,-5.000],[0.00000000,0.93169616,0.36323858,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2118,12 +3557,14 @@ MODULE Bristle_P007
     MoveL [[138.064,10.738,-3.653],[0.00000000,0.91298944,0.40798319,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[137.383,7.896,-1.827],[0.00000000,0.91103138,0.41233702,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[136.702,5.054,0.000],[0.00000000,0.91103138,0.41233702,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[136.702,5.054,5.000],[0.00000000,0.91103138,0.41233702,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[136.702,5.054,5.000],[0.00000000,0.91103138,0.41233702,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[136.702,5.054,6.000],[0.00000000,0.91103138,0.41233702,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[136.702,5.054,15.000],[0.00000000,0.91103138,0.41233702,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_708()
-    MoveL [[146.591,57.684,5.000],[0.00000000,0.93531813,0.35380784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-    MoveL [[146.591,57.684,0.000],[0.00000000,0.93531813,0.35380784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[146.591,57.684,6.000],[0.00000000,0.93531813,0.35380784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[146.591,57.684,5.000],[0.00000000,0.93531813,0.35380784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[146.591,57.684,0.000],[0.00000000,0.93531813,0.35380784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
     MoveL [[145.556,54.951,-1.827],[0.00000000,0.93531813,0.35380784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[144.521,52.218,-3.653],[0.00000000,0.93324582,0.35923842,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[143.804,50.186,-5.000],[0.00000000,0.93169758,0.36323494,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
@@ -2139,7 +3580,8 @@ MODULE Bristle_P007
     MoveL [[132.336,12.112,-3.653],[0.00000000,0.91299007,0.40798179,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[131.655,9.270,-1.827],[0.00000000,0.91103138,0.41233702,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[130.973,6.428,0.000],[0.00000000,0.91103138,0.41233702,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[130.973,6.428,5.000],[0.00000000,0.91103138,0.41233702,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, fine, tBrush \WObj:=wCanvas;
+    MoveL [[130.973,6.428,5.000],[0.00000000,0.91103138,0.41233702,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[130.973,6.428,6.000],[0.00000000,0.91103138,0.41233702,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[130.973,6.428,15.000],[0.00000000,0.91103138,0.41233702,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
 ENDMODULE
