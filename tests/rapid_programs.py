@@ -94,14 +94,15 @@ class Builder:
         self.place = place
 
     def travel(self, X_goal: np.ndarray, to=HOME):
-        """Up to SAFE_Z, across, down to the goal: AbsJ, J, then AbsJ at the goal."""
+        """Up to SAFE_Z, across, down to the goal: AbsJ, J, then AbsJ at the goal, each
+        fine (a zone where a path bends is not what the verifier checked)."""
         here = kin.fk_tcp(self.cell.arm, self.q, self.cell.tool.X_FT)
         up = here.copy()
         up[2, 3] = max(SAFE_Z, here[2, 3])
         over = X_goal.copy()
         over[2, 3] = max(SAFE_Z, X_goal[2, 3])
         seg = self.segment(Phase.TRAVEL, [up, over, X_goal], ["AbsJ", "J", "AbsJ"],
-                           [0.5, 0.5, 0.5], [0.01, 0.01, None])
+                           [0.5, 0.5, 0.5], [None, None, None])
         self.add(Travel(self.place, to), [seg], to)
 
     def stroke(self, stroke: Stroke, index: int):

@@ -243,6 +243,25 @@ def test_restart_that_would_paint_a_stroke_twice_is_rejected(cell, scene, writte
     assert any("a restart after stroke 2 paints Stroke_2" in p for p in problems), problems
 
 
+def test_a_zone_where_the_path_bends_is_rejected(cell, scene, written):
+    """The edge checks cover the programmed paths; a zone at a bend lets the controller cut
+    the corner, so only a path's own small blends (1 mm) may bend: not a 5 mm zone at the
+    wipe's first corner, nor any zone on a joint move. (Zones on one straight line, the
+    planner's speed steps, pass: test_planned_program_end_to_end.)"""
+    def change(lines):
+        i = _line_of(lines, r"vWipe, fine", after="PROC Wipe_grey10()")
+        j = _line_of(lines, r"^\s+MoveJ .*, fine,", after="PROC Part001()")
+        lines[i] = lines[i].replace("vWipe, fine", "vWipe, z5")
+        lines[j] = lines[j].replace(", fine,", ", z10,")
+        return i + 1, j + 1
+    wipe, joint = _edit(written[1], change)
+    problems = _problems(written[0], cell, scene)
+    assert any(p.startswith(f"{written[1]}:{wipe}: MoveL in Wipe_grey10: zone of 5 mm where "
+                            "the path bends") for p in problems), problems
+    assert any(p.startswith(f"{written[1]}:{joint}: MoveJ in Part001: zone of 10 mm where")
+               for p in problems), problems
+
+
 def test_restart_without_a_redip_is_rejected(cell, scene, written):
     def change(lines):
         i = _line_of(lines, r"^\s+Redip_grey30;")

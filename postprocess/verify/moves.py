@@ -23,6 +23,12 @@ from postprocess.rapid.symbols import RoutineRules
 from postprocess.rapid.cycle_time import move_times
 from postprocess.verify.sweep import Sweeper
 
+#: mm: the largest zone a path's own blends may have where it bends (`_bent_zones`)
+BLEND = 1.0
+#: rad: a turn of the path or the tool below this counts as straight (robtargets are written
+#: to 1 um, which turns a 1 mm move by up to 1e-3 rad)
+BENT_ANGLE = 3e-3
+
 
 
 @dataclass(frozen=True)
@@ -272,6 +278,7 @@ def check_moves(cell: Cell, scene, runs, issues, progress: bool = True, helper=N
             steps.append((ev, t, edge))
             prev = t.q
         plan.append((run, steps))
+    _bent_zones(cell, plan, issues, contact_of)
     queries = _check_edges(cell, scene, list(edges.values()), progress, helper)  # all, Drake
     for run, steps in plan:
         for ev, t, edge in steps:
@@ -281,6 +288,47 @@ def check_moves(cell: Cell, scene, runs, issues, progress: bool = True, helper=N
                                              f"{run.label}")
     moves, cycle = _fresh_moves(cell, plan[0][1], contact_of)
     return moves, cycle, queries
+
+
+def _bent_zones(cell: Cell, plan, issues, contact_of) -> None:
+    """Zones the edge checks do not cover. The moves are checked along their programmed
+    paths; where a move ends in a zone the controller blends into the next one, and its
+    corner path is the programmed one only where the two are linear moves on one straight
+    line with one tool orientation. The one exception, taken on trust: a path's own blends
+    in what its routine may touch (a stroke on the canvas, a swirl in the water: linear
+    moves, zone at most BLEND mm, inside the scene's paddings of 2 mm and more). Any other
+    zone where the path bends is reported. Each distinct corner (the targets before, at and
+    after it) is worked out once, all in one batch."""
+    corners = {}  # (target before, zone move, target after) -> (event, event after, targets)
+    for _, steps in plan:
+        moves = [(ev, t) for ev, t, _ in steps if t is not None and t.q is not None]
+        for (_, a), (ev, b), (nxt, c) in zip(moves, moves[1:], moves[2:]):
+            if ev.zone is not None:
+                corners.setdefault((id(a), ev.file, ev.line, id(c)), (ev, nxt, (a, b, c)))
+    if not corners:
+        return
+    found = list(corners.values())
+    X = kin.fk_tcp(cell.arm, np.array([t.q for *_, abc in found for t in abc]),
+                   cell.tool.X_FT).reshape(len(found), 3, 4, 4)
+    a, b = X[:, 1, :3, 3] - X[:, 0, :3, 3], X[:, 2, :3, 3] - X[:, 1, :3, 3]
+    turn = np.arctan2(np.linalg.norm(np.cross(a, b), axis=1), np.einsum("ij,ij->i", a, b))
+    twist = np.maximum(*kin.pose_error(X[:, :2], X[:, 1:])[1].T)
+    linear = np.array([ev.instr == nxt.instr == "MoveL" for ev, nxt, _ in found])
+    straight = linear & (turn < BENT_ANGLE) & (twist < BENT_ANGLE)  # turn: pi if it reverses
+    radius: dict = {}  # zonedata as written -> mm
+    for k in np.flatnonzero(~straight):
+        ev, angle = found[k][0], turn[k]
+        if ev.zone not in radius:
+            radius[ev.zone] = rd.as_zonedata(ev.zone)
+        zone = radius[ev.zone]
+        if linear[k] and contact_of(ev.routine) != NO_CONTACT and zone <= BLEND:
+            continue
+        issues.add(ev.file, ev.line, f"{ev.instr} in {ev.routine}: zone of {zone:g} mm "
+                                     f"where the path bends ({np.degrees(angle):.1f} deg): "
+                                     "its corner path is not the checked path (only a "
+                                     "path's blends in what its routine may touch, up to "
+                                     f"{BLEND:g} mm, may bend; elsewhere a zone must lie "
+                                     "on a straight line, or the move end fine)")
 
 
 def _fresh_moves(cell: Cell, steps, contact_of):
