@@ -16,8 +16,9 @@ configuration. A dwell is a WaitTime, its planned seconds rounded as the program
 them.
 
 The reason given for a phase is the likely one, from how the planner times it and the sign
-of the difference. On portrait_250 the cycles agree within 2 %: the paint reads 7 % faster
-as written (the planner slows at the wrist's turns), the transfers 3 %.
+of the difference. On portrait_250 the cycles agree within 2.3 %: the paint reads 7 %
+faster as written (the planner slows at the wrist's turns), the transfers 3 %; on the
+astronaut of the README's job the paint reads 21 % faster, the cycle 4.7 %.
 """
 
 from __future__ import annotations
@@ -37,7 +38,8 @@ _REASONS = {
                    "the same limits only as far as the move reaches",
     "slower paths": "along a path the planner slows where joint accelerations bind (tight "
                     "turns, the wrist turning); the program's model runs each move at its "
-                    "programmed speed",
+                    "programmed speed, and a controller has to slow there too, so for such a "
+                    "phase the planner's figure is the likelier",
     "both jerk-limited": "transfers: the planner's Ruckig moves and the program's model "
                          "both ramp with the jerk limit at every stop",
     "as planned": "WaitTime: the planned dwell, as written",
