@@ -71,6 +71,20 @@ def test_the_bound_at_the_programs_speeds_is_the_tip_arc_at_that_speed():
     assert at_speeds == pytest.approx(2.0 * r / (0.1 + SPEED_SLACK), rel=1e-3)
 
 
+def test_the_bound_at_the_programs_speeds_takes_each_move_at_its_own_speed():
+    """The same arc stated as two moves, the second at half the speed: each chord at its
+    own speed (plus the slack) is longer than the whole arc at the faster one."""
+    move = _AtTheLimits(2.0)
+    q = move.eval([move.duration / 2, move.duration])[0]
+    X = kin.fk_tcp(CELL.arm, np.vstack([np.zeros((1, 6)), q]), CELL.tool.X_FT)
+    targets = (Target(X[1], q[0], "AbsJ", 0.1, None), Target(X[2], q[1], "AbsJ", 0.05, None))
+    seg = Segment(Phase.TRAVEL, 0.0, move, targets, NO_CONTACT)
+    _, at_speeds = segment_bounds(seg, CELL)
+    chords = np.linalg.norm(np.diff(X[:, :3, 3], axis=0), axis=1)
+    assert at_speeds == pytest.approx(chords[0] / (0.1 + SPEED_SLACK)
+                                      + chords[1] / (0.05 + SPEED_SLACK), rel=1e-9)
+
+
 @pytest.fixture(scope="module")
 def planned():
     """Six portrait strokes planned in the default cell (TOPP-RA and ruckig timing)."""

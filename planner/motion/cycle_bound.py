@@ -14,11 +14,12 @@ could still win, and a ratio near 1 says the time is in the paths themselves. Pe
 The issue's bound leaves the cell's TCP speeds out of every phase but painting, so where the
 cell asks for slow moves (50 mm/s in and out of paint, water and sponge) no timing can come
 near it. The second bound adds them: the tip's path at most at the fastest speed its targets
-state, plus SPEED_SLACK (a joint move's target holds the TCP speed its validated timing
-peaks at; a recorded speed profile's targets hold its mean over each move, to the nearest
-mm/s, and over a segment the tip's mean speed cannot exceed the largest of those). That
-bound is what the program's own paths and speeds allow, so cycle / it is what fly-by and
-faster ramps could still win.
+state, and each move's chord (from the target before to its own) at most at the speed that
+target states, each plus SPEED_SLACK (a joint move's target holds the TCP speed its
+validated timing peaks at; a speed profile's targets hold its mean over each move, to the
+nearest mm/s, and the tip's time over a move is at least its length over that mean: the
+profile is linear along it and 1/v convex). That bound is what the program's own paths and
+speeds allow, so cycle / it is what fly-by and faster ramps could still win.
 """
 
 from __future__ import annotations
@@ -96,8 +97,10 @@ def _distinct_bounds(segments, cell: Cell) -> tuple[np.ndarray, np.ndarray]:
             plain[k] = max(plain[k], tip_length / cell.motion.paint_speed)
         at_speeds[k] = plain[k]
         if seg.targets:
-            v = max(t.speed for t in seg.targets) + SPEED_SLACK
-            at_speeds[k] = max(plain[k], tip_length / v)
+            v = np.array([t.speed for t in seg.targets]) + SPEED_SLACK
+            p = np.vstack([tip[starts[k]], [t.X_BT[:3, 3] for t in seg.targets]])
+            chords = np.linalg.norm(np.diff(p, axis=0), axis=1)
+            at_speeds[k] = max(plain[k], tip_length / v.max(), float((chords / v).sum()))
     return plain, at_speeds
 
 
