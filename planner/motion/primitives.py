@@ -32,7 +32,7 @@ from cell.contact import SPONGE, WATER, Contact, paint_cup
 from cell.frames import tool_down
 from cell.layout import Cell, CupSpec
 from planner.motion.program import Phase
-from planner.motion.tool_motion import ToolMotion, with_speed_steps
+from planner.motion.tool_motion import ToolMotion, piece_speed, with_speed_steps
 from planner.ordering.operations import SPONGE_STATION, Station, StationKind, cup_station
 
 
@@ -75,9 +75,8 @@ def _chain(cell: Cell, points: list, stop_after: list[int], phase: Phase, surfac
     if m.slow_height is not None:
         X, stops, profiles = with_speed_steps(X, stops, surface + m.slow_height, range(n),
                                               m.travel_speed, m.approach_speed)
-    speeds = tuple(m.approach_speed if v is None else float(np.max(v)) for v in profiles)
-    return ToolMotion(X, stops, (phase,) * n, speeds, tuple(dwells), contact,
-                      tuple(profiles) if any(v is not None for v in profiles) else ())
+    speeds = tuple(piece_speed(v, m.approach_speed) for v in profiles)
+    return ToolMotion(X, stops, (phase,) * n, speeds, tuple(dwells), contact, tuple(profiles))
 
 
 def _cup_levels(cup: CupSpec, cell: Cell):

@@ -111,10 +111,7 @@ def _bends(path: JointPath, arm: ArmModel, X_FT: np.ndarray, limit: _SpeedLimit)
     piece = np.minimum(np.searchsorted(path.piece_bounds[:, 1], np.arange(len(c))),
                        len(limit.speeds) - 1)
     curv = np.maximum(np.abs(2 * c[:, 2]), np.abs(2 * c[:, 2] + 6 * c[:, 3] * h[:, None]))
-    x = np.min((arm.max_velocity / (np.abs(c[:, 1]) + 1e-12)) ** 2, axis=1)
-    dpds = tcp_rate(arm, X_FT, c[:, 0], c[:, 1])
-    speed = limit.at(path.knots[:len(c)], piece)
-    x = np.minimum(np.minimum(x, (speed / np.maximum(dpds, 1e-9)) ** 2), _X_CAP)
+    x = _x_cap(arm, X_FT, limit, path.knots[:len(c)], piece, c[:, 0], c[:, 1])
     share = np.max(curv * x[:, None] / arm.max_acceleration, axis=1)
     n = np.clip(np.ceil(share / _BEND_SHARE), 1, _BEND_SPLITS).astype(int)
     i = np.repeat(np.arange(len(n)), n - 1)
@@ -122,17 +119,21 @@ def _bends(path: JointPath, arm: ArmModel, X_FT: np.ndarray, limit: _SpeedLimit)
     return path.knots[i] + k / np.repeat(n, n - 1) * h[i]
 
 
+def _x_cap(arm: ArmModel, X_FT: np.ndarray, limit: _SpeedLimit, s: np.ndarray,
+           piece: np.ndarray, q: np.ndarray, dq: np.ndarray) -> np.ndarray:
+    """The largest x = sdot^2 the joint speeds and the TCP speed allow at path points s (in
+    their pieces), where the path is at q with dq/ds = dq."""
+    x = np.min((arm.max_velocity / (np.abs(dq) + 1e-12)) ** 2, axis=1)
+    tip = limit.at(s, piece) / np.maximum(tcp_rate(arm, X_FT, q, dq), 1e-9)
+    return np.minimum(np.minimum(x, tip ** 2), _X_CAP)
+
+
 def _x_at_ends(path: JointPath, arm: ArmModel, X_FT: np.ndarray,
                limit: _SpeedLimit) -> np.ndarray:
-    """The largest x = sdot^2 the joint speeds and the TCP speed allow at each piece's start
-    and end (K, 2): how fast its ramps can get."""
+    """`_x_cap` at each piece's start and end (K, 2): how fast its ramps can get."""
     k = np.repeat(np.arange(len(path.joins) - 1), 2)
     s = np.column_stack([path.joins[:-1], path.joins[1:]]).ravel()
-    d1 = path.eval(s, 1, k)
-    x = np.min((arm.max_velocity * JOINT_SAFETY / (np.abs(d1) + 1e-12)) ** 2, axis=1)
-    tip = limit.at(s, k) * TIP_SAFETY / np.maximum(tcp_rate(arm, X_FT, path.eval(s, 0, k), d1),
-                                                   1e-9)
-    return np.minimum(np.minimum(x, tip ** 2), _X_CAP).reshape(-1, 2)
+    return _x_cap(arm, X_FT, limit, s, k, path.eval(s, 0, k), path.eval(s, 1, k)).reshape(-1, 2)
 
 
 def _ramp_distance(t: np.ndarray, a: np.ndarray, T: float) -> np.ndarray:

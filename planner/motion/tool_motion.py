@@ -76,11 +76,15 @@ def canvas_motion(cell: Cell, X_CT: np.ndarray, first: int, last: int,
         X_CT, stops, steps = with_speed_steps(X_CT, stops, m.slow_height, (0, 2),
                                               m.travel_speed, m.approach_speed)
         profiles = [steps[0], profile, steps[2]]
-    speeds = [m.approach_speed if v is None else float(np.max(v)) for v in profiles]
-    speeds[1] = paint
-    return ToolMotion(cell.canvas.X_BC @ X_CT, stops, phases, tuple(speeds),
-                      (0.0,) * len(stops), CANVAS,
-                      tuple(profiles) if any(v is not None for v in profiles) else ())
+    speeds = (piece_speed(profiles[0], m.approach_speed), paint,
+              piece_speed(profiles[2], m.approach_speed))
+    return ToolMotion(cell.canvas.X_BC @ X_CT, stops, phases, speeds, (0.0,) * len(stops),
+                      CANVAS, tuple(profiles))
+
+
+def piece_speed(profile: np.ndarray | None, speed: float) -> float:
+    """A piece's speed: its profile's largest value, or `speed` where it has none."""
+    return speed if profile is None else float(np.max(profile))
 
 
 def with_speed_steps(X: np.ndarray, stops, slow_z: float, pieces, fast: float, slow: float):
