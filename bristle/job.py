@@ -38,6 +38,7 @@ __all__ = ["JobError", "JobOptions", "JobResult", "Simulation", "check", "load_c
 
 ORDERS = ("input", "greedy", "optimised")
 PICTURE_NICENESS = 10  # plan's picture worker below the job's priority (Unix nice)
+CHECK_SPLIT = 100  # strokes from which `check` makes half the tool motions in a worker
 CONTROLLERS = ("irc5", "omnicore")
 
 
@@ -146,22 +147,36 @@ def make_plan(strokes, cell=None, options: JobOptions = DEFAULTS, progress: bool
 
 
 def plan_motion(plan, cell=None, scene=None, options: JobOptions = DEFAULTS,
-                progress: bool = False):
+                progress: bool = False, pool=None):
     """The timed program (`planner.motion.program.Program`) of a plan; raises
-    `planner.motion.planning.MotionError` (a UserError) listing what cannot be done."""
+    `planner.motion.planning.MotionError` (a UserError) listing what cannot be done.
+    `pool`: the job's workers (`motion_pool`), else the options' number are started."""
     from planner.motion.planning import plan_motion as timed
 
-    return timed(plan, _cell(cell), scene, progress=progress, workers=options.worker_count())
+    return timed(plan, _cell(cell), scene, progress=progress, workers=options.worker_count(),
+                 pool=pool)
+
+
+def motion_pool(plan, cell, scene, options: JobOptions = DEFAULTS):
+    """The worker processes (`planner.motion.pool.MotionPool`, a context manager) that plan
+    the motion of `plan`, then verify its program or check it densely: started once for
+    the job, they build their scenes while the motion stage makes the tool paths."""
+    from planner.motion.planning import pool_items
+    from planner.motion.pool import MotionPool
+
+    return MotionPool(cell, scene, None, options.worker_count(), pool_items(plan))
 
 
 def post(program, out_dir, cell=None, scene=None, options: JobOptions = DEFAULTS,
-         verify: bool = True, progress: bool = False):
+         verify: bool = True, progress: bool = False, pool=None):
     """Write the program as RAPID into `out_dir` and verify what was written
-    (`postprocess.rapid.post.PostResult`; `ok` False when the replay found problems)."""
+    (`postprocess.rapid.post.PostResult`; `ok` False when the replay found problems), with
+    the job's `pool` (`motion_pool`) where given."""
     from postprocess.rapid.post import post_program
 
     return post_program(program, _cell(cell), out_dir, options.rapid(), scene=scene,
-                        verify=verify, progress=progress, workers=options.worker_count())
+                        verify=verify, progress=progress, workers=options.worker_count(),
+                        pool=pool)
 
 
 def verify(path, cell=None, scene=None, restarts: bool = True, progress: bool = False,
@@ -218,7 +233,7 @@ def run(strokes, out=None, cell=None, options: JobOptions = DEFAULTS, scene=None
     reference of the hand's fidelity figures (default: the strokes as given)."""
     from common.atomic import write_text
     from planner.motion.cycle_bound import bound_text
-    from postprocess.pictures.cycle_time import breakdown_table, cycle_time_chart
+    from postprocess.pictures.cycle_time import Timeline, breakdown_table, cycle_time_chart
 
     started = time.perf_counter()
     cell = _cell(cell)
@@ -249,13 +264,19 @@ def run(strokes, out=None, cell=None, options: JobOptions = DEFAULTS, scene=None
             to_paint, lines = hand_plan(plan, hand, cell, scene)
             report += ["", *lines]
         if options.motion:
-            program = plan_motion(to_paint, cell, scene, options, progress)
-            report += ["", "predicted cycle time by phase:", breakdown_table(program),
-                       bound_text(program, cell)]
+            with motion_pool(to_paint, cell, scene, options) as pool:
+                program = plan_motion(to_paint, cell, scene, options, progress, pool)
+                if out is not None:
+                    chart = submit(cycle_time_chart, Timeline.of(program),
+                                   out / "cycle_time.png",
+                                   f"{Path(name).name}: cycle time by phase")
+                    written.append(out / "cycle_time.png")
+                report += ["", "predicted cycle time by phase:", breakdown_table(program),
+                           bound_text(program, cell)]
+                posted = post_verified(program, out, cell, scene, options, report, written,
+                                       progress, pool)
             if out is not None:
-                written.append(cycle_time_chart(program, out / "cycle_time.png",
-                                                f"{Path(name).name}: cycle time by phase"))
-            posted = post_verified(program, out, cell, scene, options, report, written, progress)
+                chart.result()
         if hand is not None:
             from bristle.hand import hand_figures
 
@@ -272,7 +293,7 @@ def run(strokes, out=None, cell=None, options: JobOptions = DEFAULTS, scene=None
 
 
 def post_verified(program, out: Path | None, cell, scene, options: JobOptions, report: list[str],
-                  written: list[Path], progress: bool = False):
+                  written: list[Path], progress: bool = False, pool=None):
     """Post and verify a program into out/rapid (a scratch folder when out is None), adding
     the verification to `report`; a program that fails it is moved to out/rapid.rejected.
     The post's result (`postprocess.rapid.post.PostResult`)."""
@@ -280,7 +301,7 @@ def post_verified(program, out: Path | None, cell, scene, options: JobOptions, r
 
     with tempfile.TemporaryDirectory() as scratch:
         rapid = out / "rapid" if out is not None else Path(scratch) / "rapid"
-        posted = post(program, rapid, cell, scene, options, progress=progress)
+        posted = post(program, rapid, cell, scene, options, progress=progress, pool=pool)
     report += ["", "verification of the program as written:", posted.report.summary()]
     rows = phase_times(program, posted.report.moves)
     if rows:
@@ -322,7 +343,7 @@ def simulate(strokes, out=None, cell=None, options: JobOptions = DEFAULTS, scene
     animation of the robot painting."""
     from common.atomic import write_text
     from planner.motion.program_check import check_program
-    from postprocess.pictures.cycle_time import cycle_time_chart
+    from postprocess.pictures.cycle_time import Timeline, cycle_time_chart
 
     cell = _cell(cell)
     strokes = _stroke_set(strokes, cell)
@@ -330,15 +351,19 @@ def simulate(strokes, out=None, cell=None, options: JobOptions = DEFAULTS, scene
         from cell.scene import build_scene
         scene = build_scene(cell)
     plan = make_plan(strokes, cell, options, progress)
-    program = plan_motion(plan, cell, scene, options, progress)
-    result = check_program(program, cell, scene, rate=check_rate, progress=progress,
-                           workers=options.worker_count())
     written = []
+    with _beside(out is not None) as submit, motion_pool(plan, cell, scene, options) as pool:
+        program = plan_motion(plan, cell, scene, options, progress, pool)
+        if out is not None:
+            out = Path(out)
+            name = Path(strokes.source).name if strokes.source else "strokes"
+            chart = submit(cycle_time_chart, Timeline.of(program), out / "cycle_time.png",
+                           f"{name}: cycle time by phase")
+            written.append(out / "cycle_time.png")
+        result = check_program(program, cell, scene, rate=check_rate, progress=progress,
+                               pool=pool)
     if out is not None:
-        out = Path(out)
-        name = Path(strokes.source).name if strokes.source else "strokes"
-        written.append(cycle_time_chart(program, out / "cycle_time.png",
-                                        f"{name}: cycle time by phase"))
+        chart.result()
         write_text(out / "program_check.txt", str(result) + "\n")
         written.append(out / "program_check.txt")
         if animation:
@@ -355,22 +380,33 @@ def check(strokes=None, out=None, cell=None, scene=None, map_step: float = 0.005
     (`planner.motion.reach_check.CheckReport`)? strokes None: the cell alone, on a grid of
     short strokes over the canvas. In `out`, the reach map and the report.
 
-    The reach map and its picture need the cell alone, so on a machine with a second core
-    they are made in a worker process while this one checks the strokes: the map, its
-    picture and matplotlib's import were about 1 s of a 4 s check of 250 strokes here."""
+    On a machine with a second core, a worker process makes the second half of the tool
+    motions while this one makes the first half and builds its scene, then the reach map
+    and its picture, which need the cell alone, while this one checks the strokes (250
+    strokes here: the motions were 1.0 s of a 3 s check, the map, its picture and
+    matplotlib's import about 1 s)."""
     from common.atomic import write_text
-    from planner.motion.reach_check import canvas_strokes, check_strokes, reach_map
+    from planner.motion.reach_check import (canvas_strokes, check_motions, check_ops,
+                                            reach_map, tool_motions)
     from postprocess.pictures.reach_map import reach_map_png
 
     cell = _cell(cell)
     given = strokes is not None
     strokes = _stroke_set(strokes, cell) if given else canvas_strokes(cell, 0.025)
-    with _beside(out is not None) as submit:
+    split = len(strokes) >= CHECK_SPLIT
+    with _beside(out is not None or split, preload=False) as submit:
+        submit(_ready)  # the worker starts while the strokes are split into passes
+        ops = check_ops(strokes, cell)
+        half = len(ops) // 2 if split else len(ops)
+        theirs = submit(tool_motions, cell, ops[half:])
         rmap = submit(reach_map, cell, map_step) if out is not None else None
+        if out is not None:
+            submit(_load_pyplot)
+        motions = tool_motions(cell, ops[:half])
         if scene is None:
             from cell.scene import build_scene
             scene = build_scene(cell)
-        report = check_strokes(strokes, cell, scene)
+        report = check_motions(len(strokes), ops, motions + theirs.result(), cell, scene)
         if out is not None:
             out = Path(out)
             picture = submit(reach_map_png, rmap.result(), out / "reach_map.png",
@@ -381,19 +417,20 @@ def check(strokes=None, out=None, cell=None, scene=None, map_step: float = 0.005
 
 
 @contextlib.contextmanager
-def _beside(wanted: bool, niceness: int = 0) -> Iterator[Callable[..., Future]]:
+def _beside(wanted: bool, niceness: int = 0,
+            preload: bool = True) -> Iterator[Callable[..., Future]]:
     """`submit(fn, *args)` for the job's pictures, drawn beside its own work: where wanted
     and a second core is usable, in a spawned worker (`niceness` below this process: a
-    worker whose pictures nobody waits for draws in the time the job leaves a core idle);
-    else here, at once. Everything submitted is finished on leaving, even when the job
-    fails."""
+    worker whose pictures nobody waits for draws in the time the job leaves a core idle;
+    `preload`: matplotlib loaded before its first job); else here, at once. Everything
+    submitted is finished on leaving, even when the job fails."""
     from planner.motion.pool import spawned_workers, usable_cores
 
     if not wanted or usable_cores() < 2:
         yield _here
         return
     submitted: list[Future] = []
-    with spawned_workers(1, _start_picture_worker, (niceness,)) as worker:
+    with spawned_workers(1, _start_picture_worker, (niceness, preload)) as worker:
         def submit(fn, *args) -> Future:
             submitted.append(worker.submit(fn, *args))
             return submitted[-1]
@@ -404,20 +441,30 @@ def _beside(wanted: bool, niceness: int = 0) -> Iterator[Callable[..., Future]]:
             wait(submitted)
 
 
-def _start_picture_worker(niceness: int) -> None:
-    """matplotlib loaded ahead of the first picture, and the worker's priority lowered."""
-    from common.plotting import pyplot
-
+def _start_picture_worker(niceness: int, preload: bool) -> None:
+    """The worker's priority lowered, and matplotlib loaded ahead of the first picture."""
     if niceness and hasattr(os, "nice"):
         os.nice(niceness)
+    if preload:
+        _load_pyplot()
+
+
+def _load_pyplot() -> None:
+    """matplotlib loaded (about 0.4 s), ahead of a picture to come."""
+    from common.plotting import pyplot
+
     pyplot()
+
+
+def _ready() -> None:
+    """A job that does nothing: the worker process starts at its first job."""
 
 
 def _here(fn, *args) -> Future:
     """fn(*args) called now, as a finished future (the worker's `submit`, in this process)."""
-    done = Future()
-    done.set_result(fn(*args))
-    return done
+    from planner.motion.pool import done_future
+
+    return done_future(fn(*args))
 
 
 def _plan_pictures(out: Path, strokes, plan) -> None:

@@ -33,7 +33,8 @@ from pathlib import Path
 
 import numpy as np
 
-from bristle.job import DEFAULTS, JobError, JobOptions, clear_previous, post_verified
+from bristle.job import (DEFAULTS, JobError, JobOptions, clear_previous, motion_pool,
+                        post_verified)
 from cell.cellfile import load_cell
 from common.errors import Diagnostic, UserError
 from planner.brush_motions.motion import BrushMotion
@@ -250,12 +251,13 @@ def replay(motions: Sequence[BrushMotion], out=None, cell=None,
                           "\n  ".join(map(str, left_out[:20])))
     out = None if out is None else Path(out)
     notes = clear_previous(out) if out is not None else []
-    program = plan_motion(plan, cell, scene, workers=job.worker_count(), progress=progress)
-    report = _head(plan, motions, cell, source, left_out, notes)
-    report += ["", "predicted cycle time by phase (the operator's canvas changes not "
-                   "counted):", breakdown_table(program)]
-    written: list[Path] = []
-    posted = post_verified(program, out, cell, scene, job, report, written, progress)
+    with motion_pool(plan, cell, scene, job) as pool:
+        program = plan_motion(plan, cell, scene, progress=progress, pool=pool)
+        report = _head(plan, motions, cell, source, left_out, notes)
+        report += ["", "predicted cycle time by phase (the operator's canvas changes not "
+                       "counted):", breakdown_table(program)]
+        written: list[Path] = []
+        posted = post_verified(program, out, cell, scene, job, report, written, progress, pool)
     poses = None
     if out is not None:
         rapid = posted.paths[0] if posted.ok else out / "rapid.rejected" / posted.paths[0].name

@@ -154,3 +154,24 @@ def test_the_reach_map_drawn_in_a_worker_is_the_one_drawn_here(tmp_path, strokes
     assert str(there) == str(here) and there.ok
     picture = lambda d: (tmp_path / d / "reach_map.png").read_bytes()  # noqa: E731
     assert picture("worker") == picture("here")
+
+
+def test_the_job_check_split_with_its_worker_gives_the_serial_report(big_cell, strokes,
+                                                                     monkeypatch, tmp_path):
+    """`bristle.check` makes the second half of the tool motions in its worker (forced on
+    these few strokes): the same failures, at the same strokes and points, as one pass."""
+    import bristle.job as job
+    from cell.scene import build_scene
+    from planner.motion import pool
+
+    if pool.usable_cores() < 2:
+        pytest.skip("one usable core: no worker")
+    scene = build_scene(big_cell)
+    monkeypatch.setattr(job, "CHECK_SPLIT", 1)
+    split = job.check(strokes, tmp_path, big_cell, scene)
+    serial = check_strokes(strokes, big_cell, scene)
+    assert split.failed_strokes == [1, 3, 5]
+    assert str(split) == str(serial)
+    assert [(f.stroke, f.point, f.p) for f in split.failures] == \
+        [(f.stroke, f.point, f.p) for f in serial.failures]
+    assert (tmp_path / "reach_map.png").stat().st_size > 10_000

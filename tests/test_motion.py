@@ -22,6 +22,7 @@ from planner.motion.tool_motion import SPEED_STEP
 from planner.ordering.operations import Dip, Dry, Paint, Travel, Wash, Wipe
 from planner.ordering.plan import Plan
 from planner.strokes.synthetic_sets import portrait_strokes, random_strokes
+from postprocess.pictures.cycle_time import Timeline
 from transfer_stub import straight_transfer
 
 
@@ -74,6 +75,9 @@ def test_timeline_is_contiguous_and_follows_the_plan(program, plan):
     assert segs[0].t0 == 0.0
     assert all(b.t0 == pytest.approx(a.t1, abs=1e-12) for a, b in zip(segs[:-1], segs[1:]))
     assert sum(program.breakdown().values()) == pytest.approx(program.cycle_time)
+    chart = Timeline.of(program)  # what the cycle-time chart draws, in the picture worker
+    assert chart.cycle_time == program.cycle_time
+    assert chart.breakdown() == pytest.approx(program.breakdown(), abs=1e-9)
     # The plan's operations, in order, each once (transfers between them added).
     assert [t.op for t in program.ops if not isinstance(t.op, Travel)] == list(plan.ops)
     assert all(isinstance(b.op, Travel) for a, b in zip(program.ops, program.ops[1:])
@@ -279,6 +283,42 @@ def test_worker_processes_plan_the_same_program(plan, cell, scene, program, monk
             assert np.array_equal(x, y)
         assert [(u.q.tolist(), u.X_BT.tolist(), u.speed, u.zone) for u in a.targets] == \
             [(v.q.tolist(), v.X_BT.tolist(), v.speed, v.zone) for v in b.targets]
+
+
+def test_one_pool_of_a_job_plans_checks_and_verifies(plan, cell, scene, program, monkeypatch,
+                                                     tmp_path):
+    """A job's pool (`bristle.job.motion_pool`: two workers, forced on this small plan)
+    serves the motion stage, the dense check and the verifier's share of the moves: its
+    processes start once, and each result is the one of a serial run."""
+    from bristle.job import JobOptions, motion_pool
+    from planner.motion import pool as mp
+    from postprocess.rapid.post import post_program
+    from postprocess.verify import moves
+
+    if mp.usable_cores() < 2:
+        pytest.skip("one usable core: no workers")
+    monkeypatch.setattr(mp, "MIN_ITEMS_PER_WORKER", 1)
+    started, spawn = [], mp.spawned_workers
+    monkeypatch.setattr(mp, "spawned_workers", lambda n, *a: started.append(n) or spawn(n, *a))
+    helpers, check_edges = [], moves._check_edges
+    monkeypatch.setattr(moves, "_check_edges", lambda *a: helpers.append(a[-1]) or
+                        check_edges(*a))
+    with motion_pool(plan, cell, scene, JobOptions(workers=2)) as pool:
+        shared = plan_motion(plan, cell, scene, progress=False, pool=pool)
+        checked = check_program(shared, cell, scene, rate=100.0, pool=pool)
+        posted = post_program(shared, cell, tmp_path / "pool", scene=scene, progress=False,
+                              pool=pool)
+    assert started == [2] and "2 worker(s)" in shared.notes[1]
+    assert helpers == [pool.submit]  # the verifier's share went to the pool's workers
+    assert [(a.phase, a.t0, a.duration) for a in shared.segments] == \
+        [(b.phase, b.t0, b.duration) for b in program.segments]
+    assert str(checked) == str(check_program(program, cell, scene, rate=100.0))
+    serial = post_program(program, cell, tmp_path / "serial", scene=scene, progress=False)
+    assert posted.ok and serial.ok
+    assert (posted.report.queries, posted.report.exact_queries, posted.report.cycle_time) == \
+        (serial.report.queries, serial.report.exact_queries, serial.report.cycle_time)
+    assert [(m.line, m.seconds) for m in posted.report.moves] == \
+        [(m.line, m.seconds) for m in serial.report.moves]
 
 
 @pytest.mark.parametrize("cpus, affinity, load, expected", [

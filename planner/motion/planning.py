@@ -34,6 +34,7 @@ frame.
 
 from __future__ import annotations
 
+import contextlib
 import time
 from collections import Counter
 from dataclasses import dataclass, replace
@@ -152,11 +153,13 @@ def home(cell: Cell) -> np.ndarray:
 def _jobs(plan, cell: Cell, spec: prim.PrimitiveSpec) -> list[_Job]:
     """The plan's operations that move the brush along a tool path, and the canvas changes
     (not travel)."""
-    jobs = []
+    jobs, motions = [], {}  # a repeated operation's motion (every dip in one cup) made once
     for i, op in enumerate(plan.ops):
-        motion = tool_motion(cell, op, spec)
-        if motion is not None or isinstance(op, ChangeCanvas):
-            jobs.append(_Job(i, op, motion, _motion_key(i, op)))
+        key = _motion_key(i, op)
+        if key not in motions:
+            motions[key] = tool_motion(cell, op, spec)
+        if motions[key] is not None or isinstance(op, ChangeCanvas):
+            jobs.append(_Job(i, op, motions[key], key))
     return jobs
 
 
@@ -215,6 +218,11 @@ def _timed_segments(state: dict, job: _Job, ik: path_ik.PathIK) -> list[Segment]
 
 
 def _planned_transfer(state: dict, q_a: np.ndarray, q_b: np.ndarray):
+    """A transfer by the pool's planner (None: `planner.motion.transfer.plan_transfer`)."""
+    if state["transfer"] is None:
+        from planner.motion.transfer import plan_transfer
+
+        return plan_transfer(state["scene"], q_a, q_b)
     return state["transfer"](state["scene"], q_a, q_b)
 
 
@@ -238,14 +246,24 @@ def _travel_into(plan, jobs: list[_Job], j: int) -> Travel:
     return Travel(place_of(jobs[j - 1].op, end=True) if j > 0 else HOME, end)
 
 
+def pool_items(plan) -> int:
+    """How many items the motion stage gives its workers: each distinct motion to time, and
+    a transfer into each operation (`planner.motion.pool.MotionPool`'s expected_items)."""
+    moving = [(i, op) for i, op in enumerate(plan.ops) if not isinstance(op, Travel)]
+    return len(moving) + len({_motion_key(i, op) for i, op in moving
+                              if not isinstance(op, ChangeCanvas)})
+
+
 def plan_motion(plan, cell: Cell, scene=None, progress: bool = True, transfer=None,
-                spec: prim.PrimitiveSpec = prim.DEFAULT_SPEC, workers: int = 1) -> Program:
+                spec: prim.PrimitiveSpec = prim.DEFAULT_SPEC, workers: int = 1,
+                pool=None) -> Program:
     """The timed program of a plan (see the module notes). Raises MotionError listing every
     operation that cannot be executed, `timing.TimingError` if TOPP-RA fails.
 
     `workers` > 1 times the paths and plans the transfers in that many processes
     (`planner.motion.pool`; `transfer` must then pickle, as module-level functions do);
-    the program is the same whatever the number."""
+    the program is the same whatever the number. `pool`: a `MotionPool` already started
+    (for `scene`, with its own `transfer`) to do that in, instead of `workers` new ones."""
     from planner.motion.pool import MotionPool
 
     if scene is None:
@@ -253,6 +271,17 @@ def plan_motion(plan, cell: Cell, scene=None, progress: bool = True, transfer=No
         scene = build_scene(cell)
     if transfer is None:
         from planner.motion.transfer import plan_transfer as transfer
+    with contextlib.ExitStack() as stack:
+        if pool is None:  # its workers build their scenes while the tool paths and IK run here
+            pool = stack.enter_context(MotionPool(cell, scene, transfer, workers,
+                                                  pool_items(plan)))
+        return _timed_program(plan, cell, scene, pool, spec, progress)
+
+
+def _timed_program(plan, cell: Cell, scene, pool, spec: prim.PrimitiveSpec,
+                   progress: bool) -> Program:
+    """`plan_motion`, with the timing and the transfers in `pool`."""
+    clock = [time.perf_counter()]
     jobs = _jobs(plan, cell, spec)
     unique = {}
     for job in jobs:
@@ -260,31 +289,28 @@ def plan_motion(plan, cell: Cell, scene=None, progress: bool = True, transfer=No
             unique.setdefault(job.key, job)
     keys = list(unique)
     home_X = home(cell)
-    clock = [time.perf_counter()]
-    with MotionPool(cell, scene, transfer, workers, len(keys) + len(jobs)) as pool:
-        # the workers build their scenes while IK runs here
-        solved = path_ik.solve_paths(cell, [home_X] + [unique[k].motion.X_BT for k in keys],
-                                     scene, [NO_CONTACT] + [unique[k].motion.contact
-                                                            for k in keys])
-        failures = [operation_problem(unique[k].op, r.failure, cell)
-                    for k, r in zip(keys, solved[1:]) if not r.ok]
-        if not solved[0].ok:
-            failures.insert(0, operation_problem(None, solved[0].failure, cell))
-        if failures:
-            raise MotionError(failures)
-        ik = dict(zip(keys, solved[1:]))
-        slowdown = _scale_replays(cell, unique, ik)
-        q_home = solved[0].q[0]
-        clock.append(time.perf_counter())
-        cache = dict(zip(keys, pool.map(_timed_segments, [(unique[k], ik[k]) for k in keys],
-                                        "timing", progress)))
-        cache[(ChangeCanvas,)] = [Segment(Phase.CANVAS_CHANGE, 0.0, timing.Hold(q_home, 0.0), (),
-                                          NO_CONTACT)]
-        clock.append(time.perf_counter())
-        moves = _moves(jobs, cache, q_home)
-        planned = pool.map(_planned_transfer, [(q_a, q_b) for _, q_a, q_b in moves],
-                           "transfers", progress)
-        clock.append(time.perf_counter())
+    solved = path_ik.solve_paths(cell, [home_X] + [unique[k].motion.X_BT for k in keys],
+                                 scene, [NO_CONTACT] + [unique[k].motion.contact
+                                                        for k in keys])
+    failures = [operation_problem(unique[k].op, r.failure, cell)
+                for k, r in zip(keys, solved[1:]) if not r.ok]
+    if not solved[0].ok:
+        failures.insert(0, operation_problem(None, solved[0].failure, cell))
+    if failures:
+        raise MotionError(failures)
+    ik = dict(zip(keys, solved[1:]))
+    slowdown = _scale_replays(cell, unique, ik)
+    q_home = solved[0].q[0]
+    clock.append(time.perf_counter())
+    cache = dict(zip(keys, pool.map(_timed_segments, [(unique[k], ik[k]) for k in keys],
+                                    "timing", progress)))
+    cache[(ChangeCanvas,)] = [Segment(Phase.CANVAS_CHANGE, 0.0, timing.Hold(q_home, 0.0), (),
+                                      NO_CONTACT)]
+    clock.append(time.perf_counter())
+    moves = _moves(jobs, cache, q_home)
+    planned = pool.map(_planned_transfer, [(q_a, q_b) for _, q_a, q_b in moves],
+                       "transfers", progress)
+    clock.append(time.perf_counter())
     into = {j: tr for (j, _, _), tr in zip(moves, planned)}
     ops: list[TimedOp] = []
     t = 0.0
@@ -302,7 +328,7 @@ def plan_motion(plan, cell: Cell, scene=None, progress: bool = True, transfer=No
     notes = (f"transfers: {', '.join(f'{n} {m}' for m, n in sorted(methods.items()))}",
              f"transfer planning: {sum(tr.plan_time for tr in planned):.1f} s "
              f"in {len(planned)} transfers, {pool.workers} worker(s)",
-             f"wall time: IK {ik_s:.1f} s (the workers start meanwhile), timing "
+             f"wall time: tool paths and IK {ik_s:.1f} s (the workers start meanwhile), timing "
              f"{timing_s:.1f} s ({len(keys)} paths), transfers {transfer_s:.1f} s, assembly "
              f"{assembly_s:.1f} s")
     return Program(tuple(ops), plan.source, plan.source_sha256, cell.name, notes)

@@ -23,7 +23,7 @@ from __future__ import annotations
 import contextlib
 import gc
 import os
-from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures import Future, ProcessPoolExecutor
 from multiprocessing import get_context
 from typing import Callable, Iterator, Sequence
 
@@ -97,6 +97,13 @@ def _start_worker(cell, transfer) -> None:
     _worker_state.update(cell=cell, scene=build_scene(cell), transfer=transfer)
 
 
+def done_future(result) -> Future:
+    """A finished future holding `result` (what work submitted where it runs at once gives)."""
+    done = Future()
+    done.set_result(result)
+    return done
+
+
 def _call(job):
     fn, args = job
     return fn(_worker_state, *args)
@@ -104,7 +111,9 @@ def _call(job):
 
 class MotionPool:
     """Maps a function `fn(state, *args)` over argument tuples, in workers or here; `state`
-    is {'cell', 'scene', 'transfer'}. Use as a context manager."""
+    is {'cell', 'scene', 'transfer'}. Use as a context manager. A job opens one for all its
+    stages (motion, the verifier's or the dense check's share), so its workers start
+    once, while it orders the strokes, and not again for each stage."""
 
     def __init__(self, cell, scene, transfer, workers: int, expected_items: int):
         self.local = {"cell": cell, "scene": scene, "transfer": transfer}
@@ -123,6 +132,12 @@ class MotionPool:
 
     def __exit__(self, *exc) -> None:
         self._stack.close()
+
+    def submit(self, fn: Callable, *args) -> Future:
+        """fn(state, *args) in a worker (here, at once, without workers), a future back."""
+        if self._executor is None:
+            return done_future(fn(self.local, *args))
+        return self._executor.submit(_call, (fn, args))
 
     def map(self, fn: Callable, items: Sequence[tuple], desc: str, progress: bool) -> list:
         """[fn(state, *item) for item in items], with a progress bar."""

@@ -21,6 +21,7 @@ violations; `str()` is the report `bristle simulate` writes to program_check.txt
 
 from __future__ import annotations
 
+import contextlib
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -161,11 +162,11 @@ class _CollisionBatches:
 
 
 def check_program(program: Program, cell: Cell, scene=None, rate: float = 250.0,
-                  progress: bool = False, workers: int = 1) -> ProgramCheck:
+                  progress: bool = False, workers: int = 1, pool=None) -> ProgramCheck:
     """Sample every segment at `rate` Hz; see the module notes. Without a scene, no
     collision check (the report says 0 collision-checked samples). The segments are checked
-    CHUNK at a time, in `workers` processes (`planner.motion.pool`); the report is the same
-    for any number."""
+    CHUNK at a time, in `workers` processes (`planner.motion.pool`), or in `pool`, a
+    `MotionPool` already started for `scene`; the report is the same for any number."""
     from planner.motion.pool import MotionPool
 
     # the workers need no targets but the speed limit they state (a third of the pickle)
@@ -174,7 +175,9 @@ def check_program(program: Program, cell: Cell, scene=None, rate: float = 250.0,
     owner = [timed.op for timed in program.ops for _ in timed.segments]
     chunks = [(lo, segments[lo:lo + CHUNK], limits[lo:lo + CHUNK], owner[lo:lo + CHUNK], rate,
                scene is not None) for lo in range(0, len(segments), CHUNK)]
-    with MotionPool(cell, scene, None, workers, len(segments)) as pool:
+    with contextlib.ExitStack() as stack:
+        if pool is None:
+            pool = stack.enter_context(MotionPool(cell, scene, None, workers, len(segments)))
         parts = pool.map(_check_chunk, chunks, "dense check", progress)
     worst = {k: Worst() for k in RATIO_KINDS}
     violations = []  # (segment, order within it, what)

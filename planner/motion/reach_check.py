@@ -88,9 +88,28 @@ def canvas_strokes(cell: Cell, step: float) -> list[Stroke]:
 def check_strokes(strokes, cell: Cell, scene=None, suggest: bool = True,
                   spec: prim.PrimitiveSpec = prim.DEFAULT_SPEC) -> CheckReport:
     """Check every stroke and primitive (see the module notes); scene None: no collisions."""
-    ops = [Paint(part, i) for i, s in enumerate(strokes)
-           for part in split_into_passes(s, cell.tool.brush)] + primitive_ops(cell)
-    motions = [tool_motion(cell, op, spec) for op in ops]
+    ops = check_ops(strokes, cell)
+    return check_motions(len(strokes), ops, tool_motions(cell, ops, spec), cell, scene,
+                         suggest)
+
+
+def check_ops(strokes, cell: Cell) -> list[Operation]:
+    """What `check_strokes` checks: each stroke's passes, as the plan paints them, then
+    every primitive."""
+    return [Paint(part, i) for i, s in enumerate(strokes)
+            for part in split_into_passes(s, cell.tool.brush)] + primitive_ops(cell)
+
+
+def tool_motions(cell: Cell, ops: list[Operation],
+                 spec: prim.PrimitiveSpec = prim.DEFAULT_SPEC) -> list:
+    """The operations' tool motions (`planner.motion.planning.tool_motion`); pure geometry,
+    so `bristle check` makes part of them in its picture worker while it builds its scene."""
+    return [tool_motion(cell, op, spec) for op in ops]
+
+
+def check_motions(n_strokes: int, ops: list[Operation], motions: list, cell: Cell, scene=None,
+                  suggest: bool = True) -> CheckReport:
+    """`check_strokes` of operations and their tool motions (`check_ops`, `tool_motions`)."""
     solved = path_ik.solve_paths(cell, [m.X_BT for m in motions], scene,
                                  [m.contact for m in motions])
     X_CB = np.linalg.inv(cell.canvas.X_BC)
@@ -104,7 +123,7 @@ def check_strokes(strokes, cell: Cell, scene=None, suggest: bool = True,
     arm = cell.arm
     margin = np.minimum(q[:, :5] - arm.lower[:5], arm.upper[:5] - q[:, :5])
     suggestions = _suggestions(cell, ops, motions, solved) if suggest and failures else ()
-    return CheckReport(tuple(failures), len(strokes), len(motions), len(q),
+    return CheckReport(tuple(failures), n_strokes, len(motions), len(q),
                        float(np.abs(q[:, 4]).min(initial=np.pi)),
                        float(margin.min(initial=np.pi)), suggestions)
 

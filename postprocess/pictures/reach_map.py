@@ -26,12 +26,12 @@ def reach_map_png(rmap: ReachMap, path: str | Path, strokes=(), report: CheckRep
 
     failed = set(report.failed_strokes) if report is not None else set()
     u, v = rmap.u * 1e3, rmap.v * 1e3
-    fig, ax = plt.subplots(figsize=(7.5, 6.5), layout="constrained")
     du, dv = (u[1] - u[0] if len(u) > 1 else 1.0), (v[1] - v[0] if len(v) > 1 else 1.0)
     extent = (u[0] - du / 2, u[-1] + du / 2, v[0] - dv / 2, v[-1] + dv / 2)
+    fig, ax, bar = _layout(plt, (extent[3] - extent[2]) / (extent[1] - extent[0]))
     image = ax.imshow(np.degrees(rmap.margin), origin="lower", extent=extent, cmap="viridis",
                       vmin=0.0, interpolation="nearest")
-    fig.colorbar(image, ax=ax, label="margin to the nearest joint limit (deg)")
+    fig.colorbar(image, cax=bar, label="margin to the nearest joint limit (deg)")
     shade = np.zeros(rmap.reachable.shape + (4,))
     shade[~rmap.reachable] = (0.55, 0.55, 0.55, 1.0)
     ax.imshow(shade, origin="lower", extent=extent, interpolation="nearest")
@@ -49,5 +49,21 @@ def reach_map_png(rmap: ReachMap, path: str | Path, strokes=(), report: CheckRep
     reached = rmap.reachable.mean()
     ax.set_title(title or f"vertical brush reach: {reached:.0%} of the canvas"
                  + (f", {len(failed)} stroke(s) fail" if failed else ""))
-    ax.set_aspect("equal")
     return save_figure(fig, path)
+
+
+def _layout(plt, aspect: float, width: float = 7.5):
+    """A figure (inches: `width` wide, tall enough for the canvas's height / width `aspect`)
+    with the map's axes at one scale on both axes and the colour bar beside it, placed by
+    hand: matplotlib's constrained layout took a third of the picture's 0.3 s, and the
+    picture is what `bristle check` waits for last."""
+    left, right, bottom, top, gap, bar = 0.75, 0.8, 0.55, 0.4, 0.2, 0.2
+    map_w = width - left - right - gap - bar
+    map_h = min(map_w * aspect, 9.0)
+    map_w = map_h / aspect
+    height = bottom + map_h + top
+    fig = plt.figure(figsize=(width, height))
+    ax = fig.add_axes((left / width, bottom / height, map_w / width, map_h / height))
+    cax = fig.add_axes(((left + map_w + gap) / width, bottom / height, bar / width,
+                        map_h / height))
+    return fig, ax, cax

@@ -30,15 +30,15 @@ class PostResult:
 
 def post_program(program: Program, cell: Cell, out_dir: str | Path,
                  options: RapidOptions = RapidOptions(), scene=None, verify: bool = True,
-                 progress: bool = True, workers: int = 1) -> PostResult:
+                 progress: bool = True, workers: int = 1, pool=None) -> PostResult:
     """Write `program` as RAPID into `out_dir` and verify it (unless verify=False,
-    `verify_program`, in `workers` processes).
+    `verify_program`, in `workers` processes or the job's `pool`).
 
     Raises rapid.writer.RapidPostError (nothing written) when the preflight fails; a
     written program that fails verification comes back with `ok` False and the report.
     """
     modules = render_program(program, cell, options)
     paths = write_program(modules, out_dir, options)
-    report = verify_program(paths[0], cell, scene, progress=progress,
-                            workers=workers) if verify else None
+    report = verify_program(paths[0], cell, scene, progress=progress, workers=workers,
+                            pool=pool) if verify else None
     return PostResult(tuple(paths), sum(len(m.lines) for m in modules), report)

@@ -12,6 +12,7 @@ also predicts the cycle time of the program as written (`rapid.cycle_time`).
 
 from __future__ import annotations
 
+import contextlib
 import time
 from dataclasses import dataclass, field
 
@@ -140,13 +141,14 @@ def _check_restart(run: _Run, k: int, strokes: list[_Stroke], rules: RoutineRule
 
 
 def verify_program(path, cell: Cell, scene=None, resume: bool = True,
-                   progress: bool = True, workers: int = 1) -> VerifyReport:
+                   progress: bool = True, workers: int = 1, pool=None) -> VerifyReport:
     """Read the program at `path` (.pgf, .mod or .modx) and check it against `cell`. With
     workers > 1 and at least HELPER_MIN_MOVES moves in the fresh run, half the moves are
     checked in a second process (`check_moves`), started after the fresh run so that it
     builds its scene during the restarts: on a smaller program starting it costs more than
     it saves (house example, 1,412 moves: 0.6 s without it, 1.65 s with it; 100 strokes,
-    14,017 moves: 6.7-6.9 s and 6.5-7.2 s)."""
+    14,017 moves: 6.7-6.9 s and 6.5-7.2 s). `pool`: a `planner.motion.pool.MotionPool`
+    already started (the job's), whose workers check that half at any size instead."""
     from tqdm import tqdm
 
     from planner.motion.pool import scene_helper
@@ -161,7 +163,9 @@ def verify_program(path, cell: Cell, scene=None, resume: bool = True,
     check_literals(program, issues.add)
     fresh = _replay(program, None, issues)
     big = sum(isinstance(item, MoveEvent) for item in fresh.items) >= HELPER_MIN_MOVES
-    with scene_helper(cell, workers > 1 and big) as helper:
+    with contextlib.ExitStack() as stack:
+        helper = (pool.submit if pool is not None and pool.workers > 1 else stack.enter_context(
+            scene_helper(cell, pool is None and workers > 1 and big)))
         rules = RoutineRules(cell)
         strokes = _strokes(fresh, rules)
         runs = [fresh]
