@@ -37,7 +37,7 @@ __all__ = ["JobError", "JobOptions", "JobResult", "Simulation", "check", "load_c
            "make_plan", "plan_motion", "post", "read_strokes", "run", "simulate", "verify"]
 
 ORDERS = ("input", "greedy", "optimised")
-PICTURE_NICENESS = 10  # plan's picture worker below the job's priority (Unix nice)
+PICTURE_NICENESS = 10  # plan and simulate: the picture worker below the job (Unix nice)
 CHECK_SPLIT = 100  # strokes from which `check` makes half the tool motions in a worker
 CONTROLLERS = ("irc5", "omnicore")
 
@@ -352,7 +352,8 @@ def simulate(strokes, out=None, cell=None, options: JobOptions = DEFAULTS, scene
         scene = build_scene(cell)
     plan = make_plan(strokes, cell, options, progress)
     written = []
-    with _beside(out is not None) as submit, motion_pool(plan, cell, scene, options) as pool:
+    with (_beside(out is not None, PICTURE_NICENESS) as submit,
+          motion_pool(plan, cell, scene, options) as pool):
         program = plan_motion(plan, cell, scene, options, progress, pool)
         if out is not None:
             out = Path(out)

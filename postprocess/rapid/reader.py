@@ -79,8 +79,10 @@ def tokenize(text: str, file: str) -> list[Token]:
 
 
 def _scan(text: str, file: str, line: int, tokens: list[Token]) -> int:
-    """Append the tokens of `text` (starting at `line`); the line it ends on."""
-    append = tokens.append
+    """Append the tokens of `text` (starting at `line`); the line it ends on. Tokens are
+    made with tuple.__new__, which skips the named tuple's Python-level constructor (a
+    program has hundreds of thousands of them: that constructor was a fifth of reading)."""
+    append, new = tokens.append, tuple.__new__
     for m in _TOKEN.finditer(text):
         kind = m.lastgroup
         if kind == "ws" or kind == "comment":
@@ -89,22 +91,22 @@ def _scan(text: str, file: str, line: int, tokens: list[Token]) -> int:
         if kind == "nl":
             line += 1
         elif kind == "op":
-            append(Token("op", s, line))
+            append(new(Token, ("op", s, line, None)))
         elif kind == "name":
             if len(s) > MAX_IDENTIFIER:
                 raise RapidSyntaxError(file, line, f"identifier {s!r} has {len(s)} characters "
                                        f"(RAPID allows at most {MAX_IDENTIFIER})")
-            append(Token("name", s, line))
+            append(new(Token, ("name", s, line, None)))
         elif kind == "agg":
             try:
-                append(Token("agg", s, line, _tuples(json.loads(s))))
+                append(new(Token, ("agg", s, line, _tuples(json.loads(s)))))
             except ValueError:  # not plain JSON numbers (e.g. "1."): tokenise it piece by piece
                 append(Token("op", "[", line))
                 _scan(s[1:], file, line, tokens)  # an aggregate holds no line break
         elif kind == "num":
-            append(Token("num", s, line, _float32(float(s))))
+            append(new(Token, ("num", s, line, _float32(float(s)))))
         elif kind == "str":
-            append(Token("str", s, line, s[1:-1].replace('""', '"')))
+            append(new(Token, ("str", s, line, s[1:-1].replace('""', '"'))))
         else:
             raise RapidSyntaxError(file, line, f"unexpected character {s!r}")
     return line
@@ -123,10 +125,12 @@ class _Parser:
         raise RapidSyntaxError(self.file, self.tok.line if line is None else line, message)
 
     def is_kw(self, *words: str) -> bool:
-        return self.tok.kind == "name" and self.tok.text.upper() in words
+        t = self.toks[self.i]
+        return t.kind == "name" and t.text.upper() in words
 
     def is_op(self, *ops: str) -> bool:
-        return self.tok.kind == "op" and self.tok.text in ops
+        t = self.toks[self.i]
+        return t.kind == "op" and t.text in ops
 
     def take(self) -> Token:
         t = self.toks[self.i]

@@ -344,11 +344,15 @@ def _fresh_moves(cell: Cell, steps, contact_of):
     # Each move's speed, zone and whether it starts at rest (the program start, or after a
     # fine point), then the times of all moves with a path in one batch.
     rows, timed, at_rest = [], [], True
+    speeds, zones = {}, {None: None}  # as written -> values: a program names few of each
     for ev, t, edge in steps:
         if t is None:  # WaitTime
             continue
-        v_tcp, v_ori = rd.as_speeddata(ev.speed)
-        zone = None if ev.zone is None else rd.as_zonedata(ev.zone)
+        if ev.speed not in speeds:
+            speeds[ev.speed] = rd.as_speeddata(ev.speed)
+        if ev.zone not in zones:
+            zones[ev.zone] = rd.as_zonedata(ev.zone)
+        (v_tcp, v_ori), zone = speeds[ev.speed], zones[ev.zone]
         if id(edge) in turn:
             timed.append((len(rows), edge, v_tcp, v_ori, at_rest, zone is None))
         rows.append((ev, t, v_tcp, zone))
