@@ -362,7 +362,7 @@ def simulate(strokes, out=None, cell=None, options: JobOptions = DEFAULTS, scene
                            f"{name}: cycle time by phase")
             written.append(out / "cycle_time.png")
         result = check_program(program, cell, scene, rate=check_rate, progress=progress,
-                               pool=pool)
+                               workers=options.worker_count(), pool=pool)
     if out is not None:
         chart.result()
         write_text(out / "program_check.txt", str(result) + "\n")
@@ -396,10 +396,10 @@ def check(strokes=None, out=None, cell=None, scene=None, map_step: float = 0.005
     strokes = _stroke_set(strokes, cell) if given else canvas_strokes(cell, 0.025)
     split = len(strokes) >= CHECK_SPLIT
     with _beside(out is not None or split, preload=False) as submit:
-        submit(_ready)  # the worker starts while the strokes are split into passes
+        submit(os.getpid)  # a job that does nothing: the worker starts at its first
         ops = check_ops(strokes, cell)
         half = len(ops) // 2 if split else len(ops)
-        theirs = submit(tool_motions, cell, ops[half:])
+        theirs = submit(tool_motions, cell, ops[half:]) if split else None
         rmap = submit(reach_map, cell, map_step) if out is not None else None
         if out is not None:
             submit(_load_pyplot)
@@ -407,7 +407,8 @@ def check(strokes=None, out=None, cell=None, scene=None, map_step: float = 0.005
         if scene is None:
             from cell.scene import build_scene
             scene = build_scene(cell)
-        report = check_motions(len(strokes), ops, motions + theirs.result(), cell, scene)
+        motions += theirs.result() if split else []  # made while this process built its scene
+        report = check_motions(len(strokes), ops, motions, cell, scene)
         if out is not None:
             out = Path(out)
             picture = submit(reach_map_png, rmap.result(), out / "reach_map.png",
@@ -455,10 +456,6 @@ def _load_pyplot() -> None:
     from common.plotting import pyplot
 
     pyplot()
-
-
-def _ready() -> None:
-    """A job that does nothing: the worker process starts at its first job."""
 
 
 def _here(fn, *args) -> Future:

@@ -8,13 +8,14 @@ clear of the boundary either way, so the check is compared with a reference it d
 
 from __future__ import annotations
 
+import contextlib
 from dataclasses import replace
 
 import numpy as np
 import pytest
 
 from cell.cellfile import default_cell_text, load_cell
-from planner.motion.reach_check import check_strokes, moved_canvas, reach_map
+from planner.motion.reach_check import check_ops, check_strokes, moved_canvas, reach_map
 from planner.strokes.stroke import BEZIER, Stroke
 from planner.strokes.stroke_file import write_strokes
 
@@ -168,7 +169,18 @@ def test_the_job_check_split_with_its_worker_gives_the_serial_report(big_cell, s
         pytest.skip("one usable core: no worker")
     scene = build_scene(big_cell)
     monkeypatch.setattr(job, "CHECK_SPLIT", 1)
+    given, beside = [], job._beside
+
+    @contextlib.contextmanager
+    def watched(*args, **kwargs):  # what the worker is given: (function, its arguments)
+        with beside(*args, **kwargs) as submit:
+            yield lambda fn, *a: given.append((fn.__name__, a)) or submit(fn, *a)
+
+    monkeypatch.setattr(job, "_beside", watched)
     split = job.check(strokes, tmp_path, big_cell, scene)
+    ops = check_ops(strokes, big_cell)
+    (theirs,) = [a[1] for fn, a in given if fn == "tool_motions"]
+    assert theirs == ops[len(ops) // 2:]  # the second half went to the worker
     serial = check_strokes(strokes, big_cell, scene)
     assert split.failed_strokes == [1, 3, 5]
     assert str(split) == str(serial)

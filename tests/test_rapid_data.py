@@ -136,3 +136,17 @@ def test_predefined_zone_names_and_declared_zones():
     assert zone_name(0.0003) == ("z0", None)  # RAPID's z0 is 0.3 mm
     name, decl = zone_name(0.0015)
     assert name == "zB1_5" and rd.as_zonedata(parse_literal(decl)) == pytest.approx(1.5)
+
+
+def test_the_verifiers_conversion_memo_does_not_take_0_for_false():
+    """The verifier converts each zone and speed as written once; FALSE and 0 are equal as
+    tuples, so a zonedata whose finep is 0 must still be converted (and rejected)."""
+    from postprocess.verify.moves import _Converted
+
+    zones = _Converted(rd.as_zonedata)
+    good = parse_literal(rd.zonedata_text(1.0))
+    assert zones(good) == pytest.approx(1.0)
+    bad = (0.0,) + good[1:]
+    assert bad == good  # what a memo keyed by the value would have confused
+    with pytest.raises(rd.RapidDataError, match="finep"):
+        zones(bad)

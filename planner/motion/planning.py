@@ -154,13 +154,17 @@ def _jobs(plan, cell: Cell, spec: prim.PrimitiveSpec) -> list[_Job]:
     """The plan's operations that move the brush along a tool path, and the canvas changes
     (not travel)."""
     jobs, motions = [], {}  # a repeated operation's motion (every dip in one cup) made once
-    for i, op in enumerate(plan.ops):
-        key = _motion_key(i, op)
+    for i, op, key in _job_ops(plan):
         if key not in motions:
             motions[key] = tool_motion(cell, op, spec)
-        if motions[key] is not None or isinstance(op, ChangeCanvas):
-            jobs.append(_Job(i, op, motions[key], key))
+        jobs.append(_Job(i, op, motions[key], key))
     return jobs
+
+
+def _job_ops(plan) -> list[tuple[int, Operation, tuple]]:
+    """(index, operation, motion key) of the plan's operations other than transfers."""
+    return [(i, op, _motion_key(i, op)) for i, op in enumerate(plan.ops)
+            if not isinstance(op, Travel)]
 
 
 def _targets(motion: ToolMotion, q: np.ndarray, canvas_frame: bool) -> list[tuple[Target, ...]]:
@@ -249,9 +253,8 @@ def _travel_into(plan, jobs: list[_Job], j: int) -> Travel:
 def pool_items(plan) -> int:
     """How many items the motion stage gives its workers: each distinct motion to time, and
     a transfer into each operation (`planner.motion.pool.MotionPool`'s expected_items)."""
-    moving = [(i, op) for i, op in enumerate(plan.ops) if not isinstance(op, Travel)]
-    return len(moving) + len({_motion_key(i, op) for i, op in moving
-                              if not isinstance(op, ChangeCanvas)})
+    ops = _job_ops(plan)
+    return len(ops) + len({key for _, op, key in ops if not isinstance(op, ChangeCanvas)})
 
 
 def plan_motion(plan, cell: Cell, scene=None, progress: bool = True, transfer=None,
@@ -336,7 +339,8 @@ def _timed_program(plan, cell: Cell, scene, pool, spec: prim.PrimitiveSpec,
 
 def _scale_replays(cell: Cell, unique: dict, ik: dict) -> dict[tuple, float]:
     """Each timed replay's time scale s (`replay_motion.time_scale`) at the configurations
-    IK found for its frames; its job's speed profile is divided by s in place."""
+    IK found for its frames; where s > 1 its job gets the motion with the speed profile
+    divided by s."""
     out = {}
     for key, job in unique.items():
         if not isinstance(job.op, (Replay, HandPaint)) or job.op.motion.t is None:

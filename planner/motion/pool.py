@@ -109,17 +109,23 @@ def _call(job):
     return fn(_worker_state, *args)
 
 
+def pool_size(workers: int, expected_items: int) -> int:
+    """The workers a MotionPool starts for `expected_items` items: at most `workers`, and
+    one (this process) where there are too few items to pay for more."""
+    return max(1, min(workers, expected_items // MIN_ITEMS_PER_WORKER))
+
+
 class MotionPool:
     """Maps a function `fn(state, *args)` over argument tuples, in workers or here; `state`
     is {'cell', 'scene', 'transfer'}. Use as a context manager. A job opens one for all its
     stages (motion, the verifier's or the dense check's share), so its workers start
-    once, while it orders the strokes, and not again for each stage."""
+    once, while the motion stage makes its tool paths, and not again for each stage."""
 
     def __init__(self, cell, scene, transfer, workers: int, expected_items: int):
         self.local = {"cell": cell, "scene": scene, "transfer": transfer}
         if workers < 1:
             raise ValueError(f"workers must be >= 1, got {workers}")
-        self.workers = max(1, min(workers, expected_items // MIN_ITEMS_PER_WORKER))
+        self.workers = pool_size(workers, expected_items)
         self._stack, self._executor = contextlib.ExitStack(), None
         if self.workers > 1:
             self._executor = self._stack.enter_context(

@@ -166,8 +166,10 @@ def check_program(program: Program, cell: Cell, scene=None, rate: float = 250.0,
     """Sample every segment at `rate` Hz; see the module notes. Without a scene, no
     collision check (the report says 0 collision-checked samples). The segments are checked
     CHUNK at a time, in `workers` processes (`planner.motion.pool`), or in `pool`, a
-    `MotionPool` already started for `scene`; the report is the same for any number."""
-    from planner.motion.pool import MotionPool
+    `MotionPool` already started for `scene`, unless it has fewer workers than this check
+    would start (it was sized for the motion stage's fewer items); the report is the same
+    for any number."""
+    from planner.motion.pool import MotionPool, pool_size
 
     # the workers need no targets but the speed limit they state (a third of the pickle)
     segments = [Segment(s.phase, s.t0, s.trajectory, (), s.contact) for s in program.segments]
@@ -176,7 +178,7 @@ def check_program(program: Program, cell: Cell, scene=None, rate: float = 250.0,
     chunks = [(lo, segments[lo:lo + CHUNK], limits[lo:lo + CHUNK], owner[lo:lo + CHUNK], rate,
                scene is not None) for lo in range(0, len(segments), CHUNK)]
     with contextlib.ExitStack() as stack:
-        if pool is None:
+        if pool is None or pool.workers < pool_size(workers, len(segments)):
             pool = stack.enter_context(MotionPool(cell, scene, None, workers, len(segments)))
         parts = pool.map(_check_chunk, chunks, "dense check", progress)
     worst = {k: Worst() for k in RATIO_KINDS}

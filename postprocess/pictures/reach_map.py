@@ -14,6 +14,10 @@ import numpy as np
 
 from planner.motion.reach_check import CheckReport, ReachMap
 
+MAP_INCHES = (5.75, 8.0)  # the largest map drawn, width and height
+BAR_INCHES = 3.5  # the colour bar's least height (its label is about 3 in long)
+MIN_WIDTH = 6.0  # inches: room for the title over a narrow map
+
 
 def reach_map_png(rmap: ReachMap, path: str | Path, strokes=(), report: CheckReport | None = None,
                   title: str = "") -> Path:
@@ -47,23 +51,25 @@ def reach_map_png(rmap: ReachMap, path: str | Path, strokes=(), report: CheckRep
     ax.set_xlabel("canvas x (mm)")
     ax.set_ylabel("canvas y (mm)")
     reached = rmap.reachable.mean()
-    ax.set_title(title or f"vertical brush reach: {reached:.0%} of the canvas"
-                 + (f", {len(failed)} stroke(s) fail" if failed else ""))
+    fig.suptitle(title or f"vertical brush reach: {reached:.0%} of the canvas"
+                 + (f", {len(failed)} stroke(s) fail" if failed else ""), y=0.99, va="top")
     return save_figure(fig, path)
 
 
-def _layout(plt, aspect: float, width: float = 7.5):
-    """A figure (inches: `width` wide, tall enough for the canvas's height / width `aspect`)
-    with the map's axes at one scale on both axes and the colour bar beside it, placed by
-    hand: matplotlib's constrained layout took a third of the picture's 0.3 s, and the
-    picture is what `bristle check` waits for last."""
-    left, right, bottom, top, gap, bar = 0.75, 0.8, 0.55, 0.4, 0.2, 0.2
-    map_w = width - left - right - gap - bar
-    map_h = min(map_w * aspect, 9.0)
-    map_w = map_h / aspect
-    height = bottom + map_h + top
+def _layout(plt, aspect: float):
+    """A figure with the map's axes at one scale on both axes (the canvas's height / width
+    `aspect`), at most MAP_INCHES on a side and a colour bar at least BAR_INCHES tall beside
+    it, placed by hand: matplotlib's constrained layout took a third of the picture's 0.3 s,
+    and the picture is what `bristle check` waits for last."""
+    left, right, bottom, top, gap, bar = 0.75, 0.8, 0.55, 0.45, 0.2, 0.2
+    scale = min(MAP_INCHES[0], MAP_INCHES[1] / aspect)  # the map's width, inches
+    map_w, map_h = scale, scale * aspect
+    band = max(map_h, BAR_INCHES)  # the map centred beside a bar that holds its label
+    width = max(left + map_w + gap + bar + right, MIN_WIDTH)
+    height = bottom + band + top
     fig = plt.figure(figsize=(width, height))
-    ax = fig.add_axes((left / width, bottom / height, map_w / width, map_h / height))
+    ax = fig.add_axes((left / width, (bottom + (band - map_h) / 2) / height, map_w / width,
+                       map_h / height))
     cax = fig.add_axes(((left + map_w + gap) / width, bottom / height, bar / width,
-                        map_h / height))
+                        band / height))
     return fig, ax, cax

@@ -278,7 +278,8 @@ def check_moves(cell: Cell, scene, runs, issues, progress: bool = True, helper=N
             steps.append((ev, t, edge))
             prev = t.q
         plan.append((run, steps))
-    _bent_zones(cell, plan, issues, contact_of)
+    zones = _Converted(rd.as_zonedata)
+    _bent_zones(cell, plan, issues, contact_of, zones)
     queries = _check_edges(cell, scene, list(edges.values()), progress, helper)  # all, Drake
     for run, steps in plan:
         for ev, t, edge in steps:
@@ -286,11 +287,27 @@ def check_moves(cell: Cell, scene, runs, issues, progress: bool = True, helper=N
                 told.add((id(edge), ev.file, ev.line))
                 issues.add(ev.file, ev.line, f"{ev.instr} in {ev.routine}: {edge.problem}"
                                              f"{run.label}")
-    moves, cycle = _fresh_moves(cell, plan[0][1], contact_of)
+    moves, cycle = _fresh_moves(cell, plan[0][1], contact_of, zones)
     return moves, cycle, queries
 
 
-def _bent_zones(cell: Cell, plan, issues, contact_of) -> None:
+class _Converted:
+    """A RAPID value's conversion (`rapid.data`) made once per value as written: a program
+    names few speeds and zones among thousands of moves. Keyed by the value's text: as
+    tuples FALSE equals 0 and TRUE 1, so equality would let a value the conversion rejects
+    pass as an earlier one it accepted."""
+
+    def __init__(self, convert):
+        self.convert, self.done = convert, {}
+
+    def __call__(self, value):
+        key = repr(value)
+        if key not in self.done:
+            self.done[key] = self.convert(value)
+        return self.done[key]
+
+
+def _bent_zones(cell: Cell, plan, issues, contact_of, zones: _Converted) -> None:
     """Zones the edge checks do not cover. The moves are checked along their programmed
     paths; where a move ends in a zone the controller blends into the next one, and its
     corner path is the programmed one only where the two are linear moves on one straight
@@ -315,12 +332,9 @@ def _bent_zones(cell: Cell, plan, issues, contact_of) -> None:
     twist = np.maximum(*kin.pose_error(X[:, :2], X[:, 1:])[1].T)
     linear = np.array([ev.instr == nxt.instr == "MoveL" for ev, nxt, _ in found])
     straight = linear & (turn < BENT_ANGLE) & (twist < BENT_ANGLE)  # turn: pi if it reverses
-    radius: dict = {}  # zonedata as written -> mm
     for k in np.flatnonzero(~straight):
         ev, angle = found[k][0], turn[k]
-        if ev.zone not in radius:
-            radius[ev.zone] = rd.as_zonedata(ev.zone)
-        zone = radius[ev.zone]
+        zone = zones(ev.zone)
         if linear[k] and contact_of(ev.routine) != NO_CONTACT and zone <= BLEND:
             continue
         issues.add(ev.file, ev.line, f"{ev.instr} in {ev.routine}: zone of {zone:g} mm "
@@ -331,7 +345,7 @@ def _bent_zones(cell: Cell, plan, issues, contact_of) -> None:
                                      "on a straight line, or the move end fine)")
 
 
-def _fresh_moves(cell: Cell, steps, contact_of):
+def _fresh_moves(cell: Cell, steps, contact_of, zones: _Converted):
     """The fresh run's moves as read back, and its predicted duration (rapid.cycle_time)."""
     moved = [edge for _, t, edge in steps if t is not None and edge is not None
              and edge.q_path is not None]
@@ -344,15 +358,12 @@ def _fresh_moves(cell: Cell, steps, contact_of):
     # Each move's speed, zone and whether it starts at rest (the program start, or after a
     # fine point), then the times of all moves with a path in one batch.
     rows, timed, at_rest = [], [], True
-    speeds, zones = {}, {None: None}  # as written -> values: a program names few of each
+    speeds = _Converted(rd.as_speeddata)
     for ev, t, edge in steps:
         if t is None:  # WaitTime
             continue
-        if ev.speed not in speeds:
-            speeds[ev.speed] = rd.as_speeddata(ev.speed)
-        if ev.zone not in zones:
-            zones[ev.zone] = rd.as_zonedata(ev.zone)
-        (v_tcp, v_ori), zone = speeds[ev.speed], zones[ev.zone]
+        v_tcp, v_ori = speeds(ev.speed)
+        zone = None if ev.zone is None else zones(ev.zone)
         if id(edge) in turn:
             timed.append((len(rows), edge, v_tcp, v_ori, at_rest, zone is None))
         rows.append((ev, t, v_tcp, zone))

@@ -148,7 +148,8 @@ def verify_program(path, cell: Cell, scene=None, resume: bool = True,
     builds its scene during the restarts: on a smaller program starting it costs more than
     it saves (house example, 1,412 moves: 0.6 s without it, 1.65 s with it; 100 strokes,
     14,017 moves: 6.7-6.9 s and 6.5-7.2 s). `pool`: a `planner.motion.pool.MotionPool`
-    already started (the job's), whose workers check that half at any size instead."""
+    already started (the job's): where it has workers, they check that half at any size
+    instead."""
     from tqdm import tqdm
 
     from planner.motion.pool import scene_helper
@@ -165,7 +166,7 @@ def verify_program(path, cell: Cell, scene=None, resume: bool = True,
     big = sum(isinstance(item, MoveEvent) for item in fresh.items) >= HELPER_MIN_MOVES
     with contextlib.ExitStack() as stack:
         helper = (pool.submit if pool is not None and pool.workers > 1 else stack.enter_context(
-            scene_helper(cell, pool is None and workers > 1 and big)))
+            scene_helper(cell, workers > 1 and big)))
         rules = RoutineRules(cell)
         strokes = _strokes(fresh, rules)
         runs = [fresh]
