@@ -8,7 +8,8 @@ times, this tree's two lower bounds on the cycle (`planner.motion.cycle_bound`),
 size, the dense check's largest ratio to each limit, and whether it verified. For this
 tree's plans also the cycle of the same plan as a stop-at-every-point program (every
 waypoint a fine point at the paint speed, `bench_motion.inline_program_time`), from the
-plan file the run wrote, re-planned in this process after the timed runs.
+plan file the run wrote, re-planned in this process after the timed runs. Last, the profile
+of this tree's plan runs: their reports' time by stage (`bristle.job.run`).
 
     python benchmarks/bench_speed.py --baseline ../base [--strokes examples/portrait_250.csv]
         [--large HELD_OUT_4250.csv [--simulate-large]] [--skip-simulate] [--workers 2]
@@ -121,7 +122,7 @@ def main() -> None:
     args = parser.parse_args()
     files = [args.strokes.resolve()] + ([args.large.resolve()] if args.large else [])
     trees = {"baseline": args.baseline.resolve(), "this tree": HERE}
-    rows = []
+    rows, profiles = [], []
     with tempfile.TemporaryDirectory() as tmp:
         for strokes in files:
             workers = ["--workers", str(args.workers)]
@@ -137,6 +138,9 @@ def main() -> None:
                     wall, text = _run(tree, [*command, str(strokes), "--out", str(out)], out)
                     got[label] = (wall, _figures(text, out))
                     print(f"  {name} {strokes.name} in {label}: {wall:.1f} s", flush=True)
+                    stages = re.search(r"^time by stage \(s\):\n((?:  .*\n)+)", text, re.M)
+                    if stages and label == "this tree":
+                        profiles.append((f"{name} {strokes.name}", wall, stages.group(1)))
                 if name == "plan":
                     got["this tree"][1]["stop every point (s)"] = _stop_every_point(
                         Path(tmp) / f"this tree-plan-{strokes.stem}" / "plan.json", args.workers)
@@ -161,6 +165,9 @@ def main() -> None:
         if now.get("stop every point (s)") and now["planner cycle (s)"]:
             print(f"{what + ': stop every point / planner cycle':<54}{'':>11}"
                   f"{now['stop every point (s)'] / now['planner cycle (s)']:>11.2f}")
+    for what, wall, stages in profiles:  # the job's own wall clock, inside the process
+        print(f"\nwhere this tree's time goes, {what} ({wall:.1f} s wall, its report's "
+              f"time by stage, s):\n{stages}", end="")
 
 
 if __name__ == "__main__":

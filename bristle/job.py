@@ -235,13 +235,14 @@ def run(strokes, out=None, cell=None, options: JobOptions = DEFAULTS, scene=None
     from planner.motion.cycle_bound import bound_text
     from postprocess.pictures.cycle_time import Timeline, breakdown_table, cycle_time_chart
 
-    started = time.perf_counter()
+    clock = _Stopwatch()
     cell = _cell(cell)
     strokes = _stroke_set(strokes, cell)
     out = None if out is None else Path(out)
     notes = clear_previous(out) if out is not None else []
     quantised, q_summary = _quantised(strokes, cell, options)
     plan = _plan(quantised, cell, options, progress)
+    clock.lap("read and ordered")
     name = strokes.source or "strokes in memory"
     report = [f"bristle: {name} ({len(strokes)} strokes, cell {cell.source})", *notes, "",
               str(q_summary), "", plan.summary.table()]
@@ -258,14 +259,17 @@ def run(strokes, out=None, cell=None, options: JobOptions = DEFAULTS, scene=None
         if scene is None and (options.motion or hand is not None):
             from cell.scene import build_scene
             scene = build_scene(cell)
+        clock.lap("plan file, scene")
         if hand is not None:
             from bristle.hand import hand_plan
 
             to_paint, lines = hand_plan(plan, hand, cell, scene)
             report += ["", *lines]
+            clock.lap("the artist's hand")
         if options.motion:
             with motion_pool(to_paint, cell, scene, options) as pool:
                 program = plan_motion(to_paint, cell, scene, options, progress, pool)
+                clock.lap("motion", program.stage_seconds)
                 if out is not None:
                     chart = submit(cycle_time_chart, Timeline.of(program),
                                    out / "cycle_time.png",
@@ -273,8 +277,11 @@ def run(strokes, out=None, cell=None, options: JobOptions = DEFAULTS, scene=None
                     written.append(out / "cycle_time.png")
                 report += ["", "predicted cycle time by phase:", breakdown_table(program),
                            bound_text(program, cell)]
+                clock.lap("cycle bounds")
                 posted = post_verified(program, out, cell, scene, options, report, written,
                                        progress, pool)
+                clock.lap("RAPID written", seconds=posted.write_seconds)
+                clock.lap("verification", posted.report.stage_seconds)
             if out is not None:
                 chart.result()
         if hand is not None:
@@ -284,12 +291,36 @@ def run(strokes, out=None, cell=None, options: JobOptions = DEFAULTS, scene=None
                                          written)]
         if out is not None:
             pictures.result()
-    report.append(f"\ntotal time {time.perf_counter() - started:.1f} s")
+    report += ["", clock.table(), f"\ntotal time {clock.total():.1f} s"]
     text = "\n".join(report) + "\n"
     if out is not None:
         write_text(out / "report.txt", text)
         written.append(out / "report.txt")
     return JobResult(strokes, plan, program, posted, text, tuple(written))
+
+
+class _Stopwatch:
+    """A job's stages and their wall seconds, for its report: where the time went."""
+
+    def __init__(self):
+        self.start = self.last = time.perf_counter()
+        self.laps: list[tuple[str, float, tuple]] = []  # (stage, s, its parts (name, s))
+
+    def lap(self, stage: str, parts: tuple = (), seconds: float | None = None) -> None:
+        """The time since the last lap (or the `seconds` of it that `stage` took)."""
+        took = time.perf_counter() - self.last if seconds is None else seconds
+        self.laps.append((stage, took, tuple(parts)))
+        self.last += took
+
+    def total(self) -> float:
+        return time.perf_counter() - self.start
+
+    def table(self) -> str:
+        rest = self.total() - sum(s for _, s, _ in self.laps)
+        rows = [*self.laps, ("the rest: pictures, report", rest, ())]
+        return "\n".join(["time by stage (s):"] + [
+            f"  {stage:<28}{s:>7.1f}" + ("  " + ", ".join(f"{n} {t:.1f}" for n, t in parts)
+                                         if parts else "") for stage, s, parts in rows])
 
 
 def post_verified(program, out: Path | None, cell, scene, options: JobOptions, report: list[str],

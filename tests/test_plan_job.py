@@ -31,6 +31,17 @@ def test_plan_writes_a_verified_program(tmp_path, capsys):
     assert program.modules  # the written program reads back
     raw = (out / "rapid" / "Bristle.mod").read_bytes()
     assert b"\r\n" in raw and b"\n" not in raw.replace(b"\r\n", b"")  # CRLF only
+    # where the time went: every stage once, the parts within their stage, the sum the total
+    report = (out / "report.txt").read_text()
+    table = report.split("time by stage (s):\n")[1].split("\n\n")[0].splitlines()
+    rows = {line[:30].strip(): (float(line[30:37]), line[37:].strip()) for line in table}
+    assert list(rows) == ["read and ordered", "plan file, scene", "motion", "cycle bounds",
+                          "RAPID written", "verification", "the rest: pictures, report"]
+    total = float(report.split("total time ")[1].split(" s")[0])
+    assert abs(sum(s for s, _ in rows.values()) - total) <= 0.05 * len(rows) + 0.05
+    for stage in ("motion", "verification"):
+        parts = [float(part.rsplit(" ", 1)[1]) for part in rows[stage][1].split(", ")]
+        assert len(parts) >= 3 and sum(parts) <= rows[stage][0] + 0.05 * len(parts) + 0.05
 
 
 def test_a_program_that_fails_verification_is_not_left_for_loading(tmp_path, monkeypatch):

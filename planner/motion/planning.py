@@ -328,13 +328,15 @@ def _timed_program(plan, cell: Cell, scene, pool, spec: prim.PrimitiveSpec,
     methods = Counter(timed.method for timed in ops if isinstance(timed.op, Travel))
     clock.append(time.perf_counter())
     ik_s, timing_s, transfer_s, assembly_s = np.diff(clock)
+    stages = (("tool paths and IK", float(ik_s)), (f"timing ({len(keys)} paths)", float(timing_s)),
+              (f"transfers ({len(planned)})", float(transfer_s)), ("assembly", float(assembly_s)))
     notes = (f"transfers: {', '.join(f'{n} {m}' for m, n in sorted(methods.items()))}",
              f"transfer planning: {sum(tr.plan_time for tr in planned):.1f} s "
              f"in {len(planned)} transfers, {pool.workers} worker(s)",
              f"wall time: tool paths and IK {ik_s:.1f} s (the workers start meanwhile), timing "
              f"{timing_s:.1f} s ({len(keys)} paths), transfers {transfer_s:.1f} s, assembly "
              f"{assembly_s:.1f} s")
-    return Program(tuple(ops), plan.source, plan.source_sha256, cell.name, notes)
+    return Program(tuple(ops), plan.source, plan.source_sha256, cell.name, notes, stages)
 
 
 def _scale_replays(cell: Cell, unique: dict, ik: dict) -> dict[tuple, float]:

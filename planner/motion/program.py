@@ -132,6 +132,8 @@ class Program:
     source_sha256: str = ""
     cell_name: str = ""
     notes: tuple[str, ...] = field(default_factory=tuple)  # diagnostics worth keeping
+    #: wall seconds of the motion stage's parts, in order, for the job's time by stage
+    stage_seconds: tuple[tuple[str, float], ...] = ()
 
     @functools.cached_property
     def segments(self) -> tuple[Segment, ...]:

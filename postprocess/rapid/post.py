@@ -7,6 +7,7 @@ program its preflight rejects), write (`rapid.files`), then verify what was writ
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -22,6 +23,7 @@ class PostResult:
     paths: tuple[Path, ...]  # the program file (.pgf) first, then the modules
     lines: int  # RAPID lines in all modules
     report: VerifyReport | None  # None when not verified
+    write_seconds: float = 0.0  # wall s to render and write the modules
 
     @property
     def ok(self) -> bool:
@@ -37,8 +39,10 @@ def post_program(program: Program, cell: Cell, out_dir: str | Path,
     Raises rapid.writer.RapidPostError (nothing written) when the preflight fails; a
     written program that fails verification comes back with `ok` False and the report.
     """
+    started = time.perf_counter()
     modules = render_program(program, cell, options)
     paths = write_program(modules, out_dir, options)
+    written = time.perf_counter() - started
     report = verify_program(paths[0], cell, scene, progress=progress, workers=workers,
                             pool=pool) if verify else None
-    return PostResult(tuple(paths), sum(len(m.lines) for m in modules), report)
+    return PostResult(tuple(paths), sum(len(m.lines) for m in modules), report, written)

@@ -41,6 +41,7 @@ class VerifyReport:
     queries: int = 0  # configurations collision-checked along the paths
     exact_queries: int = 0  # of those, the ones Drake's exact query answered (not the bound)
     seconds: float = 0.0
+    stage_seconds: tuple[tuple[str, float], ...] = ()  # reading, replays, moves: wall s
 
     @property
     def ok(self) -> bool:
@@ -162,6 +163,7 @@ def verify_program(path, cell: Cell, scene=None, resume: bool = True,
         issues.add(exc.file, exc.line, exc.message)
         return VerifyReport(str(path), list(issues), seconds=time.perf_counter() - t0)
     check_literals(program, issues.add)
+    clock = [t0, time.perf_counter()]
     fresh = _replay(program, None, issues)
     big = sum(isinstance(item, MoveEvent) for item in fresh.items) >= HELPER_MIN_MOVES
     with contextlib.ExitStack() as stack:
@@ -178,9 +180,13 @@ def verify_program(path, cell: Cell, scene=None, resume: bool = True,
                 run = _replay(program, k, issues)
                 _check_restart(run, k, strokes, rules, issues, main_file)
                 runs.append(run)
+        clock.append(time.perf_counter())
         if scene is None:
             from cell.scene import build_scene
             scene = build_scene(cell)
         moves, cycle, (queries, exact) = check_moves(cell, scene, runs, issues, progress, helper)
+    clock.append(time.perf_counter())
+    stages = tuple(zip(("reading", f"replays ({len(runs)})", "moves"),
+                       (b - a for a, b in zip(clock, clock[1:]))))
     return VerifyReport(str(path), list(issues), moves, len(strokes), len(runs) - 1, cycle,
-                        queries, exact, time.perf_counter() - t0)
+                        queries, exact, clock[-1] - t0, stages)
