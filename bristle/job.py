@@ -163,8 +163,9 @@ def motion_pool(plan, cell, scene, options: JobOptions = DEFAULTS):
     the job, they build their scenes while the motion stage makes the tool paths."""
     from planner.motion.planning import pool_items
     from planner.motion.pool import MotionPool
+    from planner.motion.transfer import plan_transfer
 
-    return MotionPool(cell, scene, None, options.worker_count(), pool_items(plan))
+    return MotionPool(cell, scene, plan_transfer, options.worker_count(), pool_items(plan))
 
 
 def post(program, out_dir, cell=None, scene=None, options: JobOptions = DEFAULTS,
@@ -385,6 +386,8 @@ def simulate(strokes, out=None, cell=None, options: JobOptions = DEFAULTS, scene
     written = []
     with (_beside(out is not None, PICTURE_NICENESS) as submit,
           motion_pool(plan, cell, scene, options) as pool):
+        if out is not None:
+            submit(_load_pyplot)  # during the motion stage, ahead of the chart
         program = plan_motion(plan, cell, scene, options, progress, pool)
         if out is not None:
             out = Path(out)
@@ -426,7 +429,7 @@ def check(strokes=None, out=None, cell=None, scene=None, map_step: float = 0.005
     given = strokes is not None
     strokes = _stroke_set(strokes, cell) if given else canvas_strokes(cell, 0.025)
     split = len(strokes) >= CHECK_SPLIT
-    with _beside(out is not None or split, preload=False) as submit:
+    with _beside(out is not None or split) as submit:
         submit(os.getpid)  # a job that does nothing: the worker starts at its first
         ops = check_ops(strokes, cell)
         half = len(ops) // 2 if split else len(ops)
@@ -450,20 +453,20 @@ def check(strokes=None, out=None, cell=None, scene=None, map_step: float = 0.005
 
 
 @contextlib.contextmanager
-def _beside(wanted: bool, niceness: int = 0,
-            preload: bool = True) -> Iterator[Callable[..., Future]]:
+def _beside(wanted: bool, niceness: int = 0) -> Iterator[Callable[..., Future]]:
     """`submit(fn, *args)` for the job's pictures, drawn beside its own work: where wanted
     and a second core is usable, in a spawned worker (`niceness` below this process: a
-    worker whose pictures nobody waits for draws in the time the job leaves a core idle;
-    `preload`: matplotlib loaded before its first job); else here, at once. Everything
-    submitted is finished on leaving, even when the job fails."""
+    worker whose pictures nobody waits for draws in the time the job leaves a core idle);
+    else here, at once. The worker starts at its first job and runs them in order
+    (`_load_pyplot` first loads matplotlib ahead of the pictures). Everything submitted is
+    finished on leaving, even when the job fails."""
     from planner.motion.pool import spawned_workers, usable_cores
 
     if not wanted or usable_cores() < 2:
         yield _here
         return
     submitted: list[Future] = []
-    with spawned_workers(1, _start_picture_worker, (niceness, preload)) as worker:
+    with spawned_workers(1, _start_picture_worker, (niceness,)) as worker:
         def submit(fn, *args) -> Future:
             submitted.append(worker.submit(fn, *args))
             return submitted[-1]
@@ -474,12 +477,10 @@ def _beside(wanted: bool, niceness: int = 0,
             wait(submitted)
 
 
-def _start_picture_worker(niceness: int, preload: bool) -> None:
-    """The worker's priority lowered, and matplotlib loaded ahead of the first picture."""
+def _start_picture_worker(niceness: int) -> None:
+    """The worker's priority lowered."""
     if niceness and hasattr(os, "nice"):
         os.nice(niceness)
-    if preload:
-        _load_pyplot()
 
 
 def _load_pyplot() -> None:

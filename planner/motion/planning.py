@@ -222,11 +222,6 @@ def _timed_segments(state: dict, job: _Job, ik: path_ik.PathIK) -> list[Segment]
 
 
 def _planned_transfer(state: dict, q_a: np.ndarray, q_b: np.ndarray):
-    """A transfer by the pool's planner (None: `planner.motion.transfer.plan_transfer`)."""
-    if state["transfer"] is None:
-        from planner.motion.transfer import plan_transfer
-
-        return plan_transfer(state["scene"], q_a, q_b)
     return state["transfer"](state["scene"], q_a, q_b)
 
 
@@ -328,14 +323,13 @@ def _timed_program(plan, cell: Cell, scene, pool, spec: prim.PrimitiveSpec,
     methods = Counter(timed.method for timed in ops if isinstance(timed.op, Travel))
     clock.append(time.perf_counter())
     ik_s, timing_s, transfer_s, assembly_s = np.diff(clock)
-    stages = (("tool paths and IK", float(ik_s)), (f"timing ({len(keys)} paths)", float(timing_s)),
+    stages = (("tool paths and IK", float(ik_s)),
+              (f"timing ({len(keys)} paths)", float(timing_s)),
               (f"transfers ({len(planned)})", float(transfer_s)), ("assembly", float(assembly_s)))
     notes = (f"transfers: {', '.join(f'{n} {m}' for m, n in sorted(methods.items()))}",
              f"transfer planning: {sum(tr.plan_time for tr in planned):.1f} s "
              f"in {len(planned)} transfers, {pool.workers} worker(s)",
-             f"wall time: tool paths and IK {ik_s:.1f} s (the workers start meanwhile), timing "
-             f"{timing_s:.1f} s ({len(keys)} paths), transfers {transfer_s:.1f} s, assembly "
-             f"{assembly_s:.1f} s")
+             "wall time: " + ", ".join(f"{name} {s:.1f} s" for name, s in stages))
     return Program(tuple(ops), plan.source, plan.source_sha256, cell.name, notes, stages)
 
 

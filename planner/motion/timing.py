@@ -128,14 +128,6 @@ def _x_cap(arm: ArmModel, X_FT: np.ndarray, limit: _SpeedLimit, s: np.ndarray,
     return np.minimum(np.minimum(x, tip ** 2), _X_CAP)
 
 
-def _x_at_ends(path: JointPath, arm: ArmModel, X_FT: np.ndarray,
-               limit: _SpeedLimit) -> np.ndarray:
-    """`_x_cap` at each piece's start and end (K, 2): how fast its ramps can get."""
-    k = np.repeat(np.arange(len(path.joins) - 1), 2)
-    s = np.column_stack([path.joins[:-1], path.joins[1:]]).ravel()
-    return _x_cap(arm, X_FT, limit, s, k, path.eval(s, 0, k), path.eval(s, 1, k)).reshape(-1, 2)
-
-
 def _ramp_distance(t: np.ndarray, a: np.ndarray, T: float) -> np.ndarray:
     """Path distance covered t s after a rest by the jerk-limited start: jerk a / T until the
     path acceleration is a (after T), then a."""
@@ -160,13 +152,17 @@ class _RestRamps:
     tangent at the rest, so a stop costs the ramp time the program's cycle-time model gives
     it."""
 
-    def __init__(self, arm: ArmModel, path: JointPath, T: float = JERK_TIME):
+    def __init__(self, arm: ArmModel, X_FT: np.ndarray, path: JointPath, limit: _SpeedLimit,
+                 T: float = JERK_TIME):
         self.path, self.T = path, T
-        j, k = path.joins, np.arange(len(path.joins) - 1)
+        j, k = path.joins, np.repeat(np.arange(len(path.joins) - 1), 2)
         self.ends = np.column_stack([j[:-1], j[1:]])  # (K, 2): each piece's start and end
-        d1 = np.abs(path.eval(self.ends.ravel(), 1, np.repeat(k, 2)))
+        s = self.ends.ravel()
+        q, dq = path.eval(s, 0, k), path.eval(s, 1, k)
         amax = arm.max_acceleration * JOINT_SAFETY
-        self.a = np.min(amax / np.maximum(d1, 1e-12), axis=1).reshape(-1, 2)
+        self.a = np.min(amax / np.maximum(np.abs(dq), 1e-12), axis=1).reshape(-1, 2)
+        #: (K, 2) the largest x at those ends (`_x_cap`): how fast each ramp can get
+        self.x_cap = _x_cap(arm, X_FT, limit, s, k, q, dq).reshape(-1, 2)
 
     def x_bound(self, g: np.ndarray, piece: np.ndarray) -> np.ndarray:
         """x = sdot^2 allowed at the gridpoints g (in their pieces) by the nearer rest."""
@@ -175,10 +171,10 @@ class _RestRamps:
         a = np.where(to_start <= to_end, self.a[piece, 0], self.a[piece, 1])
         return _ramp_speed(d, a, self.T) ** 2
 
-    def gridpoints(self, x_cap: np.ndarray) -> np.ndarray:
+    def gridpoints(self) -> np.ndarray:
         """_RAMP_POINTS gridpoints on the ramp out of each piece's start and into its end,
-        up to the path speed sqrt(x_cap) of each (start, end) (K, 2)."""
-        v, a, T = np.sqrt(x_cap), self.a, self.T
+        up to the path speed sqrt(x_cap) there."""
+        v, a, T = np.sqrt(self.x_cap), self.a, self.T
         t = np.where(v <= 0.5 * a * T, np.sqrt(2 * v * T / a), T + (v - 0.5 * a * T) / a)
         f = np.arange(1, _RAMP_POINTS + 1) / _RAMP_POINTS
         d = _ramp_distance(t[..., None] * f, a[..., None], T)  # (K, 2, points)
@@ -399,9 +395,8 @@ def time_pieces(arm: ArmModel, X_FT: np.ndarray, pieces: list[Piece], label: str
                              f"TCP speed per sample ({len(p.q)})")
     path = JointPath(arm, X_FT, [p.q for p in pieces])
     limit = _SpeedLimit(path, pieces)
-    ramps = _RestRamps(arm, path)
-    extra = np.concatenate([_bends(path, arm, X_FT, limit),
-                            ramps.gridpoints(_x_at_ends(path, arm, X_FT, limit))])
+    ramps = _RestRamps(arm, X_FT, path, limit)
+    extra = np.concatenate([_bends(path, arm, X_FT, limit), ramps.gridpoints()])
     g, piece = _gridpoints(path, speeds, step, extra)
     for round_ in range(_REFINE_ROUNDS + 1):
         constraints = _Constraints(arm, X_FT, path, piece, limit, ramps)

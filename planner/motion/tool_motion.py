@@ -68,7 +68,6 @@ def canvas_motion(cell: Cell, X_CT: np.ndarray, first: int, last: int,
     stop where the speed changes (`with_speed_steps`): the brush meets and leaves the paint
     slowly but does not crawl through the air above it."""
     m = cell.motion
-    paint = m.paint_speed if profile is None else float(np.max(profile))
     stops = (0, first, last, len(X_CT) - 1)
     phases = (Phase.APPROACH, Phase.PAINT, Phase.APPROACH)
     profiles: list = [None, profile, None]
@@ -76,7 +75,7 @@ def canvas_motion(cell: Cell, X_CT: np.ndarray, first: int, last: int,
         X_CT, stops, steps = with_speed_steps(X_CT, stops, m.slow_height, (0, 2),
                                               m.travel_speed, m.approach_speed)
         profiles = [steps[0], profile, steps[2]]
-    speeds = (piece_speed(profiles[0], m.approach_speed), paint,
+    speeds = (piece_speed(profiles[0], m.approach_speed), piece_speed(profile, m.paint_speed),
               piece_speed(profiles[2], m.approach_speed))
     return ToolMotion(cell.canvas.X_BC @ X_CT, stops, phases, speeds, (0.0,) * len(stops),
                       CANVAS, tuple(profiles))

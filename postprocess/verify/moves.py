@@ -30,7 +30,6 @@ BLEND = 1.0
 BENT_ANGLE = 3e-3
 
 
-
 @dataclass(frozen=True)
 class VerifiedMove:
     """One move of the fresh run, as read back: the pose and configuration the robot gets."""

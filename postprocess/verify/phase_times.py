@@ -5,10 +5,11 @@ path (strokes, approaches, dips, wipes, washes, dries), which limits joint speed
 acceleration and ramps at each rest as if with the jerk limit, and jerk-limited Ruckig
 moves for the transfers between them. The verifier reads only what the program states
 (`postprocess.rapid.cycle_time`): each move's programmed speed, and a jerk-limited ramp at
-every `fine` stop, counted in full even where a move is too short to reach its speed. A controller runs
-the program as written, its speeds, zones and stops, with its own acceleration and jerk;
-bristle knows those only as the cell's assumptions (`cell.arm`), so the as-written figure
-is the one that models what the controller is given, and neither is the controller's own.
+every `fine` stop, counted in full even where a move is too short to reach its speed. A
+controller runs the program as written, its speeds, zones and stops, with its own
+acceleration and jerk; bristle knows those only as the cell's assumptions (`cell.arm`), so
+the as-written figure is the one that models what the controller is given, and neither is
+the controller's own.
 
 The verifier's fresh run is the program's first move (to jHome, where the program assumes
 the arm starts, so 0 s) and then one move per planned target, in order; each is matched by
