@@ -151,8 +151,9 @@ def test_tcp_rate_is_the_derivative_of_forward_kinematics(cell):
 
 
 # One pass of an over-wide portrait stroke (planner.strokes.synthetic_sets.portrait_rows(250, seed=0),
-# stroke 214, first of its 2 passes), mm: a dense polyline whose tool path has pose pairs
-# about 1 um apart at the vertices, where the yaw rate changes.
+# stroke 214, first of its 2 passes), mm: a dense polyline whose tool path, with its
+# vertices blended as corners (SMOOTH_TURN 0: as for vertices that turn more), has pose
+# pairs about 1 um apart at the vertices, where the yaw rate changes.
 PASS_214 = [[153.3664, 96.5133], [148.416, 93.4055], [147.3312, 92.7018], [146.2724, 91.9694],
             [145.2394, 91.208], [144.2321, 90.4176], [143.2502, 89.5981], [142.2934, 88.7493],
             [141.3618, 87.8711], [140.455, 86.9632], [139.573, 86.0255], [138.7156, 85.0578],
@@ -161,13 +162,15 @@ PASS_214 = [[153.3664, 96.5133], [148.416, 93.4055], [147.3312, 92.7018], [146.2
             [131.4842, 73.684], [130.3315, 71.0296], [129.2779, 68.246], [127.3351, 62.7333]]
 
 
-def test_near_duplicate_samples_at_yaw_kinks_are_timed(cell):
+def test_near_duplicate_samples_at_yaw_kinks_are_timed(cell, monkeypatch):
     """Taken as spline knots, such near-duplicate poses bend the joint path without bound
     (TOPP-RA then cannot keep the limits between gridpoints); merged, the pass is timed
     within every limit and stays on its poses."""
     from planner.motion.toolpath import stroke_motion
+    from planner.strokes import centreline
     from planner.strokes.stroke import POLYLINE, Stroke
 
+    monkeypatch.setattr(centreline, "SMOOTH_TURN", 0.0)
     pts = np.array(PASS_214) * 1e-3
     stroke = Stroke(POLYLINE, pts, np.full(len(pts), 3.5999e-3), 0.5, index=214)
     m = stroke_motion(cell, stroke)

@@ -241,6 +241,34 @@ def test_yaw_rate_on_a_circle_is_its_curvature():
     assert rate > abs(np.diff(rel)[0]) / STRAIGHT.length
 
 
+def test_a_smooth_polyline_gets_a_pose_per_vertex_and_its_yaw_between_them():
+    """A polyline sampled from a smooth curve (1 deg per vertex) and then a 90 deg corner:
+    the smooth vertices get one pose each (no blend poses), and the yaw a controller
+    interpolates between the poses stays within half a vertex's turn of the yaw the dense
+    tangent and width ask for; the corner still turns over the brush's half-width."""
+    a = np.radians(np.arange(0.0, 61.0))  # 61 vertices, 1 deg apart, on a 40 mm arc
+    arc = np.c_[0.05 + 0.04 * np.sin(a), 0.05 + 0.04 * (1 - np.cos(a))]
+    leg = arc[-1] + np.outer(np.linspace(0.004, 0.03, 3), [-np.sin(a[-1]), np.cos(a[-1])])
+    stroke = Stroke("polyline", np.vstack([arc, leg]), np.full(len(arc) + 3, 0.0045), 0.5)
+    path = tp.stroke_toolpath(stroke, make_cell())
+    on = path.phase == tp.PAINT
+    gap = np.linalg.norm(path.p_C[on, None, :2] - stroke.points[None], axis=2).min(axis=1)
+    corner = np.linalg.norm(path.p_C[on, :2] - arc[-1], axis=1) <= 0.5 * FLAT.width + 1e-9
+    off_vertex = (gap > 1e-9) & ~corner
+    assert off_vertex.sum() <= 2  # the two ramp ends alone
+    assert corner.sum() >= 3  # the corner's window: its ends, the vertex, the turn between
+    pts, tangent, radius = dense_centreline(stroke)
+    s = np.r_[0, np.cumsum(np.linalg.norm(np.diff(pts, axis=0), axis=1))]
+    ramp = MOTION.touchdown_length
+    check = (s > ramp) & (s < s[-1] - ramp) & \
+        (np.linalg.norm(pts - arc[-1], axis=1) > 0.5 * FLAT.width)
+    want = np.arctan2(tangent[:, 1], tangent[:, 0]) + np.pi / 2 + \
+        bm.pose_for_width(FLAT, 2 * radius).rel_yaw
+    held = np.interp(s, path.s[on], path.yaw[on])  # MoveL: yaw linear along each move
+    error = np.abs((held - want + np.pi / 2) % np.pi - np.pi / 2)[check]
+    assert error.max() <= np.radians(0.5) + 1e-6
+
+
 def test_round_brush_keeps_its_yaw_and_sets_width_by_press():
     round_brush = replace(FLAT, kind="round", width=0.008)
     stroke = bezier([0.02, 0.03], [0.08, 0.09], [0.14, 0.03], 0.0025, 0.004)

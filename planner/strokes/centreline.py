@@ -4,7 +4,11 @@ parameter, refined until chords and turns are small.
 Shared by the tool path (`planner.motion.toolpath`) and the pass splitter
 (`planner.strokes.passes`). A flat brush paints the same mark turned half a turn, so
 headings are angles mod pi; at a polyline corner the heading turns linearly over a blend
-window either side of the vertex.
+window either side of the vertex. A vertex that turns by at most SMOOTH_TURN is a sample of
+a smooth curve (a pass's offset of a Bezier, a flattened SVG curve): there the heading runs
+linearly from vertex to vertex through the bisector of its two segments, so the tool path
+needs no poses at blend ends (three poses per vertex before: about half the paint moves of
+portrait_250), and the brush is never more than half the turn off its segment.
 """
 
 from __future__ import annotations
@@ -15,6 +19,7 @@ from planner.strokes.stroke import BEZIER, Stroke
 
 MIN_STEP = 1e-7  # smallest parameter step the sampler subdivides (t or m)
 DOT = 1e-9  # a stroke shorter than this (m) is a dot: press down and lift
+SMOOTH_TURN = np.radians(3.0)  # a polyline vertex turning by at most this is a smooth curve's
 
 
 def half_turn(angle):
@@ -49,14 +54,8 @@ class Centreline:
             d = np.diff(self._pts, axis=0)
             seg = np.linalg.norm(d, axis=1)
             self._u_tab = self._s_tab = np.concatenate([[0.0], np.cumsum(seg)])
-            self._alpha = np.arctan2(d[:, 1], d[:, 0])  # per segment
-            # per vertex (the ends turn by 0): turn there, and half the window it turns over
-            self._turn = np.concatenate([[0.0], half_turn(np.diff(self._alpha)), [0.0]])
-            self._blend = np.concatenate([[1.0], np.minimum(blend, 0.5 * np.minimum(
-                seg[:-1], seg[1:])), [1.0]])
-            inner = self._s_tab[1:-1]
-            self.u_seed = distinct(np.concatenate([self._s_tab, inner - self._blend[1:-1],
-                                                     inner + self._blend[1:-1]]))
+            self._s_head, self._head = _heading_knots(self._s_tab, d, blend)
+            self.u_seed = distinct(np.concatenate([self._s_tab, self._s_head]))
         self.length = float(self._s_tab[-1])
 
     def s_at(self, u: np.ndarray) -> np.ndarray:
@@ -77,14 +76,30 @@ class Centreline:
         s = self._s_tab
         points = np.stack([np.interp(u, s, self._pts[:, i]) for i in (0, 1)], axis=1)
         radii = np.interp(u, s, self._radii)
-        if len(self._alpha) == 0:  # a dot
-            return points, np.zeros_like(u), radii
-        k = np.clip(np.searchsorted(s, u, side="right") - 1, 0, len(self._alpha) - 1)
-        w0, w1 = self._blend[k], self._blend[k + 1]  # windows at the segment's two ends
-        after = np.maximum(w0 - (u - s[k]), 0.0) / (2 * w0)
-        before = np.maximum(w1 - (s[k + 1] - u), 0.0) / (2 * w1)
-        heading = self._alpha[k] - self._turn[k] * after + self._turn[k + 1] * before
-        return points, heading, radii
+        return points, np.interp(u, self._s_head, self._head), radii
+
+
+def _heading_knots(s: np.ndarray, d: np.ndarray, blend: float) -> tuple[np.ndarray, np.ndarray]:
+    """(s, heading) where a polyline's heading (continuous, mod pi) changes slope, linear
+    in between: its segments' headings at both ends; at a corner, the previous segment's
+    up to `blend` (at most half of either segment) before the vertex and the next one's as
+    far after; at a vertex turning by at most SMOOTH_TURN, the bisector (see the module
+    notes). s: the vertices' arc lengths; d: the segments (vertex differences)."""
+    if len(d) == 0:  # a dot
+        return np.zeros(1), np.zeros(1)
+    alpha = np.arctan2(d[:, 1], d[:, 0])
+    turn = half_turn(np.diff(alpha))
+    heading = alpha[0] + np.concatenate([[0.0], np.cumsum(turn)])  # per segment, continuous
+    seg = np.diff(s)
+    w = np.minimum(blend, 0.5 * np.minimum(seg[:-1], seg[1:]))  # per inner vertex
+    smooth = np.abs(turn) <= SMOOTH_TURN
+    inner = s[1:-1]
+    at = np.where(smooth[:, None], inner[:, None], inner[:, None] + np.outer(w, [-1.0, 1.0]))
+    value = np.where(smooth[:, None], (heading[:-1] + 0.5 * turn)[:, None],
+                     np.column_stack([heading[:-1], heading[1:]]))
+    keep = np.column_stack([np.ones(len(inner), bool), ~smooth]).ravel()
+    return (np.concatenate([[s[0]], at.ravel()[keep], [s[-1]]]),
+            np.concatenate([[heading[0]], value.ravel()[keep], [heading[-1]]]))
 
 
 def distinct(u: np.ndarray) -> np.ndarray:

@@ -1,10 +1,10 @@
 MODULE Bristle
-  ! bristle painting program Bristle: module 1 of 8 (main)
+  ! bristle painting program Bristle: module 1 of 6 (main)
   ! Strokes: examples/portrait_250.csv
   ! Stroke file sha256: 415164db453818e6fc917f6274a0d377d1f6570b28c970d0e521e266a6aebb26
   ! Cell: paper cell: IRB 120, horizontal canvas, 5 greys (<default cell>)
-  ! Counts: 708 strokes, 293 dips, 293 wipes, 49 washes, 49 dries, 32106 moves
-  ! Predicted cycle time (planner): 3157.7 s (52.6 min)
+  ! Counts: 708 strokes, 293 dips, 293 wipes, 49 washes, 49 dries, 22517 moves
+  ! Predicted cycle time (planner): 3128.4 s (52.1 min)
   ! Controller: IRC5 (RobotWare 6); robot base in the world (set in the controller): [[0.000,0.000,0.000],[1.00000000,0.00000000,0.00000000,0.00000000]]
   ! bristle version: 0.1.0
   ! the brush (flat12: TCP at the bristle tip, z out of the brush) and the canvas (origin at a corner, z out of the surface)
@@ -140,40 +140,30 @@ MODULE Bristle
     ConfJ \On;
     bResume := nLastStroke > 0;
     MoveAbsJ jHome, vResumeJ, fine, tBrush;
-    IF nLastStroke < 93 THEN
+    IF nLastStroke < 133 THEN
       Load \Dynamic, sPartDir \File:="Bristle_P001.mod";
       %"Part001"%;
       UnLoad sPartDir \File:="Bristle_P001.mod";
     ENDIF
-    IF nLastStroke < 184 THEN
+    IF nLastStroke < 284 THEN
       Load \Dynamic, sPartDir \File:="Bristle_P002.mod";
       %"Part002"%;
       UnLoad sPartDir \File:="Bristle_P002.mod";
     ENDIF
-    IF nLastStroke < 294 THEN
+    IF nLastStroke < 430 THEN
       Load \Dynamic, sPartDir \File:="Bristle_P003.mod";
       %"Part003"%;
       UnLoad sPartDir \File:="Bristle_P003.mod";
     ENDIF
-    IF nLastStroke < 405 THEN
+    IF nLastStroke < 582 THEN
       Load \Dynamic, sPartDir \File:="Bristle_P004.mod";
       %"Part004"%;
       UnLoad sPartDir \File:="Bristle_P004.mod";
     ENDIF
-    IF nLastStroke < 517 THEN
+    IF nLastStroke < 708 THEN
       Load \Dynamic, sPartDir \File:="Bristle_P005.mod";
       %"Part005"%;
       UnLoad sPartDir \File:="Bristle_P005.mod";
-    ENDIF
-    IF nLastStroke < 627 THEN
-      Load \Dynamic, sPartDir \File:="Bristle_P006.mod";
-      %"Part006"%;
-      UnLoad sPartDir \File:="Bristle_P006.mod";
-    ENDIF
-    IF nLastStroke < 708 THEN
-      Load \Dynamic, sPartDir \File:="Bristle_P007.mod";
-      %"Part007"%;
-      UnLoad sPartDir \File:="Bristle_P007.mod";
     ENDIF
     ! after the last stroke
     IF bResume THEN

@@ -1,595 +1,9 @@
 MODULE Bristle_P002
-  ! bristle painting program Bristle: module 3 of 8: part 2, strokes 94..184; loaded and run by Bristle:main
+  ! bristle painting program Bristle: module 3 of 6: part 2, strokes 134..284; loaded and run by Bristle:main
   ! Strokes: examples/portrait_250.csv
   ! Stroke file sha256: 415164db453818e6fc917f6274a0d377d1f6570b28c970d0e521e266a6aebb26
   ! Cell: paper cell: IRB 120, horizontal canvas, 5 greys (<default cell>)
   PROC Part002()
-    ! stroke 94: source stroke 11, grey50
-    IF nLastStroke < 94 THEN
-      IF bResume THEN
-        Redip_grey50;
-        GoEntry [[92.822,249.900,15.000],[0.00000000,0.09882827,-0.99510450,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[-7.3314,11.3577,51.7596,0.0000,26.8827,251.3252],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_94;
-      nLastStroke := 94;
-    ENDIF
-    ! stroke 95: source stroke 15, grey50
-    IF nLastStroke < 95 THEN
-      IF bResume THEN
-        ResumeAt [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-        MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey50;
-      Wipe_grey50;
-      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[-1.8999,18.6928,41.9111,0.0000,29.3961,285.1558],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_95;
-      nLastStroke := 95;
-    ENDIF
-    ! stroke 96: source stroke 15, grey50
-    IF nLastStroke < 96 THEN
-      IF bResume THEN
-        ResumeAt [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-        MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey50;
-      Wipe_grey50;
-      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[-2.3640,16.9612,44.3314,0.0000,28.7074,284.6917],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_96;
-      nLastStroke := 96;
-    ENDIF
-    ! stroke 97: source stroke 15, grey50
-    IF nLastStroke < 97 THEN
-      IF bResume THEN
-        ResumeAt [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-        MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey50;
-      Wipe_grey50;
-      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[-3.6738,15.8417,45.8659,0.0000,28.2924,283.3819],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_97;
-      nLastStroke := 97;
-    ENDIF
-    ! stroke 98: source stroke 15, grey50
-    IF nLastStroke < 98 THEN
-      IF bResume THEN
-        ResumeAt [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-        MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey50;
-      Wipe_grey50;
-      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[-5.8356,15.3953,46.4711,0.0000,28.1336,281.2200],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_98;
-      nLastStroke := 98;
-    ENDIF
-    ! stroke 99: source stroke 14, grey50
-    IF nLastStroke < 99 THEN
-      IF bResume THEN
-        ResumeAt [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-        MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey50;
-      Wipe_grey50;
-      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[-3.7298,51.5772,-11.5159,0.0000,49.9387,252.6478],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_99;
-      nLastStroke := 99;
-    ENDIF
-    ! stroke 100: source stroke 14, grey50
-    IF nLastStroke < 100 THEN
-      IF bResume THEN
-        ResumeAt [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-        MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey50;
-      Wipe_grey50;
-      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[-3.6919,53.3744,-14.6980,0.0000,51.3237,252.6858],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_100;
-      nLastStroke := 100;
-    ENDIF
-    ! stroke 101: source stroke 14, grey50
-    IF nLastStroke < 101 THEN
-      IF bResume THEN
-        ResumeAt [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey50;
-      Wipe_grey50;
-      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[-3.1944,54.3533,-16.4382,0.0000,52.0849,253.4422],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_101;
-      nLastStroke := 101;
-    ENDIF
-    ! stroke 102: source stroke 14, grey50
-    IF nLastStroke < 102 THEN
-      IF bResume THEN
-        ResumeAt [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey50;
-      Wipe_grey50;
-      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[-2.0855,54.2546,-16.2625,0.0000,52.0080,254.7533],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_102;
-      nLastStroke := 102;
-    ENDIF
-    ! stroke 103: source stroke 14, grey50
-    IF nLastStroke < 103 THEN
-      IF bResume THEN
-        ResumeAt [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey50;
-      Wipe_grey50;
-      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[-0.9749,54.1975,-16.1609,0.0000,51.9635,257.5008],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_103;
-      nLastStroke := 103;
-    ENDIF
-    ! stroke 104: source stroke 14, grey50
-    IF nLastStroke < 104 THEN
-      IF bResume THEN
-        ResumeAt [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey50;
-      Wipe_grey50;
-      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[0.1679,54.1820,-16.1334,0.0000,51.9514,268.0357],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_104;
-      nLastStroke := 104;
-    ENDIF
-    ! stroke 105: source stroke 18, grey10
-    IF nLastStroke < 105 THEN
-      IF bResume THEN
-        ResumeAt [[-49.9936,45.8709,10.3236,0.0000,33.8055,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[-49.9936,35.9545,9.5942,0.0000,44.4513,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-        MoveAbsJ [[-49.9936,45.8709,10.3236,0.0000,33.8055,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Wash;
-      MoveAbsJ [[-68.0035,51.0005,9.3731,0.0000,29.6264,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Dry;
-      MoveAbsJ [[-68.0035,35.9513,9.5994,0.0000,44.4493,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Dip_grey10;
-      Wipe_grey10;
-      MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[6.9711,32.5216,20.8653,0.0000,36.6131,121.8144],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_105;
-      nLastStroke := 105;
-    ENDIF
-    ! stroke 106: source stroke 18, grey10
-    IF nLastStroke < 106 THEN
-      IF bResume THEN
-        Redip_grey10;
-        GoEntry [[167.750,116.116,15.000],[0.00000000,0.97659114,-0.21510404,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[6.3544,33.3066,19.5947,0.0000,37.0988,121.1977],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_106;
-      nLastStroke := 106;
-    ENDIF
-    ! stroke 107: source stroke 18, grey10
-    IF nLastStroke < 107 THEN
-      IF bResume THEN
-        Redip_grey10;
-        GoEntry [[167.383,110.657,15.000],[0.00000000,0.97659114,-0.21510404,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[6.2127,34.1920,18.1534,0.0000,37.6546,121.0560],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_107;
-      nLastStroke := 107;
-    ENDIF
-    ! stroke 108: source stroke 18, grey10
-    IF nLastStroke < 108 THEN
-      IF bResume THEN
-        ResumeAt [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey10;
-      Wipe_grey10;
-      MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[6.5273,35.1762,16.5418,0.0000,38.2820,121.3706],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_108;
-      nLastStroke := 108;
-    ENDIF
-    ! stroke 109: source stroke 21, grey10
-    IF nLastStroke < 109 THEN
-      IF bResume THEN
-        Redip_grey10;
-        GoEntry [[242.019,52.945,15.000],[0.00000000,0.98801029,-0.15438801,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[14.6684,46.5101,-2.6418,0.0000,46.1317,122.4310],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_109;
-      nLastStroke := 109;
-    ENDIF
-    ! stroke 110: source stroke 21, grey10
-    IF nLastStroke < 110 THEN
-      IF bResume THEN
-        ResumeAt [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-        MoveAbsJ [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey10;
-      Wipe_grey10;
-      MoveAbsJ [[14.7858,44.5065,0.8225,0.0000,44.6711,122.5484],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_110;
-      nLastStroke := 110;
-    ENDIF
-    ! stroke 111: source stroke 21, grey10
-    IF nLastStroke < 111 THEN
-      IF bResume THEN
-        ResumeAt [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-        MoveAbsJ [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey10;
-      Wipe_grey10;
-      MoveAbsJ [[14.2723,42.9773,3.4474,0.0000,43.5753,122.0349],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_111;
-      nLastStroke := 111;
-    ENDIF
-    ! stroke 112: source stroke 21, grey10
-    IF nLastStroke < 112 THEN
-      IF bResume THEN
-        ResumeAt [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-        MoveAbsJ [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey10;
-      Wipe_grey10;
-      MoveAbsJ [[13.1000,41.9147,5.2613,0.0000,42.8240,120.8626],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_112;
-      nLastStroke := 112;
-    ENDIF
-    ! stroke 113: source stroke 17, grey10
-    IF nLastStroke < 113 THEN
-      IF bResume THEN
-        Redip_grey10;
-        GoEntry [[128.468,0.100,15.000],[0.00000000,0.99926826,-0.03824854,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[0.3975,54.1842,-16.1373,0.0000,51.9531,94.7815],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_113;
-      nLastStroke := 113;
-    ENDIF
-    ! stroke 114: source stroke 17, grey10
-    IF nLastStroke < 114 THEN
-      IF bResume THEN
-        ResumeAt [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-        MoveAbsJ [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey10;
-      Wipe_grey10;
-      MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[1.7232,54.2314,-16.2213,0.0000,51.9899,96.7886],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_114;
-      nLastStroke := 114;
-    ENDIF
-    ! stroke 115: source stroke 17, grey10
-    IF nLastStroke < 115 THEN
-      IF bResume THEN
-        Redip_grey10;
-        GoEntry [[151.493,0.100,15.000],[0.00000000,0.99995882,-0.00907477,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[3.0336,54.3364,-16.4081,0.0000,52.0717,94.0736],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_115;
-      nLastStroke := 115;
-    ENDIF
-    ! stroke 116: source stroke 17, grey10
-    IF nLastStroke < 116 THEN
-      IF bResume THEN
-        ResumeAt [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-        MoveAbsJ [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey10;
-      Wipe_grey10;
-      MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[4.2759,54.4900,-16.6817,0.0000,52.1917,94.8426],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_116;
-      nLastStroke := 116;
-    ENDIF
-    ! stroke 117: source stroke 16, grey30
-    IF nLastStroke < 117 THEN
-      IF bResume THEN
-        ResumeAt [[-49.9936,45.8709,10.3236,0.0000,33.8055,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[-49.9936,35.9545,9.5942,0.0000,44.4513,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-        MoveAbsJ [[-49.9936,45.8709,10.3236,0.0000,33.8055,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Wash;
-      MoveAbsJ [[-68.0035,51.0005,9.3731,0.0000,29.6264,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Dry;
-      MoveAbsJ [[-68.0035,35.9513,9.5994,0.0000,44.4493,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Dip_grey30;
-      Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[-3.4489,37.4487,12.7835,0.0000,39.7678,47.9729],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_117;
-      nLastStroke := 117;
-    ENDIF
-    ! stroke 118: source stroke 16, grey30
-    IF nLastStroke < 118 THEN
-      IF bResume THEN
-        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey30;
-      Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[-4.5817,38.6418,10.7907,0.0000,40.5675,46.8401],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_118;
-      nLastStroke := 118;
-    ENDIF
-    ! stroke 119: source stroke 16, grey30
-    IF nLastStroke < 119 THEN
-      IF bResume THEN
-        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey30;
-      Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[-5.8308,38.9610,10.2555,0.0000,40.7835,45.5910],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_119;
-      nLastStroke := 119;
-    ENDIF
-    ! stroke 120: source stroke 16, grey30
-    IF nLastStroke < 120 THEN
-      IF bResume THEN
-        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey30;
-      Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[-7.2412,38.4099,11.1791,0.0000,40.4110,44.1806],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_120;
-      nLastStroke := 120;
-    ENDIF
-    ! stroke 121: source stroke 25, grey50
-    IF nLastStroke < 121 THEN
-      IF bResume THEN
-        ResumeAt [[-49.9936,45.8709,10.3236,0.0000,33.8055,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[-49.9936,45.8709,10.3236,0.0000,33.8055,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Wash;
-      MoveAbsJ [[-68.0035,51.0005,9.3731,0.0000,29.6264,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Dry;
-      MoveAbsJ [[-68.0035,35.9513,9.5994,0.0000,44.4493,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Dip_grey50;
-      Wipe_grey50;
-      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[-16.4914,26.8802,29.7803,0.0000,33.3395,53.6046],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_121;
-      nLastStroke := 121;
-    ENDIF
-    ! stroke 122: source stroke 25, grey50
-    IF nLastStroke < 122 THEN
-      IF bResume THEN
-        ResumeAt [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-        MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey50;
-      Wipe_grey50;
-      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[-14.9925,25.9218,31.2534,0.0000,32.8247,55.1035],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_122;
-      nLastStroke := 122;
-    ENDIF
-    ! stroke 123: source stroke 25, grey50
-    IF nLastStroke < 123 THEN
-      IF bResume THEN
-        ResumeAt [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-        MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey50;
-      Wipe_grey50;
-      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[-13.4237,25.8734,31.3275,0.0000,32.7990,56.6722],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_123;
-      nLastStroke := 123;
-    ENDIF
-    ! stroke 124: source stroke 25, grey50
-    IF nLastStroke < 124 THEN
-      IF bResume THEN
-        ResumeAt [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-        MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey50;
-      Wipe_grey50;
-      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[-11.8612,26.7372,30.0009,0.0000,33.2619,58.2347],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_124;
-      nLastStroke := 124;
-    ENDIF
-    ! stroke 125: source stroke 19, grey50
-    IF nLastStroke < 125 THEN
-      IF bResume THEN
-        ResumeAt [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-        MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey50;
-      Wipe_grey50;
-      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[-6.1340,27.4957,28.8275,0.0000,33.6768,115.4595],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_125;
-      nLastStroke := 125;
-    ENDIF
-    ! stroke 126: source stroke 19, grey50
-    IF nLastStroke < 126 THEN
-      IF bResume THEN
-        ResumeAt [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey50;
-      Wipe_grey50;
-      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[-7.7218,26.7175,30.0312,0.0000,33.2512,113.8717],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_126;
-      nLastStroke := 126;
-    ENDIF
-    ! stroke 127: source stroke 19, grey50
-    IF nLastStroke < 127 THEN
-      IF bResume THEN
-        ResumeAt [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey50;
-      Wipe_grey50;
-      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[-8.6033,25.4824,31.9247,0.0000,32.5930,112.9902],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_127;
-      nLastStroke := 127;
-    ENDIF
-    ! stroke 128: source stroke 19, grey50
-    IF nLastStroke < 128 THEN
-      IF bResume THEN
-        ResumeAt [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey50;
-      Wipe_grey50;
-      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[-8.7525,23.7565,34.5329,0.0000,31.7106,112.8410],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_128;
-      nLastStroke := 128;
-    ENDIF
-    ! stroke 129: source stroke 20, grey70
-    IF nLastStroke < 129 THEN
-      IF bResume THEN
-        ResumeAt [[-49.9936,45.8709,10.3236,0.0000,33.8055,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[-49.9936,35.9545,9.5942,0.0000,44.4513,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-        MoveAbsJ [[-49.9936,45.8709,10.3236,0.0000,33.8055,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Wash;
-      MoveAbsJ [[-68.0035,51.0005,9.3731,0.0000,29.6264,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Dry;
-      MoveAbsJ [[-68.0035,35.9513,9.5994,0.0000,44.4493,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[81.4976,35.9594,9.5864,0.0000,44.4542,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Dip_grey70;
-      Wipe_grey70;
-      MoveAbsJ [[5.6276,11.2092,51.9476,0.0000,26.8432,225.6490],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_129;
-      nLastStroke := 129;
-    ENDIF
-    ! stroke 130: source stroke 20, grey70
-    IF nLastStroke < 130 THEN
-      IF bResume THEN
-        ResumeAt [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey70;
-      Wipe_grey70;
-      MoveAbsJ [[7.8365,11.4094,51.6941,0.0000,26.8965,227.7266],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_130;
-      nLastStroke := 130;
-    ENDIF
-    ! stroke 131: source stroke 20, grey70
-    IF nLastStroke < 131 THEN
-      IF bResume THEN
-        ResumeAt [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey70;
-      Wipe_grey70;
-      MoveAbsJ [[10.0222,11.6738,51.3580,0.0000,26.9682,229.3897],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_131;
-      nLastStroke := 131;
-    ENDIF
-    ! stroke 132: source stroke 20, grey70
-    IF nLastStroke < 132 THEN
-      IF bResume THEN
-        ResumeAt [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey70;
-      Wipe_grey70;
-      MoveAbsJ [[12.1794,12.0007,50.9404,0.0000,27.0590,232.0480],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_132;
-      nLastStroke := 132;
-    ENDIF
-    ! stroke 133: source stroke 26, grey50
-    IF nLastStroke < 133 THEN
-      IF bResume THEN
-        ResumeAt [[-49.9936,45.8709,10.3236,0.0000,33.8055,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[-49.9936,35.9545,9.5942,0.0000,44.4513,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-        MoveAbsJ [[-49.9936,45.8709,10.3236,0.0000,33.8055,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Wash;
-      MoveAbsJ [[-68.0035,51.0005,9.3731,0.0000,29.6264,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Dry;
-      MoveAbsJ [[-68.0035,35.9513,9.5994,0.0000,44.4493,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Dip_grey50;
-      Wipe_grey50;
-      MoveAbsJ [[15.3939,33.4580,19.3489,0.0000,37.1932,141.5415],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_133;
-      nLastStroke := 133;
-    ENDIF
     ! stroke 134: source stroke 26, grey50
     IF nLastStroke < 134 THEN
       IF bResume THEN
@@ -1313,1823 +727,1292 @@ MODULE Bristle_P002
       Stroke_184;
       nLastStroke := 184;
     ENDIF
-  ENDPROC
-  PROC Stroke_94()
-    MoveL [[92.822,249.900,6.000],[0.00000000,0.09882827,-0.99510450,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[92.822,249.900,5.000],[0.00000000,0.09882827,-0.99510450,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[92.822,249.900,0.000],[0.00000000,0.09882827,-0.99510450,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[91.736,248.275,-1.221],[0.00000000,0.10445496,-0.99452962,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[90.649,246.651,-2.443],[0.00000000,0.12111687,-0.99263825,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[89.636,244.980,-3.664],[0.00000000,0.13754827,-0.99049506,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_58, tBrush \WObj:=wCanvas;
-    MoveL [[89.122,244.132,-4.284],[0.00000000,0.14023872,-0.99011772,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_58, tBrush \WObj:=wCanvas;
-    MoveL [[88.529,243.152,-5.000],[0.00000000,0.14621833,-0.98925234,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_68, tBrush \WObj:=wCanvas;
-    MoveL [[87.596,241.612,-5.000],[0.00000000,0.15557130,-0.98782467,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
-    MoveL [[86.145,239.048,-5.000],[0.00000000,0.17071499,-0.98532045,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[86.138,239.035,-5.000],[0.00000000,0.17075570,-0.98531340,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[84.680,236.457,-5.000],[0.00000000,0.18560779,-0.98262391,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[83.298,233.838,-5.000],[0.00000000,0.20027433,-0.97973986,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[83.289,233.822,-5.000],[0.00000000,0.20031964,-0.97973060,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[81.899,231.186,-5.000],[0.00000000,0.21470162,-0.97667969,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[80.584,228.513,-5.000],[0.00000000,0.22890062,-0.97344980,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[80.575,228.494,-5.000],[0.00000000,0.22895017,-0.97343814,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[79.251,225.802,-5.000],[0.00000000,0.24287214,-0.97005831,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[78.003,223.074,-5.000],[0.00000000,0.25661325,-0.96651417,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[77.993,223.053,-5.000],[0.00000000,0.25666665,-0.96649999,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[76.735,220.305,-5.000],[0.00000000,0.27013885,-0.96282137,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[75.551,217.523,-5.000],[0.00000000,0.28343205,-0.95899232,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[75.541,217.500,-5.000],[0.00000000,0.28348893,-0.95897551,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[74.347,214.695,-5.000],[0.00000000,0.29954528,-0.95408209,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[73.262,211.847,-5.000],[0.00000000,0.31536374,-0.94897087,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[72.083,208.749,-5.000],[0.00000000,0.32245762,-0.94658390,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[69.948,203.141,-5.000],[0.00000000,0.34656117,-0.93802738,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[68.090,197.437,-5.000],[0.00000000,0.37000042,-0.92903159,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_53, tBrush \WObj:=wCanvas;
-    MoveL [[67.763,196.435,-5.000],[0.00000000,0.37208794,-0.92819748,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_53, tBrush \WObj:=wCanvas;
-    MoveL [[66.039,191.141,-5.000],[0.00000000,0.37113993,-0.92857695,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[64.917,188.215,-5.000],[0.00000000,0.36443436,-0.93122908,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[64.046,185.944,-3.479],[0.00000000,0.35921574,-0.93325455,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[62.052,180.746,0.000],[0.00000000,0.35921574,-0.93325455,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[62.052,180.746,5.000],[0.00000000,0.35921574,-0.93325455,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[62.052,180.746,6.000],[0.00000000,0.35921574,-0.93325455,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[62.052,180.746,15.000],[0.00000000,0.35921574,-0.93325455,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_95()
-    MoveL [[115.195,204.407,6.000],[0.00000000,0.14829000,0.98894392,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[115.195,204.407,5.000],[0.00000000,0.14829000,0.98894392,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[115.195,204.407,0.000],[0.00000000,0.14829000,0.98894392,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[109.129,199.191,-5.000],[0.00000000,0.14829000,0.98894392,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[106.422,196.864,-5.000],[0.00000000,0.14829000,0.98894392,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
-    MoveL [[105.119,195.744,-5.000],[0.00000000,0.14324418,0.98968738,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
-    MoveL [[103.839,194.597,-5.000],[0.00000000,0.13819463,0.99040509,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
-    MoveL [[102.559,193.451,-5.000],[0.00000000,0.12837320,0.99172593,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
-    MoveL [[101.326,192.254,-5.000],[0.00000000,0.11853916,0.99294938,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[101.291,192.221,-5.000],[0.00000000,0.11853916,0.99294938,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[100.023,190.991,-5.000],[0.00000000,0.10906668,0.99403444,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
-    MoveL [[98.803,189.713,-5.000],[0.00000000,0.09958428,0.99502913,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[98.767,189.676,-5.000],[0.00000000,0.09958428,0.99502913,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[97.511,188.361,-5.000],[0.00000000,0.09047189,0.99589901,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_91, tBrush \WObj:=wCanvas;
-    MoveL [[96.305,187.001,-5.000],[0.00000000,0.08135193,0.99668544,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[96.268,186.961,-5.000],[0.00000000,0.08135193,0.99668544,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[95.025,185.560,-5.000],[0.00000000,0.07260548,0.99736074,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_94, tBrush \WObj:=wCanvas;
-    MoveL [[93.832,184.117,-5.000],[0.00000000,0.06385345,0.99795929,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[93.796,184.073,-5.000],[0.00000000,0.06385345,0.99795929,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[92.566,182.585,-5.000],[0.00000000,0.05547417,0.99846012,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_96, tBrush \WObj:=wCanvas;
-    MoveL [[91.388,181.057,-5.000],[0.00000000,0.04709099,0.99889060,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[91.351,181.010,-5.000],[0.00000000,0.04709099,0.99889060,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[90.136,179.435,-5.000],[0.00000000,0.03907622,0.99923623,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_99, tBrush \WObj:=wCanvas;
-    MoveL [[88.972,177.822,-5.000],[0.00000000,0.03105893,0.99951755,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[88.936,177.772,-5.000],[0.00000000,0.03105893,0.99951755,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[87.735,176.109,-5.000],[0.00000000,0.02340281,0.99972612,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[86.587,174.410,-5.000],[0.00000000,0.01574531,0.99987603,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[86.551,174.357,-5.000],[0.00000000,0.01574531,0.99987603,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[85.366,172.605,-5.000],[0.00000000,0.00843942,0.99996439,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[84.234,170.819,-5.000],[0.00000000,0.00113309,0.99999936,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[84.199,170.764,-5.000],[0.00000000,0.00113309,0.99999936,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[83.031,168.922,-5.000],[0.00000000,0.00583293,-0.99998299,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[81.915,167.049,-5.000],[0.00000000,0.01279865,-0.99991809,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[81.880,166.992,-5.000],[0.00000000,0.01279865,-0.99991809,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[80.730,165.061,-5.000],[0.00000000,0.02264553,-0.99974356,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[79.656,163.087,-5.000],[0.00000000,0.03249021,-0.99947205,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[78.484,160.931,-5.000],[0.00000000,0.03249021,-0.99947205,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[76.239,156.800,-5.000],[0.00000000,0.04453504,-0.99900782,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[74.195,152.567,-5.000],[0.00000000,0.05657339,-0.99839844,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[74.071,152.311,-5.000],[0.00000000,0.05657339,-0.99839844,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[71.904,147.822,-5.000],[0.00000000,0.06749442,-0.99771965,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[69.935,143.242,-5.000],[0.00000000,0.07840736,-0.99692140,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[69.820,142.974,-5.000],[0.00000000,0.07840736,-0.99692140,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[67.736,138.126,-5.000],[0.00000000,0.08831362,-0.99609272,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[65.846,133.199,-5.000],[0.00000000,0.09821115,-0.99516560,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[65.740,132.920,-5.000],[0.00000000,0.09821115,-0.99516560,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[63.743,127.715,-5.000],[0.00000000,0.10720688,-0.99423674,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[61.936,122.440,-5.000],[0.00000000,0.11619384,-0.99322656,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[61.837,122.152,-5.000],[0.00000000,0.11619384,-0.99322656,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[59.932,116.590,-5.000],[0.00000000,0.12037615,-0.99272835,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[58.302,111.560,-5.000],[0.00000000,0.12413576,-0.99226524,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
-    MoveL [[58.120,110.997,-4.630],[0.00000000,0.12455633,-0.99221254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
-    MoveL [[55.838,103.949,0.000],[0.00000000,0.12455633,-0.99221254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[55.838,103.949,5.000],[0.00000000,0.12455633,-0.99221254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[55.838,103.949,6.000],[0.00000000,0.12455633,-0.99221254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[55.838,103.949,15.000],[0.00000000,0.12455633,-0.99221254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_96()
-    MoveL [[113.235,215.020,6.000],[0.00000000,0.14829000,0.98894392,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[113.235,215.020,5.000],[0.00000000,0.14829000,0.98894392,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[113.235,215.020,0.000],[0.00000000,0.14829000,0.98894392,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[107.169,209.804,-5.000],[0.00000000,0.14829000,0.98894392,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[100.485,204.058,-5.000],[0.00000000,0.14829000,0.98894392,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_95, tBrush \WObj:=wCanvas;
-    MoveL [[99.040,202.815,-5.000],[0.00000000,0.14324937,0.98968663,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_95, tBrush \WObj:=wCanvas;
-    MoveL [[97.619,201.542,-5.000],[0.00000000,0.13820502,0.99040364,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_95, tBrush \WObj:=wCanvas;
-    MoveL [[96.199,200.270,-5.000],[0.00000000,0.12838340,0.99172461,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_95, tBrush \WObj:=wCanvas;
-    MoveL [[94.831,198.943,-5.000],[0.00000000,0.11854918,0.99294818,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[94.801,198.914,-5.000],[0.00000000,0.11854918,0.99294818,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[93.403,197.558,-5.000],[0.00000000,0.10907642,0.99403337,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_97, tBrush \WObj:=wCanvas;
-    MoveL [[92.057,196.149,-5.000],[0.00000000,0.09959375,0.99502818,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[92.027,196.117,-5.000],[0.00000000,0.09959375,0.99502818,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[90.651,194.676,-5.000],[0.00000000,0.09048105,0.99589818,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[89.328,193.186,-5.000],[0.00000000,0.08136076,0.99668472,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[89.297,193.151,-5.000],[0.00000000,0.08136076,0.99668472,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[87.943,191.625,-5.000],[0.00000000,0.07261396,0.99736012,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[86.643,190.053,-5.000],[0.00000000,0.06386158,0.99795877,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[86.611,190.014,-5.000],[0.00000000,0.06386158,0.99795877,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[85.280,188.404,-5.000],[0.00000000,0.05548194,0.99845969,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[84.003,186.749,-5.000],[0.00000000,0.04709840,0.99889025,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[83.971,186.708,-5.000],[0.00000000,0.04709840,0.99889025,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[82.662,185.011,-5.000],[0.00000000,0.03908327,0.99923596,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[81.408,183.274,-5.000],[0.00000000,0.03106562,0.99951735,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[81.376,183.230,-5.000],[0.00000000,0.03106562,0.99951735,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[80.090,181.448,-5.000],[0.00000000,0.02340915,0.99972597,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[78.860,179.627,-5.000],[0.00000000,0.01575131,0.99987594,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[78.828,179.580,-5.000],[0.00000000,0.01575131,0.99987594,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[77.565,177.713,-5.000],[0.00000000,0.00844509,0.99996434,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[76.358,175.809,-5.000],[0.00000000,0.00113843,0.99999935,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[76.326,175.759,-5.000],[0.00000000,0.00113843,0.99999935,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[75.087,173.805,-5.000],[0.00000000,0.00582788,-0.99998302,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[73.903,171.818,-5.000],[0.00000000,0.01279391,-0.99991815,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[73.871,171.766,-5.000],[0.00000000,0.01279391,-0.99991815,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[72.656,169.726,-5.000],[0.00000000,0.02263529,-0.99974379,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[71.522,167.640,-5.000],[0.00000000,0.03247447,-0.99947257,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[70.298,165.389,-5.000],[0.00000000,0.03247447,-0.99947257,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[67.939,161.051,-5.000],[0.00000000,0.04452108,-0.99900845,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[65.793,156.605,-5.000],[0.00000000,0.05656122,-0.99839913,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
-    MoveL [[65.679,156.369,-5.000],[0.00000000,0.05656122,-0.99839913,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
-    MoveL [[63.418,151.687,-5.000],[0.00000000,0.06748365,-0.99772038,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[61.365,146.910,-5.000],[0.00000000,0.07839800,-0.99692214,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[61.257,146.660,-5.000],[0.00000000,0.07839800,-0.99692214,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[59.096,141.634,-5.000],[0.00000000,0.08830534,-0.99609345,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[57.137,136.525,-5.000],[0.00000000,0.09820396,-0.99516631,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[57.036,136.263,-5.000],[0.00000000,0.09820396,-0.99516631,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[54.976,130.892,-5.000],[0.00000000,0.10720052,-0.99423742,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[53.112,125.451,-5.000],[0.00000000,0.11618832,-0.99322720,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[53.005,125.140,-5.000],[0.00000000,0.11618832,-0.99322720,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[51.061,119.463,-5.000],[0.00000000,0.12037339,-0.99272869,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[49.212,113.755,-5.000],[0.00000000,0.12455633,-0.99221254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[47.757,109.264,-5.000],[0.00000000,0.12455633,-0.99221254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[45.292,101.653,0.000],[0.00000000,0.12455633,-0.99221254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[45.292,101.653,5.000],[0.00000000,0.12455633,-0.99221254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[45.292,101.653,6.000],[0.00000000,0.12455633,-0.99221254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[45.292,101.653,15.000],[0.00000000,0.12455633,-0.99221254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_97()
-    MoveL [[107.156,222.090,6.000],[0.00000000,0.14829000,0.98894392,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[107.156,222.090,5.000],[0.00000000,0.14829000,0.98894392,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[107.156,222.090,0.000],[0.00000000,0.14829000,0.98894392,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[101.090,216.875,-5.000],[0.00000000,0.14829000,0.98894392,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[94.549,211.251,-5.000],[0.00000000,0.14829000,0.98894392,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[92.960,209.885,-5.000],[0.00000000,0.14325363,0.98968601,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[91.400,208.488,-5.000],[0.00000000,0.13821355,0.99040245,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[89.840,207.090,-5.000],[0.00000000,0.12839182,0.99172352,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[88.336,205.631,-5.000],[0.00000000,0.11855749,0.99294719,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[88.311,205.607,-5.000],[0.00000000,0.11855749,0.99294719,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[86.783,204.125,-5.000],[0.00000000,0.10908456,0.99403247,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[85.312,202.585,-5.000],[0.00000000,0.09960171,0.99502739,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[85.286,202.558,-5.000],[0.00000000,0.09960171,0.99502739,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[83.790,200.991,-5.000],[0.00000000,0.09048877,0.99589748,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[82.351,199.371,-5.000],[0.00000000,0.08136826,0.99668411,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[82.325,199.341,-5.000],[0.00000000,0.08136826,0.99668411,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[80.860,197.690,-5.000],[0.00000000,0.07262120,0.99735959,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[79.454,195.989,-5.000],[0.00000000,0.06386856,0.99795832,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[79.426,195.956,-5.000],[0.00000000,0.06386856,0.99795832,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[77.993,194.222,-5.000],[0.00000000,0.05548864,0.99845932,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[76.618,192.441,-5.000],[0.00000000,0.04710482,0.99888995,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[76.590,192.405,-5.000],[0.00000000,0.04710482,0.99888995,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[75.188,190.588,-5.000],[0.00000000,0.03908940,0.99923572,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[73.845,188.726,-5.000],[0.00000000,0.03107148,0.99951717,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[73.817,188.687,-5.000],[0.00000000,0.03107148,0.99951717,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[72.445,186.787,-5.000],[0.00000000,0.02341473,0.99972584,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[71.133,184.845,-5.000],[0.00000000,0.01575660,0.99987586,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[71.104,184.804,-5.000],[0.00000000,0.01575660,0.99987586,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[69.764,182.821,-5.000],[0.00000000,0.00845012,0.99996430,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[68.481,180.799,-5.000],[0.00000000,0.00114319,0.99999935,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[68.453,180.755,-5.000],[0.00000000,0.00114319,0.99999935,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[67.143,178.689,-5.000],[0.00000000,0.00582337,-0.99998304,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[65.890,176.587,-5.000],[0.00000000,0.01278965,-0.99991821,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[65.862,176.540,-5.000],[0.00000000,0.01278965,-0.99991821,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[64.582,174.392,-5.000],[0.00000000,0.02262601,-0.99974400,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[63.387,172.194,-5.000],[0.00000000,0.03246017,-0.99947303,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[62.111,169.847,-5.000],[0.00000000,0.03246017,-0.99947303,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[59.640,165.302,-5.000],[0.00000000,0.04450833,-0.99900901,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[57.390,160.643,-5.000],[0.00000000,0.05655001,-0.99839977,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[57.286,160.427,-5.000],[0.00000000,0.05655001,-0.99839977,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[54.932,155.552,-5.000],[0.00000000,0.06747369,-0.99772105,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[52.794,150.579,-5.000],[0.00000000,0.07838928,-0.99692283,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
-    MoveL [[52.694,150.347,-5.000],[0.00000000,0.07838928,-0.99692283,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
-    MoveL [[50.456,145.142,-5.000],[0.00000000,0.08829761,-0.99609414,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[48.427,139.852,-5.000],[0.00000000,0.09819720,-0.99516698,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
-    MoveL [[48.333,139.606,-5.000],[0.00000000,0.09819720,-0.99516698,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
-    MoveL [[46.210,134.070,-5.000],[0.00000000,0.10719453,-0.99423807,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[44.288,128.461,-5.000],[0.00000000,0.11618308,-0.99322781,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[44.134,128.013,-5.000],[0.00000000,0.11618308,-0.99322781,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[42.189,122.337,-5.000],[0.00000000,0.12037077,-0.99272900,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[40.341,116.628,-5.000],[0.00000000,0.12455633,-0.99221254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[38.886,112.137,-5.000],[0.00000000,0.12455633,-0.99221254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[36.421,104.526,0.000],[0.00000000,0.12455633,-0.99221254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[36.421,104.526,5.000],[0.00000000,0.12455633,-0.99221254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[36.421,104.526,6.000],[0.00000000,0.12455633,-0.99221254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[36.421,104.526,15.000],[0.00000000,0.12455633,-0.99221254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_98()
-    MoveL [[96.957,225.619,6.000],[0.00000000,0.14829000,0.98894392,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[96.957,225.619,5.000],[0.00000000,0.14829000,0.98894392,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[96.957,225.619,0.000],[0.00000000,0.14829000,0.98894392,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[90.891,220.404,-5.000],[0.00000000,0.14829000,0.98894392,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[88.612,218.445,-5.000],[0.00000000,0.14829000,0.98894392,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[86.881,216.956,-5.000],[0.00000000,0.14325719,0.98968549,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[85.181,215.433,-5.000],[0.00000000,0.13822068,0.99040146,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[83.480,213.909,-5.000],[0.00000000,0.12839889,0.99172260,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[81.841,212.320,-5.000],[0.00000000,0.11856449,0.99294635,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[81.821,212.301,-5.000],[0.00000000,0.11856449,0.99294635,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[80.163,210.692,-5.000],[0.00000000,0.10909144,0.99403172,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[78.567,209.021,-5.000],[0.00000000,0.09960848,0.99502671,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[78.546,208.999,-5.000],[0.00000000,0.09960848,0.99502671,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[76.929,207.307,-5.000],[0.00000000,0.09049538,0.99589688,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[75.375,205.556,-5.000],[0.00000000,0.08137470,0.99668358,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[75.353,205.531,-5.000],[0.00000000,0.08137470,0.99668358,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[73.777,203.755,-5.000],[0.00000000,0.07262744,0.99735914,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[72.264,201.926,-5.000],[0.00000000,0.06387460,0.99795793,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[72.241,201.898,-5.000],[0.00000000,0.06387460,0.99795793,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[70.706,200.041,-5.000],[0.00000000,0.05549447,0.99845899,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[69.234,198.133,-5.000],[0.00000000,0.04711043,0.99888969,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[69.210,198.102,-5.000],[0.00000000,0.04711043,0.99888969,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[67.714,196.164,-5.000],[0.00000000,0.03909480,0.99923551,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[66.281,194.178,-5.000],[0.00000000,0.03107664,0.99951700,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[66.257,194.145,-5.000],[0.00000000,0.03107664,0.99951700,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[64.800,192.126,-5.000],[0.00000000,0.02341967,0.99972572,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[63.406,190.063,-5.000],[0.00000000,0.01576132,0.99987578,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[63.381,190.027,-5.000],[0.00000000,0.01576132,0.99987578,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[61.962,187.928,-5.000],[0.00000000,0.00845462,0.99996426,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[60.605,185.789,-5.000],[0.00000000,0.00114746,0.99999934,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[60.580,185.750,-5.000],[0.00000000,0.00114746,0.99999934,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[59.199,183.572,-5.000],[0.00000000,0.00581931,-0.99998307,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[57.878,181.356,-5.000],[0.00000000,0.01278580,-0.99991826,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[57.854,181.314,-5.000],[0.00000000,0.01278580,-0.99991826,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[56.508,179.057,-5.000],[0.00000000,0.02261755,-0.99974419,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[55.253,176.748,-5.000],[0.00000000,0.03244711,-0.99947345,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[53.924,174.305,-5.000],[0.00000000,0.03244711,-0.99947345,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[51.340,169.553,-5.000],[0.00000000,0.04449662,-0.99900953,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[48.988,164.682,-5.000],[0.00000000,0.05653966,-0.99840035,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
-    MoveL [[48.893,164.485,-5.000],[0.00000000,0.05653966,-0.99840035,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
-    MoveL [[46.446,159.417,-5.000],[0.00000000,0.06746444,-0.99772168,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[44.223,154.247,-5.000],[0.00000000,0.07838114,-0.99692347,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[44.131,154.033,-5.000],[0.00000000,0.07838114,-0.99692347,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[41.816,148.649,-5.000],[0.00000000,0.08829035,-0.99609478,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[39.718,143.178,-5.000],[0.00000000,0.09819084,-0.99516760,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[39.592,142.850,-5.000],[0.00000000,0.09819084,-0.99516760,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[37.443,137.248,-5.000],[0.00000000,0.10718886,-0.99423868,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[35.498,131.572,-5.000],[0.00000000,0.11617811,-0.99322840,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_36, tBrush \WObj:=wCanvas;
-    MoveL [[35.263,130.886,-5.000],[0.00000000,0.11617811,-0.99322840,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_36, tBrush \WObj:=wCanvas;
-    MoveL [[33.318,125.210,-5.000],[0.00000000,0.12036829,-0.99272931,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[31.689,120.179,-5.000],[0.00000000,0.12405938,-0.99227480,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[31.470,119.502,-4.555],[0.00000000,0.12455633,-0.99221254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[29.224,112.568,0.000],[0.00000000,0.12455633,-0.99221254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[29.224,112.568,5.000],[0.00000000,0.12455633,-0.99221254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[29.224,112.568,6.000],[0.00000000,0.12455633,-0.99221254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[29.224,112.568,15.000],[0.00000000,0.12455633,-0.99221254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_99()
-    MoveL [[93.273,13.313,6.000],[0.00000000,0.11859762,-0.99294240,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[93.273,13.313,5.000],[0.00000000,0.11859762,-0.99294240,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[93.273,13.313,0.000],[0.00000000,0.11859762,-0.99294240,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[99.353,18.512,-5.000],[0.00000000,0.11859762,-0.99294240,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_34, tBrush \WObj:=wCanvas;
-    MoveL [[99.870,18.954,-5.000],[0.00000000,0.11859762,-0.99294240,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_34, tBrush \WObj:=wCanvas;
-    MoveL [[101.735,20.549,-5.000],[0.00000000,0.13819905,-0.99040447,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[103.468,22.286,-5.000],[0.00000000,0.15356329,-0.98813881,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[105.201,24.023,-5.000],[0.00000000,0.15776780,-0.98747624,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[106.873,25.818,-5.000],[0.00000000,0.16198473,-0.98679326,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[106.887,25.833,-5.000],[0.00000000,0.16195046,-0.98679889,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[108.574,27.643,-5.000],[0.00000000,0.16594981,-0.98613420,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[110.199,29.507,-5.000],[0.00000000,0.16996722,-0.98544972,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[110.214,29.526,-5.000],[0.00000000,0.16992631,-0.98545677,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[111.855,31.409,-5.000],[0.00000000,0.17370524,-0.98479769,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[113.434,33.344,-5.000],[0.00000000,0.17750758,-0.98411943,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[113.451,33.366,-5.000],[0.00000000,0.17746028,-0.98412796,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[115.048,35.323,-5.000],[0.00000000,0.18100557,-0.98348207,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[116.580,37.330,-5.000],[0.00000000,0.18457925,-0.98281763,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[116.599,37.355,-5.000],[0.00000000,0.18452588,-0.98282766,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[118.151,39.387,-5.000],[0.00000000,0.18782626,-0.98220227,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[119.639,41.467,-5.000],[0.00000000,0.19115963,-0.98155896,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[119.660,41.495,-5.000],[0.00000000,0.19110049,-0.98157048,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[121.168,43.603,-5.000],[0.00000000,0.19414655,-0.98097254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[122.611,45.756,-5.000],[0.00000000,0.19722977,-0.98035729,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[122.633,45.788,-5.000],[0.00000000,0.19716519,-0.98037028,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[124.098,47.972,-5.000],[0.00000000,0.19994919,-0.97980627,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[125.498,50.199,-5.000],[0.00000000,0.20277406,-0.97922555,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[125.520,50.234,-5.000],[0.00000000,0.20270439,-0.97923998,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[126.942,52.496,-5.000],[0.00000000,0.20522007,-0.97871585,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[128.299,54.798,-5.000],[0.00000000,0.20777989,-0.97817561,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[128.322,54.837,-5.000],[0.00000000,0.20770545,-0.97819142,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[129.701,57.177,-5.000],[0.00000000,0.20994786,-0.97771258,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[131.015,59.555,-5.000],[0.00000000,0.21223719,-0.97721818,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[131.038,59.596,-5.000],[0.00000000,0.21215830,-0.97723531,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[132.376,62.015,-5.000],[0.00000000,0.21412355,-0.97680659,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[133.647,64.470,-5.000],[0.00000000,0.21613800,-0.97636282,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[133.670,64.514,-5.000],[0.00000000,0.21605495,-0.97638121,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[134.965,67.013,-5.000],[0.00000000,0.21773999,-0.97600681,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[136.194,69.545,-5.000],[0.00000000,0.21947602,-0.97561790,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[136.217,69.593,-5.000],[0.00000000,0.21938908,-0.97563745,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[137.470,72.172,-5.000],[0.00000000,0.22378251,-0.97463911,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[138.625,74.797,-5.000],[0.00000000,0.22826944,-0.97359800,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[139.847,77.575,-5.000],[0.00000000,0.22333100,-0.97474267,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[142.225,82.977,-5.000],[0.00000000,0.22503644,-0.97435035,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[144.347,88.485,-5.000],[0.00000000,0.22695416,-0.97390544,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
-    MoveL [[144.483,88.840,-5.000],[0.00000000,0.22633556,-0.97404939,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
-    MoveL [[146.640,94.439,-5.000],[0.00000000,0.22711859,-0.97386711,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[148.549,100.127,-5.000],[0.00000000,0.22810901,-0.97363560,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
-    MoveL [[148.801,100.877,-5.000],[0.00000000,0.22682168,-0.97393631,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
-    MoveL [[150.711,106.565,-5.000],[0.00000000,0.22684386,-0.97393114,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[152.388,112.326,-5.000],[0.00000000,0.22706123,-0.97388048,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_66, tBrush \WObj:=wCanvas;
-    MoveL [[152.759,113.600,-5.000],[0.00000000,0.22489098,-0.97438393,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_66, tBrush \WObj:=wCanvas;
-    MoveL [[154.436,119.361,-5.000],[0.00000000,0.22414244,-0.97455639,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[155.894,125.181,-5.000],[0.00000000,0.22357018,-0.97468784,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_94, tBrush \WObj:=wCanvas;
-    MoveL [[156.353,127.011,-5.000],[0.00000000,0.22044591,-0.97539920,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_94, tBrush \WObj:=wCanvas;
-    MoveL [[157.811,132.831,-5.000],[0.00000000,0.20426701,-0.97891521,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[159.413,138.614,-5.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
-    MoveL [[159.902,140.378,-5.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
-    MoveL [[162.038,148.088,0.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[162.038,148.088,5.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[162.038,148.088,6.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[162.038,148.088,15.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_100()
-    MoveL [[93.049,4.829,6.000],[0.00000000,0.11859762,-0.99294240,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[93.049,4.829,5.000],[0.00000000,0.11859762,-0.99294240,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[93.049,4.829,0.000],[0.00000000,0.11859762,-0.99294240,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[99.129,10.028,-5.000],[0.00000000,0.11859762,-0.99294240,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[103.884,14.095,-5.000],[0.00000000,0.11859762,-0.99294240,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[105.831,15.759,-5.000],[0.00000000,0.13170673,-0.99128873,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[107.687,17.525,-5.000],[0.00000000,0.14060138,-0.99006629,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[109.543,19.290,-5.000],[0.00000000,0.14486836,-0.98945094,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[111.337,21.118,-5.000],[0.00000000,0.14914719,-0.98881501,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[111.351,21.132,-5.000],[0.00000000,0.14911363,-0.98882007,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[113.160,22.975,-5.000],[0.00000000,0.15318599,-0.98819738,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[114.905,24.877,-5.000],[0.00000000,0.15727509,-0.98755483,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[114.922,24.894,-5.000],[0.00000000,0.15723559,-0.98756112,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[116.684,26.814,-5.000],[0.00000000,0.16109692,-0.98693859,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[118.381,28.791,-5.000],[0.00000000,0.16497964,-0.98629697,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[118.399,28.812,-5.000],[0.00000000,0.16493441,-0.98630454,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[120.115,30.810,-5.000],[0.00000000,0.16857027,-0.98568964,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[121.766,32.862,-5.000],[0.00000000,0.17223185,-0.98505644,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[121.785,32.887,-5.000],[0.00000000,0.17218115,-0.98506530,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[123.455,34.963,-5.000],[0.00000000,0.17557901,-0.98446534,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[125.058,37.091,-5.000],[0.00000000,0.17900662,-0.98384787,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[125.079,37.119,-5.000],[0.00000000,0.17895070,-0.98385804,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[126.703,39.274,-5.000],[0.00000000,0.18209992,-0.98328003,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[128.261,41.478,-5.000],[0.00000000,0.18528253,-0.98268529,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[128.282,41.509,-5.000],[0.00000000,0.18522166,-0.98269677,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[129.862,43.744,-5.000],[0.00000000,0.18811328,-0.98214734,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[131.373,46.025,-5.000],[0.00000000,0.19104157,-0.98158195,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[131.396,46.059,-5.000],[0.00000000,0.19097602,-0.98159470,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[132.929,48.374,-5.000],[0.00000000,0.19360266,-0.98108002,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[134.396,50.733,-5.000],[0.00000000,0.19626884,-0.98055012,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[134.419,50.770,-5.000],[0.00000000,0.19619889,-0.98056412,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[135.908,53.165,-5.000],[0.00000000,0.19855453,-0.98008984,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[137.329,55.602,-5.000],[0.00000000,0.20095219,-0.97960105,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[137.352,55.642,-5.000],[0.00000000,0.20087808,-0.97961625,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[138.796,58.118,-5.000],[0.00000000,0.20295790,-0.97918747,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[140.172,60.633,-5.000],[0.00000000,0.20508175,-0.97874485,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[140.196,60.676,-5.000],[0.00000000,0.20500372,-0.97876119,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[141.595,63.234,-5.000],[0.00000000,0.20680381,-0.97838243,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[142.926,65.828,-5.000],[0.00000000,0.20864951,-0.97799048,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[142.950,65.873,-5.000],[0.00000000,0.20856779,-0.97800791,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[144.304,68.513,-5.000],[0.00000000,0.21313762,-0.97702219,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[145.558,71.202,-5.000],[0.00000000,0.21779273,-0.97599504,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[146.920,74.127,-5.000],[0.00000000,0.21269724,-0.97711815,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[149.455,79.565,-5.000],[0.00000000,0.21478102,-0.97666223,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[151.726,85.119,-5.000],[0.00000000,0.21705411,-0.97615957,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_33, tBrush \WObj:=wCanvas;
-    MoveL [[151.974,85.727,-5.000],[0.00000000,0.21601458,-0.97639014,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_33, tBrush \WObj:=wCanvas;
-    MoveL [[154.246,91.280,-5.000],[0.00000000,0.21730439,-0.97610389,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[156.267,96.929,-5.000],[0.00000000,0.21877921,-0.97577439,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_58, tBrush \WObj:=wCanvas;
-    MoveL [[156.655,98.013,-5.000],[0.00000000,0.21695471,-0.97618167,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_58, tBrush \WObj:=wCanvas;
-    MoveL [[158.676,103.662,-5.000],[0.00000000,0.21745232,-0.97607095,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[160.461,109.390,-5.000],[0.00000000,0.21812462,-0.97592092,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
-    MoveL [[160.958,110.986,-5.000],[0.00000000,0.21545482,-0.97651381,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
-    MoveL [[162.744,116.714,-5.000],[0.00000000,0.21515140,-0.97658071,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[164.307,122.507,-5.000],[0.00000000,0.21500593,-0.97661274,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[164.884,124.646,-5.000],[0.00000000,0.21141442,-0.97739651,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[166.447,130.439,-5.000],[0.00000000,0.19985354,-0.97982578,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[168.049,136.221,-5.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[170.695,145.774,-5.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[172.831,153.483,0.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[172.831,153.483,5.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[172.831,153.483,6.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[172.831,153.483,15.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_101()
-    MoveL [[97.100,0.100,6.000],[0.00000000,0.11635320,-0.99320790,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[97.100,0.100,5.000],[0.00000000,0.11635320,-0.99320790,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[97.100,0.100,0.000],[0.00000000,0.11635320,-0.99320790,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[103.203,5.272,-5.000],[0.00000000,0.11635320,-0.99320790,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[107.890,9.243,-5.000],[0.00000000,0.11635320,-0.99320790,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[109.927,10.970,-5.000],[0.00000000,0.12461567,-0.99220509,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[111.906,12.763,-5.000],[0.00000000,0.12867105,-0.99168733,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[113.885,14.557,-5.000],[0.00000000,0.13299283,-0.99111700,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[115.800,16.417,-5.000],[0.00000000,0.13732590,-0.99052592,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[115.815,16.432,-5.000],[0.00000000,0.13729302,-0.99053048,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[117.746,18.307,-5.000],[0.00000000,0.14142808,-0.98994853,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[119.612,20.246,-5.000],[0.00000000,0.14557861,-0.98934669,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[119.629,20.263,-5.000],[0.00000000,0.14554046,-0.98935230,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[121.512,22.220,-5.000],[0.00000000,0.14947156,-0.98876603,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[123.329,24.238,-5.000],[0.00000000,0.15342212,-0.98816074,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[123.347,24.259,-5.000],[0.00000000,0.15337887,-0.98816746,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[125.183,26.297,-5.000],[0.00000000,0.15709069,-0.98758418,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[126.951,28.395,-5.000],[0.00000000,0.16082572,-0.98698282,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[126.971,28.418,-5.000],[0.00000000,0.16077756,-0.98699067,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[128.758,30.539,-5.000],[0.00000000,0.16425671,-0.98641763,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[130.478,32.716,-5.000],[0.00000000,0.16776253,-0.98582744,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[130.499,32.742,-5.000],[0.00000000,0.16770967,-0.98583643,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[132.239,34.945,-5.000],[0.00000000,0.17094459,-0.98528064,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[133.910,37.201,-5.000],[0.00000000,0.17420936,-0.98470864,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[133.932,37.230,-5.000],[0.00000000,0.17415201,-0.98471878,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[135.625,39.516,-5.000],[0.00000000,0.17713290,-0.98418694,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[137.248,41.852,-5.000],[0.00000000,0.18014649,-0.98363979,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[137.271,41.884,-5.000],[0.00000000,0.18008487,-0.98365108,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[138.917,44.252,-5.000],[0.00000000,0.18280353,-0.98314946,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[140.492,46.667,-5.000],[0.00000000,0.18555741,-0.98263342,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[140.515,46.703,-5.000],[0.00000000,0.18549172,-0.98264583,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[142.114,49.154,-5.000],[0.00000000,0.18794139,-0.98218025,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[143.642,51.649,-5.000],[0.00000000,0.19042842,-0.98170108,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[143.665,51.687,-5.000],[0.00000000,0.19035887,-0.98171457,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[145.217,54.221,-5.000],[0.00000000,0.19253400,-0.98129030,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[146.697,56.797,-5.000],[0.00000000,0.19474826,-0.98085326,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[146.721,56.838,-5.000],[0.00000000,0.19467504,-0.98086779,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[148.225,59.454,-5.000],[0.00000000,0.19657110,-0.98048957,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[149.658,62.110,-5.000],[0.00000000,0.19850767,-0.98009933,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[149.682,62.154,-5.000],[0.00000000,0.19843094,-0.98011487,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[151.139,64.854,-5.000],[0.00000000,0.20314866,-0.97914791,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[152.491,67.608,-5.000],[0.00000000,0.20794385,-0.97814076,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[154.041,70.767,-5.000],[0.00000000,0.20254677,-0.97927259,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[156.684,76.154,-5.000],[0.00000000,0.20511919,-0.97873700,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[159.063,81.662,-5.000],[0.00000000,0.20785906,-0.97815879,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_52, tBrush \WObj:=wCanvas;
-    MoveL [[159.473,82.613,-5.000],[0.00000000,0.20626385,-0.97849641,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_52, tBrush \WObj:=wCanvas;
-    MoveL [[161.852,88.121,-5.000],[0.00000000,0.20801646,-0.97812532,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[163.978,93.732,-5.000],[0.00000000,0.20993340,-0.97771569,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_76, tBrush \WObj:=wCanvas;
-    MoveL [[164.515,95.148,-5.000],[0.00000000,0.20759166,-0.97821557,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_76, tBrush \WObj:=wCanvas;
-    MoveL [[166.641,100.759,-5.000],[0.00000000,0.20852583,-0.97801686,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[168.528,106.454,-5.000],[0.00000000,0.20961561,-0.97778387,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[169.164,108.371,-5.000],[0.00000000,0.20646292,-0.97845442,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[171.051,114.067,-5.000],[0.00000000,0.20657063,-0.97843169,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[172.714,119.832,-5.000],[0.00000000,0.20681909,-0.97837920,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[173.420,122.281,-5.000],[0.00000000,0.20277428,-0.97922551,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[175.082,128.046,-5.000],[0.00000000,0.19563729,-0.98067632,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[176.684,133.828,-5.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[180.172,146.417,-5.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[182.308,154.127,0.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[182.308,154.127,5.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[182.308,154.127,6.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[182.308,154.127,15.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_102()
-    MoveL [[106.797,0.100,6.000],[0.00000000,0.11460144,-0.99341155,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[106.797,0.100,5.000],[0.00000000,0.11460144,-0.99341155,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[106.797,0.100,0.000],[0.00000000,0.11460144,-0.99341155,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[111.895,4.390,-4.164],[0.00000000,0.11460144,-0.99341155,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_79, tBrush \WObj:=wCanvas;
-    MoveL [[112.918,5.250,-5.000],[0.00000000,0.11634978,-0.99320830,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_72, tBrush \WObj:=wCanvas;
-    MoveL [[114.023,6.180,-5.000],[0.00000000,0.11823757,-0.99298534,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_72, tBrush \WObj:=wCanvas;
-    MoveL [[116.125,8.002,-5.000],[0.00000000,0.11766778,-0.99305302,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[118.226,9.823,-5.000],[0.00000000,0.12203768,-0.99252547,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[120.264,11.716,-5.000],[0.00000000,0.12641832,-0.99197702,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[120.279,11.731,-5.000],[0.00000000,0.12638613,-0.99198112,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[122.332,13.639,-5.000],[0.00000000,0.13057504,-0.99143843,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[124.319,15.615,-5.000],[0.00000000,0.13477824,-0.99087579,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[124.336,15.632,-5.000],[0.00000000,0.13474139,-0.99088080,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[126.340,17.626,-5.000],[0.00000000,0.13873149,-0.99033003,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[128.277,19.685,-5.000],[0.00000000,0.14273927,-0.98976032,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[128.295,19.705,-5.000],[0.00000000,0.14269790,-0.98976629,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[130.250,21.785,-5.000],[0.00000000,0.14647329,-0.98921463,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[132.136,23.927,-5.000],[0.00000000,0.15026954,-0.98864507,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[132.156,23.950,-5.000],[0.00000000,0.15022379,-0.98865202,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[134.062,26.115,-5.000],[0.00000000,0.15377047,-0.98810659,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[135.897,28.340,-5.000],[0.00000000,0.15734095,-0.98754434,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[135.918,28.365,-5.000],[0.00000000,0.15729099,-0.98755230,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[137.775,30.616,-5.000],[0.00000000,0.16059680,-0.98702009,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[139.560,32.924,-5.000],[0.00000000,0.16392913,-0.98647212,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[139.582,32.952,-5.000],[0.00000000,0.16387511,-0.98648109,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[141.389,35.288,-5.000],[0.00000000,0.16692967,-0.98596880,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[143.124,37.678,-5.000],[0.00000000,0.17001319,-0.98544179,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[143.146,37.709,-5.000],[0.00000000,0.16995529,-0.98545177,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[144.904,40.130,-5.000],[0.00000000,0.17274984,-0.98496573,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[146.589,42.602,-5.000],[0.00000000,0.17557550,-0.98446597,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[146.612,42.636,-5.000],[0.00000000,0.17551386,-0.98447696,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[148.320,45.142,-5.000],[0.00000000,0.17804110,-0.98402305,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[149.955,47.696,-5.000],[0.00000000,0.18060131,-0.98355639,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[149.979,47.733,-5.000],[0.00000000,0.18053609,-0.98356836,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[151.637,50.324,-5.000],[0.00000000,0.18278999,-0.98315198,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[153.222,52.960,-5.000],[0.00000000,0.18507837,-0.98272376,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[153.246,52.999,-5.000],[0.00000000,0.18500972,-0.98273669,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[154.855,55.675,-5.000],[0.00000000,0.18698529,-0.98236271,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[156.391,58.393,-5.000],[0.00000000,0.18899653,-0.98197776,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[156.414,58.435,-5.000],[0.00000000,0.18892456,-0.98199160,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[157.974,61.195,-5.000],[0.00000000,0.19376541,-0.98104789,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[159.424,64.014,-5.000],[0.00000000,0.19867630,-0.98006516,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[161.169,67.406,-5.000],[0.00000000,0.19299194,-0.98120034,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[163.914,72.742,-5.000],[0.00000000,0.19600865,-0.98060217,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[166.393,78.206,-5.000],[0.00000000,0.19917282,-0.97996438,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_71, tBrush \WObj:=wCanvas;
-    MoveL [[166.979,79.498,-5.000],[0.00000000,0.19704518,-0.98039441,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_71, tBrush \WObj:=wCanvas;
-    MoveL [[169.458,84.962,-5.000],[0.00000000,0.19922057,-0.97995467,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[171.683,90.535,-5.000],[0.00000000,0.20154120,-0.97948004,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_94, tBrush \WObj:=wCanvas;
-    MoveL [[172.381,92.283,-5.000],[0.00000000,0.19870185,-0.98005999,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_94, tBrush \WObj:=wCanvas;
-    MoveL [[174.606,97.855,-5.000],[0.00000000,0.20003693,-0.97978836,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[176.590,103.518,-5.000],[0.00000000,0.20150990,-0.97948648,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[177.375,105.757,-5.000],[0.00000000,0.19789085,-0.98022406,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[179.359,111.419,-5.000],[0.00000000,0.19837823,-0.98012554,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[181.116,117.156,-5.000],[0.00000000,0.19899029,-0.98000146,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[181.961,119.917,-5.000],[0.00000000,0.19450613,-0.98090130,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[183.718,125.654,-5.000],[0.00000000,0.19160774,-0.98147159,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[185.320,131.436,-5.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[188.808,144.025,-5.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[190.944,151.734,0.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[190.944,151.734,5.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[190.944,151.734,6.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[190.944,151.734,15.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_103()
-    MoveL [[116.493,0.100,6.000],[0.00000000,0.10039875,-0.99494728,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[116.493,0.100,5.000],[0.00000000,0.10039875,-0.99494728,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[116.493,0.100,0.000],[0.00000000,0.10039875,-0.99494728,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[117.306,0.745,-0.649],[0.00000000,0.10039875,-0.99494728,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_61, tBrush \WObj:=wCanvas;
-    MoveL [[118.119,1.391,-1.297],[0.00000000,0.10605496,-0.99436027,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_61, tBrush \WObj:=wCanvas;
-    MoveL [[118.917,2.054,-1.946],[0.00000000,0.11019996,-0.99390944,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_61, tBrush \WObj:=wCanvas;
-    MoveL [[120.344,3.240,-3.106],[0.00000000,0.10749844,-0.99420525,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[122.568,5.090,-4.914],[0.00000000,0.11191067,-0.99371827,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
-    MoveL [[122.671,5.182,-5.000],[0.00000000,0.11212180,-0.99369447,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
-    MoveL [[124.727,7.016,-5.000],[0.00000000,0.11633313,-0.99321025,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[124.744,7.030,-5.000],[0.00000000,0.11630160,-0.99321394,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[126.919,8.971,-5.000],[0.00000000,0.12053680,-0.99270886,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[129.026,10.984,-5.000],[0.00000000,0.12478517,-0.99218378,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[129.044,11.001,-5.000],[0.00000000,0.12474955,-0.99218826,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[131.169,13.032,-5.000],[0.00000000,0.12878953,-0.99167195,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[133.224,15.132,-5.000],[0.00000000,0.13284550,-0.99113676,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[133.243,15.152,-5.000],[0.00000000,0.13280590,-0.99114207,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[135.318,17.272,-5.000],[0.00000000,0.13663437,-0.99062155,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[137.322,19.459,-5.000],[0.00000000,0.14048148,-0.99008331,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[137.342,19.481,-5.000],[0.00000000,0.14043800,-0.99008947,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[139.365,21.691,-5.000],[0.00000000,0.14404058,-0.98957178,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[141.317,23.964,-5.000],[0.00000000,0.14766426,-0.98903755,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[141.338,23.989,-5.000],[0.00000000,0.14761704,-0.98904459,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[143.310,26.287,-5.000],[0.00000000,0.15098119,-0.98853664,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[145.210,28.646,-5.000],[0.00000000,0.15436872,-0.98801331,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[145.231,28.673,-5.000],[0.00000000,0.15431785,-0.98802125,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[147.153,31.060,-5.000],[0.00000000,0.15743283,-0.98752970,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[148.999,33.504,-5.000],[0.00000000,0.16057324,-0.98702393,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[149.022,33.534,-5.000],[0.00000000,0.16051885,-0.98703278,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[150.891,36.008,-5.000],[0.00000000,0.16337553,-0.98656395,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[152.686,38.536,-5.000],[0.00000000,0.16625946,-0.98608204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[152.709,38.569,-5.000],[0.00000000,0.16620166,-0.98609178,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[154.526,41.130,-5.000],[0.00000000,0.16879241,-0.98565162,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[156.269,43.743,-5.000],[0.00000000,0.17141197,-0.98519944,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[156.292,43.778,-5.000],[0.00000000,0.17135087,-0.98521007,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[158.058,46.426,-5.000],[0.00000000,0.17366933,-0.98480402,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[159.748,49.123,-5.000],[0.00000000,0.17601788,-0.98438697,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[159.771,49.161,-5.000],[0.00000000,0.17595357,-0.98439847,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[161.485,51.895,-5.000],[0.00000000,0.17799446,-0.98403149,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[163.123,54.676,-5.000],[0.00000000,0.18006641,-0.98365446,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[163.147,54.716,-5.000],[0.00000000,0.17999898,-0.98366680,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[164.808,57.536,-5.000],[0.00000000,0.18494148,-0.98274954,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[166.357,60.420,-5.000],[0.00000000,0.18994700,-0.98179435,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[168.304,64.044,-5.000],[0.00000000,0.18398905,-0.98292829,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[171.143,69.330,-5.000],[0.00000000,0.18741004,-0.98228177,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[173.716,74.751,-5.000],[0.00000000,0.19096022,-0.98159778,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
-    MoveL [[174.491,76.383,-5.000],[0.00000000,0.18832275,-0.98210720,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
-    MoveL [[177.064,81.804,-5.000],[0.00000000,0.19088452,-0.98161250,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[179.382,87.338,-5.000],[0.00000000,0.19357399,-0.98108568,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[180.253,89.418,-5.000],[0.00000000,0.19025622,-0.98173447,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[182.571,94.952,-5.000],[0.00000000,0.19195954,-0.98140284,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[184.647,100.582,-5.000],[0.00000000,0.19378434,-0.98104415,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[185.591,103.143,-5.000],[0.00000000,0.18971522,-0.98183916,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[187.667,108.772,-5.000],[0.00000000,0.19055324,-0.98167686,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[189.513,114.481,-5.000],[0.00000000,0.19150097,-0.98149242,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[190.507,117.552,-5.000],[0.00000000,0.18659128,-0.98243763,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[192.353,123.261,-5.000],[0.00000000,0.18775487,-0.98221592,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[193.955,129.043,-5.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[196.602,138.596,-5.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[198.738,146.306,0.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[198.738,146.306,5.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[198.738,146.306,6.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[198.738,146.306,15.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_104()
-    MoveL [[126.465,0.100,6.000],[0.00000000,0.01860517,-0.99982691,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[126.465,0.100,5.000],[0.00000000,0.01860517,-0.99982691,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[126.465,0.100,0.000],[0.00000000,0.01860517,-0.99982691,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[126.688,0.228,-0.161],[0.00000000,0.01820066,-0.99983435,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
-    MoveL [[126.799,0.293,-0.241],[0.00000000,0.04139723,-0.99914277,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
-    MoveL [[126.910,0.357,-0.322],[0.00000000,0.06457146,-0.99791309,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
-    MoveL [[127.008,0.440,-0.402],[0.00000000,0.08773216,-0.99614410,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
-    MoveL [[127.106,0.524,-0.482],[0.00000000,0.11084548,-0.99383765,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
-    MoveL [[129.208,2.330,-2.214],[0.00000000,0.10695821,-0.99426352,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[131.505,4.303,-4.107],[0.00000000,0.11123323,-0.99379433,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
-    MoveL [[132.556,5.270,-5.000],[0.00000000,0.11325929,-0.99356547,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_8, tBrush \WObj:=wCanvas;
-    MoveL [[133.733,6.353,-5.000],[0.00000000,0.11552036,-0.99330511,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[133.751,6.370,-5.000],[0.00000000,0.11548591,-0.99330912,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[135.997,8.437,-5.000],[0.00000000,0.11956800,-0.99282601,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[138.172,10.579,-5.000],[0.00000000,0.12366448,-0.99232409,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[138.191,10.598,-5.000],[0.00000000,0.12362656,-0.99232881,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[140.386,12.759,-5.000],[0.00000000,0.12749922,-0.99183867,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[142.507,14.992,-5.000],[0.00000000,0.13138841,-0.99133097,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[142.527,15.013,-5.000],[0.00000000,0.13134710,-0.99133644,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[144.669,17.267,-5.000],[0.00000000,0.13499572,-0.99084618,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[146.736,19.588,-5.000],[0.00000000,0.13866290,-0.99033964,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[146.757,19.612,-5.000],[0.00000000,0.13861826,-0.99034589,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[148.846,21.958,-5.000],[0.00000000,0.14203011,-0.98986234,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[150.859,24.368,-5.000],[0.00000000,0.14546239,-0.98936378,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[150.881,24.395,-5.000],[0.00000000,0.14541451,-0.98937082,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[152.916,26.831,-5.000],[0.00000000,0.14857864,-0.98890060,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[154.875,29.330,-5.000],[0.00000000,0.15176489,-0.98841662,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[154.897,29.358,-5.000],[0.00000000,0.15171383,-0.98842446,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[156.879,31.885,-5.000],[0.00000000,0.15462093,-0.98797387,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[158.783,34.471,-5.000],[0.00000000,0.15755165,-0.98751075,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[158.806,34.502,-5.000],[0.00000000,0.15749748,-0.98751939,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[160.733,37.119,-5.000],[0.00000000,0.16013973,-0.98709436,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[162.582,39.790,-5.000],[0.00000000,0.16280686,-0.98665796,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[162.605,39.824,-5.000],[0.00000000,0.16274965,-0.98666740,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[164.478,42.529,-5.000],[0.00000000,0.16512050,-0.98627340,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[166.273,45.286,-5.000],[0.00000000,0.16751728,-0.98586914,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[166.297,45.322,-5.000],[0.00000000,0.16745709,-0.98587937,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[168.115,48.116,-5.000],[0.00000000,0.16955107,-0.98552140,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[169.856,50.958,-5.000],[0.00000000,0.17167176,-0.98515420,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[169.879,50.996,-5.000],[0.00000000,0.17160864,-0.98516520,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[171.643,53.877,-5.000],[0.00000000,0.17663420,-0.98427657,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[173.291,56.825,-5.000],[0.00000000,0.18171612,-0.98335103,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[175.446,60.681,-5.000],[0.00000000,0.17549766,-0.98447985,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[178.373,65.918,-5.000],[0.00000000,0.17928684,-0.98379684,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[181.034,71.296,-5.000],[0.00000000,0.18318857,-0.98307779,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[182.009,73.267,-5.000],[0.00000000,0.18006307,-0.98365507,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[184.670,78.645,-5.000],[0.00000000,0.18297817,-0.98311698,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[187.075,84.141,-5.000],[0.00000000,0.18600486,-0.98254882,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[188.130,86.552,-5.000],[0.00000000,0.18222736,-0.98325642,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[190.536,92.049,-5.000],[0.00000000,0.18426904,-0.98287584,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[192.698,97.646,-5.000],[0.00000000,0.18641702,-0.98247071,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[193.812,100.528,-5.000],[0.00000000,0.18191378,-0.98331449,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[195.974,106.125,-5.000],[0.00000000,0.18307567,-0.98309882,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[197.906,111.805,-5.000],[0.00000000,0.18433334,-0.98286378,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[199.057,115.188,-5.000],[0.00000000,0.17901176,-0.98384693,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[200.989,120.869,-5.000],[0.00000000,0.18406914,-0.98291330,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[202.591,126.651,-5.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
-    MoveL [[203.080,128.415,-5.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
-    MoveL [[205.216,136.125,0.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[205.216,136.125,5.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[205.216,136.125,6.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[205.216,136.125,15.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_105()
-    MoveL [[171.297,121.360,6.000],[0.00000000,0.97659114,-0.21510404,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[171.297,121.360,5.000],[0.00000000,0.97659114,-0.21510404,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[171.297,121.360,0.000],[0.00000000,0.97659114,-0.21510404,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[175.186,121.099,-2.436],[0.00000000,0.97659114,-0.21510404,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[179.075,120.837,-4.872],[0.00000000,0.97971001,-0.20042028,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[179.280,120.836,-5.000],[0.00000000,0.97975397,-0.20020529,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[182.973,120.810,-5.000],[0.00000000,0.98053090,-0.19636486,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[185.333,120.793,-5.000],[0.00000000,0.97920708,-0.20286325,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[190.819,120.754,-5.000],[0.00000000,0.97598350,-0.21784446,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[196.305,120.721,-5.000],[0.00000000,0.97221628,-0.23408438,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
-    MoveL [[196.690,120.718,-5.000],[0.00000000,0.97193543,-0.23524777,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
-    MoveL [[201.791,120.687,-5.000],[0.00000000,0.96811310,-0.25051353,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[206.893,120.662,-5.000],[0.00000000,0.96364406,-0.26718929,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
-    MoveL [[207.276,120.660,-5.000],[0.00000000,0.96328726,-0.26847282,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
-    MoveL [[211.994,120.636,-5.000],[0.00000000,0.95879178,-0.28410970,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[216.712,120.618,-5.000],[0.00000000,0.95351512,-0.30134517,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
-    MoveL [[217.093,120.617,-5.000],[0.00000000,0.95306151,-0.30277676,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
-    MoveL [[221.430,120.600,-5.000],[0.00000000,0.94778794,-0.31890127,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[225.767,120.589,-5.000],[0.00000000,0.94155253,-0.33686620,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
-    MoveL [[226.145,120.588,-5.000],[0.00000000,0.94097227,-0.33848366,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
-    MoveL [[230.103,120.579,-5.000],[0.00000000,0.93476660,-0.35526245,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[234.061,120.575,-5.000],[0.00000000,0.92734656,-0.37420364,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
-    MoveL [[234.436,120.575,-5.000],[0.00000000,0.92659538,-0.37605984,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
-    MoveL [[238.019,120.572,-5.000],[0.00000000,0.91921768,-0.39374973,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[241.603,120.574,-5.000],[0.00000000,0.91025236,-0.41405391,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[241.900,120.575,-5.000],[0.00000000,0.90945353,-0.41580558,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[242.831,120.575,-4.418],[0.00000000,0.90690320,-0.42133903,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_55, tBrush \WObj:=wCanvas;
-    MoveL [[245.187,120.577,-2.946],[0.00000000,0.90030937,-0.43525055,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[247.544,120.583,-1.473],[0.00000000,0.89215139,-0.45173654,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[249.900,120.589,0.000],[0.00000000,0.88300123,-0.46937067,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[249.900,120.589,5.000],[0.00000000,0.88300123,-0.46937067,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[249.900,120.589,6.000],[0.00000000,0.88300123,-0.46937067,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[249.900,120.589,15.000],[0.00000000,0.88300123,-0.46937067,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_106()
-    MoveL [[167.750,116.116,6.000],[0.00000000,0.97659114,-0.21510404,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[167.750,116.116,5.000],[0.00000000,0.97659114,-0.21510404,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[167.750,116.116,0.000],[0.00000000,0.97659114,-0.21510404,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[173.229,115.747,-3.432],[0.00000000,0.97659114,-0.21510404,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[175.732,115.579,-5.000],[0.00000000,0.97705685,-0.21297869,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[178.708,115.379,-5.000],[0.00000000,0.97760457,-0.21045025,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[184.193,115.115,-5.000],[0.00000000,0.97531128,-0.22083455,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[184.943,115.079,-5.000],[0.00000000,0.97484092,-0.22290171,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[190.401,114.817,-5.000],[0.00000000,0.97114254,-0.23849982,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[195.859,114.544,-5.000],[0.00000000,0.96684851,-0.25535065,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
-    MoveL [[196.247,114.524,-5.000],[0.00000000,0.96653809,-0.25652315,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
-    MoveL [[201.316,114.271,-5.000],[0.00000000,0.96216200,-0.27247805,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[206.385,114.006,-5.000],[0.00000000,0.95707638,-0.28983582,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
-    MoveL [[206.773,113.986,-5.000],[0.00000000,0.95668282,-0.29113224,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
-    MoveL [[211.454,113.741,-5.000],[0.00000000,0.95153422,-0.30754290,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[216.135,113.485,-5.000],[0.00000000,0.94552696,-0.32554382,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
-    MoveL [[216.522,113.463,-5.000],[0.00000000,0.94502623,-0.32699452,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
-    MoveL [[220.816,113.228,-5.000],[0.00000000,0.93897284,-0.34399127,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[225.110,112.979,-5.000],[0.00000000,0.93185957,-0.36281915,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
-    MoveL [[225.495,112.957,-5.000],[0.00000000,0.93121657,-0.36446632,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
-    MoveL [[229.403,112.730,-5.000],[0.00000000,0.92406738,-0.38222962,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[233.310,112.490,-5.000],[0.00000000,0.91557565,-0.40214577,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
-    MoveL [[233.694,112.466,-5.000],[0.00000000,0.91473659,-0.40405070,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
-    MoveL [[237.217,112.249,-5.000],[0.00000000,0.90620136,-0.42284643,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[240.739,112.016,-5.000],[0.00000000,0.89590358,-0.44424856,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
-    MoveL [[241.441,111.969,-5.000],[0.00000000,0.89383080,-0.44840439,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[241.920,111.938,-5.000],[0.00000000,0.89225570,-0.45153047,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[244.261,111.783,-3.534],[0.00000000,0.88423590,-0.46704054,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[247.081,111.576,-1.767],[0.00000000,0.87233780,-0.48890364,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[249.900,111.370,0.000],[0.00000000,0.85997282,-0.51033984,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[249.900,111.370,5.000],[0.00000000,0.85997282,-0.51033984,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[249.900,111.370,6.000],[0.00000000,0.85997282,-0.51033984,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[249.900,111.370,15.000],[0.00000000,0.85997282,-0.51033984,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_107()
-    MoveL [[167.383,110.657,6.000],[0.00000000,0.97659114,-0.21510404,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[167.383,110.657,5.000],[0.00000000,0.97659114,-0.21510404,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[167.383,110.657,0.000],[0.00000000,0.97659114,-0.21510404,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[172.863,110.289,-3.432],[0.00000000,0.97659114,-0.21510404,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[175.365,110.121,-5.000],[0.00000000,0.97604414,-0.21757260,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[178.342,109.921,-5.000],[0.00000000,0.97538562,-0.22050599,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[183.811,109.431,-5.000],[0.00000000,0.97055082,-0.24089646,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_37, tBrush \WObj:=wCanvas;
-    MoveL [[184.552,109.365,-5.000],[0.00000000,0.97004182,-0.24293797,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_37, tBrush \WObj:=wCanvas;
-    MoveL [[189.983,108.879,-5.000],[0.00000000,0.96583452,-0.25915956,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[195.412,108.367,-5.000],[0.00000000,0.96097878,-0.27662210,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[195.802,108.330,-5.000],[0.00000000,0.96063942,-0.27779833,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[200.841,107.854,-5.000],[0.00000000,0.95566591,-0.29445318,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[205.878,107.350,-5.000],[0.00000000,0.94991899,-0.31249625,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[206.268,107.311,-5.000],[0.00000000,0.94948955,-0.31379865,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[210.915,106.846,-5.000],[0.00000000,0.94363041,-0.33100098,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[215.559,106.351,-5.000],[0.00000000,0.93683362,-0.34977531,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[215.948,106.309,-5.000],[0.00000000,0.93628697,-0.35123597,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[220.203,105.856,-5.000],[0.00000000,0.92937574,-0.36913511,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[224.453,105.369,-5.000],[0.00000000,0.92130425,-0.38884248,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[224.843,105.324,-5.000],[0.00000000,0.92060000,-0.39050690,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[228.703,104.882,-5.000],[0.00000000,0.91239690,-0.40930661,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[232.559,104.404,-5.000],[0.00000000,0.90271916,-0.43023031,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[232.950,104.356,-5.000],[0.00000000,0.90179388,-0.43216639,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[236.415,103.926,-5.000],[0.00000000,0.89193687,-0.45215994,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[239.876,103.457,-5.000],[0.00000000,0.88013515,-0.47472321,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[240.267,103.404,-5.000],[0.00000000,0.87888177,-0.47703966,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[241.985,103.171,-5.000],[0.00000000,0.87224125,-0.48907586,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_8, tBrush \WObj:=wCanvas;
-    MoveL [[243.336,102.988,-4.148],[0.00000000,0.86678576,-0.49868070,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_8, tBrush \WObj:=wCanvas;
-    MoveL [[244.867,102.758,-3.181],[0.00000000,0.85958277,-0.51099653,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_91, tBrush \WObj:=wCanvas;
-    MoveL [[246.398,102.529,-2.213],[0.00000000,0.85197962,-0.52357496,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_91, tBrush \WObj:=wCanvas;
-    MoveL [[249.241,102.102,-0.416],[0.00000000,0.83844960,-0.54497915,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
-    MoveL [[249.460,102.069,-0.278],[0.00000000,0.83828117,-0.54523818,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
-    MoveL [[249.680,102.037,-0.139],[0.00000000,0.83922353,-0.54378659,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
-    MoveL [[249.900,102.006,0.000],[0.00000000,0.83922353,-0.54378659,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[249.900,102.006,5.000],[0.00000000,0.83922353,-0.54378659,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[249.900,102.006,6.000],[0.00000000,0.83922353,-0.54378659,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[249.900,102.006,15.000],[0.00000000,0.83922353,-0.54378659,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_108()
-    MoveL [[170.197,104.985,6.000],[0.00000000,0.97659114,-0.21510404,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[170.197,104.985,5.000],[0.00000000,0.97659114,-0.21510404,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[170.197,104.985,0.000],[0.00000000,0.97659114,-0.21510404,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[174.086,104.724,-2.436],[0.00000000,0.97659114,-0.21510404,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[177.975,104.463,-4.872],[0.00000000,0.97305993,-0.23055230,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[178.178,104.436,-5.000],[0.00000000,0.97273562,-0.23191684,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[181.839,103.956,-5.000],[0.00000000,0.96653982,-0.25651661,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[184.159,103.651,-5.000],[0.00000000,0.96482444,-0.26289504,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[189.566,102.942,-5.000],[0.00000000,0.96007632,-0.27973821,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[194.966,102.190,-5.000],[0.00000000,0.95462683,-0.29780467,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[195.355,102.135,-5.000],[0.00000000,0.95425963,-0.29897918,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[200.366,101.438,-5.000],[0.00000000,0.94864801,-0.31633360,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[205.371,100.695,-5.000],[0.00000000,0.94219893,-0.33505399,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[205.761,100.637,-5.000],[0.00000000,0.94173518,-0.33635525,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[210.375,99.952,-5.000],[0.00000000,0.93511205,-0.35435216,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[214.982,99.218,-5.000],[0.00000000,0.92747199,-0.37389264,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[215.373,99.155,-5.000],[0.00000000,0.92688164,-0.37535372,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[219.589,98.483,-5.000],[0.00000000,0.91903976,-0.39416484,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[223.796,97.759,-5.000],[0.00000000,0.90993666,-0.41474724,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[224.188,97.691,-5.000],[0.00000000,0.90917433,-0.41641570,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[228.004,97.034,-5.000],[0.00000000,0.89981342,-0.43627492,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[231.809,96.319,-5.000],[0.00000000,0.88884450,-0.45820897,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[232.202,96.245,-5.000],[0.00000000,0.88783754,-0.46015704,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[235.613,95.603,-5.000],[0.00000000,0.87650149,-0.48139915,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_87, tBrush \WObj:=wCanvas;
-    MoveL [[237.313,95.251,-5.000],[0.00000000,0.86991875,-0.49319505,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_87, tBrush \WObj:=wCanvas;
-    MoveL [[239.012,94.899,-5.000],[0.00000000,0.86303553,-0.50514323,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[239.409,94.816,-5.000],[0.00000000,0.86165800,-0.50748940,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[242.078,94.263,-5.000],[0.00000000,0.84922242,-0.52803530,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[242.410,94.194,-4.788],[0.00000000,0.84760569,-0.53062661,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[243.903,93.847,-3.830],[0.00000000,0.83930652,-0.54365849,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
-    MoveL [[245.396,93.500,-2.872],[0.00000000,0.83056747,-0.55691801,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
-    MoveL [[247.636,92.980,-1.435],[0.00000000,0.81908260,-0.57367560,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
-    MoveL [[248.381,92.807,-0.957],[0.00000000,0.82990328,-0.55790730,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
-    MoveL [[249.141,92.712,-0.478],[0.00000000,0.84421823,-0.53599961,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
-    MoveL [[249.900,92.618,0.000],[0.00000000,0.84421823,-0.53599961,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[249.900,92.618,5.000],[0.00000000,0.84421823,-0.53599961,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[249.900,92.618,6.000],[0.00000000,0.84421823,-0.53599961,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[249.900,92.618,15.000],[0.00000000,0.84421823,-0.53599961,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_109()
-    MoveL [[242.019,52.945,6.000],[0.00000000,0.98801029,-0.15438801,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[242.019,52.945,5.000],[0.00000000,0.98801029,-0.15438801,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[242.019,52.945,0.000],[0.00000000,0.98801029,-0.15438801,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[236.172,48.042,-4.770],[0.00000000,0.98801029,-0.15438801,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_22, tBrush \WObj:=wCanvas;
-    MoveL [[235.889,47.805,-5.000],[0.00000000,0.98779360,-0.15576844,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_22, tBrush \WObj:=wCanvas;
-    MoveL [[231.837,44.407,-5.000],[0.00000000,0.98447252,-0.17553875,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[227.208,41.157,-5.000],[0.00000000,0.98549399,-0.16971033,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[222.578,37.908,-5.000],[0.00000000,0.98807762,-0.15395652,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[217.829,34.835,-5.000],[0.00000000,0.99005825,-0.14065798,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[217.620,34.699,-5.000],[0.00000000,0.99019563,-0.13968759,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[212.661,31.491,-5.000],[0.00000000,0.99207597,-0.12563947,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[207.597,28.452,-5.000],[0.00000000,0.99353971,-0.11348502,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_22, tBrush \WObj:=wCanvas;
-    MoveL [[207.226,28.229,-5.000],[0.00000000,0.99370717,-0.11200917,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_22, tBrush \WObj:=wCanvas;
-    MoveL [[202.081,25.142,-5.000],[0.00000000,0.99503605,-0.09951511,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[196.845,22.212,-5.000],[0.00000000,0.99607480,-0.08851551,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
-    MoveL [[196.067,21.776,-5.000],[0.00000000,0.99631192,-0.08580533,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
-    MoveL [[190.831,18.846,-5.000],[0.00000000,0.99720799,-0.07467415,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[185.517,16.060,-5.000],[0.00000000,0.99790180,-0.06474557,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
-    MoveL [[184.218,15.379,-5.000],[0.00000000,0.99815531,-0.06071218,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
-    MoveL [[178.904,12.594,-5.000],[0.00000000,0.99871911,-0.05059790,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[173.523,9.940,-5.000],[0.00000000,0.99913933,-0.04148019,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[171.677,9.029,-5.000],[0.00000000,0.99934106,-0.03629665,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[166.295,6.376,-5.000],[0.00000000,0.99963627,-0.02696913,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[160.856,3.844,-5.000],[0.00000000,0.99982914,-0.01848507,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_55, tBrush \WObj:=wCanvas;
-    MoveL [[159.861,3.381,-5.000],[0.00000000,0.99987312,-0.01592934,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_55, tBrush \WObj:=wCanvas;
-    MoveL [[153.194,0.277,-0.404],[0.00000000,0.99999946,0.00103656,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[153.145,0.254,-0.370],[0.00000000,0.99990878,-0.01350703,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[153.096,0.231,-0.336],[0.00000000,0.99960658,-0.02804778,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[153.047,0.209,-0.303],[0.00000000,0.99909295,-0.04258261,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[152.999,0.186,-0.269],[0.00000000,0.99836798,-0.05710844,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[152.946,0.175,-0.235],[0.00000000,0.99743207,-0.07161886,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[152.893,0.164,-0.202],[0.00000000,0.99628528,-0.08611415,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[152.840,0.154,-0.168],[0.00000000,0.99492784,-0.10059124,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[152.788,0.143,-0.135],[0.00000000,0.99336004,-0.11504709,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[152.577,0.100,0.000],[0.00000000,0.99341805,-0.11454508,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[152.577,0.100,5.000],[0.00000000,0.99341805,-0.11454508,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[152.577,0.100,6.000],[0.00000000,0.99341805,-0.11454508,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[152.577,0.100,15.000],[0.00000000,0.99341805,-0.11454508,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_110()
-    MoveL [[240.191,63.581,6.000],[0.00000000,0.98801029,-0.15438801,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[240.191,63.581,5.000],[0.00000000,0.98801029,-0.15438801,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[240.191,63.581,0.000],[0.00000000,0.98801029,-0.15438801,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[234.061,58.441,-5.000],[0.00000000,0.98801029,-0.15438801,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[230.024,55.056,-5.000],[0.00000000,0.98801029,-0.15438801,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[225.846,51.552,-5.000],[0.00000000,0.98625327,-0.16524067,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[221.518,48.236,-5.000],[0.00000000,0.98882573,-0.14907605,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[217.190,44.920,-5.000],[0.00000000,0.99102548,-0.13367306,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[212.735,41.776,-5.000],[0.00000000,0.99266636,-0.12088629,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[212.507,41.616,-5.000],[0.00000000,0.99280217,-0.11976582,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[207.825,38.312,-5.000],[0.00000000,0.99435735,-0.10608230,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[203.028,35.175,-5.000],[0.00000000,0.99553326,-0.09441149,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[202.770,35.006,-5.000],[0.00000000,0.99563510,-0.09333144,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[197.748,31.723,-5.000],[0.00000000,0.99673876,-0.08069598,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[192.624,28.601,-5.000],[0.00000000,0.99756813,-0.06969816,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_32, tBrush \WObj:=wCanvas;
-    MoveL [[192.082,28.271,-5.000],[0.00000000,0.99770397,-0.06772589,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_32, tBrush \WObj:=wCanvas;
-    MoveL [[186.958,25.149,-5.000],[0.00000000,0.99839767,-0.05658707,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[181.746,22.176,-5.000],[0.00000000,0.99890662,-0.04674992,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_62, tBrush \WObj:=wCanvas;
-    MoveL [[180.664,21.559,-5.000],[0.00000000,0.99906379,-0.04326144,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_62, tBrush \WObj:=wCanvas;
-    MoveL [[175.452,18.586,-5.000],[0.00000000,0.99944786,-0.03322599,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[170.164,15.751,-5.000],[0.00000000,0.99970575,-0.02425737,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_94, tBrush \WObj:=wCanvas;
-    MoveL [[168.516,14.867,-5.000],[0.00000000,0.99981021,-0.01948194,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_94, tBrush \WObj:=wCanvas;
-    MoveL [[163.228,12.032,-5.000],[0.00000000,0.99994707,-0.01028895,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[157.874,9.323,-5.000],[0.00000000,0.99999802,-0.00199022,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[155.638,8.192,-5.000],[0.00000000,0.99999239,0.00390019,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[150.284,5.483,-5.000],[0.00000000,0.99994328,0.01065079,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[146.074,3.504,-5.000],[0.00000000,0.99988230,0.01534226,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_79, tBrush \WObj:=wCanvas;
-    MoveL [[144.855,2.930,-4.158],[0.00000000,0.99986082,0.01668361,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_79, tBrush \WObj:=wCanvas;
-    MoveL [[138.834,0.100,0.000],[0.00000000,0.99951323,0.03119789,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[138.834,0.100,5.000],[0.00000000,0.99951323,0.03119789,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[138.834,0.100,6.000],[0.00000000,0.99951323,0.03119789,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[138.834,0.100,15.000],[0.00000000,0.99951323,0.03119789,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_111()
-    MoveL [[234.199,70.726,6.000],[0.00000000,0.98801029,-0.15438801,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[234.199,70.726,5.000],[0.00000000,0.98801029,-0.15438801,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[234.199,70.726,0.000],[0.00000000,0.98801029,-0.15438801,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[228.069,65.586,-5.000],[0.00000000,0.98801029,-0.15438801,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[223.884,62.076,-5.000],[0.00000000,0.98801029,-0.15438801,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[219.854,58.698,-5.000],[0.00000000,0.98804857,-0.15414289,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[217.841,57.006,-5.000],[0.00000000,0.99012150,-0.14021201,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[215.828,55.315,-5.000],[0.00000000,0.99192738,-0.12680725,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[211.802,51.932,-5.000],[0.00000000,0.99371524,-0.11193762,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[207.638,48.720,-5.000],[0.00000000,0.99500242,-0.09985080,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[207.395,48.532,-5.000],[0.00000000,0.99512967,-0.09857454,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[202.988,45.132,-5.000],[0.00000000,0.99634689,-0.08539827,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[198.457,41.900,-5.000],[0.00000000,0.99723177,-0.07435592,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[198.202,41.718,-5.000],[0.00000000,0.99731502,-0.07323078,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[193.415,38.304,-5.000],[0.00000000,0.99813755,-0.06100356,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[188.516,35.054,-5.000],[0.00000000,0.99872345,-0.05051203,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_26, tBrush \WObj:=wCanvas;
-    MoveL [[188.085,34.768,-5.000],[0.00000000,0.99880499,-0.04887325,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_26, tBrush \WObj:=wCanvas;
-    MoveL [[183.085,31.451,-5.000],[0.00000000,0.99928441,-0.03782423,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[177.985,28.290,-5.000],[0.00000000,0.99960294,-0.02817728,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_52, tBrush \WObj:=wCanvas;
-    MoveL [[177.098,27.740,-5.000],[0.00000000,0.99968220,-0.02520902,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_52, tBrush \WObj:=wCanvas;
-    MoveL [[171.999,24.578,-5.000],[0.00000000,0.99988245,-0.01533226,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[166.813,21.560,-5.000],[0.00000000,0.99997827,-0.00659234,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_85, tBrush \WObj:=wCanvas;
-    MoveL [[165.346,20.706,-5.000],[0.00000000,0.99999758,-0.00220055,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_85, tBrush \WObj:=wCanvas;
-    MoveL [[160.160,17.687,-5.000],[0.00000000,0.99997693,0.00679284,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[154.900,14.802,-5.000],[0.00000000,0.99988985,0.01484218,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[152.831,13.667,-5.000],[0.00000000,0.99979096,0.02044582,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[147.570,10.781,-5.000],[0.00000000,0.99958647,0.02875576,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[142.244,8.018,-5.000],[0.00000000,0.99934213,0.03626711,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[138.134,5.886,-5.000],[0.00000000,0.99892158,0.04642936,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[134.230,3.861,-5.000],[0.00000000,0.99890328,0.04682143,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
-    MoveL [[133.511,3.520,-5.000],[0.00000000,0.99897973,0.04516073,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
-    MoveL [[130.255,1.980,-2.749],[0.00000000,0.99929140,0.03763912,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[126.279,0.100,0.000],[0.00000000,0.99929140,0.03763912,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[126.279,0.100,5.000],[0.00000000,0.99929140,0.03763912,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[126.279,0.100,6.000],[0.00000000,0.99929140,0.03763912,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[126.279,0.100,15.000],[0.00000000,0.99929140,0.03763912,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_112()
-    MoveL [[224.045,74.381,6.000],[0.00000000,0.98801029,-0.15438801,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[224.045,74.381,5.000],[0.00000000,0.98801029,-0.15438801,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[224.045,74.381,0.000],[0.00000000,0.98801029,-0.15438801,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[217.915,69.240,-5.000],[0.00000000,0.98801029,-0.15438801,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
-    MoveL [[217.752,69.105,-5.000],[0.00000000,0.98801029,-0.15438801,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
-    MoveL [[213.863,65.843,-5.000],[0.00000000,0.98983787,-0.14220050,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[212.001,64.118,-5.000],[0.00000000,0.99249869,-0.12225528,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[210.138,62.393,-5.000],[0.00000000,0.99470039,-0.10281603,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[206.414,58.944,-5.000],[0.00000000,0.99605914,-0.08869150,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[202.539,55.665,-5.000],[0.00000000,0.99699083,-0.07751958,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[202.283,55.448,-5.000],[0.00000000,0.99710143,-0.07608378,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[198.152,51.953,-5.000],[0.00000000,0.99797714,-0.06357378,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[193.883,48.626,-5.000],[0.00000000,0.99857751,-0.05331930,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[193.617,48.419,-5.000],[0.00000000,0.99864298,-0.05207886,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[189.082,44.885,-5.000],[0.00000000,0.99918160,-0.04044905,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[184.422,41.518,-5.000],[0.00000000,0.99953035,-0.03064440,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_21, tBrush \WObj:=wCanvas;
-    MoveL [[184.075,41.268,-5.000],[0.00000000,0.99957175,-0.02926277,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_21, tBrush \WObj:=wCanvas;
-    MoveL [[179.211,37.754,-5.000],[0.00000000,0.99983053,-0.01840964,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[174.235,34.402,-5.000],[0.00000000,0.99995897,-0.00905880,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_43, tBrush \WObj:=wCanvas;
-    MoveL [[173.523,33.923,-5.000],[0.00000000,0.99997835,-0.00658004,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_43, tBrush \WObj:=wCanvas;
-    MoveL [[168.546,30.571,-5.000],[0.00000000,0.99999534,0.00305346,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[163.472,27.369,-5.000],[0.00000000,0.99993409,0.01148145,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_77, tBrush \WObj:=wCanvas;
-    MoveL [[162.167,26.545,-5.000],[0.00000000,0.99987959,0.01551817,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_77, tBrush \WObj:=wCanvas;
-    MoveL [[157.093,23.343,-5.000],[0.00000000,0.99970606,0.02424461,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[151.933,20.280,-5.000],[0.00000000,0.99948854,0.03197892,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[150.015,19.141,-5.000],[0.00000000,0.99930331,0.03732147,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[144.856,16.078,-5.000],[0.00000000,0.99897093,0.04535505,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[139.622,13.144,-5.000],[0.00000000,0.99861799,0.05255582,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[135.241,10.688,-5.000],[0.00000000,0.99797261,0.06364493,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[132.019,8.882,-5.000],[0.00000000,0.99832851,0.05779434,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[131.841,8.782,-4.872],[0.00000000,0.99834731,0.05746876,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[128.335,7.079,-2.436],[0.00000000,0.99908585,0.04274887,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[124.828,5.377,0.000],[0.00000000,0.99908585,0.04274887,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[124.828,5.377,5.000],[0.00000000,0.99908585,0.04274887,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[124.828,5.377,6.000],[0.00000000,0.99908585,0.04274887,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[124.828,5.377,15.000],[0.00000000,0.99908585,0.04274887,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_113()
-    MoveL [[128.468,0.100,6.000],[0.00000000,0.99926826,-0.03824854,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[128.468,0.100,5.000],[0.00000000,0.99926826,-0.03824854,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[128.468,0.100,0.000],[0.00000000,0.99926826,-0.03824854,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[133.242,6.519,-5.000],[0.00000000,0.99926826,-0.03824854,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_55, tBrush \WObj:=wCanvas;
-    MoveL [[133.899,7.402,-5.000],[0.00000000,0.99926826,-0.03824854,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_55, tBrush \WObj:=wCanvas;
-    MoveL [[134.553,8.282,-5.000],[0.00000000,0.99953168,-0.03060106,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_55, tBrush \WObj:=wCanvas;
-    MoveL [[135.181,9.182,-5.000],[0.00000000,0.99973657,-0.02295180,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_55, tBrush \WObj:=wCanvas;
-    MoveL [[135.808,10.082,-5.000],[0.00000000,0.99993621,-0.01129512,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_55, tBrush \WObj:=wCanvas;
-    MoveL [[136.393,11.010,-5.000],[0.00000000,0.99999993,0.00036310,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[136.436,11.077,-5.000],[0.00000000,0.99999993,0.00036310,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[137.063,12.073,-5.000],[0.00000000,0.99993758,0.01117328,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_59, tBrush \WObj:=wCanvas;
-    MoveL [[137.646,13.094,-5.000],[0.00000000,0.99975836,0.02198216,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[137.686,13.164,-5.000],[0.00000000,0.99975836,0.02198216,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[138.310,14.256,-5.000],[0.00000000,0.99948806,0.03199395,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
-    MoveL [[138.889,15.372,-5.000],[0.00000000,0.99911750,0.04200253,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[138.927,15.444,-5.000],[0.00000000,0.99911750,0.04200253,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[139.544,16.633,-5.000],[0.00000000,0.99868489,0.05126874,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_67, tBrush \WObj:=wCanvas;
-    MoveL [[140.117,17.844,-5.000],[0.00000000,0.99816635,0.06053053,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[140.152,17.918,-5.000],[0.00000000,0.99816635,0.06053053,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[140.760,19.204,-5.000],[0.00000000,0.99760935,0.06910564,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_71, tBrush \WObj:=wCanvas;
-    MoveL [[141.324,20.509,-5.000],[0.00000000,0.99697868,0.07767565,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[141.357,20.586,-5.000],[0.00000000,0.99697868,0.07767565,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[141.953,21.968,-5.000],[0.00000000,0.99632841,0.08561367,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
-    MoveL [[142.506,23.369,-5.000],[0.00000000,0.99561493,0.09354627,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[142.536,23.447,-5.000],[0.00000000,0.99561493,0.09354627,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[143.119,24.925,-5.000],[0.00000000,0.99489664,0.10089932,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_79, tBrush \WObj:=wCanvas;
-    MoveL [[143.658,26.420,-5.000],[0.00000000,0.99412404,0.10824687,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[143.687,26.499,-5.000],[0.00000000,0.99412404,0.10824687,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[144.254,28.073,-5.000],[0.00000000,0.99297722,0.11830570,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
-    MoveL [[144.758,29.669,-5.000],[0.00000000,0.99172862,0.12835240,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
-    MoveL [[145.337,31.506,-5.000],[0.00000000,0.99172862,0.12835240,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_96, tBrush \WObj:=wCanvas;
-    MoveL [[146.420,34.938,-5.000],[0.00000000,0.99013416,0.14012261,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[147.339,38.418,-5.000],[0.00000000,0.98840001,0.15187304,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[147.425,38.745,-5.000],[0.00000000,0.98840001,0.15187304,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[148.430,42.552,-5.000],[0.00000000,0.98677735,0.16208167,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[149.276,46.398,-5.000],[0.00000000,0.98504925,0.17227298,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[149.349,46.728,-5.000],[0.00000000,0.98504925,0.17227298,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[150.268,50.905,-5.000],[0.00000000,0.98345024,0.18117844,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[151.036,55.111,-5.000],[0.00000000,0.98177072,0.19006907,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[151.097,55.445,-5.000],[0.00000000,0.98177072,0.19006907,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[151.926,59.985,-5.000],[0.00000000,0.98098298,0.19409376,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[152.680,64.538,-5.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_34, tBrush \WObj:=wCanvas;
-    MoveL [[152.790,65.202,-5.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_34, tBrush \WObj:=wCanvas;
-    MoveL [[154.097,73.094,0.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[154.097,73.094,5.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[154.097,73.094,6.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[154.097,73.094,15.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_114()
-    MoveL [[140.039,0.100,6.000],[0.00000000,0.99902318,-0.04418931,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[140.039,0.100,5.000],[0.00000000,0.99902318,-0.04418931,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[140.039,0.100,0.000],[0.00000000,0.99902318,-0.04418931,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[141.266,1.709,-1.264],[0.00000000,0.99902318,-0.04418931,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
-    MoveL [[142.068,2.761,-2.091],[0.00000000,0.99943545,-0.03359747,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
-    MoveL [[142.825,3.846,-2.918],[0.00000000,0.99973542,-0.02300185,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
-    MoveL [[143.581,4.931,-3.745],[0.00000000,0.99993569,-0.01134048,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
-    MoveL [[144.287,6.050,-4.572],[0.00000000,0.99999995,0.00032243,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[144.320,6.103,-4.611],[0.00000000,0.99999995,0.00032243,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[144.652,6.630,-5.000],[0.00000000,0.99998658,0.00517998,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_37, tBrush \WObj:=wCanvas;
-    MoveL [[145.059,7.276,-5.000],[0.00000000,0.99993799,0.01113656,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[145.747,8.479,-5.000],[0.00000000,0.99975908,0.02194939,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[145.779,8.536,-5.000],[0.00000000,0.99975908,0.02194939,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[146.499,9.796,-5.000],[0.00000000,0.99948901,0.03196442,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
-    MoveL [[147.168,11.084,-5.000],[0.00000000,0.99911861,0.04197625,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[147.199,11.144,-5.000],[0.00000000,0.99911861,0.04197625,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[147.899,12.492,-5.000],[0.00000000,0.99868611,0.05124508,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_76, tBrush \WObj:=wCanvas;
-    MoveL [[148.549,13.865,-5.000],[0.00000000,0.99816762,0.06050950,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[148.579,13.928,-5.000],[0.00000000,0.99816762,0.06050950,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[149.258,15.364,-5.000],[0.00000000,0.99761066,0.06908672,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_79, tBrush \WObj:=wCanvas;
-    MoveL [[149.888,16.823,-5.000],[0.00000000,0.99697999,0.07765883,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[149.916,16.888,-5.000],[0.00000000,0.99697999,0.07765883,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[150.573,18.412,-5.000],[0.00000000,0.99632971,0.08559853,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
-    MoveL [[151.182,19.956,-5.000],[0.00000000,0.99561620,0.09353281,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[151.209,20.023,-5.000],[0.00000000,0.99561620,0.09353281,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[151.845,21.635,-5.000],[0.00000000,0.99489787,0.10088720,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_87, tBrush \WObj:=wCanvas;
-    MoveL [[152.432,23.265,-5.000],[0.00000000,0.99412522,0.10823608,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[152.457,23.334,-5.000],[0.00000000,0.99412522,0.10823608,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[153.070,25.033,-5.000],[0.00000000,0.99297972,0.11828468,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
-    MoveL [[153.613,26.755,-5.000],[0.00000000,0.99173266,0.12832119,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
-    MoveL [[154.224,28.692,-5.000],[0.00000000,0.99173266,0.12832119,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[155.379,32.352,-5.000],[0.00000000,0.99013782,0.14009677,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[156.358,36.062,-5.000],[0.00000000,0.98840316,0.15185257,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[156.437,36.359,-5.000],[0.00000000,0.98840316,0.15185257,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[157.494,40.365,-5.000],[0.00000000,0.98678015,0.16206462,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[158.386,44.413,-5.000],[0.00000000,0.98505163,0.17225934,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[158.453,44.718,-5.000],[0.00000000,0.98505163,0.17225934,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[159.411,49.070,-5.000],[0.00000000,0.98345235,0.18116700,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[160.211,53.454,-5.000],[0.00000000,0.98177251,0.19005982,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[160.268,53.766,-5.000],[0.00000000,0.98177251,0.19005982,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[161.125,58.462,-5.000],[0.00000000,0.98098390,0.19408914,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[161.905,63.171,-5.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[162.877,69.039,-5.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[164.184,76.931,0.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[164.184,76.931,5.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[164.184,76.931,6.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[164.184,76.931,15.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_115()
-    MoveL [[151.493,0.100,6.000],[0.00000000,0.99995882,-0.00907477,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[151.493,0.100,5.000],[0.00000000,0.99995882,-0.00907477,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[151.493,0.100,0.000],[0.00000000,0.99995882,-0.00907477,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[152.274,1.290,-0.889],[0.00000000,0.99995882,-0.00907477,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
-    MoveL [[153.056,2.479,-1.779],[0.00000000,0.99997936,0.00642556,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
-    MoveL [[153.762,3.715,-2.668],[0.00000000,0.99975963,0.02192434,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
-    MoveL [[153.872,3.908,-2.807],[0.00000000,0.99975963,0.02192434,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
-    MoveL [[154.688,5.336,-3.836],[0.00000000,0.99948974,0.03194154,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_97, tBrush \WObj:=wCanvas;
-    MoveL [[155.447,6.797,-4.864],[0.00000000,0.99911948,0.04195553,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[155.471,6.844,-4.898],[0.00000000,0.99911948,0.04195553,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[155.547,6.990,-5.000],[0.00000000,0.99908153,0.04284978,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_1, tBrush \WObj:=wCanvas;
-    MoveL [[156.254,8.352,-5.000],[0.00000000,0.99868708,0.05122620,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_77, tBrush \WObj:=wCanvas;
-    MoveL [[156.981,9.887,-5.000],[0.00000000,0.99816865,0.06049246,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[157.005,9.938,-5.000],[0.00000000,0.99816865,0.06049246,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[157.756,11.525,-5.000],[0.00000000,0.99761173,0.06907122,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
-    MoveL [[158.451,13.136,-5.000],[0.00000000,0.99698108,0.07764487,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[158.475,13.190,-5.000],[0.00000000,0.99698108,0.07764487,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[159.194,14.856,-5.000],[0.00000000,0.99633080,0.08558585,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_91, tBrush \WObj:=wCanvas;
-    MoveL [[159.859,16.543,-5.000],[0.00000000,0.99561727,0.09352140,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[159.882,16.600,-5.000],[0.00000000,0.99561727,0.09352140,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[160.570,18.345,-5.000],[0.00000000,0.99489892,0.10087684,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_94, tBrush \WObj:=wCanvas;
-    MoveL [[161.206,20.109,-5.000],[0.00000000,0.99412623,0.10822676,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[161.227,20.169,-5.000],[0.00000000,0.99412623,0.10822676,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[161.885,21.993,-5.000],[0.00000000,0.99298192,0.11826623,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_97, tBrush \WObj:=wCanvas;
-    MoveL [[162.469,23.842,-5.000],[0.00000000,0.99173623,0.12829362,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_97, tBrush \WObj:=wCanvas;
-    MoveL [[163.112,25.879,-5.000],[0.00000000,0.99173623,0.12829362,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[164.338,29.766,-5.000],[0.00000000,0.99014108,0.14007373,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[165.378,33.706,-5.000],[0.00000000,0.98840600,0.15183404,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[165.449,33.972,-5.000],[0.00000000,0.98840600,0.15183404,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[166.559,38.179,-5.000],[0.00000000,0.98678270,0.16204907,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[167.495,42.427,-5.000],[0.00000000,0.98505383,0.17224675,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[167.556,42.707,-5.000],[0.00000000,0.98505383,0.17224675,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[168.554,47.235,-5.000],[0.00000000,0.98345430,0.18115638,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[169.386,51.796,-5.000],[0.00000000,0.98177419,0.19005117,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[169.439,52.087,-5.000],[0.00000000,0.98177419,0.19005117,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[170.325,56.938,-5.000],[0.00000000,0.98098475,0.19408482,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[171.130,61.804,-5.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[172.076,67.515,-5.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[173.383,75.408,0.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[173.383,75.408,5.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[173.383,75.408,6.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[173.383,75.408,15.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_116()
-    MoveL [[162.377,0.100,6.000],[0.00000000,0.99998777,-0.00494527,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[162.377,0.100,5.000],[0.00000000,0.99998777,-0.00494527,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[162.377,0.100,0.000],[0.00000000,0.99998777,-0.00494527,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[162.627,0.488,-0.289],[0.00000000,0.99998777,-0.00494527,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_27, tBrush \WObj:=wCanvas;
-    MoveL [[162.878,0.877,-0.578],[0.00000000,0.99982883,0.01850184,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_27, tBrush \WObj:=wCanvas;
-    MoveL [[163.091,1.287,-0.867],[0.00000000,0.99912018,0.04193877,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_27, tBrush \WObj:=wCanvas;
-    MoveL [[163.744,2.544,-1.752],[0.00000000,0.99912018,0.04193877,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
-    MoveL [[164.610,4.211,-2.926],[0.00000000,0.99868787,0.05121078,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[165.413,5.909,-4.100],[0.00000000,0.99816951,0.06047838,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[165.431,5.948,-4.127],[0.00000000,0.99816951,0.06047838,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[166.029,7.211,-5.000],[0.00000000,0.99777210,0.06671463,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_26, tBrush \WObj:=wCanvas;
-    MoveL [[166.253,7.685,-5.000],[0.00000000,0.99761263,0.06905829,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_26, tBrush \WObj:=wCanvas;
-    MoveL [[167.015,9.449,-5.000],[0.00000000,0.99698200,0.07763310,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[167.033,9.492,-5.000],[0.00000000,0.99698200,0.07763310,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[167.814,11.299,-5.000],[0.00000000,0.99633173,0.08557508,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_98, tBrush \WObj:=wCanvas;
-    MoveL [[168.536,13.131,-5.000],[0.00000000,0.99561819,0.09351161,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[168.554,13.177,-5.000],[0.00000000,0.99561819,0.09351161,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[169.295,15.055,-5.000],[0.00000000,0.99489983,0.10086788,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[169.980,16.954,-5.000],[0.00000000,0.99412712,0.10821864,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[169.998,17.004,-5.000],[0.00000000,0.99412712,0.10821864,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[170.700,18.952,-5.000],[0.00000000,0.99298387,0.11824990,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[171.324,20.928,-5.000],[0.00000000,0.99173940,0.12826910,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[171.999,23.066,-5.000],[0.00000000,0.99173940,0.12826910,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[173.297,27.179,-5.000],[0.00000000,0.99014400,0.14005305,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[174.398,31.350,-5.000],[0.00000000,0.98840859,0.15181720,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[174.461,31.586,-5.000],[0.00000000,0.98840859,0.15181720,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[175.624,35.992,-5.000],[0.00000000,0.98678504,0.16203483,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[176.604,40.442,-5.000],[0.00000000,0.98505587,0.17223511,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
-    MoveL [[176.660,40.696,-5.000],[0.00000000,0.98505587,0.17223511,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
-    MoveL [[177.696,45.400,-5.000],[0.00000000,0.98345612,0.18114651,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[178.561,50.139,-5.000],[0.00000000,0.98177576,0.19004306,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[178.610,50.408,-5.000],[0.00000000,0.98177576,0.19004306,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[179.524,55.415,-5.000],[0.00000000,0.98098555,0.19408076,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[180.356,60.437,-5.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_1, tBrush \WObj:=wCanvas;
-    MoveL [[180.388,60.632,-5.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_1, tBrush \WObj:=wCanvas;
-    MoveL [[181.695,68.524,0.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[181.695,68.524,5.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[181.695,68.524,6.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[181.695,68.524,15.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_117()
-    MoveL [[100.265,89.583,6.000],[0.00000000,0.94386371,0.33033513,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[100.265,89.583,5.000],[0.00000000,0.94386371,0.33033513,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[100.265,89.583,0.000],[0.00000000,0.94386371,0.33033513,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[99.463,96.827,-4.555],[0.00000000,0.94386371,0.33033513,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[99.384,97.535,-5.000],[0.00000000,0.94381419,0.33047660,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[98.802,102.790,-5.000],[0.00000000,0.94344580,0.33152681,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[98.111,108.750,-5.000],[0.00000000,0.94302638,0.33271796,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
-    MoveL [[98.031,109.443,-5.000],[0.00000000,0.94302638,0.33271796,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
-    MoveL [[97.340,115.404,-5.000],[0.00000000,0.94211634,0.33528615,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[96.585,121.356,-5.000],[0.00000000,0.94119931,0.33785184,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[96.541,121.700,-5.000],[0.00000000,0.94119931,0.33785184,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[95.818,127.393,-5.000],[0.00000000,0.94017225,0.34069949,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[95.026,133.076,-5.000],[0.00000000,0.93913658,0.34354402,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[94.985,133.375,-5.000],[0.00000000,0.93913658,0.34354402,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[94.235,138.760,-5.000],[0.00000000,0.93796932,0.34671827,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[93.412,144.135,-5.000],[0.00000000,0.93679134,0.34988855,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[93.367,144.430,-5.000],[0.00000000,0.93679134,0.34988855,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[92.589,149.509,-5.000],[0.00000000,0.93545439,0.35344744,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[91.734,154.577,-5.000],[0.00000000,0.93410392,0.35700122,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[91.685,154.867,-5.000],[0.00000000,0.93410392,0.35700122,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[90.879,159.644,-5.000],[0.00000000,0.93255925,0.36101695,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[89.991,164.406,-5.000],[0.00000000,0.93099732,0.36502601,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[89.938,164.691,-5.000],[0.00000000,0.93099732,0.36502601,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[89.103,169.168,-5.000],[0.00000000,0.92919520,0.36958933,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[88.181,173.628,-5.000],[0.00000000,0.92737072,0.37414376,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[88.123,173.906,-5.000],[0.00000000,0.92737072,0.37414376,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[87.258,178.089,-5.000],[0.00000000,0.92524504,0.37937002,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[86.299,182.251,-5.000],[0.00000000,0.92308991,0.38458421,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[85.339,186.413,-5.000],[0.00000000,0.92187658,0.38748365,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[84.328,190.562,-5.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_51, tBrush \WObj:=wCanvas;
-    MoveL [[84.087,191.550,-5.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_51, tBrush \WObj:=wCanvas;
-    MoveL [[82.192,199.323,0.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[82.192,199.323,5.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[82.192,199.323,6.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[82.192,199.323,15.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_118()
-    MoveL [[91.596,83.156,6.000],[0.00000000,0.94386371,0.33033513,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[91.596,83.156,5.000],[0.00000000,0.94386371,0.33033513,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[91.596,83.156,0.000],[0.00000000,0.94386371,0.33033513,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[90.715,91.108,-5.000],[0.00000000,0.94386371,0.33033513,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[90.195,95.800,-5.000],[0.00000000,0.94386371,0.33033513,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[89.534,101.763,-5.000],[0.00000000,0.94344588,0.33152658,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[88.843,107.724,-5.000],[0.00000000,0.94302655,0.33271750,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
-    MoveL [[88.773,108.331,-5.000],[0.00000000,0.94302655,0.33271750,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
-    MoveL [[88.083,114.281,-5.000],[0.00000000,0.94211653,0.33528560,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[87.329,120.222,-5.000],[0.00000000,0.94119953,0.33785122,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[87.290,120.530,-5.000],[0.00000000,0.94119953,0.33785122,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[86.575,126.164,-5.000],[0.00000000,0.94017252,0.34069875,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[85.791,131.788,-5.000],[0.00000000,0.93913689,0.34354316,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[85.748,132.094,-5.000],[0.00000000,0.93913689,0.34354316,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[85.008,137.413,-5.000],[0.00000000,0.93796970,0.34671724,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[84.195,142.722,-5.000],[0.00000000,0.93679178,0.34988735,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[84.148,143.025,-5.000],[0.00000000,0.93679178,0.34988735,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[83.382,148.030,-5.000],[0.00000000,0.93545493,0.35344599,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[82.540,153.023,-5.000],[0.00000000,0.93410457,0.35699952,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[82.489,153.324,-5.000],[0.00000000,0.93410457,0.35699952,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[81.697,158.016,-5.000],[0.00000000,0.93256006,0.36101488,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[80.825,162.694,-5.000],[0.00000000,0.93099828,0.36502355,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[80.770,162.991,-5.000],[0.00000000,0.93099828,0.36502355,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[79.953,167.372,-5.000],[0.00000000,0.92919641,0.36958630,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[79.050,171.737,-5.000],[0.00000000,0.92737217,0.37414015,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[78.990,172.029,-5.000],[0.00000000,0.92737217,0.37414015,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[78.147,176.101,-5.000],[0.00000000,0.92524690,0.37936549,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[77.214,180.153,-5.000],[0.00000000,0.92309218,0.38457876,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[76.280,184.204,-5.000],[0.00000000,0.92187772,0.38748093,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[75.295,188.244,-5.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[73.741,194.620,-5.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[71.846,202.393,0.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[71.846,202.393,5.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[71.846,202.393,6.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[71.846,202.393,15.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_119()
-    MoveL [[82.327,82.129,6.000],[0.00000000,0.94386371,0.33033513,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[82.327,82.129,5.000],[0.00000000,0.94386371,0.33033513,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[82.327,82.129,0.000],[0.00000000,0.94386371,0.33033513,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[81.446,90.081,-5.000],[0.00000000,0.94386371,0.33033513,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[80.927,94.773,-5.000],[0.00000000,0.94386371,0.33033513,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[80.266,100.737,-5.000],[0.00000000,0.94344596,0.33152634,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[79.575,106.697,-5.000],[0.00000000,0.94302671,0.33271703,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
-    MoveL [[79.510,107.262,-5.000],[0.00000000,0.94302671,0.33271703,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
-    MoveL [[78.826,113.158,-5.000],[0.00000000,0.94211673,0.33528505,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[78.079,119.046,-5.000],[0.00000000,0.94119976,0.33785058,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[78.039,119.360,-5.000],[0.00000000,0.94119976,0.33785058,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[77.331,124.935,-5.000],[0.00000000,0.94017279,0.34069799,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[76.556,130.500,-5.000],[0.00000000,0.93913721,0.34354228,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[76.512,130.813,-5.000],[0.00000000,0.93913721,0.34354228,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[75.781,136.066,-5.000],[0.00000000,0.93797009,0.34671618,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[74.978,141.309,-5.000],[0.00000000,0.93679224,0.34988612,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[74.930,141.620,-5.000],[0.00000000,0.93679224,0.34988612,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[74.175,146.551,-5.000],[0.00000000,0.93545550,0.35344450,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[73.346,151.470,-5.000],[0.00000000,0.93410523,0.35699777,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[73.293,151.780,-5.000],[0.00000000,0.93410523,0.35699777,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[72.516,156.388,-5.000],[0.00000000,0.93256089,0.36101273,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[71.659,160.982,-5.000],[0.00000000,0.93099928,0.36502101,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[71.602,161.291,-5.000],[0.00000000,0.93099928,0.36502101,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[70.803,165.576,-5.000],[0.00000000,0.92919767,0.36958314,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[69.920,169.845,-5.000],[0.00000000,0.92737370,0.37413637,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[69.856,170.152,-5.000],[0.00000000,0.92737370,0.37413637,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[69.037,174.113,-5.000],[0.00000000,0.92524885,0.37936072,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[68.129,178.054,-5.000],[0.00000000,0.92309458,0.38457301,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[67.220,181.996,-5.000],[0.00000000,0.92187893,0.38747805,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[66.262,185.925,-5.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[64.681,192.412,-5.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[62.786,200.184,0.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[62.786,200.184,5.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[62.786,200.184,6.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[62.786,200.184,15.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_120()
-    MoveL [[72.461,86.503,6.000],[0.00000000,0.94386371,0.33033513,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[72.461,86.503,5.000],[0.00000000,0.94386371,0.33033513,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[72.461,86.503,0.000],[0.00000000,0.94386371,0.33033513,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[71.658,93.746,-4.555],[0.00000000,0.94386371,0.33033513,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[71.580,94.454,-5.000],[0.00000000,0.94381422,0.33047651,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[70.998,99.710,-5.000],[0.00000000,0.94344605,0.33152611,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[70.307,105.670,-5.000],[0.00000000,0.94302688,0.33271655,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_26, tBrush \WObj:=wCanvas;
-    MoveL [[70.246,106.192,-5.000],[0.00000000,0.94302688,0.33271655,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_26, tBrush \WObj:=wCanvas;
-    MoveL [[69.569,112.035,-5.000],[0.00000000,0.94211693,0.33528448,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[68.828,117.870,-5.000],[0.00000000,0.94119999,0.33784993,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[68.788,118.190,-5.000],[0.00000000,0.94119999,0.33784993,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[68.087,123.706,-5.000],[0.00000000,0.94017307,0.34069722,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[67.321,129.212,-5.000],[0.00000000,0.93913754,0.34354139,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[67.276,129.532,-5.000],[0.00000000,0.93913754,0.34354139,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[66.554,134.719,-5.000],[0.00000000,0.93797049,0.34671511,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[65.761,139.895,-5.000],[0.00000000,0.93679271,0.34988486,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[65.712,140.216,-5.000],[0.00000000,0.93679271,0.34988486,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[64.968,145.072,-5.000],[0.00000000,0.93545607,0.35344297,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[64.151,149.916,-5.000],[0.00000000,0.93410592,0.35699597,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[64.097,150.237,-5.000],[0.00000000,0.93410592,0.35699597,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[63.334,154.761,-5.000],[0.00000000,0.93256175,0.36101051,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[62.493,159.270,-5.000],[0.00000000,0.93100031,0.36501838,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[62.433,159.592,-5.000],[0.00000000,0.93100031,0.36501838,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[61.652,163.780,-5.000],[0.00000000,0.92919898,0.36957984,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[60.789,167.953,-5.000],[0.00000000,0.92737529,0.37413242,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[60.723,168.275,-5.000],[0.00000000,0.92737529,0.37413242,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[59.927,172.125,-5.000],[0.00000000,0.92525091,0.37935570,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[59.044,175.956,-5.000],[0.00000000,0.92309711,0.38456692,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[58.161,179.787,-5.000],[0.00000000,0.92188021,0.38747502,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[57.230,183.607,-5.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_68, tBrush \WObj:=wCanvas;
-    MoveL [[56.908,184.925,-5.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_68, tBrush \WObj:=wCanvas;
-    MoveL [[55.014,192.697,0.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[55.014,192.697,5.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[55.014,192.697,6.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[55.014,192.697,15.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_121()
-    MoveL [[26.629,167.722,6.000],[0.00000000,0.98495285,0.17282328,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[26.629,167.722,5.000],[0.00000000,0.98495285,0.17282328,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[26.629,167.722,0.000],[0.00000000,0.98495285,0.17282328,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[25.070,160.603,-4.555],[0.00000000,0.98495285,0.17282328,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[24.918,159.908,-5.000],[0.00000000,0.98500571,0.17252177,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[23.787,154.742,-5.000],[0.00000000,0.98539532,0.17028233,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[22.443,148.895,-5.000],[0.00000000,0.98583123,0.16774025,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[22.354,148.509,-5.000],[0.00000000,0.98583123,0.16774025,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[21.010,142.662,-5.000],[0.00000000,0.98662946,0.16297949,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[19.554,136.841,-5.000],[0.00000000,0.98740469,0.15821494,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_49, tBrush \WObj:=wCanvas;
-    MoveL [[19.315,135.888,-5.000],[0.00000000,0.98740469,0.15821494,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_49, tBrush \WObj:=wCanvas;
-    MoveL [[17.858,130.067,-5.000],[0.00000000,0.98809612,0.15383774,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[16.299,124.273,-5.000],[0.00000000,0.98876815,0.14945751,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_79, tBrush \WObj:=wCanvas;
-    MoveL [[15.890,122.755,-5.000],[0.00000000,0.98876815,0.14945751,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_79, tBrush \WObj:=wCanvas;
-    MoveL [[14.331,116.962,-5.000],[0.00000000,0.98936971,0.14542208,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[12.677,111.194,-5.000],[0.00000000,0.98995480,0.14138424,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[12.081,109.115,-5.000],[0.00000000,0.98995480,0.14138424,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[10.427,103.347,-5.000],[0.00000000,0.99048034,0.13765424,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[8.686,97.605,-5.000],[0.00000000,0.99099184,0.13392230,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[7.887,94.969,-5.000],[0.00000000,0.99099184,0.13392230,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[6.146,89.227,-5.000],[0.00000000,0.99145278,0.13046605,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[4.326,83.509,-5.000],[0.00000000,0.99190166,0.12700822,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[2.495,77.758,-5.000],[0.00000000,0.99190166,0.12700822,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_57, tBrush \WObj:=wCanvas;
-    MoveL [[2.200,76.834,-4.394],[0.00000000,0.99190166,0.12700822,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_57, tBrush \WObj:=wCanvas;
-    MoveL [[1.489,74.601,-2.929],[0.00000000,0.99166810,0.12881920,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[0.795,72.363,-1.465],[0.00000000,0.99143122,0.13062974,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,70.125,0.000],[0.00000000,0.99143122,0.13062974,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,70.125,5.000],[0.00000000,0.99143122,0.13062974,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,70.125,6.000],[0.00000000,0.99143122,0.13062974,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,70.125,15.000],[0.00000000,0.99143122,0.13062974,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_122()
-    MoveL [[36.900,171.035,6.000],[0.00000000,0.98495285,0.17282328,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[36.900,171.035,5.000],[0.00000000,0.98495285,0.17282328,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[36.900,171.035,0.000],[0.00000000,0.98495285,0.17282328,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[35.189,163.220,-5.000],[0.00000000,0.98495285,0.17282328,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[34.179,158.608,-5.000],[0.00000000,0.98495285,0.17282328,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[32.896,152.747,-5.000],[0.00000000,0.98539517,0.17028317,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[31.552,146.900,-5.000],[0.00000000,0.98583094,0.16774193,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_29, tBrush \WObj:=wCanvas;
-    MoveL [[31.421,146.331,-5.000],[0.00000000,0.98583094,0.16774193,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_29, tBrush \WObj:=wCanvas;
-    MoveL [[30.077,140.483,-5.000],[0.00000000,0.98662921,0.16298099,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[28.620,134.663,-5.000],[0.00000000,0.98740449,0.15821625,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_58, tBrush \WObj:=wCanvas;
-    MoveL [[28.340,133.542,-5.000],[0.00000000,0.98740449,0.15821625,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_58, tBrush \WObj:=wCanvas;
-    MoveL [[26.883,127.722,-5.000],[0.00000000,0.98809594,0.15383890,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[25.324,121.928,-5.000],[0.00000000,0.98876799,0.14945853,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_87, tBrush \WObj:=wCanvas;
-    MoveL [[24.874,120.257,-5.000],[0.00000000,0.98876799,0.14945853,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_87, tBrush \WObj:=wCanvas;
-    MoveL [[23.315,114.463,-5.000],[0.00000000,0.98936957,0.14542300,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[21.661,108.696,-5.000],[0.00000000,0.98995468,0.14138504,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[21.024,106.476,-5.000],[0.00000000,0.98995468,0.14138504,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[19.371,100.708,-5.000],[0.00000000,0.99048024,0.13765496,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[17.630,94.966,-5.000],[0.00000000,0.99099175,0.13392294,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[16.791,92.200,-5.000],[0.00000000,0.99099175,0.13392294,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[15.051,86.458,-5.000],[0.00000000,0.99145270,0.13046663,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[13.230,80.741,-5.000],[0.00000000,0.99190160,0.12700873,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[12.176,77.430,-5.000],[0.00000000,0.99190160,0.12700873,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[10.356,71.713,-5.000],[0.00000000,0.99230738,0.12379849,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[8.461,66.020,-5.000],[0.00000000,0.99270277,0.12058695,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[7.179,62.167,-5.000],[0.00000000,0.99270277,0.12058695,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[5.285,56.474,-5.000],[0.00000000,0.99271346,0.12049890,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[3.389,50.782,-5.000],[0.00000000,0.99272414,0.12041086,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[2.628,48.499,-5.000],[0.00000000,0.99272414,0.12041086,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,40.909,0.000],[0.00000000,0.99272414,0.12041086,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,40.909,5.000],[0.00000000,0.99272414,0.12041086,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,40.909,6.000],[0.00000000,0.99272414,0.12041086,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,40.909,15.000],[0.00000000,0.99272414,0.12041086,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_123()
-    MoveL [[46.009,169.040,6.000],[0.00000000,0.98495285,0.17282328,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[46.009,169.040,5.000],[0.00000000,0.98495285,0.17282328,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[46.009,169.040,0.000],[0.00000000,0.98495285,0.17282328,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[44.298,161.225,-5.000],[0.00000000,0.98495285,0.17282328,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[43.288,156.614,-5.000],[0.00000000,0.98495285,0.17282328,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[42.004,150.753,-5.000],[0.00000000,0.98539503,0.17028399,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[40.661,144.905,-5.000],[0.00000000,0.98583066,0.16774356,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_39, tBrush \WObj:=wCanvas;
-    MoveL [[40.488,144.153,-5.000],[0.00000000,0.98583066,0.16774356,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_39, tBrush \WObj:=wCanvas;
-    MoveL [[39.144,138.305,-5.000],[0.00000000,0.98662897,0.16298244,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[37.687,132.485,-5.000],[0.00000000,0.98740428,0.15821752,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_66, tBrush \WObj:=wCanvas;
-    MoveL [[37.365,131.197,-5.000],[0.00000000,0.98740428,0.15821752,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_66, tBrush \WObj:=wCanvas;
-    MoveL [[35.908,125.376,-5.000],[0.00000000,0.98809577,0.15384003,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[34.349,119.582,-5.000],[0.00000000,0.98876784,0.14945953,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_94, tBrush \WObj:=wCanvas;
-    MoveL [[33.858,117.758,-5.000],[0.00000000,0.98876784,0.14945953,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_94, tBrush \WObj:=wCanvas;
-    MoveL [[32.299,111.965,-5.000],[0.00000000,0.98936944,0.14542389,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[30.645,106.197,-5.000],[0.00000000,0.98995457,0.14138583,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[29.968,103.837,-5.000],[0.00000000,0.98995457,0.14138583,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[28.314,98.069,-5.000],[0.00000000,0.99048014,0.13765567,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[26.574,92.327,-5.000],[0.00000000,0.99099166,0.13392356,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[25.696,89.432,-5.000],[0.00000000,0.99099166,0.13392356,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[23.955,83.690,-5.000],[0.00000000,0.99145263,0.13046719,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[22.135,77.973,-5.000],[0.00000000,0.99190153,0.12700923,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[21.043,74.543,-5.000],[0.00000000,0.99190153,0.12700923,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[19.222,68.826,-5.000],[0.00000000,0.99230732,0.12379894,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[17.328,63.132,-5.000],[0.00000000,0.99270272,0.12058736,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[16.009,59.169,-5.000],[0.00000000,0.99270272,0.12058736,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[14.115,53.476,-5.000],[0.00000000,0.99288628,0.11906655,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[12.186,47.795,-5.000],[0.00000000,0.99306750,0.11754547,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[10.668,43.324,-5.000],[0.00000000,0.99306750,0.11754547,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[8.096,35.749,0.000],[0.00000000,0.99306750,0.11754547,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[8.096,35.749,5.000],[0.00000000,0.99306750,0.11754547,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[8.096,35.749,6.000],[0.00000000,0.99306750,0.11754547,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[8.096,35.749,15.000],[0.00000000,0.99306750,0.11754547,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_124()
-    MoveL [[53.956,161.738,6.000],[0.00000000,0.98495285,0.17282328,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[53.956,161.738,5.000],[0.00000000,0.98495285,0.17282328,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[53.956,161.738,0.000],[0.00000000,0.98495285,0.17282328,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[52.397,154.619,-4.555],[0.00000000,0.98495285,0.17282328,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[52.245,153.923,-5.000],[0.00000000,0.98500565,0.17252206,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[51.113,148.758,-5.000],[0.00000000,0.98539489,0.17028478,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[49.770,142.910,-5.000],[0.00000000,0.98583039,0.16774515,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_48, tBrush \WObj:=wCanvas;
-    MoveL [[49.555,141.975,-5.000],[0.00000000,0.98583039,0.16774515,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_48, tBrush \WObj:=wCanvas;
-    MoveL [[48.211,136.127,-5.000],[0.00000000,0.98662874,0.16298385,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[46.754,130.307,-5.000],[0.00000000,0.98740408,0.15821876,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
-    MoveL [[46.390,128.851,-5.000],[0.00000000,0.98740408,0.15821876,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
-    MoveL [[44.934,123.031,-5.000],[0.00000000,0.98809559,0.15384114,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[43.374,117.237,-5.000],[0.00000000,0.98876770,0.14946050,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[42.842,115.260,-5.000],[0.00000000,0.98876770,0.14946050,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[41.282,109.466,-5.000],[0.00000000,0.98936931,0.14542476,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[39.629,103.698,-5.000],[0.00000000,0.98995446,0.14138660,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[38.912,101.198,-5.000],[0.00000000,0.98995446,0.14138660,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[37.258,95.430,-5.000],[0.00000000,0.99048005,0.13765636,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[35.517,89.688,-5.000],[0.00000000,0.99099158,0.13392418,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[34.600,86.663,-5.000],[0.00000000,0.99099158,0.13392418,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[32.860,80.921,-5.000],[0.00000000,0.99145255,0.13046775,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[31.039,75.204,-5.000],[0.00000000,0.99190147,0.12700973,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[29.909,71.655,-5.000],[0.00000000,0.99190147,0.12700973,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[28.089,65.938,-5.000],[0.00000000,0.99230727,0.12379939,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[26.194,60.245,-5.000],[0.00000000,0.99270267,0.12058776,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[24.839,56.171,-5.000],[0.00000000,0.99270267,0.12058776,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[22.945,50.478,-5.000],[0.00000000,0.99288625,0.11906675,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[21.244,45.471,-5.000],[0.00000000,0.99304611,0.11772604,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[21.015,44.796,-4.555],[0.00000000,0.99306750,0.11754547,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[18.672,37.895,0.000],[0.00000000,0.99306750,0.11754547,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[18.672,37.895,5.000],[0.00000000,0.99306750,0.11754547,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[18.672,37.895,6.000],[0.00000000,0.99306750,0.11754547,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[18.672,37.895,15.000],[0.00000000,0.99306750,0.11754547,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_125()
-    MoveL [[87.562,151.638,6.000],[0.00000000,0.96223353,-0.27222532,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[87.562,151.638,5.000],[0.00000000,0.96223353,-0.27222532,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[87.562,151.638,0.000],[0.00000000,0.96223353,-0.27222532,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[94.104,154.850,-4.555],[0.00000000,0.96223353,-0.27222532,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[94.743,155.164,-5.000],[0.00000000,0.96207101,-0.27279913,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[99.490,157.494,-5.000],[0.00000000,0.96085349,-0.27705698,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[104.927,160.030,-5.000],[0.00000000,0.95944919,-0.28188164,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[109.683,162.247,-5.000],[0.00000000,0.95944919,-0.28188164,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[115.121,164.783,-5.000],[0.00000000,0.95652517,-0.29164978,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[120.657,167.095,-5.000],[0.00000000,0.95350171,-0.30138761,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[125.342,169.051,-5.000],[0.00000000,0.95350171,-0.30138761,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[130.879,171.362,-5.000],[0.00000000,0.95032658,-0.31125454,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[136.506,173.443,-5.000],[0.00000000,0.94704935,-0.32108803,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[141.138,175.155,-5.000],[0.00000000,0.94704935,-0.32108803,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[146.766,177.235,-5.000],[0.00000000,0.94362515,-0.33101596,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[152.476,179.077,-5.000],[0.00000000,0.94009689,-0.34090739,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[157.074,180.560,-5.000],[0.00000000,0.94009689,-0.34090739,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[162.785,182.403,-5.000],[0.00000000,0.93642926,-0.35085643,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[168.568,184.001,-5.000],[0.00000000,0.93265635,-0.36076603,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[173.155,185.268,-5.000],[0.00000000,0.93265635,-0.36076603,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[178.938,186.867,-5.000],[0.00000000,0.93072074,-0.36573063,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[184.064,188.166,-5.000],[0.00000000,0.92899295,-0.37009741,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[184.754,188.341,-4.555],[0.00000000,0.92875871,-0.37068485,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[191.818,190.133,0.000],[0.00000000,0.92875871,-0.37068485,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[191.818,190.133,5.000],[0.00000000,0.92875871,-0.37068485,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[191.818,190.133,6.000],[0.00000000,0.92875871,-0.37068485,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[191.818,190.133,15.000],[0.00000000,0.92875871,-0.37068485,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_126()
-    MoveL [[78.575,157.614,6.000],[0.00000000,0.96223353,-0.27222532,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[78.575,157.614,5.000],[0.00000000,0.96223353,-0.27222532,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[78.575,157.614,0.000],[0.00000000,0.96223353,-0.27222532,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[85.756,161.140,-5.000],[0.00000000,0.96223353,-0.27222532,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[89.994,163.220,-5.000],[0.00000000,0.96223353,-0.27222532,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[95.380,165.865,-5.000],[0.00000000,0.96085334,-0.27705750,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[100.818,168.400,-5.000],[0.00000000,0.95944888,-0.28188269,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[105.914,170.777,-5.000],[0.00000000,0.95944888,-0.28188269,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[111.352,173.312,-5.000],[0.00000000,0.95652487,-0.29165077,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[116.889,175.624,-5.000],[0.00000000,0.95350142,-0.30138852,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[121.928,177.728,-5.000],[0.00000000,0.95350142,-0.30138852,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[127.464,180.040,-5.000],[0.00000000,0.95032631,-0.31125537,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[133.092,182.120,-5.000],[0.00000000,0.94704910,-0.32108878,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[138.089,183.967,-5.000],[0.00000000,0.94704910,-0.32108878,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[143.717,186.047,-5.000],[0.00000000,0.94362492,-0.33101662,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[149.427,187.889,-5.000],[0.00000000,0.94009668,-0.34090795,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[154.400,189.494,-5.000],[0.00000000,0.94009668,-0.34090795,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[160.110,191.336,-5.000],[0.00000000,0.93642909,-0.35085689,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[165.894,192.934,-5.000],[0.00000000,0.93265621,-0.36076639,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[170.863,194.307,-5.000],[0.00000000,0.93265621,-0.36076639,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[176.646,195.906,-5.000],[0.00000000,0.93072067,-0.36573081,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[182.462,197.380,-5.000],[0.00000000,0.92875871,-0.37068485,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[187.038,198.541,-5.000],[0.00000000,0.92875871,-0.37068485,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[194.793,200.507,0.000],[0.00000000,0.92875871,-0.37068485,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[194.793,200.507,5.000],[0.00000000,0.92875871,-0.37068485,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[194.793,200.507,6.000],[0.00000000,0.92875871,-0.37068485,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[194.793,200.507,15.000],[0.00000000,0.92875871,-0.37068485,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_127()
-    MoveL [[74.465,165.984,6.000],[0.00000000,0.96223353,-0.27222532,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[74.465,165.984,5.000],[0.00000000,0.96223353,-0.27222532,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[74.465,165.984,0.000],[0.00000000,0.96223353,-0.27222532,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[81.647,169.510,-5.000],[0.00000000,0.96223353,-0.27222532,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[85.884,171.591,-5.000],[0.00000000,0.96223353,-0.27222532,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[91.270,174.235,-5.000],[0.00000000,0.96085319,-0.27705801,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[96.708,176.771,-5.000],[0.00000000,0.95944858,-0.28188369,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[102.146,179.306,-5.000],[0.00000000,0.95944858,-0.28188369,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[107.584,181.842,-5.000],[0.00000000,0.95652459,-0.29165171,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[113.121,184.154,-5.000],[0.00000000,0.95350114,-0.30138940,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[118.513,186.405,-5.000],[0.00000000,0.95350114,-0.30138940,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[124.050,188.717,-5.000],[0.00000000,0.95032605,-0.31125617,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[129.678,190.797,-5.000],[0.00000000,0.94704885,-0.32108950,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[135.040,192.779,-5.000],[0.00000000,0.94704885,-0.32108950,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[140.668,194.859,-5.000],[0.00000000,0.94362470,-0.33101725,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[146.378,196.701,-5.000],[0.00000000,0.94009648,-0.34090849,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[151.726,198.427,-5.000],[0.00000000,0.94009648,-0.34090849,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[157.436,200.269,-5.000],[0.00000000,0.93642892,-0.35085734,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[163.219,201.867,-5.000],[0.00000000,0.93265608,-0.36076673,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[168.571,203.346,-5.000],[0.00000000,0.93265608,-0.36076673,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[174.354,204.944,-5.000],[0.00000000,0.93072061,-0.36573099,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[180.170,206.419,-5.000],[0.00000000,0.92875871,-0.37068485,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[184.746,207.579,-5.000],[0.00000000,0.92875871,-0.37068485,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[192.501,209.546,0.000],[0.00000000,0.92875871,-0.37068485,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[192.501,209.546,5.000],[0.00000000,0.92875871,-0.37068485,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[192.501,209.546,6.000],[0.00000000,0.92875871,-0.37068485,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[192.501,209.546,15.000],[0.00000000,0.92875871,-0.37068485,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_128()
-    MoveL [[75.233,176.749,6.000],[0.00000000,0.96223353,-0.27222532,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[75.233,176.749,5.000],[0.00000000,0.96223353,-0.27222532,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[75.233,176.749,0.000],[0.00000000,0.96223353,-0.27222532,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[81.775,179.961,-4.555],[0.00000000,0.96223353,-0.27222532,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[82.414,180.275,-5.000],[0.00000000,0.96207096,-0.27279931,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[87.160,182.606,-5.000],[0.00000000,0.96085306,-0.27705849,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[92.598,185.141,-5.000],[0.00000000,0.95944830,-0.28188466,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[98.378,187.836,-5.000],[0.00000000,0.95944830,-0.28188466,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[103.816,190.371,-5.000],[0.00000000,0.95652431,-0.29165261,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[109.352,192.683,-5.000],[0.00000000,0.95350088,-0.30139024,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[115.099,195.082,-5.000],[0.00000000,0.95350088,-0.30139024,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[120.636,197.394,-5.000],[0.00000000,0.95032580,-0.31125693,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[126.264,199.474,-5.000],[0.00000000,0.94704862,-0.32109019,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[131.991,201.591,-5.000],[0.00000000,0.94704862,-0.32109019,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[137.618,203.672,-5.000],[0.00000000,0.94362449,-0.33101785,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[143.329,205.514,-5.000],[0.00000000,0.94009630,-0.34090901,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[149.051,207.360,-5.000],[0.00000000,0.94009630,-0.34090901,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[154.762,209.202,-5.000],[0.00000000,0.93642877,-0.35085776,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[160.545,210.800,-5.000],[0.00000000,0.93265595,-0.36076706,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[166.279,212.385,-5.000],[0.00000000,0.93265595,-0.36076706,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[172.062,213.983,-5.000],[0.00000000,0.93072054,-0.36573115,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[177.188,215.283,-5.000],[0.00000000,0.92899293,-0.37009747,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[177.878,215.458,-4.555],[0.00000000,0.92875871,-0.37068485,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[184.942,217.249,0.000],[0.00000000,0.92875871,-0.37068485,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[184.942,217.249,5.000],[0.00000000,0.92875871,-0.37068485,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[184.942,217.249,6.000],[0.00000000,0.92875871,-0.37068485,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[184.942,217.249,15.000],[0.00000000,0.92875871,-0.37068485,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_129()
-    MoveL [[149.644,249.900,6.000],[0.00000000,0.42244918,-0.90638661,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[149.644,249.900,5.000],[0.00000000,0.42244918,-0.90638661,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[149.644,249.900,0.000],[0.00000000,0.42244918,-0.90638661,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[150.840,246.159,-2.455],[0.00000000,0.42244918,-0.90638661,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[152.035,242.418,-4.909],[0.00000000,0.42216324,-0.90651983,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_09, tBrush \WObj:=wCanvas;
-    MoveL [[152.079,242.280,-5.000],[0.00000000,0.42215265,-0.90652476,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_09, tBrush \WObj:=wCanvas;
-    MoveL [[153.226,238.676,-5.000],[0.00000000,0.42187726,-0.90665295,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[153.374,238.212,-5.000],[0.00000000,0.42187726,-0.90665295,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[154.712,234.006,-5.000],[0.00000000,0.42290739,-0.90617291,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[156.069,229.806,-5.000],[0.00000000,0.42393698,-0.90569169,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[156.179,229.465,-5.000],[0.00000000,0.42393698,-0.90569169,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[157.647,224.924,-5.000],[0.00000000,0.42481948,-0.90527808,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[159.132,220.389,-5.000],[0.00000000,0.42570159,-0.90486361,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[159.244,220.048,-5.000],[0.00000000,0.42570159,-0.90486361,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[160.842,215.171,-5.000],[0.00000000,0.42646606,-0.90450357,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[162.455,210.299,-5.000],[0.00000000,0.42723023,-0.90414287,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[162.569,209.957,-5.000],[0.00000000,0.42723023,-0.90414287,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[164.296,204.743,-5.000],[0.00000000,0.42789884,-0.90382663,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[166.038,199.535,-5.000],[0.00000000,0.42856723,-0.90350990,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[166.153,199.192,-5.000],[0.00000000,0.42856723,-0.90350990,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[168.010,193.641,-5.000],[0.00000000,0.42915695,-0.90322993,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[169.881,188.095,-5.000],[0.00000000,0.42974649,-0.90294959,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_29, tBrush \WObj:=wCanvas;
-    MoveL [[170.066,187.549,-5.000],[0.00000000,0.42974649,-0.90294959,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_29, tBrush \WObj:=wCanvas;
-    MoveL [[171.984,181.864,-5.000],[0.00000000,0.43027049,-0.90270001,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[173.916,176.183,-5.000],[0.00000000,0.43079435,-0.90245013,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_58, tBrush \WObj:=wCanvas;
-    MoveL [[174.287,175.091,-5.000],[0.00000000,0.43079435,-0.90245013,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_58, tBrush \WObj:=wCanvas;
-    MoveL [[176.219,169.410,-5.000],[0.00000000,0.43126303,-0.90222624,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[178.162,163.734,-5.000],[0.00000000,0.43173160,-0.90200212,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_94, tBrush \WObj:=wCanvas;
-    MoveL [[178.770,161.956,-5.000],[0.00000000,0.43173160,-0.90200212,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_94, tBrush \WObj:=wCanvas;
-    MoveL [[180.714,156.280,-5.000],[0.00000000,0.43215329,-0.90180016,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[182.668,150.607,-5.000],[0.00000000,0.43257488,-0.90159801,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[183.516,148.145,-5.000],[0.00000000,0.43257488,-0.90159801,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[185.470,142.472,-5.000],[0.00000000,0.43295629,-0.90141492,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[187.433,136.803,-5.000],[0.00000000,0.43333763,-0.90123166,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[188.523,133.657,-5.000],[0.00000000,0.43333763,-0.90123166,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[190.487,127.987,-5.000],[0.00000000,0.43351499,-0.90114635,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[192.221,122.992,-5.000],[0.00000000,0.43367129,-0.90107115,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[192.455,122.319,-4.555],[0.00000000,0.43369234,-0.90106102,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[194.845,115.434,0.000],[0.00000000,0.43369234,-0.90106102,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[194.845,115.434,5.000],[0.00000000,0.43369234,-0.90106102,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[194.845,115.434,6.000],[0.00000000,0.43369234,-0.90106102,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[194.845,115.434,15.000],[0.00000000,0.43369234,-0.90106102,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_130()
-    MoveL [[159.422,249.900,6.000],[0.00000000,0.42348738,-0.90590200,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[159.422,249.900,5.000],[0.00000000,0.42348738,-0.90590200,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[159.422,249.900,0.000],[0.00000000,0.42348738,-0.90590200,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[160.175,247.561,-1.536],[0.00000000,0.42348738,-0.90590200,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[160.928,245.223,-3.071],[0.00000000,0.42268261,-0.90627778,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[161.673,242.881,-4.607],[0.00000000,0.42187750,-0.90665284,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_37, tBrush \WObj:=wCanvas;
-    MoveL [[161.864,242.282,-5.000],[0.00000000,0.42187750,-0.90665284,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_37, tBrush \WObj:=wCanvas;
-    MoveL [[162.260,241.039,-5.000],[0.00000000,0.42187750,-0.90665284,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_65, tBrush \WObj:=wCanvas;
-    MoveL [[163.591,236.855,-5.000],[0.00000000,0.42290759,-0.90617282,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[164.941,232.677,-5.000],[0.00000000,0.42393713,-0.90569162,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[165.053,232.332,-5.000],[0.00000000,0.42393713,-0.90569162,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[166.514,227.810,-5.000],[0.00000000,0.42481961,-0.90527802,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[167.993,223.294,-5.000],[0.00000000,0.42570168,-0.90486357,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[168.106,222.949,-5.000],[0.00000000,0.42570168,-0.90486357,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[169.698,218.088,-5.000],[0.00000000,0.42646614,-0.90450353,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[171.307,213.233,-5.000],[0.00000000,0.42723029,-0.90414284,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[171.421,212.889,-5.000],[0.00000000,0.42723029,-0.90414284,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[173.143,207.689,-5.000],[0.00000000,0.42789890,-0.90382661,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[174.881,202.494,-5.000],[0.00000000,0.42856727,-0.90350987,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[174.996,202.150,-5.000],[0.00000000,0.42856727,-0.90350987,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[176.849,196.612,-5.000],[0.00000000,0.42915699,-0.90322992,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[178.716,191.078,-5.000],[0.00000000,0.42974652,-0.90294957,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
-    MoveL [[178.897,190.541,-5.000],[0.00000000,0.42974652,-0.90294957,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
-    MoveL [[180.816,184.856,-5.000],[0.00000000,0.43027052,-0.90270000,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[182.747,179.175,-5.000],[0.00000000,0.43079437,-0.90245012,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_57, tBrush \WObj:=wCanvas;
-    MoveL [[183.112,178.102,-5.000],[0.00000000,0.43079437,-0.90245012,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_57, tBrush \WObj:=wCanvas;
-    MoveL [[185.044,172.422,-5.000],[0.00000000,0.43126305,-0.90222624,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[186.987,166.745,-5.000],[0.00000000,0.43173162,-0.90200211,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_93, tBrush \WObj:=wCanvas;
-    MoveL [[187.590,164.985,-5.000],[0.00000000,0.43173162,-0.90200211,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_93, tBrush \WObj:=wCanvas;
-    MoveL [[189.533,159.309,-5.000],[0.00000000,0.43215330,-0.90180016,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[191.487,153.636,-5.000],[0.00000000,0.43257489,-0.90159801,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[192.330,151.190,-5.000],[0.00000000,0.43257489,-0.90159801,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[194.284,145.517,-5.000],[0.00000000,0.43295630,-0.90141491,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[196.247,139.847,-5.000],[0.00000000,0.43333764,-0.90123165,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[197.332,136.715,-5.000],[0.00000000,0.43333764,-0.90123165,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[199.296,131.046,-5.000],[0.00000000,0.43351500,-0.90114635,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[201.264,125.378,-5.000],[0.00000000,0.43369234,-0.90106102,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[202.812,120.918,-5.000],[0.00000000,0.43369234,-0.90106102,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[205.436,113.360,0.000],[0.00000000,0.43369234,-0.90106102,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[205.436,113.360,5.000],[0.00000000,0.43369234,-0.90106102,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[205.436,113.360,6.000],[0.00000000,0.43369234,-0.90106102,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[205.436,113.360,15.000],[0.00000000,0.43369234,-0.90106102,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_131()
-    MoveL [[169.199,249.900,6.000],[0.00000000,0.42761422,-0.90396133,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[169.199,249.900,5.000],[0.00000000,0.42761422,-0.90396133,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[169.199,249.900,0.000],[0.00000000,0.42761422,-0.90396133,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[169.510,248.964,-0.617],[0.00000000,0.42761422,-0.90396133,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_58, tBrush \WObj:=wCanvas;
-    MoveL [[169.822,248.027,-1.233],[0.00000000,0.42474811,-0.90531157,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_58, tBrush \WObj:=wCanvas;
-    MoveL [[170.121,247.087,-1.850],[0.00000000,0.42187774,-0.90665273,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_58, tBrush \WObj:=wCanvas;
-    MoveL [[171.146,243.865,-3.963],[0.00000000,0.42187774,-0.90665273,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_98, tBrush \WObj:=wCanvas;
-    MoveL [[171.649,242.284,-5.000],[0.00000000,0.42226902,-0.90647056,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_98, tBrush \WObj:=wCanvas;
-    MoveL [[172.470,239.703,-5.000],[0.00000000,0.42290778,-0.90617272,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[173.813,235.547,-5.000],[0.00000000,0.42393728,-0.90569155,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[173.926,235.199,-5.000],[0.00000000,0.42393728,-0.90569155,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[175.381,230.696,-5.000],[0.00000000,0.42481973,-0.90527797,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[176.854,226.198,-5.000],[0.00000000,0.42570178,-0.90486352,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[176.968,225.851,-5.000],[0.00000000,0.42570178,-0.90486352,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[178.555,221.006,-5.000],[0.00000000,0.42646622,-0.90450349,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[180.158,216.167,-5.000],[0.00000000,0.42723035,-0.90414281,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[180.273,215.820,-5.000],[0.00000000,0.42723035,-0.90414281,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[181.990,210.635,-5.000],[0.00000000,0.42789895,-0.90382658,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[183.723,205.454,-5.000],[0.00000000,0.42856732,-0.90350985,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[183.839,205.108,-5.000],[0.00000000,0.42856732,-0.90350985,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[185.688,199.582,-5.000],[0.00000000,0.42915702,-0.90322990,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[187.551,194.060,-5.000],[0.00000000,0.42974655,-0.90294956,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
-    MoveL [[187.729,193.533,-5.000],[0.00000000,0.42974655,-0.90294956,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
-    MoveL [[189.648,187.848,-5.000],[0.00000000,0.43027054,-0.90269998,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[191.579,182.167,-5.000],[0.00000000,0.43079439,-0.90245011,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_56, tBrush \WObj:=wCanvas;
-    MoveL [[191.937,181.114,-5.000],[0.00000000,0.43079439,-0.90245011,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_56, tBrush \WObj:=wCanvas;
-    MoveL [[193.869,175.433,-5.000],[0.00000000,0.43126307,-0.90222623,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[195.812,169.756,-5.000],[0.00000000,0.43173163,-0.90200210,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
-    MoveL [[196.409,168.014,-5.000],[0.00000000,0.43173163,-0.90200210,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
-    MoveL [[198.352,162.337,-5.000],[0.00000000,0.43215331,-0.90180015,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[200.306,156.664,-5.000],[0.00000000,0.43257490,-0.90159800,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[201.144,154.234,-5.000],[0.00000000,0.43257490,-0.90159800,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[203.098,148.561,-5.000],[0.00000000,0.43295631,-0.90141491,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[205.061,142.891,-5.000],[0.00000000,0.43333765,-0.90123165,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[206.141,139.774,-5.000],[0.00000000,0.43333765,-0.90123165,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[208.104,134.104,-5.000],[0.00000000,0.43351500,-0.90114635,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[210.073,128.436,-5.000],[0.00000000,0.43369234,-0.90106102,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[211.621,123.977,-5.000],[0.00000000,0.43369234,-0.90106102,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[214.245,116.419,0.000],[0.00000000,0.43369234,-0.90106102,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[214.245,116.419,5.000],[0.00000000,0.43369234,-0.90106102,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[214.245,116.419,6.000],[0.00000000,0.43369234,-0.90106102,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[214.245,116.419,15.000],[0.00000000,0.43369234,-0.90106102,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_132()
-    MoveL [[178.979,249.900,6.000],[0.00000000,0.42365731,-0.90582255,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[178.979,249.900,5.000],[0.00000000,0.42365731,-0.90582255,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[178.979,249.900,0.000],[0.00000000,0.42365731,-0.90582255,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[180.164,246.226,-2.413],[0.00000000,0.42365731,-0.90582255,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[181.349,242.551,-4.826],[0.00000000,0.42379737,-0.90575702,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[181.435,242.286,-5.000],[0.00000000,0.42380748,-0.90575229,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[182.537,238.878,-5.000],[0.00000000,0.42393743,-0.90569148,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_43, tBrush \WObj:=wCanvas;
-    MoveL [[182.799,238.066,-5.000],[0.00000000,0.42393743,-0.90569148,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_43, tBrush \WObj:=wCanvas;
-    MoveL [[184.248,233.581,-5.000],[0.00000000,0.42481986,-0.90527791,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[185.715,229.102,-5.000],[0.00000000,0.42570188,-0.90486348,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[185.830,228.753,-5.000],[0.00000000,0.42570188,-0.90486348,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[187.411,223.924,-5.000],[0.00000000,0.42646630,-0.90450345,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[189.009,219.101,-5.000],[0.00000000,0.42723042,-0.90414278,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[189.125,218.752,-5.000],[0.00000000,0.42723042,-0.90414278,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[190.838,213.580,-5.000],[0.00000000,0.42789901,-0.90382655,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[192.566,208.414,-5.000],[0.00000000,0.42856736,-0.90350983,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[192.682,208.066,-5.000],[0.00000000,0.42856736,-0.90350983,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[194.527,202.552,-5.000],[0.00000000,0.42915706,-0.90322988,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[196.386,197.043,-5.000],[0.00000000,0.42974658,-0.90294954,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_27, tBrush \WObj:=wCanvas;
-    MoveL [[196.561,196.525,-5.000],[0.00000000,0.42974658,-0.90294954,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_27, tBrush \WObj:=wCanvas;
-    MoveL [[198.479,190.840,-5.000],[0.00000000,0.43027057,-0.90269997,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[200.411,185.159,-5.000],[0.00000000,0.43079441,-0.90245010,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_55, tBrush \WObj:=wCanvas;
-    MoveL [[200.763,184.125,-5.000],[0.00000000,0.43079441,-0.90245010,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_55, tBrush \WObj:=wCanvas;
-    MoveL [[202.694,178.444,-5.000],[0.00000000,0.43126309,-0.90222622,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[204.638,172.768,-5.000],[0.00000000,0.43173165,-0.90200210,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_91, tBrush \WObj:=wCanvas;
-    MoveL [[205.228,171.043,-5.000],[0.00000000,0.43173165,-0.90200210,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_91, tBrush \WObj:=wCanvas;
-    MoveL [[207.172,165.366,-5.000],[0.00000000,0.43215333,-0.90180014,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[209.126,159.693,-5.000],[0.00000000,0.43257491,-0.90159800,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[209.957,157.278,-5.000],[0.00000000,0.43257491,-0.90159800,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[211.911,151.605,-5.000],[0.00000000,0.43295632,-0.90141490,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[213.875,145.936,-5.000],[0.00000000,0.43333765,-0.90123164,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[214.950,142.833,-5.000],[0.00000000,0.43333765,-0.90123164,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[216.913,137.163,-5.000],[0.00000000,0.43351500,-0.90114635,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[218.648,132.168,-5.000],[0.00000000,0.43367129,-0.90107115,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[218.881,131.495,-4.555],[0.00000000,0.43369234,-0.90106102,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[221.272,124.610,0.000],[0.00000000,0.43369234,-0.90106102,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[221.272,124.610,5.000],[0.00000000,0.43369234,-0.90106102,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[221.272,124.610,6.000],[0.00000000,0.43369234,-0.90106102,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[221.272,124.610,15.000],[0.00000000,0.43369234,-0.90106102,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_133()
-    MoveL [[227.778,126.710,6.000],[0.00000000,0.95065779,-0.31024145,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[227.778,126.710,5.000],[0.00000000,0.95065779,-0.31024145,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[227.778,126.710,0.000],[0.00000000,0.95065779,-0.31024145,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[220.712,123.913,-4.750],[0.00000000,0.95065779,-0.31024145,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[220.340,123.766,-5.000],[0.00000000,0.95075252,-0.30995103,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[215.423,121.820,-5.000],[0.00000000,0.95199447,-0.30611522,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[210.171,119.634,-5.000],[0.00000000,0.95331324,-0.30198323,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[209.875,119.511,-5.000],[0.00000000,0.95331324,-0.30198323,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[204.919,117.449,-5.000],[0.00000000,0.95610021,-0.29303992,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[200.044,115.203,-5.000],[0.00000000,0.95880328,-0.28407089,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[199.757,115.071,-5.000],[0.00000000,0.95880328,-0.28407089,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[195.168,112.957,-5.000],[0.00000000,0.96170025,-0.27410331,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[190.671,110.654,-5.000],[0.00000000,0.96449361,-0.26410620,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[190.396,110.513,-5.000],[0.00000000,0.96449361,-0.26410620,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[186.174,108.351,-5.000],[0.00000000,0.96747304,-0.25297415,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[182.055,105.996,-5.000],[0.00000000,0.97032399,-0.24180851,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[179.898,104.763,-5.000],[0.00000000,0.97032399,-0.24180851,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[177.937,103.642,-5.000],[0.00000000,0.97257491,-0.23258987,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[176.020,102.447,-5.000],[0.00000000,0.97473824,-0.22335029,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[175.957,102.408,-5.000],[0.00000000,0.97473824,-0.22335029,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[174.103,101.253,-5.000],[0.00000000,0.97622440,-0.21676237,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[172.281,100.047,-5.000],[0.00000000,0.97766602,-0.21016457,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[172.221,100.007,-5.000],[0.00000000,0.97766602,-0.21016457,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[170.459,98.842,-5.000],[0.00000000,0.97913793,-0.20319671,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[168.732,97.628,-5.000],[0.00000000,0.98056019,-0.19621856,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[168.673,97.587,-5.000],[0.00000000,0.98056019,-0.19621856,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[167.004,96.413,-5.000],[0.00000000,0.98200578,-0.18885086,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[165.371,95.190,-5.000],[0.00000000,0.98339602,-0.18147251,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[165.315,95.148,-5.000],[0.00000000,0.98339602,-0.18147251,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[163.738,93.966,-5.000],[0.00000000,0.98480111,-0.17368586,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_99, tBrush \WObj:=wCanvas;
-    MoveL [[162.198,92.736,-5.000],[0.00000000,0.98614454,-0.16588834,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[162.145,92.693,-5.000],[0.00000000,0.98614454,-0.16588834,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[160.659,91.505,-5.000],[0.00000000,0.98749264,-0.15766510,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_95, tBrush \WObj:=wCanvas;
-    MoveL [[159.213,90.267,-5.000],[0.00000000,0.98877217,-0.14943092,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[159.163,90.225,-5.000],[0.00000000,0.98877217,-0.14943092,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[157.767,89.030,-5.000],[0.00000000,0.99004436,-0.14075566,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
-    MoveL [[156.414,87.787,-5.000],[0.00000000,0.99124045,-0.13206958,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[156.367,87.744,-5.000],[0.00000000,0.99124045,-0.13206958,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[155.060,86.544,-5.000],[0.00000000,0.99241534,-0.12293002,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_89, tBrush \WObj:=wCanvas;
-    MoveL [[153.799,85.296,-5.000],[0.00000000,0.99350597,-0.11378002,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[153.756,85.254,-5.000],[0.00000000,0.99350597,-0.11378002,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[152.537,84.049,-5.000],[0.00000000,0.99455971,-0.10416804,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
-    MoveL [[151.366,82.797,-5.000],[0.00000000,0.99552046,-0.09454633,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[151.326,82.756,-5.000],[0.00000000,0.99552046,-0.09454633,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[150.194,81.546,-5.000],[0.00000000,0.99642694,-0.08445916,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
-    MoveL [[149.112,80.292,-5.000],[0.00000000,0.99723121,-0.07436333,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
-    MoveL [[148.030,79.037,-5.000],[0.00000000,0.99760757,-0.06913123,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
-    MoveL [[146.974,77.761,-5.000],[0.00000000,0.99795648,-0.06389724,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
-    MoveL [[144.661,74.962,-5.000],[0.00000000,0.99795648,-0.06389724,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[139.563,68.796,0.000],[0.00000000,0.99795648,-0.06389724,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[139.563,68.796,5.000],[0.00000000,0.99795648,-0.06389724,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[139.563,68.796,6.000],[0.00000000,0.99795648,-0.06389724,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[139.563,68.796,15.000],[0.00000000,0.99795648,-0.06389724,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    ! stroke 185: source stroke 34, grey50
+    IF nLastStroke < 185 THEN
+      IF bResume THEN
+        ResumeAt [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey50;
+      Wipe_grey50;
+      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-11.2756,37.6180,12.5014,0.0000,39.8806,219.6238],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_185;
+      nLastStroke := 185;
+    ENDIF
+    ! stroke 186: source stroke 34, grey50
+    IF nLastStroke < 186 THEN
+      IF bResume THEN
+        ResumeAt [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey50;
+      Wipe_grey50;
+      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-10.2588,36.2713,14.7368,0.0000,38.9918,220.6407],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_186;
+      nLastStroke := 186;
+    ENDIF
+    ! stroke 187: source stroke 38, grey50
+    IF nLastStroke < 187 THEN
+      IF bResume THEN
+        ResumeAt [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey50;
+      Wipe_grey50;
+      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-5.0306,11.1665,52.0015,0.0000,26.8320,224.5547],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_187;
+      nLastStroke := 187;
+    ENDIF
+    ! stroke 188: source stroke 38, grey50
+    IF nLastStroke < 188 THEN
+      IF bResume THEN
+        Redip_grey50;
+        GoEntry [[112.395,249.900,15.000],[0.00000000,0.35371913,-0.93535169,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-2.8853,11.0527,52.1451,0.0000,26.8022,225.6848],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_188;
+      nLastStroke := 188;
+    ENDIF
+    ! stroke 189: source stroke 38, grey50
+    IF nLastStroke < 189 THEN
+      IF bResume THEN
+        ResumeAt [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey50;
+      Wipe_grey50;
+      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-0.7329,11.0007,52.2107,0.0000,26.7887,229.6193],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_189;
+      nLastStroke := 189;
+    ENDIF
+    ! stroke 190: source stroke 38, grey50
+    IF nLastStroke < 190 THEN
+      IF bResume THEN
+        Redip_grey50;
+        GoEntry [[131.202,249.900,15.000],[0.00000000,0.33917550,-0.94072312,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[1.4206,11.0106,52.1982,0.0000,26.7912,231.7673],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_190;
+      nLastStroke := 190;
+    ENDIF
+    ! stroke 191: source stroke 28, grey10
+    IF nLastStroke < 191 THEN
+      IF bResume THEN
+        ResumeAt [[-49.9936,45.8709,10.3236,0.0000,33.8055,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[-49.9936,35.9545,9.5942,0.0000,44.4513,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[-49.9936,45.8709,10.3236,0.0000,33.8055,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Wash;
+      MoveAbsJ [[-68.0035,51.0005,9.3731,0.0000,29.6264,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Dry;
+      MoveAbsJ [[-68.0035,35.9513,9.5994,0.0000,44.4493,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Dip_grey10;
+      Wipe_grey10;
+      MoveAbsJ [[17.2995,38.9572,10.2619,0.0000,40.7809,161.0070],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_191;
+      nLastStroke := 191;
+    ENDIF
+    ! stroke 192: source stroke 28, grey10
+    IF nLastStroke < 192 THEN
+      IF bResume THEN
+        Redip_grey10;
+        GoEntry [[249.900,108.326,15.000],[0.00000000,0.89215242,-0.45173450,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[17.6868,37.4393,12.7990,0.0000,39.7616,161.3969],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_192;
+      nLastStroke := 192;
+    ENDIF
+    ! stroke 193: source stroke 28, grey10
+    IF nLastStroke < 193 THEN
+      IF bResume THEN
+        ResumeAt [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey10;
+      Wipe_grey10;
+      MoveAbsJ [[18.0914,35.9452,15.2756,0.0000,38.7792,160.2282],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_193;
+      nLastStroke := 193;
+    ENDIF
+    ! stroke 194: source stroke 28, grey10
+    IF nLastStroke < 194 THEN
+      IF bResume THEN
+        Redip_grey10;
+        GoEntry [[249.900,127.018,15.000],[0.00000000,0.89302689,-0.45000330,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[18.5141,34.4720,17.6960,0.0000,37.8320,162.0019],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_194;
+      nLastStroke := 194;
+    ENDIF
+    ! stroke 195: source stroke 31, grey10
+    IF nLastStroke < 195 THEN
+      IF bResume THEN
+        ResumeAt [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey10;
+      Wipe_grey10;
+      MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[9.4174,33.5005,19.2797,0.0000,37.2198,204.1691],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_195;
+      nLastStroke := 195;
+    ENDIF
+    ! stroke 196: source stroke 31, grey10
+    IF nLastStroke < 196 THEN
+      IF bResume THEN
+        ResumeAt [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey10;
+      Wipe_grey10;
+      MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[7.8271,33.6286,19.0715,0.0000,37.2999,202.5789],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_196;
+      nLastStroke := 196;
+    ENDIF
+    ! stroke 197: source stroke 31, grey10
+    IF nLastStroke < 197 THEN
+      IF bResume THEN
+        ResumeAt [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey10;
+      Wipe_grey10;
+      MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[6.7176,34.5256,17.6083,0.0000,37.8661,201.4693],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_197;
+      nLastStroke := 197;
+    ENDIF
+    ! stroke 198: source stroke 31, grey10
+    IF nLastStroke < 198 THEN
+      IF bResume THEN
+        ResumeAt [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey10;
+      Wipe_grey10;
+      MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[6.1067,36.1745,14.8969,0.0000,38.9286,200.8584],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_198;
+      nLastStroke := 198;
+    ENDIF
+    ! stroke 199: source stroke 226, grey10
+    IF nLastStroke < 199 THEN
+      IF bResume THEN
+        Redip_grey10;
+        GoEntry [[246.868,0.100,15.000],[0.00000000,0.65966751,-0.75155756,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[13.7006,57.5440,-22.1416,0.0000,54.5976,201.1515],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_199;
+      nLastStroke := 199;
+    ENDIF
+    ! stroke 200: source stroke 226, grey10
+    IF nLastStroke < 200 THEN
+      IF bResume THEN
+        Redip_grey10;
+        GoEntry [[249.900,8.402,15.000],[0.00000000,0.60572973,-0.79567047,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[14.2555,55.8257,-19.0643,0.0000,53.2387,209.6927],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_200;
+      nLastStroke := 200;
+    ENDIF
+    ! stroke 201: source stroke 50, grey30
+    IF nLastStroke < 201 THEN
+      IF bResume THEN
+        ResumeAt [[-49.9936,45.8709,10.3236,0.0000,33.8055,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[-49.9936,35.9545,9.5942,0.0000,44.4513,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[-49.9936,45.8709,10.3236,0.0000,33.8055,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Wash;
+      MoveAbsJ [[-68.0035,51.0005,9.3731,0.0000,29.6264,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Dry;
+      MoveAbsJ [[-68.0035,35.9513,9.5994,0.0000,44.4493,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Dip_grey30;
+      Wipe_grey30;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-8.6936,55.4817,-18.4499,0.0000,52.9682,154.9408],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_201;
+      nLastStroke := 201;
+    ENDIF
+    ! stroke 202: source stroke 50, grey30
+    IF nLastStroke < 202 THEN
+      IF bResume THEN
+        Redip_grey30;
+        GoEntry [[60.025,0.100,15.000],[0.00000000,0.79644067,-0.60471668,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-7.4056,55.1183,-17.8014,0.0000,52.6831,157.0114],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_202;
+      nLastStroke := 202;
+    ENDIF
+    ! stroke 203: source stroke 50, grey30
+    IF nLastStroke < 203 THEN
+      IF bResume THEN
+        Redip_grey30;
+        GoEntry [[71.336,0.419,15.000],[0.00000000,0.80253234,-0.59660861,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-6.1311,54.7482,-17.1416,0.0000,52.3934,157.1236],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_203;
+      nLastStroke := 203;
+    ENDIF
+    ! stroke 204: source stroke 43, grey30
+    IF nLastStroke < 204 THEN
+      IF bResume THEN
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey30;
+      Wipe_grey30;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-25.1691,18.3532,42.3901,0.0000,29.2567,157.6347],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_204;
+      nLastStroke := 204;
+    ENDIF
+    ! stroke 205: source stroke 43, grey30
+    IF nLastStroke < 205 THEN
+      IF bResume THEN
+        Redip_grey30;
+        GoEntry [[0.100,245.750,15.000],[0.00000000,0.71052788,-0.70366905,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-26.1625,16.6382,44.7766,0.0000,28.5852,153.2817],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_205;
+      nLastStroke := 205;
+    ENDIF
+    ! stroke 206: source stroke 43, grey30
+    IF nLastStroke < 206 THEN
+      IF bResume THEN
+        Redip_grey30;
+        GoEntry [[5.774,249.900,15.000],[0.00000000,0.72098760,-0.69294797,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-25.4878,15.6051,46.1871,0.0000,28.2078,152.2400],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_206;
+      nLastStroke := 206;
+    ENDIF
+    ! stroke 207: source stroke 32, grey30
+    IF nLastStroke < 207 THEN
+      IF bResume THEN
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey30;
+      Wipe_grey30;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[2.0283,31.9691,21.7555,0.0000,36.2754,188.5436],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_207;
+      nLastStroke := 207;
+    ENDIF
+    ! stroke 208: source stroke 32, grey30
+    IF nLastStroke < 208 THEN
+      IF bResume THEN
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey30;
+      Wipe_grey30;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[2.3370,30.2491,24.5039,0.0000,35.2470,188.8524],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_208;
+      nLastStroke := 208;
+    ENDIF
+    ! stroke 209: source stroke 32, grey30
+    IF nLastStroke < 209 THEN
+      IF bResume THEN
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey30;
+      Wipe_grey30;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[3.3115,29.1238,26.2826,0.0000,34.5936,189.8268],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_209;
+      nLastStroke := 209;
+    ENDIF
+    ! stroke 210: source stroke 32, grey30
+    IF nLastStroke < 210 THEN
+      IF bResume THEN
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey30;
+      Wipe_grey30;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[4.9602,28.6197,27.0743,0.0000,34.3060,191.4756],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_210;
+      nLastStroke := 210;
+    ENDIF
+    ! stroke 211: source stroke 82, grey10
+    IF nLastStroke < 211 THEN
+      IF bResume THEN
+        ResumeAt [[-49.9936,45.8709,10.3236,0.0000,33.8055,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[-49.9936,35.9545,9.5942,0.0000,44.4513,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[-49.9936,45.8709,10.3236,0.0000,33.8055,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Wash;
+      MoveAbsJ [[-68.0035,51.0005,9.3731,0.0000,29.6264,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Dry;
+      MoveAbsJ [[-68.0035,35.9513,9.5994,0.0000,44.4493,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Dip_grey10;
+      Wipe_grey10;
+      MoveAbsJ [[13.7101,41.6709,5.6762,0.0000,42.6529,222.8050],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_211;
+      nLastStroke := 211;
+    ENDIF
+    ! stroke 212: source stroke 82, grey10
+    IF nLastStroke < 212 THEN
+      IF bResume THEN
+        Redip_grey10;
+        GoEntry [[235.049,80.209,15.000],[0.00000000,0.50682496,-0.86204899,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[14.6896,41.3817,6.1677,0.0000,42.4506,223.7845],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_212;
+      nLastStroke := 212;
+    ENDIF
+    ! stroke 213: source stroke 82, grey10
+    IF nLastStroke < 213 THEN
+      IF bResume THEN
+        Redip_grey10;
+        GoEntry [[242.475,78.541,15.000],[0.00000000,0.50682496,-0.86204899,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[15.5750,42.0094,5.1000,0.0000,42.8906,224.6698],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_213;
+      nLastStroke := 213;
+    ENDIF
+    ! stroke 214: source stroke 239, grey10
+    IF nLastStroke < 214 THEN
+      IF bResume THEN
+        Redip_grey10;
+        GoEntry [[237.861,21.295,15.000],[0.00000000,0.30901743,-0.95105637,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[13.2660,52.4391,-13.0400,0.0000,50.6009,247.2659],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_214;
+      nLastStroke := 214;
+    ENDIF
+    ! stroke 215: source stroke 239, grey10
+    IF nLastStroke < 215 THEN
+      IF bResume THEN
+        Redip_grey10;
+        GoEntry [[243.147,18.696,15.000],[0.00000000,0.30901743,-0.95105637,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[13.7919,53.2432,-14.4652,0.0000,51.2220,247.7918],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_215;
+      nLastStroke := 215;
+    ENDIF
+    ! stroke 216: source stroke 69, grey10
+    IF nLastStroke < 216 THEN
+      IF bResume THEN
+        ResumeAt [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey10;
+      Wipe_grey10;
+      MoveAbsJ [[12.4448,56.9220,-21.0262,0.0000,54.1042,229.6701],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_216;
+      nLastStroke := 216;
+    ENDIF
+    ! stroke 217: source stroke 69, grey10
+    IF nLastStroke < 217 THEN
+      IF bResume THEN
+        Redip_grey10;
+        GoEntry [[228.150,0.100,15.000],[0.00000000,0.44443784,-0.89580969,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[11.6589,56.5702,-20.3961,0.0000,53.8259,228.8841],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_217;
+      nLastStroke := 217;
+    ENDIF
+    ! stroke 218: source stroke 69, grey10
+    IF nLastStroke < 218 THEN
+      IF bResume THEN
+        Redip_grey10;
+        GoEntry [[220.981,0.100,15.000],[0.00000000,0.41119718,-0.91154642,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[10.8685,56.2441,-19.8125,0.0000,53.5684,232.3084],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_218;
+      nLastStroke := 218;
+    ENDIF
+    ! stroke 219: source stroke 110, grey10
+    IF nLastStroke < 219 THEN
+      IF bResume THEN
+        Redip_grey10;
+        GoEntry [[227.790,45.257,15.000],[0.00000000,0.60343039,-0.79741568,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[12.7371,47.2910,-3.9992,0.0000,46.7083,208.5051],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_219;
+      nLastStroke := 219;
+    ENDIF
+    ! stroke 220: source stroke 110, grey10
+    IF nLastStroke < 220 THEN
+      IF bResume THEN
+        Redip_grey10;
+        GoEntry [[232.033,46.427,15.000],[0.00000000,0.60343039,-0.79741568,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[13.2776,47.2555,-3.9375,0.0000,46.6820,209.0457],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_220;
+      nLastStroke := 220;
+    ENDIF
+    ! stroke 221: source stroke 110, grey10
+    IF nLastStroke < 221 THEN
+      IF bResume THEN
+        ResumeAt [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey10;
+      Wipe_grey10;
+      MoveAbsJ [[13.7065,47.7698,-4.8334,0.0000,47.0637,209.4745],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_221;
+      nLastStroke := 221;
+    ENDIF
+    ! stroke 222: source stroke 70, grey10
+    IF nLastStroke < 222 THEN
+      IF bResume THEN
+        Redip_grey10;
+        GoEntry [[246.144,0.100,15.000],[0.00000000,0.44676977,-0.89464897,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[13.6222,57.5030,-22.0680,0.0000,54.5650,230.5490],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_222;
+      nLastStroke := 222;
+    ENDIF
+    ! stroke 223: source stroke 70, grey10
+    IF nLastStroke < 223 THEN
+      IF bResume THEN
+        Redip_grey10;
+        GoEntry [[238.975,0.100,15.000],[0.00000000,0.44676984,-0.89464893,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[12.8436,57.1114,-21.3657,0.0000,54.2543,229.7704],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_223;
+      nLastStroke := 223;
+    ENDIF
+    ! stroke 224: source stroke 70, grey10
+    IF nLastStroke < 224 THEN
+      IF bResume THEN
+        ResumeAt [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey10;
+      Wipe_grey10;
+      MoveAbsJ [[12.0602,56.7464,-20.7115,0.0000,53.9652,233.6078],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_224;
+      nLastStroke := 224;
+    ENDIF
+    ! stroke 225: source stroke 62, grey10
+    IF nLastStroke < 225 THEN
+      IF bResume THEN
+        Redip_grey10;
+        GoEntry [[249.900,61.310,15.000],[0.00000000,0.62865525,-0.77768411,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[15.8922,45.3858,-0.6946,0.0000,45.3088,207.9903],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_225;
+      nLastStroke := 225;
+    ENDIF
+    ! stroke 226: source stroke 62, grey10
+    IF nLastStroke < 226 THEN
+      IF bResume THEN
+        Redip_grey10;
+        GoEntry [[249.900,45.925,15.000],[0.00000000,0.65178916,-0.75840022,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[15.3797,48.2040,-5.5912,0.0000,47.3872,204.0264],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_226;
+      nLastStroke := 226;
+    ENDIF
+    ! stroke 227: source stroke 62, grey10
+    IF nLastStroke < 227 THEN
+      IF bResume THEN
+        ResumeAt [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey10;
+      Wipe_grey10;
+      MoveAbsJ [[14.7895,50.2239,-9.1312,0.0000,48.9073,202.7058],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_227;
+      nLastStroke := 227;
+    ENDIF
+    ! stroke 228: source stroke 40, grey10
+    IF nLastStroke < 228 THEN
+      IF bResume THEN
+        Redip_grey10;
+        GoEntry [[198.221,113.768,15.000],[0.00000000,0.96770770,-0.25207501,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[10.7345,34.4344,17.7574,0.0000,37.8082,129.9352],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_228;
+      nLastStroke := 228;
+    ENDIF
+    ! stroke 229: source stroke 40, grey10
+    IF nLastStroke < 229 THEN
+      IF bResume THEN
+        Redip_grey10;
+        GoEntry [[196.538,106.345,15.000],[0.00000000,0.96770770,-0.25207501,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[10.2998,35.5936,15.8552,0.0000,38.5512,129.5005],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_229;
+      nLastStroke := 229;
+    ENDIF
+    ! stroke 230: source stroke 40, grey10
+    IF nLastStroke < 230 THEN
+      IF bResume THEN
+        Redip_grey10;
+        GoEntry [[199.938,99.534,15.000],[0.00000000,0.96770770,-0.25207501,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[10.5989,36.8173,13.8327,0.0000,39.3500,129.7996],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_230;
+      nLastStroke := 230;
+    ENDIF
+    ! stroke 231: source stroke 35, grey10
+    IF nLastStroke < 231 THEN
+      IF bResume THEN
+        ResumeAt [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey10;
+      Wipe_grey10;
+      MoveAbsJ [[17.3604,38.7121,10.6729,0.0000,40.6150,162.8547],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_231;
+      nLastStroke := 231;
+    ENDIF
+    ! stroke 232: source stroke 35, grey10
+    IF nLastStroke < 232 THEN
+      IF bResume THEN
+        Redip_grey10;
+        GoEntry [[249.900,109.809,15.000],[0.00000000,0.88500778,-0.46557624,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[17.7499,37.2008,13.1958,0.0000,39.6034,163.2449],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_232;
+      nLastStroke := 232;
+    ENDIF
+    ! stroke 233: source stroke 35, grey10
+    IF nLastStroke < 233 THEN
+      IF bResume THEN
+        ResumeAt [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey10;
+      Wipe_grey10;
+      MoveAbsJ [[18.1565,35.7125,15.6593,0.0000,38.6282,160.7863],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_233;
+      nLastStroke := 233;
+    ENDIF
+    ! stroke 234: source stroke 35, grey10
+    IF nLastStroke < 234 THEN
+      IF bResume THEN
+        Redip_grey10;
+        GoEntry [[249.900,128.471,15.000],[0.00000000,0.88625716,-0.46319354,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[18.5815,34.2446,18.0676,0.0000,37.6878,163.7683],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_234;
+      nLastStroke := 234;
+    ENDIF
+    ! stroke 235: source stroke 51, grey10
+    IF nLastStroke < 235 THEN
+      IF bResume THEN
+        ResumeAt [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[49.9936,48.8446,9.8575,0.0000,31.2979,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey10;
+      Wipe_grey10;
+      MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-23.4305,21.6720,37.6219,0.0000,30.7061,166.9996],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_235;
+      nLastStroke := 235;
+    ENDIF
+    ! stroke 236: source stroke 51, grey10
+    IF nLastStroke < 236 THEN
+      IF bResume THEN
+        Redip_grey10;
+        GoEntry [[0.100,226.825,15.000],[0.00000000,0.65669802,-0.75415364,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-24.5706,19.4465,40.8406,0.0000,29.7129,163.3323],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_236;
+      nLastStroke := 236;
+    ENDIF
+    ! stroke 237: source stroke 51, grey10
+    IF nLastStroke < 237 THEN
+      IF bResume THEN
+        Redip_grey10;
+        GoEntry [[1.881,237.986,15.000],[0.00000000,0.66684974,-0.74519221,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-25.1685,17.6665,43.3523,0.0000,28.9812,161.1827],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_237;
+      nLastStroke := 237;
+    ENDIF
+    ! stroke 238: source stroke 57, grey50
+    IF nLastStroke < 238 THEN
+      IF bResume THEN
+        ResumeAt [[-49.9936,45.8709,10.3236,0.0000,33.8055,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[-49.9936,45.8709,10.3236,0.0000,33.8055,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Wash;
+      MoveAbsJ [[-68.0035,51.0005,9.3731,0.0000,29.6264,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Dry;
+      MoveAbsJ [[-68.0035,35.9513,9.5994,0.0000,44.4493,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Dip_grey50;
+      Wipe_grey50;
+      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-17.0764,28.6133,27.0843,0.0000,34.3024,181.8902],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_238;
+      nLastStroke := 238;
+    ENDIF
+    ! stroke 239: source stroke 57, grey50
+    IF nLastStroke < 239 THEN
+      IF bResume THEN
+        Redip_grey50;
+        GoEntry [[12.470,158.767,15.000],[0.00000000,0.58094023,-0.81394622,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-18.2513,28.9330,26.5826,0.0000,34.4844,180.7153],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_239;
+      nLastStroke := 239;
+    ENDIF
+    ! stroke 240: source stroke 57, grey50
+    IF nLastStroke < 240 THEN
+      IF bResume THEN
+        ResumeAt [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey50;
+      Wipe_grey50;
+      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-18.9354,29.9427,24.9898,0.0000,35.0675,180.0312],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_240;
+      nLastStroke := 240;
+    ENDIF
+    ! stroke 241: source stroke 61, grey50
+    IF nLastStroke < 241 THEN
+      IF bResume THEN
+        Redip_grey50;
+        GoEntry [[24.260,104.299,15.000],[0.00000000,0.38447781,-0.92313423,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-14.2832,36.9698,13.5796,0.0000,39.4506,210.4941],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_241;
+      nLastStroke := 241;
+    ENDIF
+    ! stroke 242: source stroke 61, grey50
+    IF nLastStroke < 242 THEN
+      IF bResume THEN
+        Redip_grey50;
+        GoEntry [[17.562,107.913,15.000],[0.00000000,0.38447781,-0.92313423,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-15.3238,36.6700,14.0768,0.0000,39.2531,209.4535],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_242;
+      nLastStroke := 242;
+    ENDIF
+    ! stroke 243: source stroke 61, grey50
+    IF nLastStroke < 243 THEN
+      IF bResume THEN
+        ResumeAt [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey50;
+      Wipe_grey50;
+      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-16.2777,37.2468,13.1193,0.0000,39.6339,208.4996],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_243;
+      nLastStroke := 243;
+    ENDIF
+    ! stroke 244: source stroke 84, grey50
+    IF nLastStroke < 244 THEN
+      IF bResume THEN
+        Redip_grey50;
+        GoEntry [[5.223,53.628,15.000],[0.00000000,0.79526389,-0.60626344,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-15.0205,46.5189,-2.6571,0.0000,46.1382,149.6191],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_244;
+      nLastStroke := 244;
+    ENDIF
+    ! stroke 245: source stroke 84, grey50
+    IF nLastStroke < 245 THEN
+      IF bResume THEN
+        Redip_grey50;
+        GoEntry [[0.928,49.597,15.000],[0.00000000,0.79526389,-0.60626344,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-15.4013,47.4761,-4.3217,0.0000,46.8456,149.2384],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_245;
+      nLastStroke := 245;
+    ENDIF
+    ! stroke 246: source stroke 55, grey50
+    IF nLastStroke < 246 THEN
+      IF bResume THEN
+        ResumeAt [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey50;
+      Wipe_grey50;
+      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-11.2227,53.5453,-15.0015,0.0000,51.4563,106.3361],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_246;
+      nLastStroke := 246;
+    ENDIF
+    ! stroke 247: source stroke 55, grey50
+    IF nLastStroke < 247 THEN
+      IF bResume THEN
+        Redip_grey50;
+        GoEntry [[24.682,19.223,15.000],[0.00000000,0.97122014,-0.23818364,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-11.7862,52.2916,-12.7789,0.0000,50.4873,105.7726],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_247;
+      nLastStroke := 247;
+    ENDIF
+    ! stroke 248: source stroke 55, grey50
+    IF nLastStroke < 248 THEN
+      IF bResume THEN
+        ResumeAt [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey50;
+      Wipe_grey50;
+      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-11.7965,50.7119,-9.9899,0.0000,49.2780,105.7622],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_248;
+      nLastStroke := 248;
+    ENDIF
+    ! stroke 249: source stroke 44, grey50
+    IF nLastStroke < 249 THEN
+      IF bResume THEN
+        Redip_grey50;
+        GoEntry [[121.408,26.468,15.000],[0.00000000,0.64869703,-0.76104676,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-0.4346,48.7140,-6.4827,0.0000,47.7687,188.6785],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_249;
+      nLastStroke := 249;
+    ENDIF
+    ! stroke 250: source stroke 44, grey50
+    IF nLastStroke < 250 THEN
+      IF bResume THEN
+        ResumeAt [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey50;
+      Wipe_grey50;
+      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[0.4798,48.5243,-6.1510,0.0000,47.6267,189.5929],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_250;
+      nLastStroke := 250;
+    ENDIF
+    ! stroke 251: source stroke 44, grey50
+    IF nLastStroke < 251 THEN
+      IF bResume THEN
+        Redip_grey50;
+        GoEntry [[134.186,32.969,15.000],[0.00000000,0.64869703,-0.76104676,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[1.1268,47.4650,-4.3023,0.0000,46.8373,190.2399],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_251;
+      nLastStroke := 251;
+    ENDIF
+    ! stroke 252: source stroke 47, grey50
+    IF nLastStroke < 252 THEN
+      IF bResume THEN
+        ResumeAt [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey50;
+      Wipe_grey50;
+      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-5.6648,42.6974,3.9261,0.0000,43.3765,279.1805],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_252;
+      nLastStroke := 252;
+    ENDIF
+    ! stroke 253: source stroke 47, grey50
+    IF nLastStroke < 253 THEN
+      IF bResume THEN
+        Redip_grey50;
+        GoEntry [[76.450,66.526,15.000],[0.00000000,0.12918717,0.99162023,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-6.3906,41.7717,5.5047,0.0000,42.7236,278.4546],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_253;
+      nLastStroke := 253;
+    ENDIF
+    ! stroke 254: source stroke 47, grey50
+    IF nLastStroke < 254 THEN
+      IF bResume THEN
+        ResumeAt [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey50;
+      Wipe_grey50;
+      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-6.5318,40.4483,7.7497,0.0000,41.8020,278.3135],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_254;
+      nLastStroke := 254;
+    ENDIF
+    ! stroke 255: source stroke 59, grey50
+    IF nLastStroke < 255 THEN
+      IF bResume THEN
+        Redip_grey50;
+        GoEntry [[128.559,77.247,15.000],[0.00000000,0.16922634,-0.98557722,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[0.4824,39.4293,9.4685,0.0000,41.1022,250.9967],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_255;
+      nLastStroke := 255;
+    ENDIF
+    ! stroke 256: source stroke 59, grey50
+    IF nLastStroke < 256 THEN
+      IF bResume THEN
+        ResumeAt [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey50;
+      Wipe_grey50;
+      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-0.5174,39.0954,10.0297,0.0000,40.8748,249.9969],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_256;
+      nLastStroke := 256;
+    ENDIF
+    ! stroke 257: source stroke 59, grey50
+    IF nLastStroke < 257 THEN
+      IF bResume THEN
+        Redip_grey50;
+        GoEntry [[116.735,85.354,15.000],[0.00000000,0.16922634,-0.98557722,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-1.1419,38.0533,11.7752,0.0000,40.1714,249.3724],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_257;
+      nLastStroke := 257;
+    ENDIF
+    ! stroke 258: source stroke 46, grey50
+    IF nLastStroke < 258 THEN
+      IF bResume THEN
+        Redip_grey50;
+        GoEntry [[185.159,174.225,15.000],[0.00000000,0.34710254,-0.93782718,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[10.4626,24.4344,33.5137,0.0000,32.0518,239.8422],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_258;
+      nLastStroke := 258;
+    ENDIF
+    ! stroke 259: source stroke 46, grey50
+    IF nLastStroke < 259 THEN
+      IF bResume THEN
+        ResumeAt [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey50;
+      Wipe_grey50;
+      MoveAbsJ [[11.4039,25.2807,32.2317,0.0000,32.4876,240.7835],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_259;
+      nLastStroke := 259;
+    ENDIF
+    ! stroke 260: source stroke 46, grey50
+    IF nLastStroke < 260 THEN
+      IF bResume THEN
+        Redip_grey50;
+        GoEntry [[199.111,170.927,15.000],[0.00000000,0.34710254,-0.93782718,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[12.6919,25.4019,32.0472,0.0000,32.5509,242.0715],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_260;
+      nLastStroke := 260;
+    ENDIF
+    ! stroke 261: source stroke 45, grey50
+    IF nLastStroke < 261 THEN
+      IF bResume THEN
+        Redip_grey50;
+        GoEntry [[210.998,207.654,15.000],[0.00000000,0.70906597,-0.70514215,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[16.3920,20.1551,39.8250,0.0000,30.0199,196.0740],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_261;
+      nLastStroke := 261;
+    ENDIF
+    ! stroke 262: source stroke 45, grey50
+    IF nLastStroke < 262 THEN
+      IF bResume THEN
+        ResumeAt [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey50;
+      Wipe_grey50;
+      MoveAbsJ [[14.9614,20.1782,39.7917,0.0000,30.0301,194.6435],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_262;
+      nLastStroke := 262;
+    ENDIF
+    ! stroke 263: source stroke 45, grey50
+    IF nLastStroke < 263 THEN
+      IF bResume THEN
+        Redip_grey50;
+        GoEntry [[199.458,199.147,15.000],[0.00000000,0.70906597,-0.70514215,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[13.9007,20.9972,38.6067,0.0000,30.3961,193.5828],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_263;
+      nLastStroke := 263;
+    ENDIF
+    ! stroke 264: source stroke 68, grey70
+    IF nLastStroke < 264 THEN
+      IF bResume THEN
+        ResumeAt [[-49.9936,45.8709,10.3236,0.0000,33.8055,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[-49.9936,35.9545,9.5942,0.0000,44.4513,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[-49.9936,45.8709,10.3236,0.0000,33.8055,-31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Wash;
+      MoveAbsJ [[-68.0035,51.0005,9.3731,0.0000,29.6264,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Dry;
+      MoveAbsJ [[-68.0035,35.9513,9.5994,0.0000,44.4493,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[81.4976,35.9594,9.5864,0.0000,44.4542,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Dip_grey70;
+      Wipe_grey70;
+      MoveAbsJ [[19.4081,31.6113,22.3301,0.0000,36.0586,157.7028],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_264;
+      nLastStroke := 264;
+    ENDIF
+    ! stroke 265: source stroke 68, grey70
+    IF nLastStroke < 265 THEN
+      IF bResume THEN
+        Redip_grey70;
+        GoEntry [[249.900,138.157,15.000],[0.00000000,0.91258416,-0.40888892,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[19.0435,32.7394,20.5135,0.0000,36.7472,157.3136],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_265;
+      nLastStroke := 265;
+    ENDIF
+    ! stroke 266: source stroke 68, grey70
+    IF nLastStroke < 266 THEN
+      IF bResume THEN
+        ResumeAt [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey70;
+      Wipe_grey70;
+      MoveAbsJ [[18.4133,33.6887,18.9737,0.0000,37.3376,156.5566],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_266;
+      nLastStroke := 266;
+    ENDIF
+    ! stroke 267: source stroke 54, grey70
+    IF nLastStroke < 267 THEN
+      IF bResume THEN
+        Redip_grey70;
+        GoEntry [[184.119,170.390,15.000],[0.00000000,0.76052453,-0.64930920,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[10.1685,25.0098,32.6432,0.0000,32.3470,181.1476],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_267;
+      nLastStroke := 267;
+    ENDIF
+    ! stroke 268: source stroke 54, grey70
+    IF nLastStroke < 268 THEN
+      IF bResume THEN
+        ResumeAt [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey70;
+      Wipe_grey70;
+      MoveAbsJ [[11.4322,24.7010,33.1110,0.0000,32.1880,182.4112],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_268;
+      nLastStroke := 268;
+    ENDIF
+    ! stroke 269: source stroke 54, grey70
+    IF nLastStroke < 269 THEN
+      IF bResume THEN
+        Redip_grey70;
+        GoEntry [[194.239,180.545,15.000],[0.00000000,0.76052453,-0.64930920,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[12.2292,23.7265,34.5779,0.0000,31.6956,183.2083],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_269;
+      nLastStroke := 269;
+    ENDIF
+    ! stroke 270: source stroke 53, grey70
+    IF nLastStroke < 270 THEN
+      IF bResume THEN
+        Redip_grey70;
+        GoEntry [[80.018,249.900,15.000],[0.00000000,0.23033025,-0.97311252,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-10.1960,11.6977,51.3275,0.0000,26.9748,233.1709],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_270;
+      nLastStroke := 270;
+    ENDIF
+    ! stroke 271: source stroke 53, grey70
+    IF nLastStroke < 271 THEN
+      IF bResume THEN
+        ResumeAt [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[81.4976,35.9594,9.5864,0.0000,44.4542,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey70;
+      Wipe_grey70;
+      MoveAbsJ [[81.4976,35.9594,9.5864,0.0000,44.4542,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-8.4546,11.4774,51.6077,0.0000,26.9148,231.5944],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_271;
+      nLastStroke := 271;
+    ENDIF
+    ! stroke 272: source stroke 53, grey70
+    IF nLastStroke < 272 THEN
+      IF bResume THEN
+        Redip_grey70;
+        GoEntry [[95.558,249.900,15.000],[0.00000000,0.26831630,-0.96333087,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-6.7141,11.2993,51.8336,0.0000,26.8671,232.1577],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_272;
+      nLastStroke := 272;
+    ENDIF
+    ! stroke 273: source stroke 87, grey70
+    IF nLastStroke < 273 THEN
+      IF bResume THEN
+        Redip_grey70;
+        GoEntry [[136.345,161.892,15.000],[0.00000000,0.17842621,-0.98395330,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[1.9217,25.5595,31.8070,0.0000,32.6335,251.3655],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_273;
+      nLastStroke := 273;
+    ENDIF
+    ! stroke 274: source stroke 87, grey70
+    IF nLastStroke < 274 THEN
+      IF bResume THEN
+        ResumeAt [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey70;
+      Wipe_grey70;
+      MoveAbsJ [[81.4976,35.9594,9.5864,0.0000,44.4542,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[0.6730,25.2433,32.2886,0.0000,32.4681,250.1168],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_274;
+      nLastStroke := 274;
+    ENDIF
+    ! stroke 275: source stroke 87, grey70
+    IF nLastStroke < 275 THEN
+      IF bResume THEN
+        Redip_grey70;
+        GoEntry [[124.371,169.777,15.000],[0.00000000,0.17842621,-0.98395330,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[-0.1091,24.2644,33.7699,0.0000,31.9656,249.3347],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_275;
+      nLastStroke := 275;
+    ENDIF
+    ! stroke 276: source stroke 65, grey70
+    IF nLastStroke < 276 THEN
+      IF bResume THEN
+        Redip_grey70;
+        GoEntry [[196.234,249.900,15.000],[0.00000000,0.39826386,-0.91727090,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[15.8980,12.7231,50.0093,0.0000,27.2676,238.9587],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_276;
+      nLastStroke := 276;
+    ENDIF
+    ! stroke 277: source stroke 65, grey70
+    IF nLastStroke < 277 THEN
+      IF bResume THEN
+        Redip_grey70;
+        GoEntry [[189.025,249.900,15.000],[0.00000000,0.39885485,-0.91701407,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[14.3592,12.3993,50.4280,0.0000,27.1727,237.3460],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_277;
+      nLastStroke := 277;
+    ENDIF
+    ! stroke 278: source stroke 65, grey70
+    IF nLastStroke < 278 THEN
+      IF bResume THEN
+        ResumeAt [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey70;
+      Wipe_grey70;
+      MoveAbsJ [[12.8084,12.1085,50.8020,0.0000,27.0894,231.2043],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_278;
+      nLastStroke := 278;
+    ENDIF
+    ! stroke 279: source stroke 48, grey70
+    IF nLastStroke < 279 THEN
+      IF bResume THEN
+        Redip_grey70;
+        GoEntry [[175.384,195.647,15.000],[0.00000000,0.54902521,-0.83580579,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[9.3998,20.7651,38.9438,0.0000,30.2912,212.7994],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_279;
+      nLastStroke := 279;
+    ENDIF
+    ! stroke 280: source stroke 48, grey70
+    IF nLastStroke < 280 THEN
+      IF bResume THEN
+        Redip_grey70;
+        GoEntry [[181.816,199.717,15.000],[0.00000000,0.54902521,-0.83580579,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[10.7141,20.2976,39.6197,0.0000,30.0827,214.1138],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_280;
+      nLastStroke := 280;
+    ENDIF
+    ! stroke 281: source stroke 48, grey70
+    IF nLastStroke < 281 THEN
+      IF bResume THEN
+        ResumeAt [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey70;
+      Wipe_grey70;
+      MoveAbsJ [[12.0632,20.6861,39.0582,0.0000,30.2557,215.4629],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_281;
+      nLastStroke := 281;
+    ENDIF
+    ! stroke 282: source stroke 49, grey70
+    IF nLastStroke < 282 THEN
+      IF bResume THEN
+        Redip_grey70;
+        GoEntry [[226.435,121.791,15.000],[0.00000000,0.51175718,-0.85913013,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[15.0133,34.1809,18.1715,0.0000,37.6476,223.4514],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_282;
+      nLastStroke := 282;
+    ENDIF
+    ! stroke 283: source stroke 49, grey70
+    IF nLastStroke < 283 THEN
+      IF bResume THEN
+        ResumeAt [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey70;
+      Wipe_grey70;
+      MoveAbsJ [[15.9967,34.7618,17.2216,0.0000,38.0166,224.4348],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_283;
+      nLastStroke := 283;
+    ENDIF
+    ! stroke 284: source stroke 49, grey70
+    IF nLastStroke < 284 THEN
+      IF bResume THEN
+        Redip_grey70;
+        GoEntry [[240.644,123.697,15.000],[0.00000000,0.51175718,-0.85913013,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[17.0831,34.5270,17.6060,0.0000,37.8670,225.5212],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_284;
+      nLastStroke := 284;
+    ENDIF
   ENDPROC
   PROC Stroke_134()
     MoveL [[229.398,137.380,6.000],[0.00000000,0.95065779,-0.31024145,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[229.398,137.380,5.000],[0.00000000,0.95065779,-0.31024145,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[229.398,137.380,0.000],[0.00000000,0.95065779,-0.31024145,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[221.959,134.436,-5.000],[0.00000000,0.95065779,-0.31024145,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[217.435,132.645,-5.000],[0.00000000,0.95065779,-0.31024145,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[221.959,134.436,-5.000],[0.00000000,0.95123162,-0.30847756,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[211.991,130.490,-5.000],[0.00000000,0.95199548,-0.30611207,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[206.586,128.241,-5.000],[0.00000000,0.95331524,-0.30197692,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[206.306,128.124,-5.000],[0.00000000,0.95331524,-0.30197692,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
     MoveL [[201.180,125.992,-5.000],[0.00000000,0.95610247,-0.29303254,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[196.138,123.668,-5.000],[0.00000000,0.95880578,-0.28406244,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[195.870,123.545,-5.000],[0.00000000,0.95880578,-0.28406244,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
     MoveL [[191.096,121.345,-5.000],[0.00000000,0.96170307,-0.27409342,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[186.417,118.949,-5.000],[0.00000000,0.96449671,-0.26409485,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[186.162,118.819,-5.000],[0.00000000,0.96449671,-0.26409485,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
     MoveL [[181.738,116.553,-5.000],[0.00000000,0.96747651,-0.25296086,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[177.423,114.086,-5.000],[0.00000000,0.97032779,-0.24179326,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[175.175,112.801,-5.000],[0.00000000,0.97032779,-0.24179326,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[173.108,111.619,-5.000],[0.00000000,0.97257730,-0.23257987,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[171.087,110.359,-5.000],[0.00000000,0.97473933,-0.22334555,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[171.030,110.324,-5.000],[0.00000000,0.97473933,-0.22334555,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
     MoveL [[169.066,109.100,-5.000],[0.00000000,0.97622553,-0.21675726,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[167.136,107.823,-5.000],[0.00000000,0.97766720,-0.21015909,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[167.081,107.787,-5.000],[0.00000000,0.97766720,-0.21015909,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
     MoveL [[165.206,106.547,-5.000],[0.00000000,0.97913916,-0.20319082,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[163.367,105.254,-5.000],[0.00000000,0.98056145,-0.19621225,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[163.315,105.217,-5.000],[0.00000000,0.98056145,-0.19621225,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
     MoveL [[161.528,103.961,-5.000],[0.00000000,0.98200708,-0.18884409,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[159.780,102.651,-5.000],[0.00000000,0.98339735,-0.18146527,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[159.730,102.614,-5.000],[0.00000000,0.98339735,-0.18146527,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
     MoveL [[158.032,101.342,-5.000],[0.00000000,0.98480247,-0.17367812,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[156.374,100.016,-5.000],[0.00000000,0.98614593,-0.16588009,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[156.327,99.979,-5.000],[0.00000000,0.98614593,-0.16588009,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
     MoveL [[154.716,98.691,-5.000],[0.00000000,0.98749405,-0.15765629,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[153.149,97.350,-5.000],[0.00000000,0.98877358,-0.14942155,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[153.106,97.312,-5.000],[0.00000000,0.98877358,-0.14942155,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
     MoveL [[151.582,96.008,-5.000],[0.00000000,0.99004578,-0.14074572,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[150.105,94.652,-5.000],[0.00000000,0.99124185,-0.13205905,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[150.065,94.615,-5.000],[0.00000000,0.99124185,-0.13205905,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[148.628,93.296,-5.000],[0.00000000,0.99241672,-0.12291890,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_98, tBrush \WObj:=wCanvas;
-    MoveL [[147.242,91.924,-5.000],[0.00000000,0.99350731,-0.11376830,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[147.205,91.888,-5.000],[0.00000000,0.99350731,-0.11376830,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[145.855,90.553,-5.000],[0.00000000,0.99456100,-0.10415574,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_95, tBrush \WObj:=wCanvas;
-    MoveL [[144.557,89.166,-5.000],[0.00000000,0.99552169,-0.09453344,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[144.524,89.131,-5.000],[0.00000000,0.99552169,-0.09453344,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[143.260,87.780,-5.000],[0.00000000,0.99642808,-0.08444574,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
-    MoveL [[142.052,86.380,-5.000],[0.00000000,0.99723226,-0.07434937,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
-    MoveL [[140.843,84.979,-5.000],[0.00000000,0.99760806,-0.06912425,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
-    MoveL [[139.665,83.553,-5.000],[0.00000000,0.99795648,-0.06389724,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
-    MoveL [[134.012,76.716,-5.000],[0.00000000,0.99795648,-0.06389724,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[148.628,93.296,-5.000],[0.00000000,0.99241672,-0.12291890,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[145.855,90.553,-5.000],[0.00000000,0.99456100,-0.10415574,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[143.260,87.780,-5.000],[0.00000000,0.99642808,-0.08444574,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[140.843,84.979,-5.000],[0.00000000,0.99760806,-0.06912425,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[134.012,76.716,-5.000],[0.00000000,0.99781094,-0.06613112,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[128.914,70.551,0.000],[0.00000000,0.99795648,-0.06389724,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[128.914,70.551,5.000],[0.00000000,0.99795648,-0.06389724,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[128.914,70.551,6.000],[0.00000000,0.99795648,-0.06389724,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -3139,52 +2022,23 @@ MODULE Bristle_P002
     MoveL [[225.966,146.051,6.000],[0.00000000,0.95065779,-0.31024145,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[225.966,146.051,5.000],[0.00000000,0.95065779,-0.31024145,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[225.966,146.051,0.000],[0.00000000,0.95065779,-0.31024145,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[218.527,143.106,-5.000],[0.00000000,0.95065779,-0.31024145,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[214.138,141.369,-5.000],[0.00000000,0.95065779,-0.31024145,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[218.527,143.106,-5.000],[0.00000000,0.95123203,-0.30847629,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[208.559,139.160,-5.000],[0.00000000,0.95199644,-0.30610909,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[203.019,136.855,-5.000],[0.00000000,0.95331712,-0.30197096,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[202.737,136.738,-5.000],[0.00000000,0.95331712,-0.30197096,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
     MoveL [[197.441,134.534,-5.000],[0.00000000,0.95610459,-0.29302561,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[192.232,132.134,-5.000],[0.00000000,0.95880812,-0.28405454,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[191.982,132.019,-5.000],[0.00000000,0.95880812,-0.28405454,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
     MoveL [[187.023,129.734,-5.000],[0.00000000,0.96170569,-0.27408421,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[182.163,127.244,-5.000],[0.00000000,0.96449959,-0.26408434,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
-    MoveL [[181.928,127.124,-5.000],[0.00000000,0.96449959,-0.26408434,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
     MoveL [[177.302,124.755,-5.000],[0.00000000,0.96747971,-0.25294865,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[172.791,122.176,-5.000],[0.00000000,0.97033126,-0.24177934,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[170.453,120.839,-5.000],[0.00000000,0.97033126,-0.24177934,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[168.279,119.596,-5.000],[0.00000000,0.97257948,-0.23257076,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[166.154,118.272,-5.000],[0.00000000,0.97474031,-0.22334127,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[166.103,118.239,-5.000],[0.00000000,0.97474031,-0.22334127,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
     MoveL [[164.029,116.947,-5.000],[0.00000000,0.97622655,-0.21675267,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[161.991,115.599,-5.000],[0.00000000,0.97766825,-0.21015419,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[161.942,115.567,-5.000],[0.00000000,0.97766825,-0.21015419,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
     MoveL [[159.953,114.251,-5.000],[0.00000000,0.97914025,-0.20318558,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[158.003,112.880,-5.000],[0.00000000,0.98056257,-0.19620666,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[157.956,112.847,-5.000],[0.00000000,0.98056257,-0.19620666,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
     MoveL [[156.052,111.508,-5.000],[0.00000000,0.98200823,-0.18883812,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[154.189,110.112,-5.000],[0.00000000,0.98339852,-0.18145893,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[154.145,110.080,-5.000],[0.00000000,0.98339852,-0.18145893,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
     MoveL [[152.325,108.717,-5.000],[0.00000000,0.98480366,-0.17367137,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[150.550,107.297,-5.000],[0.00000000,0.98614713,-0.16587293,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[150.509,107.264,-5.000],[0.00000000,0.98614713,-0.16587293,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
     MoveL [[148.774,105.877,-5.000],[0.00000000,0.98749526,-0.15764871,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[147.085,104.432,-5.000],[0.00000000,0.98877480,-0.14941354,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[147.048,104.400,-5.000],[0.00000000,0.98877480,-0.14941354,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[145.397,102.987,-5.000],[0.00000000,0.99004698,-0.14073725,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[143.797,101.517,-5.000],[0.00000000,0.99124304,-0.13205015,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[143.763,101.486,-5.000],[0.00000000,0.99124304,-0.13205015,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[142.197,100.047,-5.000],[0.00000000,0.99241788,-0.12290955,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[140.685,98.552,-5.000],[0.00000000,0.99350843,-0.11375852,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[140.654,98.521,-5.000],[0.00000000,0.99350843,-0.11375852,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[139.172,97.057,-5.000],[0.00000000,0.99456207,-0.10414555,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[137.749,95.536,-5.000],[0.00000000,0.99552269,-0.09452283,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[137.721,95.506,-5.000],[0.00000000,0.99552269,-0.09452283,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[136.326,94.015,-5.000],[0.00000000,0.99642901,-0.08443478,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[134.991,92.468,-5.000],[0.00000000,0.99723310,-0.07433806,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[133.657,90.921,-5.000],[0.00000000,0.99760845,-0.06911859,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[132.355,89.346,-5.000],[0.00000000,0.99795648,-0.06389724,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[126.825,82.658,-5.000],[0.00000000,0.99795648,-0.06389724,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[126.825,82.658,-5.000],[0.00000000,0.99781110,-0.06612870,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[121.728,76.493,0.000],[0.00000000,0.99795648,-0.06389724,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[121.728,76.493,5.000],[0.00000000,0.99795648,-0.06389724,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[121.728,76.493,6.000],[0.00000000,0.99795648,-0.06389724,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -3194,52 +2048,23 @@ MODULE Bristle_P002
     MoveL [[217.482,152.721,6.000],[0.00000000,0.95065779,-0.31024145,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[217.482,152.721,5.000],[0.00000000,0.95065779,-0.31024145,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[217.482,152.721,0.000],[0.00000000,0.95065779,-0.31024145,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[210.706,150.039,-4.555],[0.00000000,0.95065779,-0.31024145,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[210.043,149.777,-5.000],[0.00000000,0.95081772,-0.30975097,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
+    MoveL [[210.043,149.777,-5.000],[0.00000000,0.95146643,-0.30775256,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[205.127,147.830,-5.000],[0.00000000,0.95199735,-0.30610628,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[199.587,145.525,-5.000],[0.00000000,0.95331891,-0.30196532,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_23, tBrush \WObj:=wCanvas;
-    MoveL [[199.168,145.351,-5.000],[0.00000000,0.95331891,-0.30196532,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_23, tBrush \WObj:=wCanvas;
     MoveL [[193.703,143.077,-5.000],[0.00000000,0.95610659,-0.29301909,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[188.326,140.599,-5.000],[0.00000000,0.95881032,-0.28404712,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
-    MoveL [[188.095,140.493,-5.000],[0.00000000,0.95881032,-0.28404712,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
     MoveL [[182.950,138.122,-5.000],[0.00000000,0.96170814,-0.27407564,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[177.908,135.540,-5.000],[0.00000000,0.96450226,-0.26407460,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[177.694,135.430,-5.000],[0.00000000,0.96450226,-0.26407460,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
     MoveL [[172.867,132.958,-5.000],[0.00000000,0.96748265,-0.25293740,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[168.158,130.265,-5.000],[0.00000000,0.97033444,-0.24176659,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[165.730,128.877,-5.000],[0.00000000,0.97033444,-0.24176659,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[163.450,127.573,-5.000],[0.00000000,0.97258147,-0.23256243,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[161.221,126.184,-5.000],[0.00000000,0.97474120,-0.22333739,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[161.175,126.155,-5.000],[0.00000000,0.97474120,-0.22333739,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
     MoveL [[158.992,124.794,-5.000],[0.00000000,0.97622747,-0.21674853,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[156.846,123.375,-5.000],[0.00000000,0.97766920,-0.21014978,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[156.803,123.347,-5.000],[0.00000000,0.97766920,-0.21014978,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
     MoveL [[154.700,121.956,-5.000],[0.00000000,0.97914122,-0.20318089,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[152.638,120.506,-5.000],[0.00000000,0.98056356,-0.19620168,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[152.598,120.477,-5.000],[0.00000000,0.98056356,-0.19620168,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[150.576,119.056,-5.000],[0.00000000,0.98200925,-0.18883283,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[148.598,117.574,-5.000],[0.00000000,0.98339956,-0.18145333,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[148.560,117.546,-5.000],[0.00000000,0.98339956,-0.18145333,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[146.619,116.092,-5.000],[0.00000000,0.98480471,-0.17366544,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[144.725,114.577,-5.000],[0.00000000,0.98614819,-0.16586667,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[144.691,114.550,-5.000],[0.00000000,0.98614819,-0.16586667,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[142.831,113.063,-5.000],[0.00000000,0.98749631,-0.15764210,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[141.022,111.514,-5.000],[0.00000000,0.98877584,-0.14940659,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[140.991,111.487,-5.000],[0.00000000,0.98877584,-0.14940659,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[139.212,109.965,-5.000],[0.00000000,0.99004802,-0.14072997,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[137.489,108.382,-5.000],[0.00000000,0.99124405,-0.13204252,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[137.461,108.356,-5.000],[0.00000000,0.99124405,-0.13204252,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[135.765,106.799,-5.000],[0.00000000,0.99241886,-0.12290160,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[134.128,105.180,-5.000],[0.00000000,0.99350938,-0.11375023,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[134.103,105.155,-5.000],[0.00000000,0.99350938,-0.11375023,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[132.490,103.561,-5.000],[0.00000000,0.99456297,-0.10413696,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[130.941,101.905,-5.000],[0.00000000,0.99552354,-0.09451395,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[130.919,101.882,-5.000],[0.00000000,0.99552354,-0.09451395,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[129.391,100.249,-5.000],[0.00000000,0.99642978,-0.08442565,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[127.931,98.556,-5.000],[0.00000000,0.99723380,-0.07432869,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[126.470,96.863,-5.000],[0.00000000,0.99760877,-0.06911391,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[125.045,95.139,-5.000],[0.00000000,0.99795648,-0.06389724,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[123.101,92.787,-5.000],[0.00000000,0.99795648,-0.06389724,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[123.101,92.787,-5.000],[0.00000000,0.99775041,-0.06703817,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[118.003,86.622,0.000],[0.00000000,0.99795648,-0.06389724,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[118.003,86.622,5.000],[0.00000000,0.99795648,-0.06389724,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[118.003,86.622,6.000],[0.00000000,0.99795648,-0.06389724,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -3254,25 +2079,24 @@ MODULE Bristle_P002
     MoveL [[136.180,144.020,-5.000],[0.00000000,0.99731133,-0.07328101,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[138.065,146.353,-5.000],[0.00000000,0.99858309,-0.05321481,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[139.950,148.687,-5.000],[0.00000000,0.99943595,-0.03358253,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[143.669,153.291,-5.000],[0.00000000,0.99994093,-0.01086942,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[147.388,157.895,-5.000],[0.00000000,0.99994399,0.01058423,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[151.107,162.499,-5.000],[0.00000000,0.99951961,0.03099286,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[154.826,167.104,-5.000],[0.00000000,0.99872320,0.05051710,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[142.281,151.573,-5.000],[0.00000000,0.99982311,-0.01880800,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[144.612,154.458,-5.000],[0.00000000,0.99998958,-0.00456509,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[146.942,157.344,-5.000],[0.00000000,0.99995760,0.00920833,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[149.273,160.229,-5.000],[0.00000000,0.99974542,0.02256329,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[153.935,166.000,-5.000],[0.00000000,0.99883861,0.04818124,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[158.596,171.771,-5.000],[0.00000000,0.99736426,0.07255704,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[162.309,176.484,-5.000],[0.00000000,0.99559671,0.09374003,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[166.024,181.199,-5.000],[0.00000000,0.99378464,0.11131978,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[169.739,185.913,-5.000],[0.00000000,0.99172545,0.12837694,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[173.454,190.628,-5.000],[0.00000000,0.98943655,0.14496659,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[177.168,195.343,-5.000],[0.00000000,0.98693233,0.16113527,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[161.382,175.307,-5.000],[0.00000000,0.99620923,0.08698954,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[164.167,178.842,-5.000],[0.00000000,0.99487836,0.10107941,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[166.953,182.378,-5.000],[0.00000000,0.99338214,0.11485612,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[169.739,185.913,-5.000],[0.00000000,0.99172955,0.12834523,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[172.524,189.449,-5.000],[0.00000000,0.98992838,0.14156909,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[175.310,192.984,-5.000],[0.00000000,0.98798537,0.15454740,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[180.882,200.056,-5.000],[0.00000000,0.98369674,0.17983525,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[184.539,204.812,-5.000],[0.00000000,0.98019676,0.19802603,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[188.570,210.055,-5.000],[0.00000000,0.97672382,0.21450075,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[192.601,215.298,-5.000],[0.00000000,0.97304147,0.23063021,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[196.632,220.541,-5.000],[0.00000000,0.96915698,0.24644422,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[200.663,225.784,-5.000],[0.00000000,0.96507627,0.26196907,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[202.914,228.711,-5.000],[0.00000000,0.96566286,0.25979848,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
+    MoveL [[186.390,207.220,-5.000],[0.00000000,0.97967396,0.20059642,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[191.898,214.384,-5.000],[0.00000000,0.97534168,0.22070027,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[197.406,221.547,-5.000],[0.00000000,0.97071629,0.24022883,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[202.914,228.711,-5.000],[0.00000000,0.96580990,0.25925130,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
     MoveL [[203.038,228.874,-4.872],[0.00000000,0.96569567,0.25967649,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[205.557,231.849,-2.436],[0.00000000,0.96867701,0.24832409,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[208.075,234.824,0.000],[0.00000000,0.96867701,0.24832409,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[208.075,234.824,5.000],[0.00000000,0.96867701,0.24832409,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[208.075,234.824,6.000],[0.00000000,0.96867701,0.24832409,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -3282,30 +2106,28 @@ MODULE Bristle_P002
     MoveL [[116.671,136.480,6.000],[0.00000000,0.99608990,-0.08834542,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[116.671,136.480,5.000],[0.00000000,0.99608990,-0.08834542,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[116.671,136.480,0.000],[0.00000000,0.99608990,-0.08834542,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[122.065,142.389,-5.000],[0.00000000,0.99608990,-0.08834542,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[125.248,145.875,-5.000],[0.00000000,0.99608990,-0.08834542,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[122.065,142.389,-5.000],[0.00000000,0.99631769,-0.08573835,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[129.293,150.307,-5.000],[0.00000000,0.99661225,-0.08224366,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[131.261,152.571,-5.000],[0.00000000,0.99777835,-0.06662099,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[133.229,154.836,-5.000],[0.00000000,0.99867604,-0.05144085,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[137.085,159.273,-5.000],[0.00000000,0.99958531,-0.02879606,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[140.941,163.711,-5.000],[0.00000000,0.99997265,-0.00739531,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[144.798,168.149,-5.000],[0.00000000,0.99991585,0.01297294,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[148.654,172.587,-5.000],[0.00000000,0.99947280,0.03246725,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[132.205,153.658,-5.000],[0.00000000,0.99803523,-0.06265530,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[135.117,157.009,-5.000],[0.00000000,0.99903191,-0.04399150,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[138.029,160.360,-5.000],[0.00000000,0.99965907,-0.02611005,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[140.941,163.711,-5.000],[0.00000000,0.99996038,-0.00890168,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[143.853,167.062,-5.000],[0.00000000,0.99997020,0.00771971,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[146.765,170.413,-5.000],[0.00000000,0.99971618,0.02382340,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[149.677,173.764,-5.000],[0.00000000,0.99922091,0.03946613,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[152.590,177.116,-5.000],[0.00000000,0.99850311,0.05469505,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[156.468,181.693,-5.000],[0.00000000,0.99710352,0.07605632,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[160.326,186.246,-5.000],[0.00000000,0.99560706,0.09363003,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[164.184,190.799,-5.000],[0.00000000,0.99385523,0.11068775,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[168.042,195.352,-5.000],[0.00000000,0.99186632,0.12728391,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[171.900,199.905,-5.000],[0.00000000,0.98965546,0.14346454,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[155.488,180.536,-5.000],[0.00000000,0.99760515,0.06916622,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[158.387,183.957,-5.000],[0.00000000,0.99652469,0.08329792,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[161.286,187.378,-5.000],[0.00000000,0.99527274,0.09711941,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[164.184,190.799,-5.000],[0.00000000,0.99385876,0.11065609,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[167.083,194.220,-5.000],[0.00000000,0.99229094,0.12393014,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[169.982,197.641,-5.000],[0.00000000,0.99057642,0.13696114,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[175.779,204.483,-5.000],[0.00000000,0.98673136,0.16236141,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[179.602,209.107,-5.000],[0.00000000,0.98353055,0.18074196,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[183.542,213.874,-5.000],[0.00000000,0.98055095,0.19626471,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[187.483,218.641,-5.000],[0.00000000,0.97738120,0.21148518,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[191.424,223.408,-5.000],[0.00000000,0.97402786,0.22642818,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[195.364,228.175,-5.000],[0.00000000,0.97049638,0.24111570,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[181.550,211.464,-5.000],[0.00000000,0.98264511,0.18549554,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[187.321,218.445,-5.000],[0.00000000,0.97813901,0.20795209,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[193.092,225.427,-5.000],[0.00000000,0.97323510,0.22981174,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[198.863,232.408,-5.000],[0.00000000,0.96795019,0.25114225,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[200.790,234.685,-5.000],[0.00000000,0.96834600,0.24961175,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[202.411,236.599,-3.432],[0.00000000,0.96867701,0.24832409,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[200.790,234.685,-5.000],[0.00000000,0.96814840,0.25037708,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[205.958,240.791,0.000],[0.00000000,0.96867701,0.24832409,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[205.958,240.791,5.000],[0.00000000,0.96867701,0.24832409,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[205.958,240.791,6.000],[0.00000000,0.96867701,0.24832409,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -3315,29 +2137,28 @@ MODULE Bristle_P002
     MoveL [[109.785,142.767,6.000],[0.00000000,0.99608990,-0.08834542,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[109.785,142.767,5.000],[0.00000000,0.99608990,-0.08834542,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[109.785,142.767,0.000],[0.00000000,0.99608990,-0.08834542,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[115.178,148.676,-5.000],[0.00000000,0.99608990,-0.08834542,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[118.361,152.162,-5.000],[0.00000000,0.99608990,-0.08834542,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[115.178,148.676,-5.000],[0.00000000,0.99597836,-0.08959416,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[122.407,156.593,-5.000],[0.00000000,0.99582642,-0.09126740,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[126.504,160.977,-5.000],[0.00000000,0.99758552,-0.06944882,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[130.499,165.252,-5.000],[0.00000000,0.99890130,-0.04686363,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[134.495,169.527,-5.000],[0.00000000,0.99967461,-0.02550847,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[138.490,173.802,-5.000],[0.00000000,0.99998661,-0.00517431,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[142.486,178.077,-5.000],[0.00000000,0.99989781,0.01429560,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[125.429,159.827,-5.000],[0.00000000,0.99734579,-0.07281057,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[128.451,163.060,-5.000],[0.00000000,0.99847106,-0.05527696,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[131.473,166.293,-5.000],[0.00000000,0.99925769,-0.03852369,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[134.495,169.527,-5.000],[0.00000000,0.99974817,-0.02244088,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[137.517,172.760,-5.000],[0.00000000,0.99997590,-0.00694188,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[140.539,175.993,-5.000],[0.00000000,0.99996765,0.00804308,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[143.561,179.227,-5.000],[0.00000000,0.99974524,0.02257122,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[146.583,182.460,-5.000],[0.00000000,0.99932669,0.03669012,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[150.623,186.896,-5.000],[0.00000000,0.99830429,0.05821127,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[154.627,191.290,-5.000],[0.00000000,0.99712418,0.07578507,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[158.630,195.685,-5.000],[0.00000000,0.99568021,0.09284894,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[162.633,200.080,-5.000],[0.00000000,0.99399156,0.10945677,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[166.636,204.474,-5.000],[0.00000000,0.99207411,0.12565412,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[149.595,185.766,-5.000],[0.00000000,0.99868852,0.05119799,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[152.606,189.073,-5.000],[0.00000000,0.99786111,0.06536971,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[155.618,192.379,-5.000],[0.00000000,0.99685602,0.07923430,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[158.630,195.685,-5.000],[0.00000000,0.99568319,0.09281698,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[161.642,198.991,-5.000],[0.00000000,0.99435122,0.10613979,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[164.653,202.297,-5.000],[0.00000000,0.99286760,0.11922214,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[170.677,208.910,-5.000],[0.00000000,0.98947083,0.14473244,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[174.661,213.396,-5.000],[0.00000000,0.98657829,0.16328892,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[178.756,218.006,-5.000],[0.00000000,0.98387696,0.17884665,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[182.851,222.616,-5.000],[0.00000000,0.98098053,0.19410613,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[186.946,227.226,-5.000],[0.00000000,0.97789598,0.20909196,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[191.040,231.836,-5.000],[0.00000000,0.97462912,0.22382600,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[176.679,215.668,-5.000],[0.00000000,0.98541903,0.17014505,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[182.682,222.426,-5.000],[0.00000000,0.98082944,0.19486820,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[188.685,229.184,-5.000],[0.00000000,0.97572956,0.21897906,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[194.687,235.942,-5.000],[0.00000000,0.97014086,0.24254220,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[196.614,238.219,-5.000],[0.00000000,0.96935001,0.24568388,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[198.235,240.134,-3.432],[0.00000000,0.96867701,0.24832409,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[196.614,238.219,-5.000],[0.00000000,0.96974670,0.24411336,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[201.783,244.325,0.000],[0.00000000,0.96867701,0.24832409,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[201.783,244.325,5.000],[0.00000000,0.96867701,0.24832409,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[201.783,244.325,6.000],[0.00000000,0.96867701,0.24832409,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -3347,25 +2168,26 @@ MODULE Bristle_P002
     MoveL [[106.561,153.067,6.000],[0.00000000,0.99608990,-0.08834542,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[106.561,153.067,5.000],[0.00000000,0.99608990,-0.08834542,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[106.561,153.067,0.000],[0.00000000,0.99608990,-0.08834542,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[111.475,158.449,-4.555],[0.00000000,0.99608990,-0.08834542,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[111.955,158.975,-5.000],[0.00000000,0.99596268,-0.08976831,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
+    MoveL [[111.955,158.975,-5.000],[0.00000000,0.99542354,-0.09556135,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[115.520,162.880,-5.000],[0.00000000,0.99495439,-0.10032824,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[119.774,167.112,-5.000],[0.00000000,0.99615972,-0.08755464,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[123.911,171.227,-5.000],[0.00000000,0.99788396,-0.06501998,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[128.048,175.343,-5.000],[0.00000000,0.99904458,-0.04370279,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[132.185,179.458,-5.000],[0.00000000,0.99972627,-0.02339614,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[136.323,183.573,-5.000],[0.00000000,0.99999222,-0.00394482,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[118.652,165.996,-5.000],[0.00000000,0.99654894,-0.08300729,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[121.784,169.111,-5.000],[0.00000000,0.99777917,-0.06660876,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[124.916,172.227,-5.000],[0.00000000,0.99869921,-0.05098917,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[128.048,175.343,-5.000],[0.00000000,0.99935042,-0.03603814,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[131.180,178.458,-5.000],[0.00000000,0.99976521,-0.02166854,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[134.312,181.574,-5.000],[0.00000000,0.99996950,-0.00781016,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[137.444,184.689,-5.000],[0.00000000,0.99998435,0.00559459,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[140.576,187.805,-5.000],[0.00000000,0.99982712,0.01859365,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[144.774,192.092,-5.000],[0.00000000,0.99918944,0.04025488,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[148.925,196.331,-5.000],[0.00000000,0.99832615,0.05783505,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[153.075,200.571,-5.000],[0.00000000,0.99719024,0.07491083,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[157.226,204.810,-5.000],[0.00000000,0.99580180,0.09153564,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[161.377,209.050,-5.000],[0.00000000,0.99417752,0.10775467,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[143.701,190.996,-5.000],[0.00000000,0.99945085,0.03313599,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[146.826,194.188,-5.000],[0.00000000,0.99887857,0.04734563,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[149.951,197.379,-5.000],[0.00000000,0.99812237,0.06125137,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[153.075,200.571,-5.000],[0.00000000,0.99719269,0.07487823,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[156.200,203.762,-5.000],[0.00000000,0.99609853,0.08824807,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[159.325,206.954,-5.000],[0.00000000,0.99484776,0.10138015,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[165.574,213.337,-5.000],[0.00000000,0.99190303,0.12699752,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[169.716,217.678,-5.000],[0.00000000,0.98932665,0.14571473,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[174.242,222.423,-5.000],[0.00000000,0.98673972,0.16231061,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[178.769,227.167,-5.000],[0.00000000,0.98392639,0.17857451,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[183.295,231.912,-5.000],[0.00000000,0.98089546,0.19453560,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[171.136,219.167,-5.000],[0.00000000,0.98890386,0.14855691,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[176.698,224.997,-5.000],[0.00000000,0.98551697,0.16957681,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[182.259,230.826,-5.000],[0.00000000,0.98176188,0.19011471,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[187.821,236.656,-5.000],[0.00000000,0.97765419,0.21021963,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[190.370,239.328,-5.000],[0.00000000,0.97255799,0.23266060,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
     MoveL [[190.512,239.476,-4.872],[0.00000000,0.97226109,0.23389820,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
@@ -3379,35 +2201,17 @@ MODULE Bristle_P002
     MoveL [[215.089,249.900,6.000],[0.00000000,0.99143415,0.13060755,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[215.089,249.900,5.000],[0.00000000,0.99143415,0.13060755,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[215.089,249.900,0.000],[0.00000000,0.99143415,0.13060755,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[214.476,247.923,-1.294],[0.00000000,0.99143415,0.13060755,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[213.862,245.947,-2.587],[0.00000000,0.99061990,0.13664634,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[213.297,243.955,-3.881],[0.00000000,0.98976886,0.14268005,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[212.808,242.233,-5.000],[0.00000000,0.98976886,0.14268005,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
-    MoveL [[212.807,242.232,-5.000],[0.00000000,0.98976886,0.14268005,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0, tBrush \WObj:=wCanvas;
+    MoveL [[212.808,242.233,-5.000],[0.00000000,0.98964384,0.14354469,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[211.753,238.517,-5.000],[0.00000000,0.98861914,0.15044000,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[210.815,234.771,-5.000],[0.00000000,0.98740858,0.15819069,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[210.741,234.474,-5.000],[0.00000000,0.98740858,0.15819069,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
     MoveL [[209.729,230.430,-5.000],[0.00000000,0.98629321,0.16500215,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[208.828,226.360,-5.000],[0.00000000,0.98513085,0.17180575,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[208.762,226.061,-5.000],[0.00000000,0.98513085,0.17180575,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
     MoveL [[207.796,221.693,-5.000],[0.00000000,0.98406256,0.17782262,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[206.937,217.302,-5.000],[0.00000000,0.98295752,0.18383285,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[206.879,217.002,-5.000],[0.00000000,0.98295752,0.18383285,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
     MoveL [[205.961,212.312,-5.000],[0.00000000,0.98194252,0.18917953,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[205.146,207.603,-5.000],[0.00000000,0.98089843,0.19452061,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[205.094,207.302,-5.000],[0.00000000,0.98089843,0.19452061,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
     MoveL [[204.226,202.293,-5.000],[0.00000000,0.97993888,0.19929822,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[203.457,197.268,-5.000],[0.00000000,0.97895607,0.20407111,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[203.411,196.967,-5.000],[0.00000000,0.97895607,0.20407111,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
     MoveL [[202.595,191.640,-5.000],[0.00000000,0.97805170,0.20836236,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[201.873,186.300,-5.000],[0.00000000,0.97712852,0.21264960,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[201.832,185.999,-5.000],[0.00000000,0.97712852,0.21264960,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
     MoveL [[201.069,180.358,-5.000],[0.00000000,0.97627762,0.21652255,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[200.396,174.705,-5.000],[0.00000000,0.97541136,0.22039210,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[200.360,174.403,-5.000],[0.00000000,0.97541136,0.22039210,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
     MoveL [[199.651,168.448,-5.000],[0.00000000,0.97500369,0.22218866,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[199.064,163.193,-5.000],[0.00000000,0.97464147,0.22377222,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[198.986,162.488,-4.557],[0.00000000,0.97459271,0.22398448,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
+    MoveL [[199.064,163.193,-5.000],[0.00000000,0.97484054,0.22290339,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[198.177,155.242,0.000],[0.00000000,0.97459271,0.22398448,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[198.177,155.242,5.000],[0.00000000,0.97459271,0.22398448,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[198.177,155.242,6.000],[0.00000000,0.97459271,0.22398448,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -3417,35 +2221,17 @@ MODULE Bristle_P002
     MoveL [[205.346,249.900,6.000],[0.00000000,0.99238682,0.12316006,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[205.346,249.900,5.000],[0.00000000,0.99238682,0.12316006,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[205.346,249.900,0.000],[0.00000000,0.99238682,0.12316006,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[205.142,249.274,-0.411],[0.00000000,0.99238682,0.12316006,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_39, tBrush \WObj:=wCanvas;
-    MoveL [[204.937,248.649,-0.823],[0.00000000,0.99112667,0.13292072,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_39, tBrush \WObj:=wCanvas;
-    MoveL [[204.758,248.016,-1.234],[0.00000000,0.98977053,0.14266852,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_39, tBrush \WObj:=wCanvas;
-    MoveL [[203.840,244.784,-3.334],[0.00000000,0.98977053,0.14266852,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[203.112,242.219,-5.000],[0.00000000,0.98901441,0.14781914,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_68, tBrush \WObj:=wCanvas;
+    MoveL [[204.937,248.649,-0.823],[0.00000000,0.99112667,0.13292072,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
+    MoveL [[203.112,242.219,-5.000],[0.00000000,0.98906398,0.14748709,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_68, tBrush \WObj:=wCanvas;
     MoveL [[202.742,240.919,-5.000],[0.00000000,0.98862061,0.15043035,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_68, tBrush \WObj:=wCanvas;
-    MoveL [[201.767,237.021,-5.000],[0.00000000,0.98740983,0.15818292,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[201.697,236.742,-5.000],[0.00000000,0.98740983,0.15818292,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
     MoveL [[200.651,232.565,-5.000],[0.00000000,0.98629430,0.16499560,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[199.722,228.361,-5.000],[0.00000000,0.98513178,0.17180042,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[199.659,228.079,-5.000],[0.00000000,0.98513178,0.17180042,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
     MoveL [[198.667,223.592,-5.000],[0.00000000,0.98406338,0.17781809,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[197.784,219.082,-5.000],[0.00000000,0.98295822,0.18382911,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[197.728,218.796,-5.000],[0.00000000,0.98295822,0.18382911,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
     MoveL [[196.790,214.000,-5.000],[0.00000000,0.98194313,0.18917633,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[195.956,209.185,-5.000],[0.00000000,0.98089896,0.19451795,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[195.906,208.896,-5.000],[0.00000000,0.98089896,0.19451795,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
     MoveL [[195.023,203.792,-5.000],[0.00000000,0.97993935,0.19929594,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[194.239,198.671,-5.000],[0.00000000,0.97895647,0.20406919,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[194.194,198.380,-5.000],[0.00000000,0.97895647,0.20406919,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
     MoveL [[193.365,192.969,-5.000],[0.00000000,0.97805205,0.20836070,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[192.632,187.544,-5.000],[0.00000000,0.97712883,0.21264819,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[192.592,187.250,-5.000],[0.00000000,0.97712883,0.21264819,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
     MoveL [[191.819,181.532,-5.000],[0.00000000,0.97627789,0.21652132,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[191.136,175.802,-5.000],[0.00000000,0.97541160,0.22039105,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[191.093,175.441,-5.000],[0.00000000,0.97541160,0.22039105,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
     MoveL [[190.384,169.483,-5.000],[0.00000000,0.97500381,0.22218814,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[189.718,163.520,-5.000],[0.00000000,0.97459271,0.22398448,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[189.194,158.828,-5.000],[0.00000000,0.97459271,0.22398448,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[189.194,158.828,-5.000],[0.00000000,0.97476879,0.22321694,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[188.307,150.877,0.000],[0.00000000,0.97459271,0.22398448,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[188.307,150.877,5.000],[0.00000000,0.97459271,0.22398448,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[188.307,150.877,6.000],[0.00000000,0.97459271,0.22398448,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -3455,32 +2241,16 @@ MODULE Bristle_P002
     MoveL [[195.629,249.900,6.000],[0.00000000,0.99005463,0.14068346,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[195.629,249.900,5.000],[0.00000000,0.99005463,0.14068346,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[195.629,249.900,0.000],[0.00000000,0.99005463,0.14068346,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[194.681,246.610,-2.140],[0.00000000,0.99005463,0.14068346,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[193.732,243.320,-4.280],[0.00000000,0.98877149,0.14943539,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_68, tBrush \WObj:=wCanvas;
-    MoveL [[193.452,242.202,-5.000],[0.00000000,0.98832239,0.15237734,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_68, tBrush \WObj:=wCanvas;
-    MoveL [[192.901,239.998,-5.000],[0.00000000,0.98741099,0.15817563,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_51, tBrush \WObj:=wCanvas;
-    MoveL [[192.653,239.010,-5.000],[0.00000000,0.98741099,0.15817563,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_51, tBrush \WObj:=wCanvas;
+    MoveL [[193.452,242.202,-5.000],[0.00000000,0.98846428,0.15145418,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_68, tBrush \WObj:=wCanvas;
     MoveL [[191.574,234.701,-5.000],[0.00000000,0.98629534,0.16498943,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[190.615,230.363,-5.000],[0.00000000,0.98513266,0.17179536,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[190.556,230.096,-5.000],[0.00000000,0.98513266,0.17179536,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
     MoveL [[189.537,225.491,-5.000],[0.00000000,0.98406416,0.17781377,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[188.632,220.862,-5.000],[0.00000000,0.98295888,0.18382554,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[188.578,220.589,-5.000],[0.00000000,0.98295888,0.18382554,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
     MoveL [[187.619,215.688,-5.000],[0.00000000,0.98194372,0.18917327,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[186.767,210.767,-5.000],[0.00000000,0.98089947,0.19451539,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[186.719,210.489,-5.000],[0.00000000,0.98089947,0.19451539,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
     MoveL [[185.819,205.291,-5.000],[0.00000000,0.97993980,0.19929373,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[185.020,200.075,-5.000],[0.00000000,0.97895686,0.20406733,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[184.977,199.794,-5.000],[0.00000000,0.97895686,0.20406733,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
     MoveL [[184.136,194.297,-5.000],[0.00000000,0.97805240,0.20835908,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[183.390,188.787,-5.000],[0.00000000,0.97712913,0.21264682,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[183.352,188.502,-5.000],[0.00000000,0.97712913,0.21264682,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
     MoveL [[182.568,182.706,-5.000],[0.00000000,0.97627815,0.21652013,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[181.877,176.899,-5.000],[0.00000000,0.97541183,0.22039003,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_21, tBrush \WObj:=wCanvas;
-    MoveL [[181.826,176.475,-5.000],[0.00000000,0.97541183,0.22039003,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_21, tBrush \WObj:=wCanvas;
     MoveL [[181.116,170.517,-5.000],[0.00000000,0.97500393,0.22218763,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[180.451,164.554,-5.000],[0.00000000,0.97459271,0.22398448,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[179.927,159.863,-5.000],[0.00000000,0.97459271,0.22398448,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[179.927,159.863,-5.000],[0.00000000,0.97476884,0.22321672,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[179.039,151.912,0.000],[0.00000000,0.97459271,0.22398448,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[179.039,151.912,5.000],[0.00000000,0.97459271,0.22398448,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[179.039,151.912,6.000],[0.00000000,0.97459271,0.22398448,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -3490,32 +2260,16 @@ MODULE Bristle_P002
     MoveL [[185.937,249.900,6.000],[0.00000000,0.99021637,0.13954049,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[185.937,249.900,5.000],[0.00000000,0.99021637,0.13954049,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[185.937,249.900,0.000],[0.00000000,0.99021637,0.13954049,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[185.329,247.811,-1.360],[0.00000000,0.99021637,0.13954049,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[184.722,245.721,-2.720],[0.00000000,0.98885809,0.14886124,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[184.193,243.611,-4.080],[0.00000000,0.98741209,0.15816878,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_87, tBrush \WObj:=wCanvas;
-    MoveL [[183.836,242.182,-5.000],[0.00000000,0.98741209,0.15816878,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_47, tBrush \WObj:=wCanvas;
-    MoveL [[183.610,241.279,-5.000],[0.00000000,0.98741209,0.15816878,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_47, tBrush \WObj:=wCanvas;
+    MoveL [[183.836,242.182,-5.000],[0.00000000,0.98786927,0.15528783,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[182.497,236.836,-5.000],[0.00000000,0.98629631,0.16498360,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[181.508,232.364,-5.000],[0.00000000,0.98513350,0.17179055,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
-    MoveL [[181.453,232.113,-5.000],[0.00000000,0.98513350,0.17179055,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
     MoveL [[180.408,227.390,-5.000],[0.00000000,0.98406490,0.17780966,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[179.479,222.642,-5.000],[0.00000000,0.98295952,0.18382212,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
-    MoveL [[179.428,222.383,-5.000],[0.00000000,0.98295952,0.18382212,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
     MoveL [[178.449,217.376,-5.000],[0.00000000,0.98194429,0.18917033,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[177.578,212.349,-5.000],[0.00000000,0.98089996,0.19451292,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[177.532,212.083,-5.000],[0.00000000,0.98089996,0.19451292,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
     MoveL [[176.615,206.790,-5.000],[0.00000000,0.97994023,0.19929159,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[175.802,201.479,-5.000],[0.00000000,0.97895723,0.20406552,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[175.761,201.208,-5.000],[0.00000000,0.97895723,0.20406552,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
     MoveL [[174.906,195.626,-5.000],[0.00000000,0.97805273,0.20835751,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[174.149,190.030,-5.000],[0.00000000,0.97712942,0.21264549,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[174.112,189.753,-5.000],[0.00000000,0.97712942,0.21264549,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
     MoveL [[173.318,183.881,-5.000],[0.00000000,0.97627841,0.21651896,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[172.617,177.997,-5.000],[0.00000000,0.97541206,0.22038902,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_25, tBrush \WObj:=wCanvas;
-    MoveL [[172.559,177.510,-5.000],[0.00000000,0.97541206,0.22038902,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_25, tBrush \WObj:=wCanvas;
     MoveL [[171.849,171.552,-5.000],[0.00000000,0.97500404,0.22218713,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[171.262,166.297,-5.000],[0.00000000,0.97464170,0.22377120,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[171.183,165.589,-4.555],[0.00000000,0.97459271,0.22398448,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
+    MoveL [[171.262,166.297,-5.000],[0.00000000,0.97484075,0.22290247,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[170.375,158.346,0.000],[0.00000000,0.97459271,0.22398448,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[170.375,158.346,5.000],[0.00000000,0.97459271,0.22398448,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[170.375,158.346,6.000],[0.00000000,0.97459271,0.22398448,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -3525,32 +2279,23 @@ MODULE Bristle_P002
     MoveL [[219.120,192.454,6.000],[0.00000000,0.99051277,-0.13742069,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[219.120,192.454,5.000],[0.00000000,0.99051277,-0.13742069,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[219.120,192.454,0.000],[0.00000000,0.99051277,-0.13742069,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[215.238,192.100,-2.436],[0.00000000,0.99051277,-0.13742069,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[211.356,191.747,-4.872],[0.00000000,0.98879132,-0.14930413,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[211.152,191.738,-5.000],[0.00000000,0.98862660,-0.15039100,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[207.462,191.580,-5.000],[0.00000000,0.98544197,-0.17001212,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[204.709,191.463,-5.000],[0.00000000,0.98433697,-0.17629729,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[211.152,191.738,-5.000],[0.00000000,0.98869403,-0.14994706,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
+    MoveL [[204.937,191.472,-5.000],[0.00000000,0.98552143,-0.16955091,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[198.722,191.207,-5.000],[0.00000000,0.98192717,-0.18925919,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[192.737,190.931,-5.000],[0.00000000,0.97915049,-0.20313620,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[192.407,190.916,-5.000],[0.00000000,0.97898171,-0.20394804,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[192.737,190.931,-5.000],[0.00000000,0.97916088,-0.20308614,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[186.751,190.656,-5.000],[0.00000000,0.97615161,-0.21708992,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[181.096,190.375,-5.000],[0.00000000,0.97289670,-0.23124016,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[180.768,190.358,-5.000],[0.00000000,0.97268777,-0.23211744,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[181.096,190.375,-5.000],[0.00000000,0.97291098,-0.23118006,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[175.440,190.094,-5.000],[0.00000000,0.96939940,-0.24548890,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[170.113,189.807,-5.000],[0.00000000,0.96561362,-0.25998140,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[169.788,189.789,-5.000],[0.00000000,0.96535610,-0.26093602,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[170.113,189.807,-5.000],[0.00000000,0.96563331,-0.25990829,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[164.787,189.520,-5.000],[0.00000000,0.96155850,-0.27460018,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[159.786,189.227,-5.000],[0.00000000,0.95717059,-0.28952454,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[159.464,189.208,-5.000],[0.00000000,0.95685323,-0.29057166,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[159.786,189.227,-5.000],[0.00000000,0.95719791,-0.28943422,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[154.786,188.934,-5.000],[0.00000000,0.95247634,-0.30461257,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[150.110,188.634,-5.000],[0.00000000,0.94738698,-0.32009048,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[149.791,188.613,-5.000],[0.00000000,0.94699448,-0.32124983,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[150.110,188.634,-5.000],[0.00000000,0.94742536,-0.31997685,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[145.434,188.334,-5.000],[0.00000000,0.94193839,-0.33578575,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[141.079,188.026,-5.000],[0.00000000,0.93600304,-0.35199192,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[140.765,188.004,-5.000],[0.00000000,0.93551386,-0.35329000,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[141.079,188.026,-5.000],[0.00000000,0.93605796,-0.35184583,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[136.723,187.718,-5.000],[0.00000000,0.92962812,-0.36849907,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[132.684,187.402,-5.000],[0.00000000,0.92262304,-0.38570290,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[132.377,187.378,-5.000],[0.00000000,0.92200542,-0.38717698,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[132.684,187.402,-5.000],[0.00000000,0.92270360,-0.38551013,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[128.644,187.085,-5.000],[0.00000000,0.91504470,-0.40335244,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[124.914,186.757,-5.000],[0.00000000,0.90659015,-0.42201220,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[121.185,186.430,-5.000],[0.00000000,0.90630276,-0.42262905,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
@@ -3565,37 +2310,27 @@ MODULE Bristle_P002
     MoveL [[222.790,187.295,6.000],[0.00000000,0.99051277,-0.13742069,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[222.790,187.295,5.000],[0.00000000,0.99051277,-0.13742069,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[222.790,187.295,0.000],[0.00000000,0.99051277,-0.13742069,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[217.321,186.797,-3.432],[0.00000000,0.99051277,-0.13742069,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[214.823,186.569,-5.000],[0.00000000,0.99028851,-0.13902756,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[214.823,186.569,-5.000],[0.00000000,0.99015395,-0.13998271,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[211.852,186.299,-5.000],[0.00000000,0.99001846,-0.14093772,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[206.377,185.879,-5.000],[0.00000000,0.98759678,-0.15701148,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_57, tBrush \WObj:=wCanvas;
-    MoveL [[205.238,185.792,-5.000],[0.00000000,0.98717576,-0.15963713,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_57, tBrush \WObj:=wCanvas;
+    MoveL [[205.571,185.817,-5.000],[0.00000000,0.98768042,-0.15648445,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[199.291,185.335,-5.000],[0.00000000,0.98506729,-0.17216975,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[193.346,184.849,-5.000],[0.00000000,0.98261836,-0.18563715,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[193.013,184.821,-5.000],[0.00000000,0.98246131,-0.18646653,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[193.346,184.849,-5.000],[0.00000000,0.98263259,-0.18556184,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[187.401,184.362,-5.000],[0.00000000,0.97997154,-0.19913761,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[181.792,183.871,-5.000],[0.00000000,0.97708660,-0.21284215,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[181.460,183.842,-5.000],[0.00000000,0.97689002,-0.21374258,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[181.792,183.871,-5.000],[0.00000000,0.97710603,-0.21275292,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[176.182,183.379,-5.000],[0.00000000,0.97398899,-0.22659533,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[170.908,182.883,-5.000],[0.00000000,0.97062395,-0.24060163,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[170.577,182.852,-5.000],[0.00000000,0.97037909,-0.24158729,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[170.908,182.883,-5.000],[0.00000000,0.97065041,-0.24049486,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[165.634,182.387,-5.000],[0.00000000,0.96702609,-0.25467734,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[160.694,181.885,-5.000],[0.00000000,0.96312052,-0.26907038,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[160.365,181.852,-5.000],[0.00000000,0.96281547,-0.27015991,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[160.694,181.885,-5.000],[0.00000000,0.96315660,-0.26894119,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[155.754,181.384,-5.000],[0.00000000,0.95895373,-0.28356260,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[151.148,180.877,-5.000],[0.00000000,0.95442222,-0.29845974,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[150.820,180.841,-5.000],[0.00000000,0.95404028,-0.29967840,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[151.148,180.877,-5.000],[0.00000000,0.95447172,-0.29830141,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[146.542,180.370,-5.000],[0.00000000,0.94958753,-0.31350204,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[142.268,179.858,-5.000],[0.00000000,0.94430379,-0.32907500,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[141.942,179.819,-5.000],[0.00000000,0.94382055,-0.33045841,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[142.268,179.858,-5.000],[0.00000000,0.94437238,-0.32887810,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[137.993,179.346,-5.000],[0.00000000,0.93865035,-0.34487030,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[134.050,178.828,-5.000],[0.00000000,0.93241506,-0.36138920,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[133.728,178.785,-5.000],[0.00000000,0.93179280,-0.36299061,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[134.050,178.828,-5.000],[0.00000000,0.93251155,-0.36114014,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[130.107,178.310,-5.000],[0.00000000,0.92569399,-0.37827324,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[126.493,177.785,-5.000],[0.00000000,0.91816158,-0.39620615,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[126.493,177.785,-5.000],[0.00000000,0.91939016,-0.39334684,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[122.878,177.260,-5.000],[0.00000000,0.91218846,-0.40977094,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[119.287,176.597,-5.000],[0.00000000,0.91608283,-0.40098909,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[112.336,175.313,-5.000],[0.00000000,0.91608283,-0.40098909,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[112.336,175.313,-5.000],[0.00000000,0.91442897,-0.40474640,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[104.469,173.860,0.000],[0.00000000,0.91608283,-0.40098909,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[104.469,173.860,5.000],[0.00000000,0.91608283,-0.40098909,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[104.469,173.860,6.000],[0.00000000,0.91608283,-0.40098909,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -3605,38 +2340,26 @@ MODULE Bristle_P002
     MoveL [[223.286,181.847,6.000],[0.00000000,0.99051277,-0.13742069,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[223.286,181.847,5.000],[0.00000000,0.99051277,-0.13742069,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[223.286,181.847,0.000],[0.00000000,0.99051277,-0.13742069,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[217.817,181.349,-3.432],[0.00000000,0.99051277,-0.13742069,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[215.318,181.121,-5.000],[0.00000000,0.99082148,-0.13517687,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[215.318,181.121,-5.000],[0.00000000,0.99100261,-0.13384256,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[212.348,180.851,-5.000],[0.00000000,0.99118194,-0.13250800,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[206.890,180.245,-5.000],[0.00000000,0.99012120,-0.14021416,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_56, tBrush \WObj:=wCanvas;
-    MoveL [[205.768,180.120,-5.000],[0.00000000,0.98974820,-0.14282332,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_56, tBrush \WObj:=wCanvas;
     MoveL [[199.859,179.464,-5.000],[0.00000000,0.98792924,-0.15490586,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[193.955,178.766,-5.000],[0.00000000,0.98579714,-0.16794047,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[193.619,178.727,-5.000],[0.00000000,0.98565286,-0.16878517,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[193.955,178.766,-5.000],[0.00000000,0.98581480,-0.16783678,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[188.051,178.069,-5.000],[0.00000000,0.98349087,-0.18095774,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[182.488,177.367,-5.000],[0.00000000,0.98096470,-0.19418613,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[182.152,177.324,-5.000],[0.00000000,0.98078194,-0.19510711,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[182.488,177.367,-5.000],[0.00000000,0.98098901,-0.19406330,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[176.925,176.665,-5.000],[0.00000000,0.97825542,-0.20740377,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[171.703,175.959,-5.000],[0.00000000,0.97530026,-0.22088324,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[171.368,175.914,-5.000],[0.00000000,0.97507014,-0.22189689,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[171.703,175.959,-5.000],[0.00000000,0.97533353,-0.22073629,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[166.481,175.253,-5.000],[0.00000000,0.97214951,-0.23436155,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[161.602,174.544,-5.000],[0.00000000,0.96871696,-0.24816819,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[161.267,174.495,-5.000],[0.00000000,0.96842718,-0.24929660,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[161.602,174.544,-5.000],[0.00000000,0.96876248,-0.24799044,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[156.722,173.834,-5.000],[0.00000000,0.96507076,-0.26198938,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[152.186,173.120,-5.000],[0.00000000,0.96109164,-0.27622972,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[151.851,173.068,-5.000],[0.00000000,0.96072458,-0.27750367,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[152.186,173.120,-5.000],[0.00000000,0.96115420,-0.27601198,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[147.649,172.407,-5.000],[0.00000000,0.95687112,-0.29051275,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[143.457,171.690,-5.000],[0.00000000,0.95224167,-0.30534537,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[143.122,171.633,-5.000],[0.00000000,0.95177083,-0.30680987,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[143.457,171.690,-5.000],[0.00000000,0.95232841,-0.30507475,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[139.264,170.974,-5.000],[0.00000000,0.94732459,-0.32027508,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[135.417,170.254,-5.000],[0.00000000,0.94187816,-0.33595465,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[135.082,170.191,-5.000],[0.00000000,0.94126107,-0.33767972,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[135.417,170.254,-5.000],[0.00000000,0.94200008,-0.33561265,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[131.570,169.534,-5.000],[0.00000000,0.93605825,-0.35184507,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[128.071,168.812,-5.000],[0.00000000,0.92949965,-0.36882300,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_89, tBrush \WObj:=wCanvas;
-    MoveL [[126.321,168.451,-5.000],[0.00000000,0.92401726,-0.38235076,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_89, tBrush \WObj:=wCanvas;
-    MoveL [[124.572,168.090,-5.000],[0.00000000,0.91816061,-0.39620839,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_89, tBrush \WObj:=wCanvas;
-    MoveL [[121.058,167.441,-5.000],[0.00000000,0.91608283,-0.40098909,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[114.029,166.143,-5.000],[0.00000000,0.91608283,-0.40098909,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[128.071,168.812,-5.000],[0.00000000,0.92767283,-0.37339406,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[124.572,168.090,-5.000],[0.00000000,0.91816061,-0.39620839,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[114.029,166.143,-5.000],[0.00000000,0.91697378,-0.39894748,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[106.162,164.690,0.000],[0.00000000,0.91608283,-0.40098909,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[106.162,164.690,5.000],[0.00000000,0.91608283,-0.40098909,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[106.162,164.690,6.000],[0.00000000,0.91608283,-0.40098909,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -3650,28 +2373,18 @@ MODULE Bristle_P002
     MoveL [[212.844,175.403,-4.872],[0.00000000,0.99227789,-0.12403460,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
     MoveL [[212.641,175.374,-5.000],[0.00000000,0.99230711,-0.12380068,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
     MoveL [[208.987,174.841,-5.000],[0.00000000,0.99282145,-0.11960585,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[206.299,174.449,-5.000],[0.00000000,0.99204317,-0.12589819,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[200.427,173.593,-5.000],[0.00000000,0.99049992,-0.13751330,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[194.564,172.684,-5.000],[0.00000000,0.98867154,-0.15009528,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[194.227,172.632,-5.000],[0.00000000,0.98854096,-0.15095289,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
     MoveL [[188.701,171.775,-5.000],[0.00000000,0.98669150,-0.16260344,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[183.184,170.863,-5.000],[0.00000000,0.98450987,-0.17532915,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[182.846,170.807,-5.000],[0.00000000,0.98434225,-0.17626778,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
     MoveL [[177.667,169.951,-5.000],[0.00000000,0.98217364,-0.18797593,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[172.498,169.035,-5.000],[0.00000000,0.97961329,-0.20089253,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[172.160,168.975,-5.000],[0.00000000,0.97939982,-0.20193067,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[172.498,169.035,-5.000],[0.00000000,0.97965289,-0.20069933,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[167.329,168.120,-5.000],[0.00000000,0.97689399,-0.21372445,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[162.510,167.202,-5.000],[0.00000000,0.97391926,-0.22689484,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[162.170,167.137,-5.000],[0.00000000,0.97364758,-0.22805785,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[162.510,167.202,-5.000],[0.00000000,0.97397412,-0.22665923,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[157.690,166.284,-5.000],[0.00000000,0.97077892,-0.23997560,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[153.223,165.364,-5.000],[0.00000000,0.96733835,-0.25348868,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[152.883,165.294,-5.000],[0.00000000,0.96699042,-0.25481275,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
+    MoveL [[153.223,165.364,-5.000],[0.00000000,0.96741476,-0.25319693,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[148.757,164.444,-5.000],[0.00000000,0.96372100,-0.26691166,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[144.646,163.522,-5.000],[0.00000000,0.95973648,-0.28090192,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[144.303,163.446,-5.000],[0.00000000,0.95928458,-0.28244130,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[144.646,163.522,-5.000],[0.00000000,0.95984410,-0.28053395,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[140.534,162.601,-5.000],[0.00000000,0.95555422,-0.29481543,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[136.784,161.680,-5.000],[0.00000000,0.95089826,-0.30950363,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[136.439,161.595,-5.000],[0.00000000,0.95029685,-0.31134529,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[136.784,161.680,-5.000],[0.00000000,0.95105264,-0.30902892,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[133.033,160.759,-5.000],[0.00000000,0.94599971,-0.32416746,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[129.649,159.839,-5.000],[0.00000000,0.94044133,-0.33995604,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
     MoveL [[127.957,159.380,-5.000],[0.00000000,0.93262182,-0.36085529,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
@@ -3687,34 +2400,17 @@ MODULE Bristle_P002
     MoveL [[120.543,140.461,6.000],[0.00000000,0.97516385,-0.22148467,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[120.543,140.461,5.000],[0.00000000,0.97516385,-0.22148467,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[120.543,140.461,0.000],[0.00000000,0.97516385,-0.22148467,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[126.974,144.504,-4.747],[0.00000000,0.97516385,-0.22148467,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[127.316,144.719,-5.000],[0.00000000,0.97514651,-0.22156101,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[127.316,144.719,-5.000],[0.00000000,0.97501663,-0.22213190,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[131.793,147.533,-5.000],[0.00000000,0.97491908,-0.22255965,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[136.626,150.541,-5.000],[0.00000000,0.97467311,-0.22363435,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[136.903,150.713,-5.000],[0.00000000,0.97467311,-0.22363435,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
     MoveL [[141.458,153.548,-5.000],[0.00000000,0.97413372,-0.22597233,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[146.041,156.340,-5.000],[0.00000000,0.97358872,-0.22830901,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[146.320,156.510,-5.000],[0.00000000,0.97358872,-0.22830901,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
     MoveL [[150.624,159.131,-5.000],[0.00000000,0.97296930,-0.23093451,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[154.955,161.706,-5.000],[0.00000000,0.97234280,-0.23355832,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[155.237,161.874,-5.000],[0.00000000,0.97234280,-0.23355832,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
     MoveL [[159.286,164.281,-5.000],[0.00000000,0.97162492,-0.23652698,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[163.365,166.639,-5.000],[0.00000000,0.97089798,-0.23949343,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[163.650,166.804,-5.000],[0.00000000,0.97089798,-0.23949343,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
     MoveL [[167.443,168.997,-5.000],[0.00000000,0.97005734,-0.24287600,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[171.266,171.136,-5.000],[0.00000000,0.96920492,-0.24625561,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[171.556,171.298,-5.000],[0.00000000,0.96920492,-0.24625561,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
     MoveL [[175.090,173.276,-5.000],[0.00000000,0.96820884,-0.25014324,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[178.655,175.196,-5.000],[0.00000000,0.96719717,-0.25402684,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[178.949,175.355,-5.000],[0.00000000,0.96719717,-0.25402684,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
     MoveL [[182.220,177.117,-5.000],[0.00000000,0.96600087,-0.25853881,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[185.522,178.817,-5.000],[0.00000000,0.96478352,-0.26304516,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[185.823,178.972,-5.000],[0.00000000,0.96478352,-0.26304516,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
     MoveL [[188.825,180.517,-5.000],[0.00000000,0.96332420,-0.26834026,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[191.860,181.997,-5.000],[0.00000000,0.96183581,-0.27362726,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[194.895,183.476,-5.000],[0.00000000,0.96097368,-0.27663980,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[197.948,184.917,-5.000],[0.00000000,0.96010212,-0.27964964,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_96, tBrush \WObj:=wCanvas;
-    MoveL [[199.677,185.733,-5.000],[0.00000000,0.96010212,-0.27964964,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_96, tBrush \WObj:=wCanvas;
+    MoveL [[199.677,185.733,-5.000],[0.00000000,0.96062798,-0.27783789,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[206.912,189.147,0.000],[0.00000000,0.96010212,-0.27964964,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[206.912,189.147,5.000],[0.00000000,0.96010212,-0.27964964,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[206.912,189.147,6.000],[0.00000000,0.96010212,-0.27964964,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -3724,34 +2420,17 @@ MODULE Bristle_P002
     MoveL [[110.981,145.465,6.000],[0.00000000,0.97516385,-0.22148467,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[110.981,145.465,5.000],[0.00000000,0.97516385,-0.22148467,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[110.981,145.465,0.000],[0.00000000,0.97516385,-0.22148467,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[117.754,149.722,-5.000],[0.00000000,0.97516385,-0.22148467,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[121.976,152.376,-5.000],[0.00000000,0.97516385,-0.22148467,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[117.754,149.722,-5.000],[0.00000000,0.97505937,-0.22194417,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[126.831,155.428,-5.000],[0.00000000,0.97491902,-0.22255988,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[131.699,158.458,-5.000],[0.00000000,0.97467301,-0.22363481,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[131.972,158.627,-5.000],[0.00000000,0.97467301,-0.22363481,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
     MoveL [[136.568,161.488,-5.000],[0.00000000,0.97413359,-0.22597288,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[141.191,164.304,-5.000],[0.00000000,0.97358857,-0.22830966,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[141.465,164.471,-5.000],[0.00000000,0.97358857,-0.22830966,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
     MoveL [[145.814,167.120,-5.000],[0.00000000,0.97296911,-0.23093529,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[150.191,169.723,-5.000],[0.00000000,0.97234257,-0.23355924,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[150.467,169.887,-5.000],[0.00000000,0.97234257,-0.23355924,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
     MoveL [[154.569,172.325,-5.000],[0.00000000,0.97162464,-0.23652812,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[158.700,174.713,-5.000],[0.00000000,0.97089765,-0.23949479,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[158.978,174.873,-5.000],[0.00000000,0.97089765,-0.23949479,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
     MoveL [[162.831,177.101,-5.000],[0.00000000,0.97005692,-0.24287770,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[166.715,179.274,-5.000],[0.00000000,0.96920440,-0.24625765,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[166.995,179.431,-5.000],[0.00000000,0.96920440,-0.24625765,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
     MoveL [[170.599,181.448,-5.000],[0.00000000,0.96820817,-0.25014585,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[174.235,183.407,-5.000],[0.00000000,0.96719634,-0.25403001,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[174.518,183.559,-5.000],[0.00000000,0.96719634,-0.25403001,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
     MoveL [[177.871,185.365,-5.000],[0.00000000,0.96599976,-0.25854295,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[181.258,187.109,-5.000],[0.00000000,0.96478213,-0.26305026,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[181.543,187.256,-5.000],[0.00000000,0.96478213,-0.26305026,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
     MoveL [[184.644,188.853,-5.000],[0.00000000,0.96332230,-0.26834707,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[187.780,190.381,-5.000],[0.00000000,0.96183339,-0.27363577,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[190.915,191.909,-5.000],[0.00000000,0.96097246,-0.27664406,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[194.069,193.397,-5.000],[0.00000000,0.96010212,-0.27964964,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[200.610,196.484,-5.000],[0.00000000,0.96010212,-0.27964964,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[200.610,196.484,-5.000],[0.00000000,0.96047519,-0.27836560,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[207.845,199.899,0.000],[0.00000000,0.96010212,-0.27964964,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[207.845,199.899,5.000],[0.00000000,0.96010212,-0.27964964,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[207.845,199.899,6.000],[0.00000000,0.96010212,-0.27964964,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -3761,34 +2440,17 @@ MODULE Bristle_P002
     MoveL [[106.019,153.360,6.000],[0.00000000,0.97516385,-0.22148467,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[106.019,153.360,5.000],[0.00000000,0.97516385,-0.22148467,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[106.019,153.360,0.000],[0.00000000,0.97516385,-0.22148467,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[112.792,157.617,-5.000],[0.00000000,0.97516385,-0.22148467,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[116.978,160.248,-5.000],[0.00000000,0.97516385,-0.22148467,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[112.792,157.617,-5.000],[0.00000000,0.97505935,-0.22194427,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[121.869,163.322,-5.000],[0.00000000,0.97491897,-0.22256010,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[126.773,166.375,-5.000],[0.00000000,0.97467291,-0.22363526,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[127.041,166.542,-5.000],[0.00000000,0.97467291,-0.22363526,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
     MoveL [[131.677,169.427,-5.000],[0.00000000,0.97413347,-0.22597342,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[136.341,172.268,-5.000],[0.00000000,0.97358842,-0.22831029,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[136.610,172.432,-5.000],[0.00000000,0.97358842,-0.22831029,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
     MoveL [[141.005,175.109,-5.000],[0.00000000,0.97296893,-0.23093606,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[145.428,177.739,-5.000],[0.00000000,0.97234236,-0.23356014,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[145.697,177.899,-5.000],[0.00000000,0.97234236,-0.23356014,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
     MoveL [[149.851,180.368,-5.000],[0.00000000,0.97162437,-0.23652923,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[154.035,182.787,-5.000],[0.00000000,0.97089732,-0.23949611,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[154.305,182.943,-5.000],[0.00000000,0.97089732,-0.23949611,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
     MoveL [[158.219,185.205,-5.000],[0.00000000,0.97005651,-0.24287935,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[162.164,187.413,-5.000],[0.00000000,0.96920390,-0.24625963,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[162.434,187.564,-5.000],[0.00000000,0.96920390,-0.24625963,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
     MoveL [[166.109,189.620,-5.000],[0.00000000,0.96820752,-0.25014836,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[169.816,191.617,-5.000],[0.00000000,0.96719554,-0.25403306,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[170.086,191.763,-5.000],[0.00000000,0.96719554,-0.25403306,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
     MoveL [[173.523,193.614,-5.000],[0.00000000,0.96599871,-0.25854690,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[176.993,195.401,-5.000],[0.00000000,0.96478081,-0.26305511,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[177.263,195.540,-5.000],[0.00000000,0.96478081,-0.26305511,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
     MoveL [[180.463,197.188,-5.000],[0.00000000,0.96332051,-0.26835349,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[183.699,198.765,-5.000],[0.00000000,0.96183111,-0.27364376,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[186.935,200.341,-5.000],[0.00000000,0.96097131,-0.27664805,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[190.190,201.878,-5.000],[0.00000000,0.96010212,-0.27964964,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[196.630,204.917,-5.000],[0.00000000,0.96010212,-0.27964964,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[196.630,204.917,-5.000],[0.00000000,0.96047470,-0.27836730,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[203.865,208.332,0.000],[0.00000000,0.96010212,-0.27964964,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[203.865,208.332,5.000],[0.00000000,0.96010212,-0.27964964,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[203.865,208.332,6.000],[0.00000000,0.96010212,-0.27964964,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -3798,34 +2460,17 @@ MODULE Bristle_P002
     MoveL [[105.656,164.146,6.000],[0.00000000,0.97516385,-0.22148467,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[105.656,164.146,5.000],[0.00000000,0.97516385,-0.22148467,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[105.656,164.146,0.000],[0.00000000,0.97516385,-0.22148467,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[111.980,168.121,-4.668],[0.00000000,0.97516385,-0.22148467,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
-    MoveL [[112.430,168.403,-5.000],[0.00000000,0.97514155,-0.22158285,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
+    MoveL [[112.430,168.403,-5.000],[0.00000000,0.97501653,-0.22213230,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[116.907,171.217,-5.000],[0.00000000,0.97491892,-0.22256032,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[121.847,174.292,-5.000],[0.00000000,0.97467280,-0.22363570,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[122.111,174.456,-5.000],[0.00000000,0.97467280,-0.22363570,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
     MoveL [[126.787,177.367,-5.000],[0.00000000,0.97413334,-0.22597396,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[131.491,180.232,-5.000],[0.00000000,0.97358827,-0.22831091,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[131.755,180.393,-5.000],[0.00000000,0.97358827,-0.22831091,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
     MoveL [[136.195,183.098,-5.000],[0.00000000,0.97296875,-0.23093681,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[140.664,185.755,-5.000],[0.00000000,0.97234214,-0.23356103,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[140.928,185.911,-5.000],[0.00000000,0.97234214,-0.23356103,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
     MoveL [[145.134,188.412,-5.000],[0.00000000,0.97162411,-0.23653032,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[149.370,190.861,-5.000],[0.00000000,0.97089701,-0.23949740,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[149.633,191.012,-5.000],[0.00000000,0.97089701,-0.23949740,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
     MoveL [[153.607,193.310,-5.000],[0.00000000,0.97005610,-0.24288095,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[157.612,195.551,-5.000],[0.00000000,0.96920341,-0.24626155,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[157.873,195.697,-5.000],[0.00000000,0.96920341,-0.24626155,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
     MoveL [[161.618,197.793,-5.000],[0.00000000,0.96820689,-0.25015079,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[165.396,199.828,-5.000],[0.00000000,0.96719476,-0.25403600,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[165.654,199.967,-5.000],[0.00000000,0.96719476,-0.25403600,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
     MoveL [[169.174,201.863,-5.000],[0.00000000,0.96599769,-0.25855068,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[172.728,203.693,-5.000],[0.00000000,0.96477955,-0.26305973,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[172.983,203.824,-5.000],[0.00000000,0.96477955,-0.26305973,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
     MoveL [[176.283,205.523,-5.000],[0.00000000,0.96331882,-0.26835955,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[179.619,207.148,-5.000],[0.00000000,0.96182898,-0.27365127,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[182.955,208.774,-5.000],[0.00000000,0.96097023,-0.27665180,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[186.311,210.358,-5.000],[0.00000000,0.96010212,-0.27964964,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_79, tBrush \WObj:=wCanvas;
-    MoveL [[187.737,211.031,-5.000],[0.00000000,0.96010212,-0.27964964,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_79, tBrush \WObj:=wCanvas;
+    MoveL [[187.737,211.031,-5.000],[0.00000000,0.96062589,-0.27784511,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[194.972,214.446,0.000],[0.00000000,0.96010212,-0.27964964,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[194.972,214.446,5.000],[0.00000000,0.96010212,-0.27964964,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[194.972,214.446,6.000],[0.00000000,0.96010212,-0.27964964,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -3835,37 +2480,18 @@ MODULE Bristle_P002
     MoveL [[171.925,151.974,6.000],[0.00000000,0.95590744,-0.29366813,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[171.925,151.974,5.000],[0.00000000,0.95590744,-0.29366813,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[171.925,151.974,0.000],[0.00000000,0.95590744,-0.29366813,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[164.593,148.772,-5.000],[0.00000000,0.95590744,-0.29366813,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_1, tBrush \WObj:=wCanvas;
-    MoveL [[164.404,148.690,-5.000],[0.00000000,0.95590744,-0.29366813,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_1, tBrush \WObj:=wCanvas;
+    MoveL [[164.593,148.772,-5.000],[0.00000000,0.95481335,-0.29720609,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[159.747,146.656,-5.000],[0.00000000,0.95408299,-0.29954239,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[155.042,144.738,-5.000],[0.00000000,0.95222245,-0.30540532,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[150.336,142.820,-5.000],[0.00000000,0.94875259,-0.31601982,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[145.549,141.114,-5.000],[0.00000000,0.94516441,-0.32659491,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[145.284,141.019,-5.000],[0.00000000,0.94516441,-0.32659491,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
     MoveL [[140.232,139.218,-5.000],[0.00000000,0.94191403,-0.33585407,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[135.113,137.617,-5.000],[0.00000000,0.93857295,-0.34508089,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[134.830,137.528,-5.000],[0.00000000,0.93857295,-0.34508089,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
     MoveL [[129.428,135.839,-5.000],[0.00000000,0.93554731,-0.35320141,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[123.971,134.337,-5.000],[0.00000000,0.93245141,-0.36129540,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[123.673,134.255,-5.000],[0.00000000,0.93245141,-0.36129540,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
     MoveL [[117.917,132.671,-5.000],[0.00000000,0.92964507,-0.36845630,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[112.115,131.265,-5.000],[0.00000000,0.92678374,-0.37559540,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z0, tBrush \WObj:=wCanvas;
-    MoveL [[111.523,131.122,-5.000],[0.00000000,0.92678374,-0.37559540,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z0, tBrush \WObj:=wCanvas;
     MoveL [[105.692,129.709,-5.000],[0.00000000,0.92418543,-0.38194409,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[99.824,128.456,-5.000],[0.00000000,0.92154364,-0.38827481,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_62, tBrush \WObj:=wCanvas;
-    MoveL [[98.615,128.198,-5.000],[0.00000000,0.92154364,-0.38827481,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_62, tBrush \WObj:=wCanvas;
     MoveL [[92.747,126.946,-5.000],[0.00000000,0.91913930,-0.39393266,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[86.850,125.838,-5.000],[0.00000000,0.91670023,-0.39957563,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_95, tBrush \WObj:=wCanvas;
-    MoveL [[84.974,125.485,-5.000],[0.00000000,0.91670023,-0.39957563,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_95, tBrush \WObj:=wCanvas;
     MoveL [[79.077,124.377,-5.000],[0.00000000,0.91447482,-0.40464282,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[73.157,123.400,-5.000],[0.00000000,0.91222139,-0.40969761,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[70.599,122.978,-5.000],[0.00000000,0.91222139,-0.40969761,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[64.679,122.001,-5.000],[0.00000000,0.91015991,-0.41425709,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[58.740,121.143,-5.000],[0.00000000,0.90807565,-0.41880619,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[55.486,120.672,-5.000],[0.00000000,0.90807565,-0.41880619,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[49.547,119.814,-5.000],[0.00000000,0.90709906,-0.42091722,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[44.307,119.106,-5.000],[0.00000000,0.90623431,-0.42277581,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[43.601,119.010,-4.555],[0.00000000,0.90611756,-0.42302597,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
+    MoveL [[44.307,119.106,-5.000],[0.00000000,0.90670906,-0.42175666,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[36.379,118.035,0.000],[0.00000000,0.90611756,-0.42302597,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[36.379,118.035,5.000],[0.00000000,0.90611756,-0.42302597,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[36.379,118.035,6.000],[0.00000000,0.90611756,-0.42302597,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -3875,37 +2501,18 @@ MODULE Bristle_P002
     MoveL [[173.172,162.694,6.000],[0.00000000,0.95590744,-0.29366813,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[173.172,162.694,5.000],[0.00000000,0.95590744,-0.29366813,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[173.172,162.694,0.000],[0.00000000,0.95590744,-0.29366813,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[165.841,159.492,-5.000],[0.00000000,0.95590744,-0.29366813,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[160.469,157.147,-5.000],[0.00000000,0.95590744,-0.29366813,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[165.841,159.492,-5.000],[0.00000000,0.95513114,-0.29618323,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[156.016,155.202,-5.000],[0.00000000,0.95408044,-0.29955053,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[151.516,153.368,-5.000],[0.00000000,0.95221724,-0.30542157,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[147.016,151.534,-5.000],[0.00000000,0.94874799,-0.31603363,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[142.439,149.902,-5.000],[0.00000000,0.94516048,-0.32660630,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[142.148,149.799,-5.000],[0.00000000,0.94516048,-0.32660630,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
     MoveL [[137.280,148.063,-5.000],[0.00000000,0.94191057,-0.33586377,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[132.347,146.520,-5.000],[0.00000000,0.93857000,-0.34508892,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[132.042,146.425,-5.000],[0.00000000,0.93857000,-0.34508892,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
     MoveL [[126.804,144.787,-5.000],[0.00000000,0.93554472,-0.35320827,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[121.512,143.331,-5.000],[0.00000000,0.93244920,-0.36130110,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[121.195,143.243,-5.000],[0.00000000,0.93244920,-0.36130110,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
     MoveL [[115.586,141.700,-5.000],[0.00000000,0.92964313,-0.36846119,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[109.932,140.330,-5.000],[0.00000000,0.92678208,-0.37559949,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_25, tBrush \WObj:=wCanvas;
-    MoveL [[109.455,140.214,-5.000],[0.00000000,0.92678208,-0.37559949,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_25, tBrush \WObj:=wCanvas;
     MoveL [[103.624,138.801,-5.000],[0.00000000,0.92418397,-0.38194762,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[97.756,137.549,-5.000],[0.00000000,0.92154239,-0.38827777,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[96.783,137.341,-5.000],[0.00000000,0.92154239,-0.38827777,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[90.916,136.089,-5.000],[0.00000000,0.91913820,-0.39393523,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[85.019,134.981,-5.000],[0.00000000,0.91669928,-0.39957780,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_85, tBrush \WObj:=wCanvas;
-    MoveL [[83.357,134.669,-5.000],[0.00000000,0.91669928,-0.39957780,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_85, tBrush \WObj:=wCanvas;
     MoveL [[77.460,133.561,-5.000],[0.00000000,0.91447398,-0.40464471,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[71.540,132.584,-5.000],[0.00000000,0.91222067,-0.40969923,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[69.175,132.193,-5.000],[0.00000000,0.91222067,-0.40969923,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[63.255,131.216,-5.000],[0.00000000,0.91015927,-0.41425850,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[57.316,130.358,-5.000],[0.00000000,0.90807509,-0.41880740,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[54.237,129.913,-5.000],[0.00000000,0.90807509,-0.41880740,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[48.299,129.055,-5.000],[0.00000000,0.90709878,-0.42091782,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[42.353,128.251,-5.000],[0.00000000,0.90611756,-0.42302597,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[37.675,127.620,-5.000],[0.00000000,0.90611756,-0.42302597,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[37.675,127.620,-5.000],[0.00000000,0.90653746,-0.42212537,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[29.747,126.549,0.000],[0.00000000,0.90611756,-0.42302597,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[29.747,126.549,5.000],[0.00000000,0.90611756,-0.42302597,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[29.747,126.549,6.000],[0.00000000,0.90611756,-0.42302597,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -3915,37 +2522,18 @@ MODULE Bristle_P002
     MoveL [[169.441,171.239,6.000],[0.00000000,0.95590744,-0.29366813,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[169.441,171.239,5.000],[0.00000000,0.95590744,-0.29366813,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[169.441,171.239,0.000],[0.00000000,0.95590744,-0.29366813,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[162.109,168.038,-5.000],[0.00000000,0.95590744,-0.29366813,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[156.534,165.603,-5.000],[0.00000000,0.95590744,-0.29366813,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[162.109,168.038,-5.000],[0.00000000,0.95512996,-0.29618705,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[152.284,163.748,-5.000],[0.00000000,0.95407763,-0.29955946,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[147.990,161.998,-5.000],[0.00000000,0.95221152,-0.30543938,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[143.697,160.248,-5.000],[0.00000000,0.94874298,-0.31604867,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[139.329,158.691,-5.000],[0.00000000,0.94515623,-0.32661857,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[139.012,158.578,-5.000],[0.00000000,0.94515623,-0.32661857,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
     MoveL [[134.328,156.909,-5.000],[0.00000000,0.94190686,-0.33587418,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[129.581,155.424,-5.000],[0.00000000,0.93856686,-0.34509746,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[129.254,155.321,-5.000],[0.00000000,0.93856686,-0.34509746,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
     MoveL [[124.179,153.734,-5.000],[0.00000000,0.93554197,-0.35321554,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[119.054,152.324,-5.000],[0.00000000,0.93244687,-0.36130711,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[118.717,152.232,-5.000],[0.00000000,0.93244687,-0.36130711,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
     MoveL [[113.255,150.729,-5.000],[0.00000000,0.92964109,-0.36846633,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[107.749,149.395,-5.000],[0.00000000,0.92678035,-0.37560377,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
-    MoveL [[107.387,149.307,-5.000],[0.00000000,0.92678035,-0.37560377,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
     MoveL [[101.556,147.894,-5.000],[0.00000000,0.92418245,-0.38195129,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[95.688,146.642,-5.000],[0.00000000,0.92154109,-0.38828085,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[94.952,146.485,-5.000],[0.00000000,0.92154109,-0.38828085,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[89.084,145.232,-5.000],[0.00000000,0.91913706,-0.39393789,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[83.188,144.124,-5.000],[0.00000000,0.91669831,-0.39958005,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_74, tBrush \WObj:=wCanvas;
-    MoveL [[81.739,143.852,-5.000],[0.00000000,0.91669831,-0.39958005,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_74, tBrush \WObj:=wCanvas;
     MoveL [[75.842,142.744,-5.000],[0.00000000,0.91447312,-0.40464666,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[69.922,141.767,-5.000],[0.00000000,0.91221992,-0.40970088,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[67.750,141.409,-5.000],[0.00000000,0.91221992,-0.40970088,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[61.831,140.432,-5.000],[0.00000000,0.91015861,-0.41425994,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[55.892,139.573,-5.000],[0.00000000,0.90807452,-0.41880863,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[52.989,139.154,-5.000],[0.00000000,0.90807452,-0.41880863,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[47.051,138.295,-5.000],[0.00000000,0.90709849,-0.42091844,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[41.105,137.492,-5.000],[0.00000000,0.90611756,-0.42302597,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[36.426,136.860,-5.000],[0.00000000,0.90611756,-0.42302597,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[36.426,136.860,-5.000],[0.00000000,0.90653734,-0.42212564,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[28.498,135.790,0.000],[0.00000000,0.90611756,-0.42302597,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[28.498,135.790,5.000],[0.00000000,0.90611756,-0.42302597,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[28.498,135.790,6.000],[0.00000000,0.90611756,-0.42302597,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -3955,37 +2543,18 @@ MODULE Bristle_P002
     MoveL [[160.730,177.611,6.000],[0.00000000,0.95590744,-0.29366813,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[160.730,177.611,5.000],[0.00000000,0.95590744,-0.29366813,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[160.730,177.611,0.000],[0.00000000,0.95590744,-0.29366813,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[153.399,174.410,-5.000],[0.00000000,0.95590744,-0.29366813,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_44, tBrush \WObj:=wCanvas;
-    MoveL [[152.598,174.060,-5.000],[0.00000000,0.95590744,-0.29366813,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_44, tBrush \WObj:=wCanvas;
+    MoveL [[153.399,174.410,-5.000],[0.00000000,0.95480831,-0.29722229,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[148.553,172.294,-5.000],[0.00000000,0.95407455,-0.29956928,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[144.465,170.628,-5.000],[0.00000000,0.95220523,-0.30545898,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[140.377,168.962,-5.000],[0.00000000,0.94873751,-0.31606510,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[136.219,167.480,-5.000],[0.00000000,0.94515164,-0.32663186,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[135.876,167.358,-5.000],[0.00000000,0.94515164,-0.32663186,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
     MoveL [[131.375,165.754,-5.000],[0.00000000,0.94190287,-0.33588537,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[126.815,164.327,-5.000],[0.00000000,0.93856351,-0.34510657,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[126.465,164.218,-5.000],[0.00000000,0.93856351,-0.34510657,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
     MoveL [[121.555,162.682,-5.000],[0.00000000,0.93553906,-0.35322326,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[116.595,161.318,-5.000],[0.00000000,0.93244442,-0.36131345,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[116.239,161.220,-5.000],[0.00000000,0.93244442,-0.36131345,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
     MoveL [[110.924,159.758,-5.000],[0.00000000,0.92963895,-0.36847173,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[105.566,158.459,-5.000],[0.00000000,0.92677853,-0.37560824,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
-    MoveL [[105.206,158.372,-5.000],[0.00000000,0.92677853,-0.37560824,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
     MoveL [[99.488,156.987,-5.000],[0.00000000,0.92418087,-0.38195513,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[93.734,155.759,-5.000],[0.00000000,0.92153974,-0.38828405,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
-    MoveL [[93.121,155.628,-5.000],[0.00000000,0.92153974,-0.38828405,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
     MoveL [[87.253,154.375,-5.000],[0.00000000,0.91913588,-0.39394065,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[81.356,153.268,-5.000],[0.00000000,0.91669730,-0.39958237,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
-    MoveL [[80.121,153.036,-5.000],[0.00000000,0.91669730,-0.39958237,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
     MoveL [[74.225,151.928,-5.000],[0.00000000,0.91447223,-0.40464867,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[68.305,150.951,-5.000],[0.00000000,0.91221916,-0.40970259,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[66.326,150.624,-5.000],[0.00000000,0.91221916,-0.40970259,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[60.407,149.647,-5.000],[0.00000000,0.91015794,-0.41426143,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[54.468,148.789,-5.000],[0.00000000,0.90807393,-0.41880990,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[51.741,148.395,-5.000],[0.00000000,0.90807393,-0.41880990,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[45.803,147.536,-5.000],[0.00000000,0.90709820,-0.42091907,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[40.562,146.829,-5.000],[0.00000000,0.90623420,-0.42277603,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[39.857,146.733,-4.555],[0.00000000,0.90611756,-0.42302597,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
+    MoveL [[40.562,146.829,-5.000],[0.00000000,0.90670854,-0.42175778,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[32.634,145.758,0.000],[0.00000000,0.90611756,-0.42302597,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[32.634,145.758,5.000],[0.00000000,0.90611756,-0.42302597,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[32.634,145.758,6.000],[0.00000000,0.90611756,-0.42302597,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -3995,38 +2564,18 @@ MODULE Bristle_P002
     MoveL [[172.736,100.788,6.000],[0.00000000,0.98055398,0.19624957,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[172.736,100.788,5.000],[0.00000000,0.98055398,0.19624957,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[172.736,100.788,0.000],[0.00000000,0.98055398,0.19624957,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[171.518,93.603,-4.555],[0.00000000,0.98055398,0.19624957,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[171.399,92.901,-5.000],[0.00000000,0.98063320,0.19585334,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
+    MoveL [[171.399,92.901,-5.000],[0.00000000,0.98095418,0.19423930,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[170.516,87.687,-5.000],[0.00000000,0.98121644,0.19291009,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[169.432,81.786,-5.000],[0.00000000,0.98186752,0.18956838,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_27, tBrush \WObj:=wCanvas;
-    MoveL [[169.333,81.247,-5.000],[0.00000000,0.98186752,0.18956838,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_27, tBrush \WObj:=wCanvas;
     MoveL [[168.250,75.345,-5.000],[0.00000000,0.98322800,0.18238067,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[166.995,69.478,-5.000],[0.00000000,0.98453585,0.17518319,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
-    MoveL [[166.939,69.218,-5.000],[0.00000000,0.98453585,0.17518319,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
     MoveL [[165.737,63.599,-5.000],[0.00000000,0.98591811,0.16722880,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[164.354,58.022,-5.000],[0.00000000,0.98723611,0.15926351,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
-    MoveL [[164.293,57.779,-5.000],[0.00000000,0.98723611,0.15926351,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
     MoveL [[162.971,52.445,-5.000],[0.00000000,0.98861993,0.15043483,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[161.458,47.162,-5.000],[0.00000000,0.98992479,0.14159414,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[161.392,46.931,-5.000],[0.00000000,0.98992479,0.14159414,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
     MoveL [[159.946,41.878,-5.000],[0.00000000,0.99128050,0.13176865,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[158.300,36.887,-5.000],[0.00000000,0.99253868,0.12193020,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
-    MoveL [[158.229,36.671,-5.000],[0.00000000,0.99253868,0.12193020,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
     MoveL [[156.654,31.895,-5.000],[0.00000000,0.99382373,0.11097024,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[154.870,27.193,-5.000],[0.00000000,0.99498776,0.09999676,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
-    MoveL [[154.794,26.995,-5.000],[0.00000000,0.99498776,0.09999676,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
     MoveL [[153.086,22.491,-5.000],[0.00000000,0.99614245,0.08775092,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[151.157,18.077,-5.000],[0.00000000,0.99714642,0.07549181,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[150.164,15.802,-5.000],[0.00000000,0.99714642,0.07549181,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[149.229,13.663,-5.000],[0.00000000,0.99786057,0.06537798,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[148.209,11.564,-5.000],[0.00000000,0.99847214,0.05525744,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[148.188,11.522,-5.000],[0.00000000,0.99847214,0.05525744,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[147.189,9.464,-5.000],[0.00000000,0.99884629,0.04802166,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[146.129,7.437,-5.000],[0.00000000,0.99916801,0.04078336,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[146.109,7.398,-5.000],[0.00000000,0.99916801,0.04078336,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[145.925,7.046,-5.000],[0.00000000,0.99922225,0.03943209,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[145.925,7.046,-5.000],[0.00000000,0.99923350,0.03914594,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[145.070,5.410,-3.846],[0.00000000,0.99945086,0.03313575,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[143.971,3.454,-2.444],[0.00000000,0.99967517,0.02548620,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
     MoveL [[143.281,2.225,-1.563],[0.00000000,0.99967517,0.02548620,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_49, tBrush \WObj:=wCanvas;
     MoveL [[142.872,1.498,-1.042],[0.00000000,0.99995352,0.00964113,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_49, tBrush \WObj:=wCanvas;
     MoveL [[142.419,0.799,-0.521],[0.00000000,0.99998074,-0.00620637,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_49, tBrush \WObj:=wCanvas;
@@ -4039,44 +2588,20 @@ MODULE Bristle_P002
     MoveL [[164.451,107.703,6.000],[0.00000000,0.98055398,0.19624957,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[164.451,107.703,5.000],[0.00000000,0.98055398,0.19624957,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[164.451,107.703,0.000],[0.00000000,0.98055398,0.19624957,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[163.114,99.816,-5.000],[0.00000000,0.98055398,0.19624957,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[162.325,95.161,-5.000],[0.00000000,0.98055398,0.19624957,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[163.114,99.816,-5.000],[0.00000000,0.98083832,0.19482351,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[161.322,89.246,-5.000],[0.00000000,0.98121611,0.19291177,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[160.239,83.344,-5.000],[0.00000000,0.98186687,0.18957173,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_21, tBrush \WObj:=wCanvas;
-    MoveL [[160.162,82.926,-5.000],[0.00000000,0.98186687,0.18957173,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_21, tBrush \WObj:=wCanvas;
     MoveL [[159.103,77.159,-5.000],[0.00000000,0.98322728,0.18238454,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[157.877,71.426,-5.000],[0.00000000,0.98453507,0.17518759,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[157.819,71.157,-5.000],[0.00000000,0.98453507,0.17518759,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
     MoveL [[156.650,65.693,-5.000],[0.00000000,0.98591725,0.16723388,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[155.305,60.270,-5.000],[0.00000000,0.98723518,0.15926929,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
-    MoveL [[155.241,60.010,-5.000],[0.00000000,0.98723518,0.15926929,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
     MoveL [[153.960,54.847,-5.000],[0.00000000,0.98861891,0.15044153,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[152.496,49.732,-5.000],[0.00000000,0.98992370,0.14160177,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
-    MoveL [[152.425,49.483,-5.000],[0.00000000,0.98992370,0.14160177,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
     MoveL [[151.032,44.617,-5.000],[0.00000000,0.99127932,0.13177750,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[149.447,39.811,-5.000],[0.00000000,0.99253744,0.12194027,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[149.369,39.574,-5.000],[0.00000000,0.99253744,0.12194027,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
     MoveL [[147.863,35.004,-5.000],[0.00000000,0.99382243,0.11098191,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[146.156,30.505,-5.000],[0.00000000,0.99498643,0.10001003,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[146.071,30.283,-5.000],[0.00000000,0.99498643,0.10001003,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
     MoveL [[144.449,26.006,-5.000],[0.00000000,0.99614110,0.08776624,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[142.618,21.814,-5.000],[0.00000000,0.99714511,0.07550918,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[141.668,19.641,-5.000],[0.00000000,0.99714511,0.07550918,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[140.787,17.622,-5.000],[0.00000000,0.99785983,0.06538931,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[139.824,15.641,-5.000],[0.00000000,0.99847185,0.05526272,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[139.800,15.592,-5.000],[0.00000000,0.99847185,0.05526272,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
     MoveL [[138.861,13.660,-5.000],[0.00000000,0.99884602,0.04802729,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[137.866,11.756,-5.000],[0.00000000,0.99916777,0.04078934,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[137.842,11.709,-5.000],[0.00000000,0.99916777,0.04078934,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
     MoveL [[136.871,9.851,-5.000],[0.00000000,0.99945065,0.03314211,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[135.844,8.023,-5.000],[0.00000000,0.99967500,0.02549294,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[135.820,7.980,-5.000],[0.00000000,0.99967500,0.02549294,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[135.213,6.901,-5.000],[0.00000000,0.99978762,0.02060841,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_48, tBrush \WObj:=wCanvas;
+    MoveL [[135.213,6.901,-5.000],[0.00000000,0.99979088,0.02045007,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_48, tBrush \WObj:=wCanvas;
     MoveL [[134.817,6.196,-4.494],[0.00000000,0.99984834,0.01741523,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_48, tBrush \WObj:=wCanvas;
-    MoveL [[133.757,4.445,-3.215],[0.00000000,0.99995641,0.00933639,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_29, tBrush \WObj:=wCanvas;
-    MoveL [[133.500,4.019,-2.904],[0.00000000,0.99995641,0.00933639,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_29, tBrush \WObj:=wCanvas;
-    MoveL [[132.697,2.694,-1.936],[0.00000000,0.99999965,0.00083813,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_91, tBrush \WObj:=wCanvas;
-    MoveL [[131.851,1.397,-0.968],[0.00000000,0.99997066,-0.00766019,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_91, tBrush \WObj:=wCanvas;
+    MoveL [[132.697,2.694,-1.936],[0.00000000,0.99999965,0.00083813,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[131.004,0.100,0.000],[0.00000000,0.99997066,-0.00766019,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[131.004,0.100,5.000],[0.00000000,0.99997066,-0.00766019,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[131.004,0.100,6.000],[0.00000000,0.99997066,-0.00766019,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -4086,43 +2611,20 @@ MODULE Bristle_P002
     MoveL [[155.257,109.262,6.000],[0.00000000,0.98055398,0.19624957,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[155.257,109.262,5.000],[0.00000000,0.98055398,0.19624957,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[155.257,109.262,0.000],[0.00000000,0.98055398,0.19624957,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[153.920,101.374,-5.000],[0.00000000,0.98055398,0.19624957,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[153.131,96.720,-5.000],[0.00000000,0.98055398,0.19624957,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[153.920,101.374,-5.000],[0.00000000,0.98083817,0.19482425,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[152.128,90.804,-5.000],[0.00000000,0.98121576,0.19291352,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[151.045,84.903,-5.000],[0.00000000,0.98186620,0.18957523,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[150.989,84.599,-5.000],[0.00000000,0.98186620,0.18957523,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
     MoveL [[149.957,78.973,-5.000],[0.00000000,0.98322653,0.18238859,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[148.760,73.381,-5.000],[0.00000000,0.98453425,0.17519220,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[148.699,73.097,-5.000],[0.00000000,0.98453425,0.17519220,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
     MoveL [[147.564,67.788,-5.000],[0.00000000,0.98591634,0.16723925,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[146.257,62.518,-5.000],[0.00000000,0.98723419,0.15927540,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[146.188,62.241,-5.000],[0.00000000,0.98723419,0.15927540,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
     MoveL [[144.950,57.248,-5.000],[0.00000000,0.98861782,0.15044866,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[143.534,52.302,-5.000],[0.00000000,0.98992254,0.14160991,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[143.458,52.034,-5.000],[0.00000000,0.98992254,0.14160991,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
     MoveL [[142.118,47.356,-5.000],[0.00000000,0.99127806,0.13178700,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[140.595,42.735,-5.000],[0.00000000,0.99253610,0.12195114,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[140.510,42.477,-5.000],[0.00000000,0.99253610,0.12195114,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
     MoveL [[139.071,38.114,-5.000],[0.00000000,0.99382101,0.11099460,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[137.442,33.818,-5.000],[0.00000000,0.99498497,0.10002455,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
-    MoveL [[137.348,33.572,-5.000],[0.00000000,0.99498497,0.10002455,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
     MoveL [[135.812,29.522,-5.000],[0.00000000,0.99613961,0.08778316,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[134.078,25.551,-5.000],[0.00000000,0.99714364,0.07552850,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[133.173,23.479,-5.000],[0.00000000,0.99714364,0.07552850,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[132.344,21.581,-5.000],[0.00000000,0.99785900,0.06540195,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[131.439,19.718,-5.000],[0.00000000,0.99847152,0.05526866,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[131.412,19.663,-5.000],[0.00000000,0.99847152,0.05526866,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
     MoveL [[130.533,17.855,-5.000],[0.00000000,0.99884572,0.04803366,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[129.603,16.074,-5.000],[0.00000000,0.99916749,0.04079614,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[129.575,16.021,-5.000],[0.00000000,0.99916749,0.04079614,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[128.672,14.293,-5.000],[0.00000000,0.99945041,0.03314938,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_97, tBrush \WObj:=wCanvas;
-    MoveL [[127.717,12.593,-5.000],[0.00000000,0.99967480,0.02550069,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[127.689,12.542,-5.000],[0.00000000,0.99967480,0.02550069,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[126.762,10.893,-5.000],[0.00000000,0.99984820,0.01742349,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_95, tBrush \WObj:=wCanvas;
-    MoveL [[125.782,9.275,-5.000],[0.00000000,0.99995633,0.00934516,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_95, tBrush \WObj:=wCanvas;
+    MoveL [[128.672,14.293,-5.000],[0.00000000,0.99945041,0.03314938,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[126.762,10.893,-5.000],[0.00000000,0.99984820,0.01742349,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[124.803,7.656,-5.000],[0.00000000,0.99999333,0.00365227,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_48, tBrush \WObj:=wCanvas;
-    MoveL [[124.288,6.848,-5.000],[0.00000000,0.99999970,0.00076916,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_48, tBrush \WObj:=wCanvas;
-    MoveL [[123.786,6.060,-4.416],[0.00000000,0.99999792,-0.00204073,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_55, tBrush \WObj:=wCanvas;
+    MoveL [[124.288,6.848,-5.000],[0.00000000,0.99999537,0.00304339,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_48, tBrush \WObj:=wCanvas;
     MoveL [[119.991,0.100,0.000],[0.00000000,0.99999792,-0.00204073,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[119.991,0.100,5.000],[0.00000000,0.99999792,-0.00204073,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[119.991,0.100,6.000],[0.00000000,0.99999792,-0.00204073,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -4132,43 +2634,20 @@ MODULE Bristle_P002
     MoveL [[145.155,105.464,6.000],[0.00000000,0.98055398,0.19624957,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[145.155,105.464,5.000],[0.00000000,0.98055398,0.19624957,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[145.155,105.464,0.000],[0.00000000,0.98055398,0.19624957,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[143.918,98.164,-4.627],[0.00000000,0.98055398,0.19624957,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
-    MoveL [[143.818,97.576,-5.000],[0.00000000,0.98062152,0.19591178,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
+    MoveL [[143.818,97.576,-5.000],[0.00000000,0.98095355,0.19424246,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[142.934,92.363,-5.000],[0.00000000,0.98121541,0.19291534,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[141.872,86.575,-5.000],[0.00000000,0.98186549,0.18957888,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[141.817,86.272,-5.000],[0.00000000,0.98186549,0.18957888,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
     MoveL [[140.810,80.788,-5.000],[0.00000000,0.98322574,0.18239284,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[139.643,75.335,-5.000],[0.00000000,0.98453339,0.17519704,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[139.580,75.036,-5.000],[0.00000000,0.98453339,0.17519704,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
     MoveL [[138.477,69.882,-5.000],[0.00000000,0.98591538,0.16724491,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[137.208,64.766,-5.000],[0.00000000,0.98723315,0.15928188,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[137.136,64.473,-5.000],[0.00000000,0.98723315,0.15928188,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
     MoveL [[135.940,59.650,-5.000],[0.00000000,0.98861667,0.15045626,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[134.572,54.872,-5.000],[0.00000000,0.98992129,0.14161862,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[134.490,54.586,-5.000],[0.00000000,0.98992129,0.14161862,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
     MoveL [[133.205,50.095,-5.000],[0.00000000,0.99127669,0.13179725,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[131.743,45.659,-5.000],[0.00000000,0.99253466,0.12196292,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[131.651,45.380,-5.000],[0.00000000,0.99253466,0.12196292,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
     MoveL [[130.280,41.223,-5.000],[0.00000000,0.99381946,0.11100847,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[128.728,37.130,-5.000],[0.00000000,0.99498336,0.10004052,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[128.626,36.861,-5.000],[0.00000000,0.99498336,0.10004052,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
     MoveL [[127.175,33.037,-5.000],[0.00000000,0.99613795,0.08780195,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[125.538,29.288,-5.000],[0.00000000,0.99714201,0.07555011,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[124.677,27.318,-5.000],[0.00000000,0.99714201,0.07555011,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_97, tBrush \WObj:=wCanvas;
-    MoveL [[123.901,25.540,-5.000],[0.00000000,0.99785807,0.06541614,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_97, tBrush \WObj:=wCanvas;
-    MoveL [[123.053,23.796,-5.000],[0.00000000,0.99847115,0.05527542,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[123.023,23.734,-5.000],[0.00000000,0.99847115,0.05527542,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[122.205,22.051,-5.000],[0.00000000,0.99884537,0.04804095,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_94, tBrush \WObj:=wCanvas;
-    MoveL [[121.339,20.393,-5.000],[0.00000000,0.99916717,0.04080395,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[121.308,20.333,-5.000],[0.00000000,0.99916717,0.04080395,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[120.473,18.734,-5.000],[0.00000000,0.99945013,0.03315779,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
-    MoveL [[119.590,17.162,-5.000],[0.00000000,0.99967457,0.02550969,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[119.557,17.105,-5.000],[0.00000000,0.99967457,0.02550969,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[118.706,15.590,-5.000],[0.00000000,0.99984803,0.01743316,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_87, tBrush \WObj:=wCanvas;
-    MoveL [[117.807,14.104,-5.000],[0.00000000,0.99995624,0.00935549,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_87, tBrush \WObj:=wCanvas;
-    MoveL [[116.908,12.618,-5.000],[0.00000000,0.99998678,0.00514249,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_87, tBrush \WObj:=wCanvas;
-    MoveL [[115.983,11.147,-5.000],[0.00000000,0.99999957,0.00092940,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_87, tBrush \WObj:=wCanvas;
-    MoveL [[114.094,8.141,-5.000],[0.00000000,0.99999957,0.00092940,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[123.901,25.540,-5.000],[0.00000000,0.99785807,0.06541614,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[122.205,22.051,-5.000],[0.00000000,0.99884537,0.04804095,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[120.473,18.734,-5.000],[0.00000000,0.99945013,0.03315779,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[118.706,15.590,-5.000],[0.00000000,0.99984803,0.01743316,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[116.908,12.618,-5.000],[0.00000000,0.99998678,0.00514249,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[114.094,8.141,-5.000],[0.00000000,0.99999399,0.00346591,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[109.837,1.368,0.000],[0.00000000,0.99999957,0.00092940,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[109.837,1.368,5.000],[0.00000000,0.99999957,0.00092940,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[109.837,1.368,6.000],[0.00000000,0.99999957,0.00092940,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -4183,35 +2662,16 @@ MODULE Bristle_P002
     MoveL [[61.478,5.936,-5.000],[0.00000000,0.81744524,-0.57600632,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_27, tBrush \WObj:=wCanvas;
     MoveL [[59.970,7.797,-5.000],[0.00000000,0.80261938,-0.59649152,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[58.177,10.010,-5.000],[0.00000000,0.80121971,-0.59837026,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[56.308,12.160,-5.000],[0.00000000,0.79982352,-0.60023524,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[56.288,12.183,-5.000],[0.00000000,0.79975159,-0.60033108,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[54.399,14.356,-5.000],[0.00000000,0.79811626,-0.60250348,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[52.437,16.463,-5.000],[0.00000000,0.79647848,-0.60466688,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[52.415,16.488,-5.000],[0.00000000,0.79639936,-0.60477107,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[50.430,18.619,-5.000],[0.00000000,0.79449151,-0.60727526,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[48.375,20.684,-5.000],[0.00000000,0.79257290,-0.60977718,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[48.350,20.709,-5.000],[0.00000000,0.79248628,-0.60988974,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[46.270,22.798,-5.000],[0.00000000,0.79026425,-0.61276619,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[44.123,24.819,-5.000],[0.00000000,0.78802005,-0.61564957,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[44.095,24.845,-5.000],[0.00000000,0.78792547,-0.61577062,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[41.921,26.891,-5.000],[0.00000000,0.78534092,-0.61906351,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[39.682,28.867,-5.000],[0.00000000,0.78271861,-0.62237575,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[39.651,28.894,-5.000],[0.00000000,0.78261541,-0.62250551,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[37.382,30.896,-5.000],[0.00000000,0.77961053,-0.62626465,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[35.052,32.827,-5.000],[0.00000000,0.77654656,-0.63005987,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[35.019,32.854,-5.000],[0.00000000,0.77643385,-0.63019875,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[32.656,34.812,-5.000],[0.00000000,0.77293725,-0.63448247,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[30.235,36.697,-5.000],[0.00000000,0.76935208,-0.63882500,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[30.200,36.725,-5.000],[0.00000000,0.76922863,-0.63897364,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[27.744,38.637,-5.000],[0.00000000,0.76514905,-0.64385319,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[25.232,40.477,-5.000],[0.00000000,0.76093934,-0.64882302,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[25.195,40.504,-5.000],[0.00000000,0.76080346,-0.64898236,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[22.646,42.371,-5.000],[0.00000000,0.75601959,-0.65454898,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[20.045,44.164,-5.000],[0.00000000,0.75104528,-0.66025070,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[20.005,44.191,-5.000],[0.00000000,0.75089450,-0.66042218,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[17.364,46.012,-5.000],[0.00000000,0.74749437,-0.66426814,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[14.650,47.722,-5.000],[0.00000000,0.74393244,-0.66825484,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[11.911,49.447,-5.000],[0.00000000,0.73281648,-0.68042635,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[13.268,48.593,-5.000],[0.00000000,0.73491389,-0.67816043,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[9.171,51.173,-5.000],[0.00000000,0.72096723,-0.69296916,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[7.183,52.426,-5.000],[0.00000000,0.72278594,-0.69107198,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_65, tBrush \WObj:=wCanvas;
     MoveL [[6.252,53.012,-4.313],[0.00000000,0.72350809,-0.69031590,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_65, tBrush \WObj:=wCanvas;
@@ -4225,45 +2685,20 @@ MODULE Bristle_P002
     MoveL [[59.483,0.100,6.000],[0.00000000,0.83610943,-0.54856269,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[59.483,0.100,5.000],[0.00000000,0.83610943,-0.54856269,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[59.483,0.100,0.000],[0.00000000,0.83610943,-0.54856269,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[58.619,0.981,-0.771],[0.00000000,0.83610943,-0.54856269,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
-    MoveL [[57.754,1.861,-1.542],[0.00000000,0.83062126,-0.55683779,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
-    MoveL [[56.926,2.776,-2.314],[0.00000000,0.82227213,-0.56909449,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
-    MoveL [[55.912,3.894,-3.257],[0.00000000,0.81883079,-0.57403497,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_89, tBrush \WObj:=wCanvas;
+    MoveL [[57.754,1.861,-1.542],[0.00000000,0.83062126,-0.55683779,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[54.070,5.927,-4.971],[0.00000000,0.81739448,-0.57607835,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[54.038,5.959,-5.000],[0.00000000,0.81737103,-0.57611162,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[52.160,7.895,-5.000],[0.00000000,0.81595525,-0.57811507,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[52.140,7.915,-5.000],[0.00000000,0.81589137,-0.57820522,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[54.038,5.959,-5.000],[0.00000000,0.81736946,-0.57611385,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
     MoveL [[50.211,9.903,-5.000],[0.00000000,0.81422223,-0.58055332,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[48.216,11.826,-5.000],[0.00000000,0.81254534,-0.58289799,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[48.194,11.847,-5.000],[0.00000000,0.81247340,-0.58299826,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[46.178,13.791,-5.000],[0.00000000,0.81053582,-0.58568906,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[44.098,15.667,-5.000],[0.00000000,0.80858332,-0.58838169,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[44.074,15.690,-5.000],[0.00000000,0.80850298,-0.58849208,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[41.970,17.588,-5.000],[0.00000000,0.80625654,-0.59156606,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[39.807,19.419,-5.000],[0.00000000,0.80398494,-0.59464966,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[39.780,19.442,-5.000],[0.00000000,0.80389571,-0.59477028,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[37.589,21.295,-5.000],[0.00000000,0.80129328,-0.59827175,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[35.342,23.079,-5.000],[0.00000000,0.79865135,-0.60179400,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[35.312,23.103,-5.000],[0.00000000,0.79855259,-0.60192505,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[33.034,24.911,-5.000],[0.00000000,0.79553760,-0.60590422,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[30.703,26.649,-5.000],[0.00000000,0.79246316,-0.60991978,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[30.670,26.673,-5.000],[0.00000000,0.79235396,-0.61006164,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[28.307,28.436,-5.000],[0.00000000,0.78885641,-0.61457755,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[25.892,30.127,-5.000],[0.00000000,0.78527143,-0.61915167,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[25.856,30.152,-5.000],[0.00000000,0.78515054,-0.61930495,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[23.406,31.868,-5.000],[0.00000000,0.78108077,-0.62443001,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[20.907,33.513,-5.000],[0.00000000,0.77688372,-0.62964409,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[20.869,33.538,-5.000],[0.00000000,0.77674942,-0.62980976,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[18.333,35.208,-5.000],[0.00000000,0.77198807,-0.63563702,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[15.751,36.807,-5.000],[0.00000000,0.76704119,-0.64159786,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[15.711,36.832,-5.000],[0.00000000,0.76689098,-0.64177739,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[13.088,38.455,-5.000],[0.00000000,0.76340633,-0.64591856,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[10.403,39.972,-5.000],[0.00000000,0.75976904,-0.65019306,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[7.099,41.838,-5.000],[0.00000000,0.74649913,-0.66538639,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[5.079,42.979,-3.550],[0.00000000,0.73785414,-0.67496019,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[3.060,44.120,-2.101],[0.00000000,0.72874236,-0.68478798,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_66, tBrush \WObj:=wCanvas;
-    MoveL [[2.084,44.671,-1.401],[0.00000000,0.72944329,-0.68404129,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_66, tBrush \WObj:=wCanvas;
-    MoveL [[1.092,45.191,-0.700],[0.00000000,0.73468843,-0.67840468,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_66, tBrush \WObj:=wCanvas;
+    MoveL [[7.099,41.838,-5.000],[0.00000000,0.74623876,-0.66567838,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[2.084,44.671,-1.401],[0.00000000,0.72944329,-0.68404129,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[0.100,45.712,0.000],[0.00000000,0.73468843,-0.67840468,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[0.100,45.712,5.000],[0.00000000,0.73468843,-0.67840468,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[0.100,45.712,6.000],[0.00000000,0.73468843,-0.67840468,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -4273,39 +2708,19 @@ MODULE Bristle_P002
     MoveL [[51.845,0.100,6.000],[0.00000000,0.84311420,-0.53773455,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[51.845,0.100,5.000],[0.00000000,0.84311420,-0.53773455,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[51.845,0.100,0.000],[0.00000000,0.84311420,-0.53773455,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[50.904,0.972,-0.802],[0.00000000,0.84016001,-0.54233861,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_76, tBrush \WObj:=wCanvas;
-    MoveL [[49.963,1.843,-1.603],[0.00000000,0.83794190,-0.54575944,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_76, tBrush \WObj:=wCanvas;
-    MoveL [[49.017,2.709,-2.405],[0.00000000,0.83580132,-0.54903202,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_76, tBrush \WObj:=wCanvas;
-    MoveL [[47.993,3.647,-3.273],[0.00000000,0.83260422,-0.55386841,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_82, tBrush \WObj:=wCanvas;
+    MoveL [[49.963,1.843,-1.603],[0.00000000,0.83794190,-0.54575944,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[46.023,5.451,-4.942],[0.00000000,0.83091978,-0.55639223,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_05, tBrush \WObj:=wCanvas;
-    MoveL [[45.953,5.511,-5.000],[0.00000000,0.83086223,-0.55647817,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_05, tBrush \WObj:=wCanvas;
-    MoveL [[43.995,7.189,-5.000],[0.00000000,0.82922180,-0.55891968,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[43.974,7.206,-5.000],[0.00000000,0.82915776,-0.55901467,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[45.953,5.511,-5.000],[0.00000000,0.83085886,-0.55648320,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_05, tBrush \WObj:=wCanvas;
     MoveL [[41.925,8.962,-5.000],[0.00000000,0.82720656,-0.56189795,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[39.821,10.651,-5.000],[0.00000000,0.82523569,-0.56478851,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[39.798,10.670,-5.000],[0.00000000,0.82516243,-0.56489553,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[37.670,12.378,-5.000],[0.00000000,0.82290547,-0.56817831,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[35.491,14.019,-5.000],[0.00000000,0.82061973,-0.57147464,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[35.464,14.039,-5.000],[0.00000000,0.82053675,-0.57159377,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[33.258,15.699,-5.000],[0.00000000,0.81792837,-0.57532007,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[31.002,17.292,-5.000],[0.00000000,0.81527809,-0.57906963,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[30.972,17.313,-5.000],[0.00000000,0.81518471,-0.57920107,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[28.686,18.926,-5.000],[0.00000000,0.81216992,-0.58342097,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[26.354,20.471,-5.000],[0.00000000,0.80909456,-0.58767848,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[26.322,20.493,-5.000],[0.00000000,0.80898987,-0.58782259,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[23.957,22.059,-5.000],[0.00000000,0.80550032,-0.59259533,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[21.548,23.557,-5.000],[0.00000000,0.80192371,-0.59742645,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[21.512,23.579,-5.000],[0.00000000,0.80180645,-0.59758382,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[19.068,25.098,-5.000],[0.00000000,0.79775441,-0.60298250,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[16.582,26.549,-5.000],[0.00000000,0.79357718,-0.60846961,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[16.544,26.572,-5.000],[0.00000000,0.79344558,-0.60864119,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[14.020,28.045,-5.000],[0.00000000,0.78871404,-0.61476024,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[11.457,29.449,-5.000],[0.00000000,0.78380112,-0.62101192,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[11.416,29.472,-5.000],[0.00000000,0.78365266,-0.62119925,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[8.812,30.899,-5.000],[0.00000000,0.77936310,-0.62657255,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
-    MoveL [[7.244,31.689,-5.000],[0.00000000,0.77672961,-0.62983419,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_71, tBrush \WObj:=wCanvas;
-    MoveL [[6.161,32.235,-4.242],[0.00000000,0.77482469,-0.63217616,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_71, tBrush \WObj:=wCanvas;
-    MoveL [[3.130,33.763,-2.121],[0.00000000,0.76275507,-0.64668749,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[7.244,31.689,-5.000],[0.00000000,0.77449753,-0.63257693,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
+    MoveL [[3.672,33.490,-2.500],[0.00000000,0.76270303,-0.64674887,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[0.100,35.291,0.000],[0.00000000,0.74973253,-0.66174098,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[0.100,35.291,5.000],[0.00000000,0.74973253,-0.66174098,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[0.100,35.291,6.000],[0.00000000,0.74973253,-0.66174098,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -4315,35 +2730,17 @@ MODULE Bristle_P002
     MoveL [[43.074,0.100,6.000],[0.00000000,0.86069950,-0.50911331,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[43.074,0.100,5.000],[0.00000000,0.86069950,-0.50911331,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[43.074,0.100,0.000],[0.00000000,0.86069950,-0.50911331,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[42.454,0.549,-0.478],[0.00000000,0.85892997,-0.51209307,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
-    MoveL [[41.835,0.998,-0.956],[0.00000000,0.85473485,-0.51906486,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
-    MoveL [[41.224,1.458,-1.435],[0.00000000,0.85056319,-0.52587286,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_45, tBrush \WObj:=wCanvas;
-    MoveL [[39.754,2.566,-2.585],[0.00000000,0.84630640,-0.53269642,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[41.835,0.998,-0.956],[0.00000000,0.85473485,-0.51906486,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
     MoveL [[37.673,4.133,-4.213],[0.00000000,0.84436218,-0.53577281,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_74, tBrush \WObj:=wCanvas;
-    MoveL [[36.644,4.859,-5.000],[0.00000000,0.84342189,-0.53725182,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_67, tBrush \WObj:=wCanvas;
-    MoveL [[35.544,5.635,-5.000],[0.00000000,0.84239311,-0.53886348,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[35.522,5.651,-5.000],[0.00000000,0.84232769,-0.53896573,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[36.644,4.859,-5.000],[0.00000000,0.84337320,-0.53732824,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_74, tBrush \WObj:=wCanvas;
     MoveL [[33.371,7.168,-5.000],[0.00000000,0.84007860,-0.54246469,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[31.174,8.619,-5.000],[0.00000000,0.83779655,-0.54598254,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[31.148,8.636,-5.000],[0.00000000,0.83772069,-0.54609894,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[28.926,10.103,-5.000],[0.00000000,0.83512275,-0.55006362,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[26.661,11.504,-5.000],[0.00000000,0.83247981,-0.55405538,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[26.632,11.522,-5.000],[0.00000000,0.83239281,-0.55418608,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[24.339,12.941,-5.000],[0.00000000,0.82939281,-0.55866589,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[22.005,14.293,-5.000],[0.00000000,0.82633035,-0.56318571,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[21.973,14.312,-5.000],[0.00000000,0.82623127,-0.56333107,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[19.607,15.682,-5.000],[0.00000000,0.82276285,-0.56838481,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[17.204,16.987,-5.000],[0.00000000,0.81920685,-0.57349816,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[17.169,17.006,-5.000],[0.00000000,0.81909440,-0.57365875,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[14.730,18.329,-5.000],[0.00000000,0.81507208,-0.57935957,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[12.257,19.586,-5.000],[0.00000000,0.81092566,-0.58514918,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[12.219,19.605,-5.000],[0.00000000,0.81079807,-0.58532597,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[9.707,20.882,-5.000],[0.00000000,0.80610751,-0.59176911,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[7.383,21.988,-5.000],[0.00000000,0.80167321,-0.59776255,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[7.163,22.092,-4.848],[0.00000000,0.80123873,-0.59834479,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[6.725,22.301,-4.545],[0.00000000,0.79969178,-0.60041074,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_29, tBrush \WObj:=wCanvas;
+    MoveL [[7.383,21.988,-5.000],[0.00000000,0.80183242,-0.59754897,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[4.536,23.342,-3.030],[0.00000000,0.79619734,-0.60503702,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[2.318,24.319,-1.515],[0.00000000,0.79247422,-0.60990542,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[0.100,25.296,0.000],[0.00000000,0.78390138,-0.62088536,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[0.100,25.296,5.000],[0.00000000,0.78390138,-0.62088536,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[0.100,25.296,6.000],[0.00000000,0.78390138,-0.62088536,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -4353,29 +2750,15 @@ MODULE Bristle_P002
     MoveL [[2.506,29.016,6.000],[0.00000000,0.90441588,-0.42665198,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[2.506,29.016,5.000],[0.00000000,0.90441588,-0.42665198,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[2.506,29.016,0.000],[0.00000000,0.90441588,-0.42665198,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[6.747,27.924,-2.737],[0.00000000,0.90441588,-0.42665198,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[10.253,27.022,-5.000],[0.00000000,0.90474672,-0.42594997,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[10.253,27.022,-5.000],[0.00000000,0.90478136,-0.42587637,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[10.988,26.833,-5.000],[0.00000000,0.90481600,-0.42580277,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[15.234,25.757,-5.000],[0.00000000,0.90521533,-0.42495319,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[18.853,24.841,-5.000],[0.00000000,0.90521533,-0.42495319,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[24.669,23.367,-5.000],[0.00000000,0.90606678,-0.42313472,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[30.497,21.940,-5.000],[0.00000000,0.90691458,-0.42131455,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
-    MoveL [[31.949,21.585,-5.000],[0.00000000,0.90691458,-0.42131455,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
     MoveL [[37.777,20.158,-5.000],[0.00000000,0.90784051,-0.41931565,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[43.617,18.783,-5.000],[0.00000000,0.90876203,-0.41731472,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_44, tBrush \WObj:=wCanvas;
-    MoveL [[44.473,18.581,-5.000],[0.00000000,0.90876203,-0.41731472,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_44, tBrush \WObj:=wCanvas;
     MoveL [[50.314,17.206,-5.000],[0.00000000,0.90977234,-0.41510755,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[56.167,15.887,-5.000],[0.00000000,0.91077730,-0.41289795,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_22, tBrush \WObj:=wCanvas;
-    MoveL [[56.595,15.791,-5.000],[0.00000000,0.91077730,-0.41289795,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_22, tBrush \WObj:=wCanvas;
     MoveL [[62.280,14.510,-5.000],[0.00000000,0.91188367,-0.41044875,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[67.978,13.291,-5.000],[0.00000000,0.91298345,-0.40799659,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[68.275,13.227,-5.000],[0.00000000,0.91298345,-0.40799659,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
     MoveL [[73.676,12.071,-5.000],[0.00000000,0.91419969,-0.40526402,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[79.090,10.980,-5.000],[0.00000000,0.91540775,-0.40252783,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_57, tBrush \WObj:=wCanvas;
-    MoveL [[80.211,10.754,-5.000],[0.00000000,0.91540775,-0.40252783,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_57, tBrush \WObj:=wCanvas;
     MoveL [[84.505,9.889,-5.000],[0.00000000,0.91606070,-0.40103963,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[85.250,9.744,-5.000],[0.00000000,0.91617362,-0.40078161,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[88.803,9.052,-2.737],[0.00000000,0.91671124,-0.39955038,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[85.250,9.744,-5.000],[0.00000000,0.91611717,-0.40091063,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[93.102,8.214,0.000],[0.00000000,0.91671124,-0.39955038,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[93.102,8.214,5.000],[0.00000000,0.91671124,-0.39955038,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[93.102,8.214,6.000],[0.00000000,0.91671124,-0.39955038,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -4385,28 +2768,15 @@ MODULE Bristle_P002
     MoveL [[1.814,36.596,6.000],[0.00000000,0.90441588,-0.42665198,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[1.814,36.596,5.000],[0.00000000,0.90441588,-0.42665198,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[1.814,36.596,0.000],[0.00000000,0.90441588,-0.42665198,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[7.294,35.185,-3.537],[0.00000000,0.90441588,-0.42665198,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[9.561,34.602,-5.000],[0.00000000,0.90458147,-0.42630079,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[9.561,34.602,-5.000],[0.00000000,0.90469875,-0.42605183,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[12.775,33.775,-5.000],[0.00000000,0.90481597,-0.42580285,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[18.261,32.385,-5.000],[0.00000000,0.90521526,-0.42495334,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[20.586,31.796,-5.000],[0.00000000,0.90521526,-0.42495334,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[26.402,30.323,-5.000],[0.00000000,0.90606670,-0.42313489,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[32.230,28.896,-5.000],[0.00000000,0.90691449,-0.42131475,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_72, tBrush \WObj:=wCanvas;
-    MoveL [[33.624,28.555,-5.000],[0.00000000,0.90691449,-0.42131475,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_72, tBrush \WObj:=wCanvas;
     MoveL [[39.452,27.128,-5.000],[0.00000000,0.90784040,-0.41931588,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[45.292,25.753,-5.000],[0.00000000,0.90876191,-0.41731498,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_41, tBrush \WObj:=wCanvas;
-    MoveL [[46.083,25.566,-5.000],[0.00000000,0.90876191,-0.41731498,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_41, tBrush \WObj:=wCanvas;
     MoveL [[51.924,24.191,-5.000],[0.00000000,0.90977220,-0.41510786,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[57.777,22.872,-5.000],[0.00000000,0.91077714,-0.41289830,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[58.173,22.783,-5.000],[0.00000000,0.91077714,-0.41289830,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
     MoveL [[63.818,21.511,-5.000],[0.00000000,0.91188348,-0.41044917,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[69.477,20.300,-5.000],[0.00000000,0.91298324,-0.40799707,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
-    MoveL [[69.779,20.236,-5.000],[0.00000000,0.91298324,-0.40799707,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
     MoveL [[75.135,19.089,-5.000],[0.00000000,0.91419943,-0.40526460,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[80.505,18.007,-5.000],[0.00000000,0.91540745,-0.40252850,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[85.875,16.925,-5.000],[0.00000000,0.91606056,-0.40103997,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[89.132,16.291,-5.000],[0.00000000,0.91645501,-0.40013774,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[91.252,15.878,-3.650],[0.00000000,0.91671124,-0.39955038,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[89.132,16.291,-5.000],[0.00000000,0.91625157,-0.40060336,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[96.985,14.761,0.000],[0.00000000,0.91671124,-0.39955038,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[96.985,14.761,5.000],[0.00000000,0.91671124,-0.39955038,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[96.985,14.761,6.000],[0.00000000,0.91671124,-0.39955038,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -4416,29 +2786,15 @@ MODULE Bristle_P002
     MoveL [[6.079,42.900,6.000],[0.00000000,0.90441588,-0.42665198,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[6.079,42.900,5.000],[0.00000000,0.90441588,-0.42665198,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[6.079,42.900,0.000],[0.00000000,0.90441588,-0.42665198,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[10.320,41.809,-2.737],[0.00000000,0.90441588,-0.42665198,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[13.826,40.906,-5.000],[0.00000000,0.90474666,-0.42595009,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[13.826,40.906,-5.000],[0.00000000,0.90478130,-0.42587651,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[14.562,40.717,-5.000],[0.00000000,0.90481593,-0.42580292,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[18.807,39.642,-5.000],[0.00000000,0.90521519,-0.42495349,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[22.319,38.752,-5.000],[0.00000000,0.90521519,-0.42495349,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[28.135,37.278,-5.000],[0.00000000,0.90606662,-0.42313507,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[33.963,35.851,-5.000],[0.00000000,0.90691439,-0.42131494,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_69, tBrush \WObj:=wCanvas;
-    MoveL [[35.298,35.525,-5.000],[0.00000000,0.90691439,-0.42131494,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_69, tBrush \WObj:=wCanvas;
     MoveL [[41.126,34.098,-5.000],[0.00000000,0.90784029,-0.41931611,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[46.966,32.722,-5.000],[0.00000000,0.90876179,-0.41731524,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_37, tBrush \WObj:=wCanvas;
-    MoveL [[47.694,32.551,-5.000],[0.00000000,0.90876179,-0.41731524,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_37, tBrush \WObj:=wCanvas;
     MoveL [[53.534,31.176,-5.000],[0.00000000,0.90977206,-0.41510817,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[59.387,29.857,-5.000],[0.00000000,0.91077698,-0.41289866,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
-    MoveL [[59.751,29.775,-5.000],[0.00000000,0.91077698,-0.41289866,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
     MoveL [[65.357,28.512,-5.000],[0.00000000,0.91188329,-0.41044959,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[70.976,27.310,-5.000],[0.00000000,0.91298302,-0.40799756,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[71.283,27.244,-5.000],[0.00000000,0.91298302,-0.40799756,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
     MoveL [[76.595,26.107,-5.000],[0.00000000,0.91419918,-0.40526518,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[81.920,25.034,-5.000],[0.00000000,0.91540716,-0.40252918,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_53, tBrush \WObj:=wCanvas;
-    MoveL [[82.952,24.826,-5.000],[0.00000000,0.91540716,-0.40252918,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_53, tBrush \WObj:=wCanvas;
     MoveL [[87.245,23.961,-5.000],[0.00000000,0.91606041,-0.40104031,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[87.990,23.816,-5.000],[0.00000000,0.91617337,-0.40078217,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[91.544,23.124,-2.737],[0.00000000,0.91671124,-0.39955038,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[87.990,23.816,-5.000],[0.00000000,0.91611690,-0.40091124,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[95.843,22.287,0.000],[0.00000000,0.91671124,-0.39955038,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[95.843,22.287,5.000],[0.00000000,0.91671124,-0.39955038,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[95.843,22.287,6.000],[0.00000000,0.91671124,-0.39955038,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -4448,32 +2804,16 @@ MODULE Bristle_P002
     MoveL [[129.267,0.100,6.000],[0.00000000,0.51920874,-0.85464746,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[129.267,0.100,5.000],[0.00000000,0.51920874,-0.85464746,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[129.267,0.100,0.000],[0.00000000,0.51920874,-0.85464746,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[127.256,3.541,-2.491],[0.00000000,0.51920874,-0.85464746,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[125.245,6.982,-4.982],[0.00000000,0.52187163,-0.85302403,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[125.230,7.007,-5.000],[0.00000000,0.52189122,-0.85301205,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
-    MoveL [[123.192,10.397,-5.000],[0.00000000,0.52452945,-0.85139231,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[120.897,14.213,-5.000],[0.00000000,0.52452945,-0.85139231,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[125.230,7.007,-5.000],[0.00000000,0.52189259,-0.85301121,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
     MoveL [[117.806,19.355,-5.000],[0.00000000,0.53214087,-0.84665583,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[114.532,24.383,-5.000],[0.00000000,0.53970953,-0.84185131,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[112.987,26.755,-5.000],[0.00000000,0.53970953,-0.84185131,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[109.713,31.783,-5.000],[0.00000000,0.54679603,-0.83726585,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[106.271,36.697,-5.000],[0.00000000,0.55384357,-0.83262074,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[104.410,39.354,-5.000],[0.00000000,0.55384357,-0.83262074,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[100.968,44.268,-5.000],[0.00000000,0.56044000,-0.82819503,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[97.372,49.071,-5.000],[0.00000000,0.56700107,-0.82371705,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[95.171,52.011,-5.000],[0.00000000,0.56700107,-0.82371705,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[91.574,56.813,-5.000],[0.00000000,0.57314197,-0.81945609,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[87.836,61.506,-5.000],[0.00000000,0.57925086,-0.81514934,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[85.270,64.728,-5.000],[0.00000000,0.57925086,-0.81514934,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[81.532,69.421,-5.000],[0.00000000,0.58496974,-0.81105512,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[77.663,74.007,-5.000],[0.00000000,0.59065969,-0.80692077,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[74.711,77.506,-5.000],[0.00000000,0.59065969,-0.80692077,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[70.842,82.092,-5.000],[0.00000000,0.59598859,-0.80299290,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[66.853,86.574,-5.000],[0.00000000,0.60129137,-0.79902984,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[63.494,90.349,-5.000],[0.00000000,0.60129137,-0.79902984,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[59.505,94.831,-5.000],[0.00000000,0.60381683,-0.79712310,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[55.940,98.736,-5.000],[0.00000000,0.60603754,-0.79543604,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[55.460,99.262,-4.555],[0.00000000,0.60633625,-0.79520837,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
+    MoveL [[55.940,98.736,-5.000],[0.00000000,0.60482015,-0.79636209,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[50.546,104.644,0.000],[0.00000000,0.60633625,-0.79520837,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[50.546,104.644,5.000],[0.00000000,0.60633625,-0.79520837,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[50.546,104.644,6.000],[0.00000000,0.60633625,-0.79520837,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -4483,32 +2823,16 @@ MODULE Bristle_P002
     MoveL [[118.506,0.100,6.000],[0.00000000,0.52472745,-0.85127029,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[118.506,0.100,5.000],[0.00000000,0.52472745,-0.85127029,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[118.506,0.100,0.000],[0.00000000,0.52472745,-0.85127029,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[117.835,1.214,-0.812],[0.00000000,0.52472745,-0.85127029,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_77, tBrush \WObj:=wCanvas;
-    MoveL [[117.165,2.327,-1.625],[0.00000000,0.52462983,-0.85133045,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_77, tBrush \WObj:=wCanvas;
-    MoveL [[116.495,3.441,-2.437],[0.00000000,0.52453220,-0.85139061,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_77, tBrush \WObj:=wCanvas;
-    MoveL [[114.382,6.955,-5.000],[0.00000000,0.52453220,-0.85139061,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[112.995,9.263,-5.000],[0.00000000,0.52453220,-0.85139061,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[117.165,2.327,-1.625],[0.00000000,0.52462983,-0.85133045,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[114.382,6.955,-5.000],[0.00000000,0.52751395,-0.84954637,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[109.903,14.405,-5.000],[0.00000000,0.53214344,-0.84665421,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[106.629,19.433,-5.000],[0.00000000,0.53971192,-0.84184978,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[105.261,21.533,-5.000],[0.00000000,0.53971192,-0.84184978,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[101.987,26.561,-5.000],[0.00000000,0.54679825,-0.83726440,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[98.545,31.476,-5.000],[0.00000000,0.55384562,-0.83261938,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[96.860,33.882,-5.000],[0.00000000,0.55384562,-0.83261938,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[93.418,38.796,-5.000],[0.00000000,0.56044190,-0.82819374,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[89.821,43.599,-5.000],[0.00000000,0.56700283,-0.82371585,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[87.792,46.309,-5.000],[0.00000000,0.56700283,-0.82371585,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[84.196,51.111,-5.000],[0.00000000,0.57314360,-0.81945495,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[80.458,55.804,-5.000],[0.00000000,0.57925235,-0.81514828,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[78.060,58.814,-5.000],[0.00000000,0.57925235,-0.81514828,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[74.322,63.507,-5.000],[0.00000000,0.58497112,-0.81105412,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[70.453,68.093,-5.000],[0.00000000,0.59066096,-0.80691984,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[67.665,71.398,-5.000],[0.00000000,0.59066096,-0.80691984,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[63.796,75.984,-5.000],[0.00000000,0.59598976,-0.80299203,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[59.807,80.466,-5.000],[0.00000000,0.60129245,-0.79902903,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[56.607,84.062,-5.000],[0.00000000,0.60129245,-0.79902903,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[52.618,88.544,-5.000],[0.00000000,0.60381737,-0.79712269,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[48.573,92.975,-5.000],[0.00000000,0.60633625,-0.79520837,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[45.390,96.461,-5.000],[0.00000000,0.60633625,-0.79520837,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[45.390,96.461,-5.000],[0.00000000,0.60526060,-0.79602739,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[39.996,102.369,0.000],[0.00000000,0.60633625,-0.79520837,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[39.996,102.369,5.000],[0.00000000,0.60633625,-0.79520837,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[39.996,102.369,6.000],[0.00000000,0.60633625,-0.79520837,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -4518,29 +2842,15 @@ MODULE Bristle_P002
     MoveL [[107.686,0.100,6.000],[0.00000000,0.52653743,-0.85015195,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[107.686,0.100,5.000],[0.00000000,0.52653743,-0.85015195,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[107.686,0.100,0.000],[0.00000000,0.52653743,-0.85015195,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[104.843,4.778,-3.421],[0.00000000,0.52653743,-0.85015195,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[103.531,6.937,-5.000],[0.00000000,0.52958970,-0.84825394,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[103.531,6.937,-5.000],[0.00000000,0.53136706,-0.84714169,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[102.000,9.455,-5.000],[0.00000000,0.53314209,-0.84602572,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[99.013,14.042,-5.000],[0.00000000,0.53971441,-0.84184818,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[97.535,16.312,-5.000],[0.00000000,0.53971441,-0.84184818,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[94.261,21.340,-5.000],[0.00000000,0.54680056,-0.83726289,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[90.819,26.254,-5.000],[0.00000000,0.55384776,-0.83261796,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[89.309,28.410,-5.000],[0.00000000,0.55384776,-0.83261796,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[85.867,33.324,-5.000],[0.00000000,0.56044388,-0.82819240,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[82.271,38.127,-5.000],[0.00000000,0.56700465,-0.82371459,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[80.414,40.607,-5.000],[0.00000000,0.56700465,-0.82371459,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[76.818,45.409,-5.000],[0.00000000,0.57314528,-0.81945377,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[73.079,50.102,-5.000],[0.00000000,0.57925390,-0.81514718,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[70.850,52.901,-5.000],[0.00000000,0.57925390,-0.81514718,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[67.112,57.594,-5.000],[0.00000000,0.58497255,-0.81105309,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[63.243,62.180,-5.000],[0.00000000,0.59066227,-0.80691888,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[60.619,65.290,-5.000],[0.00000000,0.59066227,-0.80691888,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[56.750,69.876,-5.000],[0.00000000,0.59599097,-0.80299113,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[52.761,74.358,-5.000],[0.00000000,0.60129355,-0.79902820,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[49.721,77.774,-5.000],[0.00000000,0.60129355,-0.79902820,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[45.732,82.256,-5.000],[0.00000000,0.60381792,-0.79712227,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[41.686,86.688,-5.000],[0.00000000,0.60633625,-0.79520837,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[38.503,90.174,-5.000],[0.00000000,0.60633625,-0.79520837,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[38.503,90.174,-5.000],[0.00000000,0.60526083,-0.79602721,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[33.110,96.082,0.000],[0.00000000,0.60633625,-0.79520837,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[33.110,96.082,5.000],[0.00000000,0.60633625,-0.79520837,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[33.110,96.082,6.000],[0.00000000,0.60633625,-0.79520837,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -4550,29 +2860,15 @@ MODULE Bristle_P002
     MoveL [[96.807,0.100,6.000],[0.00000000,0.52877308,-0.84876323,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[96.807,0.100,5.000],[0.00000000,0.52877308,-0.84876323,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[96.807,0.100,0.000],[0.00000000,0.52877308,-0.84876323,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[95.452,2.303,-1.616],[0.00000000,0.52877308,-0.84876323,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[94.098,4.506,-3.232],[0.00000000,0.53425625,-0.84532258,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[92.686,6.673,-4.849],[0.00000000,0.53971703,-0.84184650,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[92.554,6.875,-5.000],[0.00000000,0.53971703,-0.84184650,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[89.810,11.090,-5.000],[0.00000000,0.53971703,-0.84184650,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[92.554,6.875,-5.000],[0.00000000,0.53682654,-0.84369264,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[86.536,16.118,-5.000],[0.00000000,0.54680298,-0.83726131,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[83.093,21.032,-5.000],[0.00000000,0.55384999,-0.83261647,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[81.759,22.938,-5.000],[0.00000000,0.55384999,-0.83261647,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[78.317,27.853,-5.000],[0.00000000,0.56044594,-0.82819101,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[74.720,32.655,-5.000],[0.00000000,0.56700654,-0.82371329,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[73.036,34.905,-5.000],[0.00000000,0.56700654,-0.82371329,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[69.439,39.708,-5.000],[0.00000000,0.57314703,-0.81945255,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[65.701,44.401,-5.000],[0.00000000,0.57925550,-0.81514604,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[63.640,46.987,-5.000],[0.00000000,0.57925550,-0.81514604,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[59.902,51.680,-5.000],[0.00000000,0.58497403,-0.81105202,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[56.033,56.266,-5.000],[0.00000000,0.59066362,-0.80691789,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[53.573,59.182,-5.000],[0.00000000,0.59066362,-0.80691789,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[49.704,63.768,-5.000],[0.00000000,0.59599222,-0.80299021,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[45.715,68.250,-5.000],[0.00000000,0.60129469,-0.79902734,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[42.834,71.487,-5.000],[0.00000000,0.60129469,-0.79902734,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[38.845,75.969,-5.000],[0.00000000,0.60381849,-0.79712184,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[35.280,79.875,-5.000],[0.00000000,0.60603774,-0.79543589,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[34.800,80.401,-4.555],[0.00000000,0.60633625,-0.79520837,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
+    MoveL [[35.280,79.875,-5.000],[0.00000000,0.60482115,-0.79636134,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[29.886,85.783,0.000],[0.00000000,0.60633625,-0.79520837,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[29.886,85.783,5.000],[0.00000000,0.60633625,-0.79520837,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[29.886,85.783,6.000],[0.00000000,0.60633625,-0.79520837,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -4582,35 +2878,17 @@ MODULE Bristle_P002
     MoveL [[9.680,32.486,6.000],[0.00000000,0.13833029,-0.99038615,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[9.680,32.486,5.000],[0.00000000,0.13833029,-0.99038615,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[9.680,32.486,0.000],[0.00000000,0.13833029,-0.99038615,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[11.732,39.479,-4.555],[0.00000000,0.13833029,-0.99038615,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[11.932,40.163,-5.000],[0.00000000,0.13769014,-0.99047535,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
+    MoveL [[11.932,40.163,-5.000],[0.00000000,0.13508244,-0.99083436,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[13.421,45.237,-5.000],[0.00000000,0.13293486,-0.99112478,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[15.236,50.956,-5.000],[0.00000000,0.12753549,-0.99183401,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
-    MoveL [[15.782,52.677,-5.000],[0.00000000,0.12753549,-0.99183401,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
     MoveL [[17.596,58.396,-5.000],[0.00000000,0.11669924,-0.99316730,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[19.659,64.031,-5.000],[0.00000000,0.10584908,-0.99438221,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
-    MoveL [[20.274,65.713,-5.000],[0.00000000,0.10584908,-0.99438221,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
     MoveL [[22.337,71.347,-5.000],[0.00000000,0.09498652,-0.99547856,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[24.643,76.886,-5.000],[0.00000000,0.08411264,-0.99645625,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
-    MoveL [[25.337,78.554,-5.000],[0.00000000,0.08411264,-0.99645625,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
     MoveL [[27.644,84.093,-5.000],[0.00000000,0.07327034,-0.99731212,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[30.189,89.526,-5.000],[0.00000000,0.06241937,-0.99805001,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_93, tBrush \WObj:=wCanvas;
-    MoveL [[30.974,91.203,-5.000],[0.00000000,0.06241937,-0.99805001,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_93, tBrush \WObj:=wCanvas;
     MoveL [[33.519,96.636,-5.000],[0.00000000,0.05164317,-0.99866560,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[36.296,101.955,-5.000],[0.00000000,0.04086095,-0.99916484,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_96, tBrush \WObj:=wCanvas;
-    MoveL [[37.188,103.661,-5.000],[0.00000000,0.04086095,-0.99916484,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_96, tBrush \WObj:=wCanvas;
     MoveL [[39.965,108.980,-5.000],[0.00000000,0.03019490,-0.99954403,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[42.967,114.175,-5.000],[0.00000000,0.01952540,-0.99980936,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[43.981,115.932,-5.000],[0.00000000,0.01952540,-0.99980936,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[46.983,121.127,-5.000],[0.00000000,0.00901076,-0.99995940,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[50.200,126.191,-5.000],[0.00000000,0.00150488,0.99999887,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[51.359,128.014,-5.000],[0.00000000,0.00150488,0.99999887,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[54.576,133.078,-5.000],[0.00000000,0.01183045,0.99993002,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[58.000,138.005,-5.000],[0.00000000,0.02215475,0.99975455,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[59.323,139.909,-5.000],[0.00000000,0.02215475,0.99975455,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[62.747,144.836,-5.000],[0.00000000,0.02723451,0.99962907,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[65.852,149.117,-5.000],[0.00000000,0.03171080,0.99949709,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[66.270,149.693,-4.555],[0.00000000,0.03231357,0.99947778,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
+    MoveL [[65.852,149.117,-5.000],[0.00000000,0.02925581,0.99957196,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[70.550,155.592,0.000],[0.00000000,0.03231357,0.99947778,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[70.550,155.592,5.000],[0.00000000,0.03231357,0.99947778,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[70.550,155.592,6.000],[0.00000000,0.03231357,0.99947778,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -4620,35 +2898,17 @@ MODULE Bristle_P002
     MoveL [[0.100,32.616,6.000],[0.00000000,0.14132542,-0.98996319,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[0.100,32.616,5.000],[0.00000000,0.14132542,-0.98996319,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[0.100,32.616,0.000],[0.00000000,0.14132542,-0.98996319,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[2.306,40.306,-5.000],[0.00000000,0.14132542,-0.98996319,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_93, tBrush \WObj:=wCanvas;
-    MoveL [[2.819,42.095,-5.000],[0.00000000,0.14132542,-0.98996319,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_93, tBrush \WObj:=wCanvas;
+    MoveL [[2.306,40.306,-5.000],[0.00000000,0.13785014,-0.99045310,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[4.474,47.862,-5.000],[0.00000000,0.13443355,-0.99092261,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[6.288,53.581,-5.000],[0.00000000,0.12753518,-0.99183405,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[6.957,55.690,-5.000],[0.00000000,0.12753518,-0.99183405,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[8.772,61.409,-5.000],[0.00000000,0.11669908,-0.99316732,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[10.834,67.044,-5.000],[0.00000000,0.10584908,-0.99438221,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[11.590,69.109,-5.000],[0.00000000,0.10584908,-0.99438221,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[13.652,74.743,-5.000],[0.00000000,0.09498668,-0.99547854,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[15.959,80.282,-5.000],[0.00000000,0.08411295,-0.99645623,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[16.809,82.325,-5.000],[0.00000000,0.08411295,-0.99645623,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[19.116,87.864,-5.000],[0.00000000,0.07327080,-0.99731208,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[21.661,93.297,-5.000],[0.00000000,0.06241998,-0.99804997,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[22.617,95.340,-5.000],[0.00000000,0.06241998,-0.99804997,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[25.162,100.773,-5.000],[0.00000000,0.05164391,-0.99866556,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[27.940,106.092,-5.000],[0.00000000,0.04086183,-0.99916481,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[29.016,108.154,-5.000],[0.00000000,0.04086183,-0.99916481,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[31.793,113.472,-5.000],[0.00000000,0.03019590,-0.99954400,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[34.795,118.667,-5.000],[0.00000000,0.01952652,-0.99980934,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[36.008,120.766,-5.000],[0.00000000,0.01952652,-0.99980934,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[39.009,125.961,-5.000],[0.00000000,0.00901198,-0.99995939,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[42.227,131.026,-5.000],[0.00000000,0.00150356,0.99999887,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[43.593,133.177,-5.000],[0.00000000,0.00150356,0.99999887,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[46.811,138.241,-5.000],[0.00000000,0.01182905,0.99993003,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[50.235,143.168,-5.000],[0.00000000,0.02215328,0.99975459,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[51.775,145.385,-5.000],[0.00000000,0.02215328,0.99975459,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[55.199,150.312,-5.000],[0.00000000,0.02723378,0.99962909,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[58.722,155.169,-5.000],[0.00000000,0.03231357,0.99947778,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[61.494,158.990,-5.000],[0.00000000,0.03231357,0.99947778,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[61.494,158.990,-5.000],[0.00000000,0.03014292,0.99954560,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[66.192,165.465,0.000],[0.00000000,0.03231357,0.99947778,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[66.192,165.465,5.000],[0.00000000,0.03231357,0.99947778,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[66.192,165.465,6.000],[0.00000000,0.03231357,0.99947778,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -4658,29 +2918,15 @@ MODULE Bristle_P002
     MoveL [[0.100,64.567,6.000],[0.00000000,0.10908682,-0.99403223,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[0.100,64.567,5.000],[0.00000000,0.10908682,-0.99403223,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[0.100,64.567,0.000],[0.00000000,0.10908682,-0.99403223,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[2.801,72.097,-5.000],[0.00000000,0.10908682,-0.99403223,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_21, tBrush \WObj:=wCanvas;
-    MoveL [[2.942,72.491,-5.000],[0.00000000,0.10908682,-0.99403223,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_21, tBrush \WObj:=wCanvas;
+    MoveL [[2.801,72.097,-5.000],[0.00000000,0.10216462,-0.99476751,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[4.968,78.139,-5.000],[0.00000000,0.09660763,-0.99532254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[7.274,83.678,-5.000],[0.00000000,0.08411325,-0.99645620,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[8.281,86.096,-5.000],[0.00000000,0.08411325,-0.99645620,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[10.587,91.635,-5.000],[0.00000000,0.07327123,-0.99731205,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[13.132,97.069,-5.000],[0.00000000,0.06242055,-0.99804994,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[14.260,99.477,-5.000],[0.00000000,0.06242055,-0.99804994,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[16.806,104.911,-5.000],[0.00000000,0.05164462,-0.99866553,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[19.583,110.229,-5.000],[0.00000000,0.04086267,-0.99916477,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[20.845,112.646,-5.000],[0.00000000,0.04086267,-0.99916477,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[23.622,117.964,-5.000],[0.00000000,0.03019685,-0.99954397,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[26.624,123.160,-5.000],[0.00000000,0.01952759,-0.99980932,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[28.034,125.600,-5.000],[0.00000000,0.01952759,-0.99980932,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[31.035,130.796,-5.000],[0.00000000,0.00901314,-0.99995938,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[34.253,135.860,-5.000],[0.00000000,0.00150230,0.99999887,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[35.828,138.339,-5.000],[0.00000000,0.00150230,0.99999887,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[39.046,143.404,-5.000],[0.00000000,0.01182772,0.99993005,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[42.469,148.331,-5.000],[0.00000000,0.02215187,0.99975462,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[44.227,150.861,-5.000],[0.00000000,0.02215187,0.99975462,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[47.651,155.788,-5.000],[0.00000000,0.02723307,0.99962911,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[51.174,160.644,-5.000],[0.00000000,0.03231357,0.99947778,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[53.947,164.466,-5.000],[0.00000000,0.03231357,0.99947778,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[53.947,164.466,-5.000],[0.00000000,0.03014262,0.99954561,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[58.644,170.941,0.000],[0.00000000,0.03231357,0.99947778,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[58.644,170.941,5.000],[0.00000000,0.03231357,0.99947778,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[58.644,170.941,6.000],[0.00000000,0.03231357,0.99947778,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -4693,23 +2939,13 @@ MODULE Bristle_P002
     MoveL [[1.079,92.934,-1.662],[0.00000000,0.09275848,-0.99568864,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[2.059,95.406,-3.324],[0.00000000,0.07759877,-0.99698467,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[3.187,97.814,-4.986],[0.00000000,0.06242110,-0.99804990,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[3.196,97.834,-5.000],[0.00000000,0.06242110,-0.99804990,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[5.904,103.614,-5.000],[0.00000000,0.06242110,-0.99804990,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[3.196,97.834,-5.000],[0.00000000,0.06240201,-0.99805110,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
     MoveL [[8.449,109.048,-5.000],[0.00000000,0.05164528,-0.99866549,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[11.226,114.366,-5.000],[0.00000000,0.04086346,-0.99916474,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[12.673,117.138,-5.000],[0.00000000,0.04086346,-0.99916474,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[15.450,122.457,-5.000],[0.00000000,0.03019775,-0.99954394,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[18.452,127.652,-5.000],[0.00000000,0.01952859,-0.99980930,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[20.060,130.435,-5.000],[0.00000000,0.01952859,-0.99980930,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[23.062,135.630,-5.000],[0.00000000,0.00901424,-0.99995937,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[26.279,140.694,-5.000],[0.00000000,0.00150111,0.99999887,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[28.063,143.502,-5.000],[0.00000000,0.00150111,0.99999887,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[31.280,148.566,-5.000],[0.00000000,0.01182646,0.99993007,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[34.704,153.494,-5.000],[0.00000000,0.02215054,0.99975465,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[36.679,156.336,-5.000],[0.00000000,0.02215054,0.99975465,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[40.103,161.264,-5.000],[0.00000000,0.02723241,0.99962913,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[43.208,165.544,-5.000],[0.00000000,0.03171055,0.99949709,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[43.627,166.120,-4.555],[0.00000000,0.03231357,0.99947778,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
+    MoveL [[43.208,165.544,-5.000],[0.00000000,0.02925454,0.99957199,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[47.906,172.019,0.000],[0.00000000,0.03231357,0.99947778,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[47.906,172.019,5.000],[0.00000000,0.03231357,0.99947778,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[47.906,172.019,6.000],[0.00000000,0.03231357,0.99947778,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -4719,26 +2955,14 @@ MODULE Bristle_P002
     MoveL [[81.883,164.381,6.000],[0.00000000,0.88331909,-0.46877221,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[81.883,164.381,5.000],[0.00000000,0.88331909,-0.46877221,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[81.883,164.381,0.000],[0.00000000,0.88331909,-0.46877221,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[74.599,164.147,-4.555],[0.00000000,0.88331909,-0.46877221,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[73.887,164.124,-5.000],[0.00000000,0.88334727,-0.46871911,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
+    MoveL [[73.887,164.124,-5.000],[0.00000000,0.88346198,-0.46850286,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[68.602,163.955,-5.000],[0.00000000,0.88355638,-0.46832480,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[62.606,163.751,-5.000],[0.00000000,0.88379344,-0.46787728,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
-    MoveL [[61.344,163.708,-5.000],[0.00000000,0.88379344,-0.46787728,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
     MoveL [[55.348,163.504,-5.000],[0.00000000,0.88430498,-0.46690973,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[49.352,163.273,-5.000],[0.00000000,0.88481546,-0.46594163,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_32, tBrush \WObj:=wCanvas;
-    MoveL [[48.722,163.249,-5.000],[0.00000000,0.88481546,-0.46594163,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_32, tBrush \WObj:=wCanvas;
     MoveL [[42.762,163.020,-5.000],[0.00000000,0.88538268,-0.46486289,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[36.803,162.762,-5.000],[0.00000000,0.88594859,-0.46378346,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[36.472,162.747,-5.000],[0.00000000,0.88594859,-0.46378346,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
     MoveL [[30.844,162.504,-5.000],[0.00000000,0.88658106,-0.46257327,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[25.218,162.229,-5.000],[0.00000000,0.88721187,-0.46136222,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[24.888,162.213,-5.000],[0.00000000,0.88721187,-0.46136222,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
     MoveL [[19.593,161.954,-5.000],[0.00000000,0.88792146,-0.45999508,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[14.299,161.663,-5.000],[0.00000000,0.88862895,-0.45862686,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[13.460,161.617,-5.000],[0.00000000,0.88862895,-0.45862686,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
     MoveL [[9.005,161.372,-5.000],[0.00000000,0.88950981,-0.45691607,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_46, tBrush \WObj:=wCanvas;
-    MoveL [[8.084,161.315,-5.000],[0.00000000,0.88969161,-0.45656197,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_46, tBrush \WObj:=wCanvas;
-    MoveL [[4.553,161.093,-2.788],[0.00000000,0.89038739,-0.45520358,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[8.084,161.315,-5.000],[0.00000000,0.88960073,-0.45673903,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_46, tBrush \WObj:=wCanvas;
     MoveL [[0.100,160.814,0.000],[0.00000000,0.89038739,-0.45520358,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[0.100,160.814,5.000],[0.00000000,0.89038739,-0.45520358,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[0.100,160.814,6.000],[0.00000000,0.89038739,-0.45520358,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -4748,26 +2972,14 @@ MODULE Bristle_P002
     MoveL [[87.612,155.234,6.000],[0.00000000,0.88331909,-0.46877221,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[87.612,155.234,5.000],[0.00000000,0.88331909,-0.46877221,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[87.612,155.234,0.000],[0.00000000,0.88331909,-0.46877221,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[79.616,154.978,-5.000],[0.00000000,0.88331909,-0.46877221,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[74.898,154.827,-5.000],[0.00000000,0.88331909,-0.46877221,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[79.616,154.978,-5.000],[0.00000000,0.88342051,-0.46858105,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[68.901,154.635,-5.000],[0.00000000,0.88355636,-0.46832484,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[62.904,154.431,-5.000],[0.00000000,0.88379341,-0.46787735,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_61, tBrush \WObj:=wCanvas;
-    MoveL [[61.682,154.389,-5.000],[0.00000000,0.88379341,-0.46787735,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_61, tBrush \WObj:=wCanvas;
     MoveL [[55.685,154.185,-5.000],[0.00000000,0.88430494,-0.46690981,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[49.690,153.954,-5.000],[0.00000000,0.88481541,-0.46594172,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
-    MoveL [[49.079,153.931,-5.000],[0.00000000,0.88481541,-0.46594172,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
     MoveL [[43.143,153.703,-5.000],[0.00000000,0.88538262,-0.46486300,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[37.208,153.446,-5.000],[0.00000000,0.88594852,-0.46378359,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[36.873,153.431,-5.000],[0.00000000,0.88594852,-0.46378359,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
     MoveL [[31.273,153.189,-5.000],[0.00000000,0.88658097,-0.46257343,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[25.674,152.915,-5.000],[0.00000000,0.88721178,-0.46136240,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[25.340,152.899,-5.000],[0.00000000,0.88721178,-0.46136240,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
     MoveL [[20.075,152.642,-5.000],[0.00000000,0.88792134,-0.45999531,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[14.812,152.353,-5.000],[0.00000000,0.88862881,-0.45862713,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_27, tBrush \WObj:=wCanvas;
-    MoveL [[14.275,152.323,-5.000],[0.00000000,0.88862881,-0.45862713,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_27, tBrush \WObj:=wCanvas;
     MoveL [[9.549,152.063,-5.000],[0.00000000,0.88950509,-0.45692527,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
-    MoveL [[8.084,151.972,-5.000],[0.00000000,0.88977604,-0.45639741,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
-    MoveL [[4.824,151.767,-2.959],[0.00000000,0.89037811,-0.45522174,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[8.084,151.972,-5.000],[0.00000000,0.88964060,-0.45666136,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
     MoveL [[0.100,151.471,0.000],[0.00000000,0.89037811,-0.45522174,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[0.100,151.471,5.000],[0.00000000,0.89037811,-0.45522174,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[0.100,151.471,6.000],[0.00000000,0.89037811,-0.45522174,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -4777,29 +2989,15 @@ MODULE Bristle_P002
     MoveL [[87.911,145.914,6.000],[0.00000000,0.88331909,-0.46877221,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[87.911,145.914,5.000],[0.00000000,0.88331909,-0.46877221,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[87.911,145.914,0.000],[0.00000000,0.88331909,-0.46877221,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[79.915,145.658,-5.000],[0.00000000,0.88331909,-0.46877221,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[75.196,145.507,-5.000],[0.00000000,0.88331909,-0.46877221,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[79.915,145.658,-5.000],[0.00000000,0.88342050,-0.46858106,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[69.199,145.315,-5.000],[0.00000000,0.88355634,-0.46832487,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[63.203,145.111,-5.000],[0.00000000,0.88379337,-0.46787742,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_59, tBrush \WObj:=wCanvas;
-    MoveL [[62.019,145.070,-5.000],[0.00000000,0.88379337,-0.46787742,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_59, tBrush \WObj:=wCanvas;
     MoveL [[56.022,144.866,-5.000],[0.00000000,0.88430490,-0.46690990,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[50.027,144.636,-5.000],[0.00000000,0.88481536,-0.46594182,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z0, tBrush \WObj:=wCanvas;
-    MoveL [[49.435,144.613,-5.000],[0.00000000,0.88481536,-0.46594182,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z0, tBrush \WObj:=wCanvas;
     MoveL [[43.523,144.386,-5.000],[0.00000000,0.88538256,-0.46486312,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[37.612,144.130,-5.000],[0.00000000,0.88594845,-0.46378372,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[37.274,144.115,-5.000],[0.00000000,0.88594845,-0.46378372,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
     MoveL [[31.701,143.874,-5.000],[0.00000000,0.88658089,-0.46257359,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[26.129,143.602,-5.000],[0.00000000,0.88721168,-0.46136259,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[25.791,143.585,-5.000],[0.00000000,0.88721168,-0.46136259,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
     MoveL [[20.557,143.330,-5.000],[0.00000000,0.88792123,-0.45999554,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[15.325,143.042,-5.000],[0.00000000,0.88862867,-0.45862740,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[14.987,143.023,-5.000],[0.00000000,0.88862867,-0.45862740,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
     MoveL [[10.092,142.754,-5.000],[0.00000000,0.88943023,-0.45707096,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[8.084,142.630,-5.000],[0.00000000,0.88975841,-0.45643177,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[5.199,142.451,-3.194],[0.00000000,0.89022907,-0.45551312,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[0.410,142.154,-0.195],[0.00000000,0.89022907,-0.45551312,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_06, tBrush \WObj:=wCanvas;
-    MoveL [[0.307,142.148,-0.130],[0.00000000,0.89424330,-0.44758118,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_06, tBrush \WObj:=wCanvas;
-    MoveL [[0.203,142.138,-0.065],[0.00000000,0.89818687,-0.43961387,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_06, tBrush \WObj:=wCanvas;
+    MoveL [[8.084,142.630,-5.000],[0.00000000,0.89042613,-0.45512779,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[0.307,142.148,-0.130],[0.00000000,0.89424330,-0.44758118,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
     MoveL [[0.100,142.127,0.000],[0.00000000,0.89818687,-0.43961387,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[0.100,142.127,5.000],[0.00000000,0.89818687,-0.43961387,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[0.100,142.127,6.000],[0.00000000,0.89818687,-0.43961387,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -4809,29 +3007,15 @@ MODULE Bristle_P002
     MoveL [[82.779,136.420,6.000],[0.00000000,0.88331909,-0.46877221,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[82.779,136.420,5.000],[0.00000000,0.88331909,-0.46877221,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[82.779,136.420,0.000],[0.00000000,0.88331909,-0.46877221,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[75.495,136.187,-4.555],[0.00000000,0.88331909,-0.46877221,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[74.783,136.164,-5.000],[0.00000000,0.88334726,-0.46871913,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
+    MoveL [[74.783,136.164,-5.000],[0.00000000,0.88346195,-0.46850292,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[69.498,135.995,-5.000],[0.00000000,0.88355633,-0.46832491,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[63.501,135.791,-5.000],[0.00000000,0.88379334,-0.46787748,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_57, tBrush \WObj:=wCanvas;
-    MoveL [[62.356,135.752,-5.000],[0.00000000,0.88379334,-0.46787748,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_57, tBrush \WObj:=wCanvas;
     MoveL [[56.360,135.547,-5.000],[0.00000000,0.88430485,-0.46690998,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[50.364,135.317,-5.000],[0.00000000,0.88481531,-0.46594191,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_29, tBrush \WObj:=wCanvas;
-    MoveL [[49.791,135.295,-5.000],[0.00000000,0.88481531,-0.46594191,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_29, tBrush \WObj:=wCanvas;
     MoveL [[43.903,135.069,-5.000],[0.00000000,0.88538250,-0.46486323,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[38.016,134.814,-5.000],[0.00000000,0.88594838,-0.46378386,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[37.676,134.799,-5.000],[0.00000000,0.88594838,-0.46378386,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
     MoveL [[32.129,134.559,-5.000],[0.00000000,0.88658081,-0.46257375,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[26.584,134.288,-5.000],[0.00000000,0.88721158,-0.46136278,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[26.243,134.271,-5.000],[0.00000000,0.88721158,-0.46136278,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
     MoveL [[21.039,134.017,-5.000],[0.00000000,0.88792111,-0.45999577,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[15.838,133.731,-5.000],[0.00000000,0.88862853,-0.45862767,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[15.495,133.713,-5.000],[0.00000000,0.88862853,-0.45862767,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
     MoveL [[10.636,133.445,-5.000],[0.00000000,0.88943006,-0.45707130,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[8.084,133.287,-5.000],[0.00000000,0.88984995,-0.45625329,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[5.778,133.144,-3.556],[0.00000000,0.89022886,-0.45551353,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[1.330,132.868,-0.771],[0.00000000,0.89022886,-0.45551353,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[0.920,132.843,-0.514],[0.00000000,0.89157714,-0.45286886,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[0.510,132.813,-0.257],[0.00000000,0.89291757,-0.45022019,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[8.084,133.287,-5.000],[0.00000000,0.88999583,-0.45596867,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[0.920,132.843,-0.514],[0.00000000,0.89157714,-0.45286886,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_48, tBrush \WObj:=wCanvas;
     MoveL [[0.100,132.782,0.000],[0.00000000,0.89291757,-0.45022019,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[0.100,132.782,5.000],[0.00000000,0.89291757,-0.45022019,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[0.100,132.782,6.000],[0.00000000,0.89291757,-0.45022019,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -4841,17 +3025,11 @@ MODULE Bristle_P002
     MoveL [[0.816,170.289,6.000],[0.00000000,0.70144055,-0.71272797,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[0.816,170.289,5.000],[0.00000000,0.70144055,-0.71272797,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[0.816,170.289,0.000],[0.00000000,0.70144055,-0.71272797,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[3.338,166.709,-2.737],[0.00000000,0.70144055,-0.71272797,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[5.423,163.749,-5.000],[0.00000000,0.70115584,-0.71300805,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[5.423,163.749,-5.000],[0.00000000,0.70112599,-0.71303740,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[5.860,163.128,-5.000],[0.00000000,0.70109615,-0.71306675,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[8.375,159.543,-5.000],[0.00000000,0.70075158,-0.71340537,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[23.821,137.528,-5.000],[0.00000000,0.70075158,-0.71340537,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[27.267,132.617,-5.000],[0.00000000,0.70004783,-0.71409595,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[30.694,127.692,-5.000],[0.00000000,0.69934341,-0.71478584,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[45.766,106.027,-5.000],[0.00000000,0.69934341,-0.71478584,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[48.267,102.432,-5.000],[0.00000000,0.69898368,-0.71513762,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[48.700,101.808,-5.000],[0.00000000,0.69892132,-0.71519857,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[50.761,98.832,-2.737],[0.00000000,0.69862377,-0.71548922,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[48.700,101.808,-5.000],[0.00000000,0.69895250,-0.71516810,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[53.255,95.232,0.000],[0.00000000,0.69862377,-0.71548922,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[53.255,95.232,5.000],[0.00000000,0.69862377,-0.71548922,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[53.255,95.232,6.000],[0.00000000,0.69862377,-0.71548922,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -4861,14 +3039,10 @@ MODULE Bristle_P002
     MoveL [[0.100,159.000,6.000],[0.00000000,0.69996593,-0.71417624,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[0.100,159.000,5.000],[0.00000000,0.69996593,-0.71417624,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[0.100,159.000,0.000],[0.00000000,0.69996593,-0.71417624,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[4.680,152.441,-5.000],[0.00000000,0.69996593,-0.71417624,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[17.956,133.431,-5.000],[0.00000000,0.69996593,-0.71417624,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[4.680,152.441,-5.000],[0.00000000,0.69989899,-0.71424183,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[21.391,128.511,-5.000],[0.00000000,0.69965474,-0.71448110,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[24.818,123.586,-5.000],[0.00000000,0.69934341,-0.71478584,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[39.143,102.995,-5.000],[0.00000000,0.69934341,-0.71478584,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[42.375,98.350,-5.000],[0.00000000,0.69898368,-0.71513762,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[44.265,95.622,-5.000],[0.00000000,0.69877266,-0.71534381,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[45.598,93.698,-3.537],[0.00000000,0.69862377,-0.71548922,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[44.265,95.622,-5.000],[0.00000000,0.69887818,-0.71524072,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[48.820,89.046,0.000],[0.00000000,0.69862377,-0.71548922,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[48.820,89.046,5.000],[0.00000000,0.69862377,-0.71548922,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[48.820,89.046,6.000],[0.00000000,0.69862377,-0.71548922,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -4878,14 +3052,10 @@ MODULE Bristle_P002
     MoveL [[0.100,146.519,6.000],[0.00000000,0.69966752,-0.71446859,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[0.100,146.519,5.000],[0.00000000,0.69966752,-0.71446859,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[0.100,146.519,0.000],[0.00000000,0.69966752,-0.71446859,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[4.675,139.956,-5.000],[0.00000000,0.69966752,-0.71446859,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[12.084,129.328,-5.000],[0.00000000,0.69966752,-0.71446859,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[4.675,139.956,-5.000],[0.00000000,0.69961943,-0.71451567,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[15.515,124.406,-5.000],[0.00000000,0.69950548,-0.71462723,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[18.941,119.480,-5.000],[0.00000000,0.69934342,-0.71478583,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[33.981,97.863,-5.000],[0.00000000,0.69934342,-0.71478583,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[36.483,94.268,-5.000],[0.00000000,0.69898368,-0.71513762,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[36.915,93.644,-5.000],[0.00000000,0.69892132,-0.71519857,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[38.976,90.668,-2.737],[0.00000000,0.69862377,-0.71548922,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[36.915,93.644,-5.000],[0.00000000,0.69895250,-0.71516809,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
     MoveL [[41.470,87.068,0.000],[0.00000000,0.69862377,-0.71548922,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[41.470,87.068,5.000],[0.00000000,0.69862377,-0.71548922,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[41.470,87.068,6.000],[0.00000000,0.69862377,-0.71548922,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -4895,37 +3065,18 @@ MODULE Bristle_P002
     MoveL [[25.246,98.965,6.000],[0.00000000,0.33463420,-0.94234811,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[25.246,98.965,5.000],[0.00000000,0.33463420,-0.94234811,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[25.246,98.965,0.000],[0.00000000,0.33463420,-0.94234811,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[24.293,106.908,-5.000],[0.00000000,0.33463420,-0.94234811,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_91, tBrush \WObj:=wCanvas;
-    MoveL [[24.077,108.706,-5.000],[0.00000000,0.33463420,-0.94234811,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_91, tBrush \WObj:=wCanvas;
+    MoveL [[24.293,106.908,-5.000],[0.00000000,0.33375617,-0.94265944,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[23.662,112.158,-5.000],[0.00000000,0.33317565,-0.94286478,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[23.269,115.613,-5.000],[0.00000000,0.33171631,-0.94337919,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[22.876,119.068,-5.000],[0.00000000,0.32921665,-0.94425441,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[22.520,122.527,-5.000],[0.00000000,0.32671467,-0.94512302,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
-    MoveL [[22.484,122.874,-5.000],[0.00000000,0.32671467,-0.94512302,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_17, tBrush \WObj:=wCanvas;
     MoveL [[22.092,126.681,-5.000],[0.00000000,0.32465403,-0.94583284,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[21.733,130.491,-5.000],[0.00000000,0.32259185,-0.94653816,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[21.700,130.843,-5.000],[0.00000000,0.32259185,-0.94653816,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
     MoveL [[21.308,135.005,-5.000],[0.00000000,0.32086416,-0.94712523,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[20.946,139.170,-5.000],[0.00000000,0.31913539,-0.94770913,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[20.915,139.526,-5.000],[0.00000000,0.31913539,-0.94770913,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
     MoveL [[20.522,144.046,-5.000],[0.00000000,0.31766613,-0.94820263,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[20.157,148.568,-5.000],[0.00000000,0.31619611,-0.94869385,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[20.129,148.926,-5.000],[0.00000000,0.31619611,-0.94869385,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
     MoveL [[19.735,153.806,-5.000],[0.00000000,0.31493143,-0.94911443,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[19.368,158.689,-5.000],[0.00000000,0.31366619,-0.94953332,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[19.341,159.048,-5.000],[0.00000000,0.31366619,-0.94953332,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
     MoveL [[18.946,164.290,-5.000],[0.00000000,0.31256621,-0.94989597,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[18.576,169.533,-5.000],[0.00000000,0.31146581,-0.95025736,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[18.550,169.894,-5.000],[0.00000000,0.31146581,-0.95025736,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
     MoveL [[18.155,175.498,-5.000],[0.00000000,0.31050037,-0.95057326,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[17.782,181.104,-5.000],[0.00000000,0.30953460,-0.95088818,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[17.758,181.465,-5.000],[0.00000000,0.30953460,-0.95088818,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
     MoveL [[17.361,187.432,-5.000],[0.00000000,0.30868046,-0.95116580,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[16.985,193.401,-5.000],[0.00000000,0.30782607,-0.95144265,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
-    MoveL [[16.941,194.106,-5.000],[0.00000000,0.30782607,-0.95144265,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
     MoveL [[16.564,200.095,-5.000],[0.00000000,0.30743484,-0.95156914,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[16.241,205.373,-5.000],[0.00000000,0.30708999,-0.95168048,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[16.197,206.083,-4.555],[0.00000000,0.30704355,-0.95169546,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
+    MoveL [[16.241,205.373,-5.000],[0.00000000,0.30727913,-0.95161943,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[15.751,213.358,0.000],[0.00000000,0.30704355,-0.95169546,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[15.751,213.358,5.000],[0.00000000,0.30704355,-0.95169546,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[15.751,213.358,6.000],[0.00000000,0.30704355,-0.95169546,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
@@ -4935,40 +3086,1897 @@ MODULE Bristle_P002
     MoveL [[35.152,94.682,6.000],[0.00000000,0.33463420,-0.94234811,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[35.152,94.682,5.000],[0.00000000,0.33463420,-0.94234811,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[35.152,94.682,0.000],[0.00000000,0.33463420,-0.94234811,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[34.198,102.625,-5.000],[0.00000000,0.33463420,-0.94234811,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[33.329,109.871,-5.000],[0.00000000,0.33463420,-0.94234811,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[34.198,102.625,-5.000],[0.00000000,0.33401052,-0.94256935,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[32.921,113.269,-5.000],[0.00000000,0.33317449,-0.94286519,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[32.534,116.670,-5.000],[0.00000000,0.33171398,-0.94338001,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[32.147,120.070,-5.000],[0.00000000,0.32921484,-0.94425504,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[31.796,123.474,-5.000],[0.00000000,0.32671339,-0.94512346,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[31.760,123.832,-5.000],[0.00000000,0.32671339,-0.94512346,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
     MoveL [[31.372,127.594,-5.000],[0.00000000,0.32465303,-0.94583318,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[31.017,131.360,-5.000],[0.00000000,0.32259111,-0.94653842,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[30.983,131.720,-5.000],[0.00000000,0.32259111,-0.94653842,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
     MoveL [[30.595,135.845,-5.000],[0.00000000,0.32086357,-0.94712543,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[30.236,139.973,-5.000],[0.00000000,0.31913495,-0.94770928,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[30.205,140.334,-5.000],[0.00000000,0.31913495,-0.94770928,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
     MoveL [[29.815,144.823,-5.000],[0.00000000,0.31766577,-0.94820275,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[29.452,149.314,-5.000],[0.00000000,0.31619583,-0.94869394,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[29.423,149.677,-5.000],[0.00000000,0.31619583,-0.94869394,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
     MoveL [[29.032,154.530,-5.000],[0.00000000,0.31493120,-0.94911450,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[28.666,159.386,-5.000],[0.00000000,0.31366601,-0.94953338,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[28.639,159.749,-5.000],[0.00000000,0.31366601,-0.94953338,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
     MoveL [[28.246,164.967,-5.000],[0.00000000,0.31256606,-0.94989602,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[27.878,170.188,-5.000],[0.00000000,0.31146569,-0.95025740,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[27.852,170.551,-5.000],[0.00000000,0.31146569,-0.95025740,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
     MoveL [[27.458,176.135,-5.000],[0.00000000,0.31050026,-0.95057329,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[27.086,181.721,-5.000],[0.00000000,0.30953452,-0.95088821,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[27.062,182.085,-5.000],[0.00000000,0.30953452,-0.95088821,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
     MoveL [[26.666,188.034,-5.000],[0.00000000,0.30868039,-0.95116582,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[26.292,193.985,-5.000],[0.00000000,0.30782601,-0.95144267,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
-    MoveL [[26.248,194.677,-5.000],[0.00000000,0.30782601,-0.95144267,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
     MoveL [[25.871,200.665,-5.000],[0.00000000,0.30743481,-0.95156915,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[25.504,206.654,-5.000],[0.00000000,0.30704355,-0.95169546,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[25.216,211.366,-5.000],[0.00000000,0.30704355,-0.95169546,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[25.216,211.366,-5.000],[0.00000000,0.30721075,-0.95164150,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
     MoveL [[24.726,219.351,0.000],[0.00000000,0.30704355,-0.95169546,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
     MoveL [[24.726,219.351,5.000],[0.00000000,0.30704355,-0.95169546,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[24.726,219.351,6.000],[0.00000000,0.30704355,-0.95169546,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[24.726,219.351,15.000],[0.00000000,0.30704355,-0.95169546,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_185()
+    MoveL [[44.410,95.793,6.000],[0.00000000,0.33463420,-0.94234811,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[44.410,95.793,5.000],[0.00000000,0.33463420,-0.94234811,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[44.410,95.793,0.000],[0.00000000,0.33463420,-0.94234811,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[43.457,103.736,-5.000],[0.00000000,0.33401001,-0.94256953,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[42.179,114.381,-5.000],[0.00000000,0.33317329,-0.94286561,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[41.418,121.072,-5.000],[0.00000000,0.32921298,-0.94425569,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[40.652,128.508,-5.000],[0.00000000,0.32465200,-0.94583354,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[39.881,136.684,-5.000],[0.00000000,0.32086296,-0.94712563,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[39.107,145.600,-5.000],[0.00000000,0.31766540,-0.94820287,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[38.329,155.254,-5.000],[0.00000000,0.31493097,-0.94911458,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[37.546,165.645,-5.000],[0.00000000,0.31256591,-0.94989607,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[36.761,176.773,-5.000],[0.00000000,0.31050016,-0.95057333,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[35.971,188.636,-5.000],[0.00000000,0.30868032,-0.95116584,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[35.179,201.235,-5.000],[0.00000000,0.30743478,-0.95156916,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[34.523,211.936,-5.000],[0.00000000,0.30721074,-0.95164151,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[34.034,219.921,0.000],[0.00000000,0.30704355,-0.95169546,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[34.034,219.921,5.000],[0.00000000,0.30704355,-0.95169546,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[34.034,219.921,6.000],[0.00000000,0.30704355,-0.95169546,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[34.034,219.921,15.000],[0.00000000,0.30704355,-0.95169546,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_186()
+    MoveL [[53.021,102.299,6.000],[0.00000000,0.33463420,-0.94234811,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[53.021,102.299,5.000],[0.00000000,0.33463420,-0.94234811,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[53.021,102.299,0.000],[0.00000000,0.33463420,-0.94234811,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[52.068,110.242,-5.000],[0.00000000,0.33375400,-0.94266021,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[51.438,115.492,-5.000],[0.00000000,0.33317204,-0.94286605,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[50.689,122.075,-5.000],[0.00000000,0.32921107,-0.94425636,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[49.932,129.421,-5.000],[0.00000000,0.32465095,-0.94583390,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[49.168,137.524,-5.000],[0.00000000,0.32086235,-0.94712584,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[48.399,146.377,-5.000],[0.00000000,0.31766503,-0.94820300,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[47.625,155.978,-5.000],[0.00000000,0.31493073,-0.94911466,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[46.847,166.323,-5.000],[0.00000000,0.31256576,-0.94989613,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[46.064,177.410,-5.000],[0.00000000,0.31050006,-0.95057336,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[45.277,189.238,-5.000],[0.00000000,0.30868025,-0.95116587,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[44.486,201.805,-5.000],[0.00000000,0.30743475,-0.95156916,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[44.163,207.083,-5.000],[0.00000000,0.30727908,-0.95161944,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[43.673,215.068,0.000],[0.00000000,0.30704355,-0.95169546,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[43.673,215.068,5.000],[0.00000000,0.30704355,-0.95169546,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[43.673,215.068,6.000],[0.00000000,0.30704355,-0.95169546,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[43.673,215.068,15.000],[0.00000000,0.30704355,-0.95169546,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_187()
+    MoveL [[102.984,249.900,6.000],[0.00000000,0.34541872,-0.93844867,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[102.984,249.900,5.000],[0.00000000,0.34541872,-0.93844867,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[102.984,249.900,0.000],[0.00000000,0.34541872,-0.93844867,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[103.240,248.119,-1.125],[0.00000000,0.34204594,-0.93968323,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[104.031,241.969,-5.000],[0.00000000,0.33908520,-0.94075567,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[104.964,234.723,-5.000],[0.00000000,0.33559209,-0.94200740,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[106.571,220.809,-5.000],[0.00000000,0.32963339,-0.94410901,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[108.059,206.378,-5.000],[0.00000000,0.32405395,-0.94603860,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[109.428,191.431,-5.000],[0.00000000,0.31882031,-0.94781518,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[110.678,175.969,-5.000],[0.00000000,0.31507566,-0.94906656,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[111.077,170.696,-5.000],[0.00000000,0.31459428,-0.94922623,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[111.681,162.719,0.000],[0.00000000,0.31386587,-0.94946733,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[111.681,162.719,5.000],[0.00000000,0.31386587,-0.94946733,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[111.681,162.719,6.000],[0.00000000,0.31386587,-0.94946733,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[111.681,162.719,15.000],[0.00000000,0.31386587,-0.94946733,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_188()
+    MoveL [[112.395,249.900,6.000],[0.00000000,0.35371913,-0.93535169,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[112.395,249.900,5.000],[0.00000000,0.35371913,-0.93535169,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[112.395,249.900,0.000],[0.00000000,0.35371913,-0.93535169,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[112.480,249.373,-0.334],[0.00000000,0.34620534,-0.93815876,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
+    MoveL [[113.433,241.968,-5.000],[0.00000000,0.34039863,-0.94028122,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[114.221,235.852,-5.000],[0.00000000,0.33559257,-0.94200723,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[115.841,221.821,-5.000],[0.00000000,0.32963378,-0.94410888,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[117.340,207.280,-5.000],[0.00000000,0.32405427,-0.94603849,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[118.718,192.231,-5.000],[0.00000000,0.31882057,-0.94781509,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[119.976,176.673,-5.000],[0.00000000,0.31507578,-0.94906652,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[120.785,165.983,-5.000],[0.00000000,0.31438296,-0.94929624,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[121.389,158.006,0.000],[0.00000000,0.31386587,-0.94946733,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[121.389,158.006,5.000],[0.00000000,0.31386587,-0.94946733,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[121.389,158.006,6.000],[0.00000000,0.31386587,-0.94946733,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[121.389,158.006,15.000],[0.00000000,0.31386587,-0.94946733,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_189()
+    MoveL [[121.801,249.900,6.000],[0.00000000,0.33913084,-0.94073922,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[121.801,249.900,5.000],[0.00000000,0.33913084,-0.94073922,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[121.801,249.900,0.000],[0.00000000,0.33913084,-0.94073922,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[122.830,241.966,-5.000],[0.00000000,0.33710057,-0.94146864,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[123.477,236.981,-5.000],[0.00000000,0.33582385,-0.94192481,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[125.110,222.833,-5.000],[0.00000000,0.32963417,-0.94410874,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[126.621,208.183,-5.000],[0.00000000,0.32405459,-0.94603838,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[128.009,193.031,-5.000],[0.00000000,0.31882084,-0.94781500,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[129.274,177.377,-5.000],[0.00000000,0.31507590,-0.94906648,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[130.083,166.687,-5.000],[0.00000000,0.31438301,-0.94929623,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[130.687,158.709,0.000],[0.00000000,0.31386587,-0.94946733,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[130.687,158.709,5.000],[0.00000000,0.31386587,-0.94946733,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[130.687,158.709,6.000],[0.00000000,0.31386587,-0.94946733,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[130.687,158.709,15.000],[0.00000000,0.31386587,-0.94946733,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_190()
+    MoveL [[131.202,249.900,6.000],[0.00000000,0.33917550,-0.94072312,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[131.202,249.900,5.000],[0.00000000,0.33917550,-0.94072312,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[131.202,249.900,0.000],[0.00000000,0.33917550,-0.94072312,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[132.232,241.967,-5.000],[0.00000000,0.33693589,-0.94152759,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[132.733,238.110,-5.000],[0.00000000,0.33584641,-0.94191676,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[134.380,223.845,-5.000],[0.00000000,0.32963455,-0.94410861,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[135.902,209.086,-5.000],[0.00000000,0.32405491,-0.94603828,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[137.299,193.831,-5.000],[0.00000000,0.31882110,-0.94781491,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[138.572,178.081,-5.000],[0.00000000,0.31507601,-0.94906644,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[138.971,172.808,-5.000],[0.00000000,0.31459450,-0.94922616,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[139.575,164.831,0.000],[0.00000000,0.31386587,-0.94946733,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[139.575,164.831,5.000],[0.00000000,0.31386587,-0.94946733,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[139.575,164.831,6.000],[0.00000000,0.31386587,-0.94946733,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[139.575,164.831,15.000],[0.00000000,0.31386587,-0.94946733,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_191()
+    MoveL [[249.900,98.979,6.000],[0.00000000,0.89216207,-0.45171544,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,98.979,5.000],[0.00000000,0.89216207,-0.45171544,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,98.979,0.000],[0.00000000,0.89216207,-0.45171544,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[241.920,98.416,-5.000],[0.00000000,0.89277206,-0.45050865,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[239.761,98.263,-5.000],[0.00000000,0.89293682,-0.45018200,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[229.242,97.448,-5.000],[0.00000000,0.89466111,-0.44674545,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[219.372,96.599,-5.000],[0.00000000,0.89667936,-0.44268060,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[210.155,95.717,-5.000],[0.00000000,0.89895531,-0.43804036,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[201.594,94.801,-5.000],[0.00000000,0.90154056,-0.43269460,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[193.694,93.855,-5.000],[0.00000000,0.90450108,-0.42647133,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[186.461,92.879,-5.000],[0.00000000,0.90696348,-0.42120927,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[181.227,92.129,-5.000],[0.00000000,0.90731505,-0.42045142,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[173.308,90.993,0.000],[0.00000000,0.90784575,-0.41930431,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[173.308,90.993,5.000],[0.00000000,0.90784575,-0.41930431,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[173.308,90.993,6.000],[0.00000000,0.90784575,-0.41930431,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[173.308,90.993,15.000],[0.00000000,0.90784575,-0.41930431,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_192()
+    MoveL [[249.900,108.326,6.000],[0.00000000,0.89215242,-0.45173450,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,108.326,5.000],[0.00000000,0.89215242,-0.45173450,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,108.326,0.000],[0.00000000,0.89215242,-0.45173450,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[241.920,107.763,-5.000],[0.00000000,0.89272755,-0.45059686,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[239.077,107.563,-5.000],[0.00000000,0.89293211,-0.45019135,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[228.483,106.742,-5.000],[0.00000000,0.89466134,-0.44674499,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[218.530,105.886,-5.000],[0.00000000,0.89667970,-0.44267993,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[209.217,104.994,-5.000],[0.00000000,0.89895580,-0.43803934,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[200.546,104.067,-5.000],[0.00000000,0.90154132,-0.43269303,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[192.519,103.105,-5.000],[0.00000000,0.90450227,-0.42646880,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[185.137,102.110,-5.000],[0.00000000,0.90696421,-0.42120770,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[174.525,100.588,-5.000],[0.00000000,0.90746953,-0.42011791,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[166.606,99.452,0.000],[0.00000000,0.90784575,-0.41930431,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[166.606,99.452,5.000],[0.00000000,0.90784575,-0.41930431,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[166.606,99.452,6.000],[0.00000000,0.90784575,-0.41930431,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[166.606,99.452,15.000],[0.00000000,0.90784575,-0.41930431,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_193()
+    MoveL [[249.900,117.673,6.000],[0.00000000,0.89827005,-0.43944387,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,117.673,5.000],[0.00000000,0.89827005,-0.43944387,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,117.673,0.000],[0.00000000,0.89827005,-0.43944387,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[249.691,117.652,-0.131],[0.00000000,0.89516082,-0.44574333,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
+    MoveL [[241.920,117.109,-5.000],[0.00000000,0.89358082,-0.44890235,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[238.392,116.863,-5.000],[0.00000000,0.89285995,-0.45033444,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[227.725,116.036,-5.000],[0.00000000,0.89466156,-0.44674454,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[217.687,115.173,-5.000],[0.00000000,0.89668002,-0.44267927,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[208.278,114.272,-5.000],[0.00000000,0.89895629,-0.43803835,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[199.498,113.333,-5.000],[0.00000000,0.90154205,-0.43269149,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[191.343,112.356,-5.000],[0.00000000,0.90450343,-0.42646635,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[183.813,111.340,-5.000],[0.00000000,0.90696491,-0.42120618,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[173.201,109.818,-5.000],[0.00000000,0.90746983,-0.42011726,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[165.282,108.682,0.000],[0.00000000,0.90784575,-0.41930431,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[165.282,108.682,5.000],[0.00000000,0.90784575,-0.41930431,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[165.282,108.682,6.000],[0.00000000,0.90784575,-0.41930431,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[165.282,108.682,15.000],[0.00000000,0.90784575,-0.41930431,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_194()
+    MoveL [[249.900,127.018,6.000],[0.00000000,0.89302689,-0.45000330,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,127.018,5.000],[0.00000000,0.89302689,-0.45000330,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,127.018,0.000],[0.00000000,0.89302689,-0.45000330,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[249.073,126.957,-0.518],[0.00000000,0.89251778,-0.45101220,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_49, tBrush \WObj:=wCanvas;
+    MoveL [[241.920,126.457,-5.000],[0.00000000,0.89273332,-0.45058542,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[237.708,126.162,-5.000],[0.00000000,0.89286011,-0.45033413,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[226.966,125.330,-5.000],[0.00000000,0.89466179,-0.44674410,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[216.844,124.459,-5.000],[0.00000000,0.89668034,-0.44267862,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[207.340,123.549,-5.000],[0.00000000,0.89895676,-0.43803738,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[198.450,122.599,-5.000],[0.00000000,0.90154277,-0.43269000,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[190.168,121.606,-5.000],[0.00000000,0.90450454,-0.42646399,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[182.489,120.571,-5.000],[0.00000000,0.90696559,-0.42120473,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[177.255,119.820,-5.000],[0.00000000,0.90731632,-0.42044868,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[169.336,118.684,0.000],[0.00000000,0.90784575,-0.41930431,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[169.336,118.684,5.000],[0.00000000,0.90784575,-0.41930431,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[169.336,118.684,6.000],[0.00000000,0.90784575,-0.41930431,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[169.336,118.684,15.000],[0.00000000,0.90784575,-0.41930431,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_195()
+    MoveL [[188.395,117.782,6.000],[0.00000000,0.61047880,-0.79203260,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[188.395,117.782,5.000],[0.00000000,0.61047880,-0.79203260,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[188.395,117.782,0.000],[0.00000000,0.61047880,-0.79203260,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[193.850,111.931,-5.000],[0.00000000,0.60764931,-0.79420546,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[197.456,108.063,-5.000],[0.00000000,0.60577481,-0.79563615,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[205.241,99.305,-5.000],[0.00000000,0.59207449,-0.80588324,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[212.877,89.899,-5.000],[0.00000000,0.57460595,-0.81843020,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[220.373,79.845,-5.000],[0.00000000,0.55824353,-0.82967714,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[227.732,69.144,-5.000],[0.00000000,0.54294260,-0.83976981,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[234.962,57.798,-5.000],[0.00000000,0.52864837,-0.84884091,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[242.065,45.806,-5.000],[0.00000000,0.51530049,-0.85700957,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[246.161,38.392,-5.000],[0.00000000,0.51122880,-0.85944465,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[248.557,34.055,-1.904],[0.00000000,0.50884210,-0.86085987,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_6, tBrush \WObj:=wCanvas;
+    MoveL [[249.048,33.166,-1.269],[0.00000000,0.49334900,-0.86983145,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_6, tBrush \WObj:=wCanvas;
+    MoveL [[249.474,32.245,-0.635],[0.00000000,0.47769777,-0.87852424,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_6, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,31.323,0.000],[0.00000000,0.47769777,-0.87852424,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,31.323,5.000],[0.00000000,0.47769777,-0.87852424,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,31.323,6.000],[0.00000000,0.47769777,-0.87852424,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,31.323,15.000],[0.00000000,0.47769777,-0.87852424,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_196()
+    MoveL [[177.870,115.398,6.000],[0.00000000,0.61047880,-0.79203260,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[177.870,115.398,5.000],[0.00000000,0.61047880,-0.79203260,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[177.870,115.398,0.000],[0.00000000,0.61047880,-0.79203260,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[183.325,109.546,-5.000],[0.00000000,0.60846984,-0.79357700,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[190.635,101.704,-5.000],[0.00000000,0.60577148,-0.79563868,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[198.131,93.271,-5.000],[0.00000000,0.59206832,-0.80588778,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[205.516,84.175,-5.000],[0.00000000,0.57460074,-0.81843387,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[212.790,74.418,-5.000],[0.00000000,0.55823917,-0.82968008,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[219.956,63.999,-5.000],[0.00000000,0.54293899,-0.83977215,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[227.016,52.919,-5.000],[0.00000000,0.52864539,-0.84884277,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[233.971,41.177,-5.000],[0.00000000,0.51529803,-0.85701105,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[240.822,28.774,-5.000],[0.00000000,0.50283441,-0.86438276,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[246.437,17.905,-5.000],[0.00000000,0.49020732,-0.87160587,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[247.572,15.709,-3.454],[0.00000000,0.48764214,-0.87304361,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,10.695,0.000],[0.00000000,0.47842570,-0.87812803,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,10.695,5.000],[0.00000000,0.47842570,-0.87812803,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,10.695,6.000],[0.00000000,0.47842570,-0.87812803,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,10.695,15.000],[0.00000000,0.47842570,-0.87812803,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_197()
+    MoveL [[171.049,109.039,6.000],[0.00000000,0.61047880,-0.79203260,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[171.049,109.039,5.000],[0.00000000,0.61047880,-0.79203260,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[171.049,109.039,0.000],[0.00000000,0.61047880,-0.79203260,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[176.504,103.188,-5.000],[0.00000000,0.60846831,-0.79357817,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[183.815,95.346,-5.000],[0.00000000,0.60576790,-0.79564141,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[191.022,87.237,-5.000],[0.00000000,0.59206167,-0.80589266,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[198.154,78.452,-5.000],[0.00000000,0.57459517,-0.81843777,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[205.207,68.991,-5.000],[0.00000000,0.55823455,-0.82968318,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[212.179,58.853,-5.000],[0.00000000,0.54293518,-0.83977461,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[219.069,48.039,-5.000],[0.00000000,0.52864226,-0.84884472,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[225.876,36.548,-5.000],[0.00000000,0.51529547,-0.85701259,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[232.597,24.381,-5.000],[0.00000000,0.50283231,-0.86438398,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[239.232,11.538,-5.000],[0.00000000,0.49193597,-0.87063138,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[241.308,7.288,-5.000],[0.00000000,0.49012375,-0.87165286,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[244.820,0.100,0.000],[0.00000000,0.48705385,-0.87337194,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[244.820,0.100,5.000],[0.00000000,0.48705385,-0.87337194,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[244.820,0.100,6.000],[0.00000000,0.48705385,-0.87337194,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[244.820,0.100,15.000],[0.00000000,0.48705385,-0.87337194,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_198()
+    MoveL [[167.933,98.707,6.000],[0.00000000,0.61047880,-0.79203260,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[167.933,98.707,5.000],[0.00000000,0.61047880,-0.79203260,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[167.933,98.707,0.000],[0.00000000,0.61047880,-0.79203260,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[173.388,92.855,-5.000],[0.00000000,0.60764282,-0.79421043,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[176.994,88.987,-5.000],[0.00000000,0.60576401,-0.79564437,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[183.913,81.202,-5.000],[0.00000000,0.59205451,-0.80589792,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[190.792,72.728,-5.000],[0.00000000,0.57458922,-0.81844195,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[197.624,63.564,-5.000],[0.00000000,0.55822965,-0.82968648,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[204.402,53.708,-5.000],[0.00000000,0.54293117,-0.83977720,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[211.123,43.159,-5.000],[0.00000000,0.52863899,-0.84884676,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[217.781,31.919,-5.000],[0.00000000,0.51529280,-0.85701419,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[224.372,19.988,-5.000],[0.00000000,0.50283014,-0.86438525,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[230.892,7.367,-5.000],[0.00000000,0.49236072,-0.87039125,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_05, tBrush \WObj:=wCanvas;
+    MoveL [[230.934,7.281,-5.000],[0.00000000,0.49230800,-0.87042107,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_05, tBrush \WObj:=wCanvas;
+    MoveL [[234.460,0.100,0.000],[0.00000000,0.48790787,-0.87289513,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[234.460,0.100,5.000],[0.00000000,0.48790787,-0.87289513,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[234.460,0.100,6.000],[0.00000000,0.48790787,-0.87289513,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[234.460,0.100,15.000],[0.00000000,0.48790787,-0.87289513,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_199()
+    MoveL [[246.868,0.100,6.000],[0.00000000,0.65966751,-0.75155756,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[246.868,0.100,5.000],[0.00000000,0.65966751,-0.75155756,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[246.868,0.100,0.000],[0.00000000,0.65966751,-0.75155756,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[245.317,4.279,-2.786],[0.00000000,0.66530275,-0.74657367,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[244.355,6.647,-4.384],[0.00000000,0.67619206,-0.73672539,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_58, tBrush \WObj:=wCanvas;
+    MoveL [[243.958,7.550,-5.000],[0.00000000,0.68074684,-0.73251877,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_58, tBrush \WObj:=wCanvas;
+    MoveL [[243.386,8.853,-5.000],[0.00000000,0.68727192,-0.72640024,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_71, tBrush \WObj:=wCanvas;
+    MoveL [[242.409,10.895,-5.000],[0.00000000,0.69947130,-0.71466069,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[241.427,12.772,-5.000],[0.00000000,0.71292607,-0.70123920,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
+    MoveL [[240.603,14.205,-5.000],[0.00000000,0.72538265,-0.68834585,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
+    MoveL [[240.442,14.484,-4.799],[0.00000000,0.72778016,-0.68581050,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
+    MoveL [[239.457,16.030,-3.653],[0.00000000,0.73974069,-0.67289205,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[236.192,20.879,0.000],[0.00000000,0.74393030,-0.66825722,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[236.192,20.879,5.000],[0.00000000,0.74393030,-0.66825722,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[236.192,20.879,6.000],[0.00000000,0.74393030,-0.66825722,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[236.192,20.879,15.000],[0.00000000,0.74393030,-0.66825722,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_200()
+    MoveL [[249.900,8.402,6.000],[0.00000000,0.60572973,-0.79567047,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,8.402,5.000],[0.00000000,0.60572973,-0.79567047,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,8.402,0.000],[0.00000000,0.60572973,-0.79567047,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[249.841,8.670,-0.172],[0.00000000,0.60572973,-0.79567047,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
+    MoveL [[249.812,8.804,-0.257],[0.00000000,0.62524928,-0.78042510,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
+    MoveL [[249.782,8.939,-0.343],[0.00000000,0.64438527,-0.76470100,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
+    MoveL [[249.727,9.064,-0.429],[0.00000000,0.66312598,-0.74850781,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
+    MoveL [[249.672,9.190,-0.515],[0.00000000,0.68145990,-0.73185545,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
+    MoveL [[248.741,11.307,-1.960],[0.00000000,0.68728461,-0.72638823,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[247.678,13.529,-3.499],[0.00000000,0.69948852,-0.71464383,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[246.593,15.604,-4.963],[0.00000000,0.71294955,-0.70121533,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[246.564,15.655,-5.000],[0.00000000,0.71334556,-0.70081246,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[245.500,17.502,-5.000],[0.00000000,0.72756819,-0.68603537,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[245.482,17.534,-4.977],[0.00000000,0.72781228,-0.68577641,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_02, tBrush \WObj:=wCanvas;
+    MoveL [[244.343,19.320,-3.653],[0.00000000,0.73975908,-0.67287183,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[241.079,24.168,0.000],[0.00000000,0.74393030,-0.66825722,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[241.079,24.168,5.000],[0.00000000,0.74393030,-0.66825722,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[241.079,24.168,6.000],[0.00000000,0.74393030,-0.66825722,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[241.079,24.168,15.000],[0.00000000,0.74393030,-0.66825722,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_201()
+    MoveL [[48.562,0.100,6.000],[0.00000000,0.80055160,-0.59926383,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[48.562,0.100,5.000],[0.00000000,0.80055160,-0.59926383,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[48.562,0.100,0.000],[0.00000000,0.80055160,-0.59926383,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[46.998,1.302,-1.233],[0.00000000,0.80055160,-0.59926383,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[45.435,2.504,-2.465],[0.00000000,0.78982705,-0.61332962,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[43.961,3.814,-3.698],[0.00000000,0.77885540,-0.62720353,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[42.402,5.197,-5.000],[0.00000000,0.77747587,-0.62891276,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[35.380,11.434,-5.000],[0.00000000,0.77121205,-0.63657834,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[25.527,21.076,-5.000],[0.00000000,0.75601294,-0.65455667,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[15.876,31.428,-5.000],[0.00000000,0.74482327,-0.66726179,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[15.371,31.994,-5.000],[0.00000000,0.74450614,-0.66761562,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[10.045,37.964,0.000],[0.00000000,0.74115318,-0.67133595,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[10.045,37.964,5.000],[0.00000000,0.74115318,-0.67133595,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[10.045,37.964,6.000],[0.00000000,0.74115318,-0.67133595,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[10.045,37.964,15.000],[0.00000000,0.74115318,-0.67133595,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_202()
+    MoveL [[60.025,0.100,6.000],[0.00000000,0.79644067,-0.60471668,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[60.025,0.100,5.000],[0.00000000,0.79644067,-0.60471668,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[60.025,0.100,0.000],[0.00000000,0.79644067,-0.60471668,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[54.765,4.260,-4.191],[0.00000000,0.79644067,-0.60471668,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_76, tBrush \WObj:=wCanvas;
+    MoveL [[53.750,5.062,-5.000],[0.00000000,0.79457533,-0.60716558,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_76, tBrush \WObj:=wCanvas;
+    MoveL [[50.059,7.982,-5.000],[0.00000000,0.78772696,-0.61602454,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[45.573,11.966,-5.000],[0.00000000,0.77885272,-0.62720685,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[40.270,16.676,-5.000],[0.00000000,0.77120942,-0.63658152,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[30.659,26.082,-5.000],[0.00000000,0.75601045,-0.65455954,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[21.225,36.200,-5.000],[0.00000000,0.74482206,-0.66726314,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[19.016,38.676,-5.000],[0.00000000,0.74374874,-0.66845928,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[13.690,44.646,0.000],[0.00000000,0.74115318,-0.67133595,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[13.690,44.646,5.000],[0.00000000,0.74115318,-0.67133595,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[13.690,44.646,6.000],[0.00000000,0.74115318,-0.67133595,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[13.690,44.646,15.000],[0.00000000,0.74115318,-0.67133595,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_203()
+    MoveL [[71.336,0.419,6.000],[0.00000000,0.80253234,-0.59660861,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[71.336,0.419,5.000],[0.00000000,0.80253234,-0.59660861,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[71.336,0.419,0.000],[0.00000000,0.80253234,-0.59660861,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[64.961,5.253,-5.000],[0.00000000,0.79891650,-0.60144196,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[64.357,5.712,-5.000],[0.00000000,0.79857193,-0.60189938,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[54.683,13.459,-5.000],[0.00000000,0.78677712,-0.61723720,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[45.160,21.917,-5.000],[0.00000000,0.77120665,-0.63658487,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[35.790,31.087,-5.000],[0.00000000,0.75600784,-0.65456256,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[26.574,40.972,-5.000],[0.00000000,0.74482080,-0.66726455,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[26.069,41.538,-5.000],[0.00000000,0.74450387,-0.66761814,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[20.743,47.508,0.000],[0.00000000,0.74115318,-0.67133595,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[20.743,47.508,5.000],[0.00000000,0.74115318,-0.67133595,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[20.743,47.508,6.000],[0.00000000,0.74115318,-0.67133595,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[20.743,47.508,15.000],[0.00000000,0.74115318,-0.67133595,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_204()
+    MoveL [[0.100,234.202,6.000],[0.00000000,0.68959555,-0.72419471,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,234.202,5.000],[0.00000000,0.68959555,-0.72419471,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,234.202,0.000],[0.00000000,0.68959555,-0.72419471,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.303,233.893,-0.231],[0.00000000,0.68959555,-0.72419471,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
+    MoveL [[0.404,233.739,-0.346],[0.00000000,0.70181399,-0.71236025,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
+    MoveL [[0.505,233.584,-0.462],[0.00000000,0.71382935,-0.70031968,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
+    MoveL [[0.627,233.445,-0.577],[0.00000000,0.72563818,-0.68807647,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
+    MoveL [[0.748,233.306,-0.693],[0.00000000,0.73723705,-0.67563417,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
+    MoveL [[3.719,229.897,-3.519],[0.00000000,0.74269061,-0.66963472,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[5.333,228.162,-5.000],[0.00000000,0.74812889,-0.66355344,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[6.993,226.377,-5.000],[0.00000000,0.75366856,-0.65725466,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[10.328,223.027,-5.000],[0.00000000,0.76486709,-0.64418812,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[13.724,219.846,-5.000],[0.00000000,0.77625522,-0.63041878,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[17.182,216.836,-5.000],[0.00000000,0.78779612,-0.61593609,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[20.701,213.998,-5.000],[0.00000000,0.79944713,-0.60073645,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[24.283,211.333,-5.000],[0.00000000,0.81115989,-0.58482445,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[27.926,208.842,-5.000],[0.00000000,0.82288083,-0.56821399,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[31.631,206.528,-5.000],[0.00000000,0.83455195,-0.55092925,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[35.397,204.391,-5.000],[0.00000000,0.84321325,-0.53757922,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[36.065,204.031,-5.000],[0.00000000,0.84346284,-0.53718753,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[43.105,200.233,0.000],[0.00000000,0.84608256,-0.53305188,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[43.105,200.233,5.000],[0.00000000,0.84608256,-0.53305188,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[43.105,200.233,6.000],[0.00000000,0.84608256,-0.53305188,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[43.105,200.233,15.000],[0.00000000,0.84608256,-0.53305188,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_205()
+    MoveL [[0.100,245.750,6.000],[0.00000000,0.71052788,-0.70366905,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,245.750,5.000],[0.00000000,0.71052788,-0.70366905,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,245.750,0.000],[0.00000000,0.71052788,-0.70366905,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[2.967,241.894,-3.003],[0.00000000,0.71862881,-0.69539387,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[4.990,239.421,-5.000],[0.00000000,0.72760024,-0.68600138,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
+    MoveL [[5.983,238.208,-5.000],[0.00000000,0.73195607,-0.68135183,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_78, tBrush \WObj:=wCanvas;
+    MoveL [[9.047,234.693,-5.000],[0.00000000,0.74268796,-0.66963766,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[12.159,231.347,-5.000],[0.00000000,0.75366580,-0.65725784,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[15.320,228.171,-5.000],[0.00000000,0.76486424,-0.64419150,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[18.529,225.165,-5.000],[0.00000000,0.77625232,-0.63042235,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[21.786,222.329,-5.000],[0.00000000,0.78779323,-0.61593979,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[25.092,219.663,-5.000],[0.00000000,0.79944430,-0.60074022,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[28.447,217.168,-5.000],[0.00000000,0.81115718,-0.58482820,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[31.849,214.842,-5.000],[0.00000000,0.82287832,-0.56821763,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[35.301,212.686,-5.000],[0.00000000,0.83454969,-0.55093268,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[38.800,210.700,-5.000],[0.00000000,0.84321219,-0.53758088,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[41.720,209.125,-5.000],[0.00000000,0.84405624,-0.53625466,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[48.761,205.326,0.000],[0.00000000,0.84608256,-0.53305188,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[48.761,205.326,5.000],[0.00000000,0.84608256,-0.53305188,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[48.761,205.326,6.000],[0.00000000,0.84608256,-0.53305188,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[48.761,205.326,15.000],[0.00000000,0.84608256,-0.53305188,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_206()
+    MoveL [[5.774,249.900,6.000],[0.00000000,0.72098760,-0.69294797,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[5.774,249.900,5.000],[0.00000000,0.72098760,-0.69294797,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[5.774,249.900,0.000],[0.00000000,0.72098760,-0.69294797,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[8.583,246.349,-2.830],[0.00000000,0.72381520,-0.68999388,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[10.782,243.662,-5.000],[0.00000000,0.73004328,-0.68340091,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_54, tBrush \WObj:=wCanvas;
+    MoveL [[11.460,242.832,-5.000],[0.00000000,0.73195331,-0.68135479,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_54, tBrush \WObj:=wCanvas;
+    MoveL [[14.374,239.488,-5.000],[0.00000000,0.74268503,-0.66964090,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[17.325,236.316,-5.000],[0.00000000,0.75366272,-0.65726136,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[20.312,233.315,-5.000],[0.00000000,0.76486105,-0.64419529,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[23.334,230.484,-5.000],[0.00000000,0.77624906,-0.63042637,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[26.391,227.823,-5.000],[0.00000000,0.78778995,-0.61594398,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[29.483,225.329,-5.000],[0.00000000,0.79944107,-0.60074452,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[32.610,223.003,-5.000],[0.00000000,0.81115407,-0.58483251,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[35.772,220.841,-5.000],[0.00000000,0.82287541,-0.56822184,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[38.970,218.844,-5.000],[0.00000000,0.83454706,-0.55093666,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[42.203,217.009,-5.000],[0.00000000,0.84321097,-0.53758280,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[42.871,216.648,-5.000],[0.00000000,0.84346076,-0.53719079,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[49.912,212.850,0.000],[0.00000000,0.84608256,-0.53305188,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[49.912,212.850,5.000],[0.00000000,0.84608256,-0.53305188,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[49.912,212.850,6.000],[0.00000000,0.84608256,-0.53305188,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[49.912,212.850,15.000],[0.00000000,0.84608256,-0.53305188,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_207()
+    MoveL [[138.381,122.166,6.000],[0.00000000,0.66578198,-0.74614634,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[138.381,122.166,5.000],[0.00000000,0.66578198,-0.74614634,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[138.381,122.166,0.000],[0.00000000,0.66578198,-0.74614634,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[144.618,117.156,-5.000],[0.00000000,0.66528203,-0.74659214,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[148.741,113.845,-5.000],[0.00000000,0.66495140,-0.74688663,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[158.794,105.696,-5.000],[0.00000000,0.66232435,-0.74921722,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[168.261,97.871,-5.000],[0.00000000,0.65852396,-0.75255976,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[177.139,90.372,-5.000],[0.00000000,0.65427550,-0.75625629,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[185.428,83.201,-5.000],[0.00000000,0.64949639,-0.76036468,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[193.124,76.360,-5.000],[0.00000000,0.64408288,-0.76495571,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[200.226,69.854,-5.000],[0.00000000,0.63790302,-0.77011670,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[206.730,63.687,-5.000],[0.00000000,0.63078669,-0.77595628,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[212.633,57.865,-5.000],[0.00000000,0.62251125,-0.78261085,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[217.930,52.397,-5.000],[0.00000000,0.61551575,-0.78812459,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[221.560,48.553,-5.000],[0.00000000,0.61450925,-0.78890962,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[227.052,42.736,0.000],[0.00000000,0.61298462,-0.79009484,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[227.052,42.736,5.000],[0.00000000,0.61298462,-0.79009484,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[227.052,42.736,6.000],[0.00000000,0.61298462,-0.79009484,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[227.052,42.736,15.000],[0.00000000,0.61298462,-0.79009484,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_208()
+    MoveL [[139.985,132.838,6.000],[0.00000000,0.66578198,-0.74614634,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[139.985,132.838,5.000],[0.00000000,0.66578198,-0.74614634,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[139.985,132.838,0.000],[0.00000000,0.66578198,-0.74614634,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[146.222,127.829,-5.000],[0.00000000,0.66542709,-0.74646285,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[154.580,121.115,-5.000],[0.00000000,0.66495126,-0.74688675,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[164.700,112.913,-5.000],[0.00000000,0.66232403,-0.74921752,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[174.239,105.028,-5.000],[0.00000000,0.65852351,-0.75256016,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[183.197,97.461,-5.000],[0.00000000,0.65427487,-0.75625683,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[191.574,90.213,-5.000],[0.00000000,0.64949549,-0.76036544,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[199.370,83.285,-5.000],[0.00000000,0.64408157,-0.76495682,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[206.582,76.677,-5.000],[0.00000000,0.63790107,-0.77011832,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[213.210,70.392,-5.000],[0.00000000,0.63078369,-0.77595872,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[219.253,64.432,-5.000],[0.00000000,0.62250651,-0.78261462,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[224.710,58.799,-5.000],[0.00000000,0.61551282,-0.78812687,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[232.070,51.004,-5.000],[0.00000000,0.61406576,-0.78925486,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[237.562,45.187,0.000],[0.00000000,0.61298462,-0.79009484,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[237.562,45.187,5.000],[0.00000000,0.61298462,-0.79009484,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[237.562,45.187,6.000],[0.00000000,0.61298462,-0.79009484,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[237.562,45.187,15.000],[0.00000000,0.61298462,-0.79009484,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_209()
+    MoveL [[145.824,140.108,6.000],[0.00000000,0.66578198,-0.74614634,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[145.824,140.108,5.000],[0.00000000,0.66578198,-0.74614634,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[145.824,140.108,0.000],[0.00000000,0.66578198,-0.74614634,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[152.061,135.099,-5.000],[0.00000000,0.66542703,-0.74646290,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[160.420,128.385,-5.000],[0.00000000,0.66495113,-0.74688687,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[170.605,120.129,-5.000],[0.00000000,0.66232370,-0.74921780,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[180.217,112.184,-5.000],[0.00000000,0.65852306,-0.75256055,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[189.255,104.550,-5.000],[0.00000000,0.65427425,-0.75625737,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[197.721,97.225,-5.000],[0.00000000,0.64949461,-0.76036619,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[205.615,90.209,-5.000],[0.00000000,0.64408030,-0.76495789,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[212.938,83.500,-5.000],[0.00000000,0.63789918,-0.77011989,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[219.690,77.098,-5.000],[0.00000000,0.63078082,-0.77596105,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[225.874,70.999,-5.000],[0.00000000,0.62250201,-0.78261820,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[231.490,65.201,-5.000],[0.00000000,0.61551006,-0.78812903,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[238.850,57.406,-5.000],[0.00000000,0.61406458,-0.78925578,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[244.342,51.589,0.000],[0.00000000,0.61298462,-0.79009484,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[244.342,51.589,5.000],[0.00000000,0.61298462,-0.79009484,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[244.342,51.589,6.000],[0.00000000,0.61298462,-0.79009484,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[244.342,51.589,15.000],[0.00000000,0.61298462,-0.79009484,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_210()
+    MoveL [[155.899,143.976,6.000],[0.00000000,0.66578198,-0.74614634,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[155.899,143.976,5.000],[0.00000000,0.66578198,-0.74614634,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[155.899,143.976,0.000],[0.00000000,0.66578198,-0.74614634,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[162.136,138.967,-5.000],[0.00000000,0.66528178,-0.74659236,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[166.259,135.655,-5.000],[0.00000000,0.66495099,-0.74688699,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[176.511,127.346,-5.000],[0.00000000,0.66232338,-0.74921808,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[186.195,119.341,-5.000],[0.00000000,0.65852262,-0.75256093,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[195.314,111.639,-5.000],[0.00000000,0.65427364,-0.75625789,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[203.868,104.237,-5.000],[0.00000000,0.64949375,-0.76036693,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[211.860,97.133,-5.000],[0.00000000,0.64407906,-0.76495893,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[219.293,90.324,-5.000],[0.00000000,0.63789735,-0.77012140,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[226.170,83.803,-5.000],[0.00000000,0.63077807,-0.77596329,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[232.494,77.566,-5.000],[0.00000000,0.62249775,-0.78262159,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[238.270,71.603,-5.000],[0.00000000,0.61550744,-0.78813107,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[241.901,67.758,-5.000],[0.00000000,0.61450424,-0.78891352,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[247.393,61.941,0.000],[0.00000000,0.61298462,-0.79009484,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[247.393,61.941,5.000],[0.00000000,0.61298462,-0.79009484,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[247.393,61.941,6.000],[0.00000000,0.61298462,-0.79009484,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[247.393,61.941,15.000],[0.00000000,0.61298462,-0.79009484,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_211()
+    MoveL [[228.245,76.797,6.000],[0.00000000,0.50682496,-0.86204899,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[228.245,76.797,5.000],[0.00000000,0.50682496,-0.86204899,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[228.245,76.797,0.000],[0.00000000,0.50682496,-0.86204899,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[229.218,68.857,-5.000],[0.00000000,0.51099068,-0.85958625,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[229.310,68.103,-5.000],[0.00000000,0.51138528,-0.85935156,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[231.177,55.141,-5.000],[0.00000000,0.52458807,-0.85135618,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[233.637,41.897,-5.000],[0.00000000,0.54123510,-0.84087131,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[236.687,28.371,-5.000],[0.00000000,0.55302921,-0.83316186,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[236.868,27.634,-5.000],[0.00000000,0.55335789,-0.83294360,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[238.769,19.863,0.000],[0.00000000,0.55681699,-0.83063520,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[238.769,19.863,5.000],[0.00000000,0.55681699,-0.83063520,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[238.769,19.863,6.000],[0.00000000,0.55681699,-0.83063520,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[238.769,19.863,15.000],[0.00000000,0.55681699,-0.83063520,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_212()
+    MoveL [[235.049,80.209,6.000],[0.00000000,0.50682496,-0.86204899,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[235.049,80.209,5.000],[0.00000000,0.50682496,-0.86204899,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[235.049,80.209,0.000],[0.00000000,0.50682496,-0.86204899,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[236.022,72.269,-5.000],[0.00000000,0.51005085,-0.86014425,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[236.425,68.975,-5.000],[0.00000000,0.51138681,-0.85935065,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[238.250,56.309,-5.000],[0.00000000,0.52459092,-0.85135443,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[240.658,43.342,-5.000],[0.00000000,0.54123757,-0.84086972,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[243.650,30.075,-5.000],[0.00000000,0.55303036,-0.83316110,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[244.439,26.852,-5.000],[0.00000000,0.55414171,-0.83242235,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[246.340,19.081,0.000],[0.00000000,0.55681699,-0.83063520,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[246.340,19.081,5.000],[0.00000000,0.55681699,-0.83063520,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[246.340,19.081,6.000],[0.00000000,0.55681699,-0.83063520,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[246.340,19.081,15.000],[0.00000000,0.55681699,-0.83063520,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_213()
+    MoveL [[242.475,78.541,6.000],[0.00000000,0.50682496,-0.86204899,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[242.475,78.541,5.000],[0.00000000,0.50682496,-0.86204899,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[242.475,78.541,0.000],[0.00000000,0.50682496,-0.86204899,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[243.448,70.600,-5.000],[0.00000000,0.51099354,-0.85958455,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[243.540,69.847,-5.000],[0.00000000,0.51138841,-0.85934969,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[245.322,57.477,-5.000],[0.00000000,0.52459390,-0.85135259,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[247.679,44.788,-5.000],[0.00000000,0.53929089,-0.84211955,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[248.213,42.316,-5.000],[0.00000000,0.54075024,-0.84118320,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,34.496,0.000],[0.00000000,0.54535723,-0.83820373,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,34.496,5.000],[0.00000000,0.54535723,-0.83820373,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,34.496,6.000],[0.00000000,0.54535723,-0.83820373,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,34.496,15.000],[0.00000000,0.54535723,-0.83820373,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_214()
+    MoveL [[237.861,21.295,6.000],[0.00000000,0.30901743,-0.95105637,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[237.861,21.295,5.000],[0.00000000,0.30901743,-0.95105637,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[237.861,21.295,0.000],[0.00000000,0.30901743,-0.95105637,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[235.282,16.050,-3.653],[0.00000000,0.30383716,-0.95272398,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[234.289,14.137,-5.000],[0.00000000,0.29024027,-0.95695380,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_22, tBrush \WObj:=wCanvas;
+    MoveL [[234.091,13.755,-5.000],[0.00000000,0.28751632,-0.95777574,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_22, tBrush \WObj:=wCanvas;
+    MoveL [[232.859,11.630,-5.000],[0.00000000,0.26726616,-0.96362275,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_59, tBrush \WObj:=wCanvas;
+    MoveL [[232.228,10.631,-5.000],[0.00000000,0.25174573,-0.96779341,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_58, tBrush \WObj:=wCanvas;
+    MoveL [[231.588,9.674,-5.000],[0.00000000,0.23859598,-0.97111892,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_56, tBrush \WObj:=wCanvas;
+    MoveL [[230.939,8.759,-5.000],[0.00000000,0.22482701,-0.97439869,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_55, tBrush \WObj:=wCanvas;
+    MoveL [[230.280,7.886,-5.000],[0.00000000,0.21042094,-0.97761088,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_53, tBrush \WObj:=wCanvas;
+    MoveL [[229.613,7.055,-5.000],[0.00000000,0.19536301,-0.98073100,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_52, tBrush \WObj:=wCanvas;
+    MoveL [[228.938,6.266,-5.000],[0.00000000,0.17964249,-0.98373196,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_51, tBrush \WObj:=wCanvas;
+    MoveL [[228.254,5.518,-5.000],[0.00000000,0.16325356,-0.98658414,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_36, tBrush \WObj:=wCanvas;
+    MoveL [[227.748,5.000,-5.000],[0.00000000,0.15076213,-0.98857007,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[227.563,4.810,-4.835],[0.00000000,0.14619635,-0.98925559,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[226.863,4.144,-4.231],[0.00000000,0.12847788,-0.99171238,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_56, tBrush \WObj:=wCanvas;
+    MoveL [[226.156,3.517,-3.640],[0.00000000,0.11011308,-0.99391907,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_55, tBrush \WObj:=wCanvas;
+    MoveL [[225.440,2.930,-3.062],[0.00000000,0.09112565,-0.99583940,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_53, tBrush \WObj:=wCanvas;
+    MoveL [[224.718,2.382,-2.495],[0.00000000,0.07148999,-0.99744132,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_53, tBrush \WObj:=wCanvas;
+    MoveL [[221.443,0.100,0.000],[0.00000000,0.06149694,-0.99810727,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[221.443,0.100,5.000],[0.00000000,0.06149694,-0.99810727,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[221.443,0.100,6.000],[0.00000000,0.06149694,-0.99810727,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[221.443,0.100,15.000],[0.00000000,0.06149694,-0.99810727,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_215()
+    MoveL [[243.147,18.696,6.000],[0.00000000,0.30901743,-0.95105637,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[243.147,18.696,5.000],[0.00000000,0.30901743,-0.95105637,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[243.147,18.696,0.000],[0.00000000,0.30901743,-0.95105637,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[240.568,13.450,-3.653],[0.00000000,0.30382583,-0.95272759,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[239.575,11.538,-5.000],[0.00000000,0.29147402,-0.95657875,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
+    MoveL [[239.256,10.923,-5.000],[0.00000000,0.28749078,-0.95778340,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
+    MoveL [[237.880,8.549,-5.000],[0.00000000,0.26724779,-0.96362784,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_67, tBrush \WObj:=wCanvas;
+    MoveL [[237.168,7.421,-5.000],[0.00000000,0.25173698,-0.96779569,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_66, tBrush \WObj:=wCanvas;
+    MoveL [[236.439,6.331,-5.000],[0.00000000,0.23858632,-0.97112129,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
+    MoveL [[236.286,6.117,-5.000],[0.00000000,0.23577835,-0.97180686,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_13, tBrush \WObj:=wCanvas;
+    MoveL [[235.693,5.281,-4.359],[0.00000000,0.22481642,-0.97440114,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_6, tBrush \WObj:=wCanvas;
+    MoveL [[234.930,4.269,-3.567],[0.00000000,0.21040939,-0.97761336,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_74, tBrush \WObj:=wCanvas;
+    MoveL [[234.149,3.297,-2.788],[0.00000000,0.19535052,-0.98073349,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_72, tBrush \WObj:=wCanvas;
+    MoveL [[233.351,2.364,-2.021],[0.00000000,0.17962909,-0.98373441,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_71, tBrush \WObj:=wCanvas;
+    MoveL [[232.535,1.471,-1.265],[0.00000000,0.16323935,-0.98658650,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_46, tBrush \WObj:=wCanvas;
+    MoveL [[231.992,0.916,-0.779],[0.00000000,0.15487124,-0.98793466,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
+    MoveL [[231.847,0.767,-0.649],[0.00000000,0.13974080,-0.99018812,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
+    MoveL [[231.701,0.619,-0.519],[0.00000000,0.12457767,-0.99220986,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
+    MoveL [[231.539,0.489,-0.390],[0.00000000,0.10938539,-0.99399941,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
+    MoveL [[231.377,0.359,-0.260],[0.00000000,0.09416751,-0.99555637,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
+    MoveL [[231.052,0.100,0.000],[0.00000000,0.09416751,-0.99555637,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[231.052,0.100,5.000],[0.00000000,0.09416751,-0.99555637,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[231.052,0.100,6.000],[0.00000000,0.09416751,-0.99555637,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[231.052,0.100,15.000],[0.00000000,0.09416751,-0.99555637,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_216()
+    MoveL [[235.320,0.100,6.000],[0.00000000,0.44443721,-0.89581000,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[235.320,0.100,5.000],[0.00000000,0.44443721,-0.89581000,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[235.320,0.100,0.000],[0.00000000,0.44443721,-0.89581000,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[235.480,8.098,-5.000],[0.00000000,0.44369318,-0.89617876,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[235.604,14.314,-5.000],[0.00000000,0.44311477,-0.89646489,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[235.961,28.094,-5.000],[0.00000000,0.44030176,-0.89784985,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[236.389,41.216,-5.000],[0.00000000,0.43800840,-0.89897088,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[236.416,41.975,-5.000],[0.00000000,0.43793884,-0.89900477,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[236.705,49.969,0.000],[0.00000000,0.43720552,-0.89936163,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[236.705,49.969,5.000],[0.00000000,0.43720552,-0.89936163,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[236.705,49.969,6.000],[0.00000000,0.43720552,-0.89936163,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[236.705,49.969,15.000],[0.00000000,0.43720552,-0.89936163,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_217()
+    MoveL [[228.150,0.100,6.000],[0.00000000,0.44443784,-0.89580969,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[228.150,0.100,5.000],[0.00000000,0.44443784,-0.89580969,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[228.150,0.100,0.000],[0.00000000,0.44443784,-0.89580969,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[228.310,8.098,-5.000],[0.00000000,0.44370207,-0.89617436,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[228.438,14.478,-5.000],[0.00000000,0.44311503,-0.89646476,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[228.796,28.303,-5.000],[0.00000000,0.44030163,-0.89784992,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[229.225,41.475,-5.000],[0.00000000,0.43800833,-0.89897091,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[229.345,44.791,-5.000],[0.00000000,0.43777300,-0.89908554,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[229.634,52.786,0.000],[0.00000000,0.43720552,-0.89936163,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[229.634,52.786,5.000],[0.00000000,0.43720552,-0.89936163,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[229.634,52.786,6.000],[0.00000000,0.43720552,-0.89936163,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[229.634,52.786,15.000],[0.00000000,0.43720552,-0.89936163,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_218()
+    MoveL [[220.981,0.100,6.000],[0.00000000,0.41119718,-0.91154642,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[220.981,0.100,5.000],[0.00000000,0.41119718,-0.91154642,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[220.981,0.100,0.000],[0.00000000,0.41119718,-0.91154642,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[220.982,0.111,-0.007],[0.00000000,0.41119718,-0.91154642,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[220.983,0.122,-0.014],[0.00000000,0.42792104,-0.90381612,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[220.983,0.133,-0.021],[0.00000000,0.44449964,-0.89577903,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[221.141,8.098,-5.000],[0.00000000,0.44375655,-0.89614738,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[221.271,14.641,-5.000],[0.00000000,0.44314590,-0.89644950,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[221.631,28.511,-5.000],[0.00000000,0.44030150,-0.89784998,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[222.061,41.734,-5.000],[0.00000000,0.43800825,-0.89897095,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[222.089,42.492,-5.000],[0.00000000,0.43793871,-0.89900483,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[222.378,50.487,0.000],[0.00000000,0.43720552,-0.89936163,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[222.378,50.487,5.000],[0.00000000,0.43720552,-0.89936163,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[222.378,50.487,6.000],[0.00000000,0.43720552,-0.89936163,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[222.378,50.487,15.000],[0.00000000,0.43720552,-0.89936163,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_219()
+    MoveL [[227.790,45.257,6.000],[0.00000000,0.60343039,-0.79741568,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[227.790,45.257,5.000],[0.00000000,0.60343039,-0.79741568,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[227.790,45.257,0.000],[0.00000000,0.60343039,-0.79741568,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[227.603,42.732,-1.583],[0.00000000,0.60343039,-0.79741568,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[227.416,40.206,-3.166],[0.00000000,0.59118174,-0.80653837,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[227.075,37.696,-4.749],[0.00000000,0.57063700,-0.82120242,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[227.021,37.298,-5.000],[0.00000000,0.56921745,-0.82218702,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[226.283,31.862,-5.000],[0.00000000,0.54958441,-0.83543819,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[225.732,28.041,-5.000],[0.00000000,0.53348863,-0.84580723,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[225.181,24.220,-5.000],[0.00000000,0.51704365,-0.85595903,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[224.646,20.751,-5.000],[0.00000000,0.49980973,-0.86613523,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[224.111,17.282,-5.000],[0.00000000,0.48216975,-0.87607781,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[223.592,14.166,-5.000],[0.00000000,0.46351225,-0.88609051,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[223.073,11.050,-5.000],[0.00000000,0.44437505,-0.89584084,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[222.509,7.958,-5.000],[0.00000000,0.42137895,-0.90688466,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[222.066,5.528,-3.456],[0.00000000,0.40279548,-0.91529001,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[221.611,3.279,-2.022],[0.00000000,0.38398548,-0.92333913,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[221.155,1.029,-0.587],[0.00000000,0.36460184,-0.93116352,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[221.093,0.722,-0.391],[0.00000000,0.38144381,-0.92439203,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[221.057,0.411,-0.196],[0.00000000,0.40050325,-0.91629534,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[221.020,0.100,0.000],[0.00000000,0.40050325,-0.91629534,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[221.020,0.100,5.000],[0.00000000,0.40050325,-0.91629534,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[221.020,0.100,6.000],[0.00000000,0.40050325,-0.91629534,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[221.020,0.100,15.000],[0.00000000,0.40050325,-0.91629534,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_220()
+    MoveL [[232.033,46.427,6.000],[0.00000000,0.60343039,-0.79741568,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[232.033,46.427,5.000],[0.00000000,0.60343039,-0.79741568,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[232.033,46.427,0.000],[0.00000000,0.60343039,-0.79741568,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[231.550,39.900,-4.091],[0.00000000,0.60318608,-0.79760049,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
+    MoveL [[231.441,38.449,-5.000],[0.00000000,0.59847205,-0.80114368,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
+    MoveL [[231.180,34.978,-5.000],[0.00000000,0.58705979,-0.80954358,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[230.919,31.507,-5.000],[0.00000000,0.57545327,-0.81783466,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[230.618,27.659,-5.000],[0.00000000,0.56092865,-0.82786415,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[230.318,23.811,-5.000],[0.00000000,0.54607890,-0.83773375,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[230.033,20.311,-5.000],[0.00000000,0.53074449,-0.84753188,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[229.748,16.812,-5.000],[0.00000000,0.51503291,-0.85717041,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[229.479,13.661,-5.000],[0.00000000,0.49872561,-0.86675992,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[229.210,10.511,-5.000],[0.00000000,0.48197391,-0.87618557,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[228.988,8.063,-5.000],[0.00000000,0.46652063,-0.88451032,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[228.702,4.907,-3.019],[0.00000000,0.44598051,-0.89504267,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[228.463,2.503,-1.509],[0.00000000,0.42769753,-0.90392191,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[228.225,0.100,0.000],[0.00000000,0.40877195,-0.91263656,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[228.225,0.100,5.000],[0.00000000,0.40877195,-0.91263656,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[228.225,0.100,6.000],[0.00000000,0.40877195,-0.91263656,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[228.225,0.100,15.000],[0.00000000,0.40877195,-0.91263656,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_221()
+    MoveL [[236.058,44.645,6.000],[0.00000000,0.60343039,-0.79741568,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[236.058,44.645,5.000],[0.00000000,0.60343039,-0.79741568,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[236.058,44.645,0.000],[0.00000000,0.60343039,-0.79741568,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[235.871,42.120,-1.583],[0.00000000,0.60343039,-0.79741568,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[235.684,39.594,-3.166],[0.00000000,0.61502384,-0.78850851,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[235.645,37.062,-4.749],[0.00000000,0.61870546,-0.78562303,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[235.639,36.660,-5.000],[0.00000000,0.61749530,-0.78657457,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[235.554,31.152,-5.000],[0.00000000,0.60067653,-0.79949216,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[235.504,27.277,-5.000],[0.00000000,0.58765774,-0.80910962,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[235.455,23.401,-5.000],[0.00000000,0.57433806,-0.81861822,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[235.420,19.872,-5.000],[0.00000000,0.56080825,-0.82794571,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[235.386,16.342,-5.000],[0.00000000,0.54693027,-0.83717817,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[235.366,13.157,-5.000],[0.00000000,0.53282609,-0.84622477,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[235.347,9.971,-5.000],[0.00000000,0.51831276,-0.85519114,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_94, tBrush \WObj:=wCanvas;
+    MoveL [[235.344,8.100,-5.000],[0.00000000,0.50865925,-0.86096792,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_94, tBrush \WObj:=wCanvas;
+    MoveL [[235.337,4.285,-2.616],[0.00000000,0.48832710,-0.87266067,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[235.346,2.192,-1.308],[0.00000000,0.47452489,-0.88024208,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[235.354,0.100,0.000],[0.00000000,0.46027970,-0.88777396,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[235.354,0.100,5.000],[0.00000000,0.46027970,-0.88777396,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[235.354,0.100,6.000],[0.00000000,0.46027970,-0.88777396,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[235.354,0.100,15.000],[0.00000000,0.46027970,-0.88777396,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_222()
+    MoveL [[246.144,0.100,6.000],[0.00000000,0.44676977,-0.89464897,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[246.144,0.100,5.000],[0.00000000,0.44676977,-0.89464897,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[246.144,0.100,0.000],[0.00000000,0.44676977,-0.89464897,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[246.262,8.099,-5.000],[0.00000000,0.44702487,-0.89452153,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[246.591,30.334,-5.000],[0.00000000,0.44773378,-0.89416691,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[246.918,61.465,-5.000],[0.00000000,0.44915803,-0.89345233,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[246.924,62.224,-5.000],[0.00000000,0.44919795,-0.89343226,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[246.992,70.223,0.000],[0.00000000,0.44961868,-0.89322060,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[246.992,70.223,5.000],[0.00000000,0.44961868,-0.89322060,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[246.992,70.223,6.000],[0.00000000,0.44961868,-0.89322060,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[246.992,70.223,15.000],[0.00000000,0.44961868,-0.89322060,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_223()
+    MoveL [[238.975,0.100,6.000],[0.00000000,0.44676984,-0.89464893,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[238.975,0.100,5.000],[0.00000000,0.44676984,-0.89464893,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[238.975,0.100,0.000],[0.00000000,0.44676984,-0.89464893,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[239.093,8.099,-5.000],[0.00000000,0.44702418,-0.89452187,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[239.424,30.424,-5.000],[0.00000000,0.44773382,-0.89416689,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[239.750,61.525,-5.000],[0.00000000,0.44915804,-0.89345233,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[239.778,64.843,-5.000],[0.00000000,0.44929310,-0.89338441,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[239.845,72.843,0.000],[0.00000000,0.44961868,-0.89322060,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[239.845,72.843,5.000],[0.00000000,0.44961868,-0.89322060,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[239.845,72.843,6.000],[0.00000000,0.44961868,-0.89322060,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[239.845,72.843,15.000],[0.00000000,0.44961868,-0.89322060,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_224()
+    MoveL [[231.806,0.100,6.000],[0.00000000,0.41033954,-0.91193281,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[231.806,0.100,5.000],[0.00000000,0.41033954,-0.91193281,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[231.806,0.100,0.000],[0.00000000,0.41033954,-0.91193281,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[231.807,0.111,-0.007],[0.00000000,0.41033954,-0.91193281,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[231.808,0.122,-0.014],[0.00000000,0.42865281,-0.90346930,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[231.808,0.132,-0.020],[0.00000000,0.44679161,-0.89463806,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[231.925,8.099,-5.000],[0.00000000,0.44704158,-0.89451318,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[232.256,30.514,-5.000],[0.00000000,0.44774470,-0.89416144,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[232.582,61.585,-5.000],[0.00000000,0.44915804,-0.89345232,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[232.588,62.344,-5.000],[0.00000000,0.44919796,-0.89343225,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[232.656,70.344,0.000],[0.00000000,0.44961868,-0.89322060,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[232.656,70.344,5.000],[0.00000000,0.44961868,-0.89322060,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[232.656,70.344,6.000],[0.00000000,0.44961868,-0.89322060,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[232.656,70.344,15.000],[0.00000000,0.44961868,-0.89322060,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_225()
+    MoveL [[249.900,61.310,6.000],[0.00000000,0.62865525,-0.77768411,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,61.310,5.000],[0.00000000,0.62865525,-0.77768411,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,61.310,0.000],[0.00000000,0.62865525,-0.77768411,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[249.356,62.533,-0.837],[0.00000000,0.63861986,-0.76952237,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_79, tBrush \WObj:=wCanvas;
+    MoveL [[246.339,68.472,-5.000],[0.00000000,0.64180114,-0.76687110,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[242.881,75.277,-5.000],[0.00000000,0.64543336,-0.76381659,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[236.895,87.540,-5.000],[0.00000000,0.63901426,-0.76919488,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[231.399,99.320,-5.000],[0.00000000,0.63381971,-0.77348082,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[231.085,100.010,-5.000],[0.00000000,0.63366196,-0.77361006,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[227.770,107.292,0.000],[0.00000000,0.63199755,-0.77497038,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[227.770,107.292,5.000],[0.00000000,0.63199755,-0.77497038,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[227.770,107.292,6.000],[0.00000000,0.63199755,-0.77497038,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[227.770,107.292,15.000],[0.00000000,0.63199755,-0.77497038,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_226()
+    MoveL [[249.900,45.925,6.000],[0.00000000,0.65178916,-0.75840022,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,45.925,5.000],[0.00000000,0.65178916,-0.75840022,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,45.925,0.000],[0.00000000,0.65178916,-0.75840022,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[246.214,53.025,-5.000],[0.00000000,0.65090740,-0.75915713,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[242.989,59.238,-5.000],[0.00000000,0.65013513,-0.75981860,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[236.465,72.080,-5.000],[0.00000000,0.64543278,-0.76381707,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[230.427,84.451,-5.000],[0.00000000,0.63901351,-0.76919551,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[224.875,96.350,-5.000],[0.00000000,0.63381928,-0.77348117,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[223.500,99.370,-5.000],[0.00000000,0.63328555,-0.77391822,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[220.186,106.651,0.000],[0.00000000,0.63199755,-0.77497038,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[220.186,106.651,5.000],[0.00000000,0.63199755,-0.77497038,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[220.186,106.651,6.000],[0.00000000,0.63199755,-0.77497038,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[220.186,106.651,15.000],[0.00000000,0.63199755,-0.77497038,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_227()
+    MoveL [[247.814,34.820,6.000],[0.00000000,0.65660968,-0.75423056,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[247.814,34.820,5.000],[0.00000000,0.65660968,-0.75423056,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[247.814,34.820,0.000],[0.00000000,0.65660968,-0.75423056,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[244.039,41.873,-5.000],[0.00000000,0.65542926,-0.75525657,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[243.680,42.542,-5.000],[0.00000000,0.65531719,-0.75535381,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[236.623,55.944,-5.000],[0.00000000,0.65125450,-0.75885939,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[230.049,68.884,-5.000],[0.00000000,0.64543222,-0.76381755,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[223.959,81.362,-5.000],[0.00000000,0.63901276,-0.76919613,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[218.351,93.380,-5.000],[0.00000000,0.63381885,-0.77348152,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[218.036,94.071,-5.000],[0.00000000,0.63366117,-0.77361070,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[214.722,101.352,0.000],[0.00000000,0.63199755,-0.77497038,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[214.722,101.352,5.000],[0.00000000,0.63199755,-0.77497038,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[214.722,101.352,6.000],[0.00000000,0.63199755,-0.77497038,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[214.722,101.352,15.000],[0.00000000,0.63199755,-0.77497038,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_228()
+    MoveL [[198.221,113.768,6.000],[0.00000000,0.96770770,-0.25207501,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[198.221,113.768,5.000],[0.00000000,0.96770770,-0.25207501,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[198.221,113.768,0.000],[0.00000000,0.96770770,-0.25207501,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[206.163,114.726,-5.000],[0.00000000,0.96698312,-0.25484043,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[206.917,114.817,-5.000],[0.00000000,0.96691397,-0.25510268,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[211.163,115.275,-5.000],[0.00000000,0.96480660,-0.26296049,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[216.019,115.701,-5.000],[0.00000000,0.96245220,-0.27145122,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[221.496,116.098,-5.000],[0.00000000,0.96058526,-0.27798553,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[227.605,116.467,-5.000],[0.00000000,0.95906981,-0.28316972,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[234.350,116.809,-5.000],[0.00000000,0.95781576,-0.28738296,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[241.735,117.124,-5.000],[0.00000000,0.95676119,-0.29087459,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_09, tBrush \WObj:=wCanvas;
+    MoveL [[241.905,117.131,-5.000],[0.00000000,0.95678349,-0.29080121,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_09, tBrush \WObj:=wCanvas;
+    MoveL [[249.762,117.414,-0.086],[0.00000000,0.95780689,-0.28741254,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,117.422,0.000],[0.00000000,0.95931079,-0.28235228,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,117.422,5.000],[0.00000000,0.95931079,-0.28235228,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,117.422,6.000],[0.00000000,0.95931079,-0.28235228,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,117.422,15.000],[0.00000000,0.95931079,-0.28235228,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_229()
+    MoveL [[196.538,106.345,6.000],[0.00000000,0.96770770,-0.25207501,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[196.538,106.345,5.000],[0.00000000,0.96770770,-0.25207501,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[196.538,106.345,0.000],[0.00000000,0.96770770,-0.25207501,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[204.481,107.303,-5.000],[0.00000000,0.96714605,-0.25422139,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[207.775,107.700,-5.000],[0.00000000,0.96691169,-0.25511131,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[211.856,108.140,-5.000],[0.00000000,0.96480327,-0.26297274,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[216.587,108.555,-5.000],[0.00000000,0.96245070,-0.27145655,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[221.969,108.945,-5.000],[0.00000000,0.96058452,-0.27798809,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[228.001,109.309,-5.000],[0.00000000,0.95906942,-0.28317105,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[234.684,109.648,-5.000],[0.00000000,0.95781554,-0.28738370,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[241.905,109.957,-5.000],[0.00000000,0.95680988,-0.29071438,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_07, tBrush \WObj:=wCanvas;
+    MoveL [[242.017,109.962,-4.930],[0.00000000,0.95679431,-0.29076563,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_07, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,110.250,0.000],[0.00000000,0.95634305,-0.29224643,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,110.250,5.000],[0.00000000,0.95634305,-0.29224643,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,110.250,6.000],[0.00000000,0.95634305,-0.29224643,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,110.250,15.000],[0.00000000,0.95634305,-0.29224643,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_230()
+    MoveL [[199.938,99.534,6.000],[0.00000000,0.96770770,-0.25207501,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[199.938,99.534,5.000],[0.00000000,0.96770770,-0.25207501,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[199.938,99.534,0.000],[0.00000000,0.96770770,-0.25207501,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[207.880,100.492,-5.000],[0.00000000,0.96697879,-0.25485685,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[208.633,100.583,-5.000],[0.00000000,0.96690922,-0.25512067,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[212.548,101.006,-5.000],[0.00000000,0.96479968,-0.26298590,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[217.156,101.410,-5.000],[0.00000000,0.96244912,-0.27146213,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[222.441,101.792,-5.000],[0.00000000,0.96058375,-0.27799074,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[228.397,102.152,-5.000],[0.00000000,0.95906902,-0.28317242,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[235.017,102.488,-5.000],[0.00000000,0.95781532,-0.28738445,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[241.905,102.782,-5.000],[0.00000000,0.95685070,-0.29058002,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_23, tBrush \WObj:=wCanvas;
+    MoveL [[242.298,102.799,-4.754],[0.00000000,0.95679541,-0.29076202,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_23, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,103.077,0.000],[0.00000000,0.95634542,-0.29223866,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,103.077,5.000],[0.00000000,0.95634542,-0.29223866,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,103.077,6.000],[0.00000000,0.95634542,-0.29223866,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,103.077,15.000],[0.00000000,0.95634542,-0.29223866,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_231()
+    MoveL [[249.900,100.477,6.000],[0.00000000,0.88501105,-0.46557002,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,100.477,5.000],[0.00000000,0.88501105,-0.46557002,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,100.477,0.000],[0.00000000,0.88501105,-0.46557002,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[241.906,100.163,-5.000],[0.00000000,0.88562775,-0.46439583,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[239.889,100.084,-5.000],[0.00000000,0.88578311,-0.46409943,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[230.005,99.630,-5.000],[0.00000000,0.88748834,-0.46083018,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[220.849,99.135,-5.000],[0.00000000,0.88950155,-0.45693215,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[212.427,98.600,-5.000],[0.00000000,0.89184118,-0.45234866,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[204.743,98.025,-5.000],[0.00000000,0.89459253,-0.44688276,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[197.807,97.414,-5.000],[0.00000000,0.89787285,-0.44025487,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[191.629,96.768,-5.000],[0.00000000,0.90184725,-0.43205502,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[186.228,96.093,-5.000],[0.00000000,0.90530932,-0.42475291,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[180.990,95.373,-5.000],[0.00000000,0.90582084,-0.42366095,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[173.064,94.285,0.000],[0.00000000,0.90659222,-0.42200776,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[173.064,94.285,5.000],[0.00000000,0.90659222,-0.42200776,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[173.064,94.285,6.000],[0.00000000,0.90659222,-0.42200776,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[173.064,94.285,15.000],[0.00000000,0.90659222,-0.42200776,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_232()
+    MoveL [[249.900,109.809,6.000],[0.00000000,0.88500778,-0.46557624,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,109.809,5.000],[0.00000000,0.88500778,-0.46557624,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,109.809,0.000],[0.00000000,0.88500778,-0.46557624,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[241.906,109.495,-5.000],[0.00000000,0.88560250,-0.46444399,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[239.495,109.400,-5.000],[0.00000000,0.88578159,-0.46410233,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[229.540,108.943,-5.000],[0.00000000,0.88748862,-0.46082964,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[220.303,108.444,-5.000],[0.00000000,0.88950199,-0.45693129,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[211.786,107.903,-5.000],[0.00000000,0.89184191,-0.45234722,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[203.989,107.320,-5.000],[0.00000000,0.89459378,-0.44688025,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[196.916,106.696,-5.000],[0.00000000,0.89787513,-0.44025022,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[190.571,106.033,-5.000],[0.00000000,0.90185168,-0.43204576,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[184.959,105.331,-5.000],[0.00000000,0.90531225,-0.42474667,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[174.338,103.872,-5.000],[0.00000000,0.90604626,-0.42317865,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[166.413,102.783,0.000],[0.00000000,0.90659222,-0.42200776,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[166.413,102.783,5.000],[0.00000000,0.90659222,-0.42200776,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[166.413,102.783,6.000],[0.00000000,0.90659222,-0.42200776,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[166.413,102.783,15.000],[0.00000000,0.90659222,-0.42200776,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_233()
+    MoveL [[249.900,119.140,6.000],[0.00000000,0.89637121,-0.44330424,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,119.140,5.000],[0.00000000,0.89637121,-0.44330424,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,119.140,0.000],[0.00000000,0.89637121,-0.44330424,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[249.834,119.134,-0.042],[0.00000000,0.89071677,-0.45455873,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[241.906,118.826,-5.000],[0.00000000,0.88704974,-0.46167387,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[239.101,118.717,-5.000],[0.00000000,0.88573846,-0.46418464,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[229.076,118.256,-5.000],[0.00000000,0.88748889,-0.46082910,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[219.758,117.753,-5.000],[0.00000000,0.88950243,-0.45693044,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[211.145,117.205,-5.000],[0.00000000,0.89184262,-0.45234582,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[203.235,116.614,-5.000],[0.00000000,0.89459500,-0.44687783,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[196.025,115.978,-5.000],[0.00000000,0.89787730,-0.44024579,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[189.513,115.297,-5.000],[0.00000000,0.90185583,-0.43203711,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[183.691,114.569,-5.000],[0.00000000,0.90531496,-0.42474089,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[173.069,113.110,-5.000],[0.00000000,0.90604742,-0.42317618,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[165.144,112.022,0.000],[0.00000000,0.90659222,-0.42200776,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[165.144,112.022,5.000],[0.00000000,0.90659222,-0.42200776,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[165.144,112.022,6.000],[0.00000000,0.90659222,-0.42200776,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[165.144,112.022,15.000],[0.00000000,0.90659222,-0.42200776,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_234()
+    MoveL [[249.900,128.471,6.000],[0.00000000,0.88625716,-0.46319354,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,128.471,5.000],[0.00000000,0.88625716,-0.46319354,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,128.471,0.000],[0.00000000,0.88625716,-0.46319354,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[249.501,128.453,-0.250],[0.00000000,0.88559008,-0.46446767,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[241.906,128.158,-5.000],[0.00000000,0.88569462,-0.46426829,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[238.707,128.034,-5.000],[0.00000000,0.88573864,-0.46418429,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[228.612,127.570,-5.000],[0.00000000,0.88748917,-0.46082858,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[219.212,127.062,-5.000],[0.00000000,0.88950286,-0.45692961,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[210.504,126.508,-5.000],[0.00000000,0.89184331,-0.45234446,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[202.481,125.908,-5.000],[0.00000000,0.89459617,-0.44687548,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[195.135,125.261,-5.000],[0.00000000,0.89787937,-0.44024156,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[188.454,124.562,-5.000],[0.00000000,0.90185971,-0.43202900,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[182.422,123.807,-5.000],[0.00000000,0.90531748,-0.42473551,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[177.183,123.088,-5.000],[0.00000000,0.90582574,-0.42365047,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[169.257,121.999,0.000],[0.00000000,0.90659222,-0.42200776,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[169.257,121.999,5.000],[0.00000000,0.90659222,-0.42200776,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[169.257,121.999,6.000],[0.00000000,0.90659222,-0.42200776,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[169.257,121.999,15.000],[0.00000000,0.90659222,-0.42200776,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_235()
+    MoveL [[0.100,211.794,6.000],[0.00000000,0.63990816,-0.76845140,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,211.794,5.000],[0.00000000,0.63990816,-0.76845140,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,211.794,0.000],[0.00000000,0.63990816,-0.76845140,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[3.563,204.582,-5.000],[0.00000000,0.63464333,-0.77280517,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[5.059,201.467,-5.000],[0.00000000,0.63235967,-0.77467493,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[9.609,190.954,-5.000],[0.00000000,0.61731608,-0.78671523,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[11.613,185.796,-5.000],[0.00000000,0.60453458,-0.79657889,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[13.437,180.705,-5.000],[0.00000000,0.59364697,-0.80472559,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[15.081,175.680,-5.000],[0.00000000,0.58219031,-0.81305255,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[16.546,170.721,-5.000],[0.00000000,0.57325499,-0.81937703,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[16.750,169.990,-5.000],[0.00000000,0.57299065,-0.81956190,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[18.903,162.285,0.000],[0.00000000,0.57020078,-0.82150537,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[18.903,162.285,5.000],[0.00000000,0.57020078,-0.82150537,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[18.903,162.285,6.000],[0.00000000,0.57020078,-0.82150537,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[18.903,162.285,15.000],[0.00000000,0.57020078,-0.82150537,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_236()
+    MoveL [[0.100,226.825,6.000],[0.00000000,0.65669802,-0.75415364,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,226.825,5.000],[0.00000000,0.65669802,-0.75415364,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,226.825,0.000],[0.00000000,0.65669802,-0.75415364,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[3.877,219.773,-5.000],[0.00000000,0.65241528,-0.75786167,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[6.148,215.534,-5.000],[0.00000000,0.64983087,-0.76007884,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[11.567,204.471,-5.000],[0.00000000,0.63387108,-0.77343872,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[16.257,193.636,-5.000],[0.00000000,0.61731206,-0.78671839,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[18.329,188.304,-5.000],[0.00000000,0.60453267,-0.79658035,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[20.218,183.029,-5.000],[0.00000000,0.59364486,-0.80472715,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[21.925,177.811,-5.000],[0.00000000,0.58218798,-0.81305421,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[23.450,172.650,-5.000],[0.00000000,0.57325377,-0.81937788,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[24.343,169.454,-5.000],[0.00000000,0.57235952,-0.82000279,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[26.495,161.749,0.000],[0.00000000,0.57020078,-0.82150537,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[26.495,161.749,5.000],[0.00000000,0.57020078,-0.82150537,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[26.495,161.749,6.000],[0.00000000,0.57020078,-0.82150537,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[26.495,161.749,15.000],[0.00000000,0.57020078,-0.82150537,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_237()
+    MoveL [[1.881,237.986,6.000],[0.00000000,0.66684974,-0.74519221,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[1.881,237.986,5.000],[0.00000000,0.66684974,-0.74519221,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[1.881,237.986,0.000],[0.00000000,0.66684974,-0.74519221,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[5.848,231.039,-5.000],[0.00000000,0.66339939,-0.74826550,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[6.225,230.380,-5.000],[0.00000000,0.66307131,-0.74855624,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[12.514,218.828,-5.000],[0.00000000,0.65112860,-0.75896742,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[18.075,207.476,-5.000],[0.00000000,0.63386582,-0.77344303,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[22.905,196.318,-5.000],[0.00000000,0.61730827,-0.78672136,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[25.044,190.812,-5.000],[0.00000000,0.60453088,-0.79658171,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[26.999,185.353,-5.000],[0.00000000,0.59364289,-0.80472860,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[28.769,179.942,-5.000],[0.00000000,0.58218583,-0.81305575,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[30.354,174.579,-5.000],[0.00000000,0.57325265,-0.81937867,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[30.558,173.848,-5.000],[0.00000000,0.57298851,-0.81956340,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[32.710,166.143,0.000],[0.00000000,0.57020078,-0.82150537,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[32.710,166.143,5.000],[0.00000000,0.57020078,-0.82150537,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[32.710,166.143,6.000],[0.00000000,0.57020078,-0.82150537,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[32.710,166.143,15.000],[0.00000000,0.57020078,-0.82150537,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_238()
+    MoveL [[20.074,158.430,6.000],[0.00000000,0.58094023,-0.81394622,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[20.074,158.430,5.000],[0.00000000,0.58094023,-0.81394622,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[20.074,158.430,0.000],[0.00000000,0.58094023,-0.81394622,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[22.428,150.785,-5.000],[0.00000000,0.57863580,-0.81558605,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[22.651,150.059,-5.000],[0.00000000,0.57841693,-0.81574129,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[26.794,135.984,-5.000],[0.00000000,0.57105194,-0.82091393,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[30.724,121.369,-5.000],[0.00000000,0.56162111,-0.82739454,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[34.440,106.215,-5.000],[0.00000000,0.55270013,-0.83338020,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[37.945,90.520,-5.000],[0.00000000,0.54425797,-0.83891791,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[41.238,74.284,-5.000],[0.00000000,0.53817787,-0.84283129,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[41.382,73.539,-5.000],[0.00000000,0.53800713,-0.84294029,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[42.899,65.684,0.000],[0.00000000,0.53620610,-0.84408709,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[42.899,65.684,5.000],[0.00000000,0.53620610,-0.84408709,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[42.899,65.684,6.000],[0.00000000,0.53620610,-0.84408709,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[42.899,65.684,15.000],[0.00000000,0.53620610,-0.84408709,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_239()
+    MoveL [[12.470,158.767,6.000],[0.00000000,0.58094023,-0.81394622,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[12.470,158.767,5.000],[0.00000000,0.58094023,-0.81394622,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[12.470,158.767,0.000],[0.00000000,0.58094023,-0.81394622,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[14.824,151.121,-5.000],[0.00000000,0.57915695,-0.81521606,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[15.800,147.950,-5.000],[0.00000000,0.57841645,-0.81574163,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[19.894,134.042,-5.000],[0.00000000,0.57105105,-0.82091455,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[23.781,119.586,-5.000],[0.00000000,0.56162036,-0.82739505,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[27.461,104.581,-5.000],[0.00000000,0.55269950,-0.83338062,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[30.934,89.027,-5.000],[0.00000000,0.54425743,-0.83891826,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[34.200,72.925,-5.000],[0.00000000,0.53817763,-0.84283144,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[34.829,69.667,-5.000],[0.00000000,0.53759992,-0.84320005,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[36.346,61.812,0.000],[0.00000000,0.53620610,-0.84408709,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[36.346,61.812,5.000],[0.00000000,0.53620610,-0.84408709,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[36.346,61.812,6.000],[0.00000000,0.53620610,-0.84408709,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[36.346,61.812,15.000],[0.00000000,0.53620610,-0.84408709,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_240()
+    MoveL [[6.372,154.212,6.000],[0.00000000,0.58094023,-0.81394622,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[6.372,154.212,5.000],[0.00000000,0.58094023,-0.81394622,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[6.372,154.212,0.000],[0.00000000,0.58094023,-0.81394622,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[8.726,146.566,-5.000],[0.00000000,0.57863492,-0.81558668,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[8.949,145.841,-5.000],[0.00000000,0.57841596,-0.81574198,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[12.994,132.101,-5.000],[0.00000000,0.57105015,-0.82091518,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[16.838,117.803,-5.000],[0.00000000,0.56161959,-0.82739557,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[20.481,102.947,-5.000],[0.00000000,0.55269885,-0.83338105,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[23.923,87.535,-5.000],[0.00000000,0.54425688,-0.83891862,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[27.162,71.566,-5.000],[0.00000000,0.53817737,-0.84283161,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[27.306,70.821,-5.000],[0.00000000,0.53800667,-0.84294058,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[28.823,62.966,0.000],[0.00000000,0.53620610,-0.84408709,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[28.823,62.966,5.000],[0.00000000,0.53620610,-0.84408709,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[28.823,62.966,6.000],[0.00000000,0.53620610,-0.84408709,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[28.823,62.966,15.000],[0.00000000,0.53620610,-0.84408709,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_241()
+    MoveL [[24.260,104.299,6.000],[0.00000000,0.38447781,-0.92313423,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[24.260,104.299,5.000],[0.00000000,0.38447781,-0.92313423,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[24.260,104.299,0.000],[0.00000000,0.38447781,-0.92313423,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[23.051,96.391,-5.000],[0.00000000,0.38670955,-0.92220156,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[22.936,95.641,-5.000],[0.00000000,0.38692116,-0.92211280,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[21.734,87.189,-5.000],[0.00000000,0.39369825,-0.91923973,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[20.606,78.015,-5.000],[0.00000000,0.40175567,-0.91574690,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[19.552,68.123,-5.000],[0.00000000,0.40871881,-0.91266036,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[18.575,57.516,-5.000],[0.00000000,0.41479342,-0.90991561,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[17.674,46.197,-5.000],[0.00000000,0.41892027,-0.90802302,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[17.618,45.440,-5.000],[0.00000000,0.41903211,-0.90797141,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[17.028,37.462,0.000],[0.00000000,0.42021063,-0.90742659,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[17.028,37.462,5.000],[0.00000000,0.42021063,-0.90742659,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[17.028,37.462,6.000],[0.00000000,0.42021063,-0.90742659,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[17.028,37.462,15.000],[0.00000000,0.42021063,-0.90742659,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_242()
+    MoveL [[17.562,107.913,6.000],[0.00000000,0.38447781,-0.92313423,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[17.562,107.913,5.000],[0.00000000,0.38447781,-0.92313423,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[17.562,107.913,0.000],[0.00000000,0.38447781,-0.92313423,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[16.352,100.005,-5.000],[0.00000000,0.38620398,-0.92241340,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[15.850,96.725,-5.000],[0.00000000,0.38691958,-0.92211346,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[14.628,88.128,-5.000],[0.00000000,0.39369567,-0.91924084,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[13.484,78.830,-5.000],[0.00000000,0.40175402,-0.91574762,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[12.419,68.830,-5.000],[0.00000000,0.40871773,-0.91266085,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[11.433,58.128,-5.000],[0.00000000,0.41479269,-0.90991594,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[10.525,46.725,-5.000],[0.00000000,0.41891997,-0.90802316,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[10.281,43.416,-5.000],[0.00000000,0.41929845,-0.90784845,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[9.691,35.437,0.000],[0.00000000,0.42021063,-0.90742659,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[9.691,35.437,5.000],[0.00000000,0.42021063,-0.90742659,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[9.691,35.437,6.000],[0.00000000,0.42021063,-0.90742659,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[9.691,35.437,15.000],[0.00000000,0.42021063,-0.90742659,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_243()
+    MoveL [[10.089,106.467,6.000],[0.00000000,0.38447781,-0.92313423,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[10.089,106.467,5.000],[0.00000000,0.38447781,-0.92313423,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[10.089,106.467,0.000],[0.00000000,0.38447781,-0.92313423,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[8.879,98.559,-5.000],[0.00000000,0.38670671,-0.92220276,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[8.764,97.809,-5.000],[0.00000000,0.38691805,-0.92211410,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[7.521,89.068,-5.000],[0.00000000,0.39369318,-0.91924191,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[6.362,79.645,-5.000],[0.00000000,0.40175241,-0.91574833,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[5.286,69.537,-5.000],[0.00000000,0.40871666,-0.91266132,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[4.291,58.740,-5.000],[0.00000000,0.41479197,-0.90991627,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[3.376,47.253,-5.000],[0.00000000,0.41891967,-0.90802330,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[3.320,46.496,-5.000],[0.00000000,0.41903157,-0.90797166,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[2.731,38.518,0.000],[0.00000000,0.42021063,-0.90742659,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[2.731,38.518,5.000],[0.00000000,0.42021063,-0.90742659,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[2.731,38.518,6.000],[0.00000000,0.42021063,-0.90742659,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[2.731,38.518,15.000],[0.00000000,0.42021063,-0.90742659,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_244()
+    MoveL [[5.223,53.628,6.000],[0.00000000,0.79526389,-0.60626344,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[5.223,53.628,5.000],[0.00000000,0.79526389,-0.60626344,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[5.223,53.628,0.000],[0.00000000,0.79526389,-0.60626344,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[9.223,49.365,-3.653],[0.00000000,0.79850183,-0.60199239,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[10.731,47.826,-5.000],[0.00000000,0.80380315,-0.59489536,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
+    MoveL [[11.902,46.630,-5.000],[0.00000000,0.80787763,-0.58935027,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
+    MoveL [[14.759,43.945,-5.000],[0.00000000,0.81967836,-0.57282404,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[17.796,41.311,-5.000],[0.00000000,0.83063740,-0.55681372,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[21.012,38.728,-5.000],[0.00000000,0.84079654,-0.54135125,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[24.407,36.197,-5.000],[0.00000000,0.85020147,-0.52645746,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[27.983,33.718,-5.000],[0.00000000,0.85889989,-0.51214352,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[31.739,31.292,-5.000],[0.00000000,0.86694006,-0.49841242,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[35.676,28.918,-5.000],[0.00000000,0.87436968,-0.48526041,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[39.793,26.598,-5.000],[0.00000000,0.88123503,-0.47267835,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[44.091,24.332,-5.000],[0.00000000,0.88904185,-0.45782593,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[51.286,20.892,-5.000],[0.00000000,0.89470777,-0.44665200,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[53.230,19.962,-3.653],[0.00000000,0.89621476,-0.44362045,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[58.564,17.571,0.000],[0.00000000,0.89890965,-0.43813405,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[58.564,17.571,5.000],[0.00000000,0.89890965,-0.43813405,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[58.564,17.571,6.000],[0.00000000,0.89890965,-0.43813405,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[58.564,17.571,15.000],[0.00000000,0.89890965,-0.43813405,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_245()
+    MoveL [[0.928,49.597,6.000],[0.00000000,0.79526389,-0.60626344,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.928,49.597,5.000],[0.00000000,0.79526389,-0.60626344,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.928,49.597,0.000],[0.00000000,0.79526389,-0.60626344,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[4.927,45.335,-3.653],[0.00000000,0.79849970,-0.60199520,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[6.435,43.795,-5.000],[0.00000000,0.80347707,-0.59533570,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_96, tBrush \WObj:=wCanvas;
+    MoveL [[7.781,42.421,-5.000],[0.00000000,0.80787357,-0.58935583,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_96, tBrush \WObj:=wCanvas;
+    MoveL [[10.813,39.572,-5.000],[0.00000000,0.81967465,-0.57282936,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[14.022,36.788,-5.000],[0.00000000,0.83063404,-0.55681872,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[17.407,34.069,-5.000],[0.00000000,0.84079356,-0.54135588,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[20.969,31.414,-5.000],[0.00000000,0.85019884,-0.52646170,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[24.707,28.822,-5.000],[0.00000000,0.85889759,-0.51214737,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[28.621,26.294,-5.000],[0.00000000,0.86693807,-0.49841587,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[32.710,23.829,-5.000],[0.00000000,0.87436797,-0.48526350,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[36.974,21.426,-5.000],[0.00000000,0.88123356,-0.47268109,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[41.414,19.085,-5.000],[0.00000000,0.88903900,-0.45783147,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[48.876,15.517,-5.000],[0.00000000,0.89474842,-0.44657056,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[50.820,14.588,-3.653],[0.00000000,0.89621265,-0.44362472,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[56.153,12.196,0.000],[0.00000000,0.89890965,-0.43813405,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[56.153,12.196,5.000],[0.00000000,0.89890965,-0.43813405,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[56.153,12.196,6.000],[0.00000000,0.89890965,-0.43813405,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[56.153,12.196,15.000],[0.00000000,0.89890965,-0.43813405,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_246()
+    MoveL [[28.275,12.513,6.000],[0.00000000,0.97122014,-0.23818364,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[28.275,12.513,5.000],[0.00000000,0.97122014,-0.23818364,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[28.275,12.513,0.000],[0.00000000,0.97122014,-0.23818364,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[36.186,13.698,-5.000],[0.00000000,0.97148826,-0.23708765,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[36.937,13.811,-5.000],[0.00000000,0.97151364,-0.23698365,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[51.136,16.010,-5.000],[0.00000000,0.97243168,-0.23318795,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[64.600,18.242,-5.000],[0.00000000,0.97373198,-0.22769723,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[77.329,20.509,-5.000],[0.00000000,0.97514765,-0.22155599,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[89.325,22.810,-5.000],[0.00000000,0.97669237,-0.21464395,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[100.589,25.147,-5.000],[0.00000000,0.97838114,-0.20680994,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[111.126,27.521,-5.000],[0.00000000,0.98022993,-0.19786178,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[120.937,29.933,-5.000],[0.00000000,0.98170257,-0.19042074,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[121.672,30.122,-5.000],[0.00000000,0.98174725,-0.19019028,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[129.419,32.116,0.000],[0.00000000,0.98221484,-0.18776051,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[129.419,32.116,5.000],[0.00000000,0.98221484,-0.18776051,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[129.419,32.116,6.000],[0.00000000,0.98221484,-0.18776051,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[129.419,32.116,15.000],[0.00000000,0.98221484,-0.18776051,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_247()
+    MoveL [[24.682,19.223,6.000],[0.00000000,0.97122014,-0.23818364,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[24.682,19.223,5.000],[0.00000000,0.97122014,-0.23818364,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[24.682,19.223,0.000],[0.00000000,0.97122014,-0.23818364,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[32.593,20.408,-5.000],[0.00000000,0.97142772,-0.23733561,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[35.875,20.900,-5.000],[0.00000000,0.97151360,-0.23698381,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[50.003,23.088,-5.000],[0.00000000,0.97243159,-0.23318833,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[63.386,25.307,-5.000],[0.00000000,0.97373186,-0.22769775,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[76.026,27.558,-5.000],[0.00000000,0.97514749,-0.22155672,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[87.923,29.840,-5.000],[0.00000000,0.97669214,-0.21464499,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[99.076,32.154,-5.000],[0.00000000,0.97838081,-0.20681146,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[109.485,34.499,-5.000],[0.00000000,0.98022947,-0.19786405,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[119.150,36.875,-5.000],[0.00000000,0.98170231,-0.19042211,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[122.364,37.702,-5.000],[0.00000000,0.98185332,-0.18964193,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[130.111,39.696,0.000],[0.00000000,0.98221484,-0.18776051,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[130.111,39.696,5.000],[0.00000000,0.98221484,-0.18776051,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[130.111,39.696,6.000],[0.00000000,0.98221484,-0.18776051,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[130.111,39.696,15.000],[0.00000000,0.98221484,-0.18776051,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_248()
+    MoveL [[26.151,26.691,6.000],[0.00000000,0.97122014,-0.23818364,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[26.151,26.691,5.000],[0.00000000,0.97122014,-0.23818364,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[26.151,26.691,0.000],[0.00000000,0.97122014,-0.23818364,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[34.062,27.877,-5.000],[0.00000000,0.97148819,-0.23708794,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[34.813,27.989,-5.000],[0.00000000,0.97151356,-0.23698397,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[48.869,30.166,-5.000],[0.00000000,0.97243150,-0.23318871,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[62.173,32.372,-5.000],[0.00000000,0.97373174,-0.22769827,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[74.724,34.607,-5.000],[0.00000000,0.97514732,-0.22155746,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[86.521,36.870,-5.000],[0.00000000,0.97669190,-0.21464605,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[97.562,39.160,-5.000],[0.00000000,0.97838049,-0.20681302,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[107.843,41.476,-5.000],[0.00000000,0.98022900,-0.19786639,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[117.363,43.817,-5.000],[0.00000000,0.98170203,-0.19042352,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[118.098,44.006,-5.000],[0.00000000,0.98174676,-0.19019282,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[125.846,46.000,0.000],[0.00000000,0.98221484,-0.18776051,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[125.846,46.000,5.000],[0.00000000,0.98221484,-0.18776051,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[125.846,46.000,6.000],[0.00000000,0.98221484,-0.18776051,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[125.846,46.000,15.000],[0.00000000,0.98221484,-0.18776051,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_249()
+    MoveL [[121.408,26.468,6.000],[0.00000000,0.64869703,-0.76104676,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[121.408,26.468,5.000],[0.00000000,0.64869703,-0.76104676,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[121.408,26.468,0.000],[0.00000000,0.64869703,-0.76104676,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[117.780,33.598,-5.000],[0.00000000,0.64686889,-0.76260123,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[117.436,34.275,-5.000],[0.00000000,0.64669526,-0.76274848,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[114.519,40.161,-5.000],[0.00000000,0.64125054,-0.76733158,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[111.420,46.705,-5.000],[0.00000000,0.63495521,-0.77254895,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[108.137,53.914,-5.000],[0.00000000,0.62971259,-0.77682820,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[104.666,61.790,-5.000],[0.00000000,0.62528047,-0.78040012,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[101.005,70.337,-5.000],[0.00000000,0.62148525,-0.78342586,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[97.154,79.557,-5.000],[0.00000000,0.61819943,-0.78602129,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[93.111,89.451,-5.000],[0.00000000,0.61532725,-0.78827176,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[88.876,100.021,-5.000],[0.00000000,0.61279549,-0.79024154,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[84.448,111.267,-5.000],[0.00000000,0.61106167,-0.79158299,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[84.172,111.974,-5.000],[0.00000000,0.61101448,-0.79161942,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[81.262,119.426,0.000],[0.00000000,0.61051694,-0.79200320,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[81.262,119.426,5.000],[0.00000000,0.61051694,-0.79200320,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[81.262,119.426,6.000],[0.00000000,0.61051694,-0.79200320,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[81.262,119.426,15.000],[0.00000000,0.61051694,-0.79200320,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_250()
+    MoveL [[128.957,27.437,6.000],[0.00000000,0.64869703,-0.76104676,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[128.957,27.437,5.000],[0.00000000,0.64869703,-0.76104676,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[128.957,27.437,0.000],[0.00000000,0.64869703,-0.76104676,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[125.330,34.567,-5.000],[0.00000000,0.64728101,-0.76225146,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[123.825,37.525,-5.000],[0.00000000,0.64669301,-0.76275039,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[120.971,43.283,-5.000],[0.00000000,0.64124705,-0.76733449,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[117.923,49.723,-5.000],[0.00000000,0.63495326,-0.77255055,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[114.679,56.843,-5.000],[0.00000000,0.62971145,-0.77682912,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[111.241,64.645,-5.000],[0.00000000,0.62527977,-0.78040067,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[107.607,73.129,-5.000],[0.00000000,0.62148481,-0.78342621,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[103.779,82.293,-5.000],[0.00000000,0.61819914,-0.78602152,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[99.756,92.139,-5.000],[0.00000000,0.61532706,-0.78827191,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[95.538,102.666,-5.000],[0.00000000,0.61279536,-0.79024164,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[91.125,113.875,-5.000],[0.00000000,0.61106162,-0.79158303,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[89.918,116.966,-5.000],[0.00000000,0.61090196,-0.79170626,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[87.008,124.418,0.000],[0.00000000,0.61051694,-0.79200320,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[87.008,124.418,5.000],[0.00000000,0.61051694,-0.79200320,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[87.008,124.418,6.000],[0.00000000,0.61051694,-0.79200320,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[87.008,124.418,15.000],[0.00000000,0.61051694,-0.79200320,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_251()
+    MoveL [[134.186,32.969,6.000],[0.00000000,0.64869703,-0.76104676,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[134.186,32.969,5.000],[0.00000000,0.64869703,-0.76104676,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[134.186,32.969,0.000],[0.00000000,0.64869703,-0.76104676,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[130.558,40.099,-5.000],[0.00000000,0.64686469,-0.76260479,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[130.214,40.775,-5.000],[0.00000000,0.64669066,-0.76275238,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[127.424,46.405,-5.000],[0.00000000,0.64124342,-0.76733753,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[124.425,52.740,-5.000],[0.00000000,0.63495126,-0.77255220,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[121.222,59.773,-5.000],[0.00000000,0.62971029,-0.77683007,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[117.816,67.500,-5.000],[0.00000000,0.62527906,-0.78040124,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[114.210,75.920,-5.000],[0.00000000,0.62148436,-0.78342657,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[110.405,85.030,-5.000],[0.00000000,0.61819885,-0.78602175,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[106.401,94.827,-5.000],[0.00000000,0.61532686,-0.78827207,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[102.200,105.312,-5.000],[0.00000000,0.61279522,-0.79024175,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[97.802,116.483,-5.000],[0.00000000,0.61106156,-0.79158308,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[97.526,117.190,-5.000],[0.00000000,0.61101438,-0.79161949,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[94.616,124.642,0.000],[0.00000000,0.61051694,-0.79200320,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[94.616,124.642,5.000],[0.00000000,0.61051694,-0.79200320,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[94.616,124.642,6.000],[0.00000000,0.61051694,-0.79200320,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[94.616,124.642,15.000],[0.00000000,0.61051694,-0.79200320,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_252()
+    MoveL [[81.432,60.771,6.000],[0.00000000,0.12918717,0.99162023,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[81.432,60.771,5.000],[0.00000000,0.12918717,0.99162023,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[81.432,60.771,0.000],[0.00000000,0.12918717,0.99162023,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[88.889,63.669,-5.000],[0.00000000,0.13362189,0.99103239,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[89.596,63.943,-5.000],[0.00000000,0.13404249,0.99097559,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[103.312,68.966,-5.000],[0.00000000,0.14828979,0.98894395,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[117.521,73.565,-5.000],[0.00000000,0.16664332,0.98601724,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[132.226,77.740,-5.000],[0.00000000,0.18415237,0.98289771,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[147.426,81.490,-5.000],[0.00000000,0.20082716,0.97962669,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[163.123,84.814,-5.000],[0.00000000,0.21286541,0.97708153,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[163.868,84.960,-5.000],[0.00000000,0.21320445,0.97700761,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[171.720,86.492,0.000],[0.00000000,0.21677649,0.97622126,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[171.720,86.492,5.000],[0.00000000,0.21677649,0.97622126,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[171.720,86.492,6.000],[0.00000000,0.21677649,0.97622126,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[171.720,86.492,15.000],[0.00000000,0.21677649,0.97622126,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_253()
+    MoveL [[76.450,66.526,6.000],[0.00000000,0.12918717,0.99162023,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[76.450,66.526,5.000],[0.00000000,0.12918717,0.99162023,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[76.450,66.526,0.000],[0.00000000,0.12918717,0.99162023,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[83.907,69.423,-5.000],[0.00000000,0.13261867,0.99116713,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[87.000,70.625,-5.000],[0.00000000,0.13404155,0.99097571,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[100.976,75.743,-5.000],[0.00000000,0.14828796,0.98894422,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[115.440,80.424,-5.000],[0.00000000,0.16664162,0.98601753,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[130.390,84.669,-5.000],[0.00000000,0.18415080,0.98289800,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[145.826,88.478,-5.000],[0.00000000,0.20082573,0.97962698,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[161.750,91.850,-5.000],[0.00000000,0.21286473,0.97708168,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[165.007,92.485,-5.000],[0.00000000,0.21401194,0.97683105,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[172.859,94.017,0.000],[0.00000000,0.21677649,0.97622126,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[172.859,94.017,5.000],[0.00000000,0.21677649,0.97622126,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[172.859,94.017,6.000],[0.00000000,0.21677649,0.97622126,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[172.859,94.017,15.000],[0.00000000,0.21677649,0.97622126,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_254()
+    MoveL [[76.240,74.134,6.000],[0.00000000,0.12918717,0.99162023,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[76.240,74.134,5.000],[0.00000000,0.12918717,0.99162023,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[76.240,74.134,0.000],[0.00000000,0.12918717,0.99162023,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[83.696,77.032,-5.000],[0.00000000,0.13362020,0.99103261,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[84.404,77.307,-5.000],[0.00000000,0.13404064,0.99097584,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[98.641,82.520,-5.000],[0.00000000,0.14828620,0.98894449,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[113.358,87.283,-5.000],[0.00000000,0.16663997,0.98601781,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[128.553,91.598,-5.000],[0.00000000,0.18414928,0.98289829,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[144.226,95.465,-5.000],[0.00000000,0.20082434,0.97962727,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[160.377,98.886,-5.000],[0.00000000,0.21286407,0.97708182,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[161.122,99.031,-5.000],[0.00000000,0.21320323,0.97700787,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[168.974,100.563,0.000],[0.00000000,0.21677649,0.97622126,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[168.974,100.563,5.000],[0.00000000,0.21677649,0.97622126,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[168.974,100.563,6.000],[0.00000000,0.21677649,0.97622126,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[168.974,100.563,15.000],[0.00000000,0.21677649,0.97622126,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_255()
+    MoveL [[128.559,77.247,6.000],[0.00000000,0.16922634,-0.98557722,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[128.559,77.247,5.000],[0.00000000,0.16922634,-0.98557722,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[128.559,77.247,0.000],[0.00000000,0.16922634,-0.98557722,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[133.083,83.846,-5.000],[0.00000000,0.17154227,-0.98517676,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[133.512,84.472,-5.000],[0.00000000,0.17176194,-0.98513849,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[143.122,98.802,-5.000],[0.00000000,0.17918503,-0.98381539,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[152.664,113.660,-5.000],[0.00000000,0.18872333,-0.98203030,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[162.138,129.048,-5.000],[0.00000000,0.19561604,-0.98068056,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[162.530,129.698,-5.000],[0.00000000,0.19581034,-0.98064179,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[166.662,136.548,0.000],[0.00000000,0.19785786,-0.98023072,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[166.662,136.548,5.000],[0.00000000,0.19785786,-0.98023072,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[166.662,136.548,6.000],[0.00000000,0.19785786,-0.98023072,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[166.662,136.548,15.000],[0.00000000,0.19785786,-0.98023072,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_256()
+    MoveL [[121.200,79.190,6.000],[0.00000000,0.16922634,-0.98557722,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[121.200,79.190,5.000],[0.00000000,0.16922634,-0.98557722,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[121.200,79.190,0.000],[0.00000000,0.16922634,-0.98557722,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[125.724,85.788,-5.000],[0.00000000,0.17101885,-0.98526776,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[127.600,88.525,-5.000],[0.00000000,0.17176219,-0.98513844,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[137.129,102.734,-5.000],[0.00000000,0.17918550,-0.98381531,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[146.595,117.476,-5.000],[0.00000000,0.18872375,-0.98203022,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[156.000,132.750,-5.000],[0.00000000,0.19561623,-0.98068052,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[157.714,135.591,-5.000],[0.00000000,0.19627354,-0.98054918,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[161.846,142.442,0.000],[0.00000000,0.19785786,-0.98023072,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[161.846,142.442,5.000],[0.00000000,0.19785786,-0.98023072,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[161.846,142.442,6.000],[0.00000000,0.19785786,-0.98023072,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[161.846,142.442,15.000],[0.00000000,0.19785786,-0.98023072,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_257()
+    MoveL [[116.735,85.354,6.000],[0.00000000,0.16922634,-0.98557722,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[116.735,85.354,5.000],[0.00000000,0.16922634,-0.98557722,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[116.735,85.354,0.000],[0.00000000,0.16922634,-0.98557722,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[121.259,91.953,-5.000],[0.00000000,0.17154273,-0.98517668,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[121.688,92.578,-5.000],[0.00000000,0.17176245,-0.98513840,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[131.135,106.666,-5.000],[0.00000000,0.17918599,-0.98381522,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[140.527,121.291,-5.000],[0.00000000,0.18872417,-0.98203014,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[149.862,136.452,-5.000],[0.00000000,0.19561643,-0.98068048,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[150.254,137.102,-5.000],[0.00000000,0.19581070,-0.98064171,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[154.386,143.953,0.000],[0.00000000,0.19785786,-0.98023072,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[154.386,143.953,5.000],[0.00000000,0.19785786,-0.98023072,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[154.386,143.953,6.000],[0.00000000,0.19785786,-0.98023072,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[154.386,143.953,15.000],[0.00000000,0.19785786,-0.98023072,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_258()
+    MoveL [[185.159,174.225,6.000],[0.00000000,0.34710254,-0.93782718,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[185.159,174.225,5.000],[0.00000000,0.34710254,-0.93782718,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[185.159,174.225,0.000],[0.00000000,0.34710254,-0.93782718,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[186.999,182.011,-5.000],[0.00000000,0.34500080,-0.93860239,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[187.174,182.749,-5.000],[0.00000000,0.34480131,-0.93867569,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[189.515,192.234,-5.000],[0.00000000,0.33736527,-0.94137382,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[191.892,201.037,-5.000],[0.00000000,0.32623378,-0.94528912,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[194.310,209.164,-5.000],[0.00000000,0.31316505,-0.94969871,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[196.772,216.620,-5.000],[0.00000000,0.29763451,-0.95467989,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[199.286,223.414,-5.000],[0.00000000,0.27892421,-0.96031312,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[201.862,229.557,-5.000],[0.00000000,0.25946514,-0.96575247,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[203.178,232.387,-5.000],[0.00000000,0.24322268,-0.96997048,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[204.517,235.060,-5.000],[0.00000000,0.23235557,-0.97263091,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[204.867,235.733,-5.000],[0.00000000,0.23202422,-0.97271001,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[208.561,242.829,0.000],[0.00000000,0.22853003,-0.97353686,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[208.561,242.829,5.000],[0.00000000,0.22853003,-0.97353686,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[208.561,242.829,6.000],[0.00000000,0.22853003,-0.97353686,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[208.561,242.829,15.000],[0.00000000,0.22853003,-0.97353686,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_259()
+    MoveL [[191.546,170.085,6.000],[0.00000000,0.34710254,-0.93782718,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[191.546,170.085,5.000],[0.00000000,0.34710254,-0.93782718,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[191.546,170.085,0.000],[0.00000000,0.34710254,-0.93782718,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[193.387,177.871,-5.000],[0.00000000,0.34547708,-0.93842719,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[194.150,181.100,-5.000],[0.00000000,0.34480256,-0.93867523,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[196.456,190.443,-5.000],[0.00000000,0.33736844,-0.94137269,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[198.789,199.084,-5.000],[0.00000000,0.32623873,-0.94528741,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[201.151,207.022,-5.000],[0.00000000,0.31317302,-0.94969609,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[203.540,214.258,-5.000],[0.00000000,0.29764775,-0.95467577,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[205.957,220.791,-5.000],[0.00000000,0.27894700,-0.96030650,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[208.402,226.622,-5.000],[0.00000000,0.25948528,-0.96574706,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[209.635,229.274,-5.000],[0.00000000,0.24323590,-0.96996716,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[210.875,231.750,-5.000],[0.00000000,0.23236318,-0.97262909,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[212.407,234.693,-5.000],[0.00000000,0.23123975,-0.97289680,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[216.101,241.789,0.000],[0.00000000,0.22853003,-0.97353686,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[216.101,241.789,5.000],[0.00000000,0.22853003,-0.97353686,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[216.101,241.789,6.000],[0.00000000,0.22853003,-0.97353686,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[216.101,241.789,15.000],[0.00000000,0.22853003,-0.97353686,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_260()
+    MoveL [[199.111,170.927,6.000],[0.00000000,0.34710254,-0.93782718,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[199.111,170.927,5.000],[0.00000000,0.34710254,-0.93782718,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[199.111,170.927,0.000],[0.00000000,0.34710254,-0.93782718,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[200.951,178.712,-5.000],[0.00000000,0.34500312,-0.93860154,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[201.126,179.451,-5.000],[0.00000000,0.34480385,-0.93867476,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[203.397,188.653,-5.000],[0.00000000,0.33737171,-0.94137151,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[205.686,197.131,-5.000],[0.00000000,0.32624390,-0.94528563,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[207.992,204.880,-5.000],[0.00000000,0.31318143,-0.94969331,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[210.308,211.895,-5.000],[0.00000000,0.29766199,-0.95467133,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[212.628,218.168,-5.000],[0.00000000,0.27897212,-0.96029920,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[214.942,223.687,-5.000],[0.00000000,0.25950786,-0.96574099,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[216.092,226.160,-5.000],[0.00000000,0.24325124,-0.96996332,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[217.233,228.440,-5.000],[0.00000000,0.23237211,-0.97262696,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[217.584,229.113,-5.000],[0.00000000,0.23203933,-0.97270640,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[221.278,236.209,0.000],[0.00000000,0.22853003,-0.97353686,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[221.278,236.209,5.000],[0.00000000,0.22853003,-0.97353686,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[221.278,236.209,6.000],[0.00000000,0.22853003,-0.97353686,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[221.278,236.209,15.000],[0.00000000,0.22853003,-0.97353686,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_261()
+    MoveL [[210.998,207.654,6.000],[0.00000000,0.70906597,-0.70514215,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[210.998,207.654,5.000],[0.00000000,0.70906597,-0.70514215,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[210.998,207.654,0.000],[0.00000000,0.70906597,-0.70514215,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[215.745,201.214,-5.000],[0.00000000,0.70865533,-0.70555484,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[216.195,200.603,-5.000],[0.00000000,0.70861636,-0.70559398,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[223.353,190.842,-5.000],[0.00000000,0.70717643,-0.70703712,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[230.019,181.642,-5.000],[0.00000000,0.70505150,-0.70915610,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[236.195,173.004,-5.000],[0.00000000,0.70260569,-0.71157940,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[241.882,164.925,-5.000],[0.00000000,0.69976062,-0.71437740,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[245.464,159.742,-5.000],[0.00000000,0.69546778,-0.71855728,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[247.079,157.404,-3.224],[0.00000000,0.69352348,-0.72043402,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,153.085,0.000],[0.00000000,0.68879202,-0.72495900,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,153.085,5.000],[0.00000000,0.68879202,-0.72495900,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,153.085,6.000],[0.00000000,0.68879202,-0.72495900,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,153.085,15.000],[0.00000000,0.68879202,-0.72495900,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_262()
+    MoveL [[203.709,205.460,6.000],[0.00000000,0.70906597,-0.70514215,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[203.709,205.460,5.000],[0.00000000,0.70906597,-0.70514215,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[203.709,205.460,0.000],[0.00000000,0.70906597,-0.70514215,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[208.456,199.021,-5.000],[0.00000000,0.70874823,-0.70546151,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[210.425,196.350,-5.000],[0.00000000,0.70861640,-0.70559393,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[217.560,186.619,-5.000],[0.00000000,0.70717654,-0.70703701,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[224.202,177.454,-5.000],[0.00000000,0.70505167,-0.70915594,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[230.349,168.855,-5.000],[0.00000000,0.70260594,-0.71157915,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[236.003,160.823,-5.000],[0.00000000,0.69976103,-0.71437700,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[241.163,153.357,-5.000],[0.00000000,0.69641096,-0.71764321,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[245.564,146.848,-5.000],[0.00000000,0.69074632,-0.72309717,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
+    MoveL [[245.828,146.458,-4.706],[0.00000000,0.69040541,-0.72342268,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,140.125,0.000],[0.00000000,0.68619583,-0.72741685,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,140.125,5.000],[0.00000000,0.68619583,-0.72741685,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,140.125,6.000],[0.00000000,0.68619583,-0.72741685,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,140.125,15.000],[0.00000000,0.68619583,-0.72741685,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_263()
+    MoveL [[199.458,199.147,6.000],[0.00000000,0.70906597,-0.70514215,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[199.458,199.147,5.000],[0.00000000,0.70906597,-0.70514215,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[199.458,199.147,0.000],[0.00000000,0.70906597,-0.70514215,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[204.205,192.707,-5.000],[0.00000000,0.70865541,-0.70555475,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[204.655,192.097,-5.000],[0.00000000,0.70861645,-0.70559389,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[211.768,182.396,-5.000],[0.00000000,0.70717666,-0.70703690,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[218.385,173.266,-5.000],[0.00000000,0.70505184,-0.70915577,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[224.504,164.707,-5.000],[0.00000000,0.70260620,-0.71157890,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[230.124,156.721,-5.000],[0.00000000,0.69976144,-0.71437660,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[235.246,149.311,-5.000],[0.00000000,0.69641164,-0.71764255,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[239.867,142.477,-5.000],[0.00000000,0.69240999,-0.72150426,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[243.986,136.224,-5.000],[0.00000000,0.68895314,-0.72480589,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[244.399,135.587,-5.000],[0.00000000,0.68884317,-0.72491040,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[248.753,128.876,0.000],[0.00000000,0.68768313,-0.72601096,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[248.753,128.876,5.000],[0.00000000,0.68768313,-0.72601096,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[248.753,128.876,6.000],[0.00000000,0.68768313,-0.72601096,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[248.753,128.876,15.000],[0.00000000,0.68768313,-0.72601096,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_264()
+    MoveL [[249.900,145.487,6.000],[0.00000000,0.91249640,-0.40908474,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,145.487,5.000],[0.00000000,0.91249640,-0.40908474,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,145.487,0.000],[0.00000000,0.91249640,-0.40908474,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[242.173,147.160,-4.941],[0.00000000,0.91169878,-0.41085926,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_06, tBrush \WObj:=wCanvas;
+    MoveL [[242.081,147.181,-5.000],[0.00000000,0.91167258,-0.41091739,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_06, tBrush \WObj:=wCanvas;
+    MoveL [[231.135,149.640,-5.000],[0.00000000,0.90852718,-0.41782575,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[220.835,152.202,-5.000],[0.00000000,0.90337010,-0.42886182,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[211.278,154.844,-5.000],[0.00000000,0.89733840,-0.44134318,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[202.466,157.563,-5.000],[0.00000000,0.89021228,-0.45554592,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[194.405,160.354,-5.000],[0.00000000,0.88170005,-0.47181037,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[187.100,163.210,-5.000],[0.00000000,0.87141028,-0.49055491,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[180.559,166.122,-5.000],[0.00000000,0.86065401,-0.50919021,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[177.577,167.595,-5.000],[0.00000000,0.85166882,-0.52408036,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[174.788,169.076,-5.000],[0.00000000,0.84566178,-0.53371917,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[174.124,169.443,-5.000],[0.00000000,0.84547874,-0.53400909,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[167.119,173.308,0.000],[0.00000000,0.84354333,-0.53706112,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[167.119,173.308,5.000],[0.00000000,0.84354333,-0.53706112,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[167.119,173.308,6.000],[0.00000000,0.84354333,-0.53706112,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[167.119,173.308,15.000],[0.00000000,0.84354333,-0.53706112,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_265()
+    MoveL [[249.900,138.157,6.000],[0.00000000,0.91258416,-0.40888892,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,138.157,5.000],[0.00000000,0.91258416,-0.40888892,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,138.157,0.000],[0.00000000,0.91258416,-0.40888892,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[242.080,139.846,-5.000],[0.00000000,0.91187090,-0.41047712,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_72, tBrush \WObj:=wCanvas;
+    MoveL [[240.675,140.150,-5.000],[0.00000000,0.91174241,-0.41076243,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_72, tBrush \WObj:=wCanvas;
+    MoveL [[229.486,142.664,-5.000],[0.00000000,0.90852607,-0.41782816,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[219.018,145.268,-5.000],[0.00000000,0.90336845,-0.42886529,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[209.269,147.963,-5.000],[0.00000000,0.89733588,-0.44134829,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[200.240,150.749,-5.000],[0.00000000,0.89020836,-0.45555359,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[191.932,153.626,-5.000],[0.00000000,0.88169377,-0.47182211,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[184.343,156.593,-5.000],[0.00000000,0.87139996,-0.49057325,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[177.474,159.651,-5.000],[0.00000000,0.86064507,-0.50920533,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[174.309,161.214,-5.000],[0.00000000,0.85166326,-0.52408939,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[171.325,162.800,-5.000],[0.00000000,0.84565860,-0.53372420,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[168.420,164.403,-5.000],[0.00000000,0.84503982,-0.53470338,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[161.415,168.268,0.000],[0.00000000,0.84354333,-0.53706112,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[161.415,168.268,5.000],[0.00000000,0.84354333,-0.53706112,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[161.415,168.268,6.000],[0.00000000,0.84354333,-0.53706112,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[161.415,168.268,15.000],[0.00000000,0.84354333,-0.53706112,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_266()
+    MoveL [[247.742,131.309,6.000],[0.00000000,0.91303637,-0.40787816,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[247.742,131.309,5.000],[0.00000000,0.91303637,-0.40787816,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[247.742,131.309,0.000],[0.00000000,0.91303637,-0.40787816,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[239.919,132.981,-5.000],[0.00000000,0.91206197,-0.41005239,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[239.177,133.140,-5.000],[0.00000000,0.91196926,-0.41025855,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[227.838,135.688,-5.000],[0.00000000,0.90852500,-0.41783050,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[217.200,138.334,-5.000],[0.00000000,0.90336686,-0.42886865,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[207.261,141.082,-5.000],[0.00000000,0.89733348,-0.44135318,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[198.015,143.935,-5.000],[0.00000000,0.89020465,-0.45556084,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[189.458,146.898,-5.000],[0.00000000,0.88168791,-0.47183306,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[181.585,149.976,-5.000],[0.00000000,0.87139050,-0.49059005,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[174.389,153.181,-5.000],[0.00000000,0.86063697,-0.50921901,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[171.042,154.834,-5.000],[0.00000000,0.85165836,-0.52409736,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[167.862,156.524,-5.000],[0.00000000,0.84565582,-0.53372862,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[167.197,156.890,-5.000],[0.00000000,0.84547329,-0.53401772,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[160.193,160.755,0.000],[0.00000000,0.84354333,-0.53706112,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[160.193,160.755,5.000],[0.00000000,0.84354333,-0.53706112,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[160.193,160.755,6.000],[0.00000000,0.84354333,-0.53706112,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[160.193,160.755,15.000],[0.00000000,0.84354333,-0.53706112,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_267()
+    MoveL [[184.119,170.390,6.000],[0.00000000,0.76052453,-0.64930920,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[184.119,170.390,5.000],[0.00000000,0.76052453,-0.64930920,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[184.119,170.390,0.000],[0.00000000,0.76052453,-0.64930920,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[178.453,176.037,-5.000],[0.00000000,0.75802336,-0.65222741,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[177.915,176.572,-5.000],[0.00000000,0.75778548,-0.65250377,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[168.784,185.984,-5.000],[0.00000000,0.74916804,-0.66237999,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[160.297,195.378,-5.000],[0.00000000,0.73679337,-0.67611799,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[152.455,204.757,-5.000],[0.00000000,0.72317674,-0.69066301,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[145.260,214.124,-5.000],[0.00000000,0.70818882,-0.70602308,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[138.713,223.481,-5.000],[0.00000000,0.69169656,-0.72218825,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[132.817,232.830,-5.000],[0.00000000,0.67838540,-0.73470623,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[132.429,233.482,-5.000],[0.00000000,0.67798381,-0.73507683,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[128.333,240.355,0.000],[0.00000000,0.67373868,-0.73896968,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[128.333,240.355,5.000],[0.00000000,0.67373868,-0.73896968,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[128.333,240.355,6.000],[0.00000000,0.67373868,-0.73896968,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[128.333,240.355,15.000],[0.00000000,0.67373868,-0.73896968,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_268()
+    MoveL [[190.992,173.661,6.000],[0.00000000,0.76052453,-0.64930920,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[190.992,173.661,5.000],[0.00000000,0.76052453,-0.64930920,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[190.992,173.661,0.000],[0.00000000,0.76052453,-0.64930920,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[185.325,179.308,-5.000],[0.00000000,0.75859060,-0.65156758,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[182.975,181.650,-5.000],[0.00000000,0.75778646,-0.65250263,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[174.015,190.885,-5.000],[0.00000000,0.74917023,-0.66237751,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[165.705,200.082,-5.000],[0.00000000,0.73679606,-0.67611506,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[158.047,209.242,-5.000],[0.00000000,0.72318003,-0.69065958,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[151.039,218.365,-5.000],[0.00000000,0.70819279,-0.70601910,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[144.682,227.451,-5.000],[0.00000000,0.69170130,-0.72218371,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[138.975,236.500,-5.000],[0.00000000,0.67838799,-0.73470384,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[137.276,239.351,-5.000],[0.00000000,0.67702770,-0.73595754,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[133.181,246.223,0.000],[0.00000000,0.67373868,-0.73896968,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[133.181,246.223,5.000],[0.00000000,0.67373868,-0.73896968,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[133.181,246.223,6.000],[0.00000000,0.67373868,-0.73896968,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[133.181,246.223,15.000],[0.00000000,0.67373868,-0.73896968,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_269()
+    MoveL [[194.239,180.545,6.000],[0.00000000,0.76052453,-0.64930920,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[194.239,180.545,5.000],[0.00000000,0.76052453,-0.64930920,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[194.239,180.545,0.000],[0.00000000,0.76052453,-0.64930920,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[188.573,186.192,-5.000],[0.00000000,0.75802518,-0.65222529,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[188.035,186.728,-5.000],[0.00000000,0.75778747,-0.65250145,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[179.246,195.786,-5.000],[0.00000000,0.74917251,-0.66237493,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[171.114,204.787,-5.000],[0.00000000,0.73679887,-0.67611199,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[163.638,213.728,-5.000],[0.00000000,0.72318348,-0.69065596,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[156.818,222.607,-5.000],[0.00000000,0.70819700,-0.70601488,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[150.650,231.422,-5.000],[0.00000000,0.69170636,-0.72217887,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[145.133,240.170,-5.000],[0.00000000,0.67839076,-0.73470128,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[144.744,240.822,-5.000],[0.00000000,0.67798871,-0.73507231,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[140.649,247.694,0.000],[0.00000000,0.67373868,-0.73896968,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[140.649,247.694,5.000],[0.00000000,0.67373868,-0.73896968,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[140.649,247.694,6.000],[0.00000000,0.67373868,-0.73896968,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[140.649,247.694,15.000],[0.00000000,0.67373868,-0.73896968,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_270()
+    MoveL [[80.018,249.900,6.000],[0.00000000,0.23033025,-0.97311252,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[80.018,249.900,5.000],[0.00000000,0.23033025,-0.97311252,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[80.018,249.900,0.000],[0.00000000,0.23033025,-0.97311252,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[79.751,249.383,-0.364],[0.00000000,0.23521129,-0.97194426,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_34, tBrush \WObj:=wCanvas;
+    MoveL [[78.190,246.202,-2.578],[0.00000000,0.22810724,-0.97363601,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[76.498,243.144,-4.762],[0.00000000,0.20382077,-0.97900822,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_22, tBrush \WObj:=wCanvas;
+    MoveL [[76.297,242.821,-5.000],[0.00000000,0.20109944,-0.97957083,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_22, tBrush \WObj:=wCanvas;
+    MoveL [[74.674,240.206,-5.000],[0.00000000,0.17901118,-0.98384704,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[72.717,237.386,-5.000],[0.00000000,0.15380868,-0.98810065,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[70.626,234.680,-5.000],[0.00000000,0.12835527,-0.99172825,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[68.399,232.087,-5.000],[0.00000000,0.10280034,-0.99470201,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[66.035,229.604,-5.000],[0.00000000,0.07729570,-0.99700821,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[63.531,227.229,-5.000],[0.00000000,0.05199045,-0.99864758,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[60.885,224.962,-5.000],[0.00000000,0.02702617,-0.99963473,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[58.094,222.800,-5.000],[0.00000000,0.00253261,-0.99999679,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[55.156,220.744,-5.000],[0.00000000,0.01551645,0.99987961,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[54.524,220.324,-5.000],[0.00000000,0.01603080,0.99987150,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[47.862,215.894,0.000],[0.00000000,0.02145195,0.99976988,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[47.862,215.894,5.000],[0.00000000,0.02145195,0.99976988,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[47.862,215.894,6.000],[0.00000000,0.02145195,0.99976988,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[47.862,215.894,15.000],[0.00000000,0.02145195,0.99976988,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_271()
+    MoveL [[87.825,249.900,6.000],[0.00000000,0.25840639,-0.96603630,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[87.825,249.900,5.000],[0.00000000,0.25840639,-0.96603630,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[87.825,249.900,0.000],[0.00000000,0.25840639,-0.96603630,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[86.261,246.382,-2.407],[0.00000000,0.24925417,-0.96843810,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[84.546,242.887,-4.839],[0.00000000,0.22810097,-0.97363748,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[84.421,242.662,-5.000],[0.00000000,0.22648254,-0.97401522,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_15, tBrush \WObj:=wCanvas;
+    MoveL [[82.681,239.517,-5.000],[0.00000000,0.20381567,-0.97900928,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[80.665,236.272,-5.000],[0.00000000,0.17900752,-0.98384771,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[78.499,233.150,-5.000],[0.00000000,0.15380667,-0.98810096,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[76.183,230.152,-5.000],[0.00000000,0.12835505,-0.99172828,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[73.716,227.279,-5.000],[0.00000000,0.10280193,-0.99470185,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[71.099,224.530,-5.000],[0.00000000,0.07729901,-0.99700796,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[68.331,221.905,-5.000],[0.00000000,0.05199532,-0.99864733,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[65.413,219.404,-5.000],[0.00000000,0.02703233,-0.99963456,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[62.344,217.027,-5.000],[0.00000000,0.00253977,-0.99999677,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[59.125,214.775,-5.000],[0.00000000,0.01551267,0.99987967,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[56.362,212.938,-5.000],[0.00000000,0.01725401,0.99985114,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[49.700,208.508,0.000],[0.00000000,0.02145195,0.99976988,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[49.700,208.508,5.000],[0.00000000,0.02145195,0.99976988,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[49.700,208.508,6.000],[0.00000000,0.02145195,0.99976988,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[49.700,208.508,15.000],[0.00000000,0.02145195,0.99976988,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_272()
+    MoveL [[95.558,249.900,6.000],[0.00000000,0.26831630,-0.96333087,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[95.558,249.900,5.000],[0.00000000,0.26831630,-0.96333087,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[95.558,249.900,0.000],[0.00000000,0.26831630,-0.96333087,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[94.470,247.312,-1.755],[0.00000000,0.26584638,-0.96401541,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[92.771,243.381,-4.431],[0.00000000,0.25174259,-0.96779423,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_54, tBrush \WObj:=wCanvas;
+    MoveL [[92.370,242.564,-5.000],[0.00000000,0.24668337,-0.96909613,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_54, tBrush \WObj:=wCanvas;
+    MoveL [[90.902,239.573,-5.000],[0.00000000,0.22809575,-0.97363871,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[88.864,235.891,-5.000],[0.00000000,0.20381144,-0.97901016,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[86.657,232.337,-5.000],[0.00000000,0.17900449,-0.98384826,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[84.282,228.914,-5.000],[0.00000000,0.15380502,-0.98810122,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[81.740,225.625,-5.000],[0.00000000,0.12835486,-0.99172830,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[79.033,222.471,-5.000],[0.00000000,0.10280323,-0.99470171,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[76.162,219.456,-5.000],[0.00000000,0.07730174,-0.99700774,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[73.131,216.581,-5.000],[0.00000000,0.05199935,-0.99864712,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[69.940,213.847,-5.000],[0.00000000,0.02703746,-0.99963442,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[66.594,211.255,-5.000],[0.00000000,0.00254576,-0.99999676,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[63.094,208.806,-5.000],[0.00000000,0.01550949,0.99987972,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[62.462,208.386,-5.000],[0.00000000,0.01602444,0.99987160,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[55.800,203.956,0.000],[0.00000000,0.02145195,0.99976988,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[55.800,203.956,5.000],[0.00000000,0.02145195,0.99976988,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[55.800,203.956,6.000],[0.00000000,0.02145195,0.99976988,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[55.800,203.956,15.000],[0.00000000,0.02145195,0.99976988,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_273()
+    MoveL [[136.345,161.892,6.000],[0.00000000,0.17842621,-0.98395330,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[136.345,161.892,5.000],[0.00000000,0.17842621,-0.98395330,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[136.345,161.892,0.000],[0.00000000,0.17842621,-0.98395330,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[140.744,168.574,-5.000],[0.00000000,0.18146462,-0.98339747,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[141.162,169.208,-5.000],[0.00000000,0.18175279,-0.98334425,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[144.854,174.984,-5.000],[0.00000000,0.19179134,-0.98143572,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[148.365,180.821,-5.000],[0.00000000,0.20528132,-0.97870301,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[151.694,186.720,-5.000],[0.00000000,0.21890130,-0.97574701,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[154.840,192.680,-5.000],[0.00000000,0.23262886,-0.97256558,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[157.803,198.701,-5.000],[0.00000000,0.24644030,-0.96915797,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[160.583,204.782,-5.000],[0.00000000,0.26031079,-0.96552488,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[163.180,210.922,-5.000],[0.00000000,0.27421465,-0.96166851,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[165.592,217.123,-5.000],[0.00000000,0.28464414,-0.95863325,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[165.857,217.834,-5.000],[0.00000000,0.28494551,-0.95854372,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[168.650,225.331,0.000],[0.00000000,0.28812027,-0.95759423,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[168.650,225.331,5.000],[0.00000000,0.28812027,-0.95759423,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[168.650,225.331,6.000],[0.00000000,0.28812027,-0.95759423,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[168.650,225.331,15.000],[0.00000000,0.28812027,-0.95759423,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_274()
+    MoveL [[128.950,163.697,6.000],[0.00000000,0.17842621,-0.98395330,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[128.950,163.697,5.000],[0.00000000,0.17842621,-0.98395330,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[128.950,163.697,0.000],[0.00000000,0.17842621,-0.98395330,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[133.350,170.379,-5.000],[0.00000000,0.18077747,-0.98352402,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[135.175,173.150,-5.000],[0.00000000,0.18175245,-0.98334432,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[138.763,178.762,-5.000],[0.00000000,0.19179067,-0.98143586,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[142.172,184.431,-5.000],[0.00000000,0.20528070,-0.97870314,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[145.402,190.155,-5.000],[0.00000000,0.21890074,-0.97574713,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[148.454,195.937,-5.000],[0.00000000,0.23262837,-0.97256570,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[151.327,201.774,-5.000],[0.00000000,0.24643988,-0.96915808,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[154.022,207.668,-5.000],[0.00000000,0.26031045,-0.96552497,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[156.538,213.618,-5.000],[0.00000000,0.27421440,-0.96166858,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[158.875,219.625,-5.000],[0.00000000,0.28464404,-0.95863328,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[160.033,222.735,-5.000],[0.00000000,0.28566359,-0.95832996,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[162.826,230.231,0.000],[0.00000000,0.28812027,-0.95759423,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[162.826,230.231,5.000],[0.00000000,0.28812027,-0.95759423,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[162.826,230.231,6.000],[0.00000000,0.28812027,-0.95759423,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[162.826,230.231,15.000],[0.00000000,0.28812027,-0.95759423,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_275()
+    MoveL [[124.371,169.777,6.000],[0.00000000,0.17842621,-0.98395330,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[124.371,169.777,5.000],[0.00000000,0.17842621,-0.98395330,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[124.371,169.777,0.000],[0.00000000,0.17842621,-0.98395330,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[128.771,176.458,-5.000],[0.00000000,0.18146397,-0.98339759,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[129.188,177.092,-5.000],[0.00000000,0.18175208,-0.98334439,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[132.671,182.540,-5.000],[0.00000000,0.19178996,-0.98143599,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[135.978,188.040,-5.000],[0.00000000,0.20528005,-0.97870328,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[139.111,193.591,-5.000],[0.00000000,0.21890014,-0.97574727,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[142.068,199.193,-5.000],[0.00000000,0.23262785,-0.97256583,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[144.851,204.848,-5.000],[0.00000000,0.24643943,-0.96915819,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[147.460,210.555,-5.000],[0.00000000,0.26031009,-0.96552507,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[149.896,216.314,-5.000],[0.00000000,0.27421413,-0.96166866,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[152.158,222.127,-5.000],[0.00000000,0.28464393,-0.95863332,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[152.423,222.838,-5.000],[0.00000000,0.28494531,-0.95854378,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[155.215,230.335,0.000],[0.00000000,0.28812027,-0.95759423,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[155.215,230.335,5.000],[0.00000000,0.28812027,-0.95759423,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[155.215,230.335,6.000],[0.00000000,0.28812027,-0.95759423,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[155.215,230.335,15.000],[0.00000000,0.28812027,-0.95759423,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_276()
+    MoveL [[196.234,249.900,6.000],[0.00000000,0.39826386,-0.91727090,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[196.234,249.900,5.000],[0.00000000,0.39826386,-0.91727090,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[196.234,249.900,0.000],[0.00000000,0.39826386,-0.91727090,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[196.193,249.571,-0.207],[0.00000000,0.39826386,-0.91727090,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[196.153,249.242,-0.414],[0.00000000,0.38280730,-0.92382821,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[196.091,248.917,-0.621],[0.00000000,0.36893823,-0.92945392,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[195.433,245.476,-2.811],[0.00000000,0.38486011,-0.92297492,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[194.774,242.036,-5.000],[0.00000000,0.40023780,-0.91641132,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[194.097,238.492,-5.000],[0.00000000,0.41556719,-0.90956248,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[193.419,234.948,-5.000],[0.00000000,0.43043217,-0.90262293,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[192.643,231.451,-5.000],[0.00000000,0.44334821,-0.89634947,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[191.867,227.955,-5.000],[0.00000000,0.45590271,-0.89002961,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[191.091,224.458,-5.000],[0.00000000,0.46813097,-0.88365910,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[190.315,220.961,-5.000],[0.00000000,0.48006408,-0.87723342,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[188.940,215.545,-5.000],[0.00000000,0.50038122,-0.86580519,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[187.566,210.129,-5.000],[0.00000000,0.52007216,-0.85412233,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[187.467,209.739,-4.749],[0.00000000,0.52146757,-0.85327110,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[186.844,207.285,-3.166],[0.00000000,0.54352761,-0.83939129,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[186.361,204.798,-1.583],[0.00000000,0.55535853,-0.83161103,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[185.878,202.312,0.000],[0.00000000,0.55535853,-0.83161103,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[185.878,202.312,5.000],[0.00000000,0.55535853,-0.83161103,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[185.878,202.312,6.000],[0.00000000,0.55535853,-0.83161103,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[185.878,202.312,15.000],[0.00000000,0.55535853,-0.83161103,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_277()
+    MoveL [[189.025,249.900,6.000],[0.00000000,0.39885485,-0.91701407,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[189.025,249.900,5.000],[0.00000000,0.39885485,-0.91701407,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[189.025,249.900,0.000],[0.00000000,0.39885485,-0.91701407,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[188.544,245.929,-2.500],[0.00000000,0.41735134,-0.90874521,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[188.063,241.958,-5.000],[0.00000000,0.43510515,-0.90037965,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[187.688,238.864,-5.000],[0.00000000,0.44848124,-0.89379224,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[187.313,235.770,-5.000],[0.00000000,0.46149538,-0.88714261,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[186.792,232.276,-5.000],[0.00000000,0.47435192,-0.88033531,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[186.271,228.782,-5.000],[0.00000000,0.48684295,-0.87348952,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[185.751,225.288,-5.000],[0.00000000,0.49900359,-0.86659992,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[185.230,221.795,-5.000],[0.00000000,0.51086474,-0.85966110,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[184.130,215.651,-5.000],[0.00000000,0.53264085,-0.84634137,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[183.031,209.507,-5.000],[0.00000000,0.55364114,-0.83275536,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
+    MoveL [[182.775,208.075,-4.091],[0.00000000,0.55843701,-0.82954693,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
+    MoveL [[181.527,201.650,0.000],[0.00000000,0.55535853,-0.83161103,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[181.527,201.650,5.000],[0.00000000,0.55535853,-0.83161103,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[181.527,201.650,6.000],[0.00000000,0.55535853,-0.83161103,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[181.527,201.650,15.000],[0.00000000,0.55535853,-0.83161103,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_278()
+    MoveL [[181.860,249.900,6.000],[0.00000000,0.43526380,-0.90030296,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[181.860,249.900,5.000],[0.00000000,0.43526380,-0.90030296,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[181.860,249.900,0.000],[0.00000000,0.43526380,-0.90030296,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[181.664,245.905,-2.500],[0.00000000,0.45342651,-0.89129367,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[181.468,241.910,-5.000],[0.00000000,0.47084782,-0.88221445,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[181.207,236.591,-5.000],[0.00000000,0.49303661,-0.87000856,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[180.942,233.100,-5.000],[0.00000000,0.50571086,-0.86270303,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[180.676,229.610,-5.000],[0.00000000,0.51801728,-0.85537015,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[180.410,226.119,-5.000],[0.00000000,0.52999074,-0.84800343,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[180.145,222.628,-5.000],[0.00000000,0.54166193,-0.84059643,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[179.578,217.206,-5.000],[0.00000000,0.56119065,-0.82768656,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[179.011,211.784,-5.000],[0.00000000,0.58007705,-0.81456161,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[178.969,211.384,-4.749],[0.00000000,0.58144728,-0.81358408,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[178.706,208.865,-3.166],[0.00000000,0.57345743,-0.81923536,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[178.223,206.379,-1.583],[0.00000000,0.55535853,-0.83161103,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[177.740,203.893,0.000],[0.00000000,0.55535853,-0.83161103,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[177.740,203.893,5.000],[0.00000000,0.55535853,-0.83161103,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[177.740,203.893,6.000],[0.00000000,0.55535853,-0.83161103,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[177.740,203.893,15.000],[0.00000000,0.55535853,-0.83161103,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_279()
+    MoveL [[175.384,195.647,6.000],[0.00000000,0.54902521,-0.83580579,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[175.384,195.647,5.000],[0.00000000,0.54902521,-0.83580579,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[175.384,195.647,0.000],[0.00000000,0.54902521,-0.83580579,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[177.140,187.842,-5.000],[0.00000000,0.54952918,-0.83547452,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[177.307,187.102,-5.000],[0.00000000,0.54957699,-0.83544308,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[181.907,166.902,-5.000],[0.00000000,0.55129651,-0.83430939,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[186.442,147.495,-5.000],[0.00000000,0.55372561,-0.83269919,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[190.910,128.879,-5.000],[0.00000000,0.55565633,-0.83141208,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[191.090,128.142,-5.000],[0.00000000,0.55571435,-0.83137330,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[192.982,120.369,0.000],[0.00000000,0.55632577,-0.83096428,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[192.982,120.369,5.000],[0.00000000,0.55632577,-0.83096428,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[192.982,120.369,6.000],[0.00000000,0.55632577,-0.83096428,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[192.982,120.369,15.000],[0.00000000,0.55632577,-0.83096428,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_280()
+    MoveL [[181.816,199.717,6.000],[0.00000000,0.54902521,-0.83580579,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[181.816,199.717,5.000],[0.00000000,0.54902521,-0.83580579,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[181.816,199.717,0.000],[0.00000000,0.54902521,-0.83580579,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[183.572,191.912,-5.000],[0.00000000,0.54941523,-0.83554946,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[184.300,188.675,-5.000],[0.00000000,0.54957697,-0.83544309,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[188.892,168.513,-5.000],[0.00000000,0.55129647,-0.83430942,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[193.417,149.146,-5.000],[0.00000000,0.55372555,-0.83269923,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[197.875,130.575,-5.000],[0.00000000,0.55565630,-0.83141210,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[198.660,127.351,-5.000],[0.00000000,0.55585261,-0.83128086,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[200.552,119.578,0.000],[0.00000000,0.55632577,-0.83096428,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[200.552,119.578,5.000],[0.00000000,0.55632577,-0.83096428,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[200.552,119.578,6.000],[0.00000000,0.55632577,-0.83096428,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[200.552,119.578,15.000],[0.00000000,0.55632577,-0.83096428,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_281()
+    MoveL [[189.371,198.794,6.000],[0.00000000,0.54902521,-0.83580579,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[189.371,198.794,5.000],[0.00000000,0.54902521,-0.83580579,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[189.371,198.794,0.000],[0.00000000,0.54902521,-0.83580579,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[191.127,190.989,-5.000],[0.00000000,0.54952915,-0.83547455,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[191.293,190.248,-5.000],[0.00000000,0.54957695,-0.83544310,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[195.877,170.124,-5.000],[0.00000000,0.55129642,-0.83430945,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[200.392,150.798,-5.000],[0.00000000,0.55372550,-0.83269927,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[204.840,132.271,-5.000],[0.00000000,0.55565627,-0.83141212,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[205.019,131.533,-5.000],[0.00000000,0.55571429,-0.83137334,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[206.912,123.760,0.000],[0.00000000,0.55632577,-0.83096428,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[206.912,123.760,5.000],[0.00000000,0.55632577,-0.83096428,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[206.912,123.760,6.000],[0.00000000,0.55632577,-0.83096428,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[206.912,123.760,15.000],[0.00000000,0.55632577,-0.83096428,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_282()
+    MoveL [[226.435,121.791,6.000],[0.00000000,0.51175718,-0.85913013,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[226.435,121.791,5.000],[0.00000000,0.51175718,-0.85913013,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[226.435,121.791,0.000],[0.00000000,0.51175718,-0.85913013,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[225.371,129.720,-5.000],[0.00000000,0.51301213,-0.85838136,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[225.270,130.472,-5.000],[0.00000000,0.51313113,-0.85831022,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[221.775,155.323,-5.000],[0.00000000,0.51736476,-0.85576498,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[218.056,179.417,-5.000],[0.00000000,0.52323905,-0.85218595,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[214.116,202.754,-5.000],[0.00000000,0.52782329,-0.84935421,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[213.984,203.502,-5.000],[0.00000000,0.52795940,-0.84926961,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[212.594,211.380,0.000],[0.00000000,0.52939320,-0.84837659,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[212.594,211.380,5.000],[0.00000000,0.52939320,-0.84837659,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[212.594,211.380,6.000],[0.00000000,0.52939320,-0.84837659,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[212.594,211.380,15.000],[0.00000000,0.52939320,-0.84837659,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_283()
+    MoveL [[233.880,120.207,6.000],[0.00000000,0.51175718,-0.85913013,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[233.880,120.207,5.000],[0.00000000,0.51175718,-0.85913013,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[233.880,120.207,0.000],[0.00000000,0.51175718,-0.85913013,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[232.816,128.136,-5.000],[0.00000000,0.51272851,-0.85855080,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[232.375,131.425,-5.000],[0.00000000,0.51313121,-0.85831018,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[228.866,156.368,-5.000],[0.00000000,0.51736492,-0.85576489,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[225.133,180.560,-5.000],[0.00000000,0.52323924,-0.85218584,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[221.175,204.000,-5.000],[0.00000000,0.52782339,-0.84935415,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[220.598,207.268,-5.000],[0.00000000,0.52828381,-0.84906785,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[219.208,215.146,0.000],[0.00000000,0.52939320,-0.84837659,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[219.208,215.146,5.000],[0.00000000,0.52939320,-0.84837659,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[219.208,215.146,6.000],[0.00000000,0.52939320,-0.84837659,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[219.208,215.146,15.000],[0.00000000,0.52939320,-0.84837659,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_284()
+    MoveL [[240.644,123.697,6.000],[0.00000000,0.51175718,-0.85913013,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[240.644,123.697,5.000],[0.00000000,0.51175718,-0.85913013,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[240.644,123.697,0.000],[0.00000000,0.51175718,-0.85913013,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[239.581,131.626,-5.000],[0.00000000,0.51301226,-0.85838128,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[239.480,132.378,-5.000],[0.00000000,0.51313128,-0.85831014,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[235.958,157.413,-5.000],[0.00000000,0.51736508,-0.85576479,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[232.209,181.703,-5.000],[0.00000000,0.52323943,-0.85218572,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[228.234,205.246,-5.000],[0.00000000,0.52782349,-0.84935408,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[228.102,205.993,-5.000],[0.00000000,0.52795958,-0.84926950,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[226.712,213.871,0.000],[0.00000000,0.52939320,-0.84837659,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[226.712,213.871,5.000],[0.00000000,0.52939320,-0.84837659,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[226.712,213.871,6.000],[0.00000000,0.52939320,-0.84837659,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[226.712,213.871,15.000],[0.00000000,0.52939320,-0.84837659,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
 ENDMODULE
