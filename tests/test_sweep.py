@@ -6,7 +6,9 @@ import numpy as np
 import pytest
 
 from cell.scene import Clearance, build_scene
-from planner.motion.sweep import MAX_STEP, WITHIN, body_points, check_edge, sweep_of, walk_edge
+from cell.contact import NO_CONTACT
+from planner.motion.sweep import (MAX_STEP, WITHIN, body_points, check_edge, free_along,
+                                   sweep_of, walk_edge)
 from transfer_cells import CELL, over_canvas
 
 
@@ -175,3 +177,28 @@ def test_check_edge_agrees_with_dense_sampling(scene):
             assert "blocked at" in e.describe() and e.pairs[0].robot_body in e.describe()
     assert verdicts == {True, False}
     assert queries < fixed / 3
+
+
+def test_free_along_gives_drakes_verdicts_with_fewer_queries(scene, monkeypatch):
+    """Motions sampled 1 mm of sweep apart, as the dense check samples them: random moves
+    around a hover over the canvas and a dive through the canvas. At every row the verdict
+    is Drake's exact one (a bound 20 times too small, or one through the joints after the
+    body's link instead of up to it, proves colliding rows here), and the scene's free_mask
+    is asked about fewer than a third of the rows (1,041 of 3,856, 1,023 colliding)."""
+    sweep = sweep_of(scene)
+    rng = np.random.default_rng(5)
+    hover = over_canvas(0.125, 0.125, 0.03)
+    motions = [sweep.samples(over_canvas(0.1, 0.1, 0.03), over_canvas(0.14, 0.1, -0.01), 0.001)]
+    for _ in range(6):
+        q0, q1 = (np.clip(hover + rng.normal(size=6) * 0.25, CELL.arm.lower, CELL.arm.upper)
+                  for _ in range(2))
+        motions.append(sweep.samples(q0, q1, 0.001))
+    Q = np.concatenate(motions)
+    asked, free_mask = [], scene.free_mask
+    monkeypatch.setattr(scene, "free_mask",
+                        lambda Q, contact=NO_CONTACT: asked.append(len(Q)) or free_mask(Q, contact))
+    got = free_along(scene, Q)
+    want = scene.drake_free_mask(Q)
+    assert want.any() and (~want).any()
+    np.testing.assert_array_equal(got, want)
+    assert sum(asked) < len(Q) / 3, (sum(asked), len(Q))

@@ -12,7 +12,9 @@ at its ends) and measures, independently of how the segment was made:
 * collisions with the scene, allowing only the segment's contact, on the samples thinned to
   one per `planner.motion.path_ik.COLLISION_STEP` of motion of the fastest joint (about
   2 mm of any point of the arm, within the scene's paddings): slow painting moves are
-  checked every few samples, fast transfers at every sample;
+  checked every few samples, fast transfers at every sample (`planner.motion.sweep.
+  free_along`: the clearance bound at every eighth proves most of those between; 6.3 s
+  instead of 10.0 s for portrait_250's check in one process);
 * continuity: each segment starts where the previous one ended, when it ended.
 
 `ProgramCheck` keeps the largest ratio of each kind (where it occurred) and a list of
@@ -31,6 +33,7 @@ from cell.layout import Cell
 from common.errors import Diagnostic
 from planner.motion.path_ik import thin_for_collisions
 from planner.motion.program import Program, Segment
+from planner.motion.sweep import free_along
 from planner.motion.timing import sample_trajectories
 from planner.ordering.operations import describe
 
@@ -147,7 +150,7 @@ class _CollisionBatches:
         self.count[contact] = 0
         if not waiting:
             return
-        free = self.scene.free_mask(np.concatenate([w[2] for w in waiting]), contact)
+        free = free_along(self.scene, np.concatenate([w[2] for w in waiting]), contact)
         ends = np.cumsum([len(w[2]) for w in waiting])
         for (i, seg, q, t), ok in zip(waiting, np.split(free, ends[:-1])):
             if ok.all():

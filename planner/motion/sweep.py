@@ -60,6 +60,8 @@ MAX_STEP = 0.003  # m of sweep between checks where gaps are small
 COARSE = 4  # check_edge's first samples are COARSE * max_step of sweep apart
 WITHIN = 0.03  # m, the influence distance of clearance queries
 GROWTH = 4.0  # a step may move bodies by up to GROWTH * within (it bounds the lever growth)
+ANCHOR_STRIDE = 8  # `free_along`: one row in this many gets the clearance bound
+ANCHOR_MARGIN = 0.02  # m: its gaps under this are tightened (they prove more rows)
 
 
 def _taylor(v, M, g):
@@ -312,6 +314,36 @@ def pair_text(pairs) -> str:
     """The first three colliding pairs, for messages: 'link_5-obstacle:wall (-0.6 mm), ...'."""
     return ", ".join(f"{p.robot_body}-{p.other_body} ({p.distance * 1e3:+.1f} mm)"
                      for p in pairs[:3])
+
+
+def free_along(scene: Scene, Q: np.ndarray, contact: Contact = NO_CONTACT,
+               stride: int = ANCHOR_STRIDE) -> np.ndarray:
+    """(N,) `scene.free_mask` of configurations Q (N, 6) that are consecutive samples of
+    motions, with fewer queries: every stride-th row (an anchor) gets the clearance bound's
+    gap of each pair, and a row is free where, for the anchor before or after it, every
+    pair's gap there exceeds how far the pair's bodies can move relative to each other in
+    between (through the joints between their links, `Sweep.bound`); the rows left, and
+    anchors the bound does not clear, are asked of `free_mask`. Rows far from their
+    anchors (another motion) are simply asked."""
+    Q = np.asarray(Q, dtype=float).reshape(-1, 6)
+    if not len(Q):
+        return np.zeros(0, bool)
+    bound = scene.bound
+    pairs = bound.pairs(contact)
+    lo, hi = bound.link[pairs.other], bound.link[pairs.robot]  # joints lo+1..hi move a pair
+    levers = sweep_of(scene).levers
+    anchors = np.unique(np.append(np.arange(0, len(Q), stride), len(Q) - 1))
+    gap = bound.gaps(Q[anchors], contact, refine_below=ANCHOR_MARGIN, corners_below=0.0)
+    before = np.searchsorted(anchors, np.arange(len(Q)), side="right") - 1
+    free = np.zeros(len(Q), bool)
+    for k in (before, np.minimum(before + 1, len(anchors) - 1)):
+        moved = np.cumsum(np.abs(Q - Q[anchors[k]]) * levers, axis=1)
+        moved = np.hstack([np.zeros((len(Q), 1)), moved])  # moved[:, j]: via joints 1..j
+        free |= np.all(gap[k] > moved[:, hi] - moved[:, lo], axis=1)
+    ask = np.flatnonzero(~free)
+    if len(ask):
+        free[ask] = scene.free_mask(Q[ask], contact)
+    return free
 
 
 def check_edge(scene: Scene, sweep: Sweep, q0: np.ndarray, q1: np.ndarray,
