@@ -9,6 +9,7 @@ image column -> +x, image row (downward) -> -y, so a picture is painted unmirror
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
+from functools import cached_property
 
 import numpy as np
 
@@ -79,9 +80,16 @@ class Stroke:
         p0, p1, p2 = self.points
         return (1 - t) ** 2 * p0 + 2 * (1 - t) * t * p1 + t ** 2 * p2
 
+    @cached_property
+    def _fine(self) -> tuple[np.ndarray, np.ndarray]:
+        """The centreline within 1e-5 m, made once: the length and the painted area are
+        asked of every stroke again by each schedule and each statistic of a plan (41,929
+        centrelines for 4,250 strokes)."""
+        return self.centreline(1e-5)
+
     @property
     def length(self) -> float:
-        pts, _ = self.centreline(1e-5)
+        pts, _ = self._fine
         return float(np.sum(np.linalg.norm(np.diff(pts, axis=0), axis=1)))
 
     @property
@@ -103,7 +111,7 @@ class Stroke:
 
     def painted_area(self) -> float:
         """Paint used: centreline length x width (the paint-budget measure)."""
-        pts, radii = self.centreline(1e-5)
+        pts, radii = self._fine
         seg = np.linalg.norm(np.diff(pts, axis=0), axis=1)
         return float(np.sum(seg * (radii[:-1] + radii[1:])))  # width = 2 x mean radius
 
