@@ -70,37 +70,44 @@ def _bounds(segments, cell: Cell) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _distinct_bounds(segments, cell: Cell) -> tuple[np.ndarray, np.ndarray]:
-    """Both bounds of each segment; the tips of all segments' samples in one FK batch."""
-    arm = cell.arm
-    samples, joint = [], []
-    times = [np.linspace(0.0, s.duration, max(2, int(np.ceil(s.duration * RATE)) + 1))
+    """Both bounds of each segment, over all of them at once: their samples in one batch
+    (forward kinematics included), each segment's sums by `np.add.reduceat` over its rows
+    (a loop per segment was 4.3 s of `plan` at 4,250 strokes)."""
+    arm, S = cell.arm, len(segments)
+    times = [np.linspace(0.0, s.duration, max(2, int(np.ceil(s.duration * RATE))) + 1)
              for s in segments]
-    for seg, (q, dq, _) in zip(segments, sample_trajectories([s.trajectory for s in segments],
-                                                              times)):
-        variation = np.abs(np.diff(q, axis=0)).sum(axis=0)
-        resting = np.abs(dq[[0, -1]]).max() < AT_REST
-        joint.append(seg.duration if not variation.any() else  # a dwell
-                     float((_bang_bang(variation, arm.max_velocity, arm.max_acceleration)
-                            if resting else variation / arm.max_velocity).max()))
-        samples.append(q)
-    tip = kin.fk_tcp(arm, np.concatenate(samples), cell.tool.X_FT)[:, :3, 3]
-    step = np.linalg.norm(np.diff(tip, axis=0), axis=1)
-    starts = np.cumsum([0] + [len(q) for q in samples[:-1]])
-    ends = starts + [len(q) - 1 for q in samples]  # each segment's steps: starts .. ends - 1
-    length = np.cumsum(np.concatenate([[0.0], step]))
-    lengths = length[ends] - length[starts]
-    plain, at_speeds = np.array(joint), np.array(joint)
-    for k, (seg, tip_length) in enumerate(zip(segments, lengths)):
-        if tip_length == 0.0:  # a dwell, or a joint-6 turn that moves no tip
-            continue
-        if seg.phase is Phase.PAINT:
-            plain[k] = max(plain[k], tip_length / cell.motion.paint_speed)
-        at_speeds[k] = plain[k]
-        if seg.targets:
-            v = np.array([t.speed for t in seg.targets]) + SPEED_SLACK
-            p = np.vstack([tip[starts[k]], [t.X_BT[:3, 3] for t in seg.targets]])
-            chords = np.linalg.norm(np.diff(p, axis=0), axis=1)
-            at_speeds[k] = max(plain[k], tip_length / v.max(), float((chords / v).sum()))
+    sampled = sample_trajectories([s.trajectory for s in segments], times)
+    q = np.concatenate([x[0] for x in sampled])
+    dq = np.concatenate([x[1] for x in sampled])
+    starts = np.cumsum([0] + [len(t) for t in times[:-1]])
+    ends = starts + [len(t) - 1 for t in times]  # each segment's rows: starts .. ends
+    own = np.ones(len(q) - 1, bool)
+    own[ends[:-1]] = False  # the step from one segment's last row to the next one's first
+    variation = np.add.reduceat(np.abs(np.diff(q, axis=0)) * own[:, None], starts, axis=0)
+    resting = np.maximum(np.abs(dq[starts]), np.abs(dq[ends])).max(axis=1) < AT_REST
+    moving = np.where(resting[:, None], _bang_bang(variation, arm.max_velocity,
+                                                   arm.max_acceleration),
+                      variation / arm.max_velocity).max(axis=1)
+    durations = np.array([s.duration for s in segments])
+    plain = np.where(variation.any(axis=1), moving, durations)  # else a dwell
+    tip = kin.fk_tcp(arm, q, cell.tool.X_FT)[:, :3, 3]
+    lengths = np.add.reduceat(np.linalg.norm(np.diff(tip, axis=0), axis=1) * own, starts)
+    paint = np.array([s.phase is Phase.PAINT for s in segments])
+    tipped = lengths > 0.0  # not a dwell, nor a joint-6 turn that moves no tip
+    plain = np.where(paint & tipped, np.maximum(plain, lengths / cell.motion.paint_speed), plain)
+    at_speeds = plain.copy()
+    owner = np.repeat(np.arange(S), [len(s.targets) for s in segments])
+    if len(owner):
+        targets = [t for s in segments for t in s.targets]
+        v = np.array([t.speed for t in targets]) + SPEED_SLACK
+        p = np.array([t.X_BT[:3, 3] for t in targets])
+        first = np.r_[True, owner[1:] != owner[:-1]]  # each segment's first target
+        before = np.where(first[:, None], tip[starts[owner]], np.roll(p, 1, axis=0))
+        slowest = np.add.reduceat(np.linalg.norm(p - before, axis=1) / v, np.flatnonzero(first))
+        fastest = np.maximum.reduceat(v, np.flatnonzero(first))
+        has = np.unique(owner)
+        at_speeds[has] = np.maximum.reduce([plain[has], lengths[has] / fastest, slowest])
+    at_speeds = np.where(tipped, at_speeds, plain)
     return plain, at_speeds
 
 
