@@ -74,7 +74,7 @@ def _distinct_bounds(segments, cell: Cell) -> tuple[np.ndarray, np.ndarray]:
     (forward kinematics included), each segment's sums by `np.add.reduceat` over its rows
     (a loop per segment was 4.3 s of `plan` at 4,250 strokes)."""
     arm, S = cell.arm, len(segments)
-    times = [np.linspace(0.0, s.duration, max(2, int(np.ceil(s.duration * RATE))) + 1)
+    times = [np.linspace(0.0, s.duration, max(2, int(np.ceil(s.duration * RATE)) + 1))
              for s in segments]
     sampled = sample_trajectories([s.trajectory for s in segments], times)
     q = np.concatenate([x[0] for x in sampled])

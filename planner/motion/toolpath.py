@@ -22,10 +22,10 @@ all ramp. Poses are sampled adaptively: the chord error of the TCP path (x, y an
 within `tolerance` and yaw turns by at most `yaw_step` between poses. At a polyline corner
 the heading (so the yaw) turns linearly over the brush's half-width either side of the
 vertex (at most half of each segment); at a vertex of a smooth curve's polyline (a turn of
-at most `centreline.SMOOTH_TURN`) it runs linearly from vertex to vertex. A turn packed into less than `tolerance` of path
-(a near-cusp of a Bezier) is a corner at that scale: the brush turns the short way mod pi
-(the arms either side need the same yaw mod pi), spread over poses `yaw_step` apart,
-instead of spinning half a turn in place. `ToolPath.max_yaw_rate` reports what is left.
+at most `centreline.SMOOTH_TURN`) it runs linearly from vertex to vertex. A turn packed
+into less than `tolerance` of path (a near-cusp of a Bezier) is a corner at that scale: the
+brush turns the short way mod pi (the arms either side need the same yaw mod pi), spread
+over poses `yaw_step` apart, instead of spinning half a turn in place. `ToolPath.max_yaw_rate` reports what is left.
 """
 
 from __future__ import annotations

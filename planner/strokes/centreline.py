@@ -4,10 +4,11 @@ parameter, refined until chords and turns are small.
 Shared by the tool path (`planner.motion.toolpath`) and the pass splitter
 (`planner.strokes.passes`). A flat brush paints the same mark turned half a turn, so
 headings are angles mod pi; at a polyline corner the heading turns linearly over a blend
-window either side of the vertex. A vertex that turns by at most SMOOTH_TURN is a sample of
-a smooth curve (a pass's offset of a Bezier, a flattened SVG curve): there the heading runs
-linearly from vertex to vertex through the bisector of its two segments, so the tool path
-needs no poses at blend ends (three poses per vertex before: about half the paint moves of
+window either side of the vertex. A vertex that turns by at most SMOOTH_TURN (mod pi: where
+the path doubles back, a flat brush need not turn) is, as a rule, a sample of a smooth
+curve (a pass's offset of a Bezier, a flattened SVG curve): there the heading runs linearly
+from vertex to vertex through the bisector of its two segments, so the tool path needs no
+poses at blend ends (three poses per vertex before: about half the paint moves of
 portrait_250), and the brush is never more than half the turn off its segment.
 """
 
