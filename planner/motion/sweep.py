@@ -322,9 +322,9 @@ def free_along(scene: Scene, Q: np.ndarray, contact: Contact = NO_CONTACT,
     motions, with fewer queries: every stride-th row (an anchor) gets the clearance bound's
     gap of each pair, and a row is free where, for the anchor before or after it, every
     pair's gap there exceeds how far the pair's bodies can move relative to each other in
-    between (through the joints between their links, `Sweep.bound`); the rows left, and
-    anchors the bound does not clear, are asked of `free_mask`. Rows far from their
-    anchors (another motion) are simply asked."""
+    between (`Sweep.bound` over the joints between their links, for all pairs at once);
+    the rows left, and anchors the bound does not clear, are asked of `free_mask`. Rows far
+    from their anchors (another motion) are simply asked."""
     Q = np.asarray(Q, dtype=float).reshape(-1, 6)
     if not len(Q):
         return np.zeros(0, bool)

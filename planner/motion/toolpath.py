@@ -25,7 +25,8 @@ vertex (at most half of each segment); at a vertex of a smooth curve's polyline 
 at most `centreline.SMOOTH_TURN`) it runs linearly from vertex to vertex. A turn packed
 into less than `tolerance` of path (a near-cusp of a Bezier) is a corner at that scale: the
 brush turns the short way mod pi (the arms either side need the same yaw mod pi), spread
-over poses `yaw_step` apart, instead of spinning half a turn in place. `ToolPath.max_yaw_rate` reports what is left.
+over poses `yaw_step` apart, instead of spinning half a turn in place.
+`ToolPath.max_yaw_rate` reports what is left.
 """
 
 from __future__ import annotations
