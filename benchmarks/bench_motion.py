@@ -22,9 +22,9 @@ strokes, in one run:
   strokes and extrapolated (printed as such).
 
 With --library-time the motion stage is run once more in this process alone, with the time
-spent inside the libraries' own solvers clocked: TOPP-RA's solves (`compute_parameterization`,
-after bristle has built the constraints) and Drake's collision queries (clearance, batched
-collision checks). Divided by the cores, that is a floor on the motion stage's wall time
+spent inside the solvers clocked: TOPP-RA's passes (`planner.motion.reachability.solve`, for
+a batch of paths at once, after bristle has built the stages) and Drake's collision queries
+(clearance, batched collision checks). Divided by the cores, that is a floor on the motion stage's wall time
 that no change to bristle's own code lowers, only fewer or cheaper solves and queries.
 
     python benchmarks/bench_motion.py [--sizes 250 4250] [--drake-waypoints 300] [--workers N]
@@ -80,15 +80,15 @@ BATCHED = "Drake batched checks"  # spread over the cores by Drake itself
 
 @contextmanager
 def library_clock():
-    """{what: [calls, seconds, items]} spent inside TOPP-RA's solves and Drake's collision
+    """{what: [calls, seconds, items]} spent inside TOPP-RA's passes and Drake's collision
     queries during the block, in this process (items: gridpoints, configurations). The
     Scene methods also hold the small conversion of Drake's answer (a few pairs sorted)."""
-    import toppra.algorithm as ta
     from cell.scene import Scene
+    from planner.motion import reachability
 
     totals = defaultdict(lambda: [0, 0.0, 0])
-    wrapped = [(ta.TOPPRA, "compute_parameterization", "TOPP-RA solves",
-                lambda algo, *a: len(algo.gridpoints)),
+    wrapped = [(reachability, "solve", "TOPP-RA passes",
+                lambda problems: sum(len(p.g) for p in problems)),
                (Scene, "pair_distances", "Drake clearance queries", lambda *a: 1),
                (Scene, "is_free", "Drake collision checks", lambda *a: 1),
                (Scene, "free_mask", BATCHED, lambda _, Q, *a: len(Q))]

@@ -4,8 +4,9 @@ A path is a chain of pieces, each a natural cubic spline q(s) through joint samp
 s the TCP arc length plus `JOINT_LENGTH` m per rad of joint motion (so a piece that only
 turns the brush still has length). q is continuous where pieces meet; its derivatives are
 not (the arm rests there), so evaluation takes the piece explicitly (`eval(s, order,
-piece)`). The class implements toppra's geometric-path interface (`__call__(s, order)`,
-`dof`, `path_interval`). Samples closer than `MIN_KNOT_GAP` of s are merged into one knot.
+piece)`). Samples closer than `MIN_KNOT_GAP` of s are merged into one knot. The class
+also implements toppra's geometric-path interface (`__call__(s, order)`, `dof`,
+`path_interval`): the tests time it with toppra as the reference.
 """
 
 from __future__ import annotations

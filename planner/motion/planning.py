@@ -35,6 +35,7 @@ frame.
 from __future__ import annotations
 
 import contextlib
+import itertools
 import time
 from collections import Counter
 from dataclasses import dataclass, replace
@@ -56,6 +57,9 @@ from planner.ordering.operations import (HOME, SPONGE_STATION, ChangeCanvas, Dip
 
 ZONE = 0.001  # m, blend radius of the targets inside a stroke
 _SAME_Q = 1e-9  # rad: consecutive motions this close need no transfer between them
+#: Paths timed together in one worker call (`timing.time_paths`): TOPP-RA's steps run for all
+#: of them at once. Any number gives the same program.
+TIMING_BATCH = 48
 
 
 class MotionError(UserError, RuntimeError):
@@ -195,30 +199,43 @@ def _sample_profile(v: np.ndarray | None, source: np.ndarray) -> np.ndarray | No
     return np.interp(np.arange(len(source)), at, v[source[at] - source[at[0]]])
 
 
-def _segments(cell: Cell, job: _Job, ik: path_ik.PathIK) -> list[Segment]:
+def _stops(job: _Job, ik: path_ik.PathIK) -> list[int]:
+    """The IK samples of the motion's stops."""
+    return [int(np.flatnonzero(ik.source == s)[0]) for s in job.motion.stops]
+
+
+def _pieces(job: _Job, ik: path_ik.PathIK) -> list[timing.Piece]:
+    """The motion's pieces (rest to rest) as IK sampled them."""
+    m, stops = job.motion, _stops(job, ik)
+    return [timing.Piece(ik.q[a:b + 1], v, _sample_profile(m.profile(j), ik.source[a:b + 1]))
+            for j, (a, b, v) in enumerate(zip(stops[:-1], stops[1:], m.speeds))]
+
+
+def _segments(job: _Job, ik: path_ik.PathIK, timed: timing.TimedPath) -> list[Segment]:
     """The motion's segments with t0 = 0 from its own start (shifted by the caller)."""
-    m = job.motion
-    stops = [int(np.flatnonzero(ik.source == s)[0]) for s in m.stops]
-    pieces = [timing.Piece(ik.q[a:b + 1], v, _sample_profile(m.profile(j), ik.source[a:b + 1]))
-              for j, (a, b, v) in enumerate(zip(stops[:-1], stops[1:], m.speeds))]
-    timed = timing.time_pieces(cell.arm, cell.tool.X_FT, pieces, label=describe(job.op))
+    m, stops = job.motion, _stops(job, ik)
     q_in, X_in = ik.at_inputs()
     targets = _targets(replace(m, X_BT=X_in), q_in, isinstance(job.op, Painting))
     segs, t = [], 0.0
-    for j in range(len(pieces) + 1):
+    for j in range(len(stops)):
         if m.dwells[j] > 0:
-            segs.append(Segment(m.phases[min(j, len(pieces) - 1)], t,
+            segs.append(Segment(m.phases[min(j, len(stops) - 2)], t,
                                 timing.Hold(ik.q[stops[j]].copy(), m.dwells[j]), (), m.contact))
             t += m.dwells[j]
-        if j < len(pieces):
+        if j < len(stops) - 1:
             w = timed.window(j)
             segs.append(Segment(m.phases[j], t, w, targets[j], m.contact))
             t += w.duration
     return segs
 
 
-def _timed_segments(state: dict, job: _Job, ik: path_ik.PathIK) -> list[Segment]:
-    return _segments(state["cell"], job, ik)
+def _timed_batch(state: dict, batch: list[tuple[_Job, path_ik.PathIK]]) -> list[list[Segment]]:
+    """The segments of each (job, IK) of a batch, its paths timed together
+    (`timing.time_paths`)."""
+    cell = state["cell"]
+    timed = timing.time_paths(cell.arm, cell.tool.X_FT,
+                              [(_pieces(job, ik), describe(job.op)) for job, ik in batch])
+    return [_segments(job, ik, t) for (job, ik), t in zip(batch, timed)]
 
 
 def _planned_transfer(state: dict, q_a: np.ndarray, q_b: np.ndarray):
@@ -300,8 +317,10 @@ def _timed_program(plan, cell: Cell, scene, pool, spec: prim.PrimitiveSpec,
     slowdown = _scale_replays(cell, unique, ik)
     q_home = solved[0].q[0]
     clock.append(time.perf_counter())
-    cache = dict(zip(keys, pool.map(_timed_segments, [(unique[k], ik[k]) for k in keys],
-                                    "timing", progress)))
+    items = [(unique[k], ik[k]) for k in keys]
+    batches = [(items[i:i + TIMING_BATCH],) for i in range(0, len(items), TIMING_BATCH)]
+    cache = dict(zip(keys, itertools.chain.from_iterable(
+        pool.map(_timed_batch, batches, "timing", progress, unit="batch"))))
     cache[(ChangeCanvas,)] = [Segment(Phase.CANVAS_CHANGE, 0.0, timing.Hold(q_home, 0.0), (),
                                       NO_CONTACT)]
     clock.append(time.perf_counter())
@@ -354,12 +373,16 @@ def _moves(jobs: list[_Job], cache: dict, q_home: np.ndarray) -> list[tuple]:
     """The transfers the program needs: (job index it leads into, or len(jobs) for the way
     home; q_a; q_b). None where a motion starts where the last one ended (a wipe after its
     dip)."""
+    keys = list(dict.fromkeys(job.key for job in jobs))  # each motion's ends, found once
+    trajectories = [seg.trajectory for k in keys for seg in (cache[k][0], cache[k][-1])]
+    times = [np.array([t]) for k in keys for t in (0.0, cache[k][-1].duration)]
+    q = [sampled[0][0] for sampled in timing.sample_trajectories(trajectories, times)]
+    ends = {k: (q[2 * i], q[2 * i + 1]) for i, k in enumerate(keys)}
     moves, q = [], q_home
     for j, job in enumerate(jobs):
-        local = cache[job.key]
-        q_start = local[0].trajectory.eval(np.zeros(1))[0][0]
+        q_start, q_end = ends[job.key]
         if np.abs(q_start - q).max() > _SAME_Q:
             moves.append((j, q, q_start))
-        q = local[-1].trajectory.eval(np.array([local[-1].duration]))[0][0]
+        q = q_end
     moves.append((len(jobs), q, q_home))
     return moves

@@ -145,11 +145,12 @@ class MotionPool:
             return done_future(fn(self.local, *args))
         return self._executor.submit(_call, (fn, args))
 
-    def map(self, fn: Callable, items: Sequence[tuple], desc: str, progress: bool) -> list:
+    def map(self, fn: Callable, items: Sequence[tuple], desc: str, progress: bool,
+            unit: str = "op") -> list:
         """[fn(state, *item) for item in items], with a progress bar."""
         from tqdm import tqdm
 
-        bar = tqdm(total=len(items), desc=desc, unit="op", disable=not progress)
+        bar = tqdm(total=len(items), desc=desc, unit=unit, disable=not progress)
         with bar:
             if self._executor is None:
                 out = []

@@ -4,14 +4,16 @@ A timed path is a chain of pieces: each piece is one TCP motion (a vertical appr
 painted stroke, a swirl in the water) sampled as joint configurations by `planner.motion.path_ik`,
 with its own TCP speed limit, and the arm comes to rest where two pieces meet (the program's
 fine points: touch-down, lift-off, the bottom of a dip). The whole chain is one TOPP-RA
-problem, so a stroke's approach, painting and lift-off cost a single solve (the solve's
-fixed cost is larger than its cost per gridpoint; measured, see the benchmark).
+problem, so a stroke's approach, painting and lift-off cost a single solve, and
+`time_paths` solves many chains together (`planner.motion.reachability`: TOPP-RA's passes
+in numpy over all of them at once, 0.5 s for the 718 paths of portrait_250 where toppra
+took 3.5 s one path at a time).
 
 The joint path is a natural cubic spline per piece (`planner.motion.joint_path`). Constraints, per
 gridpoint:
 
-* joint velocity: toppra's `JointVelocityConstraint`;
-* joint acceleration: toppra's interpolation scheme (the limit holds at both ends of every
+* joint velocity: a bound on x = sdot^2 at each gridpoint;
+* joint acceleration: TOPP-RA's interpolation scheme (the limit holds at both ends of every
   grid interval), written out here with one-sided path derivatives, because at a rest point
   between two pieces the interval before it belongs to the previous piece's spline;
 * TCP speed: |dp/ds| sdot <= speed at several points of every grid interval (x = sdot^2
@@ -35,8 +37,6 @@ never return None.
 
 from __future__ import annotations
 
-import functools
-import logging
 from collections import defaultdict
 from dataclasses import dataclass
 
@@ -44,6 +44,7 @@ import numpy as np
 
 from cell.arm import JERK_TIME, ArmModel
 from common.errors import UserError
+from planner.motion import reachability
 from planner.motion.joint_path import JointPath, tcp_rate
 
 TIP_SAFETY = 0.99  # fraction of a TCP speed limit given to TOPP-RA
@@ -52,7 +53,7 @@ GRID_STEP = 0.01  # m of s between gridpoints in the middle of a piece
 _RAMP_START = 2.5e-4  # m: first gridpoint after a rest (about the distance to reach 50 mm/s)
 _TIP_SAMPLES = 5  # points per grid interval (its far end included) where the TCP speed is bounded
 _RAMP_GROWTH = 4.0  # the gridpoints' distances from a rest grow by this factor
-_X_REST = 1e-10  # x allowed at the joins: exactly 0 makes toppra's forward pass fail there
+_X_REST = 1e-10  # x allowed at the joins: exactly 0 made toppra's forward pass fail there
 # (an equality in its stage LP); the result is set to 0 there (TimedPath), which changes
 # the braking into a join by x_rest / (2 delta), far inside the safety margin
 _X_CAP = 100.0  # (m/s)^2: the TCP bound where the TCP hardly moves (joint limits bind first)
@@ -185,7 +186,7 @@ class _RestRamps:
 
 def _distinct(g: np.ndarray, joins: np.ndarray) -> np.ndarray:
     """Sorted gridpoints, the joins among them, no two closer than _MIN_GRID (closer ones
-    make toppra's path acceleration u = dx / (2 delta) amplify rounding noise)."""
+    make the path acceleration u = dx / (2 delta) amplify rounding noise)."""
     g = np.unique(g[(g > joins[0]) & (g < joins[-1])])
     k = np.searchsorted(joins, g)
     near = np.minimum(g - joins[np.maximum(k - 1, 0)], joins[np.minimum(k, len(joins) - 1)] - g)
@@ -213,58 +214,50 @@ def _gridpoints(path: JointPath, speeds: np.ndarray, step: float,
     return g, piece
 
 
-class _Constraints:
-    """Builds the three TOPP-RA constraints for one path (see the module notes)."""
-
-    def __init__(self, arm: ArmModel, X_FT: np.ndarray, path: JointPath, grid_piece: np.ndarray,
-                 limit: _SpeedLimit, ramps: _RestRamps):
-        import toppra.constraint as tc
-
-        class Acceleration(tc.LinearConstraint):
-            def compute_constraint_params(_, p, g):
-                return _acceleration_params(p, g, grid_piece, arm.max_acceleration * JOINT_SAFETY)
-
-        class TipSpeed(tc.LinearConstraint):
-            def compute_constraint_params(_, p, g):
-                return _tip_speed_params(arm, X_FT, p, g, grid_piece, limit, ramps)
-
-        self.velocity = _velocity_constraint(tuple(arm.max_velocity * JOINT_SAFETY))
-        self.acceleration, self.tip_speed = Acceleration(), TipSpeed()
-        self.acceleration.dof = self.tip_speed.dof = 6
-        self.acceleration.identical = True  # the same F and g at every gridpoint
-
-    @property
-    def named(self) -> dict:
-        return {"joint velocity": self.velocity, "joint acceleration": self.acceleration,
-                "TCP speed": self.tip_speed}
+_LIMITS = ("joint velocity", "joint acceleration", "TCP speed")
 
 
-@functools.lru_cache(maxsize=8)
-def _velocity_constraint(vmax: tuple):
-    import toppra.constraint as tc
-    return tc.JointVelocityConstraint(np.array(vmax))  # its constructor is slow: build once
+def _problem(arm: ArmModel, X_FT: np.ndarray, path: JointPath, g: np.ndarray,
+             piece: np.ndarray, limit: _SpeedLimit, ramps: _RestRamps,
+             names: tuple[str, ...] = _LIMITS) -> reachability.Problem:
+    """The TOPP-RA stages of one path on gridpoints g (in their pieces), with the limits
+    named (all three, or one alone to say which fails): rows of `_acceleration_rows` and
+    `_tip_speed_rows`, x bounded by the joint speeds and `_tip_speed_rows`' bound on x."""
+    rows, x_hi = [], np.full(len(g), np.inf)
+    if "joint velocity" in names:
+        dq = np.abs(path.eval(g, 1, piece))
+        with np.errstate(divide="ignore"):
+            x_hi = np.min((arm.max_velocity * JOINT_SAFETY / dq) ** 2, axis=1)
+    if "joint acceleration" in names:
+        rows.append(_acceleration_rows(path, g, piece, arm.max_acceleration * JOINT_SAFETY))
+    if "TCP speed" in names:
+        a, bound, xmax = _tip_speed_rows(arm, X_FT, path, g, piece, limit, ramps)
+        rows.append((a, np.ones_like(a), np.full_like(a, -np.inf), bound))
+        x_hi = np.minimum(x_hi, xmax)
+    a, b, lo, hi = (np.hstack([r[k] for r in rows]) if rows else np.zeros((len(g), 0))
+                    for k in range(4))
+    return reachability.Problem(g, a, b, lo, hi, np.zeros(len(g)), x_hi)
 
 
-def _acceleration_params(path: JointPath, g: np.ndarray, piece: np.ndarray, amax: np.ndarray):
-    """Interpolation-scheme rows: |q'(s_i) u + q''(s_i) x| <= amax at the start of interval i
-    and |q'(s_i+1) u + q''(s_i+1) (x + 2 delta u)| <= amax at its end, both in its piece."""
+def _acceleration_rows(path: JointPath, g: np.ndarray, piece: np.ndarray, amax: np.ndarray):
+    """TOPP-RA's interpolation scheme: |q'(s_i) u + q''(s_i) x| <= amax at the start of
+    interval i and |q'(s_i+1) u + q''(s_i+1) (x + 2 delta u)| <= amax at its end, both in
+    its piece: (a, b, lo, hi) of rows lo <= a u + b x <= hi."""
     far = np.append(g[1:], g[-1])  # the far end of each interval, in the interval's piece
     d1, d2 = path.eval(g, 1, piece), path.eval(g, 2, piece)
     e1, e2 = path.eval(far, 1, piece), path.eval(far, 2, piece)
     delta = (far - g)[:, None]
-    a = np.hstack([d1, e1 + 2 * delta * e2])
-    b = np.hstack([d2, e2])
-    F = np.kron(np.eye(2), np.vstack([np.eye(6), -np.eye(6)]))
-    return a, b, np.zeros_like(a), F, np.tile(amax, 4), None, None
+    hi = np.broadcast_to(np.tile(amax, 2), (len(g), 12))
+    return np.hstack([d1, e1 + 2 * delta * e2]), np.hstack([d2, e2]), -hi, hi
 
 
-def _tip_speed_params(arm, X_FT, path: JointPath, g, piece, limit: _SpeedLimit,
-                      ramps: _RestRamps):
+def _tip_speed_rows(arm, X_FT, path: JointPath, g, piece, limit: _SpeedLimit,
+                    ramps: _RestRamps):
     """TCP speed^2 = |dp/ds|^2 x <= speed^2 at `_TIP_SAMPLES` points sigma of each grid
     interval, where x = x_i + 2 u_i (sigma - s_i) exactly (constant acceleration between
-    gridpoints): rows 2 (sigma - s_i) u + x <= (speed / |dp/ds|(sigma))^2. The bound on x
-    alone is that at the gridpoint and the rests' ramps (`_RestRamps`), and (almost, see
-    _X_REST) 0 at the joins and ends."""
+    gridpoints): rows 2 (sigma - s_i) u + x <= (speed / |dp/ds|(sigma))^2, as (a, bound).
+    The bound on x alone (xmax) is that at the gridpoint and the rests' ramps
+    (`_RestRamps`), and (almost, see _X_REST) 0 at the joins and ends."""
     frac = np.linspace(0.0, 1.0, _TIP_SAMPLES + 1)  # index 0: the gridpoint itself
     delta = np.append(np.diff(g), 0.0)
     sigma = (g[:, None] + delta[:, None] * frac).ravel()
@@ -277,11 +270,7 @@ def _tip_speed_params(arm, X_FT, path: JointPath, g, piece, limit: _SpeedLimit,
     xmax[np.isin(g, path.joins)] = _X_REST
     bound = bound[:, 1:]
     bound[-1] = _X_CAP  # the last gridpoint starts no interval
-    frac = frac[1:]
-    a = 2 * delta[:, None] * frac
-    F = np.broadcast_to(np.eye(len(frac)), (len(g), len(frac), len(frac)))
-    return (a, np.ones_like(a), np.zeros_like(a), F, bound, None,
-            np.column_stack([np.zeros_like(g), xmax]))
+    return 2 * delta[:, None] * frac[1:], bound, xmax
 
 
 class TimedPath:
@@ -373,47 +362,103 @@ class Hold:
         return np.tile(self.q, (n, 1)), np.zeros((n, 6)), np.zeros((n, 6))
 
 
+class _PathTiming:
+    """One chain of pieces to time: its joint path, limits and gridpoints (refined where
+    a solve broke a limit between them)."""
+
+    def __init__(self, arm: ArmModel, X_FT: np.ndarray, pieces: list[Piece], label: str,
+                 step: float):
+        speeds = np.array([p.speed for p in pieces], dtype=float)
+        if not np.all(np.isfinite(speeds) & (speeds > 0)):
+            k = int(np.argmin(np.isfinite(speeds) & (speeds > 0)))
+            raise ValueError(f"{label or 'path'}: piece {k}: TCP speed must be positive, got "
+                             f"{speeds[k]!r} m/s")
+        for k, p in enumerate(pieces):
+            if p.profile is not None and (np.shape(p.profile) != (len(p.q),) or not np.all(
+                    np.isfinite(p.profile) & (np.asarray(p.profile) > 0))):
+                raise ValueError(f"{label or 'path'}: piece {k}: a speed profile needs one "
+                                 f"positive TCP speed per sample ({len(p.q)})")
+        self.arm, self.X_FT, self.label = arm, X_FT, label
+        self.path = JointPath(arm, X_FT, [p.q for p in pieces])
+        self.limit = _SpeedLimit(self.path, pieces)
+        self.ramps = _RestRamps(arm, X_FT, self.path, self.limit)
+        extra = np.concatenate([_bends(self.path, arm, X_FT, self.limit),
+                                self.ramps.gridpoints()])
+        self.g, self.piece = _gridpoints(self.path, speeds, step, extra)
+
+    def problem(self, names: tuple[str, ...] = _LIMITS) -> reachability.Problem:
+        return _problem(self.arm, self.X_FT, self.path, self.g, self.piece, self.limit,
+                        self.ramps, names)
+
+    def refine(self, bad: np.ndarray) -> None:
+        """Split the grid intervals `bad` in four."""
+        g, joins = self.g, self.path.joins
+        f = np.array([0.25, 0.5, 0.75])
+        self.g = _distinct(np.concatenate([g, (g[bad, None] + np.diff(g)[bad, None] * f).ravel()]),
+                           joins)
+        self.piece = np.clip(np.searchsorted(joins, self.g, side="right") - 1, 0,
+                             len(joins) - 2)
+
+    def failure(self) -> str:
+        """Which limit alone makes the problem infeasible, and where it first fails."""
+        where = f"{self.label}: " if self.label else ""
+        for name in _LIMITS:
+            result = reachability.solve([self.problem((name,))])[0]
+            if result.x is None:
+                bad = np.flatnonzero(~np.all(np.isfinite(result.K), axis=1))
+                i = int(bad[-1]) if len(bad) else 0
+                return (f"{where}TOPP-RA: the {name} limit alone admits no motion at gridpoint "
+                        f"{i} of {len(self.g)} (piece {int(self.piece[i])}, s = "
+                        f"{self.g[i] * 1e3:.2f} mm)")
+        return (f"{where}TOPP-RA failed with the joint velocity, joint acceleration and TCP "
+                f"speed limits together ({len(self.g)} gridpoints, "
+                f"{len(self.path.piece_bounds)} pieces), though each alone is feasible: a "
+                "numerical failure; report it with the stroke file")
+
+
 def time_pieces(arm: ArmModel, X_FT: np.ndarray, pieces: list[Piece], label: str = "",
                 step: float = GRID_STEP) -> TimedPath:
-    """Time-optimal rest-to-rest timing of a chain of pieces (rests at every join).
+    """Time-optimal rest-to-rest timing of a chain of pieces (rests at every join)."""
+    return time_paths(arm, X_FT, [(pieces, label)], step)[0]
+
+
+def time_paths(arm: ArmModel, X_FT: np.ndarray, paths: list[tuple[list[Piece], str]],
+               step: float = GRID_STEP) -> list[TimedPath]:
+    """`time_pieces` of many (pieces, label) chains, solved together
+    (`planner.motion.reachability`); each result is the one it would have alone.
 
     TOPP-RA holds the limits at the gridpoints; where the path bends sharply (a brush that
     turns on the spot) they can be broken between them, so each result is sampled inside
     every grid interval and the intervals that break a joint limit are split and solved
-    again (`_REFINE_ROUNDS` times at most)."""
-    import toppra.algorithm as ta
-
-    speeds = np.array([p.speed for p in pieces], dtype=float)
-    if not np.all(np.isfinite(speeds) & (speeds > 0)):
-        k = int(np.argmin(np.isfinite(speeds) & (speeds > 0)))
-        raise ValueError(f"{label or 'path'}: piece {k}: TCP speed must be positive, got "
-                         f"{speeds[k]!r} m/s")
-    for k, p in enumerate(pieces):
-        if p.profile is not None and (np.shape(p.profile) != (len(p.q),) or not np.all(
-                np.isfinite(p.profile) & (np.asarray(p.profile) > 0))):
-            raise ValueError(f"{label or 'path'}: piece {k}: a speed profile needs one positive "
-                             f"TCP speed per sample ({len(p.q)})")
-    path = JointPath(arm, X_FT, [p.q for p in pieces])
-    limit = _SpeedLimit(path, pieces)
-    ramps = _RestRamps(arm, X_FT, path, limit)
-    extra = np.concatenate([_bends(path, arm, X_FT, limit), ramps.gridpoints()])
-    g, piece = _gridpoints(path, speeds, step, extra)
+    again (`_REFINE_ROUNDS` times at most). The first path that cannot be timed raises."""
+    timings = [_PathTiming(arm, X_FT, pieces, label, step) for pieces, label in paths]
+    out: list[TimedPath | None] = [None] * len(paths)
+    errors: dict[int, str] = {}
+    todo = list(range(len(paths)))
     for round_ in range(_REFINE_ROUNDS + 1):
-        constraints = _Constraints(arm, X_FT, path, piece, limit, ramps)
-        sd = _solve(ta, list(constraints.named.values()), path, g)
-        if sd is None:
-            raise TimingError(_diagnose(ta, constraints, path, g, piece, label))
-        timed = TimedPath(path, g, piece, sd)
-        bad = _broken_intervals(timed, arm)
-        if not len(bad):
-            return timed
-        f = np.array([0.25, 0.5, 0.75])
-        g = _distinct(np.concatenate([g, (g[bad, None] + np.diff(g)[bad, None] * f).ravel()]),
-                      path.joins)
-        piece = np.clip(np.searchsorted(path.joins, g, side="right") - 1, 0, len(speeds) - 1)
-    raise TimingError(f"{label or 'path'}: the joint limits still break between TOPP-RA "
-                      f"gridpoints after {_REFINE_ROUNDS} refinements ({len(bad)} intervals, "
-                      f"first at s = {g[bad[0]] * 1e3:.2f} mm): the joint path bends too sharply")
+        results = reachability.solve([timings[i].problem() for i in todo])
+        again = []
+        for i, result in zip(todo, results):
+            if result.x is None:
+                errors[i] = timings[i].failure()
+                continue
+            timed = TimedPath(timings[i].path, timings[i].g, timings[i].piece,
+                              np.sqrt(np.maximum(result.x, 0.0)))
+            bad = _broken_intervals(timed, arm)
+            if not len(bad):
+                out[i] = timed
+            elif round_ < _REFINE_ROUNDS:
+                timings[i].refine(bad)
+                again.append(i)
+            else:
+                errors[i] = (f"{timings[i].label or 'path'}: the joint limits still break "
+                             f"between TOPP-RA gridpoints after {_REFINE_ROUNDS} refinements "
+                             f"({len(bad)} intervals, first at s = {timed.g[bad[0]] * 1e3:.2f} "
+                             "mm): the joint path bends too sharply")
+        todo = again
+    if errors:
+        raise TimingError(errors[min(errors)])
+    return out
 
 
 def _broken_intervals(timed: TimedPath, arm: ArmModel) -> np.ndarray:
@@ -424,30 +469,3 @@ def _broken_intervals(timed: TimedPath, arm: ArmModel) -> np.ndarray:
     over = (np.abs(qd) > _CHECK_SHARE * arm.max_velocity) | \
         (np.abs(qdd) > _CHECK_SHARE * arm.max_acceleration)
     return np.flatnonzero(over.any(axis=1).reshape(-1, len(f)).any(axis=1))
-
-
-def _solve(ta, constraints, path, g):
-    logging.getLogger("toppra").setLevel(logging.ERROR)  # failures are raised, not logged
-    algo = ta.TOPPRA(constraints, path, gridpoints=g, solver_wrapper="seidel")
-    algo.compute_parameterization(0.0, 0.0)
-    data = algo.problem_data
-    ok = data.return_code == ta.ParameterizationReturnCode.Ok and data.sd_vec is not None
-    return np.asarray(data.sd_vec) if ok and np.all(np.isfinite(data.sd_vec)) else None
-
-
-def _diagnose(ta, constraints: _Constraints, path, g, piece, label) -> str:
-    """Say which constraint alone makes the problem infeasible, and where it first fails."""
-    where = f"{label}: " if label else ""
-    for name, c in constraints.named.items():
-        algo = ta.TOPPRA([c], path, gridpoints=g, solver_wrapper="seidel")
-        algo.compute_parameterization(0.0, 0.0)
-        if algo.problem_data.return_code != ta.ParameterizationReturnCode.Ok:
-            K = algo.problem_data.K
-            bad = np.flatnonzero(~np.all(np.isfinite(K), axis=1)) if K is not None else []
-            i = int(bad[-1]) if len(bad) else 0
-            return (f"{where}TOPP-RA: the {name} limit alone admits no motion at gridpoint {i} "
-                    f"of {len(g)} (piece {int(piece[i])}, s = {g[i] * 1e3:.2f} mm): "
-                    f"{algo.problem_data.return_code}")
-    return (f"{where}TOPP-RA failed with the joint velocity, joint acceleration and TCP speed "
-            f"limits together ({len(g)} gridpoints, {len(path.piece_bounds)} pieces), though "
-            "each alone is feasible: a numerical failure; report it with the stroke file")
