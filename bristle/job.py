@@ -157,15 +157,19 @@ def plan_motion(plan, cell=None, scene=None, options: JobOptions = DEFAULTS,
                  pool=pool)
 
 
-def motion_pool(plan, cell, scene, options: JobOptions = DEFAULTS):
+def motion_pool(plan, cell, scene, options: JobOptions = DEFAULTS, strokes: int | None = None):
     """The worker processes (`planner.motion.pool.MotionPool`, a context manager) that plan
     the motion of `plan`, then verify its program or check it densely: started once for
-    the job, they build their scenes while the motion stage makes the tool paths."""
-    from planner.motion.planning import pool_items
+    the job, they build their scenes while the motion stage makes the tool paths. With
+    `strokes` (a count) in place of a plan (None), sized for that many strokes
+    (`planner.motion.planning.stroke_items`), to start before the strokes are ordered:
+    they build their scenes meanwhile."""
+    from planner.motion.planning import pool_items, stroke_items
     from planner.motion.pool import MotionPool
     from planner.motion.transfer import plan_transfer
 
-    return MotionPool(cell, scene, plan_transfer, options.worker_count(), pool_items(plan))
+    items = pool_items(plan) if strokes is None else stroke_items(strokes)
+    return MotionPool(cell, scene, plan_transfer, options.worker_count(), items)
 
 
 def post(program, out_dir, cell=None, scene=None, options: JobOptions = DEFAULTS,
@@ -241,26 +245,31 @@ def run(strokes, out=None, cell=None, options: JobOptions = DEFAULTS, scene=None
     strokes = _stroke_set(strokes, cell)
     out = None if out is None else Path(out)
     notes = clear_previous(out) if out is not None else []
-    quantised, q_summary = _quantised(strokes, cell, options)
-    plan = _plan(quantised, cell, options, progress)
-    clock.lap("read and ordered")
-    name = strokes.source or "strokes in memory"
-    report = [f"bristle: {name} ({len(strokes)} strokes, cell {cell.source})", *notes, "",
-              str(q_summary), "", plan.summary.table()]
-    written: list[Path] = []
-    with _beside(out is not None and options.motion, PICTURE_NICENESS) as submit:
+    with contextlib.ExitStack() as stack:  # closed: the workers stop, the pictures finish
+        submit = stack.enter_context(_beside(out is not None and options.motion,
+                                             PICTURE_NICENESS))
+        pool = None
+        if scene is None and (options.motion or hand is not None):
+            from cell.scene import build_scene
+            scene = build_scene(cell)
+        if options.motion:  # its workers start while the strokes are ordered
+            pool = stack.enter_context(motion_pool(None, cell, scene, options, len(strokes)))
+        quantised, q_summary = _quantised(strokes, cell, options)
+        plan = _plan(quantised, cell, options, progress)
+        clock.lap("scene, read and ordered")
+        name = strokes.source or "strokes in memory"
+        report = [f"bristle: {name} ({len(strokes)} strokes, cell {cell.source})", *notes, "",
+                  str(q_summary), "", plan.summary.table()]
+        written: list[Path] = []
         if out is not None:
             from planner.ordering.plan_file import write_plan
 
             write_plan(out / "plan.json", plan)
             pictures = submit(_plan_pictures, out, strokes, plan)  # beside motion and verify
             written += [out / "plan.json", out / "preview.png", out / "order.png"]
+            clock.lap("plan file")
         program = posted = None
         to_paint = plan
-        if scene is None and (options.motion or hand is not None):
-            from cell.scene import build_scene
-            scene = build_scene(cell)
-        clock.lap("plan file, scene")
         if hand is not None:
             from bristle.hand import hand_plan
 
@@ -268,21 +277,19 @@ def run(strokes, out=None, cell=None, options: JobOptions = DEFAULTS, scene=None
             report += ["", *lines]
             clock.lap("the artist's hand")
         if options.motion:
-            with motion_pool(to_paint, cell, scene, options) as pool:
-                program = plan_motion(to_paint, cell, scene, options, progress, pool)
-                clock.lap("motion", program.stage_seconds)
-                if out is not None:
-                    chart = submit(cycle_time_chart, Timeline.of(program),
-                                   out / "cycle_time.png",
-                                   f"{Path(name).name}: cycle time by phase")
-                    written.append(out / "cycle_time.png")
-                report += ["", "predicted cycle time by phase:", breakdown_table(program),
-                           bound_text(program, cell)]
-                clock.lap("cycle bounds")
-                posted = post_verified(program, out, cell, scene, options, report, written,
-                                       progress, pool)
-                clock.lap("RAPID written", seconds=posted.write_seconds)
-                clock.lap("verification", posted.report.stage_seconds)
+            program = plan_motion(to_paint, cell, scene, options, progress, pool)
+            clock.lap("motion", program.stage_seconds)
+            if out is not None:
+                chart = submit(cycle_time_chart, Timeline.of(program), out / "cycle_time.png",
+                               f"{Path(name).name}: cycle time by phase")
+                written.append(out / "cycle_time.png")
+            report += ["", "predicted cycle time by phase:", breakdown_table(program),
+                       bound_text(program, cell)]
+            clock.lap("cycle bounds")
+            posted = post_verified(program, out, cell, scene, options, report, written,
+                                   progress, pool)
+            clock.lap("RAPID written", seconds=posted.write_seconds)
+            clock.lap("verification", posted.report.stage_seconds)
             if out is not None:
                 chart.result()
         if hand is not None:
@@ -382,10 +389,10 @@ def simulate(strokes, out=None, cell=None, options: JobOptions = DEFAULTS, scene
     if scene is None:
         from cell.scene import build_scene
         scene = build_scene(cell)
-    plan = make_plan(strokes, cell, options, progress)
     written = []
-    with (_beside(out is not None, PICTURE_NICENESS) as submit,
-          motion_pool(plan, cell, scene, options) as pool):
+    with (motion_pool(None, cell, scene, options, len(strokes)) as pool,
+          _beside(out is not None, PICTURE_NICENESS) as submit):
+        plan = make_plan(strokes, cell, options, progress)  # while the workers start
         if out is not None:
             submit(_load_pyplot)  # during the motion stage, ahead of the chart
         program = plan_motion(plan, cell, scene, options, progress, pool)

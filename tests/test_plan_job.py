@@ -35,7 +35,7 @@ def test_plan_writes_a_verified_program(tmp_path, capsys):
     report = (out / "report.txt").read_text()
     table = report.split("time by stage (s):\n")[1].split("\n\n")[0].splitlines()
     rows = {line[:30].strip(): (float(line[30:37]), line[37:].strip()) for line in table}
-    assert list(rows) == ["read and ordered", "plan file, scene", "motion", "cycle bounds",
+    assert list(rows) == ["scene, read and ordered", "plan file", "motion", "cycle bounds",
                           "RAPID written", "verification", "the rest: pictures, report"]
     total = float(report.split("total time ")[1].split(" s")[0])
     assert abs(sum(s for s, _ in rows.values()) - total) <= 0.05 * len(rows) + 0.05

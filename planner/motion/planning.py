@@ -60,6 +60,7 @@ _SAME_Q = 1e-9  # rad: consecutive motions this close need no transfer between t
 #: Paths timed together in one worker call (`timing.time_paths`): TOPP-RA's steps run for all
 #: of them at once. Any number gives the same program.
 TIMING_BATCH = 48
+MOTION_BATCH = 64  # operations whose tool paths one worker call makes
 
 
 class MotionError(UserError, RuntimeError):
@@ -154,15 +155,24 @@ def home(cell: Cell) -> np.ndarray:
     return tool_down(p[:3], 0.0)
 
 
-def _jobs(plan, cell: Cell, spec: prim.PrimitiveSpec) -> list[_Job]:
+def _jobs(plan, cell: Cell, spec: prim.PrimitiveSpec, pool, progress: bool) -> list[_Job]:
     """The plan's operations that move the brush along a tool path, and the canvas changes
-    (not travel)."""
-    jobs, motions = [], {}  # a repeated operation's motion (every dip in one cup) made once
-    for i, op, key in _job_ops(plan):
-        if key not in motions:
-            motions[key] = tool_motion(cell, op, spec)
-        jobs.append(_Job(i, op, motions[key], key))
-    return jobs
+    (not travel). A repeated operation's motion (every dip in one cup) is made once; the
+    motions are made in `pool`, MOTION_BATCH to a call."""
+    ops = _job_ops(plan)
+    first = {}
+    for i, op, key in ops:
+        first.setdefault(key, op)
+    keys = list(first)
+    batches = [([first[k] for k in keys[i:i + MOTION_BATCH]], spec)
+               for i in range(0, len(keys), MOTION_BATCH)]
+    made = pool.map(_tool_motions, batches, "tool paths", progress, unit="batch")
+    motions = dict(zip(keys, itertools.chain.from_iterable(made)))
+    return [_Job(i, op, motions[key], key) for i, op, key in ops]
+
+
+def _tool_motions(state: dict, ops: list[Operation], spec: prim.PrimitiveSpec) -> list:
+    return [tool_motion(state["cell"], op, spec) for op in ops]
 
 
 def _job_ops(plan) -> list[tuple[int, Operation, tuple]]:
@@ -269,6 +279,12 @@ def pool_items(plan) -> int:
     return len(ops) + len({key for _, op, key in ops if not isinstance(op, ChangeCanvas)})
 
 
+def stroke_items(strokes: int) -> int:
+    """`pool_items` for a plan of that many strokes, at least: each is a motion and a transfer
+    into it (for a pool started before the strokes are ordered)."""
+    return 2 * strokes
+
+
 def plan_motion(plan, cell: Cell, scene=None, progress: bool = True, transfer=None,
                 spec: prim.PrimitiveSpec = prim.DEFAULT_SPEC, workers: int = 1,
                 pool=None) -> Program:
@@ -297,7 +313,7 @@ def _timed_program(plan, cell: Cell, scene, pool, spec: prim.PrimitiveSpec,
                    progress: bool) -> Program:
     """`plan_motion`, with the timing and the transfers in `pool`."""
     clock = [time.perf_counter()]
-    jobs = _jobs(plan, cell, spec)
+    jobs = _jobs(plan, cell, spec, pool, progress)
     unique = {}
     for job in jobs:
         if job.motion is not None:
