@@ -118,6 +118,35 @@ def test_bad_robtargets_are_rejected(text, match):
         rd.as_robtarget(parse_literal(text))
 
 
+def test_robtargets_in_a_batch_are_what_each_gives_alone():
+    """Good and bad robtargets mixed, and quaternions at the norm tolerance from either side:
+    the batch gives each value as_robtarget's RobTarget, or its error."""
+    eax = "[9E9,9E9,9E9,9E9,9E9,9E9]"
+    tol = rd.QUAT_NORM_TOL
+    texts = [rd.robtarget_text(X, np.array([k % 3 - 1, 0, k % 4, k % 8]))
+             for k, X in enumerate(_poses(50, seed=4))]
+    texts += [f"[[1,2,3],[{1 + f * tol},0,0,0],[0,0,0,0],{eax}]" for f in (0.99, 1.01, -0.99)]
+    texts += [f"[[1,2,3],[1,0,0,0],[0,0,0,{cfx}],{eax}]" for cfx in (-1, 7, 8, 2.5)]
+    texts += ["[[1,2,3],[1,0,0,0],[0,0,0,0],[0,9E9,9E9,9E9,9E9,9E9]]",
+              f"[[1,2],[1,0,0,0],[0,0,0,0],{eax}]", f"[[1,2,3],[1,0,0,0],[0,0,0],{eax}]",
+              f"[[1,2,TRUE],[1,0,0,0],[0,0,0,0],{eax}]", "[[1,2,3],[1,0,0,0],[0,0,0,0]]"]
+    values = [parse_literal(t) for t in texts]
+    batch = rd.robtargets(values)
+    errors = 0
+    for value, got in zip(values, batch):
+        try:
+            alone = rd.as_robtarget(value)
+        except rd.RapidDataError as exc:
+            errors += 1
+            assert isinstance(got, rd.RapidDataError) and str(got) == str(exc)
+            continue
+        assert isinstance(got, rd.RobTarget)
+        for field in ("p", "cf", "quat"):
+            assert np.array_equal(getattr(got, field), getattr(alone, field))
+            assert getattr(got, field).dtype == getattr(alone, field).dtype
+    assert errors == 9
+
+
 def test_bad_records_are_rejected():
     with pytest.raises(rd.RapidDataError, match="mass"):
         rd.as_tooldata(parse_literal("[TRUE,[[0,0,1],[1,0,0,0]],[0,[0,0,0],[1,0,0,0],0,0,0]]"))

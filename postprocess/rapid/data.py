@@ -191,6 +191,42 @@ def as_robtarget(value) -> RobTarget:
     return RobTarget(p, cf.astype(int), q)
 
 
+def robtargets(values: list) -> list:
+    """`as_robtarget` of many values: each a RobTarget or the RapidDataError it raises. A
+    program has tens of thousands; the well-formed ones are checked and converted in one
+    batch, the rest (and any near a tolerance) one by one, so the verdicts are the same."""
+    shaped = [k for k, v in enumerate(values) if _robtarget_shaped(v)]
+    out: list = [None] * len(values)
+    if shaped:
+        rows = np.array([[x for part in values[k] for x in part] for k in shaped])
+        rows.flags.writeable = False  # the RobTargets' arrays are views of it
+        p, quat, conf, eax = rows[:, :3] * 1e-3, rows[:, 3:7], rows[:, 7:11], rows[:, 11:]
+        p.flags.writeable = False
+        norm = np.sqrt(np.einsum("ij,ij->i", quat, quat))
+        good = ((np.abs(norm - 1.0) < QUAT_NORM_TOL * (1 - 1e-9)) & np.isfinite(conf).all(axis=1)
+                & (conf == np.floor(conf)).all(axis=1) & (conf[:, 3] >= 0) & (conf[:, 3] <= 7)
+                & (eax == _EAX_READ).all(axis=1))
+        cf = np.where(np.isfinite(conf), conf, 0).astype(int)
+        cf.flags.writeable = False
+        for i, k in enumerate(shaped):
+            if good[i]:
+                out[k] = RobTarget(p[i], cf[i], quat[i])
+    for k, v in enumerate(values):
+        if out[k] is None:
+            try:
+                out[k] = as_robtarget(v)
+            except RapidDataError as exc:
+                out[k] = exc
+    return out
+
+
+def _robtarget_shaped(value) -> bool:
+    """[[3 numbers], [4], [4], [6]], as `as_robtarget` wants."""
+    return (isinstance(value, tuple) and len(value) == 4
+            and all(isinstance(part, tuple) and len(part) == n and all(
+                isinstance(x, float) for x in part) for part, n in zip(value, (3, 4, 4, 6))))
+
+
 def as_jointtarget(value) -> np.ndarray:
     """(6,) joint angles in radians."""
     robax, eax = _fields(value, 2, "jointtarget")

@@ -113,6 +113,11 @@ def _resolve(cell: Cell, events: list[MoveEvent], issues, frames: _Frames) -> di
     """key -> _Target for every distinct target of the events."""
     X_BW = np.linalg.inv(cell.X_WB)
     out, rob, joint, written = {}, [], [], []
+    firsts = {}  # the robtargets, converted in one batch
+    for ev in events:
+        if ev.instr != "MoveAbsJ":
+            firsts.setdefault(_key(ev), ev.target)
+    converted = dict(zip(firsts, rd.robtargets(list(firsts.values()))))
     for ev in events:
         _, problem = frames.get(ev.tool, "tool")
         if problem:
@@ -127,7 +132,9 @@ def _resolve(cell: Cell, events: list[MoveEvent], issues, frames: _Frames) -> di
                 out[key] = _Target(None, None, res.q, res.problem)
                 joint.append((key, q))
                 continue
-            rt = rd.as_robtarget(ev.target)
+            rt = converted[key]
+            if isinstance(rt, rd.RapidDataError):
+                raise rt
             X_WU, problem = frames.get(ev.wobj, "wobj")
         except rd.RapidDataError as exc:
             out[key] = _Target(None, None, None, str(exc))

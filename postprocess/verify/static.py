@@ -22,17 +22,29 @@ _MOVE_ARGS = {"MOVEL": ("robtarget", "speeddata", "zonedata", "tooldata"),
               "MOVEABSJ": ("jointtarget", "speeddata", "zonedata", "tooldata")}
 
 
-def _check(value, typ: str, what: str, file: str, line: int, add) -> None:
-    if typ == "string":
-        if not isinstance(value, str) or len(value) > MAX_STRING:
-            add(file, line, f"{what}: a string of at most {MAX_STRING} characters expected")
-        return
-    if typ not in CONVERTERS:
-        return
-    try:
-        CONVERTERS[typ](value)
-    except rd.RapidDataError as exc:
-        add(file, line, f"{what}: {exc}")
+def _report(checks: list[tuple], add) -> None:
+    """add(file, line, message) for each (value, type, what, file, line) that its type's
+    converter rejects, in order; the robtargets, most of a program, converted in one batch
+    (`rd.robtargets`)."""
+    rob = [value for value, typ, *_ in checks if typ == "robtarget"]
+    converted = iter(rd.robtargets(rob))
+    for value, typ, what, file, line in checks:
+        if typ == "string":
+            if not isinstance(value, str) or len(value) > MAX_STRING:
+                add(file, line, f"{what}: a string of at most {MAX_STRING} characters expected")
+            continue
+        if typ == "robtarget":
+            error = next(converted)
+        elif typ in CONVERTERS:
+            try:
+                CONVERTERS[typ](value)
+                error = None
+            except rd.RapidDataError as exc:
+                error = exc
+        else:
+            continue
+        if isinstance(error, rd.RapidDataError):
+            add(file, line, f"{what}: {error}")
 
 
 def _routine_params(program: RapidProgram) -> dict[str, tuple]:
@@ -42,11 +54,13 @@ def _routine_params(program: RapidProgram) -> dict[str, tuple]:
 def check_literals(program: RapidProgram, add) -> None:
     """Call add(file, line, message) for every literal that is not what its context needs."""
     params = _routine_params(program)
+    checks = []  # (value, type, what, file, line), in the program's order
+
     for mod in program.modules.values():
         for d in mod.decls.values():
             if isinstance(d.value, Const):
-                _check(d.value.value, d.type, f"{d.storage} {d.type} {d.name}", mod.file, d.line,
-                       add)
+                checks.append((d.value.value, d.type, f"{d.storage} {d.type} {d.name}",
+                               mod.file, d.line))
 
         def _call(s: Call):
             positional = [a.value for a in s.args if a.name is None]
@@ -54,17 +68,19 @@ def check_literals(program: RapidProgram, add) -> None:
             types = _MOVE_ARGS.get(key) or tuple(t for t, _ in params.get(key, ()))
             for k, (value, typ) in enumerate(zip(positional, types)):
                 if isinstance(value, Const):
-                    _check(value.value, typ, f"{s.name} argument {k + 1} ({typ})", mod.file,
-                           s.line, add)
+                    checks.append((value.value, typ, f"{s.name} argument {k + 1} ({typ})",
+                                   mod.file, s.line))
                 elif isinstance(value, Func) and value.name.upper() == "OFFS" and isinstance(
                         value.args[0], Const):
-                    _check(value.args[0].value, "robtarget", f"{s.name}: Offs argument",
-                           mod.file, s.line, add)
+                    checks.append((value.args[0].value, "robtarget", f"{s.name}: Offs argument",
+                                   mod.file, s.line))
             for a in s.args:
                 if a.name and a.name.upper() == "WOBJ" and isinstance(a.value, Const):
-                    _check(a.value.value, "wobjdata", f"{s.name} \\WObj", mod.file, s.line, add)
+                    checks.append((a.value.value, "wobjdata", f"{s.name} \\WObj", mod.file,
+                                   s.line))
 
         for r in mod.routines.values():
             for s in (*statements(r.body), *statements(r.error)):
                 if isinstance(s, Call) and s.name:
                     _call(s)
+    _report(checks, add)
