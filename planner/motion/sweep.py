@@ -35,7 +35,9 @@ strokes needs about 40% fewer queries (12 -> 7 on a 12 cm hop).
 clearance bound (`cell.clearance_bound`) for each set of samples at once, and Drake's
 clearance for the few samples the bound leaves: where every gap exceeds its step, the edge
 is free (nearly every transfer edge). Otherwise it walks the edge by conservative advancement
-(`walk_edge`): at each pose it asks the scene for
+(`walk_edge`), from the start of the first coarse interval the samples leave unproven (a
+lift-over blocked at 40 % of its way used to be walked from 0 %: 36 walks took 1.35 s for
+portrait_250's transfers, 0.74 s now): at each pose it asks the scene for
 every body pair closer than `within` (gap = distance minus padding) and steps as far as no
 gap can close, pairs not reported counting as `within`; but never less than `max_step` of
 global sweep. Where gaps are large it needs few checks; near surfaces it samples every
@@ -47,7 +49,7 @@ from __future__ import annotations
 
 import math
 import weakref
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -361,24 +363,30 @@ def check_edge(scene: Scene, sweep: Sweep, q0: np.ndarray, q1: np.ndarray,
     coarse = sweep.samples(q0, q1, wide)
     clear = bound.gaps(coarse, contact, refine_below=wide).min(axis=1, initial=np.inf) > wide
     gaps = np.nonzero(~(clear[:-1] & clear[1:]))[0]
-    fine = np.concatenate([sweep.samples(coarse[k], coarse[k + 1], max_step) for k in gaps]) \
-        if len(gaps) else np.zeros((0, 6))
+    parts = [sweep.samples(coarse[k], coarse[k + 1], max_step) for k in gaps]
+    fine = np.concatenate(parts) if parts else np.zeros((0, 6))
+    interval = np.repeat(gaps, [len(p) for p in parts])  # the coarse interval of each
     near = bound.gaps(fine, contact, refine_below=max_step).min(axis=1, initial=np.inf) <= max_step
-    for q in fine[near]:
-        if scene.pair_distances(q, contact, max_step):
-            return walk_edge(scene, sweep, q0, q1, contact, max_step, within)
-    return EdgeCheck(True, len(coarse) + len(fine), 1.0, None, ())
+    checks = len(coarse) + len(fine)
+    for i in np.flatnonzero(near):
+        if scene.pair_distances(fine[i], contact, max_step):
+            # the edge up to this coarse interval is proven free: walk from its start
+            start = interval[i] / (len(coarse) - 1)
+            e = walk_edge(scene, sweep, q0, q1, contact, max_step, within, start)
+            return replace(e, checks=e.checks + checks)
+    return EdgeCheck(True, checks, 1.0, None, ())
 
 
 def walk_edge(scene: Scene, sweep: Sweep, q0: np.ndarray, q1: np.ndarray,
               contact: Contact = NO_CONTACT, max_step: float = MAX_STEP,
-              within: float = WITHIN) -> EdgeCheck:
-    """`check_edge` by conservative advancement with Drake's clearance queries alone."""
+              within: float = WITHIN, start: float = 0.0) -> EdgeCheck:
+    """`check_edge` by conservative advancement with Drake's clearance queries alone, from
+    the fraction `start` of the edge on (the part before it known to be free)."""
     q0, q1 = np.asarray(q0, float), np.asarray(q1, float)
     dq = q1 - q0
     total = float(sweep.bound(dq))
     floor = 1.0 if total <= max_step else max_step / total
-    s, last, checks = 0.0, 0.0, 0
+    s, last, checks = start, start, 0
     while True:
         q = q0 + s * dq
         pairs = scene.pair_distances(q, contact, within)
