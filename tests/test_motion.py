@@ -287,9 +287,10 @@ def test_worker_processes_plan_the_same_program(plan, cell, scene, program, monk
 
 def test_one_pool_of_a_job_plans_checks_and_verifies(plan, cell, scene, program, monkeypatch,
                                                      tmp_path):
-    """A job's pool (`bristle.job.motion_pool`: two workers, forced on this small plan)
-    serves the motion stage, the dense check and the verifier's share of the moves: its
-    processes start once, and each result is the one of a serial run."""
+    """A job's pool (`bristle.job.motion_pool`: two workers, forced on this small plan: this
+    process and one spawned) serves the motion stage, the dense check and the verifier's
+    share of the moves: its process starts once, and each result is the one of a serial
+    run."""
     from bristle.job import JobOptions, motion_pool
     from planner.motion import pool as mp
     from postprocess.rapid.post import post_program
@@ -308,7 +309,7 @@ def test_one_pool_of_a_job_plans_checks_and_verifies(plan, cell, scene, program,
         checked = check_program(shared, cell, scene, rate=100.0, pool=pool)
         posted = post_program(shared, cell, tmp_path / "pool", scene=scene, progress=False,
                               pool=pool)
-    assert started == [2] and "2 worker(s)" in shared.notes[1]
+    assert started == [1] and "2 worker(s)" in shared.notes[1]
     assert helpers == [pool.submit]  # the verifier's share went to the pool's workers
     assert [(a.phase, a.t0, a.duration) for a in shared.segments] == \
         [(b.phase, b.t0, b.duration) for b in program.segments]

@@ -3,10 +3,11 @@ the same work, spread over the machine's cores.
 
 Timing a path (TOPP-RA) and planning a transfer (collision checks) are pure functions of
 their inputs, independent of each other, and spend their time in Python and in Drake calls
-that hold the interpreter, so threads do not help but processes do. Each worker builds its
-own Drake scene from the cell once (Drake's systems do not pickle) and gets the work in
-chunks; results come back in input order, so a program planned with any number of workers
-is the same program (`tests/test_motion.py` compares them).
+that hold the interpreter, so threads do not help but processes do. Each spawned worker
+builds its own Drake scene from the cell once (Drake's systems do not pickle); it and this
+process take the work in chunks, and results come back in input order, so a program
+planned with any number of workers is the same program (`tests/test_motion.py` compares
+them).
 
 Workers start with `spawn` (a clean interpreter: forking a process that holds Drake's
 threads is not safe) and build their scene before the first result (0.6 s for two workers
@@ -23,7 +24,7 @@ from __future__ import annotations
 import contextlib
 import gc
 import os
-from concurrent.futures import Future, ProcessPoolExecutor
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from multiprocessing import get_context
 from typing import Callable, Iterator, Sequence
 
@@ -116,10 +117,12 @@ def pool_size(workers: int, expected_items: int) -> int:
 
 
 class MotionPool:
-    """Maps a function `fn(state, *args)` over argument tuples, in workers or here; `state`
-    is {'cell', 'scene', 'transfer'}. Use as a context manager. A job opens one for all its
-    stages (motion, the verifier's or the dense check's share), so its workers start
-    once, while the motion stage makes its tool paths, and not again for each stage."""
+    """Maps a function `fn(state, *args)` over argument tuples in `workers` processes: this
+    one and workers - 1 spawned ones (`state` is {'cell', 'scene', 'transfer'}). This
+    process takes its share of every map (a chunk at a time, between feeding the others),
+    so no process sits waiting, one fewer is started, and its share needs no pickling. Use
+    as a context manager. A job opens one for all its stages (motion, the verifier's or the
+    dense check's share), so its workers start once, early, and not again for each stage."""
 
     def __init__(self, cell, scene, transfer, workers: int, expected_items: int):
         self.local = {"cell": cell, "scene": scene, "transfer": transfer}
@@ -129,8 +132,8 @@ class MotionPool:
         self._stack, self._executor = contextlib.ExitStack(), None
         if self.workers > 1:
             self._executor = self._stack.enter_context(
-                spawned_workers(self.workers, _start_worker, (cell, transfer)))
-            for _ in range(self.workers):  # start them now: they build their scenes
+                spawned_workers(self.workers - 1, _start_worker, (cell, transfer)))
+            for _ in range(self.workers - 1):  # start them now: they build their scenes
                 self._executor.submit(_call, (_ready, ()))
 
     def __enter__(self) -> "MotionPool":
@@ -140,28 +143,67 @@ class MotionPool:
         self._stack.close()
 
     def submit(self, fn: Callable, *args) -> Future:
-        """fn(state, *args) in a worker (here, at once, without workers), a future back."""
+        """fn(state, *args) in a spawned worker (here, at once, without one), a future back."""
         if self._executor is None:
             return done_future(fn(self.local, *args))
         return self._executor.submit(_call, (fn, args))
 
     def map(self, fn: Callable, items: Sequence[tuple], desc: str, progress: bool,
             unit: str = "op") -> list:
-        """[fn(state, *item) for item in items], with a progress bar."""
+        """[fn(state, *item) for item in items], with a progress bar. The items go out in
+        chunks, in order; where one raises, no chunk after it starts, and the first failing
+        item's error is raised (as in one process)."""
         from tqdm import tqdm
 
-        bar = tqdm(total=len(items), desc=desc, unit=unit, disable=not progress)
-        with bar:
-            if self._executor is None:
-                out = []
-                for item in items:
-                    out.append(fn(self.local, *item))
-                    bar.update()
-                return out
-            chunk = max(1, min(32, len(items) // (8 * self.workers)))
-            out = []
-            for result in self._executor.map(_call, [(fn, item) for item in items],
-                                              chunksize=chunk):
-                out.append(result)
-                bar.update()
-            return out
+        size = max(1, min(32, len(items) // (8 * self.workers)))
+        chunks = [items[i:i + size] for i in range(0, len(items), size)]
+        results: list = [None] * len(chunks)
+        pending: dict[Future, int] = {}
+        failed = False
+        with tqdm(total=len(items), desc=desc, unit=unit, disable=not progress) as bar:
+            k = 0
+            while k < len(chunks) or pending:
+                while self._executor is not None and not failed and k < len(chunks) and \
+                        len(pending) < 2 * (self.workers - 1):
+                    pending[self._executor.submit(_call_chunk, (fn, chunks[k]))] = k
+                    k += 1
+                if k < len(chunks) and not failed:  # this process's share: the next chunk
+                    results[k] = _chunk_results(self.local, fn, chunks[k])
+                    failed |= isinstance(results[k], _Failure)
+                    bar.update(len(chunks[k]))
+                    k += 1
+                elif pending:
+                    wait(pending, return_when=FIRST_COMPLETED)
+                else:
+                    break
+                for future in [f for f in pending if f.done()]:
+                    j = pending.pop(future)
+                    results[j] = future.result()
+                    failed |= isinstance(results[j], _Failure)
+                    bar.update(len(chunks[j]))
+        out = []
+        for part in results:
+            if isinstance(part, _Failure):
+                raise part.error
+            out += part
+        return out
+
+
+class _Failure:
+    """A chunk whose item raised: the error, kept until the chunks before it are in."""
+
+    def __init__(self, error: BaseException):
+        self.error = error
+
+
+def _chunk_results(state: dict, fn: Callable, chunk: Sequence[tuple]):
+    """[fn(state, *item) for item in chunk], or the _Failure of the first item that raises."""
+    try:
+        return [fn(state, *item) for item in chunk]
+    except Exception as exc:  # raised by `map`, in order
+        return _Failure(exc)
+
+
+def _call_chunk(job):
+    fn, chunk = job
+    return _chunk_results(_worker_state, fn, chunk)
