@@ -86,11 +86,35 @@ def test_the_profiles_are_toppras_and_each_path_gets_the_same_alone_or_together(
         assert ours.max() > 0.01  # the paths move
 
 
+class _Line:
+    """The path toppra asks for beside rows given outright: only its length matters."""
+
+    dof = 6
+
+    def __init__(self, end):
+        self.path_interval = np.array([0.0, end])
+
+
+def _agree_with_toppra(problems) -> int:
+    """Solved together, each problem's profile is toppra's, or both find none; how many
+    have one."""
+    feasible = 0
+    for problem, result in zip(problems, reachability.solve(problems)):
+        sd = _toppra(_Line(problem.g[-1]), problem, [])
+        assert (sd is None) == (result.x is None)
+        if sd is not None:
+            feasible += 1
+            assert np.abs(np.sqrt(result.x) - sd).max() <= 1e-8 * max(1.0, sd.max())
+    return feasible
+
+
 def test_random_problems_agree_with_toppra_feasible_or_not():
     rng = np.random.default_rng(3)
     problems = []
     for n in rng.integers(2, 60, size=40):
-        g = np.concatenate([[0.0], np.cumsum(rng.uniform(1e-3, 2e-2, n))])
+        step = rng.uniform(1e-3, 2e-2, n) if len(problems) % 2 else \
+            2.0 ** -rng.integers(6, 10, n)  # exact: the parallel rows below exactly parallel
+        g = np.concatenate([[0.0], np.cumsum(step)])
         a = rng.normal(0.0, 2.0, (n + 1, 4))
         a[rng.random(a.shape) < 0.1] = 0.0  # rows that bound x alone
         b = rng.normal(0.0, 3.0, (n + 1, 4))
@@ -98,28 +122,35 @@ def test_random_problems_agree_with_toppra_feasible_or_not():
         lo = np.where(rng.random((n + 1, 4)) < 0.5, -np.inf, -hi)
         lo[:, 2] = np.where(rng.random(n + 1) < 0.05, 0.3, lo[:, 2])  # sometimes a floor
         x_hi = rng.uniform(0.01, 4.0, n + 1)
-        # a row parallel to the next stage's: x + 2 delta u = x_i+1 <= hi (< 0: none)
+        # a row parallel to the next stage's: lo <= x + 2 delta u = x_i+1 <= hi (hi < 0, or
+        # lo above what the next stage allows: none)
         a[:, 3], b[:, 3] = 2 * np.append(np.diff(g), 1.0), 1.0
-        lo[:, 3], hi[:, 3] = -np.inf, rng.uniform(-0.01, 3.0, n + 1)
+        hi[:, 3] = rng.uniform(-0.01, 3.0, n + 1)
+        lo[:, 3] = np.where(rng.random(n + 1) < 0.03, rng.uniform(0.0, 2.0, n + 1), -np.inf)
+        hi[:, 3] = np.maximum(hi[:, 3], lo[:, 3])
         problems.append(reachability.Problem(g, a, b, lo, hi, np.zeros(n + 1), x_hi))
-    results = reachability.solve(problems)
+    assert 5 <= _agree_with_toppra(problems) <= 35  # both kinds were tried
 
-    class Line:  # the path toppra asks for: only its length matters to these rows
-        dof = 6
 
-        def __init__(self, end):
-            self.path_interval = np.array([0.0, end])
+def test_parallel_rows_are_kept():
+    """Row 0 is x_1 = x_0 + 2 delta u (delta a power of two: exactly parallel to the next
+    stage's rows) at most -0.01: no motion; at least 0.5 where x_1 <= 0.1: none; at most
+    0.3: a motion. Row 1, u + x, parallel to itself: at most 0.1 and at least 0.5 in the
+    last problem: none. (np.tile copies: each problem's arrays are its own.)"""
+    g = np.array([0.0, 0.25, 0.5])
 
-    feasible = 0
-    for problem, result in zip(problems, results):
-        sd = _toppra(Line(problem.g[-1]), problem, [])
-        if sd is None:
-            assert result.x is None
-            continue
-        feasible += 1
-        assert result.x is not None
-        assert np.abs(np.sqrt(result.x) - sd).max() <= 1e-8 * max(1.0, sd.max())
-    assert 5 <= feasible <= 35  # both kinds were tried
+    def problem(lo, hi):
+        return reachability.Problem(g, np.tile([0.5, 1.0], (3, 1)), np.ones((3, 2)),
+                                    np.tile(lo, (3, 1)), np.tile(hi, (3, 1)), np.zeros(3),
+                                    np.array([1.0, 0.1, 1.0]))
+
+    free = (-np.inf, np.inf)
+    problems = [problem(*np.transpose([row0, free]))
+                for row0 in ((-np.inf, -0.01), (0.5, np.inf), (-np.inf, 0.3), (-np.inf, 0.3))]
+    problems[3].lo[0, 1], problems[3].hi[0, 1] = 0.5, 0.1  # at stage 0 alone
+    problems[3].x_hi[1] = 1.0  # so that only the row itself says it (not with x_1's bound)
+    assert [r.x is None for r in reachability.solve(problems)] == [True, True, False, True]
+    assert _agree_with_toppra(problems) == 1
 
 
 def test_a_problem_needs_two_gridpoints():

@@ -126,22 +126,25 @@ def solve(problems: list[Problem]) -> list[Result]:
     first = np.concatenate([[0], np.cumsum(n)[:-1]])  # each problem's first stage
     order = np.argsort(-n, kind="stable")  # longest first: the active ones are a prefix
     n_sorted, first_sorted = n[order], first[order]
-    # K at gridpoint i of problem j: row first[j] + j + i
+    active = np.searchsorted(-n_sorted, -np.arange(n_sorted[0]), side="left")  # n > k
+    steps = np.concatenate([[0], np.cumsum(active)])  # step k's rows: steps[k]:steps[k + 1]
+    # the stages of step k, in the order of `order`: backward from each problem's end,
+    # forward from its start
+    k_of = np.repeat(np.arange(len(active)), active)
+    j_of = np.arange(len(k_of)) - steps[k_of]
+    back = first_sorted[j_of] + n_sorted[j_of] - 1 - k_of
+    ahead = first_sorted[j_of] + k_of
+    # K at gridpoint i of problem j: row first[j] + j + i; a stage's K_i: its row + j
+    owner = np.repeat(np.arange(len(n)), n)
     K = np.zeros((int(n.sum()) + len(n), 2))
-    at = first_sorted + order  # each (sorted) problem's gridpoint 0
-    for k in range(int(n_sorted[0])):  # backward: stage n_j - 1 - k of every problem
-        m = int(np.searchsorted(-n_sorted, -k, side="left"))  # problems with n > k
-        stage = first_sorted[:m] + n_sorted[:m] - 1 - k
-        row = at[:m] + n_sorted[:m] - k  # K_i+1's row
-        K[row - 1] = _backward_step(stages, stage, K[row])
+    K_back = _Backward(stages, back).run(steps)
+    K[back + owner[back]] = K_back
     x = np.zeros(len(K))
-    ok = np.all(np.isfinite(K.reshape(-1, 2)), axis=1)
-    for k in range(int(n_sorted[0])):  # forward: stage k of every problem
-        m = int(np.searchsorted(-n_sorted, -k, side="left"))
-        stage, row = first_sorted[:m] + k, at[:m] + k
-        x[row + 1] = _forward_step(stages, stage, x[row], K[row + 1])
+    rows = ahead + owner[ahead] + 1  # each forward stage's gridpoint i + 1
+    x[rows] = _Forward(stages, ahead, K[rows]).run(steps)
+    ok = np.all(np.isfinite(K), axis=1)
     out = []
-    for j, p in enumerate(problems):
+    for j in range(len(problems)):
         rows = slice(first[j] + j, first[j] + j + n[j] + 1)
         k_j = K[rows]
         good = bool(np.all(ok[rows])) and k_j[0, 0] <= _START_SLACK and k_j[0, 1] >= 0.0
@@ -149,30 +152,74 @@ def solve(problems: list[Problem]) -> list[Result]:
     return out
 
 
-def _backward_step(stages: _Stages, stage: np.ndarray, K_next: np.ndarray) -> np.ndarray:
-    """K_i of these stages from K_i+1: the stage's own interval, cut by the pairs of
-    K_i+1's rows (lo <= x + 2 delta u <= hi) with the stage's rows."""
-    two_d = 2 * stages.delta[stage, None]
-    p_up, p_lo, r = stages.p_up[stage], stages.p_lo[stage], stages.r[stage]
-    lo_next, hi_next = K_next[:, :1], K_next[:, 1:]
-    # u <= (hi - x) / 2d against each lower bound, u >= (lo - x) / 2d against each upper:
-    # multiplied through by 2d, (1 - 2d r) x <= hi - 2d p_lo and (2d r - 1) x <= 2d p_up - lo
-    lo_a, hi_a, empty_a = _pair_bounds(hi_next, 1.0, two_d * p_lo, two_d * r)
-    lo_b, hi_b, empty_b = _pair_bounds(two_d * p_up, two_d * r, lo_next, 1.0)
-    lo = np.maximum.reduce([stages.x_lo[stage], lo_a, lo_b, np.zeros(len(stage))])
-    hi = np.minimum.reduce([stages.x_hi[stage], hi_a, hi_b])
-    bad = empty_a | empty_b | (lo > hi + _EMPTY) | np.isnan(K_next).any(axis=1)
-    out = np.column_stack([np.minimum(lo, hi), hi])
-    out[bad] = np.nan
-    return out
+class _Backward:
+    """The backward pass over stages laid out step after step (`solve`): each step's K_i+1
+    is a prefix of the previous step's K_i, so a step reads only slices. Per stage, the
+    pairs of K_i+1's rows (lo <= x + 2 delta u <= hi) with the stage's own rows are, with u
+    eliminated, (1 - 2d r) x <= hi - 2d p_lo and (2d r - 1) x <= 2d p_up - lo (2d = 2 delta):
+    bounds (hi - c) / a and (e - lo) / b on x, their c, a, e, b made here once, split by
+    the sign of a and b into upper and lower bounds (the others set to give +-inf)."""
+
+    def __init__(self, stages: _Stages, index: np.ndarray):
+        two_d = 2 * stages.delta[index, None]
+        r = two_d * stages.r[index]
+        c, a = two_d * stages.p_lo[index], 1.0 - r  # against each lower row
+        e, b = two_d * stages.p_up[index], r - 1.0  # against each upper row
+        self.c_up, self.a_up = np.where(a > 0, c, -np.inf), np.where(a > 0, a, 1.0)
+        self.c_lo, self.a_lo = np.where(a < 0, c, -np.inf), np.where(a < 0, a, -1.0)
+        self.e_up, self.b_up = np.where(b > 0, e, np.inf), np.where(b > 0, b, 1.0)
+        self.e_lo, self.b_lo = np.where(b < 0, e, np.inf), np.where(b < 0, b, -1.0)
+        # parallel pairs: none where hi - c or e - lo < -_EMPTY for any of them
+        self.c_par = np.max(np.where(a == 0, c, -np.inf), axis=1)
+        self.e_par = np.min(np.where(b == 0, e, np.inf), axis=1)
+        self.x_lo, self.x_hi = np.maximum(stages.x_lo[index], 0.0), stages.x_hi[index]
+
+    def run(self, steps: np.ndarray) -> np.ndarray:
+        """K_i of every stage (rows as laid out), NaN where empty."""
+        out = np.empty((steps[-1], 2))
+        K_next = np.zeros((steps[1] - steps[0], 2))  # K_N = {0} (sdot = 0 at the end)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            for k in range(len(steps) - 1):
+                rows = slice(steps[k], steps[k + 1])
+                K_next = K_next[:rows.stop - rows.start]
+                out[rows] = self._step(rows, K_next[:, :1], K_next[:, 1:])
+                K_next = out[rows]
+        return out
+
+    def _step(self, rows: slice, lo_next: np.ndarray, hi_next: np.ndarray) -> np.ndarray:
+        hi = np.minimum.reduce([self.x_hi[rows],
+                                np.min((hi_next - self.c_up[rows]) / self.a_up[rows], axis=1),
+                                np.min((self.e_up[rows] - lo_next) / self.b_up[rows], axis=1)])
+        lo = np.maximum.reduce([self.x_lo[rows],
+                                np.max((hi_next - self.c_lo[rows]) / self.a_lo[rows], axis=1),
+                                np.max((self.e_lo[rows] - lo_next) / self.b_lo[rows], axis=1)])
+        hi_next, lo_next = hi_next[:, 0], lo_next[:, 0]
+        bad = ((hi_next - self.c_par[rows] < -_EMPTY) | (self.e_par[rows] - lo_next < -_EMPTY)
+               | (lo > hi + _EMPTY) | np.isnan(hi_next) | np.isnan(lo_next))
+        out = np.column_stack([np.minimum(lo, hi), hi])
+        out[bad] = np.nan
+        return out
 
 
-def _forward_step(stages: _Stages, stage: np.ndarray, x: np.ndarray,
-                  K_next: np.ndarray) -> np.ndarray:
-    """x_i+1 = x_i + 2 delta u with the largest u the stage and K_i+1 allow."""
-    two_d = 2 * stages.delta[stage, None]
-    with np.errstate(invalid="ignore"):
-        reach = x[:, None] + two_d * (stages.p_up[stage] - stages.r[stage] * x[:, None])
-    x_next = np.minimum(np.min(reach, axis=1), K_next[:, 1])
-    x_next = np.maximum(x_next - _SHRINK_ABS, _SHRINK * x_next)
-    return np.minimum(K_next[:, 1], np.maximum(K_next[:, 0], x_next))
+class _Forward:
+    """The forward pass over stages laid out step after step: x_i+1 = x_i + 2 delta u with
+    the largest u the stage's upper bounds and K_i+1 allow, then toppra's guard."""
+
+    def __init__(self, stages: _Stages, index: np.ndarray, K_next: np.ndarray):
+        self.two_d = 2 * stages.delta[index, None]
+        self.p_up, self.r, self.K_next = stages.p_up[index], stages.r[index], K_next
+
+    def run(self, steps: np.ndarray) -> np.ndarray:
+        """x_i+1 of every stage (rows as laid out), from x_0 = 0."""
+        out = np.empty(steps[-1])
+        x = np.zeros(steps[1] - steps[0])
+        with np.errstate(invalid="ignore"):
+            for k in range(len(steps) - 1):
+                rows = slice(steps[k], steps[k + 1])
+                x = x[:rows.stop - rows.start, None]
+                reach = x + self.two_d[rows] * (self.p_up[rows] - self.r[rows] * x)
+                lo, hi = self.K_next[rows, 0], self.K_next[rows, 1]
+                x_next = np.minimum(np.min(reach, axis=1), hi)
+                x_next = np.maximum(x_next - _SHRINK_ABS, _SHRINK * x_next)
+                out[rows] = x = np.minimum(hi, np.maximum(lo, x_next))
+        return out
