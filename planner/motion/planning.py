@@ -11,17 +11,19 @@
    collision-checked with its operation's contact; any failure stops here with the list
    (operation, stroke, point, reason); a timed recorded motion's speed profile is then
    scaled by its s (`replay_motion.time_scale`, at the configurations IK found);
-3. each motion is timed by one TOPP-RA solve (`planner.motion.timing`) and cut into
-   segments at its stops (fine points), dwells as `Hold` segments;
+3. each motion is timed by one TOPP-RA solve (`planner.motion.timing`, TIMING_BATCH motions
+   solved together) and cut into segments at its stops (fine points), dwells as `Hold`
+   segments;
 4. consecutive motions are joined by transfers (`planner.motion.transfer.plan_transfer`,
    or the `transfer` callable given), from and back to `home`: the brush over the canvas
    centre at travel height; none where a motion starts exactly where the last one ended (a
    wipe after its dip). A transfer realises the plan's Travel before the operation it leads
    into, or a Travel of its own where the plan has none (from and back home).
 
-The program is the plan's operations in order, each a `TimedOp` with its segments. Steps 3
-and 4 run in worker processes when asked (`planner.motion.pool`): each path and each
-transfer is planned on its own, so the result does not depend on how many.
+The program is the plan's operations in order, each a `TimedOp` with its segments. Steps 1,
+3 and 4 run in worker processes when asked (`planner.motion.pool`: this process and the
+spawned ones): each tool path, timing and transfer is a function of its own inputs alone,
+so the result does not depend on how many.
 
 Targets (for the RAPID post): every tool-path pose as a linear move at its piece's speed
 (a piece with a speed profile: the profile's mean over the move), `fine` at the stops

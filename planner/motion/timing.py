@@ -6,8 +6,8 @@ with its own TCP speed limit, and the arm comes to rest where two pieces meet (t
 fine points: touch-down, lift-off, the bottom of a dip). The whole chain is one TOPP-RA
 problem, so a stroke's approach, painting and lift-off cost a single solve, and
 `time_paths` solves many chains together (`planner.motion.reachability`: TOPP-RA's passes
-in numpy over all of them at once, 0.5 s for the 718 paths of portrait_250 where toppra
-took 3.5 s one path at a time).
+in numpy over all of them at once; the 718 paths of portrait_250 in batches of 48 take
+0.6-0.7 s, where toppra took about 3.5 s one path at a time).
 
 The joint path is a natural cubic spline per piece (`planner.motion.joint_path`). Constraints, per
 gridpoint:
