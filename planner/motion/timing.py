@@ -456,6 +456,8 @@ def time_paths(arm: ArmModel, X_FT: np.ndarray, paths: list[tuple[list[Piece], s
                              f"({len(bad)} intervals, first at s = {timed.g[bad[0]] * 1e3:.2f} "
                              "mm): the joint path bends too sharply")
         todo = again
+        if not todo:
+            break
     if errors:
         raise TimingError(errors[min(errors)])
     return out
