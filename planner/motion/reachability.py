@@ -51,11 +51,6 @@ class Problem:
     x_lo: np.ndarray
     x_hi: np.ndarray
 
-    def rows(self, keep: np.ndarray) -> "Problem":
-        """The problem with only the rows in `keep` (a column mask or indices)."""
-        return Problem(self.g, self.a[:, keep], self.b[:, keep], self.lo[:, keep],
-                       self.hi[:, keep], self.x_lo, self.x_hi)
-
 
 @dataclass(frozen=True)
 class Result:

@@ -1,9 +1,9 @@
 """Static checks of a RAPID program: every data literal is the record its context needs.
 
 Before anything runs, each declaration and each literal argument is converted by its type
-(`postprocess.rapid.data.as_*`): a robtarget with a non-unit quaternion, a confdata that is no confdata,
-a jointtarget with six numbers missing are found wherever they are written, also in code
-that only a restart would execute.
+(`postprocess.rapid.data.as_*`, the robtargets in one batch): a robtarget with a non-unit
+quaternion, a confdata that is no confdata, a jointtarget with six numbers missing are
+found wherever they are written, also in code that only a restart would execute.
 """
 
 from __future__ import annotations
