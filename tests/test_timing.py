@@ -140,6 +140,25 @@ def test_bad_pieces_are_refused(cell):
                            [timing.Piece(q + np.linspace(0, 0.1, 3)[:, None], 0.0)])
 
 
+def test_an_untimeable_path_names_the_limit_that_fails(cell, monkeypatch):
+    """A joint acceleration band made empty (its upper end under its lower): TimingError
+    names that limit alone, the path's label and where it first fails; in a batch, the
+    first failing path's error is raised and its neighbours' are not."""
+    z = cell.canvas.X_BC[2, 3]
+    q = _line(cell, [0.40, -0.05, z - 0.005], [0.40, 0.05, z - 0.005], n=20)
+    rows = timing._acceleration_rows
+
+    def empty_band(*args):
+        a, b, lo, hi = rows(*args)
+        return a, b, lo, lo - 1.0
+
+    monkeypatch.setattr(timing, "_acceleration_rows", empty_band)
+    with pytest.raises(timing.TimingError, match=r"stroke 7: TOPP-RA: the joint acceleration "
+                                                  r"limit alone admits no motion at gridpoint"):
+        timing.time_paths(cell.arm, cell.tool.X_FT, [([timing.Piece(q, 0.1)], "stroke 7"),
+                                                     ([timing.Piece(q, 0.1)], "stroke 8")])
+
+
 def test_tcp_rate_is_the_derivative_of_forward_kinematics(cell):
     rng = np.random.default_rng(5)
     q = rng.uniform(cell.arm.lower, cell.arm.upper, (200, 6))

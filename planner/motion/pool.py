@@ -10,8 +10,9 @@ planned with any number of workers is the same program (`tests/test_motion.py` c
 them).
 
 Workers start with `spawn` (a clean interpreter: forking a process that holds Drake's
-threads is not safe) and build their scene before the first result (0.6 s for two workers
-here), so small jobs run in this process (`MIN_ITEMS_PER_WORKER`).
+threads is not safe) and build their scene before the first result (0.6 s for two of them,
+measured when this process did not yet take a share), so small jobs run in this process
+(`MIN_ITEMS_PER_WORKER`).
 
 While the pool runs, Python's cyclic garbage collector is paused: the pool's helper
 threads may otherwise be the ones to collect an unreachable Drake object, and Drake aborts
