@@ -13,7 +13,7 @@ from cell import kinematics as kin
 from cell.scene import build_scene
 from planner.motion.rrt import RRTOptions
 from planner.motion.sweep import check_edge, sweep_of
-from planner.motion.ruckig_move import MoveLimits, move_chain, rest_to_rest
+from planner.motion.ruckig_move import Blend, MoveLimits, move_chain, rest_to_rest
 from planner.motion.transfer import TransferError, _tip_crosses_box, plan_transfer
 from transfer_cells import (CELL, LOW_WALL, TALL_WALL, brush_at, in_cup, independent_check,
                             over_canvas)
@@ -82,6 +82,53 @@ def test_chain_evaluation_matches_ruckig_at_time():
     np.testing.assert_array_equal(move_chain(w[:1], LIMITS).eval([0.0, 1.0])[0], w[[0, 0]])
 
 
+def test_a_blended_chain_matches_ruckig_keeps_its_limits_and_pickles():
+    """A blend at a via point: Ruckig's own at_time of the edge moves and of the blend is
+    the reference for the cut phase tables; finite differences at 1 kHz keep every limit
+    (across the pieces' joins too); the blend stays in its box, saves time against the stop
+    and comes back identical from a pickle."""
+    w = np.radians([[71.0, 48.84, 9.86, 0.0, 31.3, 40.04], [71.0, 35.95, 9.6, 0.0, 44.45, 40.04],
+                    [-0.85, 29.65, 25.45, 0.0, 34.9, 117.0]])
+    stop = move_chain(w, LIMITS)
+    blend = Blend(0.6, 0.1, np.radians([8.0, 8.0, 2.0, 0.1, 8.0, 8.0]))
+    chain = move_chain(w, LIMITS, [blend])
+    assert chain.blends == (blend,) and chain.duration < stop.duration - 0.05
+    (_, t_in, edge, _), (t0, t1, kind, via), (t_out, _, _, _) = chain.pieces
+    assert (edge, kind, via) == ("edge", "corner", 1) and t_in == t0 and t1 == t_out
+    into, out_of = (rest_to_rest(a, b, LIMITS) for a, b in zip(w[:-1], w[1:]))
+    s_in = into.get_first_time_at_position(1, w[0, 1] + 0.6 * (w[1, 1] - w[0, 1]))
+    s_out = out_of.get_first_time_at_position(1, w[1, 1] + 0.1 * (w[2, 1] - w[1, 1]))
+    t = np.linspace(0.0, chain.duration, 1001)
+    q, qd, qdd = chain.eval(t)
+    for n, time in enumerate(t):
+        if time < t0:
+            ref = into.at_time(time)
+        elif time > t1:
+            ref = out_of.at_time(min(time - t1 + s_out, out_of.duration))
+        else:
+            continue
+        for got, want in zip((q[n], qd[n], qdd[n]), ref):
+            np.testing.assert_allclose(got, want, rtol=0, atol=1e-10)
+    # the blend starts from the state where the move in is and ends in the move out's
+    for got, want in zip(chain.eval([t0]), into.at_time(s_in)):
+        np.testing.assert_allclose(got[0], want, atol=1e-10)
+    for got, want in zip(chain.eval([t1]), out_of.at_time(s_out)):
+        np.testing.assert_allclose(got[0], want, atol=1e-10)
+    corner = (t >= t0) & (t <= t1)
+    assert np.all(np.abs(q[corner] - w[1]) <= blend.half + 1e-12)
+    dt = t[1] - t[0]
+    v, a = np.diff(q, axis=0) / dt, np.diff(q, 2, axis=0) / dt ** 2
+    jerk = np.diff(q, 3, axis=0) / dt ** 3
+    assert np.all(np.abs(v) <= LIMITS.max_velocity * 1.001)
+    assert np.all(np.abs(a) <= LIMITS.max_acceleration * 1.01)
+    assert np.all(np.abs(jerk) <= LIMITS.max_jerk * 1.05)
+    back = pickle.loads(pickle.dumps(chain))
+    for x, y in zip(chain.eval(t), back.eval(t)):
+        np.testing.assert_array_equal(x, y)
+    tight = move_chain(w, LIMITS, [Blend(0.6, 0.1, blend.half / 10)])  # leaves its box
+    assert tight.blends == (None,) and tight.duration == stop.duration
+
+
 def test_direct_transfer_between_strokes(scene):
     q0, q1 = over_canvas(0.05, 0.05, 0.015, 0.3), over_canvas(0.12, 0.10, 0.015, 1.4)
     tr = plan_transfer(scene, q0, q1)
@@ -134,7 +181,9 @@ def test_low_wall_forces_the_lift_over():
     independent_check(scene, tr, q0, q1)
     top = kin.fk_tcp(CELL.arm, tr.waypoints[1:-1], CELL.tool.X_FT)[:, 2, 3]
     assert np.all(top >= 0.25 + CELL.motion.travel_height - 1e-9)  # over the wall
-    assert all(t.zone is None and t.move == "AbsJ" for t in tr.targets)  # stops at vias
+    assert all(t.move == "AbsJ" for t in tr.targets) and tr.targets[-1].zone is None
+    # the via points fly by where their corners are certified (tests/test_corners.py)
+    assert any(t.zone is not None for t in tr.targets[:-1])
 
 
 @pytest.fixture(scope="module")

@@ -243,23 +243,30 @@ def test_restart_that_would_paint_a_stroke_twice_is_rejected(cell, scene, writte
     assert any("a restart after stroke 2 paints Stroke_2" in p for p in problems), problems
 
 
-def test_a_zone_where_the_path_bends_is_rejected(cell, scene, written):
+@pytest.mark.parametrize("joint_zone, refused", [("z10", False), ("z200", True)])
+def test_a_zone_where_the_path_bends_is_rejected(cell, scene, written, joint_zone, refused):
     """The edge checks cover the programmed paths; a zone at a bend lets the controller cut
     the corner, so only a path's own small blends (1 mm) may bend: not a 5 mm zone at the
-    wipe's first corner, nor any zone on a joint move. (Zones on one straight line, the
-    planner's speed steps, pass: test_planned_program_end_to_end.)"""
+    wipe's first corner. Between two joint moves the corner itself is checked: z10 on the
+    first transfer's via point is free, z200 (its corner may start 300 mm out: the whole
+    move over the canvas) is not. (Zones on one straight line, the planner's speed steps,
+    pass: test_planned_program_end_to_end; corners against dense sampling:
+    tests/test_corners.py.)"""
     def change(lines):
         i = _line_of(lines, r"vWipe, fine", after="PROC Wipe_grey10()")
         j = _line_of(lines, r"^\s+MoveJ .*, fine,", after="PROC Part001()")
         lines[i] = lines[i].replace("vWipe, fine", "vWipe, z5")
-        lines[j] = lines[j].replace(", fine,", ", z10,")
+        lines[j] = lines[j].replace(", fine,", f", {joint_zone},")
         return i + 1, j + 1
     wipe, joint = _edit(written[1], change)
     problems = _problems(written[0], cell, scene)
     assert any(p.startswith(f"{written[1]}:{wipe}: MoveL in Wipe_grey10: zone of 5 mm where "
                             "the path bends") for p in problems), problems
-    assert any(p.startswith(f"{written[1]}:{joint}: MoveJ in Part001: zone of 10 mm where")
-               for p in problems), problems
+    told = [p for p in problems if p.startswith(f"{written[1]}:{joint}: MoveJ in Part001:")]
+    assert bool(told) is refused, problems
+    if refused:
+        assert "zone of 200 mm where the path bends" in told[0]
+        assert "its corner, out to where the TCP comes within 2 x 300 mm" in told[0]
 
 
 def test_restart_without_a_redip_is_rejected(cell, scene, written):

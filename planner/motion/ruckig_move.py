@@ -1,4 +1,4 @@
-"""Jerk-limited joint moves with Ruckig: rest-to-rest, phase-synchronised, chained.
+"""Jerk-limited joint moves with Ruckig: rest-to-rest, phase-synchronised, chained, blended.
 
 Phase synchronisation makes every joint follow the same normalised profile, so a move is
 the straight joint-space segment between its ends: the edge the collision check validated
@@ -6,13 +6,12 @@ is the path the arm takes (and the path an ABB controller takes for `MoveAbsJ ..
 whose axes start and stop together).
 
 Multi-waypoint moves are chains of rest-to-rest segments (the free Ruckig plans no
-intermediate waypoints offline). We chose stops over via velocities on purpose: a
-segment that starts or ends moving cannot be phase-synchronised in general (its boundary
-velocity is not along the segment), so it would leave the validated edge and the path
-between waypoints would be whatever the timing produced; and blending at via points in
-the robot program would let the controller cut corners on a path nobody checked. The
-cost is one stop per via point (a few tenths of a second); only the fallbacks of
-`planner.motion.transfer` have via points, and shortcutting keeps them few.
+intermediate waypoints offline). Where a via point flies by (`Blend`: its corner is
+certified free, `planner.motion.corners`), the chain leaves the edge in before the via
+point and joins the edge out after it by one Ruckig move between the two states, time-
+rather than phase-synchronised, so it is not straight: it is kept only inside the box its
+corner was certified for, and the transfer certifies it on its own too. A stop costs a
+few tenths of a second; a blend saves 0.1-0.2 s of it.
 
 Limits: the arm's joint speeds and accelerations (`cell.arm`; the accelerations are our
 conservative assumption, ABB publishes none) and a jerk that builds the full acceleration
@@ -81,54 +80,92 @@ def rest_to_rest(q0: np.ndarray, q1: np.ndarray, limits: MoveLimits):
     return trajectory
 
 
-class MoveChain:
-    """A JointTrajectory made of rest-to-rest Ruckig segments through `waypoints`, under
-    `limits` (one MoveLimits per segment). It pickles as waypoints and limits (Ruckig's
-    trajectories do not pickle) and is planned again, identically, when unpickled: that is
-    how transfers planned in worker processes come back."""
+@dataclass(frozen=True)
+class Blend:
+    """A fly-by at a via point: the chain leaves the edge in at fraction s_in of it and
+    joins the edge out at fraction s_out, and may go no farther from the via point than
+    `half` (rad, per joint: the box its corner was certified for)."""
 
-    def __init__(self, waypoints: np.ndarray, segments: Sequence,
-                 limits: Sequence[MoveLimits]):
+    s_in: float
+    s_out: float
+    half: np.ndarray
+
+
+class MoveChain:
+    """A JointTrajectory made of Ruckig moves through `waypoints`, under `limits` (one
+    MoveLimits per segment): rest-to-rest segments, and where a via point has a Blend that
+    paid off, a move from the state at s_in on the edge in to the state at s_out on the edge
+    out instead of the stop (`move_chain`). It pickles as waypoints, limits and blends
+    (Ruckig's trajectories do not pickle) and is planned again, identically, when unpickled:
+    that is how transfers planned in worker processes come back.
+
+    pieces: (t0, t1, kind, k) in time order, kind "edge" (on edge k, waypoints k -> k + 1)
+    or "corner" (the blend around via point k). starts: the time of each waypoint, where the
+    chain is at rest on it; for a blended via point, when its corner piece starts."""
+
+    def __init__(self, waypoints: np.ndarray, limits: Sequence[MoveLimits], blends: Sequence,
+                 pieces: Sequence):
         self.waypoints = np.array(waypoints, dtype=float)
         self.waypoints.setflags(write=False)
-        if not len(segments) == len(limits) == len(self.waypoints) - 1:
-            raise ValueError(f"{len(self.waypoints)} waypoints need {len(self.waypoints) - 1} "
-                             f"segments and limits, got {len(segments)} and {len(limits)}")
-        self.limits = tuple(limits)
-        self.segment_durations = np.array([s.duration for s in segments], dtype=float)
-        self.starts = np.concatenate([[0.0], np.cumsum(self.segment_durations)])
-        self._phases = _phase_table(segments, self.starts)
+        self.limits, self.blends = tuple(limits), tuple(blends)
+        spans = [t_to - t_from for _, t_from, t_to, _, _ in pieces]
+        t0 = np.concatenate([[0.0], np.cumsum(spans)])
+        self.pieces = tuple((float(a), float(b), kind, k)
+                            for a, b, (_, _, _, kind, k) in zip(t0[:-1], t0[1:], pieces))
+        starts, rest = [0.0], [0]
+        for t_a, t_b, kind, k in self.pieces:
+            if kind == "corner":
+                starts.append(t_a)
+            elif not (k + 1 < len(self.waypoints) - 1 and self.blends[k]):
+                starts.append(t_b)
+                rest.append(k + 1)
+        self.starts = np.array(starts)
+        self._rest = np.array(rest)  # the waypoints the chain stops at
+        self._rest_t = self.starts[self._rest]
+        self._phases = _phase_table(pieces, t0)
 
     @property
     def duration(self) -> float:
-        return float(self.starts[-1])
+        return float(self.pieces[-1][1]) if self.pieces else 0.0
 
     def eval(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Positions, velocities, accelerations (len(t), 6); exact waypoints, at rest, at
-        the segment ends. From Ruckig's own phase tables: constant jerk in each phase."""
+        """Positions, velocities, accelerations (len(t), 6); exact waypoints, at rest, where
+        the chain stops. From Ruckig's own phase tables: constant jerk in each phase."""
         t = np.clip(np.atleast_1d(np.asarray(t, dtype=float)), 0.0, self.duration)
         start, p, v, a, j = self._phases
         k = np.empty((6, len(t)), dtype=int)
         for d in range(6):
-            k[d] = np.searchsorted(start[d], t, side="right") - 1
+            k[d] = np.maximum(np.searchsorted(start[d], t, side="right") - 1, 0)
         rows = np.arange(6)[:, None]
         tau = t[None] - start[rows, k]
         p, v, a, j = p[rows, k], v[rows, k], a[rows, k], j[rows, k]
         q = p + tau * (v + tau * (a / 2 + tau * j / 6))
         qd = v + tau * (a + tau * j / 2)
         qdd = a + tau * j
-        at_end = np.flatnonzero(np.isin(t, self.starts))
         q, qd, qdd = q.T, qd.T, qdd.T
-        q[at_end] = self.waypoints[np.searchsorted(self.starts, t[at_end])]
-        qd[at_end] = qdd[at_end] = 0.0
+        at_rest = np.isin(t, self._rest_t)
+        q[at_rest] = self.waypoints[self._rest[np.searchsorted(self._rest_t, t[at_rest])]]
+        qd[at_rest] = qdd[at_rest] = 0.0
         return q, qd, qdd
 
     def __reduce__(self):
-        return move_chain, (self.waypoints, self.limits)
+        return move_chain, (self.waypoints, self.limits, self.blends)
 
 
-def move_chain(waypoints: np.ndarray, limits: MoveLimits | Sequence[MoveLimits]) -> MoveChain:
-    """Rest-to-rest moves through (K, 6) waypoints; one MoveLimits, or one per segment."""
+def rest_to_rest_moves(waypoints: np.ndarray, limits: Sequence[MoveLimits]) -> list:
+    """`rest_to_rest` along every segment of (K, 6) waypoints, one MoveLimits each."""
+    return [rest_to_rest(a, b, lim) for a, b, lim in zip(waypoints[:-1], waypoints[1:], limits)]
+
+
+def move_chain(waypoints: np.ndarray, limits: MoveLimits | Sequence[MoveLimits],
+               blends: Sequence[Blend | None] = (), segments: Sequence | None = None
+               ) -> MoveChain:
+    """Moves through (K, 6) waypoints; one MoveLimits, or one per segment. `blends`: per via
+    point (K - 2 of them, or none), a Blend or None. A blend is kept where Ruckig's move
+    between its two states (`_corner`'s limits) stays in
+    its box (Ruckig's exact position extrema) and takes less time than the stop; else the
+    chain stops there (the Blend is then None in `MoveChain.blends`). `segments`: the
+    `rest_to_rest_moves` of these waypoints and limits, when already made."""
     waypoints = np.asarray(waypoints, dtype=float)
     if waypoints.ndim != 2 or waypoints.shape[1] != 6 or len(waypoints) < 1:
         raise ValueError(f"waypoints must have shape (K >= 1, 6), got {waypoints.shape}")
@@ -139,27 +176,105 @@ def move_chain(waypoints: np.ndarray, limits: MoveLimits | Sequence[MoveLimits])
     if len(per_segment) != len(waypoints) - 1:
         raise ValueError(f"{len(waypoints) - 1} segments need as many MoveLimits, "
                          f"got {len(per_segment)}")
-    return MoveChain(waypoints, [rest_to_rest(a, b, lim) for a, b, lim
-                                 in zip(waypoints[:-1], waypoints[1:], per_segment)],
-                     per_segment)
+    vias = max(len(waypoints) - 2, 0)
+    blends = list(blends) or [None] * vias
+    if len(blends) != vias:
+        raise ValueError(f"{len(waypoints)} waypoints have {vias} via points, got "
+                         f"{len(blends)} blends")
+    segments = segments or rest_to_rest_moves(waypoints, per_segment)
+    corners = [None] * vias
+    for k, blend in enumerate(blends):
+        if blend is not None:
+            corners[k] = _corner(waypoints[k + 1], segments[k], segments[k + 1],
+                                 per_segment[k], per_segment[k + 1], blend)
+    for k in range(1, vias):  # two corners may not share an edge's time
+        if corners[k - 1] and corners[k] and corners[k - 1][2] > corners[k][1]:
+            corners[k] = None
+    pieces, t_from = [], 0.0
+    for k, seg in enumerate(segments):
+        after = corners[k] if k < vias else None
+        t_to = after[1] if after else seg.duration
+        pieces.append((seg, t_from, t_to, "edge", k))
+        if after:
+            pieces.append((after[0], 0.0, after[0].duration, "corner", k + 1))
+        t_from = after[2] if after else 0.0
+    kept = [blend if corner else None for blend, corner in zip(blends, corners)]
+    return MoveChain(waypoints, per_segment, kept, pieces)
 
 
-def _phase_table(segments: Sequence, starts: np.ndarray):
-    """Per joint, every constant-jerk phase of every segment in time order: start time,
-    position, velocity and acceleration there, and jerk, each (6, phases). Rest-to-rest
-    moves have no brake or pre-acceleration phases (Ruckig adds those only when a move
-    starts outside the limits); one that had would be evaluated wrongly, so it is refused."""
-    if not segments:
+def _corner(v: np.ndarray, into, out_of, lim_in: MoveLimits, lim_out: MoveLimits,
+            blend: Blend):
+    """(Ruckig's move, time it leaves `into`, time it joins `out_of`) for a Blend at via
+    point v, or None where it would leave the box or save no time."""
+    import ruckig
+
+    t_in = _time_at(into, blend.s_in)
+    t_out = _time_at(out_of, blend.s_out)
+    (p0, v0, a0), (p1, v1, a1) = into.at_time(t_in), out_of.at_time(t_out)
+    inp = ruckig.InputParameter(6)
+    inp.current_position, inp.current_velocity, inp.current_acceleration = p0, v0, a0
+    inp.target_position, inp.target_velocity, inp.target_acceleration = p1, v1, a1
+    # The slower segment's speeds (those keep the TCP under its cap along that edge), but
+    # a joint's own segment's where a state moves it faster; a state at the limit must not
+    # read as over it (1e-9: far under the checks' 1e-6).
+    cap = np.minimum(lim_in.max_velocity, lim_out.max_velocity)
+    cap = np.where(np.abs(v0) > cap, lim_in.max_velocity, cap)
+    cap = np.where(np.abs(v1) > cap, np.maximum(cap, lim_out.max_velocity), cap)
+    inp.max_velocity = (cap * (1.0 + 1e-9)).tolist()
+    inp.max_acceleration = np.minimum(lim_in.max_acceleration, lim_out.max_acceleration).tolist()
+    inp.max_jerk = np.minimum(lim_in.max_jerk, lim_out.max_jerk).tolist()
+    inp.synchronization = ruckig.Synchronization.Time
+    move = ruckig.Trajectory(6)
+    try:
+        result = ruckig.Ruckig(6).calculate(inp, move)
+    except ruckig.RuckigError:  # a state Ruckig refuses: stop there instead
+        return None
+    if result not in (ruckig.Result.Working, ruckig.Result.Finished):
+        return None
+    if move.duration >= into.duration - t_in + t_out:
+        return None
+    if any(prof.brake.duration > 0.0 or prof.accel.duration > 0.0 for prof in move.profiles[0]):
+        return None
+    reach = np.array([max(v[d] - b.min, b.max - v[d]) for d, b in enumerate(move.position_extrema)])
+    return (move, t_in, t_out) if np.all(reach <= blend.half) else None
+
+
+def _time_at(move, s: float) -> float:
+    """When a phase-synchronised rest-to-rest move is at fraction s of its way (its joint
+    that moves farthest decides)."""
+    p0, p1 = (np.array(move.at_time(t)[0]) for t in (0.0, move.duration))
+    d = int(np.argmax(np.abs(p1 - p0)))
+    t = move.get_first_time_at_position(d, float(p0[d] + s * (p1[d] - p0[d])))
+    if t is None:
+        raise RuntimeError(f"a rest-to-rest move never reaches {s:.3f} of its way")
+    return float(t)
+
+
+def _phase_table(pieces: Sequence, t0: np.ndarray):
+    """Per joint, every constant-jerk phase of every piece (Ruckig move, from, to) in time
+    order: start time, position, velocity and acceleration there, and jerk, each (6,
+    phases); a piece placed at t0 shows its move's [from, to]. A phase cut at `from` starts
+    there with its state at that time; phases outside [from, to] start with the piece (before
+    it) or with the next one (after it), so the phase that follows them at the same start
+    time is the one evaluated. A move with brake or pre-acceleration phases (Ruckig adds
+    those only when a move starts outside the limits) would be evaluated wrongly, so it is
+    refused."""
+    if not pieces:
         return (np.zeros((6, 1)),) * 5
-    start, p, v, a, j = ([[] for _ in range(6)] for _ in range(5))
-    for t0, seg in zip(starts, segments):
-        for d, prof in enumerate(seg.profiles[0]):
-            if prof.brake.duration > 0.0 or prof.accel.duration > 0.0:
-                raise RuntimeError("a rest-to-rest Ruckig move has a brake or pre-acceleration "
-                                   "phase")
-            start[d] += list(t0 + np.concatenate([[0.0], np.cumsum(prof.t[:-1])]))
-            p[d] += list(prof.p[:-1])
-            v[d] += list(prof.v[:-1])
-            a[d] += list(prof.a[:-1])
-            j[d] += list(prof.j)
-    return tuple(np.array(x, dtype=float) for x in (start, p, v, a, j))
+    out = [[], [], [], [], []]
+    for at, (move, t_from, t_to, _, _) in zip(t0, pieces):
+        profiles = move.profiles[0]
+        if any(prof.brake.duration > 0.0 or prof.accel.duration > 0.0 for prof in profiles):
+            raise RuntimeError("a Ruckig move has a brake or pre-acceleration phase")
+        T = np.array([prof.t for prof in profiles])  # (6, 7)
+        p, v, a = (np.array([getattr(prof, n)[:-1] for prof in profiles]) for n in "pva")
+        j = np.array([prof.j for prof in profiles])
+        end = np.cumsum(T, axis=1)
+        begin = end - T
+        tau = np.clip(t_from - begin, 0.0, T)  # into the phase where `from` falls
+        out[0].append(at + np.clip(begin, t_from, t_to) - t_from)
+        out[1].append(p + tau * (v + tau * (a / 2 + tau * j / 6)))
+        out[2].append(v + tau * (a + tau * j / 2))
+        out[3].append(a + tau * j)
+        out[4].append(j)
+    return tuple(np.concatenate(x, axis=1) for x in out)

@@ -25,12 +25,17 @@ with no contact), and that exit edge alone is checked under the end's contact, d
 with the rule that once the brush is out it stays out. So every transfer is `none` apart
 from those short, axial exit and entry moves (`Transfer.contacts` gives the spans).
 
-Timing: rest-to-rest Ruckig segments (`planner.motion.ruckig_move`), the joint speeds lowered per
-edge so that the TCP stays under the cell's travel_speed (approach_speed on the exit and
-entry moves, which touch paint, water, sponge or canvas). Before a Transfer is returned
-its timed trajectory is sampled (SAMPLE_RATE and every segment end) and checked to lie on
-the validated edges, to start and end exactly at q_start and q_goal, and to keep the
-joint speed, acceleration and jerk limits and the TCP speed cap.
+Timing: Ruckig segments (`planner.motion.ruckig_move`), rest to rest, the joint speeds
+lowered per edge so that the TCP stays under the cell's travel_speed (approach_speed on the
+exit and entry moves, which touch paint, water, sponge or canvas). A via point of the core
+path flies by with the largest zone whose corner is certified free
+(`planner.motion.corners`), and the timing blends through it where its blend keeps the
+limits and is certified free too (else it stops there: slower than the controller, never
+faster); the ends of the exit and entry moves stay `fine`. Before a Transfer is returned
+its timed trajectory is sampled (SAMPLE_RATE and every piece's start) and checked to lie on
+the validated edges (in a corner: in its certified box), to start and end exactly at
+q_start and q_goal, and to keep the joint speed, acceleration and jerk limits and the TCP
+speed cap.
 """
 
 from __future__ import annotations
@@ -51,7 +56,8 @@ from cell.scene_geometry import EnvKind
 from common.errors import UserError
 from planner.motion.program import Target
 from planner.motion.rrt import RRTFailure, RRTOptions, plan_rrt
-from planner.motion.ruckig_move import MoveChain, MoveLimits, move_chain
+from planner.motion.corners import blend_free, corner
+from planner.motion.ruckig_move import MoveChain, MoveLimits, move_chain, rest_to_rest_moves
 from planner.motion.sweep import MAX_STEP, Sweep, check_edge, pair_text, sweep_of
 
 METHODS = ("direct", "lift-over", "rrt")
@@ -71,14 +77,14 @@ EDGE_MEMO = 2048  # edges whose verdict is remembered per scene
 class Transfer:
     """A validated transfer: the timed joint motion and its robot-program targets.
 
-    targets: one per waypoint after the start, `MoveAbsJ` to it, `fine` (the timing stops
-    there), with joint_speed_fraction = the segment's peak joint speed over the arm's
-    speed limit (the largest over the joints: what reproduces the cruise speed) and speed =
-    its peak TCP speed (m/s). contacts: (t0, t1, contact) spans covering the motion,
+    targets: one per waypoint after the start, `MoveAbsJ` to it, `fine` or with its
+    certified zone (module doc), with joint_speed_fraction = the segment's peak joint speed
+    over the arm's speed limit (the largest over the joints: what reproduces the cruise
+    speed) and speed = its peak TCP speed (m/s). contacts: (t0, t1, contact) spans covering the motion,
     `none` except for exit and entry moves. ratios: largest sampled value over its limit.
     """
 
-    trajectory: MoveChain  # a JointTrajectory (rest-to-rest segments)
+    trajectory: MoveChain  # a JointTrajectory (Ruckig segments, blended at fly-by points)
     waypoints: np.ndarray  # (K, 6), q_start .. q_goal
     method: str  # one of METHODS
     targets: tuple[Target, ...]
@@ -121,13 +127,15 @@ def plan_transfer(scene: Scene, q_start: np.ndarray, q_goal: np.ndarray, *,
                          + [q_goal] * (q_entry is not None))
     speeds = np.full(len(waypoints) - 1, cell.motion.travel_speed)
     speeds[[0] * (q_exit is not None) + [-1] * (q_entry is not None)] = cell.motion.approach_speed
-    chain = move_chain(waypoints, [_edge_limits(cell, limits, a, b, v) for a, b, v
-                                   in zip(waypoints[:-1], waypoints[1:], speeds)])
-    ratios, peaks = _validate(cell, chain, limits, speeds)
+    edge_limits = [_edge_limits(cell, limits, a, b, v)
+                   for a, b, v in zip(waypoints[:-1], waypoints[1:], speeds)]
+    chain, ratios, peaks, zones = _timed(scene, sweep, waypoints, edge_limits, limits, speeds,
+                                         q_exit is not None, q_entry is not None)
     X_BT = kin.fk_tcp(cell.arm, waypoints[1:], cell.tool.X_FT)
-    targets = tuple(Target(X_BT=X, q=q.copy(), move="AbsJ", speed=float(tcp), zone=None,
+    targets = tuple(Target(X_BT=X, q=q.copy(), move="AbsJ", speed=float(tcp), zone=zone,
                            joint_speed_fraction=float(fraction), in_canvas_frame=False)
-                    for X, q, (fraction, tcp) in zip(X_BT, waypoints[1:], peaks))
+                    for X, q, (fraction, tcp), zone in zip(X_BT, waypoints[1:], peaks,
+                                                           zones + [None]))
     t_a = float(chain.starts[1]) if q_exit is not None else 0.0
     t_b = float(chain.starts[-2]) if q_entry is not None else chain.duration
     contacts = (((0.0, t_a, contact_start),) * (q_exit is not None) + ((t_a, t_b, NO_CONTACT),)
@@ -335,37 +343,96 @@ def _edge_limits(cell: Cell, limits: MoveLimits, q0: np.ndarray, q1: np.ndarray,
     return limits.with_velocity(np.maximum(capped, 1e-9))
 
 
+def _timed(scene: Scene, sweep: Sweep, waypoints: np.ndarray, edge_limits: list,
+           limits: MoveLimits, speeds: np.ndarray, exits: bool, enters: bool):
+    """(chain, ratios, peaks, zone per via point or None) of the validated timing. A via
+    point flies by with the largest zone its corner certifies (`planner.motion.corners`);
+    the ends of the exit and entry moves always stop (`fine`). The timing blends through a
+    certified corner with the widest of its Blends that `move_chain` keeps, that stays
+    under the TCP speed cap and is certified free itself; where none does, it stops there,
+    which is slower than the controller's corner, never faster."""
+    zoned = [None if (k == 1 and exits) or (k == len(waypoints) - 2 and enters) else
+             corner(scene, sweep, waypoints[k - 1], waypoints[k], waypoints[k + 1])
+             for k in range(1, len(waypoints) - 1)]
+    options = [z[1] if z else [] for z in zoned]
+    pick = [0] * len(options)
+    segments = rest_to_rest_moves(waypoints, edge_limits)
+    while True:
+        chosen = [o[p] if p < len(o) else None for o, p in zip(options, pick)]
+        chain = move_chain(waypoints, edge_limits, chosen, segments)
+        retry = [k for k, (c, b) in enumerate(zip(chosen, chain.blends), 1)
+                 if c is not None and (b is None or not _blend_ok(scene, sweep, chain, k, speeds))]
+        if not retry:
+            break
+        for k in retry:
+            pick[k - 1] += 1
+    ratios, peaks = _validate(scene.cell, chain, limits, speeds)
+    return chain, ratios, peaks, [z and z[0] for z in zoned]
+
+
+def _blend_ok(scene: Scene, sweep: Sweep, chain: MoveChain, k: int, speeds: np.ndarray) -> bool:
+    """Whether the chain's blend around via point k keeps the TCP under both edges' speed
+    caps (sampled as `_validate` does) and is certified free (`corners.blend_free`)."""
+    t0, t1 = next((a, b) for a, b, kind, via in chain.pieces if kind == "corner" and via == k)
+    q, qd, _ = chain.eval(np.append(np.arange(t0, t1, 1.0 / SAMPLE_RATE), t1))
+    cap = min(speeds[k - 1], speeds[k])
+    return bool(_tcp_speed(scene.cell, q, qd).max() <= cap * (1.0 + 1e-6)
+                and blend_free(scene, sweep, chain, k))
+
+
+def _tcp_speed(cell: Cell, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
+    """(N,) TCP speed (m/s) at configurations q moving at qd, by a forward difference."""
+    eps = 1e-6
+    p = kin.fk_tcp(cell.arm, q, cell.tool.X_FT)[:, :3, 3]
+    return np.linalg.norm(kin.fk_tcp(cell.arm, q + eps * qd, cell.tool.X_FT)[:, :3, 3] - p,
+                          axis=1) / eps
+
+
 def _validate(cell: Cell, chain: MoveChain, limits: MoveLimits, speeds: np.ndarray):
-    """Check the timed trajectory (module doc); returns the largest ratios to each limit and
-    per segment (peak joint speed / arm speed limit, peak TCP speed m/s)."""
+    """Check the timed trajectory (module doc; a corner's samples must lie in its Blend's
+    box instead of on an edge). Returns the largest ratios to each limit and per segment
+    (peak joint speed / arm speed limit, peak TCP speed m/s, both over the edge and the
+    corner at its end)."""
     T, w = chain.duration, chain.waypoints
-    t = np.unique(np.concatenate([np.arange(0.0, T, 1.0 / SAMPLE_RATE), chain.starts]))
+    t0 = np.array([p[0] for p in chain.pieces] or [0.0])
+    t = np.unique(np.concatenate([np.arange(0.0, T, 1.0 / SAMPLE_RATE), t0, [T]]))
     q, qd, qdd = chain.eval(t)
     if not (np.array_equal(q[0], w[0]) and np.array_equal(q[-1], w[-1])):
         raise RuntimeError("transfer trajectory does not start and end exactly at its ends")
-    seg = np.clip(np.searchsorted(chain.starts, t, side="right") - 1, 0, max(len(w) - 2, 0))
+    piece = np.clip(np.searchsorted(t0, t, side="right") - 1, 0, len(t0) - 1)
+    kinds = np.array([p[2] == "corner" for p in chain.pieces] or [False])
+    index = np.array([p[3] for p in chain.pieces] or [0])
+    in_corner, k = kinds[piece], index[piece]
+    seg = np.where(in_corner, k - 1, k)  # a corner counts with the edge into it
     if len(w) > 1:
         d = w[seg + 1] - w[seg]
         norm2 = np.maximum(np.einsum("ij,ij->i", d, d), 1e-300)
         sigma = np.einsum("ij,ij->i", q - w[seg], d) / norm2
         off = np.linalg.norm(q - w[seg] - sigma[:, None] * d, axis=1)
-        back = (np.diff(sigma) < -1e-12) & (seg[1:] == seg[:-1])
-        if off.max() > _ON_EDGE_TOL or sigma.min() < -1e-9 or sigma.max() > 1 + 1e-9 or back.any():
+        back = (np.diff(sigma) < -1e-12) & (piece[1:] == piece[:-1])
+        on = ~in_corner
+        if (off[on].max(initial=0.0) > _ON_EDGE_TOL or sigma[on].min(initial=0.0) < -1e-9
+                or sigma[on].max(initial=1.0) > 1 + 1e-9 or back[on[1:]].any()):
             raise RuntimeError(f"transfer trajectory leaves its validated edges "
-                               f"(by up to {off.max():.2e} rad)")
+                               f"(by up to {off[on].max(initial=0.0):.2e} rad)")
+        for c in np.flatnonzero(in_corner):
+            if np.any(np.abs(q[c] - w[k[c]]) > chain.blends[k[c] - 1].half + _ON_EDGE_TOL):
+                raise RuntimeError(f"transfer trajectory leaves the certified corner at via "
+                                   f"point {k[c]}")
     dt = np.diff(t)
-    inner = (seg[1:] == seg[:-1]) & (dt > 0)
+    inner = (piece[1:] == piece[:-1]) & (dt > 0)
     jerk = np.abs(np.diff(qdd, axis=0)[inner] / dt[inner, None]) if inner.any() else np.zeros(6)
-    eps = 1e-6
-    p = kin.fk_tcp(cell.arm, q, cell.tool.X_FT)[:, :3, 3]
-    p_ahead = kin.fk_tcp(cell.arm, q + eps * qd, cell.tool.X_FT)[:, :3, 3]
-    tcp = np.linalg.norm(p_ahead - p, axis=1) / eps
+    tcp = _tcp_speed(cell, q, qd)
+    cap = speeds[seg] if len(speeds) else np.ones(len(t))
+    if len(speeds):  # a corner: under both edges' caps
+        cap = np.where(in_corner, np.minimum(cap, speeds[np.minimum(seg + 1, len(speeds) - 1)]),
+                       cap)
     ratios = {"velocity": float((np.abs(qd) / limits.max_velocity).max()),
               "acceleration": float((np.abs(qdd) / limits.max_acceleration).max()),
               "jerk": float((jerk / limits.max_jerk).max()),
-              "tcp_speed": float((tcp / speeds[seg]).max())}
+              "tcp_speed": float((tcp / cap).max())}
     if max(ratios.values()) > 1.0 + 1e-6:
         raise RuntimeError(f"transfer timing exceeds a limit: {ratios}")
-    peaks = [((np.abs(qd[seg == k]) / cell.arm.max_velocity).max(initial=0.0),
-              tcp[seg == k].max(initial=0.0)) for k in range(len(w) - 1)]
+    peaks = [((np.abs(qd[seg == x]) / cell.arm.max_velocity).max(initial=0.0),
+              tcp[seg == x].max(initial=0.0)) for x in range(len(w) - 1)]
     return ratios, peaks

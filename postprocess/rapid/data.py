@@ -30,6 +30,16 @@ QUAT_NORM_TOL = 1e-5
 #: Predefined zonedata: name -> blend radius of the TCP path (pzone_tcp), mm (z0 is 0.3 mm).
 PREDEFINED_ZONES = {"z0": 0.3, **{f"z{r}": float(r) for r in
                                   (1, 5, 10, 15, 20, 30, 40, 50, 60, 80, 100, 150, 200)}}
+
+
+def predefined_zonedata(pzone_tcp: float) -> tuple:
+    """The controller's predefined zonedata of that pzone_tcp (mm), as ABB's manual lists
+    them: z0 and z1 with reorientation and axis zones of the same size, the larger ones
+    with those half as large again, rounded up to the mm (z5: 8, z15: 23), and zone_ori and
+    zone_reax (degrees) a tenth of that (z10 = [FALSE, 10, 15, 15, 1.5, 15, 1.5])."""
+    r = float(pzone_tcp)
+    ext = r if r <= 1.0 else float(np.ceil(1.5 * r))
+    return (False, r, ext, ext, ext / 10, ext, ext / 10)
 #: Predefined speeddata: name -> v_tcp, mm/s (v_ori 500 deg/s, as the controller defines them).
 PREDEFINED_SPEEDS = {f"v{v}": float(v) for v in
                      (5, 10, 20, 30, 40, 50, 60, 80, 100, 150, 200, 300, 400, 500, 600, 800,
@@ -272,8 +282,19 @@ def as_speeddata(value) -> tuple[float, float]:
 
 def as_zonedata(value) -> float:
     """The TCP blend radius pzone_tcp (mm) of a zonedata that is not a fine point."""
+    return float(_zone_radii(value)[0])
+
+
+def zone_reach(value) -> float:
+    """How far from its point (mm of TCP) a zonedata's corner may start: the largest of
+    pzone_tcp, pzone_ori and pzone_eax (the reorientation and external-axis zones start the
+    wrist's and the axes' blend there)."""
+    return float(_zone_radii(value)[:3].max())
+
+
+def _zone_radii(value) -> np.ndarray:
     finep, *rest = _fields(value, 7, "zonedata")
     radii = _numbers(tuple(rest), 6, "zonedata zones")
     if finep is not False or np.any(radii < 0):
         raise RapidDataError(f"zonedata {_show(value)}: finep must be FALSE and zones >= 0")
-    return float(radii[0])
+    return radii

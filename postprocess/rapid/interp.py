@@ -20,7 +20,7 @@ MOVES = ("MOVEL", "MOVEJ", "MOVEABSJ")
 _IDENTITY = ((0.0, 0.0, 0.0), (1.0, 0.0, 0.0, 0.0))
 PREDEFINED = {
     "FINE": None,  # a fine point: no zone
-    **{k.upper(): (False, r, r, r, r / 10, r, r / 10) for k, r in rd.PREDEFINED_ZONES.items()},
+    **{k.upper(): rd.predefined_zonedata(r) for k, r in rd.PREDEFINED_ZONES.items()},
     **{k.upper(): (v, rd.V_ORI_DEFAULT, 5000.0, 1000.0) for k, v in rd.PREDEFINED_SPEEDS.items()},
     "TOOL0": (True, _IDENTITY, (0.001, (0.0, 0.0, 0.001), (1.0, 0.0, 0.0, 0.0), 0.0, 0.0, 0.0)),
     "WOBJ0": (False, True, "", _IDENTITY, _IDENTITY),

@@ -28,6 +28,11 @@ BLEND = 1.0
 #: rad: a turn of the path or the tool below this counts as straight (robtargets are written
 #: to 1 um, which turns a 1 mm move by up to 1e-3 rad)
 BENT_ANGLE = 3e-3
+#: Moves the controller interpolates in joint space: straight between their configurations
+JOINT_MOVES = ("MoveJ", "MoveAbsJ")
+#: A corner between joint moves is checked this many times as far out as its zone reaches,
+#: with the TCP's distance sampled at this many points of each move (`_corner_free`)
+CORNER_REACH, CORNER_SAMPLES = 2.0, 200
 
 
 @dataclass(frozen=True)
@@ -285,8 +290,9 @@ def check_moves(cell: Cell, scene, runs, issues, progress: bool = True, helper=N
             prev = t.q
         plan.append((run, steps))
     zones = _Converted(rd.as_zonedata)
-    _bent_zones(cell, plan, issues, contact_of, zones)
+    corner_queries = _bent_zones(cell, scene, plan, issues, contact_of, zones)
     queries = _check_edges(cell, scene, list(edges.values()), progress, helper)  # all, Drake
+    queries = tuple(a + b for a, b in zip(queries, corner_queries))
     for run, steps in plan:
         for ev, t, edge in steps:
             if edge is not None and edge.problem and (id(edge), ev.file, ev.line) not in told:
@@ -313,15 +319,18 @@ class _Converted:
         return self.done[key]
 
 
-def _bent_zones(cell: Cell, plan, issues, contact_of, zones: _Converted) -> None:
+def _bent_zones(cell: Cell, scene, plan, issues, contact_of,
+                zones: _Converted) -> tuple[int, int]:
     """Zones the edge checks do not cover. The moves are checked along their programmed
     paths; where a move ends in a zone the controller blends into the next one, and its
     corner path is the programmed one only where the two are linear moves on one straight
-    line with one tool orientation. The one exception, taken on trust: a path's own blends
+    line with one tool orientation. Where two joint moves meet at a bend, the corner is
+    checked here (`_corner_free`). The one exception taken on trust: a path's own blends
     in what its routine may touch (a stroke on the canvas, a swirl in the water: linear
     moves, zone at most BLEND mm, inside the scene's paddings of 2 mm and more). Any other
     zone where the path bends is reported. Each distinct corner (the targets before, at and
-    after it) is worked out once, all in one batch."""
+    after it) is worked out once, all in one batch. Returns the configurations checked, all
+    and those Drake's exact query answered."""
     corners = {}  # (target before, zone move, target after) -> (event, event after, targets)
     for _, steps in plan:
         moves = [(ev, t) for ev, t, _ in steps if t is not None and t.q is not None]
@@ -329,7 +338,7 @@ def _bent_zones(cell: Cell, plan, issues, contact_of, zones: _Converted) -> None
             if ev.zone is not None:
                 corners.setdefault((id(a), ev.file, ev.line, id(c)), (ev, nxt, (a, b, c)))
     if not corners:
-        return
+        return 0, 0
     found = list(corners.values())
     X = kin.fk_tcp(cell.arm, np.array([t.q for *_, abc in found for t in abc]),
                    cell.tool.X_FT).reshape(len(found), 3, 4, 4)
@@ -337,18 +346,70 @@ def _bent_zones(cell: Cell, plan, issues, contact_of, zones: _Converted) -> None
     turn = np.arctan2(np.linalg.norm(np.cross(a, b), axis=1), np.einsum("ij,ij->i", a, b))
     twist = np.maximum(*kin.pose_error(X[:, :2], X[:, 1:])[1].T)
     linear = np.array([ev.instr == nxt.instr == "MoveL" for ev, nxt, _ in found])
+    joint = np.array([ev.instr in JOINT_MOVES and nxt.instr in JOINT_MOVES
+                      for ev, nxt, _ in found])
     straight = linear & (turn < BENT_ANGLE) & (twist < BENT_ANGLE)  # turn: pi if it reverses
-    for k in np.flatnonzero(~straight):
+    reaches = _Converted(rd.zone_reach)
+    bent = np.flatnonzero(~straight)
+    check = [k for k in bent if joint[k]]
+    sweeper = Sweeper(scene)
+    certified = dict(zip(check, _corners_free(cell, sweeper, [found[k] for k in check],
+                                              reaches, contact_of)))
+    for k in bent:
         ev, angle = found[k][0], turn[k]
         zone = zones(ev.zone)
         if linear[k] and contact_of(ev.routine) != NO_CONTACT and zone <= BLEND:
+            continue
+        if joint[k]:
+            if not certified[k]:
+                issues.add(ev.file, ev.line,
+                           f"{ev.instr} in {ev.routine}: zone of {zone:g} mm where the path "
+                           f"bends ({np.degrees(angle):.1f} deg): its corner, out to where "
+                           f"the TCP comes within {CORNER_REACH:g} x {reaches(ev.zone):g} mm "
+                           "of the point, cannot be shown free (make it fine or smaller)")
             continue
         issues.add(ev.file, ev.line, f"{ev.instr} in {ev.routine}: zone of {zone:g} mm "
                                      f"where the path bends ({np.degrees(angle):.1f} deg): "
                                      "its corner path is not the checked path (only a "
                                      "path's blends in what its routine may touch, up to "
-                                     f"{BLEND:g} mm, may bend; elsewhere a zone must lie "
+                                     f"{BLEND:g} mm, and corners between joint moves, "
+                                     "checked, may bend; elsewhere a zone must lie "
                                      "on a straight line, or the move end fine)")
+    return sweeper.queries, sweeper.exact_queries
+
+
+def _corners_free(cell: Cell, sweeper: Sweeper, corners: list, reaches, contact_of) -> list:
+    """Per corner (zone move, move after, its targets before, at and after) between two
+    joint moves, whether the controller's corner is free. It starts where the TCP reaches
+    the zone (the zonedata's largest radius, `rd.zone_reach`; in joint moves the controller
+    may make it "somewhat" larger, so CORNER_REACH times that) and ends where the TCP leaves
+    it; whether a parabola or the end of one move overlapped with the start of the next, it
+    lies in the parallelogram V + a (E - V) + b (X - V), a, b in [0, 1], E and X the
+    configurations on the two moves' straight joint paths there (of CORNER_SAMPLES along
+    each, the one just outside). The sweeper checks those, one batch per contact."""
+    if not corners:
+        return []
+    s = np.linspace(0.0, 1.0, CORNER_SAMPLES + 1)[None, :, None]
+    before, via, after = (np.array([abc[i].q for *_, abc in corners]) for i in range(3))
+    q_in = before[:, None] + s * (via - before)[:, None]
+    q_out = via[:, None] + s * (after - via)[:, None]
+    p = kin.fk_tcp(cell.arm, np.concatenate([q_in, q_out], axis=1).reshape(-1, 6),
+                   cell.tool.X_FT)[:, :3, 3].reshape(len(corners), -1, 3) * 1e3
+    far = np.linalg.norm(p - p[:, CORNER_SAMPLES:CORNER_SAMPLES + 1], axis=2)
+    reach = CORNER_REACH * np.array([reaches(ev.zone) for ev, *_ in corners])[:, None]
+    inside_in = far[:, :CORNER_SAMPLES + 1] <= reach
+    inside_out = far[:, CORNER_SAMPLES + 1:] <= reach
+    first = np.maximum(np.argmax(inside_in, axis=1) - 1, 0)
+    last = np.minimum(CORNER_SAMPLES - np.argmax(inside_out[:, ::-1], axis=1) + 1,
+                      CORNER_SAMPLES)
+    rows = np.arange(len(corners))
+    e, x = q_in[rows, first] - via, q_out[rows, last] - via
+    contacts = [contact_of(ev.routine) for ev, *_ in corners]
+    free = np.zeros(len(corners), bool)
+    for contact in dict.fromkeys(contacts):
+        k = np.array([c == contact for c in contacts])
+        free[k] = sweeper.parallelograms_free(via[k], e[k], x[k], contact)
+    return free.tolist()
 
 
 def _fresh_moves(cell: Cell, steps, contact_of, zones: _Converted):

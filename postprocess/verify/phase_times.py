@@ -43,6 +43,10 @@ _REASONS = {
                     "phase the planner's figure is the likelier",
     "both jerk-limited": "transfers: the planner's Ruckig moves and the program's model "
                          "both ramp with the jerk limit at every stop",
+    "fly-by": "transfers: through a zone the program's model cruises at the speeds on "
+              "either side, the planner blends with the jerk limit (and stops where its "
+              "own blend would not keep the limits); a controller slows in the corner as "
+              "its path planner needs, so the truth lies between",
     "as planned": "WaitTime: the planned dwell, as written",
 }
 
@@ -113,7 +117,7 @@ def phase_table(rows: list[PhaseTime]) -> str:
 
 def _reason(r: PhaseTime) -> str:
     if r.phase == Phase.TRAVEL.value:
-        return "both jerk-limited"
+        return "both jerk-limited" if r.stops == r.moves else "fly-by"
     if r.moves == 0:
         return "as planned"
     return "short moves" if r.difference > 0 else "slower paths"

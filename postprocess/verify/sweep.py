@@ -50,6 +50,8 @@ PADDING_TOLERANCE = 1e-4
 EXACT_WITHIN = 0.002
 #: Gaps (m) under this are bounded with the shapes' polytopes (`ClearanceBound.gaps`).
 CORNERS_WITHIN = 0.01
+#: A fly-by corner's squares are halved at most this often (`Sweeper.parallelogram_free`)
+CORNER_DEPTH = 4
 
 
 def _corners(centre, half) -> np.ndarray:
@@ -127,6 +129,60 @@ class Sweeper:
                     out[a, b, k1 - 1] = self.rho_axis[hi]
         return out
 
+    def _closing(self, ad: np.ndarray, pairs) -> tuple[np.ndarray, np.ndarray]:
+        """(speed bound per row (M, rows), how fast each pair's gap can close (M, P)) for
+        moves with |dq| ad (M, 6), any configuration (the chain bound)."""
+        r_p, o_p = self.row[pairs.robot], self.row[pairs.other]  # o_p < 0: environment
+        speed = self._speeds(ad, self.chain)
+        relative = np.einsum("abj,mj->mab", self._pairs, ad)
+        return speed, np.where(o_p < 0, speed[:, r_p], relative[:, r_p, np.maximum(o_p, 0)])
+
+    def parallelograms_free(self, v: np.ndarray, e: np.ndarray, x: np.ndarray,
+                            contact: Contact) -> np.ndarray:
+        """(C,) whether every configuration v[c] + a e[c] + b x[c], a, b in [0, 1], is free
+        under `contact` (fly-by corners, see `postprocess.verify.moves`): squares in (a, b),
+        halved up to CORNER_DEPTH times where needed, each free when at its centre every
+        pair's gap exceeds how far the pair can close within it (a straight move from the
+        centre with joint steps of at most the square's half width times |e| + |x|). The
+        squares of one size of all corners in one batch of the clearance bound; Drake's
+        exact clearance for the smallest squares it leaves."""
+        bound = self.scene.bound
+        pairs = bound.pairs(contact)
+        span = np.abs(e) + np.abs(x)  # (C, 6)
+        cells = np.array([[c, 0.5, 0.5] for c in range(len(v))]).reshape(-1, 3)
+        free, half = np.ones(len(v), bool), 0.5
+        for level in range(CORNER_DEPTH + 1):
+            c = cells[:, 0].astype(int)
+            Q = v[c] + cells[:, 1:2] * e[c] + cells[:, 2:3] * x[c]
+            _, closing = self._closing(half * span[c], pairs)
+            d = np.minimum(bound.gaps(Q, contact, REACH, CORNERS_WITHIN), REACH)
+            self.queries += len(Q)
+            left = ~np.all(d > closing, axis=1)
+            if level == CORNER_DEPTH:
+                for i in np.flatnonzero(left):
+                    if free[c[i]] and not np.all(self._exact_gaps(Q[i], contact, pairs)
+                                                 > closing[i]):
+                        free[c[i]] = False
+                return free
+            cells, half = cells[left], half / 2
+            corners = half * np.array([[-1, -1], [-1, 1], [1, -1], [1, 1]])
+            cells = np.concatenate([np.repeat(cells[:, :1], 4, axis=0),
+                                    (cells[:, None, 1:] + corners).reshape(-1, 2)], axis=1)
+        return free
+
+    def _exact_gaps(self, q: np.ndarray, contact: Contact, pairs) -> np.ndarray:
+        """(P,) Drake's clearance of each pair at q, at most REACH (pairs it does not report
+        are at least that far apart)."""
+        c = self.scene.checker_for(contact).CalcRobotClearance(q, REACH)
+        self.exact_queries += 1
+        column = {(int(a), int(b)): k for k, (a, b) in enumerate(zip(pairs.robot, pairs.other))}
+        out = np.full(len(pairs.robot), REACH)
+        for dist, a, b in zip(c.distances(), c.robot_indices(), c.other_indices()):
+            k = column.get((int(a), int(b)), column.get((int(b), int(a))))
+            if k is not None:
+                out[k] = min(dist, REACH)
+        return out
+
     def _at(self, Q: np.ndarray, ad: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(speed per row, growth A per row), each (M, rows), from the joint origins and
         axes at configurations Q (M, 6) of moves with |dq| ad (M, 6)."""
@@ -162,9 +218,7 @@ class Sweeper:
         ad = np.abs(dq)
         norm = np.linalg.norm(dq, axis=1)
         standard = EDGE_STEP / np.maximum(norm, 1e-300)
-        speed = self._speeds(ad, self.chain)  # (M, rows)
-        relative = np.einsum("abj,mj->mab", self._pairs, ad)
-        closing = np.where(env, speed[:, r_p], relative[:, r_p, np.maximum(o_p, 0)])  # (M, P)
+        speed, closing = self._closing(ad, pairs)
         with np.errstate(divide="ignore"):  # a move of no length: one check, at s = 0
             reach_step = REACH / speed.max(axis=1)
         s = np.zeros(len(q0))
