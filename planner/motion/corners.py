@@ -7,23 +7,24 @@ zones) may start the wrist's part of it earlier; a zone is never more than half 
 before or after it (the controller shrinks it); in joint moves its size "may differ
 somewhat from the one programmed". The corner path is a parabola.
 
-The controller's corner. E is the configuration on the edge in where the TCP first comes
-within REACH times the zonedata's largest radius of the via point V, X the one on the edge
-out where it last is (of SAMPLES per edge, E is the one before and X the one after, so the
-corner starts and ends between them and V). A joint-space parabola from E to X tangent to
-the edges lies in the triangle E, V, X; a path that overlaps the end of the move in with the
+The controller's corner. E is the configuration on the edge in before which the TCP is
+provably farther than REACH times the zonedata's largest radius from its place at the via
+point V, X the one on the edge out after which it is (`_zone_starts`), so the corner
+starts and ends between them and V. A joint-space parabola from E to X tangent to the
+edges lies in the triangle E, V, X; a path that overlaps the end of the move in with the
 start of the move out lies in the parallelogram V + a (E - V) + b (X - V), a, b in [0, 1],
 and a shrunk zone only shrinks it. The parallelogram is covered by squares in (a, b),
-halved where needed (DEPTH times at most): a square is free when at its centre every
-pair's gap (the clearance bound, `cell.clearance_bound`) exceeds how far the pair's bodies
-can move relative to each other within it (`Sweep.bound` over the joints between their
-links, as `sweep.free_along` does), the square's joint steps being at most its half width
-times |E - V| + |X - V|.
+2 x 2 to begin with, halved where needed (to 8 x 8): a square is free when at its centre
+every pair's gap (the clearance bound, `cell.clearance_bound`) exceeds how far the pair's
+bodies can move relative to each other within it (`Sweep.bound` over the joints between
+their links, as `sweep.free_along` does), the square's joint steps being at most its half
+width times |E - V| + |X - V|.
 
 The planner's own blend (`ruckig_move.Blend`, a Ruckig move from the state at E to the one
-at X) is not in that plane, so `blend_free` certifies it on its own: at samples dt apart,
-each the centre of a piece of the blend whose joints move at most dt / 2 at the blend's
-speed limit. Every other point of the transfer lies on the edges it checked.
+at X) is not in that plane, so `blends_free` certifies it on its own: cut into pieces of
+time dt, each checked at its centre, from which its joints move at most dt / 2 at the
+blend's speed limit (the same per-pair bound). Every other point of the transfer lies on
+the edges it checked.
 """
 
 from __future__ import annotations
@@ -40,40 +41,62 @@ from planner.motion.sweep import MAX_STEP, Sweep
 #: zonedata of that size (z20 = [FALSE, 20, 30, 30, 3, 30, 3]), m
 ZONES = ((0.020, 0.030), (0.010, 0.015), (0.005, 0.008))
 REACH = 2.0  # the corner is certified this many times as far out as the zone reaches
-SAMPLES = 128  # TCP positions along each edge, to find E and X
-DEPTH = 3  # the parallelogram's squares are halved at most this often (8 x 8)
-BLEND_STEP = 4 * MAX_STEP  # m: a blend's pieces move at most this far (sweep bound)
+COARSE_SAMPLES, FINE_SAMPLES = 16, 48  # TCP positions along an edge, to find E and X
+DEPTH = 3  # the parallelogram's squares are halved down to 2^DEPTH a side
+BLEND_STEP = 16 * MAX_STEP  # m: a blend's pieces move at most this far (sweep bound)
 
 
-def corner(scene: Scene, sweep: Sweep, q_before: np.ndarray, q_via: np.ndarray,
-           q_after: np.ndarray) -> tuple[float, list[Blend]] | None:
-    """(pzone_tcp in m, Blends to time it with, the widest first) of the largest of ZONES
-    whose corner at q_via, between the straight joint edges from q_before and to q_after,
-    is certified free (module doc), or None. A smaller zone's parallelogram lies inside a
-    larger one's (E and X move towards V along the same edges): every zone under a
-    certified one is certified with it, so all are checked in one batch, and each of them
-    gives a Blend."""
-    cell = scene.cell
-    s = np.linspace(0.0, 1.0, SAMPLES + 1)[:, None]
-    edge_in = q_before + s * (q_via - q_before)
-    edge_out = q_via + s * (q_after - q_via)
-    p = kin.fk_tcp(cell.arm, np.vstack([edge_in, edge_out]), cell.tool.X_FT)[:, :3, 3]
-    far_in = np.linalg.norm(p[:SAMPLES + 1] - p[SAMPLES], axis=1)
-    far_out = np.linalg.norm(p[SAMPLES + 1:] - p[SAMPLES], axis=1)
-    ends = []
-    for _, radius in ZONES:
-        reach = REACH * radius
-        i = max(int(np.argmax(far_in <= reach)) - 1, 0)  # the sample before the first inside
-        j = min(SAMPLES - int(np.argmax(far_out[::-1] <= reach)) + 1, SAMPLES)  # after last
-        ends.append((i, j))
-    e = np.array([edge_in[i] - q_via for i, _ in ends])
-    x = np.array([edge_out[j] - q_via for _, j in ends])
-    free = parallelograms_free(scene, sweep, q_via, e, x)
-    if not free.any():
-        return None
-    z = int(np.argmax(free))
-    return ZONES[z][0], [Blend(float(s[i, 0]), float(s[j, 0]), np.abs(e[k]) + np.abs(x[k]))
-                         for k, (i, j) in enumerate(ends) if k >= z]
+def corners(scene: Scene, sweep: Sweep, triples) -> list[tuple[float, list[Blend]] | None]:
+    """Per (q_before, q_via, q_after) of `triples`, (pzone_tcp in m, Blends to time it with,
+    the widest first) of the largest of ZONES whose corner at q_via, between the straight
+    joint edges from q_before and to q_after, is certified free (module doc), or None. A
+    smaller zone's parallelogram lies inside a larger one's (E and X move towards V along
+    the same edges): every zone under a certified one is certified with it, and each gives
+    a Blend. All corners' parallelograms of one zone are checked together, largest first."""
+    if not len(triples):
+        return []
+    W = np.asarray(triples, dtype=float)  # (C, 3, 6)
+    before, via, after = W[:, 0], W[:, 1], W[:, 2]
+    reach = REACH * np.array([radius for _, radius in ZONES])
+    s_in = _zone_starts(scene, sweep, before, via, reach)  # (Z, C) along before -> via
+    s_out = 1.0 - _zone_starts(scene, sweep, after, via, reach)  # along via -> after
+    e = before[None] + s_in[..., None] * (via - before)[None] - via[None]  # (Z, C, 6)
+    x = s_out[..., None] * (after - via)[None]
+    free = np.zeros(s_in.shape, bool)
+    left = np.arange(len(W))  # the largest zone first; a smaller one only where none is free
+    for z in range(len(ZONES)):
+        free[z, left] = parallelograms_free(scene, sweep, via[left], e[z, left], x[z, left])
+        left = left[~free[z, left]]
+    out = []
+    for c in range(len(W)):
+        if not free[:, c].any():
+            out.append(None)
+            continue
+        z = int(np.argmax(free[:, c]))
+        out.append((ZONES[z][0], [Blend(float(s_in[k, c]), float(s_out[k, c]),
+                                        np.abs(e[k, c]) + np.abs(x[k, c]))
+                                  for k in range(z, len(ZONES))]))
+    return out
+
+
+def _zone_starts(scene: Scene, sweep: Sweep, q_far: np.ndarray, q_via: np.ndarray,
+                 reach: np.ndarray) -> np.ndarray:
+    """(R, C) per reach and edge q_far[c] -> q_via[c], the fraction s of the edge before which
+    the TCP is provably farther than the reach from q_via's TCP (the edge's first sample
+    within the reach plus its sweep to the next sample: no point between two samples is
+    farther than that from either). Coarse samples first, then fine ones from there on."""
+    cell, n = scene.cell, len(q_via)
+    p_via = kin.fk_tcp(cell.arm, q_via, cell.tool.X_FT)[:, :3, 3]
+    sweep_len = sweep.bound(q_via - q_far)  # (C,) no point moves farther along an edge
+    lo, hi = np.zeros((len(reach), n)), np.ones((len(reach), n))
+    for samples in (COARSE_SAMPLES, FINE_SAMPLES):
+        s = lo[..., None] + (hi - lo)[..., None] * np.linspace(0.0, 1.0, samples + 1)  # (R, C, S)
+        Q = q_far[None, :, None] + s[..., None] * (q_via - q_far)[None, :, None]
+        p = kin.fk_tcp(cell.arm, Q.reshape(-1, 6), cell.tool.X_FT)[:, :3, 3].reshape(*s.shape, 3)
+        step = (sweep_len[None] * (hi - lo) / samples)[..., None]  # (R, C, 1)
+        near = np.linalg.norm(p - p_via[None, :, None], axis=3) <= reach[:, None, None] + step
+        lo = np.take_along_axis(s, np.argmax(near, axis=2)[..., None], axis=2)[..., 0]
+    return lo
 
 
 def _free(scene: Scene, sweep: Sweep, Q: np.ndarray, steps: np.ndarray,
@@ -97,18 +120,19 @@ def _free(scene: Scene, sweep: Sweep, Q: np.ndarray, steps: np.ndarray,
 
 def parallelograms_free(scene: Scene, sweep: Sweep, q_via: np.ndarray, e: np.ndarray,
                         x: np.ndarray) -> np.ndarray:
-    """(Z,) whether every configuration q_via + a e[z] + b x[z], a, b in [0, 1], is free
-    (module doc); all Z parallelograms' squares of one size in one batch, the cheap bound
-    for all but the smallest squares."""
+    """(Z,) whether every configuration q_via[z] + a e[z] + b x[z], a, b in [0, 1], is free
+    (module doc); all parallelograms' squares of one size in one batch, the cheap bound for
+    all but the smallest squares."""
+    q_via = np.broadcast_to(q_via, e.shape)
     span = np.abs(e) + np.abs(x)  # (Z, 6)
     # (parallelogram, a, b) of 2 x 2 squares each to begin with: one square rarely proves
     # a corner, and each batch costs about a millisecond however small
     cells = np.array([[z, a, b] for z in range(len(e))
-                      for a in (0.25, 0.75) for b in (0.25, 0.75)])
+                      for a in (0.25, 0.75) for b in (0.25, 0.75)]).reshape(-1, 3)
     free, half = np.ones(len(e), bool), 0.25
     for level in range(1, DEPTH + 1):
         z = cells[:, 0].astype(int)
-        Q = q_via + cells[:, 1:2] * e[z] + cells[:, 2:3] * x[z]
+        Q = q_via[z] + cells[:, 1:2] * e[z] + cells[:, 2:3] * x[z]
         ok = _free(scene, sweep, Q, half * span[z], refine=level == DEPTH)
         cells = cells[~ok & free[z]]
         if level == DEPTH:
@@ -121,13 +145,36 @@ def parallelograms_free(scene: Scene, sweep: Sweep, q_via: np.ndarray, e: np.nda
         if not len(cells):
             break
     return free
-def blend_free(scene: Scene, sweep: Sweep, chain: MoveChain, k: int) -> bool:
-    """Whether the chain's blend around via point k is free (module doc): sampled so that
-    each sample's piece moves at most BLEND_STEP of sweep at the blend's speed limit."""
-    t0, t1 = next((a, b) for a, b, kind, via in chain.pieces if kind == "corner" and via == k)
-    speed = np.maximum(chain.limits[k - 1].max_velocity, chain.limits[k].max_velocity)
-    dt = BLEND_STEP / max(float(sweep.bound(speed)), 1e-12)
-    n = max(int(np.ceil((t1 - t0) / dt)), 1)
-    t = t0 + (np.arange(n) + 0.5) * (t1 - t0) / n  # centres of n pieces
-    q, _, _ = chain.eval(t)
-    return bool(_free(scene, sweep, q, np.tile(speed * (t1 - t0) / (2 * n), (n, 1))).all())
+
+
+def blends_free(scene: Scene, sweep: Sweep, items) -> list[bool]:
+    """Per (chain, k) of `items`, whether the chain's blend around via point k is free
+    (module doc): cut into pieces whose joints move at most BLEND_STEP of sweep at the
+    blend's speed limit, checked at their centres, and those the cheap bound leaves cut in
+    four and checked again; all blends' pieces in one batch."""
+    if not items:
+        return []
+    t, owner, dt, speed = [], [], [], []
+    for n, (chain, k) in enumerate(items):
+        t0, t1 = next((a, b) for a, b, kind, via in chain.pieces
+                      if kind == "corner" and via == k)
+        v = np.maximum(chain.limits[k - 1].max_velocity, chain.limits[k].max_velocity)
+        m = max(int(np.ceil((t1 - t0) * float(sweep.bound(v)) / BLEND_STEP)), 1)
+        t.append(t0 + (np.arange(m) + 0.5) * (t1 - t0) / m)  # piece centres
+        owner.append(np.full(m, n))
+        dt.append(np.full(m, (t1 - t0) / m))
+        speed.append(np.tile(v, (m, 1)))
+    t, owner, dt, speed = (np.concatenate(a) for a in (t, owner, dt, speed))
+    ok = np.ones(len(items), bool)
+    for refine in (False, True):
+        # (owner stays sorted, so the samples come out blend by blend as t lists them)
+        q = np.concatenate([items[n][0].eval(t[owner == n])[0] for n in np.unique(owner)])
+        free = _free(scene, sweep, q, speed * dt[:, None] / 2, refine)
+        if refine or free.all():
+            ok[owner[~free]] = False
+            return ok.tolist()
+        keep = ~free
+        dt = np.repeat(dt[keep] / 4, 4)
+        t = (t[keep, None] + dt.reshape(-1, 4) * np.array([-1.5, -0.5, 0.5, 1.5])).ravel()
+        owner, speed = np.repeat(owner[keep], 4), np.repeat(speed[keep], 4, axis=0)
+    return ok.tolist()

@@ -63,6 +63,7 @@ _SAME_Q = 1e-9  # rad: consecutive motions this close need no transfer between t
 #: of them at once. Any number gives the same program.
 TIMING_BATCH = 48
 MOTION_BATCH = 64  # operations whose tool paths one worker call makes
+TRANSFER_BATCH = 8  # transfers one worker call plans (their corners in shared batches)
 
 
 class MotionError(UserError, RuntimeError):
@@ -250,8 +251,14 @@ def _timed_batch(state: dict, batch: list[tuple[_Job, path_ik.PathIK]]) -> list[
     return [_segments(job, ik, t) for (job, ik), t in zip(batch, timed)]
 
 
-def _planned_transfer(state: dict, q_a: np.ndarray, q_b: np.ndarray):
-    return state["transfer"](state["scene"], q_a, q_b)
+def _planned_transfers(state: dict, pairs: list) -> list:
+    """The transfers of a batch of (q_a, q_b): the default planner's `plan_transfers`
+    (their fly-by corners certified together), another `transfer` callable one by one."""
+    from planner.motion.transfer import plan_transfer, plan_transfers
+
+    if state["transfer"] is plan_transfer:
+        return plan_transfers(state["scene"], pairs)
+    return [state["transfer"](state["scene"], q_a, q_b) for q_a, q_b in pairs]
 
 
 def _transfer(tr, t0: float, op: Travel) -> TimedOp:
@@ -343,8 +350,11 @@ def _timed_program(plan, cell: Cell, scene, pool, spec: prim.PrimitiveSpec,
                                       NO_CONTACT)]
     clock.append(time.perf_counter())
     moves = _moves(jobs, cache, q_home)
-    planned = pool.map(_planned_transfer, [(q_a, q_b) for _, q_a, q_b in moves],
-                       "transfers", progress)
+    pairs = [(q_a, q_b) for _, q_a, q_b in moves]
+    planned = list(itertools.chain.from_iterable(pool.map(
+        _planned_transfers, [(pairs[i:i + TRANSFER_BATCH],)
+                             for i in range(0, len(pairs), TRANSFER_BATCH)],
+        "transfers", progress, unit="batch", most=32 // TRANSFER_BATCH)))
     clock.append(time.perf_counter())
     into = {j: tr for (j, _, _), tr in zip(moves, planned)}
     ops: list[TimedOp] = []

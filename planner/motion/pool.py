@@ -150,13 +150,14 @@ class MotionPool:
         return self._executor.submit(_call, (fn, args))
 
     def map(self, fn: Callable, items: Sequence[tuple], desc: str, progress: bool,
-            unit: str = "op") -> list:
+            unit: str = "op", most: int = 32) -> list:
         """[fn(state, *item) for item in items], with a progress bar. The items go out in
-        chunks, in order; where one raises, no chunk after it starts, and the first failing
-        item's error is raised (as in one process)."""
+        chunks of at most `most` (fewer where that leaves under 8 a worker), in order; where
+        one raises, no chunk after it starts, and the first failing item's error is raised
+        (as in one process)."""
         from tqdm import tqdm
 
-        size = max(1, min(32, len(items) // (8 * self.workers)))
+        size = max(1, min(most, len(items) // (8 * self.workers)))
         chunks = [items[i:i + size] for i in range(0, len(items), size)]
         results: list = [None] * len(chunks)
         pending: dict[Future, int] = {}

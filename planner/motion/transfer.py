@@ -56,7 +56,7 @@ from cell.scene_geometry import EnvKind
 from common.errors import UserError
 from planner.motion.program import Target
 from planner.motion.rrt import RRTFailure, RRTOptions, plan_rrt
-from planner.motion.corners import blend_free, corner
+from planner.motion.corners import blends_free, corners
 from planner.motion.ruckig_move import MoveChain, MoveLimits, move_chain, rest_to_rest_moves
 from planner.motion.sweep import MAX_STEP, Sweep, check_edge, pair_text, sweep_of
 
@@ -80,8 +80,9 @@ class Transfer:
     targets: one per waypoint after the start, `MoveAbsJ` to it, `fine` or with its
     certified zone (module doc), with joint_speed_fraction = the segment's peak joint speed
     over the arm's speed limit (the largest over the joints: what reproduces the cruise
-    speed) and speed = its peak TCP speed (m/s). contacts: (t0, t1, contact) spans covering the motion,
-    `none` except for exit and entry moves. ratios: largest sampled value over its limit.
+    speed) and speed = its peak TCP speed (m/s). contacts: (t0, t1, contact) spans
+    covering the motion, `none` except for exit and entry moves. ratios: largest sampled
+    value over its limit.
     """
 
     trajectory: MoveChain  # a JointTrajectory (Ruckig segments, blended at fly-by points)
@@ -112,12 +113,74 @@ def plan_transfer(scene: Scene, q_start: np.ndarray, q_goal: np.ndarray, *,
     `limits` default to the arm's (MoveLimits.for_arm); `max_step` is the sweep between
     collision checks where gaps are small (planner.motion.sweep). Raises TransferError.
     """
-    t0 = time.perf_counter()
+    return plan_transfers(scene, [(q_start, q_goal)], contact_start=contact_start,
+                          contact_goal=contact_goal, limits=limits, rrt=rrt,
+                          max_step=max_step)[0]
+
+
+@dataclass
+class _Route:
+    """A transfer's validated path before its timing: waypoints, and each edge's speed cap
+    and joint limits; whether it starts with an exit move and ends with an entry move."""
+
+    waypoints: np.ndarray
+    method: str
+    notes: list
+    checks: int
+    speeds: np.ndarray
+    edge_limits: list
+    exits: bool
+    enters: bool
+    seconds: float  # spent planning it
+
+    def via_points(self) -> list[int]:
+        """The waypoints that may fly by: all but the ends and the exit and entry moves'."""
+        last = len(self.waypoints) - 2
+        return [k for k in range(1, last + 1)
+                if not (k == 1 and self.exits) and not (k == last and self.enters)]
+
+
+def plan_transfers(scene: Scene, pairs, *, contact_start: Contact = NO_CONTACT,
+                   contact_goal: Contact = NO_CONTACT, limits: MoveLimits | None = None,
+                   rrt: RRTOptions = RRTOptions(), max_step: float = MAX_STEP) -> list[Transfer]:
+    """`plan_transfer` of each (q_start, q_goal) of `pairs`, the same transfers; the corners
+    of all their via points are certified together (`planner.motion.corners`: a batch of
+    the clearance bound costs about a millisecond however small)."""
     cell, sweep = scene.cell, sweep_of(scene)
-    q_start, q_goal = _config(cell, q_start, "q_start"), _config(cell, q_goal, "q_goal")
     for contact in (contact_start, contact_goal):
         scene.allowed_body(contact)  # raises ValueError naming the valid sets
     limits = limits or MoveLimits.for_arm(cell.arm)
+    routes = [_route(scene, sweep, q_start, q_goal, contact_start, contact_goal, limits, rrt,
+                     max_step) for q_start, q_goal in pairs]
+    t0 = time.perf_counter()
+    vias = [(r, k) for r in routes for k in r.via_points()]
+    zoned = dict(zip(((id(r), k) for r, k in vias), corners(
+        scene, sweep, [r.waypoints[k - 1:k + 2] for r, k in vias])))
+    timed = _timed(scene, sweep, routes, zoned, limits)
+    shared = (time.perf_counter() - t0) / max(len(routes), 1)
+    out = []
+    for r, (chain, ratios, peaks, zones) in zip(routes, timed):
+        w = r.waypoints
+        X_BT = kin.fk_tcp(cell.arm, w[1:], cell.tool.X_FT)
+        targets = tuple(Target(X_BT=X, q=q.copy(), move="AbsJ", speed=float(tcp), zone=zone,
+                               joint_speed_fraction=float(fraction), in_canvas_frame=False)
+                        for X, q, (fraction, tcp), zone in zip(X_BT, w[1:], peaks, zones))
+        t_a = float(chain.starts[1]) if r.exits else 0.0
+        t_b = float(chain.starts[-2]) if r.enters else chain.duration
+        contacts = (((0.0, t_a, contact_start),) * r.exits + ((t_a, t_b, NO_CONTACT),)
+                    + ((t_b, chain.duration, contact_goal),) * r.enters)
+        out.append(Transfer(chain, w, r.method, targets, contacts, ratios, tuple(r.notes),
+                            r.checks, r.seconds + shared))
+    return out
+
+
+def _route(scene: Scene, sweep: Sweep, q_start, q_goal, contact_start: Contact,
+           contact_goal: Contact, limits: MoveLimits, rrt: RRTOptions,
+           max_step: float) -> _Route:
+    """The validated path of one transfer (module doc), with its edges' caps and limits."""
+    t0 = time.perf_counter()
+    cell = scene.cell
+    q_start, q_goal = _config(cell, q_start, "q_start"), _config(cell, q_goal, "q_goal")
     q_exit = _end_move(scene, sweep, q_start, contact_start, "start", max_step)
     q_entry = _end_move(scene, sweep, q_goal, contact_goal, "goal", max_step)
     core, method, notes, checks = _core_path(
@@ -129,19 +192,8 @@ def plan_transfer(scene: Scene, q_start: np.ndarray, q_goal: np.ndarray, *,
     speeds[[0] * (q_exit is not None) + [-1] * (q_entry is not None)] = cell.motion.approach_speed
     edge_limits = [_edge_limits(cell, limits, a, b, v)
                    for a, b, v in zip(waypoints[:-1], waypoints[1:], speeds)]
-    chain, ratios, peaks, zones = _timed(scene, sweep, waypoints, edge_limits, limits, speeds,
-                                         q_exit is not None, q_entry is not None)
-    X_BT = kin.fk_tcp(cell.arm, waypoints[1:], cell.tool.X_FT)
-    targets = tuple(Target(X_BT=X, q=q.copy(), move="AbsJ", speed=float(tcp), zone=zone,
-                           joint_speed_fraction=float(fraction), in_canvas_frame=False)
-                    for X, q, (fraction, tcp), zone in zip(X_BT, waypoints[1:], peaks,
-                                                           zones + [None]))
-    t_a = float(chain.starts[1]) if q_exit is not None else 0.0
-    t_b = float(chain.starts[-2]) if q_entry is not None else chain.duration
-    contacts = (((0.0, t_a, contact_start),) * (q_exit is not None) + ((t_a, t_b, NO_CONTACT),)
-                + ((t_b, chain.duration, contact_goal),) * (q_entry is not None))
-    return Transfer(chain, waypoints, method, targets, contacts, ratios, tuple(notes),
-                    checks, time.perf_counter() - t0)
+    return _Route(waypoints, method, notes, checks, speeds, edge_limits, q_exit is not None,
+                  q_entry is not None, time.perf_counter() - t0)
 
 
 def _core_path(scene: Scene, sweep: Sweep, q_a: np.ndarray, q_b: np.ndarray,
@@ -343,41 +395,58 @@ def _edge_limits(cell: Cell, limits: MoveLimits, q0: np.ndarray, q1: np.ndarray,
     return limits.with_velocity(np.maximum(capped, 1e-9))
 
 
-def _timed(scene: Scene, sweep: Sweep, waypoints: np.ndarray, edge_limits: list,
-           limits: MoveLimits, speeds: np.ndarray, exits: bool, enters: bool):
-    """(chain, ratios, peaks, zone per via point or None) of the validated timing. A via
-    point flies by with the largest zone its corner certifies (`planner.motion.corners`);
-    the ends of the exit and entry moves always stop (`fine`). The timing blends through a
-    certified corner with the widest of its Blends that `move_chain` keeps, that stays
-    under the TCP speed cap and is certified free itself; where none does, it stops there,
-    which is slower than the controller's corner, never faster."""
-    zoned = [None if (k == 1 and exits) or (k == len(waypoints) - 2 and enters) else
-             corner(scene, sweep, waypoints[k - 1], waypoints[k], waypoints[k + 1])
-             for k in range(1, len(waypoints) - 1)]
-    options = [z[1] if z else [] for z in zoned]
-    pick = [0] * len(options)
-    segments = rest_to_rest_moves(waypoints, edge_limits)
-    while True:
-        chosen = [o[p] if p < len(o) else None for o, p in zip(options, pick)]
-        chain = move_chain(waypoints, edge_limits, chosen, segments)
-        retry = [k for k, (c, b) in enumerate(zip(chosen, chain.blends), 1)
-                 if c is not None and (b is None or not _blend_ok(scene, sweep, chain, k, speeds))]
-        if not retry:
-            break
-        for k in retry:
-            pick[k - 1] += 1
-    ratios, peaks = _validate(scene.cell, chain, limits, speeds)
-    return chain, ratios, peaks, [z and z[0] for z in zoned]
+def _timed(scene: Scene, sweep: Sweep, routes: list[_Route], zoned: dict,
+           limits: MoveLimits) -> list:
+    """Per route, (chain, ratios, peaks, zone per waypoint after the start or None) of its
+    validated timing. A via point flies by with the largest zone its corner certifies
+    (`zoned`: (id(route), k) -> (zone, Blends, widest first) or None). The timing blends
+    through it with the widest Blend that `move_chain` keeps, that stays under the TCP
+    speed cap and that is certified free itself (`corners.blends_free`, all routes' blends
+    in one batch a round); where none does, it stops there, slower than the controller's
+    corner, never faster."""
+    options = [[(zoned.get((id(r), k)) or (None, []))[1] for k in range(1, len(r.waypoints) - 1)]
+               for r in routes]
+    picks = [[0] * len(o) for o in options]
+    segments = [rest_to_rest_moves(r.waypoints, r.edge_limits) for r in routes]
+    chains: list = [None] * len(routes)
+    proven = set()  # (route, via point, pick) whose blend was found free
+    todo = range(len(routes))
+    while todo:
+        asked, again = [], set()
+        for i in todo:
+            r = routes[i]
+            chosen = [o[p] if p < len(o) else None for o, p in zip(options[i], picks[i])]
+            chains[i] = move_chain(r.waypoints, r.edge_limits, chosen, segments[i])
+            for k, (c, b) in enumerate(zip(chosen, chains[i].blends), 1):
+                if c is None or (i, k, picks[i][k - 1]) in proven:
+                    continue
+                if b is None or not _under_cap(scene.cell, chains[i], k, r.speeds):
+                    picks[i][k - 1] += 1  # the next narrower blend, or a stop
+                    again.add(i)
+                else:
+                    asked.append((i, k))
+        for (i, k), ok in zip(asked, blends_free(scene, sweep, [(chains[i], k)
+                                                                for i, k in asked])):
+            if ok:
+                proven.add((i, k, picks[i][k - 1]))
+            else:
+                picks[i][k - 1] += 1
+                again.add(i)
+        todo = sorted(again)
+    out = []
+    for r, chain in zip(routes, chains):
+        ratios, peaks = _validate(scene.cell, chain, limits, r.speeds)
+        zones = [(zoned.get((id(r), k)) or (None,))[0] for k in range(1, len(r.waypoints) - 1)]
+        out.append((chain, ratios, peaks, zones + [None]))
+    return out
 
 
-def _blend_ok(scene: Scene, sweep: Sweep, chain: MoveChain, k: int, speeds: np.ndarray) -> bool:
+def _under_cap(cell: Cell, chain: MoveChain, k: int, speeds: np.ndarray) -> bool:
     """Whether the chain's blend around via point k keeps the TCP under both edges' speed
-    caps (sampled as `_validate` does) and is certified free (`corners.blend_free`)."""
+    caps (sampled as `_validate` does)."""
     t0, t1 = next((a, b) for a, b, kind, via in chain.pieces if kind == "corner" and via == k)
     q, qd, _ = chain.eval(np.append(np.arange(t0, t1, 1.0 / SAMPLE_RATE), t1))
-    cap = min(speeds[k - 1], speeds[k])
-    return bool(_tcp_speed(scene.cell, q, qd).max() <= cap * (1.0 + 1e-6)
-                and blend_free(scene, sweep, chain, k))
+    return bool(_tcp_speed(cell, q, qd).max() <= min(speeds[k - 1], speeds[k]) * (1.0 + 1e-6))
 
 
 def _tcp_speed(cell: Cell, q: np.ndarray, qd: np.ndarray) -> np.ndarray:

@@ -31,8 +31,8 @@ BENT_ANGLE = 3e-3
 #: Moves the controller interpolates in joint space: straight between their configurations
 JOINT_MOVES = ("MoveJ", "MoveAbsJ")
 #: A corner between joint moves is checked this many times as far out as its zone reaches,
-#: with the TCP's distance sampled at this many points of each move (`_corner_free`)
-CORNER_REACH, CORNER_SAMPLES = 2.0, 200
+#: with the TCP's distance sampled at this many points of each move (`_out_of_reach`)
+CORNER_REACH, CORNER_SAMPLES = 2.0, 400
 
 
 @dataclass(frozen=True)
@@ -385,31 +385,36 @@ def _corners_free(cell: Cell, sweeper: Sweeper, corners: list, reaches, contact_
     may make it "somewhat" larger, so CORNER_REACH times that) and ends where the TCP leaves
     it; whether a parabola or the end of one move overlapped with the start of the next, it
     lies in the parallelogram V + a (E - V) + b (X - V), a, b in [0, 1], E and X the
-    configurations on the two moves' straight joint paths there (of CORNER_SAMPLES along
-    each, the one just outside). The sweeper checks those, one batch per contact."""
+    configurations on the two moves' straight joint paths outside which the TCP is
+    provably out of reach (`_out_of_reach`). The sweeper checks those, a batch per contact."""
     if not corners:
         return []
-    s = np.linspace(0.0, 1.0, CORNER_SAMPLES + 1)[None, :, None]
     before, via, after = (np.array([abc[i].q for *_, abc in corners]) for i in range(3))
-    q_in = before[:, None] + s * (via - before)[:, None]
-    q_out = via[:, None] + s * (after - via)[:, None]
-    p = kin.fk_tcp(cell.arm, np.concatenate([q_in, q_out], axis=1).reshape(-1, 6),
-                   cell.tool.X_FT)[:, :3, 3].reshape(len(corners), -1, 3) * 1e3
-    far = np.linalg.norm(p - p[:, CORNER_SAMPLES:CORNER_SAMPLES + 1], axis=2)
-    reach = CORNER_REACH * np.array([reaches(ev.zone) for ev, *_ in corners])[:, None]
-    inside_in = far[:, :CORNER_SAMPLES + 1] <= reach
-    inside_out = far[:, CORNER_SAMPLES + 1:] <= reach
-    first = np.maximum(np.argmax(inside_in, axis=1) - 1, 0)
-    last = np.minimum(CORNER_SAMPLES - np.argmax(inside_out[:, ::-1], axis=1) + 1,
-                      CORNER_SAMPLES)
-    rows = np.arange(len(corners))
-    e, x = q_in[rows, first] - via, q_out[rows, last] - via
+    reach = CORNER_REACH * np.array([reaches(ev.zone) for ev, *_ in corners]) * 1e-3
+    tool = sweeper.row[int(sweeper.scene.bodies.bristles.index())]  # the TCP is their tip
+    e = before + _out_of_reach(cell, sweeper, tool, before, via, reach)[:, None] * (via - before)
+    x = after + _out_of_reach(cell, sweeper, tool, after, via, reach)[:, None] * (via - after)
     contacts = [contact_of(ev.routine) for ev, *_ in corners]
     free = np.zeros(len(corners), bool)
     for contact in dict.fromkeys(contacts):
         k = np.array([c == contact for c in contacts])
-        free[k] = sweeper.parallelograms_free(via[k], e[k], x[k], contact)
+        free[k] = sweeper.parallelograms_free(via[k], e[k] - via[k], x[k] - via[k], contact)
     return free.tolist()
+
+
+def _out_of_reach(cell: Cell, sweeper: Sweeper, tool: int, q_far: np.ndarray,
+                  q_via: np.ndarray, reach: np.ndarray) -> np.ndarray:
+    """(C,) per straight joint move q_far -> q_via, the fraction s before which the TCP is
+    farther than `reach` (m) from where it is at q_via: of CORNER_SAMPLES, the first whose
+    TCP is nearer than the reach plus how far the tool can move to the next sample (the
+    sweeper's chain bound), so none between two samples can be nearer than the reach."""
+    s = np.linspace(0.0, 1.0, CORNER_SAMPLES + 1)
+    Q = q_far[:, None] + s[None, :, None] * (q_via - q_far)[:, None]
+    p = kin.fk_tcp(cell.arm, Q.reshape(-1, 6), cell.tool.X_FT)[:, :3, 3].reshape(*Q.shape[:2], 3)
+    p_via = kin.fk_tcp(cell.arm, q_via, cell.tool.X_FT)[:, :3, 3]
+    step = sweeper.tool_speed(np.abs(q_via - q_far) / CORNER_SAMPLES, tool)  # (C,)
+    near = np.linalg.norm(p - p_via[:, None], axis=2) <= (reach + step)[:, None]
+    return s[np.argmax(near, axis=1)]
 
 
 def _fresh_moves(cell: Cell, steps, contact_of, zones: _Converted):

@@ -137,6 +137,11 @@ class Sweeper:
         relative = np.einsum("abj,mj->mab", self._pairs, ad)
         return speed, np.where(o_p < 0, speed[:, r_p], relative[:, r_p, np.maximum(o_p, 0)])
 
+    def tool_speed(self, ad: np.ndarray, row: int) -> np.ndarray:
+        """(M,) how far any point of robot body `row` can move along straight moves with
+        joint steps ad (M, 6), any configuration (the chain bound)."""
+        return self._speeds(np.atleast_2d(ad), self.chain)[:, row]
+
     def parallelograms_free(self, v: np.ndarray, e: np.ndarray, x: np.ndarray,
                             contact: Contact) -> np.ndarray:
         """(C,) whether every configuration v[c] + a e[c] + b x[c], a, b in [0, 1], is free
@@ -144,8 +149,9 @@ class Sweeper:
         halved up to CORNER_DEPTH times where needed, each free when at its centre every
         pair's gap exceeds how far the pair can close within it (a straight move from the
         centre with joint steps of at most the square's half width times |e| + |x|). The
-        squares of one size of all corners in one batch of the clearance bound; Drake's
-        exact clearance for the smallest squares it leaves."""
+        squares of one size of all corners in one batch of the clearance bound's cheap
+        terms; its tightened terms, then Drake's exact clearance, for the smallest squares
+        those leave."""
         bound = self.scene.bound
         pairs = bound.pairs(contact)
         span = np.abs(e) + np.abs(x)  # (C, 6)
@@ -155,11 +161,12 @@ class Sweeper:
             c = cells[:, 0].astype(int)
             Q = v[c] + cells[:, 1:2] * e[c] + cells[:, 2:3] * x[c]
             _, closing = self._closing(half * span[c], pairs)
-            d = np.minimum(bound.gaps(Q, contact, REACH, CORNERS_WITHIN), REACH)
             self.queries += len(Q)
-            left = ~np.all(d > closing, axis=1)
-            if level == CORNER_DEPTH:
-                for i in np.flatnonzero(left):
+            left = ~np.all(bound.gaps(Q, contact) > closing, axis=1)  # the cheap terms
+            if level == CORNER_DEPTH:  # tightened terms, then Drake's exact clearance
+                ask = np.flatnonzero(left)
+                tight = bound.gaps(Q[ask], contact, REACH, CORNERS_WITHIN)
+                for i in ask[~np.all(tight > closing[ask], axis=1)]:
                     if free[c[i]] and not np.all(self._exact_gaps(Q[i], contact, pairs)
                                                  > closing[i]):
                         free[c[i]] = False
