@@ -86,3 +86,35 @@ def test_a_lift_over_flies_by_only_where_dense_sampling_agrees():
         # the trajectory does not stop there
         at = tr.trajectory.starts[k]
         assert np.linalg.norm(tr.trajectory.eval([at])[1]) > 0.0
+
+
+def test_no_point_before_where_a_corner_may_start_is_in_reach(scene):
+    """Where each side says a corner can start (the planner's `_zone_starts`, the verifier's
+    `_out_of_reach`), every point of the move before it is farther than the reach from the
+    via point's TCP (dense sampling, 4,001 a move, of random moves), and it is not far
+    before the first point within 50 mm more than the reach."""
+    from postprocess.verify.moves import _out_of_reach
+
+    rng = np.random.default_rng(3)
+    q_far = rng.uniform(CELL.arm.lower * 0.6, CELL.arm.upper * 0.6, (24, 6))
+    q_via = q_far + rng.normal(0.0, 0.5, (24, 6))
+    reach = np.array([0.016, 0.06, 0.2])
+    planner = pc._zone_starts(scene, sweep_of(scene), q_far, q_via, reach)  # (3, 24)
+    sweeper = Sweeper(scene)
+    tool = sweeper.row[int(scene.bodies.bristles.index())]
+    s = np.linspace(0.0, 1.0, 4001)
+    p = kin.fk_tcp(CELL.arm, (q_far[:, None] + s[None, :, None] * (q_via - q_far)[:, None])
+                   .reshape(-1, 6), CELL.tool.X_FT)[:, :3, 3].reshape(24, len(s), 3)
+    far = np.linalg.norm(p - kin.fk_tcp(CELL.arm, q_via, CELL.tool.X_FT)[:, None, :3, 3], axis=2)
+    checked = 0
+    for r, found_planner in zip(reach, planner):
+        found_verifier = _out_of_reach(CELL, sweeper, tool, q_far, q_via, np.full(24, r))
+        for c in range(24):
+            if far[c, 0] <= r + 0.05:
+                continue  # starts within reach: nothing to tell
+            checked += 1
+            loose = s[np.argmax(far[c] <= r + 0.05)]
+            for found in (found_planner[c], found_verifier[c]):
+                assert np.all(far[c, s < found] > r)
+                assert found >= loose - 1e-12
+    assert checked > 40
