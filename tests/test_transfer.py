@@ -129,6 +129,32 @@ def test_a_blended_chain_matches_ruckig_keeps_its_limits_and_pickles():
     assert tight.blends == (None,) and tight.duration == stop.duration
 
 
+def test_a_blended_chain_is_on_its_edge_from_the_first_instant_after_the_blend():
+    """A lift-over of the held-out 4,250 strokes: the edge after the blend starts exactly
+    where the corner piece ends; the phase that starts it must be the edge's cut phase, not
+    the blend's last (Ruckig reaches its target to a few nanoradians, off the edge)."""
+    w = np.array([[0.8725521811743775, 0.8524985078035439, 0.1720460028948425, 0.0,
+                   0.5462518160965106, -2.584530011530862],
+                  [0.8725521811743775, 0.627524934703247, 0.1674505486143416, 0.0,
+                   0.7758208434773084, -2.584530011530862],
+                  [0.0704676963848958, 0.8617235756513129, -0.13329523290360745, 0.0,
+                   0.8423679840471907, 2.6645220561456364]])
+    speeds = [[4.363323129985824, 1.144619394370324, 0.023380728780346294, 5.585053606381854,
+               1.1680001231506703, 7.3303828583761845],
+              [1.016252208035207, 0.2967329383572159, 0.38104909186107433, 5.585053606381854,
+               0.08431615350385727, 6.650622041726798]]
+    half = np.array([0.05013028029934261, 0.05418355095579067, 0.019604406042616124, 0.0,
+                     0.044513126879898474, 0.3280657542297811])
+    chain = move_chain(w, [LIMITS.with_velocity(np.array(v)) for v in speeds],
+                       [Blend(0.82421875, 0.0625, half)])
+    assert [kind for _, _, kind, _ in chain.pieces] == ["edge", "corner", "edge"]
+    t_join = chain.pieces[2][0]
+    q = chain.eval(np.array([t_join, np.nextafter(t_join, np.inf)]))[0]
+    d = w[2] - w[1]
+    sigma = (q - w[1]) @ d / (d @ d)
+    np.testing.assert_allclose(q, w[1] + sigma[:, None] * d, rtol=0, atol=1e-12)
+
+
 def test_direct_transfer_between_strokes(scene):
     q0, q1 = over_canvas(0.05, 0.05, 0.015, 0.3), over_canvas(0.12, 0.10, 0.015, 1.4)
     tr = plan_transfer(scene, q0, q1)

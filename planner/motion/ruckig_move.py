@@ -272,7 +272,7 @@ def _phase_table(pieces: Sequence, t0: np.ndarray):
         end = np.cumsum(T, axis=1)
         begin = end - T
         tau = np.clip(t_from - begin, 0.0, T)  # into the phase where `from` falls
-        out[0].append(at + np.clip(begin, t_from, t_to) - t_from)
+        out[0].append(at + (np.clip(begin, t_from, t_to) - t_from))  # the cut phase at `at`
         out[1].append(p + tau * (v + tau * (a / 2 + tau * j / 6)))
         out[2].append(v + tau * (a + tau * j / 2))
         out[3].append(a + tau * j)

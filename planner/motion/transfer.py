@@ -63,6 +63,7 @@ from planner.motion.sweep import MAX_STEP, Sweep, check_edge, pair_text, sweep_o
 METHODS = ("direct", "lift-over", "rrt")
 EXIT_HEIGHTS = (0.005, 0.01, 0.02, 0.03, 0.045, 0.06, 0.08, 0.1, 0.15)  # m along the brush
 SAMPLE_RATE = 250.0  # Hz, validation of the timed trajectory
+CAP_OVERSAMPLING, CAP_MARGIN = 8, 1.0 - 1e-4  # a blend's TCP speed check (`_under_cap`)
 _TCP_RATE_SAMPLES = 64  # FK samples per edge to bound the TCP speed
 _TCP_MARGIN = 0.98  # timing aims this far under the TCP speed cap (its FK bound is sampled)
 _ON_EDGE_TOL = 1e-9  # rad
@@ -443,10 +444,13 @@ def _timed(scene: Scene, sweep: Sweep, routes: list[_Route], zoned: dict,
 
 def _under_cap(cell: Cell, chain: MoveChain, k: int, speeds: np.ndarray) -> bool:
     """Whether the chain's blend around via point k keeps the TCP under both edges' speed
-    caps (sampled as `_validate` does)."""
+    caps: sampled CAP_OVERSAMPLING times as often as `_validate` does and held under the cap
+    by CAP_MARGIN, since the blend moves in time when another via point's changes, and
+    `_validate`'s samples fall elsewhere on it."""
     t0, t1 = next((a, b) for a, b, kind, via in chain.pieces if kind == "corner" and via == k)
-    q, qd, _ = chain.eval(np.append(np.arange(t0, t1, 1.0 / SAMPLE_RATE), t1))
-    return bool(_tcp_speed(cell, q, qd).max() <= min(speeds[k - 1], speeds[k]) * (1.0 + 1e-6))
+    q, qd, _ = chain.eval(np.append(np.arange(t0, t1, 1.0 / (CAP_OVERSAMPLING * SAMPLE_RATE)),
+                                    t1))
+    return bool(_tcp_speed(cell, q, qd).max() <= min(speeds[k - 1], speeds[k]) * CAP_MARGIN)
 
 
 def _tcp_speed(cell: Cell, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
