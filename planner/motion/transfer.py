@@ -63,7 +63,7 @@ from planner.motion.sweep import MAX_STEP, Sweep, check_edge, pair_text, sweep_o
 METHODS = ("direct", "lift-over", "rrt")
 EXIT_HEIGHTS = (0.005, 0.01, 0.02, 0.03, 0.045, 0.06, 0.08, 0.1, 0.15)  # m along the brush
 SAMPLE_RATE = 250.0  # Hz, validation of the timed trajectory
-CAP_OVERSAMPLING, CAP_MARGIN = 8, 1.0 - 1e-4  # a blend's TCP speed check (`_under_cap`)
+CAP_OVERSAMPLING, CAP_MARGIN = 4, 1.0 - 1e-4  # a blend's TCP speed check (`_under_cap`)
 _TCP_RATE_SAMPLES = 64  # FK samples per edge to bound the TCP speed
 _TCP_MARGIN = 0.98  # timing aims this far under the TCP speed cap (its FK bound is sampled)
 _ON_EDGE_TOL = 1e-9  # rad
