@@ -158,7 +158,7 @@ def test_moves_checked_half_in_a_second_process_give_the_same_report(cell, scene
     monkeypatch.setattr(replay, "HELPER_MIN_MOVES", 0)
     helped = []
     checked = moves._check_edges
-    monkeypatch.setattr(moves, "_check_edges", lambda *a: helped.append(a[-1]) or checked(*a))
+    monkeypatch.setattr(moves, "_check_edges", lambda *a: helped.append(a[4]) or checked(*a))
     def change(lines):
         _too_deep_and_off_the_canvas(lines)
         return _into_a_cup(cell, lines)

@@ -31,8 +31,8 @@ BENT_ANGLE = 3e-3
 #: Moves the controller interpolates in joint space: straight between their configurations
 JOINT_MOVES = ("MoveJ", "MoveAbsJ")
 #: A corner between joint moves is checked this many times as far out as its zone reaches,
-#: with the TCP's distance sampled at this many points of each move (`_out_of_reach`)
-CORNER_REACH, CORNER_SAMPLES = 2.0, 400
+#: with the TCP's distance sampled at this many points of each move, twice (`_out_of_reach`)
+CORNER_REACH, CORNER_SAMPLES = 2.0, 40
 
 
 @dataclass(frozen=True)
@@ -169,17 +169,20 @@ def _resolve(cell: Cell, events: list[MoveEvent], issues, frames: _Frames) -> di
     return out
 
 
-def _check_edges(cell: Cell, scene, edges: list[_Edge], progress: bool,
-                 helper=None) -> tuple[int, int]:
+def _check_edges(cell: Cell, scene, edges: list[_Edge], progress: bool, helper=None,
+                 meanwhile=lambda: (0, 0)) -> tuple[int, int]:
     """Check the moves in place (their `problem`); the numbers of configurations checked,
-    all and those Drake's exact query answered. With a `planner.motion.pool.scene_helper`,
-    every other move is checked there, at the same time (each move is checked on its own:
-    the verdicts do not depend on who checks it)."""
+    all and those Drake's exact query answered (`meanwhile`'s, run here first, included).
+    With a `planner.motion.pool.scene_helper`, every other move is checked there, at the
+    same time (each move is checked on its own: the verdicts do not depend on who checks
+    it), while `meanwhile` and this process's share run here."""
     if helper is None or len(edges) < 2:
-        return _checked(cell, scene, edges, progress)
+        return tuple(a + b for a, b in zip(meanwhile(), _checked(cell, scene, edges, progress)))
     theirs = edges[1::2]
     future = helper(_edges_checked, [(e.q0, e.q1, e.linear, e.contact) for e in theirs])
-    queries, exact = _checked(cell, scene, edges[0::2], progress)
+    first = meanwhile()
+    queries, exact = (a + b for a, b in zip(first, _checked(cell, scene, edges[0::2],
+                                                             progress)))
     results, (their_queries, their_exact) = future.result()
     for e, (problem, q_path, p_path) in zip(theirs, results):
         e.problem, e.q_path, e.p_path = problem, q_path, p_path
@@ -290,9 +293,8 @@ def check_moves(cell: Cell, scene, runs, issues, progress: bool = True, helper=N
             prev = t.q
         plan.append((run, steps))
     zones = _Converted(rd.as_zonedata)
-    corner_queries = _bent_zones(cell, scene, plan, issues, contact_of, zones)
-    queries = _check_edges(cell, scene, list(edges.values()), progress, helper)  # all, Drake
-    queries = tuple(a + b for a, b in zip(queries, corner_queries))
+    queries = _check_edges(cell, scene, list(edges.values()), progress, helper,  # all, Drake
+                           lambda: _bent_zones(cell, scene, plan, issues, contact_of, zones))
     for run, steps in plan:
         for ev, t, edge in steps:
             if edge is not None and edge.problem and (id(edge), ev.file, ev.line) not in told:
@@ -405,16 +407,21 @@ def _corners_free(cell: Cell, sweeper: Sweeper, corners: list, reaches, contact_
 def _out_of_reach(cell: Cell, sweeper: Sweeper, tool: int, q_far: np.ndarray,
                   q_via: np.ndarray, reach: np.ndarray) -> np.ndarray:
     """(C,) per straight joint move q_far -> q_via, the fraction s before which the TCP is
-    farther than `reach` (m) from where it is at q_via: of CORNER_SAMPLES, the first whose
-    TCP is nearer than the reach plus how far the tool can move to the next sample (the
-    sweeper's chain bound), so none between two samples can be nearer than the reach."""
-    s = np.linspace(0.0, 1.0, CORNER_SAMPLES + 1)
-    Q = q_far[:, None] + s[None, :, None] * (q_via - q_far)[:, None]
-    p = kin.fk_tcp(cell.arm, Q.reshape(-1, 6), cell.tool.X_FT)[:, :3, 3].reshape(*Q.shape[:2], 3)
+    farther than `reach` (m) from where it is at q_via: the first of CORNER_SAMPLES whose TCP
+    is nearer than the reach plus how far the tool can move to the next sample (the
+    sweeper's chain bound), so none between two samples can be nearer than the reach;
+    first along the whole move, then as many again from there to q_via."""
     p_via = kin.fk_tcp(cell.arm, q_via, cell.tool.X_FT)[:, :3, 3]
-    step = sweeper.tool_speed(np.abs(q_via - q_far) / CORNER_SAMPLES, tool)  # (C,)
-    near = np.linalg.norm(p - p_via[:, None], axis=2) <= (reach + step)[:, None]
-    return s[np.argmax(near, axis=1)]
+    start = np.zeros(len(q_via))
+    for _ in range(2):
+        s = start[:, None] + (1.0 - start)[:, None] * np.linspace(0.0, 1.0, CORNER_SAMPLES + 1)
+        Q = q_far[:, None] + s[..., None] * (q_via - q_far)[:, None]
+        p = kin.fk_tcp(cell.arm, Q.reshape(-1, 6), cell.tool.X_FT)[:, :3, 3].reshape(*s.shape, 3)
+        step = sweeper.tool_speed(np.abs(q_via - q_far) * ((1.0 - start) / CORNER_SAMPLES)[:, None],
+                                  tool)
+        near = np.linalg.norm(p - p_via[:, None], axis=2) <= (reach + step)[:, None]
+        start = s[np.arange(len(s)), np.argmax(near, axis=1)]
+    return start
 
 
 def _fresh_moves(cell: Cell, steps, contact_of, zones: _Converted):
