@@ -302,7 +302,7 @@ def test_one_pool_of_a_job_plans_checks_and_verifies(plan, cell, scene, program,
     started, spawn = [], mp.spawned_workers
     monkeypatch.setattr(mp, "spawned_workers", lambda n, *a: started.append(n) or spawn(n, *a))
     helpers, check_edges = [], moves._check_edges
-    monkeypatch.setattr(moves, "_check_edges", lambda *a: helpers.append(a[-1]) or
+    monkeypatch.setattr(moves, "_check_edges", lambda *a: helpers.append(a[4]) or
                         check_edges(*a))
     with motion_pool(plan, cell, scene, JobOptions(workers=2)) as pool:
         shared = plan_motion(plan, cell, scene, progress=False, pool=pool)
