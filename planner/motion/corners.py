@@ -34,7 +34,7 @@ import numpy as np
 from cell import kinematics as kin
 from cell.contact import NO_CONTACT
 from cell.scene import Scene
-from planner.motion.ruckig_move import Blend, MoveChain
+from planner.motion.ruckig_move import Blend
 from planner.motion.sweep import MAX_STEP, Sweep
 
 #: Zones tried, largest first: pzone_tcp and the largest radius of ABB's predefined

@@ -135,7 +135,7 @@ class MoveChain:
         start, p, v, a, j = self._phases
         k = np.empty((6, len(t)), dtype=int)
         for d in range(6):
-            k[d] = np.maximum(np.searchsorted(start[d], t, side="right") - 1, 0)
+            k[d] = np.searchsorted(start[d], t, side="right") - 1
         rows = np.arange(6)[:, None]
         tau = t[None] - start[rows, k]
         p, v, a, j = p[rows, k], v[rows, k], a[rows, k], j[rows, k]
@@ -162,8 +162,8 @@ def move_chain(waypoints: np.ndarray, limits: MoveLimits | Sequence[MoveLimits],
                ) -> MoveChain:
     """Moves through (K, 6) waypoints; one MoveLimits, or one per segment. `blends`: per via
     point (K - 2 of them, or none), a Blend or None. A blend is kept where Ruckig's move
-    between its two states (`_corner`'s limits) stays in
-    its box (Ruckig's exact position extrema) and takes less time than the stop; else the
+    between its two states (`_corner`'s limits) stays in its box (Ruckig's exact position
+    extrema) and takes less time than the stop; else the
     chain stops there (the Blend is then None in `MoveChain.blends`). `segments`: the
     `rest_to_rest_moves` of these waypoints and limits, when already made."""
     waypoints = np.asarray(waypoints, dtype=float)

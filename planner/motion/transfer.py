@@ -488,10 +488,14 @@ def _validate(cell: Cell, chain: MoveChain, limits: MoveLimits, speeds: np.ndarr
                 or sigma[on].max(initial=1.0) > 1 + 1e-9 or back[on[1:]].any()):
             raise RuntimeError(f"transfer trajectory leaves its validated edges "
                                f"(by up to {off[on].max(initial=0.0):.2e} rad)")
-        for c in np.flatnonzero(in_corner):
-            if np.any(np.abs(q[c] - w[k[c]]) > chain.blends[k[c] - 1].half + _ON_EDGE_TOL):
+        c = np.flatnonzero(in_corner)
+        if len(c):
+            half = np.array([b.half for b in chain.blends if b is not None])
+            which = np.cumsum([b is not None for b in chain.blends]) - 1  # via -> row of half
+            out = np.any(np.abs(q[c] - w[k[c]]) > half[which[k[c] - 1]] + _ON_EDGE_TOL, axis=1)
+            if out.any():
                 raise RuntimeError(f"transfer trajectory leaves the certified corner at via "
-                                   f"point {k[c]}")
+                                   f"point {k[c][np.argmax(out)]}")
     dt = np.diff(t)
     inner = (piece[1:] == piece[:-1]) & (dt > 0)
     jerk = np.abs(np.diff(qdd, axis=0)[inner] / dt[inner, None]) if inner.any() else np.zeros(6)
