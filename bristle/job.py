@@ -38,7 +38,7 @@ __all__ = ["JobError", "JobOptions", "JobResult", "Simulation", "check", "load_c
 
 ORDERS = ("input", "greedy", "optimised")
 PICTURE_NICENESS = 10  # plan and simulate: the picture worker below the job (Unix nice)
-CHECK_SPLIT = 100  # strokes from which `check` makes half the tool motions in a worker
+CHECK_PARTS = 4  # parts of `check`'s IK: the worker checks one's collisions as the next is solved
 CONTROLLERS = ("irc5", "omnicore")
 
 
@@ -420,47 +420,64 @@ def simulate(strokes, out=None, cell=None, options: JobOptions = DEFAULTS, scene
 def check(strokes=None, out=None, cell=None, scene=None, map_step: float = 0.005):
     """Can the arm paint every stroke and do every dip, wipe, wash and dry
     (`planner.motion.reach_check.CheckReport`)? strokes None: the cell alone, on a grid of
-    short strokes over the canvas. In `out`, the reach map and the report.
+    short strokes over the canvas. In `out`, the reach map and the report. The collisions
+    are checked in `scene` where given.
 
-    On a machine with a second core, a worker process makes the second half of the tool
-    motions while this one makes the first half and builds its scene, then the reach map
-    and its picture, which need the cell alone, while this one checks the strokes (250
-    strokes here: the motions were 1.0 s of a 3 s check, the map, its picture and
-    matplotlib's import about 1 s)."""
+    For enough strokes (or a picture to draw) and a second core, a worker process builds
+    its scene while this one splits the strokes into passes, then shares the tool motions
+    with it; this process solves the IK a part at a time and the worker checks each part's
+    collisions while this one solves the next (then makes the reach map while the worker
+    loads matplotlib to draw it). So this process never loads Drake (about 0.4 s) or
+    matplotlib."""
+    from cell.scene import build_scene
     from common.atomic import write_text
-    from planner.motion.reach_check import (canvas_strokes, check_motions, check_ops,
-                                            reach_map, tool_motions)
+    from planner.motion import path_ik
+    from planner.motion.planning import stroke_items
+    from planner.motion.pool import (MIN_ITEMS_PER_WORKER, MotionPool, done_future, pool_size,
+                                     usable_cores)
+    from planner.motion.reach_check import (canvas_strokes, check_ops, check_report,
+                                            collision_hits_job, prepare_job, reach_map,
+                                            tool_motions)
     from postprocess.pictures.reach_map import reach_map_png
 
     cell = _cell(cell)
     given = strokes is not None
     strokes = _stroke_set(strokes, cell) if given else canvas_strokes(cell, 0.025)
-    split = len(strokes) >= CHECK_SPLIT
-    with _beside(out is not None or split) as submit:
-        submit(os.getpid)  # a job that does nothing: the worker starts at its first
+    # the reach map's picture is worth a worker by itself (matplotlib and the drawing, ~1 s)
+    items = stroke_items(len(strokes)) + (2 * MIN_ITEMS_PER_WORKER if out is not None else 0)
+    workers = pool_size(min(2, usable_cores()), items)
+    here = scene if scene is not None or workers > 1 else build_scene(cell)
+    with MotionPool(cell, here, None, workers, items) as pool:
         ops = check_ops(strokes, cell)
-        half = len(ops) // 2 if split else len(ops)
-        theirs = submit(tool_motions, cell, ops[half:]) if split else None
-        rmap = submit(reach_map, cell, map_step) if out is not None else None
+        motions = tool_motions(cell, ops, pool=pool)
+        if here is None:
+            pool.submit(prepare_job)  # while this process solves the first part
+        n = len(motions)
+        parts = [part for k in range(CHECK_PARTS)
+                 if (part := motions[n * k // CHECK_PARTS:n * (k + 1) // CHECK_PARTS])]
+        solved, hits = [], []
+        for part, got in zip(parts, path_ik.solve_path_parts(
+                cell, [[m.X_BT for m in part] for part in parts])):
+            qs, cs = [p.q if p.ok else p.q[:0] for p in got], [m.contact for m in part]
+            solved += got
+            hits.append(pool.submit(collision_hits_job, qs, cs) if here is None else
+                        done_future(path_ik.collision_hits(here, qs, cs)))
+        rmap = reach_map(cell, map_step) if out is not None else None
         if out is not None:
-            submit(_load_pyplot)
-        motions = tool_motions(cell, ops[:half])
-        if scene is None:
-            from cell.scene import build_scene
-            scene = build_scene(cell)
-        motions += theirs.result() if split else []  # made while this process built its scene
-        report = check_motions(len(strokes), ops, motions, cell, scene)
+            pool.submit(_plain, _load_pyplot)  # in the worker, after its collision checks
+        solved = path_ik.with_collisions(solved, [h for f in hits for h in f.result()])
+        report = check_report(len(strokes), ops, motions, solved, cell)
         if out is not None:
             out = Path(out)
-            picture = submit(reach_map_png, rmap.result(), out / "reach_map.png",
-                             list(strokes) if given else [], report)
+            picture = pool.submit(_plain, reach_map_png, rmap, out / "reach_map.png",
+                                  list(strokes) if given else [], report)
             write_text(out / "check.txt", str(report) + "\n")
             picture.result()
     return report
 
 
 @contextlib.contextmanager
-def _beside(wanted: bool, niceness: int = 0) -> Iterator[Callable[..., Future]]:
+def _beside(wanted: bool, niceness: int) -> Iterator[Callable[..., Future]]:
     """`submit(fn, *args)` for the job's pictures, drawn beside its own work: where wanted
     and a second core is usable, in a spawned worker (`niceness` below this process: a
     worker whose pictures nobody waits for draws in the time the job leaves a core idle);
@@ -488,6 +505,11 @@ def _start_picture_worker(niceness: int) -> None:
     """The worker's priority lowered."""
     if niceness and hasattr(os, "nice"):
         os.nice(niceness)
+
+
+def _plain(state: dict, fn: Callable, *args):
+    """fn(*args) as a `planner.motion.pool.MotionPool` job (which is given the state)."""
+    return fn(*args)
 
 
 def _load_pyplot() -> None:

@@ -127,6 +127,13 @@ class Scene:
                 self._bound = ClearanceBound(self)
         return self._bound
 
+    def prepare(self) -> None:
+        """Build, ahead of the first check, the clearance bound and its pairs under every
+        contact (0.15 s for the default cell; the exact checkers, 35 ms each, are built
+        where the bound cannot prove a configuration free)."""
+        for contact in self.contacts:
+            self.bound.pairs(contact)
+
     def free_mask(self, Q: np.ndarray, contact: Contact = NO_CONTACT) -> np.ndarray:
         """(N, 6) configurations -> (N,) bool, True where collision-free: proven by the
         clearance bound, else by Drake's exact check (its checker built only then)."""
@@ -189,6 +196,12 @@ def _q(q: np.ndarray) -> np.ndarray:
     if q.shape != (6,):
         raise ValueError(f"a configuration has 6 joint angles, got shape {q.shape}")
     return q
+
+
+def load_drake() -> None:
+    """Import what `build_scene` needs of Drake (about 0.35 s), so that a worker which will
+    build a scene can do it while it waits for its work."""
+    import pydrake.planning  # noqa: F401  (it loads the geometry, multibody and math modules)
 
 
 def build_scene(cell: Cell, meshcat=None, arm_parts: dict | None = None) -> Scene:

@@ -8,7 +8,6 @@ clear of the boundary either way, so the check is compared with a reference it d
 
 from __future__ import annotations
 
-import contextlib
 from dataclasses import replace
 
 import numpy as np
@@ -157,32 +156,38 @@ def test_the_reach_map_drawn_in_a_worker_is_the_one_drawn_here(tmp_path, strokes
     assert picture("worker") == picture("here")
 
 
+@pytest.mark.parametrize("own_scene", [False, True])
 def test_the_job_check_split_with_its_worker_gives_the_serial_report(big_cell, strokes,
-                                                                     monkeypatch, tmp_path):
-    """`bristle.check` makes the second half of the tool motions in its worker (forced on
-    these few strokes): the same failures, at the same strokes and points, as one pass."""
+                                                                     monkeypatch, tmp_path,
+                                                                     own_scene):
+    """`bristle.check` shares the tool motions with its worker (forced on these few
+    strokes) and, without a scene of its own, has the worker check the collisions of each
+    part of the IK: the same failures, at the same strokes and points, as one pass. A bar
+    over the first cup makes its dip and wipe collide."""
     import bristle.job as job
     from cell.scene import build_scene
     from planner.motion import pool
 
     if pool.usable_cores() < 2:
         pytest.skip("one usable core: no worker")
+    X = np.eye(4)
+    X[:3, 3] = big_cell.paint_cups[0].p_BO + [0.0, 0.0, 0.06]
+    bar = replace(big_cell.obstacles[0], name="bar", X_BO=X, size=np.full(3, 0.01))
+    big_cell = replace(big_cell, obstacles=big_cell.obstacles + (bar,))
     scene = build_scene(big_cell)
-    monkeypatch.setattr(job, "CHECK_SPLIT", 1)
-    given, beside = [], job._beside
-
-    @contextlib.contextmanager
-    def watched(*args, **kwargs):  # what the worker is given: (function, its arguments)
-        with beside(*args, **kwargs) as submit:
-            yield lambda fn, *a: given.append((fn.__name__, a)) or submit(fn, *a)
-
-    monkeypatch.setattr(job, "_beside", watched)
-    split = job.check(strokes, tmp_path, big_cell, scene)
-    ops = check_ops(strokes, big_cell)
-    (theirs,) = [a[1] for fn, a in given if fn == "tool_motions"]
-    assert theirs == ops[len(ops) // 2:]  # the second half went to the worker
+    monkeypatch.setattr(pool, "MIN_ITEMS_PER_WORKER", 1)
+    sent, starts = [], []
+    submit, init = pool.MotionPool.submit, pool.MotionPool.__init__
+    monkeypatch.setattr(pool.MotionPool, "submit",
+                        lambda self, fn, *a: sent.append(fn.__name__) or submit(self, fn, *a))
+    monkeypatch.setattr(pool.MotionPool, "__init__", lambda self, *a: init(self, *a) or
+                        starts.append(self.workers))
+    split = job.check(strokes, tmp_path, big_cell, scene if own_scene else None)
+    assert starts == [2]
+    assert sent.count("collision_hits_job") == (0 if own_scene else job.CHECK_PARTS)
     serial = check_strokes(strokes, big_cell, scene)
     assert split.failed_strokes == [1, 3, 5]
+    assert str(split).count("collision (bristles with obstacle:bar)") == 2
     assert str(split) == str(serial)
     assert [(f.stroke, f.point, f.p) for f in split.failures] == \
         [(f.stroke, f.point, f.p) for f in serial.failures]

@@ -162,3 +162,41 @@ def test_collision_samples_are_never_farther_apart_than_the_step():
         assert np.abs(q[b] - q[a]).max() <= path_ik.COLLISION_STEP + step[b - 1] + 1e-12
     slow = step < 0.0005  # a tenth of the motion: most of these samples are skipped
     assert np.isin(np.flatnonzero(slow) + 1, keep).mean() < 0.5
+
+
+def test_solving_in_parts_is_solving_at_once(cell, solved):
+    """`solve_path_parts` carries the branch and joint 6 across parts: any split gives the
+    same samples, branches and failures as one call (`bristle check` solves in parts)."""
+    motions, whole = solved
+    paths = [m.X_BT for m in motions]
+    for cuts in ([4], [14, 22, 50], [84]):
+        fresh = path_ik.solve_paths(cell, paths[cuts[0]:])  # no continuity: other joint-6 turns
+        assert any(not np.array_equal(a.q, b.q) for a, b in zip(fresh, whole[cuts[0]:]))
+        bounds = [0, *cuts, len(paths)]
+        parts = [paths[a:b] for a, b in zip(bounds[:-1], bounds[1:])]
+        got = [p for part in path_ik.solve_path_parts(cell, parts) for p in part]
+        assert len(got) == len(whole)
+        for a, b in zip(got, whole):
+            assert (a.ok, a.branch, a.flipped) == (b.ok, b.branch, b.flipped)
+            assert np.array_equal(a.q, b.q) and np.array_equal(a.source, b.source)
+
+
+def test_collision_hits_name_the_sample_and_bodies_and_fail_only_those_paths(cell):
+    """`collision_hits` (what `bristle check`'s worker returns) and `with_collisions` give
+    what the in-process check gives: the colliding path failed at its first colliding
+    sample, the free one kept."""
+    from cell.scene import build_scene
+
+    scene = build_scene(cell)
+    top = cell.canvas.X_BC[2, 3]
+    free = tool_down(np.array([[0.45, 0.0, top + 0.05], [0.45, 0.05, top + 0.05]]), 0.0)
+    deep = tool_down(np.array([[0.45, 0.0, top + 0.05], [0.45, 0.0, top - 0.03]]), 0.0)
+    paths = path_ik.solve_paths(cell, [free, deep])
+    hits = path_ik.collision_hits(scene, [p.q for p in paths], [CANVAS, CANVAS])
+    assert hits[0] is None and "brush_holder with canvas" in hits[1][1]
+    assert not scene.free_mask(paths[1].q[hits[1][0]], CANVAS)[0]
+    assert scene.free_mask(paths[1].q[:hits[1][0]], CANVAS).all()  # the first one
+    checked = path_ik.with_collisions(paths, hits)
+    reference = path_ik.solve_paths(cell, [free, deep], scene, [CANVAS, CANVAS])
+    assert checked[0] is paths[0]
+    assert str(checked[1].failure) == str(reference[1].failure)

@@ -24,6 +24,7 @@ check` to list.
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass
 
 import numpy as np
@@ -210,25 +211,35 @@ def solve_paths(cell: Cell, paths: list[np.ndarray], scene=None,
     `q_prev`, `branch_prev`: where the arm is before the first path (continuity of joint 6
     and the branch). With a `cell.scene.Scene`, every sample is checked collision-free with
     the path's contact (`contacts[i]`, default none)."""
-    flip = flip_allowed(cell)
-    dense = _densify([np.asarray(X, dtype=float) for X in paths])
-    ik = _solve(cell, np.concatenate([X for X, _ in dense]))
-    out, start = [], 0
-    q6_prev = None if q_prev is None else float(q_prev[5])
-    for i, (X, source) in enumerate(dense):
-        rows = slice(start, start + len(X))
-        start = rows.stop
-        choice = _choose(cell, ik, rows, branch_prev, q6_prev, flip)
-        if choice[0] is None:
-            out.append(_fail(X, source, *choice[1:]))
-            continue
-        b, q, flipped = choice
-        out.append(PathIK(q, X @ _FLIP if flipped else X, source, b, flipped))
-        branch_prev, q6_prev = b, float(q[-1, 5])
-    out = _refine(cell, out)
+    (out,) = solve_path_parts(cell, [paths], q_prev, branch_prev)
     if scene is not None:
-        out = _check_collisions(scene, out, contacts or [NO_CONTACT] * len(out))
+        out = check_collisions(scene, out, contacts or [NO_CONTACT] * len(out))
     return out
+
+
+def solve_path_parts(cell: Cell, parts, q_prev: np.ndarray | None = None,
+                     branch_prev: int | None = None) -> Iterator[list[PathIK]]:
+    """`solve_paths` without the collision check of consecutive parts (lists of paths) of
+    one painting order, a part at a time: each path is solved as with all of them at once
+    (the continuity carries over), so a caller can check one part's collisions elsewhere
+    while the next is solved."""
+    flip = flip_allowed(cell)
+    q6_prev = None if q_prev is None else float(q_prev[5])
+    for paths in parts:
+        dense = _densify([np.asarray(X, dtype=float) for X in paths])
+        ik = _solve(cell, np.concatenate([X for X, _ in dense]))
+        out, start = [], 0
+        for X, source in dense:
+            rows = slice(start, start + len(X))
+            start = rows.stop
+            choice = _choose(cell, ik, rows, branch_prev, q6_prev, flip)
+            if choice[0] is None:
+                out.append(_fail(X, source, *choice[1:]))
+                continue
+            b, q, flipped = choice
+            out.append(PathIK(q, X @ _FLIP if flipped else X, source, b, flipped))
+            branch_prev, q6_prev = b, float(q[-1, 5])
+        yield _refine(cell, out)
 
 
 def _nearest_in_branch(ik: kin.IKResult, branch: int, q_ref: np.ndarray) -> np.ndarray:
@@ -308,26 +319,37 @@ def thin_for_collisions(q: np.ndarray, step: float = COLLISION_STEP) -> np.ndarr
     return np.unique(np.concatenate([keep, [len(q) - 1]]))
 
 
-def _check_collisions(scene, paths: list[PathIK], contacts: list[Contact]) -> list[PathIK]:
-    """Check the samples (thinned, `thin_for_collisions`) with each path's contact, one
-    batch per contact."""
-    paths = list(paths)
+def check_collisions(scene, paths: list[PathIK], contacts: list[Contact]) -> list[PathIK]:
+    """The paths, those that collide with their contact (`collision_hits`) failed."""
+    qs = [p.q if p.ok else p.q[:0] for p in paths]
+    return with_collisions(paths, collision_hits(scene, qs, contacts))
+
+
+def collision_hits(scene, qs: list[np.ndarray], contacts: list[Contact]) -> list:
+    """Per path's samples (N_i, 6), None or (sample, what) of the first that collides with
+    the path's contact among those worth a check (`thin_for_collisions`); one batch per
+    contact. Arrays in, a short list out: what `bristle check`'s worker is sent."""
+    hits: list = [None] * len(qs)
     for contact in dict.fromkeys(contacts):
-        idx = [i for i, p in enumerate(paths) if p.ok and contacts[i] == contact]
+        idx = [i for i, q in enumerate(qs) if len(q) and contacts[i] == contact]
         if not idx:
             continue
-        keep = [thin_for_collisions(paths[i].q) for i in idx]
-        free = scene.free_mask(np.concatenate([paths[i].q[k] for i, k in zip(idx, keep)]),
-                               contact)
+        keep = [thin_for_collisions(qs[i]) for i in idx]
+        free = scene.free_mask(np.concatenate([qs[i][k] for i, k in zip(idx, keep)]), contact)
         start = 0
         for i, k in zip(idx, keep):
-            p = paths[i]
             f = free[start:start + len(k)]
             start += len(k)
             if not f.all():
                 m = int(k[np.argmin(f)])
-                pairs = scene.colliding_pairs(p.q[m], contact)
-                what = ", ".join(f"{c.robot_body} with {c.other_body}" for c in pairs[:2])
-                paths[i] = _fail(p.X_BT, p.source, m, "collision",
-                                 f"collision ({what or 'padding'})")
-    return paths
+                pairs = scene.colliding_pairs(qs[i][m], contact)
+                hits[i] = (m, ", ".join(f"{c.robot_body} with {c.other_body}"
+                                        for c in pairs[:2]))
+    return hits
+
+
+def with_collisions(paths: list[PathIK], hits: list) -> list[PathIK]:
+    """The paths, each with a hit (`collision_hits`) failed there."""
+    return [p if hit is None else
+            _fail(p.X_BT, p.source, hit[0], "collision", f"collision ({hit[1] or 'padding'})")
+            for p, hit in zip(paths, hits)]

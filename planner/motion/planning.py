@@ -169,12 +169,13 @@ def _jobs(plan, cell: Cell, spec: prim.PrimitiveSpec, pool, progress: bool) -> l
     keys = list(first)
     batches = [([first[k] for k in keys[i:i + MOTION_BATCH]], spec)
                for i in range(0, len(keys), MOTION_BATCH)]
-    made = pool.map(_tool_motions, batches, "tool paths", progress, unit="batch")
+    made = pool.map(tool_motion_batch, batches, "tool paths", progress, unit="batch")
     motions = dict(zip(keys, itertools.chain.from_iterable(made)))
     return [_Job(i, op, motions[key], key) for i, op, key in ops]
 
 
-def _tool_motions(state: dict, ops: list[Operation], spec: prim.PrimitiveSpec) -> list:
+def tool_motion_batch(state: dict, ops: list[Operation], spec: prim.PrimitiveSpec) -> list:
+    """A pool job (`planner.motion.pool.MotionPool`): the operations' tool motions."""
     return [tool_motion(state["cell"], op, spec) for op in ops]
 
 

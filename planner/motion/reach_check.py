@@ -19,6 +19,7 @@ the margin to the nearest joint limit (`cell.reach`).
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
+from itertools import chain
 
 import numpy as np
 
@@ -28,13 +29,15 @@ from cell.contact import CANVAS
 from cell.layout import Cell
 from common.errors import Diagnostic
 from planner.motion import path_ik, primitives as prim
-from planner.motion.planning import operation_problem, place_of, tool_motion
+from planner.motion.planning import (operation_problem, place_of, tool_motion,
+                                     tool_motion_batch)
 from planner.ordering.operations import Operation, Paint, describe, primitive_ops
 from planner.strokes.passes import split_into_passes
 from planner.strokes.stroke import POLYLINE, Stroke
 
 SEARCH_STEP = 0.01  # m between the canvas / cup offsets tried
 SEARCH_RADIUS = 0.2  # m, the largest offset tried
+MOTION_BATCH = 8  # operations to a pool call (`tool_motions`)
 _POINTS_PER_STROKE = 4  # stroke points kept per stroke in the offset search (plus failures)
 
 
@@ -89,8 +92,10 @@ def check_strokes(strokes, cell: Cell, scene=None, suggest: bool = True,
                   spec: prim.PrimitiveSpec = prim.DEFAULT_SPEC) -> CheckReport:
     """Check every stroke and primitive (see the module notes); scene None: no collisions."""
     ops = check_ops(strokes, cell)
-    return check_motions(len(strokes), ops, tool_motions(cell, ops, spec), cell, scene,
-                         suggest)
+    motions = tool_motions(cell, ops, spec)
+    solved = path_ik.solve_paths(cell, [m.X_BT for m in motions], scene,
+                                 [m.contact for m in motions])
+    return check_report(len(strokes), ops, motions, solved, cell, suggest)
 
 
 def check_ops(strokes, cell: Cell) -> list[Operation]:
@@ -100,19 +105,31 @@ def check_ops(strokes, cell: Cell) -> list[Operation]:
             for part in split_into_passes(s, cell.tool.brush)] + primitive_ops(cell)
 
 
-def tool_motions(cell: Cell, ops: list[Operation],
-                 spec: prim.PrimitiveSpec = prim.DEFAULT_SPEC) -> list:
-    """The operations' tool motions (`planner.motion.planning.tool_motion`); pure geometry,
-    so `bristle check` makes part of them in its picture worker while it builds its scene."""
-    return [tool_motion(cell, op, spec) for op in ops]
+def tool_motions(cell: Cell, ops: list[Operation], spec: prim.PrimitiveSpec = prim.DEFAULT_SPEC,
+                 pool=None) -> list:
+    """The operations' tool motions (`planner.motion.planning.tool_motion`), in `pool` (a
+    `planner.motion.pool.MotionPool`) where given."""
+    if pool is None:
+        return [tool_motion(cell, op, spec) for op in ops]
+    batches = [(ops[i:i + MOTION_BATCH], spec) for i in range(0, len(ops), MOTION_BATCH)]
+    return list(chain.from_iterable(pool.map(tool_motion_batch, batches, "tool paths", False,
+                                             unit="batch")))
 
 
-def check_motions(n_strokes: int, ops: list[Operation], motions: list, cell: Cell, scene=None,
-                  suggest: bool = True) -> CheckReport:
-    """`check_strokes` of operations and their tool motions (`check_ops`, `tool_motions`)."""
-    solved = path_ik.solve_paths(cell, [m.X_BT for m in motions], scene,
-                                 [m.contact for m in motions])
-    X_CB = np.linalg.inv(cell.canvas.X_BC)
+def prepare_job(state: dict) -> None:
+    """A pool job: the worker's scene prepared for checks (`cell.scene.Scene.prepare`)."""
+    state["scene"].prepare()
+
+
+def collision_hits_job(state: dict, qs: list[np.ndarray], contacts: list) -> list:
+    """A pool job: `path_ik.collision_hits` in the worker's scene."""
+    return path_ik.collision_hits(state["scene"], qs, contacts)
+
+
+def check_report(n_strokes: int, ops: list[Operation], motions: list, solved: list,
+                 cell: Cell, suggest: bool = True) -> CheckReport:
+    """`check_strokes`'s report of operations (`check_ops`), their tool motions
+    (`tool_motions`) and the IK along them (`path_ik.solve_paths`)."""
     failures = []
     for op, r in zip(ops, solved):
         if r.ok:
