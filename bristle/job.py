@@ -462,9 +462,9 @@ def check(strokes=None, out=None, cell=None, scene=None, map_step: float = 0.005
             solved += got
             hits.append(pool.submit(collision_hits_job, qs, cs) if here is None else
                         done_future(path_ik.collision_hits(here, qs, cs)))
-        rmap = reach_map(cell, map_step) if out is not None else None
         if out is not None:
             pool.submit(_plain, _load_pyplot)  # in the worker, after its collision checks
+        rmap = reach_map(cell, map_step) if out is not None else None
         solved = path_ik.with_collisions(solved, [h for f in hits for h in f.result()])
         report = check_report(len(strokes), ops, motions, solved, cell)
         if out is not None:
