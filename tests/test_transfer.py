@@ -129,6 +129,36 @@ def test_a_blended_chain_matches_ruckig_keeps_its_limits_and_pickles():
     assert tight.blends == (None,) and tight.duration == stop.duration
 
 
+def test_a_blend_that_leaves_from_its_box_edge_is_kept(monkeypatch):
+    """A lift-over of the portrait's: joints 1 and 6 move on the edge out only, so the
+    blend's farthest point in them is where it leaves the edge in, on its box's edge
+    (|e| + |x| as `corners` gives it), which the arithmetic put 1e-16 rad outside: 746 such
+    blends were refused on the README job. Kept, inside the box to 1e-9 rad."""
+    import planner.motion.ruckig_move as rm
+
+    w = np.array([[1.2392569284441919, 0.8524503825386192, 0.17213927569683518, 0.0,
+                   0.5462066685594422, 0.6987633650719802],
+                  [1.2392569284441919, 0.6274668524246376, 0.16754384629568309, 0.0,
+                   0.7757856280745759, 0.6987633650719802],
+                  [-0.01480148072694698, 0.5175488720484358, 0.4441434298961817, 0.0,
+                   0.6091040248502795, 2.0419545557273686]])
+    speeds = [[4.363323129985824, 1.1446697319051797, 0.023380595628226628, 5.585053606381854,
+               1.1680503275334064, 7.3303828583761845],
+              [1.160844079737386, 0.10174776218018332, 0.2560398995232499, 5.585053606381854,
+               0.15429213734306618, 1.2433516096417583]]
+    limits = [LIMITS.with_velocity(np.array(v)) for v in speeds]
+    s_in, s_out = 0.34375, 0.125
+    half = np.abs(w[0] + s_in * (w[1] - w[0]) - w[1]) + np.abs(s_out * (w[2] - w[1]))
+    chain = move_chain(w, limits, [Blend(s_in, s_out, half)])
+    assert chain.blends[0] is not None
+    assert chain.duration < move_chain(w, limits).duration - 0.05
+    t0, t1 = chain.pieces[1][:2]
+    q = chain.eval(np.linspace(t0, t1, 2001))[0]
+    assert np.all(np.abs(q - w[1]) <= half + 1e-9)
+    monkeypatch.setattr(rm, "BOX_ROUNDING", 0.0)
+    assert move_chain(w, limits, [Blend(s_in, s_out, half)]).blends[0] is None
+
+
 def test_a_blended_chain_is_on_its_edge_from_the_first_instant_after_the_blend():
     """A lift-over of the held-out 4,250 strokes: the edge after the blend starts exactly
     where the corner piece ends; the phase that starts it must be the edge's cut phase, not

@@ -80,6 +80,12 @@ def rest_to_rest(q0: np.ndarray, q1: np.ndarray, limits: MoveLimits):
     return trajectory
 
 
+#: rad: a blend's farthest point is often where it leaves or joins an edge, at the box's
+#: edge, which the arithmetic puts up to some 1e-16 rad outside (`transfer`'s own check of
+#: the samples allows 1e-9 too)
+BOX_ROUNDING = 1e-9
+
+
 @dataclass(frozen=True)
 class Blend:
     """A fly-by at a via point: the chain leaves the edge in at fraction s_in of it and
@@ -236,7 +242,7 @@ def _corner(v: np.ndarray, into, out_of, lim_in: MoveLimits, lim_out: MoveLimits
     if any(prof.brake.duration > 0.0 or prof.accel.duration > 0.0 for prof in move.profiles[0]):
         return None
     reach = np.array([max(v[d] - b.min, b.max - v[d]) for d, b in enumerate(move.position_extrema)])
-    return (move, t_in, t_out) if np.all(reach <= blend.half) else None
+    return (move, t_in, t_out) if np.all(reach <= blend.half + BOX_ROUNDING) else None
 
 
 def _time_at(move, s: float) -> float:

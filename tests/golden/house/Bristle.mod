@@ -4,13 +4,13 @@ MODULE Bristle
   ! Stroke file sha256: 753b58543e4bcabca9c9ca296fb5c0350877fe78304b8412c53d059031e3f9eb
   ! Cell: paper cell: IRB 120, horizontal canvas, 5 greys (<default cell>)
   ! Counts: 21 strokes, 13 dips, 13 wipes, 5 washes, 5 dries, 1568 moves
-  ! Predicted cycle time (planner): 161.9 s (2.7 min)
+  ! Predicted cycle time (planner): 159.7 s (2.7 min)
   ! Controller: IRC5 (RobotWare 6); robot base in the world (set in the controller): [[0.000,0.000,0.000],[1.00000000,0.00000000,0.00000000,0.00000000]]
   ! bristle version: 0.1.0
   ! the brush (flat12: TCP at the bristle tip, z out of the brush) and the canvas (origin at a corner, z out of the surface)
   PERS tooldata tBrush := [TRUE,[[0.000,0.000,110.000],[1.00000000,0.00000000,0.00000000,0.00000000]],[0.120,[0.000,0.000,45.000],[1,0,0,0],0,0,0]];
   PERS wobjdata wCanvas := [FALSE,TRUE,"",[[500.000,-125.000,120.000],[0.70710678,0.00000000,0.00000000,0.70710678]],[[0,0,0],[1,0,0,0]]];
-  CONST speeddata vTravelJoint := [491.0,500.0,5000,1000];
+  CONST speeddata vTravelJoint := [498.0,500.0,5000,1000];
   CONST speeddata vResumeJ := [500.0,500.0,5000,1000];
   CONST speeddata vResumeL := [50.0,500.0,5000,1000];
   CONST speeddata vDip := [500.0,500.0,5000,1000];

@@ -4,7 +4,7 @@ MODULE Bristle
   ! Stroke file sha256: 415164db453818e6fc917f6274a0d377d1f6570b28c970d0e521e266a6aebb26
   ! Cell: paper cell: IRB 120, horizontal canvas, 5 greys (<default cell>)
   ! Counts: 708 strokes, 293 dips, 293 wipes, 49 washes, 49 dries, 22517 moves
-  ! Predicted cycle time (planner): 3085.8 s (51.4 min)
+  ! Predicted cycle time (planner): 3048.1 s (50.8 min)
   ! Controller: IRC5 (RobotWare 6); robot base in the world (set in the controller): [[0.000,0.000,0.000],[1.00000000,0.00000000,0.00000000,0.00000000]]
   ! bristle version: 0.1.0
   ! the brush (flat12: TCP at the bristle tip, z out of the brush) and the canvas (origin at a corner, z out of the surface)
