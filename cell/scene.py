@@ -198,12 +198,6 @@ def _q(q: np.ndarray) -> np.ndarray:
     return q
 
 
-def load_drake() -> None:
-    """Import what `build_scene` needs of Drake (about 0.35 s), so that a worker which will
-    build a scene can do it while it waits for its work."""
-    import pydrake.planning  # noqa: F401  (it loads the geometry, multibody and math modules)
-
-
 def build_scene(cell: Cell, meshcat=None, arm_parts: dict | None = None) -> Scene:
     """Build the diagram and the `none` checker; with a pydrake Meshcat, add a visualizer.
     `arm_parts` replaces the arm's geometry (`scene_geometry.arm_parts()`, the default) to
