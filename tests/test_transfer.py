@@ -132,8 +132,8 @@ def test_a_blended_chain_matches_ruckig_keeps_its_limits_and_pickles():
 def test_a_blend_that_leaves_from_its_box_edge_is_kept(monkeypatch):
     """A lift-over of the portrait's: joints 1 and 6 move on the edge out only, so the
     blend's farthest point in them is where it leaves the edge in, on its box's edge
-    (|e| + |x| as `corners` gives it), which the arithmetic put 1e-16 rad outside: 746 such
-    blends were refused on the README job. Kept, inside the box to 1e-9 rad."""
+    (|e| + |x| as `corners` gives it), which the arithmetic put 1.7e-16 rad outside: 746
+    such blends were refused on the README job. Kept, inside the box to 1e-9 rad."""
     import planner.motion.ruckig_move as rm
 
     w = np.array([[1.2392569284441919, 0.8524503825386192, 0.17213927569683518, 0.0,

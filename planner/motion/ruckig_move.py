@@ -81,8 +81,8 @@ def rest_to_rest(q0: np.ndarray, q1: np.ndarray, limits: MoveLimits):
 
 
 #: rad: a blend's farthest point is often where it leaves or joins an edge, at the box's
-#: edge, which the arithmetic puts up to some 1e-16 rad outside (`transfer`'s own check of
-#: the samples allows 1e-9 too)
+#: edge, which the arithmetic puts up to a few 1e-15 rad outside (`transfer`'s own check
+#: of the samples allows 1e-9 too)
 BOX_ROUNDING = 1e-9
 
 
