@@ -5,7 +5,8 @@ file) in this tree and in a baseline tree (for issue 17: commit 1679fe5, checked
 `git worktree add ../base 1679fe5`), one after the other in the same run, and prints wall
 seconds side by side with what each run reports: the planner's and the verifier's cycle
 times, this tree's two lower bounds on the cycle (`planner.motion.cycle_bound`), the plan file's
-size, the dense check's largest ratio to each limit, and whether it verified. For this
+size, the dense check's largest ratio to each limit, and whether it verified (`check`: the
+median of --check-runs runs in each tree, taking turns). For this
 tree's plans also the cycle of the same plan as a stop-at-every-point program (every
 waypoint a fine point at the paint speed, `bench_motion.inline_program_time`), from the
 plan file the run wrote, re-planned in this process after the timed runs. Last, the profile
@@ -31,6 +32,7 @@ from __future__ import annotations
 import argparse
 import os
 import re
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -117,6 +119,9 @@ def main() -> None:
     parser.add_argument("--simulate-large", action="store_true",
                         help="simulate the --large file too (at 1679fe5 its dense check alone "
                              "takes some 30 minutes)")
+    parser.add_argument("--check-runs", type=int, default=5,
+                        help="runs of check in each tree, taking turns; the table gives the "
+                             "median (one run of it varied 2.2-3.6 s on a 2-core machine)")
     parser.add_argument("--workers", type=int, default=len(os.sched_getaffinity(0)),
                         help="worker processes of plan and simulate (default: usable cores)")
     args = parser.parse_args()
@@ -131,16 +136,18 @@ def main() -> None:
             if not args.skip_simulate and (strokes == files[0] or args.simulate_large):
                 commands.append(("simulate", ["simulate", *workers]))
             for name, command in commands:
-                got = {}
-                for label, tree in trees.items():
-                    out = Path(tmp) / f"{label}-{name}-{strokes.stem}"
-                    out.mkdir()
-                    wall, text = _run(tree, [*command, str(strokes), "--out", str(out)], out)
-                    got[label] = (wall, _figures(text, out))
-                    print(f"  {name} {strokes.name} in {label}: {wall:.1f} s", flush=True)
-                    stages = re.search(r"^time by stage \(s\):\n((?:  .*\n)+)", text, re.M)
-                    if stages and label == "this tree":
-                        profiles.append((f"{name} {strokes.name}", wall, stages.group(1)))
+                got, walls = {}, {label: [] for label in trees}
+                for n in range(args.check_runs if name == "check" else 1):
+                    for label, tree in trees.items():
+                        out = Path(tmp) / (f"{label}-{name}-{strokes.stem}" + f"-{n}" * (n > 0))
+                        out.mkdir()
+                        wall, text = _run(tree, [*command, str(strokes), "--out", str(out)], out)
+                        walls[label].append(wall)
+                        got[label] = (statistics.median(walls[label]), _figures(text, out))
+                        print(f"  {name} {strokes.name} in {label}: {wall:.1f} s", flush=True)
+                        stages = re.search(r"^time by stage \(s\):\n((?:  .*\n)+)", text, re.M)
+                        if stages and label == "this tree":
+                            profiles.append((f"{name} {strokes.name}", wall, stages.group(1)))
                 if name == "plan":
                     got["this tree"][1]["stop every point (s)"] = _stop_every_point(
                         Path(tmp) / f"this tree-plan-{strokes.stem}" / "plan.json", args.workers)

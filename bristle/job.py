@@ -421,7 +421,7 @@ def check(strokes=None, out=None, cell=None, scene=None, map_step: float = 0.005
     """Can the arm paint every stroke and do every dip, wipe, wash and dry
     (`planner.motion.reach_check.CheckReport`)? strokes None: the cell alone, on a grid of
     short strokes over the canvas. In `out`, the reach map and the report. The collisions
-    are checked in `scene` where given.
+    are checked in `scene` where given (here; a worker still builds its own, unused).
 
     For enough strokes (or a picture to draw) and a second core, a worker process builds
     its scene while this one splits the strokes into passes, then shares the tool motions

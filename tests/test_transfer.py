@@ -133,7 +133,7 @@ def test_a_blend_that_leaves_from_its_box_edge_is_kept(monkeypatch):
     """A lift-over of the portrait's: joints 1 and 6 move on the edge out only, so the
     blend's farthest point in them is where it leaves the edge in, on its box's edge
     (|e| + |x| as `corners` gives it), which the arithmetic put 1.7e-16 rad outside: 746
-    such blends were refused on the README job. Kept, inside the box to 1e-9 rad."""
+    such blends were refused on the README job. Kept, inside the box to 1e-12 rad."""
     import planner.motion.ruckig_move as rm
 
     w = np.array([[1.2392569284441919, 0.8524503825386192, 0.17213927569683518, 0.0,
@@ -154,7 +154,7 @@ def test_a_blend_that_leaves_from_its_box_edge_is_kept(monkeypatch):
     assert chain.duration < move_chain(w, limits).duration - 0.05
     t0, t1 = chain.pieces[1][:2]
     q = chain.eval(np.linspace(t0, t1, 2001))[0]
-    assert np.all(np.abs(q - w[1]) <= half + 1e-9)
+    assert np.all(np.abs(q - w[1]) <= half + 1e-12)
     monkeypatch.setattr(rm, "BOX_ROUNDING", 0.0)
     assert move_chain(w, limits, [Blend(s_in, s_out, half)]).blends[0] is None
 

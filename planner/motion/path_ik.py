@@ -209,8 +209,8 @@ def solve_paths(cell: Cell, paths: list[np.ndarray], scene=None,
     """IK along each path of TCP poses (M_i, 4, 4) in the base frame, in painting order.
 
     `q_prev`, `branch_prev`: where the arm is before the first path (continuity of joint 6
-    and the branch). With a `cell.scene.Scene`, every sample is checked collision-free with
-    the path's contact (`contacts[i]`, default none)."""
+    and the branch). With a `cell.scene.Scene`, the samples are checked collision-free with
+    the path's contact (`contacts[i]`, default none), thinned (`thin_for_collisions`)."""
     (out,) = solve_path_parts(cell, [paths], q_prev, branch_prev)
     if scene is not None:
         out = check_collisions(scene, out, contacts or [NO_CONTACT] * len(out))
@@ -352,4 +352,4 @@ def with_collisions(paths: list[PathIK], hits: list) -> list[PathIK]:
     """The paths, each with a hit (`collision_hits`) failed there."""
     return [p if hit is None else
             _fail(p.X_BT, p.source, hit[0], "collision", f"collision ({hit[1] or 'padding'})")
-            for p, hit in zip(paths, hits)]
+            for p, hit in zip(paths, hits, strict=True)]

@@ -81,9 +81,9 @@ def rest_to_rest(q0: np.ndarray, q1: np.ndarray, limits: MoveLimits):
 
 
 #: rad: a blend's farthest point is often where it leaves or joins an edge, at the box's
-#: edge, which the arithmetic puts up to a few 1e-15 rad outside (`transfer`'s own check
-#: of the samples allows 1e-9 too)
-BOX_ROUNDING = 1e-9
+#: edge, which the arithmetic puts up to a few 1e-15 rad outside (well under the 1e-9 that
+#: `transfer`'s check of the samples allows, so a blend kept here passes it)
+BOX_ROUNDING = 1e-12
 
 
 @dataclass(frozen=True)
