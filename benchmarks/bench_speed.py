@@ -5,8 +5,9 @@ file) in this tree and in a baseline tree (for issue 17: commit 1679fe5, checked
 `git worktree add ../base 1679fe5`), one after the other in the same run, and prints wall
 seconds side by side with what each run reports: the planner's and the verifier's cycle
 times, this tree's two lower bounds on the cycle (`planner.motion.cycle_bound`), the plan file's
-size, the dense check's largest ratio to each limit, and whether it verified (`check`: the
-median of --check-runs runs in each tree, taking turns). For this
+size, the dense check's largest ratio to each limit, and whether it verified (`check`, with
+its reach map's picture and without: the median of --check-runs runs in each tree, taking
+turns). For this
 tree's plans also the cycle of the same plan as a stop-at-every-point program (every
 waypoint a fine point at the paint speed, `bench_motion.inline_program_time`), from the
 plan file the run wrote, re-planned in this process after the timed runs. Last, the profile
@@ -131,17 +132,20 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         for strokes in files:
             workers = ["--workers", str(args.workers)]
-            commands = [("plan", ["plan", *workers])] + \
-                ([("check", ["check"])] if strokes == files[0] else [])
+            # (name, command, whether it writes its outputs and pictures to --out)
+            commands = [("plan", ["plan", *workers], True)] + \
+                ([("check", ["check"], True), ("check, no --out", ["check"], False)]
+                 if strokes == files[0] else [])
             if not args.skip_simulate and (strokes == files[0] or args.simulate_large):
-                commands.append(("simulate", ["simulate", *workers]))
-            for name, command in commands:
+                commands.append(("simulate", ["simulate", *workers], True))
+            for name, command, written in commands:
                 got, walls = {}, {label: [] for label in trees}
-                for n in range(args.check_runs if name == "check" else 1):
+                for n in range(args.check_runs if command[0] == "check" else 1):
                     for label, tree in trees.items():
                         out = Path(tmp) / (f"{label}-{name}-{strokes.stem}" + f"-{n}" * (n > 0))
                         out.mkdir()
-                        wall, text = _run(tree, [*command, str(strokes), "--out", str(out)], out)
+                        wall, text = _run(tree, [*command, str(strokes)]
+                                          + ["--out", str(out)] * written, out)
                         walls[label].append(wall)
                         got[label] = (statistics.median(walls[label]), _figures(text, out))
                         print(f"  {name} {strokes.name} in {label}: {wall:.1f} s", flush=True)
