@@ -37,7 +37,6 @@ from planner.strokes.stroke import POLYLINE, Stroke
 
 SEARCH_STEP = 0.01  # m between the canvas / cup offsets tried
 SEARCH_RADIUS = 0.2  # m, the largest offset tried
-MOTION_BATCH = 8  # operations to a pool call (`tool_motions`)
 _POINTS_PER_STROKE = 4  # stroke points kept per stroke in the offset search (plus failures)
 
 
@@ -111,9 +110,8 @@ def tool_motions(cell: Cell, ops: list[Operation], spec: prim.PrimitiveSpec = pr
     `planner.motion.pool.MotionPool`) where given."""
     if pool is None:
         return [tool_motion(cell, op, spec) for op in ops]
-    batches = [(ops[i:i + MOTION_BATCH], spec) for i in range(0, len(ops), MOTION_BATCH)]
-    return list(chain.from_iterable(pool.map(tool_motion_batch, batches, "tool paths", False,
-                                             unit="batch")))
+    made = pool.map(tool_motion_batch, [([op], spec) for op in ops], "tool paths", False)
+    return list(chain.from_iterable(made))
 
 
 def prepare_job(state: dict) -> None:

@@ -490,9 +490,8 @@ def _validate(cell: Cell, chain: MoveChain, limits: MoveLimits, speeds: np.ndarr
                                f"(by up to {off[on].max(initial=0.0):.2e} rad)")
         c = np.flatnonzero(in_corner)
         if len(c):
-            half = np.array([b.half for b in chain.blends if b is not None])
-            which = np.cumsum([b is not None for b in chain.blends]) - 1  # via -> row of half
-            out = np.any(np.abs(q[c] - w[k[c]]) > half[which[k[c] - 1]] + _ON_EDGE_TOL, axis=1)
+            half = np.array([np.zeros(6) if b is None else b.half for b in chain.blends])
+            out = np.any(np.abs(q[c] - w[k[c]]) > half[k[c] - 1] + _ON_EDGE_TOL, axis=1)
             if out.any():
                 raise RuntimeError(f"transfer trajectory leaves the certified corner at via "
                                    f"point {k[c][np.argmax(out)]}")
