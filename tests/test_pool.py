@@ -1,5 +1,6 @@
 """MotionPool.map: this process and a spawned worker share the items, the results come back
-in input order, and a failure is the first failing item's, as in one process."""
+in input order, and a failure is the first failing item's, as in one process. `share`: a
+helper takes parts from the front, this process from the back once its own work is done."""
 
 from __future__ import annotations
 
@@ -44,3 +45,39 @@ def test_the_first_failing_item_is_raised(pool):
         pool.map(_square, [(x,) for x in range(31, 200)], "", False)
     out = pool.map(_square, [(x,) for x in range(31, 36)], "", False)  # the pool still works
     assert [v for v, _ in out] == [x * x for x in range(31, 36)]
+
+
+def _part(state, k, seconds):
+    time.sleep(seconds)
+    return k, os.getpid()
+
+
+def _wait(state, seconds):
+    time.sleep(seconds)
+
+
+def _shared(submit, first, parts=10, seconds=0.02):
+    done = []
+    head, out = mp.share(submit, _part, {}, [(k, seconds) for k in range(parts)], first,
+                         done.append)
+    assert [k for k, _ in out] == list(range(parts)) and sorted(done) == list(range(parts))
+    return head, [pid == os.getpid() for _, pid in out]
+
+
+def test_share_leaves_the_parts_to_the_helper_while_this_process_is_busy(pool):
+    pool.submit(_wait, 0.0).result()  # started
+    head, here = _shared(pool.submit, lambda: time.sleep(1.5) or "first")
+    assert head == "first" and not any(here)
+
+
+def test_share_takes_the_parts_the_helper_has_not_started_from_the_back(pool):
+    busy = pool.submit(_wait, 1.5)  # the helper cannot start a part for 1.5 s
+    _, here = _shared(pool.submit, lambda: None)
+    busy.result()
+    k = here.index(True)
+    assert not here[0] and all(here[k:]) and k <= 2  # a suffix: all but the queued one(s)
+
+
+def test_share_without_a_helper_does_every_part_here():
+    head, here = _shared(None, lambda: 7, parts=4, seconds=0.0)
+    assert head == 7 and all(here)

@@ -104,13 +104,16 @@ def _problems(path, cell, scene, resume=False) -> list[str]:
     return [str(i) for i in report.issues]
 
 
+def _flipped_confdata(lines, routine: str) -> int:
+    """Flip cfx of the routine's first paint target; the 1-based line edited."""
+    i = _line_of(lines, r"vPaint", after=f"PROC {routine}()")
+    lines[i] = re.sub(r"\],\[(-?\d+),(-?\d+),(-?\d+),(\d)\],\[9E9",
+                      lambda m: f"],[{m[1]},{m[2]},{m[3]},{int(m[4]) ^ 1}],[9E9", lines[i], 1)
+    return i + 1
+
+
 def test_changed_confdata_is_rejected_at_its_line(cell, scene, written):
-    def change(lines):
-        i = _line_of(lines, r"vPaint", after="PROC Stroke_1()")
-        lines[i] = re.sub(r"\],\[(-?\d+),(-?\d+),(-?\d+),(\d)\],\[9E9",
-                          lambda m: f"],[{m[1]},{m[2]},{m[3]},{int(m[4]) ^ 1}],[9E9", lines[i], 1)
-        return i + 1
-    n = _edit(written[1], change)
+    n = _edit(written[1], lambda lines: _flipped_confdata(lines, "Stroke_1"))
     problems = _problems(written[0], cell, scene)
     assert any(p.startswith(f"{written[1]}:{n}: MoveL in Stroke_1:") and "configuration" in p
                for p in problems), problems
@@ -145,11 +148,12 @@ def test_target_moved_into_a_cup_is_rejected_at_its_line(cell, scene, written):
                         r"\d+% of the move: bristles hits cup:grey\d0", p) for p in problems), problems
 
 
-def test_moves_checked_half_in_a_second_process_give_the_same_report(cell, scene, written,
-                                                                     monkeypatch):
-    """A scene helper (forced on this small program) checks every other move: the same
-    problems at the same lines (a joint move through a cup, a press too deep, paint off the
-    canvas), counts, times and moves."""
+def test_moves_checked_partly_in_a_second_process_give_the_same_report(cell, scene, written,
+                                                                       monkeypatch):
+    """A scene helper (forced on this small program) resolves and checks parts of the
+    targets and moves (`pool.share`): the same problems at the same lines (a joint move
+    through a cup, a press too deep, paint off the canvas, a confdata that selects another
+    configuration), counts, times and moves."""
     from planner.motion import pool
     from postprocess.verify import moves, replay
 
@@ -161,6 +165,7 @@ def test_moves_checked_half_in_a_second_process_give_the_same_report(cell, scene
     monkeypatch.setattr(moves, "_check_edges", lambda *a: helped.append(a[4]) or checked(*a))
     def change(lines):
         _too_deep_and_off_the_canvas(lines)
+        _flipped_confdata(lines, "Stroke_2")
         return _into_a_cup(cell, lines)
     _edit(written[1], change)
     one = verify_program(written[0], cell, scene, progress=False)
@@ -168,6 +173,7 @@ def test_moves_checked_half_in_a_second_process_give_the_same_report(cell, scene
     assert helped[0] is None and helped[1] is not None  # one pass here, one with a helper
     kinds = " ".join(map(str, one.issues))
     assert "collision" in kinds and "presses" in kinds and "outside" in kinds
+    assert "confdata" in kinds
     assert [str(i) for i in two.issues] == [str(i) for i in one.issues]
     assert (two.queries, two.exact_queries, two.cycle_time) == \
         (one.queries, one.exact_queries, one.cycle_time)

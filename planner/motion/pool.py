@@ -89,6 +89,37 @@ def scene_helper(cell, wanted: bool = True) -> Iterator[Callable | None]:
         yield lambda fn, *args: executor.submit(_call, (fn, args))
 
 
+def share(submit: Callable | None, fn: Callable, state: dict, parts: Sequence[tuple],
+          first: Callable[[], object] = lambda: None,
+          on_done: Callable[[int], None] = lambda k: None) -> tuple[object, list]:
+    """(first(), [fn(state, *part) for part in parts]) with a helper (`submit`: a
+    `scene_helper`'s or `MotionPool.submit`; None: all here). Every part is offered to the
+    helper at once, which takes them from the front; this process runs `first` and then
+    takes parts from the back, each one the helper has not started (its future cancelled),
+    so neither process waits while the other still has parts to do, however uneven the
+    parts or `first`'s share. Each part is done whole in one process or the other, so a
+    part's result does not depend on who did it. `on_done(k)` as part k is done (for a
+    progress bar; the helper's from its result thread)."""
+    if submit is None:
+        head = first()
+        return head, [_done(fn(state, *part), on_done, k) for k, part in enumerate(parts)]
+    futures = [submit(fn, *part) for part in parts]
+    for k, future in enumerate(futures):
+        future.add_done_callback(lambda f, k=k: None if f.cancelled() else on_done(k))
+    head, results = first(), [None] * len(parts)
+    left = len(parts)
+    while left and futures[left - 1].cancel():
+        left -= 1
+        results[left] = _done(fn(state, *parts[left]), on_done, left)
+    results[:left] = [f.result() for f in futures[:left]]
+    return head, results
+
+
+def _done(result, on_done: Callable[[int], None], k: int):
+    on_done(k)
+    return result
+
+
 def _ready(state) -> None:
     """A job that does nothing (see `scene_helper`)."""
 

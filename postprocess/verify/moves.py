@@ -33,6 +33,9 @@ JOINT_MOVES = ("MoveJ", "MoveAbsJ")
 #: A corner between joint moves is checked this many times as far out as its zone reaches,
 #: with the TCP's distance sampled at this many points of each move, twice (`_out_of_reach`)
 CORNER_REACH, CORNER_SAMPLES = 2.0, 40
+#: Parts the moves and the robtargets are cut into where a helper takes some of them
+#: (`_check_edges`, `_resolve`)
+EDGE_PARTS = 16
 
 
 @dataclass(frozen=True)
@@ -114,8 +117,10 @@ def _key(ev: MoveEvent):
     return (ev.instr == "MoveAbsJ", ev.target, ev.wobj)
 
 
-def _resolve(cell: Cell, events: list[MoveEvent], issues, frames: _Frames) -> dict:
-    """key -> _Target for every distinct target of the events."""
+def _resolve(cell: Cell, events: list[MoveEvent], issues, frames: _Frames,
+             helper=None) -> dict:
+    """key -> _Target for every distinct target of the events; with a helper
+    (`_check_edges`), the robtargets' IK is shared with it."""
     X_BW = np.linalg.inv(cell.X_WB)
     out, rob, joint, written = {}, [], [], []
     firsts = {}  # the robtargets, converted in one batch
@@ -161,37 +166,64 @@ def _resolve(cell: Cell, events: list[MoveEvent], issues, frames: _Frames) -> di
         for (k, _), X, cf in zip(joint, kin.fk_tcp(cell.arm, Q, cell.tool.X_FT),
                                  confdata(cell.arm, Q)):
             out[k].X_BT, out[k].cf = X, cf
-    if rob:
+    if rob:  # the IK, in parts shared with the helper
+        from planner.motion.pool import share
+
         X = np.array([out[k].X_BT for k in rob])
         cf = np.array([out[k].cf for k in rob])
-        for k, res in zip(rob, vp.resolve_robtargets(cell, X, cell.tool.X_FT, cf)):
-            out[k].q, out[k].problem = res.q, res.problem
+        size = -(-len(rob) // (EDGE_PARTS if helper is not None else 1))
+        _, parts = share(helper, _robtargets_resolved, {"cell": cell},
+                         [(X[i:i + size], cf[i:i + size]) for i in range(0, len(rob), size)])
+        for k, q, problem in zip(rob, np.concatenate([q for q, _ in parts]),
+                                 (problem for _, problems in parts for problem in problems)):
+            out[k].q, out[k].problem = (None, problem) if problem else (q, None)
     return out
+
+
+def _robtargets_resolved(state: dict, X_BT: np.ndarray, cf: np.ndarray):
+    """`paths.resolve_robtargets` of a part of `_resolve`'s robtargets, here or in its
+    helper: the configurations (N, 6) (NaN where a target fails) and each one's problem or
+    None (two objects to pickle, not N)."""
+    cell = state["cell"]
+    resolved = vp.resolve_robtargets(cell, X_BT, cell.tool.X_FT, cf)
+    q = np.array([np.full(6, np.nan) if r.q is None else r.q for r in resolved]).reshape(-1, 6)
+    return q, [r.problem for r in resolved]
 
 
 def _check_edges(cell: Cell, scene, edges: list[_Edge], progress: bool, helper=None,
                  meanwhile=lambda: (0, 0)) -> tuple[int, int]:
     """Check the moves in place (their `problem`); the numbers of configurations checked,
     all and those Drake's exact query answered (`meanwhile`'s, run here first, included).
-    With a `planner.motion.pool.scene_helper`, every other move is checked there, at the
-    same time (each move is checked on its own: the verdicts do not depend on who checks
-    it), while `meanwhile` and this process's share run here."""
+    With a `planner.motion.pool.scene_helper`, the moves are cut into EDGE_PARTS parts
+    shared with it (`pool.share`: it takes them from the front while this process runs
+    `meanwhile` and then takes them from the back; each move is checked on its own, so the
+    verdicts do not depend on who checks it)."""
+    from tqdm import tqdm
+
+    from planner.motion.pool import share
+
     if helper is None or len(edges) < 2:
         return tuple(a + b for a, b in zip(meanwhile(), _checked(cell, scene, edges, progress)))
-    theirs = edges[1::2]
-    future = helper(_edges_checked, [(e.q0, e.q1, e.linear, e.contact) for e in theirs])
-    first = meanwhile()
-    queries, exact = (a + b for a, b in zip(first, _checked(cell, scene, edges[0::2],
-                                                             progress)))
-    results, (their_queries, their_exact) = future.result()
-    for e, (problem, q_path, p_path) in zip(theirs, results):
-        e.problem, e.q_path, e.p_path = problem, q_path, p_path
-    return queries + their_queries, exact + their_exact
+    size = -(-len(edges) // EDGE_PARTS)
+    parts = [edges[i:i + size] for i in range(0, len(edges), size)]
+    with tqdm(total=len(edges), desc="verify: moves", unit="move", disable=not progress,
+              leave=False) as bar:
+        first, done = share(helper, _edges_checked, {"cell": cell, "scene": scene},
+                            [([(e.q0, e.q1, e.linear, e.contact) for e in part],)
+                             for part in parts], meanwhile,
+                            lambda k: bar.update(len(parts[k])))
+    counts = [first]
+    for part, (results, part_counts) in zip(parts, done):
+        for e, (problem, q_path, p_path) in zip(part, results):
+            e.problem, e.q_path, e.p_path = problem, q_path, p_path
+        counts.append(part_counts)
+    return tuple(int(sum(c)) for c in zip(*counts))
 
 
 def _edges_checked(state: dict, moves: list[tuple]):
-    """In a scene helper: the checks of moves (q0, q1, linear, contact), each (problem,
-    q_path, p_path), and the numbers of configurations checked (`_checked`)."""
+    """The checks of moves (q0, q1, linear, contact), each (problem, q_path, p_path), and
+    the numbers of configurations checked (`_checked`): a part of `_check_edges`, here or
+    in its helper."""
     edges = [_Edge(*move) for move in moves]
     counts = _checked(state["cell"], state["scene"], edges, False)
     return [(e.problem, e.q_path, e.p_path) for e in edges], counts
@@ -264,7 +296,7 @@ def check_moves(cell: Cell, scene, runs, issues, progress: bool = True, helper=N
     contact_of = RoutineRules(cell).contact
 
     events = [ev for run in runs for ev in run.items if isinstance(ev, MoveEvent)]
-    targets = _resolve(cell, events, issues, frames)
+    targets = _resolve(cell, events, issues, frames, helper)
     edges: dict = {}
     told = set()  # (target or move, file, line) already reported: once, for the first run
     plan = []  # per run: [(event, target, edge or None)]
