@@ -18,6 +18,7 @@ from cell.confdata import confdata
 from planner.motion.planning import ZONE, MotionError, plan_motion
 from planner.motion.program import Phase, Program, TimedOp
 from planner.motion.program_check import check_program
+from planner.motion.timing import sample_trajectories
 from planner.motion.tool_motion import SPEED_STEP
 from planner.ordering.operations import Dip, Dry, Paint, Travel, Wash, Wipe
 from planner.ordering.plan import Plan
@@ -74,6 +75,12 @@ def test_timeline_is_contiguous_and_follows_the_plan(program, plan):
     segs = program.segments
     assert segs[0].t0 == 0.0
     assert all(b.t0 == pytest.approx(a.t1, abs=1e-12) for a, b in zip(segs[:-1], segs[1:]))
+    # ... and in space: each transfer runs from where the motion before it ends to where the
+    # one after it starts (planned from their IK samples, beside their timing)
+    ends = sample_trajectories([s.trajectory for s in segs for _ in (0, 1)],
+                               [np.array([t]) for s in segs for t in (0.0, s.duration)])
+    q0, q1 = np.array([x[0][0] for x in ends[0::2]]), np.array([x[0][0] for x in ends[1::2]])
+    assert np.abs(q0[1:] - q1[:-1]).max() < 1e-12
     assert sum(program.breakdown().values()) == pytest.approx(program.cycle_time)
     chart = Timeline.of(program)  # what the cycle-time chart draws, in the picture worker
     assert chart.cycle_time == program.cycle_time

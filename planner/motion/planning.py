@@ -252,6 +252,13 @@ def _timed_batch(state: dict, batch: list[tuple[_Job, path_ik.PathIK]]) -> list[
     return [_segments(job, ik, t) for (job, ik), t in zip(batch, timed)]
 
 
+def _motion_batch(state: dict, fn, batch: list) -> list:
+    """A pool job of the motion stage: `_timed_batch` or `_planned_transfers` of a batch
+    (both in one map, so the transfers, which need only the motions' ends, do not wait for
+    the last timing)."""
+    return fn(state, batch)
+
+
 def _planned_transfers(state: dict, pairs: list) -> list:
     """The transfers of a batch of (q_a, q_b): the default planner's `plan_transfers`
     (their fly-by corners certified together), another `transfer` callable one by one."""
@@ -344,18 +351,19 @@ def _timed_program(plan, cell: Cell, scene, pool, spec: prim.PrimitiveSpec,
     q_home = solved[0].q[0]
     clock.append(time.perf_counter())
     items = [(unique[k], ik[k]) for k in keys]
-    batches = [(items[i:i + TIMING_BATCH],) for i in range(0, len(items), TIMING_BATCH)]
-    cache = dict(zip(keys, itertools.chain.from_iterable(
-        pool.map(_timed_batch, batches, "timing", progress, unit="batch"))))
+    ends = {k: (ik[k].q[0], ik[k].q[-1]) for k in keys} | {(ChangeCanvas,): (q_home, q_home)}
+    moves = _moves(jobs, ends, q_home)
+    pairs = [(q_a, q_b) for _, q_a, q_b in moves]
+    timing_batches = [(_timed_batch, items[i:i + TIMING_BATCH])
+                      for i in range(0, len(items), TIMING_BATCH)]
+    done = pool.map(_motion_batch, timing_batches + [
+        (_planned_transfers, pairs[i:i + TRANSFER_BATCH])
+        for i in range(0, len(pairs), TRANSFER_BATCH)],
+        "timing and transfers", progress, unit="batch", most=32 // TRANSFER_BATCH)
+    cache = dict(zip(keys, itertools.chain.from_iterable(done[:len(timing_batches)])))
     cache[(ChangeCanvas,)] = [Segment(Phase.CANVAS_CHANGE, 0.0, timing.Hold(q_home, 0.0), (),
                                       NO_CONTACT)]
-    clock.append(time.perf_counter())
-    moves = _moves(jobs, cache, q_home)
-    pairs = [(q_a, q_b) for _, q_a, q_b in moves]
-    planned = list(itertools.chain.from_iterable(pool.map(
-        _planned_transfers, [(pairs[i:i + TRANSFER_BATCH],)
-                             for i in range(0, len(pairs), TRANSFER_BATCH)],
-        "transfers", progress, unit="batch", most=32 // TRANSFER_BATCH)))
+    planned = list(itertools.chain.from_iterable(done[len(timing_batches):]))
     clock.append(time.perf_counter())
     into = {j: tr for (j, _, _), tr in zip(moves, planned)}
     ops: list[TimedOp] = []
@@ -370,10 +378,10 @@ def _timed_program(plan, cell: Cell, scene, pool, spec: prim.PrimitiveSpec,
             t = ops[-1].t1
     methods = Counter(timed.method for timed in ops if isinstance(timed.op, Travel))
     clock.append(time.perf_counter())
-    ik_s, timing_s, transfer_s, assembly_s = np.diff(clock)
+    ik_s, timed_s, assembly_s = np.diff(clock)
     stages = (("tool paths and IK", float(ik_s)),
-              (f"timing ({len(keys)} paths)", float(timing_s)),
-              (f"transfers ({len(planned)})", float(transfer_s)), ("assembly", float(assembly_s)))
+              (f"timing ({len(keys)} paths) and transfers ({len(planned)})", float(timed_s)),
+              ("assembly", float(assembly_s)))
     notes = (f"transfers: {', '.join(f'{n} {m}' for m, n in sorted(methods.items()))}",
              f"transfer planning: {sum(tr.plan_time for tr in planned):.1f} s "
              f"in {len(planned)} transfers, {pool.workers} worker(s)",
@@ -398,15 +406,11 @@ def _scale_replays(cell: Cell, unique: dict, ik: dict) -> dict[tuple, float]:
     return out
 
 
-def _moves(jobs: list[_Job], cache: dict, q_home: np.ndarray) -> list[tuple]:
+def _moves(jobs: list[_Job], ends: dict, q_home: np.ndarray) -> list[tuple]:
     """The transfers the program needs: (job index it leads into, or len(jobs) for the way
-    home; q_a; q_b). None where a motion starts where the last one ended (a wipe after its
-    dip)."""
-    keys = list(dict.fromkeys(job.key for job in jobs))  # each motion's ends, found once
-    trajectories = [seg.trajectory for k in keys for seg in (cache[k][0], cache[k][-1])]
-    times = [np.array([t]) for k in keys for t in (0.0, cache[k][-1].duration)]
-    q = [sampled[0][0] for sampled in timing.sample_trajectories(trajectories, times)]
-    ends = {k: (q[2 * i], q[2 * i + 1]) for i, k in enumerate(keys)}
+    home; q_a; q_b). `ends`: per motion key, its first and last IK sample, where its timed
+    trajectory starts and ends (its spline passes through them; a canvas change: home).
+    None where a motion starts where the last one ended (a wipe after its dip)."""
     moves, q = [], q_home
     for j, job in enumerate(jobs):
         q_start, q_end = ends[job.key]
