@@ -436,8 +436,7 @@ def check(strokes=None, out=None, cell=None, scene=None, map_step: float = 0.005
     from planner.motion.pool import (MIN_ITEMS_PER_WORKER, MotionPool, done_future, pool_size,
                                      usable_cores)
     from planner.motion.reach_check import (canvas_strokes, check_ops, check_report,
-                                            collision_hits_job, prepare_job, reach_map,
-                                            tool_motions)
+                                            prepare_job, reach_map, tool_motions)
     from postprocess.pictures.reach_map import reach_map_png
 
     cell = _cell(cell)
@@ -452,16 +451,10 @@ def check(strokes=None, out=None, cell=None, scene=None, map_step: float = 0.005
         motions = tool_motions(cell, ops, pool=pool)
         if here is None:
             pool.submit(prepare_job)  # while this process solves the first part
-        n = len(motions)
-        parts = [part for k in range(CHECK_PARTS)
-                 if (part := motions[n * k // CHECK_PARTS:n * (k + 1) // CHECK_PARTS])]
-        solved, hits = [], []
-        for part, got in zip(parts, path_ik.solve_path_parts(
-                cell, [[m.X_BT for m in part] for part in parts])):
-            qs, cs = [p.q if p.ok else p.q[:0] for p in got], [m.contact for m in part]
-            solved += got
-            hits.append(pool.submit(collision_hits_job, qs, cs) if here is None else
-                        done_future(path_ik.collision_hits(here, qs, cs)))
+        solved, hits = path_ik.solve_paths_beside(
+            cell, [m.X_BT for m in motions], [m.contact for m in motions],
+            pool.submit if here is None else lambda fn, *a: done_future(fn({"scene": here}, *a)),
+            CHECK_PARTS)
         if out is not None:
             pool.submit(_plain, _load_pyplot)  # in the worker, after its collision checks
         rmap = reach_map(cell, map_step) if out is not None else None

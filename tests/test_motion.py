@@ -273,6 +273,31 @@ def test_simulate_cli_writes_the_chart_the_check_and_the_animation(tmp_path, cap
     assert len(html) > 1_000_000  # the viewer and the recording are inlined
 
 
+@pytest.mark.parametrize("workers", [1, 2])
+def test_colliding_primitives_stop_the_planner_named_from_the_worker_too(cell, strokes,
+                                                                         monkeypatch, workers):
+    """The IK's collision checks, done in a worker a part at a time when there is one
+    (forced on this small plan), find what one process finds: a bar over the grey10 cup
+    makes its dip and wipe collide, and nothing else."""
+    from cell.scene import build_scene
+    from planner.motion import pool as motion_pool
+
+    monkeypatch.setattr(motion_pool, "MIN_ITEMS_PER_WORKER", 1)
+    cup = next(c for c in cell.paint_cups if c.name == "grey10")
+    X = np.eye(4)
+    X[:3, 3] = cup.p_BO + [0.0, 0.0, 0.06]
+    bar = replace(cell.obstacles[0], name="bar", X_BO=X, size=np.full(3, 0.01))
+    barred = replace(cell, obstacles=cell.obstacles + (bar,))
+    stroke = strokes[-1]
+    plan = hand_made((Dip("grey30", 0.1), _paint(stroke), Dip("grey10", 0.1), Wipe("grey10"),
+                      _paint(stroke)))
+    with pytest.raises(MotionError) as err:
+        plan_motion(plan, barred, build_scene(barred), progress=False, workers=workers,
+                    transfer=straight_transfer)
+    assert [(f.what, f.kind) for f in err.value.failures] == \
+        [("dip in grey10", "collision"), ("wipe on grey10", "collision")]
+
+
 def test_worker_processes_plan_the_same_program(plan, cell, scene, program, monkeypatch):
     """Two worker processes (forced on this small plan) give the serial program exactly:
     every segment's timing, trajectory samples and targets."""

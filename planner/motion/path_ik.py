@@ -217,6 +217,31 @@ def solve_paths(cell: Cell, paths: list[np.ndarray], scene=None,
     return out
 
 
+def solve_paths_beside(cell: Cell, paths: list[np.ndarray], contacts: list[Contact],
+                       submit, parts: int) -> tuple[list[PathIK], list]:
+    """`solve_paths` with the collision checks elsewhere: the IK here in `parts` parts (in
+    order, the continuity carried over), and each part's `collision_hits_job` sent to
+    `submit` (`MotionPool.submit`: a worker with its own scene) as soon as it is solved, so
+    the worker checks one part while this process solves the next. The paths without their
+    collisions, and a future per part of its hits: `with_collisions(paths, [hit for f in
+    futures for hit in f.result()])` is what `solve_paths` gives (each path's hits depend on
+    its own samples alone)."""
+    n = len(paths)
+    cuts = [(n * k // parts, n * (k + 1) // parts) for k in range(parts)]
+    cuts = [(a, b) for a, b in cuts if b > a]
+    solved, futures = [], []
+    for (a, b), got in zip(cuts, solve_path_parts(cell, [paths[a:b] for a, b in cuts])):
+        solved += got
+        futures.append(submit(collision_hits_job, [p.q if p.ok else p.q[:0] for p in got],
+                              contacts[a:b]))
+    return solved, futures
+
+
+def collision_hits_job(state: dict, qs: list[np.ndarray], contacts: list) -> list:
+    """A pool job (`planner.motion.pool`): `collision_hits` in the worker's scene."""
+    return collision_hits(state["scene"], qs, contacts)
+
+
 def solve_path_parts(cell: Cell, parts, q_prev: np.ndarray | None = None,
                      branch_prev: int | None = None) -> Iterator[list[PathIK]]:
     """`solve_paths` without the collision check of consecutive parts (lists of paths) of

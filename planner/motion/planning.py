@@ -7,8 +7,9 @@
    replayed or hand-painted motion its recorded poses (`planner.motion.replay_motion`), a
    dip, wipe, wash or dry its primitive (`planner.motion.primitives`, planned once per cup
    and reused: they are the same motion each time); a canvas change is a stop at home;
-2. IK along all of them in one batch (`planner.motion.path_ik`), every sample
-   collision-checked with its operation's contact; any failure stops here with the list
+2. IK along all of them, IK_PARTS parts in turn (`planner.motion.path_ik`), every sample
+   collision-checked with its operation's contact (in a worker, a part while the next is
+   solved); any failure stops here with the list
    (operation, stroke, point, reason); a timed recorded motion's speed profile is then
    scaled by its s (`replay_motion.time_scale`, at the configurations IK found);
 3. each motion is timed by one TOPP-RA solve (`planner.motion.timing`, TIMING_BATCH motions
@@ -63,6 +64,7 @@ _SAME_Q = 1e-9  # rad: consecutive motions this close need no transfer between t
 #: of them at once. Any number gives the same program.
 TIMING_BATCH = 48
 MOTION_BATCH = 64  # operations whose tool paths one worker call makes
+IK_PARTS = 8  # parts of the IK: a worker checks one's collisions while the next is solved
 TRANSFER_BATCH = 8  # transfers one worker call plans (their corners in shared batches)
 
 
@@ -323,12 +325,12 @@ def plan_motion(plan, cell: Cell, scene=None, progress: bool = True, transfer=No
         if pool is None:  # its workers build their scenes while the tool paths and IK run here
             pool = stack.enter_context(MotionPool(cell, scene, transfer, workers,
                                                   pool_items(plan)))
-        return _timed_program(plan, cell, scene, pool, spec, progress)
+        return _timed_program(plan, cell, pool, spec, progress)
 
 
-def _timed_program(plan, cell: Cell, scene, pool, spec: prim.PrimitiveSpec,
-                   progress: bool) -> Program:
-    """`plan_motion`, with the timing and the transfers in `pool`."""
+def _timed_program(plan, cell: Cell, pool, spec: prim.PrimitiveSpec, progress: bool) -> Program:
+    """`plan_motion`, with the collision checks, the timing and the transfers in `pool`
+    (in its scenes)."""
     clock = [time.perf_counter()]
     jobs = _jobs(plan, cell, spec, pool, progress)
     unique = {}
@@ -337,9 +339,10 @@ def _timed_program(plan, cell: Cell, scene, pool, spec: prim.PrimitiveSpec,
             unique.setdefault(job.key, job)
     keys = list(unique)
     home_X = home(cell)
-    solved = path_ik.solve_paths(cell, [home_X] + [unique[k].motion.X_BT for k in keys],
-                                 scene, [NO_CONTACT] + [unique[k].motion.contact
-                                                        for k in keys])
+    solved, hits = path_ik.solve_paths_beside(
+        cell, [home_X] + [unique[k].motion.X_BT for k in keys],
+        [NO_CONTACT] + [unique[k].motion.contact for k in keys], pool.submit, IK_PARTS)
+    solved = path_ik.with_collisions(solved, [h for f in hits for h in f.result()])
     failures = [operation_problem(unique[k].op, r.failure, cell)
                 for k, r in zip(keys, solved[1:]) if not r.ok]
     if not solved[0].ok:

@@ -119,11 +119,6 @@ def prepare_job(state: dict) -> None:
     state["scene"].prepare()
 
 
-def collision_hits_job(state: dict, qs: list[np.ndarray], contacts: list) -> list:
-    """A pool job: `path_ik.collision_hits` in the worker's scene."""
-    return path_ik.collision_hits(state["scene"], qs, contacts)
-
-
 def check_report(n_strokes: int, ops: list[Operation], motions: list, solved: list,
                  cell: Cell, suggest: bool = True) -> CheckReport:
     """`check_strokes`'s report of operations (`check_ops`), their tool motions
