@@ -291,7 +291,8 @@ def _collision(scene, q: np.ndarray, contact: Contact, at: float) -> str:
 def check_moves(cell: Cell, scene, runs, issues, progress: bool = True, helper=None):
     """Check every move of every run; (moves of the fresh run, predicted cycle time, number
     of configurations collision-checked and of those Drake's exact query answered). With a
-    scene `helper`, half the moves are checked there (`_check_edges`)."""
+    scene `helper`, parts of the targets' IK and of the moves are done there (`_resolve`,
+    `_check_edges`)."""
     frames = _Frames(cell)
     contact_of = RoutineRules(cell).contact
 

@@ -144,12 +144,13 @@ def _check_restart(run: _Run, k: int, strokes: list[_Stroke], rules: RoutineRule
 def verify_program(path, cell: Cell, scene=None, resume: bool = True,
                    progress: bool = True, workers: int = 1, pool=None) -> VerifyReport:
     """Read the program at `path` (.pgf, .mod or .modx) and check it against `cell`. With
-    workers > 1 and at least HELPER_MIN_MOVES moves in the fresh run, half the moves are
-    checked in a second process (`check_moves`), started after the fresh run so that it
+    workers > 1 and at least HELPER_MIN_MOVES moves in the fresh run, a second process
+    resolves and checks parts of the targets and moves (`check_moves`), started after the
+    fresh run so that it
     builds its scene during the restarts: on a smaller program starting it costs more than
     it saves (house example, 1,412 moves: 0.6 s without it, 1.65 s with it; 100 strokes,
     14,017 moves: 6.7-6.9 s and 6.5-7.2 s). `pool`: a `planner.motion.pool.MotionPool`
-    already started (the job's): where it has workers, they check that half at any size
+    already started (the job's): where it has workers, they take those parts at any size
     instead."""
     from tqdm import tqdm
 
