@@ -442,3 +442,43 @@ def test_dips_wipes_washes_and_dries_are_slow_only_near_their_surfaces(program, 
         if speed.max() > 2 * m.approach_speed:
             seen.add(seg.phase)
     assert seen == {Phase.DIP, Phase.WIPE, Phase.WASH, Phase.DRY}  # each flies in the air
+
+
+def _polyline_distance(p: np.ndarray, corners: np.ndarray) -> np.ndarray:
+    """Distance of each point p (N, 3) to the polyline through `corners` (K, 3)."""
+    a, b = corners[:-1], corners[1:]
+    d = b - a
+    s = np.clip(np.einsum("nkj,kj->nk", p[:, None] - a, d) / np.einsum("kj,kj->k", d, d), 0, 1)
+    return np.linalg.norm(p[:, None] - (a + s[..., None] * d), axis=2).min(axis=1)
+
+
+def test_primitive_corners_are_flown_through_close_to_the_corner(cell, program, monkeypatch):
+    """A wipe, a wash and the dry's moves between dabs turn their corners without stopping,
+    on a path within 0.75 mm of the sharp one and never below it (the wipe's depth, the
+    dab's press); the dip's dwell and each dab's reversal stay stops. The timed wipe slows
+    in its corners but never comes to rest between its ends."""
+    from planner.motion import primitives as prim
+
+    cup = cell.cup("grey10")
+    made = {"dip": lambda: prim.dip(cell, cup), "wipe": lambda: prim.wipe(cell, cup),
+            "wash": lambda: prim.wash(cell), "dry": lambda: prim.dry(cell)}
+    rounded = {k: f() for k, f in made.items()}
+    monkeypatch.setattr(prim, "ROUND_TURN", 0.0)  # no corner rounded: the sharp polyline
+    sharp = {k: f() for k, f in made.items()}
+    stops = {k: len(m.stops) for k, m in rounded.items()}
+    assert stops == {"dip": 3, "wipe": 2, "wash": 2, "dry": 2 + prim.DEFAULT_SPEC.dab_count}
+    assert {k: len(m.stops) for k, m in sharp.items()} == {"dip": 3, "wipe": 5, "wash": 6,
+                                                         "dry": 11}
+    for k in made:
+        p, corners = rounded[k].X_BT[:, :3, 3], sharp[k].X_BT[:, :3, 3]
+        assert _polyline_distance(p, corners).max() < 0.75e-3, k
+        assert p[:, 2].min() >= corners[:, 2].min() - 1e-12, k
+        kept = {tuple(x) for x in p[list(rounded[k].stops)]}
+        assert kept <= {tuple(x) for x in corners[list(sharp[k].stops)]}, k  # exactly there
+        assert {tuple(p[0]), tuple(p[-1])} <= kept, k
+    from planner.motion.program_check import tcp_speed
+
+    wipe = next(s for s in program.segments if s.phase is Phase.WIPE)
+    t = np.linspace(0.0, wipe.duration, 400)[20:-20]
+    q, qd, _ = wipe.trajectory.eval(t)
+    assert tcp_speed(cell, q, qd).min() > 0.2 * cell.motion.approach_speed

@@ -28,9 +28,10 @@ so the result does not depend on how many.
 
 Targets (for the RAPID post): every tool-path pose as a linear move at its piece's speed
 (a piece with a speed profile: the profile's mean over the move), `fine` at the stops
-(touch-down, lift-off, the hover points, the primitives' corners), a zone of `ZONE` (at
-most half the distance to the neighbouring targets) inside a piece: along a stroke, and
-where the approach's speed steps on its straight line (`tool_motion.canvas_motion`); stroke
+(touch-down, lift-off, the hover points, a dip's bottom, a dab's press), a zone of `ZONE`
+(at most half the distance to the neighbouring targets) inside a piece: along a stroke, on
+a primitive's rounded corners (`primitives`), and where the approach's speed steps on its
+straight line (`tool_motion.canvas_motion`); stroke
 and replay targets are stated in the canvas work object, primitive targets in the base
 frame.
 """

@@ -14,6 +14,11 @@ Geometry, from `CupSpec` (cup frame O = outside bottom centre, z up) and `Sponge
   `swirl_radius` (kept inside the cup with the brush's half width to spare), up;
 * dry: `dab_count` dabs `dab_depth` into the sponge, on spots `dab_spacing` apart, up.
 
+The arm rests where a motion reverses or dwells (a dip's bottom, a dab's press) and flies
+through its other corners on a parabola a few mm long (`_rounded`): the wipe, the wash and
+the moves between dabs do not stop. Its poses are moves like any other (collision-checked
+with the operation's contact, written with zones of under 1 mm between them).
+
 The brush's flat face is across the wipe (tool y along the drag); the other primitives keep
 that yaw so joint 6 does not turn in between. Each motion allows its operation's contact
 (`cell.contact`): the cup's paint for dip and wipe, the water, the sponge. Speeds as on the
@@ -58,6 +63,10 @@ class PrimitiveSpec:
 DEFAULT_SPEC = PrimitiveSpec()
 _SWIRL_POINTS = 24  # poses per swirl turn
 _WALL_GAP = 0.005  # m between the swirling bristles and the cup wall
+#: A corner without a dwell is flown through on a parabola (`_rounded`) where the path turns
+#: by less than ROUND_TURN (a dab reverses: it stops), from ROUND_LENGTH (m) before it to as
+#: far after it, at most ROUND_SHARE of either move, in ROUND_LEGS moves
+ROUND_TURN, ROUND_LENGTH, ROUND_SHARE, ROUND_LEGS = np.radians(135.0), 0.002, 0.45, 4
 
 
 def _chain(cell: Cell, points: list, stop_after: list[int], phase: Phase, surface: float,
@@ -68,8 +77,9 @@ def _chain(cell: Cell, points: list, stop_after: list[int], phase: Phase, surfac
     and below, at travel speed above it, stepping without a stop where a move crosses it
     (`tool_motion.with_speed_steps`; all at approach speed without a slow_height)."""
     m = cell.motion
-    X = tool_down(np.array(points, dtype=float), yaw)
     stops = tuple(sorted({0, len(points) - 1, *stop_after}))
+    points, stops, dwells = _rounded(np.array(points, dtype=float), stops, tuple(dwells))
+    X = tool_down(points, yaw)
     n = len(stops) - 1
     profiles = [None] * n
     if m.slow_height is not None:
@@ -77,6 +87,31 @@ def _chain(cell: Cell, points: list, stop_after: list[int], phase: Phase, surfac
                                               m.travel_speed, m.approach_speed)
     speeds = tuple(piece_speed(v, m.approach_speed) for v in profiles)
     return ToolMotion(X, stops, (phase,) * n, speeds, tuple(dwells), contact, tuple(profiles))
+
+
+def _rounded(points: np.ndarray, stops: tuple[int, ...], dwells: tuple[float, ...]):
+    """The points with every corner the arm need not stop at (a stop without a dwell where
+    the path turns by less than ROUND_TURN: not a dab's or a dip's way back up) replaced by
+    a parabola tangent to both moves, ROUND_LEGS moves from ROUND_LENGTH before the corner
+    to as far after it (at most ROUND_SHARE of either move, so two corners never overlap):
+    the arm flies through it instead of stopping. The stops and dwells left, re-indexed."""
+    at_stop = dict(zip(stops, dwells))
+    out, kept, kept_dwells = [], [], []
+    for k, p in enumerate(points):
+        if 0 < k < len(points) - 1 and at_stop.get(k) == 0.0:
+            a, b = points[k - 1] - p, points[k + 1] - p
+            la, lb = np.linalg.norm(a), np.linalg.norm(b)
+            if np.arccos(np.clip(-a @ b / (la * lb), -1.0, 1.0)) < ROUND_TURN:
+                d = min(ROUND_LENGTH, ROUND_SHARE * la, ROUND_SHARE * lb)
+                A, B = p + d * a / la, p + d * b / lb
+                t = np.linspace(0.0, 1.0, ROUND_LEGS + 1)[:, None]
+                out.extend((1 - t) ** 2 * A + 2 * t * (1 - t) * p + t ** 2 * B)
+                continue
+        if k in at_stop:
+            kept.append(len(out))
+            kept_dwells.append(at_stop[k])
+        out.append(p)
+    return np.array(out), tuple(kept), tuple(kept_dwells)
 
 
 def _cup_levels(cup: CupSpec, cell: Cell):
