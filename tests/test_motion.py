@@ -444,19 +444,27 @@ def test_dips_wipes_washes_and_dries_are_slow_only_near_their_surfaces(program, 
     assert seen == {Phase.DIP, Phase.WIPE, Phase.WASH, Phase.DRY}  # each flies in the air
 
 
-def _polyline_distance(p: np.ndarray, corners: np.ndarray) -> np.ndarray:
-    """Distance of each point p (N, 3) to the polyline through `corners` (K, 3)."""
+def _polyline_distance(p: np.ndarray, corners: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Distance of each point p (N, 3) to the polyline through `corners` (K, 3), and the
+    lowest z of the polyline within 3 mm of it (a rounded corner's parabola lies between
+    its two moves, from at most 2 mm before the corner to 2 mm after it)."""
     a, b = corners[:-1], corners[1:]
     d = b - a
     s = np.clip(np.einsum("nkj,kj->nk", p[:, None] - a, d) / np.einsum("kj,kj->k", d, d), 0, 1)
-    return np.linalg.norm(p[:, None] - (a + s[..., None] * d), axis=2).min(axis=1)
+    dist = np.linalg.norm(p[:, None] - (a + s[..., None] * d), axis=2)
+    n = np.maximum(np.ceil(np.linalg.norm(d, axis=1) / 5e-5), 1).astype(int)
+    dense = np.concatenate([a[k] + np.linspace(0, 1, m + 1)[:, None] * d[k]
+                            for k, m in enumerate(n)])
+    near = np.linalg.norm(p[:, None] - dense[None], axis=2) <= 3e-3
+    return dist.min(axis=1), np.where(near, dense[None, :, 2], np.inf).min(axis=1)
 
 
 def test_primitive_corners_are_flown_through_close_to_the_corner(cell, program, monkeypatch):
     """A wipe, a wash and the dry's moves between dabs turn their corners without stopping,
-    on a path within 0.75 mm of the sharp one and never below it (the wipe's depth, the
-    dab's press); the dip's dwell and each dab's reversal stay stops. The timed wipe slows
-    in its corners but never comes to rest between its ends."""
+    on a path within 0.75 mm of the sharp one and never below the nearest sharp move (the
+    wipe's depth, the dab's press); the dip's dwell and each dab's reversal stay stops. The
+    timed wipe slows in its corners but never comes to rest between its ends, and the
+    timed wipe and wash keep to the depth of their poses."""
     from planner.motion import primitives as prim
 
     cup = cell.cup("grey10")
@@ -471,8 +479,8 @@ def test_primitive_corners_are_flown_through_close_to_the_corner(cell, program, 
                                                          "dry": 11}
     for k in made:
         p, corners = rounded[k].X_BT[:, :3, 3], sharp[k].X_BT[:, :3, 3]
-        assert _polyline_distance(p, corners).max() < 0.75e-3, k
-        assert p[:, 2].min() >= corners[:, 2].min() - 1e-12, k
+        distance, floor = _polyline_distance(p, corners)
+        assert distance.max() < 0.75e-3 and np.all(p[:, 2] >= floor - 1e-12), k
         kept = {tuple(x) for x in p[list(rounded[k].stops)]}
         assert kept <= {tuple(x) for x in corners[list(sharp[k].stops)]}, k  # exactly there
         assert {tuple(p[0]), tuple(p[-1])} <= kept, k
@@ -482,3 +490,10 @@ def test_primitive_corners_are_flown_through_close_to_the_corner(cell, program, 
     t = np.linspace(0.0, wipe.duration, 400)[20:-20]
     q, qd, _ = wipe.trajectory.eval(t)
     assert tcp_speed(cell, q, qd).min() > 0.2 * cell.motion.approach_speed
+    # the timed joint path (a spline through the IK samples) keeps to the poses' depth:
+    # within 0.03 mm of the sharp path's lowest point, sampled at 5 kHz
+    for phase, k in ((Phase.WIPE, "wipe"), (Phase.WASH, "wash")):
+        seg = next(s for s in program.segments if s.phase is phase and s.targets)
+        q = seg.trajectory.eval(np.linspace(0.0, seg.duration, int(seg.duration * 5000)))[0]
+        z = kin.fk_tcp(cell.arm, q, cell.tool.X_FT)[:, 2, 3]
+        assert z.min() > sharp[k].X_BT[:, 2, 3].min() - 3e-5, k

@@ -253,7 +253,7 @@ def test_restart_that_would_paint_a_stroke_twice_is_rejected(cell, scene, writte
 def test_a_zone_where_the_path_bends_is_rejected(cell, scene, written, joint_zone, refused):
     """The edge checks cover the programmed paths; a zone at a bend lets the controller cut
     the corner, so only a path's own small blends (1 mm) may bend: not a 5 mm zone at the
-    wipe's first corner. Between two joint moves the corner itself is checked: z10 on the
+    wipe's last move, where the path turns into the next. Between two joint moves the corner itself is checked: z10 on the
     first transfer's via point is free, z200 (its corner may start 300 mm out: the whole
     move over the canvas) is not. (Zones on one straight line, the planner's speed steps,
     pass: test_planned_program_end_to_end; corners against dense sampling:

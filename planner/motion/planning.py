@@ -22,9 +22,10 @@
    into, or a Travel of its own where the plan has none (from and back home).
 
 The program is the plan's operations in order, each a `TimedOp` with its segments. Steps 1,
-3 and 4 run in worker processes when asked (`planner.motion.pool`: this process and the
-spawned ones): each tool path, timing and transfer is a function of its own inputs alone,
-so the result does not depend on how many.
+3 and 4 and step 2's collision checks run in worker processes when asked
+(`planner.motion.pool`: this process and the spawned ones): each tool path, check, timing
+and transfer is a function of its own inputs alone, so the result does not depend on how
+many.
 
 Targets (for the RAPID post): every tool-path pose as a linear move at its piece's speed
 (a piece with a speed profile: the profile's mean over the move), `fine` at the stops

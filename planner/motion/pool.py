@@ -95,23 +95,27 @@ def share(submit: Callable | None, fn: Callable, state: dict, parts: Sequence[tu
     """(first(), [fn(state, *part) for part in parts]) with a helper (`submit`: a
     `scene_helper`'s or `MotionPool.submit`; None: all here). Every part is offered to the
     helper at once, which takes them from the front; this process runs `first` and then
-    takes parts from the back, each one the helper has not started (its future cancelled),
-    so neither process waits while the other still has parts to do, however uneven the
-    parts or `first`'s share. Each part is done whole in one process or the other, so a
-    part's result does not depend on who did it. `on_done(k)` as part k is done (for a
-    progress bar; the helper's from its result thread)."""
+    takes parts from the back, each one the helper has not yet queued (its future still
+    cancellable; an executor queues one part ahead of each worker), so however uneven the
+    parts or `first`'s share, this process waits at most for the parts the helper had in
+    hand. Each part is done whole in one process or the other, so a part's result does not
+    depend on who did it. `on_done(k)` in this thread as part k's result is in (for a
+    progress bar). Where anything raises, the parts not started are cancelled."""
     if submit is None:
         head = first()
         return head, [_done(fn(state, *part), on_done, k) for k, part in enumerate(parts)]
     futures = [submit(fn, *part) for part in parts]
-    for k, future in enumerate(futures):
-        future.add_done_callback(lambda f, k=k: None if f.cancelled() else on_done(k))
-    head, results = first(), [None] * len(parts)
-    left = len(parts)
-    while left and futures[left - 1].cancel():
-        left -= 1
-        results[left] = _done(fn(state, *parts[left]), on_done, left)
-    results[:left] = [f.result() for f in futures[:left]]
+    try:
+        head, results = first(), [None] * len(parts)
+        left = len(parts)
+        while left and futures[left - 1].cancel():
+            left -= 1
+            results[left] = _done(fn(state, *parts[left]), on_done, left)
+        for k in range(left):
+            results[k] = _done(futures[k].result(), on_done, k)
+    finally:
+        for future in futures:
+            future.cancel()
     return head, results
 
 

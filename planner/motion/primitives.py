@@ -72,10 +72,12 @@ ROUND_TURN, ROUND_LENGTH, ROUND_SHARE, ROUND_LEGS = np.radians(135.0), 0.002, 0.
 def _chain(cell: Cell, points: list, stop_after: list[int], phase: Phase, surface: float,
            dwells, contact: Contact, yaw: float) -> ToolMotion:
     """A motion through `points`, resting at the first, the last and the listed ones
-    (`dwells[k]` seconds at the k-th stop): at approach speed within the cell's slow_height
-    of the `surface` (base z of the paint, the water, the rim wiped on, the sponge's top)
-    and below, at travel speed above it, stepping without a stop where a move crosses it
-    (`tool_motion.with_speed_steps`; all at approach speed without a slow_height)."""
+    (`dwells[k]` seconds at the k-th stop; a listed one without a dwell where the path
+    turns less than ROUND_TURN is rounded instead, `_rounded`): at approach speed within
+    the cell's slow_height of the `surface` (base z of the paint, the water, the rim wiped
+    on, the sponge's top) and below, at travel speed above it, stepping without a stop
+    where a move crosses it (`tool_motion.with_speed_steps`; all at approach speed without
+    a slow_height)."""
     m = cell.motion
     stops = tuple(sorted({0, len(points) - 1, *stop_after}))
     points, stops, dwells = _rounded(np.array(points, dtype=float), stops, tuple(dwells))
@@ -94,18 +96,24 @@ def _rounded(points: np.ndarray, stops: tuple[int, ...], dwells: tuple[float, ..
     the path turns by less than ROUND_TURN: not a dab's or a dip's way back up) replaced by
     a parabola tangent to both moves, ROUND_LEGS moves from ROUND_LENGTH before the corner
     to as far after it (at most ROUND_SHARE of either move, so two corners never overlap):
-    the arm flies through it instead of stopping. The stops and dwells left, re-indexed."""
-    at_stop = dict(zip(stops, dwells))
+    the arm flies through it instead of stopping. On each side, poses at 2 and 4 times that
+    length (within ROUND_SHARE of the move) keep the joint spline through the samples from
+    bowing off the straight moves next to the dense parabola (without them the timed wipe
+    sagged 0.14 mm below its depth). The stops and dwells left, re-indexed."""
+    at_stop = dict(zip(stops, dwells, strict=True))
     out, kept, kept_dwells = [], [], []
     for k, p in enumerate(points):
         if 0 < k < len(points) - 1 and at_stop.get(k) == 0.0:
             a, b = points[k - 1] - p, points[k + 1] - p
             la, lb = np.linalg.norm(a), np.linalg.norm(b)
-            if np.arccos(np.clip(-a @ b / (la * lb), -1.0, 1.0)) < ROUND_TURN:
+            if la > 0.0 and lb > 0.0 and np.arccos(np.clip(-a @ b / (la * lb), -1.0, 1.0)) \
+                    < ROUND_TURN:
                 d = min(ROUND_LENGTH, ROUND_SHARE * la, ROUND_SHARE * lb)
                 A, B = p + d * a / la, p + d * b / lb
                 t = np.linspace(0.0, 1.0, ROUND_LEGS + 1)[:, None]
+                out.extend(p + m * d * a / la for m in (4, 2) if m * d <= ROUND_SHARE * la)
                 out.extend((1 - t) ** 2 * A + 2 * t * (1 - t) * p + t ** 2 * B)
+                out.extend(p + m * d * b / lb for m in (2, 4) if m * d <= ROUND_SHARE * lb)
                 continue
         if k in at_stop:
             kept.append(len(out))
