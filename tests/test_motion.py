@@ -461,8 +461,8 @@ def _polyline_distance(p: np.ndarray, corners: np.ndarray) -> tuple[np.ndarray, 
 
 def test_primitive_corners_are_flown_through_close_to_the_corner(cell, program, monkeypatch):
     """A wipe, a wash and the dry's moves between dabs turn their corners without stopping,
-    on a path within 0.75 mm of the sharp one and never below the nearest sharp move (the
-    wipe's depth, the dab's press); the dip's dwell and each dab's reversal stay stops. The
+    on a path within 0.75 mm of the sharp one and never below the sharp path within 3 mm
+    of it (the wipe's depth, the dab's press); the dip's dwell and each dab's reversal stay stops. The
     timed wipe slows in its corners but never comes to rest between its ends, and the
     timed wipe and wash keep to the depth of their poses."""
     from planner.motion import primitives as prim

@@ -171,13 +171,18 @@ def _resolve(cell: Cell, events: list[MoveEvent], issues, frames: _Frames,
 
         X = np.array([out[k].X_BT for k in rob])
         cf = np.array([out[k].cf for k in rob])
-        size = -(-len(rob) // (EDGE_PARTS if helper is not None else 1))
         _, parts = share(helper, _robtargets_resolved, {"cell": cell},
-                         [(X[i:i + size], cf[i:i + size]) for i in range(0, len(rob), size)])
+                         [(X[part], cf[part]) for part in _parts(len(rob))])
         for k, q, problem in zip(rob, np.concatenate([q for q, _ in parts]),
                                  (problem for _, problems in parts for problem in problems)):
             out[k].q, out[k].problem = (None, problem) if problem else (q, None)
     return out
+
+
+def _parts(n: int) -> list[slice]:
+    """EDGE_PARTS consecutive slices of n items (fewer where n is smaller)."""
+    size = max(1, -(-n // EDGE_PARTS))
+    return [slice(i, i + size) for i in range(0, n, size)]
 
 
 def _robtargets_resolved(state: dict, X_BT: np.ndarray, cf: np.ndarray):
@@ -204,8 +209,7 @@ def _check_edges(cell: Cell, scene, edges: list[_Edge], progress: bool, helper=N
 
     if helper is None or len(edges) < 2:
         return tuple(a + b for a, b in zip(meanwhile(), _checked(cell, scene, edges, progress)))
-    size = -(-len(edges) // EDGE_PARTS)
-    parts = [edges[i:i + size] for i in range(0, len(edges), size)]
+    parts = [edges[part] for part in _parts(len(edges))]
     with tqdm(total=len(edges), desc="verify: moves", unit="move", disable=not progress,
               leave=False) as bar:
         first, done = share(helper, _edges_checked, {"cell": cell, "scene": scene},
