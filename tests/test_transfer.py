@@ -14,7 +14,8 @@ from cell.scene import build_scene
 from planner.motion.rrt import RRTOptions
 from planner.motion.sweep import check_edge, sweep_of
 from planner.motion.ruckig_move import Blend, MoveLimits, move_chain, rest_to_rest
-from planner.motion.transfer import TransferError, _tip_crosses_box, plan_transfer
+from planner.motion.transfer import (TransferError, _edge_limits, _tip_crosses_box,
+                                      plan_transfer)
 from transfer_cells import (CELL, LOW_WALL, TALL_WALL, brush_at, in_cup, independent_check,
                             over_canvas)
 
@@ -183,6 +184,44 @@ def test_a_blended_chain_is_on_its_edge_from_the_first_instant_after_the_blend()
     d = w[2] - w[1]
     sigma = (q - w[1]) @ d / (d @ d)
     np.testing.assert_allclose(q, w[1] + sigma[:, None] * d, rtol=0, atol=1e-12)
+
+
+def test_a_blend_ruckig_cannot_time_is_a_stop():
+    """A lift whose joint 6 moves by 1e-16 rad (IK rounding) capped that joint at 1e-9 rad/s,
+    and the blend into the next edge, which turns it by 0.045 rad, made Ruckig answer -101
+    (trajectory duration out of its range), which its Python binding raised as ValueError
+    and stopped the planner. Refused: the chain stops there."""
+    w = np.array([[-0.3014927099126603, 0.26337142133199354, 0.868835558720074, 0.0,
+                   0.43858934674282857, -0.5806225764599607],
+                  [-0.3014927099126603, 0.22765051816123982, 0.8655600515624058, 0.0,
+                   0.4775857570712505, -0.5806225764599606],
+                  [-0.2880392056747878, 0.22445654179966024, 0.8697163028375788, 0.0,
+                   0.4766234821576569, -0.535614233676496]])
+    speeds = [[4.363323129985824, 1.7475823341305674, 0.16024842419846438, 5.585053606381854,
+               1.907830758329032, 1e-09],
+              [1.7905686737536552, 0.4250962363883327, 0.5531683940473943, 5.585053606381854,
+               0.12807215765906158, 5.990300164233118]]
+    limits = [LIMITS.with_velocity(np.array(v)) for v in speeds]
+    half = np.array([0.013453504237872504, 0.0389148795323333, 0.007431758432841384, 0.0,
+                     0.03995868524201551, 0.045008342783464994])
+    chain = move_chain(w, limits, [Blend(0.0, 1.0, half)])
+    assert chain.blends == (None,) and chain.duration == move_chain(w, limits).duration
+
+
+def test_a_joint_that_moves_by_rounding_noise_is_not_capped(scene):
+    """`_edge_limits` caps each joint's speed in proportion to its share of the edge (phase
+    synchronised, that keeps the TCP under its cap); a joint the edge moves by 1e-16 rad
+    gets the arm's limit, as one it does not move at all, not 1e-9 rad/s, which no blend
+    into the next edge could turn it at."""
+    cell, limits = scene.cell, MoveLimits.for_arm(scene.cell.arm)
+    q0 = over_canvas(0.05, 0.05, 0.015, 0.3)
+    q1 = q0 + np.array([0.0, -0.03, 0.01, 0.0, 0.02, 0.0])
+    still = _edge_limits(cell, limits, q0, q1, cell.motion.travel_speed)
+    q1[5] = np.nextafter(q1[5], np.inf)
+    noisy = _edge_limits(cell, limits, q0, q1, cell.motion.travel_speed)
+    np.testing.assert_array_equal(noisy.max_velocity, still.max_velocity)
+    assert still.max_velocity[5] == limits.max_velocity[5]
+    assert np.all(still.max_velocity[1:3] < limits.max_velocity[1:3])
 
 
 def test_direct_transfer_between_strokes(scene):

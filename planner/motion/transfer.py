@@ -391,8 +391,8 @@ def _edge_limits(cell: Cell, limits: MoveLimits, q0: np.ndarray, q1: np.ndarray,
     if rate <= 0.0:
         return limits
     sdot = _TCP_MARGIN * speed / rate
-    capped = np.where(np.abs(dq) > 0.0, np.minimum(limits.max_velocity, sdot * np.abs(dq)),
-                      limits.max_velocity)
+    capped = np.where(np.abs(dq) > _ON_EDGE_TOL,  # else still, but for IK rounding
+                      np.minimum(limits.max_velocity, sdot * np.abs(dq)), limits.max_velocity)
     return limits.with_velocity(np.maximum(capped, 1e-9))
 
 
