@@ -14,6 +14,7 @@ after the predefined zone when one matches.
 
 from __future__ import annotations
 
+import functools
 import re
 from dataclasses import dataclass
 
@@ -154,8 +155,10 @@ def role_of(phase: Phase) -> str:
     return phase.value.capitalize()
 
 
+@functools.cache
 def zone_name(zone: float | None) -> tuple[str, str | None]:
-    """(name, declaration text or None for predefined) of a target's zone."""
+    """(name, declaration text or None for predefined) of a target's zone (remembered: a
+    program names a few zones among 10^5 targets)."""
     if zone is None:
         return "fine", None
     mm = round(zone * 1e3, 2)

@@ -104,7 +104,7 @@ def _preflight_targets(program: Program, cell: Cell) -> list[str]:
 class _Writer:
     """Builds the text of one program; `problems` collects what the preflight refuses."""
 
-    def __init__(self, program: Program, cell: Cell, options: RapidOptions):
+    def __init__(self, program: Program, cell: Cell, options: RapidOptions, blocks: list[Block]):
         self.program, self.cell, self.opt = program, cell, options
         self.names = Names()
         self.problems: list[str] = []
@@ -125,6 +125,7 @@ class _Writer:
         Q = np.array([t.q for t in targets], dtype=float)
         self.cf = dict(zip(map(id, targets), confdata(cell.arm, Q)))  # planned confdata
         self.robtargets = self._robtarget_texts(targets)
+        self.entries = self._entry_arguments(blocks)
         self.zones: dict[str, str] = {}
         self.routines: dict[str, list[str]] = {}  # shared routines, by name
         self._shared: dict[tuple[str, tuple[str, ...]], str] = {}
@@ -218,12 +219,22 @@ class _Writer:
         if block.stroke is None:  # a tail of transfers only: resume from home
             return [f"{d}ResumeAt jHome;"], self.gap_lines(block.gap, depth + 1), ()
         then = [f"{d}{self.redip(block.cup, dips)};"] if block.cup else []
-        q = block.stroke.q_start()
-        X_C = self.X_CW @ self.X_WB @ fk_tcp(self.cell.arm, q, self.cell.tool.X_FT)
-        lift = max(0.0, self.cell.motion.travel_height - X_C[2, 3]) * 1e3
-        then.append(f"{d}GoEntry {rd.robtarget_text(X_C, confdata(self.cell.arm, q))}, "
-                    f"{rd.fmt(lift, 3)};")
+        then.append(f"{d}GoEntry {self.entries[id(block.stroke)]};")
         return then, self.gap_lines(block.gap, depth + 1), ()
+
+    def _entry_arguments(self, blocks: list[Block]) -> dict[int, str]:
+        """id(stroke) -> GoEntry's arguments for re-entering each block's stroke: its start
+        as a robtarget in the canvas work object and the lift (mm) up to travel height
+        before the descent onto it; all in one batch (one at a time was 2.5 s of 7.3 s at
+        4,250 strokes)."""
+        strokes = [b.stroke for b in blocks if b.stroke is not None]
+        if not strokes:
+            return {}
+        q = np.array([s.q_start() for s in strokes])
+        X_C = self.X_CW @ self.X_WB @ fk_tcp(self.cell.arm, q, self.cell.tool.X_FT)
+        lift = np.maximum(0.0, self.cell.motion.travel_height - X_C[:, 2, 3]) * 1e3
+        texts = rd.robtarget_texts(X_C, confdata(self.cell.arm, q))
+        return {id(s): f"{text}, {rd.fmt(h, 3)}" for s, text, h in zip(strokes, texts, lift)}
 
     def resume_if(self, block: Block, dips, depth: int) -> list[str]:
         then, other, rest = self.resume_lines(block, dips, depth)
@@ -282,7 +293,7 @@ def render_program(program: Program, cell: Cell,
         blocks = program_blocks(program)
     except BlockError as exc:
         raise RapidPostError([str(exc)]) from None
-    w = _Writer(program, cell, options)
+    w = _Writer(program, cell, options, blocks)
     dips = _first_dips(blocks)
     body = [(w.block_lines(b, dips), w.stroke_routine(b) if b.stroke else []) for b in blocks]
     modules = assemble(w, body, blocks, _header_facts(program, cell, blocks, options))
