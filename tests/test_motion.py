@@ -497,3 +497,49 @@ def test_primitive_corners_are_flown_through_close_to_the_corner(cell, program, 
         q = seg.trajectory.eval(np.linspace(0.0, seg.duration, int(seg.duration * 5000)))[0]
         z = kin.fk_tcp(cell.arm, q, cell.tool.X_FT)[:, 2, 3]
         assert z.min() > sharp[k].X_BT[:, 2, 3].min() - 3e-5, k
+
+
+def test_flown_corners_state_the_speed_the_timing_gives_them(cell, program):
+    """A wipe's and a dry's rounded corners: the target of each move on the parabola states
+    the fastest the timed trajectory moves the TCP on that move (sampled at 5 kHz with
+    forward kinematics), rounded up to the mm/s and within 5 mm/s of it, not the piece's
+    travel speed, which no controller holds through a 2 mm corner; every other target keeps
+    its piece's speed or profile (the program's model of the dry was 10 % faster than
+    planned)."""
+    from planner.motion import primitives as prim
+    from planner.motion.program_check import tcp_speed
+
+    slower, fast, slow = 0, cell.motion.travel_speed, cell.motion.approach_speed
+    for phase, motion in ((Phase.WIPE, prim.wipe(cell, cell.cup("grey10"))),
+                          (Phase.DRY, prim.dry(cell))):
+        flown = {tuple(np.round(p, 9)) for p in motion.X_BT[list(motion.flown), :3, 3]}
+        assert flown
+        seg = next(s for s in program.segments if s.phase is phase and s.targets)
+        t = np.linspace(0.0, seg.duration, int(seg.duration * 5000) + 1)
+        q, qd, _ = seg.trajectory.eval(t)
+        p, v = kin.fk_tcp(cell.arm, q, cell.tool.X_FT)[:, :3, 3], tcp_speed(cell, q, qd)
+        at = [0]  # where the trajectory passes each target (it returns to some of them)
+        for x in seg.targets:
+            d = np.linalg.norm(p[at[-1]:] - x.X_BT[:3, 3], axis=1)
+            first = int(np.argmax(d < 2e-4))  # 0.2 mm: at most 0.1 mm between samples
+            assert d[first] < 2e-4
+            at.append(at[-1] + first + int(np.argmin(d[first:first + 20])))
+        for target, i0, i1 in zip(seg.targets, at[:-1], at[1:]):
+            peak, piece = v[i0:i1 + 1].max(), (fast, slow, round(0.5 * (fast + slow), 3))
+            if tuple(np.round(target.X_BT[:3, 3], 9)) in flown:  # or the piece's, if slower
+                assert target.speed <= peak + 5e-3, (phase, peak, target.speed)
+                assert target.speed >= peak - 1e-4 or target.speed in piece, (phase, peak)
+                slower += target.speed < fast - 1e-9
+            else:  # the piece's speeds, or their mean on the move where the speed steps
+                assert target.speed in piece, target.speed
+    assert slower >= 10
+
+
+def test_a_flown_pose_must_lie_between_stops(cell):
+    from planner.motion import primitives as prim
+
+    dry = prim.dry(cell)
+    assert dry.flown and not set(dry.flown) & set(dry.stops)
+    for bad in ((dry.stops[1],), (0,), (len(dry.X_BT) - 1,)):
+        with pytest.raises(ValueError, match="flown poses"):
+            replace(dry, flown=bad)

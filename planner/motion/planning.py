@@ -28,7 +28,9 @@ and transfer is a function of its own inputs alone, so the result does not depen
 many.
 
 Targets (for the RAPID post): every tool-path pose as a linear move at its piece's speed
-(a piece with a speed profile: the profile's mean over the move), `fine` at the stops
+(a piece with a speed profile: the profile's mean over the move; a move on a primitive's
+rounded corner at the fastest its timing moves the TCP there, where that is slower:
+`_flown_speeds`), `fine` at the stops
 (touch-down, lift-off, the hover points, a dip's bottom, a dab's press), a zone of `ZONE`
 (at most half the distance to the neighbouring targets) inside a piece: along a stroke, on
 a primitive's rounded corners (`primitives`), and where the approach's speed steps on its
@@ -52,6 +54,7 @@ from cell.frames import tool_down
 from cell.layout import Cell
 from common.errors import Diagnostic, UserError
 from planner.motion import path_ik, primitives as prim, timing
+from planner.motion.joint_path import tcp_rate
 from planner.motion.program import Phase, Program, Segment, Target, TimedOp
 from planner.motion.tool_motion import ToolMotion
 from planner.motion.toolpath import stroke_motion
@@ -61,6 +64,9 @@ from planner.ordering.operations import (HOME, SPONGE_STATION, ChangeCanvas, Dip
                                          Wipe, cup_station, describe, painting_number)
 
 ZONE = 0.001  # m, blend radius of the targets inside a stroke
+#: A flown corner's move is timed at this many points and its fastest TCP speed stated this
+#: much faster, for the speed between them (`_flown_speeds`)
+FLOWN_POINTS, FLOWN_MARGIN = 17, 1.002
 _SAME_Q = 1e-9  # rad: consecutive motions this close need no transfer between them
 #: Paths timed together in one worker call (`timing.time_paths`): TOPP-RA's steps run for all
 #: of them at once. Any number gives the same program.
@@ -189,10 +195,12 @@ def _job_ops(plan) -> list[tuple[int, Operation, tuple]]:
             if not isinstance(op, Travel)]
 
 
-def _targets(motion: ToolMotion, q: np.ndarray, canvas_frame: bool) -> list[tuple[Target, ...]]:
+def _targets(motion: ToolMotion, q: np.ndarray, canvas_frame: bool,
+             flown: dict[int, float]) -> list[tuple[Target, ...]]:
     """Per piece, the targets after its start pose (the previous piece's end); a piece with
     a speed profile moves to each target at the mean of the profile over the move, to the
-    nearest mm/s (the program names one speeddata per value)."""
+    nearest mm/s (the program names one speeddata per value); a flown corner's pose k at
+    `flown[k]` where that is slower."""
     X = motion.X_BT
     gaps = np.linalg.norm(np.diff(X[:, :3, 3], axis=0), axis=1)
     room = 0.5 * np.minimum(np.append(gaps, np.inf), np.insert(gaps, 0, np.inf))
@@ -202,10 +210,40 @@ def _targets(motion: ToolMotion, q: np.ndarray, canvas_frame: bool) -> list[tupl
         speed = ([motion.speeds[j]] * (b - a) if v is None else
                  np.maximum(np.round(0.5 * (v[:-1] + v[1:]), 3), 1e-3))
         out.append(tuple(
-            Target(X[k].copy(), q[k].copy(), "L", float(speed[k - a - 1]),
+            Target(X[k].copy(), q[k].copy(), "L",
+                   min(float(speed[k - a - 1]), flown.get(k, np.inf)),
                    None if k == b else float(min(ZONE, room[k])), in_canvas_frame=canvas_frame)
             for k in range(a + 1, b + 1)))
     return out
+
+
+def _flown_speeds(cell: Cell, job: _Job, ik: path_ik.PathIK,
+                  timed: timing.TimedPath) -> dict[int, float]:
+    """Per flown corner pose k of the motion (`ToolMotion.flown`), the fastest the timing
+    moves the TCP on the way from pose k - 1 to it: its TCP rate |dp/ds| times the path
+    speed sdot (sdot^2 is linear in s between gridpoints) at FLOWN_POINTS points of the move
+    and at the gridpoints on it, FLOWN_MARGIN over that for the points between, rounded up
+    to the mm/s."""
+    m, stops = job.motion, _stops(job, ik)
+    if not m.flown:
+        return {}
+    s, piece, owner = [], [], []
+    for n, k in enumerate(m.flown):
+        i0, i1 = (int(np.flatnonzero(ik.source == x)[0]) for x in (k - 1, k))
+        j = int(np.searchsorted(stops, i1)) - 1
+        s0, s1 = timed.path.sample_s[j][[i0 - stops[j], i1 - stops[j]]]
+        on = np.concatenate([np.linspace(s0, s1, FLOWN_POINTS), timed.g[(timed.g > s0)
+                                                                         & (timed.g < s1)]])
+        s.append(on)
+        piece.append(np.full(len(on), j))
+        owner.append(np.full(len(on), n))
+    s, piece, owner = map(np.concatenate, (s, piece, owner))
+    rate = tcp_rate(cell.arm, cell.tool.X_FT, timed.path.eval(s, 0, piece),
+                    timed.path.eval(s, 1, piece))
+    v = rate * np.sqrt(np.interp(s, timed.g, timed.sd ** 2))
+    peak = np.zeros(len(m.flown))
+    np.maximum.at(peak, owner, v)
+    return {k: float(np.ceil(x * FLOWN_MARGIN * 1e3) / 1e3) for k, x in zip(m.flown, peak)}
 
 
 def _sample_profile(v: np.ndarray | None, source: np.ndarray) -> np.ndarray | None:
@@ -229,11 +267,13 @@ def _pieces(job: _Job, ik: path_ik.PathIK) -> list[timing.Piece]:
             for j, (a, b, v) in enumerate(zip(stops[:-1], stops[1:], m.speeds))]
 
 
-def _segments(job: _Job, ik: path_ik.PathIK, timed: timing.TimedPath) -> list[Segment]:
+def _segments(cell: Cell, job: _Job, ik: path_ik.PathIK,
+              timed: timing.TimedPath) -> list[Segment]:
     """The motion's segments with t0 = 0 from its own start (shifted by the caller)."""
     m, stops = job.motion, _stops(job, ik)
     q_in, X_in = ik.at_inputs()
-    targets = _targets(replace(m, X_BT=X_in), q_in, isinstance(job.op, Painting))
+    targets = _targets(replace(m, X_BT=X_in), q_in, isinstance(job.op, Painting),
+                       _flown_speeds(cell, job, ik, timed))
     segs, t = [], 0.0
     for j in range(len(stops)):
         if m.dwells[j] > 0:
@@ -253,7 +293,7 @@ def _timed_batch(state: dict, batch: list[tuple[_Job, path_ik.PathIK]]) -> list[
     cell = state["cell"]
     timed = timing.time_paths(cell.arm, cell.tool.X_FT,
                               [(_pieces(job, ik), describe(job.op)) for job, ik in batch])
-    return [_segments(job, ik, t) for (job, ik), t in zip(batch, timed)]
+    return [_segments(cell, job, ik, t) for (job, ik), t in zip(batch, timed)]
 
 
 def _motion_batch(state: dict, fn, batch: list) -> list:

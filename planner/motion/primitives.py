@@ -17,7 +17,8 @@ Geometry, from `CupSpec` (cup frame O = outside bottom centre, z up) and `Sponge
 The arm rests where a motion reverses or dwells (a dip's bottom, a dab's press) and flies
 through its other corners on a parabola a few mm long (`_rounded`): the wipe, the wash and
 the moves between dabs do not stop. Its poses are moves like any other (collision-checked
-with the operation's contact, written with zones of under 1 mm between them).
+with the operation's contact, written with zones of under 1 mm between them), each written
+at the speed its timing turns the corner at (`ToolMotion.flown`).
 
 The brush's flat face is across the wipe (tool y along the drag); the other primitives keep
 that yaw so joint 6 does not turn in between. Each motion allows its operation's contact
@@ -80,15 +81,17 @@ def _chain(cell: Cell, points: list, stop_after: list[int], phase: Phase, surfac
     a slow_height)."""
     m = cell.motion
     stops = tuple(sorted({0, len(points) - 1, *stop_after}))
-    points, stops, dwells = _rounded(np.array(points, dtype=float), stops, tuple(dwells))
+    points, stops, dwells, flown = _rounded(np.array(points, dtype=float), stops, tuple(dwells))
     X = tool_down(points, yaw)
     n = len(stops) - 1
     profiles = [None] * n
     if m.slow_height is not None:
-        X, stops, profiles = with_speed_steps(X, stops, surface + m.slow_height, range(n),
-                                              m.travel_speed, m.approach_speed)
+        X, at, profiles = with_speed_steps(X, stops, surface + m.slow_height, range(n),
+                                           m.travel_speed, m.approach_speed)
+        stops, flown = (tuple(int(at[k]) for k in ks) for ks in (stops, flown))
     speeds = tuple(piece_speed(v, m.approach_speed) for v in profiles)
-    return ToolMotion(X, stops, (phase,) * n, speeds, tuple(dwells), contact, tuple(profiles))
+    return ToolMotion(X, stops, (phase,) * n, speeds, tuple(dwells), contact, tuple(profiles),
+                      flown)
 
 
 def _rounded(points: np.ndarray, stops: tuple[int, ...], dwells: tuple[float, ...]):
@@ -99,9 +102,10 @@ def _rounded(points: np.ndarray, stops: tuple[int, ...], dwells: tuple[float, ..
     the arm flies through it instead of stopping. On each side, poses at 2 and 4 times that
     length (within ROUND_SHARE of the move) keep the joint spline through the samples from
     bowing off the straight moves next to the dense parabola (without them the timed wipe
-    sagged 0.14 mm below its depth). The stops and dwells left, re-indexed."""
+    sagged 0.14 mm below its depth). The stops and dwells left, re-indexed, and the
+    parabolas' poses (`ToolMotion.flown`)."""
     at_stop = dict(zip(stops, dwells, strict=True))
-    out, kept, kept_dwells = [], [], []
+    out, kept, kept_dwells, flown = [], [], [], []
     for k, p in enumerate(points):
         if 0 < k < len(points) - 1 and at_stop.get(k) == 0.0:
             a, b = points[k - 1] - p, points[k + 1] - p
@@ -112,6 +116,7 @@ def _rounded(points: np.ndarray, stops: tuple[int, ...], dwells: tuple[float, ..
                 A, B = p + d * a / la, p + d * b / lb
                 t = np.linspace(0.0, 1.0, ROUND_LEGS + 1)[:, None]
                 out.extend(p + m * d * a / la for m in (4, 2) if m * d <= ROUND_SHARE * la)
+                flown.extend(range(len(out), len(out) + len(t)))
                 out.extend((1 - t) ** 2 * A + 2 * t * (1 - t) * p + t ** 2 * B)
                 out.extend(p + m * d * b / lb for m in (2, 4) if m * d <= ROUND_SHARE * lb)
                 continue
@@ -119,7 +124,7 @@ def _rounded(points: np.ndarray, stops: tuple[int, ...], dwells: tuple[float, ..
             kept.append(len(out))
             kept_dwells.append(at_stop[k])
         out.append(p)
-    return np.array(out), tuple(kept), tuple(kept_dwells)
+    return np.array(out), tuple(kept), tuple(kept_dwells), tuple(flown)
 
 
 def _cup_levels(cup: CupSpec, cell: Cell):

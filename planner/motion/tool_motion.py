@@ -29,7 +29,10 @@ class ToolMotion:
     first and last included); piece j runs from stops[j] to stops[j + 1] at `speeds[j]` in
     `phases[j]`; `dwells[j]` seconds are spent standing at stops[j]; the bristles may make
     `contact` throughout. `profiles[j]`, where given (not None), is piece j's TCP speed
-    limit at each of its poses (stops[j] .. stops[j + 1]), and speeds[j] its largest value."""
+    limit at each of its poses (stops[j] .. stops[j + 1]), and speeds[j] its largest value.
+    `flown`: the poses of the corners the arm flies through (`primitives._rounded`), whose
+    targets state the speed the timing gives the move into them, where that is slower than
+    the piece's: no controller turns a 2 mm corner at travel speed."""
 
     X_BT: np.ndarray
     stops: tuple[int, ...]
@@ -38,6 +41,7 @@ class ToolMotion:
     dwells: tuple[float, ...]
     contact: Contact
     profiles: tuple[np.ndarray | None, ...] = ()  # () = none
+    flown: tuple[int, ...] = ()
 
     def __post_init__(self) -> None:
         n = len(self.stops) - 1
@@ -49,6 +53,9 @@ class ToolMotion:
                              f"{len(self.phases)} phases, {len(self.speeds)} speeds, "
                              f"{len(self.dwells)} dwells, {len(self.profiles)} profiles for "
                              f"{len(self.X_BT)} poses")
+        if any(not 0 < k < len(self.X_BT) - 1 or k in self.stops for k in self.flown):
+            raise ValueError(f"tool motion: flown poses {self.flown} must lie between its "
+                             f"stops {self.stops}")
         for j, v in enumerate(self.profiles):
             if v is not None and len(v) != self.stops[j + 1] - self.stops[j] + 1:
                 raise ValueError(f"tool motion piece {j}: {len(v)} profile speeds for "
@@ -72,8 +79,9 @@ def canvas_motion(cell: Cell, X_CT: np.ndarray, first: int, last: int,
     phases = (Phase.APPROACH, Phase.PAINT, Phase.APPROACH)
     profiles: list = [None, profile, None]
     if m.slow_height is not None:
-        X_CT, stops, steps = with_speed_steps(X_CT, stops, m.slow_height, (0, 2),
-                                              m.travel_speed, m.approach_speed)
+        X_CT, at, steps = with_speed_steps(X_CT, stops, m.slow_height, (0, 2),
+                                           m.travel_speed, m.approach_speed)
+        stops = tuple(int(at[s]) for s in stops)
         profiles = [steps[0], profile, steps[2]]
     speeds = (piece_speed(profiles[0], m.approach_speed), piece_speed(profile, m.paint_speed),
               piece_speed(profiles[2], m.approach_speed))
@@ -88,23 +96,22 @@ def piece_speed(profile: np.ndarray | None, speed: float) -> float:
 
 def with_speed_steps(X: np.ndarray, stops, slow_z: float, pieces, fast: float, slow: float):
     """The poses X (M, 4, 4) with `speed_step`'s poses inserted in every move of the listed
-    pieces that crosses the height slow_z (z in the poses' frame), the stops re-indexed,
-    and per piece its speed profile: `fast` above slow_z, `slow` at and below it (None for
-    a piece at one speed, or not listed)."""
-    out, new_stops, piece = [X[0]], [0], 0
+    pieces that crosses the height slow_z (z in the poses' frame), the new index of each
+    pose of X (M,), and per piece its speed profile: `fast` above slow_z, `slow` at and
+    below it (None for a piece at one speed, or not listed)."""
+    out, at, piece = [X[0]], [0], 0
     for k in range(len(X) - 1):
         if piece in pieces:
             out.extend(speed_step(X[k], X[k + 1], slow_z))
         out.append(X[k + 1])
-        if k + 1 in stops:
-            new_stops.append(len(out) - 1)
-            piece += 1
+        at.append(len(out) - 1)
+        piece += k + 1 in stops
     out = np.array(out)
     profiles = []
-    for j, (a, b) in enumerate(zip(new_stops[:-1], new_stops[1:])):
-        v = np.where(out[a:b + 1, 2, 3] > slow_z + 1e-9, fast, slow)
+    for j, (a, b) in enumerate(zip(stops[:-1], stops[1:])):
+        v = np.where(out[at[a]:at[b] + 1, 2, 3] > slow_z + 1e-9, fast, slow)
         profiles.append(v if j in pieces and np.ptp(v) > 0 else None)
-    return out, tuple(new_stops), profiles
+    return out, np.array(at), profiles
 
 
 def speed_step(X_a: np.ndarray, X_b: np.ndarray, slow_z: float) -> np.ndarray:
