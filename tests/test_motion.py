@@ -507,35 +507,47 @@ def test_flown_corners_state_the_speed_the_timing_gives_them(cell, program):
     its piece's speed or profile (the program's model of the dry was 10 % faster than
     planned)."""
     from planner.motion import primitives as prim
-    from planner.motion.program_check import tcp_speed
 
-    slower, fast, slow = 0, cell.motion.travel_speed, cell.motion.approach_speed
+    slower = 0
     for phase, motion in ((Phase.WIPE, prim.wipe(cell, cell.cup("grey10"))),
                           (Phase.DRY, prim.dry(cell))):
         flown = {tuple(np.round(p, 9)) for p in motion.X_BT[list(motion.flown), :3, 3]}
         assert flown
-        seg = next(s for s in program.segments if s.phase is phase and s.targets)
-        t = np.linspace(0.0, seg.duration, int(seg.duration * 5000) + 1)
-        q, qd, _ = seg.trajectory.eval(t)
-        p, v = kin.fk_tcp(cell.arm, q, cell.tool.X_FT)[:, :3, 3], tcp_speed(cell, q, qd)
-        at = [0]  # where the trajectory passes each target (it returns to some of them)
-        for x in seg.targets:
-            d = np.linalg.norm(p[at[-1]:] - x.X_BT[:3, 3], axis=1)
-            first = int(np.argmax(d < 2e-4))  # 0.2 mm: at most 0.1 mm between samples
-            assert d[first] < 2e-4
-            at.append(at[-1] + first + int(np.argmin(d[first:first + 20])))
-        for target, i0, i1 in zip(seg.targets, at[:-1], at[1:]):
-            peak, piece = v[i0:i1 + 1].max(), (fast, slow, round(0.5 * (fast + slow), 3))
-            if tuple(np.round(target.X_BT[:3, 3], 9)) in flown:  # or the piece's, if slower
-                assert target.speed <= peak + 5e-3, (phase, peak, target.speed)
-                assert target.speed >= peak - 1e-4 or target.speed in piece, (phase, peak)
-                slower += target.speed < fast - 1e-9
-            else:  # the piece's speeds, or their mean on the move where the speed steps
-                assert target.speed in piece, target.speed
-    assert slower >= 10
+        segments = [s for s in program.segments if s.phase is phase and s.targets]
+        for seg in segments[:1] if phase is Phase.WIPE else segments:  # (other cups' wipes)
+            slower += _flown_targets_checked(cell, seg, flown)
+    assert slower >= 40
+
+
+def _flown_targets_checked(cell, seg, flown: set) -> int:
+    """Checks a segment's targets against its trajectory sampled at 5 kHz (see the test
+    above); the number of flown targets slower than the travel speed."""
+    from planner.motion.program_check import tcp_speed
+
+    fast, slow = cell.motion.travel_speed, cell.motion.approach_speed
+    t = np.linspace(0.0, seg.duration, int(seg.duration * 5000) + 1)
+    q, qd, _ = seg.trajectory.eval(t)
+    p, v = kin.fk_tcp(cell.arm, q, cell.tool.X_FT)[:, :3, 3], tcp_speed(cell, q, qd)
+    at = [0]  # where the trajectory passes each target (it returns to some of them)
+    for x in seg.targets:
+        d = np.linalg.norm(p[at[-1]:] - x.X_BT[:3, 3], axis=1)
+        first = int(np.argmax(d < 2e-4))  # 0.2 mm: at most 0.1 mm between samples
+        assert d[first] < 2e-4
+        at.append(at[-1] + first + int(np.argmin(d[first:first + 20])))
+    slower = 0
+    for target, i0, i1 in zip(seg.targets, at[:-1], at[1:]):
+        peak, piece = v[i0:i1 + 1].max(), (fast, slow, round(0.5 * (fast + slow), 3))
+        if tuple(np.round(target.X_BT[:3, 3], 9)) in flown:  # or the piece's, if slower
+            assert target.speed <= peak + 5e-3, (seg.phase, peak, target.speed)
+            assert target.speed >= peak - 1e-4 or target.speed in piece, (seg.phase, peak)
+            slower += target.speed < fast - 1e-9
+        else:  # the piece's speeds, or their mean on the move where the speed steps
+            assert target.speed in piece, target.speed
+    return slower
 
 
 def test_a_flown_pose_must_lie_between_stops(cell):
+    """A flown pose is the target of a move between two others: never a stop or an end."""
     from planner.motion import primitives as prim
 
     dry = prim.dry(cell)

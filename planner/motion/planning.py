@@ -30,8 +30,8 @@ many.
 Targets (for the RAPID post): every tool-path pose as a linear move at its piece's speed
 (a piece with a speed profile: the profile's mean over the move; a move on a primitive's
 rounded corner at the fastest its timing moves the TCP there, where that is slower:
-`_flown_speeds`), `fine` at the stops
-(touch-down, lift-off, the hover points, a dip's bottom, a dab's press), a zone of `ZONE`
+`_flown_speeds`), `fine` at the stops (touch-down, lift-off, the hover points, a dip's
+bottom, a dab's press), a zone of `ZONE`
 (at most half the distance to the neighbouring targets) inside a piece: along a stroke, on
 a primitive's rounded corners (`primitives`), and where the approach's speed steps on its
 straight line (`tool_motion.canvas_motion`); stroke
@@ -64,7 +64,7 @@ from planner.ordering.operations import (HOME, SPONGE_STATION, ChangeCanvas, Dip
                                          Wipe, cup_station, describe, painting_number)
 
 ZONE = 0.001  # m, blend radius of the targets inside a stroke
-#: A flown corner's move is timed at this many points and its fastest TCP speed stated this
+#: A flown corner's move is sampled at this many points and its fastest TCP speed stated this
 #: much faster, for the speed between them (`_flown_speeds`)
 FLOWN_POINTS, FLOWN_MARGIN = 17, 1.002
 _SAME_Q = 1e-9  # rad: consecutive motions this close need no transfer between them
@@ -224,16 +224,17 @@ def _flown_speeds(cell: Cell, job: _Job, ik: path_ik.PathIK,
     speed sdot (sdot^2 is linear in s between gridpoints) at FLOWN_POINTS points of the move
     and at the gridpoints on it, FLOWN_MARGIN over that for the points between, rounded up
     to the mm/s."""
-    m, stops = job.motion, _stops(job, ik)
+    m = job.motion
     if not m.flown:
         return {}
+    stops = _stops(job, ik)
     s, piece, owner = [], [], []
     for n, k in enumerate(m.flown):
-        i0, i1 = (int(np.flatnonzero(ik.source == x)[0]) for x in (k - 1, k))
+        i0, i1 = _sample_of(ik, k - 1), _sample_of(ik, k)
         j = int(np.searchsorted(stops, i1)) - 1
         s0, s1 = timed.path.sample_s[j][[i0 - stops[j], i1 - stops[j]]]
-        on = np.concatenate([np.linspace(s0, s1, FLOWN_POINTS), timed.g[(timed.g > s0)
-                                                                         & (timed.g < s1)]])
+        gridpoints = timed.g[(timed.g > s0) & (timed.g < s1)]
+        on = np.concatenate([np.linspace(s0, s1, FLOWN_POINTS), gridpoints])
         s.append(on)
         piece.append(np.full(len(on), j))
         owner.append(np.full(len(on), n))
@@ -255,9 +256,14 @@ def _sample_profile(v: np.ndarray | None, source: np.ndarray) -> np.ndarray | No
     return np.interp(np.arange(len(source)), at, v[source[at] - source[at[0]]])
 
 
+def _sample_of(ik: path_ik.PathIK, pose: int) -> int:
+    """The IK sample of an input pose."""
+    return int(np.flatnonzero(ik.source == pose)[0])
+
+
 def _stops(job: _Job, ik: path_ik.PathIK) -> list[int]:
     """The IK samples of the motion's stops."""
-    return [int(np.flatnonzero(ik.source == s)[0]) for s in job.motion.stops]
+    return [_sample_of(ik, s) for s in job.motion.stops]
 
 
 def _pieces(job: _Job, ik: path_ik.PathIK) -> list[timing.Piece]:

@@ -233,8 +233,12 @@ def _corner(v: np.ndarray, into, out_of, lim_in: MoveLimits, lim_out: MoveLimits
     move = ruckig.Trajectory(6)
     try:
         result = ruckig.Ruckig(6).calculate(inp, move)
-    except (ruckig.RuckigError, ValueError):  # a state Ruckig refuses: stop there instead
-        return None  # (ValueError: a result code the binding's enum lacks, as -101)
+    except ruckig.RuckigError:  # a state Ruckig refuses: stop there instead
+        return None
+    except ValueError as exc:  # a result code the binding's enum lacks (-101: duration)
+        if "is not a valid Result" not in str(exc):
+            raise
+        return None
     if result not in (ruckig.Result.Working, ruckig.Result.Finished):
         return None
     if move.duration >= into.duration - t_in + t_out:

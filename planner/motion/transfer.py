@@ -67,6 +67,7 @@ CAP_OVERSAMPLING, CAP_MARGIN = 4, 1.0 - 1e-4  # a blend's TCP speed check (`_und
 _TCP_RATE_SAMPLES = 64  # FK samples per edge to bound the TCP speed
 _TCP_MARGIN = 0.98  # timing aims this far under the TCP speed cap (its FK bound is sampled)
 _ON_EDGE_TOL = 1e-9  # rad
+_STILL = 1e-9  # rad: a joint an edge moves by less than this is still (IK rounding)
 _TIP_SAMPLES = 33  # brush-tip positions along a direct edge when ordering the candidates
 #: how far around an obstacle's box the tip counts as passing through it (x, y: about the
 #: brush's half width, which grazes the canvas edge first; z: the bristles' padding)
@@ -391,8 +392,8 @@ def _edge_limits(cell: Cell, limits: MoveLimits, q0: np.ndarray, q1: np.ndarray,
     if rate <= 0.0:
         return limits
     sdot = _TCP_MARGIN * speed / rate
-    capped = np.where(np.abs(dq) > _ON_EDGE_TOL,  # else still, but for IK rounding
-                      np.minimum(limits.max_velocity, sdot * np.abs(dq)), limits.max_velocity)
+    capped = np.where(np.abs(dq) > _STILL, np.minimum(limits.max_velocity, sdot * np.abs(dq)),
+                      limits.max_velocity)
     return limits.with_velocity(np.maximum(capped, 1e-9))
 
 

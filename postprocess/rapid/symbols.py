@@ -155,13 +155,15 @@ def role_of(phase: Phase) -> str:
     return phase.value.capitalize()
 
 
-@functools.cache
 def zone_name(zone: float | None) -> tuple[str, str | None]:
-    """(name, declaration text or None for predefined) of a target's zone (remembered: a
-    program names a few zones among 10^5 targets)."""
-    if zone is None:
-        return "fine", None
-    mm = round(zone * 1e3, 2)
+    """(name, declaration text or None for predefined) of a target's zone."""
+    return ("fine", None) if zone is None else _zone_name_mm(round(zone * 1e3, 2))
+
+
+@functools.cache
+def _zone_name_mm(mm: float) -> tuple[str, str | None]:
+    """`zone_name` of a zone rounded to 0.01 mm, remembered: a program names some hundred
+    of them among 10^5 targets."""
     for name, radius in rd.PREDEFINED_ZONES.items():
         if abs(radius - mm) < 1e-6:
             return name, None
