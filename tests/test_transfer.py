@@ -208,6 +208,17 @@ def test_a_blend_ruckig_cannot_time_is_a_stop():
     assert chain.blends == (None,) and chain.duration == move_chain(w, limits).duration
 
 
+def test_a_move_ruckig_cannot_time_names_its_ends():
+    """A rest-to-rest move Ruckig answers -101 for (a joint capped at 1e-12 rad/s that must
+    turn 1 rad) says which move and why, not only the binding's "-101 is not a valid
+    Result"."""
+    speeds = LIMITS.max_velocity.copy()
+    speeds[5] = 1e-12
+    with pytest.raises(ValueError, match=r"(?s)Ruckig found no move from .* -101"):
+        rest_to_rest(np.zeros(6), np.array([0.0, 0.0, 0.0, 0.0, 0.0, 1.0]),
+                     LIMITS.with_velocity(speeds))
+
+
 def test_a_joint_that_moves_by_rounding_noise_is_not_capped(scene):
     """`_edge_limits` caps each joint's speed in proportion to its share of the edge (phase
     synchronised, that keeps the TCP under its cap); a joint the edge moves by 1e-16 rad

@@ -73,11 +73,24 @@ def rest_to_rest(q0: np.ndarray, q1: np.ndarray, limits: MoveLimits):
     inp.max_jerk = limits.max_jerk.tolist()
     inp.synchronization = ruckig.Synchronization.Phase
     trajectory = ruckig.Trajectory(6)
-    result = ruckig.Ruckig(6).calculate(inp, trajectory)
+    result = _calculate(inp, trajectory)
     if result not in (ruckig.Result.Working, ruckig.Result.Finished):
         raise ValueError(f"Ruckig found no move from {np.round(q0, 4).tolist()} to "
                          f"{np.round(q1, 4).tolist()} under {limits}: {result}")
     return trajectory
+
+
+def _calculate(inp, trajectory):
+    """Ruckig's calculate; a result code its Python binding's enum lacks (0.19.4: -101, the
+    duration out of range) is returned as that number instead of raised as a ValueError."""
+    import ruckig
+
+    try:
+        return ruckig.Ruckig(6).calculate(inp, trajectory)
+    except ValueError as exc:
+        if "is not a valid Result" not in str(exc):
+            raise
+        return int(str(exc).split()[0])
 
 
 #: rad: a blend's farthest point is often where it leaves or joins an edge, at the box's
@@ -232,12 +245,8 @@ def _corner(v: np.ndarray, into, out_of, lim_in: MoveLimits, lim_out: MoveLimits
     inp.synchronization = ruckig.Synchronization.Time
     move = ruckig.Trajectory(6)
     try:
-        result = ruckig.Ruckig(6).calculate(inp, move)
+        result = _calculate(inp, move)
     except ruckig.RuckigError:  # a state Ruckig refuses: stop there instead
-        return None
-    except ValueError as exc:  # a result code the binding's enum lacks (-101: duration)
-        if "is not a valid Result" not in str(exc):
-            raise
         return None
     if result not in (ruckig.Result.Working, ruckig.Result.Finished):
         return None
