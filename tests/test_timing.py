@@ -101,8 +101,8 @@ def test_a_turn_in_place_is_limited_by_joint_six(cell):
 @pytest.mark.parametrize("height, length, speed", [(0.02, 0.18, 0.5), (0.01, 0.02, 0.05)])
 def test_a_stop_costs_what_the_programs_model_gives_it(cell, height, length, speed):
     """The rests ramp with the controller's jerk: a straight move down from rest to rest
-    takes what the program's cycle-time model (`postprocess.rapid.cycle_time`: cruise plus
-    half a jerk-limited ramp at each stop) gives the same move, within 4 %. Without the
+    takes what the program's cycle-time model (`postprocess.rapid.cycle_time`: its slowest
+    joint's jerk-limited rest-to-rest time) gives the same move, within 4 %. Without the
     ramps TOPP-RA is 17 % (fast, 180 mm) and 9 % (slow, 20 mm) quicker."""
     from postprocess.rapid.cycle_time import move_time
 

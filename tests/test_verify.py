@@ -362,6 +362,52 @@ def test_move_time_model_against_hand_numbers_and_ruckig(cell):
         ruckig_seconds(3.0, arm.max_velocity[0]), rel=1e-6)
 
 
+def test_move_time_model_of_short_moves_and_runs_of_zoned_moves(cell):
+    """A rest-to-rest move too short to reach its speed takes what Ruckig's jerk-limited
+    profile takes (the model used to count a full ramp on top of the cruise). Moves joined
+    by zones accelerate and brake along them: a run of four moves on one joint, at 500, 500
+    (1 mm), 50 and 500 mm/s, each move's time against a grid over the path (1e-5 m steps,
+    the speed capped per move, raised forward and lowered backward at the joint's
+    acceleration): it brakes for the slow move already in the first (the 1 mm move is too
+    short to) and speeds up after it."""
+    from postprocess.rapid.cycle_time import move_times
+    from ruckig import InputParameter, Ruckig, Trajectory
+
+    arm, a = cell.arm, cell.arm.max_acceleration[0]
+    inp = InputParameter(1)
+    inp.current_position, inp.target_position = [0.0], [0.002]
+    inp.max_velocity, inp.max_acceleration, inp.max_jerk = [0.2], [a], [a / JERK_TIME]
+    traj = Trajectory(1)
+    Ruckig(1).calculate(inp, traj)
+    q = np.linspace([0.0] * 6, [0.002, 0, 0, 0, 0, 0], 5)
+    p = np.linspace([0.0] * 3, [0.001, 0.0, 0.0], 5)  # 1 mm at 100 mm/s: 0.2 rad/s
+    assert move_time(arm, q, p, 0.0, 100.0, 500.0, True, True, True) == pytest.approx(
+        traj.duration, rel=1e-9)
+    assert traj.duration < 0.01 + 0.5 * 2 * 2 * np.sqrt(0.2 * JERK_TIME / a)  # the old model
+
+    ends, speeds = [0.0, 0.2, 0.202, 0.212, 0.5], [0.5, 0.5, 0.05, 0.5]  # rad of joint 1; m/s
+    qs = [np.linspace([q0, 0, 0, 0, 0, 0], [q1, 0, 0, 0, 0, 0], 9)
+          for q0, q1 in zip(ends[:-1], ends[1:])]
+    ps = [np.column_stack([0.5 * q[:, 0], np.zeros(9), np.zeros(9)]) for q in qs]  # 0.5 m/rad
+    got = move_times(arm, qs, ps, [0.0] * 4, [v * 1e3 for v in speeds], [500.0] * 4,
+                     [True] * 4, [False] * 4, [False] * 4)
+    dx, accel = 1e-5, 0.5 * a  # m of TCP path; m/s^2 (joint 1's limit at 0.5 m/rad)
+    x = np.arange(0.0, 0.25 + dx / 2, dx)
+    cap = np.select([x < 0.101, x < 0.106], [0.5, 0.05], 0.5)
+    fwd, bwd = cap.copy(), cap.copy()
+    for i in range(1, len(x)):
+        fwd[i] = min(cap[i], np.sqrt(fwd[i - 1] ** 2 + 2 * accel * dx))
+    for i in range(len(x) - 2, -1, -1):
+        bwd[i] = min(cap[i], np.sqrt(bwd[i + 1] ** 2 + 2 * accel * dx))
+    v = np.minimum(fwd, bwd)
+    step = dx / (0.5 * (v[1:] + v[:-1]))
+    mid = 0.5 * (x[1:] + x[:-1])
+    cuts = [0.0, 0.1, 0.101, 0.106, 0.25]
+    want = [step[(mid > lo) & (mid < hi)].sum() for lo, hi in zip(cuts[:-1], cuts[1:])]
+    np.testing.assert_allclose(got, want, rtol=2e-3)
+    assert got[0] > 0.1 / 0.5 and got[3] > 0.144 / 0.5  # braking before, speeding up after
+
+
 def test_cli_exit_status_and_messages(cell, written, capsys):
     assert cli_main(["verify", str(written[0]), "--quiet", "--no-restarts", "--workers", "1"]) == 0
     assert "OK: every check passed" in capsys.readouterr().out
@@ -405,7 +451,7 @@ def test_planned_program_end_to_end(cell, scene, tmp_path):
     assert paint.stops == sum(type(op).__name__ == "Paint" for op in plan.ops)  # lift-offs
     assert {r.phase for r in rows} >= {"paint", "approach", "dip", "travel"}
     text = phase_table(rows)
-    assert "short moves" in text and "as written" in text
+    assert "S-curve ramps" in text and "as written" in text
     shuffled = report.moves[:1] + report.moves[1:][::-1]  # not the planned order
     assert phase_times(program, shuffled) is None
     assert phase_times(program, report.moves[:-1]) is None

@@ -6,24 +6,34 @@ the plan it came from:
 * cruise time of a move: the largest of TCP path length / v_tcp, tool rotation / v_ori
   (linear moves; joint moves ignore v_ori), and for each joint its path length / its top
   speed;
-* a move that starts or ends at rest (after or at a `fine` point, or at the program start)
-  adds, per stopped end, half the longest time a joint needs to reach its
-  cruise speed with a jerk-limited (S-curve) ramp: v/a + JERK_TIME where full acceleration
-  is reached, else 2 sqrt(v JERK_TIME / a). That half is the time lost against cruising
-  the ramp's distance. A move too short to reach its cruise speed is counted as if it
-  did (under by at most the ramps' jerk term). A zone blends, so no stop;
+* a move that starts and ends at rest (after or at a `fine` point, or at the program start)
+  takes, for its slowest joint, the shortest jerk-limited (S-curve) rest-to-rest time over
+  its path length at its share of the cruise speed (its length / the cruise time), its
+  acceleration and jerk limits (the closed form Ruckig's one-joint profiles follow): cruise
+  plus a full ramp where the move reaches its speed, less where it is too short to;
+* moves joined by zones are a run: the TCP speed is continuous from one to the next, each
+  move speeds up and slows down at most as its joints allow (its progress at the smallest
+  a_j over joint j's path length on it) within its cruise speed, and a look-ahead pass over
+  the run brakes in time for slower moves and for the stop at its end. A stopped end of a
+  run adds the jerk's share of a ramp (half the S-curve ramp over half the constant-
+  acceleration one). A move without TCP motion (a turn of the tool in place) ends its run:
+  the controller makes no corner between it and a TCP move;
 * WaitTime adds its time.
 
 Joint speeds and accelerations are the cell's arm limits, and the jerk `cell.arm.JERK_TIME`
 (accelerations and jerk are assumptions, see cell.arm); the controller's own dynamic model
-will differ.
+will differ, and it also slows in a zone's corner, which this model does not.
 """
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from cell.arm import JERK_TIME, ArmModel
+
+_STILL_TCP = 1e-6  # m: a move whose TCP moves less than this turns the tool in place
 
 
 def move_time(arm: ArmModel, q_path: np.ndarray, p_path: np.ndarray, angle: float,
@@ -31,15 +41,16 @@ def move_time(arm: ArmModel, q_path: np.ndarray, p_path: np.ndarray, angle: floa
               end_at_rest: bool) -> float:
     """Seconds for one move along joint samples q_path (n + 1, 6, the start first) with TCP
     positions p_path (n + 1, 3, m), turning the tool by `angle` (rad); v_tcp in mm/s,
-    v_ori in deg/s."""
+    v_ori in deg/s. An end not at rest is taken at the move's cruise speed."""
     return float(move_times(arm, [q_path], [p_path], [angle], [v_tcp], [v_ori], [linear],
                             [start_at_rest], [end_at_rest])[0])
 
 
 def move_times(arm: ArmModel, q_paths, p_paths, angles, v_tcp, v_ori, linear, start_at_rest,
                end_at_rest) -> np.ndarray:
-    """`move_time` of many moves in one batch: per move its samples (lists of arrays) and
-    one value of each other argument; (M,) seconds."""
+    """`move_time` of many moves in one batch, in program order: per move its samples
+    (lists of arrays) and one value of each other argument; a move that does not end at
+    rest and the next, which does not start at rest, are joined (a zone). (M,) seconds."""
     counts = np.array([len(q) for q in q_paths])
     starts = np.cumsum(counts) - counts
     joint_step = np.abs(np.diff(np.concatenate(q_paths), axis=0))
@@ -56,8 +67,66 @@ def move_times(arm: ArmModel, q_paths, p_paths, angles, v_tcp, v_ori, linear, st
     cruise = np.where(linear, np.maximum(cruise, np.degrees(angles) / np.asarray(v_ori, float)),
                       cruise)
     moving = cruise > 0
-    v, a = joint_len / np.where(moving, cruise, 1.0)[:, None], arm.max_acceleration
-    full = v >= a * JERK_TIME  # the ramp reaches full acceleration
-    ramp = np.where(full, v / a + JERK_TIME, 2.0 * np.sqrt(v * JERK_TIME / a)).max(axis=1)
-    stops = np.asarray(start_at_rest, int) + np.asarray(end_at_rest, int)
-    return np.where(moving, cruise + 0.5 * ramp * stops, 0.0)
+    start, end = np.asarray(start_at_rest, bool), np.asarray(end_at_rest, bool)
+    tcp_moves = tcp_len >= _STILL_TCP
+    joined = ~end[:-1] & ~start[1:] & tcp_moves[:-1] & tcp_moves[1:] & moving[:-1] & moving[1:]
+    v = joint_len / np.where(moving, cruise, 1.0)[:, None]  # each joint's cruise speed
+    a = arm.max_acceleration
+    s_curve = _rest_to_rest(joint_len, v, a).max(axis=1)  # both ends at rest, alone
+    seconds = np.where(start & end, s_curve, cruise + 0.5 * _ramp(v, a) * (start + end))
+    run = np.concatenate([[False], joined]) | np.concatenate([joined, [False]])
+    if run.any():
+        alpha = np.min(np.where(joint_len > 0, a / np.where(joint_len > 0, joint_len, 1.0),
+                                np.inf), axis=1)  # progress (0 .. 1 of the move) per s^2
+        accel = tcp_len * np.where(np.isfinite(alpha), alpha, 0.0)  # (no joint: no TCP path)
+        timed, top = _runs(tcp_len, tcp_len / np.where(moving, cruise, 1.0), accel, joined,
+                           start, end)
+        v_top = v * top[:, None]  # the joints' speeds where the move is fastest
+        jerk = 0.5 * (_ramp(v_top, a) - (v_top / a).max(axis=1))  # beyond the trapezoid's
+        seconds[run] = (timed + jerk * (start.astype(float) + end))[run]
+    return np.where(moving, seconds, 0.0)
+
+
+def _ramp(v: np.ndarray, a: np.ndarray) -> np.ndarray:
+    """(M,) the longest time a joint takes from rest to its speed v (M, 6) with a
+    jerk-limited ramp: v / a + JERK_TIME where it reaches full acceleration, else
+    2 sqrt(v JERK_TIME / a)."""
+    full = v >= a * JERK_TIME
+    return np.where(full, v / a + JERK_TIME, 2.0 * np.sqrt(v * JERK_TIME / a)).max(axis=1)
+
+
+def _rest_to_rest(d: np.ndarray, v: np.ndarray, a: np.ndarray) -> np.ndarray:
+    """Shortest times over distances d from rest to rest with speed v, acceleration a and
+    jerk a / JERK_TIME (elementwise): cruising, reaching a without cruising, or not even a."""
+    T, j = JERK_TIME, a / JERK_TIME
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t_v = np.where(v >= a * T, v / a + T, 2.0 * np.sqrt(v / j))  # from rest to v
+        peak_a = 0.5 * a * (np.sqrt(T * T + 4.0 * d / a) - T)  # the top speed, reaching a
+        out = np.where(d >= v * t_v, d / v + t_v,
+                       np.where(d >= 2.0 * a * T * T, 2.0 * (peak_a / a + T),
+                                4.0 * np.cbrt(d / (2.0 * j))))
+    return np.where(d > 0, out, 0.0)
+
+
+def _runs(length, speed, accel, joined, start, end) -> tuple[np.ndarray, np.ndarray]:
+    """Per move along runs of joined moves, its seconds without the jerk and its top speed
+    as a fraction of its cruise speed: TCP length (m), cruise speed (m/s) and acceleration
+    (m/s^2) per move; the speed where two moves join is at most both cruise speeds and what
+    each move's acceleration reaches from the move before (forward pass) and brakes to for
+    the move after (backward pass)."""
+    entry = np.where(start, 0.0, speed).tolist()  # a run's first move enters at rest or
+    exit_ = np.where(end, 0.0, speed).tolist()  # cruising (lists: a loop of scalars)
+    reach = np.sqrt(2.0 * accel * length)
+    v, r = speed.tolist(), reach.tolist()
+    at = np.flatnonzero(joined).tolist()
+    for i in at:  # forward: as fast as the move before allows
+        exit_[i] = entry[i + 1] = min(v[i], v[i + 1], math.hypot(entry[i], r[i]))
+    for i in reversed(at):  # backward: slow enough to brake for what follows
+        exit_[i] = entry[i + 1] = min(entry[i + 1], math.hypot(exit_[i + 1], r[i + 1]))
+    entry, exit_ = np.array(entry), np.array(exit_)
+    top = np.minimum(np.sqrt(0.5 * (reach ** 2 + entry ** 2 + exit_ ** 2)), speed)
+    with np.errstate(divide="ignore", invalid="ignore"):  # (moves without TCP motion)
+        ramping = (2.0 * top ** 2 - entry ** 2 - exit_ ** 2) / (2.0 * accel)  # metres
+        seconds = (2.0 * top - entry - exit_) / accel + (length - ramping) / speed
+        fraction = top / speed
+    return np.where(length > 0, seconds, 0.0), np.where(length > 0, fraction, 0.0)

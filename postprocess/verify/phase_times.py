@@ -34,17 +34,19 @@ _MATCH = 1e-3  # rad: a move and a planned target are the same configuration
 
 #: Why the two models differ: the reason shown in a phase's row, and its note.
 _REASONS = {
-    "short moves": "the program's model counts a full jerk-limited ramp at each stop, also "
-                   "where a move is too short to reach its speed; the planner's ramps follow "
-                   "the same limits only as far as the move reaches",
+    "S-curve ramps": "at a stop the program's model ramps with the jerk limit where the "
+                     "acceleration builds up and where it ends (an S-curve, as a controller "
+                     "does); the planner's timing limits the jerk only where the arm leaves "
+                     "or comes to rest, so on the short moves between stops it is quicker",
     "slower paths": "along a path the planner slows where joint accelerations bind (tight "
-                    "turns, the wrist turning); the program's model runs each move at its "
-                    "programmed speed, and a controller has to slow there too, so for such a "
-                    "phase the planner's figure is the likelier",
+                    "turns, the wrist turning); the program's model accelerates along each "
+                    "move within its joints' limits but not for the turns between moves, and "
+                    "a controller has to slow there too, so for such a phase the planner's "
+                    "figure is the likelier",
     "both jerk-limited": "transfers: the planner's Ruckig moves and the program's model "
                          "both ramp with the jerk limit at every stop",
-    "fly-by": "transfers: through a zone the program's model cruises at the speeds on "
-              "either side, the planner blends with the jerk limit (and stops where its "
+    "fly-by": "transfers: through a zone the program's model keeps the TCP's speed, the "
+              "planner blends with the jerk limit (and stops where its "
               "own blend would not keep the limits); a controller slows in the corner as "
               "its path planner needs, so the truth lies between",
     "as planned": "WaitTime: the planned dwell, as written",
@@ -120,7 +122,7 @@ def _reason(r: PhaseTime) -> str:
         return "both jerk-limited" if r.stops == r.moves else "fly-by"
     if r.moves == 0:
         return "as planned"
-    return "short moves" if r.difference > 0 else "slower paths"
+    return "S-curve ramps" if r.difference > 0 else "slower paths"
 
 
 def _signed(d: float, base: float) -> str:
