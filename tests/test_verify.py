@@ -365,11 +365,13 @@ def test_move_time_model_against_hand_numbers_and_ruckig(cell):
 def test_move_time_model_of_short_moves_and_runs_of_zoned_moves(cell):
     """A rest-to-rest move too short to reach its speed takes what Ruckig's jerk-limited
     profile takes (the model used to count a full ramp on top of the cruise). Moves joined
-    by zones accelerate and brake along them: a run of four moves on one joint, at 500, 500
-    (1 mm), 50 and 500 mm/s, each move's time against a grid over the path (1e-5 m steps,
-    the speed capped per move, raised forward and lowered backward at the joint's
-    acceleration): it brakes for the slow move already in the first (the 1 mm move is too
-    short to) and speeds up after it."""
+    by zones accelerate and brake along them: a run of four moves on one joint from rest to
+    rest, at 500, 500 (1 mm), 50 and 500 mm/s, each move's time against a grid over the
+    path (1e-5 m steps, the speed capped per move, raised forward and lowered backward at
+    the joint's acceleration; the stopped moves add the jerk's share of their ramps, under
+    half JERK_TIME): it brakes for the slow move already in the first (the 1 mm move is too
+    short to). One straight move cut into 20 and 100 zoned pieces takes what Ruckig's
+    rest-to-rest move takes (a stop's jerk is its whole ramp's, over many short moves)."""
     from postprocess.rapid.cycle_time import move_times
     from ruckig import InputParameter, Ruckig, Trajectory
 
@@ -390,11 +392,12 @@ def test_move_time_model_of_short_moves_and_runs_of_zoned_moves(cell):
           for q0, q1 in zip(ends[:-1], ends[1:])]
     ps = [np.column_stack([0.5 * q[:, 0], np.zeros(9), np.zeros(9)]) for q in qs]  # 0.5 m/rad
     got = move_times(arm, qs, ps, [0.0] * 4, [v * 1e3 for v in speeds], [500.0] * 4,
-                     [True] * 4, [False] * 4, [False] * 4)
+                     [True] * 4, [True, False, False, False], [False, False, False, True])
     dx, accel = 1e-5, 0.5 * a  # m of TCP path; m/s^2 (joint 1's limit at 0.5 m/rad)
     x = np.arange(0.0, 0.25 + dx / 2, dx)
     cap = np.select([x < 0.101, x < 0.106], [0.5, 0.05], 0.5)
     fwd, bwd = cap.copy(), cap.copy()
+    fwd[0] = bwd[-1] = 0.0
     for i in range(1, len(x)):
         fwd[i] = min(cap[i], np.sqrt(fwd[i - 1] ** 2 + 2 * accel * dx))
     for i in range(len(x) - 2, -1, -1):
@@ -404,8 +407,37 @@ def test_move_time_model_of_short_moves_and_runs_of_zoned_moves(cell):
     mid = 0.5 * (x[1:] + x[:-1])
     cuts = [0.0, 0.1, 0.101, 0.106, 0.25]
     want = [step[(mid > lo) & (mid < hi)].sum() for lo, hi in zip(cuts[:-1], cuts[1:])]
-    np.testing.assert_allclose(got, want, rtol=2e-3)
-    assert got[0] > 0.1 / 0.5 and got[3] > 0.144 / 0.5  # braking before, speeding up after
+    np.testing.assert_allclose(got[1:3], want[1:3], rtol=2e-3)
+    assert 0.0 < got[0] - want[0] < 0.5 * JERK_TIME and 0.0 < got[3] - want[3] < 0.5 * JERK_TIME
+    assert want[0] > 0.1 / 0.5 + 0.5 / (2 * accel)  # braking for the slow move, in the first
+
+    for distance in (0.2, 1.0):  # rad of joint 1, at 500 mm/s (0.5 m/rad): 1 rad/s
+        inp.target_position, inp.max_velocity = [distance], [1.0]
+        Ruckig(1).calculate(inp, traj)
+        for n in (20, 100):
+            q = np.linspace([0.0] * 6, [distance, 0, 0, 0, 0, 0], n + 1)
+            qs = [q[k:k + 2] for k in range(n)]
+            ps = [np.column_stack([0.5 * x[:, 0], np.zeros(2), np.zeros(2)]) for x in qs]
+            rest = np.arange(n)
+            total = move_times(arm, qs, ps, [0.0] * n, [500.0] * n, [500.0] * n, [True] * n,
+                               rest == 0, rest == n - 1).sum()
+            assert total == pytest.approx(traj.duration, rel=5e-3), (distance, n)
+
+
+def test_a_waittime_between_zoned_moves_is_a_stop_in_the_cycle_model(cell, scene, written):
+    """WaitTime \\InPos waits for the arm to stand still: the program's model stops there,
+    a ramp down before it and one up after it on top of the wait, not the zoned moves
+    either side flown through as one run."""
+    before = verify_program(written[0], cell, scene, resume=False, progress=False).cycle_time
+
+    def change(lines):
+        i = _line_of(lines, r"vPaint, z1,")
+        lines.insert(i + 1, "    WaitTime \\InPos, 1.000;")
+        return i + 2
+    _edit(written[-1] if len(written) > 1 else written[0], change)
+    report = verify_program(written[0], cell, scene, resume=False, progress=False)
+    assert report.ok, report.summary()
+    assert 0.02 < report.cycle_time - before - 1.0 < 0.5
 
 
 def test_cli_exit_status_and_messages(cell, written, capsys):

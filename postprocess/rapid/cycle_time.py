@@ -14,10 +14,13 @@ the plan it came from:
 * moves joined by zones are a run: the TCP speed is continuous from one to the next, each
   move speeds up and slows down at most as its joints allow (its progress at the smallest
   a_j over joint j's path length on it) within its cruise speed, and a look-ahead pass over
-  the run brakes in time for slower moves and for the stop at its end. A stopped end of a
-  run adds the jerk's share of a ramp (half the S-curve ramp over half the constant-
-  acceleration one). A move without TCP motion (a turn of the tool in place) ends its run:
-  the controller makes no corner between it and a TCP move;
+  the run brakes in time for slower moves and for the stop at its end. Each stopped end
+  of a run adds the jerk's share of its ramp (half the S-curve ramp over half the
+  constant-acceleration one, at the top speed the ramp reaches, over however many moves).
+  A move without TCP motion (a turn of the tool in place) joins no other: ABB's controller
+  makes no corner between it and a TCP move, so a run's end that joins none is a stop;
+* a move alone with one stopped end (its other end not at rest but joining nothing, as
+  `move_time` of one move) cruises and adds half a ramp at the stop;
 * WaitTime adds its time.
 
 Joint speeds and accelerations are the cell's arm limits, and the jerk `cell.arm.JERK_TIME`
@@ -68,23 +71,46 @@ def move_times(arm: ArmModel, q_paths, p_paths, angles, v_tcp, v_ori, linear, st
                       cruise)
     moving = cruise > 0
     start, end = np.asarray(start_at_rest, bool), np.asarray(end_at_rest, bool)
-    tcp_moves = tcp_len >= _STILL_TCP
-    joined = ~end[:-1] & ~start[1:] & tcp_moves[:-1] & tcp_moves[1:] & moving[:-1] & moving[1:]
+    tcp_moves = (tcp_len >= _STILL_TCP) & joint_len.any(axis=1) & moving
+    joined = ~end[:-1] & ~start[1:] & tcp_moves[:-1] & tcp_moves[1:]
     v = joint_len / np.where(moving, cruise, 1.0)[:, None]  # each joint's cruise speed
     a = arm.max_acceleration
     s_curve = _rest_to_rest(joint_len, v, a).max(axis=1)  # both ends at rest, alone
-    seconds = np.where(start & end, s_curve, cruise + 0.5 * _ramp(v, a) * (start + end))
-    run = np.concatenate([[False], joined]) | np.concatenate([joined, [False]])
-    if run.any():
+    stops = start.astype(int) + end
+    seconds = np.where(start & end, s_curve, cruise + 0.5 * _ramp(v, a) * stops)
+    after, before = np.append(joined, False), np.insert(joined, 0, False)
+    run = after | before
+    if run.any():  # a run's ends that join no move are stops (no corner: see the notes)
+        start, end = start | (run & ~before), end | (run & ~after)
         alpha = np.min(np.where(joint_len > 0, a / np.where(joint_len > 0, joint_len, 1.0),
                                 np.inf), axis=1)  # progress (0 .. 1 of the move) per s^2
-        accel = tcp_len * np.where(np.isfinite(alpha), alpha, 0.0)  # (no joint: no TCP path)
-        timed, top = _runs(tcp_len, tcp_len / np.where(moving, cruise, 1.0), accel, joined,
-                           start, end)
-        v_top = v * top[:, None]  # the joints' speeds where the move is fastest
+        accel = tcp_len * np.where(np.isfinite(alpha), alpha, 0.0)
+        speed = tcp_len / np.where(moving, cruise, 1.0)  # TCP cruise speed, m/s
+        timed, top = _runs(tcp_len, speed, accel, joined, start, end)
+        v_top = v * (top / np.where(speed > 0, speed, 1.0))[:, None]  # where it is fastest
         jerk = 0.5 * (_ramp(v_top, a) - (v_top / a).max(axis=1))  # beyond the trapezoid's
-        seconds[run] = (timed + jerk * (start.astype(float) + end))[run]
+        leave, arrive = _ramp_peaks(top, speed, joined)
+        extra = np.where(start, jerk[leave], 0.0) + np.where(end, jerk[arrive], 0.0)
+        seconds[run] = (timed + extra)[run]
     return np.where(moving, seconds, 0.0)
+
+
+def _ramp_peaks(top: np.ndarray, speed: np.ndarray,
+                joined: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Per move, the move whose top speed the ramp out of its start reaches and the one the
+    ramp into its end comes from: a stop's jerk is that of its whole ramp, which may span
+    many short moves. The ramp runs on through the joined moves that stay below their cruise
+    speed while the top speed does not fall (out of the start; likewise back from the end)."""
+    n = len(top)
+    leave, arrive = np.arange(n), np.arange(n)
+    t, link, short = top.tolist(), joined.tolist(), (top < speed).tolist()
+    for i in range(n - 2, -1, -1):
+        if link[i] and short[i] and t[i + 1] >= t[i]:
+            leave[i] = leave[i + 1]
+    for i in range(1, n):
+        if link[i - 1] and short[i] and t[i - 1] >= t[i]:
+            arrive[i] = arrive[i - 1]
+    return leave, arrive
 
 
 def _ramp(v: np.ndarray, a: np.ndarray) -> np.ndarray:
@@ -109,8 +135,8 @@ def _rest_to_rest(d: np.ndarray, v: np.ndarray, a: np.ndarray) -> np.ndarray:
 
 
 def _runs(length, speed, accel, joined, start, end) -> tuple[np.ndarray, np.ndarray]:
-    """Per move along runs of joined moves, its seconds without the jerk and its top speed
-    as a fraction of its cruise speed: TCP length (m), cruise speed (m/s) and acceleration
+    """Per move along runs of joined moves, its seconds without the jerk and its top TCP
+    speed (m/s): TCP length (m), cruise speed (m/s) and acceleration
     (m/s^2) per move; the speed where two moves join is at most both cruise speeds and what
     each move's acceleration reaches from the move before (forward pass) and brakes to for
     the move after (backward pass)."""
@@ -128,5 +154,4 @@ def _runs(length, speed, accel, joined, start, end) -> tuple[np.ndarray, np.ndar
     with np.errstate(divide="ignore", invalid="ignore"):  # (moves without TCP motion)
         ramping = (2.0 * top ** 2 - entry ** 2 - exit_ ** 2) / (2.0 * accel)  # metres
         seconds = (2.0 * top - entry - exit_) / accel + (length - ramping) / speed
-        fraction = top / speed
-    return np.where(length > 0, seconds, 0.0), np.where(length > 0, fraction, 0.0)
+    return np.where(length > 0, seconds, 0.0), np.where(length > 0, top, 0.0)

@@ -476,14 +476,18 @@ def _fresh_moves(cell: Cell, steps, contact_of, zones: _Converted):
     rows, timed, at_rest = [], [], True
     speeds = _Converted(rd.as_speeddata)
     for ev, t, edge in steps:
-        if t is None:  # WaitTime
+        moved = t is not None and id(edge) in turn
+        if not moved and timed:  # a WaitTime (\InPos) or a move without a path: a stop
+            timed[-1][-1] = True
+            at_rest = True
+        if t is None:
             continue
         v_tcp, v_ori = speeds(ev.speed)
         zone = None if ev.zone is None else zones(ev.zone)
-        if id(edge) in turn:
-            timed.append((len(rows), edge, v_tcp, v_ori, at_rest, zone is None))
+        if moved:
+            timed.append([len(rows), edge, v_tcp, v_ori, at_rest, zone is None])
         rows.append((ev, t, v_tcp, zone))
-        at_rest = zone is None
+        at_rest = zone is None or not moved
     seconds = np.zeros(len(rows))
     if timed:
         index, edges, v_tcp, v_ori, start, end = zip(*timed)

@@ -4,8 +4,9 @@ Two models time one program. The planner times its own trajectories: TOPP-RA alo
 path (strokes, approaches, dips, wipes, washes, dries), which limits joint speed and
 acceleration and ramps at each rest as if with the jerk limit, and jerk-limited Ruckig
 moves for the transfers between them. The verifier reads only what the program states
-(`postprocess.rapid.cycle_time`): each move's programmed speed, and a jerk-limited ramp at
-every `fine` stop, counted in full even where a move is too short to reach its speed. A
+(`postprocess.rapid.cycle_time`): each move's programmed speed, S-curve ramps at every
+`fine` stop, and between zoned moves the accelerations each move's joints allow, with a
+look-ahead that brakes in time (but no slowing in a zone's corner). A
 controller runs the program as written, its speeds, zones and stops, with its own
 acceleration and jerk; bristle knows those only as the cell's assumptions (`cell.arm`), so
 the as-written figure is the one that models what the controller is given, and neither is
@@ -17,9 +18,10 @@ configuration. A dwell is a WaitTime, its planned seconds rounded as the program
 them.
 
 The reason given for a phase is the likely one, from how the planner times it and the sign
-of the difference. On portrait_250 the cycles agree within 2.3 %: the paint reads 7 %
-faster as written (the planner slows at the wrist's turns), the transfers 3 %; on the
-astronaut of the README's job the paint reads 21 % faster, the cycle 4.7 %.
+of the difference. On portrait_250 the cycles agree within 1.5 %: the approach reads 6 %
+slower as written (S-curves at both ends of each ramp), the transfers 5 % faster (the
+zones); on the astronaut of the README's job the paint reads 12 % faster (the planner
+slows at the wrist's turns between moves), the cycle 3.2 %.
 """
 
 from __future__ import annotations
@@ -46,9 +48,9 @@ _REASONS = {
     "both jerk-limited": "transfers: the planner's Ruckig moves and the program's model "
                          "both ramp with the jerk limit at every stop",
     "fly-by": "transfers: through a zone the program's model keeps the TCP's speed, the "
-              "planner blends with the jerk limit (and stops where its "
-              "own blend would not keep the limits); a controller slows in the corner as "
-              "its path planner needs, so the truth lies between",
+              "planner blends with the jerk limit (and stops where its own blend would not "
+              "keep the limits); a controller slows in the corner as its path planner "
+              "needs, so the truth lies between",
     "as planned": "WaitTime: the planned dwell, as written",
 }
 
