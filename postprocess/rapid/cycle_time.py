@@ -114,11 +114,14 @@ def _ramp_peaks(top: np.ndarray, speed: np.ndarray,
 
 
 def _ramp(v: np.ndarray, a: np.ndarray) -> np.ndarray:
-    """(M,) the longest time a joint takes from rest to its speed v (M, 6) with a
-    jerk-limited ramp: v / a + JERK_TIME where it reaches full acceleration, else
-    2 sqrt(v JERK_TIME / a)."""
-    full = v >= a * JERK_TIME
-    return np.where(full, v / a + JERK_TIME, 2.0 * np.sqrt(v * JERK_TIME / a)).max(axis=1)
+    """(M,) the longest time a joint takes from rest to its speed v (M, 6) (`_ramp_time`)."""
+    return _ramp_time(v, a).max(axis=1)
+
+
+def _ramp_time(v: np.ndarray, a: np.ndarray) -> np.ndarray:
+    """Time from rest to speed v with acceleration a and jerk a / JERK_TIME (elementwise):
+    v / a + JERK_TIME where it reaches full acceleration, else 2 sqrt(v JERK_TIME / a)."""
+    return np.where(v >= a * JERK_TIME, v / a + JERK_TIME, 2.0 * np.sqrt(v * JERK_TIME / a))
 
 
 def _rest_to_rest(d: np.ndarray, v: np.ndarray, a: np.ndarray) -> np.ndarray:
@@ -126,7 +129,7 @@ def _rest_to_rest(d: np.ndarray, v: np.ndarray, a: np.ndarray) -> np.ndarray:
     jerk a / JERK_TIME (elementwise): cruising, reaching a without cruising, or not even a."""
     T, j = JERK_TIME, a / JERK_TIME
     with np.errstate(divide="ignore", invalid="ignore"):
-        t_v = np.where(v >= a * T, v / a + T, 2.0 * np.sqrt(v / j))  # from rest to v
+        t_v = _ramp_time(v, a)  # from rest to v
         peak_a = 0.5 * a * (np.sqrt(T * T + 4.0 * d / a) - T)  # the top speed, reaching a
         out = np.where(d >= v * t_v, d / v + t_v,
                        np.where(d >= 2.0 * a * T * T, 2.0 * (peak_a / a + T),
