@@ -31,12 +31,11 @@ Targets (for the RAPID post): every tool-path pose as a linear move at its piece
 (a piece with a speed profile: the profile's mean over the move; a move on a primitive's
 rounded corner at the fastest its timing moves the TCP there, where that is slower:
 `_flown_speeds`), `fine` at the stops (touch-down, lift-off, the hover points, a dip's
-bottom, a dab's press), a zone of `ZONE`
-(at most half the distance to the neighbouring targets) inside a piece: along a stroke, on
-a primitive's rounded corners (`primitives`), and where the approach's speed steps on its
-straight line (`tool_motion.canvas_motion`); stroke
-and replay targets are stated in the canvas work object, primitive targets in the base
-frame.
+bottom, a dab's press), a zone of `ZONE` (at most half the distance to the neighbouring
+targets) inside a piece: along a stroke, on a primitive's rounded corners (`primitives`),
+and where the approach's speed steps on its straight line (`tool_motion.canvas_motion`);
+stroke and replay targets are stated in the canvas work object, primitive targets in the
+base frame.
 """
 
 from __future__ import annotations
