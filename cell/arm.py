@@ -104,6 +104,26 @@ class ArmModel:
 #: assumption, deliberately gentle; ABB publishes no jerk limits either).
 JERK_TIME = 0.1
 
+
+def ramp_time(v: np.ndarray, a: np.ndarray) -> np.ndarray:
+    """Time from rest to speed v with acceleration a and jerk a / JERK_TIME (elementwise):
+    v / a + JERK_TIME where it reaches full acceleration, else 2 sqrt(v JERK_TIME / a)."""
+    return np.where(v >= a * JERK_TIME, v / a + JERK_TIME, 2.0 * np.sqrt(v * JERK_TIME / a))
+
+
+def rest_to_rest_time(d: np.ndarray, v: np.ndarray, a: np.ndarray) -> np.ndarray:
+    """Shortest times over distances d from rest to rest with speed v, acceleration a and
+    jerk a / JERK_TIME (elementwise): cruising, reaching a without cruising, or not even a
+    (the closed form Ruckig's one-joint profiles follow)."""
+    T, j = JERK_TIME, a / JERK_TIME
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t_v = ramp_time(v, a)  # from rest to v
+        peak_a = 0.5 * a * (np.sqrt(T * T + 4.0 * d / a) - T)  # the top speed, reaching a
+        out = np.where(d >= v * t_v, d / v + t_v,
+                       np.where(d >= 2.0 * a * T * T, 2.0 * (peak_a / a + T),
+                                4.0 * np.cbrt(d / (2.0 * j))))
+    return np.where(d > 0, out, 0.0)
+
 _DEG = np.pi / 180.0
 _VMAX = np.array([250, 250, 250, 320, 320, 420], float) * _DEG
 

@@ -3,13 +3,16 @@
 `plan_motion(plan, cell)` turns the plan's operations into one timeline:
 
 1. each operation that moves the brush along a path becomes a `ToolMotion`
-   (`tool_motion`): a stroke its tool path (`planner.motion.toolpath.stroke_motion`), a
-   replayed or hand-painted motion its recorded poses (`planner.motion.replay_motion`), a
-   dip, wipe, wash or dry its primitive (`planner.motion.primitives`, planned once per cup
-   and reused: they are the same motion each time); a canvas change is a stop at home;
+   (`tool_motion`): a stroke its tool path (`planner.motion.toolpath.stroke_motion`, the
+   flat brush turned off the path the way that turns joint 6 least between strokes,
+   `planner.motion.brush_turns`), a replayed or hand-painted motion its recorded poses
+   (`planner.motion.replay_motion`), a dip, wipe, wash or dry its primitive
+   (`planner.motion.primitives`, planned once per cup and reused: they are the same motion
+   each time); a canvas change is a stop at home;
 2. IK along all of them, IK_PARTS parts in turn (`planner.motion.path_ik`), every sample
    collision-checked with its operation's contact (in a worker, a part while the next is
-   solved); any failure stops here with the list
+   solved); a mirrored stroke that fails is painted plainly instead (as `bristle check`
+   checks it); any failure stops here with the list
    (operation, stroke, point, reason); a timed recorded motion's speed profile is then
    scaled by its s (`replay_motion.time_scale`, at the configurations IK found);
 3. each motion is timed by one TOPP-RA solve (`planner.motion.timing`, TIMING_BATCH motions
@@ -53,6 +56,7 @@ from cell.frames import tool_down
 from cell.layout import Cell
 from common.errors import Diagnostic, UserError
 from planner.motion import path_ik, primitives as prim, timing
+from planner.motion.brush_turns import mirrored_strokes
 from planner.motion.joint_path import tcp_rate
 from planner.motion.program import Phase, Program, Segment, Target, TimedOp
 from planner.motion.tool_motion import ToolMotion
@@ -96,13 +100,14 @@ def operation_problem(op: Operation | None, failure: Diagnostic, cell: Cell) -> 
                    frame="canvas")
 
 
-def tool_motion(cell: Cell, op: Operation,
-                spec: prim.PrimitiveSpec = prim.DEFAULT_SPEC) -> ToolMotion | None:
+def tool_motion(cell: Cell, op: Operation, spec: prim.PrimitiveSpec = prim.DEFAULT_SPEC,
+                mirrored: bool = False) -> ToolMotion | None:
     """The path an operation moves the brush along (None for a Travel: a transfer, and for
-    a canvas change: a stop at home)."""
+    a canvas change: a stop at home); `mirrored`: a stroke painted with the brush turned
+    the other way (`planner.motion.brush_turns`)."""
     match op:
         case Paint():
-            return stroke_motion(cell, op.stroke)
+            return stroke_motion(cell, op.stroke, mirrored)
         case Replay() | HandPaint():
             return replay_motion(cell, op)
         case Dip():
@@ -158,6 +163,7 @@ class _Job:
     op: Operation
     motion: ToolMotion | None
     key: tuple  # equal keys: the same motion (IK and timing done once)
+    mirrored: bool = False  # a stroke painted with the brush turned the other way
 
 
 def home(cell: Cell) -> np.ndarray:
@@ -169,23 +175,29 @@ def home(cell: Cell) -> np.ndarray:
 
 def _jobs(plan, cell: Cell, spec: prim.PrimitiveSpec, pool, progress: bool) -> list[_Job]:
     """The plan's operations that move the brush along a tool path, and the canvas changes
-    (not travel). A repeated operation's motion (every dip in one cup) is made once; the
-    motions are made in `pool`, MOTION_BATCH to a call."""
+    (not travel), each stroke turning the brush the way `brush_turns` chooses. A repeated
+    operation's motion (every dip in one cup) is made once; the motions are made in
+    `pool`, MOTION_BATCH to a call."""
     ops = _job_ops(plan)
+    mirrored = mirrored_strokes(plan.ops, cell)
     first = {}
     for i, op, key in ops:
-        first.setdefault(key, op)
+        first.setdefault(key, (op, i in mirrored))
     keys = list(first)
-    batches = [([first[k] for k in keys[i:i + MOTION_BATCH]], spec)
+    batches = [([first[k][0] for k in keys[i:i + MOTION_BATCH]], spec,
+                [first[k][1] for k in keys[i:i + MOTION_BATCH]])
                for i in range(0, len(keys), MOTION_BATCH)]
     made = pool.map(tool_motion_batch, batches, "tool paths", progress, unit="batch")
     motions = dict(zip(keys, itertools.chain.from_iterable(made)))
-    return [_Job(i, op, motions[key], key) for i, op, key in ops]
+    return [_Job(i, op, motions[key], key, first[key][1]) for i, op, key in ops]
 
 
-def tool_motion_batch(state: dict, ops: list[Operation], spec: prim.PrimitiveSpec) -> list:
-    """A pool job (`planner.motion.pool.MotionPool`): the operations' tool motions."""
-    return [tool_motion(state["cell"], op, spec) for op in ops]
+def tool_motion_batch(state: dict, ops: list[Operation], spec: prim.PrimitiveSpec,
+                      mirrored: list[bool] | None = None) -> list:
+    """A pool job (`planner.motion.pool.MotionPool`): the operations' tool motions
+    (`mirrored`: per operation, as `tool_motion` takes it; default none)."""
+    return [tool_motion(state["cell"], op, spec, m)
+            for op, m in zip(ops, mirrored or [False] * len(ops), strict=True)]
 
 
 def _job_ops(plan) -> list[tuple[int, Operation, tuple]]:
@@ -390,6 +402,8 @@ def _timed_program(plan, cell: Cell, pool, spec: prim.PrimitiveSpec, progress: b
         cell, [home_X] + [unique[k].motion.X_BT for k in keys],
         [NO_CONTACT] + [unique[k].motion.contact for k in keys], pool.submit, IK_PARTS)
     solved = path_ik.with_collisions(solved, [h for f in hits for h in f.result()])
+    solved[1:] = _plain_where_mirror_fails(cell, pool.local["scene"], spec, unique, keys,
+                                           solved[1:])
     failures = [operation_problem(unique[k].op, r.failure, cell)
                 for k, r in zip(keys, solved[1:]) if not r.ok]
     if not solved[0].ok:
@@ -432,11 +446,34 @@ def _timed_program(plan, cell: Cell, pool, spec: prim.PrimitiveSpec, progress: b
     stages = (("tool paths and IK", float(ik_s)),
               (f"timing ({len(keys)} paths) and transfers ({len(planned)})", float(timed_s)),
               ("assembly", float(assembly_s)))
+    strokes = [job for job in unique.values() if isinstance(job.op, Paint)]
     notes = (f"transfers: {', '.join(f'{n} {m}' for m, n in sorted(methods.items()))}",
              f"transfer planning: {sum(tr.plan_time for tr in planned):.1f} s "
              f"in {len(planned)} transfers, {pool.workers} worker(s)",
-             "wall time: " + ", ".join(f"{name} {s:.1f} s" for name, s in stages))
+             "wall time: " + ", ".join(f"{name} {s:.1f} s" for name, s in stages),
+             f"brush turned the other way off the path on {sum(j.mirrored for j in strokes)} "
+             f"of {len(strokes)} strokes (less turning between them: `brush_turns`)")
     return Program(tuple(ops), plan.source, plan.source_sha256, cell.name, notes, stages)
+
+
+def _plain_where_mirror_fails(cell: Cell, scene, spec: prim.PrimitiveSpec, unique: dict,
+                              keys: list, solved: list) -> list:
+    """The paths (`solved`, one per key), with a mirrored stroke whose path fails (IK or a
+    collision) painted plainly instead, as `bristle check` checks it: its job replaced in
+    `unique`, its path made and solved again here (few, if any)."""
+    retry = [n for n, k in enumerate(keys) if unique[k].mirrored and not solved[n].ok]
+    if not retry:
+        return solved
+    for n in retry:
+        job = unique[keys[n]]
+        unique[keys[n]] = replace(job, motion=tool_motion(cell, job.op, spec), mirrored=False)
+    motions = [unique[keys[n]].motion for n in retry]
+    again = path_ik.solve_paths(cell, [m.X_BT for m in motions], scene,
+                                [m.contact for m in motions])
+    out = list(solved)
+    for n, r in zip(retry, again):
+        out[n] = r
+    return out
 
 
 def _scale_replays(cell: Cell, unique: dict, ik: dict) -> dict[tuple, float]:

@@ -12,7 +12,11 @@ path tangent (heading theta) to the face normal: yaw = theta + pi/2 + rel_yaw, s
 width mark (rel_yaw = 0) has the width across the path. A flat brush is symmetric: yaw and
 yaw + pi paint the same mark, and the path keeps yaw continuous on that freedom (it never
 turns half a turn mid-stroke; the motion planner may add pi to a whole path to pick the
-joint-6 turn). A round brush keeps yaw = 0 (any constant paints the same mark).
+joint-6 turn). Its width across the path depends on |rel_yaw| alone, so a mirrored path
+(yaw = theta + pi/2 - rel_yaw) paints the same widths with the brush turned the other way
+off the tangent: the motion planner mirrors a stroke where that turns joint 6 less between
+strokes (`planner.motion.brush_turns`). A round brush keeps yaw = 0 (any constant paints
+the same mark).
 
 The TCP z in C is -press (below the surface = pressed). A path is: approach (hover
 `approach_height` over the start), touchdown (first contact, press ramping linearly from 0
@@ -91,14 +95,16 @@ class ToolPath:
 
 
 def stroke_toolpath(stroke: Stroke, cell: Cell, tolerance: float = 1e-4,
-                    yaw_step: float = np.radians(3.0),
-                    stroke_index: int | None = None) -> ToolPath:
-    """Tool poses in the canvas frame that paint `stroke` with the cell's brush."""
+                    yaw_step: float = np.radians(3.0), stroke_index: int | None = None,
+                    mirrored: bool = False) -> ToolPath:
+    """Tool poses in the canvas frame that paint `stroke` with the cell's brush (`mirrored`:
+    the brush turned the other way off the path tangent, see the module notes)."""
     brush, motion = cell.tool.brush, cell.motion
     check_brush(brush)
     cl = Centreline(stroke, tolerance, 0.5 * brush.width)
     length = cl.length
     ramp = min(motion.touchdown_length, 0.5 * length) if length > DOT else 0.0
+    turn = -1.0 if mirrored else 1.0
 
     def sample(u):
         xy, heading, radius = cl.eval(u)
@@ -106,7 +112,7 @@ def stroke_toolpath(stroke: Stroke, cell: Cell, tolerance: float = 1e-4,
         s = cl.s_at(u)
         grip = np.clip(np.minimum(s, length - s) / ramp, 0.0, 1.0) if ramp > 0 else 1.0
         p = np.column_stack([xy, -mark.press * grip])
-        yaw = heading + np.pi / 2 + mark.rel_yaw if brush.kind == "flat" else 0.0 * s
+        yaw = heading + np.pi / 2 + turn * mark.rel_yaw if brush.kind == "flat" else 0.0 * s
         return p, yaw, s, mark, heading, radius
 
     if length > DOT:
@@ -138,10 +144,10 @@ def stroke_toolpath(stroke: Stroke, cell: Cell, tolerance: float = 1e-4,
     )
 
 
-def stroke_motion(cell: Cell, stroke: Stroke) -> ToolMotion:
-    """A stroke's tool path as a motion (`canvas_motion`): approach (hover -> touch-down),
-    painting (touch-down -> lift-off), approach (lift-off -> hover)."""
-    tp = stroke_toolpath(stroke, cell)
+def stroke_motion(cell: Cell, stroke: Stroke, mirrored: bool = False) -> ToolMotion:
+    """A stroke's tool path (`stroke_toolpath`) as a motion (`canvas_motion`): approach
+    (hover -> touch-down), painting (touch-down -> lift-off), approach (lift-off -> hover)."""
+    tp = stroke_toolpath(stroke, cell, mirrored=mirrored)
     first = int(np.argmax(tp.phase != APPROACH))
     last = len(tp.phase) - 1 - int(np.argmax(tp.phase[::-1] != RETRACT))
     return canvas_motion(cell, tp.X_CT(), first, last)

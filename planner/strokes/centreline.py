@@ -68,16 +68,35 @@ class Centreline:
     def eval(self, u: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Points (n, 2), headings (n,) mod pi and radii (n,) at parameters u."""
         if self.stroke.kind == BEZIER:
-            p0, p1, p2 = self.stroke.points
-            d = 2 * (1 - u)[:, None] * (p1 - p0) + 2 * u[:, None] * (p2 - p1)
-            cusp = np.linalg.norm(d, axis=1) < 1e-12 * max(self.length, DOT)
-            d[cusp] = p0 - 2 * p1 + p2  # where B' = 0 the tangent is along B'' (mod pi)
             r0, r1 = self.stroke.radii
-            return self.stroke.at(u), np.arctan2(d[:, 1], d[:, 0]), r0 + (r1 - r0) * u
+            return (self.stroke.at(u), _bezier_headings(self.stroke.points, u, self.length),
+                    r0 + (r1 - r0) * u)
         s = self._s_tab
         points = np.stack([np.interp(u, s, self._pts[:, i]) for i in (0, 1)], axis=1)
         radii = np.interp(u, s, self._radii)
         return points, np.interp(u, self._s_head, self._head), radii
+
+
+def end_headings(stroke: Stroke, blend: float) -> tuple[np.ndarray, np.ndarray]:
+    """Headings (mod pi) and radii at the stroke's start and end, as `Centreline.eval` gives
+    them there, without a Bezier's arc-length table (to weigh many strokes at once)."""
+    if stroke.kind == BEZIER:
+        scale = np.linalg.norm(np.diff(stroke.points, axis=0), axis=1).sum()  # >= its length
+        return (_bezier_headings(stroke.points, np.array([0.0, 1.0]), scale),
+                np.array(stroke.radii, dtype=float))
+    line = Centreline(stroke, 0.0, blend)
+    _, headings, radii = line.eval(np.array([0.0, line.length]))
+    return headings, radii
+
+
+def _bezier_headings(points: np.ndarray, u: np.ndarray, scale: float) -> np.ndarray:
+    """Headings of a quadratic Bezier at parameters u; `scale` (m, about its length) sets
+    where B' counts as zero: there the tangent is along B'' (mod pi)."""
+    p0, p1, p2 = points
+    d = 2 * (1 - u)[:, None] * (p1 - p0) + 2 * u[:, None] * (p2 - p1)
+    cusp = np.linalg.norm(d, axis=1) < 1e-12 * max(scale, DOT)
+    d[cusp] = p0 - 2 * p1 + p2
+    return np.arctan2(d[:, 1], d[:, 0])
 
 
 def _heading_knots(s: np.ndarray, d: np.ndarray, blend: float) -> tuple[np.ndarray, np.ndarray]:

@@ -34,7 +34,7 @@ import math
 
 import numpy as np
 
-from cell.arm import JERK_TIME, ArmModel
+from cell.arm import ArmModel, ramp_time, rest_to_rest_time
 
 _STILL_TCP = 1e-6  # m: a move whose TCP moves less than this turns the tool in place
 
@@ -75,7 +75,7 @@ def move_times(arm: ArmModel, q_paths, p_paths, angles, v_tcp, v_ori, linear, st
     joined = ~end[:-1] & ~start[1:] & tcp_moves[:-1] & tcp_moves[1:]
     v = joint_len / np.where(moving, cruise, 1.0)[:, None]  # each joint's cruise speed
     a = arm.max_acceleration
-    s_curve = _rest_to_rest(joint_len, v, a).max(axis=1)  # both ends at rest, alone
+    s_curve = rest_to_rest_time(joint_len, v, a).max(axis=1)  # both ends at rest, alone
     stops = start.astype(int) + end
     seconds = np.where(start & end, s_curve, cruise + 0.5 * _ramp(v, a) * stops)
     after, before = np.append(joined, False), np.insert(joined, 0, False)
@@ -114,27 +114,8 @@ def _ramp_peaks(top: np.ndarray, speed: np.ndarray,
 
 
 def _ramp(v: np.ndarray, a: np.ndarray) -> np.ndarray:
-    """(M,) the longest time a joint takes from rest to its speed v (M, 6) (`_ramp_time`)."""
-    return _ramp_time(v, a).max(axis=1)
-
-
-def _ramp_time(v: np.ndarray, a: np.ndarray) -> np.ndarray:
-    """Time from rest to speed v with acceleration a and jerk a / JERK_TIME (elementwise):
-    v / a + JERK_TIME where it reaches full acceleration, else 2 sqrt(v JERK_TIME / a)."""
-    return np.where(v >= a * JERK_TIME, v / a + JERK_TIME, 2.0 * np.sqrt(v * JERK_TIME / a))
-
-
-def _rest_to_rest(d: np.ndarray, v: np.ndarray, a: np.ndarray) -> np.ndarray:
-    """Shortest times over distances d from rest to rest with speed v, acceleration a and
-    jerk a / JERK_TIME (elementwise): cruising, reaching a without cruising, or not even a."""
-    T, j = JERK_TIME, a / JERK_TIME
-    with np.errstate(divide="ignore", invalid="ignore"):
-        t_v = _ramp_time(v, a)  # from rest to v
-        peak_a = 0.5 * a * (np.sqrt(T * T + 4.0 * d / a) - T)  # the top speed, reaching a
-        out = np.where(d >= v * t_v, d / v + t_v,
-                       np.where(d >= 2.0 * a * T * T, 2.0 * (peak_a / a + T),
-                                4.0 * np.cbrt(d / (2.0 * j))))
-    return np.where(d > 0, out, 0.0)
+    """(M,) the longest time a joint takes from rest to its speed v (M, 6) (`ramp_time`)."""
+    return ramp_time(v, a).max(axis=1)
 
 
 def _runs(length, speed, accel, joined, start, end) -> tuple[np.ndarray, np.ndarray]:

@@ -1,5 +1,5 @@
 MODULE Bristle_P001
-  ! bristle painting program Bristle: module 2 of 6: part 1, strokes 1..133; loaded and run by Bristle:main
+  ! bristle painting program Bristle: module 2 of 6: part 1, strokes 1..134; loaded and run by Bristle:main
   ! Strokes: examples/portrait_250.csv
   ! Stroke file sha256: 415164db453818e6fc917f6274a0d377d1f6570b28c970d0e521e266a6aebb26
   ! Cell: paper cell: IRB 120, horizontal canvas, 5 greys (<default cell>)
@@ -343,7 +343,7 @@ MODULE Bristle_P001
       ENDIF
       Dip_grey70;
       Wipe_grey70;
-      MoveAbsJ [[16.3172,16.3817,45.1288,0.0000,28.4895,168.3681],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[16.3172,16.3817,45.1288,0.0000,28.4895,65.0659],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_24;
       nLastStroke := 24;
     ENDIF
@@ -351,9 +351,9 @@ MODULE Bristle_P001
     IF nLastStroke < 25 THEN
       IF bResume THEN
         Redip_grey70;
-        GoEntry [[202.671,239.004,15.000],[0.00000000,0.85693847,-0.51541872,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[202.671,239.004,15.000],[0.00000000,0.93590188,0.35226080,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[16.5728,14.8075,47.2618,0.0000,27.9307,168.6237],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[16.5728,14.8075,47.2618,0.0000,27.9307,65.3215],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_25;
       nLastStroke := 25;
@@ -362,9 +362,9 @@ MODULE Bristle_P001
     IF nLastStroke < 26 THEN
       IF bResume THEN
         Redip_grey70;
-        GoEntry [[196.340,249.277,15.000],[0.00000000,0.86322612,-0.50481745,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[196.340,249.277,15.000],[0.00000000,0.93148903,0.36376942,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[15.8830,12.8311,49.8692,0.0000,27.2997,166.5214],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[15.8830,12.8311,49.8692,0.0000,27.2997,63.2192],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_26;
       nLastStroke := 26;
@@ -381,86 +381,86 @@ MODULE Bristle_P001
       MoveAbsJ [[-68.0035,51.0005,9.3731,0.0000,29.6264,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Dry;
       MoveAbsJ [[-68.0035,35.9513,9.5994,0.0000,44.4493,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-10.7129,34.0152,18.4420,0.0000,37.5429,166.4305],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[-10.7129,34.0152,18.4420,0.0000,37.5429,-13.5695],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_27;
       nLastStroke := 27;
     ENDIF
     ! stroke 28: source stroke 4, grey30
     IF nLastStroke < 28 THEN
       IF bResume THEN
-        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
       ELSE
-        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-11.9580,33.9922,18.4793,0.0000,37.5284,165.1855],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[-11.9580,33.9922,18.4793,0.0000,37.5284,-14.8145],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_28;
       nLastStroke := 28;
     ENDIF
     ! stroke 29: source stroke 4, grey30
     IF nLastStroke < 29 THEN
       IF bResume THEN
-        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
       ELSE
-        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-12.8587,34.4193,17.7821,0.0000,37.7986,164.2847],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[-12.8587,34.4193,17.7821,0.0000,37.7986,-15.7153],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_29;
       nLastStroke := 29;
     ENDIF
     ! stroke 30: source stroke 4, grey30
     IF nLastStroke < 30 THEN
       IF bResume THEN
-        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
       ELSE
-        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-13.5274,35.1303,16.6171,0.0000,38.2526,163.6161],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[-13.5274,35.1303,16.6171,0.0000,38.2526,-16.3839],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_30;
       nLastStroke := 30;
     ENDIF
     ! stroke 31: source stroke 4, grey30
     IF nLastStroke < 31 THEN
       IF bResume THEN
-        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
       ELSE
-        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-13.9632,36.1207,14.9858,0.0000,38.8935,163.1803],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[-13.9632,36.1207,14.9858,0.0000,38.8935,-16.8197],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_31;
       nLastStroke := 31;
     ENDIF
     ! stroke 32: source stroke 4, grey30
     IF nLastStroke < 32 THEN
       IF bResume THEN
-        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
       ELSE
-        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-14.0501,37.5442,12.6244,0.0000,39.8314,163.0934],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[-14.0501,37.5442,12.6244,0.0000,39.8314,-16.9066],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_32;
       nLastStroke := 32;
     ENDIF
@@ -481,7 +481,7 @@ MODULE Bristle_P001
       Dip_grey50;
       Wipe_grey50;
       MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[3.0661,51.3447,-11.1055,0.0000,49.7608,251.7642],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[3.0661,51.3447,-11.1055,0.0000,49.7608,71.7642],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_33;
       nLastStroke := 33;
     ENDIF
@@ -495,7 +495,7 @@ MODULE Bristle_P001
       Dip_grey50;
       Wipe_grey50;
       MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[1.7604,52.3133,-12.8173,0.0000,50.5040,250.4585],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[1.7604,52.3133,-12.8173,0.0000,50.5040,70.4585],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_34;
       nLastStroke := 34;
     ENDIF
@@ -509,7 +509,7 @@ MODULE Bristle_P001
       Dip_grey50;
       Wipe_grey50;
       MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[0.6529,52.3524,-12.8865,0.0000,50.5341,249.3510],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[0.6529,52.3524,-12.8865,0.0000,50.5341,69.3510],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_35;
       nLastStroke := 35;
     ENDIF
@@ -523,7 +523,7 @@ MODULE Bristle_P001
       Dip_grey50;
       Wipe_grey50;
       MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-0.3478,51.7958,-11.9020,0.0000,50.1063,248.3503],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-0.3478,51.7958,-11.9020,0.0000,50.1063,68.3503],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_36;
       nLastStroke := 36;
     ENDIF
@@ -537,7 +537,7 @@ MODULE Bristle_P001
       Dip_grey50;
       Wipe_grey50;
       MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-1.2582,50.6542,-9.8884,0.0000,49.2342,247.4399],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-1.2582,50.6542,-9.8884,0.0000,49.2342,67.4399],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_37;
       nLastStroke := 37;
     ENDIF
@@ -552,7 +552,7 @@ MODULE Bristle_P001
       Dip_grey50;
       Wipe_grey50;
       MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-2.0363,48.6199,-6.3181,0.0000,47.6982,246.6619],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-2.0363,48.6199,-6.3181,0.0000,47.6982,66.6619],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_38;
       nLastStroke := 38;
     ENDIF
@@ -566,7 +566,7 @@ MODULE Bristle_P001
       ENDIF
       Dip_grey50;
       Wipe_grey50;
-      MoveAbsJ [[8.2086,27.8416,28.2897,0.0000,33.8687,258.2827],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[8.2086,27.8416,28.2897,0.0000,33.8687,78.2827],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_39;
       nLastStroke := 39;
     ENDIF
@@ -580,7 +580,7 @@ MODULE Bristle_P001
       ENDIF
       Dip_grey50;
       Wipe_grey50;
-      MoveAbsJ [[7.4720,26.0423,31.0690,0.0000,32.8887,257.5461],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[7.4720,26.0423,31.0690,0.0000,32.8887,77.5461],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_40;
       nLastStroke := 40;
     ENDIF
@@ -594,7 +594,8 @@ MODULE Bristle_P001
       ENDIF
       Dip_grey50;
       Wipe_grey50;
-      MoveAbsJ [[6.3273,24.9710,32.7021,0.0000,32.3269,256.4014],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[6.3273,24.9710,32.7021,0.0000,32.3269,76.4014],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_41;
       nLastStroke := 41;
     ENDIF
@@ -609,7 +610,7 @@ MODULE Bristle_P001
       Dip_grey50;
       Wipe_grey50;
       MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[4.9184,24.3853,33.5879,0.0000,32.0269,254.9925],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[4.9184,24.3853,33.5879,0.0000,32.0269,74.9925],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_42;
       nLastStroke := 42;
     ENDIF
@@ -624,7 +625,7 @@ MODULE Bristle_P001
       Dip_grey50;
       Wipe_grey50;
       MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[3.2752,24.3015,33.7141,0.0000,31.9844,253.3493],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[3.2752,24.3015,33.7141,0.0000,31.9844,73.3493],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_43;
       nLastStroke := 43;
     ENDIF
@@ -639,7 +640,7 @@ MODULE Bristle_P001
       Dip_grey50;
       Wipe_grey50;
       MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[1.3389,25.0053,32.6501,0.0000,32.3446,251.4130],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[1.3389,25.0053,32.6501,0.0000,32.3446,71.4130],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_44;
       nLastStroke := 44;
     ENDIF
@@ -654,7 +655,7 @@ MODULE Bristle_P001
       Dip_grey50;
       Wipe_grey50;
       MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-4.9816,54.6012,-16.8796,0.0000,52.2785,249.9846],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-4.9816,54.6012,-16.8796,0.0000,52.2785,69.9846],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_45;
       nLastStroke := 45;
     ENDIF
@@ -669,7 +670,7 @@ MODULE Bristle_P001
       Dip_grey50;
       Wipe_grey50;
       MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-6.0853,54.8103,-17.2522,0.0000,52.4419,248.6450],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-6.0853,54.8103,-17.2522,0.0000,52.4419,68.6450],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_46;
       nLastStroke := 46;
     ENDIF
@@ -684,7 +685,7 @@ MODULE Bristle_P001
       Dip_grey50;
       Wipe_grey50;
       MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-7.1845,55.0622,-17.7014,0.0000,52.6392,247.4606],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-7.1845,55.0622,-17.7014,0.0000,52.6392,67.4606],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_47;
       nLastStroke := 47;
     ENDIF
@@ -699,7 +700,7 @@ MODULE Bristle_P001
       Dip_grey50;
       Wipe_grey50;
       MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-8.2757,55.3568,-18.2270,0.0000,52.8702,246.7420],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-8.2757,55.3568,-18.2270,0.0000,52.8702,66.7420],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_48;
       nLastStroke := 48;
     ENDIF
@@ -714,7 +715,7 @@ MODULE Bristle_P001
       Dip_grey50;
       Wipe_grey50;
       MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-9.3583,55.6944,-18.8297,0.0000,53.1354,244.8132],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-9.3583,55.6944,-18.8297,0.0000,53.1354,64.8132],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_49;
       nLastStroke := 49;
     ENDIF
@@ -729,7 +730,7 @@ MODULE Bristle_P001
       Dip_grey50;
       Wipe_grey50;
       MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-10.4342,56.0763,-19.5124,0.0000,53.4361,243.5750],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-10.4342,56.0763,-19.5124,0.0000,53.4361,63.5750],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_50;
       nLastStroke := 50;
     ENDIF
@@ -745,11 +746,11 @@ MODULE Bristle_P001
       MoveAbsJ [[-68.0035,51.0005,9.3731,0.0000,29.6264,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Dry;
       MoveAbsJ [[-68.0035,35.9513,9.5994,0.0000,44.4493,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
       MoveAbsJ [[-19.9137,28.4324,27.3676,0.0000,34.2000,164.3912],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_51;
       nLastStroke := 51;
@@ -757,14 +758,14 @@ MODULE Bristle_P001
     ! stroke 52: source stroke 8, grey30
     IF nLastStroke < 52 THEN
       IF bResume THEN
-        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
       ELSE
-        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
       MoveAbsJ [[-20.5766,26.6074,30.2010,0.0000,33.1916,163.7283],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_52;
       nLastStroke := 52;
@@ -772,14 +773,14 @@ MODULE Bristle_P001
     ! stroke 53: source stroke 8, grey30
     IF nLastStroke < 53 THEN
       IF bResume THEN
-        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
       ELSE
-        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
       MoveAbsJ [[-7.0395,34.8488,17.0791,0.0000,38.0722,180.4142],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_53;
       nLastStroke := 53;
@@ -787,14 +788,14 @@ MODULE Bristle_P001
     ! stroke 54: source stroke 8, grey30
     IF nLastStroke < 54 THEN
       IF bResume THEN
-        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
       ELSE
-        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
       MoveAbsJ [[-20.4999,25.0859,32.5277,0.0000,32.3864,163.8049],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_54;
       nLastStroke := 54;
@@ -802,14 +803,14 @@ MODULE Bristle_P001
     ! stroke 55: source stroke 8, grey30
     IF nLastStroke < 55 THEN
       IF bResume THEN
-        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
       ELSE
-        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
       MoveAbsJ [[-6.1729,33.7392,18.8915,0.0000,37.3693,181.2809],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_55;
       nLastStroke := 55;
@@ -817,14 +818,14 @@ MODULE Bristle_P001
     ! stroke 56: source stroke 8, grey30
     IF nLastStroke < 56 THEN
       IF bResume THEN
-        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
       ELSE
-        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
       MoveAbsJ [[-19.9079,23.7570,34.5322,0.0000,31.7108,164.3969],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_56;
       nLastStroke := 56;
@@ -832,14 +833,14 @@ MODULE Bristle_P001
     ! stroke 57: source stroke 8, grey30
     IF nLastStroke < 57 THEN
       IF bResume THEN
-        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
       ELSE
-        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
       MoveAbsJ [[-5.2760,32.6523,20.6542,0.0000,36.6935,182.1779],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_57;
       nLastStroke := 57;
@@ -847,14 +848,14 @@ MODULE Bristle_P001
     ! stroke 58: source stroke 8, grey30
     IF nLastStroke < 58 THEN
       IF bResume THEN
-        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
       ELSE
-        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
       MoveAbsJ [[-18.7676,22.6346,36.2040,0.0000,31.1613,165.5373],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_58;
       nLastStroke := 58;
@@ -862,14 +863,14 @@ MODULE Bristle_P001
     ! stroke 59: source stroke 8, grey30
     IF nLastStroke < 59 THEN
       IF bResume THEN
-        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
       ELSE
-        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
       MoveAbsJ [[-4.3477,31.5873,22.3685,0.0000,36.0442,183.1063],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_59;
       nLastStroke := 59;
@@ -877,14 +878,14 @@ MODULE Bristle_P001
     ! stroke 60: source stroke 8, grey30
     IF nLastStroke < 60 THEN
       IF bResume THEN
-        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
       ELSE
-        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
       MoveAbsJ [[-16.7653,21.8729,37.3273,0.0000,30.7999,167.5395],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_60;
       nLastStroke := 60;
@@ -1293,7 +1294,7 @@ MODULE Bristle_P001
       ENDIF
       Dip_grey50;
       Wipe_grey50;
-      MoveAbsJ [[5.0469,11.8908,51.0810,0.0000,27.0282,280.8278],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[5.0469,11.8908,51.0810,0.0000,27.0282,177.5256],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_89;
       nLastStroke := 89;
     ENDIF
@@ -1301,9 +1302,9 @@ MODULE Bristle_P001
     IF nLastStroke < 90 THEN
       IF bResume THEN
         Redip_grey50;
-        GoEntry [[139.077,249.900,15.000],[0.00000000,0.05310717,0.99858882,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[139.077,249.900,15.000],[0.00000000,0.75019020,-0.66122210,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[3.2215,11.0664,52.1278,0.0000,26.8058,279.3100],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[3.2215,11.0664,52.1278,0.0000,26.8058,176.0078],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_90;
       nLastStroke := 90;
@@ -1318,7 +1319,7 @@ MODULE Bristle_P001
       ENDIF
       Dip_grey50;
       Wipe_grey50;
-      MoveAbsJ [[0.3648,10.9980,52.2141,0.0000,26.7880,277.0788],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[0.3648,10.9980,52.2141,0.0000,26.7880,173.7766],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_91;
       nLastStroke := 91;
     ENDIF
@@ -1326,9 +1327,9 @@ MODULE Bristle_P001
     IF nLastStroke < 92 THEN
       IF bResume THEN
         Redip_grey50;
-        GoEntry [[114.312,249.900,15.000],[0.00000000,0.05395616,0.99854331,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[114.312,249.900,15.000],[0.00000000,0.72926307,-0.68423342,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[-2.4471,11.0371,52.1648,0.0000,26.7981,273.7389],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[-2.4471,11.0371,52.1648,0.0000,26.7981,173.9036],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_92;
       nLastStroke := 92;
@@ -1344,7 +1345,7 @@ MODULE Bristle_P001
       Dip_grey50;
       Wipe_grey50;
       MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-5.0017,11.1645,52.0040,0.0000,26.8315,259.3670],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-5.0017,11.1645,52.0040,0.0000,26.8315,165.1629],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_93;
       nLastStroke := 93;
     ENDIF
@@ -1352,9 +1353,9 @@ MODULE Bristle_P001
     IF nLastStroke < 94 THEN
       IF bResume THEN
         Redip_grey50;
-        GoEntry [[92.822,249.900,15.000],[0.00000000,0.09882827,-0.99510450,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[92.822,249.900,15.000],[0.00000000,0.77220466,-0.63537388,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[-7.3314,11.3577,51.7596,0.0000,26.8827,251.3252],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[-7.3314,11.3577,51.7596,0.0000,26.8827,161.5640],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_94;
       nLastStroke := 94;
@@ -1370,7 +1371,7 @@ MODULE Bristle_P001
       Dip_grey50;
       Wipe_grey50;
       MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-1.8999,18.6928,41.9111,0.0000,29.3961,285.1558],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-1.8999,18.6928,41.9111,0.0000,29.3961,105.1558],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_95;
       nLastStroke := 95;
     ENDIF
@@ -1385,7 +1386,7 @@ MODULE Bristle_P001
       Dip_grey50;
       Wipe_grey50;
       MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-2.3640,16.9612,44.3314,0.0000,28.7074,284.6917],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-2.3640,16.9612,44.3314,0.0000,28.7074,104.6917],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_96;
       nLastStroke := 96;
     ENDIF
@@ -1400,7 +1401,7 @@ MODULE Bristle_P001
       Dip_grey50;
       Wipe_grey50;
       MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-3.6738,15.8417,45.8659,0.0000,28.2924,283.3819],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-3.6738,15.8417,45.8659,0.0000,28.2924,103.3819],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_97;
       nLastStroke := 97;
     ENDIF
@@ -1415,7 +1416,7 @@ MODULE Bristle_P001
       Dip_grey50;
       Wipe_grey50;
       MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-5.8356,15.3953,46.4711,0.0000,28.1336,281.2200],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-5.8356,15.3953,46.4711,0.0000,28.1336,101.2200],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_98;
       nLastStroke := 98;
     ENDIF
@@ -1430,7 +1431,7 @@ MODULE Bristle_P001
       Dip_grey50;
       Wipe_grey50;
       MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-3.7298,51.5772,-11.5159,0.0000,49.9387,252.6478],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-3.7298,51.5772,-11.5159,0.0000,49.9387,72.6478],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_99;
       nLastStroke := 99;
     ENDIF
@@ -1445,7 +1446,7 @@ MODULE Bristle_P001
       Dip_grey50;
       Wipe_grey50;
       MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-3.6919,53.3744,-14.6980,0.0000,51.3237,252.6858],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-3.6919,53.3744,-14.6980,0.0000,51.3237,72.6858],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_100;
       nLastStroke := 100;
     ENDIF
@@ -1459,7 +1460,7 @@ MODULE Bristle_P001
       Dip_grey50;
       Wipe_grey50;
       MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-3.1944,54.3533,-16.4382,0.0000,52.0849,253.4422],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-3.1944,54.3533,-16.4382,0.0000,52.0849,73.4422],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_101;
       nLastStroke := 101;
     ENDIF
@@ -1473,7 +1474,7 @@ MODULE Bristle_P001
       Dip_grey50;
       Wipe_grey50;
       MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-2.0855,54.2546,-16.2625,0.0000,52.0080,254.7533],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-2.0855,54.2546,-16.2625,0.0000,52.0080,74.7533],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_102;
       nLastStroke := 102;
     ENDIF
@@ -1487,7 +1488,7 @@ MODULE Bristle_P001
       Dip_grey50;
       Wipe_grey50;
       MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-0.9749,54.1975,-16.1609,0.0000,51.9635,257.5008],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-0.9749,54.1975,-16.1609,0.0000,51.9635,77.5008],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_103;
       nLastStroke := 103;
     ENDIF
@@ -1501,7 +1502,7 @@ MODULE Bristle_P001
       Dip_grey50;
       Wipe_grey50;
       MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[0.1679,54.1820,-16.1334,0.0000,51.9514,268.0357],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[0.1679,54.1820,-16.1334,0.0000,51.9514,88.0357],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_104;
       nLastStroke := 104;
     ENDIF
@@ -1566,9 +1567,9 @@ MODULE Bristle_P001
     IF nLastStroke < 109 THEN
       IF bResume THEN
         Redip_grey10;
-        GoEntry [[242.019,52.945,15.000],[0.00000000,0.98801029,-0.15438801,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[242.019,52.945,15.000],[0.00000000,0.75313333,-0.65786791,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[14.6684,46.5101,-2.6418,0.0000,46.1317,122.4310],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[14.6684,46.5101,-2.6418,0.0000,46.1317,186.9433],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_109;
       nLastStroke := 109;
@@ -1583,7 +1584,7 @@ MODULE Bristle_P001
       ENDIF
       Dip_grey10;
       Wipe_grey10;
-      MoveAbsJ [[14.7858,44.5065,0.8225,0.0000,44.6711,122.5484],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[14.7858,44.5065,0.8225,0.0000,44.6711,302.5484],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_110;
       nLastStroke := 110;
     ENDIF
@@ -1597,7 +1598,7 @@ MODULE Bristle_P001
       ENDIF
       Dip_grey10;
       Wipe_grey10;
-      MoveAbsJ [[14.2723,42.9773,3.4474,0.0000,43.5753,122.0349],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[14.2723,42.9773,3.4474,0.0000,43.5753,302.0349],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_111;
       nLastStroke := 111;
     ENDIF
@@ -1611,7 +1612,7 @@ MODULE Bristle_P001
       ENDIF
       Dip_grey10;
       Wipe_grey10;
-      MoveAbsJ [[13.1000,41.9147,5.2613,0.0000,42.8240,120.8626],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[13.1000,41.9147,5.2613,0.0000,42.8240,300.8626],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_112;
       nLastStroke := 112;
     ENDIF
@@ -1619,9 +1620,9 @@ MODULE Bristle_P001
     IF nLastStroke < 113 THEN
       IF bResume THEN
         Redip_grey10;
-        GoEntry [[128.468,0.100,15.000],[0.00000000,0.99926826,-0.03824854,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[128.468,0.100,15.000],[0.00000000,0.03824854,0.99926826,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[0.3975,54.1842,-16.1373,0.0000,51.9531,94.7815],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[0.3975,54.1842,-16.1373,0.0000,51.9531,274.7815],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_113;
       nLastStroke := 113;
@@ -1637,7 +1638,7 @@ MODULE Bristle_P001
       Dip_grey10;
       Wipe_grey10;
       MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[1.7232,54.2314,-16.2213,0.0000,51.9899,96.7886],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[1.7232,54.2314,-16.2213,0.0000,51.9899,276.7886],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_114;
       nLastStroke := 114;
     ENDIF
@@ -1645,9 +1646,9 @@ MODULE Bristle_P001
     IF nLastStroke < 115 THEN
       IF bResume THEN
         Redip_grey10;
-        GoEntry [[151.493,0.100,15.000],[0.00000000,0.99995882,-0.00907477,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[151.493,0.100,15.000],[0.00000000,0.00907477,0.99995882,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[3.0336,54.3364,-16.4081,0.0000,52.0717,94.0736],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[3.0336,54.3364,-16.4081,0.0000,52.0717,274.0736],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_115;
       nLastStroke := 115;
@@ -1663,7 +1664,7 @@ MODULE Bristle_P001
       Dip_grey10;
       Wipe_grey10;
       MoveAbsJ [[49.9936,35.9545,9.5942,0.0000,44.4513,31.9173],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[4.2759,54.4900,-16.6817,0.0000,52.1917,94.8426],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[4.2759,54.4900,-16.6817,0.0000,52.1917,274.8426],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_116;
       nLastStroke := 116;
     ENDIF
@@ -1679,57 +1680,57 @@ MODULE Bristle_P001
       MoveAbsJ [[-68.0035,51.0005,9.3731,0.0000,29.6264,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Dry;
       MoveAbsJ [[-68.0035,35.9513,9.5994,0.0000,44.4493,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-3.4489,37.4487,12.7835,0.0000,39.7678,47.9729],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[-3.4489,37.4487,12.7835,0.0000,39.7678,227.9729],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_117;
       nLastStroke := 117;
     ENDIF
     ! stroke 118: source stroke 16, grey30
     IF nLastStroke < 118 THEN
       IF bResume THEN
-        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
       ELSE
-        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-4.5817,38.6418,10.7907,0.0000,40.5675,46.8401],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[-4.5817,38.6418,10.7907,0.0000,40.5675,226.8401],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_118;
       nLastStroke := 118;
     ENDIF
     ! stroke 119: source stroke 16, grey30
     IF nLastStroke < 119 THEN
       IF bResume THEN
-        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
       ELSE
-        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-5.8308,38.9610,10.2555,0.0000,40.7835,45.5910],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[-5.8308,38.9610,10.2555,0.0000,40.7835,225.5910],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_119;
       nLastStroke := 119;
     ENDIF
     ! stroke 120: source stroke 16, grey30
     IF nLastStroke < 120 THEN
       IF bResume THEN
-        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
       ELSE
-        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-7.2412,38.4099,11.1791,0.0000,40.4110,44.1806],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[-7.2412,38.4099,11.1791,0.0000,40.4110,224.1806],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_120;
       nLastStroke := 120;
     ENDIF
@@ -1749,7 +1750,7 @@ MODULE Bristle_P001
       Dip_grey50;
       Wipe_grey50;
       MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-16.4914,26.8802,29.7803,0.0000,33.3395,53.6046],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-16.4914,26.8802,29.7803,0.0000,33.3395,233.6046],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_121;
       nLastStroke := 121;
     ENDIF
@@ -1764,7 +1765,7 @@ MODULE Bristle_P001
       Dip_grey50;
       Wipe_grey50;
       MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-14.9925,25.9218,31.2534,0.0000,32.8247,55.1035],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-14.9925,25.9218,31.2534,0.0000,32.8247,235.1035],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_122;
       nLastStroke := 122;
     ENDIF
@@ -1779,7 +1780,7 @@ MODULE Bristle_P001
       Dip_grey50;
       Wipe_grey50;
       MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-13.4237,25.8734,31.3275,0.0000,32.7990,56.6722],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-13.4237,25.8734,31.3275,0.0000,32.7990,236.6722],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_123;
       nLastStroke := 123;
     ENDIF
@@ -1794,7 +1795,7 @@ MODULE Bristle_P001
       Dip_grey50;
       Wipe_grey50;
       MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-11.8612,26.7372,30.0009,0.0000,33.2619,58.2347],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-11.8612,26.7372,30.0009,0.0000,33.2619,238.2347],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_124;
       nLastStroke := 124;
     ENDIF
@@ -1933,6 +1934,20 @@ MODULE Bristle_P001
       MoveAbsJ [[15.3939,33.4580,19.3489,0.0000,37.1932,141.5415],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_133;
       nLastStroke := 133;
+    ENDIF
+    ! stroke 134: source stroke 26, grey50
+    IF nLastStroke < 134 THEN
+      IF bResume THEN
+        ResumeAt [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]];
+      ELSE
+        MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+        MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Dip_grey50;
+      Wipe_grey50;
+      MoveAbsJ [[16.0611,31.8515,21.9445,0.0000,36.2040,142.2086],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      Stroke_134;
+      nLastStroke := 134;
     ENDIF
   ENDPROC
   PROC Stroke_1()
@@ -2390,618 +2405,616 @@ MODULE Bristle_P001
     MoveL [[35.109,249.747,15.000],[0.00000000,0.95222426,-0.30539966,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_24()
-    MoveL [[204.152,229.622,6.000],[0.00000000,0.85693847,-0.51541872,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[204.152,229.622,5.000],[0.00000000,0.85693847,-0.51541872,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[204.152,229.622,0.000],[0.00000000,0.85693847,-0.51541872,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[196.284,231.066,-5.000],[0.00000000,0.85761548,-0.51429144,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[177.534,234.507,-5.000],[0.00000000,0.85922274,-0.51160169,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[173.607,235.156,-5.000],[0.00000000,0.86661112,-0.49898414,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[169.680,235.804,-5.000],[0.00000000,0.87365116,-0.48655282,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[161.168,237.180,-5.000],[0.00000000,0.88506768,-0.46546235,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[151.998,238.635,-5.000],[0.00000000,0.89542820,-0.44520595,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[142.169,240.168,-5.000],[0.00000000,0.90488861,-0.42564844,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[131.680,241.781,-5.000],[0.00000000,0.91356877,-0.40668428,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[120.530,243.472,-5.000],[0.00000000,0.92156286,-0.38822917,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[108.721,245.242,-5.000],[0.00000000,0.92894629,-0.37021452,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[96.250,247.092,-5.000],[0.00000000,0.93578033,-0.35258356,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[84.320,248.844,-5.000],[0.00000000,0.94266520,-0.33373991,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_72, tBrush \WObj:=wCanvas;
-    MoveL [[83.119,249.020,-4.241],[0.00000000,0.94333158,-0.33185167,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_72, tBrush \WObj:=wCanvas;
-    MoveL [[76.391,249.900,0.000],[0.00000000,0.94740156,-0.32004732,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[76.391,249.900,5.000],[0.00000000,0.94740156,-0.32004732,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[76.391,249.900,6.000],[0.00000000,0.94740156,-0.32004732,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[76.391,249.900,15.000],[0.00000000,0.94740156,-0.32004732,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[204.152,229.622,6.000],[0.00000000,0.93590188,0.35226080,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[204.152,229.622,5.000],[0.00000000,0.93590188,0.35226080,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[204.152,229.622,0.000],[0.00000000,0.93590188,0.35226080,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[196.284,231.066,-5.000],[0.00000000,0.93543786,0.35349116,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[177.534,234.507,-5.000],[0.00000000,0.93432565,0.35642050,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[169.680,235.804,-5.000],[0.00000000,0.94068636,0.33927744,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[161.168,237.180,-5.000],[0.00000000,0.94753282,0.31965851,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[151.998,238.635,-5.000],[0.00000000,0.95373536,0.30064739,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[142.169,240.168,-5.000],[0.00000000,0.95936858,0.28215584,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[131.680,241.781,-5.000],[0.00000000,0.96449144,0.26411409,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[120.530,243.472,-5.000],[0.00000000,0.96915154,0.24646560,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[108.721,245.242,-5.000],[0.00000000,0.97338793,0.22916356,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[96.250,247.092,-5.000],[0.00000000,0.97723307,0.21216861,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[84.320,248.844,-5.000],[0.00000000,0.97975305,0.20020977,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_72, tBrush \WObj:=wCanvas;
+    MoveL [[83.119,249.020,-4.241],[0.00000000,0.97999517,0.19902126,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_72, tBrush \WObj:=wCanvas;
+    MoveL [[76.391,249.900,0.000],[0.00000000,0.98089234,0.19455130,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[76.391,249.900,5.000],[0.00000000,0.98089234,0.19455130,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[76.391,249.900,6.000],[0.00000000,0.98089234,0.19455130,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[76.391,249.900,15.000],[0.00000000,0.98089234,0.19455130,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_25()
-    MoveL [[202.671,239.004,6.000],[0.00000000,0.85693847,-0.51541872,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[202.671,239.004,5.000],[0.00000000,0.85693847,-0.51541872,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[202.671,239.004,0.000],[0.00000000,0.85693847,-0.51541872,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[194.803,240.448,-5.000],[0.00000000,0.85899547,-0.51198319,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[179.151,243.321,-5.000],[0.00000000,0.86304604,-0.50512527,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[175.181,243.854,-5.000],[0.00000000,0.87204733,-0.48942155,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[171.211,244.388,-5.000],[0.00000000,0.88060411,-0.47385273,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[162.621,245.532,-5.000],[0.00000000,0.89123863,-0.45353468,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[153.380,246.754,-5.000],[0.00000000,0.90093100,-0.43396237,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[143.485,248.053,-5.000],[0.00000000,0.90981486,-0.41501435,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[136.498,248.966,-5.000],[0.00000000,0.91679682,-0.39935397,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[132.934,249.431,-2.754],[0.00000000,0.92021012,-0.39142475,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[128.553,249.900,0.000],[0.00000000,0.92535625,-0.37909869,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[128.553,249.900,5.000],[0.00000000,0.92535625,-0.37909869,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[128.553,249.900,6.000],[0.00000000,0.92535625,-0.37909869,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[128.553,249.900,15.000],[0.00000000,0.92535625,-0.37909869,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[202.671,239.004,6.000],[0.00000000,0.93590188,0.35226080,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[202.671,239.004,5.000],[0.00000000,0.93590188,0.35226080,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[202.671,239.004,0.000],[0.00000000,0.93590188,0.35226080,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[194.803,240.448,-5.000],[0.00000000,0.93448383,0.35600557,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[179.151,243.321,-5.000],[0.00000000,0.93161870,0.36343720,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[171.211,244.388,-5.000],[0.00000000,0.93567555,0.35286153,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[162.621,245.532,-5.000],[0.00000000,0.94315463,0.33235423,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[153.380,246.754,-5.000],[0.00000000,0.94989723,0.31256240,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[143.485,248.053,-5.000],[0.00000000,0.95599597,0.29337981,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[136.498,248.966,-5.000],[0.00000000,0.95866450,0.28453889,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[132.934,249.431,-2.754],[0.00000000,0.95996261,0.28012817,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[128.553,249.900,0.000],[0.00000000,0.96045991,0.27841831,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[128.553,249.900,5.000],[0.00000000,0.96045991,0.27841831,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[128.553,249.900,6.000],[0.00000000,0.96045991,0.27841831,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[128.553,249.900,15.000],[0.00000000,0.96045991,0.27841831,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_26()
-    MoveL [[196.340,249.277,6.000],[0.00000000,0.86322612,-0.50481745,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[196.340,249.277,5.000],[0.00000000,0.86322612,-0.50481745,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[196.340,249.277,0.000],[0.00000000,0.86322612,-0.50481745,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[194.369,249.588,-5.000],[0.00000000,0.86322612,-0.50481745,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[192.399,249.900,0.000],[0.00000000,0.86322612,-0.50481745,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[192.399,249.900,5.000],[0.00000000,0.86322612,-0.50481745,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[192.399,249.900,6.000],[0.00000000,0.86322612,-0.50481745,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[192.399,249.900,15.000],[0.00000000,0.86322612,-0.50481745,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[196.340,249.277,6.000],[0.00000000,0.93148903,0.36376942,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[196.340,249.277,5.000],[0.00000000,0.93148903,0.36376942,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[196.340,249.277,0.000],[0.00000000,0.93148903,0.36376942,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[194.369,249.588,-5.000],[0.00000000,0.93148903,0.36376942,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[192.399,249.900,0.000],[0.00000000,0.93148903,0.36376942,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[192.399,249.900,5.000],[0.00000000,0.93148903,0.36376942,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[192.399,249.900,6.000],[0.00000000,0.93148903,0.36376942,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[192.399,249.900,15.000],[0.00000000,0.93148903,0.36376942,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_27()
-    MoveL [[52.398,116.238,6.000],[0.00000000,0.72451194,-0.68926225,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[52.398,116.238,5.000],[0.00000000,0.72451194,-0.68926225,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[52.398,116.238,0.000],[0.00000000,0.72451194,-0.68926225,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[56.370,109.294,-5.000],[0.00000000,0.72451194,-0.68926225,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
-    MoveL [[56.447,109.159,-5.000],[0.00000000,0.72451194,-0.68926225,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
-    MoveL [[57.926,106.573,-5.000],[0.00000000,0.73565866,-0.67735245,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[59.571,104.090,-5.000],[0.00000000,0.74378567,-0.66841819,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[61.215,101.606,-5.000],[0.00000000,0.74580958,-0.66615919,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[64.642,96.745,-5.000],[0.00000000,0.74978706,-0.66167920,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[68.206,91.989,-5.000],[0.00000000,0.75365365,-0.65727177,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[71.908,87.336,-5.000],[0.00000000,0.75739171,-0.65296080,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[75.748,82.785,-5.000],[0.00000000,0.76098427,-0.64877033,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[79.726,78.334,-5.000],[0.00000000,0.76441515,-0.64472434,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[83.843,73.983,-5.000],[0.00000000,0.76766900,-0.64084655,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[88.100,69.729,-5.000],[0.00000000,0.77073128,-0.63716033,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[92.497,65.572,-5.000],[0.00000000,0.77358829,-0.63368853,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[97.036,61.511,-5.000],[0.00000000,0.77622709,-0.63045341,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[101.716,57.544,-5.000],[0.00000000,0.77863542,-0.62747659,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[106.539,53.671,-5.000],[0.00000000,0.78280131,-0.62227173,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[116.618,46.202,-5.000],[0.00000000,0.78430373,-0.62037703,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[127.281,39.098,-5.000],[0.00000000,0.78676104,-0.61725769,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[138.535,32.356,-5.000],[0.00000000,0.78802554,-0.61564255,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[150.388,25.973,-5.000],[0.00000000,0.78799085,-0.61568695,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[162.847,19.947,-5.000],[0.00000000,0.77662883,-0.62995846,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[169.820,16.383,-5.000],[0.00000000,0.77490259,-0.63208067,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[176.943,12.741,0.000],[0.00000000,0.77313310,-0.63424381,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[176.943,12.741,5.000],[0.00000000,0.77313310,-0.63424381,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[176.943,12.741,6.000],[0.00000000,0.77313310,-0.63424381,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[176.943,12.741,15.000],[0.00000000,0.77313310,-0.63424381,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[52.398,116.238,6.000],[0.00000000,0.68926225,0.72451194,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[52.398,116.238,5.000],[0.00000000,0.68926225,0.72451194,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[52.398,116.238,0.000],[0.00000000,0.68926225,0.72451194,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[56.370,109.294,-5.000],[0.00000000,0.68926225,0.72451194,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
+    MoveL [[56.447,109.159,-5.000],[0.00000000,0.68926225,0.72451194,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
+    MoveL [[57.926,106.573,-5.000],[0.00000000,0.67735245,0.73565866,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[59.571,104.090,-5.000],[0.00000000,0.66841819,0.74378567,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[61.215,101.606,-5.000],[0.00000000,0.66615919,0.74580958,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[64.642,96.745,-5.000],[0.00000000,0.66167920,0.74978706,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[68.206,91.989,-5.000],[0.00000000,0.65727177,0.75365365,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[71.908,87.336,-5.000],[0.00000000,0.65296080,0.75739171,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[75.748,82.785,-5.000],[0.00000000,0.64877033,0.76098427,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[79.726,78.334,-5.000],[0.00000000,0.64472434,0.76441515,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[83.843,73.983,-5.000],[0.00000000,0.64084655,0.76766900,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[88.100,69.729,-5.000],[0.00000000,0.63716033,0.77073128,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[92.497,65.572,-5.000],[0.00000000,0.63368853,0.77358829,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[97.036,61.511,-5.000],[0.00000000,0.63045341,0.77622709,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[101.716,57.544,-5.000],[0.00000000,0.62747659,0.77863542,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[106.539,53.671,-5.000],[0.00000000,0.62227173,0.78280131,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[116.618,46.202,-5.000],[0.00000000,0.62037703,0.78430373,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[127.281,39.098,-5.000],[0.00000000,0.61725769,0.78676104,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[138.535,32.356,-5.000],[0.00000000,0.61564255,0.78802554,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[150.388,25.973,-5.000],[0.00000000,0.61568695,0.78799085,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[162.847,19.947,-5.000],[0.00000000,0.62995846,0.77662883,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[169.820,16.383,-5.000],[0.00000000,0.63208067,0.77490259,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[176.943,12.741,0.000],[0.00000000,0.63424381,0.77313310,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[176.943,12.741,5.000],[0.00000000,0.63424381,0.77313310,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[176.943,12.741,6.000],[0.00000000,0.63424381,0.77313310,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[176.943,12.741,15.000],[0.00000000,0.63424381,0.77313310,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_28()
-    MoveL [[44.105,118.042,6.000],[0.00000000,0.72451194,-0.68926225,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[44.105,118.042,5.000],[0.00000000,0.72451194,-0.68926225,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[44.105,118.042,0.000],[0.00000000,0.72451194,-0.68926225,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[48.077,111.098,-5.000],[0.00000000,0.72811329,-0.68545681,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[52.456,103.444,-5.000],[0.00000000,0.73205970,-0.68124049,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[55.735,98.256,-5.000],[0.00000000,0.73869994,-0.67403442,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[59.160,93.171,-5.000],[0.00000000,0.74271055,-0.66961261,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[62.731,88.189,-5.000],[0.00000000,0.74661790,-0.66525311,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[66.447,83.307,-5.000],[0.00000000,0.75040402,-0.66097943,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[70.311,78.526,-5.000],[0.00000000,0.75405152,-0.65681528,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[74.320,73.844,-5.000],[0.00000000,0.75754370,-0.65278446,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[78.476,69.261,-5.000],[0.00000000,0.76086464,-0.64891063,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[82.779,64.777,-5.000],[0.00000000,0.76399917,-0.64521722,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[87.230,60.389,-5.000],[0.00000000,0.76693293,-0.64172726,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[91.829,56.098,-5.000],[0.00000000,0.76965228,-0.63846329,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[96.577,51.903,-5.000],[0.00000000,0.77214425,-0.63544729,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[101.473,47.803,-5.000],[0.00000000,0.77643773,-0.63019398,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[111.716,39.887,-5.000],[0.00000000,0.77807554,-0.62817073,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[122.562,32.348,-5.000],[0.00000000,0.78070983,-0.62489373,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[134.016,25.183,-5.000],[0.00000000,0.78214787,-0.62309286,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[146.084,18.390,-5.000],[0.00000000,0.78227905,-0.62292816,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[158.768,11.968,-5.000],[0.00000000,0.77375870,-0.63348044,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[172.937,4.725,-5.000],[0.00000000,0.77334248,-0.63398849,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[180.060,1.084,0.000],[0.00000000,0.77313310,-0.63424381,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[180.060,1.084,5.000],[0.00000000,0.77313310,-0.63424381,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[180.060,1.084,6.000],[0.00000000,0.77313310,-0.63424381,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[180.060,1.084,15.000],[0.00000000,0.77313310,-0.63424381,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[44.105,118.042,6.000],[0.00000000,0.68926225,0.72451194,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[44.105,118.042,5.000],[0.00000000,0.68926225,0.72451194,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[44.105,118.042,0.000],[0.00000000,0.68926225,0.72451194,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[48.077,111.098,-5.000],[0.00000000,0.68545681,0.72811329,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[52.456,103.444,-5.000],[0.00000000,0.68124049,0.73205970,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[55.735,98.256,-5.000],[0.00000000,0.67403442,0.73869994,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[59.160,93.171,-5.000],[0.00000000,0.66961261,0.74271055,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[62.731,88.189,-5.000],[0.00000000,0.66525311,0.74661790,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[66.447,83.307,-5.000],[0.00000000,0.66097943,0.75040402,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[70.311,78.526,-5.000],[0.00000000,0.65681528,0.75405152,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[74.320,73.844,-5.000],[0.00000000,0.65278446,0.75754370,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[78.476,69.261,-5.000],[0.00000000,0.64891063,0.76086464,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[82.779,64.777,-5.000],[0.00000000,0.64521722,0.76399917,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[87.230,60.389,-5.000],[0.00000000,0.64172726,0.76693293,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[91.829,56.098,-5.000],[0.00000000,0.63846329,0.76965228,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[96.577,51.903,-5.000],[0.00000000,0.63544729,0.77214425,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[101.473,47.803,-5.000],[0.00000000,0.63019398,0.77643773,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[111.716,39.887,-5.000],[0.00000000,0.62817073,0.77807554,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[122.562,32.348,-5.000],[0.00000000,0.62489373,0.78070983,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[134.016,25.183,-5.000],[0.00000000,0.62309286,0.78214787,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[146.084,18.390,-5.000],[0.00000000,0.62292816,0.78227905,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[158.768,11.968,-5.000],[0.00000000,0.63348044,0.77375870,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[172.937,4.725,-5.000],[0.00000000,0.63398849,0.77334248,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[180.060,1.084,0.000],[0.00000000,0.63424381,0.77313310,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[180.060,1.084,5.000],[0.00000000,0.63424381,0.77313310,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[180.060,1.084,6.000],[0.00000000,0.63424381,0.77313310,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[180.060,1.084,15.000],[0.00000000,0.63424381,0.77313310,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_29()
-    MoveL [[37.534,116.836,6.000],[0.00000000,0.72451194,-0.68926225,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[37.534,116.836,5.000],[0.00000000,0.72451194,-0.68926225,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[37.534,116.836,0.000],[0.00000000,0.72451194,-0.68926225,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[41.507,109.892,-5.000],[0.00000000,0.72625367,-0.68742680,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[46.985,100.315,-5.000],[0.00000000,0.72864826,-0.68488811,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[50.254,94.906,-5.000],[0.00000000,0.73192594,-0.68138419,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[53.678,89.598,-5.000],[0.00000000,0.73597481,-0.67700892,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[57.255,84.388,-5.000],[0.00000000,0.73992662,-0.67268760,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[60.987,79.278,-5.000],[0.00000000,0.74376300,-0.66844342,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[64.873,74.267,-5.000],[0.00000000,0.74746616,-0.66429989,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[68.914,69.354,-5.000],[0.00000000,0.75101894,-0.66028066,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[73.109,64.540,-5.000],[0.00000000,0.75440489,-0.65640937,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[77.459,59.824,-5.000],[0.00000000,0.75760831,-0.65270946,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[81.963,55.205,-5.000],[0.00000000,0.76061426,-0.64920409,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[86.623,50.684,-5.000],[0.00000000,0.76340851,-0.64591597,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[91.437,46.261,-5.000],[0.00000000,0.76597752,-0.64286736,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[96.407,41.935,-5.000],[0.00000000,0.77038768,-0.63757573,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[106.813,33.573,-5.000],[0.00000000,0.77214720,-0.63544370,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[117.843,25.598,-5.000],[0.00000000,0.77494001,-0.63203479,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[129.498,18.010,-5.000],[0.00000000,0.77653232,-0.63007742,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[141.780,10.807,-5.000],[0.00000000,0.77681007,-0.62973496,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[154.689,3.989,-5.000],[0.00000000,0.77264633,-0.63483671,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_36, tBrush \WObj:=wCanvas;
-    MoveL [[155.333,3.669,-5.000],[0.00000000,0.77295383,-0.63446227,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_36, tBrush \WObj:=wCanvas;
-    MoveL [[162.493,0.100,0.000],[0.00000000,0.77636144,-0.63028796,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[162.493,0.100,5.000],[0.00000000,0.77636144,-0.63028796,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[162.493,0.100,6.000],[0.00000000,0.77636144,-0.63028796,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[162.493,0.100,15.000],[0.00000000,0.77636144,-0.63028796,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[37.534,116.836,6.000],[0.00000000,0.68926225,0.72451194,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[37.534,116.836,5.000],[0.00000000,0.68926225,0.72451194,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[37.534,116.836,0.000],[0.00000000,0.68926225,0.72451194,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[41.507,109.892,-5.000],[0.00000000,0.68742680,0.72625367,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[46.985,100.315,-5.000],[0.00000000,0.68488811,0.72864826,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[50.254,94.906,-5.000],[0.00000000,0.68138419,0.73192594,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[53.678,89.598,-5.000],[0.00000000,0.67700892,0.73597481,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[57.255,84.388,-5.000],[0.00000000,0.67268760,0.73992662,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[60.987,79.278,-5.000],[0.00000000,0.66844342,0.74376300,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[64.873,74.267,-5.000],[0.00000000,0.66429989,0.74746616,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[68.914,69.354,-5.000],[0.00000000,0.66028066,0.75101894,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[73.109,64.540,-5.000],[0.00000000,0.65640937,0.75440489,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[77.459,59.824,-5.000],[0.00000000,0.65270946,0.75760831,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[81.963,55.205,-5.000],[0.00000000,0.64920409,0.76061426,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[86.623,50.684,-5.000],[0.00000000,0.64591597,0.76340851,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[91.437,46.261,-5.000],[0.00000000,0.64286736,0.76597752,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[96.407,41.935,-5.000],[0.00000000,0.63757573,0.77038768,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[106.813,33.573,-5.000],[0.00000000,0.63544370,0.77214720,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[117.843,25.598,-5.000],[0.00000000,0.63203479,0.77494001,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[129.498,18.010,-5.000],[0.00000000,0.63007742,0.77653232,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[141.780,10.807,-5.000],[0.00000000,0.62973496,0.77681007,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[154.689,3.989,-5.000],[0.00000000,0.63483671,0.77264633,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_36, tBrush \WObj:=wCanvas;
+    MoveL [[155.333,3.669,-5.000],[0.00000000,0.63446227,0.77295383,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_36, tBrush \WObj:=wCanvas;
+    MoveL [[162.493,0.100,0.000],[0.00000000,0.63028796,0.77636144,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[162.493,0.100,5.000],[0.00000000,0.63028796,0.77636144,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[162.493,0.100,6.000],[0.00000000,0.63028796,0.77636144,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[162.493,0.100,15.000],[0.00000000,0.63028796,0.77636144,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_30()
-    MoveL [[32.064,113.707,6.000],[0.00000000,0.72451194,-0.68926225,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[32.064,113.707,5.000],[0.00000000,0.72451194,-0.68926225,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[32.064,113.707,0.000],[0.00000000,0.72451194,-0.68926225,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[36.036,106.763,-5.000],[0.00000000,0.72489073,-0.68886387,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[41.515,97.185,-5.000],[0.00000000,0.72541279,-0.68831409,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[44.774,91.556,-5.000],[0.00000000,0.72547117,-0.68825256,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[48.196,86.024,-5.000],[0.00000000,0.72956261,-0.68391403,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[51.780,80.588,-5.000],[0.00000000,0.73356185,-0.67962270,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[55.527,75.250,-5.000],[0.00000000,0.73745017,-0.67540154,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[59.436,70.008,-5.000],[0.00000000,0.74120937,-0.67127392,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[63.508,64.865,-5.000],[0.00000000,0.74482185,-0.66726338,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[67.742,59.819,-5.000],[0.00000000,0.74827071,-0.66339351,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[72.138,54.871,-5.000],[0.00000000,0.75153977,-0.65968779,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[76.696,50.022,-5.000],[0.00000000,0.75461360,-0.65616942,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[81.416,45.271,-5.000],[0.00000000,0.75747751,-0.65286126,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[86.298,40.619,-5.000],[0.00000000,0.76011745,-0.64978571,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[91.341,36.066,-5.000],[0.00000000,0.76463431,-0.64446441,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[101.911,27.258,-5.000],[0.00000000,0.76650305,-0.64224067,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[113.124,18.848,-5.000],[0.00000000,0.76943755,-0.63872205,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[124.980,10.836,-5.000],[0.00000000,0.77116653,-0.63663348,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[134.636,4.954,-5.000],[0.00000000,0.76770684,-0.64080122,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_99, tBrush \WObj:=wCanvas;
-    MoveL [[136.323,3.926,-5.000],[0.00000000,0.77125856,-0.63652198,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_8, tBrush \WObj:=wCanvas;
-    MoveL [[137.476,3.224,-4.156],[0.00000000,0.77366530,-0.63359450,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_8, tBrush \WObj:=wCanvas;
-    MoveL [[140.411,1.662,-2.078],[0.00000000,0.77957180,-0.62631287,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[143.346,0.100,0.000],[0.00000000,0.77629050,-0.63037533,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[143.346,0.100,5.000],[0.00000000,0.77629050,-0.63037533,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[143.346,0.100,6.000],[0.00000000,0.77629050,-0.63037533,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[143.346,0.100,15.000],[0.00000000,0.77629050,-0.63037533,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[32.064,113.707,6.000],[0.00000000,0.68926225,0.72451194,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[32.064,113.707,5.000],[0.00000000,0.68926225,0.72451194,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[32.064,113.707,0.000],[0.00000000,0.68926225,0.72451194,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[36.036,106.763,-5.000],[0.00000000,0.68886387,0.72489073,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[41.515,97.185,-5.000],[0.00000000,0.68831409,0.72541279,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[44.774,91.556,-5.000],[0.00000000,0.68825256,0.72547117,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[48.196,86.024,-5.000],[0.00000000,0.68391403,0.72956261,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[51.780,80.588,-5.000],[0.00000000,0.67962270,0.73356185,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[55.527,75.250,-5.000],[0.00000000,0.67540154,0.73745017,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[59.436,70.008,-5.000],[0.00000000,0.67127392,0.74120937,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[63.508,64.865,-5.000],[0.00000000,0.66726338,0.74482185,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[67.742,59.819,-5.000],[0.00000000,0.66339351,0.74827071,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[72.138,54.871,-5.000],[0.00000000,0.65968779,0.75153977,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[76.696,50.022,-5.000],[0.00000000,0.65616942,0.75461360,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[81.416,45.271,-5.000],[0.00000000,0.65286126,0.75747751,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[86.298,40.619,-5.000],[0.00000000,0.64978571,0.76011745,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[91.341,36.066,-5.000],[0.00000000,0.64446441,0.76463431,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[101.911,27.258,-5.000],[0.00000000,0.64224067,0.76650305,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[113.124,18.848,-5.000],[0.00000000,0.63872205,0.76943755,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[124.980,10.836,-5.000],[0.00000000,0.63663348,0.77116653,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[134.636,4.954,-5.000],[0.00000000,0.64080122,0.76770684,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_99, tBrush \WObj:=wCanvas;
+    MoveL [[136.323,3.926,-5.000],[0.00000000,0.63652198,0.77125856,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_8, tBrush \WObj:=wCanvas;
+    MoveL [[137.476,3.224,-4.156],[0.00000000,0.63359450,0.77366530,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_8, tBrush \WObj:=wCanvas;
+    MoveL [[140.411,1.662,-2.078],[0.00000000,0.62631287,0.77957180,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[143.346,0.100,0.000],[0.00000000,0.63037533,0.77629050,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[143.346,0.100,5.000],[0.00000000,0.63037533,0.77629050,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[143.346,0.100,6.000],[0.00000000,0.63037533,0.77629050,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[143.346,0.100,15.000],[0.00000000,0.63037533,0.77629050,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_31()
-    MoveL [[27.693,108.654,6.000],[0.00000000,0.72451194,-0.68926225,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[27.693,108.654,5.000],[0.00000000,0.72451194,-0.68926225,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[27.693,108.654,0.000],[0.00000000,0.72451194,-0.68926225,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[31.666,101.710,-5.000],[0.00000000,0.72348079,-0.69034451,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[36.044,94.056,-5.000],[0.00000000,0.72234233,-0.69153565,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[39.294,88.206,-5.000],[0.00000000,0.71931930,-0.69467960,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[42.714,82.450,-5.000],[0.00000000,0.72345687,-0.69036958,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[46.305,76.788,-5.000],[0.00000000,0.72750594,-0.68610138,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[50.067,71.221,-5.000],[0.00000000,0.73144741,-0.68189785,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[53.999,65.749,-5.000],[0.00000000,0.73526270,-0.67778223,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[58.102,60.375,-5.000],[0.00000000,0.73893382,-0.67377801,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[62.375,55.097,-5.000],[0.00000000,0.74244346,-0.66990873,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[66.817,49.918,-5.000],[0.00000000,0.74577504,-0.66619786,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[71.429,44.838,-5.000],[0.00000000,0.74891273,-0.66266864,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[76.210,39.858,-5.000],[0.00000000,0.75184142,-0.65934398,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[81.158,34.978,-5.000],[0.00000000,0.75454669,-0.65624636,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[86.275,30.198,-5.000],[0.00000000,0.75916112,-0.65090275,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[97.008,20.944,-5.000],[0.00000000,0.76112771,-0.64860204,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[108.406,12.098,-5.000],[0.00000000,0.76418859,-0.64499287,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[117.671,5.615,-5.000],[0.00000000,0.76162770,-0.64801485,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[119.487,4.345,-5.000],[0.00000000,0.76580580,-0.64307191,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_7, tBrush \WObj:=wCanvas;
-    MoveL [[120.462,3.663,-4.257],[0.00000000,0.76802997,-0.64041390,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_7, tBrush \WObj:=wCanvas;
-    MoveL [[123.363,1.882,-2.128],[0.00000000,0.77436595,-0.63273800,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[126.265,0.100,0.000],[0.00000000,0.77114855,-0.63665526,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[126.265,0.100,5.000],[0.00000000,0.77114855,-0.63665526,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[126.265,0.100,6.000],[0.00000000,0.77114855,-0.63665526,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[126.265,0.100,15.000],[0.00000000,0.77114855,-0.63665526,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[27.693,108.654,6.000],[0.00000000,0.68926225,0.72451194,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[27.693,108.654,5.000],[0.00000000,0.68926225,0.72451194,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[27.693,108.654,0.000],[0.00000000,0.68926225,0.72451194,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[31.666,101.710,-5.000],[0.00000000,0.69034451,0.72348079,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[36.044,94.056,-5.000],[0.00000000,0.69153565,0.72234233,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[39.294,88.206,-5.000],[0.00000000,0.69467960,0.71931930,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[42.714,82.450,-5.000],[0.00000000,0.69036958,0.72345687,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[46.305,76.788,-5.000],[0.00000000,0.68610138,0.72750594,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[50.067,71.221,-5.000],[0.00000000,0.68189785,0.73144741,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[53.999,65.749,-5.000],[0.00000000,0.67778223,0.73526270,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[58.102,60.375,-5.000],[0.00000000,0.67377801,0.73893382,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[62.375,55.097,-5.000],[0.00000000,0.66990873,0.74244346,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[66.817,49.918,-5.000],[0.00000000,0.66619786,0.74577504,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[71.429,44.838,-5.000],[0.00000000,0.66266864,0.74891273,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[76.210,39.858,-5.000],[0.00000000,0.65934398,0.75184142,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[81.158,34.978,-5.000],[0.00000000,0.65624636,0.75454669,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[86.275,30.198,-5.000],[0.00000000,0.65090275,0.75916112,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[97.008,20.944,-5.000],[0.00000000,0.64860204,0.76112771,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[108.406,12.098,-5.000],[0.00000000,0.64499287,0.76418859,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[117.671,5.615,-5.000],[0.00000000,0.64801485,0.76162770,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[119.487,4.345,-5.000],[0.00000000,0.64307191,0.76580580,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_7, tBrush \WObj:=wCanvas;
+    MoveL [[120.462,3.663,-4.257],[0.00000000,0.64041390,0.76802997,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_7, tBrush \WObj:=wCanvas;
+    MoveL [[123.363,1.882,-2.128],[0.00000000,0.63273800,0.77436595,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[126.265,0.100,0.000],[0.00000000,0.63665526,0.77114855,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[126.265,0.100,5.000],[0.00000000,0.63665526,0.77114855,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[126.265,0.100,6.000],[0.00000000,0.63665526,0.77114855,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[126.265,0.100,15.000],[0.00000000,0.63665526,0.77114855,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_32()
-    MoveL [[25.045,100.591,6.000],[0.00000000,0.72451194,-0.68926225,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[25.045,100.591,5.000],[0.00000000,0.72451194,-0.68926225,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[25.045,100.591,0.000],[0.00000000,0.72451194,-0.68926225,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[29.018,93.647,-5.000],[0.00000000,0.72086194,-0.69307869,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[30.574,90.927,-5.000],[0.00000000,0.71942653,-0.69456854,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[33.813,84.856,-5.000],[0.00000000,0.71345432,-0.70070174,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[37.232,78.876,-5.000],[0.00000000,0.71764093,-0.69641331,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[40.830,72.988,-5.000],[0.00000000,0.72174168,-0.69216252,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[44.606,67.192,-5.000],[0.00000000,0.72573712,-0.68797212,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[48.562,61.491,-5.000],[0.00000000,0.72960830,-0.68386528,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[52.696,55.885,-5.000],[0.00000000,0.73333688,-0.67986545,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[57.008,50.376,-5.000],[0.00000000,0.73690519,-0.67599612,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[61.497,44.966,-5.000],[0.00000000,0.74029630,-0.67228074,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[66.162,39.655,-5.000],[0.00000000,0.74349406,-0.66874254,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[71.003,34.445,-5.000],[0.00000000,0.74648303,-0.66540445,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[76.019,29.336,-5.000],[0.00000000,0.74924850,-0.66228898,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[81.209,24.330,-5.000],[0.00000000,0.75395216,-0.65692933,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[92.106,14.629,-5.000],[0.00000000,0.75600629,-0.65456435,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[100.147,8.185,-5.000],[0.00000000,0.75519954,-0.65549497,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[103.687,5.348,-5.000],[0.00000000,0.76063151,-0.64918388,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_54, tBrush \WObj:=wCanvas;
-    MoveL [[104.561,4.728,-5.000],[0.00000000,0.76191229,-0.64768021,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_54, tBrush \WObj:=wCanvas;
-    MoveL [[107.387,2.724,-2.835],[0.00000000,0.76601125,-0.64282716,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[111.087,0.100,0.000],[0.00000000,0.76185696,-0.64774529,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[111.087,0.100,5.000],[0.00000000,0.76185696,-0.64774529,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[111.087,0.100,6.000],[0.00000000,0.76185696,-0.64774529,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[111.087,0.100,15.000],[0.00000000,0.76185696,-0.64774529,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[25.045,100.591,6.000],[0.00000000,0.68926225,0.72451194,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[25.045,100.591,5.000],[0.00000000,0.68926225,0.72451194,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[25.045,100.591,0.000],[0.00000000,0.68926225,0.72451194,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[29.018,93.647,-5.000],[0.00000000,0.69307869,0.72086194,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[30.574,90.927,-5.000],[0.00000000,0.69456854,0.71942653,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[33.813,84.856,-5.000],[0.00000000,0.70070174,0.71345432,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[37.232,78.876,-5.000],[0.00000000,0.69641331,0.71764093,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[40.830,72.988,-5.000],[0.00000000,0.69216252,0.72174168,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[44.606,67.192,-5.000],[0.00000000,0.68797212,0.72573712,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[48.562,61.491,-5.000],[0.00000000,0.68386528,0.72960830,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[52.696,55.885,-5.000],[0.00000000,0.67986545,0.73333688,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[57.008,50.376,-5.000],[0.00000000,0.67599612,0.73690519,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[61.497,44.966,-5.000],[0.00000000,0.67228074,0.74029630,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[66.162,39.655,-5.000],[0.00000000,0.66874254,0.74349406,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[71.003,34.445,-5.000],[0.00000000,0.66540445,0.74648303,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[76.019,29.336,-5.000],[0.00000000,0.66228898,0.74924850,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[81.209,24.330,-5.000],[0.00000000,0.65692933,0.75395216,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[92.106,14.629,-5.000],[0.00000000,0.65456435,0.75600629,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[100.147,8.185,-5.000],[0.00000000,0.65549497,0.75519954,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[103.687,5.348,-5.000],[0.00000000,0.64918388,0.76063151,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_54, tBrush \WObj:=wCanvas;
+    MoveL [[104.561,4.728,-5.000],[0.00000000,0.64768021,0.76191229,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_54, tBrush \WObj:=wCanvas;
+    MoveL [[107.387,2.724,-2.835],[0.00000000,0.64282716,0.76601125,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[111.087,0.100,0.000],[0.00000000,0.64774529,0.76185696,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[111.087,0.100,5.000],[0.00000000,0.64774529,0.76185696,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[111.087,0.100,6.000],[0.00000000,0.64774529,0.76185696,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[111.087,0.100,15.000],[0.00000000,0.64774529,0.76185696,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_33()
-    MoveL [[151.027,14.097,6.000],[0.00000000,0.18482513,-0.98277142,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[151.027,14.097,5.000],[0.00000000,0.18482513,-0.98277142,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[151.027,14.097,0.000],[0.00000000,0.18482513,-0.98277142,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[153.372,21.746,-5.000],[0.00000000,0.18581397,-0.98258494,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[155.668,29.233,-5.000],[0.00000000,0.18678174,-0.98240144,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[161.517,48.863,-5.000],[0.00000000,0.19282836,-0.98123250,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[166.880,68.027,-5.000],[0.00000000,0.20125973,-0.97953791,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[171.758,86.728,-5.000],[0.00000000,0.21021776,-0.97765459,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[176.150,104.967,-5.000],[0.00000000,0.21974588,-0.97555715,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[180.054,122.747,-5.000],[0.00000000,0.22989122,-0.97321633,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[183.469,140.071,-5.000],[0.00000000,0.24070472,-0.97059839,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[186.393,156.941,-5.000],[0.00000000,0.24920925,-0.96844966,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[187.637,164.673,-5.000],[0.00000000,0.25065702,-0.96807596,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[188.908,172.571,0.000],[0.00000000,0.25213545,-0.96769195,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[188.908,172.571,5.000],[0.00000000,0.25213545,-0.96769195,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[188.908,172.571,6.000],[0.00000000,0.25213545,-0.96769195,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[188.908,172.571,15.000],[0.00000000,0.25213545,-0.96769195,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[151.027,14.097,6.000],[0.00000000,0.98277142,0.18482513,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[151.027,14.097,5.000],[0.00000000,0.98277142,0.18482513,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[151.027,14.097,0.000],[0.00000000,0.98277142,0.18482513,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[153.372,21.746,-5.000],[0.00000000,0.98258494,0.18581397,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[155.668,29.233,-5.000],[0.00000000,0.98240144,0.18678174,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[161.517,48.863,-5.000],[0.00000000,0.98123250,0.19282836,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[166.880,68.027,-5.000],[0.00000000,0.97953791,0.20125973,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[171.758,86.728,-5.000],[0.00000000,0.97765459,0.21021776,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[176.150,104.967,-5.000],[0.00000000,0.97555715,0.21974588,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[180.054,122.747,-5.000],[0.00000000,0.97321633,0.22989122,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[183.469,140.071,-5.000],[0.00000000,0.97059839,0.24070472,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[186.393,156.941,-5.000],[0.00000000,0.96844966,0.24920925,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[187.637,164.673,-5.000],[0.00000000,0.96807596,0.25065702,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[188.908,172.571,0.000],[0.00000000,0.96769195,0.25213545,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[188.908,172.571,5.000],[0.00000000,0.96769195,0.25213545,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[188.908,172.571,6.000],[0.00000000,0.96769195,0.25213545,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[188.908,172.571,15.000],[0.00000000,0.96769195,0.25213545,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_34()
-    MoveL [[140.091,8.997,6.000],[0.00000000,0.18482513,-0.98277142,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[140.091,8.997,5.000],[0.00000000,0.18482513,-0.98277142,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[140.091,8.997,0.000],[0.00000000,0.18482513,-0.98277142,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[142.436,16.646,-5.000],[0.00000000,0.18547973,-0.98264809,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[147.101,31.860,-5.000],[0.00000000,0.18678153,-0.98240148,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[152.908,51.351,-5.000],[0.00000000,0.19282790,-0.98123259,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[158.230,70.367,-5.000],[0.00000000,0.20125919,-0.97953802,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[163.067,88.909,-5.000],[0.00000000,0.21021711,-0.97765473,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[167.417,106.978,-5.000],[0.00000000,0.21974511,-0.97555732,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[171.281,124.576,-5.000],[0.00000000,0.22989030,-0.97321655,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[174.658,141.704,-5.000],[0.00000000,0.24070362,-0.97059866,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[177.546,158.365,-5.000],[0.00000000,0.24920865,-0.96844982,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[180.074,174.075,-5.000],[0.00000000,0.25115654,-0.96794648,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[181.345,181.974,0.000],[0.00000000,0.25213545,-0.96769195,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[181.345,181.974,5.000],[0.00000000,0.25213545,-0.96769195,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[181.345,181.974,6.000],[0.00000000,0.25213545,-0.96769195,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[181.345,181.974,15.000],[0.00000000,0.25213545,-0.96769195,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[140.091,8.997,6.000],[0.00000000,0.98277142,0.18482513,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[140.091,8.997,5.000],[0.00000000,0.98277142,0.18482513,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[140.091,8.997,0.000],[0.00000000,0.98277142,0.18482513,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[142.436,16.646,-5.000],[0.00000000,0.98264809,0.18547973,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[147.101,31.860,-5.000],[0.00000000,0.98240148,0.18678153,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[152.908,51.351,-5.000],[0.00000000,0.98123259,0.19282790,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[158.230,70.367,-5.000],[0.00000000,0.97953802,0.20125919,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[163.067,88.909,-5.000],[0.00000000,0.97765473,0.21021711,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[167.417,106.978,-5.000],[0.00000000,0.97555732,0.21974511,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[171.281,124.576,-5.000],[0.00000000,0.97321655,0.22989030,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[174.658,141.704,-5.000],[0.00000000,0.97059866,0.24070362,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[177.546,158.365,-5.000],[0.00000000,0.96844982,0.24920865,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[180.074,174.075,-5.000],[0.00000000,0.96794648,0.25115654,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[181.345,181.974,0.000],[0.00000000,0.96769195,0.25213545,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[181.345,181.974,5.000],[0.00000000,0.96769195,0.25213545,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[181.345,181.974,6.000],[0.00000000,0.96769195,0.25213545,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[181.345,181.974,15.000],[0.00000000,0.96769195,0.25213545,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_35()
-    MoveL [[130.600,8.612,6.000],[0.00000000,0.18482513,-0.98277142,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[130.600,8.612,5.000],[0.00000000,0.18482513,-0.98277142,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[130.600,8.612,0.000],[0.00000000,0.18482513,-0.98277142,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[132.945,16.261,-5.000],[0.00000000,0.18540347,-0.98266248,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[138.534,34.487,-5.000],[0.00000000,0.18678131,-0.98240152,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[144.299,53.839,-5.000],[0.00000000,0.19282744,-0.98123268,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[149.580,72.707,-5.000],[0.00000000,0.20125864,-0.97953814,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[154.375,91.090,-5.000],[0.00000000,0.21021645,-0.97765487,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[158.685,108.989,-5.000],[0.00000000,0.21974432,-0.97555750,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[162.509,126.405,-5.000],[0.00000000,0.22988936,-0.97321677,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[165.847,143.338,-5.000],[0.00000000,0.24070249,-0.97059894,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[168.699,159.788,-5.000],[0.00000000,0.24920804,-0.96844998,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[171.727,178.609,-5.000],[0.00000000,0.25127033,-0.96791695,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[172.998,186.508,0.000],[0.00000000,0.25213545,-0.96769195,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[172.998,186.508,5.000],[0.00000000,0.25213545,-0.96769195,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[172.998,186.508,6.000],[0.00000000,0.25213545,-0.96769195,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[172.998,186.508,15.000],[0.00000000,0.25213545,-0.96769195,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[130.600,8.612,6.000],[0.00000000,0.98277142,0.18482513,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[130.600,8.612,5.000],[0.00000000,0.98277142,0.18482513,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[130.600,8.612,0.000],[0.00000000,0.98277142,0.18482513,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[132.945,16.261,-5.000],[0.00000000,0.98266248,0.18540347,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[138.534,34.487,-5.000],[0.00000000,0.98240152,0.18678131,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[144.299,53.839,-5.000],[0.00000000,0.98123268,0.19282744,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[149.580,72.707,-5.000],[0.00000000,0.97953814,0.20125864,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[154.375,91.090,-5.000],[0.00000000,0.97765487,0.21021645,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[158.685,108.989,-5.000],[0.00000000,0.97555750,0.21974432,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[162.509,126.405,-5.000],[0.00000000,0.97321677,0.22988936,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[165.847,143.338,-5.000],[0.00000000,0.97059894,0.24070249,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[168.699,159.788,-5.000],[0.00000000,0.96844998,0.24920804,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[171.727,178.609,-5.000],[0.00000000,0.96791695,0.25127033,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[172.998,186.508,0.000],[0.00000000,0.96769195,0.25213545,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[172.998,186.508,5.000],[0.00000000,0.96769195,0.25213545,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[172.998,186.508,6.000],[0.00000000,0.96769195,0.25213545,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[172.998,186.508,15.000],[0.00000000,0.96769195,0.25213545,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_36()
-    MoveL [[122.033,11.239,6.000],[0.00000000,0.18482513,-0.98277142,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[122.033,11.239,5.000],[0.00000000,0.18482513,-0.98277142,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[122.033,11.239,0.000],[0.00000000,0.18482513,-0.98277142,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[124.378,18.888,-5.000],[0.00000000,0.18540340,-0.98266249,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[129.966,37.113,-5.000],[0.00000000,0.18678110,-0.98240156,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[135.691,56.327,-5.000],[0.00000000,0.19282697,-0.98123278,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[140.930,75.047,-5.000],[0.00000000,0.20125807,-0.97953825,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[145.684,93.271,-5.000],[0.00000000,0.21021578,-0.97765501,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[149.953,111.001,-5.000],[0.00000000,0.21974352,-0.97555768,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[153.737,128.234,-5.000],[0.00000000,0.22988840,-0.97321700,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[157.036,144.971,-5.000],[0.00000000,0.24070133,-0.97059923,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[159.851,161.212,-5.000],[0.00000000,0.24920741,-0.96845014,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[162.880,180.033,-5.000],[0.00000000,0.25127014,-0.96791700,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[164.151,187.931,0.000],[0.00000000,0.25213545,-0.96769195,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[164.151,187.931,5.000],[0.00000000,0.25213545,-0.96769195,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[164.151,187.931,6.000],[0.00000000,0.25213545,-0.96769195,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[164.151,187.931,15.000],[0.00000000,0.25213545,-0.96769195,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[122.033,11.239,6.000],[0.00000000,0.98277142,0.18482513,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[122.033,11.239,5.000],[0.00000000,0.98277142,0.18482513,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[122.033,11.239,0.000],[0.00000000,0.98277142,0.18482513,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[124.378,18.888,-5.000],[0.00000000,0.98266249,0.18540340,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[129.966,37.113,-5.000],[0.00000000,0.98240156,0.18678110,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[135.691,56.327,-5.000],[0.00000000,0.98123278,0.19282697,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[140.930,75.047,-5.000],[0.00000000,0.97953825,0.20125807,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[145.684,93.271,-5.000],[0.00000000,0.97765501,0.21021578,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[149.953,111.001,-5.000],[0.00000000,0.97555768,0.21974352,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[153.737,128.234,-5.000],[0.00000000,0.97321700,0.22988840,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[157.036,144.971,-5.000],[0.00000000,0.97059923,0.24070133,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[159.851,161.212,-5.000],[0.00000000,0.96845014,0.24920741,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[162.880,180.033,-5.000],[0.00000000,0.96791700,0.25127014,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[164.151,187.931,0.000],[0.00000000,0.96769195,0.25213545,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[164.151,187.931,5.000],[0.00000000,0.96769195,0.25213545,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[164.151,187.931,6.000],[0.00000000,0.96769195,0.25213545,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[164.151,187.931,15.000],[0.00000000,0.96769195,0.25213545,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_37()
-    MoveL [[114.389,16.878,6.000],[0.00000000,0.18482513,-0.98277142,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[114.389,16.878,5.000],[0.00000000,0.18482513,-0.98277142,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[114.389,16.878,0.000],[0.00000000,0.18482513,-0.98277142,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[116.734,24.527,-5.000],[0.00000000,0.18547951,-0.98264813,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[121.399,39.740,-5.000],[0.00000000,0.18678088,-0.98240160,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[127.082,58.815,-5.000],[0.00000000,0.19282649,-0.98123287,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[132.280,77.386,-5.000],[0.00000000,0.20125750,-0.97953837,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[136.992,95.452,-5.000],[0.00000000,0.21021510,-0.97765516,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[141.220,113.012,-5.000],[0.00000000,0.21974270,-0.97555786,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[144.964,130.063,-5.000],[0.00000000,0.22988741,-0.97321723,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[148.225,146.605,-5.000],[0.00000000,0.24070015,-0.97059953,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[151.004,162.635,-5.000],[0.00000000,0.24920676,-0.96845030,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[153.532,178.346,-5.000],[0.00000000,0.25115591,-0.96794665,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[154.803,186.244,0.000],[0.00000000,0.25213545,-0.96769195,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[154.803,186.244,5.000],[0.00000000,0.25213545,-0.96769195,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[154.803,186.244,6.000],[0.00000000,0.25213545,-0.96769195,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[154.803,186.244,15.000],[0.00000000,0.25213545,-0.96769195,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[114.389,16.878,6.000],[0.00000000,0.98277142,0.18482513,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[114.389,16.878,5.000],[0.00000000,0.98277142,0.18482513,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[114.389,16.878,0.000],[0.00000000,0.98277142,0.18482513,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[116.734,24.527,-5.000],[0.00000000,0.98264813,0.18547951,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[121.399,39.740,-5.000],[0.00000000,0.98240160,0.18678088,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[127.082,58.815,-5.000],[0.00000000,0.98123287,0.19282649,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[132.280,77.386,-5.000],[0.00000000,0.97953837,0.20125750,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[136.992,95.452,-5.000],[0.00000000,0.97765516,0.21021510,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[141.220,113.012,-5.000],[0.00000000,0.97555786,0.21974270,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[144.964,130.063,-5.000],[0.00000000,0.97321723,0.22988741,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[148.225,146.605,-5.000],[0.00000000,0.97059953,0.24070015,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[151.004,162.635,-5.000],[0.00000000,0.96845030,0.24920676,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[153.532,178.346,-5.000],[0.00000000,0.96794665,0.25115591,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[154.803,186.244,0.000],[0.00000000,0.96769195,0.25213545,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[154.803,186.244,5.000],[0.00000000,0.96769195,0.25213545,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[154.803,186.244,6.000],[0.00000000,0.96769195,0.25213545,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[154.803,186.244,15.000],[0.00000000,0.96769195,0.25213545,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_38()
-    MoveL [[108.191,27.232,6.000],[0.00000000,0.18482513,-0.98277142,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[108.191,27.232,5.000],[0.00000000,0.18482513,-0.98277142,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[108.191,27.232,0.000],[0.00000000,0.18482513,-0.98277142,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[110.536,34.880,-5.000],[0.00000000,0.18581342,-0.98258505,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[112.832,42.367,-5.000],[0.00000000,0.18678066,-0.98240164,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[118.474,61.303,-5.000],[0.00000000,0.19282600,-0.98123297,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[123.630,79.726,-5.000],[0.00000000,0.20125692,-0.97953849,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[128.301,97.634,-5.000],[0.00000000,0.21021440,-0.97765531,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[132.488,115.023,-5.000],[0.00000000,0.21974187,-0.97555805,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[136.192,131.892,-5.000],[0.00000000,0.22988641,-0.97321747,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[139.415,148.239,-5.000],[0.00000000,0.24069893,-0.97059983,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[142.157,164.059,-5.000],[0.00000000,0.24920610,-0.96845047,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[143.401,171.791,-5.000],[0.00000000,0.25065542,-0.96807637,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[144.672,179.689,0.000],[0.00000000,0.25213545,-0.96769195,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[144.672,179.689,5.000],[0.00000000,0.25213545,-0.96769195,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[144.672,179.689,6.000],[0.00000000,0.25213545,-0.96769195,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[144.672,179.689,15.000],[0.00000000,0.25213545,-0.96769195,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[108.191,27.232,6.000],[0.00000000,0.98277142,0.18482513,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[108.191,27.232,5.000],[0.00000000,0.98277142,0.18482513,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[108.191,27.232,0.000],[0.00000000,0.98277142,0.18482513,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[110.536,34.880,-5.000],[0.00000000,0.98258505,0.18581342,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[112.832,42.367,-5.000],[0.00000000,0.98240164,0.18678066,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[118.474,61.303,-5.000],[0.00000000,0.98123297,0.19282600,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[123.630,79.726,-5.000],[0.00000000,0.97953849,0.20125692,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[128.301,97.634,-5.000],[0.00000000,0.97765531,0.21021440,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[132.488,115.023,-5.000],[0.00000000,0.97555805,0.21974187,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[136.192,131.892,-5.000],[0.00000000,0.97321747,0.22988641,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[139.415,148.239,-5.000],[0.00000000,0.97059983,0.24069893,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[142.157,164.059,-5.000],[0.00000000,0.96845047,0.24920610,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[143.401,171.791,-5.000],[0.00000000,0.96807637,0.25065542,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[144.672,179.689,0.000],[0.00000000,0.96769195,0.25213545,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[144.672,179.689,5.000],[0.00000000,0.96769195,0.25213545,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[144.672,179.689,6.000],[0.00000000,0.96769195,0.25213545,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[144.672,179.689,15.000],[0.00000000,0.96769195,0.25213545,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_39()
-    MoveL [[175.332,151.090,6.000],[0.00000000,0.17301137,-0.98491983,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[175.332,151.090,5.000],[0.00000000,0.17301137,-0.98491983,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[175.332,151.090,0.000],[0.00000000,0.17301137,-0.98491983,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[172.804,143.500,-5.000],[0.00000000,0.16797188,-0.98579179,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[170.329,136.070,-5.000],[0.00000000,0.16303460,-0.98662035,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[167.000,127.280,-5.000],[0.00000000,0.17812741,-0.98400743,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[163.672,118.491,-5.000],[0.00000000,0.19257952,-0.98128137,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[160.343,109.701,-5.000],[0.00000000,0.20646882,-0.97845318,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[157.014,100.911,-5.000],[0.00000000,0.21985897,-0.97553167,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[153.685,92.121,-5.000],[0.00000000,0.23280277,-0.97252397,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[150.356,83.332,-5.000],[0.00000000,0.24534463,-0.96943592,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[143.699,65.752,-5.000],[0.00000000,0.26936835,-0.96303722,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[138.308,51.214,-5.000],[0.00000000,0.29031041,-0.95693253,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[132.918,36.677,-5.000],[0.00000000,0.31050408,-0.95057205,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[127.528,22.139,-5.000],[0.00000000,0.33003520,-0.94396863,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[122.138,7.601,-5.000],[0.00000000,0.34897478,-0.93713212,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[119.357,0.100,0.000],[0.00000000,0.35853551,-0.93351609,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[119.357,0.100,5.000],[0.00000000,0.35853551,-0.93351609,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[119.357,0.100,6.000],[0.00000000,0.35853551,-0.93351609,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[119.357,0.100,15.000],[0.00000000,0.35853551,-0.93351609,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[175.332,151.090,6.000],[0.00000000,0.98491983,0.17301137,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[175.332,151.090,5.000],[0.00000000,0.98491983,0.17301137,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[175.332,151.090,0.000],[0.00000000,0.98491983,0.17301137,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[172.804,143.500,-5.000],[0.00000000,0.98579179,0.16797188,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[170.329,136.070,-5.000],[0.00000000,0.98662035,0.16303460,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[167.000,127.280,-5.000],[0.00000000,0.98400743,0.17812741,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[163.672,118.491,-5.000],[0.00000000,0.98128137,0.19257952,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[160.343,109.701,-5.000],[0.00000000,0.97845318,0.20646882,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[157.014,100.911,-5.000],[0.00000000,0.97553167,0.21985897,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[153.685,92.121,-5.000],[0.00000000,0.97252397,0.23280277,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[150.356,83.332,-5.000],[0.00000000,0.96943592,0.24534463,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[143.699,65.752,-5.000],[0.00000000,0.96303722,0.26936835,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[138.308,51.214,-5.000],[0.00000000,0.95693253,0.29031041,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[132.918,36.677,-5.000],[0.00000000,0.95057205,0.31050408,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[127.528,22.139,-5.000],[0.00000000,0.94396863,0.33003520,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[122.138,7.601,-5.000],[0.00000000,0.93713212,0.34897478,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[119.357,0.100,0.000],[0.00000000,0.93351609,0.35853551,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[119.357,0.100,5.000],[0.00000000,0.93351609,0.35853551,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[119.357,0.100,6.000],[0.00000000,0.93351609,0.35853551,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[119.357,0.100,15.000],[0.00000000,0.93351609,0.35853551,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_40()
-    MoveL [[169.385,161.589,6.000],[0.00000000,0.17301137,-0.98491983,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[169.385,161.589,5.000],[0.00000000,0.17301137,-0.98491983,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[169.385,161.589,0.000],[0.00000000,0.17301137,-0.98491983,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[166.856,153.999,-5.000],[0.00000000,0.17113393,-0.98524778,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[161.828,138.902,-5.000],[0.00000000,0.16739769,-0.98588945,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[158.654,130.053,-5.000],[0.00000000,0.18302355,-0.98310853,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[155.481,121.204,-5.000],[0.00000000,0.19800507,-0.98020100,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[152.307,112.355,-5.000],[0.00000000,0.21242000,-0.97717846,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[149.134,103.506,-5.000],[0.00000000,0.22633186,-0.97405025,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[145.961,94.657,-5.000],[0.00000000,0.23979337,-0.97082395,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[142.787,85.808,-5.000],[0.00000000,0.25284882,-0.96750580,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[136.440,68.110,-5.000],[0.00000000,0.27788695,-0.96061379,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[131.139,52.995,-5.000],[0.00000000,0.29944096,-0.95411483,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[125.838,37.880,-5.000],[0.00000000,0.32019734,-0.94735086,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[120.536,22.764,-5.000],[0.00000000,0.34024997,-0.94033503,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[115.235,7.649,-5.000],[0.00000000,0.35967606,-0.93307724,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[112.587,0.100,0.000],[0.00000000,0.36916416,-0.92936420,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[112.587,0.100,5.000],[0.00000000,0.36916416,-0.92936420,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[112.587,0.100,6.000],[0.00000000,0.36916416,-0.92936420,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[112.587,0.100,15.000],[0.00000000,0.36916416,-0.92936420,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[169.385,161.589,6.000],[0.00000000,0.98491983,0.17301137,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[169.385,161.589,5.000],[0.00000000,0.98491983,0.17301137,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[169.385,161.589,0.000],[0.00000000,0.98491983,0.17301137,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[166.856,153.999,-5.000],[0.00000000,0.98524778,0.17113393,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[161.828,138.902,-5.000],[0.00000000,0.98588945,0.16739769,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[158.654,130.053,-5.000],[0.00000000,0.98310853,0.18302355,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[155.481,121.204,-5.000],[0.00000000,0.98020100,0.19800507,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[152.307,112.355,-5.000],[0.00000000,0.97717846,0.21242000,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[149.134,103.506,-5.000],[0.00000000,0.97405025,0.22633186,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[145.961,94.657,-5.000],[0.00000000,0.97082395,0.23979337,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[142.787,85.808,-5.000],[0.00000000,0.96750580,0.25284882,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[136.440,68.110,-5.000],[0.00000000,0.96061379,0.27788695,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[131.139,52.995,-5.000],[0.00000000,0.95411483,0.29944096,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[125.838,37.880,-5.000],[0.00000000,0.94735086,0.32019734,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[120.536,22.764,-5.000],[0.00000000,0.94033503,0.34024997,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[115.235,7.649,-5.000],[0.00000000,0.93307724,0.35967606,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[112.587,0.100,0.000],[0.00000000,0.92936420,0.36916416,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[112.587,0.100,5.000],[0.00000000,0.92936420,0.36916416,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[112.587,0.100,6.000],[0.00000000,0.92936420,0.36916416,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[112.587,0.100,15.000],[0.00000000,0.92936420,0.36916416,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_41()
-    MoveL [[161.879,167.410,6.000],[0.00000000,0.17301137,-0.98491983,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[161.879,167.410,5.000],[0.00000000,0.17301137,-0.98491983,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[161.879,167.410,0.000],[0.00000000,0.17301137,-0.98491983,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[159.350,159.820,-5.000],[0.00000000,0.17263984,-0.98498502,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[153.326,141.734,-5.000],[0.00000000,0.17175442,-0.98513980,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[150.308,132.826,-5.000],[0.00000000,0.18791179,-0.98218591,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[147.290,123.917,-5.000],[0.00000000,0.20342089,-0.97909138,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[144.272,115.009,-5.000],[0.00000000,0.21835935,-0.97586843,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[141.254,106.101,-5.000],[0.00000000,0.23279054,-0.97252690,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[138.236,97.193,-5.000],[0.00000000,0.24676704,-0.96907483,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[135.218,88.284,-5.000],[0.00000000,0.26033303,-0.96551888,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[132.200,79.376,-5.000],[0.00000000,0.27352606,-0.96186459,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[129.182,70.468,-5.000],[0.00000000,0.28637839,-0.95811660,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[123.988,54.774,-5.000],[0.00000000,0.30853066,-0.95121440,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[118.795,39.081,-5.000],[0.00000000,0.32983516,-0.94403854,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[113.601,23.388,-5.000],[0.00000000,0.35039413,-0.93660234,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[108.407,7.695,-5.000],[0.00000000,0.37029125,-0.92891571,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[105.894,0.100,0.000],[0.00000000,0.37970410,-0.92510799,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[105.894,0.100,5.000],[0.00000000,0.37970410,-0.92510799,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[105.894,0.100,6.000],[0.00000000,0.37970410,-0.92510799,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[105.894,0.100,15.000],[0.00000000,0.37970410,-0.92510799,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[161.879,167.410,6.000],[0.00000000,0.98491983,0.17301137,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[161.879,167.410,5.000],[0.00000000,0.98491983,0.17301137,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[161.879,167.410,0.000],[0.00000000,0.98491983,0.17301137,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[159.350,159.820,-5.000],[0.00000000,0.98498502,0.17263984,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[153.326,141.734,-5.000],[0.00000000,0.98513980,0.17175442,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[150.308,132.826,-5.000],[0.00000000,0.98218591,0.18791179,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[147.290,123.917,-5.000],[0.00000000,0.97909138,0.20342089,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[144.272,115.009,-5.000],[0.00000000,0.97586843,0.21835935,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[141.254,106.101,-5.000],[0.00000000,0.97252690,0.23279054,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[138.236,97.193,-5.000],[0.00000000,0.96907483,0.24676704,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[135.218,88.284,-5.000],[0.00000000,0.96551888,0.26033303,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[132.200,79.376,-5.000],[0.00000000,0.96186459,0.27352606,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[129.182,70.468,-5.000],[0.00000000,0.95811660,0.28637839,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[123.988,54.774,-5.000],[0.00000000,0.95121440,0.30853066,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[118.795,39.081,-5.000],[0.00000000,0.94403854,0.32983516,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[113.601,23.388,-5.000],[0.00000000,0.93660234,0.35039413,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[108.407,7.695,-5.000],[0.00000000,0.92891571,0.37029125,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[105.894,0.100,0.000],[0.00000000,0.92510799,0.37970410,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[105.894,0.100,5.000],[0.00000000,0.92510799,0.37970410,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[105.894,0.100,6.000],[0.00000000,0.92510799,0.37970410,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[105.894,0.100,15.000],[0.00000000,0.92510799,0.37970410,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_42()
-    MoveL [[153.377,170.242,6.000],[0.00000000,0.17301137,-0.98491983,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[153.377,170.242,5.000],[0.00000000,0.17301137,-0.98491983,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[153.377,170.242,0.000],[0.00000000,0.17301137,-0.98491983,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[150.849,162.652,-5.000],[0.00000000,0.17392516,-0.98475887,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[144.824,144.566,-5.000],[0.00000000,0.17610200,-0.98437192,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[141.962,135.598,-5.000],[0.00000000,0.19280091,-0.98123790,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[139.099,126.631,-5.000],[0.00000000,0.20884731,-0.97794826,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[136.237,117.663,-5.000],[0.00000000,0.22431861,-0.97451586,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[133.374,108.696,-5.000],[0.00000000,0.23927805,-0.97095109,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[130.511,99.728,-5.000],[0.00000000,0.25377805,-0.96726248,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[127.649,90.761,-5.000],[0.00000000,0.26786264,-0.96345711,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[124.786,81.793,-5.000],[0.00000000,0.28156924,-0.95954091,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[121.924,72.825,-5.000],[0.00000000,0.29492997,-0.95551887,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[116.862,56.551,-5.000],[0.00000000,0.31559585,-0.94889370,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[111.801,40.277,-5.000],[0.00000000,0.33539604,-0.94207722,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[106.740,24.002,-5.000],[0.00000000,0.35444256,-0.93507779,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[101.678,7.728,-5.000],[0.00000000,0.37282681,-0.92790095,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[99.571,0.951,-0.564],[0.00000000,0.38030559,-0.92486089,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_53, tBrush \WObj:=wCanvas;
-    MoveL [[99.270,0.100,0.000],[0.00000000,0.37137821,-0.92848168,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[99.270,0.100,5.000],[0.00000000,0.37137821,-0.92848168,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[99.270,0.100,6.000],[0.00000000,0.37137821,-0.92848168,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[99.270,0.100,15.000],[0.00000000,0.37137821,-0.92848168,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[153.377,170.242,6.000],[0.00000000,0.98491983,0.17301137,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[153.377,170.242,5.000],[0.00000000,0.98491983,0.17301137,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[153.377,170.242,0.000],[0.00000000,0.98491983,0.17301137,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[150.849,162.652,-5.000],[0.00000000,0.98475887,0.17392516,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[144.824,144.566,-5.000],[0.00000000,0.98437192,0.17610200,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[141.962,135.598,-5.000],[0.00000000,0.98123790,0.19280091,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[139.099,126.631,-5.000],[0.00000000,0.97794826,0.20884731,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[136.237,117.663,-5.000],[0.00000000,0.97451586,0.22431861,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[133.374,108.696,-5.000],[0.00000000,0.97095109,0.23927805,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[130.511,99.728,-5.000],[0.00000000,0.96726248,0.25377805,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[127.649,90.761,-5.000],[0.00000000,0.96345711,0.26786264,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[124.786,81.793,-5.000],[0.00000000,0.95954091,0.28156924,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[121.924,72.825,-5.000],[0.00000000,0.95551887,0.29492997,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[116.862,56.551,-5.000],[0.00000000,0.94889370,0.31559585,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[111.801,40.277,-5.000],[0.00000000,0.94207722,0.33539604,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[106.740,24.002,-5.000],[0.00000000,0.93507779,0.35444256,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[101.678,7.728,-5.000],[0.00000000,0.92790095,0.37282681,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[99.571,0.951,-0.564],[0.00000000,0.92486089,0.38030559,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_53, tBrush \WObj:=wCanvas;
+    MoveL [[99.270,0.100,0.000],[0.00000000,0.92848168,0.37137821,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[99.270,0.100,5.000],[0.00000000,0.92848168,0.37137821,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[99.270,0.100,6.000],[0.00000000,0.92848168,0.37137821,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[99.270,0.100,15.000],[0.00000000,0.92848168,0.37137821,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_43()
-    MoveL [[143.880,170.085,6.000],[0.00000000,0.17301137,-0.98491983,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[143.880,170.085,5.000],[0.00000000,0.17301137,-0.98491983,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[143.880,170.085,0.000],[0.00000000,0.17301137,-0.98491983,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[141.351,162.495,-5.000],[0.00000000,0.17549696,-0.98447997,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[136.322,147.398,-5.000],[0.00000000,0.18043766,-0.98358642,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[133.615,138.371,-5.000],[0.00000000,0.19766292,-0.98027005,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[130.908,129.344,-5.000],[0.00000000,0.21423121,-0.97678298,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[128.201,120.317,-5.000],[0.00000000,0.23021976,-0.97313867,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[125.494,111.291,-5.000],[0.00000000,0.24569162,-0.96934804,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[122.787,102.264,-5.000],[0.00000000,0.26069906,-0.96542012,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[120.080,93.237,-5.000],[0.00000000,0.27528594,-0.96136239,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[117.373,84.210,-5.000],[0.00000000,0.28948953,-0.95718118,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[114.666,75.183,-5.000],[0.00000000,0.30334180,-0.95288182,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[109.747,58.325,-5.000],[0.00000000,0.32483678,-0.94577009,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[104.829,41.467,-5.000],[0.00000000,0.34541193,-0.93845117,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[99.910,24.609,-5.000],[0.00000000,0.36518822,-0.93093370,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[94.991,7.751,-5.000],[0.00000000,0.38426388,-0.92322331,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[93.562,2.853,-1.811],[0.00000000,0.38968683,-0.92094743,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[92.659,0.100,0.000],[0.00000000,0.38204123,-0.92414528,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[92.659,0.100,5.000],[0.00000000,0.38204123,-0.92414528,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[92.659,0.100,6.000],[0.00000000,0.38204123,-0.92414528,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[92.659,0.100,15.000],[0.00000000,0.38204123,-0.92414528,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[143.880,170.085,6.000],[0.00000000,0.98491983,0.17301137,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[143.880,170.085,5.000],[0.00000000,0.98491983,0.17301137,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[143.880,170.085,0.000],[0.00000000,0.98491983,0.17301137,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[141.351,162.495,-5.000],[0.00000000,0.98447997,0.17549696,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[136.322,147.398,-5.000],[0.00000000,0.98358642,0.18043766,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[133.615,138.371,-5.000],[0.00000000,0.98027005,0.19766292,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[130.908,129.344,-5.000],[0.00000000,0.97678298,0.21423121,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[128.201,120.317,-5.000],[0.00000000,0.97313867,0.23021976,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[125.494,111.291,-5.000],[0.00000000,0.96934804,0.24569162,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[122.787,102.264,-5.000],[0.00000000,0.96542012,0.26069906,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[120.080,93.237,-5.000],[0.00000000,0.96136239,0.27528594,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[117.373,84.210,-5.000],[0.00000000,0.95718118,0.28948953,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[114.666,75.183,-5.000],[0.00000000,0.95288182,0.30334180,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[109.747,58.325,-5.000],[0.00000000,0.94577009,0.32483678,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[104.829,41.467,-5.000],[0.00000000,0.93845117,0.34541193,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[99.910,24.609,-5.000],[0.00000000,0.93093370,0.36518822,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[94.991,7.751,-5.000],[0.00000000,0.92322331,0.38426388,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[93.562,2.853,-1.811],[0.00000000,0.92094743,0.38968683,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[92.659,0.100,0.000],[0.00000000,0.92414528,0.38204123,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[92.659,0.100,5.000],[0.00000000,0.92414528,0.38204123,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[92.659,0.100,6.000],[0.00000000,0.92414528,0.38204123,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[92.659,0.100,15.000],[0.00000000,0.92414528,0.38204123,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_44()
-    MoveL [[132.824,165.249,6.000],[0.00000000,0.17301137,-0.98491983,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[132.824,165.249,5.000],[0.00000000,0.17301137,-0.98491983,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[132.824,165.249,0.000],[0.00000000,0.17301137,-0.98491983,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[130.296,157.659,-5.000],[0.00000000,0.17895093,-0.98385800,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[127.821,150.230,-5.000],[0.00000000,0.18475870,-0.98278392,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[125.269,141.144,-5.000],[0.00000000,0.20250774,-0.97928066,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[122.717,132.058,-5.000],[0.00000000,0.21959507,-0.97559110,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[120.166,122.971,-5.000],[0.00000000,0.23609773,-0.97172931,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[117.614,113.885,-5.000],[0.00000000,0.25207857,-0.96770677,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[115.062,104.799,-5.000],[0.00000000,0.26758965,-0.96353297,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[112.511,95.713,-5.000],[0.00000000,0.28267467,-0.95921584,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[109.959,86.627,-5.000],[0.00000000,0.29737072,-0.95476209,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[107.407,77.541,-5.000],[0.00000000,0.31170961,-0.95017741,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[102.648,60.094,-5.000],[0.00000000,0.33298386,-0.94293253,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[97.889,42.647,-5.000],[0.00000000,0.35329926,-0.93551036,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[93.131,25.200,-5.000],[0.00000000,0.37278680,-0.92791702,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[88.372,7.753,-5.000],[0.00000000,0.39155235,-0.92015583,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[87.554,4.756,-3.058],[0.00000000,0.39471026,-0.91880565,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[86.048,0.100,0.000],[0.00000000,0.38400302,-0.92333184,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[86.048,0.100,5.000],[0.00000000,0.38400302,-0.92333184,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[86.048,0.100,6.000],[0.00000000,0.38400302,-0.92333184,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[86.048,0.100,15.000],[0.00000000,0.38400302,-0.92333184,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[132.824,165.249,6.000],[0.00000000,0.98491983,0.17301137,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[132.824,165.249,5.000],[0.00000000,0.98491983,0.17301137,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[132.824,165.249,0.000],[0.00000000,0.98491983,0.17301137,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[130.296,157.659,-5.000],[0.00000000,0.98385800,0.17895093,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[127.821,150.230,-5.000],[0.00000000,0.98278392,0.18475870,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[125.269,141.144,-5.000],[0.00000000,0.97928066,0.20250774,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[122.717,132.058,-5.000],[0.00000000,0.97559110,0.21959507,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[120.166,122.971,-5.000],[0.00000000,0.97172931,0.23609773,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[117.614,113.885,-5.000],[0.00000000,0.96770677,0.25207857,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[115.062,104.799,-5.000],[0.00000000,0.96353297,0.26758965,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[112.511,95.713,-5.000],[0.00000000,0.95921584,0.28267467,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[109.959,86.627,-5.000],[0.00000000,0.95476209,0.29737072,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[107.407,77.541,-5.000],[0.00000000,0.95017741,0.31170961,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[102.648,60.094,-5.000],[0.00000000,0.94293253,0.33298386,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[97.889,42.647,-5.000],[0.00000000,0.93551036,0.35329926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[93.131,25.200,-5.000],[0.00000000,0.92791702,0.37278680,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[88.372,7.753,-5.000],[0.00000000,0.92015583,0.39155235,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[87.554,4.756,-3.058],[0.00000000,0.91880565,0.39471026,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[86.048,0.100,0.000],[0.00000000,0.92333184,0.38400302,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[86.048,0.100,5.000],[0.00000000,0.92333184,0.38400302,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[86.048,0.100,6.000],[0.00000000,0.92333184,0.38400302,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[86.048,0.100,15.000],[0.00000000,0.92333184,0.38400302,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_45()
-    MoveL [[81.426,0.100,6.000],[0.00000000,0.13081870,-0.99140631,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[81.426,0.100,5.000],[0.00000000,0.13081870,-0.99140631,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[81.426,0.100,0.000],[0.00000000,0.13081870,-0.99140631,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[83.170,4.146,-2.753],[0.00000000,0.12655418,-0.99195970,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[84.649,7.422,-5.000],[0.00000000,0.12338531,-0.99235884,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[88.486,15.918,-5.000],[0.00000000,0.11516092,-0.99334685,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[93.818,26.877,-5.000],[0.00000000,0.10012012,-0.99497536,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[99.157,37.017,-5.000],[0.00000000,0.08339996,-0.99651615,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[104.491,46.333,-5.000],[0.00000000,0.06475348,-0.99790129,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[109.805,54.820,-5.000],[0.00000000,0.04389827,-0.99903601,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[115.082,62.475,-5.000],[0.00000000,0.02372474,-0.99971853,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[117.700,65.990,-5.000],[0.00000000,0.00801661,-0.99996787,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[120.300,69.296,-5.000],[0.00000000,0.00548259,0.99998497,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[122.879,72.394,-5.000],[0.00000000,0.01979333,0.99980409,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[125.433,75.285,-5.000],[0.00000000,0.03101319,0.99951898,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[130.708,81.073,-5.000],[0.00000000,0.03292070,0.99945797,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[136.096,86.985,0.000],[0.00000000,0.03486925,0.99939188,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[136.096,86.985,5.000],[0.00000000,0.03486925,0.99939188,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[136.096,86.985,6.000],[0.00000000,0.03486925,0.99939188,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[136.096,86.985,15.000],[0.00000000,0.03486925,0.99939188,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[81.426,0.100,6.000],[0.00000000,0.99140631,0.13081870,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[81.426,0.100,5.000],[0.00000000,0.99140631,0.13081870,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[81.426,0.100,0.000],[0.00000000,0.99140631,0.13081870,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[83.170,4.146,-2.753],[0.00000000,0.99195970,0.12655418,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[84.649,7.422,-5.000],[0.00000000,0.99235884,0.12338531,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[88.486,15.918,-5.000],[0.00000000,0.99334685,0.11516092,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[93.818,26.877,-5.000],[0.00000000,0.99497536,0.10012012,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[99.157,37.017,-5.000],[0.00000000,0.99651615,0.08339996,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[104.491,46.333,-5.000],[0.00000000,0.99790129,0.06475348,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[109.805,54.820,-5.000],[0.00000000,0.99903601,0.04389827,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[115.082,62.475,-5.000],[0.00000000,0.99971853,0.02372474,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[117.700,65.990,-5.000],[0.00000000,0.99996787,0.00801661,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[120.300,69.296,-5.000],[0.00000000,0.99998497,-0.00548259,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[122.879,72.394,-5.000],[0.00000000,0.99980409,-0.01979333,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[125.433,75.285,-5.000],[0.00000000,0.99951898,-0.03101319,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[130.708,81.073,-5.000],[0.00000000,0.99945797,-0.03292070,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[136.096,86.985,0.000],[0.00000000,0.99939188,-0.03486925,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[136.096,86.985,5.000],[0.00000000,0.99939188,-0.03486925,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[136.096,86.985,6.000],[0.00000000,0.99939188,-0.03486925,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[136.096,86.985,15.000],[0.00000000,0.99939188,-0.03486925,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_46()
-    MoveL [[71.706,0.100,6.000],[0.00000000,0.13285937,-0.99113490,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[71.706,0.100,5.000],[0.00000000,0.13285937,-0.99113490,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[71.706,0.100,0.000],[0.00000000,0.13285937,-0.99113490,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[74.842,7.460,-5.000],[0.00000000,0.12775717,-0.99180548,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[74.955,7.725,-5.000],[0.00000000,0.12757353,-0.99182912,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[80.371,19.720,-5.000],[0.00000000,0.11515708,-0.99334729,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[85.822,30.922,-5.000],[0.00000000,0.10011491,-0.99497588,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[91.301,41.328,-5.000],[0.00000000,0.08339282,-0.99651675,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[96.801,50.934,-5.000],[0.00000000,0.06474360,-0.99790193,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[102.314,59.738,-5.000],[0.00000000,0.04388451,-0.99903661,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[107.829,67.737,-5.000],[0.00000000,0.02371413,-0.99971878,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[110.583,71.435,-5.000],[0.00000000,0.00801096,-0.99996791,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[113.333,74.931,-5.000],[0.00000000,0.00548929,0.99998493,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[116.075,78.226,-5.000],[0.00000000,0.01980125,0.99980394,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[118.810,81.321,-5.000],[0.00000000,0.03101749,0.99951884,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[129.528,93.082,-5.000],[0.00000000,0.03358070,0.99943601,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[134.917,98.995,0.000],[0.00000000,0.03486925,0.99939188,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[134.917,98.995,5.000],[0.00000000,0.03486925,0.99939188,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[134.917,98.995,6.000],[0.00000000,0.03486925,0.99939188,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[134.917,98.995,15.000],[0.00000000,0.03486925,0.99939188,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[71.706,0.100,6.000],[0.00000000,0.99113490,0.13285937,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[71.706,0.100,5.000],[0.00000000,0.99113490,0.13285937,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[71.706,0.100,0.000],[0.00000000,0.99113490,0.13285937,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[74.842,7.460,-5.000],[0.00000000,0.99180548,0.12775717,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[74.955,7.725,-5.000],[0.00000000,0.99182912,0.12757353,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
+    MoveL [[80.371,19.720,-5.000],[0.00000000,0.99334729,0.11515708,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[85.822,30.922,-5.000],[0.00000000,0.99497588,0.10011491,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[91.301,41.328,-5.000],[0.00000000,0.99651675,0.08339282,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[96.801,50.934,-5.000],[0.00000000,0.99790193,0.06474360,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[102.314,59.738,-5.000],[0.00000000,0.99903661,0.04388451,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[107.829,67.737,-5.000],[0.00000000,0.99971878,0.02371413,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[110.583,71.435,-5.000],[0.00000000,0.99996791,0.00801096,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[113.333,74.931,-5.000],[0.00000000,0.99998493,-0.00548929,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[116.075,78.226,-5.000],[0.00000000,0.99980394,-0.01980125,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[118.810,81.321,-5.000],[0.00000000,0.99951884,-0.03101749,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[129.528,93.082,-5.000],[0.00000000,0.99943601,-0.03358070,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[134.917,98.995,0.000],[0.00000000,0.99939188,-0.03486925,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[134.917,98.995,5.000],[0.00000000,0.99939188,-0.03486925,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[134.917,98.995,6.000],[0.00000000,0.99939188,-0.03486925,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[134.917,98.995,15.000],[0.00000000,0.99939188,-0.03486925,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_47()
-    MoveL [[61.985,0.100,6.000],[0.00000000,0.13359646,-0.99103581,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[61.985,0.100,5.000],[0.00000000,0.13359646,-0.99103581,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[61.985,0.100,0.000],[0.00000000,0.13359646,-0.99103581,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[65.110,7.464,-5.000],[0.00000000,0.12987920,-0.99152982,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[66.739,11.303,-5.000],[0.00000000,0.12794077,-0.99178181,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[72.257,23.522,-5.000],[0.00000000,0.11515339,-0.99334772,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[77.826,34.967,-5.000],[0.00000000,0.10010994,-0.99497638,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[83.445,45.638,-5.000],[0.00000000,0.08338606,-0.99651732,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[89.112,55.535,-5.000],[0.00000000,0.06473437,-0.99790253,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[94.823,64.656,-5.000],[0.00000000,0.04387180,-0.99903717,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[100.576,73.000,-5.000],[0.00000000,0.02370443,-0.99971901,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[103.466,76.880,-5.000],[0.00000000,0.00800587,-0.99996795,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[106.365,80.567,-5.000],[0.00000000,0.00549526,0.99998490,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[109.272,84.059,-5.000],[0.00000000,0.01980824,0.99980380,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[112.187,87.357,-5.000],[0.00000000,0.03102125,0.99951873,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[125.027,101.446,-5.000],[0.00000000,0.03373182,0.99943092,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[130.416,107.359,0.000],[0.00000000,0.03486925,0.99939188,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[130.416,107.359,5.000],[0.00000000,0.03486925,0.99939188,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[130.416,107.359,6.000],[0.00000000,0.03486925,0.99939188,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[130.416,107.359,15.000],[0.00000000,0.03486925,0.99939188,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[61.985,0.100,6.000],[0.00000000,0.99103581,0.13359646,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[61.985,0.100,5.000],[0.00000000,0.99103581,0.13359646,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[61.985,0.100,0.000],[0.00000000,0.99103581,0.13359646,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[65.110,7.464,-5.000],[0.00000000,0.99152982,0.12987920,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[66.739,11.303,-5.000],[0.00000000,0.99178181,0.12794077,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[72.257,23.522,-5.000],[0.00000000,0.99334772,0.11515339,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[77.826,34.967,-5.000],[0.00000000,0.99497638,0.10010994,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[83.445,45.638,-5.000],[0.00000000,0.99651732,0.08338606,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[89.112,55.535,-5.000],[0.00000000,0.99790253,0.06473437,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[94.823,64.656,-5.000],[0.00000000,0.99903717,0.04387180,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[100.576,73.000,-5.000],[0.00000000,0.99971901,0.02370443,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[103.466,76.880,-5.000],[0.00000000,0.99996795,0.00800587,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[106.365,80.567,-5.000],[0.00000000,0.99998490,-0.00549526,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[109.272,84.059,-5.000],[0.00000000,0.99980380,-0.01980824,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[112.187,87.357,-5.000],[0.00000000,0.99951873,-0.03102125,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[125.027,101.446,-5.000],[0.00000000,0.99943092,-0.03373182,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[130.416,107.359,0.000],[0.00000000,0.99939188,-0.03486925,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[130.416,107.359,5.000],[0.00000000,0.99939188,-0.03486925,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[130.416,107.359,6.000],[0.00000000,0.99939188,-0.03486925,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[130.416,107.359,15.000],[0.00000000,0.99939188,-0.03486925,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_48()
-    MoveL [[52.289,0.100,6.000],[0.00000000,0.13037267,-0.99146506,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[52.289,0.100,5.000],[0.00000000,0.13037267,-0.99146506,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[52.289,0.100,0.000],[0.00000000,0.13037267,-0.99146506,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[52.974,1.687,-1.081],[0.00000000,0.13277300,-0.99114647,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[55.406,7.468,-5.000],[0.00000000,0.13100112,-0.99138222,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[58.524,14.882,-5.000],[0.00000000,0.12872793,-0.99167995,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[64.142,27.323,-5.000],[0.00000000,0.11514985,-0.99334813,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[69.830,39.012,-5.000],[0.00000000,0.10010520,-0.99497686,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[75.589,49.949,-5.000],[0.00000000,0.08337967,-0.99651785,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[81.422,60.136,-5.000],[0.00000000,0.06472571,-0.99790309,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[87.332,69.573,-5.000],[0.00000000,0.04386004,-0.99903769,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[93.323,78.262,-5.000],[0.00000000,0.02369552,-0.99971922,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[96.350,82.325,-5.000],[0.00000000,0.00800126,-0.99996799,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[99.398,86.202,-5.000],[0.00000000,0.00550061,0.99998487,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[102.469,89.891,-5.000],[0.00000000,0.01981445,0.99980367,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[105.563,93.393,-5.000],[0.00000000,0.03102458,0.99951862,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[118.404,107.483,-5.000],[0.00000000,0.03373280,0.99943089,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[123.793,113.395,0.000],[0.00000000,0.03486925,0.99939188,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[123.793,113.395,5.000],[0.00000000,0.03486925,0.99939188,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[123.793,113.395,6.000],[0.00000000,0.03486925,0.99939188,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[123.793,113.395,15.000],[0.00000000,0.03486925,0.99939188,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[52.289,0.100,6.000],[0.00000000,0.99146506,0.13037267,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[52.289,0.100,5.000],[0.00000000,0.99146506,0.13037267,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[52.289,0.100,0.000],[0.00000000,0.99146506,0.13037267,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[52.974,1.687,-1.081],[0.00000000,0.99114647,0.13277300,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[55.406,7.468,-5.000],[0.00000000,0.99138222,0.13100112,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[58.524,14.882,-5.000],[0.00000000,0.99167995,0.12872793,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[64.142,27.323,-5.000],[0.00000000,0.99334813,0.11514985,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[69.830,39.012,-5.000],[0.00000000,0.99497686,0.10010520,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[75.589,49.949,-5.000],[0.00000000,0.99651785,0.08337967,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[81.422,60.136,-5.000],[0.00000000,0.99790309,0.06472571,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[87.332,69.573,-5.000],[0.00000000,0.99903769,0.04386004,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[93.323,78.262,-5.000],[0.00000000,0.99971922,0.02369552,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[96.350,82.325,-5.000],[0.00000000,0.99996799,0.00800126,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[99.398,86.202,-5.000],[0.00000000,0.99998487,-0.00550061,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[102.469,89.891,-5.000],[0.00000000,0.99980367,-0.01981445,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[105.563,93.393,-5.000],[0.00000000,0.99951862,-0.03102458,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[118.404,107.483,-5.000],[0.00000000,0.99943089,-0.03373280,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[123.793,113.395,0.000],[0.00000000,0.99939188,-0.03486925,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[123.793,113.395,5.000],[0.00000000,0.99939188,-0.03486925,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[123.793,113.395,6.000],[0.00000000,0.99939188,-0.03486925,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[123.793,113.395,15.000],[0.00000000,0.99939188,-0.03486925,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_49()
-    MoveL [[42.616,0.100,6.000],[0.00000000,0.13769119,-0.99047521,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[42.616,0.100,5.000],[0.00000000,0.13769119,-0.99047521,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[42.616,0.100,0.000],[0.00000000,0.13769119,-0.99047521,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[44.673,5.061,-3.357],[0.00000000,0.13643087,-0.99064959,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[45.692,7.485,-5.000],[0.00000000,0.13503767,-0.99084046,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[50.309,18.461,-5.000],[0.00000000,0.12872535,-0.99168028,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[56.027,31.125,-5.000],[0.00000000,0.11514644,-0.99334853,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[61.834,43.057,-5.000],[0.00000000,0.10010067,-0.99497731,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[67.733,54.260,-5.000],[0.00000000,0.08337361,-0.99651836,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[73.733,64.737,-5.000],[0.00000000,0.06471758,-0.99790362,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[79.841,74.491,-5.000],[0.00000000,0.04384912,-0.99903816,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[86.070,83.524,-5.000],[0.00000000,0.02368731,-0.99971942,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[89.233,87.771,-5.000],[0.00000000,0.00799707,-0.99996802,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[92.431,91.837,-5.000],[0.00000000,0.00550544,0.99998484,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[95.666,95.724,-5.000],[0.00000000,0.01981999,0.99980356,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[98.940,99.429,-5.000],[0.00000000,0.03102754,0.99951853,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[109.659,111.190,-5.000],[0.00000000,0.03358406,0.99943590,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[115.048,117.103,0.000],[0.00000000,0.03486925,0.99939188,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[115.048,117.103,5.000],[0.00000000,0.03486925,0.99939188,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[115.048,117.103,6.000],[0.00000000,0.03486925,0.99939188,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[115.048,117.103,15.000],[0.00000000,0.03486925,0.99939188,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[42.616,0.100,6.000],[0.00000000,0.99047521,0.13769119,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[42.616,0.100,5.000],[0.00000000,0.99047521,0.13769119,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[42.616,0.100,0.000],[0.00000000,0.99047521,0.13769119,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[44.673,5.061,-3.357],[0.00000000,0.99064959,0.13643087,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[45.692,7.485,-5.000],[0.00000000,0.99084046,0.13503767,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[50.309,18.461,-5.000],[0.00000000,0.99168028,0.12872535,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[56.027,31.125,-5.000],[0.00000000,0.99334853,0.11514644,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[61.834,43.057,-5.000],[0.00000000,0.99497731,0.10010067,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[67.733,54.260,-5.000],[0.00000000,0.99651836,0.08337361,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[73.733,64.737,-5.000],[0.00000000,0.99790362,0.06471758,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[79.841,74.491,-5.000],[0.00000000,0.99903816,0.04384912,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[86.070,83.524,-5.000],[0.00000000,0.99971942,0.02368731,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[89.233,87.771,-5.000],[0.00000000,0.99996802,0.00799707,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[92.431,91.837,-5.000],[0.00000000,0.99998484,-0.00550544,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[95.666,95.724,-5.000],[0.00000000,0.99980356,-0.01981999,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[98.940,99.429,-5.000],[0.00000000,0.99951853,-0.03102754,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[109.659,111.190,-5.000],[0.00000000,0.99943590,-0.03358406,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[115.048,117.103,0.000],[0.00000000,0.99939188,-0.03486925,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[115.048,117.103,5.000],[0.00000000,0.99939188,-0.03486925,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[115.048,117.103,6.000],[0.00000000,0.99939188,-0.03486925,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[115.048,117.103,15.000],[0.00000000,0.99939188,-0.03486925,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_50()
-    MoveL [[32.943,0.100,6.000],[0.00000000,0.13909414,-0.99027916,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[32.943,0.100,5.000],[0.00000000,0.13909414,-0.99027916,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[32.943,0.100,0.000],[0.00000000,0.13909414,-0.99027916,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[35.986,7.499,-5.000],[0.00000000,0.13735197,-0.99052230,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_51, tBrush \WObj:=wCanvas;
-    MoveL [[36.371,8.435,-5.000],[0.00000000,0.13713142,-0.99055286,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_51, tBrush \WObj:=wCanvas;
-    MoveL [[42.093,22.039,-5.000],[0.00000000,0.12872286,-0.99168061,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[47.913,34.927,-5.000],[0.00000000,0.11514317,-0.99334891,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[53.838,47.102,-5.000],[0.00000000,0.10009633,-0.99497775,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[59.877,58.571,-5.000],[0.00000000,0.08336786,-0.99651884,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[66.043,69.338,-5.000],[0.00000000,0.06470993,-0.99790412,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[72.350,79.409,-5.000],[0.00000000,0.04383896,-0.99903861,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[78.817,88.786,-5.000],[0.00000000,0.02367972,-0.99971960,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[82.116,93.216,-5.000],[0.00000000,0.00799324,-0.99996805,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[85.464,97.473,-5.000],[0.00000000,0.00550982,0.99998482,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[88.863,101.556,-5.000],[0.00000000,0.01982498,0.99980347,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[92.317,105.465,-5.000],[0.00000000,0.03103020,0.99951845,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[97.592,111.253,-5.000],[0.00000000,0.03292929,0.99945768,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[102.981,117.166,0.000],[0.00000000,0.03486925,0.99939188,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[102.981,117.166,5.000],[0.00000000,0.03486925,0.99939188,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[102.981,117.166,6.000],[0.00000000,0.03486925,0.99939188,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[102.981,117.166,15.000],[0.00000000,0.03486925,0.99939188,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[32.943,0.100,6.000],[0.00000000,0.99027916,0.13909414,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[32.943,0.100,5.000],[0.00000000,0.99027916,0.13909414,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[32.943,0.100,0.000],[0.00000000,0.99027916,0.13909414,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[35.986,7.499,-5.000],[0.00000000,0.99052230,0.13735197,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_51, tBrush \WObj:=wCanvas;
+    MoveL [[36.371,8.435,-5.000],[0.00000000,0.99055286,0.13713142,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_51, tBrush \WObj:=wCanvas;
+    MoveL [[42.093,22.039,-5.000],[0.00000000,0.99168061,0.12872286,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[47.913,34.927,-5.000],[0.00000000,0.99334891,0.11514317,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[53.838,47.102,-5.000],[0.00000000,0.99497775,0.10009633,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[59.877,58.571,-5.000],[0.00000000,0.99651884,0.08336786,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[66.043,69.338,-5.000],[0.00000000,0.99790412,0.06470993,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[72.350,79.409,-5.000],[0.00000000,0.99903861,0.04383896,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[78.817,88.786,-5.000],[0.00000000,0.99971960,0.02367972,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[82.116,93.216,-5.000],[0.00000000,0.99996805,0.00799324,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[85.464,97.473,-5.000],[0.00000000,0.99998482,-0.00550982,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[88.863,101.556,-5.000],[0.00000000,0.99980347,-0.01982498,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[92.317,105.465,-5.000],[0.00000000,0.99951845,-0.03103020,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[97.592,111.253,-5.000],[0.00000000,0.99945768,-0.03292929,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[102.981,117.166,0.000],[0.00000000,0.99939188,-0.03486925,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[102.981,117.166,5.000],[0.00000000,0.99939188,-0.03486925,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[102.981,117.166,6.000],[0.00000000,0.99939188,-0.03486925,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[102.981,117.166,15.000],[0.00000000,0.99939188,-0.03486925,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_51()
     MoveL [[3.678,165.100,6.000],[0.00000000,0.68005021,-0.73316554,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
@@ -3836,502 +3849,443 @@ MODULE Bristle_P001
     MoveL [[61.141,249.900,15.000],[0.00000000,0.40685138,-0.91349437,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_89()
-    MoveL [[147.453,245.764,6.000],[0.00000000,0.05042605,0.99872780,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[147.453,245.764,5.000],[0.00000000,0.05042605,0.99872780,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[147.453,245.764,0.000],[0.00000000,0.05042605,0.99872780,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[141.882,240.022,-5.000],[0.00000000,0.05042605,0.99872780,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[137.945,235.964,-5.000],[0.00000000,0.05042605,0.99872780,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[136.430,234.402,-5.000],[0.00000000,0.07354061,0.99729222,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[134.776,232.986,-5.000],[0.00000000,0.08722441,0.99618869,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[133.123,231.571,-5.000],[0.00000000,0.06943620,0.99758639,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[131.495,230.077,-5.000],[0.00000000,0.05187460,0.99865361,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[129.868,228.584,-5.000],[0.00000000,0.03447721,0.99940548,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[128.266,227.011,-5.000],[0.00000000,0.01735386,0.99984941,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[126.665,225.438,-5.000],[0.00000000,0.00038114,0.99999993,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[125.091,223.785,-5.000],[0.00000000,0.01631204,-0.99986695,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[123.517,222.131,-5.000],[0.00000000,0.03286489,-0.99945980,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[121.971,220.396,-5.000],[0.00000000,0.04913212,-0.99879229,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[120.425,218.660,-5.000],[0.00000000,0.06526703,-0.99786783,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[118.908,216.842,-5.000],[0.00000000,0.08111053,-0.99670511,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[117.391,215.024,-5.000],[0.00000000,0.09682810,-0.99530112,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[115.904,213.123,-5.000],[0.00000000,0.11224936,-0.99368007,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[114.417,211.222,-5.000],[0.00000000,0.12754993,-0.99183215,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[112.961,209.236,-5.000],[0.00000000,0.14255054,-0.98978752,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[111.505,207.251,-5.000],[0.00000000,0.15743485,-0.98752938,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[110.082,205.181,-5.000],[0.00000000,0.17201701,-0.98509398,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[108.658,203.111,-5.000],[0.00000000,0.18648669,-0.98245749,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[107.267,200.956,-5.000],[0.00000000,0.20237647,-0.97930780,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[105.877,198.801,-5.000],[0.00000000,0.21814596,-0.97591615,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[103.200,194.236,-5.000],[0.00000000,0.24218750,-0.97022946,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[101.861,191.953,-5.000],[0.00000000,0.25543840,-0.96682533,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[100.523,189.671,-5.000],[0.00000000,0.26858695,-0.96325544,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[99.310,187.319,-5.000],[0.00000000,0.28136465,-0.95960092,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[98.097,184.967,-5.000],[0.00000000,0.29404732,-0.95579086,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
-    MoveL [[97.992,184.765,-5.000],[0.00000000,0.29457961,-0.95562694,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
-    MoveL [[96.727,182.312,-5.000],[0.00000000,0.31407790,-0.94939722,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[95.461,179.859,-5.000],[0.00000000,0.33340036,-0.94278534,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[94.339,176.932,-5.000],[0.00000000,0.34808870,-0.93746160,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[93.485,174.704,-3.509],[0.00000000,0.35921574,-0.93325455,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[91.475,169.463,0.000],[0.00000000,0.35921574,-0.93325455,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[91.475,169.463,5.000],[0.00000000,0.35921574,-0.93325455,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[91.475,169.463,6.000],[0.00000000,0.35921574,-0.93325455,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[91.475,169.463,15.000],[0.00000000,0.35921574,-0.93325455,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[147.453,245.764,6.000],[0.00000000,0.75196269,-0.65920567,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[147.453,245.764,5.000],[0.00000000,0.75196269,-0.65920567,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[147.453,245.764,0.000],[0.00000000,0.75196269,-0.65920567,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[141.882,240.022,-5.000],[0.00000000,0.75196269,-0.65920567,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[137.945,235.964,-5.000],[0.00000000,0.75196269,-0.65920567,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[136.430,234.402,-5.000],[0.00000000,0.73649545,-0.67644250,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_54, tBrush \WObj:=wCanvas;
+    MoveL [[135.603,233.694,-5.000],[0.00000000,0.72535624,-0.68837368,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_54, tBrush \WObj:=wCanvas;
+    MoveL [[134.776,232.986,-5.000],[0.00000000,0.71406238,-0.70008208,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_54, tBrush \WObj:=wCanvas;
+    MoveL [[133.123,231.571,-5.000],[0.00000000,0.71364491,-0.70050763,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[129.868,228.584,-5.000],[0.00000000,0.71313336,-0.70102839,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[126.665,225.438,-5.000],[0.00000000,0.71292753,-0.70123772,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[123.517,222.131,-5.000],[0.00000000,0.71294137,-0.70122365,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[120.425,218.660,-5.000],[0.00000000,0.71310297,-0.70105931,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[117.391,215.024,-5.000],[0.00000000,0.71335198,-0.70080593,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[114.417,211.222,-5.000],[0.00000000,0.71363769,-0.70051499,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[111.505,207.251,-5.000],[0.00000000,0.71391759,-0.70022973,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[108.658,203.111,-5.000],[0.00000000,0.71415613,-0.69998645,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[105.877,198.801,-5.000],[0.00000000,0.71678133,-0.69729802,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[103.200,194.236,-5.000],[0.00000000,0.71444711,-0.69968945,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[100.523,189.671,-5.000],[0.00000000,0.71426111,-0.69987933,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[98.097,184.967,-5.000],[0.00000000,0.71461605,-0.69951690,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
+    MoveL [[97.992,184.765,-5.000],[0.00000000,0.71422634,-0.69991480,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
+    MoveL [[95.461,179.859,-5.000],[0.00000000,0.72405580,-0.68974140,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[94.339,176.932,-5.000],[0.00000000,0.73474318,-0.67834538,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[93.485,174.704,-3.509],[0.00000000,0.74276052,-0.66955718,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[91.475,169.463,0.000],[0.00000000,0.74276052,-0.66955718,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[91.475,169.463,5.000],[0.00000000,0.74276052,-0.66955718,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[91.475,169.463,6.000],[0.00000000,0.74276052,-0.66955718,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[91.475,169.463,15.000],[0.00000000,0.74276052,-0.66955718,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_90()
-    MoveL [[139.077,249.900,6.000],[0.00000000,0.05310717,0.99858882,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[139.077,249.900,5.000],[0.00000000,0.05310717,0.99858882,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[139.077,249.900,0.000],[0.00000000,0.05310717,0.99858882,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[133.476,244.188,-5.000],[0.00000000,0.05919986,0.99824615,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[129.998,240.641,-5.000],[0.00000000,0.06298203,0.99801466,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[126.628,237.466,-5.000],[0.00000000,0.04584835,0.99894841,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[124.979,235.804,-5.000],[0.00000000,0.02849507,0.99959393,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[123.329,234.141,-5.000],[0.00000000,0.01131356,0.99993600,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[121.715,232.403,-5.000],[0.00000000,0.00557803,-0.99998444,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[120.101,230.665,-5.000],[0.00000000,0.02231235,-0.99975105,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[118.522,228.850,-5.000],[0.00000000,0.03875492,-0.99924875,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[116.944,227.035,-5.000],[0.00000000,0.05505135,-0.99848352,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[115.402,225.143,-5.000],[0.00000000,0.07105329,-0.99747252,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[113.859,223.251,-5.000],[0.00000000,0.08691786,-0.99621548,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[112.354,221.281,-5.000],[0.00000000,0.10248517,-0.99473453,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[110.849,219.311,-5.000],[0.00000000,0.11792219,-0.99302284,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[109.381,217.263,-5.000],[0.00000000,0.13305970,-0.99110802,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[107.914,215.215,-5.000],[0.00000000,0.14807278,-0.98897647,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[106.484,213.088,-5.000],[0.00000000,0.16278500,-0.98666157,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[105.055,210.961,-5.000],[0.00000000,0.17737776,-0.98414284,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[103.664,208.755,-5.000],[0.00000000,0.19166938,-0.98145955,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[102.273,206.549,-5.000],[0.00000000,0.20584589,-0.97858442,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[100.922,204.265,-5.000],[0.00000000,0.22137908,-0.97518783,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[99.571,201.980,-5.000],[0.00000000,0.23678941,-0.97156100,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[96.989,197.172,-5.000],[0.00000000,0.26169921,-0.96514948,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[94.408,192.365,-5.000],[0.00000000,0.28620800,-0.95816751,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[93.200,189.802,-5.000],[0.00000000,0.29897050,-0.95426235,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[91.992,187.240,-5.000],[0.00000000,0.31163081,-0.95020326,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[90.785,184.678,-5.000],[0.00000000,0.32679008,-0.94509695,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[89.577,182.115,-5.000],[0.00000000,0.34182165,-0.93976484,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[87.548,176.825,-5.000],[0.00000000,0.35921574,-0.93325455,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[86.419,173.882,-5.000],[0.00000000,0.35921574,-0.93325455,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[83.555,166.412,0.000],[0.00000000,0.35921574,-0.93325455,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[83.555,166.412,5.000],[0.00000000,0.35921574,-0.93325455,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[83.555,166.412,6.000],[0.00000000,0.35921574,-0.93325455,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[83.555,166.412,15.000],[0.00000000,0.35921574,-0.93325455,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[139.077,249.900,6.000],[0.00000000,0.75019020,-0.66122210,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[139.077,249.900,5.000],[0.00000000,0.75019020,-0.66122210,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[139.077,249.900,0.000],[0.00000000,0.75019020,-0.66122210,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[133.476,244.188,-5.000],[0.00000000,0.74614126,-0.66578766,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[129.998,240.641,-5.000],[0.00000000,0.74361308,-0.66861019,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[126.628,237.466,-5.000],[0.00000000,0.72999555,-0.68345190,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[123.329,234.141,-5.000],[0.00000000,0.72918349,-0.68431823,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[120.101,230.665,-5.000],[0.00000000,0.72865740,-0.68487838,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[116.944,227.035,-5.000],[0.00000000,0.72833733,-0.68521875,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[113.859,223.251,-5.000],[0.00000000,0.72815662,-0.68541078,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[110.849,219.311,-5.000],[0.00000000,0.72805942,-0.68551403,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[107.914,215.215,-5.000],[0.00000000,0.72799879,-0.68557841,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[105.055,210.961,-5.000],[0.00000000,0.72793533,-0.68564579,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[102.273,206.549,-5.000],[0.00000000,0.72783599,-0.68575125,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[99.571,201.980,-5.000],[0.00000000,0.72999939,-0.68344779,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[94.408,192.365,-5.000],[0.00000000,0.72697685,-0.68666197,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[91.992,187.240,-5.000],[0.00000000,0.72663509,-0.68702362,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[89.577,182.115,-5.000],[0.00000000,0.73019759,-0.68323603,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[87.548,176.825,-5.000],[0.00000000,0.74276052,-0.66955718,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[86.419,173.882,-5.000],[0.00000000,0.74276052,-0.66955718,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[83.555,166.412,0.000],[0.00000000,0.74276052,-0.66955718,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[83.555,166.412,5.000],[0.00000000,0.74276052,-0.66955718,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[83.555,166.412,6.000],[0.00000000,0.74276052,-0.66955718,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[83.555,166.412,15.000],[0.00000000,0.74276052,-0.66955718,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_91()
-    MoveL [[126.592,249.900,6.000],[0.00000000,0.05855761,0.99828403,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[126.592,249.900,5.000],[0.00000000,0.05855761,0.99828403,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[126.592,249.900,0.000],[0.00000000,0.05855761,0.99828403,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[123.566,246.880,-2.672],[0.00000000,0.05516472,0.99847727,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[120.965,244.214,-5.000],[0.00000000,0.03213951,0.99948339,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_6, tBrush \WObj:=wCanvas;
-    MoveL [[120.134,243.362,-5.000],[0.00000000,0.02487766,0.99969050,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_6, tBrush \WObj:=wCanvas;
-    MoveL [[118.462,241.530,-5.000],[0.00000000,0.00765638,0.99997069,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[116.791,239.699,-5.000],[0.00000000,0.00938682,-0.99995594,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[115.163,237.795,-5.000],[0.00000000,0.02612506,-0.99965868,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[113.536,235.891,-5.000],[0.00000000,0.04270041,-0.99908792,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[111.953,233.915,-5.000],[0.00000000,0.05897132,-0.99825968,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[110.370,231.939,-5.000],[0.00000000,0.07509111,-0.99717668,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[108.832,229.890,-5.000],[0.00000000,0.09090598,-0.99585948,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[107.294,227.841,-5.000],[0.00000000,0.10657908,-0.99430423,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[105.800,225.719,-5.000],[0.00000000,0.12194658,-0.99253666,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[104.307,223.597,-5.000],[0.00000000,0.13717995,-0.99054614,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[102.858,221.402,-5.000],[0.00000000,0.15210742,-0.98836397,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[101.410,219.207,-5.000],[0.00000000,0.16690711,-0.98597263,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[100.007,216.939,-5.000],[0.00000000,0.18140130,-0.98340916,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[98.604,214.671,-5.000],[0.00000000,0.19577316,-0.98064921,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[97.246,212.330,-5.000],[0.00000000,0.20984084,-0.97773556,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[95.889,209.988,-5.000],[0.00000000,0.22379092,-0.97463717,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[94.577,207.574,-5.000],[0.00000000,0.23904447,-0.97100862,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[93.265,205.159,-5.000],[0.00000000,0.25417267,-0.96715886,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[90.779,200.109,-5.000],[0.00000000,0.27867041,-0.96038680,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[88.293,195.059,-5.000],[0.00000000,0.30276148,-0.95306636,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[85.993,189.715,-5.000],[0.00000000,0.32646820,-0.94520819,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[83.692,184.372,-5.000],[0.00000000,0.34978700,-0.93682926,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[79.742,174.070,-5.000],[0.00000000,0.35525716,-0.93476861,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[76.877,166.600,0.000],[0.00000000,0.35921574,-0.93325455,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[76.877,166.600,5.000],[0.00000000,0.35921574,-0.93325455,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[76.877,166.600,6.000],[0.00000000,0.35921574,-0.93325455,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[76.877,166.600,15.000],[0.00000000,0.35921574,-0.93325455,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[126.592,249.900,6.000],[0.00000000,0.74656945,-0.66530749,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[126.592,249.900,5.000],[0.00000000,0.74656945,-0.66530749,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[126.592,249.900,0.000],[0.00000000,0.74656945,-0.66530749,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[123.566,246.880,-2.672],[0.00000000,0.74882612,-0.66276651,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[120.965,244.214,-5.000],[0.00000000,0.74525410,-0.66678056,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_6, tBrush \WObj:=wCanvas;
+    MoveL [[120.134,243.362,-5.000],[0.00000000,0.74417547,-0.66798418,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_6, tBrush \WObj:=wCanvas;
+    MoveL [[116.791,239.699,-5.000],[0.00000000,0.74319215,-0.66907804,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[113.536,235.891,-5.000],[0.00000000,0.74247579,-0.66987290,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[110.370,231.939,-5.000],[0.00000000,0.74195055,-0.67045461,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[107.294,227.841,-5.000],[0.00000000,0.74155343,-0.67089382,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[104.307,223.597,-5.000],[0.00000000,0.74123175,-0.67124920,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[101.410,219.207,-5.000],[0.00000000,0.74094139,-0.67156970,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[98.604,214.671,-5.000],[0.00000000,0.74064534,-0.67189619,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[95.889,209.988,-5.000],[0.00000000,0.74031261,-0.67226278,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[93.265,205.159,-5.000],[0.00000000,0.74213712,-0.67024809,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[88.293,195.059,-5.000],[0.00000000,0.73876146,-0.67396699,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[83.692,184.372,-5.000],[0.00000000,0.73597127,-0.67701277,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[79.742,174.070,-5.000],[0.00000000,0.73991611,-0.67269915,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[76.877,166.600,0.000],[0.00000000,0.74276052,-0.66955718,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[76.877,166.600,5.000],[0.00000000,0.74276052,-0.66955718,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[76.877,166.600,6.000],[0.00000000,0.74276052,-0.66955718,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[76.877,166.600,15.000],[0.00000000,0.74276052,-0.66955718,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_92()
-    MoveL [[114.312,249.900,6.000],[0.00000000,0.05395616,0.99854331,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[114.312,249.900,5.000],[0.00000000,0.05395616,0.99854331,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[114.312,249.900,0.000],[0.00000000,0.05395616,0.99854331,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[113.976,249.578,-0.291],[0.00000000,0.05219328,0.99863700,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[113.808,249.418,-0.436],[0.00000000,0.03821075,0.99926970,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[113.640,249.257,-0.581],[0.00000000,0.02422256,0.99970659,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[113.489,249.079,-0.727],[0.00000000,0.01029928,0.99994696,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[113.339,248.902,-0.872],[0.00000000,0.00362448,-0.99999343,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_14, tBrush \WObj:=wCanvas;
-    MoveL [[110.252,245.256,-3.858],[0.00000000,0.02792889,-0.99960991,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[109.117,243.824,-5.000],[0.00000000,0.03946660,-0.99922089,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[106.971,241.118,-5.000],[0.00000000,0.06105177,-0.99813460,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[105.384,238.981,-5.000],[0.00000000,0.07721287,-0.99701463,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[103.796,236.843,-5.000],[0.00000000,0.09321845,-0.99564568,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[102.262,234.637,-5.000],[0.00000000,0.10890843,-0.99405179,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[100.728,232.431,-5.000],[0.00000000,0.12445271,-0.99222554,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[99.246,230.158,-5.000],[0.00000000,0.13968207,-0.99019640,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[97.764,227.884,-5.000],[0.00000000,0.15477377,-0.98794994,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[96.335,225.542,-5.000],[0.00000000,0.16955155,-0.98552132,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[94.906,223.200,-5.000],[0.00000000,0.18419843,-0.98288908,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[93.530,220.791,-5.000],[0.00000000,0.19853305,-0.98009419,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[92.153,218.381,-5.000],[0.00000000,0.21274259,-0.97710828,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[90.828,215.904,-5.000],[0.00000000,0.22664237,-0.97397805,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[89.504,213.427,-5.000],[0.00000000,0.24042216,-0.97066842,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[88.231,210.882,-5.000],[0.00000000,0.25546184,-0.96681914,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[86.959,208.338,-5.000],[0.00000000,0.27037368,-0.96275546,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[84.568,203.045,-5.000],[0.00000000,0.29454332,-0.95563813,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[82.178,197.753,-5.000],[0.00000000,0.31830054,-0.94798986,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[79.993,192.191,-5.000],[0.00000000,0.33797286,-0.94115586,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[77.808,186.628,-5.000],[0.00000000,0.35731489,-0.93398398,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[73.857,176.326,-5.000],[0.00000000,0.35841698,-0.93356161,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[70.993,168.857,0.000],[0.00000000,0.35921574,-0.93325455,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[70.993,168.857,5.000],[0.00000000,0.35921574,-0.93325455,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[70.993,168.857,6.000],[0.00000000,0.35921574,-0.93325455,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[70.993,168.857,15.000],[0.00000000,0.35921574,-0.93325455,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[114.312,249.900,6.000],[0.00000000,0.72926307,-0.68423342,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[114.312,249.900,5.000],[0.00000000,0.72926307,-0.68423342,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[114.312,249.900,0.000],[0.00000000,0.72926307,-0.68423342,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[113.976,249.578,-0.291],[0.00000000,0.72805401,-0.68551977,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_27, tBrush \WObj:=wCanvas;
+    MoveL [[113.640,249.257,-0.581],[0.00000000,0.74461304,-0.66749638,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_27, tBrush \WObj:=wCanvas;
+    MoveL [[113.339,248.902,-0.872],[0.00000000,0.76081861,-0.64896459,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_27, tBrush \WObj:=wCanvas;
+    MoveL [[110.252,245.256,-3.858],[0.00000000,0.75547207,-0.65518086,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[109.117,243.824,-5.000],[0.00000000,0.75514451,-0.65555836,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[106.971,241.118,-5.000],[0.00000000,0.75465957,-0.65611655,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[103.796,236.843,-5.000],[0.00000000,0.75402410,-0.65684675,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[100.728,232.431,-5.000],[0.00000000,0.75350502,-0.65744216,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[97.764,227.884,-5.000],[0.00000000,0.75305178,-0.65796126,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[94.906,223.200,-5.000],[0.00000000,0.75262217,-0.65845263,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[92.153,218.381,-5.000],[0.00000000,0.75218089,-0.65895668,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[89.504,213.427,-5.000],[0.00000000,0.75169847,-0.65950695,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[86.959,208.338,-5.000],[0.00000000,0.75328476,-0.65769451,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[82.178,197.753,-5.000],[0.00000000,0.74967990,-0.66180061,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[77.808,186.628,-5.000],[0.00000000,0.74139576,-0.67106805,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[73.857,176.326,-5.000],[0.00000000,0.74218728,-0.67019255,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[70.993,168.857,0.000],[0.00000000,0.74276052,-0.66955718,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[70.993,168.857,5.000],[0.00000000,0.74276052,-0.66955718,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[70.993,168.857,6.000],[0.00000000,0.74276052,-0.66955718,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[70.993,168.857,15.000],[0.00000000,0.74276052,-0.66955718,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_93()
-    MoveL [[103.112,249.900,6.000],[0.00000000,0.04912243,-0.99879276,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[103.112,249.900,5.000],[0.00000000,0.04912243,-0.99879276,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[103.112,249.900,0.000],[0.00000000,0.04912243,-0.99879276,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[100.406,246.345,-2.792],[0.00000000,0.07428971,-0.99723670,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[98.395,243.440,-5.000],[0.00000000,0.09670056,-0.99531352,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[97.223,241.747,-5.000],[0.00000000,0.10964782,-0.99397050,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[95.692,239.384,-5.000],[0.00000000,0.12526179,-0.99212372,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[94.162,237.022,-5.000],[0.00000000,0.14072645,-0.99004852,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[92.692,234.596,-5.000],[0.00000000,0.15586683,-0.98777808,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[91.222,232.170,-5.000],[0.00000000,0.17086629,-0.98529423,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[89.812,229.682,-5.000],[0.00000000,0.18554323,-0.98263610,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[88.403,227.193,-5.000],[0.00000000,0.20008631,-0.97977827,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[87.052,224.643,-5.000],[0.00000000,0.21430933,-0.97676584,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[85.702,222.092,-5.000],[0.00000000,0.22840461,-0.97356630,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[84.411,219.479,-5.000],[0.00000000,0.24218314,-0.97023055,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[83.119,216.866,-5.000],[0.00000000,0.25583931,-0.96671932,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[81.886,214.191,-5.000],[0.00000000,0.27072073,-0.96265793,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[80.653,211.516,-5.000],[0.00000000,0.28547175,-0.95838712,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[78.358,205.982,-5.000],[0.00000000,0.30938572,-0.95093663,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[76.063,200.447,-5.000],[0.00000000,0.33288133,-0.94296873,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[73.993,194.666,-5.000],[0.00000000,0.34879497,-0.93719906,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[71.923,188.885,-5.000],[0.00000000,0.36442549,-0.93123255,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[68.766,180.652,-5.000],[0.00000000,0.36169533,-0.93229635,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[65.902,173.182,0.000],[0.00000000,0.35921574,-0.93325455,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[65.902,173.182,5.000],[0.00000000,0.35921574,-0.93325455,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[65.902,173.182,6.000],[0.00000000,0.35921574,-0.93325455,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[65.902,173.182,15.000],[0.00000000,0.35921574,-0.93325455,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[103.112,249.900,6.000],[0.00000000,0.76512045,-0.64388718,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[103.112,249.900,5.000],[0.00000000,0.76512045,-0.64388718,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[103.112,249.900,0.000],[0.00000000,0.76512045,-0.64388718,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[100.406,246.345,-2.792],[0.00000000,0.76329854,-0.64604593,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[98.395,243.440,-5.000],[0.00000000,0.76418695,-0.64499481,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[97.223,241.747,-5.000],[0.00000000,0.76476844,-0.64430523,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[94.162,237.022,-5.000],[0.00000000,0.76419744,-0.64498238,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[91.222,232.170,-5.000],[0.00000000,0.76368272,-0.64559174,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[88.403,227.193,-5.000],[0.00000000,0.76318325,-0.64618212,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[85.702,222.092,-5.000],[0.00000000,0.76266480,-0.64679394,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[83.119,216.866,-5.000],[0.00000000,0.76209892,-0.64746060,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[80.653,211.516,-5.000],[0.00000000,0.76352860,-0.64577402,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[76.063,200.447,-5.000],[0.00000000,0.75979617,-0.65016135,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[71.923,188.885,-5.000],[0.00000000,0.74649065,-0.66539591,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[68.766,180.652,-5.000],[0.00000000,0.74453777,-0.66758034,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[65.902,173.182,0.000],[0.00000000,0.74276052,-0.66955718,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[65.902,173.182,5.000],[0.00000000,0.74276052,-0.66955718,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[65.902,173.182,6.000],[0.00000000,0.74276052,-0.66955718,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[65.902,173.182,15.000],[0.00000000,0.74276052,-0.66955718,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_94()
-    MoveL [[92.822,249.900,6.000],[0.00000000,0.09882827,-0.99510450,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[92.822,249.900,5.000],[0.00000000,0.09882827,-0.99510450,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[92.822,249.900,0.000],[0.00000000,0.09882827,-0.99510450,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[90.649,246.651,-2.443],[0.00000000,0.12111687,-0.99263825,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[88.529,243.152,-5.000],[0.00000000,0.14511038,-0.98941547,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
-    MoveL [[87.596,241.612,-5.000],[0.00000000,0.15557130,-0.98782467,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
-    MoveL [[86.138,239.035,-5.000],[0.00000000,0.17066157,-0.98532971,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[84.680,236.457,-5.000],[0.00000000,0.18560779,-0.98262391,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[83.289,233.822,-5.000],[0.00000000,0.20022306,-0.97975034,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[81.899,231.186,-5.000],[0.00000000,0.21470162,-0.97667969,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[80.575,228.494,-5.000],[0.00000000,0.22885205,-0.97346122,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[79.251,225.802,-5.000],[0.00000000,0.24287214,-0.97005831,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[77.993,223.053,-5.000],[0.00000000,0.25656785,-0.96652622,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[76.735,220.305,-5.000],[0.00000000,0.27013885,-0.96282137,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[75.541,217.500,-5.000],[0.00000000,0.28490858,-0.95855469,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[74.347,214.695,-5.000],[0.00000000,0.29954528,-0.95408209,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[72.148,208.918,-5.000],[0.00000000,0.32326547,-0.94630832,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[69.948,203.141,-5.000],[0.00000000,0.34656117,-0.93802738,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[67.994,197.141,-5.000],[0.00000000,0.35897346,-0.93334777,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[66.039,191.141,-5.000],[0.00000000,0.37113993,-0.92857695,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[64.917,188.215,-5.000],[0.00000000,0.36778953,-0.92990906,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[62.052,180.746,0.000],[0.00000000,0.35921574,-0.93325455,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[62.052,180.746,5.000],[0.00000000,0.35921574,-0.93325455,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[62.052,180.746,6.000],[0.00000000,0.35921574,-0.93325455,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[62.052,180.746,15.000],[0.00000000,0.35921574,-0.93325455,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[92.822,249.900,6.000],[0.00000000,0.77220466,-0.63537388,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[92.822,249.900,5.000],[0.00000000,0.77220466,-0.63537388,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[92.822,249.900,0.000],[0.00000000,0.77220466,-0.63537388,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[90.649,246.651,-2.443],[0.00000000,0.77215660,-0.63543229,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[88.529,243.152,-5.000],[0.00000000,0.77326128,-0.63408753,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
+    MoveL [[87.596,241.612,-5.000],[0.00000000,0.77379258,-0.63343906,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
+    MoveL [[84.680,236.457,-5.000],[0.00000000,0.77326863,-0.63407857,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[81.899,231.186,-5.000],[0.00000000,0.77275187,-0.63470824,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[79.251,225.802,-5.000],[0.00000000,0.77220868,-0.63536899,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[76.735,220.305,-5.000],[0.00000000,0.77161116,-0.63609450,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[74.347,214.695,-5.000],[0.00000000,0.77294967,-0.63446734,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[69.948,203.141,-5.000],[0.00000000,0.76917210,-0.63904169,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[67.994,197.141,-5.000],[0.00000000,0.76023213,-0.64965153,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[66.039,191.141,-5.000],[0.00000000,0.75127566,-0.65998855,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[64.917,188.215,-5.000],[0.00000000,0.74889119,-0.66269298,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[62.052,180.746,0.000],[0.00000000,0.74276052,-0.66955718,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[62.052,180.746,5.000],[0.00000000,0.74276052,-0.66955718,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[62.052,180.746,6.000],[0.00000000,0.74276052,-0.66955718,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[62.052,180.746,15.000],[0.00000000,0.74276052,-0.66955718,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_95()
-    MoveL [[115.195,204.407,6.000],[0.00000000,0.14829000,0.98894392,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[115.195,204.407,5.000],[0.00000000,0.14829000,0.98894392,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[115.195,204.407,0.000],[0.00000000,0.14829000,0.98894392,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[109.129,199.191,-5.000],[0.00000000,0.14525261,0.98939460,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[105.119,195.744,-5.000],[0.00000000,0.14324418,0.98968738,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[102.559,193.451,-5.000],[0.00000000,0.12837320,0.99172593,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[100.023,190.991,-5.000],[0.00000000,0.10906668,0.99403444,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[97.511,188.361,-5.000],[0.00000000,0.09047189,0.99589901,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[95.025,185.560,-5.000],[0.00000000,0.07260548,0.99736074,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[92.566,182.585,-5.000],[0.00000000,0.05547417,0.99846012,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[90.136,179.435,-5.000],[0.00000000,0.03907622,0.99923623,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[87.735,176.109,-5.000],[0.00000000,0.02340281,0.99972612,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[85.366,172.605,-5.000],[0.00000000,0.00843942,0.99996439,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[83.031,168.922,-5.000],[0.00000000,0.00583293,-0.99998299,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[80.730,165.061,-5.000],[0.00000000,0.02264553,-0.99974356,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[76.239,156.800,-5.000],[0.00000000,0.04453504,-0.99900782,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[71.904,147.822,-5.000],[0.00000000,0.06749442,-0.99771965,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[67.736,138.126,-5.000],[0.00000000,0.08831362,-0.99609272,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[63.743,127.715,-5.000],[0.00000000,0.10720688,-0.99423674,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[59.932,116.590,-5.000],[0.00000000,0.12037615,-0.99272835,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[58.302,111.560,-5.000],[0.00000000,0.12203990,-0.99252519,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[55.838,103.949,0.000],[0.00000000,0.12455633,-0.99221254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[55.838,103.949,5.000],[0.00000000,0.12455633,-0.99221254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[55.838,103.949,6.000],[0.00000000,0.12455633,-0.99221254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[55.838,103.949,15.000],[0.00000000,0.12455633,-0.99221254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[115.195,204.407,6.000],[0.00000000,0.98894392,-0.14829000,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[115.195,204.407,5.000],[0.00000000,0.98894392,-0.14829000,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[115.195,204.407,0.000],[0.00000000,0.98894392,-0.14829000,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[109.129,199.191,-5.000],[0.00000000,0.98939460,-0.14525261,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[105.119,195.744,-5.000],[0.00000000,0.98968738,-0.14324418,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[102.559,193.451,-5.000],[0.00000000,0.99172593,-0.12837320,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[100.023,190.991,-5.000],[0.00000000,0.99403444,-0.10906668,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[97.511,188.361,-5.000],[0.00000000,0.99589901,-0.09047189,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[95.025,185.560,-5.000],[0.00000000,0.99736074,-0.07260548,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[92.566,182.585,-5.000],[0.00000000,0.99846012,-0.05547417,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[90.136,179.435,-5.000],[0.00000000,0.99923623,-0.03907622,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[87.735,176.109,-5.000],[0.00000000,0.99972612,-0.02340281,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[85.366,172.605,-5.000],[0.00000000,0.99996439,-0.00843942,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[83.031,168.922,-5.000],[0.00000000,0.99998299,0.00583293,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[80.730,165.061,-5.000],[0.00000000,0.99974356,0.02264553,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[76.239,156.800,-5.000],[0.00000000,0.99900782,0.04453504,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[71.904,147.822,-5.000],[0.00000000,0.99771965,0.06749442,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[67.736,138.126,-5.000],[0.00000000,0.99609272,0.08831362,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[63.743,127.715,-5.000],[0.00000000,0.99423674,0.10720688,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[59.932,116.590,-5.000],[0.00000000,0.99272835,0.12037615,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[58.302,111.560,-5.000],[0.00000000,0.99252519,0.12203990,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[55.838,103.949,0.000],[0.00000000,0.99221254,0.12455633,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[55.838,103.949,5.000],[0.00000000,0.99221254,0.12455633,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[55.838,103.949,6.000],[0.00000000,0.99221254,0.12455633,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[55.838,103.949,15.000],[0.00000000,0.99221254,0.12455633,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_96()
-    MoveL [[113.235,215.020,6.000],[0.00000000,0.14829000,0.98894392,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[113.235,215.020,5.000],[0.00000000,0.14829000,0.98894392,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[113.235,215.020,0.000],[0.00000000,0.14829000,0.98894392,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[107.169,209.804,-5.000],[0.00000000,0.14613646,0.98926444,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[99.040,202.815,-5.000],[0.00000000,0.14324937,0.98968663,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[96.199,200.270,-5.000],[0.00000000,0.12838340,0.99172461,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[93.403,197.558,-5.000],[0.00000000,0.10907642,0.99403337,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[90.651,194.676,-5.000],[0.00000000,0.09048105,0.99589818,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[87.943,191.625,-5.000],[0.00000000,0.07261396,0.99736012,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[85.280,188.404,-5.000],[0.00000000,0.05548194,0.99845969,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[82.662,185.011,-5.000],[0.00000000,0.03908327,0.99923596,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[80.090,181.448,-5.000],[0.00000000,0.02340915,0.99972597,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[77.565,177.713,-5.000],[0.00000000,0.00844509,0.99996434,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[75.087,173.805,-5.000],[0.00000000,0.00582788,-0.99998302,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[72.656,169.726,-5.000],[0.00000000,0.02263529,-0.99974379,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[67.939,161.051,-5.000],[0.00000000,0.04452108,-0.99900845,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[63.418,151.687,-5.000],[0.00000000,0.06748365,-0.99772038,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[59.096,141.634,-5.000],[0.00000000,0.08830534,-0.99609345,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[54.976,130.892,-5.000],[0.00000000,0.10720052,-0.99423742,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[51.061,119.463,-5.000],[0.00000000,0.12037339,-0.99272869,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[47.757,109.264,-5.000],[0.00000000,0.12276910,-0.99243526,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[45.292,101.653,0.000],[0.00000000,0.12455633,-0.99221254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[45.292,101.653,5.000],[0.00000000,0.12455633,-0.99221254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[45.292,101.653,6.000],[0.00000000,0.12455633,-0.99221254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[45.292,101.653,15.000],[0.00000000,0.12455633,-0.99221254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[113.235,215.020,6.000],[0.00000000,0.98894392,-0.14829000,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[113.235,215.020,5.000],[0.00000000,0.98894392,-0.14829000,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[113.235,215.020,0.000],[0.00000000,0.98894392,-0.14829000,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[107.169,209.804,-5.000],[0.00000000,0.98926444,-0.14613646,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[99.040,202.815,-5.000],[0.00000000,0.98968663,-0.14324937,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[96.199,200.270,-5.000],[0.00000000,0.99172461,-0.12838340,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[93.403,197.558,-5.000],[0.00000000,0.99403337,-0.10907642,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[90.651,194.676,-5.000],[0.00000000,0.99589818,-0.09048105,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[87.943,191.625,-5.000],[0.00000000,0.99736012,-0.07261396,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[85.280,188.404,-5.000],[0.00000000,0.99845969,-0.05548194,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[82.662,185.011,-5.000],[0.00000000,0.99923596,-0.03908327,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[80.090,181.448,-5.000],[0.00000000,0.99972597,-0.02340915,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[77.565,177.713,-5.000],[0.00000000,0.99996434,-0.00844509,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[75.087,173.805,-5.000],[0.00000000,0.99998302,0.00582788,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[72.656,169.726,-5.000],[0.00000000,0.99974379,0.02263529,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[67.939,161.051,-5.000],[0.00000000,0.99900845,0.04452108,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[63.418,151.687,-5.000],[0.00000000,0.99772038,0.06748365,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[59.096,141.634,-5.000],[0.00000000,0.99609345,0.08830534,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[54.976,130.892,-5.000],[0.00000000,0.99423742,0.10720052,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[51.061,119.463,-5.000],[0.00000000,0.99272869,0.12037339,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[47.757,109.264,-5.000],[0.00000000,0.99243526,0.12276910,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[45.292,101.653,0.000],[0.00000000,0.99221254,0.12455633,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[45.292,101.653,5.000],[0.00000000,0.99221254,0.12455633,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[45.292,101.653,6.000],[0.00000000,0.99221254,0.12455633,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[45.292,101.653,15.000],[0.00000000,0.99221254,0.12455633,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_97()
-    MoveL [[107.156,222.090,6.000],[0.00000000,0.14829000,0.98894392,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[107.156,222.090,5.000],[0.00000000,0.14829000,0.98894392,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[107.156,222.090,0.000],[0.00000000,0.14829000,0.98894392,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[101.090,216.875,-5.000],[0.00000000,0.14613828,0.98926417,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[92.960,209.885,-5.000],[0.00000000,0.14325363,0.98968601,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[89.840,207.090,-5.000],[0.00000000,0.12839182,0.99172352,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[86.783,204.125,-5.000],[0.00000000,0.10908456,0.99403247,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[83.790,200.991,-5.000],[0.00000000,0.09048877,0.99589748,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[80.860,197.690,-5.000],[0.00000000,0.07262120,0.99735959,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[77.993,194.222,-5.000],[0.00000000,0.05548864,0.99845932,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[75.188,190.588,-5.000],[0.00000000,0.03908940,0.99923572,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[72.445,186.787,-5.000],[0.00000000,0.02341473,0.99972584,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[69.764,182.821,-5.000],[0.00000000,0.00845012,0.99996430,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[67.143,178.689,-5.000],[0.00000000,0.00582337,-0.99998304,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[64.582,174.392,-5.000],[0.00000000,0.02262601,-0.99974400,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[59.640,165.302,-5.000],[0.00000000,0.04450833,-0.99900901,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[54.932,155.552,-5.000],[0.00000000,0.06747369,-0.99772105,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[50.456,145.142,-5.000],[0.00000000,0.08829761,-0.99609414,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[46.210,134.070,-5.000],[0.00000000,0.10719453,-0.99423807,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[42.189,122.337,-5.000],[0.00000000,0.12037077,-0.99272900,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[38.886,112.137,-5.000],[0.00000000,0.12276799,-0.99243540,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[36.421,104.526,0.000],[0.00000000,0.12455633,-0.99221254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[36.421,104.526,5.000],[0.00000000,0.12455633,-0.99221254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[36.421,104.526,6.000],[0.00000000,0.12455633,-0.99221254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[36.421,104.526,15.000],[0.00000000,0.12455633,-0.99221254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[107.156,222.090,6.000],[0.00000000,0.98894392,-0.14829000,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[107.156,222.090,5.000],[0.00000000,0.98894392,-0.14829000,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[107.156,222.090,0.000],[0.00000000,0.98894392,-0.14829000,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[101.090,216.875,-5.000],[0.00000000,0.98926417,-0.14613828,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[92.960,209.885,-5.000],[0.00000000,0.98968601,-0.14325363,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[89.840,207.090,-5.000],[0.00000000,0.99172352,-0.12839182,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[86.783,204.125,-5.000],[0.00000000,0.99403247,-0.10908456,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[83.790,200.991,-5.000],[0.00000000,0.99589748,-0.09048877,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[80.860,197.690,-5.000],[0.00000000,0.99735959,-0.07262120,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[77.993,194.222,-5.000],[0.00000000,0.99845932,-0.05548864,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[75.188,190.588,-5.000],[0.00000000,0.99923572,-0.03908940,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[72.445,186.787,-5.000],[0.00000000,0.99972584,-0.02341473,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[69.764,182.821,-5.000],[0.00000000,0.99996430,-0.00845012,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[67.143,178.689,-5.000],[0.00000000,0.99998304,0.00582337,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[64.582,174.392,-5.000],[0.00000000,0.99974400,0.02262601,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[59.640,165.302,-5.000],[0.00000000,0.99900901,0.04450833,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[54.932,155.552,-5.000],[0.00000000,0.99772105,0.06747369,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[50.456,145.142,-5.000],[0.00000000,0.99609414,0.08829761,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[46.210,134.070,-5.000],[0.00000000,0.99423807,0.10719453,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[42.189,122.337,-5.000],[0.00000000,0.99272900,0.12037077,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[38.886,112.137,-5.000],[0.00000000,0.99243540,0.12276799,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[36.421,104.526,0.000],[0.00000000,0.99221254,0.12455633,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[36.421,104.526,5.000],[0.00000000,0.99221254,0.12455633,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[36.421,104.526,6.000],[0.00000000,0.99221254,0.12455633,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[36.421,104.526,15.000],[0.00000000,0.99221254,0.12455633,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_98()
-    MoveL [[96.957,225.619,6.000],[0.00000000,0.14829000,0.98894392,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[96.957,225.619,5.000],[0.00000000,0.14829000,0.98894392,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[96.957,225.619,0.000],[0.00000000,0.14829000,0.98894392,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[90.891,220.404,-5.000],[0.00000000,0.14526044,0.98939345,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[86.881,216.956,-5.000],[0.00000000,0.14325719,0.98968549,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[83.480,213.909,-5.000],[0.00000000,0.12839889,0.99172260,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[80.163,210.692,-5.000],[0.00000000,0.10909144,0.99403172,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[76.929,207.307,-5.000],[0.00000000,0.09049538,0.99589688,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[73.777,203.755,-5.000],[0.00000000,0.07262744,0.99735914,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[70.706,200.041,-5.000],[0.00000000,0.05549447,0.99845899,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[67.714,196.164,-5.000],[0.00000000,0.03909480,0.99923551,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[64.800,192.126,-5.000],[0.00000000,0.02341967,0.99972572,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[61.962,187.928,-5.000],[0.00000000,0.00845462,0.99996426,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[59.199,183.572,-5.000],[0.00000000,0.00581931,-0.99998307,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[56.508,179.057,-5.000],[0.00000000,0.02261755,-0.99974419,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[51.340,169.553,-5.000],[0.00000000,0.04449662,-0.99900953,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[46.446,159.417,-5.000],[0.00000000,0.06746444,-0.99772168,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[41.816,148.649,-5.000],[0.00000000,0.08829035,-0.99609478,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[37.443,137.248,-5.000],[0.00000000,0.10718886,-0.99423868,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[33.318,125.210,-5.000],[0.00000000,0.12036829,-0.99272931,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[31.689,120.179,-5.000],[0.00000000,0.12203517,-0.99252578,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[29.224,112.568,0.000],[0.00000000,0.12455633,-0.99221254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[29.224,112.568,5.000],[0.00000000,0.12455633,-0.99221254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[29.224,112.568,6.000],[0.00000000,0.12455633,-0.99221254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[29.224,112.568,15.000],[0.00000000,0.12455633,-0.99221254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[96.957,225.619,6.000],[0.00000000,0.98894392,-0.14829000,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[96.957,225.619,5.000],[0.00000000,0.98894392,-0.14829000,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[96.957,225.619,0.000],[0.00000000,0.98894392,-0.14829000,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[90.891,220.404,-5.000],[0.00000000,0.98939345,-0.14526044,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[86.881,216.956,-5.000],[0.00000000,0.98968549,-0.14325719,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[83.480,213.909,-5.000],[0.00000000,0.99172260,-0.12839889,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[80.163,210.692,-5.000],[0.00000000,0.99403172,-0.10909144,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[76.929,207.307,-5.000],[0.00000000,0.99589688,-0.09049538,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[73.777,203.755,-5.000],[0.00000000,0.99735914,-0.07262744,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[70.706,200.041,-5.000],[0.00000000,0.99845899,-0.05549447,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[67.714,196.164,-5.000],[0.00000000,0.99923551,-0.03909480,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[64.800,192.126,-5.000],[0.00000000,0.99972572,-0.02341967,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[61.962,187.928,-5.000],[0.00000000,0.99996426,-0.00845462,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[59.199,183.572,-5.000],[0.00000000,0.99998307,0.00581931,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[56.508,179.057,-5.000],[0.00000000,0.99974419,0.02261755,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[51.340,169.553,-5.000],[0.00000000,0.99900953,0.04449662,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[46.446,159.417,-5.000],[0.00000000,0.99772168,0.06746444,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[41.816,148.649,-5.000],[0.00000000,0.99609478,0.08829035,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[37.443,137.248,-5.000],[0.00000000,0.99423868,0.10718886,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[33.318,125.210,-5.000],[0.00000000,0.99272931,0.12036829,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[31.689,120.179,-5.000],[0.00000000,0.99252578,0.12203517,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[29.224,112.568,0.000],[0.00000000,0.99221254,0.12455633,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[29.224,112.568,5.000],[0.00000000,0.99221254,0.12455633,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[29.224,112.568,6.000],[0.00000000,0.99221254,0.12455633,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[29.224,112.568,15.000],[0.00000000,0.99221254,0.12455633,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_99()
-    MoveL [[93.273,13.313,6.000],[0.00000000,0.11859762,-0.99294240,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[93.273,13.313,5.000],[0.00000000,0.11859762,-0.99294240,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[93.273,13.313,0.000],[0.00000000,0.11859762,-0.99294240,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[99.353,18.512,-5.000],[0.00000000,0.11859762,-0.99294240,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_34, tBrush \WObj:=wCanvas;
-    MoveL [[99.870,18.954,-5.000],[0.00000000,0.11859762,-0.99294240,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_34, tBrush \WObj:=wCanvas;
-    MoveL [[101.735,20.549,-5.000],[0.00000000,0.13819905,-0.99040447,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[103.468,22.286,-5.000],[0.00000000,0.15356329,-0.98813881,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[105.201,24.023,-5.000],[0.00000000,0.15776780,-0.98747624,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[108.574,27.643,-5.000],[0.00000000,0.16594981,-0.98613420,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[111.855,31.409,-5.000],[0.00000000,0.17370524,-0.98479769,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[115.048,35.323,-5.000],[0.00000000,0.18100557,-0.98348207,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[118.151,39.387,-5.000],[0.00000000,0.18782626,-0.98220227,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[121.168,43.603,-5.000],[0.00000000,0.19414655,-0.98097254,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[124.098,47.972,-5.000],[0.00000000,0.19994919,-0.97980627,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[126.942,52.496,-5.000],[0.00000000,0.20522007,-0.97871585,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[129.701,57.177,-5.000],[0.00000000,0.20994786,-0.97771258,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[132.376,62.015,-5.000],[0.00000000,0.21412355,-0.97680659,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[134.965,67.013,-5.000],[0.00000000,0.21773999,-0.97600681,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[137.470,72.172,-5.000],[0.00000000,0.22378251,-0.97463911,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[142.225,82.977,-5.000],[0.00000000,0.22503644,-0.97435035,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[146.640,94.439,-5.000],[0.00000000,0.22711859,-0.97386711,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[150.711,106.565,-5.000],[0.00000000,0.22684386,-0.97393114,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[154.436,119.361,-5.000],[0.00000000,0.22414244,-0.97455639,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[157.811,132.831,-5.000],[0.00000000,0.20426701,-0.97891521,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[159.902,140.378,-5.000],[0.00000000,0.20126579,-0.97953667,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[162.038,148.088,0.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[162.038,148.088,5.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[162.038,148.088,6.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[162.038,148.088,15.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[93.273,13.313,6.000],[0.00000000,0.99294240,0.11859762,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[93.273,13.313,5.000],[0.00000000,0.99294240,0.11859762,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[93.273,13.313,0.000],[0.00000000,0.99294240,0.11859762,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[99.353,18.512,-5.000],[0.00000000,0.99294240,0.11859762,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_34, tBrush \WObj:=wCanvas;
+    MoveL [[99.870,18.954,-5.000],[0.00000000,0.99294240,0.11859762,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_34, tBrush \WObj:=wCanvas;
+    MoveL [[101.735,20.549,-5.000],[0.00000000,0.99040447,0.13819905,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[103.468,22.286,-5.000],[0.00000000,0.98813881,0.15356329,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[105.201,24.023,-5.000],[0.00000000,0.98747624,0.15776780,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[108.574,27.643,-5.000],[0.00000000,0.98613420,0.16594981,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[111.855,31.409,-5.000],[0.00000000,0.98479769,0.17370524,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[115.048,35.323,-5.000],[0.00000000,0.98348207,0.18100557,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[118.151,39.387,-5.000],[0.00000000,0.98220227,0.18782626,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[121.168,43.603,-5.000],[0.00000000,0.98097254,0.19414655,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[124.098,47.972,-5.000],[0.00000000,0.97980627,0.19994919,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[126.942,52.496,-5.000],[0.00000000,0.97871585,0.20522007,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[129.701,57.177,-5.000],[0.00000000,0.97771258,0.20994786,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[132.376,62.015,-5.000],[0.00000000,0.97680659,0.21412355,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[134.965,67.013,-5.000],[0.00000000,0.97600681,0.21773999,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[137.470,72.172,-5.000],[0.00000000,0.97463911,0.22378251,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[142.225,82.977,-5.000],[0.00000000,0.97435035,0.22503644,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[146.640,94.439,-5.000],[0.00000000,0.97386711,0.22711859,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[150.711,106.565,-5.000],[0.00000000,0.97393114,0.22684386,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[154.436,119.361,-5.000],[0.00000000,0.97455639,0.22414244,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[157.811,132.831,-5.000],[0.00000000,0.97891521,0.20426701,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[159.902,140.378,-5.000],[0.00000000,0.97953667,0.20126579,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[162.038,148.088,0.000],[0.00000000,0.98016204,0.19819784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[162.038,148.088,5.000],[0.00000000,0.98016204,0.19819784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[162.038,148.088,6.000],[0.00000000,0.98016204,0.19819784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[162.038,148.088,15.000],[0.00000000,0.98016204,0.19819784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_100()
-    MoveL [[93.049,4.829,6.000],[0.00000000,0.11859762,-0.99294240,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[93.049,4.829,5.000],[0.00000000,0.11859762,-0.99294240,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[93.049,4.829,0.000],[0.00000000,0.11859762,-0.99294240,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[99.129,10.028,-5.000],[0.00000000,0.11859762,-0.99294240,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[103.884,14.095,-5.000],[0.00000000,0.11859762,-0.99294240,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[105.831,15.759,-5.000],[0.00000000,0.13170673,-0.99128873,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[107.687,17.525,-5.000],[0.00000000,0.14060138,-0.99006629,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[109.543,19.290,-5.000],[0.00000000,0.14486836,-0.98945094,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[113.160,22.975,-5.000],[0.00000000,0.15318599,-0.98819738,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[116.684,26.814,-5.000],[0.00000000,0.16109692,-0.98693859,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[120.115,30.810,-5.000],[0.00000000,0.16857027,-0.98568964,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[123.455,34.963,-5.000],[0.00000000,0.17557901,-0.98446534,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[126.703,39.274,-5.000],[0.00000000,0.18209992,-0.98328003,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[129.862,43.744,-5.000],[0.00000000,0.18811328,-0.98214734,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[132.929,48.374,-5.000],[0.00000000,0.19360266,-0.98108002,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[135.908,53.165,-5.000],[0.00000000,0.19855453,-0.98008984,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[138.796,58.118,-5.000],[0.00000000,0.20295790,-0.97918747,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[141.595,63.234,-5.000],[0.00000000,0.20680381,-0.97838243,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[144.304,68.513,-5.000],[0.00000000,0.21313762,-0.97702219,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[149.455,79.565,-5.000],[0.00000000,0.21478102,-0.97666223,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[154.246,91.280,-5.000],[0.00000000,0.21730439,-0.97610389,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[158.676,103.662,-5.000],[0.00000000,0.21745232,-0.97607095,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[162.744,116.714,-5.000],[0.00000000,0.21515140,-0.97658071,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[166.447,130.439,-5.000],[0.00000000,0.19985354,-0.97982578,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[170.695,145.774,-5.000],[0.00000000,0.19875182,-0.98004985,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[172.831,153.483,0.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[172.831,153.483,5.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[172.831,153.483,6.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[172.831,153.483,15.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[93.049,4.829,6.000],[0.00000000,0.99294240,0.11859762,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[93.049,4.829,5.000],[0.00000000,0.99294240,0.11859762,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[93.049,4.829,0.000],[0.00000000,0.99294240,0.11859762,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[99.129,10.028,-5.000],[0.00000000,0.99294240,0.11859762,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[103.884,14.095,-5.000],[0.00000000,0.99294240,0.11859762,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[105.831,15.759,-5.000],[0.00000000,0.99128873,0.13170673,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[107.687,17.525,-5.000],[0.00000000,0.99006629,0.14060138,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[109.543,19.290,-5.000],[0.00000000,0.98945094,0.14486836,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[113.160,22.975,-5.000],[0.00000000,0.98819738,0.15318599,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[116.684,26.814,-5.000],[0.00000000,0.98693859,0.16109692,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[120.115,30.810,-5.000],[0.00000000,0.98568964,0.16857027,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[123.455,34.963,-5.000],[0.00000000,0.98446534,0.17557901,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[126.703,39.274,-5.000],[0.00000000,0.98328003,0.18209992,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[129.862,43.744,-5.000],[0.00000000,0.98214734,0.18811328,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[132.929,48.374,-5.000],[0.00000000,0.98108002,0.19360266,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[135.908,53.165,-5.000],[0.00000000,0.98008984,0.19855453,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[138.796,58.118,-5.000],[0.00000000,0.97918747,0.20295790,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[141.595,63.234,-5.000],[0.00000000,0.97838243,0.20680381,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[144.304,68.513,-5.000],[0.00000000,0.97702219,0.21313762,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[149.455,79.565,-5.000],[0.00000000,0.97666223,0.21478102,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[154.246,91.280,-5.000],[0.00000000,0.97610389,0.21730439,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[158.676,103.662,-5.000],[0.00000000,0.97607095,0.21745232,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[162.744,116.714,-5.000],[0.00000000,0.97658071,0.21515140,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[166.447,130.439,-5.000],[0.00000000,0.97982578,0.19985354,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[170.695,145.774,-5.000],[0.00000000,0.98004985,0.19875182,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[172.831,153.483,0.000],[0.00000000,0.98016204,0.19819784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[172.831,153.483,5.000],[0.00000000,0.98016204,0.19819784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[172.831,153.483,6.000],[0.00000000,0.98016204,0.19819784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[172.831,153.483,15.000],[0.00000000,0.98016204,0.19819784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_101()
-    MoveL [[97.100,0.100,6.000],[0.00000000,0.11635320,-0.99320790,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[97.100,0.100,5.000],[0.00000000,0.11635320,-0.99320790,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[97.100,0.100,0.000],[0.00000000,0.11635320,-0.99320790,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[103.203,5.272,-5.000],[0.00000000,0.12028564,-0.99273932,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[109.927,10.970,-5.000],[0.00000000,0.12461567,-0.99220509,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[113.885,14.557,-5.000],[0.00000000,0.13299283,-0.99111700,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[117.746,18.307,-5.000],[0.00000000,0.14142808,-0.98994853,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[121.512,22.220,-5.000],[0.00000000,0.14947156,-0.98876603,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[125.183,26.297,-5.000],[0.00000000,0.15709069,-0.98758418,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[128.758,30.539,-5.000],[0.00000000,0.16425671,-0.98641763,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[132.239,34.945,-5.000],[0.00000000,0.17094459,-0.98528064,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[135.625,39.516,-5.000],[0.00000000,0.17713290,-0.98418694,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[138.917,44.252,-5.000],[0.00000000,0.18280353,-0.98314946,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[142.114,49.154,-5.000],[0.00000000,0.18794139,-0.98218025,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[145.217,54.221,-5.000],[0.00000000,0.19253400,-0.98129030,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[148.225,59.454,-5.000],[0.00000000,0.19657110,-0.98048957,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[151.139,64.854,-5.000],[0.00000000,0.20314866,-0.97914791,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[156.684,76.154,-5.000],[0.00000000,0.20511919,-0.97873700,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[161.852,88.121,-5.000],[0.00000000,0.20801646,-0.97812532,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[166.641,100.759,-5.000],[0.00000000,0.20852583,-0.97801686,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[171.051,114.067,-5.000],[0.00000000,0.20657063,-0.97843169,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[175.082,128.046,-5.000],[0.00000000,0.19563729,-0.98067632,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[180.172,146.417,-5.000],[0.00000000,0.19744107,-0.98031476,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[182.308,154.127,0.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[182.308,154.127,5.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[182.308,154.127,6.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[182.308,154.127,15.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[97.100,0.100,6.000],[0.00000000,0.99320790,0.11635320,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[97.100,0.100,5.000],[0.00000000,0.99320790,0.11635320,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[97.100,0.100,0.000],[0.00000000,0.99320790,0.11635320,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[103.203,5.272,-5.000],[0.00000000,0.99273932,0.12028564,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[109.927,10.970,-5.000],[0.00000000,0.99220509,0.12461567,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[113.885,14.557,-5.000],[0.00000000,0.99111700,0.13299283,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[117.746,18.307,-5.000],[0.00000000,0.98994853,0.14142808,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[121.512,22.220,-5.000],[0.00000000,0.98876603,0.14947156,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[125.183,26.297,-5.000],[0.00000000,0.98758418,0.15709069,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[128.758,30.539,-5.000],[0.00000000,0.98641763,0.16425671,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[132.239,34.945,-5.000],[0.00000000,0.98528064,0.17094459,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[135.625,39.516,-5.000],[0.00000000,0.98418694,0.17713290,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[138.917,44.252,-5.000],[0.00000000,0.98314946,0.18280353,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[142.114,49.154,-5.000],[0.00000000,0.98218025,0.18794139,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[145.217,54.221,-5.000],[0.00000000,0.98129030,0.19253400,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[148.225,59.454,-5.000],[0.00000000,0.98048957,0.19657110,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[151.139,64.854,-5.000],[0.00000000,0.97914791,0.20314866,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[156.684,76.154,-5.000],[0.00000000,0.97873700,0.20511919,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[161.852,88.121,-5.000],[0.00000000,0.97812532,0.20801646,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[166.641,100.759,-5.000],[0.00000000,0.97801686,0.20852583,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[171.051,114.067,-5.000],[0.00000000,0.97843169,0.20657063,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[175.082,128.046,-5.000],[0.00000000,0.98067632,0.19563729,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[180.172,146.417,-5.000],[0.00000000,0.98031476,0.19744107,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[182.308,154.127,0.000],[0.00000000,0.98016204,0.19819784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[182.308,154.127,5.000],[0.00000000,0.98016204,0.19819784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[182.308,154.127,6.000],[0.00000000,0.98016204,0.19819784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[182.308,154.127,15.000],[0.00000000,0.98016204,0.19819784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_102()
-    MoveL [[106.797,0.100,6.000],[0.00000000,0.11460144,-0.99341155,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[106.797,0.100,5.000],[0.00000000,0.11460144,-0.99341155,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[106.797,0.100,0.000],[0.00000000,0.11460144,-0.99341155,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[112.918,5.250,-5.000],[0.00000000,0.11768167,-0.99305137,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_72, tBrush \WObj:=wCanvas;
-    MoveL [[114.023,6.180,-5.000],[0.00000000,0.11823757,-0.99298534,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_72, tBrush \WObj:=wCanvas;
-    MoveL [[118.226,9.823,-5.000],[0.00000000,0.12203768,-0.99252547,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[122.332,13.639,-5.000],[0.00000000,0.13057504,-0.99143843,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[126.340,17.626,-5.000],[0.00000000,0.13873149,-0.99033003,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[130.250,21.785,-5.000],[0.00000000,0.14647329,-0.98921463,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[134.062,26.115,-5.000],[0.00000000,0.15377047,-0.98810659,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[137.775,30.616,-5.000],[0.00000000,0.16059680,-0.98702009,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[141.389,35.288,-5.000],[0.00000000,0.16692967,-0.98596880,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[144.904,40.130,-5.000],[0.00000000,0.17274984,-0.98496573,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[148.320,45.142,-5.000],[0.00000000,0.17804110,-0.98402305,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[151.637,50.324,-5.000],[0.00000000,0.18278999,-0.98315198,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[154.855,55.675,-5.000],[0.00000000,0.18698529,-0.98236271,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[157.974,61.195,-5.000],[0.00000000,0.19376541,-0.98104789,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[163.914,72.742,-5.000],[0.00000000,0.19600865,-0.98060217,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[169.458,84.962,-5.000],[0.00000000,0.19922057,-0.97995467,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[174.606,97.855,-5.000],[0.00000000,0.20003693,-0.97978836,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[179.359,111.419,-5.000],[0.00000000,0.19837823,-0.98012554,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[183.718,125.654,-5.000],[0.00000000,0.19160774,-0.98147159,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[188.808,144.025,-5.000],[0.00000000,0.19625069,-0.98055375,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[190.944,151.734,0.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[190.944,151.734,5.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[190.944,151.734,6.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[190.944,151.734,15.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[106.797,0.100,6.000],[0.00000000,0.99341155,0.11460144,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[106.797,0.100,5.000],[0.00000000,0.99341155,0.11460144,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[106.797,0.100,0.000],[0.00000000,0.99341155,0.11460144,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[112.918,5.250,-5.000],[0.00000000,0.99305137,0.11768167,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_72, tBrush \WObj:=wCanvas;
+    MoveL [[114.023,6.180,-5.000],[0.00000000,0.99298534,0.11823757,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_72, tBrush \WObj:=wCanvas;
+    MoveL [[118.226,9.823,-5.000],[0.00000000,0.99252547,0.12203768,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[122.332,13.639,-5.000],[0.00000000,0.99143843,0.13057504,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[126.340,17.626,-5.000],[0.00000000,0.99033003,0.13873149,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[130.250,21.785,-5.000],[0.00000000,0.98921463,0.14647329,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[134.062,26.115,-5.000],[0.00000000,0.98810659,0.15377047,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[137.775,30.616,-5.000],[0.00000000,0.98702009,0.16059680,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[141.389,35.288,-5.000],[0.00000000,0.98596880,0.16692967,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[144.904,40.130,-5.000],[0.00000000,0.98496573,0.17274984,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[148.320,45.142,-5.000],[0.00000000,0.98402305,0.17804110,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[151.637,50.324,-5.000],[0.00000000,0.98315198,0.18278999,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[154.855,55.675,-5.000],[0.00000000,0.98236271,0.18698529,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[157.974,61.195,-5.000],[0.00000000,0.98104789,0.19376541,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[163.914,72.742,-5.000],[0.00000000,0.98060217,0.19600865,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[169.458,84.962,-5.000],[0.00000000,0.97995467,0.19922057,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[174.606,97.855,-5.000],[0.00000000,0.97978836,0.20003693,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[179.359,111.419,-5.000],[0.00000000,0.98012554,0.19837823,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[183.718,125.654,-5.000],[0.00000000,0.98147159,0.19160774,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[188.808,144.025,-5.000],[0.00000000,0.98055375,0.19625069,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[190.944,151.734,0.000],[0.00000000,0.98016204,0.19819784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[190.944,151.734,5.000],[0.00000000,0.98016204,0.19819784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[190.944,151.734,6.000],[0.00000000,0.98016204,0.19819784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[190.944,151.734,15.000],[0.00000000,0.98016204,0.19819784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_103()
-    MoveL [[116.493,0.100,6.000],[0.00000000,0.10039875,-0.99494728,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[116.493,0.100,5.000],[0.00000000,0.10039875,-0.99494728,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[116.493,0.100,0.000],[0.00000000,0.10039875,-0.99494728,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[118.119,1.391,-1.297],[0.00000000,0.10605496,-0.99436027,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[122.568,5.090,-4.914],[0.00000000,0.11191067,-0.99371827,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
-    MoveL [[122.671,5.182,-5.000],[0.00000000,0.11211559,-0.99369517,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
-    MoveL [[126.919,8.971,-5.000],[0.00000000,0.12053680,-0.99270886,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[131.169,13.032,-5.000],[0.00000000,0.12878953,-0.99167195,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[135.318,17.272,-5.000],[0.00000000,0.13663437,-0.99062155,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[139.365,21.691,-5.000],[0.00000000,0.14404058,-0.98957178,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[143.310,26.287,-5.000],[0.00000000,0.15098119,-0.98853664,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[147.153,31.060,-5.000],[0.00000000,0.15743283,-0.98752970,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[150.891,36.008,-5.000],[0.00000000,0.16337553,-0.98656395,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[154.526,41.130,-5.000],[0.00000000,0.16879241,-0.98565162,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[158.058,46.426,-5.000],[0.00000000,0.17366933,-0.98480402,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[161.485,51.895,-5.000],[0.00000000,0.17799446,-0.98403149,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[164.808,57.536,-5.000],[0.00000000,0.18494148,-0.98274954,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[171.143,69.330,-5.000],[0.00000000,0.18741004,-0.98228177,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[177.064,81.804,-5.000],[0.00000000,0.19088452,-0.98161250,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[182.571,94.952,-5.000],[0.00000000,0.19195954,-0.98140284,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[187.667,108.772,-5.000],[0.00000000,0.19055324,-0.98167686,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[192.353,123.261,-5.000],[0.00000000,0.18775487,-0.98221592,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[196.602,138.596,-5.000],[0.00000000,0.19470658,-0.98086153,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[198.738,146.306,0.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[198.738,146.306,5.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[198.738,146.306,6.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[198.738,146.306,15.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[116.493,0.100,6.000],[0.00000000,0.99494728,0.10039875,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[116.493,0.100,5.000],[0.00000000,0.99494728,0.10039875,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[116.493,0.100,0.000],[0.00000000,0.99494728,0.10039875,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[118.119,1.391,-1.297],[0.00000000,0.99436027,0.10605496,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[122.568,5.090,-4.914],[0.00000000,0.99371827,0.11191067,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
+    MoveL [[122.671,5.182,-5.000],[0.00000000,0.99369517,0.11211559,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
+    MoveL [[126.919,8.971,-5.000],[0.00000000,0.99270886,0.12053680,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[131.169,13.032,-5.000],[0.00000000,0.99167195,0.12878953,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[135.318,17.272,-5.000],[0.00000000,0.99062155,0.13663437,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[139.365,21.691,-5.000],[0.00000000,0.98957178,0.14404058,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[143.310,26.287,-5.000],[0.00000000,0.98853664,0.15098119,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[147.153,31.060,-5.000],[0.00000000,0.98752970,0.15743283,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[150.891,36.008,-5.000],[0.00000000,0.98656395,0.16337553,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[154.526,41.130,-5.000],[0.00000000,0.98565162,0.16879241,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[158.058,46.426,-5.000],[0.00000000,0.98480402,0.17366933,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[161.485,51.895,-5.000],[0.00000000,0.98403149,0.17799446,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[164.808,57.536,-5.000],[0.00000000,0.98274954,0.18494148,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[171.143,69.330,-5.000],[0.00000000,0.98228177,0.18741004,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[177.064,81.804,-5.000],[0.00000000,0.98161250,0.19088452,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[182.571,94.952,-5.000],[0.00000000,0.98140284,0.19195954,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[187.667,108.772,-5.000],[0.00000000,0.98167686,0.19055324,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[192.353,123.261,-5.000],[0.00000000,0.98221592,0.18775487,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[196.602,138.596,-5.000],[0.00000000,0.98086153,0.19470658,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[198.738,146.306,0.000],[0.00000000,0.98016204,0.19819784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[198.738,146.306,5.000],[0.00000000,0.98016204,0.19819784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[198.738,146.306,6.000],[0.00000000,0.98016204,0.19819784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[198.738,146.306,15.000],[0.00000000,0.98016204,0.19819784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_104()
-    MoveL [[126.465,0.100,6.000],[0.00000000,0.01860517,-0.99982691,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[126.465,0.100,5.000],[0.00000000,0.01860517,-0.99982691,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[126.465,0.100,0.000],[0.00000000,0.01860517,-0.99982691,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[126.688,0.228,-0.161],[0.00000000,0.01820066,-0.99983435,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
-    MoveL [[126.799,0.293,-0.241],[0.00000000,0.04139723,-0.99914277,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
-    MoveL [[126.910,0.357,-0.322],[0.00000000,0.06457146,-0.99791309,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
-    MoveL [[127.008,0.440,-0.402],[0.00000000,0.08773216,-0.99614410,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
-    MoveL [[127.106,0.524,-0.482],[0.00000000,0.11084548,-0.99383765,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
-    MoveL [[131.505,4.303,-4.107],[0.00000000,0.11123323,-0.99379433,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
-    MoveL [[132.556,5.270,-5.000],[0.00000000,0.11319239,-0.99357309,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
-    MoveL [[135.997,8.437,-5.000],[0.00000000,0.11956800,-0.99282601,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[140.386,12.759,-5.000],[0.00000000,0.12749922,-0.99183867,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[144.669,17.267,-5.000],[0.00000000,0.13499572,-0.99084618,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[148.846,21.958,-5.000],[0.00000000,0.14203011,-0.98986234,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[152.916,26.831,-5.000],[0.00000000,0.14857864,-0.98890060,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[156.879,31.885,-5.000],[0.00000000,0.15462093,-0.98797387,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[160.733,37.119,-5.000],[0.00000000,0.16013973,-0.98709436,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[164.478,42.529,-5.000],[0.00000000,0.16512050,-0.98627340,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[168.115,48.116,-5.000],[0.00000000,0.16955107,-0.98552140,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[171.643,53.877,-5.000],[0.00000000,0.17663420,-0.98427657,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[178.373,65.918,-5.000],[0.00000000,0.17928684,-0.98379684,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[184.670,78.645,-5.000],[0.00000000,0.18297817,-0.98311698,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[190.536,92.049,-5.000],[0.00000000,0.18426904,-0.98287584,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[195.974,106.125,-5.000],[0.00000000,0.18307567,-0.98309882,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[199.057,115.188,-5.000],[0.00000000,0.17901176,-0.98384693,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[200.989,120.869,-5.000],[0.00000000,0.18406914,-0.98291330,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[202.591,126.651,-5.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
-    MoveL [[203.080,128.415,-5.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
-    MoveL [[205.216,136.125,0.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[205.216,136.125,5.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[205.216,136.125,6.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[205.216,136.125,15.000],[0.00000000,0.19819784,-0.98016204,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[126.465,0.100,6.000],[0.00000000,0.99982691,0.01860517,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[126.465,0.100,5.000],[0.00000000,0.99982691,0.01860517,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[126.465,0.100,0.000],[0.00000000,0.99982691,0.01860517,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[126.688,0.228,-0.161],[0.00000000,0.99983435,0.01820066,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
+    MoveL [[126.799,0.293,-0.241],[0.00000000,0.99914277,0.04139723,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
+    MoveL [[126.910,0.357,-0.322],[0.00000000,0.99791309,0.06457146,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
+    MoveL [[127.008,0.440,-0.402],[0.00000000,0.99614410,0.08773216,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
+    MoveL [[127.106,0.524,-0.482],[0.00000000,0.99383765,0.11084548,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_08, tBrush \WObj:=wCanvas;
+    MoveL [[131.505,4.303,-4.107],[0.00000000,0.99379433,0.11123323,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
+    MoveL [[132.556,5.270,-5.000],[0.00000000,0.99357309,0.11319239,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
+    MoveL [[135.997,8.437,-5.000],[0.00000000,0.99282601,0.11956800,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[140.386,12.759,-5.000],[0.00000000,0.99183867,0.12749922,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[144.669,17.267,-5.000],[0.00000000,0.99084618,0.13499572,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[148.846,21.958,-5.000],[0.00000000,0.98986234,0.14203011,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[152.916,26.831,-5.000],[0.00000000,0.98890060,0.14857864,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[156.879,31.885,-5.000],[0.00000000,0.98797387,0.15462093,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[160.733,37.119,-5.000],[0.00000000,0.98709436,0.16013973,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[164.478,42.529,-5.000],[0.00000000,0.98627340,0.16512050,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[168.115,48.116,-5.000],[0.00000000,0.98552140,0.16955107,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[171.643,53.877,-5.000],[0.00000000,0.98427657,0.17663420,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[178.373,65.918,-5.000],[0.00000000,0.98379684,0.17928684,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[184.670,78.645,-5.000],[0.00000000,0.98311698,0.18297817,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[190.536,92.049,-5.000],[0.00000000,0.98287584,0.18426904,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[195.974,106.125,-5.000],[0.00000000,0.98309882,0.18307567,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[199.057,115.188,-5.000],[0.00000000,0.98384693,0.17901176,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[200.989,120.869,-5.000],[0.00000000,0.98291330,0.18406914,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[202.591,126.651,-5.000],[0.00000000,0.98016204,0.19819784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
+    MoveL [[203.080,128.415,-5.000],[0.00000000,0.98016204,0.19819784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_92, tBrush \WObj:=wCanvas;
+    MoveL [[205.216,136.125,0.000],[0.00000000,0.98016204,0.19819784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[205.216,136.125,5.000],[0.00000000,0.98016204,0.19819784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[205.216,136.125,6.000],[0.00000000,0.98016204,0.19819784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[205.216,136.125,15.000],[0.00000000,0.98016204,0.19819784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_105()
     MoveL [[171.297,121.360,6.000],[0.00000000,0.97659114,-0.21510404,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
@@ -4452,352 +4406,363 @@ MODULE Bristle_P001
     MoveL [[249.900,92.618,15.000],[0.00000000,0.84421823,-0.53599961,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_109()
-    MoveL [[242.019,52.945,6.000],[0.00000000,0.98801029,-0.15438801,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[242.019,52.945,5.000],[0.00000000,0.98801029,-0.15438801,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[242.019,52.945,0.000],[0.00000000,0.98801029,-0.15438801,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[236.172,48.042,-4.770],[0.00000000,0.98801029,-0.15438801,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_22, tBrush \WObj:=wCanvas;
-    MoveL [[235.889,47.805,-5.000],[0.00000000,0.98779360,-0.15576844,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_22, tBrush \WObj:=wCanvas;
-    MoveL [[231.837,44.407,-5.000],[0.00000000,0.98447252,-0.17553875,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[227.208,41.157,-5.000],[0.00000000,0.98549399,-0.16971033,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[222.578,37.908,-5.000],[0.00000000,0.98807762,-0.15395652,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[217.620,34.699,-5.000],[0.00000000,0.99026471,-0.13919696,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[212.661,31.491,-5.000],[0.00000000,0.99207597,-0.12563947,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[207.371,28.316,-5.000],[0.00000000,0.99369033,-0.11215846,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[202.081,25.142,-5.000],[0.00000000,0.99503605,-0.09951511,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[190.831,18.846,-5.000],[0.00000000,0.99720799,-0.07467415,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[178.904,12.594,-5.000],[0.00000000,0.99871911,-0.05059790,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[166.295,6.376,-5.000],[0.00000000,0.99963627,-0.02696913,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[159.861,3.381,-5.000],[0.00000000,0.99991453,-0.01307403,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[153.194,0.277,-0.404],[0.00000000,0.99999946,0.00103656,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[153.145,0.254,-0.370],[0.00000000,0.99990878,-0.01350703,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[153.096,0.231,-0.336],[0.00000000,0.99960658,-0.02804778,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[153.047,0.209,-0.303],[0.00000000,0.99909295,-0.04258261,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[152.999,0.186,-0.269],[0.00000000,0.99836798,-0.05710844,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[152.946,0.175,-0.235],[0.00000000,0.99743207,-0.07161886,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[152.893,0.164,-0.202],[0.00000000,0.99628528,-0.08611415,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[152.840,0.154,-0.168],[0.00000000,0.99492784,-0.10059124,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[152.788,0.143,-0.135],[0.00000000,0.99336004,-0.11504709,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[152.577,0.100,0.000],[0.00000000,0.99341805,-0.11454508,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[152.577,0.100,5.000],[0.00000000,0.99341805,-0.11454508,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[152.577,0.100,6.000],[0.00000000,0.99341805,-0.11454508,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[152.577,0.100,15.000],[0.00000000,0.99341805,-0.11454508,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[242.019,52.945,6.000],[0.00000000,0.75313333,-0.65786791,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[242.019,52.945,5.000],[0.00000000,0.75313333,-0.65786791,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[242.019,52.945,0.000],[0.00000000,0.75313333,-0.65786791,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[236.172,48.042,-4.770],[0.00000000,0.75313333,-0.65786791,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_22, tBrush \WObj:=wCanvas;
+    MoveL [[235.889,47.805,-5.000],[0.00000000,0.75221334,-0.65891964,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_22, tBrush \WObj:=wCanvas;
+    MoveL [[231.837,44.407,-5.000],[0.00000000,0.73885328,-0.67386633,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[229.522,42.782,-5.000],[0.00000000,0.72199699,-0.69189620,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[227.208,41.157,-5.000],[0.00000000,0.70509694,-0.70911093,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[224.893,39.533,-5.000],[0.00000000,0.69248562,-0.72143168,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[222.578,37.908,-5.000],[0.00000000,0.67997459,-0.73323568,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[220.099,36.304,-5.000],[0.00000000,0.66773190,-0.74440185,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[217.620,34.699,-5.000],[0.00000000,0.65556502,-0.75513873,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[215.140,33.095,-5.000],[0.00000000,0.64346247,-0.76547766,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[212.661,31.491,-5.000],[0.00000000,0.63141457,-0.77544545,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[210.016,29.904,-5.000],[0.00000000,0.61977647,-0.78477839,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[207.371,28.316,-5.000],[0.00000000,0.60818632,-0.79379431,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[204.726,26.729,-5.000],[0.00000000,0.59663765,-0.80251076,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[202.081,25.142,-5.000],[0.00000000,0.58512488,-0.81094320,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[199.269,23.568,-5.000],[0.00000000,0.57397257,-0.81887453,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[196.456,21.994,-5.000],[0.00000000,0.56285323,-0.82655686,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[193.644,20.420,-5.000],[0.00000000,0.55176279,-0.83400110,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[190.831,18.846,-5.000],[0.00000000,0.54069760,-0.84121704,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[184.868,15.720,-5.000],[0.00000000,0.51922904,-0.85463513,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[178.904,12.594,-5.000],[0.00000000,0.49784465,-0.86726623,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[172.600,9.485,-5.000],[0.00000000,0.47706202,-0.87886963,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[166.295,6.376,-5.000],[0.00000000,0.45634122,-0.88980486,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[159.861,3.381,-5.000],[0.00000000,0.43898558,-0.89849411,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[153.194,0.277,-0.404],[0.00000000,0.42109039,-0.90701868,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[153.145,0.254,-0.370],[0.00000000,0.40762981,-0.91314727,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[153.096,0.231,-0.336],[0.00000000,0.39408008,-0.91907611,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[153.047,0.209,-0.303],[0.00000000,0.38044415,-0.92480390,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[152.999,0.186,-0.269],[0.00000000,0.36672502,-0.93032938,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[152.946,0.175,-0.235],[0.00000000,0.35292253,-0.93565255,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[152.893,0.164,-0.202],[0.00000000,0.33904283,-0.94077094,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[152.840,0.154,-0.168],[0.00000000,0.32508894,-0.94568345,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[152.788,0.143,-0.135],[0.00000000,0.31106392,-0.95038899,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[152.577,0.100,0.000],[0.00000000,0.31058360,-0.95054607,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[152.577,0.100,5.000],[0.00000000,0.31058360,-0.95054607,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[152.577,0.100,6.000],[0.00000000,0.31058360,-0.95054607,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[152.577,0.100,15.000],[0.00000000,0.31058360,-0.95054607,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_110()
-    MoveL [[240.191,63.581,6.000],[0.00000000,0.98801029,-0.15438801,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[240.191,63.581,5.000],[0.00000000,0.98801029,-0.15438801,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[240.191,63.581,0.000],[0.00000000,0.98801029,-0.15438801,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[234.061,58.441,-5.000],[0.00000000,0.98727407,-0.15902803,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[225.846,51.552,-5.000],[0.00000000,0.98625327,-0.16524067,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[221.518,48.236,-5.000],[0.00000000,0.98891168,-0.14850483,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[217.190,44.920,-5.000],[0.00000000,0.99102548,-0.13367306,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[212.507,41.616,-5.000],[0.00000000,0.99286158,-0.11927232,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[207.825,38.312,-5.000],[0.00000000,0.99435735,-0.10608230,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[197.748,31.723,-5.000],[0.00000000,0.99673876,-0.08069598,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[186.958,25.149,-5.000],[0.00000000,0.99839767,-0.05658707,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[175.452,18.586,-5.000],[0.00000000,0.99944786,-0.03322599,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[163.228,12.032,-5.000],[0.00000000,0.99994707,-0.01028895,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[150.284,5.483,-5.000],[0.00000000,0.99994328,0.01065079,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[146.074,3.504,-5.000],[0.00000000,0.99983282,0.01828469,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[138.834,0.100,0.000],[0.00000000,0.99951323,0.03119789,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[138.834,0.100,5.000],[0.00000000,0.99951323,0.03119789,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[138.834,0.100,6.000],[0.00000000,0.99951323,0.03119789,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[138.834,0.100,15.000],[0.00000000,0.99951323,0.03119789,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[240.191,63.581,6.000],[0.00000000,0.15438801,0.98801029,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[240.191,63.581,5.000],[0.00000000,0.15438801,0.98801029,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[240.191,63.581,0.000],[0.00000000,0.15438801,0.98801029,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[234.061,58.441,-5.000],[0.00000000,0.15902803,0.98727407,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[225.846,51.552,-5.000],[0.00000000,0.16524067,0.98625327,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[221.518,48.236,-5.000],[0.00000000,0.14850483,0.98891168,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[217.190,44.920,-5.000],[0.00000000,0.13367306,0.99102548,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[212.507,41.616,-5.000],[0.00000000,0.11927232,0.99286158,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[207.825,38.312,-5.000],[0.00000000,0.10608230,0.99435735,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[197.748,31.723,-5.000],[0.00000000,0.08069598,0.99673876,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[186.958,25.149,-5.000],[0.00000000,0.05658707,0.99839767,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[175.452,18.586,-5.000],[0.00000000,0.03322599,0.99944786,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[163.228,12.032,-5.000],[0.00000000,0.01028895,0.99994707,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[150.284,5.483,-5.000],[0.00000000,0.01065079,-0.99994328,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[146.074,3.504,-5.000],[0.00000000,0.01828469,-0.99983282,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[138.834,0.100,0.000],[0.00000000,0.03119789,-0.99951323,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[138.834,0.100,5.000],[0.00000000,0.03119789,-0.99951323,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[138.834,0.100,6.000],[0.00000000,0.03119789,-0.99951323,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[138.834,0.100,15.000],[0.00000000,0.03119789,-0.99951323,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_111()
-    MoveL [[234.199,70.726,6.000],[0.00000000,0.98801029,-0.15438801,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[234.199,70.726,5.000],[0.00000000,0.98801029,-0.15438801,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[234.199,70.726,0.000],[0.00000000,0.98801029,-0.15438801,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[228.069,65.586,-5.000],[0.00000000,0.98802666,-0.15428326,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[219.854,58.698,-5.000],[0.00000000,0.98804857,-0.15414289,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[215.828,55.315,-5.000],[0.00000000,0.99123679,-0.13209704,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[211.802,51.932,-5.000],[0.00000000,0.99371524,-0.11193762,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[207.395,48.532,-5.000],[0.00000000,0.99518067,-0.09805833,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[202.988,45.132,-5.000],[0.00000000,0.99634689,-0.08539827,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[193.415,38.304,-5.000],[0.00000000,0.99813755,-0.06100356,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[183.085,31.451,-5.000],[0.00000000,0.99928441,-0.03782423,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[171.999,24.578,-5.000],[0.00000000,0.99988245,-0.01533226,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[160.160,17.687,-5.000],[0.00000000,0.99997693,0.00679284,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[147.570,10.781,-5.000],[0.00000000,0.99958647,0.02875576,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[134.230,3.861,-5.000],[0.00000000,0.99890328,0.04682143,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
-    MoveL [[133.511,3.520,-5.000],[0.00000000,0.99894185,0.04599110,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
-    MoveL [[126.279,0.100,0.000],[0.00000000,0.99929140,0.03763912,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[126.279,0.100,5.000],[0.00000000,0.99929140,0.03763912,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[126.279,0.100,6.000],[0.00000000,0.99929140,0.03763912,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[126.279,0.100,15.000],[0.00000000,0.99929140,0.03763912,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[234.199,70.726,6.000],[0.00000000,0.15438801,0.98801029,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[234.199,70.726,5.000],[0.00000000,0.15438801,0.98801029,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[234.199,70.726,0.000],[0.00000000,0.15438801,0.98801029,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[228.069,65.586,-5.000],[0.00000000,0.15428326,0.98802666,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[219.854,58.698,-5.000],[0.00000000,0.15414289,0.98804857,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[215.828,55.315,-5.000],[0.00000000,0.13209704,0.99123679,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[211.802,51.932,-5.000],[0.00000000,0.11193762,0.99371524,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[207.395,48.532,-5.000],[0.00000000,0.09805833,0.99518067,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[202.988,45.132,-5.000],[0.00000000,0.08539827,0.99634689,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[193.415,38.304,-5.000],[0.00000000,0.06100356,0.99813755,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[183.085,31.451,-5.000],[0.00000000,0.03782423,0.99928441,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[171.999,24.578,-5.000],[0.00000000,0.01533226,0.99988245,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[160.160,17.687,-5.000],[0.00000000,0.00679284,-0.99997693,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[147.570,10.781,-5.000],[0.00000000,0.02875576,-0.99958647,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[134.230,3.861,-5.000],[0.00000000,0.04682143,-0.99890328,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
+    MoveL [[133.511,3.520,-5.000],[0.00000000,0.04599110,-0.99894185,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_4, tBrush \WObj:=wCanvas;
+    MoveL [[126.279,0.100,0.000],[0.00000000,0.03763912,-0.99929140,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[126.279,0.100,5.000],[0.00000000,0.03763912,-0.99929140,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[126.279,0.100,6.000],[0.00000000,0.03763912,-0.99929140,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[126.279,0.100,15.000],[0.00000000,0.03763912,-0.99929140,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_112()
-    MoveL [[224.045,74.381,6.000],[0.00000000,0.98801029,-0.15438801,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[224.045,74.381,5.000],[0.00000000,0.98801029,-0.15438801,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[224.045,74.381,0.000],[0.00000000,0.98801029,-0.15438801,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[217.915,69.240,-5.000],[0.00000000,0.98912859,-0.14705318,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[213.863,65.843,-5.000],[0.00000000,0.98983787,-0.14220050,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[212.001,64.118,-5.000],[0.00000000,0.99176229,-0.12809204,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[210.138,62.393,-5.000],[0.00000000,0.99342182,-0.11451237,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[206.414,58.944,-5.000],[0.00000000,0.99605914,-0.08869150,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[198.152,51.953,-5.000],[0.00000000,0.99797714,-0.06357378,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[189.082,44.885,-5.000],[0.00000000,0.99918160,-0.04044905,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[179.211,37.754,-5.000],[0.00000000,0.99983053,-0.01840964,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[168.546,30.571,-5.000],[0.00000000,0.99999534,0.00305346,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[157.093,23.343,-5.000],[0.00000000,0.99970606,0.02424461,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[144.856,16.078,-5.000],[0.00000000,0.99897093,0.04535505,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[135.241,10.688,-5.000],[0.00000000,0.99797261,0.06364493,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[132.019,8.882,-5.000],[0.00000000,0.99832851,0.05779434,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[131.841,8.782,-4.872],[0.00000000,0.99834731,0.05746876,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
-    MoveL [[128.335,7.079,-2.436],[0.00000000,0.99908585,0.04274887,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[124.828,5.377,0.000],[0.00000000,0.99908585,0.04274887,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[124.828,5.377,5.000],[0.00000000,0.99908585,0.04274887,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[124.828,5.377,6.000],[0.00000000,0.99908585,0.04274887,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[124.828,5.377,15.000],[0.00000000,0.99908585,0.04274887,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[224.045,74.381,6.000],[0.00000000,0.15438801,0.98801029,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[224.045,74.381,5.000],[0.00000000,0.15438801,0.98801029,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[224.045,74.381,0.000],[0.00000000,0.15438801,0.98801029,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[217.915,69.240,-5.000],[0.00000000,0.14705318,0.98912859,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[213.863,65.843,-5.000],[0.00000000,0.14220050,0.98983787,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[212.001,64.118,-5.000],[0.00000000,0.12809204,0.99176229,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[210.138,62.393,-5.000],[0.00000000,0.11451237,0.99342182,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[206.414,58.944,-5.000],[0.00000000,0.08869150,0.99605914,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[198.152,51.953,-5.000],[0.00000000,0.06357378,0.99797714,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[189.082,44.885,-5.000],[0.00000000,0.04044905,0.99918160,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[179.211,37.754,-5.000],[0.00000000,0.01840964,0.99983053,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[168.546,30.571,-5.000],[0.00000000,0.00305346,-0.99999534,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[157.093,23.343,-5.000],[0.00000000,0.02424461,-0.99970606,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[144.856,16.078,-5.000],[0.00000000,0.04535505,-0.99897093,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[135.241,10.688,-5.000],[0.00000000,0.06364493,-0.99797261,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[132.019,8.882,-5.000],[0.00000000,0.05779434,-0.99832851,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
+    MoveL [[131.841,8.782,-4.872],[0.00000000,0.05746876,-0.99834731,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_12, tBrush \WObj:=wCanvas;
+    MoveL [[128.335,7.079,-2.436],[0.00000000,0.04274887,-0.99908585,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[124.828,5.377,0.000],[0.00000000,0.04274887,-0.99908585,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[124.828,5.377,5.000],[0.00000000,0.04274887,-0.99908585,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[124.828,5.377,6.000],[0.00000000,0.04274887,-0.99908585,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[124.828,5.377,15.000],[0.00000000,0.04274887,-0.99908585,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_113()
-    MoveL [[128.468,0.100,6.000],[0.00000000,0.99926826,-0.03824854,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[128.468,0.100,5.000],[0.00000000,0.99926826,-0.03824854,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[128.468,0.100,0.000],[0.00000000,0.99926826,-0.03824854,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[133.242,6.519,-5.000],[0.00000000,0.99947987,-0.03224896,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[134.553,8.282,-5.000],[0.00000000,0.99953168,-0.03060106,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[135.808,10.082,-5.000],[0.00000000,0.99993621,-0.01129512,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[137.063,12.073,-5.000],[0.00000000,0.99993758,0.01117328,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[138.310,14.256,-5.000],[0.00000000,0.99948806,0.03199395,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[139.544,16.633,-5.000],[0.00000000,0.99868489,0.05126874,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[140.760,19.204,-5.000],[0.00000000,0.99760935,0.06910564,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[141.953,21.968,-5.000],[0.00000000,0.99632841,0.08561367,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[143.119,24.925,-5.000],[0.00000000,0.99489664,0.10089932,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[144.254,28.073,-5.000],[0.00000000,0.99297722,0.11830570,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[146.420,34.938,-5.000],[0.00000000,0.99013416,0.14012261,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[148.430,42.552,-5.000],[0.00000000,0.98677735,0.16208167,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[150.268,50.905,-5.000],[0.00000000,0.98345024,0.18117844,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[151.926,59.985,-5.000],[0.00000000,0.98098298,0.19409376,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[152.790,65.202,-5.000],[0.00000000,0.98066491,0.19569447,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[154.097,73.094,0.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[154.097,73.094,5.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[154.097,73.094,6.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[154.097,73.094,15.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[128.468,0.100,6.000],[0.00000000,0.03824854,0.99926826,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[128.468,0.100,5.000],[0.00000000,0.03824854,0.99926826,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[128.468,0.100,0.000],[0.00000000,0.03824854,0.99926826,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[133.242,6.519,-5.000],[0.00000000,0.03224896,0.99947987,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[134.553,8.282,-5.000],[0.00000000,0.03060106,0.99953168,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[135.808,10.082,-5.000],[0.00000000,0.01129512,0.99993621,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[137.063,12.073,-5.000],[0.00000000,0.01117328,-0.99993758,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[138.310,14.256,-5.000],[0.00000000,0.03199395,-0.99948806,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[139.544,16.633,-5.000],[0.00000000,0.05126874,-0.99868489,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[140.760,19.204,-5.000],[0.00000000,0.06910564,-0.99760935,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[141.953,21.968,-5.000],[0.00000000,0.08561367,-0.99632841,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[143.119,24.925,-5.000],[0.00000000,0.10089932,-0.99489664,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[144.254,28.073,-5.000],[0.00000000,0.11830570,-0.99297722,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[146.420,34.938,-5.000],[0.00000000,0.14012261,-0.99013416,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[148.430,42.552,-5.000],[0.00000000,0.16208167,-0.98677735,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[150.268,50.905,-5.000],[0.00000000,0.18117844,-0.98345024,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[151.926,59.985,-5.000],[0.00000000,0.19409376,-0.98098298,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[152.790,65.202,-5.000],[0.00000000,0.19569447,-0.98066491,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[154.097,73.094,0.000],[0.00000000,0.19811519,-0.98017875,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[154.097,73.094,5.000],[0.00000000,0.19811519,-0.98017875,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[154.097,73.094,6.000],[0.00000000,0.19811519,-0.98017875,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[154.097,73.094,15.000],[0.00000000,0.19811519,-0.98017875,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_114()
-    MoveL [[140.039,0.100,6.000],[0.00000000,0.99902318,-0.04418931,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[140.039,0.100,5.000],[0.00000000,0.99902318,-0.04418931,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[140.039,0.100,0.000],[0.00000000,0.99902318,-0.04418931,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[142.068,2.761,-2.091],[0.00000000,0.99943545,-0.03359747,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[143.581,4.931,-3.745],[0.00000000,0.99993569,-0.01134048,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[144.652,6.630,-5.000],[0.00000000,0.99998777,0.00494621,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[145.059,7.276,-5.000],[0.00000000,0.99993799,0.01113656,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[146.499,9.796,-5.000],[0.00000000,0.99948901,0.03196442,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[147.899,12.492,-5.000],[0.00000000,0.99868611,0.05124508,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[149.258,15.364,-5.000],[0.00000000,0.99761066,0.06908672,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[150.573,18.412,-5.000],[0.00000000,0.99632971,0.08559853,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[151.845,21.635,-5.000],[0.00000000,0.99489787,0.10088720,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[153.070,25.033,-5.000],[0.00000000,0.99297972,0.11828468,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[155.379,32.352,-5.000],[0.00000000,0.99013782,0.14009677,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[157.494,40.365,-5.000],[0.00000000,0.98678015,0.16206462,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[159.411,49.070,-5.000],[0.00000000,0.98345235,0.18116700,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[161.125,58.462,-5.000],[0.00000000,0.98098390,0.19408914,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[162.877,69.039,-5.000],[0.00000000,0.98052483,0.19639515,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[164.184,76.931,0.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[164.184,76.931,5.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[164.184,76.931,6.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[164.184,76.931,15.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[140.039,0.100,6.000],[0.00000000,0.04418931,0.99902318,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[140.039,0.100,5.000],[0.00000000,0.04418931,0.99902318,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[140.039,0.100,0.000],[0.00000000,0.04418931,0.99902318,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[142.068,2.761,-2.091],[0.00000000,0.03359747,0.99943545,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[143.581,4.931,-3.745],[0.00000000,0.01134048,0.99993569,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[144.652,6.630,-5.000],[0.00000000,0.00494621,-0.99998777,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[145.059,7.276,-5.000],[0.00000000,0.01113656,-0.99993799,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[146.499,9.796,-5.000],[0.00000000,0.03196442,-0.99948901,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[147.899,12.492,-5.000],[0.00000000,0.05124508,-0.99868611,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[149.258,15.364,-5.000],[0.00000000,0.06908672,-0.99761066,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[150.573,18.412,-5.000],[0.00000000,0.08559853,-0.99632971,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[151.845,21.635,-5.000],[0.00000000,0.10088720,-0.99489787,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[153.070,25.033,-5.000],[0.00000000,0.11828468,-0.99297972,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[155.379,32.352,-5.000],[0.00000000,0.14009677,-0.99013782,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[157.494,40.365,-5.000],[0.00000000,0.16206462,-0.98678015,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[159.411,49.070,-5.000],[0.00000000,0.18116700,-0.98345235,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[161.125,58.462,-5.000],[0.00000000,0.19408914,-0.98098390,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[162.877,69.039,-5.000],[0.00000000,0.19639515,-0.98052483,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[164.184,76.931,0.000],[0.00000000,0.19811519,-0.98017875,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[164.184,76.931,5.000],[0.00000000,0.19811519,-0.98017875,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[164.184,76.931,6.000],[0.00000000,0.19811519,-0.98017875,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[164.184,76.931,15.000],[0.00000000,0.19811519,-0.98017875,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_115()
-    MoveL [[151.493,0.100,6.000],[0.00000000,0.99995882,-0.00907477,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[151.493,0.100,5.000],[0.00000000,0.99995882,-0.00907477,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[151.493,0.100,0.000],[0.00000000,0.99995882,-0.00907477,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[152.274,1.290,-0.889],[0.00000000,0.99995882,-0.00907477,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
-    MoveL [[153.056,2.479,-1.779],[0.00000000,0.99997936,0.00642556,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
-    MoveL [[153.762,3.715,-2.668],[0.00000000,0.99975963,0.02192434,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
-    MoveL [[154.688,5.336,-3.836],[0.00000000,0.99948974,0.03194154,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[155.547,6.990,-5.000],[0.00000000,0.99909580,0.04251573,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_77, tBrush \WObj:=wCanvas;
-    MoveL [[156.254,8.352,-5.000],[0.00000000,0.99868708,0.05122620,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_77, tBrush \WObj:=wCanvas;
-    MoveL [[157.756,11.525,-5.000],[0.00000000,0.99761173,0.06907122,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[159.194,14.856,-5.000],[0.00000000,0.99633080,0.08558585,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[160.570,18.345,-5.000],[0.00000000,0.99489892,0.10087684,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[161.885,21.993,-5.000],[0.00000000,0.99298192,0.11826623,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[164.338,29.766,-5.000],[0.00000000,0.99014108,0.14007373,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[166.559,38.179,-5.000],[0.00000000,0.98678270,0.16204907,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[168.554,47.235,-5.000],[0.00000000,0.98345430,0.18115638,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[170.325,56.938,-5.000],[0.00000000,0.98098475,0.19408482,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[172.076,67.515,-5.000],[0.00000000,0.98052520,0.19639330,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[173.383,75.408,0.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[173.383,75.408,5.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[173.383,75.408,6.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[173.383,75.408,15.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[151.493,0.100,6.000],[0.00000000,0.00907477,0.99995882,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[151.493,0.100,5.000],[0.00000000,0.00907477,0.99995882,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[151.493,0.100,0.000],[0.00000000,0.00907477,0.99995882,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[152.274,1.290,-0.889],[0.00000000,0.00907477,0.99995882,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
+    MoveL [[153.056,2.479,-1.779],[0.00000000,0.00642556,-0.99997936,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
+    MoveL [[153.762,3.715,-2.668],[0.00000000,0.02192434,-0.99975963,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
+    MoveL [[154.688,5.336,-3.836],[0.00000000,0.03194154,-0.99948974,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[155.547,6.990,-5.000],[0.00000000,0.04251573,-0.99909580,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_77, tBrush \WObj:=wCanvas;
+    MoveL [[156.254,8.352,-5.000],[0.00000000,0.05122620,-0.99868708,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_77, tBrush \WObj:=wCanvas;
+    MoveL [[157.756,11.525,-5.000],[0.00000000,0.06907122,-0.99761173,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[159.194,14.856,-5.000],[0.00000000,0.08558585,-0.99633080,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[160.570,18.345,-5.000],[0.00000000,0.10087684,-0.99489892,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[161.885,21.993,-5.000],[0.00000000,0.11826623,-0.99298192,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[164.338,29.766,-5.000],[0.00000000,0.14007373,-0.99014108,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[166.559,38.179,-5.000],[0.00000000,0.16204907,-0.98678270,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[168.554,47.235,-5.000],[0.00000000,0.18115638,-0.98345430,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[170.325,56.938,-5.000],[0.00000000,0.19408482,-0.98098475,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[172.076,67.515,-5.000],[0.00000000,0.19639330,-0.98052520,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[173.383,75.408,0.000],[0.00000000,0.19811519,-0.98017875,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[173.383,75.408,5.000],[0.00000000,0.19811519,-0.98017875,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[173.383,75.408,6.000],[0.00000000,0.19811519,-0.98017875,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[173.383,75.408,15.000],[0.00000000,0.19811519,-0.98017875,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_116()
-    MoveL [[162.377,0.100,6.000],[0.00000000,0.99998777,-0.00494527,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[162.377,0.100,5.000],[0.00000000,0.99998777,-0.00494527,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[162.377,0.100,0.000],[0.00000000,0.99998777,-0.00494527,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[162.627,0.488,-0.289],[0.00000000,0.99998777,-0.00494527,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_27, tBrush \WObj:=wCanvas;
-    MoveL [[162.878,0.877,-0.578],[0.00000000,0.99982883,0.01850184,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_27, tBrush \WObj:=wCanvas;
-    MoveL [[163.091,1.287,-0.867],[0.00000000,0.99912018,0.04193877,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_27, tBrush \WObj:=wCanvas;
-    MoveL [[164.610,4.211,-2.926],[0.00000000,0.99868787,0.05121078,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[166.029,7.211,-5.000],[0.00000000,0.99777833,0.06662138,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_26, tBrush \WObj:=wCanvas;
-    MoveL [[166.253,7.685,-5.000],[0.00000000,0.99761263,0.06905829,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_26, tBrush \WObj:=wCanvas;
-    MoveL [[167.814,11.299,-5.000],[0.00000000,0.99633173,0.08557508,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[169.295,15.055,-5.000],[0.00000000,0.99489983,0.10086788,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[170.700,18.952,-5.000],[0.00000000,0.99298387,0.11824990,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[173.297,27.179,-5.000],[0.00000000,0.99014400,0.14005305,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[175.624,35.992,-5.000],[0.00000000,0.98678504,0.16203483,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[177.696,45.400,-5.000],[0.00000000,0.98345612,0.18114651,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[179.524,55.415,-5.000],[0.00000000,0.98098555,0.19408076,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[180.388,60.632,-5.000],[0.00000000,0.98066647,0.19568665,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[181.695,68.524,0.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[181.695,68.524,5.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[181.695,68.524,6.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[181.695,68.524,15.000],[0.00000000,0.98017875,0.19811519,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[162.377,0.100,6.000],[0.00000000,0.00494527,0.99998777,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[162.377,0.100,5.000],[0.00000000,0.00494527,0.99998777,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[162.377,0.100,0.000],[0.00000000,0.00494527,0.99998777,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[162.627,0.488,-0.289],[0.00000000,0.00494527,0.99998777,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_27, tBrush \WObj:=wCanvas;
+    MoveL [[162.878,0.877,-0.578],[0.00000000,0.01850184,-0.99982883,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_27, tBrush \WObj:=wCanvas;
+    MoveL [[163.091,1.287,-0.867],[0.00000000,0.04193877,-0.99912018,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_27, tBrush \WObj:=wCanvas;
+    MoveL [[164.610,4.211,-2.926],[0.00000000,0.05121078,-0.99868787,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[166.029,7.211,-5.000],[0.00000000,0.06662138,-0.99777833,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_26, tBrush \WObj:=wCanvas;
+    MoveL [[166.253,7.685,-5.000],[0.00000000,0.06905829,-0.99761263,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_26, tBrush \WObj:=wCanvas;
+    MoveL [[167.814,11.299,-5.000],[0.00000000,0.08557508,-0.99633173,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[169.295,15.055,-5.000],[0.00000000,0.10086788,-0.99489983,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[170.700,18.952,-5.000],[0.00000000,0.11824990,-0.99298387,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[173.297,27.179,-5.000],[0.00000000,0.14005305,-0.99014400,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[175.624,35.992,-5.000],[0.00000000,0.16203483,-0.98678504,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[177.696,45.400,-5.000],[0.00000000,0.18114651,-0.98345612,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[179.524,55.415,-5.000],[0.00000000,0.19408076,-0.98098555,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[180.388,60.632,-5.000],[0.00000000,0.19568665,-0.98066647,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[181.695,68.524,0.000],[0.00000000,0.19811519,-0.98017875,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[181.695,68.524,5.000],[0.00000000,0.19811519,-0.98017875,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[181.695,68.524,6.000],[0.00000000,0.19811519,-0.98017875,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[181.695,68.524,15.000],[0.00000000,0.19811519,-0.98017875,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_117()
-    MoveL [[100.265,89.583,6.000],[0.00000000,0.94386371,0.33033513,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[100.265,89.583,5.000],[0.00000000,0.94386371,0.33033513,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[100.265,89.583,0.000],[0.00000000,0.94386371,0.33033513,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[99.384,97.535,-5.000],[0.00000000,0.94361228,0.33105265,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[98.802,102.790,-5.000],[0.00000000,0.94344580,0.33152681,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[97.340,115.404,-5.000],[0.00000000,0.94211634,0.33528615,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[95.818,127.393,-5.000],[0.00000000,0.94017225,0.34069949,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[94.235,138.760,-5.000],[0.00000000,0.93796932,0.34671827,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[92.589,149.509,-5.000],[0.00000000,0.93545439,0.35344744,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[90.879,159.644,-5.000],[0.00000000,0.93255925,0.36101695,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[89.103,169.168,-5.000],[0.00000000,0.92919520,0.36958933,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[87.258,178.089,-5.000],[0.00000000,0.92524504,0.37937002,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[85.339,186.413,-5.000],[0.00000000,0.92187658,0.38748365,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[84.087,191.550,-5.000],[0.00000000,0.92139120,0.38863641,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[82.192,199.323,0.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[82.192,199.323,5.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[82.192,199.323,6.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[82.192,199.323,15.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[100.265,89.583,6.000],[0.00000000,0.33033513,-0.94386371,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[100.265,89.583,5.000],[0.00000000,0.33033513,-0.94386371,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[100.265,89.583,0.000],[0.00000000,0.33033513,-0.94386371,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[99.384,97.535,-5.000],[0.00000000,0.33105265,-0.94361228,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[98.802,102.790,-5.000],[0.00000000,0.33152681,-0.94344580,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[97.340,115.404,-5.000],[0.00000000,0.33528615,-0.94211634,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[95.818,127.393,-5.000],[0.00000000,0.34069949,-0.94017225,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[94.235,138.760,-5.000],[0.00000000,0.34671827,-0.93796932,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[92.589,149.509,-5.000],[0.00000000,0.35344744,-0.93545439,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[90.879,159.644,-5.000],[0.00000000,0.36101695,-0.93255925,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[89.103,169.168,-5.000],[0.00000000,0.36958933,-0.92919520,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[87.258,178.089,-5.000],[0.00000000,0.37937002,-0.92524504,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[85.339,186.413,-5.000],[0.00000000,0.38748365,-0.92187658,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[84.087,191.550,-5.000],[0.00000000,0.38863641,-0.92139120,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[82.192,199.323,0.000],[0.00000000,0.39037926,-0.92065413,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[82.192,199.323,5.000],[0.00000000,0.39037926,-0.92065413,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[82.192,199.323,6.000],[0.00000000,0.39037926,-0.92065413,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[82.192,199.323,15.000],[0.00000000,0.39037926,-0.92065413,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_118()
-    MoveL [[91.596,83.156,6.000],[0.00000000,0.94386371,0.33033513,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[91.596,83.156,5.000],[0.00000000,0.94386371,0.33033513,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[91.596,83.156,0.000],[0.00000000,0.94386371,0.33033513,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[90.715,91.108,-5.000],[0.00000000,0.94368534,0.33084434,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[89.534,101.763,-5.000],[0.00000000,0.94344588,0.33152658,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[88.083,114.281,-5.000],[0.00000000,0.94211653,0.33528560,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[86.575,126.164,-5.000],[0.00000000,0.94017252,0.34069875,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[85.008,137.413,-5.000],[0.00000000,0.93796970,0.34671724,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[83.382,148.030,-5.000],[0.00000000,0.93545493,0.35344599,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[81.697,158.016,-5.000],[0.00000000,0.93256006,0.36101488,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[79.953,167.372,-5.000],[0.00000000,0.92919641,0.36958630,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[78.147,176.101,-5.000],[0.00000000,0.92524690,0.37936549,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[76.280,184.204,-5.000],[0.00000000,0.92187772,0.38748093,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[73.741,194.620,-5.000],[0.00000000,0.92117812,0.38914119,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[71.846,202.393,0.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[71.846,202.393,5.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[71.846,202.393,6.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[71.846,202.393,15.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[91.596,83.156,6.000],[0.00000000,0.33033513,-0.94386371,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[91.596,83.156,5.000],[0.00000000,0.33033513,-0.94386371,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[91.596,83.156,0.000],[0.00000000,0.33033513,-0.94386371,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[90.715,91.108,-5.000],[0.00000000,0.33084434,-0.94368534,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[89.534,101.763,-5.000],[0.00000000,0.33152658,-0.94344588,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[88.083,114.281,-5.000],[0.00000000,0.33528560,-0.94211653,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[86.575,126.164,-5.000],[0.00000000,0.34069875,-0.94017252,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[85.008,137.413,-5.000],[0.00000000,0.34671724,-0.93796970,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[83.382,148.030,-5.000],[0.00000000,0.35344599,-0.93545493,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[81.697,158.016,-5.000],[0.00000000,0.36101488,-0.93256006,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[79.953,167.372,-5.000],[0.00000000,0.36958630,-0.92919641,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[78.147,176.101,-5.000],[0.00000000,0.37936549,-0.92524690,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[76.280,184.204,-5.000],[0.00000000,0.38748093,-0.92187772,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[73.741,194.620,-5.000],[0.00000000,0.38914119,-0.92117812,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[71.846,202.393,0.000],[0.00000000,0.39037926,-0.92065413,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[71.846,202.393,5.000],[0.00000000,0.39037926,-0.92065413,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[71.846,202.393,6.000],[0.00000000,0.39037926,-0.92065413,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[71.846,202.393,15.000],[0.00000000,0.39037926,-0.92065413,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_119()
-    MoveL [[82.327,82.129,6.000],[0.00000000,0.94386371,0.33033513,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[82.327,82.129,5.000],[0.00000000,0.94386371,0.33033513,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[82.327,82.129,0.000],[0.00000000,0.94386371,0.33033513,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[81.446,90.081,-5.000],[0.00000000,0.94368538,0.33084424,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[80.266,100.737,-5.000],[0.00000000,0.94344596,0.33152634,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[78.826,113.158,-5.000],[0.00000000,0.94211673,0.33528505,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[77.331,124.935,-5.000],[0.00000000,0.94017279,0.34069799,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[75.781,136.066,-5.000],[0.00000000,0.93797009,0.34671618,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[74.175,146.551,-5.000],[0.00000000,0.93545550,0.35344450,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[72.516,156.388,-5.000],[0.00000000,0.93256089,0.36101273,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[70.803,165.576,-5.000],[0.00000000,0.92919767,0.36958314,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[69.037,174.113,-5.000],[0.00000000,0.92524885,0.37936072,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[67.220,181.996,-5.000],[0.00000000,0.92187893,0.38747805,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[64.681,192.412,-5.000],[0.00000000,0.92117864,0.38913996,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[62.786,200.184,0.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[62.786,200.184,5.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[62.786,200.184,6.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[62.786,200.184,15.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[82.327,82.129,6.000],[0.00000000,0.33033513,-0.94386371,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[82.327,82.129,5.000],[0.00000000,0.33033513,-0.94386371,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[82.327,82.129,0.000],[0.00000000,0.33033513,-0.94386371,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[81.446,90.081,-5.000],[0.00000000,0.33084424,-0.94368538,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[80.266,100.737,-5.000],[0.00000000,0.33152634,-0.94344596,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[78.826,113.158,-5.000],[0.00000000,0.33528505,-0.94211673,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[77.331,124.935,-5.000],[0.00000000,0.34069799,-0.94017279,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[75.781,136.066,-5.000],[0.00000000,0.34671618,-0.93797009,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[74.175,146.551,-5.000],[0.00000000,0.35344450,-0.93545550,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[72.516,156.388,-5.000],[0.00000000,0.36101273,-0.93256089,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[70.803,165.576,-5.000],[0.00000000,0.36958314,-0.92919767,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[69.037,174.113,-5.000],[0.00000000,0.37936072,-0.92524885,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[67.220,181.996,-5.000],[0.00000000,0.38747805,-0.92187893,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[64.681,192.412,-5.000],[0.00000000,0.38913996,-0.92117864,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[62.786,200.184,0.000],[0.00000000,0.39037926,-0.92065413,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[62.786,200.184,5.000],[0.00000000,0.39037926,-0.92065413,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[62.786,200.184,6.000],[0.00000000,0.39037926,-0.92065413,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[62.786,200.184,15.000],[0.00000000,0.39037926,-0.92065413,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_120()
-    MoveL [[72.461,86.503,6.000],[0.00000000,0.94386371,0.33033513,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[72.461,86.503,5.000],[0.00000000,0.94386371,0.33033513,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[72.461,86.503,0.000],[0.00000000,0.94386371,0.33033513,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[71.580,94.454,-5.000],[0.00000000,0.94361243,0.33105222,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[70.998,99.710,-5.000],[0.00000000,0.94344605,0.33152611,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[69.569,112.035,-5.000],[0.00000000,0.94211693,0.33528448,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[68.087,123.706,-5.000],[0.00000000,0.94017307,0.34069722,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[66.554,134.719,-5.000],[0.00000000,0.93797049,0.34671511,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[64.968,145.072,-5.000],[0.00000000,0.93545607,0.35344297,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[63.334,154.761,-5.000],[0.00000000,0.93256175,0.36101051,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[61.652,163.780,-5.000],[0.00000000,0.92919898,0.36957984,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[59.927,172.125,-5.000],[0.00000000,0.92525091,0.37935570,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[58.161,179.787,-5.000],[0.00000000,0.92188021,0.38747502,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[56.908,184.925,-5.000],[0.00000000,0.92139339,0.38863122,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[55.014,192.697,0.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[55.014,192.697,5.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[55.014,192.697,6.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[55.014,192.697,15.000],[0.00000000,0.92065413,0.39037926,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[72.461,86.503,6.000],[0.00000000,0.33033513,-0.94386371,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[72.461,86.503,5.000],[0.00000000,0.33033513,-0.94386371,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[72.461,86.503,0.000],[0.00000000,0.33033513,-0.94386371,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[71.580,94.454,-5.000],[0.00000000,0.33105222,-0.94361243,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[70.998,99.710,-5.000],[0.00000000,0.33152611,-0.94344605,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[69.569,112.035,-5.000],[0.00000000,0.33528448,-0.94211693,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[68.087,123.706,-5.000],[0.00000000,0.34069722,-0.94017307,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[66.554,134.719,-5.000],[0.00000000,0.34671511,-0.93797049,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[64.968,145.072,-5.000],[0.00000000,0.35344297,-0.93545607,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[63.334,154.761,-5.000],[0.00000000,0.36101051,-0.93256175,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[61.652,163.780,-5.000],[0.00000000,0.36957984,-0.92919898,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[59.927,172.125,-5.000],[0.00000000,0.37935570,-0.92525091,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[58.161,179.787,-5.000],[0.00000000,0.38747502,-0.92188021,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[56.908,184.925,-5.000],[0.00000000,0.38863122,-0.92139339,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[55.014,192.697,0.000],[0.00000000,0.39037926,-0.92065413,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[55.014,192.697,5.000],[0.00000000,0.39037926,-0.92065413,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[55.014,192.697,6.000],[0.00000000,0.39037926,-0.92065413,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[55.014,192.697,15.000],[0.00000000,0.39037926,-0.92065413,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_121()
-    MoveL [[26.629,167.722,6.000],[0.00000000,0.98495285,0.17282328,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[26.629,167.722,5.000],[0.00000000,0.98495285,0.17282328,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[26.629,167.722,0.000],[0.00000000,0.98495285,0.17282328,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[24.918,159.908,-5.000],[0.00000000,0.98522002,0.17129363,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[23.787,154.742,-5.000],[0.00000000,0.98539532,0.17028233,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[21.010,142.662,-5.000],[0.00000000,0.98662946,0.16297949,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[17.858,130.067,-5.000],[0.00000000,0.98809612,0.15383774,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[14.331,116.962,-5.000],[0.00000000,0.98936971,0.14542208,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[10.427,103.347,-5.000],[0.00000000,0.99048034,0.13765424,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[6.146,89.227,-5.000],[0.00000000,0.99145278,0.13046605,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[2.495,77.758,-5.000],[0.00000000,0.99162185,0.12917472,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[1.489,74.601,-2.929],[0.00000000,0.99166810,0.12881920,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,70.125,0.000],[0.00000000,0.99143122,0.13062974,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,70.125,5.000],[0.00000000,0.99143122,0.13062974,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,70.125,6.000],[0.00000000,0.99143122,0.13062974,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,70.125,15.000],[0.00000000,0.99143122,0.13062974,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[26.629,167.722,6.000],[0.00000000,0.17282328,-0.98495285,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[26.629,167.722,5.000],[0.00000000,0.17282328,-0.98495285,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[26.629,167.722,0.000],[0.00000000,0.17282328,-0.98495285,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[24.918,159.908,-5.000],[0.00000000,0.17129363,-0.98522002,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[23.787,154.742,-5.000],[0.00000000,0.17028233,-0.98539532,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[21.010,142.662,-5.000],[0.00000000,0.16297949,-0.98662946,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[17.858,130.067,-5.000],[0.00000000,0.15383774,-0.98809612,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[14.331,116.962,-5.000],[0.00000000,0.14542208,-0.98936971,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[10.427,103.347,-5.000],[0.00000000,0.13765424,-0.99048034,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[6.146,89.227,-5.000],[0.00000000,0.13046605,-0.99145278,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[2.495,77.758,-5.000],[0.00000000,0.12917472,-0.99162185,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[1.489,74.601,-2.929],[0.00000000,0.12881920,-0.99166810,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,70.125,0.000],[0.00000000,0.13062974,-0.99143122,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,70.125,5.000],[0.00000000,0.13062974,-0.99143122,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,70.125,6.000],[0.00000000,0.13062974,-0.99143122,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,70.125,15.000],[0.00000000,0.13062974,-0.99143122,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_122()
-    MoveL [[36.900,171.035,6.000],[0.00000000,0.98495285,0.17282328,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[36.900,171.035,5.000],[0.00000000,0.98495285,0.17282328,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[36.900,171.035,0.000],[0.00000000,0.98495285,0.17282328,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[35.189,163.220,-5.000],[0.00000000,0.98514267,0.17173796,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[32.896,152.747,-5.000],[0.00000000,0.98539517,0.17028317,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[30.077,140.483,-5.000],[0.00000000,0.98662921,0.16298099,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[26.883,127.722,-5.000],[0.00000000,0.98809594,0.15383890,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[23.315,114.463,-5.000],[0.00000000,0.98936957,0.14542300,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[19.371,100.708,-5.000],[0.00000000,0.99048024,0.13765496,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[15.051,86.458,-5.000],[0.00000000,0.99145270,0.13046663,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[10.356,71.713,-5.000],[0.00000000,0.99230738,0.12379849,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[5.285,56.474,-5.000],[0.00000000,0.99271346,0.12049890,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[2.628,48.499,-5.000],[0.00000000,0.99271894,0.12045379,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,40.909,0.000],[0.00000000,0.99272414,0.12041086,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,40.909,5.000],[0.00000000,0.99272414,0.12041086,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,40.909,6.000],[0.00000000,0.99272414,0.12041086,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,40.909,15.000],[0.00000000,0.99272414,0.12041086,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[36.900,171.035,6.000],[0.00000000,0.17282328,-0.98495285,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[36.900,171.035,5.000],[0.00000000,0.17282328,-0.98495285,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[36.900,171.035,0.000],[0.00000000,0.17282328,-0.98495285,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[35.189,163.220,-5.000],[0.00000000,0.17173796,-0.98514267,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[32.896,152.747,-5.000],[0.00000000,0.17028317,-0.98539517,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[30.077,140.483,-5.000],[0.00000000,0.16298099,-0.98662921,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[26.883,127.722,-5.000],[0.00000000,0.15383890,-0.98809594,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[23.315,114.463,-5.000],[0.00000000,0.14542300,-0.98936957,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[19.371,100.708,-5.000],[0.00000000,0.13765496,-0.99048024,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[15.051,86.458,-5.000],[0.00000000,0.13046663,-0.99145270,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[10.356,71.713,-5.000],[0.00000000,0.12379849,-0.99230738,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[5.285,56.474,-5.000],[0.00000000,0.12049890,-0.99271346,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[2.628,48.499,-5.000],[0.00000000,0.12045379,-0.99271894,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,40.909,0.000],[0.00000000,0.12041086,-0.99272414,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,40.909,5.000],[0.00000000,0.12041086,-0.99272414,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,40.909,6.000],[0.00000000,0.12041086,-0.99272414,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,40.909,15.000],[0.00000000,0.12041086,-0.99272414,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_123()
-    MoveL [[46.009,169.040,6.000],[0.00000000,0.98495285,0.17282328,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[46.009,169.040,5.000],[0.00000000,0.98495285,0.17282328,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[46.009,169.040,0.000],[0.00000000,0.98495285,0.17282328,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[44.298,161.225,-5.000],[0.00000000,0.98514261,0.17173831,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[42.004,150.753,-5.000],[0.00000000,0.98539503,0.17028399,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[39.144,138.305,-5.000],[0.00000000,0.98662897,0.16298244,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[35.908,125.376,-5.000],[0.00000000,0.98809577,0.15384003,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[32.299,111.965,-5.000],[0.00000000,0.98936944,0.14542389,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[28.314,98.069,-5.000],[0.00000000,0.99048014,0.13765567,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[23.955,83.690,-5.000],[0.00000000,0.99145263,0.13046719,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[19.222,68.826,-5.000],[0.00000000,0.99230732,0.12379894,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[14.115,53.476,-5.000],[0.00000000,0.99288628,0.11906655,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[10.668,43.324,-5.000],[0.00000000,0.99299034,0.11819551,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[8.096,35.749,0.000],[0.00000000,0.99306750,0.11754547,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[8.096,35.749,5.000],[0.00000000,0.99306750,0.11754547,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[8.096,35.749,6.000],[0.00000000,0.99306750,0.11754547,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[8.096,35.749,15.000],[0.00000000,0.99306750,0.11754547,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[46.009,169.040,6.000],[0.00000000,0.17282328,-0.98495285,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[46.009,169.040,5.000],[0.00000000,0.17282328,-0.98495285,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[46.009,169.040,0.000],[0.00000000,0.17282328,-0.98495285,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[44.298,161.225,-5.000],[0.00000000,0.17173831,-0.98514261,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[42.004,150.753,-5.000],[0.00000000,0.17028399,-0.98539503,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[39.144,138.305,-5.000],[0.00000000,0.16298244,-0.98662897,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[35.908,125.376,-5.000],[0.00000000,0.15384003,-0.98809577,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[32.299,111.965,-5.000],[0.00000000,0.14542389,-0.98936944,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[28.314,98.069,-5.000],[0.00000000,0.13765567,-0.99048014,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[23.955,83.690,-5.000],[0.00000000,0.13046719,-0.99145263,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[19.222,68.826,-5.000],[0.00000000,0.12379894,-0.99230732,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[14.115,53.476,-5.000],[0.00000000,0.11906655,-0.99288628,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[10.668,43.324,-5.000],[0.00000000,0.11819551,-0.99299034,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[8.096,35.749,0.000],[0.00000000,0.11754547,-0.99306750,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[8.096,35.749,5.000],[0.00000000,0.11754547,-0.99306750,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[8.096,35.749,6.000],[0.00000000,0.11754547,-0.99306750,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[8.096,35.749,15.000],[0.00000000,0.11754547,-0.99306750,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_124()
-    MoveL [[53.956,161.738,6.000],[0.00000000,0.98495285,0.17282328,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[53.956,161.738,5.000],[0.00000000,0.98495285,0.17282328,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[53.956,161.738,0.000],[0.00000000,0.98495285,0.17282328,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[52.245,153.923,-5.000],[0.00000000,0.98521977,0.17129511,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[51.113,148.758,-5.000],[0.00000000,0.98539489,0.17028478,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[48.211,136.127,-5.000],[0.00000000,0.98662874,0.16298385,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[44.934,123.031,-5.000],[0.00000000,0.98809559,0.15384114,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[41.282,109.466,-5.000],[0.00000000,0.98936931,0.14542476,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[37.258,95.430,-5.000],[0.00000000,0.99048005,0.13765636,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[32.860,80.921,-5.000],[0.00000000,0.99145255,0.13046775,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[28.089,65.938,-5.000],[0.00000000,0.99230727,0.12379939,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[22.945,50.478,-5.000],[0.00000000,0.99288625,0.11906675,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[21.244,45.471,-5.000],[0.00000000,0.99295866,0.11846140,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[18.672,37.895,0.000],[0.00000000,0.99306750,0.11754547,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[18.672,37.895,5.000],[0.00000000,0.99306750,0.11754547,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[18.672,37.895,6.000],[0.00000000,0.99306750,0.11754547,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[18.672,37.895,15.000],[0.00000000,0.99306750,0.11754547,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[53.956,161.738,6.000],[0.00000000,0.17282328,-0.98495285,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[53.956,161.738,5.000],[0.00000000,0.17282328,-0.98495285,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[53.956,161.738,0.000],[0.00000000,0.17282328,-0.98495285,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[52.245,153.923,-5.000],[0.00000000,0.17129511,-0.98521977,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[51.113,148.758,-5.000],[0.00000000,0.17028478,-0.98539489,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[48.211,136.127,-5.000],[0.00000000,0.16298385,-0.98662874,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[44.934,123.031,-5.000],[0.00000000,0.15384114,-0.98809559,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[41.282,109.466,-5.000],[0.00000000,0.14542476,-0.98936931,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[37.258,95.430,-5.000],[0.00000000,0.13765636,-0.99048005,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[32.860,80.921,-5.000],[0.00000000,0.13046775,-0.99145255,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[28.089,65.938,-5.000],[0.00000000,0.12379939,-0.99230727,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[22.945,50.478,-5.000],[0.00000000,0.11906675,-0.99288625,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[21.244,45.471,-5.000],[0.00000000,0.11846140,-0.99295866,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[18.672,37.895,0.000],[0.00000000,0.11754547,-0.99306750,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[18.672,37.895,5.000],[0.00000000,0.11754547,-0.99306750,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[18.672,37.895,6.000],[0.00000000,0.11754547,-0.99306750,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[18.672,37.895,15.000],[0.00000000,0.11754547,-0.99306750,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_125()
     MoveL [[87.562,151.638,6.000],[0.00000000,0.96223353,-0.27222532,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
@@ -4979,5 +4944,31 @@ MODULE Bristle_P001
     MoveL [[139.563,68.796,5.000],[0.00000000,0.99795648,-0.06389724,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[139.563,68.796,6.000],[0.00000000,0.99795648,-0.06389724,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[139.563,68.796,15.000],[0.00000000,0.99795648,-0.06389724,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_134()
+    MoveL [[229.398,137.380,6.000],[0.00000000,0.95065779,-0.31024145,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[229.398,137.380,5.000],[0.00000000,0.95065779,-0.31024145,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[229.398,137.380,0.000],[0.00000000,0.95065779,-0.31024145,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[221.959,134.436,-5.000],[0.00000000,0.95123162,-0.30847756,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[211.991,130.490,-5.000],[0.00000000,0.95199548,-0.30611207,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[201.180,125.992,-5.000],[0.00000000,0.95610247,-0.29303254,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[191.096,121.345,-5.000],[0.00000000,0.96170307,-0.27409342,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[181.738,116.553,-5.000],[0.00000000,0.96747651,-0.25296086,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[173.108,111.619,-5.000],[0.00000000,0.97257730,-0.23257987,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[169.066,109.100,-5.000],[0.00000000,0.97622553,-0.21675726,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[165.206,106.547,-5.000],[0.00000000,0.97913916,-0.20319082,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[161.528,103.961,-5.000],[0.00000000,0.98200708,-0.18884409,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[158.032,101.342,-5.000],[0.00000000,0.98480247,-0.17367812,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[154.716,98.691,-5.000],[0.00000000,0.98749405,-0.15765629,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[151.582,96.008,-5.000],[0.00000000,0.99004578,-0.14074572,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[148.628,93.296,-5.000],[0.00000000,0.99241672,-0.12291890,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[145.855,90.553,-5.000],[0.00000000,0.99456100,-0.10415574,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[143.260,87.780,-5.000],[0.00000000,0.99642808,-0.08444574,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[140.843,84.979,-5.000],[0.00000000,0.99760806,-0.06912425,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[134.012,76.716,-5.000],[0.00000000,0.99781094,-0.06613112,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[128.914,70.551,0.000],[0.00000000,0.99795648,-0.06389724,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[128.914,70.551,5.000],[0.00000000,0.99795648,-0.06389724,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[128.914,70.551,6.000],[0.00000000,0.99795648,-0.06389724,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[128.914,70.551,15.000],[0.00000000,0.99795648,-0.06389724,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
 ENDMODULE

@@ -1,23 +1,9 @@
 MODULE Bristle_P002
-  ! bristle painting program Bristle: module 3 of 6: part 2, strokes 134..284; loaded and run by Bristle:main
+  ! bristle painting program Bristle: module 3 of 6: part 2, strokes 135..285; loaded and run by Bristle:main
   ! Strokes: examples/portrait_250.csv
   ! Stroke file sha256: 415164db453818e6fc917f6274a0d377d1f6570b28c970d0e521e266a6aebb26
   ! Cell: paper cell: IRB 120, horizontal canvas, 5 greys (<default cell>)
   PROC Part002()
-    ! stroke 134: source stroke 26, grey50
-    IF nLastStroke < 134 THEN
-      IF bResume THEN
-        ResumeAt [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-        MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey50;
-      Wipe_grey50;
-      MoveAbsJ [[16.0611,31.8515,21.9445,0.0000,36.2040,142.2086],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_134;
-      nLastStroke := 134;
-    ENDIF
     ! stroke 135: source stroke 26, grey50
     IF nLastStroke < 135 THEN
       IF bResume THEN
@@ -280,11 +266,11 @@ MODULE Bristle_P002
       MoveAbsJ [[-68.0035,51.0005,9.3731,0.0000,29.6264,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Dry;
       MoveAbsJ [[-68.0035,35.9513,9.5994,0.0000,44.4493,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
       MoveAbsJ [[7.6790,27.6253,28.6261,0.0000,33.7485,131.8343],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_153;
       nLastStroke := 153;
@@ -292,14 +278,14 @@ MODULE Bristle_P002
     ! stroke 154: source stroke 30, grey30
     IF nLastStroke < 154 THEN
       IF bResume THEN
-        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
       ELSE
-        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
       MoveAbsJ [[8.1277,25.9493,31.2114,0.0000,32.8393,132.2831],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_154;
       nLastStroke := 154;
@@ -307,14 +293,14 @@ MODULE Bristle_P002
     ! stroke 155: source stroke 30, grey30
     IF nLastStroke < 155 THEN
       IF bResume THEN
-        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
       ELSE
-        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
       MoveAbsJ [[7.6984,24.5095,33.4005,0.0000,32.0901,131.8538],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_155;
       nLastStroke := 155;
@@ -322,14 +308,14 @@ MODULE Bristle_P002
     ! stroke 156: source stroke 30, grey30
     IF nLastStroke < 156 THEN
       IF bResume THEN
-        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
       ELSE
-        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
       MoveAbsJ [[6.3243,23.3234,35.1804,0.0000,31.4962,130.4797],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_156;
       nLastStroke := 156;
@@ -337,14 +323,14 @@ MODULE Bristle_P002
     ! stroke 157: source stroke 27, grey30
     IF nLastStroke < 157 THEN
       IF bResume THEN
-        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
       ELSE
-        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
       MoveAbsJ [[6.8188,35.9192,15.3186,0.0000,38.7623,74.1834],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_157;
       nLastStroke := 157;
@@ -352,14 +338,14 @@ MODULE Bristle_P002
     ! stroke 158: source stroke 27, grey30
     IF nLastStroke < 158 THEN
       IF bResume THEN
-        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
       ELSE
-        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
       MoveAbsJ [[5.7425,34.6267,17.4428,0.0000,37.9305,73.1071],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_158;
       nLastStroke := 158;
@@ -367,14 +353,14 @@ MODULE Bristle_P002
     ! stroke 159: source stroke 27, grey30
     IF nLastStroke < 159 THEN
       IF bResume THEN
-        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
       ELSE
-        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
       MoveAbsJ [[4.4279,34.2358,18.0820,0.0000,37.6822,71.7924],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_159;
       nLastStroke := 159;
@@ -382,15 +368,15 @@ MODULE Bristle_P002
     ! stroke 160: source stroke 27, grey30
     IF nLastStroke < 160 THEN
       IF bResume THEN
-        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
       ELSE
-        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[2.9245,34.7550,17.2327,0.0000,38.0123,70.2890],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[2.9245,34.7550,17.2327,0.0000,38.0123,134.8013],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_160;
       nLastStroke := 160;
     ENDIF
@@ -408,14 +394,14 @@ MODULE Bristle_P002
     ! stroke 162: source stroke 33, grey30
     IF nLastStroke < 162 THEN
       IF bResume THEN
-        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
       ELSE
-        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
       MoveAbsJ [[-7.4667,55.1341,-17.8296,0.0000,52.6955,149.0703],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_162;
       nLastStroke := 162;
@@ -604,7 +590,7 @@ MODULE Bristle_P002
       Dip_grey50;
       Wipe_grey50;
       MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-16.9605,40.3635,7.8931,0.0000,41.7434,242.3948],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-16.9605,40.3635,7.8931,0.0000,41.7434,126.9072],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_175;
       nLastStroke := 175;
     ENDIF
@@ -656,7 +642,7 @@ MODULE Bristle_P002
       Dip_grey50;
       Wipe_grey50;
       MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-6.6239,30.0157,24.8741,0.0000,35.1102,139.2854],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-6.6239,30.0157,24.8741,0.0000,35.1102,203.7977],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_179;
       nLastStroke := 179;
     ENDIF
@@ -956,11 +942,11 @@ MODULE Bristle_P002
       MoveAbsJ [[-68.0035,51.0005,9.3731,0.0000,29.6264,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Dry;
       MoveAbsJ [[-68.0035,35.9513,9.5994,0.0000,44.4493,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
       MoveAbsJ [[-8.6936,55.4817,-18.4499,0.0000,52.9682,154.9408],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_201;
       nLastStroke := 201;
@@ -990,14 +976,14 @@ MODULE Bristle_P002
     ! stroke 204: source stroke 43, grey30
     IF nLastStroke < 204 THEN
       IF bResume THEN
-        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
       ELSE
-        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
       MoveAbsJ [[-25.1691,18.3532,42.3901,0.0000,29.2567,157.6347],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_204;
       nLastStroke := 204;
@@ -1027,14 +1013,14 @@ MODULE Bristle_P002
     ! stroke 207: source stroke 32, grey30
     IF nLastStroke < 207 THEN
       IF bResume THEN
-        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
       ELSE
-        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
       MoveAbsJ [[2.0283,31.9691,21.7555,0.0000,36.2754,188.5436],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_207;
       nLastStroke := 207;
@@ -1042,13 +1028,13 @@ MODULE Bristle_P002
     ! stroke 208: source stroke 32, grey30
     IF nLastStroke < 208 THEN
       IF bResume THEN
-        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
       ELSE
-        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
       MoveAbsJ [[2.3370,30.2491,24.5039,0.0000,35.2470,188.8524],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_208;
       nLastStroke := 208;
@@ -1056,13 +1042,13 @@ MODULE Bristle_P002
     ! stroke 209: source stroke 32, grey30
     IF nLastStroke < 209 THEN
       IF bResume THEN
-        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
       ELSE
-        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
       MoveAbsJ [[3.3115,29.1238,26.2826,0.0000,34.5936,189.8268],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_209;
       nLastStroke := 209;
@@ -1070,13 +1056,13 @@ MODULE Bristle_P002
     ! stroke 210: source stroke 32, grey30
     IF nLastStroke < 210 THEN
       IF bResume THEN
-        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
       ELSE
-        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
       MoveAbsJ [[4.9602,28.6197,27.0743,0.0000,34.3060,191.4756],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_210;
       nLastStroke := 210;
@@ -1127,9 +1113,9 @@ MODULE Bristle_P002
     IF nLastStroke < 214 THEN
       IF bResume THEN
         Redip_grey10;
-        GoEntry [[237.861,21.295,15.000],[0.00000000,0.30901743,-0.95105637,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[237.861,21.295,15.000],[0.00000000,0.71710702,-0.69696307,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[13.2660,52.4391,-13.0400,0.0000,50.6009,247.2659],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[13.2660,52.4391,-13.0400,0.0000,50.6009,191.6337],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_214;
       nLastStroke := 214;
@@ -1154,7 +1140,7 @@ MODULE Bristle_P002
       ENDIF
       Dip_grey10;
       Wipe_grey10;
-      MoveAbsJ [[12.4448,56.9220,-21.0262,0.0000,54.1042,229.6701],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[12.4448,56.9220,-21.0262,0.0000,54.1042,157.5125],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_216;
       nLastStroke := 216;
     ENDIF
@@ -1162,9 +1148,9 @@ MODULE Bristle_P002
     IF nLastStroke < 217 THEN
       IF bResume THEN
         Redip_grey10;
-        GoEntry [[228.150,0.100,15.000],[0.00000000,0.44443784,-0.89580969,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[228.150,0.100,15.000],[0.00000000,0.88673824,-0.46227189,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[11.6589,56.5702,-20.3961,0.0000,53.8259,228.8841],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[11.6589,56.5702,-20.3961,0.0000,53.8259,156.7265],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_217;
       nLastStroke := 217;
@@ -1173,9 +1159,9 @@ MODULE Bristle_P002
     IF nLastStroke < 218 THEN
       IF bResume THEN
         Redip_grey10;
-        GoEntry [[220.981,0.100,15.000],[0.00000000,0.41119718,-0.91154642,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[220.981,0.100,15.000],[0.00000000,0.86914020,-0.49456577,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[10.8685,56.2441,-19.8125,0.0000,53.5684,232.3084],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[10.8685,56.2441,-19.8125,0.0000,53.5684,160.1508],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_218;
       nLastStroke := 218;
@@ -1184,9 +1170,9 @@ MODULE Bristle_P002
     IF nLastStroke < 219 THEN
       IF bResume THEN
         Redip_grey10;
-        GoEntry [[227.790,45.257,15.000],[0.00000000,0.60343039,-0.79741568,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[227.790,45.257,15.000],[0.00000000,0.75070773,-0.66063447,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[12.7371,47.2910,-3.9992,0.0000,46.7083,208.5051],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[12.7371,47.2910,-3.9992,0.0000,46.7083,185.4336],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_219;
       nLastStroke := 219;
@@ -1195,9 +1181,9 @@ MODULE Bristle_P002
     IF nLastStroke < 220 THEN
       IF bResume THEN
         Redip_grey10;
-        GoEntry [[232.033,46.427,15.000],[0.00000000,0.60343039,-0.79741568,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[232.033,46.427,15.000],[0.00000000,0.75070773,-0.66063447,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[13.2776,47.2555,-3.9375,0.0000,46.6820,209.0457],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[13.2776,47.2555,-3.9375,0.0000,46.6820,185.9742],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_220;
       nLastStroke := 220;
@@ -1211,7 +1197,7 @@ MODULE Bristle_P002
       ENDIF
       Dip_grey10;
       Wipe_grey10;
-      MoveAbsJ [[13.7065,47.7698,-4.8334,0.0000,47.0637,209.4745],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[13.7065,47.7698,-4.8334,0.0000,47.0637,186.4030],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_221;
       nLastStroke := 221;
     ENDIF
@@ -1219,9 +1205,9 @@ MODULE Bristle_P002
     IF nLastStroke < 222 THEN
       IF bResume THEN
         Redip_grey10;
-        GoEntry [[246.144,0.100,15.000],[0.00000000,0.44676977,-0.89464897,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[246.144,0.100,15.000],[0.00000000,0.88793937,-0.45996052,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[13.6222,57.5030,-22.0680,0.0000,54.5650,230.5490],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[13.6222,57.5030,-22.0680,0.0000,54.5650,158.3914],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_222;
       nLastStroke := 222;
@@ -1230,9 +1216,9 @@ MODULE Bristle_P002
     IF nLastStroke < 223 THEN
       IF bResume THEN
         Redip_grey10;
-        GoEntry [[238.975,0.100,15.000],[0.00000000,0.44676984,-0.89464893,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[238.975,0.100,15.000],[0.00000000,0.88793941,-0.45996044,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[12.8436,57.1114,-21.3657,0.0000,54.2543,229.7704],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[12.8436,57.1114,-21.3657,0.0000,54.2543,157.6128],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_223;
       nLastStroke := 223;
@@ -1281,7 +1267,7 @@ MODULE Bristle_P002
       ENDIF
       Dip_grey10;
       Wipe_grey10;
-      MoveAbsJ [[14.7895,50.2239,-9.1312,0.0000,48.9073,202.7058],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[14.7895,50.2239,-9.1312,0.0000,48.9073,130.5482],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_227;
       nLastStroke := 227;
     ENDIF
@@ -1483,7 +1469,7 @@ MODULE Bristle_P002
       Dip_grey50;
       Wipe_grey50;
       MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-16.2777,37.2468,13.1193,0.0000,39.6339,208.4996],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-16.2777,37.2468,13.1193,0.0000,39.6339,136.3420],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_243;
       nLastStroke := 243;
     ENDIF
@@ -1554,9 +1540,9 @@ MODULE Bristle_P002
     IF nLastStroke < 249 THEN
       IF bResume THEN
         Redip_grey50;
-        GoEntry [[121.408,26.468,15.000],[0.00000000,0.64869703,-0.76104676,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[121.408,26.468,15.000],[0.00000000,0.97246051,-0.23306771,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[-0.4346,48.7140,-6.4827,0.0000,47.7687,188.6785],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[-0.4346,48.7140,-6.4827,0.0000,47.7687,116.5209],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_249;
       nLastStroke := 249;
@@ -1623,7 +1609,7 @@ MODULE Bristle_P002
       Dip_grey50;
       Wipe_grey50;
       MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-6.5318,40.4483,7.7497,0.0000,41.8020,278.3135],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-6.5318,40.4483,7.7497,0.0000,41.8020,206.1558],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_254;
       nLastStroke := 254;
     ENDIF
@@ -1684,7 +1670,7 @@ MODULE Bristle_P002
       ENDIF
       Dip_grey50;
       Wipe_grey50;
-      MoveAbsJ [[11.4039,25.2807,32.2317,0.0000,32.4876,240.7835],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[11.4039,25.2807,32.2317,0.0000,32.4876,168.6259],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_259;
       nLastStroke := 259;
     ENDIF
@@ -1692,9 +1678,9 @@ MODULE Bristle_P002
     IF nLastStroke < 260 THEN
       IF bResume THEN
         Redip_grey50;
-        GoEntry [[199.111,170.927,15.000],[0.00000000,0.34710254,-0.93782718,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[199.111,170.927,15.000],[0.00000000,0.83281510,-0.55355127,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[12.6919,25.4019,32.0472,0.0000,32.5509,242.0715],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[12.6919,25.4019,32.0472,0.0000,32.5509,169.9139],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_260;
       nLastStroke := 260;
@@ -1817,9 +1803,9 @@ MODULE Bristle_P002
     IF nLastStroke < 270 THEN
       IF bResume THEN
         Redip_grey70;
-        GoEntry [[80.018,249.900,15.000],[0.00000000,0.23033025,-0.97311252,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[80.018,249.900,15.000],[0.00000000,0.75921829,-0.65083607,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[-10.1960,11.6977,51.3275,0.0000,26.9748,233.1709],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[-10.1960,11.6977,51.3275,0.0000,26.9748,161.0133],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_270;
       nLastStroke := 270;
@@ -1991,32 +1977,17 @@ MODULE Bristle_P002
       Stroke_284;
       nLastStroke := 284;
     ENDIF
-  ENDPROC
-  PROC Stroke_134()
-    MoveL [[229.398,137.380,6.000],[0.00000000,0.95065779,-0.31024145,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[229.398,137.380,5.000],[0.00000000,0.95065779,-0.31024145,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[229.398,137.380,0.000],[0.00000000,0.95065779,-0.31024145,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[221.959,134.436,-5.000],[0.00000000,0.95123162,-0.30847756,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[211.991,130.490,-5.000],[0.00000000,0.95199548,-0.30611207,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[201.180,125.992,-5.000],[0.00000000,0.95610247,-0.29303254,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[191.096,121.345,-5.000],[0.00000000,0.96170307,-0.27409342,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[181.738,116.553,-5.000],[0.00000000,0.96747651,-0.25296086,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[173.108,111.619,-5.000],[0.00000000,0.97257730,-0.23257987,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[169.066,109.100,-5.000],[0.00000000,0.97622553,-0.21675726,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[165.206,106.547,-5.000],[0.00000000,0.97913916,-0.20319082,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[161.528,103.961,-5.000],[0.00000000,0.98200708,-0.18884409,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[158.032,101.342,-5.000],[0.00000000,0.98480247,-0.17367812,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[154.716,98.691,-5.000],[0.00000000,0.98749405,-0.15765629,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[151.582,96.008,-5.000],[0.00000000,0.99004578,-0.14074572,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[148.628,93.296,-5.000],[0.00000000,0.99241672,-0.12291890,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[145.855,90.553,-5.000],[0.00000000,0.99456100,-0.10415574,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[143.260,87.780,-5.000],[0.00000000,0.99642808,-0.08444574,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[140.843,84.979,-5.000],[0.00000000,0.99760806,-0.06912425,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[134.012,76.716,-5.000],[0.00000000,0.99781094,-0.06613112,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[128.914,70.551,0.000],[0.00000000,0.99795648,-0.06389724,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[128.914,70.551,5.000],[0.00000000,0.99795648,-0.06389724,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[128.914,70.551,6.000],[0.00000000,0.99795648,-0.06389724,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[128.914,70.551,15.000],[0.00000000,0.99795648,-0.06389724,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    ! stroke 285: source stroke 78, grey70
+    IF nLastStroke < 285 THEN
+      IF bResume THEN
+        Redip_grey70;
+        GoEntry [[249.900,165.847,15.000],[0.00000000,0.24068579,-0.97060309,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+      ELSE
+        MoveAbsJ [[20.4948,28.5184,27.2329,0.0000,34.2486,262.6407],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      ENDIF
+      Stroke_285;
+      nLastStroke := 285;
+    ENDIF
   ENDPROC
   PROC Stroke_135()
     MoveL [[225.966,146.051,6.000],[0.00000000,0.95065779,-0.31024145,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
@@ -2631,27 +2602,27 @@ MODULE Bristle_P002
     MoveL [[119.991,0.100,15.000],[0.00000000,0.99999792,-0.00204073,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_160()
-    MoveL [[145.155,105.464,6.000],[0.00000000,0.98055398,0.19624957,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[145.155,105.464,5.000],[0.00000000,0.98055398,0.19624957,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[145.155,105.464,0.000],[0.00000000,0.98055398,0.19624957,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[143.818,97.576,-5.000],[0.00000000,0.98095355,0.19424246,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[142.934,92.363,-5.000],[0.00000000,0.98121541,0.19291534,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[140.810,80.788,-5.000],[0.00000000,0.98322574,0.18239284,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[138.477,69.882,-5.000],[0.00000000,0.98591538,0.16724491,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[135.940,59.650,-5.000],[0.00000000,0.98861667,0.15045626,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[133.205,50.095,-5.000],[0.00000000,0.99127669,0.13179725,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[130.280,41.223,-5.000],[0.00000000,0.99381946,0.11100847,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[127.175,33.037,-5.000],[0.00000000,0.99613795,0.08780195,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[123.901,25.540,-5.000],[0.00000000,0.99785807,0.06541614,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[122.205,22.051,-5.000],[0.00000000,0.99884537,0.04804095,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[120.473,18.734,-5.000],[0.00000000,0.99945013,0.03315779,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[118.706,15.590,-5.000],[0.00000000,0.99984803,0.01743316,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[116.908,12.618,-5.000],[0.00000000,0.99998678,0.00514249,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[114.094,8.141,-5.000],[0.00000000,0.99999399,0.00346591,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[109.837,1.368,0.000],[0.00000000,0.99999957,0.00092940,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[109.837,1.368,5.000],[0.00000000,0.99999957,0.00092940,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[109.837,1.368,6.000],[0.00000000,0.99999957,0.00092940,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[109.837,1.368,15.000],[0.00000000,0.99999957,0.00092940,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[145.155,105.464,6.000],[0.00000000,0.93396496,-0.35736460,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[145.155,105.464,5.000],[0.00000000,0.93396496,-0.35736460,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[145.155,105.464,0.000],[0.00000000,0.93396496,-0.35736460,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[143.818,97.576,-5.000],[0.00000000,0.93323166,-0.35927521,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[142.934,92.363,-5.000],[0.00000000,0.93274481,-0.36053727,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[140.810,80.788,-5.000],[0.00000000,0.92882897,-0.37050876,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[138.477,69.882,-5.000],[0.00000000,0.92301899,-0.38475440,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[135.940,59.650,-5.000],[0.00000000,0.91634319,-0.40039375,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[133.205,50.095,-5.000],[0.00000000,0.90863428,-0.41759279,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[130.280,41.223,-5.000],[0.00000000,0.89968954,-0.43653034,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[127.175,33.037,-5.000],[0.00000000,0.88926477,-0.45739280,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[123.901,25.540,-5.000],[0.00000000,0.87877199,-0.47724185,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[122.205,22.051,-5.000],[0.00000000,0.87033368,-0.49246246,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[120.473,18.734,-5.000],[0.00000000,0.86290189,-0.50537147,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[118.706,15.590,-5.000],[0.00000000,0.85484606,-0.51888169,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[116.908,12.618,-5.000],[0.00000000,0.84840380,-0.52934959,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[114.094,8.141,-5.000],[0.00000000,0.84751510,-0.53077128,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[109.837,1.368,0.000],[0.00000000,0.84616607,-0.53291930,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[109.837,1.368,5.000],[0.00000000,0.84616607,-0.53291930,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[109.837,1.368,6.000],[0.00000000,0.84616607,-0.53291930,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[109.837,1.368,15.000],[0.00000000,0.84616607,-0.53291930,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_161()
     MoveL [[66.948,0.100,6.000],[0.00000000,0.83098225,-0.55629894,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
@@ -2933,23 +2904,23 @@ MODULE Bristle_P002
     MoveL [[58.644,170.941,15.000],[0.00000000,0.03231357,0.99947778,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_175()
-    MoveL [[0.100,90.461,6.000],[0.00000000,0.09275848,-0.99568864,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,90.461,5.000],[0.00000000,0.09275848,-0.99568864,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,90.461,0.000],[0.00000000,0.09275848,-0.99568864,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[1.079,92.934,-1.662],[0.00000000,0.09275848,-0.99568864,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[2.059,95.406,-3.324],[0.00000000,0.07759877,-0.99698467,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[3.187,97.814,-4.986],[0.00000000,0.06242110,-0.99804990,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[3.196,97.834,-5.000],[0.00000000,0.06240201,-0.99805110,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[8.449,109.048,-5.000],[0.00000000,0.05164528,-0.99866549,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[15.450,122.457,-5.000],[0.00000000,0.03019775,-0.99954394,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[23.062,135.630,-5.000],[0.00000000,0.00901424,-0.99995937,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[31.280,148.566,-5.000],[0.00000000,0.01182646,0.99993007,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[40.103,161.264,-5.000],[0.00000000,0.02723241,0.99962913,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[43.208,165.544,-5.000],[0.00000000,0.02925454,0.99957199,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[47.906,172.019,0.000],[0.00000000,0.03231357,0.99947778,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[47.906,172.019,5.000],[0.00000000,0.03231357,0.99947778,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[47.906,172.019,6.000],[0.00000000,0.03231357,0.99947778,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[47.906,172.019,15.000],[0.00000000,0.03231357,0.99947778,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,90.461,6.000],[0.00000000,0.89153013,-0.45296141,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,90.461,5.000],[0.00000000,0.89153013,-0.45296141,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,90.461,0.000],[0.00000000,0.89153013,-0.45296141,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[1.079,92.934,-1.662],[0.00000000,0.89153013,-0.45296141,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[2.059,95.406,-3.324],[0.00000000,0.88453532,-0.46647322,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[3.187,97.814,-4.986],[0.00000000,0.87733575,-0.47987705,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[3.196,97.834,-5.000],[0.00000000,0.87732657,-0.47989383,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[8.449,109.048,-5.000],[0.00000000,0.87210522,-0.48931838,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[15.450,122.457,-5.000],[0.00000000,0.86140144,-0.50792476,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[23.062,135.630,-5.000],[0.00000000,0.85044700,-0.52606074,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[31.280,148.566,-5.000],[0.00000000,0.83929942,-0.54366946,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[40.103,161.264,-5.000],[0.00000000,0.83082269,-0.55653721,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[43.208,165.544,-5.000],[0.00000000,0.82969515,-0.55821677,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[47.906,172.019,0.000],[0.00000000,0.82798285,-0.56075342,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[47.906,172.019,5.000],[0.00000000,0.82798285,-0.56075342,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[47.906,172.019,6.000],[0.00000000,0.82798285,-0.56075342,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[47.906,172.019,15.000],[0.00000000,0.82798285,-0.56075342,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_176()
     MoveL [[81.883,164.381,6.000],[0.00000000,0.88331909,-0.46877221,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
@@ -3004,22 +2975,22 @@ MODULE Bristle_P002
     MoveL [[0.100,142.127,15.000],[0.00000000,0.89818687,-0.43961387,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_179()
-    MoveL [[82.779,136.420,6.000],[0.00000000,0.88331909,-0.46877221,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[82.779,136.420,5.000],[0.00000000,0.88331909,-0.46877221,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[82.779,136.420,0.000],[0.00000000,0.88331909,-0.46877221,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[74.783,136.164,-5.000],[0.00000000,0.88346195,-0.46850292,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[69.498,135.995,-5.000],[0.00000000,0.88355633,-0.46832491,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[56.360,135.547,-5.000],[0.00000000,0.88430485,-0.46690998,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[43.903,135.069,-5.000],[0.00000000,0.88538250,-0.46486323,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[32.129,134.559,-5.000],[0.00000000,0.88658081,-0.46257375,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[21.039,134.017,-5.000],[0.00000000,0.88792111,-0.45999577,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[10.636,133.445,-5.000],[0.00000000,0.88943006,-0.45707130,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[8.084,133.287,-5.000],[0.00000000,0.88999583,-0.45596867,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[0.920,132.843,-0.514],[0.00000000,0.89157714,-0.45286886,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_48, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,132.782,0.000],[0.00000000,0.89291757,-0.45022019,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,132.782,5.000],[0.00000000,0.89291757,-0.45022019,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,132.782,6.000],[0.00000000,0.89291757,-0.45022019,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,132.782,15.000],[0.00000000,0.89291757,-0.45022019,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[82.779,136.420,6.000],[0.00000000,0.49681051,-0.86785904,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[82.779,136.420,5.000],[0.00000000,0.49681051,-0.86785904,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[82.779,136.420,0.000],[0.00000000,0.49681051,-0.86785904,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[74.783,136.164,-5.000],[0.00000000,0.49707503,-0.86770756,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[69.498,135.995,-5.000],[0.00000000,0.49724986,-0.86760739,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[56.360,135.547,-5.000],[0.00000000,0.49863802,-0.86681032,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[43.903,135.069,-5.000],[0.00000000,0.50064172,-0.86565459,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[32.129,134.559,-5.000],[0.00000000,0.50287700,-0.86435799,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[21.039,134.017,-5.000],[0.00000000,0.50538633,-0.86289319,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[10.636,133.445,-5.000],[0.00000000,0.50822321,-0.86122539,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[8.084,133.287,-5.000],[0.00000000,0.50929015,-0.86059488,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[0.920,132.843,-0.514],[0.00000000,0.51228180,-0.85881742,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_48, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,132.782,0.000],[0.00000000,0.51482897,-0.85729291,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,132.782,5.000],[0.00000000,0.51482897,-0.85729291,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,132.782,6.000],[0.00000000,0.51482897,-0.85729291,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,132.782,15.000],[0.00000000,0.51482897,-0.85729291,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_180()
     MoveL [[0.816,170.289,6.000],[0.00000000,0.70144055,-0.71272797,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
@@ -3656,30 +3627,30 @@ MODULE Bristle_P002
     MoveL [[249.900,34.496,15.000],[0.00000000,0.54535723,-0.83820373,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_214()
-    MoveL [[237.861,21.295,6.000],[0.00000000,0.30901743,-0.95105637,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[237.861,21.295,5.000],[0.00000000,0.30901743,-0.95105637,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[237.861,21.295,0.000],[0.00000000,0.30901743,-0.95105637,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[235.282,16.050,-3.653],[0.00000000,0.30383716,-0.95272398,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[234.289,14.137,-5.000],[0.00000000,0.29024027,-0.95695380,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_22, tBrush \WObj:=wCanvas;
-    MoveL [[234.091,13.755,-5.000],[0.00000000,0.28751632,-0.95777574,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_22, tBrush \WObj:=wCanvas;
-    MoveL [[232.859,11.630,-5.000],[0.00000000,0.26726616,-0.96362275,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_59, tBrush \WObj:=wCanvas;
-    MoveL [[232.228,10.631,-5.000],[0.00000000,0.25174573,-0.96779341,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_58, tBrush \WObj:=wCanvas;
-    MoveL [[231.588,9.674,-5.000],[0.00000000,0.23859598,-0.97111892,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_56, tBrush \WObj:=wCanvas;
-    MoveL [[230.939,8.759,-5.000],[0.00000000,0.22482701,-0.97439869,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_55, tBrush \WObj:=wCanvas;
-    MoveL [[230.280,7.886,-5.000],[0.00000000,0.21042094,-0.97761088,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_53, tBrush \WObj:=wCanvas;
-    MoveL [[229.613,7.055,-5.000],[0.00000000,0.19536301,-0.98073100,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_52, tBrush \WObj:=wCanvas;
-    MoveL [[228.938,6.266,-5.000],[0.00000000,0.17964249,-0.98373196,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_51, tBrush \WObj:=wCanvas;
-    MoveL [[228.254,5.518,-5.000],[0.00000000,0.16325356,-0.98658414,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_36, tBrush \WObj:=wCanvas;
-    MoveL [[227.748,5.000,-5.000],[0.00000000,0.15076213,-0.98857007,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[227.563,4.810,-4.835],[0.00000000,0.14619635,-0.98925559,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
-    MoveL [[226.863,4.144,-4.231],[0.00000000,0.12847788,-0.99171238,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_56, tBrush \WObj:=wCanvas;
-    MoveL [[226.156,3.517,-3.640],[0.00000000,0.11011308,-0.99391907,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_55, tBrush \WObj:=wCanvas;
-    MoveL [[225.440,2.930,-3.062],[0.00000000,0.09112565,-0.99583940,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_53, tBrush \WObj:=wCanvas;
-    MoveL [[224.718,2.382,-2.495],[0.00000000,0.07148999,-0.99744132,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_53, tBrush \WObj:=wCanvas;
-    MoveL [[221.443,0.100,0.000],[0.00000000,0.06149694,-0.99810727,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[221.443,0.100,5.000],[0.00000000,0.06149694,-0.99810727,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[221.443,0.100,6.000],[0.00000000,0.06149694,-0.99810727,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[221.443,0.100,15.000],[0.00000000,0.06149694,-0.99810727,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[237.861,21.295,6.000],[0.00000000,0.71710702,-0.69696307,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[237.861,21.295,5.000],[0.00000000,0.71710702,-0.69696307,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[237.861,21.295,0.000],[0.00000000,0.71710702,-0.69696307,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[235.282,16.050,-3.653],[0.00000000,0.71330350,-0.70085528,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[234.289,14.137,-5.000],[0.00000000,0.70325152,-0.71094114,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_22, tBrush \WObj:=wCanvas;
+    MoveL [[234.091,13.755,-5.000],[0.00000000,0.70122586,-0.71293919,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_22, tBrush \WObj:=wCanvas;
+    MoveL [[232.859,11.630,-5.000],[0.00000000,0.68604404,-0.72756002,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_59, tBrush \WObj:=wCanvas;
+    MoveL [[232.228,10.631,-5.000],[0.00000000,0.67426318,-0.73849114,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_58, tBrush \WObj:=wCanvas;
+    MoveL [[231.588,9.674,-5.000],[0.00000000,0.66418468,-0.74756853,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_56, tBrush \WObj:=wCanvas;
+    MoveL [[230.939,8.759,-5.000],[0.00000000,0.65353718,-0.75689441,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_55, tBrush \WObj:=wCanvas;
+    MoveL [[230.280,7.886,-5.000],[0.00000000,0.64229465,-0.76645781,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_53, tBrush \WObj:=wCanvas;
+    MoveL [[229.613,7.055,-5.000],[0.00000000,0.63043263,-0.77624397,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_52, tBrush \WObj:=wCanvas;
+    MoveL [[228.938,6.266,-5.000],[0.00000000,0.61792898,-0.78623392,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_51, tBrush \WObj:=wCanvas;
+    MoveL [[228.254,5.518,-5.000],[0.00000000,0.60476472,-0.79640419,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_36, tBrush \WObj:=wCanvas;
+    MoveL [[227.748,5.000,-5.000],[0.00000000,0.59464338,-0.80398958,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[227.563,4.810,-4.835],[0.00000000,0.59092507,-0.80672645,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_16, tBrush \WObj:=wCanvas;
+    MoveL [[226.863,4.144,-4.231],[0.00000000,0.57640039,-0.81716742,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_56, tBrush \WObj:=wCanvas;
+    MoveL [[226.156,3.517,-3.640],[0.00000000,0.56118737,-0.82768879,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_55, tBrush \WObj:=wCanvas;
+    MoveL [[225.440,2.930,-3.062],[0.00000000,0.54529004,-0.83824744,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_53, tBrush \WObj:=wCanvas;
+    MoveL [[224.718,2.382,-2.495],[0.00000000,0.52867080,-0.84882695,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_53, tBrush \WObj:=wCanvas;
+    MoveL [[221.443,0.100,0.000],[0.00000000,0.52014321,-0.85407906,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[221.443,0.100,5.000],[0.00000000,0.52014321,-0.85407906,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[221.443,0.100,6.000],[0.00000000,0.52014321,-0.85407906,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[221.443,0.100,15.000],[0.00000000,0.52014321,-0.85407906,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_215()
     MoveL [[243.147,18.696,6.000],[0.00000000,0.30901743,-0.95105637,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
@@ -3708,146 +3679,147 @@ MODULE Bristle_P002
     MoveL [[231.052,0.100,15.000],[0.00000000,0.09416751,-0.99555637,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_216()
-    MoveL [[235.320,0.100,6.000],[0.00000000,0.44443721,-0.89581000,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[235.320,0.100,5.000],[0.00000000,0.44443721,-0.89581000,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[235.320,0.100,0.000],[0.00000000,0.44443721,-0.89581000,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[235.480,8.098,-5.000],[0.00000000,0.44369318,-0.89617876,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[235.604,14.314,-5.000],[0.00000000,0.44311477,-0.89646489,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[235.961,28.094,-5.000],[0.00000000,0.44030176,-0.89784985,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[236.389,41.216,-5.000],[0.00000000,0.43800840,-0.89897088,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[236.416,41.975,-5.000],[0.00000000,0.43793884,-0.89900477,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[236.705,49.969,0.000],[0.00000000,0.43720552,-0.89936163,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[236.705,49.969,5.000],[0.00000000,0.43720552,-0.89936163,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[236.705,49.969,6.000],[0.00000000,0.43720552,-0.89936163,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[236.705,49.969,15.000],[0.00000000,0.43720552,-0.89936163,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[235.320,0.100,6.000],[0.00000000,0.88673791,-0.46227251,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[235.320,0.100,5.000],[0.00000000,0.88673791,-0.46227251,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[235.320,0.100,0.000],[0.00000000,0.88673791,-0.46227251,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[235.480,8.098,-5.000],[0.00000000,0.88635374,-0.46300870,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[235.604,14.314,-5.000],[0.00000000,0.88605477,-0.46358057,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[235.961,28.094,-5.000],[0.00000000,0.88459687,-0.46635649,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[236.389,41.216,-5.000],[0.00000000,0.88340353,-0.46861306,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[236.416,41.975,-5.000],[0.00000000,0.88336727,-0.46868141,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[236.705,49.969,0.000],[0.00000000,0.88298474,-0.46940169,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[236.705,49.969,5.000],[0.00000000,0.88298474,-0.46940169,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[236.705,49.969,6.000],[0.00000000,0.88298474,-0.46940169,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[236.705,49.969,15.000],[0.00000000,0.88298474,-0.46940169,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_217()
-    MoveL [[228.150,0.100,6.000],[0.00000000,0.44443784,-0.89580969,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[228.150,0.100,5.000],[0.00000000,0.44443784,-0.89580969,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[228.150,0.100,0.000],[0.00000000,0.44443784,-0.89580969,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[228.310,8.098,-5.000],[0.00000000,0.44370207,-0.89617436,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[228.438,14.478,-5.000],[0.00000000,0.44311503,-0.89646476,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[228.796,28.303,-5.000],[0.00000000,0.44030163,-0.89784992,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[229.225,41.475,-5.000],[0.00000000,0.43800833,-0.89897091,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[229.345,44.791,-5.000],[0.00000000,0.43777300,-0.89908554,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[229.634,52.786,0.000],[0.00000000,0.43720552,-0.89936163,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[229.634,52.786,5.000],[0.00000000,0.43720552,-0.89936163,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[229.634,52.786,6.000],[0.00000000,0.43720552,-0.89936163,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[229.634,52.786,15.000],[0.00000000,0.43720552,-0.89936163,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[228.150,0.100,6.000],[0.00000000,0.88673824,-0.46227189,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[228.150,0.100,5.000],[0.00000000,0.88673824,-0.46227189,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[228.150,0.100,0.000],[0.00000000,0.88673824,-0.46227189,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[228.310,8.098,-5.000],[0.00000000,0.88635833,-0.46299991,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[228.438,14.478,-5.000],[0.00000000,0.88605490,-0.46358032,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[228.796,28.303,-5.000],[0.00000000,0.88459680,-0.46635662,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[229.225,41.475,-5.000],[0.00000000,0.88340349,-0.46861314,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[229.345,44.791,-5.000],[0.00000000,0.88328080,-0.46884436,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[229.634,52.786,0.000],[0.00000000,0.88298474,-0.46940169,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[229.634,52.786,5.000],[0.00000000,0.88298474,-0.46940169,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[229.634,52.786,6.000],[0.00000000,0.88298474,-0.46940169,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[229.634,52.786,15.000],[0.00000000,0.88298474,-0.46940169,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_218()
-    MoveL [[220.981,0.100,6.000],[0.00000000,0.41119718,-0.91154642,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[220.981,0.100,5.000],[0.00000000,0.41119718,-0.91154642,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[220.981,0.100,0.000],[0.00000000,0.41119718,-0.91154642,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[220.982,0.111,-0.007],[0.00000000,0.41119718,-0.91154642,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[220.983,0.122,-0.014],[0.00000000,0.42792104,-0.90381612,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[220.983,0.133,-0.021],[0.00000000,0.44449964,-0.89577903,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
-    MoveL [[221.141,8.098,-5.000],[0.00000000,0.44375655,-0.89614738,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[221.271,14.641,-5.000],[0.00000000,0.44314590,-0.89644950,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[221.631,28.511,-5.000],[0.00000000,0.44030150,-0.89784998,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[222.061,41.734,-5.000],[0.00000000,0.43800825,-0.89897095,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[222.089,42.492,-5.000],[0.00000000,0.43793871,-0.89900483,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[222.378,50.487,0.000],[0.00000000,0.43720552,-0.89936163,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[222.378,50.487,5.000],[0.00000000,0.43720552,-0.89936163,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[222.378,50.487,6.000],[0.00000000,0.43720552,-0.89936163,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[222.378,50.487,15.000],[0.00000000,0.43720552,-0.89936163,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[220.981,0.100,6.000],[0.00000000,0.86914020,-0.49456577,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[220.981,0.100,5.000],[0.00000000,0.86914020,-0.49456577,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[220.981,0.100,0.000],[0.00000000,0.86914020,-0.49456577,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[220.982,0.111,-0.007],[0.00000000,0.86914020,-0.49456577,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[220.983,0.122,-0.014],[0.00000000,0.87810420,-0.47846945,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[220.983,0.133,-0.021],[0.00000000,0.88677013,-0.46221071,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_01, tBrush \WObj:=wCanvas;
+    MoveL [[221.141,8.098,-5.000],[0.00000000,0.88638647,-0.46294602,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[221.271,14.641,-5.000],[0.00000000,0.88607087,-0.46354980,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[221.631,28.511,-5.000],[0.00000000,0.88459674,-0.46635674,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[222.061,41.734,-5.000],[0.00000000,0.88340345,-0.46861321,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[222.089,42.492,-5.000],[0.00000000,0.88336720,-0.46868155,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[222.378,50.487,0.000],[0.00000000,0.88298474,-0.46940169,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[222.378,50.487,5.000],[0.00000000,0.88298474,-0.46940169,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[222.378,50.487,6.000],[0.00000000,0.88298474,-0.46940169,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[222.378,50.487,15.000],[0.00000000,0.88298474,-0.46940169,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_219()
-    MoveL [[227.790,45.257,6.000],[0.00000000,0.60343039,-0.79741568,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[227.790,45.257,5.000],[0.00000000,0.60343039,-0.79741568,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[227.790,45.257,0.000],[0.00000000,0.60343039,-0.79741568,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[227.603,42.732,-1.583],[0.00000000,0.60343039,-0.79741568,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[227.416,40.206,-3.166],[0.00000000,0.59118174,-0.80653837,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[227.075,37.696,-4.749],[0.00000000,0.57063700,-0.82120242,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[227.021,37.298,-5.000],[0.00000000,0.56921745,-0.82218702,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[226.283,31.862,-5.000],[0.00000000,0.54958441,-0.83543819,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[225.732,28.041,-5.000],[0.00000000,0.53348863,-0.84580723,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[225.181,24.220,-5.000],[0.00000000,0.51704365,-0.85595903,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[224.646,20.751,-5.000],[0.00000000,0.49980973,-0.86613523,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[224.111,17.282,-5.000],[0.00000000,0.48216975,-0.87607781,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[223.592,14.166,-5.000],[0.00000000,0.46351225,-0.88609051,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[223.073,11.050,-5.000],[0.00000000,0.44437505,-0.89584084,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[222.509,7.958,-5.000],[0.00000000,0.42137895,-0.90688466,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[222.066,5.528,-3.456],[0.00000000,0.40279548,-0.91529001,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[221.611,3.279,-2.022],[0.00000000,0.38398548,-0.92333913,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[221.155,1.029,-0.587],[0.00000000,0.36460184,-0.93116352,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[221.093,0.722,-0.391],[0.00000000,0.38144381,-0.92439203,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[221.057,0.411,-0.196],[0.00000000,0.40050325,-0.91629534,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[221.020,0.100,0.000],[0.00000000,0.40050325,-0.91629534,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[221.020,0.100,5.000],[0.00000000,0.40050325,-0.91629534,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[221.020,0.100,6.000],[0.00000000,0.40050325,-0.91629534,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[221.020,0.100,15.000],[0.00000000,0.40050325,-0.91629534,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[227.790,45.257,6.000],[0.00000000,0.75070773,-0.66063447,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[227.790,45.257,5.000],[0.00000000,0.75070773,-0.66063447,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[227.790,45.257,0.000],[0.00000000,0.75070773,-0.66063447,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[227.603,42.732,-1.583],[0.00000000,0.75070773,-0.66063447,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[227.416,40.206,-3.166],[0.00000000,0.74053085,-0.67202236,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[227.075,37.696,-4.749],[0.00000000,0.73695631,-0.67594038,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[227.021,37.298,-5.000],[0.00000000,0.73793357,-0.67487336,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[226.283,31.862,-5.000],[0.00000000,0.75118939,-0.66008673,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[225.732,28.041,-5.000],[0.00000000,0.76076297,-0.64902981,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[225.181,24.220,-5.000],[0.00000000,0.77028830,-0.63769580,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[224.646,20.751,-5.000],[0.00000000,0.77947181,-0.62643731,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[224.111,17.282,-5.000],[0.00000000,0.78863530,-0.61486126,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[223.592,14.166,-5.000],[0.00000000,0.79739110,-0.60346286,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[223.073,11.050,-5.000],[0.00000000,0.80616181,-0.59169513,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[222.509,7.958,-5.000],[0.00000000,0.81540976,-0.57888421,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[222.066,5.528,-3.456],[0.00000000,0.82273220,-0.56842918,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[221.611,3.279,-2.022],[0.00000000,0.83148347,-0.55554949,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[221.155,1.029,-0.587],[0.00000000,0.84027365,-0.54216251,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[221.093,0.722,-0.391],[0.00000000,0.85265805,-0.52246938,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[221.057,0.411,-0.196],[0.00000000,0.86329391,-0.50470152,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[221.020,0.100,0.000],[0.00000000,0.86329391,-0.50470152,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[221.020,0.100,5.000],[0.00000000,0.86329391,-0.50470152,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[221.020,0.100,6.000],[0.00000000,0.86329391,-0.50470152,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[221.020,0.100,15.000],[0.00000000,0.86329391,-0.50470152,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_220()
-    MoveL [[232.033,46.427,6.000],[0.00000000,0.60343039,-0.79741568,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[232.033,46.427,5.000],[0.00000000,0.60343039,-0.79741568,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[232.033,46.427,0.000],[0.00000000,0.60343039,-0.79741568,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[231.550,39.900,-4.091],[0.00000000,0.60318608,-0.79760049,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
-    MoveL [[231.441,38.449,-5.000],[0.00000000,0.59847205,-0.80114368,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
-    MoveL [[231.180,34.978,-5.000],[0.00000000,0.58705979,-0.80954358,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[230.919,31.507,-5.000],[0.00000000,0.57545327,-0.81783466,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[230.618,27.659,-5.000],[0.00000000,0.56092865,-0.82786415,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[230.318,23.811,-5.000],[0.00000000,0.54607890,-0.83773375,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[230.033,20.311,-5.000],[0.00000000,0.53074449,-0.84753188,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[229.748,16.812,-5.000],[0.00000000,0.51503291,-0.85717041,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[229.479,13.661,-5.000],[0.00000000,0.49872561,-0.86675992,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[229.210,10.511,-5.000],[0.00000000,0.48197391,-0.87618557,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[228.988,8.063,-5.000],[0.00000000,0.46652063,-0.88451032,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[228.702,4.907,-3.019],[0.00000000,0.44598051,-0.89504267,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[228.463,2.503,-1.509],[0.00000000,0.42769753,-0.90392191,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[228.225,0.100,0.000],[0.00000000,0.40877195,-0.91263656,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[228.225,0.100,5.000],[0.00000000,0.40877195,-0.91263656,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[228.225,0.100,6.000],[0.00000000,0.40877195,-0.91263656,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[228.225,0.100,15.000],[0.00000000,0.40877195,-0.91263656,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[232.033,46.427,6.000],[0.00000000,0.75070773,-0.66063447,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[232.033,46.427,5.000],[0.00000000,0.75070773,-0.66063447,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[232.033,46.427,0.000],[0.00000000,0.75070773,-0.66063447,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[231.550,39.900,-4.091],[0.00000000,0.75050532,-0.66086441,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
+    MoveL [[231.441,38.449,-5.000],[0.00000000,0.75416204,-0.65668837,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
+    MoveL [[231.180,34.978,-5.000],[0.00000000,0.76285592,-0.64656852,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[230.919,31.507,-5.000],[0.00000000,0.77147343,-0.63626154,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[230.618,27.659,-5.000],[0.00000000,0.78163020,-0.62374212,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[230.318,23.811,-5.000],[0.00000000,0.79169350,-0.61091849,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[230.033,20.311,-5.000],[0.00000000,0.80157323,-0.59789661,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[229.748,16.812,-5.000],[0.00000000,0.81137619,-0.58452432,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[229.479,13.661,-5.000],[0.00000000,0.82098414,-0.57095100,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[229.210,10.511,-5.000],[0.00000000,0.83053414,-0.55696772,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[228.988,8.063,-5.000],[0.00000000,0.83856793,-0.54479704,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[228.702,4.907,-3.019],[0.00000000,0.84890042,-0.52855281,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[228.463,2.503,-1.509],[0.00000000,0.85837644,-0.51302036,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[228.225,0.100,0.000],[0.00000000,0.86782209,-0.49687505,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[228.225,0.100,5.000],[0.00000000,0.86782209,-0.49687505,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[228.225,0.100,6.000],[0.00000000,0.86782209,-0.49687505,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[228.225,0.100,15.000],[0.00000000,0.86782209,-0.49687505,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_221()
-    MoveL [[236.058,44.645,6.000],[0.00000000,0.60343039,-0.79741568,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[236.058,44.645,5.000],[0.00000000,0.60343039,-0.79741568,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[236.058,44.645,0.000],[0.00000000,0.60343039,-0.79741568,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[235.871,42.120,-1.583],[0.00000000,0.60343039,-0.79741568,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[235.684,39.594,-3.166],[0.00000000,0.61502384,-0.78850851,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[235.645,37.062,-4.749],[0.00000000,0.61870546,-0.78562303,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[235.639,36.660,-5.000],[0.00000000,0.61749530,-0.78657457,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[235.554,31.152,-5.000],[0.00000000,0.60067653,-0.79949216,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[235.504,27.277,-5.000],[0.00000000,0.58765774,-0.80910962,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[235.455,23.401,-5.000],[0.00000000,0.57433806,-0.81861822,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[235.420,19.872,-5.000],[0.00000000,0.56080825,-0.82794571,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[235.386,16.342,-5.000],[0.00000000,0.54693027,-0.83717817,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[235.366,13.157,-5.000],[0.00000000,0.53282609,-0.84622477,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[235.347,9.971,-5.000],[0.00000000,0.51831276,-0.85519114,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_94, tBrush \WObj:=wCanvas;
-    MoveL [[235.344,8.100,-5.000],[0.00000000,0.50865925,-0.86096792,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_94, tBrush \WObj:=wCanvas;
-    MoveL [[235.337,4.285,-2.616],[0.00000000,0.48832710,-0.87266067,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[235.346,2.192,-1.308],[0.00000000,0.47452489,-0.88024208,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[235.354,0.100,0.000],[0.00000000,0.46027970,-0.88777396,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[235.354,0.100,5.000],[0.00000000,0.46027970,-0.88777396,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[235.354,0.100,6.000],[0.00000000,0.46027970,-0.88777396,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[235.354,0.100,15.000],[0.00000000,0.46027970,-0.88777396,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[236.058,44.645,6.000],[0.00000000,0.75070773,-0.66063447,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[236.058,44.645,5.000],[0.00000000,0.75070773,-0.66063447,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[236.058,44.645,0.000],[0.00000000,0.75070773,-0.66063447,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[235.871,42.120,-1.583],[0.00000000,0.75070773,-0.66063447,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[235.684,39.594,-3.166],[0.00000000,0.76028575,-0.64958878,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[235.645,37.062,-4.749],[0.00000000,0.77601047,-0.63072003,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[235.639,36.660,-5.000],[0.00000000,0.77703534,-0.62945697,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
+    MoveL [[235.554,31.152,-5.000],[0.00000000,0.79093924,-0.61189470,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[235.504,27.277,-5.000],[0.00000000,0.80157746,-0.59789094,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[235.455,23.401,-5.000],[0.00000000,0.81207254,-0.58355651,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[235.420,19.872,-5.000],[0.00000000,0.82250692,-0.56875510,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[235.386,16.342,-5.000],[0.00000000,0.83280168,-0.55357146,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[235.366,13.157,-5.000],[0.00000000,0.84305660,-0.53782485,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[235.347,9.971,-5.000],[0.00000000,0.85317219,-0.52162939,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_94, tBrush \WObj:=wCanvas;
+    MoveL [[235.344,8.100,-5.000],[0.00000000,0.85983807,-0.51056683,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_94, tBrush \WObj:=wCanvas;
+    MoveL [[235.340,6.192,-3.808],[0.00000000,0.86656919,-0.49905694,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[235.337,4.285,-2.616],[0.00000000,0.87323585,-0.48729781,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[235.346,2.192,-1.308],[0.00000000,0.88146840,-0.47224301,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[235.354,0.100,0.000],[0.00000000,0.88960886,-0.45672319,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[235.354,0.100,5.000],[0.00000000,0.88960886,-0.45672319,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[235.354,0.100,6.000],[0.00000000,0.88960886,-0.45672319,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[235.354,0.100,15.000],[0.00000000,0.88960886,-0.45672319,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_222()
-    MoveL [[246.144,0.100,6.000],[0.00000000,0.44676977,-0.89464897,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[246.144,0.100,5.000],[0.00000000,0.44676977,-0.89464897,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[246.144,0.100,0.000],[0.00000000,0.44676977,-0.89464897,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[246.262,8.099,-5.000],[0.00000000,0.44702487,-0.89452153,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[246.591,30.334,-5.000],[0.00000000,0.44773378,-0.89416691,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[246.918,61.465,-5.000],[0.00000000,0.44915803,-0.89345233,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[246.924,62.224,-5.000],[0.00000000,0.44919795,-0.89343226,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[246.992,70.223,0.000],[0.00000000,0.44961868,-0.89322060,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[246.992,70.223,5.000],[0.00000000,0.44961868,-0.89322060,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[246.992,70.223,6.000],[0.00000000,0.44961868,-0.89322060,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[246.992,70.223,15.000],[0.00000000,0.44961868,-0.89322060,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[246.144,0.100,6.000],[0.00000000,0.88793937,-0.45996052,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[246.144,0.100,5.000],[0.00000000,0.88793937,-0.45996052,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[246.144,0.100,0.000],[0.00000000,0.88793937,-0.45996052,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[246.262,8.099,-5.000],[0.00000000,0.88807050,-0.45970729,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[246.591,30.334,-5.000],[0.00000000,0.88843461,-0.45900321,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[246.918,61.465,-5.000],[0.00000000,0.88916489,-0.45758694,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[246.924,62.224,-5.000],[0.00000000,0.88918533,-0.45754721,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[246.992,70.223,0.000],[0.00000000,0.88940072,-0.45712838,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[246.992,70.223,5.000],[0.00000000,0.88940072,-0.45712838,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[246.992,70.223,6.000],[0.00000000,0.88940072,-0.45712838,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[246.992,70.223,15.000],[0.00000000,0.88940072,-0.45712838,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_223()
-    MoveL [[238.975,0.100,6.000],[0.00000000,0.44676984,-0.89464893,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[238.975,0.100,5.000],[0.00000000,0.44676984,-0.89464893,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[238.975,0.100,0.000],[0.00000000,0.44676984,-0.89464893,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[239.093,8.099,-5.000],[0.00000000,0.44702418,-0.89452187,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[239.424,30.424,-5.000],[0.00000000,0.44773382,-0.89416689,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[239.750,61.525,-5.000],[0.00000000,0.44915804,-0.89345233,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[239.778,64.843,-5.000],[0.00000000,0.44929310,-0.89338441,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[239.845,72.843,0.000],[0.00000000,0.44961868,-0.89322060,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[239.845,72.843,5.000],[0.00000000,0.44961868,-0.89322060,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[239.845,72.843,6.000],[0.00000000,0.44961868,-0.89322060,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[239.845,72.843,15.000],[0.00000000,0.44961868,-0.89322060,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[238.975,0.100,6.000],[0.00000000,0.88793941,-0.45996044,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[238.975,0.100,5.000],[0.00000000,0.88793941,-0.45996044,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[238.975,0.100,0.000],[0.00000000,0.88793941,-0.45996044,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[239.093,8.099,-5.000],[0.00000000,0.88807014,-0.45970798,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[239.424,30.424,-5.000],[0.00000000,0.88843463,-0.45900317,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[239.750,61.525,-5.000],[0.00000000,0.88916489,-0.45758693,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[239.778,64.843,-5.000],[0.00000000,0.88923405,-0.45745251,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[239.845,72.843,0.000],[0.00000000,0.88940072,-0.45712838,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[239.845,72.843,5.000],[0.00000000,0.88940072,-0.45712838,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[239.845,72.843,6.000],[0.00000000,0.88940072,-0.45712838,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[239.845,72.843,15.000],[0.00000000,0.88940072,-0.45712838,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_224()
     MoveL [[231.806,0.100,6.000],[0.00000000,0.41033954,-0.91193281,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
@@ -3896,20 +3868,20 @@ MODULE Bristle_P002
     MoveL [[220.186,106.651,15.000],[0.00000000,0.63199755,-0.77497038,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_227()
-    MoveL [[247.814,34.820,6.000],[0.00000000,0.65660968,-0.75423056,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[247.814,34.820,5.000],[0.00000000,0.65660968,-0.75423056,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[247.814,34.820,0.000],[0.00000000,0.65660968,-0.75423056,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[244.039,41.873,-5.000],[0.00000000,0.65542926,-0.75525657,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[243.680,42.542,-5.000],[0.00000000,0.65531719,-0.75535381,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[236.623,55.944,-5.000],[0.00000000,0.65125450,-0.75885939,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[230.049,68.884,-5.000],[0.00000000,0.64543222,-0.76381755,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[223.959,81.362,-5.000],[0.00000000,0.63901276,-0.76919613,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[218.351,93.380,-5.000],[0.00000000,0.63381885,-0.77348152,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[218.036,94.071,-5.000],[0.00000000,0.63366117,-0.77361070,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[214.722,101.352,0.000],[0.00000000,0.63199755,-0.77497038,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[214.722,101.352,5.000],[0.00000000,0.63199755,-0.77497038,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[214.722,101.352,6.000],[0.00000000,0.63199755,-0.77497038,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[214.722,101.352,15.000],[0.00000000,0.63199755,-0.77497038,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[247.814,34.820,6.000],[0.00000000,0.97484153,-0.22289906,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[247.814,34.820,5.000],[0.00000000,0.97484153,-0.22289906,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[247.814,34.820,0.000],[0.00000000,0.97484153,-0.22289906,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[244.039,41.873,-5.000],[0.00000000,0.97449172,-0.22442344,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[243.680,42.542,-5.000],[0.00000000,0.97445841,-0.22456803,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[236.623,55.944,-5.000],[0.00000000,0.97323935,-0.22979377,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[230.049,68.884,-5.000],[0.00000000,0.97145358,-0.23722972,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[223.959,81.362,-5.000],[0.00000000,0.96943276,-0.24535714,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[218.351,93.380,-5.000],[0.00000000,0.96775866,-0.25187930,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[218.036,94.071,-5.000],[0.00000000,0.96770729,-0.25207657,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[214.722,101.352,0.000],[0.00000000,0.96716345,-0.25415517,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[214.722,101.352,5.000],[0.00000000,0.96716345,-0.25415517,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[214.722,101.352,6.000],[0.00000000,0.96716345,-0.25415517,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[214.722,101.352,15.000],[0.00000000,0.96716345,-0.25415517,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_228()
     MoveL [[198.221,113.768,6.000],[0.00000000,0.96770770,-0.25207501,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
@@ -4184,21 +4156,21 @@ MODULE Bristle_P002
     MoveL [[9.691,35.437,15.000],[0.00000000,0.42021063,-0.90742659,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_243()
-    MoveL [[10.089,106.467,6.000],[0.00000000,0.38447781,-0.92313423,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[10.089,106.467,5.000],[0.00000000,0.38447781,-0.92313423,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[10.089,106.467,0.000],[0.00000000,0.38447781,-0.92313423,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[8.879,98.559,-5.000],[0.00000000,0.38670671,-0.92220276,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[8.764,97.809,-5.000],[0.00000000,0.38691805,-0.92211410,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[7.521,89.068,-5.000],[0.00000000,0.39369318,-0.91924191,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[6.362,79.645,-5.000],[0.00000000,0.40175241,-0.91574833,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[5.286,69.537,-5.000],[0.00000000,0.40871666,-0.91266132,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[4.291,58.740,-5.000],[0.00000000,0.41479197,-0.90991627,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[3.376,47.253,-5.000],[0.00000000,0.41891967,-0.90802330,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[3.320,46.496,-5.000],[0.00000000,0.41903157,-0.90797166,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[2.731,38.518,0.000],[0.00000000,0.42021063,-0.90742659,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[2.731,38.518,5.000],[0.00000000,0.42021063,-0.90742659,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[2.731,38.518,6.000],[0.00000000,0.42021063,-0.90742659,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[2.731,38.518,15.000],[0.00000000,0.42021063,-0.90742659,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[10.089,106.467,6.000],[0.00000000,0.85436944,-0.51966611,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[10.089,106.467,5.000],[0.00000000,0.85436944,-0.51966611,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[10.089,106.467,0.000],[0.00000000,0.85436944,-0.51966611,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[8.879,98.559,-5.000],[0.00000000,0.85562230,-0.51760069,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[8.764,97.809,-5.000],[0.00000000,0.85574091,-0.51740458,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[7.521,89.068,-5.000],[0.00000000,0.85952519,-0.51109339,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[6.362,79.645,-5.000],[0.00000000,0.86398136,-0.50352379,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[5.286,69.537,-5.000],[0.00000000,0.86779199,-0.49692762,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[4.291,58.740,-5.000],[0.00000000,0.87108555,-0.49113132,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[3.376,47.253,-5.000],[0.00000000,0.87330682,-0.48717060,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[3.320,46.496,-5.000],[0.00000000,0.87336685,-0.48706297,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[2.731,38.518,0.000],[0.00000000,0.87399879,-0.48592810,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[2.731,38.518,5.000],[0.00000000,0.87399879,-0.48592810,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[2.731,38.518,6.000],[0.00000000,0.87399879,-0.48592810,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[2.731,38.518,15.000],[0.00000000,0.87399879,-0.48592810,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_244()
     MoveL [[5.223,53.628,6.000],[0.00000000,0.79526389,-0.60626344,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
@@ -4304,25 +4276,25 @@ MODULE Bristle_P002
     MoveL [[125.846,46.000,15.000],[0.00000000,0.98221484,-0.18776051,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_249()
-    MoveL [[121.408,26.468,6.000],[0.00000000,0.64869703,-0.76104676,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[121.408,26.468,5.000],[0.00000000,0.64869703,-0.76104676,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[121.408,26.468,0.000],[0.00000000,0.64869703,-0.76104676,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[117.780,33.598,-5.000],[0.00000000,0.64686889,-0.76260123,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[117.436,34.275,-5.000],[0.00000000,0.64669526,-0.76274848,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[114.519,40.161,-5.000],[0.00000000,0.64125054,-0.76733158,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[111.420,46.705,-5.000],[0.00000000,0.63495521,-0.77254895,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[108.137,53.914,-5.000],[0.00000000,0.62971259,-0.77682820,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[104.666,61.790,-5.000],[0.00000000,0.62528047,-0.78040012,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[101.005,70.337,-5.000],[0.00000000,0.62148525,-0.78342586,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[97.154,79.557,-5.000],[0.00000000,0.61819943,-0.78602129,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[93.111,89.451,-5.000],[0.00000000,0.61532725,-0.78827176,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[88.876,100.021,-5.000],[0.00000000,0.61279549,-0.79024154,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[84.448,111.267,-5.000],[0.00000000,0.61106167,-0.79158299,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[84.172,111.974,-5.000],[0.00000000,0.61101448,-0.79161942,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[81.262,119.426,0.000],[0.00000000,0.61051694,-0.79200320,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[81.262,119.426,5.000],[0.00000000,0.61051694,-0.79200320,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[81.262,119.426,6.000],[0.00000000,0.61051694,-0.79200320,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[81.262,119.426,15.000],[0.00000000,0.61051694,-0.79200320,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[121.408,26.468,6.000],[0.00000000,0.97246051,-0.23306771,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[121.408,26.468,5.000],[0.00000000,0.97246051,-0.23306771,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[121.408,26.468,0.000],[0.00000000,0.97246051,-0.23306771,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[117.780,33.598,-5.000],[0.00000000,0.97189842,-0.23540063,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[117.436,34.275,-5.000],[0.00000000,0.97184481,-0.23562189,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[114.519,40.161,-5.000],[0.00000000,0.97014332,-0.24253237,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[111.420,46.705,-5.000],[0.00000000,0.96812788,-0.25045639,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[108.137,53.914,-5.000],[0.00000000,0.96641080,-0.25700228,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[104.666,61.790,-5.000],[0.00000000,0.96493221,-0.26249920,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[101.005,70.337,-5.000],[0.00000000,0.96364675,-0.26717962,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[97.154,79.557,-5.000],[0.00000000,0.96251956,-0.27121228,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[93.111,89.451,-5.000],[0.00000000,0.96152354,-0.27472254,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[88.876,100.021,-5.000],[0.00000000,0.96063735,-0.27780548,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[84.448,111.267,-5.000],[0.00000000,0.96002604,-0.27991069,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[84.172,111.974,-5.000],[0.00000000,0.96000935,-0.27996792,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[81.262,119.426,0.000],[0.00000000,0.95983324,-0.28057110,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[81.262,119.426,5.000],[0.00000000,0.95983324,-0.28057110,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[81.262,119.426,6.000],[0.00000000,0.95983324,-0.28057110,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[81.262,119.426,15.000],[0.00000000,0.95983324,-0.28057110,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_250()
     MoveL [[128.957,27.437,6.000],[0.00000000,0.64869703,-0.76104676,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
@@ -4401,21 +4373,21 @@ MODULE Bristle_P002
     MoveL [[172.859,94.017,15.000],[0.00000000,0.21677649,0.97622126,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_254()
-    MoveL [[76.240,74.134,6.000],[0.00000000,0.12918717,0.99162023,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[76.240,74.134,5.000],[0.00000000,0.12918717,0.99162023,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[76.240,74.134,0.000],[0.00000000,0.12918717,0.99162023,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[83.696,77.032,-5.000],[0.00000000,0.13362020,0.99103261,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[84.404,77.307,-5.000],[0.00000000,0.13404064,0.99097584,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[98.641,82.520,-5.000],[0.00000000,0.14828620,0.98894449,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[113.358,87.283,-5.000],[0.00000000,0.16663997,0.98601781,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[128.553,91.598,-5.000],[0.00000000,0.18414928,0.98289829,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[144.226,95.465,-5.000],[0.00000000,0.20082434,0.97962727,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[160.377,98.886,-5.000],[0.00000000,0.21286407,0.97708182,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[161.122,99.031,-5.000],[0.00000000,0.21320323,0.97700787,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[168.974,100.563,0.000],[0.00000000,0.21677649,0.97622126,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[168.974,100.563,5.000],[0.00000000,0.21677649,0.97622126,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[168.974,100.563,6.000],[0.00000000,0.21677649,0.97622126,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[168.974,100.563,15.000],[0.00000000,0.21677649,0.97622126,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[76.240,74.134,6.000],[0.00000000,0.47955270,-0.87751308,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[76.240,74.134,5.000],[0.00000000,0.47955270,-0.87751308,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[76.240,74.134,0.000],[0.00000000,0.47955270,-0.87751308,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[83.696,77.032,-5.000],[0.00000000,0.47562385,-0.87964877,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[84.404,77.307,-5.000],[0.00000000,0.47525061,-0.87985048,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[98.641,82.520,-5.000],[0.00000000,0.46254098,-0.88659790,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[113.358,87.283,-5.000],[0.00000000,0.44598381,-0.89504103,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[128.553,91.598,-5.000],[0.00000000,0.42999557,-0.90283100,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[144.226,95.465,-5.000],[0.00000000,0.41459237,-0.91000724,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[160.377,98.886,-5.000],[0.00000000,0.40336276,-0.91504016,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[161.122,99.031,-5.000],[0.00000000,0.40304510,-0.91518012,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[168.974,100.563,0.000],[0.00000000,0.39969392,-0.91664866,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[168.974,100.563,5.000],[0.00000000,0.39969392,-0.91664866,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[168.974,100.563,6.000],[0.00000000,0.39969392,-0.91664866,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[168.974,100.563,15.000],[0.00000000,0.39969392,-0.91664866,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_255()
     MoveL [[128.559,77.247,6.000],[0.00000000,0.16922634,-0.98557722,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
@@ -4483,44 +4455,44 @@ MODULE Bristle_P002
     MoveL [[208.561,242.829,15.000],[0.00000000,0.22853003,-0.97353686,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_259()
-    MoveL [[191.546,170.085,6.000],[0.00000000,0.34710254,-0.93782718,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[191.546,170.085,5.000],[0.00000000,0.34710254,-0.93782718,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[191.546,170.085,0.000],[0.00000000,0.34710254,-0.93782718,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[193.387,177.871,-5.000],[0.00000000,0.34547708,-0.93842719,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[194.150,181.100,-5.000],[0.00000000,0.34480256,-0.93867523,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[196.456,190.443,-5.000],[0.00000000,0.33736844,-0.94137269,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[198.789,199.084,-5.000],[0.00000000,0.32623873,-0.94528741,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[201.151,207.022,-5.000],[0.00000000,0.31317302,-0.94969609,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[203.540,214.258,-5.000],[0.00000000,0.29764775,-0.95467577,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[205.957,220.791,-5.000],[0.00000000,0.27894700,-0.96030650,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[208.402,226.622,-5.000],[0.00000000,0.25948528,-0.96574706,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[209.635,229.274,-5.000],[0.00000000,0.24323590,-0.96996716,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[210.875,231.750,-5.000],[0.00000000,0.23236318,-0.97262909,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[212.407,234.693,-5.000],[0.00000000,0.23123975,-0.97289680,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[216.101,241.789,0.000],[0.00000000,0.22853003,-0.97353686,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[216.101,241.789,5.000],[0.00000000,0.22853003,-0.97353686,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[216.101,241.789,6.000],[0.00000000,0.22853003,-0.97353686,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[216.101,241.789,15.000],[0.00000000,0.22853003,-0.97353686,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[191.546,170.085,6.000],[0.00000000,0.83281510,-0.55355127,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[191.546,170.085,5.000],[0.00000000,0.83281510,-0.55355127,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[191.546,170.085,0.000],[0.00000000,0.83281510,-0.55355127,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[193.387,177.871,-5.000],[0.00000000,0.83185473,-0.55499342,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[194.150,181.100,-5.000],[0.00000000,0.83145565,-0.55559112,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[196.456,190.443,-5.000],[0.00000000,0.82703586,-0.56214916,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[198.789,199.084,-5.000],[0.00000000,0.82034612,-0.57186733,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[201.151,207.022,-5.000],[0.00000000,0.81238257,-0.58312483,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[203.540,214.258,-5.000],[0.00000000,0.80276745,-0.59629223,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[205.957,220.791,-5.000],[0.00000000,0.79096929,-0.61185586,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[208.402,226.622,-5.000],[0.00000000,0.77844411,-0.62771393,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[209.635,229.274,-5.000],[0.00000000,0.76779644,-0.64069386,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[210.875,231.750,-5.000],[0.00000000,0.76057663,-0.64924817,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[212.407,234.693,-5.000],[0.00000000,0.75982632,-0.65012611,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[216.101,241.789,0.000],[0.00000000,0.75801323,-0.65223917,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[216.101,241.789,5.000],[0.00000000,0.75801323,-0.65223917,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[216.101,241.789,6.000],[0.00000000,0.75801323,-0.65223917,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[216.101,241.789,15.000],[0.00000000,0.75801323,-0.65223917,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_260()
-    MoveL [[199.111,170.927,6.000],[0.00000000,0.34710254,-0.93782718,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[199.111,170.927,5.000],[0.00000000,0.34710254,-0.93782718,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[199.111,170.927,0.000],[0.00000000,0.34710254,-0.93782718,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[200.951,178.712,-5.000],[0.00000000,0.34500312,-0.93860154,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[201.126,179.451,-5.000],[0.00000000,0.34480385,-0.93867476,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[203.397,188.653,-5.000],[0.00000000,0.33737171,-0.94137151,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[205.686,197.131,-5.000],[0.00000000,0.32624390,-0.94528563,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[207.992,204.880,-5.000],[0.00000000,0.31318143,-0.94969331,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[210.308,211.895,-5.000],[0.00000000,0.29766199,-0.95467133,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[212.628,218.168,-5.000],[0.00000000,0.27897212,-0.96029920,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[214.942,223.687,-5.000],[0.00000000,0.25950786,-0.96574099,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[216.092,226.160,-5.000],[0.00000000,0.24325124,-0.96996332,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[217.233,228.440,-5.000],[0.00000000,0.23237211,-0.97262696,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[217.584,229.113,-5.000],[0.00000000,0.23203933,-0.97270640,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[221.278,236.209,0.000],[0.00000000,0.22853003,-0.97353686,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[221.278,236.209,5.000],[0.00000000,0.22853003,-0.97353686,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[221.278,236.209,6.000],[0.00000000,0.22853003,-0.97353686,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[221.278,236.209,15.000],[0.00000000,0.22853003,-0.97353686,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[199.111,170.927,6.000],[0.00000000,0.83281510,-0.55355127,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[199.111,170.927,5.000],[0.00000000,0.83281510,-0.55355127,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[199.111,170.927,0.000],[0.00000000,0.83281510,-0.55355127,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[200.951,178.712,-5.000],[0.00000000,0.83157435,-0.55541346,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[201.126,179.451,-5.000],[0.00000000,0.83145641,-0.55558998,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[203.397,188.653,-5.000],[0.00000000,0.82703782,-0.56214628,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[205.686,197.131,-5.000],[0.00000000,0.82034925,-0.57186285,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[207.992,204.880,-5.000],[0.00000000,0.81238774,-0.58311762,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[210.308,211.895,-5.000],[0.00000000,0.80277634,-0.59628026,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[212.628,218.168,-5.000],[0.00000000,0.79098529,-0.61183517,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[214.942,223.687,-5.000],[0.00000000,0.77845879,-0.62769572,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[216.092,226.160,-5.000],[0.00000000,0.76780657,-0.64068172,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[217.233,228.440,-5.000],[0.00000000,0.76058259,-0.64924119,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[217.584,229.113,-5.000],[0.00000000,0.76036042,-0.64950137,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[221.278,236.209,0.000],[0.00000000,0.75801323,-0.65223917,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[221.278,236.209,5.000],[0.00000000,0.75801323,-0.65223917,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[221.278,236.209,6.000],[0.00000000,0.75801323,-0.65223917,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[221.278,236.209,15.000],[0.00000000,0.75801323,-0.65223917,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_261()
     MoveL [[210.998,207.654,6.000],[0.00000000,0.70906597,-0.70514215,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
@@ -4694,27 +4666,27 @@ MODULE Bristle_P002
     MoveL [[140.649,247.694,15.000],[0.00000000,0.67373868,-0.73896968,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_270()
-    MoveL [[80.018,249.900,6.000],[0.00000000,0.23033025,-0.97311252,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[80.018,249.900,5.000],[0.00000000,0.23033025,-0.97311252,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[80.018,249.900,0.000],[0.00000000,0.23033025,-0.97311252,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[79.751,249.383,-0.364],[0.00000000,0.23521129,-0.97194426,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_34, tBrush \WObj:=wCanvas;
-    MoveL [[78.190,246.202,-2.578],[0.00000000,0.22810724,-0.97363601,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[76.498,243.144,-4.762],[0.00000000,0.20382077,-0.97900822,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_22, tBrush \WObj:=wCanvas;
-    MoveL [[76.297,242.821,-5.000],[0.00000000,0.20109944,-0.97957083,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_22, tBrush \WObj:=wCanvas;
-    MoveL [[74.674,240.206,-5.000],[0.00000000,0.17901118,-0.98384704,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[72.717,237.386,-5.000],[0.00000000,0.15380868,-0.98810065,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[70.626,234.680,-5.000],[0.00000000,0.12835527,-0.99172825,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[68.399,232.087,-5.000],[0.00000000,0.10280034,-0.99470201,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[66.035,229.604,-5.000],[0.00000000,0.07729570,-0.99700821,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[63.531,227.229,-5.000],[0.00000000,0.05199045,-0.99864758,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[60.885,224.962,-5.000],[0.00000000,0.02702617,-0.99963473,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[58.094,222.800,-5.000],[0.00000000,0.00253261,-0.99999679,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[55.156,220.744,-5.000],[0.00000000,0.01551645,0.99987961,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[54.524,220.324,-5.000],[0.00000000,0.01603080,0.99987150,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[47.862,215.894,0.000],[0.00000000,0.02145195,0.99976988,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[47.862,215.894,5.000],[0.00000000,0.02145195,0.99976988,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[47.862,215.894,6.000],[0.00000000,0.02145195,0.99976988,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[47.862,215.894,15.000],[0.00000000,0.02145195,0.99976988,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[80.018,249.900,6.000],[0.00000000,0.75921829,-0.65083607,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[80.018,249.900,5.000],[0.00000000,0.75921829,-0.65083607,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[80.018,249.900,0.000],[0.00000000,0.75921829,-0.65083607,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[79.751,249.383,-0.364],[0.00000000,0.76247520,-0.64701744,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_34, tBrush \WObj:=wCanvas;
+    MoveL [[78.190,246.202,-2.578],[0.00000000,0.75772992,-0.65256829,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[76.498,243.144,-4.762],[0.00000000,0.74126509,-0.67121239,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_22, tBrush \WObj:=wCanvas;
+    MoveL [[76.297,242.821,-5.000],[0.00000000,0.73939701,-0.67326968,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_22, tBrush \WObj:=wCanvas;
+    MoveL [[74.674,240.206,-5.000],[0.00000000,0.72406336,-0.68973347,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[72.717,237.386,-5.000],[0.00000000,0.70619944,-0.70801296,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[70.626,234.680,-5.000],[0.00000000,0.68776409,-0.72593426,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[68.399,232.087,-5.000],[0.00000000,0.66886164,-0.74338692,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[66.035,229.604,-5.000],[0.00000000,0.64960671,-0.76027043,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[63.531,227.229,-5.000],[0.00000000,0.63012024,-0.77649758,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[60.885,224.962,-5.000],[0.00000000,0.61052524,-0.79199680,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[58.094,222.800,-5.000],[0.00000000,0.59094258,-0.80671362,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[55.156,220.744,-5.000],[0.00000000,0.57628618,-0.81724797,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[54.524,220.324,-5.000],[0.00000000,0.57586570,-0.81754431,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[47.862,215.894,0.000],[0.00000000,0.57142444,-0.82065468,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[47.862,215.894,5.000],[0.00000000,0.57142444,-0.82065468,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[47.862,215.894,6.000],[0.00000000,0.57142444,-0.82065468,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[47.862,215.894,15.000],[0.00000000,0.57142444,-0.82065468,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_271()
     MoveL [[87.825,249.900,6.000],[0.00000000,0.25840639,-0.96603630,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
@@ -4978,5 +4950,31 @@ MODULE Bristle_P002
     MoveL [[226.712,213.871,5.000],[0.00000000,0.52939320,-0.84837659,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[226.712,213.871,6.000],[0.00000000,0.52939320,-0.84837659,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
     MoveL [[226.712,213.871,15.000],[0.00000000,0.52939320,-0.84837659,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+  ENDPROC
+  PROC Stroke_285()
+    MoveL [[249.900,165.847,6.000],[0.00000000,0.24068579,-0.97060309,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,165.847,5.000],[0.00000000,0.24068579,-0.97060309,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[249.900,165.847,0.000],[0.00000000,0.24068579,-0.97060309,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[249.754,165.549,-0.208],[0.00000000,0.24068579,-0.97060309,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_1, tBrush \WObj:=wCanvas;
+    MoveL [[249.681,165.399,-0.312],[0.00000000,0.21917489,-0.97568559,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_1, tBrush \WObj:=wCanvas;
+    MoveL [[249.608,165.250,-0.415],[0.00000000,0.19755692,-0.98029142,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_1, tBrush \WObj:=wCanvas;
+    MoveL [[249.510,165.116,-0.519],[0.00000000,0.17584242,-0.98441833,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_1, tBrush \WObj:=wCanvas;
+    MoveL [[249.412,164.982,-0.623],[0.00000000,0.15404202,-0.98806430,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_1, tBrush \WObj:=wCanvas;
+    MoveL [[247.529,162.409,-2.616],[0.00000000,0.14132439,-0.98996334,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[245.315,159.689,-4.808],[0.00000000,0.11570681,-0.99328341,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[245.108,159.461,-5.000],[0.00000000,0.11343631,-0.99354527,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[242.968,157.093,-5.000],[0.00000000,0.08985132,-0.99595519,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[240.490,154.624,-5.000],[0.00000000,0.06391302,-0.99795547,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[237.882,152.283,-5.000],[0.00000000,0.03804914,-0.99927587,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[235.149,150.073,-5.000],[0.00000000,0.01241365,-0.99992295,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[232.291,147.993,-5.000],[0.00000000,0.01284786,0.99991746,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[229.312,146.046,-5.000],[0.00000000,0.03760253,0.99929277,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[226.215,144.231,-5.000],[0.00000000,0.06173374,0.99809265,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[223.001,142.549,-5.000],[0.00000000,0.07943713,0.99683988,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[222.320,142.212,-5.000],[0.00000000,0.07994065,0.99679963,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[215.148,138.668,0.000],[0.00000000,0.08524667,0.99635988,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[215.148,138.668,5.000],[0.00000000,0.08524667,0.99635988,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[215.148,138.668,6.000],[0.00000000,0.08524667,0.99635988,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[215.148,138.668,15.000],[0.00000000,0.08524667,0.99635988,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
 ENDMODULE

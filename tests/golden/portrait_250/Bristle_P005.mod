@@ -1,90 +1,9 @@
 MODULE Bristle_P005
-  ! bristle painting program Bristle: module 6 of 6: part 5, strokes 583..708; loaded and run by Bristle:main
+  ! bristle painting program Bristle: module 6 of 6: part 5, strokes 590..708; loaded and run by Bristle:main
   ! Strokes: examples/portrait_250.csv
   ! Stroke file sha256: 415164db453818e6fc917f6274a0d377d1f6570b28c970d0e521e266a6aebb26
   ! Cell: paper cell: IRB 120, horizontal canvas, 5 greys (<default cell>)
   PROC Part005()
-    ! stroke 583: source stroke 116, grey50
-    IF nLastStroke < 583 THEN
-      IF bResume THEN
-        Redip_grey50;
-        GoEntry [[171.195,96.202,15.000],[0.00000000,0.24558072,-0.96937614,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[6.5263,36.6518,14.1070,0.0000,39.2412,-111.9060],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_583;
-      nLastStroke := 583;
-    ENDIF
-    ! stroke 584: source stroke 166, grey50
-    IF nLastStroke < 584 THEN
-      IF bResume THEN
-        ResumeAt [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]];
-      ELSE
-        MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-        MoveAbsJ [[71.0042,48.8418,9.8629,0.0000,31.2953,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Dip_grey50;
-      Wipe_grey50;
-      MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[1.8335,41.6643,5.6873,0.0000,42.6483,-146.6983],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      Stroke_584;
-      nLastStroke := 584;
-    ENDIF
-    ! stroke 585: source stroke 166, grey50
-    IF nLastStroke < 585 THEN
-      IF bResume THEN
-        Redip_grey50;
-        GoEntry [[133.058,65.021,15.000],[0.00000000,0.48886397,-0.87236003,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[1.0613,41.5718,5.8446,0.0000,42.5835,-147.4706],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_585;
-      nLastStroke := 585;
-    ENDIF
-    ! stroke 586: source stroke 163, grey50
-    IF nLastStroke < 586 THEN
-      IF bResume THEN
-        Redip_grey50;
-        GoEntry [[146.867,54.786,15.000],[0.00000000,0.14135590,0.98995884,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[2.8118,43.4833,2.5808,0.0000,43.9359,-70.9355],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_586;
-      nLastStroke := 586;
-    ENDIF
-    ! stroke 587: source stroke 163, grey50
-    IF nLastStroke < 587 THEN
-      IF bResume THEN
-        Redip_grey50;
-        GoEntry [[145.686,60.557,15.000],[0.00000000,0.14135590,0.98995884,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[2.6951,42.4373,4.3704,0.0000,43.1924,-71.0523],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_587;
-      nLastStroke := 587;
-    ENDIF
-    ! stroke 588: source stroke 150, grey50
-    IF nLastStroke < 588 THEN
-      IF bResume THEN
-        Redip_grey50;
-        GoEntry [[108.553,82.044,15.000],[0.00000000,0.60524866,0.79603647,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[-2.2535,38.6589,10.7620,0.0000,40.5790,-17.7600],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_588;
-      nLastStroke := 588;
-    ENDIF
-    ! stroke 589: source stroke 150, grey50
-    IF nLastStroke < 589 THEN
-      IF bResume THEN
-        Redip_grey50;
-        GoEntry [[104.268,78.002,15.000],[0.00000000,0.60524866,0.79603647,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
-      ELSE
-        MoveAbsJ [[-2.8126,39.3844,9.5440,0.0000,41.0715,-18.3192],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
-      ENDIF
-      Stroke_589;
-      nLastStroke := 589;
-    ENDIF
     ! stroke 590: source stroke 144, grey50
     IF nLastStroke < 590 THEN
       IF bResume THEN
@@ -304,9 +223,9 @@ MODULE Bristle_P005
     IF nLastStroke < 608 THEN
       IF bResume THEN
         Redip_grey10;
-        GoEntry [[144.667,66.522,15.000],[0.00000000,0.99803588,-0.06264495,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[144.667,66.522,15.000],[0.00000000,0.91194493,0.41031262,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[2.5977,41.3726,6.1832,0.0000,42.4442,99.7810],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[2.5977,41.3726,6.1832,0.0000,42.4442,44.1488],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_608;
       nLastStroke := 608;
@@ -361,9 +280,9 @@ MODULE Bristle_P005
     IF nLastStroke < 612 THEN
       IF bResume THEN
         Redip_grey70;
-        GoEntry [[199.903,190.753,15.000],[0.00000000,0.23349471,0.97235807,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[199.903,190.753,15.000],[0.00000000,0.96895876,0.24722243,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[13.6154,22.3302,36.6541,0.0000,31.0157,-49.3788],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[13.6154,22.3302,36.6541,0.0000,31.0157,74.9890],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_612;
       nLastStroke := 612;
@@ -372,9 +291,9 @@ MODULE Bristle_P005
     IF nLastStroke < 613 THEN
       IF bResume THEN
         Redip_grey70;
-        GoEntry [[199.986,184.863,15.000],[0.00000000,0.23349471,0.97235807,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[199.986,184.863,15.000],[0.00000000,0.96895876,0.24722243,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[13.3845,23.2547,35.2828,0.0000,31.4625,-49.6097],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[13.3845,23.2547,35.2828,0.0000,31.4625,74.7581],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_613;
       nLastStroke := 613;
@@ -383,9 +302,9 @@ MODULE Bristle_P005
     IF nLastStroke < 614 THEN
       IF bResume THEN
         Redip_grey70;
-        GoEntry [[135.103,233.598,15.000],[0.00000000,0.39872133,0.91707214,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[135.103,233.598,15.000],[0.00000000,0.99716172,0.07528941,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[2.1718,13.8415,48.5463,0.0000,27.6122,-40.8316],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[2.1718,13.8415,48.5463,0.0000,27.6122,83.5361],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_614;
       nLastStroke := 614;
@@ -394,9 +313,9 @@ MODULE Bristle_P005
     IF nLastStroke < 615 THEN
       IF bResume THEN
         Redip_grey70;
-        GoEntry [[137.038,239.161,15.000],[0.00000000,0.39872133,0.91707214,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[137.038,239.161,15.000],[0.00000000,0.99716172,0.07528941,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[2.6424,12.9067,49.7709,0.0000,27.3224,-40.3610],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[2.6424,12.9067,49.7709,0.0000,27.3224,84.0067],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_615;
       nLastStroke := 615;
@@ -436,9 +355,9 @@ MODULE Bristle_P005
     IF nLastStroke < 618 THEN
       IF bResume THEN
         Redip_grey50;
-        GoEntry [[115.793,242.670,15.000],[0.00000000,0.99626667,-0.08632909,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[115.793,242.670,15.000],[0.00000000,0.92143202,0.38853962,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[-2.0492,12.2836,50.5771,0.0000,27.1393,97.8557],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[-2.0492,12.2836,50.5771,0.0000,27.1393,42.2235],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_618;
       nLastStroke := 618;
@@ -447,9 +366,9 @@ MODULE Bristle_P005
     IF nLastStroke < 619 THEN
       IF bResume THEN
         Redip_grey50;
-        GoEntry [[113.981,248.275,15.000],[0.00000000,0.99626667,-0.08632909,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[113.981,248.275,15.000],[0.00000000,0.92143202,0.38853962,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[-2.5065,11.3236,51.8029,0.0000,26.8736,97.3984],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[-2.5065,11.3236,51.8029,0.0000,26.8736,41.7662],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_619;
       nLastStroke := 619;
@@ -487,7 +406,7 @@ MODULE Bristle_P005
       Dip_grey50;
       Wipe_grey50;
       MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-15.5040,23.9434,34.2527,0.0000,31.8039,-5.7387],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-15.5040,23.9434,34.2527,0.0000,31.8039,-61.3709],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_622;
       nLastStroke := 622;
     ENDIF
@@ -495,9 +414,9 @@ MODULE Bristle_P005
     IF nLastStroke < 623 THEN
       IF bResume THEN
         Redip_grey50;
-        GoEntry [[31.663,181.895,15.000],[0.00000000,0.76472609,0.64435549,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[31.663,181.895,15.000],[0.00000000,0.37568267,0.92674837,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[-16.3524,24.4718,33.4574,0.0000,32.0709,-6.5872],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[-16.3524,24.4718,33.4574,0.0000,32.0709,-62.2194],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_623;
       nLastStroke := 623;
@@ -506,9 +425,9 @@ MODULE Bristle_P005
     IF nLastStroke < 624 THEN
       IF bResume THEN
         Redip_grey50;
-        GoEntry [[45.263,138.213,15.000],[0.00000000,0.77453098,0.63253597,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[45.263,138.213,15.000],[0.00000000,0.38987001,0.92086990,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[-12.4292,30.7348,23.7313,0.0000,35.5339,-0.9042],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[-12.4292,30.7348,23.7313,0.0000,35.5339,-56.5364],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_624;
       nLastStroke := 624;
@@ -517,9 +436,9 @@ MODULE Bristle_P005
     IF nLastStroke < 625 THEN
       IF bResume THEN
         Redip_grey50;
-        GoEntry [[50.917,139.866,15.000],[0.00000000,0.77453098,0.63253597,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[50.917,139.866,15.000],[0.00000000,0.38987001,0.92086990,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[-11.6242,30.2827,24.4506,0.0000,35.2667,-0.0991],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[-11.6242,30.2827,24.4506,0.0000,35.2667,-55.7314],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_625;
       nLastStroke := 625;
@@ -528,9 +447,9 @@ MODULE Bristle_P005
     IF nLastStroke < 626 THEN
       IF bResume THEN
         Redip_grey50;
-        GoEntry [[130.250,176.307,15.000],[0.00000000,0.65222648,0.75802416,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[130.250,176.307,15.000],[0.00000000,0.48746253,0.87314391,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[0.9293,23.2225,35.3308,0.0000,31.4467,-7.6514],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[0.9293,23.2225,35.3308,0.0000,31.4467,-30.7229],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_626;
       nLastStroke := 626;
@@ -554,9 +473,9 @@ MODULE Bristle_P005
     IF nLastStroke < 628 THEN
       IF bResume THEN
         Redip_grey50;
-        GoEntry [[122.466,173.456,15.000],[0.00000000,0.65222648,0.75802416,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[122.466,173.456,15.000],[0.00000000,0.48746253,0.87314391,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[-0.4447,23.6754,34.6544,0.0000,31.6702,-9.0253],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[-0.4447,23.6754,34.6544,0.0000,31.6702,-32.0968],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_628;
       nLastStroke := 628;
@@ -587,9 +506,9 @@ MODULE Bristle_P005
     IF nLastStroke < 631 THEN
       IF bResume THEN
         Redip_grey50;
-        GoEntry [[204.189,81.645,15.000],[0.00000000,0.61259043,0.79040051,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[204.189,81.645,15.000],[0.00000000,0.17297654,0.98492594,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[10.7186,39.9506,8.5904,0.0000,41.4591,-3.7274],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[10.7186,39.9506,8.5904,0.0000,41.4591,-59.3596],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_631;
       nLastStroke := 631;
@@ -598,9 +517,9 @@ MODULE Bristle_P005
     IF nLastStroke < 632 THEN
       IF bResume THEN
         Redip_grey50;
-        GoEntry [[208.549,85.607,15.000],[0.00000000,0.61259043,0.79040051,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[208.549,85.607,15.000],[0.00000000,0.17297654,0.98492594,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[11.3990,39.4232,9.4789,0.0000,41.0980,-3.0469],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[11.3990,39.4232,9.4789,0.0000,41.0980,-58.6791],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_632;
       nLastStroke := 632;
@@ -655,9 +574,9 @@ MODULE Bristle_P005
     IF nLastStroke < 637 THEN
       IF bResume THEN
         Redip_grey50;
-        GoEntry [[201.160,198.859,15.000],[0.00000000,0.86356007,0.50424598,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[201.160,198.859,15.000],[0.00000000,0.52847642,0.84894798,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[14.1927,21.1091,38.4439,0.0000,30.4470,43.6301],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[14.1927,21.1091,38.4439,0.0000,30.4470,-12.0021],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_637;
       nLastStroke := 637;
@@ -666,9 +585,9 @@ MODULE Bristle_P005
     IF nLastStroke < 638 THEN
       IF bResume THEN
         Redip_grey50;
-        GoEntry [[195.271,199.026,15.000],[0.00000000,0.86356007,0.50424598,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[195.271,199.026,15.000],[0.00000000,0.52847642,0.84894798,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[13.1420,20.8579,38.8091,0.0000,30.3330,42.5793],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[13.1420,20.8579,38.8091,0.0000,30.3330,-13.0529],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_638;
       nLastStroke := 638;
@@ -689,7 +608,7 @@ MODULE Bristle_P005
       MoveAbsJ [[81.4976,48.8486,9.8497,0.0000,31.3017,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Dip_grey70;
       Wipe_grey70;
-      MoveAbsJ [[11.2991,29.7670,25.2679,0.0000,34.9651,20.7355],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[11.2991,29.7670,25.2679,0.0000,34.9651,-34.8967],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_639;
       nLastStroke := 639;
     ENDIF
@@ -697,9 +616,9 @@ MODULE Bristle_P005
     IF nLastStroke < 640 THEN
       IF bResume THEN
         Redip_grey70;
-        GoEntry [[190.823,140.724,15.000],[0.00000000,0.76287402,0.64654715,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[190.823,140.724,15.000],[0.00000000,0.37302190,0.92782254,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[10.3820,29.8918,25.0704,0.0000,35.0378,19.8185],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[10.3820,29.8918,25.0704,0.0000,35.0378,-35.8138],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_640;
       nLastStroke := 640;
@@ -708,9 +627,9 @@ MODULE Bristle_P005
     IF nLastStroke < 641 THEN
       IF bResume THEN
         Redip_grey70;
-        GoEntry [[191.876,189.783,15.000],[0.00000000,0.85387562,0.52047712,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[191.876,189.783,15.000],[0.00000000,0.51233698,0.85878450,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[12.1655,22.1939,36.8550,0.0000,30.9511,39.4370],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[12.1655,22.1939,36.8550,0.0000,30.9511,-16.1953],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_641;
       nLastStroke := 641;
@@ -719,9 +638,9 @@ MODULE Bristle_P005
     IF nLastStroke < 642 THEN
       IF bResume THEN
         Redip_grey70;
-        GoEntry [[185.985,189.727,15.000],[0.00000000,0.85387562,0.52047712,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[185.985,189.727,15.000],[0.00000000,0.51233698,0.85878450,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[11.1200,22.0112,37.1240,0.0000,30.8648,38.3914],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[11.1200,22.0112,37.1240,0.0000,30.8648,-17.2408],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_642;
       nLastStroke := 642;
@@ -759,12 +678,12 @@ MODULE Bristle_P005
       MoveAbsJ [[-68.0035,51.0005,9.3731,0.0000,29.6264,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Dry;
       MoveAbsJ [[-68.0035,35.9513,9.5994,0.0000,44.4493,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-21.1646,26.7846,29.9279,0.0000,33.2876,-46.1221],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[-21.1646,26.7846,29.9279,0.0000,33.2876,-101.7543],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_645;
       nLastStroke := 645;
     ENDIF
@@ -772,9 +691,9 @@ MODULE Bristle_P005
     IF nLastStroke < 646 THEN
       IF bResume THEN
         Redip_grey30;
-        GoEntry [[0.100,184.616,15.000],[0.00000000,0.53274782,0.84627404,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[0.100,184.616,15.000],[0.00000000,0.07628719,0.99708589,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[-21.6048,25.7065,31.5826,0.0000,32.7108,-47.2222],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[-21.6048,25.7065,31.5826,0.0000,32.7108,-102.8545],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_646;
       nLastStroke := 646;
@@ -805,9 +724,9 @@ MODULE Bristle_P005
     IF nLastStroke < 649 THEN
       IF bResume THEN
         Redip_grey30;
-        GoEntry [[103.595,45.782,15.000],[0.00000000,0.66344813,0.74822228,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[103.595,45.782,15.000],[0.00000000,0.23763948,0.97135343,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[-2.6980,45.1255,-0.2449,0.0000,45.1194,-9.5713],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[-2.6980,45.1255,-0.2449,0.0000,45.1194,-65.2035],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_649;
       nLastStroke := 649;
@@ -816,9 +735,9 @@ MODULE Bristle_P005
     IF nLastStroke < 650 THEN
       IF bResume THEN
         Redip_grey30;
-        GoEntry [[98.752,42.430,15.000],[0.00000000,0.66344813,0.74822228,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[98.752,42.430,15.000],[0.00000000,0.23763948,0.97135343,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[-3.2832,45.7960,-1.4040,0.0000,45.6080,-10.1564],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[-3.2832,45.7960,-1.4040,0.0000,45.6080,-65.7886],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_650;
       nLastStroke := 650;
@@ -826,14 +745,14 @@ MODULE Bristle_P005
     ! stroke 651: source stroke 168, grey30
     IF nLastStroke < 651 THEN
       IF bResume THEN
-        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
       ELSE
-        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
       MoveAbsJ [[1.5736,54.2231,-16.2065,0.0000,51.9834,26.5682],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_651;
       nLastStroke := 651;
@@ -896,13 +815,13 @@ MODULE Bristle_P005
     ! stroke 657: source stroke 189, grey30
     IF nLastStroke < 657 THEN
       IF bResume THEN
-        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
       ELSE
-        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
       MoveAbsJ [[3.2861,22.8816,35.8379,0.0000,31.2805,5.0896],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_657;
       nLastStroke := 657;
@@ -935,7 +854,7 @@ MODULE Bristle_P005
       Dip_grey50;
       Wipe_grey50;
       MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[0.5008,16.9520,44.3441,0.0000,28.7039,66.7940],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[0.5008,16.9520,44.3441,0.0000,28.7039,11.1618],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_659;
       nLastStroke := 659;
     ENDIF
@@ -943,9 +862,9 @@ MODULE Bristle_P005
     IF nLastStroke < 660 THEN
       IF bResume THEN
         Redip_grey50;
-        GoEntry [[122.881,218.508,15.000],[0.00000000,0.97867641,0.20540812,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[122.881,218.508,15.000],[0.00000000,0.76973938,0.63835828,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[-0.4313,16.3440,45.1803,0.0000,28.4756,65.8619],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[-0.4313,16.3440,45.1803,0.0000,28.4756,10.2297],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_660;
       nLastStroke := 660;
@@ -954,9 +873,9 @@ MODULE Bristle_P005
     IF nLastStroke < 661 THEN
       IF bResume THEN
         Redip_grey50;
-        GoEntry [[188.860,241.989,15.000],[0.00000000,0.83685072,0.54743116,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[188.860,241.989,15.000],[0.00000000,0.48470161,0.87467957,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[13.9017,13.7060,48.7249,0.0000,27.5691,37.5198],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[13.9017,13.7060,48.7249,0.0000,27.5691,-18.1124],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_661;
       nLastStroke := 661;
@@ -965,9 +884,9 @@ MODULE Bristle_P005
     IF nLastStroke < 662 THEN
       IF bResume THEN
         Redip_grey50;
-        GoEntry [[194.735,242.420,15.000],[0.00000000,0.83685072,0.54743116,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[194.735,242.420,15.000],[0.00000000,0.48470161,0.87467957,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[15.1485,13.8854,48.4882,0.0000,27.6263,38.7666],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[15.1485,13.8854,48.4882,0.0000,27.6263,-16.8656],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_662;
       nLastStroke := 662;
@@ -976,9 +895,9 @@ MODULE Bristle_P005
     IF nLastStroke < 663 THEN
       IF bResume THEN
         Redip_grey50;
-        GoEntry [[215.464,210.886,15.000],[0.00000000,0.81642931,0.57744539,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[215.464,210.886,15.000],[0.00000000,0.45263419,0.89169630,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[17.3750,19.8634,40.2441,0.0000,29.8925,36.8329],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[17.3750,19.8634,40.2441,0.0000,29.8925,-18.7993],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_663;
       nLastStroke := 663;
@@ -987,9 +906,9 @@ MODULE Bristle_P005
     IF nLastStroke < 664 THEN
       IF bResume THEN
         Redip_grey50;
-        GoEntry [[209.636,210.030,15.000],[0.00000000,0.81642931,0.57744539,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[209.636,210.030,15.000],[0.00000000,0.45263419,0.89169630,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[16.2714,19.7224,40.4462,0.0000,29.8314,35.7293],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[16.2714,19.7224,40.4462,0.0000,29.8314,-19.9029],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_664;
       nLastStroke := 664;
@@ -1066,9 +985,9 @@ MODULE Bristle_P005
     IF nLastStroke < 671 THEN
       IF bResume THEN
         Redip_grey50;
-        GoEntry [[116.877,87.411,15.000],[0.00000000,0.86906208,0.49470305,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[116.877,87.411,15.000],[0.00000000,0.53779574,0.84307517,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[-1.1278,37.7039,12.3584,0.0000,39.9378,29.5718],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[-1.1278,37.7039,12.3584,0.0000,39.9378,-26.0604],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_671;
       nLastStroke := 671;
@@ -1084,7 +1003,7 @@ MODULE Bristle_P005
       Dip_grey50;
       Wipe_grey50;
       MoveAbsJ [[71.0042,35.9512,9.5996,0.0000,44.4492,40.0362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-0.3107,37.7416,12.2955,0.0000,39.9629,30.3889],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[-0.3107,37.7416,12.2955,0.0000,39.9629,-25.2433],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_672;
       nLastStroke := 672;
     ENDIF
@@ -1114,9 +1033,9 @@ MODULE Bristle_P005
     IF nLastStroke < 675 THEN
       IF bResume THEN
         Redip_grey50;
-        GoEntry [[121.605,118.874,15.000],[0.00000000,0.98930456,0.14586461,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[121.605,118.874,15.000],[0.00000000,0.80692456,0.59065451,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[-0.5103,32.4696,20.9493,0.0000,36.5812,72.7150],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[-0.5103,32.4696,20.9493,0.0000,36.5812,17.0827],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_675;
       nLastStroke := 675;
@@ -1125,9 +1044,9 @@ MODULE Bristle_P005
     IF nLastStroke < 676 THEN
       IF bResume THEN
         Redip_grey50;
-        GoEntry [[117.470,123.069,15.000],[0.00000000,0.98930456,0.14586461,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[117.470,123.069,15.000],[0.00000000,0.80692456,0.59065451,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[-1.1445,31.7958,22.0340,0.0000,36.1703,72.0808],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[-1.1445,31.7958,22.0340,0.0000,36.1703,16.4486],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_676;
       nLastStroke := 676;
@@ -1149,7 +1068,7 @@ MODULE Bristle_P005
       Dip_grey70;
       Wipe_grey70;
       MoveAbsJ [[81.4976,35.9594,9.5864,0.0000,44.4542,224.5087],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[3.9431,28.2722,27.6180,0.0000,34.1097,147.0590],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[3.9431,28.2722,27.6180,0.0000,34.1097,91.4267],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_677;
       nLastStroke := 677;
     ENDIF
@@ -1222,9 +1141,9 @@ MODULE Bristle_P005
     IF nLastStroke < 683 THEN
       IF bResume THEN
         Redip_grey10;
-        GoEntry [[129.946,41.122,15.000],[0.00000000,0.63354440,-0.77370633,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[129.946,41.122,15.000],[0.00000000,0.92137700,-0.38867008,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[0.6175,45.9050,-1.5927,0.0000,45.6877,191.9933],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[0.6175,45.9050,-1.5927,0.0000,45.6877,136.3611],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_683;
       nLastStroke := 683;
@@ -1233,9 +1152,9 @@ MODULE Bristle_P005
     IF nLastStroke < 684 THEN
       IF bResume THEN
         Redip_grey10;
-        GoEntry [[135.596,42.790,15.000],[0.00000000,0.63354440,-0.77370633,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[135.596,42.790,15.000],[0.00000000,0.92137700,-0.38867008,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[1.3276,45.6111,-1.0841,0.0000,45.4730,192.7034],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[1.3276,45.6111,-1.0841,0.0000,45.4730,137.0711],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_684;
       nLastStroke := 684;
@@ -1252,11 +1171,11 @@ MODULE Bristle_P005
       MoveAbsJ [[-68.0035,51.0005,9.3731,0.0000,29.6264,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Dry;
       MoveAbsJ [[-68.0035,35.9513,9.5994,0.0000,44.4493,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
       MoveAbsJ [[0.4443,49.0461,-7.0641,0.0000,48.0180,225.7348],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_685;
       nLastStroke := 685;
@@ -1298,9 +1217,9 @@ MODULE Bristle_P005
     IF nLastStroke < 689 THEN
       IF bResume THEN
         Redip_grey30;
-        GoEntry [[111.227,53.587,15.000],[0.00000000,0.15895795,0.98728535,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[111.227,53.587,15.000],[0.00000000,0.32011204,-0.94737969,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[-1.7672,43.6417,2.3090,0.0000,44.0493,286.5256],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[-1.7672,43.6417,2.3090,0.0000,44.0493,230.8934],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_689;
       nLastStroke := 689;
@@ -1309,9 +1228,9 @@ MODULE Bristle_P005
     IF nLastStroke < 690 THEN
       IF bResume THEN
         Redip_grey30;
-        GoEntry [[110.252,59.397,15.000],[0.00000000,0.15895795,0.98728535,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[110.252,59.397,15.000],[0.00000000,0.32011204,-0.94737969,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[-1.9171,42.6017,4.0895,0.0000,43.3087,286.3758],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[-1.9171,42.6017,4.0895,0.0000,43.3087,230.7435],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_690;
       nLastStroke := 690;
@@ -1319,15 +1238,15 @@ MODULE Bristle_P005
     ! stroke 691: source stroke 237, grey30
     IF nLastStroke < 691 THEN
       IF bResume THEN
-        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
+        ResumeAt [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]];
       ELSE
-        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+        MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-6.4077,26.0621,31.0386,0.0000,32.8992,290.7257],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[-6.4077,26.0621,31.0386,0.0000,32.8992,235.0935],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_691;
       nLastStroke := 691;
     ENDIF
@@ -1335,9 +1254,9 @@ MODULE Bristle_P005
     IF nLastStroke < 692 THEN
       IF bResume THEN
         Redip_grey30;
-        GoEntry [[86.965,154.810,15.000],[0.00000000,0.23457750,0.97209742,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[86.965,154.810,15.000],[0.00000000,0.24614312,-0.96923349,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[-6.2877,26.9999,29.5955,0.0000,33.4047,290.8457],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[-6.2877,26.9999,29.5955,0.0000,33.4047,235.2135],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_692;
       nLastStroke := 692;
@@ -1368,9 +1287,9 @@ MODULE Bristle_P005
     IF nLastStroke < 695 THEN
       IF bResume THEN
         Redip_grey30;
-        GoEntry [[207.798,125.780,15.000],[0.00000000,0.09671425,-0.99531219,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[207.798,125.780,15.000],[0.00000000,0.54998686,-0.83517331,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[12.4760,32.8174,20.3873,0.0000,36.7953,271.3760],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[12.4760,32.8174,20.3873,0.0000,36.7953,215.7438],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_695;
       nLastStroke := 695;
@@ -1379,9 +1298,9 @@ MODULE Bristle_P005
     IF nLastStroke < 696 THEN
       IF bResume THEN
         Redip_grey30;
-        GoEntry [[204.098,130.363,15.000],[0.00000000,0.09671425,-0.99531219,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[204.098,130.363,15.000],[0.00000000,0.54998686,-0.83517331,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[12.0784,31.9583,21.7728,0.0000,36.2689,270.9784],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[12.0784,31.9583,21.7728,0.0000,36.2689,215.3462],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_696;
       nLastStroke := 696;
@@ -1411,9 +1330,9 @@ MODULE Bristle_P005
     IF nLastStroke < 698 THEN
       IF bResume THEN
         Redip_grey50;
-        GoEntry [[150.234,101.502,15.000],[0.00000000,0.03755502,-0.99929456,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[150.234,101.502,15.000],[0.00000000,0.49952181,-0.86630131,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[3.6233,35.4593,16.0763,0.0000,38.4644,269.3188],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[3.6233,35.4593,16.0763,0.0000,38.4644,213.6866],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_698;
       nLastStroke := 698;
@@ -1451,12 +1370,12 @@ MODULE Bristle_P005
       MoveAbsJ [[-68.0035,51.0005,9.3731,0.0000,29.6264,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Dry;
       MoveAbsJ [[-68.0035,35.9513,9.5994,0.0000,44.4493,-38.7955],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[60.4988,48.8385,9.8693,0.0000,31.2922,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Dip_grey30;
       Wipe_grey30;
-      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,215.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
-      MoveAbsJ [[-6.9349,31.3380,22.7680,0.0000,35.8940,120.5064],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+      MoveAbsJ [[60.4988,35.9472,9.6060,0.0000,44.4468,35.7873],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, z20, tBrush;
+      MoveAbsJ [[-6.9349,31.3380,22.7680,0.0000,35.8940,64.8742],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       Stroke_701;
       nLastStroke := 701;
     ENDIF
@@ -1464,9 +1383,9 @@ MODULE Bristle_P005
     IF nLastStroke < 702 THEN
       IF bResume THEN
         Redip_grey30;
-        GoEntry [[80.805,134.356,15.000],[0.00000000,0.94709452,-0.32095479,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[80.805,134.356,15.000],[0.00000000,0.98742639,0.15807951,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[-6.8919,30.3846,24.2887,0.0000,35.3267,120.5495],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[-6.8919,30.3846,24.2887,0.0000,35.3267,64.9172],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_702;
       nLastStroke := 702;
@@ -1475,9 +1394,9 @@ MODULE Bristle_P005
     IF nLastStroke < 703 THEN
       IF bResume THEN
         Redip_grey30;
-        GoEntry [[98.011,128.270,15.000],[0.00000000,0.92218165,-0.38675704,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[98.011,128.270,15.000],[0.00000000,0.99609787,0.08825550,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[-4.1525,31.0977,23.1523,0.0000,35.7500,131.3532],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[-4.1525,31.0977,23.1523,0.0000,35.7500,75.7209],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_703;
       nLastStroke := 703;
@@ -1486,9 +1405,9 @@ MODULE Bristle_P005
     IF nLastStroke < 704 THEN
       IF bResume THEN
         Redip_grey30;
-        GoEntry [[99.801,133.882,15.000],[0.00000000,0.92218165,-0.38675704,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
+        GoEntry [[99.801,133.882,15.000],[0.00000000,0.99609787,0.08825550,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], 25.000;
       ELSE
-        MoveAbsJ [[-3.9373,30.1710,24.6279,0.0000,35.2011,131.5685],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
+        MoveAbsJ [[-3.9373,30.1710,24.6279,0.0000,35.2011,75.9362],[9E9,9E9,9E9,9E9,9E9,9E9]], vTravelJoint, fine, tBrush;
       ENDIF
       Stroke_704;
       nLastStroke := 704;
@@ -1547,154 +1466,6 @@ MODULE Bristle_P005
       Stroke_708;
       nLastStroke := 708;
     ENDIF
-  ENDPROC
-  PROC Stroke_583()
-    MoveL [[171.195,96.202,6.000],[0.00000000,0.24558072,-0.96937614,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[171.195,96.202,5.000],[0.00000000,0.24558072,-0.96937614,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[171.195,96.202,0.000],[0.00000000,0.24558072,-0.96937614,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[169.254,94.575,-1.583],[0.00000000,0.24558072,-0.96937614,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[167.313,92.948,-3.166],[0.00000000,0.25877024,-0.96593890,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[165.463,91.218,-4.749],[0.00000000,0.26377423,-0.96458445,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[165.170,90.943,-5.000],[0.00000000,0.26267582,-0.96488414,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_24, tBrush \WObj:=wCanvas;
-    MoveL [[161.093,87.130,-5.000],[0.00000000,0.24731125,-0.96893609,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[155.375,81.647,-5.000],[0.00000000,0.22558662,-0.97422311,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[150.160,76.503,-5.000],[0.00000000,0.20429494,-0.97890938,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[145.450,71.700,-5.000],[0.00000000,0.18362174,-0.98299698,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[141.251,67.243,-5.000],[0.00000000,0.16385644,-0.98648419,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[137.568,63.138,-5.000],[0.00000000,0.14546286,-0.98936371,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[135.988,61.267,-5.000],[0.00000000,0.13648832,-0.99064168,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_61, tBrush \WObj:=wCanvas;
-    MoveL [[135.198,60.332,-5.000],[0.00000000,0.11865989,-0.99293496,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_61, tBrush \WObj:=wCanvas;
-    MoveL [[134.408,59.396,-5.000],[0.00000000,0.10069232,-0.99491761,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[133.876,58.855,-5.000],[0.00000000,0.09480904,-0.99549548,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[132.691,57.651,-3.944],[0.00000000,0.08169897,-0.99665705,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[128.264,53.154,0.000],[0.00000000,0.08169897,-0.99665705,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[128.264,53.154,5.000],[0.00000000,0.08169897,-0.99665705,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[128.264,53.154,6.000],[0.00000000,0.08169897,-0.99665705,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[128.264,53.154,15.000],[0.00000000,0.08169897,-0.99665705,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_584()
-    MoveL [[138.937,64.646,6.000],[0.00000000,0.48886397,-0.87236003,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[138.937,64.646,5.000],[0.00000000,0.48886397,-0.87236003,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[138.937,64.646,0.000],[0.00000000,0.48886397,-0.87236003,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[138.564,58.812,-3.653],[0.00000000,0.48821949,-0.87272088,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[138.421,56.662,-5.000],[0.00000000,0.48743198,-0.87316096,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[138.165,52.840,-5.000],[0.00000000,0.48603101,-0.87394157,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[137.775,47.554,-5.000],[0.00000000,0.48247247,-0.87591114,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[137.392,42.953,-5.000],[0.00000000,0.47772170,-0.87851123,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[137.017,39.032,-5.000],[0.00000000,0.47105375,-0.88210451,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_56, tBrush \WObj:=wCanvas;
-    MoveL [[136.891,37.923,-5.000],[0.00000000,0.46879981,-0.88330444,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_56, tBrush \WObj:=wCanvas;
-    MoveL [[136.647,35.782,-3.653],[0.00000000,0.46443862,-0.88560531,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[135.916,29.983,0.000],[0.00000000,0.46175696,-0.88700649,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[135.916,29.983,5.000],[0.00000000,0.46175696,-0.88700649,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[135.916,29.983,6.000],[0.00000000,0.46175696,-0.88700649,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[135.916,29.983,15.000],[0.00000000,0.46175696,-0.88700649,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_585()
-    MoveL [[133.058,65.021,6.000],[0.00000000,0.48886397,-0.87236003,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[133.058,65.021,5.000],[0.00000000,0.48886397,-0.87236003,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[133.058,65.021,0.000],[0.00000000,0.48886397,-0.87236003,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[132.686,59.188,-3.653],[0.00000000,0.48821974,-0.87272074,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[132.542,57.037,-5.000],[0.00000000,0.48742752,-0.87316345,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[132.289,53.252,-5.000],[0.00000000,0.48603177,-0.87394114,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[131.902,48.013,-5.000],[0.00000000,0.48247418,-0.87591019,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[131.525,43.475,-5.000],[0.00000000,0.47772611,-0.87850883,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[131.158,39.640,-5.000],[0.00000000,0.47106741,-0.88209721,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_49, tBrush \WObj:=wCanvas;
-    MoveL [[131.046,38.659,-5.000],[0.00000000,0.46899130,-0.88320279,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_49, tBrush \WObj:=wCanvas;
-    MoveL [[130.803,36.518,-3.653],[0.00000000,0.46444909,-0.88559982,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[130.072,30.719,0.000],[0.00000000,0.46175696,-0.88700649,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[130.072,30.719,5.000],[0.00000000,0.46175696,-0.88700649,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[130.072,30.719,6.000],[0.00000000,0.46175696,-0.88700649,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[130.072,30.719,15.000],[0.00000000,0.46175696,-0.88700649,0.00000000],[0,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_586()
-    MoveL [[146.867,54.786,6.000],[0.00000000,0.14135590,0.98995884,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[146.867,54.786,5.000],[0.00000000,0.14135590,0.98995884,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[146.867,54.786,0.000],[0.00000000,0.14135590,0.98995884,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[141.140,53.614,-3.653],[0.00000000,0.13923977,0.99025870,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[139.033,53.164,-5.000],[0.00000000,0.13766196,0.99047927,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[132.027,51.668,-5.000],[0.00000000,0.13241406,0.99119449,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[123.591,49.699,-5.000],[0.00000000,0.12223293,0.99250144,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[115.834,47.706,-5.000],[0.00000000,0.11033805,0.99389412,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[108.758,45.692,-5.000],[0.00000000,0.09627681,0.99535460,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[104.421,44.313,-5.000],[0.00000000,0.08811793,0.99611005,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[102.367,43.659,-3.653],[0.00000000,0.08425304,0.99644439,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[96.829,41.790,0.000],[0.00000000,0.07986797,0.99680545,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[96.829,41.790,5.000],[0.00000000,0.07986797,0.99680545,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[96.829,41.790,6.000],[0.00000000,0.07986797,0.99680545,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[96.829,41.790,15.000],[0.00000000,0.07986797,0.99680545,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_587()
-    MoveL [[145.686,60.557,6.000],[0.00000000,0.14135590,0.98995884,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[145.686,60.557,5.000],[0.00000000,0.14135590,0.98995884,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[145.686,60.557,0.000],[0.00000000,0.14135590,0.98995884,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[139.960,59.386,-3.653],[0.00000000,0.13923893,0.99025882,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[137.852,58.936,-5.000],[0.00000000,0.13767830,0.99047700,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[130.744,57.418,-5.000],[0.00000000,0.13241192,0.99119478,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[122.190,55.421,-5.000],[0.00000000,0.12222959,0.99250185,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[114.297,53.393,-5.000],[0.00000000,0.11033267,0.99389471,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[107.063,51.334,-5.000],[0.00000000,0.09626784,0.99535547,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[102.536,49.894,-5.000],[0.00000000,0.08800042,0.99612044,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[100.483,49.241,-3.653],[0.00000000,0.08424740,0.99644487,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[94.945,47.371,0.000],[0.00000000,0.07986797,0.99680545,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[94.945,47.371,5.000],[0.00000000,0.07986797,0.99680545,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[94.945,47.371,6.000],[0.00000000,0.07986797,0.99680545,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[94.945,47.371,15.000],[0.00000000,0.07986797,0.99680545,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_588()
-    MoveL [[108.553,82.044,6.000],[0.00000000,0.60524866,0.79603647,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[108.553,82.044,5.000],[0.00000000,0.60524866,0.79603647,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[108.553,82.044,0.000],[0.00000000,0.60524866,0.79603647,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[104.543,86.296,-3.653],[0.00000000,0.60788410,0.79402576,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_8, tBrush \WObj:=wCanvas;
-    MoveL [[103.620,87.300,-4.505],[0.00000000,0.61580356,0.78789972,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_47, tBrush \WObj:=wCanvas;
-    MoveL [[103.101,87.897,-5.000],[0.00000000,0.62199209,0.78302353,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
-    MoveL [[102.732,88.321,-5.000],[0.00000000,0.62636554,0.77952948,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
-    MoveL [[101.877,89.359,-5.000],[0.00000000,0.63693311,0.77091907,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_67, tBrush \WObj:=wCanvas;
-    MoveL [[101.056,90.414,-5.000],[0.00000000,0.64748668,0.76207677,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_66, tBrush \WObj:=wCanvas;
-    MoveL [[100.269,91.485,-5.000],[0.00000000,0.65800624,0.75301247,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_66, tBrush \WObj:=wCanvas;
-    MoveL [[99.514,92.573,-5.000],[0.00000000,0.66847159,0.74373768,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_66, tBrush \WObj:=wCanvas;
-    MoveL [[98.793,93.679,-5.000],[0.00000000,0.67886251,0.73426541,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_66, tBrush \WObj:=wCanvas;
-    MoveL [[98.105,94.802,-5.000],[0.00000000,0.68915903,0.72461013,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_66, tBrush \WObj:=wCanvas;
-    MoveL [[97.450,95.942,-5.000],[0.00000000,0.69934158,0.71478763,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_66, tBrush \WObj:=wCanvas;
-    MoveL [[96.828,97.100,-5.000],[0.00000000,0.70939126,0.70481490,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_66, tBrush \WObj:=wCanvas;
-    MoveL [[96.238,98.275,-5.000],[0.00000000,0.71928999,0.69470995,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_66, tBrush \WObj:=wCanvas;
-    MoveL [[95.681,99.469,-5.000],[0.00000000,0.72902075,0.68449160,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_66, tBrush \WObj:=wCanvas;
-    MoveL [[95.157,100.681,-5.000],[0.00000000,0.73856770,0.67417932,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_66, tBrush \WObj:=wCanvas;
-    MoveL [[94.665,101.911,-5.000],[0.00000000,0.74791634,0.66379300,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_26, tBrush \WObj:=wCanvas;
-    MoveL [[94.488,102.392,-5.000],[0.00000000,0.75145500,0.65978435,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_26, tBrush \WObj:=wCanvas;
-    MoveL [[94.206,103.159,-4.489],[0.00000000,0.75705362,0.65335275,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_48, tBrush \WObj:=wCanvas;
-    MoveL [[93.779,104.427,-3.653],[0.00000000,0.76376871,0.64549002,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_79, tBrush \WObj:=wCanvas;
-    MoveL [[91.989,109.991,0.000],[0.00000000,0.76597856,0.64286612,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[91.989,109.991,5.000],[0.00000000,0.76597856,0.64286612,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[91.989,109.991,6.000],[0.00000000,0.76597856,0.64286612,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[91.989,109.991,15.000],[0.00000000,0.76597856,0.64286612,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
-  ENDPROC
-  PROC Stroke_589()
-    MoveL [[104.268,78.002,6.000],[0.00000000,0.60524866,0.79603647,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[104.268,78.002,5.000],[0.00000000,0.60524866,0.79603647,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[104.268,78.002,0.000],[0.00000000,0.60524866,0.79603647,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[100.257,82.254,-3.653],[0.00000000,0.60788508,0.79402502,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
-    MoveL [[99.229,83.374,-4.603],[0.00000000,0.61580542,0.78789827,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_37, tBrush \WObj:=wCanvas;
-    MoveL [[98.812,83.853,-5.000],[0.00000000,0.62025060,0.78440372,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_37, tBrush \WObj:=wCanvas;
-    MoveL [[98.236,84.515,-5.000],[0.00000000,0.62636723,0.77952812,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_44, tBrush \WObj:=wCanvas;
-    MoveL [[97.279,85.677,-5.000],[0.00000000,0.63693461,0.77091783,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
-    MoveL [[96.359,86.859,-5.000],[0.00000000,0.64748798,0.76207567,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
-    MoveL [[95.474,88.062,-5.000],[0.00000000,0.65800732,0.75301153,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_74, tBrush \WObj:=wCanvas;
-    MoveL [[94.626,89.286,-5.000],[0.00000000,0.66847243,0.74373692,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_74, tBrush \WObj:=wCanvas;
-    MoveL [[93.815,90.531,-5.000],[0.00000000,0.67886311,0.73426485,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_74, tBrush \WObj:=wCanvas;
-    MoveL [[93.040,91.795,-5.000],[0.00000000,0.68915938,0.72460979,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_74, tBrush \WObj:=wCanvas;
-    MoveL [[92.301,93.080,-5.000],[0.00000000,0.69934169,0.71478752,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_74, tBrush \WObj:=wCanvas;
-    MoveL [[91.600,94.385,-5.000],[0.00000000,0.70939112,0.70481504,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_74, tBrush \WObj:=wCanvas;
-    MoveL [[90.936,95.709,-5.000],[0.00000000,0.71928963,0.69471032,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_74, tBrush \WObj:=wCanvas;
-    MoveL [[90.309,97.054,-5.000],[0.00000000,0.72902017,0.68449222,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_74, tBrush \WObj:=wCanvas;
-    MoveL [[89.718,98.417,-5.000],[0.00000000,0.73856691,0.67418018,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_74, tBrush \WObj:=wCanvas;
-    MoveL [[89.165,99.800,-5.000],[0.00000000,0.74791537,0.66379410,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[88.876,100.587,-5.000],[0.00000000,0.75306042,0.65795137,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_39, tBrush \WObj:=wCanvas;
-    MoveL [[88.650,101.202,-4.590],[0.00000000,0.75705249,0.65335406,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_39, tBrush \WObj:=wCanvas;
-    MoveL [[88.171,102.623,-3.653],[0.00000000,0.76376811,0.64549073,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
-    MoveL [[86.382,108.188,0.000],[0.00000000,0.76597856,0.64286612,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[86.382,108.188,5.000],[0.00000000,0.76597856,0.64286612,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[86.382,108.188,6.000],[0.00000000,0.76597856,0.64286612,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[86.382,108.188,15.000],[0.00000000,0.76597856,0.64286612,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_590()
     MoveL [[82.259,98.292,6.000],[0.00000000,0.63606553,0.77163505,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
@@ -2030,20 +1801,20 @@ MODULE Bristle_P005
     MoveL [[86.267,150.004,15.000],[0.00000000,0.81846777,0.57455244,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_608()
-    MoveL [[144.667,66.522,6.000],[0.00000000,0.99803588,-0.06264495,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[144.667,66.522,5.000],[0.00000000,0.99803588,-0.06264495,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[144.667,66.522,0.000],[0.00000000,0.99803588,-0.06264495,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[150.137,68.581,-3.653],[0.00000000,0.99780596,-0.06620618,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[152.164,69.312,-5.000],[0.00000000,0.99762673,-0.06885428,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[158.890,71.735,-5.000],[0.00000000,0.99698178,-0.07763594,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[167.176,74.428,-5.000],[0.00000000,0.99552143,-0.09453615,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[174.996,76.660,-5.000],[0.00000000,0.99347931,-0.11401256,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[180.259,77.925,-5.000],[0.00000000,0.99207366,-0.12565771,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[182.354,78.429,-3.653],[0.00000000,0.99147609,-0.13028879,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[188.068,79.661,0.000],[0.00000000,0.99069173,-0.13612456,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[188.068,79.661,5.000],[0.00000000,0.99069173,-0.13612456,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[188.068,79.661,6.000],[0.00000000,0.99069173,-0.13612456,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[188.068,79.661,15.000],[0.00000000,0.99069173,-0.13612456,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[144.667,66.522,6.000],[0.00000000,0.91194493,0.41031262,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[144.667,66.522,5.000],[0.00000000,0.91194493,0.41031262,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[144.667,66.522,0.000],[0.00000000,0.91194493,0.41031262,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[150.137,68.581,-3.653],[0.00000000,0.91340338,0.40705561,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[152.164,69.312,-5.000],[0.00000000,0.91448055,0.40462987,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[158.890,71.735,-5.000],[0.00000000,0.91800795,0.39656197,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[167.176,74.428,-5.000],[0.00000000,0.92460259,0.38093314,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[174.996,76.660,-5.000],[0.00000000,0.93188482,0.36275430,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[180.259,77.925,-5.000],[0.00000000,0.93607563,0.35179883,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[182.354,78.429,-3.653],[0.00000000,0.93770814,0.34742402,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[188.068,79.661,0.000],[0.00000000,0.93973759,0.34189656,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[188.068,79.661,5.000],[0.00000000,0.93973759,0.34189656,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[188.068,79.661,6.000],[0.00000000,0.93973759,0.34189656,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[188.068,79.661,15.000],[0.00000000,0.93973759,0.34189656,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_609()
     MoveL [[146.743,61.009,6.000],[0.00000000,0.99803588,-0.06264495,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
@@ -2098,72 +1869,72 @@ MODULE Bristle_P005
     MoveL [[191.171,199.453,15.000],[0.00000000,0.85485730,0.51886318,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_612()
-    MoveL [[199.903,190.753,6.000],[0.00000000,0.23349471,0.97235807,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[199.903,190.753,5.000],[0.00000000,0.23349471,0.97235807,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[199.903,190.753,0.000],[0.00000000,0.23349471,0.97235807,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[194.058,190.670,-3.653],[0.00000000,0.23297714,0.97248221,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[191.904,190.635,-5.000],[0.00000000,0.23259725,0.97257314,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[184.762,190.519,-5.000],[0.00000000,0.23133782,0.97287348,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[175.953,190.335,-5.000],[0.00000000,0.22896159,0.97343546,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[167.631,190.118,-5.000],[0.00000000,0.22629532,0.97405874,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[161.951,189.937,-5.000],[0.00000000,0.22471001,0.97442568,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[159.797,189.869,-3.653],[0.00000000,0.22410878,0.97456414,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[153.955,189.664,0.000],[0.00000000,0.22333424,0.97474192,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[153.955,189.664,5.000],[0.00000000,0.22333424,0.97474192,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[153.955,189.664,6.000],[0.00000000,0.22333424,0.97474192,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[153.955,189.664,15.000],[0.00000000,0.22333424,0.97474192,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[199.903,190.753,6.000],[0.00000000,0.96895876,0.24722243,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[199.903,190.753,5.000],[0.00000000,0.96895876,0.24722243,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[199.903,190.753,0.000],[0.00000000,0.96895876,0.24722243,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[194.058,190.670,-3.653],[0.00000000,0.96882704,0.24773812,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[191.904,190.635,-5.000],[0.00000000,0.96873019,0.24811655,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[184.762,190.519,-5.000],[0.00000000,0.96840813,0.24937060,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[175.953,190.335,-5.000],[0.00000000,0.96779634,0.25173449,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[167.631,190.118,-5.000],[0.00000000,0.96710342,0.25438352,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[161.951,189.937,-5.000],[0.00000000,0.96668820,0.25595687,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[159.797,189.869,-3.653],[0.00000000,0.96653010,0.25655324,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[153.955,189.664,0.000],[0.00000000,0.96632592,0.25732124,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[153.955,189.664,5.000],[0.00000000,0.96632592,0.25732124,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[153.955,189.664,6.000],[0.00000000,0.96632592,0.25732124,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[153.955,189.664,15.000],[0.00000000,0.96632592,0.25732124,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_613()
-    MoveL [[199.986,184.863,6.000],[0.00000000,0.23349471,0.97235807,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[199.986,184.863,5.000],[0.00000000,0.23349471,0.97235807,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[199.986,184.863,0.000],[0.00000000,0.23349471,0.97235807,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[194.142,184.780,-3.653],[0.00000000,0.23297718,0.97248220,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[191.987,184.745,-5.000],[0.00000000,0.23259625,0.97257338,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[184.871,184.629,-5.000],[0.00000000,0.23133791,0.97287346,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[176.091,184.446,-5.000],[0.00000000,0.22896172,0.97343543,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[167.801,184.230,-5.000],[0.00000000,0.22629550,0.97405870,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[162.157,184.050,-5.000],[0.00000000,0.22471294,0.97442501,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[160.003,183.981,-3.653],[0.00000000,0.22410889,0.97456411,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[154.162,183.777,0.000],[0.00000000,0.22333424,0.97474192,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[154.162,183.777,5.000],[0.00000000,0.22333424,0.97474192,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[154.162,183.777,6.000],[0.00000000,0.22333424,0.97474192,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[154.162,183.777,15.000],[0.00000000,0.22333424,0.97474192,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[199.986,184.863,6.000],[0.00000000,0.96895876,0.24722243,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[199.986,184.863,5.000],[0.00000000,0.96895876,0.24722243,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[199.986,184.863,0.000],[0.00000000,0.96895876,0.24722243,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[194.142,184.780,-3.653],[0.00000000,0.96882704,0.24773808,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[191.987,184.745,-5.000],[0.00000000,0.96872993,0.24811755,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[184.871,184.629,-5.000],[0.00000000,0.96840815,0.24937050,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[176.091,184.446,-5.000],[0.00000000,0.96779637,0.25173436,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[167.801,184.230,-5.000],[0.00000000,0.96710347,0.25438334,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[162.157,184.050,-5.000],[0.00000000,0.96668897,0.25595397,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[160.003,183.981,-3.653],[0.00000000,0.96653013,0.25655313,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[154.162,183.777,0.000],[0.00000000,0.96632592,0.25732124,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[154.162,183.777,5.000],[0.00000000,0.96632592,0.25732124,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[154.162,183.777,6.000],[0.00000000,0.96632592,0.25732124,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[154.162,183.777,15.000],[0.00000000,0.96632592,0.25732124,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_614()
-    MoveL [[135.103,233.598,6.000],[0.00000000,0.39872133,0.91707214,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[135.103,233.598,5.000],[0.00000000,0.39872133,0.91707214,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[135.103,233.598,0.000],[0.00000000,0.39872133,0.91707214,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[129.582,235.518,-3.653],[0.00000000,0.39921166,0.91685880,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[127.549,236.231,-5.000],[0.00000000,0.39969108,0.91664990,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[122.709,237.926,-5.000],[0.00000000,0.40083143,0.91615182,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[116.477,240.143,-5.000],[0.00000000,0.40334418,0.91504834,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[110.886,242.170,-5.000],[0.00000000,0.40646174,0.91366780,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[105.935,244.008,-5.000],[0.00000000,0.41043305,0.91189073,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[101.620,245.658,-5.000],[0.00000000,0.41566606,0.90951730,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
-    MoveL [[99.941,246.326,-5.000],[0.00000000,0.41790431,0.90849105,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
-    MoveL [[97.939,247.122,-3.653],[0.00000000,0.42057019,0.90726001,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[92.526,249.328,0.000],[0.00000000,0.42247956,0.90637245,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[92.526,249.328,5.000],[0.00000000,0.42247956,0.90637245,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[92.526,249.328,6.000],[0.00000000,0.42247956,0.90637245,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[92.526,249.328,15.000],[0.00000000,0.42247956,0.90637245,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[135.103,233.598,6.000],[0.00000000,0.99716172,0.07528941,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[135.103,233.598,5.000],[0.00000000,0.99716172,0.07528941,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[135.103,233.598,0.000],[0.00000000,0.99716172,0.07528941,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[129.582,235.518,-3.653],[0.00000000,0.99720184,0.07475618,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[127.549,236.231,-5.000],[0.00000000,0.99724080,0.07423469,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[122.709,237.926,-5.000],[0.00000000,0.99733240,0.07299368,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[116.477,240.143,-5.000],[0.00000000,0.99752897,0.07025635,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[110.886,242.170,-5.000],[0.00000000,0.99776271,0.06685482,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[105.935,244.008,-5.000],[0.00000000,0.99804414,0.06251316,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[101.620,245.658,-5.000],[0.00000000,0.99838687,0.05677729,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
+    MoveL [[99.941,246.326,-5.000],[0.00000000,0.99852365,0.05431878,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
+    MoveL [[97.939,247.122,-3.653],[0.00000000,0.99867884,0.05138651,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[92.526,249.328,0.000],[0.00000000,0.99878483,0.04928359,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[92.526,249.328,5.000],[0.00000000,0.99878483,0.04928359,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[92.526,249.328,6.000],[0.00000000,0.99878483,0.04928359,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[92.526,249.328,15.000],[0.00000000,0.99878483,0.04928359,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_615()
-    MoveL [[137.038,239.161,6.000],[0.00000000,0.39872133,0.91707214,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[137.038,239.161,5.000],[0.00000000,0.39872133,0.91707214,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[137.038,239.161,0.000],[0.00000000,0.39872133,0.91707214,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[131.518,241.082,-3.653],[0.00000000,0.39921157,0.91685883,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[129.484,241.794,-5.000],[0.00000000,0.39969269,0.91664920,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[124.669,243.481,-5.000],[0.00000000,0.40083119,0.91615193,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[118.468,245.687,-5.000],[0.00000000,0.40334374,0.91504854,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[114.288,247.203,-5.000],[0.00000000,0.40569020,0.91401064,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
-    MoveL [[112.914,247.701,-4.087],[0.00000000,0.40646085,0.91366820,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
-    MoveL [[108.623,249.294,-1.226],[0.00000000,0.40819375,0.91289532,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_39, tBrush \WObj:=wCanvas;
-    MoveL [[108.010,249.521,-0.817],[0.00000000,0.39406795,0.91908131,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_39, tBrush \WObj:=wCanvas;
-    MoveL [[107.384,249.711,-0.409],[0.00000000,0.37984844,0.92504874,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_39, tBrush \WObj:=wCanvas;
-    MoveL [[106.759,249.900,0.000],[0.00000000,0.37984844,0.92504874,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[106.759,249.900,5.000],[0.00000000,0.37984844,0.92504874,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[106.759,249.900,6.000],[0.00000000,0.37984844,0.92504874,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[106.759,249.900,15.000],[0.00000000,0.37984844,0.92504874,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[137.038,239.161,6.000],[0.00000000,0.99716172,0.07528941,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[137.038,239.161,5.000],[0.00000000,0.99716172,0.07528941,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[137.038,239.161,0.000],[0.00000000,0.99716172,0.07528941,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[131.518,241.082,-3.653],[0.00000000,0.99720183,0.07475628,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[129.484,241.794,-5.000],[0.00000000,0.99724093,0.07423293,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[124.669,243.481,-5.000],[0.00000000,0.99733238,0.07299394,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[118.468,245.687,-5.000],[0.00000000,0.99752894,0.07025684,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[114.288,247.203,-5.000],[0.00000000,0.99770591,0.06769719,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
+    MoveL [[112.914,247.701,-4.087],[0.00000000,0.99776265,0.06685580,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
+    MoveL [[108.623,249.294,-1.226],[0.00000000,0.99788771,0.06496248,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_39, tBrush \WObj:=wCanvas;
+    MoveL [[108.010,249.521,-0.817],[0.00000000,0.99676730,0.08034264,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_39, tBrush \WObj:=wCanvas;
+    MoveL [[107.384,249.711,-0.409],[0.00000000,0.99540987,0.09570370,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_39, tBrush \WObj:=wCanvas;
+    MoveL [[106.759,249.900,0.000],[0.00000000,0.99540987,0.09570370,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[106.759,249.900,5.000],[0.00000000,0.99540987,0.09570370,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[106.759,249.900,6.000],[0.00000000,0.99540987,0.09570370,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[106.759,249.900,15.000],[0.00000000,0.99540987,0.09570370,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_616()
     MoveL [[111.018,249.900,6.000],[0.00000000,0.84882408,0.52867541,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
@@ -2200,48 +1971,48 @@ MODULE Bristle_P005
     MoveL [[105.968,216.062,15.000],[0.00000000,0.85019252,0.52647191,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_618()
-    MoveL [[115.793,242.670,6.000],[0.00000000,0.99626667,-0.08632909,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[115.793,242.670,5.000],[0.00000000,0.99626667,-0.08632909,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[115.793,242.670,0.000],[0.00000000,0.99626667,-0.08632909,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[110.231,240.872,-3.653],[0.00000000,0.99662863,-0.08204500,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[108.192,240.175,-5.000],[0.00000000,0.99727371,-0.07379120,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
-    MoveL [[106.996,239.765,-5.000],[0.00000000,0.99762046,-0.06894500,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
-    MoveL [[103.863,238.567,-5.000],[0.00000000,0.99869918,-0.05098970,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[100.833,237.280,-5.000],[0.00000000,0.99947484,-0.03240431,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[97.904,235.903,-5.000],[0.00000000,0.99991267,-0.01321597,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[95.077,234.436,-5.000],[0.00000000,0.99997862,0.00653855,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[92.351,232.881,-5.000],[0.00000000,0.99964048,0.02681239,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[89.726,231.236,-5.000],[0.00000000,0.99886893,0.04754856,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[87.200,229.502,-5.000],[0.00000000,0.99763873,0.06868022,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[84.773,227.678,-5.000],[0.00000000,0.99592988,0.09013147,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_43, tBrush \WObj:=wCanvas;
-    MoveL [[84.109,227.133,-5.000],[0.00000000,0.99550035,0.09475786,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_43, tBrush \WObj:=wCanvas;
-    MoveL [[82.444,225.765,-3.653],[0.00000000,0.99432776,0.10635934,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[78.009,221.958,0.000],[0.00000000,0.99373134,0.11179453,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[78.009,221.958,5.000],[0.00000000,0.99373134,0.11179453,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[78.009,221.958,6.000],[0.00000000,0.99373134,0.11179453,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[78.009,221.958,15.000],[0.00000000,0.99373134,0.11179453,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[115.793,242.670,6.000],[0.00000000,0.92143202,0.38853962,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[115.793,242.670,5.000],[0.00000000,0.92143202,0.38853962,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[115.793,242.670,0.000],[0.00000000,0.92143202,0.38853962,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[110.231,240.872,-3.653],[0.00000000,0.91975303,0.39249759,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[108.192,240.175,-5.000],[0.00000000,0.91647207,0.40009868,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
+    MoveL [[106.996,239.765,-5.000],[0.00000000,0.91451734,0.40454670,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
+    MoveL [[103.863,238.567,-5.000],[0.00000000,0.90709283,0.42093064,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[100.833,237.280,-5.000],[0.00000000,0.89910626,0.43773043,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[97.904,235.903,-5.000],[0.00000000,0.89053954,0.45490585,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[95.077,234.436,-5.000],[0.00000000,0.88137972,0.47240851,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[92.351,232.881,-5.000],[0.00000000,0.87162015,0.49018191,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[89.726,231.236,-5.000],[0.00000000,0.86126152,0.50816198,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[87.200,229.502,-5.000],[0.00000000,0.85031268,0.52627782,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[84.773,227.678,-5.000],[0.00000000,0.83879138,0.54445296,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_43, tBrush \WObj:=wCanvas;
+    MoveL [[84.109,227.133,-5.000],[0.00000000,0.83625265,0.54834433,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_43, tBrush \WObj:=wCanvas;
+    MoveL [[82.444,225.765,-3.653],[0.00000000,0.82980189,0.55805808,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[78.009,221.958,0.000],[0.00000000,0.82673813,0.56258693,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[78.009,221.958,5.000],[0.00000000,0.82673813,0.56258693,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[78.009,221.958,6.000],[0.00000000,0.82673813,0.56258693,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[78.009,221.958,15.000],[0.00000000,0.82673813,0.56258693,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_619()
-    MoveL [[113.981,248.275,6.000],[0.00000000,0.99626667,-0.08632909,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[113.981,248.275,5.000],[0.00000000,0.99626667,-0.08632909,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[113.981,248.275,0.000],[0.00000000,0.99626667,-0.08632909,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[108.419,246.478,-3.653],[0.00000000,0.99662881,-0.08204270,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[106.380,245.780,-5.000],[0.00000000,0.99723940,-0.07425342,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
-    MoveL [[104.990,245.304,-5.000],[0.00000000,0.99762079,-0.06894032,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
-    MoveL [[101.660,244.031,-5.000],[0.00000000,0.99869943,-0.05098487,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[98.428,242.657,-5.000],[0.00000000,0.99947500,-0.03239943,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[95.295,241.184,-5.000],[0.00000000,0.99991273,-0.01321112,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[92.261,239.610,-5.000],[0.00000000,0.99997859,0.00654325,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[89.328,237.936,-5.000],[0.00000000,0.99964036,0.02681681,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[86.495,236.161,-5.000],[0.00000000,0.99886874,0.04755258,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[83.763,234.286,-5.000],[0.00000000,0.99763849,0.06868370,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[81.133,232.310,-5.000],[0.00000000,0.99592962,0.09013429,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_56, tBrush \WObj:=wCanvas;
-    MoveL [[80.271,231.602,-5.000],[0.00000000,0.99541292,0.09567196,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_56, tBrush \WObj:=wCanvas;
-    MoveL [[78.606,230.235,-3.653],[0.00000000,0.99432763,0.10636057,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[74.172,226.427,0.000],[0.00000000,0.99373134,0.11179453,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[74.172,226.427,5.000],[0.00000000,0.99373134,0.11179453,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[74.172,226.427,6.000],[0.00000000,0.99373134,0.11179453,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[74.172,226.427,15.000],[0.00000000,0.99373134,0.11179453,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[113.981,248.275,6.000],[0.00000000,0.92143202,0.38853962,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[113.981,248.275,5.000],[0.00000000,0.92143202,0.38853962,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[113.981,248.275,0.000],[0.00000000,0.92143202,0.38853962,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[108.419,246.478,-3.653],[0.00000000,0.91975213,0.39249970,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[106.380,245.780,-5.000],[0.00000000,0.91665741,0.39967386,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
+    MoveL [[104.990,245.304,-5.000],[0.00000000,0.91451544,0.40455099,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
+    MoveL [[101.660,244.031,-5.000],[0.00000000,0.90709080,0.42093502,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[98.428,242.657,-5.000],[0.00000000,0.89910413,0.43773482,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[95.295,241.184,-5.000],[0.00000000,0.89053733,0.45491017,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[92.261,239.610,-5.000],[0.00000000,0.88137749,0.47241265,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[89.328,237.936,-5.000],[0.00000000,0.87161798,0.49018577,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[86.495,236.161,-5.000],[0.00000000,0.86125947,0.50816544,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[83.763,234.286,-5.000],[0.00000000,0.85031085,0.52628078,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[81.133,232.310,-5.000],[0.00000000,0.83878984,0.54445533,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_56, tBrush \WObj:=wCanvas;
+    MoveL [[80.271,231.602,-5.000],[0.00000000,0.83574877,0.54911201,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_56, tBrush \WObj:=wCanvas;
+    MoveL [[78.606,230.235,-3.653],[0.00000000,0.82980120,0.55805911,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[74.172,226.427,0.000],[0.00000000,0.82673813,0.56258693,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[74.172,226.427,5.000],[0.00000000,0.82673813,0.56258693,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[74.172,226.427,6.000],[0.00000000,0.82673813,0.56258693,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[74.172,226.427,15.000],[0.00000000,0.82673813,0.56258693,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_620()
     MoveL [[79.568,234.692,6.000],[0.00000000,0.87262827,0.48838500,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
@@ -2282,102 +2053,111 @@ MODULE Bristle_P005
     MoveL [[71.272,182.514,15.000],[0.00000000,0.86547536,0.50095150,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_622()
-    MoveL [[37.264,183.720,6.000],[0.00000000,0.76472609,0.64435549,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[37.264,183.720,5.000],[0.00000000,0.76472609,0.64435549,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[37.264,183.720,0.000],[0.00000000,0.76472609,0.64435549,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[39.075,178.163,-3.653],[0.00000000,0.76386083,0.64538099,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[39.754,176.117,-5.000],[0.00000000,0.76302610,0.64636767,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[41.383,171.207,-5.000],[0.00000000,0.76101698,0.64873196,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[43.572,164.871,-5.000],[0.00000000,0.75663881,0.65383310,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[45.641,159.156,-5.000],[0.00000000,0.75127922,0.65998449,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[47.588,154.064,-5.000],[0.00000000,0.74457145,0.66754278,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[48.597,151.595,-5.000],[0.00000000,0.74124306,0.67123672,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[49.411,149.600,-3.653],[0.00000000,0.73854047,0.67420915,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[51.694,144.219,0.000],[0.00000000,0.73626166,0.67669695,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[51.694,144.219,5.000],[0.00000000,0.73626166,0.67669695,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[51.694,144.219,6.000],[0.00000000,0.73626166,0.67669695,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[51.694,144.219,15.000],[0.00000000,0.73626166,0.67669695,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[37.264,183.720,6.000],[0.00000000,0.37568267,0.92674837,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[37.264,183.720,5.000],[0.00000000,0.37568267,0.92674837,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[37.264,183.720,0.000],[0.00000000,0.37568267,0.92674837,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[39.075,178.163,-3.653],[0.00000000,0.37443886,0.92725161,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[39.754,176.117,-5.000],[0.00000000,0.37324016,0.92773476,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[41.383,171.207,-5.000],[0.00000000,0.37035992,0.92888833,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[43.572,164.871,-5.000],[0.00000000,0.36410728,0.93135701,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[45.641,159.156,-5.000],[0.00000000,0.35649654,0.93429664,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[47.588,154.064,-5.000],[0.00000000,0.34703689,0.93785148,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[48.597,151.595,-5.000],[0.00000000,0.34236937,0.93956544,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[49.411,149.600,-3.653],[0.00000000,0.33859203,0.94093328,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[51.694,144.219,0.000],[0.00000000,0.33541563,0.94207025,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[51.694,144.219,5.000],[0.00000000,0.33541563,0.94207025,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[51.694,144.219,6.000],[0.00000000,0.33541563,0.94207025,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[51.694,144.219,15.000],[0.00000000,0.33541563,0.94207025,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_623()
-    MoveL [[31.663,181.895,6.000],[0.00000000,0.76472609,0.64435549,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[31.663,181.895,5.000],[0.00000000,0.76472609,0.64435549,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[31.663,181.895,0.000],[0.00000000,0.76472609,0.64435549,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[33.475,176.337,-3.653],[0.00000000,0.76386049,0.64538140,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[34.153,174.292,-5.000],[0.00000000,0.76303305,0.64635947,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[35.804,169.319,-5.000],[0.00000000,0.76101605,0.64873305,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[38.018,162.909,-5.000],[0.00000000,0.75663719,0.65383497,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[40.119,157.104,-5.000],[0.00000000,0.75127620,0.65998793,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[42.109,151.902,-5.000],[0.00000000,0.74456541,0.66754951,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[43.174,149.295,-5.000],[0.00000000,0.74115703,0.67133171,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[43.989,147.300,-3.653],[0.00000000,0.73853639,0.67421362,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[46.271,141.919,0.000],[0.00000000,0.73626166,0.67669695,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[46.271,141.919,5.000],[0.00000000,0.73626166,0.67669695,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[46.271,141.919,6.000],[0.00000000,0.73626166,0.67669695,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[46.271,141.919,15.000],[0.00000000,0.73626166,0.67669695,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[31.663,181.895,6.000],[0.00000000,0.37568267,0.92674837,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[31.663,181.895,5.000],[0.00000000,0.37568267,0.92674837,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[31.663,181.895,0.000],[0.00000000,0.37568267,0.92674837,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[33.475,176.337,-3.653],[0.00000000,0.37443837,0.92725181,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[34.153,174.292,-5.000],[0.00000000,0.37325013,0.92773075,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[35.804,169.319,-5.000],[0.00000000,0.37035860,0.92888885,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[38.018,162.909,-5.000],[0.00000000,0.36410497,0.93135792,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[40.119,157.104,-5.000],[0.00000000,0.35649227,0.93429827,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[42.109,151.902,-5.000],[0.00000000,0.34702841,0.93785462,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[43.174,149.295,-5.000],[0.00000000,0.34224896,0.93960931,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[43.989,147.300,-3.653],[0.00000000,0.33858633,0.94093533,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[46.271,141.919,0.000],[0.00000000,0.33541563,0.94207025,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[46.271,141.919,5.000],[0.00000000,0.33541563,0.94207025,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[46.271,141.919,6.000],[0.00000000,0.33541563,0.94207025,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[46.271,141.919,15.000],[0.00000000,0.33541563,0.94207025,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_624()
-    MoveL [[45.263,138.213,6.000],[0.00000000,0.77453098,0.63253597,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[45.263,138.213,5.000],[0.00000000,0.77453098,0.63253597,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[45.263,138.213,0.000],[0.00000000,0.77453098,0.63253597,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[43.623,143.824,-3.653],[0.00000000,0.77445276,0.63263175,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[43.017,145.892,-5.000],[0.00000000,0.77440426,0.63269111,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[40.585,154.200,-5.000],[0.00000000,0.77420938,0.63292957,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[37.644,164.206,-5.000],[0.00000000,0.77386632,0.63334897,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[35.411,171.773,-5.000],[0.00000000,0.77365261,0.63361000,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[34.801,173.840,-3.653],[0.00000000,0.77359423,0.63368128,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[33.143,179.445,0.000],[0.00000000,0.77350004,0.63379625,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[33.143,179.445,5.000],[0.00000000,0.77350004,0.63379625,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[33.143,179.445,6.000],[0.00000000,0.77350004,0.63379625,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[33.143,179.445,15.000],[0.00000000,0.77350004,0.63379625,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[45.263,138.213,6.000],[0.00000000,0.38987001,0.92086990,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[45.263,138.213,5.000],[0.00000000,0.38987001,0.92086990,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[45.263,138.213,0.000],[0.00000000,0.38987001,0.92086990,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[43.623,143.824,-3.653],[0.00000000,0.38975613,0.92091811,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[43.017,145.892,-5.000],[0.00000000,0.38968553,0.92094798,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[40.585,154.200,-5.000],[0.00000000,0.38940189,0.92106795,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[37.644,164.206,-5.000],[0.00000000,0.38890278,0.92127880,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[35.411,171.773,-5.000],[0.00000000,0.38859195,0.92140995,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[34.801,173.840,-3.653],[0.00000000,0.38850705,0.92144575,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[33.143,179.445,0.000],[0.00000000,0.38837009,0.92150348,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[33.143,179.445,5.000],[0.00000000,0.38837009,0.92150348,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[33.143,179.445,6.000],[0.00000000,0.38837009,0.92150348,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[33.143,179.445,15.000],[0.00000000,0.38837009,0.92150348,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_625()
-    MoveL [[50.917,139.866,6.000],[0.00000000,0.77453098,0.63253597,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[50.917,139.866,5.000],[0.00000000,0.77453098,0.63253597,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[50.917,139.866,0.000],[0.00000000,0.77453098,0.63253597,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[49.277,145.476,-3.653],[0.00000000,0.77445276,0.63263175,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[48.672,147.544,-5.000],[0.00000000,0.77440428,0.63269108,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[46.237,155.858,-5.000],[0.00000000,0.77420937,0.63292957,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[43.295,165.870,-5.000],[0.00000000,0.77386632,0.63334897,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[41.059,173.444,-5.000],[0.00000000,0.77365257,0.63361005,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[40.449,175.510,-3.653],[0.00000000,0.77359423,0.63368129,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[38.791,181.115,0.000],[0.00000000,0.77350004,0.63379625,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[38.791,181.115,5.000],[0.00000000,0.77350004,0.63379625,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[38.791,181.115,6.000],[0.00000000,0.77350004,0.63379625,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[38.791,181.115,15.000],[0.00000000,0.77350004,0.63379625,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[50.917,139.866,6.000],[0.00000000,0.38987001,0.92086990,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[50.917,139.866,5.000],[0.00000000,0.38987001,0.92086990,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[50.917,139.866,0.000],[0.00000000,0.38987001,0.92086990,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[49.277,145.476,-3.653],[0.00000000,0.38975613,0.92091811,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[48.672,147.544,-5.000],[0.00000000,0.38968557,0.92094797,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[46.237,155.858,-5.000],[0.00000000,0.38940189,0.92106795,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[43.295,165.870,-5.000],[0.00000000,0.38890277,0.92127880,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[41.059,173.444,-5.000],[0.00000000,0.38859189,0.92140997,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[40.449,175.510,-3.653],[0.00000000,0.38850705,0.92144575,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[38.791,181.115,0.000],[0.00000000,0.38837009,0.92150348,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[38.791,181.115,5.000],[0.00000000,0.38837009,0.92150348,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[38.791,181.115,6.000],[0.00000000,0.38837009,0.92150348,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[38.791,181.115,15.000],[0.00000000,0.38837009,0.92150348,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_626()
-    MoveL [[130.250,176.307,6.000],[0.00000000,0.65222648,0.75802416,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[130.250,176.307,5.000],[0.00000000,0.65222648,0.75802416,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[130.250,176.307,0.000],[0.00000000,0.65222648,0.75802416,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[131.307,173.423,-1.919],[0.00000000,0.65222648,0.75802416,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[131.992,171.551,-3.166],[0.00000000,0.63931695,0.76894333,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[132.803,169.729,-4.412],[0.00000000,0.63174325,0.77517770,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_55, tBrush \WObj:=wCanvas;
-    MoveL [[133.186,168.869,-5.000],[0.00000000,0.63158784,0.77530433,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_53, tBrush \WObj:=wCanvas;
-    MoveL [[133.614,167.907,-5.000],[0.00000000,0.63141848,0.77544226,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_53, tBrush \WObj:=wCanvas;
-    MoveL [[135.285,164.438,-5.000],[0.00000000,0.63045643,0.77622464,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[137.004,161.144,-5.000],[0.00000000,0.62881573,0.77755436,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[138.769,158.026,-5.000],[0.00000000,0.62645747,0.77945561,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[140.577,155.085,-5.000],[0.00000000,0.62334306,0.78194848,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[142.426,152.322,-5.000],[0.00000000,0.61943597,0.78504718,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[144.313,149.737,-5.000],[0.00000000,0.61470400,0.78875788,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[146.236,147.329,-5.000],[0.00000000,0.60912244,0.79307619,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[148.190,145.099,-5.000],[0.00000000,0.60267795,0.79798452,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[150.173,143.046,-5.000],[0.00000000,0.59537333,0.80344919,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_71, tBrush \WObj:=wCanvas;
-    MoveL [[151.213,142.074,-5.000],[0.00000000,0.59175803,0.80611565,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_66, tBrush \WObj:=wCanvas;
-    MoveL [[152.181,141.168,-5.000],[0.00000000,0.58723308,0.80941788,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_66, tBrush \WObj:=wCanvas;
-    MoveL [[153.197,140.315,-5.000],[0.00000000,0.58298240,0.81248478,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_66, tBrush \WObj:=wCanvas;
-    MoveL [[154.212,139.463,-5.000],[0.00000000,0.58117395,0.81377935,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_65, tBrush \WObj:=wCanvas;
-    MoveL [[155.235,138.674,-5.000],[0.00000000,0.57363828,0.81910874,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_64, tBrush \WObj:=wCanvas;
-    MoveL [[156.262,137.927,-5.000],[0.00000000,0.56874168,0.82251620,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_62, tBrush \WObj:=wCanvas;
-    MoveL [[157.294,137.222,-5.000],[0.00000000,0.56370071,0.82597912,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
-    MoveL [[157.811,136.889,-5.000],[0.00000000,0.56115447,0.82771110,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
-    MoveL [[158.329,136.557,-5.000],[0.00000000,0.57979452,0.81476273,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
-    MoveL [[158.821,136.188,-5.000],[0.00000000,0.59469790,0.80394926,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_07, tBrush \WObj:=wCanvas;
-    MoveL [[158.936,136.101,-5.000],[0.00000000,0.59469790,0.80394926,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_07, tBrush \WObj:=wCanvas;
-    MoveL [[165.333,131.298,0.000],[0.00000000,0.59469790,0.80394926,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[165.333,131.298,5.000],[0.00000000,0.59469790,0.80394926,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[165.333,131.298,6.000],[0.00000000,0.59469790,0.80394926,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[165.333,131.298,15.000],[0.00000000,0.59469790,0.80394926,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[130.250,176.307,6.000],[0.00000000,0.48746253,0.87314391,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[130.250,176.307,5.000],[0.00000000,0.48746253,0.87314391,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[130.250,176.307,0.000],[0.00000000,0.48746253,0.87314391,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[131.307,173.423,-1.919],[0.00000000,0.48746253,0.87314391,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[131.992,171.551,-3.166],[0.00000000,0.47263016,0.88126087,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[132.803,169.729,-4.412],[0.00000000,0.45133958,0.89235227,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_55, tBrush \WObj:=wCanvas;
+    MoveL [[133.186,168.869,-5.000],[0.00000000,0.44516005,0.89545102,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_53, tBrush \WObj:=wCanvas;
+    MoveL [[133.614,167.907,-5.000],[0.00000000,0.43820921,0.89887301,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_53, tBrush \WObj:=wCanvas;
+    MoveL [[134.450,166.172,-5.000],[0.00000000,0.42474795,0.90531165,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_96, tBrush \WObj:=wCanvas;
+    MoveL [[135.285,164.438,-5.000],[0.00000000,0.41116885,0.91155920,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_93, tBrush \WObj:=wCanvas;
+    MoveL [[136.145,162.791,-5.000],[0.00000000,0.39702269,0.91780880,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_93, tBrush \WObj:=wCanvas;
+    MoveL [[137.004,161.144,-5.000],[0.00000000,0.38275467,0.92385002,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
+    MoveL [[137.886,159.585,-5.000],[0.00000000,0.36788185,0.92987254,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_9, tBrush \WObj:=wCanvas;
+    MoveL [[138.769,158.026,-5.000],[0.00000000,0.35288348,0.93566727,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
+    MoveL [[139.673,156.555,-5.000],[0.00000000,0.33724326,0.94141754,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
+    MoveL [[140.577,155.085,-5.000],[0.00000000,0.32147429,0.94691831,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
+    MoveL [[141.501,153.703,-5.000],[0.00000000,0.30502852,0.95234322,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
+    MoveL [[142.426,152.322,-5.000],[0.00000000,0.28845149,0.95749451,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_8, tBrush \WObj:=wCanvas;
+    MoveL [[143.370,151.029,-5.000],[0.00000000,0.27116659,0.96253243,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_8, tBrush \WObj:=wCanvas;
+    MoveL [[144.313,149.737,-5.000],[0.00000000,0.25374888,0.96727013,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_77, tBrush \WObj:=wCanvas;
+    MoveL [[145.274,148.533,-5.000],[0.00000000,0.23559834,0.97185051,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_77, tBrush \WObj:=wCanvas;
+    MoveL [[146.236,147.329,-5.000],[0.00000000,0.21731469,0.97610160,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_74, tBrush \WObj:=wCanvas;
+    MoveL [[147.213,146.214,-5.000],[0.00000000,0.19828209,0.98014500,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_74, tBrush \WObj:=wCanvas;
+    MoveL [[148.190,145.099,-5.000],[0.00000000,0.17911761,0.98382767,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_71, tBrush \WObj:=wCanvas;
+    MoveL [[149.182,144.073,-5.000],[0.00000000,0.15919995,0.98724636,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_71, tBrush \WObj:=wCanvas;
+    MoveL [[150.173,143.046,-5.000],[0.00000000,0.13915353,0.99027082,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_71, tBrush \WObj:=wCanvas;
+    MoveL [[151.213,142.074,-5.000],[0.00000000,0.11838696,0.99296754,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_66, tBrush \WObj:=wCanvas;
+    MoveL [[152.181,141.168,-5.000],[0.00000000,0.09745276,0.99524015,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_66, tBrush \WObj:=wCanvas;
+    MoveL [[153.197,140.315,-5.000],[0.00000000,0.07611621,0.99709895,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_66, tBrush \WObj:=wCanvas;
+    MoveL [[154.212,139.463,-5.000],[0.00000000,0.05759710,0.99833991,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_65, tBrush \WObj:=wCanvas;
+    MoveL [[155.235,138.674,-5.000],[0.00000000,0.03188687,0.99949148,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_64, tBrush \WObj:=wCanvas;
+    MoveL [[156.262,137.927,-5.000],[0.00000000,0.00923957,0.99995731,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_62, tBrush \WObj:=wCanvas;
+    MoveL [[157.294,137.222,-5.000],[0.00000000,0.01375369,-0.99990541,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
+    MoveL [[157.811,136.889,-5.000],[0.00000000,0.02534509,-0.99967876,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
+    MoveL [[158.329,136.557,-5.000],[0.00000000,0.01121743,-0.99993708,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_31, tBrush \WObj:=wCanvas;
+    MoveL [[158.821,136.188,-5.000],[0.00000000,0.00719562,0.99997411,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_07, tBrush \WObj:=wCanvas;
+    MoveL [[158.936,136.101,-5.000],[0.00000000,0.00719562,0.99997411,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_07, tBrush \WObj:=wCanvas;
+    MoveL [[165.333,131.298,0.000],[0.00000000,0.00719562,0.99997411,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[165.333,131.298,5.000],[0.00000000,0.00719562,0.99997411,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[165.333,131.298,6.000],[0.00000000,0.00719562,0.99997411,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[165.333,131.298,15.000],[0.00000000,0.00719562,0.99997411,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_627()
     MoveL [[125.849,176.271,6.000],[0.00000000,0.65222648,0.75802416,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
@@ -2408,34 +2188,45 @@ MODULE Bristle_P005
     MoveL [[163.076,124.029,15.000],[0.00000000,0.59469790,0.80394926,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_628()
-    MoveL [[122.466,173.456,6.000],[0.00000000,0.65222648,0.75802416,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[122.466,173.456,5.000],[0.00000000,0.65222648,0.75802416,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[122.466,173.456,0.000],[0.00000000,0.65222648,0.75802416,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[124.208,168.699,-3.166],[0.00000000,0.65934012,0.75184480,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[125.112,165.907,-5.000],[0.00000000,0.66813674,0.74403851,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_64, tBrush \WObj:=wCanvas;
-    MoveL [[125.509,164.684,-5.000],[0.00000000,0.67197249,0.74057611,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_64, tBrush \WObj:=wCanvas;
-    MoveL [[126.881,160.809,-5.000],[0.00000000,0.67229979,0.74027900,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[128.325,157.073,-5.000],[0.00000000,0.67202601,0.74052754,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[129.844,153.476,-5.000],[0.00000000,0.67111444,0.74135376,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[131.439,150.016,-5.000],[0.00000000,0.66952759,0.74278718,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[133.113,146.693,-5.000],[0.00000000,0.66722844,0.74485315,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[134.869,143.507,-5.000],[0.00000000,0.66418220,0.74757073,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[136.711,140.457,-5.000],[0.00000000,0.66035877,0.75095026,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[138.640,137.544,-5.000],[0.00000000,0.65573575,0.75499048,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[140.661,134.770,-5.000],[0.00000000,0.65030230,0.75967553,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[142.776,132.134,-5.000],[0.00000000,0.64406363,0.76497192,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[144.990,129.641,-5.000],[0.00000000,0.63960051,0.76870748,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
-    MoveL [[146.134,128.449,-5.000],[0.00000000,0.63336118,0.77385633,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_82, tBrush \WObj:=wCanvas;
-    MoveL [[147.304,127.293,-5.000],[0.00000000,0.62940007,0.77708143,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_82, tBrush \WObj:=wCanvas;
-    MoveL [[148.499,126.174,-5.000],[0.00000000,0.62527705,0.78040285,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_41, tBrush \WObj:=wCanvas;
-    MoveL [[149.110,125.633,-5.000],[0.00000000,0.62318451,0.78207484,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_41, tBrush \WObj:=wCanvas;
-    MoveL [[149.721,125.093,-5.000],[0.00000000,0.61073661,0.79183381,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
-    MoveL [[150.328,124.637,-5.000],[0.00000000,0.59581835,0.80311923,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[150.373,124.603,-4.965],[0.00000000,0.59469790,0.80394926,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
-    MoveL [[156.725,119.833,0.000],[0.00000000,0.59469790,0.80394926,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[156.725,119.833,5.000],[0.00000000,0.59469790,0.80394926,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[156.725,119.833,6.000],[0.00000000,0.59469790,0.80394926,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[156.725,119.833,15.000],[0.00000000,0.59469790,0.80394926,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[122.466,173.456,6.000],[0.00000000,0.48746253,0.87314391,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[122.466,173.456,5.000],[0.00000000,0.48746253,0.87314391,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[122.466,173.456,0.000],[0.00000000,0.48746253,0.87314391,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[124.208,168.699,-3.166],[0.00000000,0.49566822,0.86851195,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[125.112,165.907,-5.000],[0.00000000,0.48870955,0.87244655,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_64, tBrush \WObj:=wCanvas;
+    MoveL [[125.509,164.684,-5.000],[0.00000000,0.48563845,0.87415977,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_64, tBrush \WObj:=wCanvas;
+    MoveL [[126.195,162.747,-5.000],[0.00000000,0.47328170,0.88091114,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[126.881,160.809,-5.000],[0.00000000,0.46080847,0.88749961,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[127.603,158.941,-5.000],[0.00000000,0.44780745,0.89413002,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[128.325,157.073,-5.000],[0.00000000,0.43468485,0.90058264,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_98, tBrush \WObj:=wCanvas;
+    MoveL [[129.084,155.275,-5.000],[0.00000000,0.42099471,0.90706309,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_98, tBrush \WObj:=wCanvas;
+    MoveL [[129.844,153.476,-5.000],[0.00000000,0.40717791,0.91334887,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_95, tBrush \WObj:=wCanvas;
+    MoveL [[130.641,151.746,-5.000],[0.00000000,0.39275326,0.91964388,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_95, tBrush \WObj:=wCanvas;
+    MoveL [[131.439,150.016,-5.000],[0.00000000,0.37819702,0.92572513,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_93, tBrush \WObj:=wCanvas;
+    MoveL [[132.276,148.354,-5.000],[0.00000000,0.36299310,0.93179183,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_93, tBrush \WObj:=wCanvas;
+    MoveL [[133.113,146.693,-5.000],[0.00000000,0.34765297,0.93762328,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_91, tBrush \WObj:=wCanvas;
+    MoveL [[133.991,145.100,-5.000],[0.00000000,0.33162730,0.94341048,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_91, tBrush \WObj:=wCanvas;
+    MoveL [[134.869,143.507,-5.000],[0.00000000,0.31546130,0.94893844,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_89, tBrush \WObj:=wCanvas;
+    MoveL [[135.790,141.982,-5.000],[0.00000000,0.29857573,0.95438595,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_89, tBrush \WObj:=wCanvas;
+    MoveL [[136.711,140.457,-5.000],[0.00000000,0.28154647,0.95954759,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_87, tBrush \WObj:=wCanvas;
+    MoveL [[137.675,139.001,-5.000],[0.00000000,0.26376976,0.96458567,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_87, tBrush \WObj:=wCanvas;
+    MoveL [[138.640,137.544,-5.000],[0.00000000,0.24584703,0.96930864,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
+    MoveL [[139.650,136.157,-5.000],[0.00000000,0.22715785,0.97385795,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_86, tBrush \WObj:=wCanvas;
+    MoveL [[140.661,134.770,-5.000],[0.00000000,0.20832166,0.97806037,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
+    MoveL [[141.718,133.452,-5.000],[0.00000000,0.18871188,0.98203250,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_84, tBrush \WObj:=wCanvas;
+    MoveL [[142.776,132.134,-5.000],[0.00000000,0.16895575,0.98562364,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
+    MoveL [[143.883,130.888,-5.000],[0.00000000,0.15007454,0.98867468,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
+    MoveL [[144.990,129.641,-5.000],[0.00000000,0.13105880,0.99137460,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
+    MoveL [[146.134,128.449,-5.000],[0.00000000,0.10663734,0.99429798,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_82, tBrush \WObj:=wCanvas;
+    MoveL [[147.304,127.293,-5.000],[0.00000000,0.08494297,0.99638582,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_82, tBrush \WObj:=wCanvas;
+    MoveL [[148.499,126.174,-5.000],[0.00000000,0.06283159,0.99802414,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_41, tBrush \WObj:=wCanvas;
+    MoveL [[149.110,125.633,-5.000],[0.00000000,0.05165729,0.99866487,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_41, tBrush \WObj:=wCanvas;
+    MoveL [[149.721,125.093,-5.000],[0.00000000,0.02729299,0.99962748,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_38, tBrush \WObj:=wCanvas;
+    MoveL [[150.328,124.637,-5.000],[0.00000000,0.00858998,0.99996311,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[150.373,124.603,-4.965],[0.00000000,0.00719562,0.99997411,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_03, tBrush \WObj:=wCanvas;
+    MoveL [[156.725,119.833,0.000],[0.00000000,0.00719562,0.99997411,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[156.725,119.833,5.000],[0.00000000,0.00719562,0.99997411,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[156.725,119.833,6.000],[0.00000000,0.00719562,0.99997411,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[156.725,119.833,15.000],[0.00000000,0.00719562,0.99997411,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_629()
     MoveL [[173.331,73.404,6.000],[0.00000000,0.13026487,0.99147923,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
@@ -2474,44 +2265,44 @@ MODULE Bristle_P005
     MoveL [[211.925,85.173,15.000],[0.00000000,0.18849621,0.98207392,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_631()
-    MoveL [[204.189,81.645,6.000],[0.00000000,0.61259043,0.79040051,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[204.189,81.645,5.000],[0.00000000,0.61259043,0.79040051,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[204.189,81.645,0.000],[0.00000000,0.61259043,0.79040051,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[208.120,77.319,-3.653],[0.00000000,0.60745491,0.79435416,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[209.610,75.762,-5.000],[0.00000000,0.59663393,0.80251352,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_44, tBrush \WObj:=wCanvas;
-    MoveL [[210.212,75.134,-5.000],[0.00000000,0.59223195,0.80576753,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_44, tBrush \WObj:=wCanvas;
-    MoveL [[212.455,73.015,-5.000],[0.00000000,0.57230862,0.82003832,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[214.846,70.962,-5.000],[0.00000000,0.55302349,0.83316566,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[217.387,68.975,-5.000],[0.00000000,0.53444316,0.84520442,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[220.074,67.054,-5.000],[0.00000000,0.51661261,0.85621925,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[222.909,65.197,-5.000],[0.00000000,0.49955793,0.86628048,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[225.891,63.403,-5.000],[0.00000000,0.48328923,0.87546074,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_71, tBrush \WObj:=wCanvas;
-    MoveL [[227.134,62.716,-5.000],[0.00000000,0.47862295,0.87802054,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_71, tBrush \WObj:=wCanvas;
-    MoveL [[229.019,61.673,-3.653],[0.00000000,0.47151468,0.88185821,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[234.183,58.933,0.000],[0.00000000,0.46768709,0.88389410,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[234.183,58.933,5.000],[0.00000000,0.46768709,0.88389410,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[234.183,58.933,6.000],[0.00000000,0.46768709,0.88389410,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[234.183,58.933,15.000],[0.00000000,0.46768709,0.88389410,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[204.189,81.645,6.000],[0.00000000,0.17297654,0.98492594,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[204.189,81.645,5.000],[0.00000000,0.17297654,0.98492594,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[204.189,81.645,0.000],[0.00000000,0.17297654,0.98492594,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[208.120,77.319,-3.653],[0.00000000,0.16658952,0.98602633,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[209.610,75.762,-5.000],[0.00000000,0.15321145,0.98819343,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_44, tBrush \WObj:=wCanvas;
+    MoveL [[210.212,75.134,-5.000],[0.00000000,0.14779969,0.98901732,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_44, tBrush \WObj:=wCanvas;
+    MoveL [[212.455,73.015,-5.000],[0.00000000,0.12351924,0.99234218,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[214.846,70.962,-5.000],[0.00000000,0.10033683,0.99495353,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[217.387,68.975,-5.000],[0.00000000,0.07828575,0.99693096,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[220.074,67.054,-5.000],[0.00000000,0.05737562,0.99835266,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[222.909,65.197,-5.000],[0.00000000,0.03759668,0.99929299,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[225.891,63.403,-5.000],[0.00000000,0.01892400,0.99982093,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_71, tBrush \WObj:=wCanvas;
+    MoveL [[227.134,62.716,-5.000],[0.00000000,0.01360242,0.99990748,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_71, tBrush \WObj:=wCanvas;
+    MoveL [[229.019,61.673,-3.653],[0.00000000,0.00552471,0.99998474,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[234.183,58.933,0.000],[0.00000000,0.00118939,0.99999929,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[234.183,58.933,5.000],[0.00000000,0.00118939,0.99999929,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[234.183,58.933,6.000],[0.00000000,0.00118939,0.99999929,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[234.183,58.933,15.000],[0.00000000,0.00118939,0.99999929,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_632()
-    MoveL [[208.549,85.607,6.000],[0.00000000,0.61259043,0.79040051,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[208.549,85.607,5.000],[0.00000000,0.61259043,0.79040051,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[208.549,85.607,0.000],[0.00000000,0.61259043,0.79040051,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[212.480,81.281,-3.653],[0.00000000,0.60744905,0.79435864,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[213.970,79.724,-5.000],[0.00000000,0.59541554,0.80341791,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
-    MoveL [[214.363,79.314,-5.000],[0.00000000,0.59222020,0.80577617,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
-    MoveL [[216.395,77.393,-5.000],[0.00000000,0.57229715,0.82004633,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[218.579,75.520,-5.000],[0.00000000,0.55301259,0.83317290,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[220.913,73.694,-5.000],[0.00000000,0.53443303,0.84521083,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[223.401,71.916,-5.000],[0.00000000,0.51660337,0.85622483,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[226.041,70.186,-5.000],[0.00000000,0.49954962,0.86628527,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[228.834,68.506,-5.000],[0.00000000,0.48328185,0.87546482,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_61, tBrush \WObj:=wCanvas;
-    MoveL [[229.895,67.920,-5.000],[0.00000000,0.47905355,0.87778568,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_61, tBrush \WObj:=wCanvas;
-    MoveL [[231.781,66.877,-3.653],[0.00000000,0.47151121,0.88186007,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[236.944,64.137,0.000],[0.00000000,0.46768709,0.88389410,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[236.944,64.137,5.000],[0.00000000,0.46768709,0.88389410,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[236.944,64.137,6.000],[0.00000000,0.46768709,0.88389410,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[236.944,64.137,15.000],[0.00000000,0.46768709,0.88389410,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[208.549,85.607,6.000],[0.00000000,0.17297654,0.98492594,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[208.549,85.607,5.000],[0.00000000,0.17297654,0.98492594,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[208.549,85.607,0.000],[0.00000000,0.17297654,0.98492594,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[212.480,81.281,-3.653],[0.00000000,0.16658223,0.98602757,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[213.970,79.724,-5.000],[0.00000000,0.15171183,0.98842477,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
+    MoveL [[214.363,79.314,-5.000],[0.00000000,0.14778527,0.98901947,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_28, tBrush \WObj:=wCanvas;
+    MoveL [[216.395,77.393,-5.000],[0.00000000,0.12350536,0.99234390,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[218.579,75.520,-5.000],[0.00000000,0.10032382,0.99495484,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[220.913,73.694,-5.000],[0.00000000,0.07827380,0.99693190,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[223.401,71.916,-5.000],[0.00000000,0.05736484,0.99835328,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[226.041,70.186,-5.000],[0.00000000,0.03758710,0.99929336,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[228.834,68.506,-5.000],[0.00000000,0.01891557,0.99982108,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_61, tBrush \WObj:=wCanvas;
+    MoveL [[229.895,67.920,-5.000],[0.00000000,0.01409286,0.99990069,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_61, tBrush \WObj:=wCanvas;
+    MoveL [[231.781,66.877,-3.653],[0.00000000,0.00552078,0.99998476,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[236.944,64.137,0.000],[0.00000000,0.00118939,0.99999929,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[236.944,64.137,5.000],[0.00000000,0.00118939,0.99999929,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[236.944,64.137,6.000],[0.00000000,0.00118939,0.99999929,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[236.944,64.137,15.000],[0.00000000,0.00118939,0.99999929,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_633()
     MoveL [[219.923,68.709,6.000],[0.00000000,0.19914428,0.97997018,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
@@ -2582,108 +2373,108 @@ MODULE Bristle_P005
     MoveL [[184.987,161.468,15.000],[0.00000000,0.31677892,0.94849940,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_637()
-    MoveL [[201.160,198.859,6.000],[0.00000000,0.86356007,0.50424598,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[201.160,198.859,5.000],[0.00000000,0.86356007,0.50424598,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[201.160,198.859,0.000],[0.00000000,0.86356007,0.50424598,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[200.994,193.017,-3.653],[0.00000000,0.86318559,0.50488676,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[200.940,190.862,-5.000],[0.00000000,0.86264255,0.50581403,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_81, tBrush \WObj:=wCanvas;
-    MoveL [[200.898,189.239,-5.000],[0.00000000,0.86223270,0.50651236,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_81, tBrush \WObj:=wCanvas;
-    MoveL [[200.806,184.769,-5.000],[0.00000000,0.86122795,0.50821887,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[200.716,179.607,-5.000],[0.00000000,0.86047504,0.50949260,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[200.629,173.756,-5.000],[0.00000000,0.85988961,0.51048002,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[200.573,169.370,-5.000],[0.00000000,0.85964239,0.51089623,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[200.545,167.215,-3.653],[0.00000000,0.85952088,0.51110064,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[200.475,161.370,0.000],[0.00000000,0.85941080,0.51128571,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[200.475,161.370,5.000],[0.00000000,0.85941080,0.51128571,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[200.475,161.370,6.000],[0.00000000,0.85941080,0.51128571,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[200.475,161.370,15.000],[0.00000000,0.85941080,0.51128571,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[201.160,198.859,6.000],[0.00000000,0.52847642,0.84894798,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[201.160,198.859,5.000],[0.00000000,0.52847642,0.84894798,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[201.160,198.859,0.000],[0.00000000,0.52847642,0.84894798,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[200.994,193.017,-3.653],[0.00000000,0.52784620,0.84933998,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[200.940,190.862,-5.000],[0.00000000,0.52693321,0.84990670,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_81, tBrush \WObj:=wCanvas;
+    MoveL [[200.898,189.239,-5.000],[0.00000000,0.52624486,0.85033308,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_81, tBrush \WObj:=wCanvas;
+    MoveL [[200.806,184.769,-5.000],[0.00000000,0.52455988,0.85137356,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[200.716,179.607,-5.000],[0.00000000,0.52329961,0.85214877,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[200.629,173.756,-5.000],[0.00000000,0.52232106,0.85274892,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[200.573,169.370,-5.000],[0.00000000,0.52190819,0.85300166,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[200.545,167.215,-3.653],[0.00000000,0.52170533,0.85312575,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[200.475,161.370,0.000],[0.00000000,0.52152161,0.85323807,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[200.475,161.370,5.000],[0.00000000,0.52152161,0.85323807,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[200.475,161.370,6.000],[0.00000000,0.52152161,0.85323807,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[200.475,161.370,15.000],[0.00000000,0.52152161,0.85323807,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_638()
-    MoveL [[195.271,199.026,6.000],[0.00000000,0.86356007,0.50424598,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[195.271,199.026,5.000],[0.00000000,0.86356007,0.50424598,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[195.271,199.026,0.000],[0.00000000,0.86356007,0.50424598,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[195.106,193.183,-3.653],[0.00000000,0.86318585,0.50488631,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[195.051,191.029,-5.000],[0.00000000,0.86264744,0.50580569,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
-    MoveL [[195.009,189.374,-5.000],[0.00000000,0.86223306,0.50651174,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
-    MoveL [[194.916,184.881,-5.000],[0.00000000,0.86122808,0.50821864,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[194.826,179.702,-5.000],[0.00000000,0.86047510,0.50949249,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[194.739,173.837,-5.000],[0.00000000,0.85988964,0.51047997,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[194.682,169.440,-5.000],[0.00000000,0.85964221,0.51089653,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[194.655,167.285,-3.653],[0.00000000,0.85952089,0.51110062,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[194.585,161.441,0.000],[0.00000000,0.85941080,0.51128571,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[194.585,161.441,5.000],[0.00000000,0.85941080,0.51128571,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[194.585,161.441,6.000],[0.00000000,0.85941080,0.51128571,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[194.585,161.441,15.000],[0.00000000,0.85941080,0.51128571,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[195.271,199.026,6.000],[0.00000000,0.52847642,0.84894798,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[195.271,199.026,5.000],[0.00000000,0.52847642,0.84894798,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[195.271,199.026,0.000],[0.00000000,0.52847642,0.84894798,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[195.106,193.183,-3.653],[0.00000000,0.52784664,0.84933970,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[195.051,191.029,-5.000],[0.00000000,0.52694142,0.84990160,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
+    MoveL [[195.009,189.374,-5.000],[0.00000000,0.52624546,0.85033271,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_83, tBrush \WObj:=wCanvas;
+    MoveL [[194.916,184.881,-5.000],[0.00000000,0.52456011,0.85137341,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[194.826,179.702,-5.000],[0.00000000,0.52329971,0.85214870,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[194.739,173.837,-5.000],[0.00000000,0.52232111,0.85274888,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[194.682,169.440,-5.000],[0.00000000,0.52190789,0.85300185,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[194.655,167.285,-3.653],[0.00000000,0.52170535,0.85312574,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[194.585,161.441,0.000],[0.00000000,0.52152161,0.85323807,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[194.585,161.441,5.000],[0.00000000,0.52152161,0.85323807,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[194.585,161.441,6.000],[0.00000000,0.52152161,0.85323807,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[194.585,161.441,15.000],[0.00000000,0.52152161,0.85323807,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_639()
-    MoveL [[196.413,142.582,6.000],[0.00000000,0.76287402,0.64654715,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[196.413,142.582,5.000],[0.00000000,0.76287402,0.64654715,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[196.413,142.582,0.000],[0.00000000,0.76287402,0.64654715,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[194.570,148.129,-3.653],[0.00000000,0.76562011,0.64329297,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[193.926,150.185,-5.000],[0.00000000,0.77263266,0.63485335,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
-    MoveL [[193.863,150.386,-5.000],[0.00000000,0.77331151,0.63402627,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
-    MoveL [[193.183,152.816,-5.000],[0.00000000,0.78455459,0.62005975,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[191.912,158.194,-5.000],[0.00000000,0.79762258,0.60315688,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[190.764,164.256,-5.000],[0.00000000,0.80977656,0.58673837,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[190.067,168.864,-5.000],[0.00000000,0.81504300,0.57940048,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[189.744,170.994,-3.653],[0.00000000,0.81745567,0.57599152,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[188.961,176.787,0.000],[0.00000000,0.81975391,0.57271592,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[188.961,176.787,5.000],[0.00000000,0.81975391,0.57271592,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[188.961,176.787,6.000],[0.00000000,0.81975391,0.57271592,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[188.961,176.787,15.000],[0.00000000,0.81975391,0.57271592,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[196.413,142.582,6.000],[0.00000000,0.37302190,0.92782254,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[196.413,142.582,5.000],[0.00000000,0.37302190,0.92782254,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[196.413,142.582,0.000],[0.00000000,0.37302190,0.92782254,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[194.570,148.129,-3.653],[0.00000000,0.37696919,0.92622580,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[193.926,150.185,-5.000],[0.00000000,0.38710966,0.92203368,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
+    MoveL [[193.863,150.386,-5.000],[0.00000000,0.38809602,0.92161894,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
+    MoveL [[193.183,152.816,-5.000],[0.00000000,0.40455724,0.91451268,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[191.912,158.194,-5.000],[0.00000000,0.42400269,0.90566093,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[190.764,164.256,-5.000],[0.00000000,0.44241373,0.89681107,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[190.067,168.864,-5.000],[0.00000000,0.45049575,0.89277857,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[189.744,170.994,-3.653],[0.00000000,0.45422038,0.89088936,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[188.961,176.787,0.000],[0.00000000,0.45778157,0.88906470,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[188.961,176.787,5.000],[0.00000000,0.45778157,0.88906470,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[188.961,176.787,6.000],[0.00000000,0.45778157,0.88906470,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[188.961,176.787,15.000],[0.00000000,0.45778157,0.88906470,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_640()
-    MoveL [[190.823,140.724,6.000],[0.00000000,0.76287402,0.64654715,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[190.823,140.724,5.000],[0.00000000,0.76287402,0.64654715,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[190.823,140.724,0.000],[0.00000000,0.76287402,0.64654715,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[188.980,146.271,-3.653],[0.00000000,0.76561384,0.64330043,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[188.335,148.328,-5.000],[0.00000000,0.77209283,0.63550977,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[188.214,148.714,-5.000],[0.00000000,0.77330091,0.63403919,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[187.488,151.311,-5.000],[0.00000000,0.78453952,0.62007882,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[186.149,156.975,-5.000],[0.00000000,0.79760638,0.60317830,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[184.957,163.272,-5.000],[0.00000000,0.80976777,0.58675051,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[184.229,168.075,-5.000],[0.00000000,0.81510634,0.57931136,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[183.906,170.206,-3.653],[0.00000000,0.81745252,0.57599599,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[183.123,175.998,0.000],[0.00000000,0.81975391,0.57271592,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[183.123,175.998,5.000],[0.00000000,0.81975391,0.57271592,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[183.123,175.998,6.000],[0.00000000,0.81975391,0.57271592,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[183.123,175.998,15.000],[0.00000000,0.81975391,0.57271592,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[190.823,140.724,6.000],[0.00000000,0.37302190,0.92782254,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[190.823,140.724,5.000],[0.00000000,0.37302190,0.92782254,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[190.823,140.724,0.000],[0.00000000,0.37302190,0.92782254,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[188.980,146.271,-3.653],[0.00000000,0.37696017,0.92622947,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[188.335,148.328,-5.000],[0.00000000,0.38632590,0.92236235,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[188.214,148.714,-5.000],[0.00000000,0.38808062,0.92162543,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[187.488,151.311,-5.000],[0.00000000,0.40453500,0.91452252,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[186.149,156.975,-5.000],[0.00000000,0.42397837,0.90567232,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[184.957,163.272,-5.000],[0.00000000,0.44240029,0.89681770,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[184.229,168.075,-5.000],[0.00000000,0.45059336,0.89272931,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[183.906,170.206,-3.653],[0.00000000,0.45421551,0.89089184,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[183.123,175.998,0.000],[0.00000000,0.45778157,0.88906470,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[183.123,175.998,5.000],[0.00000000,0.45778157,0.88906470,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[183.123,175.998,6.000],[0.00000000,0.45778157,0.88906470,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[183.123,175.998,15.000],[0.00000000,0.45778157,0.88906470,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_641()
-    MoveL [[191.876,189.783,6.000],[0.00000000,0.85387562,0.52047712,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[191.876,189.783,5.000],[0.00000000,0.85387562,0.52047712,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[191.876,189.783,0.000],[0.00000000,0.85387562,0.52047712,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[191.820,195.628,-3.653],[0.00000000,0.85382323,0.52056305,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[191.799,197.783,-5.000],[0.00000000,0.85376567,0.52065745,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[191.756,202.156,-5.000],[0.00000000,0.85364883,0.52084900,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[191.692,208.041,-5.000],[0.00000000,0.85337466,0.52129808,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[191.629,213.283,-5.000],[0.00000000,0.85302758,0.52186583,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[191.567,217.883,-5.000],[0.00000000,0.85257386,0.52260675,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[191.505,221.841,-5.000],[0.00000000,0.85195496,0.52361507,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_58, tBrush \WObj:=wCanvas;
-    MoveL [[191.484,223.004,-5.000],[0.00000000,0.85174510,0.52395637,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_58, tBrush \WObj:=wCanvas;
-    MoveL [[191.445,225.159,-3.653],[0.00000000,0.85135604,0.52458830,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[191.328,231.003,0.000],[0.00000000,0.85111733,0.52497551,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[191.328,231.003,5.000],[0.00000000,0.85111733,0.52497551,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[191.328,231.003,6.000],[0.00000000,0.85111733,0.52497551,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[191.328,231.003,15.000],[0.00000000,0.85111733,0.52497551,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[191.876,189.783,6.000],[0.00000000,0.51233698,0.85878450,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[191.876,189.783,5.000],[0.00000000,0.51233698,0.85878450,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[191.876,189.783,0.000],[0.00000000,0.51233698,0.85878450,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[191.820,195.628,-3.653],[0.00000000,0.51225055,0.85883606,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[191.799,197.783,-5.000],[0.00000000,0.51215559,0.85889269,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[191.756,202.156,-5.000],[0.00000000,0.51196286,0.85900758,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[191.692,208.041,-5.000],[0.00000000,0.51151082,0.85927683,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[191.629,213.283,-5.000],[0.00000000,0.51093892,0.85961702,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[191.567,217.883,-5.000],[0.00000000,0.51019188,0.86006061,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[191.505,221.841,-5.000],[0.00000000,0.50917398,0.86066361,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_58, tBrush \WObj:=wCanvas;
+    MoveL [[191.484,223.004,-5.000],[0.00000000,0.50882911,0.86086755,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_58, tBrush \WObj:=wCanvas;
+    MoveL [[191.445,225.159,-3.653],[0.00000000,0.50819013,0.86124491,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[191.328,231.003,0.000],[0.00000000,0.50779831,0.86147599,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[191.328,231.003,5.000],[0.00000000,0.50779831,0.86147599,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[191.328,231.003,6.000],[0.00000000,0.50779831,0.86147599,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[191.328,231.003,15.000],[0.00000000,0.50779831,0.86147599,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_642()
-    MoveL [[185.985,189.727,6.000],[0.00000000,0.85387562,0.52047712,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[185.985,189.727,5.000],[0.00000000,0.85387562,0.52047712,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[185.985,189.727,0.000],[0.00000000,0.85387562,0.52047712,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[185.930,195.572,-3.653],[0.00000000,0.85382323,0.52056305,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[185.908,197.727,-5.000],[0.00000000,0.85376563,0.52065752,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[185.865,202.095,-5.000],[0.00000000,0.85364883,0.52084899,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[185.801,207.973,-5.000],[0.00000000,0.85337467,0.52129806,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[185.739,213.208,-5.000],[0.00000000,0.85302761,0.52186579,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[185.677,217.798,-5.000],[0.00000000,0.85257392,0.52260666,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[185.615,221.743,-5.000],[0.00000000,0.85195513,0.52361480,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_57, tBrush \WObj:=wCanvas;
-    MoveL [[185.595,222.886,-5.000],[0.00000000,0.85174756,0.52395238,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_57, tBrush \WObj:=wCanvas;
-    MoveL [[185.555,225.041,-3.653],[0.00000000,0.85135617,0.52458810,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[185.438,230.885,0.000],[0.00000000,0.85111733,0.52497551,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[185.438,230.885,5.000],[0.00000000,0.85111733,0.52497551,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[185.438,230.885,6.000],[0.00000000,0.85111733,0.52497551,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[185.438,230.885,15.000],[0.00000000,0.85111733,0.52497551,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[185.985,189.727,6.000],[0.00000000,0.51233698,0.85878450,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[185.985,189.727,5.000],[0.00000000,0.51233698,0.85878450,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[185.985,189.727,0.000],[0.00000000,0.51233698,0.85878450,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[185.930,195.572,-3.653],[0.00000000,0.51225055,0.85883605,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[185.908,197.727,-5.000],[0.00000000,0.51215552,0.85889273,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[185.865,202.095,-5.000],[0.00000000,0.51196287,0.85900758,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[185.801,207.973,-5.000],[0.00000000,0.51151084,0.85927682,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[185.739,213.208,-5.000],[0.00000000,0.51093896,0.85961700,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[185.677,217.798,-5.000],[0.00000000,0.51019198,0.86006055,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[185.615,221.743,-5.000],[0.00000000,0.50917426,0.86066345,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_57, tBrush \WObj:=wCanvas;
+    MoveL [[185.595,222.886,-5.000],[0.00000000,0.50883314,0.86086517,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_57, tBrush \WObj:=wCanvas;
+    MoveL [[185.555,225.041,-3.653],[0.00000000,0.50819033,0.86124479,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[185.438,230.885,0.000],[0.00000000,0.50779831,0.86147599,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[185.438,230.885,5.000],[0.00000000,0.50779831,0.86147599,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[185.438,230.885,6.000],[0.00000000,0.50779831,0.86147599,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[185.438,230.885,15.000],[0.00000000,0.50779831,0.86147599,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_643()
     MoveL [[135.240,233.261,6.000],[0.00000000,0.40239962,0.91546411,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
@@ -2715,35 +2506,35 @@ MODULE Bristle_P005
     MoveL [[110.069,249.900,15.000],[0.00000000,0.44582010,0.89512258,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_645()
-    MoveL [[0.100,177.398,6.000],[0.00000000,0.53761271,0.84319189,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,177.398,5.000],[0.00000000,0.53761271,0.84319189,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,177.398,0.000],[0.00000000,0.53761271,0.84319189,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[1.869,176.053,-1.389],[0.00000000,0.53671179,0.84376564,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[6.014,172.932,-4.632],[0.00000000,0.53923624,0.84215455,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
-    MoveL [[6.479,172.570,-5.000],[0.00000000,0.53983122,0.84177328,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
-    MoveL [[10.742,169.250,-5.000],[0.00000000,0.54527250,0.83825885,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[14.366,166.354,-5.000],[0.00000000,0.54780280,0.83660749,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[16.049,165.009,-3.653],[0.00000000,0.54897655,0.83583775,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[20.597,161.336,0.000],[0.00000000,0.55006580,0.83512132,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[20.597,161.336,5.000],[0.00000000,0.55006580,0.83512132,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[20.597,161.336,6.000],[0.00000000,0.55006580,0.83512132,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[20.597,161.336,15.000],[0.00000000,0.55006580,0.83512132,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,177.398,6.000],[0.00000000,0.08202818,0.99663001,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,177.398,5.000],[0.00000000,0.08202818,0.99663001,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,177.398,0.000],[0.00000000,0.08202818,0.99663001,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[1.869,176.053,-1.389],[0.00000000,0.08096363,0.99671706,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[6.014,172.932,-4.632],[0.00000000,0.08394817,0.99647012,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
+    MoveL [[6.479,172.570,-5.000],[0.00000000,0.08465232,0.99641055,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_35, tBrush \WObj:=wCanvas;
+    MoveL [[10.742,169.250,-5.000],[0.00000000,0.09110481,0.99584131,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[14.366,166.354,-5.000],[0.00000000,0.09411332,0.99556149,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[16.049,165.009,-3.653],[0.00000000,0.09551063,0.99542841,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[20.597,161.336,0.000],[0.00000000,0.09680833,0.99530304,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[20.597,161.336,5.000],[0.00000000,0.09680833,0.99530304,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[20.597,161.336,6.000],[0.00000000,0.09680833,0.99530304,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[20.597,161.336,15.000],[0.00000000,0.09680833,0.99530304,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_646()
-    MoveL [[0.100,184.616,6.000],[0.00000000,0.53274782,0.84627404,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,184.616,5.000],[0.00000000,0.53274782,0.84627404,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[0.100,184.616,0.000],[0.00000000,0.53274782,0.84627404,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[1.685,183.440,-1.234],[0.00000000,0.52961292,0.84823945,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[5.365,180.795,-4.066],[0.00000000,0.53114541,0.84728068,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
-    MoveL [[6.558,179.896,-5.000],[0.00000000,0.53342993,0.84584426,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
-    MoveL [[9.598,177.607,-5.000],[0.00000000,0.53923173,0.84215743,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[14.392,173.873,-5.000],[0.00000000,0.54527051,0.83826015,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[18.067,170.937,-5.000],[0.00000000,0.54781291,0.83660087,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[19.751,169.591,-3.653],[0.00000000,0.54897591,0.83583817,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[24.298,165.919,0.000],[0.00000000,0.55006580,0.83512132,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[24.298,165.919,5.000],[0.00000000,0.55006580,0.83512132,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[24.298,165.919,6.000],[0.00000000,0.55006580,0.83512132,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[24.298,165.919,15.000],[0.00000000,0.55006580,0.83512132,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,184.616,6.000],[0.00000000,0.07628719,0.99708589,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,184.616,5.000],[0.00000000,0.07628719,0.99708589,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[0.100,184.616,0.000],[0.00000000,0.07628719,0.99708589,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[1.685,183.440,-1.234],[0.00000000,0.07259740,0.99736133,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[5.365,180.795,-4.066],[0.00000000,0.07440020,0.99722846,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
+    MoveL [[6.558,179.896,-5.000],[0.00000000,0.07709103,0.99702406,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_88, tBrush \WObj:=wCanvas;
+    MoveL [[9.598,177.607,-5.000],[0.00000000,0.08394284,0.99647057,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[14.392,173.873,-5.000],[0.00000000,0.09110244,0.99584153,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[18.067,170.937,-5.000],[0.00000000,0.09412535,0.99556035,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[19.751,169.591,-3.653],[0.00000000,0.09550987,0.99542848,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[24.298,165.919,0.000],[0.00000000,0.09680833,0.99530304,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[24.298,165.919,5.000],[0.00000000,0.09680833,0.99530304,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[24.298,165.919,6.000],[0.00000000,0.09680833,0.99530304,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[24.298,165.919,15.000],[0.00000000,0.09680833,0.99530304,0.00000000],[-1,0,-2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_647()
     MoveL [[95.718,112.458,6.000],[0.00000000,0.06352037,0.99798054,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
@@ -2784,36 +2575,36 @@ MODULE Bristle_P005
     MoveL [[148.095,124.887,15.000],[0.00000000,0.08501281,0.99637986,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_649()
-    MoveL [[103.595,45.782,6.000],[0.00000000,0.66344813,0.74822228,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[103.595,45.782,5.000],[0.00000000,0.66344813,0.74822228,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[103.595,45.782,0.000],[0.00000000,0.66344813,0.74822228,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[106.922,40.976,-3.653],[0.00000000,0.66507928,0.74677275,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[108.133,39.194,-5.000],[0.00000000,0.66613251,0.74583341,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[112.174,33.244,-5.000],[0.00000000,0.66963818,0.74268749,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[117.656,24.894,-5.000],[0.00000000,0.67511296,0.73771437,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[123.369,15.926,-5.000],[0.00000000,0.67990395,0.73330118,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[128.177,8.169,-5.000],[0.00000000,0.68254305,0.73084539,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[129.312,6.338,-3.653],[0.00000000,0.68316496,0.73026408,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[132.364,1.353,0.000],[0.00000000,0.68418620,0.72930737,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[132.364,1.353,5.000],[0.00000000,0.68418620,0.72930737,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[132.364,1.353,6.000],[0.00000000,0.68418620,0.72930737,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[132.364,1.353,15.000],[0.00000000,0.68418620,0.72930737,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[103.595,45.782,6.000],[0.00000000,0.23763948,0.97135343,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[103.595,45.782,5.000],[0.00000000,0.23763948,0.97135343,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[103.595,45.782,0.000],[0.00000000,0.23763948,0.97135343,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[106.922,40.976,-3.653],[0.00000000,0.23975855,0.97083255,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[108.133,39.194,-5.000],[0.00000000,0.24112841,0.97049322,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[112.174,33.244,-5.000],[0.00000000,0.24569699,0.96934668,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[117.656,24.894,-5.000],[0.00000000,0.25285980,0.96750293,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[123.369,15.926,-5.000],[0.00000000,0.25915653,0.96583533,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[128.177,8.169,-5.000],[0.00000000,0.26263664,0.96489481,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[129.312,6.338,-3.653],[0.00000000,0.26345795,0.96467088,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[132.364,1.353,0.000],[0.00000000,0.26480762,0.96430126,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[132.364,1.353,5.000],[0.00000000,0.26480762,0.96430126,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[132.364,1.353,6.000],[0.00000000,0.26480762,0.96430126,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[132.364,1.353,15.000],[0.00000000,0.26480762,0.96430126,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_650()
-    MoveL [[98.752,42.430,6.000],[0.00000000,0.66344813,0.74822228,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[98.752,42.430,5.000],[0.00000000,0.66344813,0.74822228,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[98.752,42.430,0.000],[0.00000000,0.66344813,0.74822228,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[102.078,37.624,-3.653],[0.00000000,0.66507987,0.74677223,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[103.289,35.841,-5.000],[0.00000000,0.66614450,0.74582270,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[107.275,29.974,-5.000],[0.00000000,0.66963916,0.74268661,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[112.709,21.697,-5.000],[0.00000000,0.67511362,0.73771377,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[118.380,12.792,-5.000],[0.00000000,0.67990440,0.73330076,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[122.044,6.883,-5.000],[0.00000000,0.68034346,0.73289343,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[124.288,3.262,-2.338],[0.00000000,0.68061236,0.73264372,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[126.285,0.100,0.000],[0.00000000,0.67907898,0.73406522,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[126.285,0.100,5.000],[0.00000000,0.67907898,0.73406522,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[126.285,0.100,6.000],[0.00000000,0.67907898,0.73406522,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[126.285,0.100,15.000],[0.00000000,0.67907898,0.73406522,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[98.752,42.430,6.000],[0.00000000,0.23763948,0.97135343,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[98.752,42.430,5.000],[0.00000000,0.23763948,0.97135343,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[98.752,42.430,0.000],[0.00000000,0.23763948,0.97135343,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[102.078,37.624,-3.653],[0.00000000,0.23975931,0.97083236,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[103.289,35.841,-5.000],[0.00000000,0.24114401,0.97048934,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[107.275,29.974,-5.000],[0.00000000,0.24569826,0.96934636,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[112.709,21.697,-5.000],[0.00000000,0.25286065,0.96750271,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[118.380,12.792,-5.000],[0.00000000,0.25915712,0.96583518,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[122.044,6.883,-5.000],[0.00000000,0.25973553,0.96567979,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[124.288,3.262,-2.338],[0.00000000,0.26008988,0.96558441,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[126.285,0.100,0.000],[0.00000000,0.25807036,0.96612613,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[126.285,0.100,5.000],[0.00000000,0.25807036,0.96612613,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[126.285,0.100,6.000],[0.00000000,0.25807036,0.96612613,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[126.285,0.100,15.000],[0.00000000,0.25807036,0.96612613,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_651()
     MoveL [[138.733,0.100,6.000],[0.00000000,0.84336587,0.53733975,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
@@ -2948,110 +2739,110 @@ MODULE Bristle_P005
     MoveL [[121.983,218.787,15.000],[0.00000000,0.77119984,0.63659313,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_659()
-    MoveL [[127.493,214.843,6.000],[0.00000000,0.97867641,0.20540812,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[127.493,214.843,5.000],[0.00000000,0.97867641,0.20540812,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[127.493,214.843,0.000],[0.00000000,0.97867641,0.20540812,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[123.856,210.267,-3.653],[0.00000000,0.97727063,0.21199557,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_98, tBrush \WObj:=wCanvas;
-    MoveL [[122.857,208.938,-4.693],[0.00000000,0.97304680,0.23060771,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_29, tBrush \WObj:=wCanvas;
-    MoveL [[122.581,208.531,-5.000],[0.00000000,0.97153855,0.23688150,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_29, tBrush \WObj:=wCanvas;
-    MoveL [[121.856,207.461,-5.000],[0.00000000,0.96738487,0.25331111,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_65, tBrush \WObj:=wCanvas;
-    MoveL [[120.858,205.836,-5.000],[0.00000000,0.96186435,0.27352690,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_95, tBrush \WObj:=wCanvas;
-    MoveL [[119.863,204.063,-5.000],[0.00000000,0.95654850,0.29157325,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[118.874,202.144,-5.000],[0.00000000,0.95147329,0.30773133,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[117.892,200.078,-5.000],[0.00000000,0.94665592,0.32224613,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[116.919,197.866,-5.000],[0.00000000,0.94210103,0.33532918,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[115.955,195.510,-5.000],[0.00000000,0.93682789,0.34979065,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[114.804,192.387,-5.000],[0.00000000,0.93381348,0.35776024,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[114.059,190.365,-3.653],[0.00000000,0.93182571,0.36290610,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[112.154,184.839,0.000],[0.00000000,0.92991339,0.36777857,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[112.154,184.839,5.000],[0.00000000,0.92991339,0.36777857,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[112.154,184.839,6.000],[0.00000000,0.92991339,0.36777857,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[112.154,184.839,15.000],[0.00000000,0.92991339,0.36777857,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[127.493,214.843,6.000],[0.00000000,0.76973938,0.63835828,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[127.493,214.843,5.000],[0.00000000,0.76973938,0.63835828,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[127.493,214.843,0.000],[0.00000000,0.76973938,0.63835828,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[123.856,210.267,-3.653],[0.00000000,0.76542210,0.64352856,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_98, tBrush \WObj:=wCanvas;
+    MoveL [[122.857,208.938,-4.693],[0.00000000,0.75300126,0.65801908,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_29, tBrush \WObj:=wCanvas;
+    MoveL [[122.581,208.531,-5.000],[0.00000000,0.74873971,0.66286413,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_29, tBrush \WObj:=wCanvas;
+    MoveL [[121.856,207.461,-5.000],[0.00000000,0.73739934,0.67545703,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_65, tBrush \WObj:=wCanvas;
+    MoveL [[120.858,205.836,-5.000],[0.00000000,0.72308332,0.69076082,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_95, tBrush \WObj:=wCanvas;
+    MoveL [[119.863,204.063,-5.000],[0.00000000,0.70996066,0.70424134,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[118.874,202.144,-5.000],[0.00000000,0.69793195,0.71616408,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[117.892,200.078,-5.000],[0.00000000,0.68689811,0.72675373,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[116.919,197.866,-5.000],[0.00000000,0.67676452,0.73619956,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[115.955,195.510,-5.000],[0.00000000,0.66535246,0.74652937,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[114.804,192.387,-5.000],[0.00000000,0.65896747,0.75217144,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[114.059,190.365,-3.653],[0.00000000,0.65480815,0.75579514,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[112.154,184.839,0.000],[0.00000000,0.65084313,0.75921223,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[112.154,184.839,5.000],[0.00000000,0.65084313,0.75921223,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[112.154,184.839,6.000],[0.00000000,0.65084313,0.75921223,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[112.154,184.839,15.000],[0.00000000,0.65084313,0.75921223,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_660()
-    MoveL [[122.881,218.508,6.000],[0.00000000,0.97867641,0.20540812,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[122.881,218.508,5.000],[0.00000000,0.97867641,0.20540812,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[122.881,218.508,0.000],[0.00000000,0.97867641,0.20540812,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[119.244,213.933,-3.653],[0.00000000,0.97727729,0.21196485,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[118.060,212.357,-4.885],[0.00000000,0.97305945,0.23055434,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
-    MoveL [[117.957,212.205,-5.000],[0.00000000,0.97257483,0.23259022,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
-    MoveL [[116.905,210.652,-5.000],[0.00000000,0.96739520,0.25327164,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_94, tBrush \WObj:=wCanvas;
-    MoveL [[115.777,208.817,-5.000],[0.00000000,0.96187265,0.27349772,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[114.674,206.852,-5.000],[0.00000000,0.95655510,0.29155161,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[113.594,204.755,-5.000],[0.00000000,0.95147850,0.30771522,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[112.535,202.527,-5.000],[0.00000000,0.94666003,0.32223405,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[111.496,200.166,-5.000],[0.00000000,0.94210427,0.33532007,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[110.476,197.673,-5.000],[0.00000000,0.93683330,0.34977616,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[109.236,194.307,-5.000],[0.00000000,0.93372921,0.35798010,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[108.491,192.285,-3.653],[0.00000000,0.93182981,0.36289558,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[106.585,186.759,0.000],[0.00000000,0.92991339,0.36777857,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[106.585,186.759,5.000],[0.00000000,0.92991339,0.36777857,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[106.585,186.759,6.000],[0.00000000,0.92991339,0.36777857,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[106.585,186.759,15.000],[0.00000000,0.92991339,0.36777857,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[122.881,218.508,6.000],[0.00000000,0.76973938,0.63835828,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[122.881,218.508,5.000],[0.00000000,0.76973938,0.63835828,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[122.881,218.508,0.000],[0.00000000,0.76973938,0.63835828,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[119.244,213.933,-3.653],[0.00000000,0.76544233,0.64350450,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[118.060,212.357,-4.885],[0.00000000,0.75303734,0.65797778,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
+    MoveL [[117.957,212.205,-5.000],[0.00000000,0.75165871,0.65955226,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_11, tBrush \WObj:=wCanvas;
+    MoveL [[116.905,210.652,-5.000],[0.00000000,0.73742691,0.67542694,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_94, tBrush \WObj:=wCanvas;
+    MoveL [[115.777,208.817,-5.000],[0.00000000,0.72310428,0.69073888,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[114.674,206.852,-5.000],[0.00000000,0.70997658,0.70422528,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[113.594,204.755,-5.000],[0.00000000,0.69794408,0.71615226,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[112.535,202.527,-5.000],[0.00000000,0.68690738,0.72674497,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[111.496,200.166,-5.000],[0.00000000,0.67677164,0.73619301,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[110.476,197.673,-5.000],[0.00000000,0.66536401,0.74651908,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[109.236,194.307,-5.000],[0.00000000,0.65879035,0.75232658,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[108.491,192.285,-3.653],[0.00000000,0.65481668,0.75578774,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[106.585,186.759,0.000],[0.00000000,0.65084313,0.75921223,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[106.585,186.759,5.000],[0.00000000,0.65084313,0.75921223,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[106.585,186.759,6.000],[0.00000000,0.65084313,0.75921223,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[106.585,186.759,15.000],[0.00000000,0.65084313,0.75921223,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_661()
-    MoveL [[188.860,241.989,6.000],[0.00000000,0.83685072,0.54743116,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[188.860,241.989,5.000],[0.00000000,0.83685072,0.54743116,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[188.860,241.989,0.000],[0.00000000,0.83685072,0.54743116,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[189.288,236.159,-3.653],[0.00000000,0.83802841,0.54562660,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[189.427,234.009,-5.000],[0.00000000,0.83912756,0.54393468,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[189.689,229.952,-5.000],[0.00000000,0.84119191,0.54073670,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[190.035,223.043,-5.000],[0.00000000,0.84478398,0.53510750,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[190.324,215.436,-5.000],[0.00000000,0.84772454,0.53043671,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[190.495,209.285,-5.000],[0.00000000,0.84914222,0.52816426,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[190.555,207.131,-3.653],[0.00000000,0.84963728,0.52736751,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[190.693,201.287,0.000],[0.00000000,0.85021982,0.52642783,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[190.693,201.287,5.000],[0.00000000,0.85021982,0.52642783,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[190.693,201.287,6.000],[0.00000000,0.85021982,0.52642783,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[190.693,201.287,15.000],[0.00000000,0.85021982,0.52642783,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[188.860,241.989,6.000],[0.00000000,0.48470161,0.87467957,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[188.860,241.989,5.000],[0.00000000,0.48470161,0.87467957,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[188.860,241.989,0.000],[0.00000000,0.48470161,0.87467957,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[189.288,236.159,-3.653],[0.00000000,0.48658529,0.87363308,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[189.427,234.009,-5.000],[0.00000000,0.48834694,0.87264957,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[189.689,229.952,-5.000],[0.00000000,0.49166504,0.87078441,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[190.035,223.043,-5.000],[0.00000000,0.49746883,0.86748185,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[190.324,215.436,-5.000],[0.00000000,0.50224917,0.86472295,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[190.495,209.285,-5.000],[0.00000000,0.50456344,0.86337462,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[190.555,207.131,-3.653],[0.00000000,0.50537309,0.86290094,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[190.693,201.287,0.000],[0.00000000,0.50632680,0.86234168,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[190.693,201.287,5.000],[0.00000000,0.50632680,0.86234168,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[190.693,201.287,6.000],[0.00000000,0.50632680,0.86234168,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[190.693,201.287,15.000],[0.00000000,0.50632680,0.86234168,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_662()
-    MoveL [[194.735,242.420,6.000],[0.00000000,0.83685072,0.54743116,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[194.735,242.420,5.000],[0.00000000,0.83685072,0.54743116,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[194.735,242.420,0.000],[0.00000000,0.83685072,0.54743116,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[195.162,236.591,-3.653],[0.00000000,0.83802747,0.54562804,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[195.302,234.440,-5.000],[0.00000000,0.83910974,0.54396218,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[195.571,230.287,-5.000],[0.00000000,0.84119048,0.54073892,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[195.920,223.300,-5.000],[0.00000000,0.84478320,0.53510872,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[196.211,215.628,-5.000],[0.00000000,0.84772410,0.53043742,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[196.384,209.423,-5.000],[0.00000000,0.84914521,0.52815946,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[196.445,207.269,-3.653],[0.00000000,0.84963712,0.52736777,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[196.582,201.426,0.000],[0.00000000,0.85021982,0.52642783,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[196.582,201.426,5.000],[0.00000000,0.85021982,0.52642783,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[196.582,201.426,6.000],[0.00000000,0.85021982,0.52642783,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[196.582,201.426,15.000],[0.00000000,0.85021982,0.52642783,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[194.735,242.420,6.000],[0.00000000,0.48470161,0.87467957,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[194.735,242.420,5.000],[0.00000000,0.48470161,0.87467957,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[194.735,242.420,0.000],[0.00000000,0.48470161,0.87467957,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[195.162,236.591,-3.653],[0.00000000,0.48658379,0.87363392,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[195.302,234.440,-5.000],[0.00000000,0.48831834,0.87266557,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[195.571,230.287,-5.000],[0.00000000,0.49166275,0.87078571,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[195.920,223.300,-5.000],[0.00000000,0.49746758,0.86748257,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[196.211,215.628,-5.000],[0.00000000,0.50224845,0.86472337,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[196.384,209.423,-5.000],[0.00000000,0.50456832,0.86337177,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[196.445,207.269,-3.653],[0.00000000,0.50537282,0.86290110,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[196.582,201.426,0.000],[0.00000000,0.50632680,0.86234168,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[196.582,201.426,5.000],[0.00000000,0.50632680,0.86234168,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[196.582,201.426,6.000],[0.00000000,0.50632680,0.86234168,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[196.582,201.426,15.000],[0.00000000,0.50632680,0.86234168,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_663()
-    MoveL [[215.464,210.886,6.000],[0.00000000,0.81642931,0.57744539,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[215.464,210.886,5.000],[0.00000000,0.81642931,0.57744539,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[215.464,210.886,0.000],[0.00000000,0.81642931,0.57744539,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[216.314,205.103,-3.653],[0.00000000,0.81500745,0.57945048,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[216.648,202.974,-5.000],[0.00000000,0.81340579,0.58169668,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[217.305,198.789,-5.000],[0.00000000,0.81023891,0.58609974,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[218.325,193.138,-5.000],[0.00000000,0.80264320,0.59645947,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[219.372,188.155,-5.000],[0.00000000,0.79287237,0.60938772,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[219.923,185.940,-5.000],[0.00000000,0.78826125,0.61534072,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[220.442,183.848,-3.653],[0.00000000,0.78386738,0.62092828,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[221.977,178.208,0.000],[0.00000000,0.78040632,0.62527272,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[221.977,178.208,5.000],[0.00000000,0.78040632,0.62527272,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[221.977,178.208,6.000],[0.00000000,0.78040632,0.62527272,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[221.977,178.208,15.000],[0.00000000,0.78040632,0.62527272,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[215.464,210.886,6.000],[0.00000000,0.45263419,0.89169630,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[215.464,210.886,5.000],[0.00000000,0.45263419,0.89169630,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[215.464,210.886,0.000],[0.00000000,0.45263419,0.89169630,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[216.314,205.103,-3.653],[0.00000000,0.45044098,0.89280621,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[216.648,202.974,-5.000],[0.00000000,0.44797623,0.89404546,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[217.305,198.789,-5.000],[0.00000000,0.44312067,0.89646198,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[218.325,193.138,-5.000],[0.00000000,0.43156842,0.90208020,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[219.372,188.155,-5.000],[0.00000000,0.41689384,0.90895518,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[219.923,185.940,-5.000],[0.00000000,0.41003765,0.91206860,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[220.442,183.848,-3.653],[0.00000000,0.40354414,0.91496018,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[221.977,178.208,0.000],[0.00000000,0.39845574,0.91718756,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[221.977,178.208,5.000],[0.00000000,0.39845574,0.91718756,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[221.977,178.208,6.000],[0.00000000,0.39845574,0.91718756,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[221.977,178.208,15.000],[0.00000000,0.39845574,0.91718756,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_664()
-    MoveL [[209.636,210.030,6.000],[0.00000000,0.81642931,0.57744539,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[209.636,210.030,5.000],[0.00000000,0.81642931,0.57744539,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[209.636,210.030,0.000],[0.00000000,0.81642931,0.57744539,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[210.486,204.247,-3.653],[0.00000000,0.81500605,0.57945245,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[210.820,202.118,-5.000],[0.00000000,0.81343356,0.58165784,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[211.496,197.812,-5.000],[0.00000000,0.81023488,0.58610532,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[212.543,192.014,-5.000],[0.00000000,0.80263525,0.59647017,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[213.629,186.846,-5.000],[0.00000000,0.79285539,0.60940982,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[214.238,184.393,-5.000],[0.00000000,0.78801849,0.61565157,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[214.758,182.302,-3.653],[0.00000000,0.78385557,0.62094319,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[216.293,176.662,0.000],[0.00000000,0.78040632,0.62527272,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[216.293,176.662,5.000],[0.00000000,0.78040632,0.62527272,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[216.293,176.662,6.000],[0.00000000,0.78040632,0.62527272,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[216.293,176.662,15.000],[0.00000000,0.78040632,0.62527272,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[209.636,210.030,6.000],[0.00000000,0.45263419,0.89169630,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[209.636,210.030,5.000],[0.00000000,0.45263419,0.89169630,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[209.636,210.030,0.000],[0.00000000,0.45263419,0.89169630,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[210.486,204.247,-3.653],[0.00000000,0.45043883,0.89280729,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[210.820,202.118,-5.000],[0.00000000,0.44801892,0.89402408,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[211.496,197.812,-5.000],[0.00000000,0.44311450,0.89646503,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[212.543,192.014,-5.000],[0.00000000,0.43155640,0.90208596,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[213.629,186.846,-5.000],[0.00000000,0.41686850,0.90896680,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[214.238,184.393,-5.000],[0.00000000,0.40967790,0.91223025,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[214.758,182.302,-3.653],[0.00000000,0.40352674,0.91496785,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[216.293,176.662,0.000],[0.00000000,0.39845574,0.91718756,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[216.293,176.662,5.000],[0.00000000,0.39845574,0.91718756,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[216.293,176.662,6.000],[0.00000000,0.39845574,0.91718756,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[216.293,176.662,15.000],[0.00000000,0.39845574,0.91718756,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_665()
     MoveL [[199.669,152.432,6.000],[0.00000000,0.55292018,0.83323422,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
@@ -3168,38 +2959,38 @@ MODULE Bristle_P005
     MoveL [[142.088,121.056,15.000],[0.00000000,0.33683011,0.94156544,0.00000000],[0,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_671()
-    MoveL [[116.877,87.411,6.000],[0.00000000,0.86906208,0.49470305,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[116.877,87.411,5.000],[0.00000000,0.86906208,0.49470305,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[116.877,87.411,0.000],[0.00000000,0.86906208,0.49470305,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[116.583,81.573,-3.653],[0.00000000,0.86864263,0.49543919,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[116.482,79.421,-5.000],[0.00000000,0.86826031,0.49610889,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[116.288,75.276,-5.000],[0.00000000,0.86752271,0.49739757,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[115.995,68.184,-5.000],[0.00000000,0.86626036,0.49959283,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[115.704,60.297,-5.000],[0.00000000,0.86523906,0.50135953,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[115.416,51.614,-5.000],[0.00000000,0.86439570,0.50281216,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[115.196,44.289,-5.000],[0.00000000,0.86396884,0.50354528,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[115.131,42.135,-3.653],[0.00000000,0.86384321,0.50376077,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[114.963,36.292,0.000],[0.00000000,0.86367434,0.50405024,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[114.963,36.292,5.000],[0.00000000,0.86367434,0.50405024,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[114.963,36.292,6.000],[0.00000000,0.86367434,0.50405024,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[114.963,36.292,15.000],[0.00000000,0.86367434,0.50405024,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[116.877,87.411,6.000],[0.00000000,0.53779574,0.84307517,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[116.877,87.411,5.000],[0.00000000,0.53779574,0.84307517,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[116.877,87.411,0.000],[0.00000000,0.53779574,0.84307517,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[116.583,81.573,-3.653],[0.00000000,0.53708125,0.84353052,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[116.482,79.421,-5.000],[0.00000000,0.53643060,0.84394444,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[116.288,75.276,-5.000],[0.00000000,0.53517689,0.84474002,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[115.995,68.184,-5.000],[0.00000000,0.53303601,0.84609255,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[115.704,60.297,-5.000],[0.00000000,0.53130832,0.84717853,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[115.416,51.614,-5.000],[0.00000000,0.52988456,0.84806978,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[115.196,44.289,-5.000],[0.00000000,0.52916493,0.84851899,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[115.131,42.135,-3.653],[0.00000000,0.52895326,0.84865096,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[114.963,36.292,0.000],[0.00000000,0.52866882,0.84882818,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[114.963,36.292,5.000],[0.00000000,0.52866882,0.84882818,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[114.963,36.292,6.000],[0.00000000,0.52866882,0.84882818,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[114.963,36.292,15.000],[0.00000000,0.52866882,0.84882818,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_672()
-    MoveL [[122.761,87.114,6.000],[0.00000000,0.86906208,0.49470305,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[122.761,87.114,5.000],[0.00000000,0.86906208,0.49470305,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[122.761,87.114,0.000],[0.00000000,0.86906208,0.49470305,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[122.467,81.277,-3.653],[0.00000000,0.86864248,0.49543945,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[122.366,79.124,-5.000],[0.00000000,0.86825784,0.49611321,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[122.173,75.017,-5.000],[0.00000000,0.86752249,0.49739796,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[121.881,67.955,-5.000],[0.00000000,0.86626024,0.49959302,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[121.591,60.092,-5.000],[0.00000000,0.86523900,0.50135963,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[121.304,51.429,-5.000],[0.00000000,0.86439567,0.50281222,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[121.084,44.119,-5.000],[0.00000000,0.86396904,0.50354494,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[121.019,41.965,-3.653],[0.00000000,0.86384319,0.50376079,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[120.851,36.123,0.000],[0.00000000,0.86367434,0.50405024,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[120.851,36.123,5.000],[0.00000000,0.86367434,0.50405024,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[120.851,36.123,6.000],[0.00000000,0.86367434,0.50405024,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[120.851,36.123,15.000],[0.00000000,0.86367434,0.50405024,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[122.761,87.114,6.000],[0.00000000,0.53779574,0.84307517,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[122.761,87.114,5.000],[0.00000000,0.53779574,0.84307517,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[122.761,87.114,0.000],[0.00000000,0.53779574,0.84307517,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[122.467,81.277,-3.653],[0.00000000,0.53708099,0.84353068,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[122.366,79.124,-5.000],[0.00000000,0.53642640,0.84394710,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[122.173,75.017,-5.000],[0.00000000,0.53517651,0.84474026,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[121.881,67.955,-5.000],[0.00000000,0.53303582,0.84609267,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[121.591,60.092,-5.000],[0.00000000,0.53130822,0.84717860,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[121.304,51.429,-5.000],[0.00000000,0.52988450,0.84806982,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[121.084,44.119,-5.000],[0.00000000,0.52916526,0.84851878,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[121.019,41.965,-3.653],[0.00000000,0.52895324,0.84865097,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[120.851,36.123,0.000],[0.00000000,0.52866882,0.84882818,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[120.851,36.123,5.000],[0.00000000,0.52866882,0.84882818,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[120.851,36.123,6.000],[0.00000000,0.52866882,0.84882818,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[120.851,36.123,15.000],[0.00000000,0.52866882,0.84882818,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_673()
     MoveL [[116.265,78.364,6.000],[0.00000000,0.57802964,0.81601577,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
@@ -3242,80 +3033,80 @@ MODULE Bristle_P005
     MoveL [[86.740,105.809,15.000],[0.00000000,0.69481283,0.71919060,0.00000000],[-1,0,-1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_675()
-    MoveL [[121.605,118.874,6.000],[0.00000000,0.98930456,0.14586461,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[121.605,118.874,5.000],[0.00000000,0.98930456,0.14586461,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[121.605,118.874,0.000],[0.00000000,0.98930456,0.14586461,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[125.768,122.978,-3.653],[0.00000000,0.99021940,0.13951894,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[127.341,124.451,-5.000],[0.00000000,0.99252898,0.12200914,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[127.394,124.501,-5.000],[0.00000000,0.99260208,0.12141299,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
-    MoveL [[129.197,126.035,-5.000],[0.00000000,0.99508736,0.09900071,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[131.177,127.580,-5.000],[0.00000000,0.99689762,0.07870913,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[133.334,129.132,-5.000],[0.00000000,0.99817925,0.06031733,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[135.667,130.690,-5.000],[0.00000000,0.99904820,0.04361984,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[138.177,132.252,-5.000],[0.00000000,0.99959579,0.02842981,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[140.863,133.818,-5.000],[0.00000000,0.99989371,0.01457975,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[143.724,135.386,-5.000],[0.00000000,0.99999958,-0.00091607,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[149.971,138.527,-5.000],[0.00000000,0.99979954,-0.02002188,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[154.952,140.782,-5.000],[0.00000000,0.99953188,-0.03059441,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[156.916,141.670,-3.653],[0.00000000,0.99939567,-0.03476045,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[162.283,143.983,0.000],[0.00000000,0.99922823,-0.03928041,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[162.283,143.983,5.000],[0.00000000,0.99922823,-0.03928041,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[162.283,143.983,6.000],[0.00000000,0.99922823,-0.03928041,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[162.283,143.983,15.000],[0.00000000,0.99922823,-0.03928041,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[121.605,118.874,6.000],[0.00000000,0.80692456,0.59065451,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[121.605,118.874,5.000],[0.00000000,0.80692456,0.59065451,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[121.605,118.874,0.000],[0.00000000,0.80692456,0.59065451,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[125.768,122.978,-3.653],[0.00000000,0.81069481,0.58546898,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[127.341,124.451,-5.000],[0.00000000,0.82090820,0.57106017,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[127.394,124.501,-5.000],[0.00000000,0.82125104,0.57056702,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_04, tBrush \WObj:=wCanvas;
+    MoveL [[129.197,126.035,-5.000],[0.00000000,0.83390752,0.55190420,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[131.177,127.580,-5.000],[0.00000000,0.84497737,0.53480206,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[133.334,129.132,-5.000],[0.00000000,0.85469317,0.51913349,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[135.667,130.690,-5.000],[0.00000000,0.86325335,0.50477088,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[138.177,132.252,-5.000],[0.00000000,0.87082588,0.49159159,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[140.863,133.818,-5.000],[0.00000000,0.87755230,0.47948092,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[143.724,135.386,-5.000],[0.00000000,0.88487684,0.46582505,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[149.971,138.527,-5.000],[0.00000000,0.89361537,0.44883358,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[154.952,140.782,-5.000],[0.00000000,0.89831215,0.43935781,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[156.916,141.670,-3.653],[0.00000000,0.90013570,0.43560960,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[162.283,143.983,0.000],[0.00000000,0.90209678,0.43153378,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[162.283,143.983,5.000],[0.00000000,0.90209678,0.43153378,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[162.283,143.983,6.000],[0.00000000,0.90209678,0.43153378,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[162.283,143.983,15.000],[0.00000000,0.90209678,0.43153378,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_676()
-    MoveL [[117.470,123.069,6.000],[0.00000000,0.98930456,0.14586461,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[117.470,123.069,5.000],[0.00000000,0.98930456,0.14586461,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[117.470,123.069,0.000],[0.00000000,0.98930456,0.14586461,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[121.632,127.172,-3.653],[0.00000000,0.99021661,0.13953873,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[123.205,128.646,-5.000],[0.00000000,0.99227157,0.12408518,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[123.473,128.897,-5.000],[0.00000000,0.99259779,0.12144803,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
-    MoveL [[125.478,130.604,-5.000],[0.00000000,0.99508469,0.09902760,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[127.647,132.295,-5.000],[0.00000000,0.99689600,0.07872970,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[129.980,133.974,-5.000],[0.00000000,0.99817830,0.06033306,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[132.477,135.641,-5.000],[0.00000000,0.99904767,0.04363190,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[135.138,137.298,-5.000],[0.00000000,0.99959553,0.02843909,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[137.965,138.946,-5.000],[0.00000000,0.99989361,0.01458692,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[140.957,140.586,-5.000],[0.00000000,0.99999959,-0.00090428,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[147.438,143.845,-5.000],[0.00000000,0.99979982,-0.02000783,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[152.621,146.191,-5.000],[0.00000000,0.99952850,-0.03070461,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[154.584,147.080,-3.653],[0.00000000,0.99939586,-0.03475506,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[159.952,149.393,0.000],[0.00000000,0.99922823,-0.03928041,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[159.952,149.393,5.000],[0.00000000,0.99922823,-0.03928041,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[159.952,149.393,6.000],[0.00000000,0.99922823,-0.03928041,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[159.952,149.393,15.000],[0.00000000,0.99922823,-0.03928041,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[117.470,123.069,6.000],[0.00000000,0.80692456,0.59065451,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[117.470,123.069,5.000],[0.00000000,0.80692456,0.59065451,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[117.470,123.069,0.000],[0.00000000,0.80692456,0.59065451,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[121.632,127.172,-3.653],[0.00000000,0.81068311,0.58548518,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[123.205,128.646,-5.000],[0.00000000,0.81971178,0.57277622,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[123.473,128.897,-5.000],[0.00000000,0.82123090,0.57059601,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_18, tBrush \WObj:=wCanvas;
+    MoveL [[125.478,130.604,-5.000],[0.00000000,0.83389260,0.55192674,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[127.647,132.295,-5.000],[0.00000000,0.84496634,0.53481949,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[129.980,133.974,-5.000],[0.00000000,0.85468499,0.51914696,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[132.477,135.641,-5.000],[0.00000000,0.86324726,0.50478131,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[135.138,137.298,-5.000],[0.00000000,0.87082132,0.49159967,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[137.965,138.946,-5.000],[0.00000000,0.87754886,0.47948722,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[140.957,140.586,-5.000],[0.00000000,0.88487135,0.46583549,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[147.438,143.845,-5.000],[0.00000000,0.89360906,0.44884613,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[152.621,146.191,-5.000],[0.00000000,0.89836058,0.43925877,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[154.584,147.080,-3.653],[0.00000000,0.90013335,0.43561445,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[159.952,149.393,0.000],[0.00000000,0.90209678,0.43153378,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[159.952,149.393,5.000],[0.00000000,0.90209678,0.43153378,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[159.952,149.393,6.000],[0.00000000,0.90209678,0.43153378,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[159.952,149.393,15.000],[0.00000000,0.90209678,0.43153378,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_677()
-    MoveL [[149.426,145.639,6.000],[0.00000000,0.89448272,-0.44710251,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[149.426,145.639,5.000],[0.00000000,0.89448272,-0.44710251,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[149.426,145.639,0.000],[0.00000000,0.89448272,-0.44710251,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[144.141,148.137,-3.653],[0.00000000,0.89275461,-0.45054324,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
-    MoveL [[142.994,148.701,-4.452],[0.00000000,0.88745994,-0.46088487,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_52, tBrush \WObj:=wCanvas;
-    MoveL [[142.220,149.112,-5.000],[0.00000000,0.88245190,-0.47040264,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[141.870,149.298,-5.000],[0.00000000,0.88015453,-0.47468727,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
-    MoveL [[140.769,149.927,-5.000],[0.00000000,0.87256262,-0.48850227,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
-    MoveL [[139.692,150.590,-5.000],[0.00000000,0.86469489,-0.50229747,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
-    MoveL [[138.638,151.284,-5.000],[0.00000000,0.85656444,-0.51604008,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
-    MoveL [[137.609,152.011,-5.000],[0.00000000,0.84818675,-0.52969731,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
-    MoveL [[136.604,152.770,-5.000],[0.00000000,0.83957951,-0.54323683,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
-    MoveL [[135.624,153.562,-5.000],[0.00000000,0.83076239,-0.55662722,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
-    MoveL [[134.669,154.385,-5.000],[0.00000000,0.82175681,-0.56983834,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
-    MoveL [[133.738,155.240,-5.000],[0.00000000,0.81258566,-0.58284179,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
-    MoveL [[132.833,156.126,-5.000],[0.00000000,0.80327289,-0.59561116,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
-    MoveL [[131.953,157.043,-5.000],[0.00000000,0.79384328,-0.60812240,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_64, tBrush \WObj:=wCanvas;
-    MoveL [[131.099,157.992,-5.000],[0.00000000,0.78432197,-0.62035397,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_64, tBrush \WObj:=wCanvas;
-    MoveL [[130.270,158.971,-5.000],[0.00000000,0.77473418,-0.63228708,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_64, tBrush \WObj:=wCanvas;
-    MoveL [[129.467,159.980,-5.000],[0.00000000,0.76510487,-0.64390570,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_65, tBrush \WObj:=wCanvas;
-    MoveL [[128.689,161.020,-5.000],[0.00000000,0.75545837,-0.65519665,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_65, tBrush \WObj:=wCanvas;
-    MoveL [[127.937,162.090,-5.000],[0.00000000,0.74581818,-0.66614957,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_65, tBrush \WObj:=wCanvas;
-    MoveL [[127.211,163.189,-5.000],[0.00000000,0.73620666,-0.67675679,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_26, tBrush \WObj:=wCanvas;
-    MoveL [[126.940,163.627,-5.000],[0.00000000,0.73252082,-0.68074462,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_26, tBrush \WObj:=wCanvas;
-    MoveL [[126.510,164.318,-4.491],[0.00000000,0.72664488,-0.68701326,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_48, tBrush \WObj:=wCanvas;
-    MoveL [[125.835,165.477,-3.653],[0.00000000,0.71949686,-0.69449569,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_79, tBrush \WObj:=wCanvas;
-    MoveL [[122.961,170.567,0.000],[0.00000000,0.71712336,-0.69694626,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[122.961,170.567,5.000],[0.00000000,0.71712336,-0.69694626,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[122.961,170.567,6.000],[0.00000000,0.71712336,-0.69694626,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[122.961,170.567,15.000],[0.00000000,0.71712336,-0.69694626,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[149.426,145.639,6.000],[0.00000000,0.99975890,0.02195766,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[149.426,145.639,5.000],[0.00000000,0.99975890,0.02195766,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[149.426,145.639,0.000],[0.00000000,0.99975890,0.02195766,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[144.141,148.137,-3.653],[0.00000000,0.99983603,0.01810812,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
+    MoveL [[142.994,148.701,-4.452],[0.00000000,0.99997893,0.00649078,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_52, tBrush \WObj:=wCanvas;
+    MoveL [[142.220,149.112,-5.000],[0.00000000,0.99999091,-0.00426414,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[141.870,149.298,-5.000],[0.00000000,0.99995836,-0.00912572,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_2, tBrush \WObj:=wCanvas;
+    MoveL [[140.769,149.927,-5.000],[0.00000000,0.99969027,-0.02488704,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
+    MoveL [[139.692,150.590,-5.000],[0.00000000,0.99916898,-0.04075957,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
+    MoveL [[138.638,151.284,-5.000],[0.00000000,0.99839080,-0.05670817,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
+    MoveL [[137.609,152.011,-5.000],[0.00000000,0.99735410,-0.07269663,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
+    MoveL [[136.604,152.770,-5.000],[0.00000000,0.99605945,-0.08868810,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
+    MoveL [[135.624,153.562,-5.000],[0.00000000,0.99450958,-0.10464560,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
+    MoveL [[134.669,154.385,-5.000],[0.00000000,0.99270938,-0.12053250,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
+    MoveL [[133.738,155.240,-5.000],[0.00000000,0.99066582,-0.13631298,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
+    MoveL [[132.833,156.126,-5.000],[0.00000000,0.98838779,-0.15195252,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_63, tBrush \WObj:=wCanvas;
+    MoveL [[131.953,157.043,-5.000],[0.00000000,0.98588596,-0.16741827,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_64, tBrush \WObj:=wCanvas;
+    MoveL [[131.099,157.992,-5.000],[0.00000000,0.98317253,-0.18267946,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_64, tBrush \WObj:=wCanvas;
+    MoveL [[130.270,158.971,-5.000],[0.00000000,0.98026102,-0.19770769,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_64, tBrush \WObj:=wCanvas;
+    MoveL [[129.467,159.980,-5.000],[0.00000000,0.97716603,-0.21247716,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_65, tBrush \WObj:=wCanvas;
+    MoveL [[128.689,161.020,-5.000],[0.00000000,0.97390295,-0.22696484,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_65, tBrush \WObj:=wCanvas;
+    MoveL [[127.937,162.090,-5.000],[0.00000000,0.97048771,-0.24115060,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_65, tBrush \WObj:=wCanvas;
+    MoveL [[127.211,163.189,-5.000],[0.00000000,0.96693651,-0.25501723,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_26, tBrush \WObj:=wCanvas;
+    MoveL [[126.940,163.627,-5.000],[0.00000000,0.96553744,-0.26026421,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_26, tBrush \WObj:=wCanvas;
+    MoveL [[126.510,164.318,-4.491],[0.00000000,0.96326563,-0.26855042,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_48, tBrush \WObj:=wCanvas;
+    MoveL [[125.835,165.477,-3.653],[0.00000000,0.96043513,-0.27850378,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_79, tBrush \WObj:=wCanvas;
+    MoveL [[122.961,170.567,0.000],[0.00000000,0.95947941,-0.28177875,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[122.961,170.567,5.000],[0.00000000,0.95947941,-0.28177875,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[122.961,170.567,6.000],[0.00000000,0.95947941,-0.28177875,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[122.961,170.567,15.000],[0.00000000,0.95947941,-0.28177875,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_678()
     MoveL [[151.943,150.965,6.000],[0.00000000,0.89448272,-0.44710251,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
@@ -3420,39 +3211,39 @@ MODULE Bristle_P005
     MoveL [[101.999,103.612,15.000],[0.00000000,0.82161884,-0.57003726,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_683()
-    MoveL [[129.946,41.122,6.000],[0.00000000,0.63354440,-0.77370633,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[129.946,41.122,5.000],[0.00000000,0.63354440,-0.77370633,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[129.946,41.122,0.000],[0.00000000,0.63354440,-0.77370633,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[131.600,35.516,-3.653],[0.00000000,0.63060976,-0.77610008,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[132.179,33.441,-5.000],[0.00000000,0.62421291,-0.78125427,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_33, tBrush \WObj:=wCanvas;
-    MoveL [[132.356,32.803,-5.000],[0.00000000,0.62223933,-0.78282707,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_33, tBrush \WObj:=wCanvas;
-    MoveL [[133.079,29.898,-5.000],[0.00000000,0.60958648,-0.79271957,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[134.423,23.519,-5.000],[0.00000000,0.59420323,-0.80431494,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[135.625,16.386,-5.000],[0.00000000,0.57918020,-0.81519954,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[136.682,8.504,-5.000],[0.00000000,0.56677863,-0.82387013,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_23, tBrush \WObj:=wCanvas;
-    MoveL [[136.730,8.055,-5.000],[0.00000000,0.56648175,-0.82407428,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_23, tBrush \WObj:=wCanvas;
-    MoveL [[137.579,0.100,0.000],[0.00000000,0.56121731,-0.82766849,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[137.579,0.100,5.000],[0.00000000,0.56121731,-0.82766849,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[137.579,0.100,6.000],[0.00000000,0.56121731,-0.82766849,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[137.579,0.100,15.000],[0.00000000,0.56121731,-0.82766849,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[129.946,41.122,6.000],[0.00000000,0.92137700,-0.38867008,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[129.946,41.122,5.000],[0.00000000,0.92137700,-0.38867008,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[129.946,41.122,0.000],[0.00000000,0.92137700,-0.38867008,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[131.600,35.516,-3.653],[0.00000000,0.91989846,-0.39215663,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[132.179,33.441,-5.000],[0.00000000,0.91664590,-0.39970025,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_33, tBrush \WObj:=wCanvas;
+    MoveL [[132.356,32.803,-5.000],[0.00000000,0.91563429,-0.40201226,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_33, tBrush \WObj:=wCanvas;
+    MoveL [[133.079,29.898,-5.000],[0.00000000,0.90905967,-0.41666594,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[134.423,23.519,-5.000],[0.00000000,0.90086477,-0.43409983,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[135.625,16.386,-5.000],[0.00000000,0.89265680,-0.45073700,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[136.682,8.504,-5.000],[0.00000000,0.88573423,-0.46419271,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_23, tBrush \WObj:=wCanvas;
+    MoveL [[136.730,8.055,-5.000],[0.00000000,0.88556693,-0.46451181,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_23, tBrush \WObj:=wCanvas;
+    MoveL [[137.579,0.100,0.000],[0.00000000,0.88258798,-0.47014728,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[137.579,0.100,5.000],[0.00000000,0.88258798,-0.47014728,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[137.579,0.100,6.000],[0.00000000,0.88258798,-0.47014728,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[137.579,0.100,15.000],[0.00000000,0.88258798,-0.47014728,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_684()
-    MoveL [[135.596,42.790,6.000],[0.00000000,0.63354440,-0.77370633,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[135.596,42.790,5.000],[0.00000000,0.63354440,-0.77370633,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[135.596,42.790,0.000],[0.00000000,0.63354440,-0.77370633,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[137.250,37.184,-3.653],[0.00000000,0.63061464,-0.77609611,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[137.828,35.108,-5.000],[0.00000000,0.62459238,-0.78095094,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[138.053,34.303,-5.000],[0.00000000,0.62224781,-0.78282032,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
-    MoveL [[138.813,31.248,-5.000],[0.00000000,0.60959922,-0.79270978,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[140.211,24.610,-5.000],[0.00000000,0.59421769,-0.80430425,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[141.450,17.263,-5.000],[0.00000000,0.57918856,-0.81519360,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[142.531,9.202,-5.000],[0.00000000,0.56652784,-0.82404260,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_58, tBrush \WObj:=wCanvas;
-    MoveL [[142.652,8.055,-5.000],[0.00000000,0.56620093,-0.82426725,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_58, tBrush \WObj:=wCanvas;
-    MoveL [[143.458,0.423,-0.203],[0.00000000,0.56402238,-0.82575950,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
-    MoveL [[143.497,0.100,0.000],[0.00000000,0.56732860,-0.82349151,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[143.497,0.100,5.000],[0.00000000,0.56732860,-0.82349151,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[143.497,0.100,6.000],[0.00000000,0.56732860,-0.82349151,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[143.497,0.100,15.000],[0.00000000,0.56732860,-0.82349151,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[135.596,42.790,6.000],[0.00000000,0.92137700,-0.38867008,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[135.596,42.790,5.000],[0.00000000,0.92137700,-0.38867008,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[135.596,42.790,0.000],[0.00000000,0.92137700,-0.38867008,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[137.250,37.184,-3.653],[0.00000000,0.91990093,-0.39215085,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[137.828,35.108,-5.000],[0.00000000,0.91683997,-0.39925490,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
+    MoveL [[138.053,34.303,-5.000],[0.00000000,0.91563864,-0.40200233,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_42, tBrush \WObj:=wCanvas;
+    MoveL [[138.813,31.248,-5.000],[0.00000000,0.90906637,-0.41665134,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[140.211,24.610,-5.000],[0.00000000,0.90087257,-0.43408364,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[141.450,17.263,-5.000],[0.00000000,0.89266142,-0.45072785,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[142.531,9.202,-5.000],[0.00000000,0.88559290,-0.46446228,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_58, tBrush \WObj:=wCanvas;
+    MoveL [[142.652,8.055,-5.000],[0.00000000,0.88540860,-0.46481352,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_58, tBrush \WObj:=wCanvas;
+    MoveL [[143.458,0.423,-0.203],[0.00000000,0.88417812,-0.46714993,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_19, tBrush \WObj:=wCanvas;
+    MoveL [[143.497,0.100,0.000],[0.00000000,0.88604398,-0.46360120,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[143.497,0.100,5.000],[0.00000000,0.88604398,-0.46360120,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[143.497,0.100,6.000],[0.00000000,0.88604398,-0.46360120,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[143.497,0.100,15.000],[0.00000000,0.88604398,-0.46360120,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_685()
     MoveL [[128.685,24.784,6.000],[0.00000000,0.38034013,-0.92484668,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
@@ -3525,64 +3316,64 @@ MODULE Bristle_P005
     MoveL [[105.706,33.378,15.000],[0.00000000,0.38586256,-0.92255628,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_689()
-    MoveL [[111.227,53.587,6.000],[0.00000000,0.15895795,0.98728535,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[111.227,53.587,5.000],[0.00000000,0.15895795,0.98728535,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[111.227,53.587,0.000],[0.00000000,0.15895795,0.98728535,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[105.462,52.620,-3.653],[0.00000000,0.15898216,0.98728146,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[103.337,52.264,-5.000],[0.00000000,0.15898565,0.98728089,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[78.212,48.051,-5.000],[0.00000000,0.15902696,0.98727424,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[76.087,47.695,-3.653],[0.00000000,0.15903046,0.98727368,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[70.322,46.729,0.000],[0.00000000,0.15905455,0.98726980,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[70.322,46.729,5.000],[0.00000000,0.15905455,0.98726980,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[70.322,46.729,6.000],[0.00000000,0.15905455,0.98726980,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[70.322,46.729,15.000],[0.00000000,0.15905455,0.98726980,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[111.227,53.587,6.000],[0.00000000,0.32011204,-0.94737969,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[111.227,53.587,5.000],[0.00000000,0.32011204,-0.94737969,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[111.227,53.587,0.000],[0.00000000,0.32011204,-0.94737969,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[105.462,52.620,-3.653],[0.00000000,0.32008882,-0.94738754,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[103.337,52.264,-5.000],[0.00000000,0.32008546,-0.94738867,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[78.212,48.051,-5.000],[0.00000000,0.32004582,-0.94740206,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[76.087,47.695,-3.653],[0.00000000,0.32004247,-0.94740320,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[70.322,46.729,0.000],[0.00000000,0.32001934,-0.94741101,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[70.322,46.729,5.000],[0.00000000,0.32001934,-0.94741101,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[70.322,46.729,6.000],[0.00000000,0.32001934,-0.94741101,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[70.322,46.729,15.000],[0.00000000,0.32001934,-0.94741101,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_690()
-    MoveL [[110.252,59.397,6.000],[0.00000000,0.15895795,0.98728535,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[110.252,59.397,5.000],[0.00000000,0.15895795,0.98728535,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[110.252,59.397,0.000],[0.00000000,0.15895795,0.98728535,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[104.488,58.430,-3.653],[0.00000000,0.15898216,0.98728146,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[102.362,58.073,-5.000],[0.00000000,0.15898565,0.98728089,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[77.239,53.861,-5.000],[0.00000000,0.15902696,0.98727424,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[75.113,53.505,-3.653],[0.00000000,0.15903046,0.98727368,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[69.349,52.539,0.000],[0.00000000,0.15905455,0.98726980,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[69.349,52.539,5.000],[0.00000000,0.15905455,0.98726980,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[69.349,52.539,6.000],[0.00000000,0.15905455,0.98726980,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[69.349,52.539,15.000],[0.00000000,0.15905455,0.98726980,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[110.252,59.397,6.000],[0.00000000,0.32011204,-0.94737969,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[110.252,59.397,5.000],[0.00000000,0.32011204,-0.94737969,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[110.252,59.397,0.000],[0.00000000,0.32011204,-0.94737969,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[104.488,58.430,-3.653],[0.00000000,0.32008882,-0.94738754,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[102.362,58.073,-5.000],[0.00000000,0.32008546,-0.94738867,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[77.239,53.861,-5.000],[0.00000000,0.32004582,-0.94740206,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[75.113,53.505,-3.653],[0.00000000,0.32004247,-0.94740320,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[69.349,52.539,0.000],[0.00000000,0.32001934,-0.94741101,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[69.349,52.539,5.000],[0.00000000,0.32001934,-0.94741101,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[69.349,52.539,6.000],[0.00000000,0.32001934,-0.94741101,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[69.349,52.539,15.000],[0.00000000,0.32001934,-0.94741101,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_691()
-    MoveL [[86.895,160.700,6.000],[0.00000000,0.23457750,0.97209742,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[86.895,160.700,5.000],[0.00000000,0.23457750,0.97209742,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[86.895,160.700,0.000],[0.00000000,0.23457750,0.97209742,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[92.740,160.770,-3.653],[0.00000000,0.23478840,0.97204651,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[94.895,160.794,-5.000],[0.00000000,0.23514227,0.97196096,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_51, tBrush \WObj:=wCanvas;
-    MoveL [[95.924,160.805,-5.000],[0.00000000,0.23531127,0.97192006,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_51, tBrush \WObj:=wCanvas;
-    MoveL [[99.774,160.843,-5.000],[0.00000000,0.23584288,0.97179120,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[104.291,160.883,-5.000],[0.00000000,0.23622556,0.97169825,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[109.476,160.925,-5.000],[0.00000000,0.23651438,0.97162799,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[113.173,160.954,-5.000],[0.00000000,0.23662715,0.97160053,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[115.328,160.970,-3.653],[0.00000000,0.23669288,0.97158452,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[121.173,161.014,0.000],[0.00000000,0.23674559,0.97157168,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[121.173,161.014,5.000],[0.00000000,0.23674559,0.97157168,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[121.173,161.014,6.000],[0.00000000,0.23674559,0.97157168,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[121.173,161.014,15.000],[0.00000000,0.23674559,0.97157168,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[86.895,160.700,6.000],[0.00000000,0.24614312,-0.96923349,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[86.895,160.700,5.000],[0.00000000,0.24614312,-0.96923349,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[86.895,160.700,0.000],[0.00000000,0.24614312,-0.96923349,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[92.740,160.770,-3.653],[0.00000000,0.24593284,-0.96928687,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[94.895,160.794,-5.000],[0.00000000,0.24557993,-0.96937634,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_51, tBrush \WObj:=wCanvas;
+    MoveL [[95.924,160.805,-5.000],[0.00000000,0.24541138,-0.96941903,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_51, tBrush \WObj:=wCanvas;
+    MoveL [[99.774,160.843,-5.000],[0.00000000,0.24488106,-0.96955313,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[104.291,160.883,-5.000],[0.00000000,0.24449923,-0.96964949,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[109.476,160.925,-5.000],[0.00000000,0.24421100,-0.96972212,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[113.173,160.954,-5.000],[0.00000000,0.24409844,-0.96975046,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[115.328,160.970,-3.653],[0.00000000,0.24403284,-0.96976697,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[121.173,161.014,0.000],[0.00000000,0.24398023,-0.96978021,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[121.173,161.014,5.000],[0.00000000,0.24398023,-0.96978021,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[121.173,161.014,6.000],[0.00000000,0.24398023,-0.96978021,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[121.173,161.014,15.000],[0.00000000,0.24398023,-0.96978021,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_692()
-    MoveL [[86.965,154.810,6.000],[0.00000000,0.23457750,0.97209742,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[86.965,154.810,5.000],[0.00000000,0.23457750,0.97209742,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[86.965,154.810,0.000],[0.00000000,0.23457750,0.97209742,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[92.810,154.880,-3.653],[0.00000000,0.23478845,0.97204649,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[94.965,154.904,-5.000],[0.00000000,0.23514338,0.97196070,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_51, tBrush \WObj:=wCanvas;
-    MoveL [[95.985,154.915,-5.000],[0.00000000,0.23531134,0.97192004,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_51, tBrush \WObj:=wCanvas;
-    MoveL [[99.829,154.952,-5.000],[0.00000000,0.23584291,0.97179119,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[104.341,154.992,-5.000],[0.00000000,0.23622557,0.97169825,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[109.523,155.035,-5.000],[0.00000000,0.23651438,0.97162799,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[113.217,155.063,-5.000],[0.00000000,0.23662713,0.97160054,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[115.372,155.080,-3.653],[0.00000000,0.23669289,0.97158452,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[121.217,155.123,0.000],[0.00000000,0.23674559,0.97157168,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[121.217,155.123,5.000],[0.00000000,0.23674559,0.97157168,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[121.217,155.123,6.000],[0.00000000,0.23674559,0.97157168,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[121.217,155.123,15.000],[0.00000000,0.23674559,0.97157168,0.00000000],[-1,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[86.965,154.810,6.000],[0.00000000,0.24614312,-0.96923349,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[86.965,154.810,5.000],[0.00000000,0.24614312,-0.96923349,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[86.965,154.810,0.000],[0.00000000,0.24614312,-0.96923349,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[92.810,154.880,-3.653],[0.00000000,0.24593278,-0.96928689,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[94.965,154.904,-5.000],[0.00000000,0.24557884,-0.96937662,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_51, tBrush \WObj:=wCanvas;
+    MoveL [[95.985,154.915,-5.000],[0.00000000,0.24541131,-0.96941905,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_51, tBrush \WObj:=wCanvas;
+    MoveL [[99.829,154.952,-5.000],[0.00000000,0.24488104,-0.96955313,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[104.341,154.992,-5.000],[0.00000000,0.24449922,-0.96964949,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[109.523,155.035,-5.000],[0.00000000,0.24421100,-0.96972212,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[113.217,155.063,-5.000],[0.00000000,0.24409847,-0.96975045,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[115.372,155.080,-3.653],[0.00000000,0.24403284,-0.96976697,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[121.217,155.123,0.000],[0.00000000,0.24398023,-0.96978021,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[121.217,155.123,5.000],[0.00000000,0.24398023,-0.96978021,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[121.217,155.123,6.000],[0.00000000,0.24398023,-0.96978021,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[121.217,155.123,15.000],[0.00000000,0.24398023,-0.96978021,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_693()
     MoveL [[202.078,212.228,6.000],[0.00000000,0.51399894,-0.85779082,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
@@ -3617,38 +3408,38 @@ MODULE Bristle_P005
     MoveL [[195.748,165.747,15.000],[0.00000000,0.51036063,-0.85996048,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_695()
-    MoveL [[207.798,125.780,6.000],[0.00000000,0.09671425,-0.99531219,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[207.798,125.780,5.000],[0.00000000,0.09671425,-0.99531219,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[207.798,125.780,0.000],[0.00000000,0.09671425,-0.99531219,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[203.250,122.108,-3.653],[0.00000000,0.09062860,-0.99588476,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[201.541,120.796,-5.000],[0.00000000,0.08267194,-0.99657682,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[199.882,119.523,-5.000],[0.00000000,0.07494593,-0.99718760,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[195.882,116.689,-5.000],[0.00000000,0.05816972,-0.99830671,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[191.240,113.598,-5.000],[0.00000000,0.04543049,-0.99896750,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[185.952,110.244,-5.000],[0.00000000,0.03543727,-0.99937190,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[181.854,107.745,-5.000],[0.00000000,0.03107160,-0.99951716,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[180.014,106.624,-3.653],[0.00000000,0.02911115,-0.99957618,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[175.001,103.619,0.000],[0.00000000,0.02721687,-0.99962955,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[175.001,103.619,5.000],[0.00000000,0.02721687,-0.99962955,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[175.001,103.619,6.000],[0.00000000,0.02721687,-0.99962955,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[175.001,103.619,15.000],[0.00000000,0.02721687,-0.99962955,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[207.798,125.780,6.000],[0.00000000,0.54998686,-0.83517331,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[207.798,125.780,5.000],[0.00000000,0.54998686,-0.83517331,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[207.798,125.780,0.000],[0.00000000,0.54998686,-0.83517331,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[203.250,122.108,-3.653],[0.00000000,0.54487159,-0.83851950,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[201.541,120.796,-5.000],[0.00000000,0.53815726,-0.84284445,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[199.882,119.523,-5.000],[0.00000000,0.53160901,-0.84698988,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[195.882,116.689,-5.000],[0.00000000,0.51729351,-0.85580805,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[191.240,113.598,-5.000],[0.00000000,0.50633465,-0.86233707,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[185.952,110.244,-5.000],[0.00000000,0.49768486,-0.86735793,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[181.854,107.745,-5.000],[0.00000000,0.49389142,-0.86952358,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[180.014,106.624,-3.653],[0.00000000,0.49218505,-0.87049060,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[175.001,103.619,0.000],[0.00000000,0.49053456,-0.87142174,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[175.001,103.619,5.000],[0.00000000,0.49053456,-0.87142174,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[175.001,103.619,6.000],[0.00000000,0.49053456,-0.87142174,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[175.001,103.619,15.000],[0.00000000,0.49053456,-0.87142174,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_696()
-    MoveL [[204.098,130.363,6.000],[0.00000000,0.09671425,-0.99531219,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[204.098,130.363,5.000],[0.00000000,0.09671425,-0.99531219,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[204.098,130.363,0.000],[0.00000000,0.09671425,-0.99531219,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[199.550,126.692,-3.653],[0.00000000,0.09059804,-0.99588754,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[197.840,125.380,-5.000],[0.00000000,0.08210192,-0.99662394,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_91, tBrush \WObj:=wCanvas;
-    MoveL [[196.393,124.269,-5.000],[0.00000000,0.07490323,-0.99719081,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_91, tBrush \WObj:=wCanvas;
-    MoveL [[192.551,121.548,-5.000],[0.00000000,0.05815221,-0.99830773,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[188.033,118.539,-5.000],[0.00000000,0.04542246,-0.99896787,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[182.843,115.247,-5.000],[0.00000000,0.03543325,-0.99937205,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[178.826,112.798,-5.000],[0.00000000,0.03109626,-0.99951639,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[176.986,111.676,-3.653],[0.00000000,0.02910977,-0.99957622,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[171.972,108.672,0.000],[0.00000000,0.02721687,-0.99962955,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[171.972,108.672,5.000],[0.00000000,0.02721687,-0.99962955,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[171.972,108.672,6.000],[0.00000000,0.02721687,-0.99962955,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[171.972,108.672,15.000],[0.00000000,0.02721687,-0.99962955,0.00000000],[0,0,3,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[204.098,130.363,6.000],[0.00000000,0.54998686,-0.83517331,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[204.098,130.363,5.000],[0.00000000,0.54998686,-0.83517331,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[204.098,130.363,0.000],[0.00000000,0.54998686,-0.83517331,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[199.550,126.692,-3.653],[0.00000000,0.54484586,-0.83853622,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[197.840,125.380,-5.000],[0.00000000,0.53767510,-0.84315211,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_91, tBrush \WObj:=wCanvas;
+    MoveL [[196.393,124.269,-5.000],[0.00000000,0.53157274,-0.84701265,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_91, tBrush \WObj:=wCanvas;
+    MoveL [[192.551,121.548,-5.000],[0.00000000,0.51727850,-0.85581713,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[188.033,118.539,-5.000],[0.00000000,0.50632772,-0.86234114,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[182.843,115.247,-5.000],[0.00000000,0.49768137,-0.86735994,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[178.826,112.798,-5.000],[0.00000000,0.49391288,-0.86951140,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[176.986,111.676,-3.653],[0.00000000,0.49218384,-0.87049128,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[171.972,108.672,0.000],[0.00000000,0.49053456,-0.87142174,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[171.972,108.672,5.000],[0.00000000,0.49053456,-0.87142174,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[171.972,108.672,6.000],[0.00000000,0.49053456,-0.87142174,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[171.972,108.672,15.000],[0.00000000,0.49053456,-0.87142174,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_697()
     MoveL [[153.366,96.513,6.000],[0.00000000,0.03755502,-0.99929456,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
@@ -3684,37 +3475,37 @@ MODULE Bristle_P005
     MoveL [[127.335,62.733,15.000],[0.00000000,0.36463382,-0.93115100,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_698()
-    MoveL [[150.234,101.502,6.000],[0.00000000,0.03755502,-0.99929456,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[150.234,101.502,5.000],[0.00000000,0.03755502,-0.99929456,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[150.234,101.502,0.000],[0.00000000,0.03755502,-0.99929456,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[145.284,98.394,-3.653],[0.00000000,0.04125384,-0.99914870,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_87, tBrush \WObj:=wCanvas;
-    MoveL [[144.052,97.596,-4.571],[0.00000000,0.05238911,-0.99862675,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_41, tBrush \WObj:=wCanvas;
-    MoveL [[143.487,97.205,-5.000],[0.00000000,0.05939191,-0.99823474,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_39, tBrush \WObj:=wCanvas;
-    MoveL [[142.849,96.763,-5.000],[0.00000000,0.06730131,-0.99773270,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_39, tBrush \WObj:=wCanvas;
-    MoveL [[141.673,95.897,-5.000],[0.00000000,0.08227984,-0.99660927,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
-    MoveL [[140.526,94.997,-5.000],[0.00000000,0.09729458,-0.99525563,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
-    MoveL [[139.408,94.063,-5.000],[0.00000000,0.11231488,-0.99367267,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
-    MoveL [[138.318,93.096,-5.000],[0.00000000,0.12730992,-0.99186299,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
-    MoveL [[137.257,92.096,-5.000],[0.00000000,0.14224906,-0.98983090,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
-    MoveL [[136.225,91.063,-5.000],[0.00000000,0.15710220,-0.98758235,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
-    MoveL [[135.222,89.997,-5.000],[0.00000000,0.17184014,-0.98512485,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
-    MoveL [[134.249,88.898,-5.000],[0.00000000,0.18643489,-0.98246732,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
-    MoveL [[133.305,87.768,-5.000],[0.00000000,0.20085995,-0.97961997,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_74, tBrush \WObj:=wCanvas;
-    MoveL [[132.391,86.604,-5.000],[0.00000000,0.21509056,-0.97659411,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_74, tBrush \WObj:=wCanvas;
-    MoveL [[131.506,85.409,-5.000],[0.00000000,0.22910392,-0.97340197,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_74, tBrush \WObj:=wCanvas;
-    MoveL [[130.651,84.182,-5.000],[0.00000000,0.24287934,-0.97005651,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
-    MoveL [[129.825,82.924,-5.000],[0.00000000,0.25639836,-0.96657120,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
-    MoveL [[129.029,81.634,-5.000],[0.00000000,0.26964478,-0.96295986,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_76, tBrush \WObj:=wCanvas;
-    MoveL [[128.263,80.313,-5.000],[0.00000000,0.28260474,-0.95923645,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_76, tBrush \WObj:=wCanvas;
-    MoveL [[127.526,78.960,-5.000],[0.00000000,0.29834152,-0.95445919,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_77, tBrush \WObj:=wCanvas;
-    MoveL [[126.141,76.164,-5.000],[0.00000000,0.31955510,-0.94756769,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[124.873,73.245,-5.000],[0.00000000,0.34267000,-0.93945584,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_55, tBrush \WObj:=wCanvas;
-    MoveL [[124.485,72.219,-5.000],[0.00000000,0.34827692,-0.93739169,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_55, tBrush \WObj:=wCanvas;
-    MoveL [[123.722,70.204,-3.653],[0.00000000,0.35926308,-0.93323632,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[121.779,64.691,0.000],[0.00000000,0.36463382,-0.93115100,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[121.779,64.691,5.000],[0.00000000,0.36463382,-0.93115100,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[121.779,64.691,6.000],[0.00000000,0.36463382,-0.93115100,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[121.779,64.691,15.000],[0.00000000,0.36463382,-0.93115100,0.00000000],[-1,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[150.234,101.502,6.000],[0.00000000,0.49952181,-0.86630131,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[150.234,101.502,5.000],[0.00000000,0.49952181,-0.86630131,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[150.234,101.502,0.000],[0.00000000,0.49952181,-0.86630131,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[145.284,98.394,-3.653],[0.00000000,0.50272516,-0.86444630,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_87, tBrush \WObj:=wCanvas;
+    MoveL [[144.052,97.596,-4.571],[0.00000000,0.51233020,-0.85878855,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_41, tBrush \WObj:=wCanvas;
+    MoveL [[143.487,97.205,-5.000],[0.00000000,0.51834089,-0.85517409,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_39, tBrush \WObj:=wCanvas;
+    MoveL [[142.849,96.763,-5.000],[0.00000000,0.52510209,-0.85103925,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_39, tBrush \WObj:=wCanvas;
+    MoveL [[141.673,95.897,-5.000],[0.00000000,0.53782561,-0.84305611,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
+    MoveL [[140.526,94.997,-5.000],[0.00000000,0.55047374,-0.83485248,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
+    MoveL [[139.408,94.063,-5.000],[0.00000000,0.56301978,-0.82644342,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
+    MoveL [[138.318,93.096,-5.000],[0.00000000,0.57543768,-0.81784563,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
+    MoveL [[137.257,92.096,-5.000],[0.00000000,0.58770235,-0.80907722,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
+    MoveL [[136.225,91.063,-5.000],[0.00000000,0.59978995,-0.80015749,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
+    MoveL [[135.222,89.997,-5.000],[0.00000000,0.61167816,-0.79110671,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
+    MoveL [[134.249,88.898,-5.000],[0.00000000,0.62334639,-0.78194583,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_73, tBrush \WObj:=wCanvas;
+    MoveL [[133.305,87.768,-5.000],[0.00000000,0.63477595,-0.77269625,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_74, tBrush \WObj:=wCanvas;
+    MoveL [[132.391,86.604,-5.000],[0.00000000,0.64595023,-0.76337952,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_74, tBrush \WObj:=wCanvas;
+    MoveL [[131.506,85.409,-5.000],[0.00000000,0.65685478,-0.75401710,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_74, tBrush \WObj:=wCanvas;
+    MoveL [[130.651,84.182,-5.000],[0.00000000,0.66747734,-0.74463011,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
+    MoveL [[129.825,82.924,-5.000],[0.00000000,0.67780786,-0.73523908,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_75, tBrush \WObj:=wCanvas;
+    MoveL [[129.029,81.634,-5.000],[0.00000000,0.68783848,-0.72586378,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_76, tBrush \WObj:=wCanvas;
+    MoveL [[128.263,80.313,-5.000],[0.00000000,0.69756344,-0.71652303,0.00000000],[0,0,2,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_76, tBrush \WObj:=wCanvas;
+    MoveL [[127.526,78.960,-5.000],[0.00000000,0.70925259,-0.70495444,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_77, tBrush \WObj:=wCanvas;
+    MoveL [[126.141,76.164,-5.000],[0.00000000,0.72479912,-0.68896026,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[124.873,73.245,-5.000],[0.00000000,0.74145781,-0.67099949,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_55, tBrush \WObj:=wCanvas;
+    MoveL [[124.485,72.219,-5.000],[0.00000000,0.74545364,-0.66655747,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, zB0_55, tBrush \WObj:=wCanvas;
+    MoveL [[123.722,70.204,-3.653],[0.00000000,0.75323131,-0.65775573,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[121.779,64.691,0.000],[0.00000000,0.75700837,-0.65340518,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[121.779,64.691,5.000],[0.00000000,0.75700837,-0.65340518,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[121.779,64.691,6.000],[0.00000000,0.75700837,-0.65340518,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[121.779,64.691,15.000],[0.00000000,0.75700837,-0.65340518,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_699()
     MoveL [[80.537,98.659,6.000],[0.00000000,0.87417815,-0.48560536,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
@@ -3753,68 +3544,68 @@ MODULE Bristle_P005
     MoveL [[47.551,119.730,15.000],[0.00000000,0.91583902,-0.40154564,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_701()
-    MoveL [[79.820,128.548,6.000],[0.00000000,0.94709452,-0.32095479,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[79.820,128.548,5.000],[0.00000000,0.94709452,-0.32095479,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[79.820,128.548,0.000],[0.00000000,0.94709452,-0.32095479,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[85.583,127.571,-3.653],[0.00000000,0.94694754,-0.32138817,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[87.706,127.207,-5.000],[0.00000000,0.94680488,-0.32180819,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[91.627,126.535,-5.000],[0.00000000,0.94654109,-0.32258326,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[98.199,125.386,-5.000],[0.00000000,0.94605956,-0.32399275,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[105.298,124.125,-5.000],[0.00000000,0.94564582,-0.32519837,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[110.804,123.134,-5.000],[0.00000000,0.94544489,-0.32578207,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[112.925,122.752,-3.653],[0.00000000,0.94536740,-0.32600688,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[118.676,121.710,0.000],[0.00000000,0.94528089,-0.32625764,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[118.676,121.710,5.000],[0.00000000,0.94528089,-0.32625764,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[118.676,121.710,6.000],[0.00000000,0.94528089,-0.32625764,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[118.676,121.710,15.000],[0.00000000,0.94528089,-0.32625764,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[79.820,128.548,6.000],[0.00000000,0.98742639,0.15807951,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[79.820,128.548,5.000],[0.00000000,0.98742639,0.15807951,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[79.820,128.548,0.000],[0.00000000,0.98742639,0.15807951,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[85.583,127.571,-3.653],[0.00000000,0.98749862,0.15762762,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[87.706,127.207,-5.000],[0.00000000,0.98756845,0.15718957,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[91.627,126.535,-5.000],[0.00000000,0.98769681,0.15638097,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[98.199,125.386,-5.000],[0.00000000,0.98792864,0.15490964,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[105.298,124.125,-5.000],[0.00000000,0.98812529,0.15365026,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[110.804,123.134,-5.000],[0.00000000,0.98821996,0.15304025,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[112.925,122.752,-3.653],[0.00000000,0.98825632,0.15280526,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[118.676,121.710,0.000],[0.00000000,0.98829682,0.15254311,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[118.676,121.710,5.000],[0.00000000,0.98829682,0.15254311,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[118.676,121.710,6.000],[0.00000000,0.98829682,0.15254311,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[118.676,121.710,15.000],[0.00000000,0.98829682,0.15254311,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_702()
-    MoveL [[80.805,134.356,6.000],[0.00000000,0.94709452,-0.32095479,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[80.805,134.356,5.000],[0.00000000,0.94709452,-0.32095479,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[80.805,134.356,0.000],[0.00000000,0.94709452,-0.32095479,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[86.567,133.379,-3.653],[0.00000000,0.94694756,-0.32138811,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[88.691,133.015,-5.000],[0.00000000,0.94680539,-0.32180671,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[92.632,132.339,-5.000],[0.00000000,0.94654113,-0.32258316,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[99.221,131.187,-5.000],[0.00000000,0.94605958,-0.32399269,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[106.335,129.924,-5.000],[0.00000000,0.94564583,-0.32519833,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[111.854,128.930,-5.000],[0.00000000,0.94544477,-0.32578243,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[113.975,128.548,-3.653],[0.00000000,0.94536740,-0.32600686,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[119.726,127.506,0.000],[0.00000000,0.94528089,-0.32625764,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[119.726,127.506,5.000],[0.00000000,0.94528089,-0.32625764,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[119.726,127.506,6.000],[0.00000000,0.94528089,-0.32625764,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[119.726,127.506,15.000],[0.00000000,0.94528089,-0.32625764,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[80.805,134.356,6.000],[0.00000000,0.98742639,0.15807951,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[80.805,134.356,5.000],[0.00000000,0.98742639,0.15807951,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[80.805,134.356,0.000],[0.00000000,0.98742639,0.15807951,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[86.567,133.379,-3.653],[0.00000000,0.98749861,0.15762769,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[88.691,133.015,-5.000],[0.00000000,0.98756820,0.15719112,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[92.632,132.339,-5.000],[0.00000000,0.98769680,0.15638107,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[99.221,131.187,-5.000],[0.00000000,0.98792863,0.15490970,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[106.335,129.924,-5.000],[0.00000000,0.98812529,0.15365030,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[111.854,128.930,-5.000],[0.00000000,0.98822001,0.15303988,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[113.975,128.548,-3.653],[0.00000000,0.98825632,0.15280528,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[119.726,127.506,0.000],[0.00000000,0.98829682,0.15254311,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[119.726,127.506,5.000],[0.00000000,0.98829682,0.15254311,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[119.726,127.506,6.000],[0.00000000,0.98829682,0.15254311,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[119.726,127.506,15.000],[0.00000000,0.98829682,0.15254311,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_703()
-    MoveL [[98.011,128.270,6.000],[0.00000000,0.92218165,-0.38675704,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[98.011,128.270,5.000],[0.00000000,0.92218165,-0.38675704,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[98.011,128.270,0.000],[0.00000000,0.92218165,-0.38675704,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[103.580,126.494,-3.653],[0.00000000,0.92157963,-0.38818936,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[105.629,125.826,-5.000],[0.00000000,0.92107079,-0.38939517,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[110.326,124.296,-5.000],[0.00000000,0.91989829,-0.39215702,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[117.604,121.836,-5.000],[0.00000000,0.91787663,-0.39686584,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[125.411,119.114,-5.000],[0.00000000,0.91611072,-0.40092537,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[131.718,116.857,-5.000],[0.00000000,0.91520171,-0.40299606,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[133.747,116.131,-3.653],[0.00000000,0.91490832,-0.40366169,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[139.243,114.141,0.000],[0.00000000,0.91453220,-0.40451312,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[139.243,114.141,5.000],[0.00000000,0.91453220,-0.40451312,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[139.243,114.141,6.000],[0.00000000,0.91453220,-0.40451312,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[139.243,114.141,15.000],[0.00000000,0.91453220,-0.40451312,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[98.011,128.270,6.000],[0.00000000,0.99609787,0.08825550,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[98.011,128.270,5.000],[0.00000000,0.99609787,0.08825550,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[98.011,128.270,0.000],[0.00000000,0.99609787,0.08825550,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[103.580,126.494,-3.653],[0.00000000,0.99623379,0.08670776,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[105.629,125.826,-5.000],[0.00000000,0.99634642,0.08540384,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[110.326,124.296,-5.000],[0.00000000,0.99659818,0.08241399,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[117.604,121.836,-5.000],[0.00000000,0.99700742,0.07730590,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[125.411,119.114,-5.000],[0.00000000,0.99733988,0.07289141,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[131.718,116.857,-5.000],[0.00000000,0.99750217,0.07063582,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[133.747,116.131,-3.653],[0.00000000,0.99755329,0.06991019,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[139.243,114.141,0.000],[0.00000000,0.99761793,0.06898164,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[139.243,114.141,5.000],[0.00000000,0.99761793,0.06898164,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[139.243,114.141,6.000],[0.00000000,0.99761793,0.06898164,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[139.243,114.141,15.000],[0.00000000,0.99761793,0.06898164,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_704()
-    MoveL [[99.801,133.882,6.000],[0.00000000,0.92218165,-0.38675704,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[99.801,133.882,5.000],[0.00000000,0.92218165,-0.38675704,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[99.801,133.882,0.000],[0.00000000,0.92218165,-0.38675704,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
-    MoveL [[105.370,132.106,-3.653],[0.00000000,0.92157987,-0.38818881,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[107.419,131.439,-5.000],[0.00000000,0.92107607,-0.38938268,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[112.183,129.886,-5.000],[0.00000000,0.91989868,-0.39215613,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[119.517,127.407,-5.000],[0.00000000,0.91787687,-0.39686527,0.00000000],[-1,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[127.374,124.668,-5.000],[0.00000000,0.91611088,-0.40092500,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[133.724,122.396,-5.000],[0.00000000,0.91520031,-0.40299925,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[135.753,121.669,-3.653],[0.00000000,0.91490839,-0.40366154,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
-    MoveL [[141.249,119.679,0.000],[0.00000000,0.91453220,-0.40451312,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
-    MoveL [[141.249,119.679,5.000],[0.00000000,0.91453220,-0.40451312,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[141.249,119.679,6.000],[0.00000000,0.91453220,-0.40451312,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
-    MoveL [[141.249,119.679,15.000],[0.00000000,0.91453220,-0.40451312,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
+    MoveL [[99.801,133.882,6.000],[0.00000000,0.99609787,0.08825550,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[99.801,133.882,5.000],[0.00000000,0.99609787,0.08825550,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[99.801,133.882,0.000],[0.00000000,0.99609787,0.08825550,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, fine, tBrush \WObj:=wCanvas;
+    MoveL [[105.370,132.106,-3.653],[0.00000000,0.99623374,0.08670836,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[107.419,131.439,-5.000],[0.00000000,0.99634526,0.08541735,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[112.183,129.886,-5.000],[0.00000000,0.99659810,0.08241497,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[119.517,127.407,-5.000],[0.00000000,0.99700737,0.07730652,0.00000000],[-1,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[127.374,124.668,-5.000],[0.00000000,0.99733985,0.07289181,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[133.724,122.396,-5.000],[0.00000000,0.99750242,0.07063234,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[135.753,121.669,-3.653],[0.00000000,0.99755328,0.06991036,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, z1, tBrush \WObj:=wCanvas;
+    MoveL [[141.249,119.679,0.000],[0.00000000,0.99761793,0.06898164,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vPaint, fine, tBrush \WObj:=wCanvas;
+    MoveL [[141.249,119.679,5.000],[0.00000000,0.99761793,0.06898164,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v3, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[141.249,119.679,6.000],[0.00000000,0.99761793,0.06898164,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach_v2, zB0_5, tBrush \WObj:=wCanvas;
+    MoveL [[141.249,119.679,15.000],[0.00000000,0.99761793,0.06898164,0.00000000],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, fine, tBrush \WObj:=wCanvas;
   ENDPROC
   PROC Stroke_705()
     MoveL [[151.479,115.141,6.000],[0.00000000,0.99921970,-0.03949664,0.00000000],[0,0,1,0],[9E9,9E9,9E9,9E9,9E9,9E9]], vApproach, zB0_5, tBrush \WObj:=wCanvas;
