@@ -46,6 +46,7 @@ import numpy as np
 from cell.cellfile import load_cell
 from cell.scene import build_scene
 from planner.motion import path_ik, timing
+from planner.motion.brush_turns import mirrored_strokes
 from planner.motion.planning import plan_motion, tool_motion
 from planner.motion.pool import default_workers, usable_cores
 
@@ -152,8 +153,11 @@ def stop_every_point(cell, motion, ik, speed: float) -> float:
 
 
 def paint_motions(plan, cell) -> list:
-    """The tool motions of a plan's painted strokes (`planner.motion.planning.tool_motion`)."""
-    return [tool_motion(cell, op) for op in plan.ops if type(op).__name__ == "Paint"]
+    """The tool motions of a plan's painted strokes (`planner.motion.planning.tool_motion`),
+    each brush turned the way the planner turns it (`planner.motion.brush_turns`)."""
+    mirrored = mirrored_strokes(plan.ops, cell)
+    return [tool_motion(cell, op, mirrored=i in mirrored) for i, op in enumerate(plan.ops)
+            if type(op).__name__ == "Paint"]
 
 
 def _station(op):

@@ -9,7 +9,6 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from cell.arm import rest_to_rest_time
 from planner.motion import brush_turns as bt
 from planner.motion import planning
 from planner.motion import toolpath as tp
@@ -36,8 +35,11 @@ STROKES = [
            np.array([0.002, 0.0055]), 0.5),
     Stroke(POLYLINE, np.array([[0.02, 0.02], [0.06, 0.05], [0.10, 0.03], [0.14, 0.08]]),
            np.array([0.002, 0.004, 0.003, 0.005]), 0.4),
-    Stroke(POLYLINE, np.array([[0.1, 0.1], [0.1, 0.1]]), np.array([0.003, 0.003]), 0.4),  # a dot
+    Stroke(BEZIER, np.array([[0.05, 0.05], [0.05, 0.05], [0.09, 0.08]]),  # B' = 0 at its start
+           np.array([0.002, 0.004]), 0.5),
 ]
+DOTS = [Stroke(POLYLINE, np.array([[0.1, 0.1], [0.1, 0.1]]), np.array([0.003, 0.003]), 0.4),
+        Stroke(BEZIER, np.array([[0.1, 0.1]] * 3), np.array([0.002, 0.004]), 0.4)]
 
 
 @pytest.mark.parametrize("m", [2, 3, 5, 8])
@@ -67,8 +69,8 @@ def test_end_headings_are_the_centrelines_own():
 
 
 def test_end_yaws_are_where_the_tool_paths_hold_the_brush(cell):
-    yaws = bt.end_yaws(STROKES, cell)
-    for stroke, (plain, mirrored) in zip(STROKES, yaws):
+    yaws = bt.end_yaws(STROKES + DOTS, cell)
+    for stroke, (plain, mirrored) in zip(STROKES + DOTS, yaws):
         for ends, way in ((plain, False), (mirrored, True)):
             path = tp.stroke_toolpath(stroke, cell, mirrored=way)
             np.testing.assert_allclose(half_turn(path.yaw[[0, -1]] - ends), 0.0, atol=1e-9)
@@ -106,13 +108,16 @@ def _pair(cell):
     return ops
 
 
-def _hop_turn(program) -> float:
-    """Joint 6's turn (rad) on the transfer between the two strokes."""
+def _hop_turns(program) -> np.ndarray:
+    """Joint 6's turns (rad) on the transfers between strokes, in order."""
     segs = program.segments
-    k = next(i for i in range(1, len(segs) - 1) if segs[i].phase is Phase.TRAVEL
-             and segs[i - 1].phase is Phase.APPROACH and segs[i + 1].phase is Phase.APPROACH)
-    q = segs[k].trajectory.eval(np.array([0.0, segs[k].duration]))[0]
-    return abs(q[1, 5] - q[0, 5])
+    out = []
+    for i in range(1, len(segs) - 1):
+        if segs[i].phase is Phase.TRAVEL and segs[i - 1].phase is segs[i + 1].phase \
+                is Phase.APPROACH:
+            q = segs[i].trajectory.eval(np.array([0.0, segs[i].duration]))[0]
+            out.append(abs(q[1, 5] - q[0, 5]))
+    return np.array(out)
 
 
 def test_strokes_painted_one_after_the_other_turn_joint_6_the_short_way(cell, scene):
@@ -121,14 +126,37 @@ def test_strokes_painted_one_after_the_other_turn_joint_6_the_short_way(cell, sc
     assert bt.mirrored_strokes(ops[:3] + [Dip("grey10", 0.1)] + ops[3:], cell) == frozenset()
     program = plan_motion(_plan(ops), cell, scene, progress=False, transfer=straight_transfer)
     assert "on 1 of 2 strokes" in program.notes[-1]
-    assert _hop_turn(program) < np.radians(10)  # plain both: about 90 deg (below)
-    v, a = cell.arm.max_velocity[5], cell.arm.max_acceleration[5]
-    assert rest_to_rest_time(np.radians(90.0), v, a) > 0.4
+    assert _hop_turns(program)[0] < np.radians(10)  # plain both: about 90 deg (below)
+
+
+def test_the_turn_between_strokes_is_the_yaw_change_less_joint_1s(cell, scene, monkeypatch):
+    """The model's joint-6 turn of each hop against the one IK gives the planned program
+    (every stroke plain)."""
+    rng = np.random.default_rng(3)
+    brush = cell.tool.brush
+    strokes = [_line(rng.uniform(0.05, 0.2, 2), rng.uniform(0, 180),
+                     rng.uniform(brush.thickness, brush.width), k, 0.02) for k in range(6)]
+    ops = [Dip("grey10", 0.1), Wipe("grey10")]
+    for a, b in zip(strokes, strokes[1:]):
+        ops += [Paint(a, a.index), Travel(tuple(a.points[-1]), tuple(b.points[0]))]
+    ops.append(Paint(strokes[-1], strokes[-1].index))
+    monkeypatch.setattr(planning, "mirrored_strokes", lambda ops, cell: frozenset())
+    plain = plan_motion(_plan(ops), cell, scene, progress=False, transfer=straight_transfer)
+    ends = bt.end_yaws(strokes, cell)[:, 0] - bt._bearings(strokes, cell)
+    model = np.abs(half_turn(ends[1:, 0] - ends[:-1, 1]))
+    turns = _hop_turns(plain)
+    assert len(turns) == 5 and model.max() > np.radians(20)
+    np.testing.assert_allclose(np.abs(half_turn(turns)), model, atol=np.radians(0.2))
 
 
 def test_a_mirrored_stroke_that_fails_is_painted_plainly(cell, scene, monkeypatch):
     """Where the mirrored path is out of reach (here: moved 2 m away) the plain one, which
-    `bristle check` checks, is planned instead."""
+    `bristle check` checks, is planned instead: the same program as all plain, every
+    path's joint-6 turn carried on from the one before."""
+    ops = _pair(cell)
+    c = _line([0.18, 0.14], 20.0, 0.006, 2)
+    ops += [Travel((0.16, 0.12), (0.18, 0.14)), Paint(c, 2)]
+    assert len(bt.mirrored_strokes(ops, cell)) >= 1
     made = planning.stroke_motion
 
     def far_when_mirrored(cell, stroke, mirrored=False):
@@ -140,7 +168,10 @@ def test_a_mirrored_stroke_that_fails_is_painted_plainly(cell, scene, monkeypatc
         return replace(motion, X_BT=X)
 
     monkeypatch.setattr(planning, "stroke_motion", far_when_mirrored)
-    program = plan_motion(_plan(_pair(cell)), cell, scene, progress=False,
-                          transfer=straight_transfer)
-    assert "on 0 of 2 strokes" in program.notes[-1]
-    assert _hop_turn(program) > np.radians(80)
+    program = plan_motion(_plan(ops), cell, scene, progress=False, transfer=straight_transfer)
+    monkeypatch.setattr(planning, "mirrored_strokes", lambda ops, cell: frozenset())
+    plain = plan_motion(_plan(ops), cell, scene, progress=False, transfer=straight_transfer)
+    assert "on 0 of 3 strokes" in program.notes[-1]
+    assert program.cycle_time == pytest.approx(plain.cycle_time, abs=1e-9)
+    np.testing.assert_allclose(_hop_turns(program), _hop_turns(plain), atol=1e-12)
+    assert _hop_turns(program)[0] > np.radians(80)

@@ -392,18 +392,13 @@ def _timed_program(plan, cell: Cell, pool, spec: prim.PrimitiveSpec, progress: b
     (in its scenes)."""
     clock = [time.perf_counter()]
     jobs = _jobs(plan, cell, spec, pool, progress)
-    unique = {}
-    for job in jobs:
-        if job.motion is not None:
-            unique.setdefault(job.key, job)
-    keys = list(unique)
-    home_X = home(cell)
-    solved, hits = path_ik.solve_paths_beside(
-        cell, [home_X] + [unique[k].motion.X_BT for k in keys],
-        [NO_CONTACT] + [unique[k].motion.contact for k in keys], pool.submit, IK_PARTS)
-    solved = path_ik.with_collisions(solved, [h for f in hits for h in f.result()])
-    solved[1:] = _plain_where_mirror_fails(cell, pool.local["scene"], spec, unique, keys,
-                                           solved[1:])
+    unique, keys, solved = _solved(cell, jobs, pool)
+    failed = {k for k, r in zip(keys, solved[1:]) if unique[k].mirrored and not r.ok}
+    if failed:  # painted plainly, as `bristle check` checks them; all paths solved again,
+        # in order, for the joint-6 turns and branches each path carries to the next
+        jobs = [replace(job, motion=tool_motion(cell, job.op, spec), mirrored=False)
+                if job.key in failed else job for job in jobs]
+        unique, keys, solved = _solved(cell, jobs, pool)
     failures = [operation_problem(unique[k].op, r.failure, cell)
                 for k, r in zip(keys, solved[1:]) if not r.ok]
     if not solved[0].ok:
@@ -447,33 +442,28 @@ def _timed_program(plan, cell: Cell, pool, spec: prim.PrimitiveSpec, progress: b
               (f"timing ({len(keys)} paths) and transfers ({len(planned)})", float(timed_s)),
               ("assembly", float(assembly_s)))
     strokes = [job for job in unique.values() if isinstance(job.op, Paint)]
+    turns = (f"brush turned the other way off the path on {sum(j.mirrored for j in strokes)} "
+             f"of {len(strokes)} strokes (less turning between them: `brush_turns`)",)
     notes = (f"transfers: {', '.join(f'{n} {m}' for m, n in sorted(methods.items()))}",
              f"transfer planning: {sum(tr.plan_time for tr in planned):.1f} s "
              f"in {len(planned)} transfers, {pool.workers} worker(s)",
-             "wall time: " + ", ".join(f"{name} {s:.1f} s" for name, s in stages),
-             f"brush turned the other way off the path on {sum(j.mirrored for j in strokes)} "
-             f"of {len(strokes)} strokes (less turning between them: `brush_turns`)")
+             "wall time: " + ", ".join(f"{name} {s:.1f} s" for name, s in stages)
+             ) + (turns if cell.tool.brush.kind == "flat" else ())
     return Program(tuple(ops), plan.source, plan.source_sha256, cell.name, notes, stages)
 
 
-def _plain_where_mirror_fails(cell: Cell, scene, spec: prim.PrimitiveSpec, unique: dict,
-                              keys: list, solved: list) -> list:
-    """The paths (`solved`, one per key), with a mirrored stroke whose path fails (IK or a
-    collision) painted plainly instead, as `bristle check` checks it: its job replaced in
-    `unique`, its path made and solved again here (few, if any)."""
-    retry = [n for n, k in enumerate(keys) if unique[k].mirrored and not solved[n].ok]
-    if not retry:
-        return solved
-    for n in retry:
-        job = unique[keys[n]]
-        unique[keys[n]] = replace(job, motion=tool_motion(cell, job.op, spec), mirrored=False)
-    motions = [unique[keys[n]].motion for n in retry]
-    again = path_ik.solve_paths(cell, [m.X_BT for m in motions], scene,
-                                [m.contact for m in motions])
-    out = list(solved)
-    for n, r in zip(retry, again):
-        out[n] = r
-    return out
+def _solved(cell: Cell, jobs: list[_Job], pool) -> tuple[dict, list, list]:
+    """The distinct motions of the jobs (key -> first job with it), their keys in order,
+    and the IK along home's pose and each of them, collision-checked in `pool`."""
+    unique = {}
+    for job in jobs:
+        if job.motion is not None:
+            unique.setdefault(job.key, job)
+    keys = list(unique)
+    solved, hits = path_ik.solve_paths_beside(
+        cell, [home(cell)] + [unique[k].motion.X_BT for k in keys],
+        [NO_CONTACT] + [unique[k].motion.contact for k in keys], pool.submit, IK_PARTS)
+    return unique, keys, path_ik.with_collisions(solved, [h for f in hits for h in f.result()])
 
 
 def _scale_replays(cell: Cell, unique: dict, ik: dict) -> dict[tuple, float]:

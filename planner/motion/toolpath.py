@@ -94,6 +94,12 @@ class ToolPath:
         return float(np.max(dyaw[moving] / ds[moving])) if np.any(moving) else 0.0
 
 
+def held_yaw(heading, rel_yaw, mirrored: bool = False):
+    """The flat brush's yaw (rad) on a path of this heading with its face rel_yaw off the
+    tangent, or as far the other way where mirrored (see the module notes)."""
+    return heading + np.pi / 2 + (-rel_yaw if mirrored else rel_yaw)
+
+
 def stroke_toolpath(stroke: Stroke, cell: Cell, tolerance: float = 1e-4,
                     yaw_step: float = np.radians(3.0), stroke_index: int | None = None,
                     mirrored: bool = False) -> ToolPath:
@@ -104,7 +110,6 @@ def stroke_toolpath(stroke: Stroke, cell: Cell, tolerance: float = 1e-4,
     cl = Centreline(stroke, tolerance, 0.5 * brush.width)
     length = cl.length
     ramp = min(motion.touchdown_length, 0.5 * length) if length > DOT else 0.0
-    turn = -1.0 if mirrored else 1.0
 
     def sample(u):
         xy, heading, radius = cl.eval(u)
@@ -112,7 +117,7 @@ def stroke_toolpath(stroke: Stroke, cell: Cell, tolerance: float = 1e-4,
         s = cl.s_at(u)
         grip = np.clip(np.minimum(s, length - s) / ramp, 0.0, 1.0) if ramp > 0 else 1.0
         p = np.column_stack([xy, -mark.press * grip])
-        yaw = heading + np.pi / 2 + turn * mark.rel_yaw if brush.kind == "flat" else 0.0 * s
+        yaw = held_yaw(heading, mark.rel_yaw, mirrored) if brush.kind == "flat" else 0.0 * s
         return p, yaw, s, mark, heading, radius
 
     if length > DOT:

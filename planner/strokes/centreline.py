@@ -79,13 +79,16 @@ class Centreline:
 
 def end_headings(stroke: Stroke, blend: float) -> tuple[np.ndarray, np.ndarray]:
     """Headings (mod pi) and radii at the stroke's start and end, as `Centreline.eval` gives
-    them there, without a Bezier's arc-length table (to weigh many strokes at once)."""
+    them there (a dot: its start's at both, as its tool path holds them), without a
+    Bezier's arc-length table (to weigh many strokes at once; B' counts as zero against
+    the control polygon's length, which is at least the arc's)."""
     if stroke.kind == BEZIER:
-        scale = np.linalg.norm(np.diff(stroke.points, axis=0), axis=1).sum()  # >= its length
-        return (_bezier_headings(stroke.points, np.array([0.0, 1.0]), scale),
-                np.array(stroke.radii, dtype=float))
+        scale = np.linalg.norm(np.diff(stroke.points, axis=0), axis=1).sum()
+        u = np.array([0.0, 0.0 if scale <= DOT else 1.0])
+        r0, r1 = stroke.radii
+        return _bezier_headings(stroke.points, u, scale), r0 + (r1 - r0) * u
     line = Centreline(stroke, 0.0, blend)
-    _, headings, radii = line.eval(np.array([0.0, line.length]))
+    _, headings, radii = line.eval(np.array([0.0, line.length if line.length > DOT else 0.0]))
     return headings, radii
 
 

@@ -3,8 +3,8 @@ MODULE Bristle
   ! Strokes: examples/portrait_250.csv
   ! Stroke file sha256: 415164db453818e6fc917f6274a0d377d1f6570b28c970d0e521e266a6aebb26
   ! Cell: paper cell: IRB 120, horizontal canvas, 5 greys (<default cell>)
-  ! Counts: 708 strokes, 293 dips, 293 wipes, 49 washes, 49 dries, 30236 moves
-  ! Predicted cycle time (planner): 2911.6 s (48.5 min)
+  ! Counts: 708 strokes, 293 dips, 293 wipes, 49 washes, 49 dries, 30226 moves
+  ! Predicted cycle time (planner): 2910.5 s (48.5 min)
   ! Controller: IRC5 (RobotWare 6); robot base in the world (set in the controller): [[0.000,0.000,0.000],[1.00000000,0.00000000,0.00000000,0.00000000]]
   ! bristle version: 0.1.0
   ! the brush (flat12: TCP at the bristle tip, z out of the brush) and the canvas (origin at a corner, z out of the surface)
@@ -181,12 +181,12 @@ MODULE Bristle
       %"Part002"%;
       UnLoad sPartDir \File:="Bristle_P002.mod";
     ENDIF
-    IF nLastStroke < 436 THEN
+    IF nLastStroke < 435 THEN
       Load \Dynamic, sPartDir \File:="Bristle_P003.mod";
       %"Part003"%;
       UnLoad sPartDir \File:="Bristle_P003.mod";
     ENDIF
-    IF nLastStroke < 589 THEN
+    IF nLastStroke < 588 THEN
       Load \Dynamic, sPartDir \File:="Bristle_P004.mod";
       %"Part004"%;
       UnLoad sPartDir \File:="Bristle_P004.mod";
