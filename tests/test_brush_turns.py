@@ -125,7 +125,7 @@ def test_strokes_painted_one_after_the_other_turn_joint_6_the_short_way(cell, sc
     assert len(bt.mirrored_strokes(ops, cell)) == 1
     assert bt.mirrored_strokes(ops[:3] + [Dip("grey10", 0.1)] + ops[3:], cell) == frozenset()
     program = plan_motion(_plan(ops), cell, scene, progress=False, transfer=straight_transfer)
-    assert "on 1 of 2 strokes" in program.notes[-1]
+    assert program.notes[-1].startswith(planning.TURNED + " on 1 of 2 strokes")
     assert _hop_turns(program)[0] < np.radians(10)  # plain both: about 90 deg (below)
 
 
@@ -171,7 +171,7 @@ def test_a_mirrored_stroke_that_fails_is_painted_plainly(cell, scene, monkeypatc
     program = plan_motion(_plan(ops), cell, scene, progress=False, transfer=straight_transfer)
     monkeypatch.setattr(planning, "mirrored_strokes", lambda ops, cell: frozenset())
     plain = plan_motion(_plan(ops), cell, scene, progress=False, transfer=straight_transfer)
-    assert "on 0 of 3 strokes" in program.notes[-1]
+    assert program.notes[-1].startswith(planning.TURNED + " on 0 of 3 strokes")
     assert program.cycle_time == pytest.approx(plain.cycle_time, abs=1e-9)
     np.testing.assert_allclose(_hop_turns(program), _hop_turns(plain), atol=1e-12)
     assert _hop_turns(program)[0] > np.radians(80)

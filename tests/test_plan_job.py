@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 from bristle.cli import main
 from common.errors import Diagnostic
 from cell.cellfile import load_cell
@@ -33,6 +35,7 @@ def test_plan_writes_a_verified_program(tmp_path, capsys):
     assert b"\r\n" in raw and b"\n" not in raw.replace(b"\r\n", b"")  # CRLF only
     # where the time went: every stage once, the parts within their stage, the sum the total
     report = (out / "report.txt").read_text()
+    assert re.search(r"brush turned the other way off the path on \d+ of 3 strokes", report)
     table = report.split("time by stage (s):\n")[1].split("\n\n")[0].splitlines()
     rows = {line[:30].strip(): (float(line[30:37]), line[37:].strip()) for line in table}
     assert list(rows) == ["scene, read and ordered", "plan file", "motion", "cycle bounds",

@@ -77,6 +77,7 @@ TIMING_BATCH = 48
 MOTION_BATCH = 64  # operations whose tool paths one worker call makes
 IK_PARTS = 8  # parts of the IK: a worker checks one's collisions while the next is solved
 TRANSFER_BATCH = 8  # transfers one worker call plans (their corners in shared batches)
+TURNED = "brush turned the other way off the path"  # how a program's note on that begins
 
 
 class MotionError(UserError, RuntimeError):
@@ -442,8 +443,8 @@ def _timed_program(plan, cell: Cell, pool, spec: prim.PrimitiveSpec, progress: b
               (f"timing ({len(keys)} paths) and transfers ({len(planned)})", float(timed_s)),
               ("assembly", float(assembly_s)))
     strokes = [job for job in unique.values() if isinstance(job.op, Paint)]
-    turns = (f"brush turned the other way off the path on {sum(j.mirrored for j in strokes)} "
-             f"of {len(strokes)} strokes (less turning between them: `brush_turns`)",)
+    turns = (f"{TURNED} on {sum(j.mirrored for j in strokes)} of {len(strokes)} strokes (the "
+             "same widths, less turning between them: `planner.motion.brush_turns`)",)
     notes = (f"transfers: {', '.join(f'{n} {m}' for m, n in sorted(methods.items()))}",
              f"transfer planning: {sum(tr.plan_time for tr in planned):.1f} s "
              f"in {len(planned)} transfers, {pool.workers} worker(s)",
