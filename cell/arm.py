@@ -124,6 +124,7 @@ def rest_to_rest_time(d: np.ndarray, v: np.ndarray, a: np.ndarray) -> np.ndarray
                                 4.0 * np.cbrt(d / (2.0 * j))))
     return np.where(d > 0, out, 0.0)
 
+
 _DEG = np.pi / 180.0
 _VMAX = np.array([250, 250, 250, 320, 320, 420], float) * _DEG
 

@@ -66,6 +66,11 @@ def test_end_headings_are_the_centrelines_own():
         got_heading, got_radius = end_headings(stroke, 0.006)
         np.testing.assert_allclose(half_turn(got_heading - heading), 0.0, atol=1e-12)
         np.testing.assert_allclose(got_radius, radius, atol=1e-15)
+        if stroke.kind == POLYLINE:  # and against the end segments' own directions
+            d = np.diff(stroke.points, axis=0)[[0, -1]]
+            np.testing.assert_allclose(half_turn(got_heading - np.arctan2(d[:, 1], d[:, 0])),
+                                       0.0, atol=1e-12)
+            np.testing.assert_allclose(got_radius, stroke.radii[[0, -1]], atol=1e-15)
 
 
 def test_end_yaws_are_where_the_tool_paths_hold_the_brush(cell):
