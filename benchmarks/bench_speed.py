@@ -3,15 +3,17 @@
 Runs each command as a user would (a fresh process, the default cell, the same stroke
 file) in this tree and in a baseline tree (for issue 17: commit 1679fe5, checked out with
 `git worktree add ../base 1679fe5`), one after the other in the same run, and prints wall
-seconds side by side with what each run reports: the planner's and the verifier's cycle
-times, this tree's two lower bounds on the cycle (`planner.motion.cycle_bound`), the plan file's
-size, the dense check's largest ratio to each limit, and whether it verified (`check`, with
-its reach map's picture and without: the median of --check-runs runs in each tree, taking
-turns). For this
-tree's plans also the cycle of the same plan as a stop-at-every-point program (every
-waypoint a fine point at the paint speed, `bench_motion.inline_program_time`), from the
-plan file the run wrote, re-planned in this process after the timed runs. Last, the profile
-of this tree's plan runs: their reports' time by stage (`bristle.job.run`).
+seconds side by side, with this tree's CPU seconds (its worker processes included: spread
+evenly over the usable cores, the shortest wall time this much work can take, so the most
+speed-up it allows), and what each run reports: the planner's and the verifier's cycle
+times, this tree's two lower bounds on the cycle (`planner.motion.cycle_bound`), the plan
+file's size, the dense check's largest ratio to each limit, and whether it verified
+(`check`, with its reach map's picture and without: the median of --check-runs runs in
+each tree, taking turns). For this tree's plans also the cycle of the same plan as a
+stop-at-every-point program (every waypoint a fine point at the paint speed,
+`bench_motion.inline_program_time`), from the plan file the run wrote, re-planned in this
+process after the timed runs. Last, the profile of this tree's plan runs: their reports'
+time by stage (`bristle.job.run`).
 
     python benchmarks/bench_speed.py --baseline ../base [--strokes examples/portrait_250.csv]
         [--large HELD_OUT_4250.csv [--simulate-large]] [--skip-simulate] [--workers 2]
@@ -33,6 +35,7 @@ from __future__ import annotations
 import argparse
 import os
 import re
+import resource
 import statistics
 import subprocess
 import sys
@@ -44,18 +47,25 @@ HERE = Path(__file__).resolve().parents[1]
 STOP_SAMPLE = 400  # strokes re-timed with a stop at every waypoint, then extrapolated
 
 
-def _run(tree: Path, args: list[str], out: Path) -> tuple[float, str]:
-    """Wall seconds and combined output of `python -m bristle ARGS` run from `tree`."""
-    started = time.perf_counter()
+def _cpu_of_children() -> float:
+    """CPU seconds (user + system) of this process's finished children and theirs."""
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
+
+
+def _run(tree: Path, args: list[str], out: Path) -> tuple[float, float, str]:
+    """Wall seconds, CPU seconds (its worker processes included) and combined output of
+    `python -m bristle ARGS` run from `tree`."""
+    started, cpu = time.perf_counter(), _cpu_of_children()
     done = subprocess.run([sys.executable, "-m", "bristle", *args], cwd=tree, text=True,
                           capture_output=True, env={**os.environ, "PYTHONPATH": str(tree)})
-    wall = time.perf_counter() - started
+    wall, cpu = time.perf_counter() - started, _cpu_of_children() - cpu
     text = done.stdout + done.stderr
     (out / "log.txt").write_text(text, encoding="utf-8")
     if done.returncode not in (0, 1):
         raise SystemExit(f"{tree}: bristle {' '.join(args)} failed ({done.returncode}):\n"
                          f"{text[-2000:]}")
-    return wall, text
+    return wall, cpu, text
 
 
 def _clock(text: str) -> float | None:
@@ -139,15 +149,18 @@ def main() -> None:
             if not args.skip_simulate and (strokes == files[0] or args.simulate_large):
                 commands.append(("simulate", ["simulate", *workers], True))
             for name, command, written in commands:
-                got, walls = {}, {label: [] for label in trees}
+                got = {}
+                walls, cpus = ({label: [] for label in trees} for _ in range(2))
                 for n in range(args.check_runs if command[0] == "check" else 1):
                     for label, tree in trees.items():
                         out = Path(tmp) / (f"{label}-{name}-{strokes.stem}" + f"-{n}" * (n > 0))
                         out.mkdir()
-                        wall, text = _run(tree, [*command, str(strokes)]
-                                          + ["--out", str(out)] * written, out)
+                        wall, cpu, text = _run(tree, [*command, str(strokes)]
+                                               + ["--out", str(out)] * written, out)
                         walls[label].append(wall)
-                        got[label] = (statistics.median(walls[label]), _figures(text, out))
+                        cpus[label].append(cpu)
+                        got[label] = (statistics.median(walls[label]), _figures(text, out),
+                                      statistics.median(cpus[label]))
                         print(f"  {name} {strokes.name} in {label}: {wall:.1f} s", flush=True)
                         stages = re.search(r"^time by stage \(s\):\n((?:  .*\n)+)", text, re.M)
                         if stages and label == "this tree":
@@ -157,10 +170,15 @@ def main() -> None:
                         Path(tmp) / f"this tree-plan-{strokes.stem}" / "plan.json", args.workers)
                     got["baseline"][1]["stop every point (s)"] = None
                 rows.append((f"{name} {strokes.name}", got))
-    print(f"\n{'command':<34}{'baseline s':>11}{'now s':>9}{'speed-up':>9}")
+    cores = len(os.sched_getaffinity(0))
+    print(f"\n{'command':<34}{'baseline s':>11}{'now s':>9}{'speed-up':>9}{'now CPU s':>11}"
+          f"{'at most':>9}")
     for what, got in rows:
-        (b, _), (n, _) = got["baseline"], got["this tree"]
-        print(f"{what:<34}{b:>11.1f}{n:>9.1f}{b / n:>8.2f}x")
+        (b, _, _), (n, _, cpu) = got["baseline"], got["this tree"]
+        print(f"{what:<34}{b:>11.1f}{n:>9.1f}{b / n:>8.2f}x{cpu:>11.1f}"
+              f"{b / (cpu / cores):>8.2f}x")
+    print(f"(at most: the speed-up if this tree's CPU seconds were spread evenly over the "
+          f"{cores} usable cores, the floor of this much work)")
     print(f"\n{'figure':<54}{'baseline':>11}{'now':>11}")
     for what, got in rows:
         keys = [k for k in got["this tree"][1] if got["this tree"][1][k] is not None
