@@ -238,7 +238,7 @@ def run(strokes, out=None, cell=None, options: JobOptions = DEFAULTS, scene=None
     reference of the hand's fidelity figures (default: the strokes as given)."""
     from common.atomic import write_text
     from planner.motion.cycle_bound import bound_text
-    from planner.motion.planning import TURNED
+    from planner.motion.planning import TRANSFERS, TURNED
     from postprocess.pictures.cycle_time import Timeline, breakdown_table, cycle_time_chart
 
     clock = _Stopwatch()
@@ -286,7 +286,7 @@ def run(strokes, out=None, cell=None, options: JobOptions = DEFAULTS, scene=None
                 written.append(out / "cycle_time.png")
             report += ["", "predicted cycle time by phase:", breakdown_table(program),
                        bound_text(program, cell),
-                       *(n for n in program.notes if n.startswith(TURNED))]
+                       *(n for n in program.notes if n.startswith((TRANSFERS, TURNED)))]
             clock.lap("cycle bounds")
             posted = post_verified(program, out, cell, scene, options, report, written,
                                    progress, pool)

@@ -78,6 +78,7 @@ MOTION_BATCH = 64  # operations whose tool paths one worker call makes
 IK_PARTS = 8  # parts of the IK: a worker checks one's collisions while the next is solved
 TRANSFER_BATCH = 8  # transfers one worker call plans (their corners in shared batches)
 TURNED = "brush turned the other way off the path"  # how a program's note on that begins
+TRANSFERS = "transfers:"  # how the note on the transfers' methods begins
 
 
 class MotionError(UserError, RuntimeError):
@@ -445,7 +446,9 @@ def _timed_program(plan, cell: Cell, pool, spec: prim.PrimitiveSpec, progress: b
     strokes = [job for job in unique.values() if isinstance(job.op, Paint)]
     turns = (f"{TURNED} on {sum(j.mirrored for j in strokes)} of {len(strokes)} strokes (the "
              "same widths, less turning between them: `planner.motion.brush_turns`)",)
-    notes = (f"transfers: {', '.join(f'{n} {m}' for m, n in sorted(methods.items()))}",
+    notes = (f"{TRANSFERS} {', '.join(f'{n} {m}' for m, n in sorted(methods.items()))} "
+             "(`planner.motion.transfer` tries a straight joint move, then a lift to clear "
+             "heights, then RRT-Connect)",
              f"transfer planning: {sum(tr.plan_time for tr in planned):.1f} s "
              f"in {len(planned)} transfers, {pool.workers} worker(s)",
              "wall time: " + ", ".join(f"{name} {s:.1f} s" for name, s in stages)
