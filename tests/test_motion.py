@@ -8,6 +8,7 @@ also show that it fails when it should (a colliding transfer, a sped-up segment)
 
 from __future__ import annotations
 
+from collections import Counter
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -15,7 +16,7 @@ import pytest
 
 from cell import kinematics as kin
 from cell.confdata import confdata
-from planner.motion.planning import ZONE, MotionError, plan_motion
+from planner.motion.planning import TRANSFERS, ZONE, MotionError, plan_motion
 from planner.motion.program import Phase, Program, TimedOp
 from planner.motion.program_check import check_program
 from planner.motion.timing import sample_trajectories
@@ -173,6 +174,20 @@ class Faster:
     def eval(self, t):
         q, qd, qdd = self.base.eval(2 * np.asarray(t))
         return q, 2 * qd, 4 * qdd
+
+
+def test_the_note_on_transfers_counts_each_method_and_explains_only_the_default_ones(
+        plan, cell, scene, program):
+    """The program's note counts the transfers by how they were planned; it says what the
+    methods are only for the default planner's."""
+    counted = Counter(timed.method for timed in program.ops if isinstance(timed.op, Travel))
+    note = next(n for n in program.notes if n.startswith(TRANSFERS))
+    listed = note.split(" (")[0][len(TRANSFERS) + 1:].split(", ")
+    assert sorted(listed) == sorted(f"{n} {m}" for m, n in counted.items())
+    assert "`planner.motion.transfer`: a straight joint move" in note
+    stub = plan_motion(plan, cell, scene, progress=False, transfer=straight_transfer)
+    stub_note = next(n for n in stub.notes if n.startswith(TRANSFERS))
+    assert stub_note == f"{TRANSFERS} {sum(counted.values())} unvalidated stub"
 
 
 def test_the_check_finds_collisions_and_overspeed(plan, cell, scene):

@@ -7,6 +7,7 @@ import re
 from bristle.cli import main
 from common.errors import Diagnostic
 from cell.cellfile import load_cell
+from planner.motion.transfer import METHODS
 from planner.strokes.stroke_file import write_strokes
 from planner.strokes.stroke import BEZIER, POLYLINE, Stroke
 from postprocess.rapid.load import read_program
@@ -36,8 +37,10 @@ def test_plan_writes_a_verified_program(tmp_path, capsys):
     # where the time went: every stage once, the parts within their stage, the sum the total
     report = (out / "report.txt").read_text()
     assert re.search(r"brush turned the other way off the path on \d+ of 3 strokes", report)
-    methods = re.search(r"^transfers: (.*) \(`planner.motion.transfer` tries", report, re.M)
-    planned = sum(int(n) for n, _ in re.findall(r"(\d+) (direct|lift-over|rrt)", methods[1]))
+    methods = re.search(r"^transfers: (.*) \(`planner.motion.transfer`: ", report, re.M)
+    counts = re.findall(r"(\d+) ([a-z-]+)", methods[1])
+    assert {m for _, m in counts} <= set(METHODS)
+    planned = sum(int(n) for n, _ in counts)
     assert planned == int(re.search(r"and transfers \((\d+)\)", report)[1]) > 0
     table = report.split("time by stage (s):\n")[1].split("\n\n")[0].splitlines()
     rows = {line[:30].strip(): (float(line[30:37]), line[37:].strip()) for line in table}

@@ -446,14 +446,26 @@ def _timed_program(plan, cell: Cell, pool, spec: prim.PrimitiveSpec, progress: b
     strokes = [job for job in unique.values() if isinstance(job.op, Paint)]
     turns = (f"{TURNED} on {sum(j.mirrored for j in strokes)} of {len(strokes)} strokes (the "
              "same widths, less turning between them: `planner.motion.brush_turns`)",)
-    notes = (f"{TRANSFERS} {', '.join(f'{n} {m}' for m, n in sorted(methods.items()))} "
-             "(`planner.motion.transfer` tries a straight joint move, then a lift to clear "
-             "heights, then RRT-Connect)",
+    notes = (f"{TRANSFERS} {', '.join(f'{n} {m}' for m, n in sorted(methods.items()))}"
+             + _transfer_methods(methods),
              f"transfer planning: {sum(tr.plan_time for tr in planned):.1f} s "
              f"in {len(planned)} transfers, {pool.workers} worker(s)",
              "wall time: " + ", ".join(f"{name} {s:.1f} s" for name, s in stages)
              ) + (turns if cell.tool.brush.kind == "flat" else ())
     return Program(tuple(ops), plan.source, plan.source_sha256, cell.name, notes, stages)
+
+
+def _transfer_methods(methods) -> str:
+    """What the default planner's methods mean, for the note on them (nothing for another
+    transfer planner's)."""
+    from planner.motion.transfer import METHODS
+
+    if not set(methods) <= set(METHODS):
+        return ""
+    return (" (`planner.motion.transfer`: a straight joint move where it is free, else a lift "
+            "to clear heights, else RRT-Connect; the lift is tried first where the straight "
+            "move's brush tip would pass through a cup's, the canvas' or an obstacle's "
+            "bounding box)")
 
 
 def _solved(cell: Cell, jobs: list[_Job], pool) -> tuple[dict, list, list]:
