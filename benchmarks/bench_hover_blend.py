@@ -1,24 +1,20 @@
-"""What fly-by at the hover points could still win: a ceiling, measured before building it.
+"""What fly-by at the hover points could still win: an estimate, before building it.
 
 Every stroke starts and ends at rest at its hover point, approach_height above the canvas:
 the transfer into it stops there before the descent, and the lift stops there before the
-next transfer. At each such stop this times Ruckig moves (jerk-limited, time-synchronised,
-the arm's joint limits: `ruckig_move.MoveLimits.for_arm`) from a state on the move before
-to a state on the move after, over a grid of times to leave and to join, and keeps the
-largest saving over going through the stop (on a transfer's one edge, the blend out of the
-lift must join before the blend into the descent leaves). The vertical move's side is
-taken on its upper part, down to its first target (above the slow height), the
-transfer's on its last edge (first, out of a lift). Nothing else binds these blends: no
-collision certificate, no zone the controller's corner must keep, no TCP speed cap, so
-their sum is a ceiling on what fly-by at the hover points can save.
-
-Beside it, blends confined to a zone of --zone mm: leaving the transfer where its TCP
-comes within that of the hover point and joining the vertical move where it has gone that
-far (at most half of its first move, as the controller shrinks a zone), and the other way
-round out of a lift.
+next transfer. For zones of --zones mm at those points this times what a corner could take
+instead of the stop: a Ruckig move (jerk-limited, time-synchronised, the arm's joint limits:
+`ruckig_move.MoveLimits.for_arm`) from the transfer's state where its TCP comes within the
+zone of the hover point to the vertical move's state where it has gone as far (the other
+way round out of a lift), the zone shrunk to half of each move as the controller shrinks
+it, and no quicker than the chord between the two at the slower of their TCP speed caps (a
+necessary condition of keeping them). It keeps the saving over the stop where there is one.
+Not built in: the collision certificate of the corner and of the blend, and the cap along
+the blend rather than over its chord, so the figures are what such zones could save at
+most, give or take the blend being one of many a controller could take.
 
 Stops are counted apart for hops (stroke to stroke) and for trips to and from the cups,
-water and sponge (whose lift-over transfers meet the vertical moves nearly in line).
+water and sponge.
 
 The ratio to the cycle's lower bound (`planner.motion.cycle_bound`, at the program's own
 speeds) is printed against today's bound and against the bound of the same program with
@@ -26,8 +22,8 @@ its hover points not at rest: each transfer bounded together with the lift befor
 the descent after it, as one stretch from rest to rest (a bound that credits the stops
 fly-by removes would flatter it).
 
-    python benchmarks/bench_hover_blend.py [--strokes examples/portrait_250.csv] [--zone 2]
-        [--workers 2]
+    python benchmarks/bench_hover_blend.py [--strokes examples/portrait_250.csv]
+        [--zones 2 5 10] [--workers 2]
 """
 
 from __future__ import annotations
@@ -43,12 +39,10 @@ from cell.cellfile import load_cell
 from planner.motion.cycle_bound import cycle_lower_bounds
 from planner.motion.program import Phase, Program, Segment, TimedOp
 from planner.motion.ruckig_move import MoveLimits
-from planner.ordering.operations import Paint, Travel
+from planner.ordering.operations import Painting, Travel
 
 HERE = Path(__file__).resolve().parents[1]
-LEAVE = np.array([0.0, 0.25, 0.5, 0.7, 0.85, 0.95, 1.0])  # fractions of the transfer's edge
-JOIN = np.array([0.0, 0.25, 0.5, 0.75, 1.0])  # fractions of the vertical move's upper part
-SAMPLES = 200  # TCP samples along a move, to find where it crosses a height or a distance
+SAMPLES = 200  # TCP samples along a move, to find where it comes within a zone
 
 
 class Blends:
@@ -62,6 +56,7 @@ class Blends:
         self._limits = MoveLimits.for_arm(cell.arm)
 
     def duration(self, start, end) -> float | None:
+        """Seconds of the move between two (q, qd, qdd) states, or None if Ruckig has none."""
         r, lim = self._ruckig, self._limits
         inp = r.InputParameter(6)
         inp.current_position, inp.current_velocity, inp.current_acceleration = (
@@ -90,23 +85,6 @@ def _tcp(cell, segment, t: np.ndarray) -> np.ndarray:
     return kin.fk_tcp(cell.arm, q, cell.tool.X_FT)[:, :3, 3]
 
 
-def _upper_part(cell, vertical, down: bool) -> float:
-    """How long the vertical move spends between the hover point and its first target
-    below it (down: from its start; else: up to its end)."""
-    t = np.linspace(0.0, vertical.duration, SAMPLES + 1)
-    z = _tcp(cell, vertical, t)[:, 2]
-    target = vertical.targets[0 if down else -2].X_BT[2, 3]  # base frame, like the samples
-    hover = z[0] if down else z[-1]
-    below = np.flatnonzero(hover - z >= hover - target - 1e-9)
-    if down:
-        return float(t[below[0]]) if len(below) else vertical.duration
-    return vertical.duration - (float(t[below[-1]]) if len(below) else 0.0)
-
-
-def _within(cell, segment, t: np.ndarray, point: np.ndarray, r: float) -> np.ndarray:
-    return np.linalg.norm(_tcp(cell, segment, t) - point, axis=1) <= r
-
-
 class Stretch:
     """Consecutive segments' trajectories as one JointTrajectory."""
 
@@ -130,8 +108,8 @@ class Stretch:
 
 
 def _hover_side(timed, first: bool):
-    """A stroke's descent (first) or lift segment, or None where the op is no stroke."""
-    if not isinstance(timed.op, Paint):
+    """A stroke's descent (first) or lift segment, or None where the op paints nothing."""
+    if not isinstance(timed.op, Painting):
         return None
     seg = timed.segments[0 if first else -1]
     return seg if seg.phase is Phase.APPROACH else None
@@ -168,9 +146,47 @@ def _joined(ops, a: int, b: int, seg_a, seg_b) -> bool:
     return isinstance(ops[a].op, Travel) and seg_b is _hover_side(ops[b], first=True)
 
 
-def hover_savings(cell, program, zone: float, progress: bool = True):
-    """Per hover stop, (is a hop, ceiling, zone-confined saving in s): into descents, and
-    out of lifts."""
+def _first_move(cell, vertical, down: bool) -> float:
+    """TCP length (m) of the vertical move's move next to the hover point: from it to its
+    first target (down), or from its last-but-one target to it (up); the whole segment's
+    chord where it has no other target."""
+    ends = _tcp(cell, vertical, np.array([0.0, vertical.duration]))
+    hover = ends[0] if down else ends[1]
+    targets = vertical.targets
+    if len(targets) < 2:
+        return float(np.linalg.norm(ends[1] - ends[0]))
+    other = targets[0] if down else targets[-2]
+    return float(np.linalg.norm(other.X_BT[:3, 3] - hover))
+
+
+def _edge_length(cell, tr, t0: float, t1: float) -> float:
+    """TCP path length (m) of the transfer between t0 and t1 (sampled)."""
+    p = _tcp(cell, tr, np.linspace(t0, t1, SAMPLES + 1))
+    return float(np.linalg.norm(np.diff(p, axis=0), axis=1).sum())
+
+
+def _corner(cell, blends, into, out_of, t_in: tuple, t_out: tuple, hover: np.ndarray,
+            zone: float, cap: float) -> float:
+    """Saving (s) of a corner of radius `zone` at `hover` between the move `into` (over its
+    times t_in, ending at the hover point) and `out_of` (over t_out, starting there): from
+    the last time `into` is farther than the zone to the first time `out_of` is."""
+    t = np.linspace(*t_in, SAMPLES + 1)
+    far = np.flatnonzero(np.linalg.norm(_tcp(cell, into, t) - hover, axis=1) > zone)
+    t_e = float(t[far[-1]]) if len(far) else t_in[0]
+    t = np.linspace(*t_out, SAMPLES + 1)
+    far = np.flatnonzero(np.linalg.norm(_tcp(cell, out_of, t) - hover, axis=1) > zone)
+    t_x = float(t[far[0]]) if len(far) else t_out[1]
+    d = blends.duration(_state(into, t_e), _state(out_of, t_x))
+    if d is None:
+        return 0.0
+    chord = float(np.linalg.norm(_tcp(cell, out_of, np.array([t_x]))[0]
+                                 - _tcp(cell, into, np.array([t_e]))[0]))
+    return max(0.0, into.duration - t_e + t_x - max(d, chord / cap))
+
+
+def hover_savings(cell, program, zones, progress: bool = True):
+    """Per hover stop, (is a hop, saving in s at each zone in m): into descents, and out of
+    lifts (module doc)."""
     blends = Blends(cell)
     ops = program.ops
     into, out_of = [], []
@@ -183,78 +199,32 @@ def hover_savings(cell, program, zone: float, progress: bool = True):
         t_first, t_last = pieces[0][1], pieces[-1][0]  # end of the first edge, start of the last
         descent, lift = _hover_side(nxt, first=True), _hover_side(prev, first=False)
         hop = descent is not None and lift is not None
-        # ceiling: every (join out of the lift, leave into the descent) pair that does not overlap
-        saved_in = {}
+        cap = cell.motion.travel_speed
         if descent is not None:
-            upper = _upper_part(cell, descent, down=True)
-            for f in LEAVE:
-                t_e = t_last + f * (tr.duration - t_last)
-                best = 0.0
-                for g in JOIN:
-                    d = blends.duration(_state(tr, t_e), _state(descent, g * upper))
-                    if d is not None:
-                        best = max(best, tr.duration - t_e + g * upper - d)
-                saved_in[t_e] = best
-        saved_out = {}
+            hover = _tcp(cell, descent, np.zeros(1))[0]
+            half = min(_edge_length(cell, tr, t_last, tr.duration),
+                       _first_move(cell, descent, down=True)) / 2
+            speed = min(cap, descent.targets[0].speed) if descent.targets else cap
+            into.append((hop, *(_corner(cell, blends, tr, descent, (t_last, tr.duration),
+                                        (0.0, descent.duration), hover, min(z, half), speed)
+                                for z in zones)))
         if lift is not None:
-            upper = _upper_part(cell, lift, down=False)
-            for f in LEAVE:
-                t_x = f * t_first
-                best = 0.0
-                for g in JOIN:
-                    t_l = lift.duration - g * upper
-                    d = blends.duration(_state(lift, t_l), _state(tr, t_x))
-                    if d is not None:
-                        best = max(best, lift.duration - t_l + t_x - d)
-                saved_out[t_x] = best
-        if saved_in and saved_out:
-            a, b = max(((x, e) for x in saved_out for e in saved_in if x <= e),
-                       key=lambda xe: saved_out[xe[0]] + saved_in[xe[1]])
-            ceiling_out, ceiling_in = saved_out[a], saved_in[b]
-        else:
-            ceiling_out = max(saved_out.values(), default=None)
-            ceiling_in = max(saved_in.values(), default=None)
-        if descent is not None:
-            into.append((hop, ceiling_in, _in_zone(cell, blends, tr, descent, zone, t_last)))
-        if lift is not None:
-            out_of.append((hop, ceiling_out,
-                           _out_of_zone(cell, blends, lift, tr, zone, t_first)))
-    return np.array(into).reshape(-1, 3), np.array(out_of).reshape(-1, 3)
-
-
-def _in_zone(cell, blends, tr, descent, zone: float, t_last: float) -> float:
-    """The saving of a blend into the descent confined to the zone (module doc)."""
-    hover = _tcp(cell, descent, np.zeros(1))[0]
-    t = np.linspace(t_last, tr.duration, SAMPLES + 1)
-    outside = np.flatnonzero(~_within(cell, tr, t, hover, zone))
-    t_e = float(t[outside[-1]]) if len(outside) else t_last
-    t_d = np.linspace(0.0, _upper_part(cell, descent, down=True), SAMPLES + 1)
-    reach = min(zone, float(np.linalg.norm(_tcp(cell, descent, t_d[-1:])[0] - hover)) / 2)
-    left = np.flatnonzero(~_within(cell, descent, t_d, hover, reach))
-    t_x = float(t_d[left[0]]) if len(left) else float(t_d[-1])
-    d = blends.duration(_state(tr, t_e), _state(descent, t_x))
-    return 0.0 if d is None else max(0.0, tr.duration - t_e + t_x - d)
-
-
-def _out_of_zone(cell, blends, lift, tr, zone: float, t_first: float) -> float:
-    """The saving of a blend out of the lift confined to the zone (module doc)."""
-    hover = _tcp(cell, lift, np.array([lift.duration]))[0]
-    upper = _upper_part(cell, lift, down=False)
-    t_l = np.linspace(lift.duration - upper, lift.duration, SAMPLES + 1)
-    reach = min(zone, float(np.linalg.norm(_tcp(cell, lift, t_l[:1])[0] - hover)) / 2)
-    outside = np.flatnonzero(~_within(cell, lift, t_l, hover, reach))
-    t_e = float(t_l[outside[-1]]) if len(outside) else float(t_l[0])
-    t = np.linspace(0.0, t_first, SAMPLES + 1)
-    left = np.flatnonzero(~_within(cell, tr, t, hover, zone))
-    t_x = float(t[left[0]]) if len(left) else t_first
-    d = blends.duration(_state(lift, t_e), _state(tr, t_x))
-    return 0.0 if d is None else max(0.0, lift.duration - t_e + t_x - d)
+            hover = _tcp(cell, lift, np.array([lift.duration]))[0]
+            half = min(_edge_length(cell, tr, 0.0, t_first),
+                       _first_move(cell, lift, down=False)) / 2
+            speed = min(cap, lift.targets[-1].speed) if lift.targets else cap
+            out_of.append((hop, *(_corner(cell, blends, lift, tr, (0.0, lift.duration),
+                                          (0.0, t_first), hover, min(z, half), speed)
+                                  for z in zones)))
+    width = 1 + len(zones)
+    return np.array(into).reshape(-1, width), np.array(out_of).reshape(-1, width)
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--strokes", type=Path, default=HERE / "examples" / "portrait_250.csv")
-    parser.add_argument("--zone", type=float, default=2.0, help="mm (default 2)")
+    parser.add_argument("--zones", type=float, nargs="+", default=[2.0, 5.0, 10.0],
+                        help="zone radii, mm (default 2 5 10)")
     parser.add_argument("--workers", type=int, default=None)
     args = parser.parse_args()
     import bristle
@@ -263,25 +233,26 @@ def main() -> None:
     cell = load_cell(None)
     plan = bristle.make_plan(args.strokes)
     program = bristle.plan_motion(plan, options=JobOptions(workers=args.workers))
-    into, out_of = hover_savings(cell, program, args.zone * 1e-3)
+    into, out_of = hover_savings(cell, program, [z * 1e-3 for z in args.zones])
     cycle = program.cycle_time
     bound = sum(cycle_lower_bounds(program, cell)[1].values())
     flown = bound_without_hover_stops(cell, program)
     print(f"{args.strokes.name}: cycle {cycle:.1f} s; lower bound at own speeds {bound:.1f} s "
           f"(cycle / bound {cycle / bound:.3f}), {flown:.1f} s with the hover points not at rest")
-    zone = f"zone {args.zone:g} mm s"
-    print(f"{'hover stops':<40}{'stops':>7}{'ceiling s':>11}{zone:>14}")
+    print(f"{'hover stops, s saved with zones of':<40}{'stops':>7}"
+          + "".join(f"{f'{z:g} mm':>10}" for z in args.zones))
     for name, rows in (("transfer into a descent", into), ("lift into a transfer", out_of)):
         for kind, mask in (("hop", rows[:, 0] == 1), ("station trip", rows[:, 0] == 0)):
-            print(f"{name + ', ' + kind:<40}{mask.sum():>7}{rows[mask, 1].sum():>11.1f}"
-                  f"{rows[mask, 2].sum():>14.1f}")
+            print(f"{name + ', ' + kind:<40}{mask.sum():>7}"
+                  + "".join(f"{rows[mask, 1 + k].sum():>10.1f}" for k in range(len(args.zones))))
     both = np.concatenate([into, out_of])
-    for what, col in (("ceiling", 1), (f"zone {args.zone:g} mm", 2)):
-        saved = both[:, col].sum()
+    for k, z in enumerate(args.zones):
+        saved = both[:, 1 + k].sum()
         left = cycle - saved
-        print(f"{what}: {saved:.1f} s ({100 * saved / cycle:.1f} % of the cycle, median "
-              f"{np.median(both[:, col]):.3f} s a stop); cycle / bound {left / bound:.3f} "
-              f"against today's bound, {left / flown:.3f} against the bound without hover stops")
+        print(f"zones of {z:g} mm: {saved:.1f} s ({100 * saved / cycle:.1f} % of the cycle, "
+              f"median {np.median(both[:, 1 + k]):.3f} s a stop); cycle / bound "
+              f"{left / bound:.3f} against today's bound, {left / flown:.3f} against the "
+              "bound without hover stops")
 
 
 if __name__ == "__main__":
