@@ -38,41 +38,11 @@ from cell import kinematics as kin
 from cell.cellfile import load_cell
 from planner.motion.cycle_bound import cycle_lower_bounds
 from planner.motion.program import Phase, Program, Segment, TimedOp
-from planner.motion.ruckig_move import MoveLimits
+from planner.motion.ruckig_move import MoveLimits, between_states
 from planner.ordering.operations import Painting, Travel
 
 HERE = Path(__file__).resolve().parents[1]
 SAMPLES = 200  # TCP samples along a move, to find where it comes within a zone
-
-
-class Blends:
-    """Ruckig moves between two states under the arm's limits (durations, None if none)."""
-
-    def __init__(self, cell):
-        import ruckig
-
-        self._ruckig = ruckig
-        self._otg = ruckig.Ruckig(6)
-        self._limits = MoveLimits.for_arm(cell.arm)
-
-    def duration(self, start, end) -> float | None:
-        """Seconds of the move between two (q, qd, qdd) states, or None if Ruckig has none."""
-        r, lim = self._ruckig, self._limits
-        inp = r.InputParameter(6)
-        inp.current_position, inp.current_velocity, inp.current_acceleration = (
-            [float(x) for x in v] for v in start)
-        inp.target_position, inp.target_velocity, inp.target_acceleration = (
-            [float(x) for x in v] for v in end)
-        inp.max_velocity = lim.max_velocity.tolist()
-        inp.max_acceleration = lim.max_acceleration.tolist()
-        inp.max_jerk = lim.max_jerk.tolist()
-        inp.synchronization = r.Synchronization.Time
-        move = r.Trajectory(6)
-        try:
-            result = self._otg.calculate(inp, move)
-        except (r.RuckigError, ValueError):
-            return None
-        return move.duration if result in (r.Result.Working, r.Result.Finished) else None
 
 
 def _state(segment, t: float):
@@ -165,29 +135,32 @@ def _edge_length(cell, tr, t0: float, t1: float) -> float:
     return float(np.linalg.norm(np.diff(p, axis=0), axis=1).sum())
 
 
-def _corner(cell, blends, into, out_of, t_in: tuple, t_out: tuple, hover: np.ndarray,
+def _corner(cell, limits, into, out_of, t_in: tuple, t_out: tuple, hover: np.ndarray,
             zone: float, cap: float) -> float:
     """Saving (s) of a corner of radius `zone` at `hover` between the move `into` (over its
     times t_in, ending at the hover point) and `out_of` (over t_out, starting there): from
     the last time `into` is farther than the zone to the first time `out_of` is."""
     t = np.linspace(*t_in, SAMPLES + 1)
-    far = np.flatnonzero(np.linalg.norm(_tcp(cell, into, t) - hover, axis=1) > zone)
-    t_e = float(t[far[-1]]) if len(far) else t_in[0]
+    p = _tcp(cell, into, t)
+    far = np.flatnonzero(np.linalg.norm(p - hover, axis=1) > zone)
+    e = far[-1] if len(far) else 0
+    t_e, p_e = float(t[e]), p[e]
     t = np.linspace(*t_out, SAMPLES + 1)
-    far = np.flatnonzero(np.linalg.norm(_tcp(cell, out_of, t) - hover, axis=1) > zone)
-    t_x = float(t[far[0]]) if len(far) else t_out[1]
-    d = blends.duration(_state(into, t_e), _state(out_of, t_x))
-    if d is None:
+    p = _tcp(cell, out_of, t)
+    far = np.flatnonzero(np.linalg.norm(p - hover, axis=1) > zone)
+    x = far[0] if len(far) else SAMPLES
+    t_x, p_x = float(t[x]), p[x]
+    move = between_states(_state(into, t_e), _state(out_of, t_x), limits)
+    if move is None:
         return 0.0
-    chord = float(np.linalg.norm(_tcp(cell, out_of, np.array([t_x]))[0]
-                                 - _tcp(cell, into, np.array([t_e]))[0]))
-    return max(0.0, into.duration - t_e + t_x - max(d, chord / cap))
+    chord = float(np.linalg.norm(p_x - p_e))
+    return max(0.0, into.duration - t_e + t_x - max(move.duration, chord / cap))
 
 
 def hover_savings(cell, program, zones, progress: bool = True):
     """Per hover stop, (is a hop, saving in s at each zone in m): into descents, and out of
     lifts (module doc)."""
-    blends = Blends(cell)
+    limits = MoveLimits.for_arm(cell.arm)
     ops = program.ops
     into, out_of = [], []
     for prev, travel, nxt in tqdm(list(zip(ops, ops[1:], ops[2:])), desc="hover points",
@@ -205,7 +178,7 @@ def hover_savings(cell, program, zones, progress: bool = True):
             half = min(_edge_length(cell, tr, t_last, tr.duration),
                        _first_move(cell, descent, down=True)) / 2
             speed = min(cap, descent.targets[0].speed) if descent.targets else cap
-            into.append((hop, *(_corner(cell, blends, tr, descent, (t_last, tr.duration),
+            into.append((hop, *(_corner(cell, limits, tr, descent, (t_last, tr.duration),
                                         (0.0, descent.duration), hover, min(z, half), speed)
                                 for z in zones)))
         if lift is not None:
@@ -213,7 +186,7 @@ def hover_savings(cell, program, zones, progress: bool = True):
             half = min(_edge_length(cell, tr, 0.0, t_first),
                        _first_move(cell, lift, down=False)) / 2
             speed = min(cap, lift.targets[-1].speed) if lift.targets else cap
-            out_of.append((hop, *(_corner(cell, blends, lift, tr, (0.0, lift.duration),
+            out_of.append((hop, *(_corner(cell, limits, lift, tr, (0.0, lift.duration),
                                           (0.0, t_first), hover, min(z, half), speed)
                                   for z in zones)))
     width = 1 + len(zones)

@@ -221,36 +221,47 @@ def move_chain(waypoints: np.ndarray, limits: MoveLimits | Sequence[MoveLimits],
     return MoveChain(waypoints, per_segment, kept, pieces)
 
 
+def between_states(start, end, limits: MoveLimits):
+    """The time-synchronised Ruckig move from state `start` to state `end` (each position,
+    velocity and acceleration, 6 values apiece) under `limits`, or None where Ruckig refuses
+    a state or finds no move."""
+    import ruckig
+
+    inp = ruckig.InputParameter(6)
+    inp.current_position, inp.current_velocity, inp.current_acceleration = (
+        [float(x) for x in v] for v in start)
+    inp.target_position, inp.target_velocity, inp.target_acceleration = (
+        [float(x) for x in v] for v in end)
+    inp.max_velocity = limits.max_velocity.tolist()
+    inp.max_acceleration = limits.max_acceleration.tolist()
+    inp.max_jerk = limits.max_jerk.tolist()
+    inp.synchronization = ruckig.Synchronization.Time
+    move = ruckig.Trajectory(6)
+    try:
+        result = _calculate(inp, move)
+    except ruckig.RuckigError:
+        return None
+    return move if result in (ruckig.Result.Working, ruckig.Result.Finished) else None
+
+
 def _corner(v: np.ndarray, into, out_of, lim_in: MoveLimits, lim_out: MoveLimits,
             blend: Blend):
     """(Ruckig's move, time it leaves `into`, time it joins `out_of`) for a Blend at via
-    point v, or None where it would leave the box or save no time."""
-    import ruckig
-
+    point v, or None where Ruckig has none (a stop there instead), it would leave the box
+    or save no time."""
     t_in = _time_at(into, blend.s_in)
     t_out = _time_at(out_of, blend.s_out)
     (p0, v0, a0), (p1, v1, a1) = into.at_time(t_in), out_of.at_time(t_out)
-    inp = ruckig.InputParameter(6)
-    inp.current_position, inp.current_velocity, inp.current_acceleration = p0, v0, a0
-    inp.target_position, inp.target_velocity, inp.target_acceleration = p1, v1, a1
     # The slower segment's speeds (those keep the TCP under its cap along that edge), but
     # a joint's own segment's where a state moves it faster; a state at the limit must not
     # read as over it (1e-9: far under the checks' 1e-6).
     cap = np.minimum(lim_in.max_velocity, lim_out.max_velocity)
     cap = np.where(np.abs(v0) > cap, lim_in.max_velocity, cap)
     cap = np.where(np.abs(v1) > cap, np.maximum(cap, lim_out.max_velocity), cap)
-    inp.max_velocity = (cap * (1.0 + 1e-9)).tolist()
-    inp.max_acceleration = np.minimum(lim_in.max_acceleration, lim_out.max_acceleration).tolist()
-    inp.max_jerk = np.minimum(lim_in.max_jerk, lim_out.max_jerk).tolist()
-    inp.synchronization = ruckig.Synchronization.Time
-    move = ruckig.Trajectory(6)
-    try:
-        result = _calculate(inp, move)
-    except ruckig.RuckigError:  # a state Ruckig refuses: stop there instead
-        return None
-    if result not in (ruckig.Result.Working, ruckig.Result.Finished):
-        return None
-    if move.duration >= into.duration - t_in + t_out:
+    move = between_states((p0, v0, a0), (p1, v1, a1), MoveLimits(
+        cap * (1.0 + 1e-9), np.minimum(lim_in.max_acceleration, lim_out.max_acceleration),
+        np.minimum(lim_in.max_jerk, lim_out.max_jerk)))
+    if move is None or move.duration >= into.duration - t_in + t_out:
         return None
     if any(prof.brake.duration > 0.0 or prof.accel.duration > 0.0 for prof in move.profiles[0]):
         return None
